@@ -1,0 +1,81 @@
+cmake_minimum_required(VERSION 3.25)
+project(shadelab VERSION 0.1.0 DESCRIPTION "Lighting and shading, exactly" LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+    set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(SHADELAB_BUILD_TESTS "Build the tests" ${PROJECT_IS_TOP_LEVEL})
+option(SHADELAB_WERROR "Treat warnings as errors" OFF)
+
+find_package(PkgConfig REQUIRED)
+find_package(Threads REQUIRED)
+find_package(glm REQUIRED)
+find_package(nlohmann_json 3.11 REQUIRED)
+find_package(tinyobjloader REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(fmt REQUIRED)
+pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
+
+# Warnings live in an interface target, not in global flags.
+add_library(shadelab_warnings INTERFACE)
+add_library(shadelab::warnings ALIAS shadelab_warnings)
+target_compile_options(shadelab_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow
+    $<$<BOOL:${SHADELAB_WERROR}>:-Werror>)
+
+# shadelab::core — the chapter's equations, shapes, scene model, CPU rasterizer. No I/O.
+add_library(shadelab_core STATIC
+    src/core/light.cpp
+    src/core/material.cpp
+    src/core/shade.cpp
+    src/core/camera.cpp
+    src/geometry/mesh.cpp
+    src/geometry/shapes.cpp
+    src/geometry/teapot.cpp
+    src/raster/clip.cpp
+    src/raster/setup.cpp
+    src/render/prepare.cpp
+    src/render/render.cpp
+)
+add_library(shadelab::core ALIAS shadelab_core)
+target_include_directories(shadelab_core PUBLIC ${PROJECT_SOURCE_DIR}/include
+                                         PRIVATE ${PROJECT_SOURCE_DIR}/src)
+# GLM is a system include so its headers don't trip our warnings.
+target_link_libraries(shadelab_core PUBLIC glm::glm Threads::Threads
+                                    PRIVATE shadelab::warnings)
+target_compile_definitions(shadelab_core PUBLIC GLM_ENABLE_EXPERIMENTAL)
+
+# shadelab::io — scene JSON (line:column errors), OBJ/MTL, PNG.
+add_library(shadelab_io STATIC
+    src/io/json_locate.cpp
+    src/io/scene_json.cpp
+    src/io/obj.cpp
+    src/io/png.cpp
+)
+add_library(shadelab::io ALIAS shadelab_io)
+target_include_directories(shadelab_io PUBLIC ${PROJECT_SOURCE_DIR}/include
+                                       PRIVATE ${PROJECT_SOURCE_DIR}/src)
+target_link_libraries(shadelab_io PUBLIC shadelab::core nlohmann_json::nlohmann_json
+                                  PRIVATE tinyobjloader::tinyobjloader PkgConfig::STB fmt::fmt
+                                          shadelab::warnings)
+
+# The command-line tool: build/shadelab
+add_executable(shadelab
+    apps/cli/main.cpp
+    apps/cli/cmd_render.cpp
+    apps/cli/cmd_bench.cpp
+    apps/cli/cmd_info.cpp
+)
+target_include_directories(shadelab PRIVATE ${PROJECT_SOURCE_DIR}/apps/cli)
+target_link_libraries(shadelab PRIVATE shadelab::io CLI11::CLI11 fmt::fmt shadelab::warnings)
+target_compile_definitions(shadelab PRIVATE SHADELAB_VERSION="${PROJECT_VERSION}")
+set_target_properties(shadelab PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
+
+if(SHADELAB_BUILD_TESTS)
+    enable_testing()
+    add_subdirectory(tests)
+endif()

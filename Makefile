@@ -1,0 +1,39 @@
+# shadelab — the two set-up commands are `make run` and `make test`.
+BUILD     ?= build
+JOBS      ?= $(shell nproc 2>/dev/null || echo 2)
+STAMP     := $(BUILD)/.deps-installed
+
+.PHONY: all deps build test run bench clean
+
+all: build
+
+# Installs the Debian packages (idempotent; re-checked when the script changes).
+$(STAMP): scripts/install-deps.sh
+	scripts/install-deps.sh
+	@mkdir -p $(BUILD) && touch $@
+
+deps: $(STAMP)
+
+$(BUILD)/CMakeCache.txt: $(STAMP)
+	cmake -S . -B $(BUILD) -DCMAKE_BUILD_TYPE=Release
+
+build: $(BUILD)/CMakeCache.txt
+	cmake --build $(BUILD) -j $(JOBS)
+
+test: build
+	ctest --test-dir $(BUILD) --output-on-failure -j $(JOBS)
+
+# Renders every demo scene in scenes/ into out/.
+run: build
+	@mkdir -p out
+	@for s in scenes/*.json; do \
+	    n=$$(basename $$s .json); \
+	    $(BUILD)/shadelab render $$s -o out/$$n.png || exit $$?; \
+	done
+	@echo "demo images are in $(CURDIR)/out/"
+
+bench: build
+	@for s in bench/*.json; do $(BUILD)/shadelab bench $$s || exit $$?; done
+
+clean:
+	rm -rf $(BUILD) out

@@ -1,0 +1,50 @@
+#include <thread>
+
+#include <fmt/format.h>
+
+#include <shadelab/material.h>
+#include <shadelab/render.h>
+#include <shadelab/scene.h>
+
+#include "commands.h"
+
+namespace shadelab::cli {
+
+namespace {
+
+const char* simdTarget() {
+#if defined(__AVX512F__)
+    return "AVX-512 (compiler baseline; the rasterizer is scalar C++)";
+#elif defined(__AVX2__)
+    return "AVX2 (compiler baseline; the rasterizer is scalar C++)";
+#elif defined(__SSE2__)
+    return "SSE2 (compiler baseline; the rasterizer is scalar C++)";
+#else
+    return "none (scalar)";
+#endif
+}
+
+}  // namespace
+
+Command addInfo(CLI::App& app) {
+    auto* cmd = app.add_subcommand("info", "Version, backends, threads, SIMD target, limits");
+    return {cmd, [] {
+                fmt::print("shadelab {}\n", SHADELAB_VERSION);
+                fmt::print("backends:     cpu (default)\n");
+                fmt::print("              gl, gl-fixed: not in this build\n");
+                fmt::print("GL renderer:  none (this build has no OpenGL backend)\n");
+                fmt::print("threads:      {} hardware thread(s)\n", resolveThreads(0));
+                fmt::print("SIMD target:  {}\n", simdTarget());
+                fmt::print("shading:      flat, gouraud, phong\n");
+                fmt::print("reflection:   lambert, phong, blinn-phong\n");
+                fmt::print("lights:       point, directional, spot, area\n");
+                fmt::print("shapes:       sphere, icosphere, cube, plane, cylinder, cone, torus, teapot, mesh (OBJ)\n");
+                std::string names;
+                for (const auto& p : materialPresets()) names += (names.empty() ? "" : " ") + std::string(p.name);
+                fmt::print("materials:    {}\n", names);
+                fmt::print("image limit:  {} px per side, {} pixels\n", kMaxImageSide, kMaxImagePixels);
+                return 0;
+            }};
+}
+
+}  // namespace shadelab::cli

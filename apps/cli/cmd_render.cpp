@@ -1,0 +1,40 @@
+#include <chrono>
+#include <memory>
+
+#include <fmt/format.h>
+
+#include <shadelab/png.h>
+#include <shadelab/render.h>
+
+#include "commands.h"
+
+namespace shadelab::cli {
+
+Command addRender(CLI::App& app) {
+    auto* cmd = app.add_subcommand("render", "Render a scene to a PNG image");
+    cmd->footer(
+        "Examples:\n"
+        "  shadelab render scenes/spheres.json -o spheres.png\n"
+        "  shadelab render scenes/spheres.json -o flat.png --shading flat\n"
+        "  shadelab render scenes/attenuation.json -o a.png --set 'lights.0.attenuation=[0,0,1]'\n"
+        "The PNG is written to a temporary file and renamed into place: a failed run leaves\n"
+        "no partial file, and an existing file is only replaced by a complete image.");
+    auto opts = std::make_shared<SceneOptions>();
+    auto out = std::make_shared<std::string>();
+    addSceneOptions(*cmd, *opts);
+    cmd->add_option("-o,--output", *out, "Output PNG file")->required();
+    return {cmd, [opts, out] {
+                checkBackend(opts->backend);
+                const Scene scene = loadScene(*opts);
+                const auto t0 = std::chrono::steady_clock::now();
+                RenderStats stats;
+                const Image img = renderCpu(scene, {opts->threads}, &stats);
+                const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+                writePngAtomic(*out, img);
+                fmt::print("{}: {}x{}, {} triangles, {} thread(s), {:.1f} ms\n", *out, img.width, img.height,
+                           stats.triangles, resolveThreads(opts->threads), ms);
+                return 0;
+            }};
+}
+
+}  // namespace shadelab::cli

@@ -1,0 +1,99 @@
+// shadelab — the command-line tool. Exit status: 0 success; 2 bad usage or bad input (one
+// message on stderr naming the file, key path or line:column, and what was expected); 1 any
+// other failure.
+#include <cstdio>
+#include <exception>
+
+#include <fmt/format.h>
+
+#include <shadelab/error.h>
+#include <shadelab/scene_json.h>
+
+#include "commands.h"
+
+namespace shadelab::cli {
+
+void addSceneOptions(CLI::App& cmd, SceneOptions& o) {
+    cmd.add_option("scene", o.scene, "Scene file (JSON; see docs/scene-format.md)")->required();
+    cmd.add_option("--width", o.width, "Image width in pixels (overrides image.width)")
+        ->check(CLI::Range(1, kMaxImageSide));
+    cmd.add_option("--height", o.height, "Image height in pixels (overrides image.height)")
+        ->check(CLI::Range(1, kMaxImageSide));
+    cmd.add_option("--backend", o.backend, "Renderer: cpu (gl and gl-fixed are not in this build)")
+        ->check(CLI::IsMember({"cpu", "gl", "gl-fixed"}));
+    cmd.add_option("--shading", o.shading, "Force one shading mode on every object")
+        ->check(CLI::IsMember({"flat", "gouraud", "phong"}));
+    cmd.add_option("--reflection", o.reflection, "Force one reflection model on every object")
+        ->check(CLI::IsMember({"lambert", "phong", "blinn-phong"}));
+    cmd.add_option("--threads", o.threads, "Worker threads (0: one per core); the image is the same for any N")
+        ->check(CLI::Range(0, 1024));
+    cmd.add_option("--set", o.sets,
+                   "Override a scene value before rendering: KEY.PATH=JSON, e.g.\n"
+                   "--set lights.0.attenuation=[0,0,1]  --set materials.red_plastic.shininess=100")
+        ->take_all();
+}
+
+Scene loadScene(const SceneOptions& o) {
+    std::vector<SceneOverride> overrides;
+    for (const auto& s : o.sets) overrides.push_back(parseOverride(s));
+    Scene scene = loadSceneFile(o.scene, overrides);
+    if (o.width) scene.image.width = o.width;
+    if (o.height) scene.image.height = o.height;
+    if (static_cast<long long>(scene.image.width) * scene.image.height > kMaxImagePixels)
+        throw InputError(fmt::format("{}×{} is more than the limit of {} pixels", scene.image.width,
+                                     scene.image.height, kMaxImagePixels));
+    if (!o.shading.empty()) {
+        scene.render.shading = *parseShadingMode(o.shading);
+        for (auto& obj : scene.objects) obj.shading.reset();
+    }
+    if (!o.reflection.empty()) {
+        scene.render.reflection = *parseReflectionModel(o.reflection);
+        for (auto& obj : scene.objects) obj.reflection.reset();
+    }
+    return scene;
+}
+
+void checkBackend(const std::string& backend) {
+    if (backend != "cpu")
+        throw IoError(fmt::format("backend '{}' is not available in this build; use --backend cpu", backend));
+}
+
+}  // namespace shadelab::cli
+
+int main(int argc, char** argv) {
+    using namespace shadelab;
+    CLI::App app{"shadelab — the lighting and shading of the classic OpenGL chapter, exactly.\n"
+                 "Render a scene:    shadelab render scenes/spheres.json -o out.png\n"
+                 "Measure it:        shadelab bench bench/sphere-80k.json\n"
+                 "What is built in:  shadelab info",
+                 "shadelab"};
+    app.require_subcommand(1);
+    app.set_version_flag("--version", SHADELAB_VERSION);
+    const std::vector<cli::Command> commands{cli::addRender(app), cli::addBench(app), cli::addInfo(app)};
+    try {
+        app.parse(argc, argv);
+    } catch (const CLI::CallForHelp& e) {
+        return app.exit(e);
+    } catch (const CLI::CallForAllHelp& e) {
+        return app.exit(e);
+    } catch (const CLI::CallForVersion& e) {
+        return app.exit(e);
+    } catch (const CLI::ParseError& e) {
+        app.exit(e);
+        return 2;
+    }
+    try {
+        for (const auto& c : commands)
+            if (c.app->parsed()) return c.run();
+        return 1;
+    } catch (const InputError& e) {
+        std::fprintf(stderr, "shadelab: %s\n", e.what());
+        return 2;
+    } catch (const IoError& e) {
+        std::fprintf(stderr, "shadelab: %s\n", e.what());
+        return 1;
+    } catch (const std::exception& e) {
+        std::fprintf(stderr, "shadelab: internal error: %s\n", e.what());
+        return 1;
+    }
+}

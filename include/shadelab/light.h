@@ -1,0 +1,108 @@
+// shadelab/light.h — the chapter's light sources (§10.1) and how each reaches a surface point.
+//
+// Space: world coordinates (lighting is computed in world space; it equals GL's eye-space
+// result because the view transform is a rigid motion). Colours: linear RGB.
+// A scene's lights are a closed set, `Light`, of plain structs named as in the scene file.
+// Before shading, area lights are expanded into point lights (the chapter's "distributed
+// point light sources", Fig 10-8), so the shading loop only sees `PunctualLight`s.
+#pragma once
+
+#include <span>
+#include <variant>
+#include <vector>
+
+#include <shadelab/math.h>
+
+namespace shadelab {
+
+/// f_att = 1 / (a + b·D + c·D²) (eq. 10.6); GL's constant, linear, quadratic attenuation.
+struct Attenuation {
+    float a = 1.0f, b = 0.0f, c = 0.0f;
+};
+
+/// The three intensities a light carries, one per reflection kind (chapter: Ia, Id, Is).
+struct LightColor {
+    Rgb ia{0.0f}, id{0.0f}, is{0.0f};
+};
+
+/// A light infinitely far away; `direction` is the way the light travels (L = -direction).
+struct DirectionalLight {
+    Vec3 direction{0.0f, 0.0f, -1.0f};
+    LightColor color;
+};
+
+/// An omnidirectional positional light (the chapter's "positional light", Fig 10-9).
+struct PointLight {
+    Vec3 position{0.0f};
+    LightColor color;
+    Attenuation attenuation;
+};
+
+/// A positional light restricted to a cone (Fig 10-11). `cutoff` is the half-angle in
+/// degrees, in [0, 90], or 180 for no cone (as in GL).
+struct SpotLight {
+    Vec3 position{0.0f};
+    Vec3 direction{0.0f, 0.0f, -1.0f};
+    float cutoff = 180.0f;
+    float exponent = 0.0f;
+    LightColor color;
+    Attenuation attenuation;
+};
+
+/// A rectangle centred at `position` with full edges `edgeU`, `edgeV`, sampled by
+/// samplesU × samplesV point lights at the cell centres, each with 1/(nu·nv) of the colour.
+struct AreaLight {
+    Vec3 position{0.0f};
+    Vec3 edgeU{1.0f, 0.0f, 0.0f};
+    Vec3 edgeV{0.0f, 0.0f, 1.0f};
+    int samplesU = 4, samplesV = 4;
+    LightColor color;
+    Attenuation attenuation;
+};
+
+using Light = std::variant<PointLight, DirectionalLight, SpotLight, AreaLight>;
+
+/// A light as the shading loop sees it: directional, point or spot (area lights expanded).
+struct PunctualLight {
+    enum class Type { Point, Directional, Spot };
+    Type type = Type::Point;
+    Vec3 position{0.0f};   ///< point, spot
+    Vec3 direction{0.0f};  ///< unit; the way light travels (directional, spot axis)
+    LightColor color;
+    Attenuation attenuation;
+    float cosCutoff = -1.0f;  ///< spot: cos(cutoff); no cone when hasCone is false
+    bool hasCone = false;
+    float exponent = 0.0f;
+    int source = 0;   ///< index of the scene light this came from
+    int sample = -1;  ///< area light: index of the sample (j·nu + i), else -1
+};
+
+/// What one light delivers to a point: the direction L towards it, the distance D, and the
+/// two scalar factors of eq. 10.7.
+struct Incidence {
+    Vec3 L{0.0f};
+    float distance = 0.0f;  ///< infinite for directional lights (reported as 0 there)
+    float fAtt = 1.0f;
+    float fSpot = 1.0f;
+};
+
+/// f_att = 1 / (a + b·D + c·D²) (eq. 10.6). A non-positive denominator (only possible for
+/// a = 0 at D = 0) is treated as the smallest positive float, so no infinity escapes.
+float attenuationFactor(const Attenuation& att, float D);
+
+/// f_spot: 0 outside the cone (angle between -L and the axis S above the cutoff), else
+/// max(-L·S, 0)^exponent; 1 without a cone. `cosAngle` is -L·S.
+float spotFactor(float cosAngle, bool hasCone, float cosCutoff, float exponent);
+
+/// L, D, f_att and f_spot for `light` at the surface point P.
+Incidence incidence(const PunctualLight& light, Vec3 P);
+
+/// Expands the scene's lights into punctual lights (area lights into their nu × nv samples),
+/// normalizing directions. Order: scene order; an area light's samples row by row (v outer).
+std::vector<PunctualLight> expandLights(std::span<const Light> lights);
+
+/// The position of sample (i, j) of an area light: position + edgeU·((i+½)/nu − ½) +
+/// edgeV·((j+½)/nv − ½).
+Vec3 areaSamplePosition(const AreaLight& light, int i, int j);
+
+}  // namespace shadelab

@@ -1,0 +1,50 @@
+// shadelab/mesh.h — polygon meshes: faces as the source gave them, plus vertex normals.
+//
+// Positions and normals are in object space. A face is a polygon of ≥ 3 corners (an OBJ quad
+// stays one face: flat shading gives it one colour); it is drawn as a fan of triangles from its
+// first corner. Front faces are counter-clockwise seen from outside.
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include <shadelab/math.h>
+
+namespace shadelab {
+
+/// How vertex normals are made from face normals (chapter eq. 10.9).
+enum class NormalWeighting {
+    Area,     ///< sum of raw cross products (each face weighted by its area); the default
+    Uniform,  ///< sum of unit face normals: eq. 10.9 read literally
+    Angle,    ///< unit face normals weighted by the corner angle (Thürmer & Wüthrich 1998)
+};
+
+struct Mesh {
+    std::vector<Vec3> positions;        ///< per vertex
+    std::vector<Vec3> normals;          ///< per vertex, unit; empty until given or computed
+    std::vector<std::uint32_t> corners; ///< vertex index of each face corner, face after face
+    std::vector<std::uint32_t> faceStart{0};  ///< face f is corners[faceStart[f] .. faceStart[f+1])
+    /// Optional: vertices with the same `smoothGroup` id are one point for normal averaging
+    /// (e.g. an OBJ position that appears with several texture coordinates). Empty: the
+    /// vertex index itself.
+    std::vector<std::uint32_t> smoothGroup;
+
+    std::size_t faceCount() const { return faceStart.size() - 1; }
+    std::size_t triangleCount() const;  ///< Σ (corners − 2)
+    std::uint32_t addVertex(Vec3 p, Vec3 n);
+    void addFace(std::initializer_list<std::uint32_t> c);
+    void addFace(const std::vector<std::uint32_t>& c);
+};
+
+/// The polygon's area vector by Newell's method: its direction is the face normal and its
+/// length twice the area (for a triangle, exactly (p1 − p0) × (p2 − p0)).
+Vec3 newellNormal(const Mesh& m, std::size_t face);
+
+/// The mean of the face's corner positions (the chapter's flat-shading point).
+Vec3 faceCentroid(const Mesh& m, std::size_t face);
+
+/// Replaces m.normals by the normalized sum of adjacent face normals (eq. 10.9) under the
+/// given weighting. A vertex whose sum vanishes gets the normal of its first face.
+void computeVertexNormals(Mesh& m, NormalWeighting w);
+
+}  // namespace shadelab

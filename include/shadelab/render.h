@@ -1,0 +1,35 @@
+// shadelab/render.h — the CPU renderer.
+//
+// Pipeline (shaped like a GPU's, so binning, threads and SIMD slot in without a rewrite):
+//   prepare   world-space vertices, punctual lights, per-vertex (Gouraud) and per-face (flat)
+//             colours;
+//   geometry  clip-space transform, clipping (near, far, guard band), triangle setup in
+//             fixed point (8 sub-pixel bits), back-face culling, binning into 64×64 tiles;
+//   tiles     per tile, in parallel: a depth pass keeps the nearest triangle per pixel
+//             (test "less", top-left fill rule, pixel centres), then each visible pixel is
+//             shaded once (perspective-correct attributes).
+// Output is byte-identical for any thread count: every pixel's arithmetic is independent of
+// the tiling and of which thread ran it.
+#pragma once
+
+#include <shadelab/image.h>
+#include <shadelab/scene.h>
+
+namespace shadelab {
+
+struct RenderOptions {
+    int threads = 0;  ///< 0: one per hardware thread
+};
+
+struct RenderStats {
+    std::size_t triangles = 0;      ///< triangles submitted
+    std::size_t rasterized = 0;     ///< after clipping and culling
+};
+
+/// Renders the scene on the CPU.
+Image renderCpu(const Scene& scene, const RenderOptions& options, RenderStats* stats = nullptr);
+
+/// Number of threads `threads` means (0: hardware concurrency, at least 1).
+int resolveThreads(int threads);
+
+}  // namespace shadelab

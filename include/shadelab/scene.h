@@ -1,0 +1,74 @@
+// shadelab/scene.h — a scene as the scene file describes it (PRODUCT.md "Scene files").
+//
+// World space, right-handed, y up. Objects are meshes with a material, a transform (scale,
+// then rotate about x, y, z in degrees, then translate) and optional per-object shading and
+// reflection overrides of the scene's `render` defaults.
+#pragma once
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <shadelab/camera.h>
+#include <shadelab/light.h>
+#include <shadelab/material.h>
+#include <shadelab/mesh.h>
+#include <shadelab/shade.h>
+
+namespace shadelab {
+
+enum class Viewer { Local, Infinite };      ///< GL's LIGHT_MODEL_LOCAL_VIEWER true / false
+enum class Encoding { Linear, Srgb };
+enum class FlatSource { Centroid, Provoking };
+
+/// The largest image side `render` accepts, and the largest pixel count.
+inline constexpr int kMaxImageSide = 16384;
+inline constexpr long long kMaxImagePixels = 8192LL * 8192LL;
+
+struct ImageSettings {
+    int width = 640;
+    int height = 480;
+    Rgb background{0.0f};
+};
+
+struct RenderSettings {
+    ShadingMode shading = ShadingMode::Phong;
+    ReflectionModel reflection = ReflectionModel::Phong;
+    Encoding encoding = Encoding::Linear;
+    Viewer viewer = Viewer::Local;
+    FlatSource flatSource = FlatSource::Centroid;
+    NormalWeighting normalWeighting = NormalWeighting::Area;
+    bool twoSided = false;
+    bool cullBackfaces = true;
+};
+
+struct Transform {
+    Vec3 translate{0.0f};
+    Vec3 rotate{0.0f};  ///< degrees about x, then y, then z
+    Vec3 scale{1.0f};
+};
+
+/// M = T · Rz · Ry · Rx · S.
+Mat4 modelMatrix(const Transform& t);
+
+struct Object {
+    std::string shape;      ///< "sphere", "mesh", ...; for messages and the probe
+    Mesh mesh;              ///< object space; normals filled in
+    bool meshHasNormals = true;  ///< false: normals were computed by eq. 10.9 (weighting applies)
+    Material material;
+    std::string materialName;
+    std::optional<ShadingMode> shading;
+    std::optional<ReflectionModel> reflection;
+    Transform transform;
+};
+
+struct Scene {
+    ImageSettings image;
+    Camera camera;
+    RenderSettings render;
+    Rgb ambient{0.2f, 0.2f, 0.2f};  ///< global ambient A (GL's LIGHT_MODEL_AMBIENT)
+    std::vector<Light> lights;
+    std::vector<Object> objects;
+};
+
+}  // namespace shadelab

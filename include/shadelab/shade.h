@@ -1,0 +1,100 @@
+// shadelab/shade.h — the illumination equation at one surface point (chapter eq. 10.7).
+//
+//   I = Ke + Ka·A + Σ_i f_att,i · f_spot,i · ( Ka·Ia,i + Kd·Id,i·max(N·L,0) + S_i )
+//
+// evaluated per R, G, B in float, unclamped (the caller clamps). N, L, V, R, H are unit
+// vectors in world space: N the normal, L towards the light, V towards the eye,
+// R = 2(N·L)N − L, H = normalize(L + V). One function, `shadePoint`, computes the colour for
+// every shading mode and backend path on the CPU; it reports each term to a Sink, which the
+// renderer leaves empty (compiled away) and the probe fills, so both explain the same arithmetic.
+#pragma once
+
+#include <span>
+#include <string_view>
+#include <cstdint>
+#include <optional>
+
+#include <shadelab/light.h>
+#include <shadelab/material.h>
+
+namespace shadelab {
+
+enum class ReflectionModel { Lambert, Phong, BlinnPhong };
+enum class ShadingMode { Flat, Gouraud, Phong };
+
+std::string_view toString(ReflectionModel m);
+std::string_view toString(ShadingMode m);
+std::optional<ReflectionModel> parseReflectionModel(std::string_view s);
+std::optional<ShadingMode> parseShadingMode(std::string_view s);
+
+/// Lambert's law (eq. 10.3/10.4 without Kd·Id): max(N·L, 0).
+inline float diffuseLambert(float NoL) { return glm::max(NoL, 0.0f); }
+
+/// Phong's specular factor (eq. 10.5 without Ks·Is): max(R·V, 0)^n, and 0 where N·L ≤ 0.
+inline float specularPhong(float NoL, float RoV, float n) {
+    return NoL > 0.0f ? powSafe(glm::max(RoV, 0.0f), n) : 0.0f;
+}
+
+/// Blinn's specular factor (GL 2.1 eq. 2.2): max(N·H, 0)^n, and 0 where N·L ≤ 0 (GL's f_i).
+inline float specularBlinnPhong(float NoL, float NoH, float n) {
+    return NoL > 0.0f ? powSafe(glm::max(NoH, 0.0f), n) : 0.0f;
+}
+
+/// The geometry of one shading evaluation.
+struct SurfacePoint {
+    Vec3 P{0.0f};  ///< position, world space
+    Vec3 N{0.0f, 0.0f, 1.0f};  ///< unit normal, already flipped for a lit back face
+    Vec3 V{0.0f, 0.0f, 1.0f};  ///< unit vector towards the eye
+};
+
+/// Everything about one light's contribution, as the probe reports it.
+struct LightTerms {
+    int index = 0;  ///< index into the punctual-light list
+    Incidence inc;
+    Vec3 R{0.0f}, H{0.0f};
+    float NoL = 0.0f;
+    float RoV = 0.0f;  ///< phong
+    float NoH = 0.0f;  ///< blinn-phong
+    float specFactor = 0.0f;  ///< the value the specular colour is multiplied by
+    Rgb ambient{0.0f};   ///< f_att·f_spot·Ka·Ia
+    Rgb diffuse{0.0f};   ///< f_att·f_spot·Kd·Id·max(N·L,0)
+    Rgb specular{0.0f};  ///< f_att·f_spot·S
+};
+
+/// A sink that records nothing: the renderer's.
+struct NullSink {
+    static constexpr bool kRecords = false;
+    void light(const LightTerms&) {}
+};
+
+/// Per-light terms: ambient, diffuse, specular of eq. 10.7 for one light.
+LightTerms lightTerms(const SurfacePoint& s, const Material& m, ReflectionModel model,
+                      const PunctualLight& light, int index);
+
+/// The unclamped colour of eq. 10.7 at s. `sink.light(terms)` is called once per light when
+/// Sink::kRecords is true.
+template <class Sink = NullSink>
+Rgb shadePoint(const SurfacePoint& s, const Material& m, ReflectionModel model,
+               std::span<const PunctualLight> lights, Rgb globalAmbient, Sink& sink) {
+    Rgb I = m.ke + m.ka * globalAmbient;
+    for (std::size_t i = 0; i < lights.size(); ++i) {
+        const LightTerms t = lightTerms(s, m, model, lights[i], static_cast<int>(i));
+        I += t.ambient + t.diffuse + t.specular;
+        if constexpr (Sink::kRecords) sink.light(t);
+    }
+    return I;
+}
+
+inline Rgb shadePoint(const SurfacePoint& s, const Material& m, ReflectionModel model,
+                      std::span<const PunctualLight> lights, Rgb globalAmbient) {
+    NullSink sink;
+    return shadePoint(s, m, model, lights, globalAmbient, sink);
+}
+
+/// The sRGB transfer function (IEC 61966-2-1) for one channel in [0, 1].
+float encodeSrgb(float linear);
+
+/// Final pixel value: clamp to [0, 1], optionally sRGB-encode, then round(255·c).
+std::uint8_t toByte(float c, bool srgb);
+
+}  // namespace shadelab

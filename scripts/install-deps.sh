@@ -1,0 +1,33 @@
+#!/usr/bin/env bash
+# Installs the Debian packages shadelab needs to build and test. Idempotent: packages that
+# are already installed are skipped, and nothing is done when all of them are present.
+# Usage: scripts/install-deps.sh        (as root, or with sudo available)
+set -euo pipefail
+
+packages=(
+    build-essential cmake pkg-config   # compiler and build system (CMake >= 3.25)
+    libglm-dev                         # vector / matrix math
+    nlohmann-json3-dev                 # scene files
+    libstb-dev                         # PNG writing (stb_image_write, in libstb.so)
+    libtinyobjloader-dev               # Wavefront OBJ meshes
+    libcli11-dev                       # command line
+    libfmt-dev                         # formatting (gcc 12 has no std::format)
+    libgtest-dev                       # tests
+)
+
+missing=()
+for p in "${packages[@]}"; do
+    dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+
+if ((${#missing[@]} == 0)); then
+    echo "install-deps: all ${#packages[@]} packages present"
+    exit 0
+fi
+
+echo "install-deps: installing ${missing[*]}"
+sudo=""
+if [[ $(id -u) -ne 0 ]]; then sudo="sudo"; fi
+export DEBIAN_FRONTEND=noninteractive
+$sudo apt-get update -qq
+$sudo apt-get install -y -qq --no-install-recommends "${missing[@]}"

@@ -1,0 +1,110 @@
+#include <shadelab/light.h>
+
+#include <cmath>
+#include <limits>
+
+namespace shadelab {
+
+float attenuationFactor(const Attenuation& att, float D) {
+    const float denom = att.a + D * (att.b + D * att.c);  // a + b·D + c·D², Horner form as Mesa
+    return 1.0f / glm::max(denom, std::numeric_limits<float>::min());
+}
+
+float spotFactor(float cosAngle, bool hasCone, float cosCutoff, float exponent) {
+    if (!hasCone) return 1.0f;                 // cutoff 180: GL's spot_i = 1, exponent unused
+    if (cosAngle < cosCutoff) return 0.0f;     // outside the cone (GL 2.1 eq. 2.5)
+    return powSafe(glm::max(cosAngle, 0.0f), exponent);
+}
+
+Incidence incidence(const PunctualLight& light, Vec3 P) {
+    Incidence r;
+    if (light.type == PunctualLight::Type::Directional) {
+        r.L = -light.direction;  // directional lights are not attenuated
+        return r;
+    }
+    const Vec3 toLight = light.position - P;
+    r.distance = glm::length(toLight);
+    // A light exactly at the surface point has no direction; call it "along nothing" so that
+    // N·L = 0 and only its ambient term remains (no NaN reaches the pixel).
+    r.L = r.distance > 0.0f ? toLight / r.distance : Vec3(0.0f);
+    r.fAtt = attenuationFactor(light.attenuation, r.distance);
+    if (light.type == PunctualLight::Type::Spot)
+        r.fSpot = spotFactor(glm::dot(-r.L, light.direction), light.hasCone, light.cosCutoff,
+                             light.exponent);
+    return r;
+}
+
+Vec3 areaSamplePosition(const AreaLight& a, int i, int j) {
+    const float u = (static_cast<float>(i) + 0.5f) / static_cast<float>(a.samplesU) - 0.5f;
+    const float v = (static_cast<float>(j) + 0.5f) / static_cast<float>(a.samplesV) - 0.5f;
+    return a.position + a.edgeU * u + a.edgeV * v;
+}
+
+namespace {
+
+// cos of a cutoff in degrees, exact at 90° (std::cos(π/2) is 6e-17, not 0).
+float cosDegrees(float deg) {
+    if (deg == 90.0f) return 0.0f;
+    return static_cast<float>(std::cos(static_cast<double>(deg) * (3.14159265358979323846 / 180.0)));
+}
+
+struct Expander {
+    std::vector<PunctualLight>& out;
+    int source;
+
+    void operator()(const PointLight& l) const {
+        PunctualLight p;
+        p.type = PunctualLight::Type::Point;
+        p.position = l.position;
+        p.color = l.color;
+        p.attenuation = l.attenuation;
+        p.source = source;
+        out.push_back(p);
+    }
+    void operator()(const DirectionalLight& l) const {
+        PunctualLight p;
+        p.type = PunctualLight::Type::Directional;
+        p.direction = glm::normalize(l.direction);
+        p.color = l.color;
+        p.source = source;
+        out.push_back(p);
+    }
+    void operator()(const SpotLight& l) const {
+        PunctualLight p;
+        p.type = PunctualLight::Type::Spot;
+        p.position = l.position;
+        p.direction = glm::normalize(l.direction);
+        p.color = l.color;
+        p.attenuation = l.attenuation;
+        p.hasCone = l.cutoff != 180.0f;
+        p.cosCutoff = p.hasCone ? cosDegrees(l.cutoff) : -1.0f;
+        p.exponent = l.exponent;
+        p.source = source;
+        out.push_back(p);
+    }
+    void operator()(const AreaLight& l) const {
+        const float share = 1.0f / static_cast<float>(l.samplesU * l.samplesV);
+        for (int j = 0; j < l.samplesV; ++j)
+            for (int i = 0; i < l.samplesU; ++i) {
+                PunctualLight p;
+                p.type = PunctualLight::Type::Point;
+                p.position = areaSamplePosition(l, i, j);
+                p.color = {l.color.ia * share, l.color.id * share, l.color.is * share};
+                p.attenuation = l.attenuation;
+                p.source = source;
+                p.sample = j * l.samplesU + i;
+                out.push_back(p);
+            }
+    }
+};
+
+}  // namespace
+
+std::vector<PunctualLight> expandLights(std::span<const Light> lights) {
+    std::vector<PunctualLight> out;
+    for (std::size_t k = 0; k < lights.size(); ++k)
+        std::visit(Expander{out, static_cast<int>(k)}, lights[k]);
+    return out;
+}
+
+}  // namespace shadelab

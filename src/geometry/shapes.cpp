@@ -1,0 +1,195 @@
+#include <shadelab/shapes.h>
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+
+namespace shadelab {
+
+namespace {
+
+// Adds a face and makes it counter-clockwise seen from the side its vertex normals point to,
+// so each generator can list corners in whatever order its loops give them.
+void addOrientedFace(Mesh& m, std::vector<std::uint32_t> c) {
+    const std::size_t f = m.faceCount();
+    m.addFace(c);
+    Vec3 n(0.0f);
+    for (auto v : c) n += m.normals[v];
+    if (glm::dot(newellNormal(m, f), n) < 0.0f) {
+        std::reverse(c.begin(), c.end());
+        std::copy(c.begin(), c.end(), m.corners.begin() + m.faceStart[f]);
+    }
+}
+
+constexpr float kTwoPi = 2.0f * kPi;
+
+}  // namespace
+
+Mesh makeSphere(float radius, int segments, int rings) {
+    Mesh m;
+    // Vertex (r, s): polar angle θ = π·r/rings from +y, azimuth φ = 2π·s/segments; the seam
+    // column s = segments repeats s = 0. Exact normal = position / radius.
+    auto index = [&](int r, int s) { return static_cast<std::uint32_t>(r * (segments + 1) + s); };
+    for (int r = 0; r <= rings; ++r) {
+        const float theta = kPi * static_cast<float>(r) / static_cast<float>(rings);
+        for (int s = 0; s <= segments; ++s) {
+            const float phi = kTwoPi * static_cast<float>(s) / static_cast<float>(segments);
+            const Vec3 n(std::sin(theta) * std::sin(phi), std::cos(theta), std::sin(theta) * std::cos(phi));
+            m.addVertex(radius * n, n);
+        }
+    }
+    for (int r = 0; r < rings; ++r)
+        for (int s = 0; s < segments; ++s) {
+            const auto a = index(r, s), b = index(r + 1, s), c = index(r + 1, s + 1), d = index(r, s + 1);
+            if (r == 0) addOrientedFace(m, {a, b, c});                 // cap triangle at +y
+            else if (r == rings - 1) addOrientedFace(m, {a, b, d});    // cap triangle at −y
+            else addOrientedFace(m, {a, b, c, d});                     // planar trapezoid
+        }
+    return m;
+}
+
+Mesh makeIcosphere(float radius, int subdivisions) {
+    const float t = (1.0f + std::sqrt(5.0f)) / 2.0f;
+    std::vector<Vec3> p = {{-1, t, 0}, {1, t, 0}, {-1, -t, 0}, {1, -t, 0}, {0, -1, t}, {0, 1, t},
+                           {0, -1, -t}, {0, 1, -t}, {t, 0, -1}, {t, 0, 1}, {-t, 0, -1}, {-t, 0, 1}};
+    for (auto& v : p) v = glm::normalize(v);
+    std::vector<glm::uvec3> tris = {{0, 11, 5}, {0, 5, 1}, {0, 1, 7}, {0, 7, 10}, {0, 10, 11},
+                                    {1, 5, 9}, {5, 11, 4}, {11, 10, 2}, {10, 7, 6}, {7, 1, 8},
+                                    {3, 9, 4}, {3, 4, 2}, {3, 2, 6}, {3, 6, 8}, {3, 8, 9},
+                                    {4, 9, 5}, {2, 4, 11}, {6, 2, 10}, {8, 6, 7}, {9, 8, 1}};
+    for (int s = 0; s < subdivisions; ++s) {
+        std::map<std::pair<unsigned, unsigned>, unsigned> mid;
+        auto midpoint = [&](unsigned a, unsigned b) {
+            const auto key = std::minmax(a, b);
+            auto it = mid.find(key);
+            if (it != mid.end()) return it->second;
+            p.push_back(glm::normalize(p[a] + p[b]));
+            const unsigned i = static_cast<unsigned>(p.size() - 1);
+            mid.emplace(key, i);
+            return i;
+        };
+        std::vector<glm::uvec3> next;
+        next.reserve(tris.size() * 4);
+        for (const auto& f : tris) {
+            const unsigned a = midpoint(f.x, f.y), b = midpoint(f.y, f.z), c = midpoint(f.z, f.x);
+            next.insert(next.end(), {{f.x, a, c}, {f.y, b, a}, {f.z, c, b}, {a, b, c}});
+        }
+        tris.swap(next);
+    }
+    Mesh m;
+    for (const auto& v : p) m.addVertex(radius * v, v);
+    for (const auto& f : tris) addOrientedFace(m, {f.x, f.y, f.z});
+    return m;
+}
+
+Mesh makeCube(float size) {
+    Mesh m;
+    const float h = 0.5f * size;
+    // One quad per face with its own four vertices, so each corner carries the face normal.
+    for (int axis = 0; axis < 3; ++axis)
+        for (float sign : {1.0f, -1.0f}) {
+            Vec3 n(0.0f);
+            n[axis] = sign;
+            const int u = (axis + 1) % 3, v = (axis + 2) % 3;
+            std::vector<std::uint32_t> c;
+            for (auto [du, dv] : {std::pair{-1.0f, -1.0f}, {1.0f, -1.0f}, {1.0f, 1.0f}, {-1.0f, 1.0f}}) {
+                Vec3 p(0.0f);
+                p[axis] = sign * h;
+                p[u] = du * h;
+                p[v] = dv * h;
+                c.push_back(m.addVertex(p, n));
+            }
+            addOrientedFace(m, c);
+        }
+    return m;
+}
+
+Mesh makePlane(float size, int subdivisions) {
+    Mesh m;
+    const int n = subdivisions;
+    const Vec3 up(0.0f, 1.0f, 0.0f);
+    for (int j = 0; j <= n; ++j)
+        for (int i = 0; i <= n; ++i) {
+            const float x = size * (static_cast<float>(i) / static_cast<float>(n) - 0.5f);
+            const float z = size * (static_cast<float>(j) / static_cast<float>(n) - 0.5f);
+            m.addVertex({x, 0.0f, z}, up);
+        }
+    auto index = [&](int i, int j) { return static_cast<std::uint32_t>(j * (n + 1) + i); };
+    for (int j = 0; j < n; ++j)
+        for (int i = 0; i < n; ++i)
+            addOrientedFace(m, {index(i, j), index(i + 1, j), index(i + 1, j + 1), index(i, j + 1)});
+    return m;
+}
+
+namespace {
+
+// A cap polygon at height y with outward normal ±y (one face, as flat shading should see it).
+void addCap(Mesh& m, float radius, float y, float ny, int segments) {
+    std::vector<std::uint32_t> c;
+    for (int s = 0; s < segments; ++s) {
+        const float phi = kTwoPi * static_cast<float>(s) / static_cast<float>(segments);
+        c.push_back(m.addVertex({radius * std::sin(phi), y, radius * std::cos(phi)}, {0.0f, ny, 0.0f}));
+    }
+    addOrientedFace(m, c);
+}
+
+}  // namespace
+
+Mesh makeCylinder(float radius, float height, int segments) {
+    Mesh m;
+    const float h = 0.5f * height;
+    for (int s = 0; s <= segments; ++s) {
+        const float phi = kTwoPi * static_cast<float>(s) / static_cast<float>(segments);
+        const Vec3 n(std::sin(phi), 0.0f, std::cos(phi));
+        m.addVertex({radius * n.x, -h, radius * n.z}, n);
+        m.addVertex({radius * n.x, h, radius * n.z}, n);
+    }
+    for (int s = 0; s < segments; ++s) {
+        const auto b = static_cast<std::uint32_t>(2 * s);
+        addOrientedFace(m, {b, b + 2, b + 3, b + 1});
+    }
+    addCap(m, radius, h, 1.0f, segments);
+    addCap(m, radius, -h, -1.0f, segments);
+    return m;
+}
+
+Mesh makeCone(float radius, float height, int segments) {
+    Mesh m;
+    const float h = 0.5f * height;
+    // The side's normal at azimuth φ is normalize(height·(sin φ, 0, cos φ) + radius·ŷ). The apex
+    // has one vertex per segment, with the normal of the segment's middle azimuth.
+    auto sideNormal = [&](float phi) {
+        return glm::normalize(Vec3(height * std::sin(phi), radius, height * std::cos(phi)));
+    };
+    for (int s = 0; s < segments; ++s) {
+        const float p0 = kTwoPi * static_cast<float>(s) / static_cast<float>(segments);
+        const float p1 = kTwoPi * static_cast<float>(s + 1) / static_cast<float>(segments);
+        const auto a = m.addVertex({radius * std::sin(p0), -h, radius * std::cos(p0)}, sideNormal(p0));
+        const auto b = m.addVertex({radius * std::sin(p1), -h, radius * std::cos(p1)}, sideNormal(p1));
+        const auto t = m.addVertex({0.0f, h, 0.0f}, sideNormal(0.5f * (p0 + p1)));
+        addOrientedFace(m, {a, b, t});
+    }
+    addCap(m, radius, -h, -1.0f, segments);
+    return m;
+}
+
+Mesh makeTorus(float R, float r, int segments, int rings) {
+    Mesh m;
+    // Segment s goes round the y axis (angle φ), ring k round the tube (angle θ).
+    for (int s = 0; s <= segments; ++s) {
+        const float phi = kTwoPi * static_cast<float>(s) / static_cast<float>(segments);
+        const Vec3 radial(std::sin(phi), 0.0f, std::cos(phi));
+        for (int k = 0; k <= rings; ++k) {
+            const float theta = kTwoPi * static_cast<float>(k) / static_cast<float>(rings);
+            const Vec3 n = std::cos(theta) * radial + Vec3(0.0f, std::sin(theta), 0.0f);
+            m.addVertex(R * radial + r * n, n);
+        }
+    }
+    auto index = [&](int s, int k) { return static_cast<std::uint32_t>(s * (rings + 1) + k); };
+    for (int s = 0; s < segments; ++s)
+        for (int k = 0; k < rings; ++k)
+            addOrientedFace(m, {index(s, k), index(s + 1, k), index(s + 1, k + 1), index(s, k + 1)});
+    return m;
+}
+
+}  // namespace shadelab

@@ -1,0 +1,116 @@
+#include <shadelab/obj.h>
+
+#include <cerrno>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <unordered_map>
+
+#include <fmt/format.h>
+#include <tiny_obj_loader.h>
+
+#include <shadelab/error.h>
+
+namespace shadelab {
+
+namespace {
+
+Material fromMtl(const tinyobj::material_t& m) {
+    Material r;
+    r.ka = {m.ambient[0], m.ambient[1], m.ambient[2]};
+    r.kd = {m.diffuse[0], m.diffuse[1], m.diffuse[2]};
+    r.ks = {m.specular[0], m.specular[1], m.specular[2]};
+    r.ke = {m.emission[0], m.emission[1], m.emission[2]};
+    r.shininess = std::max(m.shininess, 0.0f);  // Ns is used as the exponent as it is (it may exceed GL's 128)
+    return r;
+}
+
+}  // namespace
+
+std::vector<ObjPart> loadObj(const std::string& path) {
+    {
+        std::ifstream probe(path, std::ios::binary);
+        if (!probe) throw InputError(fmt::format("cannot open mesh file '{}': {}", path, std::strerror(errno)));
+    }
+    if (std::filesystem::is_directory(path)) throw InputError(fmt::format("mesh file '{}' is a directory", path));
+
+    tinyobj::ObjReaderConfig config;
+    config.triangulate = false;  // keep polygons: a face is a polygon as the source gave it
+    config.vertex_color = false;
+    config.mtl_search_path = std::filesystem::path(path).parent_path().string();
+    tinyobj::ObjReader reader;
+    if (!reader.ParseFromFile(path, config))
+        throw InputError(fmt::format("cannot parse mesh file '{}': {}", path, reader.Error()));
+
+    const tinyobj::attrib_t& attrib = reader.GetAttrib();
+    const auto& materials = reader.GetMaterials();
+
+    // Does every corner carry a normal?
+    bool allNormals = true;
+    std::size_t cornerCount = 0;
+    for (const auto& shape : reader.GetShapes())
+        for (const auto& idx : shape.mesh.indices) {
+            ++cornerCount;
+            if (idx.normal_index < 0) allNormals = false;
+        }
+    if (cornerCount == 0) throw InputError(fmt::format("mesh file '{}' has no faces", path));
+
+    struct Builder {
+        ObjPart part;
+        std::unordered_map<std::uint64_t, std::uint32_t> vertexOf;  // (v, vn) → mesh vertex
+        std::unordered_map<int, std::uint32_t> groupOf;             // v → smoothing group
+    };
+    std::map<int, std::size_t> partOf;  // material id → builder, in order of first use
+    std::vector<Builder> builders;
+
+    for (const auto& shape : reader.GetShapes()) {
+        std::size_t offset = 0;
+        for (std::size_t f = 0; f < shape.mesh.num_face_vertices.size(); ++f) {
+            const std::size_t n = shape.mesh.num_face_vertices[f];
+            const int mat = f < shape.mesh.material_ids.size() ? shape.mesh.material_ids[f] : -1;
+            if (n < 3) {  // points and lines carry no surface
+                offset += n;
+                continue;
+            }
+            auto [it, added] = partOf.try_emplace(mat, builders.size());
+            if (added) {
+                builders.emplace_back();
+                if (mat >= 0 && static_cast<std::size_t>(mat) < materials.size()) {
+                    builders.back().part.material = fromMtl(materials[static_cast<std::size_t>(mat)]);
+                    builders.back().part.materialName = materials[static_cast<std::size_t>(mat)].name;
+                }
+            }
+            Builder& b = builders[it->second];
+            std::vector<std::uint32_t> corners;
+            for (std::size_t k = 0; k < n; ++k) {
+                const tinyobj::index_t idx = shape.mesh.indices[offset + k];
+                const int vn = allNormals ? idx.normal_index : -1;
+                const std::uint64_t key = (static_cast<std::uint64_t>(static_cast<std::uint32_t>(idx.vertex_index)) << 32) |
+                                          static_cast<std::uint32_t>(vn);
+                auto [vit, fresh] = b.vertexOf.try_emplace(key, static_cast<std::uint32_t>(b.part.mesh.positions.size()));
+                if (fresh) {
+                    const float* p = &attrib.vertices[3 * static_cast<std::size_t>(idx.vertex_index)];
+                    b.part.mesh.positions.emplace_back(p[0], p[1], p[2]);
+                    if (vn >= 0) {
+                        const float* q = &attrib.normals[3 * static_cast<std::size_t>(vn)];
+                        const Vec3 N(q[0], q[1], q[2]);
+                        const float len = glm::length(N);
+                        b.part.mesh.normals.push_back(len > 0.0f ? N / len : Vec3(0.0f, 1.0f, 0.0f));
+                    }
+                    auto [git, g] = b.groupOf.try_emplace(idx.vertex_index, static_cast<std::uint32_t>(b.groupOf.size()));
+                    b.part.mesh.smoothGroup.push_back(git->second);
+                }
+                corners.push_back(vit->second);
+            }
+            b.part.mesh.addFace(corners);
+            offset += n;
+        }
+    }
+    if (builders.empty()) throw InputError(fmt::format("mesh file '{}' has no polygons (only points or lines)", path));
+    std::vector<ObjPart> parts;
+    for (auto& b : builders) parts.push_back(std::move(b.part));
+    return parts;
+}
+
+}  // namespace shadelab

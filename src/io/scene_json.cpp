@@ -1,0 +1,580 @@
+#include <shadelab/scene_json.h>
+
+#include <algorithm>
+#include <cerrno>
+#include <cmath>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <functional>
+#include <set>
+#include <sstream>
+
+#include <fmt/format.h>
+#include <nlohmann/json.hpp>
+
+#include <shadelab/error.h>
+#include <shadelab/obj.h>
+#include <shadelab/shapes.h>
+
+#include "io/json_locate.h"
+
+namespace shadelab {
+
+using nlohmann::json;
+
+namespace {
+
+// Limits that keep a scene renderable in memory; documented in docs/scene-format.md.
+constexpr int kMaxSegments = 4096;
+constexpr int kMaxSubdivisions = 8;        // icosphere: 20·4^8 ≈ 1.3 M triangles
+constexpr int kMaxPatchSubdivisions = 128; // teapot: 32·2·128² ≈ 1 M triangles
+constexpr int kMaxAreaSamples = 64;        // per side
+
+std::string typeName(const json& j) {
+    switch (j.type()) {
+        case json::value_t::null: return "null";
+        case json::value_t::boolean: return j.get<bool>() ? "true" : "false";
+        case json::value_t::string: return fmt::format("the string \"{}\"", j.get<std::string>());
+        case json::value_t::array: return fmt::format("an array of {}", j.size());
+        case json::value_t::object: return "an object";
+        default: return j.dump();
+    }
+}
+
+// Where errors point: the scene file and each value's position, or the --set that made it.
+class Context {
+public:
+    Context(const std::string& file, const std::string& text, std::set<std::string> setPaths)
+        : file_(file), setPaths_(std::move(setPaths)) {
+        locations_ = detail::locateJson(text);
+    }
+
+    [[noreturn]] void fail(const std::string& path, const std::string& message, bool atKey = false) const {
+        throw InputError(fmt::format("{}: {}{}", where(path, atKey), path.empty() ? "" : path + ": ", message));
+    }
+
+    std::string where(const std::string& path, bool atKey) const {
+        for (std::string p = path;; p = parent(p)) {
+            if (setPaths_.count(p)) return fmt::format("{} (--set {})", file_, p);
+            if (p.empty()) break;
+        }
+        // The key itself for unknown keys, else the value; a value the file does not give
+        // (a default that failed a cross-check) points at its nearest enclosing value.
+        if (atKey)
+            if (auto it = locations_.key.find(path); it != locations_.key.end())
+                return fmt::format("{}:{}:{}", file_, it->second.line, it->second.column);
+        for (std::string p = path;; p = parent(p)) {
+            if (auto it = locations_.value.find(p); it != locations_.value.end())
+                return fmt::format("{}:{}:{}", file_, it->second.line, it->second.column);
+            if (p.empty()) break;
+        }
+        return file_;
+    }
+
+    const std::string& file() const { return file_; }
+
+private:
+    static std::string parent(const std::string& p) {
+        const auto dot = p.rfind('.');
+        return dot == std::string::npos ? std::string() : p.substr(0, dot);
+    }
+
+    std::string file_;
+    std::set<std::string> setPaths_;
+    detail::JsonLocations locations_;
+};
+
+std::string join(const std::string& path, const std::string& key) { return path.empty() ? key : path + "." + key; }
+
+// Reads one JSON object: typed getters mark keys as used; finish() rejects the rest.
+class ObjectReader {
+public:
+    ObjectReader(const Context& ctx, const json& j, std::string path) : ctx_(ctx), j_(j), path_(std::move(path)) {
+        if (!j.is_object()) ctx.fail(path_, "expected an object, got " + typeName(j));
+    }
+
+    const std::string& path() const { return path_; }
+    std::string child(const std::string& key) const { return join(path_, key); }
+
+    const json* find(const std::string& key) {
+        allowed_.push_back(key);
+        auto it = j_.find(key);
+        return it == j_.end() ? nullptr : &*it;
+    }
+    bool has(const std::string& key) const { return j_.contains(key); }
+    void allow(std::initializer_list<const char*> keys) { allowed_.insert(allowed_.end(), keys.begin(), keys.end()); }
+
+    double number(const std::string& key, double def, double lo, double hi, bool loOpen = false) {
+        const json* v = find(key);
+        return v ? checkNumber(*v, child(key), lo, hi, loOpen) : def;
+    }
+
+    int integer(const std::string& key, int def, int lo, int hi) {
+        const json* v = find(key);
+        return v ? checkInteger(*v, child(key), lo, hi) : def;
+    }
+
+    bool boolean(const std::string& key, bool def) {
+        const json* v = find(key);
+        if (!v) return def;
+        if (!v->is_boolean()) ctx_.fail(child(key), "expected true or false, got " + typeName(*v));
+        return v->get<bool>();
+    }
+
+    std::string string(const std::string& key, const std::string& def) {
+        const json* v = find(key);
+        if (!v) return def;
+        if (!v->is_string()) ctx_.fail(child(key), "expected a string, got " + typeName(*v));
+        return v->get<std::string>();
+    }
+
+    /// A string from a fixed set of choices, returned as the index of the choice.
+    template <class T>
+    T choice(const std::string& key, T def, std::initializer_list<std::pair<const char*, T>> options) {
+        const json* v = find(key);
+        if (!v) return def;
+        std::string names;
+        for (const auto& [name, value] : options) names += (names.empty() ? "\"" : ", \"") + std::string(name) + "\"";
+        if (v->is_string())
+            for (const auto& [name, value] : options)
+                if (v->get<std::string>() == name) return value;
+        ctx_.fail(child(key), fmt::format("expected one of {}, got {}", names, typeName(*v)));
+    }
+
+    Vec3 vec3(const std::string& key, Vec3 def, bool nonZero = false) {
+        const json* v = find(key);
+        if (!v) return def;
+        const Vec3 r = checkVec3(*v, child(key), -HUGE_VAL, HUGE_VAL, "3 numbers");
+        if (nonZero && r == Vec3(0.0f)) ctx_.fail(child(key), "expected a non-zero vector, got [0, 0, 0]");
+        return r;
+    }
+
+    Rgb color(const std::string& key, Rgb def, double hi = HUGE_VAL) {
+        const json* v = find(key);
+        if (!v) return def;
+        return checkVec3(*v, child(key), 0.0, hi,
+                         hi == 1.0 ? "3 numbers in [0, 1]" : "3 non-negative numbers (R, G, B)");
+    }
+
+    void finish() const {
+        for (auto it = j_.begin(); it != j_.end(); ++it) {
+            if (std::find(allowed_.begin(), allowed_.end(), it.key()) != allowed_.end()) continue;
+            std::string names;
+            for (const auto& a : allowed_) names += (names.empty() ? "" : ", ") + a;
+            ctx_.fail(child(it.key()), fmt::format("unknown key \"{}\"; expected one of: {}", it.key(), names), true);
+        }
+    }
+
+    double checkNumber(const json& v, const std::string& path, double lo, double hi, bool loOpen = false) const {
+        if (!v.is_number()) ctx_.fail(path, "expected a number, got " + typeName(v));
+        const double x = v.get<double>();
+        if (!std::isfinite(x)) ctx_.fail(path, "expected a finite number, got " + v.dump());
+        if (x < lo || (loOpen && x == lo) || x > hi) ctx_.fail(path, fmt::format("expected {}, got {}", rangeText(lo, hi, loOpen), v.dump()));
+        return x;
+    }
+
+    int checkInteger(const json& v, const std::string& path, int lo, int hi) const {
+        if (!v.is_number_integer() && !(v.is_number_float() && std::floor(v.get<double>()) == v.get<double>()))
+            ctx_.fail(path, fmt::format("expected an integer in [{}, {}], got {}", lo, hi, typeName(v)));
+        const double x = v.get<double>();
+        if (x < lo || x > hi) ctx_.fail(path, fmt::format("expected an integer in [{}, {}], got {}", lo, hi, v.dump()));
+        return static_cast<int>(x);
+    }
+
+    Vec3 checkVec3(const json& v, const std::string& path, double lo, double hi, const char* what) const {
+        if (!v.is_array() || v.size() != 3) ctx_.fail(path, fmt::format("expected {}, got {}", what, typeName(v)));
+        Vec3 r;
+        for (int i = 0; i < 3; ++i) {
+            const json& c = v[static_cast<std::size_t>(i)];
+            const std::string p = join(path, std::to_string(i));
+            if (!c.is_number()) ctx_.fail(p, fmt::format("expected {}, got {}", what, typeName(c)));
+            const double x = c.get<double>();
+            if (!std::isfinite(x)) ctx_.fail(p, "expected a finite number, got " + c.dump());
+            if (x < lo || x > hi) ctx_.fail(p, fmt::format("expected {}, got {}", what, c.dump()));
+            r[i] = static_cast<float>(x);
+        }
+        return r;
+    }
+
+    const Context& ctx() const { return ctx_; }
+
+private:
+    static std::string rangeText(double lo, double hi, bool loOpen) {
+        if (hi == HUGE_VAL) return loOpen ? fmt::format("a number > {}", lo) : fmt::format("a number ≥ {}", lo);
+        return fmt::format("a number in {}{}, {}]", loOpen ? "(" : "[", lo, hi);
+    }
+
+    const Context& ctx_;
+    const json& j_;
+    std::string path_;
+    std::vector<std::string> allowed_;
+};
+
+ImageSettings readImage(ObjectReader r) {
+    ImageSettings s;
+    s.width = r.integer("width", s.width, 1, kMaxImageSide);
+    s.height = r.integer("height", s.height, 1, kMaxImageSide);
+    if (static_cast<long long>(s.width) * s.height > kMaxImagePixels)
+        r.ctx().fail(r.path(), fmt::format("{}×{} is more than the limit of {} pixels", s.width, s.height, kMaxImagePixels));
+    s.background = r.color("background", s.background, 1.0);
+    r.finish();
+    return s;
+}
+
+Camera readCamera(ObjectReader r) {
+    Camera c;
+    c.eye = r.vec3("eye", c.eye);
+    c.target = r.vec3("target", c.target);
+    c.up = r.vec3("up", c.up, true);
+    c.fovY = static_cast<float>(r.number("fov_y", c.fovY, 0.0, 180.0, true));
+    if (c.fovY >= 180.0f) r.ctx().fail(r.child("fov_y"), "expected a number in (0, 180), got 180");
+    c.nearPlane = static_cast<float>(r.number("near", c.nearPlane, 0.0, HUGE_VAL, true));
+    c.farPlane = static_cast<float>(r.number("far", c.farPlane, 0.0, HUGE_VAL, true));
+    if (c.farPlane <= c.nearPlane)
+        r.ctx().fail(r.child("far"), fmt::format("expected a number > near ({}), got {}", c.nearPlane, c.farPlane));
+    const Vec3 forward = c.target - c.eye;
+    if (forward == Vec3(0.0f)) r.ctx().fail(r.child("target"), "expected a target different from eye");
+    if (glm::length(glm::cross(glm::normalize(forward), glm::normalize(c.up))) < 1e-6f)
+        r.ctx().fail(r.child("up"), "expected an up vector not parallel to the view direction (target − eye)");
+    r.finish();
+    return c;
+}
+
+ShadingMode readShading(ObjectReader& r, ShadingMode def) {
+    return r.choice("shading", def, {{"flat", ShadingMode::Flat}, {"gouraud", ShadingMode::Gouraud}, {"phong", ShadingMode::Phong}});
+}
+
+ReflectionModel readReflection(ObjectReader& r, ReflectionModel def) {
+    return r.choice("reflection", def,
+                    {{"lambert", ReflectionModel::Lambert}, {"phong", ReflectionModel::Phong}, {"blinn-phong", ReflectionModel::BlinnPhong}});
+}
+
+void readMicrofacet(ObjectReader r) {
+    // Accepted and validated now; used by the microfacet reflection models.
+    r.choice("distribution", 0, {{"beckmann", 0}, {"ggx", 1}});
+    r.choice("geometry", 0, {{"cook-torrance", 0}, {"smith", 1}});
+    r.finish();
+}
+
+RenderSettings readRender(ObjectReader r) {
+    RenderSettings s;
+    s.shading = readShading(r, s.shading);
+    s.reflection = readReflection(r, s.reflection);
+    s.encoding = r.choice("encoding", s.encoding, {{"linear", Encoding::Linear}, {"srgb", Encoding::Srgb}});
+    s.viewer = r.choice("viewer", s.viewer, {{"local", Viewer::Local}, {"infinite", Viewer::Infinite}});
+    s.flatSource = r.choice("flat_source", s.flatSource, {{"centroid", FlatSource::Centroid}, {"provoking", FlatSource::Provoking}});
+    s.normalWeighting = r.choice("normal_weighting", s.normalWeighting,
+                                 {{"area", NormalWeighting::Area}, {"uniform", NormalWeighting::Uniform}, {"angle", NormalWeighting::Angle}});
+    if (const json* m = r.find("microfacet")) readMicrofacet(ObjectReader(r.ctx(), *m, r.child("microfacet")));
+    s.twoSided = r.boolean("two_sided", s.twoSided);
+    s.cullBackfaces = r.boolean("cull_backfaces", s.cullBackfaces);
+    r.finish();
+    return s;
+}
+
+Material readMaterial(ObjectReader r, Material m) {
+    m.ka = r.color("ka", m.ka);
+    m.kd = r.color("kd", m.kd);
+    m.ks = r.color("ks", m.ks);
+    m.ke = r.color("ke", m.ke);
+    m.shininess = static_cast<float>(r.number("shininess", m.shininess, 0.0, HUGE_VAL));
+    m.roughness = static_cast<float>(r.number("roughness", m.roughness, 0.0, 1.0));
+    r.finish();
+    return m;
+}
+
+Attenuation readAttenuation(ObjectReader& r) {
+    Attenuation a;
+    const json* v = r.find("attenuation");
+    if (!v) return a;
+    const Vec3 k = r.checkVec3(*v, r.child("attenuation"), 0.0, HUGE_VAL, "3 non-negative numbers [a, b, c]");
+    if (k == Vec3(0.0f)) r.ctx().fail(r.child("attenuation"), "expected [a, b, c] with at least one positive, got [0, 0, 0]");
+    return {k.x, k.y, k.z};
+}
+
+LightColor readLightColor(ObjectReader& r) {
+    LightColor c;
+    const bool any = r.has("ia") || r.has("id") || r.has("is");
+    // A light that gives none of its colours is white (id = is = 1), like GL's LIGHT0.
+    const Rgb def = any ? Rgb(0.0f) : Rgb(1.0f);
+    c.ia = r.color("ia", Rgb(0.0f));
+    c.id = r.color("id", def);
+    c.is = r.color("is", def);
+    return c;
+}
+
+Light readLight(ObjectReader r) {
+    const std::string type = r.string("type", "");
+    if (!r.has("type")) r.ctx().fail(r.path(), "a light needs \"type\": one of \"point\", \"directional\", \"spot\", \"area\"");
+    if (type == "point") {
+        PointLight l;
+        l.position = r.vec3("position", l.position);
+        l.color = readLightColor(r);
+        l.attenuation = readAttenuation(r);
+        r.finish();
+        return l;
+    }
+    if (type == "directional") {
+        DirectionalLight l;
+        l.direction = r.vec3("direction", l.direction, true);
+        l.color = readLightColor(r);
+        r.finish();
+        return l;
+    }
+    if (type == "spot") {
+        SpotLight l;
+        l.position = r.vec3("position", l.position);
+        l.direction = r.vec3("direction", l.direction, true);
+        if (const json* v = r.find("cutoff")) {
+            const std::string p = r.child("cutoff");
+            if (!v->is_number()) r.ctx().fail(p, "expected a number in [0, 90] or 180, got " + typeName(*v));
+            const double c = v->get<double>();
+            if (!std::isfinite(c) || !((c >= 0.0 && c <= 90.0) || c == 180.0))
+                r.ctx().fail(p, "expected a number in [0, 90] or 180, got " + v->dump());
+            l.cutoff = static_cast<float>(c);
+        }
+        l.exponent = static_cast<float>(r.number("exponent", l.exponent, 0.0, HUGE_VAL));
+        l.color = readLightColor(r);
+        l.attenuation = readAttenuation(r);
+        r.finish();
+        return l;
+    }
+    if (type == "area") {
+        AreaLight l;
+        l.position = r.vec3("position", l.position);
+        l.edgeU = r.vec3("edge_u", l.edgeU, true);
+        l.edgeV = r.vec3("edge_v", l.edgeV, true);
+        if (const json* v = r.find("samples")) {
+            const std::string p = r.child("samples");
+            const std::string what = fmt::format("[nu, nv], two integers in [1, {}]", kMaxAreaSamples);
+            if (!v->is_array() || v->size() != 2) r.ctx().fail(p, "expected " + what + ", got " + typeName(*v));
+            l.samplesU = r.checkInteger((*v)[0], join(p, "0"), 1, kMaxAreaSamples);
+            l.samplesV = r.checkInteger((*v)[1], join(p, "1"), 1, kMaxAreaSamples);
+        }
+        l.color = readLightColor(r);
+        l.attenuation = readAttenuation(r);
+        r.finish();
+        return l;
+    }
+    r.ctx().fail(r.child("type"), "expected one of \"point\", \"directional\", \"spot\", \"area\", got \"" + type + "\"");
+}
+
+Transform readTransform(ObjectReader r) {
+    Transform t;
+    t.translate = r.vec3("translate", t.translate);
+    t.rotate = r.vec3("rotate", t.rotate);
+    t.scale = r.vec3("scale", t.scale);
+    for (int i = 0; i < 3; ++i)
+        if (t.scale[i] == 0.0f) r.ctx().fail(join(r.child("scale"), std::to_string(i)), "expected a non-zero scale factor, got 0");
+    r.finish();
+    return t;
+}
+
+using MaterialTable = std::vector<std::pair<std::string, Material>>;
+
+// An object's material: a name (the scene's materials first, then the presets) or an inline
+// object of coefficients over GL's defaults.
+std::optional<Material> readObjectMaterial(ObjectReader& r, const MaterialTable& table, std::string& name) {
+    const json* v = r.find("material");
+    if (!v) return std::nullopt;
+    const std::string p = r.child("material");
+    if (v->is_object()) {
+        name = "(inline)";
+        return readMaterial(ObjectReader(r.ctx(), *v, p), defaultMaterial());
+    }
+    if (!v->is_string()) r.ctx().fail(p, "expected a material name or an object of coefficients, got " + typeName(*v));
+    name = v->get<std::string>();
+    for (const auto& [n, m] : table)
+        if (n == name) return m;
+    if (auto preset = findMaterialPreset(name)) return preset;
+    std::string names;
+    for (const auto& [n, m] : table) names += n + ", ";
+    for (const auto& pr : materialPresets()) names += std::string(pr.name) + ", ";
+    names.resize(names.size() - 2);
+    r.ctx().fail(p, fmt::format("unknown material \"{}\"; expected one of the scene's materials or a preset: {}", name, names));
+}
+
+void readObject(ObjectReader r, const MaterialTable& table, const std::string& baseDir, std::vector<Object>& out) {
+    Object o;
+    if (!r.has("shape")) r.ctx().fail(r.path(), "an object needs \"shape\"");
+    o.shape = r.string("shape", "");
+    const std::optional<Material> material = readObjectMaterial(r, table, o.materialName);
+    if (r.has("shading")) o.shading = readShading(r, ShadingMode::Phong);
+    else r.allow({"shading"});
+    if (r.has("reflection")) o.reflection = readReflection(r, ReflectionModel::Phong);
+    else r.allow({"reflection"});
+    if (const json* t = r.find("transform")) o.transform = readTransform(ObjectReader(r.ctx(), *t, r.child("transform")));
+
+    auto positive = [&](const char* key, double def) {
+        return static_cast<float>(r.number(key, def, 0.0, HUGE_VAL, true));
+    };
+    const std::string& s = o.shape;
+    if (s == "sphere") {
+        const float radius = positive("radius", 1.0);
+        const int segments = r.integer("segments", 64, 3, kMaxSegments);
+        const int rings = r.integer("rings", 32, 2, kMaxSegments);
+        o.mesh = makeSphere(radius, segments, rings);
+    } else if (s == "icosphere") {
+        const float radius = positive("radius", 1.0);
+        o.mesh = makeIcosphere(radius, r.integer("subdivisions", 3, 0, kMaxSubdivisions));
+    } else if (s == "cube") {
+        o.mesh = makeCube(positive("size", 1.0));
+    } else if (s == "plane") {
+        const float size = positive("size", 1.0);
+        o.mesh = makePlane(size, r.integer("subdivisions", 1, 1, kMaxSegments));
+    } else if (s == "cylinder" || s == "cone") {
+        const float radius = positive("radius", 0.5);
+        const float height = positive("height", 1.0);
+        const int segments = r.integer("segments", 64, 3, kMaxSegments);
+        o.mesh = s == "cylinder" ? makeCylinder(radius, height, segments) : makeCone(radius, height, segments);
+    } else if (s == "torus") {
+        const float major = positive("major_radius", 1.0);
+        const float minor = positive("minor_radius", 0.25);
+        const int segments = r.integer("segments", 64, 3, kMaxSegments);
+        const int rings = r.integer("rings", 32, 3, kMaxSegments);
+        o.mesh = makeTorus(major, minor, segments, rings);
+    } else if (s == "teapot") {
+        const float size = positive("size", 1.0);
+        o.mesh = makeTeapot(size, r.integer("subdivisions", 8, 1, kMaxPatchSubdivisions));
+    } else if (s == "mesh") {
+        if (!r.has("file")) r.ctx().fail(r.path(), "a mesh object needs \"file\" (an OBJ path, relative to the scene file)");
+        const std::string file = r.string("file", "");
+        const std::filesystem::path fp(file);
+        const std::string resolved = fp.is_absolute() ? file : (std::filesystem::path(baseDir) / fp).string();
+        std::vector<ObjPart> parts;
+        try {
+            parts = loadObj(resolved);
+        } catch (const InputError& e) {
+            r.ctx().fail(r.child("file"), e.what());
+        }
+        r.finish();
+        for (auto& part : parts) {
+            Object po = o;
+            po.mesh = std::move(part.mesh);
+            po.meshHasNormals = !po.mesh.normals.empty();
+            if (material) po.material = *material;
+            else if (part.material) {
+                po.material = *part.material;
+                po.materialName = part.materialName;
+            }
+            out.push_back(std::move(po));
+        }
+        return;
+    } else {
+        r.ctx().fail(r.child("shape"), fmt::format("unknown shape \"{}\"; expected one of sphere, icosphere, cube, "
+                                                   "plane, cylinder, cone, torus, teapot, mesh", s));
+    }
+    r.finish();
+    if (material) o.material = *material;
+    out.push_back(std::move(o));
+}
+
+// Applies one --set to the document. Object keys that are absent are created; array elements
+// are not.
+void applyOverride(json& doc, const SceneOverride& o, const std::string& file) {
+    json value;
+    try {
+        value = json::parse(o.value);
+    } catch (const json::parse_error&) {
+        value = o.value;  // not JSON: take it as a string (`--set render.shading=flat`)
+    }
+    std::vector<std::string> keys;
+    std::stringstream ss(o.path);
+    for (std::string k; std::getline(ss, k, '.');) keys.push_back(k);
+    if (keys.empty() || std::find(keys.begin(), keys.end(), "") != keys.end())
+        throw InputError(fmt::format("--set {}={}: expected KEY.PATH=JSON with a non-empty key path", o.path, o.value));
+    json* cur = &doc;
+    std::string walked;
+    for (std::size_t i = 0; i < keys.size(); ++i) {
+        const std::string& k = keys[i];
+        const bool last = i + 1 == keys.size();
+        walked = join(walked, k);
+        if (cur->is_object()) {
+            if (last) (*cur)[k] = value;
+            else {
+                if (!cur->contains(k)) (*cur)[k] = json::object();
+                cur = &(*cur)[k];
+            }
+        } else if (cur->is_array()) {
+            char* end = nullptr;
+            const unsigned long idx = std::strtoul(k.c_str(), &end, 10);
+            if (k.empty() || *end != '\0' || idx >= cur->size())
+                throw InputError(fmt::format("{}: --set {}: there is no element {} (the array has {}; --set does not add "
+                                             "array elements)", file, o.path, walked, cur->size()));
+            if (last) (*cur)[idx] = value;
+            else cur = &(*cur)[idx];
+        } else {
+            throw InputError(fmt::format("{}: --set {}: {} is {}, not an object or array", file, o.path,
+                                         walked.substr(0, walked.size() - k.size() - (walked.size() > k.size() ? 1 : 0)),
+                                         typeName(*cur)));
+        }
+    }
+}
+
+}  // namespace
+
+SceneOverride parseOverride(const std::string& arg) {
+    const auto eq = arg.find('=');
+    if (eq == std::string::npos || eq == 0)
+        throw InputError(fmt::format("--set {}: expected KEY.PATH=JSON, e.g. --set lights.0.attenuation=[0,0,1]", arg));
+    return {arg.substr(0, eq), arg.substr(eq + 1)};
+}
+
+Scene parseScene(const std::string& text, const std::string& fileName, const std::string& baseDir,
+                 std::span<const SceneOverride> overrides) {
+    json doc;
+    try {
+        doc = json::parse(text);
+    } catch (const json::parse_error& e) {
+        // nlohmann's message already names line and column; lead with ours for the file.
+        const auto pos = detail::positionOf(text, e.byte > 0 ? e.byte - 1 : 0);
+        std::string what = e.what();
+        const auto colon = what.find("syntax error");
+        throw InputError(fmt::format("{}:{}:{}: invalid JSON: {}", fileName, pos.line, pos.column,
+                                     colon == std::string::npos ? what : what.substr(colon)));
+    }
+    std::set<std::string> setPaths;
+    for (const auto& o : overrides) {
+        applyOverride(doc, o, fileName);
+        setPaths.insert(o.path);
+    }
+    const Context ctx(fileName, text, setPaths);
+    ObjectReader root(ctx, doc, "");
+    Scene scene;
+    if (const json* v = root.find("image")) scene.image = readImage(ObjectReader(ctx, *v, "image"));
+    if (const json* v = root.find("camera")) scene.camera = readCamera(ObjectReader(ctx, *v, "camera"));
+    if (const json* v = root.find("render")) scene.render = readRender(ObjectReader(ctx, *v, "render"));
+    scene.ambient = root.color("ambient", scene.ambient);
+
+    MaterialTable table;
+    if (const json* v = root.find("materials")) {
+        if (!v->is_object()) ctx.fail("materials", "expected an object of named materials, got " + typeName(*v));
+        for (auto it = v->begin(); it != v->end(); ++it)
+            table.emplace_back(it.key(), readMaterial(ObjectReader(ctx, it.value(), join("materials", it.key())), defaultMaterial()));
+    }
+    if (const json* v = root.find("lights")) {
+        if (!v->is_array()) ctx.fail("lights", "expected an array of lights, got " + typeName(*v));
+        for (std::size_t i = 0; i < v->size(); ++i)
+            scene.lights.push_back(readLight(ObjectReader(ctx, (*v)[i], join("lights", std::to_string(i)))));
+    }
+    if (const json* v = root.find("objects")) {
+        if (!v->is_array()) ctx.fail("objects", "expected an array of objects, got " + typeName(*v));
+        for (std::size_t i = 0; i < v->size(); ++i)
+            readObject(ObjectReader(ctx, (*v)[i], join("objects", std::to_string(i))), table, baseDir, scene.objects);
+    }
+    root.finish();
+    return scene;
+}
+
+Scene loadSceneFile(const std::string& path, std::span<const SceneOverride> overrides) {
+    std::ifstream in(path, std::ios::binary);
+    if (!in) throw InputError(fmt::format("{}: cannot open the scene file: {}", path, std::strerror(errno)));
+    std::stringstream ss;
+    ss << in.rdbuf();
+    if (in.bad()) throw InputError(fmt::format("{}: cannot read the scene file", path));
+    const std::filesystem::path p(path);
+    return parseScene(ss.str(), path, p.has_parent_path() ? p.parent_path().string() : ".", overrides);
+}
+
+}  // namespace shadelab
