@@ -1,1 +1,29 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
 
+# Each executable is one tier (see docs/testing.md); CTest labels select them.
+function(shadelab_test name label)
+    add_executable(${name} ${ARGN})
+    target_link_libraries(${name} PRIVATE shadelab::io GTest::gtest_main shadelab::warnings)
+    target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/src ${CMAKE_CURRENT_SOURCE_DIR}/support)
+    target_compile_definitions(${name} PRIVATE
+        SHADELAB_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"
+        SHADELAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+        SHADELAB_BINARY="$<TARGET_FILE:shadelab>")
+    gtest_discover_tests(${name} PROPERTIES LABELS ${label} DISCOVERY_TIMEOUT 60)
+endfunction()
+
+shadelab_test(unit_tests unit
+    unit/terms_test.cpp
+    unit/shapes_test.cpp
+    unit/scene_json_test.cpp
+    unit/obj_test.cpp
+    unit/raster_test.cpp)
+
+shadelab_test(render_tests render
+    render/analytic_sphere_test.cpp
+    render/render_test.cpp)
+
+shadelab_test(cli_tests cli
+    cli/cli_test.cpp)
+add_dependencies(cli_tests shadelab)

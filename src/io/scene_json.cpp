@@ -533,6 +533,15 @@ Scene parseScene(const std::string& text, const std::string& fileName, const std
         const auto colon = what.find("syntax error");
         throw InputError(fmt::format("{}:{}:{}: invalid JSON: {}", fileName, pos.line, pos.column,
                                      colon == std::string::npos ? what : what.substr(colon)));
+    } catch (const json::out_of_range& e) {
+        // A number too large for a double (1e400): nlohmann names the literal, not its place.
+        std::string what = e.what();
+        const auto q0 = what.find('\''), q1 = what.rfind('\'');
+        const std::string literal = q0 != std::string::npos && q1 > q0 ? what.substr(q0 + 1, q1 - q0 - 1) : "";
+        const auto at = literal.empty() ? std::string::npos : text.find(literal);
+        const auto pos = detail::positionOf(text, at == std::string::npos ? 0 : at);
+        throw InputError(fmt::format("{}:{}:{}: expected a finite number, got {} (too large for a double)", fileName,
+                                     pos.line, pos.column, literal.empty() ? "a number" : literal));
     }
     std::set<std::string> setPaths;
     for (const auto& o : overrides) {

@@ -1,0 +1,172 @@
+// End-to-end: the shadelab binary's exit codes, messages and output files.
+#include <gtest/gtest.h>
+#include <gmock/gmock.h>
+
+#include <array>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <sys/wait.h>
+
+using ::testing::HasSubstr;
+namespace fs = std::filesystem;
+
+namespace {
+
+struct RunResult {
+    int code;
+    std::string out;  // stdout and stderr together
+};
+
+RunResult run(const std::string& args) {
+    const std::string cmd = std::string(SHADELAB_BINARY) + " " + args + " 2>&1";
+    FILE* p = popen(cmd.c_str(), "r");
+    std::string out;
+    std::array<char, 4096> buf;
+    for (std::size_t n; (n = fread(buf.data(), 1, buf.size(), p)) > 0;) out.append(buf.data(), n);
+    const int status = pclose(p);
+    return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, out};
+}
+
+class Cli : public ::testing::Test {
+protected:
+    void SetUp() override {
+        dir_ = fs::temp_directory_path() / ("shadelab_cli_" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
+        fs::remove_all(dir_);
+        fs::create_directories(dir_);
+    }
+    std::string write(const std::string& name, const std::string& text) {
+        std::ofstream(dir_ / name) << text;
+        return (dir_ / name).string();
+    }
+    std::string path(const std::string& name) const { return (dir_ / name).string(); }
+    fs::path dir_;
+};
+
+const char* kGood = R"({"image": {"width": 32, "height": 24},
+  "lights": [{"type": "point", "position": [2, 2, 2]}],
+  "objects": [{"shape": "sphere", "segments": 16, "rings": 8, "material": "jade"}]})";
+
+std::string slurp(const std::string& p) {
+    std::ifstream in(p, std::ios::binary);
+    std::stringstream ss;
+    ss << in.rdbuf();
+    return ss.str();
+}
+
+}  // namespace
+
+TEST_F(Cli, RenderWritesAPng) {
+    const std::string scene = write("s.json", kGood);
+    const RunResult r = run("render " + scene + " -o " + path("o.png"));
+    EXPECT_EQ(r.code, 0) << r.out;
+    const std::string png = slurp(path("o.png"));
+    ASSERT_GT(png.size(), 8u);
+    EXPECT_EQ(png.substr(1, 3), "PNG");
+    // No temporary files are left beside it.
+    int files = 0;
+    for (const auto& e : fs::directory_iterator(dir_)) files += e.is_regular_file();
+    EXPECT_EQ(files, 2);
+}
+
+struct BadInput {
+    const char* name;
+    const char* scene;   // scene text ("" for none)
+    const char* args;    // extra arguments
+    const char* expect;  // part of the message
+};
+
+std::ostream& operator<<(std::ostream& os, const BadInput& b) { return os << b.name; }
+
+class CliBadInput : public Cli, public ::testing::WithParamInterface<BadInput> {};
+
+TEST_P(CliBadInput, ExitsTwoWithOneMessageAndWritesNothing) {
+    const BadInput& b = GetParam();
+    const std::string scene = *b.scene ? write("bad.json", b.scene) : path("missing.json");
+    // A fresh output and an existing one: neither is created nor changed.
+    for (bool existing : {false, true}) {
+        const std::string out = path("out.png");
+        fs::remove(out);
+        if (existing) write("out.png", "previous contents");
+        const RunResult r = run("render " + scene + " -o " + out + " " + b.args);
+        EXPECT_EQ(r.code, 2) << r.out;
+        EXPECT_THAT(r.out, HasSubstr(b.expect));
+        EXPECT_EQ(std::count(r.out.begin(), r.out.end(), '\n'), r.out.find("Run with --help") != std::string::npos ? 2 : 1) << r.out;
+        if (existing) EXPECT_EQ(slurp(out), "previous contents");
+        else EXPECT_FALSE(fs::exists(out));
+        int files = 0;
+        for (const auto& e : fs::directory_iterator(dir_)) files += e.is_regular_file();
+        EXPECT_EQ(files, (*b.scene ? 1 : 0) + (existing ? 1 : 0)) << "stray files left behind";
+    }
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    All, CliBadInput,
+    ::testing::Values(
+        BadInput{"malformed", "{\"image\": {\"width\": 32,,}}", "", "bad.json:1:"},
+        BadInput{"unknown_key", "{\"camera\": {\"fovy\": 40}}", "", "camera.fovy: unknown key"},
+        BadInput{"wrong_type", "{\"lights\": {\"type\": \"point\"}}", "", "lights: expected an array"},
+        BadInput{"negative_shininess", "{\"materials\": {\"m\": {\"shininess\": -3}}}", "", "materials.m.shininess"},
+        BadInput{"negative_size", "{\"objects\": [{\"shape\": \"sphere\", \"radius\": -1}]}", "", "objects.0.radius"},
+        BadInput{"zero_direction", "{\"lights\": [{\"type\": \"spot\", \"direction\": [0,0,0]}]}", "", "lights.0.direction"},
+        BadInput{"cutoff", "{\"lights\": [{\"type\": \"spot\", \"cutoff\": 120}]}", "", "[0, 90] or 180"},
+        BadInput{"infinity", "{\"ambient\": [0, 1e400, 0]}", "", "finite"},
+        BadInput{"samples", "{\"lights\": [{\"type\": \"area\", \"samples\": [4, 0]}]}", "", "lights.0.samples.1"},
+        BadInput{"unknown_material", "{\"objects\": [{\"shape\": \"cube\", \"material\": \"adamant\"}]}", "",
+                 "unknown material \"adamant\""},
+        BadInput{"unknown_shape", "{\"objects\": [{\"shape\": \"klein-bottle\"}]}", "", "unknown shape"},
+        BadInput{"missing_mesh", "{\"objects\": [{\"shape\": \"mesh\", \"file\": \"gone.obj\"}]}", "", "cannot open mesh file"},
+        BadInput{"resolution", "{}", "--width 20000", "--width"},
+        BadInput{"resolution_in_file", "{\"image\": {\"height\": 99999}}", "", "image.height"},
+        BadInput{"bad_set", "{}", "--set render.shading=\"toon\"", "--set render.shading"},
+        BadInput{"set_no_equals", "{}", "--set render.shading", "expected KEY.PATH=JSON"},
+        BadInput{"missing_scene", "", "", "cannot open the scene file"},
+        BadInput{"bad_option", "{}", "--shading toon", "--shading"}),
+    [](const auto& p) { return std::string(p.param.name); });
+
+TEST_F(Cli, UnreadableMeshIsAnInputError) {
+    // A directory where the mesh should be: unreadable as a file.
+    fs::create_directories(dir_ / "dir.obj");
+    const std::string scene = write("s.json", R"({"objects": [{"shape": "mesh", "file": "dir.obj"}]})");
+    const RunResult r = run("render " + scene + " -o " + path("o.png"));
+    EXPECT_EQ(r.code, 2) << r.out;
+    EXPECT_THAT(r.out, HasSubstr("objects.0.file"));
+}
+
+TEST_F(Cli, UnwritableOutputIsExitOne) {
+    const std::string scene = write("s.json", kGood);
+    const RunResult r = run("render " + scene + " -o " + path("no/such/dir/o.png"));
+    EXPECT_EQ(r.code, 1) << r.out;
+}
+
+TEST_F(Cli, BenchPrintsOneMachineReadableLine) {
+    const std::string scene = write("s.json", kGood);
+    const RunResult r = run("bench " + scene + " --frames 3 --warmup 1 --threads 2");
+    EXPECT_EQ(r.code, 0) << r.out;
+    for (const char* key : {"backend=cpu", "threads=2", "width=32", "height=24", "triangles=", "frames=3",
+                            "median_ms=", "min_ms=", "mpix_per_s="})
+        EXPECT_THAT(r.out, HasSubstr(key));
+    const RunResult j = run("bench " + scene + " --frames 2 --warmup 0 --json");
+    EXPECT_THAT(j.out, HasSubstr("\"median_ms\":"));
+}
+
+TEST_F(Cli, HelpAndInfo) {
+    for (const char* cmd : {"--help", "render --help", "bench --help", "info --help"}) {
+        const RunResult r = run(cmd);
+        EXPECT_EQ(r.code, 0) << cmd;
+        EXPECT_THAT(r.out, HasSubstr("Usage")) << cmd;
+    }
+    const RunResult info = run("info");
+    EXPECT_EQ(info.code, 0);
+    EXPECT_THAT(info.out, HasSubstr("backends:"));
+    EXPECT_THAT(info.out, HasSubstr("SIMD target:"));
+    EXPECT_EQ(run("").code, 2);  // a subcommand is required
+}
+
+TEST_F(Cli, ThreadsGiveIdenticalFiles) {
+    const std::string scene = write("s.json", kGood);
+    ASSERT_EQ(run("render " + scene + " -o " + path("a.png") + " --threads 1").code, 0);
+    ASSERT_EQ(run("render " + scene + " -o " + path("b.png") + " --threads 2").code, 0);
+    EXPECT_EQ(slurp(path("a.png")), slurp(path("b.png")));
+}

@@ -1,0 +1,211 @@
+// Whole-image invariants and hand-computed pixels of the CPU renderer.
+#include <gtest/gtest.h>
+
+#include <shadelab/render.h>
+#include <shadelab/shapes.h>
+
+using namespace shadelab;
+
+namespace {
+
+Object object(Mesh m, Material mat = defaultMaterial()) {
+    Object o;
+    o.mesh = std::move(m);
+    o.material = mat;
+    return o;
+}
+
+// A camera straight above the origin looking down, for plane tests; odd sizes put the
+// centre pixel's centre exactly on the axis.
+Scene topDown(int size = 101) {
+    Scene s;
+    s.image = {size, size, Rgb(0.0f)};
+    s.camera.eye = {0.0f, 5.0f, 0.0f};
+    s.camera.target = {0.0f, 0.0f, 0.0f};
+    s.camera.up = {0.0f, 0.0f, -1.0f};
+    s.camera.fovY = 40.0f;
+    return s;
+}
+
+const std::uint8_t* centre(const Image& img) { return img.pixel(img.width / 2, img.height / 2); }
+
+}  // namespace
+
+TEST(Render, ThreadCountDeterminism) {
+    // Many kinds of work at once: Gouraud teapot, Phong sphere, flat torus, area and spot
+    // lights, two-sided, and a plane reaching behind the camera.
+    Scene s;
+    s.image = {203, 157, Rgb(0.1f, 0.2f, 0.3f)};
+    s.camera.eye = {0.3f, 1.2f, 4.0f};
+    s.render.twoSided = true;
+    s.render.cullBackfaces = false;
+    AreaLight a;
+    a.position = {0, 3, 1};
+    a.samplesU = a.samplesV = 3;
+    a.color.id = a.color.is = Rgb(1.0f);
+    SpotLight sp;
+    sp.position = {2, 2, 2};
+    sp.direction = {-1, -1, -1};
+    sp.cutoff = 25;
+    sp.exponent = 3;
+    sp.color.id = Rgb(0.6f);
+    s.lights = {a, sp};
+    Object teapot = object(makeTeapot(1.0f, 6), *findMaterialPreset("gold"));
+    teapot.shading = ShadingMode::Gouraud;
+    teapot.transform.translate = {-1.2f, -0.5f, 0.0f};
+    Object sphere = object(makeSphere(0.7f, 48, 24), *findMaterialPreset("red_plastic"));
+    Object torus = object(makeTorus(0.6f, 0.2f, 32, 16), *findMaterialPreset("jade"));
+    torus.shading = ShadingMode::Flat;
+    torus.transform = {{1.3f, 0.0f, 0.0f}, {60.0f, 0.0f, 20.0f}, {1.0f, 1.0f, 1.0f}};
+    Object ground = object(makePlane(40.0f, 4));
+    ground.transform.translate = {0.0f, -0.6f, 0.0f};
+    s.objects = {teapot, sphere, torus, ground};
+
+    const Image ref = renderCpu(s, {1});
+    for (int threads : {2, 3, 5, 8}) {
+        const Image img = renderCpu(s, {threads});
+        EXPECT_EQ(img.rgb, ref.rgb) << "threads = " << threads;
+    }
+}
+
+TEST(Render, AttenuatedCentrePixel) {
+    // Plane y = 0 (kd 0.5, ka 0), point light 2 above the centre, attenuation [0, 0, 1]
+    // (Fig 10-29): centre = kd·id·(N·L)/D² = 0.5·1·1/4 = 0.125 → round(31.875) = 32.
+    for (ShadingMode mode : {ShadingMode::Flat, ShadingMode::Gouraud, ShadingMode::Phong}) {
+        Scene s = topDown();
+        s.ambient = Rgb(0.0f);
+        s.render.shading = mode;
+        PointLight p;
+        p.position = {0, 2, 0};
+        p.color.id = Rgb(1.0f);
+        p.attenuation = {0, 0, 1};
+        s.lights = {p};
+        Material m;
+        m.ka = Rgb(0.0f);
+        m.kd = Rgb(0.5f);
+        // Flat lights the centroid: a 1-face plane's is the origin. Gouraud lights vertices: a
+        // 2 × 2 plane has one at the origin. Phong evaluates at the pixel itself.
+        s.objects = {object(makePlane(4.0f, mode == ShadingMode::Gouraud ? 2 : 1), m)};
+        const Image img = renderCpu(s, {});
+        EXPECT_EQ(centre(img)[0], 32) << toString(mode);
+        if (mode != ShadingMode::Flat) {  // farther from the light, dimmer
+            EXPECT_LT(img.pixel(100, 100)[0], centre(img)[0]) << toString(mode);
+        }
+    }
+}
+
+TEST(Render, FlatGouraudPhongAgreeOnAPlaneUnderADirectionalLight) {
+    // Lambert under a directional light on one planar face: the colour is the same constant
+    // everywhere in all three modes. 0.2·0.2 + 0.8·0.8·(N·L) with N·L = cos 60° = 0.5:
+    // 0.04 + 0.32 = 0.36 → round(91.8) = 92.
+    for (ShadingMode mode : {ShadingMode::Flat, ShadingMode::Gouraud, ShadingMode::Phong}) {
+        Scene s = topDown(64);
+        s.render.shading = mode;
+        s.render.reflection = ReflectionModel::Lambert;
+        DirectionalLight d;
+        d.direction = {std::sin(glm::radians(60.0f)), -0.5f, 0.0f};
+        d.color.id = Rgb(0.8f);
+        s.lights = {d};
+        s.objects = {object(makePlane(10.0f, 3))};
+        const Image img = renderCpu(s, {});
+        for (std::size_t i = 0; i < img.rgb.size(); ++i) ASSERT_EQ(img.rgb[i], 92) << toString(mode) << " byte " << i;
+    }
+}
+
+TEST(Render, InfiniteViewerMakesBlinnConstantOnAPlane) {
+    // With V fixed (infinite viewer) and a directional light, N, L, V and H are the same at
+    // every point of a plane, so Blinn–Phong is constant; with a local viewer it is not.
+    for (Viewer viewer : {Viewer::Infinite, Viewer::Local}) {
+        Scene s = topDown(64);
+        s.render.viewer = viewer;
+        s.render.reflection = ReflectionModel::BlinnPhong;
+        DirectionalLight d;
+        d.direction = {0.3f, -1.0f, 0.0f};
+        d.color.id = d.color.is = Rgb(1.0f);
+        s.lights = {d};
+        Material m;
+        m.ks = Rgb(1.0f);
+        m.shininess = 50.0f;
+        s.objects = {object(makePlane(10.0f, 1), m)};
+        const Image img = renderCpu(s, {});
+        const bool constant = std::all_of(img.rgb.begin(), img.rgb.end(), [&](auto v) { return v == img.rgb[0]; });
+        EXPECT_EQ(constant, viewer == Viewer::Infinite);
+    }
+}
+
+TEST(Render, TwoSidedLighting) {
+    // Looking up at the underside of a plane (normal +y) lit from below by a directional light.
+    // One-sided: N·L < 0, only ambient: ka·A = 0.2·0.2 = 0.04 → 10.
+    // Two-sided: N is flipped for the back face: 0.04 + 0.8·1·1 = 0.84 → 214.
+    for (bool twoSided : {false, true}) {
+        Scene s = topDown();
+        s.camera.eye = {0, -5, 0};
+        s.render.cullBackfaces = false;
+        s.render.twoSided = twoSided;
+        DirectionalLight d;
+        d.direction = {0, 1, 0};  // travelling up
+        d.color.id = Rgb(1.0f);
+        s.lights = {d};
+        s.objects = {object(makePlane(4.0f, 1))};
+        for (ShadingMode mode : {ShadingMode::Flat, ShadingMode::Gouraud, ShadingMode::Phong}) {
+            s.render.shading = mode;
+            EXPECT_EQ(centre(renderCpu(s, {}))[0], twoSided ? 214 : 10) << toString(mode);
+        }
+        s.render.cullBackfaces = true;  // and culled, the back face is not drawn at all
+        EXPECT_EQ(centre(renderCpu(s, {}))[0], 0);
+    }
+}
+
+TEST(Render, GouraudClampsVertexColoursBeforeInterpolating) {
+    // A plane whose vertices are over-lit (colour 2 before clamping) on one side and dark on
+    // the other: GL clamps each vertex to 1 first, so the middle is (1 + 0)/2 = 0.5, not 1.
+    Scene s = topDown();
+    s.ambient = Rgb(0.0f);
+    s.render.shading = ShadingMode::Gouraud;
+    s.render.reflection = ReflectionModel::Lambert;
+    Material m;
+    m.ka = Rgb(0.0f);
+    m.kd = Rgb(1.0f);
+    // A strong spot light (id 4) 1 above the +x edge, pointing down, cutoff 70°.
+    SpotLight sp;
+    sp.position = {2.0f, 1.0f, 0.0f};
+    sp.direction = {0, -1, 0};
+    sp.cutoff = 70;
+    sp.color.id = Rgb(4.0f);
+    s.lights = {sp};
+    // Plane of 4 × 4 with one subdivision: vertices at x = ±2. The +x vertices see the spot at
+    // angle atan(2/1) = 63.4° < 70° with N·L = 1/√5: id·N·L = 4/√5 = 1.79 → clamped to 1. The −x
+    // vertices are at acos(1/√21) = 77.4° > 70°: 0. The centre lies on the diagonal between a +x
+    // and a −x vertex: ½(1 + 0) = 0.5 → round(127.5) = 128 (unclamped it would be 0.89 → 228).
+    s.objects = {object(makePlane(4.0f, 1), m)};
+    EXPECT_EQ(centre(renderCpu(s, {}))[0], 128);
+}
+
+TEST(Render, BackgroundAndEncoding) {
+    Scene s = topDown(8);
+    s.image.background = Rgb(0.5f, 0.0f, 1.0f);
+    const Image lin = renderCpu(s, {});
+    EXPECT_EQ(lin.pixel(3, 3)[0], 128);
+    s.render.encoding = Encoding::Srgb;
+    const Image srgb = renderCpu(s, {});
+    EXPECT_EQ(srgb.pixel(3, 3)[0], 188);  // 0.5 → 0.7354 (see terms_test)
+    EXPECT_EQ(srgb.pixel(3, 3)[2], 255);
+}
+
+TEST(Render, DepthTestKeepsTheNearerObject) {
+    // Two planes, the red one above the green: seen from above, red everywhere they overlap,
+    // whatever the submission order.
+    for (bool redFirst : {true, false}) {
+        Scene s = topDown(32);
+        s.ambient = Rgb(1.0f);
+        Material red, green;
+        red.ka = {1, 0, 0};
+        green.ka = {0, 1, 0};
+        Object r = object(makePlane(10.0f, 1), red), g = object(makePlane(10.0f, 1), green);
+        r.transform.translate.y = 0.01f;
+        s.objects = redFirst ? std::vector<Object>{r, g} : std::vector<Object>{g, r};
+        const Image img = renderCpu(s, {});
+        EXPECT_EQ(img.pixel(16, 16)[0], 255);
+        EXPECT_EQ(img.pixel(16, 16)[1], 0);
+    }
+}

@@ -1,0 +1,151 @@
+// Scene files: defaults, every key, and errors that name file, line:column, key path.
+#include <gtest/gtest.h>
+#include <gmock/gmock.h>
+
+#include <shadelab/error.h>
+#include <shadelab/scene_json.h>
+
+using namespace shadelab;
+using ::testing::HasSubstr;
+
+namespace {
+
+Scene parse(const std::string& text, std::vector<SceneOverride> sets = {}) {
+    return parseScene(text, "t.json", ".", sets);
+}
+
+// The message of the InputError parsing `text` throws ("" if none).
+std::string errorOf(const std::string& text, std::vector<SceneOverride> sets = {}) {
+    try {
+        parse(text, sets);
+    } catch (const InputError& e) {
+        return e.what();
+    }
+    return "";
+}
+
+}  // namespace
+
+TEST(SceneJson, Defaults) {
+    const Scene s = parse("{}");
+    EXPECT_EQ(s.image.width, 640);
+    EXPECT_EQ(s.image.height, 480);
+    EXPECT_EQ(s.camera.eye, Vec3(0, 0, 5));
+    EXPECT_EQ(s.camera.fovY, 45.0f);
+    EXPECT_EQ(s.render.shading, ShadingMode::Phong);
+    EXPECT_EQ(s.render.reflection, ReflectionModel::Phong);
+    EXPECT_EQ(s.render.viewer, Viewer::Local);
+    EXPECT_EQ(s.render.normalWeighting, NormalWeighting::Area);
+    EXPECT_TRUE(s.render.cullBackfaces);
+    EXPECT_FALSE(s.render.twoSided);
+    EXPECT_EQ(s.ambient, Rgb(0.2f));
+}
+
+TEST(SceneJson, LightsAndColourDefaults) {
+    const Scene s = parse(R"({"lights": [
+        {"type": "point", "position": [1, 2, 3]},
+        {"type": "point", "id": [0.5, 0.5, 0.5]},
+        {"type": "spot", "direction": [0, -2, 0], "cutoff": 180, "exponent": 4},
+        {"type": "area", "samples": [3, 2], "attenuation": [0, 0, 1]},
+        {"type": "directional", "direction": [-1, -1, -1]}]})");
+    ASSERT_EQ(s.lights.size(), 5u);
+    const auto& p0 = std::get<PointLight>(s.lights[0]);
+    EXPECT_EQ(p0.position, Vec3(1, 2, 3));
+    EXPECT_EQ(p0.color.id, Rgb(1.0f));  // none of ia/id/is given: id = is = 1
+    EXPECT_EQ(p0.color.is, Rgb(1.0f));
+    EXPECT_EQ(p0.color.ia, Rgb(0.0f));
+    const auto& p1 = std::get<PointLight>(s.lights[1]);
+    EXPECT_EQ(p1.color.is, Rgb(0.0f));  // one given: the others default to 0
+    EXPECT_EQ(std::get<SpotLight>(s.lights[2]).cutoff, 180.0f);
+    const auto& a = std::get<AreaLight>(s.lights[3]);
+    EXPECT_EQ(a.samplesU, 3);
+    EXPECT_EQ(a.samplesV, 2);
+    EXPECT_EQ(a.attenuation.c, 1.0f);
+}
+
+TEST(SceneJson, MaterialsPresetsAndOverrides) {
+    const Scene s = parse(R"({
+        "render": {"shading": "gouraud", "reflection": "blinn-phong"},
+        "materials": {"mine": {"kd": [0.1, 0.2, 0.3], "shininess": 7}},
+        "objects": [{"shape": "cube", "material": "mine", "shading": "flat"},
+                    {"shape": "sphere", "material": "gold", "reflection": "lambert"},
+                    {"shape": "plane", "material": {"ks": [1, 1, 1]}}]})");
+    ASSERT_EQ(s.objects.size(), 3u);
+    EXPECT_EQ(s.objects[0].material.kd, Rgb(0.1f, 0.2f, 0.3f));
+    EXPECT_EQ(s.objects[0].material.ka, Rgb(0.2f));  // GL default where not given
+    EXPECT_EQ(s.objects[0].shading, ShadingMode::Flat);
+    EXPECT_FALSE(s.objects[0].reflection.has_value());
+    // gold: shine 0.4 × 128 = 51.2
+    EXPECT_FLOAT_EQ(s.objects[1].material.shininess, 51.2f);
+    EXPECT_EQ(s.objects[1].reflection, ReflectionModel::Lambert);
+    EXPECT_EQ(s.objects[2].material.ks, Rgb(1.0f));
+}
+
+TEST(SceneJson, SetOverrides) {
+    const std::string text = R"({"lights": [{"type": "point"}], "materials": {"m": {}}})";
+    const Scene s = parse(text, {{"lights.0.attenuation", "[0,0,1]"},
+                                 {"materials.m.shininess", "100"},
+                                 {"render.shading", "flat"},  // not JSON: taken as a string
+                                 {"image.width", "100"}});
+    EXPECT_EQ(std::get<PointLight>(s.lights[0]).attenuation.c, 1.0f);
+    EXPECT_EQ(s.render.shading, ShadingMode::Flat);
+    EXPECT_EQ(s.image.width, 100);
+    // Array elements are not created.
+    EXPECT_THAT(errorOf(text, {{"lights.1.id", "[1,1,1]"}}), HasSubstr("no element lights.1"));
+    // The result is validated like the file, and the message says where the value came from.
+    const std::string e = errorOf(text, {{"lights.0.cutoff", "30"}});
+    EXPECT_THAT(e, HasSubstr("--set lights.0.cutoff"));
+    EXPECT_THAT(e, HasSubstr("unknown key \"cutoff\""));
+}
+
+struct BadCase {
+    const char* name;
+    const char* text;
+    const char* where;   // expected "file:line:col"
+    const char* what;    // expected part of the message
+};
+
+std::ostream& operator<<(std::ostream& os, const BadCase& c) { return os << c.name; }
+
+class SceneJsonErrors : public ::testing::TestWithParam<BadCase> {};
+
+TEST_P(SceneJsonErrors, NamesPlaceAndExpectation) {
+    const BadCase& c = GetParam();
+    const std::string e = errorOf(c.text);
+    ASSERT_FALSE(e.empty()) << "no error for " << c.name;
+    EXPECT_THAT(e, HasSubstr(c.where)) << e;
+    EXPECT_THAT(e, HasSubstr(c.what)) << e;
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    All, SceneJsonErrors,
+    ::testing::Values(
+        BadCase{"malformed", "{\n  \"image\": {\"width\": 3,}\n}", "t.json:2:", "invalid JSON"},
+        BadCase{"unknown_key", "{\n  \"camera\": {\"eyes\": [0, 0, 1]}\n}", "t.json:2:14", "camera.eyes: unknown key \"eyes\""},
+        BadCase{"wrong_type", "{\"image\": {\"width\": \"wide\"}}", "t.json:1:21", "image.width: expected an integer"},
+        BadCase{"negative_shininess", "{\"materials\": {\"m\": {\"shininess\": -1}}}", "t.json:1:35",
+                "materials.m.shininess: expected a number ≥ 0, got -1"},
+        BadCase{"negative_size", "{\"objects\": [{\"shape\": \"cube\", \"size\": -2}]}", "t.json:1:40",
+                "objects.0.size: expected a number > 0"},
+        BadCase{"zero_direction", "{\"lights\": [{\"type\": \"directional\", \"direction\": [0, 0, 0]}]}", "t.json:1:50",
+                "lights.0.direction: expected a non-zero vector"},
+        BadCase{"cutoff_range", "{\"lights\": [{\"type\": \"spot\", \"cutoff\": 91}]}", "t.json:1:40",
+                "lights.0.cutoff: expected a number in [0, 90] or 180, got 91"},
+        BadCase{"infinity", "{\"ambient\": [1e999, 0, 0]}", "t.json:1:14", "expected a finite number, got 1e999"},
+        BadCase{"samples", "{\"lights\": [{\"type\": \"area\", \"samples\": [0, 4]}]}", "t.json:1:42",
+                "lights.0.samples.0: expected an integer in [1, 64], got 0"},
+        BadCase{"unknown_material", "{\"objects\": [{\"shape\": \"cube\", \"material\": \"unobtainium\"}]}", "t.json:1:44",
+                "unknown material \"unobtainium\""},
+        BadCase{"unknown_shape", "{\"objects\": [{\"shape\": \"dodecahedron\"}]}", "t.json:1:24",
+                "unknown shape \"dodecahedron\""},
+        BadCase{"missing_mesh", "{\"objects\": [{\"shape\": \"mesh\", \"file\": \"nope.obj\"}]}", "t.json:1:40",
+                "cannot open mesh file"},
+        BadCase{"too_large", "{\"image\": {\"width\": 20000}}", "t.json:1:21", "image.width: expected an integer in [1, 16384]"},
+        BadCase{"too_many_pixels", "{\"image\": {\"width\": 16384, \"height\": 16384}}", "t.json:1:11",
+                "more than the limit"},
+        BadCase{"light_type", "{\"lights\": [{\"type\": \"laser\"}]}", "t.json:1:22", "lights.0.type: expected one of"},
+        BadCase{"attenuation_zero", "{\"lights\": [{\"type\": \"point\", \"attenuation\": [0, 0, 0]}]}", "t.json:1:46",
+                "at least one positive"},
+        BadCase{"nan_as_string", "{\"camera\": {\"fov_y\": \"NaN\"}}", "t.json:1:22", "camera.fov_y: expected a number"},
+        BadCase{"unknown_top", "{\"lightz\": []}", "t.json:1:2", "unknown key \"lightz\""}),
+    [](const auto& p) { return std::string(p.param.name); });
