@@ -1,6 +1,8 @@
 // shadelab — the command-line tool. Exit status: 0 success; 2 bad usage or bad input (one
 // message on stderr naming the file, key path or line:column, and what was expected); 1 any
 // other failure.
+#include <malloc.h>
+
 #include <cstdio>
 #include <exception>
 
@@ -62,6 +64,11 @@ void checkBackend(const std::string& backend) {
 
 int main(int argc, char** argv) {
     using namespace shadelab;
+    // Keep large buffers (images, vertex arrays) in the heap between frames instead of
+    // returning them to the kernel: each fresh page costs a fault, and a 1080p frame touches
+    // thousands. This makes repeated renders (bench, gallery) measure rendering, not paging.
+    mallopt(M_MMAP_THRESHOLD, 512 << 20);
+    mallopt(M_TRIM_THRESHOLD, 1 << 30);
     CLI::App app{"shadelab — the lighting and shading of the classic OpenGL chapter, exactly.\n"
                  "Render a scene:    shadelab render scenes/spheres.json -o out.png\n"
                  "Measure it:        shadelab bench bench/sphere-80k.json\n"
