@@ -209,3 +209,31 @@ TEST(Render, DepthTestKeepsTheNearerObject) {
         EXPECT_EQ(img.pixel(16, 16)[1], 0);
     }
 }
+
+TEST(Render, FlatSourceCentroidOrProvoking) {
+    // One quad face, counter-clockwise seen from above, whose last corner is (2, 0, 2). A point
+    // light 1 above that corner, attenuation [0, 0, 1], kd 1, no ambient:
+    //   provoking (GL): lit at (2, 0, 2): N·L = 1, D = 1 → 1 → 255;
+    //   centroid (the chapter): lit at (0, 0, 0): D² = 4 + 1 + 4 = 9, N·L = 1/3 → 1/27 → round(9.44) = 9.
+    Mesh quad;
+    for (Vec3 p : {Vec3(-2, 0, -2), Vec3(-2, 0, 2), Vec3(2, 0, -2), Vec3(2, 0, 2)}) quad.addVertex(p, {0, 1, 0});
+    // (2,−2) → (−2,−2) → (−2,2) → (2,2) in (x, z): counter-clockwise about +y, last corner (2, 0, 2).
+    quad.addFace({2, 0, 1, 3});
+    ASSERT_GT(glm::dot(newellNormal(quad, 0), Vec3(0, 1, 0)), 0.0f);
+    for (FlatSource src : {FlatSource::Provoking, FlatSource::Centroid}) {
+        Scene s = topDown();
+        s.ambient = Rgb(0.0f);
+        s.render.shading = ShadingMode::Flat;
+        s.render.flatSource = src;
+        PointLight p;
+        p.position = {2, 1, 2};
+        p.color.id = Rgb(1.0f);
+        p.attenuation = {0, 0, 1};
+        s.lights = {p};
+        Material m;
+        m.ka = Rgb(0.0f);
+        m.kd = Rgb(1.0f);
+        s.objects = {object(quad, m)};
+        EXPECT_EQ(centre(renderCpu(s, {}))[0], src == FlatSource::Provoking ? 255 : 9);
+    }
+}

@@ -211,3 +211,24 @@ TEST(Invariants, PhongAndBlinnSymmetricInLAndV) {
         EXPECT_NEAR(glm::dot(N, glm::normalize(L + V)), glm::dot(N, glm::normalize(V + L)), 1e-6f);
     }
 }
+
+TEST(Materials, ClassicTable) {
+    // 24 presets; gold = teapots.c row: Ka .24725 .1995 .0745, Kd .75164 .60648 .22648,
+    // Ks .628281 .555802 .366065, shine 0.4 → GL shininess 0.4 × 128 = 51.2.
+    EXPECT_EQ(materialPresets().size(), 24u);
+    const auto gold = findMaterialPreset("gold");
+    ASSERT_TRUE(gold.has_value());
+    expectRgb(gold->ka, {0.24725f, 0.1995f, 0.0745f});
+    expectRgb(gold->kd, {0.75164f, 0.60648f, 0.22648f});
+    expectRgb(gold->ks, {0.628281f, 0.555802f, 0.366065f});
+    EXPECT_FLOAT_EQ(gold->shininess, 51.2f);
+    // Rubber: shine 0.078125 × 128 = 10.
+    EXPECT_FLOAT_EQ(findMaterialPreset("cyan_rubber")->shininess, 10.0f);
+    EXPECT_FALSE(findMaterialPreset("unobtainium").has_value());
+    // GL's default material.
+    const Material d = defaultMaterial();
+    expectRgb(d.ka, Rgb(0.2f));
+    expectRgb(d.kd, Rgb(0.8f));
+    expectRgb(d.ks, Rgb(0.0f));
+    EXPECT_EQ(d.shininess, 0.0f);
+}
