@@ -24,15 +24,22 @@ Command addRender(CLI::App& app) {
     addSceneOptions(*cmd, *opts);
     cmd->add_option("-o,--output", *out, "Output PNG file")->required();
     return {cmd, [opts, out] {
+                using Clock = std::chrono::steady_clock;
+                auto ms = [](Clock::time_point a, Clock::time_point b) {
+                    return std::chrono::duration<double, std::milli>(b - a).count();
+                };
                 checkBackend(opts->backend);
+                const auto t0 = Clock::now();
                 const Scene scene = loadScene(*opts);
-                const auto t0 = std::chrono::steady_clock::now();
+                const auto t1 = Clock::now();
                 RenderStats stats;
                 const Image img = renderCpu(scene, {opts->threads}, &stats);
-                const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+                const auto t2 = Clock::now();
                 writePngAtomic(*out, img);
-                fmt::print("{}: {}x{}, {} triangles, {} thread(s), {:.1f} ms\n", *out, img.width, img.height,
-                           stats.triangles, resolveThreads(opts->threads), ms);
+                const auto t3 = Clock::now();
+                fmt::print("{}: {}x{}, {} triangles, {} thread(s): scene {:.1f} ms, render {:.1f} ms, PNG {:.1f} ms\n",
+                           *out, img.width, img.height, stats.triangles, resolveThreads(opts->threads), ms(t0, t1),
+                           ms(t1, t2), ms(t2, t3));
                 return 0;
             }};
 }
