@@ -32,6 +32,7 @@ add_library(shadelab_core STATIC
     src/core/light.cpp
     src/core/material.cpp
     src/core/shade.cpp
+    src/core/microfacet.cpp
     src/core/camera.cpp
     src/geometry/mesh.cpp
     src/geometry/shapes.cpp

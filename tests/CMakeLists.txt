@@ -18,7 +18,8 @@ shadelab_test(unit_tests unit
     unit/shapes_test.cpp
     unit/scene_json_test.cpp
     unit/obj_test.cpp
-    unit/raster_test.cpp)
+    unit/raster_test.cpp
+    unit/microfacet_test.cpp)
 
 shadelab_test(render_tests render
     render/analytic_sphere_test.cpp

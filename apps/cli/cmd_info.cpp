@@ -36,7 +36,7 @@ Command addInfo(CLI::App& app) {
                 fmt::print("threads:      {} hardware thread(s)\n", resolveThreads(0));
                 fmt::print("SIMD target:  {}\n", simdTarget());
                 fmt::print("shading:      flat, gouraud, phong\n");
-                fmt::print("reflection:   lambert, phong, blinn-phong\n");
+                fmt::print("reflection:   lambert, phong, blinn-phong, cook-torrance (beckmann | ggx, cook-torrance | smith), oren-nayar\n");
                 fmt::print("lights:       point, directional, spot, area\n");
                 fmt::print("shapes:       sphere, icosphere, cube, plane, cylinder, cone, torus, teapot, mesh (OBJ)\n");
                 std::string names;

@@ -26,7 +26,7 @@ void addSceneOptions(CLI::App& cmd, SceneOptions& o) {
     cmd.add_option("--shading", o.shading, "Force one shading mode on every object")
         ->check(CLI::IsMember({"flat", "gouraud", "phong"}));
     cmd.add_option("--reflection", o.reflection, "Force one reflection model on every object")
-        ->check(CLI::IsMember({"lambert", "phong", "blinn-phong"}));
+        ->check(CLI::IsMember({"lambert", "phong", "blinn-phong", "cook-torrance", "oren-nayar"}));
     cmd.add_option("--threads", o.threads, "Worker threads (0: one per core); the image is the same for any N")
         ->check(CLI::Range(0, 1024));
     cmd.add_option("--set", o.sets,

@@ -33,7 +33,9 @@ struct MaterialPreset {
 
 /// The 24 classic OpenGL materials (Kilgard's teapots.c, © SGI 1993; shininess = shine × 128),
 /// named in snake_case: emerald, jade, obsidian, pearl, ruby, turquoise, brass, bronze, chrome,
-/// copper, gold, silver, {black,cyan,green,red,white,yellow}_{plastic,rubber}.
+/// copper, gold, silver, {black,cyan,green,red,white,yellow}_{plastic,rubber}; then 6 measured
+/// metals for cook-torrance (ks = F0, kd = 0, a default roughness): metal_gold, metal_silver,
+/// metal_copper, metal_aluminium, metal_iron, metal_chromium.
 std::span<const MaterialPreset> materialPresets();
 
 /// The preset called `name`, if there is one.

@@ -38,6 +38,7 @@ struct RenderSettings {
     Viewer viewer = Viewer::Local;
     FlatSource flatSource = FlatSource::Centroid;
     NormalWeighting normalWeighting = NormalWeighting::Area;
+    Microfacet microfacet;  ///< D and G for cook-torrance
     bool twoSided = false;
     bool cullBackfaces = true;
 };
@@ -59,6 +60,7 @@ struct Object {
     std::string materialName;
     std::optional<ShadingMode> shading;
     std::optional<ReflectionModel> reflection;
+    std::optional<Microfacet> microfacet;
     Transform transform;
 };
 

@@ -16,16 +16,25 @@
 
 #include <shadelab/light.h>
 #include <shadelab/material.h>
+#include <shadelab/microfacet.h>
 
 namespace shadelab {
 
-enum class ReflectionModel { Lambert, Phong, BlinnPhong };
+enum class ReflectionModel { Lambert, Phong, BlinnPhong, CookTorrance, OrenNayar };
 enum class ShadingMode { Flat, Gouraud, Phong };
 
 std::string_view toString(ReflectionModel m);
 std::string_view toString(ShadingMode m);
 std::optional<ReflectionModel> parseReflectionModel(std::string_view s);
 std::optional<ShadingMode> parseShadingMode(std::string_view s);
+
+/// A reflection model with its parameters: the microfacet D and G for cook-torrance.
+struct Reflection {
+    ReflectionModel model = ReflectionModel::Phong;
+    Microfacet microfacet;
+    Reflection() = default;
+    Reflection(ReflectionModel m, Microfacet mf = {}) : model(m), microfacet(mf) {}  // NOLINT: implicit on purpose
+};
 
 /// Lambert's law (eq. 10.3/10.4 without Kd·Id): max(N·L, 0).
 inline float diffuseLambert(float NoL) { return glm::max(NoL, 0.0f); }
@@ -54,8 +63,12 @@ struct LightTerms {
     Vec3 R{0.0f}, H{0.0f};
     float NoL = 0.0f;
     float RoV = 0.0f;  ///< phong
-    float NoH = 0.0f;  ///< blinn-phong
-    float specFactor = 0.0f;  ///< the value the specular colour is multiplied by
+    float NoH = 0.0f;  ///< blinn-phong, cook-torrance, oren-nayar
+    float NoV = 0.0f, VoH = 0.0f;  ///< cook-torrance
+    float specFactor = 0.0f;  ///< phong, blinn-phong, oren-nayar: what Ks·Is is multiplied by
+    float D = 0.0f, G = 0.0f;  ///< cook-torrance
+    Rgb F{0.0f};               ///< cook-torrance (Schlick, F0 = Ks)
+    float orenNayar = 1.0f;    ///< oren-nayar: the factor on Lambert's diffuse term
     Rgb ambient{0.0f};   ///< f_att·f_spot·Ka·Ia
     Rgb diffuse{0.0f};   ///< f_att·f_spot·Kd·Id·max(N·L,0)
     Rgb specular{0.0f};  ///< f_att·f_spot·S
@@ -69,8 +82,8 @@ struct NullSink {
 
 /// Per-light terms: ambient, diffuse, specular of eq. 10.7 for one light (inline: it is the
 /// innermost loop of every renderer path).
-inline LightTerms lightTerms(const SurfacePoint& s, const Material& m, ReflectionModel model,
-                      const PunctualLight& light, int index) {
+inline LightTerms lightTerms(const SurfacePoint& s, const Material& m, const Reflection& r,
+                             const PunctualLight& light, int index) {
     LightTerms t;
     t.index = index;
     t.inc = incidence(light, s.P);
@@ -79,8 +92,15 @@ inline LightTerms lightTerms(const SurfacePoint& s, const Material& m, Reflectio
     const Vec3& L = t.inc.L;
     t.NoL = glm::dot(N, L);
     t.ambient = k * m.ka * light.color.ia;
-    t.diffuse = k * m.kd * light.color.id * diffuseLambert(t.NoL);
-    switch (model) {
+    float diffuse = diffuseLambert(t.NoL);
+    auto halfVector = [&] {
+        const Vec3 LV = L + s.V;
+        const float len = glm::length(LV);
+        // L = −V has no half vector; N·H is then taken as 0 (no highlight).
+        t.H = len > 0.0f ? LV / len : Vec3(0.0f);
+        t.NoH = glm::dot(N, t.H);
+    };
+    switch (r.model) {
         case ReflectionModel::Lambert:
             break;
         case ReflectionModel::Phong:
@@ -88,16 +108,29 @@ inline LightTerms lightTerms(const SurfacePoint& s, const Material& m, Reflectio
             t.RoV = glm::dot(t.R, s.V);
             t.specFactor = specularPhong(t.NoL, t.RoV, m.shininess);
             break;
-        case ReflectionModel::BlinnPhong: {
-            const Vec3 LV = L + s.V;
-            const float len = glm::length(LV);
-            // L = −V has no half vector; N·H is then taken as 0 (no highlight).
-            t.H = len > 0.0f ? LV / len : Vec3(0.0f);
-            t.NoH = glm::dot(N, t.H);
+        case ReflectionModel::OrenNayar:  // the directional diffuser; specular as blinn-phong
+            if (t.NoL > 0.0f) t.orenNayar = orenNayarFactor(N, L, s.V, m.roughness);
+            diffuse *= t.orenNayar;
+            [[fallthrough]];
+        case ReflectionModel::BlinnPhong:
+            halfVector();
             t.specFactor = specularBlinnPhong(t.NoL, t.NoH, m.shininess);
             break;
+        case ReflectionModel::CookTorrance: {
+            halfVector();
+            t.NoV = glm::dot(N, s.V);
+            t.VoH = glm::dot(s.V, t.H);
+            const CookTorranceTerms ct = specularCookTorrance(t.NoL, t.NoV, t.NoH, t.VoH,
+                                                              alphaFromRoughness(m.roughness), m.ks, r.microfacet);
+            t.D = ct.D;
+            t.G = ct.G;
+            t.F = ct.F;
+            t.diffuse = k * m.kd * light.color.id * diffuse;
+            t.specular = k * light.color.is * ct.S;  // F carries Ks (F0 = Ks)
+            return t;
         }
     }
+    t.diffuse = k * m.kd * light.color.id * diffuse;
     t.specular = k * m.ks * light.color.is * t.specFactor;
     return t;
 }
@@ -105,21 +138,21 @@ inline LightTerms lightTerms(const SurfacePoint& s, const Material& m, Reflectio
 /// The unclamped colour of eq. 10.7 at s. `sink.light(terms)` is called once per light when
 /// Sink::kRecords is true.
 template <class Sink = NullSink>
-Rgb shadePoint(const SurfacePoint& s, const Material& m, ReflectionModel model,
+Rgb shadePoint(const SurfacePoint& s, const Material& m, const Reflection& r,
                std::span<const PunctualLight> lights, Rgb globalAmbient, Sink& sink) {
     Rgb I = m.ke + m.ka * globalAmbient;
     for (std::size_t i = 0; i < lights.size(); ++i) {
-        const LightTerms t = lightTerms(s, m, model, lights[i], static_cast<int>(i));
+        const LightTerms t = lightTerms(s, m, r, lights[i], static_cast<int>(i));
         I += t.ambient + t.diffuse + t.specular;
         if constexpr (Sink::kRecords) sink.light(t);
     }
     return I;
 }
 
-inline Rgb shadePoint(const SurfacePoint& s, const Material& m, ReflectionModel model,
+inline Rgb shadePoint(const SurfacePoint& s, const Material& m, const Reflection& r,
                       std::span<const PunctualLight> lights, Rgb globalAmbient) {
     NullSink sink;
-    return shadePoint(s, m, model, lights, globalAmbient, sink);
+    return shadePoint(s, m, r, lights, globalAmbient, sink);
 }
 
 /// The sRGB transfer function (IEC 61966-2-1) for one channel in [0, 1].

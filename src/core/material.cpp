@@ -20,7 +20,25 @@ constexpr Material classic(float kaR, float kaG, float kaB, float kdR, float kdG
 // Source: Mark Kilgard's teapots.c (OpenGL Red Book demos, © SGI 1993), the classic material
 // table; the same numbers are in the SIGGRAPH '99 "Advanced Graphics Programming" notes.
 // Columns: Ka rgb, Kd rgb, Ks rgb, shine (× 128 = GL shininess).
-const std::array<MaterialPreset, 24> kPresets{{
+// Metals for cook-torrance: ks = F0, the linear reflectance at normal incidence computed from
+// measured complex refractive indices, as tabulated by Sébastien Lagarde, "Feeding a physically
+// based shading model" (2011). Metals have no diffuse term (kd = 0); ka = 0.2·F0 keeps the
+// chapter's ambient term meaningful. shininess is the Blinn exponent of the same lobe width,
+// n ≈ 2/α² − 2 with α = roughness² (Walter et al. 2007), so the preset also reads sensibly
+// under blinn-phong (see docs/microfacet.md).
+constexpr Material metal(float r, float g, float b, float roughness) {
+    Material m;
+    m.ka = {0.2f * r, 0.2f * g, 0.2f * b};
+    m.kd = {0.0f, 0.0f, 0.0f};
+    m.ks = {r, g, b};
+    m.ke = {0.0f, 0.0f, 0.0f};
+    m.roughness = roughness;
+    const float a = roughness * roughness;
+    m.shininess = 2.0f / (a * a) - 2.0f;
+    return m;
+}
+
+const std::array<MaterialPreset, 30> kPresets{{
     {"emerald", classic(0.0215f, 0.1745f, 0.0215f, 0.07568f, 0.61424f, 0.07568f, 0.633f, 0.727811f, 0.633f, 0.6f)},
     {"jade", classic(0.135f, 0.2225f, 0.1575f, 0.54f, 0.89f, 0.63f, 0.316228f, 0.316228f, 0.316228f, 0.1f)},
     {"obsidian", classic(0.05375f, 0.05f, 0.06625f, 0.18275f, 0.17f, 0.22525f, 0.332741f, 0.328634f, 0.346435f, 0.3f)},
@@ -45,6 +63,13 @@ const std::array<MaterialPreset, 24> kPresets{{
     {"red_rubber", classic(0.05f, 0.0f, 0.0f, 0.5f, 0.4f, 0.4f, 0.7f, 0.04f, 0.04f, 0.078125f)},
     {"white_rubber", classic(0.05f, 0.05f, 0.05f, 0.5f, 0.5f, 0.5f, 0.7f, 0.7f, 0.7f, 0.078125f)},
     {"yellow_rubber", classic(0.05f, 0.05f, 0.0f, 0.5f, 0.5f, 0.4f, 0.7f, 0.7f, 0.04f, 0.078125f)},
+    // F0 (linear r, g, b) and the default roughness.
+    {"metal_gold", metal(1.000f, 0.766f, 0.336f, 0.30f)},
+    {"metal_silver", metal(0.972f, 0.960f, 0.915f, 0.25f)},
+    {"metal_copper", metal(0.955f, 0.637f, 0.538f, 0.35f)},
+    {"metal_aluminium", metal(0.913f, 0.922f, 0.924f, 0.40f)},
+    {"metal_iron", metal(0.562f, 0.565f, 0.578f, 0.50f)},
+    {"metal_chromium", metal(0.549f, 0.556f, 0.554f, 0.15f)},
 }};
 
 }  // namespace

@@ -9,6 +9,8 @@ std::string_view toString(ReflectionModel m) {
         case ReflectionModel::Lambert: return "lambert";
         case ReflectionModel::Phong: return "phong";
         case ReflectionModel::BlinnPhong: return "blinn-phong";
+        case ReflectionModel::CookTorrance: return "cook-torrance";
+        case ReflectionModel::OrenNayar: return "oren-nayar";
     }
     return "?";
 }
@@ -23,7 +25,8 @@ std::string_view toString(ShadingMode m) {
 }
 
 std::optional<ReflectionModel> parseReflectionModel(std::string_view s) {
-    for (auto m : {ReflectionModel::Lambert, ReflectionModel::Phong, ReflectionModel::BlinnPhong})
+    for (auto m : {ReflectionModel::Lambert, ReflectionModel::Phong, ReflectionModel::BlinnPhong,
+                   ReflectionModel::CookTorrance, ReflectionModel::OrenNayar})
         if (toString(m) == s) return m;
     return std::nullopt;
 }

@@ -26,10 +26,12 @@ void writePngAtomic(const std::string& path, const Image& image) {
     if (!stbi_write_png_to_func(append, &bytes, image.width, image.height, 3, image.rgb.data(), image.width * 3))
         throw IoError(fmt::format("{}: could not encode the PNG", path));
 
+    // The temporary file sits beside the target (same file system, so rename is atomic),
+    // hidden: ".NAME.tmp-XXXXXX".
     const std::filesystem::path target(path);
-    std::string tmpl = (target.has_parent_path() ? target.parent_path() / ("." + target.filename().string())
-                                                 : std::filesystem::path("." + target.filename().string()))
-                           .string() + ".tmp-XXXXXX";
+    std::filesystem::path hidden = target;
+    hidden.replace_filename(std::string(".").append(target.filename().string()).append(".tmp-XXXXXX"));
+    std::string tmpl = hidden.string();
     const int fd = mkstemp(tmpl.data());
     if (fd < 0) throw IoError(fmt::format("{}: cannot create a file there: {}", path, std::strerror(errno)));
     std::size_t done = 0;

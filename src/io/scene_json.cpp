@@ -247,14 +247,16 @@ ShadingMode readShading(ObjectReader& r, ShadingMode def) {
 
 ReflectionModel readReflection(ObjectReader& r, ReflectionModel def) {
     return r.choice("reflection", def,
-                    {{"lambert", ReflectionModel::Lambert}, {"phong", ReflectionModel::Phong}, {"blinn-phong", ReflectionModel::BlinnPhong}});
+                    {{"lambert", ReflectionModel::Lambert}, {"phong", ReflectionModel::Phong},
+                     {"blinn-phong", ReflectionModel::BlinnPhong}, {"cook-torrance", ReflectionModel::CookTorrance},
+                     {"oren-nayar", ReflectionModel::OrenNayar}});
 }
 
-void readMicrofacet(ObjectReader r) {
-    // Accepted and validated now; used by the microfacet reflection models.
-    r.choice("distribution", 0, {{"beckmann", 0}, {"ggx", 1}});
-    r.choice("geometry", 0, {{"cook-torrance", 0}, {"smith", 1}});
+Microfacet readMicrofacet(ObjectReader r, Microfacet m) {
+    m.distribution = r.choice("distribution", m.distribution, {{"beckmann", Distribution::Beckmann}, {"ggx", Distribution::GGX}});
+    m.geometry = r.choice("geometry", m.geometry, {{"cook-torrance", Geometry::CookTorrance}, {"smith", Geometry::Smith}});
     r.finish();
+    return m;
 }
 
 RenderSettings readRender(ObjectReader r) {
@@ -266,14 +268,42 @@ RenderSettings readRender(ObjectReader r) {
     s.flatSource = r.choice("flat_source", s.flatSource, {{"centroid", FlatSource::Centroid}, {"provoking", FlatSource::Provoking}});
     s.normalWeighting = r.choice("normal_weighting", s.normalWeighting,
                                  {{"area", NormalWeighting::Area}, {"uniform", NormalWeighting::Uniform}, {"angle", NormalWeighting::Angle}});
-    if (const json* m = r.find("microfacet")) readMicrofacet(ObjectReader(r.ctx(), *m, r.child("microfacet")));
+    if (const json* m = r.find("microfacet")) s.microfacet = readMicrofacet(ObjectReader(r.ctx(), *m, r.child("microfacet")), s.microfacet);
     s.twoSided = r.boolean("two_sided", s.twoSided);
     s.cullBackfaces = r.boolean("cull_backfaces", s.cullBackfaces);
     r.finish();
     return s;
 }
 
-Material readMaterial(ObjectReader r, Material m) {
+using MaterialTable = std::vector<std::pair<std::string, Material>>;
+
+// A material by name: the scene's materials first (those defined so far), then the presets.
+std::optional<Material> lookupMaterial(const MaterialTable& table, const std::string& name) {
+    for (const auto& [n, m] : table)
+        if (n == name) return m;
+    return findMaterialPreset(name);
+}
+
+[[noreturn]] void failUnknownMaterial(const Context& ctx, const std::string& path, const std::string& name,
+                                      const MaterialTable& table) {
+    std::string names;
+    for (const auto& [n, m] : table) names += n + ", ";
+    for (const auto& pr : materialPresets()) names += std::string(pr.name) + ", ";
+    names.resize(names.size() - 2);
+    ctx.fail(path, fmt::format("unknown material \"{}\"; expected one of the scene's materials or a preset: {}", name, names));
+}
+
+// Coefficients over GL's defaults, or over `base` (a preset or an earlier scene material).
+Material readMaterial(ObjectReader r, const MaterialTable& table) {
+    Material m = defaultMaterial();
+    if (r.has("base")) {
+        const std::string base = r.string("base", "");
+        const auto found = lookupMaterial(table, base);
+        if (!found) failUnknownMaterial(r.ctx(), r.child("base"), base, table);
+        m = *found;
+    } else {
+        r.allow({"base"});
+    }
     m.ka = r.color("ka", m.ka);
     m.kd = r.color("kd", m.kd);
     m.ks = r.color("ks", m.ks);
@@ -371,28 +401,20 @@ Transform readTransform(ObjectReader r) {
     return t;
 }
 
-using MaterialTable = std::vector<std::pair<std::string, Material>>;
-
 // An object's material: a name (the scene's materials first, then the presets) or an inline
-// object of coefficients over GL's defaults.
+// object of coefficients.
 std::optional<Material> readObjectMaterial(ObjectReader& r, const MaterialTable& table, std::string& name) {
     const json* v = r.find("material");
     if (!v) return std::nullopt;
     const std::string p = r.child("material");
     if (v->is_object()) {
         name = "(inline)";
-        return readMaterial(ObjectReader(r.ctx(), *v, p), defaultMaterial());
+        return readMaterial(ObjectReader(r.ctx(), *v, p), table);
     }
     if (!v->is_string()) r.ctx().fail(p, "expected a material name or an object of coefficients, got " + typeName(*v));
     name = v->get<std::string>();
-    for (const auto& [n, m] : table)
-        if (n == name) return m;
-    if (auto preset = findMaterialPreset(name)) return preset;
-    std::string names;
-    for (const auto& [n, m] : table) names += n + ", ";
-    for (const auto& pr : materialPresets()) names += std::string(pr.name) + ", ";
-    names.resize(names.size() - 2);
-    r.ctx().fail(p, fmt::format("unknown material \"{}\"; expected one of the scene's materials or a preset: {}", name, names));
+    if (auto m = lookupMaterial(table, name)) return m;
+    failUnknownMaterial(r.ctx(), p, name, table);
 }
 
 void readObject(ObjectReader r, const MaterialTable& table, const std::string& baseDir, std::vector<Object>& out) {
@@ -404,6 +426,7 @@ void readObject(ObjectReader r, const MaterialTable& table, const std::string& b
     else r.allow({"shading"});
     if (r.has("reflection")) o.reflection = readReflection(r, ReflectionModel::Phong);
     else r.allow({"reflection"});
+    if (const json* m = r.find("microfacet")) o.microfacet = readMicrofacet(ObjectReader(r.ctx(), *m, r.child("microfacet")), {});
     if (const json* t = r.find("transform")) o.transform = readTransform(ObjectReader(r.ctx(), *t, r.child("transform")));
 
     auto positive = [&](const char* key, double def) {
@@ -559,8 +582,22 @@ Scene parseScene(const std::string& text, const std::string& fileName, const std
     MaterialTable table;
     if (const json* v = root.find("materials")) {
         if (!v->is_object()) ctx.fail("materials", "expected an object of named materials, got " + typeName(*v));
-        for (auto it = v->begin(); it != v->end(); ++it)
-            table.emplace_back(it.key(), readMaterial(ObjectReader(ctx, it.value(), join("materials", it.key())), defaultMaterial()));
+        // A material's "base" may name another scene material: read those first (depth first,
+        // rejecting cycles), so the order of the keys does not matter.
+        std::vector<std::string> reading;
+        std::function<void(const std::string&)> resolve = [&](const std::string& name) {
+            if (std::any_of(table.begin(), table.end(), [&](const auto& e) { return e.first == name; })) return;
+            const std::string path = join("materials", name);
+            if (std::find(reading.begin(), reading.end(), name) != reading.end())
+                ctx.fail(join(path, "base"), "materials form a cycle through \"base\"");
+            const json& m = (*v)[name];
+            reading.push_back(name);
+            if (m.is_object() && m.contains("base") && m["base"].is_string() && v->contains(m["base"].get<std::string>()))
+                resolve(m["base"].get<std::string>());
+            table.emplace_back(name, readMaterial(ObjectReader(ctx, m, path), table));
+            reading.pop_back();
+        };
+        for (auto it = v->begin(); it != v->end(); ++it) resolve(it.key());
     }
     if (const json* v = root.find("lights")) {
         if (!v->is_array()) ctx.fail("lights", "expected an array of lights, got " + typeName(*v));

@@ -73,7 +73,8 @@ PreparedScene prepareScene(const Scene& scene, int threads) {
         const Object& obj = scene.objects[oi];
         PreparedObject po;
         po.shading = obj.shading.value_or(scene.render.shading);
-        po.reflection = obj.reflection.value_or(scene.render.reflection);
+        po.reflection = {obj.reflection.value_or(scene.render.reflection),
+                         obj.microfacet.value_or(scene.render.microfacet)};
         po.material = obj.material;
         po.firstVertex = vBase;
         po.vertexCount = static_cast<std::uint32_t>(obj.mesh.positions.size());

@@ -12,7 +12,7 @@ namespace shadelab::detail {
 
 struct PreparedObject {
     ShadingMode shading;
-    ReflectionModel reflection;
+    Reflection reflection;  ///< model and microfacet parameters
     Material material;
     std::uint32_t firstVertex = 0, vertexCount = 0;
     std::uint32_t firstFace = 0, faceCount = 0;

@@ -75,15 +75,47 @@ dvec3 referenceColor(const Scene& s, const std::vector<RefLight>& lights, dvec3 
                 spot = cosAngle < l.cosCutoff ? 0.0 : std::pow(std::max(cosAngle, 0.0), l.exponent);
             }
         }
-        const double NoL = glm::dot(N, L);
-        double spec = 0.0;
+        const double NoL = glm::dot(N, L), NoV = glm::dot(N, V);
+        const dvec3 H = glm::normalize(L + V);
+        const double NoH = glm::dot(N, H), VoH = glm::dot(V, H);
+        dvec3 spec(0.0);
+        double diffuse = std::max(NoL, 0.0);
+        const ReflectionModel model = s.render.reflection;
         if (NoL > 0.0) {
-            if (s.render.reflection == ReflectionModel::Phong)
-                spec = std::pow(std::max(glm::dot(2.0 * NoL * N - L, V), 0.0), m.shininess);
-            else if (s.render.reflection == ReflectionModel::BlinnPhong)
-                spec = std::pow(std::max(glm::dot(N, glm::normalize(L + V)), 0.0), m.shininess);
+            if (model == ReflectionModel::Phong)
+                spec = ks * std::pow(std::max(glm::dot(2.0 * NoL * N - L, V), 0.0), double(m.shininess));
+            else if (model == ReflectionModel::BlinnPhong || model == ReflectionModel::OrenNayar)
+                spec = ks * std::pow(std::max(NoH, 0.0), double(m.shininess));
         }
-        I += att * spot * (ka * l.ia + kd * l.id * std::max(NoL, 0.0) + ks * l.is * spec);
+        if (model == ReflectionModel::OrenNayar && NoL > 0.0) {
+            // A + B·max(0, cos(φi − φr))·sin a·tan b, σ = roughness.
+            const double s2 = double(m.roughness) * m.roughness;
+            const double A = 1.0 - s2 / (2.0 * (s2 + 0.33)), B = 0.45 * s2 / (s2 + 0.09);
+            const double ti = std::acos(NoL), tr = std::acos(std::clamp(NoV, -1.0, 1.0));
+            const dvec3 Lp = L - NoL * N, Vp = V - NoV * N;
+            const double cosPhi = glm::length(Lp) > 0 && glm::length(Vp) > 0
+                                      ? std::max(0.0, glm::dot(glm::normalize(Lp), glm::normalize(Vp)))
+                                      : 0.0;
+            diffuse *= A + B * cosPhi * std::sin(std::max(ti, tr)) * std::tan(std::min(ti, tr));
+        }
+        if (model == ReflectionModel::CookTorrance && NoL > 0.0 && NoV > 0.0) {
+            // S/Is = π·D·G·F/(4·N·V), α = roughness², F0 = ks.
+            const double a = std::max(double(m.roughness) * m.roughness, 1e-3), a2 = a * a;
+            const double c2 = NoH * NoH, tan2 = (1.0 - c2) / c2;
+            const bool ggx = s.render.microfacet.distribution == Distribution::GGX;
+            const double D = ggx ? a2 / (M_PI * std::pow(c2 * (a2 - 1.0) + 1.0, 2.0))
+                                 : std::exp(-tan2 / a2) / (M_PI * a2 * c2 * c2);
+            double G;
+            if (s.render.microfacet.geometry == Geometry::Smith) {
+                auto lambda = [&](double c) { return 0.5 * (std::sqrt(1.0 + a2 * (1.0 - c * c) / (c * c)) - 1.0); };
+                G = 1.0 / (1.0 + lambda(NoV) + lambda(NoL));
+            } else {
+                G = std::min({1.0, 2.0 * NoH * NoV / VoH, 2.0 * NoH * NoL / VoH});
+            }
+            const dvec3 F = ks + (dvec3(1.0) - ks) * std::pow(1.0 - VoH, 5.0);
+            spec = M_PI * D * G * F / (4.0 * NoV);
+        }
+        I += att * spot * (ka * l.ia + kd * l.id * diffuse + l.is * spec);
     }
     return I;
 }
@@ -173,8 +205,12 @@ Light spotLight() {
     return s;
 }
 
-void check(const char* name, ReflectionModel model, std::vector<Light> lights) {
+void check(const char* name, ReflectionModel model, std::vector<Light> lights, Microfacet mf = {},
+           float roughness = 0.4f) {
     Scene s = baseScene(model);
+    s.render.microfacet = mf;
+    s.objects[0].material.roughness = roughness;
+    if (model == ReflectionModel::CookTorrance) s.objects[0].material.ks = {0.95f, 0.64f, 0.54f};  // copper's F0
     s.lights = lights;
     std::vector<RefLight> ref;
     for (const auto& l : lights) ref.push_back(refOf(l));
@@ -196,4 +232,19 @@ TEST(AnalyticSphere, AllThreeBlinnPhong) {
 }
 TEST(AnalyticSphere, AllThreeLambert) {
     check("point+directional+spot, lambert", ReflectionModel::Lambert, {pointLight(), directionalLight(), spotLight()});
+}
+TEST(AnalyticSphere, CookTorranceBeckmann) {
+    check("all three, cook-torrance beckmann", ReflectionModel::CookTorrance,
+          {pointLight(), directionalLight(), spotLight()}, {Distribution::Beckmann, Geometry::CookTorrance});
+}
+TEST(AnalyticSphere, CookTorranceGgxSmith) {
+    check("all three, cook-torrance ggx+smith", ReflectionModel::CookTorrance,
+          {pointLight(), directionalLight(), spotLight()}, {Distribution::GGX, Geometry::Smith});
+}
+TEST(AnalyticSphere, CookTorranceSmoothBeckmann) {
+    check("point, cook-torrance r=0.2", ReflectionModel::CookTorrance, {pointLight()}, {}, 0.2f);
+}
+TEST(AnalyticSphere, OrenNayar) {
+    check("all three, oren-nayar σ=0.8", ReflectionModel::OrenNayar, {pointLight(), directionalLight(), spotLight()}, {},
+          0.8f);
 }

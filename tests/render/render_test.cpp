@@ -237,3 +237,29 @@ TEST(Render, FlatSourceCentroidOrProvoking) {
         EXPECT_EQ(centre(renderCpu(s, {}))[0], src == FlatSource::Provoking ? 255 : 9);
     }
 }
+
+TEST(Render, EveryShadingModeWithEveryReflectionModel) {
+    // 3 shading modes × 5 reflection models on one scene: each renders, lights the sphere, and
+    // differs from the others (every combination really changes the picture).
+    Scene s;
+    s.image = {64, 64, Rgb(0.0f)};
+    s.camera.eye = {0, 0, 3.5f};
+    PointLight p;
+    p.position = {2, 2, 3};
+    p.color = {Rgb(0.1f), Rgb(0.9f), Rgb(1.0f)};
+    s.lights = {p};
+    Material m = *findMaterialPreset("copper");
+    m.roughness = 0.5f;
+    s.objects = {object(makeSphere(1.0f, 12, 6), m)};
+    std::vector<std::vector<std::uint8_t>> images;
+    for (ShadingMode mode : {ShadingMode::Flat, ShadingMode::Gouraud, ShadingMode::Phong})
+        for (ReflectionModel model : {ReflectionModel::Lambert, ReflectionModel::Phong, ReflectionModel::BlinnPhong,
+                                      ReflectionModel::CookTorrance, ReflectionModel::OrenNayar}) {
+            s.render.shading = mode;
+            s.render.reflection = model;
+            const Image img = renderCpu(s, {});
+            EXPECT_GT(centre(img)[0], 20) << toString(mode) << " × " << toString(model);
+            for (const auto& other : images) EXPECT_NE(img.rgb, other) << toString(mode) << " × " << toString(model);
+            images.push_back(img.rgb);
+        }
+}

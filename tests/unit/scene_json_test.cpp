@@ -149,3 +149,29 @@ INSTANTIATE_TEST_SUITE_P(
         BadCase{"nan_as_string", "{\"camera\": {\"fov_y\": \"NaN\"}}", "t.json:1:22", "camera.fov_y: expected a number"},
         BadCase{"unknown_top", "{\"lightz\": []}", "t.json:1:2", "unknown key \"lightz\""}),
     [](const auto& p) { return std::string(p.param.name); });
+
+TEST(SceneJson, MaterialBaseAndMicrofacet) {
+    const Scene s = parse(R"({
+        "render": {"reflection": "cook-torrance", "microfacet": {"distribution": "ggx", "geometry": "smith"}},
+        "materials": {"a_rough": {"base": "z_metal", "roughness": 0.9},
+                      "z_metal": {"base": "metal_gold", "roughness": 0.2}},
+        "objects": [{"shape": "cube", "material": "a_rough"},
+                    {"shape": "cube", "material": {"base": "jade", "ks": [1, 1, 1]},
+                     "reflection": "oren-nayar", "microfacet": {"distribution": "beckmann"}}]})");
+    EXPECT_EQ(s.render.reflection, ReflectionModel::CookTorrance);
+    EXPECT_EQ(s.render.microfacet.distribution, Distribution::GGX);
+    EXPECT_EQ(s.render.microfacet.geometry, Geometry::Smith);
+    // a_rough ← z_metal ← metal_gold, whatever the key order: gold's F0, roughness 0.9.
+    EXPECT_EQ(s.objects[0].material.ks, findMaterialPreset("metal_gold")->ks);
+    EXPECT_EQ(s.objects[0].material.roughness, 0.9f);
+    EXPECT_EQ(s.objects[1].material.kd, findMaterialPreset("jade")->kd);
+    EXPECT_EQ(s.objects[1].material.ks, Rgb(1.0f));
+    EXPECT_EQ(s.objects[1].reflection, ReflectionModel::OrenNayar);
+    ASSERT_TRUE(s.objects[1].microfacet.has_value());
+    EXPECT_EQ(s.objects[1].microfacet->distribution, Distribution::Beckmann);
+    EXPECT_EQ(s.objects[1].microfacet->geometry, Geometry::CookTorrance);
+    EXPECT_THAT(errorOf(R"({"materials": {"a": {"base": "b"}, "b": {"base": "a"}}})"), HasSubstr("cycle"));
+    EXPECT_THAT(errorOf(R"({"materials": {"a": {"base": "nothing"}}})"), HasSubstr("materials.a.base: unknown material"));
+    EXPECT_THAT(errorOf(R"({"render": {"microfacet": {"distribution": "phong"}}})"),
+                HasSubstr("render.microfacet.distribution: expected one of \"beckmann\", \"ggx\""));
+}

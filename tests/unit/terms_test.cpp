@@ -215,7 +215,7 @@ TEST(Invariants, PhongAndBlinnSymmetricInLAndV) {
 TEST(Materials, ClassicTable) {
     // 24 presets; gold = teapots.c row: Ka .24725 .1995 .0745, Kd .75164 .60648 .22648,
     // Ks .628281 .555802 .366065, shine 0.4 → GL shininess 0.4 × 128 = 51.2.
-    EXPECT_EQ(materialPresets().size(), 24u);
+    EXPECT_EQ(materialPresets().size(), 24u + 6u);  // the classic table and the metals
     const auto gold = findMaterialPreset("gold");
     ASSERT_TRUE(gold.has_value());
     expectRgb(gold->ka, {0.24725f, 0.1995f, 0.0745f});
