@@ -11,6 +11,7 @@ endif()
 
 option(SHADELAB_BUILD_TESTS "Build the tests" ${PROJECT_IS_TOP_LEVEL})
 option(SHADELAB_WERROR "Treat warnings as errors" OFF)
+option(SHADELAB_WITH_GL "Build the OpenGL backends (gl, gl-fixed; needs libepoxy)" ON)
 
 find_package(PkgConfig REQUIRED)
 find_package(Threads REQUIRED)
@@ -20,6 +21,13 @@ find_package(tinyobjloader REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(fmt REQUIRED)
 pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
+if(SHADELAB_WITH_GL)
+    pkg_check_modules(EPOXY IMPORTED_TARGET epoxy)
+    if(NOT EPOXY_FOUND)
+        message(WARNING "libepoxy not found: building without the OpenGL backends (scripts/install-deps.sh installs it)")
+        set(SHADELAB_WITH_GL OFF)
+    endif()
+endif()
 
 # Warnings live in an interface target, not in global flags.
 add_library(shadelab_warnings INTERFACE)
@@ -64,6 +72,30 @@ target_link_libraries(shadelab_io PUBLIC shadelab::core nlohmann_json::nlohmann_
                                   PRIVATE tinyobjloader::tinyobjloader PkgConfig::STB fmt::fmt
                                           shadelab::warnings)
 
+# shadelab::backends — the renderers behind --backend: cpu, and with GL, gl and gl-fixed.
+set(SHADELAB_SHADERS ${PROJECT_SOURCE_DIR}/shaders/common.glsl ${PROJECT_SOURCE_DIR}/shaders/lighting.glsl
+    ${PROJECT_SOURCE_DIR}/shaders/reflection.glsl ${PROJECT_SOURCE_DIR}/shaders/shade.vert
+    ${PROJECT_SOURCE_DIR}/shaders/shade.frag)
+add_library(shadelab_backends STATIC src/render/backend.cpp)
+add_library(shadelab::backends ALIAS shadelab_backends)
+target_include_directories(shadelab_backends PUBLIC ${PROJECT_SOURCE_DIR}/include PRIVATE ${PROJECT_SOURCE_DIR}/src)
+target_link_libraries(shadelab_backends PUBLIC shadelab::core PRIVATE fmt::fmt shadelab::warnings)
+if(SHADELAB_WITH_GL)
+    # Shaders are real files in shaders/, embedded as string literals at build time.
+    set(embedded ${CMAKE_BINARY_DIR}/generated/shaders_embedded.cpp)
+    string(REPLACE ";" "|" shader_list "${SHADELAB_SHADERS}")
+    add_custom_command(OUTPUT ${embedded}
+        COMMAND ${CMAKE_COMMAND} "-DOUTPUT=${embedded}" "-DINPUTS=${shader_list}"
+                -P ${PROJECT_SOURCE_DIR}/cmake/EmbedShaders.cmake
+        VERBATIM
+        DEPENDS ${SHADELAB_SHADERS} ${PROJECT_SOURCE_DIR}/cmake/EmbedShaders.cmake
+        COMMENT "Embedding shaders/*.glsl")
+    target_sources(shadelab_backends PRIVATE src/gl/context.cpp src/gl/program.cpp src/gl/backend_gl.cpp
+                                             src/gl/backend_gl_fixed.cpp ${embedded})
+    target_compile_definitions(shadelab_backends PUBLIC SHADELAB_WITH_GL)
+    target_link_libraries(shadelab_backends PUBLIC PkgConfig::EPOXY)
+endif()
+
 # The command-line tool: build/shadelab
 add_executable(shadelab
     apps/cli/main.cpp
@@ -72,7 +104,7 @@ add_executable(shadelab
     apps/cli/cmd_info.cpp
 )
 target_include_directories(shadelab PRIVATE ${PROJECT_SOURCE_DIR}/apps/cli)
-target_link_libraries(shadelab PRIVATE shadelab::io CLI11::CLI11 fmt::fmt shadelab::warnings)
+target_link_libraries(shadelab PRIVATE shadelab::io shadelab::backends CLI11::CLI11 fmt::fmt shadelab::warnings)
 target_compile_definitions(shadelab PRIVATE SHADELAB_VERSION="${PROJECT_VERSION}")
 set_target_properties(shadelab PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
 

@@ -32,8 +32,15 @@ run: build
 	done
 	@echo "demo images are in $(CURDIR)/out/"
 
+# Every bench scene on every backend (gl-fixed only where the scene is within GL 1.x).
 bench: build
-	@for s in bench/*.json; do $(BUILD)/shadelab bench $$s || exit $$?; done
+	@for s in bench/*.json; do \
+	    for b in cpu gl gl-fixed; do \
+	        $(BUILD)/shadelab bench $$s --backend $$b --frames 20 2>/tmp/shadelab-bench.err; rc=$$?; \
+	        if [ $$rc -eq 2 ] && [ $$b = gl-fixed ]; then echo "backend=gl-fixed scene=$$(basename $$s .json) skipped: $$(cut -c11- /tmp/shadelab-bench.err)"; \
+	        elif [ $$rc -ne 0 ]; then cat /tmp/shadelab-bench.err; exit $$rc; fi; \
+	    done; \
+	done
 
 clean:
 	rm -rf $(BUILD) out

@@ -13,6 +13,9 @@ packages=(
     libcli11-dev                       # command line
     libfmt-dev                         # formatting (gcc 12 has no std::format)
     libgtest-dev                       # tests
+    libepoxy-dev                       # GL function loading (gl, gl-fixed backends)
+    libegl-dev libegl-mesa0            # EGL, Mesa's implementation (headless, surfaceless)
+    libgl1-mesa-dri                    # Mesa's drivers, llvmpipe among them: GL without a GPU
 )
 
 missing=()

@@ -25,6 +25,11 @@ shadelab_test(render_tests render
     render/analytic_sphere_test.cpp
     render/render_test.cpp)
 
+shadelab_test(gl_tests gl
+    gl/parity_test.cpp
+    gl/shader_function_test.cpp)
+target_link_libraries(gl_tests PRIVATE shadelab::backends)
+
 shadelab_test(cli_tests cli
     cli/cli_test.cpp)
 add_dependencies(cli_tests shadelab)

@@ -6,6 +6,7 @@
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
+#include <shadelab/backend.h>
 #include <shadelab/render.h>
 
 #include "commands.h"
@@ -27,14 +28,14 @@ Command addBench(CLI::App& app) {
     cmd->add_option("--warmup", *warmup, "Untimed frames rendered first")->check(CLI::Range(0, 1000));
     cmd->add_flag("--json", *asJson, "Print the result as one JSON object");
     return {cmd, [opts, frames, warmup, asJson] {
-                checkBackend(opts->backend);
                 const Scene scene = loadScene(*opts);
+                const auto renderer = makeBackend(*opts, scene);
                 RenderStats stats;
-                for (int i = 0; i < *warmup; ++i) renderCpu(scene, {opts->threads}, &stats);
+                for (int i = 0; i < *warmup; ++i) renderer->render(scene, &stats);
                 std::vector<double> ms;
                 for (int i = 0; i < *frames; ++i) {
                     const auto t0 = std::chrono::steady_clock::now();
-                    renderCpu(scene, {opts->threads}, &stats);
+                    renderer->render(scene, &stats);
                     ms.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
                 }
                 std::vector<double> sorted = ms;

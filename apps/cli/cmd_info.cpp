@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <shadelab/backend.h>
 #include <shadelab/material.h>
 #include <shadelab/render.h>
 #include <shadelab/scene.h>
@@ -30,9 +31,15 @@ Command addInfo(CLI::App& app) {
     auto* cmd = app.add_subcommand("info", "Version, backends, threads, SIMD target, limits");
     return {cmd, [] {
                 fmt::print("shadelab {}\n", SHADELAB_VERSION);
-                fmt::print("backends:     cpu (default)\n");
-                fmt::print("              gl, gl-fixed: not in this build\n");
-                fmt::print("GL renderer:  none (this build has no OpenGL backend)\n");
+                fmt::print("backends:     cpu (default){}\n", glBackendsBuilt() ? ", gl (OpenGL 3.3 core, GLSL), gl-fixed (fixed-function GL)" : "");
+                const GlInfo gl = probeGl();
+                if (gl.available) {
+                    fmt::print("GL vendor:    {}\n", gl.vendor);
+                    fmt::print("GL renderer:  {}\n", gl.renderer);
+                    fmt::print("GL version:   {}\n", gl.version);
+                } else {
+                    fmt::print("GL:           none — {}\n", gl.error);
+                }
                 fmt::print("threads:      {} hardware thread(s)\n", resolveThreads(0));
                 fmt::print("SIMD target:  {}\n", simdTarget());
                 fmt::print("shading:      flat, gouraud, phong\n");

@@ -3,6 +3,7 @@
 
 #include <fmt/format.h>
 
+#include <shadelab/backend.h>
 #include <shadelab/png.h>
 #include <shadelab/render.h>
 
@@ -28,18 +29,19 @@ Command addRender(CLI::App& app) {
                 auto ms = [](Clock::time_point a, Clock::time_point b) {
                     return std::chrono::duration<double, std::milli>(b - a).count();
                 };
-                checkBackend(opts->backend);
                 const auto t0 = Clock::now();
                 const Scene scene = loadScene(*opts);
+                const auto renderer = makeBackend(*opts, scene);
                 const auto t1 = Clock::now();
                 RenderStats stats;
-                const Image img = renderCpu(scene, {opts->threads}, &stats);
+                const Image img = renderer->render(scene, &stats);
                 const auto t2 = Clock::now();
                 writePngAtomic(*out, img);
                 const auto t3 = Clock::now();
-                fmt::print("{}: {}x{}, {} triangles, {} thread(s): scene {:.1f} ms, render {:.1f} ms, PNG {:.1f} ms\n",
-                           *out, img.width, img.height, stats.triangles, resolveThreads(opts->threads), ms(t0, t1),
-                           ms(t1, t2), ms(t2, t3));
+                const std::string who = opts->backend == "cpu" ? fmt::format("{} thread(s)", resolveThreads(opts->threads))
+                                                               : opts->backend;
+                fmt::print("{}: {}x{}, {} triangles, {}: scene {:.1f} ms, render {:.1f} ms, PNG {:.1f} ms\n", *out,
+                           img.width, img.height, stats.triangles, who, ms(t0, t1), ms(t1, t2), ms(t2, t3));
                 return 0;
             }};
 }

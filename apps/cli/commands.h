@@ -7,6 +7,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include <shadelab/backend.h>
 #include <shadelab/scene.h>
 
 namespace shadelab::cli {
@@ -29,8 +30,9 @@ struct SceneOptions {
 void addSceneOptions(CLI::App& cmd, SceneOptions& o);
 /// Loads the scene with --set applied, then the --width/--height/--shading/--reflection options.
 Scene loadScene(const SceneOptions& o);
-/// Throws unless the backend is one this build can render with.
-void checkBackend(const std::string& backend);
+/// The renderer for --backend. What gl-fixed cannot express is reported (exit 2) before any
+/// GL context is made, so the answer does not depend on the machine having GL.
+std::unique_ptr<Renderer> makeBackend(const SceneOptions& o, const Scene& scene);
 
 Command addRender(CLI::App& app);
 Command addBench(CLI::App& app);

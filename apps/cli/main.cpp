@@ -21,7 +21,9 @@ void addSceneOptions(CLI::App& cmd, SceneOptions& o) {
         ->check(CLI::Range(1, kMaxImageSide));
     cmd.add_option("--height", o.height, "Image height in pixels (overrides image.height)")
         ->check(CLI::Range(1, kMaxImageSide));
-    cmd.add_option("--backend", o.backend, "Renderer: cpu (gl and gl-fixed are not in this build)")
+    cmd.add_option("--backend", o.backend,
+                   "Renderer: cpu (the reference), gl (OpenGL 3.3, GLSL) or gl-fixed (fixed-function GL: gouraud or\n"
+                   "provoking flat, blinn-phong or lambert, up to 8 lights)")
         ->check(CLI::IsMember({"cpu", "gl", "gl-fixed"}));
     cmd.add_option("--shading", o.shading, "Force one shading mode on every object")
         ->check(CLI::IsMember({"flat", "gouraud", "phong"}));
@@ -55,9 +57,9 @@ Scene loadScene(const SceneOptions& o) {
     return scene;
 }
 
-void checkBackend(const std::string& backend) {
-    if (backend != "cpu")
-        throw IoError(fmt::format("backend '{}' is not available in this build; use --backend cpu", backend));
+std::unique_ptr<Renderer> makeBackend(const SceneOptions& o, const Scene& scene) {
+    if (o.backend == "gl-fixed") checkFixedFunction(scene);
+    return makeRenderer(o.backend, {o.threads});
 }
 
 }  // namespace shadelab::cli

@@ -12,13 +12,24 @@
 // the tiling and of which thread ran it.
 #pragma once
 
+#include <cstdint>
+#include <vector>
+
 #include <shadelab/image.h>
 #include <shadelab/scene.h>
 
 namespace shadelab {
 
+/// Per-pixel identification of what was drawn (for tests and tools): the object index and the
+/// global face index (faces numbered across objects in order), kNone for the background.
+struct IdBuffers {
+    static constexpr std::uint32_t kNone = 0xFFFFFFFFu;
+    std::vector<std::uint32_t> object, face;  ///< width·height each, row 0 at the top
+};
+
 struct RenderOptions {
-    int threads = 0;  ///< 0: one per hardware thread
+    int threads = 0;            ///< 0: one per hardware thread
+    IdBuffers* ids = nullptr;   ///< if set, filled with what each pixel shows
 };
 
 struct RenderStats {

@@ -36,7 +36,7 @@ void litColors(const PreparedScene& s, const PreparedObject& o, Vec3 P, Vec3 N, 
 
 }  // namespace
 
-PreparedScene prepareScene(const Scene& scene, int threads) {
+PreparedScene prepareScene(const Scene& scene, int threads, bool lightOnCpu) {
     PreparedScene s;
     s.width = scene.image.width;
     s.height = scene.image.height;
@@ -114,6 +114,7 @@ PreparedScene prepareScene(const Scene& scene, int threads) {
         fBase += po.faceCount;
     }
 
+    if (!lightOnCpu) return s;
     // Lighting before rasterization: Gouraud at the vertices, flat once per face.
     for (int side = 0; side < 2; ++side) {
         s.vertexColor[side].assign(nv, Rgb(0.0f));

@@ -47,7 +47,8 @@ struct PreparedScene {
     }
 };
 
-/// Builds the prepared scene, running the per-vertex and per-face lighting on `threads`.
-PreparedScene prepareScene(const Scene& scene, int threads);
+/// Builds the prepared scene, running the per-vertex and per-face lighting on `threads`
+/// (unless `lightOnCpu` is false: the GL backends light on the GPU).
+PreparedScene prepareScene(const Scene& scene, int threads, bool lightOnCpu = true);
 
 }  // namespace shadelab::detail

@@ -96,6 +96,10 @@ Image renderCpu(const Scene& scene, const RenderOptions& options, RenderStats* s
     }
 
     Image img(s.width, s.height);
+    if (options.ids) {
+        options.ids->object.assign(static_cast<std::size_t>(s.width) * s.height, IdBuffers::kNone);
+        options.ids->face.assign(static_cast<std::size_t>(s.width) * s.height, IdBuffers::kNone);
+    }
     std::uint8_t bg[3];
     for (int c = 0; c < 3; ++c) bg[c] = toByte(s.background[c], s.srgb);
 
@@ -129,6 +133,11 @@ Image renderCpu(const Scene& scene, const RenderOptions& options, RenderStats* s
                         continue;
                     }
                     const ScreenTriangle& t = tris[i];
+                    if (options.ids) {
+                        const std::size_t k = static_cast<std::size_t>(y) * s.width + x;
+                        options.ids->face[k] = s.triFace[t.id];
+                        options.ids->object[k] = s.faceObject[s.triFace[t.id]];
+                    }
                     const std::int64_t px = x * raster::kSubpixelOne + raster::kSubpixelOne / 2;
                     const std::int64_t py = y * raster::kSubpixelOne + raster::kSubpixelOne / 2;
                     const Vec3 l = raster::screenWeights(t, t.A[0] * px + t.B[0] * py + t.C[0],

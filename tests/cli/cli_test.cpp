@@ -19,8 +19,9 @@ struct RunResult {
     std::string out;  // stdout and stderr together
 };
 
-RunResult run(const std::string& args) {
-    const std::string cmd = std::string(SHADELAB_BINARY) + " " + args + " 2>&1";
+// Runs the binary with `args` (and `env`, "NAME=value " assignments, before it).
+RunResult run(const std::string& args, const std::string& env = "") {
+    const std::string cmd = env + std::string(SHADELAB_BINARY) + " " + args + " 2>&1";
     FILE* p = popen(cmd.c_str(), "r");
     std::string out;
     std::array<char, 4096> buf;
@@ -169,4 +170,46 @@ TEST_F(Cli, ThreadsGiveIdenticalFiles) {
     ASSERT_EQ(run("render " + scene + " -o " + path("a.png") + " --threads 1").code, 0);
     ASSERT_EQ(run("render " + scene + " -o " + path("b.png") + " --threads 2").code, 0);
     EXPECT_EQ(slurp(path("a.png")), slurp(path("b.png")));
+}
+
+TEST_F(Cli, FixedFunctionRefusesWhatGl1Lacks) {
+    // Checked before any GL context is made: the same answer on machines with and without GL.
+    const std::string base = R"({"image": {"width": 16, "height": 16}, "render": {"shading": "gouraud",
+        "reflection": "blinn-phong"}, "lights": [{"type": "point"}], "objects": [{"shape": "cube"}]})";
+    const std::string scene = write("s.json", base);
+    const std::string out = path("o.png");
+    struct Case {
+        const char* args;
+        const char* expect;
+    };
+    for (const Case& c : {Case{"--shading phong", "Phong shading"},
+                          Case{"--shading flat", "centroid flat shading"},
+                          Case{"--reflection phong", "'phong' reflection"},
+                          Case{"--reflection cook-torrance", "'cook-torrance' reflection"},
+                          Case{"--set lights.0.type=\"area\" --set lights.0.samples=[3,3]", "more than 8 lights"},
+                          Case{"--set render.encoding=srgb", "sRGB"},
+                          Case{"--set 'objects.0.material={\"shininess\":200}'", "shininess above 128"}}) {
+        const RunResult r = run("render " + scene + " -o " + out + " --backend gl-fixed " + c.args);
+        EXPECT_EQ(r.code, 2) << c.args << ": " << r.out;
+        EXPECT_THAT(r.out, HasSubstr("fixed-function GL has no")) << c.args;
+        EXPECT_THAT(r.out, HasSubstr(c.expect)) << c.args;
+        EXPECT_FALSE(fs::exists(out));
+    }
+}
+
+TEST_F(Cli, NoGlContextIsExitOneAndSaysWhatWasTried) {
+    // Point glvnd at no EGL vendor at all: there is then no way to make a context.
+    const std::string noGl = "__EGL_VENDOR_LIBRARY_FILENAMES=/nonexistent.json ";
+    const std::string scene = write("s.json", kGood);
+    for (const char* backend : {"gl", "gl-fixed"}) {
+        const RunResult r = run("render " + scene + " -o " + path("o.png") + " --backend " + backend +
+                                    " --shading gouraud --reflection blinn-phong",
+                                noGl);
+        EXPECT_EQ(r.code, 1) << backend << ": " << r.out;
+        EXPECT_THAT(r.out, HasSubstr("no OpenGL context could be created; tried:")) << backend;
+        EXPECT_FALSE(fs::exists(path("o.png")));
+    }
+    const RunResult info = run("info", noGl);
+    EXPECT_EQ(info.code, 0);
+    EXPECT_THAT(info.out, HasSubstr("GL:           none — no OpenGL context could be created"));
 }

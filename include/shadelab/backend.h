@@ -1,0 +1,45 @@
+// shadelab/backend.h — the renderers behind `--backend`: cpu (the reference), gl (OpenGL 3.3
+// core, GLSL) and gl-fixed (the legacy fixed-function pipeline). All take the same Scene and
+// the same conventions; the GL backends are parity-tested against cpu.
+#pragma once
+
+#include <memory>
+#include <string>
+#include <string_view>
+
+#include <shadelab/image.h>
+#include <shadelab/render.h>
+#include <shadelab/scene.h>
+
+namespace shadelab {
+
+class Renderer {
+public:
+    virtual ~Renderer() = default;
+    /// Renders the scene. Throws InputError for what this backend cannot express (exit 2).
+    virtual Image render(const Scene& scene, RenderStats* stats = nullptr) = 0;
+    virtual std::string_view name() const = 0;
+};
+
+/// "cpu", "gl" or "gl-fixed". A GL backend creates its context here: GlUnavailable (an
+/// IoError, exit 1) if there is none, saying what was tried.
+std::unique_ptr<Renderer> makeRenderer(std::string_view backend, const RenderOptions& options);
+
+/// Whether this build has the GL backends at all.
+bool glBackendsBuilt();
+
+/// What `shadelab info` prints about GL: vendor, renderer and version, or why there is none.
+struct GlInfo {
+    bool available = false;
+    std::string vendor, renderer, version;
+    std::string error;
+};
+GlInfo probeGl();
+
+/// Throws InputError naming the first feature of the scene that fixed-function GL lacks:
+/// Phong shading, reflection models other than blinn-phong and lambert, centroid flat shading,
+/// more than 8 lights (area lights count as their samples), shininess or spot exponent above 128,
+/// sRGB encoding.
+void checkFixedFunction(const Scene& scene);
+
+}  // namespace shadelab

@@ -1,0 +1,156 @@
+// --backend gl-fixed: the chapter's "GL lighting parameters" as GL 1.x programs set them.
+//
+// This is the textbook way to light a scene in OpenGL: load the projection and the camera,
+// give each light its colours and position (glLight*), set the lighting model (glLightModel*),
+// then for each object its material (glMaterial*), its shading model (glShadeModel) and its
+// transform, and draw. GL does the rest per vertex: eq. 10.7 with Blinn's specular, in eye
+// space, clamped, then interpolated (GL_SMOOTH) or taken from the provoking vertex (GL_FLAT).
+#include <memory>
+
+#include <glm/gtc/type_ptr.hpp>
+
+#include <shadelab/backend.h>
+
+#include "gl/context.h"
+#include "render/prepared.h"
+
+namespace shadelab {
+
+namespace {
+
+void glColor4(GLenum light, GLenum pname, Rgb c) {
+    const GLfloat v[4] = {c.r, c.g, c.b, 1.0f};
+    glLightfv(light, pname, v);
+}
+
+void glMaterial4(GLenum pname, Rgb c) {
+    const GLfloat v[4] = {c.r, c.g, c.b, 1.0f};
+    glMaterialfv(GL_FRONT_AND_BACK, pname, v);
+}
+
+// One light as fixed-function GL describes it. Called with the camera's view matrix on the
+// modelview stack: GL transforms GL_POSITION and GL_SPOT_DIRECTION by it at this moment, so
+// world-space values become eye-space ones (GL 2.1 §2.14.2).
+void setLight(GLenum id, const PunctualLight& l) {
+    glEnable(id);
+    glColor4(id, GL_AMBIENT, l.color.ia);
+    glColor4(id, GL_DIFFUSE, l.color.id);
+    glColor4(id, GL_SPECULAR, l.color.is);
+    if (l.type == PunctualLight::Type::Directional) {
+        // w = 0: a direction towards the light (ours is the way the light travels).
+        const GLfloat towards[4] = {-l.direction.x, -l.direction.y, -l.direction.z, 0.0f};
+        glLightfv(id, GL_POSITION, towards);
+        glLightf(id, GL_SPOT_CUTOFF, 180.0f);
+        return;
+    }
+    const GLfloat position[4] = {l.position.x, l.position.y, l.position.z, 1.0f};
+    glLightfv(id, GL_POSITION, position);
+    glLightf(id, GL_CONSTANT_ATTENUATION, l.attenuation.a);
+    glLightf(id, GL_LINEAR_ATTENUATION, l.attenuation.b);
+    glLightf(id, GL_QUADRATIC_ATTENUATION, l.attenuation.c);
+    if (l.type == PunctualLight::Type::Spot && l.hasCone) {
+        glLightfv(id, GL_SPOT_DIRECTION, glm::value_ptr(l.direction));
+        glLightf(id, GL_SPOT_CUTOFF, glm::degrees(std::acos(l.cosCutoff)));
+        glLightf(id, GL_SPOT_EXPONENT, l.exponent);
+    } else {
+        glLightf(id, GL_SPOT_CUTOFF, 180.0f);  // no cone
+    }
+}
+
+class FixedRenderer final : public Renderer {
+public:
+    explicit FixedRenderer(const RenderOptions& o) : context_(gl::Profile::Compatibility), options_(o) {}
+    std::string_view name() const override { return "gl-fixed"; }
+
+    Image render(const Scene& scene, RenderStats* stats) override {
+        checkFixedFunction(scene);
+        const int W = scene.image.width, H = scene.image.height;
+        gl::Framebuffer fb(W, H);
+        unsigned char bg[3];
+        for (int c = 0; c < 3; ++c) bg[c] = toByte(scene.image.background[c], false);
+        gl::clearTo(bg);
+
+        // The camera.
+        glMatrixMode(GL_PROJECTION);
+        glLoadMatrixf(glm::value_ptr(projectionMatrix(scene.camera, static_cast<float>(W) / static_cast<float>(H))));
+        glMatrixMode(GL_MODELVIEW);
+        glLoadMatrixf(glm::value_ptr(viewMatrix(scene.camera)));
+
+        // The lights and the lighting model.
+        glEnable(GL_LIGHTING);
+        const std::vector<PunctualLight> lights = expandLights(scene.lights);
+        for (std::size_t i = 0; i < lights.size(); ++i) setLight(GL_LIGHT0 + static_cast<GLenum>(i), lights[i]);
+        for (std::size_t i = lights.size(); i < 8; ++i) glDisable(GL_LIGHT0 + static_cast<GLenum>(i));
+        const GLfloat ambient[4] = {scene.ambient.r, scene.ambient.g, scene.ambient.b, 1.0f};
+        glLightModelfv(GL_LIGHT_MODEL_AMBIENT, ambient);
+        glLightModeli(GL_LIGHT_MODEL_LOCAL_VIEWER, scene.render.viewer == Viewer::Local ? GL_TRUE : GL_FALSE);
+        glLightModeli(GL_LIGHT_MODEL_TWO_SIDE, scene.render.twoSided ? GL_TRUE : GL_FALSE);
+
+        glEnable(GL_NORMALIZE);  // scaled objects: renormalize transformed normals
+        glEnable(GL_DEPTH_TEST);
+        glDepthFunc(GL_LESS);
+        glFrontFace(GL_CCW);
+        if (scene.render.cullBackfaces) {
+            glEnable(GL_CULL_FACE);
+            glCullFace(GL_BACK);
+        } else {
+            glDisable(GL_CULL_FACE);
+        }
+
+        std::size_t triangles = 0;
+        for (const Object& o : scene.objects) {
+            const Material& m = o.material;
+            const bool lambert = o.reflection.value_or(scene.render.reflection) == ReflectionModel::Lambert;
+            glMaterial4(GL_AMBIENT, m.ka);
+            glMaterial4(GL_DIFFUSE, m.kd);
+            glMaterial4(GL_SPECULAR, lambert ? Rgb(0.0f) : m.ks);  // Lambert: no specular term
+            glMaterial4(GL_EMISSION, m.ke);
+            glMaterialf(GL_FRONT_AND_BACK, GL_SHININESS, m.shininess);
+            const bool flat = o.shading.value_or(scene.render.shading) == ShadingMode::Flat;
+            glShadeModel(flat ? GL_FLAT : GL_SMOOTH);
+
+            // Triangles in object space, each face as a fan. For GL_FLAT the fan turns round the
+            // face's last corner, so that corner is every triangle's provoking (last) vertex.
+            Mesh mesh = o.mesh;
+            if (mesh.normals.size() != mesh.positions.size()) computeVertexNormals(mesh, scene.render.normalWeighting);
+            std::vector<Vec3> positions, normals;
+            for (std::size_t f = 0; f < mesh.faceCount(); ++f) {
+                const std::uint32_t b = mesh.faceStart[f], e = mesh.faceStart[f + 1], n = e - b;
+                for (std::uint32_t k = 1; k + 1 < n; ++k) {
+                    const std::uint32_t tri[3] = {mesh.corners[b], mesh.corners[b + k], mesh.corners[b + k + 1]};
+                    const std::uint32_t fan[3] = {mesh.corners[b + k - 1], mesh.corners[b + k], mesh.corners[e - 1]};
+                    for (std::uint32_t v : flat ? fan : tri) {
+                        positions.push_back(mesh.positions[v]);
+                        normals.push_back(mesh.normals[v]);
+                    }
+                }
+            }
+            triangles += positions.size() / 3;
+
+            glPushMatrix();
+            glMultMatrixf(glm::value_ptr(modelMatrix(o.transform)));
+            glEnableClientState(GL_VERTEX_ARRAY);
+            glEnableClientState(GL_NORMAL_ARRAY);
+            glVertexPointer(3, GL_FLOAT, 0, positions.data());
+            glNormalPointer(GL_FLOAT, 0, normals.data());
+            glDrawArrays(GL_TRIANGLES, 0, static_cast<GLsizei>(positions.size()));
+            glDisableClientState(GL_NORMAL_ARRAY);
+            glDisableClientState(GL_VERTEX_ARRAY);
+            glPopMatrix();
+        }
+        gl::checkGl("fixed-function drawing");
+        Image img = gl::readImage(W, H);
+        if (stats) stats->triangles = stats->rasterized = triangles;
+        return img;
+    }
+
+private:
+    gl::Context context_;
+    RenderOptions options_;
+};
+
+}  // namespace
+
+std::unique_ptr<Renderer> makeFixedRenderer(const RenderOptions& options) { return std::make_unique<FixedRenderer>(options); }
+
+}  // namespace shadelab

@@ -1,0 +1,58 @@
+#include "gl/program.h"
+
+#include <fmt/format.h>
+
+namespace shadelab::gl {
+
+std::string shaderLibrary() {
+    return std::string("#version 330 core\n") + kGlsl_common_glsl + kGlsl_lighting_glsl + kGlsl_reflection_glsl;
+}
+
+namespace {
+
+GLuint compile(GLenum stage, const std::string& body) {
+    const std::string src = shaderLibrary() + body;
+    const GLuint sh = glCreateShader(stage);
+    const char* p = src.c_str();
+    glShaderSource(sh, 1, &p, nullptr);
+    glCompileShader(sh);
+    GLint ok = 0;
+    glGetShaderiv(sh, GL_COMPILE_STATUS, &ok);
+    if (!ok) {
+        GLint len = 0;
+        glGetShaderiv(sh, GL_INFO_LOG_LENGTH, &len);
+        std::string log(static_cast<std::size_t>(std::max(len, 1)), '\0');
+        glGetShaderInfoLog(sh, len, nullptr, log.data());
+        glDeleteShader(sh);
+        throw IoError(fmt::format("GLSL {} shader does not compile: {}", stage == GL_VERTEX_SHADER ? "vertex" : "fragment", log));
+    }
+    return sh;
+}
+
+}  // namespace
+
+GLuint buildProgram(const std::string& vertex, const std::string& fragment,
+                    const std::vector<std::pair<GLuint, const char*>>& attributes) {
+    const GLuint vs = compile(GL_VERTEX_SHADER, vertex), fs = compile(GL_FRAGMENT_SHADER, fragment);
+    const GLuint prog = glCreateProgram();
+    glAttachShader(prog, vs);
+    glAttachShader(prog, fs);
+    for (const auto& [index, name] : attributes) glBindAttribLocation(prog, index, name);
+    glBindFragDataLocation(prog, 0, "fragColor");
+    glLinkProgram(prog);
+    glDeleteShader(vs);
+    glDeleteShader(fs);
+    GLint ok = 0;
+    glGetProgramiv(prog, GL_LINK_STATUS, &ok);
+    if (!ok) {
+        GLint len = 0;
+        glGetProgramiv(prog, GL_INFO_LOG_LENGTH, &len);
+        std::string log(static_cast<std::size_t>(std::max(len, 1)), '\0');
+        glGetProgramInfoLog(prog, len, nullptr, log.data());
+        glDeleteProgram(prog);
+        throw IoError("GLSL program does not link: " + log);
+    }
+    return prog;
+}
+
+}  // namespace shadelab::gl

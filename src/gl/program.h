@@ -1,0 +1,26 @@
+// GLSL programs assembled from the embedded shaders/*.glsl files.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "gl/context.h"
+
+namespace shadelab::gl {
+
+// The embedded sources (generated from shaders/ by cmake/EmbedShaders.cmake).
+extern const char* const kGlsl_common_glsl;
+extern const char* const kGlsl_lighting_glsl;
+extern const char* const kGlsl_reflection_glsl;
+extern const char* const kGlsl_shade_vert;
+extern const char* const kGlsl_shade_frag;
+
+/// "#version 330 core" + common + lighting + reflection: the library every stage includes.
+std::string shaderLibrary();
+
+/// Compiles and links a program from a vertex and a fragment source (each prefixed with
+/// shaderLibrary()); throws IoError with the compiler's log.
+GLuint buildProgram(const std::string& vertex, const std::string& fragment,
+                    const std::vector<std::pair<GLuint, const char*>>& attributes);
+
+}  // namespace shadelab::gl

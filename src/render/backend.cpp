@@ -1,0 +1,77 @@
+#include <shadelab/backend.h>
+
+#include <fmt/format.h>
+
+#include <shadelab/error.h>
+
+namespace shadelab {
+
+namespace {
+
+class CpuRenderer final : public Renderer {
+public:
+    explicit CpuRenderer(RenderOptions o) : options_(o) {}
+    Image render(const Scene& scene, RenderStats* stats) override { return renderCpu(scene, options_, stats); }
+    std::string_view name() const override { return "cpu"; }
+
+private:
+    RenderOptions options_;
+};
+
+}  // namespace
+
+#ifdef SHADELAB_WITH_GL
+std::unique_ptr<Renderer> makeGlslRenderer(const RenderOptions& options);
+std::unique_ptr<Renderer> makeFixedRenderer(const RenderOptions& options);
+bool glBackendsBuilt() { return true; }
+#else
+bool glBackendsBuilt() { return false; }
+GlInfo probeGl() { return {false, "", "", "", "this build has no OpenGL backends (built without libepoxy)"}; }
+#endif
+
+std::unique_ptr<Renderer> makeRenderer(std::string_view backend, const RenderOptions& options) {
+    if (backend == "cpu") return std::make_unique<CpuRenderer>(options);
+#ifdef SHADELAB_WITH_GL
+    if (backend == "gl") return makeGlslRenderer(options);
+    if (backend == "gl-fixed") return makeFixedRenderer(options);
+#else
+    if (backend == "gl" || backend == "gl-fixed")
+        throw IoError(fmt::format("backend '{}' is not in this build (built without libepoxy); use --backend cpu", backend));
+#endif
+    throw InputError(fmt::format("unknown backend '{}'; expected cpu, gl or gl-fixed", backend));
+}
+
+void checkFixedFunction(const Scene& scene) {
+    auto lacks = [](const std::string& what) {
+        throw InputError("--backend gl-fixed: fixed-function GL has no " + what);
+    };
+    if (scene.render.encoding == Encoding::Srgb) lacks("sRGB output encoding (use render.encoding \"linear\")");
+    std::size_t lights = 0;
+    for (const Light& l : scene.lights) {
+        if (const auto* a = std::get_if<AreaLight>(&l)) lights += static_cast<std::size_t>(a->samplesU * a->samplesV);
+        else ++lights;
+        if (const auto* s = std::get_if<SpotLight>(&l); s && s->exponent > 128.0f)
+            lacks(fmt::format("spot exponent above 128 (GL_SPOT_EXPONENT is in [0, 128]; the scene has {})", s->exponent));
+    }
+    if (lights > 8)
+        lacks(fmt::format("more than 8 lights (GL_MAX_LIGHTS is 8; the scene has {}, area lights counting as their samples)",
+                          lights));
+    for (std::size_t i = 0; i < scene.objects.size(); ++i) {
+        const Object& o = scene.objects[i];
+        const ShadingMode shading = o.shading.value_or(scene.render.shading);
+        const ReflectionModel model = o.reflection.value_or(scene.render.reflection);
+        const std::string who = fmt::format(" (objects.{})", i);
+        if (shading == ShadingMode::Phong)
+            lacks("Phong shading: it lights vertices only (use --shading gouraud or flat)" + who);
+        if (shading == ShadingMode::Flat && scene.render.flatSource == FlatSource::Centroid)
+            lacks("centroid flat shading: glShadeModel(GL_FLAT) takes the provoking vertex's colour "
+                  "(set render.flat_source to \"provoking\")" + who);
+        if (model != ReflectionModel::BlinnPhong && model != ReflectionModel::Lambert)
+            lacks(fmt::format("'{}' reflection: its specular term is Blinn's (use blinn-phong or lambert){}",
+                              toString(model), who));
+        if (o.material.shininess > 128.0f)
+            lacks(fmt::format("shininess above 128 (GL_SHININESS is in [0, 128]; objects.{} has {})", i, o.material.shininess));
+    }
+}
+
+}  // namespace shadelab

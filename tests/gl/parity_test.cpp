@@ -1,0 +1,264 @@
+// Parity: the gl and gl-fixed backends against the cpu reference, over scenes × shading ×
+// reflection × light types. Bounds (the issue's): max channel difference ≤ 1/255 on pixels away
+// from silhouettes and depth edges, coverage equal on all but ≤ 0.1 % of pixels.
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <map>
+
+#include <shadelab/backend.h>
+#include <shadelab/shapes.h>
+
+#include "gl_test_env.h"
+
+using namespace shadelab;
+
+namespace {
+
+// A test-name-safe spelling: "blinn-phong" → "blinn_phong".
+std::string ident(std::string_view s) {
+    std::string r(s);
+    for (char& c : r)
+        if (c == '-') c = '_';
+    return r;
+}
+
+// The background is a colour no lit pixel here takes, so coverage can be read off the image.
+const Rgb kBackground(1.0f / 255.0f, 254.0f / 255.0f, 3.0f / 255.0f);
+
+enum class Lights { Point, Directional, Spot, Area, All };
+
+const char* name(Lights l) {
+    switch (l) {
+        case Lights::Point: return "point";
+        case Lights::Directional: return "directional";
+        case Lights::Spot: return "spot";
+        case Lights::Area: return "area";
+        default: return "all";
+    }
+}
+
+Scene makeScene(Lights which, int areaSamples = 3) {
+    Scene s;
+    s.image = {160, 120, kBackground};
+    s.camera.eye = {0.5f, 1.6f, 4.2f};
+    s.camera.target = {0.0f, 0.1f, 0.0f};
+    s.ambient = Rgb(0.15f);
+    PointLight p;
+    p.position = {2.0f, 2.5f, 2.5f};
+    p.color = {Rgb(0.1f), Rgb(0.8f, 0.75f, 0.7f), Rgb(1.0f)};
+    p.attenuation = {1.0f, 0.05f, 0.02f};
+    DirectionalLight d;
+    d.direction = {-0.6f, -0.7f, -0.4f};
+    d.color = {Rgb(0.0f), Rgb(0.4f, 0.45f, 0.5f), Rgb(0.6f)};
+    SpotLight sp;
+    sp.position = {-1.0f, 3.0f, 1.0f};
+    sp.direction = {0.35f, -1.0f, -0.3f};
+    sp.cutoff = 35.0f;
+    sp.exponent = 5.0f;
+    sp.color = {Rgb(0.05f), Rgb(1.0f, 0.9f, 0.7f), Rgb(0.9f)};
+    AreaLight a;
+    a.position = {0.0f, 3.0f, 1.5f};
+    a.edgeU = {1.5f, 0.0f, 0.0f};
+    a.edgeV = {0.0f, 0.0f, 1.0f};
+    a.samplesU = a.samplesV = areaSamples;
+    a.color = {Rgb(0.1f), Rgb(1.0f), Rgb(1.0f)};
+    a.attenuation = {0.5f, 0.1f, 0.05f};
+    switch (which) {
+        case Lights::Point: s.lights = {p}; break;
+        case Lights::Directional: s.lights = {d}; break;
+        case Lights::Spot: s.lights = {sp}; break;
+        case Lights::Area: s.lights = {a}; break;
+        case Lights::All: s.lights = {p, d, sp}; break;
+    }
+    Object sphere;
+    sphere.mesh = makeSphere(0.7f, 40, 20);
+    sphere.material = *findMaterialPreset("copper");
+    sphere.material.roughness = 0.4f;
+    sphere.transform.translate = {-0.9f, 0.0f, 0.0f};
+    Object cube;
+    cube.mesh = makeCube(0.9f);
+    cube.material = *findMaterialPreset("jade");
+    cube.material.roughness = 0.6f;
+    cube.transform = {{0.9f, 0.0f, 0.2f}, {20.0f, 35.0f, 0.0f}, {1.0f, 1.2f, 1.0f}};
+    Object floor;
+    floor.mesh = makePlane(6.0f, 6);
+    floor.material.kd = Rgb(0.6f);
+    floor.material.ks = Rgb(0.3f);
+    floor.material.shininess = 12.0f;
+    floor.transform.translate = {0.0f, -0.75f, 0.0f};
+    s.objects = {sphere, cube, floor};
+    return s;
+}
+
+struct Parity {
+    int maxDiff = 0;
+    double meanDiff = 0.0;
+    int compared = 0;
+    double coverageMismatch = 0.0;  // fraction of pixels
+};
+
+// Pixels whose 3×3 neighbourhood shows one object only (one face only when flat shaded, where
+// neighbouring faces differ in colour) are "away from silhouettes and depth edges".
+Parity compare(const Image& ref, const IdBuffers& ids, const Image& img, bool byFace) {
+    Parity p;
+    const int W = ref.width, H = ref.height;
+    const auto bg = [](const std::uint8_t* px) { return px[0] == 1 && px[1] == 254 && px[2] == 3; };
+    long long sum = 0, mismatched = 0;
+    const auto& id = byFace ? ids.face : ids.object;
+    for (int y = 0; y < H; ++y)
+        for (int x = 0; x < W; ++x) {
+            const std::uint8_t *a = ref.pixel(x, y), *b = img.pixel(x, y);
+            if (bg(a) != bg(b)) ++mismatched;
+            const std::uint32_t here = id[static_cast<std::size_t>(y) * W + x];
+            if (here == IdBuffers::kNone) continue;
+            bool interior = x > 0 && y > 0 && x < W - 1 && y < H - 1;
+            for (int dy = -1; interior && dy <= 1; ++dy)
+                for (int dx = -1; interior && dx <= 1; ++dx)
+                    interior = id[static_cast<std::size_t>(y + dy) * W + x + dx] == here;
+            if (!interior) continue;
+            for (int c = 0; c < 3; ++c) {
+                const int d = std::abs(int(a[c]) - int(b[c]));
+                p.maxDiff = std::max(p.maxDiff, d);
+                sum += d;
+            }
+            ++p.compared;
+        }
+    p.meanDiff = p.compared ? double(sum) / (3.0 * p.compared) : 0.0;
+    p.coverageMismatch = double(mismatched) / (W * H);
+    return p;
+}
+
+struct Totals {
+    int cases = 0, maxDiff = 0;
+    double sumMean = 0.0, worstCoverage = 0.0;
+};
+
+std::map<std::string, Totals>& totals() {
+    static std::map<std::string, Totals> t;
+    return t;
+}
+
+void checkParity(Renderer& r, Scene s, const std::string& label) {
+    IdBuffers ids;
+    RenderOptions o;
+    o.ids = &ids;
+    const Image ref = renderCpu(s, o);
+    const Image img = r.render(s);
+    const Parity p = compare(ref, ids, img, s.render.shading == ShadingMode::Flat);
+    Totals& t = totals()[std::string(r.name())];
+    ++t.cases;
+    t.maxDiff = std::max(t.maxDiff, p.maxDiff);
+    t.sumMean += p.meanDiff;
+    t.worstCoverage = std::max(t.worstCoverage, p.coverageMismatch);
+    EXPECT_GT(p.compared, 5000) << label;
+    EXPECT_LE(p.maxDiff, 1) << label << " (mean " << p.meanDiff << ")";
+    EXPECT_LE(p.coverageMismatch, 0.001) << label;
+}
+
+class ParityReport : public ::testing::Environment {
+public:
+    void TearDown() override {
+        for (const auto& [backend, t] : totals())
+            std::printf("[parity] %-8s %3d cases: max diff %d/255, mean diff %.4f/255, worst coverage mismatch %.4f %%\n",
+                        backend.c_str(), t.cases, t.maxDiff, t.sumMean / std::max(t.cases, 1), 100.0 * t.worstCoverage);
+    }
+};
+const auto* kReport = ::testing::AddGlobalTestEnvironment(new ParityReport);
+
+}  // namespace
+
+struct GlCase {
+    ShadingMode shading;
+    ReflectionModel reflection;
+    Lights lights;
+};
+
+std::ostream& operator<<(std::ostream& os, const GlCase& c) {
+    return os << toString(c.shading) << " × " << toString(c.reflection) << " × " << name(c.lights);
+}
+
+class GlslParity : public ::testing::TestWithParam<GlCase> {};
+
+TEST_P(GlslParity, MatchesCpu) {
+    SHADELAB_GL_RENDERER_OR_SKIP(r, "gl");
+    const GlCase c = GetParam();
+    Scene s = makeScene(c.lights);
+    s.render.shading = c.shading;
+    s.render.reflection = c.reflection;
+    checkParity(*r, s, "gl");
+    // Each case also with an infinite viewer, two-sided lighting and, for cook-torrance, GGX.
+    s.render.viewer = Viewer::Infinite;
+    s.render.twoSided = true;
+    s.render.cullBackfaces = false;
+    s.render.microfacet = {Distribution::GGX, Geometry::Smith};
+    s.render.flatSource = FlatSource::Provoking;
+    checkParity(*r, s, "gl, infinite viewer, two-sided, ggx, provoking");
+}
+
+std::vector<GlCase> allGlCases() {
+    std::vector<GlCase> v;
+    for (ShadingMode m : {ShadingMode::Flat, ShadingMode::Gouraud, ShadingMode::Phong})
+        for (ReflectionModel r : {ReflectionModel::Lambert, ReflectionModel::Phong, ReflectionModel::BlinnPhong,
+                                  ReflectionModel::CookTorrance, ReflectionModel::OrenNayar})
+            for (Lights l : {Lights::Point, Lights::Directional, Lights::Spot, Lights::Area, Lights::All})
+                v.push_back({m, r, l});
+    return v;
+}
+
+INSTANTIATE_TEST_SUITE_P(All, GlslParity, ::testing::ValuesIn(allGlCases()), [](const auto& p) {
+    return ident(toString(p.param.shading)) + "_" + ident(toString(p.param.reflection)) + "_" + name(p.param.lights);
+});
+
+struct FixedCase {
+    ShadingMode shading;
+    ReflectionModel reflection;
+    Viewer viewer;
+    Lights lights;
+};
+
+std::ostream& operator<<(std::ostream& os, const FixedCase& c) {
+    return os << toString(c.shading) << " × " << toString(c.reflection) << " × "
+              << (c.viewer == Viewer::Local ? "local" : "infinite") << " × " << name(c.lights);
+}
+
+class FixedParity : public ::testing::TestWithParam<FixedCase> {};
+
+TEST_P(FixedParity, MatchesCpu) {
+    SHADELAB_GL_RENDERER_OR_SKIP(r, "gl-fixed");
+    const FixedCase c = GetParam();
+    Scene s = makeScene(c.lights, 2);  // 2 × 2 area samples: 4 of GL's 8 lights
+    s.render.shading = c.shading;
+    s.render.reflection = c.reflection;
+    s.render.viewer = c.viewer;
+    s.render.flatSource = FlatSource::Provoking;
+    checkParity(*r, s, "gl-fixed");
+    s.render.twoSided = true;
+    s.render.cullBackfaces = false;
+    checkParity(*r, s, "gl-fixed, two-sided");
+}
+
+std::vector<FixedCase> allFixedCases() {
+    std::vector<FixedCase> v;
+    for (ShadingMode m : {ShadingMode::Flat, ShadingMode::Gouraud})
+        for (ReflectionModel r : {ReflectionModel::BlinnPhong, ReflectionModel::Lambert})
+            for (Viewer w : {Viewer::Local, Viewer::Infinite})
+                for (Lights l : {Lights::Point, Lights::Directional, Lights::Spot, Lights::Area, Lights::All})
+                    v.push_back({m, r, w, l});
+    return v;
+}
+
+INSTANTIATE_TEST_SUITE_P(All, FixedParity, ::testing::ValuesIn(allFixedCases()), [](const auto& p) {
+    return ident(toString(p.param.shading)) + "_" + ident(toString(p.param.reflection)) + "_" +
+           (p.param.viewer == Viewer::Local ? "local" : "infinite") + "_" + name(p.param.lights);
+});
+
+TEST(GlslParity, TwoHundredFiftySixLights) {
+    // No artificial light limit: a 16 × 16 area light is 256 point lights.
+    SHADELAB_GL_RENDERER_OR_SKIP(r, "gl");
+    Scene s = makeScene(Lights::Area, 16);
+    for (ShadingMode m : {ShadingMode::Gouraud, ShadingMode::Phong}) {
+        s.render.shading = m;
+        checkParity(*r, s, "gl, 256 lights");
+    }
+}
