@@ -1,5 +1,7 @@
 #include "render/prepared.h"
 
+#include "render/pipeline.h"
+
 #include <glm/gtc/matrix_inverse.hpp>
 #include <glm/gtc/matrix_transform.hpp>
 
@@ -24,14 +26,10 @@ Vec3 safeNormalize(Vec3 v) {
     return len > 0.0f ? v / len : Vec3(0.0f);
 }
 
-// The lit colour at (P, N) for the front side and, when two-sided, the back side (−N),
-// each clamped to [0, 1] as GL clamps vertex colours before interpolation.
-void litColors(const PreparedScene& s, const PreparedObject& o, Vec3 P, Vec3 N, bool twoSided,
-               Rgb& front, Rgb& back) {
-    const Vec3 V = s.viewVector(P);
-    front = saturate(shadePoint({P, N, V}, o.material, o.reflection, s.lights, s.ambient));
-    back = twoSided ? saturate(shadePoint({P, -N, V}, o.material, o.reflection, s.lights, s.ambient))
-                    : front;
+// The lit colour of a surface point, clamped to [0, 1] as GL clamps vertex colours before
+// interpolation.
+Rgb litColor(const PreparedScene& s, const PreparedObject& o, const SurfacePoint& p) {
+    return saturate(shadePoint(p, o.material, o.reflection, s.lights, s.ambient));
 }
 
 }  // namespace
@@ -124,25 +122,33 @@ PreparedScene prepareScene(const Scene& scene, int threads, bool lightOnCpu) {
         if (o.shading == ShadingMode::Gouraud) {
             detail::parallelFor(o.vertexCount, threads, 1024, [&](std::size_t b, std::size_t e) {
                 for (std::size_t i = b; i < e; ++i) {
-                    const std::size_t v = o.firstVertex + i;
-                    litColors(s, o, s.P[v], s.N[v], s.twoSided, s.vertexColor[0][v], s.vertexColor[1][v]);
+                    const auto v = static_cast<std::uint32_t>(o.firstVertex + i);
+                    s.vertexColor[0][v] = litColor(s, o, vertexSurface(s, v, 0));
+                    s.vertexColor[1][v] = s.twoSided ? litColor(s, o, vertexSurface(s, v, 1)) : s.vertexColor[0][v];
                 }
             });
         } else if (o.shading == ShadingMode::Flat) {
             detail::parallelFor(o.faceCount, threads, 1024, [&](std::size_t b, std::size_t e) {
                 for (std::size_t i = b; i < e; ++i) {
-                    const std::size_t f = o.firstFace + i;
-                    Vec3 P = s.faceCentroid[f], N = s.faceNormal[f];  // the chapter's rule
-                    if (s.flatSource == FlatSource::Provoking) {      // GL's rule
-                        P = s.P[s.faceLast[f]];
-                        N = s.N[s.faceLast[f]];
-                    }
-                    litColors(s, o, P, N, s.twoSided, s.faceColor[0][f], s.faceColor[1][f]);
+                    const auto f = static_cast<std::uint32_t>(o.firstFace + i);
+                    s.faceColor[0][f] = litColor(s, o, flatSurface(s, f, 0));
+                    s.faceColor[1][f] = s.twoSided ? litColor(s, o, flatSurface(s, f, 1)) : s.faceColor[0][f];
                 }
             });
         }
     }
     return s;
+}
+
+SurfacePoint flatSurface(const PreparedScene& s, std::uint32_t f, int side) {
+    const bool provoking = s.flatSource == FlatSource::Provoking;
+    const Vec3 P = provoking ? s.P[s.faceLast[f]] : s.faceCentroid[f];  // GL's rule : the chapter's
+    const Vec3 N = provoking ? s.N[s.faceLast[f]] : s.faceNormal[f];
+    return {P, side ? -N : N, s.viewVector(P)};
+}
+
+SurfacePoint vertexSurface(const PreparedScene& s, std::uint32_t v, int side) {
+    return {s.P[v], side ? -s.N[v] : s.N[v], s.viewVector(s.P[v])};
 }
 
 }  // namespace detail

@@ -2,6 +2,7 @@
 
 #include <limits>
 
+#include "render/pipeline.h"
 #include "render/prepared.h"
 #include "util/parallel.h"
 
@@ -13,15 +14,11 @@ int resolveThreads(int threads) {
     return hw > 0 ? static_cast<int>(hw) : 1;
 }
 
-namespace {
-
 using detail::PreparedScene;
 using raster::ScreenTriangle;
 
-constexpr int kTile = 64;
-constexpr std::uint32_t kNoTriangle = std::numeric_limits<std::uint32_t>::max();
+namespace detail {
 
-// Geometry stage: clip-space transform, clipping, setup. Output order is triangle order.
 std::vector<ScreenTriangle> setupTriangles(const PreparedScene& s, int threads) {
     const std::size_t nt = s.triFace.size();
     std::vector<Vec4> clip(s.P.size());
@@ -54,11 +51,53 @@ std::vector<ScreenTriangle> setupTriangles(const PreparedScene& s, int threads) 
     return all;
 }
 
+Vec3 pixelWeights(const ScreenTriangle& t, int x, int y) {
+    const std::int64_t px = x * raster::kSubpixelOne + raster::kSubpixelOne / 2;
+    const std::int64_t py = y * raster::kSubpixelOne + raster::kSubpixelOne / 2;
+    const Vec3 l = raster::screenWeights(t, t.A[0] * px + t.B[0] * py + t.C[0], t.A[1] * px + t.B[1] * py + t.C[1],
+                                         t.A[2] * px + t.B[2] * py + t.C[2]);
+    return raster::perspectiveWeights(t, l);
+}
+
+std::optional<PixelHit> visibleAt(const std::vector<ScreenTriangle>& tris, int x, int y) {
+    float depth = 1.0f;
+    std::optional<PixelHit> hit;
+    for (std::uint32_t i = 0; i < tris.size(); ++i) {
+        const ScreenTriangle& t = tris[i];
+        raster::forEachCoveredPixel(t, x, y, x, y, [&](int, int, auto e0, auto e1, auto e2) {
+            const float z = raster::interpolateDepth(t, raster::screenWeights(t, e0, e1, e2));
+            if (depthPasses(z, depth)) {
+                depth = z;
+                hit = PixelHit{i, Vec3(0.0f)};
+            }
+        });
+    }
+    if (hit) hit->weights = pixelWeights(tris[hit->index], x, y);
+    return hit;
+}
+
+SurfacePoint phongSurface(const PreparedScene& s, const ScreenTriangle& t, Vec3 b) {
+    const std::uint32_t* v = &s.triVertex[3 * t.id];
+    const Vec3 P = b.x * s.P[v[0]] + b.y * s.P[v[1]] + b.z * s.P[v[2]];
+    Vec3 N = b.x * s.N[v[0]] + b.y * s.N[v[1]] + b.z * s.N[v[2]];
+    const float len = glm::length(N);
+    N = len > 0.0f ? N / len : s.faceNormal[s.triFace[t.id]];  // renormalized per pixel
+    if (sideOf(s, t) == 1) N = -N;
+    return {P, N, s.viewVector(P)};
+}
+
+}  // namespace detail
+
+namespace {
+
+constexpr int kTile = 64;
+constexpr std::uint32_t kNoTriangle = std::numeric_limits<std::uint32_t>::max();
+
 // The colour of one visible pixel, by the object's shading mode.
 Rgb shadePixel(const PreparedScene& s, const ScreenTriangle& t, Vec3 b) {
     const std::uint32_t face = s.triFace[t.id];
     const detail::PreparedObject& o = s.objects[s.faceObject[face]];
-    const int side = (s.twoSided && !t.frontFacing) ? 1 : 0;  // GL two-sided: back colour on back faces
+    const int side = detail::sideOf(s, t);
     const std::uint32_t* v = &s.triVertex[3 * t.id];
     switch (o.shading) {
         case ShadingMode::Flat:
@@ -66,14 +105,8 @@ Rgb shadePixel(const PreparedScene& s, const ScreenTriangle& t, Vec3 b) {
         case ShadingMode::Gouraud:
             return b.x * s.vertexColor[side][v[0]] + b.y * s.vertexColor[side][v[1]] +
                    b.z * s.vertexColor[side][v[2]];
-        case ShadingMode::Phong: {
-            const Vec3 P = b.x * s.P[v[0]] + b.y * s.P[v[1]] + b.z * s.P[v[2]];
-            Vec3 N = b.x * s.N[v[0]] + b.y * s.N[v[1]] + b.z * s.N[v[2]];
-            const float len = glm::length(N);
-            N = len > 0.0f ? N / len : s.faceNormal[face];  // renormalized per pixel
-            if (side == 1) N = -N;
-            return shadePoint({P, N, s.viewVector(P)}, o.material, o.reflection, s.lights, s.ambient);
-        }
+        case ShadingMode::Phong:
+            return shadePoint(detail::phongSurface(s, t, b), o.material, o.reflection, s.lights, s.ambient);
     }
     return Rgb(0.0f);
 }
@@ -83,7 +116,7 @@ Rgb shadePixel(const PreparedScene& s, const ScreenTriangle& t, Vec3 b) {
 Image renderCpu(const Scene& scene, const RenderOptions& options, RenderStats* stats) {
     const int threads = resolveThreads(options.threads);
     const PreparedScene s = detail::prepareScene(scene, threads);
-    const std::vector<ScreenTriangle> tris = setupTriangles(s, threads);
+    const std::vector<ScreenTriangle> tris = detail::setupTriangles(s, threads);
 
     // Binning, in triangle order, so each tile sees its triangles in submission order.
     const int tilesX = (s.width + kTile - 1) / kTile, tilesY = (s.height + kTile - 1) / kTile;
@@ -117,7 +150,7 @@ Image renderCpu(const Scene& scene, const RenderOptions& options, RenderStats* s
                 raster::forEachCoveredPixel(t, x0, y0, x1, y1, [&](int x, int y, auto e0, auto e1, auto e2) {
                     const float z = raster::interpolateDepth(t, raster::screenWeights(t, e0, e1, e2));
                     const int k = (y - y0) * kTile + (x - x0);
-                    if (z < depth[k] && z >= 0.0f) {
+                    if (detail::depthPasses(z, depth[k])) {
                         depth[k] = z;
                         visible[k] = i;
                     }
@@ -138,12 +171,7 @@ Image renderCpu(const Scene& scene, const RenderOptions& options, RenderStats* s
                         options.ids->face[k] = s.triFace[t.id];
                         options.ids->object[k] = s.faceObject[s.triFace[t.id]];
                     }
-                    const std::int64_t px = x * raster::kSubpixelOne + raster::kSubpixelOne / 2;
-                    const std::int64_t py = y * raster::kSubpixelOne + raster::kSubpixelOne / 2;
-                    const Vec3 l = raster::screenWeights(t, t.A[0] * px + t.B[0] * py + t.C[0],
-                                                         t.A[1] * px + t.B[1] * py + t.C[1],
-                                                         t.A[2] * px + t.B[2] * py + t.C[2]);
-                    const Rgb c = shadePixel(s, t, raster::perspectiveWeights(t, l));
+                    const Rgb c = shadePixel(s, t, detail::pixelWeights(t, x, y));
                     for (int ch = 0; ch < 3; ++ch) out[ch] = toByte(c[ch], s.srgb);
                 }
         }
