@@ -49,13 +49,14 @@ add_library(shadelab_core STATIC
     src/raster/setup.cpp
     src/render/prepare.cpp
     src/render/render.cpp
+    src/render/probe.cpp
 )
 add_library(shadelab::core ALIAS shadelab_core)
 target_include_directories(shadelab_core PUBLIC ${PROJECT_SOURCE_DIR}/include
                                          PRIVATE ${PROJECT_SOURCE_DIR}/src)
 # GLM is a system include so its headers don't trip our warnings.
 target_link_libraries(shadelab_core PUBLIC glm::glm Threads::Threads
-                                    PRIVATE shadelab::warnings)
+                                    PRIVATE fmt::fmt shadelab::warnings)
 target_compile_definitions(shadelab_core PUBLIC GLM_ENABLE_EXPERIMENTAL)
 
 # shadelab::io — scene JSON (line:column errors), OBJ/MTL, PNG.
@@ -64,6 +65,7 @@ add_library(shadelab_io STATIC
     src/io/scene_json.cpp
     src/io/obj.cpp
     src/io/png.cpp
+    src/io/probe_json.cpp
 )
 add_library(shadelab::io ALIAS shadelab_io)
 target_include_directories(shadelab_io PUBLIC ${PROJECT_SOURCE_DIR}/include
@@ -102,6 +104,7 @@ add_executable(shadelab
     apps/cli/cmd_render.cpp
     apps/cli/cmd_bench.cpp
     apps/cli/cmd_info.cpp
+    apps/cli/cmd_probe.cpp
 )
 target_include_directories(shadelab PRIVATE ${PROJECT_SOURCE_DIR}/apps/cli)
 target_link_libraries(shadelab PRIVATE shadelab::io shadelab::backends CLI11::CLI11 fmt::fmt shadelab::warnings)

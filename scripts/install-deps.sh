@@ -16,6 +16,7 @@ packages=(
     libepoxy-dev                       # GL function loading (gl, gl-fixed backends)
     libegl-dev libegl-mesa0            # EGL, Mesa's implementation (headless, surfaceless)
     libgl1-mesa-dri                    # Mesa's drivers, llvmpipe among them: GL without a GPU
+    python3 python3-jsonschema         # tests: probe --json against its schema
 )
 
 missing=()

@@ -23,7 +23,8 @@ shadelab_test(unit_tests unit
 
 shadelab_test(render_tests render
     render/analytic_sphere_test.cpp
-    render/render_test.cpp)
+    render/render_test.cpp
+    render/probe_test.cpp)
 
 shadelab_test(gl_tests gl
     gl/parity_test.cpp
@@ -33,3 +34,8 @@ target_link_libraries(gl_tests PRIVATE shadelab::backends)
 shadelab_test(cli_tests cli
     cli/cli_test.cpp)
 add_dependencies(cli_tests shadelab)
+
+# probe --json validates against docs/probe.schema.json (Debian's python3-jsonschema).
+add_test(NAME ProbeJson.ValidatesAgainstSchema
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/cli/validate_probe.py $<TARGET_FILE:shadelab> ${PROJECT_SOURCE_DIR})
+set_tests_properties(ProbeJson.ValidatesAgainstSchema PROPERTIES LABELS cli)

@@ -27,7 +27,8 @@ struct SceneOptions {
     std::vector<std::string> sets;
 };
 
-void addSceneOptions(CLI::App& cmd, SceneOptions& o);
+/// `withBackend` false leaves out --backend and --threads (the probe's answer needs neither).
+void addSceneOptions(CLI::App& cmd, SceneOptions& o, bool withBackend = true);
 /// Loads the scene with --set applied, then the --width/--height/--shading/--reflection options.
 Scene loadScene(const SceneOptions& o);
 /// The renderer for --backend. What gl-fixed cannot express is reported (exit 2) before any
@@ -37,5 +38,6 @@ std::unique_ptr<Renderer> makeBackend(const SceneOptions& o, const Scene& scene)
 Command addRender(CLI::App& app);
 Command addBench(CLI::App& app);
 Command addInfo(CLI::App& app);
+Command addProbe(CLI::App& app);
 
 }  // namespace shadelab::cli

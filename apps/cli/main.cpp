@@ -15,13 +15,14 @@
 
 namespace shadelab::cli {
 
-void addSceneOptions(CLI::App& cmd, SceneOptions& o) {
+void addSceneOptions(CLI::App& cmd, SceneOptions& o, bool withBackend) {
     cmd.add_option("scene", o.scene, "Scene file (JSON; see docs/scene-format.md)")->required();
     cmd.add_option("--width", o.width, "Image width in pixels (overrides image.width)")
         ->check(CLI::Range(1, kMaxImageSide));
     cmd.add_option("--height", o.height, "Image height in pixels (overrides image.height)")
         ->check(CLI::Range(1, kMaxImageSide));
-    cmd.add_option("--backend", o.backend,
+    if (withBackend)
+        cmd.add_option("--backend", o.backend,
                    "Renderer: cpu (the reference), gl (OpenGL 3.3, GLSL) or gl-fixed (fixed-function GL: gouraud or\n"
                    "provoking flat, blinn-phong or lambert, up to 8 lights)")
         ->check(CLI::IsMember({"cpu", "gl", "gl-fixed"}));
@@ -29,8 +30,9 @@ void addSceneOptions(CLI::App& cmd, SceneOptions& o) {
         ->check(CLI::IsMember({"flat", "gouraud", "phong"}));
     cmd.add_option("--reflection", o.reflection, "Force one reflection model on every object")
         ->check(CLI::IsMember({"lambert", "phong", "blinn-phong", "cook-torrance", "oren-nayar"}));
-    cmd.add_option("--threads", o.threads, "Worker threads (0: one per core); the image is the same for any N")
-        ->check(CLI::Range(0, 1024));
+    if (withBackend)
+        cmd.add_option("--threads", o.threads, "Worker threads (0: one per core); the image is the same for any N")
+            ->check(CLI::Range(0, 1024));
     cmd.add_option("--set", o.sets,
                    "Override a scene value before rendering: KEY.PATH=JSON, e.g.\n"
                    "--set lights.0.attenuation=[0,0,1]  --set materials.red_plastic.shininess=100")
@@ -72,13 +74,15 @@ int main(int argc, char** argv) {
     mallopt(M_MMAP_THRESHOLD, 512 << 20);
     mallopt(M_TRIM_THRESHOLD, 1 << 30);
     CLI::App app{"shadelab — the lighting and shading of the classic OpenGL chapter, exactly.\n"
-                 "Render a scene:    shadelab render scenes/spheres.json -o out.png\n"
+                 "Render a scene:    shadelab render scenes/shading.json -o out.png\n"
+                 "Explain a pixel:   shadelab probe scenes/shading.json --pixel 450,130\n"
                  "Measure it:        shadelab bench bench/sphere-80k.json\n"
                  "What is built in:  shadelab info",
                  "shadelab"};
     app.require_subcommand(1);
     app.set_version_flag("--version", SHADELAB_VERSION);
-    const std::vector<cli::Command> commands{cli::addRender(app), cli::addBench(app), cli::addInfo(app)};
+    const std::vector<cli::Command> commands{cli::addRender(app), cli::addProbe(app), cli::addBench(app),
+                                             cli::addInfo(app)};
     try {
         app.parse(argc, argv);
     } catch (const CLI::CallForHelp& e) {

@@ -213,3 +213,24 @@ TEST_F(Cli, NoGlContextIsExitOneAndSaysWhatWasTried) {
     EXPECT_EQ(info.code, 0);
     EXPECT_THAT(info.out, HasSubstr("GL:           none — no OpenGL context could be created"));
 }
+
+TEST_F(Cli, ProbeExplainsAPixel) {
+    const std::string scene = write("s.json", kGood);
+    const RunResult r = run("probe " + scene + " --pixel 16,12");
+    EXPECT_EQ(r.code, 0) << r.out;
+    for (const char* part : {"Kd·Id·(N·L)", "Ka·Ia", "Ks·Is·(R·V)^n", "f_att", "8-bit"}) EXPECT_THAT(r.out, HasSubstr(part));
+    // Its 8-bit value is the rendered pixel's.
+    ASSERT_EQ(run("render " + scene + " -o " + path("o.png")).code, 0);
+    const RunResult j = run("probe " + scene + " --pixel 16,12 --json");
+    EXPECT_THAT(j.out, HasSubstr("\"rgb8\""));
+    EXPECT_THAT(j.out, HasSubstr("\"hit\": true"));
+    const RunResult bg = run("probe " + scene + " --pixel 0,0 --json");
+    EXPECT_EQ(bg.code, 0);
+    EXPECT_THAT(bg.out, HasSubstr("\"hit\": false"));
+    const RunResult outside = run("probe " + scene + " --pixel 32,0");
+    EXPECT_EQ(outside.code, 2);
+    EXPECT_THAT(outside.out, HasSubstr("outside the 32×24 image"));
+    const RunResult bad = run("probe " + scene + " --pixel 3x4");
+    EXPECT_EQ(bad.code, 2);
+    EXPECT_THAT(bad.out, HasSubstr("expected X,Y"));
+}

@@ -1,0 +1,145 @@
+// shadelab probe: the illumination equation at one pixel, term by term, in the chapter's
+// symbols (Ka·Ia, Kd·Id·(N·L), Ks·Is·(R·V)^n, …), or as JSON (docs/probe.md).
+#include <memory>
+
+#include <fmt/format.h>
+
+#include <shadelab/error.h>
+#include <shadelab/probe.h>
+#include <shadelab/probe_json.h>
+
+#include "commands.h"
+
+namespace shadelab::cli {
+
+namespace {
+
+std::string v3(Vec3 v) { return fmt::format("({:.4f}, {:.4f}, {:.4f})", v.x, v.y, v.z); }
+
+const char* specularSymbol(ReflectionModel m) {
+    switch (m) {
+        case ReflectionModel::Phong: return "Ks·Is·(R·V)^n";
+        case ReflectionModel::BlinnPhong:
+        case ReflectionModel::OrenNayar: return "Ks·Is·(N·H)^n";
+        case ReflectionModel::CookTorrance: return "π·Is·D·G·F/(4 N·V)";
+        case ReflectionModel::Lambert: return "(none)";
+    }
+    return "?";
+}
+
+const char* lightName(const PunctualLight& l) {
+    if (l.sample >= 0) return "area sample";
+    switch (l.type) {
+        case PunctualLight::Type::Point: return "point";
+        case PunctualLight::Type::Directional: return "directional";
+        case PunctualLight::Type::Spot: return "spot";
+    }
+    return "?";
+}
+
+void printEvaluation(const ProbeResult& r, const Evaluation& e, Rgb clamped, const std::string& indent) {
+    const ReflectionModel m = r.reflection.model;
+    fmt::print("{}P = {}   N = {}   V = {}\n", indent, v3(e.at.P), v3(e.at.N), v3(e.at.V));
+    const char* diffuse = m == ReflectionModel::OrenNayar ? "Kd·Id·(N·L)·ON" : "Kd·Id·(N·L)";
+    for (std::size_t i = 0; i < e.lights.size(); ++i) {
+        const LightTerms& t = e.lights[i];
+        const PunctualLight& l = r.lights[i];
+        std::string what = fmt::format("light {} ({}", i, lightName(l));
+        if (l.sample >= 0) what += fmt::format(" {} of light {}", l.sample, l.source);
+        what += ")";
+        fmt::print("{}{}: L = {}", indent, what, v3(t.inc.L));
+        if (l.type != PunctualLight::Type::Directional) fmt::print("  D = {:.4f}", t.inc.distance);
+        fmt::print("  f_att = {:.5f}  f_spot = {:.5f}  N·L = {:.5f}\n", t.inc.fAtt, t.inc.fSpot, t.NoL);
+        switch (m) {
+            case ReflectionModel::Phong:
+                fmt::print("{}    R = {}  R·V = {:.5f}  (R·V)^n = {:.6f}\n", indent, v3(t.R), t.RoV, t.specFactor);
+                break;
+            case ReflectionModel::OrenNayar:
+                fmt::print("{}    ON = A + B·max(0, cos(φi−φr))·sin a·tan b = {:.5f}\n", indent, t.orenNayar);
+                [[fallthrough]];
+            case ReflectionModel::BlinnPhong:
+                fmt::print("{}    H = {}  N·H = {:.5f}  (N·H)^n = {:.6f}\n", indent, v3(t.H), t.NoH, t.specFactor);
+                break;
+            case ReflectionModel::CookTorrance:
+                fmt::print("{}    H = {}  N·H = {:.5f}  N·V = {:.5f}  V·H = {:.5f}\n", indent, v3(t.H), t.NoH, t.NoV, t.VoH);
+                fmt::print("{}    D = {:.5f}  G = {:.5f}  F = {}\n", indent, t.D, t.G, v3(t.F));
+                break;
+            case ReflectionModel::Lambert: break;
+        }
+        fmt::print("{}    f_att·f_spot·Ka·Ia             = {}\n", indent, v3(t.ambient));
+        fmt::print("{}    f_att·f_spot·{:<18}= {}\n", indent, diffuse, v3(t.diffuse));
+        fmt::print("{}    f_att·f_spot·{:<18}= {}\n", indent, specularSymbol(m), v3(t.specular));
+    }
+    fmt::print("{}Ke                               = {}\n", indent, v3(e.emission));
+    fmt::print("{}Ka·A                             = {}\n", indent, v3(e.globalAmbient));
+    fmt::print("{}I = Ke + Ka·A + Σ(…)             = {}\n", indent, v3(e.sum));
+    fmt::print("{}clamped                          = {}\n", indent, v3(clamped));
+}
+
+void printHuman(const ProbeResult& r) {
+    fmt::print("pixel ({}, {}): ", r.x, r.y);
+    if (!r.hit) {
+        fmt::print("no surface; background {} → 8-bit ({}, {}, {})\n", v3(r.background), r.rgb8[0], r.rgb8[1], r.rgb8[2]);
+        return;
+    }
+    fmt::print("object {} ({}, material {}), face {}, triangle {}, {} face\n", r.object, r.shape,
+               r.material.empty() ? "GL default" : r.material, r.face, r.triangle, r.frontFacing ? "front" : "back");
+    fmt::print("shading {}, reflection {}", toString(r.shading), toString(r.reflection.model));
+    if (r.reflection.model == ReflectionModel::CookTorrance)
+        fmt::print(" ({} D, {} G)", r.reflection.microfacet.distribution == Distribution::GGX ? "ggx" : "beckmann",
+                   r.reflection.microfacet.geometry == Geometry::Smith ? "smith" : "cook-torrance");
+    fmt::print("\nsurface point seen: {}\n", v3(r.position));
+    switch (r.shading) {
+        case ShadingMode::Phong:
+            fmt::print("Phong shading: N interpolated from the vertex normals and renormalized, lit here:\n");
+            printEvaluation(r, r.evaluations[0], r.evaluationsClamped[0], "  ");
+            break;
+        case ShadingMode::Flat:
+            fmt::print("flat shading: the whole face has one colour, lit {}:\n",
+                       r.flatSource == FlatSource::Provoking ? "at its last vertex with that vertex's normal (GL's rule)"
+                                                              : "at its centroid with the face normal (the chapter's rule)");
+            printEvaluation(r, r.evaluations[0], r.evaluationsClamped[0], "  ");
+            break;
+        case ShadingMode::Gouraud:
+            fmt::print("Gouraud shading: the three vertices are lit, clamped, and interpolated with weights "
+                       "({:.5f}, {:.5f}, {:.5f}):\n", r.weights.x, r.weights.y, r.weights.z);
+            for (int k = 0; k < 3; ++k) {
+                fmt::print("  vertex {} (weight {:.5f}):\n", k, r.weights[k]);
+                printEvaluation(r, r.evaluations[k], r.evaluationsClamped[k], "    ");
+            }
+            fmt::print("Σ weightᵢ·clampedᵢ                 = {}\n", v3(r.color));
+            break;
+    }
+    fmt::print("8-bit{}: ({}, {}, {})\n", r.srgb ? " (sRGB-encoded)" : "", r.rgb8[0], r.rgb8[1], r.rgb8[2]);
+}
+
+}  // namespace
+
+Command addProbe(CLI::App& app) {
+    auto* cmd = app.add_subcommand("probe", "Explain one pixel: the illumination equation, term by term");
+    cmd->footer(
+        "Runs the CPU renderer's own pipeline for one pixel and prints every term of eq. 10.7 that\n"
+        "made its colour; the 8-bit value is what `shadelab render` writes there.\n"
+        "Examples:\n"
+        "  shadelab probe scenes/shading.json --pixel 450,130\n"
+        "  shadelab probe scenes/shading.json --pixel 450,130 --shading gouraud --json");
+    auto opts = std::make_shared<SceneOptions>();
+    auto pixel = std::make_shared<std::string>();
+    auto asJson = std::make_shared<bool>(false);
+    addSceneOptions(*cmd, *opts, false);
+    cmd->add_option("--pixel", *pixel, "The pixel X,Y (row 0 at the top)")->required();
+    cmd->add_flag("--json", *asJson, "Print one JSON object (schema: docs/probe.schema.json)");
+    return {cmd, [opts, pixel, asJson] {
+                int x = 0, y = 0;
+                char tail = 0;
+                if (std::sscanf(pixel->c_str(), "%d,%d%c", &x, &y, &tail) != 2)
+                    throw InputError(fmt::format("--pixel {}: expected X,Y, two integers, e.g. --pixel 120,80", *pixel));
+                const Scene scene = loadScene(*opts);
+                const ProbeResult r = probePixel(scene, x, y);
+                if (*asJson) fmt::print("{}\n", probeToJson(r).dump(2));
+                else printHuman(r);
+                return 0;
+            }};
+}
+
+}  // namespace shadelab::cli

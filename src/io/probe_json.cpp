@@ -1,0 +1,182 @@
+#include <shadelab/probe_json.h>
+
+namespace shadelab {
+
+namespace {
+
+using J = nlohmann::ordered_json;
+
+J vec(Vec3 v) { return J::array({v.x, v.y, v.z}); }
+
+const char* typeName(PunctualLight::Type t) {
+    switch (t) {
+        case PunctualLight::Type::Point: return "point";
+        case PunctualLight::Type::Directional: return "directional";
+        case PunctualLight::Type::Spot: return "spot";
+    }
+    return "?";
+}
+
+J terms(const LightTerms& t, const Reflection& r) {
+    J j;
+    j["L"] = vec(t.inc.L);
+    j["D"] = t.inc.distance;  // 0 for directional lights (no position)
+    j["f_att"] = t.inc.fAtt;
+    j["f_spot"] = t.inc.fSpot;
+    j["NoL"] = t.NoL;
+    switch (r.model) {
+        case ReflectionModel::Lambert: break;
+        case ReflectionModel::Phong:
+            j["R"] = vec(t.R);
+            j["RoV"] = t.RoV;
+            j["specular_factor"] = t.specFactor;
+            break;
+        case ReflectionModel::OrenNayar:
+            j["oren_nayar"] = t.orenNayar;
+            [[fallthrough]];
+        case ReflectionModel::BlinnPhong:
+            j["H"] = vec(t.H);
+            j["NoH"] = t.NoH;
+            j["specular_factor"] = t.specFactor;
+            break;
+        case ReflectionModel::CookTorrance:
+            j["H"] = vec(t.H);
+            j["NoH"] = t.NoH;
+            j["NoV"] = t.NoV;
+            j["VoH"] = t.VoH;
+            j["microfacet"] = {{"D", t.D}, {"G", t.G}, {"F", vec(t.F)}};
+            break;
+    }
+    j["ambient"] = vec(t.ambient);
+    j["diffuse"] = vec(t.diffuse);
+    j["specular"] = vec(t.specular);
+    return j;
+}
+
+J evaluation(const Evaluation& e, Rgb clamped, const Reflection& r) {
+    J j;
+    j["P"] = vec(e.at.P);
+    j["N"] = vec(e.at.N);
+    j["V"] = vec(e.at.V);
+    j["emission"] = vec(e.emission);
+    j["global_ambient"] = vec(e.globalAmbient);
+    J lights = J::array();
+    for (const auto& t : e.lights) lights.push_back(terms(t, r));
+    j["lights"] = lights;
+    j["sum"] = vec(e.sum);
+    j["clamped"] = vec(clamped);
+    return j;
+}
+
+}  // namespace
+
+J probeToJson(const ProbeResult& r) {
+    J j;
+    j["pixel"] = {r.x, r.y};
+    j["hit"] = r.hit;
+    j["encoding"] = r.srgb ? "srgb" : "linear";
+    if (!r.hit) {
+        j["background"] = vec(r.background);
+        j["color"] = vec(r.color);
+        j["clamped"] = vec(r.clamped);
+        j["rgb8"] = {r.rgb8[0], r.rgb8[1], r.rgb8[2]};
+        j["lights"] = J::array();
+        return j;
+    }
+    j["object"] = {{"index", r.object}, {"shape", r.shape}, {"material", r.material}, {"face", r.face},
+                   {"triangle", r.triangle}, {"front_facing", r.frontFacing}};
+    j["shading"] = std::string(toString(r.shading));
+    j["reflection"] = std::string(toString(r.reflection.model));
+    if (r.reflection.model == ReflectionModel::CookTorrance)
+        j["microfacet"] = {{"distribution", r.reflection.microfacet.distribution == Distribution::GGX ? "ggx" : "beckmann"},
+                           {"geometry", r.reflection.microfacet.geometry == Geometry::Smith ? "smith" : "cook-torrance"}};
+    // The point, normal and view vector the equation used: at the pixel (phong), at the face's
+    // lighting point (flat), or per vertex (gouraud, in "vertices").
+    const char* normal = r.shading == ShadingMode::Phong ? "interpolated"
+                         : r.shading == ShadingMode::Gouraud ? "vertex" : "face";
+    J surface;
+    surface["P_pixel"] = vec(r.position);
+    surface["normal"] = normal;
+    if (r.shading != ShadingMode::Gouraud) {
+        surface["P"] = vec(r.evaluations[0].at.P);
+        surface["N"] = vec(r.evaluations[0].at.N);
+        surface["V"] = vec(r.evaluations[0].at.V);
+    }
+    j["surface"] = surface;
+
+    // One entry per light (area lights: one per sample, with their sums in "area_lights").
+    J lights = J::array();
+    for (std::size_t i = 0; i < r.lights.size(); ++i) {
+        const PunctualLight& l = r.lights[i];
+        J e;
+        e["index"] = i;
+        e["type"] = l.sample >= 0 ? "area sample" : typeName(l.type);
+        e["source"] = l.source;
+        if (l.sample >= 0) e["sample"] = l.sample;
+        if (l.type != PunctualLight::Type::Directional) e["position"] = vec(l.position);
+        else e["direction"] = vec(l.direction);
+        if (r.shading == ShadingMode::Gouraud) {
+            J per = J::array();
+            for (const auto& ev : r.evaluations) per.push_back(terms(ev.lights[i], r.reflection));
+            e["per_vertex"] = per;
+        } else {
+            e["terms"] = terms(r.evaluations[0].lights[i], r.reflection);
+        }
+        lights.push_back(e);
+    }
+    j["lights"] = lights;
+
+    J areas = J::array();
+    for (std::size_t i = 0; i < r.lights.size();) {
+        if (r.lights[i].sample < 0) {
+            ++i;
+            continue;
+        }
+        const int source = r.lights[i].source;
+        J a;
+        a["source"] = source;
+        a["samples"] = 0;
+        J perEval = J::array();
+        std::size_t end = i;
+        while (end < r.lights.size() && r.lights[end].source == source) ++end;
+        for (const auto& ev : r.evaluations) {
+            Rgb amb(0.0f), dif(0.0f), spec(0.0f);
+            for (std::size_t k = i; k < end; ++k) {
+                amb += ev.lights[k].ambient;
+                dif += ev.lights[k].diffuse;
+                spec += ev.lights[k].specular;
+            }
+            perEval.push_back({{"ambient", vec(amb)}, {"diffuse", vec(dif)}, {"specular", vec(spec)}});
+        }
+        a["samples"] = end - i;
+        if (r.shading == ShadingMode::Gouraud) a["per_vertex"] = perEval;
+        else a["sum"] = perEval[0];
+        areas.push_back(a);
+        i = end;
+    }
+    if (!areas.empty()) j["area_lights"] = areas;
+
+    if (r.shading == ShadingMode::Gouraud) {
+        J vertices = J::array();
+        for (std::size_t k = 0; k < 3; ++k) {
+            J vj = evaluation(r.evaluations[k], r.evaluationsClamped[k], r.reflection);
+            vj["weight"] = r.weights[static_cast<int>(k)];
+            vertices.push_back(vj);
+        }
+        j["vertices"] = vertices;
+    } else {
+        const Evaluation& e = r.evaluations[0];
+        j["emission"] = vec(e.emission);
+        j["global_ambient"] = vec(e.globalAmbient);
+        if (r.shading == ShadingMode::Flat) {
+            j["lit_point"] = vec(e.at.P);
+            j["flat_source"] = r.flatSource == FlatSource::Provoking ? "provoking" : "centroid";
+        }
+    }
+    j["color"] = vec(r.color);
+    j["clamped"] = vec(r.clamped);
+    j["rgb8"] = {r.rgb8[0], r.rgb8[1], r.rgb8[2]};
+    return j;
+}
+
+}  // namespace shadelab

@@ -1,0 +1,163 @@
+// The probe explains the arithmetic that coloured the pixel: its 8-bit value is the rendered
+// pixel, exactly, for every shading mode × reflection model and every light type, and its
+// terms add up to its sum. Plus one breakdown checked by hand.
+#include <gtest/gtest.h>
+
+#include <shadelab/error.h>
+#include <shadelab/probe.h>
+#include <shadelab/probe_json.h>
+#include <shadelab/render.h>
+#include <shadelab/shapes.h>
+
+using namespace shadelab;
+
+namespace {
+
+Scene probeScene() {
+    Scene s;
+    s.image = {72, 54, Rgb(0.05f, 0.1f, 0.15f)};
+    s.camera.eye = {0.4f, 1.3f, 3.6f};
+    s.camera.target = {0.0f, 0.0f, 0.0f};
+    PointLight p;
+    p.position = {2, 2, 2};
+    p.color = {Rgb(0.1f), Rgb(0.9f), Rgb(1.0f)};
+    p.attenuation = {1.0f, 0.05f, 0.02f};
+    DirectionalLight d;
+    d.direction = {-1, -0.5f, -0.3f};
+    d.color = {Rgb(0.0f), Rgb(0.4f), Rgb(0.5f)};
+    SpotLight sp;
+    sp.position = {0, 3, 0.5f};
+    sp.direction = {0, -1, -0.2f};
+    sp.cutoff = 30;
+    sp.exponent = 4;
+    sp.color = {Rgb(0.05f), Rgb(0.8f), Rgb(0.8f)};
+    AreaLight a;
+    a.position = {-1.5f, 2.0f, 1.0f};
+    a.samplesU = a.samplesV = 2;
+    a.color = {Rgb(0.1f), Rgb(0.6f), Rgb(0.6f)};
+    s.lights = {p, d, sp, a};
+    Object sphere;
+    sphere.shape = "sphere";
+    sphere.mesh = makeSphere(0.8f, 20, 10);
+    sphere.material = *findMaterialPreset("gold");
+    sphere.material.roughness = 0.4f;
+    sphere.transform.translate = {-0.5f, 0.0f, 0.0f};
+    Object cube;
+    cube.shape = "cube";
+    cube.mesh = makeCube(0.8f);
+    cube.material = *findMaterialPreset("cyan_plastic");
+    cube.transform = {{0.8f, -0.1f, 0.2f}, {10.0f, 40.0f, 0.0f}, {1.0f, 1.0f, 1.0f}};
+    Object floor;
+    floor.shape = "plane";
+    floor.mesh = makePlane(8.0f, 2);
+    floor.transform.translate.y = -0.8f;
+    s.objects = {sphere, cube, floor};
+    return s;
+}
+
+void expectTermsAddUp(const Evaluation& e) {
+    Rgb I = e.emission + e.globalAmbient;  // the order shadePoint adds in
+    for (const LightTerms& t : e.lights) I += t.ambient + t.diffuse + t.specular;
+    EXPECT_EQ(I, e.sum);
+}
+
+}  // namespace
+
+TEST(Probe, EqualsTheRenderedPixelForEveryModeAndModel) {
+    int probed = 0, hits = 0;
+    for (ShadingMode mode : {ShadingMode::Flat, ShadingMode::Gouraud, ShadingMode::Phong})
+        for (ReflectionModel model : {ReflectionModel::Lambert, ReflectionModel::Phong, ReflectionModel::BlinnPhong,
+                                      ReflectionModel::CookTorrance, ReflectionModel::OrenNayar})
+            for (bool twoSided : {false, true}) {
+                Scene s = probeScene();
+                s.render.shading = mode;
+                s.render.reflection = model;
+                s.render.twoSided = twoSided;
+                s.render.cullBackfaces = !twoSided;
+                s.render.flatSource = twoSided ? FlatSource::Provoking : FlatSource::Centroid;
+                const Image img = renderCpu(s, {});
+                for (int y = 1; y < s.image.height; y += 6)
+                    for (int x = 2; x < s.image.width; x += 7) {
+                        const ProbeResult r = probePixel(s, x, y);
+                        const std::uint8_t* px = img.pixel(x, y);
+                        ASSERT_EQ(r.rgb8[0], px[0]) << toString(mode) << " × " << toString(model) << " at " << x << "," << y;
+                        ASSERT_EQ(r.rgb8[1], px[1]);
+                        ASSERT_EQ(r.rgb8[2], px[2]);
+                        for (const auto& e : r.evaluations) expectTermsAddUp(e);
+                        if (r.hit) {
+                            ++hits;
+                            EXPECT_EQ(r.evaluations.size(), mode == ShadingMode::Gouraud ? 3u : 1u);
+                            EXPECT_EQ(r.evaluations[0].lights.size(), 3u + 4u);  // the area light as 2 × 2 samples
+                        }
+                        ++probed;
+                    }
+            }
+    EXPECT_GT(hits, probed / 2);
+}
+
+TEST(Probe, HandCheckedBreakdown) {
+    // Plane y = 0 seen from straight above; the centre pixel of a 101 × 101 image looks at
+    // P = (0, 0, 0), N = (0, 1, 0), V = (0, 1, 0). Point light at (0, 4, 3): D = 5,
+    // L = (0, 0.8, 0.6), N·L = 0.8; R = 2·0.8·N − L = (0, 0.8, −0.6), R·V = 0.8.
+    // Attenuation [1, 0.1, 0.02]: f_att = 1/(1 + 0.5 + 0.5) = 0.5.
+    // ka 0.1, kd 0.5, ks 1, n = 2, ke 0.01; light ia 1, id 1, is 1; A = 0.2:
+    //   ambient  = 0.5·0.1·1     = 0.05
+    //   diffuse  = 0.5·0.5·0.8   = 0.2
+    //   specular = 0.5·1·0.8²    = 0.32
+    //   I = 0.01 + 0.1·0.2 + 0.05 + 0.2 + 0.32 = 0.6 → round(153) = 153.
+    Scene s;
+    s.image = {101, 101, Rgb(0.0f)};
+    s.camera.eye = {0, 5, 0};
+    s.camera.up = {0, 0, -1};
+    s.ambient = Rgb(0.2f);
+    PointLight p;
+    p.position = {0, 4, 3};
+    p.color = {Rgb(1.0f), Rgb(1.0f), Rgb(1.0f)};
+    p.attenuation = {1.0f, 0.1f, 0.02f};
+    s.lights = {p};
+    Object plane;
+    plane.shape = "plane";
+    plane.mesh = makePlane(4.0f, 1);
+    plane.material = {Rgb(0.1f), Rgb(0.5f), Rgb(1.0f), Rgb(0.01f), 2.0f, 0.5f};
+    s.objects = {plane};
+    const ProbeResult r = probePixel(s, 50, 50);
+    ASSERT_TRUE(r.hit);
+    ASSERT_EQ(r.evaluations.size(), 1u);
+    const Evaluation& e = r.evaluations[0];
+    EXPECT_NEAR(e.at.N.y, 1.0f, 1e-6f);
+    EXPECT_NEAR(e.at.V.y, 1.0f, 1e-6f);
+    ASSERT_EQ(e.lights.size(), 1u);
+    const LightTerms& t = e.lights[0];
+    EXPECT_NEAR(t.inc.distance, 5.0f, 1e-5f);
+    EXPECT_NEAR(t.inc.L.y, 0.8f, 1e-6f);
+    EXPECT_NEAR(t.inc.L.z, 0.6f, 1e-6f);
+    EXPECT_NEAR(t.inc.fAtt, 0.5f, 1e-6f);
+    EXPECT_NEAR(t.NoL, 0.8f, 1e-6f);
+    EXPECT_NEAR(t.R.z, -0.6f, 1e-6f);
+    EXPECT_NEAR(t.RoV, 0.8f, 1e-6f);
+    EXPECT_NEAR(t.ambient.r, 0.05f, 1e-6f);
+    EXPECT_NEAR(t.diffuse.r, 0.2f, 1e-6f);
+    EXPECT_NEAR(t.specular.r, 0.32f, 1e-6f);
+    EXPECT_NEAR(e.emission.r, 0.01f, 1e-7f);
+    EXPECT_NEAR(e.globalAmbient.r, 0.02f, 1e-7f);
+    EXPECT_NEAR(r.color.r, 0.6f, 1e-6f);
+    EXPECT_EQ(r.rgb8[0], 153);
+    // The same numbers in the JSON, under PRODUCT.md's names.
+    const auto j = probeToJson(r);
+    EXPECT_EQ(j["pixel"], nlohmann::ordered_json::array({50, 50}));
+    EXPECT_EQ(j["hit"], true);
+    EXPECT_EQ(j["rgb8"][0], 153);
+    EXPECT_NEAR(j["color"][0].get<double>(), 0.6, 1e-6);
+    EXPECT_NEAR(j["lights"][0]["terms"]["specular"][0].get<double>(), 0.32, 1e-6);
+    EXPECT_NEAR(j["lights"][0]["terms"]["f_att"].get<double>(), 0.5, 1e-6);
+}
+
+TEST(Probe, BackgroundAndOutside) {
+    Scene s = probeScene();
+    const ProbeResult r = probePixel(s, 0, 0);  // above the horizon: no surface
+    EXPECT_FALSE(r.hit);
+    EXPECT_EQ(r.rgb8[0], toByte(s.image.background.r, false));
+    EXPECT_EQ(r.rgb8[2], toByte(s.image.background.b, false));
+    EXPECT_THROW(probePixel(s, 72, 0), InputError);
+    EXPECT_THROW(probePixel(s, 0, -1), InputError);
+}
