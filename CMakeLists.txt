@@ -98,6 +98,14 @@ if(SHADELAB_WITH_GL)
     target_link_libraries(shadelab_backends PUBLIC PkgConfig::EPOXY)
 endif()
 
+# shadelab::gallery — the chapter's figures: panels, plots and captions (cairo + pango).
+pkg_check_modules(PANGOCAIRO REQUIRED IMPORTED_TARGET pangocairo)
+add_library(shadelab_gallery STATIC src/gallery/canvas.cpp src/gallery/gallery.cpp)
+add_library(shadelab::gallery ALIAS shadelab_gallery)
+target_include_directories(shadelab_gallery PUBLIC ${PROJECT_SOURCE_DIR}/include PRIVATE ${PROJECT_SOURCE_DIR}/src)
+target_link_libraries(shadelab_gallery PUBLIC shadelab::io shadelab::backends
+                                       PRIVATE PkgConfig::PANGOCAIRO fmt::fmt shadelab::warnings)
+
 # The command-line tool: build/shadelab
 add_executable(shadelab
     apps/cli/main.cpp
@@ -105,10 +113,13 @@ add_executable(shadelab
     apps/cli/cmd_bench.cpp
     apps/cli/cmd_info.cpp
     apps/cli/cmd_probe.cpp
+    apps/cli/cmd_gallery.cpp
 )
 target_include_directories(shadelab PRIVATE ${PROJECT_SOURCE_DIR}/apps/cli)
-target_link_libraries(shadelab PRIVATE shadelab::io shadelab::backends CLI11::CLI11 fmt::fmt shadelab::warnings)
-target_compile_definitions(shadelab PRIVATE SHADELAB_VERSION="${PROJECT_VERSION}")
+target_link_libraries(shadelab PRIVATE shadelab::io shadelab::backends shadelab::gallery CLI11::CLI11 fmt::fmt
+                                       shadelab::warnings)
+target_compile_definitions(shadelab PRIVATE SHADELAB_VERSION="${PROJECT_VERSION}"
+                                            SHADELAB_GALLERY_DIR="${PROJECT_SOURCE_DIR}/scenes/gallery")
 set_target_properties(shadelab PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
 
 if(SHADELAB_BUILD_TESTS)

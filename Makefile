@@ -23,14 +23,15 @@ build: $(BUILD)/CMakeCache.txt
 test: build
 	ctest --test-dir $(BUILD) --output-on-failure -j $(JOBS)
 
-# Renders every demo scene in scenes/ into out/.
+# Renders the chapter gallery into out/gallery/ and every demo scene in scenes/ into out/.
 run: build
 	@mkdir -p out
+	$(BUILD)/shadelab gallery -o out/gallery
 	@for s in scenes/*.json; do \
 	    n=$$(basename $$s .json); \
-	    $(BUILD)/shadelab render $$s -o out/$$n.png || exit $$?; \
+	    $(BUILD)/shadelab render $$s -o out/$$n.png > /dev/null || exit $$?; \
 	done
-	@echo "demo images are in $(CURDIR)/out/"
+	@echo "the gallery: $(CURDIR)/out/gallery/index.html; demo images: $(CURDIR)/out/"
 
 # Every bench scene on every backend (gl-fixed only where the scene is within GL 1.x).
 bench: build

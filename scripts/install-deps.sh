@@ -17,6 +17,8 @@ packages=(
     libegl-dev libegl-mesa0            # EGL, Mesa's implementation (headless, surfaceless)
     libgl1-mesa-dri                    # Mesa's drivers, llvmpipe among them: GL without a GPU
     python3 python3-jsonschema         # tests: probe --json against its schema
+    libcairo2-dev libpango1.0-dev      # the gallery: plots and text
+    fonts-dejavu-core fonts-noto-cjk   # the gallery's fonts (Latin, and the chapter's Korean)
 )
 
 missing=()

@@ -31,6 +31,15 @@ shadelab_test(gl_tests gl
     gl/shader_function_test.cpp)
 target_link_libraries(gl_tests PRIVATE shadelab::backends)
 
+shadelab_test(gallery_tests gallery
+    gallery/gallery_test.cpp)
+target_link_libraries(gallery_tests PRIVATE shadelab::gallery PkgConfig::STB)
+# index.html in headless Chromium: every image decodes (skips without Chromium unless
+# SHADELAB_REQUIRE_BROWSER is set; .ci/run installs Chromium and sets it).
+add_test(NAME Gallery.BrowserDecodesEveryImage
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/gallery/browser_check.sh $<TARGET_FILE:shadelab> ${PROJECT_SOURCE_DIR})
+set_tests_properties(Gallery.BrowserDecodesEveryImage PROPERTIES LABELS gallery SKIP_RETURN_CODE 77)
+
 shadelab_test(cli_tests cli
     cli/cli_test.cpp)
 add_dependencies(cli_tests shadelab)

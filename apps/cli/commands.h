@@ -39,5 +39,6 @@ Command addRender(CLI::App& app);
 Command addBench(CLI::App& app);
 Command addInfo(CLI::App& app);
 Command addProbe(CLI::App& app);
+Command addGallery(CLI::App& app);
 
 }  // namespace shadelab::cli

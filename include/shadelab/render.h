@@ -27,9 +27,15 @@ struct IdBuffers {
     std::vector<std::uint32_t> object, face;  ///< width·height each, row 0 at the top
 };
 
+/// What the renderer writes: the lit colour, or (to show the normals each shading mode
+/// uses, Fig 10-47/48) the normal as a colour, 0.5 + 0.5·N: flat the face normal, Gouraud the
+/// vertex normals interpolated (not renormalized), Phong the interpolated normal renormalized.
+enum class Output { Color, Normals };
+
 struct RenderOptions {
     int threads = 0;            ///< 0: one per hardware thread
     IdBuffers* ids = nullptr;   ///< if set, filled with what each pixel shows
+    Output output = Output::Color;
 };
 
 struct RenderStats {

@@ -111,6 +111,19 @@ Rgb shadePixel(const PreparedScene& s, const ScreenTriangle& t, Vec3 b) {
     return Rgb(0.0f);
 }
 
+// The normal a shading mode uses, as a colour 0.5 + 0.5·N (Fig 10-47/48).
+Rgb normalColor(const PreparedScene& s, const ScreenTriangle& t, Vec3 b) {
+    const std::uint32_t face = s.triFace[t.id];
+    const std::uint32_t* v = &s.triVertex[3 * t.id];
+    Vec3 N(0.0f);
+    switch (s.objects[s.faceObject[face]].shading) {
+        case ShadingMode::Flat: N = detail::flatSurface(s, face, detail::sideOf(s, t)).N; break;
+        case ShadingMode::Gouraud: N = b.x * s.N[v[0]] + b.y * s.N[v[1]] + b.z * s.N[v[2]]; break;
+        case ShadingMode::Phong: N = detail::phongSurface(s, t, b).N; break;
+    }
+    return 0.5f * N + Rgb(0.5f);
+}
+
 }  // namespace
 
 Image renderCpu(const Scene& scene, const RenderOptions& options, RenderStats* stats) {
@@ -171,7 +184,8 @@ Image renderCpu(const Scene& scene, const RenderOptions& options, RenderStats* s
                         options.ids->face[k] = s.triFace[t.id];
                         options.ids->object[k] = s.faceObject[s.triFace[t.id]];
                     }
-                    const Rgb c = shadePixel(s, t, detail::pixelWeights(t, x, y));
+                    const Vec3 b = detail::pixelWeights(t, x, y);
+                    const Rgb c = options.output == Output::Color ? shadePixel(s, t, b) : normalColor(s, t, b);
                     for (int ch = 0; ch < 3; ++ch) out[ch] = toByte(c[ch], s.srgb);
                 }
         }

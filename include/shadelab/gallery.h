@@ -1,0 +1,33 @@
+// shadelab/gallery.h — every figure of the chapter, rendered, labelled, in one page.
+//
+// The figures are described by scenes/gallery/figures.json (one entry per image: the figure
+// numbers, captions in English and the chapter's Korean, what to look for, a scene file, and
+// panels, each a set of --set overrides with a label) and the scene files beside it. Text and
+// plots are drawn with cairo and pango. See docs/gallery.md.
+#pragma once
+
+#include <functional>
+#include <string>
+#include <vector>
+
+namespace shadelab {
+
+struct GalleryOptions {
+    std::string outDir;
+    std::string sceneDir;          ///< where figures.json and the scenes are
+    std::string backend = "cpu";   ///< cpu or gl
+    std::vector<std::string> only; ///< figure numbers ("10-29"); empty: all
+    int threads = 0;
+    /// Called before each image with (done, total, file, title).
+    std::function<void(int, int, const std::string&, const std::string&)> progress;
+};
+
+struct GalleryResult {
+    std::vector<std::string> files;  ///< every file written, index.html and gallery.json included
+};
+
+/// Renders the figures into outDir (created if needed). Throws InputError for a bad manifest
+/// or --only, IoError when something cannot be written.
+GalleryResult makeGallery(const GalleryOptions& options);
+
+}  // namespace shadelab

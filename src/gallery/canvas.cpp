@@ -1,0 +1,151 @@
+#include "gallery/canvas.h"
+
+#include <cmath>
+
+#include <pango/pangocairo.h>
+
+namespace shadelab::gallery {
+
+namespace {
+
+constexpr const char* kFont = "DejaVu Sans, Noto Sans CJK KR";
+
+void setColor(cairo_t* cr, Rgb c) { cairo_set_source_rgb(cr, c.r, c.g, c.b); }
+
+PangoLayout* layout(cairo_t* cr, const std::string& markup, double width, double size) {
+    PangoLayout* l = pango_cairo_create_layout(cr);
+    PangoFontDescription* fd = pango_font_description_from_string(kFont);
+    pango_font_description_set_absolute_size(fd, size * PANGO_SCALE);
+    pango_layout_set_font_description(l, fd);
+    pango_font_description_free(fd);
+    pango_layout_set_width(l, static_cast<int>(width * PANGO_SCALE));
+    pango_layout_set_wrap(l, PANGO_WRAP_WORD_CHAR);
+    pango_layout_set_markup(l, markup.c_str(), -1);
+    return l;
+}
+
+}  // namespace
+
+Canvas::Canvas(int width, int height, Rgb background) : width_(width), height_(height) {
+    surface_ = cairo_image_surface_create(CAIRO_FORMAT_RGB24, width, height);
+    cr_ = cairo_create(surface_);
+    setColor(cr_, background);
+    cairo_paint(cr_);
+}
+
+Canvas::~Canvas() {
+    cairo_destroy(cr_);
+    cairo_surface_destroy(surface_);
+}
+
+void Canvas::image(const Image& img, double x, double y) {
+    cairo_surface_flush(surface_);
+    unsigned char* data = cairo_image_surface_get_data(surface_);
+    const int stride = cairo_image_surface_get_stride(surface_);
+    const int x0 = static_cast<int>(std::lround(x)), y0 = static_cast<int>(std::lround(y));
+    for (int j = 0; j < img.height; ++j) {
+        const int yy = y0 + j;
+        if (yy < 0 || yy >= height_) continue;
+        for (int i = 0; i < img.width; ++i) {
+            const int xx = x0 + i;
+            if (xx < 0 || xx >= width_) continue;
+            const std::uint8_t* p = img.pixel(i, j);
+            auto* q = reinterpret_cast<std::uint32_t*>(data + static_cast<std::size_t>(yy) * stride) + xx;
+            *q = (0xFFu << 24) | (std::uint32_t(p[0]) << 16) | (std::uint32_t(p[1]) << 8) | p[2];
+        }
+    }
+    cairo_surface_mark_dirty(surface_);
+}
+
+double Canvas::text(const std::string& markup, double x, double y, double width, double size, Rgb color, Align align) {
+    PangoLayout* l = layout(cr_, markup, width, size);
+    pango_layout_set_alignment(l, align == Align::Center ? PANGO_ALIGN_CENTER
+                                  : align == Align::Right ? PANGO_ALIGN_RIGHT : PANGO_ALIGN_LEFT);
+    int w = 0, h = 0;
+    pango_layout_get_pixel_size(l, &w, &h);
+    setColor(cr_, color);
+    cairo_move_to(cr_, x, y);
+    pango_cairo_show_layout(cr_, l);
+    g_object_unref(l);
+    return h;
+}
+
+double Canvas::textHeight(const std::string& markup, double width, double size) {
+    PangoLayout* l = layout(cr_, markup, width, size);
+    int w = 0, h = 0;
+    pango_layout_get_pixel_size(l, &w, &h);
+    g_object_unref(l);
+    return h;
+}
+
+void Canvas::line(double x0, double y0, double x1, double y1, Rgb color, double width) {
+    setColor(cr_, color);
+    cairo_set_line_width(cr_, width);
+    cairo_move_to(cr_, x0, y0);
+    cairo_line_to(cr_, x1, y1);
+    cairo_stroke(cr_);
+}
+
+void Canvas::polyline(const std::vector<Vec2>& points, Rgb color, double width) {
+    if (points.size() < 2) return;
+    setColor(cr_, color);
+    cairo_set_line_width(cr_, width);
+    cairo_set_line_join(cr_, CAIRO_LINE_JOIN_ROUND);
+    cairo_move_to(cr_, points[0].x, points[0].y);
+    for (std::size_t i = 1; i < points.size(); ++i) cairo_line_to(cr_, points[i].x, points[i].y);
+    cairo_stroke(cr_);
+}
+
+void Canvas::arrow(double x0, double y0, double x1, double y1, Rgb color, double width) {
+    line(x0, y0, x1, y1, color, width);
+    const double a = std::atan2(y1 - y0, x1 - x0), head = 4.0 + 3.0 * width;
+    setColor(cr_, color);
+    cairo_move_to(cr_, x1, y1);
+    cairo_line_to(cr_, x1 - head * std::cos(a - 0.4), y1 - head * std::sin(a - 0.4));
+    cairo_line_to(cr_, x1 - head * std::cos(a + 0.4), y1 - head * std::sin(a + 0.4));
+    cairo_close_path(cr_);
+    cairo_fill(cr_);
+}
+
+void Canvas::rect(double x, double y, double w, double h, Rgb color, bool fill, double width) {
+    setColor(cr_, color);
+    cairo_rectangle(cr_, x, y, w, h);
+    if (fill) {
+        cairo_fill(cr_);
+    } else {
+        cairo_set_line_width(cr_, width);
+        cairo_stroke(cr_);
+    }
+}
+
+void Canvas::circle(double x, double y, double r, Rgb color, bool fill) {
+    setColor(cr_, color);
+    cairo_arc(cr_, x, y, r, 0.0, 2.0 * M_PI);
+    if (fill) cairo_fill(cr_);
+    else cairo_stroke(cr_);
+}
+
+Image Canvas::toImage() const {
+    cairo_surface_flush(surface_);
+    const unsigned char* data = cairo_image_surface_get_data(surface_);
+    const int stride = cairo_image_surface_get_stride(surface_);
+    Image img(width_, height_);
+    for (int y = 0; y < height_; ++y)
+        for (int x = 0; x < width_; ++x) {
+            const std::uint32_t v = reinterpret_cast<const std::uint32_t*>(data + static_cast<std::size_t>(y) * stride)[x];
+            std::uint8_t* p = img.pixel(x, y);
+            p[0] = (v >> 16) & 0xFF;
+            p[1] = (v >> 8) & 0xFF;
+            p[2] = v & 0xFF;
+        }
+    return img;
+}
+
+std::string escapeMarkup(const std::string& s) {
+    char* e = g_markup_escape_text(s.c_str(), -1);
+    std::string r(e);
+    g_free(e);
+    return r;
+}
+
+}  // namespace shadelab::gallery
