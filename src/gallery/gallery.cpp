@@ -36,7 +36,6 @@ namespace {
 constexpr int kMargin = 16;
 constexpr int kGap = 12;
 constexpr int kLabel = 40;  // room for a panel's label under it
-constexpr int kMaxColumns = 4;
 const Rgb kPaper(1.0f, 1.0f, 1.0f);
 const Rgb kInk(0.1f, 0.1f, 0.12f);
 const Rgb kMuted(0.38f, 0.4f, 0.45f);
@@ -55,6 +54,7 @@ struct FigureSpec {
     std::vector<PanelSpec> panels;
     std::vector<json> plots;
     int panelW = 300, panelH = 225;
+    int columns = 4;  ///< cells per row, at most
 };
 
 // A cell of a figure: a rendered panel or a plot, with its label and where it was placed.
@@ -108,6 +108,7 @@ std::vector<FigureSpec> readManifest(const std::string& path) {
         s.scene = str(f, "scene", where, false);
         s.panelW = f.contains("panel") ? f["panel"].value("width", pw) : pw;
         s.panelH = f.contains("panel") ? f["panel"].value("height", ph) : ph;
+        s.columns = f.value("columns", 4);
         if (f.contains("panels"))
             for (std::size_t k = 0; k < f["panels"].size(); ++k) {
                 const json& p = f["panels"][k];
@@ -471,8 +472,8 @@ public:
 
     // Lays the cells out under a title and captions; returns the image and fills `data`.
     Image compose(const std::vector<std::string>& numbers, const std::string& title, const std::string& en,
-                  const std::string& ko, std::vector<Cell>& cells, int W, int H, json& data) const {
-        const int columns = std::min<int>(kMaxColumns, static_cast<int>(cells.size()));
+                  const std::string& ko, std::vector<Cell>& cells, int W, int H, json& data, int maxColumns) const {
+        const int columns = std::min<int>(maxColumns, static_cast<int>(cells.size()));
         const int rows = (static_cast<int>(cells.size()) + columns - 1) / columns;
         const int width = 2 * kMargin + columns * W + (columns - 1) * kGap;
         std::string nums;
@@ -520,7 +521,7 @@ public:
                           {"explain", f.explain}, {"scene", f.scene.empty() ? std::string() : fmt::format("scenes/gallery/{}", f.scene)}};
             json data;
             std::vector<Cell> cs = cells(f, data);
-            const Image img = compose(f.numbers, f.title, f.captionEn, f.captionKo, cs, f.panelW, f.panelH, data);
+            const Image img = compose(f.numbers, f.title, f.captionEn, f.captionKo, cs, f.panelW, f.panelH, data, f.columns);
             const std::string file = fmt::format("{}.png", stem);
             writePngAtomic((fs::path(o_.outDir) / file).string(), img);
             result.files.push_back(file);
@@ -547,7 +548,7 @@ public:
                             if (!p.captionEn.empty()) en = p.captionEn;
                             if (!p.captionKo.empty()) ko = p.captionKo;
                         }
-                    const Image single = compose({n}, f.title, en, ko, own, f.panelW, f.panelH, sd);
+                    const Image single = compose({n}, f.title, en, ko, own, f.panelW, f.panelH, sd, f.columns);
                     writePngAtomic((fs::path(o_.outDir) / sf).string(), single);
                     result.files.push_back(sf);
                     singles.push_back({{"number", n}, {"file", sf}, {"caption_en", en}, {"caption_ko", ko},
