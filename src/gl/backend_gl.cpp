@@ -24,18 +24,6 @@ struct Vertex {
 
 enum Attribute : GLuint { kPosition = 0, kNormal = 1, kFlatP = 2, kFlatN = 3 };
 
-// The 6 texels of one light, as lighting.glsl's fetchLight reads them.
-void packLight(const PunctualLight& l, std::vector<float>& out) {
-    const float type = l.type == PunctualLight::Type::Point ? 0.0f : l.type == PunctualLight::Type::Directional ? 1.0f : 2.0f;
-    const float t[24] = {l.position.x,     l.position.y,     l.position.z,     type,
-                         l.direction.x,    l.direction.y,    l.direction.z,    l.cosCutoff,
-                         l.color.ia.r,     l.color.ia.g,     l.color.ia.b,     l.hasCone ? 1.0f : 0.0f,
-                         l.color.id.r,     l.color.id.g,     l.color.id.b,     l.exponent,
-                         l.color.is.r,     l.color.is.g,     l.color.is.b,     0.0f,
-                         l.attenuation.a,  l.attenuation.b,  l.attenuation.c,  0.0f};
-    out.insert(out.end(), std::begin(t), std::end(t));
-}
-
 class GlslRenderer final : public Renderer {
 public:
     explicit GlslRenderer(const RenderOptions& o) : context_(gl::Profile::Core33), options_(o) {
@@ -77,7 +65,7 @@ public:
             }
         }
         std::vector<float> lights;
-        for (const auto& l : s.lights) packLight(l, lights);
+        for (const auto& l : s.lights) gl::packLight(l, lights);
         if (lights.empty()) lights.assign(24, 0.0f);  // a buffer texture may not be empty
 
         gl::Framebuffer fb(s.width, s.height);

@@ -55,4 +55,15 @@ GLuint buildProgram(const std::string& vertex, const std::string& fragment,
     return prog;
 }
 
+void packLight(const PunctualLight& l, std::vector<float>& out) {
+    const float type = l.type == PunctualLight::Type::Point ? 0.0f : l.type == PunctualLight::Type::Directional ? 1.0f : 2.0f;
+    const float t[24] = {l.position.x,    l.position.y,    l.position.z,    type,
+                         l.direction.x,   l.direction.y,   l.direction.z,   l.cosCutoff,
+                         l.color.ia.r,    l.color.ia.g,    l.color.ia.b,    l.hasCone ? 1.0f : 0.0f,
+                         l.color.id.r,    l.color.id.g,    l.color.id.b,    l.exponent,
+                         l.color.is.r,    l.color.is.g,    l.color.is.b,    0.0f,
+                         l.attenuation.a, l.attenuation.b, l.attenuation.c, 0.0f};
+    out.insert(out.end(), std::begin(t), std::end(t));
+}
+
 }  // namespace shadelab::gl

@@ -4,6 +4,8 @@
 #include <string>
 #include <vector>
 
+#include <shadelab/light.h>
+
 #include "gl/context.h"
 
 namespace shadelab::gl {
@@ -22,5 +24,8 @@ std::string shaderLibrary();
 /// shaderLibrary()); throws IoError with the compiler's log.
 GLuint buildProgram(const std::string& vertex, const std::string& fragment,
                     const std::vector<std::pair<GLuint, const char*>>& attributes);
+
+/// Appends one light's 6 RGBA32F texels, the layout lighting.glsl's fetchLight reads.
+void packLight(const PunctualLight& light, std::vector<float>& out);
 
 }  // namespace shadelab::gl

@@ -240,14 +240,7 @@ TEST_F(ShaderFunctions, ShadePointWithEveryModelAndLightType) {
     scene = {p, s, d};
     const auto lights = expandLights(scene);
     std::vector<float> packed;
-    for (const auto& l : lights) {
-        const float type = l.type == PunctualLight::Type::Point ? 0.0f : l.type == PunctualLight::Type::Directional ? 1.0f : 2.0f;
-        const float t[24] = {l.position.x, l.position.y, l.position.z, type, l.direction.x, l.direction.y, l.direction.z,
-                             l.cosCutoff, l.color.ia.r, l.color.ia.g, l.color.ia.b, l.hasCone ? 1.0f : 0.0f, l.color.id.r,
-                             l.color.id.g, l.color.id.b, l.exponent, l.color.is.r, l.color.is.g, l.color.is.b, 0.0f,
-                             l.attenuation.a, l.attenuation.b, l.attenuation.c, 0.0f};
-        packed.insert(packed.end(), std::begin(t), std::end(t));
-    }
+    for (const auto& l : lights) gl::packLight(l, packed);
     Material m = *findMaterialPreset("copper");
     m.ke = Rgb(0.01f, 0.02f, 0.03f);
     m.roughness = 0.45f;
