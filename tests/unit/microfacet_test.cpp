@@ -211,7 +211,7 @@ TEST(Microfacet, WhiteFurnaceBound) {
             }
         // Smooth surfaces seen head-on lose almost nothing: the bound is not met trivially.
         EXPECT_GT(albedo(0.0f, 0.1f, mf).total, 0.97);
-        std::printf("[white furnace] %s: directional albedo in [%.4f, %.4f] over 8 angles × 10 roughnesses\n",
+        std::printf("[white furnace] %s: directional albedo in [%.5f, %.5f] over 8 angles × 10 roughnesses\n",
                     mf.distribution == Distribution::GGX ? "ggx+smith" : "beckmann+cook-torrance", lo, hi);
     }
 }
