@@ -54,8 +54,7 @@ Mat4 modelMatrix(const Transform& t);
 
 struct Object {
     std::string shape;      ///< "sphere", "mesh", ...; for messages and the probe
-    Mesh mesh;              ///< object space; normals filled in
-    bool meshHasNormals = true;  ///< false: normals were computed by eq. 10.9 (weighting applies)
+    Mesh mesh;              ///< object space; normals empty where the source had none (eq. 10.9 fills them)
     Material material;
     std::string materialName;
     std::optional<ShadingMode> shading;

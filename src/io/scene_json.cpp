@@ -475,7 +475,6 @@ void readObject(ObjectReader r, const MaterialTable& table, const std::string& b
         for (auto& part : parts) {
             Object po = o;
             po.mesh = std::move(part.mesh);
-            po.meshHasNormals = !po.mesh.normals.empty();
             if (material) po.material = *material;
             else if (part.material) {
                 po.material = *part.material;

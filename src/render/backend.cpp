@@ -69,7 +69,7 @@ void checkFixedFunction(const Scene& scene) {
         if (model != ReflectionModel::BlinnPhong && model != ReflectionModel::Lambert)
             lacks(fmt::format("'{}' reflection: its specular term is Blinn's (use blinn-phong or lambert){}",
                               toString(model), who));
-        if (o.material.shininess > 128.0f)
+        if (model == ReflectionModel::BlinnPhong && o.material.shininess > 128.0f)
             lacks(fmt::format("shininess above 128 (GL_SHININESS is in [0, 128]; objects.{} has {})", i, o.material.shininess));
     }
 }
