@@ -8,7 +8,8 @@ packages=(
     build-essential cmake pkg-config   # compiler and build system (CMake >= 3.25)
     libglm-dev                         # vector / matrix math
     nlohmann-json3-dev                 # scene files
-    libstb-dev                         # PNG writing (stb_image_write, in libstb.so)
+    libpng-dev                         # PNG writing
+    libstb-dev                         # PNG reading in the tests (stb_image, in libstb.so)
     libtinyobjloader-dev               # Wavefront OBJ meshes
     libcli11-dev                       # command line
     libfmt-dev                         # formatting (gcc 12 has no std::format)

@@ -11,20 +11,51 @@
 #include <unistd.h>
 
 #include <fmt/format.h>
-#include <stb_image_write.h>
+#include <png.h>
 
 #include <shadelab/error.h>
 
 namespace shadelab {
 
-void writePngAtomic(const std::string& path, const Image& image) {
+namespace {
+
+// Encodes with libpng: zlib level 3 and the Paeth filter (a 1080p frame in a few tens of
+// milliseconds instead of ~100 ms at stb's level 8 with adaptive filtering, for files a few
+// per cent larger).
+std::vector<unsigned char> encodePng(const std::string& path, const Image& image) {
     std::vector<unsigned char> bytes;
-    auto append = [](void* ctx, void* data, int size) {
-        auto* out = static_cast<std::vector<unsigned char>*>(ctx);
-        out->insert(out->end(), static_cast<unsigned char*>(data), static_cast<unsigned char*>(data) + size);
-    };
-    if (!stbi_write_png_to_func(append, &bytes, image.width, image.height, 3, image.rgb.data(), image.width * 3))
+    png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, nullptr, nullptr, nullptr);
+    png_infop info = png ? png_create_info_struct(png) : nullptr;
+    if (!png || !info) {
+        png_destroy_write_struct(&png, &info);
+        throw IoError(fmt::format("{}: could not start the PNG encoder", path));
+    }
+    if (setjmp(png_jmpbuf(png))) {
+        png_destroy_write_struct(&png, &info);
         throw IoError(fmt::format("{}: could not encode the PNG", path));
+    }
+    png_set_write_fn(
+        png, &bytes,
+        [](png_structp p, png_bytep data, png_size_t n) {
+            auto* out = static_cast<std::vector<unsigned char>*>(png_get_io_ptr(p));
+            out->insert(out->end(), data, data + n);
+        },
+        nullptr);
+    png_set_IHDR(png, info, static_cast<png_uint_32>(image.width), static_cast<png_uint_32>(image.height), 8,
+                 PNG_COLOR_TYPE_RGB, PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
+    png_set_compression_level(png, 3);
+    png_set_filter(png, PNG_FILTER_TYPE_BASE, PNG_FILTER_PAETH);
+    png_write_info(png, info);
+    for (int y = 0; y < image.height; ++y) png_write_row(png, const_cast<png_bytep>(image.pixel(0, y)));
+    png_write_end(png, nullptr);
+    png_destroy_write_struct(&png, &info);
+    return bytes;
+}
+
+}  // namespace
+
+void writePngAtomic(const std::string& path, const Image& image) {
+    const std::vector<unsigned char> bytes = encodePng(path, image);
 
     // The temporary file sits beside the target (same file system, so rename is atomic),
     // hidden: ".NAME.tmp-XXXXXX".
