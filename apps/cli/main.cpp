@@ -36,6 +36,7 @@ void addSceneOptions(CLI::App& cmd, SceneOptions& o, bool withBackend) {
     cmd.add_option("--set", o.sets,
                    "Override a scene value before rendering: KEY.PATH=JSON, e.g.\n"
                    "--set lights.0.attenuation=[0,0,1]  --set materials.red_plastic.shininess=100")
+        ->allow_extra_args(false)  // one value per --set, repeatable; a positional after it stays positional
         ->take_all();
 }
 

@@ -234,3 +234,14 @@ TEST_F(Cli, ProbeExplainsAPixel) {
     EXPECT_EQ(bad.code, 2);
     EXPECT_THAT(bad.out, HasSubstr("expected X,Y"));
 }
+
+TEST_F(Cli, SetIsRepeatableAndTakesOneValueEach) {
+    // --set before the scene must not swallow it; each --set applies.
+    const std::string scene = write("s.json", kGood);
+    const RunResult r = run("render --set render.shading=flat --set 'lights.0.position=[0,3,3]' " + scene + " -o " +
+                            path("o.png"));
+    EXPECT_EQ(r.code, 0) << r.out;
+    const RunResult bad = run("render " + scene + " -o " + path("o.png") + " --set render.shading=flat --set lights.0.nope=1");
+    EXPECT_EQ(bad.code, 2);
+    EXPECT_THAT(bad.out, HasSubstr("lights.0.nope"));
+}
