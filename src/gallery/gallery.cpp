@@ -478,7 +478,12 @@ public:
         const int width = 2 * kMargin + columns * W + (columns - 1) * kGap;
         std::string nums;
         for (const auto& n : numbers) nums += (nums.empty() ? "" : ", ") + n;
-        const std::string head = fmt::format("<b>Figure {}</b>  {}", nums, escapeMarkup(title));
+        // Numbered figures are "Figure 10-29"; the unnumbered comparisons (10-microfacet) are
+        // named by their title alone.
+        const bool numbered = numbers.front().find_first_not_of("0123456789-") == std::string::npos;
+        const std::string head = !numbered
+                                     ? fmt::format("<b>Chapter 10</b>  {}", escapeMarkup(title))
+                                     : fmt::format("<b>Figure {}</b>  {}", nums, escapeMarkup(title));
         Canvas probe(10, 10, kPaper);
         const double headH = probe.textHeight(head, width - 2 * kMargin, 18) +
                              probe.textHeight(escapeMarkup(en), width - 2 * kMargin, 13) +
@@ -630,7 +635,9 @@ public:
         h << "</nav>\n<main>\n";
         for (const auto& f : figures) {
             const std::string nums = joined(f["numbers"], ", ");
-            h << "<section id=\"" << esc(f["file"].get<std::string>()) << "\">\n<h2>Figure " << esc(nums) << " — "
+            const bool numbered = nums.find_first_not_of("0123456789-, ") == std::string::npos;
+            h << "<section id=\"" << esc(f["file"].get<std::string>()) << "\">\n<h2>" << (numbered ? "Figure " + esc(nums) : std::string("Chapter 10"))
+              << " — "
               << esc(f["title"].get<std::string>()) << "</h2>\n";
             if (!f["caption_ko"].get<std::string>().empty())
                 h << "<p class=\"ko\" lang=\"ko\">" << esc(f["caption_ko"].get<std::string>()) << "</p>\n";
