@@ -37,9 +37,9 @@ run: build
 bench: build
 	@for s in bench/*.json; do \
 	    for b in cpu gl gl-fixed; do \
-	        $(BUILD)/shadelab bench $$s --backend $$b --frames 20 2>/tmp/shadelab-bench.err; rc=$$?; \
-	        if [ $$rc -eq 2 ] && [ $$b = gl-fixed ]; then echo "backend=gl-fixed scene=$$(basename $$s .json) skipped: $$(cut -c11- /tmp/shadelab-bench.err)"; \
-	        elif [ $$rc -ne 0 ]; then cat /tmp/shadelab-bench.err; exit $$rc; fi; \
+	        $(BUILD)/shadelab bench $$s --backend $$b --frames 20 2>$(BUILD)/bench.err; rc=$$?; \
+	        if [ $$rc -eq 2 ] && [ $$b = gl-fixed ]; then echo "backend=gl-fixed scene=$$(basename $$s .json) skipped: $$(cut -c11- $(BUILD)/bench.err)"; \
+	        elif [ $$rc -ne 0 ]; then cat $(BUILD)/bench.err; exit $$rc; fi; \
 	    done; \
 	done
 
