@@ -36,6 +36,7 @@ public:
     }
 
     ~GlslRenderer() override {
+        fb_.reset();
         glDeleteTextures(1, &lightTexture_);
         glDeleteBuffers(1, &lightBuffer_);
         glDeleteBuffers(1, &vbo_);
@@ -68,7 +69,12 @@ public:
         for (const auto& l : s.lights) gl::packLight(l, lights);
         if (lights.empty()) lights.assign(24, 0.0f);  // a buffer texture may not be empty
 
-        gl::Framebuffer fb(s.width, s.height);
+        if (!fb_ || fbW_ != s.width || fbH_ != s.height) {  // kept between frames of the same size
+            fb_.reset();
+            fb_ = std::make_unique<gl::Framebuffer>(s.width, s.height);
+            fbW_ = s.width;
+            fbH_ = s.height;
+        }
         unsigned char bg[3];
         for (int c = 0; c < 3; ++c) bg[c] = toByte(s.background[c], s.srgb);
         gl::clearTo(bg);
@@ -141,6 +147,8 @@ private:
     gl::Context context_;
     RenderOptions options_;
     GLuint program_ = 0, vao_ = 0, vbo_ = 0, lightBuffer_ = 0, lightTexture_ = 0;
+    std::unique_ptr<gl::Framebuffer> fb_;
+    int fbW_ = 0, fbH_ = 0;
 };
 
 static_assert(static_cast<int>(ReflectionModel::Lambert) == 0 && static_cast<int>(ReflectionModel::Phong) == 1 &&
