@@ -417,7 +417,8 @@ std::optional<Material> readObjectMaterial(ObjectReader& r, const MaterialTable&
     failUnknownMaterial(r.ctx(), p, name, table);
 }
 
-void readObject(ObjectReader r, const MaterialTable& table, const std::string& baseDir, std::vector<Object>& out) {
+void readObject(ObjectReader r, const MaterialTable& table, const std::string& baseDir, const RenderSettings& render,
+                std::vector<Object>& out) {
     Object o;
     if (!r.has("shape")) r.ctx().fail(r.path(), "an object needs \"shape\"");
     o.shape = r.string("shape", "");
@@ -426,7 +427,9 @@ void readObject(ObjectReader r, const MaterialTable& table, const std::string& b
     else r.allow({"shading"});
     if (r.has("reflection")) o.reflection = readReflection(r, ReflectionModel::Phong);
     else r.allow({"reflection"});
-    if (const json* m = r.find("microfacet")) o.microfacet = readMicrofacet(ObjectReader(r.ctx(), *m, r.child("microfacet")), {});
+    // An object's microfacet keys override the scene's, key by key.
+    if (const json* m = r.find("microfacet"))
+        o.microfacet = readMicrofacet(ObjectReader(r.ctx(), *m, r.child("microfacet")), render.microfacet);
     if (const json* t = r.find("transform")) o.transform = readTransform(ObjectReader(r.ctx(), *t, r.child("transform")));
 
     auto positive = [&](const char* key, double def) {
@@ -606,7 +609,8 @@ Scene parseScene(const std::string& text, const std::string& fileName, const std
     if (const json* v = root.find("objects")) {
         if (!v->is_array()) ctx.fail("objects", "expected an array of objects, got " + typeName(*v));
         for (std::size_t i = 0; i < v->size(); ++i)
-            readObject(ObjectReader(ctx, (*v)[i], join("objects", std::to_string(i))), table, baseDir, scene.objects);
+            readObject(ObjectReader(ctx, (*v)[i], join("objects", std::to_string(i))), table, baseDir, scene.render,
+                       scene.objects);
     }
     root.finish();
     return scene;

@@ -169,7 +169,7 @@ TEST(SceneJson, MaterialBaseAndMicrofacet) {
     EXPECT_EQ(s.objects[1].reflection, ReflectionModel::OrenNayar);
     ASSERT_TRUE(s.objects[1].microfacet.has_value());
     EXPECT_EQ(s.objects[1].microfacet->distribution, Distribution::Beckmann);
-    EXPECT_EQ(s.objects[1].microfacet->geometry, Geometry::CookTorrance);
+    EXPECT_EQ(s.objects[1].microfacet->geometry, Geometry::Smith);  // the scene's, where the object gives none
     EXPECT_THAT(errorOf(R"({"materials": {"a": {"base": "b"}, "b": {"base": "a"}}})"), HasSubstr("cycle"));
     EXPECT_THAT(errorOf(R"({"materials": {"a": {"base": "nothing"}}})"), HasSubstr("materials.a.base: unknown material"));
     EXPECT_THAT(errorOf(R"({"render": {"microfacet": {"distribution": "phong"}}})"),
