@@ -257,20 +257,36 @@ public:
         return cmd;
     }
 
-    // Renders the figure's panels and plots into cells; `onlyNumber` keeps the panels of one
-    // figure number (for the single images of a group).
-    std::vector<Cell> cells(const FigureSpec& f, json& data, const std::string& onlyNumber = "") {
-        std::vector<Cell> out;
+    // A figure's panels, each rendered once: the shared image and the single images of a
+    // group are both made from these.
+    struct Rendered {
+        std::vector<Cell> cells;
         std::vector<Scene> scenes;
+    };
+
+    Rendered renderPanels(const FigureSpec& f) {
+        Rendered r;
         for (const PanelSpec& p : f.panels) {
-            if (!onlyNumber.empty() && p.figure != onlyNumber) continue;
             Cell c;
             c.label = p.label;
             Scene s;
             c.image = renderPanel(f, p, &s);
             c.command = panelCommand(f, p);
-            scenes.push_back(std::move(s));
-            out.push_back(std::move(c));
+            r.scenes.push_back(std::move(s));
+            r.cells.push_back(std::move(c));
+        }
+        return r;
+    }
+
+    // The cells of the figure (panels, then plots); `onlyNumber` keeps the panels of one figure
+    // number and the plots tagged with it (for the single images of a group).
+    std::vector<Cell> cells(const FigureSpec& f, const Rendered& rendered, json& data, const std::string& onlyNumber = "") {
+        std::vector<Cell> out;
+        std::vector<Scene> scenes;
+        for (std::size_t i = 0; i < f.panels.size(); ++i) {
+            if (!onlyNumber.empty() && f.panels[i].figure != onlyNumber) continue;
+            out.push_back(rendered.cells[i]);
+            scenes.push_back(rendered.scenes[i]);
         }
         for (const json& plot : f.plots) {
             const bool standalone = plot.value("figure", std::string()) == onlyNumber;
@@ -525,7 +541,8 @@ public:
             json entry = {{"numbers", f.numbers}, {"title", f.title}, {"caption_en", f.captionEn}, {"caption_ko", f.captionKo},
                           {"explain", f.explain}, {"scene", f.scene.empty() ? std::string() : fmt::format("scenes/gallery/{}", f.scene)}};
             json data;
-            std::vector<Cell> cs = cells(f, data);
+            const Rendered rendered = renderPanels(f);
+            std::vector<Cell> cs = cells(f, rendered, data);
             const Image img = compose(f.numbers, f.title, f.captionEn, f.captionKo, cs, f.panelW, f.panelH, data, f.columns);
             const std::string file = fmt::format("{}.png", stem);
             writePngAtomic((fs::path(o_.outDir) / file).string(), img);
@@ -538,7 +555,7 @@ public:
             if (f.numbers.size() > 1)
                 for (const std::string& n : f.numbers) {
                     json sd;
-                    std::vector<Cell> own = cells(f, sd, n);
+                    std::vector<Cell> own = cells(f, rendered, sd, n);
                     const std::string sf = fmt::format("fig{}.png", padded(n));
                     if (own.empty()) {  // nothing of its own: the shared image stands for it
                         writePngAtomic((fs::path(o_.outDir) / sf).string(), img);
