@@ -47,4 +47,8 @@ Vec3 faceCentroid(const Mesh& m, std::size_t face);
 /// given weighting. A vertex whose sum vanishes gets the normal of its first face.
 void computeVertexNormals(Mesh& m, NormalWeighting w);
 
+/// The mesh with vertex normals: `m` itself when it has them, else a copy in `storage` with
+/// normals from eq. 10.9 (the source gave none).
+const Mesh& withVertexNormals(const Mesh& m, NormalWeighting w, Mesh& storage);
+
 }  // namespace shadelab

@@ -101,4 +101,11 @@ void computeVertexNormals(Mesh& m, NormalWeighting w) {
     }
 }
 
+const Mesh& withVertexNormals(const Mesh& m, NormalWeighting w, Mesh& storage) {
+    if (m.normals.size() == m.positions.size()) return m;
+    storage = m;
+    computeVertexNormals(storage, w);
+    return storage;
+}
+
 }  // namespace shadelab

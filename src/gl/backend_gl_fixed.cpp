@@ -111,8 +111,8 @@ public:
 
             // Triangles in object space, each face as a fan. For GL_FLAT the fan turns round the
             // face's last corner, so that corner is every triangle's provoking (last) vertex.
-            Mesh mesh = o.mesh;
-            if (mesh.normals.size() != mesh.positions.size()) computeVertexNormals(mesh, scene.render.normalWeighting);
+            Mesh storage;
+            const Mesh& mesh = withVertexNormals(o.mesh, scene.render.normalWeighting, storage);
             std::vector<Vec3> positions, normals;
             for (std::size_t f = 0; f < mesh.faceCount(); ++f) {
                 const std::uint32_t b = mesh.faceStart[f], e = mesh.faceStart[f + 1], n = e - b;

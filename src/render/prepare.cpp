@@ -79,13 +79,8 @@ PreparedScene prepareScene(const Scene& scene, int threads, bool lightOnCpu) {
         po.firstFace = fBase;
         po.faceCount = static_cast<std::uint32_t>(obj.mesh.faceCount());
 
-        const Mesh* mesh = &obj.mesh;
-        Mesh withNormals;
-        if (obj.mesh.normals.size() != obj.mesh.positions.size()) {  // eq. 10.9 where the source had none
-            withNormals = obj.mesh;
-            computeVertexNormals(withNormals, scene.render.normalWeighting);
-            mesh = &withNormals;
-        }
+        Mesh storage;
+        const Mesh* mesh = &withVertexNormals(obj.mesh, scene.render.normalWeighting, storage);
         const Mat4 M = modelMatrix(obj.transform);
         const Mat3 normalMatrix = glm::inverseTranspose(Mat3(M));  // normals transform by M^-T
         detail::parallelFor(mesh->positions.size(), threads, 4096, [&](std::size_t b, std::size_t e) {

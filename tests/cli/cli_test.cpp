@@ -42,6 +42,11 @@ protected:
         return (dir_ / name).string();
     }
     std::string path(const std::string& name) const { return (dir_ / name).string(); }
+    int regularFiles() const {
+        int n = 0;
+        for (const auto& e : fs::directory_iterator(dir_)) n += e.is_regular_file();
+        return n;
+    }
     fs::path dir_;
 };
 
@@ -66,9 +71,7 @@ TEST_F(Cli, RenderWritesAPng) {
     ASSERT_GT(png.size(), 8u);
     EXPECT_EQ(png.substr(1, 3), "PNG");
     // No temporary files are left beside it.
-    int files = 0;
-    for (const auto& e : fs::directory_iterator(dir_)) files += e.is_regular_file();
-    EXPECT_EQ(files, 2);
+    EXPECT_EQ(regularFiles(), 2);
 }
 
 struct BadInput {
@@ -96,9 +99,7 @@ TEST_P(CliBadInput, ExitsTwoWithOneMessageAndWritesNothing) {
         EXPECT_EQ(std::count(r.out.begin(), r.out.end(), '\n'), r.out.find("Run with --help") != std::string::npos ? 2 : 1) << r.out;
         if (existing) EXPECT_EQ(slurp(out), "previous contents");
         else EXPECT_FALSE(fs::exists(out));
-        int files = 0;
-        for (const auto& e : fs::directory_iterator(dir_)) files += e.is_regular_file();
-        EXPECT_EQ(files, (*b.scene ? 1 : 0) + (existing ? 1 : 0)) << "stray files left behind";
+        EXPECT_EQ(regularFiles(), (*b.scene ? 1 : 0) + (existing ? 1 : 0)) << "stray files left behind";
     }
 }
 
