@@ -16,6 +16,8 @@ option(SHADELAB_WITH_GL "Build the OpenGL backends (gl, gl-fixed; needs libepoxy
 find_package(PkgConfig REQUIRED)
 find_package(Threads REQUIRED)
 find_package(glm REQUIRED)
+find_package(TBB REQUIRED)
+find_package(hwy REQUIRED)
 find_package(nlohmann_json 3.11 REQUIRED)
 find_package(tinyobjloader REQUIRED)
 find_package(CLI11 REQUIRED)
@@ -49,16 +51,26 @@ add_library(shadelab_core STATIC
     src/raster/clip.cpp
     src/raster/setup.cpp
     src/render/prepare.cpp
+    src/render/frame.cpp
+    src/render/kernels_ref.cpp
+    src/render/kernels_simd.cpp
     src/render/render.cpp
     src/render/probe.cpp
+    src/util/buffer.cpp
 )
 add_library(shadelab::core ALIAS shadelab_core)
 target_include_directories(shadelab_core PUBLIC ${PROJECT_SOURCE_DIR}/include
                                          PRIVATE ${PROJECT_SOURCE_DIR}/src)
 # GLM is a system include so its headers don't trip our warnings.
 target_link_libraries(shadelab_core PUBLIC glm::glm Threads::Threads
-                                    PRIVATE fmt::fmt shadelab::warnings)
+                                    PRIVATE fmt::fmt TBB::tbb hwy::hwy shadelab::warnings)
 target_compile_definitions(shadelab_core PUBLIC GLM_ENABLE_EXPERIMENTAL)
+# Every path computes coverage, depth, weights and colours with the same float operations in the
+# same order (the SIMD kernels mirror the scalar reference): no implicit fused multiply-adds.
+target_compile_options(shadelab_core PRIVATE -ffp-contract=off)
+# The SIMD kernels: Highway compiles src/render/kernels_simd.cpp once per x86 target (AVX-512,
+# AVX2, SSE4, and a scalar fallback) and picks one at run time.
+set_source_files_properties(src/render/kernels_simd.cpp PROPERTIES COMPILE_DEFINITIONS "HWY_DISABLED_TARGETS=HWY_SSSE3")
 
 # shadelab::io — scene JSON (line:column errors), OBJ/MTL, PNG.
 add_library(shadelab_io STATIC

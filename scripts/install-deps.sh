@@ -7,6 +7,8 @@ set -euo pipefail
 packages=(
     build-essential cmake pkg-config   # compiler and build system (CMake >= 3.25)
     libglm-dev                         # vector / matrix math
+    libtbb-dev                         # the CPU renderer's worker pool (oneTBB)
+    libhwy-dev                         # the CPU renderer's SIMD kernels (Highway, run-time dispatch)
     nlohmann-json3-dev                 # scene files
     libpng-dev                         # PNG writing
     libstb-dev                         # PNG reading in the tests (stb_image, in libstb.so)

@@ -135,7 +135,7 @@ Command addProbe(CLI::App& app) {
                 if (std::sscanf(pixel->c_str(), "%d,%d%c", &x, &y, &tail) != 2)
                     throw InputError(fmt::format("--pixel {}: expected X,Y, two integers, e.g. --pixel 120,80", *pixel));
                 const Scene scene = loadScene(*opts);
-                const ProbeResult r = probePixel(scene, x, y);
+                const ProbeResult r = probePixel(scene, x, y, opts->simd);
                 if (*asJson) fmt::print("{}\n", probeToJson(r).dump(2));
                 else printHuman(r);
                 return 0;

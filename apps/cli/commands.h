@@ -24,10 +24,12 @@ struct SceneOptions {
     std::string backend = "cpu";
     std::string shading, reflection;  ///< empty: the scene's (and each object's own)
     int threads = 0;
+    std::string simd = "auto";
     std::vector<std::string> sets;
 };
 
-/// `withBackend` false leaves out --backend and --threads (the probe's answer needs neither).
+/// `withBackend` false leaves out --backend and --threads (the probe's answer needs neither);
+/// --simd is always there (the probe explains the arithmetic it names).
 void addSceneOptions(CLI::App& cmd, SceneOptions& o, bool withBackend = true);
 /// Loads the scene with --set applied, then the --width/--height/--shading/--reflection options.
 Scene loadScene(const SceneOptions& o);

@@ -9,6 +9,7 @@
 #include <fmt/format.h>
 
 #include <shadelab/error.h>
+#include <shadelab/render.h>
 #include <shadelab/scene_json.h>
 
 #include "commands.h"
@@ -33,6 +34,10 @@ void addSceneOptions(CLI::App& cmd, SceneOptions& o, bool withBackend) {
     if (withBackend)
         cmd.add_option("--threads", o.threads, "Worker threads (0: one per core); the image is the same for any N")
             ->check(CLI::Range(0, 1024));
+    cmd.add_option("--simd", o.simd,
+                   "The CPU renderer's arithmetic: auto (the best SIMD target of this CPU), a target\n"
+                   "(see `shadelab info`: avx512, avx2, sse4, scalar), or off (the scalar reference;\n"
+                   "within 1/255 of the others, which give the same image on every target)");
     cmd.add_option("--set", o.sets,
                    "Override a scene value before rendering: KEY.PATH=JSON, e.g.\n"
                    "--set lights.0.attenuation=[0,0,1]  --set materials.red_plastic.shininess=100")
@@ -62,7 +67,11 @@ Scene loadScene(const SceneOptions& o) {
 
 std::unique_ptr<Renderer> makeBackend(const SceneOptions& o, const Scene& scene) {
     if (o.backend == "gl-fixed") checkFixedFunction(scene);
-    return makeRenderer(o.backend, {o.threads});
+    resolveSimd(o.simd);  // an unknown target is bad input (exit 2), for every backend
+    RenderOptions ro;
+    ro.threads = o.threads;
+    ro.simd = o.simd;
+    return makeRenderer(o.backend, ro);
 }
 
 }  // namespace shadelab::cli

@@ -16,8 +16,24 @@ namespace shadelab {
 class Renderer {
 public:
     virtual ~Renderer() = default;
-    /// Renders the scene. Throws InputError for what this backend cannot express (exit 2).
-    virtual Image render(const Scene& scene, RenderStats* stats = nullptr) = 0;
+    /// Allocates what frames of `scene` need and sizes `target`, so that the first frame runs as
+    /// fast as the next ones (frame memory is allocated once and reused). Optional.
+    virtual void prepare(const Scene& scene, Image& target) {
+        (void)scene;
+        (void)target;
+    }
+    /// Renders the scene into `target` (resized if needed; its storage is reused). Throws
+    /// InputError for what this backend cannot express (exit 2).
+    virtual void render(const Scene& scene, Image& target, RenderStats* stats = nullptr) = 0;
+    /// Renders a frame and keeps it: cpu in its own image, GL in its framebuffer, finished
+    /// (glFinish) but not read back. What `shadelab bench` times.
+    virtual void draw(const Scene& scene, RenderStats* stats = nullptr) = 0;
+    /// Renders into a new image.
+    Image render(const Scene& scene, RenderStats* stats = nullptr) {
+        Image img;
+        render(scene, img, stats);
+        return img;
+    }
     virtual std::string_view name() const = 0;
 };
 

@@ -1,14 +1,17 @@
 // shadelab/probe.h — the illumination equation at one pixel, term by term.
 //
-// The probe runs the CPU renderer's own pipeline for one pixel: the same triangle setup,
-// coverage and depth rules pick the visible triangle, and the same shadePoint calls that
-// coloured the pixel run again with a recording sink. So its 8-bit value is the pixel that
-// `shadelab render` writes, exactly, and its terms are the ones that were added up.
+// The probe runs the CPU renderer's own pipeline for one pixel: the same vertex stage and
+// triangle setup, the same coverage and depth rules pick the visible triangle, and the same
+// kernels that coloured the pixel (the SIMD path on the same target, or with simd "off" the
+// scalar reference) run again with a recording sink. So its 8-bit value is the pixel that
+// `shadelab render` writes with the same --simd, exactly, and its terms are the ones that were
+// added up.
 #pragma once
 
 #include <array>
 #include <cstdint>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include <shadelab/scene.h>
@@ -61,8 +64,8 @@ struct ProbeResult {
     std::array<std::uint8_t, 3> rgb8{};  ///< what `render` writes at the pixel
 };
 
-/// Probes pixel (x, y) of the scene (row 0 at the top). Throws InputError when the pixel is
-/// outside the image.
-ProbeResult probePixel(const Scene& scene, int x, int y);
+/// Probes pixel (x, y) of the scene (row 0 at the top) with the arithmetic of `simd` (as
+/// RenderOptions::simd). Throws InputError when the pixel is outside the image.
+ProbeResult probePixel(const Scene& scene, int x, int y, std::string_view simd = "auto");
 
 }  // namespace shadelab

@@ -1,11 +1,15 @@
-// shadelab/raster.h — the CPU rasterizer's building blocks: clipping, triangle setup, and
-// coverage. Exposed so tests can check coverage and interpolation directly.
+// shadelab/raster.h — the CPU rasterizer's building blocks: clipping, projection, triangle
+// setup, and what a set-up triangle says about one pixel (coverage, depth, weights). The tiled
+// renderer, its SIMD kernels and the probe all use these, so a pixel's coverage and depth are
+// the same integers and floats on every path.
 //
 // Window space: x right, y down (row 0 is the top row), pixel (x, y) sampled at its centre
-// (x + ½, y + ½). Vertices are snapped to 1/256 pixel; edge functions are exact 64-bit
-// integers, so coverage does not depend on evaluation order, tiling or thread. The top-left
-// fill rule decides pixels whose centre lies exactly on an edge. Front faces are
-// counter-clockwise in NDC (as glFrontFace(GL_CCW)).
+// (x + ½, y + ½). Vertices are snapped to 1/256 pixel; edge functions are exact integers, so
+// coverage does not depend on evaluation order, tiling, thread or SIMD width. The top-left fill
+// rule decides pixels whose centre lies exactly on an edge. Front faces are counter-clockwise in
+// NDC (as glFrontFace(GL_CCW)). Depth and the perspective-correct weights come from plane
+// equations set up once per triangle and evaluated in float, in one fixed order, with no fused
+// multiply-add (the library is built with -ffp-contract=off), so every path gets the same bits.
 #pragma once
 
 #include <algorithm>
@@ -29,81 +33,110 @@ struct ClipVertex {
 /// Enough room for a triangle clipped by 6 planes.
 inline constexpr int kMaxClipVertices = 9;
 
-/// Clips a triangle against near (z ≥ −w), far (z ≤ w) and the guard-band planes
-/// |x|, |y| ≤ guard·w. Returns the number of polygon vertices written (0, or 3 to 9).
-int clipTriangle(const std::array<Vec4, 3>& v, float guard, std::array<ClipVertex, kMaxClipVertices>& out);
-
 /// The guard-band factor for an image: keeps window coordinates within ±2^20 pixels, so edge
-/// functions fit in 64 bits.
+/// functions fit in 64 bits and snapped coordinates in 32.
 float guardBand(int width, int height);
 
-/// A triangle ready for rasterization.
+/// Bit p is set when the clip-space vertex is outside plane p: 0 near (z ≥ −w), 1 far
+/// (z ≤ w), 2–5 the guard band |x|, |y| ≤ guard·w (right, left, top, bottom). 0: inside all.
+unsigned outcode(const Vec4& clip, float guard);
+
+/// Clips a triangle against the six planes of `outcode`. Returns the number of polygon
+/// vertices written (0, or 3 to 9).
+int clipTriangle(const std::array<Vec4, 3>& v, float guard, std::array<ClipVertex, kMaxClipVertices>& out);
+
+/// A vertex in window space: snapped position in 1/256 px, depth in [0, 1], 1/w_clip.
+struct ProjectedVertex {
+    std::int32_t X = 0, Y = 0;
+    float z = 0.0f, invW = 0.0f;
+};
+
+/// Viewport transform and snapping of a vertex with outcode 0:
+/// x_w = (x_ndc + 1)/2·W, y_w = (1 − y_ndc)/2·H (row 0 at the top), z_w = (z_ndc + 1)/2.
+ProjectedVertex projectVertex(const Vec4& clip, int width, int height);
+
+/// An attribute that is affine in screen space: its value at pixel (minX + fx, minY + fy) is
+/// (c + dx·fx) + dy·fy, in float, in that order.
+struct Plane {
+    float c = 0.0f, dx = 0.0f, dy = 0.0f;
+};
+
+/// A triangle ready for rasterization (128 bytes).
 struct ScreenTriangle {
-    std::int64_t A[3], B[3], C[3];  ///< edge k (opposite vertex k): E_k = A·X + B·Y + C, X, Y in 1/256 px
-    std::int64_t bias[3];           ///< 0 for top-left edges, −1 otherwise (covered iff E + bias ≥ 0)
-    std::int64_t area2;             ///< twice the signed area, > 0 (vertices reordered if needed)
-    float z[3];                     ///< window depth in [0, 1] (affine in screen space)
-    float invW[3];                  ///< 1/w_clip, for perspective correction
-    Vec3 bary[3];                   ///< each vertex's weights on the original triangle
-    int minX, minY, maxX, maxY;     ///< inclusive pixel bounds, clamped to the viewport
-    std::uint32_t id = 0;           ///< the original triangle's index
-    bool frontFacing = true;
+    static constexpr std::uint8_t kFront = 1;  ///< counter-clockwise in NDC
+    static constexpr std::uint8_t kHuge = 2;   ///< an edge spans ≥ 5461 px: 32-bit block offsets would overflow
+
+    std::int32_t A[3], B[3];  ///< edge k: E_k = A_k·X + B_k·Y + C_k (X, Y in 1/256 px); k is opposite vertex k
+    std::int64_t E0[3];       ///< E_k + bias_k at the centre of pixel (minX, minY): covered iff every E_k + bias_k ≥ 0
+    std::int16_t minX, minY, maxX, maxY;  ///< inclusive pixel bounds, clamped to the viewport
+    Plane z;                  ///< window depth (affine in screen space)
+    Plane q, u, v;            ///< 1/w, b1/w, b2/w: the perspective-correct weights are b1 = u/q, b2 = v/q
+    std::uint32_t vertex[3] = {0, 0, 0};  ///< the original triangle's vertices (for the renderer: global indices)
+    std::uint32_t face = 0, object = 0;   ///< set by the renderer
+    std::uint8_t flags = 0;
+
+    bool frontFacing() const { return flags & kFront; }
 };
 
 enum class Cull { None, Back };
 
-/// Sets up a (clipped) triangle. Returns false when it is degenerate, culled, or covers no
-/// pixel centre of the viewport.
-bool setupTriangle(const std::array<ClipVertex, 3>& v, int width, int height, Cull cull,
-                   std::uint32_t id, ScreenTriangle& out);
+/// Sets up a triangle from three projected vertices with their weights on the original
+/// triangle. Returns false when it is degenerate, culled, or covers no pixel centre of the
+/// viewport. `vertex`, `face` and `object` are left for the caller.
+bool setupTriangle(const ProjectedVertex (&v)[3], const Vec3 (&bary)[3], int width, int height, Cull cull,
+                   ScreenTriangle& out);
 
-/// Calls f(x, y, E0, E1, E2) for every covered pixel centre in the triangle's bounds ∩
-/// [x0, x1] × [y0, y1] (inclusive), in row-major order.
+/// The same for a (clipped) triangle in clip space: projects its vertices, then sets it up.
+bool setupTriangle(const std::array<ClipVertex, 3>& v, int width, int height, Cull cull, ScreenTriangle& out);
+
+/// E_k + bias_k at the centre of pixel (x, y), exactly.
+inline std::int64_t biasedEdge(const ScreenTriangle& t, int k, int x, int y) {
+    return t.E0[k] + std::int64_t{t.A[k]} * kSubpixelOne * (x - t.minX) + std::int64_t{t.B[k]} * kSubpixelOne * (y - t.minY);
+}
+
+/// Whether the centre of pixel (x, y) is inside the triangle (fill rule included).
+inline bool covers(const ScreenTriangle& t, int x, int y) {
+    if (x < t.minX || x > t.maxX || y < t.minY || y > t.maxY) return false;
+    return (biasedEdge(t, 0, x, y) | biasedEdge(t, 1, x, y) | biasedEdge(t, 2, x, y)) >= 0;
+}
+
+/// Calls f(x, y) for every covered pixel centre in the triangle's bounds ∩ [x0, x1] × [y0, y1]
+/// (inclusive), in row-major order.
 template <class F>
 void forEachCoveredPixel(const ScreenTriangle& t, int x0, int y0, int x1, int y1, F&& f) {
-    x0 = std::max(x0, t.minX);
-    y0 = std::max(y0, t.minY);
-    x1 = std::min(x1, t.maxX);
-    y1 = std::min(y1, t.maxY);
+    x0 = std::max(x0, int{t.minX});
+    y0 = std::max(y0, int{t.minY});
+    x1 = std::min(x1, int{t.maxX});
+    y1 = std::min(y1, int{t.maxY});
     if (x0 > x1 || y0 > y1) return;
-    const std::int64_t px0 = x0 * kSubpixelOne + kSubpixelOne / 2;  // pixel centres
-    const std::int64_t py0 = y0 * kSubpixelOne + kSubpixelOne / 2;
     std::int64_t row[3], step[3];
     for (int k = 0; k < 3; ++k) {
-        row[k] = t.A[k] * px0 + t.B[k] * py0 + t.C[k] + t.bias[k];  // bias folds in the fill rule
-        step[k] = t.A[k] * kSubpixelOne;
+        row[k] = biasedEdge(t, k, x0, y0);
+        step[k] = std::int64_t{t.A[k]} * kSubpixelOne;
     }
     for (int y = y0; y <= y1; ++y) {
         std::int64_t e0 = row[0], e1 = row[1], e2 = row[2];
         for (int x = x0; x <= x1; ++x) {
-            if ((e0 | e1 | e2) >= 0)  // all three non-negative: inside
-                f(x, y, e0 - t.bias[0], e1 - t.bias[1], e2 - t.bias[2]);
+            if ((e0 | e1 | e2) >= 0) f(x, y);  // all three non-negative: inside
             e0 += step[0];
             e1 += step[1];
             e2 += step[2];
         }
-        for (int k = 0; k < 3; ++k) row[k] += t.B[k] * kSubpixelOne;
+        for (int k = 0; k < 3; ++k) row[k] += std::int64_t{t.B[k]} * kSubpixelOne;
     }
 }
 
-/// Screen-space (affine) weights of a pixel from its edge values.
-inline Vec3 screenWeights(const ScreenTriangle& t, std::int64_t e0, std::int64_t e1, std::int64_t e2) {
-    const double inv = 1.0 / static_cast<double>(t.area2);
-    return {static_cast<float>(static_cast<double>(e0) * inv),
-            static_cast<float>(static_cast<double>(e1) * inv),
-            static_cast<float>(static_cast<double>(e2) * inv)};
-}
+/// A plane's value at pixel (x, y): (c + dx·fx) + dy·fy with fx = x − minX, fy = y − minY.
+float planeAt(const Plane& p, const ScreenTriangle& t, int x, int y);
 
-/// Window depth at a pixel: z is affine in screen space.
-inline float interpolateDepth(const ScreenTriangle& t, Vec3 l) {
-    return l.x * t.z[0] + l.y * t.z[1] + l.z * t.z[2];
-}
+/// Window depth at the centre of pixel (x, y).
+float depthAt(const ScreenTriangle& t, int x, int y);
 
-/// Perspective-correct weights on the original triangle: Σ l_k·B_k/w_k / Σ l_k/w_k.
-inline Vec3 perspectiveWeights(const ScreenTriangle& t, Vec3 l) {
-    const float q0 = l.x * t.invW[0], q1 = l.y * t.invW[1], q2 = l.z * t.invW[2];
-    const float inv = 1.0f / (q0 + q1 + q2);
-    return (q0 * t.bary[0] + q1 * t.bary[1] + q2 * t.bary[2]) * inv;
-}
+/// The perspective-correct weights on the original triangle at pixel (x, y):
+/// r = 1/q, b1 = u·r, b2 = v·r, b0 = (1 − b1) − b2.
+Vec3 pixelWeights(const ScreenTriangle& t, int x, int y);
+
+/// The depth test ("less"; fragments in front of the near plane's z = 0 never pass).
+inline bool depthPasses(float z, float current) { return z < current && z >= 0.0f; }
 
 }  // namespace shadelab::raster

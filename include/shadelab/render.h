@@ -1,18 +1,25 @@
 // shadelab/render.h — the CPU renderer.
 //
-// Pipeline (shaped like a GPU's, so binning, threads and SIMD slot in without a rewrite):
-//   prepare   world-space vertices, punctual lights, per-vertex (Gouraud) and per-face (flat)
-//             colours;
-//   geometry  clip-space transform, clipping (near, far, guard band), triangle setup in
-//             fixed point (8 sub-pixel bits), back-face culling, binning into 64×64 tiles;
-//   tiles     per tile, in parallel: a depth pass keeps the nearest triangle per pixel
-//             (test "less", top-left fill rule, pixel centres), then each visible pixel is
-//             shaded once (perspective-correct attributes).
-// Output is byte-identical for any thread count: every pixel's arithmetic is independent of
-// the tiling and of which thread ran it.
+// Pipeline (shaped like a GPU's; docs/rasterizer.md has the design and the measurements):
+//   vertex    world-space positions and normals, clip and window positions, Gouraud colours,
+//             in parallel over fixed chunks of vertices;
+//   triangle  flat colours, clipping (near, far, guard band), setup in fixed point (8 sub-pixel
+//             bits), back-face culling, binning into 64×64 tiles, in parallel over fixed chunks
+//             of faces (each chunk's bins in submission order);
+//   tiles     per tile, in parallel: a raster pass keeps the nearest triangle per pixel (test
+//             "less", top-left fill rule, pixel centres) with its perspective-correct attributes,
+//             then a resolve pass colours each pixel once (Phong: lit there).
+// The tile stage runs SIMD kernels over 4×4 pixel blocks (Highway: AVX-512, AVX2, SSE4 or
+// scalar, chosen at run time) or, with simd = "off", the scalar reference. Output is
+// byte-identical for any thread count: every pixel's arithmetic is independent of the tiling and
+// of which thread ran it. It is also the same on every SIMD target, and within 1/255 of the
+// reference, which differs only in using libm's pow and exp.
 #pragma once
 
 #include <cstdint>
+#include <memory>
+#include <string>
+#include <string_view>
 #include <vector>
 
 #include <shadelab/image.h>
@@ -36,6 +43,9 @@ struct RenderOptions {
     int threads = 0;            ///< 0: one per hardware thread
     IdBuffers* ids = nullptr;   ///< if set, filled with what each pixel shows
     Output output = Output::Color;
+    /// The tile stage's arithmetic: "auto" (the best SIMD target of this CPU), a target of
+    /// simdTargets(), or "off" (the scalar reference).
+    std::string simd = "auto";
 };
 
 struct RenderStats {
@@ -43,7 +53,40 @@ struct RenderStats {
     std::size_t rasterized = 0;     ///< after clipping and culling
 };
 
-/// Renders the scene on the CPU.
+/// The SIMD targets this build has and this CPU runs, best first ("avx512", "avx2", "sse4",
+/// "scalar").
+std::vector<std::string> simdTargets();
+
+/// What a --simd value selects: a target name, or "off". Throws InputError for an unknown or
+/// unsupported value, listing the choices.
+std::string resolveSimd(std::string_view simd);
+
+/// A CPU renderer that keeps its worker threads and its frame memory between frames: render
+/// the same scene (or a changed one) again and nothing is allocated.
+class CpuRenderer {
+public:
+    explicit CpuRenderer(const RenderOptions& options = {});
+    ~CpuRenderer();
+    CpuRenderer(const CpuRenderer&) = delete;
+    CpuRenderer& operator=(const CpuRenderer&) = delete;
+
+    /// Allocates and touches everything frames of `scene` need (and sizes `target`), so the
+    /// first frame runs at the speed of the next ones. Optional: render() does it when needed.
+    void prepare(const Scene& scene, Image& target);
+    /// Renders into `target` (resized to the scene's image size if needed).
+    void render(const Scene& scene, Image& target, RenderStats* stats = nullptr);
+    /// The id buffers of the next render (nullptr: none).
+    void setIdBuffers(IdBuffers* ids);
+
+    std::string_view simd() const;  ///< the target that runs, or "off"
+    int threads() const;
+
+private:
+    struct Impl;
+    std::unique_ptr<Impl> impl_;
+};
+
+/// Renders the scene on the CPU (a one-off CpuRenderer).
 Image renderCpu(const Scene& scene, const RenderOptions& options, RenderStats* stats = nullptr);
 
 /// Number of threads `threads` means (0: hardware concurrency, at least 1).

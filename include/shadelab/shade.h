@@ -81,7 +81,9 @@ struct NullSink {
 };
 
 /// Per-light terms: ambient, diffuse, specular of eq. 10.7 for one light (inline: it is the
-/// innermost loop of every renderer path).
+/// innermost loop of every renderer path). The order of every operation is fixed (and mirrored by
+/// the SIMD kernels, src/render/kernels_simd.cpp): unit vectors are v·(1/|v|), products with the
+/// material are taken as k·(Ka·Ia), (k·max(N·L,0))·(Kd·Id), (k·s)·(Ks·Is).
 inline LightTerms lightTerms(const SurfacePoint& s, const Material& m, const Reflection& r,
                              const PunctualLight& light, int index) {
     LightTerms t;
@@ -91,13 +93,13 @@ inline LightTerms lightTerms(const SurfacePoint& s, const Material& m, const Ref
     const Vec3& N = s.N;
     const Vec3& L = t.inc.L;
     t.NoL = glm::dot(N, L);
-    t.ambient = k * m.ka * light.color.ia;
+    t.ambient = k * (m.ka * light.color.ia);
     float diffuse = diffuseLambert(t.NoL);
     auto halfVector = [&] {
         const Vec3 LV = L + s.V;
         const float len = glm::length(LV);
         // L = −V has no half vector; N·H is then taken as 0 (no highlight).
-        t.H = len > 0.0f ? LV / len : Vec3(0.0f);
+        t.H = len > 0.0f ? LV * (1.0f / len) : Vec3(0.0f);
         t.NoH = glm::dot(N, t.H);
     };
     switch (r.model) {
@@ -125,13 +127,13 @@ inline LightTerms lightTerms(const SurfacePoint& s, const Material& m, const Ref
             t.D = ct.D;
             t.G = ct.G;
             t.F = ct.F;
-            t.diffuse = k * m.kd * light.color.id * diffuse;
-            t.specular = k * light.color.is * ct.S;  // F carries Ks (F0 = Ks)
+            t.diffuse = (k * diffuse) * (m.kd * light.color.id);
+            t.specular = k * (light.color.is * ct.S);  // F carries Ks (F0 = Ks)
             return t;
         }
     }
-    t.diffuse = k * m.kd * light.color.id * diffuse;
-    t.specular = k * m.ks * light.color.is * t.specFactor;
+    t.diffuse = (k * diffuse) * (m.kd * light.color.id);
+    t.specular = (k * t.specFactor) * (m.ks * light.color.is);
     return t;
 }
 

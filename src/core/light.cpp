@@ -26,7 +26,7 @@ Incidence incidence(const PunctualLight& light, Vec3 P) {
     r.distance = glm::length(toLight);
     // A light exactly at the surface point has no direction; call it "along nothing" so that
     // N·L = 0 and only its ambient term remains (no NaN reaches the pixel).
-    r.L = r.distance > 0.0f ? toLight / r.distance : Vec3(0.0f);
+    r.L = r.distance > 0.0f ? toLight * (1.0f / r.distance) : Vec3(0.0f);
     r.fAtt = attenuationFactor(light.attenuation, r.distance);
     if (light.type == PunctualLight::Type::Spot)
         r.fSpot = spotFactor(glm::dot(-r.L, light.direction), light.hasCone, light.cosCutoff,

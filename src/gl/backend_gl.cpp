@@ -46,8 +46,8 @@ public:
 
     std::string_view name() const override { return "gl"; }
 
-    Image render(const Scene& scene, RenderStats* stats) override {
-        const detail::PreparedScene s = detail::prepareScene(scene, resolveThreads(options_.threads), false);
+    void draw(const Scene& scene, RenderStats* stats) override {
+        const detail::PreparedScene s = detail::prepareScene(scene, resolveThreads(options_.threads));
         // Plain triangles, with each face's flat-lighting point on all its vertices.
         std::vector<Vertex> vertices;
         vertices.reserve(s.triVertex.size());
@@ -133,12 +133,18 @@ public:
             glDrawArrays(GL_TRIANGLES, static_cast<GLint>(ranges[i].first), static_cast<GLsizei>(ranges[i].second));
         }
         gl::checkGl("drawing");
-        Image img = gl::readImage(s.width, s.height);
+        glFinish();
+        fbW_ = s.width;
+        fbH_ = s.height;
         if (stats) {
             stats->triangles = s.triFace.size();
             stats->rasterized = s.triFace.size();
         }
-        return img;
+    }
+
+    void render(const Scene& scene, Image& target, RenderStats* stats) override {
+        draw(scene, stats);
+        gl::readImage(fbW_, fbH_, target);
     }
 
 private:

@@ -62,10 +62,15 @@ public:
     explicit FixedRenderer(const RenderOptions& o) : context_(gl::Profile::Compatibility), options_(o) {}
     std::string_view name() const override { return "gl-fixed"; }
 
-    Image render(const Scene& scene, RenderStats* stats) override {
+    void draw(const Scene& scene, RenderStats* stats) override {
         checkFixedFunction(scene);
         const int W = scene.image.width, H = scene.image.height;
-        gl::Framebuffer fb(W, H);
+        if (!fb_ || fbW_ != W || fbH_ != H) {  // kept between frames of the same size
+            fb_.reset();
+            fb_ = std::make_unique<gl::Framebuffer>(W, H);
+            fbW_ = W;
+            fbH_ = H;
+        }
         unsigned char bg[3];
         for (int c = 0; c < 3; ++c) bg[c] = toByte(scene.image.background[c], false);
         gl::clearTo(bg);
@@ -139,14 +144,20 @@ public:
             glPopMatrix();
         }
         gl::checkGl("fixed-function drawing");
-        Image img = gl::readImage(W, H);
+        glFinish();
         if (stats) stats->triangles = stats->rasterized = triangles;
-        return img;
+    }
+
+    void render(const Scene& scene, Image& target, RenderStats* stats) override {
+        draw(scene, stats);
+        gl::readImage(fbW_, fbH_, target);
     }
 
 private:
     gl::Context context_;
     RenderOptions options_;
+    std::unique_ptr<gl::Framebuffer> fb_;
+    int fbW_ = 0, fbH_ = 0;
 };
 
 }  // namespace

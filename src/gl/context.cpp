@@ -142,11 +142,19 @@ void checkGl(const char* what) {
 namespace shadelab::gl {
 
 Image readImage(int width, int height) {
+    Image img;
+    readImage(width, height, img);
+    return img;
+}
+
+void readImage(int width, int height, Image& img) {
     std::vector<unsigned char> rgba(static_cast<std::size_t>(width) * height * 4);
     glPixelStorei(GL_PACK_ALIGNMENT, 1);
     glReadPixels(0, 0, width, height, GL_RGBA, GL_UNSIGNED_BYTE, rgba.data());
     checkGl("glReadPixels");
-    Image img(width, height);
+    img.width = width;
+    img.height = height;
+    img.rgb.resize(static_cast<std::size_t>(width) * height * 3);
     for (int y = 0; y < height; ++y) {
         const unsigned char* src = &rgba[static_cast<std::size_t>(height - 1 - y) * width * 4];
         std::uint8_t* dst = img.pixel(0, y);
@@ -156,7 +164,6 @@ Image readImage(int width, int height) {
             dst[3 * x + 2] = src[4 * x + 2];
         }
     }
-    return img;
 }
 
 void clearTo(const unsigned char rgb[3]) {

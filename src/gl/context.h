@@ -64,6 +64,8 @@ namespace shadelab::gl {
 /// Reads the bound framebuffer's RGB bytes into an Image, flipping rows: GL's row 0 is the
 /// bottom, the image's the top.
 Image readImage(int width, int height);
+/// The same into an existing image (resized if needed; its storage is reused).
+void readImage(int width, int height, Image& into);
 
 /// Clears colour (to the given bytes, exactly) and depth.
 void clearTo(const unsigned char rgb[3]);

@@ -9,25 +9,35 @@ float guardBand(int width, int height) {
     return static_cast<float>(1 << 20) / static_cast<float>(std::max(width, height));
 }
 
-int clipTriangle(const std::array<Vec4, 3>& v, float guard, std::array<ClipVertex, kMaxClipVertices>& out) {
-    // Signed distance of p to each plane; ≥ 0 is inside.
-    auto dist = [guard](int plane, const Vec4& p) {
-        switch (plane) {
-            case 0: return p.z + p.w;              // near
-            case 1: return p.w - p.z;              // far
-            case 2: return guard * p.w - p.x;      // guard band, right
-            case 3: return guard * p.w + p.x;      // left
-            case 4: return guard * p.w - p.y;      // top
-            default: return guard * p.w + p.y;     // bottom
-        }
-    };
-    constexpr int kPlanes = 6;
+namespace {
 
+// Signed distance of p to each plane of `outcode`; ≥ 0 is inside.
+float planeDistance(int plane, const Vec4& p, float guard) {
+    switch (plane) {
+        case 0: return p.z + p.w;              // near
+        case 1: return p.w - p.z;              // far
+        case 2: return guard * p.w - p.x;      // guard band, right
+        case 3: return guard * p.w + p.x;      // left
+        case 4: return guard * p.w - p.y;      // top
+        default: return guard * p.w + p.y;     // bottom
+    }
+}
+
+constexpr int kPlanes = 6;
+
+}  // namespace
+
+unsigned outcode(const Vec4& c, float guard) {
+    unsigned bits = 0;
+    for (int p = 0; p < kPlanes; ++p)
+        if (planeDistance(p, c, guard) < 0.0f) bits |= 1u << p;
+    return bits;
+}
+
+int clipTriangle(const std::array<Vec4, 3>& v, float guard, std::array<ClipVertex, kMaxClipVertices>& out) {
+    auto dist = [guard](int plane, const Vec4& p) { return planeDistance(plane, p, guard); };
     // Fast path: every vertex inside every plane.
-    unsigned outside = 0;
-    for (int k = 0; k < 3; ++k)
-        for (int p = 0; p < kPlanes; ++p)
-            if (dist(p, v[k]) < 0.0f) outside |= 1u << p;
+    const unsigned outside = outcode(v[0], guard) | outcode(v[1], guard) | outcode(v[2], guard);
     out[0] = {v[0], {1, 0, 0}};
     out[1] = {v[1], {0, 1, 0}};
     out[2] = {v[2], {0, 0, 1}};

@@ -1,7 +1,9 @@
-// Triangle setup: viewport transform, snapping, edge functions, culling, fill-rule biases.
+// Triangle setup: culling, fill-rule biases, edge functions at the bounding box, and the plane
+// equations of depth and of the perspective-correct weights.
 #include <shadelab/raster.h>
 
 #include <cmath>
+#include <cstdlib>
 
 namespace shadelab::raster {
 
@@ -11,75 +13,114 @@ namespace {
 std::int64_t floorDiv(std::int64_t a, std::int64_t b) { return a >= 0 ? a / b : -((-a + b - 1) / b); }
 std::int64_t ceilDiv(std::int64_t a, std::int64_t b) { return -floorDiv(-a, b); }
 
+// Round half away from zero (as llround), inline: the vertex stage snaps every vertex.
+std::int32_t snap(double v) { return static_cast<std::int32_t>(v < 0.0 ? v - 0.5 : v + 0.5); }
+
+// The largest |A| + |B| for which a 4×4 block's lane offsets, 256·(3|A| + 3|B|), stay below
+// 2^30, so that the SIMD coverage test can work in 32-bit lanes.
+constexpr std::int64_t kMaxBlockEdge = ((std::int64_t{1} << 30) - 1) / (3 * kSubpixelOne);
+
 }  // namespace
 
-bool setupTriangle(const std::array<ClipVertex, 3>& v, int width, int height, Cull cull,
-                   std::uint32_t id, ScreenTriangle& t) {
-    std::int64_t X[3], Y[3];
-    float z[3], invW[3];
-    for (int k = 0; k < 3; ++k) {
-        const Vec4& c = v[k].clip;
-        invW[k] = 1.0f / c.w;  // w ≥ near > 0 after clipping
-        const float xn = c.x * invW[k], yn = c.y * invW[k], zn = c.z * invW[k];
-        // Viewport: x_w = (x_ndc + 1)/2·W, y_w = (1 − y_ndc)/2·H (row 0 at the top), z_w = (z_ndc + 1)/2.
-        const double xw = (static_cast<double>(xn) + 1.0) * 0.5 * width;
-        const double yw = (1.0 - static_cast<double>(yn)) * 0.5 * height;
-        X[k] = std::llround(xw * kSubpixelOne);
-        Y[k] = std::llround(yw * kSubpixelOne);
-        z[k] = (zn + 1.0f) * 0.5f;
-    }
+ProjectedVertex projectVertex(const Vec4& c, int width, int height) {
+    ProjectedVertex p;
+    p.invW = 1.0f / c.w;  // w > 0: the vertex is in front of the near plane
+    const float xn = c.x * p.invW, yn = c.y * p.invW, zn = c.z * p.invW;
+    const double xw = (static_cast<double>(xn) + 1.0) * 0.5 * width;
+    const double yw = (1.0 - static_cast<double>(yn)) * 0.5 * height;
+    p.X = snap(xw * static_cast<double>(kSubpixelOne));
+    p.Y = snap(yw * static_cast<double>(kSubpixelOne));
+    p.z = (zn + 1.0f) * 0.5f;
+    return p;
+}
+
+bool setupTriangle(const ProjectedVertex (&pv)[3], const Vec3 (&bary)[3], int width, int height, Cull cull,
+                   ScreenTriangle& t) {
     // Twice the signed area in window space (y down). A triangle that is counter-clockwise in
     // NDC (y up) is clockwise here, so front faces have a negative area.
-    std::int64_t area2 = (X[1] - X[0]) * (Y[2] - Y[0]) - (X[2] - X[0]) * (Y[1] - Y[0]);
+    const std::int64_t X0 = pv[0].X, Y0 = pv[0].Y;
+    std::int64_t area2 = (pv[1].X - X0) * (pv[2].Y - Y0) - (pv[2].X - X0) * (pv[1].Y - Y0);
     if (area2 == 0) return false;
     const bool front = area2 < 0;
     if (cull == Cull::Back && !front) return false;
-
-    int order[3] = {0, 1, 2};
-    if (area2 < 0) {  // make the area positive: swap vertices 1 and 2
-        order[1] = 2;
-        order[2] = 1;
-        area2 = -area2;
-    }
+    // Make the area positive: take the vertices as 0, 2, 1.
+    const int order[3] = {0, front ? 2 : 1, front ? 1 : 2};
+    if (front) area2 = -area2;
     std::int64_t x[3], y[3];
     for (int k = 0; k < 3; ++k) {
-        const int o = order[k];
-        x[k] = X[o];
-        y[k] = Y[o];
-        t.z[k] = z[o];
-        t.invW[k] = invW[o];
-        t.bary[k] = v[o].bary;
+        x[k] = pv[order[k]].X;
+        y[k] = pv[order[k]].Y;
     }
+
+    // Pixel x is a candidate when its centre x·256 + 128 lies in [min x, max x].
+    const std::int64_t half = kSubpixelOne / 2;
+    const std::int64_t x0 = std::max<std::int64_t>(0, ceilDiv(std::min({x[0], x[1], x[2]}) - half, kSubpixelOne));
+    const std::int64_t x1 = std::min<std::int64_t>(width - 1, floorDiv(std::max({x[0], x[1], x[2]}) - half, kSubpixelOne));
+    if (x0 > x1) return false;
+    const std::int64_t y0 = std::max<std::int64_t>(0, ceilDiv(std::min({y[0], y[1], y[2]}) - half, kSubpixelOne));
+    const std::int64_t y1 = std::min<std::int64_t>(height - 1, floorDiv(std::max({y[0], y[1], y[2]}) - half, kSubpixelOne));
+    if (y0 > y1) return false;
+    t.minX = static_cast<std::int16_t>(x0);
+    t.maxX = static_cast<std::int16_t>(x1);
+    t.minY = static_cast<std::int16_t>(y0);
+    t.maxY = static_cast<std::int16_t>(y1);
+
+    const std::int64_t cx = x0 * kSubpixelOne + half, cy = y0 * kSubpixelOne + half;  // centre of (minX, minY)
+    t.flags = front ? ScreenTriangle::kFront : 0;
     for (int k = 0; k < 3; ++k) {
         const int a = (k + 1) % 3, b = (k + 2) % 3;  // edge a→b is opposite vertex k
-        t.A[k] = y[a] - y[b];
-        t.B[k] = x[b] - x[a];
-        t.C[k] = x[a] * y[b] - y[a] * x[b];
+        const std::int64_t A = y[a] - y[b], B = x[b] - x[a], C = x[a] * y[b] - y[a] * x[b];
         // Top-left rule (y down, positive area): a top edge is horizontal with the triangle
         // below it (dy = 0, dx > 0); a left edge goes up (dy < 0). Pixels on other edges are
         // left to the neighbouring triangle.
         const std::int64_t dx = x[b] - x[a], dy = y[b] - y[a];
         const bool topLeft = (dy == 0 && dx > 0) || dy < 0;
-        t.bias[k] = topLeft ? 0 : -1;
+        t.A[k] = static_cast<std::int32_t>(A);
+        t.B[k] = static_cast<std::int32_t>(B);
+        t.E0[k] = A * cx + B * cy + C + (topLeft ? 0 : -1);
+        if (std::llabs(A) + std::llabs(B) > kMaxBlockEdge) t.flags |= ScreenTriangle::kHuge;
     }
-    t.area2 = area2;
 
-    const std::int64_t half = kSubpixelOne / 2;
-    const std::int64_t minXf = std::min({x[0], x[1], x[2]}), maxXf = std::max({x[0], x[1], x[2]});
-    const std::int64_t minYf = std::min({y[0], y[1], y[2]}), maxYf = std::max({y[0], y[1], y[2]});
-    // Pixel x is a candidate when its centre x·256 + 128 lies in [minXf, maxXf].
-    const std::int64_t x0 = std::max<std::int64_t>(0, ceilDiv(minXf - half, kSubpixelOne));
-    const std::int64_t x1 = std::min<std::int64_t>(width - 1, floorDiv(maxXf - half, kSubpixelOne));
-    const std::int64_t y0 = std::max<std::int64_t>(0, ceilDiv(minYf - half, kSubpixelOne));
-    const std::int64_t y1 = std::min<std::int64_t>(height - 1, floorDiv(maxYf - half, kSubpixelOne));
-    if (x0 > x1 || y0 > y1) return false;
-    t.minX = static_cast<int>(x0);
-    t.maxX = static_cast<int>(x1);
-    t.minY = static_cast<int>(y0);
-    t.maxY = static_cast<int>(y1);
-    t.id = id;
-    t.frontFacing = front;
+    // Plane equations, in double from the exact integer positions, stored in float. For an
+    // attribute with values f_k at the vertices, per 1/256 px:
+    //   ∂f/∂X = ((f1−f0)(y2−y0) − (f2−f0)(y1−y0)) / area2,  ∂f/∂Y = ((f2−f0)(x1−x0) − (f1−f0)(x2−x0)) / area2.
+    const double dx1 = static_cast<double>(x[1] - x[0]), dy1 = static_cast<double>(y[1] - y[0]);
+    const double dx2 = static_cast<double>(x[2] - x[0]), dy2 = static_cast<double>(y[2] - y[0]);
+    const double inv = 1.0 / static_cast<double>(area2);
+    const double ox = static_cast<double>(cx - x[0]), oy = static_cast<double>(cy - y[0]);
+    auto plane = [&](double f0, double f1, double f2) {
+        const double df1 = f1 - f0, df2 = f2 - f0;
+        const double a = (df1 * dy2 - df2 * dy1) * inv, b = (df2 * dx1 - df1 * dx2) * inv;
+        return Plane{static_cast<float>(f0 + a * ox + b * oy), static_cast<float>(a * kSubpixelOne),
+                     static_cast<float>(b * kSubpixelOne)};
+    };
+    const ProjectedVertex &p0 = pv[order[0]], &p1 = pv[order[1]], &p2 = pv[order[2]];
+    const Vec3 &w0 = bary[order[0]], &w1 = bary[order[1]], &w2 = bary[order[2]];
+    t.z = plane(p0.z, p1.z, p2.z);
+    t.q = plane(p0.invW, p1.invW, p2.invW);
+    t.u = plane(double(w0.y) * p0.invW, double(w1.y) * p1.invW, double(w2.y) * p2.invW);
+    t.v = plane(double(w0.z) * p0.invW, double(w1.z) * p1.invW, double(w2.z) * p2.invW);
     return true;
+}
+
+bool setupTriangle(const std::array<ClipVertex, 3>& v, int width, int height, Cull cull, ScreenTriangle& out) {
+    const ProjectedVertex pv[3] = {projectVertex(v[0].clip, width, height), projectVertex(v[1].clip, width, height),
+                                   projectVertex(v[2].clip, width, height)};
+    const Vec3 bary[3] = {v[0].bary, v[1].bary, v[2].bary};
+    return setupTriangle(pv, bary, width, height, cull, out);
+}
+
+float planeAt(const Plane& p, const ScreenTriangle& t, int x, int y) {
+    const float fx = static_cast<float>(x - t.minX), fy = static_cast<float>(y - t.minY);
+    return p.c + p.dx * fx + p.dy * fy;
+}
+
+float depthAt(const ScreenTriangle& t, int x, int y) { return planeAt(t.z, t, x, y); }
+
+Vec3 pixelWeights(const ScreenTriangle& t, int x, int y) {
+    const float r = 1.0f / planeAt(t.q, t, x, y);
+    const float b1 = planeAt(t.u, t, x, y) * r, b2 = planeAt(t.v, t, x, y) * r;
+    return {(1.0f - b1) - b2, b1, b2};
 }
 
 }  // namespace shadelab::raster

@@ -8,14 +8,20 @@ namespace shadelab {
 
 namespace {
 
-class CpuRenderer final : public Renderer {
+class CpuBackend final : public Renderer {
 public:
-    explicit CpuRenderer(RenderOptions o) : options_(o) {}
-    Image render(const Scene& scene, RenderStats* stats) override { return renderCpu(scene, options_, stats); }
+    explicit CpuBackend(const RenderOptions& o) : renderer_(o) {}
+    void prepare(const Scene& scene, Image& target) override {
+        renderer_.prepare(scene, target);
+        renderer_.prepare(scene, own_);
+    }
+    void render(const Scene& scene, Image& target, RenderStats* stats) override { renderer_.render(scene, target, stats); }
+    void draw(const Scene& scene, RenderStats* stats) override { renderer_.render(scene, own_, stats); }
     std::string_view name() const override { return "cpu"; }
 
 private:
-    RenderOptions options_;
+    CpuRenderer renderer_;
+    Image own_;
 };
 
 }  // namespace
@@ -30,7 +36,7 @@ GlInfo probeGl() { return {false, "", "", "", "this build has no OpenGL backends
 #endif
 
 std::unique_ptr<Renderer> makeRenderer(std::string_view backend, const RenderOptions& options) {
-    if (backend == "cpu") return std::make_unique<CpuRenderer>(options);
+    if (backend == "cpu") return std::make_unique<CpuBackend>(options);
 #ifdef SHADELAB_WITH_GL
     if (backend == "gl") return makeGlslRenderer(options);
     if (backend == "gl-fixed") return makeFixedRenderer(options);

@@ -1,7 +1,5 @@
 #include "render/prepared.h"
 
-#include "render/pipeline.h"
-
 #include <glm/gtc/matrix_inverse.hpp>
 #include <glm/gtc/matrix_transform.hpp>
 
@@ -26,15 +24,9 @@ Vec3 safeNormalize(Vec3 v) {
     return len > 0.0f ? v / len : Vec3(0.0f);
 }
 
-// The lit colour of a surface point, clamped to [0, 1] as GL clamps vertex colours before
-// interpolation.
-Rgb litColor(const PreparedScene& s, const PreparedObject& o, const SurfacePoint& p) {
-    return saturate(shadePoint(p, o.material, o.reflection, s.lights, s.ambient));
-}
-
 }  // namespace
 
-PreparedScene prepareScene(const Scene& scene, int threads, bool lightOnCpu) {
+PreparedScene prepareScene(const Scene& scene, int threads) {
     PreparedScene s;
     s.width = scene.image.width;
     s.height = scene.image.height;
@@ -107,43 +99,7 @@ PreparedScene prepareScene(const Scene& scene, int threads, bool lightOnCpu) {
         fBase += po.faceCount;
     }
 
-    if (!lightOnCpu) return s;
-    // Lighting before rasterization: Gouraud at the vertices, flat once per face.
-    for (int side = 0; side < 2; ++side) {
-        s.vertexColor[side].assign(nv, Rgb(0.0f));
-        s.faceColor[side].assign(nf, Rgb(0.0f));
-    }
-    for (const PreparedObject& o : s.objects) {
-        if (o.shading == ShadingMode::Gouraud) {
-            detail::parallelFor(o.vertexCount, threads, 1024, [&](std::size_t b, std::size_t e) {
-                for (std::size_t i = b; i < e; ++i) {
-                    const auto v = static_cast<std::uint32_t>(o.firstVertex + i);
-                    s.vertexColor[0][v] = litColor(s, o, vertexSurface(s, v, 0));
-                    s.vertexColor[1][v] = s.twoSided ? litColor(s, o, vertexSurface(s, v, 1)) : s.vertexColor[0][v];
-                }
-            });
-        } else if (o.shading == ShadingMode::Flat) {
-            detail::parallelFor(o.faceCount, threads, 1024, [&](std::size_t b, std::size_t e) {
-                for (std::size_t i = b; i < e; ++i) {
-                    const auto f = static_cast<std::uint32_t>(o.firstFace + i);
-                    s.faceColor[0][f] = litColor(s, o, flatSurface(s, f, 0));
-                    s.faceColor[1][f] = s.twoSided ? litColor(s, o, flatSurface(s, f, 1)) : s.faceColor[0][f];
-                }
-            });
-        }
-    }
     return s;
-}
-
-SurfacePoint flatSurface(const PreparedScene& s, std::uint32_t f, int side) {
-    const bool provoking = s.flatSource == FlatSource::Provoking;
-    const Vec3 P = provoking ? s.P[s.faceLast[f]] : s.faceCentroid[f];  // GL's rule : the chapter's
-    const Vec3 N = provoking ? s.N[s.faceLast[f]] : s.faceNormal[f];
-    return {P, side ? -N : N, s.viewVector(P)};
-}
-
-SurfacePoint vertexSurface(const PreparedScene& s, std::uint32_t v, int side) {
-    return {s.P[v], side ? -s.N[v] : s.N[v], s.viewVector(s.P[v])};
 }
 
 }  // namespace detail

@@ -1,5 +1,5 @@
-// The scene as the renderer consumes it: world-space vertex arrays for all objects, punctual
-// lights, and the colours computed before rasterization (Gouraud vertices, flat faces).
+// The scene as the GL backend consumes it: world-space vertex arrays for all objects, faces and
+// punctual lights.
 #pragma once
 
 #include <cstdint>
@@ -38,8 +38,6 @@ struct PreparedScene {
     std::vector<std::uint32_t> faceObject;   ///< object index per face
     std::vector<Vec3> faceCentroid, faceNormal;  ///< world space, per face (normal unit)
     std::vector<std::uint32_t> faceLast;     ///< the face's last vertex (GL's provoking vertex)
-    std::vector<Rgb> vertexColor[2];         ///< Gouraud: clamped lit colour, [0] front, [1] back
-    std::vector<Rgb> faceColor[2];           ///< flat: clamped lit colour, [0] front, [1] back
 
     /// V at a world point: towards the eye (local viewer) or the camera's backward axis.
     Vec3 viewVector(Vec3 p) const {
@@ -47,8 +45,7 @@ struct PreparedScene {
     }
 };
 
-/// Builds the prepared scene, running the per-vertex and per-face lighting on `threads`
-/// (unless `lightOnCpu` is false: the GL backends light on the GPU).
-PreparedScene prepareScene(const Scene& scene, int threads, bool lightOnCpu = true);
+/// Builds the prepared scene (world-space geometry for the GL backend; it lights on the GPU).
+PreparedScene prepareScene(const Scene& scene, int threads);
 
 }  // namespace shadelab::detail

@@ -4,87 +4,116 @@
 
 #include <shadelab/error.h>
 
-#include "render/pipeline.h"
+#include "render/frame.h"
 
 namespace shadelab {
 
 namespace {
 
-Evaluation evaluate(const detail::PreparedScene& s, const detail::PreparedObject& o, const SurfacePoint& at) {
-    RecordingSink sink;
+Evaluation evaluate(const detail::FrameData& f, const detail::KernelTable& k, const detail::ObjectFrame& o, Vec3 P, Vec3 N) {
     Evaluation e;
-    e.at = at;
-    e.sum = shadePoint(at, o.material, o.reflection, s.lights, s.ambient, sink);
+    e.sum = k.evaluate(f, o, P, N, e.at, e.lights);
     e.emission = o.material.ke;
-    e.globalAmbient = o.material.ka * s.ambient;
-    e.lights = std::move(sink.lights);
+    e.globalAmbient = o.material.ka * f.ambient;
     return e;
 }
 
 }  // namespace
 
-ProbeResult probePixel(const Scene& scene, int x, int y) {
+ProbeResult probePixel(const Scene& scene, int x, int y, std::string_view simd) {
     if (x < 0 || y < 0 || x >= scene.image.width || y >= scene.image.height)
         throw InputError(fmt::format("--pixel {},{} is outside the {}×{} image (x in 0..{}, y in 0..{}, row 0 at the top)",
                                      x, y, scene.image.width, scene.image.height, scene.image.width - 1,
                                      scene.image.height - 1));
-    const detail::PreparedScene s = detail::prepareScene(scene, 1);
-    const std::vector<raster::ScreenTriangle> tris = detail::setupTriangles(s, 1);
+    // The frame as the renderer builds it.
+    const detail::KernelTable& k = detail::kernelsFor(simd);
+    RenderOptions options;
+    options.simd = std::string(simd);
+    detail::FrameData f;
+    detail::NormalCache normals;
+    detail::WorkerPool pool(1);
+    detail::beginFrame(scene, options, k, normals, f);
+    detail::runGeometry(f, k, pool);
+
     ProbeResult r;
     r.x = x;
     r.y = y;
-    r.background = s.background;
-    r.srgb = s.srgb;
-    r.lights = s.lights;
-    const auto hit = detail::visibleAt(tris, x, y);
+    r.background = f.background;
+    r.srgb = f.srgb;
+    r.lights = f.lights;
+    // The visible triangle: the renderer's tiles see their triangles in this order (chunks in
+    // submission order, each chunk's triangles in order), and the first of equal depths wins.
+    const raster::ScreenTriangle* hit = nullptr;
+    float depth = 1.0f;
+    for (const detail::TriangleChunk& ch : f.chunks)
+        for (const raster::ScreenTriangle& t : ch.tris) {
+            if (!raster::covers(t, x, y)) continue;
+            const float z = raster::depthAt(t, x, y);
+            if (raster::depthPasses(z, depth)) {
+                depth = z;
+                hit = &t;
+            }
+        }
     if (!hit) {
-        r.color = r.clamped = saturate(s.background);
-        for (int c = 0; c < 3; ++c) r.rgb8[c] = toByte(s.background[c], s.srgb);
+        r.color = r.clamped = saturate(f.background);
+        for (int c = 0; c < 3; ++c) r.rgb8[c] = f.backgroundBytes[c];
         return r;
     }
-    const raster::ScreenTriangle& t = tris[hit->index];
-    const Vec3 b = hit->weights;
-    const std::uint32_t gface = s.triFace[t.id];
-    const std::uint32_t oi = s.faceObject[gface];
-    const detail::PreparedObject& o = s.objects[oi];
-    const std::uint32_t* v = &s.triVertex[3 * t.id];
-    const int side = detail::sideOf(s, t);
+    const raster::ScreenTriangle& t = *hit;
+    const detail::ObjectFrame& o = f.objects[t.object];
+    const Mesh& mesh = *o.mesh;
+    const int side = (f.twoSided && !t.frontFacing()) ? 1 : 0;
+    const std::uint32_t localFace = t.face - o.firstFace;
 
     r.hit = true;
-    r.object = static_cast<int>(oi);
-    r.shape = scene.objects[oi].shape;
-    r.material = scene.objects[oi].materialName;
-    r.face = gface - o.firstFace;
-    std::uint32_t firstTriangle = 0;  // the object's first triangle: triangles are in object order
-    while (s.faceObject[s.triFace[firstTriangle]] != oi) ++firstTriangle;
-    r.triangle = t.id - firstTriangle;
-    r.frontFacing = t.frontFacing;
+    r.object = static_cast<int>(t.object);
+    r.shape = scene.objects[t.object].shape;
+    r.material = scene.objects[t.object].materialName;
+    r.face = localFace;
+    // The triangle's index in the object: the fans of the faces before, then its place in its fan.
+    std::uint32_t triangle = 0;
+    for (std::uint32_t lf = 0; lf < localFace; ++lf) triangle += mesh.faceStart[lf + 1] - mesh.faceStart[lf] - 2;
+    for (std::uint32_t c = mesh.faceStart[localFace] + 1; c + 1 < mesh.faceStart[localFace + 1]; ++c, ++triangle)
+        if (o.firstVertex + mesh.corners[c] == t.vertex[1] && o.firstVertex + mesh.corners[c + 1] == t.vertex[2]) break;
+    r.triangle = triangle;
+    r.frontFacing = t.frontFacing();
     r.shading = o.shading;
-    r.flatSource = s.flatSource;
+    r.flatSource = f.flatSource;
     r.reflection = o.reflection;
-    r.weights = b;
-    for (int k = 0; k < 3; ++k) r.triangleVertices[k] = s.P[v[k]];
-    r.position = b.x * s.P[v[0]] + b.y * s.P[v[1]] + b.z * s.P[v[2]];
+    r.weights = raster::pixelWeights(t, x, y);
+    for (int c = 0; c < 3; ++c) r.triangleVertices[c] = f.P[t.vertex[c]];
+    const Vec3 b = r.weights;
+    for (int c = 0; c < 3; ++c)
+        r.position[c] = b.x * r.triangleVertices[0][c] + b.y * r.triangleVertices[1][c] + b.z * r.triangleVertices[2][c];
 
-    // The same evaluations, and the same combination of them, as the renderer's.
+    // What the raster pass stored at this pixel, and the evaluations that made it.
+    float attr[6];
+    k.interpolate(f, t, x, y, attr);
+    const Vec3 first(attr[0], attr[1], attr[2]);
     switch (o.shading) {
-        case ShadingMode::Phong:
-            r.evaluations.push_back(evaluate(s, o, detail::phongSurface(s, t, b)));
+        case ShadingMode::Phong: {
+            const Vec3 N = k.phongNormal(f, Vec3(attr[3], attr[4], attr[5]), t.face, side == 1);
+            r.evaluations.push_back(evaluate(f, k, o, first, N));
             r.color = r.evaluations[0].sum;
             break;
-        case ShadingMode::Flat:
-            r.evaluations.push_back(evaluate(s, o, detail::flatSurface(s, gface, side)));
-            r.color = r.evaluations[0].sum;
+        }
+        case ShadingMode::Flat: {
+            const Vec3 N = side ? -f.faceN[t.face] : f.faceN[t.face];
+            r.evaluations.push_back(evaluate(f, k, o, f.faceP[t.face], N));
+            r.color = r.evaluations[0].sum;  // the pixel is the face's colour, clamp(sum)
             break;
+        }
         case ShadingMode::Gouraud:
-            for (int k = 0; k < 3; ++k) r.evaluations.push_back(evaluate(s, o, detail::vertexSurface(s, v[k], side)));
-            r.color = b.x * saturate(r.evaluations[0].sum) + b.y * saturate(r.evaluations[1].sum) +
-                      b.z * saturate(r.evaluations[2].sum);
+            for (int c = 0; c < 3; ++c) {
+                const std::uint32_t v = t.vertex[c];
+                r.evaluations.push_back(evaluate(f, k, o, f.P[v], side ? -f.N[v] : f.N[v]));
+            }
+            r.color = first;  // Σ weightᵢ·clamp(vertex colourᵢ)
             break;
     }
     for (const auto& e : r.evaluations) r.evaluationsClamped.push_back(saturate(e.sum));
     r.clamped = saturate(r.color);
-    for (int c = 0; c < 3; ++c) r.rgb8[c] = toByte(r.color[c], s.srgb);
+    k.toBytes(&r.color[0], 1, f.srgb, r.rgb8.data());
     return r;
 }
 

@@ -1,36 +1,70 @@
-// A minimal work-sharing loop: `threads` workers take chunks of [0, count) from an atomic
-// counter. Results must not depend on which worker ran a chunk — every caller writes to
-// disjoint outputs — so the output is the same for any thread count.
+// Parallel loops on a persistent oneTBB worker pool.
+//
+// A WorkerPool is a task arena of N slots over TBB's process-wide threads: no thread is created
+// per frame. `forEach(n, f)` hands out the indices 0..n−1 one at a time from an atomic counter
+// to whichever slot is free, so each index is one unit of work (a chunk of vertices, of faces,
+// a tile). Results must not depend on which slot ran an index — every caller writes disjoint
+// outputs per index — so the output is the same for any thread count.
 #pragma once
 
 #include <algorithm>
 #include <atomic>
 #include <cstddef>
-#include <thread>
-#include <vector>
+#include <type_traits>
+
+#include <tbb/parallel_for.h>
+#include <tbb/task_arena.h>
 
 namespace shadelab::detail {
 
+class WorkerPool {
+public:
+    explicit WorkerPool(int threads) : threads_(threads < 1 ? 1 : threads), arena_(threads_) {}
+
+    int threads() const { return threads_; }
+
+    /// Which of the pool's slots (0..threads−1) the calling worker is.
+    static int slot() {
+        const int s = tbb::this_task_arena::current_thread_index();
+        return s < 0 ? 0 : s;
+    }
+
+    /// f(i) for i in [0, n), on up to threads() workers; f(i, slot) when f takes two arguments.
+    template <class F>
+    void forEach(std::size_t n, F&& f) {
+        if (n == 0) return;
+        auto call = [&](std::size_t i) {
+            if constexpr (std::is_invocable_v<F&, std::size_t, int>) f(i, slot());
+            else f(i);
+        };
+        if (threads_ == 1 || n == 1) {
+            arena_.execute([&] {
+                for (std::size_t i = 0; i < n; ++i) call(i);
+            });
+            return;
+        }
+        std::atomic<std::size_t> next{0};
+        const int workers = static_cast<int>(std::min<std::size_t>(n, static_cast<std::size_t>(threads_)));
+        arena_.execute([&] {
+            tbb::parallel_for(0, workers, [&](int) {
+                for (std::size_t i; (i = next.fetch_add(1, std::memory_order_relaxed)) < n;) call(i);
+            }, tbb::static_partitioner());
+        });
+    }
+
+private:
+    int threads_;
+    tbb::task_arena arena_;
+};
+
+/// For one-off loops outside a renderer: a pool of `threads` for this call.
 template <class F>
 void parallelFor(std::size_t count, int threads, std::size_t grain, F&& f) {
     if (count == 0) return;
-    grain = std::max<std::size_t>(grain, 1);
+    grain = grain < 1 ? 1 : grain;
     const std::size_t chunks = (count + grain - 1) / grain;
-    const int workers = static_cast<int>(std::min<std::size_t>(static_cast<std::size_t>(std::max(threads, 1)), chunks));
-    std::atomic<std::size_t> next{0};
-    auto work = [&] {
-        for (std::size_t c; (c = next.fetch_add(1, std::memory_order_relaxed)) < chunks;)
-            f(c * grain, std::min(count, (c + 1) * grain));
-    };
-    if (workers <= 1) {
-        work();
-        return;
-    }
-    std::vector<std::thread> pool;
-    pool.reserve(static_cast<std::size_t>(workers - 1));
-    for (int i = 1; i < workers; ++i) pool.emplace_back(work);
-    work();
-    for (auto& t : pool) t.join();
+    WorkerPool pool(threads);
+    pool.forEach(chunks, [&](std::size_t c) { f(c * grain, std::min(count, (c + 1) * grain)); });
 }
 
 }  // namespace shadelab::detail

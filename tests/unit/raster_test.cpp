@@ -24,9 +24,10 @@ std::vector<Frag> rasterizeTriangle(const std::array<Vec4, 3>& v, int w, int h, 
     std::vector<Frag> out;
     for (int k = 1; k + 1 < n; ++k) {
         ScreenTriangle t;
-        if (!setupTriangle({poly[0], poly[k], poly[k + 1]}, w, h, cull, 0, t)) continue;
-        forEachCoveredPixel(t, 0, 0, w - 1, h - 1, [&](int x, int y, auto e0, auto e1, auto e2) {
-            out.push_back({x, y, perspectiveWeights(t, screenWeights(t, e0, e1, e2))});
+        if (!setupTriangle({poly[0], poly[k], poly[k + 1]}, w, h, cull, t)) continue;
+        forEachCoveredPixel(t, 0, 0, w - 1, h - 1, [&](int x, int y) {
+            EXPECT_TRUE(covers(t, x, y));
+            out.push_back({x, y, pixelWeights(t, x, y)});
         });
     }
     return out;

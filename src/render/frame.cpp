@@ -1,0 +1,354 @@
+// The geometry of a frame: the vertex stage (world and window positions, Gouraud colours) and
+// the triangle stage (flat colours, clipping, setup, binning). Both run on the worker pool in
+// fixed-size chunks whose outputs do not overlap, so the frame is the same for any thread count.
+#include "render/frame.h"
+
+#include <cmath>
+
+#include <glm/gtc/matrix_inverse.hpp>
+
+#include <shadelab/error.h>
+
+namespace shadelab::detail {
+
+namespace {
+
+constexpr std::uint32_t kVertexChunk = 4096;  // vertices per work item of the vertex stage
+constexpr std::uint32_t kFaceChunk = 2048;    // faces per triangle chunk
+
+// The explicit, unfused products of the vertex stage (identical on every path and thread).
+Vec3 transformPoint(const Mat4& m, Vec3 p) {
+    return {m[0][0] * p.x + m[1][0] * p.y + m[2][0] * p.z + m[3][0],
+            m[0][1] * p.x + m[1][1] * p.y + m[2][1] * p.z + m[3][1],
+            m[0][2] * p.x + m[1][2] * p.y + m[2][2] * p.z + m[3][2]};
+}
+
+Vec4 clipOf(const Mat4& m, Vec3 p) {
+    return {m[0][0] * p.x + m[1][0] * p.y + m[2][0] * p.z + m[3][0],
+            m[0][1] * p.x + m[1][1] * p.y + m[2][1] * p.z + m[3][1],
+            m[0][2] * p.x + m[1][2] * p.y + m[2][2] * p.z + m[3][2],
+            m[0][3] * p.x + m[1][3] * p.y + m[2][3] * p.z + m[3][3]};
+}
+
+Vec3 unitOrZero(Vec3 v) {
+    const float len = std::sqrt(v.x * v.x + v.y * v.y + v.z * v.z);
+    if (!(len > 0.0f)) return Vec3(0.0f);
+    const float inv = 1.0f / len;
+    return {v.x * inv, v.y * inv, v.z * inv};
+}
+
+Vec3 newellWorld(const FrameData& f, const ObjectFrame& o, std::uint32_t localFace) {
+    const Mesh& m = *o.mesh;
+    const std::uint32_t b = m.faceStart[localFace], e = m.faceStart[localFace + 1], n = e - b;
+    auto P = [&](std::uint32_t corner) { return f.P[o.firstVertex + m.corners[corner]]; };
+    if (n == 3) {  // exact cross product for triangles
+        const Vec3 p0 = P(b), a = P(b + 1) - p0, c = P(b + 2) - p0;
+        return {a.y * c.z - a.z * c.y, a.z * c.x - a.x * c.z, a.x * c.y - a.y * c.x};
+    }
+    Vec3 s(0.0f);
+    for (std::uint32_t i = 0; i < n; ++i) {
+        const Vec3 a = P(b + i), c = P(b + (i + 1) % n);
+        s += Vec3((a.y - c.y) * (a.z + c.z), (a.z - c.z) * (a.x + c.x), (a.x - c.x) * (a.y + c.y));
+    }
+    return s;
+}
+
+bool finite(const Vec4& c) { return std::isfinite(c.x) && std::isfinite(c.y) && std::isfinite(c.z) && std::isfinite(c.w); }
+
+}  // namespace
+
+Vec3 FrameData::viewVector(Vec3 p) const {
+    if (viewer == Viewer::Infinite) return backward;
+    const Vec3 d = eye - p;
+    const float inv = 1.0f / std::sqrt(d.x * d.x + d.y * d.y + d.z * d.z);
+    return {d.x * inv, d.y * inv, d.z * inv};
+}
+
+Vec3 faceNormalWorld(const FrameData& f, std::uint32_t face) {
+    std::size_t oi = 0;
+    while (oi + 1 < f.objects.size() && f.objects[oi + 1].firstFace <= face) ++oi;
+    const ObjectFrame& o = f.objects[oi];
+    return unitOrZero(newellWorld(f, o, face - o.firstFace));
+}
+
+const std::vector<Vec3>& NormalCache::normalsFor(std::size_t object, const Mesh& mesh, NormalWeighting w) {
+    if (entries_.size() <= object) entries_.resize(object + 1);
+    Entry& e = entries_[object];
+    if (e.normals.size() == mesh.positions.size() && e.weighting == w && e.positions == mesh.positions &&
+        e.corners == mesh.corners && e.faceStart == mesh.faceStart && e.smoothGroup == mesh.smoothGroup)
+        return e.normals;
+    Mesh copy;
+    copy.positions = mesh.positions;
+    copy.corners = mesh.corners;
+    copy.faceStart = mesh.faceStart;
+    copy.smoothGroup = mesh.smoothGroup;
+    computeVertexNormals(copy, w);
+    e.positions = mesh.positions;
+    e.corners = mesh.corners;
+    e.faceStart = mesh.faceStart;
+    e.smoothGroup = mesh.smoothGroup;
+    e.weighting = w;
+    e.normals = std::move(copy.normals);
+    return e.normals;
+}
+
+void beginFrame(const Scene& scene, const RenderOptions& options, const KernelTable& k, NormalCache& normals,
+                FrameData& f) {
+    f.width = scene.image.width;
+    f.height = scene.image.height;
+    f.background = scene.image.background;
+    f.srgb = scene.render.encoding == Encoding::Srgb;
+    f.twoSided = scene.render.twoSided;
+    f.cull = scene.render.cullBackfaces ? raster::Cull::Back : raster::Cull::None;
+    f.flatSource = scene.render.flatSource;
+    f.viewer = scene.render.viewer;
+    f.eye = scene.camera.eye;
+    f.backward = backwardAxis(scene.camera);
+    f.ambient = scene.ambient;
+    f.viewProj = projectionMatrix(scene.camera, static_cast<float>(f.width) / static_cast<float>(f.height)) *
+                 viewMatrix(scene.camera);
+    f.guard = raster::guardBand(f.width, f.height);
+    f.output = options.output;
+    f.tilesX = (f.width + kTile - 1) / kTile;
+    f.tilesY = (f.height + kTile - 1) / kTile;
+    k.toBytes(&f.background[0], 1, f.srgb, f.backgroundBytes);
+    f.lights = expandLights(scene.lights);
+
+    const std::size_t nl = f.lights.size();
+    f.objects.clear();
+    f.lightParams.clear();
+    std::uint32_t vBase = 0, fBase = 0;
+    std::size_t chunkCount = 0;
+    for (std::size_t oi = 0; oi < scene.objects.size(); ++oi) {
+        const Object& obj = scene.objects[oi];
+        ObjectFrame o;
+        o.shading = obj.shading.value_or(scene.render.shading);
+        o.reflection = {obj.reflection.value_or(scene.render.reflection), obj.microfacet.value_or(scene.render.microfacet)};
+        o.material = obj.material;
+        o.alpha = alphaFromRoughness(o.material.roughness);
+        if (o.material.roughness > 0.0f) {  // as orenNayarFactor computes them
+            const float s2 = o.material.roughness * o.material.roughness;
+            o.onA = 1.0f - s2 / (2.0f * (s2 + 0.33f));
+            o.onB = 0.45f * s2 / (s2 + 0.09f);
+        }
+        o.globalTerm = o.material.ke + o.material.ka * f.ambient;
+        o.firstVertex = vBase;
+        o.vertexCount = static_cast<std::uint32_t>(obj.mesh.positions.size());
+        o.firstFace = fBase;
+        o.faceCount = static_cast<std::uint32_t>(obj.mesh.faceCount());
+        o.firstLight = static_cast<std::uint32_t>(f.lightParams.size());
+        o.mesh = &obj.mesh;
+        o.normals = obj.mesh.normals.size() == obj.mesh.positions.size()
+                        ? &obj.mesh.normals
+                        : &normals.normalsFor(oi, obj.mesh, scene.render.normalWeighting);
+        o.model = modelMatrix(obj.transform);
+        o.normalMatrix = glm::inverseTranspose(Mat3(o.model));  // normals transform by M^-T
+        for (std::size_t li = 0; li < nl; ++li) {
+            const PunctualLight& l = f.lights[li];
+            LightParams p{};
+            p.type = static_cast<int>(l.type);
+            p.hasCone = l.hasCone ? 1 : 0;
+            for (int c = 0; c < 3; ++c) {
+                p.position[c] = l.position[c];
+                p.direction[c] = l.direction[c];
+                p.kaia[c] = o.material.ka[c] * l.color.ia[c];
+                p.kdid[c] = o.material.kd[c] * l.color.id[c];
+                p.ksis[c] = o.material.ks[c] * l.color.is[c];
+                p.is[c] = l.color.is[c];
+            }
+            p.att[0] = l.attenuation.a;
+            p.att[1] = l.attenuation.b;
+            p.att[2] = l.attenuation.c;
+            p.cosCutoff = l.cosCutoff;
+            p.exponent = l.exponent;
+            f.lightParams.push_back(p);
+        }
+        f.objects.push_back(o);
+        vBase += o.vertexCount;
+        fBase += o.faceCount;
+        chunkCount += (o.faceCount + kFaceChunk - 1) / kFaceChunk;
+    }
+
+    // Triangle chunks: fixed ranges of each object's faces, in submission order. Existing
+    // chunks keep their buffers.
+    f.chunks.resize(chunkCount);
+    std::size_t c = 0;
+    for (std::size_t oi = 0; oi < f.objects.size(); ++oi) {
+        const Mesh& m = *f.objects[oi].mesh;
+        for (std::uint32_t b = 0; b < f.objects[oi].faceCount; b += kFaceChunk, ++c) {
+            TriangleChunk& ch = f.chunks[c];
+            ch.object = static_cast<std::uint32_t>(oi);
+            ch.faceBegin = b;
+            ch.faceEnd = std::min(f.objects[oi].faceCount, b + kFaceChunk);
+            ch.triangleEstimate = m.faceStart[ch.faceEnd] - m.faceStart[ch.faceBegin] - 2 * (ch.faceEnd - ch.faceBegin);
+        }
+    }
+}
+
+void reserveFrame(FrameData& f) {
+    std::size_t nv = 0, nf = 0;
+    bool gouraud = false, flat = false;
+    for (const ObjectFrame& o : f.objects) {
+        nv += o.vertexCount;
+        nf += o.faceCount;
+        gouraud |= o.shading == ShadingMode::Gouraud;
+        flat |= o.shading == ShadingMode::Flat;
+    }
+    f.P.resize(nv);
+    f.N.resize(nv);
+    f.proj.resize(nv);
+    f.outcode.resize(nv);
+    for (int side = 0; side < 2; ++side) {
+        f.vertexColor[side].resize(gouraud ? nv : 0);
+        f.faceColor[side].resize(flat ? nf : 0);
+    }
+    f.faceP.resize(flat ? nf : 0);
+    f.faceN.resize(flat ? nf : 0);
+    const std::size_t tiles = static_cast<std::size_t>(f.tilesX) * f.tilesY;
+    for (TriangleChunk& ch : f.chunks) {
+        // Every triangle may survive (no culling, nothing clipped); clipping adds a few more,
+        // which grow the buffer if it ever happens.
+        ch.tris.reserve(ch.triangleEstimate + 16);
+        ch.binStart.resize(tiles + 1);
+        ch.binCursor.resize(tiles);
+        ch.binEntries.reserve(ch.triangleEstimate + ch.triangleEstimate / 4 + 64);
+    }
+}
+
+namespace {
+
+// The vertex stage for vertices [b, e) of object o.
+void transformVertices(FrameData& f, const ObjectFrame& o, std::uint32_t b, std::uint32_t e, const KernelTable& k) {
+    const Mesh& mesh = *o.mesh;
+    const std::vector<Vec3>& normals = *o.normals;
+    for (std::uint32_t v = b; v < e; ++v) {
+        const std::uint32_t g = o.firstVertex + v;
+        const Vec3 P = transformPoint(o.model, mesh.positions[v]);
+        const Vec3 n = normals[v];
+        const Mat3& nm = o.normalMatrix;
+        f.P[g] = P;
+        f.N[g] = unitOrZero({nm[0][0] * n.x + nm[1][0] * n.y + nm[2][0] * n.z, nm[0][1] * n.x + nm[1][1] * n.y + nm[2][1] * n.z,
+                             nm[0][2] * n.x + nm[1][2] * n.y + nm[2][2] * n.z});
+        const Vec4 clip = clipOf(f.viewProj, P);
+        const unsigned oc = finite(clip) ? raster::outcode(clip, f.guard) : kInvalidVertex;
+        f.outcode[g] = static_cast<std::uint8_t>(oc);
+        if (oc == 0) f.proj[g] = raster::projectVertex(clip, f.width, f.height);
+    }
+    if (o.shading == ShadingMode::Gouraud && f.output == Output::Color) {
+        const std::uint32_t g = o.firstVertex + b;
+        k.shadePoints(f, o, &f.P[g], &f.N[g], false, e - b, &f.vertexColor[0][g]);
+        if (f.twoSided) k.shadePoints(f, o, &f.P[g], &f.N[g], true, e - b, &f.vertexColor[1][g]);
+    }
+}
+
+// Flat shading: the point and normal each face of the chunk is lit at, and its colours.
+void lightFaces(FrameData& f, const ObjectFrame& o, const TriangleChunk& ch, const KernelTable& k) {
+    const Mesh& m = *o.mesh;
+    for (std::uint32_t lf = ch.faceBegin; lf < ch.faceEnd; ++lf) {
+        const std::uint32_t g = o.firstFace + lf;
+        const std::uint32_t b = m.faceStart[lf], e = m.faceStart[lf + 1];
+        if (f.flatSource == FlatSource::Provoking) {  // GL's rule: the face's last vertex
+            const std::uint32_t last = o.firstVertex + m.corners[e - 1];
+            f.faceP[g] = f.P[last];
+            f.faceN[g] = f.N[last];
+        } else {  // the chapter's: the centroid and the face normal
+            Vec3 s(0.0f);
+            for (std::uint32_t i = b; i < e; ++i) s += f.P[o.firstVertex + m.corners[i]];
+            f.faceP[g] = s / static_cast<float>(e - b);
+            f.faceN[g] = unitOrZero(newellWorld(f, o, lf));
+        }
+    }
+    if (f.output != Output::Color) return;
+    const std::uint32_t g = o.firstFace + ch.faceBegin, n = ch.faceEnd - ch.faceBegin;
+    k.shadePoints(f, o, &f.faceP[g], &f.faceN[g], false, n, &f.faceColor[0][g]);
+    if (f.twoSided) k.shadePoints(f, o, &f.faceP[g], &f.faceN[g], true, n, &f.faceColor[1][g]);
+}
+
+// Clipping, setup and binning of one chunk's triangles.
+void setupChunk(FrameData& f, TriangleChunk& ch) {
+    const ObjectFrame& o = f.objects[ch.object];
+    const Mesh& m = *o.mesh;
+    ch.tris.clear();
+    static constexpr Vec3 kCorner[3] = {{1, 0, 0}, {0, 1, 0}, {0, 0, 1}};
+    static const Vec3 kIdentity[3] = {kCorner[0], kCorner[1], kCorner[2]};
+    for (std::uint32_t lf = ch.faceBegin; lf < ch.faceEnd; ++lf) {
+        const std::uint32_t b = m.faceStart[lf], e = m.faceStart[lf + 1];
+        const std::uint32_t gface = o.firstFace + lf;
+        for (std::uint32_t c = b + 1; c + 1 < e; ++c) {  // a fan from the face's first corner
+            const std::uint32_t v[3] = {o.firstVertex + m.corners[b], o.firstVertex + m.corners[c],
+                                        o.firstVertex + m.corners[c + 1]};
+            const unsigned o0 = f.outcode[v[0]], o1 = f.outcode[v[1]], o2 = f.outcode[v[2]];
+            if ((o0 | o1 | o2) & kInvalidVertex) continue;
+            if (o0 & o1 & o2) continue;  // all three outside one plane
+            auto emit = [&](raster::ScreenTriangle& t) {
+                t.vertex[0] = v[0];
+                t.vertex[1] = v[1];
+                t.vertex[2] = v[2];
+                t.face = gface;
+                t.object = ch.object;
+                ch.tris.commit();
+            };
+            if ((o0 | o1 | o2) == 0) {
+                const raster::ProjectedVertex pv[3] = {f.proj[v[0]], f.proj[v[1]], f.proj[v[2]]};
+                raster::ScreenTriangle& t = ch.tris.next();
+                if (raster::setupTriangle(pv, kIdentity, f.width, f.height, f.cull, t)) emit(t);
+                continue;
+            }
+            // Near, far or outside the guard band: clip in homogeneous space, fan the polygon.
+            const std::array<Vec4, 3> clip{clipOf(f.viewProj, f.P[v[0]]), clipOf(f.viewProj, f.P[v[1]]),
+                                           clipOf(f.viewProj, f.P[v[2]])};
+            std::array<raster::ClipVertex, raster::kMaxClipVertices> poly;
+            const int n = raster::clipTriangle(clip, f.guard, poly);
+            for (int k = 1; k + 1 < n; ++k) {
+                raster::ScreenTriangle& t = ch.tris.next();
+                if (raster::setupTriangle({poly[0], poly[k], poly[k + 1]}, f.width, f.height, f.cull, t)) emit(t);
+            }
+        }
+    }
+
+    // Binning: a counting sort of (tile, triangle) pairs, stable, so each tile's list is in
+    // submission order.
+    const std::size_t tiles = static_cast<std::size_t>(f.tilesX) * f.tilesY;
+    std::uint32_t* start = ch.binStart.data();
+    std::fill(start, start + tiles + 1, 0u);
+    for (const raster::ScreenTriangle& t : ch.tris)
+        for (int ty = t.minY / kTile; ty <= t.maxY / kTile; ++ty)
+            for (int tx = t.minX / kTile; tx <= t.maxX / kTile; ++tx) ++start[static_cast<std::size_t>(ty) * f.tilesX + tx + 1];
+    for (std::size_t i = 0; i < tiles; ++i) start[i + 1] += start[i];
+    ch.binEntries.resize(start[tiles]);
+    std::uint32_t* cursor = ch.binCursor.data();
+    std::copy(start, start + tiles, cursor);
+    std::uint32_t* entries = ch.binEntries.data();
+    for (std::uint32_t i = 0; i < ch.tris.size(); ++i) {
+        const raster::ScreenTriangle& t = ch.tris[i];
+        for (int ty = t.minY / kTile; ty <= t.maxY / kTile; ++ty)
+            for (int tx = t.minX / kTile; tx <= t.maxX / kTile; ++tx) entries[cursor[static_cast<std::size_t>(ty) * f.tilesX + tx]++] = i;
+    }
+}
+
+}  // namespace
+
+void runGeometry(FrameData& f, const KernelTable& k, WorkerPool& pool) {
+    reserveFrame(f);  // a no-op once the buffers are big enough
+    // Vertex stage: fixed chunks of each object's vertices.
+    struct Range {
+        std::uint32_t object, begin, end;
+    };
+    std::vector<Range> ranges;
+    for (std::uint32_t oi = 0; oi < f.objects.size(); ++oi)
+        for (std::uint32_t b = 0; b < f.objects[oi].vertexCount; b += kVertexChunk)
+            ranges.push_back({oi, b, std::min(f.objects[oi].vertexCount, b + kVertexChunk)});
+    pool.forEach(ranges.size(), [&](std::size_t i) {
+        const Range& r = ranges[i];
+        transformVertices(f, f.objects[r.object], r.begin, r.end, k);
+    });
+    // Triangle stage: each chunk's flat colours, then its triangles.
+    pool.forEach(f.chunks.size(), [&](std::size_t i) {
+        TriangleChunk& ch = f.chunks[i];
+        const ObjectFrame& o = f.objects[ch.object];
+        if (o.shading == ShadingMode::Flat) lightFaces(f, o, ch, k);
+        setupChunk(f, ch);
+    });
+}
+
+}  // namespace shadelab::detail

@@ -1,0 +1,197 @@
+// One frame of the CPU renderer, as data: what the vertex stage, the triangle stage and the
+// tile stage produce and read. The renderer keeps one FrameData and reuses its buffers from
+// frame to frame (frame memory is allocated once: see util/buffer.h); the probe builds one
+// the same way, so it sees exactly the triangles, depths and colours the renderer saw.
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <string_view>
+#include <vector>
+
+#include <shadelab/image.h>
+#include <shadelab/raster.h>
+#include <shadelab/render.h>
+#include <shadelab/scene.h>
+
+#include "util/buffer.h"
+#include "util/parallel.h"
+
+namespace shadelab::detail {
+
+inline constexpr int kTile = 64;                     ///< tiles are 64 × 64 pixels
+inline constexpr int kBlock = 4;                     ///< of 4 × 4-pixel blocks
+inline constexpr int kTileBlocks = kTile / kBlock;   ///< 16 blocks a side
+inline constexpr int kTilePixels = kTile * kTile;
+/// Tile buffers are block-linear: block (bx, by) of the tile holds pixels (bx·4 + i, by·4 + j)
+/// at [16·(by·16 + bx) + 4·j + i].
+inline int tileIndex(int lx, int ly) {
+    return 16 * ((ly >> 2) * kTileBlocks + (lx >> 2)) + 4 * (ly & 3) + (lx & 3);
+}
+
+/// Per object and light: the constants of eq. 10.7 that do not depend on the point, laid out
+/// for broadcasting. The products are rounded exactly as shadePoint rounds them.
+struct LightParams {
+    int type;               ///< PunctualLight::Type
+    int hasCone;
+    float position[3], direction[3];
+    float att[3];           ///< a, b, c
+    float cosCutoff, exponent;
+    float kaia[3], kdid[3], ksis[3], is[3];  ///< Ka·Ia, Kd·Id, Ks·Is, Is
+};
+
+/// An object as the frame draws it.
+struct ObjectFrame {
+    ShadingMode shading = ShadingMode::Phong;
+    Reflection reflection;
+    Material material;
+    float alpha = 0.0f;            ///< microfacet α = max(roughness², kMinAlpha)
+    float onA = 1.0f, onB = 0.0f;  ///< Oren–Nayar A, B for σ = roughness
+    Rgb globalTerm{0.0f};          ///< Ke + Ka·A
+    std::uint32_t firstVertex = 0, vertexCount = 0;
+    std::uint32_t firstFace = 0, faceCount = 0;
+    std::uint32_t firstLight = 0;  ///< into FrameData::lightParams
+    const Mesh* mesh = nullptr;                 ///< positions, corners, faceStart (object space)
+    const std::vector<Vec3>* normals = nullptr;  ///< object-space vertex normals (the mesh's, or eq. 10.9's)
+    Mat4 model{1.0f};
+    Mat3 normalMatrix{1.0f};
+};
+
+/// A fixed range of one object's faces, set up together; its triangles binned into tiles.
+struct TriangleChunk {
+    std::uint32_t object = 0, faceBegin = 0, faceEnd = 0;  ///< object-local faces
+    std::uint32_t triangleEstimate = 0;                    ///< Σ (corners − 2) over the range
+    PodBuffer<raster::ScreenTriangle> tris;
+    PodBuffer<std::uint32_t> binStart;    ///< tiles + 1: tile t's entries are binEntries[binStart[t] .. binStart[t+1])
+    PodBuffer<std::uint32_t> binEntries;  ///< indices into tris, in submission order
+    PodBuffer<std::uint32_t> binCursor;   ///< scratch of the binning
+};
+
+struct KernelTable;
+
+struct FrameData {
+    // Scene-wide settings.
+    int width = 0, height = 0;
+    Rgb background{0.0f};
+    bool srgb = false, twoSided = false;
+    raster::Cull cull = raster::Cull::Back;
+    FlatSource flatSource = FlatSource::Centroid;
+    Viewer viewer = Viewer::Local;
+    Vec3 eye{0.0f}, backward{0.0f, 0.0f, 1.0f};
+    Rgb ambient{0.0f};
+    Mat4 viewProj{1.0f};
+    float guard = 1.0f;
+    Output output = Output::Color;
+    int tilesX = 0, tilesY = 0;
+    std::uint8_t backgroundBytes[3] = {0, 0, 0};
+
+    std::vector<PunctualLight> lights;
+    std::vector<ObjectFrame> objects;
+    std::vector<LightParams> lightParams;  ///< objects × lights
+
+    // Per vertex, all objects' vertices in one range (object o from objects[o].firstVertex).
+    PodBuffer<Vec3> P, N;                      ///< world position, unit normal
+    PodBuffer<raster::ProjectedVertex> proj;   ///< window position (outcode 0 only)
+    PodBuffer<std::uint8_t> outcode;           ///< raster::outcode, or kInvalidVertex
+    PodBuffer<Rgb> vertexColor[2];             ///< Gouraud: clamped lit colour, [0] front, [1] back
+    // Per face (flat objects only).
+    PodBuffer<Vec3> faceP, faceN;              ///< the point and unit normal a face is lit at
+    PodBuffer<Rgb> faceColor[2];               ///< flat: clamped lit colour, [0] front, [1] back
+
+    std::vector<TriangleChunk> chunks;         ///< in submission order
+
+    /// V at a world point: towards the eye (local viewer) or the camera's backward axis.
+    Vec3 viewVector(Vec3 p) const;
+};
+
+/// A vertex with a non-finite clip position: every triangle using it is dropped.
+inline constexpr std::uint8_t kInvalidVertex = 0x80;
+
+/// Unit world-space face normal by Newell's method (the triangle's cross product for 3 corners);
+/// 0 for a degenerate face. Global face index.
+Vec3 faceNormalWorld(const FrameData& f, std::uint32_t face);
+
+/// The per-pixel working set of one tile (block-linear, see tileIndex). Coverage is depth < 1.
+struct TileScratch {
+    alignas(64) float depth[kTilePixels];
+    alignas(64) std::uint32_t object[kTilePixels];  ///< object index | kBackSide when lit as a back face
+    alignas(64) std::uint32_t face[kTilePixels];    ///< global face index
+    /// What the resolve pass needs: flat and Gouraud the colour (or the normal) in 0–2; Phong
+    /// the interpolated position in 0–2 and the interpolated (flipped, not renormalized) normal
+    /// in 3–5.
+    alignas(64) float attr[6][kTilePixels];
+    std::uint64_t touched[4] = {0, 0, 0, 0};  ///< blocks with at least one covered pixel
+    std::vector<const raster::ScreenTriangle*> list;  ///< this tile's triangles, in submission order
+};
+
+inline constexpr std::uint32_t kBackSide = 0x80000000u;
+
+/// One tile: its pixel rectangle inside the image.
+struct TileTask {
+    int x0, y0, x1, y1;  ///< inclusive
+};
+
+/// The arithmetic of the tile stage and of the lighting before rasterization: the SIMD fast
+/// path (one table per Highway target) or the scalar reference. The pipeline around it is the
+/// same, so coverage, depth, attributes and the visible triangle do not depend on the table.
+struct KernelTable {
+    const char* name;  ///< "off" for the reference, else the target ("avx512", "avx2", "sse4", "scalar")
+    /// Lights n points (unit N, negated when `flip`) of object o; writes clamped colours.
+    void (*shadePoints)(const FrameData& f, const ObjectFrame& o, const Vec3* P, const Vec3* N, bool flip,
+                        std::size_t n, Rgb* out);
+    /// Raster pass: coverage, depth test and the attributes of the nearest triangle per pixel.
+    void (*rasterTile)(const FrameData& f, const TileTask& t, TileScratch& s);
+    /// Resolve pass: each pixel's colour into the image (and the id buffers).
+    void (*resolveTile)(const FrameData& f, const TileTask& t, const TileScratch& s, Image& img, IdBuffers* ids);
+    /// The probe: what the raster pass stores for triangle t at pixel (x, y).
+    void (*interpolate)(const FrameData& f, const raster::ScreenTriangle& t, int x, int y, float attr[6]);
+    /// The probe: eq. 10.7 at one point with every term recorded (V from P, as shadePoints and
+    /// the resolve pass compute it). Returns the unclamped sum.
+    Rgb (*evaluate)(const FrameData& f, const ObjectFrame& o, Vec3 P, Vec3 N, SurfacePoint& at,
+                    std::vector<LightTerms>& terms);
+    /// The probe: the unit normal the resolve pass lights a Phong pixel with, from the stored
+    /// (flipped) interpolated normal; a zero normal falls back to the face's, flipped by `back`.
+    Vec3 (*phongNormal)(const FrameData& f, Vec3 n, std::uint32_t face, bool back);
+    /// Final pixel values of n colours: clamp, optional sRGB, round(255·c).
+    void (*toBytes)(const float* rgb, std::size_t n, bool srgb, std::uint8_t* out);
+    /// Tests: the power function of this path, x^n for n pixels (powSafe's conventions).
+    void (*pow)(const float* x, float n, std::size_t count, float* out);
+};
+
+/// The reference (scalar, libm) table.
+const KernelTable& referenceKernels();
+/// The SIMD tables this build has and this CPU can run, best first.
+const std::vector<const KernelTable*>& simdKernels();
+/// The table for a --simd value: "auto", "off", or a target name. Throws InputError.
+const KernelTable& kernelsFor(std::string_view simd);
+
+/// Object-space vertex normals for meshes that lack them (eq. 10.9), kept while the mesh's
+/// content is unchanged.
+class NormalCache {
+public:
+    const std::vector<Vec3>& normalsFor(std::size_t object, const Mesh& mesh, NormalWeighting w);
+
+private:
+    struct Entry {
+        std::vector<Vec3> positions;
+        std::vector<std::uint32_t> corners, faceStart, smoothGroup;
+        NormalWeighting weighting = NormalWeighting::Area;
+        std::vector<Vec3> normals;
+    };
+    std::vector<Entry> entries_;
+};
+
+/// Fills the scene-wide part of a frame, the object list and the chunk list (no per-vertex
+/// work yet).
+void beginFrame(const Scene& scene, const RenderOptions& options, const KernelTable& k, NormalCache& normals,
+                FrameData& f);
+
+/// Sizes the frame's buffers for the scene (beginFrame must have run): vertex, face and
+/// triangle storage, touched once now.
+void reserveFrame(FrameData& f);
+
+/// The vertex stage (world and window positions, Gouraud colours) and the triangle stage
+/// (flat colours, clipping, setup, binning), on the pool.
+void runGeometry(FrameData& f, const KernelTable& k, WorkerPool& pool);
+
+}  // namespace shadelab::detail

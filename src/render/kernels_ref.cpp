@@ -1,0 +1,139 @@
+// The reference path (`--simd off`): the tile stage and the lighting of points in plain scalar
+// C++, one pixel at a time, with shadePoint and libm's pow and exp. The SIMD kernels
+// (kernels_simd.cpp) mirror it lane for lane; tests compare the two on every test scene.
+#include <shadelab/probe.h>
+#include <shadelab/shade.h>
+
+#include "render/frame.h"
+
+namespace shadelab::detail {
+
+namespace {
+
+Rgb shadeAt(const FrameData& f, const ObjectFrame& o, Vec3 P, Vec3 N) {
+    return shadePoint({P, N, f.viewVector(P)}, o.material, o.reflection, f.lights, f.ambient);
+}
+
+void shadePoints(const FrameData& f, const ObjectFrame& o, const Vec3* P, const Vec3* N, bool flip, std::size_t n,
+                 Rgb* out) {
+    for (std::size_t i = 0; i < n; ++i) out[i] = saturate(shadeAt(f, o, P[i], flip ? -N[i] : N[i]));
+}
+
+Vec3 interp(Vec3 w, Vec3 a0, Vec3 a1, Vec3 a2) {
+    return {w.x * a0.x + w.y * a1.x + w.z * a2.x, w.x * a0.y + w.y * a1.y + w.z * a2.y,
+            w.x * a0.z + w.y * a1.z + w.z * a2.z};
+}
+
+// What the raster pass stores for triangle t at pixel (x, y) (see TileScratch::attr).
+void interpolate(const FrameData& f, const raster::ScreenTriangle& t, int x, int y, float a[6]) {
+    const ObjectFrame& o = f.objects[t.object];
+    const int side = (f.twoSided && !t.frontFacing()) ? 1 : 0;
+    const bool normals = f.output == Output::Normals;
+    const std::uint32_t* v = t.vertex;
+    Vec3 first(0.0f), second(0.0f);
+    switch (o.shading) {
+        case ShadingMode::Flat:
+            first = normals ? (side ? -f.faceN[t.face] : f.faceN[t.face]) : f.faceColor[side][t.face];
+            break;
+        case ShadingMode::Gouraud: {
+            const PodBuffer<Vec3>& src = normals ? f.N : f.vertexColor[side];
+            first = interp(raster::pixelWeights(t, x, y), src[v[0]], src[v[1]], src[v[2]]);
+            break;
+        }
+        case ShadingMode::Phong: {
+            const Vec3 w = raster::pixelWeights(t, x, y);
+            first = interp(w, f.P[v[0]], f.P[v[1]], f.P[v[2]]);
+            second = interp(w, f.N[v[0]], f.N[v[1]], f.N[v[2]]);
+            if (side) second = -second;
+            break;
+        }
+    }
+    for (int c = 0; c < 3; ++c) {
+        a[c] = first[c];
+        a[3 + c] = second[c];
+    }
+}
+
+void rasterTile(const FrameData& f, const TileTask& tile, TileScratch& s) {
+    std::fill(std::begin(s.depth), std::end(s.depth), 1.0f);
+    s.touched[0] = s.touched[1] = s.touched[2] = s.touched[3] = 0;
+    for (const raster::ScreenTriangle* tp : s.list) {
+        const raster::ScreenTriangle& t = *tp;
+        const std::uint32_t word = t.object | ((f.twoSided && !t.frontFacing()) ? kBackSide : 0u);
+        raster::forEachCoveredPixel(t, tile.x0, tile.y0, tile.x1, tile.y1, [&](int x, int y) {
+            const int k = tileIndex(x - tile.x0, y - tile.y0);
+            const float z = raster::depthAt(t, x, y);
+            if (!raster::depthPasses(z, s.depth[k])) return;
+            s.depth[k] = z;
+            s.object[k] = word;
+            s.face[k] = t.face;
+            float a[6];
+            interpolate(f, t, x, y, a);
+            for (int c = 0; c < 6; ++c) s.attr[c][k] = a[c];
+            s.touched[k >> 10] |= std::uint64_t{1} << ((k >> 4) & 63);
+        });
+    }
+}
+
+Vec3 phongNormal(const FrameData& f, Vec3 n, std::uint32_t face, bool back) {
+    const float len = glm::length(n);
+    if (len > 0.0f) return n * (1.0f / len);
+    const Vec3 fn = faceNormalWorld(f, face);
+    return back ? -fn : fn;
+}
+
+void resolveTile(const FrameData& f, const TileTask& tile, const TileScratch& s, Image& img, IdBuffers* ids) {
+    for (int y = tile.y0; y <= tile.y1; ++y)
+        for (int x = tile.x0; x <= tile.x1; ++x) {
+            const int k = tileIndex(x - tile.x0, y - tile.y0);
+            std::uint8_t* out = img.pixel(x, y);
+            const std::size_t p = static_cast<std::size_t>(y) * img.width + x;
+            if (!(s.depth[k] < 1.0f)) {
+                out[0] = f.backgroundBytes[0], out[1] = f.backgroundBytes[1], out[2] = f.backgroundBytes[2];
+                if (ids) ids->object[p] = ids->face[p] = IdBuffers::kNone;
+                continue;
+            }
+            const std::uint32_t oi = s.object[k] & ~kBackSide;
+            const bool back = s.object[k] & kBackSide;
+            if (ids) {
+                ids->object[p] = oi;
+                ids->face[p] = s.face[k];
+            }
+            const ObjectFrame& o = f.objects[oi];
+            const Vec3 a(s.attr[0][k], s.attr[1][k], s.attr[2][k]);
+            Rgb c;
+            if (o.shading != ShadingMode::Phong) {
+                c = f.output == Output::Color ? a : 0.5f * a + Rgb(0.5f);
+            } else {
+                const Vec3 N = phongNormal(f, Vec3(s.attr[3][k], s.attr[4][k], s.attr[5][k]), s.face[k], back);
+                c = f.output == Output::Color ? shadeAt(f, o, a, N) : 0.5f * N + Rgb(0.5f);
+            }
+            for (int ch = 0; ch < 3; ++ch) out[ch] = toByte(c[ch], f.srgb);
+        }
+}
+
+Rgb evaluate(const FrameData& f, const ObjectFrame& o, Vec3 P, Vec3 N, SurfacePoint& at, std::vector<LightTerms>& terms) {
+    at = {P, N, f.viewVector(P)};
+    RecordingSink sink;
+    const Rgb sum = shadePoint(at, o.material, o.reflection, f.lights, f.ambient, sink);
+    terms = std::move(sink.lights);
+    return sum;
+}
+
+void toBytes(const float* rgb, std::size_t n, bool srgb, std::uint8_t* out) {
+    for (std::size_t i = 0; i < 3 * n; ++i) out[i] = toByte(rgb[i], srgb);
+}
+
+void powN(const float* x, float n, std::size_t count, float* out) {
+    for (std::size_t i = 0; i < count; ++i) out[i] = powSafe(x[i], n);
+}
+
+}  // namespace
+
+const KernelTable& referenceKernels() {
+    static const KernelTable table{"off", shadePoints, rasterTile, resolveTile, interpolate, evaluate,
+                                   phongNormal, toBytes, powN};
+    return table;
+}
+
+}  // namespace shadelab::detail
