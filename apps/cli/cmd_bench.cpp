@@ -31,11 +31,13 @@ Command addBench(CLI::App& app) {
                 const Scene scene = loadScene(*opts);
                 const auto renderer = makeBackend(*opts, scene);
                 RenderStats stats;
-                for (int i = 0; i < *warmup; ++i) renderer->render(scene, &stats);
+                Image image;
+                renderer->prepare(scene, image);
+                for (int i = 0; i < *warmup; ++i) renderer->draw(scene, &stats);
                 std::vector<double> ms;
                 for (int i = 0; i < *frames; ++i) {
                     const auto t0 = std::chrono::steady_clock::now();
-                    renderer->render(scene, &stats);
+                    renderer->draw(scene, &stats);
                     ms.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
                 }
                 std::vector<double> sorted = ms;

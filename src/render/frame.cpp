@@ -112,6 +112,8 @@ void beginFrame(const Scene& scene, const RenderOptions& options, const KernelTa
     f.tilesX = (f.width + kTile - 1) / kTile;
     f.tilesY = (f.height + kTile - 1) / kTile;
     k.toBytes(&f.background[0], 1, f.srgb, f.backgroundBytes);
+    f.backgroundRow.resize(3 * kTile);
+    for (int i = 0; i < kTile; ++i) std::copy(f.backgroundBytes, f.backgroundBytes + 3, f.backgroundRow.begin() + 3 * i);
     f.lights = expandLights(scene.lights);
 
     const std::size_t nl = f.lights.size();

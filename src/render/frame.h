@@ -22,12 +22,7 @@ namespace shadelab::detail {
 inline constexpr int kTile = 64;                     ///< tiles are 64 × 64 pixels
 inline constexpr int kBlock = 4;                     ///< of 4 × 4-pixel blocks
 inline constexpr int kTileBlocks = kTile / kBlock;   ///< 16 blocks a side
-inline constexpr int kTilePixels = kTile * kTile;
-/// Tile buffers are block-linear: block (bx, by) of the tile holds pixels (bx·4 + i, by·4 + j)
-/// at [16·(by·16 + bx) + 4·j + i].
-inline int tileIndex(int lx, int ly) {
-    return 16 * ((ly >> 2) * kTileBlocks + (lx >> 2)) + 4 * (ly & 3) + (lx & 3);
-}
+inline constexpr int kTileBlockCount = kTileBlocks * kTileBlocks;
 
 /// Per object and light: the constants of eq. 10.7 that do not depend on the point, laid out
 /// for broadcasting. The products are rounded exactly as shadePoint rounds them.
@@ -84,6 +79,7 @@ struct FrameData {
     Output output = Output::Color;
     int tilesX = 0, tilesY = 0;
     std::uint8_t backgroundBytes[3] = {0, 0, 0};
+    std::vector<std::uint8_t> backgroundRow;  ///< a tile row (64 pixels) of the background
 
     std::vector<PunctualLight> lights;
     std::vector<ObjectFrame> objects;
@@ -111,17 +107,38 @@ inline constexpr std::uint8_t kInvalidVertex = 0x80;
 /// 0 for a degenerate face. Global face index.
 Vec3 faceNormalWorld(const FrameData& f, std::uint32_t face);
 
-/// The per-pixel working set of one tile (block-linear, see tileIndex). Coverage is depth < 1.
-struct TileScratch {
-    alignas(64) float depth[kTilePixels];
-    alignas(64) std::uint32_t object[kTilePixels];  ///< object index | kBackSide when lit as a back face
-    alignas(64) std::uint32_t face[kTilePixels];    ///< global face index
+/// The working set of one 4 × 4 block of a tile, lane k being pixel (k & 3, k >> 2) of the
+/// block: nine cache lines side by side. Coverage is depth < 1.
+struct TileBlock {
+    float depth[16];
+    std::uint32_t object[16];  ///< object index | kBackSide when lit as a back face
+    std::uint32_t face[16];    ///< global face index
     /// What the resolve pass needs: flat and Gouraud the colour (or the normal) in 0–2; Phong
     /// the interpolated position in 0–2 and the interpolated (flipped, not renormalized) normal
     /// in 3–5.
-    alignas(64) float attr[6][kTilePixels];
+    float attr[6][16];
+};
+
+/// The per-pixel working set of one tile: its 16 × 16 blocks, row by row.
+struct TileScratch {
+    alignas(64) TileBlock blocks[kTileBlockCount];
+    std::uint64_t cleared[4] = {0, 0, 0, 0};  ///< blocks whose depth has been set to 1 this tile
     std::uint64_t touched[4] = {0, 0, 0, 0};  ///< blocks with at least one covered pixel
     std::vector<const raster::ScreenTriangle*> list;  ///< this tile's triangles, in submission order
+    std::vector<std::uint64_t> units;  ///< the resolve pass's work list: object << 32 | block·vectors + vector
+
+    static bool test(const std::uint64_t (&bits)[4], int b) { return (bits[b >> 6] >> (b & 63)) & 1; }
+    static void set(std::uint64_t (&bits)[4], int b) { bits[b >> 6] |= std::uint64_t{1} << (b & 63); }
+    void reset() { cleared[0] = cleared[1] = cleared[2] = cleared[3] = touched[0] = touched[1] = touched[2] = touched[3] = 0; }
+    /// Block b, its depth set to 1 (cleared) the first time it is asked for in this tile.
+    TileBlock& clearedBlock(int b) {
+        TileBlock& k = blocks[b];
+        if (!test(cleared, b)) {
+            for (float& z : k.depth) z = 1.0f;
+            set(cleared, b);
+        }
+        return k;
+    }
 };
 
 inline constexpr std::uint32_t kBackSide = 0x80000000u;
@@ -142,7 +159,7 @@ struct KernelTable {
     /// Raster pass: coverage, depth test and the attributes of the nearest triangle per pixel.
     void (*rasterTile)(const FrameData& f, const TileTask& t, TileScratch& s);
     /// Resolve pass: each pixel's colour into the image (and the id buffers).
-    void (*resolveTile)(const FrameData& f, const TileTask& t, const TileScratch& s, Image& img, IdBuffers* ids);
+    void (*resolveTile)(const FrameData& f, const TileTask& t, TileScratch& s, Image& img, IdBuffers* ids);
     /// The probe: what the raster pass stores for triangle t at pixel (x, y).
     void (*interpolate)(const FrameData& f, const raster::ScreenTriangle& t, int x, int y, float attr[6]);
     /// The probe: eq. 10.7 at one point with every term recorded (V from P, as shadePoints and

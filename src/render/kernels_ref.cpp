@@ -55,22 +55,23 @@ void interpolate(const FrameData& f, const raster::ScreenTriangle& t, int x, int
 }
 
 void rasterTile(const FrameData& f, const TileTask& tile, TileScratch& s) {
-    std::fill(std::begin(s.depth), std::end(s.depth), 1.0f);
-    s.touched[0] = s.touched[1] = s.touched[2] = s.touched[3] = 0;
+    s.reset();
     for (const raster::ScreenTriangle* tp : s.list) {
         const raster::ScreenTriangle& t = *tp;
         const std::uint32_t word = t.object | ((f.twoSided && !t.frontFacing()) ? kBackSide : 0u);
         raster::forEachCoveredPixel(t, tile.x0, tile.y0, tile.x1, tile.y1, [&](int x, int y) {
-            const int k = tileIndex(x - tile.x0, y - tile.y0);
+            const int lx = x - tile.x0, ly = y - tile.y0;
+            const int b = (ly >> 2) * kTileBlocks + (lx >> 2), k = 4 * (ly & 3) + (lx & 3);
+            TileBlock& blk = s.clearedBlock(b);
             const float z = raster::depthAt(t, x, y);
-            if (!raster::depthPasses(z, s.depth[k])) return;
-            s.depth[k] = z;
-            s.object[k] = word;
-            s.face[k] = t.face;
+            if (!raster::depthPasses(z, blk.depth[k])) return;
+            blk.depth[k] = z;
+            blk.object[k] = word;
+            blk.face[k] = t.face;
             float a[6];
             interpolate(f, t, x, y, a);
-            for (int c = 0; c < 6; ++c) s.attr[c][k] = a[c];
-            s.touched[k >> 10] |= std::uint64_t{1} << ((k >> 4) & 63);
+            for (int c = 0; c < 6; ++c) blk.attr[c][k] = a[c];
+            TileScratch::set(s.touched, b);
         });
     }
 }
@@ -82,30 +83,32 @@ Vec3 phongNormal(const FrameData& f, Vec3 n, std::uint32_t face, bool back) {
     return back ? -fn : fn;
 }
 
-void resolveTile(const FrameData& f, const TileTask& tile, const TileScratch& s, Image& img, IdBuffers* ids) {
+void resolveTile(const FrameData& f, const TileTask& tile, TileScratch& s, Image& img, IdBuffers* ids) {
     for (int y = tile.y0; y <= tile.y1; ++y)
         for (int x = tile.x0; x <= tile.x1; ++x) {
-            const int k = tileIndex(x - tile.x0, y - tile.y0);
+            const int lx = x - tile.x0, ly = y - tile.y0;
+            const int b = (ly >> 2) * kTileBlocks + (lx >> 2), k = 4 * (ly & 3) + (lx & 3);
+            const TileBlock& blk = s.blocks[b];
             std::uint8_t* out = img.pixel(x, y);
             const std::size_t p = static_cast<std::size_t>(y) * img.width + x;
-            if (!(s.depth[k] < 1.0f)) {
+            if (!TileScratch::test(s.touched, b) || !(blk.depth[k] < 1.0f)) {
                 out[0] = f.backgroundBytes[0], out[1] = f.backgroundBytes[1], out[2] = f.backgroundBytes[2];
                 if (ids) ids->object[p] = ids->face[p] = IdBuffers::kNone;
                 continue;
             }
-            const std::uint32_t oi = s.object[k] & ~kBackSide;
-            const bool back = s.object[k] & kBackSide;
+            const std::uint32_t oi = blk.object[k] & ~kBackSide;
+            const bool back = blk.object[k] & kBackSide;
             if (ids) {
                 ids->object[p] = oi;
-                ids->face[p] = s.face[k];
+                ids->face[p] = blk.face[k];
             }
             const ObjectFrame& o = f.objects[oi];
-            const Vec3 a(s.attr[0][k], s.attr[1][k], s.attr[2][k]);
+            const Vec3 a(blk.attr[0][k], blk.attr[1][k], blk.attr[2][k]);
             Rgb c;
             if (o.shading != ShadingMode::Phong) {
                 c = f.output == Output::Color ? a : 0.5f * a + Rgb(0.5f);
             } else {
-                const Vec3 N = phongNormal(f, Vec3(s.attr[3][k], s.attr[4][k], s.attr[5][k]), s.face[k], back);
+                const Vec3 N = phongNormal(f, Vec3(blk.attr[3][k], blk.attr[4][k], blk.attr[5][k]), blk.face[k], back);
                 c = f.output == Output::Color ? shadeAt(f, o, a, N) : 0.5f * N + Rgb(0.5f);
             }
             for (int ch = 0; ch < 3; ++ch) out[ch] = toByte(c[ch], f.srgb);

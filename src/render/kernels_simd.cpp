@@ -67,7 +67,7 @@ const char* targetName() {
 // 10⁻¹¹ elsewhere); results below 2⁻¹²⁵ are flushed to 0. powSafe's conventions: x^0 = 1,
 // and 0 for x ≤ 0.
 
-VF Log2(DF d, VF x) {
+HWY_INLINE VF Log2(DF d, VF x) {
     const DI di;
     x = hn::Max(x, hn::Set(d, std::numeric_limits<float>::min()));  // denormals and 0 as FLT_MIN
     const VI bits = hn::BitCast(di, x);
@@ -87,7 +87,7 @@ VF Log2(DF d, VF x) {
     return hn::ConvertTo(d, e) + t * p;
 }
 
-VF Exp2(DF d, VF y) {
+HWY_INLINE VF Exp2(DF d, VF y) {
     const DI di;
     const MF under = y < hn::Set(d, -125.0f);
     y = hn::Min(hn::Max(y, hn::Set(d, -125.0f)), hn::Set(d, 127.0f));
@@ -106,83 +106,250 @@ VF Exp2(DF d, VF y) {
 }
 
 // powSafe(x, n) with n the same in every lane.
-VF Pow(DF d, VF x, float n) {
+HWY_INLINE VF Pow(DF d, VF x, float n) {
     if (n == 0.0f) return hn::Set(d, 1.0f);
     const VF r = Exp2(d, hn::Set(d, n) * Log2(d, x));
     return hn::IfThenZeroElse(x <= hn::Zero(d), r);
 }
 
 // e^x = 2^(x·log2 e).
-VF Exp(DF d, VF x) { return Exp2(d, x * hn::Set(d, 1.44269504088896341f)); }
+HWY_INLINE VF Exp(DF d, VF x) { return Exp2(d, x * hn::Set(d, 1.44269504088896341f)); }
+
+// ---------------------------------------------------------------------------------------------
+// Packs: K vectors handled as one value, so that K independent dependency chains run
+// interleaved. Shading one 16-lane vector is a chain of ~40 dependent operations through
+// square roots, divisions and the power series; alone it leaves the FP units mostly idle.
+
+template <int K>
+struct Pk {
+    VF v[K];
+};
+template <int K>
+struct Mk {
+    MF m[K];
+};
+
+template <int K>
+HWY_INLINE Pk<K> C(float x) {
+    Pk<K> r;
+    const VF s = hn::Set(DF(), x);
+    for (int k = 0; k < K; ++k) r.v[k] = s;
+    return r;
+}
+template <int K>
+HWY_INLINE Pk<K> operator+(const Pk<K>& a, const Pk<K>& b) {
+    Pk<K> r;
+    for (int k = 0; k < K; ++k) r.v[k] = a.v[k] + b.v[k];
+    return r;
+}
+template <int K>
+HWY_INLINE Pk<K> operator-(const Pk<K>& a, const Pk<K>& b) {
+    Pk<K> r;
+    for (int k = 0; k < K; ++k) r.v[k] = a.v[k] - b.v[k];
+    return r;
+}
+template <int K>
+HWY_INLINE Pk<K> operator*(const Pk<K>& a, const Pk<K>& b) {
+    Pk<K> r;
+    for (int k = 0; k < K; ++k) r.v[k] = a.v[k] * b.v[k];
+    return r;
+}
+template <int K>
+HWY_INLINE Pk<K> operator/(const Pk<K>& a, const Pk<K>& b) {
+    Pk<K> r;
+    for (int k = 0; k < K; ++k) r.v[k] = a.v[k] / b.v[k];
+    return r;
+}
+template <int K>
+HWY_INLINE Pk<K> Neg(const Pk<K>& a) {
+    Pk<K> r;
+    for (int k = 0; k < K; ++k) r.v[k] = hn::Neg(a.v[k]);
+    return r;
+}
+template <int K>
+HWY_INLINE Pk<K> Sqrt(const Pk<K>& a) {
+    Pk<K> r;
+    for (int k = 0; k < K; ++k) r.v[k] = hn::Sqrt(a.v[k]);
+    return r;
+}
+template <int K>
+HWY_INLINE Pk<K> Min(const Pk<K>& a, const Pk<K>& b) {
+    Pk<K> r;
+    for (int k = 0; k < K; ++k) r.v[k] = hn::Min(a.v[k], b.v[k]);
+    return r;
+}
+template <int K>
+HWY_INLINE Pk<K> Max(const Pk<K>& a, const Pk<K>& b) {
+    Pk<K> r;
+    for (int k = 0; k < K; ++k) r.v[k] = hn::Max(a.v[k], b.v[k]);
+    return r;
+}
+template <int K>
+HWY_INLINE Pk<K> Pow(const Pk<K>& x, float n) {
+    Pk<K> r;
+    for (int k = 0; k < K; ++k) r.v[k] = Pow(DF(), x.v[k], n);
+    return r;
+}
+template <int K>
+HWY_INLINE Pk<K> Exp(const Pk<K>& x) {
+    Pk<K> r;
+    for (int k = 0; k < K; ++k) r.v[k] = Exp(DF(), x.v[k]);
+    return r;
+}
+#define SHADELAB_PK_COMPARE(op)                                   \
+    template <int K>                                              \
+    HWY_INLINE Mk<K> operator op(const Pk<K>& a, const Pk<K>& b) {           \
+        Mk<K> r;                                                  \
+        for (int k = 0; k < K; ++k) r.m[k] = a.v[k] op b.v[k];    \
+        return r;                                                 \
+    }
+SHADELAB_PK_COMPARE(<)
+SHADELAB_PK_COMPARE(>)
+SHADELAB_PK_COMPARE(<=)
+SHADELAB_PK_COMPARE(>=)
+SHADELAB_PK_COMPARE(==)
+#undef SHADELAB_PK_COMPARE
+template <int K>
+HWY_INLINE Mk<K> And(const Mk<K>& a, const Mk<K>& b) {
+    Mk<K> r;
+    for (int k = 0; k < K; ++k) r.m[k] = hn::And(a.m[k], b.m[k]);
+    return r;
+}
+template <int K>
+HWY_INLINE Mk<K> Or(const Mk<K>& a, const Mk<K>& b) {
+    Mk<K> r;
+    for (int k = 0; k < K; ++k) r.m[k] = hn::Or(a.m[k], b.m[k]);
+    return r;
+}
+template <int K>
+HWY_INLINE Pk<K> IfThenElse(const Mk<K>& m, const Pk<K>& a, const Pk<K>& b) {
+    Pk<K> r;
+    for (int k = 0; k < K; ++k) r.v[k] = hn::IfThenElse(m.m[k], a.v[k], b.v[k]);
+    return r;
+}
+template <int K>
+HWY_INLINE Pk<K> IfThenElseZero(const Mk<K>& m, const Pk<K>& a) {
+    Pk<K> r;
+    for (int k = 0; k < K; ++k) r.v[k] = hn::IfThenElseZero(m.m[k], a.v[k]);
+    return r;
+}
+template <int K>
+HWY_INLINE Pk<K> IfThenZeroElse(const Mk<K>& m, const Pk<K>& a) {
+    Pk<K> r;
+    for (int k = 0; k < K; ++k) r.v[k] = hn::IfThenZeroElse(m.m[k], a.v[k]);
+    return r;
+}
+template <int K>
+HWY_INLINE float Lane0(const Pk<K>& a) {
+    return hn::GetLane(a.v[0]);
+}
 
 // ---------------------------------------------------------------------------------------------
 // Small vector helpers in the reference's order.
 
+template <int K>
 struct V3 {
-    VF x, y, z;
+    Pk<K> x, y, z;
 };
 
-V3 Splat(DF d, Vec3 v) { return {hn::Set(d, v.x), hn::Set(d, v.y), hn::Set(d, v.z)}; }
-V3 Splat(DF d, const float* v) { return {hn::Set(d, v[0]), hn::Set(d, v[1]), hn::Set(d, v[2])}; }
-VF Dot(const V3& a, const V3& b) { return a.x * b.x + a.y * b.y + a.z * b.z; }  // ((ax·bx + ay·by) + az·bz)
-V3 Add(const V3& a, const V3& b) { return {a.x + b.x, a.y + b.y, a.z + b.z}; }
-V3 Sub(const V3& a, const V3& b) { return {a.x - b.x, a.y - b.y, a.z - b.z}; }
-V3 Scale(const V3& a, VF s) { return {a.x * s, a.y * s, a.z * s}; }
-V3 Neg(const V3& a) { return {hn::Neg(a.x), hn::Neg(a.y), hn::Neg(a.z)}; }
-V3 Select(MF m, const V3& a, const V3& b) {
-    return {hn::IfThenElse(m, a.x, b.x), hn::IfThenElse(m, a.y, b.y), hn::IfThenElse(m, a.z, b.z)};
+template <int K>
+HWY_INLINE V3<K> Splat(Vec3 v) {
+    return {C<K>(v.x), C<K>(v.y), C<K>(v.z)};
 }
-V3 SelectOrZero(MF m, const V3& a) {
-    return {hn::IfThenElseZero(m, a.x), hn::IfThenElseZero(m, a.y), hn::IfThenElseZero(m, a.z)};
+template <int K>
+HWY_INLINE V3<K> Splat(const float* v) {
+    return {C<K>(v[0]), C<K>(v[1]), C<K>(v[2])};
 }
-Vec3 Lane0(const V3& v) { return {hn::GetLane(v.x), hn::GetLane(v.y), hn::GetLane(v.z)}; }
+template <int K>
+HWY_INLINE Pk<K> Dot(const V3<K>& a, const V3<K>& b) {  // ((ax·bx + ay·by) + az·bz), as glm::dot
+    return a.x * b.x + a.y * b.y + a.z * b.z;
+}
+template <int K>
+HWY_INLINE V3<K> Add(const V3<K>& a, const V3<K>& b) {
+    return {a.x + b.x, a.y + b.y, a.z + b.z};
+}
+template <int K>
+HWY_INLINE V3<K> Sub(const V3<K>& a, const V3<K>& b) {
+    return {a.x - b.x, a.y - b.y, a.z - b.z};
+}
+template <int K>
+HWY_INLINE V3<K> Scale(const V3<K>& a, const Pk<K>& s) {
+    return {a.x * s, a.y * s, a.z * s};
+}
+template <int K>
+HWY_INLINE V3<K> Neg(const V3<K>& a) {
+    return {Neg(a.x), Neg(a.y), Neg(a.z)};
+}
+template <int K>
+HWY_INLINE V3<K> Select(const Mk<K>& m, const V3<K>& a, const V3<K>& b) {
+    return {IfThenElse(m, a.x, b.x), IfThenElse(m, a.y, b.y), IfThenElse(m, a.z, b.z)};
+}
+template <int K>
+HWY_INLINE V3<K> SelectOrZero(const Mk<K>& m, const V3<K>& a) {
+    return {IfThenElseZero(m, a.x), IfThenElseZero(m, a.y), IfThenElseZero(m, a.z)};
+}
+template <int K>
+HWY_INLINE Vec3 Lane0(const V3<K>& v) {
+    return {Lane0(v.x), Lane0(v.y), Lane0(v.z)};
+}
 // saturate(): x < 0 → 0, x > 1 → 1, else x (NaN passes, as in the reference).
-VF Saturate(DF d, VF x) {
-    const VF zero = hn::Zero(d), one = hn::Set(d, 1.0f);
-    return hn::IfThenElse(x < zero, zero, hn::IfThenElse(x > one, one, x));
+template <int K>
+HWY_INLINE Pk<K> Saturate(const Pk<K>& x) {
+    const Pk<K> zero = C<K>(0.0f), one = C<K>(1.0f);
+    return IfThenElse(x < zero, zero, IfThenElse(x > one, one, x));
 }
 // glm::clamp(x, lo, hi) = min(max(x, lo), hi).
-VF Clamp(VF x, VF lo, VF hi) { return hn::Min(hn::Max(x, lo), hi); }
+template <int K>
+HWY_INLINE Pk<K> Clamp(const Pk<K>& x, const Pk<K>& lo, const Pk<K>& hi) {
+    return Min(Max(x, lo), hi);
+}
 
 // ---------------------------------------------------------------------------------------------
 // Eq. 10.7 at the points in the lanes (shade.h's lightTerms and shadePoint, lane-wise).
 
 // What the probe records of one light (lane 0 of each).
+template <int K>
 struct LaneTerms {
-    V3 L{}, R{}, H{}, F{}, ambient{}, diffuse{}, specular{};
-    VF distance{}, fAtt{}, fSpot{}, NoL{}, RoV{}, NoH{}, NoV{}, VoH{}, specFactor{}, D{}, G{}, orenNayar{};
+    V3<K> L, R, H, F, ambient, diffuse, specular;
+    Pk<K> distance, fAtt, fSpot, NoL, RoV, NoH, NoV, VoH, specFactor, D, G, orenNayar;
 };
 
 struct NoSink {
     static constexpr bool kRecords = false;
-    void view(const V3&) {}
-    void light(int, const LaneTerms&) {}
+    template <int K>
+    void view(const V3<K>&) {}
+    template <int K>
+    void light(int, const LaneTerms<K>&) {}
 };
 
 struct Lane0Sink {
     static constexpr bool kRecords = true;
     SurfacePoint* at;
     std::vector<LightTerms>* terms;
-    void view(const V3& V) { at->V = Lane0(V); }
-    void light(int index, const LaneTerms& t) {
+    template <int K>
+    void view(const V3<K>& V) {
+        at->V = Lane0(V);
+    }
+    template <int K>
+    void light(int index, const LaneTerms<K>& t) {
         LightTerms r;
         r.index = index;
         r.inc.L = Lane0(t.L);
-        r.inc.distance = hn::GetLane(t.distance);
-        r.inc.fAtt = hn::GetLane(t.fAtt);
-        r.inc.fSpot = hn::GetLane(t.fSpot);
+        r.inc.distance = Lane0(t.distance);
+        r.inc.fAtt = Lane0(t.fAtt);
+        r.inc.fSpot = Lane0(t.fSpot);
         r.R = Lane0(t.R);
         r.H = Lane0(t.H);
-        r.NoL = hn::GetLane(t.NoL);
-        r.RoV = hn::GetLane(t.RoV);
-        r.NoH = hn::GetLane(t.NoH);
-        r.NoV = hn::GetLane(t.NoV);
-        r.VoH = hn::GetLane(t.VoH);
-        r.specFactor = hn::GetLane(t.specFactor);
-        r.D = hn::GetLane(t.D);
-        r.G = hn::GetLane(t.G);
+        r.NoL = Lane0(t.NoL);
+        r.RoV = Lane0(t.RoV);
+        r.NoH = Lane0(t.NoH);
+        r.NoV = Lane0(t.NoV);
+        r.VoH = Lane0(t.VoH);
+        r.specFactor = Lane0(t.specFactor);
+        r.D = Lane0(t.D);
+        r.G = Lane0(t.G);
         r.F = Lane0(t.F);
-        r.orenNayar = hn::GetLane(t.orenNayar);
+        r.orenNayar = Lane0(t.orenNayar);
         r.ambient = Lane0(t.ambient);
         r.diffuse = Lane0(t.diffuse);
         r.specular = Lane0(t.specular);
@@ -191,152 +358,159 @@ struct Lane0Sink {
 };
 
 // Oren–Nayar's factor (microfacet.cpp orenNayarFactor) for σ > 0.
-VF OrenNayar(DF d, const ObjectFrame& o, const V3& N, const V3& L, const V3& V) {
-    const VF one = hn::Set(d, 1.0f), zero = hn::Zero(d);
-    const VF NoL = Clamp(Dot(N, L), hn::Set(d, -1.0f), one);
-    const VF NoV = Clamp(Dot(N, V), hn::Set(d, -1.0f), one);
-    const V3 Lp = Sub(L, Scale(N, NoL)), Vp = Sub(V, Scale(N, NoV));
-    const VF lp = hn::Sqrt(Dot(Lp, Lp)), vp = hn::Sqrt(Dot(Vp, Vp));
-    const MF both = hn::And(lp > zero, vp > zero);
-    const VF cosPhi = hn::IfThenElseZero(both, hn::Max(Dot(Lp, Vp) / (lp * vp), zero));
-    const VF cosA = hn::Min(NoL, NoV), cosB = hn::Max(NoL, NoV);
-    const VF sinA = hn::Sqrt(hn::Max(one - cosA * cosA, zero));
-    const VF sinB = hn::Sqrt(hn::Max(one - cosB * cosB, zero));
-    const VF tanB = sinB / hn::Max(cosB, hn::Set(d, 1e-6f));
-    return hn::Set(d, o.onA) + hn::Set(d, o.onB) * cosPhi * sinA * tanB;
+template <int K>
+HWY_INLINE Pk<K> OrenNayar(const ObjectFrame& o, const V3<K>& N, const V3<K>& L, const V3<K>& V) {
+    const Pk<K> one = C<K>(1.0f), zero = C<K>(0.0f), minusOne = C<K>(-1.0f);
+    const Pk<K> NoL = Clamp(Dot(N, L), minusOne, one);
+    const Pk<K> NoV = Clamp(Dot(N, V), minusOne, one);
+    const V3<K> Lp = Sub(L, Scale(N, NoL)), Vp = Sub(V, Scale(N, NoV));
+    const Pk<K> lp = Sqrt(Dot(Lp, Lp)), vp = Sqrt(Dot(Vp, Vp));
+    const Mk<K> both = And(lp > zero, vp > zero);
+    const Pk<K> cosPhi = IfThenElseZero(both, Max(Dot(Lp, Vp) / (lp * vp), zero));
+    const Pk<K> cosA = Min(NoL, NoV), cosB = Max(NoL, NoV);
+    const Pk<K> sinA = Sqrt(Max(one - cosA * cosA, zero));
+    const Pk<K> sinB = Sqrt(Max(one - cosB * cosB, zero));
+    const Pk<K> tanB = sinB / Max(cosB, C<K>(1e-6f));
+    return C<K>(o.onA) + C<K>(o.onB) * cosPhi * sinA * tanB;
 }
 
 // Smith's Λ (microfacet.cpp lambdaSmith).
-VF LambdaSmith(DF d, VF NoX, float alpha, Distribution dist) {
-    const VF one = hn::Set(d, 1.0f), zero = hn::Zero(d);
-    const VF c2 = hn::Min(NoX * NoX, one);
-    const VF tan2 = (one - c2) / c2;
-    VF r;
+template <int K>
+HWY_INLINE Pk<K> LambdaSmith(const Pk<K>& NoX, float alpha, Distribution dist) {
+    const Pk<K> one = C<K>(1.0f), zero = C<K>(0.0f);
+    const Pk<K> c2 = Min(NoX * NoX, one);
+    const Pk<K> tan2 = (one - c2) / c2;
+    Pk<K> r;
     if (dist == Distribution::GGX) {
-        r = hn::Set(d, 0.5f) * (hn::Sqrt(one + hn::Set(d, alpha * alpha) * tan2) - one);
+        r = C<K>(0.5f) * (Sqrt(one + C<K>(alpha * alpha) * tan2) - one);
     } else {
-        const VF a = one / (hn::Set(d, alpha) * hn::Sqrt(tan2));
-        const VF num = one - hn::Set(d, 1.259f) * a + hn::Set(d, 0.396f) * a * a;
-        const VF den = hn::Set(d, 3.535f) * a + hn::Set(d, 2.181f) * a * a;
-        r = hn::IfThenZeroElse(hn::Or(tan2 == zero, a >= hn::Set(d, 1.6f)), num / den);
+        const Pk<K> a = one / (C<K>(alpha) * Sqrt(tan2));
+        const Pk<K> num = one - C<K>(1.259f) * a + C<K>(0.396f) * a * a;
+        const Pk<K> den = C<K>(3.535f) * a + C<K>(2.181f) * a * a;
+        r = IfThenZeroElse(Or(tan2 == zero, a >= C<K>(1.6f)), num / den);
     }
-    return hn::IfThenZeroElse(NoX <= zero, r);
+    return IfThenZeroElse(NoX <= zero, r);
 }
 
-// Cook–Torrance: D, G, F and S/Is (microfacet.cpp specularCookTorrance), into t.
-void CookTorrance(DF d, const ObjectFrame& o, VF NoL, VF NoV, VF NoH, VF VoH, LaneTerms& t, V3& S) {
-    const VF one = hn::Set(d, 1.0f), zero = hn::Zero(d);
+// Cook–Torrance: D, G, F (into t) and S/Is (microfacet.cpp specularCookTorrance).
+template <int K>
+HWY_INLINE V3<K> CookTorrance(const ObjectFrame& o, const Pk<K>& NoL, const Pk<K>& NoV, const Pk<K>& NoH, const Pk<K>& VoH,
+                   LaneTerms<K>& t) {
+    const Pk<K> one = C<K>(1.0f), zero = C<K>(0.0f);
     const float alpha = o.alpha;
     const Microfacet& mf = o.reflection.microfacet;
-    const MF valid = hn::And(NoL > zero, NoV > zero);
-    const VF a2 = hn::Set(d, alpha * alpha);
-    VF D;
+    const Mk<K> valid = And(NoL > zero, NoV > zero);
+    const Pk<K> a2 = C<K>(alpha * alpha);
+    Pk<K> D;
     if (mf.distribution == Distribution::GGX) {
-        const VF dd = NoH * NoH * (a2 - one) + one;
-        D = hn::IfThenElseZero(NoH > zero, a2 / (hn::Set(d, kPi) * dd * dd));
+        const Pk<K> dd = NoH * NoH * (a2 - one) + one;
+        D = IfThenElseZero(NoH > zero, a2 / (C<K>(kPi) * dd * dd));
     } else {
-        const VF c2 = NoH * NoH;
-        const VF e = hn::Max(one - c2, zero) / (c2 * a2);
-        const MF live = hn::And(NoH > zero, e < hn::Set(d, 80.0f));
-        D = hn::IfThenElseZero(live, Exp(d, hn::Neg(e)) / (hn::Set(d, kPi) * a2 * c2 * c2));
+        const Pk<K> c2 = NoH * NoH;
+        const Pk<K> e = Max(one - c2, zero) / (c2 * a2);
+        const Mk<K> live = And(NoH > zero, e < C<K>(80.0f));
+        D = IfThenElseZero(live, Exp(Neg(e)) / (C<K>(kPi) * a2 * c2 * c2));
     }
-    VF G;
+    Pk<K> G;
     if (mf.geometry == Geometry::Smith) {
-        G = one / (one + LambdaSmith(d, NoV, alpha, mf.distribution) + LambdaSmith(d, NoL, alpha, mf.distribution));
+        G = one / (one + LambdaSmith(NoV, alpha, mf.distribution) + LambdaSmith(NoL, alpha, mf.distribution));
     } else {
-        const VF k = hn::Set(d, 2.0f) * NoH / VoH;
-        G = hn::IfThenElseZero(VoH > zero, hn::Min(one, hn::Min(k * NoV, k * NoL)));
+        const Pk<K> k = C<K>(2.0f) * NoH / VoH;
+        G = IfThenElseZero(VoH > zero, Min(one, Min(k * NoV, k * NoL)));
     }
-    const VF m = Clamp(one - VoH, zero, one);
-    const VF m5 = (m * m) * (m * m) * m;
+    const Pk<K> m = Clamp(one - VoH, zero, one);
+    const Pk<K> m5 = (m * m) * (m * m) * m;
     const Rgb& f0 = o.material.ks;
-    const V3 F{hn::Set(d, f0.r) + hn::Set(d, 1.0f - f0.r) * m5, hn::Set(d, f0.g) + hn::Set(d, 1.0f - f0.g) * m5,
-               hn::Set(d, f0.b) + hn::Set(d, 1.0f - f0.b) * m5};
-    t.D = hn::IfThenElseZero(valid, D);
-    t.G = hn::IfThenElseZero(valid, G);
+    const V3<K> F{C<K>(f0.r) + C<K>(1.0f - f0.r) * m5, C<K>(f0.g) + C<K>(1.0f - f0.g) * m5,
+                  C<K>(f0.b) + C<K>(1.0f - f0.b) * m5};
+    t.D = IfThenElseZero(valid, D);
+    t.G = IfThenElseZero(valid, G);
     t.F = SelectOrZero(valid, F);
-    const VF s = hn::Set(d, kPi) * t.D * t.G / (hn::Set(d, 4.0f) * hn::Max(NoV, hn::Set(d, 1e-6f)));
-    S = Scale(t.F, s);
+    const Pk<K> s = C<K>(kPi) * t.D * t.G / (C<K>(4.0f) * Max(NoV, C<K>(1e-6f)));
+    return Scale(t.F, s);
 }
 
 // The unclamped colour at the lanes' points (N unit, already flipped); V from P.
-template <ReflectionModel kModel, class Sink>
-V3 ShadeModel(DF d, const FrameData& f, const ObjectFrame& o, const V3& P, const V3& N, Sink& sink) {
-    const VF zero = hn::Zero(d), one = hn::Set(d, 1.0f);
-    V3 V;
+template <ReflectionModel kModel, int K, class Sink>
+V3<K> ShadeModel(const FrameData& f, const ObjectFrame& o, const V3<K>& P, const V3<K>& N, Sink& sink) {
+    const Pk<K> zero = C<K>(0.0f), one = C<K>(1.0f);
+    V3<K> V;
     if (f.viewer == Viewer::Infinite) {
-        V = Splat(d, f.backward);
+        V = Splat<K>(f.backward);
     } else {
-        const V3 e = Sub(Splat(d, f.eye), P);
-        V = Scale(e, one / hn::Sqrt(Dot(e, e)));
+        const V3<K> e = Sub(Splat<K>(f.eye), P);
+        V = Scale(e, one / Sqrt(Dot(e, e)));
     }
     if constexpr (Sink::kRecords) sink.view(V);
-    V3 I = Splat(d, o.globalTerm);
+    V3<K> I = Splat<K>(o.globalTerm);
     const float shininess = o.material.shininess;
     const std::size_t nl = f.lights.size();
     for (std::size_t li = 0; li < nl; ++li) {
         const LightParams& lp = f.lightParams[o.firstLight + li];
-        LaneTerms t;
+        LaneTerms<K> t;
         // Incidence (light.cpp incidence): L, D, f_att, f_spot.
         if (lp.type == static_cast<int>(PunctualLight::Type::Directional)) {
-            t.L = Neg(Splat(d, lp.direction));
+            t.L = Neg(Splat<K>(lp.direction));
             t.distance = zero;
             t.fAtt = one;
             t.fSpot = one;
         } else {
-            const V3 toLight = Sub(Splat(d, lp.position), P);
-            t.distance = hn::Sqrt(Dot(toLight, toLight));
+            const V3<K> toLight = Sub(Splat<K>(lp.position), P);
+            t.distance = Sqrt(Dot(toLight, toLight));
             t.L = SelectOrZero(t.distance > zero, Scale(toLight, one / t.distance));
-            const VF denom = hn::Set(d, lp.att[0]) + t.distance * (hn::Set(d, lp.att[1]) + t.distance * hn::Set(d, lp.att[2]));
-            t.fAtt = one / hn::Max(denom, hn::Set(d, std::numeric_limits<float>::min()));
+            const Pk<K> denom = C<K>(lp.att[0]) + t.distance * (C<K>(lp.att[1]) + t.distance * C<K>(lp.att[2]));
+            t.fAtt = one / Max(denom, C<K>(std::numeric_limits<float>::min()));
             if (lp.type == static_cast<int>(PunctualLight::Type::Spot) && lp.hasCone) {
-                const VF cosAngle = Dot(Neg(t.L), Splat(d, lp.direction));
-                t.fSpot = hn::IfThenZeroElse(cosAngle < hn::Set(d, lp.cosCutoff), Pow(d, hn::Max(cosAngle, zero), lp.exponent));
+                const Pk<K> cosAngle = Dot(Neg(t.L), Splat<K>(lp.direction));
+                t.fSpot = IfThenZeroElse(cosAngle < C<K>(lp.cosCutoff), Pow(Max(cosAngle, zero), lp.exponent));
             } else {
                 t.fSpot = one;
             }
         }
-        const VF k = t.fAtt * t.fSpot;
+        const Pk<K> k = t.fAtt * t.fSpot;
         t.NoL = Dot(N, t.L);
-        t.ambient = {k * hn::Set(d, lp.kaia[0]), k * hn::Set(d, lp.kaia[1]), k * hn::Set(d, lp.kaia[2])};
-        VF diffuse = hn::Max(t.NoL, zero);
-        const MF lit = t.NoL > zero;
+        t.ambient = {k * C<K>(lp.kaia[0]), k * C<K>(lp.kaia[1]), k * C<K>(lp.kaia[2])};
+        Pk<K> diffuse = Max(t.NoL, zero);
+        const Mk<K> lit = t.NoL > zero;
+        if constexpr (Sink::kRecords) {  // what the model does not set is 0 (1 for the Oren–Nayar factor)
+            t.R = t.H = t.F = Splat<K>(Vec3(0.0f));
+            t.RoV = t.NoH = t.NoV = t.VoH = t.specFactor = t.D = t.G = zero;
+        }
+        t.orenNayar = one;
         auto halfVector = [&] {
-            const V3 LV = Add(t.L, V);
-            const VF len = hn::Sqrt(Dot(LV, LV));
+            const V3<K> LV = Add(t.L, V);
+            const Pk<K> len = Sqrt(Dot(LV, LV));
             t.H = SelectOrZero(len > zero, Scale(LV, one / len));
             t.NoH = Dot(N, t.H);
         };
-        V3 S{zero, zero, zero};
+        V3<K> S;
         if constexpr (kModel == ReflectionModel::Phong) {
-            const VF twoNoL = hn::Set(d, 2.0f) * t.NoL;
+            const Pk<K> twoNoL = C<K>(2.0f) * t.NoL;
             t.R = Sub(Scale(N, twoNoL), t.L);
             t.RoV = Dot(t.R, V);
-            t.specFactor = hn::IfThenElseZero(lit, Pow(d, hn::Max(t.RoV, zero), shininess));
+            t.specFactor = IfThenElseZero(lit, Pow(Max(t.RoV, zero), shininess));
         } else if constexpr (kModel == ReflectionModel::BlinnPhong || kModel == ReflectionModel::OrenNayar) {
             if constexpr (kModel == ReflectionModel::OrenNayar) {
-                t.orenNayar = one;
-                if (o.material.roughness > 0.0f) t.orenNayar = hn::IfThenElse(lit, OrenNayar(d, o, N, t.L, V), one);
+                if (o.material.roughness > 0.0f) t.orenNayar = IfThenElse(lit, OrenNayar(o, N, t.L, V), one);
                 diffuse = diffuse * t.orenNayar;
             }
             halfVector();
-            t.specFactor = hn::IfThenElseZero(lit, Pow(d, hn::Max(t.NoH, zero), shininess));
+            t.specFactor = IfThenElseZero(lit, Pow(Max(t.NoH, zero), shininess));
         } else if constexpr (kModel == ReflectionModel::CookTorrance) {
             halfVector();
             t.NoV = Dot(N, V);
             t.VoH = Dot(V, t.H);
-            CookTorrance(d, o, t.NoL, t.NoV, t.NoH, t.VoH, t, S);
+            S = CookTorrance(o, t.NoL, t.NoV, t.NoH, t.VoH, t);
         } else {
-            t.orenNayar = one;
+            t.specFactor = zero;
         }
-        if constexpr (kModel != ReflectionModel::OrenNayar) t.orenNayar = one;
-        const VF kd = k * diffuse;
-        t.diffuse = {kd * hn::Set(d, lp.kdid[0]), kd * hn::Set(d, lp.kdid[1]), kd * hn::Set(d, lp.kdid[2])};
+        const Pk<K> kd = k * diffuse;
+        t.diffuse = {kd * C<K>(lp.kdid[0]), kd * C<K>(lp.kdid[1]), kd * C<K>(lp.kdid[2])};
         if constexpr (kModel == ReflectionModel::CookTorrance) {
-            t.specular = {k * (hn::Set(d, lp.is[0]) * S.x), k * (hn::Set(d, lp.is[1]) * S.y), k * (hn::Set(d, lp.is[2]) * S.z)};
+            t.specular = {k * (C<K>(lp.is[0]) * S.x), k * (C<K>(lp.is[1]) * S.y), k * (C<K>(lp.is[2]) * S.z)};
         } else {
-            const VF ks = k * t.specFactor;
-            t.specular = {ks * hn::Set(d, lp.ksis[0]), ks * hn::Set(d, lp.ksis[1]), ks * hn::Set(d, lp.ksis[2])};
+            const Pk<K> ks = k * t.specFactor;
+            t.specular = {ks * C<K>(lp.ksis[0]), ks * C<K>(lp.ksis[1]), ks * C<K>(lp.ksis[2])};
         }
         I = Add(I, Add(Add(t.ambient, t.diffuse), t.specular));
         if constexpr (Sink::kRecords) sink.light(static_cast<int>(li), t);
@@ -344,21 +518,21 @@ V3 ShadeModel(DF d, const FrameData& f, const ObjectFrame& o, const V3& P, const
     return I;
 }
 
-template <class Sink>
-V3 Shade(DF d, const FrameData& f, const ObjectFrame& o, const V3& P, const V3& N, Sink& sink) {
+template <int K, class Sink>
+V3<K> Shade(const FrameData& f, const ObjectFrame& o, const V3<K>& P, const V3<K>& N, Sink& sink) {
     switch (o.reflection.model) {
-        case ReflectionModel::Lambert: return ShadeModel<ReflectionModel::Lambert>(d, f, o, P, N, sink);
-        case ReflectionModel::Phong: return ShadeModel<ReflectionModel::Phong>(d, f, o, P, N, sink);
-        case ReflectionModel::BlinnPhong: return ShadeModel<ReflectionModel::BlinnPhong>(d, f, o, P, N, sink);
-        case ReflectionModel::CookTorrance: return ShadeModel<ReflectionModel::CookTorrance>(d, f, o, P, N, sink);
-        case ReflectionModel::OrenNayar: return ShadeModel<ReflectionModel::OrenNayar>(d, f, o, P, N, sink);
+        case ReflectionModel::Lambert: return ShadeModel<ReflectionModel::Lambert, K>(f, o, P, N, sink);
+        case ReflectionModel::Phong: return ShadeModel<ReflectionModel::Phong, K>(f, o, P, N, sink);
+        case ReflectionModel::BlinnPhong: return ShadeModel<ReflectionModel::BlinnPhong, K>(f, o, P, N, sink);
+        case ReflectionModel::CookTorrance: return ShadeModel<ReflectionModel::CookTorrance, K>(f, o, P, N, sink);
+        case ReflectionModel::OrenNayar: return ShadeModel<ReflectionModel::OrenNayar, K>(f, o, P, N, sink);
     }
-    return Splat(d, Vec3(0.0f));
+    return Splat<K>(Vec3(0.0f));
 }
 
 // The pixel value: clamp (NaN → 0), optional sRGB, then round(255·c) half away from zero, as
 // shade.cpp's toByte.
-VI ToByte(DF d, VF c, bool srgb) {
+HWY_INLINE VI ToByte(DF d, VF c, bool srgb) {
     const DI di;
     VF v = hn::Min(hn::Max(c, hn::Zero(d)), hn::Set(d, 1.0f));  // Max(NaN, 0) is 0 on every target
     if (srgb) {
@@ -373,40 +547,50 @@ VI ToByte(DF d, VF c, bool srgb) {
 }
 
 // ---------------------------------------------------------------------------------------------
-// Lighting points (Gouraud vertices, flat faces).
+// Lighting points (Gouraud vertices, flat faces), two vectors at a time.
 
 void ShadePoints(const FrameData& f, const ObjectFrame& o, const Vec3* P, const Vec3* N, bool flip, std::size_t n,
                  Rgb* out) {
+    constexpr int K = 2;
+    constexpr std::size_t kStep = K * kN;
     const DF d;
     NoSink sink;
-    alignas(64) float tail[6][16];
-    for (std::size_t i = 0; i < n; i += kN) {
-        V3 p, nn;
+    alignas(64) float tail[6][kStep];
+    alignas(64) float res[3][kStep];
+    for (std::size_t i = 0; i < n; i += kStep) {
+        V3<K> p, nn;
         const std::size_t left = n - i;
-        if (left >= kN) {
-            hn::LoadInterleaved3(d, &P[i].x, p.x, p.y, p.z);
-            hn::LoadInterleaved3(d, &N[i].x, nn.x, nn.y, nn.z);
-        } else {  // the last, partial vector: pad with the last point
-            for (std::size_t k = 0; k < kN; ++k) {
-                const std::size_t j = i + std::min(k, left - 1);
+        if (left >= kStep) {
+            for (int k = 0; k < K; ++k) {
+                hn::LoadInterleaved3(d, &P[i + k * kN].x, p.x.v[k], p.y.v[k], p.z.v[k]);
+                hn::LoadInterleaved3(d, &N[i + k * kN].x, nn.x.v[k], nn.y.v[k], nn.z.v[k]);
+            }
+        } else {  // the last, partial step: pad with the last point
+            for (std::size_t j = 0; j < kStep; ++j) {
+                const std::size_t src = i + std::min(j, left - 1);
                 for (int c = 0; c < 3; ++c) {
-                    tail[c][k] = P[j][c];
-                    tail[3 + c][k] = N[j][c];
+                    tail[c][j] = P[src][c];
+                    tail[3 + c][j] = N[src][c];
                 }
             }
-            p = {hn::Load(d, tail[0]), hn::Load(d, tail[1]), hn::Load(d, tail[2])};
-            nn = {hn::Load(d, tail[3]), hn::Load(d, tail[4]), hn::Load(d, tail[5])};
+            for (int k = 0; k < K; ++k) {
+                p.x.v[k] = hn::Load(d, tail[0] + k * kN), p.y.v[k] = hn::Load(d, tail[1] + k * kN);
+                p.z.v[k] = hn::Load(d, tail[2] + k * kN), nn.x.v[k] = hn::Load(d, tail[3] + k * kN);
+                nn.y.v[k] = hn::Load(d, tail[4] + k * kN), nn.z.v[k] = hn::Load(d, tail[5] + k * kN);
+            }
         }
         if (flip) nn = Neg(nn);
-        const V3 I = Shade(d, f, o, p, nn, sink);
-        const V3 c{Saturate(d, I.x), Saturate(d, I.y), Saturate(d, I.z)};
-        if (left >= kN) {
-            hn::StoreInterleaved3(c.x, c.y, c.z, d, &out[i].x);
+        const V3<K> I = Shade(f, o, p, nn, sink);
+        const V3<K> c{Saturate(I.x), Saturate(I.y), Saturate(I.z)};
+        if (left >= kStep) {
+            for (int k = 0; k < K; ++k) hn::StoreInterleaved3(c.x.v[k], c.y.v[k], c.z.v[k], d, &out[i + k * kN].x);
         } else {
-            hn::Store(c.x, d, tail[0]);
-            hn::Store(c.y, d, tail[1]);
-            hn::Store(c.z, d, tail[2]);
-            for (std::size_t k = 0; k < left; ++k) out[i + k] = {tail[0][k], tail[1][k], tail[2][k]};
+            for (int k = 0; k < K; ++k) {
+                hn::Store(c.x.v[k], d, res[0] + k * kN);
+                hn::Store(c.y.v[k], d, res[1] + k * kN);
+                hn::Store(c.z.v[k], d, res[2] + k * kN);
+            }
+            for (std::size_t j = 0; j < left; ++j) out[i + j] = {res[0][j], res[1][j], res[2][j]};
         }
     }
 }
@@ -414,17 +598,23 @@ void ShadePoints(const FrameData& f, const ObjectFrame& o, const Vec3* P, const 
 // ---------------------------------------------------------------------------------------------
 // The raster pass.
 
+struct VF3 {
+    VF x, y, z;
+};
+HWY_INLINE VF3 Broadcast(DF d, Vec3 v) { return {hn::Set(d, v.x), hn::Set(d, v.y), hn::Set(d, v.z)}; }
+
 // What a triangle contributes to the tile buffers, per mode: its constants, broadcast once.
 struct TriAttributes {
     enum Kind { Constant, Interpolated3, Phong } kind = Constant;
     bool flip = false;
-    V3 c{};            // Constant: the value
-    V3 a0{}, a1{}, a2{};  // Interpolated3 / Phong: the vertex values (Phong: positions)
-    V3 n0{}, n1{}, n2{};  // Phong: the vertex normals
-    VF qc{}, qx{}, qy{}, uc{}, ux{}, uy{}, vc{}, vx{}, vy{};
+    // Only what `kind` uses is set (no zeroing: this is built once per triangle and tile).
+    VF3 c;               // Constant: the value
+    VF3 a0, a1, a2;      // Interpolated3 / Phong: the vertex values (Phong: positions)
+    VF3 n0, n1, n2;      // Phong: the vertex normals
+    VF qc, qx, qy, uc, ux, uy, vc, vx, vy;
 };
 
-void PrepareAttributes(DF d, const FrameData& f, const raster::ScreenTriangle& t, TriAttributes& a) {
+HWY_INLINE void PrepareAttributes(DF d, const FrameData& f, const raster::ScreenTriangle& t, TriAttributes& a) {
     const ObjectFrame& o = f.objects[t.object];
     const int side = (f.twoSided && !t.frontFacing()) ? 1 : 0;
     const bool normals = f.output == Output::Normals;
@@ -438,39 +628,39 @@ void PrepareAttributes(DF d, const FrameData& f, const raster::ScreenTriangle& t
             a.kind = TriAttributes::Constant;
             Vec3 c = normals ? f.faceN[t.face] : f.faceColor[side][t.face];
             if (normals && side) c = -c;
-            a.c = Splat(d, c);
+            a.c = Broadcast(d, c);
             break;
         }
         case ShadingMode::Gouraud: {
             a.kind = TriAttributes::Interpolated3;
             const PodBuffer<Vec3>& src = normals ? f.N : f.vertexColor[side];
-            a.a0 = Splat(d, src[t.vertex[0]]);
-            a.a1 = Splat(d, src[t.vertex[1]]);
-            a.a2 = Splat(d, src[t.vertex[2]]);
+            a.a0 = Broadcast(d, src[t.vertex[0]]);
+            a.a1 = Broadcast(d, src[t.vertex[1]]);
+            a.a2 = Broadcast(d, src[t.vertex[2]]);
             planes();
             break;
         }
         case ShadingMode::Phong:
             a.kind = TriAttributes::Phong;
             a.flip = side == 1;
-            a.a0 = Splat(d, f.P[t.vertex[0]]);
-            a.a1 = Splat(d, f.P[t.vertex[1]]);
-            a.a2 = Splat(d, f.P[t.vertex[2]]);
-            a.n0 = Splat(d, f.N[t.vertex[0]]);
-            a.n1 = Splat(d, f.N[t.vertex[1]]);
-            a.n2 = Splat(d, f.N[t.vertex[2]]);
+            a.a0 = Broadcast(d, f.P[t.vertex[0]]);
+            a.a1 = Broadcast(d, f.P[t.vertex[1]]);
+            a.a2 = Broadcast(d, f.P[t.vertex[2]]);
+            a.n0 = Broadcast(d, f.N[t.vertex[0]]);
+            a.n1 = Broadcast(d, f.N[t.vertex[1]]);
+            a.n2 = Broadcast(d, f.N[t.vertex[2]]);
             planes();
             break;
     }
 }
 
-V3 Interp(VF w0, VF w1, VF w2, const V3& a0, const V3& a1, const V3& a2) {
+HWY_INLINE VF3 Interp(VF w0, VF w1, VF w2, const VF3& a0, const VF3& a1, const VF3& a2) {
     return {w0 * a0.x + w1 * a1.x + w2 * a2.x, w0 * a0.y + w1 * a1.y + w2 * a2.y, w0 * a0.z + w1 * a1.z + w2 * a2.z};
 }
 
 // The attributes at lanes (fx, fy) relative to the triangle's (minX, minY) (kernels_ref.cpp
 // interpolate, lane-wise).
-void Attributes(DF d, const TriAttributes& a, VF fx, VF fy, VF out[6]) {
+HWY_INLINE void Attributes(DF d, const TriAttributes& a, VF fx, VF fy, VF out[6]) {
     if (a.kind == TriAttributes::Constant) {
         out[0] = a.c.x, out[1] = a.c.y, out[2] = a.c.z;
         return;
@@ -481,25 +671,20 @@ void Attributes(DF d, const TriAttributes& a, VF fx, VF fy, VF out[6]) {
     const VF r = hn::Set(d, 1.0f) / q;
     const VF b1 = u * r, b2 = v * r;
     const VF b0 = hn::Set(d, 1.0f) - b1 - b2;
-    const V3 x = Interp(b0, b1, b2, a.a0, a.a1, a.a2);
+    const VF3 x = Interp(b0, b1, b2, a.a0, a.a1, a.a2);
     out[0] = x.x, out[1] = x.y, out[2] = x.z;
     if (a.kind == TriAttributes::Phong) {
-        V3 n = Interp(b0, b1, b2, a.n0, a.n1, a.n2);
-        if (a.flip) n = Neg(n);
+        VF3 n = Interp(b0, b1, b2, a.n0, a.n1, a.n2);
+        if (a.flip) n = {hn::Neg(n.x), hn::Neg(n.y), hn::Neg(n.z)};
         out[3] = n.x, out[4] = n.y, out[5] = n.z;
     }
 }
 
-template <class T>
-void Blend(MF m, VF v, float* p) {
-    const DF d;
-    hn::Store(hn::IfThenElse(m, v, hn::Load(d, p)), d, p);
-}
+HWY_INLINE void StoreMasked(MF m, VF v, float* p) { hn::BlendedStore(v, m, DF(), p); }
 
-void BlendU32(MF m, std::uint32_t value, std::uint32_t* p) {
+HWY_INLINE void StoreMasked(MF m, std::uint32_t value, std::uint32_t* p) {
     const DU du;
-    const auto mu = hn::RebindMask(du, m);
-    hn::Store(hn::IfThenElse(mu, hn::Set(du, value), hn::Load(du, p)), du, p);
+    hn::BlendedStore(hn::Set(du, value), hn::RebindMask(du, m), du, p);
 }
 
 // The 16-bit coverage mask of a block for a huge triangle, exactly, with 64-bit edge values.
@@ -540,7 +725,7 @@ void RasterTriangle(const FrameData& f, const TileTask& tile, TileScratch& s, co
     VF lx[kSub], ly[kSub];
     for (std::size_t sv = 0; sv < kSub; ++sv) {
         const VI ix = hn::Load(di, kLaneXi + sv * kN), iy = hn::Load(di, kLaneYi + sv * kN);
-        for (int k = 0; k < 3; ++k)
+        for (int k = 0; k < 3 && !huge; ++k)  // |256·A| < 2^29 unless huge
             off[k][sv] = hn::Set(di, t.A[k] * 256) * ix + hn::Set(di, t.B[k] * 256) * iy;
         lx[sv] = hn::Load(d, kLaneXf + sv * kN);
         ly[sv] = hn::Load(d, kLaneYf + sv * kN);
@@ -555,146 +740,236 @@ void RasterTriangle(const FrameData& f, const TileTask& tile, TileScratch& s, co
         const VF fy0 = hn::Set(d, static_cast<float>(yAbs - t.minY));
         for (int bx = bx0; bx <= bx1; ++bx, e[0] += stepX[0], e[1] += stepX[1], e[2] += stepX[2]) {
             const int xAbs = tile.x0 + 4 * bx;
-            std::uint32_t hugeMask = 0;
+            // Coverage of the block's 16 pixels, exactly (32-bit lanes; see kMaxBlockEdge).
+            MF cov[kSub];
+            bool anyCovered = false;
             if (huge) {
-                hugeMask = HugeBlockMask(t, xAbs, yAbs);
-                if (!hugeMask) continue;
+                const std::uint32_t bits16 = HugeBlockMask(t, xAbs, yAbs);
+                if (!bits16) continue;
+                for (std::size_t sv = 0; sv < kSub; ++sv) {
+                    const std::uint32_t part = (bits16 >> (sv * kN)) & ((1u << kN) - 1u);
+                    const std::uint8_t bits[8] = {static_cast<std::uint8_t>(part & 0xFF), static_cast<std::uint8_t>(part >> 8)};
+                    cov[sv] = hn::LoadMaskBits(d, bits);
+                }
+                anyCovered = true;
+            } else {
+                const VI e0 = hn::Set(di, static_cast<std::int32_t>(std::clamp(e[0], -kClamp, kClamp)));
+                const VI e1 = hn::Set(di, static_cast<std::int32_t>(std::clamp(e[1], -kClamp, kClamp)));
+                const VI e2 = hn::Set(di, static_cast<std::int32_t>(std::clamp(e[2], -kClamp, kClamp)));
+                for (std::size_t sv = 0; sv < kSub; ++sv) {
+                    const VI ev = hn::Or(hn::Or(e0 + off[0][sv], e1 + off[1][sv]), e2 + off[2][sv]);
+                    cov[sv] = hn::RebindMask(d, ev > hn::Set(di, -1));
+                    anyCovered |= !hn::AllFalse(d, cov[sv]);
+                }
             }
-            const VI e0 = hn::Set(di, static_cast<std::int32_t>(std::clamp(e[0], -kClamp, kClamp)));
-            const VI e1 = hn::Set(di, static_cast<std::int32_t>(std::clamp(e[1], -kClamp, kClamp)));
-            const VI e2 = hn::Set(di, static_cast<std::int32_t>(std::clamp(e[2], -kClamp, kClamp)));
+            if (!anyCovered) continue;
+            const int b = by * kTileBlocks + bx;
+            TileBlock& blk = s.clearedBlock(b);
             const VF fx0 = hn::Set(d, static_cast<float>(xAbs - t.minX));
-            const int base = 16 * (by * kTileBlocks + bx);
             bool any = false;
             for (std::size_t sv = 0; sv < kSub; ++sv) {
-                MF cov;
-                if (huge) {
-                    std::uint8_t bits[8] = {};
-                    const std::uint32_t part = (hugeMask >> (sv * kN)) & ((1u << kN) - 1u);
-                    bits[0] = static_cast<std::uint8_t>(part & 0xFF);
-                    bits[1] = static_cast<std::uint8_t>(part >> 8);
-                    cov = hn::LoadMaskBits(d, bits);
-                } else {
-                    const VI ev = hn::Or(hn::Or(e0 + off[0][sv], e1 + off[1][sv]), e2 + off[2][sv]);
-                    cov = hn::RebindMask(d, ev > hn::Set(di, -1));
-                }
-                if (hn::AllFalse(d, cov)) continue;
+                if (hn::AllFalse(d, cov[sv])) continue;
+                const std::size_t lane = sv * kN;
                 const VF fx = fx0 + lx[sv], fy = fy0 + ly[sv];
                 const VF z = zc + zx * fx + zy * fy;
-                float* dp = s.depth + base + sv * kN;
-                const VF cur = hn::Load(d, dp);
-                const MF m = hn::And(cov, hn::And(z < cur, z >= zero));
+                const VF cur = hn::Load(d, blk.depth + lane);
+                const MF m = hn::And(cov[sv], hn::And(z < cur, z >= zero));
                 if (hn::AllFalse(d, m)) continue;
                 any = true;
-                hn::Store(hn::IfThenElse(m, z, cur), d, dp);
-                BlendU32(m, objectWord, s.object + base + sv * kN);
-                BlendU32(m, t.face, s.face + base + sv * kN);
+                StoreMasked(m, z, blk.depth + lane);
+                StoreMasked(m, objectWord, blk.object + lane);
+                StoreMasked(m, t.face, blk.face + lane);
                 VF a[6];
                 Attributes(d, attrs, fx, fy, a);
-                for (int c = 0; c < nAttr; ++c) Blend<float>(m, a[c], s.attr[c] + base + sv * kN);
+                for (int c = 0; c < nAttr; ++c) StoreMasked(m, a[c], blk.attr[c] + lane);
             }
-            if (any) s.touched[(by * kTileBlocks + bx) >> 6] |= std::uint64_t{1} << ((by * kTileBlocks + bx) & 63);
+            if (any) TileScratch::set(s.touched, b);
         }
     }
 }
 
 void RasterTile(const FrameData& f, const TileTask& tile, TileScratch& s) {
-    const DF d;
-    const VF one = hn::Set(d, 1.0f);
-    for (int i = 0; i < kTilePixels; i += static_cast<int>(kN)) hn::Store(one, d, s.depth + i);
-    s.touched[0] = s.touched[1] = s.touched[2] = s.touched[3] = 0;
+    s.reset();
     for (const raster::ScreenTriangle* t : s.list) RasterTriangle(f, tile, s, *t);
 }
 
 // ---------------------------------------------------------------------------------------------
-// The resolve pass.
+// The resolve pass: (1) the pixels that are lit here (Phong) or turned into normal colours are
+// grouped by object into units of one vector and done K units at a time, their colour written
+// over attr 0–2; (2) every block's colours become bytes.
 
 // The unit normal of Phong pixels from the stored normal n (kernels_ref.cpp phongNormal); lanes
 // whose n is 0 take the face's normal (flipped on back faces), looked up one by one.
-V3 PhongNormal(DF d, const FrameData& f, const V3& n, MF lanes, const std::uint32_t* face, const std::uint32_t* object) {
-    const VF len = hn::Sqrt(Dot(n, n));
-    const MF ok = len > hn::Zero(d);
-    V3 N = Scale(n, hn::Set(d, 1.0f) / len);
-    if (!hn::AllTrue(d, hn::Or(ok, hn::Not(lanes)))) {
-        alignas(64) float x[kN], y[kN], z[kN];
-        hn::Store(N.x, d, x);
-        hn::Store(N.y, d, y);
-        hn::Store(N.z, d, z);
-        alignas(64) float okBits[kN];
-        hn::Store(hn::IfThenElseZero(ok, hn::Set(d, 1.0f)), d, okBits);
+template <int K>
+V3<K> PhongNormal(const FrameData& f, const V3<K>& n, const Mk<K>& lanes, const std::uint32_t* const (&face)[K],
+                  const std::uint32_t* const (&object)[K]) {
+    const DF d;
+    const Pk<K> len = Sqrt(Dot(n, n));
+    V3<K> N = Scale(n, C<K>(1.0f) / len);
+    for (int k = 0; k < K; ++k) {
+        const MF ok = len.v[k] > hn::Zero(d);
+        if (hn::AllTrue(d, hn::Or(ok, hn::Not(lanes.m[k])))) continue;
+        alignas(64) float x[kN], y[kN], z[kN], okf[kN];
+        hn::Store(N.x.v[k], d, x);
+        hn::Store(N.y.v[k], d, y);
+        hn::Store(N.z.v[k], d, z);
+        hn::Store(hn::IfThenElseZero(ok, hn::Set(d, 1.0f)), d, okf);
         for (std::size_t i = 0; i < kN; ++i) {
-            if (okBits[i] != 0.0f) continue;
-            Vec3 fn = faceNormalWorld(f, face[i]);
-            if (object[i] & kBackSide) fn = -fn;
+            if (okf[i] != 0.0f) continue;
+            Vec3 fn = faceNormalWorld(f, face[k][i]);
+            if (object[k][i] & kBackSide) fn = -fn;
             x[i] = fn.x, y[i] = fn.y, z[i] = fn.z;
         }
-        N = {hn::Load(d, x), hn::Load(d, y), hn::Load(d, z)};
+        N.x.v[k] = hn::Load(d, x), N.y.v[k] = hn::Load(d, y), N.z.v[k] = hn::Load(d, z);
     }
     return N;
 }
 
-void ResolveTile(const FrameData& f, const TileTask& tile, const TileScratch& s, Image& img, IdBuffers* ids) {
+constexpr int kResolvePack = 2;  // units shaded together
+
+// One pack of units of object o: their colours (or normal colours) over attr 0–2.
+void ShadeUnits(const FrameData& f, const ObjectFrame& o, TileScratch& s, const std::uint32_t* units, int count) {
+    constexpr int K = kResolvePack;
+    const DF d;
+    const DU du;
+    TileBlock* blk[K];
+    std::size_t lane[K];
+    Mk<K> mine;
+    V3<K> a, n;
+    const std::uint32_t* faces[K];
+    const std::uint32_t* objects[K];
+    const std::uint32_t oi = static_cast<std::uint32_t>(&o - f.objects.data());
+    for (int k = 0; k < K; ++k) {
+        const std::uint32_t u = units[std::min(k, count - 1)];
+        blk[k] = &s.blocks[u / kSub];
+        lane[k] = (u % kSub) * kN;
+        const MF covered = hn::Load(d, blk[k]->depth + lane[k]) < hn::Set(d, 1.0f);
+        const VU words = hn::And(hn::Load(du, blk[k]->object + lane[k]), hn::Set(du, ~kBackSide));
+        mine.m[k] = k < count ? hn::And(covered, hn::RebindMask(d, words == hn::Set(du, oi))) : hn::FirstN(d, 0);
+        a.x.v[k] = hn::Load(d, blk[k]->attr[0] + lane[k]);
+        a.y.v[k] = hn::Load(d, blk[k]->attr[1] + lane[k]);
+        a.z.v[k] = hn::Load(d, blk[k]->attr[2] + lane[k]);
+        faces[k] = blk[k]->face + lane[k];
+        objects[k] = blk[k]->object + lane[k];
+    }
+    V3<K> c;
+    const Pk<K> half = C<K>(0.5f);
+    if (o.shading == ShadingMode::Phong) {
+        for (int k = 0; k < K; ++k) {
+            n.x.v[k] = hn::Load(d, blk[k]->attr[3] + lane[k]);
+            n.y.v[k] = hn::Load(d, blk[k]->attr[4] + lane[k]);
+            n.z.v[k] = hn::Load(d, blk[k]->attr[5] + lane[k]);
+        }
+        const V3<K> N = PhongNormal(f, n, mine, faces, objects);
+        NoSink sink;
+        c = f.output == Output::Color ? Shade(f, o, a, N, sink) : Add(Scale(N, half), Splat<K>(Vec3(0.5f)));
+    } else {  // normals output of flat and Gouraud pixels
+        c = Add(Scale(a, half), Splat<K>(Vec3(0.5f)));
+    }
+    for (int k = 0; k < count; ++k) {
+        StoreMasked(mine.m[k], c.x.v[k], blk[k]->attr[0] + lane[k]);
+        StoreMasked(mine.m[k], c.y.v[k], blk[k]->attr[1] + lane[k]);
+        StoreMasked(mine.m[k], c.z.v[k], blk[k]->attr[2] + lane[k]);
+    }
+}
+
+void WriteNoIds(IdBuffers* ids, int width, int x0, int y0, int cols, int rows) {
+    for (int j = 0; j < rows; ++j) {
+        const std::size_t p = static_cast<std::size_t>(y0 + j) * width + x0;
+        std::fill_n(ids->object.begin() + static_cast<std::ptrdiff_t>(p), cols, IdBuffers::kNone);
+        std::fill_n(ids->face.begin() + static_cast<std::ptrdiff_t>(p), cols, IdBuffers::kNone);
+    }
+}
+
+void ResolveTile(const FrameData& f, const TileTask& tile, TileScratch& s, Image& img, IdBuffers* ids) {
     const DF d;
     const DU du;
     const D8 d8;
-    const VF half = hn::Set(d, 0.5f), oneF = hn::Set(d, 1.0f);
-    const std::uint8_t* bg = f.backgroundBytes;
-    std::uint8_t bgRow[12];
-    for (int i = 0; i < 4; ++i) std::memcpy(bgRow + 3 * i, bg, 3);
-    const int W = img.width;
     const int blocksX = (tile.x1 - tile.x0) / 4 + 1, blocksY = (tile.y1 - tile.y0) / 4 + 1;
-    NoSink sink;
+
+    // (1) Units: (block, vector) × object, for the objects lit here.
+    s.units.clear();
+    bool mixed = false;
     for (int by = 0; by < blocksY; ++by)
         for (int bx = 0; bx < blocksX; ++bx) {
-            const int xAbs = tile.x0 + 4 * bx, yAbs = tile.y0 + 4 * by;
-            const int cols = std::min(4, tile.x1 - xAbs + 1), rows = std::min(4, tile.y1 - yAbs + 1);
-            const int block = by * kTileBlocks + bx;
-            const int base = 16 * block;
-            if (ids) {
-                for (int j = 0; j < rows; ++j)
-                    for (int i = 0; i < cols; ++i) {
-                        const int k = base + 4 * j + i;
-                        const std::size_t p = static_cast<std::size_t>(yAbs + j) * W + xAbs + i;
-                        const bool hit = s.depth[k] < 1.0f;
-                        ids->object[p] = hit ? (s.object[k] & ~kBackSide) : IdBuffers::kNone;
-                        ids->face[p] = hit ? s.face[k] : IdBuffers::kNone;
-                    }
-            }
-            if (!((s.touched[block >> 6] >> (block & 63)) & 1)) {
-                for (int j = 0; j < rows; ++j)
-                    std::memcpy(img.pixel(xAbs, yAbs + j), bgRow, static_cast<std::size_t>(3 * cols));
-                continue;
-            }
-            alignas(64) std::uint8_t out[48];
+            const int b = by * kTileBlocks + bx;
+            if (!TileScratch::test(s.touched, b)) continue;
+            const TileBlock& blk = s.blocks[b];
             for (std::size_t sv = 0; sv < kSub; ++sv) {
-                const int k0 = base + static_cast<int>(sv * kN);
-                const MF covered = hn::Load(d, s.depth + k0) < oneF;
-                V3 c = Splat(d, f.background);
-                MF remaining = covered;
-                const VU words = hn::And(hn::Load(du, s.object + k0), hn::Set(du, ~kBackSide));
+                const std::size_t k0 = sv * kN;
+                MF remaining = hn::Load(d, blk.depth + k0) < hn::Set(d, 1.0f);
+                const VU words = hn::And(hn::Load(du, blk.object + k0), hn::Set(du, ~kBackSide));
                 while (!hn::AllFalse(d, remaining)) {
-                    const std::uint32_t oi = s.object[k0 + hn::FindFirstTrue(d, remaining)] & ~kBackSide;
-                    const MF mine = hn::And(remaining, hn::RebindMask(d, words == hn::Set(du, oi)));
-                    remaining = hn::AndNot(mine, remaining);
-                    const ObjectFrame& o = f.objects[oi];
-                    V3 col;
-                    const V3 a{hn::Load(d, s.attr[0] + k0), hn::Load(d, s.attr[1] + k0), hn::Load(d, s.attr[2] + k0)};
-                    if (o.shading != ShadingMode::Phong) {
-                        col = f.output == Output::Color ? a : Add(Scale(a, half), Splat(d, Vec3(0.5f)));
-                    } else {
-                        const V3 n{hn::Load(d, s.attr[3] + k0), hn::Load(d, s.attr[4] + k0), hn::Load(d, s.attr[5] + k0)};
-                        const V3 N = PhongNormal(d, f, n, mine, s.face + k0, s.object + k0);
-                        col = f.output == Output::Color ? Shade(d, f, o, a, N, sink) : Add(Scale(N, half), Splat(d, Vec3(0.5f)));
-                    }
-                    c = Select(mine, col, c);
+                    const std::uint32_t oi = blk.object[k0 + static_cast<std::size_t>(hn::FindFirstTrue(d, remaining))] & ~kBackSide;
+                    remaining = hn::AndNot(hn::RebindMask(d, words == hn::Set(du, oi)), remaining);
+                    if (f.objects[oi].shading != ShadingMode::Phong && f.output == Output::Color) continue;
+                    const std::uint64_t unit = static_cast<std::uint64_t>(b) * kSub + sv;
+                    if (!s.units.empty() && (s.units.back() >> 32) != oi) mixed = true;
+                    s.units.push_back((std::uint64_t{oi} << 32) | unit);
                 }
-                const auto r8 = hn::DemoteTo(d8, ToByte(d, c.x, f.srgb));
-                const auto g8 = hn::DemoteTo(d8, ToByte(d, c.y, f.srgb));
-                const auto b8 = hn::DemoteTo(d8, ToByte(d, c.z, f.srgb));
-                hn::StoreInterleaved3(r8, g8, b8, d8, out + 3 * sv * kN);
             }
-            for (int j = 0; j < rows; ++j) std::memcpy(img.pixel(xAbs, yAbs + j), out + 12 * j, static_cast<std::size_t>(3 * cols));
         }
+    if (mixed) std::stable_sort(s.units.begin(), s.units.end(), [](std::uint64_t a, std::uint64_t b) { return (a >> 32) < (b >> 32); });
+    for (std::size_t i = 0; i < s.units.size();) {
+        const std::uint32_t oi = static_cast<std::uint32_t>(s.units[i] >> 32);
+        std::uint32_t pack[kResolvePack];
+        int count = 0;
+        while (count < kResolvePack && i < s.units.size() && (s.units[i] >> 32) == oi)
+            pack[count++] = static_cast<std::uint32_t>(s.units[i++]);
+        ShadeUnits(f, f.objects[oi], s, pack, count);
+    }
+
+    // (2) Bytes.
+    const std::size_t rowBytes = static_cast<std::size_t>(3 * (tile.x1 - tile.x0 + 1));
+    const VF bg[3] = {hn::Set(d, f.background.r), hn::Set(d, f.background.g), hn::Set(d, f.background.b)};
+    for (int by = 0; by < blocksY; ++by) {
+        const int yAbs = tile.y0 + 4 * by;
+        const int rows = std::min(4, tile.y1 - yAbs + 1);
+        const std::uint64_t rowBits = (s.touched[by >> 2] >> (16 * (by & 3))) & 0xFFFF;
+        if (!rowBits) {  // four rows of background
+            for (int j = 0; j < rows; ++j) std::memcpy(img.pixel(tile.x0, yAbs + j), f.backgroundRow.data(), rowBytes);
+            if (ids) WriteNoIds(ids, img.width, tile.x0, yAbs, tile.x1 - tile.x0 + 1, rows);
+            continue;
+        }
+        for (int bx = 0; bx < blocksX; ++bx) {
+            const int xAbs = tile.x0 + 4 * bx;
+            const int cols = std::min(4, tile.x1 - xAbs + 1);
+            const std::size_t colBytes = static_cast<std::size_t>(3 * cols);
+            const int b = by * kTileBlocks + bx;
+            const std::uint8_t* src = f.backgroundRow.data();
+            alignas(64) std::uint8_t out[48];
+            if ((rowBits >> bx) & 1) {
+                const TileBlock& blk = s.blocks[b];
+                if (ids) {
+                    for (int j = 0; j < rows; ++j)
+                        for (int i = 0; i < cols; ++i) {
+                            const int k = 4 * j + i;
+                            const std::size_t p = static_cast<std::size_t>(yAbs + j) * img.width + xAbs + i;
+                            const bool hit = blk.depth[k] < 1.0f;
+                            ids->object[p] = hit ? (blk.object[k] & ~kBackSide) : IdBuffers::kNone;
+                            ids->face[p] = hit ? blk.face[k] : IdBuffers::kNone;
+                        }
+                }
+                for (std::size_t sv = 0; sv < kSub; ++sv) {
+                    const std::size_t k0 = sv * kN;
+                    const MF covered = hn::Load(d, blk.depth + k0) < hn::Set(d, 1.0f);
+                    const auto r8 = hn::DemoteTo(d8, ToByte(d, hn::IfThenElse(covered, hn::Load(d, blk.attr[0] + k0), bg[0]), f.srgb));
+                    const auto g8 = hn::DemoteTo(d8, ToByte(d, hn::IfThenElse(covered, hn::Load(d, blk.attr[1] + k0), bg[1]), f.srgb));
+                    const auto b8 = hn::DemoteTo(d8, ToByte(d, hn::IfThenElse(covered, hn::Load(d, blk.attr[2] + k0), bg[2]), f.srgb));
+                    hn::StoreInterleaved3(r8, g8, b8, d8, out + 3 * k0);
+                }
+                src = out;
+            } else if (ids) {
+                WriteNoIds(ids, img.width, xAbs, yAbs, cols, rows);
+            }
+            const std::size_t stride = src == out ? 12 : 0;
+            if (cols == 4) {  // fixed-size copies: no library call
+                for (int j = 0; j < rows; ++j) std::memcpy(img.pixel(xAbs, yAbs + j), src + stride * static_cast<std::size_t>(j), 12);
+            } else {
+                for (int j = 0; j < rows; ++j) std::memcpy(img.pixel(xAbs, yAbs + j), src + stride * static_cast<std::size_t>(j), colBytes);
+            }
+        }
+    }
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -712,18 +987,20 @@ void InterpolateOne(const FrameData& f, const raster::ScreenTriangle& t, int x, 
 }
 
 Rgb EvaluateOne(const FrameData& f, const ObjectFrame& o, Vec3 P, Vec3 N, SurfacePoint& at, std::vector<LightTerms>& terms) {
-    const DF d;
     at.P = P;
     at.N = N;
     Lane0Sink sink{&at, &terms};
-    return Lane0(Shade(d, f, o, Splat(d, P), Splat(d, N), sink));
+    return Lane0(Shade(f, o, Splat<1>(P), Splat<1>(N), sink));
 }
 
 Vec3 PhongNormalOne(const FrameData& f, Vec3 n, std::uint32_t face, bool back) {
-    const DF d;
     std::uint32_t faces[kN], objects[kN];
     for (std::size_t i = 0; i < kN; ++i) faces[i] = face, objects[i] = back ? kBackSide : 0u;
-    return Lane0(PhongNormal(d, f, Splat(d, n), hn::FirstN(d, 1), faces, objects));
+    const std::uint32_t* const fp[1] = {faces};
+    const std::uint32_t* const op[1] = {objects};
+    Mk<1> lanes;
+    lanes.m[0] = hn::FirstN(DF(), 1);
+    return Lane0(PhongNormal<1>(f, Splat<1>(n), lanes, fp, op));
 }
 
 void ToBytesN(const float* rgb, std::size_t n, bool srgb, std::uint8_t* out) {

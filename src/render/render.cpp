@@ -1,5 +1,6 @@
 #include <shadelab/render.h>
 
+#include <cstring>
 #include <thread>
 
 #include <fmt/format.h>
@@ -79,11 +80,8 @@ struct CpuRenderer::Impl {
                 for (std::uint32_t e = ch.binStart[tile]; e < ch.binStart[tile + 1]; ++e)
                     s.list.push_back(&ch.tris[ch.binEntries[e]]);
             if (s.list.empty()) {  // background only
-                const std::size_t row = static_cast<std::size_t>(task.x1 - task.x0 + 1);
-                for (int y = task.y0; y <= task.y1; ++y) {
-                    std::uint8_t* p = img.pixel(task.x0, y);
-                    for (std::size_t i = 0; i < row; ++i, p += 3) p[0] = f.backgroundBytes[0], p[1] = f.backgroundBytes[1], p[2] = f.backgroundBytes[2];
-                }
+                const std::size_t row = static_cast<std::size_t>(3 * (task.x1 - task.x0 + 1));
+                for (int y = task.y0; y <= task.y1; ++y) std::memcpy(img.pixel(task.x0, y), f.backgroundRow.data(), row);
                 return;
             }
             kernels->rasterTile(f, task, s);
