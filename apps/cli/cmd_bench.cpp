@@ -50,6 +50,7 @@ Command addBench(CLI::App& app) {
                                             {"width", scene.image.width},
                                             {"height", scene.image.height},
                                             {"triangles", stats.triangles},
+                                            {"rasterized", stats.rasterized},
                                             {"frames", *frames},
                                             {"median_ms", std::round(median * 1000.0) / 1000.0},
                                             {"min_ms", std::round(sorted.front() * 1000.0) / 1000.0},

@@ -10,6 +10,8 @@
 // NDC (as glFrontFace(GL_CCW)). Depth and the perspective-correct weights come from plane
 // equations set up once per triangle and evaluated in float, in one fixed order, with no fused
 // multiply-add (the library is built with -ffp-contract=off), so every path gets the same bits.
+// (The few inline functions below that do float arithmetic are meant for the library's own
+// translation units; code built with contraction on may round them differently.)
 #pragma once
 
 #include <algorithm>
@@ -39,7 +41,11 @@ float guardBand(int width, int height);
 
 /// Bit p is set when the clip-space vertex is outside plane p: 0 near (z ≥ −w), 1 far
 /// (z ≤ w), 2–5 the guard band |x|, |y| ≤ guard·w (right, left, top, bottom). 0: inside all.
-unsigned outcode(const Vec4& clip, float guard);
+inline unsigned outcode(const Vec4& c, float guard) {
+    const float gw = guard * c.w;
+    return (c.z + c.w < 0.0f ? 1u : 0u) | (c.w - c.z < 0.0f ? 2u : 0u) | (gw - c.x < 0.0f ? 4u : 0u) |
+           (gw + c.x < 0.0f ? 8u : 0u) | (gw - c.y < 0.0f ? 16u : 0u) | (gw + c.y < 0.0f ? 32u : 0u);
+}
 
 /// Clips a triangle against the six planes of `outcode`. Returns the number of polygon
 /// vertices written (0, or 3 to 9).
@@ -52,8 +58,20 @@ struct ProjectedVertex {
 };
 
 /// Viewport transform and snapping of a vertex with outcode 0:
-/// x_w = (x_ndc + 1)/2·W, y_w = (1 − y_ndc)/2·H (row 0 at the top), z_w = (z_ndc + 1)/2.
-ProjectedVertex projectVertex(const Vec4& clip, int width, int height);
+/// x_w = (x_ndc + 1)/2·W, y_w = (1 − y_ndc)/2·H (row 0 at the top), z_w = (z_ndc + 1)/2,
+/// snapped to 1/256 px rounding half away from zero.
+inline ProjectedVertex projectVertex(const Vec4& c, int width, int height) {
+    auto snap = [](double v) { return static_cast<std::int32_t>(v < 0.0 ? v - 0.5 : v + 0.5); };
+    ProjectedVertex p;
+    p.invW = 1.0f / c.w;  // w > 0: the vertex is in front of the near plane
+    const float xn = c.x * p.invW, yn = c.y * p.invW, zn = c.z * p.invW;
+    const double xw = (static_cast<double>(xn) + 1.0) * 0.5 * width;
+    const double yw = (1.0 - static_cast<double>(yn)) * 0.5 * height;
+    p.X = snap(xw * static_cast<double>(kSubpixelOne));
+    p.Y = snap(yw * static_cast<double>(kSubpixelOne));
+    p.z = (zn + 1.0f) * 0.5f;
+    return p;
+}
 
 /// An attribute that is affine in screen space: its value at pixel (minX + fx, minY + fy) is
 /// (c + dx·fx) + dy·fy, in float, in that order.
@@ -80,14 +98,20 @@ struct ScreenTriangle {
 
 enum class Cull { None, Back };
 
+/// What setup computes: the depth plane always, the planes of the perspective-correct weights
+/// (q, u, v) only when attributes are interpolated (not for flat shading).
+enum class Planes { Depth, DepthAndWeights };
+
 /// Sets up a triangle from three projected vertices with their weights on the original
 /// triangle. Returns false when it is degenerate, culled, or covers no pixel centre of the
-/// viewport. `vertex`, `face` and `object` are left for the caller.
+/// viewport (exactly: a triangle whose bounds hold at most 2 × 2 pixel centres is tested at
+/// each). `vertex`, `face` and `object` are left for the caller.
 bool setupTriangle(const ProjectedVertex (&v)[3], const Vec3 (&bary)[3], int width, int height, Cull cull,
-                   ScreenTriangle& out);
+                   ScreenTriangle& out, Planes planes = Planes::DepthAndWeights);
 
 /// The same for a (clipped) triangle in clip space: projects its vertices, then sets it up.
-bool setupTriangle(const std::array<ClipVertex, 3>& v, int width, int height, Cull cull, ScreenTriangle& out);
+bool setupTriangle(const std::array<ClipVertex, 3>& v, int width, int height, Cull cull, ScreenTriangle& out,
+                   Planes planes = Planes::DepthAndWeights);
 
 /// E_k + bias_k at the centre of pixel (x, y), exactly.
 inline std::int64_t biasedEdge(const ScreenTriangle& t, int k, int x, int y) {

@@ -27,17 +27,13 @@ constexpr int kPlanes = 6;
 
 }  // namespace
 
-unsigned outcode(const Vec4& c, float guard) {
-    unsigned bits = 0;
-    for (int p = 0; p < kPlanes; ++p)
-        if (planeDistance(p, c, guard) < 0.0f) bits |= 1u << p;
-    return bits;
-}
-
 int clipTriangle(const std::array<Vec4, 3>& v, float guard, std::array<ClipVertex, kMaxClipVertices>& out) {
     auto dist = [guard](int plane, const Vec4& p) { return planeDistance(plane, p, guard); };
     // Fast path: every vertex inside every plane.
-    const unsigned outside = outcode(v[0], guard) | outcode(v[1], guard) | outcode(v[2], guard);
+    unsigned outside = 0;  // the planes of outcode
+    for (int k = 0; k < 3; ++k)
+        for (int p = 0; p < kPlanes; ++p)
+            if (dist(p, v[k]) < 0.0f) outside |= 1u << p;
     out[0] = {v[0], {1, 0, 0}};
     out[1] = {v[1], {0, 1, 0}};
     out[2] = {v[2], {0, 0, 1}};

@@ -9,33 +9,14 @@ namespace shadelab::raster {
 
 namespace {
 
-// ⌈a / b⌉ and ⌊a / b⌋ for b > 0, any sign of a.
-std::int64_t floorDiv(std::int64_t a, std::int64_t b) { return a >= 0 ? a / b : -((-a + b - 1) / b); }
-std::int64_t ceilDiv(std::int64_t a, std::int64_t b) { return -floorDiv(-a, b); }
-
-// Round half away from zero (as llround), inline: the vertex stage snaps every vertex.
-std::int32_t snap(double v) { return static_cast<std::int32_t>(v < 0.0 ? v - 0.5 : v + 0.5); }
-
 // The largest |A| + |B| for which a 4×4 block's lane offsets, 256·(3|A| + 3|B|), stay below
 // 2^30, so that the SIMD coverage test can work in 32-bit lanes.
 constexpr std::int64_t kMaxBlockEdge = ((std::int64_t{1} << 30) - 1) / (3 * kSubpixelOne);
 
 }  // namespace
 
-ProjectedVertex projectVertex(const Vec4& c, int width, int height) {
-    ProjectedVertex p;
-    p.invW = 1.0f / c.w;  // w > 0: the vertex is in front of the near plane
-    const float xn = c.x * p.invW, yn = c.y * p.invW, zn = c.z * p.invW;
-    const double xw = (static_cast<double>(xn) + 1.0) * 0.5 * width;
-    const double yw = (1.0 - static_cast<double>(yn)) * 0.5 * height;
-    p.X = snap(xw * static_cast<double>(kSubpixelOne));
-    p.Y = snap(yw * static_cast<double>(kSubpixelOne));
-    p.z = (zn + 1.0f) * 0.5f;
-    return p;
-}
-
 bool setupTriangle(const ProjectedVertex (&pv)[3], const Vec3 (&bary)[3], int width, int height, Cull cull,
-                   ScreenTriangle& t) {
+                   ScreenTriangle& t, Planes planes) {
     // Twice the signed area in window space (y down). A triangle that is counter-clockwise in
     // NDC (y up) is clockwise here, so front faces have a negative area.
     const std::int64_t X0 = pv[0].X, Y0 = pv[0].Y;
@@ -52,13 +33,14 @@ bool setupTriangle(const ProjectedVertex (&pv)[3], const Vec3 (&bary)[3], int wi
         y[k] = pv[order[k]].Y;
     }
 
-    // Pixel x is a candidate when its centre x·256 + 128 lies in [min x, max x].
+    // Pixel x is a candidate when its centre x·256 + 128 lies in [min x, max x]:
+    // ⌈(min − 128)/256⌉ ≤ x ≤ ⌊(max − 128)/256⌋ (arithmetic shifts are floor divisions).
     const std::int64_t half = kSubpixelOne / 2;
-    const std::int64_t x0 = std::max<std::int64_t>(0, ceilDiv(std::min({x[0], x[1], x[2]}) - half, kSubpixelOne));
-    const std::int64_t x1 = std::min<std::int64_t>(width - 1, floorDiv(std::max({x[0], x[1], x[2]}) - half, kSubpixelOne));
+    const std::int64_t x0 = std::max<std::int64_t>(0, -((half - std::min({x[0], x[1], x[2]})) >> kSubpixelBits));
+    const std::int64_t x1 = std::min<std::int64_t>(width - 1, (std::max({x[0], x[1], x[2]}) - half) >> kSubpixelBits);
     if (x0 > x1) return false;
-    const std::int64_t y0 = std::max<std::int64_t>(0, ceilDiv(std::min({y[0], y[1], y[2]}) - half, kSubpixelOne));
-    const std::int64_t y1 = std::min<std::int64_t>(height - 1, floorDiv(std::max({y[0], y[1], y[2]}) - half, kSubpixelOne));
+    const std::int64_t y0 = std::max<std::int64_t>(0, -((half - std::min({y[0], y[1], y[2]})) >> kSubpixelBits));
+    const std::int64_t y1 = std::min<std::int64_t>(height - 1, (std::max({y[0], y[1], y[2]}) - half) >> kSubpixelBits);
     if (y0 > y1) return false;
     t.minX = static_cast<std::int16_t>(x0);
     t.maxX = static_cast<std::int16_t>(x1);
@@ -80,6 +62,18 @@ bool setupTriangle(const ProjectedVertex (&pv)[3], const Vec3 (&bary)[3], int wi
         t.E0[k] = A * cx + B * cy + C + (topLeft ? 0 : -1);
         if (std::llabs(A) + std::llabs(B) > kMaxBlockEdge) t.flags |= ScreenTriangle::kHuge;
     }
+    // Small bounds (most triangles of a dense mesh): test their few pixel centres now, and drop
+    // the triangle if it covers none.
+    if (x1 - x0 <= 1 && y1 - y0 <= 1) {
+        bool any = false;
+        for (std::int64_t j = 0; j <= y1 - y0 && !any; ++j)
+            for (std::int64_t i = 0; i <= x1 - x0 && !any; ++i) {
+                std::int64_t e = 0;
+                for (int k = 0; k < 3; ++k) e |= t.E0[k] + std::int64_t{t.A[k]} * kSubpixelOne * i + std::int64_t{t.B[k]} * kSubpixelOne * j;
+                any = e >= 0;
+            }
+        if (!any) return false;
+    }
 
     // Plane equations, in double from the exact integer positions, stored in float. For an
     // attribute with values f_k at the vertices, per 1/256 px:
@@ -97,17 +91,19 @@ bool setupTriangle(const ProjectedVertex (&pv)[3], const Vec3 (&bary)[3], int wi
     const ProjectedVertex &p0 = pv[order[0]], &p1 = pv[order[1]], &p2 = pv[order[2]];
     const Vec3 &w0 = bary[order[0]], &w1 = bary[order[1]], &w2 = bary[order[2]];
     t.z = plane(p0.z, p1.z, p2.z);
+    if (planes == Planes::Depth) return true;
     t.q = plane(p0.invW, p1.invW, p2.invW);
     t.u = plane(double(w0.y) * p0.invW, double(w1.y) * p1.invW, double(w2.y) * p2.invW);
     t.v = plane(double(w0.z) * p0.invW, double(w1.z) * p1.invW, double(w2.z) * p2.invW);
     return true;
 }
 
-bool setupTriangle(const std::array<ClipVertex, 3>& v, int width, int height, Cull cull, ScreenTriangle& out) {
+bool setupTriangle(const std::array<ClipVertex, 3>& v, int width, int height, Cull cull, ScreenTriangle& out,
+                   Planes planes) {
     const ProjectedVertex pv[3] = {projectVertex(v[0].clip, width, height), projectVertex(v[1].clip, width, height),
                                    projectVertex(v[2].clip, width, height)};
     const Vec3 bary[3] = {v[0].bary, v[1].bary, v[2].bary};
-    return setupTriangle(pv, bary, width, height, cull, out);
+    return setupTriangle(pv, bary, width, height, cull, out, planes);
 }
 
 float planeAt(const Plane& p, const ScreenTriangle& t, int x, int y) {

@@ -271,6 +271,9 @@ void setupChunk(FrameData& f, TriangleChunk& ch) {
     const ObjectFrame& o = f.objects[ch.object];
     const Mesh& m = *o.mesh;
     ch.tris.clear();
+    // Flat shading needs no interpolated attributes, only depth.
+    const raster::Planes planes =
+        o.shading == ShadingMode::Flat && !f.allPlanes ? raster::Planes::Depth : raster::Planes::DepthAndWeights;
     static constexpr Vec3 kCorner[3] = {{1, 0, 0}, {0, 1, 0}, {0, 0, 1}};
     static const Vec3 kIdentity[3] = {kCorner[0], kCorner[1], kCorner[2]};
     for (std::uint32_t lf = ch.faceBegin; lf < ch.faceEnd; ++lf) {
@@ -293,7 +296,7 @@ void setupChunk(FrameData& f, TriangleChunk& ch) {
             if ((o0 | o1 | o2) == 0) {
                 const raster::ProjectedVertex pv[3] = {f.proj[v[0]], f.proj[v[1]], f.proj[v[2]]};
                 raster::ScreenTriangle& t = ch.tris.next();
-                if (raster::setupTriangle(pv, kIdentity, f.width, f.height, f.cull, t)) emit(t);
+                if (raster::setupTriangle(pv, kIdentity, f.width, f.height, f.cull, t, planes)) emit(t);
                 continue;
             }
             // Near, far or outside the guard band: clip in homogeneous space, fan the polygon.
@@ -303,7 +306,7 @@ void setupChunk(FrameData& f, TriangleChunk& ch) {
             const int n = raster::clipTriangle(clip, f.guard, poly);
             for (int k = 1; k + 1 < n; ++k) {
                 raster::ScreenTriangle& t = ch.tris.next();
-                if (raster::setupTriangle({poly[0], poly[k], poly[k + 1]}, f.width, f.height, f.cull, t)) emit(t);
+                if (raster::setupTriangle({poly[0], poly[k], poly[k + 1]}, f.width, f.height, f.cull, t, planes)) emit(t);
             }
         }
     }

@@ -77,6 +77,7 @@ struct FrameData {
     Mat4 viewProj{1.0f};
     float guard = 1.0f;
     Output output = Output::Color;
+    bool allPlanes = false;  ///< set up the weight planes of flat triangles too (the probe reports weights)
     int tilesX = 0, tilesY = 0;
     std::uint8_t backgroundBytes[3] = {0, 0, 0};
     std::vector<std::uint8_t> backgroundRow;  ///< a tile row (64 pixels) of the background

@@ -660,23 +660,32 @@ HWY_INLINE VF3 Interp(VF w0, VF w1, VF w2, const VF3& a0, const VF3& a1, const V
 
 // The attributes at lanes (fx, fy) relative to the triangle's (minX, minY) (kernels_ref.cpp
 // interpolate, lane-wise).
+template <TriAttributes::Kind kKind>
 HWY_INLINE void Attributes(DF d, const TriAttributes& a, VF fx, VF fy, VF out[6]) {
-    if (a.kind == TriAttributes::Constant) {
+    if constexpr (kKind == TriAttributes::Constant) {
         out[0] = a.c.x, out[1] = a.c.y, out[2] = a.c.z;
-        return;
+    } else {
+        const VF q = a.qc + a.qx * fx + a.qy * fy;
+        const VF u = a.uc + a.ux * fx + a.uy * fy;
+        const VF v = a.vc + a.vx * fx + a.vy * fy;
+        const VF r = hn::Set(d, 1.0f) / q;
+        const VF b1 = u * r, b2 = v * r;
+        const VF b0 = hn::Set(d, 1.0f) - b1 - b2;
+        const VF3 x = Interp(b0, b1, b2, a.a0, a.a1, a.a2);
+        out[0] = x.x, out[1] = x.y, out[2] = x.z;
+        if constexpr (kKind == TriAttributes::Phong) {
+            VF3 n = Interp(b0, b1, b2, a.n0, a.n1, a.n2);
+            if (a.flip) n = {hn::Neg(n.x), hn::Neg(n.y), hn::Neg(n.z)};
+            out[3] = n.x, out[4] = n.y, out[5] = n.z;
+        }
     }
-    const VF q = a.qc + a.qx * fx + a.qy * fy;
-    const VF u = a.uc + a.ux * fx + a.uy * fy;
-    const VF v = a.vc + a.vx * fx + a.vy * fy;
-    const VF r = hn::Set(d, 1.0f) / q;
-    const VF b1 = u * r, b2 = v * r;
-    const VF b0 = hn::Set(d, 1.0f) - b1 - b2;
-    const VF3 x = Interp(b0, b1, b2, a.a0, a.a1, a.a2);
-    out[0] = x.x, out[1] = x.y, out[2] = x.z;
-    if (a.kind == TriAttributes::Phong) {
-        VF3 n = Interp(b0, b1, b2, a.n0, a.n1, a.n2);
-        if (a.flip) n = {hn::Neg(n.x), hn::Neg(n.y), hn::Neg(n.z)};
-        out[3] = n.x, out[4] = n.y, out[5] = n.z;
+}
+
+HWY_INLINE void Attributes(DF d, const TriAttributes& a, VF fx, VF fy, VF out[6]) {
+    switch (a.kind) {
+        case TriAttributes::Constant: return Attributes<TriAttributes::Constant>(d, a, fx, fy, out);
+        case TriAttributes::Interpolated3: return Attributes<TriAttributes::Interpolated3>(d, a, fx, fy, out);
+        case TriAttributes::Phong: return Attributes<TriAttributes::Phong>(d, a, fx, fy, out);
     }
 }
 
@@ -706,16 +715,16 @@ std::uint32_t HugeBlockMask(const raster::ScreenTriangle& t, int xAbs, int yAbs)
     return mask;
 }
 
-void RasterTriangle(const FrameData& f, const TileTask& tile, TileScratch& s, const raster::ScreenTriangle& t) {
+template <TriAttributes::Kind kKind>
+void RasterTriangleT(const FrameData& f, const TileTask& tile, TileScratch& s, const raster::ScreenTriangle& t,
+                     const TriAttributes& attrs) {
     const DF d;
     const DI di;
     const int bx0 = (std::max<int>(t.minX, tile.x0) - tile.x0) >> 2, bx1 = (std::min<int>(t.maxX, tile.x1) - tile.x0) >> 2;
     const int by0 = (std::max<int>(t.minY, tile.y0) - tile.y0) >> 2, by1 = (std::min<int>(t.maxY, tile.y1) - tile.y0) >> 2;
     if (bx0 > bx1 || by0 > by1) return;
     const bool huge = t.flags & raster::ScreenTriangle::kHuge;
-    TriAttributes attrs;
-    PrepareAttributes(d, f, t, attrs);
-    const int nAttr = attrs.kind == TriAttributes::Phong ? 6 : 3;
+    constexpr int nAttr = kKind == TriAttributes::Phong ? 6 : 3;
     const std::uint32_t objectWord = t.object | ((f.twoSided && !t.frontFacing()) ? kBackSide : 0u);
     const VF zc = hn::Set(d, t.z.c), zx = hn::Set(d, t.z.dx), zy = hn::Set(d, t.z.dy);
     const VF zero = hn::Zero(d);
@@ -780,11 +789,21 @@ void RasterTriangle(const FrameData& f, const TileTask& tile, TileScratch& s, co
                 StoreMasked(m, objectWord, blk.object + lane);
                 StoreMasked(m, t.face, blk.face + lane);
                 VF a[6];
-                Attributes(d, attrs, fx, fy, a);
+                Attributes<kKind>(d, attrs, fx, fy, a);
                 for (int c = 0; c < nAttr; ++c) StoreMasked(m, a[c], blk.attr[c] + lane);
             }
             if (any) TileScratch::set(s.touched, b);
         }
+    }
+}
+
+void RasterTriangle(const FrameData& f, const TileTask& tile, TileScratch& s, const raster::ScreenTriangle& t) {
+    TriAttributes attrs;
+    PrepareAttributes(DF(), f, t, attrs);
+    switch (attrs.kind) {
+        case TriAttributes::Constant: return RasterTriangleT<TriAttributes::Constant>(f, tile, s, t, attrs);
+        case TriAttributes::Interpolated3: return RasterTriangleT<TriAttributes::Interpolated3>(f, tile, s, t, attrs);
+        case TriAttributes::Phong: return RasterTriangleT<TriAttributes::Phong>(f, tile, s, t, attrs);
     }
 }
 
@@ -977,7 +996,7 @@ void ResolveTile(const FrameData& f, const TileTask& tile, TileScratch& s, Image
 
 void InterpolateOne(const FrameData& f, const raster::ScreenTriangle& t, int x, int y, float attr[6]) {
     const DF d;
-    TriAttributes a;
+    TriAttributes a{};  // one pixel: zeroing the unused members costs nothing here
     PrepareAttributes(d, f, t, a);
     VF out[6];
     Attributes(d, a, hn::Set(d, static_cast<float>(x - t.minX)), hn::Set(d, static_cast<float>(y - t.minY)), out);

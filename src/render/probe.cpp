@@ -33,6 +33,7 @@ ProbeResult probePixel(const Scene& scene, int x, int y, std::string_view simd) 
     detail::NormalCache normals;
     detail::WorkerPool pool(1);
     detail::beginFrame(scene, options, k, normals, f);
+    f.allPlanes = true;  // the weights are reported for flat shading too
     detail::runGeometry(f, k, pool);
 
     ProbeResult r;
