@@ -33,15 +33,13 @@ run: build
 	done
 	@echo "the gallery: $(CURDIR)/out/gallery/index.html; demo images: $(CURDIR)/out/"
 
-# Every bench scene on every backend (gl-fixed only where the scene is within GL 1.x).
+# Every bench scene on cpu and gl, side by side with Mesa's llvmpipe (glbench) and the shading
+# floor (shadebench), built from ../shared/tools/glbench into build/anchors when it is there.
+ANCHORS ?= ../shared/tools/glbench
 bench: build
-	@for s in bench/*.json; do \
-	    for b in cpu gl gl-fixed; do \
-	        $(BUILD)/shadelab bench $$s --backend $$b --frames 20 2>$(BUILD)/bench.err; rc=$$?; \
-	        if [ $$rc -eq 2 ] && [ $$b = gl-fixed ]; then echo "backend=gl-fixed scene=$$(basename $$s .json) skipped: $$(cut -c11- $(BUILD)/bench.err)"; \
-	        elif [ $$rc -ne 0 ]; then cat $(BUILD)/bench.err; exit $$rc; fi; \
-	    done; \
-	done
+	@if [ -x $(ANCHORS)/build.sh ]; then $(ANCHORS)/build.sh $(BUILD)/anchors > /dev/null; \
+	else echo "bench: $(ANCHORS) not found: timing shadelab alone"; fi
+	$(BUILD)/shadelab bench --suite bench/suite.json --anchors $(BUILD)/anchors
 
 clean:
 	rm -rf $(BUILD) out

@@ -1,61 +1,346 @@
+// shadelab bench: times one scene, or a suite of scenes side by side with the performance
+// anchors (Mesa's llvmpipe through glbench, the shading floor shadebench).
 #include <algorithm>
 #include <chrono>
+#include <cmath>
+#include <cstring>
 #include <filesystem>
+#include <fstream>
 #include <memory>
+#include <optional>
+
+#include <spawn.h>
+#include <sys/wait.h>
+#include <unistd.h>
 
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
 #include <shadelab/backend.h>
+#include <shadelab/error.h>
 #include <shadelab/render.h>
+#include <shadelab/scene_json.h>
 
 #include "commands.h"
 
+extern char** environ;
+
 namespace shadelab::cli {
 
+namespace {
+
+using Clock = std::chrono::steady_clock;
+using Json = nlohmann::ordered_json;
+namespace fs = std::filesystem;
+
+double msSince(Clock::time_point t0) { return std::chrono::duration<double, std::milli>(Clock::now() - t0).count(); }
+double round3(double v) { return std::round(v * 1000.0) / 1000.0; }
+
+struct Timing {
+    double prepare = 0.0, first = 0.0, median = 0.0, min = 0.0;
+    int frames = 0;
+    RenderStats stats;
+};
+
+double median(std::vector<double> v) {
+    std::sort(v.begin(), v.end());
+    const std::size_t n = v.size();
+    return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+}
+
+// prepare(), then the first frame, `warmup` more, and up to `frames` timed frames (at least 3,
+// stopping after `maxSeconds`).
+Timing timeFrames(Renderer& r, const Scene& scene, int frames, int warmup, double maxSeconds) {
+    Timing t;
+    Image image;
+    auto t0 = Clock::now();
+    r.prepare(scene, image);
+    t.prepare = msSince(t0);
+    t0 = Clock::now();
+    r.draw(scene, &t.stats);
+    t.first = msSince(t0);
+    for (int i = 0; i < warmup; ++i) r.draw(scene, &t.stats);
+    std::vector<double> ms;
+    const auto start = Clock::now();
+    for (int i = 0; i < frames; ++i) {
+        t0 = Clock::now();
+        r.draw(scene, &t.stats);
+        ms.push_back(msSince(t0));
+        if (ms.size() >= 3 && msSince(start) > maxSeconds * 1000.0) break;
+    }
+    t.frames = static_cast<int>(ms.size());
+    t.median = median(ms);
+    t.min = *std::min_element(ms.begin(), ms.end());
+    return t;
+}
+
+Json timingJson(const Timing& t, const Scene& s) {
+    return {{"median_ms", round3(t.median)},
+            {"min_ms", round3(t.min)},
+            {"first_ms", round3(t.first)},
+            {"prepare_ms", round3(t.prepare)},
+            {"frames", t.frames},
+            {"mpix_per_s", std::round(static_cast<double>(s.image.width) * s.image.height / (t.median * 1e3) * 10.0) / 10.0}};
+}
+
+// Runs a program with extra environment variables; its standard output, or nothing if it could
+// not be run or failed.
+std::optional<std::string> runProgram(const std::string& path, const std::vector<std::string>& args,
+                                      const std::vector<std::string>& env) {
+    int pipeFd[2];
+    if (pipe(pipeFd) != 0) return std::nullopt;
+    posix_spawn_file_actions_t actions;
+    posix_spawn_file_actions_init(&actions);
+    posix_spawn_file_actions_adddup2(&actions, pipeFd[1], STDOUT_FILENO);
+    posix_spawn_file_actions_addclose(&actions, pipeFd[0]);
+    std::vector<std::string> argStore{path};
+    argStore.insert(argStore.end(), args.begin(), args.end());
+    std::vector<char*> argv;
+    for (auto& a : argStore) argv.push_back(a.data());
+    argv.push_back(nullptr);
+    std::vector<std::string> envStore;
+    for (char** e = environ; *e; ++e) {
+        const std::string kv = *e;
+        const std::string key = kv.substr(0, kv.find('='));
+        if (key == "LP_NUM_THREADS" || key == "GLIBC_TUNABLES") continue;  // set by the caller only
+        envStore.push_back(kv);
+    }
+    envStore.insert(envStore.end(), env.begin(), env.end());
+    std::vector<char*> envp;
+    for (auto& e : envStore) envp.push_back(e.data());
+    envp.push_back(nullptr);
+    pid_t pid = 0;
+    const int rc = posix_spawn(&pid, path.c_str(), &actions, nullptr, argv.data(), envp.data());
+    posix_spawn_file_actions_destroy(&actions);
+    close(pipeFd[1]);
+    std::string out;
+    if (rc == 0) {
+        char buf[4096];
+        for (ssize_t n; (n = read(pipeFd[0], buf, sizeof buf)) > 0;) out.append(buf, static_cast<std::size_t>(n));
+    }
+    close(pipeFd[0]);
+    if (rc != 0) return std::nullopt;
+    int status = 0;
+    waitpid(pid, &status, 0);
+    if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) return std::nullopt;
+    return out;
+}
+
+std::optional<double> field(const std::string& line, const std::string& key) {
+    const auto p = line.find(key + "=");
+    if (p == std::string::npos) return std::nullopt;
+    return std::strtod(line.c_str() + p + key.size() + 1, nullptr);
+}
+
+struct SuiteOptions {
+    std::string suite, anchors, simd = "auto";
+    int frames = 50, threads = 0;
+    bool json = false, noGl = false;
+};
+
+std::string cell(const std::optional<double>& v, const char* fmtSpec = "{:.2f}") {
+    return v ? fmt::format(fmt::runtime(fmtSpec), *v) : "—";
+}
+
+std::string verdict(const std::optional<double>& ratio, double goal, bool atLeast) {
+    if (!ratio) return "";
+    return (atLeast ? *ratio >= goal : *ratio <= goal) ? " ✓" : " ✗";
+}
+
+int runSuite(const SuiteOptions& o) {
+    std::ifstream in(o.suite);
+    if (!in) throw InputError(fmt::format("{}: cannot open the bench suite", o.suite));
+    Json suite;
+    try {
+        suite = Json::parse(in);
+    } catch (const std::exception& e) {
+        throw InputError(fmt::format("{}: not valid JSON ({})", o.suite, e.what()));
+    }
+    if (!suite.contains("runs") || !suite["runs"].is_array())
+        throw InputError(fmt::format("{}: expected an object with a \"runs\" array", o.suite));
+    const fs::path dir = fs::path(o.suite).parent_path();
+    const int threads = resolveThreads(o.threads);
+    const std::string glbench = o.anchors.empty() ? "" : (fs::path(o.anchors) / "glbench").string();
+    const std::string shadebench = o.anchors.empty() ? "" : (fs::path(o.anchors) / "shadebench").string();
+    const bool haveAnchors = !o.anchors.empty() && fs::exists(glbench);
+    const std::string tuned = "GLIBC_TUNABLES=glibc.malloc.mmap_threshold=4294967295:glibc.malloc.trim_threshold=4294967295";
+    const std::string lpThreads = fmt::format("LP_NUM_THREADS={}", threads);
+
+    std::unique_ptr<Renderer> gl;
+    std::string glError;
+    if (!o.noGl) {
+        try {
+            gl = makeRenderer("gl", {});
+        } catch (const std::exception& e) {
+            glError = e.what();
+        }
+    }
+
+    Json report = {{"threads", threads}, {"simd", resolveSimd(o.simd)}, {"runs", Json::array()}};
+    if (!o.json) {
+        fmt::print("shadelab bench: {} thread(s), SIMD {}; llvmpipe through glbench with LP_NUM_THREADS={}{}\n", threads,
+                   resolveSimd(o.simd), threads, haveAnchors ? "" : " (no anchors: pass --anchors DIR, or run make bench)");
+        if (!glError.empty()) fmt::print("gl: none — {}\n", glError);
+        fmt::print("{:<22} {:>9} {:>8} {:>7} {:>7} {:>7} | {:>10} {:>8} | {:>11} {:>8} | {:>7} {:>8}\n", "scene",
+                   "triangles", "cpu ms", "Mpix/s", "first", "1 thr", "llvm tuned", "×cpu", "llvm default", "×cpu",
+                   "gl ms", "gl/glb");
+    }
+    std::vector<std::string> failures;
+    for (const Json& run : suite["runs"]) {
+        const std::string file = run.value("scene", "");
+        const std::string name = fs::path(file).stem().string();
+        const Scene scene = loadSceneFile((dir / file).string(), {});
+        Json row = {{"scene", name}};
+
+        RenderOptions ro;
+        ro.threads = threads;
+        ro.simd = o.simd;
+        Timing cpu;
+        {
+            auto r = makeRenderer("cpu", ro);
+            cpu = timeFrames(*r, scene, o.frames, 3, 2.0);
+        }
+        row["triangles"] = cpu.stats.triangles;
+        row["rasterized"] = cpu.stats.rasterized;
+        row["cpu"] = timingJson(cpu, scene);
+        const double firstRatio = cpu.first / cpu.median;
+        row["first_over_steady"] = std::round(firstRatio * 100.0) / 100.0;
+        if (firstRatio > 1.5) failures.push_back(fmt::format("{}: first frame {:.2f}× the steady one (goal ≤ 1.5×)", name, firstRatio));
+
+        std::optional<double> oneThread, speedup;
+        if (run.value("threads", false) && threads > 1) {
+            RenderOptions one = ro;
+            one.threads = 1;
+            auto r = makeRenderer("cpu", one);
+            const Timing t1 = timeFrames(*r, scene, o.frames, 3, 2.0);
+            oneThread = t1.median;
+            speedup = t1.median / cpu.median;
+            row["cpu_1_thread"] = timingJson(t1, scene);
+            row["thread_speedup"] = round3(*speedup);
+            if (*speedup < 1.8) failures.push_back(fmt::format("{}: {} threads {:.2f}× 1 thread (goal ≥ 1.8×)", name, threads, *speedup));
+        }
+
+        std::optional<double> glMs;
+        if (gl) {
+            try {
+                const Timing t = timeFrames(*gl, scene, o.frames, 3, 2.0);
+                glMs = t.median;
+                row["gl"] = timingJson(t, scene);
+            } catch (const std::exception& e) {
+                row["gl"] = {{"error", e.what()}};
+            }
+        }
+
+        std::optional<double> glbTuned, glbDefault, shade;
+        if (haveAnchors && run.contains("glbench")) {
+            std::vector<std::string> args{"-r", fmt::format("{}x{}", scene.image.width, scene.image.height), "-s", "1.5"};
+            for (const auto& a : run["glbench"]) args.push_back(a.get<std::string>());
+            if (auto out = runProgram(glbench, args, {lpThreads, tuned})) glbTuned = field(*out, "median_ms");
+            if (auto out = runProgram(glbench, args, {lpThreads})) glbDefault = field(*out, "median_ms");
+        }
+        if (haveAnchors && run.value("shadebench", false) && fs::exists(shadebench)) {
+            const std::vector<std::string> args{std::to_string(threads), std::to_string(scene.image.width),
+                                                std::to_string(scene.image.height), "100", "1"};
+            if (auto out = runProgram(shadebench, args, {})) shade = field(*out, "median_ms");
+        }
+        std::optional<double> xTuned, xDefault, glRatio, shadeRatio;
+        if (glbTuned) {
+            xTuned = *glbTuned / cpu.median;
+            row["llvmpipe_tuned_ms"] = *glbTuned;
+            row["cpu_speedup_tuned"] = round3(*xTuned);
+            if (*xTuned < 3.0) failures.push_back(fmt::format("{}: {:.2f}× llvmpipe tuned (goal ≥ 3×)", name, *xTuned));
+            if (glMs) {
+                glRatio = *glMs / *glbTuned;
+                row["gl_over_glbench"] = round3(*glRatio);
+                if (*glRatio > 1.25) failures.push_back(fmt::format("{}: gl {:.2f}× glbench (goal ≤ 1.25×)", name, *glRatio));
+            }
+        }
+        if (glbDefault) {
+            xDefault = *glbDefault / cpu.median;
+            row["llvmpipe_default_ms"] = *glbDefault;
+            row["cpu_speedup_default"] = round3(*xDefault);
+            if (*xDefault < 10.0) failures.push_back(fmt::format("{}: {:.2f}× llvmpipe out of the box (goal ≥ 10×)", name, *xDefault));
+        }
+        if (shade) {
+            shadeRatio = cpu.median / *shade;
+            row["shadebench_ms"] = *shade;
+            row["cpu_over_shadebench"] = round3(*shadeRatio);
+            if (*shadeRatio > 2.0) failures.push_back(fmt::format("{}: {:.2f}× shadebench (goal ≤ 2×)", name, *shadeRatio));
+        }
+        report["runs"].push_back(row);
+        if (!o.json) {
+            const double mpix = static_cast<double>(scene.image.width) * scene.image.height / (cpu.median * 1e3);
+            fmt::print("{:<22} {:>9} {:>8.2f} {:>7.0f} {:>7.2f} {:>7} | {:>10} {:>8} | {:>11} {:>8} | {:>7} {:>8}\n", name,
+                       cpu.stats.triangles, cpu.median, mpix, cpu.first, cell(oneThread), cell(glbTuned),
+                       cell(xTuned) + verdict(xTuned, 3.0, true), cell(glbDefault), cell(xDefault) + verdict(xDefault, 10.0, true),
+                       cell(glMs), cell(glRatio) + verdict(glRatio, 1.25, false));
+            if (speedup) fmt::print("{:<22} {} threads {:.2f}× 1 thread{}\n", "", threads, *speedup, verdict(speedup, 1.8, true));
+            if (shade) fmt::print("{:<22} shadebench {:.2f} ms: cpu {:.2f}× the shading floor{}\n", "", *shade, *shadeRatio, verdict(shadeRatio, 2.0, false));
+        }
+    }
+    report["unmet"] = failures;
+    if (o.json) {
+        fmt::print("{}\n", report.dump());
+    } else {
+        fmt::print("first = the first frame after prepare() (frame memory allocated once, there); ×cpu = llvmpipe ms / cpu ms\n");
+        if (failures.empty()) fmt::print("every goal met\n");
+        for (const auto& f : failures) fmt::print("goal not met: {}\n", f);
+    }
+    return 0;
+}
+
+}  // namespace
+
 Command addBench(CLI::App& app) {
-    auto* cmd = app.add_subcommand("bench", "Time the rendering of a scene");
+    auto* cmd = app.add_subcommand("bench", "Time the rendering of a scene, or a suite side by side with llvmpipe");
     cmd->footer(
-        "Renders --frames frames after a warm-up and prints one line of key=value fields:\n"
-        "  backend threads width height triangles frames median_ms min_ms mpix_per_s scene\n"
-        "Example:  shadelab bench bench/sphere-80k.json --threads 2");
+        "One scene: renders --frames frames after a warm-up and prints one line of key=value fields:\n"
+        "  backend threads width height triangles rasterized frames median_ms min_ms first_ms mpix_per_s scene\n"
+        "  shadelab bench bench/sphere-80k-phong-1.json --threads 2\n"
+        "A suite (make bench): every scene of bench/suite.json on cpu and gl, and the same scene through\n"
+        "Mesa's llvmpipe (glbench, tuned malloc and out of the box) and shadebench from --anchors, in one table:\n"
+        "  shadelab bench --suite bench/suite.json --anchors build/anchors\n"
+        "--json prints the same as one JSON object. A frame is a whole render: vertex stage, setup, tiles, and\n"
+        "the RGB image in memory (gl: the framebuffer, finished, not read back).");
     auto opts = std::make_shared<SceneOptions>();
     auto frames = std::make_shared<int>(50);
     auto warmup = std::make_shared<int>(3);
     auto asJson = std::make_shared<bool>(false);
-    addSceneOptions(*cmd, *opts);
+    auto suite = std::make_shared<SuiteOptions>();
+    addSceneOptions(*cmd, *opts, true, false);
     cmd->add_option("--frames", *frames, "Frames to time (after the warm-up)")->check(CLI::Range(1, 100000));
     cmd->add_option("--warmup", *warmup, "Untimed frames rendered first")->check(CLI::Range(0, 1000));
     cmd->add_flag("--json", *asJson, "Print the result as one JSON object");
-    return {cmd, [opts, frames, warmup, asJson] {
+    cmd->add_option("--suite", suite->suite, "A bench suite (bench/suite.json): time all its scenes side by side");
+    cmd->add_option("--anchors", suite->anchors, "Folder with glbench and shadebench (../shared/tools/glbench/build.sh DIR)");
+    cmd->add_flag("--no-gl", suite->noGl, "Suite: leave out the gl backend");
+    return {cmd, [opts, frames, warmup, asJson, suite] {
+                if (!suite->suite.empty()) {
+                    SuiteOptions s = *suite;
+                    s.frames = *frames;
+                    s.threads = opts->threads;
+                    s.simd = opts->simd;
+                    s.json = *asJson;
+                    resolveSimd(s.simd);
+                    return runSuite(s);
+                }
+                if (opts->scene.empty()) throw InputError("bench: give a scene file, or --suite FILE");
                 const Scene scene = loadScene(*opts);
                 const auto renderer = makeBackend(*opts, scene);
-                RenderStats stats;
-                Image image;
-                renderer->prepare(scene, image);
-                for (int i = 0; i < *warmup; ++i) renderer->draw(scene, &stats);
-                std::vector<double> ms;
-                for (int i = 0; i < *frames; ++i) {
-                    const auto t0 = std::chrono::steady_clock::now();
-                    renderer->draw(scene, &stats);
-                    ms.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
-                }
-                std::vector<double> sorted = ms;
-                std::sort(sorted.begin(), sorted.end());
-                const std::size_t n = sorted.size();
-                const double median = n % 2 ? sorted[n / 2] : 0.5 * (sorted[n / 2 - 1] + sorted[n / 2]);
-                const double mpix = static_cast<double>(scene.image.width) * scene.image.height / (median * 1e3);
-                nlohmann::ordered_json j = {{"backend", opts->backend},
-                                            {"threads", resolveThreads(opts->threads)},
-                                            {"width", scene.image.width},
-                                            {"height", scene.image.height},
-                                            {"triangles", stats.triangles},
-                                            {"rasterized", stats.rasterized},
-                                            {"frames", *frames},
-                                            {"median_ms", std::round(median * 1000.0) / 1000.0},
-                                            {"min_ms", std::round(sorted.front() * 1000.0) / 1000.0},
-                                            {"mpix_per_s", std::round(mpix * 100.0) / 100.0},
-                                            {"scene", std::filesystem::path(opts->scene).stem().string()}};
+                const Timing t = timeFrames(*renderer, scene, *frames, *warmup, 1e9);
+                const double mpix = static_cast<double>(scene.image.width) * scene.image.height / (t.median * 1e3);
+                Json j = {{"backend", opts->backend},
+                          {"threads", resolveThreads(opts->threads)},
+                          {"width", scene.image.width},
+                          {"height", scene.image.height},
+                          {"triangles", t.stats.triangles},
+                          {"rasterized", t.stats.rasterized},
+                          {"frames", t.frames},
+                          {"median_ms", round3(t.median)},
+                          {"min_ms", round3(t.min)},
+                          {"first_ms", round3(t.first)},
+                          {"mpix_per_s", std::round(mpix * 100.0) / 100.0},
+                          {"scene", fs::path(opts->scene).stem().string()}};
                 if (*asJson) {
                     fmt::print("{}\n", j.dump());
                 } else {

@@ -30,7 +30,7 @@ struct SceneOptions {
 
 /// `withBackend` false leaves out --backend and --threads (the probe's answer needs neither);
 /// --simd is always there (the probe explains the arithmetic it names).
-void addSceneOptions(CLI::App& cmd, SceneOptions& o, bool withBackend = true);
+void addSceneOptions(CLI::App& cmd, SceneOptions& o, bool withBackend = true, bool sceneRequired = true);
 /// Loads the scene with --set applied, then the --width/--height/--shading/--reflection options.
 Scene loadScene(const SceneOptions& o);
 /// The renderer for --backend. What gl-fixed cannot express is reported (exit 2) before any

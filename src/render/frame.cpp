@@ -16,26 +16,6 @@ namespace {
 constexpr std::uint32_t kVertexChunk = 4096;  // vertices per work item of the vertex stage
 constexpr std::uint32_t kFaceChunk = 2048;    // faces per triangle chunk
 
-// The explicit, unfused products of the vertex stage (identical on every path and thread).
-Vec3 transformPoint(const Mat4& m, Vec3 p) {
-    return {m[0][0] * p.x + m[1][0] * p.y + m[2][0] * p.z + m[3][0],
-            m[0][1] * p.x + m[1][1] * p.y + m[2][1] * p.z + m[3][1],
-            m[0][2] * p.x + m[1][2] * p.y + m[2][2] * p.z + m[3][2]};
-}
-
-Vec4 clipOf(const Mat4& m, Vec3 p) {
-    return {m[0][0] * p.x + m[1][0] * p.y + m[2][0] * p.z + m[3][0],
-            m[0][1] * p.x + m[1][1] * p.y + m[2][1] * p.z + m[3][1],
-            m[0][2] * p.x + m[1][2] * p.y + m[2][2] * p.z + m[3][2],
-            m[0][3] * p.x + m[1][3] * p.y + m[2][3] * p.z + m[3][3]};
-}
-
-Vec3 unitOrZero(Vec3 v) {
-    const float len = std::sqrt(v.x * v.x + v.y * v.y + v.z * v.z);
-    if (!(len > 0.0f)) return Vec3(0.0f);
-    const float inv = 1.0f / len;
-    return {v.x * inv, v.y * inv, v.z * inv};
-}
 
 Vec3 newellWorld(const FrameData& f, const ObjectFrame& o, std::uint32_t localFace) {
     const Mesh& m = *o.mesh;
@@ -52,8 +32,6 @@ Vec3 newellWorld(const FrameData& f, const ObjectFrame& o, std::uint32_t localFa
     }
     return s;
 }
-
-bool finite(const Vec4& c) { return std::isfinite(c.x) && std::isfinite(c.y) && std::isfinite(c.z) && std::isfinite(c.w); }
 
 }  // namespace
 
@@ -219,23 +197,9 @@ void reserveFrame(FrameData& f) {
 
 namespace {
 
-// The vertex stage for vertices [b, e) of object o.
+// The vertex stage for vertices [b, e) of object o, then their Gouraud colours.
 void transformVertices(FrameData& f, const ObjectFrame& o, std::uint32_t b, std::uint32_t e, const KernelTable& k) {
-    const Mesh& mesh = *o.mesh;
-    const std::vector<Vec3>& normals = *o.normals;
-    for (std::uint32_t v = b; v < e; ++v) {
-        const std::uint32_t g = o.firstVertex + v;
-        const Vec3 P = transformPoint(o.model, mesh.positions[v]);
-        const Vec3 n = normals[v];
-        const Mat3& nm = o.normalMatrix;
-        f.P[g] = P;
-        f.N[g] = unitOrZero({nm[0][0] * n.x + nm[1][0] * n.y + nm[2][0] * n.z, nm[0][1] * n.x + nm[1][1] * n.y + nm[2][1] * n.z,
-                             nm[0][2] * n.x + nm[1][2] * n.y + nm[2][2] * n.z});
-        const Vec4 clip = clipOf(f.viewProj, P);
-        const unsigned oc = finite(clip) ? raster::outcode(clip, f.guard) : kInvalidVertex;
-        f.outcode[g] = static_cast<std::uint8_t>(oc);
-        if (oc == 0) f.proj[g] = raster::projectVertex(clip, f.width, f.height);
-    }
+    k.transformVertices(f, o, b, e);
     if (o.shading == ShadingMode::Gouraud && f.output == Output::Color) {
         const std::uint32_t g = o.firstVertex + b;
         k.shadePoints(f, o, &f.P[g], &f.N[g], false, e - b, &f.vertexColor[0][g]);

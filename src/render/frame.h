@@ -4,6 +4,7 @@
 // the same way, so it sees exactly the triangles, depths and colours the renderer saw.
 #pragma once
 
+#include <cmath>
 #include <cstdint>
 #include <memory>
 #include <string_view>
@@ -104,6 +105,26 @@ struct FrameData {
 /// A vertex with a non-finite clip position: every triangle using it is dropped.
 inline constexpr std::uint8_t kInvalidVertex = 0x80;
 
+/// The vertex stage's products, explicit and unfused (the SIMD kernels do the same operations).
+inline Vec3 transformPoint(const Mat4& m, Vec3 p) {
+    return {m[0][0] * p.x + m[1][0] * p.y + m[2][0] * p.z + m[3][0],
+            m[0][1] * p.x + m[1][1] * p.y + m[2][1] * p.z + m[3][1],
+            m[0][2] * p.x + m[1][2] * p.y + m[2][2] * p.z + m[3][2]};
+}
+inline Vec4 clipOf(const Mat4& m, Vec3 p) {
+    return {m[0][0] * p.x + m[1][0] * p.y + m[2][0] * p.z + m[3][0],
+            m[0][1] * p.x + m[1][1] * p.y + m[2][1] * p.z + m[3][1],
+            m[0][2] * p.x + m[1][2] * p.y + m[2][2] * p.z + m[3][2],
+            m[0][3] * p.x + m[1][3] * p.y + m[2][3] * p.z + m[3][3]};
+}
+/// v/|v| as v·(1/|v|), or 0 when |v| is not positive.
+inline Vec3 unitOrZero(Vec3 v) {
+    const float len = std::sqrt(v.x * v.x + v.y * v.y + v.z * v.z);
+    if (!(len > 0.0f)) return Vec3(0.0f);
+    const float inv = 1.0f / len;
+    return {v.x * inv, v.y * inv, v.z * inv};
+}
+
 /// Unit world-space face normal by Newell's method (the triangle's cross product for 3 corners);
 /// 0 for a degenerate face. Global face index.
 Vec3 faceNormalWorld(const FrameData& f, std::uint32_t face);
@@ -154,6 +175,10 @@ struct TileTask {
 /// same, so coverage, depth, attributes and the visible triangle do not depend on the table.
 struct KernelTable {
     const char* name;  ///< "off" for the reference, else the target ("avx512", "avx2", "sse4", "scalar")
+    /// The vertex stage for vertices [b, e) of object o: world P and N, outcode, window position
+    /// (where the outcode is 0). Every table computes the same bits (the SIMD ones mirror the
+    /// scalar one operation for operation), so the triangles are the same on every path.
+    void (*transformVertices)(FrameData& f, const ObjectFrame& o, std::uint32_t b, std::uint32_t e);
     /// Lights n points (unit N, negated when `flip`) of object o; writes clamped colours.
     void (*shadePoints)(const FrameData& f, const ObjectFrame& o, const Vec3* P, const Vec3* N, bool flip,
                         std::size_t n, Rgb* out);

@@ -10,6 +10,25 @@ namespace shadelab::detail {
 
 namespace {
 
+void transformVertices(FrameData& f, const ObjectFrame& o, std::uint32_t b, std::uint32_t e) {
+    const Mesh& mesh = *o.mesh;
+    const std::vector<Vec3>& normals = *o.normals;
+    const Mat3& nm = o.normalMatrix;
+    for (std::uint32_t v = b; v < e; ++v) {
+        const std::uint32_t g = o.firstVertex + v;
+        const Vec3 P = transformPoint(o.model, mesh.positions[v]);
+        const Vec3 n = normals[v];
+        f.P[g] = P;
+        f.N[g] = unitOrZero({nm[0][0] * n.x + nm[1][0] * n.y + nm[2][0] * n.z, nm[0][1] * n.x + nm[1][1] * n.y + nm[2][1] * n.z,
+                             nm[0][2] * n.x + nm[1][2] * n.y + nm[2][2] * n.z});
+        const Vec4 c = clipOf(f.viewProj, P);
+        const bool finite = std::isfinite(c.x) && std::isfinite(c.y) && std::isfinite(c.z) && std::isfinite(c.w);
+        const unsigned oc = finite ? raster::outcode(c, f.guard) : kInvalidVertex;
+        f.outcode[g] = static_cast<std::uint8_t>(oc);
+        if (oc == 0) f.proj[g] = raster::projectVertex(c, f.width, f.height);
+    }
+}
+
 Rgb shadeAt(const FrameData& f, const ObjectFrame& o, Vec3 P, Vec3 N) {
     return shadePoint({P, N, f.viewVector(P)}, o.material, o.reflection, f.lights, f.ambient);
 }
@@ -134,7 +153,7 @@ void powN(const float* x, float n, std::size_t count, float* out) {
 }  // namespace
 
 const KernelTable& referenceKernels() {
-    static const KernelTable table{"off", shadePoints, rasterTile, resolveTile, interpolate, evaluate,
+    static const KernelTable table{"off", transformVertices, shadePoints, rasterTile, resolveTile, interpolate, evaluate,
                                    phongNormal, toBytes, powN};
     return table;
 }

@@ -12,6 +12,7 @@
 #define HWY_TARGET_INCLUDE "render/kernels_simd.cpp"
 #include <hwy/foreach_target.h>  // IWYU pragma: keep
 
+#include <hwy/cache_control.h>
 #include <hwy/highway.h>
 
 #include <cstring>
@@ -62,10 +63,9 @@ const char* targetName() {
 // log2 x = e + log2 m with x = m·2^e, m in [√½, √2), and log2 m = (2/ln 2)·atanh t,
 // t = (m − 1)/(m + 1), |t| ≤ 0.1716, by its odd series to t⁹ (truncation < 10⁻⁹).
 // 2^y = 2^i · 2^f with i = round(y), |f| ≤ ½, 2^f by its Taylor series to f⁷ (truncation
-// < 6·10⁻⁹ relative). x^n = 2^(n·log2 x). Measured against libm (tests/unit/fastmath_test.cpp):
-// relative error ≤ 4·10⁻⁶ over n in [1, 128] wherever x^n ≥ 10⁻⁶ (and absolute error below
-// 10⁻¹¹ elsewhere); results below 2⁻¹²⁵ are flushed to 0. powSafe's conventions: x^0 = 1,
-// and 0 for x ≤ 0.
+// < 6·10⁻⁹ relative). x^n = 2^(n·log2 x), or for whole n ≤ 1024 binary powering. The errors
+// against libm are measured by tests/unit/fastmath_test.cpp and stated in docs/rasterizer.md;
+// results below 2⁻¹²⁵ are flushed to 0. powSafe's conventions: x^0 = 1, and 0 for x ≤ 0.
 
 HWY_INLINE VF Log2(DF d, VF x) {
     const DI di;
@@ -105,9 +105,27 @@ HWY_INLINE VF Exp2(DF d, VF y) {
     return hn::IfThenZeroElse(under, hn::BitCast(d, scaled));
 }
 
-// powSafe(x, n) with n the same in every lane.
+// powSafe(x, n) with n the same in every lane. Whole exponents up to 1024 (shininess and spot
+// exponents nearly always are) by binary powering: ⌊log2 n⌋ squarings and a product per set bit,
+// relative error below n·2⁻²⁴; others as 2^(n·log2 x).
 HWY_INLINE VF Pow(DF d, VF x, float n) {
     if (n == 0.0f) return hn::Set(d, 1.0f);
+    const VF positive = hn::IfThenZeroElse(x <= hn::Zero(d), x);
+    if (n == static_cast<float>(static_cast<int>(n)) && n > 0.0f && n <= 1024.0f) {
+        unsigned e = static_cast<unsigned>(n);
+        VF base = positive, r = hn::Set(d, 1.0f);
+        bool first = true;
+        for (;;) {
+            if (e & 1u) {
+                r = first ? base : r * base;
+                first = false;
+            }
+            e >>= 1;
+            if (!e) break;
+            base = base * base;
+        }
+        return r;
+    }
     const VF r = Exp2(d, hn::Set(d, n) * Log2(d, x));
     return hn::IfThenZeroElse(x <= hn::Zero(d), r);
 }
@@ -596,6 +614,121 @@ void ShadePoints(const FrameData& f, const ObjectFrame& o, const Vec3* P, const 
 }
 
 // ---------------------------------------------------------------------------------------------
+// The vertex stage (kernels_ref.cpp transformVertices, lane-wise; the window transform in double
+// as raster::projectVertex does it).
+
+// X or Y in 1/256 px from the NDC coordinate: (n + 1)·½·size or (1 − n)·½·size, snapped half
+// away from zero.
+HWY_INLINE VI SnapWindow(DF d, VF ndc, double size, bool flipY) {
+#if HWY_TARGET == HWY_SCALAR
+    (void)d;
+    const double n = static_cast<double>(hn::GetLane(ndc));
+    const double w = (flipY ? (1.0 - n) : (n + 1.0)) * 0.5 * size * static_cast<double>(raster::kSubpixelOne);
+    return hn::Set(DI(), static_cast<std::int32_t>(w < 0.0 ? w - 0.5 : w + 0.5));
+#else
+    const hn::Half<DF> dh;
+    const hn::Rebind<double, hn::Half<DF>> dd;
+    const hn::Rebind<std::int32_t, hn::Rebind<double, hn::Half<DF>>> di32;
+    auto half = [&](hn::Vec<hn::Half<DF>> v) {
+        const auto n = hn::PromoteTo(dd, v);
+        const auto one = hn::Set(dd, 1.0);
+        const auto w = (flipY ? (one - n) : (n + one)) * hn::Set(dd, 0.5) * hn::Set(dd, size) *
+                       hn::Set(dd, static_cast<double>(raster::kSubpixelOne));
+        const auto r = hn::IfThenElse(w < hn::Zero(dd), w - hn::Set(dd, 0.5), w + hn::Set(dd, 0.5));
+        return hn::DemoteTo(di32, r);  // truncation toward zero
+    };
+    return hn::Combine(DI(), half(hn::UpperHalf(dh, ndc)), half(hn::LowerHalf(dh, ndc)));
+#endif
+}
+
+void TransformVertices(FrameData& f, const ObjectFrame& o, std::uint32_t b, std::uint32_t e) {
+    const DF d;
+    const DI di;
+    const hn::Rebind<std::uint8_t, DI> d8;
+    const Mesh& mesh = *o.mesh;
+    const Vec3* positions = mesh.positions.data();
+    const Vec3* normals = o.normals->data();
+    const Mat4& M = o.model;
+    const Mat3& nm = o.normalMatrix;
+    const Mat4& VP = f.viewProj;
+    auto S = [&](float v) { return hn::Set(d, v); };
+    alignas(64) float in[6][kN];
+    alignas(64) float outP[3][kN], outN[3][kN], outProj[4][kN];
+    alignas(64) std::uint8_t outOc[kN > 16 ? kN : 16];
+    const VF zero = hn::Zero(d), one = S(1.0f), guard = S(f.guard);
+    for (std::uint32_t v = b; v < e; v += kN) {
+        const std::size_t left = e - v;
+        VF px, py, pz, nx, ny, nz;
+        if (left >= kN) {
+            hn::LoadInterleaved3(d, &positions[v].x, px, py, pz);
+            hn::LoadInterleaved3(d, &normals[v].x, nx, ny, nz);
+        } else {
+            for (std::size_t k = 0; k < kN; ++k) {
+                const std::size_t src = v + std::min(k, left - 1);
+                for (int c = 0; c < 3; ++c) in[c][k] = positions[src][c], in[3 + c][k] = normals[src][c];
+            }
+            px = hn::Load(d, in[0]), py = hn::Load(d, in[1]), pz = hn::Load(d, in[2]);
+            nx = hn::Load(d, in[3]), ny = hn::Load(d, in[4]), nz = hn::Load(d, in[5]);
+        }
+        // World position and unit normal.
+        const VF Px = S(M[0][0]) * px + S(M[1][0]) * py + S(M[2][0]) * pz + S(M[3][0]);
+        const VF Py = S(M[0][1]) * px + S(M[1][1]) * py + S(M[2][1]) * pz + S(M[3][1]);
+        const VF Pz = S(M[0][2]) * px + S(M[1][2]) * py + S(M[2][2]) * pz + S(M[3][2]);
+        const VF qx = S(nm[0][0]) * nx + S(nm[1][0]) * ny + S(nm[2][0]) * nz;
+        const VF qy = S(nm[0][1]) * nx + S(nm[1][1]) * ny + S(nm[2][1]) * nz;
+        const VF qz = S(nm[0][2]) * nx + S(nm[1][2]) * ny + S(nm[2][2]) * nz;
+        const VF len = hn::Sqrt(qx * qx + qy * qy + qz * qz);
+        const MF hasLength = len > zero;
+        const VF inv = one / len;
+        const VF Nx = hn::IfThenElseZero(hasLength, qx * inv), Ny = hn::IfThenElseZero(hasLength, qy * inv),
+                 Nz = hn::IfThenElseZero(hasLength, qz * inv);
+        // Clip position, outcode, window position.
+        const VF cx = S(VP[0][0]) * Px + S(VP[1][0]) * Py + S(VP[2][0]) * Pz + S(VP[3][0]);
+        const VF cy = S(VP[0][1]) * Px + S(VP[1][1]) * Py + S(VP[2][1]) * Pz + S(VP[3][1]);
+        const VF cz = S(VP[0][2]) * Px + S(VP[1][2]) * Py + S(VP[2][2]) * Pz + S(VP[3][2]);
+        const VF cw = S(VP[0][3]) * Px + S(VP[1][3]) * Py + S(VP[2][3]) * Pz + S(VP[3][3]);
+        const MF finite = hn::And(hn::And(hn::IsFinite(cx), hn::IsFinite(cy)), hn::And(hn::IsFinite(cz), hn::IsFinite(cw)));
+        const VF gw = guard * cw;
+        auto bit = [&](MF m, int value) { return hn::IfThenElseZero(hn::RebindMask(di, m), hn::Set(di, value)); };
+        VI oc = hn::Or(hn::Or(bit(cz + cw < zero, 1), bit(cw - cz < zero, 2)),
+                       hn::Or(hn::Or(bit(gw - cx < zero, 4), bit(gw + cx < zero, 8)),
+                              hn::Or(bit(gw - cy < zero, 16), bit(gw + cy < zero, 32))));
+        oc = hn::IfThenElse(hn::RebindMask(di, finite), oc, hn::Set(di, kInvalidVertex));
+        const VF invW = one / cw;
+        const VF xn = cx * invW, yn = cy * invW, zn = cz * invW;
+        const VI X = SnapWindow(d, xn, static_cast<double>(f.width), false);
+        const VI Y = SnapWindow(d, yn, static_cast<double>(f.height), true);
+        const VF z = (zn + one) * S(0.5f);
+
+        const std::uint32_t g = o.firstVertex + v;
+        const std::size_t n = std::min<std::size_t>(kN, left);
+        if (n == kN) {
+            hn::StoreInterleaved3(Px, Py, Pz, d, &f.P[g].x);
+            hn::StoreInterleaved3(Nx, Ny, Nz, d, &f.N[g].x);
+            hn::StoreInterleaved4(hn::BitCast(d, X), hn::BitCast(d, Y), z, invW, d, reinterpret_cast<float*>(&f.proj[g]));
+            hn::StoreU(hn::DemoteTo(d8, oc), d8, &f.outcode[g]);
+        } else {
+            hn::Store(Px, d, outP[0]), hn::Store(Py, d, outP[1]), hn::Store(Pz, d, outP[2]);
+            hn::Store(Nx, d, outN[0]), hn::Store(Ny, d, outN[1]), hn::Store(Nz, d, outN[2]);
+            hn::Store(hn::BitCast(d, X), d, outProj[0]), hn::Store(hn::BitCast(d, Y), d, outProj[1]);
+            hn::Store(z, d, outProj[2]), hn::Store(invW, d, outProj[3]);
+            hn::StoreU(hn::DemoteTo(d8, oc), d8, outOc);
+            for (std::size_t k = 0; k < n; ++k) {
+                f.P[g + k] = {outP[0][k], outP[1][k], outP[2][k]};
+                f.N[g + k] = {outN[0][k], outN[1][k], outN[2][k]};
+                raster::ProjectedVertex pv;
+                std::memcpy(&pv.X, &outProj[0][k], 4);
+                std::memcpy(&pv.Y, &outProj[1][k], 4);
+                pv.z = outProj[2][k];
+                pv.invW = outProj[3][k];
+                f.proj[g + k] = pv;
+                f.outcode[g + k] = outOc[k];
+            }
+        }
+    }
+}
+
+// ---------------------------------------------------------------------------------------------
 // The raster pass.
 
 struct VF3 {
@@ -741,6 +874,19 @@ void RasterTriangleT(const FrameData& f, const TileTask& tile, TileScratch& s, c
     }
     constexpr std::int64_t kClamp = std::int64_t{1} << 30;
     const std::int64_t stepX[3] = {std::int64_t{t.A[0]} * 1024, std::int64_t{t.A[1]} * 1024, std::int64_t{t.A[2]} * 1024};
+    // A huge triangle (a ground plane, a wall) covers most tiles it touches entirely: then no
+    // block needs an edge test.
+    bool hugeTileFull = false;
+    if (huge) {
+        hugeTileFull = true;
+        for (int k = 0; k < 3; ++k) {
+            const std::int64_t A = std::int64_t{t.A[k]} * raster::kSubpixelOne * (kTile - 1);
+            const std::int64_t B = std::int64_t{t.B[k]} * raster::kSubpixelOne * (kTile - 1);
+            const std::int64_t e = raster::biasedEdge(t, k, tile.x0, tile.y0);
+            if (e + std::max<std::int64_t>(0, A) + std::max<std::int64_t>(0, B) < 0) return;  // the tile is outside
+            if (e + std::min<std::int64_t>(0, A) + std::min<std::int64_t>(0, B) < 0) hugeTileFull = false;
+        }
+    }
     for (int by = by0; by <= by1; ++by) {
         const int yAbs = tile.y0 + 4 * by;
         const int xStart = tile.x0 + 4 * bx0;
@@ -752,7 +898,10 @@ void RasterTriangleT(const FrameData& f, const TileTask& tile, TileScratch& s, c
             // Coverage of the block's 16 pixels, exactly (32-bit lanes; see kMaxBlockEdge).
             MF cov[kSub];
             bool anyCovered = false;
-            if (huge) {
+            if (hugeTileFull) {
+                for (std::size_t sv = 0; sv < kSub; ++sv) cov[sv] = hn::FirstN(d, kN);
+                anyCovered = true;
+            } else if (huge) {
                 const std::uint32_t bits16 = HugeBlockMask(t, xAbs, yAbs);
                 if (!bits16) continue;
                 for (std::size_t sv = 0; sv < kSub; ++sv) {
@@ -844,7 +993,10 @@ V3<K> PhongNormal(const FrameData& f, const V3<K>& n, const Mk<K>& lanes, const 
     return N;
 }
 
-constexpr int kResolvePack = 2;  // units shaded together
+#ifndef SHADELAB_RESOLVE_PACK
+#define SHADELAB_RESOLVE_PACK 2
+#endif
+constexpr int kResolvePack = SHADELAB_RESOLVE_PACK;  // units shaded together
 
 // One pack of units of object o: their colours (or normal colours) over attr 0–2.
 void ShadeUnits(const FrameData& f, const ObjectFrame& o, TileScratch& s, const std::uint32_t* units, int count) {
@@ -890,6 +1042,17 @@ void ShadeUnits(const FrameData& f, const ObjectFrame& o, TileScratch& s, const 
         StoreMasked(mine.m[k], c.y.v[k], blk[k]->attr[1] + lane[k]);
         StoreMasked(mine.m[k], c.z.v[k], blk[k]->attr[2] + lane[k]);
     }
+}
+
+// Copies one image row segment; whole cache lines of an aligned destination are streamed.
+void WriteRow(std::uint8_t* dst, const std::uint8_t* src, std::size_t bytes) {
+    const hn::ScalableTag<std::uint8_t> d8;
+    const std::size_t n = hn::Lanes(d8);
+    if ((reinterpret_cast<std::uintptr_t>(dst) & 63) != 0 || bytes % 64 != 0 || n > 64) {
+        std::memcpy(dst, src, bytes);
+        return;
+    }
+    for (std::size_t i = 0; i < bytes; i += n) hn::Stream(hn::LoadU(d8, src + i), d8, dst + i);
 }
 
 void WriteNoIds(IdBuffers* ids, int width, int x0, int y0, int cols, int rows) {
@@ -938,57 +1101,64 @@ void ResolveTile(const FrameData& f, const TileTask& tile, TileScratch& s, Image
         ShadeUnits(f, f.objects[oi], s, pack, count);
     }
 
-    // (2) Bytes.
-    const std::size_t rowBytes = static_cast<std::size_t>(3 * (tile.x1 - tile.x0 + 1));
+    // (2) Bytes, four image rows at a time: staged, then written whole (streaming stores when
+    // the rows are cache-line aligned, as for a 1920-wide image), so that writing the image
+    // does not stall on reading it first.
+    const int tileWidth = tile.x1 - tile.x0 + 1;
+    const std::size_t rowBytes = static_cast<std::size_t>(3 * tileWidth);
     const VF bg[3] = {hn::Set(d, f.background.r), hn::Set(d, f.background.g), hn::Set(d, f.background.b)};
+    alignas(64) std::uint8_t blocks[kTileBlocks][48];  // a row of blocks, each as 4 rows of 4 RGB pixels
+    alignas(64) std::uint8_t stage[4][3 * kTile];     // the same as 4 image rows
     for (int by = 0; by < blocksY; ++by) {
         const int yAbs = tile.y0 + 4 * by;
         const int rows = std::min(4, tile.y1 - yAbs + 1);
         const std::uint64_t rowBits = (s.touched[by >> 2] >> (16 * (by & 3))) & 0xFFFF;
         if (!rowBits) {  // four rows of background
-            for (int j = 0; j < rows; ++j) std::memcpy(img.pixel(tile.x0, yAbs + j), f.backgroundRow.data(), rowBytes);
-            if (ids) WriteNoIds(ids, img.width, tile.x0, yAbs, tile.x1 - tile.x0 + 1, rows);
+            for (int j = 0; j < rows; ++j) WriteRow(img.pixel(tile.x0, yAbs + j), f.backgroundRow.data(), rowBytes);
+            if (ids) WriteNoIds(ids, img.width, tile.x0, yAbs, tileWidth, rows);
             continue;
         }
         for (int bx = 0; bx < blocksX; ++bx) {
-            const int xAbs = tile.x0 + 4 * bx;
-            const int cols = std::min(4, tile.x1 - xAbs + 1);
-            const std::size_t colBytes = static_cast<std::size_t>(3 * cols);
-            const int b = by * kTileBlocks + bx;
-            const std::uint8_t* src = f.backgroundRow.data();
-            alignas(64) std::uint8_t out[48];
-            if ((rowBits >> bx) & 1) {
-                const TileBlock& blk = s.blocks[b];
-                if (ids) {
-                    for (int j = 0; j < rows; ++j)
-                        for (int i = 0; i < cols; ++i) {
-                            const int k = 4 * j + i;
-                            const std::size_t p = static_cast<std::size_t>(yAbs + j) * img.width + xAbs + i;
-                            const bool hit = blk.depth[k] < 1.0f;
-                            ids->object[p] = hit ? (blk.object[k] & ~kBackSide) : IdBuffers::kNone;
-                            ids->face[p] = hit ? blk.face[k] : IdBuffers::kNone;
-                        }
-                }
-                for (std::size_t sv = 0; sv < kSub; ++sv) {
-                    const std::size_t k0 = sv * kN;
-                    const MF covered = hn::Load(d, blk.depth + k0) < hn::Set(d, 1.0f);
-                    const auto r8 = hn::DemoteTo(d8, ToByte(d, hn::IfThenElse(covered, hn::Load(d, blk.attr[0] + k0), bg[0]), f.srgb));
-                    const auto g8 = hn::DemoteTo(d8, ToByte(d, hn::IfThenElse(covered, hn::Load(d, blk.attr[1] + k0), bg[1]), f.srgb));
-                    const auto b8 = hn::DemoteTo(d8, ToByte(d, hn::IfThenElse(covered, hn::Load(d, blk.attr[2] + k0), bg[2]), f.srgb));
-                    hn::StoreInterleaved3(r8, g8, b8, d8, out + 3 * k0);
-                }
-                src = out;
-            } else if (ids) {
-                WriteNoIds(ids, img.width, xAbs, yAbs, cols, rows);
+            if (!((rowBits >> bx) & 1)) continue;
+            const TileBlock& blk = s.blocks[by * kTileBlocks + bx];
+            for (std::size_t sv = 0; sv < kSub; ++sv) {
+                const std::size_t k0 = sv * kN;
+                const MF covered = hn::Load(d, blk.depth + k0) < hn::Set(d, 1.0f);
+                const auto r8 = hn::DemoteTo(d8, ToByte(d, hn::IfThenElse(covered, hn::Load(d, blk.attr[0] + k0), bg[0]), f.srgb));
+                const auto g8 = hn::DemoteTo(d8, ToByte(d, hn::IfThenElse(covered, hn::Load(d, blk.attr[1] + k0), bg[1]), f.srgb));
+                const auto b8 = hn::DemoteTo(d8, ToByte(d, hn::IfThenElse(covered, hn::Load(d, blk.attr[2] + k0), bg[2]), f.srgb));
+                hn::StoreInterleaved3(r8, g8, b8, d8, blocks[bx] + 3 * k0);
             }
-            const std::size_t stride = src == out ? 12 : 0;
-            if (cols == 4) {  // fixed-size copies: no library call
-                for (int j = 0; j < rows; ++j) std::memcpy(img.pixel(xAbs, yAbs + j), src + stride * static_cast<std::size_t>(j), 12);
-            } else {
-                for (int j = 0; j < rows; ++j) std::memcpy(img.pixel(xAbs, yAbs + j), src + stride * static_cast<std::size_t>(j), colBytes);
+        }
+        // Rows from the blocks (read well after they were written: no store-forwarding stall).
+        for (int bx = 0; bx < blocksX; ++bx) {
+            const bool lit = (rowBits >> bx) & 1;
+            for (int j = 0; j < 4; ++j)
+                std::memcpy(stage[j] + 12 * bx, lit ? blocks[bx] + 12 * j : f.backgroundRow.data(), 12);
+        }
+        for (int j = 0; j < rows; ++j) WriteRow(img.pixel(tile.x0, yAbs + j), stage[j], rowBytes);
+        if (ids) {
+            for (int bx = 0; bx < blocksX; ++bx) {
+                const int xAbs = tile.x0 + 4 * bx;
+                const int cols = std::min(4, tile.x1 - xAbs + 1);
+                const int b = by * kTileBlocks + bx;
+                if (!((rowBits >> bx) & 1)) {
+                    WriteNoIds(ids, img.width, xAbs, yAbs, cols, rows);
+                    continue;
+                }
+                const TileBlock& blk = s.blocks[b];
+                for (int j = 0; j < rows; ++j)
+                    for (int i = 0; i < cols; ++i) {
+                        const int k = 4 * j + i;
+                        const std::size_t p = static_cast<std::size_t>(yAbs + j) * img.width + xAbs + i;
+                        const bool hit = blk.depth[k] < 1.0f;
+                        ids->object[p] = hit ? (blk.object[k] & ~kBackSide) : IdBuffers::kNone;
+                        ids->face[p] = hit ? blk.face[k] : IdBuffers::kNone;
+                    }
             }
         }
     }
+    hwy::FlushStream();  // order the streaming stores before the tile is reported done
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -1050,7 +1220,7 @@ void PowN(const float* x, float n, std::size_t count, float* out) {
 }  // namespace
 
 const KernelTable* Table() {
-    static const KernelTable table{targetName(), ShadePoints, RasterTile,  ResolveTile, InterpolateOne,
+    static const KernelTable table{targetName(), TransformVertices, ShadePoints, RasterTile,  ResolveTile, InterpolateOne,
                                    EvaluateOne,  PhongNormalOne, ToBytesN, PowN};
     return &table;
 }

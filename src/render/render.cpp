@@ -79,12 +79,8 @@ struct CpuRenderer::Impl {
             for (const TriangleChunk& ch : f.chunks)
                 for (std::uint32_t e = ch.binStart[tile]; e < ch.binStart[tile + 1]; ++e)
                     s.list.push_back(&ch.tris[ch.binEntries[e]]);
-            if (s.list.empty()) {  // background only
-                const std::size_t row = static_cast<std::size_t>(3 * (task.x1 - task.x0 + 1));
-                for (int y = task.y0; y <= task.y1; ++y) std::memcpy(img.pixel(task.x0, y), f.backgroundRow.data(), row);
-                return;
-            }
-            kernels->rasterTile(f, task, s);
+            if (s.list.empty()) s.reset();  // background only
+            else kernels->rasterTile(f, task, s);
             kernels->resolveTile(f, task, s, img, ids);
         });
     }

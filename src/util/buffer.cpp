@@ -1,5 +1,7 @@
 #include "util/buffer.h"
 
+#include <cstring>
+
 #include <sys/mman.h>
 #include <unistd.h>
 
@@ -15,7 +17,11 @@ std::size_t roundUp(std::size_t n, std::size_t to) { return (n + to - 1) / to * 
 }  // namespace
 
 void* allocateFrameMemory(std::size_t bytes) {
-    if (bytes < kLarge) return ::operator new(bytes, std::align_val_t{64});
+    if (bytes < kLarge) {
+        void* p = ::operator new(bytes, std::align_val_t{64});
+        std::memset(p, 0, bytes);  // touched now, not by the first frame
+        return p;
+    }
     // Map 2 MiB more than needed so the block can start on a huge-page boundary; the map is
     // released whole in freeFrameMemory (munmap of the aligned range plus the slack).
     const std::size_t length = roundUp(bytes, kHugePage);

@@ -17,7 +17,8 @@
 
 namespace shadelab::detail {
 
-/// Raw memory: mmap'd, huge-page-advised and pre-faulted for sizes ≥ 1 MiB; aligned new below.
+/// Raw memory, touched before it is returned: mmap'd and huge-page-advised for sizes ≥ 1 MiB,
+/// aligned new below.
 void* allocateFrameMemory(std::size_t bytes);
 void freeFrameMemory(void* p, std::size_t bytes);
 
