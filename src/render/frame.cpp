@@ -165,7 +165,8 @@ void beginFrame(const Scene& scene, const RenderOptions& options, const KernelTa
     }
 }
 
-void reserveFrame(FrameData& f) {
+void reserveFrame(FrameData& f, int slots) {
+    if (f.candidates.size() < static_cast<std::size_t>(slots)) f.candidates.resize(static_cast<std::size_t>(slots));
     std::size_t nv = 0, nf = 0;
     bool gouraud = false, flat = false;
     for (const ObjectFrame& o : f.objects) {
@@ -177,6 +178,7 @@ void reserveFrame(FrameData& f) {
     f.P.resize(nv);
     f.N.resize(nv);
     f.proj.resize(nv);
+    f.outcode.reserve(nv + 16);  // the triage reads outcodes 4 bytes at a time
     f.outcode.resize(nv);
     for (int side = 0; side < 2; ++side) {
         f.vertexColor[side].resize(gouraud ? nv : 0);
@@ -185,6 +187,10 @@ void reserveFrame(FrameData& f) {
     f.faceP.resize(flat ? nf : 0);
     f.faceN.resize(flat ? nf : 0);
     const std::size_t tiles = static_cast<std::size_t>(f.tilesX) * f.tilesY;
+    std::size_t largest = 0;
+    for (const TriangleChunk& ch : f.chunks) largest = std::max<std::size_t>(largest, ch.triangleEstimate);
+    for (FrameData::Candidates& c : f.candidates)
+        for (PodBuffer<std::uint32_t>* b : {&c.v0, &c.v1, &c.v2, &c.face, &c.keep}) b->reserve(largest + 64);
     for (TriangleChunk& ch : f.chunks) {
         // Every triangle may survive (no culling, nothing clipped); clipping adds a few more,
         // which grow the buffer if it ever happens.
@@ -231,7 +237,7 @@ void lightFaces(FrameData& f, const ObjectFrame& o, const TriangleChunk& ch, con
 }
 
 // Clipping, setup and binning of one chunk's triangles.
-void setupChunk(FrameData& f, TriangleChunk& ch) {
+void setupChunk(FrameData& f, TriangleChunk& ch, FrameData::Candidates& cand, const KernelTable& k) {
     const ObjectFrame& o = f.objects[ch.object];
     const Mesh& m = *o.mesh;
     ch.tris.clear();
@@ -240,38 +246,50 @@ void setupChunk(FrameData& f, TriangleChunk& ch) {
         o.shading == ShadingMode::Flat && !f.allPlanes ? raster::Planes::Depth : raster::Planes::DepthAndWeights;
     static constexpr Vec3 kCorner[3] = {{1, 0, 0}, {0, 1, 0}, {0, 0, 1}};
     static const Vec3 kIdentity[3] = {kCorner[0], kCorner[1], kCorner[2]};
+
+    // The candidates: each face's fan from its first corner, in order.
+    const std::size_t estimate = ch.triangleEstimate;
+    for (PodBuffer<std::uint32_t>* b : {&cand.v0, &cand.v1, &cand.v2, &cand.face, &cand.keep}) b->resize(estimate);
+    std::size_t n = 0;
     for (std::uint32_t lf = ch.faceBegin; lf < ch.faceEnd; ++lf) {
         const std::uint32_t b = m.faceStart[lf], e = m.faceStart[lf + 1];
-        const std::uint32_t gface = o.firstFace + lf;
-        for (std::uint32_t c = b + 1; c + 1 < e; ++c) {  // a fan from the face's first corner
-            const std::uint32_t v[3] = {o.firstVertex + m.corners[b], o.firstVertex + m.corners[c],
-                                        o.firstVertex + m.corners[c + 1]};
-            const unsigned o0 = f.outcode[v[0]], o1 = f.outcode[v[1]], o2 = f.outcode[v[2]];
-            if ((o0 | o1 | o2) & kInvalidVertex) continue;
-            if (o0 & o1 & o2) continue;  // all three outside one plane
-            auto emit = [&](raster::ScreenTriangle& t) {
-                t.vertex[0] = v[0];
-                t.vertex[1] = v[1];
-                t.vertex[2] = v[2];
-                t.face = gface;
-                t.object = ch.object;
-                ch.tris.commit();
-            };
-            if ((o0 | o1 | o2) == 0) {
-                const raster::ProjectedVertex pv[3] = {f.proj[v[0]], f.proj[v[1]], f.proj[v[2]]};
-                raster::ScreenTriangle& t = ch.tris.next();
-                if (raster::setupTriangle(pv, kIdentity, f.width, f.height, f.cull, t, planes)) emit(t);
-                continue;
-            }
-            // Near, far or outside the guard band: clip in homogeneous space, fan the polygon.
-            const std::array<Vec4, 3> clip{clipOf(f.viewProj, f.P[v[0]]), clipOf(f.viewProj, f.P[v[1]]),
-                                           clipOf(f.viewProj, f.P[v[2]])};
-            std::array<raster::ClipVertex, raster::kMaxClipVertices> poly;
-            const int n = raster::clipTriangle(clip, f.guard, poly);
-            for (int k = 1; k + 1 < n; ++k) {
-                raster::ScreenTriangle& t = ch.tris.next();
-                if (raster::setupTriangle({poly[0], poly[k], poly[k + 1]}, f.width, f.height, f.cull, t, planes)) emit(t);
-            }
+        for (std::uint32_t c = b + 1; c + 1 < e; ++c, ++n) {
+            cand.v0[n] = o.firstVertex + m.corners[b];
+            cand.v1[n] = o.firstVertex + m.corners[c];
+            cand.v2[n] = o.firstVertex + m.corners[c + 1];
+            cand.face[n] = o.firstFace + lf;
+        }
+    }
+    const std::size_t kept = k.triage(f, cand.v0.data(), cand.v1.data(), cand.v2.data(), n, cand.keep.data());
+
+    for (std::size_t ki = 0; ki < kept; ++ki) {
+        const std::uint32_t i = cand.keep[ki];
+        const std::uint32_t v[3] = {cand.v0[i], cand.v1[i], cand.v2[i]};
+        const unsigned o0 = f.outcode[v[0]], o1 = f.outcode[v[1]], o2 = f.outcode[v[2]];
+        if ((o0 | o1 | o2) & kInvalidVertex) continue;
+        if (o0 & o1 & o2) continue;  // all three outside one plane
+        auto emit = [&](raster::ScreenTriangle& t) {
+            t.vertex[0] = v[0];
+            t.vertex[1] = v[1];
+            t.vertex[2] = v[2];
+            t.face = cand.face[i];
+            t.object = ch.object;
+            ch.tris.commit();
+        };
+        if ((o0 | o1 | o2) == 0) {
+            const raster::ProjectedVertex pv[3] = {f.proj[v[0]], f.proj[v[1]], f.proj[v[2]]};
+            raster::ScreenTriangle& t = ch.tris.next();
+            if (raster::setupTriangle(pv, kIdentity, f.width, f.height, f.cull, t, planes)) emit(t);
+            continue;
+        }
+        // Near, far or outside the guard band: clip in homogeneous space, fan the polygon.
+        const std::array<Vec4, 3> clip{clipOf(f.viewProj, f.P[v[0]]), clipOf(f.viewProj, f.P[v[1]]),
+                                       clipOf(f.viewProj, f.P[v[2]])};
+        std::array<raster::ClipVertex, raster::kMaxClipVertices> poly;
+        const int np = raster::clipTriangle(clip, f.guard, poly);
+        for (int j = 1; j + 1 < np; ++j) {
+            raster::ScreenTriangle& t = ch.tris.next();
+            if (raster::setupTriangle({poly[0], poly[j], poly[j + 1]}, f.width, f.height, f.cull, t, planes)) emit(t);
         }
     }
 
@@ -298,7 +316,7 @@ void setupChunk(FrameData& f, TriangleChunk& ch) {
 }  // namespace
 
 void runGeometry(FrameData& f, const KernelTable& k, WorkerPool& pool) {
-    reserveFrame(f);  // a no-op once the buffers are big enough
+    reserveFrame(f, pool.threads());  // a no-op once the buffers are big enough
     // Vertex stage: fixed chunks of each object's vertices.
     struct Range {
         std::uint32_t object, begin, end;
@@ -312,11 +330,11 @@ void runGeometry(FrameData& f, const KernelTable& k, WorkerPool& pool) {
         transformVertices(f, f.objects[r.object], r.begin, r.end, k);
     });
     // Triangle stage: each chunk's flat colours, then its triangles.
-    pool.forEach(f.chunks.size(), [&](std::size_t i) {
+    pool.forEach(f.chunks.size(), [&](std::size_t i, int slot) {
         TriangleChunk& ch = f.chunks[i];
         const ObjectFrame& o = f.objects[ch.object];
         if (o.shading == ShadingMode::Flat) lightFaces(f, o, ch, k);
-        setupChunk(f, ch);
+        setupChunk(f, ch, f.candidates[static_cast<std::size_t>(slot)], k);
     });
 }
 

@@ -98,6 +98,12 @@ struct FrameData {
 
     std::vector<TriangleChunk> chunks;         ///< in submission order
 
+    /// Per worker slot: a chunk's triangles as vertex triples before setup, and the triage's output.
+    struct Candidates {
+        PodBuffer<std::uint32_t> v0, v1, v2, face, keep;
+    };
+    std::vector<Candidates> candidates;
+
     /// V at a world point: towards the eye (local viewer) or the camera's backward axis.
     Vec3 viewVector(Vec3 p) const;
 };
@@ -179,6 +185,14 @@ struct KernelTable {
     /// (where the outcode is 0). Every table computes the same bits (the SIMD ones mirror the
     /// scalar one operation for operation), so the triangles are the same on every path.
     void (*transformVertices)(FrameData& f, const ObjectFrame& o, std::uint32_t b, std::uint32_t e);
+    /// Triangle setup's exact first tests, for many candidates at once: of the n triangles with
+    /// vertices (v0[i], v1[i], v2[i]), writes to `keep` (in order) the indices of those that
+    /// may produce a rasterizable triangle, and returns their number. A triangle left out is
+    /// one that setup rejects: outside one clip plane, invalid, degenerate, a culled back face,
+    /// no pixel centre in its bounds, or (bounds of at most 2 × 2 centres) none covered. The
+    /// reference keeps all: setup itself then rejects the same ones.
+    std::size_t (*triage)(const FrameData& f, const std::uint32_t* v0, const std::uint32_t* v1, const std::uint32_t* v2,
+                          std::size_t n, std::uint32_t* keep);
     /// Lights n points (unit N, negated when `flip`) of object o; writes clamped colours.
     void (*shadePoints)(const FrameData& f, const ObjectFrame& o, const Vec3* P, const Vec3* N, bool flip,
                         std::size_t n, Rgb* out);
@@ -229,9 +243,9 @@ private:
 void beginFrame(const Scene& scene, const RenderOptions& options, const KernelTable& k, NormalCache& normals,
                 FrameData& f);
 
-/// Sizes the frame's buffers for the scene (beginFrame must have run): vertex, face and
-/// triangle storage, touched once now.
-void reserveFrame(FrameData& f);
+/// Sizes the frame's buffers for the scene (beginFrame must have run) and `slots` workers:
+/// vertex, face and triangle storage, touched once now.
+void reserveFrame(FrameData& f, int slots);
 
 /// The vertex stage (world and window positions, Gouraud colours) and the triangle stage
 /// (flat colours, clipping, setup, binning), on the pool.

@@ -29,6 +29,12 @@ void transformVertices(FrameData& f, const ObjectFrame& o, std::uint32_t b, std:
     }
 }
 
+std::size_t triage(const FrameData&, const std::uint32_t*, const std::uint32_t*, const std::uint32_t*, std::size_t n,
+                   std::uint32_t* keep) {
+    for (std::size_t i = 0; i < n; ++i) keep[i] = static_cast<std::uint32_t>(i);
+    return n;
+}
+
 Rgb shadeAt(const FrameData& f, const ObjectFrame& o, Vec3 P, Vec3 N) {
     return shadePoint({P, N, f.viewVector(P)}, o.material, o.reflection, f.lights, f.ambient);
 }
@@ -153,7 +159,7 @@ void powN(const float* x, float n, std::size_t count, float* out) {
 }  // namespace
 
 const KernelTable& referenceKernels() {
-    static const KernelTable table{"off", transformVertices, shadePoints, rasterTile, resolveTile, interpolate, evaluate,
+    static const KernelTable table{"off", transformVertices, triage, shadePoints, rasterTile, resolveTile, interpolate, evaluate,
                                    phongNormal, toBytes, powN};
     return table;
 }

@@ -729,6 +729,94 @@ void TransformVertices(FrameData& f, const ObjectFrame& o, std::uint32_t b, std:
 }
 
 // ---------------------------------------------------------------------------------------------
+// Triage (raster/setup.cpp setupTriangle's rejections, lane-wise, in 32-bit integers where they
+// are exact: for triangles whose coordinate differences are below 2^14 subpixels, 64 px).
+
+std::size_t Triage(const FrameData& f, const std::uint32_t* v0, const std::uint32_t* v1, const std::uint32_t* v2,
+                   std::size_t n, std::uint32_t* keep) {
+    const DI di;
+    const std::int32_t* proj = reinterpret_cast<const std::int32_t*>(f.proj.data());
+    const std::int32_t* oc = reinterpret_cast<const std::int32_t*>(f.outcode.data());  // read 4 bytes at a byte offset
+    const VI zero = hn::Zero(di), one = hn::Set(di, 1), half = hn::Set(di, 128);
+    const VI maxX = hn::Set(di, f.width - 1), maxY = hn::Set(di, f.height - 1);
+    const VI limit = hn::Set(di, 1 << 14), byteMask = hn::Set(di, 0xFF);
+    const bool cullBack = f.cull == raster::Cull::Back;
+    alignas(64) std::uint32_t pad[3][kN];
+    std::size_t kept = 0;
+    for (std::size_t t = 0; t < n; t += kN) {
+        const std::size_t left = n - t;
+        VI i0, i1, i2;
+        if (left >= kN) {
+            i0 = hn::BitCast(di, hn::LoadU(DU(), v0 + t));
+            i1 = hn::BitCast(di, hn::LoadU(DU(), v1 + t));
+            i2 = hn::BitCast(di, hn::LoadU(DU(), v2 + t));
+        } else {
+            for (std::size_t k = 0; k < kN; ++k) {
+                const std::size_t src = t + std::min(k, left - 1);
+                pad[0][k] = v0[src], pad[1][k] = v1[src], pad[2][k] = v2[src];
+            }
+            i0 = hn::BitCast(di, hn::Load(DU(), pad[0]));
+            i1 = hn::BitCast(di, hn::Load(DU(), pad[1]));
+            i2 = hn::BitCast(di, hn::Load(DU(), pad[2]));
+        }
+        const VI o0 = hn::And(hn::GatherOffset(di, oc, i0), byteMask);
+        const VI o1 = hn::And(hn::GatherOffset(di, oc, i1), byteMask);
+        const VI o2 = hn::And(hn::GatherOffset(di, oc, i2), byteMask);
+        const VI ocAnd = hn::And(hn::And(o0, o1), o2), ocOr = hn::Or(hn::Or(o0, o1), o2);
+        const auto rejected = hn::Or(ocAnd != zero, hn::And(ocOr, hn::Set(di, kInvalidVertex)) != zero);
+        const auto clipped = ocOr != zero;  // the scalar path clips these
+        const VI X0 = hn::GatherIndex(di, proj, hn::ShiftLeft<2>(i0)), Y0 = hn::GatherIndex(di, proj, hn::ShiftLeft<2>(i0) + one);
+        const VI X1 = hn::GatherIndex(di, proj, hn::ShiftLeft<2>(i1)), Y1 = hn::GatherIndex(di, proj, hn::ShiftLeft<2>(i1) + one);
+        const VI X2 = hn::GatherIndex(di, proj, hn::ShiftLeft<2>(i2)), Y2 = hn::GatherIndex(di, proj, hn::ShiftLeft<2>(i2) + one);
+        const VI dx1 = X1 - X0, dy1 = Y1 - Y0, dx2 = X2 - X0, dy2 = Y2 - Y0, dx3 = X2 - X1, dy3 = Y2 - Y1;
+        const VI spread = hn::Max(hn::Max(hn::Max(hn::Abs(dx1), hn::Abs(dy1)), hn::Max(hn::Abs(dx2), hn::Abs(dy2))),
+                                  hn::Max(hn::Abs(dx3), hn::Abs(dy3)));
+        const auto small = spread < limit;  // every product below is then exact in 32 bits
+        const VI area2 = dx1 * dy2 - dx2 * dy1;
+        const auto front = area2 < zero;
+        auto culled = area2 == zero;
+        if (cullBack) culled = hn::Or(culled, hn::Not(front));
+        // Pixel centres in the bounds: ⌈(min − 128)/256⌉ .. ⌊(max − 128)/256⌋, clamped.
+        const VI bx0 = hn::Max(zero, hn::Neg(hn::ShiftRight<8>(half - hn::Min(hn::Min(X0, X1), X2))));
+        const VI bx1 = hn::Min(maxX, hn::ShiftRight<8>(hn::Max(hn::Max(X0, X1), X2) - half));
+        const VI by0 = hn::Max(zero, hn::Neg(hn::ShiftRight<8>(half - hn::Min(hn::Min(Y0, Y1), Y2))));
+        const VI by1 = hn::Min(maxY, hn::ShiftRight<8>(hn::Max(hn::Max(Y0, Y1), Y2) - half));
+        const auto empty = hn::Or(bx0 > bx1, by0 > by1);
+        // At most 2 × 2 centres: are any covered? The vertices in positive-area order 0, a, b.
+        const auto tiny = hn::And(bx1 - bx0 < hn::Set(di, 2), by1 - by0 < hn::Set(di, 2));
+        const VI xa = hn::IfThenElse(front, X2, X1), ya = hn::IfThenElse(front, Y2, Y1);
+        const VI xb = hn::IfThenElse(front, X1, X2), yb = hn::IfThenElse(front, Y1, Y2);
+        const VI xs[3] = {X0, xa, xb}, ys[3] = {Y0, ya, yb};
+        VI A[3], B[3], E[3];
+        const VI cx = hn::ShiftLeft<8>(bx0) + half, cy = hn::ShiftLeft<8>(by0) + half;  // centre of (x0, y0)
+        for (int k = 0; k < 3; ++k) {
+            const int a = (k + 1) % 3, b = (k + 2) % 3;
+            A[k] = ys[a] - ys[b];
+            B[k] = xs[b] - xs[a];
+            const VI ex = xs[b] - xs[a], ey = ys[b] - ys[a];
+            const auto topLeft = hn::Or(hn::And(ey == zero, ex > zero), ey < zero);
+            // E = A·(X − x_a) + B·(Y − y_a) + bias, the same integer as setup's A·X + B·Y + C.
+            E[k] = A[k] * (cx - xs[a]) + B[k] * (cy - ys[a]) + hn::IfThenZeroElse(topLeft, hn::Set(di, -1));
+        }
+        auto covered = [&](int i, int j) {
+            VI e = zero;
+            for (int k = 0; k < 3; ++k) e = hn::Or(e, E[k] + hn::ShiftLeft<8>(A[k] * hn::Set(di, i) + B[k] * hn::Set(di, j)));
+            return e > hn::Set(di, -1);
+        };
+        const auto wide = bx1 > bx0, tall = by1 > by0;
+        const auto anyCovered = hn::Or(hn::Or(covered(0, 0), hn::And(wide, covered(1, 0))),
+                                       hn::Or(hn::And(tall, covered(0, 1)), hn::And(hn::And(wide, tall), covered(1, 1))));
+        const auto dropTiny = hn::And(hn::And(small, tiny), hn::Not(anyCovered));
+        const auto drop = hn::Or(rejected, hn::AndNot(clipped, hn::Or(hn::Or(hn::And(small, culled), empty), dropTiny)));
+        auto keepMask = hn::Not(drop);
+        if (left < kN) keepMask = hn::And(keepMask, hn::FirstN(di, left));
+        const VI index = hn::Iota(di, static_cast<std::int32_t>(t));
+        kept += hn::CompressStore(index, keepMask, di, reinterpret_cast<std::int32_t*>(keep + kept));
+    }
+    return kept;
+}
+
+// ---------------------------------------------------------------------------------------------
 // The raster pass.
 
 struct VF3 {
@@ -1220,7 +1308,7 @@ void PowN(const float* x, float n, std::size_t count, float* out) {
 }  // namespace
 
 const KernelTable* Table() {
-    static const KernelTable table{targetName(), TransformVertices, ShadePoints, RasterTile,  ResolveTile, InterpolateOne,
+    static const KernelTable table{targetName(), TransformVertices, Triage, ShadePoints, RasterTile,  ResolveTile, InterpolateOne,
                                    EvaluateOne,  PhongNormalOne, ToBytesN, PowN};
     return &table;
 }

@@ -96,7 +96,7 @@ void CpuRenderer::setIdBuffers(IdBuffers* ids) { impl_->options.ids = ids; }
 void CpuRenderer::prepare(const Scene& scene, Image& target) {
     Impl& m = *impl_;
     detail::beginFrame(scene, m.options, *m.kernels, m.normals, m.frame);
-    detail::reserveFrame(m.frame);
+    detail::reserveFrame(m.frame, m.pool.threads());
     m.sizeTarget(target);
     for (auto& s : m.scratch) s->list.reserve(4096);
     // Wake the pool's workers once, so the first frame does not wait for them to start.
