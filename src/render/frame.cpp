@@ -3,6 +3,8 @@
 // fixed-size chunks whose outputs do not overlap, so the frame is the same for any thread count.
 #include "render/frame.h"
 
+#include "raster/setup_impl.h"
+
 #include <cmath>
 
 #include <glm/gtc/matrix_inverse.hpp>
@@ -279,7 +281,7 @@ void setupChunk(FrameData& f, TriangleChunk& ch, FrameData::Candidates& cand, co
         if ((o0 | o1 | o2) == 0) {
             const raster::ProjectedVertex pv[3] = {f.proj[v[0]], f.proj[v[1]], f.proj[v[2]]};
             raster::ScreenTriangle& t = ch.tris.next();
-            if (raster::setupTriangle(pv, kIdentity, f.width, f.height, f.cull, t, planes)) emit(t);
+            if (raster::setupTriangleInline(pv, kIdentity, f.width, f.height, f.cull, t, planes)) emit(t);
             continue;
         }
         // Near, far or outside the guard band: clip in homogeneous space, fan the polygon.

@@ -1046,7 +1046,16 @@ void RasterTriangle(const FrameData& f, const TileTask& tile, TileScratch& s, co
 
 void RasterTile(const FrameData& f, const TileTask& tile, TileScratch& s) {
     s.reset();
-    for (const raster::ScreenTriangle* t : s.list) RasterTriangle(f, tile, s, *t);
+    const std::size_t n = s.list.size();
+    constexpr std::size_t kAhead = 8;  // records were written by setup long ago: fetch them early
+    for (std::size_t i = 0; i < n; ++i) {
+        if (i + kAhead < n) {
+            const char* next = reinterpret_cast<const char*>(s.list[i + kAhead]);
+            hwy::Prefetch(next);
+            hwy::Prefetch(next + 64);
+        }
+        RasterTriangle(f, tile, s, *s.list[i]);
+    }
 }
 
 // ---------------------------------------------------------------------------------------------
