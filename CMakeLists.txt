@@ -50,7 +50,6 @@ add_library(shadelab_core STATIC
     src/geometry/teapot.cpp
     src/raster/clip.cpp
     src/raster/setup.cpp
-    src/render/prepare.cpp
     src/render/frame.cpp
     src/render/kernels_ref.cpp
     src/render/kernels_simd.cpp

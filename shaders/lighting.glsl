@@ -24,6 +24,35 @@ struct PunctualLight {
 uniform samplerBuffer uLights;
 uniform int uLightCount;
 
+#ifdef SL_LIGHT_BLOCK
+// The specialized programs of the gl backend: the lights in a uniform block (the same 6 vec4s
+// per light) and each light's type a constant, so the compiler keeps only its branch.
+layout(std140) uniform LightBlock {
+    vec4 uLightData[6 * SL_LIGHT_BLOCK];
+};
+
+PunctualLight blockLight(int i, int type) {
+    vec4 t0 = uLightData[6 * i + 0];
+    vec4 t1 = uLightData[6 * i + 1];
+    vec4 t2 = uLightData[6 * i + 2];
+    vec4 t3 = uLightData[6 * i + 3];
+    vec4 t4 = uLightData[6 * i + 4];
+    vec4 t5 = uLightData[6 * i + 5];
+    PunctualLight l;
+    l.type = type;
+    l.position = t0.xyz;
+    l.direction = t1.xyz;
+    l.cosCutoff = t1.w;
+    l.ia = t2.rgb;
+    l.hasCone = t2.w > 0.5;
+    l.id = t3.rgb;
+    l.exponent = t3.w;
+    l.is = t4.rgb;
+    l.attenuation = t5.xyz;
+    return l;
+}
+#endif
+
 PunctualLight fetchLight(int i) {
     vec4 t0 = texelFetch(uLights, 6 * i + 0);
     vec4 t1 = texelFetch(uLights, 6 * i + 1);

@@ -1,145 +1,180 @@
 // --backend gl: OpenGL 3.3 core with the GLSL twins of the CPU shading functions.
 //
-// Geometry is drawn as plain triangles in world space (the CPU renderer's prepared arrays),
-// one draw per object with its material and models as uniforms; lights are a buffer texture,
-// so there is no limit on their number.
+// Geometry lives on the GPU between frames: each object's vertices in object space (position,
+// normal; indexed), uploaded when the object's mesh first appears or changes, and drawn with
+// its model and normal matrices as uniforms. A frame uploads only what changed: the light
+// block when the lights change, and per object a few uniforms. Programs are specialized per
+// shading mode, reflection model, two-sidedness, viewer, encoding and light list (each light's
+// type a constant, the lights in a uniform block), compiled once and kept: a generic shader
+// would run every branch on Mesa's llvmpipe, which executes branches under masks.
 #include <cstddef>
+#include <cstring>
+#include <map>
 #include <memory>
 
 #include <fmt/format.h>
+
+#include <glm/gtc/matrix_inverse.hpp>
 
 #include <shadelab/backend.h>
 
 #include "gl/context.h"
 #include "gl/program.h"
-#include "render/prepared.h"
+#include "render/frame.h"
 
 namespace shadelab {
 
 namespace {
 
-struct Vertex {
-    Vec3 position, normal, flatP, flatN;
+enum Attribute : GLuint { kPosition = 0, kNormal = 1, kFlatP = 2, kFlatN = 3 };
+
+// The most lights a program takes from the uniform block (6 vec4 each within GL 3.3's
+// guaranteed 16 KiB); more go through the buffer texture in a loop.
+constexpr std::size_t kMaxBlockLights = 160;
+
+// How an object's vertices are laid out on the GPU.
+enum class Layout {
+    Indexed,       // Gouraud and Phong: shared vertices, a fan from each face's first corner
+    ProvokingFan,  // flat, GL's rule: shared vertices, a fan round each face's last corner
+    Expanded,      // flat at the centroid: three vertices per triangle with the face's point and normal
 };
 
-enum Attribute : GLuint { kPosition = 0, kNormal = 1, kFlatP = 2, kFlatN = 3 };
+struct GpuObject {
+    // What it was built from (compared each frame; rebuilt on any change).
+    std::vector<Vec3> positions, normals;
+    std::vector<std::uint32_t> corners, faceStart;
+    Layout layout = Layout::Indexed;
+    GLuint vao = 0, vbo = 0, ebo = 0;
+    GLsizei count = 0;  // indices, or vertices when expanded
+    std::size_t triangles = 0;
+
+    void release() {
+        if (ebo) glDeleteBuffers(1, &ebo);
+        if (vbo) glDeleteBuffers(1, &vbo);
+        if (vao) glDeleteVertexArrays(1, &vao);
+        vao = vbo = ebo = 0;
+    }
+};
+
+struct Program {
+    GLuint id = 0;
+    GLint viewProj, model, normalMatrix, eye, backward, ambient, lights, lightCount;
+    GLint ka, kd, ks, ke, shininess, roughness;
+};
 
 class GlslRenderer final : public Renderer {
 public:
     explicit GlslRenderer(const RenderOptions& o) : context_(gl::Profile::Core33), options_(o) {
-        program_ = gl::buildProgram(gl::kGlsl_shade_vert, gl::kGlsl_shade_frag,
-                                    {{kPosition, "aPosition"}, {kNormal, "aNormal"}, {kFlatP, "aFlatP"}, {kFlatN, "aFlatN"}});
-        glGenVertexArrays(1, &vao_);
-        glGenBuffers(1, &vbo_);
         glGenBuffers(1, &lightBuffer_);
         glGenTextures(1, &lightTexture_);
+        glGenBuffers(1, &lightBlock_);
     }
 
     ~GlslRenderer() override {
         fb_.reset();
+        for (auto& o : objects_) o.release();
+        for (auto& [key, p] : programs_) glDeleteProgram(p.id);
+        glDeleteBuffers(1, &lightBlock_);
         glDeleteTextures(1, &lightTexture_);
         glDeleteBuffers(1, &lightBuffer_);
-        glDeleteBuffers(1, &vbo_);
-        glDeleteVertexArrays(1, &vao_);
-        glDeleteProgram(program_);
     }
 
     std::string_view name() const override { return "gl"; }
 
-    void draw(const Scene& scene, RenderStats* stats) override {
-        const detail::PreparedScene s = detail::prepareScene(scene, resolveThreads(options_.threads));
-        // Plain triangles, with each face's flat-lighting point on all its vertices.
-        std::vector<Vertex> vertices;
-        vertices.reserve(s.triVertex.size());
-        std::vector<std::pair<std::size_t, std::size_t>> ranges(s.objects.size(), {0, 0});  // first, count
-        for (std::size_t t = 0; t < s.triFace.size(); ++t) {
-            const std::uint32_t f = s.triFace[t];
-            const bool provoking = s.flatSource == FlatSource::Provoking;
-            const Vec3 fp = provoking ? s.P[s.faceLast[f]] : s.faceCentroid[f];
-            const Vec3 fn = provoking ? s.N[s.faceLast[f]] : s.faceNormal[f];
-            auto& r = ranges[s.faceObject[f]];
-            if (r.second == 0) r.first = vertices.size();
-            r.second += 3;
-            for (int k = 0; k < 3; ++k) {
-                const std::uint32_t v = s.triVertex[3 * t + k];
-                vertices.push_back({s.P[v], s.N[v], fp, fn});
-            }
-        }
-        std::vector<float> lights;
-        for (const auto& l : s.lights) gl::packLight(l, lights);
-        if (lights.empty()) lights.assign(24, 0.0f);  // a buffer texture may not be empty
+    void prepare(const Scene& scene, Image& target) override {
+        // Upload the geometry and compile the programs now: the first frame is then like the next.
+        draw(scene, nullptr);
+        target.width = scene.image.width;
+        target.height = scene.image.height;
+        target.rgb.resize(static_cast<std::size_t>(target.width) * target.height * 3);
+    }
 
-        if (!fb_ || fbW_ != s.width || fbH_ != s.height) {  // kept between frames of the same size
+    void draw(const Scene& scene, RenderStats* stats) override {
+        const int W = scene.image.width, H = scene.image.height;
+        if (!fb_ || fbW_ != W || fbH_ != H) {  // kept between frames of the same size
             fb_.reset();
-            fb_ = std::make_unique<gl::Framebuffer>(s.width, s.height);
-            fbW_ = s.width;
-            fbH_ = s.height;
+            fb_ = std::make_unique<gl::Framebuffer>(W, H);
+            fbW_ = W;
+            fbH_ = H;
         }
+        const bool srgb = scene.render.encoding == Encoding::Srgb;
         unsigned char bg[3];
-        for (int c = 0; c < 3; ++c) bg[c] = toByte(s.background[c], s.srgb);
+        for (int c = 0; c < 3; ++c) bg[c] = toByte(scene.image.background[c], srgb);
         gl::clearTo(bg);
         glEnable(GL_DEPTH_TEST);
         glDepthFunc(GL_LESS);
         glFrontFace(GL_CCW);
-        if (s.cull == raster::Cull::Back) {
+        if (scene.render.cullBackfaces) {
             glEnable(GL_CULL_FACE);
             glCullFace(GL_BACK);
         } else {
             glDisable(GL_CULL_FACE);
         }
 
-        glBindVertexArray(vao_);
-        glBindBuffer(GL_ARRAY_BUFFER, vbo_);
-        glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(vertices.size() * sizeof(Vertex)), vertices.data(),
-                     GL_STREAM_DRAW);
-        const std::pair<GLuint, std::size_t> attrs[] = {{kPosition, offsetof(Vertex, position)},
-                                                        {kNormal, offsetof(Vertex, normal)},
-                                                        {kFlatP, offsetof(Vertex, flatP)},
-                                                        {kFlatN, offsetof(Vertex, flatN)}};
-        for (const auto& [index, offset] : attrs) {
-            glEnableVertexAttribArray(index);
-            glVertexAttribPointer(index, 3, GL_FLOAT, GL_FALSE, sizeof(Vertex), reinterpret_cast<const void*>(offset));
-        }
-        glBindBuffer(GL_TEXTURE_BUFFER, lightBuffer_);
-        glBufferData(GL_TEXTURE_BUFFER, static_cast<GLsizeiptr>(lights.size() * sizeof(float)), lights.data(), GL_STREAM_DRAW);
-        glActiveTexture(GL_TEXTURE0);
-        glBindTexture(GL_TEXTURE_BUFFER, lightTexture_);
-        glTexBuffer(GL_TEXTURE_BUFFER, GL_RGBA32F, lightBuffer_);
+        const std::vector<PunctualLight> lights = expandLights(scene.lights);
+        const bool block = lights.size() <= kMaxBlockLights;
+        uploadLights(lights, block);
+        std::string lightTypes;
+        for (const PunctualLight& l : lights)
+            lightTypes += l.type == PunctualLight::Type::Point ? 'P' : l.type == PunctualLight::Type::Directional ? 'D' : 'S';
 
-        glUseProgram(program_);
-        glUniformMatrix4fv(loc("uViewProj"), 1, GL_FALSE, &s.viewProj[0][0]);
-        glUniform3fv(loc("uEye"), 1, &s.eye[0]);
-        glUniform3fv(loc("uBackward"), 1, &s.backward[0]);
-        glUniform1i(loc("uLocalViewer"), s.viewer == Viewer::Local);
-        glUniform3fv(loc("uAmbient"), 1, &s.ambient[0]);
-        glUniform1i(loc("uLights"), 0);
-        glUniform1i(loc("uLightCount"), static_cast<GLint>(s.lights.size()));
-        glUniform1i(loc("uTwoSided"), s.twoSided);
-        glUniform1i(loc("uSrgb"), s.srgb);
-        for (std::size_t i = 0; i < s.objects.size(); ++i) {
-            const auto& o = s.objects[i];
-            if (ranges[i].second == 0) continue;
-            const Material& m = o.material;
-            glUniform3fv(loc("uMaterial.ka"), 1, &m.ka[0]);
-            glUniform3fv(loc("uMaterial.kd"), 1, &m.kd[0]);
-            glUniform3fv(loc("uMaterial.ks"), 1, &m.ks[0]);
-            glUniform3fv(loc("uMaterial.ke"), 1, &m.ke[0]);
-            glUniform1f(loc("uMaterial.shininess"), m.shininess);
-            glUniform1f(loc("uMaterial.roughness"), m.roughness);
-            glUniform1i(loc("uModel"), static_cast<GLint>(o.reflection.model));  // same order as reflection.glsl
-            glUniform1i(loc("uDistribution"), o.reflection.microfacet.distribution == Distribution::GGX ? 1 : 0);
-            glUniform1i(loc("uGeometry"), o.reflection.microfacet.geometry == Geometry::Smith ? 1 : 0);
-            glUniform1i(loc("uShading"), static_cast<GLint>(o.shading));  // flat 0, gouraud 1, phong 2
-            glDrawArrays(GL_TRIANGLES, static_cast<GLint>(ranges[i].first), static_cast<GLsizei>(ranges[i].second));
+        const Mat4 viewProj = projectionMatrix(scene.camera, static_cast<float>(W) / static_cast<float>(H)) * viewMatrix(scene.camera);
+        const Vec3 backward = backwardAxis(scene.camera);
+        if (objects_.size() < scene.objects.size()) objects_.resize(scene.objects.size());
+        std::size_t triangles = 0;
+        for (std::size_t i = 0; i < scene.objects.size(); ++i) {
+            const Object& obj = scene.objects[i];
+            const ShadingMode shading = obj.shading.value_or(scene.render.shading);
+            const Reflection reflection{obj.reflection.value_or(scene.render.reflection),
+                                        obj.microfacet.value_or(scene.render.microfacet)};
+            const Layout layout = shading != ShadingMode::Flat ? Layout::Indexed
+                                  : scene.render.flatSource == FlatSource::Provoking ? Layout::ProvokingFan
+                                                                                      : Layout::Expanded;
+            GpuObject& g = objects_[i];
+            const std::vector<Vec3>& normals = obj.mesh.normals.size() == obj.mesh.positions.size()
+                                                   ? obj.mesh.normals
+                                                   : normalCache_.normalsFor(i, obj.mesh, scene.render.normalWeighting);
+            ensureGeometry(g, obj.mesh, normals, layout);
+            triangles += g.triangles;
+            if (g.count == 0) continue;
+
+            const std::string key = fmt::format("{}|{}|{}|{}|{}|{}|{}|{}|{}", static_cast<int>(shading),
+                                                static_cast<int>(reflection.model),
+                                                static_cast<int>(reflection.microfacet.distribution),
+                                                static_cast<int>(reflection.microfacet.geometry), scene.render.twoSided,
+                                                scene.render.viewer == Viewer::Local, srgb, layout == Layout::Expanded,
+                                                block ? lightTypes : fmt::format("loop{}", lights.size()));
+            const Program& p = program(key, shading, reflection, scene.render, srgb, layout == Layout::Expanded, lightTypes, block);
+            glUseProgram(p.id);
+            glUniformMatrix4fv(p.viewProj, 1, GL_FALSE, &viewProj[0][0]);
+            const Mat4 model = modelMatrix(obj.transform);
+            const Mat3 normalMatrix = glm::inverseTranspose(Mat3(model));
+            glUniformMatrix4fv(p.model, 1, GL_FALSE, &model[0][0]);
+            glUniformMatrix3fv(p.normalMatrix, 1, GL_FALSE, &normalMatrix[0][0]);
+            glUniform3fv(p.eye, 1, &scene.camera.eye[0]);
+            glUniform3fv(p.backward, 1, &backward[0]);
+            glUniform3fv(p.ambient, 1, &scene.ambient[0]);
+            const Material& m = obj.material;
+            glUniform3fv(p.ka, 1, &m.ka[0]);
+            glUniform3fv(p.kd, 1, &m.kd[0]);
+            glUniform3fv(p.ks, 1, &m.ks[0]);
+            glUniform3fv(p.ke, 1, &m.ke[0]);
+            glUniform1f(p.shininess, m.shininess);
+            glUniform1f(p.roughness, m.roughness);
+            if (!block) {
+                glActiveTexture(GL_TEXTURE0);
+                glBindTexture(GL_TEXTURE_BUFFER, lightTexture_);
+                glUniform1i(p.lights, 0);
+                glUniform1i(p.lightCount, static_cast<GLint>(lights.size()));
+            }
+            glBindVertexArray(g.vao);
+            if (g.layout == Layout::Expanded) glDrawArrays(GL_TRIANGLES, 0, g.count);
+            else glDrawElements(GL_TRIANGLES, g.count, GL_UNSIGNED_INT, nullptr);
         }
+        glBindVertexArray(0);
         gl::checkGl("drawing");
         glFinish();
-        fbW_ = s.width;
-        fbH_ = s.height;
-        if (stats) {
-            stats->triangles = s.triFace.size();
-            stats->rasterized = s.triFace.size();
-        }
+        if (stats) stats->triangles = stats->rasterized = triangles;
     }
 
     void render(const Scene& scene, Image& target, RenderStats* stats) override {
@@ -148,11 +183,158 @@ public:
     }
 
 private:
-    GLint loc(const char* name) const { return glGetUniformLocation(program_, name); }
+    // Rebuilds the object's buffers when its mesh (or the layout it needs) changed.
+    void ensureGeometry(GpuObject& g, const Mesh& mesh, const std::vector<Vec3>& normals, Layout layout) {
+        if (g.vao && g.layout == layout && g.positions == mesh.positions && g.normals == normals &&
+            g.corners == mesh.corners && g.faceStart == mesh.faceStart)
+            return;
+        g.release();
+        g.positions = mesh.positions;
+        g.normals = normals;
+        g.corners = mesh.corners;
+        g.faceStart = mesh.faceStart;
+        g.layout = layout;
+        g.triangles = mesh.triangleCount();
+        glGenVertexArrays(1, &g.vao);
+        glGenBuffers(1, &g.vbo);
+        glBindVertexArray(g.vao);
+        glBindBuffer(GL_ARRAY_BUFFER, g.vbo);
+        if (layout == Layout::Expanded) {
+            struct Vertex {
+                Vec3 p, n, flatP, flatN;
+            };
+            std::vector<Vertex> v;
+            v.reserve(3 * g.triangles);
+            for (std::size_t f = 0; f < mesh.faceCount(); ++f) {
+                const Vec3 c = faceCentroid(mesh, f), fn = newellNormal(mesh, f);
+                const std::uint32_t b = mesh.faceStart[f], e = mesh.faceStart[f + 1];
+                for (std::uint32_t k = b + 1; k + 1 < e; ++k)
+                    for (std::uint32_t corner : {mesh.corners[b], mesh.corners[k], mesh.corners[k + 1]})
+                        v.push_back({mesh.positions[corner], normals[corner], c, fn});
+            }
+            glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(v.size() * sizeof(Vertex)), v.data(), GL_STATIC_DRAW);
+            const std::pair<GLuint, std::size_t> attrs[] = {{kPosition, offsetof(Vertex, p)},
+                                                            {kNormal, offsetof(Vertex, n)},
+                                                            {kFlatP, offsetof(Vertex, flatP)},
+                                                            {kFlatN, offsetof(Vertex, flatN)}};
+            for (const auto& [index, offset] : attrs) {
+                glEnableVertexAttribArray(index);
+                glVertexAttribPointer(index, 3, GL_FLOAT, GL_FALSE, sizeof(Vertex), reinterpret_cast<const void*>(offset));
+            }
+            g.count = static_cast<GLsizei>(v.size());
+        } else {
+            std::vector<float> v;
+            v.reserve(6 * mesh.positions.size());
+            for (std::size_t i = 0; i < mesh.positions.size(); ++i)
+                v.insert(v.end(), {mesh.positions[i].x, mesh.positions[i].y, mesh.positions[i].z, normals[i].x, normals[i].y,
+                                   normals[i].z});
+            glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(v.size() * sizeof(float)), v.data(), GL_STATIC_DRAW);
+            glEnableVertexAttribArray(kPosition);
+            glVertexAttribPointer(kPosition, 3, GL_FLOAT, GL_FALSE, 24, nullptr);
+            glEnableVertexAttribArray(kNormal);
+            glVertexAttribPointer(kNormal, 3, GL_FLOAT, GL_FALSE, 24, reinterpret_cast<const void*>(12));
+            std::vector<std::uint32_t> idx;
+            idx.reserve(3 * g.triangles);
+            for (std::size_t f = 0; f < mesh.faceCount(); ++f) {
+                const std::uint32_t b = mesh.faceStart[f], e = mesh.faceStart[f + 1];
+                for (std::uint32_t k = b + 1; k + 1 < e; ++k) {
+                    if (layout == Layout::Indexed)  // a fan from the first corner, as the CPU renderer
+                        idx.insert(idx.end(), {mesh.corners[b], mesh.corners[k], mesh.corners[k + 1]});
+                    else  // a fan round the last corner, so that it is every triangle's provoking vertex
+                        idx.insert(idx.end(), {mesh.corners[k - 1], mesh.corners[k], mesh.corners[e - 1]});
+                }
+            }
+            glGenBuffers(1, &g.ebo);
+            glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, g.ebo);
+            glBufferData(GL_ELEMENT_ARRAY_BUFFER, static_cast<GLsizeiptr>(idx.size() * sizeof(std::uint32_t)), idx.data(),
+                         GL_STATIC_DRAW);
+            g.count = static_cast<GLsizei>(idx.size());
+        }
+        glBindVertexArray(0);
+        gl::checkGl("uploading geometry");
+    }
+
+    // The light data, uploaded when it changed: a uniform block, or a buffer texture.
+    void uploadLights(const std::vector<PunctualLight>& lights, bool block) {
+        std::vector<float> data;
+        for (const auto& l : lights) gl::packLight(l, data);
+        if (data.empty()) data.assign(24, 0.0f);  // neither may be empty
+        if (data == lightData_ && block == lightBlockUsed_) return;
+        lightData_ = data;
+        lightBlockUsed_ = block;
+        if (block) {
+            glBindBuffer(GL_UNIFORM_BUFFER, lightBlock_);
+            glBufferData(GL_UNIFORM_BUFFER, static_cast<GLsizeiptr>(data.size() * sizeof(float)), data.data(), GL_DYNAMIC_DRAW);
+            glBindBufferBase(GL_UNIFORM_BUFFER, 0, lightBlock_);
+        } else {
+            glBindBuffer(GL_TEXTURE_BUFFER, lightBuffer_);
+            glBufferData(GL_TEXTURE_BUFFER, static_cast<GLsizeiptr>(data.size() * sizeof(float)), data.data(), GL_DYNAMIC_DRAW);
+            glBindTexture(GL_TEXTURE_BUFFER, lightTexture_);
+            glTexBuffer(GL_TEXTURE_BUFFER, GL_RGBA32F, lightBuffer_);
+        }
+    }
+
+    // The program for one combination, compiled the first time it is needed.
+    const Program& program(const std::string& key, ShadingMode shading, const Reflection& r, const RenderSettings& rs, bool srgb,
+                           bool centroid, const std::string& lightTypes, bool block) {
+        auto it = programs_.find(key);
+        if (it != programs_.end()) return it->second;
+        std::string defines = fmt::format(
+            "#define SL_SHADING {}\n#define SL_TWO_SIDED {}\n#define SL_LOCAL_VIEWER {}\n#define SL_SRGB {}\n"
+            "#define SL_FLAT_CENTROID {}\n",
+            static_cast<int>(shading), rs.twoSided ? 1 : 0, rs.viewer == Viewer::Local ? 1 : 0, srgb ? 1 : 0, centroid ? 1 : 0);
+        if (block) defines += fmt::format("#define SL_LIGHT_BLOCK {}\n", std::max<std::size_t>(lightTypes.size(), 1));
+        // eq. 10.7 for this object: the model and the light types are constants, so the
+        // compiler keeps only the branches they take.
+        const std::string model = fmt::format("{}, {}, {}", static_cast<int>(r.model), static_cast<int>(r.microfacet.distribution),
+                                              static_cast<int>(r.microfacet.geometry));
+        std::string shade =
+            "uniform Material uMaterial;\nuniform vec3 uAmbient;\n"
+            "vec3 shadeAll(vec3 P, vec3 N, vec3 V) {\n    Material m = uMaterial;\n    vec3 I = m.ke + m.ka * uAmbient;\n";
+        if (block) {
+            for (std::size_t i = 0; i < lightTypes.size(); ++i) {
+                const char* type = lightTypes[i] == 'P' ? "kLightPoint" : lightTypes[i] == 'D' ? "kLightDirectional" : "kLightSpot";
+                shade += fmt::format("    I += lightTerms(P, N, V, m, {}, blockLight({}, {}));\n", model, i, type);
+            }
+        } else {
+            shade += fmt::format("    for (int i = 0; i < uLightCount; ++i) I += lightTerms(P, N, V, m, {}, fetchLight(i));\n", model);
+        }
+        shade += "    return I;\n}\n";
+        Program p;
+        p.id = gl::buildProgram(gl::kGlsl_shade_vert, gl::kGlsl_shade_frag,
+                                {{kPosition, "aPosition"}, {kNormal, "aNormal"}, {kFlatP, "aFlatP"}, {kFlatN, "aFlatN"}},
+                                defines, shade);
+        auto loc = [&](const char* name) { return glGetUniformLocation(p.id, name); };
+        p.viewProj = loc("uViewProj");
+        p.model = loc("uModelMatrix");
+        p.normalMatrix = loc("uNormalMatrix");
+        p.eye = loc("uEye");
+        p.backward = loc("uBackward");
+        p.ambient = loc("uAmbient");
+        p.lights = loc("uLights");
+        p.lightCount = loc("uLightCount");
+        p.ka = loc("uMaterial.ka");
+        p.kd = loc("uMaterial.kd");
+        p.ks = loc("uMaterial.ks");
+        p.ke = loc("uMaterial.ke");
+        p.shininess = loc("uMaterial.shininess");
+        p.roughness = loc("uMaterial.roughness");
+        if (block) {
+            const GLuint index = glGetUniformBlockIndex(p.id, "LightBlock");
+            if (index != GL_INVALID_INDEX) glUniformBlockBinding(p.id, index, 0);
+        }
+        gl::checkGl("building a program");
+        return programs_.emplace(key, p).first->second;
+    }
 
     gl::Context context_;
     RenderOptions options_;
-    GLuint program_ = 0, vao_ = 0, vbo_ = 0, lightBuffer_ = 0, lightTexture_ = 0;
+    GLuint lightBuffer_ = 0, lightTexture_ = 0, lightBlock_ = 0;
+    std::vector<float> lightData_;
+    bool lightBlockUsed_ = false;
+    std::vector<GpuObject> objects_;
+    std::map<std::string, Program> programs_;
+    detail::NormalCache normalCache_;
     std::unique_ptr<gl::Framebuffer> fb_;
     int fbW_ = 0, fbH_ = 0;
 };
@@ -163,7 +345,7 @@ static_assert(static_cast<int>(ReflectionModel::Lambert) == 0 && static_cast<int
               "reflection.glsl's kModel* constants follow ReflectionModel's order");
 static_assert(static_cast<int>(ShadingMode::Flat) == 0 && static_cast<int>(ShadingMode::Gouraud) == 1 &&
                   static_cast<int>(ShadingMode::Phong) == 2,
-              "shade.vert's uShading follows ShadingMode's order");
+              "shade.vert's SL_SHADING follows ShadingMode's order");
 
 }  // namespace
 

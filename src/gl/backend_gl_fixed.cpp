@@ -12,7 +12,6 @@
 #include <shadelab/backend.h>
 
 #include "gl/context.h"
-#include "render/prepared.h"
 
 namespace shadelab {
 

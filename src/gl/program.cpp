@@ -10,8 +10,9 @@ std::string shaderLibrary() {
 
 namespace {
 
-GLuint compile(GLenum stage, const std::string& body) {
-    const std::string src = shaderLibrary() + body;
+GLuint compile(GLenum stage, const std::string& body, const std::string& defines, const std::string& afterLibrary) {
+    const std::string src = std::string("#version 330 core\n") + defines + kGlsl_common_glsl + kGlsl_lighting_glsl +
+                            kGlsl_reflection_glsl + afterLibrary + body;
     const GLuint sh = glCreateShader(stage);
     const char* p = src.c_str();
     glShaderSource(sh, 1, &p, nullptr);
@@ -32,8 +33,10 @@ GLuint compile(GLenum stage, const std::string& body) {
 }  // namespace
 
 GLuint buildProgram(const std::string& vertex, const std::string& fragment,
-                    const std::vector<std::pair<GLuint, const char*>>& attributes) {
-    const GLuint vs = compile(GL_VERTEX_SHADER, vertex), fs = compile(GL_FRAGMENT_SHADER, fragment);
+                    const std::vector<std::pair<GLuint, const char*>>& attributes, const std::string& defines,
+                    const std::string& afterLibrary) {
+    const GLuint vs = compile(GL_VERTEX_SHADER, vertex, defines, afterLibrary);
+    const GLuint fs = compile(GL_FRAGMENT_SHADER, fragment, defines, afterLibrary);
     const GLuint prog = glCreateProgram();
     glAttachShader(prog, vs);
     glAttachShader(prog, fs);

@@ -21,9 +21,12 @@ extern const char* const kGlsl_shade_frag;
 std::string shaderLibrary();
 
 /// Compiles and links a program from a vertex and a fragment source (each prefixed with
-/// shaderLibrary()); throws IoError with the compiler's log.
+/// shaderLibrary(), with `prelude` — #defines, and code that uses the library — spliced in
+/// after the version line and after the library respectively); throws IoError with the
+/// compiler's log.
 GLuint buildProgram(const std::string& vertex, const std::string& fragment,
-                    const std::vector<std::pair<GLuint, const char*>>& attributes);
+                    const std::vector<std::pair<GLuint, const char*>>& attributes, const std::string& defines = "",
+                    const std::string& afterLibrary = "");
 
 /// Appends one light's 6 RGBA32F texels, the layout lighting.glsl's fetchLight reads.
 void packLight(const PunctualLight& light, std::vector<float>& out);

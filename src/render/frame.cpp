@@ -19,20 +19,13 @@ constexpr std::uint32_t kVertexChunk = 4096;  // vertices per work item of the v
 constexpr std::uint32_t kFaceChunk = 2048;    // faces per triangle chunk
 
 
-Vec3 newellWorld(const FrameData& f, const ObjectFrame& o, std::uint32_t localFace) {
-    const Mesh& m = *o.mesh;
-    const std::uint32_t b = m.faceStart[localFace], e = m.faceStart[localFace + 1], n = e - b;
-    auto P = [&](std::uint32_t corner) { return f.P[o.firstVertex + m.corners[corner]]; };
-    if (n == 3) {  // exact cross product for triangles
-        const Vec3 p0 = P(b), a = P(b + 1) - p0, c = P(b + 2) - p0;
-        return {a.y * c.z - a.z * c.y, a.z * c.x - a.x * c.z, a.x * c.y - a.y * c.x};
-    }
-    Vec3 s(0.0f);
-    for (std::uint32_t i = 0; i < n; ++i) {
-        const Vec3 a = P(b + i), c = P(b + (i + 1) % n);
-        s += Vec3((a.y - c.y) * (a.z + c.z), (a.z - c.z) * (a.x + c.x), (a.x - c.x) * (a.y + c.y));
-    }
-    return s;
+// The face normal in world space: the object-space Newell normal by the normal matrix, as vertex
+// normals are transformed (so a mirroring transform does not turn it inside out).
+Vec3 faceNormalOf(const ObjectFrame& o, std::uint32_t localFace) {
+    const Vec3 n = newellNormal(*o.mesh, localFace);
+    const Mat3& nm = o.normalMatrix;
+    return unitOrZero({nm[0][0] * n.x + nm[1][0] * n.y + nm[2][0] * n.z, nm[0][1] * n.x + nm[1][1] * n.y + nm[2][1] * n.z,
+                       nm[0][2] * n.x + nm[1][2] * n.y + nm[2][2] * n.z});
 }
 
 }  // namespace
@@ -48,7 +41,7 @@ Vec3 faceNormalWorld(const FrameData& f, std::uint32_t face) {
     std::size_t oi = 0;
     while (oi + 1 < f.objects.size() && f.objects[oi + 1].firstFace <= face) ++oi;
     const ObjectFrame& o = f.objects[oi];
-    return unitOrZero(newellWorld(f, o, face - o.firstFace));
+    return faceNormalOf(o, face - o.firstFace);
 }
 
 const std::vector<Vec3>& NormalCache::normalsFor(std::size_t object, const Mesh& mesh, NormalWeighting w) {
@@ -229,7 +222,7 @@ void lightFaces(FrameData& f, const ObjectFrame& o, const TriangleChunk& ch, con
             Vec3 s(0.0f);
             for (std::uint32_t i = b; i < e; ++i) s += f.P[o.firstVertex + m.corners[i]];
             f.faceP[g] = s / static_cast<float>(e - b);
-            f.faceN[g] = unitOrZero(newellWorld(f, o, lf));
+            f.faceN[g] = faceNormalOf(o, lf);
         }
     }
     if (f.output != Output::Color) return;

@@ -131,8 +131,8 @@ inline Vec3 unitOrZero(Vec3 v) {
     return {v.x * inv, v.y * inv, v.z * inv};
 }
 
-/// Unit world-space face normal by Newell's method (the triangle's cross product for 3 corners);
-/// 0 for a degenerate face. Global face index.
+/// Unit world-space face normal: the object-space Newell normal (the cross product for a
+/// triangle) by the normal matrix; 0 for a degenerate face. Global face index.
 Vec3 faceNormalWorld(const FrameData& f, std::uint32_t face);
 
 /// The working set of one 4 × 4 block of a tile, lane k being pixel (k & 3, k >> 2) of the
