@@ -16,6 +16,14 @@ float powSafe(float x, float n) {
     return pow(x, n);
 }
 
+// The specular exponent (shininess). The gl backend's programs know whether it is positive:
+// then for x ≥ 0, x^n is GLSL's pow itself (defined, and 0 at x = 0), without powSafe's tests.
+#ifdef SL_POSITIVE_SHININESS
+float powShininess(float x, float n) { return pow(x, n); }
+#else
+float powShininess(float x, float n) { return powSafe(x, n); }
+#endif
+
 // Mirror of shadelab::encodeSrgb (IEC 61966-2-1).
 float encodeSrgb(float c) {
     return c <= 0.0031308 ? 12.92 * c : 1.055 * pow(c, 1.0 / 2.4) - 0.055;

@@ -107,7 +107,7 @@ Incidence incidence(PunctualLight light, vec3 P) {
     }
     vec3 toLight = light.position - P;
     r.distance = length(toLight);
-    r.L = r.distance > 0.0 ? toLight / r.distance : vec3(0.0);
+    r.L = r.distance > 0.0 ? toLight * (1.0 / r.distance) : vec3(0.0);
     r.fAtt = attenuationFactor(light.attenuation, r.distance);
     if (light.type == kLightSpot)
         r.fSpot = spotFactor(dot(-r.L, light.direction), light.hasCone, light.cosCutoff, light.exponent);

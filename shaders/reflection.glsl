@@ -24,10 +24,10 @@ struct Material {
 float diffuseLambert(float NoL) { return max(NoL, 0.0); }
 
 // Mirror of shadelab::specularPhong (eq. 10.5).
-float specularPhong(float NoL, float RoV, float n) { return NoL > 0.0 ? powSafe(max(RoV, 0.0), n) : 0.0; }
+float specularPhong(float NoL, float RoV, float n) { return NoL > 0.0 ? powShininess(max(RoV, 0.0), n) : 0.0; }
 
 // Mirror of shadelab::specularBlinnPhong (GL 2.1 eq. 2.2).
-float specularBlinnPhong(float NoL, float NoH, float n) { return NoL > 0.0 ? powSafe(max(NoH, 0.0), n) : 0.0; }
+float specularBlinnPhong(float NoL, float NoH, float n) { return NoL > 0.0 ? powShininess(max(NoH, 0.0), n) : 0.0; }
 
 // Mirror of shadelab::alphaFromRoughness.
 float alphaFromRoughness(float roughness) { return max(roughness * roughness, kMinAlpha); }
@@ -123,21 +123,23 @@ float orenNayarFactor(vec3 N, vec3 L, vec3 V, float sigma) {
     return A + B * cosPhi * sinA * tanB;
 }
 
-// Mirror of shadelab::lightTerms: one light's ambient + diffuse + specular.
-vec3 lightTerms(vec3 P, vec3 N, vec3 V, Material m, int model, int distribution, int geometry,
-                PunctualLight light) {
+// Mirror of shadelab::lightTerms: one light's ambient + diffuse + specular, in the same order
+// of operations. `hasAmbient` false (a light whose Ia is 0) leaves out the ambient term, which
+// is then 0 anyway; the specialized programs pass it as a constant.
+vec3 lightTermsWith(vec3 P, vec3 N, vec3 V, Material m, int model, int distribution, int geometry,
+                    PunctualLight light, bool hasAmbient) {
     Incidence inc = incidence(light, P);
     float k = inc.fAtt * inc.fSpot;
     vec3 L = inc.L;
     float NoL = dot(N, L);
-    vec3 ambient = k * m.ka * light.ia;
+    vec3 ambient = hasAmbient ? k * (m.ka * light.ia) : vec3(0.0);
     float diffuse = diffuseLambert(NoL);
     vec3 H = vec3(0.0);
     float NoH = 0.0;
     if (model != kModelLambert && model != kModelPhong) {
         vec3 LV = L + V;
         float len = length(LV);
-        H = len > 0.0 ? LV / len : vec3(0.0);
+        H = len > 0.0 ? LV * (1.0 / len) : vec3(0.0);
         NoH = dot(N, H);
     }
     float specFactor = 0.0;
@@ -150,9 +152,13 @@ vec3 lightTerms(vec3 P, vec3 N, vec3 V, Material m, int model, int distribution,
     } else if (model == kModelCookTorrance) {
         vec3 S = specularCookTorrance(NoL, dot(N, V), NoH, dot(V, H), alphaFromRoughness(m.roughness), m.ks,
                                       distribution, geometry);
-        return ambient + k * m.kd * light.id * diffuse + k * light.is * S;
+        return ambient + (k * diffuse) * (m.kd * light.id) + k * (light.is * S);
     }
-    return ambient + k * m.kd * light.id * diffuse + k * m.ks * light.is * specFactor;
+    return ambient + (k * diffuse) * (m.kd * light.id) + (k * specFactor) * (m.ks * light.is);
+}
+
+vec3 lightTerms(vec3 P, vec3 N, vec3 V, Material m, int model, int distribution, int geometry, PunctualLight light) {
+    return lightTermsWith(P, N, V, m, model, distribution, geometry, light, true);
 }
 
 // Mirror of shadelab::shadePoint: the unclamped colour of eq. 10.7.

@@ -7,6 +7,7 @@
 // shading mode, reflection model, two-sidedness, viewer, encoding and light list (each light's
 // type a constant, the lights in a uniform block), compiled once and kept: a generic shader
 // would run every branch on Mesa's llvmpipe, which executes branches under masks.
+#include <cctype>
 #include <cstddef>
 #include <cstring>
 #include <map>
@@ -114,9 +115,14 @@ public:
         const std::vector<PunctualLight> lights = expandLights(scene.lights);
         const bool block = lights.size() <= kMaxBlockLights;
         uploadLights(lights, block);
+        // Each light's type, lower case when it has no ambient intensity (the program then
+        // leaves out its ambient term).
         std::string lightTypes;
-        for (const PunctualLight& l : lights)
-            lightTypes += l.type == PunctualLight::Type::Point ? 'P' : l.type == PunctualLight::Type::Directional ? 'D' : 'S';
+        for (const PunctualLight& l : lights) {
+            const char c = l.type == PunctualLight::Type::Point ? 'P' : l.type == PunctualLight::Type::Directional ? 'D' : 'S';
+            const bool ambient = l.color.ia != Rgb(0.0f);
+            lightTypes += ambient ? c : static_cast<char>(c - 'A' + 'a');
+        }
 
         const Mat4 viewProj = projectionMatrix(scene.camera, static_cast<float>(W) / static_cast<float>(H)) * viewMatrix(scene.camera);
         const Vec3 backward = backwardAxis(scene.camera);
@@ -138,13 +144,15 @@ public:
             triangles += g.triangles;
             if (g.count == 0) continue;
 
-            const std::string key = fmt::format("{}|{}|{}|{}|{}|{}|{}|{}|{}", static_cast<int>(shading),
+            const bool positiveShininess = obj.material.shininess > 0.0f;
+            const std::string key = fmt::format("{}|{}|{}|{}|{}|{}|{}|{}|{}|{}", static_cast<int>(shading), positiveShininess,
                                                 static_cast<int>(reflection.model),
                                                 static_cast<int>(reflection.microfacet.distribution),
                                                 static_cast<int>(reflection.microfacet.geometry), scene.render.twoSided,
                                                 scene.render.viewer == Viewer::Local, srgb, layout == Layout::Expanded,
                                                 block ? lightTypes : fmt::format("loop{}", lights.size()));
-            const Program& p = program(key, shading, reflection, scene.render, srgb, layout == Layout::Expanded, lightTypes, block);
+            const Program& p = program(key, shading, reflection, scene.render, srgb, layout == Layout::Expanded, lightTypes, block,
+                                       positiveShininess);
             glUseProgram(p.id);
             glUniformMatrix4fv(p.viewProj, 1, GL_FALSE, &viewProj[0][0]);
             const Mat4 model = modelMatrix(obj.transform);
@@ -276,7 +284,7 @@ private:
 
     // The program for one combination, compiled the first time it is needed.
     const Program& program(const std::string& key, ShadingMode shading, const Reflection& r, const RenderSettings& rs, bool srgb,
-                           bool centroid, const std::string& lightTypes, bool block) {
+                           bool centroid, const std::string& lightTypes, bool block, bool positiveShininess) {
         auto it = programs_.find(key);
         if (it != programs_.end()) return it->second;
         std::string defines = fmt::format(
@@ -284,6 +292,7 @@ private:
             "#define SL_FLAT_CENTROID {}\n",
             static_cast<int>(shading), rs.twoSided ? 1 : 0, rs.viewer == Viewer::Local ? 1 : 0, srgb ? 1 : 0, centroid ? 1 : 0);
         if (block) defines += fmt::format("#define SL_LIGHT_BLOCK {}\n", std::max<std::size_t>(lightTypes.size(), 1));
+        if (positiveShininess) defines += "#define SL_POSITIVE_SHININESS\n";
         // eq. 10.7 for this object: the model and the light types are constants, so the
         // compiler keeps only the branches they take.
         const std::string model = fmt::format("{}, {}, {}", static_cast<int>(r.model), static_cast<int>(r.microfacet.distribution),
@@ -293,8 +302,10 @@ private:
             "vec3 shadeAll(vec3 P, vec3 N, vec3 V) {\n    Material m = uMaterial;\n    vec3 I = m.ke + m.ka * uAmbient;\n";
         if (block) {
             for (std::size_t i = 0; i < lightTypes.size(); ++i) {
-                const char* type = lightTypes[i] == 'P' ? "kLightPoint" : lightTypes[i] == 'D' ? "kLightDirectional" : "kLightSpot";
-                shade += fmt::format("    I += lightTerms(P, N, V, m, {}, blockLight({}, {}));\n", model, i, type);
+                const char t = static_cast<char>(std::toupper(static_cast<unsigned char>(lightTypes[i])));
+                const char* type = t == 'P' ? "kLightPoint" : t == 'D' ? "kLightDirectional" : "kLightSpot";
+                shade += fmt::format("    I += lightTermsWith(P, N, V, m, {}, blockLight({}, {}), {});\n", model, i, type,
+                                     t == lightTypes[i] ? "true" : "false");
             }
         } else {
             shade += fmt::format("    for (int i = 0; i < uLightCount; ++i) I += lightTerms(P, N, V, m, {}, fetchLight(i));\n", model);
