@@ -56,6 +56,7 @@ add_library(shadelab_core STATIC
     src/render/render.cpp
     src/render/probe.cpp
     src/util/buffer.cpp
+    src/util/parallel.cpp
 )
 add_library(shadelab::core ALIAS shadelab_core)
 target_include_directories(shadelab_core PUBLIC ${PROJECT_SOURCE_DIR}/include

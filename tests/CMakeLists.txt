@@ -19,12 +19,16 @@ shadelab_test(unit_tests unit
     unit/scene_json_test.cpp
     unit/obj_test.cpp
     unit/raster_test.cpp
-    unit/microfacet_test.cpp)
+    unit/microfacet_test.cpp
+    unit/fastmath_test.cpp)
+target_link_libraries(unit_tests PRIVATE TBB::tbb)  # fastmath_test reads the kernel tables
 
 shadelab_test(render_tests render
     render/analytic_sphere_test.cpp
     render/render_test.cpp
-    render/probe_test.cpp)
+    render/probe_test.cpp
+    render/fastpath_test.cpp)
+target_link_libraries(render_tests PRIVATE TBB::tbb)  # the tests read the renderer's internal frame
 
 shadelab_test(gl_tests gl
     gl/parity_test.cpp

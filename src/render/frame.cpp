@@ -313,15 +313,13 @@ void setupChunk(FrameData& f, TriangleChunk& ch, FrameData::Candidates& cand, co
 void runGeometry(FrameData& f, const KernelTable& k, WorkerPool& pool) {
     reserveFrame(f, pool.threads());  // a no-op once the buffers are big enough
     // Vertex stage: fixed chunks of each object's vertices.
-    struct Range {
-        std::uint32_t object, begin, end;
-    };
-    std::vector<Range> ranges;
+    std::vector<FrameData::VertexRange>& ranges = f.vertexRanges;
+    ranges.clear();
     for (std::uint32_t oi = 0; oi < f.objects.size(); ++oi)
         for (std::uint32_t b = 0; b < f.objects[oi].vertexCount; b += kVertexChunk)
             ranges.push_back({oi, b, std::min(f.objects[oi].vertexCount, b + kVertexChunk)});
     pool.forEach(ranges.size(), [&](std::size_t i) {
-        const Range& r = ranges[i];
+        const FrameData::VertexRange& r = ranges[i];
         transformVertices(f, f.objects[r.object], r.begin, r.end, k);
     });
     // Triangle stage: each chunk's flat colours, then its triangles.

@@ -103,6 +103,10 @@ struct FrameData {
         PodBuffer<std::uint32_t> v0, v1, v2, face, keep;
     };
     std::vector<Candidates> candidates;
+    struct VertexRange {
+        std::uint32_t object, begin, end;
+    };
+    std::vector<VertexRange> vertexRanges;  ///< the vertex stage's work items
 
     /// V at a world point: towards the eye (local viewer) or the camera's backward axis.
     Vec3 viewVector(Vec3 p) const;
@@ -213,6 +217,8 @@ struct KernelTable {
     void (*toBytes)(const float* rgb, std::size_t n, bool srgb, std::uint8_t* out);
     /// Tests: the power function of this path, x^n for n pixels (powSafe's conventions).
     void (*pow)(const float* x, float n, std::size_t count, float* out);
+    /// Tests: the exponential of this path (Beckmann's D).
+    void (*exp)(const float* x, std::size_t count, float* out);
 };
 
 /// The reference (scalar, libm) table.

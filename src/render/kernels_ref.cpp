@@ -1,6 +1,8 @@
 // The reference path (`--simd off`): the tile stage and the lighting of points in plain scalar
 // C++, one pixel at a time, with shadePoint and libm's pow and exp. The SIMD kernels
 // (kernels_simd.cpp) mirror it lane for lane; tests compare the two on every test scene.
+#include <cmath>
+
 #include <shadelab/probe.h>
 #include <shadelab/shade.h>
 
@@ -156,11 +158,15 @@ void powN(const float* x, float n, std::size_t count, float* out) {
     for (std::size_t i = 0; i < count; ++i) out[i] = powSafe(x[i], n);
 }
 
+void expN(const float* x, std::size_t count, float* out) {
+    for (std::size_t i = 0; i < count; ++i) out[i] = std::exp(x[i]);
+}
+
 }  // namespace
 
 const KernelTable& referenceKernels() {
     static const KernelTable table{"off", transformVertices, triage, shadePoints, rasterTile, resolveTile, interpolate, evaluate,
-                                   phongNormal, toBytes, powN};
+                                   phongNormal, toBytes, powN, expN};
     return table;
 }
 

@@ -1314,11 +1314,22 @@ void PowN(const float* x, float n, std::size_t count, float* out) {
     }
 }
 
+void ExpN(const float* x, std::size_t count, float* out) {
+    const DF d;
+    alignas(64) float in[kN], r[kN];
+    for (std::size_t i = 0; i < count; i += kN) {
+        const std::size_t m = std::min(kN, count - i);
+        for (std::size_t k = 0; k < kN; ++k) in[k] = x[i + std::min(k, m - 1)];
+        hn::Store(Exp(d, hn::Load(d, in)), d, r);
+        for (std::size_t k = 0; k < m; ++k) out[i + k] = r[k];
+    }
+}
+
 }  // namespace
 
 const KernelTable* Table() {
     static const KernelTable table{targetName(), TransformVertices, Triage, ShadePoints, RasterTile,  ResolveTile, InterpolateOne,
-                                   EvaluateOne,  PhongNormalOne, ToBytesN, PowN};
+                                   EvaluateOne,  PhongNormalOne, ToBytesN, PowN, ExpN};
     return &table;
 }
 

@@ -98,7 +98,10 @@ void CpuRenderer::prepare(const Scene& scene, Image& target) {
     detail::beginFrame(scene, m.options, *m.kernels, m.normals, m.frame);
     detail::reserveFrame(m.frame, m.pool.threads());
     m.sizeTarget(target);
-    for (auto& s : m.scratch) s->list.reserve(4096);
+    for (auto& s : m.scratch) {
+        s->list.reserve(4096);
+        s->units.reserve(static_cast<std::size_t>(detail::kTileBlockCount) * 16);
+    }
     // Wake the pool's workers once, so the first frame does not wait for them to start.
     m.pool.forEach(static_cast<std::size_t>(m.pool.threads()) * 4, [](std::size_t) {});
 }

@@ -1,5 +1,6 @@
 #include "util/buffer.h"
 
+#include <atomic>
 #include <cstring>
 
 #include <sys/mman.h>
@@ -14,9 +15,14 @@ constexpr std::size_t kHugePage = std::size_t{2} << 20;
 
 std::size_t roundUp(std::size_t n, std::size_t to) { return (n + to - 1) / to * to; }
 
+std::atomic<std::size_t> allocations{0};
+
 }  // namespace
 
+std::size_t frameAllocations() { return allocations.load(std::memory_order_relaxed); }
+
 void* allocateFrameMemory(std::size_t bytes) {
+    allocations.fetch_add(1, std::memory_order_relaxed);
     if (bytes < kLarge) {
         void* p = ::operator new(bytes, std::align_val_t{64});
         std::memset(p, 0, bytes);  // touched now, not by the first frame

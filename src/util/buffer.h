@@ -17,6 +17,9 @@
 
 namespace shadelab::detail {
 
+/// How many blocks of frame memory have been allocated so far (tests: a prepared frame adds none).
+std::size_t frameAllocations();
+
 /// Raw memory, touched before it is returned: mmap'd and huge-page-advised for sizes ≥ 1 MiB,
 /// aligned new below.
 void* allocateFrameMemory(std::size_t bytes);

@@ -17,9 +17,13 @@
 
 namespace shadelab::detail {
 
+/// Lets TBB run at least `threads` threads in all (it allows one per core by default), so that
+/// --threads N really runs N, even on fewer cores.
+void allowParallelism(int threads);
+
 class WorkerPool {
 public:
-    explicit WorkerPool(int threads) : threads_(threads < 1 ? 1 : threads), arena_(threads_) {}
+    explicit WorkerPool(int threads) : threads_(threads < 1 ? 1 : threads), arena_((allowParallelism(threads_), threads_)) {}
 
     int threads() const { return threads_; }
 

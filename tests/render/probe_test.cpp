@@ -64,7 +64,11 @@ void expectTermsAddUp(const Evaluation& e) {
 }  // namespace
 
 TEST(Probe, EqualsTheRenderedPixelForEveryModeAndModel) {
+    // On every path: the probe with --simd X explains the image rendered with --simd X.
+    std::vector<std::string> paths = simdTargets();
+    paths.push_back("off");
     int probed = 0, hits = 0;
+    for (const std::string& simd : paths)
     for (ShadingMode mode : {ShadingMode::Flat, ShadingMode::Gouraud, ShadingMode::Phong})
         for (ReflectionModel model : {ReflectionModel::Lambert, ReflectionModel::Phong, ReflectionModel::BlinnPhong,
                                       ReflectionModel::CookTorrance, ReflectionModel::OrenNayar})
@@ -75,12 +79,14 @@ TEST(Probe, EqualsTheRenderedPixelForEveryModeAndModel) {
                 s.render.twoSided = twoSided;
                 s.render.cullBackfaces = !twoSided;
                 s.render.flatSource = twoSided ? FlatSource::Provoking : FlatSource::Centroid;
-                const Image img = renderCpu(s, {});
+                RenderOptions o;
+                o.simd = simd;
+                const Image img = renderCpu(s, o);
                 for (int y = 1; y < s.image.height; y += 6)
                     for (int x = 2; x < s.image.width; x += 7) {
-                        const ProbeResult r = probePixel(s, x, y);
+                        const ProbeResult r = probePixel(s, x, y, simd);
                         const std::uint8_t* px = img.pixel(x, y);
-                        ASSERT_EQ(r.rgb8[0], px[0]) << toString(mode) << " × " << toString(model) << " at " << x << "," << y;
+                        ASSERT_EQ(r.rgb8[0], px[0]) << simd << ": " << toString(mode) << " × " << toString(model) << " at " << x << "," << y;
                         ASSERT_EQ(r.rgb8[1], px[1]);
                         ASSERT_EQ(r.rgb8[2], px[2]);
                         for (const auto& e : r.evaluations) expectTermsAddUp(e);

@@ -1,0 +1,235 @@
+// The fast path against the reference: the SIMD kernels on every target this CPU runs give the
+// same image as each other, within 1/255 of the scalar reference (`--simd off`) on every test
+// scene, byte-identical for any thread count; the vertex stage and the triangle records are
+// the same bits on every path; a prepared renderer allocates no frame memory per frame.
+#include <gtest/gtest.h>
+
+#include <cstring>
+#include <filesystem>
+
+#include <shadelab/render.h>
+#include <shadelab/scene_json.h>
+#include <shadelab/shapes.h>
+
+#include "render/frame.h"
+#include "util/buffer.h"
+
+using namespace shadelab;
+namespace fs = std::filesystem;
+
+namespace {
+
+std::vector<std::string> targets() { return simdTargets(); }
+
+Image render(const Scene& s, const std::string& simd, int threads = 2, Output output = Output::Color) {
+    RenderOptions o;
+    o.simd = simd;
+    o.threads = threads;
+    o.output = output;
+    return renderCpu(s, o);
+}
+
+struct Diff {
+    int max = 0;
+    std::size_t pixelsOff = 0;  // pixels with any channel different
+};
+
+Diff compare(const Image& a, const Image& b) {
+    Diff d;
+    for (std::size_t i = 0; i < a.rgb.size(); i += 3) {
+        int m = 0;
+        for (int c = 0; c < 3; ++c) m = std::max(m, std::abs(int(a.rgb[i + c]) - int(b.rgb[i + c])));
+        d.max = std::max(d.max, m);
+        d.pixelsOff += m > 0;
+    }
+    return d;
+}
+
+Object object(Mesh m, const char* material, ShadingMode shading) {
+    Object o;
+    o.mesh = std::move(m);
+    o.material = *findMaterialPreset(material);
+    o.shading = shading;
+    return o;
+}
+
+// Every light type, every reflection model and shading mode at once, a plane reaching behind
+// the camera (clipping, huge triangles), two-sided lighting without culling, and a spot cone
+// whose hard edge crosses the objects.
+Scene everything(ReflectionModel model, bool twoSided) {
+    Scene s;
+    s.image = {173, 121, Rgb(0.1f, 0.15f, 0.2f)};
+    s.camera.eye = {0.4f, 1.1f, 3.6f};
+    s.render.reflection = model;
+    s.render.twoSided = twoSided;
+    s.render.cullBackfaces = !twoSided;
+    s.render.microfacet = {Distribution::GGX, Geometry::Smith};
+    PointLight p;
+    p.position = {2, 2, 2};
+    p.color = {Rgb(0.1f), Rgb(0.8f), Rgb(1.0f)};
+    p.attenuation = {1.0f, 0.05f, 0.02f};
+    DirectionalLight d;
+    d.direction = {-1, -0.5f, -0.3f};
+    d.color = {Rgb(0.0f), Rgb(0.3f), Rgb(0.4f)};
+    SpotLight sp;
+    sp.position = {0, 3, 0.5f};
+    sp.direction = {0.1f, -1, -0.2f};
+    sp.cutoff = 22;
+    sp.exponent = 3;
+    sp.color = {Rgb(0.05f), Rgb(0.9f), Rgb(0.9f)};
+    AreaLight a;
+    a.position = {-1.5f, 2.0f, 1.0f};
+    a.samplesU = 3;
+    a.samplesV = 2;
+    a.color = {Rgb(0.1f), Rgb(0.6f), Rgb(0.6f)};
+    s.lights = {p, d, sp, a};
+    Object sphere = object(makeSphere(0.7f, 40, 20), "gold", ShadingMode::Phong);
+    sphere.material.roughness = 0.35f;
+    sphere.transform.translate = {-0.7f, 0.1f, 0.0f};
+    Object teapot = object(makeTeapot(0.9f, 6), "jade", ShadingMode::Gouraud);
+    teapot.transform = {{0.8f, -0.4f, 0.2f}, {0.0f, 30.0f, 0.0f}, {1.0f, 1.0f, 1.0f}};
+    Object torus = object(makeTorus(0.4f, 0.15f, 24, 12), "ruby", ShadingMode::Flat);
+    torus.transform = {{0.2f, 0.7f, -0.6f}, {60.0f, 0.0f, 20.0f}, {1.0f, 1.3f, 0.8f}};
+    Object ground = object(makePlane(60.0f, 3), "white_plastic", ShadingMode::Phong);
+    ground.transform.translate = {0.0f, -0.6f, 0.0f};
+    s.objects = {sphere, teapot, torus, ground};
+    return s;
+}
+
+// The scenes of the repository, at most 320 pixels wide (the bench's at a tenth of their area).
+std::vector<std::pair<std::string, Scene>> sceneFiles() {
+    std::vector<std::pair<std::string, Scene>> out;
+    for (const char* dir : {"scenes", "scenes/gallery", "bench"}) {
+        std::vector<fs::path> files;
+        for (const auto& e : fs::directory_iterator(fs::path(SHADELAB_SOURCE_DIR) / dir))
+            if (e.path().extension() == ".json" && e.path().filename() != "figures.json" && e.path().filename() != "suite.json")
+                files.push_back(e.path());
+        std::sort(files.begin(), files.end());
+        for (const auto& f : files) {
+            if (!fs::exists("/usr/share/glmark2/models/bunny.obj") && f.filename() == "bunny-phong-2.json") continue;
+            if (f.filename().string().find("1m") != std::string::npos) continue;  // the 80k ones have the same modes
+            Scene s = loadSceneFile(f.string());
+            if (s.image.width > 320) {
+                const float k = 320.0f / static_cast<float>(s.image.width);
+                s.image.width = 320;
+                s.image.height = std::max(1, static_cast<int>(static_cast<float>(s.image.height) * k));
+            }
+            out.emplace_back(std::string(dir) + "/" + f.filename().string(), std::move(s));
+        }
+    }
+    return out;
+}
+
+}  // namespace
+
+TEST(FastPath, EveryTargetMatchesTheReferenceOnEveryTestScene) {
+    auto scenes = sceneFiles();
+    for (ReflectionModel m : {ReflectionModel::Lambert, ReflectionModel::Phong, ReflectionModel::BlinnPhong,
+                              ReflectionModel::CookTorrance, ReflectionModel::OrenNayar})
+        for (bool twoSided : {false, true})
+            scenes.emplace_back("everything " + std::string(toString(m)) + (twoSided ? " two-sided" : " one-sided"), everything(m, twoSided));
+    Scene srgb = everything(ReflectionModel::BlinnPhong, false);
+    srgb.render.encoding = Encoding::Srgb;
+    srgb.render.viewer = Viewer::Infinite;
+    srgb.render.flatSource = FlatSource::Provoking;
+    scenes.emplace_back("everything srgb, infinite viewer, provoking", srgb);
+    Scene beckmann = everything(ReflectionModel::CookTorrance, false);
+    beckmann.render.microfacet = {Distribution::Beckmann, Geometry::CookTorrance};
+    scenes.emplace_back("everything beckmann", beckmann);
+
+    int worst = 0;
+    std::size_t pixels = 0, off = 0;
+    for (const auto& [name, s] : scenes) {
+        const Image ref = render(s, "off");
+        const Image first = render(s, targets().front());
+        for (const std::string& t : targets()) {
+            const Image img = t == targets().front() ? first : render(s, t);
+            const Diff d = compare(ref, img);
+            EXPECT_LE(d.max, 1) << name << " on " << t << ": " << d.pixelsOff << " pixels differ";
+            EXPECT_EQ(img.rgb, first.rgb) << name << ": " << t << " differs from " << targets().front();
+            worst = std::max(worst, d.max);
+        }
+        const Diff d = compare(ref, first);
+        pixels += ref.rgb.size() / 3;
+        off += d.pixelsOff;
+        // The normals view too: the same normals, so the same bytes (but for sRGB's power).
+        const Image nref = render(s, "off", 2, Output::Normals), nfast = render(s, targets().front(), 2, Output::Normals);
+        EXPECT_LE(compare(nref, nfast).max, s.render.encoding == Encoding::Srgb ? 1 : 0) << name << " (normals)";
+    }
+    std::printf("[fast path] %zu scenes, %zu targets: max %d/255 from the reference; %zu of %zu pixels (%.3f %%) differ by 1\n",
+                scenes.size(), targets().size(), worst, off, pixels, 100.0 * static_cast<double>(off) / static_cast<double>(pixels));
+}
+
+TEST(FastPath, ByteIdenticalForAnyThreadCountOnEveryTarget) {
+    const Scene s = everything(ReflectionModel::Phong, true);
+    std::vector<std::string> all = targets();
+    all.push_back("off");
+    for (const std::string& t : all) {
+        const Image one = render(s, t, 1);
+        for (int threads : {2, 3, 5, 8}) EXPECT_EQ(render(s, t, threads).rgb, one.rgb) << t << " with " << threads << " threads";
+    }
+}
+
+TEST(FastPath, VertexStageAndTrianglesAreTheSameBitsOnEveryPath) {
+    // The geometry does not depend on the kernels: the same world and window positions,
+    // outcodes and triangle records (the SIMD triage drops exactly what setup would).
+    for (bool twoSided : {false, true}) {
+        const Scene s = everything(ReflectionModel::Phong, twoSided);
+        auto frame = [&](const detail::KernelTable& k) {
+            auto f = std::make_unique<detail::FrameData>();
+            detail::NormalCache normals;
+            detail::WorkerPool pool(2);
+            detail::beginFrame(s, {}, k, normals, *f);
+            detail::runGeometry(*f, k, pool);
+            return f;
+        };
+        const auto ref = frame(detail::referenceKernels());
+        for (const detail::KernelTable* k : detail::simdKernels()) {
+            const auto f = frame(*k);
+            ASSERT_EQ(f->P.size(), ref->P.size());
+            for (std::size_t v = 0; v < ref->P.size(); ++v) {
+                ASSERT_EQ(std::memcmp(&f->P[v], &ref->P[v], sizeof(Vec3)), 0) << k->name << " vertex " << v;
+                ASSERT_EQ(std::memcmp(&f->N[v], &ref->N[v], sizeof(Vec3)), 0) << k->name << " vertex " << v;
+                ASSERT_EQ(f->outcode[v], ref->outcode[v]) << k->name << " vertex " << v;
+                if (ref->outcode[v] == 0) {
+                    ASSERT_EQ(f->proj[v].X, ref->proj[v].X) << k->name << " vertex " << v;
+                    ASSERT_EQ(f->proj[v].Y, ref->proj[v].Y) << k->name << " vertex " << v;
+                    ASSERT_EQ(std::memcmp(&f->proj[v].z, &ref->proj[v].z, 8), 0) << k->name << " vertex " << v;
+                }
+            }
+            std::size_t triangles = 0;
+            for (std::size_t c = 0; c < ref->chunks.size(); ++c) {
+                const auto &a = ref->chunks[c].tris, &b = f->chunks[c].tris;
+                ASSERT_EQ(a.size(), b.size()) << k->name << " chunk " << c;
+                for (std::size_t i = 0; i < a.size(); ++i) {
+                    ASSERT_EQ(std::memcmp(a[i].A, b[i].A, 48), 0) << k->name;
+                    ASSERT_EQ(std::memcmp(a[i].E0, b[i].E0, 24), 0) << k->name;
+                    ASSERT_EQ(std::memcmp(&a[i].z, &b[i].z, 4 * sizeof(raster::Plane)), 0) << k->name;
+                    ASSERT_EQ(std::memcmp(a[i].vertex, b[i].vertex, 12), 0) << k->name;
+                    ASSERT_EQ(a[i].flags, b[i].flags) << k->name;
+                }
+                triangles += a.size();
+            }
+            EXPECT_GT(triangles, 1000u);
+        }
+    }
+}
+
+TEST(FastPath, APreparedRendererAllocatesNoFrameMemoryPerFrame) {
+    // Frame memory is allocated once, when the renderer is prepared for the scene (and touched
+    // there); frames reuse it.
+    for (const std::string& t : {targets().front(), std::string("off")}) {
+        Scene s = everything(ReflectionModel::CookTorrance, true);
+        RenderOptions o;
+        o.simd = t;
+        o.threads = 2;
+        CpuRenderer r(o);
+        Image img;
+        r.prepare(s, img);
+        const std::size_t before = detail::frameAllocations();
+        for (int i = 0; i < 3; ++i) r.render(s, img);
+        s.lights.pop_back();  // a changed scene of the same size too
+        r.render(s, img);
+        EXPECT_EQ(detail::frameAllocations(), before) << t;
+    }
+}
