@@ -51,6 +51,9 @@ struct RenderOptions {
 struct RenderStats {
     std::size_t triangles = 0;      ///< triangles submitted
     std::size_t rasterized = 0;     ///< after clipping and culling
+    /// Where the CPU renderer's frame went, in milliseconds: scene-wide set-up, the vertex stage,
+    /// the triangle stage (flat colours, setup, binning), the tiles (raster and resolve).
+    double setupMs = 0.0, vertexMs = 0.0, triangleMs = 0.0, tilesMs = 0.0;
 };
 
 /// The SIMD targets this build has and this CPU runs, best first ("avx512", "avx2", "sse4",

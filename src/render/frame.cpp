@@ -5,6 +5,7 @@
 
 #include "raster/setup_impl.h"
 
+#include <chrono>
 #include <cmath>
 
 #include <glm/gtc/matrix_inverse.hpp>
@@ -310,7 +311,9 @@ void setupChunk(FrameData& f, TriangleChunk& ch, FrameData::Candidates& cand, co
 
 }  // namespace
 
-void runGeometry(FrameData& f, const KernelTable& k, WorkerPool& pool) {
+void runGeometry(FrameData& f, const KernelTable& k, WorkerPool& pool, RenderStats* stats) {
+    using Clock = std::chrono::steady_clock;
+    auto t0 = Clock::now();
     reserveFrame(f, pool.threads());  // a no-op once the buffers are big enough
     // Vertex stage: fixed chunks of each object's vertices.
     std::vector<FrameData::VertexRange>& ranges = f.vertexRanges;
@@ -322,6 +325,7 @@ void runGeometry(FrameData& f, const KernelTable& k, WorkerPool& pool) {
         const FrameData::VertexRange& r = ranges[i];
         transformVertices(f, f.objects[r.object], r.begin, r.end, k);
     });
+    auto t1 = Clock::now();
     // Triangle stage: each chunk's flat colours, then its triangles.
     pool.forEach(f.chunks.size(), [&](std::size_t i, int slot) {
         TriangleChunk& ch = f.chunks[i];
@@ -329,6 +333,10 @@ void runGeometry(FrameData& f, const KernelTable& k, WorkerPool& pool) {
         if (o.shading == ShadingMode::Flat) lightFaces(f, o, ch, k);
         setupChunk(f, ch, f.candidates[static_cast<std::size_t>(slot)], k);
     });
+    if (stats) {
+        stats->vertexMs = std::chrono::duration<double, std::milli>(t1 - t0).count();
+        stats->triangleMs = std::chrono::duration<double, std::milli>(Clock::now() - t1).count();
+    }
 }
 
 }  // namespace shadelab::detail

@@ -255,6 +255,6 @@ void reserveFrame(FrameData& f, int slots);
 
 /// The vertex stage (world and window positions, Gouraud colours) and the triangle stage
 /// (flat colours, clipping, setup, binning), on the pool.
-void runGeometry(FrameData& f, const KernelTable& k, WorkerPool& pool);
+void runGeometry(FrameData& f, const KernelTable& k, WorkerPool& pool, RenderStats* stats = nullptr);
 
 }  // namespace shadelab::detail

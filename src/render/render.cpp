@@ -1,5 +1,6 @@
 #include <shadelab/render.h>
 
+#include <chrono>
 #include <cstring>
 #include <thread>
 
@@ -107,12 +108,18 @@ void CpuRenderer::prepare(const Scene& scene, Image& target) {
 }
 
 void CpuRenderer::render(const Scene& scene, Image& target, RenderStats* stats) {
+    using Clock = std::chrono::steady_clock;
     Impl& m = *impl_;
+    const auto t0 = Clock::now();
     detail::beginFrame(scene, m.options, *m.kernels, m.normals, m.frame);
     m.sizeTarget(target);
-    detail::runGeometry(m.frame, *m.kernels, m.pool);
+    const auto t1 = Clock::now();
+    detail::runGeometry(m.frame, *m.kernels, m.pool, stats);
+    const auto t2 = Clock::now();
     m.tiles(target);
     if (stats) {
+        stats->setupMs = std::chrono::duration<double, std::milli>(t1 - t0).count();
+        stats->tilesMs = std::chrono::duration<double, std::milli>(Clock::now() - t2).count();
         stats->triangles = 0;
         for (const Object& o : scene.objects) stats->triangles += o.mesh.triangleCount();
         stats->rasterized = 0;

@@ -12,6 +12,7 @@
 #include <cstddef>
 #include <type_traits>
 
+#include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
 #include <tbb/task_arena.h>
 
@@ -49,10 +50,17 @@ public:
         }
         std::atomic<std::size_t> next{0};
         const int workers = static_cast<int>(std::min<std::size_t>(n, static_cast<std::size_t>(threads_)));
+        // One task per worker — a range split down to single tasks, which idle workers steal —
+        // each pulling indices from the counter. (An integer-range parallel_for with
+        // static_partitioner runs them one after the other here: its tasks are bound to
+        // threads, and the caller drains the counter before the bound worker starts.)
         arena_.execute([&] {
-            tbb::parallel_for(0, workers, [&](int) {
-                for (std::size_t i; (i = next.fetch_add(1, std::memory_order_relaxed)) < n;) call(i);
-            }, tbb::static_partitioner());
+            tbb::parallel_for(
+                tbb::blocked_range<int>(0, workers, 1),
+                [&](const tbb::blocked_range<int>&) {
+                    for (std::size_t i; (i = next.fetch_add(1, std::memory_order_relaxed)) < n;) call(i);
+                },
+                tbb::simple_partitioner());
         });
     }
 
