@@ -74,6 +74,27 @@ Timing timeFrames(Renderer& r, const Scene& scene, int frames, int warmup, doubl
     return t;
 }
 
+// Two renderers of the same scene frame by frame in turn (so that both see the same machine):
+// the median frame of each.
+std::pair<double, double> timeInterleaved(Renderer& a, Renderer& b, const Scene& scene, int frames, double maxSeconds) {
+    Image ia, ib;
+    a.prepare(scene, ia);
+    b.prepare(scene, ib);
+    for (int i = 0; i < 2; ++i) a.draw(scene), b.draw(scene);
+    std::vector<double> ta, tb;
+    const auto start = Clock::now();
+    for (int i = 0; i < frames; ++i) {
+        auto t0 = Clock::now();
+        a.draw(scene);
+        ta.push_back(msSince(t0));
+        t0 = Clock::now();
+        b.draw(scene);
+        tb.push_back(msSince(t0));
+        if (ta.size() >= 3 && msSince(start) > maxSeconds * 1000.0) break;
+    }
+    return {median(ta), median(tb)};
+}
+
 Json timingJson(const Timing& t, const Scene& s) {
     return {{"median_ms", round3(t.median)},
             {"min_ms", round3(t.min)},
@@ -134,7 +155,7 @@ std::optional<double> field(const std::string& line, const std::string& key) {
 
 struct SuiteOptions {
     std::string suite, anchors, simd = "auto";
-    int frames = 50, threads = 0;
+    int frames = 50, threads = 0, rounds = 3;
     bool json = false, noGl = false;
 };
 
@@ -180,6 +201,7 @@ int runSuite(const SuiteOptions& o) {
     if (!o.json) {
         fmt::print("shadelab bench: {} thread(s), SIMD {}; llvmpipe through glbench with LP_NUM_THREADS={}{}\n", threads,
                    resolveSimd(o.simd), threads, haveAnchors ? "" : " (no anchors: pass --anchors DIR, or run make bench)");
+        fmt::print("each figure: the best of {} rounds' median frame (first: the median first frame)\n", o.rounds);
         if (!glError.empty()) fmt::print("gl: none — {}\n", glError);
         fmt::print("{:<22} {:>9} {:>8} {:>7} {:>7} {:>7} | {:>10} {:>8} | {:>11} {:>8} | {:>7} {:>8}\n", "scene",
                    "triangles", "cpu ms", "Mpix/s", "first", "1 thr", "llvm tuned", "×cpu", "llvm default", "×cpu",
@@ -195,54 +217,67 @@ int runSuite(const SuiteOptions& o) {
         RenderOptions ro;
         ro.threads = threads;
         ro.simd = o.simd;
+        // Each contender timed in `rounds` rounds, one after the other, so that a slow spell of
+        // this machine hits them alike; each figure is the best round's median.
         Timing cpu;
-        {
-            auto r = makeRenderer("cpu", ro);
-            cpu = timeFrames(*r, scene, o.frames, 3, 2.0);
+        std::vector<double> firsts;
+        std::optional<double> glMs, glbTuned, glbDefault, shade, oneThread, speedup;
+        auto best = [](std::optional<double>& slot, std::optional<double> v) {
+            if (v && (!slot || *v < *slot)) slot = v;
+        };
+        for (int round = 0; round < o.rounds; ++round) {
+            {
+                auto r = makeRenderer("cpu", ro);
+                const Timing t = timeFrames(*r, scene, o.frames, 3, 0.7);
+                firsts.push_back(t.first);
+                if (round == 0 || t.median < cpu.median) cpu = t;
+            }
+            if (gl) {
+                try {
+                    best(glMs, timeFrames(*gl, scene, o.frames, 3, 0.7).median);
+                } catch (const std::exception& e) {
+                    row["gl"] = {{"error", e.what()}};
+                }
+            }
+            if (haveAnchors && run.contains("glbench")) {
+                std::vector<std::string> args{"-r", fmt::format("{}x{}", scene.image.width, scene.image.height), "-s", "0.7"};
+                for (const auto& a : run["glbench"]) args.push_back(a.get<std::string>());
+                if (auto out = runProgram(glbench, args, {lpThreads, tuned})) best(glbTuned, field(*out, "median_ms"));
+                if (auto out = runProgram(glbench, args, {lpThreads})) best(glbDefault, field(*out, "median_ms"));
+            }
+            if (haveAnchors && run.value("shadebench", false) && fs::exists(shadebench)) {
+                const std::vector<std::string> args{std::to_string(threads), std::to_string(scene.image.width),
+                                                    std::to_string(scene.image.height), "100", "1"};
+                if (auto out = runProgram(shadebench, args, {})) best(shade, field(*out, "median_ms"));
+            }
+            if (run.value("threads", false) && threads > 1) {
+                RenderOptions one = ro;
+                one.threads = 1;
+                auto r1 = makeRenderer("cpu", one);
+                auto rn = makeRenderer("cpu", ro);
+                const auto [t1, tn] = timeInterleaved(*r1, *rn, scene, o.frames, 1.0);
+                best(oneThread, t1);
+                if (!speedup || t1 / tn > *speedup) speedup = t1 / tn;
+            }
         }
+        std::sort(firsts.begin(), firsts.end());
+        cpu.first = firsts[firsts.size() / 2];
         row["triangles"] = cpu.stats.triangles;
         row["rasterized"] = cpu.stats.rasterized;
         row["cpu"] = timingJson(cpu, scene);
+        row["cpu"]["stages_ms"] = {{"vertex", round3(cpu.stats.vertexMs)},
+                                   {"triangle", round3(cpu.stats.triangleMs)},
+                                   {"tiles", round3(cpu.stats.tilesMs)}};
         const double firstRatio = cpu.first / cpu.median;
         row["first_over_steady"] = std::round(firstRatio * 100.0) / 100.0;
         if (firstRatio > 1.5) failures.push_back(fmt::format("{}: first frame {:.2f}× the steady one (goal ≤ 1.5×)", name, firstRatio));
-
-        std::optional<double> oneThread, speedup;
-        if (run.value("threads", false) && threads > 1) {
-            RenderOptions one = ro;
-            one.threads = 1;
-            auto r = makeRenderer("cpu", one);
-            const Timing t1 = timeFrames(*r, scene, o.frames, 3, 2.0);
-            oneThread = t1.median;
-            speedup = t1.median / cpu.median;
-            row["cpu_1_thread"] = timingJson(t1, scene);
+        if (oneThread) row["cpu_1_thread_ms"] = round3(*oneThread);
+        if (speedup) {
             row["thread_speedup"] = round3(*speedup);
             if (*speedup < 1.8) failures.push_back(fmt::format("{}: {} threads {:.2f}× 1 thread (goal ≥ 1.8×)", name, threads, *speedup));
         }
+        if (glMs) row["gl_ms"] = round3(*glMs);
 
-        std::optional<double> glMs;
-        if (gl) {
-            try {
-                const Timing t = timeFrames(*gl, scene, o.frames, 3, 2.0);
-                glMs = t.median;
-                row["gl"] = timingJson(t, scene);
-            } catch (const std::exception& e) {
-                row["gl"] = {{"error", e.what()}};
-            }
-        }
-
-        std::optional<double> glbTuned, glbDefault, shade;
-        if (haveAnchors && run.contains("glbench")) {
-            std::vector<std::string> args{"-r", fmt::format("{}x{}", scene.image.width, scene.image.height), "-s", "1.5"};
-            for (const auto& a : run["glbench"]) args.push_back(a.get<std::string>());
-            if (auto out = runProgram(glbench, args, {lpThreads, tuned})) glbTuned = field(*out, "median_ms");
-            if (auto out = runProgram(glbench, args, {lpThreads})) glbDefault = field(*out, "median_ms");
-        }
-        if (haveAnchors && run.value("shadebench", false) && fs::exists(shadebench)) {
-            const std::vector<std::string> args{std::to_string(threads), std::to_string(scene.image.width),
-                                                std::to_string(scene.image.height), "100", "1"};
-            if (auto out = runProgram(shadebench, args, {})) shade = field(*out, "median_ms");
-        }
         std::optional<double> xTuned, xDefault, glRatio, shadeRatio;
         if (glbTuned) {
             xTuned = *glbTuned / cpu.median;
@@ -314,6 +349,8 @@ Command addBench(CLI::App& app) {
     cmd->add_option("--suite", suite->suite, "A bench suite (bench/suite.json): time all its scenes side by side");
     cmd->add_option("--anchors", suite->anchors, "Folder with glbench and shadebench (../shared/tools/glbench/build.sh DIR)");
     cmd->add_flag("--no-gl", suite->noGl, "Suite: leave out the gl backend");
+    cmd->add_option("--rounds", suite->rounds, "Suite: rounds per scene (each figure is the best round's median)")
+        ->check(CLI::Range(1, 100));
     return {cmd, [opts, frames, warmup, asJson, suite] {
                 if (!suite->suite.empty()) {
                     SuiteOptions s = *suite;

@@ -12,7 +12,7 @@ namespace shadelab::raster {
 // 2^30, so that the SIMD coverage test can work in 32-bit lanes.
 inline constexpr std::int64_t kMaxBlockEdge = ((std::int64_t{1} << 30) - 1) / (3 * kSubpixelOne);
 
-inline bool setupTriangleInline(const ProjectedVertex (&pv)[3], const Vec3 (&bary)[3], int width, int height, Cull cull,
+[[gnu::always_inline]] inline bool setupTriangleInline(const ProjectedVertex (&pv)[3], const Vec3 (&bary)[3], int width, int height, Cull cull,
                                 ScreenTriangle& t, Planes planes) {
     // Twice the signed area in window space (y down). A triangle that is counter-clockwise in
     // NDC (y up) is clockwise here, so front faces have a negative area.

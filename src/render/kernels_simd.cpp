@@ -1008,20 +1008,27 @@ void RasterTriangleT(const FrameData& f, const TileTask& tile, TileScratch& s, c
                     anyCovered |= !hn::AllFalse(d, cov[sv]);
                 }
             }
-            if (!anyCovered) continue;
+            // With native masked stores (AVX-512) a block's work costs less than a mispredicted
+            // branch on whether any pixel is covered, so only the other targets test first.
+            constexpr bool kBranchFree = HWY_TARGET == HWY_AVX3 && kKind != TriAttributes::Phong;
+            if (!kBranchFree && !anyCovered) continue;
             const int b = by * kTileBlocks + bx;
             TileBlock& blk = s.clearedBlock(b);
             const VF fx0 = hn::Set(d, static_cast<float>(xAbs - t.minX));
             bool any = false;
             for (std::size_t sv = 0; sv < kSub; ++sv) {
-                if (hn::AllFalse(d, cov[sv])) continue;
+                if (!kBranchFree && hn::AllFalse(d, cov[sv])) continue;
                 const std::size_t lane = sv * kN;
                 const VF fx = fx0 + lx[sv], fy = fy0 + ly[sv];
                 const VF z = zc + zx * fx + zy * fy;
                 const VF cur = hn::Load(d, blk.depth + lane);
                 const MF m = hn::And(cov[sv], hn::And(z < cur, z >= zero));
-                if (hn::AllFalse(d, m)) continue;
-                any = true;
+                if constexpr (kBranchFree) {
+                    any |= !hn::AllFalse(d, m);
+                } else {
+                    if (hn::AllFalse(d, m)) continue;
+                    any = true;
+                }
                 StoreMasked(m, z, blk.depth + lane);
                 StoreMasked(m, objectWord, blk.object + lane);
                 StoreMasked(m, t.face, blk.face + lane);
@@ -1029,7 +1036,7 @@ void RasterTriangleT(const FrameData& f, const TileTask& tile, TileScratch& s, c
                 Attributes<kKind>(d, attrs, fx, fy, a);
                 for (int c = 0; c < nAttr; ++c) StoreMasked(m, a[c], blk.attr[c] + lane);
             }
-            if (any) TileScratch::set(s.touched, b);
+            s.touched[b >> 6] |= static_cast<std::uint64_t>(any) << (b & 63);
         }
     }
 }
