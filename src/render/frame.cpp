@@ -194,6 +194,7 @@ void reserveFrame(FrameData& f, int slots) {
         ch.binStart.resize(tiles + 1);
         ch.binCursor.resize(tiles);
         ch.binEntries.reserve(ch.triangleEstimate + ch.triangleEstimate / 4 + 64);
+        ch.tileRange.reserve(ch.triangleEstimate + 16);
     }
 }
 
@@ -258,6 +259,12 @@ void setupChunk(FrameData& f, TriangleChunk& ch, FrameData::Candidates& cand, co
     }
     const std::size_t kept = k.triage(f, cand.v0.data(), cand.v1.data(), cand.v2.data(), n, cand.keep.data());
 
+    const std::size_t tiles = static_cast<std::size_t>(f.tilesX) * f.tilesY;
+    const std::uint32_t tilesX = static_cast<std::uint32_t>(f.tilesX);
+    std::uint32_t* start = ch.binStart.data();
+    std::fill(start, start + tiles + 1, 0u);
+    ch.tileRange.clear();
+
     for (std::size_t ki = 0; ki < kept; ++ki) {
         const std::uint32_t i = cand.keep[ki];
         const std::uint32_t v[3] = {cand.v0[i], cand.v1[i], cand.v2[i]};
@@ -270,6 +277,12 @@ void setupChunk(FrameData& f, TriangleChunk& ch, FrameData::Candidates& cand, co
             t.vertex[2] = v[2];
             t.face = cand.face[i];
             t.object = ch.object;
+            // Its tiles, counted now while the record is in cache (bounds are ≥ 0: shifts divide).
+            const std::uint32_t tx0 = static_cast<std::uint32_t>(t.minX) >> 6, tx1 = static_cast<std::uint32_t>(t.maxX) >> 6;
+            const std::uint32_t ty0 = static_cast<std::uint32_t>(t.minY) >> 6, ty1 = static_cast<std::uint32_t>(t.maxY) >> 6;
+            ch.tileRange.push_back(tx0 | tx1 << 8 | ty0 << 16 | ty1 << 24);
+            for (std::uint32_t ty = ty0; ty <= ty1; ++ty)
+                for (std::uint32_t tx = tx0; tx <= tx1; ++tx) ++start[ty * tilesX + tx + 1];
             ch.tris.commit();
         };
         if ((o0 | o1 | o2) == 0) {
@@ -290,22 +303,17 @@ void setupChunk(FrameData& f, TriangleChunk& ch, FrameData::Candidates& cand, co
     }
 
     // Binning: a counting sort of (tile, triangle) pairs, stable, so each tile's list is in
-    // submission order.
-    const std::size_t tiles = static_cast<std::size_t>(f.tilesX) * f.tilesY;
-    std::uint32_t* start = ch.binStart.data();
-    std::fill(start, start + tiles + 1, 0u);
-    for (const raster::ScreenTriangle& t : ch.tris)
-        for (int ty = t.minY / kTile; ty <= t.maxY / kTile; ++ty)
-            for (int tx = t.minX / kTile; tx <= t.maxX / kTile; ++tx) ++start[static_cast<std::size_t>(ty) * f.tilesX + tx + 1];
+    // submission order (the counts were taken as the triangles were set up).
     for (std::size_t i = 0; i < tiles; ++i) start[i + 1] += start[i];
     ch.binEntries.resize(start[tiles]);
     std::uint32_t* cursor = ch.binCursor.data();
     std::copy(start, start + tiles, cursor);
     std::uint32_t* entries = ch.binEntries.data();
-    for (std::uint32_t i = 0; i < ch.tris.size(); ++i) {
-        const raster::ScreenTriangle& t = ch.tris[i];
-        for (int ty = t.minY / kTile; ty <= t.maxY / kTile; ++ty)
-            for (int tx = t.minX / kTile; tx <= t.maxX / kTile; ++tx) entries[cursor[static_cast<std::size_t>(ty) * f.tilesX + tx]++] = i;
+    for (std::uint32_t i = 0; i < ch.tileRange.size(); ++i) {
+        const std::uint32_t r = ch.tileRange[i];
+        const std::uint32_t tx0 = r & 0xFF, tx1 = (r >> 8) & 0xFF, ty0 = (r >> 16) & 0xFF, ty1 = r >> 24;
+        for (std::uint32_t ty = ty0; ty <= ty1; ++ty)
+            for (std::uint32_t tx = tx0; tx <= tx1; ++tx) entries[cursor[ty * tilesX + tx]++] = i;
     }
 }
 

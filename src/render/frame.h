@@ -6,6 +6,7 @@
 
 #include <cmath>
 #include <cstdint>
+#include <limits>
 #include <memory>
 #include <string_view>
 #include <vector>
@@ -54,13 +55,16 @@ struct ObjectFrame {
 };
 
 /// A fixed range of one object's faces, set up together; its triangles binned into tiles.
-struct TriangleChunk {
+/// Chunks are written by different threads side by side: each on its own cache lines (the
+/// buffers' sizes change per triangle).
+struct alignas(128) TriangleChunk {
     std::uint32_t object = 0, faceBegin = 0, faceEnd = 0;  ///< object-local faces
     std::uint32_t triangleEstimate = 0;                    ///< Σ (corners − 2) over the range
     PodBuffer<raster::ScreenTriangle> tris;
     PodBuffer<std::uint32_t> binStart;    ///< tiles + 1: tile t's entries are binEntries[binStart[t] .. binStart[t+1])
     PodBuffer<std::uint32_t> binEntries;  ///< indices into tris, in submission order
     PodBuffer<std::uint32_t> binCursor;   ///< scratch of the binning
+    PodBuffer<std::uint32_t> tileRange;   ///< per triangle: its tiles, x0 | x1 << 8 | y0 << 16 | y1 << 24
 };
 
 struct KernelTable;
@@ -89,7 +93,7 @@ struct FrameData {
 
     // Per vertex, all objects' vertices in one range (object o from objects[o].firstVertex).
     PodBuffer<Vec3> P, N;                      ///< world position, unit normal
-    PodBuffer<raster::ProjectedVertex> proj;   ///< window position (outcode 0 only)
+    PodBuffer<raster::ProjectedVertex> proj;   ///< window position; X = kOutsideX where the outcode is not 0
     PodBuffer<std::uint8_t> outcode;           ///< raster::outcode, or kInvalidVertex
     PodBuffer<Rgb> vertexColor[2];             ///< Gouraud: clamped lit colour, [0] front, [1] back
     // Per face (flat objects only).
@@ -99,7 +103,7 @@ struct FrameData {
     std::vector<TriangleChunk> chunks;         ///< in submission order
 
     /// Per worker slot: a chunk's triangles as vertex triples before setup, and the triage's output.
-    struct Candidates {
+    struct alignas(128) Candidates {
         PodBuffer<std::uint32_t> v0, v1, v2, face, keep;
     };
     std::vector<Candidates> candidates;
@@ -114,6 +118,8 @@ struct FrameData {
 
 /// A vertex with a non-finite clip position: every triangle using it is dropped.
 inline constexpr std::uint8_t kInvalidVertex = 0x80;
+/// The window X of a vertex that is outside a clip plane (no snapped X is this small).
+inline constexpr std::int32_t kOutsideX = std::numeric_limits<std::int32_t>::min();
 
 /// The vertex stage's products, explicit and unfused (the SIMD kernels do the same operations).
 inline Vec3 transformPoint(const Mat4& m, Vec3 p) {
@@ -192,9 +198,10 @@ struct KernelTable {
     /// Triangle setup's exact first tests, for many candidates at once: of the n triangles with
     /// vertices (v0[i], v1[i], v2[i]), writes to `keep` (in order) the indices of those that
     /// may produce a rasterizable triangle, and returns their number. A triangle left out is
-    /// one that setup rejects: outside one clip plane, invalid, degenerate, a culled back face,
-    /// no pixel centre in its bounds, or (bounds of at most 2 × 2 centres) none covered. The
-    /// reference keeps all: setup itself then rejects the same ones.
+    /// one that setup rejects: degenerate, a culled back face, no pixel centre in its bounds,
+    /// or (bounds of at most 2 × 2 centres) none covered. Triangles with a vertex outside a
+    /// clip plane are kept (the scalar path clips or rejects them). The reference keeps all:
+    /// setup itself then rejects the same ones.
     std::size_t (*triage)(const FrameData& f, const std::uint32_t* v0, const std::uint32_t* v1, const std::uint32_t* v2,
                           std::size_t n, std::uint32_t* keep);
     /// Lights n points (unit N, negated when `flip`) of object o; writes clamped colours.

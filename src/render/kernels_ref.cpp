@@ -27,7 +27,12 @@ void transformVertices(FrameData& f, const ObjectFrame& o, std::uint32_t b, std:
         const bool finite = std::isfinite(c.x) && std::isfinite(c.y) && std::isfinite(c.z) && std::isfinite(c.w);
         const unsigned oc = finite ? raster::outcode(c, f.guard) : kInvalidVertex;
         f.outcode[g] = static_cast<std::uint8_t>(oc);
-        if (oc == 0) f.proj[g] = raster::projectVertex(c, f.width, f.height);
+        if (oc == 0) {
+            f.proj[g] = raster::projectVertex(c, f.width, f.height);
+        } else {
+            f.proj[g] = {};
+            f.proj[g].X = kOutsideX;
+        }
     }
 }
 

@@ -696,22 +696,25 @@ void TransformVertices(FrameData& f, const ObjectFrame& o, std::uint32_t b, std:
         oc = hn::IfThenElse(hn::RebindMask(di, finite), oc, hn::Set(di, kInvalidVertex));
         const VF invW = one / cw;
         const VF xn = cx * invW, yn = cy * invW, zn = cz * invW;
-        const VI X = SnapWindow(d, xn, static_cast<double>(f.width), false);
-        const VI Y = SnapWindow(d, yn, static_cast<double>(f.height), true);
-        const VF z = (zn + one) * S(0.5f);
+        const auto inside = hn::RebindMask(d, oc == hn::Zero(di));
+        const VI X = hn::IfThenElse(hn::RebindMask(di, inside), SnapWindow(d, xn, static_cast<double>(f.width), false),
+                                    hn::Set(di, kOutsideX));
+        const VI Y = hn::IfThenElseZero(hn::RebindMask(di, inside), SnapWindow(d, yn, static_cast<double>(f.height), true));
+        const VF z = hn::IfThenElseZero(inside, (zn + one) * S(0.5f));
+        const VF invWOut = hn::IfThenElseZero(inside, invW);
 
         const std::uint32_t g = o.firstVertex + v;
         const std::size_t n = std::min<std::size_t>(kN, left);
         if (n == kN) {
             hn::StoreInterleaved3(Px, Py, Pz, d, &f.P[g].x);
             hn::StoreInterleaved3(Nx, Ny, Nz, d, &f.N[g].x);
-            hn::StoreInterleaved4(hn::BitCast(d, X), hn::BitCast(d, Y), z, invW, d, reinterpret_cast<float*>(&f.proj[g]));
+            hn::StoreInterleaved4(hn::BitCast(d, X), hn::BitCast(d, Y), z, invWOut, d, reinterpret_cast<float*>(&f.proj[g]));
             hn::StoreU(hn::DemoteTo(d8, oc), d8, &f.outcode[g]);
         } else {
             hn::Store(Px, d, outP[0]), hn::Store(Py, d, outP[1]), hn::Store(Pz, d, outP[2]);
             hn::Store(Nx, d, outN[0]), hn::Store(Ny, d, outN[1]), hn::Store(Nz, d, outN[2]);
             hn::Store(hn::BitCast(d, X), d, outProj[0]), hn::Store(hn::BitCast(d, Y), d, outProj[1]);
-            hn::Store(z, d, outProj[2]), hn::Store(invW, d, outProj[3]);
+            hn::Store(z, d, outProj[2]), hn::Store(invWOut, d, outProj[3]);
             hn::StoreU(hn::DemoteTo(d8, oc), d8, outOc);
             for (std::size_t k = 0; k < n; ++k) {
                 f.P[g + k] = {outP[0][k], outP[1][k], outP[2][k]};
@@ -735,39 +738,51 @@ void TransformVertices(FrameData& f, const ObjectFrame& o, std::uint32_t b, std:
 std::size_t Triage(const FrameData& f, const std::uint32_t* v0, const std::uint32_t* v1, const std::uint32_t* v2,
                    std::size_t n, std::uint32_t* keep) {
     const DI di;
-    const std::int32_t* proj = reinterpret_cast<const std::int32_t*>(f.proj.data());
-    const std::int32_t* oc = reinterpret_cast<const std::int32_t*>(f.outcode.data());  // read 4 bytes at a byte offset
     const VI zero = hn::Zero(di), one = hn::Set(di, 1), half = hn::Set(di, 128);
     const VI maxX = hn::Set(di, f.width - 1), maxY = hn::Set(di, f.height - 1);
-    const VI limit = hn::Set(di, 1 << 14), byteMask = hn::Set(di, 0xFF);
+    const VI limit = hn::Set(di, 1 << 14), outside = hn::Set(di, kOutsideX);
     const bool cullBack = f.cull == raster::Cull::Back;
     alignas(64) std::uint32_t pad[3][kN];
+    alignas(64) std::int32_t xs0[kN], ys0[kN], xs1[kN], ys1[kN], xs2[kN], ys2[kN];
     std::size_t kept = 0;
+    // A vertex's (X, Y) as one 64-bit value: half the gathered elements of two 32-bit gathers.
+    const std::uint64_t* xy = reinterpret_cast<const std::uint64_t*>(f.proj.data());
+    auto gatherXY = [&](const std::uint32_t* idx, std::int32_t* X, std::int32_t* Y) {
+#if HWY_TARGET == HWY_SCALAR
+        const raster::ProjectedVertex& p = f.proj[idx[0]];
+        X[0] = p.X, Y[0] = p.Y;
+        (void)xy;
+#else
+        const hn::Repartition<std::uint64_t, DI> d64;
+        const hn::RebindToSigned<decltype(d64)> di64;
+        const hn::Rebind<std::uint32_t, decltype(d64)> d32;
+        constexpr std::size_t kN64 = hn::MaxLanes(d64);
+        for (std::size_t h = 0; h < kN; h += kN64) {
+            // 16 bytes per vertex: the 64-bit element 2·index holds X (low) and Y (high).
+            const auto index = hn::BitCast(di64, hn::ShiftLeft<1>(hn::PromoteTo(d64, hn::LoadU(d32, idx + h))));
+            const auto v = hn::GatherIndex(d64, xy, index);
+            hn::StoreU(hn::TruncateTo(d32, v), d32, reinterpret_cast<std::uint32_t*>(X + h));
+            hn::StoreU(hn::TruncateTo(d32, hn::ShiftRight<32>(v)), d32, reinterpret_cast<std::uint32_t*>(Y + h));
+        }
+#endif
+    };
     for (std::size_t t = 0; t < n; t += kN) {
         const std::size_t left = n - t;
-        VI i0, i1, i2;
-        if (left >= kN) {
-            i0 = hn::BitCast(di, hn::LoadU(DU(), v0 + t));
-            i1 = hn::BitCast(di, hn::LoadU(DU(), v1 + t));
-            i2 = hn::BitCast(di, hn::LoadU(DU(), v2 + t));
-        } else {
+        const std::uint32_t *a0 = v0 + t, *a1 = v1 + t, *a2 = v2 + t;
+        if (left < kN) {
             for (std::size_t k = 0; k < kN; ++k) {
                 const std::size_t src = t + std::min(k, left - 1);
                 pad[0][k] = v0[src], pad[1][k] = v1[src], pad[2][k] = v2[src];
             }
-            i0 = hn::BitCast(di, hn::Load(DU(), pad[0]));
-            i1 = hn::BitCast(di, hn::Load(DU(), pad[1]));
-            i2 = hn::BitCast(di, hn::Load(DU(), pad[2]));
+            a0 = pad[0], a1 = pad[1], a2 = pad[2];
         }
-        const VI o0 = hn::And(hn::GatherOffset(di, oc, i0), byteMask);
-        const VI o1 = hn::And(hn::GatherOffset(di, oc, i1), byteMask);
-        const VI o2 = hn::And(hn::GatherOffset(di, oc, i2), byteMask);
-        const VI ocAnd = hn::And(hn::And(o0, o1), o2), ocOr = hn::Or(hn::Or(o0, o1), o2);
-        const auto rejected = hn::Or(ocAnd != zero, hn::And(ocOr, hn::Set(di, kInvalidVertex)) != zero);
-        const auto clipped = ocOr != zero;  // the scalar path clips these
-        const VI X0 = hn::GatherIndex(di, proj, hn::ShiftLeft<2>(i0)), Y0 = hn::GatherIndex(di, proj, hn::ShiftLeft<2>(i0) + one);
-        const VI X1 = hn::GatherIndex(di, proj, hn::ShiftLeft<2>(i1)), Y1 = hn::GatherIndex(di, proj, hn::ShiftLeft<2>(i1) + one);
-        const VI X2 = hn::GatherIndex(di, proj, hn::ShiftLeft<2>(i2)), Y2 = hn::GatherIndex(di, proj, hn::ShiftLeft<2>(i2) + one);
+        gatherXY(a0, xs0, ys0);
+        gatherXY(a1, xs1, ys1);
+        gatherXY(a2, xs2, ys2);
+        const VI X0 = hn::Load(di, xs0), Y0 = hn::Load(di, ys0), X1 = hn::Load(di, xs1), Y1 = hn::Load(di, ys1);
+        const VI X2 = hn::Load(di, xs2), Y2 = hn::Load(di, ys2);
+        // A vertex outside a clip plane: the scalar path decides (it clips, or rejects).
+        const auto clipped = hn::Or(hn::Or(X0 == outside, X1 == outside), X2 == outside);
         const VI dx1 = X1 - X0, dy1 = Y1 - Y0, dx2 = X2 - X0, dy2 = Y2 - Y0, dx3 = X2 - X1, dy3 = Y2 - Y1;
         const VI spread = hn::Max(hn::Max(hn::Max(hn::Abs(dx1), hn::Abs(dy1)), hn::Max(hn::Abs(dx2), hn::Abs(dy2))),
                                   hn::Max(hn::Abs(dx3), hn::Abs(dy3)));
@@ -786,17 +801,17 @@ std::size_t Triage(const FrameData& f, const std::uint32_t* v0, const std::uint3
         const auto tiny = hn::And(bx1 - bx0 < hn::Set(di, 2), by1 - by0 < hn::Set(di, 2));
         const VI xa = hn::IfThenElse(front, X2, X1), ya = hn::IfThenElse(front, Y2, Y1);
         const VI xb = hn::IfThenElse(front, X1, X2), yb = hn::IfThenElse(front, Y1, Y2);
-        const VI xs[3] = {X0, xa, xb}, ys[3] = {Y0, ya, yb};
+        const VI xv[3] = {X0, xa, xb}, yv[3] = {Y0, ya, yb};
         VI A[3], B[3], E[3];
         const VI cx = hn::ShiftLeft<8>(bx0) + half, cy = hn::ShiftLeft<8>(by0) + half;  // centre of (x0, y0)
         for (int k = 0; k < 3; ++k) {
             const int a = (k + 1) % 3, b = (k + 2) % 3;
-            A[k] = ys[a] - ys[b];
-            B[k] = xs[b] - xs[a];
-            const VI ex = xs[b] - xs[a], ey = ys[b] - ys[a];
+            A[k] = yv[a] - yv[b];
+            B[k] = xv[b] - xv[a];
+            const VI ex = xv[b] - xv[a], ey = yv[b] - yv[a];
             const auto topLeft = hn::Or(hn::And(ey == zero, ex > zero), ey < zero);
             // E = A·(X − x_a) + B·(Y − y_a) + bias, the same integer as setup's A·X + B·Y + C.
-            E[k] = A[k] * (cx - xs[a]) + B[k] * (cy - ys[a]) + hn::IfThenZeroElse(topLeft, hn::Set(di, -1));
+            E[k] = A[k] * (cx - xv[a]) + B[k] * (cy - yv[a]) + hn::IfThenZeroElse(topLeft, hn::Set(di, -1));
         }
         auto covered = [&](int i, int j) {
             VI e = zero;
@@ -807,11 +822,12 @@ std::size_t Triage(const FrameData& f, const std::uint32_t* v0, const std::uint3
         const auto anyCovered = hn::Or(hn::Or(covered(0, 0), hn::And(wide, covered(1, 0))),
                                        hn::Or(hn::And(tall, covered(0, 1)), hn::And(hn::And(wide, tall), covered(1, 1))));
         const auto dropTiny = hn::And(hn::And(small, tiny), hn::Not(anyCovered));
-        const auto drop = hn::Or(rejected, hn::AndNot(clipped, hn::Or(hn::Or(hn::And(small, culled), empty), dropTiny)));
+        const auto drop = hn::AndNot(clipped, hn::Or(hn::Or(hn::And(small, culled), empty), dropTiny));
         auto keepMask = hn::Not(drop);
         if (left < kN) keepMask = hn::And(keepMask, hn::FirstN(di, left));
         const VI index = hn::Iota(di, static_cast<std::int32_t>(t));
         kept += hn::CompressStore(index, keepMask, di, reinterpret_cast<std::int32_t*>(keep + kept));
+        (void)one;
     }
     return kept;
 }
