@@ -88,7 +88,10 @@ inline constexpr std::int64_t kMaxBlockEdge = ((std::int64_t{1} << 30) - 1) / (3
     const ProjectedVertex &p0 = pv[order[0]], &p1 = pv[order[1]], &p2 = pv[order[2]];
     const Vec3 &w0 = bary[order[0]], &w1 = bary[order[1]], &w2 = bary[order[2]];
     t.z = plane(p0.z, p1.z, p2.z);
-    if (planes == Planes::Depth) return true;
+    if (planes == Planes::Depth) {
+        t.q = t.u = t.v = Plane{0.0f, 0.0f, 0.0f};  // the same bits on every path
+        return true;
+    }
     t.q = plane(p0.invW, p1.invW, p2.invW);
     t.u = plane(double(w0.y) * p0.invW, double(w1.y) * p1.invW, double(w2.y) * p2.invW);
     t.v = plane(double(w0.z) * p0.invW, double(w1.z) * p1.invW, double(w2.z) * p2.invW);

@@ -6,6 +6,7 @@
 #include "raster/setup_impl.h"
 
 #include <chrono>
+#include <cstring>
 #include <cmath>
 
 #include <glm/gtc/matrix_inverse.hpp>
@@ -185,8 +186,10 @@ void reserveFrame(FrameData& f, int slots) {
     const std::size_t tiles = static_cast<std::size_t>(f.tilesX) * f.tilesY;
     std::size_t largest = 0;
     for (const TriangleChunk& ch : f.chunks) largest = std::max<std::size_t>(largest, ch.triangleEstimate);
-    for (FrameData::Candidates& c : f.candidates)
+    for (FrameData::Candidates& c : f.candidates) {
         for (PodBuffer<std::uint32_t>* b : {&c.v0, &c.v1, &c.v2, &c.face, &c.keep}) b->reserve(largest + 64);
+        c.set.reserve(largest + 64);
+    }
     for (TriangleChunk& ch : f.chunks) {
         // Every triangle may survive (no culling, nothing clipped); clipping adds a few more,
         // which grow the buffer if it ever happens.
@@ -247,6 +250,7 @@ void setupChunk(FrameData& f, TriangleChunk& ch, FrameData::Candidates& cand, co
     // The candidates: each face's fan from its first corner, in order.
     const std::size_t estimate = ch.triangleEstimate;
     for (PodBuffer<std::uint32_t>* b : {&cand.v0, &cand.v1, &cand.v2, &cand.face, &cand.keep}) b->resize(estimate);
+    cand.set.resize(estimate);
     std::size_t n = 0;
     for (std::uint32_t lf = ch.faceBegin; lf < ch.faceEnd; ++lf) {
         const std::uint32_t b = m.faceStart[lf], e = m.faceStart[lf + 1];
@@ -257,7 +261,8 @@ void setupChunk(FrameData& f, TriangleChunk& ch, FrameData::Candidates& cand, co
             cand.face[n] = o.firstFace + lf;
         }
     }
-    const std::size_t kept = k.triage(f, cand.v0.data(), cand.v1.data(), cand.v2.data(), n, cand.keep.data());
+    const std::size_t kept =
+        k.triage(f, cand.v0.data(), cand.v1.data(), cand.v2.data(), n, planes, cand.keep.data(), cand.set.data());
 
     const std::size_t tiles = static_cast<std::size_t>(f.tilesX) * f.tilesY;
     const std::uint32_t tilesX = static_cast<std::uint32_t>(f.tilesX);
@@ -266,11 +271,8 @@ void setupChunk(FrameData& f, TriangleChunk& ch, FrameData::Candidates& cand, co
     ch.tileRange.clear();
 
     for (std::size_t ki = 0; ki < kept; ++ki) {
-        const std::uint32_t i = cand.keep[ki];
+        const std::uint32_t i = cand.keep[ki] & ~kSetUp;
         const std::uint32_t v[3] = {cand.v0[i], cand.v1[i], cand.v2[i]};
-        const unsigned o0 = f.outcode[v[0]], o1 = f.outcode[v[1]], o2 = f.outcode[v[2]];
-        if ((o0 | o1 | o2) & kInvalidVertex) continue;
-        if (o0 & o1 & o2) continue;  // all three outside one plane
         auto emit = [&](raster::ScreenTriangle& t) {
             t.vertex[0] = v[0];
             t.vertex[1] = v[1];
@@ -285,6 +287,15 @@ void setupChunk(FrameData& f, TriangleChunk& ch, FrameData::Candidates& cand, co
                 for (std::uint32_t tx = tx0; tx <= tx1; ++tx) ++start[ty * tilesX + tx + 1];
             ch.tris.commit();
         };
+        if (cand.keep[ki] & kSetUp) {
+            raster::ScreenTriangle& t = ch.tris.next();
+            std::memcpy(static_cast<void*>(&t), &cand.set[ki], sizeof t);
+            emit(t);
+            continue;
+        }
+        const unsigned o0 = f.outcode[v[0]], o1 = f.outcode[v[1]], o2 = f.outcode[v[2]];
+        if ((o0 | o1 | o2) & kInvalidVertex) continue;
+        if (o0 & o1 & o2) continue;  // all three outside one plane
         if ((o0 | o1 | o2) == 0) {
             const raster::ProjectedVertex pv[3] = {f.proj[v[0]], f.proj[v[1]], f.proj[v[2]]};
             raster::ScreenTriangle& t = ch.tris.next();

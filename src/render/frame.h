@@ -105,6 +105,7 @@ struct FrameData {
     /// Per worker slot: a chunk's triangles as vertex triples before setup, and the triage's output.
     struct alignas(128) Candidates {
         PodBuffer<std::uint32_t> v0, v1, v2, face, keep;
+        PodBuffer<raster::ScreenTriangle> set;  ///< the triage's finished records (see kSetUp)
     };
     std::vector<Candidates> candidates;
     struct VertexRange {
@@ -115,6 +116,9 @@ struct FrameData {
     /// V at a world point: towards the eye (local viewer) or the camera's backward axis.
     Vec3 viewVector(Vec3 p) const;
 };
+
+/// In the triage's `keep` list: the candidate's record is already set up.
+inline constexpr std::uint32_t kSetUp = 0x80000000u;
 
 /// A vertex with a non-finite clip position: every triangle using it is dropped.
 inline constexpr std::uint8_t kInvalidVertex = 0x80;
@@ -195,15 +199,16 @@ struct KernelTable {
     /// (where the outcode is 0). Every table computes the same bits (the SIMD ones mirror the
     /// scalar one operation for operation), so the triangles are the same on every path.
     void (*transformVertices)(FrameData& f, const ObjectFrame& o, std::uint32_t b, std::uint32_t e);
-    /// Triangle setup's exact first tests, for many candidates at once: of the n triangles with
-    /// vertices (v0[i], v1[i], v2[i]), writes to `keep` (in order) the indices of those that
-    /// may produce a rasterizable triangle, and returns their number. A triangle left out is
-    /// one that setup rejects: degenerate, a culled back face, no pixel centre in its bounds,
-    /// or (bounds of at most 2 × 2 centres) none covered. Triangles with a vertex outside a
-    /// clip plane are kept (the scalar path clips or rejects them). The reference keeps all:
-    /// setup itself then rejects the same ones.
+    /// Triangle setup for many candidates at once. Of the n triangles with vertices (v0[i],
+    /// v1[i], v2[i]), writes to `keep` (in order) the indices of those that may produce a
+    /// rasterizable triangle, and returns their number. A triangle left out is one that setup
+    /// rejects: degenerate, a culled back face, no pixel centre in its bounds, or (bounds of at
+    /// most 2 × 2 centres) none covered. Where keep[j] has kSetUp set, set[j] is the triangle
+    /// set up, exactly as raster::setupTriangle would (all but vertex, face and object); the
+    /// others — a vertex outside a clip plane, or edges too long for 32-bit arithmetic — are
+    /// left to the scalar setup. The reference keeps all and sets up none.
     std::size_t (*triage)(const FrameData& f, const std::uint32_t* v0, const std::uint32_t* v1, const std::uint32_t* v2,
-                          std::size_t n, std::uint32_t* keep);
+                          std::size_t n, raster::Planes planes, std::uint32_t* keep, raster::ScreenTriangle* set);
     /// Lights n points (unit N, negated when `flip`) of object o; writes clamped colours.
     void (*shadePoints)(const FrameData& f, const ObjectFrame& o, const Vec3* P, const Vec3* N, bool flip,
                         std::size_t n, Rgb* out);

@@ -37,7 +37,7 @@ void transformVertices(FrameData& f, const ObjectFrame& o, std::uint32_t b, std:
 }
 
 std::size_t triage(const FrameData&, const std::uint32_t*, const std::uint32_t*, const std::uint32_t*, std::size_t n,
-                   std::uint32_t* keep) {
+                   raster::Planes, std::uint32_t* keep, raster::ScreenTriangle*) {
     for (std::size_t i = 0; i < n; ++i) keep[i] = static_cast<std::uint32_t>(i);
     return n;
 }

@@ -732,38 +732,82 @@ void TransformVertices(FrameData& f, const ObjectFrame& o, std::uint32_t b, std:
 }
 
 // ---------------------------------------------------------------------------------------------
-// Triage (raster/setup.cpp setupTriangle's rejections, lane-wise, in 32-bit integers where they
-// are exact: for triangles whose coordinate differences are below 2^14 subpixels, 64 px).
+// Triage and setup (raster/setup_impl.h, lane-wise). The rejections in 32-bit integers where
+// they are exact: for triangles whose coordinate differences are below 2^14 subpixels (64 px).
+// Those that survive and have no vertex outside a clip plane are set up here too: the integer
+// edges and bounds as the triage has them, the planes in double as the scalar setup computes
+// them (the same operations in the same order, so the same bits).
+
+// The planes of the triangles in lanes [h, h + Lanes(DD)) of the staged inputs.
+struct SetupLanes {
+    alignas(64) std::int32_t dx1[kN], dy1[kN], dx2[kN], dy2[kN], area[kN], ox[kN], oy[kN];
+    alignas(64) float f[4][3][kN];           // z, 1/w, b1/w, b2/w at the ordered vertices
+    alignas(64) float plane[4][3][kN];       // c, dx, dy of each plane
+};
+
+HWY_INLINE void SetupPlanes(SetupLanes& s, int count) {
+    using DD = hn::ScalableTag<double>;
+    const DD dd;
+    const hn::Rebind<std::int32_t, DD> di32;
+    const hn::Rebind<float, DD> df32;
+    constexpr std::size_t kND = hn::MaxLanes(dd);
+    for (std::size_t h = 0; h < kN; h += kND) {
+        auto I = [&](const std::int32_t* p) { return hn::PromoteTo(dd, hn::Load(di32, p + h)); };
+        auto F = [&](const float* p) { return hn::PromoteTo(dd, hn::Load(df32, p + h)); };
+        const auto dx1 = I(s.dx1), dy1 = I(s.dy1), dx2 = I(s.dx2), dy2 = I(s.dy2);
+        const auto inv = hn::Set(dd, 1.0) / I(s.area);
+        const auto ox = I(s.ox), oy = I(s.oy);
+        const auto sub = hn::Set(dd, static_cast<double>(raster::kSubpixelOne));
+        for (int p = 0; p < count; ++p) {
+            const auto f0 = F(s.f[p][0]);
+            const auto df1 = F(s.f[p][1]) - f0, df2 = F(s.f[p][2]) - f0;
+            const auto a = (df1 * dy2 - df2 * dy1) * inv, b = (df2 * dx1 - df1 * dx2) * inv;
+            hn::Store(hn::DemoteTo(df32, f0 + a * ox + b * oy), df32, s.plane[p][0] + h);
+            hn::Store(hn::DemoteTo(df32, a * sub), df32, s.plane[p][1] + h);
+            hn::Store(hn::DemoteTo(df32, b * sub), df32, s.plane[p][2] + h);
+        }
+    }
+}
 
 std::size_t Triage(const FrameData& f, const std::uint32_t* v0, const std::uint32_t* v1, const std::uint32_t* v2,
-                   std::size_t n, std::uint32_t* keep) {
+                   std::size_t n, raster::Planes planes, std::uint32_t* keep, raster::ScreenTriangle* set) {
     const DI di;
-    const VI zero = hn::Zero(di), one = hn::Set(di, 1), half = hn::Set(di, 128);
+    const DF df;
+    const VI zero = hn::Zero(di), half = hn::Set(di, 128);
     const VI maxX = hn::Set(di, f.width - 1), maxY = hn::Set(di, f.height - 1);
     const VI limit = hn::Set(di, 1 << 14), outside = hn::Set(di, kOutsideX);
     const bool cullBack = f.cull == raster::Cull::Back;
+    const int planeCount = planes == raster::Planes::Depth ? 1 : 4;
     alignas(64) std::uint32_t pad[3][kN];
-    alignas(64) std::int32_t xs0[kN], ys0[kN], xs1[kN], ys1[kN], xs2[kN], ys2[kN];
+    alignas(64) std::int32_t laneA[3][kN], laneB[3][kN], laneE[3][kN], box[4][kN];
+    alignas(64) std::int32_t laneFront[kN];
+    SetupLanes lanes;
     std::size_t kept = 0;
-    // A vertex's (X, Y) as one 64-bit value: half the gathered elements of two 32-bit gathers.
-    const std::uint64_t* xy = reinterpret_cast<const std::uint64_t*>(f.proj.data());
-    auto gatherXY = [&](const std::uint32_t* idx, std::int32_t* X, std::int32_t* Y) {
+    // A vertex's (X, Y) and (z, 1/w) as two 64-bit values: 16 bytes per vertex.
+    const std::uint64_t* words = reinterpret_cast<const std::uint64_t*>(f.proj.data());
+    static_assert(sizeof(raster::ProjectedVertex) == 16);
+    // The two 64-bit words of each vertex in idx[0..kN): lanes of `lo` and `hi` 32-bit halves.
+    // (Recombined in registers: a vector stored as halves and loaded whole stalls.)
+    auto gather = [&](const std::uint32_t* idx, std::size_t word, VI& lo, VI& hi) {
 #if HWY_TARGET == HWY_SCALAR
-        const raster::ProjectedVertex& p = f.proj[idx[0]];
-        X[0] = p.X, Y[0] = p.Y;
-        (void)xy;
+        std::uint64_t w;
+        std::memcpy(&w, reinterpret_cast<const char*>(&f.proj[idx[0]]) + 8 * word, 8);
+        lo = hn::Set(di, static_cast<std::int32_t>(static_cast<std::uint32_t>(w)));
+        hi = hn::Set(di, static_cast<std::int32_t>(static_cast<std::uint32_t>(w >> 32)));
+        (void)words;
 #else
+        const DU du;
         const hn::Repartition<std::uint64_t, DI> d64;
         const hn::RebindToSigned<decltype(d64)> di64;
         const hn::Rebind<std::uint32_t, decltype(d64)> d32;
         constexpr std::size_t kN64 = hn::MaxLanes(d64);
-        for (std::size_t h = 0; h < kN; h += kN64) {
-            // 16 bytes per vertex: the 64-bit element 2·index holds X (low) and Y (high).
-            const auto index = hn::BitCast(di64, hn::ShiftLeft<1>(hn::PromoteTo(d64, hn::LoadU(d32, idx + h))));
-            const auto v = hn::GatherIndex(d64, xy, index);
-            hn::StoreU(hn::TruncateTo(d32, v), d32, reinterpret_cast<std::uint32_t*>(X + h));
-            hn::StoreU(hn::TruncateTo(d32, hn::ShiftRight<32>(v)), d32, reinterpret_cast<std::uint32_t*>(Y + h));
-        }
+        const auto add = hn::Set(di64, static_cast<std::int64_t>(word));
+        const auto i0 = hn::BitCast(di64, hn::ShiftLeft<1>(hn::PromoteTo(d64, hn::LoadU(d32, idx)))) + add;
+        const auto i1 = hn::BitCast(di64, hn::ShiftLeft<1>(hn::PromoteTo(d64, hn::LoadU(d32, idx + kN64)))) + add;
+        const VU w0 = hn::BitCast(du, hn::GatherIndex(d64, words, i0));
+        const VU w1 = hn::BitCast(du, hn::GatherIndex(d64, words, i1));
+        lo = hn::BitCast(di, hn::ConcatEven(du, w1, w0));
+        hi = hn::BitCast(di, hn::ConcatOdd(du, w1, w0));
 #endif
     };
     for (std::size_t t = 0; t < n; t += kN) {
@@ -776,11 +820,10 @@ std::size_t Triage(const FrameData& f, const std::uint32_t* v0, const std::uint3
             }
             a0 = pad[0], a1 = pad[1], a2 = pad[2];
         }
-        gatherXY(a0, xs0, ys0);
-        gatherXY(a1, xs1, ys1);
-        gatherXY(a2, xs2, ys2);
-        const VI X0 = hn::Load(di, xs0), Y0 = hn::Load(di, ys0), X1 = hn::Load(di, xs1), Y1 = hn::Load(di, ys1);
-        const VI X2 = hn::Load(di, xs2), Y2 = hn::Load(di, ys2);
+        VI X0, Y0, X1, Y1, X2, Y2;
+        gather(a0, 0, X0, Y0);
+        gather(a1, 0, X1, Y1);
+        gather(a2, 0, X2, Y2);
         // A vertex outside a clip plane: the scalar path decides (it clips, or rejects).
         const auto clipped = hn::Or(hn::Or(X0 == outside, X1 == outside), X2 == outside);
         const VI dx1 = X1 - X0, dy1 = Y1 - Y0, dx2 = X2 - X0, dy2 = Y2 - Y0, dx3 = X2 - X1, dy3 = Y2 - Y1;
@@ -825,9 +868,84 @@ std::size_t Triage(const FrameData& f, const std::uint32_t* v0, const std::uint3
         const auto drop = hn::AndNot(clipped, hn::Or(hn::Or(hn::And(small, culled), empty), dropTiny));
         auto keepMask = hn::Not(drop);
         if (left < kN) keepMask = hn::And(keepMask, hn::FirstN(di, left));
-        const VI index = hn::Iota(di, static_cast<std::int32_t>(t));
+        // Set up here: kept, small and inside every clip plane (then not degenerate, not
+        // culled, not empty, and covering a centre if tiny: the scalar setup would succeed).
+        const auto fast = hn::AndNot(clipped, hn::And(small, keepMask));
+        const VI index = hn::Or(hn::Iota(di, static_cast<std::int32_t>(t)),
+                                hn::IfThenElseZero(fast, hn::Set(di, static_cast<std::int32_t>(kSetUp))));
+        const std::size_t first = kept;
         kept += hn::CompressStore(index, keepMask, di, reinterpret_cast<std::int32_t*>(keep + kept));
-        (void)one;
+        if (hn::AllFalse(di, fast)) continue;
+
+        // The records: integer parts from the lanes above, planes in double.
+        for (int k = 0; k < 3; ++k) {
+            hn::Store(A[k], di, laneA[k]);
+            hn::Store(B[k], di, laneB[k]);
+            hn::Store(E[k], di, laneE[k]);
+        }
+        hn::Store(bx0, di, box[0]);
+        hn::Store(by0, di, box[1]);
+        hn::Store(bx1, di, box[2]);
+        hn::Store(by1, di, box[3]);
+        hn::Store(hn::VecFromMask(di, front), di, laneFront);
+        hn::Store(xa - X0, di, lanes.dx1);
+        hn::Store(ya - Y0, di, lanes.dy1);
+        hn::Store(xb - X0, di, lanes.dx2);
+        hn::Store(yb - Y0, di, lanes.dy2);
+        hn::Store(hn::Abs(area2), di, lanes.area);
+        hn::Store(cx - X0, di, lanes.ox);
+        hn::Store(cy - Y0, di, lanes.oy);
+        VI zw[3], qw[3];
+        gather(a0, 1, zw[0], qw[0]);
+        gather(a1, 1, zw[1], qw[1]);
+        gather(a2, 1, zw[2], qw[2]);
+        const auto frontF = hn::RebindMask(df, front);
+        const VF z0 = hn::BitCast(df, zw[0]), z1 = hn::BitCast(df, zw[1]), z2 = hn::BitCast(df, zw[2]);
+        hn::Store(z0, df, lanes.f[0][0]);
+        hn::Store(hn::IfThenElse(frontF, z2, z1), df, lanes.f[0][1]);
+        hn::Store(hn::IfThenElse(frontF, z1, z2), df, lanes.f[0][2]);
+        if (planeCount == 4) {
+            const VF q0 = hn::BitCast(df, qw[0]), q1 = hn::BitCast(df, qw[1]), q2 = hn::BitCast(df, qw[2]);
+            const VF fz = hn::Zero(df);
+            hn::Store(q0, df, lanes.f[1][0]);
+            hn::Store(hn::IfThenElse(frontF, q2, q1), df, lanes.f[1][1]);
+            hn::Store(hn::IfThenElse(frontF, q1, q2), df, lanes.f[1][2]);
+            // b1/w and b2/w: the ordered vertices' weights on the original triangle are 0 at
+            // vertex 0 and 1 at vertex 1 (b1) or 2 (b2), which is a or b by the orientation.
+            hn::Store(fz, df, lanes.f[2][0]);
+            hn::Store(hn::IfThenElse(frontF, fz, q1), df, lanes.f[2][1]);
+            hn::Store(hn::IfThenElse(frontF, q1, fz), df, lanes.f[2][2]);
+            hn::Store(fz, df, lanes.f[3][0]);
+            hn::Store(hn::IfThenElse(frontF, q2, fz), df, lanes.f[3][1]);
+            hn::Store(hn::IfThenElse(frontF, fz, q2), df, lanes.f[3][2]);
+        }
+        SetupPlanes(lanes, planeCount);
+
+        alignas(8) std::uint8_t keepBits[8] = {}, fastBits[8] = {};
+        hn::StoreMaskBits(di, keepMask, keepBits);
+        hn::StoreMaskBits(di, fast, fastBits);
+        std::uint64_t keepWord = 0, fastWord = 0;
+        std::memcpy(&keepWord, keepBits, 8);
+        std::memcpy(&fastWord, fastBits, 8);
+        for (std::size_t j = first; keepWord; keepWord &= keepWord - 1, ++j) {
+            const int l = __builtin_ctzll(keepWord);
+            if (!((fastWord >> l) & 1)) continue;
+            raster::ScreenTriangle& r = set[j];
+            for (int k = 0; k < 3; ++k) {
+                r.A[k] = laneA[k][l];
+                r.B[k] = laneB[k][l];
+                r.E0[k] = laneE[k][l];
+            }
+            r.minX = static_cast<std::int16_t>(box[0][l]);
+            r.minY = static_cast<std::int16_t>(box[1][l]);
+            r.maxX = static_cast<std::int16_t>(box[2][l]);
+            r.maxY = static_cast<std::int16_t>(box[3][l]);
+            raster::Plane* out[4] = {&r.z, &r.q, &r.u, &r.v};
+            for (int p = 0; p < 4; ++p)
+                *out[p] = p < planeCount ? raster::Plane{lanes.plane[p][0][l], lanes.plane[p][1][l], lanes.plane[p][2][l]}
+                                         : raster::Plane{0.0f, 0.0f, 0.0f};
+            r.flags = laneFront[l] ? raster::ScreenTriangle::kFront : 0;
+        }
     }
     return kept;
 }

@@ -4,6 +4,7 @@
 // the same bits on every path; a prepared renderer allocates no frame memory per frame.
 #include <gtest/gtest.h>
 
+#include <cstddef>
 #include <cstring>
 #include <filesystem>
 
@@ -202,11 +203,9 @@ TEST(FastPath, VertexStageAndTrianglesAreTheSameBitsOnEveryPath) {
                 const auto &a = ref->chunks[c].tris, &b = f->chunks[c].tris;
                 ASSERT_EQ(a.size(), b.size()) << k->name << " chunk " << c;
                 for (std::size_t i = 0; i < a.size(); ++i) {
-                    ASSERT_EQ(std::memcmp(a[i].A, b[i].A, 48), 0) << k->name;
-                    ASSERT_EQ(std::memcmp(a[i].E0, b[i].E0, 24), 0) << k->name;
-                    ASSERT_EQ(std::memcmp(&a[i].z, &b[i].z, 4 * sizeof(raster::Plane)), 0) << k->name;
-                    ASSERT_EQ(std::memcmp(a[i].vertex, b[i].vertex, 12), 0) << k->name;
-                    ASSERT_EQ(a[i].flags, b[i].flags) << k->name;
+                    // Every field (the record's bytes up to its padding).
+                    ASSERT_EQ(std::memcmp(&a[i], &b[i], offsetof(raster::ScreenTriangle, flags) + 1), 0)
+                        << k->name << " chunk " << c << " triangle " << i;
                 }
                 triangles += a.size();
             }
