@@ -11,9 +11,8 @@ vec3 saturate(vec3 c) { return clamp(c, vec3(0.0), vec3(1.0)); }
 // Mirror of shadelab::powSafe: x^0 = 1 (also for x = 0), x ≤ 0 → 0, which GLSL's pow leaves
 // undefined.
 float powSafe(float x, float n) {
-    if (n == 0.0) return 1.0;
-    if (x <= 0.0) return 0.0;
-    return pow(x, n);
+    float p = pow(max(x, kFloatMin), n);  // defined for every x; selected below (no branches)
+    return n == 0.0 ? 1.0 : (x <= 0.0 ? 0.0 : p);
 }
 
 // The specular exponent (shininess). The gl backend's programs know whether it is positive:

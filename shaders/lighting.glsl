@@ -82,9 +82,8 @@ float attenuationFactor(vec3 att, float D) {
 
 // Mirror of shadelab::spotFactor (GL 2.1 eq. 2.5).
 float spotFactor(float cosAngle, bool hasCone, float cosCutoff, float exponent) {
-    if (!hasCone) return 1.0;
-    if (cosAngle < cosCutoff) return 0.0;
-    return powSafe(max(cosAngle, 0.0), exponent);
+    float p = powSafe(max(cosAngle, 0.0), exponent);  // selected, not branched on
+    return !hasCone ? 1.0 : (cosAngle < cosCutoff ? 0.0 : p);
 }
 
 struct Incidence {
@@ -106,8 +105,12 @@ Incidence incidence(PunctualLight light, vec3 P) {
         return r;
     }
     vec3 toLight = light.position - P;
-    r.distance = length(toLight);
-    r.L = r.distance > 0.0 ? toLight * (1.0 / r.distance) : vec3(0.0);
+    // One inverse square root for both the unit vector and the distance (0 and L = 0 when the
+    // light is at P: 0·(1/√FLT_MIN) = 0).
+    float dd = dot(toLight, toLight);
+    float inv = inversesqrt(max(dd, kFloatMin));
+    r.distance = dd * inv;
+    r.L = toLight * inv;
     r.fAtt = attenuationFactor(light.attenuation, r.distance);
     if (light.type == kLightSpot)
         r.fSpot = spotFactor(dot(-r.L, light.direction), light.hasCone, light.cosCutoff, light.exponent);

@@ -23,11 +23,19 @@ struct Material {
 // Mirror of shadelab::diffuseLambert (eq. 10.3, 10.4).
 float diffuseLambert(float NoL) { return max(NoL, 0.0); }
 
-// Mirror of shadelab::specularPhong (eq. 10.5).
-float specularPhong(float NoL, float RoV, float n) { return NoL > 0.0 ? powShininess(max(RoV, 0.0), n) : 0.0; }
+// Mirror of shadelab::specularPhong (eq. 10.5). The power is taken for every pixel and then
+// selected: a conditional around a function call is compiled as a branch, which costs a
+// SIMD rasterizer more than the power does.
+float specularPhong(float NoL, float RoV, float n) {
+    float s = powShininess(max(RoV, 0.0), n);
+    return NoL > 0.0 ? s : 0.0;
+}
 
 // Mirror of shadelab::specularBlinnPhong (GL 2.1 eq. 2.2).
-float specularBlinnPhong(float NoL, float NoH, float n) { return NoL > 0.0 ? powShininess(max(NoH, 0.0), n) : 0.0; }
+float specularBlinnPhong(float NoL, float NoH, float n) {
+    float s = powShininess(max(NoH, 0.0), n);
+    return NoL > 0.0 ? s : 0.0;
+}
 
 // Mirror of shadelab::alphaFromRoughness.
 float alphaFromRoughness(float roughness) { return max(roughness * roughness, kMinAlpha); }
@@ -123,23 +131,27 @@ float orenNayarFactor(vec3 N, vec3 L, vec3 V, float sigma) {
     return A + B * cosPhi * sinA * tanB;
 }
 
-// Mirror of shadelab::lightTerms: one light's ambient + diffuse + specular, in the same order
-// of operations. `hasAmbient` false (a light whose Ia is 0) leaves out the ambient term, which
-// is then 0 anyway; the specialized programs pass it as a constant.
-vec3 lightTermsWith(vec3 P, vec3 N, vec3 V, Material m, int model, int distribution, int geometry,
-                    PunctualLight light, bool hasAmbient) {
+// Mirror of shadelab::lightTerms: one light's ambient + diffuse + specular,
+//   k·(Ka·Ia) + (k·d)·(Kd·Id) + (k·s)·(Ks·Is)  computed as  k·(Ka·Ia + Kd·Id·d + Ks·Is·s),
+// the same sum with k factored out (a rounding or two apart: fewer operations per light, which
+// is what a pixel lit by 8 lights spends its time on). `hasAmbient` false (a light whose Ia is
+// 0) leaves out the ambient term, which is then 0 anyway; the specialized programs pass it as
+// a constant. kaIa, kdId, ksIs are the products Ka·Ia, Kd·Id, Ks·Is of the material and the
+// light (the specialized programs have them precomputed per object, the same float products).
+// `oneColor` (Id = Is, a constant too) takes Id·(Kd·d + Ks·s) instead: one colour read per
+// light rather than two products.
+vec3 lightTermsProducts(vec3 P, vec3 N, vec3 V, Material m, int model, int distribution, int geometry,
+                        PunctualLight light, bool hasAmbient, bool oneColor, vec3 kaIa, vec3 kdId, vec3 ksIs) {
     Incidence inc = incidence(light, P);
     float k = inc.fAtt * inc.fSpot;
     vec3 L = inc.L;
     float NoL = dot(N, L);
-    vec3 ambient = hasAmbient ? k * (m.ka * light.ia) : vec3(0.0);
     float diffuse = diffuseLambert(NoL);
     vec3 H = vec3(0.0);
     float NoH = 0.0;
     if (model != kModelLambert && model != kModelPhong) {
         vec3 LV = L + V;
-        float len = length(LV);
-        H = len > 0.0 ? LV * (1.0 / len) : vec3(0.0);
+        H = LV * inversesqrt(max(dot(LV, LV), kFloatMin));  // 0 when L = −V
         NoH = dot(N, H);
     }
     float specFactor = 0.0;
@@ -152,9 +164,17 @@ vec3 lightTermsWith(vec3 P, vec3 N, vec3 V, Material m, int model, int distribut
     } else if (model == kModelCookTorrance) {
         vec3 S = specularCookTorrance(NoL, dot(N, V), NoH, dot(V, H), alphaFromRoughness(m.roughness), m.ks,
                                       distribution, geometry);
-        return ambient + (k * diffuse) * (m.kd * light.id) + k * (light.is * S);
+        vec3 sum = oneColor ? light.id * (m.kd * diffuse + S) : kdId * diffuse + light.is * S;
+        return k * (hasAmbient ? kaIa + sum : sum);
     }
-    return ambient + (k * diffuse) * (m.kd * light.id) + (k * specFactor) * (m.ks * light.is);
+    vec3 sum = oneColor ? light.id * (m.kd * diffuse + m.ks * specFactor) : kdId * diffuse + ksIs * specFactor;
+    return k * (hasAmbient ? kaIa + sum : sum);
+}
+
+vec3 lightTermsWith(vec3 P, vec3 N, vec3 V, Material m, int model, int distribution, int geometry,
+                    PunctualLight light, bool hasAmbient) {
+    return lightTermsProducts(P, N, V, m, model, distribution, geometry, light, hasAmbient, false, m.ka * light.ia,
+                              m.kd * light.id, m.ks * light.is);
 }
 
 vec3 lightTerms(vec3 P, vec3 N, vec3 V, Material m, int model, int distribution, int geometry, PunctualLight light) {

@@ -41,8 +41,8 @@ void main() {
     vec3 c = vFront;
 #endif
 #else
-    float len = length(vN);
-    vec3 N = len > 0.0 ? vN * (1.0 / len) : vec3(0.0);
+    // v/|v|, and 0 for a zero normal (0·(1/√FLT_MIN) = 0) without a select.
+    vec3 N = vN * inversesqrt(max(dot(vN, vN), kFloatMin));
     if (back) N = -N;
 #if SL_LOCAL_VIEWER
     vec3 V = normalize(uEye - vP);
@@ -51,9 +51,11 @@ void main() {
 #endif
     vec3 c = shadeAll(vP, N, V);
 #endif
-    c = saturate(c);
 #if SL_SRGB
+    c = saturate(c);
     c = vec3(encodeSrgb(c.r), encodeSrgb(c.g), encodeSrgb(c.b));
 #endif
+    // Linear output goes to a fixed-point (RGBA8) buffer: the conversion to normalized fixed
+    // point clamps to [0, 1] first, which is the CPU's saturate.
     fragColor = vec4(c, 1.0);
 }

@@ -74,23 +74,28 @@ Timing timeFrames(Renderer& r, const Scene& scene, int frames, int warmup, doubl
     return t;
 }
 
-// Two renderers of the same scene frame by frame in turn (so that both see the same machine):
-// the median frame of each.
-std::pair<double, double> timeInterleaved(Renderer& a, Renderer& b, const Scene& scene, int frames, double maxSeconds) {
+// Two renderers of the same scene in turn, in short runs of frames (so that both see the same
+// machine), the first frame of each run untimed: a worker pool left idle while the other
+// renderer runs falls asleep, and waking it is not what a steady frame costs. The median frame
+// of each.
+std::pair<double, double> timeAlternating(Renderer& a, Renderer& b, const Scene& scene, int frames, double maxSeconds) {
+    constexpr int kRun = 6;
     Image ia, ib;
     a.prepare(scene, ia);
     b.prepare(scene, ib);
-    for (int i = 0; i < 2; ++i) a.draw(scene), b.draw(scene);
     std::vector<double> ta, tb;
     const auto start = Clock::now();
-    for (int i = 0; i < frames; ++i) {
-        auto t0 = Clock::now();
-        a.draw(scene);
-        ta.push_back(msSince(t0));
-        t0 = Clock::now();
-        b.draw(scene);
-        tb.push_back(msSince(t0));
-        if (ta.size() >= 3 && msSince(start) > maxSeconds * 1000.0) break;
+    auto run = [&](Renderer& r, std::vector<double>& out) {
+        for (int i = 0; i < kRun; ++i) {
+            const auto t0 = Clock::now();
+            r.draw(scene);
+            if (i > 0) out.push_back(msSince(t0));
+        }
+    };
+    while (static_cast<int>(ta.size()) < frames) {
+        run(a, ta);
+        run(b, tb);
+        if (ta.size() >= 3 * (kRun - 1) && msSince(start) > maxSeconds * 1000.0) break;
     }
     return {median(ta), median(tb)};
 }
@@ -201,7 +206,7 @@ int runSuite(const SuiteOptions& o) {
     if (!o.json) {
         fmt::print("shadelab bench: {} thread(s), SIMD {}; llvmpipe through glbench with LP_NUM_THREADS={}{}\n", threads,
                    resolveSimd(o.simd), threads, haveAnchors ? "" : " (no anchors: pass --anchors DIR, or run make bench)");
-        fmt::print("each figure: the best of {} rounds' median frame (first: the median first frame)\n", o.rounds);
+        fmt::print("each figure: the best of {} rounds' median frame (first: the first frame of that round)\n", o.rounds);
         if (!glError.empty()) fmt::print("gl: none — {}\n", glError);
         fmt::print("{:<22} {:>9} {:>8} {:>7} {:>7} {:>7} | {:>10} {:>8} | {:>11} {:>8} | {:>7} {:>8}\n", "scene",
                    "triangles", "cpu ms", "Mpix/s", "first", "1 thr", "llvm tuned", "×cpu", "llvm default", "×cpu",
@@ -220,7 +225,6 @@ int runSuite(const SuiteOptions& o) {
         // Each contender timed in `rounds` rounds, one after the other, so that a slow spell of
         // this machine hits them alike; each figure is the best round's median.
         Timing cpu;
-        std::vector<double> firsts;
         std::optional<double> glMs, glbTuned, glbDefault, shade, oneThread, speedup;
         auto best = [](std::optional<double>& slot, std::optional<double> v) {
             if (v && (!slot || *v < *slot)) slot = v;
@@ -228,8 +232,8 @@ int runSuite(const SuiteOptions& o) {
         for (int round = 0; round < o.rounds; ++round) {
             {
                 auto r = makeRenderer("cpu", ro);
+                // The best round's median, and that round's first frame (the same machine state).
                 const Timing t = timeFrames(*r, scene, o.frames, 3, 0.7);
-                firsts.push_back(t.first);
                 if (round == 0 || t.median < cpu.median) cpu = t;
             }
             if (gl) {
@@ -255,13 +259,11 @@ int runSuite(const SuiteOptions& o) {
                 one.threads = 1;
                 auto r1 = makeRenderer("cpu", one);
                 auto rn = makeRenderer("cpu", ro);
-                const auto [t1, tn] = timeInterleaved(*r1, *rn, scene, o.frames, 1.0);
+                const auto [t1, tn] = timeAlternating(*r1, *rn, scene, o.frames, 1.0);
                 best(oneThread, t1);
                 if (!speedup || t1 / tn > *speedup) speedup = t1 / tn;
             }
         }
-        std::sort(firsts.begin(), firsts.end());
-        cpu.first = firsts[firsts.size() / 2];
         row["triangles"] = cpu.stats.triangles;
         row["rasterized"] = cpu.stats.rasterized;
         row["cpu"] = timingJson(cpu, scene);

@@ -60,7 +60,7 @@ struct GpuObject {
 struct Program {
     GLuint id = 0;
     GLint viewProj, model, normalMatrix, eye, backward, ambient, lights, lightCount;
-    GLint ka, kd, ks, ke, shininess, roughness;
+    GLint ka, kd, ks, ke, shininess, roughness, lightProducts, base;
 };
 
 class GlslRenderer final : public Renderer {
@@ -116,12 +116,14 @@ public:
         const bool block = lights.size() <= kMaxBlockLights;
         uploadLights(lights, block);
         // Each light's type, lower case when it has no ambient intensity (the program then
-        // leaves out its ambient term).
-        std::string lightTypes;
+        // leaves out its ambient term), and whether its diffuse and specular intensities are
+        // one colour ('=': the program then reads one).
+        std::string lightTypes, lightColors;
         for (const PunctualLight& l : lights) {
             const char c = l.type == PunctualLight::Type::Point ? 'P' : l.type == PunctualLight::Type::Directional ? 'D' : 'S';
             const bool ambient = l.color.ia != Rgb(0.0f);
             lightTypes += ambient ? c : static_cast<char>(c - 'A' + 'a');
+            lightColors += l.color.id == l.color.is ? '=' : '+';
         }
 
         const Mat4 viewProj = projectionMatrix(scene.camera, static_cast<float>(W) / static_cast<float>(H)) * viewMatrix(scene.camera);
@@ -150,9 +152,9 @@ public:
                                                 static_cast<int>(reflection.microfacet.distribution),
                                                 static_cast<int>(reflection.microfacet.geometry), scene.render.twoSided,
                                                 scene.render.viewer == Viewer::Local, srgb, layout == Layout::Expanded,
-                                                block ? lightTypes : fmt::format("loop{}", lights.size()));
-            const Program& p = program(key, shading, reflection, scene.render, srgb, layout == Layout::Expanded, lightTypes, block,
-                                       positiveShininess);
+                                                block ? lightTypes + lightColors : fmt::format("loop{}", lights.size()));
+            const Program& p = program(key, shading, reflection, scene.render, srgb, layout == Layout::Expanded, lightTypes,
+                                       lightColors, block, positiveShininess);
             glUseProgram(p.id);
             glUniformMatrix4fv(p.viewProj, 1, GL_FALSE, &viewProj[0][0]);
             const Mat4 model = modelMatrix(obj.transform);
@@ -169,6 +171,17 @@ public:
             glUniform3fv(p.ke, 1, &m.ke[0]);
             glUniform1f(p.shininess, m.shininess);
             glUniform1f(p.roughness, m.roughness);
+            if (block && p.lightProducts >= 0) {
+                // Ka·Ia, Kd·Id, Ks·Is of each light for this material (lightTermsProducts).
+                products_.clear();
+                for (const PunctualLight& l : lights)
+                    for (const Rgb v : {m.ka * l.color.ia, m.kd * l.color.id, m.ks * l.color.is}) products_.insert(products_.end(), {v.r, v.g, v.b, 0.0f});
+                glUniform4fv(p.lightProducts, static_cast<GLsizei>(products_.size() / 4), products_.data());
+            }
+            if (block && p.base >= 0) {
+                const Rgb base = m.ke + m.ka * scene.ambient;
+                glUniform3fv(p.base, 1, &base[0]);
+            }
             if (!block) {
                 glActiveTexture(GL_TEXTURE0);
                 glBindTexture(GL_TEXTURE_BUFFER, lightTexture_);
@@ -284,7 +297,8 @@ private:
 
     // The program for one combination, compiled the first time it is needed.
     const Program& program(const std::string& key, ShadingMode shading, const Reflection& r, const RenderSettings& rs, bool srgb,
-                           bool centroid, const std::string& lightTypes, bool block, bool positiveShininess) {
+                           bool centroid, const std::string& lightTypes, const std::string& lightColors, bool block,
+                           bool positiveShininess) {
         auto it = programs_.find(key);
         if (it != programs_.end()) return it->second;
         std::string defines = fmt::format(
@@ -297,15 +311,23 @@ private:
         // compiler keeps only the branches they take.
         const std::string model = fmt::format("{}, {}, {}", static_cast<int>(r.model), static_cast<int>(r.microfacet.distribution),
                                               static_cast<int>(r.microfacet.geometry));
-        std::string shade =
+        std::string shade = block ? fmt::format("uniform vec4 uLightProducts[{}];\nuniform vec3 uBase;\n",
+                                                3 * std::max<std::size_t>(lightTypes.size(), 1))
+                                  : std::string();
+        shade +=
             "uniform Material uMaterial;\nuniform vec3 uAmbient;\n"
-            "vec3 shadeAll(vec3 P, vec3 N, vec3 V) {\n    Material m = uMaterial;\n    vec3 I = m.ke + m.ka * uAmbient;\n";
+            "vec3 shadeAll(vec3 P, vec3 N, vec3 V) {\n    Material m = uMaterial;\n";
+        // Ke + Ka·A: per object in the specialized programs (the same float operations).
+        shade += block ? "    vec3 I = uBase;\n" : "    vec3 I = m.ke + m.ka * uAmbient;\n";
         if (block) {
             for (std::size_t i = 0; i < lightTypes.size(); ++i) {
                 const char t = static_cast<char>(std::toupper(static_cast<unsigned char>(lightTypes[i])));
                 const char* type = t == 'P' ? "kLightPoint" : t == 'D' ? "kLightDirectional" : "kLightSpot";
-                shade += fmt::format("    I += lightTermsWith(P, N, V, m, {}, blockLight({}, {}), {});\n", model, i, type,
-                                     t == lightTypes[i] ? "true" : "false");
+                shade += fmt::format(
+                    "    I += lightTermsProducts(P, N, V, m, {}, blockLight({}, {}), {}, {}, uLightProducts[{}].rgb, "
+                    "uLightProducts[{}].rgb, uLightProducts[{}].rgb);\n",
+                    model, i, type, t == lightTypes[i] ? "true" : "false", lightColors[i] == '=' ? "true" : "false", 3 * i,
+                    3 * i + 1, 3 * i + 2);
             }
         } else {
             shade += fmt::format("    for (int i = 0; i < uLightCount; ++i) I += lightTerms(P, N, V, m, {}, fetchLight(i));\n", model);
@@ -330,6 +352,8 @@ private:
         p.ke = loc("uMaterial.ke");
         p.shininess = loc("uMaterial.shininess");
         p.roughness = loc("uMaterial.roughness");
+        p.lightProducts = loc("uLightProducts");
+        p.base = loc("uBase");
         if (block) {
             const GLuint index = glGetUniformBlockIndex(p.id, "LightBlock");
             if (index != GL_INVALID_INDEX) glUniformBlockBinding(p.id, index, 0);
@@ -340,6 +364,7 @@ private:
 
     gl::Context context_;
     RenderOptions options_;
+    std::vector<float> products_;
     GLuint lightBuffer_ = 0, lightTexture_ = 0, lightBlock_ = 0;
     std::vector<float> lightData_;
     bool lightBlockUsed_ = false;
