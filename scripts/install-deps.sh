@@ -22,6 +22,7 @@ packages=(
     python3 python3-jsonschema         # tests: probe --json against its schema
     libcairo2-dev libpango1.0-dev      # the gallery: plots and text
     fonts-dejavu-core fonts-noto-cjk   # the gallery's fonts (Latin, and the chapter's Korean)
+    glmark2-data                       # make bench: the Stanford bunny (/usr/share/glmark2/models/bunny.obj)
 )
 
 missing=()

@@ -11,21 +11,6 @@
 
 namespace shadelab::cli {
 
-namespace {
-
-const char* simdTarget() {
-#if defined(__AVX512F__)
-    return "AVX-512 (compiler baseline; the rasterizer is scalar C++)";
-#elif defined(__AVX2__)
-    return "AVX2 (compiler baseline; the rasterizer is scalar C++)";
-#elif defined(__SSE2__)
-    return "SSE2 (compiler baseline; the rasterizer is scalar C++)";
-#else
-    return "none (scalar)";
-#endif
-}
-
-}  // namespace
 
 Command addInfo(CLI::App& app) {
     auto* cmd = app.add_subcommand("info", "Version, backends, threads, SIMD target, limits");
@@ -41,7 +26,11 @@ Command addInfo(CLI::App& app) {
                     fmt::print("GL:           none — {}\n", gl.error);
                 }
                 fmt::print("threads:      {} hardware thread(s)\n", resolveThreads(0));
-                fmt::print("SIMD target:  {}\n", simdTarget());
+                // The CPU renderer's kernels: chosen when it starts, for this CPU (--simd).
+                std::string targets;
+                for (const std::string& t : simdTargets()) targets += (targets.empty() ? "" : ", ") + t;
+                fmt::print("SIMD target:  {} (runs by default; this CPU can run {}; --simd off: the scalar reference)\n",
+                           resolveSimd("auto"), targets);
                 fmt::print("shading:      flat, gouraud, phong\n");
                 fmt::print("reflection:   lambert, phong, blinn-phong, cook-torrance (beckmann | ggx, cook-torrance | smith), oren-nayar\n");
                 fmt::print("lights:       point, directional, spot, area\n");
