@@ -206,7 +206,7 @@ int runSuite(const SuiteOptions& o) {
     if (!o.json) {
         fmt::print("shadelab bench: {} thread(s), SIMD {}; llvmpipe through glbench with LP_NUM_THREADS={}{}\n", threads,
                    resolveSimd(o.simd), threads, haveAnchors ? "" : " (no anchors: pass --anchors DIR, or run make bench)");
-        fmt::print("each figure: the best of {} rounds' median frame (first: the first frame of that round)\n", o.rounds);
+        fmt::print("each figure: the best of {} rounds' median frame (first: the round with the median first/steady ratio)\n", o.rounds);
         if (!glError.empty()) fmt::print("gl: none — {}\n", glError);
         fmt::print("{:<22} {:>9} {:>8} {:>7} {:>7} {:>7} | {:>10} {:>8} | {:>11} {:>8} | {:>7} {:>8}\n", "scene",
                    "triangles", "cpu ms", "Mpix/s", "first", "1 thr", "llvm tuned", "×cpu", "llvm default", "×cpu",
@@ -225,6 +225,7 @@ int runSuite(const SuiteOptions& o) {
         // Each contender timed in `rounds` rounds, one after the other, so that a slow spell of
         // this machine hits them alike; each figure is the best round's median.
         Timing cpu;
+        std::vector<std::pair<double, double>> firsts;  // per round: first / that round's median, first
         std::optional<double> glMs, glbTuned, glbDefault, shade, oneThread, speedup;
         auto best = [](std::optional<double>& slot, std::optional<double> v) {
             if (v && (!slot || *v < *slot)) slot = v;
@@ -232,8 +233,10 @@ int runSuite(const SuiteOptions& o) {
         for (int round = 0; round < o.rounds; ++round) {
             {
                 auto r = makeRenderer("cpu", ro);
-                // The best round's median, and that round's first frame (the same machine state).
+                // The best round's median; the first frame against its own round's median (the
+                // same machine state), the median round of those.
                 const Timing t = timeFrames(*r, scene, o.frames, 3, 0.7);
+                firsts.emplace_back(t.first / t.median, t.first);
                 if (round == 0 || t.median < cpu.median) cpu = t;
             }
             if (gl) {
@@ -270,7 +273,9 @@ int runSuite(const SuiteOptions& o) {
         row["cpu"]["stages_ms"] = {{"vertex", round3(cpu.stats.vertexMs)},
                                    {"triangle", round3(cpu.stats.triangleMs)},
                                    {"tiles", round3(cpu.stats.tilesMs)}};
-        const double firstRatio = cpu.first / cpu.median;
+        std::sort(firsts.begin(), firsts.end());
+        const double firstRatio = firsts[firsts.size() / 2].first;
+        cpu.first = firsts[firsts.size() / 2].second;
         row["first_over_steady"] = std::round(firstRatio * 100.0) / 100.0;
         if (firstRatio > 1.5) failures.push_back(fmt::format("{}: first frame {:.2f}× the steady one (goal ≤ 1.5×)", name, firstRatio));
         if (oneThread) row["cpu_1_thread_ms"] = round3(*oneThread);

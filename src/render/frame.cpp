@@ -187,8 +187,9 @@ void reserveFrame(FrameData& f, int slots) {
     std::size_t largest = 0;
     for (const TriangleChunk& ch : f.chunks) largest = std::max<std::size_t>(largest, ch.triangleEstimate);
     for (FrameData::Candidates& c : f.candidates) {
-        for (PodBuffer<std::uint32_t>* b : {&c.v0, &c.v1, &c.v2, &c.face, &c.keep}) b->reserve(largest + 64);
-        c.set.reserve(largest + 64);
+        for (PodBuffer<std::uint32_t>* b : {&c.v0, &c.v1, &c.v2, &c.face}) b->reserve(largest + 64);
+        c.keep.resize(kTriageBatch);
+        c.set.resize(kTriageBatch);
     }
     for (TriangleChunk& ch : f.chunks) {
         // Every triangle may survive (no culling, nothing clipped); clipping adds a few more,
@@ -249,8 +250,7 @@ void setupChunk(FrameData& f, TriangleChunk& ch, FrameData::Candidates& cand, co
 
     // The candidates: each face's fan from its first corner, in order.
     const std::size_t estimate = ch.triangleEstimate;
-    for (PodBuffer<std::uint32_t>* b : {&cand.v0, &cand.v1, &cand.v2, &cand.face, &cand.keep}) b->resize(estimate);
-    cand.set.resize(estimate);
+    for (PodBuffer<std::uint32_t>* b : {&cand.v0, &cand.v1, &cand.v2, &cand.face}) b->resize(estimate);
     std::size_t n = 0;
     for (std::uint32_t lf = ch.faceBegin; lf < ch.faceEnd; ++lf) {
         const std::uint32_t b = m.faceStart[lf], e = m.faceStart[lf + 1];
@@ -261,8 +261,6 @@ void setupChunk(FrameData& f, TriangleChunk& ch, FrameData::Candidates& cand, co
             cand.face[n] = o.firstFace + lf;
         }
     }
-    const std::size_t kept =
-        k.triage(f, cand.v0.data(), cand.v1.data(), cand.v2.data(), n, planes, cand.keep.data(), cand.set.data());
 
     const std::size_t tiles = static_cast<std::size_t>(f.tilesX) * f.tilesY;
     const std::uint32_t tilesX = static_cast<std::uint32_t>(f.tilesX);
@@ -270,46 +268,51 @@ void setupChunk(FrameData& f, TriangleChunk& ch, FrameData::Candidates& cand, co
     std::fill(start, start + tiles + 1, 0u);
     ch.tileRange.clear();
 
-    for (std::size_t ki = 0; ki < kept; ++ki) {
-        const std::uint32_t i = cand.keep[ki] & ~kSetUp;
-        const std::uint32_t v[3] = {cand.v0[i], cand.v1[i], cand.v2[i]};
-        auto emit = [&](raster::ScreenTriangle& t) {
-            t.vertex[0] = v[0];
-            t.vertex[1] = v[1];
-            t.vertex[2] = v[2];
-            t.face = cand.face[i];
-            t.object = ch.object;
-            // Its tiles, counted now while the record is in cache (bounds are ≥ 0: shifts divide).
-            const std::uint32_t tx0 = static_cast<std::uint32_t>(t.minX) >> 6, tx1 = static_cast<std::uint32_t>(t.maxX) >> 6;
-            const std::uint32_t ty0 = static_cast<std::uint32_t>(t.minY) >> 6, ty1 = static_cast<std::uint32_t>(t.maxY) >> 6;
-            ch.tileRange.push_back(tx0 | tx1 << 8 | ty0 << 16 | ty1 << 24);
-            for (std::uint32_t ty = ty0; ty <= ty1; ++ty)
-                for (std::uint32_t tx = tx0; tx <= tx1; ++tx) ++start[ty * tilesX + tx + 1];
-            ch.tris.commit();
-        };
-        if (cand.keep[ki] & kSetUp) {
-            raster::ScreenTriangle& t = ch.tris.next();
-            std::memcpy(static_cast<void*>(&t), &cand.set[ki], sizeof t);
-            emit(t);
-            continue;
-        }
-        const unsigned o0 = f.outcode[v[0]], o1 = f.outcode[v[1]], o2 = f.outcode[v[2]];
-        if ((o0 | o1 | o2) & kInvalidVertex) continue;
-        if (o0 & o1 & o2) continue;  // all three outside one plane
-        if ((o0 | o1 | o2) == 0) {
-            const raster::ProjectedVertex pv[3] = {f.proj[v[0]], f.proj[v[1]], f.proj[v[2]]};
-            raster::ScreenTriangle& t = ch.tris.next();
-            if (raster::setupTriangleInline(pv, kIdentity, f.width, f.height, f.cull, t, planes)) emit(t);
-            continue;
-        }
-        // Near, far or outside the guard band: clip in homogeneous space, fan the polygon.
-        const std::array<Vec4, 3> clip{clipOf(f.viewProj, f.P[v[0]]), clipOf(f.viewProj, f.P[v[1]]),
-                                       clipOf(f.viewProj, f.P[v[2]])};
-        std::array<raster::ClipVertex, raster::kMaxClipVertices> poly;
-        const int np = raster::clipTriangle(clip, f.guard, poly);
-        for (int j = 1; j + 1 < np; ++j) {
-            raster::ScreenTriangle& t = ch.tris.next();
-            if (raster::setupTriangle({poly[0], poly[j], poly[j + 1]}, f.width, f.height, f.cull, t, planes)) emit(t);
+    // In batches, so that the records the triage sets up are still in L1 when they are copied.
+    for (std::size_t batch = 0; batch < n; batch += kTriageBatch) {
+        const std::size_t kept = k.triage(f, cand.v0.data() + batch, cand.v1.data() + batch, cand.v2.data() + batch,
+                                          std::min(kTriageBatch, n - batch), planes, cand.keep.data(), cand.set.data());
+        for (std::size_t ki = 0; ki < kept; ++ki) {
+            const std::uint32_t i = static_cast<std::uint32_t>(batch) + (cand.keep[ki] & ~kSetUp);
+            const std::uint32_t v[3] = {cand.v0[i], cand.v1[i], cand.v2[i]};
+            auto emit = [&](raster::ScreenTriangle& t) {
+                t.vertex[0] = v[0];
+                t.vertex[1] = v[1];
+                t.vertex[2] = v[2];
+                t.face = cand.face[i];
+                t.object = ch.object;
+                // Its tiles, counted now while the record is in cache (bounds are ≥ 0: shifts divide).
+                const std::uint32_t tx0 = static_cast<std::uint32_t>(t.minX) >> 6, tx1 = static_cast<std::uint32_t>(t.maxX) >> 6;
+                const std::uint32_t ty0 = static_cast<std::uint32_t>(t.minY) >> 6, ty1 = static_cast<std::uint32_t>(t.maxY) >> 6;
+                ch.tileRange.push_back(tx0 | tx1 << 8 | ty0 << 16 | ty1 << 24);
+                for (std::uint32_t ty = ty0; ty <= ty1; ++ty)
+                    for (std::uint32_t tx = tx0; tx <= tx1; ++tx) ++start[ty * tilesX + tx + 1];
+                ch.tris.commit();
+            };
+            if (cand.keep[ki] & kSetUp) {
+                raster::ScreenTriangle& t = ch.tris.next();
+                std::memcpy(static_cast<void*>(&t), &cand.set[ki], sizeof t);
+                emit(t);
+                continue;
+            }
+            const unsigned o0 = f.outcode[v[0]], o1 = f.outcode[v[1]], o2 = f.outcode[v[2]];
+            if ((o0 | o1 | o2) & kInvalidVertex) continue;
+            if (o0 & o1 & o2) continue;  // all three outside one plane
+            if ((o0 | o1 | o2) == 0) {
+                const raster::ProjectedVertex pv[3] = {f.proj[v[0]], f.proj[v[1]], f.proj[v[2]]};
+                raster::ScreenTriangle& t = ch.tris.next();
+                if (raster::setupTriangleInline(pv, kIdentity, f.width, f.height, f.cull, t, planes)) emit(t);
+                continue;
+            }
+            // Near, far or outside the guard band: clip in homogeneous space, fan the polygon.
+            const std::array<Vec4, 3> clip{clipOf(f.viewProj, f.P[v[0]]), clipOf(f.viewProj, f.P[v[1]]),
+                                           clipOf(f.viewProj, f.P[v[2]])};
+            std::array<raster::ClipVertex, raster::kMaxClipVertices> poly;
+            const int np = raster::clipTriangle(clip, f.guard, poly);
+            for (int j = 1; j + 1 < np; ++j) {
+                raster::ScreenTriangle& t = ch.tris.next();
+                if (raster::setupTriangle({poly[0], poly[j], poly[j + 1]}, f.width, f.height, f.cull, t, planes)) emit(t);
+            }
         }
     }
 

@@ -102,7 +102,8 @@ struct FrameData {
 
     std::vector<TriangleChunk> chunks;         ///< in submission order
 
-    /// Per worker slot: a chunk's triangles as vertex triples before setup, and the triage's output.
+    /// Per worker slot: a chunk's triangles as vertex triples before setup, and the triage's
+    /// output for one batch of them (kTriageBatch).
     struct alignas(128) Candidates {
         PodBuffer<std::uint32_t> v0, v1, v2, face, keep;
         PodBuffer<raster::ScreenTriangle> set;  ///< the triage's finished records (see kSetUp)
@@ -117,6 +118,8 @@ struct FrameData {
     Vec3 viewVector(Vec3 p) const;
 };
 
+/// Candidates per triage call (its set-up records, 16 KiB, stay in L1 until copied).
+inline constexpr std::size_t kTriageBatch = 128;
 /// In the triage's `keep` list: the candidate's record is already set up.
 inline constexpr std::uint32_t kSetUp = 0x80000000u;
 
