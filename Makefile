@@ -35,11 +35,13 @@ run: build
 
 # Every bench scene on cpu and gl, side by side with Mesa's llvmpipe (glbench) and the shading
 # floor (shadebench), built from ../shared/tools/glbench into build/anchors when it is there.
+# Five rounds (each figure the best round's median): a shared host has slow spells.
 ANCHORS ?= ../shared/tools/glbench
+ROUNDS ?= 5
 bench: build
 	@if [ -x $(ANCHORS)/build.sh ]; then $(ANCHORS)/build.sh $(BUILD)/anchors > /dev/null; \
 	else echo "bench: $(ANCHORS) not found: timing shadelab alone"; fi
-	$(BUILD)/shadelab bench --suite bench/suite.json --anchors $(BUILD)/anchors
+	$(BUILD)/shadelab bench --suite bench/suite.json --anchors $(BUILD)/anchors --rounds $(ROUNDS)
 
 clean:
 	rm -rf $(BUILD) out

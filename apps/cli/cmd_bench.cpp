@@ -342,6 +342,10 @@ Command addBench(CLI::App& app) {
         "A suite (make bench): every scene of bench/suite.json on cpu and gl, and the same scene through\n"
         "Mesa's llvmpipe (glbench, tuned malloc and out of the box) and shadebench from --anchors, in one table:\n"
         "  shadelab bench --suite bench/suite.json --anchors build/anchors\n"
+        "Each figure is the best of --rounds rounds' median frame; 1 vs N threads alternate runs of 6 frames\n"
+        "(the first of each untimed); the first frame after prepare() is compared with its own round's median.\n"
+        "The goals (cpu ≥ 3× llvmpipe tuned and ≥ 10× out of the box, the plane within 2× of shadebench, gl\n"
+        "within 1.25× of glbench, 2 threads ≥ 1.8× 1, first ≤ 1.5× steady) are checked and listed at the end.\n"
         "--json prints the same as one JSON object. A frame is a whole render: vertex stage, setup, tiles, and\n"
         "the RGB image in memory (gl: the framebuffer, finished, not read back).");
     auto opts = std::make_shared<SceneOptions>();
