@@ -31,9 +31,10 @@ Command addInfo(CLI::App& app) {
                 for (const std::string& t : simdTargets()) targets += (targets.empty() ? "" : ", ") + t;
                 fmt::print("SIMD target:  {} (runs by default; this CPU can run {}; --simd off: the scalar reference)\n",
                            resolveSimd("auto"), targets);
-                fmt::print("shading:      flat, gouraud, phong\n");
-                fmt::print("reflection:   lambert, phong, blinn-phong, cook-torrance (beckmann | ggx, cook-torrance | smith), oren-nayar\n");
-                fmt::print("lights:       point, directional, spot, area\n");
+                fmt::print("shading:      {}\n", nameList<ShadingMode>());
+                fmt::print("reflection:   {} (microfacet D: {}; G: {})\n", nameList<ReflectionModel>(),
+                           nameList<Distribution>(" | "), nameList<Geometry>(" | "));
+                fmt::print("lights:       {}\n", nameList<LightKind>());
                 fmt::print("shapes:       sphere, icosphere, cube, plane, cylinder, cone, torus, teapot, mesh (OBJ)\n");
                 std::string names;
                 for (const auto& p : materialPresets()) names += (names.empty() ? "" : " ") + std::string(p.name);

@@ -29,12 +29,7 @@ const char* specularSymbol(ReflectionModel m) {
 
 const char* lightName(const PunctualLight& l) {
     if (l.sample >= 0) return "area sample";
-    switch (l.type) {
-        case PunctualLight::Type::Point: return "point";
-        case PunctualLight::Type::Directional: return "directional";
-        case PunctualLight::Type::Spot: return "spot";
-    }
-    return "?";
+    return nameOf(l.type).data();  // the table's names are literals
 }
 
 void printEvaluation(const ProbeResult& r, const Evaluation& e, Rgb clamped, const std::string& indent) {
@@ -84,10 +79,9 @@ void printHuman(const ProbeResult& r) {
     }
     fmt::print("object {} ({}, material {}), face {}, triangle {}, {} face\n", r.object, r.shape,
                r.material.empty() ? "GL default" : r.material, r.face, r.triangle, r.frontFacing ? "front" : "back");
-    fmt::print("shading {}, reflection {}", toString(r.shading), toString(r.reflection.model));
+    fmt::print("shading {}, reflection {}", nameOf(r.shading), nameOf(r.reflection.model));
     if (r.reflection.model == ReflectionModel::CookTorrance)
-        fmt::print(" ({} D, {} G)", r.reflection.microfacet.distribution == Distribution::GGX ? "ggx" : "beckmann",
-                   r.reflection.microfacet.geometry == Geometry::Smith ? "smith" : "cook-torrance");
+        fmt::print(" ({} D, {} G)", nameOf(r.reflection.microfacet.distribution), nameOf(r.reflection.microfacet.geometry));
     fmt::print("\nsurface point seen: {}\n", v3(r.position));
     switch (r.shading) {
         case ShadingMode::Phong:

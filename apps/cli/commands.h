@@ -8,6 +8,7 @@
 #include <CLI/CLI.hpp>
 
 #include <shadelab/backend.h>
+#include <shadelab/names.h>
 #include <shadelab/scene.h>
 
 namespace shadelab::cli {

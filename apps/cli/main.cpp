@@ -27,10 +27,10 @@ void addSceneOptions(CLI::App& cmd, SceneOptions& o, bool withBackend, bool scen
                    "Renderer: cpu (the reference), gl (OpenGL 3.3, GLSL) or gl-fixed (fixed-function GL: gouraud or\n"
                    "provoking flat, blinn-phong or lambert, up to 8 lights)")
         ->check(CLI::IsMember({"cpu", "gl", "gl-fixed"}));
-    cmd.add_option("--shading", o.shading, "Force one shading mode on every object")
-        ->check(CLI::IsMember({"flat", "gouraud", "phong"}));
-    cmd.add_option("--reflection", o.reflection, "Force one reflection model on every object")
-        ->check(CLI::IsMember({"lambert", "phong", "blinn-phong", "cook-torrance", "oren-nayar"}));
+    cmd.add_option("--shading", o.shading, "Force one shading mode on every object: " + nameList<ShadingMode>())
+        ->check(CLI::IsMember(nameStrings<ShadingMode>()));
+    cmd.add_option("--reflection", o.reflection, "Force one reflection model on every object: " + nameList<ReflectionModel>())
+        ->check(CLI::IsMember(nameStrings<ReflectionModel>()));
     if (withBackend)
         cmd.add_option("--threads", o.threads, "Worker threads (0: one per core); the image is the same for any N")
             ->check(CLI::Range(0, 1024));
@@ -55,11 +55,11 @@ Scene loadScene(const SceneOptions& o) {
         throw InputError(fmt::format("{}×{} is more than the limit of {} pixels", scene.image.width,
                                      scene.image.height, kMaxImagePixels));
     if (!o.shading.empty()) {
-        scene.render.shading = *parseShadingMode(o.shading);
+        scene.render.shading = *fromName<ShadingMode>(o.shading);
         for (auto& obj : scene.objects) obj.shading.reset();
     }
     if (!o.reflection.empty()) {
-        scene.render.reflection = *parseReflectionModel(o.reflection);
+        scene.render.reflection = *fromName<ReflectionModel>(o.reflection);
         for (auto& obj : scene.objects) obj.reflection.reset();
     }
     return scene;

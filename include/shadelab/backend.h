@@ -35,6 +35,10 @@ public:
         return img;
     }
     virtual std::string_view name() const = 0;
+    /// GL backends: the framebuffer object that holds the last frame drawn (colour attachment
+    /// 0, row 0 at the bottom, the scene's image size), to blit or read in the caller's context.
+    /// 0 for cpu.
+    virtual unsigned glFramebuffer() const { return 0; }
 };
 
 /// "cpu", "gl" or "gl-fixed". A GL backend creates its context here: GlUnavailable (an

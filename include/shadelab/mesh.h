@@ -51,4 +51,20 @@ void computeVertexNormals(Mesh& m, NormalWeighting w);
 /// normals from eq. 10.9 (the source gave none).
 const Mesh& withVertexNormals(const Mesh& m, NormalWeighting w, Mesh& storage);
 
+/// Object-space vertex normals for the meshes of a scene that lack them (eq. 10.9), one entry
+/// per object index, kept while the mesh's content is unchanged: what every backend draws with.
+class NormalCache {
+public:
+    const std::vector<Vec3>& normalsFor(std::size_t object, const Mesh& mesh, NormalWeighting w);
+
+private:
+    struct Entry {
+        std::vector<Vec3> positions;
+        std::vector<std::uint32_t> corners, faceStart, smoothGroup;
+        NormalWeighting weighting = NormalWeighting::Area;
+        std::vector<Vec3> normals;
+    };
+    std::vector<Entry> entries_;
+};
+
 }  // namespace shadelab

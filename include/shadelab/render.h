@@ -46,6 +46,10 @@ struct RenderOptions {
     /// The tile stage's arithmetic: "auto" (the best SIMD target of this CPU), a target of
     /// simdTargets(), or "off" (the scalar reference).
     std::string simd = "auto";
+    /// gl, gl-fixed: draw in the GL context current on the calling thread (a window's: the
+    /// viewer's) instead of creating a headless EGL one. The caller keeps that context current
+    /// whenever the renderer is used or destroyed; gl-fixed needs a compatibility profile.
+    bool glCurrentContext = false;
 };
 
 struct RenderStats {

@@ -108,4 +108,25 @@ const Mesh& withVertexNormals(const Mesh& m, NormalWeighting w, Mesh& storage) {
     return storage;
 }
 
+const std::vector<Vec3>& NormalCache::normalsFor(std::size_t object, const Mesh& mesh, NormalWeighting w) {
+    if (entries_.size() <= object) entries_.resize(object + 1);
+    Entry& e = entries_[object];
+    if (e.normals.size() == mesh.positions.size() && e.weighting == w && e.positions == mesh.positions &&
+        e.corners == mesh.corners && e.faceStart == mesh.faceStart && e.smoothGroup == mesh.smoothGroup)
+        return e.normals;
+    Mesh copy;
+    copy.positions = mesh.positions;
+    copy.corners = mesh.corners;
+    copy.faceStart = mesh.faceStart;
+    copy.smoothGroup = mesh.smoothGroup;
+    computeVertexNormals(copy, w);
+    e.positions = mesh.positions;
+    e.corners = mesh.corners;
+    e.faceStart = mesh.faceStart;
+    e.smoothGroup = mesh.smoothGroup;
+    e.weighting = w;
+    e.normals = std::move(copy.normals);
+    return e.normals;
+}
+
 }  // namespace shadelab

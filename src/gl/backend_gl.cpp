@@ -12,6 +12,7 @@
 #include <cstring>
 #include <map>
 #include <memory>
+#include <optional>
 
 #include <fmt/format.h>
 
@@ -21,7 +22,6 @@
 
 #include "gl/context.h"
 #include "gl/program.h"
-#include "render/frame.h"
 
 namespace shadelab {
 
@@ -65,7 +65,8 @@ struct Program {
 
 class GlslRenderer final : public Renderer {
 public:
-    explicit GlslRenderer(const RenderOptions& o) : context_(gl::Profile::Core33), options_(o) {
+    explicit GlslRenderer(const RenderOptions& o) : options_(o) {
+        if (!o.glCurrentContext) context_.emplace(gl::Profile::Core33);
         glGenBuffers(1, &lightBuffer_);
         glGenTextures(1, &lightTexture_);
         glGenBuffers(1, &lightBlock_);
@@ -80,6 +81,7 @@ public:
         glDeleteBuffers(1, &lightBuffer_);
     }
 
+    unsigned glFramebuffer() const override { return fb_ ? fb_->id() : 0; }
     std::string_view name() const override { return "gl"; }
 
     void prepare(const Scene& scene, Image& target) override {
@@ -98,9 +100,12 @@ public:
             fbW_ = W;
             fbH_ = H;
         }
+        fb_->bind();
         const bool srgb = scene.render.encoding == Encoding::Srgb;
         unsigned char bg[3];
         for (int c = 0; c < 3; ++c) bg[c] = toByte(scene.image.background[c], srgb);
+        glDisable(GL_BLEND);  // a caller's context may have left these on
+        glDisable(GL_SCISSOR_TEST);
         gl::clearTo(bg);
         glEnable(GL_DEPTH_TEST);
         glDepthFunc(GL_LESS);
@@ -200,6 +205,7 @@ public:
 
     void render(const Scene& scene, Image& target, RenderStats* stats) override {
         draw(scene, stats);
+        fb_->bind();
         gl::readImage(fbW_, fbH_, target);
     }
 
@@ -280,6 +286,9 @@ private:
         std::vector<float> data;
         for (const auto& l : lights) gl::packLight(l, data);
         if (data.empty()) data.assign(24, 0.0f);  // neither may be empty
+        // Bound every frame: another renderer in the same context (the viewer's split panes) may
+        // have bound its own block since.
+        if (block) glBindBufferBase(GL_UNIFORM_BUFFER, 0, lightBlock_);
         if (data == lightData_ && block == lightBlockUsed_) return;
         lightData_ = data;
         lightBlockUsed_ = block;
@@ -362,7 +371,7 @@ private:
         return programs_.emplace(key, p).first->second;
     }
 
-    gl::Context context_;
+    std::optional<gl::Context> context_;  // none when drawing in the caller's context
     RenderOptions options_;
     std::vector<float> products_;
     GLuint lightBuffer_ = 0, lightTexture_ = 0, lightBlock_ = 0;
@@ -370,7 +379,7 @@ private:
     bool lightBlockUsed_ = false;
     std::vector<GpuObject> objects_;
     std::map<std::string, Program> programs_;
-    detail::NormalCache normalCache_;
+    NormalCache normalCache_;
     std::unique_ptr<gl::Framebuffer> fb_;
     int fbW_ = 0, fbH_ = 0;
 };

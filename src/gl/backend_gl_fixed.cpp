@@ -6,6 +6,7 @@
 // transform, and draw. GL does the rest per vertex: eq. 10.7 with Blinn's specular, in eye
 // space, clamped, then interpolated (GL_SMOOTH) or taken from the provoking vertex (GL_FLAT).
 #include <memory>
+#include <optional>
 
 #include <glm/gtc/type_ptr.hpp>
 
@@ -58,7 +59,10 @@ void setLight(GLenum id, const PunctualLight& l) {
 
 class FixedRenderer final : public Renderer {
 public:
-    explicit FixedRenderer(const RenderOptions& o) : context_(gl::Profile::Compatibility), options_(o) {}
+    explicit FixedRenderer(const RenderOptions& o) : options_(o) {
+        if (!o.glCurrentContext) context_.emplace(gl::Profile::Compatibility);
+    }
+    unsigned glFramebuffer() const override { return fb_ ? fb_->id() : 0; }
     std::string_view name() const override { return "gl-fixed"; }
 
     void draw(const Scene& scene, RenderStats* stats) override {
@@ -70,9 +74,16 @@ public:
             fbW_ = W;
             fbH_ = H;
         }
+        fb_->bind();
         unsigned char bg[3];
         for (int c = 0; c < 3; ++c) bg[c] = toByte(scene.image.background[c], false);
+        glDisable(GL_BLEND);  // a caller's context may have left these on
+        glDisable(GL_SCISSOR_TEST);
         gl::clearTo(bg);
+        glDisable(GL_TEXTURE_2D);
+        glUseProgram(0);
+        glBindVertexArray(0);
+        glBindBuffer(GL_ARRAY_BUFFER, 0);
 
         // The camera.
         glMatrixMode(GL_PROJECTION);
@@ -149,11 +160,12 @@ public:
 
     void render(const Scene& scene, Image& target, RenderStats* stats) override {
         draw(scene, stats);
+        fb_->bind();
         gl::readImage(fbW_, fbH_, target);
     }
 
 private:
-    gl::Context context_;
+    std::optional<gl::Context> context_;  // none when drawing in the caller's context
     RenderOptions options_;
     std::unique_ptr<gl::Framebuffer> fb_;
     int fbW_ = 0, fbH_ = 0;

@@ -105,7 +105,7 @@ std::string Context::vendor() const { return reinterpret_cast<const char*>(glGet
 std::string Context::renderer() const { return reinterpret_cast<const char*>(glGetString(GL_RENDERER)); }
 std::string Context::version() const { return reinterpret_cast<const char*>(glGetString(GL_VERSION)); }
 
-Framebuffer::Framebuffer(int width, int height, GLenum colorFormat) {
+Framebuffer::Framebuffer(int width, int height, GLenum colorFormat) : width_(width), height_(height) {
     glGenFramebuffers(1, &fbo_);
     glBindFramebuffer(GL_FRAMEBUFFER, fbo_);
     glGenRenderbuffers(1, &color_);
@@ -119,6 +119,11 @@ Framebuffer::Framebuffer(int width, int height, GLenum colorFormat) {
     if (glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
         throw IoError(fmt::format("GL: a {}×{} framebuffer is not complete", width, height));
     glViewport(0, 0, width, height);
+}
+
+void Framebuffer::bind() const {
+    glBindFramebuffer(GL_FRAMEBUFFER, fbo_);
+    glViewport(0, 0, width_, height_);
 }
 
 Framebuffer::~Framebuffer() {

@@ -46,8 +46,13 @@ public:
     Framebuffer(const Framebuffer&) = delete;
     Framebuffer& operator=(const Framebuffer&) = delete;
 
+    /// Binds it (read and draw) with a viewport covering it.
+    void bind() const;
+    GLuint id() const { return fbo_; }
+
 private:
     GLuint fbo_ = 0, color_ = 0, depth_ = 0;
+    int width_ = 0, height_ = 0;
 };
 
 /// Throws IoError naming `what` if GL has recorded an error.

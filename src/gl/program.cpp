@@ -59,7 +59,12 @@ GLuint buildProgram(const std::string& vertex, const std::string& fragment,
 }
 
 void packLight(const PunctualLight& l, std::vector<float>& out) {
-    const float type = l.type == PunctualLight::Type::Point ? 0.0f : l.type == PunctualLight::Type::Directional ? 1.0f : 2.0f;
+    float type = 0.0f;  // lighting.glsl's kLightPoint, kLightDirectional, kLightSpot
+    switch (l.type) {
+        case PunctualLight::Type::Point: type = 0.0f; break;
+        case PunctualLight::Type::Directional: type = 1.0f; break;
+        case PunctualLight::Type::Spot: type = 2.0f; break;
+    }
     const float t[24] = {l.position.x,    l.position.y,    l.position.z,    type,
                          l.direction.x,   l.direction.y,   l.direction.z,   l.cosCutoff,
                          l.color.ia.r,    l.color.ia.g,    l.color.ia.b,    l.hasCone ? 1.0f : 0.0f,

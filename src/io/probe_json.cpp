@@ -1,5 +1,7 @@
 #include <shadelab/probe_json.h>
 
+#include <shadelab/names.h>
+
 namespace shadelab {
 
 namespace {
@@ -7,15 +9,6 @@ namespace {
 using J = nlohmann::ordered_json;
 
 J vec(Vec3 v) { return J::array({v.x, v.y, v.z}); }
-
-const char* typeName(PunctualLight::Type t) {
-    switch (t) {
-        case PunctualLight::Type::Point: return "point";
-        case PunctualLight::Type::Directional: return "directional";
-        case PunctualLight::Type::Spot: return "spot";
-    }
-    return "?";
-}
 
 J terms(const LightTerms& t, const Reflection& r) {
     J j;
@@ -74,7 +67,7 @@ J probeToJson(const ProbeResult& r) {
     J j;
     j["pixel"] = {r.x, r.y};
     j["hit"] = r.hit;
-    j["encoding"] = r.srgb ? "srgb" : "linear";
+    j["encoding"] = std::string(nameOf(r.srgb ? Encoding::Srgb : Encoding::Linear));
     if (!r.hit) {
         j["background"] = vec(r.background);
         j["color"] = vec(r.color);
@@ -85,11 +78,11 @@ J probeToJson(const ProbeResult& r) {
     }
     j["object"] = {{"index", r.object}, {"shape", r.shape}, {"material", r.material}, {"face", r.face},
                    {"triangle", r.triangle}, {"front_facing", r.frontFacing}};
-    j["shading"] = std::string(toString(r.shading));
-    j["reflection"] = std::string(toString(r.reflection.model));
+    j["shading"] = std::string(nameOf(r.shading));
+    j["reflection"] = std::string(nameOf(r.reflection.model));
     if (r.reflection.model == ReflectionModel::CookTorrance)
-        j["microfacet"] = {{"distribution", r.reflection.microfacet.distribution == Distribution::GGX ? "ggx" : "beckmann"},
-                           {"geometry", r.reflection.microfacet.geometry == Geometry::Smith ? "smith" : "cook-torrance"}};
+        j["microfacet"] = {{"distribution", std::string(nameOf(r.reflection.microfacet.distribution))},
+                           {"geometry", std::string(nameOf(r.reflection.microfacet.geometry))}};
     // The point, normal and view vector the equation used: at the pixel (phong), at the face's
     // lighting point (flat), or per vertex (gouraud, in "vertices").
     const char* normal = r.shading == ShadingMode::Phong ? "interpolated"
@@ -110,7 +103,7 @@ J probeToJson(const ProbeResult& r) {
         const PunctualLight& l = r.lights[i];
         J e;
         e["index"] = i;
-        e["type"] = l.sample >= 0 ? "area sample" : typeName(l.type);
+        e["type"] = l.sample >= 0 ? "area sample" : std::string(nameOf(l.type));
         e["source"] = l.source;
         if (l.sample >= 0) e["sample"] = l.sample;
         if (l.type != PunctualLight::Type::Directional) e["position"] = vec(l.position);
@@ -170,7 +163,7 @@ J probeToJson(const ProbeResult& r) {
         j["global_ambient"] = vec(e.globalAmbient);
         if (r.shading == ShadingMode::Flat) {
             j["lit_point"] = vec(e.at.P);
-            j["flat_source"] = r.flatSource == FlatSource::Provoking ? "provoking" : "centroid";
+            j["flat_source"] = std::string(nameOf(r.flatSource));
         }
     }
     j["color"] = vec(r.color);

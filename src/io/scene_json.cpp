@@ -9,11 +9,13 @@
 #include <functional>
 #include <set>
 #include <sstream>
+#include <stdexcept>
 
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
 #include <shadelab/error.h>
+#include <shadelab/names.h>
 #include <shadelab/obj.h>
 #include <shadelab/shapes.h>
 
@@ -129,17 +131,14 @@ public:
         return v->get<std::string>();
     }
 
-    /// A string from a fixed set of choices, returned as the index of the choice.
-    template <class T>
-    T choice(const std::string& key, T def, std::initializer_list<std::pair<const char*, T>> options) {
+    /// A string naming a value of E (names.h), or `def` when the key is absent.
+    template <class E>
+    E choice(const std::string& key, E def) {
         const json* v = find(key);
         if (!v) return def;
-        std::string names;
-        for (const auto& [name, value] : options) names += (names.empty() ? "\"" : ", \"") + std::string(name) + "\"";
         if (v->is_string())
-            for (const auto& [name, value] : options)
-                if (v->get<std::string>() == name) return value;
-        ctx_.fail(child(key), fmt::format("expected one of {}, got {}", names, typeName(*v)));
+            if (const auto e = fromName<E>(v->get<std::string>())) return *e;
+        ctx_.fail(child(key), fmt::format("expected one of \"{}\", got {}", nameList<E>("\", \""), typeName(*v)));
     }
 
     Vec3 vec3(const std::string& key, Vec3 def, bool nonZero = false) {
@@ -242,19 +241,16 @@ Camera readCamera(ObjectReader r) {
 }
 
 ShadingMode readShading(ObjectReader& r, ShadingMode def) {
-    return r.choice("shading", def, {{"flat", ShadingMode::Flat}, {"gouraud", ShadingMode::Gouraud}, {"phong", ShadingMode::Phong}});
+    return r.choice("shading", def);
 }
 
 ReflectionModel readReflection(ObjectReader& r, ReflectionModel def) {
-    return r.choice("reflection", def,
-                    {{"lambert", ReflectionModel::Lambert}, {"phong", ReflectionModel::Phong},
-                     {"blinn-phong", ReflectionModel::BlinnPhong}, {"cook-torrance", ReflectionModel::CookTorrance},
-                     {"oren-nayar", ReflectionModel::OrenNayar}});
+    return r.choice("reflection", def);
 }
 
 Microfacet readMicrofacet(ObjectReader r, Microfacet m) {
-    m.distribution = r.choice("distribution", m.distribution, {{"beckmann", Distribution::Beckmann}, {"ggx", Distribution::GGX}});
-    m.geometry = r.choice("geometry", m.geometry, {{"cook-torrance", Geometry::CookTorrance}, {"smith", Geometry::Smith}});
+    m.distribution = r.choice("distribution", m.distribution);
+    m.geometry = r.choice("geometry", m.geometry);
     r.finish();
     return m;
 }
@@ -263,11 +259,10 @@ RenderSettings readRender(ObjectReader r) {
     RenderSettings s;
     s.shading = readShading(r, s.shading);
     s.reflection = readReflection(r, s.reflection);
-    s.encoding = r.choice("encoding", s.encoding, {{"linear", Encoding::Linear}, {"srgb", Encoding::Srgb}});
-    s.viewer = r.choice("viewer", s.viewer, {{"local", Viewer::Local}, {"infinite", Viewer::Infinite}});
-    s.flatSource = r.choice("flat_source", s.flatSource, {{"centroid", FlatSource::Centroid}, {"provoking", FlatSource::Provoking}});
-    s.normalWeighting = r.choice("normal_weighting", s.normalWeighting,
-                                 {{"area", NormalWeighting::Area}, {"uniform", NormalWeighting::Uniform}, {"angle", NormalWeighting::Angle}});
+    s.encoding = r.choice("encoding", s.encoding);
+    s.viewer = r.choice("viewer", s.viewer);
+    s.flatSource = r.choice("flat_source", s.flatSource);
+    s.normalWeighting = r.choice("normal_weighting", s.normalWeighting);
     if (const json* m = r.find("microfacet")) s.microfacet = readMicrofacet(ObjectReader(r.ctx(), *m, r.child("microfacet")), s.microfacet);
     s.twoSided = r.boolean("two_sided", s.twoSided);
     s.cullBackfaces = r.boolean("cull_backfaces", s.cullBackfaces);
@@ -336,8 +331,11 @@ LightColor readLightColor(ObjectReader& r) {
 
 Light readLight(ObjectReader r) {
     const std::string type = r.string("type", "");
-    if (!r.has("type")) r.ctx().fail(r.path(), "a light needs \"type\": one of \"point\", \"directional\", \"spot\", \"area\"");
-    if (type == "point") {
+    if (!r.has("type")) r.ctx().fail(r.path(), fmt::format("a light needs \"type\": one of \"{}\"", nameList<LightKind>("\", \"")));
+    const std::optional<LightKind> kind = fromName<LightKind>(type);
+    if (!kind) r.ctx().fail(r.child("type"), fmt::format("expected one of \"{}\", got \"{}\"", nameList<LightKind>("\", \""), type));
+    switch (*kind) {  // every kind (the compiler checks)
+    case LightKind::Point: {
         PointLight l;
         l.position = r.vec3("position", l.position);
         l.color = readLightColor(r);
@@ -345,14 +343,14 @@ Light readLight(ObjectReader r) {
         r.finish();
         return l;
     }
-    if (type == "directional") {
+    case LightKind::Directional: {
         DirectionalLight l;
         l.direction = r.vec3("direction", l.direction, true);
         l.color = readLightColor(r);
         r.finish();
         return l;
     }
-    if (type == "spot") {
+    case LightKind::Spot: {
         SpotLight l;
         l.position = r.vec3("position", l.position);
         l.direction = r.vec3("direction", l.direction, true);
@@ -370,7 +368,7 @@ Light readLight(ObjectReader r) {
         r.finish();
         return l;
     }
-    if (type == "area") {
+    case LightKind::Area: {
         AreaLight l;
         l.position = r.vec3("position", l.position);
         l.edgeU = r.vec3("edge_u", l.edgeU, true);
@@ -387,7 +385,8 @@ Light readLight(ObjectReader r) {
         r.finish();
         return l;
     }
-    r.ctx().fail(r.child("type"), "expected one of \"point\", \"directional\", \"spot\", \"area\", got \"" + type + "\"");
+    }
+    throw std::logic_error("readLight: unreachable");
 }
 
 Transform readTransform(ObjectReader r) {

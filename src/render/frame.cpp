@@ -46,27 +46,6 @@ Vec3 faceNormalWorld(const FrameData& f, std::uint32_t face) {
     return faceNormalOf(o, face - o.firstFace);
 }
 
-const std::vector<Vec3>& NormalCache::normalsFor(std::size_t object, const Mesh& mesh, NormalWeighting w) {
-    if (entries_.size() <= object) entries_.resize(object + 1);
-    Entry& e = entries_[object];
-    if (e.normals.size() == mesh.positions.size() && e.weighting == w && e.positions == mesh.positions &&
-        e.corners == mesh.corners && e.faceStart == mesh.faceStart && e.smoothGroup == mesh.smoothGroup)
-        return e.normals;
-    Mesh copy;
-    copy.positions = mesh.positions;
-    copy.corners = mesh.corners;
-    copy.faceStart = mesh.faceStart;
-    copy.smoothGroup = mesh.smoothGroup;
-    computeVertexNormals(copy, w);
-    e.positions = mesh.positions;
-    e.corners = mesh.corners;
-    e.faceStart = mesh.faceStart;
-    e.smoothGroup = mesh.smoothGroup;
-    e.weighting = w;
-    e.normals = std::move(copy.normals);
-    return e.normals;
-}
-
 void beginFrame(const Scene& scene, const RenderOptions& options, const KernelTable& k, NormalCache& normals,
                 FrameData& f) {
     f.width = scene.image.width;

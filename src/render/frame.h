@@ -243,22 +243,6 @@ const std::vector<const KernelTable*>& simdKernels();
 /// The table for a --simd value: "auto", "off", or a target name. Throws InputError.
 const KernelTable& kernelsFor(std::string_view simd);
 
-/// Object-space vertex normals for meshes that lack them (eq. 10.9), kept while the mesh's
-/// content is unchanged.
-class NormalCache {
-public:
-    const std::vector<Vec3>& normalsFor(std::size_t object, const Mesh& mesh, NormalWeighting w);
-
-private:
-    struct Entry {
-        std::vector<Vec3> positions;
-        std::vector<std::uint32_t> corners, faceStart, smoothGroup;
-        NormalWeighting weighting = NormalWeighting::Area;
-        std::vector<Vec3> normals;
-    };
-    std::vector<Entry> entries_;
-};
-
 /// Fills the scene-wide part of a frame, the object list and the chunk list (no per-vertex
 /// work yet).
 void beginFrame(const Scene& scene, const RenderOptions& options, const KernelTable& k, NormalCache& normals,

@@ -30,7 +30,7 @@ ProbeResult probePixel(const Scene& scene, int x, int y, std::string_view simd) 
     RenderOptions options;
     options.simd = std::string(simd);
     detail::FrameData f;
-    detail::NormalCache normals;
+    NormalCache normals;
     detail::WorkerPool pool(1);
     detail::beginFrame(scene, options, k, normals, f);
     f.allPlanes = true;  // the weights are reported for flat shading too

@@ -50,7 +50,7 @@ struct CpuRenderer::Impl {
     RenderOptions options;
     const detail::KernelTable* kernels;
     detail::WorkerPool pool;
-    detail::NormalCache normals;
+    NormalCache normals;
     detail::FrameData frame;
     std::vector<std::unique_ptr<detail::TileScratch>> scratch;  // one per worker slot
 

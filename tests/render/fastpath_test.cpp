@@ -178,7 +178,7 @@ TEST(FastPath, VertexStageAndTrianglesAreTheSameBitsOnEveryPath) {
         const Scene s = everything(ReflectionModel::Phong, twoSided);
         auto frame = [&](const detail::KernelTable& k) {
             auto f = std::make_unique<detail::FrameData>();
-            detail::NormalCache normals;
+            NormalCache normals;
             detail::WorkerPool pool(2);
             detail::beginFrame(s, {}, k, normals, *f);
             detail::runGeometry(*f, k, pool);
