@@ -61,6 +61,7 @@ struct Object {
     std::optional<ReflectionModel> reflection;
     std::optional<Microfacet> microfacet;
     Transform transform;
+    std::size_t source = 0;  ///< the index of the scene file's `objects` entry it came from (an OBJ gives one per part)
 };
 
 struct Scene {

@@ -5,9 +5,11 @@
 // range, unknown materials or shapes, unreadable meshes and over-large images are all errors.
 #pragma once
 
+#include <map>
 #include <span>
 #include <string>
 
+#include <shadelab/obj.h>
 #include <shadelab/scene.h>
 
 namespace shadelab {
@@ -23,10 +25,33 @@ struct SceneOverride {
 /// Parses "KEY.PATH=JSON"; throws InputError naming the argument when there is no '='.
 SceneOverride parseOverride(const std::string& arg);
 
+/// Tessellated shapes and loaded meshes kept between reads of a changing document (the viewer
+/// reads its scene again after every edit): an object whose shape keys (all but material,
+/// shading, reflection, microfacet and transform) are unchanged is not tessellated again, and
+/// an OBJ is not read again unless its file changed. Entries not used by the latest read are
+/// dropped by the next one.
+class ShapeCache {
+public:
+    /// The parts stored under `key` (marked used), or nullptr.
+    const std::vector<ObjPart>* find(const std::string& key);
+    const std::vector<ObjPart>& insert(const std::string& key, std::vector<ObjPart> parts);
+    /// Starts a read: entries the previous read did not use are dropped.
+    void beginRead();
+    std::size_t hits = 0, misses = 0;  ///< since construction
+    std::size_t size() const { return entries_.size(); }
+
+private:
+    struct Entry {
+        std::vector<ObjPart> parts;
+        bool used = false;
+    };
+    std::map<std::string, Entry> entries_;
+};
+
 /// Reads a scene from JSON text. `fileName` is used in messages; mesh paths are resolved
 /// against `baseDir`.
 Scene parseScene(const std::string& text, const std::string& fileName, const std::string& baseDir,
-                 std::span<const SceneOverride> overrides = {});
+                 std::span<const SceneOverride> overrides = {}, ShapeCache* cache = nullptr);
 
 /// Reads a scene file (mesh paths relative to the file's folder).
 Scene loadSceneFile(const std::string& path, std::span<const SceneOverride> overrides = {});

@@ -99,6 +99,8 @@ public:
     const std::string& path() const { return path_; }
     std::string child(const std::string& key) const { return join(path_, key); }
 
+    const json& node() const { return j_; }
+
     const json* find(const std::string& key) {
         allowed_.push_back(key);
         auto it = j_.find(key);
@@ -416,9 +418,24 @@ std::optional<Material> readObjectMaterial(ObjectReader& r, const MaterialTable&
     failUnknownMaterial(r.ctx(), p, name, table);
 }
 
-void readObject(ObjectReader r, const MaterialTable& table, const std::string& baseDir, const RenderSettings& render,
-                std::vector<Object>& out) {
+void readObject(ObjectReader r, std::size_t source, const MaterialTable& table, const std::string& baseDir,
+                const RenderSettings& render, ShapeCache* cache, std::vector<Object>& out) {
     Object o;
+    o.source = source;
+    // The shape's own keys (what its tessellation depends on) name its entry in the cache.
+    std::string key;
+    if (cache) {
+        json shapeKeys = r.node();
+        for (const char* k : {"material", "shading", "reflection", "microfacet", "transform"}) shapeKeys.erase(k);
+        key = shapeKeys.dump();
+    }
+    const auto tessellate = [&](auto&& make) -> Mesh {
+        if (!cache) return make();
+        if (const auto* parts = cache->find(key)) return parts->front().mesh;
+        std::vector<ObjPart> parts(1);
+        parts[0].mesh = make();
+        return cache->insert(key, std::move(parts)).front().mesh;
+    };
     if (!r.has("shape")) r.ctx().fail(r.path(), "an object needs \"shape\"");
     o.shape = r.string("shape", "");
     const std::optional<Material> material = readObjectMaterial(r, table, o.materialName);
@@ -439,39 +456,51 @@ void readObject(ObjectReader r, const MaterialTable& table, const std::string& b
         const float radius = positive("radius", 1.0);
         const int segments = r.integer("segments", 64, 3, kMaxSegments);
         const int rings = r.integer("rings", 32, 2, kMaxSegments);
-        o.mesh = makeSphere(radius, segments, rings);
+        o.mesh = tessellate([&] { return makeSphere(radius, segments, rings); });
     } else if (s == "icosphere") {
         const float radius = positive("radius", 1.0);
-        o.mesh = makeIcosphere(radius, r.integer("subdivisions", 3, 0, kMaxSubdivisions));
+        const int subdivisions = r.integer("subdivisions", 3, 0, kMaxSubdivisions);
+        o.mesh = tessellate([&] { return makeIcosphere(radius, subdivisions); });
     } else if (s == "cube") {
-        o.mesh = makeCube(positive("size", 1.0));
+        const float size = positive("size", 1.0);
+        o.mesh = tessellate([&] { return makeCube(size); });
     } else if (s == "plane") {
         const float size = positive("size", 1.0);
-        o.mesh = makePlane(size, r.integer("subdivisions", 1, 1, kMaxSegments));
+        const int subdivisions = r.integer("subdivisions", 1, 1, kMaxSegments);
+        o.mesh = tessellate([&] { return makePlane(size, subdivisions); });
     } else if (s == "cylinder" || s == "cone") {
         const float radius = positive("radius", 0.5);
         const float height = positive("height", 1.0);
         const int segments = r.integer("segments", 64, 3, kMaxSegments);
-        o.mesh = s == "cylinder" ? makeCylinder(radius, height, segments) : makeCone(radius, height, segments);
+        o.mesh = tessellate([&] { return s == "cylinder" ? makeCylinder(radius, height, segments) : makeCone(radius, height, segments); });
     } else if (s == "torus") {
         const float major = positive("major_radius", 1.0);
         const float minor = positive("minor_radius", 0.25);
         const int segments = r.integer("segments", 64, 3, kMaxSegments);
         const int rings = r.integer("rings", 32, 3, kMaxSegments);
-        o.mesh = makeTorus(major, minor, segments, rings);
+        o.mesh = tessellate([&] { return makeTorus(major, minor, segments, rings); });
     } else if (s == "teapot") {
         const float size = positive("size", 1.0);
-        o.mesh = makeTeapot(size, r.integer("subdivisions", 8, 1, kMaxPatchSubdivisions));
+        const int subdivisions = r.integer("subdivisions", 8, 1, kMaxPatchSubdivisions);
+        o.mesh = tessellate([&] { return makeTeapot(size, subdivisions); });
     } else if (s == "mesh") {
         if (!r.has("file")) r.ctx().fail(r.path(), "a mesh object needs \"file\" (an OBJ path, relative to the scene file)");
         const std::string file = r.string("file", "");
         const std::filesystem::path fp(file);
         const std::string resolved = fp.is_absolute() ? file : (std::filesystem::path(baseDir) / fp).string();
         std::vector<ObjPart> parts;
-        try {
-            parts = loadObj(resolved);
-        } catch (const InputError& e) {
-            r.ctx().fail(r.child("file"), e.what());
+        std::error_code ec;
+        const auto stamp = std::filesystem::last_write_time(resolved, ec);  // a file changed on disk is read again
+        const std::string meshKey = fmt::format("{}|{}|{}", key, resolved, ec ? 0 : stamp.time_since_epoch().count());
+        if (const auto* cached = cache ? cache->find(meshKey) : nullptr) {
+            parts = *cached;
+        } else {
+            try {
+                parts = loadObj(resolved);
+            } catch (const InputError& e) {
+                r.ctx().fail(r.child("file"), e.what());
+            }
+            if (cache) cache->insert(meshKey, parts);
         }
         r.finish();
         for (auto& part : parts) {
@@ -545,8 +574,32 @@ SceneOverride parseOverride(const std::string& arg) {
     return {arg.substr(0, eq), arg.substr(eq + 1)};
 }
 
+const std::vector<ObjPart>* ShapeCache::find(const std::string& key) {
+    const auto it = entries_.find(key);
+    if (it == entries_.end()) {
+        ++misses;
+        return nullptr;
+    }
+    ++hits;
+    it->second.used = true;
+    return &it->second.parts;
+}
+
+const std::vector<ObjPart>& ShapeCache::insert(const std::string& key, std::vector<ObjPart> parts) {
+    Entry& e = entries_[key];
+    e.parts = std::move(parts);
+    e.used = true;
+    return e.parts;
+}
+
+void ShapeCache::beginRead() {
+    std::erase_if(entries_, [](const auto& kv) { return !kv.second.used; });
+    for (auto& [k, e] : entries_) e.used = false;
+}
+
 Scene parseScene(const std::string& text, const std::string& fileName, const std::string& baseDir,
-                 std::span<const SceneOverride> overrides) {
+                 std::span<const SceneOverride> overrides, ShapeCache* cache) {
+    if (cache) cache->beginRead();
     json doc;
     try {
         doc = json::parse(text);
@@ -608,8 +661,8 @@ Scene parseScene(const std::string& text, const std::string& fileName, const std
     if (const json* v = root.find("objects")) {
         if (!v->is_array()) ctx.fail("objects", "expected an array of objects, got " + typeName(*v));
         for (std::size_t i = 0; i < v->size(); ++i)
-            readObject(ObjectReader(ctx, (*v)[i], join("objects", std::to_string(i))), table, baseDir, scene.render,
-                       scene.objects);
+            readObject(ObjectReader(ctx, (*v)[i], join("objects", std::to_string(i))), i, table, baseDir, scene.render,
+                       cache, scene.objects);
     }
     root.finish();
     return scene;

@@ -175,3 +175,38 @@ TEST(SceneJson, MaterialBaseAndMicrofacet) {
     EXPECT_THAT(errorOf(R"({"render": {"microfacet": {"distribution": "phong"}}})"),
                 HasSubstr("render.microfacet.distribution: expected one of \"beckmann\", \"ggx\""));
 }
+
+// The viewer reads its document again after every edit: a shape whose keys did not change is
+// taken from the cache, the same triangles, and only a changed shape is tessellated again.
+TEST(SceneJson, ShapeCacheTessellatesOnlyChangedShapes) {
+    ShapeCache cache;
+    const std::string a = R"({"objects": [{"shape": "sphere", "segments": 12, "material": "gold"},
+                                          {"shape": "cube", "transform": {"translate": [1, 0, 0]}}]})";
+    const Scene first = parseScene(a, "a.json", ".", {}, &cache);
+    EXPECT_EQ(cache.misses, 2u);  // both tessellated
+    EXPECT_EQ(cache.hits, 0u);
+    // A new material and a moved cube: no shape key changed.
+    const std::string b = R"({"objects": [{"shape": "sphere", "segments": 12, "material": "ruby"},
+                                          {"shape": "cube", "transform": {"translate": [2, 0, 0]}}]})";
+    const Scene second = parseScene(b, "b.json", ".", {}, &cache);
+    EXPECT_EQ(cache.hits, 2u);
+    EXPECT_EQ(second.objects[0].mesh.positions, first.objects[0].mesh.positions);
+    EXPECT_EQ(second.objects[0].mesh.corners, first.objects[0].mesh.corners);
+    EXPECT_NE(second.objects[0].material.kd, first.objects[0].material.kd);
+    // More segments: that sphere alone is tessellated again; the unused entry is dropped.
+    const std::string c = R"({"objects": [{"shape": "sphere", "segments": 16, "material": "ruby"},
+                                          {"shape": "cube"}]})";
+    const Scene third = parseScene(c, "c.json", ".", {}, &cache);
+    EXPECT_EQ(cache.misses, 3u);
+    EXPECT_EQ(cache.hits, 3u);
+    EXPECT_EQ(third.objects[0].mesh.faceCount(), 16u * 32u);  // 16 segments × the default 32 rings
+    parseScene(c, "c.json", ".", {}, &cache);
+    EXPECT_EQ(cache.size(), 2u);
+}
+
+TEST(SceneJson, ObjectsKnowTheirSourceEntry) {
+    const Scene s = parseScene(R"({"objects": [{"shape": "cube"}, {"shape": "plane"}]})", "s.json", ".");
+    ASSERT_EQ(s.objects.size(), 2u);
+    EXPECT_EQ(s.objects[0].source, 0u);
+    EXPECT_EQ(s.objects[1].source, 1u);
+}
