@@ -12,6 +12,7 @@ endif()
 option(SHADELAB_BUILD_TESTS "Build the tests" ${PROJECT_IS_TOP_LEVEL})
 option(SHADELAB_WERROR "Treat warnings as errors" OFF)
 option(SHADELAB_WITH_GL "Build the OpenGL backends (gl, gl-fixed; needs libepoxy)" ON)
+option(SHADELAB_BUILD_VIEWER "Build shadelab-view (needs GLFW 3 and Dear ImGui, and the GL backends)" ON)
 
 find_package(PkgConfig REQUIRED)
 find_package(Threads REQUIRED)
@@ -134,6 +135,25 @@ target_link_libraries(shadelab PRIVATE shadelab::io shadelab::backends shadelab:
 target_compile_definitions(shadelab PRIVATE SHADELAB_VERSION="${PROJECT_VERSION}"
                                             SHADELAB_GALLERY_DIR="${PROJECT_SOURCE_DIR}/scenes/gallery")
 set_target_properties(shadelab PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
+
+# The interactive viewer: build/shadelab-view (GLFW 3 + Dear ImGui over the renderers).
+if(SHADELAB_BUILD_VIEWER AND SHADELAB_WITH_GL)
+    find_package(glfw3 3.3 QUIET)
+    pkg_check_modules(IMGUI IMPORTED_TARGET imgui)
+    if(glfw3_FOUND AND IMGUI_FOUND)
+        add_executable(shadelab-view apps/view/main.cpp apps/view/viewer.cpp apps/view/document.cpp apps/view/text.cpp)
+        target_link_libraries(shadelab-view PRIVATE shadelab::io shadelab::backends PkgConfig::IMGUI glfw PkgConfig::EPOXY
+                                                    CLI11::CLI11 fmt::fmt ${CMAKE_DL_LIBS} shadelab::warnings)
+        target_compile_definitions(shadelab-view PRIVATE SHADELAB_GALLERY_DIR="${PROJECT_SOURCE_DIR}/scenes/gallery"
+                                                         SHADELAB_SCENES_DIR="${PROJECT_SOURCE_DIR}/scenes")
+        set_target_properties(shadelab-view PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
+    else()
+        message(WARNING "GLFW 3 or Dear ImGui not found: building without shadelab-view (scripts/install-deps.sh installs them)")
+        set(SHADELAB_BUILD_VIEWER OFF)
+    endif()
+else()
+    set(SHADELAB_BUILD_VIEWER OFF)
+endif()
 
 if(SHADELAB_BUILD_TESTS)
     enable_testing()

@@ -3,7 +3,7 @@ BUILD     ?= build
 JOBS      ?= $(shell nproc 2>/dev/null || echo 2)
 STAMP     := $(BUILD)/.deps-installed
 
-.PHONY: all deps build test run bench clean
+.PHONY: all deps build test run view bench clean
 
 all: build
 
@@ -32,6 +32,10 @@ run: build
 	    $(BUILD)/shadelab render $$s -o out/$$n.png > /dev/null || exit $$?; \
 	done
 	@echo "the gallery: $(CURDIR)/out/gallery/index.html; demo images: $(CURDIR)/out/"
+
+# The interactive viewer on the default scene (SCENE=path opens another).
+view: build
+	$(BUILD)/shadelab-view $(SCENE)
 
 # Every bench scene on cpu and gl, side by side with Mesa's llvmpipe (glbench) and the shading
 # floor (shadebench), built from ../shared/tools/glbench into build/anchors when it is there.

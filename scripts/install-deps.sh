@@ -23,6 +23,8 @@ packages=(
     libcairo2-dev libpango1.0-dev      # the gallery: plots and text
     fonts-dejavu-core fonts-noto-cjk   # the gallery's fonts (Latin, and the chapter's Korean)
     glmark2-data                       # make bench: the Stanford bunny (/usr/share/glmark2/models/bunny.obj)
+    libglfw3-dev libimgui-dev          # shadelab-view: the window and its panels (GLFW 3, Dear ImGui 1.86)
+    xvfb xauth xdotool                 # shadelab-view's tests: an X server without a screen, and real input
 )
 
 missing=()

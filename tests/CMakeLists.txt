@@ -53,3 +53,14 @@ add_dependencies(cli_tests shadelab)
 add_test(NAME ProbeJson.ValidatesAgainstSchema
          COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/cli/validate_probe.py $<TARGET_FILE:shadelab> ${PROJECT_SOURCE_DIR})
 set_tests_properties(ProbeJson.ValidatesAgainstSchema PROPERTIES LABELS cli)
+
+# shadelab-view under Xvfb (skips without Xvfb unless SHADELAB_REQUIRE_VIEWER is set; .ci/run sets it).
+if(SHADELAB_BUILD_VIEWER)
+    add_executable(view_tests view/view_test.cpp)
+    target_link_libraries(view_tests PRIVATE GTest::gtest GTest::gmock nlohmann_json::nlohmann_json PkgConfig::STB shadelab::warnings)
+    target_compile_definitions(view_tests PRIVATE SHADELAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+                                                  SHADELAB_BINARY="$<TARGET_FILE:shadelab>"
+                                                  SHADELAB_VIEW_BINARY="$<TARGET_FILE:shadelab-view>")
+    add_dependencies(view_tests shadelab shadelab-view)
+    gtest_discover_tests(view_tests PROPERTIES LABELS view DISCOVERY_TIMEOUT 60)
+endif()

@@ -9,6 +9,8 @@
 #include <span>
 #include <string>
 
+#include <nlohmann/json.hpp>
+
 #include <shadelab/obj.h>
 #include <shadelab/scene.h>
 
@@ -24,6 +26,9 @@ struct SceneOverride {
 
 /// Parses "KEY.PATH=JSON"; throws InputError naming the argument when there is no '='.
 SceneOverride parseOverride(const std::string& arg);
+
+/// Applies one override to a scene document as `--set` does (the viewer edits its document so).
+void applyOverride(nlohmann::ordered_json& doc, const SceneOverride& o, const std::string& file);
 
 /// Tessellated shapes and loaded meshes kept between reads of a changing document (the viewer
 /// reads its scene again after every edit): an object whose shape keys (all but material,

@@ -33,11 +33,12 @@ constexpr int kMaxSubdivisions = 8;        // icosphere: 20·4^8 ≈ 1.3 M trian
 constexpr int kMaxPatchSubdivisions = 128; // teapot: 32·2·128² ≈ 1 M triangles
 constexpr int kMaxAreaSamples = 64;        // per side
 
-std::string typeName(const json& j) {
+template <class J>
+std::string typeName(const J& j) {
     switch (j.type()) {
         case json::value_t::null: return "null";
-        case json::value_t::boolean: return j.get<bool>() ? "true" : "false";
-        case json::value_t::string: return fmt::format("the string \"{}\"", j.get<std::string>());
+        case json::value_t::boolean: return j.template get<bool>() ? "true" : "false";
+        case json::value_t::string: return fmt::format("the string \"{}\"", j.template get<std::string>());
         case json::value_t::array: return fmt::format("an array of {}", j.size());
         case json::value_t::object: return "an object";
         default: return j.dump();
@@ -423,18 +424,18 @@ void readObject(ObjectReader r, std::size_t source, const MaterialTable& table, 
     Object o;
     o.source = source;
     // The shape's own keys (what its tessellation depends on) name its entry in the cache.
-    std::string key;
+    std::string shapeKey;
     if (cache) {
         json shapeKeys = r.node();
         for (const char* k : {"material", "shading", "reflection", "microfacet", "transform"}) shapeKeys.erase(k);
-        key = shapeKeys.dump();
+        shapeKey = shapeKeys.dump();
     }
     const auto tessellate = [&](auto&& make) -> Mesh {
         if (!cache) return make();
-        if (const auto* parts = cache->find(key)) return parts->front().mesh;
+        if (const auto* parts = cache->find(shapeKey)) return parts->front().mesh;
         std::vector<ObjPart> parts(1);
         parts[0].mesh = make();
-        return cache->insert(key, std::move(parts)).front().mesh;
+        return cache->insert(shapeKey, std::move(parts)).front().mesh;
     };
     if (!r.has("shape")) r.ctx().fail(r.path(), "an object needs \"shape\"");
     o.shape = r.string("shape", "");
@@ -491,7 +492,7 @@ void readObject(ObjectReader r, std::size_t source, const MaterialTable& table, 
         std::vector<ObjPart> parts;
         std::error_code ec;
         const auto stamp = std::filesystem::last_write_time(resolved, ec);  // a file changed on disk is read again
-        const std::string meshKey = fmt::format("{}|{}|{}", key, resolved, ec ? 0 : stamp.time_since_epoch().count());
+        const std::string meshKey = fmt::format("{}|{}|{}", shapeKey, resolved, ec ? 0 : stamp.time_since_epoch().count());
         if (const auto* cached = cache ? cache->find(meshKey) : nullptr) {
             parts = *cached;
         } else {
@@ -525,11 +526,12 @@ void readObject(ObjectReader r, std::size_t source, const MaterialTable& table, 
 
 // Applies one --set to the document. Object keys that are absent are created; array elements
 // are not.
-void applyOverride(json& doc, const SceneOverride& o, const std::string& file) {
-    json value;
+template <class J>
+void applyOverrideTo(J& doc, const SceneOverride& o, const std::string& file) {
+    J value;
     try {
-        value = json::parse(o.value);
-    } catch (const json::parse_error&) {
+        value = J::parse(o.value);
+    } catch (const typename J::parse_error&) {
         value = o.value;  // not JSON: take it as a string (`--set render.shading=flat`)
     }
     std::vector<std::string> keys;
@@ -537,7 +539,7 @@ void applyOverride(json& doc, const SceneOverride& o, const std::string& file) {
     for (std::string k; std::getline(ss, k, '.');) keys.push_back(k);
     if (keys.empty() || std::find(keys.begin(), keys.end(), "") != keys.end())
         throw InputError(fmt::format("--set {}={}: expected KEY.PATH=JSON with a non-empty key path", o.path, o.value));
-    json* cur = &doc;
+    J* cur = &doc;
     std::string walked;
     for (std::size_t i = 0; i < keys.size(); ++i) {
         const std::string& k = keys[i];
@@ -546,7 +548,7 @@ void applyOverride(json& doc, const SceneOverride& o, const std::string& file) {
         if (cur->is_object()) {
             if (last) (*cur)[k] = value;
             else {
-                if (!cur->contains(k)) (*cur)[k] = json::object();
+                if (!cur->contains(k)) (*cur)[k] = J::object();
                 cur = &(*cur)[k];
             }
         } else if (cur->is_array()) {
@@ -566,6 +568,10 @@ void applyOverride(json& doc, const SceneOverride& o, const std::string& file) {
 }
 
 }  // namespace
+
+void applyOverride(nlohmann::ordered_json& doc, const SceneOverride& o, const std::string& file) {
+    applyOverrideTo(doc, o, file);
+}
 
 SceneOverride parseOverride(const std::string& arg) {
     const auto eq = arg.find('=');
@@ -622,7 +628,7 @@ Scene parseScene(const std::string& text, const std::string& fileName, const std
     }
     std::set<std::string> setPaths;
     for (const auto& o : overrides) {
-        applyOverride(doc, o, fileName);
+        applyOverrideTo(doc, o, fileName);
         setPaths.insert(o.path);
     }
     const Context ctx(fileName, text, setPaths);

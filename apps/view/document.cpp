@@ -1,0 +1,205 @@
+#include "document.h"
+
+#include <cerrno>
+#include <cstdio>
+#include <algorithm>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include <fmt/format.h>
+
+#include <shadelab/error.h>
+
+namespace shadelab::view {
+
+namespace fs = std::filesystem;
+
+std::vector<std::string> splitPath(const std::string& path) {
+    std::vector<std::string> keys;
+    std::stringstream ss(path);
+    for (std::string k; std::getline(ss, k, '.');) keys.push_back(k);
+    return keys;
+}
+
+// Two-space indentation with arrays of numbers on one line, as scene files are written by hand:
+// "eye": [0, 0.6, 7], not one number a line.
+static void writePretty(const Json& j, std::string& out, int indent) {
+    const std::string pad(static_cast<std::size_t>(indent), ' ');
+    if (j.is_object() && !j.empty()) {
+        out += "{\n";
+        std::size_t i = 0;
+        for (auto it = j.begin(); it != j.end(); ++it, ++i) {
+            out += pad + "  " + Json(it.key()).dump() + ": ";
+            writePretty(it.value(), out, indent + 2);
+            out += i + 1 < j.size() ? ",\n" : "\n";
+        }
+        out += pad + "}";
+    } else if (j.is_array() && !j.empty() && std::any_of(j.begin(), j.end(), [](const Json& e) { return e.is_structured(); })) {
+        out += "[\n";
+        for (std::size_t i = 0; i < j.size(); ++i) {
+            out += pad + "  ";
+            writePretty(j[i], out, indent + 2);
+            out += i + 1 < j.size() ? ",\n" : "\n";
+        }
+        out += pad + "]";
+    } else if (j.is_array()) {
+        out += "[";
+        for (std::size_t i = 0; i < j.size(); ++i) out += (i ? ", " : "") + j[i].dump();
+        out += "]";
+    } else {
+        out += j.dump();
+    }
+}
+
+static std::string pretty(const Json& j) {
+    std::string out;
+    writePretty(j, out, 0);
+    return out + "\n";
+}
+
+void Document::open(const std::string& text, const std::string& name, const std::string& baseDir) {
+    ShapeCache cache;
+    Scene scene = parseScene(text, name, baseDir, {}, &cache);  // throws: nothing changes
+    Json doc;
+    try {
+        doc = Json::parse(text);
+    } catch (const Json::exception& e) {
+        throw InputError(fmt::format("{}: {}", name, e.what()));  // parseScene read it, so this does not happen
+    }
+    doc_ = std::move(doc);
+    name_ = name;
+    baseDir_ = baseDir;
+    scene_ = std::move(scene);
+    cache_ = std::move(cache);
+    modified_ = false;
+    ++version_;
+    ++shapeVersion_;
+}
+
+void Document::openFile(const std::string& path) {
+    if (fs::is_directory(path)) throw InputError(fmt::format("{}: is a folder, not a scene file", path));
+    std::ifstream in(path, std::ios::binary);
+    if (!in) throw InputError(fmt::format("{}: cannot open the scene file: {}", path, std::strerror(errno)));
+    std::stringstream ss;
+    ss << in.rdbuf();
+    const fs::path p(path);
+    open(ss.str(), path, p.has_parent_path() ? p.parent_path().string() : ".");
+}
+
+void Document::reread(Json candidate) {
+    const std::size_t misses = cache_.misses;
+    Scene scene = parseScene(candidate.dump(2), name_, baseDir_, {}, &cache_);  // throws: nothing changes
+    doc_ = std::move(candidate);
+    scene_ = std::move(scene);
+    modified_ = true;
+    ++version_;
+    if (cache_.misses != misses) ++shapeVersion_;
+}
+
+void Document::set(const std::string& path, const Json& value) { set(SceneOverride{path, value.dump()}); }
+
+void Document::set(const SceneOverride& o) {
+    Json candidate = doc_;
+    applyOverride(candidate, o, name_);
+    if (candidate == doc_) return;
+    reread(std::move(candidate));
+}
+
+void Document::erase(const std::string& path) {
+    Json candidate = doc_;
+    const std::vector<std::string> keys = splitPath(path);
+    Json* cur = &candidate;
+    for (std::size_t i = 0; i + 1 < keys.size(); ++i) {
+        if (cur->is_array()) cur = &cur->at(std::stoul(keys[i]));
+        else cur = &cur->at(keys[i]);
+    }
+    if (cur->is_array()) cur->erase(std::stoul(keys.back()));
+    else cur->erase(keys.back());
+    reread(std::move(candidate));
+}
+
+void Document::append(const std::string& arrayPath, const Json& value) {
+    Json candidate = doc_;
+    Json* cur = &candidate;
+    for (const std::string& k : splitPath(arrayPath)) cur = cur->is_array() ? &cur->at(std::stoul(k)) : &(*cur)[k];
+    if (cur->is_null()) *cur = Json::array();
+    cur->push_back(value);
+    reread(std::move(candidate));
+}
+
+const Json* Document::at(const std::string& path) const {
+    const Json* cur = &doc_;
+    for (const std::string& k : splitPath(path)) {
+        if (cur->is_array()) {
+            char* end = nullptr;
+            const unsigned long i = std::strtoul(k.c_str(), &end, 10);
+            if (*end || i >= cur->size()) return nullptr;
+            cur = &(*cur)[i];
+        } else if (cur->is_object()) {
+            const auto it = cur->find(k);
+            if (it == cur->end()) return nullptr;
+            cur = &*it;
+        } else {
+            return nullptr;
+        }
+    }
+    return cur;
+}
+
+std::string Document::text(std::optional<std::pair<int, int>> size) const {
+    Json out = doc_;
+    if (size) {
+        out["image"]["width"] = size->first;
+        out["image"]["height"] = size->second;
+    }
+    return pretty(out);
+}
+
+void Document::save(const std::string& path, std::optional<std::pair<int, int>> size) {
+    Json out = doc_;
+    if (size) {
+        out["image"]["width"] = size->first;
+        out["image"]["height"] = size->second;
+    }
+    // Mesh files are named relative to the scene file: relative to the new one's folder now.
+    const fs::path target = fs::absolute(path);
+    if (auto it = out.find("objects"); it != out.end() && it->is_array())
+        for (Json& o : *it)
+            if (o.is_object() && o.value("shape", "") == "mesh" && o.contains("file") && o["file"].is_string()) {
+                const fs::path f(o["file"].get<std::string>());
+                if (f.is_relative())
+                    o["file"] = fs::relative(fs::absolute(fs::path(baseDir_) / f), target.parent_path()).generic_string();
+            }
+    const std::string tmp = target.string() + ".saving";
+    {
+        std::ofstream f(tmp, std::ios::binary | std::ios::trunc);
+        if (!f) throw IoError(fmt::format("{}: cannot write: {}", path, std::strerror(errno)));
+        f << pretty(out);
+        f.close();
+        if (!f) {
+            std::remove(tmp.c_str());
+            throw IoError(fmt::format("{}: cannot write", path));
+        }
+    }
+    if (std::rename(tmp.c_str(), target.c_str()) != 0) {
+        const int err = errno;
+        std::remove(tmp.c_str());
+        throw IoError(fmt::format("{}: cannot write: {}", path, std::strerror(err)));
+    }
+    doc_ = std::move(out);  // the saved file is the document now (its mesh paths, its size)
+    baseDir_ = target.parent_path().string();
+    name_ = path;
+    modified_ = false;
+}
+
+void Document::readWith(const std::vector<SceneOverride>& extra, Scene& out, ShapeCache& cache) const {
+    if (extra.empty()) {
+        out = scene_;
+        return;
+    }
+    out = parseScene(doc_.dump(), name_, baseDir_, extra, &cache);
+}
+
+}  // namespace shadelab::view

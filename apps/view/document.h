@@ -1,0 +1,77 @@
+// The viewer's scene: the scene file's JSON document is the truth. Every edit — a slider, a
+// gizmo, the camera, a script's `set` — is an override applied to the document exactly as
+// `shadelab render --set` applies one, and the document is read again into a Scene (with a
+// ShapeCache, so only a changed shape is tessellated again). Saving writes the document: shape
+// parameters, preset names and key order are kept, and `shadelab render` reads what the view
+// shows.
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include <shadelab/scene.h>
+#include <shadelab/scene_json.h>
+
+namespace shadelab::view {
+
+using Json = nlohmann::ordered_json;
+
+class Document {
+public:
+    /// A new document from JSON text; throws InputError (located) when it does not read.
+    void open(const std::string& text, const std::string& name, const std::string& baseDir);
+    /// Reads a scene file; throws InputError and keeps the current scene on failure.
+    void openFile(const std::string& path);
+
+    /// Applies KEY.PATH=JSON (as --set). On an error the document is unchanged and the
+    /// located message is thrown.
+    void set(const std::string& path, const Json& value);
+    void set(const SceneOverride& o);
+    /// Removes an array element or an object key (lights.2, objects.0.material).
+    void erase(const std::string& path);
+    /// Appends to an array (lights, objects), creating it if absent.
+    void append(const std::string& arrayPath, const Json& value);
+
+    /// The value at a key path, or nullptr.
+    const Json* at(const std::string& path) const;
+
+    /// The document as text (two-space indentation), with image.width/height set to `w`×`h`
+    /// when given.
+    std::string text(std::optional<std::pair<int, int>> size = std::nullopt) const;
+    /// Writes the document (atomically: a temporary file renamed over the target). Mesh paths
+    /// are rewritten relative to the new file's folder. Throws IoError.
+    void save(const std::string& path, std::optional<std::pair<int, int>> size = std::nullopt);
+
+    const Scene& scene() const { return scene_; }
+    const Json& json() const { return doc_; }
+    const std::string& name() const { return name_; }
+    const std::string& baseDir() const { return baseDir_; }
+    bool modified() const { return modified_; }
+    void markSaved() { modified_ = false; }
+    /// Bumped on every change of the scene: what the panes compare to know they must draw again.
+    std::uint64_t version() const { return version_; }
+    /// Bumped only when a shape changed (tessellated again): what must be uploaded again.
+    std::uint64_t shapeVersion() const { return shapeVersion_; }
+
+    /// Reads the document with extra overrides (a split pane's settings) into `out`.
+    void readWith(const std::vector<SceneOverride>& extra, Scene& out, ShapeCache& cache) const;
+
+private:
+    void reread(Json candidate);
+
+    Json doc_ = Json::object();
+    std::string name_ = "untitled.json", baseDir_ = ".";
+    Scene scene_;
+    ShapeCache cache_;
+    bool modified_ = false;
+    std::uint64_t version_ = 1, shapeVersion_ = 1;
+};
+
+/// Splits "a.b.0.c" into keys.
+std::vector<std::string> splitPath(const std::string& path);
+
+}  // namespace shadelab::view

@@ -1,0 +1,25 @@
+// shadelab-view: the chapter, live. A GLFW window with Dear ImGui panels over the renderers
+// (gl in the window's own context, cpu as a texture, gl-fixed in a compatibility context),
+// split views, the probe under the mouse, and a scripted mode for tests and demos.
+#pragma once
+
+#include <string>
+
+namespace shadelab::view {
+
+struct Options {
+    std::string scene;         ///< empty: the default scene
+    int width = 1280, height = 720;  ///< the 3D view's size in pixels (the window adds the panel)
+    std::string script;        ///< run these commands, then exit
+    std::string bench;         ///< a scene to time: frames/s per backend
+    int benchFrames = 120;
+    std::string backend = "gl";
+    std::string language = "en";
+    std::string galleryDir;    ///< scenes/gallery (figure presets)
+    std::string scenesDir;     ///< scenes (the demo scenes)
+};
+
+/// Runs the viewer; the exit code (0, 1 no display or no GL, 2 bad input or a bad script line).
+int run(const Options& options);
+
+}  // namespace shadelab::view

@@ -1,0 +1,321 @@
+// shadelab-view under Xvfb: scripted runs whose images are checked on their pixels, the probe
+// panel's data against `shadelab probe --json`, Korean labels, bad input, and one run driven by
+// real X input (xdotool). Skips without Xvfb unless SHADELAB_REQUIRE_VIEWER is set (CI sets it).
+#include <gtest/gtest.h>
+#include <gmock/gmock.h>
+
+#include <array>
+#include <chrono>
+#include <csignal>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <thread>
+
+#include <sys/wait.h>
+#include <fcntl.h>
+#include <unistd.h>
+
+#include <nlohmann/json.hpp>
+#include <stb_image.h>
+
+using ::testing::HasSubstr;
+using ::testing::Not;
+namespace fs = std::filesystem;
+
+namespace {
+
+struct RunResult {
+    int code;
+    std::string out;  // stdout and stderr together
+};
+
+RunResult run(const std::string& cmd) {
+    FILE* p = popen((cmd + " 2>&1").c_str(), "r");
+    std::string out;
+    std::array<char, 4096> buf;
+    for (std::size_t n; (n = fread(buf.data(), 1, buf.size(), p)) > 0;) out.append(buf.data(), n);
+    const int status = pclose(p);
+    return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, out};
+}
+
+struct Png {
+    int w = 0, h = 0;
+    std::vector<unsigned char> rgb;
+    const unsigned char* at(int x, int y) const { return &rgb[(static_cast<std::size_t>(y) * w + x) * 3]; }
+};
+
+Png load(const fs::path& p) {
+    Png l;
+    int n = 0;
+    unsigned char* d = stbi_load(p.string().c_str(), &l.w, &l.h, &n, 3);
+    if (d) {
+        l.rgb.assign(d, d + static_cast<std::size_t>(l.w) * l.h * 3);
+        stbi_image_free(d);
+    }
+    return l;
+}
+
+int maxDifference(const Png& a, const Png& b) {
+    int m = 0;
+    for (std::size_t i = 0; i < a.rgb.size(); ++i) m = std::max(m, std::abs(int(a.rgb[i]) - int(b.rgb[i])));
+    return m;
+}
+
+// One X server for the whole suite (Xvfb picks a free display number).
+class XServer : public ::testing::Environment {
+public:
+    void SetUp() override {
+        if (run("command -v Xvfb").code != 0) return;
+        // A display number of its own (tests run side by side), ready when its socket appears.
+        for (int attempt = 0; attempt < 20 && display_.empty(); ++attempt) {
+            const int n = 100 + static_cast<int>((getpid() * 7 + attempt * 13) % 800);
+            if (fs::exists("/tmp/.X" + std::to_string(n) + "-lock")) continue;
+            const std::string name = ":" + std::to_string(n);
+            pid_ = fork();
+            if (pid_ == 0) {
+                const int null = open("/dev/null", O_WRONLY);
+                dup2(null, 1);
+                dup2(null, 2);
+                execlp("Xvfb", "Xvfb", name.c_str(), "-screen", "0", "1920x1080x24", "-nolisten", "tcp", "-noreset",
+                       static_cast<char*>(nullptr));
+                _exit(127);
+            }
+            const std::string socket = "/tmp/.X11-unix/X" + std::to_string(n);
+            for (int i = 0; i < 100; ++i) {
+                if (fs::exists(socket)) {
+                    display_ = name;
+                    break;
+                }
+                if (waitpid(pid_, nullptr, WNOHANG) == pid_) break;  // it did not start (the number was taken)
+                std::this_thread::sleep_for(std::chrono::milliseconds(50));
+            }
+            if (display_.empty() && waitpid(pid_, nullptr, WNOHANG) == 0) {
+                kill(pid_, SIGTERM);
+                waitpid(pid_, nullptr, 0);
+            }
+        }
+        if (!display_.empty()) setenv("DISPLAY", display_.c_str(), 1);
+    }
+    void TearDown() override {
+        if (pid_ > 0) {
+            kill(pid_, SIGTERM);
+            waitpid(pid_, nullptr, 0);
+        }
+    }
+    static const std::string& display() { return display_; }
+
+private:
+    pid_t pid_ = -1;
+    static inline std::string display_;
+};
+
+class View : public ::testing::Test {
+protected:
+    void SetUp() override {
+        if (XServer::display().empty()) {
+            if (std::getenv("SHADELAB_REQUIRE_VIEWER")) FAIL() << "no Xvfb, and SHADELAB_REQUIRE_VIEWER is set";
+            GTEST_SKIP() << "no Xvfb (install xvfb, or run scripts/install-deps.sh)";
+        }
+        dir_ = fs::temp_directory_path() / ("shadelab_view_" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
+        fs::remove_all(dir_);
+        fs::create_directories(dir_);
+    }
+    std::string path(const std::string& name) const { return (dir_ / name).string(); }
+    std::string scene(const std::string& name) const { return std::string(SHADELAB_SOURCE_DIR) + "/scenes/" + name; }
+    // Runs the viewer on `sceneFile` with the script's lines.
+    RunResult view(const std::string& sceneFile, const std::string& script, const std::string& size = "640x400",
+                   const std::string& extra = "") {
+        std::ofstream(dir_ / "script.txt") << script;
+        return run(std::string(SHADELAB_VIEW_BINARY) + " " + sceneFile + " --size " + size + " --script " + path("script.txt") + " " + extra);
+    }
+    RunResult cli(const std::string& args) { return run(std::string(SHADELAB_BINARY) + " " + args); }
+    fs::path dir_;
+};
+
+// The view's pixels are `shadelab render --backend gl` of the scene it saves, within 1/255 (the
+// same shaders in a window's context instead of a headless one), and `--backend cpu`'s exactly.
+TEST_F(View, ViewportEqualsTheRendererOfTheSavedScene) {
+    for (const std::string s : {"shading.json", "lights.json", "teapot.json", "materials.json"}) {
+        for (const std::string backend : {"gl", "cpu"}) {
+            SCOPED_TRACE(s + " " + backend);
+            const RunResult r = view(scene(s), "backend " + backend + "\nwait 1\nviewport " + path("v.png") + "\nsave-scene " + path("saved.json") + "\n");
+            ASSERT_EQ(r.code, 0) << r.out;
+            ASSERT_EQ(cli("render " + path("saved.json") + " --backend " + backend + " -o " + path("r.png")).code, 0);
+            const Png v = load(path("v.png")), ref = load(path("r.png"));
+            ASSERT_EQ(v.w, 640);
+            ASSERT_EQ(v.h, 400);
+            ASSERT_EQ(ref.w, 640);
+            ASSERT_EQ(ref.h, 400);
+            EXPECT_LE(maxDifference(v, ref), backend == "cpu" ? 0 : 1);
+        }
+    }
+}
+
+// A changed coefficient changes the image where it must and nowhere else: a new material on the
+// left sphere of shading.json changes pixels left of x = 345 only, and many of them.
+TEST_F(View, ACoefficientChangesOnlyItsObject) {
+    const RunResult r = view(scene("shading.json"),
+                             "viewport " + path("a.png") + "\nset objects.0.material={\"kd\": [1, 0.2, 0]}\nviewport " + path("b.png") +
+                                 "\nsave-scene " + path("b.json") + "\n",
+                             "900x320");
+    ASSERT_EQ(r.code, 0) << r.out;
+    const Png a = load(path("a.png")), b = load(path("b.png"));
+    ASSERT_EQ(a.w, 900);
+    int changedLeft = 0, changedElsewhere = 0;
+    for (int y = 0; y < a.h; ++y)
+        for (int x = 0; x < a.w; ++x)
+            if (std::memcmp(a.at(x, y), b.at(x, y), 3) != 0) (x < 345 ? changedLeft : changedElsewhere)++;  // the left sphere ends at x ≈ 325, the middle one starts at 355
+    EXPECT_GT(changedLeft, 5000);
+    EXPECT_EQ(changedElsewhere, 0);
+    // And the changed view is the changed scene.
+    ASSERT_EQ(cli("render " + path("b.json") + " --backend gl -o " + path("rb.png")).code, 0);
+    EXPECT_LE(maxDifference(b, load(path("rb.png"))), 1);
+}
+
+// Clicking a pixel gives the data of `shadelab probe --json` for that pixel, from the same code.
+TEST_F(View, TheProbePanelIsTheProbe) {
+    for (const std::string shading : {"phong", "gouraud", "flat"}) {
+        SCOPED_TRACE(shading);
+        const RunResult r = view(scene("shading.json"), "set render.shading=" + shading + "\nclick 450 160\nwait 1\nprobe-json " + path("p.json") +
+                                                            "\nsave-scene " + path("s.json") + "\nscreenshot " + path("shot.png") + "\n",
+                                 "900x320");
+        ASSERT_EQ(r.code, 0) << r.out;
+        const RunResult p = cli("probe " + path("s.json") + " --pixel 450,160 --json");
+        ASSERT_EQ(p.code, 0) << p.out;
+        std::ifstream in(path("p.json"));
+        const nlohmann::json panel = nlohmann::json::parse(in), probe = nlohmann::json::parse(p.out);
+        EXPECT_TRUE(panel.at("hit").get<bool>());
+        EXPECT_EQ(panel, probe);
+    }
+}
+
+// Korean: every label the panels show has a translation and a glyph, and the panel changes.
+TEST_F(View, KoreanLabelsRender) {
+    const std::string script = "panel help\npanel plots\nclick 320 200\nwait 2\nscreenshot " + path("%s.png") + "\n";
+    auto with = [&](const std::string& lang) {
+        std::string s = script;
+        s.replace(s.find("%s"), 2, lang);
+        return view(scene("lights.json"), s, "640x400", "--language " + lang);
+    };
+    const RunResult en = with("en"), ko = with("ko");
+    ASSERT_EQ(en.code, 0) << en.out;
+    ASSERT_EQ(ko.code, 0) << ko.out;
+    EXPECT_THAT(ko.out, Not(HasSubstr("untranslated"))) << ko.out;
+    EXPECT_THAT(ko.out, Not(HasSubstr("no glyph"))) << ko.out;
+    EXPECT_THAT(ko.out, Not(HasSubstr("no CJK font"))) << ko.out;
+    const Png a = load(path("en.png")), b = load(path("ko.png"));
+    ASSERT_EQ(a.w, b.w);
+    int panelChanged = 0;  // the left panel's labels are another language
+    for (int y = 0; y < a.h; ++y)
+        for (int x = 0; x < 440; ++x) panelChanged += std::memcmp(a.at(x, y), b.at(x, y), 3) != 0;
+    EXPECT_GT(panelChanged, 2000);
+}
+
+// Split view: each pane is its own setting, the divider between them.
+TEST_F(View, SplitPanesShowTheirSettings) {
+    const RunResult r = view(scene("shading.json"),
+                             "split flat gouraud phong\nviewport " + path("split.png") + "\nsplit off\nset render.shading=flat\nviewport " +
+                                 path("flat.png") + "\nset render.shading=phong\nviewport " + path("phong.png") + "\n",
+                             "900x320");
+    ASSERT_EQ(r.code, 0) << r.out;
+    const Png split = load(path("split.png")), flat = load(path("flat.png")), phong = load(path("phong.png"));
+    // The left third is the flat image's, the right third the phong image's.
+    int leftDiff = 0, rightDiff = 0;
+    for (int y = 0; y < split.h; ++y) {
+        for (int x = 0; x < 290; ++x) leftDiff += std::memcmp(split.at(x, y), flat.at(x, y), 3) != 0;
+        for (int x = 610; x < 900; ++x) rightDiff += std::memcmp(split.at(x, y), phong.at(x, y), 3) != 0;
+    }
+    EXPECT_EQ(leftDiff, 0);
+    EXPECT_EQ(rightDiff, 0);
+}
+
+TEST_F(View, ABadScriptLineIsNamed) {
+    const RunResult r = view(scene("shading.json"), "wait 1\nset render.shading=glossy\n");
+    EXPECT_EQ(r.code, 2);
+    EXPECT_THAT(r.out, HasSubstr("script.txt:2: set:"));
+    EXPECT_THAT(r.out, HasSubstr("render.shading"));
+    const RunResult u = view(scene("shading.json"), "frobnicate\n");
+    EXPECT_EQ(u.code, 2);
+    EXPECT_THAT(u.out, HasSubstr("script.txt:1: frobnicate: unknown command"));
+}
+
+// A scene that does not read leaves its located message and the current scene.
+TEST_F(View, ASceneThatFailsToLoadKeepsTheCurrentOne) {
+    std::ofstream(path("bad.json")) << "{\"lights\": [{\"type\": \"point\", \"position\": [0, 0]}]}";
+    const RunResult r = view(scene("shading.json"), "viewport " + path("before.png") + "\nopen " + path("bad.json") + "\nstatus " +
+                                                        path("status.txt") + "\nviewport " + path("after.png") + "\n");
+    ASSERT_EQ(r.code, 0) << r.out;
+    std::ifstream in(path("status.txt"));
+    std::string status((std::istreambuf_iterator<char>(in)), {});
+    EXPECT_THAT(status, HasSubstr("bad.json:1:"));
+    EXPECT_THAT(status, HasSubstr("lights.0.position"));
+    EXPECT_EQ(load(path("before.png")).rgb, load(path("after.png")).rgb);
+    // A bad scene on the command line is bad input, before any window.
+    const RunResult c = run(std::string(SHADELAB_VIEW_BINARY) + " " + path("bad.json"));
+    EXPECT_EQ(c.code, 2);
+    EXPECT_THAT(c.out, HasSubstr("lights.0.position"));
+}
+
+TEST_F(View, NoDisplayIsOneLineAndExitOne) {
+    const RunResult r = run("env -u DISPLAY -u WAYLAND_DISPLAY " + std::string(SHADELAB_VIEW_BINARY) + " " + scene("shading.json"));
+    EXPECT_EQ(r.code, 1);
+    EXPECT_THAT(r.out, HasSubstr("no display"));
+    EXPECT_EQ(std::count(r.out.begin(), r.out.end(), '\n'), 1) << r.out;
+}
+
+// Real input: xdotool drags the ambient colour's R field and clicks a pixel; the saved scene
+// has the new ambient and the probe answered the click.
+TEST_F(View, RealMouseInputDragsAndProbes) {
+    if (run("command -v xdotool").code != 0) {
+        if (std::getenv("SHADELAB_REQUIRE_VIEWER")) FAIL() << "no xdotool";
+        GTEST_SKIP() << "no xdotool";
+    }
+    std::ofstream(dir_ / "script.txt") << "wait-for " << path("done") << "\nprobe-json " << path("p.json") << "\nsave-scene "
+                                        << path("s.json") << "\nscreenshot " << path("shot.png") << "\n";
+    const std::string cmd = std::string(SHADELAB_VIEW_BINARY) + " " + scene("shading.json") + " --size 900x480 --script " +
+                            path("script.txt") + " > " + path("log.txt") + " 2>&1";
+    std::thread viewer([&] { std::system(cmd.c_str()); });
+    std::string wid;
+    for (int i = 0; i < 100 && wid.empty(); ++i) {
+        std::this_thread::sleep_for(std::chrono::milliseconds(100));
+        wid = run("xdotool search --name shadelab-view").out;
+        if (wid.find_first_not_of("0123456789\n") != std::string::npos) wid.clear();
+    }
+    if (wid.empty()) {
+        std::ofstream(path("done")) << "";
+        viewer.join();
+        FAIL() << "no window named shadelab-view appeared";
+    }
+    wid = wid.substr(0, wid.find('\n'));
+    std::this_thread::sleep_for(std::chrono::milliseconds(500));
+    // The "R:0.150" field of the global ambient colour, dragged 40 px to the right; then a
+    // click on the middle sphere (view pixel 450, 240 → window 890, 240).
+    const RunResult drag = run("xdotool mousemove --window " + wid + " 50 472 mousedown 1 sleep 0.2 mousemove --window " + wid +
+                               " 70 472 sleep 0.2 mousemove --window " + wid + " 90 472 sleep 0.2 mouseup 1 sleep 0.3 mousemove --window " +
+                               wid + " 890 240 sleep 0.2 click 1 sleep 0.5");
+    EXPECT_EQ(drag.code, 0) << drag.out;
+    std::ofstream(path("done")) << "";
+    viewer.join();
+    std::ifstream log(path("log.txt"));
+    const std::string out((std::istreambuf_iterator<char>(log)), {});
+    std::ifstream s(path("s.json"));
+    ASSERT_TRUE(s) << out;
+    const nlohmann::json saved = nlohmann::json::parse(s);
+    EXPECT_GT(saved.at("ambient")[0].get<double>(), 0.151) << saved.at("ambient");
+    std::ifstream p(path("p.json"));
+    ASSERT_TRUE(p) << "no click reached the probe: " << out;
+    const nlohmann::json probe = nlohmann::json::parse(p);
+    EXPECT_EQ(probe.at("pixel"), nlohmann::json::array({450, 240}));
+    EXPECT_TRUE(probe.at("hit").get<bool>());
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+    ::testing::InitGoogleTest(&argc, argv);
+    ::testing::AddGlobalTestEnvironment(new XServer);
+    return RUN_ALL_TESTS();
+}
