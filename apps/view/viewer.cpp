@@ -717,8 +717,8 @@ void App::frame() {
     glBindFramebuffer(GL_FRAMEBUFFER, 0);
     glViewport(0, 0, fw, fh);
     glDisable(GL_SCISSOR_TEST);
-    glClearColor(0.11f, 0.11f, 0.13f, 1.0f);
-    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    // No clear: the panes cover the view and the panel the rest (on llvmpipe a clear of the
+    // window costs as much as drawing a simple scene).
     float vx, vy, vw, vh;
     viewRect(vx, vy, vw, vh);
     for (std::size_t i = 0; i < panes_.size(); ++i) {
@@ -1131,8 +1131,11 @@ void App::panelProbe() {
     if (!probe_.open) return;
     float vx, vy, vw, vh;
     viewRect(vx, vy, vw, vh);
-    ImGui::SetNextWindowPos(ImVec2(vx + vw - 590, 10), ImGuiCond_FirstUseEver);
-    ImGui::SetNextWindowSize(ImVec2(580, std::min(600.0f, vh - 20)), ImGuiCond_FirstUseEver);
+    // Bottom right, over the least of the view; half transparent, so the vectors show through.
+    const float pw = std::min(560.0f, vw - 20.0f), ph = std::min(330.0f, 0.55f * vh);
+    ImGui::SetNextWindowPos(ImVec2(vx + vw - pw - 10, vy + vh - ph - 34), ImGuiCond_FirstUseEver);
+    ImGui::SetNextWindowSize(ImVec2(pw, ph), ImGuiCond_FirstUseEver);
+    ImGui::SetNextWindowBgAlpha(0.78f);
     if (!ImGui::Begin(L("Probe: the equation at this pixel").c_str(), &probe_.open)) {
         ImGui::End();
         return;
@@ -1604,6 +1607,9 @@ int App::run() {
     ImGui::GetIO().IniFilename = nullptr;  // no imgui.ini next to the user's files
     ImGui::StyleColorsDark();
     ImGui::GetStyle().WindowRounding = 4.0f;
+    // Plain (not anti-aliased) lines and fills: a third fewer triangles to blend on llvmpipe.
+    ImGui::GetStyle().AntiAliasedLines = false;
+    ImGui::GetStyle().AntiAliasedFill = false;
     loadFonts();
     ImGui_ImplGlfw_InitForOpenGL(window_, true);
     ImGui_ImplOpenGL3_Init(compatContext_ ? "#version 130" : "#version 330");
