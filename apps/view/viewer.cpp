@@ -80,6 +80,7 @@ struct Pane {
     std::uint64_t version = 0, sceneVersion = 0;
     int w = 0, h = 0;
     std::string drawnBackend;
+    int x0 = 0, x1 = 0;  // the columns drawn (a split pane draws only its own)
 };
 
 // Where a backend's frames end up for blitting: its own framebuffer (GL), or a texture the CPU
@@ -132,6 +133,7 @@ private:
     void viewRect(float& x, float& y, float& w, float& h) const;
     void drawPanes(bool force);
     void updateScene(Pane& p, int W, int H);
+    void paneColumns(std::size_t i, int W, int& x0, int& x1) const;
     Surface& surface(std::size_t pane, const std::string& backend);
     void blit(std::size_t pane, int x0, int x1);
     Image readPixels(int x, int y, int w, int h);
@@ -405,6 +407,12 @@ void App::viewRect(float& x, float& y, float& w, float& h) const {
     h = std::max(1.0f, static_cast<float>(fh));
 }
 
+// Columns [x0, x1) of the view that pane i shows.
+void App::paneColumns(std::size_t i, int W, int& x0, int& x1) const {
+    x0 = i == 0 ? 0 : static_cast<int>(std::lround(dividers_[i - 1] * static_cast<float>(W)));
+    x1 = i + 1 == panes_.size() ? W : static_cast<int>(std::lround(dividers_[i] * static_cast<float>(W)));
+}
+
 // The pane's scene: the document read with the pane's settings, at the view's size.
 void App::updateScene(Pane& p, int W, int H) {
     if (p.sceneVersion != doc_.version()) {
@@ -442,13 +450,19 @@ void App::drawPanes(bool force) {
     for (std::size_t i = 0; i < panes_.size(); ++i) {
         Pane& p = panes_[i];
         const std::string backend = p.backend.empty() ? backend_ : p.backend;
-        if (!force && p.version == doc_.version() && p.w == W && p.h == H && p.drawnBackend == backend) continue;
+        int x0 = 0, x1 = W;
+        paneColumns(i, W, x0, x1);
+        if (!force && p.version == doc_.version() && p.w == W && p.h == H && p.drawnBackend == backend && p.x0 == x0 && p.x1 == x1)
+            continue;
         const auto t0 = Clock::now();
         p.error.clear();
         try {
             updateScene(p, W, H);
             Surface& s = surface(i, backend);
             if (backend == "gl-fixed") checkFixedFunction(p.scene);
+            // One pane: every column; a split pane: its own columns alone.
+            if (panes_.size() > 1) s.renderer->setColumns(x0, x1);
+            else s.renderer->setColumns(0, 0);
             if (backend == "cpu") {
                 s.renderer->render(p.scene, s.image);
                 if (!s.texture || s.w != W || s.h != H) {
@@ -478,6 +492,8 @@ void App::drawPanes(bool force) {
         p.w = W;
         p.h = H;
         p.drawnBackend = backend;
+        p.x0 = x0;
+        p.x1 = x1;
     }
 }
 
@@ -722,8 +738,8 @@ void App::frame() {
     float vx, vy, vw, vh;
     viewRect(vx, vy, vw, vh);
     for (std::size_t i = 0; i < panes_.size(); ++i) {
-        const int x0 = i == 0 ? 0 : static_cast<int>(std::lround(dividers_[i - 1] * vw));
-        const int x1 = i + 1 == panes_.size() ? static_cast<int>(vw) : static_cast<int>(std::lround(dividers_[i] * vw));
+        int x0 = 0, x1 = 0;
+        paneColumns(i, static_cast<int>(vw), x0, x1);
         blit(i, x0, x1);
     }
     glFinish();

@@ -82,6 +82,10 @@ public:
     }
 
     unsigned glFramebuffer() const override { return fb_ ? fb_->id() : 0; }
+    void setColumns(int x0, int x1) override {
+        columnsFrom_ = x0;
+        columnsTo_ = x1;
+    }
     std::string_view name() const override { return "gl"; }
 
     void prepare(const Scene& scene, Image& target) override {
@@ -105,7 +109,12 @@ public:
         unsigned char bg[3];
         for (int c = 0; c < 3; ++c) bg[c] = toByte(scene.image.background[c], srgb);
         glDisable(GL_BLEND);  // a caller's context may have left these on
-        glDisable(GL_SCISSOR_TEST);
+        if (columnsTo_ > columnsFrom_) {  // setColumns: those columns alone
+            glEnable(GL_SCISSOR_TEST);
+            glScissor(columnsFrom_, 0, columnsTo_ - columnsFrom_, H);
+        } else {
+            glDisable(GL_SCISSOR_TEST);
+        }
         gl::clearTo(bg);
         glEnable(GL_DEPTH_TEST);
         glDepthFunc(GL_LESS);
@@ -199,6 +208,7 @@ public:
         }
         glBindVertexArray(0);
         gl::checkGl("drawing");
+        glDisable(GL_SCISSOR_TEST);
         glFinish();
         if (stats) stats->triangles = stats->rasterized = triangles;
     }
@@ -382,6 +392,7 @@ private:
     NormalCache normalCache_;
     std::unique_ptr<gl::Framebuffer> fb_;
     int fbW_ = 0, fbH_ = 0;
+    int columnsFrom_ = 0, columnsTo_ = 0;
 };
 
 static_assert(static_cast<int>(ReflectionModel::Lambert) == 0 && static_cast<int>(ReflectionModel::Phong) == 1 &&

@@ -63,6 +63,10 @@ public:
         if (!o.glCurrentContext) context_.emplace(gl::Profile::Compatibility);
     }
     unsigned glFramebuffer() const override { return fb_ ? fb_->id() : 0; }
+    void setColumns(int x0, int x1) override {
+        columnsFrom_ = x0;
+        columnsTo_ = x1;
+    }
     std::string_view name() const override { return "gl-fixed"; }
 
     void draw(const Scene& scene, RenderStats* stats) override {
@@ -78,7 +82,12 @@ public:
         unsigned char bg[3];
         for (int c = 0; c < 3; ++c) bg[c] = toByte(scene.image.background[c], false);
         glDisable(GL_BLEND);  // a caller's context may have left these on
-        glDisable(GL_SCISSOR_TEST);
+        if (columnsTo_ > columnsFrom_) {  // setColumns: those columns alone
+            glEnable(GL_SCISSOR_TEST);
+            glScissor(columnsFrom_, 0, columnsTo_ - columnsFrom_, H);
+        } else {
+            glDisable(GL_SCISSOR_TEST);
+        }
         gl::clearTo(bg);
         glDisable(GL_TEXTURE_2D);
         glUseProgram(0);
@@ -154,6 +163,7 @@ public:
             glPopMatrix();
         }
         gl::checkGl("fixed-function drawing");
+        glDisable(GL_SCISSOR_TEST);
         glFinish();
         if (stats) stats->triangles = stats->rasterized = triangles;
     }
@@ -169,6 +179,7 @@ private:
     RenderOptions options_;
     std::unique_ptr<gl::Framebuffer> fb_;
     int fbW_ = 0, fbH_ = 0;
+    int columnsFrom_ = 0, columnsTo_ = 0;
 };
 
 }  // namespace
