@@ -22,7 +22,11 @@ int main(int argc, char** argv) {
                    "backend NAME, split MODE..., figure N, open FILE, language ko|en, click X Y, wait N, viewport PNG,\n"
                    "screenshot PNG, save-scene PATH, probe-json PATH, status PATH, wait-for FILE, panel help|plots|no-plots,\n"
                    "quit (docs/viewer.md)");
-    app.add_option("--bench", o.bench, "Time SCENE: frames/s with each backend (gl, cpu, gl-fixed), then exit");
+    app.add_option("--bench", o.bench, "Time SCENE (or with --figure, that figure): frames/s with each backend (gl, cpu,\n"
+                                       "gl-fixed), the scene drawn again every frame, then exit")
+        ->expected(0, 1);
+    bool benchFlag = false;
+    app.add_option("--figure", o.figure, "Start with a gallery figure's scene and panels side by side (e.g. 10-50)");
     app.add_option("--frames", o.benchFrames, "Frames per backend for --bench")->check(CLI::Range(1, 100000));
     app.add_option("--backend", o.backend, "The renderer to start with")->check(CLI::IsMember({"gl", "cpu", "gl-fixed"}));
     app.add_option("--language", o.language, "en or ko")->check(CLI::IsMember({"en", "ko"}));
@@ -31,9 +35,12 @@ int main(int argc, char** argv) {
         "F1 lists the keys. Examples:\n"
         "  shadelab-view scenes/shading.json\n"
         "  shadelab-view scenes/shading.json --script demo.txt --size 960x540\n"
+        "  shadelab-view --figure 10-50\n"
         "  shadelab-view --bench scenes/teapot.json");
     try {
         app.parse(argc, argv);
+        benchFlag = app.count("--bench") > 0;
+        if (benchFlag && o.bench.empty()) o.bench = o.scene.empty() ? "-" : o.scene;  // "-": the figure or the default scene
         int w = 0, h = 0;
         char x = 0;
         if (std::sscanf(size.c_str(), "%d%c%d", &w, &x, &h) != 3 || (x != 'x' && x != 'X') || w < 64 || h < 64 || w > 8192 || h > 8192)

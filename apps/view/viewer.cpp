@@ -1488,7 +1488,9 @@ bool App::scriptStep() {
                 bad(e.what());
             }
         } else if (cmd == "figure") {
-            const auto it = std::find_if(figures_.begin(), figures_.end(), [&](const Figure& f) { return f.numbers.find(rest) != std::string::npos; });
+            const auto it = std::find_if(figures_.begin(), figures_.end(), [&](const Figure& f) {
+                return (", " + f.numbers + ",").find(", " + rest + ",") != std::string::npos;
+            });
             if (rest.empty() || it == figures_.end()) bad("no gallery figure numbered '" + rest + "'");
             openFigure(static_cast<std::size_t>(it - figures_.begin()));
         } else if (cmd == "open") {  // as the UI opens: a scene that does not read leaves a message and the current scene
@@ -1562,7 +1564,9 @@ bool App::scriptStep() {
 int App::bench() {
     float vx, vy, vw, vh;
     viewRect(vx, vy, vw, vh);
-    fmt::print("shadelab-view --bench {} at {}×{} ({}):\n", opt_.bench, vw, vh, reinterpret_cast<const char*>(glGetString(GL_RENDERER)));
+    fmt::print("shadelab-view --bench {}{} at {}×{}, {} pane(s) ({}):\n", opt_.bench == "-" ? doc_.name() : opt_.bench,
+               opt_.figure.empty() ? "" : " (figure " + opt_.figure + ")", vw, vh, panes_.size(),
+               reinterpret_cast<const char*>(glGetString(GL_RENDERER)));
     forceDraw_ = true;
     for (const std::string b : {"gl", "cpu", "gl-fixed"}) {
         backend_ = b;
@@ -1576,7 +1580,7 @@ int App::bench() {
         for (int i = 0; i < opt_.benchFrames; ++i) {
             glfwPollEvents();
             frame();
-            draw += panes_[0].ms;
+            for (const Pane& p : panes_) draw += p.ms;
         }
         const double s = std::chrono::duration<double>(Clock::now() - t0).count();
         fmt::print("  {:<8} {:7.1f} frames/s  ({:.2f} ms a frame, {:.2f} ms of it drawing the scene; {} frames)\n", b,
@@ -1600,7 +1604,7 @@ int App::run() {
     }
     // The scene first: a bad file is bad input (exit 2) before any window opens.
     try {
-        const std::string& path = !opt_.bench.empty() ? opt_.bench : opt_.scene;
+        const std::string& path = !opt_.bench.empty() && opt_.bench != "-" ? opt_.bench : opt_.scene;
         if (path.empty()) doc_.open(kDefaultScene, "untitled.json", ".");
         else doc_.openFile(path);
         const Json* cam = doc_.at("camera");
@@ -1629,11 +1633,23 @@ int App::run() {
     loadFonts();
     ImGui_ImplGlfw_InitForOpenGL(window_, true);
     ImGui_ImplOpenGL3_Init(compatContext_ ? "#version 130" : "#version 330");
-    loadPresets();
-
     int code = 0;
+    loadPresets();
+    if (!opt_.figure.empty()) {
+        const auto it = std::find_if(figures_.begin(), figures_.end(), [&](const Figure& f) {
+            return (", " + f.numbers + ",").find(", " + opt_.figure + ",") != std::string::npos;
+        });
+        if (it == figures_.end()) {
+            std::fprintf(stderr, "shadelab-view: --figure %s: no gallery figure has that number\n", opt_.figure.c_str());
+            code = 2;
+        } else {
+            openFigure(static_cast<std::size_t>(it - figures_.begin()));
+        }
+    }
+
     try {
-        if (!opt_.bench.empty()) {
+        if (code != 0) {
+        } else if (!opt_.bench.empty()) {
             code = bench();
         } else {
             while (exitCode_ < 0) {

@@ -11,7 +11,8 @@ struct Options {
     std::string scene;         ///< empty: the default scene
     int width = 1280, height = 720;  ///< the 3D view's size in pixels (the window adds the panel)
     std::string script;        ///< run these commands, then exit
-    std::string bench;         ///< a scene to time: frames/s per backend
+    std::string bench;         ///< a scene to time: frames/s per backend ("-": the figure's, or the default)
+    std::string figure;        ///< a gallery figure to start with (its scene and panels)
     int benchFrames = 120;
     std::string backend = "gl";
     std::string language = "en";
