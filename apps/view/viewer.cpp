@@ -398,13 +398,24 @@ void App::openFigure(std::size_t index) {
 
 // --- drawing -----------------------------------------------------------------------------------
 
+// The 3D view: the largest rectangle of the scene's aspect (image.width : image.height) that
+// fits right of the panel, centred — so the view shows what `shadelab render` renders, and the
+// scene it saves has the view's size.
 void App::viewRect(float& x, float& y, float& w, float& h) const {
     int fw = 0, fh = 0;
     glfwGetFramebufferSize(window_, &fw, &fh);
-    x = kPanelWidth;
-    y = 0.0f;
-    w = std::max(1.0f, static_cast<float>(fw) - kPanelWidth);
-    h = std::max(1.0f, static_cast<float>(fh));
+    const float aw = std::max(1.0f, static_cast<float>(fw) - kPanelWidth), ah = std::max(1.0f, static_cast<float>(fh));
+    const Scene& s = doc_.scene();
+    const float aspect = static_cast<float>(s.image.width) / static_cast<float>(std::max(1, s.image.height));
+    if (aw / ah > aspect) {
+        h = ah;
+        w = std::max(1.0f, std::round(ah * aspect));
+    } else {
+        w = aw;
+        h = std::max(1.0f, std::round(aw / aspect));
+    }
+    x = kPanelWidth + std::floor(0.5f * (aw - w));
+    y = std::floor(0.5f * (ah - h));
 }
 
 // Columns [x0, x1) of the view that pane i shows.
@@ -506,7 +517,9 @@ void App::blit(std::size_t pane, int x0, int x1) {
     Surface& s = *it->second;
     int fw = 0, fh = 0;
     glfwGetFramebufferSize(window_, &fw, &fh);
-    const int vx = static_cast<int>(kPanelWidth), dy0 = fh - p.h;
+    float fx, fy, fw2, fh2;
+    viewRect(fx, fy, fw2, fh2);
+    const int vx = static_cast<int>(fx), dy0 = fh - static_cast<int>(fy) - p.h;
     const bool cpu = p.drawnBackend == "cpu";
     glBindFramebuffer(GL_READ_FRAMEBUFFER, cpu ? s.fbo : s.renderer->glFramebuffer());
     glBindFramebuffer(GL_DRAW_FRAMEBUFFER, 0);
@@ -733,8 +746,24 @@ void App::frame() {
     glBindFramebuffer(GL_FRAMEBUFFER, 0);
     glViewport(0, 0, fw, fh);
     glDisable(GL_SCISSOR_TEST);
-    // No clear: the panes cover the view and the panel the rest (on llvmpipe a clear of the
-    // window costs as much as drawing a simple scene).
+    // No clear of the view: the panes cover it and the panel the left (on llvmpipe a clear of
+    // the window costs as much as drawing a simple scene); only the bars beside or above and
+    // below a view of another aspect.
+    {
+        float bx, by, bw, bh;
+        viewRect(bx, by, bw, bh);
+        glEnable(GL_SCISSOR_TEST);
+        glClearColor(0.11f, 0.11f, 0.13f, 1.0f);
+        const int X = static_cast<int>(bx), Y = static_cast<int>(by), Wv = static_cast<int>(bw), Hv = static_cast<int>(bh);
+        const int panel = static_cast<int>(kPanelWidth);
+        const int bars[4][4] = {{panel, 0, X - panel, fh}, {X + Wv, 0, fw - X - Wv, fh}, {X, 0, Wv, fh - Y - Hv}, {X, fh - Y, Wv, Y}};
+        for (const auto& b : bars)
+            if (b[2] > 0 && b[3] > 0) {
+                glScissor(b[0], b[1], b[2], b[3]);
+                glClear(GL_COLOR_BUFFER_BIT);
+            }
+        glDisable(GL_SCISSOR_TEST);
+    }
     float vx, vy, vw, vh;
     viewRect(vx, vy, vw, vh);
     for (std::size_t i = 0; i < panes_.size(); ++i) {
@@ -788,10 +817,10 @@ bool comboEnum(const char* label, E& value, const char* help) {
 }
 
 void App::panelMain() {
-    float vx, vy, vw, vh;
-    viewRect(vx, vy, vw, vh);
+    int fw = 0, fh = 0;
+    glfwGetFramebufferSize(window_, &fw, &fh);
     ImGui::SetNextWindowPos(ImVec2(0, 0));
-    ImGui::SetNextWindowSize(ImVec2(kPanelWidth, vh));
+    ImGui::SetNextWindowSize(ImVec2(kPanelWidth, static_cast<float>(fh)));
     ImGui::Begin("shadelab##main", nullptr, ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoCollapse |
                                                   ImGuiWindowFlags_NoTitleBar);
     ImGui::TextUnformatted(fmt::format("shadelab-view — {}{}", fs::path(doc_.name()).filename().string(), doc_.modified() ? " *" : "").c_str());

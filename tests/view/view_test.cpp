@@ -145,10 +145,10 @@ TEST_F(View, ViewportEqualsTheRendererOfTheSavedScene) {
             ASSERT_EQ(r.code, 0) << r.out;
             ASSERT_EQ(cli("render " + path("saved.json") + " --backend " + backend + " -o " + path("r.png")).code, 0);
             const Png v = load(path("v.png")), ref = load(path("r.png"));
-            ASSERT_EQ(v.w, 640);
-            ASSERT_EQ(v.h, 400);
-            ASSERT_EQ(ref.w, 640);
-            ASSERT_EQ(ref.h, 400);
+            // The view has the scene's aspect, as wide or as tall as the 640 × 400 area allows.
+            ASSERT_TRUE(v.w == 640 || v.h == 400) << v.w << "×" << v.h;
+            ASSERT_EQ(ref.w, v.w);
+            ASSERT_EQ(ref.h, v.h);
             EXPECT_LE(maxDifference(v, ref), backend == "cpu" ? 0 : 1);
         }
     }
@@ -194,7 +194,7 @@ TEST_F(View, TheProbePanelIsTheProbe) {
 
 // Korean: every label the panels show has a translation and a glyph, and the panel changes.
 TEST_F(View, KoreanLabelsRender) {
-    const std::string script = "panel help\npanel plots\nclick 320 200\nwait 2\nscreenshot " + path("%s.png") + "\n";
+    const std::string script = "panel help\npanel plots\nclick 320 96\nwait 2\nscreenshot " + path("%s.png") + "\n";
     auto with = [&](const std::string& lang) {
         std::string s = script;
         s.replace(s.find("%s"), 2, lang);
@@ -292,7 +292,8 @@ TEST_F(View, RealMouseInputDragsAndProbes) {
     wid = wid.substr(0, wid.find('\n'));
     std::this_thread::sleep_for(std::chrono::milliseconds(500));
     // The "R:0.150" field of the global ambient colour, dragged 40 px to the right; then a
-    // click on the middle sphere (view pixel 450, 240 → window 890, 240).
+    // click on the middle sphere (the 900 × 320 view sits 80 px down in the 900 × 480 area:
+    // window 890, 240 is view pixel 450, 160).
     const RunResult drag = run("xdotool mousemove --window " + wid + " 50 472 mousedown 1 sleep 0.2 mousemove --window " + wid +
                                " 70 472 sleep 0.2 mousemove --window " + wid + " 90 472 sleep 0.2 mouseup 1 sleep 0.3 mousemove --window " +
                                wid + " 890 240 sleep 0.2 click 1 sleep 0.5");
@@ -308,7 +309,7 @@ TEST_F(View, RealMouseInputDragsAndProbes) {
     std::ifstream p(path("p.json"));
     ASSERT_TRUE(p) << "no click reached the probe: " << out;
     const nlohmann::json probe = nlohmann::json::parse(p);
-    EXPECT_EQ(probe.at("pixel"), nlohmann::json::array({450, 240}));
+    EXPECT_EQ(probe.at("pixel"), nlohmann::json::array({450, 160}));
     EXPECT_TRUE(probe.at("hit").get<bool>());
 }
 
