@@ -48,6 +48,7 @@ set_tests_properties(Gallery.BrowserDecodesEveryImage PROPERTIES LABELS gallery 
 shadelab_test(cli_tests cli
     cli/cli_test.cpp)
 add_dependencies(cli_tests shadelab)
+target_link_libraries(cli_tests PRIVATE PkgConfig::STB)
 
 # probe --json validates against docs/probe.schema.json (Debian's python3-jsonschema).
 add_test(NAME ProbeJson.ValidatesAgainstSchema
@@ -58,6 +59,7 @@ set_tests_properties(ProbeJson.ValidatesAgainstSchema PROPERTIES LABELS cli)
 if(SHADELAB_BUILD_VIEWER)
     add_executable(view_tests view/view_test.cpp)
     target_link_libraries(view_tests PRIVATE GTest::gtest GTest::gmock nlohmann_json::nlohmann_json PkgConfig::STB shadelab::warnings)
+    target_include_directories(view_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/support)
     target_compile_definitions(view_tests PRIVATE SHADELAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                                                   SHADELAB_BINARY="$<TARGET_FILE:shadelab>"
                                                   SHADELAB_VIEW_BINARY="$<TARGET_FILE:shadelab-view>")

@@ -108,13 +108,7 @@ public:
         const bool srgb = scene.render.encoding == Encoding::Srgb;
         unsigned char bg[3];
         for (int c = 0; c < 3; ++c) bg[c] = toByte(scene.image.background[c], srgb);
-        glDisable(GL_BLEND);  // a caller's context may have left these on
-        if (columnsTo_ > columnsFrom_) {  // setColumns: those columns alone
-            glEnable(GL_SCISSOR_TEST);
-            glScissor(columnsFrom_, 0, columnsTo_ - columnsFrom_, H);
-        } else {
-            glDisable(GL_SCISSOR_TEST);
-        }
+        gl::beginFrameState(columnsFrom_, columnsTo_, H);  // a caller's context may have left blending on
         gl::clearTo(bg);
         glEnable(GL_DEPTH_TEST);
         glDepthFunc(GL_LESS);

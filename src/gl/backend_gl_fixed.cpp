@@ -81,13 +81,7 @@ public:
         fb_->bind();
         unsigned char bg[3];
         for (int c = 0; c < 3; ++c) bg[c] = toByte(scene.image.background[c], false);
-        glDisable(GL_BLEND);  // a caller's context may have left these on
-        if (columnsTo_ > columnsFrom_) {  // setColumns: those columns alone
-            glEnable(GL_SCISSOR_TEST);
-            glScissor(columnsFrom_, 0, columnsTo_ - columnsFrom_, H);
-        } else {
-            glDisable(GL_SCISSOR_TEST);
-        }
+        gl::beginFrameState(columnsFrom_, columnsTo_, H);  // a caller's context may have left blending on
         gl::clearTo(bg);
         glDisable(GL_TEXTURE_2D);
         glUseProgram(0);

@@ -171,6 +171,16 @@ void readImage(int width, int height, Image& img) {
     }
 }
 
+void beginFrameState(int x0, int x1, int height) {
+    glDisable(GL_BLEND);
+    if (x1 > x0) {
+        glEnable(GL_SCISSOR_TEST);
+        glScissor(x0, 0, x1 - x0, height);
+    } else {
+        glDisable(GL_SCISSOR_TEST);
+    }
+}
+
 void clearTo(const unsigned char rgb[3]) {
     glClearColor(rgb[0] / 255.0f, rgb[1] / 255.0f, rgb[2] / 255.0f, 1.0f);
     glClearDepth(1.0);

@@ -9,25 +9,18 @@
 #include <sstream>
 #include <sys/wait.h>
 
+#include "test_util.h"
+
 using ::testing::HasSubstr;
 namespace fs = std::filesystem;
 
 namespace {
 
-struct RunResult {
-    int code;
-    std::string out;  // stdout and stderr together
-};
+using shadelab::test::RunResult;
 
 // Runs the binary with `args` (and `env`, "NAME=value " assignments, before it).
 RunResult run(const std::string& args, const std::string& env = "") {
-    const std::string cmd = env + std::string(SHADELAB_BINARY) + " " + args + " 2>&1";
-    FILE* p = popen(cmd.c_str(), "r");
-    std::string out;
-    std::array<char, 4096> buf;
-    for (std::size_t n; (n = fread(buf.data(), 1, buf.size(), p)) > 0;) out.append(buf.data(), n);
-    const int status = pclose(p);
-    return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, out};
+    return shadelab::test::runCommand(env + std::string(SHADELAB_BINARY) + " " + args);
 }
 
 class Cli : public ::testing::Test {

@@ -10,7 +10,7 @@
 #include <unistd.h>
 
 #include <nlohmann/json.hpp>
-#include <stb_image.h>
+#include "test_util.h"
 
 #include <shadelab/gallery.h>
 #include <shadelab/image.h>
@@ -21,26 +21,8 @@ using nlohmann::json;
 
 namespace {
 
-struct Loaded {
-    int w = 0, h = 0;
-    std::vector<unsigned char> rgb;
-    double lum(int x, int y) const {
-        const unsigned char* p = &rgb[(static_cast<std::size_t>(y) * w + x) * 3];
-        return (p[0] + p[1] + p[2]) / 3.0;
-    }
-    const unsigned char* px(int x, int y) const { return &rgb[(static_cast<std::size_t>(y) * w + x) * 3]; }
-};
-
-Loaded load(const fs::path& p) {
-    Loaded l;
-    int n = 0;
-    unsigned char* d = stbi_load(p.string().c_str(), &l.w, &l.h, &n, 3);
-    if (d) {
-        l.rgb.assign(d, d + static_cast<std::size_t>(l.w) * l.h * 3);
-        stbi_image_free(d);
-    }
-    return l;
-}
+using Loaded = shadelab::test::Png;
+const auto load = shadelab::test::loadPng;
 
 class Gallery : public ::testing::Test {
 protected:

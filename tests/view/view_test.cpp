@@ -19,7 +19,7 @@
 #include <unistd.h>
 
 #include <nlohmann/json.hpp>
-#include <stb_image.h>
+#include "test_util.h"
 
 using ::testing::HasSubstr;
 using ::testing::Not;
@@ -27,36 +27,10 @@ namespace fs = std::filesystem;
 
 namespace {
 
-struct RunResult {
-    int code;
-    std::string out;  // stdout and stderr together
-};
-
-RunResult run(const std::string& cmd) {
-    FILE* p = popen((cmd + " 2>&1").c_str(), "r");
-    std::string out;
-    std::array<char, 4096> buf;
-    for (std::size_t n; (n = fread(buf.data(), 1, buf.size(), p)) > 0;) out.append(buf.data(), n);
-    const int status = pclose(p);
-    return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, out};
-}
-
-struct Png {
-    int w = 0, h = 0;
-    std::vector<unsigned char> rgb;
-    const unsigned char* at(int x, int y) const { return &rgb[(static_cast<std::size_t>(y) * w + x) * 3]; }
-};
-
-Png load(const fs::path& p) {
-    Png l;
-    int n = 0;
-    unsigned char* d = stbi_load(p.string().c_str(), &l.w, &l.h, &n, 3);
-    if (d) {
-        l.rgb.assign(d, d + static_cast<std::size_t>(l.w) * l.h * 3);
-        stbi_image_free(d);
-    }
-    return l;
-}
+using shadelab::test::Png;
+using shadelab::test::RunResult;
+const auto run = shadelab::test::runCommand;
+Png load(const fs::path& p) { return shadelab::test::loadPng(p); }
 
 int maxDifference(const Png& a, const Png& b) {
     int m = 0;
@@ -167,7 +141,7 @@ TEST_F(View, ACoefficientChangesOnlyItsObject) {
     int changedLeft = 0, changedElsewhere = 0;
     for (int y = 0; y < a.h; ++y)
         for (int x = 0; x < a.w; ++x)
-            if (std::memcmp(a.at(x, y), b.at(x, y), 3) != 0) (x < 345 ? changedLeft : changedElsewhere)++;  // the left sphere ends at x ≈ 325, the middle one starts at 355
+            if (std::memcmp(a.px(x, y), b.px(x, y), 3) != 0) (x < 345 ? changedLeft : changedElsewhere)++;  // the left sphere ends at x ≈ 325, the middle one starts at 355
     EXPECT_GT(changedLeft, 5000);
     EXPECT_EQ(changedElsewhere, 0);
     // And the changed view is the changed scene.
@@ -194,11 +168,9 @@ TEST_F(View, TheProbePanelIsTheProbe) {
 
 // Korean: every label the panels show has a translation and a glyph, and the panel changes.
 TEST_F(View, KoreanLabelsRender) {
-    const std::string script = "panel help\npanel plots\nclick 320 96\nwait 2\nscreenshot " + path("%s.png") + "\n";
     auto with = [&](const std::string& lang) {
-        std::string s = script;
-        s.replace(s.find("%s"), 2, lang);
-        return view(scene("lights.json"), s, "640x400", "--language " + lang);
+        return view(scene("lights.json"), "panel help\npanel plots\nclick 320 96\nwait 2\nscreenshot " + path(lang + ".png") + "\n",
+                    "640x400", "--language " + lang);
     };
     const RunResult en = with("en"), ko = with("ko");
     ASSERT_EQ(en.code, 0) << en.out;
@@ -210,7 +182,7 @@ TEST_F(View, KoreanLabelsRender) {
     ASSERT_EQ(a.w, b.w);
     int panelChanged = 0;  // the left panel's labels are another language
     for (int y = 0; y < a.h; ++y)
-        for (int x = 0; x < 440; ++x) panelChanged += std::memcmp(a.at(x, y), b.at(x, y), 3) != 0;
+        for (int x = 0; x < 440; ++x) panelChanged += std::memcmp(a.px(x, y), b.px(x, y), 3) != 0;
     EXPECT_GT(panelChanged, 2000);
 }
 
@@ -225,8 +197,8 @@ TEST_F(View, SplitPanesShowTheirSettings) {
     // The left third is the flat image's, the right third the phong image's.
     int leftDiff = 0, rightDiff = 0;
     for (int y = 0; y < split.h; ++y) {
-        for (int x = 0; x < 290; ++x) leftDiff += std::memcmp(split.at(x, y), flat.at(x, y), 3) != 0;
-        for (int x = 610; x < 900; ++x) rightDiff += std::memcmp(split.at(x, y), phong.at(x, y), 3) != 0;
+        for (int x = 0; x < 290; ++x) leftDiff += std::memcmp(split.px(x, y), flat.px(x, y), 3) != 0;
+        for (int x = 610; x < 900; ++x) rightDiff += std::memcmp(split.px(x, y), phong.px(x, y), 3) != 0;
     }
     EXPECT_EQ(leftDiff, 0);
     EXPECT_EQ(rightDiff, 0);
