@@ -47,7 +47,8 @@ public:
         for (int attempt = 0; attempt < 20 && display_.empty(); ++attempt) {
             const int n = 100 + static_cast<int>((getpid() * 7 + attempt * 13) % 800);
             if (fs::exists("/tmp/.X" + std::to_string(n) + "-lock")) continue;
-            const std::string name = ":" + std::to_string(n);
+            std::string name(1, ':');
+            name += std::to_string(n);
             pid_ = fork();
             if (pid_ == 0) {
                 const int null = open("/dev/null", O_WRONLY);
