@@ -129,6 +129,19 @@ TEST_F(View, ViewportEqualsTheRendererOfTheSavedScene) {
     }
 }
 
+// gl-fixed draws in the window's compatibility context too: Gouraud shading, Blinn-Phong, the provoking
+// vertex for flat faces, as `shadelab render --backend gl-fixed` draws them.
+TEST_F(View, FixedFunctionDrawsInTheWindow) {
+    const RunResult r = view(scene("shading.json"), "backend gl-fixed\nset render.shading=gouraud\nset render.reflection=blinn-phong\nset render.flat_source=provoking\n"
+                                                    "set objects.2.shading=gouraud\nviewport " + path("v.png") + "\nsave-scene " + path("s.json") + "\n");
+    ASSERT_EQ(r.code, 0) << r.out;
+    ASSERT_EQ(cli("render " + path("s.json") + " --backend gl-fixed -o " + path("r.png")).code, 0);
+    const Png v = load(path("v.png")), ref = load(path("r.png"));
+    ASSERT_EQ(v.w, ref.w);
+    ASSERT_EQ(v.h, ref.h);
+    EXPECT_LE(maxDifference(v, ref), 1);
+}
+
 // A changed coefficient changes the image where it must and nowhere else: a new material on the
 // left sphere of shading.json changes pixels left of x = 345 only, and many of them.
 TEST_F(View, ACoefficientChangesOnlyItsObject) {
