@@ -85,6 +85,7 @@ const std::map<std::string_view, const char*>& table() {
         {"Scene and view", "장면과 뷰"},
         {"Screenshot", "스크린샷"},
         {"Shading", "셰이딩"},
+        {"Shape", "형태"},
         {"Shadowing and masking", "그림자와 가림"},
         {"Shininess n", "광택 지수 n"},
         {"Specular lobe and attenuation", "정반사 로브와 감쇠"},

@@ -257,7 +257,7 @@ void App::loadFonts() {
         ImFontConfig cfg;
         cfg.MergeMode = true;
         cfg.FontNo = 1;  // the .ttc's Korean face (Noto Sans CJK KR)
-        io.Fonts->AddFontFromFileTTF(cjk, size, &cfg, ranges.Data);
+        io.Fonts->AddFontFromFileTTF(cjk, size * 1.08f, &cfg, ranges.Data);  // Noto CJK draws smaller than DejaVu at one size
     } else {
         fontNote_ = "no CJK font (fonts-noto-cjk): Korean labels fall back to ImGui's font";
         std::fprintf(stderr, "shadelab-view: %s\n", fontNote_.c_str());
@@ -1099,7 +1099,17 @@ void App::panelObjects() {
                                             o.materialName.empty() ? tr("GL default material") : o.materialName.c_str());
         if (ImGui::IsItemClicked()) selectedObject_ = static_cast<int>(i);
         if (open) {
-            // Shape parameters: a change tessellates this object alone.
+            // The shape and its parameters: a change tessellates this object alone.
+            if (o.shape != "mesh" && ImGui::BeginCombo(L("Shape").c_str(), o.shape.c_str())) {
+                for (const char* name : {"sphere", "icosphere", "cube", "plane", "cylinder", "cone", "torus", "teapot"})
+                    if (ImGui::Selectable(name, o.shape == name) && o.shape != name) {
+                        Json changed = oj;
+                        for (const ShapeKey& k : shapeKeys(o.shape)) changed.erase(k.key);
+                        changed["shape"] = name;
+                        setValue(base, changed);
+                    }
+                ImGui::EndCombo();
+            }
             for (const ShapeKey& k : shapeKeys(o.shape)) {
                 const float cur = oj.contains(k.key) && oj[k.key].is_number() ? oj[k.key].get<float>() : k.def;
                 if (k.integer) {

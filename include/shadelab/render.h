@@ -39,12 +39,14 @@ struct IdBuffers {
 /// vertex normals interpolated (not renormalized), Phong the interpolated normal renormalized.
 enum class Output { Color, Normals };
 
+/// How a renderer runs. Each field says which backends honour it; the others ignore it.
 struct RenderOptions {
-    int threads = 0;            ///< 0: one per hardware thread
-    IdBuffers* ids = nullptr;   ///< if set, filled with what each pixel shows
-    Output output = Output::Color;
-    /// The tile stage's arithmetic: "auto" (the best SIMD target of this CPU), a target of
-    /// simdTargets(), or "off" (the scalar reference).
+    int threads = 0;            ///< cpu: worker threads; 0: one per hardware thread
+    IdBuffers* ids = nullptr;   ///< cpu: if set, filled with what each pixel shows
+    Output output = Output::Color;  ///< cpu (the GL backends draw colour only)
+    /// cpu: the tile stage's arithmetic: "auto" (the best SIMD target of this CPU), a target of
+    /// simdTargets(), or "off" (the scalar reference). Checked for every backend (an unknown
+    /// target is bad input), used by cpu alone.
     std::string simd = "auto";
     /// gl, gl-fixed: draw in the GL context current on the calling thread (a window's: the
     /// viewer's) instead of creating a headless EGL one. The caller keeps that context current
