@@ -60,6 +60,8 @@ struct RenderStats {
     /// Where the CPU renderer's frame went, in milliseconds: scene-wide set-up, the vertex stage,
     /// the triangle stage (flat colours, setup, binning), the tiles (raster and resolve).
     double setupMs = 0.0, vertexMs = 0.0, triangleMs = 0.0, tilesMs = 0.0;
+    /// gl: objects whose vertex buffers were uploaded in this frame (0 when no mesh changed).
+    std::size_t uploads = 0;
 };
 
 /// The SIMD targets this build has and this CPU runs, best first ("avx512", "avx2", "sse4",

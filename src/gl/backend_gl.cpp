@@ -137,7 +137,7 @@ public:
         const Mat4 viewProj = projectionMatrix(scene.camera, static_cast<float>(W) / static_cast<float>(H)) * viewMatrix(scene.camera);
         const Vec3 backward = backwardAxis(scene.camera);
         if (objects_.size() < scene.objects.size()) objects_.resize(scene.objects.size());
-        std::size_t triangles = 0;
+        std::size_t triangles = 0, uploads = 0;
         for (std::size_t i = 0; i < scene.objects.size(); ++i) {
             const Object& obj = scene.objects[i];
             const ShadingMode shading = obj.shading.value_or(scene.render.shading);
@@ -150,7 +150,7 @@ public:
             const std::vector<Vec3>& normals = obj.mesh.normals.size() == obj.mesh.positions.size()
                                                    ? obj.mesh.normals
                                                    : normalCache_.normalsFor(i, obj.mesh, scene.render.normalWeighting);
-            ensureGeometry(g, obj.mesh, normals, layout);
+            if (ensureGeometry(g, obj.mesh, normals, layout)) ++uploads;
             triangles += g.triangles;
             if (g.count == 0) continue;
 
@@ -204,7 +204,10 @@ public:
         gl::checkGl("drawing");
         glDisable(GL_SCISSOR_TEST);
         glFinish();
-        if (stats) stats->triangles = stats->rasterized = triangles;
+        if (stats) {
+            stats->triangles = stats->rasterized = triangles;
+            stats->uploads = uploads;
+        }
     }
 
     void render(const Scene& scene, Image& target, RenderStats* stats) override {
@@ -214,11 +217,11 @@ public:
     }
 
 private:
-    // Rebuilds the object's buffers when its mesh (or the layout it needs) changed.
-    void ensureGeometry(GpuObject& g, const Mesh& mesh, const std::vector<Vec3>& normals, Layout layout) {
+    // Rebuilds the object's buffers when its mesh (or the layout it needs) changed; says whether it did.
+    bool ensureGeometry(GpuObject& g, const Mesh& mesh, const std::vector<Vec3>& normals, Layout layout) {
         if (g.vao && g.layout == layout && g.positions == mesh.positions && g.normals == normals &&
             g.corners == mesh.corners && g.faceStart == mesh.faceStart)
-            return;
+            return false;
         g.release();
         g.positions = mesh.positions;
         g.normals = normals;
@@ -283,6 +286,7 @@ private:
         }
         glBindVertexArray(0);
         gl::checkGl("uploading geometry");
+        return true;
     }
 
     // The light data, uploaded when it changed: a uniform block, or a buffer texture.

@@ -262,3 +262,33 @@ TEST(GlslParity, TwoHundredFiftySixLights) {
         checkParity(*r, s, "gl, 256 lights");
     }
 }
+
+// The viewer edits materials and lights every frame: the geometry stays on the GPU. Only a
+// changed mesh is uploaded again (shadelab-view, docs/gl.md "Geometry").
+TEST(GlslGeometry, OnlyAChangedMeshIsUploaded) {
+    SHADELAB_GL_RENDERER_OR_SKIP(r, "gl");
+    Scene s;
+    s.image = {64, 48, Rgb(0.0f)};
+    PointLight l;
+    l.position = {2, 2, 2};
+    l.color.id = Rgb(1.0f);
+    s.lights.push_back(l);
+    for (float x : {-1.0f, 1.0f}) {
+        Object o;
+        o.shape = "sphere";
+        o.mesh = makeSphere(0.8f, 12, 6);
+        o.transform.translate = {x, 0, 0};
+        s.objects.push_back(o);
+    }
+    RenderStats st;
+    r->draw(s, &st);
+    EXPECT_EQ(st.uploads, 2u);  // the first frame uploads both
+    s.objects[0].material.kd = Rgb(1, 0, 0);
+    s.objects[1].transform.translate.y = 0.5f;
+    std::get<PointLight>(s.lights[0]).position.x = -2;
+    r->draw(s, &st);
+    EXPECT_EQ(st.uploads, 0u);  // a material, a transform and a light changed: no geometry
+    s.objects[1].mesh = makeSphere(0.8f, 16, 8);
+    r->draw(s, &st);
+    EXPECT_EQ(st.uploads, 1u);  // that sphere alone
+}
