@@ -21,7 +21,8 @@ shadelab_test(unit_tests unit
     unit/raster_test.cpp
     unit/microfacet_test.cpp
     unit/fastmath_test.cpp
-    unit/names_test.cpp)
+    unit/names_test.cpp
+    unit/scene_document_test.cpp)
 target_link_libraries(unit_tests PRIVATE TBB::tbb)  # fastmath_test reads the kernel tables
 
 shadelab_test(render_tests render

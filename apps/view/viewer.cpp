@@ -31,8 +31,8 @@
 #include <shadelab/png.h>
 #include <shadelab/probe.h>
 #include <shadelab/probe_json.h>
+#include <shadelab/scene_document.h>
 
-#include "document.h"
 #include "text.h"
 
 namespace shadelab::view {
@@ -41,6 +41,7 @@ namespace {
 
 namespace fs = std::filesystem;
 using Clock = std::chrono::steady_clock;
+using Json = SceneDocument::Json;
 
 constexpr float kPanelWidth = 440.0f;
 
@@ -162,7 +163,7 @@ private:
     Options opt_;
     GLFWwindow* window_ = nullptr;
     bool compatContext_ = false;
-    Document doc_;
+    SceneDocument doc_;
     std::string originalCamera_;
     std::vector<Pane> panes_ = std::vector<Pane>(1);
     std::vector<float> dividers_;

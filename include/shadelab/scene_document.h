@@ -1,4 +1,6 @@
-// The viewer's scene: the scene file's JSON document is the truth. Every edit — a slider, a
+// shadelab/scene_document.h — a scene file as an editable document (the viewer's scene).
+//
+// The scene file's JSON document is the truth. Every edit — a slider, a
 // gizmo, the camera, a script's `set` — is an override applied to the document exactly as
 // `shadelab render --set` applies one, and the document is read again into a Scene (with a
 // ShapeCache, so only a changed shape is tessellated again). Saving writes the document: shape
@@ -16,12 +18,19 @@
 #include <shadelab/scene.h>
 #include <shadelab/scene_json.h>
 
-namespace shadelab::view {
+namespace shadelab {
 
-using Json = nlohmann::ordered_json;
+/// What the last edit changed, by the document's top-level sections.
+struct SceneChanges {
+    bool image = false, camera = false, render = false, ambient = false, materials = false, lights = false;
+    bool objects = false;  ///< materials, transforms or settings of objects
+    bool shapes = false;   ///< a shape was tessellated (or a mesh read) again
+};
 
-class Document {
+class SceneDocument {
 public:
+    using Json = nlohmann::ordered_json;
+
     /// A new document from JSON text; throws InputError (located) when it does not read.
     void open(const std::string& text, const std::string& name, const std::string& baseDir);
     /// Reads a scene file; throws InputError and keeps the current scene on failure.
@@ -56,6 +65,8 @@ public:
     std::uint64_t version() const { return version_; }
     /// Bumped only when a shape changed (tessellated again): what must be uploaded again.
     std::uint64_t shapeVersion() const { return shapeVersion_; }
+    /// What the last change (edit or open) changed.
+    const SceneChanges& lastChanges() const { return changes_; }
 
     /// Reads the document with extra overrides (a split pane's settings) into `out`.
     void readWith(const std::vector<SceneOverride>& extra, Scene& out, ShapeCache& cache) const;
@@ -69,9 +80,10 @@ private:
     ShapeCache cache_;
     bool modified_ = false;
     std::uint64_t version_ = 1, shapeVersion_ = 1;
+    SceneChanges changes_;
 };
 
-/// Splits "a.b.0.c" into keys.
-std::vector<std::string> splitPath(const std::string& path);
+/// Splits a key path "a.b.0.c" into its keys.
+std::vector<std::string> splitKeyPath(const std::string& path);
 
-}  // namespace shadelab::view
+}  // namespace shadelab

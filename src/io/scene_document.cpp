@@ -1,4 +1,4 @@
-#include "document.h"
+#include <shadelab/scene_document.h>
 
 #include <cerrno>
 #include <cstdio>
@@ -12,11 +12,12 @@
 
 #include <shadelab/error.h>
 
-namespace shadelab::view {
+namespace shadelab {
 
 namespace fs = std::filesystem;
+using Json = SceneDocument::Json;
 
-std::vector<std::string> splitPath(const std::string& path) {
+std::vector<std::string> splitKeyPath(const std::string& path) {
     std::vector<std::string> keys;
     std::stringstream ss(path);
     for (std::string k; std::getline(ss, k, '.');) keys.push_back(k);
@@ -59,7 +60,7 @@ static std::string pretty(const Json& j) {
     return out + "\n";
 }
 
-void Document::open(const std::string& text, const std::string& name, const std::string& baseDir) {
+void SceneDocument::open(const std::string& text, const std::string& name, const std::string& baseDir) {
     ShapeCache cache;
     Scene scene = parseScene(text, name, baseDir, {}, &cache);  // throws: nothing changes
     Json doc;
@@ -69,6 +70,7 @@ void Document::open(const std::string& text, const std::string& name, const std:
         throw InputError(fmt::format("{}: {}", name, e.what()));  // parseScene read it, so this does not happen
     }
     doc_ = std::move(doc);
+    changes_ = SceneChanges{true, true, true, true, true, true, true, true};
     name_ = name;
     baseDir_ = baseDir;
     scene_ = std::move(scene);
@@ -78,7 +80,7 @@ void Document::open(const std::string& text, const std::string& name, const std:
     ++shapeVersion_;
 }
 
-void Document::openFile(const std::string& path) {
+void SceneDocument::openFile(const std::string& path) {
     if (fs::is_directory(path)) throw InputError(fmt::format("{}: is a folder, not a scene file", path));
     std::ifstream in(path, std::ios::binary);
     if (!in) throw InputError(fmt::format("{}: cannot open the scene file: {}", path, std::strerror(errno)));
@@ -88,9 +90,16 @@ void Document::openFile(const std::string& path) {
     open(ss.str(), path, p.has_parent_path() ? p.parent_path().string() : ".");
 }
 
-void Document::reread(Json candidate) {
+void SceneDocument::reread(Json candidate) {
     const std::size_t misses = cache_.misses;
     Scene scene = parseScene(candidate.dump(2), name_, baseDir_, {}, &cache_);  // throws: nothing changes
+    const auto differs = [&](const char* key) {
+        const auto a = doc_.find(key), b = candidate.find(key);
+        if ((a == doc_.end()) != (b == candidate.end())) return true;
+        return a != doc_.end() && *a != *b;
+    };
+    changes_ = SceneChanges{differs("image"), differs("camera"), differs("render"), differs("ambient"),
+                            differs("materials"), differs("lights"), differs("objects"), cache_.misses != misses};
     doc_ = std::move(candidate);
     scene_ = std::move(scene);
     modified_ = true;
@@ -98,18 +107,18 @@ void Document::reread(Json candidate) {
     if (cache_.misses != misses) ++shapeVersion_;
 }
 
-void Document::set(const std::string& path, const Json& value) { set(SceneOverride{path, value.dump()}); }
+void SceneDocument::set(const std::string& path, const Json& value) { set(SceneOverride{path, value.dump()}); }
 
-void Document::set(const SceneOverride& o) {
+void SceneDocument::set(const SceneOverride& o) {
     Json candidate = doc_;
     applyOverride(candidate, o, name_);
     if (candidate == doc_) return;
     reread(std::move(candidate));
 }
 
-void Document::erase(const std::string& path) {
+void SceneDocument::erase(const std::string& path) {
     Json candidate = doc_;
-    const std::vector<std::string> keys = splitPath(path);
+    const std::vector<std::string> keys = splitKeyPath(path);
     Json* cur = &candidate;
     for (std::size_t i = 0; i + 1 < keys.size(); ++i) {
         if (cur->is_array()) cur = &cur->at(std::stoul(keys[i]));
@@ -120,18 +129,18 @@ void Document::erase(const std::string& path) {
     reread(std::move(candidate));
 }
 
-void Document::append(const std::string& arrayPath, const Json& value) {
+void SceneDocument::append(const std::string& arrayPath, const Json& value) {
     Json candidate = doc_;
     Json* cur = &candidate;
-    for (const std::string& k : splitPath(arrayPath)) cur = cur->is_array() ? &cur->at(std::stoul(k)) : &(*cur)[k];
+    for (const std::string& k : splitKeyPath(arrayPath)) cur = cur->is_array() ? &cur->at(std::stoul(k)) : &(*cur)[k];
     if (cur->is_null()) *cur = Json::array();
     cur->push_back(value);
     reread(std::move(candidate));
 }
 
-const Json* Document::at(const std::string& path) const {
+const Json* SceneDocument::at(const std::string& path) const {
     const Json* cur = &doc_;
-    for (const std::string& k : splitPath(path)) {
+    for (const std::string& k : splitKeyPath(path)) {
         if (cur->is_array()) {
             char* end = nullptr;
             const unsigned long i = std::strtoul(k.c_str(), &end, 10);
@@ -148,7 +157,7 @@ const Json* Document::at(const std::string& path) const {
     return cur;
 }
 
-std::string Document::text(std::optional<std::pair<int, int>> size) const {
+std::string SceneDocument::text(std::optional<std::pair<int, int>> size) const {
     Json out = doc_;
     if (size) {
         out["image"]["width"] = size->first;
@@ -157,7 +166,7 @@ std::string Document::text(std::optional<std::pair<int, int>> size) const {
     return pretty(out);
 }
 
-void Document::save(const std::string& path, std::optional<std::pair<int, int>> size) {
+void SceneDocument::save(const std::string& path, std::optional<std::pair<int, int>> size) {
     Json out = doc_;
     if (size) {
         out["image"]["width"] = size->first;
@@ -194,7 +203,7 @@ void Document::save(const std::string& path, std::optional<std::pair<int, int>> 
     modified_ = false;
 }
 
-void Document::readWith(const std::vector<SceneOverride>& extra, Scene& out, ShapeCache& cache) const {
+void SceneDocument::readWith(const std::vector<SceneOverride>& extra, Scene& out, ShapeCache& cache) const {
     if (extra.empty()) {
         out = scene_;
         return;
@@ -202,4 +211,4 @@ void Document::readWith(const std::vector<SceneOverride>& extra, Scene& out, Sha
     out = parseScene(doc_.dump(), name_, baseDir_, extra, &cache);
 }
 
-}  // namespace shadelab::view
+}  // namespace shadelab
