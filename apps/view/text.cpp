@@ -107,6 +107,7 @@ const std::map<std::string_view, const char*>& table() {
         {"Viewer", "관찰자"},
         {"Without a cone (cutoff 180) a spot light shines everywhere, f_spot = 1", "원뿔이 없으면 (차단각 180) 스폿 광원은 모든 방향을 비춥니다, f_spot = 1"},
         {"Writes the scene (with the view's size) to the path above", "장면을 (뷰 크기로) 위 경로에 저장합니다"},
+        {"Writes the 3D view as a PNG (<scene>-view.png) in the current folder", "3D 뷰를 PNG로 (<장면>-view.png) 현재 폴더에 저장합니다"},
         {"a directional light is not attenuated", "방향성 광원은 감쇠하지 않습니다"},
         {"all three", "세 가지 모두"},
         {"ambient", "주변광"},

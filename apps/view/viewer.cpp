@@ -895,9 +895,10 @@ void App::panelFile() {
     ImGui::SameLine();
     if (ImGui::Button(L("Screenshot").c_str())) {
         const std::string path = fs::path(doc_.name()).stem().string() + "-view.png";
-        captures_.push_back({path, false});
+        captures_.push_back({path, true});  // the 3D view, as `viewport` writes it
         status_ = fmt::format(fmt::runtime(tr("screenshot {}")), path);
     }
+    tooltip("Writes the 3D view as a PNG (<scene>-view.png) in the current folder");
     // Camera
     if (ImGui::Button(L("Reset camera").c_str()) && !originalCamera_.empty()) setValue("camera", Json::parse(originalCamera_));
     tooltip("The camera of the file as it was opened (R)");
