@@ -11,6 +11,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <regex>
 #include <sstream>
 #include <thread>
 
@@ -198,6 +199,27 @@ TEST_F(View, KoreanLabelsRender) {
     for (int y = 0; y < a.h; ++y)
         for (int x = 0; x < 440; ++x) panelChanged += std::memcmp(a.px(x, y), b.px(x, y), 3) != 0;
     EXPECT_GT(panelChanged, 2000);
+}
+
+// Every literal the viewer passes to tr(), L(), tooltip() or comboEnum() has a Korean entry in
+// text.cpp — tooltips too, which the scripted runs cannot hover.
+TEST(ViewTexts, EveryLiteralHasAKoreanEntry) {
+    auto read = [](const std::string& p) {
+        std::ifstream in(std::string(SHADELAB_SOURCE_DIR) + "/" + p);
+        return std::string((std::istreambuf_iterator<char>(in)), {});
+    };
+    const std::string code = read("apps/view/viewer.cpp"), table = read("apps/view/text.cpp");
+    ASSERT_FALSE(code.empty());
+    const std::regex call(R"re(\b(?:tr|L|tooltip)\("((?:[^"\\]|\\.)*)"\))re");
+    const std::regex combo(R"re(comboEnum\("((?:[^"\\]|\\.)*)",[^,]*,\s*"((?:[^"\\]|\\.)*)"\))re");
+    std::vector<std::string> keys;
+    for (std::sregex_iterator it(code.begin(), code.end(), call), end; it != end; ++it) keys.push_back((*it)[1]);
+    for (std::sregex_iterator it(code.begin(), code.end(), combo), end; it != end; ++it) {
+        keys.push_back((*it)[1]);
+        keys.push_back((*it)[2]);
+    }
+    EXPECT_GT(keys.size(), 100u);
+    for (const std::string& k : keys) EXPECT_NE(table.find("{\"" + k + "\","), std::string::npos) << "no Korean for \"" << k << "\"";
 }
 
 // Split view: each pane is its own setting, the divider between them.
