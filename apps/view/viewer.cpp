@@ -772,7 +772,6 @@ void App::frame() {
         paneColumns(i, static_cast<int>(vw), x0, x1);
         blit(i, x0, x1);
     }
-    glFinish();
     (void)t0;
     for (auto it = captures_.begin(); it != captures_.end();)
         if (it->viewportOnly) {  // the 3D view alone, before any overlay
