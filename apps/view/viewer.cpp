@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -43,7 +44,7 @@ namespace fs = std::filesystem;
 using Clock = std::chrono::steady_clock;
 using Json = SceneDocument::Json;
 
-constexpr float kPanelWidth = 440.0f;
+constexpr float kPanelWidth = 470.0f;
 
 // The scene shown when none is given: the chapter's three shading methods on one sphere each.
 constexpr const char* kDefaultScene = R"({
@@ -81,7 +82,6 @@ struct Pane {
     std::uint64_t version = 0, sceneVersion = 0;
     int w = 0, h = 0;
     std::string drawnBackend;
-    int x0 = 0, x1 = 0;  // the columns drawn (a split pane draws only its own)
 };
 
 // Where a backend's frames end up for blitting: its own framebuffer (GL), or a texture the CPU
@@ -99,6 +99,7 @@ struct Surface {
 
 struct Probe {
     bool open = false;
+    bool placed = false;  // the window was put beside the click (again after each click)
     int x = 0, y = 0, pane = 0;
     ProbeResult result;
     Json json;
@@ -141,7 +142,8 @@ private:
     void handleViewInput();
     void clickAt(int x, int y);
     std::size_t paneAt(int x) const;
-    bool project(Vec3 p, ImVec2& out) const;
+    std::pair<int, int> saveSize() const;
+    bool project(Vec3 p, ImVec2& out, std::size_t pane) const;
 
     // Panels
     void panelMain();
@@ -151,6 +153,7 @@ private:
     void panelObjects();
     void panelProbe();
     void panelPlots();
+    void plots();
     void panelHelp();
     void overlays();
     void modals();
@@ -195,10 +198,11 @@ private:
     std::string pendingPath_;
     // Presets
     struct Figure {
-        std::string numbers, title, scene;
+        std::string numbers, title, scene, captionEn, captionKo;
         std::vector<std::pair<std::string, std::vector<std::string>>> panels;
     };
     std::vector<Figure> figures_;
+    std::optional<std::size_t> figure_;  // the figure open, if any (its caption is shown)
     std::vector<std::string> demoScenes_;
     std::string fontNote_;
 };
@@ -294,6 +298,8 @@ void App::loadPresets() {
             Figure fig;
             for (const Json& n : f.at("numbers")) fig.numbers += (fig.numbers.empty() ? "" : ", ") + n.get<std::string>();
             fig.title = f.value("title", "");
+            fig.captionEn = f.value("caption_en", "");
+            fig.captionKo = f.value("caption_ko", "");
             fig.scene = opt_.galleryDir + "/" + f.at("scene").get<std::string>();
             if (f.contains("panels"))
                 for (const Json& p : f["panels"]) {
@@ -322,6 +328,7 @@ void App::openScene(const std::string& path) {
         const Json* cam = doc_.at("camera");
         originalCamera_ = cam ? cam->dump() : "{}";
         pathField_ = path;
+        figure_.reset();
         status_ = fmt::format(fmt::runtime(tr("opened {}")), path);
         probe_.open = false;
         selectedLight_ = selectedObject_ = 0;
@@ -376,6 +383,7 @@ void App::setSplit(const std::vector<std::string>& words) {
     dividers_.clear();
     for (std::size_t i = 1; i < panes_.size(); ++i) dividers_.push_back(static_cast<float>(i) / static_cast<float>(panes_.size()));
     splitName_ = words.empty() ? "off" : fmt::format("{}", fmt::join(words, " | "));
+    figure_.reset();
 }
 
 void App::openFigure(std::size_t index) {
@@ -395,19 +403,20 @@ void App::openFigure(std::size_t index) {
     dividers_.clear();
     for (std::size_t i = 1; i < panes_.size(); ++i) dividers_.push_back(static_cast<float>(i) / static_cast<float>(panes_.size()));
     splitName_ = fmt::format("figure {}", f.numbers);
+    figure_ = index;
 }
 
 // --- drawing -----------------------------------------------------------------------------------
 
-// The 3D view: the largest rectangle of the scene's aspect (image.width : image.height) that
-// fits right of the panel, centred — so the view shows what `shadelab render` renders, and the
-// scene it saves has the view's size.
+// The 3D view: the largest rectangle that fits right of the panel, centred, for its panes side
+// by side each of the scene's aspect (image.width : image.height) — so a pane shows what
+// `shadelab render` renders, and the scene it saves has a pane's size.
 void App::viewRect(float& x, float& y, float& w, float& h) const {
     int fw = 0, fh = 0;
     glfwGetFramebufferSize(window_, &fw, &fh);
     const float aw = std::max(1.0f, static_cast<float>(fw) - kPanelWidth), ah = std::max(1.0f, static_cast<float>(fh));
     const Scene& s = doc_.scene();
-    const float aspect = static_cast<float>(s.image.width) / static_cast<float>(std::max(1, s.image.height));
+    const float aspect = static_cast<float>(panes_.size()) * static_cast<float>(s.image.width) / static_cast<float>(std::max(1, s.image.height));
     if (aw / ah > aspect) {
         h = ah;
         w = std::max(1.0f, std::round(ah * aspect));
@@ -419,7 +428,7 @@ void App::viewRect(float& x, float& y, float& w, float& h) const {
     y = std::floor(0.5f * (ah - h));
 }
 
-// Columns [x0, x1) of the view that pane i shows.
+// Columns [x0, x1) of the view that pane i fills (its own image, (x1 − x0) × the view's height).
 void App::paneColumns(std::size_t i, int W, int& x0, int& x1) const {
     x0 = i == 0 ? 0 : static_cast<int>(std::lround(dividers_[i - 1] * static_cast<float>(W)));
     x1 = i + 1 == panes_.size() ? W : static_cast<int>(std::lround(dividers_[i] * static_cast<float>(W)));
@@ -464,34 +473,31 @@ void App::drawPanes(bool force) {
         const std::string backend = p.backend.empty() ? backend_ : p.backend;
         int x0 = 0, x1 = W;
         paneColumns(i, W, x0, x1);
-        if (!force && p.version == doc_.version() && p.w == W && p.h == H && p.drawnBackend == backend && p.x0 == x0 && p.x1 == x1)
-            continue;
+        const int PW = std::max(1, x1 - x0);
+        if (!force && p.version == doc_.version() && p.w == PW && p.h == H && p.drawnBackend == backend) continue;
         const auto t0 = Clock::now();
         p.error.clear();
         try {
-            updateScene(p, W, H);
+            updateScene(p, PW, H);
             Surface& s = surface(i, backend);
             if (backend == "gl-fixed") checkFixedFunction(p.scene);
-            // One pane: every column; a split pane: its own columns alone.
-            if (panes_.size() > 1) s.renderer->setColumns(x0, x1);
-            else s.renderer->setColumns(0, 0);
             if (backend == "cpu") {
                 s.renderer->render(p.scene, s.image);
-                if (!s.texture || s.w != W || s.h != H) {
+                if (!s.texture || s.w != PW || s.h != H) {
                     if (!s.texture) glGenTextures(1, &s.texture);
                     glBindTexture(GL_TEXTURE_2D, s.texture);
-                    glTexImage2D(GL_TEXTURE_2D, 0, GL_RGB8, W, H, 0, GL_RGB, GL_UNSIGNED_BYTE, nullptr);
+                    glTexImage2D(GL_TEXTURE_2D, 0, GL_RGB8, PW, H, 0, GL_RGB, GL_UNSIGNED_BYTE, nullptr);
                     glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
                     glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
                     if (!s.fbo) glGenFramebuffers(1, &s.fbo);
                     glBindFramebuffer(GL_FRAMEBUFFER, s.fbo);
                     glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, s.texture, 0);
-                    s.w = W;
+                    s.w = PW;
                     s.h = H;
                 }
                 glBindTexture(GL_TEXTURE_2D, s.texture);
                 glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
-                glTexSubImage2D(GL_TEXTURE_2D, 0, 0, 0, W, H, GL_RGB, GL_UNSIGNED_BYTE, s.image.rgb.data());
+                glTexSubImage2D(GL_TEXTURE_2D, 0, 0, 0, PW, H, GL_RGB, GL_UNSIGNED_BYTE, s.image.rgb.data());
             } else {
                 s.renderer->draw(p.scene);
             }
@@ -501,33 +507,38 @@ void App::drawPanes(bool force) {
         glBindFramebuffer(GL_FRAMEBUFFER, 0);
         p.ms = std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
         p.version = doc_.version();
-        p.w = W;
+        p.w = PW;
         p.h = H;
         p.drawnBackend = backend;
-        p.x0 = x0;
-        p.x1 = x1;
     }
 }
 
-// Copies columns [x0, x1) of a pane's frame to the same columns of the view.
+// Copies a pane's frame to its columns [x0, x1) of the view; a pane that could not draw (its
+// message is shown over it) is cleared.
 void App::blit(std::size_t pane, int x0, int x1) {
     Pane& p = panes_[pane];
-    if (!p.error.empty() || x1 <= x0) return;
-    const auto it = surfaces_.find({pane, p.drawnBackend});
-    if (it == surfaces_.end()) return;
-    Surface& s = *it->second;
     int fw = 0, fh = 0;
     glfwGetFramebufferSize(window_, &fw, &fh);
     float fx, fy, fw2, fh2;
     viewRect(fx, fy, fw2, fh2);
-    const int vx = static_cast<int>(fx), dy0 = fh - static_cast<int>(fy) - p.h;
+    const int vx = static_cast<int>(fx), H = static_cast<int>(fh2), dy0 = fh - static_cast<int>(fy) - H;
+    const auto it = surfaces_.find({pane, p.drawnBackend});
+    if (!p.error.empty() || it == surfaces_.end() || p.w != x1 - x0 || p.h != H) {
+        glEnable(GL_SCISSOR_TEST);
+        glScissor(vx + x0, dy0, x1 - x0, H);
+        glClearColor(0.11f, 0.11f, 0.13f, 1.0f);
+        glClear(GL_COLOR_BUFFER_BIT);
+        glDisable(GL_SCISSOR_TEST);
+        return;
+    }
+    Surface& s = *it->second;
     const bool cpu = p.drawnBackend == "cpu";
     glBindFramebuffer(GL_READ_FRAMEBUFFER, cpu ? s.fbo : s.renderer->glFramebuffer());
     glBindFramebuffer(GL_DRAW_FRAMEBUFFER, 0);
     glDisable(GL_SCISSOR_TEST);
     // The CPU image's row 0 is its top: its texture is read upside down.
-    if (cpu) glBlitFramebuffer(x0, p.h, x1, 0, vx + x0, dy0, vx + x1, dy0 + p.h, GL_COLOR_BUFFER_BIT, GL_NEAREST);
-    else glBlitFramebuffer(x0, 0, x1, p.h, vx + x0, dy0, vx + x1, dy0 + p.h, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+    if (cpu) glBlitFramebuffer(0, p.h, p.w, 0, vx + x0, dy0, vx + x1, dy0 + p.h, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+    else glBlitFramebuffer(0, 0, p.w, p.h, vx + x0, dy0, vx + x1, dy0 + p.h, GL_COLOR_BUFFER_BIT, GL_NEAREST);
     glBindFramebuffer(GL_FRAMEBUFFER, 0);
 }
 
@@ -550,38 +561,60 @@ Image App::readPixels(int x, int y, int w, int h) {
     return img;
 }
 
+// The pane whose columns hold view column x.
 std::size_t App::paneAt(int x) const {
     float vx, vy, vw, vh;
     viewRect(vx, vy, vw, vh);
-    std::size_t i = 0;
-    while (i < dividers_.size() && static_cast<float>(x) >= dividers_[i] * vw) ++i;
-    return i;
+    for (std::size_t i = 0; i + 1 < panes_.size(); ++i) {
+        int x0 = 0, x1 = 0;
+        paneColumns(i, static_cast<int>(vw), x0, x1);
+        if (x < x1) return i;
+    }
+    return panes_.size() - 1;
 }
 
-bool App::project(Vec3 p, ImVec2& out) const {
+// The size a saved scene gets: the view's, or with a split view the first pane's.
+std::pair<int, int> App::saveSize() const {
     float vx, vy, vw, vh;
     viewRect(vx, vy, vw, vh);
+    int x0 = 0, x1 = 0;
+    paneColumns(0, static_cast<int>(vw), x0, x1);
+    return {std::max(1, x1 - x0), static_cast<int>(vh)};
+}
+
+// Window position of a world point as pane `pane` shows it (its own rectangle and aspect).
+bool App::project(Vec3 p, ImVec2& out, std::size_t pane) const {
+    float vx, vy, vw, vh;
+    viewRect(vx, vy, vw, vh);
+    int x0 = 0, x1 = 0;
+    paneColumns(std::min(pane, panes_.size() - 1), static_cast<int>(vw), x0, x1);
+    const float pw = static_cast<float>(std::max(1, x1 - x0));
     const Camera& c = doc_.scene().camera;
-    const Vec4 clip = projectionMatrix(c, vw / vh) * viewMatrix(c) * Vec4(p, 1.0f);
+    const Vec4 clip = projectionMatrix(c, pw / vh) * viewMatrix(c) * Vec4(p, 1.0f);
     if (clip.w <= 1e-6f) return false;
     const float nx = clip.x / clip.w, ny = clip.y / clip.w;
-    out = ImVec2(vx + (nx * 0.5f + 0.5f) * vw, vy + (1.0f - (ny * 0.5f + 0.5f)) * vh);
+    out = ImVec2(vx + static_cast<float>(x0) + (nx * 0.5f + 0.5f) * pw, vy + (1.0f - (ny * 0.5f + 0.5f)) * vh);
     return true;
 }
 
+// A click at view pixel (x, y): the probe of the pane under it, at the pane's own pixel.
 void App::clickAt(int x, int y) {
     float vx, vy, vw, vh;
     viewRect(vx, vy, vw, vh);
+    const std::size_t pane = paneAt(x);
+    int x0 = 0, x1 = 0;
+    paneColumns(pane, static_cast<int>(vw), x0, x1);
     probe_.open = true;
-    probe_.x = x;
+    probe_.placed = false;
+    probe_.x = x - x0;
     probe_.y = y;
-    probe_.pane = static_cast<int>(paneAt(x));
+    probe_.pane = static_cast<int>(pane);
     probe_.error.clear();
     try {
-        Pane& p = panes_[static_cast<std::size_t>(probe_.pane)];
-        updateScene(p, static_cast<int>(vw), static_cast<int>(vh));
+        Pane& p = panes_[pane];
+        updateScene(p, std::max(1, x1 - x0), static_cast<int>(vh));
         const Scene& s = p.scene;
-        probe_.result = probePixel(s, x, y);
+        probe_.result = probePixel(s, probe_.x, probe_.y);
         probe_.json = probeToJson(probe_.result);
         if (probe_.result.hit) {
             const std::size_t obj = static_cast<std::size_t>(probe_.result.object);
@@ -642,7 +675,7 @@ void App::handleViewInput() {
                             else at = l.position;
                         }, scene.lights[i]);
                         ImVec2 s;
-                        if (project(at, s) && std::hypot(s.x - m.x, s.y - m.y) < 9.0f) {
+                        if (project(at, s, paneAt(static_cast<int>(m.x - vx))) && std::hypot(s.x - m.x, s.y - m.y) < 9.0f) {
                             drag_ = Drag::Light;
                             dragIndex_ = static_cast<int>(i);
                             selectedLight_ = static_cast<int>(i);
@@ -797,6 +830,15 @@ void App::frame() {
 // A label with a stable id: the text changes with the language, the id does not.
 std::string L(const char* english) { return std::string(tr(english)) + "##" + english; }
 
+// A scene-file name (phong, local, spot…) as the menus show it: the name itself, which is what
+// the file says, and in Korean its Korean after it.
+std::string enumLabel(std::string_view name) {
+    const std::string n(name);
+    if (language() == Language::English) return n;
+    const char* ko = tr(n.c_str());
+    return ko == n || std::strcmp(ko, n.c_str()) == 0 ? n : n + " (" + ko + ")";
+}
+
 void tooltip(const char* english) {
     if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", tr(english));
 }
@@ -804,9 +846,9 @@ void tooltip(const char* english) {
 template <class E>
 bool comboEnum(const char* label, E& value, const char* help) {
     bool changed = false;
-    if (ImGui::BeginCombo(L(label).c_str(), std::string(nameOf(value)).c_str())) {
+    if (ImGui::BeginCombo(L(label).c_str(), enumLabel(nameOf(value)).c_str())) {
         for (const auto& [v, n] : names<E>())
-            if (ImGui::Selectable(std::string(n).c_str(), v == value)) {
+            if (ImGui::Selectable(enumLabel(n).c_str(), v == value)) {
                 value = v;
                 changed = true;
             }
@@ -823,14 +865,19 @@ void App::panelMain() {
     ImGui::SetNextWindowSize(ImVec2(kPanelWidth, static_cast<float>(fh)));
     ImGui::Begin("shadelab##main", nullptr, ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoCollapse |
                                                   ImGuiWindowFlags_NoTitleBar);
+    ImGui::PushItemWidth(245.0f);  // room for the labels beside the fields
     ImGui::TextUnformatted(fmt::format("shadelab-view — {}{}", fs::path(doc_.name()).filename().string(), doc_.modified() ? " *" : "").c_str());
+    if (!status_.empty()) {  // the last message (a scene that did not read, a save), where it is seen
+        ImGui::PushStyleColor(ImGuiCol_Text, ImVec4(1.0f, 0.78f, 0.45f, 1.0f));
+        ImGui::TextWrapped("%s", status_.c_str());
+        ImGui::PopStyleColor();
+    }
     panelFile();
     panelRender();
     panelLights();
     panelObjects();
     panelPlots();
-    ImGui::Separator();
-    if (!status_.empty()) ImGui::TextWrapped("%s", status_.c_str());
+    ImGui::PopItemWidth();
     ImGui::End();
 }
 
@@ -884,7 +931,7 @@ void App::panelFile() {
         try {
             float vx, vy, vw, vh;
             viewRect(vx, vy, vw, vh);
-            doc_.save(pathField_.empty() ? doc_.name() : pathField_, std::pair{static_cast<int>(vw), static_cast<int>(vh)});
+            doc_.save(pathField_.empty() ? doc_.name() : pathField_, saveSize());
             status_ = fmt::format(fmt::runtime(tr("saved {}")), doc_.name());
         } catch (const std::exception& e) {
             status_ = e.what();
@@ -978,7 +1025,7 @@ void App::panelLights() {
         const std::string base = fmt::format("lights.{}", i);
         ImGui::PushID(static_cast<int>(i));
         const bool open = ImGui::TreeNodeEx("light", selectedLight_ == static_cast<int>(i) ? ImGuiTreeNodeFlags_DefaultOpen : 0, "%s %zu: %s",
-                                            tr("Light"), i, std::string(nameOf(kindOf(light))).c_str());
+                                            tr("Light"), i, enumLabel(nameOf(kindOf(light))).c_str());
         if (ImGui::IsItemClicked()) selectedLight_ = static_cast<int>(i);
         if (open) {
             LightKind kind = kindOf(light);
@@ -1045,7 +1092,7 @@ void App::panelLights() {
                         setValue(base + ".attenuation", Json::array({att[0], att[1], att[2]}));
                     tooltip("f_att = 1 / (a + b·D + c·D²) (eq. 10.6)");
                     const std::pair<const char*, std::array<float, 3>> presets[] = {
-                        {"none", {1, 0, 0}}, {"linear", {0, 1, 0}}, {"quadratic", {0, 0, 1}}, {"all three", {1, 0.1f, 0.01f}}};
+                        {"constant", {1, 0, 0}}, {"linear in D", {0, 1, 0}}, {"quadratic in D", {0, 0, 1}}, {"all three", {1, 0.1f, 0.01f}}};
                     for (const auto& [name, p] : presets) {
                         if (ImGui::SmallButton(tr(name))) setValue(base + ".attenuation", Json::array({p[0], p[1], p[2]}));
                         ImGui::SameLine();
@@ -1128,16 +1175,16 @@ void App::panelObjects() {
                 setValue(base + ".transform.scale", vec3Json(t.scale));
             // Per-object overrides of the render settings.
             const char* def = tr("(scene's)");
-            if (ImGui::BeginCombo(L("Object shading").c_str(), o.shading ? std::string(nameOf(*o.shading)).c_str() : def)) {
+            if (ImGui::BeginCombo(L("Object shading").c_str(), o.shading ? enumLabel(nameOf(*o.shading)).c_str() : def)) {
                 if (ImGui::Selectable(def, !o.shading) && oj.contains("shading")) eraseValue(base + ".shading");
                 for (const auto& [v, n] : names<ShadingMode>())
-                    if (ImGui::Selectable(std::string(n).c_str(), o.shading == v)) setValue(base + ".shading", std::string(n));
+                    if (ImGui::Selectable(enumLabel(n).c_str(), o.shading == v)) setValue(base + ".shading", std::string(n));
                 ImGui::EndCombo();
             }
-            if (ImGui::BeginCombo(L("Object reflection").c_str(), o.reflection ? std::string(nameOf(*o.reflection)).c_str() : def)) {
+            if (ImGui::BeginCombo(L("Object reflection").c_str(), o.reflection ? enumLabel(nameOf(*o.reflection)).c_str() : def)) {
                 if (ImGui::Selectable(def, !o.reflection) && oj.contains("reflection")) eraseValue(base + ".reflection");
                 for (const auto& [v, n] : names<ReflectionModel>())
-                    if (ImGui::Selectable(std::string(n).c_str(), o.reflection == v)) setValue(base + ".reflection", std::string(n));
+                    if (ImGui::Selectable(enumLabel(n).c_str(), o.reflection == v)) setValue(base + ".reflection", std::string(n));
                 ImGui::EndCombo();
             }
             // The material: a preset, or coefficients. A scene material is edited where it is
@@ -1187,11 +1234,37 @@ void App::panelProbe() {
     if (!probe_.open) return;
     float vx, vy, vw, vh;
     viewRect(vx, vy, vw, vh);
-    // Bottom right, over the least of the view; half transparent, so the vectors show through.
-    const float pw = std::min(560.0f, vw - 20.0f), ph = std::min(330.0f, 0.55f * vh);
-    ImGui::SetNextWindowPos(ImVec2(vx + vw - pw - 10, vy + vh - ph - 34), ImGuiCond_FirstUseEver);
-    ImGui::SetNextWindowSize(ImVec2(pw, ph), ImGuiCond_FirstUseEver);
-    ImGui::SetNextWindowBgAlpha(0.78f);
+    // Placed after each click (it can be moved): in the largest free band around a letterboxed
+    // view if there is room, else beside the click on the other half of the view, window-tall.
+    if (!probe_.placed) {
+        int fw = 0, fh = 0;
+        glfwGetFramebufferSize(window_, &fw, &fh);
+        const float W = static_cast<float>(fw), H = static_cast<float>(fh), areaW = W - kPanelWidth;
+        struct Band {
+            float x, y, w, h;
+        };
+        const Band bands[] = {{kPanelWidth, 0, areaW, vy}, {kPanelWidth, vy + vh, areaW, H - vy - vh},
+                              {kPanelWidth, 0, vx - kPanelWidth, H}, {vx + vw, 0, W - vx - vw, H}};
+        const Band* best = nullptr;
+        for (const Band& b : bands)
+            if (b.w >= 380 && b.h >= 150 && (!best || b.w * b.h > best->w * best->h)) best = &b;
+        ImVec2 pos, size;
+        if (best) {
+            size = ImVec2(std::min(620.0f, best->w - 20), best->h - 20);
+            pos = ImVec2(best->x + 0.5f * (best->w - size.x), best->y + 10);
+        } else {
+            int x0 = 0, x1 = 0;
+            paneColumns(static_cast<std::size_t>(probe_.pane), static_cast<int>(vw), x0, x1);
+            const float clickX = vx + static_cast<float>(x0 + probe_.x);
+            const bool right = clickX < kPanelWidth + 0.5f * areaW;
+            size = ImVec2(std::min(560.0f, areaW * 0.5f - 10.0f), H - 20.0f);
+            pos = ImVec2(right ? W - size.x - 10.0f : kPanelWidth + 10.0f, 10.0f);
+        }
+        ImGui::SetNextWindowPos(pos, ImGuiCond_Always);
+        ImGui::SetNextWindowSize(size, ImGuiCond_Always);
+        probe_.placed = true;
+    }
+    ImGui::SetNextWindowBgAlpha(0.85f);
     if (!ImGui::Begin(L("Probe: the equation at this pixel").c_str(), &probe_.open)) {
         ImGui::End();
         return;
@@ -1208,8 +1281,8 @@ void App::panelProbe() {
     } else {
         ImGui::Text("%s %d: %s, %s %s, %s %u", tr("object"), r.object, r.shape.c_str(), tr("material"),
                     r.material.empty() ? tr("GL default material") : r.material.c_str(), tr("face"), r.face);
-        ImGui::Text("%s %s, %s %s", tr("shading"), std::string(nameOf(r.shading)).c_str(), tr("reflection"),
-                    std::string(nameOf(r.reflection.model)).c_str());
+        ImGui::Text("%s %s, %s %s", tr("shading"), enumLabel(nameOf(r.shading)).c_str(), tr("reflection"),
+                    enumLabel(nameOf(r.reflection.model)).c_str());
         ImGui::TextWrapped("%s", tr(r.shading == ShadingMode::Phong ? "Phong: the normal interpolated and renormalized, lit at this pixel"
                                     : r.shading == ShadingMode::Gouraud ? "Gouraud: lit at the three vertices, the colours interpolated"
                                                                         : "flat: one colour for the face"));
@@ -1249,14 +1322,19 @@ void App::panelProbe() {
     ImGui::PushStyleColor(ImGuiCol_Text, ImGui::GetStyleColorVec4(ImGuiCol_TextDisabled));
     ImGui::TextWrapped("%s", tr("as the cpu reference computes it; arrows in the view: N white, L yellow, V cyan, R magenta, H green"));
     ImGui::PopStyleColor();
+    if (ImGui::CollapsingHeader(L("Specular lobe and attenuation").c_str(), ImGuiTreeNodeFlags_DefaultOpen)) plots();
     ImGui::End();
 }
 
 void App::panelPlots() {
-    // A section of the left panel (P opens and closes it), for the selected object and light.
+    // A section of the left panel (P opens and closes it), and of the probe's window.
     ImGui::SetNextItemOpen(showPlots_);
     showPlots_ = ImGui::CollapsingHeader(L("Specular lobe and attenuation").c_str());
-    if (!showPlots_) return;
+    if (showPlots_) plots();
+}
+
+// The specular lobe of the selected object's material and the attenuation of the selected light.
+void App::plots() {
     const Scene& scene = doc_.scene();
     const auto it = std::find_if(scene.objects.begin(), scene.objects.end(),
                                  [&](const Object& o) { return o.source == static_cast<std::size_t>(std::max(selectedObject_, 0)); });
@@ -1349,8 +1427,9 @@ void App::overlays() {
         const float x0 = vx + (i == 0 ? 0.0f : dividers_[i - 1] * vw);
         if (i > 0) dl->AddLine(ImVec2(x0, vy), ImVec2(x0, vy + vh), IM_COL32(255, 255, 255, 200), 2.0f);
         const Pane& p = panes_[i];
-        std::string label = panes_.size() > 1 ? p.label + "  " : "";
-        label += fmt::format("{} {:.1f} ms", p.drawnBackend, p.ms);
+        const bool named = fromName<ShadingMode>(p.label) || fromName<ReflectionModel>(p.label);  // a split's word, not a figure's label
+        std::string label = panes_.size() > 1 ? (named ? enumLabel(p.label) : p.label) + "  · " : "";
+        label += p.drawnBackend;
         dl->AddRectFilled(ImVec2(x0 + 6, vy + 6), ImVec2(x0 + 14 + ImGui::CalcTextSize(label.c_str()).x, vy + 28), IM_COL32(0, 0, 0, 150));
         dl->AddText(ImVec2(x0 + 10, vy + 8), IM_COL32(255, 255, 255, 255), label.c_str());
         if (!p.error.empty()) {
@@ -1358,10 +1437,32 @@ void App::overlays() {
             dl->AddText(nullptr, 0.0f, at, IM_COL32(255, 120, 100, 255), p.error.c_str(), nullptr, std::max(100.0f, vw / static_cast<float>(panes_.size()) - 20));
         }
     }
-    const std::string fps = fmt::format("{:.0f} {}  ({:.1f} ms)", frameMs_ > 0 ? 1000.0 / frameMs_ : 0.0, tr("frames/s"), frameMs_);
+    double drawn = 0.0;
+    for (const Pane& p : panes_) drawn += p.ms;
+    const std::string fps = fmt::format("{:.0f} {}  ·  {} {:.1f} ms", frameMs_ > 0 ? 1000.0 / frameMs_ : 0.0, tr("frames/s"),
+                                        tr("last drawn in"), drawn);
+    // The figure open: its number, title and caption along the bottom of the view.
+    if (figure_) {
+        const Figure& f = figures_[*figure_];
+        const std::string caption = fmt::format("{} {} — {}{}{}", tr("Figure"), f.numbers, f.title,
+                                                (language() == Language::Korean ? f.captionKo : f.captionEn).empty() ? "" : ": ",
+                                                language() == Language::Korean ? f.captionKo : f.captionEn);
+        const float wrap = vw - 20.0f;
+        const ImVec2 size = ImGui::CalcTextSize(caption.c_str(), nullptr, false, wrap);
+        dl->AddRectFilled(ImVec2(vx, vy + vh - size.y - 40), ImVec2(vx + vw, vy + vh - 30), IM_COL32(0, 0, 0, 170));
+        dl->AddText(nullptr, 0.0f, ImVec2(vx + 10, vy + vh - size.y - 35), IM_COL32(255, 255, 255, 255), caption.c_str(), nullptr, wrap);
+    }
     dl->AddText(ImVec2(vx + vw - ImGui::CalcTextSize(fps.c_str()).x - 10, vy + vh - 24), IM_COL32(230, 230, 230, 255), fps.c_str());
-    // Lights
-    if (showMarkers_)
+    // Lights, in each pane, clipped to it.
+    std::size_t pp = 0;  // the pane being drawn over
+    const auto proj = [&](Vec3 v, ImVec2& o) { return project(v, o, pp); };
+    const auto clipTo = [&](std::size_t pane) {
+        int x0 = 0, x1 = 0;
+        paneColumns(pane, static_cast<int>(vw), x0, x1);
+        dl->PushClipRect(ImVec2(vx + static_cast<float>(x0), vy), ImVec2(vx + static_cast<float>(x1), vy + vh), true);
+    };
+    for (pp = 0; showMarkers_ && pp < panes_.size(); ++pp) {
+        clipTo(pp);
         for (std::size_t i = 0; i < scene.lights.size(); ++i) {
             const ImU32 col = static_cast<int>(i) == selectedLight_ ? IM_COL32(255, 230, 80, 255) : IM_COL32(255, 200, 60, 220);
             std::visit([&](const auto& l) {
@@ -1369,19 +1470,19 @@ void App::overlays() {
                 ImVec2 s, e;
                 if constexpr (std::is_same_v<T, DirectionalLight>) {
                     const Vec3 at = cam.target - glm::normalize(l.direction) * (0.5f * dist);
-                    if (project(at, s) && project(at + glm::normalize(l.direction) * (0.15f * dist), e)) {
+                    if (proj(at, s) && proj(at + glm::normalize(l.direction) * (0.15f * dist), e)) {
                         dl->AddLine(s, e, col, 2.0f);
                         dl->AddCircle(s, 7.0f, col, 12, 2.0f);
                     }
                 } else {
-                    if (!project(l.position, s)) return;
+                    if (!proj(l.position, s)) return;
                     dl->AddCircleFilled(s, 6.0f, col);
                     dl->AddCircle(s, 9.0f, IM_COL32(0, 0, 0, 200), 16, 1.5f);
                     if constexpr (std::is_same_v<T, SpotLight>) {
                         // The cone: its axis and a circle at the cutoff, a quarter of the view's depth out.
                         const Vec3 S = glm::normalize(l.direction);
                         const float len = 0.3f * dist;
-                        if (project(l.position + S * len, e)) dl->AddLine(s, e, col, 1.5f);
+                        if (proj(l.position + S * len, e)) dl->AddLine(s, e, col, 1.5f);
                         if (l.cutoff < 90.0f) {
                             const Vec3 a = glm::normalize(glm::cross(S, std::abs(S.y) < 0.9f ? Vec3(0, 1, 0) : Vec3(1, 0, 0)));
                             const Vec3 b = glm::cross(S, a);
@@ -1392,7 +1493,7 @@ void App::overlays() {
                                 const float t = 6.2831853f * static_cast<float>(k) / 32.0f;
                                 const Vec3 p = l.position + S * len + (a * std::cos(t) + b * std::sin(t)) * r;
                                 ImVec2 q;
-                                if (!project(p, q)) {
+                                if (!proj(p, q)) {
                                     havePrev = false;
                                     continue;
                                 }
@@ -1408,40 +1509,56 @@ void App::overlays() {
                                            l.position + 0.5f * l.edgeU + 0.5f * l.edgeV, l.position - 0.5f * l.edgeU + 0.5f * l.edgeV};
                         for (int k = 0; k < 4; ++k) {
                             ImVec2 p, q;
-                            if (project(c[k], p) && project(c[(k + 1) % 4], q)) dl->AddLine(p, q, col, 1.5f);
+                            if (proj(c[k], p) && proj(c[(k + 1) % 4], q)) dl->AddLine(p, q, col, 1.5f);
                         }
                         for (int j = 0; j < l.samplesV; ++j)
                             for (int i2 = 0; i2 < l.samplesU; ++i2) {
                                 ImVec2 p;
-                                if (project(areaSamplePosition(l, i2, j), p)) dl->AddCircleFilled(p, 2.5f, col);
+                                if (proj(areaSamplePosition(l, i2, j), p)) dl->AddCircleFilled(p, 2.5f, col);
                             }
                     }
                 }
             }, scene.lights[i]);
         }
-    // The probe's vectors at the point(s) the equation was evaluated at.
+        dl->PopClipRect();
+    }
+    // The probe's vectors at the point(s) the equation was evaluated at: N and V, L towards each
+    // scene light (an area light: its centre), R and H for the selected light.
     if (probe_.open && probe_.result.hit) {
+        pp = static_cast<std::size_t>(probe_.pane);
+        clipTo(pp);
         const float len = 0.12f * dist;
         for (const Evaluation& ev : probe_.result.evaluations) {
             ImVec2 s;
-            if (!project(ev.at.P, s)) continue;
+            if (!proj(ev.at.P, s)) continue;
             auto arrow = [&](Vec3 v, ImU32 col, const char* name) {
                 ImVec2 e;
-                if (!project(ev.at.P + glm::normalize(v) * len, e)) return;
+                if (!proj(ev.at.P + glm::normalize(v) * len, e)) return;
                 dl->AddLine(s, e, col, 2.0f);
                 dl->AddCircleFilled(e, 3.0f, col);
                 dl->AddText(ImVec2(e.x + 4, e.y - 8), col, name);
             };
             arrow(ev.at.N, IM_COL32(255, 255, 255, 255), "N");
             arrow(ev.at.V, IM_COL32(80, 220, 255, 255), "V");
-            for (const LightTerms& t : ev.lights) {
-                if (glm::length(t.inc.L) == 0.0f) continue;
-                arrow(t.inc.L, IM_COL32(255, 220, 60, 255), "L");
+            const auto& lights = probe_.result.lights;
+            for (std::size_t li = 0; li < ev.lights.size() && li < lights.size(); ++li) {
+                const LightTerms& t = ev.lights[li];
+                const PunctualLight& pl = lights[li];
+                if (pl.sample > 0) continue;  // an area light: one L, for its first sample's row…
+                Vec3 L = t.inc.L;
+                if (pl.sample == 0 && static_cast<std::size_t>(pl.source) < scene.lights.size())
+                    if (const auto* a = std::get_if<AreaLight>(&scene.lights[static_cast<std::size_t>(pl.source)]))
+                        L = a->position - ev.at.P;  // …towards its centre
+                if (glm::length(L) == 0.0f) continue;
+                const std::string name = scene.lights.size() > 1 ? fmt::format("L{}", pl.source) : "L";
+                arrow(L, IM_COL32(255, 220, 60, 255), name.c_str());
+                if (pl.source != selectedLight_ || pl.sample >= 0) continue;
                 if (glm::length(t.R) > 0.0f) arrow(t.R, IM_COL32(255, 90, 220, 255), "R");
                 if (glm::length(t.H) > 0.0f) arrow(t.H, IM_COL32(90, 255, 120, 255), "H");
             }
             dl->AddCircleFilled(s, 3.5f, IM_COL32(255, 60, 60, 255));
         }
+        dl->PopClipRect();
     }
     if (!fontNote_.empty()) dl->AddText(ImVec2(vx + 10, vy + vh - 44), IM_COL32(255, 160, 120, 255), fontNote_.c_str());
 }
@@ -1573,7 +1690,7 @@ bool App::scriptStep() {
         } else if (cmd == "save-scene") {
             if (rest.empty()) bad("expected a path");
             try {
-                doc_.save(rest, std::pair{static_cast<int>(vw), static_cast<int>(vh)});
+                doc_.save(rest, saveSize());
             } catch (const std::exception& e) {
                 bad(e.what());
             }

@@ -39,12 +39,6 @@ public:
     /// 0, row 0 at the bottom, the scene's image size), to blit or read in the caller's context.
     /// 0 for cpu.
     virtual unsigned glFramebuffer() const { return 0; }
-    /// Draws only columns [x0, x1) of the next frames (the viewer's split panes: each pane shows
-    /// its own columns); the others keep whatever they held. (0, 0): every column, the default.
-    virtual void setColumns(int x0, int x1) {
-        (void)x0;
-        (void)x1;
-    }
 };
 
 /// "cpu", "gl" or "gl-fixed". A GL backend creates its context here: GlUnavailable (an

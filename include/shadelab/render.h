@@ -88,9 +88,6 @@ public:
     void render(const Scene& scene, Image& target, RenderStats* stats = nullptr);
     /// The id buffers of the next render (nullptr: none).
     void setIdBuffers(IdBuffers* ids);
-    /// Renders only the 64-pixel tiles that meet columns [x0, x1) (0, 0: all); the other pixels
-    /// of the target keep what they held. Every pixel drawn is the one a full frame draws.
-    void setColumns(int x0, int x1);
 
     std::string_view simd() const;  ///< the target that runs, or "off"
     int threads() const;

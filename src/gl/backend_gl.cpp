@@ -82,10 +82,6 @@ public:
     }
 
     unsigned glFramebuffer() const override { return fb_ ? fb_->id() : 0; }
-    void setColumns(int x0, int x1) override {
-        columnsFrom_ = x0;
-        columnsTo_ = x1;
-    }
     std::string_view name() const override { return "gl"; }
 
     void prepare(const Scene& scene, Image& target) override {
@@ -108,7 +104,7 @@ public:
         const bool srgb = scene.render.encoding == Encoding::Srgb;
         unsigned char bg[3];
         for (int c = 0; c < 3; ++c) bg[c] = toByte(scene.image.background[c], srgb);
-        gl::beginFrameState(columnsFrom_, columnsTo_, H);  // a caller's context may have left blending on
+        gl::beginFrameState();  // a caller's context may have left blending or the scissor on
         gl::clearTo(bg);
         glEnable(GL_DEPTH_TEST);
         glDepthFunc(GL_LESS);
@@ -202,7 +198,6 @@ public:
         }
         glBindVertexArray(0);
         gl::checkGl("drawing");
-        glDisable(GL_SCISSOR_TEST);
         glFinish();
         if (stats) {
             stats->triangles = stats->rasterized = triangles;
@@ -390,7 +385,6 @@ private:
     NormalCache normalCache_;
     std::unique_ptr<gl::Framebuffer> fb_;
     int fbW_ = 0, fbH_ = 0;
-    int columnsFrom_ = 0, columnsTo_ = 0;
 };
 
 static_assert(static_cast<int>(ReflectionModel::Lambert) == 0 && static_cast<int>(ReflectionModel::Phong) == 1 &&

@@ -63,10 +63,6 @@ public:
         if (!o.glCurrentContext) context_.emplace(gl::Profile::Compatibility);
     }
     unsigned glFramebuffer() const override { return fb_ ? fb_->id() : 0; }
-    void setColumns(int x0, int x1) override {
-        columnsFrom_ = x0;
-        columnsTo_ = x1;
-    }
     std::string_view name() const override { return "gl-fixed"; }
 
     void draw(const Scene& scene, RenderStats* stats) override {
@@ -81,7 +77,7 @@ public:
         fb_->bind();
         unsigned char bg[3];
         for (int c = 0; c < 3; ++c) bg[c] = toByte(scene.image.background[c], false);
-        gl::beginFrameState(columnsFrom_, columnsTo_, H);  // a caller's context may have left blending on
+        gl::beginFrameState();  // a caller's context may have left blending or the scissor on
         gl::clearTo(bg);
         glDisable(GL_TEXTURE_2D);
         glUseProgram(0);
@@ -157,7 +153,6 @@ public:
             glPopMatrix();
         }
         gl::checkGl("fixed-function drawing");
-        glDisable(GL_SCISSOR_TEST);
         glFinish();
         if (stats) stats->triangles = stats->rasterized = triangles;
     }
@@ -173,7 +168,6 @@ private:
     RenderOptions options_;
     std::unique_ptr<gl::Framebuffer> fb_;
     int fbW_ = 0, fbH_ = 0;
-    int columnsFrom_ = 0, columnsTo_ = 0;
 };
 
 }  // namespace

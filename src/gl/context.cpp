@@ -171,14 +171,9 @@ void readImage(int width, int height, Image& img) {
     }
 }
 
-void beginFrameState(int x0, int x1, int height) {
+void beginFrameState() {
     glDisable(GL_BLEND);
-    if (x1 > x0) {
-        glEnable(GL_SCISSOR_TEST);
-        glScissor(x0, 0, x1 - x0, height);
-    } else {
-        glDisable(GL_SCISSOR_TEST);
-    }
+    glDisable(GL_SCISSOR_TEST);
 }
 
 void clearTo(const unsigned char rgb[3]) {

@@ -72,9 +72,9 @@ Image readImage(int width, int height);
 /// The same into an existing image (resized if needed; its storage is reused).
 void readImage(int width, int height, Image& into);
 
-/// The state a frame starts from in a context that other drawing shares: blending off, and the
-/// scissor on for columns [x0, x1) of a `height`-row target, or off when x1 <= x0 (all).
-void beginFrameState(int x0, int x1, int height);
+/// The state a frame starts from in a context that other drawing shares: blending and the
+/// scissor test off.
+void beginFrameState();
 
 /// Clears colour (to the given bytes, exactly) and depth.
 void clearTo(const unsigned char rgb[3]);

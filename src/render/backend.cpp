@@ -18,7 +18,6 @@ public:
     void render(const Scene& scene, Image& target, RenderStats* stats) override { renderer_.render(scene, target, stats); }
     void draw(const Scene& scene, RenderStats* stats) override { renderer_.render(scene, own_, stats); }
     std::string_view name() const override { return "cpu"; }
-    void setColumns(int x0, int x1) override { renderer_.setColumns(x0, x1); }
 
 private:
     CpuRenderer renderer_;

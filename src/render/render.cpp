@@ -53,7 +53,6 @@ struct CpuRenderer::Impl {
     NormalCache normals;
     detail::FrameData frame;
     std::vector<std::unique_ptr<detail::TileScratch>> scratch;  // one per worker slot
-    int columnsFrom = 0, columnsTo = 0;  // setColumns; 0, 0: all
 
     void sizeTarget(Image& target) const {
         const auto n = static_cast<std::size_t>(frame.width) * frame.height * 3;
@@ -75,7 +74,6 @@ struct CpuRenderer::Impl {
         pool.forEach(tileCount, [&](std::size_t tile, int slot) {
             TileScratch& s = *scratch[static_cast<std::size_t>(slot)];
             const int tx = static_cast<int>(tile % f.tilesX), ty = static_cast<int>(tile / f.tilesX);
-            if (columnsTo > columnsFrom && (tx * kTile + kTile <= columnsFrom || tx * kTile >= columnsTo)) return;
             const TileTask task{tx * kTile, ty * kTile, std::min(tx * kTile + kTile, f.width) - 1,
                                 std::min(ty * kTile + kTile, f.height) - 1};
             s.list.clear();
@@ -95,10 +93,7 @@ CpuRenderer::~CpuRenderer() = default;
 std::string_view CpuRenderer::simd() const { return impl_->kernels->name; }
 int CpuRenderer::threads() const { return impl_->pool.threads(); }
 void CpuRenderer::setIdBuffers(IdBuffers* ids) { impl_->options.ids = ids; }
-void CpuRenderer::setColumns(int x0, int x1) {
-    impl_->columnsFrom = x0;
-    impl_->columnsTo = x1;
-}
+
 
 void CpuRenderer::prepare(const Scene& scene, Image& target) {
     Impl& m = *impl_;

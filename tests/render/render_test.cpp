@@ -263,35 +263,3 @@ TEST(Render, EveryShadingModeWithEveryReflectionModel) {
             images.push_back(img.rgb);
         }
 }
-
-// setColumns (the viewer's split panes): the tiles meeting the columns are the full frame's
-// pixels, byte for byte; the rest of the target is left as it was.
-TEST(Render, ColumnsDrawOnlyTheirTiles) {
-    Scene s = topDown(300);
-    Object o;
-    o.shape = "sphere";
-    o.mesh = makeSphere(1.5f, 24, 12);
-    s.objects.push_back(o);
-    PointLight l;
-    l.position = {1, 3, 1};
-    l.color.id = l.color.is = Rgb(1.0f);
-    s.lights.push_back(l);
-    const Image full = renderCpu(s, {});
-    ASSERT_NE(full.pixel(150, 150)[0], 0);  // the sphere covers the middle tiles
-    CpuRenderer r;
-    Image img;
-    img.width = 300;
-    img.height = 300;
-    img.rgb.assign(300 * 300 * 3, 0xAB);
-    r.setColumns(100, 200);  // tiles 1, 2 and 3: x in [64, 256)
-    r.render(s, img);
-    for (int y = 0; y < 300; ++y)
-        for (int x = 0; x < 300; ++x)
-            for (int c = 0; c < 3; ++c) {
-                if (x >= 64 && x < 256) ASSERT_EQ(img.pixel(x, y)[c], full.pixel(x, y)[c]) << x << "," << y;
-                else ASSERT_EQ(img.pixel(x, y)[c], 0xAB) << x << "," << y;
-            }
-    r.setColumns(0, 0);  // all again
-    r.render(s, img);
-    EXPECT_EQ(img.rgb, full.rgb);
-}

@@ -222,22 +222,29 @@ TEST(ViewTexts, EveryLiteralHasAKoreanEntry) {
     for (const std::string& k : keys) EXPECT_NE(table.find("{\"" + k + "\","), std::string::npos) << "no Korean for \"" << k << "\"";
 }
 
-// Split view: each pane is its own setting, the divider between them.
+// Split view: side by side, each pane the whole scene in its own setting — the image
+// `shadelab render --shading …` draws at the pane's size (which the saved scene has).
 TEST_F(View, SplitPanesShowTheirSettings) {
-    const RunResult r = view(scene("shading.json"),
-                             "split flat gouraud phong\nviewport " + path("split.png") + "\nsplit off\nset render.shading=flat\nviewport " +
-                                 path("flat.png") + "\nset render.shading=phong\nviewport " + path("phong.png") + "\n",
-                             "900x320");
+    const RunResult r = view(scene("shading.json"), "split flat gouraud phong\nviewport " + path("split.png") + "\nsave-scene " +
+                                                        path("s.json") + "\n",
+                             "1800x400");
     ASSERT_EQ(r.code, 0) << r.out;
-    const Png split = load(path("split.png")), flat = load(path("flat.png")), phong = load(path("phong.png"));
-    // The left third is the flat image's, the right third the phong image's.
-    int leftDiff = 0, rightDiff = 0;
-    for (int y = 0; y < split.h; ++y) {
-        for (int x = 0; x < 290; ++x) leftDiff += std::memcmp(split.px(x, y), flat.px(x, y), 3) != 0;
-        for (int x = 610; x < 900; ++x) rightDiff += std::memcmp(split.px(x, y), phong.px(x, y), 3) != 0;
+    const Png split = load(path("split.png"));
+    // Three panes of shading.json's 900 : 320 aspect side by side: 1800 × 213, 600 × 213 each.
+    ASSERT_EQ(split.w, 1800);
+    ASSERT_EQ(split.h, 213);
+    for (const auto& [pane, shading] : {std::pair{0, "flat"}, std::pair{1, "gouraud"}, std::pair{2, "phong"}}) {
+        SCOPED_TRACE(shading);
+        ASSERT_EQ(cli("render " + path("s.json") + " --backend gl --shading " + shading + " -o " + path("p.png")).code, 0);
+        const Png p = load(path("p.png"));
+        ASSERT_EQ(p.w, 600);
+        ASSERT_EQ(p.h, 213);
+        int worst = 0;
+        for (int y = 0; y < p.h; ++y)
+            for (int x = 0; x < p.w; ++x)
+                for (int c = 0; c < 3; ++c) worst = std::max(worst, std::abs(int(split.px(600 * pane + x, y)[c]) - int(p.px(x, y)[c])));
+        EXPECT_LE(worst, 1);
     }
-    EXPECT_EQ(leftDiff, 0);
-    EXPECT_EQ(rightDiff, 0);
 }
 
 TEST_F(View, ABadScriptLineIsNamed) {
@@ -300,11 +307,11 @@ TEST_F(View, RealMouseInputDragsAndProbes) {
     wid = wid.substr(0, wid.find('\n'));
     std::this_thread::sleep_for(std::chrono::milliseconds(500));
     // The "R:0.150" field of the global ambient colour, dragged 40 px to the right; then a
-    // click on the middle sphere (the 900 × 320 view sits 80 px down in the 900 × 480 area:
-    // window 890, 240 is view pixel 450, 160).
+    // click on the middle sphere (the 900 × 320 view sits 80 px down in the 900 × 480 area, right
+    // of the 470-pixel panel: window 920, 240 is view pixel 450, 160).
     const RunResult drag = run("xdotool mousemove --window " + wid + " 50 472 mousedown 1 sleep 0.2 mousemove --window " + wid +
                                " 70 472 sleep 0.2 mousemove --window " + wid + " 90 472 sleep 0.2 mouseup 1 sleep 0.3 mousemove --window " +
-                               wid + " 890 240 sleep 0.2 click 1 sleep 0.5");
+                               wid + " 920 240 sleep 0.2 click 1 sleep 0.5");
     EXPECT_EQ(drag.code, 0) << drag.out;
     std::ofstream(path("done")) << "";
     viewer.join();
