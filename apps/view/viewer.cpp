@@ -115,6 +115,7 @@ class App {
 public:
     explicit App(const Options& o) : opt_(o) {}
     int run();
+    int settle_ = 4;  // frames still to draw after the last input before sleeping until the next
 
 private:
     // Set-up
@@ -236,8 +237,19 @@ bool App::openWindow(int width, int height) {
     glfwSwapInterval(0);
     glfwSetWindowUserPointer(window_, this);
     glfwSetDropCallback(window_, [](GLFWwindow* w, int count, const char** paths) {
-        if (count > 0) static_cast<App*>(glfwGetWindowUserPointer(w))->openScene(paths[0]);
+        App* app = static_cast<App*>(glfwGetWindowUserPointer(w));
+        app->settle_ = 4;
+        if (count > 0) app->openScene(paths[0]);
     });
+    // Any input marks the next frames as needed (ImGui's backend chains to these); idle, the
+    // viewer sleeps until the next event.
+    glfwSetCursorPosCallback(window_, [](GLFWwindow* w, double, double) { static_cast<App*>(glfwGetWindowUserPointer(w))->settle_ = 4; });
+    glfwSetMouseButtonCallback(window_, [](GLFWwindow* w, int, int, int) { static_cast<App*>(glfwGetWindowUserPointer(w))->settle_ = 4; });
+    glfwSetScrollCallback(window_, [](GLFWwindow* w, double, double) { static_cast<App*>(glfwGetWindowUserPointer(w))->settle_ = 4; });
+    glfwSetKeyCallback(window_, [](GLFWwindow* w, int, int, int, int) { static_cast<App*>(glfwGetWindowUserPointer(w))->settle_ = 4; });
+    glfwSetCharCallback(window_, [](GLFWwindow* w, unsigned int) { static_cast<App*>(glfwGetWindowUserPointer(w))->settle_ = 4; });
+    glfwSetFramebufferSizeCallback(window_, [](GLFWwindow* w, int, int) { static_cast<App*>(glfwGetWindowUserPointer(w))->settle_ = 4; });
+    glfwSetWindowFocusCallback(window_, [](GLFWwindow* w, int) { static_cast<App*>(glfwGetWindowUserPointer(w))->settle_ = 4; });
     return true;
 }
 
@@ -1811,9 +1823,12 @@ int App::run() {
         } else {
             while (exitCode_ < 0) {
                 const bool scripted = !script_.empty();
-                if (scripted) glfwPollEvents();
-                else if (drag_ != Drag::None || pending_ != Pending::None) glfwPollEvents();
-                else glfwWaitEventsTimeout(0.05);  // idle: nothing to draw until an event
+                if (scripted || settle_ > 0 || drag_ != Drag::None || pending_ != Pending::None) {
+                    glfwPollEvents();
+                    if (settle_ > 0) --settle_;
+                } else {
+                    glfwWaitEventsTimeout(1.0);  // idle: nothing to draw until an event (or a second)
+                }
                 if (glfwWindowShouldClose(window_)) {
                     glfwSetWindowShouldClose(window_, GLFW_FALSE);
                     if (doc_.modified() && !scripted) pending_ = Pending::Quit;
