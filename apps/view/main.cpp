@@ -30,6 +30,8 @@ int main(int argc, char** argv) {
     app.add_option("--frames", o.benchFrames, "Frames per backend for --bench")->check(CLI::Range(1, 100000));
     app.add_option("--backend", o.backend, "The renderer to start with")->check(CLI::IsMember({"gl", "cpu", "gl-fixed"}));
     app.add_option("--language", o.language, "en or ko")->check(CLI::IsMember({"en", "ko"}));
+    app.add_option("--font-size", o.fontSize, "The panels' text size in pixels (17; 22 or more reads on a projector)")
+        ->check(CLI::Range(10, 48));
     app.footer(
         "Mouse: left drag orbits, right drag pans, the wheel zooms, a click probes the pixel, a light marker drags the light.\n"
         "F1 lists the keys. Examples:\n"

@@ -44,7 +44,6 @@ namespace fs = std::filesystem;
 using Clock = std::chrono::steady_clock;
 using Json = SceneDocument::Json;
 
-constexpr float kPanelWidth = 470.0f;
 
 // The scene shown when none is given: the chapter's three shading methods on one sphere each.
 constexpr const char* kDefaultScene = R"({
@@ -118,6 +117,8 @@ public:
     int settle_ = 4;  // frames still to draw after the last input before sleeping until the next
 
 private:
+    float panelWidth_ = 470.0f;  // the left panel, scaled with the font
+
     // Set-up
     bool openWindow(int width, int height);
     void loadFonts();
@@ -255,7 +256,7 @@ bool App::openWindow(int width, int height) {
 
 void App::loadFonts() {
     ImGuiIO& io = ImGui::GetIO();
-    const float size = 17.0f;
+    const float size = static_cast<float>(opt_.fontSize);
     const char* latin = "/usr/share/fonts/truetype/dejavu/DejaVuSans.ttf";
     const char* cjk = "/usr/share/fonts/opentype/noto/NotoSansCJK-Regular.ttc";
     // Latin, Greek (α σ θ), punctuation (— …), super- and subscripts (²), arrows and maths
@@ -426,7 +427,7 @@ void App::openFigure(std::size_t index) {
 void App::viewRect(float& x, float& y, float& w, float& h) const {
     int fw = 0, fh = 0;
     glfwGetFramebufferSize(window_, &fw, &fh);
-    const float aw = std::max(1.0f, static_cast<float>(fw) - kPanelWidth), ah = std::max(1.0f, static_cast<float>(fh));
+    const float aw = std::max(1.0f, static_cast<float>(fw) - panelWidth_), ah = std::max(1.0f, static_cast<float>(fh));
     const Scene& s = doc_.scene();
     const float aspect = static_cast<float>(panes_.size()) * static_cast<float>(s.image.width) / static_cast<float>(std::max(1, s.image.height));
     if (aw / ah > aspect) {
@@ -436,7 +437,7 @@ void App::viewRect(float& x, float& y, float& w, float& h) const {
         w = aw;
         h = std::max(1.0f, std::round(aw / aspect));
     }
-    x = kPanelWidth + std::floor(0.5f * (aw - w));
+    x = panelWidth_ + std::floor(0.5f * (aw - w));
     y = std::floor(0.5f * (ah - h));
 }
 
@@ -801,7 +802,7 @@ void App::frame() {
         glEnable(GL_SCISSOR_TEST);
         glClearColor(0.11f, 0.11f, 0.13f, 1.0f);
         const int X = static_cast<int>(bx), Y = static_cast<int>(by), Wv = static_cast<int>(bw), Hv = static_cast<int>(bh);
-        const int panel = static_cast<int>(kPanelWidth);
+        const int panel = static_cast<int>(panelWidth_);
         const int bars[4][4] = {{panel, 0, X - panel, fh}, {X + Wv, 0, fw - X - Wv, fh}, {X, 0, Wv, fh - Y - Hv}, {X, fh - Y, Wv, Y}};
         for (const auto& b : bars)
             if (b[2] > 0 && b[3] > 0) {
@@ -874,10 +875,10 @@ void App::panelMain() {
     int fw = 0, fh = 0;
     glfwGetFramebufferSize(window_, &fw, &fh);
     ImGui::SetNextWindowPos(ImVec2(0, 0));
-    ImGui::SetNextWindowSize(ImVec2(kPanelWidth, static_cast<float>(fh)));
+    ImGui::SetNextWindowSize(ImVec2(panelWidth_, static_cast<float>(fh)));
     ImGui::Begin("shadelab##main", nullptr, ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoCollapse |
                                                   ImGuiWindowFlags_NoTitleBar);
-    ImGui::PushItemWidth(245.0f);  // room for the labels beside the fields
+    ImGui::PushItemWidth(std::round(245.0f * static_cast<float>(opt_.fontSize) / 17.0f));  // room for the labels beside the fields
     ImGui::TextUnformatted(fmt::format("shadelab-view — {}{}", fs::path(doc_.name()).filename().string(), doc_.modified() ? " *" : "").c_str());
     if (!status_.empty()) {  // the last message (a scene that did not read, a save), where it is seen
         ImGui::PushStyleColor(ImGuiCol_Text, ImVec4(1.0f, 0.78f, 0.45f, 1.0f));
@@ -1251,12 +1252,12 @@ void App::panelProbe() {
     if (!probe_.placed) {
         int fw = 0, fh = 0;
         glfwGetFramebufferSize(window_, &fw, &fh);
-        const float W = static_cast<float>(fw), H = static_cast<float>(fh), areaW = W - kPanelWidth;
+        const float W = static_cast<float>(fw), H = static_cast<float>(fh), areaW = W - panelWidth_;
         struct Band {
             float x, y, w, h;
         };
-        const Band bands[] = {{kPanelWidth, 0, areaW, vy}, {kPanelWidth, vy + vh, areaW, H - vy - vh},
-                              {kPanelWidth, 0, vx - kPanelWidth, H}, {vx + vw, 0, W - vx - vw, H}};
+        const Band bands[] = {{panelWidth_, 0, areaW, vy}, {panelWidth_, vy + vh, areaW, H - vy - vh},
+                              {panelWidth_, 0, vx - panelWidth_, H}, {vx + vw, 0, W - vx - vw, H}};
         const Band* best = nullptr;
         for (const Band& b : bands)
             if (b.w >= 380 && b.h >= 150 && (!best || b.w * b.h > best->w * best->h)) best = &b;
@@ -1268,9 +1269,9 @@ void App::panelProbe() {
             int x0 = 0, x1 = 0;
             paneColumns(static_cast<std::size_t>(probe_.pane), static_cast<int>(vw), x0, x1);
             const float clickX = vx + static_cast<float>(x0 + probe_.x);
-            const bool right = clickX < kPanelWidth + 0.5f * areaW;
+            const bool right = clickX < panelWidth_ + 0.5f * areaW;
             size = ImVec2(std::min(560.0f, areaW * 0.5f - 10.0f), H - 20.0f);
-            pos = ImVec2(right ? W - size.x - 10.0f : kPanelWidth + 10.0f, 10.0f);
+            pos = ImVec2(right ? W - size.x - 10.0f : panelWidth_ + 10.0f, 10.0f);
         }
         ImGui::SetNextWindowPos(pos, ImGuiCond_Always);
         ImGui::SetNextWindowSize(size, ImGuiCond_Always);
@@ -1395,7 +1396,7 @@ void App::plots() {
 
 void App::panelHelp() {
     if (!showHelp_) return;
-    ImGui::SetNextWindowPos(ImVec2(kPanelWidth + 40, 40), ImGuiCond_FirstUseEver);
+    ImGui::SetNextWindowPos(ImVec2(panelWidth_ + 40, 40), ImGuiCond_FirstUseEver);
     if (!ImGui::Begin(L("Keys and mouse (F1)").c_str(), &showHelp_, ImGuiWindowFlags_AlwaysAutoResize)) {
         ImGui::End();
         return;
@@ -1763,6 +1764,7 @@ int App::bench() {
 int App::run() {
     if (opt_.language == "ko") setLanguage(Language::Korean);
     backend_ = opt_.backend;
+    panelWidth_ = std::round(470.0f * static_cast<float>(opt_.fontSize) / 17.0f);
     if (!opt_.script.empty()) {
         std::ifstream in(opt_.script);
         if (!in) {
@@ -1783,7 +1785,7 @@ int App::run() {
         std::fprintf(stderr, "shadelab-view: %s\n", e.what());
         return 2;
     }
-    if (!openWindow(opt_.width + static_cast<int>(kPanelWidth), opt_.height)) {
+    if (!openWindow(opt_.width + static_cast<int>(panelWidth_), opt_.height)) {
         const char* display = std::getenv("DISPLAY");
         std::fprintf(stderr, "shadelab-view: no display to open a window on (%s); the CLI renders without one: shadelab render SCENE\n",
                      display && *display ? fmt::format("DISPLAY={} cannot be opened or offers no OpenGL 3.3", display).c_str()

@@ -16,6 +16,7 @@ struct Options {
     int benchFrames = 120;
     std::string backend = "gl";
     std::string language = "en";
+    int fontSize = 17;         ///< pixels; larger for a projector
     std::string galleryDir;    ///< scenes/gallery (figure presets)
     std::string scenesDir;     ///< scenes (the demo scenes)
 };
