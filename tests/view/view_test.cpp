@@ -208,7 +208,8 @@ TEST(ViewTexts, EveryLiteralHasAKoreanEntry) {
         std::ifstream in(std::string(SHADELAB_SOURCE_DIR) + "/" + p);
         return std::string((std::istreambuf_iterator<char>(in)), {});
     };
-    const std::string code = read("apps/view/viewer.cpp"), table = read("apps/view/text.cpp");
+    const std::string code = read("apps/view/app.cpp") + read("apps/view/panels.cpp") + read("apps/view/script.cpp");
+    const std::string table = read("apps/view/text.cpp");
     ASSERT_FALSE(code.empty());
     const std::regex call(R"re(\b(?:tr|L|tooltip)\("((?:[^"\\]|\\.)*)"\))re");
     const std::regex combo(R"re(comboEnum\("((?:[^"\\]|\\.)*)",[^,]*,\s*"((?:[^"\\]|\\.)*)"\))re");

@@ -1,0 +1,802 @@
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <memory>
+#include <optional>
+#include <sstream>
+
+#include <epoxy/gl.h>
+#define GLFW_INCLUDE_NONE
+#include <GLFW/glfw3.h>
+#include <backends/imgui_impl_glfw.h>
+#include <backends/imgui_impl_opengl3.h>
+#include <imgui.h>
+#include <imgui_internal.h>  // ImTextCharFromUtf8
+
+#include <glm/gtc/matrix_transform.hpp>
+
+#include <fmt/format.h>
+
+#include <shadelab/backend.h>
+#include <shadelab/error.h>
+#include <shadelab/material.h>
+#include <shadelab/microfacet.h>
+#include <shadelab/names.h>
+#include <shadelab/png.h>
+#include <shadelab/probe.h>
+#include <shadelab/probe_json.h>
+#include <shadelab/scene_document.h>
+
+#include "app.h"
+#include "text.h"
+
+namespace shadelab::view {
+
+namespace fs = std::filesystem;
+
+// The scene shown when none is given: the chapter's three shading methods on one sphere each.
+const char* const kDefaultScene = R"({
+  "image": {"width": 1280, "height": 720, "background": [0.08, 0.08, 0.1]},
+  "camera": {"eye": [0, 0.6, 7], "target": [0, 0, 0], "fov_y": 35},
+  "render": {"shading": "phong", "reflection": "phong"},
+  "ambient": [0.15, 0.15, 0.15],
+  "materials": {
+    "blue": {"ka": [0.1, 0.15, 0.35], "kd": [0.2, 0.35, 0.8], "ks": [0.8, 0.8, 0.8], "shininess": 40}
+  },
+  "lights": [{"type": "point", "position": [3, 4, 5], "id": [1, 1, 1], "is": [1, 1, 1]}],
+  "objects": [
+    {"shape": "sphere", "segments": 16, "rings": 8, "material": "blue", "transform": {"translate": [-2.3, 0, 0]}},
+    {"shape": "sphere", "segments": 16, "rings": 8, "material": "blue"},
+    {"shape": "sphere", "segments": 16, "rings": 8, "material": "blue", "transform": {"translate": [2.3, 0, 0]}}
+  ]
+}
+)";
+
+
+// --- set-up ------------------------------------------------------------------------------------
+
+bool App::openWindow(int width, int height) {
+    glfwSetErrorCallback([](int, const char*) {});
+    if (!glfwInit()) return false;
+    // A compatibility context runs all three backends in the window; core 3.3 if none is offered.
+    for (const bool compat : {true, false}) {
+        glfwDefaultWindowHints();
+        glfwWindowHint(GLFW_CONTEXT_VERSION_MAJOR, 3);
+        glfwWindowHint(GLFW_CONTEXT_VERSION_MINOR, compat ? 0 : 3);
+        if (!compat) {
+            glfwWindowHint(GLFW_OPENGL_PROFILE, GLFW_OPENGL_CORE_PROFILE);
+            glfwWindowHint(GLFW_OPENGL_FORWARD_COMPAT, GLFW_TRUE);
+        }
+        window_ = glfwCreateWindow(width, height, "shadelab-view", nullptr, nullptr);
+        if (window_) {
+            glfwMakeContextCurrent(window_);
+            if (epoxy_gl_version() >= 33) {
+                compatContext_ = compat;
+                break;
+            }
+            glfwDestroyWindow(window_);
+            window_ = nullptr;
+        }
+    }
+    if (!window_) return false;
+    glfwSwapInterval(0);
+    glfwSetWindowUserPointer(window_, this);
+    glfwSetDropCallback(window_, [](GLFWwindow* w, int count, const char** paths) {
+        App* app = static_cast<App*>(glfwGetWindowUserPointer(w));
+        app->settle_ = 4;
+        if (count > 0) app->openScene(paths[0]);
+    });
+    // Any input marks the next frames as needed (ImGui's backend chains to these); idle, the
+    // viewer sleeps until the next event.
+    glfwSetCursorPosCallback(window_, [](GLFWwindow* w, double, double) { static_cast<App*>(glfwGetWindowUserPointer(w))->settle_ = 4; });
+    glfwSetMouseButtonCallback(window_, [](GLFWwindow* w, int, int, int) { static_cast<App*>(glfwGetWindowUserPointer(w))->settle_ = 4; });
+    glfwSetScrollCallback(window_, [](GLFWwindow* w, double, double) { static_cast<App*>(glfwGetWindowUserPointer(w))->settle_ = 4; });
+    glfwSetKeyCallback(window_, [](GLFWwindow* w, int, int, int, int) { static_cast<App*>(glfwGetWindowUserPointer(w))->settle_ = 4; });
+    glfwSetCharCallback(window_, [](GLFWwindow* w, unsigned int) { static_cast<App*>(glfwGetWindowUserPointer(w))->settle_ = 4; });
+    glfwSetFramebufferSizeCallback(window_, [](GLFWwindow* w, int, int) { static_cast<App*>(glfwGetWindowUserPointer(w))->settle_ = 4; });
+    glfwSetWindowFocusCallback(window_, [](GLFWwindow* w, int) { static_cast<App*>(glfwGetWindowUserPointer(w))->settle_ = 4; });
+    return true;
+}
+
+void App::loadFonts() {
+    ImGuiIO& io = ImGui::GetIO();
+    const float size = static_cast<float>(opt_.fontSize);
+    const char* latin = "/usr/share/fonts/truetype/dejavu/DejaVuSans.ttf";
+    const char* cjk = "/usr/share/fonts/opentype/noto/NotoSansCJK-Regular.ttc";
+    // Latin, Greek (α σ θ), punctuation (— …), super- and subscripts (²), arrows and maths
+    // (→ Σ ×), and of Korean only the glyphs the texts use (all 11,172 syllables would make a
+    // large atlas).
+    static ImVector<ImWchar> ranges;
+    static const ImWchar symbols[] = {0x0370, 0x03FF, 0x2000, 0x206F, 0x2070, 0x209F, 0x2190, 0x21FF, 0x2200, 0x22FF, 0x25A0, 0x25FF, 0};
+    ImFontGlyphRangesBuilder b;
+    for (const char* t : koreanTexts()) b.AddText(t);
+    b.AddRanges(io.Fonts->GetGlyphRangesDefault());
+    b.AddRanges(symbols);
+    b.BuildRanges(&ranges);
+    if (fs::exists(latin)) io.Fonts->AddFontFromFileTTF(latin, size, nullptr, ranges.Data);
+    else io.Fonts->AddFontDefault();
+    if (fs::exists(cjk)) {
+        ImFontConfig cfg;
+        cfg.MergeMode = true;
+        cfg.FontNo = 1;  // the .ttc's Korean face (Noto Sans CJK KR)
+        io.Fonts->AddFontFromFileTTF(cjk, size * 1.08f, &cfg, ranges.Data);  // Noto CJK draws smaller than DejaVu at one size
+    } else {
+        fontNote_ = "no CJK font (fonts-noto-cjk): Korean labels fall back to ImGui's font";
+        std::fprintf(stderr, "shadelab-view: %s\n", fontNote_.c_str());
+    }
+    io.Fonts->Build();
+    // Every character of every Korean text must have a glyph: say so if one has none.
+    const ImFont* font = io.Fonts->Fonts[0];
+    int missingGlyphs = 0;
+    for (const char* t : koreanTexts())
+        for (const char* c = t; *c;) {
+            unsigned int cp = 0;
+            c += ImTextCharFromUtf8(&cp, c, nullptr);
+            if (cp >= 0x80 && !font->FindGlyphNoFallback(static_cast<ImWchar>(cp))) ++missingGlyphs;
+        }
+    if (missingGlyphs > 0) {
+        fontNote_ = fmt::format("{} Korean characters have no glyph in the fonts", missingGlyphs);
+        std::fprintf(stderr, "shadelab-view: %s\n", fontNote_.c_str());
+    }
+}
+
+void App::loadPresets() {
+    if (!opt_.scenesDir.empty() && fs::is_directory(opt_.scenesDir))
+        for (const auto& e : fs::directory_iterator(opt_.scenesDir))
+            if (e.path().extension() == ".json") demoScenes_.push_back(e.path().string());
+    std::sort(demoScenes_.begin(), demoScenes_.end());
+    const std::string manifest = opt_.galleryDir + "/figures.json";
+    std::ifstream in(manifest);
+    if (!in) return;
+    try {
+        const Json m = Json::parse(in);
+        for (const Json& f : m.at("figures")) {
+            if (!f.contains("scene")) continue;
+            Figure fig;
+            for (const Json& n : f.at("numbers")) fig.numbers += (fig.numbers.empty() ? "" : ", ") + n.get<std::string>();
+            fig.title = f.value("title", "");
+            fig.captionEn = f.value("caption_en", "");
+            fig.captionKo = f.value("caption_ko", "");
+            fig.scene = opt_.galleryDir + "/" + f.at("scene").get<std::string>();
+            if (f.contains("panels"))
+                for (const Json& p : f["panels"]) {
+                    std::vector<std::string> sets;
+                    if (p.contains("set"))
+                        for (const Json& s : p["set"]) sets.push_back(s.get<std::string>());
+                    fig.panels.emplace_back(p.value("label", ""), sets);
+                }
+            figures_.push_back(std::move(fig));
+        }
+    } catch (const std::exception& e) {
+        status_ = fmt::format("{}: {}", manifest, e.what());
+    }
+}
+
+// --- scene -------------------------------------------------------------------------------------
+
+void App::openScene(const std::string& path) {
+    if (doc_.modified() && pending_ == Pending::None && script_.empty()) {
+        pending_ = Pending::Open;
+        pendingPath_ = path;
+        return;
+    }
+    try {
+        doc_.openFile(path);
+        const Json* cam = doc_.at("camera");
+        originalCamera_ = cam ? cam->dump() : "{}";
+        pathField_ = path;
+        figure_.reset();
+        status_ = fmt::format(fmt::runtime(tr("opened {}")), path);
+        probe_.open = false;
+        selectedLight_ = selectedObject_ = 0;
+    } catch (const std::exception& e) {
+        status_ = e.what();  // the current scene stays
+    }
+}
+
+void App::setValue(const std::string& path, const Json& value) {
+    try {
+        doc_.set(path, value);
+    } catch (const std::exception& e) {
+        status_ = e.what();
+    }
+}
+
+void App::eraseValue(const std::string& path) {
+    try {
+        doc_.erase(path);
+    } catch (const std::exception& e) {
+        status_ = e.what();
+    }
+}
+
+void App::appendValue(const std::string& path, const Json& value) {
+    try {
+        doc_.append(path, value);
+    } catch (const std::exception& e) {
+        status_ = e.what();
+    }
+}
+
+// `split flat gouraud phong`: shading modes; `split phong cook-torrance`: reflection models
+// (a word that is both, "phong", is a shading mode only when every word is one); `split cpu gl`:
+// backends; `split off`: one pane.
+void App::setSplit(const std::vector<std::string>& words) {
+    std::vector<Pane> panes;
+    const bool allShading = std::all_of(words.begin(), words.end(), [](const std::string& w) { return fromName<ShadingMode>(w).has_value(); });
+    for (const std::string& w : words) {
+        if (w == "off") break;
+        Pane p;
+        p.label = w;
+        if (allShading) p.shading = fromName<ShadingMode>(w);
+        else if (auto r = fromName<ReflectionModel>(w)) p.reflection = r;
+        else if (w == "cpu" || w == "gl" || w == "gl-fixed") p.backend = w;
+        else throw InputError(fmt::format("split: '{}' is not a shading mode ({}), a reflection model ({}) or a backend (cpu, gl, gl-fixed)",
+                                          w, nameList<ShadingMode>(), nameList<ReflectionModel>()));
+        panes.push_back(std::move(p));
+    }
+    if (panes.empty()) panes.resize(1);
+    panes_ = std::move(panes);
+    dividers_.clear();
+    for (std::size_t i = 1; i < panes_.size(); ++i) dividers_.push_back(static_cast<float>(i) / static_cast<float>(panes_.size()));
+    splitName_ = words.empty() ? "off" : fmt::format("{}", fmt::join(words, " | "));
+    figure_.reset();
+}
+
+void App::openFigure(std::size_t index) {
+    const Figure& f = figures_.at(index);
+    openScene(f.scene);
+    if (pending_ != Pending::None) return;
+    std::vector<Pane> panes;
+    for (const auto& [label, sets] : f.panels) {
+        Pane p;
+        p.label = label;
+        for (const std::string& s : sets) p.sets.push_back(parseOverride(s));
+        panes.push_back(std::move(p));
+        if (panes.size() == 4) break;  // at most four side by side
+    }
+    if (panes.empty()) panes.resize(1);
+    panes_ = std::move(panes);
+    dividers_.clear();
+    for (std::size_t i = 1; i < panes_.size(); ++i) dividers_.push_back(static_cast<float>(i) / static_cast<float>(panes_.size()));
+    splitName_ = fmt::format("figure {}", f.numbers);
+    figure_ = index;
+}
+
+// --- drawing -----------------------------------------------------------------------------------
+
+// The 3D view: the largest rectangle that fits right of the panel, centred, for its panes side
+// by side each of the scene's aspect (image.width : image.height) — so a pane shows what
+// `shadelab render` renders, and the scene it saves has a pane's size.
+void App::viewRect(float& x, float& y, float& w, float& h) const {
+    int fw = 0, fh = 0;
+    glfwGetFramebufferSize(window_, &fw, &fh);
+    const float aw = std::max(1.0f, static_cast<float>(fw) - panelWidth_), ah = std::max(1.0f, static_cast<float>(fh));
+    const Scene& s = doc_.scene();
+    const float aspect = static_cast<float>(panes_.size()) * static_cast<float>(s.image.width) / static_cast<float>(std::max(1, s.image.height));
+    if (aw / ah > aspect) {
+        h = ah;
+        w = std::max(1.0f, std::round(ah * aspect));
+    } else {
+        w = aw;
+        h = std::max(1.0f, std::round(aw / aspect));
+    }
+    x = panelWidth_ + std::floor(0.5f * (aw - w));
+    y = std::floor(0.5f * (ah - h));
+}
+
+// Columns [x0, x1) of the view that pane i fills (its own image, (x1 − x0) × the view's height).
+void App::paneColumns(std::size_t i, int W, int& x0, int& x1) const {
+    x0 = i == 0 ? 0 : static_cast<int>(std::lround(dividers_[i - 1] * static_cast<float>(W)));
+    x1 = i + 1 == panes_.size() ? W : static_cast<int>(std::lround(dividers_[i] * static_cast<float>(W)));
+}
+
+// The pane's scene: the document read with the pane's settings, at the view's size.
+void App::updateScene(Pane& p, int W, int H) {
+    if (p.sceneVersion != doc_.version()) {
+        doc_.readWith(p.sets, p.scene, p.cache);
+        if (p.shading) {
+            p.scene.render.shading = *p.shading;
+            for (auto& o : p.scene.objects) o.shading.reset();
+        }
+        if (p.reflection) {
+            p.scene.render.reflection = *p.reflection;
+            for (auto& o : p.scene.objects) o.reflection.reset();
+        }
+        p.sceneVersion = doc_.version();
+    }
+    p.scene.image.width = W;
+    p.scene.image.height = H;
+}
+
+Surface& App::surface(std::size_t pane, const std::string& backend) {
+    auto& s = surfaces_[{pane, backend}];
+    if (!s) {
+        s = std::make_unique<Surface>();
+        RenderOptions ro;
+        ro.glCurrentContext = true;
+        if (backend == "gl-fixed" && !compatContext_) throw IoError("gl-fixed needs a compatibility GL context, which this display does not offer");
+        s->renderer = makeRenderer(backend, ro);
+    }
+    return *s;
+}
+
+void App::drawPanes(bool force) {
+    float vx, vy, vw, vh;
+    viewRect(vx, vy, vw, vh);
+    const int W = static_cast<int>(vw), H = static_cast<int>(vh);
+    for (std::size_t i = 0; i < panes_.size(); ++i) {
+        Pane& p = panes_[i];
+        const std::string backend = p.backend.empty() ? backend_ : p.backend;
+        int x0 = 0, x1 = W;
+        paneColumns(i, W, x0, x1);
+        const int PW = std::max(1, x1 - x0);
+        if (!force && p.version == doc_.version() && p.w == PW && p.h == H && p.drawnBackend == backend) continue;
+        const auto t0 = Clock::now();
+        p.error.clear();
+        try {
+            updateScene(p, PW, H);
+            Surface& s = surface(i, backend);
+            if (backend == "gl-fixed") checkFixedFunction(p.scene);
+            if (backend == "cpu") {
+                s.renderer->render(p.scene, s.image);
+                if (!s.texture || s.w != PW || s.h != H) {
+                    if (!s.texture) glGenTextures(1, &s.texture);
+                    glBindTexture(GL_TEXTURE_2D, s.texture);
+                    glTexImage2D(GL_TEXTURE_2D, 0, GL_RGB8, PW, H, 0, GL_RGB, GL_UNSIGNED_BYTE, nullptr);
+                    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+                    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+                    if (!s.fbo) glGenFramebuffers(1, &s.fbo);
+                    glBindFramebuffer(GL_FRAMEBUFFER, s.fbo);
+                    glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, s.texture, 0);
+                    s.w = PW;
+                    s.h = H;
+                }
+                glBindTexture(GL_TEXTURE_2D, s.texture);
+                glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+                glTexSubImage2D(GL_TEXTURE_2D, 0, 0, 0, PW, H, GL_RGB, GL_UNSIGNED_BYTE, s.image.rgb.data());
+            } else {
+                s.renderer->draw(p.scene);
+            }
+        } catch (const std::exception& e) {
+            p.error = e.what();
+        }
+        glBindFramebuffer(GL_FRAMEBUFFER, 0);
+        p.ms = std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
+        p.version = doc_.version();
+        p.w = PW;
+        p.h = H;
+        p.drawnBackend = backend;
+    }
+}
+
+// Copies a pane's frame to its columns [x0, x1) of the view; a pane that could not draw (its
+// message is shown over it) is cleared.
+void App::blit(std::size_t pane, int x0, int x1) {
+    Pane& p = panes_[pane];
+    int fw = 0, fh = 0;
+    glfwGetFramebufferSize(window_, &fw, &fh);
+    float fx, fy, fw2, fh2;
+    viewRect(fx, fy, fw2, fh2);
+    const int vx = static_cast<int>(fx), H = static_cast<int>(fh2), dy0 = fh - static_cast<int>(fy) - H;
+    const auto it = surfaces_.find({pane, p.drawnBackend});
+    if (!p.error.empty() || it == surfaces_.end() || p.w != x1 - x0 || p.h != H) {
+        glEnable(GL_SCISSOR_TEST);
+        glScissor(vx + x0, dy0, x1 - x0, H);
+        glClearColor(0.11f, 0.11f, 0.13f, 1.0f);
+        glClear(GL_COLOR_BUFFER_BIT);
+        glDisable(GL_SCISSOR_TEST);
+        return;
+    }
+    Surface& s = *it->second;
+    const bool cpu = p.drawnBackend == "cpu";
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, cpu ? s.fbo : s.renderer->glFramebuffer());
+    glBindFramebuffer(GL_DRAW_FRAMEBUFFER, 0);
+    glDisable(GL_SCISSOR_TEST);
+    // The CPU image's row 0 is its top: its texture is read upside down.
+    if (cpu) glBlitFramebuffer(0, p.h, p.w, 0, vx + x0, dy0, vx + x1, dy0 + p.h, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+    else glBlitFramebuffer(0, 0, p.w, p.h, vx + x0, dy0, vx + x1, dy0 + p.h, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+    glBindFramebuffer(GL_FRAMEBUFFER, 0);
+}
+
+Image App::readPixels(int x, int y, int w, int h) {
+    int fw = 0, fh = 0;
+    glfwGetFramebufferSize(window_, &fw, &fh);
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, 0);
+    glReadBuffer(GL_BACK);
+    std::vector<unsigned char> rgba(static_cast<std::size_t>(w) * h * 4);
+    glPixelStorei(GL_PACK_ALIGNMENT, 1);
+    glReadPixels(x, fh - y - h, w, h, GL_RGBA, GL_UNSIGNED_BYTE, rgba.data());
+    Image img;
+    img.width = w;
+    img.height = h;
+    img.rgb.resize(static_cast<std::size_t>(w) * h * 3);
+    for (int r = 0; r < h; ++r)
+        for (int c = 0; c < w; ++c)
+            for (int k = 0; k < 3; ++k)
+                img.rgb[(static_cast<std::size_t>(r) * w + c) * 3 + k] = rgba[(static_cast<std::size_t>(h - 1 - r) * w + c) * 4 + k];
+    return img;
+}
+
+// The pane whose columns hold view column x.
+std::size_t App::paneAt(int x) const {
+    float vx, vy, vw, vh;
+    viewRect(vx, vy, vw, vh);
+    for (std::size_t i = 0; i + 1 < panes_.size(); ++i) {
+        int x0 = 0, x1 = 0;
+        paneColumns(i, static_cast<int>(vw), x0, x1);
+        if (x < x1) return i;
+    }
+    return panes_.size() - 1;
+}
+
+// The size a saved scene gets: the view's, or with a split view the first pane's.
+std::pair<int, int> App::saveSize() const {
+    float vx, vy, vw, vh;
+    viewRect(vx, vy, vw, vh);
+    int x0 = 0, x1 = 0;
+    paneColumns(0, static_cast<int>(vw), x0, x1);
+    return {std::max(1, x1 - x0), static_cast<int>(vh)};
+}
+
+// Window position of a world point as pane `pane` shows it (its own rectangle and aspect).
+bool App::project(Vec3 p, ImVec2& out, std::size_t pane) const {
+    float vx, vy, vw, vh;
+    viewRect(vx, vy, vw, vh);
+    int x0 = 0, x1 = 0;
+    paneColumns(std::min(pane, panes_.size() - 1), static_cast<int>(vw), x0, x1);
+    const float pw = static_cast<float>(std::max(1, x1 - x0));
+    const Camera& c = doc_.scene().camera;
+    const Vec4 clip = projectionMatrix(c, pw / vh) * viewMatrix(c) * Vec4(p, 1.0f);
+    if (clip.w <= 1e-6f) return false;
+    const float nx = clip.x / clip.w, ny = clip.y / clip.w;
+    out = ImVec2(vx + static_cast<float>(x0) + (nx * 0.5f + 0.5f) * pw, vy + (1.0f - (ny * 0.5f + 0.5f)) * vh);
+    return true;
+}
+
+// A click at view pixel (x, y): the probe of the pane under it, at the pane's own pixel.
+void App::clickAt(int x, int y) {
+    float vx, vy, vw, vh;
+    viewRect(vx, vy, vw, vh);
+    const std::size_t pane = paneAt(x);
+    int x0 = 0, x1 = 0;
+    paneColumns(pane, static_cast<int>(vw), x0, x1);
+    probe_.open = true;
+    probe_.placed = false;
+    probe_.x = x - x0;
+    probe_.y = y;
+    probe_.pane = static_cast<int>(pane);
+    probe_.error.clear();
+    try {
+        Pane& p = panes_[pane];
+        updateScene(p, std::max(1, x1 - x0), static_cast<int>(vh));
+        const Scene& s = p.scene;
+        probe_.result = probePixel(s, probe_.x, probe_.y);
+        probe_.json = probeToJson(probe_.result);
+        if (probe_.result.hit) {
+            const std::size_t obj = static_cast<std::size_t>(probe_.result.object);
+            if (obj < s.objects.size()) selectedObject_ = static_cast<int>(s.objects[obj].source);
+        }
+    } catch (const std::exception& e) {
+        probe_.error = e.what();
+        probe_.json = Json();
+    }
+}
+
+// --- input in the view -------------------------------------------------------------------------
+
+void App::handleViewInput() {
+    ImGuiIO& io = ImGui::GetIO();
+    float vx, vy, vw, vh;
+    viewRect(vx, vy, vw, vh);
+    const ImVec2 m = io.MousePos;
+    const bool inView = m.x >= vx && m.x < vx + vw && m.y >= vy && m.y < vy + vh;
+    const Scene& scene = doc_.scene();
+    const Camera& cam = scene.camera;
+    const Vec3 forward = glm::normalize(cam.target - cam.eye);
+    const Vec3 right = glm::normalize(glm::cross(forward, cam.up));
+    const Vec3 up = glm::cross(right, forward);
+    const float dist = glm::length(cam.target - cam.eye);
+    const float pixelSize = 2.0f * std::tan(glm::radians(cam.fovY) * 0.5f) / vh;  // at distance 1
+
+    auto setCamera = [&](Vec3 eye, Vec3 target) {
+        Json c = doc_.at("camera") ? *doc_.at("camera") : Json::object();
+        c["eye"] = vec3Json(eye);
+        c["target"] = vec3Json(target);
+        setValue("camera", c);
+    };
+
+    if (drag_ == Drag::None && inView && !io.WantCaptureMouse) {
+        if (io.MouseWheel != 0.0f) {
+            const float k = std::pow(0.88f, io.MouseWheel);
+            setCamera(cam.target - forward * (dist * k), cam.target);
+        }
+        for (int button = 0; button < 3; ++button) {
+            if (!ImGui::IsMouseClicked(button)) continue;
+            pressAt_ = m;
+            pressMoved_ = false;
+            drag_ = button == 0 ? Drag::Orbit : Drag::Pan;
+            if (button == 0) {
+                // A divider, or a light marker, under the mouse takes the drag.
+                for (std::size_t d = 0; d < dividers_.size(); ++d)
+                    if (std::abs(m.x - (vx + dividers_[d] * vw)) < 5.0f) {
+                        drag_ = Drag::Divider;
+                        dragIndex_ = static_cast<int>(d);
+                    }
+                if (showMarkers_ && drag_ == Drag::Orbit)
+                    for (std::size_t i = 0; i < scene.lights.size(); ++i) {
+                        Vec3 at;
+                        std::visit([&](const auto& l) {
+                            using T = std::decay_t<decltype(l)>;
+                            if constexpr (std::is_same_v<T, DirectionalLight>) at = cam.target - glm::normalize(l.direction) * (0.5f * dist);
+                            else at = l.position;
+                        }, scene.lights[i]);
+                        ImVec2 s;
+                        if (project(at, s, paneAt(static_cast<int>(m.x - vx))) && std::hypot(s.x - m.x, s.y - m.y) < 9.0f) {
+                            drag_ = Drag::Light;
+                            dragIndex_ = static_cast<int>(i);
+                            selectedLight_ = static_cast<int>(i);
+                        }
+                    }
+            }
+        }
+    }
+    if (drag_ == Drag::None) return;
+    const bool down = ImGui::IsMouseDown(0) || ImGui::IsMouseDown(1) || ImGui::IsMouseDown(2);
+    const ImVec2 d = io.MouseDelta;
+    if (std::hypot(m.x - pressAt_.x, m.y - pressAt_.y) > 3.0f) pressMoved_ = true;
+    if (pressMoved_ && (d.x != 0.0f || d.y != 0.0f)) {
+        switch (drag_) {
+            case Drag::Orbit: {
+                const Vec3 worldUp = glm::normalize(cam.up);
+                Vec3 offset = cam.eye - cam.target;
+                offset = glm::rotate(Mat4(1.0f), -d.x * 0.008f, worldUp) * Vec4(offset, 0.0f);
+                const Vec3 r = glm::normalize(glm::cross(worldUp, offset));
+                const Vec3 pitched = glm::rotate(Mat4(1.0f), -d.y * 0.008f, r) * Vec4(offset, 0.0f);
+                if (glm::length(glm::cross(glm::normalize(pitched), worldUp)) > 0.02f) offset = pitched;  // not over the pole
+                setCamera(cam.target + offset, cam.target);
+                break;
+            }
+            case Drag::Pan: {
+                const Vec3 move = (-d.x * right + d.y * up) * (pixelSize * dist);
+                setCamera(cam.eye + move, cam.target + move);
+                break;
+            }
+            case Drag::Divider: {
+                const std::size_t k = static_cast<std::size_t>(dragIndex_);
+                const float lo = k > 0 ? dividers_[k - 1] + 0.02f : 0.02f, hi = k + 1 < dividers_.size() ? dividers_[k + 1] - 0.02f : 0.98f;
+                dividers_[k] = std::clamp((m.x - vx) / vw, lo, hi);
+                break;
+            }
+            case Drag::Light: {
+                const std::size_t i = static_cast<std::size_t>(dragIndex_);
+                if (i >= scene.lights.size()) break;
+                const std::string base = fmt::format("lights.{}", i);
+                std::visit([&](const auto& l) {
+                    using T = std::decay_t<decltype(l)>;
+                    if constexpr (std::is_same_v<T, DirectionalLight>) {
+                        const Vec3 at = cam.target - glm::normalize(l.direction) * (0.5f * dist);
+                        const Vec3 moved = at + (d.x * right - d.y * up) * (pixelSize * glm::dot(at - cam.eye, forward));
+                        setValue(base + ".direction", vec3Json(glm::normalize(cam.target - moved)));
+                    } else {
+                        const float depth = std::max(glm::dot(l.position - cam.eye, forward), 0.01f);
+                        setValue(base + ".position", vec3Json(l.position + (d.x * right - d.y * up) * (pixelSize * depth)));
+                    }
+                }, scene.lights[i]);
+                break;
+            }
+            case Drag::None: break;
+        }
+    }
+    if (!down) {
+        if (!pressMoved_ && drag_ == Drag::Orbit && inView) clickAt(static_cast<int>(m.x - vx), static_cast<int>(m.y - vy));
+        drag_ = Drag::None;
+    }
+}
+
+// --- the frame ---------------------------------------------------------------------------------
+
+void App::frame() {
+    ImGui_ImplOpenGL3_NewFrame();
+    ImGui_ImplGlfw_NewFrame();
+    ImGui::NewFrame();
+
+    panelMain();
+    panelProbe();
+    panelHelp();
+    modals();
+    handleViewInput();
+
+    // Keyboard shortcuts (F1 lists them).
+    ImGuiIO& io = ImGui::GetIO();
+    if (!io.WantTextInput) {
+        if (ImGui::IsKeyPressed(GLFW_KEY_F1)) showHelp_ = !showHelp_;
+        if (ImGui::IsKeyPressed(GLFW_KEY_1)) backend_ = "gl";
+        if (ImGui::IsKeyPressed(GLFW_KEY_2)) backend_ = "cpu";
+        if (ImGui::IsKeyPressed(GLFW_KEY_3)) backend_ = "gl-fixed";
+        if (ImGui::IsKeyPressed(GLFW_KEY_R) && !originalCamera_.empty()) setValue("camera", Json::parse(originalCamera_));
+        if (ImGui::IsKeyPressed(GLFW_KEY_M)) showMarkers_ = !showMarkers_;
+        if (ImGui::IsKeyPressed(GLFW_KEY_P)) showPlots_ = !showPlots_;
+        if (ImGui::IsKeyPressed(GLFW_KEY_L)) setLanguage(language() == Language::English ? Language::Korean : Language::English);
+        if (io.KeyCtrl && ImGui::IsKeyPressed(GLFW_KEY_S)) {
+            try {
+                doc_.save(doc_.name());
+                status_ = fmt::format(fmt::runtime(tr("saved {}")), doc_.name());
+            } catch (const std::exception& e) {
+                status_ = e.what();
+            }
+        }
+        if (io.KeyCtrl && ImGui::IsKeyPressed(GLFW_KEY_Q)) glfwSetWindowShouldClose(window_, GLFW_TRUE);
+    }
+
+    // The panes: drawn again only when something changed.
+    const auto t0 = Clock::now();
+    drawPanes(forceDraw_);
+    int fw = 0, fh = 0;
+    glfwGetFramebufferSize(window_, &fw, &fh);
+    glBindFramebuffer(GL_FRAMEBUFFER, 0);
+    glViewport(0, 0, fw, fh);
+    glDisable(GL_SCISSOR_TEST);
+    // No clear of the view: the panes cover it and the panel the left (on llvmpipe a clear of
+    // the window costs as much as drawing a simple scene); only the bars beside or above and
+    // below a view of another aspect.
+    {
+        float bx, by, bw, bh;
+        viewRect(bx, by, bw, bh);
+        glEnable(GL_SCISSOR_TEST);
+        glClearColor(0.11f, 0.11f, 0.13f, 1.0f);
+        const int X = static_cast<int>(bx), Y = static_cast<int>(by), Wv = static_cast<int>(bw), Hv = static_cast<int>(bh);
+        const int panel = static_cast<int>(panelWidth_);
+        const int bars[4][4] = {{panel, 0, X - panel, fh}, {X + Wv, 0, fw - X - Wv, fh}, {X, 0, Wv, fh - Y - Hv}, {X, fh - Y, Wv, Y}};
+        for (const auto& b : bars)
+            if (b[2] > 0 && b[3] > 0) {
+                glScissor(b[0], b[1], b[2], b[3]);
+                glClear(GL_COLOR_BUFFER_BIT);
+            }
+        glDisable(GL_SCISSOR_TEST);
+    }
+    float vx, vy, vw, vh;
+    viewRect(vx, vy, vw, vh);
+    for (std::size_t i = 0; i < panes_.size(); ++i) {
+        int x0 = 0, x1 = 0;
+        paneColumns(i, static_cast<int>(vw), x0, x1);
+        blit(i, x0, x1);
+    }
+    (void)t0;
+    for (auto it = captures_.begin(); it != captures_.end();)
+        if (it->viewportOnly) {  // the 3D view alone, before any overlay
+            writePngAtomic(it->path, readPixels(static_cast<int>(vx), static_cast<int>(vy), static_cast<int>(vw), static_cast<int>(vh)));
+            it = captures_.erase(it);
+        } else {
+            ++it;
+        }
+
+    overlays();
+    ImGui::Render();
+    ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
+    for (const Capture& c : captures_) writePngAtomic(c.path, readPixels(0, 0, fw, fh));  // the whole window
+    captures_.clear();
+    glfwSwapBuffers(window_);
+    const auto now = Clock::now();
+    frameMs_ = std::chrono::duration<double, std::milli>(now - lastFrame_).count();
+    lastFrame_ = now;
+}
+
+// --- run ---------------------------------------------------------------------------------------
+
+int App::run() {
+    if (opt_.language == "ko") setLanguage(Language::Korean);
+    backend_ = opt_.backend;
+    panelWidth_ = std::round(470.0f * static_cast<float>(opt_.fontSize) / 17.0f);
+    if (!opt_.script.empty()) {
+        std::ifstream in(opt_.script);
+        if (!in) {
+            std::fprintf(stderr, "shadelab-view: %s: cannot read the script\n", opt_.script.c_str());
+            return 2;
+        }
+        for (std::string line; std::getline(in, line);) script_.push_back(line);
+    }
+    // The scene first: a bad file is bad input (exit 2) before any window opens.
+    try {
+        const std::string& path = !opt_.bench.empty() && opt_.bench != "-" ? opt_.bench : opt_.scene;
+        if (path.empty()) doc_.open(kDefaultScene, "untitled.json", ".");
+        else doc_.openFile(path);
+        const Json* cam = doc_.at("camera");
+        originalCamera_ = cam ? cam->dump() : "{}";
+        pathField_ = doc_.name();
+    } catch (const InputError& e) {
+        std::fprintf(stderr, "shadelab-view: %s\n", e.what());
+        return 2;
+    }
+    if (!openWindow(opt_.width + static_cast<int>(panelWidth_), opt_.height)) {
+        const char* display = std::getenv("DISPLAY");
+        std::fprintf(stderr, "shadelab-view: no display to open a window on (%s); the CLI renders without one: shadelab render SCENE\n",
+                     display && *display ? fmt::format("DISPLAY={} cannot be opened or offers no OpenGL 3.3", display).c_str()
+                                         : "DISPLAY is not set");
+        glfwTerminate();
+        return 1;
+    }
+    IMGUI_CHECKVERSION();
+    ImGui::CreateContext();
+    ImGui::GetIO().IniFilename = nullptr;  // no imgui.ini next to the user's files
+    ImGui::StyleColorsDark();
+    ImGui::GetStyle().WindowRounding = 4.0f;
+    // Plain (not anti-aliased) lines and fills: a third fewer triangles to blend on llvmpipe.
+    ImGui::GetStyle().AntiAliasedLines = false;
+    ImGui::GetStyle().AntiAliasedFill = false;
+    loadFonts();
+    ImGui_ImplGlfw_InitForOpenGL(window_, true);
+    ImGui_ImplOpenGL3_Init(compatContext_ ? "#version 130" : "#version 330");
+    int code = 0;
+    loadPresets();
+    if (!opt_.figure.empty()) {
+        const auto it = std::find_if(figures_.begin(), figures_.end(), [&](const Figure& f) {
+            return (", " + f.numbers + ",").find(", " + opt_.figure + ",") != std::string::npos;
+        });
+        if (it == figures_.end()) {
+            std::fprintf(stderr, "shadelab-view: --figure %s: no gallery figure has that number\n", opt_.figure.c_str());
+            code = 2;
+        } else {
+            openFigure(static_cast<std::size_t>(it - figures_.begin()));
+        }
+    }
+
+    try {
+        if (code != 0) {
+        } else if (!opt_.bench.empty()) {
+            code = bench();
+        } else {
+            while (exitCode_ < 0) {
+                const bool scripted = !script_.empty();
+                if (scripted || settle_ > 0 || drag_ != Drag::None || pending_ != Pending::None) {
+                    glfwPollEvents();
+                    if (settle_ > 0) --settle_;
+                } else {
+                    glfwWaitEventsTimeout(1.0);  // idle: nothing to draw until an event (or a second)
+                }
+                if (glfwWindowShouldClose(window_)) {
+                    glfwSetWindowShouldClose(window_, GLFW_FALSE);
+                    if (doc_.modified() && !scripted) pending_ = Pending::Quit;
+                    else exitCode_ = 0;
+                }
+                if (scripted && !scriptStep() && captures_.empty()) {
+                    frame();  // the last command's frame
+                    exitCode_ = 0;
+                    break;
+                }
+                frame();
+            }
+            code = exitCode_;
+        }
+    } catch (const InputError& e) {
+        std::fprintf(stderr, "shadelab-view: %s\n", e.what());
+        code = 2;
+    } catch (const std::exception& e) {
+        std::fprintf(stderr, "shadelab-view: %s\n", e.what());
+        code = 1;
+    }
+    if (!untranslated().empty()) {
+        std::string all;
+        for (const auto& s : untranslated()) all += "\n  " + s;
+        std::fprintf(stderr, "shadelab-view: untranslated into Korean:%s\n", all.c_str());
+    }
+    surfaces_.clear();  // GL objects go while the context is current
+    ImGui_ImplOpenGL3_Shutdown();
+    ImGui_ImplGlfw_Shutdown();
+    ImGui::DestroyContext();
+    glfwDestroyWindow(window_);
+    glfwTerminate();
+    return code;
+}
+
+int run(const Options& options) {
+    App app(options);
+    return app.run();
+}
+
+}  // namespace shadelab::view

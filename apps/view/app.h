@@ -1,0 +1,180 @@
+// shadelab-view's application: the window, its panes and panels (app.cpp: set-up, drawing,
+// input, the frame; panels.cpp: the ImGui panels and overlays; script.cpp: scripted and bench
+// modes). docs/viewer.md has the design.
+#pragma once
+
+#include <chrono>
+#include <cstdint>
+#include <map>
+#include <memory>
+#include <optional>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include <epoxy/gl.h>
+#define GLFW_INCLUDE_NONE
+#include <GLFW/glfw3.h>
+#include <imgui.h>
+
+#include <shadelab/backend.h>
+#include <shadelab/probe.h>
+#include <shadelab/scene_document.h>
+
+#include "viewer.h"
+
+namespace shadelab::view {
+
+/// The scene shown when none is given.
+extern const char* const kDefaultScene;
+
+using Clock = std::chrono::steady_clock;
+using Json = SceneDocument::Json;
+
+inline Json vec3Json(Vec3 v) { return Json::array({v.x, v.y, v.z}); }
+inline Json rgbJson(Rgb v) { return Json::array({v.r, v.g, v.b}); }
+
+// One side of a split view: its settings over the document's, and what it drew.
+struct Pane {
+    std::string label;
+    std::vector<SceneOverride> sets;
+    std::optional<ShadingMode> shading;
+    std::optional<ReflectionModel> reflection;
+    std::string backend;  // empty: the view's backend
+    ShapeCache cache;
+    Scene scene;
+    std::string error;
+    double ms = 0.0;
+    // What is on screen: drawn from this version of the document at this size with this backend.
+    std::uint64_t version = 0, sceneVersion = 0;
+    int w = 0, h = 0;
+    std::string drawnBackend;
+};
+
+// Where a backend's frames end up for blitting: its own framebuffer (GL), or a texture the CPU
+// image is uploaded to.
+struct Surface {
+    std::unique_ptr<Renderer> renderer;
+    Image image;
+    GLuint texture = 0, fbo = 0;
+    int w = 0, h = 0;
+    ~Surface() {
+        if (fbo) glDeleteFramebuffers(1, &fbo);
+        if (texture) glDeleteTextures(1, &texture);
+    }
+};
+
+struct Probe {
+    bool open = false;
+    bool placed = false;  // the window was put beside the click (again after each click)
+    int x = 0, y = 0, pane = 0;
+    ProbeResult result;
+    Json json;
+    std::string error;
+};
+
+struct Capture {
+    std::string path;
+    bool viewportOnly = true;
+};
+
+class App {
+public:
+    explicit App(const Options& o) : opt_(o) {}
+    int run();
+    int settle_ = 4;  // frames still to draw after the last input before sleeping until the next
+
+private:
+    float panelWidth_ = 470.0f;  // the left panel, scaled with the font
+
+    // Set-up
+    bool openWindow(int width, int height);
+    void loadFonts();
+    void loadPresets();
+
+    // Scene
+    void openScene(const std::string& path);
+    void setValue(const std::string& path, const Json& value);
+    void eraseValue(const std::string& path);
+    void appendValue(const std::string& path, const Json& value);
+    void setSplit(const std::vector<std::string>& words);
+    void openFigure(std::size_t index);
+
+    // Frame
+    void frame();
+    void viewRect(float& x, float& y, float& w, float& h) const;
+    void drawPanes(bool force);
+    void updateScene(Pane& p, int W, int H);
+    void paneColumns(std::size_t i, int W, int& x0, int& x1) const;
+    Surface& surface(std::size_t pane, const std::string& backend);
+    void blit(std::size_t pane, int x0, int x1);
+    Image readPixels(int x, int y, int w, int h);
+    void handleViewInput();
+    void clickAt(int x, int y);
+    std::size_t paneAt(int x) const;
+    std::pair<int, int> saveSize() const;
+    bool project(Vec3 p, ImVec2& out, std::size_t pane) const;
+
+    // Panels
+    void panelMain();
+    void panelFile();
+    void panelRender();
+    void panelLights();
+    void panelObjects();
+    void panelProbe();
+    void panelPlots();
+    void plots();
+    void panelHelp();
+    void overlays();
+    void modals();
+
+    // Script and bench
+    bool scriptStep();
+    int bench();
+    void fail(const std::string& message) { status_ = message; }
+
+    Options opt_;
+    GLFWwindow* window_ = nullptr;
+    bool compatContext_ = false;
+    SceneDocument doc_;
+    std::string originalCamera_;
+    std::vector<Pane> panes_ = std::vector<Pane>(1);
+    std::vector<float> dividers_;
+    std::string backend_ = "gl";
+    std::map<std::pair<std::size_t, std::string>, std::unique_ptr<Surface>> surfaces_;
+    Probe probe_;
+    bool showMarkers_ = true, showHelp_ = false, showPlots_ = true;
+    std::string status_;
+    std::string pathField_;
+    std::string splitName_ = "off";
+    int selectedLight_ = 0, selectedObject_ = 0;
+    double frameMs_ = 0.0;
+    Clock::time_point lastFrame_ = Clock::now();
+    // Mouse interaction in the view.
+    enum class Drag { None, Orbit, Pan, Light, Divider } drag_ = Drag::None;
+    int dragIndex_ = -1;
+    ImVec2 pressAt_{0, 0};
+    bool pressMoved_ = false;
+    // Script
+    std::vector<std::string> script_;
+    std::size_t scriptLine_ = 0;
+    int waitFrames_ = 0;
+    Clock::time_point waitForSince_{};
+    int exitCode_ = -1;
+    std::vector<Capture> captures_;
+    bool forceDraw_ = false;
+    // Questions asked before discarding changes
+    enum class Pending { None, Quit, Open } pending_ = Pending::None;
+    std::string pendingPath_;
+    // Presets
+    struct Figure {
+        std::string numbers, title, scene, captionEn, captionKo;
+        std::vector<std::pair<std::string, std::vector<std::string>>> panels;
+    };
+    std::vector<Figure> figures_;
+    std::optional<std::size_t> figure_;  // the figure open, if any (its caption is shown)
+    std::vector<std::string> demoScenes_;
+    std::string fontNote_;
+};
+
+}  // namespace shadelab::view

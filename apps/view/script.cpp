@@ -1,0 +1,188 @@
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <memory>
+#include <optional>
+#include <sstream>
+
+#include <epoxy/gl.h>
+#define GLFW_INCLUDE_NONE
+#include <GLFW/glfw3.h>
+#include <backends/imgui_impl_glfw.h>
+#include <backends/imgui_impl_opengl3.h>
+#include <imgui.h>
+#include <imgui_internal.h>  // ImTextCharFromUtf8
+
+#include <glm/gtc/matrix_transform.hpp>
+
+#include <fmt/format.h>
+
+#include <shadelab/backend.h>
+#include <shadelab/error.h>
+#include <shadelab/material.h>
+#include <shadelab/microfacet.h>
+#include <shadelab/names.h>
+#include <shadelab/png.h>
+#include <shadelab/probe.h>
+#include <shadelab/probe_json.h>
+#include <shadelab/scene_document.h>
+
+#include "app.h"
+#include "text.h"
+
+namespace shadelab::view {
+
+namespace fs = std::filesystem;
+
+// --- script ------------------------------------------------------------------------------------
+
+// Runs script commands until one needs a frame to pass. Returns false when the script ended.
+bool App::scriptStep() {
+    if (waitFrames_ > 0) {
+        --waitFrames_;
+        return true;
+    }
+    while (scriptLine_ < script_.size()) {
+        const std::size_t lineNo = scriptLine_ + 1;
+        std::string line = script_[scriptLine_++];
+        if (const auto hash = line.find('#'); hash != std::string::npos && line.rfind("set ", 0) != 0) line.resize(hash);
+        std::istringstream in(line);
+        std::string cmd;
+        if (!(in >> cmd)) continue;
+        std::string rest;
+        std::getline(in, rest);
+        rest.erase(0, rest.find_first_not_of(' '));
+        while (!rest.empty() && (rest.back() == ' ' || rest.back() == '\r')) rest.pop_back();
+        auto bad = [&](const std::string& why) {
+            throw InputError(fmt::format("{}:{}: {}: {}", opt_.script, lineNo, cmd, why));
+        };
+        float vx, vy, vw, vh;
+        viewRect(vx, vy, vw, vh);
+        if (cmd == "set") {
+            SceneOverride o;
+            try {
+                o = parseOverride(rest);
+                doc_.set(o);
+            } catch (const std::exception& e) {
+                bad(e.what());
+            }
+        } else if (cmd == "backend") {
+            if (rest != "cpu" && rest != "gl" && rest != "gl-fixed") bad("expected cpu, gl or gl-fixed, got '" + rest + "'");
+            backend_ = rest;
+        } else if (cmd == "split") {
+            std::istringstream w(rest);
+            std::vector<std::string> words;
+            for (std::string s; w >> s;) words.push_back(s);
+            try {
+                setSplit(words);
+            } catch (const std::exception& e) {
+                bad(e.what());
+            }
+        } else if (cmd == "figure") {
+            const auto it = std::find_if(figures_.begin(), figures_.end(), [&](const Figure& f) {
+                return (", " + f.numbers + ",").find(", " + rest + ",") != std::string::npos;
+            });
+            if (rest.empty() || it == figures_.end()) bad("no gallery figure numbered '" + rest + "'");
+            openFigure(static_cast<std::size_t>(it - figures_.begin()));
+        } else if (cmd == "open") {  // as the UI opens: a scene that does not read leaves a message and the current scene
+            openScene(rest);
+        } else if (cmd == "status") {  // the panel's status line, to a file
+            if (rest.empty()) bad("expected a path");
+            std::ofstream(rest) << status_ << "\n";
+        } else if (cmd == "wait-for") {  // frames pass until the file exists (20 s at most)
+            if (rest.empty()) bad("expected a path");
+            if (!fs::exists(rest)) {
+                if (waitForSince_ == Clock::time_point{}) waitForSince_ = Clock::now();
+                if (Clock::now() - waitForSince_ > std::chrono::seconds(20)) bad(rest + " did not appear within 20 s");
+                --scriptLine_;  // the same command again next frame
+                return true;
+            }
+            waitForSince_ = Clock::time_point{};
+        } else if (cmd == "language") {
+            if (rest == "ko") setLanguage(Language::Korean);
+            else if (rest == "en") setLanguage(Language::English);
+            else bad("expected ko or en, got '" + rest + "'");
+        } else if (cmd == "click") {
+            std::istringstream w(rest);
+            int x = -1, y = -1;
+            std::string extra;
+            if (!(w >> x >> y) || (w >> extra)) bad("expected X Y (viewport pixels), got '" + rest + "'");
+            if (x < 0 || y < 0 || x >= static_cast<int>(vw) || y >= static_cast<int>(vh))
+                bad(fmt::format("({}, {}) is outside the {}×{} view", x, y, vw, vh));
+            clickAt(x, y);
+            return true;  // the panel appears in the next frame
+        } else if (cmd == "wait") {
+            char* end = nullptr;
+            const long n = std::strtol(rest.c_str(), &end, 10);
+            if (rest.empty() || *end || n < 0 || n > 100000) bad("expected a number of frames, got '" + rest + "'");
+            waitFrames_ = static_cast<int>(n);
+            return true;
+        } else if (cmd == "viewport" || cmd == "screenshot") {
+            if (rest.empty()) bad("expected a PNG path");
+            captures_.push_back({rest, cmd == "viewport"});
+            return true;  // written by this frame
+        } else if (cmd == "save-scene") {
+            if (rest.empty()) bad("expected a path");
+            try {
+                doc_.save(rest, saveSize());
+            } catch (const std::exception& e) {
+                bad(e.what());
+            }
+        } else if (cmd == "probe-json") {
+            if (rest.empty()) bad("expected a path");
+            if (!probe_.open) bad("no pixel has been clicked");
+            std::ofstream f(rest);
+            f << probe_.json.dump(2) << "\n";
+            if (!f) bad("cannot write " + rest);
+        } else if (cmd == "panel") {
+            if (rest == "help") showHelp_ = true;
+            else if (rest == "plots") showPlots_ = true;
+            else if (rest == "no-plots") showPlots_ = false;
+            else bad("expected help, plots or no-plots");
+        } else if (cmd == "quit") {
+            scriptLine_ = script_.size();
+            return false;
+        } else {
+            bad("unknown command; expected set, backend, split, figure, open, language, click, wait, wait-for, viewport, "
+                "screenshot, save-scene, probe-json, status, panel or quit");
+        }
+    }
+    return waitFrames_ > 0 || !captures_.empty();
+}
+
+// --- bench -------------------------------------------------------------------------------------
+
+int App::bench() {
+    float vx, vy, vw, vh;
+    viewRect(vx, vy, vw, vh);
+    fmt::print("shadelab-view --bench {}{} at {}×{}, {} pane(s) ({}):\n", opt_.bench == "-" ? doc_.name() : opt_.bench,
+               opt_.figure.empty() ? "" : " (figure " + opt_.figure + ")", vw, vh, panes_.size(),
+               reinterpret_cast<const char*>(glGetString(GL_RENDERER)));
+    forceDraw_ = true;
+    for (const std::string b : {"gl", "cpu", "gl-fixed"}) {
+        backend_ = b;
+        for (int i = 0; i < 5; ++i) frame();  // warm up: programs, geometry, pools
+        if (!panes_[0].error.empty()) {
+            fmt::print("  {:<8} —  {}\n", b, panes_[0].error);
+            continue;
+        }
+        const auto t0 = Clock::now();
+        double draw = 0.0;
+        for (int i = 0; i < opt_.benchFrames; ++i) {
+            glfwPollEvents();
+            frame();
+            for (const Pane& p : panes_) draw += p.ms;
+        }
+        const double s = std::chrono::duration<double>(Clock::now() - t0).count();
+        fmt::print("  {:<8} {:7.1f} frames/s  ({:.2f} ms a frame, {:.2f} ms of it drawing the scene; {} frames)\n", b,
+                   opt_.benchFrames / s, 1000.0 * s / opt_.benchFrames, draw / opt_.benchFrames, opt_.benchFrames);
+    }
+    return 0;
+}
+
+}  // namespace shadelab::view
