@@ -329,6 +329,55 @@ TEST_F(View, RealMouseInputDragsAndProbes) {
     EXPECT_TRUE(probe.at("hit").get<bool>());
 }
 
+// Unsaved changes are not lost silently: with an edit made, Ctrl+Q asks (the viewer stays);
+// with none, it quits at once.
+TEST_F(View, QuitAsksAboutUnsavedChanges) {
+    if (run("command -v xdotool").code != 0) {
+        if (std::getenv("SHADELAB_REQUIRE_VIEWER")) FAIL() << "no xdotool";
+        GTEST_SKIP() << "no xdotool";
+    }
+    auto start = [&](const std::string& log) {
+        std::system((std::string(SHADELAB_VIEW_BINARY) + " " + scene("shading.json") + " --size 900x480 > " + path(log) + " 2>&1 & echo $! > " +
+                     path(log + ".pid"))
+                        .c_str());
+        std::this_thread::sleep_for(std::chrono::milliseconds(300));
+        std::ifstream in(path(log + ".pid"));
+        int pid = 0;
+        in >> pid;
+        std::string wid;
+        for (int i = 0; i < 100 && wid.empty(); ++i) {
+            std::this_thread::sleep_for(std::chrono::milliseconds(100));
+            wid = run("xdotool search --pid " + std::to_string(pid) + " --name shadelab-view").out;
+            if (wid.find_first_not_of("0123456789\n") != std::string::npos) wid.clear();
+        }
+        return std::pair{pid, wid.substr(0, wid.find('\n'))};
+    };
+    auto alive = [](int pid) { return kill(pid, 0) == 0 && run("ps -o stat= -p " + std::to_string(pid)).out.find('Z') == std::string::npos; };
+    {  // no edit: Ctrl+Q quits
+        const auto [pid, wid] = start("clean.txt");
+        ASSERT_FALSE(wid.empty());
+        std::this_thread::sleep_for(std::chrono::milliseconds(500));
+        run("xdotool windowactivate --sync " + wid + " 2>/dev/null; xdotool mousemove --window " + wid + " 900 240 key --window " + wid + " ctrl+q");
+        bool gone = false;
+        for (int i = 0; i < 50 && !gone; ++i) {
+            std::this_thread::sleep_for(std::chrono::milliseconds(100));
+            gone = !alive(pid);
+        }
+        EXPECT_TRUE(gone) << "Ctrl+Q did not quit a viewer with nothing to save";
+        if (!gone) kill(pid, SIGTERM);
+    }
+    {  // an edit (the ambient colour dragged): Ctrl+Q asks, the viewer stays
+        const auto [pid, wid] = start("edited.txt");
+        ASSERT_FALSE(wid.empty());
+        std::this_thread::sleep_for(std::chrono::milliseconds(500));
+        run("xdotool mousemove --window " + wid + " 50 472 mousedown 1 sleep 0.2 mousemove --window " + wid + " 90 472 sleep 0.2 mouseup 1 sleep 0.3");
+        run("xdotool mousemove --window " + wid + " 900 240 key --window " + wid + " ctrl+q");
+        std::this_thread::sleep_for(std::chrono::milliseconds(1500));
+        EXPECT_TRUE(alive(pid)) << "Ctrl+Q quit with unsaved changes";
+        kill(pid, SIGTERM);
+    }
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
