@@ -19,6 +19,7 @@ find_package(Threads REQUIRED)
 find_package(glm REQUIRED)
 find_package(TBB REQUIRED)
 find_package(hwy REQUIRED)
+find_package(embree 3 REQUIRED)
 find_package(nlohmann_json 3.11 REQUIRED)
 find_package(tinyobjloader REQUIRED)
 find_package(CLI11 REQUIRED)
@@ -56,6 +57,7 @@ add_library(shadelab_core STATIC
     src/render/kernels_simd.cpp
     src/render/render.cpp
     src/render/probe.cpp
+    src/render/occlusion.cpp
     src/util/buffer.cpp
     src/util/parallel.cpp
 )
@@ -64,7 +66,7 @@ target_include_directories(shadelab_core PUBLIC ${PROJECT_SOURCE_DIR}/include
                                          PRIVATE ${PROJECT_SOURCE_DIR}/src)
 # GLM is a system include so its headers don't trip our warnings.
 target_link_libraries(shadelab_core PUBLIC glm::glm Threads::Threads
-                                    PRIVATE fmt::fmt TBB::tbb hwy::hwy shadelab::warnings)
+                                    PRIVATE fmt::fmt TBB::tbb hwy::hwy embree shadelab::warnings)
 target_compile_definitions(shadelab_core PUBLIC GLM_ENABLE_EXPERIMENTAL)
 # Every path computes coverage, depth, weights and colours with the same float operations in the
 # same order (the SIMD kernels mirror the scalar reference): no implicit fused multiply-adds.

@@ -9,6 +9,7 @@ packages=(
     libglm-dev                         # vector / matrix math
     libtbb-dev                         # the CPU renderer's worker pool (oneTBB)
     libhwy-dev                         # the CPU renderer's SIMD kernels (Highway, run-time dispatch)
+    libembree-dev                      # shadow rays: Embree 3's BVH (occlusion.h)
     nlohmann-json3-dev                 # scene files
     libpng-dev                         # PNG writing
     libstb-dev                         # PNG reading in the tests (stb_image, in libstb.so)

@@ -1,0 +1,61 @@
+// shadelab/occlusion.h — exact visibility between points of a scene: the shadow rays of the
+// local model with shadows (a light contributes its diffuse and specular terms only where the
+// segment to it is unoccluded) and, later, the rays of the path tracer.
+//
+// The scene's triangles in world space (each object's mesh through its model matrix, each face
+// as the fan the renderers draw) in an Embree 3 BVH, built in robust (watertight) mode. A query
+// is a segment from a surface point towards a light: the segment starts `kShadowBias` scene
+// units along it (so the surface does not shadow itself) and ends just short of the light.
+// Answers depend on the geometry alone, not on how the BVH was built, so they are the same for
+// any thread count.
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <optional>
+
+#include <shadelab/math.h>
+#include <shadelab/scene.h>
+
+namespace shadelab {
+
+/// Where a query segment starts, as a fraction of the scene's bounding-box diagonal, and where it
+/// stops short of its end (also relative): surfaces neither shadow themselves nor are shadowed
+/// by a light's own position.
+inline constexpr float kShadowBias = 1e-4f;
+
+/// The first thing a segment meets: the object (index into Scene::objects) and the triangle
+/// within it, and the distance along the segment.
+struct Occluder {
+    std::uint32_t object = 0;
+    std::uint32_t triangle = 0;
+    float distance = 0.0f;
+};
+
+class OcclusionScene {
+public:
+    /// Builds the BVH of the scene's triangles (world space). Throws IoError if Embree fails.
+    explicit OcclusionScene(const Scene& scene);
+    ~OcclusionScene();
+    OcclusionScene(const OcclusionScene&) = delete;
+    OcclusionScene& operator=(const OcclusionScene&) = delete;
+
+    /// Whether the segment from `from` to `to` is blocked.
+    bool occluded(Vec3 from, Vec3 to) const;
+    /// Whether the ray from `from` along `direction` (a directional light: towards it) is
+    /// blocked within the scene.
+    bool occludedTowards(Vec3 from, Vec3 direction) const;
+    /// The first occluder of the segment, if any (what the probe names).
+    std::optional<Occluder> firstOccluder(Vec3 from, Vec3 to) const;
+
+    std::size_t triangles() const { return triangles_; }
+    float bias() const { return bias_; }  ///< kShadowBias × the bounding-box diagonal
+
+private:
+    struct Impl;
+    std::unique_ptr<Impl> impl_;
+    std::size_t triangles_ = 0;
+    float bias_ = 0.0f, extent_ = 0.0f;
+};
+
+}  // namespace shadelab

@@ -1,0 +1,107 @@
+// OcclusionScene: exact visibility against the scene's triangles (Embree 3). The answers are
+// checked against the analytic solid they tessellate.
+#include <cmath>
+
+#include <gtest/gtest.h>
+
+#include <shadelab/occlusion.h>
+#include <shadelab/shapes.h>
+
+using namespace shadelab;
+
+namespace {
+
+// A unit-radius sphere (64 × 32) centred 2 above the xz-plane, the plane 20 wide.
+Scene sphereOverPlane() {
+    Scene s;
+    Object plane;
+    plane.shape = "plane";
+    plane.mesh = makePlane(20.0f, 4);
+    s.objects.push_back(plane);
+    Object ball;
+    ball.shape = "sphere";
+    ball.mesh = makeSphere(1.0f, 64, 32);
+    ball.transform.translate = {0, 2, 0};
+    s.objects.push_back(ball);
+    return s;
+}
+
+// Distance from c to the segment [a, b].
+float distanceToSegment(Vec3 c, Vec3 a, Vec3 b) {
+    const Vec3 ab = b - a;
+    const float t = glm::clamp(glm::dot(c - a, ab) / glm::dot(ab, ab), 0.0f, 1.0f);
+    return glm::length(a + t * ab - c);
+}
+
+}  // namespace
+
+// The shadow of the sphere on the plane from a point light 5 above the plane: a point is in
+// shadow exactly when its segment to the light passes within the radius of the centre. The
+// tessellated sphere lies between its inscribed radius (cos(π/64)·cos(π/32) ≈ 0.9940 at least,
+// the faces' nearest points) and 1, so points whose segment passes closer than 0.99 must be in
+// shadow and points whose segment stays farther than 1.001 must not be.
+TEST(Occlusion, TheShadowOfASphereIsTheAnalyticOne) {
+    const OcclusionScene occ(sphereOverPlane());
+    EXPECT_EQ(occ.triangles(), 4u * 4u * 2u + 64u * 30u * 2u + 2u * 64u);
+    const Vec3 light(0, 5, 0), centre(0, 2, 0);
+    int inShadow = 0, lit = 0, band = 0;
+    for (int i = -60; i <= 60; ++i)
+        for (int j = -60; j <= 60; ++j) {
+            const Vec3 P(0.05f * static_cast<float>(i), 0.0f, 0.05f * static_cast<float>(j));
+            const float d = distanceToSegment(centre, P, light);
+            const bool blocked = occ.occluded(P, light);
+            if (d < 0.99f) {
+                ASSERT_TRUE(blocked) << "lit inside the shadow at " << P.x << ", " << P.z;
+                ++inShadow;
+            } else if (d > 1.001f) {
+                ASSERT_FALSE(blocked) << "shadowed outside the shadow at " << P.x << ", " << P.z;
+                ++lit;
+            } else {
+                ++band;
+            }
+        }
+    // The shadow's radius on the plane: the cone tangent to the sphere from the light, half-angle
+    // asin(1/3), reaches the plane at 5·tan(asin(1/3)) ≈ 1.768.
+    EXPECT_GT(inShadow, 3000);
+    EXPECT_GT(lit, 10000);
+    EXPECT_LT(band, 300);
+}
+
+TEST(Occlusion, SegmentsEndWhereTheyEnd) {
+    const OcclusionScene occ(sphereOverPlane());
+    // A light below the sphere: the segment from the plane to it does not reach the sphere.
+    EXPECT_FALSE(occ.occluded({0, 0, 0}, {0, 0.9f, 0}));
+    EXPECT_TRUE(occ.occluded({0, 0, 0}, {0, 3.5f, 0}));
+    // A directional light straight above: the ray leaves through the sphere; beside it, nothing.
+    EXPECT_TRUE(occ.occludedTowards({0, 0, 0}, {0, 1, 0}));
+    EXPECT_FALSE(occ.occludedTowards({5, 0, 5}, {0, 1, 0}));
+    // Degenerate: the light at the point.
+    EXPECT_FALSE(occ.occluded({1, 0, 1}, {1, 0, 1}));
+}
+
+// Surfaces do not shadow themselves: every vertex of the sphere's upper half sees a light above
+// it (its segment leaves the sphere at once), and the plane sees a light above it.
+TEST(Occlusion, NoSelfShadowing) {
+    const Scene s = sphereOverPlane();
+    const OcclusionScene occ(s);
+    const Vec3 light(0, 8, 0);
+    int checked = 0;
+    for (const Vec3& p : s.objects[1].mesh.positions) {
+        if (p.y < 0.2f) continue;  // the upper cap, which faces the light
+        const Vec3 w = p + Vec3(0, 2, 0);
+        EXPECT_FALSE(occ.occluded(w, light)) << p.x << ", " << p.y << ", " << p.z;
+        ++checked;
+    }
+    EXPECT_GT(checked, 500);
+    EXPECT_FALSE(occ.occluded({6, 0, 6}, {6, 5, 6}));
+}
+
+TEST(Occlusion, TheFirstOccluderIsNamed) {
+    const OcclusionScene occ(sphereOverPlane());
+    const auto hit = occ.firstOccluder({0, 0, 0}, {0, 5, 0});
+    ASSERT_TRUE(hit.has_value());
+    EXPECT_EQ(hit->object, 1u);                 // the sphere, not the plane it starts on
+    EXPECT_NEAR(hit->distance, 1.0f, 0.01f);    // its lowest point, 1 above the plane
+    EXPECT_LT(hit->triangle, 64u * 30u * 2u + 2u * 64u);
+    EXPECT_FALSE(occ.firstOccluder({5, 0, 5}, {5, 5, 5}).has_value());
+}
