@@ -5,8 +5,10 @@
 // then for each object its material (glMaterial*), its shading model (glShadeModel) and its
 // transform, and draw. GL does the rest per vertex: eq. 10.7 with Blinn's specular, in eye
 // space, clamped, then interpolated (GL_SMOOTH) or taken from the provoking vertex (GL_FLAT).
+#include <cstdint>
 #include <memory>
 #include <optional>
+#include <vector>
 
 #include <glm/gtc/type_ptr.hpp>
 
@@ -61,6 +63,10 @@ class FixedRenderer final : public Renderer {
 public:
     explicit FixedRenderer(const RenderOptions& o) : options_(o) {
         if (!o.glCurrentContext) context_.emplace(gl::Profile::Compatibility);
+    }
+    ~FixedRenderer() override {
+        for (Geometry& g : objects_)
+            if (g.vbo) glDeleteBuffers(1, &g.vbo);
     }
     unsigned glFramebuffer() const override { return fb_ ? fb_->id() : 0; }
     std::string_view name() const override { return "gl-fixed"; }
@@ -123,33 +129,29 @@ public:
             const bool flat = o.shading.value_or(scene.render.shading) == ShadingMode::Flat;
             glShadeModel(flat ? GL_FLAT : GL_SMOOTH);
 
-            // Triangles in object space, each face as a fan. For GL_FLAT the fan turns round the
-            // face's last corner, so that corner is every triangle's provoking (last) vertex.
-            Mesh storage;
-            const Mesh& mesh = withVertexNormals(o.mesh, scene.render.normalWeighting, storage);
-            std::vector<Vec3> positions, normals;
-            for (std::size_t f = 0; f < mesh.faceCount(); ++f) {
-                const std::uint32_t b = mesh.faceStart[f], e = mesh.faceStart[f + 1], n = e - b;
-                for (std::uint32_t k = 1; k + 1 < n; ++k) {
-                    const std::uint32_t tri[3] = {mesh.corners[b], mesh.corners[b + k], mesh.corners[b + k + 1]};
-                    const std::uint32_t fan[3] = {mesh.corners[b + k - 1], mesh.corners[b + k], mesh.corners[e - 1]};
-                    for (std::uint32_t v : flat ? fan : tri) {
-                        positions.push_back(mesh.positions[v]);
-                        normals.push_back(mesh.normals[v]);
-                    }
-                }
-            }
-            triangles += positions.size() / 3;
+            // Triangles in object space, each face as a fan, kept in a buffer while the mesh is
+            // unchanged. For GL_FLAT the fan turns round the face's last corner, so that corner
+            // is every triangle's provoking (last) vertex.
+            const std::size_t i = static_cast<std::size_t>(&o - scene.objects.data());
+            if (objects_.size() <= i) objects_.resize(i + 1);
+            Geometry& g = objects_[i];
+            const std::vector<Vec3>& normals = o.mesh.normals.size() == o.mesh.positions.size()
+                                                   ? o.mesh.normals
+                                                   : normalCache_.normalsFor(i, o.mesh, scene.render.normalWeighting);
+            ensureGeometry(g, o.mesh, normals, flat);
+            triangles += g.vertices / 3;
 
             glPushMatrix();
             glMultMatrixf(glm::value_ptr(modelMatrix(o.transform)));
+            glBindBuffer(GL_ARRAY_BUFFER, g.vbo);
             glEnableClientState(GL_VERTEX_ARRAY);
             glEnableClientState(GL_NORMAL_ARRAY);
-            glVertexPointer(3, GL_FLOAT, 0, positions.data());
-            glNormalPointer(GL_FLOAT, 0, normals.data());
-            glDrawArrays(GL_TRIANGLES, 0, static_cast<GLsizei>(positions.size()));
+            glVertexPointer(3, GL_FLOAT, 6 * sizeof(float), nullptr);
+            glNormalPointer(GL_FLOAT, 6 * sizeof(float), reinterpret_cast<const void*>(3 * sizeof(float)));
+            glDrawArrays(GL_TRIANGLES, 0, g.vertices);
             glDisableClientState(GL_NORMAL_ARRAY);
             glDisableClientState(GL_VERTEX_ARRAY);
+            glBindBuffer(GL_ARRAY_BUFFER, 0);
             glPopMatrix();
         }
         gl::checkGl("fixed-function drawing");
@@ -164,7 +166,48 @@ public:
     }
 
 private:
-    std::optional<gl::Context> context_;  // none when drawing in the caller's context
+    // An object's triangles on the GPU (position, normal per vertex), and what they were built from.
+    struct Geometry {
+        std::vector<Vec3> positions, normals;
+        std::vector<std::uint32_t> corners, faceStart;
+        bool flat = false;
+        GLuint vbo = 0;
+        GLsizei vertices = 0;
+    };
+
+    // Rebuilds the object's buffer when its mesh, normals or shading model changed.
+    static void ensureGeometry(Geometry& g, const Mesh& mesh, const std::vector<Vec3>& normals, bool flat) {
+        if (g.vbo && g.flat == flat && g.positions == mesh.positions && g.normals == normals && g.corners == mesh.corners &&
+            g.faceStart == mesh.faceStart)
+            return;
+        g.positions = mesh.positions;
+        g.normals = normals;
+        g.corners = mesh.corners;
+        g.faceStart = mesh.faceStart;
+        g.flat = flat;
+        std::vector<float> v;
+        v.reserve(18 * mesh.triangleCount());
+        for (std::size_t f = 0; f < mesh.faceCount(); ++f) {
+            const std::uint32_t b = mesh.faceStart[f], e = mesh.faceStart[f + 1], n = e - b;
+            for (std::uint32_t k = 1; k + 1 < n; ++k) {
+                const std::uint32_t tri[3] = {mesh.corners[b], mesh.corners[b + k], mesh.corners[b + k + 1]};
+                const std::uint32_t fan[3] = {mesh.corners[b + k - 1], mesh.corners[b + k], mesh.corners[e - 1]};
+                for (std::uint32_t c : flat ? fan : tri)
+                    v.insert(v.end(), {mesh.positions[c].x, mesh.positions[c].y, mesh.positions[c].z, normals[c].x, normals[c].y,
+                                       normals[c].z});
+            }
+        }
+        if (!g.vbo) glGenBuffers(1, &g.vbo);
+        glBindBuffer(GL_ARRAY_BUFFER, g.vbo);
+        glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(v.size() * sizeof(float)), v.data(), GL_STATIC_DRAW);
+        glBindBuffer(GL_ARRAY_BUFFER, 0);
+        g.vertices = static_cast<GLsizei>(v.size() / 6);
+        gl::checkGl("uploading geometry");
+    }
+
+    std::optional<gl::Context> context_;
+    std::vector<Geometry> objects_;
+    NormalCache normalCache_;  // none when drawing in the caller's context
     RenderOptions options_;
     std::unique_ptr<gl::Framebuffer> fb_;
     int fbW_ = 0, fbH_ = 0;

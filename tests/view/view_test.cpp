@@ -357,11 +357,15 @@ TEST_F(View, QuitAsksAboutUnsavedChanges) {
         const auto [pid, wid] = start("clean.txt");
         ASSERT_FALSE(wid.empty());
         std::this_thread::sleep_for(std::chrono::milliseconds(500));
-        run("xdotool windowactivate --sync " + wid + " 2>/dev/null; xdotool mousemove --window " + wid + " 900 240 key --window " + wid + " ctrl+q");
+        // Without a window manager the keyboard follows the pointer: move onto the window and
+        // press (XTEST), again if a busy machine dropped it.
         bool gone = false;
-        for (int i = 0; i < 50 && !gone; ++i) {
-            std::this_thread::sleep_for(std::chrono::milliseconds(100));
-            gone = !alive(pid);
+        for (int attempt = 0; attempt < 3 && !gone; ++attempt) {
+            run("xdotool mousemove --window " + wid + " 900 240 sleep 0.3 key ctrl+q");
+            for (int i = 0; i < 30 && !gone; ++i) {
+                std::this_thread::sleep_for(std::chrono::milliseconds(100));
+                gone = !alive(pid);
+            }
         }
         EXPECT_TRUE(gone) << "Ctrl+Q did not quit a viewer with nothing to save";
         if (!gone) kill(pid, SIGTERM);
@@ -371,8 +375,10 @@ TEST_F(View, QuitAsksAboutUnsavedChanges) {
         ASSERT_FALSE(wid.empty());
         std::this_thread::sleep_for(std::chrono::milliseconds(500));
         run("xdotool mousemove --window " + wid + " 50 472 mousedown 1 sleep 0.2 mousemove --window " + wid + " 90 472 sleep 0.2 mouseup 1 sleep 0.3");
-        run("xdotool mousemove --window " + wid + " 900 240 key --window " + wid + " ctrl+q");
-        std::this_thread::sleep_for(std::chrono::milliseconds(1500));
+        for (int attempt = 0; attempt < 3; ++attempt) {
+            run("xdotool mousemove --window " + wid + " 900 240 sleep 0.3 key ctrl+q");
+            std::this_thread::sleep_for(std::chrono::milliseconds(700));
+        }
         EXPECT_TRUE(alive(pid)) << "Ctrl+Q quit with unsaved changes";
         kill(pid, SIGTERM);
     }
