@@ -30,7 +30,8 @@ shadelab_test(render_tests render
     render/render_test.cpp
     render/probe_test.cpp
     render/fastpath_test.cpp
-    render/occlusion_test.cpp)
+    render/occlusion_test.cpp
+    render/shadow_test.cpp)
 target_link_libraries(render_tests PRIVATE TBB::tbb)  # the tests read the renderer's internal frame
 
 shadelab_test(gl_tests gl

@@ -513,7 +513,7 @@ void App::panelProbe() {
                 for (const LightTerms& t : ev.lights) {
                     ImGui::TableNextRow();
                     ImGui::TableNextColumn();
-                    ImGui::Text("%d%s", t.index, t.NoL <= 0.0f ? tr(" (faces away)") : "");
+                    ImGui::Text("%d%s", t.index, t.shadowed ? tr(" (in shadow)") : t.NoL <= 0.0f ? tr(" (faces away)") : "");
                     ImGui::TableNextColumn();
                     ImGui::Text("%.4f", t.NoL);
                     ImGui::TableNextColumn();

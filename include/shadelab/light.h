@@ -29,6 +29,7 @@ struct LightColor {
 struct DirectionalLight {
     Vec3 direction{0.0f, 0.0f, -1.0f};
     LightColor color;
+    bool shadows = true;  ///< with render.shadows: whether it casts shadows
 };
 
 /// An omnidirectional positional light (the chapter's "positional light", Fig 10-9).
@@ -36,6 +37,7 @@ struct PointLight {
     Vec3 position{0.0f};
     LightColor color;
     Attenuation attenuation;
+    bool shadows = true;  ///< with render.shadows: whether it casts shadows
 };
 
 /// A positional light restricted to a cone (Fig 10-11). `cutoff` is the half-angle in
@@ -47,6 +49,7 @@ struct SpotLight {
     float exponent = 0.0f;
     LightColor color;
     Attenuation attenuation;
+    bool shadows = true;  ///< with render.shadows: whether it casts shadows
 };
 
 /// A rectangle centred at `position` with full edges `edgeU`, `edgeV`, sampled by
@@ -58,6 +61,7 @@ struct AreaLight {
     int samplesU = 4, samplesV = 4;
     LightColor color;
     Attenuation attenuation;
+    bool shadows = true;  ///< with render.shadows: whether it casts shadows
 };
 
 using Light = std::variant<PointLight, DirectionalLight, SpotLight, AreaLight>;
@@ -75,6 +79,7 @@ struct PunctualLight {
     float exponent = 0.0f;
     int source = 0;   ///< index of the scene light this came from
     int sample = -1;  ///< area light: index of the sample (j·nu + i), else -1
+    bool castsShadow = true;  ///< the scene light's `shadows` (used with render.shadows)
 };
 
 /// What one light delivers to a point: the direction L towards it, the distance D, and the

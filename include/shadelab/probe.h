@@ -40,6 +40,7 @@ struct ProbeResult {
     bool hit = false;
     Rgb background{0.0f};
     bool srgb = false;
+    bool shadows = false;  ///< render.shadows: each light's terms say whether it was blocked
     std::vector<PunctualLight> lights;  ///< the lights as shaded (area lights as their samples)
 
     // When hit:

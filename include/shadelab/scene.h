@@ -41,6 +41,9 @@ struct RenderSettings {
     Microfacet microfacet;  ///< D and G for cook-torrance
     bool twoSided = false;
     bool cullBackfaces = true;
+    /// The local model with shadows: a light's diffuse and specular terms count only where the
+    /// segment from the point to it is unoccluded (occlusion.h); ambient terms are unaffected.
+    bool shadows = false;
 };
 
 struct Transform {

@@ -72,6 +72,7 @@ struct LightTerms {
     Rgb ambient{0.0f};   ///< f_att·f_spot·Ka·Ia
     Rgb diffuse{0.0f};   ///< f_att·f_spot·Kd·Id·max(N·L,0)
     Rgb specular{0.0f};  ///< f_att·f_spot·S
+    bool shadowed = false;  ///< render.shadows: the segment to the light is blocked (diffuse, specular 0)
 };
 
 /// A sink that records nothing: the renderer's.
@@ -137,14 +138,24 @@ inline LightTerms lightTerms(const SurfacePoint& s, const Material& m, const Ref
     return t;
 }
 
+/// No shadows: every light reaches every point.
+struct NoShadows {
+    bool operator()(std::size_t, Vec3) const { return false; }
+};
+
 /// The unclamped colour of eq. 10.7 at s. `sink.light(terms)` is called once per light when
-/// Sink::kRecords is true.
-template <class Sink = NullSink>
+/// Sink::kRecords is true. `shadowed(i, P)` says whether light i is blocked from P: its diffuse
+/// and specular terms are then 0 (its ambient term stays).
+template <class Sink = NullSink, class Shadowed = NoShadows>
 Rgb shadePoint(const SurfacePoint& s, const Material& m, const Reflection& r,
-               std::span<const PunctualLight> lights, Rgb globalAmbient, Sink& sink) {
+               std::span<const PunctualLight> lights, Rgb globalAmbient, Sink& sink, const Shadowed& shadowed = {}) {
     Rgb I = m.ke + m.ka * globalAmbient;
     for (std::size_t i = 0; i < lights.size(); ++i) {
-        const LightTerms t = lightTerms(s, m, r, lights[i], static_cast<int>(i));
+        LightTerms t = lightTerms(s, m, r, lights[i], static_cast<int>(i));
+        if (shadowed(i, s.P)) {
+            t.diffuse = t.specular = Rgb(0.0f);
+            t.shadowed = true;
+        }
         I += t.ambient + t.diffuse + t.specular;
         if constexpr (Sink::kRecords) sink.light(t);
     }

@@ -59,6 +59,7 @@ struct Expander {
         p.color = l.color;
         p.attenuation = l.attenuation;
         p.source = source;
+        p.castsShadow = l.shadows;
         out.push_back(p);
     }
     void operator()(const DirectionalLight& l) const {
@@ -67,6 +68,7 @@ struct Expander {
         p.direction = glm::normalize(l.direction);
         p.color = l.color;
         p.source = source;
+        p.castsShadow = l.shadows;
         out.push_back(p);
     }
     void operator()(const SpotLight& l) const {
@@ -80,6 +82,7 @@ struct Expander {
         p.cosCutoff = p.hasCone ? cosDegrees(l.cutoff) : -1.0f;
         p.exponent = l.exponent;
         p.source = source;
+        p.castsShadow = l.shadows;
         out.push_back(p);
     }
     void operator()(const AreaLight& l) const {
@@ -93,6 +96,7 @@ struct Expander {
                 p.attenuation = l.attenuation;
                 p.source = source;
                 p.sample = j * l.samplesU + i;
+                p.castsShadow = l.shadows;
                 out.push_back(p);
             }
     }

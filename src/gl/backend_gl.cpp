@@ -93,6 +93,9 @@ public:
     }
 
     void draw(const Scene& scene, RenderStats* stats) override {
+        if (scene.render.shadows)
+            throw InputError("--backend gl: shadows are drawn by the cpu backend only so far (the GL backend's shadow maps are "
+                             "still to come); use --backend cpu, or render.shadows false");
         const int W = scene.image.width, H = scene.image.height;
         if (!fb_ || fbW_ != W || fbH_ != H) {  // kept between frames of the same size
             fb_.reset();

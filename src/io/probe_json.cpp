@@ -10,7 +10,7 @@ using J = nlohmann::ordered_json;
 
 J vec(Vec3 v) { return J::array({v.x, v.y, v.z}); }
 
-J terms(const LightTerms& t, const Reflection& r) {
+J terms(const LightTerms& t, const Reflection& r, bool shadows) {
     J j;
     j["L"] = vec(t.inc.L);
     j["D"] = t.inc.distance;  // 0 for directional lights (no position)
@@ -43,10 +43,11 @@ J terms(const LightTerms& t, const Reflection& r) {
     j["ambient"] = vec(t.ambient);
     j["diffuse"] = vec(t.diffuse);
     j["specular"] = vec(t.specular);
+    if (shadows) j["shadowed"] = t.shadowed;
     return j;
 }
 
-J evaluation(const Evaluation& e, Rgb clamped, const Reflection& r) {
+J evaluation(const Evaluation& e, Rgb clamped, const Reflection& r, bool shadows) {
     J j;
     j["P"] = vec(e.at.P);
     j["N"] = vec(e.at.N);
@@ -54,7 +55,7 @@ J evaluation(const Evaluation& e, Rgb clamped, const Reflection& r) {
     j["emission"] = vec(e.emission);
     j["global_ambient"] = vec(e.globalAmbient);
     J lights = J::array();
-    for (const auto& t : e.lights) lights.push_back(terms(t, r));
+    for (const auto& t : e.lights) lights.push_back(terms(t, r, shadows));
     j["lights"] = lights;
     j["sum"] = vec(e.sum);
     j["clamped"] = vec(clamped);
@@ -110,10 +111,10 @@ J probeToJson(const ProbeResult& r) {
         else e["direction"] = vec(l.direction);
         if (r.shading == ShadingMode::Gouraud) {
             J per = J::array();
-            for (const auto& ev : r.evaluations) per.push_back(terms(ev.lights[i], r.reflection));
+            for (const auto& ev : r.evaluations) per.push_back(terms(ev.lights[i], r.reflection, r.shadows));
             e["per_vertex"] = per;
         } else {
-            e["terms"] = terms(r.evaluations[0].lights[i], r.reflection);
+            e["terms"] = terms(r.evaluations[0].lights[i], r.reflection, r.shadows);
         }
         lights.push_back(e);
     }
@@ -152,7 +153,7 @@ J probeToJson(const ProbeResult& r) {
     if (r.shading == ShadingMode::Gouraud) {
         J vertices = J::array();
         for (std::size_t k = 0; k < 3; ++k) {
-            J vj = evaluation(r.evaluations[k], r.evaluationsClamped[k], r.reflection);
+            J vj = evaluation(r.evaluations[k], r.evaluationsClamped[k], r.reflection, r.shadows);
             vj["weight"] = r.weights[static_cast<int>(k)];
             vertices.push_back(vj);
         }

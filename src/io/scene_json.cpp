@@ -269,6 +269,7 @@ RenderSettings readRender(ObjectReader r) {
     if (const json* m = r.find("microfacet")) s.microfacet = readMicrofacet(ObjectReader(r.ctx(), *m, r.child("microfacet")), s.microfacet);
     s.twoSided = r.boolean("two_sided", s.twoSided);
     s.cullBackfaces = r.boolean("cull_backfaces", s.cullBackfaces);
+    s.shadows = r.boolean("shadows", s.shadows);
     r.finish();
     return s;
 }
@@ -342,6 +343,7 @@ Light readLight(ObjectReader r) {
         PointLight l;
         l.position = r.vec3("position", l.position);
         l.color = readLightColor(r);
+        l.shadows = r.boolean("shadows", l.shadows);
         l.attenuation = readAttenuation(r);
         r.finish();
         return l;
@@ -350,6 +352,7 @@ Light readLight(ObjectReader r) {
         DirectionalLight l;
         l.direction = r.vec3("direction", l.direction, true);
         l.color = readLightColor(r);
+        l.shadows = r.boolean("shadows", l.shadows);
         r.finish();
         return l;
     }
@@ -367,6 +370,7 @@ Light readLight(ObjectReader r) {
         }
         l.exponent = static_cast<float>(r.number("exponent", l.exponent, 0.0, HUGE_VAL));
         l.color = readLightColor(r);
+        l.shadows = r.boolean("shadows", l.shadows);
         l.attenuation = readAttenuation(r);
         r.finish();
         return l;
@@ -384,6 +388,7 @@ Light readLight(ObjectReader r) {
             l.samplesV = r.checkInteger((*v)[1], join(p, "1"), 1, kMaxAreaSamples);
         }
         l.color = readLightColor(r);
+        l.shadows = r.boolean("shadows", l.shadows);
         l.attenuation = readAttenuation(r);
         r.finish();
         return l;

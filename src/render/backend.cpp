@@ -52,6 +52,7 @@ void checkFixedFunction(const Scene& scene) {
         throw InputError("--backend gl-fixed: fixed-function GL has no " + what);
     };
     if (scene.render.encoding == Encoding::Srgb) lacks("sRGB output encoding (use render.encoding \"linear\")");
+    if (scene.render.shadows) lacks("shadows (render.shadows: use --backend cpu)");
     std::size_t lights = 0;
     for (const Light& l : scene.lights) {
         if (const auto* a = std::get_if<AreaLight>(&l)) lights += static_cast<std::size_t>(a->samplesU * a->samplesV);

@@ -69,6 +69,9 @@ void beginFrame(const Scene& scene, const RenderOptions& options, const KernelTa
     f.backgroundRow.resize(3 * kTile);
     for (int i = 0; i < kTile; ++i) std::copy(f.backgroundBytes, f.backgroundBytes + 3, f.backgroundRow.begin() + 3 * i);
     f.lights = expandLights(scene.lights);
+    // Shadows: the BVH of this frame's geometry (built each frame; occlusion.h).
+    if (scene.render.shadows) f.occlusion = std::make_unique<OcclusionScene>(scene);
+    else f.occlusion.reset();
 
     const std::size_t nl = f.lights.size();
     f.objects.clear();
@@ -104,6 +107,7 @@ void beginFrame(const Scene& scene, const RenderOptions& options, const KernelTa
             LightParams p{};
             p.type = static_cast<int>(l.type);
             p.hasCone = l.hasCone ? 1 : 0;
+            p.shadows = f.occlusion && l.castsShadow ? 1 : 0;
             for (int c = 0; c < 3; ++c) {
                 p.position[c] = l.position[c];
                 p.direction[c] = l.direction[c];

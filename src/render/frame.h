@@ -12,6 +12,7 @@
 #include <vector>
 
 #include <shadelab/image.h>
+#include <shadelab/occlusion.h>
 #include <shadelab/raster.h>
 #include <shadelab/render.h>
 #include <shadelab/scene.h>
@@ -31,6 +32,7 @@ inline constexpr int kTileBlockCount = kTileBlocks * kTileBlocks;
 struct LightParams {
     int type;               ///< PunctualLight::Type
     int hasCone;
+    int shadows;            ///< render.shadows and the light casts them: each point asks occlusion
     float position[3], direction[3];
     float att[3];           ///< a, b, c
     float cosCutoff, exponent;
@@ -90,6 +92,16 @@ struct FrameData {
     std::vector<PunctualLight> lights;
     std::vector<ObjectFrame> objects;
     std::vector<LightParams> lightParams;  ///< objects × lights
+    std::unique_ptr<OcclusionScene> occlusion;  ///< render.shadows: the scene's triangles in a BVH
+
+    /// Whether light li is blocked from the point `at`: render.shadows, the light casts shadows, and the
+    /// segment to it (a directional light: the ray towards it) meets the scene.
+    bool shadowed(std::size_t li, Vec3 at) const {
+        const PunctualLight& l = lights[li];
+        if (!occlusion || !l.castsShadow) return false;
+        return l.type == PunctualLight::Type::Directional ? occlusion->occludedTowards(at, -l.direction)
+                                                          : occlusion->occluded(at, l.position);
+    }
 
     // Per vertex, all objects' vertices in one range (object o from objects[o].firstVertex).
     PodBuffer<Vec3> P, N;                      ///< world position, unit normal

@@ -42,8 +42,15 @@ std::size_t triage(const FrameData&, const std::uint32_t*, const std::uint32_t*,
     return n;
 }
 
+// Light li blocked from P (render.shadows), for shadePoint.
+struct FrameShadows {
+    const FrameData& f;
+    bool operator()(std::size_t li, Vec3 P) const { return f.shadowed(li, P); }
+};
+
 Rgb shadeAt(const FrameData& f, const ObjectFrame& o, Vec3 P, Vec3 N) {
-    return shadePoint({P, N, f.viewVector(P)}, o.material, o.reflection, f.lights, f.ambient);
+    NullSink sink;
+    return shadePoint({P, N, f.viewVector(P)}, o.material, o.reflection, f.lights, f.ambient, sink, FrameShadows{f});
 }
 
 void shadePoints(const FrameData& f, const ObjectFrame& o, const Vec3* P, const Vec3* N, bool flip, std::size_t n,
@@ -150,7 +157,7 @@ void resolveTile(const FrameData& f, const TileTask& tile, TileScratch& s, Image
 Rgb evaluate(const FrameData& f, const ObjectFrame& o, Vec3 P, Vec3 N, SurfacePoint& at, std::vector<LightTerms>& terms) {
     at = {P, N, f.viewVector(P)};
     RecordingSink sink;
-    const Rgb sum = shadePoint(at, o.material, o.reflection, f.lights, f.ambient, sink);
+    const Rgb sum = shadePoint(at, o.material, o.reflection, f.lights, f.ambient, sink, FrameShadows{f});
     terms = std::move(sink.lights);
     return sum;
 }

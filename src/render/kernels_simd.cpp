@@ -330,6 +330,7 @@ template <int K>
 struct LaneTerms {
     V3<K> L, R, H, F, ambient, diffuse, specular;
     Pk<K> distance, fAtt, fSpot, NoL, RoV, NoH, NoV, VoH, specFactor, D, G, orenNayar;
+    Pk<K> shadowed;  ///< 1 where render.shadows found the light blocked, else 0
 };
 
 struct NoSink {
@@ -371,6 +372,7 @@ struct Lane0Sink {
         r.ambient = Lane0(t.ambient);
         r.diffuse = Lane0(t.diffuse);
         r.specular = Lane0(t.specular);
+        r.shadowed = Lane0(t.shadowed) > 0.5f;
         terms->push_back(r);
     }
 };
@@ -449,6 +451,23 @@ HWY_INLINE V3<K> CookTorrance(const ObjectFrame& o, const Pk<K>& NoL, const Pk<K
 }
 
 // The unclamped colour at the lanes' points (N unit, already flipped); V from P.
+// render.shadows: the lanes whose point light li cannot reach (FrameData::shadowed, one
+// occlusion query a lane: the same answers as the reference's, point for point).
+template <int K>
+Mk<K> Blocked(const FrameData& f, std::size_t li, const V3<K>& P) {
+    const DF d;
+    alignas(64) float x[K * kN], y[K * kN], z[K * kN], b[K * kN];
+    for (int k = 0; k < K; ++k) {
+        hn::Store(P.x.v[k], d, x + k * kN);
+        hn::Store(P.y.v[k], d, y + k * kN);
+        hn::Store(P.z.v[k], d, z + k * kN);
+    }
+    for (std::size_t j = 0; j < K * kN; ++j) b[j] = f.shadowed(li, Vec3(x[j], y[j], z[j])) ? 1.0f : 0.0f;
+    Mk<K> m;
+    for (int k = 0; k < K; ++k) m.m[k] = hn::Gt(hn::Load(d, b + k * kN), hn::Zero(d));
+    return m;
+}
+
 template <ReflectionModel kModel, int K, class Sink>
 V3<K> ShadeModel(const FrameData& f, const ObjectFrame& o, const V3<K>& P, const V3<K>& N, Sink& sink) {
     const Pk<K> zero = C<K>(0.0f), one = C<K>(1.0f);
@@ -529,6 +548,14 @@ V3<K> ShadeModel(const FrameData& f, const ObjectFrame& o, const V3<K>& P, const
         } else {
             const Pk<K> ks = k * t.specFactor;
             t.specular = {ks * C<K>(lp.ksis[0]), ks * C<K>(lp.ksis[1]), ks * C<K>(lp.ksis[2])};
+        }
+        if constexpr (Sink::kRecords) t.shadowed = zero;
+        if (lp.shadows) {  // blocked: no diffuse or specular term (shadePoint's zeros, lane-wise)
+            const Mk<K> blocked = Blocked<K>(f, li, P);
+            t.diffuse = {IfThenZeroElse(blocked, t.diffuse.x), IfThenZeroElse(blocked, t.diffuse.y), IfThenZeroElse(blocked, t.diffuse.z)};
+            t.specular = {IfThenZeroElse(blocked, t.specular.x), IfThenZeroElse(blocked, t.specular.y),
+                          IfThenZeroElse(blocked, t.specular.z)};
+            if constexpr (Sink::kRecords) t.shadowed = IfThenElseZero(blocked, one);
         }
         I = Add(I, Add(Add(t.ambient, t.diffuse), t.specular));
         if constexpr (Sink::kRecords) sink.light(static_cast<int>(li), t);

@@ -41,6 +41,7 @@ ProbeResult probePixel(const Scene& scene, int x, int y, std::string_view simd) 
     r.y = y;
     r.background = f.background;
     r.srgb = f.srgb;
+    r.shadows = f.occlusion != nullptr;
     r.lights = f.lights;
     // The visible triangle: the renderer's tiles see their triangles in this order (chunks in
     // submission order, each chunk's triangles in order), and the first of equal depths wins.

@@ -1,0 +1,158 @@
+// The local model with shadows (render.shadows): a light's diffuse and specular terms count only
+// where the segment from the point to it is unoccluded; its ambient term stays. Checked on the
+// pixels against the analytic shadow of a sphere, on both arithmetic paths, and by the probe.
+#include <cmath>
+
+#include <gtest/gtest.h>
+
+#include <shadelab/error.h>
+#include <shadelab/probe.h>
+#include <shadelab/render.h>
+#include <shadelab/scene_json.h>
+#include <shadelab/shapes.h>
+
+using namespace shadelab;
+
+namespace {
+
+// A unit sphere (64 × 32) 2 above a 20-wide plane, a point light 5 above the plane, seen from
+// above and in front; Lambert, so a lit plane pixel differs from a shadowed one by its diffuse
+// term alone.
+Scene sphereOverPlane(ShadingMode shading = ShadingMode::Phong) {
+    Scene s;
+    s.image = {240, 180, Rgb(0.0f)};
+    s.camera.eye = {0, 9, 7};
+    s.camera.target = {0, 0, 0};
+    s.camera.fovY = 40;
+    s.render.shading = shading;
+    s.render.reflection = ReflectionModel::Lambert;
+    s.render.shadows = true;
+    s.ambient = Rgb(0.1f);
+    Object plane;
+    plane.shape = "plane";
+    plane.mesh = makePlane(20.0f, 40);
+    plane.material.kd = Rgb(0.8f);
+    s.objects.push_back(plane);
+    Object ball;
+    ball.shape = "sphere";
+    ball.mesh = makeSphere(1.0f, 64, 32);
+    ball.transform.translate = {0, 2, 0};
+    s.objects.push_back(ball);
+    PointLight l;
+    l.position = {0, 5, 0};
+    l.color.ia = Rgb(0.05f);
+    l.color.id = Rgb(1.0f);
+    s.lights.push_back(l);
+    return s;
+}
+
+// Where the camera ray through the centre of pixel (x, y) meets the plane y = 0.
+Vec3 onPlane(const Scene& s, int x, int y) {
+    const Mat4 inv = glm::inverse(projectionMatrix(s.camera, float(s.image.width) / float(s.image.height)) * viewMatrix(s.camera));
+    const float nx = 2.0f * (float(x) + 0.5f) / float(s.image.width) - 1.0f, ny = 1.0f - 2.0f * (float(y) + 0.5f) / float(s.image.height);
+    const Vec4 a = inv * Vec4(nx, ny, -1, 1), b = inv * Vec4(nx, ny, 1, 1);
+    const Vec3 p = Vec3(a) / a.w, q = Vec3(b) / b.w;
+    return p + (q - p) * (p.y / (p.y - q.y));
+}
+
+float distanceToSegment(Vec3 c, Vec3 a, Vec3 b) {
+    const Vec3 ab = b - a;
+    const float t = glm::clamp(glm::dot(c - a, ab) / glm::dot(ab, ab), 0.0f, 1.0f);
+    return glm::length(a + t * ab - c);
+}
+
+}  // namespace
+
+// Every plane pixel whose segment to the light passes within 0.99 of the sphere's centre is the
+// ambient-only pixel (the light's Id = 0), byte for byte; every one farther than 1.001 is the
+// unshadowed pixel. On the reference and the SIMD path alike.
+TEST(Shadows, ThePlaneShowsTheSpheresAnalyticShadow) {
+    for (const std::string simd : {"off", "auto"}) {
+        SCOPED_TRACE(simd);
+        const Scene s = sphereOverPlane();
+        Scene unshadowed = s, ambientOnly = s;
+        unshadowed.render.shadows = false;
+        ambientOnly.render.shadows = false;
+        std::get<PointLight>(ambientOnly.lights[0]).color.id = Rgb(0.0f);
+        IdBuffers ids;
+        RenderOptions o;
+        o.simd = simd;
+        const Image plain = renderCpu(unshadowed, o), dark = renderCpu(ambientOnly, o);
+        o.ids = &ids;
+        const Image img = renderCpu(s, o);
+        int shadowed = 0, lit = 0;
+        for (int y = 0; y < s.image.height; ++y)
+            for (int x = 0; x < s.image.width; ++x) {
+                if (ids.object[static_cast<std::size_t>(y) * s.image.width + x] != 0) continue;  // the plane's pixels
+                const float d = distanceToSegment({0, 2, 0}, onPlane(s, x, y), {0, 5, 0});
+                const Image* expected = d < 0.99f ? &dark : d > 1.001f ? &plain : nullptr;
+                if (!expected) continue;  // the band where the tessellated sphere is not the analytic one
+                (expected == &dark ? shadowed : lit)++;
+                for (int c = 0; c < 3; ++c)
+                    ASSERT_EQ(img.pixel(x, y)[c], expected->pixel(x, y)[c]) << x << "," << y << (expected == &dark ? " in" : " out of")
+                                                                           << " the shadow";
+            }
+        EXPECT_GT(shadowed, 1000);
+        EXPECT_GT(lit, 10000);
+    }
+}
+
+// A light with "shadows": false lights everything, as without shadows.
+TEST(Shadows, ALightCanBeLeftOut) {
+    Scene s = sphereOverPlane();
+    std::get<PointLight>(s.lights[0]).shadows = false;
+    Scene plain = s;
+    plain.render.shadows = false;
+    EXPECT_EQ(renderCpu(s, {}).rgb, renderCpu(plain, {}).rgb);
+}
+
+// Every shading mode: the SIMD path within 1/255 of the reference, the same bytes for 1 and 2
+// threads, and the probe equal to the pixel — with its terms saying which light was blocked.
+TEST(Shadows, FastPathThreadsAndProbeAgree) {
+    for (ShadingMode mode : {ShadingMode::Flat, ShadingMode::Gouraud, ShadingMode::Phong}) {
+        SCOPED_TRACE(std::string(toString(mode)));
+        const Scene s = sphereOverPlane(mode);
+        RenderOptions ref, one, two;
+        ref.simd = "off";
+        one.threads = 1;
+        two.threads = 2;
+        const Image a = renderCpu(s, ref), b = renderCpu(s, one), c = renderCpu(s, two);
+        EXPECT_EQ(b.rgb, c.rgb);
+        int worst = 0;
+        for (std::size_t i = 0; i < a.rgb.size(); ++i) worst = std::max(worst, std::abs(int(a.rgb[i]) - int(b.rgb[i])));
+        EXPECT_LE(worst, 1);
+        // The plane right under the sphere is in its shadow: find its pixel, probe it.
+        int px = -1, py = -1;
+        for (int y = 0; y < s.image.height && px < 0; ++y)
+            for (int x = 0; x < s.image.width; ++x)
+                if (glm::length(onPlane(s, x, y)) < 0.05f) {
+                    px = x;
+                    py = y;
+                    break;
+                }
+        ASSERT_GE(px, 0);
+        const ProbeResult r = probePixel(s, px, py);
+        ASSERT_TRUE(r.hit);
+        EXPECT_TRUE(r.shadows);
+        EXPECT_EQ(r.object, 0);
+        for (int ch = 0; ch < 3; ++ch) EXPECT_EQ(r.rgb8[ch], b.pixel(px, py)[ch]);
+        for (const Evaluation& e : r.evaluations) {
+            ASSERT_EQ(e.lights.size(), 1u);
+            if (mode == ShadingMode::Phong) {
+                EXPECT_TRUE(e.lights[0].shadowed);
+            }
+            if (e.lights[0].shadowed) {
+                EXPECT_EQ(e.lights[0].diffuse, Rgb(0.0f));
+            }
+        }
+    }
+}
+
+TEST(Shadows, SceneFileKeys) {
+    const Scene s = parseScene(R"({"render": {"shadows": true}, "lights": [{"type": "spot", "shadows": false}, {"type": "point"}]})",
+                               "s.json", ".");
+    EXPECT_TRUE(s.render.shadows);
+    EXPECT_FALSE(std::get<SpotLight>(s.lights[0]).shadows);
+    EXPECT_TRUE(std::get<PointLight>(s.lights[1]).shadows);
+    EXPECT_THROW(parseScene(R"({"render": {"shadows": "yes"}})", "s.json", "."), InputError);
+}
