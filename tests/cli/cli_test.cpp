@@ -239,3 +239,15 @@ TEST_F(Cli, SetIsRepeatableAndTakesOneValueEach) {
     EXPECT_EQ(bad.code, 2);
     EXPECT_THAT(bad.out, HasSubstr("lights.0.nope"));
 }
+
+// render.shadows is drawn by cpu only so far: the GL backends refuse it as bad input.
+TEST_F(Cli, ShadowsAreRefusedByFixedFunctionGl) {
+    const std::string scene = write("s.json", R"({"render": {"shadows": true, "shading": "gouraud", "reflection": "blinn-phong",
+        "flat_source": "provoking"}, "lights": [{"type": "point", "position": [0, 3, 0]}], "objects": [{"shape": "cube"}]})");
+    const RunResult rr = run("render " + scene + " --backend gl-fixed -o " + path("o.png"));
+    EXPECT_EQ(rr.code, 2);
+    EXPECT_THAT(rr.out, HasSubstr("fixed-function GL has no shadows"));
+    EXPECT_FALSE(fs::exists(path("o.png")));
+    const RunResult cpu = run("render " + scene + " -o " + path("c.png"));
+    EXPECT_EQ(cpu.code, 0) << cpu.out;
+}
