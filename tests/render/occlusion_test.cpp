@@ -7,31 +7,16 @@
 #include <shadelab/occlusion.h>
 #include <shadelab/shapes.h>
 
+#include "sphere_over_plane.h"
+
 using namespace shadelab;
 
 namespace {
 
-// A unit-radius sphere (64 × 32) centred 2 above the xz-plane, the plane 20 wide.
-Scene sphereOverPlane() {
-    Scene s;
-    Object plane;
-    plane.shape = "plane";
-    plane.mesh = makePlane(20.0f, 4);
-    s.objects.push_back(plane);
-    Object ball;
-    ball.shape = "sphere";
-    ball.mesh = makeSphere(1.0f, 64, 32);
-    ball.transform.translate = {0, 2, 0};
-    s.objects.push_back(ball);
-    return s;
-}
+using test::distanceToSegment;
 
-// Distance from c to the segment [a, b].
-float distanceToSegment(Vec3 c, Vec3 a, Vec3 b) {
-    const Vec3 ab = b - a;
-    const float t = glm::clamp(glm::dot(c - a, ab) / glm::dot(ab, ab), 0.0f, 1.0f);
-    return glm::length(a + t * ab - c);
-}
+// A unit-radius sphere (64 × 32) centred 2 above the xz-plane, the plane 20 wide.
+Scene sphereOverPlane() { return test::sphereOverPlane(20.0f, 4); }
 
 }  // namespace
 

@@ -11,6 +11,8 @@
 #include <shadelab/scene_json.h>
 #include <shadelab/shapes.h>
 
+#include "sphere_over_plane.h"
+
 using namespace shadelab;
 
 namespace {
@@ -19,7 +21,7 @@ namespace {
 // above and in front; Lambert, so a lit plane pixel differs from a shadowed one by its diffuse
 // term alone.
 Scene sphereOverPlane(ShadingMode shading = ShadingMode::Phong) {
-    Scene s;
+    Scene s = test::sphereOverPlane(20.0f, 40);
     s.image = {240, 180, Rgb(0.0f)};
     s.camera.eye = {0, 9, 7};
     s.camera.target = {0, 0, 0};
@@ -28,16 +30,7 @@ Scene sphereOverPlane(ShadingMode shading = ShadingMode::Phong) {
     s.render.reflection = ReflectionModel::Lambert;
     s.render.shadows = true;
     s.ambient = Rgb(0.1f);
-    Object plane;
-    plane.shape = "plane";
-    plane.mesh = makePlane(20.0f, 40);
-    plane.material.kd = Rgb(0.8f);
-    s.objects.push_back(plane);
-    Object ball;
-    ball.shape = "sphere";
-    ball.mesh = makeSphere(1.0f, 64, 32);
-    ball.transform.translate = {0, 2, 0};
-    s.objects.push_back(ball);
+    s.objects[0].material.kd = Rgb(0.8f);
     PointLight l;
     l.position = {0, 5, 0};
     l.color.ia = Rgb(0.05f);
@@ -55,11 +48,7 @@ Vec3 onPlane(const Scene& s, int x, int y) {
     return p + (q - p) * (p.y / (p.y - q.y));
 }
 
-float distanceToSegment(Vec3 c, Vec3 a, Vec3 b) {
-    const Vec3 ab = b - a;
-    const float t = glm::clamp(glm::dot(c - a, ab) / glm::dot(ab, ab), 0.0f, 1.0f);
-    return glm::length(a + t * ab - c);
-}
+using test::distanceToSegment;
 
 }  // namespace
 
