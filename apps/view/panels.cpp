@@ -213,6 +213,9 @@ void App::panelRender() {
     tooltip("Light back faces with the flipped normal");
     ImGui::SameLine();
     if (ImGui::Checkbox(L("Cull back faces").c_str(), &r.cullBackfaces)) setValue("render.cull_backfaces", r.cullBackfaces);
+    ImGui::SameLine();
+    if (ImGui::Checkbox(L("Shadows").c_str(), &r.shadows)) setValue("render.shadows", r.shadows);
+    tooltip("The local model with shadows: a light adds its diffuse and specular terms only where nothing blocks it (cpu backend)");
     Rgb a = doc_.scene().ambient;
     if (ImGui::ColorEdit3(L("Global ambient A").c_str(), &a[0], ImGuiColorEditFlags_Float | ImGuiColorEditFlags_HDR)) setValue("ambient", rgbJson(a));
     tooltip("GL's LIGHT_MODEL_AMBIENT: Ka·A is added at every point");
@@ -282,6 +285,9 @@ void App::panelLights() {
                     if (ImGui::SliderInt2(L("Samples").c_str(), s, 1, 16)) setValue(base + ".samples", Json::array({s[0], s[1]}));
                     tooltip("nu × nv point lights at the cells' centres, each with 1/(nu·nv) of the intensity");
                 }
+                bool casts = l.shadows;
+                if (ImGui::Checkbox(L("Casts shadows").c_str(), &casts)) setValue(base + ".shadows", casts);
+                tooltip("With shadows on: whether this light is blocked by objects");
                 // Intensities: a colour and a strength each.
                 const std::pair<const char*, Rgb> colours[] = {{"ia", l.color.ia}, {"id", l.color.id}, {"is", l.color.is}};
                 for (const auto& [key, value] : colours) {
