@@ -46,6 +46,41 @@ Vec3 faceNormalWorld(const FrameData& f, std::uint32_t face) {
     return faceNormalOf(o, face - o.firstFace);
 }
 
+namespace {
+
+// A 64-bit digest of what the shadow BVH is built from: every object's positions, corners, faces
+// and transform (words mixed as in a multiplicative hash; a change anywhere changes it).
+template <class T>
+void mix(std::uint64_t& h, const T* data, std::size_t count) {
+    const auto* bytes = reinterpret_cast<const unsigned char*>(data);
+    const std::size_t n = count * sizeof(T);
+    std::size_t i = 0;
+    for (; i + 8 <= n; i += 8) {
+        std::uint64_t w;
+        std::memcpy(&w, bytes + i, 8);
+        h = (h ^ w) * 0x9E3779B97F4A7C15ull;
+        h ^= h >> 29;
+    }
+    for (; i < n; ++i) h = (h ^ bytes[i]) * 0x100000001B3ull;
+    h = (h ^ n) * 0x9E3779B97F4A7C15ull;
+}
+
+std::uint64_t geometryKey(const Scene& scene) {
+    std::uint64_t h = 0xCBF29CE484222325ull;
+    for (const Object& o : scene.objects) {
+        mix(h, o.mesh.positions.data(), o.mesh.positions.size());
+        mix(h, o.mesh.corners.data(), o.mesh.corners.size());
+        mix(h, o.mesh.faceStart.data(), o.mesh.faceStart.size());
+        const float t[9] = {o.transform.translate.x, o.transform.translate.y, o.transform.translate.z, o.transform.rotate.x,
+                            o.transform.rotate.y,    o.transform.rotate.z,    o.transform.scale.x,     o.transform.scale.y,
+                            o.transform.scale.z};
+        mix(h, t, 9);
+    }
+    return h;
+}
+
+}  // namespace
+
 void beginFrame(const Scene& scene, const RenderOptions& options, const KernelTable& k, NormalCache& normals,
                 FrameData& f) {
     f.width = scene.image.width;
@@ -69,9 +104,17 @@ void beginFrame(const Scene& scene, const RenderOptions& options, const KernelTa
     f.backgroundRow.resize(3 * kTile);
     for (int i = 0; i < kTile; ++i) std::copy(f.backgroundBytes, f.backgroundBytes + 3, f.backgroundRow.begin() + 3 * i);
     f.lights = expandLights(scene.lights);
-    // Shadows: the BVH of this frame's geometry (built each frame; occlusion.h).
-    if (scene.render.shadows) f.occlusion = std::make_unique<OcclusionScene>(scene);
-    else f.occlusion.reset();
+    // Shadows: the BVH of the scene's geometry (occlusion.h), built again only when a mesh or a
+    // transform changed (a material, light or camera edit keeps it).
+    if (scene.render.shadows) {
+        const std::uint64_t key = geometryKey(scene);
+        if (!f.occlusion || f.occlusionKey != key) {
+            f.occlusion = std::make_unique<OcclusionScene>(scene);
+            f.occlusionKey = key;
+        }
+    } else {
+        f.occlusion.reset();
+    }
 
     const std::size_t nl = f.lights.size();
     f.objects.clear();

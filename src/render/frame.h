@@ -93,6 +93,7 @@ struct FrameData {
     std::vector<ObjectFrame> objects;
     std::vector<LightParams> lightParams;  ///< objects × lights
     std::unique_ptr<OcclusionScene> occlusion;  ///< render.shadows: the scene's triangles in a BVH
+    std::uint64_t occlusionKey = 0;             ///< the digest of the geometry it was built from
 
     /// Whether light li is blocked from the point `at`: render.shadows, the light casts shadows, and the
     /// segment to it (a directional light: the ray towards it) meets the scene.
