@@ -145,3 +145,22 @@ TEST(Shadows, SceneFileKeys) {
     EXPECT_TRUE(std::get<PointLight>(s.lights[1]).shadows);
     EXPECT_THROW(parseScene(R"({"render": {"shadows": "yes"}})", "s.json", "."), InputError);
 }
+
+// A renderer keeps its BVH between frames while the geometry is unchanged; a moved object is
+// seen at once (each frame equals a fresh renderer's).
+TEST(Shadows, AKeptRendererFollowsTheGeometry) {
+    Scene s = sphereOverPlane();
+    CpuRenderer kept;
+    Image img;
+    kept.render(s, img);
+    EXPECT_EQ(img.rgb, renderCpu(s, {}).rgb);
+    s.objects[1].transform.translate.x = 1.5f;  // the sphere moves: its shadow too
+    kept.render(s, img);
+    EXPECT_EQ(img.rgb, renderCpu(s, {}).rgb);
+    s.objects[0].material.kd = Rgb(0.5f);  // a material edit: the same BVH
+    kept.render(s, img);
+    EXPECT_EQ(img.rgb, renderCpu(s, {}).rgb);
+    s.objects.pop_back();  // no sphere: no shadow
+    kept.render(s, img);
+    EXPECT_EQ(img.rgb, renderCpu(s, {}).rgb);
+}
