@@ -45,7 +45,10 @@ void printEvaluation(const ProbeResult& r, const Evaluation& e, Rgb clamped, con
         fmt::print("{}{}: L = {}", indent, what, v3(t.inc.L));
         if (l.type != PunctualLight::Type::Directional) fmt::print("  D = {:.4f}", t.inc.distance);
         fmt::print("  f_att = {:.5f}  f_spot = {:.5f}  N·L = {:.5f}{}\n", t.inc.fAtt, t.inc.fSpot, t.NoL,
-                   t.shadowed ? "  shadowed: the segment to the light is blocked (no diffuse, no specular)" : "");
+                   !t.shadowed ? std::string()
+                   : t.occluder >= 0
+                       ? fmt::format("  in shadow: object {} blocks it (no diffuse, no specular)", t.occluder)
+                       : std::string("  in shadow: the segment to the light is blocked (no diffuse, no specular)"));
         switch (m) {
             case ReflectionModel::Phong:
                 fmt::print("{}    R = {}  R·V = {:.5f}  (R·V)^n = {:.6f}\n", indent, v3(t.R), t.RoV, t.specFactor);

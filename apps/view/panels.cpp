@@ -519,7 +519,10 @@ void App::panelProbe() {
                 for (const LightTerms& t : ev.lights) {
                     ImGui::TableNextRow();
                     ImGui::TableNextColumn();
-                    ImGui::Text("%d%s", t.index, t.shadowed ? tr(" (in shadow)") : t.NoL <= 0.0f ? tr(" (faces away)") : "");
+                    if (t.shadowed && t.occluder >= 0)
+                        ImGui::Text("%d%s %d", t.index, tr(" (in shadow of object)"), t.occluder);
+                    else
+                        ImGui::Text("%d%s", t.index, t.shadowed ? tr(" (in shadow)") : t.NoL <= 0.0f ? tr(" (faces away)") : "");
                     ImGui::TableNextColumn();
                     ImGui::Text("%.4f", t.NoL);
                     ImGui::TableNextColumn();

@@ -18,6 +18,7 @@ const std::map<std::string_view, const char*>& table() {
     static const std::map<std::string_view, const char*> t = {
         {" (faces away)", " (등지고 있음)"},
         {" (in shadow)", " (그림자 속)"},
+        {" (in shadow of object)", " (그림자를 드리운 물체)"},
         {"(N·H)^n against the angle between N and H", "N과 H 사이 각도에 따른 (N·H)^n"},
         {"(R·V)^n against the angle between R and V", "R과 V 사이 각도에 따른 (R·V)^n"},
         {"(scene's)", "(장면 설정)"},

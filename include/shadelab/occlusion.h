@@ -47,6 +47,8 @@ public:
     bool occludedTowards(Vec3 from, Vec3 direction) const;
     /// The first occluder of the segment, if any (what the probe names).
     std::optional<Occluder> firstOccluder(Vec3 from, Vec3 to) const;
+    /// The first occluder of the ray from `from` along `direction`, if any.
+    std::optional<Occluder> firstOccluderTowards(Vec3 from, Vec3 direction) const;
 
     std::size_t triangles() const { return triangles_; }
     float bias() const { return bias_; }  ///< kShadowBias × the bounding-box diagonal

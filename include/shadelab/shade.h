@@ -73,6 +73,7 @@ struct LightTerms {
     Rgb diffuse{0.0f};   ///< f_att·f_spot·Kd·Id·max(N·L,0)
     Rgb specular{0.0f};  ///< f_att·f_spot·S
     bool shadowed = false;  ///< render.shadows: the segment to the light is blocked (diffuse, specular 0)
+    int occluder = -1;      ///< the probe: the object that blocks it (index into Scene::objects), if shadowed
 };
 
 /// A sink that records nothing: the renderer's.

@@ -43,7 +43,10 @@ J terms(const LightTerms& t, const Reflection& r, bool shadows) {
     j["ambient"] = vec(t.ambient);
     j["diffuse"] = vec(t.diffuse);
     j["specular"] = vec(t.specular);
-    if (shadows) j["shadowed"] = t.shadowed;
+    if (shadows) {
+        j["shadowed"] = t.shadowed;
+        if (t.shadowed && t.occluder >= 0) j["occluder"] = t.occluder;
+    }
     return j;
 }
 

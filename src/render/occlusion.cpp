@@ -132,4 +132,11 @@ std::optional<Occluder> OcclusionScene::firstOccluder(Vec3 from, Vec3 to) const 
     return Occluder{rh.hit.geomID, rh.hit.primID, rh.ray.tfar};
 }
 
+std::optional<Occluder> OcclusionScene::firstOccluderTowards(Vec3 from, Vec3 direction) const {
+    const float len = glm::length(direction);
+    if (!(len > 0.0f)) return std::nullopt;
+    // Far enough to leave the scene: twice its diagonal beyond the point… or from where it is.
+    return firstOccluder(from, from + direction * ((2.0f * extent_ + glm::length(from)) / len));
+}
+
 }  // namespace shadelab

@@ -113,6 +113,18 @@ ProbeResult probePixel(const Scene& scene, int x, int y, std::string_view simd) 
             r.color = first;  // Σ weightᵢ·clamp(vertex colourᵢ)
             break;
     }
+    // Shadows: which object blocks each shadowed light (the probe's own question; the renderer
+    // asks only whether one does).
+    if (f.occlusion)
+        for (Evaluation& e : r.evaluations)
+            for (LightTerms& lt : e.lights) {
+                if (!lt.shadowed) continue;
+                const PunctualLight& l = f.lights[static_cast<std::size_t>(lt.index)];
+                const auto blocker = l.type == PunctualLight::Type::Directional
+                                         ? f.occlusion->firstOccluderTowards(e.at.P, -l.direction)
+                                         : f.occlusion->firstOccluder(e.at.P, l.position);
+                if (blocker) lt.occluder = static_cast<int>(blocker->object);
+            }
     for (const auto& e : r.evaluations) r.evaluationsClamped.push_back(saturate(e.sum));
     r.clamped = saturate(r.color);
     k.toBytes(&r.color[0], 1, f.srgb, r.rgb8.data());

@@ -164,3 +164,21 @@ TEST(Shadows, AKeptRendererFollowsTheGeometry) {
     kept.render(s, img);
     EXPECT_EQ(img.rgb, renderCpu(s, {}).rgb);
 }
+
+// The probe names what blocks a light: the sphere, for the plane under it.
+TEST(Shadows, TheProbeNamesTheOccluder) {
+    const Scene s = sphereOverPlane();
+    int px = -1, py = -1;
+    for (int y = 0; y < s.image.height && px < 0; ++y)
+        for (int x = 0; x < s.image.width; ++x)
+            if (glm::length(onPlane(s, x, y)) < 0.05f) {
+                px = x;
+                py = y;
+                break;
+            }
+    ASSERT_GE(px, 0);
+    const ProbeResult r = probePixel(s, px, py);
+    ASSERT_EQ(r.evaluations.size(), 1u);
+    ASSERT_TRUE(r.evaluations[0].lights[0].shadowed);
+    EXPECT_EQ(r.evaluations[0].lights[0].occluder, 1);  // objects[1], the sphere
+}
