@@ -16,7 +16,7 @@ int main(int argc, char** argv) {
                  "shadelab-view"};
     app.add_option("scene", o.scene, "Scene file to open (JSON; see docs/scene-format.md); without one, a default scene");
     std::string size = "1280x720";
-    app.add_option("--size", size, "The 3D view's size, WxH (the window adds the panel on the left)");
+    app.add_option("--size", size, "The area of the 3D view, WxH (the window adds the panel on the left; the view keeps the scene's aspect)");
     app.add_option("--script", o.script,
                    "Run commands from FILE, one a line, then exit (2 naming the line of a bad one): set KEY=VALUE,\n"
                    "backend NAME, split MODE..., figure N, open FILE, language ko|en, click X Y, wait N, viewport PNG,\n"
