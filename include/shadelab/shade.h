@@ -145,15 +145,17 @@ struct NoShadows {
 };
 
 /// The unclamped colour of eq. 10.7 at s. `sink.light(terms)` is called once per light when
-/// Sink::kRecords is true. `shadowed(i, P)` says whether light i is blocked from P: its diffuse
-/// and specular terms are then 0 (its ambient term stays).
+/// Sink::kRecords is true. `shadowed(i, P)` says whether light i is blocked from P (asked only
+/// where N·L > 0): its diffuse and specular terms are then 0 (its ambient term stays).
 template <class Sink = NullSink, class Shadowed = NoShadows>
 Rgb shadePoint(const SurfacePoint& s, const Material& m, const Reflection& r,
                std::span<const PunctualLight> lights, Rgb globalAmbient, Sink& sink, const Shadowed& shadowed = {}) {
     Rgb I = m.ke + m.ka * globalAmbient;
     for (std::size_t i = 0; i < lights.size(); ++i) {
         LightTerms t = lightTerms(s, m, r, lights[i], static_cast<int>(i));
-        if (shadowed(i, s.P)) {
+        // Only a light that faces the point can be blocked from it: where N·L ≤ 0 its diffuse
+        // and specular terms are 0 already, and no shadow ray is cast.
+        if (t.NoL > 0.0f && shadowed(i, s.P)) {
             t.diffuse = t.specular = Rgb(0.0f);
             t.shadowed = true;
         }

@@ -454,15 +454,17 @@ HWY_INLINE V3<K> CookTorrance(const ObjectFrame& o, const Pk<K>& NoL, const Pk<K
 // render.shadows: the lanes whose point light li cannot reach (FrameData::shadowed, one
 // occlusion query a lane: the same answers as the reference's, point for point).
 template <int K>
-Mk<K> Blocked(const FrameData& f, std::size_t li, const V3<K>& P) {
+Mk<K> Blocked(const FrameData& f, std::size_t li, const V3<K>& P, const Mk<K>& lit) {
     const DF d;
-    alignas(64) float x[K * kN], y[K * kN], z[K * kN], b[K * kN];
+    alignas(64) float x[K * kN], y[K * kN], z[K * kN], b[K * kN], ask[K * kN];
     for (int k = 0; k < K; ++k) {
         hn::Store(P.x.v[k], d, x + k * kN);
         hn::Store(P.y.v[k], d, y + k * kN);
         hn::Store(P.z.v[k], d, z + k * kN);
+        hn::Store(hn::IfThenElseZero(lit.m[k], hn::Set(d, 1.0f)), d, ask + k * kN);
     }
-    for (std::size_t j = 0; j < K * kN; ++j) b[j] = f.shadowed(li, Vec3(x[j], y[j], z[j])) ? 1.0f : 0.0f;
+    // Only where the light faces the point (N·L > 0), as shadePoint asks.
+    for (std::size_t j = 0; j < K * kN; ++j) b[j] = ask[j] > 0.0f && f.shadowed(li, Vec3(x[j], y[j], z[j])) ? 1.0f : 0.0f;
     Mk<K> m;
     for (int k = 0; k < K; ++k) m.m[k] = hn::Gt(hn::Load(d, b + k * kN), hn::Zero(d));
     return m;
@@ -550,8 +552,10 @@ V3<K> ShadeModel(const FrameData& f, const ObjectFrame& o, const V3<K>& P, const
             t.specular = {ks * C<K>(lp.ksis[0]), ks * C<K>(lp.ksis[1]), ks * C<K>(lp.ksis[2])};
         }
         if constexpr (Sink::kRecords) t.shadowed = zero;
-        if (lp.shadows) {  // blocked: no diffuse or specular term (shadePoint's zeros, lane-wise)
-            const Mk<K> blocked = Blocked<K>(f, li, P);
+        bool anyLit = false;
+        for (int kk = 0; kk < K; ++kk) anyLit = anyLit || !hn::AllFalse(DF(), lit.m[kk]);
+        if (lp.shadows && anyLit) {  // blocked: no diffuse or specular term (shadePoint's zeros, lane-wise)
+            const Mk<K> blocked = Blocked<K>(f, li, P, lit);
             t.diffuse = {IfThenZeroElse(blocked, t.diffuse.x), IfThenZeroElse(blocked, t.diffuse.y), IfThenZeroElse(blocked, t.diffuse.z)};
             t.specular = {IfThenZeroElse(blocked, t.specular.x), IfThenZeroElse(blocked, t.specular.y),
                           IfThenZeroElse(blocked, t.specular.z)};
