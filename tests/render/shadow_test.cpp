@@ -2,6 +2,7 @@
 // where the segment from the point to it is unoccluded; its ambient term stays. Checked on the
 // pixels against the analytic shadow of a sphere, on both arithmetic paths, and by the probe.
 #include <cmath>
+#include <utility>
 
 #include <gtest/gtest.h>
 
@@ -46,6 +47,14 @@ Vec3 onPlane(const Scene& s, int x, int y) {
     const Vec4 a = inv * Vec4(nx, ny, -1, 1), b = inv * Vec4(nx, ny, 1, 1);
     const Vec3 p = Vec3(a) / a.w, q = Vec3(b) / b.w;
     return p + (q - p) * (p.y / (p.y - q.y));
+}
+
+// The pixel that shows the plane right under the sphere (in its shadow), or (−1, −1).
+std::pair<int, int> underTheSphere(const Scene& s) {
+    for (int y = 0; y < s.image.height; ++y)
+        for (int x = 0; x < s.image.width; ++x)
+            if (glm::length(onPlane(s, x, y)) < 0.05f) return {x, y};
+    return {-1, -1};
 }
 
 using test::distanceToSegment;
@@ -111,14 +120,7 @@ TEST(Shadows, FastPathThreadsAndProbeAgree) {
         for (std::size_t i = 0; i < a.rgb.size(); ++i) worst = std::max(worst, std::abs(int(a.rgb[i]) - int(b.rgb[i])));
         EXPECT_LE(worst, 1);
         // The plane right under the sphere is in its shadow: find its pixel, probe it.
-        int px = -1, py = -1;
-        for (int y = 0; y < s.image.height && px < 0; ++y)
-            for (int x = 0; x < s.image.width; ++x)
-                if (glm::length(onPlane(s, x, y)) < 0.05f) {
-                    px = x;
-                    py = y;
-                    break;
-                }
+        const auto [px, py] = underTheSphere(s);
         ASSERT_GE(px, 0);
         const ProbeResult r = probePixel(s, px, py);
         ASSERT_TRUE(r.hit);
@@ -168,14 +170,7 @@ TEST(Shadows, AKeptRendererFollowsTheGeometry) {
 // The probe names what blocks a light: the sphere, for the plane under it.
 TEST(Shadows, TheProbeNamesTheOccluder) {
     const Scene s = sphereOverPlane();
-    int px = -1, py = -1;
-    for (int y = 0; y < s.image.height && px < 0; ++y)
-        for (int x = 0; x < s.image.width; ++x)
-            if (glm::length(onPlane(s, x, y)) < 0.05f) {
-                px = x;
-                py = y;
-                break;
-            }
+    const auto [px, py] = underTheSphere(s);
     ASSERT_GE(px, 0);
     const ProbeResult r = probePixel(s, px, py);
     ASSERT_EQ(r.evaluations.size(), 1u);
