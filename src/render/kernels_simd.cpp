@@ -552,9 +552,10 @@ V3<K> ShadeModel(const FrameData& f, const ObjectFrame& o, const V3<K>& P, const
             t.specular = {ks * C<K>(lp.ksis[0]), ks * C<K>(lp.ksis[1]), ks * C<K>(lp.ksis[2])};
         }
         if constexpr (Sink::kRecords) t.shadowed = zero;
-        bool anyLit = false;
-        for (int kk = 0; kk < K; ++kk) anyLit = anyLit || !hn::AllFalse(DF(), lit.m[kk]);
-        if (lp.shadows && anyLit) {  // blocked: no diffuse or specular term (shadePoint's zeros, lane-wise)
+        bool anyLit = false;  // asked only with shadows on: the unshadowed path pays nothing
+        if (lp.shadows)
+            for (int kk = 0; kk < K; ++kk) anyLit = anyLit || !hn::AllFalse(DF(), lit.m[kk]);
+        if (anyLit) {  // blocked: no diffuse or specular term (shadePoint's zeros, lane-wise)
             const Mk<K> blocked = Blocked<K>(f, li, P, lit);
             t.diffuse = {IfThenZeroElse(blocked, t.diffuse.x), IfThenZeroElse(blocked, t.diffuse.y), IfThenZeroElse(blocked, t.diffuse.z)};
             t.specular = {IfThenZeroElse(blocked, t.specular.x), IfThenZeroElse(blocked, t.specular.y),
