@@ -46,6 +46,7 @@ add_library(shadelab_core STATIC
     src/core/material.cpp
     src/core/shade.cpp
     src/core/microfacet.cpp
+    src/core/bsdf.cpp
     src/core/camera.cpp
     src/geometry/mesh.cpp
     src/geometry/shapes.cpp
@@ -58,6 +59,7 @@ add_library(shadelab_core STATIC
     src/render/render.cpp
     src/render/probe.cpp
     src/render/occlusion.cpp
+    src/render/pathtrace.cpp
     src/util/buffer.cpp
     src/util/parallel.cpp
 )
@@ -94,7 +96,8 @@ target_link_libraries(shadelab_io PUBLIC shadelab::core nlohmann_json::nlohmann_
 # shadelab::backends — the renderers behind --backend: cpu, and with GL, gl and gl-fixed.
 set(SHADELAB_SHADERS ${PROJECT_SOURCE_DIR}/shaders/common.glsl ${PROJECT_SOURCE_DIR}/shaders/lighting.glsl
     ${PROJECT_SOURCE_DIR}/shaders/reflection.glsl ${PROJECT_SOURCE_DIR}/shaders/shade.vert
-    ${PROJECT_SOURCE_DIR}/shaders/shade.frag)
+    ${PROJECT_SOURCE_DIR}/shaders/shade.frag ${PROJECT_SOURCE_DIR}/shaders/shadow.vert
+    ${PROJECT_SOURCE_DIR}/shaders/shadow.frag)
 add_library(shadelab_backends STATIC src/render/backend.cpp)
 add_library(shadelab::backends ALIAS shadelab_backends)
 target_include_directories(shadelab_backends PUBLIC ${PROJECT_SOURCE_DIR}/include PRIVATE ${PROJECT_SOURCE_DIR}/src)
@@ -110,7 +113,7 @@ if(SHADELAB_WITH_GL)
         DEPENDS ${SHADELAB_SHADERS} ${PROJECT_SOURCE_DIR}/cmake/EmbedShaders.cmake
         COMMENT "Embedding shaders/*.glsl")
     target_sources(shadelab_backends PRIVATE src/gl/context.cpp src/gl/program.cpp src/gl/backend_gl.cpp
-                                             src/gl/backend_gl_fixed.cpp ${embedded})
+                                             src/gl/shadow_maps.cpp src/gl/backend_gl_fixed.cpp ${embedded})
     target_compile_definitions(shadelab_backends PUBLIC SHADELAB_WITH_GL)
     target_link_libraries(shadelab_backends PUBLIC PkgConfig::EPOXY)
 endif()

@@ -147,6 +147,10 @@ vec3 lightTermsProducts(vec3 P, vec3 N, vec3 V, Material m, int model, int distr
     vec3 L = inc.L;
     float NoL = dot(N, L);
     float diffuse = diffuseLambert(NoL);
+#ifdef SL_SHADOWS
+    // The shadow map's answer scales the light's diffuse and specular terms (not its ambient).
+    float visible = light.shadow >= 0 && NoL > 0.0 ? shadowVisibility(light, P, L, NoL) : 1.0;
+#endif
     vec3 H = vec3(0.0);
     float NoH = 0.0;
     if (model != kModelLambert && model != kModelPhong) {
@@ -165,9 +169,15 @@ vec3 lightTermsProducts(vec3 P, vec3 N, vec3 V, Material m, int model, int distr
         vec3 S = specularCookTorrance(NoL, dot(N, V), NoH, dot(V, H), alphaFromRoughness(m.roughness), m.ks,
                                       distribution, geometry);
         vec3 sum = oneColor ? light.id * (m.kd * diffuse + S) : kdId * diffuse + light.is * S;
+#ifdef SL_SHADOWS
+        sum *= visible;
+#endif
         return k * (hasAmbient ? kaIa + sum : sum);
     }
     vec3 sum = oneColor ? light.id * (m.kd * diffuse + m.ks * specFactor) : kdId * diffuse + ksIs * specFactor;
+#ifdef SL_SHADOWS
+    sum *= visible;
+#endif
     return k * (hasAmbient ? kaIa + sum : sum);
 }
 

@@ -41,6 +41,11 @@ void main() {
     vec3 c = vFront;
 #endif
 #else
+#ifdef SL_SHADOWS
+    vec3 face = cross(dFdx(vP), dFdy(vP));
+    float faceLen2 = dot(face, face);
+    slFaceNormal = faceLen2 > 0.0 ? face * inversesqrt(faceLen2) : vec3(0.0);
+#endif
     // v/|v|, and 0 for a zero normal (0·(1/√FLT_MIN) = 0) without a select.
     vec3 N = vN * inversesqrt(max(dot(vN, vN), kFloatMin));
     if (back) N = -N;

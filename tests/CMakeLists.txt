@@ -20,6 +20,7 @@ shadelab_test(unit_tests unit
     unit/obj_test.cpp
     unit/raster_test.cpp
     unit/microfacet_test.cpp
+    unit/bsdf_test.cpp
     unit/fastmath_test.cpp
     unit/names_test.cpp
     unit/scene_document_test.cpp)
@@ -31,12 +32,14 @@ shadelab_test(render_tests render
     render/probe_test.cpp
     render/fastpath_test.cpp
     render/occlusion_test.cpp
-    render/shadow_test.cpp)
+    render/shadow_test.cpp
+    render/pathtrace_test.cpp)
 target_link_libraries(render_tests PRIVATE TBB::tbb)  # the tests read the renderer's internal frame
 
 shadelab_test(gl_tests gl
     gl/parity_test.cpp
-    gl/shader_function_test.cpp)
+    gl/shader_function_test.cpp
+    gl/shadow_map_test.cpp)
 target_link_libraries(gl_tests PRIVATE shadelab::backends)
 
 shadelab_test(gallery_tests gallery

@@ -339,6 +339,8 @@ Command addBench(CLI::App& app) {
         "One scene: renders --frames frames after a warm-up and prints one line of key=value fields:\n"
         "  backend threads width height triangles rasterized frames median_ms min_ms first_ms mpix_per_s scene\n"
         "  shadelab bench bench/sphere-80k-phong-1.json --threads 2\n"
+        "The path tracer adds samples max_depth rays bvh_ms mrays_per_s (rays: camera, bounce and shadow rays):\n"
+        "  shadelab bench scenes/cornell-box.json --backend pathtrace --samples 16 --frames 3 --warmup 0\n"
         "A suite (make bench): every scene of bench/suite.json on cpu and gl, and the same scene through\n"
         "Mesa's llvmpipe (glbench, tuned malloc and out of the box) and shadebench from --anchors, in one table:\n"
         "  shadelab bench --suite bench/suite.json --anchors build/anchors\n"
@@ -389,6 +391,14 @@ Command addBench(CLI::App& app) {
                           {"first_ms", round3(t.first)},
                           {"mpix_per_s", std::round(mpix * 100.0) / 100.0},
                           {"scene", fs::path(opts->scene).stem().string()}};
+                if (opts->backend == "pathtrace") {  // the last frame's rays, over its tracing time
+                    j["samples"] = opts->samples;
+                    j["max_depth"] = opts->maxDepth;
+                    j["rays"] = t.stats.rays;
+                    j["bvh_ms"] = round3(t.stats.setupMs);
+                    j["mrays_per_s"] =
+                        t.stats.tilesMs > 0.0 ? round3(static_cast<double>(t.stats.rays) / (t.stats.tilesMs * 1e3)) : 0.0;
+                }
                 if (*asJson) {
                     fmt::print("{}\n", j.dump());
                 } else {

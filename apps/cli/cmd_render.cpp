@@ -1,15 +1,69 @@
+#include <unistd.h>
+
 #include <chrono>
+#include <cstdio>
 #include <memory>
 
 #include <fmt/format.h>
 
 #include <shadelab/backend.h>
+#include <shadelab/error.h>
+#include <shadelab/pathtrace.h>
 #include <shadelab/png.h>
 #include <shadelab/render.h>
 
 #include "commands.h"
 
 namespace shadelab::cli {
+
+namespace {
+
+bool endsWith(const std::string& s, std::string_view tail) {
+    return s.size() >= tail.size() && s.compare(s.size() - tail.size(), tail.size(), tail) == 0;
+}
+
+// "[#########-----------]  45%  29/64 spp  12.3 s, 15.0 s left", redrawn in place.
+void drawProgress(int done, int total, double seconds) {
+    constexpr int kWidth = 30;
+    const int filled = static_cast<int>(static_cast<long long>(kWidth) * done / total);
+    const double left = done > 0 ? seconds * (total - done) / done : 0.0;
+    std::fprintf(stderr, "\r  pathtrace [%s%s] %3d%%  %d/%d spp  %.1f s, %.1f s left ", std::string(filled, '#').c_str(),
+                 std::string(kWidth - filled, '-').c_str(), 100 * done / total, done, total, seconds, left);
+    if (done == total) std::fputc('\n', stderr);
+    std::fflush(stderr);
+}
+
+// --backend pathtrace: traced here rather than through the Renderer interface, for the progress
+// bar and the linear image.
+int renderPathTraced(const SceneOptions& o, const std::string& out, const std::string& pfm) {
+    using Clock = std::chrono::steady_clock;
+    const auto t0 = Clock::now();
+    const Scene scene = loadScene(o);
+    const auto t1 = Clock::now();
+    PathTraceSettings settings;
+    settings.samples = o.samples;
+    settings.maxDepth = o.maxDepth;
+    settings.seed = o.seed;
+    settings.threads = o.threads;
+    if (isatty(STDERR_FILENO)) settings.progress = drawProgress;
+    std::fprintf(stderr,
+                 "pathtrace: no ambient terms (Ka·Ia, Ka·A): the light reflected between surfaces takes their place\n");
+    PathTraceStats stats;
+    const LinearImage img = pathTrace(scene, settings, &stats);
+    const auto t2 = Clock::now();
+    if (endsWith(out, ".pfm")) writePfmAtomic(out, img);
+    else writePngAtomic(out, encodeImage(img, scene.render.encoding));
+    if (!pfm.empty()) writePfmAtomic(pfm, img);
+    const auto t3 = Clock::now();
+    auto ms = [](Clock::time_point a, Clock::time_point b) { return std::chrono::duration<double, std::milli>(b - a).count(); };
+    fmt::print("{}: {}x{}, {} spp, max depth {}, {} thread(s): scene {:.1f} ms, BVH {:.1f} ms, trace {:.1f} ms "
+               "({:.1f} Mrays/s), write {:.1f} ms\n",
+               out, img.width, img.height, settings.samples, settings.maxDepth, resolveThreads(o.threads), ms(t0, t1),
+               stats.buildMs, stats.traceMs, stats.mraysPerSecond(), ms(t2, t3));
+    return 0;
+}
+
+}  // namespace
 
 Command addRender(CLI::App& app) {
     auto* cmd = app.add_subcommand("render", "Render a scene to a PNG image");
@@ -18,13 +72,20 @@ Command addRender(CLI::App& app) {
         "  shadelab render scenes/spheres.json -o spheres.png\n"
         "  shadelab render scenes/spheres.json -o flat.png --shading flat\n"
         "  shadelab render scenes/attenuation.json -o a.png --set 'lights.0.attenuation=[0,0,1]'\n"
+        "  shadelab render scenes/cornell-box.json -o cornell.png --backend pathtrace --samples 256\n"
         "The PNG is written to a temporary file and renamed into place: a failed run leaves\n"
         "no partial file, and an existing file is only replaced by a complete image.");
     auto opts = std::make_shared<SceneOptions>();
     auto out = std::make_shared<std::string>();
     addSceneOptions(*cmd, *opts);
-    cmd->add_option("-o,--output", *out, "Output PNG file")->required();
-    return {cmd, [opts, out] {
+    auto pfm = std::make_shared<std::string>();
+    cmd->add_option("-o,--output", *out, "Output PNG file (with --backend pathtrace, a name ending .pfm writes the linear image)")
+        ->required();
+    cmd->add_option("--pfm", *pfm, "pathtrace: also write the linear radiance as a PFM (float) image, for checks");
+    return {cmd, [opts, out, pfm] {
+                if (opts->backend == "pathtrace") return renderPathTraced(*opts, *out, *pfm);
+                if (!pfm->empty() || endsWith(*out, ".pfm"))
+                    throw InputError("a .pfm image is the path tracer's linear radiance: use it with --backend pathtrace");
                 using Clock = std::chrono::steady_clock;
                 auto ms = [](Clock::time_point a, Clock::time_point b) {
                     return std::chrono::duration<double, std::milli>(b - a).count();

@@ -1,6 +1,7 @@
 // The subcommands of `shadelab`. Each registers itself and its options on the app.
 #pragma once
 
+#include <cstdint>
 #include <functional>
 #include <string>
 #include <vector>
@@ -27,6 +28,8 @@ struct SceneOptions {
     int threads = 0;
     std::string simd = "auto";
     std::vector<std::string> sets;
+    int samples = 64, maxDepth = 8;  ///< pathtrace
+    std::uint64_t seed = 1;
 };
 
 /// `withBackend` false leaves out --backend and --threads (the probe's answer needs neither);

@@ -24,9 +24,10 @@ void addSceneOptions(CLI::App& cmd, SceneOptions& o, bool withBackend, bool scen
         ->check(CLI::Range(1, kMaxImageSide));
     if (withBackend)
         cmd.add_option("--backend", o.backend,
-                   "Renderer: cpu (the reference), gl (OpenGL 3.3, GLSL) or gl-fixed (fixed-function GL: gouraud or\n"
-                   "provoking flat, blinn-phong or lambert, up to 8 lights)")
-        ->check(CLI::IsMember({"cpu", "gl", "gl-fixed"}));
+                   "Renderer: cpu (the reference), gl (OpenGL 3.3, GLSL), gl-fixed (fixed-function GL: gouraud or\n"
+                   "provoking flat, blinn-phong or lambert, up to 8 lights) or pathtrace (global illumination:\n"
+                   "light reflected between surfaces, soft shadows of area lights; docs/pathtrace.md)")
+        ->check(CLI::IsMember({"cpu", "gl", "gl-fixed", "pathtrace"}));
     cmd.add_option("--shading", o.shading, "Force one shading mode on every object: " + nameList<ShadingMode>())
         ->check(CLI::IsMember(nameStrings<ShadingMode>()));
     cmd.add_option("--reflection", o.reflection, "Force one reflection model on every object: " + nameList<ReflectionModel>())
@@ -34,6 +35,14 @@ void addSceneOptions(CLI::App& cmd, SceneOptions& o, bool withBackend, bool scen
     if (withBackend)
         cmd.add_option("--threads", o.threads, "Worker threads (0: one per core); the image is the same for any N")
             ->check(CLI::Range(0, 1024));
+    if (withBackend) {
+        cmd.add_option("--samples", o.samples, "pathtrace: paths per pixel (noise falls as 1/sqrt(N))")
+            ->check(CLI::Range(1, 1 << 20));
+        cmd.add_option("--max-depth", o.maxDepth,
+                       "pathtrace: bounces per path; 1 is direct lighting only (Russian roulette from the 3rd)")
+            ->check(CLI::Range(1, 1024));
+        cmd.add_option("--seed", o.seed, "pathtrace: the random sequence; the same seed gives the same image");
+    }
     cmd.add_option("--simd", o.simd,
                    "The CPU renderer's arithmetic: auto (the best SIMD target of this CPU), a target\n"
                    "(see `shadelab info`: avx512, avx2, sse4, scalar), or off (the scalar reference;\n"
@@ -71,6 +80,9 @@ std::unique_ptr<Renderer> makeBackend(const SceneOptions& o, const Scene& scene)
     RenderOptions ro;
     ro.threads = o.threads;
     ro.simd = o.simd;
+    ro.samples = o.samples;
+    ro.maxDepth = o.maxDepth;
+    ro.seed = o.seed;
     return makeRenderer(o.backend, ro);
 }
 

@@ -215,7 +215,7 @@ void App::panelRender() {
     if (ImGui::Checkbox(L("Cull back faces").c_str(), &r.cullBackfaces)) setValue("render.cull_backfaces", r.cullBackfaces);
     ImGui::SameLine();
     if (ImGui::Checkbox(L("Shadows").c_str(), &r.shadows)) setValue("render.shadows", r.shadows);
-    tooltip("The local model with shadows: a light adds its diffuse and specular terms only where nothing blocks it (cpu backend)");
+    tooltip("The local model with shadows: a light adds its diffuse and specular terms only where nothing blocks it (cpu: exact shadow rays; gl: shadow maps; not gl-fixed)");
     Rgb a = doc_.scene().ambient;
     if (ImGui::ColorEdit3(L("Global ambient A").c_str(), &a[0], ImGuiColorEditFlags_Float | ImGuiColorEditFlags_HDR)) setValue("ambient", rgbJson(a));
     tooltip("GL's LIGHT_MODEL_AMBIENT: Ka·A is added at every point");

@@ -1,6 +1,7 @@
 // shadelab/backend.h — the renderers behind `--backend`: cpu (the reference), gl (OpenGL 3.3
-// core, GLSL) and gl-fixed (the legacy fixed-function pipeline). All take the same Scene and
-// the same conventions; the GL backends are parity-tested against cpu.
+// core, GLSL), gl-fixed (the legacy fixed-function pipeline) and pathtrace (global
+// illumination, pathtrace.h). All take the same Scene and the same conventions; the GL backends
+// are parity-tested against cpu.
 #pragma once
 
 #include <memory>
@@ -41,7 +42,7 @@ public:
     virtual unsigned glFramebuffer() const { return 0; }
 };
 
-/// "cpu", "gl" or "gl-fixed". A GL backend creates its context here: GlUnavailable (an
+/// "cpu", "gl", "gl-fixed" or "pathtrace" (pathtrace.h; RenderOptions' samples, maxDepth, seed). A GL backend creates its context here: GlUnavailable (an
 /// IoError, exit 1) if there is none, saying what was tried.
 std::unique_ptr<Renderer> makeRenderer(std::string_view backend, const RenderOptions& options);
 

@@ -53,7 +53,8 @@ struct SpotLight {
 };
 
 /// A rectangle centred at `position` with full edges `edgeU`, `edgeV`, sampled by
-/// samplesU × samplesV point lights at the cell centres, each with 1/(nu·nv) of the colour.
+/// samplesU × samplesV point lights at the cell centres, each with 1/(nu·nv) of the colour
+/// (spot lights with `cosine`).
 struct AreaLight {
     Vec3 position{0.0f};
     Vec3 edgeU{1.0f, 0.0f, 0.0f};
@@ -62,6 +63,13 @@ struct AreaLight {
     LightColor color;
     Attenuation attenuation;
     bool shadows = true;  ///< with render.shadows: whether it casts shadows
+    /// pathtrace: whether the camera sees the emitting parallelogram (reflections always do).
+    bool visible = true;
+    /// Whether each sample emits as a Lambertian surface does, in proportion to the cosine
+    /// between −L and the face normal n = normalize(edge_u × edge_v), and only to that side: each
+    /// sample is then a spot light of axis n, cutoff 90° and exponent 1. Off, the chapter's
+    /// isotropic point lights. On, the grid's limit is the path tracer's emitting parallelogram.
+    bool cosine = false;
 };
 
 using Light = std::variant<PointLight, DirectionalLight, SpotLight, AreaLight>;

@@ -32,6 +32,15 @@ struct Occluder {
     float distance = 0.0f;
 };
 
+/// What a ray meets first (the path tracer's query): the object and triangle (numbered as in
+/// Occluder), the distance t along the unit direction, the barycentric coordinates (u, v) of
+/// the hit within the triangle's corners: p = (1−u−v)·p0 + u·p1 + v·p2.
+struct RayHit {
+    std::uint32_t object = 0;
+    std::uint32_t triangle = 0;
+    float t = 0.0f, u = 0.0f, v = 0.0f;
+};
+
 class OcclusionScene {
 public:
     /// Builds the BVH of the scene's triangles (world space). Throws IoError if Embree fails.
@@ -49,6 +58,12 @@ public:
     std::optional<Occluder> firstOccluder(Vec3 from, Vec3 to) const;
     /// The first occluder of the ray from `from` along `direction`, if any.
     std::optional<Occluder> firstOccluderTowards(Vec3 from, Vec3 direction) const;
+
+    /// The nearest hit of the ray from `origin` along the unit `direction` within (tnear, tfar).
+    std::optional<RayHit> intersect(Vec3 origin, Vec3 direction, float tnear, float tfar) const;
+    /// Whether anything lies on the ray from `origin` along the unit `direction` within
+    /// (tnear, tfar).
+    bool occludedRay(Vec3 origin, Vec3 direction, float tnear, float tfar) const;
 
     std::size_t triangles() const { return triangles_; }
     float bias() const { return bias_; }  ///< kShadowBias × the bounding-box diagonal

@@ -52,6 +52,10 @@ struct RenderOptions {
     /// viewer's) instead of creating a headless EGL one. The caller keeps that context current
     /// whenever the renderer is used or destroyed; gl-fixed needs a compatibility profile.
     bool glCurrentContext = false;
+    /// pathtrace: paths per pixel, bounces, the seed (pathtrace.h).
+    int samples = 64;
+    int maxDepth = 8;
+    std::uint64_t seed = 1;
 };
 
 struct RenderStats {
@@ -62,6 +66,12 @@ struct RenderStats {
     double setupMs = 0.0, vertexMs = 0.0, triangleMs = 0.0, tilesMs = 0.0;
     /// gl: objects whose vertex buffers were uploaded in this frame (0 when no mesh changed).
     std::size_t uploads = 0;
+    /// pathtrace: rays traced (camera, bounce and shadow rays); its BVH build is setupMs, its
+    /// samples tilesMs.
+    std::uint64_t rays = 0;
+    /// gl: 1 when the shadow maps were rendered again in this frame (a shadow-casting light or an
+    /// object moved), else 0.
+    std::size_t shadowMapUpdates = 0;
 };
 
 /// The SIMD targets this build has and this CPU runs, best first ("avx512", "avx2", "sse4",

@@ -92,6 +92,13 @@ struct Expander {
                 PunctualLight p;
                 p.type = PunctualLight::Type::Point;
                 p.position = areaSamplePosition(l, i, j);
+                if (l.cosine) {  // a Lambertian emitter: f_spot = max(−L·n, 0), a spot of exponent 1 and cutoff 90°
+                    p.type = PunctualLight::Type::Spot;
+                    p.direction = glm::normalize(glm::cross(l.edgeU, l.edgeV));
+                    p.hasCone = true;
+                    p.cosCutoff = 0.0f;
+                    p.exponent = 1.0f;
+                }
                 p.color = {l.color.ia * share, l.color.id * share, l.color.is * share};
                 p.attenuation = l.attenuation;
                 p.source = source;

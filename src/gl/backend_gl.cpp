@@ -10,6 +10,7 @@
 #include <cctype>
 #include <cstddef>
 #include <cstring>
+#include <limits>
 #include <map>
 #include <memory>
 #include <optional>
@@ -22,6 +23,7 @@
 
 #include "gl/context.h"
 #include "gl/program.h"
+#include "gl/shadow_maps.h"
 
 namespace shadelab {
 
@@ -48,6 +50,7 @@ struct GpuObject {
     GLuint vao = 0, vbo = 0, ebo = 0;
     GLsizei count = 0;  // indices, or vertices when expanded
     std::size_t triangles = 0;
+    Vec3 lo{0.0f}, hi{0.0f};  // object-space bounding box (the shadow maps' extent)
 
     void release() {
         if (ebo) glDeleteBuffers(1, &ebo);
@@ -61,6 +64,7 @@ struct Program {
     GLuint id = 0;
     GLint viewProj, model, normalMatrix, eye, backward, ambient, lights, lightCount;
     GLint ka, kd, ks, ke, shininess, roughness, lightProducts, base;
+    GLint shadowMaps, shadowScene, shadowParams;
 };
 
 class GlslRenderer final : public Renderer {
@@ -74,6 +78,7 @@ public:
 
     ~GlslRenderer() override {
         fb_.reset();
+        shadowMaps_.reset();
         for (auto& o : objects_) o.release();
         for (auto& [key, p] : programs_) glDeleteProgram(p.id);
         glDeleteBuffers(1, &lightBlock_);
@@ -93,10 +98,13 @@ public:
     }
 
     void draw(const Scene& scene, RenderStats* stats) override {
-        if (scene.render.shadows)
-            throw InputError("--backend gl: shadows are drawn by the cpu backend only so far (the GL backend's shadow maps are "
-                             "still to come); use --backend cpu, or render.shadows false");
         const int W = scene.image.width, H = scene.image.height;
+        const std::vector<PunctualLight> lights = expandLights(scene.lights);
+        const bool shadows = scene.render.shadows;
+        std::vector<int> shadowLayers(lights.size(), -1);
+        int layers = 0, shadowSize = 0;
+        if (shadows) shadowLayers = gl::ShadowMaps::assignLayers(lights, layers, shadowSize);
+        const bool withShadows = shadows && layers > 0;
         if (!fb_ || fbW_ != W || fbH_ != H) {  // kept between frames of the same size
             fb_.reset();
             fb_ = std::make_unique<gl::Framebuffer>(W, H);
@@ -119,9 +127,8 @@ public:
             glDisable(GL_CULL_FACE);
         }
 
-        const std::vector<PunctualLight> lights = expandLights(scene.lights);
         const bool block = lights.size() <= kMaxBlockLights;
-        uploadLights(lights, block);
+        uploadLights(lights, block, shadowLayers);
         // Each light's type, lower case when it has no ambient intensity (the program then
         // leaves out its ambient term), and whether its diffuse and specular intensities are
         // one colour ('=': the program then reads one).
@@ -139,30 +146,47 @@ public:
         std::size_t triangles = 0, uploads = 0;
         for (std::size_t i = 0; i < scene.objects.size(); ++i) {
             const Object& obj = scene.objects[i];
-            const ShadingMode shading = obj.shading.value_or(scene.render.shading);
-            const Reflection reflection{obj.reflection.value_or(scene.render.reflection),
-                                        obj.microfacet.value_or(scene.render.microfacet)};
-            const Layout layout = shading != ShadingMode::Flat ? Layout::Indexed
-                                  : scene.render.flatSource == FlatSource::Provoking ? Layout::ProvokingFan
-                                                                                      : Layout::Expanded;
-            GpuObject& g = objects_[i];
             const std::vector<Vec3>& normals = obj.mesh.normals.size() == obj.mesh.positions.size()
                                                    ? obj.mesh.normals
                                                    : normalCache_.normalsFor(i, obj.mesh, scene.render.normalWeighting);
-            if (ensureGeometry(g, obj.mesh, normals, layout)) ++uploads;
-            triangles += g.triangles;
+            if (ensureGeometry(objects_[i], obj.mesh, normals, layoutFor(scene, obj))) ++uploads;
+            triangles += objects_[i].triangles;
+        }
+        const std::uint64_t shadowRendersBefore = shadowMapRenders();
+        if (withShadows) {
+            updateShadowMaps(scene, lights, shadowLayers, layers, shadowSize);
+            fb_->bind();
+            if (scene.render.cullBackfaces) glEnable(GL_CULL_FACE);
+            else glDisable(GL_CULL_FACE);
+        }
+        for (std::size_t i = 0; i < scene.objects.size(); ++i) {
+            const Object& obj = scene.objects[i];
+            const ShadingMode shading = obj.shading.value_or(scene.render.shading);
+            const Reflection reflection{obj.reflection.value_or(scene.render.reflection),
+                                        obj.microfacet.value_or(scene.render.microfacet)};
+            const Layout layout = layoutFor(scene, obj);
+            GpuObject& g = objects_[i];
             if (g.count == 0) continue;
 
             const bool positiveShininess = obj.material.shininess > 0.0f;
-            const std::string key = fmt::format("{}|{}|{}|{}|{}|{}|{}|{}|{}|{}", static_cast<int>(shading), positiveShininess,
+            const std::string key = fmt::format("{}|{}|{}|{}|{}|{}|{}|{}|{}|{}|{}", withShadows, static_cast<int>(shading), positiveShininess,
                                                 static_cast<int>(reflection.model),
                                                 static_cast<int>(reflection.microfacet.distribution),
                                                 static_cast<int>(reflection.microfacet.geometry), scene.render.twoSided,
                                                 scene.render.viewer == Viewer::Local, srgb, layout == Layout::Expanded,
                                                 block ? lightTypes + lightColors : fmt::format("loop{}", lights.size()));
             const Program& p = program(key, shading, reflection, scene.render, srgb, layout == Layout::Expanded, lightTypes,
-                                       lightColors, block, positiveShininess);
+                                       lightColors, block, positiveShininess, withShadows);
             glUseProgram(p.id);
+            if (withShadows) {
+                glActiveTexture(GL_TEXTURE1);
+                glBindTexture(GL_TEXTURE_2D_ARRAY, shadowMaps_->texture());
+                glActiveTexture(GL_TEXTURE0);
+                glUniform1i(p.shadowMaps, 1);
+                const Vec3 c = shadowMaps_->centre();
+                glUniform4f(p.shadowScene, c.x, c.y, c.z, shadowMaps_->radius());
+                glUniform2f(p.shadowParams, static_cast<float>(shadowMaps_->size()), shadowMaps_->bias());
+            }
             glUniformMatrix4fv(p.viewProj, 1, GL_FALSE, &viewProj[0][0]);
             const Mat4 model = modelMatrix(obj.transform);
             const Mat3 normalMatrix = glm::inverseTranspose(Mat3(model));
@@ -205,6 +229,7 @@ public:
         if (stats) {
             stats->triangles = stats->rasterized = triangles;
             stats->uploads = uploads;
+            stats->shadowMapUpdates = static_cast<std::size_t>(shadowMapRenders() - shadowRendersBefore);
         }
     }
 
@@ -214,7 +239,40 @@ public:
         gl::readImage(fbW_, fbH_, target);
     }
 
+    /// How many times the shadow maps were rendered (tests: none when nothing moved).
+    std::uint64_t shadowMapRenders() const { return shadowMaps_ ? shadowMaps_->renders() : 0; }
+
 private:
+    static Layout layoutFor(const Scene& scene, const Object& obj) {
+        const ShadingMode shading = obj.shading.value_or(scene.render.shading);
+        return shading != ShadingMode::Flat ? Layout::Indexed
+               : scene.render.flatSource == FlatSource::Provoking ? Layout::ProvokingFan
+                                                                   : Layout::Expanded;
+    }
+
+    // The shadow maps of the lights that cast shadows, over every object (their bounding sphere
+    // from the objects' boxes in world space).
+    void updateShadowMaps(const Scene& scene, const std::vector<PunctualLight>& lights, const std::vector<int>& firstLayer,
+                          int layers, int size) {
+        if (!shadowMaps_) shadowMaps_ = std::make_unique<gl::ShadowMaps>();
+        std::vector<gl::ShadowCaster> casters;
+        Vec3 lo(std::numeric_limits<float>::max()), hi(-std::numeric_limits<float>::max());
+        for (std::size_t i = 0; i < scene.objects.size(); ++i) {
+            const GpuObject& g = objects_[i];
+            if (g.count == 0) continue;
+            const Mat4 model = modelMatrix(scene.objects[i].transform);
+            casters.push_back({g.vao, g.count, g.layout == Layout::Expanded, model});
+            for (int k = 0; k < 8; ++k) {
+                const Vec3 corner((k & 1) ? g.hi.x : g.lo.x, (k & 2) ? g.hi.y : g.lo.y, (k & 4) ? g.hi.z : g.lo.z);
+                const Vec3 w = Vec3(model * Vec4(corner, 1.0f));
+                lo = glm::min(lo, w);
+                hi = glm::max(hi, w);
+            }
+        }
+        if (casters.empty()) lo = hi = Vec3(0.0f);
+        shadowMaps_->update(lights, firstLayer, layers, size, casters, 0.5f * (lo + hi), 0.5f * glm::length(hi - lo));
+    }
+
     // Rebuilds the object's buffers when its mesh (or the layout it needs) changed; says whether it did.
     bool ensureGeometry(GpuObject& g, const Mesh& mesh, const std::vector<Vec3>& normals, Layout layout) {
         if (g.vao && g.layout == layout && g.positions == mesh.positions && g.normals == normals &&
@@ -227,6 +285,11 @@ private:
         g.faceStart = mesh.faceStart;
         g.layout = layout;
         g.triangles = mesh.triangleCount();
+        g.lo = g.hi = mesh.positions.empty() ? Vec3(0.0f) : mesh.positions[0];
+        for (const Vec3& p : mesh.positions) {
+            g.lo = glm::min(g.lo, p);
+            g.hi = glm::max(g.hi, p);
+        }
         glGenVertexArrays(1, &g.vao);
         glGenBuffers(1, &g.vbo);
         glBindVertexArray(g.vao);
@@ -288,9 +351,9 @@ private:
     }
 
     // The light data, uploaded when it changed: a uniform block, or a buffer texture.
-    void uploadLights(const std::vector<PunctualLight>& lights, bool block) {
+    void uploadLights(const std::vector<PunctualLight>& lights, bool block, const std::vector<int>& shadowLayers) {
         std::vector<float> data;
-        for (const auto& l : lights) gl::packLight(l, data);
+        for (std::size_t i = 0; i < lights.size(); ++i) gl::packLight(lights[i], data, shadowLayers[i]);
         if (data.empty()) data.assign(24, 0.0f);  // neither may be empty
         // Bound every frame: another renderer in the same context (the viewer's split panes) may
         // have bound its own block since.
@@ -313,7 +376,7 @@ private:
     // The program for one combination, compiled the first time it is needed.
     const Program& program(const std::string& key, ShadingMode shading, const Reflection& r, const RenderSettings& rs, bool srgb,
                            bool centroid, const std::string& lightTypes, const std::string& lightColors, bool block,
-                           bool positiveShininess) {
+                           bool positiveShininess, bool shadows) {
         auto it = programs_.find(key);
         if (it != programs_.end()) return it->second;
         std::string defines = fmt::format(
@@ -322,6 +385,7 @@ private:
             static_cast<int>(shading), rs.twoSided ? 1 : 0, rs.viewer == Viewer::Local ? 1 : 0, srgb ? 1 : 0, centroid ? 1 : 0);
         if (block) defines += fmt::format("#define SL_LIGHT_BLOCK {}\n", std::max<std::size_t>(lightTypes.size(), 1));
         if (positiveShininess) defines += "#define SL_POSITIVE_SHININESS\n";
+        if (shadows) defines += "#define SL_SHADOWS\n";
         // eq. 10.7 for this object: the model and the light types are constants, so the
         // compiler keeps only the branches they take.
         const std::string model = fmt::format("{}, {}, {}", static_cast<int>(r.model), static_cast<int>(r.microfacet.distribution),
@@ -369,6 +433,9 @@ private:
         p.roughness = loc("uMaterial.roughness");
         p.lightProducts = loc("uLightProducts");
         p.base = loc("uBase");
+        p.shadowMaps = loc("uShadowMaps");
+        p.shadowScene = loc("uShadowScene");
+        p.shadowParams = loc("uShadowParams");
         if (block) {
             const GLuint index = glGetUniformBlockIndex(p.id, "LightBlock");
             if (index != GL_INVALID_INDEX) glUniformBlockBinding(p.id, index, 0);
@@ -388,6 +455,7 @@ private:
     NormalCache normalCache_;
     std::unique_ptr<gl::Framebuffer> fb_;
     int fbW_ = 0, fbH_ = 0;
+    std::unique_ptr<gl::ShadowMaps> shadowMaps_;
 };
 
 static_assert(static_cast<int>(ReflectionModel::Lambert) == 0 && static_cast<int>(ReflectionModel::Phong) == 1 &&

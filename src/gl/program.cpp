@@ -58,7 +58,7 @@ GLuint buildProgram(const std::string& vertex, const std::string& fragment,
     return prog;
 }
 
-void packLight(const PunctualLight& l, std::vector<float>& out) {
+void packLight(const PunctualLight& l, std::vector<float>& out, int shadowLayer) {
     float type = 0.0f;  // lighting.glsl's kLightPoint, kLightDirectional, kLightSpot
     switch (l.type) {
         case PunctualLight::Type::Point: type = 0.0f; break;
@@ -69,7 +69,7 @@ void packLight(const PunctualLight& l, std::vector<float>& out) {
                          l.direction.x,   l.direction.y,   l.direction.z,   l.cosCutoff,
                          l.color.ia.r,    l.color.ia.g,    l.color.ia.b,    l.hasCone ? 1.0f : 0.0f,
                          l.color.id.r,    l.color.id.g,    l.color.id.b,    l.exponent,
-                         l.color.is.r,    l.color.is.g,    l.color.is.b,    0.0f,
+                         l.color.is.r,    l.color.is.g,    l.color.is.b,    static_cast<float>(shadowLayer),
                          l.attenuation.a, l.attenuation.b, l.attenuation.c, 0.0f};
     out.insert(out.end(), std::begin(t), std::end(t));
 }

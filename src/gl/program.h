@@ -16,6 +16,8 @@ extern const char* const kGlsl_lighting_glsl;
 extern const char* const kGlsl_reflection_glsl;
 extern const char* const kGlsl_shade_vert;
 extern const char* const kGlsl_shade_frag;
+extern const char* const kGlsl_shadow_vert;
+extern const char* const kGlsl_shadow_frag;
 
 /// "#version 330 core" + common + lighting + reflection: the library every stage includes.
 std::string shaderLibrary();
@@ -28,7 +30,8 @@ GLuint buildProgram(const std::string& vertex, const std::string& fragment,
                     const std::vector<std::pair<GLuint, const char*>>& attributes, const std::string& defines = "",
                     const std::string& afterLibrary = "");
 
-/// Appends one light's 6 RGBA32F texels, the layout lighting.glsl's fetchLight reads.
-void packLight(const PunctualLight& light, std::vector<float>& out);
+/// Appends one light's 6 RGBA32F texels, the layout lighting.glsl's fetchLight reads;
+/// `shadowLayer` is the first layer of its shadow map, or −1.
+void packLight(const PunctualLight& light, std::vector<float>& out, int shadowLayer = -1);
 
 }  // namespace shadelab::gl

@@ -1,6 +1,8 @@
 #include <shadelab/png.h>
 
+#include <bit>
 #include <cerrno>
+#include <cstdint>
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
@@ -18,6 +20,8 @@
 namespace shadelab {
 
 namespace {
+
+constexpr int kMaxPfmSide = 1 << 16;
 
 // Encodes with libpng: zlib level 3 and the Paeth filter (a 1080p frame in a few tens of
 // milliseconds instead of ~100 ms at stb's level 8 with adaptive filtering, for files a few
@@ -54,11 +58,11 @@ std::vector<unsigned char> encodePng(const std::string& path, const Image& image
 
 }  // namespace
 
-void writePngAtomic(const std::string& path, const Image& image) {
-    const std::vector<unsigned char> bytes = encodePng(path, image);
+namespace {
 
-    // The temporary file sits beside the target (same file system, so rename is atomic),
-    // hidden: ".NAME.tmp-XXXXXX".
+// The temporary file sits beside the target (same file system, so rename is atomic), hidden:
+// ".NAME.tmp-XXXXXX"; it replaces the target only once complete.
+void writeBytesAtomic(const std::string& path, const std::vector<unsigned char>& bytes) {
     const std::filesystem::path target(path);
     std::filesystem::path hidden = target;
     hidden.replace_filename(std::string(".").append(target.filename().string()).append(".tmp-XXXXXX"));
@@ -83,6 +87,54 @@ void writePngAtomic(const std::string& path, const Image& image) {
         std::remove(tmpl.c_str());
         throw IoError(fmt::format("{}: cannot write the file: {}", path, std::strerror(err)));
     }
+}
+
+}  // namespace
+
+void writePngAtomic(const std::string& path, const Image& image) { writeBytesAtomic(path, encodePng(path, image)); }
+
+void writePfmAtomic(const std::string& path, const LinearImage& image) {
+    // A negative scale says little-endian, which is what this machine writes.
+    static_assert(std::endian::native == std::endian::little);
+    const std::string header = fmt::format("PF\n{} {}\n-1.0\n", image.width, image.height);
+    std::vector<unsigned char> bytes(header.begin(), header.end());
+    const std::size_t row = static_cast<std::size_t>(image.width) * 3 * sizeof(float);
+    bytes.reserve(header.size() + row * static_cast<std::size_t>(image.height));
+    for (int y = image.height - 1; y >= 0; --y) {
+        const auto* p = reinterpret_cast<const unsigned char*>(image.pixel(0, y));
+        bytes.insert(bytes.end(), p, p + row);
+    }
+    writeBytesAtomic(path, bytes);
+}
+
+LinearImage readPfm(const std::string& path) {
+    std::FILE* f = std::fopen(path.c_str(), "rb");
+    if (!f) throw InputError(fmt::format("{}: cannot open: {}", path, std::strerror(errno)));
+    char magic[3] = {};
+    int w = 0, h = 0;
+    double scale = 0.0;
+    const bool ok = std::fscanf(f, "%2s %d %d %lf", magic, &w, &h, &scale) == 4 && std::fgetc(f) != EOF;
+    if (!ok || std::string(magic) != "PF" || w <= 0 || h <= 0 || w > kMaxPfmSide || h > kMaxPfmSide || scale == 0.0) {
+        std::fclose(f);
+        throw InputError(fmt::format("{}: not an RGB PFM image (expected \"PF\", width, height, scale)", path));
+    }
+    LinearImage img(w, h);
+    const std::size_t n = static_cast<std::size_t>(w) * 3;
+    for (int y = h - 1; y >= 0; --y) {
+        if (std::fread(img.pixel(0, y), sizeof(float), n, f) != n) {
+            std::fclose(f);
+            throw InputError(fmt::format("{}: the image data ends early", path));
+        }
+    }
+    std::fclose(f);
+    if (scale > 0.0)  // big-endian data
+        for (float& v : img.rgb) {
+            std::uint32_t u;
+            std::memcpy(&u, &v, 4);
+            u = __builtin_bswap32(u);
+            std::memcpy(&v, &u, 4);
+        }
+    return img;
 }
 
 }  // namespace shadelab

@@ -389,6 +389,8 @@ Light readLight(ObjectReader r) {
         }
         l.color = readLightColor(r);
         l.shadows = r.boolean("shadows", l.shadows);
+        l.visible = r.boolean("visible", l.visible);
+        l.cosine = r.boolean("cosine", l.cosine);
         l.attenuation = readAttenuation(r);
         r.finish();
         return l;

@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include <shadelab/error.h>
+#include <shadelab/pathtrace.h>
 
 namespace shadelab {
 
@@ -24,6 +25,39 @@ private:
     Image own_;
 };
 
+// The path tracer behind the Renderer interface: each frame traced afresh (its BVH included).
+class PathTraceBackend final : public Renderer {
+public:
+    explicit PathTraceBackend(const RenderOptions& o) {
+        settings_.samples = o.samples;
+        settings_.maxDepth = o.maxDepth;
+        settings_.seed = o.seed;
+        settings_.threads = o.threads;
+    }
+    void render(const Scene& scene, Image& target, RenderStats* stats) override {
+        target = encodeImage(trace(scene, stats), scene.render.encoding);
+    }
+    void draw(const Scene& scene, RenderStats* stats) override { own_ = trace(scene, stats); }
+    std::string_view name() const override { return "pathtrace"; }
+    const PathTraceStats& lastStats() const { return last_; }
+
+private:
+    LinearImage trace(const Scene& scene, RenderStats* stats) {
+        LinearImage img = pathTrace(scene, settings_, &last_);
+        if (stats) {
+            *stats = {};
+            for (const Object& o : scene.objects) stats->triangles += o.mesh.triangleCount();
+            stats->setupMs = last_.buildMs;
+            stats->tilesMs = last_.traceMs;
+            stats->rays = last_.rays();
+        }
+        return img;
+    }
+    PathTraceSettings settings_;
+    PathTraceStats last_;
+    LinearImage own_;
+};
+
 }  // namespace
 
 #ifdef SHADELAB_WITH_GL
@@ -37,6 +71,7 @@ GlInfo probeGl() { return {false, "", "", "", "this build has no OpenGL backends
 
 std::unique_ptr<Renderer> makeRenderer(std::string_view backend, const RenderOptions& options) {
     if (backend == "cpu") return std::make_unique<CpuBackend>(options);
+    if (backend == "pathtrace") return std::make_unique<PathTraceBackend>(options);
 #ifdef SHADELAB_WITH_GL
     if (backend == "gl") return makeGlslRenderer(options);
     if (backend == "gl-fixed") return makeFixedRenderer(options);
@@ -44,7 +79,7 @@ std::unique_ptr<Renderer> makeRenderer(std::string_view backend, const RenderOpt
     if (backend == "gl" || backend == "gl-fixed")
         throw IoError(fmt::format("backend '{}' is not in this build (built without libepoxy); use --backend cpu", backend));
 #endif
-    throw InputError(fmt::format("unknown backend '{}'; expected cpu, gl or gl-fixed", backend));
+    throw InputError(fmt::format("unknown backend '{}'; expected cpu, gl, gl-fixed or pathtrace", backend));
 }
 
 void checkFixedFunction(const Scene& scene) {

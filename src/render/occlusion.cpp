@@ -139,4 +139,25 @@ std::optional<Occluder> OcclusionScene::firstOccluderTowards(Vec3 from, Vec3 dir
     return firstOccluder(from, from + direction * ((2.0f * extent_ + glm::length(from)) / len));
 }
 
+std::optional<RayHit> OcclusionScene::intersect(Vec3 origin, Vec3 direction, float tnear, float tfar) const {
+    RTCIntersectContext ctx;
+    rtcInitIntersectContext(&ctx);
+    RTCRayHit rh{};
+    rh.ray = segmentRay(origin, direction, tnear, tfar);
+    rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
+    rh.hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
+    rtcIntersect1(impl_->scene, &ctx, &rh);
+    if (rh.hit.geomID == RTC_INVALID_GEOMETRY_ID) return std::nullopt;
+    return RayHit{rh.hit.geomID, rh.hit.primID, rh.ray.tfar, rh.hit.u, rh.hit.v};
+}
+
+bool OcclusionScene::occludedRay(Vec3 origin, Vec3 direction, float tnear, float tfar) const {
+    if (!(tfar > tnear)) return false;
+    RTCIntersectContext ctx;
+    rtcInitIntersectContext(&ctx);
+    RTCRay r = segmentRay(origin, direction, tnear, tfar);
+    rtcOccluded1(impl_->scene, &ctx, &r);
+    return r.tfar < 0.0f;
+}
+
 }  // namespace shadelab

@@ -2,6 +2,8 @@
 #include <gtest/gtest.h>
 #include <gmock/gmock.h>
 
+#include <shadelab/png.h>
+
 #include <array>
 #include <cstdio>
 #include <filesystem>
@@ -240,7 +242,8 @@ TEST_F(Cli, SetIsRepeatableAndTakesOneValueEach) {
     EXPECT_THAT(bad.out, HasSubstr("lights.0.nope"));
 }
 
-// render.shadows is drawn by cpu only so far: the GL backends refuse it as bad input.
+// render.shadows: cpu traces shadow rays, gl draws shadow maps, fixed-function GL has neither and
+// refuses it as bad input.
 TEST_F(Cli, ShadowsAreRefusedByFixedFunctionGl) {
     const std::string scene = write("s.json", R"({"render": {"shadows": true, "shading": "gouraud", "reflection": "blinn-phong",
         "flat_source": "provoking"}, "lights": [{"type": "point", "position": [0, 3, 0]}], "objects": [{"shape": "cube"}]})");
@@ -250,4 +253,33 @@ TEST_F(Cli, ShadowsAreRefusedByFixedFunctionGl) {
     EXPECT_FALSE(fs::exists(path("o.png")));
     const RunResult cpu = run("render " + scene + " -o " + path("c.png"));
     EXPECT_EQ(cpu.code, 0) << cpu.out;
+}
+
+// --backend pathtrace: the PNG and the linear PFM, the note about ambient terms, and its errors.
+TEST_F(Cli, PathTraceWritesPngAndPfm) {
+    const std::string scene = write("p.json", R"({"image": {"width": 24, "height": 16}, "render": {"reflection": "lambert"},
+        "lights": [{"type": "point", "position": [0, 3, 2]}], "objects": [{"shape": "sphere", "segments": 12, "rings": 6}]})");
+    const RunResult rr = run("render " + scene + " --backend pathtrace --samples 2 --max-depth 2 --seed 7 -o " + path("p.png") +
+                             " --pfm " + path("p.pfm"));
+    ASSERT_EQ(rr.code, 0) << rr.out;
+    EXPECT_THAT(rr.out, HasSubstr("no ambient terms"));
+    EXPECT_THAT(rr.out, HasSubstr("Mrays/s"));
+    EXPECT_TRUE(fs::exists(path("p.png")));
+    const shadelab::LinearImage img = shadelab::readPfm(path("p.pfm"));
+    EXPECT_EQ(img.width, 24);
+    EXPECT_EQ(img.height, 16);
+    // The sphere fills the middle: lit, so some radiance there; the corner is the black background.
+    EXPECT_GT(img.pixel(12, 8)[0], 0.0f);
+    EXPECT_EQ(img.pixel(0, 0)[0], 0.0f);
+    const RunResult pfmOnly = run("render " + scene + " --backend pathtrace --samples 1 -o " + path("only.pfm"));
+    EXPECT_EQ(pfmOnly.code, 0) << pfmOnly.out;
+    EXPECT_EQ(shadelab::readPfm(path("only.pfm")).width, 24);
+
+    const RunResult cpuPfm = run("render " + scene + " -o " + path("c.pfm"));
+    EXPECT_EQ(cpuPfm.code, 2);
+    EXPECT_THAT(cpuPfm.out, HasSubstr("--backend pathtrace"));
+    EXPECT_FALSE(fs::exists(path("c.pfm")));
+    const RunResult zero = run("render " + scene + " --backend pathtrace --samples 0 -o " + path("z.png"));
+    EXPECT_EQ(zero.code, 2);
+    EXPECT_FALSE(fs::exists(path("z.png")));
 }

@@ -1,0 +1,61 @@
+// shadelab/pathtrace.h — a Monte Carlo path tracer over the same scene files: the global
+// illumination reference the local model is compared with (`--backend pathtrace`).
+//
+// What it computes (docs/pathtrace.md has the equations and the conversion from the local
+// model's units):
+//   - surfaces scatter with the energy-conserving BRDFs of bsdf.h, from the material and the
+//     reflection model the local model would use; both sides of a face reflect; Ke is emitted
+//     radiance, from both sides;
+//   - point, spot and directional lights are delta lights of radiant intensity π·Id (so a point
+//     light's direct lighting of a Lambert surface, Kd/π·π·Id·f_att·f_spot·cos θ, is the local
+//     model's diffuse term), with the local model's f_att and f_spot; an area light is a real
+//     emitting parallelogram (the side edge_u × edge_v faces) of radiance π·Id/area, the
+//     inverse-square law of its points replacing `attenuation`;
+//   - no ambient terms (Ka·Ia, Ka·A): the light reflected between surfaces is what they stood in
+//     for; Ia and Is are not used (a light has one colour, Id);
+//   - camera rays that miss show image.background; rays that leave the scene later carry nothing.
+// Lights are sampled at every vertex (next-event estimation), area lights combined with BRDF
+// sampling by multiple importance sampling (power heuristic); Russian roulette after a few
+// bounces. Every pixel's samples use random numbers drawn from (seed, pixel, sample) alone and
+// are summed in sample order, so the image is the same for any thread count.
+#pragma once
+
+#include <cstdint>
+#include <functional>
+
+#include <shadelab/image.h>
+#include <shadelab/scene.h>
+
+namespace shadelab {
+
+struct PathTraceSettings {
+    int samples = 64;        ///< paths per pixel
+    int maxDepth = 8;        ///< bounces: 1 is direct lighting only (plus what the camera sees emitting)
+    int rouletteDepth = 3;   ///< Russian roulette from this bounce on
+    std::uint64_t seed = 1;  ///< the same seed gives the same image
+    int threads = 0;         ///< 0: one per hardware thread
+    bool jitter = true;      ///< each sample at a random point of its pixel (false: the pixel centre)
+    /// Called on the calling thread after each pass over the image with the samples per pixel
+    /// done so far, the total, and the seconds spent.
+    std::function<void(int done, int total, double seconds)> progress;
+};
+
+struct PathTraceStats {
+    std::uint64_t cameraRays = 0, bounceRays = 0, shadowRays = 0;
+    double buildMs = 0.0;  ///< the BVH and the per-object tables
+    double traceMs = 0.0;  ///< the samples
+    std::uint64_t rays() const { return cameraRays + bounceRays + shadowRays; }
+    double mraysPerSecond() const { return traceMs > 0.0 ? static_cast<double>(rays()) / (traceMs * 1e3) : 0.0; }
+};
+
+/// Renders the scene: each pixel the mean of `samples` path estimates of the radiance reaching
+/// the camera through it. Throws InputError for settings out of range.
+LinearImage pathTrace(const Scene& scene, const PathTraceSettings& settings, PathTraceStats* stats = nullptr);
+
+/// The radiance of an area light's parallelogram: π·Id / |edge_u × edge_v|.
+Rgb areaLightRadiance(const AreaLight& light);
+
+/// Encodes radiance as the local model's pixels are: clamp to [0, 1], sRGB or linear, 8 bits.
+Image encodeImage(const LinearImage& image, Encoding encoding);
+
+}  // namespace shadelab

@@ -1,0 +1,174 @@
+#include "gl/shadow_maps.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include <fmt/format.h>
+
+#include <shadelab/error.h>
+#include <shadelab/occlusion.h>
+
+#include "gl/program.h"
+
+namespace shadelab::gl {
+
+namespace {
+
+// Each cube face's axis A and in-face axes U, V (mirror of lighting.glsl's cubeFace): a
+// direction d lies in face f when A is its major axis; the face's texel for d is
+// (U·d, V·d)/(A·d) mapped from [−1, 1] to [0, 1].
+struct CubeFace {
+    Vec3 A, U, V;
+};
+constexpr CubeFace kCubeFaces[6] = {
+    {{1, 0, 0}, {0, 0, 1}, {0, 1, 0}}, {{-1, 0, 0}, {0, 0, 1}, {0, 1, 0}}, {{0, 1, 0}, {1, 0, 0}, {0, 0, 1}},
+    {{0, -1, 0}, {1, 0, 0}, {0, 0, 1}}, {{0, 0, 1}, {1, 0, 0}, {0, 1, 0}}, {{0, 0, -1}, {1, 0, 0}, {0, 1, 0}},
+};
+
+// Mirror of lighting.glsl's shadowBasis (Duff et al.'s basis, sign(0) = +1).
+void shadowBasis(Vec3 n, Vec3& t, Vec3& b) {
+    const float s = n.z >= 0.0f ? 1.0f : -1.0f;
+    const float a = -1.0f / (s + n.z);
+    const float c = n.x * n.y * a;
+    t = Vec3(1.0f + s * n.x * n.x * a, s * c, -s * n.x);
+    b = Vec3(c, s + n.y * n.y * a, -n.y);
+}
+
+// The matrix whose rows are r0 … r3 (each acting on (x, y, z, 1)).
+Mat4 fromRows(Vec4 r0, Vec4 r1, Vec4 r2, Vec4 r3) { return glm::transpose(Mat4(r0, r1, r2, r3)); }
+
+// World → clip for a cube face about L: x = U·d, y = V·d, w = A·d (d = P − L), and z GL's
+// perspective depth of A·d between near and far.
+Mat4 faceClip(const CubeFace& f, Vec3 L, float n, float far) {
+    const Vec4 rx(f.U, -glm::dot(f.U, L)), ry(f.V, -glm::dot(f.V, L)), rw(f.A, -glm::dot(f.A, L));
+    const float a = (far + n) / (far - n), b = -2.0f * far * n / (far - n);
+    return fromRows(rx, ry, a * rw + Vec4(0, 0, 0, b), rw);
+}
+
+// World → clip for a directional light's view of the sphere (c, r): orthographic along A.
+Mat4 directionalClip(Vec3 A, Vec3 c, float r) {
+    Vec3 U, V;
+    shadowBasis(A, U, V);
+    return fromRows(Vec4(U / r, -glm::dot(U, c) / r), Vec4(V / r, -glm::dot(V, c) / r), Vec4(A / r, -glm::dot(A, c) / r),
+                    Vec4(0, 0, 0, 1));
+}
+
+}  // namespace
+
+ShadowMaps::ShadowMaps() {
+    program_ = buildProgram(kGlsl_shadow_vert, kGlsl_shadow_frag, {{0, "aPosition"}});
+    uModel_ = glGetUniformLocation(program_, "uModelMatrix");
+    uClip_ = glGetUniformLocation(program_, "uShadowClip");
+    uOrigin_ = glGetUniformLocation(program_, "uShadowOrigin");
+    uAxis_ = glGetUniformLocation(program_, "uShadowAxis");
+    uDirectional_ = glGetUniformLocation(program_, "uShadowDirectional");
+    glGenFramebuffers(1, &fbo_);
+    checkGl("creating the shadow maps");
+}
+
+ShadowMaps::~ShadowMaps() {
+    if (texture_) glDeleteTextures(1, &texture_);
+    if (depth_) glDeleteRenderbuffers(1, &depth_);
+    glDeleteFramebuffers(1, &fbo_);
+    glDeleteProgram(program_);
+}
+
+std::vector<int> ShadowMaps::assignLayers(std::span<const PunctualLight> lights, int& layers, int& size) {
+    std::vector<int> first(lights.size(), -1);
+    layers = 0;
+    for (std::size_t i = 0; i < lights.size(); ++i) {
+        if (!lights[i].castsShadow) continue;
+        first[i] = layers;
+        layers += lights[i].type == PunctualLight::Type::Directional ? 1 : 6;
+    }
+    constexpr long long kTexels = 24LL * 1024 * 1024;  // 96 MiB of R32F
+    size = 1024;
+    while (size > 128 && static_cast<long long>(size) * size * layers > kTexels) size /= 2;
+    return first;
+}
+
+void ShadowMaps::update(std::span<const PunctualLight> lights, std::span<const int> firstLayer, int layers, int size,
+                        std::span<const ShadowCaster> casters, Vec3 centre, float radius) {
+    if (!(radius > 0.0f) || !std::isfinite(radius)) radius = 1.0f;
+    std::vector<float> key{static_cast<float>(size), static_cast<float>(layers), centre.x, centre.y, centre.z, radius};
+    for (std::size_t i = 0; i < lights.size(); ++i) {
+        if (firstLayer[i] < 0) continue;
+        const PunctualLight& l = lights[i];
+        key.insert(key.end(), {static_cast<float>(l.type), l.position.x, l.position.y, l.position.z, l.direction.x,
+                               l.direction.y, l.direction.z});
+    }
+    for (const ShadowCaster& c : casters) {
+        key.insert(key.end(), {static_cast<float>(c.vao), static_cast<float>(c.count), c.arrays ? 1.0f : 0.0f});
+        key.insert(key.end(), &c.model[0][0], &c.model[0][0] + 16);
+    }
+    if (key == key_ && texture_) return;
+    key_ = std::move(key);
+    centre_ = centre;
+    radius_ = radius;
+    bias_ = kShadowBias * 2.0f * radius;  // as the CPU's shadow rays start, relative to the scene's size
+
+    if (size != size_ || layers != layers_ || !texture_) {
+        if (texture_) glDeleteTextures(1, &texture_);
+        if (depth_) glDeleteRenderbuffers(1, &depth_);
+        size_ = size;
+        layers_ = layers;
+        glGenTextures(1, &texture_);
+        glBindTexture(GL_TEXTURE_2D_ARRAY, texture_);
+        glTexImage3D(GL_TEXTURE_2D_ARRAY, 0, GL_R32F, size, size, std::max(layers, 1), 0, GL_RED, GL_FLOAT, nullptr);
+        glTexParameteri(GL_TEXTURE_2D_ARRAY, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+        glTexParameteri(GL_TEXTURE_2D_ARRAY, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+        glTexParameteri(GL_TEXTURE_2D_ARRAY, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+        glTexParameteri(GL_TEXTURE_2D_ARRAY, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+        glGenRenderbuffers(1, &depth_);
+        glBindRenderbuffer(GL_RENDERBUFFER, depth_);
+        glRenderbufferStorage(GL_RENDERBUFFER, GL_DEPTH_COMPONENT24, size, size);
+        glBindFramebuffer(GL_FRAMEBUFFER, fbo_);
+        glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, depth_);
+        checkGl("allocating the shadow maps");
+    }
+
+    glBindFramebuffer(GL_FRAMEBUFFER, fbo_);
+    glViewport(0, 0, size, size);
+    glUseProgram(program_);
+    glEnable(GL_DEPTH_TEST);
+    glDepthFunc(GL_LESS);
+    glDisable(GL_CULL_FACE);  // both sides of a face block light, as for the CPU's shadow rays
+    const float far = 1e30f;  // "nothing there": farther than anything
+    auto drawLayer = [&](int layer, const Mat4& clip) {
+        glFramebufferTextureLayer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, texture_, 0, layer);
+        if (layer == 0 && glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
+            throw IoError(fmt::format("GL: the {0}×{0} shadow map framebuffer is not complete", size));
+        const float clear[4] = {far, 0.0f, 0.0f, 1.0f};
+        glClearBufferfv(GL_COLOR, 0, clear);
+        glClear(GL_DEPTH_BUFFER_BIT);
+        glUniformMatrix4fv(uClip_, 1, GL_FALSE, &clip[0][0]);
+        for (const ShadowCaster& c : casters) {
+            if (c.count == 0) continue;
+            glUniformMatrix4fv(uModel_, 1, GL_FALSE, &c.model[0][0]);
+            glBindVertexArray(c.vao);
+            if (c.arrays) glDrawArrays(GL_TRIANGLES, 0, c.count);
+            else glDrawElements(GL_TRIANGLES, c.count, GL_UNSIGNED_INT, nullptr);
+        }
+    };
+    for (std::size_t i = 0; i < lights.size(); ++i) {
+        if (firstLayer[i] < 0) continue;
+        const PunctualLight& l = lights[i];
+        if (l.type == PunctualLight::Type::Directional) {
+            glUniform3fv(uOrigin_, 1, &centre[0]);
+            glUniform3fv(uAxis_, 1, &l.direction[0]);
+            glUniform1i(uDirectional_, 1);
+            drawLayer(firstLayer[i], directionalClip(l.direction, centre, radius));
+        } else {
+            glUniform3fv(uOrigin_, 1, &l.position[0]);
+            glUniform1i(uDirectional_, 0);
+            const float near = 1e-3f * radius;
+            const float farPlane = glm::length(l.position - centre) + 1.01f * radius;
+            for (int f = 0; f < 6; ++f) drawLayer(firstLayer[i] + f, faceClip(kCubeFaces[f], l.position, near, farPlane));
+        }
+    }
+    glBindVertexArray(0);
+    checkGl("rendering the shadow maps");
+    ++renders_;
+}
+
+}  // namespace shadelab::gl

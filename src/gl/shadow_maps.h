@@ -1,0 +1,69 @@
+// Shadow maps for the gl backend's render.shadows (docs/occlusion.md has the design and the
+// measured agreement with the CPU renderer's exact shadow rays).
+//
+// Every light that casts shadows gets layers of one R32F texture array: a point or spot light
+// (an area light's samples are point lights) six, the faces of a cube about it, each texel the
+// distance from the light to the nearest surface in its direction; a directional light one, an
+// orthographic view along it of the scene's bounding sphere, each texel the nearest surface's
+// depth along the light. lighting.glsl's shadowVisibility reads them back with 3 × 3
+// percentage-closer filtering. The maps are re-rendered only when what they show changes (a
+// shadow-casting light moves, an object moves or its mesh changes).
+#pragma once
+
+#include <cstdint>
+#include <span>
+#include <vector>
+
+#include <shadelab/light.h>
+#include <shadelab/math.h>
+
+#include "gl/context.h"
+
+namespace shadelab::gl {
+
+/// One object as the shadow pass draws it: its vertex array (positions at attribute 0), how
+/// many indices (or vertices, when `arrays`), and its model matrix.
+struct ShadowCaster {
+    GLuint vao = 0;
+    GLsizei count = 0;
+    bool arrays = false;
+    Mat4 model{1.0f};
+};
+
+class ShadowMaps {
+public:
+    ShadowMaps();
+    ~ShadowMaps();
+    ShadowMaps(const ShadowMaps&) = delete;
+    ShadowMaps& operator=(const ShadowMaps&) = delete;
+
+    /// Each light's first layer (−1 for one that casts no shadow), and the texture's size for
+    /// that many layers: 1024 texels a side up to 24 layers (four point lights), fewer beyond,
+    /// so that the maps stay within 96 MiB (an 8 × 8 area light: 384 layers of 256²).
+    static std::vector<int> assignLayers(std::span<const PunctualLight> lights, int& layers, int& size);
+
+    /// Renders the maps for these lights and casters (the scene's bounding sphere given), unless
+    /// they show what they showed last time. Leaves the framebuffer binding to the caller.
+    void update(std::span<const PunctualLight> lights, std::span<const int> firstLayer, int layers, int size,
+                std::span<const ShadowCaster> casters, Vec3 centre, float radius);
+
+    GLuint texture() const { return texture_; }
+    int size() const { return size_; }
+    /// The constant part of the bias, in scene units (lighting.glsl's uShadowParams.y).
+    float bias() const { return bias_; }
+    Vec3 centre() const { return centre_; }
+    float radius() const { return radius_; }
+    /// How many times the maps were rendered (for tests: 0 more when nothing moved).
+    std::uint64_t renders() const { return renders_; }
+
+private:
+    GLuint program_ = 0, fbo_ = 0, depth_ = 0, texture_ = 0;
+    GLint uModel_ = -1, uClip_ = -1, uOrigin_ = -1, uAxis_ = -1, uDirectional_ = -1;
+    int size_ = 0, layers_ = 0;
+    float bias_ = 0.0f, radius_ = 1.0f;
+    Vec3 centre_{0.0f};
+    std::vector<float> key_;  // what the maps show, to skip re-rendering
+    std::uint64_t renders_ = 0;
+};
+
+}  // namespace shadelab::gl

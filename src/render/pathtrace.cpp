@@ -1,0 +1,359 @@
+#include <shadelab/pathtrace.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <limits>
+#include <optional>
+#include <vector>
+
+#include <fmt/format.h>
+#include <glm/gtc/matrix_inverse.hpp>
+
+#include <shadelab/bsdf.h>
+#include <shadelab/error.h>
+#include <shadelab/occlusion.h>
+#include <shadelab/render.h>
+
+#include "util/parallel.h"
+
+namespace shadelab {
+
+namespace {
+
+constexpr float kInf = std::numeric_limits<float>::infinity();
+
+// SplitMix64: a well-mixed 64-bit value from any 64-bit input (Steele et al. 2014).
+std::uint64_t mix64(std::uint64_t x) {
+    x += 0x9E3779B97F4A7C15ull;
+    x = (x ^ (x >> 30)) * 0xBF58476D1CE4E5B9ull;
+    x = (x ^ (x >> 27)) * 0x94D049BB133111EBull;
+    return x ^ (x >> 31);
+}
+
+// PCG32 (O'Neill 2014): the random numbers of one path, seeded from (seed, pixel, sample).
+class Rng {
+public:
+    Rng(std::uint64_t seed, std::uint64_t pixel, std::uint64_t sample) {
+        state_ = 0;
+        inc_ = (mix64(seed ^ mix64(pixel)) << 1) | 1u;
+        next();
+        state_ += mix64(mix64(seed) + sample * 0x9E3779B97F4A7C15ull + pixel);
+        next();
+    }
+    std::uint32_t next() {
+        const std::uint64_t old = state_;
+        state_ = old * 6364136223846793005ull + inc_;
+        const auto xorshifted = static_cast<std::uint32_t>(((old >> 18u) ^ old) >> 27u);
+        const auto rot = static_cast<std::uint32_t>(old >> 59u);
+        return (xorshifted >> rot) | (xorshifted << ((32u - rot) & 31u));
+    }
+    /// Uniform in [0, 1): the top 24 bits, exactly representable.
+    float uniform() { return static_cast<float>(next() >> 8) * 0x1p-24f; }
+
+private:
+    std::uint64_t state_, inc_;
+};
+
+float powerHeuristic(float a, float b) {
+    const float a2 = a * a, b2 = b * b;
+    return a2 + b2 > 0.0f ? a2 / (a2 + b2) : 0.0f;
+}
+
+float maxComponent(Rgb c) { return std::max(c.r, std::max(c.g, c.b)); }
+
+struct Surface {
+    std::vector<Vec3> P, N;            // world space
+    std::vector<std::uint32_t> tri;    // 3 vertex indices per triangle, as OcclusionScene numbers them
+    bool smooth = true;
+    Bsdf bsdf;
+    Rgb ke{0.0f};
+};
+
+struct Emitter {  // an area light's parallelogram
+    Vec3 corner{0.0f}, u{0.0f}, v{0.0f}, n{0.0f}, cuv{0.0f};
+    float area = 0.0f, invCuv2 = 0.0f;
+    Rgb Le{0.0f};
+    bool visible = true;
+
+    // The front face's hit within (tnear, tfar), if any.
+    std::optional<float> intersect(Vec3 o, Vec3 d, float tnear, float tfar) const {
+        const float denom = glm::dot(d, n);
+        if (!(denom < 0.0f)) return std::nullopt;  // from behind or along it: it emits to the front only
+        const float t = glm::dot(corner - o, n) / denom;
+        if (!(t > tnear && t < tfar)) return std::nullopt;
+        const Vec3 w = o + t * d - corner;
+        const float a = glm::dot(glm::cross(w, v), cuv) * invCuv2;
+        const float b = glm::dot(glm::cross(u, w), cuv) * invCuv2;
+        if (a < 0.0f || a > 1.0f || b < 0.0f || b > 1.0f) return std::nullopt;
+        return t;
+    }
+};
+
+struct Counters {
+    std::uint64_t camera = 0, bounce = 0, shadow = 0;
+    char pad[64 - 3 * sizeof(std::uint64_t)];  // one cache line per worker
+};
+
+class Tracer {
+public:
+    Tracer(const Scene& scene, const PathTraceSettings& s) : scene_(scene), settings_(s), occlusion_(scene) {
+        for (const Object& obj : scene.objects) {
+            Surface sf;
+            Mesh storage;
+            const Mesh& m = withVertexNormals(obj.mesh, scene.render.normalWeighting, storage);
+            const Mat4 M = modelMatrix(obj.transform);
+            const Mat3 NM = glm::inverseTranspose(Mat3(M));
+            sf.P.reserve(m.positions.size());
+            sf.N.reserve(m.positions.size());
+            for (std::size_t k = 0; k < m.positions.size(); ++k) {
+                sf.P.push_back(Vec3(M * Vec4(m.positions[k], 1.0f)));
+                const Vec3 n = NM * m.normals[k];
+                const float len = glm::length(n);
+                sf.N.push_back(len > 0.0f ? n / len : Vec3(0.0f));
+            }
+            for (std::size_t f = 0; f < m.faceCount(); ++f) {
+                const std::uint32_t b = m.faceStart[f], e = m.faceStart[f + 1];
+                for (std::uint32_t c = b + 1; c + 1 < e; ++c) {
+                    sf.tri.push_back(m.corners[b]);
+                    sf.tri.push_back(m.corners[c]);
+                    sf.tri.push_back(m.corners[c + 1]);
+                }
+            }
+            sf.smooth = obj.shading.value_or(scene.render.shading) != ShadingMode::Flat;
+            sf.bsdf = Bsdf(obj.material, Reflection(obj.reflection.value_or(scene.render.reflection),
+                                                   obj.microfacet.value_or(scene.render.microfacet)));
+            sf.ke = obj.material.ke;
+            surfaces_.push_back(std::move(sf));
+        }
+        for (const Light& l : scene.lights) {
+            if (const auto* a = std::get_if<AreaLight>(&l)) {
+                Emitter e;
+                e.u = a->edgeU;
+                e.v = a->edgeV;
+                e.corner = a->position - 0.5f * a->edgeU - 0.5f * a->edgeV;
+                e.cuv = glm::cross(e.u, e.v);
+                e.area = glm::length(e.cuv);
+                if (!(e.area > 0.0f)) continue;
+                e.n = e.cuv / e.area;
+                e.invCuv2 = 1.0f / (e.area * e.area);
+                e.Le = areaLightRadiance(*a);
+                e.visible = a->visible;
+                emitters_.push_back(e);
+            }
+        }
+        for (const PunctualLight& p : expandLights(scene.lights))
+            if (p.sample < 0) deltas_.push_back(p);  // area lights are the emitters above
+        bias_ = occlusion_.bias();
+    }
+
+    // The radiance arriving at the camera along the ray (o, d) within (tnear, tfar).
+    Rgb radiance(Vec3 o, Vec3 d, float tnear, float tfar, Rng& rng, Counters& c) const {
+        Rgb L(0.0f), beta(1.0f);
+        float prevPdf = 0.0f;  // the BRDF sample's density that chose d (0 for the camera ray)
+        for (int depth = 1;; ++depth) {
+            const bool camera = depth == 1;
+            const std::optional<RayHit> hit = occlusion_.intersect(o, d, tnear, tfar);
+            if (camera) ++c.camera;
+            else ++c.bounce;
+            float tHit = hit ? hit->t : tfar;
+            const Emitter* lightHit = nullptr;
+            for (const Emitter& e : emitters_) {
+                if (camera && !e.visible) continue;
+                if (const auto t = e.intersect(o, d, tnear, tHit)) {
+                    tHit = *t;
+                    lightHit = &e;
+                }
+            }
+            if (lightHit) {
+                if (camera) {
+                    L += beta * lightHit->Le;
+                } else {  // weighted against sampling the light at the previous vertex
+                    const float cosL = -glm::dot(d, lightHit->n);
+                    const float lightPdf = tHit * tHit / (lightHit->area * cosL);
+                    L += beta * lightHit->Le * powerHeuristic(prevPdf, lightPdf);
+                }
+                break;
+            }
+            if (!hit) {
+                if (camera) L = scene_.image.background;
+                break;
+            }
+
+            const Surface& s = surfaces_[hit->object];
+            const std::uint32_t* t3 = &s.tri[3 * static_cast<std::size_t>(hit->triangle)];
+            const float w0 = 1.0f - hit->u - hit->v;
+            const Vec3 P = w0 * s.P[t3[0]] + hit->u * s.P[t3[1]] + hit->v * s.P[t3[2]];
+            Vec3 Ng = glm::cross(s.P[t3[1]] - s.P[t3[0]], s.P[t3[2]] - s.P[t3[0]]);
+            const float ngLen = glm::length(Ng);
+            if (!(ngLen > 0.0f)) break;
+            Ng /= ngLen;
+            Vec3 N = Ng;
+            if (s.smooth) {
+                const Vec3 n = w0 * s.N[t3[0]] + hit->u * s.N[t3[1]] + hit->v * s.N[t3[2]];
+                const float len = glm::length(n);
+                if (len > 0.0f) N = n / len;
+            }
+            const Vec3 wo = -d;
+            if (glm::dot(Ng, wo) < 0.0f) {  // both sides reflect: the normals on the viewer's side
+                Ng = -Ng;
+                N = -N;
+            }
+            if (glm::dot(N, wo) <= 0.0f) N = Ng;  // an interpolated normal facing away at a silhouette
+            L += beta * s.ke;
+            if (depth > settings_.maxDepth) break;
+
+            // Next-event estimation: every delta light, then a point on every area light.
+            for (const PunctualLight& light : deltas_) {
+                const Incidence inc = incidence(light, P);
+                const float NoL = glm::dot(N, inc.L);
+                const float k = inc.fAtt * inc.fSpot;
+                // As the local model asks (N·L > 0, then the shadow ray): where the face itself turns
+                // away from the light, the ray finds the object in the way.
+                if (NoL <= 0.0f || !(k > 0.0f)) continue;
+                const Rgb f = s.bsdf.eval(N, wo, inc.L);
+                if (maxComponent(f) <= 0.0f) continue;
+                ++c.shadow;
+                const bool blocked = light.type == PunctualLight::Type::Directional
+                                         ? occlusion_.occludedTowards(P, inc.L)
+                                         : occlusion_.occluded(P, light.position);
+                if (!blocked) L += beta * f * light.color.id * (kPi * k * NoL);
+            }
+            for (const Emitter& e : emitters_) {
+                const Vec3 y = e.corner + rng.uniform() * e.u + rng.uniform() * e.v;
+                const Vec3 w = y - P;
+                const float dist2 = glm::dot(w, w);
+                if (!(dist2 > 0.0f)) continue;
+                const Vec3 wi = w / std::sqrt(dist2);
+                const float cosL = -glm::dot(wi, e.n), NoL = glm::dot(N, wi);
+                if (cosL <= 0.0f || NoL <= 0.0f || glm::dot(Ng, wi) <= 0.0f) continue;
+                const Rgb f = s.bsdf.eval(N, wo, wi);
+                if (maxComponent(f) <= 0.0f) continue;
+                const float lightPdf = dist2 / (e.area * cosL);
+                ++c.shadow;
+                if (occlusion_.occluded(P, y)) continue;
+                L += beta * f * e.Le * (NoL * powerHeuristic(lightPdf, s.bsdf.pdf(N, wo, wi)) / lightPdf);
+            }
+
+            // The next direction, by the BRDF.
+            const float u1 = rng.uniform(), u2 = rng.uniform(), uLobe = rng.uniform();
+            const std::optional<BsdfSample> bs = s.bsdf.sample(N, wo, u1, u2, uLobe);
+            if (!bs || glm::dot(Ng, bs->wi) <= 0.0f) break;
+            beta *= bs->f * (glm::dot(N, bs->wi) / bs->pdf);
+            prevPdf = bs->pdf;
+            if (depth >= settings_.rouletteDepth) {
+                const float q = maxComponent(beta);
+                if (q < 1.0f) {
+                    const float survive = std::max(q, 0.05f);
+                    if (rng.uniform() >= survive) break;
+                    beta /= survive;
+                }
+            }
+            if (!(maxComponent(beta) > 0.0f)) break;
+            o = P;
+            d = bs->wi;
+            tnear = bias_;
+            tfar = kInf;
+        }
+        return L;
+    }
+
+    const OcclusionScene& occlusion() const { return occlusion_; }
+
+private:
+    const Scene& scene_;
+    PathTraceSettings settings_;
+    OcclusionScene occlusion_;
+    std::vector<Surface> surfaces_;
+    std::vector<Emitter> emitters_;
+    std::vector<PunctualLight> deltas_;
+    float bias_ = 0.0f;
+};
+
+}  // namespace
+
+Rgb areaLightRadiance(const AreaLight& light) {
+    const float area = glm::length(glm::cross(light.edgeU, light.edgeV));
+    return area > 0.0f ? light.color.id * (kPi / area) : Rgb(0.0f);
+}
+
+Image encodeImage(const LinearImage& image, Encoding encoding) {
+    Image out(image.width, image.height);
+    const bool srgb = encoding == Encoding::Srgb;
+    for (std::size_t i = 0; i < image.rgb.size(); ++i) out.rgb[i] = toByte(image.rgb[i], srgb);
+    return out;
+}
+
+LinearImage pathTrace(const Scene& scene, const PathTraceSettings& settings, PathTraceStats* stats) {
+    if (settings.samples < 1) throw InputError(fmt::format("--samples must be at least 1 (got {})", settings.samples));
+    if (settings.maxDepth < 1) throw InputError(fmt::format("--max-depth must be at least 1 (got {})", settings.maxDepth));
+    using Clock = std::chrono::steady_clock;
+    const auto t0 = Clock::now();
+    const Tracer tracer(scene, settings);
+    const auto t1 = Clock::now();
+
+    const int W = scene.image.width, H = scene.image.height;
+    const Camera& cam = scene.camera;
+    const Vec3 forward = glm::normalize(cam.target - cam.eye);
+    const Vec3 right = glm::normalize(glm::cross(forward, cam.up));
+    const Vec3 up = glm::cross(right, forward);
+    const float tanHalf = std::tan(glm::radians(cam.fovY) * 0.5f);
+    const float aspect = static_cast<float>(W) / static_cast<float>(H);
+
+    constexpr int kTile = 16;
+    const int tilesX = (W + kTile - 1) / kTile, tilesY = (H + kTile - 1) / kTile;
+    detail::WorkerPool pool(resolveThreads(settings.threads));
+    std::vector<Counters> counters(static_cast<std::size_t>(pool.threads()));
+    std::vector<double> sum(static_cast<std::size_t>(W) * H * 3, 0.0);
+
+    // Passes of a few samples per pixel each, so that progress can be reported; a pixel's
+    // samples are summed in sample order whatever the passes, so the image does not depend on
+    // them or on the threads.
+    const int perPass = std::max(1, settings.samples / 32);
+    for (int s0 = 0; s0 < settings.samples; s0 += perPass) {
+        const int s1 = std::min(settings.samples, s0 + perPass);
+        pool.forEach(static_cast<std::size_t>(tilesX) * tilesY, [&](std::size_t tile, int slot) {
+            Counters& c = counters[static_cast<std::size_t>(slot)];
+            const int tx = static_cast<int>(tile % static_cast<std::size_t>(tilesX)) * kTile;
+            const int ty = static_cast<int>(tile / static_cast<std::size_t>(tilesX)) * kTile;
+            for (int y = ty; y < std::min(H, ty + kTile); ++y)
+                for (int x = tx; x < std::min(W, tx + kTile); ++x) {
+                    const std::size_t pixel = static_cast<std::size_t>(y) * W + x;
+                    double* acc = &sum[pixel * 3];
+                    for (int s = s0; s < s1; ++s) {
+                        Rng rng(settings.seed, pixel, static_cast<std::uint64_t>(s));
+                        const float jx = settings.jitter ? rng.uniform() : 0.5f;
+                        const float jy = settings.jitter ? rng.uniform() : 0.5f;
+                        const float sx = (2.0f * (static_cast<float>(x) + jx) / static_cast<float>(W) - 1.0f) * tanHalf * aspect;
+                        const float sy = (1.0f - 2.0f * (static_cast<float>(y) + jy) / static_cast<float>(H)) * tanHalf;
+                        const Vec3 d = glm::normalize(forward + sx * right + sy * up);
+                        const float cosF = glm::dot(d, forward);  // the near and far planes, as the rasterizer clips
+                        const Rgb L = tracer.radiance(cam.eye, d, cam.nearPlane / cosF, cam.farPlane / cosF, rng, c);
+                        acc[0] += L.r;
+                        acc[1] += L.g;
+                        acc[2] += L.b;
+                    }
+                }
+        });
+        if (settings.progress)
+            settings.progress(s1, settings.samples, std::chrono::duration<double>(Clock::now() - t0).count());
+    }
+    const auto t2 = Clock::now();
+
+    LinearImage img(W, H);
+    const double inv = 1.0 / settings.samples;
+    for (std::size_t i = 0; i < sum.size(); ++i) img.rgb[i] = static_cast<float>(sum[i] * inv);
+    if (stats) {
+        *stats = {};
+        for (const Counters& c : counters) {
+            stats->cameraRays += c.camera;
+            stats->bounceRays += c.bounce;
+            stats->shadowRays += c.shadow;
+        }
+        stats->buildMs = std::chrono::duration<double, std::milli>(t1 - t0).count();
+        stats->traceMs = std::chrono::duration<double, std::milli>(t2 - t1).count();
+    }
+    return img;
+}
+
+}  // namespace shadelab
