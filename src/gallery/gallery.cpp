@@ -14,6 +14,7 @@
 #include <nlohmann/json.hpp>
 
 #include <shadelab/backend.h>
+#include <shadelab/pathtrace.h>
 #include <shadelab/error.h>
 #include <shadelab/microfacet.h>
 #include <shadelab/png.h>
@@ -46,6 +47,8 @@ struct PanelSpec {
     std::string scene;  ///< this panel's scene file, when not the figure's
     std::vector<std::string> sets;
     bool normals = false;
+    bool pathtrace = false;  ///< "backend": "pathtrace": the global solution, with `samples` paths a pixel
+    int samples = 64;
 };
 
 struct FigureSpec {
@@ -121,6 +124,13 @@ std::vector<FigureSpec> readManifest(const std::string& path) {
                 if (p.contains("set"))
                     for (const auto& v : p["set"]) ps.sets.push_back(v.get<std::string>());
                 ps.normals = p.value("output", std::string("color")) == "normals";
+                if (p.contains("backend")) {
+                    const std::string b = str(p, "backend", pwhere);
+                    if (b != "pathtrace") bad(pwhere + ".backend", "a panel's backend can only be \"pathtrace\" (the others follow --backend)");
+                    ps.pathtrace = true;
+                    ps.samples = p.value("samples", ps.samples);
+                    if (ps.samples < 1 || ps.samples > 65536) bad(pwhere + ".samples", "expected paths per pixel in [1, 65536]");
+                }
                 ps.scene = str(p, "scene", pwhere, false);
                 if (s.scene.empty() && ps.scene.empty()) bad(pwhere, "a panel needs a \"scene\" (its own or the figure's)");
                 s.panels.push_back(ps);
@@ -243,6 +253,11 @@ public:
             ro.threads = o_.threads;
             ro.output = Output::Normals;
             img = renderCpu(scene, ro);  // the normals view is the CPU reference's
+        } else if (p.pathtrace) {
+            PathTraceSettings ps;
+            ps.samples = p.samples;
+            ps.threads = o_.threads;
+            img = encodeImage(pathTrace(scene, ps), scene.render.encoding);
         } else {
             img = renderer_->render(scene);
         }
@@ -251,8 +266,9 @@ public:
     }
 
     std::string panelCommand(const FigureSpec& f, const PanelSpec& p) const {
-        std::string cmd = fmt::format("shadelab render scenes/gallery/{} -o panel.png --width {} --height {}",
-                                      sceneOf(f, p), f.panelW, f.panelH);
+        const std::string file = (fs::path("scenes/gallery") / sceneOf(f, p)).lexically_normal().string();
+        std::string cmd = fmt::format("shadelab render {} -o panel.png --width {} --height {}", file, f.panelW, f.panelH);
+        if (p.pathtrace) cmd += fmt::format(" --backend pathtrace --samples {}", p.samples);
         for (const auto& s : p.sets) cmd += " --set " + quoteArg(s);
         return cmd;
     }

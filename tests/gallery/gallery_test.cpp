@@ -110,7 +110,7 @@ TEST_F(Gallery, EveryFigureIsWrittenAtItsSizeAndLinked) {
         }
     }
     // Every figure number the issue lists has its own file.
-    for (const char* n : {"06", "07", "08", "09", "10", "11", "12", "13", "14", "17", "18", "19", "20", "21", "23", "24",
+    for (const char* n : {"05", "06", "07", "08", "09", "10", "11", "12", "13", "14", "17", "18", "19", "20", "21", "23", "24",
                           "26", "28", "29", "30", "31", "32", "33", "34", "35", "37", "38", "39", "40", "41", "44", "45",
                           "46", "47", "48", "49", "50", "51"})
         EXPECT_TRUE(fs::exists(dir_ / (std::string("fig10-") + n + ".png"))) << n;
@@ -125,6 +125,22 @@ TEST_F(Gallery, AmbientPanelsBrightenLeftToRight) {  // 10-17 and 10-18
         ASSERT_EQ(p.size(), 4u);
         for (std::size_t i = 1; i < p.size(); ++i) EXPECT_GT(p[i].mean(), p[i - 1].mean() + 1.0) << n << " panel " << i;
     }
+}
+
+TEST_F(Gallery, GlobalIlluminationLightsWhatTheLightDoesNot) {  // 10-5
+    // The ceiling faces away from the area light just below it: in the local model only the
+    // ambient term lights it, in the global one the light the floor reflects; and shadows take
+    // light away.
+    const auto p = panels("10-5");
+    ASSERT_EQ(p.size(), 3u);
+    auto ceiling = [](const Panel& q) {
+        double s = 0;
+        for (int j = 0; j < 4; ++j)
+            for (int i = -10; i < 10; ++i) s += q.lum(q.w / 2 + i, 2 + j);  // the top rows: the ceiling
+        return s / 80.0;
+    };
+    EXPECT_GT(ceiling(p[2]), ceiling(p[1]) + 40.0);
+    EXPECT_LT(p[1].mean(), p[0].mean() - 1.0);
 }
 
 TEST_F(Gallery, AttenuationFalloffOrder) {  // 10-29/30/31
