@@ -19,6 +19,11 @@ enum class NormalWeighting {
     Angle,    ///< unit face normals weighted by the corner angle (Thürmer & Wüthrich 1998)
 };
 
+/// What a mesh is known to be (set by the shapes that are; files say nothing): the closed
+/// boundary of a convex body, or flat (all in one plane). The local model with shadows uses it:
+/// a convex object cannot shadow a point on itself that faces the light (occlusion.h).
+enum class Convexity : std::uint8_t { None, Closed, Flat };
+
 struct Mesh {
     std::vector<Vec3> positions;        ///< per vertex
     std::vector<Vec3> normals;          ///< per vertex, unit; empty until given or computed
@@ -28,6 +33,7 @@ struct Mesh {
     /// (e.g. an OBJ position that appears with several texture coordinates). Empty: the
     /// vertex index itself.
     std::vector<std::uint32_t> smoothGroup;
+    Convexity convexity = Convexity::None;
 
     std::size_t faceCount() const { return faceStart.size() - 1; }
     std::size_t triangleCount() const;  ///< Σ (corners − 2)

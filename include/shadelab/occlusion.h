@@ -54,6 +54,17 @@ public:
     /// Whether the ray from `from` along `direction` (a directional light: towards it) is
     /// blocked within the scene.
     bool occludedTowards(Vec3 from, Vec3 direction) const;
+    /// occluded(from, to) for a point `from` on face `face` (index within the object) of object
+    /// `object`: the same question, answered without rays where the object's shape allows — a
+    /// flat object cannot block a segment that starts on it, and a closed convex one blocks it
+    /// exactly when the light is behind the plane of the face it starts from (the segment then
+    /// enters the body and must leave it again; it does not when the light is in front). When
+    /// the object is the scene's only one and its shape decides, no ray is traced at all.
+    bool occludedFrom(std::uint32_t object, std::uint32_t face, Vec3 from, Vec3 to) const;
+    /// The face (within its object) that triangle `triangle` of object `object` belongs to.
+    std::uint32_t faceOfTriangle(std::uint32_t object, std::uint32_t triangle) const;
+    /// occludedTowards likewise, for a directional light.
+    bool occludedTowardsFrom(std::uint32_t object, std::uint32_t face, Vec3 from, Vec3 direction) const;
     /// The first occluder of the segment, if any (what the probe names).
     std::optional<Occluder> firstOccluder(Vec3 from, Vec3 to) const;
     /// The first occluder of the ray from `from` along `direction`, if any.
@@ -69,6 +80,8 @@ public:
     float bias() const { return bias_; }  ///< kShadowBias × the bounding-box diagonal
 
 private:
+    bool blockedFrom(std::uint32_t object, std::uint32_t face, Vec3 from, Vec3 dir, float tnear, float tfar,
+                     const Vec3* light) const;
     struct Impl;
     std::unique_ptr<Impl> impl_;
     std::size_t triangles_ = 0;

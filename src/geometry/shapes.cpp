@@ -45,6 +45,7 @@ Mesh makeSphere(float radius, int segments, int rings) {
             else if (r == rings - 1) addOrientedFace(m, {a, b, d});    // cap triangle at −y
             else addOrientedFace(m, {a, b, c, d});                     // planar trapezoid
         }
+    m.convexity = Convexity::Closed;
     return m;
 }
 
@@ -79,6 +80,7 @@ Mesh makeIcosphere(float radius, int subdivisions) {
     Mesh m;
     for (const auto& v : p) m.addVertex(radius * v, v);
     for (const auto& f : tris) addOrientedFace(m, {f.x, f.y, f.z});
+    m.convexity = Convexity::Closed;
     return m;
 }
 
@@ -101,6 +103,7 @@ Mesh makeCube(float size) {
             }
             addOrientedFace(m, c);
         }
+    m.convexity = Convexity::Closed;
     return m;
 }
 
@@ -118,6 +121,7 @@ Mesh makePlane(float size, int subdivisions) {
     for (int j = 0; j < n; ++j)
         for (int i = 0; i < n; ++i)
             addOrientedFace(m, {index(i, j), index(i + 1, j), index(i + 1, j + 1), index(i, j + 1)});
+    m.convexity = Convexity::Flat;
     return m;
 }
 
@@ -150,6 +154,7 @@ Mesh makeCylinder(float radius, float height, int segments) {
     }
     addCap(m, radius, h, 1.0f, segments);
     addCap(m, radius, -h, -1.0f, segments);
+    m.convexity = Convexity::Closed;
     return m;
 }
 
@@ -170,6 +175,7 @@ Mesh makeCone(float radius, float height, int segments) {
         addOrientedFace(m, {a, b, t});
     }
     addCap(m, radius, -h, -1.0f, segments);
+    m.convexity = Convexity::Closed;
     return m;
 }
 

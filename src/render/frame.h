@@ -103,6 +103,18 @@ struct FrameData {
         return l.type == PunctualLight::Type::Directional ? occlusion->occludedTowards(at, -l.direction)
                                                           : occlusion->occluded(at, l.position);
     }
+    /// No face: a point that is not on one face (a vertex), for the kernels' face arguments.
+    static constexpr std::uint32_t kNoFace = 0xFFFFFFFFu;
+    /// shadowed(li, at) for a point of face `face` (the global face index, as the id buffers
+    /// number them) of object `object`: OcclusionScene::occludedFrom, which needs no ray where the
+    /// object's own shape decides (what Phong pixels ask; the same answer on every path).
+    bool shadowedFrom(std::size_t li, Vec3 at, std::uint32_t object, std::uint32_t face) const {
+        const PunctualLight& l = lights[li];
+        if (!occlusion || !l.castsShadow) return false;
+        const std::uint32_t local = face - objects[object].firstFace;
+        return l.type == PunctualLight::Type::Directional ? occlusion->occludedTowardsFrom(object, local, at, -l.direction)
+                                                          : occlusion->occludedFrom(object, local, at, l.position);
+    }
 
     // Per vertex, all objects' vertices in one range (object o from objects[o].firstVertex).
     PodBuffer<Vec3> P, N;                      ///< world position, unit normal
@@ -235,8 +247,9 @@ struct KernelTable {
     /// The probe: what the raster pass stores for triangle t at pixel (x, y).
     void (*interpolate)(const FrameData& f, const raster::ScreenTriangle& t, int x, int y, float attr[6]);
     /// The probe: eq. 10.7 at one point with every term recorded (V from P, as shadePoints and
-    /// the resolve pass compute it). Returns the unclamped sum.
-    Rgb (*evaluate)(const FrameData& f, const ObjectFrame& o, Vec3 P, Vec3 N, SurfacePoint& at,
+    /// the resolve pass compute it), `face` the global face P lies on (a Phong pixel's) or kNoFace.
+    /// Returns the unclamped sum.
+    Rgb (*evaluate)(const FrameData& f, const ObjectFrame& o, Vec3 P, Vec3 N, std::uint32_t face, SurfacePoint& at,
                     std::vector<LightTerms>& terms);
     /// The probe: the unit normal the resolve pass lights a Phong pixel with, from the stored
     /// (flipped) interpolated normal; a zero normal falls back to the face's, flipped by `back`.

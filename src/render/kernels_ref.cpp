@@ -43,14 +43,22 @@ std::size_t triage(const FrameData&, const std::uint32_t*, const std::uint32_t*,
 }
 
 // Light li blocked from P (render.shadows), for shadePoint.
+// A point on a face of object o (Phong pixels) asks FrameData::shadowedFrom, others shadowed.
 struct FrameShadows {
     const FrameData& f;
-    bool operator()(std::size_t li, Vec3 P) const { return f.shadowed(li, P); }
+    std::uint32_t object = FrameData::kNoFace, face = FrameData::kNoFace;
+    bool operator()(std::size_t li, Vec3 P) const {
+        return face == FrameData::kNoFace ? f.shadowed(li, P) : f.shadowedFrom(li, P, object, face);
+    }
 };
 
-Rgb shadeAt(const FrameData& f, const ObjectFrame& o, Vec3 P, Vec3 N) {
+FrameShadows shadowsOf(const FrameData& f, const ObjectFrame& o, std::uint32_t face) {
+    return {f, static_cast<std::uint32_t>(&o - f.objects.data()), face};
+}
+
+Rgb shadeAt(const FrameData& f, const ObjectFrame& o, Vec3 P, Vec3 N, std::uint32_t face = FrameData::kNoFace) {
     NullSink sink;
-    return shadePoint({P, N, f.viewVector(P)}, o.material, o.reflection, f.lights, f.ambient, sink, FrameShadows{f});
+    return shadePoint({P, N, f.viewVector(P)}, o.material, o.reflection, f.lights, f.ambient, sink, shadowsOf(f, o, face));
 }
 
 void shadePoints(const FrameData& f, const ObjectFrame& o, const Vec3* P, const Vec3* N, bool flip, std::size_t n,
@@ -148,16 +156,17 @@ void resolveTile(const FrameData& f, const TileTask& tile, TileScratch& s, Image
                 c = f.output == Output::Color ? a : 0.5f * a + Rgb(0.5f);
             } else {
                 const Vec3 N = phongNormal(f, Vec3(blk.attr[3][k], blk.attr[4][k], blk.attr[5][k]), blk.face[k], back);
-                c = f.output == Output::Color ? shadeAt(f, o, a, N) : 0.5f * N + Rgb(0.5f);
+                c = f.output == Output::Color ? shadeAt(f, o, a, N, blk.face[k]) : 0.5f * N + Rgb(0.5f);
             }
             for (int ch = 0; ch < 3; ++ch) out[ch] = toByte(c[ch], f.srgb);
         }
 }
 
-Rgb evaluate(const FrameData& f, const ObjectFrame& o, Vec3 P, Vec3 N, SurfacePoint& at, std::vector<LightTerms>& terms) {
+Rgb evaluate(const FrameData& f, const ObjectFrame& o, Vec3 P, Vec3 N, std::uint32_t face, SurfacePoint& at,
+             std::vector<LightTerms>& terms) {
     at = {P, N, f.viewVector(P)};
     RecordingSink sink;
-    const Rgb sum = shadePoint(at, o.material, o.reflection, f.lights, f.ambient, sink, FrameShadows{f});
+    const Rgb sum = shadePoint(at, o.material, o.reflection, f.lights, f.ambient, sink, shadowsOf(f, o, face));
     terms = std::move(sink.lights);
     return sum;
 }

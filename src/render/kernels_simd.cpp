@@ -453,8 +453,11 @@ HWY_INLINE V3<K> CookTorrance(const ObjectFrame& o, const Pk<K>& NoL, const Pk<K
 // The unclamped colour at the lanes' points (N unit, already flipped); V from P.
 // render.shadows: the lanes whose point light li cannot reach (FrameData::shadowed, one
 // occlusion query a lane: the same answers as the reference's, point for point).
+// `faces` (Phong pixels): each lane's global face, K pointers to kN each, for
+// FrameData::shadowedFrom; null for points not on one face (vertices).
 template <int K>
-Mk<K> Blocked(const FrameData& f, std::size_t li, const V3<K>& P, const Mk<K>& lit) {
+Mk<K> Blocked(const FrameData& f, const ObjectFrame& o, std::size_t li, const V3<K>& P, const Mk<K>& lit,
+              const std::uint32_t* const* faces) {
     const DF d;
     alignas(64) float x[K * kN], y[K * kN], z[K * kN], b[K * kN], ask[K * kN];
     for (int k = 0; k < K; ++k) {
@@ -464,14 +467,24 @@ Mk<K> Blocked(const FrameData& f, std::size_t li, const V3<K>& P, const Mk<K>& l
         hn::Store(hn::IfThenElseZero(lit.m[k], hn::Set(d, 1.0f)), d, ask + k * kN);
     }
     // Only where the light faces the point (N·L > 0), as shadePoint asks.
-    for (std::size_t j = 0; j < K * kN; ++j) b[j] = ask[j] > 0.0f && f.shadowed(li, Vec3(x[j], y[j], z[j])) ? 1.0f : 0.0f;
+    const auto oi = static_cast<std::uint32_t>(&o - f.objects.data());
+    for (std::size_t j = 0; j < K * kN; ++j) {
+        if (!(ask[j] > 0.0f)) {
+            b[j] = 0.0f;
+            continue;
+        }
+        const Vec3 at(x[j], y[j], z[j]);
+        const bool blocked = faces ? f.shadowedFrom(li, at, oi, faces[j / kN][j % kN]) : f.shadowed(li, at);
+        b[j] = blocked ? 1.0f : 0.0f;
+    }
     Mk<K> m;
     for (int k = 0; k < K; ++k) m.m[k] = hn::Gt(hn::Load(d, b + k * kN), hn::Zero(d));
     return m;
 }
 
 template <ReflectionModel kModel, int K, class Sink>
-V3<K> ShadeModel(const FrameData& f, const ObjectFrame& o, const V3<K>& P, const V3<K>& N, Sink& sink) {
+V3<K> ShadeModel(const FrameData& f, const ObjectFrame& o, const V3<K>& P, const V3<K>& N, Sink& sink,
+                 const std::uint32_t* const* faces) {
     const Pk<K> zero = C<K>(0.0f), one = C<K>(1.0f);
     V3<K> V;
     if (f.viewer == Viewer::Infinite) {
@@ -556,7 +569,7 @@ V3<K> ShadeModel(const FrameData& f, const ObjectFrame& o, const V3<K>& P, const
         if (lp.shadows)
             for (int kk = 0; kk < K; ++kk) anyLit = anyLit || !hn::AllFalse(DF(), lit.m[kk]);
         if (anyLit) {  // blocked: no diffuse or specular term (shadePoint's zeros, lane-wise)
-            const Mk<K> blocked = Blocked<K>(f, li, P, lit);
+            const Mk<K> blocked = Blocked<K>(f, o, li, P, lit, faces);
             t.diffuse = {IfThenZeroElse(blocked, t.diffuse.x), IfThenZeroElse(blocked, t.diffuse.y), IfThenZeroElse(blocked, t.diffuse.z)};
             t.specular = {IfThenZeroElse(blocked, t.specular.x), IfThenZeroElse(blocked, t.specular.y),
                           IfThenZeroElse(blocked, t.specular.z)};
@@ -568,14 +581,16 @@ V3<K> ShadeModel(const FrameData& f, const ObjectFrame& o, const V3<K>& P, const
     return I;
 }
 
+// `faces`: as Blocked's (null for vertices and face points).
 template <int K, class Sink>
-V3<K> Shade(const FrameData& f, const ObjectFrame& o, const V3<K>& P, const V3<K>& N, Sink& sink) {
+V3<K> Shade(const FrameData& f, const ObjectFrame& o, const V3<K>& P, const V3<K>& N, Sink& sink,
+            const std::uint32_t* const* faces = nullptr) {
     switch (o.reflection.model) {
-        case ReflectionModel::Lambert: return ShadeModel<ReflectionModel::Lambert, K>(f, o, P, N, sink);
-        case ReflectionModel::Phong: return ShadeModel<ReflectionModel::Phong, K>(f, o, P, N, sink);
-        case ReflectionModel::BlinnPhong: return ShadeModel<ReflectionModel::BlinnPhong, K>(f, o, P, N, sink);
-        case ReflectionModel::CookTorrance: return ShadeModel<ReflectionModel::CookTorrance, K>(f, o, P, N, sink);
-        case ReflectionModel::OrenNayar: return ShadeModel<ReflectionModel::OrenNayar, K>(f, o, P, N, sink);
+        case ReflectionModel::Lambert: return ShadeModel<ReflectionModel::Lambert, K>(f, o, P, N, sink, faces);
+        case ReflectionModel::Phong: return ShadeModel<ReflectionModel::Phong, K>(f, o, P, N, sink, faces);
+        case ReflectionModel::BlinnPhong: return ShadeModel<ReflectionModel::BlinnPhong, K>(f, o, P, N, sink, faces);
+        case ReflectionModel::CookTorrance: return ShadeModel<ReflectionModel::CookTorrance, K>(f, o, P, N, sink, faces);
+        case ReflectionModel::OrenNayar: return ShadeModel<ReflectionModel::OrenNayar, K>(f, o, P, N, sink, faces);
     }
     return Splat<K>(Vec3(0.0f));
 }
@@ -1303,7 +1318,7 @@ void ShadeUnits(const FrameData& f, const ObjectFrame& o, TileScratch& s, const 
         }
         const V3<K> N = PhongNormal(f, n, mine, faces, objects);
         NoSink sink;
-        c = f.output == Output::Color ? Shade(f, o, a, N, sink) : Add(Scale(N, half), Splat<K>(Vec3(0.5f)));
+        c = f.output == Output::Color ? Shade(f, o, a, N, sink, faces) : Add(Scale(N, half), Splat<K>(Vec3(0.5f)));
     } else {  // normals output of flat and Gouraud pixels
         c = Add(Scale(a, half), Splat<K>(Vec3(0.5f)));
     }
@@ -1445,11 +1460,15 @@ void InterpolateOne(const FrameData& f, const raster::ScreenTriangle& t, int x, 
     for (int c = n; c < 6; ++c) attr[c] = 0.0f;
 }
 
-Rgb EvaluateOne(const FrameData& f, const ObjectFrame& o, Vec3 P, Vec3 N, SurfacePoint& at, std::vector<LightTerms>& terms) {
+Rgb EvaluateOne(const FrameData& f, const ObjectFrame& o, Vec3 P, Vec3 N, std::uint32_t face, SurfacePoint& at,
+                std::vector<LightTerms>& terms) {
     at.P = P;
     at.N = N;
     Lane0Sink sink{&at, &terms};
-    return Lane0(Shade(f, o, Splat<1>(P), Splat<1>(N), sink));
+    alignas(64) std::uint32_t lanes[kN];
+    std::fill(std::begin(lanes), std::end(lanes), face);
+    const std::uint32_t* faces[1] = {lanes};
+    return Lane0(Shade(f, o, Splat<1>(P), Splat<1>(N), sink, face == FrameData::kNoFace ? nullptr : faces));
 }
 
 Vec3 PhongNormalOne(const FrameData& f, Vec3 n, std::uint32_t face, bool back) {

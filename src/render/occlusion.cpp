@@ -11,9 +11,22 @@
 
 namespace shadelab {
 
+// One object's triangles in world space (the BVH reads them in place), and what is
+// known of its shape.
+struct ObjectGeometry {
+    std::vector<float> vertices;          // x, y, z per vertex, plus Embree's padding
+    std::vector<std::uint32_t> indices;   // 3 per triangle
+    Convexity convexity = Convexity::None;
+    std::vector<Vec4> planes;             // Closed: each face's plane (n, n·c), n the outward Newell normal
+    std::vector<std::uint32_t> faceOf;    // each triangle's face
+    Vec3 lo{0.0f}, hi{0.0f};              // world bounding box
+};
+
 struct OcclusionScene::Impl {
     RTCDevice device = nullptr;
     RTCScene scene = nullptr;
+    std::vector<ObjectGeometry> objects;
+    std::size_t nonEmpty = 0;  // objects with triangles
     ~Impl() {
         if (scene) rtcReleaseScene(scene);
         if (device) rtcReleaseDevice(device);
@@ -43,6 +56,24 @@ RTCRay segmentRay(Vec3 from, Vec3 dir, float tnear, float tfar) {
     return r;
 }
 
+bool occludedIn(RTCScene scene, Vec3 from, Vec3 dir, float tnear, float tfar) {
+    RTCIntersectContext ctx;
+    rtcInitIntersectContext(&ctx);
+    RTCRay r = segmentRay(from, dir, tnear, tfar);
+    rtcOccluded1(scene, &ctx, &r);
+    return r.tfar < 0.0f;  // Embree sets tfar to −∞ when something is hit
+}
+
+RTCGeometry triangleGeometry(RTCDevice device, const ObjectGeometry& o) {
+    RTCGeometry g = rtcNewGeometry(device, RTC_GEOMETRY_TYPE_TRIANGLE);
+    rtcSetSharedGeometryBuffer(g, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3, o.vertices.data(), 0, 3 * sizeof(float),
+                               (o.vertices.size() - 4) / 3);
+    rtcSetSharedGeometryBuffer(g, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3, o.indices.data(), 0, 3 * sizeof(std::uint32_t),
+                               o.indices.size() / 3);
+    rtcCommitGeometry(g);
+    return g;
+}
+
 }  // namespace
 
 OcclusionScene::OcclusionScene(const Scene& s) : impl_(std::make_unique<Impl>()) {
@@ -51,47 +82,115 @@ OcclusionScene::OcclusionScene(const Scene& s) : impl_(std::make_unique<Impl>())
     impl_->scene = rtcNewScene(impl_->device);
     rtcSetSceneFlags(impl_->scene, RTC_SCENE_FLAG_ROBUST);  // watertight: no ray slips between two triangles
     Vec3 lo(std::numeric_limits<float>::max()), hi(-std::numeric_limits<float>::max());
+    std::size_t nonEmpty = 0;
+    impl_->objects.resize(s.objects.size());
     for (std::size_t i = 0; i < s.objects.size(); ++i) {
         const Object& o = s.objects[i];
         const Mesh& m = o.mesh;
+        ObjectGeometry& g = impl_->objects[i];
         const std::size_t tris = m.triangleCount();
         if (tris == 0 || m.positions.empty()) continue;
-        RTCGeometry g = rtcNewGeometry(impl_->device, RTC_GEOMETRY_TYPE_TRIANGLE);
-        auto* v = static_cast<float*>(
-            rtcSetNewGeometryBuffer(g, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3, 3 * sizeof(float), m.positions.size()));
-        auto* idx = static_cast<std::uint32_t*>(
-            rtcSetNewGeometryBuffer(g, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3, 3 * sizeof(std::uint32_t), tris));
-        check(impl_->device, "allocating geometry");
+        ++nonEmpty;
         const Mat4 M = modelMatrix(o.transform);
+        g.vertices.resize(3 * m.positions.size() + 4);  // Embree reads 16 bytes at a time: padding
+        g.lo = Vec3(std::numeric_limits<float>::max());
+        g.hi = Vec3(-std::numeric_limits<float>::max());
         for (std::size_t k = 0; k < m.positions.size(); ++k) {
             const Vec3 w = Vec3(M * Vec4(m.positions[k], 1.0f));
-            v[3 * k + 0] = w.x;
-            v[3 * k + 1] = w.y;
-            v[3 * k + 2] = w.z;
-            lo = glm::min(lo, w);
-            hi = glm::max(hi, w);
+            g.vertices[3 * k + 0] = w.x;
+            g.vertices[3 * k + 1] = w.y;
+            g.vertices[3 * k + 2] = w.z;
+            g.lo = glm::min(g.lo, w);
+            g.hi = glm::max(g.hi, w);
         }
+        lo = glm::min(lo, g.lo);
+        hi = glm::max(hi, g.hi);
         // Each face as the renderers draw it: a fan from its first corner, triangles numbered
         // in face order (the probe's and the id buffers' triangle index within the object).
-        std::size_t t = 0;
+        g.indices.reserve(3 * tris);
         for (std::size_t f = 0; f < m.faceCount(); ++f) {
             const std::uint32_t b = m.faceStart[f], e = m.faceStart[f + 1];
-            for (std::uint32_t c = b + 1; c + 1 < e; ++c, ++t) {
-                idx[3 * t + 0] = m.corners[b];
-                idx[3 * t + 1] = m.corners[c];
-                idx[3 * t + 2] = m.corners[c + 1];
+            for (std::uint32_t c = b + 1; c + 1 < e; ++c) {
+                g.indices.insert(g.indices.end(), {m.corners[b], m.corners[c], m.corners[c + 1]});
+                g.faceOf.push_back(static_cast<std::uint32_t>(f));
             }
         }
-        rtcCommitGeometry(g);
-        rtcAttachGeometryByID(impl_->scene, g, static_cast<unsigned>(i));
-        rtcReleaseGeometry(g);
+        g.convexity = m.convexity;
+        if (g.convexity == Convexity::Closed) {
+            g.planes.reserve(m.faceCount());
+            auto world = [&](std::uint32_t v) { return Vec3(g.vertices[3 * v], g.vertices[3 * v + 1], g.vertices[3 * v + 2]); };
+            for (std::size_t f = 0; f < m.faceCount(); ++f) {
+                const std::uint32_t b = m.faceStart[f], e = m.faceStart[f + 1];
+                Vec3 n(0.0f), c(0.0f);
+                for (std::uint32_t k = b; k < e; ++k) {  // Newell's normal of the world-space polygon
+                    const Vec3 p = world(m.corners[k]), q = world(m.corners[k + 1 < e ? k + 1 : b]);
+                    n += Vec3((p.y - q.y) * (p.z + q.z), (p.z - q.z) * (p.x + q.x), (p.x - q.x) * (p.y + q.y));
+                    c += p;
+                }
+                c /= static_cast<float>(e - b);
+                g.planes.emplace_back(n, glm::dot(n, c));
+            }
+        }
+        RTCGeometry geom = triangleGeometry(impl_->device, g);
+        rtcAttachGeometryByID(impl_->scene, geom, static_cast<unsigned>(i));
+        rtcReleaseGeometry(geom);
+        check(impl_->device, "allocating geometry");
         triangles_ += tris;
     }
     rtcCommitScene(impl_->scene);
     check(impl_->device, "building the BVH");
+    impl_->nonEmpty = nonEmpty;
     extent_ = lo.x <= hi.x ? glm::length(hi - lo) : 1.0f;
     if (!(extent_ > 0.0f) || !std::isfinite(extent_)) extent_ = 1.0f;
     bias_ = kShadowBias * extent_;
+}
+
+bool OcclusionScene::blockedFrom(std::uint32_t object, std::uint32_t face, Vec3 from, Vec3 dir, float tnear, float tfar,
+                                 const Vec3* light) const {
+    if (object >= impl_->objects.size()) return occludedIn(impl_->scene, from, dir, tnear, tfar);
+    const ObjectGeometry& own = impl_->objects[object];
+    bool ownDecided = false;
+    if (own.convexity == Convexity::Flat) {
+        ownDecided = true;  // the segment leaves the plane at once and never comes back to it
+    } else if (own.convexity == Convexity::Closed && face < own.planes.size()) {
+        // A convex body lies behind each of its faces' planes. The segment leaves the body at
+        // once, and never meets it again, when the light is in front of the plane of the face it
+        // starts from; when it is behind it, the segment goes into the body and must leave it
+        // again through another face — unless it ends inside (a light inside the object's box:
+        // then the rays decide).
+        const bool lightInBox = light && glm::all(glm::greaterThanEqual(*light, own.lo)) &&
+                                glm::all(glm::lessThanEqual(*light, own.hi));
+        if (!lightInBox) {
+            const Vec4& pl = own.planes[face];
+            const float side = light ? glm::dot(Vec3(pl), *light) - pl.w : glm::dot(Vec3(pl), dir);
+            if (!(side > 0.0f)) return true;
+            ownDecided = true;
+        }
+    }
+    // The object alone in the scene, and not in its own way: nothing to trace. Otherwise the ray
+    // decides (its own object included, which it will not meet but in the degenerate grazing
+    // cases where rounding decides).
+    if (ownDecided && impl_->nonEmpty <= 1) return false;
+    return occludedIn(impl_->scene, from, dir, tnear, tfar);
+}
+
+std::uint32_t OcclusionScene::faceOfTriangle(std::uint32_t object, std::uint32_t triangle) const {
+    if (object >= impl_->objects.size()) return 0;
+    const auto& faceOf = impl_->objects[object].faceOf;
+    return triangle < faceOf.size() ? faceOf[triangle] : 0;
+}
+
+bool OcclusionScene::occludedFrom(std::uint32_t object, std::uint32_t face, Vec3 from, Vec3 to) const {
+    const Vec3 d = to - from;
+    const float len = glm::length(d);
+    if (!(len > 2.0f * bias_)) return false;  // the light at the point itself: nothing between
+    return blockedFrom(object, face, from, d / len, bias_, len - bias_, &to);
+}
+
+bool OcclusionScene::occludedTowardsFrom(std::uint32_t object, std::uint32_t face, Vec3 from, Vec3 direction) const {
+    const float len = glm::length(direction);
+    if (!(len > 0.0f)) return false;
+    return blockedFrom(object, face, from, direction / len, bias_, std::numeric_limits<float>::infinity(), nullptr);
 }
 
 OcclusionScene::~OcclusionScene() = default;
@@ -100,21 +199,13 @@ bool OcclusionScene::occluded(Vec3 from, Vec3 to) const {
     const Vec3 d = to - from;
     const float len = glm::length(d);
     if (!(len > 2.0f * bias_)) return false;  // the light at the point itself: nothing between
-    RTCIntersectContext ctx;
-    rtcInitIntersectContext(&ctx);
-    RTCRay r = segmentRay(from, d / len, bias_, len - bias_);
-    rtcOccluded1(impl_->scene, &ctx, &r);
-    return r.tfar < 0.0f;  // Embree sets tfar to −∞ when something is hit
+    return occludedIn(impl_->scene, from, d / len, bias_, len - bias_);
 }
 
 bool OcclusionScene::occludedTowards(Vec3 from, Vec3 direction) const {
     const float len = glm::length(direction);
     if (!(len > 0.0f)) return false;
-    RTCIntersectContext ctx;
-    rtcInitIntersectContext(&ctx);
-    RTCRay r = segmentRay(from, direction / len, bias_, std::numeric_limits<float>::infinity());
-    rtcOccluded1(impl_->scene, &ctx, &r);
-    return r.tfar < 0.0f;
+    return occludedIn(impl_->scene, from, direction / len, bias_, std::numeric_limits<float>::infinity());
 }
 
 std::optional<Occluder> OcclusionScene::firstOccluder(Vec3 from, Vec3 to) const {
@@ -153,11 +244,7 @@ std::optional<RayHit> OcclusionScene::intersect(Vec3 origin, Vec3 direction, flo
 
 bool OcclusionScene::occludedRay(Vec3 origin, Vec3 direction, float tnear, float tfar) const {
     if (!(tfar > tnear)) return false;
-    RTCIntersectContext ctx;
-    rtcInitIntersectContext(&ctx);
-    RTCRay r = segmentRay(origin, direction, tnear, tfar);
-    rtcOccluded1(impl_->scene, &ctx, &r);
-    return r.tfar < 0.0f;
+    return occludedIn(impl_->scene, origin, direction, tnear, tfar);
 }
 
 }  // namespace shadelab

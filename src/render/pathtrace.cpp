@@ -202,6 +202,8 @@ public:
             if (glm::dot(N, wo) <= 0.0f) N = Ng;  // an interpolated normal facing away at a silhouette
             L += beta * s.ke;
             if (depth > settings_.maxDepth) break;
+            // Shadow rays ask as the local model's do, from the face the point lies on.
+            const std::uint32_t face = occlusion_.faceOfTriangle(hit->object, hit->triangle);
 
             // Next-event estimation: every delta light, then a point on every area light.
             for (const PunctualLight& light : deltas_) {
@@ -215,8 +217,8 @@ public:
                 if (maxComponent(f) <= 0.0f) continue;
                 ++c.shadow;
                 const bool blocked = light.type == PunctualLight::Type::Directional
-                                         ? occlusion_.occludedTowards(P, inc.L)
-                                         : occlusion_.occluded(P, light.position);
+                                         ? occlusion_.occludedTowardsFrom(hit->object, face, P, inc.L)
+                                         : occlusion_.occludedFrom(hit->object, face, P, light.position);
                 if (!blocked) L += beta * f * light.color.id * (kPi * k * NoL);
             }
             for (const Emitter& e : emitters_) {
@@ -231,7 +233,7 @@ public:
                 if (maxComponent(f) <= 0.0f) continue;
                 const float lightPdf = dist2 / (e.area * cosL);
                 ++c.shadow;
-                if (occlusion_.occluded(P, y)) continue;
+                if (occlusion_.occludedFrom(hit->object, face, P, y)) continue;
                 L += beta * f * e.Le * (NoL * powerHeuristic(lightPdf, s.bsdf.pdf(N, wo, wi)) / lightPdf);
             }
 

@@ -10,9 +10,10 @@ namespace shadelab {
 
 namespace {
 
-Evaluation evaluate(const detail::FrameData& f, const detail::KernelTable& k, const detail::ObjectFrame& o, Vec3 P, Vec3 N) {
+Evaluation evaluate(const detail::FrameData& f, const detail::KernelTable& k, const detail::ObjectFrame& o, Vec3 P, Vec3 N,
+                    std::uint32_t face = detail::FrameData::kNoFace) {
     Evaluation e;
-    e.sum = k.evaluate(f, o, P, N, e.at, e.lights);
+    e.sum = k.evaluate(f, o, P, N, face, e.at, e.lights);
     e.emission = o.material.ke;
     e.globalAmbient = o.material.ka * f.ambient;
     return e;
@@ -95,7 +96,7 @@ ProbeResult probePixel(const Scene& scene, int x, int y, std::string_view simd) 
     switch (o.shading) {
         case ShadingMode::Phong: {
             const Vec3 N = k.phongNormal(f, Vec3(attr[3], attr[4], attr[5]), t.face, side == 1);
-            r.evaluations.push_back(evaluate(f, k, o, first, N));
+            r.evaluations.push_back(evaluate(f, k, o, first, N, t.face));  // a Phong pixel lies on its face
             r.color = r.evaluations[0].sum;
             break;
         }

@@ -90,3 +90,57 @@ TEST(Occlusion, TheFirstOccluderIsNamed) {
     EXPECT_LT(hit->triangle, 64u * 30u * 2u + 2u * 64u);
     EXPECT_FALSE(occ.firstOccluder({5, 0, 5}, {5, 5, 5}).has_value());
 }
+
+// occludedFrom, which lets a flat or convex object's own shape answer for it, gives the answer
+// the rays give: from the face centres of the sphere (a closed convex shape) and of the plane
+// (flat), to point lights around and inside the sphere's box and to directional lights.
+TEST(Occlusion, ConvexShapesAnswerAsTheRaysDo) {
+    const Scene scene = test::sphereOverPlane(8.0f, 6);
+    const OcclusionScene occ(scene);
+    const Vec3 lights[] = {{0, 5, 0}, {3, 2, 1}, {-2, 0.5f, -3}, {0, 2.2f, 0.3f}, {0.5f, -2, 0}};
+    const Vec3 directions[] = {{0, 1, 0}, {1, 0.2f, 0}, {-0.3f, 1, 0.6f}};
+    int agreed = 0, decidedByShape = 0;
+    for (std::uint32_t o = 0; o < scene.objects.size(); ++o) {
+        const Mesh& m = scene.objects[o].mesh;
+        const Mat4 M = modelMatrix(scene.objects[o].transform);
+        for (std::uint32_t f = 0; f < m.faceCount(); ++f) {
+            const Vec3 P = Vec3(M * Vec4(faceCentroid(m, f), 1.0f));
+            for (const Vec3& L : lights) {
+                EXPECT_EQ(occ.occludedFrom(o, f, P, L), occ.occluded(P, L)) << "object " << o << " face " << f;
+                ++agreed;
+            }
+            for (const Vec3& d : directions) {
+                EXPECT_EQ(occ.occludedTowardsFrom(o, f, P, d), occ.occludedTowards(P, d)) << "object " << o << " face " << f;
+                ++agreed;
+            }
+        }
+        decidedByShape += m.convexity != Convexity::None;
+    }
+    EXPECT_EQ(decidedByShape, 2);
+    EXPECT_GT(agreed, 10000);
+}
+
+// Alone in the scene, a convex object needs no ray: its lit side is lit, the side the light is
+// behind is in its own shadow.
+TEST(Occlusion, AConvexObjectAloneShadowsOnlyItsFarSide) {
+    Scene s;
+    Object ball;
+    ball.mesh = makeSphere(1.0f, 32, 16);
+    s.objects.push_back(ball);
+    const OcclusionScene occ(s);
+    const Vec3 L(0, 4, 0);
+    std::uint32_t top = 0, bottom = 0;
+    for (std::uint32_t f = 0; f < ball.mesh.faceCount(); ++f) {
+        const Vec3 c = faceCentroid(ball.mesh, f);
+        if (c.y > 0.5f) {
+            EXPECT_FALSE(occ.occludedFrom(0, f, c, L));
+            ++top;
+        }
+        if (c.y < -0.5f) {
+            EXPECT_TRUE(occ.occludedFrom(0, f, c, L));
+            ++bottom;
+        }
+    }
+    EXPECT_GT(top, 50u);
+    EXPECT_GT(bottom, 50u);
+}

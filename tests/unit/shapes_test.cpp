@@ -133,3 +133,34 @@ TEST(Normals, WeightingsOnACubeCorner) {
     computeVertexNormals(m, NormalWeighting::Area);
     EXPECT_NEAR(glm::dot(m.normals[3], glm::normalize(Vec3(1, 1, -2))), 1.0f, 1e-6f);
 }
+
+// What the shapes say they are (Mesh::convexity, which the shadow rays rely on): a closed
+// convex shape has every vertex on or behind every face's plane (to rounding: 1e-5 of its
+// size), a flat one every vertex in one plane; the others say nothing.
+TEST(Shapes, ConvexityIsTrue) {
+    auto behindEveryFace = [](const Mesh& m, double size) {
+        for (std::size_t f = 0; f < m.faceCount(); ++f) {
+            const glm::dvec3 n = glm::normalize(glm::dvec3(newellNormal(m, f)));
+            const glm::dvec3 c = faceCentroid(m, f);
+            for (const Vec3& p : m.positions)
+                if (glm::dot(glm::dvec3(p) - c, n) > 1e-5 * size) return false;
+        }
+        return true;
+    };
+    const std::pair<const char*, Mesh> closed[] = {
+        {"sphere 64×32", makeSphere(1.0f, 64, 32)}, {"sphere 7×3", makeSphere(2.0f, 7, 3)},
+        {"icosphere 0", makeIcosphere(1.0f, 0)},    {"icosphere 3", makeIcosphere(1.0f, 3)},
+        {"cube", makeCube(2.0f)},                   {"cylinder", makeCylinder(0.5f, 2.0f, 24)},
+        {"cone", makeCone(0.5f, 1.0f, 5)},
+    };
+    for (const auto& [name, m] : closed) {
+        EXPECT_EQ(m.convexity, Convexity::Closed) << name;
+        EXPECT_TRUE(behindEveryFace(m, 2.0)) << name;
+        EXPECT_GT(signedVolume(m), 0.0) << name;  // closed, outward
+    }
+    const Mesh plane = makePlane(3.0f, 5);
+    EXPECT_EQ(plane.convexity, Convexity::Flat);
+    for (const Vec3& p : plane.positions) EXPECT_EQ(p.y, 0.0f);
+    EXPECT_EQ(makeTorus(1.0f, 0.25f, 16, 8).convexity, Convexity::None);
+    EXPECT_EQ(makeTeapot(1.0f, 4).convexity, Convexity::None);
+}
