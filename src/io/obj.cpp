@@ -1,10 +1,13 @@
 #include <shadelab/obj.h>
 
 #include <cerrno>
+#include <cmath>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <sstream>
+#include <string_view>
 #include <unordered_map>
 
 #include <fmt/format.h>
@@ -46,14 +49,58 @@ std::vector<ObjPart> loadObj(const std::string& path) {
     const tinyobj::attrib_t& attrib = reader.GetAttrib();
     const auto& materials = reader.GetMaterials();
 
+    // Every index in range (below), every number a finite number: tinyobj reads a word that is
+    // not a number ("nan") as 0 and one too large for a float as infinity, so the vertex lines are
+    // read once more here, with their line numbers.
+    {
+        std::ifstream in(path, std::ios::binary);
+        std::string line;
+        for (std::size_t number = 1; std::getline(in, line); ++number) {
+            const std::size_t start = line.find_first_not_of(" \t");
+            if (start == std::string::npos) continue;
+            const std::string_view rest = std::string_view(line).substr(start);
+            const std::size_t keyEnd = rest.find_first_of(" \t");
+            const std::string_view key = rest.substr(0, keyEnd);
+            if (key != "v" && key != "vn" && key != "vt") continue;
+            std::istringstream words{std::string(keyEnd == std::string_view::npos ? std::string_view() : rest.substr(keyEnd))};
+            for (std::string w; words >> w;) {
+                if (w[0] == '#') break;
+                char* end = nullptr;
+                errno = 0;
+                const float v = std::strtof(w.c_str(), &end);
+                if (end != w.c_str() + w.size() || !std::isfinite(v) || errno == ERANGE)
+                    throw InputError(fmt::format("mesh file '{}' line {}: '{}' line: expected finite numbers, got '{}'", path,
+                                                 number, key, w));
+            }
+        }
+    }
+    const std::size_t vertexCount = attrib.vertices.size() / 3, normalCount = attrib.normals.size() / 3;
+
     // Does every corner carry a normal?
     bool allNormals = true;
-    std::size_t cornerCount = 0;
-    for (const auto& shape : reader.GetShapes())
-        for (const auto& idx : shape.mesh.indices) {
-            ++cornerCount;
-            if (idx.normal_index < 0) allNormals = false;
+    std::size_t cornerCount = 0, faceNumber = 0;
+    for (const auto& shape : reader.GetShapes()) {
+        std::size_t offset = 0;
+        for (const auto n : shape.mesh.num_face_vertices) {
+            ++faceNumber;
+            for (std::size_t k = 0; k < n; ++k) {
+                const tinyobj::index_t& idx = shape.mesh.indices[offset + k];
+                ++cornerCount;
+                // tinyobj has turned relative (negative) indices into 0-based ones; what is still
+                // out of range names a vertex the file does not have.
+                if (idx.vertex_index < 0 || static_cast<std::size_t>(idx.vertex_index) >= vertexCount)
+                    throw InputError(fmt::format("mesh file '{}': face {} refers to vertex {}, but the file has {} vertices "
+                                                 "('v' lines; indices count from 1, or back from -1)",
+                                                 path, faceNumber, static_cast<long long>(idx.vertex_index) + 1, vertexCount));
+                if (idx.normal_index >= 0 && static_cast<std::size_t>(idx.normal_index) >= normalCount)
+                    throw InputError(fmt::format("mesh file '{}': face {} refers to normal {}, but the file has {} normals "
+                                                 "('vn' lines)",
+                                                 path, faceNumber, static_cast<long long>(idx.normal_index) + 1, normalCount));
+                if (idx.normal_index < 0) allNormals = false;
+            }
+            offset += n;
         }
+    }
     if (cornerCount == 0) throw InputError(fmt::format("mesh file '{}' has no faces", path));
 
     struct Builder {

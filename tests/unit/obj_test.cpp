@@ -61,3 +61,33 @@ TEST(Obj, Errors) {
     const std::string empty = writeTemp("empty.obj", "# nothing\nv 0 0 0\n");
     EXPECT_THROW(loadObj(empty), InputError);
 }
+
+// Hostile files: an index past the vertices or normals, relative indices reaching before the
+// first vertex, a face with no vertices at all, non-finite numbers — each refused with the file,
+// the face or vertex, and what it has (InputError: exit 2), never read out of bounds.
+TEST(Obj, OutOfRangeIndicesAndNonFiniteValuesAreRefused) {
+    auto message = [](const std::string& name, const std::string& text) {
+        try {
+            loadObj(writeTemp(name, text));
+        } catch (const InputError& e) {
+            return std::string(e.what());
+        }
+        return std::string("accepted");
+    };
+    const std::string noVertices = message("nov.obj", "f 1 2 3\n");
+    EXPECT_NE(noVertices.find("face 1 refers to vertex 1, but the file has 0 vertices"), std::string::npos) << noVertices;
+    const std::string far = message("far.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\nf 1 2 2000000000\n");
+    EXPECT_NE(far.find("face 2 refers to vertex 2000000000, but the file has 3 vertices"), std::string::npos) << far;
+    const std::string justPast = message("past.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 4\n");
+    EXPECT_NE(justPast.find("refers to vertex 4, but the file has 3"), std::string::npos) << justPast;
+    const std::string before = message("neg.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf -5 1 1\n");
+    EXPECT_NE(before.find("face 1 refers to vertex"), std::string::npos) << before;
+    const std::string normal = message("vn.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nvn 0 0 1\nf 1//1 2//1 3//2\n");
+    EXPECT_NE(normal.find("face 1 refers to normal 2, but the file has 1 normals"), std::string::npos) << normal;
+    const std::string nan = message("nan.obj", "v 0 0 0\nv nan 0 0\nv 0 1 0\nf 1 2 3\n");
+    EXPECT_NE(nan.find("nan.obj' line 2: 'v' line: expected finite numbers, got 'nan'"), std::string::npos) << nan;
+    const std::string inf = message("inf.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nvn 0 0 inf\nf 1//1 2//1 3//1\n");
+    EXPECT_NE(inf.find("line 4: 'vn' line: expected finite numbers, got 'inf'"), std::string::npos) << inf;
+    const std::string huge = message("huge.obj", "v 0 0 0\nv 1e39 0 0\nv 0 1 0\nf 1 2 3\n");
+    EXPECT_NE(huge.find("line 2: 'v' line: expected finite numbers, got '1e39'"), std::string::npos) << huge;
+}
