@@ -605,14 +605,7 @@ public:
     }
 
     void writeText(const std::string& name, const std::string& text) const {
-        const fs::path target = fs::path(o_.outDir) / name;
-        const fs::path tmp = fs::path(o_.outDir) / fmt::format(".{}.tmp", name);
-        {
-            std::ofstream out(tmp, std::ios::binary);
-            out << text;
-            if (!out) throw IoError(fmt::format("{}: cannot write", target.string()));
-        }
-        fs::rename(tmp, target);
+        writeFileAtomic((fs::path(o_.outDir) / name).string(), text);
     }
 
     static std::string joined(const json& items, const char* sep) {

@@ -58,13 +58,38 @@ std::vector<unsigned char> encodePng(const std::string& path, const Image& image
 
 }  // namespace
 
-namespace {
+void writeFileAtomic(const std::string& path, std::string_view bytes) {
+    namespace fs = std::filesystem;
+    // Where the bytes go: through symbolic links to the file they name.
+    fs::path target(path);
+    std::error_code ec;
+    for (int hops = 0;; ++hops) {
+        const fs::file_status link = fs::symlink_status(target, ec);
+        if (!fs::is_symlink(link)) break;
+        if (hops == 40) throw InputError(fmt::format("{}: the symbolic links do not end (a loop?)", path));
+        const fs::path next = fs::read_symlink(target, ec);
+        if (ec) throw IoError(fmt::format("{}: cannot read the link: {}", path, ec.message()));
+        target = next.is_absolute() ? next : target.parent_path() / next;
+    }
+    const fs::file_status st = fs::status(target, ec);
+    const bool exists = fs::exists(st);
+    if (exists && !fs::is_regular_file(st)) {
+        const char* what = fs::is_directory(st) ? "a directory" : fs::is_character_file(st) || fs::is_block_file(st) ? "a device"
+                           : fs::is_fifo(st) ? "a FIFO" : fs::is_socket(st) ? "a socket" : "not a regular file";
+        throw InputError(fmt::format("{}: is {}; an output is written to a regular file only", path, what));
+    }
+    mode_t mode = 0;
+    if (exists) {
+        mode = static_cast<mode_t>(st.permissions() & fs::perms::mask);
+    } else {
+        const mode_t mask = ::umask(0);
+        ::umask(mask);
+        mode = static_cast<mode_t>(0666 & ~mask);
+    }
 
-// The temporary file sits beside the target (same file system, so rename is atomic), hidden:
-// ".NAME.tmp-XXXXXX"; it replaces the target only once complete.
-void writeBytesAtomic(const std::string& path, const std::vector<unsigned char>& bytes) {
-    const std::filesystem::path target(path);
-    std::filesystem::path hidden = target;
+    // The temporary file sits beside the target (same file system, so rename is atomic),
+    // hidden: ".NAME.tmp-XXXXXX".
+    fs::path hidden = target;
     hidden.replace_filename(std::string(".").append(target.filename().string()).append(".tmp-XXXXXX"));
     std::string tmpl = hidden.string();
     const int fd = mkstemp(tmpl.data());
@@ -81,17 +106,18 @@ void writeBytesAtomic(const std::string& path, const std::vector<unsigned char>&
         }
         done += static_cast<std::size_t>(n);
     }
-    fchmod(fd, 0644);
-    if (::close(fd) != 0 || std::rename(tmpl.c_str(), path.c_str()) != 0) {
+    fchmod(fd, mode);
+    if (::close(fd) != 0 || std::rename(tmpl.c_str(), target.c_str()) != 0) {
         const int err = errno;
         std::remove(tmpl.c_str());
         throw IoError(fmt::format("{}: cannot write the file: {}", path, std::strerror(err)));
     }
 }
 
-}  // namespace
-
-void writePngAtomic(const std::string& path, const Image& image) { writeBytesAtomic(path, encodePng(path, image)); }
+void writePngAtomic(const std::string& path, const Image& image) {
+    const std::vector<unsigned char> bytes = encodePng(path, image);
+    writeFileAtomic(path, std::string_view(reinterpret_cast<const char*>(bytes.data()), bytes.size()));
+}
 
 void writePfmAtomic(const std::string& path, const LinearImage& image) {
     // A negative scale says little-endian, which is what this machine writes.
@@ -104,7 +130,7 @@ void writePfmAtomic(const std::string& path, const LinearImage& image) {
         const auto* p = reinterpret_cast<const unsigned char*>(image.pixel(0, y));
         bytes.insert(bytes.end(), p, p + row);
     }
-    writeBytesAtomic(path, bytes);
+    writeFileAtomic(path, std::string_view(reinterpret_cast<const char*>(bytes.data()), bytes.size()));
 }
 
 LinearImage readPfm(const std::string& path) {

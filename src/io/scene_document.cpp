@@ -1,5 +1,7 @@
 #include <shadelab/scene_document.h>
 
+#include <shadelab/png.h>
+
 #include <cerrno>
 #include <cstdio>
 #include <algorithm>
@@ -181,22 +183,7 @@ void SceneDocument::save(const std::string& path, std::optional<std::pair<int, i
                 if (f.is_relative())
                     o["file"] = fs::relative(fs::absolute(fs::path(baseDir_) / f), target.parent_path()).generic_string();
             }
-    const std::string tmp = target.string() + ".saving";
-    {
-        std::ofstream f(tmp, std::ios::binary | std::ios::trunc);
-        if (!f) throw IoError(fmt::format("{}: cannot write: {}", path, std::strerror(errno)));
-        f << pretty(out);
-        f.close();
-        if (!f) {
-            std::remove(tmp.c_str());
-            throw IoError(fmt::format("{}: cannot write", path));
-        }
-    }
-    if (std::rename(tmp.c_str(), target.c_str()) != 0) {
-        const int err = errno;
-        std::remove(tmp.c_str());
-        throw IoError(fmt::format("{}: cannot write: {}", path, std::strerror(err)));
-    }
+    writeFileAtomic(target.string(), pretty(out));
     doc_ = std::move(out);  // the saved file is the document now (its mesh paths, its size)
     baseDir_ = target.parent_path().string();
     name_ = path;

@@ -283,3 +283,32 @@ TEST_F(Cli, PathTraceWritesPngAndPfm) {
     EXPECT_EQ(zero.code, 2);
     EXPECT_FALSE(fs::exists(path("z.png")));
 }
+
+// -o replaces only regular files: a device or a directory is refused (exit 2, untouched); a
+// symbolic link is written through (the link stays, its target is the new image); an existing
+// file keeps its permissions.
+TEST_F(Cli, OutputGoesOnlyToRegularFiles) {
+    const std::string scene = write("s.json", R"({"image": {"width": 8, "height": 8}, "objects": [{"shape": "cube"}]})");
+    const RunResult dev = run("render " + scene + " -o /dev/null");
+    EXPECT_EQ(dev.code, 2);
+    EXPECT_THAT(dev.out, HasSubstr("/dev/null: is a device"));
+    EXPECT_TRUE(fs::is_character_file("/dev/null"));
+    fs::create_directory(path("dir.png"));
+    const RunResult dir = run("render " + scene + " -o " + path("dir.png"));
+    EXPECT_EQ(dir.code, 2);
+    EXPECT_THAT(dir.out, HasSubstr("is a directory"));
+
+    write("target.png", "old");
+    fs::permissions(path("target.png"), fs::perms::owner_read | fs::perms::owner_write);
+    fs::create_symlink("target.png", path("link.png"));
+    const RunResult link = run("render " + scene + " -o " + path("link.png"));
+    ASSERT_EQ(link.code, 0) << link.out;
+    EXPECT_TRUE(fs::is_symlink(path("link.png")));
+    EXPECT_GT(fs::file_size(path("target.png")), 3u);  // the image, not "old"
+    EXPECT_EQ(fs::status(path("target.png")).permissions() & fs::perms::mask,
+              fs::perms::owner_read | fs::perms::owner_write);
+    fs::create_symlink("loop.png", path("loop.png"));
+    const RunResult loop = run("render " + scene + " -o " + path("loop.png"));
+    EXPECT_EQ(loop.code, 2);
+    EXPECT_THAT(loop.out, HasSubstr("do not end"));
+}
