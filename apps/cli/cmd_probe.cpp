@@ -128,10 +128,15 @@ Command addProbe(CLI::App& app) {
     cmd->add_option("--pixel", *pixel, "The pixel X,Y (row 0 at the top)")->required();
     cmd->add_flag("--json", *asJson, "Print one JSON object (schema: docs/probe.schema.json)");
     return {cmd, [opts, pixel, asJson] {
-                int x = 0, y = 0;
+                // Two integers that fit an image side (sscanf's %d would wrap 99999999999 silently).
+                long long xl = 0, yl = 0;
                 char tail = 0;
-                if (std::sscanf(pixel->c_str(), "%d,%d%c", &x, &y, &tail) != 2)
+                if (std::sscanf(pixel->c_str(), "%lld,%lld%c", &xl, &yl, &tail) != 2)
                     throw InputError(fmt::format("--pixel {}: expected X,Y, two integers, e.g. --pixel 120,80", *pixel));
+                if (xl < 0 || yl < 0 || xl >= kMaxImageSide || yl >= kMaxImageSide)
+                    throw InputError(fmt::format("--pixel {}: expected X,Y in 0..{} (an image has at most {} pixels a side)",
+                                                 *pixel, kMaxImageSide - 1, kMaxImageSide));
+                const int x = static_cast<int>(xl), y = static_cast<int>(yl);
                 const Scene scene = loadScene(*opts);
                 const ProbeResult r = probePixel(scene, x, y, opts->simd);
                 if (*asJson) fmt::print("{}\n", probeToJson(r).dump(2));

@@ -540,6 +540,9 @@ void applyOverrideTo(J& doc, const SceneOverride& o, const std::string& file) {
         value = J::parse(o.value);
     } catch (const typename J::parse_error&) {
         value = o.value;  // not JSON: take it as a string (`--set render.shading=flat`)
+    } catch (const typename J::out_of_range&) {
+        throw InputError(fmt::format("--set {}={}: expected a finite number, got {} (too large for a double)", o.path, o.value,
+                                     o.value));
     }
     std::vector<std::string> keys;
     std::stringstream ss(o.path);
@@ -630,8 +633,16 @@ Scene parseScene(const std::string& text, const std::string& fileName, const std
         const std::string literal = q0 != std::string::npos && q1 > q0 ? what.substr(q0 + 1, q1 - q0 - 1) : "";
         const auto at = literal.empty() ? std::string::npos : text.find(literal);
         const auto pos = detail::positionOf(text, at == std::string::npos ? 0 : at);
-        throw InputError(fmt::format("{}:{}:{}: expected a finite number, got {} (too large for a double)", fileName,
-                                     pos.line, pos.column, literal.empty() ? "a number" : literal));
+        // Which key it is: the text is valid JSON but for the number's range, which the locator
+        // does not read.
+        std::string key;
+        try {
+            for (const auto& [path, where] : detail::locateJson(text).value)
+                if (where.line == pos.line && where.column == pos.column) key = path + ": ";
+        } catch (const std::exception&) {
+        }
+        throw InputError(fmt::format("{}:{}:{}: {}expected a finite number, got {} (too large for a double)", fileName,
+                                     pos.line, pos.column, key, literal.empty() ? "a number" : literal));
     }
     std::set<std::string> setPaths;
     for (const auto& o : overrides) {
@@ -682,6 +693,7 @@ Scene parseScene(const std::string& text, const std::string& fileName, const std
 }
 
 Scene loadSceneFile(const std::string& path, std::span<const SceneOverride> overrides) {
+    if (std::filesystem::is_directory(path)) throw InputError(fmt::format("{}: is a directory, not a scene file", path));
     std::ifstream in(path, std::ios::binary);
     if (!in) throw InputError(fmt::format("{}: cannot open the scene file: {}", path, std::strerror(errno)));
     std::stringstream ss;

@@ -109,6 +109,8 @@ INSTANTIATE_TEST_SUITE_P(
         BadInput{"zero_direction", "{\"lights\": [{\"type\": \"spot\", \"direction\": [0,0,0]}]}", "", "lights.0.direction"},
         BadInput{"cutoff", "{\"lights\": [{\"type\": \"spot\", \"cutoff\": 120}]}", "", "[0, 90] or 180"},
         BadInput{"infinity", "{\"ambient\": [0, 1e400, 0]}", "", "finite"},
+        BadInput{"infinity_named", "{\"materials\": {\"m\": {\"shininess\": 1e400}}}", "", "materials.m.shininess: expected a finite"},
+        BadInput{"set_infinity", "{}", "--set image.width=1e400", "--set image.width=1e400: expected a finite number"},
         BadInput{"samples", "{\"lights\": [{\"type\": \"area\", \"samples\": [4, 0]}]}", "", "lights.0.samples.1"},
         BadInput{"unknown_material", "{\"objects\": [{\"shape\": \"cube\", \"material\": \"adamant\"}]}", "",
                  "unknown material \"adamant\""},
@@ -311,4 +313,16 @@ TEST_F(Cli, OutputGoesOnlyToRegularFiles) {
     const RunResult loop = run("render " + scene + " -o " + path("loop.png"));
     EXPECT_EQ(loop.code, 2);
     EXPECT_THAT(loop.out, HasSubstr("do not end"));
+}
+
+// A directory given as the scene, and a pixel too large for an int, are named as what they are.
+TEST_F(Cli, DirectorySceneAndHugePixel) {
+    fs::create_directory(path("scene.d"));
+    const RunResult d = run("render " + path("scene.d") + " -o " + path("o.png"));
+    EXPECT_EQ(d.code, 2);
+    EXPECT_THAT(d.out, HasSubstr("is a directory, not a scene file"));
+    const std::string scene = write("s.json", kGood);
+    const RunResult p = run("probe " + scene + " --pixel 99999999999,0");
+    EXPECT_EQ(p.code, 2);
+    EXPECT_THAT(p.out, HasSubstr("--pixel 99999999999,0: expected X,Y in 0..16383"));
 }
