@@ -24,7 +24,7 @@ shadelab_test(unit_tests unit
     unit/fastmath_test.cpp
     unit/names_test.cpp
     unit/scene_document_test.cpp)
-target_link_libraries(unit_tests PRIVATE TBB::tbb)  # fastmath_test reads the kernel tables
+target_link_libraries(unit_tests PRIVATE TBB::tbb fmt::fmt)  # fastmath_test reads the kernel tables
 
 shadelab_test(render_tests render
     render/analytic_sphere_test.cpp

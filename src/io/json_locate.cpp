@@ -1,35 +1,84 @@
 #include "io/json_locate.h"
 
-#include <vector>
-
 namespace shadelab::detail {
 
 namespace {
 
+std::vector<std::size_t> lineStarts(const std::string& s) {
+    std::vector<std::size_t> starts{0};
+    for (std::size_t i = 0; i < s.size(); ++i)
+        if (s[i] == '\n') starts.push_back(i + 1);
+    return starts;
+}
+
+TextPosition positionIn(const std::string& s, const std::vector<std::size_t>& lineStart, std::size_t offset) {
+    std::size_t lo = 0, hi = lineStart.size();
+    while (hi - lo > 1) {
+        const std::size_t mid = (lo + hi) / 2;
+        (lineStart[mid] <= offset ? lo : hi) = mid;
+    }
+    int col = 1;
+    for (std::size_t i = lineStart[lo]; i < offset && i < s.size(); ++i)
+        if ((static_cast<unsigned char>(s[i]) & 0xC0) != 0x80) ++col;  // count UTF-8 characters
+    return {static_cast<int>(lo) + 1, col};
+}
+
 class Locator {
 public:
-    explicit Locator(const std::string& text) : s_(text) {
-        lineStart_.push_back(0);
-        for (std::size_t i = 0; i < s_.size(); ++i)
-            if (s_[i] == '\n') lineStart_.push_back(i + 1);
-    }
+    explicit Locator(const std::string& text) : s_(text) {}
 
     JsonLocations run() {
+        out_.lineStart = lineStarts(s_);
         skipSpace();
-        value("");
-        return std::move(out_);
-    }
-
-    TextPosition at(std::size_t offset) const {
-        std::size_t lo = 0, hi = lineStart_.size();
-        while (hi - lo > 1) {
-            const std::size_t mid = (lo + hi) / 2;
-            (lineStart_[mid] <= offset ? lo : hi) = mid;
+        // An explicit stack of the open objects and arrays: no recursion, whatever the input.
+        struct Open {
+            std::string path;
+            bool array;
+            int next;  // arrays: the index of the next element
+        };
+        std::vector<Open> open;
+        std::string path;  // of the value about to start
+        for (;;) {
+            // A value starts here.
+            out_.value[path] = i_;
+            if (i_ >= s_.size()) break;
+            const char c = s_[i_];
+            if (c == '{' || c == '[') {
+                if (open.size() == kMaxJsonDepth) throw JsonTooDeep(i_);
+                ++i_;
+                open.push_back({path, c == '[', 0});
+            } else {
+                scalar();
+            }
+            // Close what ends here; then find where the next value starts.
+            bool next = false;
+            while (!open.empty() && !next) {
+                skipSpace();
+                if (i_ < s_.size() && s_[i_] == ',') {
+                    ++i_;
+                    skipSpace();
+                }
+                Open& top = open.back();
+                if (i_ >= s_.size() || s_[i_] == (top.array ? ']' : '}')) {
+                    ++i_;
+                    open.pop_back();
+                    continue;
+                }
+                if (top.array) {
+                    path = join(top.path, std::to_string(top.next++));
+                } else {
+                    const std::size_t keyAt = i_;
+                    path = join(top.path, string());
+                    out_.key[path] = keyAt;
+                    skipSpace();
+                    ++i_;  // ':'
+                    skipSpace();
+                }
+                next = true;
+            }
+            if (!next) break;  // the top-level value is complete
         }
-        int col = 1;
-        for (std::size_t i = lineStart_[lo]; i < offset && i < s_.size(); ++i)
-            if ((static_cast<unsigned char>(s_[i]) & 0xC0) != 0x80) ++col;  // count UTF-8 characters
-        return {static_cast<int>(lo) + 1, col};
+        return std::move(out_);
     }
 
 private:
@@ -67,55 +116,29 @@ private:
         return r;
     }
 
-    void value(const std::string& path) {
-        out_.value[path] = at(i_);
-        if (i_ >= s_.size()) return;
-        const char c = s_[i_];
-        if (c == '{') {
-            ++i_;
-            skipSpace();
-            while (i_ < s_.size() && s_[i_] != '}') {
-                const TextPosition keyPos = at(i_);
-                const std::string child = join(path, string());
-                out_.key[child] = keyPos;
-                skipSpace();
-                ++i_;  // ':'
-                skipSpace();
-                value(child);
-                skipSpace();
-                if (i_ < s_.size() && s_[i_] == ',') ++i_;
-                skipSpace();
-            }
-            ++i_;
-        } else if (c == '[') {
-            ++i_;
-            skipSpace();
-            for (int index = 0; i_ < s_.size() && s_[i_] != ']'; ++index) {
-                value(join(path, std::to_string(index)));
-                skipSpace();
-                if (i_ < s_.size() && s_[i_] == ',') ++i_;
-                skipSpace();
-            }
-            ++i_;
-        } else if (c == '"') {
+    void scalar() {
+        if (s_[i_] == '"') {
             string();
-        } else {  // number, true, false, null
-            while (i_ < s_.size() && s_[i_] != ',' && s_[i_] != ']' && s_[i_] != '}' && s_[i_] != ' ' &&
-                   s_[i_] != '\t' && s_[i_] != '\n' && s_[i_] != '\r')
-                ++i_;
+            return;
         }
+        while (i_ < s_.size() && s_[i_] != ',' && s_[i_] != ']' && s_[i_] != '}' && s_[i_] != ' ' && s_[i_] != '\t' &&
+               s_[i_] != '\n' && s_[i_] != '\r')  // number, true, false, null
+            ++i_;
     }
 
     const std::string& s_;
     std::size_t i_ = 0;
-    std::vector<std::size_t> lineStart_;
     JsonLocations out_;
 };
 
 }  // namespace
 
+TextPosition JsonLocations::at(const std::string& text, std::size_t offset) const {
+    return positionIn(text, lineStart, offset);
+}
+
 JsonLocations locateJson(const std::string& text) { return Locator(text).run(); }
 
-TextPosition positionOf(const std::string& text, std::size_t offset) { return Locator(text).at(offset); }
+TextPosition positionOf(const std::string& text, std::size_t offset) { return positionIn(text, lineStarts(text), offset); }
 
 }  // namespace shadelab::detail

@@ -5,6 +5,8 @@
 #include <cmath>
 #include <cstring>
 #include <filesystem>
+#include <unordered_map>
+#include <unordered_set>
 #include <fstream>
 #include <functional>
 #include <set>
@@ -49,8 +51,14 @@ std::string typeName(const J& j) {
 class Context {
 public:
     Context(const std::string& file, const std::string& text, std::set<std::string> setPaths)
-        : file_(file), setPaths_(std::move(setPaths)) {
-        locations_ = detail::locateJson(text);
+        : file_(file), text_(text), setPaths_(std::move(setPaths)) {
+        try {
+            locations_ = detail::locateJson(text);
+        } catch (const detail::JsonTooDeep& e) {
+            const detail::TextPosition p = detail::positionOf(text, e.offset);
+            throw InputError(fmt::format("{}:{}:{}: objects and arrays nested deeper than {} levels", file, p.line, p.column,
+                                         detail::kMaxJsonDepth));
+        }
     }
 
     [[noreturn]] void fail(const std::string& path, const std::string& message, bool atKey = false) const {
@@ -64,12 +72,14 @@ public:
         }
         // The key itself for unknown keys, else the value; a value the file does not give
         // (a default that failed a cross-check) points at its nearest enclosing value.
+        auto at = [&](std::size_t offset) {
+            const detail::TextPosition t = locations_.at(text_, offset);
+            return fmt::format("{}:{}:{}", file_, t.line, t.column);
+        };
         if (atKey)
-            if (auto it = locations_.key.find(path); it != locations_.key.end())
-                return fmt::format("{}:{}:{}", file_, it->second.line, it->second.column);
+            if (auto it = locations_.key.find(path); it != locations_.key.end()) return at(it->second);
         for (std::string p = path;; p = parent(p)) {
-            if (auto it = locations_.value.find(p); it != locations_.value.end())
-                return fmt::format("{}:{}:{}", file_, it->second.line, it->second.column);
+            if (auto it = locations_.value.find(p); it != locations_.value.end()) return at(it->second);
             if (p.empty()) break;
         }
         return file_;
@@ -84,6 +94,7 @@ private:
     }
 
     std::string file_;
+    const std::string& text_;  // the text being read (outlives the Context)
     std::set<std::string> setPaths_;
     detail::JsonLocations locations_;
 };
@@ -274,19 +285,38 @@ RenderSettings readRender(ObjectReader r) {
     return s;
 }
 
-using MaterialTable = std::vector<std::pair<std::string, Material>>;
+// The scene's materials read so far, in reading order, found by name in constant time.
+struct MaterialTable {
+    std::vector<std::pair<std::string, Material>> entries;
+    std::unordered_map<std::string, std::size_t> index;
+    std::vector<std::size_t> depth;  ///< how many scene materials its chain of bases holds, itself included
+    bool contains(const std::string& name) const { return index.count(name) != 0; }
+    std::size_t depthOf(const std::string& name) const {
+        const auto it = index.find(name);
+        return it == index.end() ? 0 : depth[it->second];
+    }
+    void add(const std::string& name, const Material& m, std::size_t chainDepth) {
+        index.emplace(name, entries.size());
+        entries.emplace_back(name, m);
+        depth.push_back(chainDepth);
+    }
+};
+
+// The most materials one chain of "base" references may hold (each names the next).
+constexpr std::size_t kMaxBaseChain = 64;
 
 // A material by name: the scene's materials first (those defined so far), then the presets.
 std::optional<Material> lookupMaterial(const MaterialTable& table, const std::string& name) {
-    for (const auto& [n, m] : table)
-        if (n == name) return m;
+    if (const auto it = table.index.find(name); it != table.index.end()) return table.entries[it->second].second;
     return findMaterialPreset(name);
 }
 
 [[noreturn]] void failUnknownMaterial(const Context& ctx, const std::string& path, const std::string& name,
                                       const MaterialTable& table) {
     std::string names;
-    for (const auto& [n, m] : table) names += n + ", ";
+    constexpr std::size_t kListed = 24;  // of the scene's own; a scene may have thousands
+    for (std::size_t i = 0; i < table.entries.size() && i < kListed; ++i) names += table.entries[i].first + ", ";
+    if (table.entries.size() > kListed) names += fmt::format("(and {} more of the scene's), ", table.entries.size() - kListed);
     for (const auto& pr : materialPresets()) names += std::string(pr.name) + ", ";
     names.resize(names.size() - 2);
     ctx.fail(path, fmt::format("unknown material \"{}\"; expected one of the scene's materials or a preset: {}", name, names));
@@ -637,8 +667,9 @@ Scene parseScene(const std::string& text, const std::string& fileName, const std
         // does not read.
         std::string key;
         try {
-            for (const auto& [path, where] : detail::locateJson(text).value)
-                if (where.line == pos.line && where.column == pos.column) key = path + ": ";
+            if (at != std::string::npos)
+                for (const auto& [path, where] : detail::locateJson(text).value)
+                    if (where == at) key = path + ": ";
         } catch (const std::exception&) {
         }
         throw InputError(fmt::format("{}:{}:{}: {}expected a finite number, got {} (too large for a double)", fileName,
@@ -660,22 +691,37 @@ Scene parseScene(const std::string& text, const std::string& fileName, const std
     MaterialTable table;
     if (const json* v = root.find("materials")) {
         if (!v->is_object()) ctx.fail("materials", "expected an object of named materials, got " + typeName(*v));
-        // A material's "base" may name another scene material: read those first (depth first,
-        // rejecting cycles), so the order of the keys does not matter.
-        std::vector<std::string> reading;
-        std::function<void(const std::string&)> resolve = [&](const std::string& name) {
-            if (std::any_of(table.begin(), table.end(), [&](const auto& e) { return e.first == name; })) return;
-            const std::string path = join("materials", name);
-            if (std::find(reading.begin(), reading.end(), name) != reading.end())
-                ctx.fail(join(path, "base"), "materials form a cycle through \"base\"");
-            const json& m = (*v)[name];
-            reading.push_back(name);
-            if (m.is_object() && m.contains("base") && m["base"].is_string() && v->contains(m["base"].get<std::string>()))
-                resolve(m["base"].get<std::string>());
-            table.emplace_back(name, readMaterial(ObjectReader(ctx, m, path), table));
-            reading.pop_back();
-        };
-        for (auto it = v->begin(); it != v->end(); ++it) resolve(it.key());
+        // A material's "base" may name another scene material: read those first, so the order of
+        // the keys does not matter. Each chain of bases is walked without recursion to the first
+        // material already read (or a preset), then read back to front; a cycle, or a chain longer
+        // than kMaxBaseChain, is refused.
+        std::unordered_set<std::string> inChain;
+        std::vector<std::string> chain;
+        for (auto it = v->begin(); it != v->end(); ++it) {
+            chain.clear();
+            inChain.clear();
+            for (std::string name = it.key(); !table.contains(name);) {
+                if (inChain.count(name)) ctx.fail(join(join("materials", name), "base"), "materials form a cycle through \"base\"");
+                if (chain.size() > kMaxBaseChain)
+                    ctx.fail(join(join("materials", name), "base"),
+                             fmt::format("a chain of more than {} materials through \"base\"", kMaxBaseChain));
+                inChain.insert(name);
+                chain.push_back(name);
+                const json& m = (*v)[name];
+                if (!(m.is_object() && m.contains("base") && m["base"].is_string() && v->contains(m["base"].get<std::string>())))
+                    break;
+                name = m["base"].get<std::string>();
+            }
+            for (auto n = chain.rbegin(); n != chain.rend(); ++n) {
+                const json& m = (*v)[*n];
+                const std::size_t depth =
+                    1 + (m.is_object() && m.contains("base") && m["base"].is_string() ? table.depthOf(m["base"].get<std::string>()) : 0);
+                if (depth > kMaxBaseChain)
+                    ctx.fail(join(join("materials", *n), "base"),
+                             fmt::format("a chain of more than {} materials through \"base\"", kMaxBaseChain));
+                table.add(*n, readMaterial(ObjectReader(ctx, m, join("materials", *n)), table), depth);
+            }
+        }
     }
     if (const json* v = root.find("lights")) {
         if (!v->is_array()) ctx.fail("lights", "expected an array of lights, got " + typeName(*v));

@@ -1,5 +1,7 @@
 // Scene files: defaults, every key, and errors that name file, line:column, key path.
 #include <gtest/gtest.h>
+
+#include <fmt/format.h>
 #include <gmock/gmock.h>
 
 #include <shadelab/error.h>
@@ -176,6 +178,26 @@ TEST(SceneJson, MaterialBaseAndMicrofacet) {
                 HasSubstr("render.microfacet.distribution: expected one of \"beckmann\", \"ggx\""));
 }
 
+// Chains of "base": as long as kMaxBaseChain (64) and no longer, read without recursion; many
+// materials are read in linear time (30,000 deep overflowed the stack; 10,000 took seconds).
+TEST(SceneJson, MaterialBaseChainsAreBounded) {
+    auto chain = [](int n) {  // m0 ← m1 ← … ← m(n−1), each based on the previous, m0 on jade
+        std::string t = R"({"materials": {"m0": {"base": "jade"})";
+        for (int i = 1; i < n; ++i) t += fmt::format(R"(, "m{}": {{"base": "m{}", "shininess": {}}})", i, i - 1, i);
+        return t + "}}";
+    };
+    const Scene ok = parseScene(chain(64) + "", "s.json", ".");
+    (void)ok;
+    EXPECT_THAT(errorOf(chain(65)), HasSubstr("a chain of more than 64 materials through \"base\""));
+    EXPECT_THAT(errorOf(chain(30000)), HasSubstr("a chain of more than 64"));
+    std::string many = R"({"materials": {)";
+    for (int i = 0; i < 20000; ++i) many += fmt::format(R"({}"p{}": {{"base": "jade", "shininess": {}}})", i ? ", " : "", i, i % 100);
+    many += R"(}, "objects": [{"shape": "cube", "material": "p19999"}]})";
+    const Scene s = parseScene(many, "s.json", ".");
+    EXPECT_EQ(s.objects[0].material.shininess, 99.0f);
+    EXPECT_EQ(s.objects[0].material.kd, findMaterialPreset("jade")->kd);
+}
+
 // The viewer reads its document again after every edit: a shape whose keys did not change is
 // taken from the cache, the same triangles, and only a changed shape is tessellated again.
 TEST(SceneJson, ShapeCacheTessellatesOnlyChangedShapes) {
@@ -209,4 +231,16 @@ TEST(SceneJson, ObjectsKnowTheirSourceEntry) {
     ASSERT_EQ(s.objects.size(), 2u);
     EXPECT_EQ(s.objects[0].source, 0u);
     EXPECT_EQ(s.objects[1].source, 1u);
+}
+
+// A one-line scene is read in linear time (the positions of its values are offsets, turned into
+// line:column only for a message), and nesting deeper than 64 levels is refused, not recursed into.
+TEST(SceneJson, OneLineScenesAndDeepNesting) {
+    std::string lights = R"({"lights": [)";
+    for (int i = 0; i < 20000; ++i) lights += std::string(i ? "," : "") + R"({"type": "point", "position": [1, 2, 3]})";
+    lights += R"(], "objects": [{"shape": "cube", "size": -1}]})";
+    EXPECT_THAT(errorOf(lights), HasSubstr("objects.0.size"));  // the message still points into the line
+    EXPECT_THAT(errorOf(lights), HasSubstr(fmt::format("t.json:1:{}:", lights.find("-1") + 1)));
+    const std::string deep = R"({"about": )" + std::string(100000, '[') + std::string(100000, ']') + "}";
+    EXPECT_THAT(errorOf(deep), HasSubstr("nested deeper than 64 levels"));
 }
