@@ -115,7 +115,10 @@ int main(int argc, char** argv) {
     } catch (const CLI::CallForVersion& e) {
         return app.exit(e);
     } catch (const CLI::ParseError& e) {
-        app.exit(e);
+        // One line, like every other error: what is wrong, and where the options are explained.
+        std::string command;
+        for (const CLI::App* sub : app.get_subcommands()) command = sub->get_name() + " ";
+        std::fprintf(stderr, "shadelab: %s (shadelab %s--help explains the options)\n", e.what(), command.c_str());
         return 2;
     }
     try {

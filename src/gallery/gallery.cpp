@@ -102,7 +102,12 @@ std::vector<FigureSpec> readManifest(const std::string& path) {
         const json& f = figs[i];
         const std::string where = fmt::format("figures.{}", i);
         FigureSpec s;
-        for (const auto& n : f.at("numbers")) s.numbers.push_back(n.get<std::string>());
+        if (!f.is_object() || !f.contains("numbers") || !f["numbers"].is_array())
+            bad(where, "missing \"numbers\": the figure numbers, e.g. [\"10-29\"]");
+        for (const auto& n : f["numbers"]) {
+            if (!n.is_string()) bad(where + ".numbers", "expected strings, e.g. [\"10-29\"]");
+            s.numbers.push_back(n.get<std::string>());
+        }
         if (s.numbers.empty()) bad(where, "a figure needs at least one number");
         s.title = str(f, "title", where);
         s.captionEn = str(f, "caption_en", where);

@@ -326,3 +326,10 @@ TEST_F(Cli, DirectorySceneAndHugePixel) {
     EXPECT_EQ(p.code, 2);
     EXPECT_THAT(p.out, HasSubstr("--pixel 99999999999,0: expected X,Y in 0..16383"));
 }
+
+// An option error is one line with the prefix, like every other error (CLI11 printed two).
+TEST_F(Cli, OptionErrorsAreOneLine) {
+    const RunResult r = run("render --shading toon x.json -o " + path("o.png"));
+    EXPECT_EQ(r.code, 2);
+    EXPECT_EQ(r.out, "shadelab: --shading: toon not in {flat,gouraud,phong} (shadelab render --help explains the options)\n");
+}
