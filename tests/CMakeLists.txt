@@ -2,6 +2,7 @@ find_package(GTest REQUIRED)
 include(GoogleTest)
 
 # Each executable is one tier (see docs/testing.md); CTest labels select them.
+# Extra CTest properties for one executable's tests: set SHADELAB_TEST_PROPERTIES_<name>.
 function(shadelab_test name label)
     add_executable(${name} ${ARGN})
     target_link_libraries(${name} PRIVATE shadelab::io GTest::gtest_main shadelab::warnings)
@@ -10,7 +11,7 @@ function(shadelab_test name label)
         SHADELAB_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"
         SHADELAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
         SHADELAB_BINARY="$<TARGET_FILE:shadelab>")
-    gtest_discover_tests(${name} PROPERTIES LABELS ${label} DISCOVERY_TIMEOUT 60)
+    gtest_discover_tests(${name} PROPERTIES LABELS ${label} ${SHADELAB_TEST_PROPERTIES_${name}} DISCOVERY_TIMEOUT 60)
 endfunction()
 
 shadelab_test(unit_tests unit
@@ -42,6 +43,12 @@ shadelab_test(gl_tests gl
     gl/shadow_map_test.cpp)
 target_link_libraries(gl_tests PRIVATE shadelab::backends)
 
+# The gallery is rendered once per test run (the fixture Gallery.Render), and every gallery test
+# reads it: one render of the figures (a path-traced panel among them), not one per test.
+set(gallery_dir ${CMAKE_CURRENT_BINARY_DIR}/gallery-fixture)
+add_test(NAME Gallery.Render COMMAND shadelab gallery -o ${gallery_dir} --scenes ${PROJECT_SOURCE_DIR}/scenes/gallery)
+set_tests_properties(Gallery.Render PROPERTIES LABELS gallery FIXTURES_SETUP gallery_render)
+set(SHADELAB_TEST_PROPERTIES_gallery_tests FIXTURES_REQUIRED gallery_render ENVIRONMENT SHADELAB_GALLERY_DIR=${gallery_dir})
 shadelab_test(gallery_tests gallery
     gallery/gallery_test.cpp)
 target_link_libraries(gallery_tests PRIVATE shadelab::gallery PkgConfig::STB)

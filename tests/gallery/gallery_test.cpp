@@ -2,6 +2,8 @@
 // them all, and each figure makes its point on its pixels.
 #include <gtest/gtest.h>
 
+#include <cstdlib>
+
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -27,18 +29,28 @@ const auto load = shadelab::test::loadPng;
 class Gallery : public ::testing::Test {
 protected:
     static void SetUpTestSuite() {
-        // CTest runs each test in its own process, several at once: each gets its own folder.
-        dir_ = fs::temp_directory_path() / ("shadelab_gallery_test_" + std::to_string(::getpid()));
-        fs::remove_all(dir_);
-        GalleryOptions o;
-        o.outDir = dir_.string();
-        o.sceneDir = std::string(SHADELAB_SOURCE_DIR) + "/scenes/gallery";
-        makeGallery(o);
+        // Under CTest the fixture Gallery.Render has rendered the gallery once for every test
+        // (SHADELAB_GALLERY_DIR); run by hand, the executable renders its own into a folder of
+        // its process.
+        if (const char* shared = std::getenv("SHADELAB_GALLERY_DIR"); shared && fs::exists(fs::path(shared) / "gallery.json")) {
+            dir_ = shared;
+            own_ = false;
+        } else {
+            dir_ = fs::temp_directory_path() / ("shadelab_gallery_test_" + std::to_string(::getpid()));
+            fs::remove_all(dir_);
+            GalleryOptions o;
+            o.outDir = dir_.string();
+            o.sceneDir = std::string(SHADELAB_SOURCE_DIR) + "/scenes/gallery";
+            makeGallery(o);
+            own_ = true;
+        }
         std::ifstream in(dir_ / "gallery.json");
         manifest_ = json::parse(in);
     }
 
-    static void TearDownTestSuite() { fs::remove_all(dir_); }
+    static void TearDownTestSuite() {
+        if (own_) fs::remove_all(dir_);
+    }
 
     static const json& figure(const std::string& number) {
         for (const auto& f : manifest_["figures"])
@@ -84,10 +96,12 @@ protected:
 
     static fs::path dir_;
     static json manifest_;
+    static bool own_;
 };
 
 fs::path Gallery::dir_;
 json Gallery::manifest_;
+bool Gallery::own_ = false;
 
 }  // namespace
 
