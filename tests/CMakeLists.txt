@@ -77,5 +77,7 @@ if(SHADELAB_BUILD_VIEWER)
                                                   SHADELAB_BINARY="$<TARGET_FILE:shadelab>"
                                                   SHADELAB_VIEW_BINARY="$<TARGET_FILE:shadelab-view>")
     add_dependencies(view_tests shadelab shadelab-view)
-    gtest_discover_tests(view_tests PROPERTIES LABELS view DISCOVERY_TIMEOUT 60)
+    # Alone: two of them drive the window with real input (xdotool), whose timing a loaded machine
+    # (the gallery's path-traced panel, the GL tests) upset.
+    gtest_discover_tests(view_tests PROPERTIES LABELS view RUN_SERIAL TRUE DISCOVERY_TIMEOUT 60)
 endif()
