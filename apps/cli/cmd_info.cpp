@@ -4,7 +4,9 @@
 
 #include <shadelab/backend.h>
 #include <shadelab/material.h>
+#include <shadelab/obj.h>
 #include <shadelab/render.h>
+#include <shadelab/scene_json.h>
 #include <shadelab/scene.h>
 
 #include "commands.h"
@@ -40,6 +42,10 @@ Command addInfo(CLI::App& app) {
                 for (const auto& p : materialPresets()) names += (names.empty() ? "" : " ") + std::string(p.name);
                 fmt::print("materials:    {}\n", names);
                 fmt::print("image limit:  {} px per side, {} pixels\n", kMaxImageSide, kMaxImagePixels);
+                fmt::print("scene limits: numbers within ±{:g}; a scene file {} MiB, a mesh file {} GiB; {} point lights "
+                           "(area lights counted as their samples, at most 64 × 64 each); objects and arrays nested 64 deep; "
+                           "64 materials in a chain of \"base\"\n",
+                           kMaxSceneMagnitude, kMaxSceneFileBytes >> 20, kMaxMeshFileBytes >> 30, kMaxPointLights);
                 return 0;
             }};
 }

@@ -5,6 +5,8 @@
 // A file using several materials gives one part per material, in order of first use.
 #pragma once
 
+#include <cstddef>
+
 #include <optional>
 #include <string>
 #include <vector>
@@ -23,5 +25,8 @@ struct ObjPart {
 /// Loads an OBJ file. Throws InputError (with `what` naming the file) when it cannot be read
 /// or parsed, or holds no faces.
 std::vector<ObjPart> loadObj(const std::string& path);
+
+/// The largest OBJ file loadObj reads (1 GiB; a regular file, not a device or a FIFO).
+inline constexpr std::size_t kMaxMeshFileBytes = std::size_t{1} << 30;
 
 }  // namespace shadelab

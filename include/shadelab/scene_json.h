@@ -61,4 +61,10 @@ Scene parseScene(const std::string& text, const std::string& fileName, const std
 /// Reads a scene file (mesh paths relative to the file's folder).
 Scene loadSceneFile(const std::string& path, std::span<const SceneOverride> overrides = {});
 
+/// Limits a scene must keep (refused with a message naming the limit and the value; `shadelab
+/// info` lists them):
+inline constexpr double kMaxSceneMagnitude = 1e9;            ///< |every number| ≤ 1e9: squares of squares stay finite in float
+inline constexpr std::size_t kMaxSceneFileBytes = 64u << 20;  ///< a scene file: 64 MiB
+inline constexpr std::size_t kMaxPointLights = 16384;         ///< lights after area lights are expanded into their samples
+
 }  // namespace shadelab

@@ -37,6 +37,11 @@ std::vector<ObjPart> loadObj(const std::string& path) {
         if (!probe) throw InputError(fmt::format("cannot open mesh file '{}': {}", path, std::strerror(errno)));
     }
     if (std::filesystem::is_directory(path)) throw InputError(fmt::format("mesh file '{}' is a directory", path));
+    if (!std::filesystem::is_regular_file(path))
+        throw InputError(fmt::format("mesh file '{}' is not a regular file (a device or a FIFO?)", path));
+    if (std::filesystem::file_size(path) > kMaxMeshFileBytes)
+        throw InputError(fmt::format("mesh file '{}' is {} bytes, more than the {} GiB a mesh file may be", path,
+                                     std::filesystem::file_size(path), kMaxMeshFileBytes >> 30));
 
     tinyobj::ObjReaderConfig config;
     config.triangulate = false;  // keep polygons: a face is a polygon as the source gave it
@@ -68,8 +73,8 @@ std::vector<ObjPart> loadObj(const std::string& path) {
                 char* end = nullptr;
                 errno = 0;
                 const float v = std::strtof(w.c_str(), &end);
-                if (end != w.c_str() + w.size() || !std::isfinite(v) || errno == ERANGE)
-                    throw InputError(fmt::format("mesh file '{}' line {}: '{}' line: expected finite numbers, got '{}'", path,
+                if (end != w.c_str() + w.size() || !std::isfinite(v) || errno == ERANGE || std::abs(v) > 1e9f)
+                    throw InputError(fmt::format("mesh file '{}' line {}: '{}' line: expected finite numbers within ±1e9, got '{}'", path,
                                                  number, key, w));
             }
         }

@@ -183,8 +183,18 @@ public:
         if (!v.is_number()) ctx_.fail(path, "expected a number, got " + typeName(v));
         const double x = v.get<double>();
         if (!std::isfinite(x)) ctx_.fail(path, "expected a finite number, got " + v.dump());
+        checkMagnitude(x, path, v);
         if (x < lo || (loOpen && x == lo) || x > hi) ctx_.fail(path, fmt::format("expected {}, got {}", rangeText(lo, hi, loOpen), v.dump()));
+        // A positive quantity must stay positive in float (1e-300 is 0 there).
+        if (loOpen && lo == 0.0 && !(std::abs(static_cast<float>(x)) >= 1e-30f))
+            ctx_.fail(path, fmt::format("expected a number of at least 1e-30, got {} (0 as a float)", v.dump()));
         return x;
+    }
+
+    void checkMagnitude(double x, const std::string& path, const json& v) const {
+        if (std::abs(x) > kMaxSceneMagnitude)
+            ctx_.fail(path, fmt::format("expected a number within ±{:g} (the limit of a scene's numbers), got {}", kMaxSceneMagnitude,
+                                        v.dump()));
     }
 
     int checkInteger(const json& v, const std::string& path, int lo, int hi) const {
@@ -204,6 +214,7 @@ public:
             if (!c.is_number()) ctx_.fail(p, fmt::format("expected {}, got {}", what, typeName(c)));
             const double x = c.get<double>();
             if (!std::isfinite(x)) ctx_.fail(p, "expected a finite number, got " + c.dump());
+            checkMagnitude(x, p, c);
             if (x < lo || x > hi) ctx_.fail(p, fmt::format("expected {}, got {}", what, c.dump()));
             r[i] = static_cast<float>(x);
         }
@@ -725,8 +736,17 @@ Scene parseScene(const std::string& text, const std::string& fileName, const std
     }
     if (const json* v = root.find("lights")) {
         if (!v->is_array()) ctx.fail("lights", "expected an array of lights, got " + typeName(*v));
-        for (std::size_t i = 0; i < v->size(); ++i)
-            scene.lights.push_back(readLight(ObjectReader(ctx, (*v)[i], join("lights", std::to_string(i)))));
+        std::size_t points = 0;
+        for (std::size_t i = 0; i < v->size(); ++i) {
+            const std::string where = join("lights", std::to_string(i));
+            scene.lights.push_back(readLight(ObjectReader(ctx, (*v)[i], where)));
+            const auto* a = std::get_if<AreaLight>(&scene.lights.back());
+            points += a ? static_cast<std::size_t>(a->samplesU) * static_cast<std::size_t>(a->samplesV) : 1;
+            if (points > kMaxPointLights)
+                ctx.fail(where, fmt::format("the lights so far are {} point lights (an area light counts as its samples); the "
+                                            "limit is {}",
+                                            points, kMaxPointLights));
+        }
     }
     if (const json* v = root.find("objects")) {
         if (!v->is_array()) ctx.fail("objects", "expected an array of objects, got " + typeName(*v));
@@ -739,7 +759,15 @@ Scene parseScene(const std::string& text, const std::string& fileName, const std
 }
 
 Scene loadSceneFile(const std::string& path, std::span<const SceneOverride> overrides) {
-    if (std::filesystem::is_directory(path)) throw InputError(fmt::format("{}: is a directory, not a scene file", path));
+    namespace fs = std::filesystem;
+    std::error_code ec;
+    const fs::file_status st = fs::status(path, ec);
+    if (fs::is_directory(st)) throw InputError(fmt::format("{}: is a directory, not a scene file", path));
+    if (fs::exists(st) && !fs::is_regular_file(st))
+        throw InputError(fmt::format("{}: is not a regular file (a device or a FIFO?); a scene is read from a file", path));
+    if (fs::exists(st) && fs::file_size(path, ec) > kMaxSceneFileBytes)
+        throw InputError(fmt::format("{}: {} bytes is larger than a scene file may be ({} MiB)", path, fs::file_size(path, ec),
+                                     kMaxSceneFileBytes >> 20));
     std::ifstream in(path, std::ios::binary);
     if (!in) throw InputError(fmt::format("{}: cannot open the scene file: {}", path, std::strerror(errno)));
     std::stringstream ss;

@@ -85,9 +85,9 @@ TEST(Obj, OutOfRangeIndicesAndNonFiniteValuesAreRefused) {
     const std::string normal = message("vn.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nvn 0 0 1\nf 1//1 2//1 3//2\n");
     EXPECT_NE(normal.find("face 1 refers to normal 2, but the file has 1 normals"), std::string::npos) << normal;
     const std::string nan = message("nan.obj", "v 0 0 0\nv nan 0 0\nv 0 1 0\nf 1 2 3\n");
-    EXPECT_NE(nan.find("nan.obj' line 2: 'v' line: expected finite numbers, got 'nan'"), std::string::npos) << nan;
+    EXPECT_NE(nan.find("nan.obj' line 2: 'v' line: expected finite numbers within ±1e9, got 'nan'"), std::string::npos) << nan;
     const std::string inf = message("inf.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nvn 0 0 inf\nf 1//1 2//1 3//1\n");
-    EXPECT_NE(inf.find("line 4: 'vn' line: expected finite numbers, got 'inf'"), std::string::npos) << inf;
+    EXPECT_NE(inf.find("line 4: 'vn' line: expected finite numbers within ±1e9, got 'inf'"), std::string::npos) << inf;
     const std::string huge = message("huge.obj", "v 0 0 0\nv 1e39 0 0\nv 0 1 0\nf 1 2 3\n");
-    EXPECT_NE(huge.find("line 2: 'v' line: expected finite numbers, got '1e39'"), std::string::npos) << huge;
+    EXPECT_NE(huge.find("line 2: 'v' line: expected finite numbers within ±1e9, got '1e39'"), std::string::npos) << huge;
 }

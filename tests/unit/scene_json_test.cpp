@@ -237,10 +237,26 @@ TEST(SceneJson, ObjectsKnowTheirSourceEntry) {
 // line:column only for a message), and nesting deeper than 64 levels is refused, not recursed into.
 TEST(SceneJson, OneLineScenesAndDeepNesting) {
     std::string lights = R"({"lights": [)";
-    for (int i = 0; i < 20000; ++i) lights += std::string(i ? "," : "") + R"({"type": "point", "position": [1, 2, 3]})";
+    for (int i = 0; i < 16000; ++i) lights += std::string(i ? "," : "") + R"({"type": "point", "position": [1, 2, 3]})";
     lights += R"(], "objects": [{"shape": "cube", "size": -1}]})";
     EXPECT_THAT(errorOf(lights), HasSubstr("objects.0.size"));  // the message still points into the line
     EXPECT_THAT(errorOf(lights), HasSubstr(fmt::format("t.json:1:{}:", lights.find("-1") + 1)));
     const std::string deep = R"({"about": )" + std::string(100000, '[') + std::string(100000, ']') + "}";
     EXPECT_THAT(errorOf(deep), HasSubstr("nested deeper than 64 levels"));
+}
+
+// Numbers a float cannot carry through the pipeline, and work without bound, are refused before
+// anything is drawn, naming the limit.
+TEST(SceneJson, LimitsAreEnforced) {
+    EXPECT_THAT(errorOf(R"({"objects": [{"shape": "sphere", "radius": 3.4e38}]})"),
+                HasSubstr("objects.0.radius: expected a number within ±1e+09"));
+    EXPECT_THAT(errorOf(R"({"objects": [{"shape": "sphere", "transform": {"translate": [1e39, 0, 0]}}]})"),
+                HasSubstr("objects.0.transform.translate.0: expected a number within ±1e+09"));
+    EXPECT_THAT(errorOf(R"({"camera": {"near": 1e-300}})"), HasSubstr("camera.near: expected a number of at least 1e-30"));
+    EXPECT_THAT(errorOf(R"({"camera": {"fov_y": 1e-300}})"), HasSubstr("camera.fov_y"));
+    std::string many = R"({"lights": [)";
+    for (int i = 0; i < 250; ++i) many += std::string(i ? "," : "") + R"({"type": "area", "samples": [64, 64]})";
+    many += "]}";
+    // 4 × 4096 = 16384 is the limit: the fifth area light passes it.
+    EXPECT_THAT(errorOf(many), HasSubstr("lights.4: the lights so far are 20480 point lights"));
 }
