@@ -69,8 +69,8 @@ Command addRender(CLI::App& app) {
     auto* cmd = app.add_subcommand("render", "Render a scene to a PNG image");
     cmd->footer(
         "Examples:\n"
-        "  shadelab render scenes/spheres.json -o spheres.png\n"
-        "  shadelab render scenes/spheres.json -o flat.png --shading flat\n"
+        "  shadelab render scenes/shading.json -o shading.png\n"
+        "  shadelab render scenes/shading.json -o flat.png --shading flat\n"
         "  shadelab render scenes/attenuation.json -o a.png --set 'lights.0.attenuation=[0,0,1]'\n"
         "  shadelab render scenes/cornell-box.json -o cornell.png --backend pathtrace --samples 256\n"
         "The PNG is written to a temporary file and renamed into place: a failed run leaves\n"

@@ -4,6 +4,7 @@
 #include <cstdint>
 #include <functional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include <CLI/CLI.hpp>
@@ -35,6 +36,9 @@ struct SceneOptions {
 /// `withBackend` false leaves out --backend and --threads (the probe's answer needs neither);
 /// --simd is always there (the probe explains the arithmetic it names).
 void addSceneOptions(CLI::App& cmd, SceneOptions& o, bool withBackend = true, bool sceneRequired = true);
+/// A message on one line: newlines, tabs and other control characters (from names in the input)
+/// written as escapes.
+std::string oneLine(std::string_view message);
 /// Loads the scene with --set applied, then the --width/--height/--shading/--reflection options.
 Scene loadScene(const SceneOptions& o);
 /// The renderer for --backend. What gl-fixed cannot express is reported (exit 2) before any

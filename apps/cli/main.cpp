@@ -54,6 +54,18 @@ void addSceneOptions(CLI::App& cmd, SceneOptions& o, bool withBackend, bool scen
         ->take_all();
 }
 
+std::string oneLine(std::string_view message) {
+    std::string r;
+    for (const char c : message) {
+        if (c == '\n') r += "\\n";
+        else if (c == '\r') r += "\\r";
+        else if (c == '\t') r += "\\t";
+        else if (static_cast<unsigned char>(c) < 0x20 || c == 0x7f) r += fmt::format("\\x{:02x}", static_cast<unsigned char>(c));
+        else r += c;
+    }
+    return r;
+}
+
 Scene loadScene(const SceneOptions& o) {
     std::vector<SceneOverride> overrides;
     for (const auto& s : o.sets) overrides.push_back(parseOverride(s));
@@ -118,7 +130,7 @@ int main(int argc, char** argv) {
         // One line, like every other error: what is wrong, and where the options are explained.
         std::string command;
         for (const CLI::App* sub : app.get_subcommands()) command = sub->get_name() + " ";
-        std::fprintf(stderr, "shadelab: %s (shadelab %s--help explains the options)\n", e.what(), command.c_str());
+        std::fprintf(stderr, "shadelab: %s (shadelab %s--help explains the options)\n", cli::oneLine(e.what()).c_str(), command.c_str());
         return 2;
     }
     try {
@@ -126,13 +138,13 @@ int main(int argc, char** argv) {
             if (c.app->parsed()) return c.run();
         return 1;
     } catch (const InputError& e) {
-        std::fprintf(stderr, "shadelab: %s\n", e.what());
+        std::fprintf(stderr, "shadelab: %s\n", cli::oneLine(e.what()).c_str());
         return 2;
     } catch (const IoError& e) {
-        std::fprintf(stderr, "shadelab: %s\n", e.what());
+        std::fprintf(stderr, "shadelab: %s\n", cli::oneLine(e.what()).c_str());
         return 1;
     } catch (const std::exception& e) {
-        std::fprintf(stderr, "shadelab: internal error: %s\n", e.what());
+        std::fprintf(stderr, "shadelab: internal error: %s\n", cli::oneLine(e.what()).c_str());
         return 1;
     }
 }

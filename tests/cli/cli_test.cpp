@@ -333,3 +333,13 @@ TEST_F(Cli, OptionErrorsAreOneLine) {
     EXPECT_EQ(r.code, 2);
     EXPECT_EQ(r.out, "shadelab: --shading: toon not in {flat,gouraud,phong} (shadelab render --help explains the options)\n");
 }
+
+// A name with a newline in it (from the scene file) does not split the message: one line, the
+// newline written as \n.
+TEST_F(Cli, MessagesStayOnOneLine) {
+    const std::string scene = write("n.json", R"({"camera": {"fo\nv": 40}})");
+    const RunResult r = run("render " + scene + " -o " + path("o.png"));
+    EXPECT_EQ(r.code, 2);
+    EXPECT_EQ(std::count(r.out.begin(), r.out.end(), '\n'), 1) << r.out;
+    EXPECT_THAT(r.out, HasSubstr("camera.fo\\nv: unknown key"));
+}
