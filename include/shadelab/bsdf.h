@@ -63,7 +63,8 @@ private:
 /// A unit vector distributed as cos θ about N (pdf cos θ / π), from two uniforms in [0, 1).
 Vec3 sampleCosineHemisphere(Vec3 N, float u1, float u2);
 
-/// An orthonormal basis (t, b, N) around the unit vector N (Duff et al. 2017's branchless form).
+/// An orthonormal basis (t, b, N) around the unit vector N (Duff et al. 2017's branchless form;
+/// the gl shadow maps' axes too, mirrored by lighting.glsl's shadowBasis).
 void orthonormalBasis(Vec3 N, Vec3& t, Vec3& b);
 
 }  // namespace shadelab

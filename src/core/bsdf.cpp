@@ -40,7 +40,7 @@ Vec3 sampleGgxVisibleNormal(Vec3 v, float alpha, float u1, float u2) {
 }  // namespace
 
 void orthonormalBasis(Vec3 N, Vec3& t, Vec3& b) {
-    const float sign = std::copysign(1.0f, N.z);
+    const float sign = N.z >= 0.0f ? 1.0f : -1.0f;  // as lighting.glsl's shadowBasis: −0 counts as +
     const float a = -1.0f / (sign + N.z);
     const float c = N.x * N.y * a;
     t = Vec3(1.0f + sign * N.x * N.x * a, sign * c, -sign * N.x);

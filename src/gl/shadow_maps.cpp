@@ -5,6 +5,7 @@
 
 #include <fmt/format.h>
 
+#include <shadelab/bsdf.h>
 #include <shadelab/error.h>
 #include <shadelab/occlusion.h>
 
@@ -25,15 +26,6 @@ constexpr CubeFace kCubeFaces[6] = {
     {{0, -1, 0}, {1, 0, 0}, {0, 0, 1}}, {{0, 0, 1}, {1, 0, 0}, {0, 1, 0}}, {{0, 0, -1}, {1, 0, 0}, {0, 1, 0}},
 };
 
-// Mirror of lighting.glsl's shadowBasis (Duff et al.'s basis, sign(0) = +1).
-void shadowBasis(Vec3 n, Vec3& t, Vec3& b) {
-    const float s = n.z >= 0.0f ? 1.0f : -1.0f;
-    const float a = -1.0f / (s + n.z);
-    const float c = n.x * n.y * a;
-    t = Vec3(1.0f + s * n.x * n.x * a, s * c, -s * n.x);
-    b = Vec3(c, s + n.y * n.y * a, -n.y);
-}
-
 // The matrix whose rows are r0 … r3 (each acting on (x, y, z, 1)).
 Mat4 fromRows(Vec4 r0, Vec4 r1, Vec4 r2, Vec4 r3) { return glm::transpose(Mat4(r0, r1, r2, r3)); }
 
@@ -48,7 +40,7 @@ Mat4 faceClip(const CubeFace& f, Vec3 L, float n, float far) {
 // World → clip for a directional light's view of the sphere (c, r): orthographic along A.
 Mat4 directionalClip(Vec3 A, Vec3 c, float r) {
     Vec3 U, V;
-    shadowBasis(A, U, V);
+    orthonormalBasis(A, U, V);  // lighting.glsl's shadowBasis
     return fromRows(Vec4(U / r, -glm::dot(U, c) / r), Vec4(V / r, -glm::dot(V, c) / r), Vec4(A / r, -glm::dot(A, c) / r),
                     Vec4(0, 0, 0, 1));
 }

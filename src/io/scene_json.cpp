@@ -704,8 +704,8 @@ Scene parseScene(const std::string& text, const std::string& fileName, const std
         if (!v->is_object()) ctx.fail("materials", "expected an object of named materials, got " + typeName(*v));
         // A material's "base" may name another scene material: read those first, so the order of
         // the keys does not matter. Each chain of bases is walked without recursion to the first
-        // material already read (or a preset), then read back to front; a cycle, or a chain longer
-        // than kMaxBaseChain, is refused.
+        // material already read (or a preset), then read back to front; a cycle is refused, and
+        // so is a material more than kMaxBaseChain deep.
         std::unordered_set<std::string> inChain;
         std::vector<std::string> chain;
         for (auto it = v->begin(); it != v->end(); ++it) {
@@ -713,9 +713,6 @@ Scene parseScene(const std::string& text, const std::string& fileName, const std
             inChain.clear();
             for (std::string name = it.key(); !table.contains(name);) {
                 if (inChain.count(name)) ctx.fail(join(join("materials", name), "base"), "materials form a cycle through \"base\"");
-                if (chain.size() > kMaxBaseChain)
-                    ctx.fail(join(join("materials", name), "base"),
-                             fmt::format("a chain of more than {} materials through \"base\"", kMaxBaseChain));
                 inChain.insert(name);
                 chain.push_back(name);
                 const json& m = (*v)[name];
