@@ -421,6 +421,29 @@ HWY_INLINE V3<K> CookTorrance(const ObjectFrame& o, const Pk<K>& NoL, const Pk<K
     const Microfacet& mf = o.reflection.microfacet;
     const Mk<K> valid = And(NoL > zero, NoV > zero);
     const Pk<K> a2 = C<K>(alpha * alpha);
+    const Pk<K> maxNoV = Max(NoV, C<K>(1e-6f));
+    if (mf.distribution == Distribution::GGX && mf.geometry == Geometry::Smith) {
+        // GGX with Smith's correlated G, one division per lane for S (the reference's
+        // D, G, S agree to rounding). With c = min(N·X, 1) and s_X = √(α² + (1 − α²)c²):
+        // 1 + 2Λ(X) = s_X / c, so G = 1/(1 + Λ(V) + Λ(L)) = 2 c_V c_L / (s_V c_L + s_L c_V), and
+        // π D G / (4 N·V) = α² c_V c_L / (2 dd² max(N·V, 1e-6) (s_V c_L + s_L c_V)),
+        // dd = (N·H)²(α² − 1) + 1. D and G themselves are only read by the probe's records.
+        const Pk<K> cv = Min(NoV, one), cl = Min(NoL, one);
+        const Pk<K> b = one - a2;
+        const Pk<K> sv = Sqrt(a2 + b * (cv * cv)), sl = Sqrt(a2 + b * (cl * cl));
+        const Pk<K> den = sv * cl + sl * cv;
+        const Pk<K> dd = NoH * NoH * (a2 - one) + one;
+        const Mk<K> live = And(valid, NoH > zero);
+        t.D = IfThenElseZero(live, a2 / (C<K>(kPi) * dd * dd));
+        t.G = IfThenElseZero(valid, C<K>(2.0f) * cv * cl / den);
+        const Pk<K> m = Clamp(one - VoH, zero, one);
+        const Pk<K> m5 = (m * m) * (m * m) * m;
+        const Rgb& f0 = o.material.ks;
+        t.F = SelectOrZero(valid, V3<K>{C<K>(f0.r) + C<K>(1.0f - f0.r) * m5, C<K>(f0.g) + C<K>(1.0f - f0.g) * m5,
+                                        C<K>(f0.b) + C<K>(1.0f - f0.b) * m5});
+        const Pk<K> s = IfThenElseZero(live, a2 * cv * cl / (C<K>(2.0f) * (dd * dd) * maxNoV * den));
+        return Scale(t.F, s);
+    }
     Pk<K> D;
     if (mf.distribution == Distribution::GGX) {
         const Pk<K> dd = NoH * NoH * (a2 - one) + one;
@@ -446,7 +469,7 @@ HWY_INLINE V3<K> CookTorrance(const ObjectFrame& o, const Pk<K>& NoL, const Pk<K
     t.D = IfThenElseZero(valid, D);
     t.G = IfThenElseZero(valid, G);
     t.F = SelectOrZero(valid, F);
-    const Pk<K> s = C<K>(kPi) * t.D * t.G / (C<K>(4.0f) * Max(NoV, C<K>(1e-6f)));
+    const Pk<K> s = C<K>(kPi) * t.D * t.G / (C<K>(4.0f) * maxNoV);
     return Scale(t.F, s);
 }
 
