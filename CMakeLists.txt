@@ -22,6 +22,7 @@ find_package(hwy REQUIRED)
 find_package(embree 3 REQUIRED)
 find_package(nlohmann_json 3.11 REQUIRED)
 find_package(tinyobjloader REQUIRED)
+find_package(TinyGLTF REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(fmt REQUIRED)
 find_package(PNG REQUIRED)
@@ -77,11 +78,15 @@ target_compile_options(shadelab_core PRIVATE -ffp-contract=off)
 # AVX2, SSE4, and a scalar fallback) and picks one at run time.
 set_source_files_properties(src/render/kernels_simd.cpp PROPERTIES COMPILE_DEFINITIONS "HWY_DISABLED_TARGETS=HWY_SSSE3")
 
-# shadelab::io — scene JSON (line:column errors), OBJ/MTL, PNG.
+# shadelab::io — scene JSON (line:column errors), models (OBJ/MTL, glTF, PLY, STL), PNG.
 add_library(shadelab_io STATIC
     src/io/json_locate.cpp
     src/io/scene_json.cpp
     src/io/obj.cpp
+    src/io/model.cpp
+    src/io/gltf.cpp
+    src/io/ply.cpp
+    src/io/stl.cpp
     src/io/png.cpp
     src/io/probe_json.cpp
     src/io/scene_document.cpp
@@ -90,7 +95,7 @@ add_library(shadelab::io ALIAS shadelab_io)
 target_include_directories(shadelab_io PUBLIC ${PROJECT_SOURCE_DIR}/include
                                        PRIVATE ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(shadelab_io PUBLIC shadelab::core nlohmann_json::nlohmann_json
-                                  PRIVATE tinyobjloader::tinyobjloader PNG::PNG fmt::fmt
+                                  PRIVATE tinyobjloader::tinyobjloader TinyGLTF::TinyGLTF PNG::PNG fmt::fmt
                                           shadelab::warnings)
 
 # shadelab::backends — the renderers behind --backend: cpu, and with GL, gl and gl-fixed.

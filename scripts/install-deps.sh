@@ -14,6 +14,7 @@ packages=(
     libpng-dev                         # PNG writing
     libstb-dev                         # PNG reading in the tests (stb_image, in libstb.so)
     libtinyobjloader-dev               # Wavefront OBJ meshes
+    libtinygltf-dev                    # glTF 2.0 models
     libcli11-dev                       # command line
     libfmt-dev                         # formatting (gcc 12 has no std::format)
     libgtest-dev                       # tests

@@ -70,8 +70,10 @@ Scene loadScene(const SceneOptions& o) {
     std::vector<SceneOverride> overrides;
     for (const auto& s : o.sets) overrides.push_back(parseOverride(s));
     Scene scene = loadSceneFile(o.scene, overrides);
+    for (const auto& note : scene.notes) fmt::print(stderr, "shadelab: note: {}\n", oneLine(note));
     if (o.width) scene.image.width = o.width;
     if (o.height) scene.image.height = o.height;
+    if (scene.cameraFit && (o.width || o.height)) frameObjects(scene);  // framed for the new aspect
     if (static_cast<long long>(scene.image.width) * scene.image.height > kMaxImagePixels)
         throw InputError(fmt::format("{}×{} is more than the limit of {} pixels", scene.image.width,
                                      scene.image.height, kMaxImagePixels));

@@ -11,22 +11,16 @@
 #include <string>
 #include <vector>
 
-#include <shadelab/material.h>
-#include <shadelab/mesh.h>
+#include <shadelab/model.h>
 
 namespace shadelab {
 
-struct ObjPart {
-    Mesh mesh;  ///< normals empty when the file has none for some corner
-    std::optional<Material> material;  ///< from the MTL (Ka, Kd, Ks, Ns, Ke), if any
-    std::string materialName;
-};
+/// One part of an OBJ file (a mesh of one material).
+using ObjPart = ModelPart;
 
 /// Loads an OBJ file. Throws InputError (with `what` naming the file) when it cannot be read
 /// or parsed, or holds no faces.
 std::vector<ObjPart> loadObj(const std::string& path);
 
-/// The largest OBJ file loadObj reads (1 GiB; a regular file, not a device or a FIFO).
-inline constexpr std::size_t kMaxMeshFileBytes = std::size_t{1} << 30;
 
 }  // namespace shadelab

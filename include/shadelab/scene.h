@@ -50,9 +50,14 @@ struct Transform {
     Vec3 translate{0.0f};
     Vec3 rotate{0.0f};  ///< degrees about x, then y, then z
     Vec3 scale{1.0f};
+    /// A unit quaternion (x, y, z, w, glTF's order) that replaces `rotate`.
+    std::optional<Vec4> quaternion{};
+    /// An affine matrix that replaces all of the above (the scene file's 16 numbers, column
+    /// after column as in glTF and GL).
+    std::optional<Mat4> matrix{};
 };
 
-/// M = T · Rz · Ry · Rx · S.
+/// M = T · Rz · Ry · Rx · S (or T · R(q) · S with a quaternion; or the matrix as given).
 Mat4 modelMatrix(const Transform& t);
 
 struct Object {
@@ -74,6 +79,20 @@ struct Scene {
     Rgb ambient{0.2f, 0.2f, 0.2f};  ///< global ambient A (GL's LIGHT_MODEL_AMBIENT)
     std::vector<Light> lights;
     std::vector<Object> objects;
+    /// What reading the scene approximated or left out (a model's unsupported parts, the
+    /// default camera and light a bare model file is given): the CLI prints them on stderr.
+    std::vector<std::string> notes;
+    bool cameraFit = false;  ///< the camera frames the objects (`"fit": true`; frameObjects)
 };
+
+/// The most triangles a scene may hold (all objects together; refused when read).
+inline constexpr std::size_t kMaxSceneTriangles = std::size_t{1} << 25;  // 33,554,432
+
+/// Points the camera at the scene's objects (the camera file key `"fit": true`): the view
+/// direction (target − eye) and the field of view are kept; the target moves to the centre of
+/// the objects' bounding sphere and the eye back along the view direction until the sphere fits
+/// the image (both fields of view, 5 % margin); near and far enclose the sphere. No objects:
+/// no change.
+void frameObjects(Scene& scene);
 
 }  // namespace shadelab

@@ -58,7 +58,18 @@ private:
 Scene parseScene(const std::string& text, const std::string& fileName, const std::string& baseDir,
                  std::span<const SceneOverride> overrides = {}, ShapeCache* cache = nullptr);
 
-/// Reads a scene file (mesh paths relative to the file's folder).
+/// A model file (model.h: OBJ, glTF, PLY, STL) as a scene document: an object of the file, the
+/// file's first camera or one that frames it (`"camera": {"fit": true}`), the file's lights or a
+/// white directional key light, and the notes that say which (for stderr). With a cache, the
+/// model read here is stored in it, so parsing `text` with the same cache does not read it again.
+struct ModelScene {
+    std::string text;  ///< the scene JSON; mesh paths relative to the model's folder
+    std::vector<std::string> notes;
+};
+ModelScene modelScene(const std::string& path, ShapeCache* cache = nullptr);
+
+/// Reads a scene file (mesh paths relative to the file's folder), or a model file as a scene
+/// (modelScene).
 Scene loadSceneFile(const std::string& path, std::span<const SceneOverride> overrides = {});
 
 /// Limits a scene must keep (refused with a message naming the limit and the value; `shadelab

@@ -12,12 +12,15 @@
 #include <set>
 #include <sstream>
 #include <stdexcept>
+#include <type_traits>
+#include <variant>
 
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
 #include <shadelab/error.h>
 #include <shadelab/names.h>
+#include <shadelab/model.h>
 #include <shadelab/obj.h>
 #include <shadelab/shapes.h>
 
@@ -246,8 +249,9 @@ ImageSettings readImage(ObjectReader r) {
     return s;
 }
 
-Camera readCamera(ObjectReader r) {
+Camera readCamera(ObjectReader r, bool& fit) {
     Camera c;
+    fit = r.boolean("fit", false);
     c.eye = r.vec3("eye", c.eye);
     c.target = r.vec3("target", c.target);
     c.up = r.vec3("up", c.up, true);
@@ -442,6 +446,33 @@ Light readLight(ObjectReader r) {
 
 Transform readTransform(ObjectReader r) {
     Transform t;
+    if (const json* m = r.find("matrix")) {
+        const std::string p = r.child("matrix");
+        for (const char* k : {"translate", "rotate", "quaternion", "scale"})
+            if (r.has(k)) r.ctx().fail(r.child(k), "\"matrix\" replaces translate, rotate, quaternion and scale: give one or the other");
+        const char* what = "16 numbers, an affine matrix column after column (as in glTF)";
+        if (!m->is_array() || m->size() != 16) r.ctx().fail(p, fmt::format("expected {}, got {}", what, typeName(*m)));
+        Mat4 M;
+        for (int i = 0; i < 16; ++i) M[i / 4][i % 4] = static_cast<float>(r.checkNumber((*m)[static_cast<std::size_t>(i)],
+                                                                                      join(p, std::to_string(i)), -HUGE_VAL, HUGE_VAL));
+        if (M[0][3] != 0.0f || M[1][3] != 0.0f || M[2][3] != 0.0f || M[3][3] != 1.0f)
+            r.ctx().fail(p, "expected an affine matrix: its last row (elements 3, 7, 11, 15) must be 0, 0, 0, 1");
+        if (glm::determinant(glm::mat3(M)) == 0.0f) r.ctx().fail(p, "expected an invertible matrix (its 3×3 part is singular)");
+        t.matrix = M;
+        r.finish();
+        return t;
+    }
+    if (const json* q = r.find("quaternion")) {
+        const std::string p = r.child("quaternion");
+        if (r.has("rotate")) r.ctx().fail(r.child("rotate"), "\"quaternion\" replaces \"rotate\": give one or the other");
+        if (!q->is_array() || q->size() != 4)
+            r.ctx().fail(p, "expected 4 numbers [x, y, z, w] (a rotation quaternion, glTF's order), got " + typeName(*q));
+        Vec4 v;
+        for (int i = 0; i < 4; ++i)
+            v[i] = static_cast<float>(r.checkNumber((*q)[static_cast<std::size_t>(i)], join(p, std::to_string(i)), -HUGE_VAL, HUGE_VAL));
+        if (v == Vec4(0.0f)) r.ctx().fail(p, "expected a non-zero quaternion, got [0, 0, 0, 0]");
+        t.quaternion = v;
+    }
     t.translate = r.vec3("translate", t.translate);
     t.rotate = r.vec3("rotate", t.rotate);
     t.scale = r.vec3("scale", t.scale);
@@ -467,8 +498,16 @@ std::optional<Material> readObjectMaterial(ObjectReader& r, const MaterialTable&
     failUnknownMaterial(r.ctx(), p, name, table);
 }
 
+// A mesh object's entry in the ShapeCache: its shape keys, the file, the file's time stamp (a
+// file changed on disk is read again).
+std::string meshCacheKey(const std::string& shapeKey, const std::string& resolved) {
+    std::error_code ec;
+    const auto stamp = std::filesystem::last_write_time(resolved, ec);
+    return fmt::format("{}|{}|{}", shapeKey, resolved, ec ? 0 : stamp.time_since_epoch().count());
+}
+
 void readObject(ObjectReader r, std::size_t source, const MaterialTable& table, const std::string& baseDir,
-                const RenderSettings& render, ShapeCache* cache, std::vector<Object>& out) {
+                const RenderSettings& render, ShapeCache* cache, std::vector<Object>& out, std::vector<std::string>& notes) {
     Object o;
     o.source = source;
     // The shape's own keys (what its tessellation depends on) name its entry in the cache.
@@ -533,19 +572,19 @@ void readObject(ObjectReader r, std::size_t source, const MaterialTable& table, 
         const int subdivisions = r.integer("subdivisions", 8, 1, kMaxPatchSubdivisions);
         o.mesh = tessellate([&] { return makeTeapot(size, subdivisions); });
     } else if (s == "mesh") {
-        if (!r.has("file")) r.ctx().fail(r.path(), "a mesh object needs \"file\" (an OBJ path, relative to the scene file)");
+        if (!r.has("file")) r.ctx().fail(r.path(), fmt::format("a mesh object needs \"file\" (a model file: {}; relative to the scene file)", modelExtensions()));
         const std::string file = r.string("file", "");
         const std::filesystem::path fp(file);
         const std::string resolved = fp.is_absolute() ? file : (std::filesystem::path(baseDir) / fp).string();
         std::vector<ObjPart> parts;
-        std::error_code ec;
-        const auto stamp = std::filesystem::last_write_time(resolved, ec);  // a file changed on disk is read again
-        const std::string meshKey = fmt::format("{}|{}|{}", shapeKey, resolved, ec ? 0 : stamp.time_since_epoch().count());
+        const std::string meshKey = meshCacheKey(shapeKey, resolved);
         if (const auto* cached = cache ? cache->find(meshKey) : nullptr) {
             parts = *cached;
         } else {
             try {
-                parts = loadObj(resolved);
+                Model model = loadModel(resolved);
+                parts = std::move(model.parts);
+                for (const auto& n : model.notes) notes.push_back(fmt::format("{}: {}", file, n));
             } catch (const InputError& e) {
                 r.ctx().fail(r.child("file"), e.what());
             }
@@ -555,6 +594,7 @@ void readObject(ObjectReader r, std::size_t source, const MaterialTable& table, 
         for (auto& part : parts) {
             Object po = o;
             po.mesh = std::move(part.mesh);
+            if (!po.reflection && part.reflection) po.reflection = part.reflection;
             if (material) po.material = *material;
             else if (part.material) {
                 po.material = *part.material;
@@ -695,7 +735,8 @@ Scene parseScene(const std::string& text, const std::string& fileName, const std
     ObjectReader root(ctx, doc, "");
     Scene scene;
     if (const json* v = root.find("image")) scene.image = readImage(ObjectReader(ctx, *v, "image"));
-    if (const json* v = root.find("camera")) scene.camera = readCamera(ObjectReader(ctx, *v, "camera"));
+    bool fit = false;
+    if (const json* v = root.find("camera")) scene.camera = readCamera(ObjectReader(ctx, *v, "camera"), fit);
     if (const json* v = root.find("render")) scene.render = readRender(ObjectReader(ctx, *v, "render"));
     scene.ambient = root.color("ambient", scene.ambient);
 
@@ -749,14 +790,121 @@ Scene parseScene(const std::string& text, const std::string& fileName, const std
         if (!v->is_array()) ctx.fail("objects", "expected an array of objects, got " + typeName(*v));
         for (std::size_t i = 0; i < v->size(); ++i)
             readObject(ObjectReader(ctx, (*v)[i], join("objects", std::to_string(i))), i, table, baseDir, scene.render,
-                       cache, scene.objects);
+                       cache, scene.objects, scene.notes);
     }
     root.finish();
+    std::size_t triangles = 0;
+    for (const Object& o : scene.objects) triangles += o.mesh.triangleCount();
+    if (triangles > kMaxSceneTriangles)
+        ctx.fail("objects", fmt::format("the objects are {} triangles; the limit for a scene is {}", triangles, kMaxSceneTriangles));
+    scene.cameraFit = fit;
+    if (fit) frameObjects(scene);
     return scene;
+}
+
+namespace {
+
+nlohmann::ordered_json vec(Vec3 v) { return nlohmann::ordered_json::array({v.x, v.y, v.z}); }
+
+nlohmann::ordered_json lightJson(const Light& light) {
+    nlohmann::ordered_json j;
+    const auto color = [&](const LightColor& c) {
+        j["ia"] = vec(c.ia);
+        j["id"] = vec(c.id);
+        j["is"] = vec(c.is);
+    };
+    const auto att = [&](const Attenuation& a) { j["attenuation"] = {a.a, a.b, a.c}; };
+    std::visit(
+        [&](const auto& l) {
+            using T = std::decay_t<decltype(l)>;
+            if constexpr (std::is_same_v<T, PointLight>) {
+                j["type"] = "point";
+                j["position"] = vec(l.position);
+                color(l.color);
+                att(l.attenuation);
+            } else if constexpr (std::is_same_v<T, DirectionalLight>) {
+                j["type"] = "directional";
+                j["direction"] = vec(l.direction);
+                color(l.color);
+            } else if constexpr (std::is_same_v<T, SpotLight>) {
+                j["type"] = "spot";
+                j["position"] = vec(l.position);
+                j["direction"] = vec(l.direction);
+                j["cutoff"] = l.cutoff;
+                j["exponent"] = l.exponent;
+                color(l.color);
+                att(l.attenuation);
+            }
+        },
+        light);
+    return j;
+}
+
+}  // namespace
+
+ModelScene modelScene(const std::string& path, ShapeCache* cache) {
+    const std::filesystem::path p(path);
+    Model model = loadModel(path);
+    ModelScene out;
+    for (const auto& n : model.notes) out.notes.push_back(fmt::format("{}: {}", p.filename().string(), n));
+    nlohmann::ordered_json doc;
+    const std::string name = p.filename().string();
+    if (!model.cameras.empty()) {
+        const ModelCamera& mc = model.cameras.front();
+        Camera c = mc.camera;
+        if (c.farPlane <= c.nearPlane) {  // glTF's infinite projection: as far as the model reaches
+            float reach = 0.0f;
+            for (const auto& part : model.parts)
+                for (const Vec3& q : part.mesh.positions) reach = std::max(reach, glm::length(q - c.eye));
+            c.farPlane = std::max(1.05f * reach, 2.0f * c.nearPlane);
+        }
+        if (mc.aspect > 0.0f) {
+            const int width = std::clamp(static_cast<int>(std::lround(480.0f * mc.aspect)), 1, kMaxImageSide);
+            doc["image"] = {{"width", width}, {"height", 480}};
+        }
+        doc["camera"] = {{"eye", vec(c.eye)}, {"target", vec(c.target)}, {"up", vec(c.up)},
+                         {"fov_y", c.fovY},   {"near", c.nearPlane},     {"far", c.farPlane}};
+        out.notes.push_back(fmt::format("{}: the view of its camera {}{}", name, mc.name.empty() ? "0" : "\"" + mc.name + "\"",
+                                        model.cameras.size() > 1 ? fmt::format(" (of {})", model.cameras.size()) : ""));
+    } else {
+        // Looking down −z from a little above, framing the model.
+        doc["camera"] = {{"eye", {0.0, 0.25, 1.0}}, {"target", {0.0, 0.0, 0.0}}, {"fit", true}};
+        out.notes.push_back(fmt::format("{}: no camera in the file: one that frames the model (\"camera\": {{\"fit\": true}})", name));
+    }
+    nlohmann::ordered_json lights = nlohmann::ordered_json::array();
+    for (const Light& l : model.lights) lights.push_back(lightJson(l));
+    if (lights.empty()) {
+        // A key light over the viewer's right shoulder, travelling into the scene.
+        lights.push_back({{"type", "directional"}, {"direction", {-0.4, -0.5, -1.0}}, {"ia", {0.0, 0.0, 0.0}},
+                          {"id", {1.0, 1.0, 1.0}}, {"is", {1.0, 1.0, 1.0}}});
+        out.notes.push_back(fmt::format("{}: no lights in the file: a white directional light from over the viewer's right shoulder",
+                                        name));
+    } else {
+        out.notes.push_back(fmt::format("{}: its {} light{} (KHR_lights_punctual; docs/models.md gives the mapping)", name,
+                                        lights.size(), lights.size() == 1 ? "" : "s"));
+    }
+    doc["lights"] = lights;
+    nlohmann::ordered_json object = {{"shape", "mesh"}, {"file", name}};
+    doc["objects"] = nlohmann::ordered_json::array({object});
+    if (cache) {
+        cache->beginRead();
+        const std::string baseDir = p.has_parent_path() ? p.parent_path().string() : ".";
+        cache->insert(meshCacheKey(json(object).dump(), (std::filesystem::path(baseDir) / name).string()), std::move(model.parts));
+    }
+    out.text = doc.dump(2);
+    return out;
 }
 
 Scene loadSceneFile(const std::string& path, std::span<const SceneOverride> overrides) {
     namespace fs = std::filesystem;
+    if (isModelFile(path)) {
+        ShapeCache cache;
+        const ModelScene ms = modelScene(path, &cache);
+        const fs::path p(path);
+        Scene scene = parseScene(ms.text, path, p.has_parent_path() ? p.parent_path().string() : ".", overrides, &cache);
+        scene.notes.insert(scene.notes.begin(), ms.notes.begin(), ms.notes.end());
+        return scene;
+    }
     std::error_code ec;
     const fs::file_status st = fs::status(path, ec);
     if (fs::is_directory(st)) throw InputError(fmt::format("{}: is a directory, not a scene file", path));

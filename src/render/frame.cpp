@@ -71,10 +71,8 @@ std::uint64_t geometryKey(const Scene& scene) {
         mix(h, o.mesh.positions.data(), o.mesh.positions.size());
         mix(h, o.mesh.corners.data(), o.mesh.corners.size());
         mix(h, o.mesh.faceStart.data(), o.mesh.faceStart.size());
-        const float t[9] = {o.transform.translate.x, o.transform.translate.y, o.transform.translate.z, o.transform.rotate.x,
-                            o.transform.rotate.y,    o.transform.rotate.z,    o.transform.scale.x,     o.transform.scale.y,
-                            o.transform.scale.z};
-        mix(h, t, 9);
+        const Mat4 m = modelMatrix(o.transform);
+        mix(h, &m[0][0], 16);
     }
     return h;
 }
