@@ -19,6 +19,7 @@ shadelab_test(unit_tests unit
     unit/shapes_test.cpp
     unit/scene_json_test.cpp
     unit/obj_test.cpp
+    unit/model_test.cpp
     unit/raster_test.cpp
     unit/microfacet_test.cpp
     unit/bsdf_test.cpp

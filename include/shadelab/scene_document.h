@@ -32,8 +32,10 @@ public:
     using Json = nlohmann::ordered_json;
 
     /// A new document from JSON text; throws InputError (located) when it does not read.
-    void open(const std::string& text, const std::string& name, const std::string& baseDir);
-    /// Reads a scene file; throws InputError and keeps the current scene on failure.
+    /// `filled`: a cache already holding the text's meshes (modelScene's), moved in.
+    void open(const std::string& text, const std::string& name, const std::string& baseDir, ShapeCache* filled = nullptr);
+    /// Reads a scene file, or a model file as a scene (modelScene; saved as STEM.json beside
+    /// it); throws InputError and keeps the current scene on failure.
     void openFile(const std::string& path);
 
     /// Applies KEY.PATH=JSON (as --set). On an error the document is unchanged and the

@@ -1,4 +1,5 @@
 #include <shadelab/scene_document.h>
+#include <shadelab/model.h>
 
 #include <shadelab/png.h>
 
@@ -62,8 +63,9 @@ static std::string pretty(const Json& j) {
     return out + "\n";
 }
 
-void SceneDocument::open(const std::string& text, const std::string& name, const std::string& baseDir) {
+void SceneDocument::open(const std::string& text, const std::string& name, const std::string& baseDir, ShapeCache* filled) {
     ShapeCache cache;
+    if (filled) cache = std::move(*filled);
     Scene scene = parseScene(text, name, baseDir, {}, &cache);  // throws: nothing changes
     Json doc;
     try {
@@ -84,6 +86,17 @@ void SceneDocument::open(const std::string& text, const std::string& name, const
 
 void SceneDocument::openFile(const std::string& path) {
     if (fs::is_directory(path)) throw InputError(fmt::format("{}: is a folder, not a scene file", path));
+    if (isModelFile(path)) {  // a model as a scene, saved beside it as STEM.json (never over the model)
+        ShapeCache cache;
+        ModelScene ms = modelScene(path, &cache);
+        const fs::path p(path);
+        fs::path json = p;
+        json.replace_extension(".json");
+        open(ms.text, json.string(), p.has_parent_path() ? p.parent_path().string() : ".", &cache);
+        scene_.notes.insert(scene_.notes.begin(), ms.notes.begin(), ms.notes.end());
+        modified_ = true;  // not yet saved anywhere
+        return;
+    }
     std::ifstream in(path, std::ios::binary);
     if (!in) throw InputError(fmt::format("{}: cannot open the scene file: {}", path, std::strerror(errno)));
     std::stringstream ss;
