@@ -3,7 +3,7 @@ BUILD     ?= build
 JOBS      ?= $(shell nproc 2>/dev/null || echo 2)
 STAMP     := $(BUILD)/.deps-installed
 
-.PHONY: all deps build test run view bench clean
+.PHONY: all deps build models test run view bench clean
 
 all: build
 
@@ -20,7 +20,12 @@ $(BUILD)/CMakeCache.txt: $(STAMP)
 build: $(BUILD)/CMakeCache.txt
 	cmake --build $(BUILD) -j $(JOBS)
 
-test: build
+# Third-party test models from Debian packages, into a cache (not committed; tests skip without).
+MODELS ?= .cache/models
+models:
+	@scripts/fetch-test-models.sh $(MODELS) || echo "models: could not fetch the test models; their tests will skip"
+
+test: build models
 	ctest --test-dir $(BUILD) --output-on-failure -j $(JOBS)
 
 # Renders the chapter gallery into out/gallery/ and every demo scene in scenes/ into out/.

@@ -44,6 +44,12 @@ shadelab_test(gl_tests gl
     gl/shadow_map_test.cpp)
 target_link_libraries(gl_tests PRIVATE shadelab::backends)
 
+# Third-party models (scripts/fetch-test-models.sh fills the cache; `make test` runs it).
+set(SHADELAB_MODELS ${PROJECT_SOURCE_DIR}/.cache/models CACHE PATH "the test-model cache (scripts/fetch-test-models.sh)")
+set(SHADELAB_TEST_PROPERTIES_model_tests ENVIRONMENT SHADELAB_MODELS=${SHADELAB_MODELS})
+shadelab_test(model_tests models
+    models/models_test.cpp)
+
 # The gallery is rendered once per test run (the fixture Gallery.Render), and every gallery test
 # reads it: one render of the figures (a path-traced panel among them), not one per test.
 set(gallery_dir ${CMAKE_CURRENT_BINARY_DIR}/gallery-fixture)

@@ -404,8 +404,9 @@ Model loadGltf(const std::string& path) {
         }
     }
     if (skippedRange) model.notes.push_back("light range is not used: the chapter's f_att has no cut-off (docs/models.md)");
-    (void)skippedModes;
-    if (model.parts.empty()) throw InputError(fmt::format("glTF file '{}' has no triangles in its scene", path));
+    if (model.parts.empty())
+        throw InputError(fmt::format("glTF file '{}' has no triangles in its scene{}", path,
+                                     skippedModes ? " (only points or lines, which have no surface to shade)" : ""));
     return model;
 }
 

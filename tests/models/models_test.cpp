@@ -1,0 +1,116 @@
+// Third-party models from Debian packages (scripts/fetch-test-models.sh; the folder is
+// $SHADELAB_MODELS, and the tests skip when it is absent): each renders as a scene of its own
+// and fills a fair part of the frame; the broken files among them are refused with a message.
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <filesystem>
+
+#include <shadelab/error.h>
+#include <shadelab/png.h>
+#include <shadelab/render.h>
+#include <shadelab/scene_json.h>
+
+using namespace shadelab;
+namespace fs = std::filesystem;
+
+namespace {
+
+fs::path cache() {
+    const char* e = std::getenv("SHADELAB_MODELS");
+    return e ? fs::path(e) : fs::path();
+}
+
+// Whether the cache is there; with SHADELAB_REQUIRE_MODELS set (CI), its absence is a failure.
+bool haveCache() {
+    if (!cache().empty() && fs::exists(cache())) return true;
+    if (std::getenv("SHADELAB_REQUIRE_MODELS")) ADD_FAILURE() << "no model cache at '" << cache().string() << "' (SHADELAB_REQUIRE_MODELS)";
+    return false;
+}
+
+struct Case {
+    const char* path;  ///< under the cache, or absolute
+    double minCover;   ///< the fraction of pixels the model covers, at least
+};
+
+// The fraction of pixels that differ from the background (the framing camera keeps the model
+// inside the frame, so a blank or tiny image means the model or the camera is wrong).
+double coverage(const Image& img, Rgb background) {
+    const auto bg = [&](int c) { return static_cast<int>(std::lround(background[c] * 255.0f)); };
+    std::size_t n = 0;
+    for (int y = 0; y < img.height; ++y)
+        for (int x = 0; x < img.width; ++x) {
+            const std::uint8_t* p = img.pixel(x, y);
+            if (std::abs(p[0] - bg(0)) + std::abs(p[1] - bg(1)) + std::abs(p[2] - bg(2)) > 3) ++n;
+        }
+    return static_cast<double>(n) / (static_cast<double>(img.width) * img.height);
+}
+
+class Models : public ::testing::TestWithParam<Case> {};
+
+}  // namespace
+
+TEST_P(Models, RendersAsASceneAndFillsTheFrame) {
+    if (!haveCache()) GTEST_SKIP() << "no model cache: run scripts/fetch-test-models.sh";
+    const fs::path p = GetParam().path[0] == '/' ? fs::path(GetParam().path) : cache() / GetParam().path;
+    if (!fs::exists(p)) GTEST_SKIP() << p << " not present";
+    Scene scene = loadSceneFile(p.string());
+    scene.image.width = 160 * scene.image.width / scene.image.height;
+    scene.image.height = 160;
+    if (scene.cameraFit) frameObjects(scene);
+    RenderOptions o;
+    const Image img = renderCpu(scene, o);
+    const double c = coverage(img, scene.image.background);
+    EXPECT_GE(c, GetParam().minCover) << p;
+    EXPECT_LE(c, 1.0) << p;
+    if (const char* out = std::getenv("SHADELAB_MODELS_OUT")) {  // to look at them
+        fs::create_directories(out);
+        writePngAtomic((fs::path(out) / (p.stem().string() + p.extension().string().substr(1) + ".png")).string(), img);
+    }
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Debian, Models,
+    ::testing::Values(Case{"/usr/share/glmark2/models/bunny.obj", 0.10},
+                      Case{"usr/share/kivy-examples/3Drendering/monkey.obj", 0.10},
+                      Case{"usr/share/doc/castle-game-engine-doc/examples/viewport_and_scenes/shader_override/data/monkey.gltf", 0.10},
+                      Case{"usr/share/assimp/models/glTF2/2CylinderEngine-glTF-Binary/2CylinderEngine.glb", 0.30},
+                      Case{"usr/share/assimp/models/glTF2/BoxTextured-glTF/BoxTextured.gltf", 0.10},
+                      Case{"usr/share/assimp/models/glTF2/BoxTextured-glTF-Binary/BoxTextured.glb", 0.10},
+                      Case{"usr/share/assimp/models/glTF2/BoxTextured-glTF-Embedded/BoxTextured.gltf", 0.10},
+                      Case{"usr/share/assimp/models/glTF2/ClearCoat-glTF/ClearCoatTest.gltf", 0.10},
+                      Case{"usr/share/assimp/models/glTF2/glTF-Asset-Generator/Mesh_PrimitiveMode/Mesh_PrimitiveMode_05.gltf", 0.10},
+                      Case{"usr/share/assimp/models/glTF2/glTF-Asset-Generator/Mesh_PrimitiveMode/Mesh_PrimitiveMode_06.gltf", 0.10},
+                      Case{"usr/share/assimp/models/PLY/Wuson.ply", 0.05},
+                      Case{"usr/share/assimp/models/PLY/cube_binary.ply", 0.10},
+                      Case{"usr/share/assimp/models/STL/Wuson.stl", 0.05},
+                      Case{"usr/share/assimp/models/STL/Spider_binary.stl", 0.05},
+                      Case{"usr/share/assimp/models/STL/Spider_ascii.stl", 0.05},
+                      Case{"usr/share/assimp/models/STL/sphereWithHole.stl", 0.10},
+                      Case{"usr/share/assimp/models/OBJ/spider.obj", 0.05},
+                      Case{"usr/share/assimp/models/OBJ/WusonOBJ.obj", 0.05}));
+
+// assimp's own hostile glTF files: each refused with a message, none read out of bounds.
+TEST(BrokenModels, AreRefusedWithAMessage) {
+    if (!haveCache()) GTEST_SKIP() << "no model cache: run scripts/fetch-test-models.sh";
+    const fs::path g = cache() / "usr/share/assimp/models/glTF2";
+    const std::pair<const char*, const char*> cases[] = {
+        {"IndexOutOfRange/IndexOutOfRange.gltf", "but there are"},
+        {"IndexOutOfRange/AllIndicesOutOfRange.gltf", "but there are"},
+        {"RecursiveNodes/RecursiveNodes.gltf", "appears twice"},
+        {"BoxWithInfinites-glTF-Binary/BoxWithInfinites.glb", "not a finite number"},
+        {"MissingBin/BoxTextured.gltf", "not found"},
+        {"TestNoRootNode/NoScene.gltf", "no triangles"},
+        {"draco/2CylinderEngine.gltf", "cannot read glTF file"},
+        {"glTF-Asset-Generator/Mesh_PrimitiveMode/Mesh_PrimitiveMode_00.gltf", "only points or lines"},
+    };
+    for (const auto& [file, expected] : cases) {
+        if (!fs::exists(g / file)) continue;
+        try {
+            loadSceneFile((g / file).string());
+            ADD_FAILURE() << file << ": read without an error";
+        } catch (const InputError& e) {
+            EXPECT_NE(std::string(e.what()).find(expected), std::string::npos) << file << ": " << e.what();
+        }
+    }
+}
