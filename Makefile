@@ -3,7 +3,7 @@ BUILD     ?= build
 JOBS      ?= $(shell nproc 2>/dev/null || echo 2)
 STAMP     := $(BUILD)/.deps-installed
 
-.PHONY: all deps build models test run view bench clean
+.PHONY: all deps build models test test-asan fuzz run view bench clean
 
 all: build
 
@@ -52,5 +52,25 @@ bench: build
 	else echo "bench: $(ANCHORS) not found: timing shadelab alone"; fi
 	$(BUILD)/shadelab bench --suite bench/suite.json --anchors $(BUILD)/anchors --rounds $(ROUNDS)
 
+# libFuzzer on every loader (clang, ASan + UBSan; docs/fuzzing.md): FUZZ_SECONDS each.
+FUZZ_BUILD   ?= build-fuzz
+FUZZ_SECONDS ?= 60
+fuzz: deps
+	cmake -S . -B $(FUZZ_BUILD) -DCMAKE_CXX_COMPILER=clang++ -DSHADELAB_FUZZ=ON -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+	    -DSHADELAB_BUILD_TESTS=OFF -DSHADELAB_WITH_GL=OFF -DSHADELAB_BUILD_VIEWER=OFF > /dev/null
+	cmake --build $(FUZZ_BUILD) -j $(JOBS) --target fuzz-all
+	scripts/fuzz.sh $(FUZZ_BUILD) $(FUZZ_SECONDS)
+
+# The whole suite under AddressSanitizer + UndefinedBehaviorSanitizer (Mesa's and X's own
+# leaks suppressed by tests/lsan.supp, nothing else).
+ASAN_BUILD ?= build-asan
+test-asan: deps models
+	cmake -S . -B $(ASAN_BUILD) -DCMAKE_BUILD_TYPE=RelWithDebInfo -DSHADELAB_SANITIZE=address,undefined > /dev/null
+	cmake --build $(ASAN_BUILD) -j $(JOBS)
+	ASAN_OPTIONS=detect_leaks=1:abort_on_error=1:detect_stack_use_after_return=0 \
+	UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
+	LSAN_OPTIONS=suppressions=$(CURDIR)/tests/lsan.supp:print_suppressions=0 \
+	    ctest --test-dir $(ASAN_BUILD) --output-on-failure -j $(JOBS) --timeout 1200
+
 clean:
-	rm -rf $(BUILD) out
+	rm -rf $(BUILD) $(FUZZ_BUILD) $(ASAN_BUILD) out

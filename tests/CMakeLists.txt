@@ -11,7 +11,14 @@ function(shadelab_test name label)
         SHADELAB_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"
         SHADELAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
         SHADELAB_BINARY="$<TARGET_FILE:shadelab>")
-    gtest_discover_tests(${name} PROPERTIES LABELS ${label} ${SHADELAB_TEST_PROPERTIES_${name}} DISCOVERY_TIMEOUT 60)
+    if(SHADELAB_TEST_WHOLE_${name})
+        # One process for the whole executable (one GL context, Mesa initialised once): 7 CPU-s
+        # where a process per test case took 35.
+        add_test(NAME ${name} COMMAND ${name})
+        set_tests_properties(${name} PROPERTIES LABELS ${label} ${SHADELAB_TEST_PROPERTIES_${name}})
+    else()
+        gtest_discover_tests(${name} PROPERTIES LABELS ${label} ${SHADELAB_TEST_PROPERTIES_${name}} DISCOVERY_TIMEOUT 60)
+    endif()
 endfunction()
 
 shadelab_test(unit_tests unit
@@ -38,6 +45,7 @@ shadelab_test(render_tests render
     render/pathtrace_test.cpp)
 target_link_libraries(render_tests PRIVATE TBB::tbb)  # the tests read the renderer's internal frame
 
+set(SHADELAB_TEST_WHOLE_gl_tests ON)
 shadelab_test(gl_tests gl
     gl/parity_test.cpp
     gl/shader_function_test.cpp

@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <shadelab/model.h>
 #include <shadelab/backend.h>
 #include <shadelab/material.h>
 #include <shadelab/obj.h>
@@ -37,15 +38,16 @@ Command addInfo(CLI::App& app) {
                 fmt::print("reflection:   {} (microfacet D: {}; G: {})\n", nameList<ReflectionModel>(),
                            nameList<Distribution>(" | "), nameList<Geometry>(" | "));
                 fmt::print("lights:       {}\n", nameList<LightKind>());
-                fmt::print("shapes:       sphere, icosphere, cube, plane, cylinder, cone, torus, teapot, mesh (OBJ)\n");
+                fmt::print("shapes:       sphere, icosphere, cube, plane, cylinder, cone, torus, teapot, mesh (a model file)\n");
+                fmt::print("models:       {} (also in place of a scene file)\n", modelExtensions());
                 std::string names;
                 for (const auto& p : materialPresets()) names += (names.empty() ? "" : " ") + std::string(p.name);
                 fmt::print("materials:    {}\n", names);
                 fmt::print("image limit:  {} px per side, {} pixels\n", kMaxImageSide, kMaxImagePixels);
-                fmt::print("scene limits: numbers within ±{:g}; a scene file {} MiB, a mesh file {} GiB; {} point lights "
+                fmt::print("scene limits: numbers within ±{:g}; a scene file {} MiB, a model file {} GiB; {} triangles a model and a scene; {} point lights "
                            "(area lights counted as their samples, at most 64 × 64 each); objects and arrays nested 64 deep; "
                            "64 materials in a chain of \"base\"\n",
-                           kMaxSceneMagnitude, kMaxSceneFileBytes >> 20, kMaxMeshFileBytes >> 30, kMaxPointLights);
+                           kMaxSceneMagnitude, kMaxSceneFileBytes >> 20, kMaxMeshFileBytes >> 30, kMaxSceneTriangles, kMaxPointLights);
                 return 0;
             }};
 }

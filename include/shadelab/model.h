@@ -61,6 +61,8 @@ Model loadPly(const std::string& path);
 Model loadStl(const std::string& path);
 /// PLY and STL from bytes already in memory (the fuzzers' entry points); `name` is for messages.
 Model parsePly(const std::string& bytes, const std::string& name);
+/// glTF (JSON or GLB) from bytes; external buffers are read from `baseDir` (none when empty).
+Model parseGltf(const std::string& bytes, const std::string& name, const std::string& baseDir);
 Model parseStl(const std::string& bytes, const std::string& name);
 
 /// The largest model file (and glTF buffer) a loader reads: 1 GiB, a regular file.

@@ -22,5 +22,9 @@ using ObjPart = ModelPart;
 /// or parsed, or holds no faces.
 std::vector<ObjPart> loadObj(const std::string& path);
 
+/// An OBJ from bytes in memory (`name` for messages); `mtllib` files are read from `mtlDir`
+/// (none when it is empty). The fuzzers' entry point.
+std::vector<ObjPart> parseObj(const std::string& bytes, const std::string& name, const std::string& mtlDir);
+
 
 }  // namespace shadelab

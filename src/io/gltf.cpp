@@ -28,7 +28,11 @@ namespace {
 namespace tg = tinygltf;
 
 // Files named by the glTF (buffers, images): regular files within the size limit only.
-bool readWhole(std::vector<unsigned char>* out, std::string* err, const std::string& path, void*) {
+bool readWhole(std::vector<unsigned char>* out, std::string* err, const std::string& path, void* allowFiles) {
+    if (!allowFiles) {
+        if (err) *err += fmt::format("external file '{}' not read (parsing from memory)", path);
+        return false;
+    }
     try {
         const std::string bytes = readModelBytes(path, "glTF buffer");
         out->assign(bytes.begin(), bytes.end());
@@ -209,14 +213,17 @@ float spotExponent(double inner, double outer) {
 }  // namespace
 
 Model loadGltf(const std::string& path) {
-    const std::string bytes = readModelBytes(path);
+    const std::filesystem::path p(path);
+    return parseGltf(readModelBytes(path), path, p.has_parent_path() ? p.parent_path().string() : ".");
+}
+
+Model parseGltf(const std::string& bytes, const std::string& path, const std::string& base) {
     tg::TinyGLTF loader;
-    loader.SetFsCallbacks(tg::FsCallbacks{exists, expand, readWhole, noWrite, nullptr});
+    static int allow = 1;
+    loader.SetFsCallbacks(tg::FsCallbacks{exists, expand, readWhole, noWrite, base.empty() ? nullptr : &allow});
     loader.SetImageLoader(noImage, nullptr);
     tg::Model g;
     std::string err, warn;
-    const std::filesystem::path p(path);
-    const std::string base = p.has_parent_path() ? p.parent_path().string() : ".";
     const bool binary = bytes.size() >= 4 && std::memcmp(bytes.data(), "glTF", 4) == 0;
     if (bytes.size() > 0xFFFFFFFFu) throw InputError(fmt::format("mesh file '{}' is too large for glTF", path));
     const bool ok = binary ? loader.LoadBinaryFromMemory(&g, &err, &warn, reinterpret_cast<const unsigned char*>(bytes.data()),

@@ -29,36 +29,64 @@ Material fromMtl(const tinyobj::material_t& m) {
     return r;
 }
 
+// MTL files named by `mtllib`, beside the OBJ: regular files within the size limit only (a
+// `mtllib /dev/zero` would otherwise be read until memory runs out). A missing one is a warning,
+// as in tinyobjloader.
+class SafeMaterialReader : public tinyobj::MaterialReader {
+public:
+    explicit SafeMaterialReader(std::string dir) : dir_(std::move(dir)) {}
+    bool operator()(const std::string& matId, std::vector<tinyobj::material_t>* materials, std::map<std::string, int>* matMap,
+                    std::string* warn, std::string* err) override {
+        if (dir_.empty()) {  // parsing from memory: no files
+            if (warn) *warn += fmt::format("material file '{}' not read (no folder)\n", matId);
+            return false;
+        }
+        const std::string path = (std::filesystem::path(dir_) / matId).string();
+        std::string bytes;
+        try {
+            bytes = readModelBytes(path, "material file");
+        } catch (const InputError& e) {
+            if (std::filesystem::exists(path)) throw;  // there, but a device, a folder or too large
+            if (warn) *warn += fmt::format("{}\n", e.what());
+            return false;
+        }
+        std::istringstream in(bytes);
+        tinyobj::LoadMtl(matMap, materials, &in, warn, err);
+        return true;
+    }
+
+private:
+    std::string dir_;
+};
+
 }  // namespace
 
 std::vector<ObjPart> loadObj(const std::string& path) {
+    const std::string bytes = readModelBytes(path);
+    const std::filesystem::path p(path);
+    return parseObj(bytes, path, p.has_parent_path() ? p.parent_path().string() : ".");
+}
+
+std::vector<ObjPart> parseObj(const std::string& bytes, const std::string& path, const std::string& mtlDir) {
+    tinyobj::attrib_t attribStore;
+    std::vector<tinyobj::shape_t> shapesStore;
+    std::vector<tinyobj::material_t> materialsStore;
     {
-        std::ifstream probe(path, std::ios::binary);
-        if (!probe) throw InputError(fmt::format("cannot open mesh file '{}': {}", path, std::strerror(errno)));
+        std::string warn, err;
+        std::istringstream in(bytes);
+        SafeMaterialReader mtl(mtlDir);
+        // Polygons kept (not triangulated): a face is a polygon as the source gave it.
+        if (!tinyobj::LoadObj(&attribStore, &shapesStore, &materialsStore, &warn, &err, &in, &mtl, false, false))
+            throw InputError(fmt::format("cannot parse mesh file '{}': {}", path, err));
     }
-    if (std::filesystem::is_directory(path)) throw InputError(fmt::format("mesh file '{}' is a directory", path));
-    if (!std::filesystem::is_regular_file(path))
-        throw InputError(fmt::format("mesh file '{}' is not a regular file (a device or a FIFO?)", path));
-    if (std::filesystem::file_size(path) > kMaxMeshFileBytes)
-        throw InputError(fmt::format("mesh file '{}' is {} bytes, more than the {} GiB a mesh file may be", path,
-                                     std::filesystem::file_size(path), kMaxMeshFileBytes >> 30));
-
-    tinyobj::ObjReaderConfig config;
-    config.triangulate = false;  // keep polygons: a face is a polygon as the source gave it
-    config.vertex_color = false;
-    config.mtl_search_path = std::filesystem::path(path).parent_path().string();
-    tinyobj::ObjReader reader;
-    if (!reader.ParseFromFile(path, config))
-        throw InputError(fmt::format("cannot parse mesh file '{}': {}", path, reader.Error()));
-
-    const tinyobj::attrib_t& attrib = reader.GetAttrib();
-    const auto& materials = reader.GetMaterials();
+    const tinyobj::attrib_t& attrib = attribStore;
+    const auto& materials = materialsStore;
 
     // Every index in range (below), every number a finite number: tinyobj reads a word that is
     // not a number ("nan") as 0 and one too large for a float as infinity, so the vertex lines are
     // read once more here, with their line numbers.
     {
-        std::ifstream in(path, std::ios::binary);
+        std::istringstream in(bytes);
         std::string line;
         for (std::size_t number = 1; std::getline(in, line); ++number) {
             const std::size_t start = line.find_first_not_of(" \t");
@@ -83,11 +111,15 @@ std::vector<ObjPart> loadObj(const std::string& path) {
 
     // Does every corner carry a normal?
     bool allNormals = true;
-    std::size_t cornerCount = 0, faceNumber = 0;
-    for (const auto& shape : reader.GetShapes()) {
+    std::size_t cornerCount = 0, faceNumber = 0, triangles = 0;
+    for (const auto& shape : shapesStore) {
         std::size_t offset = 0;
         for (const auto n : shape.mesh.num_face_vertices) {
             ++faceNumber;
+            if (n >= 3) triangles += n - 2u;
+            if (triangles > kMaxModelTriangles)
+                throw InputError(fmt::format("mesh file '{}': more than {} triangles (the limit for one model)", path,
+                                             kMaxModelTriangles));
             for (std::size_t k = 0; k < n; ++k) {
                 const tinyobj::index_t& idx = shape.mesh.indices[offset + k];
                 ++cornerCount;
@@ -116,7 +148,7 @@ std::vector<ObjPart> loadObj(const std::string& path) {
     std::map<int, std::size_t> partOf;  // material id → builder, in order of first use
     std::vector<Builder> builders;
 
-    for (const auto& shape : reader.GetShapes()) {
+    for (const auto& shape : shapesStore) {
         std::size_t offset = 0;
         for (std::size_t f = 0; f < shape.mesh.num_face_vertices.size(); ++f) {
             const std::size_t n = shape.mesh.num_face_vertices[f];

@@ -119,10 +119,18 @@ Vec3 hemisphere(int i, int n) {
     return {r * std::cos(phi), r * std::sin(phi), z};
 }
 
+// The BRDF of the local model's Cook–Torrance term, as the renderer computes it
+// (specularCookTorrance: S = π·D·G·F / (4·N·V) multiplies Is directly, so S = π·(N·L)·f):
+// f = S / (π·N·L).
+Rgb localBrdf(float NoL, float NoV, float NoH, float VoH, float alpha, Rgb f0, const Microfacet& mf) {
+    return specularCookTorrance(NoL, NoV, NoH, VoH, alpha, f0, mf).S / (kPi * std::max(NoL, 1e-6f));  // 1e-6: the library's smallest cosine
+}
+
 }  // namespace
 
 TEST(Microfacet, Reciprocity) {
-    // f(L, V) = f(V, L): D and F depend on H (symmetric), and G is symmetric in L and V.
+    // f(L, V) = f(V, L) for the BRDF the renderer's term implies: D and F depend on H
+    // (symmetric), and G is symmetric in L and V.
     const Vec3 N(0, 0, 1);
     for (const Microfacet& mf : {kBeckmannCT, kGgxSmith, Microfacet{Distribution::Beckmann, Geometry::Smith}})
         for (float roughness : {0.2f, 0.5f, 0.9f})
@@ -130,8 +138,8 @@ TEST(Microfacet, Reciprocity) {
                 const Vec3 L = hemisphere(i, 40), V = hemisphere(39 - i, 40);
                 const Vec3 H = glm::normalize(L + V);
                 const float a = alphaFromRoughness(roughness);
-                const Rgb f = brdfCookTorrance(glm::dot(N, L), glm::dot(N, V), glm::dot(N, H), glm::dot(V, H), a, Rgb(0.5f), mf);
-                const Rgb g = brdfCookTorrance(glm::dot(N, V), glm::dot(N, L), glm::dot(N, H), glm::dot(L, H), a, Rgb(0.5f), mf);
+                const Rgb f = localBrdf(glm::dot(N, L), glm::dot(N, V), glm::dot(N, H), glm::dot(V, H), a, Rgb(0.5f), mf);
+                const Rgb g = localBrdf(glm::dot(N, V), glm::dot(N, L), glm::dot(N, H), glm::dot(L, H), a, Rgb(0.5f), mf);
                 expectRel(f.r, g.r, 1e-5);
             }
 }
@@ -159,8 +167,8 @@ TEST(Microfacet, DistributionsIntegrateToOne) {
 namespace {
 
 // Directional albedo ∫ f(L, V)(N·L) dωL for F0 = 1, by importance sampling the half vector from
-// D(h)(N·h) on a stratified grid. The test's own double-precision D gives the pdf; the library's
-// BRDF (its own D and G) is what is integrated, so errors in either show. Also returns the part
+// D(h)(N·h) on a stratified grid. The test's own double-precision D gives the pdf; the BRDF of
+// the renderer's term (localBrdf: its own D and G) is what is integrated, so errors in either show. Also returns the part
 // of the albedo that arrives from within `cone` radians of the mirror direction.
 struct Albedo {
     double total = 0.0, nearMirror = 0.0;
@@ -186,7 +194,7 @@ Albedo albedo(float thetaV, float roughness, const Microfacet& mf, double cone =
                                  ? alpha * alpha / (M_PI * std::pow(c * c * (alpha * alpha - 1.0) + 1.0, 2.0))
                                  : std::exp(-tan2 / (alpha * alpha)) / (M_PI * alpha * alpha * std::pow(c, 4.0));
             const double pdfL = D * c / (4.0 * VoH);  // pdf of L = pdf of H · |dωh/dωl|
-            const double f = brdfCookTorrance(static_cast<float>(L.z), static_cast<float>(V.z), static_cast<float>(c),
+            const double f = localBrdf(static_cast<float>(L.z), static_cast<float>(V.z), static_cast<float>(c),
                                               static_cast<float>(VoH), static_cast<float>(alpha), Rgb(1.0f), mf).r;
             const double w = f * L.z / pdfL / (grid * grid);
             a.total += w;

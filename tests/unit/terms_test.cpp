@@ -199,17 +199,33 @@ TEST(Encoding, ToByte) {
 }
 
 TEST(Invariants, PhongAndBlinnSymmetricInLAndV) {
-    // Both specular factors are symmetric under L ↔ V (R·V = R'·L for the mirror R' of V).
+    // The renderer's specular factors are symmetric under L ↔ V where both face the surface:
+    // Phong's R·V equals R'·L (R' the mirror of V), and Blinn's H is the same for L + V and V + L.
+    // A mistake in either function (R built from the wrong vector, the N·L test on the wrong
+    // side, a missing clamp) breaks the equality for some of these pairs.
     const Vec3 N = glm::normalize(Vec3(0.1f, 1.0f, 0.2f));
+    int both = 0;
     for (int i = 0; i < 50; ++i) {
-        const float a = 0.37f * i, b = 0.91f * i;
-        const Vec3 L = glm::normalize(Vec3(std::cos(a), 1.2f, std::sin(a)));
+        const float a = 0.37f * static_cast<float>(i), b = 0.91f * static_cast<float>(i);
+        const Vec3 L = glm::normalize(Vec3(std::cos(a), 1.2f * std::cos(0.3f * static_cast<float>(i)), std::sin(a)));
         const Vec3 V = glm::normalize(Vec3(std::sin(b), 0.8f, std::cos(b)));
         const float NoL = glm::dot(N, L), NoV = glm::dot(N, V);
-        const float RoV = glm::dot(2.0f * NoL * N - L, V), RoL = glm::dot(2.0f * NoV * N - V, L);
-        EXPECT_NEAR(RoV, RoL, 1e-5f);
-        EXPECT_NEAR(glm::dot(N, glm::normalize(L + V)), glm::dot(N, glm::normalize(V + L)), 1e-6f);
+        const Vec3 R = 2.0f * NoL * N - L, Rv = 2.0f * NoV * N - V;
+        for (const float n : {1.0f, 10.0f, 51.2f}) {
+            const float phong = specularPhong(NoL, glm::dot(R, V), n), phongSwapped = specularPhong(NoV, glm::dot(Rv, L), n);
+            const float blinn = specularBlinnPhong(NoL, glm::dot(N, glm::normalize(L + V)), n);
+            const float blinnSwapped = specularBlinnPhong(NoV, glm::dot(N, glm::normalize(V + L)), n);
+            if (NoL > 0.0f && NoV > 0.0f) {
+                EXPECT_NEAR(phong, phongSwapped, 2e-5f * n) << i;
+                EXPECT_NEAR(blinn, blinnSwapped, 1e-6f * n) << i;
+            } else if (NoL <= 0.0f) {
+                EXPECT_EQ(phong, 0.0f);  // the light behind the surface: no highlight
+                EXPECT_EQ(blinn, 0.0f);
+            }
+        }
+        both += NoL > 0.0f && NoV > 0.0f;
     }
+    EXPECT_GT(both, 20);  // most pairs test the symmetry itself
 }
 
 TEST(Materials, ClassicTable) {
