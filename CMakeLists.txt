@@ -91,6 +91,16 @@ target_compile_options(shadelab_core PRIVATE -ffp-contract=off)
 # The SIMD kernels: Highway compiles src/render/kernels_simd.cpp once per x86 target (AVX-512,
 # AVX2, SSE4, and a scalar fallback) and picks one at run time.
 set_source_files_properties(src/render/kernels_simd.cpp PROPERTIES COMPILE_DEFINITIONS "HWY_DISABLED_TARGETS=HWY_SSSE3")
+# Instrumented builds: the kernels (one file, four SIMD targets of deeply inlined code) take tens
+# of minutes to compile with debug information and a sanitizer; they build without debug
+# information (sanitized still, under SHADELAB_SANITIZE), and without instrumentation for
+# fuzzing, whose targets are the readers.
+if(SHADELAB_SANITIZE OR SHADELAB_FUZZ)
+    set_property(SOURCE src/render/kernels_simd.cpp APPEND PROPERTY COMPILE_OPTIONS -g0)
+endif()
+if(SHADELAB_FUZZ)
+    set_property(SOURCE src/render/kernels_simd.cpp APPEND PROPERTY COMPILE_OPTIONS -fno-sanitize=all)
+endif()
 
 # shadelab::io — scene JSON (line:column errors), models (OBJ/MTL, glTF, PLY, STL), PNG.
 add_library(shadelab_io STATIC

@@ -1,5 +1,7 @@
 #include "io/json_locate.h"
 
+#include <stdexcept>
+
 namespace shadelab::detail {
 
 namespace {
@@ -121,9 +123,14 @@ private:
             string();
             return;
         }
+        const std::size_t start = i_;
         while (i_ < s_.size() && s_[i_] != ',' && s_[i_] != ']' && s_[i_] != '}' && s_[i_] != ' ' && s_[i_] != '\t' &&
                s_[i_] != '\n' && s_[i_] != '\r')  // number, true, false, null
             ++i_;
+        // Only text that is not JSON has an empty value here (a ':' or ',' where a value starts);
+        // stopping is what keeps the scan linear on such text (it is also asked about text
+        // whose parse failed).
+        if (i_ == start) throw std::runtime_error("not JSON: no value at offset " + std::to_string(start));
     }
 
     const std::string& s_;

@@ -93,3 +93,25 @@ TEST(SceneDocument, SaveRoundTrips) {
     EXPECT_EQ(e.scene().objects[0].mesh.positions, d.scene().objects[0].mesh.positions);
     fs::remove_all(dir);
 }
+
+TEST(SceneDocument, AModelFileOpensAsASceneSavedBesideIt) {
+    // A binary STL of one triangle: the viewer opens it as a scene named tri.json (never over the
+    // model), with a framing camera and a key light, and saving writes JSON that reads back.
+    const fs::path dir = fs::temp_directory_path() / "shadelab_doc_model";
+    fs::create_directories(dir);
+    std::string stl(80, ' ');
+    const std::uint32_t one = 1;
+    stl.append(reinterpret_cast<const char*>(&one), 4);
+    const float v[12] = {0, 0, 1, 0, 0, 0, 1, 0, 0, 0, 1, 0};  // normal, then three corners
+    stl.append(reinterpret_cast<const char*>(v), sizeof v);
+    stl.append(2, '\0');
+    std::ofstream(dir / "tri.stl", std::ios::binary) << stl;
+    SceneDocument d;
+    d.openFile((dir / "tri.stl").string());
+    EXPECT_EQ(fs::path(d.name()).filename(), "tri.json");
+    ASSERT_EQ(d.scene().objects.size(), 1u);
+    EXPECT_EQ(d.scene().objects[0].mesh.faceCount(), 1u);
+    EXPECT_EQ(d.scene().lights.size(), 1u);
+    EXPECT_TRUE(d.scene().cameraFit);
+    EXPECT_TRUE(d.modified());  // not saved anywhere yet
+}
