@@ -311,7 +311,7 @@ Model parsePly(const std::string& bytes, const std::string& name) {
                     }
                 }
             }
-        } else {
+        } else if (!e.properties.empty()) {  // an element of no properties holds no bytes, whatever its count
             for (std::uint64_t k = 0; k < e.count; ++k)
                 for (const Property& p : e.properties) {
                     if (!p.list) {
