@@ -140,7 +140,7 @@ Model parsePly(const std::string& bytes, const std::string& name) {
         if (e == std::string_view::npos) e = all.size();
         out = all.substr(pos, e - pos);
         if (!out.empty() && out.back() == '\r') out.remove_suffix(1);
-        pos = e + 1;
+        pos = e == all.size() ? e : e + 1;  // the last line may have no newline
         ++line;
         return true;
     };
