@@ -6,6 +6,7 @@
 #pragma once
 
 #include <cstdint>
+#include <deque>
 #include <vector>
 
 #include <shadelab/math.h>
@@ -59,6 +60,8 @@ const Mesh& withVertexNormals(const Mesh& m, NormalWeighting w, Mesh& storage);
 
 /// Object-space vertex normals for the meshes of a scene that lack them (eq. 10.9), one entry
 /// per object index, kept while the mesh's content is unchanged: what every backend draws with.
+/// A reference returned stays valid while later objects are asked for (a frame holds one per
+/// object).
 class NormalCache {
 public:
     const std::vector<Vec3>& normalsFor(std::size_t object, const Mesh& mesh, NormalWeighting w);
@@ -70,7 +73,7 @@ private:
         NormalWeighting weighting = NormalWeighting::Area;
         std::vector<Vec3> normals;
     };
-    std::vector<Entry> entries_;
+    std::deque<Entry> entries_;  // a deque: growing it keeps the references already handed out
 };
 
 }  // namespace shadelab

@@ -164,3 +164,17 @@ TEST(Shapes, ConvexityIsTrue) {
     EXPECT_EQ(makeTorus(1.0f, 0.25f, 16, 8).convexity, Convexity::None);
     EXPECT_EQ(makeTeapot(1.0f, 4).convexity, Convexity::None);
 }
+
+TEST(Normals, CachedNormalsStayWhereTheyAreWhileMoreObjectsAreAsked) {
+    // A frame keeps a pointer to each object's normals while it asks for the next object's: the
+    // cache may not move an entry it has handed out (ASan found a use after free when its
+    // storage grew under a scene of many meshes without normals).
+    NormalCache cache;
+    Mesh m = makeCube(1.0f);
+    m.normals.clear();
+    const std::vector<Vec3>* first = &cache.normalsFor(0, m, NormalWeighting::Area);
+    const std::vector<Vec3> copy = *first;
+    for (std::size_t i = 1; i < 200; ++i) cache.normalsFor(i, m, NormalWeighting::Area);
+    EXPECT_EQ(first, &cache.normalsFor(0, m, NormalWeighting::Area));
+    EXPECT_EQ(*first, copy);
+}
