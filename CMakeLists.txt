@@ -179,6 +179,7 @@ if(SHADELAB_BUILD_VIEWER AND SHADELAB_WITH_GL)
         add_executable(shadelab-view apps/view/main.cpp apps/view/app.cpp apps/view/panels.cpp apps/view/script.cpp apps/view/text.cpp)
         target_link_libraries(shadelab-view PRIVATE shadelab::io shadelab::backends PkgConfig::IMGUI glfw PkgConfig::EPOXY
                                                     CLI11::CLI11 fmt::fmt ${CMAKE_DL_LIBS} shadelab::warnings)
+        target_include_directories(shadelab-view PRIVATE ${PROJECT_SOURCE_DIR}/src)
         target_compile_definitions(shadelab-view PRIVATE SHADELAB_GALLERY_DIR="${PROJECT_SOURCE_DIR}/scenes/gallery"
                                                          SHADELAB_SCENES_DIR="${PROJECT_SOURCE_DIR}/scenes")
         set_target_properties(shadelab-view PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})

@@ -73,6 +73,8 @@ Command addRender(CLI::App& app) {
         "  shadelab render scenes/shading.json -o flat.png --shading flat\n"
         "  shadelab render scenes/attenuation.json -o a.png --set 'lights.0.attenuation=[0,0,1]'\n"
         "  shadelab render scenes/cornell-box.json -o cornell.png --backend pathtrace --samples 256\n"
+        "  shadelab render model.glb -o model.png   (a model file as a scene: its camera and lights,\n"
+        "                                           or a framing camera and a key light)\n"
         "The PNG is written to a temporary file and renamed into place: a failed run leaves\n"
         "no partial file, and an existing file is only replaced by a complete image.");
     auto opts = std::make_shared<SceneOptions>();

@@ -17,7 +17,8 @@
 namespace shadelab::cli {
 
 void addSceneOptions(CLI::App& cmd, SceneOptions& o, bool withBackend, bool sceneRequired) {
-    cmd.add_option("scene", o.scene, "Scene file (JSON; see docs/scene-format.md)")->required(sceneRequired);
+    cmd.add_option("scene", o.scene, "Scene file (JSON; see docs/scene-format.md), or a model file (glTF, OBJ, PLY, STL) as a scene")
+        ->required(sceneRequired);
     cmd.add_option("--width", o.width, "Image width in pixels (overrides image.width)")
         ->check(CLI::Range(1, kMaxImageSide));
     cmd.add_option("--height", o.height, "Image height in pixels (overrides image.height)")

@@ -33,6 +33,7 @@
 #include <shadelab/scene_document.h>
 
 #include "app.h"
+#include "util/keep_loaded.h"
 #include "text.h"
 
 namespace shadelab::view {
@@ -75,6 +76,7 @@ bool App::openWindow(int width, int height) {
         window_ = glfwCreateWindow(width, height, "shadelab-view", nullptr, nullptr);
         if (window_) {
             glfwMakeContextCurrent(window_);
+            ::shadelab::detail::keepLoadedLibraries();  // sanitizer builds: the driver stays loaded (util/keep_loaded.h)
             if (epoxy_gl_version() >= 33) {
                 compatContext_ = compat;
                 break;

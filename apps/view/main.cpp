@@ -14,7 +14,8 @@ int main(int argc, char** argv) {
     CLI::App app{"shadelab-view — the chapter's lighting and shading, live: change a coefficient and watch the surface\n"
                  "change, click a pixel and read the equation that coloured it.",
                  "shadelab-view"};
-    app.add_option("scene", o.scene, "Scene file to open (JSON; see docs/scene-format.md); without one, a default scene");
+    app.add_option("scene", o.scene, "Scene file to open (JSON; see docs/scene-format.md), or a model file (glTF, OBJ, PLY, STL;\n"
+                                     "docs/models.md) as a scene; without one, a default scene");
     std::string size = "1280x720";
     app.add_option("--size", size, "The area of the 3D view, WxH (the window adds the panel on the left; the view keeps the scene's aspect)");
     app.add_option("--script", o.script,

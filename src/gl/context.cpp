@@ -1,4 +1,5 @@
 #include "gl/context.h"
+#include "util/keep_loaded.h"
 
 #include <vector>
 
@@ -91,6 +92,7 @@ Context::Context(Profile profile) {
         context_ = EGL_NO_CONTEXT;
         fail("eglMakeCurrent without a surface: " + e);
     }
+    ::shadelab::detail::keepLoadedLibraries();  // sanitizer builds: the driver stays loaded (util/keep_loaded.h)
 }
 
 Context::~Context() {
