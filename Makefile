@@ -56,6 +56,7 @@ bench: build
 FUZZ_BUILD   ?= build-fuzz
 FUZZ_SECONDS ?= 60
 fuzz: deps
+	scripts/install-deps.sh fuzz
 	cmake -S . -B $(FUZZ_BUILD) -DCMAKE_CXX_COMPILER=clang++ -DSHADELAB_FUZZ=ON -DCMAKE_BUILD_TYPE=RelWithDebInfo \
 	    -DSHADELAB_BUILD_TESTS=OFF -DSHADELAB_WITH_GL=OFF -DSHADELAB_BUILD_VIEWER=OFF > /dev/null
 	cmake --build $(FUZZ_BUILD) -j $(JOBS) --target fuzz-all

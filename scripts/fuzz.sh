@@ -5,6 +5,7 @@
 # executions, their rate and the coverage (libFuzzer's `cov:` edges and `ft:` features).
 # A crash leaves its input in BUILD/fuzz/crashes/NAME-*; fix it, then keep the input in
 # fuzz/regressions/NAME/ (the ordinary build replays those: ctest -R Fuzz).
+# FUZZ_SEED=N fixes libFuzzer's random seed (CI uses 1; 0, the default, picks one).
 # Usage: scripts/fuzz.sh BUILD SECONDS [NAME...]
 set -uo pipefail
 
@@ -38,7 +39,7 @@ for name in "${names[@]}"; do
     for s in "${seeds[@]}" "${extra[@]}"; do [[ -n $s && -d $s ]] && dirs+=("$s"); done
     log="$dir/$name.log"
     # -rss_limit_mb: the loaders' limits keep memory bounded; -timeout: no input may hang.
-    "$exe" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=3072 -max_len=65536 -print_final_stats=1 \
+    "$exe" -max_total_time="$seconds" -seed="${FUZZ_SEED:-0}" -timeout=10 -rss_limit_mb=3072 -max_len=65536 -print_final_stats=1 \
         -artifact_prefix="$dir/crashes/$name-" "$corpus" "${dirs[@]}" > "$log" 2>&1
     rc=$?
     execs=$(grep -o 'stat::number_of_executed_units: *[0-9]*' "$log" | grep -o '[0-9]*$' | tail -1)

@@ -2,6 +2,7 @@
 # Installs the Debian packages shadelab needs to build and test. Idempotent: packages that
 # are already installed are skipped, and nothing is done when all of them are present.
 # Usage: scripts/install-deps.sh        (as root, or with sudo available)
+#        scripts/install-deps.sh fuzz   also clang and its libFuzzer runtime (make fuzz)
 set -euo pipefail
 
 packages=(
@@ -28,6 +29,10 @@ packages=(
     libglfw3-dev libimgui-dev          # shadelab-view: the window and its panels (GLFW 3, Dear ImGui 1.86)
     xvfb xauth xdotool                 # shadelab-view's tests: an X server without a screen, and real input
 )
+
+if [[ ${1:-} == fuzz ]]; then
+    packages+=(clang libclang-rt-dev)  # make fuzz: clang's libFuzzer, ASan and UBSan runtimes
+fi
 
 missing=()
 for p in "${packages[@]}"; do

@@ -370,3 +370,23 @@ TEST(CameraFit, TheBoundingSphereFillsTheNarrowerFieldOfView) {
     EXPECT_NEAR(s.camera.nearPlane, 2.571964f - 1.05f * std::sqrt(3.0f), 1e-5f);
     EXPECT_NEAR(s.camera.farPlane, 2.571964f + 1.05f * std::sqrt(3.0f), 1e-5f);
 }
+
+TEST(ModelFiles, MissingFoldersDevicesAndSymlinkLoopsAreClearErrors) {
+    const auto loop = dir() / "loop.ply";
+    std::filesystem::remove(loop);
+    std::filesystem::create_symlink(loop.filename(), loop);  // a link to itself
+    EXPECT_THAT(messageOf([&] { loadModel(loop.string()); }), HasSubstr("symbolic links"));
+    EXPECT_THAT(messageOf([] { loadModel("/dev/zero.stl"); }), HasSubstr("no such file"));
+    EXPECT_THAT(messageOf([] { loadModel(dir().string() + "/"); }), HasSubstr("unknown model format"));
+    std::filesystem::create_directories(dir() / "folder.obj");
+    EXPECT_THAT(messageOf([] { loadModel((dir() / "folder.obj").string()); }), HasSubstr("is a directory"));
+    const auto dev = dir() / "zero.stl";
+    std::filesystem::remove(dev);
+    std::filesystem::create_symlink("/dev/zero", dev);
+    EXPECT_THAT(messageOf([&] { loadModel(dev.string()); }), HasSubstr("not a regular file"));
+    // In a scene: relative to the scene file's folder, `..` allowed.
+    std::filesystem::create_directories(dir() / "sub");
+    writeTemp("up.stl", binaryStl());
+    const std::string scene = writeTemp("sub/s.json", R"({"objects": [{"shape": "mesh", "file": "../up.stl"}]})");
+    EXPECT_EQ(loadSceneFile(scene).objects.size(), 1u);
+}
