@@ -63,6 +63,7 @@ add_library(shadelab_core STATIC
     src/core/microfacet.cpp
     src/core/bsdf.cpp
     src/core/camera.cpp
+    src/core/texture.cpp
     src/geometry/mesh.cpp
     src/geometry/shapes.cpp
     src/geometry/teapot.cpp
@@ -111,6 +112,7 @@ add_library(shadelab_io STATIC
     src/io/gltf.cpp
     src/io/ply.cpp
     src/io/stl.cpp
+    src/io/texture_io.cpp
     src/io/png.cpp
     src/io/probe_json.cpp
     src/io/scene_document.cpp
@@ -119,7 +121,7 @@ add_library(shadelab::io ALIAS shadelab_io)
 target_include_directories(shadelab_io PUBLIC ${PROJECT_SOURCE_DIR}/include
                                        PRIVATE ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(shadelab_io PUBLIC shadelab::core nlohmann_json::nlohmann_json
-                                  PRIVATE tinyobjloader::tinyobjloader TinyGLTF::TinyGLTF PNG::PNG fmt::fmt
+                                  PRIVATE tinyobjloader::tinyobjloader TinyGLTF::TinyGLTF PNG::PNG PkgConfig::STB fmt::fmt
                                           shadelab::warnings)
 
 # shadelab::backends — the renderers behind --backend: cpu, and with GL, gl and gl-fixed.

@@ -181,6 +181,21 @@ vec3 lightTermsProducts(vec3 P, vec3 N, vec3 V, Material m, int model, int distr
     return k * (hasAmbient ? kaIa + sum : sum);
 }
 
+// The diffuse term alone, k·(Kd·Id)·d with Oren–Nayar's factor and the shadow's visibility:
+// a textured surface lit per vertex keeps it apart, for the texel to scale per pixel (mirror of
+// shadePoint's Terms::Diffuse).
+vec3 diffuseTermOnly(vec3 P, vec3 N, vec3 V, Material m, int model, PunctualLight light) {
+    Incidence inc = incidence(light, P);
+    float k = inc.fAtt * inc.fSpot;
+    float NoL = dot(N, inc.L);
+    float diffuse = diffuseLambert(NoL);
+    if (model == kModelOrenNayar && NoL > 0.0) diffuse *= orenNayarFactor(N, inc.L, V, m.roughness);
+#ifdef SL_SHADOWS
+    if (light.shadow >= 0 && NoL > 0.0) diffuse *= shadowVisibility(light, P, inc.L, NoL);
+#endif
+    return (k * diffuse) * (m.kd * light.id);
+}
+
 vec3 lightTermsWith(vec3 P, vec3 N, vec3 V, Material m, int model, int distribution, int geometry,
                     PunctualLight light, bool hasAmbient) {
     return lightTermsProducts(P, N, V, m, model, distribution, geometry, light, hasAmbient, false, m.ka * light.ia,

@@ -7,6 +7,13 @@
 
 in vec3 aPosition;  // object space
 in vec3 aNormal;    // object space
+#ifdef SL_TEXTURE
+// A diffuse texture (SL_TEXTURE): the generated shadeRest (eq. 10.7 without the lights' diffuse
+// terms) and shadeDiffuse (those terms) are interpolated apart, so that the fragment shader can
+// scale the diffuse ones by the texel (the CPU's Terms::NoDiffuse and Terms::Diffuse).
+in vec2 aUv;
+out vec2 vUv;
+#endif
 #if SL_SHADING == 0 && SL_FLAT_CENTROID
 in vec3 aFlatP;     // the face centroid, object space
 in vec3 aFlatN;     // the face's Newell normal, object space
@@ -26,10 +33,22 @@ out vec3 vFront;
 #if SL_TWO_SIDED
 out vec3 vBack;
 #endif
+#ifdef SL_TEXTURE
+out vec3 vFrontD;
+#if SL_TWO_SIDED
+out vec3 vBackD;
+#endif
+#endif
 #else
 flat out vec3 vFlatFront;
 #if SL_TWO_SIDED
 flat out vec3 vFlatBack;
+#endif
+#ifdef SL_TEXTURE
+flat out vec3 vFlatFrontD;
+#if SL_TWO_SIDED
+flat out vec3 vFlatBackD;
+#endif
 #endif
 #endif
 
@@ -51,14 +70,26 @@ void main() {
     vec3 P = (uModelMatrix * vec4(aPosition, 1.0)).xyz;
     vec3 N = unitOrZero(uNormalMatrix * aNormal);
     gl_Position = uViewProj * vec4(P, 1.0);
+#ifdef SL_TEXTURE
+    vUv = aUv;
+#endif
 #if SL_SHADING == 2
     vP = P;
     vN = N;
 #elif SL_SHADING == 1
     vec3 V = viewVector(P);
+#ifdef SL_TEXTURE
+    vFront = saturate(shadeRest(P, N, V));
+    vFrontD = saturate(shadeDiffuse(P, N, V));
+#if SL_TWO_SIDED
+    vBack = saturate(shadeRest(P, -N, V));
+    vBackD = saturate(shadeDiffuse(P, -N, V));
+#endif
+#else
     vFront = saturate(shadeAll(P, N, V));
 #if SL_TWO_SIDED
     vBack = saturate(shadeAll(P, -N, V));
+#endif
 #endif
 #else
 #if SL_FLAT_CENTROID
@@ -69,9 +100,18 @@ void main() {
     vec3 fn = N;
 #endif
     vec3 V = viewVector(fp);
+#ifdef SL_TEXTURE
+    vFlatFront = saturate(shadeRest(fp, fn, V));
+    vFlatFrontD = saturate(shadeDiffuse(fp, fn, V));
+#if SL_TWO_SIDED
+    vFlatBack = saturate(shadeRest(fp, -fn, V));
+    vFlatBackD = saturate(shadeDiffuse(fp, -fn, V));
+#endif
+#else
     vFlatFront = saturate(shadeAll(fp, fn, V));
 #if SL_TWO_SIDED
     vFlatBack = saturate(shadeAll(fp, -fn, V));
+#endif
 #endif
 #endif
 }

@@ -32,7 +32,8 @@ shadelab_test(unit_tests unit
     unit/bsdf_test.cpp
     unit/fastmath_test.cpp
     unit/names_test.cpp
-    unit/scene_document_test.cpp)
+    unit/scene_document_test.cpp
+    unit/texture_test.cpp)
 target_link_libraries(unit_tests PRIVATE TBB::tbb fmt::fmt)  # fastmath_test reads the kernel tables
 
 shadelab_test(render_tests render

@@ -87,6 +87,17 @@ void printHuman(const ProbeResult& r) {
     if (r.reflection.model == ReflectionModel::CookTorrance)
         fmt::print(" ({} D, {} G)", nameOf(r.reflection.microfacet.distribution), nameOf(r.reflection.microfacet.geometry));
     fmt::print("\nsurface point seen: {}\n", v3(r.position));
+    if (r.texture) {
+        const ProbeTexture& t = *r.texture;
+        const TextureSample& s = t.sample;
+        fmt::print("texture '{}' ({}×{}, {} levels) at (s, t) = ({:.5f}, {:.5f}): ρ = {:.4f} texels per pixel, λ = log2 ρ = {:.4f}\n",
+                   t.name, t.width, t.height, t.levels, s.st.x, s.st.y, s.rho, s.lambda);
+        if (!(s.lambda > 0.0f)) fmt::print("  magnified: bilinear on level 0");
+        else if (s.level == s.level2) fmt::print("  minified past the last level: bilinear on level {}", s.level);
+        else fmt::print("  minified: bilinear on levels {} and {}, mixed {:.4f} : {:.4f}", s.level, s.level2, 1.0f - s.mix, s.mix);
+        fmt::print(" → texel {} (linear)\n", v3(s.value));
+        fmt::print("  Kd × texel = {}\n", v3(t.kd));
+    }
     switch (r.shading) {
         case ShadingMode::Phong:
             fmt::print("Phong shading: N interpolated from the vertex normals and renormalized, lit here:\n");
@@ -105,8 +116,15 @@ void printHuman(const ProbeResult& r) {
                 fmt::print("  vertex {} (weight {:.5f}):\n", k, r.weights[k]);
                 printEvaluation(r, r.evaluations[k], r.evaluationsClamped[k], "    ");
             }
-            fmt::print("Σ weightᵢ·clampedᵢ                 = {}\n", v3(r.color));
+            if (!r.texture) fmt::print("Σ weightᵢ·clampedᵢ                 = {}\n", v3(r.color));
             break;
+    }
+    if (r.texture && r.shading != ShadingMode::Phong) {
+        fmt::print("textured {}: the diffuse terms were lit apart (Kd, no texel) and the rest without them, each clamped;\n",
+                   nameOf(r.shading));
+        fmt::print("  rest (Ke + Ka·A + Σ ambient + specular) = {}\n", v3(r.texture->rest));
+        fmt::print("  diffuse (Σ f_att·f_spot·Kd·Id·max(N·L, 0)) = {}\n", v3(r.texture->diffuse));
+        fmt::print("  rest + texel × diffuse = {}\n", v3(r.color));
     }
     fmt::print("8-bit{}: ({}, {}, {})\n", r.srgb ? " (sRGB-encoded)" : "", r.rgb8[0], r.rgb8[1], r.rgb8[2]);
 }

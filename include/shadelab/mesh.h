@@ -28,6 +28,7 @@ enum class Convexity : std::uint8_t { None, Closed, Flat };
 struct Mesh {
     std::vector<Vec3> positions;        ///< per vertex
     std::vector<Vec3> normals;          ///< per vertex, unit; empty until given or computed
+    std::vector<Vec2> uvs;              ///< per vertex texture coordinates (s, t), t up; empty when none
     std::vector<std::uint32_t> corners; ///< vertex index of each face corner, face after face
     std::vector<std::uint32_t> faceStart{0};  ///< face f is corners[faceStart[f] .. faceStart[f+1])
     /// Optional: vertices with the same `smoothGroup` id are one point for normal averaging

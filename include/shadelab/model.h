@@ -14,6 +14,7 @@
 
 #include <cstddef>
 
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -23,6 +24,7 @@
 #include <shadelab/material.h>
 #include <shadelab/mesh.h>
 #include <shadelab/shade.h>
+#include <shadelab/texture.h>
 
 namespace shadelab {
 
@@ -31,6 +33,7 @@ struct ModelPart {
     std::optional<Material> material;  ///< from the file (OBJ's MTL, glTF's material), if any
     std::string materialName;
     std::optional<ReflectionModel> reflection;  ///< glTF's PBR materials: cook-torrance
+    std::shared_ptr<const Texture> texture;     ///< the diffuse texture (MTL map_Kd, glTF baseColorTexture), if any
 };
 
 struct ModelCamera {
@@ -45,6 +48,7 @@ struct Model {
     std::vector<ModelCamera> cameras;  ///< glTF: the perspective cameras of the default scene, in node order
     std::vector<Light> lights;         ///< glTF: KHR_lights_punctual lights of the default scene
     std::vector<std::string> notes;    ///< what was approximated or left out (printed on stderr by the CLI)
+    std::string textureFile;           ///< PLY: the image its "comment TextureFile" line names (loadPly reads it)
 };
 
 /// The model formats, by file extension (case-insensitive): obj, gltf, glb, ply, stl.

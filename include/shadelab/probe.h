@@ -10,12 +10,14 @@
 
 #include <array>
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
 
 #include <shadelab/scene.h>
 #include <shadelab/shade.h>
+#include <shadelab/texture.h>
 
 namespace shadelab {
 
@@ -33,6 +35,18 @@ struct Evaluation {
     Rgb globalAmbient{0.0f};  ///< Ka·A
     std::vector<LightTerms> lights;
     Rgb sum{0.0f};            ///< the unclamped total
+};
+
+/// A textured pixel's lookup: where in the texture, which levels, what colour, and how it
+/// entered the pixel.
+struct ProbeTexture {
+    std::string name;  ///< the texture's file
+    int width = 0, height = 0, levels = 0;
+    TextureSample sample;
+    Rgb kd{0.0f};  ///< Kd × texel: the diffuse coefficient at the pixel
+    /// flat and Gouraud: the pixel is rest + texel × diffuse, both as interpolated (each clamped
+    /// where it was lit: the vertices, or the face)
+    Rgb rest{0.0f}, diffuse{0.0f};
 };
 
 struct ProbeResult {
@@ -59,6 +73,7 @@ struct ProbeResult {
     /// three, one per vertex of the triangle.
     std::vector<Evaluation> evaluations;
     std::vector<Rgb> evaluationsClamped;
+    std::optional<ProbeTexture> texture;  ///< a textured object's lookup (Phong: its evaluation used kd)
 
     Rgb color{0.0f};    ///< the unclamped value (Gouraud: Σ weightᵢ·clamp(vertex colourᵢ))
     Rgb clamped{0.0f};  ///< clamped to [0, 1]

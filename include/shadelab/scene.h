@@ -5,6 +5,7 @@
 // reflection overrides of the scene's `render` defaults.
 #pragma once
 
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -14,6 +15,7 @@
 #include <shadelab/material.h>
 #include <shadelab/mesh.h>
 #include <shadelab/shade.h>
+#include <shadelab/texture.h>
 
 namespace shadelab {
 
@@ -65,6 +67,8 @@ struct Object {
     Mesh mesh;              ///< object space; normals empty where the source had none (eq. 10.9 fills them)
     Material material;
     std::string materialName;
+    /// A diffuse texture: Kd at a pixel is Kd × the texel at the mesh's (s, t) (docs/textures.md).
+    std::shared_ptr<const Texture> texture;
     std::optional<ShadingMode> shading;
     std::optional<ReflectionModel> reflection;
     std::optional<Microfacet> microfacet;

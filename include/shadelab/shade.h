@@ -49,6 +49,10 @@ inline float specularBlinnPhong(float NoL, float NoH, float n) {
     return NoL > 0.0f ? powSafe(glm::max(NoH, 0.0f), n) : 0.0f;
 }
 
+/// Which terms of eq. 10.7 a sum holds: all of them; all but the lights' diffuse terms
+/// (Ke + Ka·A + Σ ambient + specular); only the diffuse terms (Σ f_att·f_spot·Kd·Id·max(N·L, 0)).
+enum class Terms { All, NoDiffuse, Diffuse };
+
 /// The geometry of one shading evaluation.
 struct SurfacePoint {
     Vec3 P{0.0f};  ///< position, world space
@@ -147,10 +151,13 @@ struct NoShadows {
 /// The unclamped colour of eq. 10.7 at s. `sink.light(terms)` is called once per light when
 /// Sink::kRecords is true. `shadowed(i, P)` says whether light i is blocked from P (asked only
 /// where N·L > 0): its diffuse and specular terms are then 0 (its ambient term stays).
+/// `terms` picks part of the sum (a textured Gouraud or flat surface lights its vertices twice:
+/// the diffuse terms, which the texel scales per pixel, and the rest); the sink records all.
 template <class Sink = NullSink, class Shadowed = NoShadows>
 Rgb shadePoint(const SurfacePoint& s, const Material& m, const Reflection& r,
-               std::span<const PunctualLight> lights, Rgb globalAmbient, Sink& sink, const Shadowed& shadowed = {}) {
-    Rgb I = m.ke + m.ka * globalAmbient;
+               std::span<const PunctualLight> lights, Rgb globalAmbient, Sink& sink, const Shadowed& shadowed = {},
+               Terms terms = Terms::All) {
+    Rgb I = terms == Terms::Diffuse ? Rgb(0.0f) : m.ke + m.ka * globalAmbient;
     for (std::size_t i = 0; i < lights.size(); ++i) {
         LightTerms t = lightTerms(s, m, r, lights[i], static_cast<int>(i));
         // Only a light that faces the point can be blocked from it: where N·L ≤ 0 its diffuse
@@ -159,7 +166,9 @@ Rgb shadePoint(const SurfacePoint& s, const Material& m, const Reflection& r,
             t.diffuse = t.specular = Rgb(0.0f);
             t.shadowed = true;
         }
-        I += t.ambient + t.diffuse + t.specular;
+        if (terms == Terms::All) I += t.ambient + t.diffuse + t.specular;
+        else if (terms == Terms::NoDiffuse) I += t.ambient + t.specular;
+        else I += t.diffuse;
         if constexpr (Sink::kRecords) sink.light(t);
     }
     return I;

@@ -36,6 +36,8 @@ Mesh makeSphere(float radius, int segments, int rings) {
             const float phi = kTwoPi * static_cast<float>(s) / static_cast<float>(segments);
             const Vec3 n(std::sin(theta) * std::sin(phi), std::cos(theta), std::sin(theta) * std::cos(phi));
             m.addVertex(radius * n, n);
+            // An equirectangular map: s round the equator from +z towards +x, t = 1 at the north pole.
+            m.uvs.emplace_back(static_cast<float>(s) / static_cast<float>(segments), 1.0f - static_cast<float>(r) / static_cast<float>(rings));
         }
     }
     for (int r = 0; r < rings; ++r)
@@ -100,6 +102,9 @@ Mesh makeCube(float size) {
                 p[u] = du * h;
                 p[v] = dv * h;
                 c.push_back(m.addVertex(p, n));
+                // The whole image on each face, upright and unmirrored seen from outside: s along
+                // sign·e_u, t along e_v (a right-handed frame with the outward normal).
+                m.uvs.emplace_back(0.5f * (sign * du + 1.0f), 0.5f * (dv + 1.0f));
             }
             addOrientedFace(m, c);
         }
@@ -116,6 +121,8 @@ Mesh makePlane(float size, int subdivisions) {
             const float x = size * (static_cast<float>(i) / static_cast<float>(n) - 0.5f);
             const float z = size * (static_cast<float>(j) / static_cast<float>(n) - 0.5f);
             m.addVertex({x, 0.0f, z}, up);
+            // Seen from above with −z up the page: the image upright, t = 1 at the far edge.
+            m.uvs.emplace_back(static_cast<float>(i) / static_cast<float>(n), 1.0f - static_cast<float>(j) / static_cast<float>(n));
         }
     auto index = [&](int i, int j) { return static_cast<std::uint32_t>(j * (n + 1) + i); };
     for (int j = 0; j < n; ++j)

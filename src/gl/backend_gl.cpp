@@ -29,7 +29,7 @@ namespace shadelab {
 
 namespace {
 
-enum Attribute : GLuint { kPosition = 0, kNormal = 1, kFlatP = 2, kFlatN = 3 };
+enum Attribute : GLuint { kPosition = 0, kNormal = 1, kFlatP = 2, kFlatN = 3, kUv = 4 };
 
 // The most lights a program takes from the uniform block (6 vec4 each within GL 3.3's
 // guaranteed 16 KiB); more go through the buffer texture in a loop.
@@ -45,6 +45,7 @@ enum class Layout {
 struct GpuObject {
     // What it was built from (compared each frame; rebuilt on any change).
     std::vector<Vec3> positions, normals;
+    std::vector<Vec2> uvs;  // empty: none uploaded
     std::vector<std::uint32_t> corners, faceStart;
     Layout layout = Layout::Indexed;
     GLuint vao = 0, vbo = 0, ebo = 0;
@@ -65,6 +66,14 @@ struct Program {
     GLint viewProj, model, normalMatrix, eye, backward, ambient, lights, lightCount;
     GLint ka, kd, ks, ke, shininess, roughness, lightProducts, base;
     GLint shadowMaps, shadowScene, shadowParams;
+    GLint texture;
+};
+
+// A texture on the GPU: the CPU's levels as they are (linear RGB floats), so that both filter
+// the same texels.
+struct GpuTexture {
+    std::shared_ptr<const Texture> source;  // kept alive while uploaded
+    GLuint id = 0;
 };
 
 class GlslRenderer final : public Renderer {
@@ -80,6 +89,7 @@ public:
         fb_.reset();
         shadowMaps_.reset();
         for (auto& o : objects_) o.release();
+        for (auto& [key, t] : textures_) glDeleteTextures(1, &t.id);
         for (auto& [key, p] : programs_) glDeleteProgram(p.id);
         glDeleteBuffers(1, &lightBlock_);
         glDeleteTextures(1, &lightTexture_);
@@ -149,7 +159,8 @@ public:
             const std::vector<Vec3>& normals = obj.mesh.normals.size() == obj.mesh.positions.size()
                                                    ? obj.mesh.normals
                                                    : normalCache_.normalsFor(i, obj.mesh, scene.render.normalWeighting);
-            if (ensureGeometry(objects_[i], obj.mesh, normals, layoutFor(scene, obj))) ++uploads;
+            const std::vector<Vec2>& uvs = textured(obj) ? obj.mesh.uvs : noUvs_;
+            if (ensureGeometry(objects_[i], obj.mesh, normals, uvs, layoutFor(scene, obj))) ++uploads;
             triangles += objects_[i].triangles;
         }
         const std::uint64_t shadowRendersBefore = shadowMapRenders();
@@ -169,15 +180,22 @@ public:
             if (g.count == 0) continue;
 
             const bool positiveShininess = obj.material.shininess > 0.0f;
-            const std::string key = fmt::format("{}|{}|{}|{}|{}|{}|{}|{}|{}|{}|{}", withShadows, static_cast<int>(shading), positiveShininess,
+            const bool tex = textured(obj);
+            const std::string key = fmt::format("{}|{}|{}|{}|{}|{}|{}|{}|{}|{}|{}|{}", tex, withShadows, static_cast<int>(shading), positiveShininess,
                                                 static_cast<int>(reflection.model),
                                                 static_cast<int>(reflection.microfacet.distribution),
                                                 static_cast<int>(reflection.microfacet.geometry), scene.render.twoSided,
                                                 scene.render.viewer == Viewer::Local, srgb, layout == Layout::Expanded,
                                                 block ? lightTypes + lightColors : fmt::format("loop{}", lights.size()));
             const Program& p = program(key, shading, reflection, scene.render, srgb, layout == Layout::Expanded, lightTypes,
-                                       lightColors, block, positiveShininess, withShadows);
+                                       lightColors, block, positiveShininess, withShadows, tex);
             glUseProgram(p.id);
+            if (tex) {
+                glActiveTexture(GL_TEXTURE2);
+                glBindTexture(GL_TEXTURE_2D, textureFor(obj.texture));
+                glActiveTexture(GL_TEXTURE0);
+                glUniform1i(p.texture, 2);
+            }
             if (withShadows) {
                 glActiveTexture(GL_TEXTURE1);
                 glBindTexture(GL_TEXTURE_2D_ARRAY, shadowMaps_->texture());
@@ -243,6 +261,37 @@ public:
     std::uint64_t shadowMapRenders() const { return shadowMaps_ ? shadowMaps_->renders() : 0; }
 
 private:
+    static bool textured(const Object& obj) {
+        return obj.texture && !obj.texture->levels.empty() && obj.mesh.uvs.size() == obj.mesh.positions.size();
+    }
+
+    // The texture's GL name, uploaded the first time it is drawn (every level, GL_RGB32F).
+    GLuint textureFor(const std::shared_ptr<const Texture>& t) {
+        auto [it, fresh] = textures_.try_emplace(t.get());
+        if (!fresh && it->second.source == t) return it->second.id;
+        if (!fresh) glDeleteTextures(1, &it->second.id);  // a texture freed and another made at its address
+        GpuTexture& g = it->second;
+        g.source = t;
+        glGenTextures(1, &g.id);
+        glBindTexture(GL_TEXTURE_2D, g.id);
+        glPixelStorei(GL_UNPACK_ALIGNMENT, 4);
+        for (std::size_t l = 0; l < t->levels.size(); ++l) {
+            const TextureLevel& lv = t->levels[l];
+            glTexImage2D(GL_TEXTURE_2D, static_cast<GLint>(l), GL_RGB32F, lv.width, lv.height, 0, GL_RGB, GL_FLOAT, lv.rgb.data());
+        }
+        glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_BASE_LEVEL, 0);
+        glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAX_LEVEL, static_cast<GLint>(t->levels.size()) - 1);
+        glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR_MIPMAP_LINEAR);
+        glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+        auto wrap = [](Wrap w) {
+            return w == Wrap::ClampToEdge ? GL_CLAMP_TO_EDGE : w == Wrap::MirroredRepeat ? GL_MIRRORED_REPEAT : GL_REPEAT;
+        };
+        glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, wrap(t->wrapS));
+        glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, wrap(t->wrapT));
+        gl::checkGl("uploading a texture");
+        return g.id;
+    }
+
     static Layout layoutFor(const Scene& scene, const Object& obj) {
         const ShadingMode shading = obj.shading.value_or(scene.render.shading);
         return shading != ShadingMode::Flat ? Layout::Indexed
@@ -274,13 +323,16 @@ private:
     }
 
     // Rebuilds the object's buffers when its mesh (or the layout it needs) changed; says whether it did.
-    bool ensureGeometry(GpuObject& g, const Mesh& mesh, const std::vector<Vec3>& normals, Layout layout) {
-        if (g.vao && g.layout == layout && g.positions == mesh.positions && g.normals == normals &&
+    bool ensureGeometry(GpuObject& g, const Mesh& mesh, const std::vector<Vec3>& normals, const std::vector<Vec2>& uvs,
+                        Layout layout) {
+        if (g.vao && g.layout == layout && g.positions == mesh.positions && g.normals == normals && g.uvs == uvs &&
             g.corners == mesh.corners && g.faceStart == mesh.faceStart)
             return false;
         g.release();
         g.positions = mesh.positions;
         g.normals = normals;
+        g.uvs = uvs;
+        auto uvOf = [&](std::uint32_t v) { return uvs.empty() ? Vec2(0.0f) : uvs[v]; };
         g.corners = mesh.corners;
         g.faceStart = mesh.faceStart;
         g.layout = layout;
@@ -297,6 +349,7 @@ private:
         if (layout == Layout::Expanded) {
             struct Vertex {
                 Vec3 p, n, flatP, flatN;
+                Vec2 uv;
             };
             std::vector<Vertex> v;
             v.reserve(3 * g.triangles);
@@ -305,7 +358,7 @@ private:
                 const std::uint32_t b = mesh.faceStart[f], e = mesh.faceStart[f + 1];
                 for (std::uint32_t k = b + 1; k + 1 < e; ++k)
                     for (std::uint32_t corner : {mesh.corners[b], mesh.corners[k], mesh.corners[k + 1]})
-                        v.push_back({mesh.positions[corner], normals[corner], c, fn});
+                        v.push_back({mesh.positions[corner], normals[corner], c, fn, uvOf(corner)});
             }
             glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(v.size() * sizeof(Vertex)), v.data(), GL_STATIC_DRAW);
             const std::pair<GLuint, std::size_t> attrs[] = {{kPosition, offsetof(Vertex, p)},
@@ -316,18 +369,28 @@ private:
                 glEnableVertexAttribArray(index);
                 glVertexAttribPointer(index, 3, GL_FLOAT, GL_FALSE, sizeof(Vertex), reinterpret_cast<const void*>(offset));
             }
+            glEnableVertexAttribArray(kUv);
+            glVertexAttribPointer(kUv, 2, GL_FLOAT, GL_FALSE, sizeof(Vertex), reinterpret_cast<const void*>(offsetof(Vertex, uv)));
             g.count = static_cast<GLsizei>(v.size());
         } else {
             std::vector<float> v;
-            v.reserve(6 * mesh.positions.size());
-            for (std::size_t i = 0; i < mesh.positions.size(); ++i)
+            const bool withUv = !uvs.empty();
+            const GLsizei stride = withUv ? 32 : 24;
+            v.reserve((withUv ? 8 : 6) * mesh.positions.size());
+            for (std::size_t i = 0; i < mesh.positions.size(); ++i) {
                 v.insert(v.end(), {mesh.positions[i].x, mesh.positions[i].y, mesh.positions[i].z, normals[i].x, normals[i].y,
                                    normals[i].z});
+                if (withUv) v.insert(v.end(), {uvs[i].x, uvs[i].y});
+            }
             glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(v.size() * sizeof(float)), v.data(), GL_STATIC_DRAW);
             glEnableVertexAttribArray(kPosition);
-            glVertexAttribPointer(kPosition, 3, GL_FLOAT, GL_FALSE, 24, nullptr);
+            glVertexAttribPointer(kPosition, 3, GL_FLOAT, GL_FALSE, stride, nullptr);
             glEnableVertexAttribArray(kNormal);
-            glVertexAttribPointer(kNormal, 3, GL_FLOAT, GL_FALSE, 24, reinterpret_cast<const void*>(12));
+            glVertexAttribPointer(kNormal, 3, GL_FLOAT, GL_FALSE, stride, reinterpret_cast<const void*>(12));
+            if (withUv) {
+                glEnableVertexAttribArray(kUv);
+                glVertexAttribPointer(kUv, 2, GL_FLOAT, GL_FALSE, stride, reinterpret_cast<const void*>(24));
+            }
             std::vector<std::uint32_t> idx;
             idx.reserve(3 * g.triangles);
             for (std::size_t f = 0; f < mesh.faceCount(); ++f) {
@@ -376,7 +439,7 @@ private:
     // The program for one combination, compiled the first time it is needed.
     const Program& program(const std::string& key, ShadingMode shading, const Reflection& r, const RenderSettings& rs, bool srgb,
                            bool centroid, const std::string& lightTypes, const std::string& lightColors, bool block,
-                           bool positiveShininess, bool shadows) {
+                           bool positiveShininess, bool shadows, bool textured) {
         auto it = programs_.find(key);
         if (it != programs_.end()) return it->second;
         std::string defines = fmt::format(
@@ -386,6 +449,7 @@ private:
         if (block) defines += fmt::format("#define SL_LIGHT_BLOCK {}\n", std::max<std::size_t>(lightTypes.size(), 1));
         if (positiveShininess) defines += "#define SL_POSITIVE_SHININESS\n";
         if (shadows) defines += "#define SL_SHADOWS\n";
+        if (textured) defines += "#define SL_TEXTURE\n";
         // eq. 10.7 for this object: the model and the light types are constants, so the
         // compiler keeps only the branches they take.
         const std::string model = fmt::format("{}, {}, {}", static_cast<int>(r.model), static_cast<int>(r.microfacet.distribution),
@@ -393,15 +457,26 @@ private:
         std::string shade = block ? fmt::format("uniform vec4 uLightProducts[{}];\nuniform vec3 uBase;\n",
                                                 3 * std::max<std::size_t>(lightTypes.size(), 1))
                                   : std::string();
-        shade +=
-            "uniform Material uMaterial;\nuniform vec3 uAmbient;\n"
-            "vec3 shadeAll(vec3 P, vec3 N, vec3 V) {\n    Material m = uMaterial;\n";
+        shade += "uniform Material uMaterial;\nuniform vec3 uAmbient;\n";
+        // A textured object: shadeWith(P, N, V, m) for any material (Kd × texel per pixel, or Kd =
+        // 0 for the vertices' colour without the diffuse terms), whose products Kd·Id are then
+        // formed per point; and shadeDiffuse, the diffuse terms alone.
+        shade += textured ? "vec3 shadeWith(vec3 P, vec3 N, vec3 V, Material m) {\n"
+                          : "vec3 shadeAll(vec3 P, vec3 N, vec3 V) {\n    Material m = uMaterial;\n";
         // Ke + Ka·A: per object in the specialized programs (the same float operations).
         shade += block ? "    vec3 I = uBase;\n" : "    vec3 I = m.ke + m.ka * uAmbient;\n";
+        std::string diffuse = "vec3 shadeDiffuse(vec3 P, vec3 N, vec3 V) {\n    Material m = uMaterial;\n    vec3 I = vec3(0.0);\n";
+        const int modelIndex = static_cast<int>(r.model);
         if (block) {
             for (std::size_t i = 0; i < lightTypes.size(); ++i) {
                 const char t = static_cast<char>(std::toupper(static_cast<unsigned char>(lightTypes[i])));
                 const char* type = t == 'P' ? "kLightPoint" : t == 'D' ? "kLightDirectional" : "kLightSpot";
+                if (textured) {
+                    shade += fmt::format("    I += lightTermsWith(P, N, V, m, {}, blockLight({}, {}), {});\n", model, i, type,
+                                         t == lightTypes[i] ? "true" : "false");
+                    diffuse += fmt::format("    I += diffuseTermOnly(P, N, V, m, {}, blockLight({}, {}));\n", modelIndex, i, type);
+                    continue;
+                }
                 shade += fmt::format(
                     "    I += lightTermsProducts(P, N, V, m, {}, blockLight({}, {}), {}, {}, uLightProducts[{}].rgb, "
                     "uLightProducts[{}].rgb, uLightProducts[{}].rgb);\n",
@@ -410,11 +485,19 @@ private:
             }
         } else {
             shade += fmt::format("    for (int i = 0; i < uLightCount; ++i) I += lightTerms(P, N, V, m, {}, fetchLight(i));\n", model);
+            diffuse += fmt::format("    for (int i = 0; i < uLightCount; ++i) I += diffuseTermOnly(P, N, V, m, {}, fetchLight(i));\n",
+                                   modelIndex);
         }
         shade += "    return I;\n}\n";
+        if (textured) {
+            shade += diffuse + "    return I;\n}\n";
+            shade += "vec3 shadeAll(vec3 P, vec3 N, vec3 V) { return shadeWith(P, N, V, uMaterial); }\n";
+            shade += "vec3 shadeRest(vec3 P, vec3 N, vec3 V) {\n    Material m = uMaterial;\n    m.kd = vec3(0.0);\n"
+                     "    return shadeWith(P, N, V, m);\n}\n";
+        }
         Program p;
         p.id = gl::buildProgram(gl::kGlsl_shade_vert, gl::kGlsl_shade_frag,
-                                {{kPosition, "aPosition"}, {kNormal, "aNormal"}, {kFlatP, "aFlatP"}, {kFlatN, "aFlatN"}},
+                                {{kPosition, "aPosition"}, {kNormal, "aNormal"}, {kFlatP, "aFlatP"}, {kFlatN, "aFlatN"}, {kUv, "aUv"}},
                                 defines, shade);
         auto loc = [&](const char* name) { return glGetUniformLocation(p.id, name); };
         p.viewProj = loc("uViewProj");
@@ -436,6 +519,7 @@ private:
         p.shadowMaps = loc("uShadowMaps");
         p.shadowScene = loc("uShadowScene");
         p.shadowParams = loc("uShadowParams");
+        p.texture = loc("uTexture");
         if (block) {
             const GLuint index = glGetUniformBlockIndex(p.id, "LightBlock");
             if (index != GL_INVALID_INDEX) glUniformBlockBinding(p.id, index, 0);
@@ -451,6 +535,8 @@ private:
     std::vector<float> lightData_;
     bool lightBlockUsed_ = false;
     std::vector<GpuObject> objects_;
+    std::map<const Texture*, GpuTexture> textures_;
+    const std::vector<Vec2> noUvs_;
     std::map<std::string, Program> programs_;
     NormalCache normalCache_;
     std::unique_ptr<gl::Framebuffer> fb_;

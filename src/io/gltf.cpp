@@ -10,6 +10,7 @@
 #include <cmath>
 #include <cstring>
 #include <filesystem>
+#include <map>
 #include <numbers>
 #include <string_view>
 
@@ -48,8 +49,13 @@ bool exists(const std::string& path, void*) {
 }
 std::string expand(const std::string& path, void*) { return path; }
 bool noWrite(std::string*, const std::string&, const std::vector<unsigned char>&, void*) { return false; }
-// Images are not decoded (shadelab has no textures yet): each is accepted as it is.
-bool noImage(tg::Image*, const int, std::string*, std::string*, int, int, const unsigned char*, int, void*) { return true; }
+// Images are kept encoded as they are read; only those a material uses as its base colour are
+// decoded, later (decodeTexture checks the size before decoding).
+bool keepImage(tg::Image* image, const int, std::string*, std::string*, int, int, const unsigned char* bytes, int size, void*) {
+    if (size < 0) return false;
+    image->image.assign(bytes, bytes + size);
+    return true;
+}
 
 class Reader {
 public:
@@ -57,6 +63,40 @@ public:
 
     [[noreturn]] void fail(const std::string& what) const {
         throw InputError(fmt::format("mesh file '{}': {}", name_, what));
+    }
+
+    // The texture coordinates of an accessor (TEXCOORD_n: float, or normalized unsigned byte or
+    // short, VEC2), with t turned up: glTF's (0, 0) is the image's top-left corner.
+    std::vector<Vec2> uv(int index, const std::string& where) const {
+        const tg::Accessor& a = accessor(index, where);
+        if (a.type != TINYGLTF_TYPE_VEC2) fail(fmt::format("{}: expected a VEC2 accessor", where));
+        std::size_t size = 0;
+        switch (a.componentType) {
+        case TINYGLTF_COMPONENT_TYPE_FLOAT: size = 4; break;
+        case TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE: size = 1; break;
+        case TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT: size = 2; break;
+        default: fail(fmt::format("{}: texture coordinates must be floats or normalized unsigned bytes or shorts", where));
+        }
+        if (size != 4 && !a.normalized) fail(fmt::format("{}: integer texture coordinates must be normalized", where));
+        const auto [data, stride] = span(a, 2 * size, where);
+        std::vector<Vec2> out(a.count);
+        for (std::size_t i = 0; i < a.count; ++i) {
+            const unsigned char* p = data + i * stride;
+            float v[2];
+            for (int k = 0; k < 2; ++k) {
+                if (size == 4) std::memcpy(&v[k], p + 4 * k, 4);
+                else if (size == 1) v[k] = static_cast<float>(p[k]) / 255.0f;
+                else {
+                    std::uint16_t s;
+                    std::memcpy(&s, p + 2 * k, 2);
+                    v[k] = static_cast<float>(s) / 65535.0f;
+                }
+                if (!std::isfinite(v[k]) || std::abs(v[k]) > 1e9f)
+                    fail(fmt::format("{}: element {} is not a finite number within ±1e9", where, i));
+            }
+            out[i] = Vec2(v[0], 1.0f - v[1]);
+        }
+        return out;
     }
 
     // The float VEC3 elements of an accessor (POSITION, NORMAL).
@@ -221,7 +261,7 @@ Model parseGltf(const std::string& bytes, const std::string& path, const std::st
     tg::TinyGLTF loader;
     static int allow = 1;
     loader.SetFsCallbacks(tg::FsCallbacks{exists, expand, readWhole, noWrite, base.empty() ? nullptr : &allow});
-    loader.SetImageLoader(noImage, nullptr);
+    loader.SetImageLoader(keepImage, nullptr);
     tg::Model g;
     std::string err, warn;
     const bool binary = bytes.size() >= 4 && std::memcmp(bytes.data(), "glTF", 4) == 0;
@@ -242,6 +282,48 @@ Model parseGltf(const std::string& bytes, const std::string& path, const std::st
     const Reader r(g, path);
     Model model;
     model.format = "gltf";
+    // Base-colour textures, decoded once per (texture) the first time a material uses one; one
+    // that cannot be decoded leaves the base colour factor, with a note.
+    std::map<int, std::shared_ptr<const Texture>> textures;
+    auto baseColorTexture = [&](const tg::Material& gm, const std::string& where) -> std::shared_ptr<const Texture> {
+        const tg::TextureInfo& info = gm.pbrMetallicRoughness.baseColorTexture;
+        if (info.index < 0) return nullptr;
+        if (info.texCoord != 0) {
+            model.notes.push_back(fmt::format("{}: baseColorTexture uses TEXCOORD_{}; only TEXCOORD_0 is read, texture not used", where,
+                                              info.texCoord));
+            return nullptr;
+        }
+        if (info.extensions.count("KHR_texture_transform"))
+            model.notes.push_back(fmt::format("{}: KHR_texture_transform is not applied", where));
+        auto [it, fresh] = textures.try_emplace(info.index);
+        if (!fresh) return it->second;
+        if (static_cast<std::size_t>(info.index) >= g.textures.size()) r.fail(fmt::format("{}: texture {} does not exist", where, info.index));
+        const tg::Texture& tex = g.textures[static_cast<std::size_t>(info.index)];
+        if (tex.source < 0 || static_cast<std::size_t>(tex.source) >= g.images.size()) {
+            model.notes.push_back(fmt::format("{}: texture {} has no image it can use; texture not used", where, info.index));
+            return nullptr;
+        }
+        const tg::Image& img = g.images[static_cast<std::size_t>(tex.source)];
+        const std::string name = img.uri.empty() || img.uri.rfind("data:", 0) == 0 ? fmt::format("{} image {}", path, tex.source)
+                                                                                   : img.uri;
+        try {
+            auto t = decodeTexture(std::string(img.image.begin(), img.image.end()), name);
+            if (tex.sampler >= 0 && static_cast<std::size_t>(tex.sampler) < g.samplers.size()) {
+                const tg::Sampler& s = g.samplers[static_cast<std::size_t>(tex.sampler)];
+                auto wrap = [](int w) {
+                    return w == TINYGLTF_TEXTURE_WRAP_CLAMP_TO_EDGE     ? Wrap::ClampToEdge
+                           : w == TINYGLTF_TEXTURE_WRAP_MIRRORED_REPEAT ? Wrap::MirroredRepeat
+                                                                        : Wrap::Repeat;
+                };
+                t->wrapS = wrap(s.wrapS);
+                t->wrapT = wrap(s.wrapT);
+            }
+            it->second = std::move(t);
+        } catch (const InputError& e) {
+            model.notes.push_back(fmt::format("{}: baseColorTexture not used: {}", where, e.what()));
+        }
+        return it->second;
+    };
     bool skippedModes = false, skippedRange = false;
 
     // The nodes of the scene to draw (the default one, else the first, else every root node).
@@ -360,6 +442,11 @@ Model parseGltf(const std::string& bytes, const std::string& path, const std::st
                 N = r.vec3(nit->second, where + ".attributes.NORMAL");
                 if (N.size() != P.size()) r.fail(fmt::format("{}: {} normals for {} positions", where, N.size(), P.size()));
             }
+            std::vector<Vec2> UV;
+            if (const auto tit = prim.attributes.find("TEXCOORD_0"); tit != prim.attributes.end()) {
+                UV = r.uv(tit->second, where + ".attributes.TEXCOORD_0");
+                if (UV.size() != P.size()) r.fail(fmt::format("{}: {} texture coordinates for {} positions", where, UV.size(), P.size()));
+            }
             std::vector<std::uint32_t> idx;
             if (prim.indices >= 0) {
                 idx = r.indices(prim.indices, where + ".indices");
@@ -380,6 +467,7 @@ Model parseGltf(const std::string& bytes, const std::string& path, const std::st
                     const float len = glm::length(w);
                     mesh.normals.push_back(len > 0.0f && std::isfinite(len) ? w / len : Vec3(0.0f, 1.0f, 0.0f));
                 }
+            mesh.uvs = std::move(UV);
             auto tri = [&](std::uint32_t a, std::uint32_t b, std::uint32_t c) {
                 if (a == b || b == c || a == c) return;  // degenerate (strips use them as joints)
                 if (mirrored) std::swap(b, c);
@@ -402,6 +490,9 @@ Model parseGltf(const std::string& bytes, const std::string& path, const std::st
                 const tg::Material& gmat = g.materials[static_cast<std::size_t>(prim.material)];
                 part.material = materialOf(gmat);
                 part.materialName = gmat.name.empty() ? fmt::format("material {}", prim.material) : gmat.name;
+                if (!mesh.uvs.empty()) part.texture = baseColorTexture(gmat, fmt::format("materials[{}]", prim.material));
+                else if (gmat.pbrMetallicRoughness.baseColorTexture.index >= 0)
+                    model.notes.push_back(fmt::format("{}: baseColorTexture not used: the primitive has no TEXCOORD_0", where));
             } else {
                 part.material = materialOf(tg::Material{});  // glTF's default material
                 part.materialName = "(glTF default)";

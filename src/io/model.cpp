@@ -62,13 +62,27 @@ Model loadModel(const std::string& path) {
     if (e == ".obj") {
         Model m;
         m.format = "obj";
-        m.parts = loadObj(path);
+        m.parts = loadObj(path, &m.notes);
         return m;
     }
     throw InputError(fmt::format("mesh file '{}': unknown model format '{}'; expected one of {}", path, e, modelExtensions()));
 }
 
-Model loadPly(const std::string& path) { return parsePly(readModelBytes(path), path); }
+Model loadPly(const std::string& path) {
+    Model m = parsePly(readModelBytes(path), path);
+    if (m.textureFile.empty()) return m;
+    if (m.parts.front().mesh.uvs.empty()) {
+        m.notes.push_back(fmt::format("TextureFile '{}' not used: the vertices have no texture coordinates (u, v)", m.textureFile));
+        return m;
+    }
+    const std::filesystem::path p(path);
+    try {
+        m.parts.front().texture = loadTexture(((p.has_parent_path() ? p.parent_path() : std::filesystem::path(".")) / m.textureFile).string());
+    } catch (const InputError& e) {
+        m.notes.push_back(fmt::format("TextureFile not used: {}", e.what()));
+    }
+    return m;
+}
 Model loadStl(const std::string& path) { return parseStl(readModelBytes(path), path); }
 
 }  // namespace shadelab

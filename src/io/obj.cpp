@@ -1,5 +1,6 @@
 #include <shadelab/obj.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <cmath>
 #include <cstring>
@@ -61,13 +62,14 @@ private:
 
 }  // namespace
 
-std::vector<ObjPart> loadObj(const std::string& path) {
+std::vector<ObjPart> loadObj(const std::string& path, std::vector<std::string>* notes) {
     const std::string bytes = readModelBytes(path);
     const std::filesystem::path p(path);
-    return parseObj(bytes, path, p.has_parent_path() ? p.parent_path().string() : ".");
+    return parseObj(bytes, path, p.has_parent_path() ? p.parent_path().string() : ".", notes);
 }
 
-std::vector<ObjPart> parseObj(const std::string& bytes, const std::string& path, const std::string& mtlDir) {
+std::vector<ObjPart> parseObj(const std::string& bytes, const std::string& path, const std::string& mtlDir,
+                              std::vector<std::string>* notes) {
     tinyobj::attrib_t attribStore;
     std::vector<tinyobj::shape_t> shapesStore;
     std::vector<tinyobj::material_t> materialsStore;
@@ -108,9 +110,10 @@ std::vector<ObjPart> parseObj(const std::string& bytes, const std::string& path,
         }
     }
     const std::size_t vertexCount = attrib.vertices.size() / 3, normalCount = attrib.normals.size() / 3;
+    const std::size_t uvCount = attrib.texcoords.size() / 2;
 
-    // Does every corner carry a normal?
-    bool allNormals = true;
+    // Does every corner carry a normal, and texture coordinates?
+    bool allNormals = true, allUvs = true;
     std::size_t cornerCount = 0, faceNumber = 0, triangles = 0;
     for (const auto& shape : shapesStore) {
         std::size_t offset = 0;
@@ -133,16 +136,55 @@ std::vector<ObjPart> parseObj(const std::string& bytes, const std::string& path,
                     throw InputError(fmt::format("mesh file '{}': face {} refers to normal {}, but the file has {} normals "
                                                  "('vn' lines)",
                                                  path, faceNumber, static_cast<long long>(idx.normal_index) + 1, normalCount));
+                if (idx.texcoord_index >= 0 && static_cast<std::size_t>(idx.texcoord_index) >= uvCount)
+                    throw InputError(fmt::format("mesh file '{}': face {} refers to texture coordinates {}, but the file has {} "
+                                                 "('vt' lines)",
+                                                 path, faceNumber, static_cast<long long>(idx.texcoord_index) + 1, uvCount));
                 if (idx.normal_index < 0) allNormals = false;
+                if (idx.texcoord_index < 0) allUvs = false;
             }
             offset += n;
         }
     }
     if (cornerCount == 0) throw InputError(fmt::format("mesh file '{}' has no faces", path));
 
+    // Diffuse textures, each file read once (several materials may name the same one). One that
+    // cannot be read leaves the material's Kd, with a note.
+    std::map<std::string, std::shared_ptr<const Texture>> textures;
+    auto textureOf = [&](const tinyobj::material_t& m) -> std::shared_ptr<const Texture> {
+        if (m.diffuse_texname.empty()) return nullptr;
+        std::string file = m.diffuse_texname;
+        std::replace(file.begin(), file.end(), '\\', '/');  // written on Windows
+        auto [it, fresh] = textures.try_emplace(file);
+        if (!fresh) return it->second;
+        if (!allUvs) {
+            if (notes) notes->push_back(fmt::format("material '{}': map_Kd '{}' not used: not every corner has texture coordinates ('vt')",
+                                                    m.name, m.diffuse_texname));
+            return nullptr;
+        }
+        if (mtlDir.empty()) return nullptr;
+        try {
+            it->second = loadTexture((std::filesystem::path(mtlDir) / file).string());
+        } catch (const InputError& e) {
+            if (notes) notes->push_back(fmt::format("material '{}': map_Kd not used: {}", m.name, e.what()));
+        }
+        return it->second;
+    };
+
+    struct VertexKey {
+        int v, vn, vt;
+        bool operator==(const VertexKey&) const = default;
+    };
+    struct VertexKeyHash {
+        std::size_t operator()(const VertexKey& k) const {
+            return std::hash<std::uint64_t>()((static_cast<std::uint64_t>(static_cast<std::uint32_t>(k.v)) << 32) ^
+                                              (static_cast<std::uint64_t>(static_cast<std::uint32_t>(k.vn)) * 0x9E3779B97F4A7C15ull) ^
+                                              static_cast<std::uint32_t>(k.vt));
+        }
+    };
     struct Builder {
         ObjPart part;
-        std::unordered_map<std::uint64_t, std::uint32_t> vertexOf;  // (v, vn) → mesh vertex
+        std::unordered_map<VertexKey, std::uint32_t, VertexKeyHash> vertexOf;  // (v, vn, vt) → mesh vertex
         std::unordered_map<int, std::uint32_t> groupOf;             // v → smoothing group
     };
     std::map<int, std::size_t> partOf;  // material id → builder, in order of first use
@@ -163,6 +205,7 @@ std::vector<ObjPart> parseObj(const std::string& bytes, const std::string& path,
                 if (mat >= 0 && static_cast<std::size_t>(mat) < materials.size()) {
                     builders.back().part.material = fromMtl(materials[static_cast<std::size_t>(mat)]);
                     builders.back().part.materialName = materials[static_cast<std::size_t>(mat)].name;
+                    builders.back().part.texture = textureOf(materials[static_cast<std::size_t>(mat)]);
                 }
             }
             Builder& b = builders[it->second];
@@ -170,8 +213,8 @@ std::vector<ObjPart> parseObj(const std::string& bytes, const std::string& path,
             for (std::size_t k = 0; k < n; ++k) {
                 const tinyobj::index_t idx = shape.mesh.indices[offset + k];
                 const int vn = allNormals ? idx.normal_index : -1;
-                const std::uint64_t key = (static_cast<std::uint64_t>(static_cast<std::uint32_t>(idx.vertex_index)) << 32) |
-                                          static_cast<std::uint32_t>(vn);
+                const int vt = allUvs ? idx.texcoord_index : -1;
+                const VertexKey key{idx.vertex_index, vn, vt};
                 auto [vit, fresh] = b.vertexOf.try_emplace(key, static_cast<std::uint32_t>(b.part.mesh.positions.size()));
                 if (fresh) {
                     const float* p = &attrib.vertices[3 * static_cast<std::size_t>(idx.vertex_index)];
@@ -181,6 +224,10 @@ std::vector<ObjPart> parseObj(const std::string& bytes, const std::string& path,
                         const Vec3 N(q[0], q[1], q[2]);
                         const float len = glm::length(N);
                         b.part.mesh.normals.push_back(len > 0.0f ? N / len : Vec3(0.0f, 1.0f, 0.0f));
+                    }
+                    if (vt >= 0) {
+                        const float* t = &attrib.texcoords[2 * static_cast<std::size_t>(vt)];
+                        b.part.mesh.uvs.emplace_back(t[0], t[1]);
                     }
                     auto [git, g] = b.groupOf.try_emplace(idx.vertex_index, static_cast<std::uint32_t>(b.groupOf.size()));
                     b.part.mesh.smoothGroup.push_back(git->second);

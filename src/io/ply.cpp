@@ -162,9 +162,16 @@ Model parsePly(const std::string& bytes, const std::string& name) {
     bool haveFormat = false, ended = false;
     std::vector<Element> elements;
     std::vector<std::size_t> unknownLines;
+    std::string textureFile;
     while (nextLine(l)) {
         const auto w = words(l);
         if (w.empty()) continue;
+        if (w[0] == "comment" && w.size() >= 3 && w[1] == "TextureFile") {  // MeshLab's and Blender's texture line
+            const std::size_t at = l.find("TextureFile") + 11;
+            const std::size_t b = l.find_first_not_of(" \t", at);
+            if (b != std::string_view::npos) textureFile = std::string(l.substr(b));
+            continue;
+        }
         if (w[0] == "comment" || w[0] == "obj_info") continue;
         if (w[0] == "end_header") {
             ended = true;
@@ -211,6 +218,7 @@ Model parsePly(const std::string& bytes, const std::string& name) {
 
     Model model;
     model.format = "ply";
+    model.textureFile = textureFile;
     if (!unknownLines.empty())
         model.notes.push_back(fmt::format("header line {} is not a PLY keyword; read as a comment{}", unknownLines.front(),
                                           unknownLines.size() > 1 ? fmt::format(" (and {} more)", unknownLines.size() - 1) : ""));
@@ -234,15 +242,21 @@ Model parsePly(const std::string& bytes, const std::string& name) {
             if (haveVertices) body.fail("a second element vertex");
             haveVertices = true;
             vertexCount = e.count;
-            int xyz[3] = {-1, -1, -1}, nxyz[3] = {-1, -1, -1};
+            int xyz[3] = {-1, -1, -1}, nxyz[3] = {-1, -1, -1}, st[2] = {-1, -1};
             for (std::size_t i = 0; i < e.properties.size(); ++i) {
                 const std::string& n = e.properties[i].name;
                 const int k = n == "x" ? 0 : n == "y" ? 1 : n == "z" ? 2 : -1;
                 const int kn = n == "nx" ? 0 : n == "ny" ? 1 : n == "nz" ? 2 : -1;
+                // Texture coordinates under the names writers use for them.
+                const int kt = n == "u" || n == "s" || n == "texture_u" || n == "texture_s"   ? 0
+                               : n == "v" || n == "t" || n == "texture_v" || n == "texture_t" ? 1
+                                                                                              : -1;
                 if (e.properties[i].list) continue;
                 if (k >= 0) xyz[k] = static_cast<int>(i);
                 if (kn >= 0) nxyz[kn] = static_cast<int>(i);
+                if (kt >= 0) st[kt] = static_cast<int>(i);
             }
+            const bool uvs = st[0] >= 0 && st[1] >= 0;
             if (xyz[0] < 0 || xyz[1] < 0 || xyz[2] < 0) body.fail("element vertex needs properties x, y and z");
             const bool normals = nxyz[0] >= 0 && nxyz[1] >= 0 && nxyz[2] >= 0;
             const std::size_t reserve = static_cast<std::size_t>(std::min<std::uint64_t>(e.count, 1u << 22));
@@ -261,7 +275,8 @@ Model parsePly(const std::string& bytes, const std::string& name) {
                     values[i] = body.read(p.type, "a vertex property");
                     const bool used = static_cast<int>(i) == xyz[0] || static_cast<int>(i) == xyz[1] || static_cast<int>(i) == xyz[2] ||
                                       (normals && (static_cast<int>(i) == nxyz[0] || static_cast<int>(i) == nxyz[1] ||
-                                                   static_cast<int>(i) == nxyz[2]));
+                                                   static_cast<int>(i) == nxyz[2])) ||
+                                      (uvs && (static_cast<int>(i) == st[0] || static_cast<int>(i) == st[1]));
                     if (used && !(std::isfinite(values[i]) && std::abs(values[i]) <= 1e9))
                         body.fail(fmt::format("vertex {} {}: expected a finite number within ±1e9, got {}", v, p.name, values[i]));
                 }
@@ -273,6 +288,7 @@ Model parsePly(const std::string& bytes, const std::string& name) {
                     const float len = glm::length(N);
                     mesh.normals.push_back(len > 0.0f && std::isfinite(len) ? N / len : Vec3(0.0f, 1.0f, 0.0f));
                 }
+                if (uvs) mesh.uvs.emplace_back(values[static_cast<std::size_t>(st[0])], values[static_cast<std::size_t>(st[1])]);
             }
         } else if (e.name == "face") {
             if (!haveVertices) body.fail("element face comes before element vertex");

@@ -1,5 +1,7 @@
 #include <shadelab/probe_json.h>
 
+#include <cmath>
+
 #include <shadelab/names.h>
 
 namespace shadelab {
@@ -169,6 +171,26 @@ J probeToJson(const ProbeResult& r) {
             j["lit_point"] = vec(e.at.P);
             j["flat_source"] = std::string(nameOf(r.flatSource));
         }
+    }
+    if (r.texture) {
+        const ProbeTexture& t = *r.texture;
+        J tj;
+        tj["file"] = t.name;
+        tj["size"] = {t.width, t.height};
+        tj["levels"] = t.levels;
+        tj["st"] = {t.sample.st.x, t.sample.st.y};
+        tj["rho"] = t.sample.rho;
+        if (std::isfinite(t.sample.lambda)) tj["lambda"] = t.sample.lambda;
+        else tj["lambda"] = nullptr;  // ρ = 0
+        tj["level"] = {t.sample.level, t.sample.level2};
+        tj["mix"] = t.sample.mix;
+        tj["texel"] = vec(t.sample.value);
+        tj["kd"] = vec(t.kd);
+        if (r.shading != ShadingMode::Phong) {
+            tj["rest"] = vec(t.rest);
+            tj["diffuse"] = vec(t.diffuse);
+        }
+        j["texture"] = tj;
     }
     j["color"] = vec(r.color);
     j["clamped"] = vec(r.clamped);

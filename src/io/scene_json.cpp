@@ -514,7 +514,8 @@ void readObject(ObjectReader r, std::size_t source, const MaterialTable& table, 
     std::string shapeKey;
     if (cache) {
         json shapeKeys = r.node();
-        for (const char* k : {"material", "shading", "reflection", "microfacet", "transform"}) shapeKeys.erase(k);
+        for (const char* k : {"material", "shading", "reflection", "microfacet", "transform", "texture", "texture_repeat"})
+            shapeKeys.erase(k);
         shapeKey = shapeKeys.dump();
     }
     const auto tessellate = [&](auto&& make) -> Mesh {
@@ -535,6 +536,50 @@ void readObject(ObjectReader r, std::size_t source, const MaterialTable& table, 
     if (const json* m = r.find("microfacet"))
         o.microfacet = readMicrofacet(ObjectReader(r.ctx(), *m, r.child("microfacet")), render.microfacet);
     if (const json* t = r.find("transform")) o.transform = readTransform(ObjectReader(r.ctx(), *t, r.child("transform")));
+    // "texture": an image file (relative to the scene file) whose texels multiply Kd; null
+    // takes away a model's own texture.
+    std::shared_ptr<const Texture> texture;
+    bool textureGiven = false;
+    if (const json* t = r.find("texture")) {
+        textureGiven = true;
+        if (!t->is_null()) {
+            if (!t->is_string()) r.ctx().fail(r.child("texture"), "expected an image file name (PNG, JPEG, …) or null, got " + typeName(*t));
+            const std::string file = t->get<std::string>();
+            const std::filesystem::path fp(file);
+            const std::string resolved = fp.is_absolute() ? file : (std::filesystem::path(baseDir) / fp).string();
+            const std::string key = "texture|" + meshCacheKey("", resolved);
+            if (const auto* cached = cache ? cache->find(key) : nullptr) {
+                texture = cached->front().texture;
+            } else {
+                try {
+                    texture = loadTexture(resolved);
+                } catch (const InputError& e) {
+                    r.ctx().fail(r.child("texture"), e.what());
+                }
+                if (cache) {
+                    std::vector<ObjPart> holder(1);
+                    holder[0].texture = texture;
+                    cache->insert(key, std::move(holder));
+                }
+            }
+        }
+    }
+    // "texture_repeat": s and t multiplied (a number for both, or [s, t]): the texture tiles.
+    Vec2 repeat(1.0f);
+    if (const json* t = r.find("texture_repeat")) {
+        const std::string where = r.child("texture_repeat");
+        if (t->is_array()) {
+            if (t->size() != 2) r.ctx().fail(where, fmt::format("expected a number or [s, t], got an array of {}", t->size()));
+            repeat = Vec2(static_cast<float>(r.checkNumber((*t)[0], where + ".0", 0.0, 1e6, true)),
+                          static_cast<float>(r.checkNumber((*t)[1], where + ".1", 0.0, 1e6, true)));
+        } else {
+            repeat = Vec2(static_cast<float>(r.checkNumber(*t, where, 0.0, 1e6, true)));
+        }
+    }
+    auto noCoordinates = [&](const std::string& what) {
+        r.ctx().fail(r.child("texture"), fmt::format("{} has no texture coordinates (the sphere, cube and plane have; a model "
+                                                     "needs OBJ 'vt', glTF TEXCOORD_0 or PLY u, v)", what));
+    };
 
     auto positive = [&](const char* key, double def) {
         return static_cast<float>(r.number(key, def, 0.0, HUGE_VAL, true));
@@ -595,6 +640,10 @@ void readObject(ObjectReader r, std::size_t source, const MaterialTable& table, 
             Object po = o;
             po.mesh = std::move(part.mesh);
             if (!po.reflection && part.reflection) po.reflection = part.reflection;
+            po.texture = textureGiven ? texture : part.texture;
+            if (repeat != Vec2(1.0f))
+                for (Vec2& uv : po.mesh.uvs) uv *= repeat;
+            if (po.texture && po.mesh.uvs.empty()) noCoordinates(fmt::format("mesh '{}' ({})", file, part.materialName.empty() ? "a part" : part.materialName));
             if (material) po.material = *material;
             else if (part.material) {
                 po.material = *part.material;
@@ -609,6 +658,12 @@ void readObject(ObjectReader r, std::size_t source, const MaterialTable& table, 
     }
     r.finish();
     if (material) o.material = *material;
+    if (texture) {
+        if (o.mesh.uvs.empty()) noCoordinates(fmt::format("shape \"{}\"", s));
+        o.texture = texture;
+        if (repeat != Vec2(1.0f))
+            for (Vec2& uv : o.mesh.uvs) uv *= repeat;
+    }
     out.push_back(std::move(o));
 }
 
@@ -884,6 +939,14 @@ ModelScene modelScene(const std::string& path, ShapeCache* cache) {
                                         lights.size(), lights.size() == 1 ? "" : "s"));
     }
     doc["lights"] = lights;
+    // Texels are decoded to linear light; written out linearly (GL's default framebuffer, the
+    // chapter's) an image texture would look darker than its file. A textured model is shown
+    // sRGB-encoded, as model viewers show it.
+    if (std::any_of(model.parts.begin(), model.parts.end(), [](const ModelPart& p) { return p.texture != nullptr; })) {
+        doc["render"] = {{"encoding", "srgb"}};
+        out.notes.push_back(fmt::format("{}: textured: the output is sRGB-encoded (render.encoding \"srgb\"; texels are "
+                                        "linear light, docs/textures.md)", name));
+    }
     nlohmann::ordered_json object = {{"shape", "mesh"}, {"file", name}};
     doc["objects"] = nlohmann::ordered_json::array({object});
     if (cache) {

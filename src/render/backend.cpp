@@ -103,6 +103,9 @@ void checkFixedFunction(const Scene& scene) {
         const ShadingMode shading = o.shading.value_or(scene.render.shading);
         const ReflectionModel model = o.reflection.value_or(scene.render.reflection);
         const std::string who = fmt::format(" (objects.{})", i);
+        if (o.texture && o.mesh.uvs.size() == o.mesh.positions.size())
+            lacks("per-pixel Kd from a texture: GL_MODULATE would scale the whole lit colour, ambient and emission too"
+                  " (use --backend gl or cpu)" + who);
         if (shading == ShadingMode::Phong)
             lacks("Phong shading: it lights vertices only (use --shading gouraud or flat)" + who);
         if (shading == ShadingMode::Flat && scene.render.flatSource == FlatSource::Centroid)

@@ -39,6 +39,26 @@ Vec3 FrameData::viewVector(Vec3 p) const {
     return {d.x * inv, d.y * inv, d.z * inv};
 }
 
+void textureCoordinates(const FrameData&, const ObjectFrame& o, const raster::ScreenTriangle& t, int x, int y, float out[3]) {
+    const float fx = static_cast<float>(x - t.minX), fy = static_cast<float>(y - t.minY);
+    const float q = (t.q.c + t.q.dx * fx) + t.q.dy * fy;
+    const float u = (t.u.c + t.u.dx * fx) + t.u.dy * fy;
+    const float v = (t.v.c + t.v.dx * fx) + t.v.dy * fy;
+    const float r = 1.0f / q;
+    const float b1 = u * r, b2 = v * r;
+    const float b0 = (1.0f - b1) - b2;
+    const std::vector<Vec2>& uv = *o.uvs;
+    const Vec2 a0 = uv[t.vertex[0] - o.firstVertex], a1 = uv[t.vertex[1] - o.firstVertex], a2 = uv[t.vertex[2] - o.firstVertex];
+    const float s = (b0 * a0.x + b1 * a1.x) + b2 * a2.x;
+    const float tc = (b0 * a0.y + b1 * a1.y) + b2 * a2.y;
+    const float d1x = (t.u.dx - b1 * t.q.dx) * r, d2x = (t.v.dx - b2 * t.q.dx) * r;
+    const float d1y = (t.u.dy - b1 * t.q.dy) * r, d2y = (t.v.dy - b2 * t.q.dy) * r;
+    const float ds1 = a1.x - a0.x, ds2 = a2.x - a0.x, dt1 = a1.y - a0.y, dt2 = a2.y - a0.y;
+    out[0] = s;
+    out[1] = tc;
+    out[2] = textureScale(*o.texture, ds1 * d1x + ds2 * d2x, dt1 * d1x + dt2 * d2x, ds1 * d1y + ds2 * d2y, dt1 * d1y + dt2 * d2y);
+}
+
 Vec3 faceNormalWorld(const FrameData& f, std::uint32_t face) {
     std::size_t oi = 0;
     while (oi + 1 < f.objects.size() && f.objects[oi + 1].firstFace <= face) ++oi;
@@ -143,6 +163,11 @@ void beginFrame(const Scene& scene, const RenderOptions& options, const KernelTa
                         : &normals.normalsFor(oi, obj.mesh, scene.render.normalWeighting);
         o.model = modelMatrix(obj.transform);
         o.normalMatrix = glm::inverseTranspose(Mat3(o.model));  // normals transform by M^-T
+        if (obj.texture && !obj.texture->levels.empty() && obj.mesh.uvs.size() == obj.mesh.positions.size() &&
+            f.output == Output::Color) {
+            o.texture = obj.texture.get();
+            o.uvs = &obj.mesh.uvs;
+        }
         for (std::size_t li = 0; li < nl; ++li) {
             const PunctualLight& l = f.lights[li];
             LightParams p{};
@@ -156,6 +181,7 @@ void beginFrame(const Scene& scene, const RenderOptions& options, const KernelTa
                 p.kdid[c] = o.material.kd[c] * l.color.id[c];
                 p.ksis[c] = o.material.ks[c] * l.color.is[c];
                 p.is[c] = l.color.is[c];
+                p.id[c] = l.color.id[c];
             }
             p.att[0] = l.attenuation.a;
             p.att[1] = l.attenuation.b;
@@ -189,12 +215,14 @@ void beginFrame(const Scene& scene, const RenderOptions& options, const KernelTa
 void reserveFrame(FrameData& f, int slots) {
     if (f.candidates.size() < static_cast<std::size_t>(slots)) f.candidates.resize(static_cast<std::size_t>(slots));
     std::size_t nv = 0, nf = 0;
-    bool gouraud = false, flat = false;
+    bool gouraud = false, flat = false, gouraudTextured = false, flatTextured = false;
     for (const ObjectFrame& o : f.objects) {
         nv += o.vertexCount;
         nf += o.faceCount;
         gouraud |= o.shading == ShadingMode::Gouraud;
         flat |= o.shading == ShadingMode::Flat;
+        gouraudTextured |= o.shading == ShadingMode::Gouraud && o.texture;
+        flatTextured |= o.shading == ShadingMode::Flat && o.texture;
     }
     f.P.resize(nv);
     f.N.resize(nv);
@@ -204,6 +232,8 @@ void reserveFrame(FrameData& f, int slots) {
     for (int side = 0; side < 2; ++side) {
         f.vertexColor[side].resize(gouraud ? nv : 0);
         f.faceColor[side].resize(flat ? nf : 0);
+        f.vertexDiffuse[side].resize(gouraudTextured ? nv : 0);
+        f.faceDiffuse[side].resize(flatTextured ? nf : 0);
     }
     f.faceP.resize(flat ? nf : 0);
     f.faceN.resize(flat ? nf : 0);
@@ -233,8 +263,12 @@ void transformVertices(FrameData& f, const ObjectFrame& o, std::uint32_t b, std:
     k.transformVertices(f, o, b, e);
     if (o.shading == ShadingMode::Gouraud && f.output == Output::Color) {
         const std::uint32_t g = o.firstVertex + b;
-        k.shadePoints(f, o, &f.P[g], &f.N[g], false, e - b, &f.vertexColor[0][g]);
-        if (f.twoSided) k.shadePoints(f, o, &f.P[g], &f.N[g], true, e - b, &f.vertexColor[1][g]);
+        // A textured surface: the diffuse terms apart, for the texel to scale per pixel.
+        const Terms terms = o.texture ? Terms::NoDiffuse : Terms::All;
+        for (int side = 0; side < (f.twoSided ? 2 : 1); ++side) {
+            k.shadePoints(f, o, &f.P[g], &f.N[g], side == 1, e - b, terms, &f.vertexColor[side][g]);
+            if (o.texture) k.shadePoints(f, o, &f.P[g], &f.N[g], side == 1, e - b, Terms::Diffuse, &f.vertexDiffuse[side][g]);
+        }
     }
 }
 
@@ -257,8 +291,11 @@ void lightFaces(FrameData& f, const ObjectFrame& o, const TriangleChunk& ch, con
     }
     if (f.output != Output::Color) return;
     const std::uint32_t g = o.firstFace + ch.faceBegin, n = ch.faceEnd - ch.faceBegin;
-    k.shadePoints(f, o, &f.faceP[g], &f.faceN[g], false, n, &f.faceColor[0][g]);
-    if (f.twoSided) k.shadePoints(f, o, &f.faceP[g], &f.faceN[g], true, n, &f.faceColor[1][g]);
+    const Terms terms = o.texture ? Terms::NoDiffuse : Terms::All;
+    for (int side = 0; side < (f.twoSided ? 2 : 1); ++side) {
+        k.shadePoints(f, o, &f.faceP[g], &f.faceN[g], side == 1, n, terms, &f.faceColor[side][g]);
+        if (o.texture) k.shadePoints(f, o, &f.faceP[g], &f.faceN[g], side == 1, n, Terms::Diffuse, &f.faceDiffuse[side][g]);
+    }
 }
 
 // Clipping, setup and binning of one chunk's triangles.
@@ -266,9 +303,9 @@ void setupChunk(FrameData& f, TriangleChunk& ch, FrameData::Candidates& cand, co
     const ObjectFrame& o = f.objects[ch.object];
     const Mesh& m = *o.mesh;
     ch.tris.clear();
-    // Flat shading needs no interpolated attributes, only depth.
+    // Flat shading needs no interpolated attributes, only depth (a texture needs the weights).
     const raster::Planes planes =
-        o.shading == ShadingMode::Flat && !f.allPlanes ? raster::Planes::Depth : raster::Planes::DepthAndWeights;
+        o.shading == ShadingMode::Flat && !f.allPlanes && !o.texture ? raster::Planes::Depth : raster::Planes::DepthAndWeights;
     static constexpr Vec3 kCorner[3] = {{1, 0, 0}, {0, 1, 0}, {0, 0, 1}};
     static const Vec3 kIdentity[3] = {kCorner[0], kCorner[1], kCorner[2]};
 

@@ -16,6 +16,7 @@
 #include <shadelab/raster.h>
 #include <shadelab/render.h>
 #include <shadelab/scene.h>
+#include <shadelab/texture.h>
 
 #include "util/buffer.h"
 #include "util/parallel.h"
@@ -37,6 +38,7 @@ struct LightParams {
     float att[3];           ///< a, b, c
     float cosCutoff, exponent;
     float kaia[3], kdid[3], ksis[3], is[3];  ///< Ka·Ia, Kd·Id, Ks·Is, Is
+    float id[3];            ///< Id (a textured surface's Kd·Id is (Kd·T)·Id per pixel)
 };
 
 /// An object as the frame draws it.
@@ -54,7 +56,15 @@ struct ObjectFrame {
     const std::vector<Vec3>* normals = nullptr;  ///< object-space vertex normals (the mesh's, or eq. 10.9's)
     Mat4 model{1.0f};
     Mat3 normalMatrix{1.0f};
+    /// The diffuse texture, when the object has one and texture coordinates for it, and the
+    /// output is colour; then `uvs` are the mesh's (s, t) per vertex.
+    const Texture* texture = nullptr;
+    const std::vector<Vec2>* uvs = nullptr;
 };
+
+/// What the raster pass stores per pixel: up to 6 attributes (see TileBlock::attr), then for a
+/// textured object (s, t, ρ) in TileScratch::tex.
+inline constexpr int kAttributes = 9;
 
 /// A fixed range of one object's faces, set up together; its triangles binned into tiles.
 /// Chunks are written by different threads side by side: each on its own cache lines (the
@@ -120,10 +130,12 @@ struct FrameData {
     PodBuffer<Vec3> P, N;                      ///< world position, unit normal
     PodBuffer<raster::ProjectedVertex> proj;   ///< window position; X = kOutsideX where the outcode is not 0
     PodBuffer<std::uint8_t> outcode;           ///< raster::outcode, or kInvalidVertex
-    PodBuffer<Rgb> vertexColor[2];             ///< Gouraud: clamped lit colour, [0] front, [1] back
+    PodBuffer<Rgb> vertexColor[2];             ///< Gouraud: clamped lit colour, [0] front, [1] back (textured: Terms::NoDiffuse)
+    PodBuffer<Rgb> vertexDiffuse[2];           ///< textured Gouraud: the clamped diffuse terms (Terms::Diffuse)
     // Per face (flat objects only).
     PodBuffer<Vec3> faceP, faceN;              ///< the point and unit normal a face is lit at
-    PodBuffer<Rgb> faceColor[2];               ///< flat: clamped lit colour, [0] front, [1] back
+    PodBuffer<Rgb> faceColor[2];               ///< flat: clamped lit colour, [0] front, [1] back (textured: Terms::NoDiffuse)
+    PodBuffer<Rgb> faceDiffuse[2];             ///< textured flat: the clamped diffuse terms
 
     std::vector<TriangleChunk> chunks;         ///< in submission order
 
@@ -173,6 +185,15 @@ inline Vec3 unitOrZero(Vec3 v) {
     return {v.x * inv, v.y * inv, v.z * inv};
 }
 
+/// A textured triangle's texture coordinates and scale factor at pixel (x, y), from its weight
+/// planes: with r = 1/q, b1 = u·r, b2 = v·r, b0 = (1 − b1) − b2 (raster::pixelWeights),
+///   s = (b0·s0 + b1·s1) + b2·s2 (t alike),
+///   ∂b1/∂x = (u.dx − b1·q.dx)·r, ∂b2/∂x = (v.dx − b2·q.dx)·r (y alike; the exact derivatives of
+///   the perspective-correct weights), ∂s/∂x = (s1 − s0)·∂b1/∂x + (s2 − s0)·∂b2/∂x,
+///   ρ = textureScale(…) (GL 2.1 eq. 3.20).
+/// The SIMD raster pass computes the same operations lane-wise.
+void textureCoordinates(const FrameData& f, const ObjectFrame& o, const raster::ScreenTriangle& t, int x, int y, float out[3]);
+
 /// Unit world-space face normal: the object-space Newell normal (the cross product for a
 /// triangle) by the normal matrix; 0 for a degenerate face. Global face index.
 Vec3 faceNormalWorld(const FrameData& f, std::uint32_t face);
@@ -189,9 +210,15 @@ struct TileBlock {
     float attr[6][16];
 };
 
+/// A textured pixel's (s, t, ρ), beside its block (only textured objects write it).
+struct TexBlock {
+    float st[3][16];
+};
+
 /// The per-pixel working set of one tile: its 16 × 16 blocks, row by row.
 struct TileScratch {
     alignas(64) TileBlock blocks[kTileBlockCount];
+    alignas(64) TexBlock tex[kTileBlockCount];
     std::uint64_t cleared[4] = {0, 0, 0, 0};  ///< blocks whose depth has been set to 1 this tile
     std::uint64_t touched[4] = {0, 0, 0, 0};  ///< blocks with at least one covered pixel
     std::vector<const raster::ScreenTriangle*> list;  ///< this tile's triangles, in submission order
@@ -237,20 +264,21 @@ struct KernelTable {
     /// left to the scalar setup. The reference keeps all and sets up none.
     std::size_t (*triage)(const FrameData& f, const std::uint32_t* v0, const std::uint32_t* v1, const std::uint32_t* v2,
                           std::size_t n, raster::Planes planes, std::uint32_t* keep, raster::ScreenTriangle* set);
-    /// Lights n points (unit N, negated when `flip`) of object o; writes clamped colours.
+    /// Lights n points (unit N, negated when `flip`) of object o; writes clamped colours of the
+    /// chosen terms.
     void (*shadePoints)(const FrameData& f, const ObjectFrame& o, const Vec3* P, const Vec3* N, bool flip,
-                        std::size_t n, Rgb* out);
+                        std::size_t n, Terms terms, Rgb* out);
     /// Raster pass: coverage, depth test and the attributes of the nearest triangle per pixel.
     void (*rasterTile)(const FrameData& f, const TileTask& t, TileScratch& s);
     /// Resolve pass: each pixel's colour into the image (and the id buffers).
     void (*resolveTile)(const FrameData& f, const TileTask& t, TileScratch& s, Image& img, IdBuffers* ids);
-    /// The probe: what the raster pass stores for triangle t at pixel (x, y).
-    void (*interpolate)(const FrameData& f, const raster::ScreenTriangle& t, int x, int y, float attr[6]);
+    /// The probe: what the raster pass stores for triangle t at pixel (x, y) (kAttributes).
+    void (*interpolate)(const FrameData& f, const raster::ScreenTriangle& t, int x, int y, float attr[kAttributes]);
     /// The probe: eq. 10.7 at one point with every term recorded (V from P, as shadePoints and
     /// the resolve pass compute it), `face` the global face P lies on (a Phong pixel's) or kNoFace.
-    /// Returns the unclamped sum.
-    Rgb (*evaluate)(const FrameData& f, const ObjectFrame& o, Vec3 P, Vec3 N, std::uint32_t face, SurfacePoint& at,
-                    std::vector<LightTerms>& terms);
+    /// `texel`: a textured Phong pixel's texel, which scales Kd. Returns the unclamped sum.
+    Rgb (*evaluate)(const FrameData& f, const ObjectFrame& o, Vec3 P, Vec3 N, std::uint32_t face, const Rgb* texel,
+                    SurfacePoint& at, std::vector<LightTerms>& terms);
     /// The probe: the unit normal the resolve pass lights a Phong pixel with, from the stored
     /// (flipped) interpolated normal; a zero normal falls back to the face's, flipped by `back`.
     Vec3 (*phongNormal)(const FrameData& f, Vec3 n, std::uint32_t face, bool back);

@@ -56,14 +56,23 @@ FrameShadows shadowsOf(const FrameData& f, const ObjectFrame& o, std::uint32_t f
     return {f, static_cast<std::uint32_t>(&o - f.objects.data()), face};
 }
 
-Rgb shadeAt(const FrameData& f, const ObjectFrame& o, Vec3 P, Vec3 N, std::uint32_t face = FrameData::kNoFace) {
+// The material a point is lit with: a textured Phong pixel's Kd is Kd × its texel.
+Material materialAt(const ObjectFrame& o, const Rgb* texel) {
+    Material m = o.material;
+    if (texel) m.kd = m.kd * *texel;
+    return m;
+}
+
+Rgb shadeAt(const FrameData& f, const ObjectFrame& o, Vec3 P, Vec3 N, std::uint32_t face = FrameData::kNoFace,
+            Terms terms = Terms::All, const Rgb* texel = nullptr) {
     NullSink sink;
-    return shadePoint({P, N, f.viewVector(P)}, o.material, o.reflection, f.lights, f.ambient, sink, shadowsOf(f, o, face));
+    return shadePoint({P, N, f.viewVector(P)}, materialAt(o, texel), o.reflection, f.lights, f.ambient, sink,
+                      shadowsOf(f, o, face), terms);
 }
 
 void shadePoints(const FrameData& f, const ObjectFrame& o, const Vec3* P, const Vec3* N, bool flip, std::size_t n,
-                 Rgb* out) {
-    for (std::size_t i = 0; i < n; ++i) out[i] = saturate(shadeAt(f, o, P[i], flip ? -N[i] : N[i]));
+                 Terms terms, Rgb* out) {
+    for (std::size_t i = 0; i < n; ++i) out[i] = saturate(shadeAt(f, o, P[i], flip ? -N[i] : N[i], FrameData::kNoFace, terms));
 }
 
 Vec3 interp(Vec3 w, Vec3 a0, Vec3 a1, Vec3 a2) {
@@ -72,19 +81,25 @@ Vec3 interp(Vec3 w, Vec3 a0, Vec3 a1, Vec3 a2) {
 }
 
 // What the raster pass stores for triangle t at pixel (x, y) (see TileScratch::attr).
-void interpolate(const FrameData& f, const raster::ScreenTriangle& t, int x, int y, float a[6]) {
+void interpolate(const FrameData& f, const raster::ScreenTriangle& t, int x, int y, float a[kAttributes]) {
     const ObjectFrame& o = f.objects[t.object];
     const int side = (f.twoSided && !t.frontFacing()) ? 1 : 0;
     const bool normals = f.output == Output::Normals;
     const std::uint32_t* v = t.vertex;
     Vec3 first(0.0f), second(0.0f);
+    // A textured flat or Gouraud surface: the colour without the diffuse terms in 0–2, the
+    // diffuse terms in 3–5.
+    const bool split = o.texture != nullptr;
     switch (o.shading) {
         case ShadingMode::Flat:
             first = normals ? (side ? -f.faceN[t.face] : f.faceN[t.face]) : f.faceColor[side][t.face];
+            if (split) second = f.faceDiffuse[side][t.face];
             break;
         case ShadingMode::Gouraud: {
             const PodBuffer<Vec3>& src = normals ? f.N : f.vertexColor[side];
-            first = interp(raster::pixelWeights(t, x, y), src[v[0]], src[v[1]], src[v[2]]);
+            const Vec3 w = raster::pixelWeights(t, x, y);
+            first = interp(w, src[v[0]], src[v[1]], src[v[2]]);
+            if (split) second = interp(w, f.vertexDiffuse[side][v[0]], f.vertexDiffuse[side][v[1]], f.vertexDiffuse[side][v[2]]);
             break;
         }
         case ShadingMode::Phong: {
@@ -99,6 +114,8 @@ void interpolate(const FrameData& f, const raster::ScreenTriangle& t, int x, int
         a[c] = first[c];
         a[3 + c] = second[c];
     }
+    a[6] = a[7] = a[8] = 0.0f;
+    if (o.texture) textureCoordinates(f, o, t, x, y, a + 6);
 }
 
 void rasterTile(const FrameData& f, const TileTask& tile, TileScratch& s) {
@@ -115,9 +132,10 @@ void rasterTile(const FrameData& f, const TileTask& tile, TileScratch& s) {
             blk.depth[k] = z;
             blk.object[k] = word;
             blk.face[k] = t.face;
-            float a[6];
+            float a[kAttributes];
             interpolate(f, t, x, y, a);
             for (int c = 0; c < 6; ++c) blk.attr[c][k] = a[c];
+            for (int c = 0; c < 3; ++c) s.tex[b].st[c][k] = a[6 + c];
             TileScratch::set(s.touched, b);
         });
     }
@@ -152,21 +170,28 @@ void resolveTile(const FrameData& f, const TileTask& tile, TileScratch& s, Image
             const ObjectFrame& o = f.objects[oi];
             const Vec3 a(blk.attr[0][k], blk.attr[1][k], blk.attr[2][k]);
             Rgb c;
+            Rgb texel(1.0f);
+            if (o.texture) {
+                const float* st = &s.tex[b].st[0][0];
+                texel = sampleTexture(*o.texture, st[k], st[16 + k], st[32 + k]);
+            }
             if (o.shading != ShadingMode::Phong) {
-                c = f.output == Output::Color ? a : 0.5f * a + Rgb(0.5f);
+                const Vec3 d(blk.attr[3][k], blk.attr[4][k], blk.attr[5][k]);
+                c = f.output == Output::Color ? (o.texture ? a + texel * d : a) : 0.5f * a + Rgb(0.5f);
             } else {
                 const Vec3 N = phongNormal(f, Vec3(blk.attr[3][k], blk.attr[4][k], blk.attr[5][k]), blk.face[k], back);
-                c = f.output == Output::Color ? shadeAt(f, o, a, N, blk.face[k]) : 0.5f * N + Rgb(0.5f);
+                c = f.output == Output::Color ? shadeAt(f, o, a, N, blk.face[k], Terms::All, o.texture ? &texel : nullptr)
+                                              : 0.5f * N + Rgb(0.5f);
             }
             for (int ch = 0; ch < 3; ++ch) out[ch] = toByte(c[ch], f.srgb);
         }
 }
 
-Rgb evaluate(const FrameData& f, const ObjectFrame& o, Vec3 P, Vec3 N, std::uint32_t face, SurfacePoint& at,
+Rgb evaluate(const FrameData& f, const ObjectFrame& o, Vec3 P, Vec3 N, std::uint32_t face, const Rgb* texel, SurfacePoint& at,
              std::vector<LightTerms>& terms) {
     at = {P, N, f.viewVector(P)};
     RecordingSink sink;
-    const Rgb sum = shadePoint(at, o.material, o.reflection, f.lights, f.ambient, sink, shadowsOf(f, o, face));
+    const Rgb sum = shadePoint(at, materialAt(o, texel), o.reflection, f.lights, f.ambient, sink, shadowsOf(f, o, face));
     terms = std::move(sink.lights);
     return sum;
 }

@@ -505,9 +505,11 @@ Mk<K> Blocked(const FrameData& f, const ObjectFrame& o, std::size_t li, const V3
     return m;
 }
 
+// `terms`: the part of the sum (shadePoint's); `texel` (textured Phong pixels): each lane's
+// texel, by which Kd is scaled, Kd·Id becoming (Kd·T)·Id as shadePoint's material copy has it.
 template <ReflectionModel kModel, int K, class Sink>
 V3<K> ShadeModel(const FrameData& f, const ObjectFrame& o, const V3<K>& P, const V3<K>& N, Sink& sink,
-                 const std::uint32_t* const* faces) {
+                 const std::uint32_t* const* faces, Terms terms, const V3<K>* texel) {
     const Pk<K> zero = C<K>(0.0f), one = C<K>(1.0f);
     V3<K> V;
     if (f.viewer == Viewer::Infinite) {
@@ -517,8 +519,10 @@ V3<K> ShadeModel(const FrameData& f, const ObjectFrame& o, const V3<K>& P, const
         V = Scale(e, one / Sqrt(Dot(e, e)));
     }
     if constexpr (Sink::kRecords) sink.view(V);
-    V3<K> I = Splat<K>(o.globalTerm);
+    V3<K> I = terms == Terms::Diffuse ? Splat<K>(Vec3(0.0f)) : Splat<K>(o.globalTerm);
     const float shininess = o.material.shininess;
+    V3<K> kdT;  // Kd·T, lane-wise
+    if (texel) kdT = {C<K>(o.material.kd.x) * texel->x, C<K>(o.material.kd.y) * texel->y, C<K>(o.material.kd.z) * texel->z};
     const std::size_t nl = f.lights.size();
     for (std::size_t li = 0; li < nl; ++li) {
         const LightParams& lp = f.lightParams[o.firstLight + li];
@@ -580,7 +584,8 @@ V3<K> ShadeModel(const FrameData& f, const ObjectFrame& o, const V3<K>& P, const
             t.specFactor = zero;
         }
         const Pk<K> kd = k * diffuse;
-        t.diffuse = {kd * C<K>(lp.kdid[0]), kd * C<K>(lp.kdid[1]), kd * C<K>(lp.kdid[2])};
+        if (texel) t.diffuse = {kd * (kdT.x * C<K>(lp.id[0])), kd * (kdT.y * C<K>(lp.id[1])), kd * (kdT.z * C<K>(lp.id[2]))};
+        else t.diffuse = {kd * C<K>(lp.kdid[0]), kd * C<K>(lp.kdid[1]), kd * C<K>(lp.kdid[2])};
         if constexpr (kModel == ReflectionModel::CookTorrance) {
             t.specular = {k * (C<K>(lp.is[0]) * S.x), k * (C<K>(lp.is[1]) * S.y), k * (C<K>(lp.is[2]) * S.z)};
         } else {
@@ -598,7 +603,9 @@ V3<K> ShadeModel(const FrameData& f, const ObjectFrame& o, const V3<K>& P, const
                           IfThenZeroElse(blocked, t.specular.z)};
             if constexpr (Sink::kRecords) t.shadowed = IfThenElseZero(blocked, one);
         }
-        I = Add(I, Add(Add(t.ambient, t.diffuse), t.specular));
+        if (terms == Terms::All) I = Add(I, Add(Add(t.ambient, t.diffuse), t.specular));
+        else if (terms == Terms::NoDiffuse) I = Add(I, Add(t.ambient, t.specular));
+        else I = Add(I, t.diffuse);
         if constexpr (Sink::kRecords) sink.light(static_cast<int>(li), t);
     }
     return I;
@@ -607,13 +614,13 @@ V3<K> ShadeModel(const FrameData& f, const ObjectFrame& o, const V3<K>& P, const
 // `faces`: as Blocked's (null for vertices and face points).
 template <int K, class Sink>
 V3<K> Shade(const FrameData& f, const ObjectFrame& o, const V3<K>& P, const V3<K>& N, Sink& sink,
-            const std::uint32_t* const* faces = nullptr) {
+            const std::uint32_t* const* faces = nullptr, Terms terms = Terms::All, const V3<K>* texel = nullptr) {
     switch (o.reflection.model) {
-        case ReflectionModel::Lambert: return ShadeModel<ReflectionModel::Lambert, K>(f, o, P, N, sink, faces);
-        case ReflectionModel::Phong: return ShadeModel<ReflectionModel::Phong, K>(f, o, P, N, sink, faces);
-        case ReflectionModel::BlinnPhong: return ShadeModel<ReflectionModel::BlinnPhong, K>(f, o, P, N, sink, faces);
-        case ReflectionModel::CookTorrance: return ShadeModel<ReflectionModel::CookTorrance, K>(f, o, P, N, sink, faces);
-        case ReflectionModel::OrenNayar: return ShadeModel<ReflectionModel::OrenNayar, K>(f, o, P, N, sink, faces);
+        case ReflectionModel::Lambert: return ShadeModel<ReflectionModel::Lambert, K>(f, o, P, N, sink, faces, terms, texel);
+        case ReflectionModel::Phong: return ShadeModel<ReflectionModel::Phong, K>(f, o, P, N, sink, faces, terms, texel);
+        case ReflectionModel::BlinnPhong: return ShadeModel<ReflectionModel::BlinnPhong, K>(f, o, P, N, sink, faces, terms, texel);
+        case ReflectionModel::CookTorrance: return ShadeModel<ReflectionModel::CookTorrance, K>(f, o, P, N, sink, faces, terms, texel);
+        case ReflectionModel::OrenNayar: return ShadeModel<ReflectionModel::OrenNayar, K>(f, o, P, N, sink, faces, terms, texel);
     }
     return Splat<K>(Vec3(0.0f));
 }
@@ -637,7 +644,7 @@ HWY_INLINE VI ToByte(DF d, VF c, bool srgb) {
 // ---------------------------------------------------------------------------------------------
 // Lighting points (Gouraud vertices, flat faces), two vectors at a time.
 
-void ShadePoints(const FrameData& f, const ObjectFrame& o, const Vec3* P, const Vec3* N, bool flip, std::size_t n,
+void ShadePoints(const FrameData& f, const ObjectFrame& o, const Vec3* P, const Vec3* N, bool flip, std::size_t n, Terms terms,
                  Rgb* out) {
     constexpr int K = 2;
     constexpr std::size_t kStep = K * kN;
@@ -668,7 +675,7 @@ void ShadePoints(const FrameData& f, const ObjectFrame& o, const Vec3* P, const 
             }
         }
         if (flip) nn = Neg(nn);
-        const V3<K> I = Shade(f, o, p, nn, sink);
+        const V3<K> I = Shade(f, o, p, nn, sink, nullptr, terms);
         const V3<K> c{Saturate(I.x), Saturate(I.y), Saturate(I.z)};
         if (left >= kStep) {
             for (int k = 0; k < K; ++k) hn::StoreInterleaved3(c.x.v[k], c.y.v[k], c.z.v[k], d, &out[i + k * kN].x);
@@ -1029,15 +1036,21 @@ struct VF3 {
 HWY_INLINE VF3 Broadcast(DF d, Vec3 v) { return {hn::Set(d, v.x), hn::Set(d, v.y), hn::Set(d, v.z)}; }
 
 // What a triangle contributes to the tile buffers, per mode: its constants, broadcast once.
+// The textured kinds (ConstantSplit, InterpolatedSplit, PhongTextured) also write (s, t, ρ);
+// the split ones carry a colour without the diffuse terms and the diffuse terms (0–2, 3–5).
 struct TriAttributes {
-    enum Kind { Constant, Interpolated3, Phong } kind = Constant;
+    enum Kind { Constant, Interpolated3, Phong, ConstantSplit, InterpolatedSplit, PhongTextured } kind = Constant;
     bool flip = false;
     // Only what `kind` uses is set (no zeroing: this is built once per triangle and tile).
     VF3 c;               // Constant: the value
     VF3 a0, a1, a2;      // Interpolated3 / Phong: the vertex values (Phong: positions)
-    VF3 n0, n1, n2;      // Phong: the vertex normals
+    VF3 n0, n1, n2;      // Phong: the vertex normals; split: the diffuse terms (ConstantSplit: n0)
     VF qc, qx, qy, uc, ux, uy, vc, vx, vy;
+    VF s0, s1, s2, t0, t1, t2;  // textured: (s, t) at the vertices,
+    VF ds1, ds2, dt1, dt2, w, h;  // the differences from vertex 0 to 1 and 2, the texture's size
 };
+
+constexpr bool Textured(TriAttributes::Kind k) { return k >= TriAttributes::ConstantSplit; }
 
 HWY_INLINE void PrepareAttributes(DF d, const FrameData& f, const raster::ScreenTriangle& t, TriAttributes& a) {
     const ObjectFrame& o = f.objects[t.object];
@@ -1048,25 +1061,43 @@ HWY_INLINE void PrepareAttributes(DF d, const FrameData& f, const raster::Screen
         a.uc = hn::Set(d, t.u.c), a.ux = hn::Set(d, t.u.dx), a.uy = hn::Set(d, t.u.dy);
         a.vc = hn::Set(d, t.v.c), a.vx = hn::Set(d, t.v.dx), a.vy = hn::Set(d, t.v.dy);
     };
+    const bool textured = o.texture != nullptr;  // colour output only
+    if (textured) {
+        planes();
+        const std::vector<Vec2>& uv = *o.uvs;
+        const Vec2 p0 = uv[t.vertex[0] - o.firstVertex], p1 = uv[t.vertex[1] - o.firstVertex], p2 = uv[t.vertex[2] - o.firstVertex];
+        a.s0 = hn::Set(d, p0.x), a.s1 = hn::Set(d, p1.x), a.s2 = hn::Set(d, p2.x);
+        a.t0 = hn::Set(d, p0.y), a.t1 = hn::Set(d, p1.y), a.t2 = hn::Set(d, p2.y);
+        a.ds1 = hn::Set(d, p1.x - p0.x), a.ds2 = hn::Set(d, p2.x - p0.x);
+        a.dt1 = hn::Set(d, p1.y - p0.y), a.dt2 = hn::Set(d, p2.y - p0.y);
+        a.w = hn::Set(d, static_cast<float>(o.texture->width()));
+        a.h = hn::Set(d, static_cast<float>(o.texture->height()));
+    }
     switch (o.shading) {
         case ShadingMode::Flat: {
-            a.kind = TriAttributes::Constant;
+            a.kind = textured ? TriAttributes::ConstantSplit : TriAttributes::Constant;
             Vec3 c = normals ? f.faceN[t.face] : f.faceColor[side][t.face];
             if (normals && side) c = -c;
             a.c = Broadcast(d, c);
+            if (textured) a.n0 = Broadcast(d, f.faceDiffuse[side][t.face]);
             break;
         }
         case ShadingMode::Gouraud: {
-            a.kind = TriAttributes::Interpolated3;
+            a.kind = textured ? TriAttributes::InterpolatedSplit : TriAttributes::Interpolated3;
             const PodBuffer<Vec3>& src = normals ? f.N : f.vertexColor[side];
             a.a0 = Broadcast(d, src[t.vertex[0]]);
             a.a1 = Broadcast(d, src[t.vertex[1]]);
             a.a2 = Broadcast(d, src[t.vertex[2]]);
+            if (textured) {
+                a.n0 = Broadcast(d, f.vertexDiffuse[side][t.vertex[0]]);
+                a.n1 = Broadcast(d, f.vertexDiffuse[side][t.vertex[1]]);
+                a.n2 = Broadcast(d, f.vertexDiffuse[side][t.vertex[2]]);
+            }
             planes();
             break;
         }
         case ShadingMode::Phong:
-            a.kind = TriAttributes::Phong;
+            a.kind = textured ? TriAttributes::PhongTextured : TriAttributes::Phong;
             a.flip = side == 1;
             a.a0 = Broadcast(d, f.P[t.vertex[0]]);
             a.a1 = Broadcast(d, f.P[t.vertex[1]]);
@@ -1086,31 +1117,51 @@ HWY_INLINE VF3 Interp(VF w0, VF w1, VF w2, const VF3& a0, const VF3& a1, const V
 // The attributes at lanes (fx, fy) relative to the triangle's (minX, minY) (kernels_ref.cpp
 // interpolate, lane-wise).
 template <TriAttributes::Kind kKind>
-HWY_INLINE void Attributes(DF d, const TriAttributes& a, VF fx, VF fy, VF out[6]) {
-    if constexpr (kKind == TriAttributes::Constant) {
+HWY_INLINE void Attributes(DF d, const TriAttributes& a, VF fx, VF fy, VF out[kAttributes]) {
+    constexpr bool kConstant = kKind == TriAttributes::Constant || kKind == TriAttributes::ConstantSplit;
+    if constexpr (kConstant) {
         out[0] = a.c.x, out[1] = a.c.y, out[2] = a.c.z;
-    } else {
+        if constexpr (kKind == TriAttributes::ConstantSplit) out[3] = a.n0.x, out[4] = a.n0.y, out[5] = a.n0.z;
+    }
+    if constexpr (!kConstant || Textured(kKind)) {
         const VF q = a.qc + a.qx * fx + a.qy * fy;
         const VF u = a.uc + a.ux * fx + a.uy * fy;
         const VF v = a.vc + a.vx * fx + a.vy * fy;
         const VF r = hn::Set(d, 1.0f) / q;
         const VF b1 = u * r, b2 = v * r;
         const VF b0 = hn::Set(d, 1.0f) - b1 - b2;
-        const VF3 x = Interp(b0, b1, b2, a.a0, a.a1, a.a2);
-        out[0] = x.x, out[1] = x.y, out[2] = x.z;
-        if constexpr (kKind == TriAttributes::Phong) {
+        if constexpr (!kConstant) {
+            const VF3 x = Interp(b0, b1, b2, a.a0, a.a1, a.a2);
+            out[0] = x.x, out[1] = x.y, out[2] = x.z;
+        }
+        if constexpr (kKind == TriAttributes::Phong || kKind == TriAttributes::PhongTextured) {
             VF3 n = Interp(b0, b1, b2, a.n0, a.n1, a.n2);
             if (a.flip) n = {hn::Neg(n.x), hn::Neg(n.y), hn::Neg(n.z)};
             out[3] = n.x, out[4] = n.y, out[5] = n.z;
+        } else if constexpr (kKind == TriAttributes::InterpolatedSplit) {
+            const VF3 n = Interp(b0, b1, b2, a.n0, a.n1, a.n2);
+            out[3] = n.x, out[4] = n.y, out[5] = n.z;
+        }
+        if constexpr (Textured(kKind)) {  // frame.h textureCoordinates, lane-wise
+            out[6] = b0 * a.s0 + b1 * a.s1 + b2 * a.s2;
+            out[7] = b0 * a.t0 + b1 * a.t1 + b2 * a.t2;
+            const VF d1x = (a.ux - b1 * a.qx) * r, d2x = (a.vx - b2 * a.qx) * r;
+            const VF d1y = (a.uy - b1 * a.qy) * r, d2y = (a.vy - b2 * a.qy) * r;
+            const VF ux = a.w * (a.ds1 * d1x + a.ds2 * d2x), vx = a.h * (a.dt1 * d1x + a.dt2 * d2x);
+            const VF uy = a.w * (a.ds1 * d1y + a.ds2 * d2y), vy = a.h * (a.dt1 * d1y + a.dt2 * d2y);
+            out[8] = hn::Sqrt(hn::Max(ux * ux + vx * vx, uy * uy + vy * vy));
         }
     }
 }
 
-HWY_INLINE void Attributes(DF d, const TriAttributes& a, VF fx, VF fy, VF out[6]) {
+HWY_INLINE void Attributes(DF d, const TriAttributes& a, VF fx, VF fy, VF out[kAttributes]) {
     switch (a.kind) {
         case TriAttributes::Constant: return Attributes<TriAttributes::Constant>(d, a, fx, fy, out);
         case TriAttributes::Interpolated3: return Attributes<TriAttributes::Interpolated3>(d, a, fx, fy, out);
         case TriAttributes::Phong: return Attributes<TriAttributes::Phong>(d, a, fx, fy, out);
+        case TriAttributes::ConstantSplit: return Attributes<TriAttributes::ConstantSplit>(d, a, fx, fy, out);
+        case TriAttributes::InterpolatedSplit: return Attributes<TriAttributes::InterpolatedSplit>(d, a, fx, fy, out);
+        case TriAttributes::PhongTextured: return Attributes<TriAttributes::PhongTextured>(d, a, fx, fy, out);
     }
 }
 
@@ -1149,7 +1200,7 @@ void RasterTriangleT(const FrameData& f, const TileTask& tile, TileScratch& s, c
     const int by0 = (std::max<int>(t.minY, tile.y0) - tile.y0) >> 2, by1 = (std::min<int>(t.maxY, tile.y1) - tile.y0) >> 2;
     if (bx0 > bx1 || by0 > by1) return;
     const bool huge = t.flags & raster::ScreenTriangle::kHuge;
-    constexpr int nAttr = kKind == TriAttributes::Phong ? 6 : 3;
+    constexpr int nAttr = kKind == TriAttributes::Constant || kKind == TriAttributes::Interpolated3 ? 3 : 6;
     const std::uint32_t objectWord = t.object | ((f.twoSided && !t.frontFacing()) ? kBackSide : 0u);
     const VF zc = hn::Set(d, t.z.c), zx = hn::Set(d, t.z.dx), zy = hn::Set(d, t.z.dy);
     const VF zero = hn::Zero(d);
@@ -1214,7 +1265,7 @@ void RasterTriangleT(const FrameData& f, const TileTask& tile, TileScratch& s, c
             }
             // With native masked stores (AVX-512) a block's work costs less than a mispredicted
             // branch on whether any pixel is covered, so only the other targets test first.
-            constexpr bool kBranchFree = HWY_TARGET == HWY_AVX3 && kKind != TriAttributes::Phong;
+            constexpr bool kBranchFree = HWY_TARGET == HWY_AVX3 && (kKind == TriAttributes::Constant || kKind == TriAttributes::Interpolated3);
             if (!kBranchFree && !anyCovered) continue;
             const int b = by * kTileBlocks + bx;
             TileBlock& blk = s.clearedBlock(b);
@@ -1236,9 +1287,11 @@ void RasterTriangleT(const FrameData& f, const TileTask& tile, TileScratch& s, c
                 StoreMasked(m, z, blk.depth + lane);
                 StoreMasked(m, objectWord, blk.object + lane);
                 StoreMasked(m, t.face, blk.face + lane);
-                VF a[6];
+                VF a[kAttributes];
                 Attributes<kKind>(d, attrs, fx, fy, a);
                 for (int c = 0; c < nAttr; ++c) StoreMasked(m, a[c], blk.attr[c] + lane);
+                if constexpr (Textured(kKind))
+                    for (int c = 0; c < 3; ++c) StoreMasked(m, a[6 + c], s.tex[b].st[c] + lane);
             }
             s.touched[b >> 6] |= static_cast<std::uint64_t>(any) << (b & 63);
         }
@@ -1252,6 +1305,9 @@ void RasterTriangle(const FrameData& f, const TileTask& tile, TileScratch& s, co
         case TriAttributes::Constant: return RasterTriangleT<TriAttributes::Constant>(f, tile, s, t, attrs);
         case TriAttributes::Interpolated3: return RasterTriangleT<TriAttributes::Interpolated3>(f, tile, s, t, attrs);
         case TriAttributes::Phong: return RasterTriangleT<TriAttributes::Phong>(f, tile, s, t, attrs);
+        case TriAttributes::ConstantSplit: return RasterTriangleT<TriAttributes::ConstantSplit>(f, tile, s, t, attrs);
+        case TriAttributes::InterpolatedSplit: return RasterTriangleT<TriAttributes::InterpolatedSplit>(f, tile, s, t, attrs);
+        case TriAttributes::PhongTextured: return RasterTriangleT<TriAttributes::PhongTextured>(f, tile, s, t, attrs);
     }
 }
 
@@ -1333,15 +1389,40 @@ void ShadeUnits(const FrameData& f, const ObjectFrame& o, TileScratch& s, const 
     }
     V3<K> c;
     const Pk<K> half = C<K>(0.5f);
-    if (o.shading == ShadingMode::Phong) {
+    if (o.shading == ShadingMode::Phong || o.texture) {
         for (int k = 0; k < K; ++k) {
             n.x.v[k] = hn::Load(d, blk[k]->attr[3] + lane[k]);
             n.y.v[k] = hn::Load(d, blk[k]->attr[4] + lane[k]);
             n.z.v[k] = hn::Load(d, blk[k]->attr[5] + lane[k]);
         }
+    }
+    // A textured object's texels, one lane at a time (sampleTexture: the same lookup on every path).
+    V3<K> texel;
+    if (o.texture) {
+        alignas(64) float tx[K * kN], ty[K * kN], tz[K * kN], ok[K * kN];
+        for (int k = 0; k < K; ++k) hn::Store(hn::IfThenElseZero(mine.m[k], hn::Set(d, 1.0f)), d, ok + k * kN);
+        for (int k = 0; k < K; ++k) {
+            const TexBlock& tb = s.tex[(k < count ? units[k] : units[count - 1]) / kSub];
+            for (std::size_t i = 0; i < kN; ++i) {
+                const std::size_t j = k * kN + i;
+                Rgb v(0.0f);
+                if (ok[j] != 0.0f) v = sampleTexture(*o.texture, tb.st[0][lane[k] + i], tb.st[1][lane[k] + i], tb.st[2][lane[k] + i]);
+                tx[j] = v.x, ty[j] = v.y, tz[j] = v.z;
+            }
+        }
+        for (int k = 0; k < K; ++k) {
+            texel.x.v[k] = hn::Load(d, tx + k * kN);
+            texel.y.v[k] = hn::Load(d, ty + k * kN);
+            texel.z.v[k] = hn::Load(d, tz + k * kN);
+        }
+    }
+    if (o.shading == ShadingMode::Phong) {
         const V3<K> N = PhongNormal(f, n, mine, faces, objects);
         NoSink sink;
-        c = f.output == Output::Color ? Shade(f, o, a, N, sink, faces) : Add(Scale(N, half), Splat<K>(Vec3(0.5f)));
+        c = f.output == Output::Color ? Shade(f, o, a, N, sink, faces, Terms::All, o.texture ? &texel : nullptr)
+                                      : Add(Scale(N, half), Splat<K>(Vec3(0.5f)));
+    } else if (o.texture) {  // textured flat and Gouraud: the rest plus texel × the diffuse terms
+        c = {a.x + texel.x * n.x, a.y + texel.y * n.y, a.z + texel.z * n.z};
     } else {  // normals output of flat and Gouraud pixels
         c = Add(Scale(a, half), Splat<K>(Vec3(0.5f)));
     }
@@ -1392,7 +1473,7 @@ void ResolveTile(const FrameData& f, const TileTask& tile, TileScratch& s, Image
                 while (!hn::AllFalse(d, remaining)) {
                     const std::uint32_t oi = blk.object[k0 + static_cast<std::size_t>(hn::FindFirstTrue(d, remaining))] & ~kBackSide;
                     remaining = hn::AndNot(hn::RebindMask(d, words == hn::Set(du, oi)), remaining);
-                    if (f.objects[oi].shading != ShadingMode::Phong && f.output == Output::Color) continue;
+                    if (f.objects[oi].shading != ShadingMode::Phong && !f.objects[oi].texture && f.output == Output::Color) continue;
                     const std::uint64_t unit = static_cast<std::uint64_t>(b) * kSub + sv;
                     if (!s.units.empty() && (s.units.back() >> 32) != oi) mixed = true;
                     s.units.push_back((std::uint64_t{oi} << 32) | unit);
@@ -1472,18 +1553,20 @@ void ResolveTile(const FrameData& f, const TileTask& tile, TileScratch& s, Image
 // ---------------------------------------------------------------------------------------------
 // The probe's and the tests' entries: one point or one pixel through the same functions.
 
-void InterpolateOne(const FrameData& f, const raster::ScreenTriangle& t, int x, int y, float attr[6]) {
+void InterpolateOne(const FrameData& f, const raster::ScreenTriangle& t, int x, int y, float attr[kAttributes]) {
     const DF d;
     TriAttributes a{};  // one pixel: zeroing the unused members costs nothing here
     PrepareAttributes(d, f, t, a);
-    VF out[6];
+    VF out[kAttributes];
     Attributes(d, a, hn::Set(d, static_cast<float>(x - t.minX)), hn::Set(d, static_cast<float>(y - t.minY)), out);
-    const int n = a.kind == TriAttributes::Phong ? 6 : 3;
+    const int n = a.kind == TriAttributes::Constant || a.kind == TriAttributes::Interpolated3 ? 3 : 6;
     for (int c = 0; c < n; ++c) attr[c] = hn::GetLane(out[c]);
-    for (int c = n; c < 6; ++c) attr[c] = 0.0f;
+    for (int c = n; c < kAttributes; ++c) attr[c] = 0.0f;
+    if (Textured(a.kind))
+        for (int c = 6; c < kAttributes; ++c) attr[c] = hn::GetLane(out[c]);
 }
 
-Rgb EvaluateOne(const FrameData& f, const ObjectFrame& o, Vec3 P, Vec3 N, std::uint32_t face, SurfacePoint& at,
+Rgb EvaluateOne(const FrameData& f, const ObjectFrame& o, Vec3 P, Vec3 N, std::uint32_t face, const Rgb* texel, SurfacePoint& at,
                 std::vector<LightTerms>& terms) {
     at.P = P;
     at.N = N;
@@ -1491,7 +1574,9 @@ Rgb EvaluateOne(const FrameData& f, const ObjectFrame& o, Vec3 P, Vec3 N, std::u
     alignas(64) std::uint32_t lanes[kN];
     std::fill(std::begin(lanes), std::end(lanes), face);
     const std::uint32_t* faces[1] = {lanes};
-    return Lane0(Shade(f, o, Splat<1>(P), Splat<1>(N), sink, face == FrameData::kNoFace ? nullptr : faces));
+    const V3<1> t = Splat<1>(texel ? *texel : Rgb(1.0f));
+    return Lane0(Shade(f, o, Splat<1>(P), Splat<1>(N), sink, face == FrameData::kNoFace ? nullptr : faces, Terms::All,
+                       texel ? &t : nullptr));
 }
 
 Vec3 PhongNormalOne(const FrameData& f, Vec3 n, std::uint32_t face, bool back) {

@@ -68,6 +68,12 @@ struct Surface {
     bool smooth = true;
     Bsdf bsdf;
     Rgb ke{0.0f};
+    // A diffuse texture: Kd × the texel at the hit (level 0, bilinear: a path has no pixel
+    // footprint to choose a level by), the BSDF made again for that Kd.
+    const Texture* texture = nullptr;
+    std::vector<Vec2> uv;
+    Material material;
+    Reflection reflection;
 };
 
 struct Emitter {  // an area light's parallelogram
@@ -124,6 +130,13 @@ public:
             sf.bsdf = Bsdf(obj.material, Reflection(obj.reflection.value_or(scene.render.reflection),
                                                    obj.microfacet.value_or(scene.render.microfacet)));
             sf.ke = obj.material.ke;
+            if (obj.texture && !obj.texture->levels.empty() && obj.mesh.uvs.size() == m.positions.size()) {
+                sf.texture = obj.texture.get();
+                sf.uv = obj.mesh.uvs;
+                sf.material = obj.material;
+                sf.reflection = Reflection(obj.reflection.value_or(scene.render.reflection),
+                                           obj.microfacet.value_or(scene.render.microfacet));
+            }
             surfaces_.push_back(std::move(sf));
         }
         for (const Light& l : scene.lights) {
@@ -200,6 +213,14 @@ public:
                 N = -N;
             }
             if (glm::dot(N, wo) <= 0.0f) N = Ng;  // an interpolated normal facing away at a silhouette
+            std::optional<Bsdf> textured;
+            if (s.texture) {
+                const Vec2 st = w0 * s.uv[t3[0]] + hit->u * s.uv[t3[1]] + hit->v * s.uv[t3[2]];
+                Material m = s.material;
+                m.kd = m.kd * sampleTexture(*s.texture, st.x, st.y, 0.0f);
+                textured.emplace(m, s.reflection);
+            }
+            const Bsdf& bsdf = textured ? *textured : s.bsdf;
             L += beta * s.ke;
             if (depth > settings_.maxDepth) break;
             // Shadow rays ask as the local model's do, from the face the point lies on.
@@ -213,7 +234,7 @@ public:
                 // As the local model asks (N·L > 0, then the shadow ray): where the face itself turns
                 // away from the light, the ray finds the object in the way.
                 if (NoL <= 0.0f || !(k > 0.0f)) continue;
-                const Rgb f = s.bsdf.eval(N, wo, inc.L);
+                const Rgb f = bsdf.eval(N, wo, inc.L);
                 if (maxComponent(f) <= 0.0f) continue;
                 ++c.shadow;
                 const bool blocked = light.type == PunctualLight::Type::Directional
@@ -229,17 +250,17 @@ public:
                 const Vec3 wi = w / std::sqrt(dist2);
                 const float cosL = -glm::dot(wi, e.n), NoL = glm::dot(N, wi);
                 if (cosL <= 0.0f || NoL <= 0.0f || glm::dot(Ng, wi) <= 0.0f) continue;
-                const Rgb f = s.bsdf.eval(N, wo, wi);
+                const Rgb f = bsdf.eval(N, wo, wi);
                 if (maxComponent(f) <= 0.0f) continue;
                 const float lightPdf = dist2 / (e.area * cosL);
                 ++c.shadow;
                 if (occlusion_.occludedFrom(hit->object, face, P, y)) continue;
-                L += beta * f * e.Le * (NoL * powerHeuristic(lightPdf, s.bsdf.pdf(N, wo, wi)) / lightPdf);
+                L += beta * f * e.Le * (NoL * powerHeuristic(lightPdf, bsdf.pdf(N, wo, wi)) / lightPdf);
             }
 
             // The next direction, by the BRDF.
             const float u1 = rng.uniform(), u2 = rng.uniform(), uLobe = rng.uniform();
-            const std::optional<BsdfSample> bs = s.bsdf.sample(N, wo, u1, u2, uLobe);
+            const std::optional<BsdfSample> bs = bsdf.sample(N, wo, u1, u2, uLobe);
             if (!bs || glm::dot(Ng, bs->wi) <= 0.0f) break;
             beta *= bs->f * (glm::dot(N, bs->wi) / bs->pdf);
             prevPdf = bs->pdf;

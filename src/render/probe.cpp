@@ -11,9 +11,9 @@ namespace shadelab {
 namespace {
 
 Evaluation evaluate(const detail::FrameData& f, const detail::KernelTable& k, const detail::ObjectFrame& o, Vec3 P, Vec3 N,
-                    std::uint32_t face = detail::FrameData::kNoFace) {
+                    std::uint32_t face = detail::FrameData::kNoFace, const Rgb* texel = nullptr) {
     Evaluation e;
-    e.sum = k.evaluate(f, o, P, N, face, e.at, e.lights);
+    e.sum = k.evaluate(f, o, P, N, face, texel, e.at, e.lights);
     e.emission = o.material.ke;
     e.globalAmbient = o.material.ka * f.ambient;
     return e;
@@ -90,13 +90,24 @@ ProbeResult probePixel(const Scene& scene, int x, int y, std::string_view simd) 
         r.position[c] = b.x * r.triangleVertices[0][c] + b.y * r.triangleVertices[1][c] + b.z * r.triangleVertices[2][c];
 
     // What the raster pass stored at this pixel, and the evaluations that made it.
-    float attr[6];
+    float attr[detail::kAttributes];
     k.interpolate(f, t, x, y, attr);
     const Vec3 first(attr[0], attr[1], attr[2]);
+    const Rgb* texel = nullptr;
+    if (o.texture) {
+        ProbeTexture& pt = r.texture.emplace();
+        pt.name = o.texture->name;
+        pt.width = o.texture->width();
+        pt.height = o.texture->height();
+        pt.levels = static_cast<int>(o.texture->levels.size());
+        sampleTexture(*o.texture, attr[6], attr[7], attr[8], &pt.sample);
+        pt.kd = o.material.kd * pt.sample.value;
+        texel = &pt.sample.value;
+    }
     switch (o.shading) {
         case ShadingMode::Phong: {
             const Vec3 N = k.phongNormal(f, Vec3(attr[3], attr[4], attr[5]), t.face, side == 1);
-            r.evaluations.push_back(evaluate(f, k, o, first, N, t.face));  // a Phong pixel lies on its face
+            r.evaluations.push_back(evaluate(f, k, o, first, N, t.face, texel));  // a Phong pixel lies on its face
             r.color = r.evaluations[0].sum;
             break;
         }
@@ -113,6 +124,11 @@ ProbeResult probePixel(const Scene& scene, int x, int y, std::string_view simd) 
             }
             r.color = first;  // Σ weightᵢ·clamp(vertex colourᵢ)
             break;
+    }
+    if (texel && o.shading != ShadingMode::Phong) {  // the split colours, as the resolve pass adds them
+        r.texture->rest = first;
+        r.texture->diffuse = Vec3(attr[3], attr[4], attr[5]);
+        r.color = first + *texel * r.texture->diffuse;
     }
     // Shadows: which object blocks each shadowed light (the probe's own question; the renderer
     // asks only whether one does).

@@ -8,6 +8,9 @@
 
 #include <shadelab/backend.h>
 #include <shadelab/shapes.h>
+#include <shadelab/texture.h>
+
+#include <fmt/format.h>
 
 #include "gl_test_env.h"
 
@@ -139,20 +142,24 @@ std::map<std::string, Totals>& totals() {
     return t;
 }
 
-void checkParity(Renderer& r, Scene s, const std::string& label) {
+// `maxAllowed`, `meanAllowed` (≤ 0: not checked) in 1/255; the totals are reported under `group`
+// (the backend's name when empty).
+void checkParity(Renderer& r, Scene s, const std::string& label, int maxAllowed = 1, double meanAllowed = 0.0,
+                 const std::string& group = "") {
     IdBuffers ids;
     RenderOptions o;
     o.ids = &ids;
     const Image ref = renderCpu(s, o);
     const Image img = r.render(s);
     const Parity p = compare(ref, ids, img, s.render.shading == ShadingMode::Flat);
-    Totals& t = totals()[std::string(r.name())];
+    Totals& t = totals()[group.empty() ? std::string(r.name()) : group];
     ++t.cases;
     t.maxDiff = std::max(t.maxDiff, p.maxDiff);
     t.sumMean += p.meanDiff;
     t.worstCoverage = std::max(t.worstCoverage, p.coverageMismatch);
     EXPECT_GT(p.compared, 5000) << label;
-    EXPECT_LE(p.maxDiff, 1) << label << " (mean " << p.meanDiff << ")";
+    EXPECT_LE(p.maxDiff, maxAllowed) << label << " (mean " << p.meanDiff << ")";
+    if (meanAllowed > 0.0) EXPECT_LE(p.meanDiff, meanAllowed) << label;
     EXPECT_LE(p.coverageMismatch, 0.001) << label;
 }
 
@@ -261,6 +268,40 @@ TEST(GlslParity, TwoHundredFiftySixLights) {
         s.render.shading = m;
         checkParity(*r, s, "gl, 256 lights");
     }
+}
+
+// Textures: Kd × texel per pixel on both backends, with the same texels (the gl backend uploads
+// the CPU's mip chain). A 64 × 64 texture of two gradients and a checker on every object, the
+// floor seen at a grazing angle (minified, several levels) and the sphere and cube magnified.
+// GL takes ρ from the quad's differences of (s, t) where the CPU has the exact derivatives, so
+// the two mix the levels of a minified texture a little differently: measured (Mesa 24,
+// llvmpipe) max 2/255, mean 0.05/255 over the interior pixels of the 18 cases; bounded at 3 and
+// 0.1. Magnified alone (no repeats on the floor) they agree to 1/255.
+std::shared_ptr<const Texture> testTexture() {
+    std::vector<std::uint8_t> px(64 * 64 * 3);
+    for (int y = 0; y < 64; ++y)
+        for (int x = 0; x < 64; ++x) {
+            std::uint8_t* p = &px[3 * (y * 64 + x)];
+            p[0] = static_cast<std::uint8_t>(60 + 3 * x);
+            p[1] = static_cast<std::uint8_t>(250 - 3 * y);
+            p[2] = ((x / 8 + y / 8) % 2) ? 200 : 70;
+        }
+    return makeTexture("test", 64, 64, 3, px.data());
+}
+
+TEST(GlslParity, Textured) {
+    SHADELAB_GL_RENDERER_OR_SKIP(r, "gl");
+    const auto tex = testTexture();
+    for (Lights l : {Lights::Point, Lights::All})
+        for (ShadingMode m : {ShadingMode::Flat, ShadingMode::Gouraud, ShadingMode::Phong})
+            for (ReflectionModel rm : {ReflectionModel::BlinnPhong, ReflectionModel::CookTorrance, ReflectionModel::OrenNayar}) {
+                Scene s = makeScene(l);
+                for (Object& o : s.objects) o.texture = tex;
+                for (Vec2& uv : s.objects[2].mesh.uvs) uv *= 8.0f;  // the floor: 8 × 8 repeats, minified far off
+                s.render.shading = m;
+                s.render.reflection = rm;
+                checkParity(*r, s, fmt::format("textured, {} × {} × {}", toString(m), toString(rm), name(l)), 3, 0.1, "gl-tex");
+            }
 }
 
 // The viewer edits materials and lights every frame: the geometry stays on the GPU. Only a

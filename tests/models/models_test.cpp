@@ -114,3 +114,43 @@ TEST(BrokenModels, AreRefusedWithAMessage) {
         }
     }
 }
+
+// Textured models: their base-colour and map_Kd textures are read (no "not used" note), the
+// parts carry texture coordinates, and the render shows the texture: BoxTextured's Cesium logo
+// is sky blue above green hills on a light grey box, so both blue- and green-dominated pixels
+// are there in numbers.
+TEST(TexturedModels, TexturesAreReadAndShow) {
+    if (!haveCache()) GTEST_SKIP() << "no model cache: run scripts/fetch-test-models.sh";
+    const fs::path m = cache() / "usr/share/assimp/models";
+    for (const char* file : {"glTF2/BoxTextured-glTF/BoxTextured.gltf", "glTF2/BoxTextured-glTF-Binary/BoxTextured.glb",
+                             "glTF2/BoxTextured-glTF-Embedded/BoxTextured.gltf"}) {
+        if (!fs::exists(m / file)) continue;
+        Scene scene = loadSceneFile((m / file).string());
+        for (const std::string& n : scene.notes) EXPECT_EQ(n.find("not used"), std::string::npos) << file << ": " << n;
+        ASSERT_EQ(scene.objects.size(), 1u) << file;
+        ASSERT_TRUE(scene.objects[0].texture) << file;
+        EXPECT_EQ(scene.objects[0].texture->width(), 211) << file;  // CesiumLogoFlat.png is 211 × 211
+        EXPECT_EQ(scene.objects[0].mesh.uvs.size(), scene.objects[0].mesh.positions.size()) << file;
+        scene.image.width = 200;
+        scene.image.height = 150;
+        if (scene.cameraFit) frameObjects(scene);
+        const Image img = renderCpu(scene, RenderOptions{});
+        int blue = 0, green = 0;
+        for (int y = 0; y < img.height; ++y)
+            for (int x = 0; x < img.width; ++x) {
+                const std::uint8_t* p = img.pixel(x, y);
+                blue += p[2] > p[0] + 40 && p[2] > p[1] + 20;
+                green += p[1] > p[0] + 20 && p[1] > p[2] + 20;
+            }
+        EXPECT_GT(blue, 1500) << file;
+        EXPECT_GT(green, 1500) << file;
+    }
+    const fs::path spider = m / "OBJ/spider.obj";
+    if (fs::exists(spider)) {
+        const Scene s = loadSceneFile(spider.string());
+        int textured = 0;
+        for (const Object& o : s.objects) textured += o.texture != nullptr;
+        EXPECT_EQ(textured, static_cast<int>(s.objects.size()));  // every material has its map_Kd (written with '\')
+        for (const std::string& n : s.notes) EXPECT_EQ(n.find("not used"), std::string::npos) << n;
+    }
+}

@@ -8,6 +8,7 @@
 #include <shadelab/probe_json.h>
 #include <shadelab/render.h>
 #include <shadelab/shapes.h>
+#include <shadelab/texture.h>
 
 using namespace shadelab;
 
@@ -72,8 +73,19 @@ TEST(Probe, EqualsTheRenderedPixelForEveryModeAndModel) {
     for (ShadingMode mode : {ShadingMode::Flat, ShadingMode::Gouraud, ShadingMode::Phong})
         for (ReflectionModel model : {ReflectionModel::Lambert, ReflectionModel::Phong, ReflectionModel::BlinnPhong,
                                       ReflectionModel::CookTorrance, ReflectionModel::OrenNayar})
-            for (bool twoSided : {false, true}) {
+            for (int variant : {0, 1, 2}) {  // one-sided; two-sided; two-sided and textured
+                const bool twoSided = variant > 0;
                 Scene s = probeScene();
+                if (variant == 2) {
+                    // A 4 × 4 texture of distinct colours, repeated 3 times over each object.
+                    std::uint8_t px[4 * 4 * 3];
+                    for (int i = 0; i < 48; ++i) px[i] = static_cast<std::uint8_t>((i * 97 + 31) % 256);
+                    const auto tex = makeTexture("probe", 4, 4, 3, px);
+                    for (Object& o : s.objects) {
+                        o.texture = tex;
+                        for (Vec2& uv : o.mesh.uvs) uv *= 3.0f;
+                    }
+                }
                 s.render.shading = mode;
                 s.render.reflection = model;
                 s.render.twoSided = twoSided;
@@ -92,6 +104,7 @@ TEST(Probe, EqualsTheRenderedPixelForEveryModeAndModel) {
                         for (const auto& e : r.evaluations) expectTermsAddUp(e);
                         if (r.hit) {
                             ++hits;
+                            EXPECT_EQ(r.texture.has_value(), variant == 2);
                             EXPECT_EQ(r.evaluations.size(), mode == ShadingMode::Gouraud ? 3u : 1u);
                             EXPECT_EQ(r.evaluations[0].lights.size(), 3u + 4u);  // the area light as 2 × 2 samples
                         }
