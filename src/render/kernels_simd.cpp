@@ -507,9 +507,11 @@ Mk<K> Blocked(const FrameData& f, const ObjectFrame& o, std::size_t li, const V3
 
 // `terms`: the part of the sum (shadePoint's); `texel` (textured Phong pixels): each lane's
 // texel, by which Kd is scaled, Kd·Id becoming (Kd·T)·Id as shadePoint's material copy has it.
-template <ReflectionModel kModel, int K, class Sink>
+// kTextured false (terms All, no texel: every untextured surface) compiles neither in.
+template <ReflectionModel kModel, int K, bool kTextured, class Sink>
 V3<K> ShadeModel(const FrameData& f, const ObjectFrame& o, const V3<K>& P, const V3<K>& N, Sink& sink,
                  const std::uint32_t* const* faces, Terms terms, const V3<K>* texel) {
+    if constexpr (!kTextured) terms = Terms::All, texel = nullptr;
     const Pk<K> zero = C<K>(0.0f), one = C<K>(1.0f);
     V3<K> V;
     if (f.viewer == Viewer::Infinite) {
@@ -519,10 +521,8 @@ V3<K> ShadeModel(const FrameData& f, const ObjectFrame& o, const V3<K>& P, const
         V = Scale(e, one / Sqrt(Dot(e, e)));
     }
     if constexpr (Sink::kRecords) sink.view(V);
-    V3<K> I = terms == Terms::Diffuse ? Splat<K>(Vec3(0.0f)) : Splat<K>(o.globalTerm);
+    V3<K> I = kTextured && terms == Terms::Diffuse ? Splat<K>(Vec3(0.0f)) : Splat<K>(o.globalTerm);
     const float shininess = o.material.shininess;
-    V3<K> kdT;  // Kd·T, lane-wise
-    if (texel) kdT = {C<K>(o.material.kd.x) * texel->x, C<K>(o.material.kd.y) * texel->y, C<K>(o.material.kd.z) * texel->z};
     const std::size_t nl = f.lights.size();
     for (std::size_t li = 0; li < nl; ++li) {
         const LightParams& lp = f.lightParams[o.firstLight + li];
@@ -584,7 +584,12 @@ V3<K> ShadeModel(const FrameData& f, const ObjectFrame& o, const V3<K>& P, const
             t.specFactor = zero;
         }
         const Pk<K> kd = k * diffuse;
-        if (texel) t.diffuse = {kd * (kdT.x * C<K>(lp.id[0])), kd * (kdT.y * C<K>(lp.id[1])), kd * (kdT.z * C<K>(lp.id[2]))};
+        // Kd·T formed here, per light, from memory: held across the loop it would take six
+        // registers from the untextured path.
+        if (kTextured && texel)
+            t.diffuse = {kd * ((C<K>(o.material.kd.x) * texel->x) * C<K>(lp.id[0])),
+                         kd * ((C<K>(o.material.kd.y) * texel->y) * C<K>(lp.id[1])),
+                         kd * ((C<K>(o.material.kd.z) * texel->z) * C<K>(lp.id[2]))};
         else t.diffuse = {kd * C<K>(lp.kdid[0]), kd * C<K>(lp.kdid[1]), kd * C<K>(lp.kdid[2])};
         if constexpr (kModel == ReflectionModel::CookTorrance) {
             t.specular = {k * (C<K>(lp.is[0]) * S.x), k * (C<K>(lp.is[1]) * S.y), k * (C<K>(lp.is[2]) * S.z)};
@@ -603,7 +608,7 @@ V3<K> ShadeModel(const FrameData& f, const ObjectFrame& o, const V3<K>& P, const
                           IfThenZeroElse(blocked, t.specular.z)};
             if constexpr (Sink::kRecords) t.shadowed = IfThenElseZero(blocked, one);
         }
-        if (terms == Terms::All) I = Add(I, Add(Add(t.ambient, t.diffuse), t.specular));
+        if (!kTextured || terms == Terms::All) I = Add(I, Add(Add(t.ambient, t.diffuse), t.specular));
         else if (terms == Terms::NoDiffuse) I = Add(I, Add(t.ambient, t.specular));
         else I = Add(I, t.diffuse);
         if constexpr (Sink::kRecords) sink.light(static_cast<int>(li), t);
@@ -615,12 +620,21 @@ V3<K> ShadeModel(const FrameData& f, const ObjectFrame& o, const V3<K>& P, const
 template <int K, class Sink>
 V3<K> Shade(const FrameData& f, const ObjectFrame& o, const V3<K>& P, const V3<K>& N, Sink& sink,
             const std::uint32_t* const* faces = nullptr, Terms terms = Terms::All, const V3<K>* texel = nullptr) {
+    if (terms != Terms::All || texel) {
+        switch (o.reflection.model) {
+            case ReflectionModel::Lambert: return ShadeModel<ReflectionModel::Lambert, K, true>(f, o, P, N, sink, faces, terms, texel);
+            case ReflectionModel::Phong: return ShadeModel<ReflectionModel::Phong, K, true>(f, o, P, N, sink, faces, terms, texel);
+            case ReflectionModel::BlinnPhong: return ShadeModel<ReflectionModel::BlinnPhong, K, true>(f, o, P, N, sink, faces, terms, texel);
+            case ReflectionModel::CookTorrance: return ShadeModel<ReflectionModel::CookTorrance, K, true>(f, o, P, N, sink, faces, terms, texel);
+            case ReflectionModel::OrenNayar: return ShadeModel<ReflectionModel::OrenNayar, K, true>(f, o, P, N, sink, faces, terms, texel);
+        }
+    }
     switch (o.reflection.model) {
-        case ReflectionModel::Lambert: return ShadeModel<ReflectionModel::Lambert, K>(f, o, P, N, sink, faces, terms, texel);
-        case ReflectionModel::Phong: return ShadeModel<ReflectionModel::Phong, K>(f, o, P, N, sink, faces, terms, texel);
-        case ReflectionModel::BlinnPhong: return ShadeModel<ReflectionModel::BlinnPhong, K>(f, o, P, N, sink, faces, terms, texel);
-        case ReflectionModel::CookTorrance: return ShadeModel<ReflectionModel::CookTorrance, K>(f, o, P, N, sink, faces, terms, texel);
-        case ReflectionModel::OrenNayar: return ShadeModel<ReflectionModel::OrenNayar, K>(f, o, P, N, sink, faces, terms, texel);
+        case ReflectionModel::Lambert: return ShadeModel<ReflectionModel::Lambert, K, false>(f, o, P, N, sink, faces, terms, texel);
+        case ReflectionModel::Phong: return ShadeModel<ReflectionModel::Phong, K, false>(f, o, P, N, sink, faces, terms, texel);
+        case ReflectionModel::BlinnPhong: return ShadeModel<ReflectionModel::BlinnPhong, K, false>(f, o, P, N, sink, faces, terms, texel);
+        case ReflectionModel::CookTorrance: return ShadeModel<ReflectionModel::CookTorrance, K, false>(f, o, P, N, sink, faces, terms, texel);
+        case ReflectionModel::OrenNayar: return ShadeModel<ReflectionModel::OrenNayar, K, false>(f, o, P, N, sink, faces, terms, texel);
     }
     return Splat<K>(Vec3(0.0f));
 }
