@@ -66,7 +66,8 @@ fuzz: deps
 # leaks suppressed by tests/lsan.supp, nothing else).
 ASAN_BUILD ?= build-asan
 test-asan: deps models
-	cmake -S . -B $(ASAN_BUILD) -DCMAKE_BUILD_TYPE=RelWithDebInfo -DSHADELAB_SANITIZE=address,undefined > /dev/null
+	cmake -S . -B $(ASAN_BUILD) -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g1" \
+	    -DSHADELAB_SANITIZE=address,undefined > /dev/null
 	cmake --build $(ASAN_BUILD) -j $(JOBS)
 	ASAN_OPTIONS=detect_leaks=1:abort_on_error=1:detect_stack_use_after_return=0 \
 	UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \

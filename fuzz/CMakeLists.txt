@@ -2,16 +2,17 @@
 # two ways: with SHADELAB_FUZZ (clang), as a libFuzzer executable fuzz_NAME; in every build with
 # tests, as fuzz_NAME_replay, which CTest runs on the target's seeds and on every input that
 # once crashed it (fuzz/regressions/NAME/): the regression tests.
-set(fuzz_names scene render obj gltf ply stl)
+set(fuzz_names scene render obj gltf ply stl texture)
 set(fuzz_src_scene fuzz_scene.cpp)
 set(fuzz_src_render fuzz_render.cpp)
-foreach(f obj gltf ply stl)
+foreach(f obj gltf ply stl texture)
     set(fuzz_src_${f} fuzz_models.cpp)
 endforeach()
 set(fuzz_format_obj 0)
 set(fuzz_format_gltf 1)
 set(fuzz_format_ply 2)
 set(fuzz_format_stl 3)
+set(fuzz_format_texture 4)
 # Seeds: the repository's own files of each kind, and small ones under seeds/.
 set(fuzz_seeds_scene ${PROJECT_SOURCE_DIR}/scenes)
 set(fuzz_seeds_render ${PROJECT_SOURCE_DIR}/scenes)
@@ -19,6 +20,7 @@ set(fuzz_seeds_obj ${PROJECT_SOURCE_DIR}/scenes/models ${PROJECT_SOURCE_DIR}/sce
 set(fuzz_seeds_gltf ${CMAKE_CURRENT_SOURCE_DIR}/seeds/gltf)
 set(fuzz_seeds_ply ${CMAKE_CURRENT_SOURCE_DIR}/seeds/ply)
 set(fuzz_seeds_stl ${CMAKE_CURRENT_SOURCE_DIR}/seeds/stl)
+set(fuzz_seeds_texture ${CMAKE_CURRENT_SOURCE_DIR}/seeds/texture ${PROJECT_SOURCE_DIR}/scenes/textures)
 
 function(shadelab_fuzz_executable target name)
     add_executable(${target} ${ARGN} ${fuzz_src_${name}})
@@ -31,7 +33,7 @@ endfunction()
 if(SHADELAB_FUZZ)
     add_custom_target(fuzz-all)
     add_library(fuzz_third_party OBJECT third_party.cpp)  # compiled once for all targets
-    target_link_libraries(fuzz_third_party PRIVATE nlohmann_json::nlohmann_json)
+    target_link_libraries(fuzz_third_party PRIVATE nlohmann_json::nlohmann_json PkgConfig::STB)
     foreach(name ${fuzz_names})
         shadelab_fuzz_executable(fuzz_${name} ${name} $<TARGET_OBJECTS:fuzz_third_party>)
         target_link_options(fuzz_${name} PRIVATE -fsanitize=fuzzer)

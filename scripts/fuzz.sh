@@ -13,7 +13,7 @@ build=${1:?usage: scripts/fuzz.sh BUILD SECONDS [NAME...]}
 seconds=${2:?usage: scripts/fuzz.sh BUILD SECONDS [NAME...]}
 shift 2
 names=("$@")
-((${#names[@]})) || names=(scene render obj gltf ply stl)
+((${#names[@]})) || names=(scene render obj gltf ply stl texture)
 models=${SHADELAB_MODELS:-.cache/models}
 dir="$build/fuzz"
 mkdir -p "$dir/crashes"
@@ -27,7 +27,7 @@ for name in "${names[@]}"; do
     mapfile -t seeds < "$dir/$name.seeds"
     extra=()
     case $name in
-        obj) ext='obj' ;; gltf) ext='gltf|glb' ;; ply) ext='ply' ;; stl) ext='stl' ;; *) ext='' ;;
+        obj) ext='obj' ;; gltf) ext='gltf|glb' ;; ply) ext='ply' ;; stl) ext='stl' ;; texture) ext='png|jpe?g|bmp|tga|gif' ;; *) ext='' ;;
     esac
     if [[ -n $ext && -d $models ]]; then  # small model files as more seeds (≤ 256 KiB each)
         mkdir -p "$dir/seeds-$name"

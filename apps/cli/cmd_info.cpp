@@ -43,7 +43,8 @@ Command addInfo(CLI::App& app) {
                 std::string names;
                 for (const auto& p : materialPresets()) names += (names.empty() ? "" : " ") + std::string(p.name);
                 fmt::print("materials:    {}\n", names);
-                fmt::print("image limit:  {} px per side, {} pixels\n", kMaxImageSide, kMaxImagePixels);
+                fmt::print("image limit:  {} px per side, {} pixels; {} GiB of frame memory for one CPU render\n", kMaxImageSide,
+                           kMaxImagePixels, kMaxRenderBytes >> 30);
                 fmt::print("textures:     PNG, JPEG, BMP, TGA, GIF, PNM; {} texels per side, {} texels\n", kMaxTextureSide, kMaxTextureTexels);
                 fmt::print("scene limits: numbers within ±{:g}; a scene file {} MiB, a model file {} GiB; {} triangles a model and a scene; {} point lights "
                            "(area lights counted as their samples, at most 64 × 64 each); objects and arrays nested 64 deep; "

@@ -26,6 +26,9 @@ enum class FlatSource { Centroid, Provoking };
 /// The largest image side `render` accepts, and the largest pixel count.
 inline constexpr int kMaxImageSide = 16384;
 inline constexpr long long kMaxImagePixels = 8192LL * 8192LL;
+/// The most frame memory one CPU render may take (its per-vertex, per-face and per-triangle
+/// buffers, the image, the shadow BVH): estimated and refused before anything is allocated.
+inline constexpr unsigned long long kMaxRenderBytes = 8ULL << 30;
 
 struct ImageSettings {
     int width = 640;

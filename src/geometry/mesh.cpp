@@ -5,9 +5,8 @@
 namespace shadelab {
 
 std::size_t Mesh::triangleCount() const {
-    std::size_t n = 0;
-    for (std::size_t f = 0; f < faceCount(); ++f) n += faceStart[f + 1] - faceStart[f] - 2;
-    return n;
+    // Σ (faceStart[f+1] − faceStart[f] − 2) telescopes to faceStart[F] − faceStart[0] − 2F.
+    return faceStart.back() - faceStart.front() - 2 * faceCount();
 }
 
 std::uint32_t Mesh::addVertex(Vec3 p, Vec3 n) {

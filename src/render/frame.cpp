@@ -9,6 +9,7 @@
 #include <cstring>
 #include <cmath>
 
+#include <fmt/format.h>
 #include <glm/gtc/matrix_inverse.hpp>
 
 #include <shadelab/error.h>
@@ -99,8 +100,30 @@ std::uint64_t geometryKey(const Scene& scene) {
 
 }  // namespace
 
+// The frame memory a render of the scene will take, estimated from the sizes of its buffers (a
+// vertex: P, N, window position, outcode, up to four colours; a flat face: its point, normal and
+// four colours; a triangle: its set-up record, binning and candidates; the shadow BVH about 128
+// bytes a triangle; a pixel: its bytes and ids), refused before any of it is allocated.
+void checkFrameMemory(const Scene& scene) {
+    std::uint64_t vertices = 0, faces = 0, triangles = 0;
+    for (const Object& o : scene.objects) {
+        vertices += o.mesh.positions.size();
+        if (o.shading.value_or(scene.render.shading) == ShadingMode::Flat) faces += o.mesh.faceCount();
+        triangles += o.mesh.triangleCount();
+    }
+    const std::uint64_t pixels = static_cast<std::uint64_t>(scene.image.width) * static_cast<std::uint64_t>(scene.image.height);
+    const bool shadows = scene.render.shadows;
+    const std::uint64_t bytes = vertices * 90ull + faces * 72ull + triangles * (176ull + (shadows ? 128ull : 0)) + pixels * 11ull;
+    if (bytes > kMaxRenderBytes)
+        throw InputError(fmt::format("the render would need about {:.1f} GiB of frame memory ({} triangles, {} vertices, {}×{} "
+                                     "pixels{}); the limit is {} GiB",
+                                     static_cast<double>(bytes) / (1ull << 30), triangles, vertices, scene.image.width,
+                                     scene.image.height, shadows ? ", shadows" : "", kMaxRenderBytes >> 30));
+}
+
 void beginFrame(const Scene& scene, const RenderOptions& options, const KernelTable& k, NormalCache& normals,
                 FrameData& f) {
+    checkFrameMemory(scene);
     f.width = scene.image.width;
     f.height = scene.image.height;
     f.background = scene.image.background;

@@ -28,6 +28,16 @@ namespace fs = std::filesystem;
 
 namespace {
 
+// Real input reaches a viewer built with AddressSanitizer several times more slowly (its frames
+// take longer): the waits below stretch by this factor there (make test-asan).
+#if defined(__SANITIZE_ADDRESS__)
+constexpr int kSlow = 4;
+#else
+constexpr int kSlow = 1;
+#endif
+std::string secs(double s) { return std::to_string(s * kSlow); }
+std::chrono::milliseconds ms(int n) { return std::chrono::milliseconds(n * kSlow); }
+
 using shadelab::test::Png;
 using shadelab::test::RunResult;
 const auto run = shadelab::test::runCommand;
@@ -306,13 +316,14 @@ TEST_F(View, RealMouseInputDragsAndProbes) {
         FAIL() << "no window named shadelab-view appeared";
     }
     wid = wid.substr(0, wid.find('\n'));
-    std::this_thread::sleep_for(std::chrono::milliseconds(500));
+    std::this_thread::sleep_for(ms(500));
     // The "R:0.150" field of the global ambient colour, dragged 40 px to the right; then a
     // click on the middle sphere (the 900 × 320 view sits 80 px down in the 900 × 480 area, right
     // of the 470-pixel panel: window 920, 240 is view pixel 450, 160).
-    const RunResult drag = run("xdotool mousemove --window " + wid + " 50 472 mousedown 1 sleep 0.2 mousemove --window " + wid +
-                               " 70 472 sleep 0.2 mousemove --window " + wid + " 90 472 sleep 0.2 mouseup 1 sleep 0.3 mousemove --window " +
-                               wid + " 920 240 sleep 0.2 click 1 sleep 0.5");
+    const RunResult drag = run("xdotool mousemove --window " + wid + " 50 472 mousedown 1 sleep " + secs(0.2) + " mousemove --window " +
+                               wid + " 70 472 sleep " + secs(0.2) + " mousemove --window " + wid + " 90 472 sleep " + secs(0.2) +
+                               " mouseup 1 sleep " + secs(0.3) + " mousemove --window " + wid + " 920 240 sleep " + secs(0.2) +
+                               " click 1 sleep " + secs(0.5));
     EXPECT_EQ(drag.code, 0) << drag.out;
     std::ofstream(path("done")) << "";
     viewer.join();
@@ -340,13 +351,13 @@ TEST_F(View, QuitAsksAboutUnsavedChanges) {
         std::system((std::string(SHADELAB_VIEW_BINARY) + " " + scene("shading.json") + " --size 900x480 > " + path(log) + " 2>&1 & echo $! > " +
                      path(log + ".pid"))
                         .c_str());
-        std::this_thread::sleep_for(std::chrono::milliseconds(300));
+        std::this_thread::sleep_for(ms(300));
         std::ifstream in(path(log + ".pid"));
         int pid = 0;
         in >> pid;
         std::string wid;
         for (int i = 0; i < 100 && wid.empty(); ++i) {
-            std::this_thread::sleep_for(std::chrono::milliseconds(100));
+            std::this_thread::sleep_for(ms(100));
             wid = run("xdotool search --pid " + std::to_string(pid) + " --name shadelab-view").out;
             if (wid.find_first_not_of("0123456789\n") != std::string::npos) wid.clear();
         }
@@ -356,14 +367,14 @@ TEST_F(View, QuitAsksAboutUnsavedChanges) {
     {  // no edit: Ctrl+Q quits
         const auto [pid, wid] = start("clean.txt");
         ASSERT_FALSE(wid.empty());
-        std::this_thread::sleep_for(std::chrono::milliseconds(500));
+        std::this_thread::sleep_for(ms(500));
         // Without a window manager the keyboard follows the pointer: move onto the window and
         // press (XTEST), again if a busy machine dropped it.
         bool gone = false;
         for (int attempt = 0; attempt < 3 && !gone; ++attempt) {
-            run("xdotool mousemove --window " + wid + " 900 240 sleep 0.3 key ctrl+q");
+            run("xdotool mousemove --window " + wid + " 900 240 sleep " + secs(0.3) + " key ctrl+q");
             for (int i = 0; i < 30 && !gone; ++i) {
-                std::this_thread::sleep_for(std::chrono::milliseconds(100));
+                std::this_thread::sleep_for(ms(100));
                 gone = !alive(pid);
             }
         }
@@ -373,11 +384,12 @@ TEST_F(View, QuitAsksAboutUnsavedChanges) {
     {  // an edit (the ambient colour dragged): Ctrl+Q asks, the viewer stays
         const auto [pid, wid] = start("edited.txt");
         ASSERT_FALSE(wid.empty());
-        std::this_thread::sleep_for(std::chrono::milliseconds(500));
-        run("xdotool mousemove --window " + wid + " 50 472 mousedown 1 sleep 0.2 mousemove --window " + wid + " 90 472 sleep 0.2 mouseup 1 sleep 0.3");
+        std::this_thread::sleep_for(ms(500));
+        run("xdotool mousemove --window " + wid + " 50 472 mousedown 1 sleep " + secs(0.2) + " mousemove --window " + wid +
+            " 90 472 sleep " + secs(0.2) + " mouseup 1 sleep " + secs(0.3));
         for (int attempt = 0; attempt < 3; ++attempt) {
-            run("xdotool mousemove --window " + wid + " 900 240 sleep 0.3 key ctrl+q");
-            std::this_thread::sleep_for(std::chrono::milliseconds(700));
+            run("xdotool mousemove --window " + wid + " 900 240 sleep " + secs(0.3) + " key ctrl+q");
+            std::this_thread::sleep_for(ms(700));
         }
         EXPECT_TRUE(alive(pid)) << "Ctrl+Q quit with unsaved changes";
         kill(pid, SIGTERM);
