@@ -40,6 +40,7 @@ find_package(TinyGLTF REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(fmt REQUIRED)
 find_package(PNG REQUIRED)
+find_package(JPEG REQUIRED)
 pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
 if(SHADELAB_WITH_GL)
     pkg_check_modules(EPOXY IMPORTED_TARGET epoxy)
@@ -121,7 +122,7 @@ add_library(shadelab::io ALIAS shadelab_io)
 target_include_directories(shadelab_io PUBLIC ${PROJECT_SOURCE_DIR}/include
                                        PRIVATE ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(shadelab_io PUBLIC shadelab::core nlohmann_json::nlohmann_json
-                                  PRIVATE tinyobjloader::tinyobjloader TinyGLTF::TinyGLTF PNG::PNG PkgConfig::STB fmt::fmt
+                                  PRIVATE tinyobjloader::tinyobjloader TinyGLTF::TinyGLTF PNG::PNG JPEG::JPEG fmt::fmt
                                           shadelab::warnings)
 
 # shadelab::backends — the renderers behind --backend: cpu, and with GL, gl and gl-fixed.

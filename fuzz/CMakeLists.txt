@@ -33,7 +33,7 @@ endfunction()
 if(SHADELAB_FUZZ)
     add_custom_target(fuzz-all)
     add_library(fuzz_third_party OBJECT third_party.cpp)  # compiled once for all targets
-    target_link_libraries(fuzz_third_party PRIVATE nlohmann_json::nlohmann_json PkgConfig::STB)
+    target_link_libraries(fuzz_third_party PRIVATE nlohmann_json::nlohmann_json)
     foreach(name ${fuzz_names})
         shadelab_fuzz_executable(fuzz_${name} ${name} $<TARGET_OBJECTS:fuzz_third_party>)
         target_link_options(fuzz_${name} PRIVATE -fsanitize=fuzzer)

@@ -27,7 +27,7 @@ for name in "${names[@]}"; do
     mapfile -t seeds < "$dir/$name.seeds"
     extra=()
     case $name in
-        obj) ext='obj' ;; gltf) ext='gltf|glb' ;; ply) ext='ply' ;; stl) ext='stl' ;; texture) ext='png|jpe?g|bmp|tga|gif' ;; *) ext='' ;;
+        obj) ext='obj' ;; gltf) ext='gltf|glb' ;; ply) ext='ply' ;; stl) ext='stl' ;; texture) ext='png|jpe?g' ;; *) ext='' ;;
     esac
     if [[ -n $ext && -d $models ]]; then  # small model files as more seeds (≤ 256 KiB each)
         mkdir -p "$dir/seeds-$name"

@@ -12,7 +12,8 @@ packages=(
     libhwy-dev                         # the CPU renderer's SIMD kernels (Highway, run-time dispatch)
     libembree-dev                      # shadow rays: Embree 3's BVH (occlusion.h)
     nlohmann-json3-dev                 # scene files
-    libpng-dev                         # PNG writing
+    libpng-dev                         # PNG writing, and PNG textures
+    libjpeg-dev                        # JPEG textures (libjpeg-turbo)
     libstb-dev                         # PNG reading in the tests (stb_image, in libstb.so)
     libtinyobjloader-dev               # Wavefront OBJ meshes
     libtinygltf-dev                    # glTF 2.0 models

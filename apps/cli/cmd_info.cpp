@@ -45,7 +45,7 @@ Command addInfo(CLI::App& app) {
                 fmt::print("materials:    {}\n", names);
                 fmt::print("image limit:  {} px per side, {} pixels; {} GiB of frame memory for one CPU render\n", kMaxImageSide,
                            kMaxImagePixels, kMaxRenderBytes >> 30);
-                fmt::print("textures:     PNG, JPEG, BMP, TGA, GIF, PNM; {} texels per side, {} texels\n", kMaxTextureSide, kMaxTextureTexels);
+                fmt::print("textures:     PNG (libpng), JPEG (libjpeg); {} texels per side, {} texels\n", kMaxTextureSide, kMaxTextureTexels);
                 fmt::print("scene limits: numbers within ±{:g}; a scene file {} MiB, a model file {} GiB; {} triangles a model and a scene; {} point lights "
                            "(area lights counted as their samples, at most 64 × 64 each); objects and arrays nested 64 deep; "
                            "64 materials in a chain of \"base\"\n",

@@ -507,6 +507,19 @@ void App::panelProbe() {
                                     : r.shading == ShadingMode::Gouraud ? "Gouraud: lit at the three vertices, the colours interpolated"
                                                                         : "flat: one colour for the face"));
         ImGui::TextUnformatted("I = Ke + Ka·A + Σ f_att·f_spot·(Ka·Ia + Kd·Id·max(N·L,0) + S)   (10.7)");
+        if (r.texture) {  // the lookup that gave Kd here (docs/textures.md)
+            const ProbeTexture& t = *r.texture;
+            const TextureSample& s = t.sample;
+            ImGui::Text("%s %s (%d×%d, %d %s)", tr("texture"), t.name.c_str(), t.width, t.height, t.levels, tr("levels"));
+            ImGui::Text("(s, t) (%.4f %.4f)  ρ %.3f  λ %.3f  %s %d, %d (%.3f)", s.st.x, s.st.y, s.rho, s.lambda, tr("levels read"), s.level,
+                        s.level2, s.mix);
+            ImGui::Text("%s (%.4f %.4f %.4f)   Kd × %s (%.4f %.4f %.4f)", tr("texel"), s.value.r, s.value.g, s.value.b, tr("texel"), t.kd.r,
+                        t.kd.g, t.kd.b);
+            if (r.shading != ShadingMode::Phong)
+                ImGui::TextWrapped("%s: (%.4f %.4f %.4f) + %s × (%.4f %.4f %.4f)",
+                                   tr("textured: the diffuse terms lit apart, colour = rest + texel × diffuse"), t.rest.r, t.rest.g, t.rest.b,
+                                   tr("texel"), t.diffuse.r, t.diffuse.g, t.diffuse.b);
+        }
         for (std::size_t e = 0; e < r.evaluations.size(); ++e) {
             const Evaluation& ev = r.evaluations[e];
             if (r.evaluations.size() > 1) ImGui::Text("%s %zu (%s %.3f)", tr("vertex"), e, tr("weight"), r.weights[static_cast<int>(e)]);

@@ -49,8 +49,9 @@ inline constexpr std::size_t kMaxTextureTexels = std::size_t{1} << 25;  // 33,55
 std::shared_ptr<Texture> makeTexture(std::string name, int width, int height, int channels, const std::uint8_t* pixels,
                                            bool srgb = true);
 
-/// Decodes a PNG, JPEG, BMP, TGA, GIF or PNM image held in memory (stb_image). Throws InputError
-/// naming `name` for an unreadable image or one past the limits.
+/// Decodes a PNG (libpng) or JPEG (libjpeg) image held in memory, recognised by its first bytes.
+/// Throws InputError naming `name` for another format, an unreadable image, or one past the
+/// limits (read from its header, before any pixel is decoded).
 std::shared_ptr<Texture> decodeTexture(const std::string& bytes, const std::string& name, bool srgb = true);
 
 /// Reads and decodes an image file (a regular file of at most 1 GiB). Throws InputError.

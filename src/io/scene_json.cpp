@@ -942,7 +942,7 @@ ModelScene modelScene(const std::string& path, ShapeCache* cache) {
     // Texels are decoded to linear light; written out linearly (GL's default framebuffer, the
     // chapter's) an image texture would look darker than its file. A textured model is shown
     // sRGB-encoded, as model viewers show it.
-    if (std::any_of(model.parts.begin(), model.parts.end(), [](const ModelPart& p) { return p.texture != nullptr; })) {
+    if (std::any_of(model.parts.begin(), model.parts.end(), [](const ModelPart& part) { return part.texture != nullptr; })) {
         doc["render"] = {{"encoding", "srgb"}};
         out.notes.push_back(fmt::format("{}: textured: the output is sRGB-encoded (render.encoding \"srgb\"; texels are "
                                         "linear light, docs/textures.md)", name));

@@ -1403,12 +1403,11 @@ void ShadeUnits(const FrameData& f, const ObjectFrame& o, TileScratch& s, const 
     }
     V3<K> c;
     const Pk<K> half = C<K>(0.5f);
-    if (o.shading == ShadingMode::Phong || o.texture) {
-        for (int k = 0; k < K; ++k) {
-            n.x.v[k] = hn::Load(d, blk[k]->attr[3] + lane[k]);
-            n.y.v[k] = hn::Load(d, blk[k]->attr[4] + lane[k]);
-            n.z.v[k] = hn::Load(d, blk[k]->attr[5] + lane[k]);
-        }
+    // Phong's interpolated normal, or a textured flat or Gouraud pixel's diffuse terms.
+    for (int k = 0; k < K; ++k) {
+        n.x.v[k] = hn::Load(d, blk[k]->attr[3] + lane[k]);
+        n.y.v[k] = hn::Load(d, blk[k]->attr[4] + lane[k]);
+        n.z.v[k] = hn::Load(d, blk[k]->attr[5] + lane[k]);
     }
     // A textured object's texels, one lane at a time (sampleTexture: the same lookup on every path).
     V3<K> texel;
@@ -1572,6 +1571,7 @@ void InterpolateOne(const FrameData& f, const raster::ScreenTriangle& t, int x, 
     TriAttributes a{};  // one pixel: zeroing the unused members costs nothing here
     PrepareAttributes(d, f, t, a);
     VF out[kAttributes];
+    for (VF& v : out) v = hn::Zero(d);
     Attributes(d, a, hn::Set(d, static_cast<float>(x - t.minX)), hn::Set(d, static_cast<float>(y - t.minY)), out);
     const int n = a.kind == TriAttributes::Constant || a.kind == TriAttributes::Interpolated3 ? 3 : 6;
     for (int c = 0; c < n; ++c) attr[c] = hn::GetLane(out[c]);

@@ -300,6 +300,8 @@ TEST(GlslParity, Textured) {
                 for (Vec2& uv : s.objects[2].mesh.uvs) uv *= 8.0f;  // the floor: 8 × 8 repeats, minified far off
                 s.render.shading = m;
                 s.render.reflection = rm;
+                s.render.twoSided = l == Lights::All;  // the back side's split colours too
+                s.render.cullBackfaces = !s.render.twoSided;
                 checkParity(*r, s, fmt::format("textured, {} × {} × {}", toString(m), toString(rm), name(l)), 3, 0.1, "gl-tex");
             }
 }

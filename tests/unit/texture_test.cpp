@@ -140,16 +140,47 @@ TEST(Texture, DecodingRefusesBadImagesWithTheName) {
     } catch (const InputError& e) {
         EXPECT_THAT(e.what(), HasSubstr("x.png"));
     }
-    // A PNG header claiming 100000 × 100000 pixels is refused before decoding.
+    // Neither PNG nor JPEG (a BMP's first bytes).
+    try {
+        decodeTexture("BM\x46\0\0\0\0\0\0\0\x36\0\0\0", "x.bmp");
+        FAIL();
+    } catch (const InputError& e) {
+        EXPECT_THAT(e.what(), HasSubstr("not a PNG or JPEG"));
+    }
+    // A PNG header (with its correct CRC, 0x27309c9f) claiming 100000 × 100000 pixels is refused
+    // from the header, before any pixel is decoded (there are none: an empty IDAT follows).
     std::string png = "\x89PNG\r\n\x1a\n";
     png += std::string("\0\0\0\x0dIHDR", 8);
     png += std::string("\x00\x01\x86\xa0\x00\x01\x86\xa0\x08\x02\x00\x00\x00", 13);
-    png += std::string("\0\0\0\0", 4);
+    png += std::string("\x27\x30\x9c\x9f", 4);
+    png += std::string("\0\0\0\0IDAT\x35\xaf\x06\x1e", 12);  // an empty IDAT: where the header ends
     try {
         decodeTexture(png, "huge.png");
         FAIL();
     } catch (const InputError& e) {
         EXPECT_THAT(e.what(), HasSubstr("huge.png"));
+        EXPECT_THAT(e.what(), HasSubstr("100000×100000 is outside the limits"));
+    }
+}
+
+TEST(Texture, JpegDecodes) {
+    // fuzz/seeds/texture/rgb.jpg: 16 × 8, written by libjpeg at quality 80 from rows whose byte x
+    // is 5x + 30y: the top-left pixel (5·0, 5·1, 5·2) = (0, 5, 10) comes back within JPEG's error
+    // (quality 80, chroma halved: neighbours 15 apart bleed into it; measured 11, 5, 9).
+    const auto t = loadTexture(std::string(SHADELAB_SOURCE_DIR) + "/fuzz/seeds/texture/rgb.jpg", false);
+    ASSERT_EQ(t->width(), 16);
+    ASSERT_EQ(t->height(), 8);
+    const Rgb topLeft = t->levels[0].texel(0, 7);  // row 7 is the image's top row
+    EXPECT_NEAR(topLeft.r * 255.0f, 0.0f, 16.0f);
+    EXPECT_NEAR(topLeft.g * 255.0f, 5.0f, 16.0f);
+    EXPECT_NEAR(topLeft.b * 255.0f, 10.0f, 16.0f);
+    // The progressive and the greyscale ones read too.
+    EXPECT_EQ(loadTexture(std::string(SHADELAB_SOURCE_DIR) + "/fuzz/seeds/texture/progressive.jpg")->width(), 16);
+    EXPECT_EQ(loadTexture(std::string(SHADELAB_SOURCE_DIR) + "/fuzz/seeds/texture/grey.jpg")->height(), 8);
+    // The input that overflowed stb_image's Huffman table is an error here, or an image; never a crash.
+    try {
+        (void)loadTexture(std::string(SHADELAB_SOURCE_DIR) + "/fuzz/regressions/texture/stb-jpeg-huffman-overflow.jpg");
+    } catch (const InputError&) {
     }
 }
 
