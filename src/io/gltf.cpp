@@ -50,9 +50,21 @@ bool exists(const std::string& path, void*) {
 std::string expand(const std::string& path, void*) { return path; }
 bool noWrite(std::string*, const std::string&, const std::vector<unsigned char>&, void*) { return false; }
 // Images are kept encoded as they are read; only those a material uses as its base colour are
-// decoded, later (decodeTexture checks the size before decoding).
-bool keepImage(tg::Image* image, const int, std::string*, std::string*, int, int, const unsigned char* bytes, int size, void*) {
+// decoded, later (decodeTexture checks the size before decoding). tinygltf hands over an image
+// in a bufferView without checking that the view lies inside its buffer (fuzz_gltf found the
+// overread): `model` is the model being read, whose buffers and views are there by then.
+bool keepImage(tg::Image* image, const int index, std::string* err, std::string*, int, int, const unsigned char* bytes, int size,
+               void* model) {
     if (size < 0) return false;
+    if (image->bufferView >= 0) {
+        const auto* m = static_cast<const tg::Model*>(model);
+        const tg::BufferView& v = m->bufferViews[static_cast<std::size_t>(image->bufferView)];  // checked by tinygltf
+        const tg::Buffer& b = m->buffers[static_cast<std::size_t>(v.buffer)];
+        if (v.byteOffset > b.data.size() || v.byteLength > b.data.size() - v.byteOffset) {
+            if (err) *err += fmt::format("image {}: bufferView {} reaches past the end of its buffer", index, image->bufferView);
+            return false;
+        }
+    }
     image->image.assign(bytes, bytes + size);
     return true;
 }
@@ -261,8 +273,8 @@ Model parseGltf(const std::string& bytes, const std::string& path, const std::st
     tg::TinyGLTF loader;
     static int allow = 1;
     loader.SetFsCallbacks(tg::FsCallbacks{exists, expand, readWhole, noWrite, base.empty() ? nullptr : &allow});
-    loader.SetImageLoader(keepImage, nullptr);
     tg::Model g;
+    loader.SetImageLoader(keepImage, &g);
     std::string err, warn;
     const bool binary = bytes.size() >= 4 && std::memcmp(bytes.data(), "glTF", 4) == 0;
     if (bytes.size() > 0xFFFFFFFFu) throw InputError(fmt::format("mesh file '{}' is too large for glTF", path));
