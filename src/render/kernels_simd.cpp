@@ -617,26 +617,24 @@ V3<K> ShadeModel(const FrameData& f, const ObjectFrame& o, const V3<K>& P, const
 }
 
 // `faces`: as Blocked's (null for vertices and face points).
+template <bool kTextured, int K, class Sink>
+V3<K> ShadeAs(const FrameData& f, const ObjectFrame& o, const V3<K>& P, const V3<K>& N, Sink& sink,
+              const std::uint32_t* const* faces, Terms terms, const V3<K>* texel) {
+    switch (o.reflection.model) {
+        case ReflectionModel::Lambert: return ShadeModel<ReflectionModel::Lambert, K, kTextured>(f, o, P, N, sink, faces, terms, texel);
+        case ReflectionModel::Phong: return ShadeModel<ReflectionModel::Phong, K, kTextured>(f, o, P, N, sink, faces, terms, texel);
+        case ReflectionModel::BlinnPhong: return ShadeModel<ReflectionModel::BlinnPhong, K, kTextured>(f, o, P, N, sink, faces, terms, texel);
+        case ReflectionModel::CookTorrance: return ShadeModel<ReflectionModel::CookTorrance, K, kTextured>(f, o, P, N, sink, faces, terms, texel);
+        case ReflectionModel::OrenNayar: return ShadeModel<ReflectionModel::OrenNayar, K, kTextured>(f, o, P, N, sink, faces, terms, texel);
+    }
+    return Splat<K>(Vec3(0.0f));
+}
+
 template <int K, class Sink>
 V3<K> Shade(const FrameData& f, const ObjectFrame& o, const V3<K>& P, const V3<K>& N, Sink& sink,
             const std::uint32_t* const* faces = nullptr, Terms terms = Terms::All, const V3<K>* texel = nullptr) {
-    if (terms != Terms::All || texel) {
-        switch (o.reflection.model) {
-            case ReflectionModel::Lambert: return ShadeModel<ReflectionModel::Lambert, K, true>(f, o, P, N, sink, faces, terms, texel);
-            case ReflectionModel::Phong: return ShadeModel<ReflectionModel::Phong, K, true>(f, o, P, N, sink, faces, terms, texel);
-            case ReflectionModel::BlinnPhong: return ShadeModel<ReflectionModel::BlinnPhong, K, true>(f, o, P, N, sink, faces, terms, texel);
-            case ReflectionModel::CookTorrance: return ShadeModel<ReflectionModel::CookTorrance, K, true>(f, o, P, N, sink, faces, terms, texel);
-            case ReflectionModel::OrenNayar: return ShadeModel<ReflectionModel::OrenNayar, K, true>(f, o, P, N, sink, faces, terms, texel);
-        }
-    }
-    switch (o.reflection.model) {
-        case ReflectionModel::Lambert: return ShadeModel<ReflectionModel::Lambert, K, false>(f, o, P, N, sink, faces, terms, texel);
-        case ReflectionModel::Phong: return ShadeModel<ReflectionModel::Phong, K, false>(f, o, P, N, sink, faces, terms, texel);
-        case ReflectionModel::BlinnPhong: return ShadeModel<ReflectionModel::BlinnPhong, K, false>(f, o, P, N, sink, faces, terms, texel);
-        case ReflectionModel::CookTorrance: return ShadeModel<ReflectionModel::CookTorrance, K, false>(f, o, P, N, sink, faces, terms, texel);
-        case ReflectionModel::OrenNayar: return ShadeModel<ReflectionModel::OrenNayar, K, false>(f, o, P, N, sink, faces, terms, texel);
-    }
-    return Splat<K>(Vec3(0.0f));
+    if (terms != Terms::All || texel) return ShadeAs<true>(f, o, P, N, sink, faces, terms, texel);
+    return ShadeAs<false>(f, o, P, N, sink, faces, terms, texel);
 }
 
 // The pixel value: clamp (NaN → 0), optional sRGB, then round(255·c) half away from zero, as
