@@ -251,7 +251,7 @@ TEST(Render, EveryShadingModeWithEveryReflectionModel) {
     Material m = *findMaterialPreset("copper");
     m.roughness = 0.5f;
     s.objects = {object(makeSphere(1.0f, 12, 6), m)};
-    std::vector<std::vector<std::uint8_t>> images;
+    std::vector<ImageBytes> images;
     for (ShadingMode mode : {ShadingMode::Flat, ShadingMode::Gouraud, ShadingMode::Phong})
         for (ReflectionModel model : {ReflectionModel::Lambert, ReflectionModel::Phong, ReflectionModel::BlinnPhong,
                                       ReflectionModel::CookTorrance, ReflectionModel::OrenNayar}) {
