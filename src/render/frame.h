@@ -223,6 +223,10 @@ struct TileScratch {
     std::uint64_t touched[4] = {0, 0, 0, 0};  ///< blocks with at least one covered pixel
     std::vector<const raster::ScreenTriangle*> list;  ///< this tile's triangles, in submission order
     std::vector<std::uint64_t> units;  ///< the resolve pass's work list: object << 32 | block·vectors + vector
+    /// The one object all of this tile's triangles belong to, or kMixed (set with `list`): the
+    /// resolve pass then needs no per-vector grouping by object.
+    std::uint32_t soleObject = kMixed;
+    static constexpr std::uint32_t kMixed = 0xFFFFFFFFu;
 
     static bool test(const std::uint64_t (&bits)[4], int b) { return (bits[b >> 6] >> (b & 63)) & 1; }
     static void set(std::uint64_t (&bits)[4], int b) { bits[b >> 6] |= std::uint64_t{1} << (b & 63); }

@@ -647,10 +647,10 @@ HWY_INLINE VI ToByte(DF d, VF c, bool srgb) {
         const VF gam = hn::Set(d, 1.055f) * Pow(d, v, 1.0f / 2.4f) - hn::Set(d, 0.055f);
         v = hn::IfThenElse(v <= hn::Set(d, 0.0031308f), lin, gam);
     }
+    // For x = 255·v in [0, 255], lround(x) = trunc(x + 0.49999997f) (the float below ½), checked
+    // for every float v in [0, 1]; x + 0.5f would round 0.49999997 up to 1.
     const VF x = hn::Set(d, 255.0f) * v;
-    const VF t = hn::Trunc(x);
-    const VF r = hn::IfThenElse(x - t >= hn::Set(d, 0.5f), t + hn::Set(d, 1.0f), t);
-    return hn::ConvertTo(di, r);
+    return hn::ConvertTo(di, x + hn::Set(d, 0.49999997f));  // ConvertTo truncates
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -1472,6 +1472,20 @@ void ResolveTile(const FrameData& f, const TileTask& tile, TileScratch& s, Image
     // (1) Units: (block, vector) × object, for the objects lit here.
     s.units.clear();
     bool mixed = false;
+    if (s.soleObject != TileScratch::kMixed) {  // one object: a unit per vector with a covered pixel
+        const std::uint32_t oi = s.soleObject;
+        const ObjectFrame& o = f.objects[oi];
+        if (o.shading == ShadingMode::Phong || o.texture || f.output != Output::Color)
+            for (int by = 0; by < blocksY; ++by)
+                for (int bx = 0; bx < blocksX; ++bx) {
+                    const int b = by * kTileBlocks + bx;
+                    if (!TileScratch::test(s.touched, b)) continue;
+                    const TileBlock& blk = s.blocks[b];
+                    for (std::size_t sv = 0; sv < kSub; ++sv)
+                        if (!hn::AllFalse(d, hn::Load(d, blk.depth + sv * kN) < hn::Set(d, 1.0f)))
+                            s.units.push_back((std::uint64_t{oi} << 32) | (static_cast<std::uint64_t>(b) * kSub + sv));
+                }
+    } else
     for (int by = 0; by < blocksY; ++by)
         for (int bx = 0; bx < blocksX; ++bx) {
             const int b = by * kTileBlocks + bx;

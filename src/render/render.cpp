@@ -77,9 +77,16 @@ struct CpuRenderer::Impl {
             const TileTask task{tx * kTile, ty * kTile, std::min(tx * kTile + kTile, f.width) - 1,
                                 std::min(ty * kTile + kTile, f.height) - 1};
             s.list.clear();
-            for (const TriangleChunk& ch : f.chunks)
-                for (std::uint32_t e = ch.binStart[tile]; e < ch.binStart[tile + 1]; ++e)
-                    s.list.push_back(&ch.tris[ch.binEntries[e]]);
+            s.soleObject = TileScratch::kMixed;
+            bool sole = true;
+            for (const TriangleChunk& ch : f.chunks) {
+                const std::uint32_t b = ch.binStart[tile], e = ch.binStart[tile + 1];
+                if (b == e) continue;
+                if (s.list.empty()) s.soleObject = ch.object;
+                else sole = sole && s.soleObject == ch.object;
+                for (std::uint32_t i = b; i < e; ++i) s.list.push_back(&ch.tris[ch.binEntries[i]]);
+            }
+            if (!sole) s.soleObject = TileScratch::kMixed;
             if (s.list.empty()) s.reset();  // background only
             else kernels->rasterTile(f, task, s);
             kernels->resolveTile(f, task, s, img, ids);

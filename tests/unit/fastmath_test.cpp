@@ -113,6 +113,15 @@ TEST(FastMath, PixelBytesAreTheReferences) {
     std::vector<float> c;
     for (int i = -10; i <= 2560; ++i) c.push_back(static_cast<float>(i) / 2550.0f);
     for (int k = 0; k < 255; ++k) c.push_back((static_cast<float>(k) + 0.5f) / 255.0f);
+    // Every float within 512 steps of each rounding boundary (k + ½)/255: the fast path rounds
+    // as trunc(255·v + 0.49999997f), which differs from lround(255·v + 0.5f)'s float sum at
+    // 255·v = 0.49999997 (v = 0x1.0101p-9, in this range).
+    for (int k = 0; k < 255; ++k) {
+        float v = (static_cast<float>(k) + 0.5f) / 255.0f;
+        for (int i = 0; i < 512; ++i) v = std::nextafter(v, 0.0f);
+        for (int i = 0; i < 1024; ++i, v = std::nextafter(v, 2.0f)) c.push_back(v);
+    }
+    c.push_back(0x1.0101p-9f);
     c.push_back(std::nanf(""));
     c.push_back(INFINITY);
     while (c.size() % 3) c.push_back(0.5f);
