@@ -218,6 +218,21 @@ TEST_F(Gallery, GouraudMissesTheHighlightPhongShows) {  // 10-46
     EXPECT_LT(spread(p[3]), 6.0);
 }
 
+TEST_F(Gallery, GouraudSmearsTheHighlightOverTheFaces) {  // 10-50, 10-51 (and 10-45: the same scene)
+    // The light's mirror direction meets the eye at a vertex: Gouraud has a highlight there,
+    // spread linearly over the faces about it (measured: 446 pixels above 200, 1,584 above 150
+    // at 300 × 225), Phong a small round one (202 and 408).
+    for (const char* number : {"10-50", "10-51"}) {
+        const auto p = panels(number);
+        ASSERT_GE(p.size(), 2u) << number;
+        const Panel& gouraud = p[p.size() - 2];
+        const Panel& phong = p[p.size() - 1];
+        EXPECT_GT(gouraud.count(200), 150) << number << ": Gouraud's panel has no highlight";
+        EXPECT_GT(phong.count(200), 60) << number;
+        EXPECT_GT(gouraud.count(150), 2 * phong.count(150)) << number << ": Gouraud's highlight is not the larger";
+    }
+}
+
 TEST_F(Gallery, CoefficientSweepsGoTheRightWay) {
     const auto kd = panels("10-32"), ks = panels("10-33"), n = panels("10-34"), n2 = panels("10-28");
     EXPECT_LT(kd[0].mean(), kd[1].mean());
