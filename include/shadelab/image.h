@@ -20,7 +20,7 @@ struct CacheAlignedAllocator {
     template <class U>
     constexpr CacheAlignedAllocator(const CacheAlignedAllocator<U>&) noexcept {}
     T* allocate(std::size_t n) { return static_cast<T*>(::operator new(n * sizeof(T), kAlignment)); }
-    void deallocate(T* p, std::size_t n) noexcept { ::operator delete(p, n * sizeof(T), kAlignment); }
+    void deallocate(T* p, std::size_t) noexcept { ::operator delete(p, kAlignment); }  // unsized: clang declares the sized form only with -fsized-deallocation
     friend bool operator==(const CacheAlignedAllocator&, const CacheAlignedAllocator&) { return true; }
 };
 
