@@ -1469,42 +1469,40 @@ void ResolveTile(const FrameData& f, const TileTask& tile, TileScratch& s, Image
     const D8 d8;
     const int blocksX = (tile.x1 - tile.x0) / 4 + 1, blocksY = (tile.y1 - tile.y0) / 4 + 1;
 
-    // (1) Units: (block, vector) × object, for the objects lit here.
+    // (1) Units: (block, vector) × object, for the objects lit here. A tile of one object (its
+    // list says so) needs no grouping: a unit per vector with a covered pixel.
     s.units.clear();
     bool mixed = false;
-    if (s.soleObject != TileScratch::kMixed) {  // one object: a unit per vector with a covered pixel
-        const std::uint32_t oi = s.soleObject;
+    auto litHere = [&](std::uint32_t oi) {
         const ObjectFrame& o = f.objects[oi];
-        if (o.shading == ShadingMode::Phong || o.texture || f.output != Output::Color)
-            for (int by = 0; by < blocksY; ++by)
-                for (int bx = 0; bx < blocksX; ++bx) {
-                    const int b = by * kTileBlocks + bx;
-                    if (!TileScratch::test(s.touched, b)) continue;
-                    const TileBlock& blk = s.blocks[b];
-                    for (std::size_t sv = 0; sv < kSub; ++sv)
-                        if (!hn::AllFalse(d, hn::Load(d, blk.depth + sv * kN) < hn::Set(d, 1.0f)))
-                            s.units.push_back((std::uint64_t{oi} << 32) | (static_cast<std::uint64_t>(b) * kSub + sv));
-                }
-    } else
-    for (int by = 0; by < blocksY; ++by)
-        for (int bx = 0; bx < blocksX; ++bx) {
-            const int b = by * kTileBlocks + bx;
-            if (!TileScratch::test(s.touched, b)) continue;
-            const TileBlock& blk = s.blocks[b];
-            for (std::size_t sv = 0; sv < kSub; ++sv) {
-                const std::size_t k0 = sv * kN;
-                MF remaining = hn::Load(d, blk.depth + k0) < hn::Set(d, 1.0f);
-                const VU words = hn::And(hn::Load(du, blk.object + k0), hn::Set(du, ~kBackSide));
-                while (!hn::AllFalse(d, remaining)) {
-                    const std::uint32_t oi = blk.object[k0 + static_cast<std::size_t>(hn::FindFirstTrue(d, remaining))] & ~kBackSide;
-                    remaining = hn::AndNot(hn::RebindMask(d, words == hn::Set(du, oi)), remaining);
-                    if (f.objects[oi].shading != ShadingMode::Phong && !f.objects[oi].texture && f.output == Output::Color) continue;
+        return o.shading == ShadingMode::Phong || o.texture || f.output != Output::Color;
+    };
+    const std::uint32_t sole = s.soleObject;
+    const bool grouped = sole == TileScratch::kMixed;
+    if (grouped || litHere(sole))
+        for (int by = 0; by < blocksY; ++by)
+            for (int bx = 0; bx < blocksX; ++bx) {
+                const int b = by * kTileBlocks + bx;
+                if (!TileScratch::test(s.touched, b)) continue;
+                const TileBlock& blk = s.blocks[b];
+                for (std::size_t sv = 0; sv < kSub; ++sv) {
+                    const std::size_t k0 = sv * kN;
                     const std::uint64_t unit = static_cast<std::uint64_t>(b) * kSub + sv;
-                    if (!s.units.empty() && (s.units.back() >> 32) != oi) mixed = true;
-                    s.units.push_back((std::uint64_t{oi} << 32) | unit);
+                    MF remaining = hn::Load(d, blk.depth + k0) < hn::Set(d, 1.0f);
+                    if (!grouped) {
+                        if (!hn::AllFalse(d, remaining)) s.units.push_back((std::uint64_t{sole} << 32) | unit);
+                        continue;
+                    }
+                    const VU words = hn::And(hn::Load(du, blk.object + k0), hn::Set(du, ~kBackSide));
+                    while (!hn::AllFalse(d, remaining)) {
+                        const std::uint32_t oi = blk.object[k0 + static_cast<std::size_t>(hn::FindFirstTrue(d, remaining))] & ~kBackSide;
+                        remaining = hn::AndNot(hn::RebindMask(d, words == hn::Set(du, oi)), remaining);
+                        if (!litHere(oi)) continue;
+                        if (!s.units.empty() && (s.units.back() >> 32) != oi) mixed = true;
+                        s.units.push_back((std::uint64_t{oi} << 32) | unit);
+                    }
                 }
             }
-        }
     if (mixed) std::stable_sort(s.units.begin(), s.units.end(), [](std::uint64_t a, std::uint64_t b) { return (a >> 32) < (b >> 32); });
     for (std::size_t i = 0; i < s.units.size();) {
         const std::uint32_t oi = static_cast<std::uint32_t>(s.units[i] >> 32);

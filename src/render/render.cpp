@@ -77,16 +77,14 @@ struct CpuRenderer::Impl {
             const TileTask task{tx * kTile, ty * kTile, std::min(tx * kTile + kTile, f.width) - 1,
                                 std::min(ty * kTile + kTile, f.height) - 1};
             s.list.clear();
-            s.soleObject = TileScratch::kMixed;
-            bool sole = true;
+            s.soleObject = TileScratch::kMixed;  // stays kMixed once a second object is seen
             for (const TriangleChunk& ch : f.chunks) {
                 const std::uint32_t b = ch.binStart[tile], e = ch.binStart[tile + 1];
                 if (b == e) continue;
                 if (s.list.empty()) s.soleObject = ch.object;
-                else sole = sole && s.soleObject == ch.object;
+                else if (ch.object != s.soleObject) s.soleObject = TileScratch::kMixed;
                 for (std::uint32_t i = b; i < e; ++i) s.list.push_back(&ch.tris[ch.binEntries[i]]);
             }
-            if (!sole) s.soleObject = TileScratch::kMixed;
             if (s.list.empty()) s.reset();  // background only
             else kernels->rasterTile(f, task, s);
             kernels->resolveTile(f, task, s, img, ids);

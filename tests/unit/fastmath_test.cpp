@@ -114,8 +114,8 @@ TEST(FastMath, PixelBytesAreTheReferences) {
     for (int i = -10; i <= 2560; ++i) c.push_back(static_cast<float>(i) / 2550.0f);
     for (int k = 0; k < 255; ++k) c.push_back((static_cast<float>(k) + 0.5f) / 255.0f);
     // Every float within 512 steps of each rounding boundary (k + ½)/255: the fast path rounds
-    // as trunc(255·v + 0.49999997f), which differs from lround(255·v + 0.5f)'s float sum at
-    // 255·v = 0.49999997 (v = 0x1.0101p-9, in this range).
+    // as trunc(255·v + 0.49999997f); trunc(255·v + 0.5f) would be wrong at 255·v = 0.49999997
+    // (v = 0x1.0101p-9, in this range), where the float sum rounds up to 1.
     for (int k = 0; k < 255; ++k) {
         float v = (static_cast<float>(k) + 0.5f) / 255.0f;
         for (int i = 0; i < 512; ++i) v = std::nextafter(v, 0.0f);
