@@ -152,7 +152,8 @@ endif()
 
 # shadelab::gallery — the chapter's figures: panels, plots and captions (cairo + pango).
 pkg_check_modules(PANGOCAIRO REQUIRED IMPORTED_TARGET pangocairo)
-add_library(shadelab_gallery STATIC src/gallery/canvas.cpp src/gallery/gallery.cpp)
+add_library(shadelab_gallery STATIC src/gallery/canvas.cpp src/gallery/gallery.cpp src/gallery/manifest.cpp
+            src/gallery/plots.cpp src/gallery/profile.cpp src/gallery/diagrams.cpp src/gallery/page.cpp)
 add_library(shadelab::gallery ALIAS shadelab_gallery)
 target_include_directories(shadelab_gallery PUBLIC ${PROJECT_SOURCE_DIR}/include PRIVATE ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(shadelab_gallery PUBLIC shadelab::io shadelab::backends

@@ -18,7 +18,7 @@ PangoLayout* layout(cairo_t* cr, const std::string& markup, double width, double
     pango_font_description_set_absolute_size(fd, size * PANGO_SCALE);
     pango_layout_set_font_description(l, fd);
     pango_font_description_free(fd);
-    pango_layout_set_width(l, static_cast<int>(width * PANGO_SCALE));
+    pango_layout_set_width(l, width < 0 ? -1 : static_cast<int>(width * PANGO_SCALE));
     pango_layout_set_wrap(l, PANGO_WRAP_WORD_CHAR);
     pango_layout_set_markup(l, markup.c_str(), -1);
     return l;
@@ -123,6 +123,45 @@ void Canvas::circle(double x, double y, double r, Rgb color, bool fill) {
     cairo_arc(cr_, x, y, r, 0.0, 2.0 * M_PI);
     if (fill) cairo_fill(cr_);
     else cairo_stroke(cr_);
+}
+
+void Canvas::arc(double cx, double cy, double r, double a0, double a1, Rgb color, double width) {
+    setColor(cr_, color);
+    cairo_set_line_width(cr_, width);
+    cairo_new_sub_path(cr_);
+    if (a1 >= a0) cairo_arc(cr_, cx, cy, r, a0, a1);
+    else cairo_arc_negative(cr_, cx, cy, r, a0, a1);
+    cairo_stroke(cr_);
+}
+
+void Canvas::polygon(const std::vector<Vec2>& points, Rgb color, bool fill, double width) {
+    if (points.size() < 2) return;
+    setColor(cr_, color);
+    cairo_move_to(cr_, points[0].x, points[0].y);
+    for (std::size_t i = 1; i < points.size(); ++i) cairo_line_to(cr_, points[i].x, points[i].y);
+    cairo_close_path(cr_);
+    if (fill) {
+        cairo_fill(cr_);
+    } else {
+        cairo_set_line_width(cr_, width);
+        cairo_set_line_join(cr_, CAIRO_LINE_JOIN_ROUND);
+        cairo_stroke(cr_);
+    }
+}
+
+void Canvas::dashed(double x0, double y0, double x1, double y1, Rgb color, double width, double dash) {
+    const double pattern[] = {dash, dash};
+    cairo_set_dash(cr_, pattern, 2, 0.0);
+    line(x0, y0, x1, y1, color, width);
+    cairo_set_dash(cr_, nullptr, 0, 0.0);
+}
+
+double Canvas::textWidth(const std::string& markup, double size) {
+    PangoLayout* l = layout(cr_, markup, -1, size);
+    int w = 0, h = 0;
+    pango_layout_get_pixel_size(l, &w, &h);
+    g_object_unref(l);
+    return w;
 }
 
 Image Canvas::toImage() const {

@@ -36,6 +36,14 @@ public:
     void arrow(double x0, double y0, double x1, double y1, Rgb color, double width = 2.0);
     void rect(double x, double y, double w, double h, Rgb color, bool fill, double width = 1.0);
     void circle(double x, double y, double r, Rgb color, bool fill);
+    /// A circular arc about (cx, cy) from angle a0 to a1 (radians, clockwise on screen, 0 along +x).
+    void arc(double cx, double cy, double r, double a0, double a1, Rgb color, double width = 1.2);
+    /// A closed polygon, filled or outlined.
+    void polygon(const std::vector<Vec2>& points, Rgb color, bool fill, double width = 1.2);
+    /// A dashed line (dash and gap `dash` pixels long).
+    void dashed(double x0, double y0, double x1, double y1, Rgb color, double width = 1.0, double dash = 4.0);
+    /// The width a single line of `text` would take.
+    double textWidth(const std::string& markup, double size);
 
     /// The pixels, as an RGB image.
     Image toImage() const;

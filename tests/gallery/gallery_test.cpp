@@ -11,9 +11,11 @@
 
 #include <unistd.h>
 
+#include <fmt/format.h>
 #include <nlohmann/json.hpp>
 #include "test_util.h"
 
+#include <shadelab/error.h>
 #include <shadelab/gallery.h>
 #include <shadelab/image.h>
 
@@ -123,11 +125,17 @@ TEST_F(Gallery, EveryFigureIsWrittenAtItsSizeAndLinked) {
             ++images;
         }
     }
-    // Every figure number the issue lists has its own file.
-    for (const char* n : {"05", "06", "07", "08", "09", "10", "11", "12", "13", "14", "17", "18", "19", "20", "21", "23", "24",
-                          "26", "28", "29", "30", "31", "32", "33", "34", "35", "37", "38", "39", "40", "41", "44", "45",
-                          "46", "47", "48", "49", "50", "51"})
-        EXPECT_TRUE(fs::exists(dir_ / (std::string("fig10-") + n + ".png"))) << n;
+    // Every figure number of the chapter has its own file: 10-1 … 10-51 but for 10-36 and
+    // 10-43, which the chapter does not have.
+    int numbers = 0;
+    for (int k = 1; k <= 51; ++k) {
+        if (k == 36 || k == 43) continue;
+        const std::string file = fmt::format("fig10-{:02d}.png", k);
+        EXPECT_TRUE(fs::exists(dir_ / file)) << file;
+        EXPECT_NE(html.find("\"" + file + "\""), std::string::npos) << file << " is not linked from index.html";
+        ++numbers;
+    }
+    EXPECT_EQ(numbers, 49);
     EXPECT_TRUE(fs::exists(dir_ / "fig10-microfacet.png"));
     EXPECT_TRUE(fs::exists(dir_ / "fig10-roughness.png"));
     EXPECT_GT(images, 40);
@@ -159,13 +167,17 @@ TEST_F(Gallery, GlobalIlluminationLightsWhatTheLightDoesNot) {  // 10-5
 
 TEST_F(Gallery, AttenuationFalloffOrder) {  // 10-29/30/31
     // Far from the light (a corner of the floor, D ≈ 2.4): 1/D (10-31) brightest, the mixed
-    // setting (10-30) next, 1/D² (10-29) darkest; all equal (saturated) under the light.
+    // setting (10-30) next, 1/D² (10-29) darkest; all equal under the light, where f_att = 1 for
+    // all three (a + b + c = 1 at D = 1): Kd·Id·(N·L) = 0.9 → 230, unclipped.
     const auto p = panels("10-29");
     ASSERT_GE(p.size(), 3u);
     auto far = [&](const Panel& q) { return q.lum(30, 30); };
     EXPECT_GT(far(p[2]), far(p[1]) + 2.0);
     EXPECT_GT(far(p[1]), far(p[0]) + 2.0);
-    for (int k = 0; k < 3; ++k) EXPECT_GT(p[k].lum(p[k].w / 2, p[k].h / 2), 250.0);
+    for (int k = 0; k < 3; ++k) {
+        EXPECT_NEAR(p[k].lum(p[k].w / 2, p[k].h / 2), 229.5, 1.0) << k;
+        EXPECT_LT(p[k].max(), 232.0) << k;
+    }
 }
 
 TEST_F(Gallery, MachBandProfileIsAStaircase) {  // 10-39/40/41
@@ -220,16 +232,17 @@ TEST_F(Gallery, GouraudMissesTheHighlightPhongShows) {  // 10-46
 
 TEST_F(Gallery, GouraudSmearsTheHighlightOverTheFaces) {  // 10-50, 10-51 (and 10-45: the same scene)
     // The light's mirror direction meets the eye at a vertex: Gouraud has a highlight there,
-    // spread linearly over the faces about it (measured: 446 pixels above 200, 1,584 above 150
-    // at 300 × 225), Phong a small round one (202 and 408).
+    // spread linearly over the faces about it, Phong a small round one. Both peak at about 190
+    // (Ka·0.2 + Kd·(N·L) + Ks = 0.02 + 0.2 + 0.45 in red, 0.04 + 0.52 + 0.45 in blue); measured
+    // above 150: Gouraud 463 and 525 pixels, Phong 144 and 83, at 300 × 225 and 300 × 240.
     for (const char* number : {"10-50", "10-51"}) {
         const auto p = panels(number);
         ASSERT_GE(p.size(), 2u) << number;
         const Panel& gouraud = p[p.size() - 2];
         const Panel& phong = p[p.size() - 1];
-        EXPECT_GT(gouraud.count(200), 150) << number << ": Gouraud's panel has no highlight";
-        EXPECT_GT(phong.count(200), 60) << number;
-        EXPECT_GT(gouraud.count(150), 2 * phong.count(150)) << number << ": Gouraud's highlight is not the larger";
+        EXPECT_GT(gouraud.count(150), 300) << number << ": Gouraud's panel has no highlight";
+        EXPECT_GT(phong.count(150), 50) << number;
+        EXPECT_GT(gouraud.count(150), 3 * phong.count(150) / 2) << number << ": Gouraud's highlight is not the larger";
     }
 }
 
@@ -237,12 +250,19 @@ TEST_F(Gallery, CoefficientSweepsGoTheRightWay) {
     const auto kd = panels("10-32"), ks = panels("10-33"), n = panels("10-34"), n2 = panels("10-28");
     EXPECT_LT(kd[0].mean(), kd[1].mean());
     EXPECT_LT(kd[1].mean(), kd[2].mean());
-    EXPECT_LT(ks[0].count(220), ks[1].count(220) + 1);
-    EXPECT_EQ(ks[0].count(240), 0);     // Ks = 0: no highlight
-    EXPECT_GT(ks[2].count(220), 10);    // Ks = 0.8: a highlight
-    EXPECT_GT(n[0].count(180), n[1].count(180));  // the highlight shrinks as n grows
-    EXPECT_GT(n[1].count(180), n[2].count(180));
-    EXPECT_GT(n2[0].count(150), n2[3].count(150));
+    // Ks = 0, 0.4, 0.8 under Is = 0.65: the highlight's peak rises by Ks·Is ≈ 0.26 → 66 grey
+    // levels in each channel a step (measured maxima 64, 124, 190).
+    EXPECT_EQ(ks[0].count(100), 0);  // Ks = 0: no highlight
+    EXPECT_GT(ks[1].max(), ks[0].max() + 40.0);
+    EXPECT_GT(ks[2].max(), ks[1].max() + 40.0);
+    EXPECT_GT(ks[2].count(150), 60);  // Ks = 0.8: a highlight (measured 170 pixels)
+    // The highlight shrinks as n grows; its peak stays (measured: 1753, 253, 103 pixels within
+    // 50 of the peak for n = 5, 40, 100).
+    auto near = [](const Panel& q) { return q.count(q.max() - 50.0); };
+    EXPECT_GT(near(n[0]), near(n[1]));
+    EXPECT_GT(near(n[1]), near(n[2]));
+    EXPECT_GT(near(n2[0]), near(n2[3]));
+    EXPECT_NEAR(n[0].max(), n[2].max(), 3.0);
 }
 
 TEST_F(Gallery, ComponentsAddUp) {  // 10-35: the sum panel is the sum of the other three
@@ -272,7 +292,10 @@ TEST_F(Gallery, BlueLightLeavesOnlyTheBlueChannel) {  // 10-13
             b += p[1].px(i, j)[2];
         }
     EXPECT_GT(b, 20.0 * (r + g + 1.0) / 2.0);
-    EXPECT_GT(p[4].mean(), p[2].mean() + 5.0);  // the B channel panel has the picture
+    double blue = 0;  // the B channel panel has the picture, in blue
+    for (int j = 0; j < p[4].h; ++j)
+        for (int i = 0; i < p[4].w; ++i) blue += p[4].px(i, j)[2];
+    EXPECT_GT(blue / (p[4].w * p[4].h), 8.0);
 }
 
 TEST_F(Gallery, LightPositionMovesTheBrightSide) {  // 10-23
@@ -295,7 +318,7 @@ TEST_F(Gallery, LightPositionMovesTheBrightSide) {  // 10-23
 
 TEST_F(Gallery, NormalsAsColours) {  // 10-47/48: one colour per face, then smooth variation
     const auto p = panels("10-47");
-    ASSERT_EQ(p.size(), 3u);
+    ASSERT_GE(p.size(), 3u);
     auto distinct = [](const Panel& q) {
         std::map<int, int> colours;
         for (int j = 0; j < q.h; ++j)
@@ -307,4 +330,210 @@ TEST_F(Gallery, NormalsAsColours) {  // 10-47/48: one colour per face, then smoo
     };
     EXPECT_LT(distinct(p[0]), 200u);   // flat: about one colour per visible face
     EXPECT_GT(distinct(p[1]), 2000u);  // interpolated: smooth
+}
+
+TEST_F(Gallery, EveryNumberOfAGroupHasCellsOfItsOwn) {
+    // Where figures share an image, each number's own file is made of the cells tagged with it
+    // (plus the untagged ones), never a copy of the group's image.
+    for (const auto& f : manifest_["figures"]) {
+        for (const auto& s : f["singles"]) {
+            const std::string n = s["number"];
+            EXPECT_FALSE(s.value("shared", false)) << n << " has no cells of its own";
+            int own = 0;
+            for (const auto& p : s["panels"]) own += p["figure"] == n;
+            EXPECT_GT(own, 0) << n;
+            EXPECT_FALSE(s["width"] == f["data"]["width"] && s["height"] == f["data"]["height"] &&
+                         s["panels"].size() == f["data"]["panels"].size())
+                << n << " is the group's image again";
+        }
+    }
+}
+
+TEST_F(Gallery, EveryFigureSpeaksBothLanguages) {
+    for (const auto& f : manifest_["figures"]) {
+        const std::string n = f["numbers"][0];
+        for (const char* key : {"section", "title", "title_ko", "caption_ko", "explain", "explain_ko"})
+            EXPECT_FALSE(f[key].get<std::string>().empty()) << n << " has no " << key;
+        // Korean text is Hangul: UTF-8 lead bytes 0xEA–0xED.
+        const std::string ko = f["explain_ko"];
+        EXPECT_TRUE(std::any_of(ko.begin(), ko.end(), [](char c) { return (unsigned char)c >= 0xEA && (unsigned char)c <= 0xED; }))
+            << n;
+        for (const auto& p : f["data"]["panels"])
+            if (p["kind"] == "plot" || p["kind"] == "diagram") {
+                EXPECT_FALSE(p["alt"].get<std::string>().empty()) << n;
+            }
+    }
+    std::ifstream in(dir_ / "index.html");
+    std::stringstream ss;
+    ss << in.rdbuf();
+    const std::string html = ss.str();
+    EXPECT_NE(html.find("<html lang=\"ko\">"), std::string::npos);
+    EXPECT_NE(html.find("id=\"sec-10.1\""), std::string::npos);
+    EXPECT_NE(html.find("id=\"sec-10.3\""), std::string::npos);
+    EXPECT_NE(html.find("<details>"), std::string::npos);
+    EXPECT_NE(html.find("볼 것"), std::string::npos);
+}
+
+TEST_F(Gallery, PerceivedBrightnessOvershootsAtEveryStep) {  // 10-40, 10-41
+    // The model's profile of the measured staircase has a bright band on the bright side and a
+    // dark band on the dark side of every step, and equals the plateau away from the steps.
+    const auto& pd = figure("10-40")["data"]["perceived"];
+    std::vector<double> m, p;
+    for (const auto& v : pd["measured"]) m.push_back(v.get<double>());
+    for (const auto& v : pd["values"]) p.push_back(v.get<double>());
+    ASSERT_EQ(m.size(), p.size());
+    int steps = 0;
+    for (std::size_t i = 12; i + 12 < m.size(); ++i) {
+        const double step = m[i + 1] - m[i];
+        if (std::abs(step) < 6.0) continue;
+        // A step between two plateaus of at least 8 pixels each.
+        bool plateau = true;
+        for (std::size_t k = 1; k < 8; ++k) plateau &= std::abs(m[i - k] - m[i]) < 0.5 && std::abs(m[i + 1 + k] - m[i + 1]) < 0.5;
+        if (!plateau) continue;
+        ++steps;
+        const double lo = std::min(m[i], m[i + 1]), hi = std::max(m[i], m[i + 1]);
+        double pmax = 0, pmin = 255;
+        for (std::size_t k = i - 6; k <= i + 7; ++k) pmax = std::max(pmax, p[k]), pmin = std::min(pmin, p[k]);
+        EXPECT_GT(pmax, hi + 0.1 * std::abs(step)) << "no bright band at x = " << i;
+        EXPECT_LT(pmin, lo - 0.1 * std::abs(step)) << "no dark band at x = " << i;
+    }
+    EXPECT_GE(steps, 5);
+    // 10-41 shows it: the lower half of its cell differs from the upper (the pixels) at the
+    // steps, not on the plateaus.
+    const json& f = figure("10-41");
+    const Loaded img = load(dir_ / f["file"].get<std::string>());
+    int banded = 0, same = 0, cells = 0;
+    for (const auto& r : f["data"]["panels"]) {
+        if (r["figure"] != "10-41") continue;
+        ++cells;
+        const Panel q{img, r["rect"][0], r["rect"][1], r["rect"][2], r["rect"][3]};
+        for (int i = 0; i < q.w; ++i) {
+            const double d = std::abs(q.lum(i, q.h / 4) - q.lum(i, 3 * q.h / 4));
+            banded += d > 3.0;
+            same += d < 1.0;
+        }
+    }
+    EXPECT_EQ(cells, 1);
+    EXPECT_GT(banded, 2 * steps);
+    EXPECT_GT(same, banded);
+}
+
+TEST_F(Gallery, TheLightingVectorsAreDrawnInTheirPlane) {  // 10-14
+    const auto& v = figure("10-14")["data"]["vectors"];
+    EXPECT_LT(std::abs(v["v_out_of_plane"].get<double>()), 0.02);  // V in the plane of N and L
+    // θ and φ as drawn are as printed: φ between R and V, and V between N and R.
+    EXPECT_GT(v["phi_deg"].get<double>(), 5.0);
+    EXPECT_LT(v["phi_deg"].get<double>(), v["theta_deg"].get<double>());
+}
+
+TEST_F(Gallery, ChannelsThatAreZeroSaySo) {  // 10-13: R and G of the blue-lit image
+    const auto p = panels("10-13");
+    ASSERT_EQ(p.size(), 5u);
+    for (int k : {2, 3}) {
+        EXPECT_GT(p[k].count(60), 200) << "channel panel " << k << " is plain black";
+        int red = 0;  // nothing of the zero channel's colour: the marks are grey
+        for (int j = 0; j < p[k].h; ++j)
+            for (int i = 0; i < p[k].w; ++i) red += p[k].px(i, j)[k - 2] > p[k].px(i, j)[2] + 30;
+        EXPECT_EQ(red, 0);
+    }
+}
+
+TEST_F(Gallery, DiagramsAreDrawn) {
+    // Each drawn figure has ink on its paper and more than one colour (the chapter's vectors
+    // each have theirs).
+    for (const char* n : {"10-1", "10-3", "10-4", "10-15", "10-16", "10-22", "10-25", "10-27", "10-42"}) {
+        const auto p = panels(n);
+        ASSERT_FALSE(p.empty()) << n;
+        EXPECT_GT(p[0].count(-1) - p[0].count(200), p[0].w * p[0].h / 100) << n << " is blank";
+    }
+}
+
+TEST_F(Gallery, NoPanelClipsItsObjects) {
+    // The exposure rule: in every rendered panel at most 0.5 % of the objects' pixels have a
+    // channel at 255 (a highlight's core may; a clipped body may not). The objects' pixels are
+    // those that differ from the background, the colour of most of the panel's border when it
+    // has one.
+    int checked = 0;
+    for (const auto& f : manifest_["figures"]) {
+        const Loaded img = load(dir_ / f["file"].get<std::string>());
+        for (const auto& r : f["data"]["panels"]) {
+            if (r["kind"] != "render") continue;  // not normals, plots or drawings
+            if (r.contains("clips")) {            // the manifest says why this one may
+                EXPECT_GT(r["clips"].get<std::string>().size(), 20u);
+                continue;
+            }
+            const Panel q{img, r["rect"][0], r["rect"][1], r["rect"][2], r["rect"][3]};
+            std::map<int, int> border;
+            auto key = [&](int i, int j) {
+                const unsigned char* c = q.px(i, j);
+                return (c[0] << 16) | (c[1] << 8) | c[2];
+            };
+            for (int i = 0; i < q.w; ++i) ++border[key(i, 0)], ++border[key(i, q.h - 1)];
+            for (int j = 0; j < q.h; ++j) ++border[key(0, j)], ++border[key(q.w - 1, j)];
+            const auto bg = std::max_element(border.begin(), border.end(), [](auto& a, auto& b) { return a.second < b.second; });
+            const bool hasBackground = bg->second > (q.w + q.h) * 2 * 3 / 10;
+            int objects = 0, clipped = 0;
+            for (int j = 0; j < q.h; ++j)
+                for (int i = 0; i < q.w; ++i) {
+                    const unsigned char* c = q.px(i, j);
+                    const int b = bg->first;
+                    if (hasBackground && std::abs(c[0] - (b >> 16)) <= 3 && std::abs(c[1] - ((b >> 8) & 255)) <= 3 &&
+                        std::abs(c[2] - (b & 255)) <= 3)
+                        continue;
+                    ++objects;
+                    clipped += c[0] == 255 || c[1] == 255 || c[2] == 255;
+                }
+            ++checked;
+            EXPECT_LE(clipped, objects / 200) << f["numbers"][0].get<std::string>() << " “" << r["label"].get<std::string>() << "”: "
+                                              << clipped << " of " << objects << " object pixels clip";
+        }
+    }
+    EXPECT_GT(checked, 60);
+}
+
+TEST(GalleryManifest, ErrorsNameFileLineAndColumn) {
+    // A bad manifest is an InputError (exit 2) that points at the place, like a scene file's.
+    const fs::path dir = fs::temp_directory_path() / ("shadelab_manifest_test_" + std::to_string(::getpid()));
+    fs::create_directories(dir);
+    struct Case {
+        const char* text;
+        const char* where;  // the location the message must start with
+        const char* what;   // and a word of what it says
+    };
+    const Case cases[] = {
+        // line 3, column 5: the unknown key itself
+        {"{\"figures\": [\n  {\"numbers\": [\"10-1\"], \"title\": \"t\",\n    \"captoin_ko\": \"x\", \"plots\": [{\"kind\": \"diagram\", \"name\": \"pipeline\"}]}\n]}",
+         ":3:5:", "unknown key"},
+        // line 2, column 16: the number where a string was expected
+        {"{\"figures\": [\n  {\"numbers\": [7], \"title\": \"t\"}\n]}", ":2:16:", "expected a string"},
+        // line 2, column 58: the unknown plot kind's value
+        {"{\"figures\": [\n  {\"numbers\": [\"10-1\"], \"title\": \"t\", \"plots\": [{\"kind\": \"pie\"}]}\n]}", ":2:58:",
+         "unknown plot kind"},
+        // line 2, column 3: the figure without a title
+        {"{\"figures\": [\n  {\"numbers\": [\"10-1\"]}\n]}", ":2:3:", "missing \"title\""},
+        // invalid JSON: line 2, column 14
+        {"{\"figures\": [\n  {\"numbers\" [\"10-1\"]}\n]}", ":2:14:", "invalid JSON"},
+        // a panel's "figure" that is not one of the figure's numbers: line 3, column 40
+        {"{\"figures\": [\n  {\"numbers\": [\"10-1\"], \"title\": \"t\", \"scene\": \"s.json\",\n   \"panels\": [{\"label\": \"a\", \"figure\": \"10-2\"}]}\n]}",
+         ":3:40:", "not one of this figure's numbers"},
+    };
+    for (const Case& c : cases) {
+        {
+            std::ofstream out(dir / "figures.json");
+            out << c.text;
+        }
+        GalleryOptions o;
+        o.outDir = (dir / "out").string();
+        o.sceneDir = dir.string();
+        try {
+            makeGallery(o);
+            ADD_FAILURE() << "accepted: " << c.text;
+        } catch (const InputError& e) {
+            const std::string m = e.what();
+            EXPECT_NE(m.find("figures.json" + std::string(c.where)), std::string::npos) << m;
+            EXPECT_NE(m.find(c.what), std::string::npos) << m;
+        }
+        EXPECT_FALSE(fs::exists(dir / "out" / "index.html")) << "something was written for a bad manifest";
+    }
+    fs::remove_all(dir);
 }

@@ -1,0 +1,562 @@
+// The chapter's drawings, with its symbols: where lighting and shading happen in the pipeline
+// (10-1), the paths of light (10-3, 10-4), ambient light (10-15), distance (10-16), Lambert's
+// cosine (10-22), the mirror direction (10-25), Phong's angle φ (10-27), the vertex normal as
+// the average of the face normals (10-42), Gouraud's interpolation along a scanline (10-44) and
+// the normals Phong shading interpolates along the edges (10-48).
+//
+// Every shaded shape in a drawing is lit by the chapter's own terms (ambient + Kd·(N·L)), so
+// even the diagrams show the model they explain.
+#include <algorithm>
+#include <cmath>
+#include <functional>
+
+#include <fmt/format.h>
+
+#include "gallery/figure.h"
+
+namespace shadelab::gallery {
+
+using nlohmann::json;
+
+const std::vector<std::string>& diagramNames() {
+    static const std::vector<std::string> names{"pipeline",       "paths-of-light", "illumination-model", "ambient",
+                                                "distance",       "diffuse-cosine", "mirror",             "phong-angle",
+                                                "vertex-normal",  "gouraud-interpolation", "edge-normals"};
+    return names;
+}
+
+namespace {
+
+const Rgb kLight(0.95f, 0.72f, 0.1f);      // rays of light
+const Rgb kLightDim(0.85f, 0.75f, 0.45f);  // indirect light
+const Rgb kSurface(0.55f, 0.58f, 0.64f);
+const Rgb kHighlight(0.99f, 0.93f, 0.75f);
+
+constexpr double deg(double d) { return d * M_PI / 180.0; }
+
+// A direction at `a` radians from "up", clockwise on screen (a > 0 leans right).
+Vec2 fromUp(double a) { return {static_cast<float>(std::sin(a)), static_cast<float>(-std::cos(a))}; }
+
+void label(Canvas& c, const std::string& markup, double x, double y, double size, Rgb col, Align al = Align::Left, double w = 200) {
+    const double x0 = al == Align::Center ? x - w / 2 : al == Align::Right ? x - w : x;
+    c.text(markup, x0, y, w, size, col, al);
+}
+
+// An arrow from a point along a direction, with its symbol at the tip.
+void vec(Canvas& c, Vec2 o, Vec2 d, double len, Rgb col, const std::string& sym, double width = 2.5) {
+    const double tx = o.x + d.x * len, ty = o.y + d.y * len;
+    c.arrow(o.x, o.y, tx, ty, col, width);
+    label(c, "<b>" + sym + "</b>", tx + d.x * 10, ty + d.y * 10 - 9, 15, col, Align::Center, 60);
+}
+
+// An angle between two directions from "up" (radians), marked with its symbol.
+void angle(Canvas& c, Vec2 o, double a0, double a1, double r, Rgb col, const std::string& sym) {
+    c.arc(o.x, o.y, r, -M_PI / 2 + std::min(a0, a1), -M_PI / 2 + std::max(a0, a1), col, 1.5);
+    const Vec2 m = fromUp((a0 + a1) / 2);
+    label(c, sym, o.x + m.x * (r + 11), o.y + m.y * (r + 11) - 9, 14, col, Align::Center, 40);
+}
+
+// The sun: a disc with rays.
+void sun(Canvas& c, double x, double y, double r) {
+    for (int k = 0; k < 12; ++k) {
+        const double a = k * M_PI / 6;
+        c.line(x + 1.3 * r * std::cos(a), y + 1.3 * r * std::sin(a), x + 1.8 * r * std::cos(a), y + 1.8 * r * std::sin(a), kLight, 2.0);
+    }
+    c.circle(x, y, r, kLight, true);
+}
+
+// An eye, the viewer: an almond with its iris and pupil (the rays drawn to it say where it looks).
+void eye(Canvas& c, double x, double y, double /*dir*/, double s = 12) {
+    std::vector<Vec2> lid;
+    for (int i = 0; i <= 32; ++i) {
+        const double t = -1 + 2.0 * (i <= 16 ? i : 32 - i) / 16, h = (1 - t * t) * s * 0.6 * (i <= 16 ? -1 : 1);
+        lid.push_back({static_cast<float>(x + t * s * 1.3), static_cast<float>(y + h)});
+    }
+    c.polygon(lid, Rgb(1.0f), true);
+    c.circle(x, y, s * 0.5, Rgb(0.3f, 0.5f, 0.75f), true);
+    c.circle(x, y, s * 0.22, kInk, true);
+    c.polygon(lid, kInk, false, 1.5);
+}
+
+// A lit disc (a sphere seen from the front) drawn pixel by pixel with the chapter's model:
+// Ka·Ia + Kd·(N·L), L the direction to the light in screen terms (x right, y up, z out).
+void sphere(Canvas& c, double cx, double cy, double r, Vec3 L, Rgb kd, float ambient) {
+    const int n = static_cast<int>(std::ceil(2 * r)) + 2;
+    Image img(n, n);
+    L = glm::normalize(L);
+    for (int j = 0; j < n; ++j)
+        for (int i = 0; i < n; ++i) {
+            std::uint8_t* p = img.pixel(i, j);
+            const double x = (i + 0.5 - n / 2.0) / r, y = -(j + 0.5 - n / 2.0) / r, rr = x * x + y * y;
+            const float* bg = &kPlotBack.r;
+            if (rr > 1) {
+                p[0] = p[1] = p[2] = static_cast<std::uint8_t>(std::lround(255 * bg[0]));
+                continue;
+            }
+            const Vec3 N(static_cast<float>(x), static_cast<float>(y), static_cast<float>(std::sqrt(1 - rr)));
+            const float d = std::max(0.0f, glm::dot(N, L));
+            for (int k = 0; k < 3; ++k) p[k] = static_cast<std::uint8_t>(std::lround(255 * std::min(1.0f, (&kd.r)[k] * (ambient + d))));
+        }
+    c.image(img, cx - n / 2.0, cy - n / 2.0);
+}
+
+// ----- 10.1 ------------------------------------------------------------------------------------
+
+void pipeline(Canvas& c, int W, int /*H*/) {
+    struct Stage {
+        const char *en, *ko;
+        bool lit;
+    };
+    const Stage stages[] = {{"vertices, normals", "정점 · 법선", false},
+                            {"modelview transform", "모델뷰 변환", false},
+                            {"<b>LIGHTING</b>\nper vertex", "<b>조명</b> · 물체(시점) 공간", true},
+                            {"projection, clipping", "투영 · 클리핑", false},
+                            {"viewport, rasterization", "뷰포트 · 래스터화", false},
+                            {"<b>SHADING</b>\nper fragment", "<b>음영</b> · 영상 공간", true},
+                            {"frame buffer", "프레임 버퍼", false}};
+    const int n = 7, perRow = 4;
+    const double gap = 26, bw = (W - 24 - (perRow - 1) * gap) / perRow, bh = 62;
+    const double rowY[] = {46, 46 + bh + 40};
+    label(c, "<b>the GL pipeline</b> / 지엘 파이프라인", 12, 10, 14, kInk, Align::Left, W - 24);
+    std::vector<Vec2> centre;
+    for (int i = 0; i < n; ++i) {
+        const int row = i / perRow, col = row == 0 ? i : (perRow - 1) - (i - perRow);  // the second row runs back
+        const double x = 12 + col * (bw + gap), y = rowY[row];
+        c.rect(x, y, bw, bh, stages[i].lit ? Rgb(1.0f, 0.93f, 0.7f) : Rgb(1.0f), true);
+        c.rect(x, y, bw, bh, stages[i].lit ? Rgb(0.85f, 0.6f, 0.1f) : kMuted, false, stages[i].lit ? 2.5 : 1.2);
+        c.text(std::string(stages[i].en) + "\n" + stages[i].ko, x + 4, y + 8, bw - 8, 11, kInk, Align::Center);
+        centre.push_back({static_cast<float>(x + bw / 2), static_cast<float>(y + bh / 2)});
+    }
+    for (int i = 0; i + 1 < n; ++i) {
+        const Vec2 a = centre[i], b = centre[i + 1];
+        if (a.y == b.y) {
+            const double dir = b.x > a.x ? 1 : -1;
+            c.arrow(a.x + dir * bw / 2, a.y, b.x - dir * bw / 2, b.y, kInk, 1.8);
+        } else {
+            c.arrow(a.x, a.y + bh / 2, b.x, b.y - bh / 2, kInk, 1.8);
+        }
+    }
+    const double y = rowY[1] + bh + 18;
+    c.text("Lighting gives a colour to points of the object (object space); shading uses it to colour the faces in the image "
+           "(image space). Gouraud: light the vertices, interpolate the colours. Phong: interpolate the normals, light every "
+           "fragment.\n조명은 물체의 점에 색을 주고(물체 공간), 음영은 그 결과로 영상의 면을 칠한다(영상 공간).",
+           12, y, W - 24, 11, kMuted);
+}
+
+void pathsOfLight(Canvas& c, int W, int H) {
+    const double sy = H * 0.56, bottom = H * 0.86;  // the slab's top and bottom
+    c.rect(0, sy, W, bottom - sy, Rgb(0.8f, 0.86f, 0.93f), true);
+    c.line(0, sy, W, sy, kInk, 2.0);
+    c.line(0, bottom, W, bottom, kMuted, 1.0);
+    label(c, "object / 물체", W - 10, bottom - 18, 11, kMuted, Align::Right);
+    const Vec2 P(static_cast<float>(W * 0.42), static_cast<float>(sy));
+    const double sx = W * 0.1, sunY = H * 0.13;
+    sun(c, sx, sunY, 13);
+    label(c, "light source / 광원", sx - 10, sunY + 26, 11, kInk);
+    c.arrow(sx + 14, sunY + 10, P.x, P.y, kLight, 3.0);
+    // Reflection, towards an eye.
+    const Vec2 in = glm::normalize(P - Vec2(static_cast<float>(sx), static_cast<float>(sunY)));
+    const Vec2 out(in.x, -in.y);
+    const Vec2 eyeAt = P + out * static_cast<float>(W * 0.42);
+    c.arrow(P.x, P.y, eyeAt.x - out.x * 16, eyeAt.y - out.y * 16, kLight, 2.5);
+    eye(c, eyeAt.x, eyeAt.y, std::atan2(-out.y, -out.x), 13);
+    label(c, "<b>reflection</b> 반사", P.x + out.x * W * 0.22 + 8, P.y + out.y * W * 0.22 - 6, 12, kInk);
+    label(c, "we see the light that enters the eye\n눈으로 들어오는 빛으로 본다", W - 8, eyeAt.y + 18, 10, kMuted, Align::Right, 200);
+    // Refraction: bent towards the normal inside, out through the bottom (transmission).
+    const double sinIn = in.x, sinOut = sinIn / 1.5;
+    const Vec2 t(static_cast<float>(sinOut), static_cast<float>(std::sqrt(1 - sinOut * sinOut)));
+    const Vec2 exitAt = P + t * static_cast<float>((bottom - sy) / t.y);
+    c.line(P.x, P.y, exitAt.x, exitAt.y, Rgb(0.9f, 0.6f, 0.1f), 2.2);
+    c.arrow(exitAt.x, exitAt.y, exitAt.x + in.x * 40, exitAt.y + in.y * 40, Rgb(0.9f, 0.6f, 0.1f), 2.2);
+    label(c, "<b>transmission, refraction</b>\n투과 · 굴절", exitAt.x + 14, exitAt.y - 30, 12, kInk, Align::Left, 220);
+    // Absorption: a ray that fades out inside.
+    const Vec2 ab = glm::normalize(Vec2(-0.45f, 1.0f));
+    for (int k = 0; k < 7; ++k) {  // a ray that weakens and ends inside, turned into heat
+        const float f = k / 7.0f;
+        const Vec2 a = P + ab * (5.0f + 8.0f * k), b = P + ab * (10.0f + 8.0f * k);
+        c.line(a.x, a.y, b.x, b.y, Rgb(0.9f - 0.3f * f, 0.55f - 0.4f * f, 0.1f), 3.0 - 0.35 * k);
+    }
+    const Vec2 end = P + ab * 66.0f;
+    c.text("≋", end.x - 8, end.y - 4, 20, 14, Rgb(0.7f, 0.2f, 0.1f));
+    label(c, "<b>absorption</b> 흡수\n(becomes heat · 열)", end.x - 14, end.y - 8, 12, kInk, Align::Right, 160);
+    c.circle(P.x, P.y, 3.5, kInk, true);
+}
+
+void illuminationModel(Canvas& c, int W, int H) {
+    const double floorY = H * 0.8;
+    c.rect(0, floorY, W, H - floorY, Rgb(0.86f, 0.84f, 0.8f), true);
+    c.line(0, floorY, W, floorY, kInk, 1.5);
+    const double sx = W * 0.12, syy = H * 0.12;
+    sun(c, sx, syy, 12);
+    label(c, "light source / 광원", sx - 10, syy + 24, 11, kInk);
+    const double orr = 30, ox = W * 0.56, oy = floorY - orr - 4;
+    sphere(c, ox, oy, orr, Vec3(-0.8f, 0.6f, 0.5f), Rgb(0.35f, 0.5f, 0.85f), 0.15f);
+    const double ex = W * 0.94, ey = floorY - 34;
+    eye(c, ex, ey, M_PI, 12);
+    label(c, "viewer / 관찰자", ex + 14, ey - 30, 11, kInk, Align::Right, 120);
+    // Direct: source → object → eye.
+    const Vec2 hit1(static_cast<float>(ox - orr * 0.3), static_cast<float>(oy - orr * 0.95));
+    c.arrow(sx + 12, syy + 8, hit1.x, hit1.y, kLight, 2.6);
+    c.arrow(hit1.x, hit1.y, ex - 18, ey - 4, kLight, 2.6);
+    // Indirect: source → floor (past the object) → the object's dark side → eye.
+    const Vec2 f(static_cast<float>(W * 0.86), static_cast<float>(floorY));
+    const Vec2 hit2(static_cast<float>(ox + orr * 0.8), static_cast<float>(oy + orr * 0.6));
+    c.dashed(sx + 8, syy + 14, f.x, f.y, kLightDim, 2.2, 6);
+    c.dashed(f.x, f.y, hit2.x, hit2.y, kLightDim, 2.2, 6);
+    c.arrow(hit2.x, hit2.y, ex - 18, ey + 3, kLightDim, 1.8);
+    label(c, "<b>local</b>: straight from the light\n<b>지역 조명모델</b>: 광원에서 직접", W * 0.2, H * 0.02, 11, kInk, Align::Left, 230);
+    label(c, "<b>global</b>: also light other surfaces reflect (dashed)\n<b>전역 조명모델</b>: 다른 면에서 반사된 빛까지",
+          W * 0.02, floorY + 6, 11, kInk, Align::Left, W * 0.9);
+}
+
+// ----- 10.2 ------------------------------------------------------------------------------------
+
+void ambient(Canvas& c, int W, int H) {
+    const double r = std::min(W / 4.0, H / 2.0) * 0.52;
+    const double y = H * 0.5;
+    // The real light: direct from the left, indirect from everywhere onto the unlit side.
+    const double x0 = W * 0.25;
+    sphere(c, x0, y, r, Vec3(-1.0f, 0.3f, 0.4f), Rgb(0.85f, 0.55f, 0.3f), 0.0f);
+    c.arrow(x0 - r * 2.1, y - r * 0.6, x0 - r * 1.05, y - r * 0.25, kLight, 2.6);
+    for (int k = 0; k < 7; ++k) {
+        const double a = deg(-40 + 22 * k);  // around the unlit side
+        const double dx = std::cos(a), dy = std::sin(a);
+        c.arrow(x0 + dx * r * 1.9, y + dy * r * 1.9, x0 + dx * r * 1.08, y + dy * r * 1.08, kLightDim, 1.4);
+    }
+    label(c, "countless indirect paths\n셀 수 없는 간접 경로", x0, H - 38, 11, kInk, Align::Center, W / 2.0 - 10);
+    // The model: one constant everywhere.
+    const double x1 = W * 0.75;
+    sphere(c, x1, y, r, Vec3(-1.0f, 0.3f, 0.4f), Rgb(0.85f, 0.55f, 0.3f), 0.25f);
+    c.arrow(x1 - r * 2.1, y - r * 0.6, x1 - r * 1.05, y - r * 0.25, kLight, 2.6);
+    c.circle(x1, y, r * 1.25, kLightDim, false);
+    label(c, "+ Ka·Ia", x1 + r * 0.9, y - r * 1.35, 13, kInk, Align::Left, 90);
+    label(c, "one constant, no direction\n면마다 상수 크기의 밝기", x1, H - 38, 11, kInk, Align::Center, W / 2.0 - 10);
+    c.line(W / 2.0, 10, W / 2.0, H - 10, Rgb(0.85f), 1.0);
+    label(c, "real / 실제", x0, 8, 12, kMuted, Align::Center, 120);
+    label(c, "model / 모델", x1, 8, 12, kMuted, Align::Center, 120);
+}
+
+void distance(Canvas& c, int W, int H) {
+    const double lx = 40, ly = H * 0.4, d = (W - 130) / 2.0;
+    const double spread = deg(13);
+    for (int s : {-1, 1}) c.line(lx, ly, lx + 2.1 * d * std::cos(spread), ly + s * 2.1 * d * std::sin(spread), kLightDim, 1.2);
+    c.dashed(lx, ly, lx + 2 * d, ly, kMuted, 1.0, 3);
+    for (int k = 1; k <= 2; ++k) {
+        const double rr = k * d;
+        c.arc(lx, ly, rr, -deg(30), deg(30), Rgb(0.85f), 0.8);
+        c.arc(lx, ly, rr, -spread, spread, kLight, 5.0);
+        label(c, k == 1 ? "area A\n면적 A" : "area 4A\n면적 4A", lx + rr + 8, ly - 15, 11, kInk, Align::Left, 80);
+        // The distance, below the cone.
+        const double y = ly + 2.1 * d * std::sin(spread) + 6 + 16 * (k - 1);
+        c.line(lx, y, lx + rr, y, kInk, 1.0);
+        c.line(lx, y - 3, lx, y + 3, kInk, 1.0);
+        c.line(lx + rr, y - 3, lx + rr, y + 3, kInk, 1.0);
+        label(c, k == 1 ? "D" : "2D", lx + rr / 2 + (k == 1 ? 0 : d / 2), y - 14, 12, kInk, Align::Center, 30);
+    }
+    c.circle(lx, ly, 6, kLight, true);
+    label(c, "light / 광원", lx - 24, ly - 30, 11, kInk, Align::Left, 90);
+    c.text("The same light spreads over 4× the area at twice the distance: its intensity falls as 1/D².\n"
+           "거리 제곱에 반비례:  Ambient = Ka·Ia / D²  (10.2)",
+           12, H - 40, W - 24, 11, kMuted);
+}
+
+void diffuseCosine(Canvas& c, int W, int H) {
+    const double sy = H * 0.7;
+    // Two cases side by side: the same beam at θ = 0 and at θ = 60°.
+    const double beam = W * 0.11;
+    for (int k = 0; k < 2; ++k) {
+        const double cx = W * (k == 0 ? 0.25 : 0.7), th = deg(k == 0 ? 0 : 60);
+        c.line(cx - W * 0.2, sy, cx + W * 0.2, sy, kInk, 2.0);
+        const Vec2 P(static_cast<float>(cx), static_cast<float>(sy));
+        const Vec2 Ld = fromUp(-th);
+        const double foot = beam / std::cos(th);  // the beam's footprint on the surface
+        c.rect(cx - foot / 2, sy - 3, foot, 6, kLight, true);
+        // The beam: parallel rays of width `beam` across it.
+        const Vec2 across(static_cast<float>(std::cos(th)), static_cast<float>(std::sin(th)));
+        for (int i = 0; i <= 4; ++i) {
+            const double t = -0.5 + i / 4.0;
+            const Vec2 q = P + across * static_cast<float>(t * beam) * 1.0f;
+            const Vec2 qs(static_cast<float>(cx + t * foot), static_cast<float>(sy));
+            const Vec2 from = qs + Ld * static_cast<float>(H * 0.45);
+            (void)q;
+            c.arrow(from.x, from.y, qs.x, qs.y - 3, kLight, 1.4);
+        }
+        vec(c, P, fromUp(0), H * 0.5, kVecN, "N", 2.0);
+        if (k == 1) {
+            vec(c, P, Ld, H * 0.5, kVecL, "L", 2.0);
+            angle(c, P, -th, 0, H * 0.22, kInk, "θ");
+        } else {
+            label(c, "<b>L</b>", cx - 26, sy - H * 0.55, 14, kVecL, Align::Left, 30);
+        }
+        label(c, k == 0 ? "θ = 0: width w, all of it\n전부: cos 0 = 1" : "θ = 60°: spread over w / cos θ = 2w\n절반: cos 60° = 0.5",
+              cx, sy + 10, 11, kInk, Align::Center, W * 0.42);
+    }
+    c.text("Lambert: brightness ∝ cos θ = N·L (10.3);  Diffuse = Kd·Id·(N·L) / D²  (10.4)", 12, 8, W - 24, 11, kMuted);
+}
+
+void mirror(Canvas& c, int W, int H) {
+    const double sy = H * 0.78;
+    c.rect(20, sy, W - 40, 8, Rgb(0.75f, 0.8f, 0.88f), true);
+    c.line(20, sy, W - 20, sy, kInk, 2.0);
+    label(c, "mirror / 거울면", W - 24, sy + 10, 11, kMuted, Align::Right, 120);
+    const Vec2 P(static_cast<float>(W / 2.0), static_cast<float>(sy));
+    const double th = deg(45), len = H * 0.6;
+    vec(c, P, fromUp(0), len, kVecN, "N");
+    vec(c, P, fromUp(-th), len, kVecL, "L");
+    vec(c, P, fromUp(th), len, kVecR, "R");
+    sun(c, P.x + fromUp(-th).x * (len + 40), P.y + fromUp(-th).y * (len + 40), 8);
+    angle(c, P, -th, 0, 40, kVecL, "θ");
+    angle(c, P, 0, th, 40, kVecR, "θ");
+    const Vec2 e1 = P + fromUp(th) * static_cast<float>(len + 40);
+    eye(c, e1.x, e1.y, std::atan2(P.y - e1.y, P.x - e1.x), 11);
+    label(c, "on R: seen · 보임", e1.x, e1.y - 28, 11, kInk, Align::Center, 130);
+    const Vec2 e2 = P + fromUp(deg(72)) * static_cast<float>(len * 0.75);
+    eye(c, e2.x, e2.y, std::atan2(P.y - e2.y, P.x - e2.x), 11);
+    label(c, "off R: not seen · 안 보임", e2.x - 60, e2.y + 14, 11, kMuted, Align::Left, 150);
+    c.text("angle of incidence = angle of reflection: the viewer sees the mirrored light only along R\n입사각 = 반사각", 12, 8, W - 24,
+           11, kMuted);
+}
+
+void phongAngle(Canvas& c, int W, int H) {
+    const double sy = H * 0.8;
+    c.line(20, sy, W - 20, sy, kInk, 2.0);
+    const Vec2 P(static_cast<float>(W / 2.0), static_cast<float>(sy));
+    const double th = deg(40), ph = deg(22), len = H * 0.58;
+    vec(c, P, fromUp(0), len, kVecN, "N");
+    vec(c, P, fromUp(-th), len, kVecL, "L");
+    vec(c, P, fromUp(th), len, kVecR, "R");
+    vec(c, P, fromUp(th + ph), len * 0.9, kVecV, "V");
+    angle(c, P, -th, 0, 36, kVecL, "θ");
+    angle(c, P, 0, th, 36, kVecR, "θ");
+    angle(c, P, th, th + ph, len * 0.62, kVecV, "φ");
+    c.text("Specular = Ks·Is·cosⁿ φ / D² = Ks·Is·(R·V)ⁿ / D²  (10.5)\nφ: between R and V / R과 V 사이각", 12, 8, W - 24, 11, kMuted);
+}
+
+// ----- 10.3 ------------------------------------------------------------------------------------
+
+// An orthographic view from azimuth `az` and elevation `el` (radians): x right, y up, z out of
+// the page before the turn.
+struct View {
+    double cx, cy, scale, az, el;
+    Vec3 turn(Vec3 p) const {
+        const double x = p.x * std::cos(az) + p.z * std::sin(az), z = -p.x * std::sin(az) + p.z * std::cos(az);
+        const double y = p.y * std::cos(el) - z * std::sin(el), zz = p.y * std::sin(el) + z * std::cos(el);
+        return {static_cast<float>(x), static_cast<float>(y), static_cast<float>(zz)};
+    }
+    Vec2 operator()(Vec3 p) const {
+        const Vec3 t = turn(p);
+        return {static_cast<float>(cx + scale * t.x), static_cast<float>(cy - scale * t.y)};
+    }
+};
+
+void vertexNormal(Canvas& c, int W, int H) {
+    // Four triangular faces around one vertex: a low square pyramid, its apex the vertex.
+    const Vec3 apex(0.0f, 0.75f, 0.0f);
+    const Vec3 base[4] = {{-1, 0, 1}, {1, 0, 1}, {1, 0, -1}, {-1, 0, -1}};
+    const View view{W * 0.4, H * 0.66, std::min(W, H) * 0.3, deg(28), deg(38)};
+    const Vec3 light = glm::normalize(Vec3(-0.5f, 1.0f, 0.7f));
+    struct Face {
+        Vec3 n, centre;
+        float depth;
+        int index;
+    };
+    std::vector<Face> faces;
+    Vec3 sum(0.0f);
+    for (int k = 0; k < 4; ++k) {
+        const Vec3 a = base[k], b = base[(k + 1) % 4];
+        const Vec3 n = glm::normalize(glm::cross(b - a, apex - a));
+        sum += n;
+        const Vec3 centre = (a + b + apex) / 3.0f;
+        faces.push_back({n, centre, view.turn(centre).z, k});
+    }
+    std::sort(faces.begin(), faces.end(), [](const Face& x, const Face& y) { return x.depth < y.depth; });  // far first
+    for (const Face& f : faces) {
+        const Vec3 a = base[f.index], b = base[(f.index + 1) % 4];
+        const float s = 0.3f + 0.65f * std::max(0.0f, glm::dot(f.n, light));
+        const std::vector<Vec2> tri{view(a), view(b), view(apex)};
+        c.polygon(tri, Rgb(0.5f * s + 0.25f, 0.58f * s + 0.25f, 0.78f * s + 0.2f), true);
+        c.polygon(tri, kInk, false, 1.0);
+        const Vec2 p = view(f.centre), q = view(f.centre + 0.8f * f.n);
+        c.circle(p.x, p.y, 2.5, kInk, true);
+        c.arrow(p.x, p.y, q.x, q.y, kVecL, 2.0);
+        label(c, fmt::format("<b>n{}</b>", f.index + 1), q.x + 4, q.y - 14, 13, kVecL, Align::Left, 40);
+    }
+    const Vec3 n = glm::normalize(sum);
+    const Vec2 p = view(apex), q = view(apex + 1.0f * n);
+    c.circle(p.x, p.y, 4, kInk, true);
+    c.arrow(p.x, p.y, q.x, q.y, kVecR, 3.2);
+    label(c, "<b>n</b>", q.x + 6, q.y - 10, 15, kVecR, Align::Left, 30);
+    c.text("the vertex normal: the normalized sum of the normals of the faces that share the vertex\n"
+           "정점의 법선벡터 = 인접면 법선벡터의 평균",
+           12, 8, W - 24, 11, kMuted);
+    c.text("n = (n1 + n2 + n3 + n4) / |n1 + n2 + n3 + n4|   (10.9)", 12, H - 24, W - 24, 12, kInk, Align::Center);
+}
+
+// The classic scanline figure: vertices 1 (top), 2 (lower left), 3 (right); the scanline ys
+// meets edge 1–2 at a and edge 1–3 at b; p lies between. `value` fills the triangle.
+struct ScanTriangle {
+    Vec2 p1, p2, p3;
+    double ys;
+    Vec2 a() const { return lerpY(p1, p2); }
+    Vec2 b() const { return lerpY(p1, p3); }
+    Vec2 lerpY(Vec2 u, Vec2 w) const {
+        const double t = (ys - u.y) / (w.y - u.y);
+        return {static_cast<float>(u.x + t * (w.x - u.x)), static_cast<float>(ys)};
+    }
+    // Barycentric weights of (x, y), and whether it is inside.
+    bool weights(double x, double y, double& w1, double& w2, double& w3) const {
+        const double d = (p2.y - p3.y) * (p1.x - p3.x) + (p3.x - p2.x) * (p1.y - p3.y);
+        w1 = ((p2.y - p3.y) * (x - p3.x) + (p3.x - p2.x) * (y - p3.y)) / d;
+        w2 = ((p3.y - p1.y) * (x - p3.x) + (p1.x - p3.x) * (y - p3.y)) / d;
+        w3 = 1 - w1 - w2;
+        return w1 >= 0 && w2 >= 0 && w3 >= 0;
+    }
+};
+
+void fillTriangle(Canvas& c, const ScanTriangle& t, int W, int H, const std::function<Rgb(double, double, double)>& color) {
+    Image img(W, H);
+    for (int y = 0; y < H; ++y)
+        for (int x = 0; x < W; ++x) {
+            double w1, w2, w3;
+            std::uint8_t* p = img.pixel(x, y);
+            const Rgb col = t.weights(x + 0.5, y + 0.5, w1, w2, w3) ? color(w1, w2, w3) : kPlotBack;
+            p[0] = static_cast<std::uint8_t>(std::lround(255 * std::clamp(col.r, 0.0f, 1.0f)));
+            p[1] = static_cast<std::uint8_t>(std::lround(255 * std::clamp(col.g, 0.0f, 1.0f)));
+            p[2] = static_cast<std::uint8_t>(std::lround(255 * std::clamp(col.b, 0.0f, 1.0f)));
+        }
+    c.image(img, 0, 0);
+    c.polygon({t.p1, t.p2, t.p3}, kInk, false, 1.5);
+}
+
+ScanTriangle scanTriangle(int W, int H) {
+    return {{static_cast<float>(W * 0.22), static_cast<float>(H * 0.24)},
+            {static_cast<float>(W * 0.12), static_cast<float>(H * 0.9)},
+            {static_cast<float>(W * 0.4), static_cast<float>(H * 0.7)},
+            H * 0.58};
+}
+
+void scanline(Canvas& c, const ScanTriangle& t, int W) {
+    const Vec2 a = t.a(), b = t.b();
+    c.dashed(4, t.ys, W * 0.46, t.ys, kInk, 1.0, 4);
+    label(c, "ys", W * 0.46 + 2, t.ys - 8, 11, kMuted, Align::Left, 30);
+    for (Vec2 q : {a, b}) c.circle(q.x, q.y, 3.5, kInk, true);
+}
+
+void gouraudInterpolation(Canvas& c, int W, int H) {
+    const ScanTriangle t = scanTriangle(W, H);
+    const double I1 = 0.95, I2 = 0.2, I3 = 0.6;
+    fillTriangle(c, t, W, H, [&](double w1, double w2, double w3) { return Rgb(static_cast<float>(w1 * I1 + w2 * I2 + w3 * I3)); });
+    scanline(c, t, W);
+    const Vec2 a = t.a(), b = t.b();
+    const Vec2 p(static_cast<float>(a.x + 0.55 * (b.x - a.x)), a.y);
+    c.circle(p.x, p.y, 3.5, kVecR, true);
+    label(c, "<b>I1</b>", t.p1.x, t.p1.y - 18, 13, kInk, Align::Center, 40);
+    label(c, "<b>I2</b>", t.p2.x + 4, t.p2.y + 2, 13, kInk, Align::Left, 40);
+    label(c, "<b>I3</b>", t.p3.x + 6, t.p3.y - 8, 13, kInk, Align::Left, 40);
+    label(c, "<b>Ia</b>", a.x - 6, a.y - 20, 13, kVecL, Align::Right, 40);
+    label(c, "<b>Ib</b>", b.x + 6, b.y - 20, 13, kVecL, Align::Left, 40);
+    label(c, "<b>Ip</b>", p.x, p.y + 4, 13, kVecR, Align::Center, 40);
+    const double ys = t.ys;
+    const double ia = I1 - (I1 - I2) * (t.p1.y - ys) / (t.p1.y - t.p2.y), ib = I1 - (I1 - I3) * (t.p1.y - ys) / (t.p1.y - t.p3.y);
+    const double ip = ib - (ib - ia) * (b.x - p.x) / (b.x - a.x);
+    c.text(fmt::format("<b>along the edges</b> · 변을 따라\n"
+                       "Ia = I1 − (I1 − I2)·\n        (y1 − ys)/(y1 − y2)\n"
+                       "Ib = I1 − (I1 − I3)·\n        (y1 − ys)/(y1 − y3)\n\n"
+                       "<b>along the scanline</b> · 주사선을 따라\n"
+                       "Ip = Ib − (Ib − Ia)·\n        (xb − xp)/(xb − xa)\n\n"
+                       "here I1 = {:.2f}, I2 = {:.2f}, I3 = {:.2f}:\n"
+                       "Ia = {:.3f}, Ib = {:.3f}, Ip = {:.3f}",
+                       I1, I2, I3, ia, ib, ip),
+           W * 0.52, 12, W * 0.48 - 6, 10.5, kInk);
+}
+
+void edgeNormals(Canvas& c, int W, int H) {
+    const ScanTriangle t = scanTriangle(W, H);
+    // The vertex normals as the chapter draws them: arrows in the plane of the page (x right,
+    // y up), each leaning its own way; lit as if they also pointed out of the page (z = 0.8).
+    const Vec2 N1(0.15f, 1.0f), N2(-0.85f, 0.5f), N3(0.9f, 0.45f);
+    auto unit = [](Vec2 v) { return v / glm::length(v); };
+    const Vec3 light = glm::normalize(Vec3(-0.4f, 0.7f, 0.6f));
+    auto lit = [&](Vec2 n2) {
+        const Vec3 n = glm::normalize(Vec3(n2.x, n2.y, 0.8f));
+        const float d = std::max(0.0f, glm::dot(n, light));
+        return Rgb(0.15f + 0.72f * d, 0.17f + 0.74f * d, 0.24f + 0.7f * d);
+    };
+    fillTriangle(c, t, W, H, [&](double w1, double w2, double w3) {  // Phong shading of these normals
+        return lit(unit(float(w1) * unit(N1) + float(w2) * unit(N2) + float(w3) * unit(N3)));
+    });
+    scanline(c, t, W);
+    const Vec2 a = t.a(), b = t.b();
+    const float ta = float((t.ys - t.p1.y) / (t.p2.y - t.p1.y)), tb = float((t.ys - t.p1.y) / (t.p3.y - t.p1.y));
+    const Vec2 Na = unit((1 - ta) * unit(N1) + ta * unit(N2)), Nb = unit((1 - tb) * unit(N1) + tb * unit(N3));
+    const Vec2 p(a.x + 0.55f * (b.x - a.x), a.y);
+    const Vec2 Np = unit(0.45f * Na + 0.55f * Nb);
+    const double len = H * 0.14;
+    auto draw = [&](Vec2 at, Vec2 n, Rgb col, const std::string& sym) { vec(c, at, Vec2(n.x, -n.y), len, col, sym, 2.2); };
+    draw(t.p1, unit(N1), kVecN, "N1");
+    draw(t.p2, unit(N2), kVecN, "N2");
+    draw(t.p3, unit(N3), kVecN, "N3");
+    draw(a, Na, kVecL, "Na");
+    draw(b, Nb, kVecL, "Nb");
+    draw(p, Np, kVecR, "Np");
+    c.circle(p.x, p.y, 3.5, kVecR, true);
+    c.text("<b>normals on the edges</b>\n경계선 법선벡터\n"
+           "Na: N1 → N2 along the edge 1–2\n"
+           "Nb: N1 → N3 along the edge 1–3\n"
+           "(as Ia and Ib in Gouraud shading)\n\n"
+           "<b>along the scanline</b> · 주사선\n"
+           "Np = Nb − (Nb − Na)·\n        (xb − xp)/(xb − xa)\n"
+           "then normalized: Np / |Np|\n\n"
+           "The lighting model is evaluated with Np at every pixel: the triangle is shaded so.",
+           W * 0.52, 12, W * 0.48 - 6, 10.5, kInk);
+}
+
+}  // namespace
+
+void addDiagram(const json& plot, FigureContext& fc) {
+    const std::string name = plot.at("name").get<std::string>();
+    const int W = fc.width(), H = fc.height();
+    Canvas c(W, H, kPlotBack);
+    struct Entry {
+        const char* name;
+        void (*draw)(Canvas&, int, int);
+        const char *label, *alt;
+    };
+    static const Entry entries[] = {
+        {"pipeline", pipeline, "lighting and shading in the GL pipeline",
+         "the GL pipeline as boxes: vertices, modelview transform, lighting (highlighted), projection and clipping, viewport and "
+         "rasterization, shading (highlighted), frame buffer"},
+        {"paths-of-light", pathsOfLight, "at a surface: absorbed, reflected, transmitted",
+         "a ray from the sun meets a slab: part is reflected to an eye, part is refracted through it, part is absorbed"},
+        {"illumination-model", illuminationModel, "direct light (local) and light from other surfaces (global)",
+         "a light, a sphere on a floor and an eye; a solid ray goes light–sphere–eye, a dashed one light–floor–sphere–eye"},
+        {"ambient", ambient, "many indirect paths, modelled as one constant",
+         "left, a sphere lit from the left with many small arrows of indirect light onto its dark side; right, the same sphere "
+         "with a constant Ka·Ia lifting the dark side"},
+        {"distance", distance, "twice as far: four times the area",
+         "rays from a point light cut an arc of area A at distance D and of area 4A at distance 2D"},
+        {"diffuse-cosine", diffuseCosine, "a beam of width w covers w / cos θ",
+         "the same beam of parallel rays hits a surface head on and at 60°: at 60° it covers twice the length, half as bright"},
+        {"mirror", mirror, "angle of incidence = angle of reflection",
+         "L and R at equal angles θ on either side of N on a mirror; an eye on R sees the light, one off R does not"},
+        {"phong-angle", phongAngle, "φ: the angle between R and V",
+         "N, L and R with their angles θ, and V at the angle φ from R"},
+        {"vertex-normal", vertexNormal, "n: the average of n1 … n4",
+         "four shaded faces meet at a raised vertex; each has its normal n1 to n4, the vertex has their normalized sum n"},
+        {"gouraud-interpolation", gouraudInterpolation, "I1, I2, I3 → Ia, Ib → Ip",
+         "a triangle filled by interpolating vertex intensities I1, I2, I3; a scanline crosses its edges at Ia and Ib, Ip between, "
+         "with the formulas"},
+        {"edge-normals", edgeNormals, "N1, N2, N3 → Na, Nb → Np",
+         "a triangle with vertex normals N1 to N3; on a scanline the edge normals Na and Nb and between them Np, with the formulas"},
+    };
+    for (const Entry& e : entries)
+        if (name == e.name) {
+            e.draw(c, W, H);
+            Cell cell = fc.cell(plot, "diagram", e.label, e.alt);
+            cell.image = c.toImage();
+            fc.cells.push_back(std::move(cell));
+            return;
+        }
+}
+
+}  // namespace shadelab::gallery

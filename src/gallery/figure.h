@@ -1,0 +1,133 @@
+// What the gallery's parts share: a figure as the manifest describes it, the cells it is laid
+// out from, and the palette. Each kind of cell has its own file:
+//   manifest.cpp — figures.json, read with located errors;
+//   gallery.cpp  — rendered panels, layout, the files written;
+//   plots.cpp    — plots of the model's functions (lobes, falloff, cosⁿ), matrices, channels,
+//                  the lighting vectors drawn over a render;
+//   profile.cpp  — intensity along a row of a render, measured and perceived (Mach bands);
+//   diagrams.cpp — the chapter's drawings (pipeline, paths of light, the laws, the normals);
+//   page.cpp     — index.html.
+#pragma once
+
+#include <map>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include <shadelab/image.h>
+#include <shadelab/scene.h>
+
+#include "gallery/canvas.h"
+
+namespace shadelab::gallery {
+
+struct PanelSpec {
+    std::string label, figure, captionEn, captionKo;
+    std::string scene;  ///< this panel's scene file, when not the figure's
+    std::vector<std::string> sets;
+    bool normals = false;
+    bool pathtrace = false;  ///< "backend": "pathtrace": the global solution, with `samples` paths a pixel
+    int samples = 64;
+    std::string clips;  ///< why this panel may clip (the exposure rule's exception); empty: it may not
+};
+
+struct FigureSpec {
+    std::vector<std::string> numbers;
+    std::string section;  ///< the chapter's section it belongs to ("10.2"), a key of Manifest::sections
+    std::string title, titleKo, captionEn, captionKo, explain, explainKo, scene;
+    std::vector<PanelSpec> panels;
+    std::vector<nlohmann::json> plots;  ///< validated by readManifest: kinds and keys known, types right
+    int panelW = 300, panelH = 225;
+    int columns = 4;  ///< cells per row, at most
+};
+
+struct Section {
+    std::string id, en, ko;
+};
+
+struct Manifest {
+    std::vector<Section> sections;  ///< in the chapter's order
+    std::vector<FigureSpec> figures;
+};
+
+/// Reads figures.json; every error names file:line:column and the key path (InputError).
+Manifest readManifest(const std::string& path);
+
+// A cell of a figure: a rendered panel, a plot or a diagram, with its label, the figure number
+// it belongs to (for figures that share an image) and where it was placed.
+struct Cell {
+    std::string label, figure;
+    Image image;
+    int x = 0, y = 0;
+    std::string command;  ///< how to render this panel alone (empty for plots and diagrams)
+    std::string kind = "render";
+    std::string alt;      ///< what the cell shows, for the page's alt text
+    std::string clips;    ///< why the cell may clip, where it may
+    bool marked = false;  ///< a profile's row is drawn on it; `clean` is the image without
+    Image clean;
+};
+
+// What a plot or a diagram is drawn into: the figure, its cells so far (the rendered panels
+// first, in the manifest's order), the scenes those were rendered from, and the figure's data
+// for gallery.json.
+struct FigureContext {
+    const FigureSpec& figure;
+    std::vector<Cell>& cells;
+    std::vector<Scene>& scenes;
+    nlohmann::json& data;
+    int width() const { return figure.panelW; }
+    int height() const { return figure.panelH; }
+    /// A new cell of the given kind, tagged with the plot's "figure" number.
+    Cell cell(const nlohmann::json& plot, const std::string& kind, const std::string& label, const std::string& alt) const;
+};
+
+void addPlot(const nlohmann::json& plot, FigureContext& fc);     // plots.cpp: dispatches every kind
+void addProfile(const nlohmann::json& plot, FigureContext& fc);  // profile.cpp
+void addDiagram(const nlohmann::json& plot, FigureContext& fc);  // diagrams.cpp
+
+/// The plot kinds and the diagram names figures.json may use.
+const std::vector<std::string>& plotKinds();
+const std::vector<std::string>& diagramNames();
+
+/// Intensity the eye perceives along a measured profile: lateral inhibition as a
+/// centre–surround (difference of Gaussians) filter; see profile.cpp for the model.
+std::vector<double> perceivedProfile(const std::vector<double>& measured, double surroundSigma, double inhibition);
+
+/// index.html for gallery.json's figures.
+std::string pageHtml(const nlohmann::json& figures, const std::vector<Section>& sections, const std::string& backend);
+
+// The palette.
+inline const Rgb kPaper(1.0f, 1.0f, 1.0f);
+inline const Rgb kInk(0.1f, 0.1f, 0.12f);
+inline const Rgb kMuted(0.38f, 0.4f, 0.45f);
+inline const Rgb kPlotBack(0.97f);
+inline const Rgb kPlotColors[] = {{0.85f, 0.25f, 0.2f}, {0.2f, 0.45f, 0.85f}, {0.15f, 0.6f, 0.3f}, {0.75f, 0.5f, 0.1f},
+                                  {0.5f, 0.3f, 0.7f}};
+// The chapter's vectors, in one colour each wherever they are drawn on paper.
+inline const Rgb kVecN(0.1f, 0.1f, 0.1f), kVecL(0.8f, 0.6f, 0.0f), kVecV(0.1f, 0.55f, 0.8f), kVecR(0.85f, 0.25f, 0.2f),
+    kVecH(0.2f, 0.6f, 0.2f);
+
+// ----- plot frames (plots.cpp) ---------------------------------------------------------------
+
+struct PlotBox {
+    double x, y, w, h;
+};
+
+/// Axes with ticks and numbers over [u0,u1] × [v0,v1]; labels carry the units.
+struct Axes {
+    PlotBox box;      ///< the whole cell
+    double u0, u1, v0, v1;
+    double left = 44, bottom = 34, top = 10, right = 12;  ///< margins for numbers and labels
+    Vec2 at(double u, double v) const;
+    double plotLeft() const { return box.x + left; }
+    double plotRight() const { return box.x + box.w - right; }
+    double plotTop() const { return box.y + top; }
+    double plotBottom() const { return box.y + box.h - bottom; }
+};
+void drawAxes(Canvas& c, const Axes& a, const std::string& xLabel, const std::string& yLabel, double uStep, double vStep,
+              const char* uFormat = "{:g}", const char* vFormat = "{:g}");
+/// A legend in a box of its own at the top right of the plot area (it takes `names.size()` lines).
+void drawLegend(Canvas& c, double right, double top, const std::vector<std::string>& names, const std::vector<Rgb>& colors);
+
+}  // namespace shadelab::gallery

@@ -1,0 +1,333 @@
+// figures.json: the gallery's manifest, read with the same located errors as scene files —
+// file:line:column, the key path, what was expected. Unknown keys are errors too (a typo in
+// "caption_ko" would otherwise silently drop a caption).
+#include <fstream>
+#include <set>
+#include <sstream>
+
+#include <fmt/format.h>
+
+#include <shadelab/error.h>
+
+#include "gallery/figure.h"
+#include "io/json_locate.h"
+
+namespace shadelab::gallery {
+
+namespace {
+
+using nlohmann::json;
+
+std::string join(const std::string& path, const std::string& key) { return path.empty() ? key : path + "." + key; }
+
+const char* typeName(const json& j) {
+    switch (j.type()) {
+        case json::value_t::null: return "null";
+        case json::value_t::boolean: return "a boolean";
+        case json::value_t::string: return "a string";
+        case json::value_t::array: return "an array";
+        case json::value_t::object: return "an object";
+        default: return "a number";
+    }
+}
+
+class Reader {
+public:
+    Reader(std::string file, std::string text) : file_(std::move(file)), text_(std::move(text)) {
+        try {
+            doc_ = json::parse(text_);
+        } catch (const json::parse_error& e) {
+            const auto p = detail::positionOf(text_, e.byte > 0 ? e.byte - 1 : 0);
+            std::string what = e.what();
+            const auto at = what.find("syntax error");
+            throw InputError(fmt::format("{}:{}:{}: invalid JSON: {}", file_, p.line, p.column,
+                                         at == std::string::npos ? what : what.substr(at)));
+        } catch (const json::exception& e) {
+            throw InputError(fmt::format("{}: invalid JSON: {}", file_, e.what()));
+        }
+        try {
+            locations_ = detail::locateJson(text_);
+        } catch (const detail::JsonTooDeep& e) {
+            const auto p = detail::positionOf(text_, e.offset);
+            throw InputError(fmt::format("{}:{}:{}: nested deeper than {} levels", file_, p.line, p.column, detail::kMaxJsonDepth));
+        }
+    }
+
+    const json& doc() const { return doc_; }
+
+    [[noreturn]] void fail(const std::string& path, const std::string& what, bool atKey = false) const {
+        throw InputError(fmt::format("{}: {}{}", where(path, atKey), path.empty() ? "" : path + ": ", what));
+    }
+
+    // Keys of an object that are not in `known` are errors, located at the key.
+    void onlyKeys(const json& j, const std::string& path, std::initializer_list<const char*> known) const {
+        for (const auto& [k, v] : j.items()) {
+            bool ok = false;
+            for (const char* n : known) ok |= k == n;
+            if (!ok) {
+                std::string list;
+                for (const char* n : known) list += (list.empty() ? "" : ", ") + std::string(n);
+                fail(join(path, k), fmt::format("unknown key; expected one of {}", list), true);
+            }
+        }
+    }
+
+    const json& object(const json& j, const std::string& path) const {
+        if (!j.is_object()) fail(path, fmt::format("expected an object, got {}", typeName(j)));
+        return j;
+    }
+    const json& array(const json& j, const std::string& path) const {
+        if (!j.is_array()) fail(path, fmt::format("expected an array, got {}", typeName(j)));
+        return j;
+    }
+
+    std::string str(const json& j, const char* key, const std::string& path, bool required, const char* example = "") const {
+        if (!j.contains(key)) {
+            if (required) fail(path, fmt::format("missing \"{}\"{}", key, *example ? fmt::format(", e.g. {}", example) : ""));
+            return "";
+        }
+        if (!j[key].is_string()) fail(join(path, key), fmt::format("expected a string, got {}", typeName(j[key])));
+        return j[key].get<std::string>();
+    }
+
+    int integer(const json& j, const char* key, const std::string& path, int fallback, int lo, int hi) const {
+        if (!j.contains(key)) return fallback;
+        const json& v = j[key];
+        if (!v.is_number_integer() && !v.is_number_unsigned())
+            fail(join(path, key), fmt::format("expected a whole number in [{}, {}], got {}", lo, hi, v.is_number() ? v.dump() : typeName(v)));
+        const long long n = v.get<long long>();
+        if (n < lo || n > hi) fail(join(path, key), fmt::format("expected a whole number in [{}, {}], got {}", lo, hi, n));
+        return static_cast<int>(n);
+    }
+
+    void number(const json& j, const char* key, const std::string& path) const {
+        if (j.contains(key) && !j[key].is_number())
+            fail(join(path, key), fmt::format("expected a number, got {}", typeName(j[key])));
+    }
+
+    // An array of `count` numbers (any count when 0), or of strings when `strings`.
+    void list(const json& j, const char* key, const std::string& path, bool required, bool strings, std::size_t count = 0) const {
+        if (!j.contains(key)) {
+            if (required) fail(path, fmt::format("missing \"{}\"", key));
+            return;
+        }
+        const std::string p = join(path, key);
+        array(j[key], p);
+        if (count && j[key].size() != count) fail(p, fmt::format("expected {} values, got {}", count, j[key].size()));
+        for (std::size_t i = 0; i < j[key].size(); ++i) {
+            const json& v = j[key][i];
+            if (strings ? !v.is_string() : !v.is_number())
+                fail(join(p, std::to_string(i)), fmt::format("expected {}, got {}", strings ? "a string" : "a number", typeName(v)));
+        }
+    }
+
+private:
+    std::string where(const std::string& path, bool atKey) const {
+        auto at = [&](std::size_t offset) {
+            const detail::TextPosition t = locations_.at(text_, offset);
+            return fmt::format("{}:{}:{}", file_, t.line, t.column);
+        };
+        if (atKey)
+            if (auto it = locations_.key.find(path); it != locations_.key.end()) return at(it->second);
+        for (std::string p = path;;) {
+            if (auto it = locations_.value.find(p); it != locations_.value.end()) return at(it->second);
+            if (p.empty()) break;
+            const auto dot = p.rfind('.');
+            p = dot == std::string::npos ? std::string() : p.substr(0, dot);
+        }
+        return file_;
+    }
+
+    std::string file_, text_;
+    json doc_;
+    detail::JsonLocations locations_;
+};
+
+// A plot's keys, by kind ("figure" and "label" are allowed on every kind).
+void readPlot(const Reader& r, const json& p, const std::string& path, std::size_t panels) {
+    r.object(p, path);
+    const std::string kind = r.str(p, "kind", path, true, "\"falloff\"");
+    const auto& kinds = plotKinds();
+    if (std::find(kinds.begin(), kinds.end(), kind) == kinds.end()) {
+        std::string list;
+        for (const auto& k : kinds) list += (list.empty() ? "" : ", ") + k;
+        r.fail(join(path, "kind"), fmt::format("unknown plot kind \"{}\"; expected one of {}", kind, list));
+    }
+    r.str(p, "figure", path, false);
+    r.str(p, "label", path, false);
+    auto panel = [&](bool required) {
+        if (required && panels == 0) r.fail(path, fmt::format("a \"{}\" plot draws on a rendered panel, and this figure has none", kind));
+        r.integer(p, "panel", path, 0, 0, static_cast<int>(panels) - 1);
+    };
+    if (kind == "vectors") {
+        r.onlyKeys(p, path, {"kind", "figure", "label", "panel", "pixel"});
+        panel(true);
+        r.list(p, "pixel", path, true, false, 2);
+    } else if (kind == "polar-diffuse") {
+        r.onlyKeys(p, path, {"kind", "figure", "label", "incidence", "sigma"});
+        r.number(p, "incidence", path);
+        r.list(p, "sigma", path, true, false);
+    } else if (kind == "polar-specular" || kind == "cosine-power") {
+        r.onlyKeys(p, path, {"kind", "figure", "label", "incidence", "exponents"});
+        r.number(p, "incidence", path);
+        r.list(p, "exponents", path, true, false);
+    } else if (kind == "falloff") {
+        r.onlyKeys(p, path, {"kind", "figure", "label", "attenuations", "labels", "height"});
+        if (!p.contains("attenuations")) r.fail(path, "missing \"attenuations\": [[a, b, c], …]");
+        r.array(p["attenuations"], join(path, "attenuations"));
+        for (std::size_t i = 0; i < p["attenuations"].size(); ++i) {
+            const json& a = p["attenuations"][i];
+            const std::string ap = fmt::format("{}.attenuations.{}", path, i);
+            if (!a.is_array() || a.size() != 3 || !a[0].is_number() || !a[1].is_number() || !a[2].is_number())
+                r.fail(ap, "expected [a, b, c]: three numbers, the constant, linear and quadratic attenuation");
+        }
+        r.list(p, "labels", path, true, true, p["attenuations"].size());
+        r.number(p, "height", path);
+    } else if (kind == "profile" || kind == "perceived" || kind == "mach-bands") {
+        r.onlyKeys(p, path, {"kind", "figure", "label", "panel", "row", "from", "to", "surround", "inhibition"});
+        panel(true);
+        if (!p.contains("row")) r.fail(path, "missing \"row\": the panel row to follow, in pixels from the top");
+        r.integer(p, "row", path, 0, 0, 1 << 15);
+        r.integer(p, "from", path, 0, 0, 1 << 15);
+        r.integer(p, "to", path, 0, 0, 1 << 15);
+        r.number(p, "surround", path);
+        r.number(p, "inhibition", path);
+    } else if (kind == "matrices" || kind == "gl-calls" || kind == "channels") {
+        r.onlyKeys(p, path, {"kind", "figure", "label", "panel"});
+        panel(true);
+    } else if (kind == "diagram") {
+        r.onlyKeys(p, path, {"kind", "figure", "label", "name"});
+        const std::string name = r.str(p, "name", path, true, "\"pipeline\"");
+        const auto& names = diagramNames();
+        if (std::find(names.begin(), names.end(), name) == names.end()) {
+            std::string list;
+            for (const auto& k : names) list += (list.empty() ? "" : ", ") + k;
+            r.fail(join(path, "name"), fmt::format("unknown diagram \"{}\"; expected one of {}", name, list));
+        }
+    }
+}
+
+}  // namespace
+
+Manifest readManifest(const std::string& path) {
+    std::ifstream in(path, std::ios::binary);
+    if (!in) throw InputError(fmt::format("{}: cannot open the gallery manifest", path));
+    std::stringstream ss;
+    ss << in.rdbuf();
+    const Reader r(path, ss.str());
+    const json& doc = r.object(r.doc(), "");
+    r.onlyKeys(doc, "", {"panel", "sections", "figures"});
+    int pw = 300, ph = 225;
+    if (doc.contains("panel")) {
+        r.object(doc["panel"], "panel");
+        r.onlyKeys(doc["panel"], "panel", {"width", "height"});
+        pw = r.integer(doc["panel"], "width", "panel", pw, 16, 4096);
+        ph = r.integer(doc["panel"], "height", "panel", ph, 16, 4096);
+    }
+    Manifest m;
+    std::set<std::string> sectionIds;
+    if (doc.contains("sections")) {
+        const json& secs = r.array(doc["sections"], "sections");
+        for (std::size_t i = 0; i < secs.size(); ++i) {
+            const std::string where = fmt::format("sections.{}", i);
+            r.object(secs[i], where);
+            r.onlyKeys(secs[i], where, {"id", "en", "ko"});
+            Section s{r.str(secs[i], "id", where, true, "\"10.2\""), r.str(secs[i], "en", where, true),
+                      r.str(secs[i], "ko", where, false)};
+            if (!sectionIds.insert(s.id).second) r.fail(join(where, "id"), fmt::format("section \"{}\" is given twice", s.id));
+            m.sections.push_back(s);
+        }
+    }
+    if (!doc.contains("figures")) r.fail("", "missing \"figures\": the list of figures");
+    const json& figs = r.array(doc["figures"], "figures");
+    std::set<std::string> seen;
+    for (std::size_t i = 0; i < figs.size(); ++i) {
+        const json& f = figs[i];
+        const std::string where = fmt::format("figures.{}", i);
+        r.object(f, where);
+        r.onlyKeys(f, where, {"numbers", "section", "title", "title_ko", "caption_en", "caption_ko", "explain", "explain_ko",
+                              "scene", "panel", "columns", "panels", "plots"});
+        FigureSpec s;
+        r.list(f, "numbers", where, true, true);
+        for (std::size_t k = 0; k < f["numbers"].size(); ++k) {
+            const std::string n = f["numbers"][k].get<std::string>();
+            if (n.empty() || n.find_first_of("/\\ ") != std::string::npos)
+                r.fail(fmt::format("{}.numbers.{}", where, k), "expected a figure number such as \"10-29\"");
+            if (!seen.insert(n).second) r.fail(fmt::format("{}.numbers.{}", where, k), fmt::format("figure {} is given twice", n));
+            s.numbers.push_back(n);
+        }
+        if (s.numbers.empty()) r.fail(join(where, "numbers"), "a figure needs at least one number, e.g. [\"10-29\"]");
+        s.section = r.str(f, "section", where, false);
+        if (!s.section.empty() && !sectionIds.count(s.section))
+            r.fail(join(where, "section"), fmt::format("no section \"{}\" in \"sections\"", s.section));
+        s.title = r.str(f, "title", where, true);
+        s.titleKo = r.str(f, "title_ko", where, false);
+        s.captionEn = r.str(f, "caption_en", where, false);
+        s.captionKo = r.str(f, "caption_ko", where, false);
+        s.explain = r.str(f, "explain", where, false);
+        s.explainKo = r.str(f, "explain_ko", where, false);
+        s.scene = r.str(f, "scene", where, false);
+        s.panelW = pw;
+        s.panelH = ph;
+        if (f.contains("panel")) {
+            r.object(f["panel"], join(where, "panel"));
+            r.onlyKeys(f["panel"], join(where, "panel"), {"width", "height"});
+            s.panelW = r.integer(f["panel"], "width", join(where, "panel"), pw, 16, 4096);
+            s.panelH = r.integer(f["panel"], "height", join(where, "panel"), ph, 16, 4096);
+        }
+        s.columns = r.integer(f, "columns", where, 4, 1, 16);
+        auto tagged = [&](const std::string& n, const std::string& p) {
+            if (!n.empty() && std::find(s.numbers.begin(), s.numbers.end(), n) == s.numbers.end())
+                r.fail(join(p, "figure"), fmt::format("\"{}\" is not one of this figure's numbers", n));
+        };
+        if (f.contains("panels")) {
+            const json& panels = r.array(f["panels"], join(where, "panels"));
+            for (std::size_t k = 0; k < panels.size(); ++k) {
+                const json& p = panels[k];
+                const std::string pwhere = fmt::format("{}.panels.{}", where, k);
+                r.object(p, pwhere);
+                r.onlyKeys(p, pwhere, {"label", "figure", "caption_en", "caption_ko", "set", "output", "backend", "samples", "scene", "clips"});
+                PanelSpec ps;
+                ps.label = r.str(p, "label", pwhere, true);
+                ps.figure = r.str(p, "figure", pwhere, false);
+                tagged(ps.figure, pwhere);
+                ps.captionEn = r.str(p, "caption_en", pwhere, false);
+                ps.captionKo = r.str(p, "caption_ko", pwhere, false);
+                r.list(p, "set", pwhere, false, true);
+                if (p.contains("set"))
+                    for (const auto& v : p["set"]) ps.sets.push_back(v.get<std::string>());
+                const std::string output = r.str(p, "output", pwhere, false);
+                if (!output.empty() && output != "color" && output != "normals")
+                    r.fail(join(pwhere, "output"), fmt::format("expected \"color\" or \"normals\", got \"{}\"", output));
+                ps.normals = output == "normals";
+                if (p.contains("backend")) {
+                    if (r.str(p, "backend", pwhere, true) != "pathtrace")
+                        r.fail(join(pwhere, "backend"), "a panel's backend can only be \"pathtrace\" (the others follow --backend)");
+                    ps.pathtrace = true;
+                    ps.samples = r.integer(p, "samples", pwhere, ps.samples, 1, 65536);
+                } else if (p.contains("samples")) {
+                    r.fail(join(pwhere, "samples"), "\"samples\" goes with \"backend\": \"pathtrace\"", true);
+                }
+                ps.scene = r.str(p, "scene", pwhere, false);
+                ps.clips = r.str(p, "clips", pwhere, false);
+                if (p.contains("clips") && ps.clips.empty()) r.fail(join(pwhere, "clips"), "say why this panel may clip");
+                if (s.scene.empty() && ps.scene.empty()) r.fail(pwhere, "a panel needs a \"scene\" (its own or the figure's)");
+                s.panels.push_back(ps);
+            }
+        }
+        if (f.contains("plots")) {
+            const json& plots = r.array(f["plots"], join(where, "plots"));
+            for (std::size_t k = 0; k < plots.size(); ++k) {
+                const std::string pwhere = fmt::format("{}.plots.{}", where, k);
+                readPlot(r, plots[k], pwhere, s.panels.size());
+                tagged(plots[k].value("figure", std::string()), pwhere);
+                s.plots.push_back(plots[k]);
+            }
+        }
+        if (s.panels.empty() && s.plots.empty()) r.fail(where, "a figure needs \"panels\" or \"plots\"");
+        m.figures.push_back(std::move(s));
+    }
+    return m;
+}
+
+}  // namespace shadelab::gallery

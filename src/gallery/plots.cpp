@@ -1,0 +1,454 @@
+// Plots of the model's functions (the diffuse and specular lobes, cosⁿ φ, the attenuation
+// falloff), the GL parameter matrices, a render's colour channels, and the lighting vectors
+// drawn at a probed surface point. Every plot has axes with ticks, numbers and units, and its
+// legend in a strip of its own above the curves.
+#include <algorithm>
+#include <cmath>
+
+#include <fmt/format.h>
+
+#include <shadelab/camera.h>
+#include <shadelab/error.h>
+#include <shadelab/light.h>
+#include <shadelab/microfacet.h>
+#include <shadelab/probe.h>
+
+#include "gallery/figure.h"
+
+namespace shadelab::gallery {
+
+using nlohmann::json;
+
+Cell FigureContext::cell(const json& plot, const std::string& kind, const std::string& label, const std::string& alt) const {
+    Cell c;
+    c.kind = kind;
+    c.label = plot.value("label", label);
+    c.figure = plot.value("figure", std::string());
+    c.alt = alt;
+    return c;
+}
+
+const std::vector<std::string>& plotKinds() {
+    static const std::vector<std::string> kinds{"vectors", "polar-diffuse", "polar-specular", "cosine-power", "falloff", "profile",
+                                                "perceived", "mach-bands", "matrices", "gl-calls", "channels", "diagram"};
+    return kinds;
+}
+
+Vec2 Axes::at(double u, double v) const {
+    const double px = plotLeft() + (u - u0) / (u1 - u0) * (plotRight() - plotLeft());
+    const double py = plotBottom() - (v - v0) / (v1 - v0) * (plotBottom() - plotTop());
+    return {static_cast<float>(px), static_cast<float>(py)};
+}
+
+void drawAxes(Canvas& c, const Axes& a, const std::string& xLabel, const std::string& yLabel, double uStep, double vStep,
+              const char* uFormat, const char* vFormat) {
+    c.rect(a.box.x, a.box.y, a.box.w, a.box.h, kPlotBack, true);
+    const double l = a.plotLeft(), r = a.plotRight(), t = a.plotTop(), b = a.plotBottom();
+    const Rgb grid(0.88f);
+    // Ticks at multiples of the step (the first at or after the axis' start).
+    for (double u = std::ceil(a.u0 / uStep - 1e-9) * uStep; u <= a.u1 + 1e-9 * uStep; u += uStep) {
+        const Vec2 p = a.at(u, a.v0);
+        c.line(p.x, t, p.x, b, grid, 0.8);
+        c.line(p.x, b, p.x, b + 4, kInk, 1.0);
+        c.text(escapeMarkup(fmt::format(fmt::runtime(uFormat), std::abs(u) < 1e-12 ? 0.0 : u)), p.x - 30, b + 4, 60, 10, kMuted,
+               Align::Center);
+    }
+    for (double v = std::ceil(a.v0 / vStep - 1e-9) * vStep; v <= a.v1 + 1e-9 * vStep; v += vStep) {
+        const Vec2 p = a.at(a.u0, v);
+        c.line(l, p.y, r, p.y, grid, 0.8);
+        c.line(l - 4, p.y, l, p.y, kInk, 1.0);
+        c.text(escapeMarkup(fmt::format(fmt::runtime(vFormat), std::abs(v) < 1e-12 ? 0.0 : v)), a.box.x + 2, p.y - 7, l - a.box.x - 8, 10,
+               kMuted, Align::Right);
+    }
+    c.line(l, b, r, b, kInk, 1.2);
+    c.line(l, t, l, b, kInk, 1.2);
+    c.text(escapeMarkup(xLabel), l, b + 18, r - l, 11, kInk, Align::Center);
+    c.text(escapeMarkup(yLabel), l + 6, t + 2, r - l - 12, 11, kInk);
+}
+
+void drawLegend(Canvas& c, double right, double top, const std::vector<std::string>& names, const std::vector<Rgb>& colors) {
+    double w = 0;
+    for (const auto& n : names) w = std::max(w, c.textWidth(escapeMarkup(n), 11));
+    const double boxW = w + 34, boxH = 15.0 * static_cast<double>(names.size()) + 6;
+    c.rect(right - boxW, top, boxW, boxH, Rgb(1.0f), true);
+    c.rect(right - boxW, top, boxW, boxH, Rgb(0.8f), false);
+    for (std::size_t i = 0; i < names.size(); ++i) {
+        const double y = top + 4 + 15.0 * static_cast<double>(i);
+        c.line(right - boxW + 6, y + 7, right - boxW + 24, y + 7, colors[i % colors.size()], 2.5);
+        c.text(escapeMarkup(names[i]), right - boxW + 28, y, w + 4, 11, kInk);
+    }
+}
+
+namespace {
+
+std::vector<Rgb> palette(std::size_t n) {
+    std::vector<Rgb> out;
+    for (std::size_t i = 0; i < n; ++i) out.push_back(kPlotColors[i % 5]);
+    return out;
+}
+
+// A polar plot of intensity against the angle from the normal, in the plane of incidence: the
+// surface is the horizontal line, N points up, the light comes in at `incidenceDeg` from the
+// left. Rings at 25 %, 50 %, 75 % and 100 % of the peak, angle ticks every 30°.
+void polar(Canvas& c, PlotBox b, const std::vector<std::vector<double>>& r, const std::vector<std::string>& names,
+           double incidenceDeg, const char* mirrorLabel) {
+    c.rect(b.x, b.y, b.w, b.h, kPlotBack, true);
+    const double legendH = 15.0 * static_cast<double>(names.size()) + 10;
+    const double cx = b.x + b.w / 2, cy = b.y + b.h - 24, R = std::min(b.w / 2 - 34, b.h - 40 - legendH);
+    for (int k = 1; k <= 4; ++k) {
+        c.arc(cx, cy, R * k / 4.0, M_PI, 2 * M_PI, Rgb(0.85f), 0.8);
+        c.text(fmt::format("{}%", 25 * k), cx + R * k / 4.0 - 14, cy + 3, 28, 9, kMuted, Align::Center);
+    }
+    for (int deg = -90; deg <= 90; deg += 30) {
+        const double a = deg * M_PI / 180.0;
+        c.line(cx, cy, cx + R * std::sin(a), cy - R * std::cos(a), Rgb(0.88f), 0.8);
+        c.text(fmt::format("{}°", deg), cx + (R + 14) * std::sin(a) - 16, cy - (R + 14) * std::cos(a) - 7, 32, 9, kMuted,
+               Align::Center);
+    }
+    c.line(b.x + 8, cy, b.x + b.w - 8, cy, kInk, 1.5);  // the surface
+    c.text("surface / 표면", b.x + 8, cy + 4, 120, 10, kMuted);
+    c.arrow(cx, cy, cx, cy - R * 1.02, kVecN, 1.2);
+    c.text("<b>N</b>", cx + 4, cy - R * 1.02 - 6, 20, 12, kVecN);
+    if (incidenceDeg >= 0) {  // the incoming light, and its mirror direction
+        const double a = incidenceDeg * M_PI / 180.0;
+        c.arrow(cx - R * std::sin(a), cy - R * std::cos(a), cx - 4 * std::sin(a), cy - 4 * std::cos(a), kVecL, 2.0);
+        c.text("<b>L</b>", cx - R * std::sin(a) - 16, cy - R * std::cos(a) - 12, 20, 12, kVecL);
+        if (mirrorLabel) {
+            c.dashed(cx, cy, cx + R * std::sin(a), cy - R * std::cos(a), kVecR, 1.2);
+            c.text(fmt::format("<b>{}</b>", mirrorLabel), cx + R * std::sin(a) + 4, cy - R * std::cos(a) - 12, 20, 12, kVecR);
+        }
+    }
+    double peak = 0.0;
+    for (const auto& s : r)
+        for (double v : s) peak = std::max(peak, v);
+    for (std::size_t k = 0; k < r.size(); ++k) {
+        std::vector<Vec2> pts;
+        const std::size_t n = r[k].size();
+        for (std::size_t i = 0; i < n; ++i) {
+            const double a = -M_PI / 2 + M_PI * static_cast<double>(i) / static_cast<double>(n - 1);  // −90° … 90°
+            const double len = R * r[k][i] / std::max(peak, 1e-9);
+            pts.push_back({static_cast<float>(cx + len * std::sin(a)), static_cast<float>(cy - len * std::cos(a))});
+        }
+        c.polyline(pts, kPlotColors[k % 5], 2.0);
+    }
+    drawLegend(c, b.x + b.w - 6, b.y + 6, names, palette(names.size()));
+}
+
+// Fig 10-14: N, L, V, R, H at a real surface point, over the render and in the plane of N and L
+// with the angles θ (N to L, N to R) and φ (R to V). The scene puts the light in the plane of N
+// and V at that point, so the drawing is true to the printed numbers; the data records how far
+// V is out of the plane.
+void vectors(const json& plot, FigureContext& fc) {
+    const int W = fc.width(), H = fc.height();
+    const std::size_t pi = plot.value("panel", 0);
+    const int px = plot.at("pixel")[0], py = plot.at("pixel")[1];
+    const Scene& s = fc.scenes.at(pi);
+    const ProbeResult r = probePixel(s, px, py);
+    if (!r.hit || r.evaluations.empty() || r.evaluations[0].lights.empty())
+        throw InputError(fmt::format("figure {}: vectors: pixel {},{} shows no lit surface", fc.figure.numbers.front(), px, py));
+    const Evaluation& e = r.evaluations[0];
+    const Mat4 vp = projectionMatrix(s.camera, float(W) / float(H)) * viewMatrix(s.camera);
+    auto project = [&](Vec3 p) {
+        const Vec4 c4 = vp * Vec4(p, 1.0f);
+        return Vec2((c4.x / c4.w + 1.0f) * 0.5f * W, (1.0f - c4.y / c4.w) * 0.5f * H);
+    };
+    const LightTerms& t = e.lights[0];
+    const Vec3 N = e.at.N, L = t.inc.L, V = e.at.V;
+    const Vec3 R = 2.0f * glm::dot(N, L) * N - L;  // R and H as the chapter defines them
+    const Vec3 Hv = glm::normalize(L + V);
+    const std::pair<const char*, Vec3> vecs[] = {{"N", N}, {"L", L}, {"V", V}, {"R", R}, {"H", Hv}};
+    const Rgb bright[] = {{0.95f, 0.95f, 0.95f}};
+    const Rgb dark[] = {kVecN, kVecL, kVecV, kVecR, kVecH};
+
+    // On the render only the point: the plane of N, L and V contains the eye, so seen from
+    // the eye all five vectors lie along one line through it.
+    Canvas cv(W, H, kPaper);
+    cv.image(fc.cells[pi].image, 0, 0);
+    const Vec2 o = project(e.at.P);
+    json dirs;
+    for (int k = 0; k < 5; ++k) dirs[vecs[k].first] = {vecs[k].second.x, vecs[k].second.y, vecs[k].second.z};
+    cv.circle(o.x, o.y, 7, bright[0], false);
+    cv.circle(o.x, o.y, 2, bright[0], true);
+    cv.text("<b>P</b>", o.x + 9, o.y - 20, 30, 14, bright[0]);
+    fc.cells[pi].image = cv.toImage();
+    fc.cells[pi].alt = fmt::format("the lit sphere with the probed point P (pixel {}, {}) marked", px, py);
+
+    // In the plane of N and L: e1 = N up, e2 along the surface, away from L.
+    Vec3 e2 = L - glm::dot(L, N) * N;
+    e2 = glm::length(e2) > 1e-6f ? -glm::normalize(e2) : Vec3(1, 0, 0);
+    const float outOfPlane = glm::dot(V, glm::normalize(glm::cross(N, e2)));
+    const double theta = std::acos(std::clamp(double(glm::dot(N, L)), -1.0, 1.0)) * 180.0 / M_PI;
+    const double phi = std::acos(std::clamp(double(glm::dot(R, V)), -1.0, 1.0)) * 180.0 / M_PI;
+    Cell d = fc.cell(plot, "diagram", "the same vectors in the plane of N and L", "");
+    d.label = "the same vectors in the plane of N, L and V";
+    d.alt = fmt::format("N up from the surface; L at θ = {:.0f}° on one side, R at θ on the other, V at φ = {:.0f}° from R, H between L and V",
+                        theta, phi);
+    Canvas dv(W, H, kPlotBack);
+    const double cx = W / 2.0, cy = H - 40.0, radius = std::min(W / 2.0 - 40.0, H - 90.0);
+    dv.line(30, cy, W - 30, cy, kInk, 2.0);
+    dv.text("surface / 표면", W - 130, cy + 4, 100, 11, kMuted, Align::Right);
+    auto dir2 = [&](Vec3 v) { return std::atan2(double(glm::dot(v, e2)), double(glm::dot(v, N))); };  // angle from N, + towards R
+    auto arcBetween = [&](double a0, double a1, double rad, Rgb col, const std::string& label) {
+        // Screen angle of a direction at angle a from N: −90° (up) + a.
+        dv.arc(cx, cy, rad, -M_PI / 2 + std::min(a0, a1), -M_PI / 2 + std::max(a0, a1), col, 1.5);
+        const double mid = -M_PI / 2 + (a0 + a1) / 2;
+        dv.text(label, cx + (rad + 12) * std::cos(mid) - 10, cy + (rad + 12) * std::sin(mid) - 9, 20, 13, col, Align::Center);
+    };
+    arcBetween(dir2(N), dir2(L), radius * 0.32, kVecL, "θ");
+    arcBetween(dir2(N), dir2(R), radius * 0.32, kVecR, "θ");
+    arcBetween(dir2(R), dir2(V), radius * 0.58, kVecV, "φ");
+    for (int k = 0; k < 5; ++k) {
+        const Vec3 v = vecs[k].second;
+        const double u = glm::dot(v, e2), w = glm::dot(v, N);
+        const double tx = cx + radius * u, ty = cy - radius * w;
+        dv.arrow(cx, cy, tx, ty, dark[k], 2.5);
+        dv.text(fmt::format("<b>{}</b>", vecs[k].first), tx + (u >= 0 ? 4 : -16), ty - 18, 30, 14, dark[k]);
+    }
+    dv.text(fmt::format("θ = {:.1f}°: N·L = cos θ = {:.3f}\nφ = {:.1f}°: R·V = cos φ = {:.3f}\nN·H = {:.3f}", theta, t.NoL, phi,
+                        glm::dot(R, V), glm::dot(N, Hv)),
+            10, 8, W - 20, 12, kInk);
+    d.image = dv.toImage();
+    fc.cells.push_back(std::move(d));
+    fc.data["vectors"] = {{"pixel", {px, py}},           {"P", {e.at.P.x, e.at.P.y, e.at.P.z}}, {"directions", dirs},
+                          {"theta_deg", theta},          {"phi_deg", phi},
+                          {"v_out_of_plane", outOfPlane}};
+}
+
+void polarDiffuse(const json& plot, FigureContext& fc) {
+    const double inc = plot.value("incidence", 45.0);
+    std::vector<std::vector<double>> r;
+    std::vector<std::string> names;
+    const Vec3 N(0, 0, 1);
+    const Vec3 L(static_cast<float>(-std::sin(inc * M_PI / 180.0)), 0.0f, static_cast<float>(std::cos(inc * M_PI / 180.0)));
+    for (const auto& sj : plot.at("sigma")) {
+        const float sigma = sj.get<float>();
+        std::vector<double> row;
+        for (int i = 0; i <= 180; ++i) {
+            const double a = (-90.0 + i) * M_PI / 180.0;
+            const Vec3 V(static_cast<float>(std::sin(a)), 0.0f, static_cast<float>(std::cos(a)));
+            row.push_back(std::max(glm::dot(N, L), 0.0f) * orenNayarFactor(N, L, V, sigma));
+        }
+        r.push_back(row);
+        names.push_back(sigma == 0.0f ? "Lambert (σ = 0)" : fmt::format("Oren–Nayar σ = {}", sigma));
+    }
+    Cell c = fc.cell(plot, "plot", fmt::format("reflected radiance against the view angle, light at {}°", inc),
+                     "polar plot: Lambert's reflection is a half circle, the same in every direction; the rough (Oren–Nayar) "
+                     "surfaces reflect more back towards the light");
+    Canvas cv(fc.width(), fc.height(), kPaper);
+    polar(cv, {0, 0, double(fc.width()), double(fc.height())}, r, names, inc, nullptr);
+    c.image = cv.toImage();
+    fc.cells.push_back(std::move(c));
+}
+
+void polarSpecular(const json& plot, FigureContext& fc) {
+    std::vector<std::vector<double>> r;
+    std::vector<std::string> names;
+    const double inc = plot.value("incidence", 40.0);
+    for (const auto& nj : plot.at("exponents")) {
+        const double n = nj.get<double>();
+        std::vector<double> row;
+        for (int i = 0; i <= 360; ++i) {
+            const double a = -90.0 + 0.5 * i;             // view angle from N, degrees
+            const double phi = (a - inc) * M_PI / 180.0;  // angle from R, the mirror of L
+            row.push_back(std::cos(phi) > 0 ? std::pow(std::cos(phi), n) : 0.0);
+        }
+        r.push_back(row);
+        names.push_back(fmt::format("n = {}", n));
+    }
+    Cell c = fc.cell(plot, "plot", "(R·V)ⁿ = cosⁿ φ around the mirror direction R",
+                     "polar plot: lobes around the mirror direction R, narrower as the exponent n grows");
+    Canvas cv(fc.width(), fc.height(), kPaper);
+    polar(cv, {0, 0, double(fc.width()), double(fc.height())}, r, names, inc, "R");
+    c.image = cv.toImage();
+    fc.cells.push_back(std::move(c));
+}
+
+// Fig 10-27: the cosine law of Phong's model, cosⁿ φ against φ.
+void cosinePower(const json& plot, FigureContext& fc) {
+    Cell c = fc.cell(plot, "plot", "cosⁿ φ against φ, the angle between R and V",
+                     "curves of cos to the power n against the angle φ: the larger n, the narrower the peak at φ = 0");
+    Canvas cv(fc.width(), fc.height(), kPaper);
+    std::vector<std::string> names;
+    for (const auto& nj : plot.at("exponents")) names.push_back(fmt::format("n = {}", nj.get<double>()));
+    Axes a{{0, 0, double(fc.width()), double(fc.height())}, -90, 90, 0, 1};
+    a.top = 14 + 15.0 * static_cast<double>(names.size()) + 10;
+    drawAxes(cv, a, "φ (degrees)", "", 30, 0.25, "{:g}°", "{:.2f}");
+    cv.text("cosⁿ φ", 4, a.plotTop() - 18, 60, 11, kInk);
+    std::size_t k = 0;
+    for (const auto& nj : plot.at("exponents")) {
+        const double n = nj.get<double>();
+        std::vector<Vec2> pts;
+        for (int i = 0; i <= 360; ++i) {
+            const double deg = -90.0 + 0.5 * i;
+            pts.push_back(a.at(deg, std::pow(std::max(0.0, std::cos(deg * M_PI / 180.0)), n)));
+        }
+        cv.polyline(pts, kPlotColors[k++ % 5], 2.0);
+    }
+    drawLegend(cv, a.plotRight(), 6, names, palette(names.size()));
+    c.image = cv.toImage();
+    fc.cells.push_back(std::move(c));
+}
+
+// Fig 10-29/30/31: f_att against D; the floor's distance from the light runs from `height`
+// (straight below it) upwards.
+void falloff(const json& plot, FigureContext& fc) {
+    Cell c = fc.cell(plot, "plot", "f_att = 1/(a + b·D + c·D²) against the distance D",
+                     "three falloff curves against the distance from the light, with ticks: quadratic falls fastest, linear slowest");
+    Canvas cv(fc.width(), fc.height(), kPaper);
+    const double height = plot.value("height", 1.0);
+    std::vector<std::string> names;
+    for (const auto& l : plot.at("labels")) names.push_back(l.get<std::string>());
+    const double legendH = 15.0 * static_cast<double>(names.size()) + 10;
+    Axes a{{0, 0, double(fc.width()), double(fc.height())}, 0, 4, 0, 1.5};
+    a.top = 14 + legendH;
+    drawAxes(cv, a, "D, distance to the light (scene units)", "", 0.5, 0.25, "{:g}", "{:.2f}");
+    cv.text("f_att", 4, a.plotTop() - 18, 60, 11, kInk);
+    // The floor's nearest point: D = height; nearer distances do not occur in the render.
+    if (height > 0) {
+        const Vec2 p = a.at(height, 0);
+        cv.dashed(p.x, a.plotTop(), p.x, a.plotBottom(), kMuted, 1.0);
+        cv.text(fmt::format("below the light, D = {:g}", height), p.x + 4, a.plotBottom() - 16, 160, 10, kMuted);
+    }
+    std::size_t k = 0;
+    for (const auto& aj : plot.at("attenuations")) {
+        const Attenuation att{aj[0].get<float>(), aj[1].get<float>(), aj[2].get<float>()};
+        std::vector<Vec2> pts;
+        for (int i = 0; i <= 400; ++i) {
+            const double D = 0.05 + 3.95 * i / 400.0;
+            const double f = attenuationFactor(att, float(D));
+            if (f > 1.5) continue;  // off the top of the axes
+            pts.push_back(a.at(D, f));
+        }
+        cv.polyline(pts, kPlotColors[k++ % 5], 2.2);
+    }
+    drawLegend(cv, a.plotRight(), 6, names, palette(names.size()));
+    c.image = cv.toImage();
+    fc.cells.push_back(std::move(c));
+}
+
+// The first object's material and the first light's colours of a panel's scene.
+std::pair<Material, LightColor> materialAndLight(const json& plot, const FigureContext& fc) {
+    const Scene& s = fc.scenes.at(plot.value("panel", 0));
+    const auto lights = expandLights(s.lights);
+    return {s.objects.at(0).material, lights.empty() ? LightColor{} : lights[0].color};
+}
+
+// Fig 10-38: the material and light matrices of the chapter, with the panel's numbers.
+void matrices(const json& plot, FigureContext& fc) {
+    const int W = fc.width(), H = fc.height();
+    const auto [m, lc] = materialAndLight(plot, fc);
+    Cell c = fc.cell(plot, "diagram", "material [Ka; Kd; Ks] and light [Ia Id Is]",
+                     "the 3 × 3 material matrix, rows Ka, Kd, Ks and columns R, G, B, and the 3 × 3 light matrix, rows R, G, B "
+                     "and columns Ia, Id, Is, with the numbers the teapot is lit with");
+    Canvas cv(W, H, kPlotBack);
+    std::string mat = "<b>material</b> · 물체 파라미터\n<tt>      R     G     B\n";
+    for (auto [name, v] : {std::pair{"Ka", m.ka}, {"Kd", m.kd}, {"Ks", m.ks}})
+        mat += fmt::format("{}  {:5.3f} {:5.3f} {:5.3f}\n", name, v.r, v.g, v.b);
+    mat += fmt::format("n   {:.1f}</tt>", m.shininess);
+    std::string lt = "<b>light 0</b> · 광원 파라미터\n<tt>     Ia    Id    Is\n";
+    for (int ch = 0; ch < 3; ++ch) lt += fmt::format("{}  {:5.3f} {:5.3f} {:5.3f}\n", "RGB"[ch], lc.ia[ch], lc.id[ch], lc.is[ch]);
+    lt += "</tt>";
+    cv.text(mat, 14, 12, W - 28, 13, kInk);
+    cv.text(lt, 14, H / 2.0 + 6, W - 28, 13, kInk);
+    cv.line(8, H / 2.0, W - 8, H / 2.0, Rgb(0.8f), 1.0);
+    c.image = cv.toImage();
+    fc.cells.push_back(std::move(c));
+}
+
+// Fig 10-37: the GL calls that give the light and the material those numbers.
+void glCalls(const json& plot, FigureContext& fc) {
+    const int W = fc.width(), H = fc.height();
+    const auto [m, lc] = materialAndLight(plot, fc);
+    auto v4 = [](Rgb v) { return fmt::format("{{{:.3g}, {:.3g}, {:.3g}, 1}}", v.r, v.g, v.b); };
+    auto l4 = [&](int k) {
+        const Vec3& v = k == 0 ? lc.ia : k == 1 ? lc.id : lc.is;
+        return fmt::format("{{{:.3g}, {:.3g}, {:.3g}, 1}}", v[0], v[1], v[2]);
+    };
+    Cell c = fc.cell(plot, "diagram", "the GL calls that set them",
+                     "the OpenGL calls glLightfv with GL_AMBIENT, GL_DIFFUSE, GL_SPECULAR and glMaterialfv with the same names "
+                     "and GL_SHININESS, with the values of the rendered teapot");
+    Canvas cv(W, H, kPlotBack);
+    const std::string code = fmt::format(
+        "<tt><span foreground='#777777'>// light: Ia, Id, Is · 광원</span>\n"
+        "glLightfv(GL_LIGHT0, <b>GL_AMBIENT</b>,  {});\n"
+        "glLightfv(GL_LIGHT0, <b>GL_DIFFUSE</b>,  {});\n"
+        "glLightfv(GL_LIGHT0, <b>GL_SPECULAR</b>, {});\n"
+        "<span foreground='#777777'>// material: Ka, Kd, Ks, n · 물체</span>\n"
+        "glMaterialfv(GL_FRONT, <b>GL_AMBIENT</b>,  {});\n"
+        "glMaterialfv(GL_FRONT, <b>GL_DIFFUSE</b>,  {});\n"
+        "glMaterialfv(GL_FRONT, <b>GL_SPECULAR</b>, {});\n"
+        "glMaterialf (GL_FRONT, <b>GL_SHININESS</b>, {:.3g});\n"
+        "glEnable(GL_LIGHTING); glEnable(GL_LIGHT0);</tt>",
+        l4(0), l4(1), l4(2), v4(m.ka), v4(m.kd), v4(m.ks), m.shininess);
+    cv.text(code, 8, 10, W - 12, 9, kInk);
+    c.image = cv.toImage();
+    fc.cells.push_back(std::move(c));
+}
+
+// Fig 10-13: each colour channel of a panel on its own, in its colour. A channel that is zero
+// everywhere says so over the objects' outlines (a black panel alone looks like a failure).
+void channels(const json& plot, FigureContext& fc) {
+    const int W = fc.width(), H = fc.height();
+    const std::size_t pi = plot.value("panel", 0);
+    const Image src = fc.cells.at(pi).image;  // copies: cells grow below
+    const std::string panelLabel = fc.cells[pi].label;
+    const Scene& s = fc.scenes.at(pi);
+    const std::uint8_t bg[3] = {static_cast<std::uint8_t>(std::lround(255 * std::clamp(s.image.background.r, 0.0f, 1.0f))),
+                                static_cast<std::uint8_t>(std::lround(255 * std::clamp(s.image.background.g, 0.0f, 1.0f))),
+                                static_cast<std::uint8_t>(std::lround(255 * std::clamp(s.image.background.b, 0.0f, 1.0f)))};
+    auto object = [&](int x, int y) {
+        const std::uint8_t* p = src.pixel(x, y);
+        return p[0] != bg[0] || p[1] != bg[1] || p[2] != bg[2];
+    };
+    for (int ch = 0; ch < 3; ++ch) {
+        const char* name[] = {"R", "G", "B"};
+        Cell c = fc.cell(json::object(), "render", fmt::format("{} channel of “{}”", name[ch], panelLabel), "");
+        c.figure = plot.value("figure", std::string());
+        Image img(W, H);
+        int peak = 0;
+        for (int y = 0; y < H; ++y)
+            for (int x = 0; x < W; ++x) {
+                const std::uint8_t v = src.pixel(x, y)[ch];
+                peak = std::max<int>(peak, v);
+                std::uint8_t* q = img.pixel(x, y);
+                q[0] = q[1] = q[2] = 0;
+                q[ch] = v;
+            }
+        if (peak == 0) {  // draw the outlines of what is there, and say why it is dark
+            for (int y = 1; y + 1 < H; ++y)
+                for (int x = 1; x + 1 < W; ++x)
+                    if (object(x, y) && (!object(x - 1, y) || !object(x + 1, y) || !object(x, y - 1) || !object(x, y + 1))) {
+                        std::uint8_t* q = img.pixel(x, y);
+                        q[0] = q[1] = q[2] = 110;
+                    }
+            Canvas cv(W, H, Rgb(0.0f));
+            cv.image(img, 0, 0);
+            cv.text(fmt::format("{} = 0 everywhere: the light has no {}", name[ch], ch == 0 ? "red" : ch == 1 ? "green" : "blue"), 6,
+                    H - 22, W - 12, 11, Rgb(0.85f), Align::Center);
+            img = cv.toImage();
+            c.alt = fmt::format("the {} channel: zero everywhere, the objects' outlines drawn in grey", name[ch]);
+        } else {
+            c.alt = fmt::format("the {} channel, shown in its colour", name[ch]);
+        }
+        c.image = std::move(img);
+        fc.cells.push_back(std::move(c));
+    }
+}
+
+}  // namespace
+
+void addPlot(const json& plot, FigureContext& fc) {
+    const std::string kind = plot.at("kind").get<std::string>();
+    if (kind == "vectors") vectors(plot, fc);
+    else if (kind == "polar-diffuse") polarDiffuse(plot, fc);
+    else if (kind == "polar-specular") polarSpecular(plot, fc);
+    else if (kind == "cosine-power") cosinePower(plot, fc);
+    else if (kind == "falloff") falloff(plot, fc);
+    else if (kind == "matrices") matrices(plot, fc);
+    else if (kind == "gl-calls") glCalls(plot, fc);
+    else if (kind == "channels") channels(plot, fc);
+    else if (kind == "profile" || kind == "perceived" || kind == "mach-bands") addProfile(plot, fc);
+    else if (kind == "diagram") addDiagram(plot, fc);
+}
+
+}  // namespace shadelab::gallery
