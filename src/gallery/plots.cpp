@@ -222,14 +222,16 @@ void polarDiffuse(const json& plot, FigureContext& fc) {
     const Vec3 L(static_cast<float>(-std::sin(inc * M_PI / 180.0)), 0.0f, static_cast<float>(std::cos(inc * M_PI / 180.0)));
     for (const auto& sj : plot.at("sigma")) {
         const float sigma = sj.get<float>();
+        // Albedo matched: each rough surface's Kd divided by its A, so that all agree seen along N.
+        const double matched = 1.0 / orenNayarFactor(N, L, N, sigma);
         std::vector<double> row;
         for (int i = 0; i <= 180; ++i) {
             const double a = (-90.0 + i) * M_PI / 180.0;
             const Vec3 V(static_cast<float>(std::sin(a)), 0.0f, static_cast<float>(std::cos(a)));
-            row.push_back(std::max(glm::dot(N, L), 0.0f) * orenNayarFactor(N, L, V, sigma));
+            row.push_back(std::max(glm::dot(N, L), 0.0f) * orenNayarFactor(N, L, V, sigma) * matched);
         }
         r.push_back(row);
-        names.push_back(sigma == 0.0f ? "Lambert (σ = 0)" : fmt::format("Oren–Nayar σ = {}", sigma));
+        names.push_back(sigma == 0.0f ? "Lambert" : fmt::format("Oren–Nayar σ = {}, Kd / A", sigma));
     }
     Cell c = fc.cell(plot, "plot", fmt::format("reflected radiance against the view angle, light at {}°", inc),
                      "polar plot: Lambert's reflection is a half circle, the same in every direction; the rough (Oren–Nayar) "

@@ -537,3 +537,22 @@ TEST(GalleryManifest, ErrorsNameFileLineAndColumn) {
     }
     fs::remove_all(dir);
 }
+
+TEST_F(Gallery, TheDirectionalDiffuserIsBrighterFromTheLightsSide) {  // 10-19, 10-20
+    // The same tile, light at 45° from the left, seen from the light's side, from above and from
+    // the far side. Lambert: Kd·Id·cos 45° = 0.6 · 0.707 → 108 in red, from everywhere. Oren–Nayar
+    // σ = 1 with Kd / A (A = 0.624): the same from above, ×1.5 from the light's side
+    // (A + B·sin 50°·tan 45° = 0.624 + 0.413·0.766 = 0.94, over A), ×1 from the far side.
+    const auto p = panels("10-19");
+    ASSERT_GE(p.size(), 6u);
+    auto centre = [](const Panel& q) {
+        double s = 0;
+        for (int j = -8; j < 8; ++j)
+            for (int i = -8; i < 8; ++i) s += q.px(q.w / 2 + i, q.h / 2 + j)[0];
+        return s / 256.0;
+    };
+    for (int k = 0; k < 3; ++k) EXPECT_NEAR(centre(p[k]), 108.0, 3.0) << "Lambert view " << k;
+    EXPECT_NEAR(centre(p[4]), centre(p[1]), 3.0);         // albedo matched: equal seen from above
+    EXPECT_GT(centre(p[3]), 1.4 * centre(p[0]));          // brighter from the light's side
+    EXPECT_NEAR(centre(p[5]), centre(p[2]), 6.0);         // and not from the far side
+}
