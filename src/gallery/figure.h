@@ -30,6 +30,7 @@ struct PanelSpec {
     bool pathtrace = false;  ///< "backend": "pathtrace": the global solution, with `samples` paths a pixel
     int samples = 64;
     std::string clips;  ///< why this panel may clip (the exposure rule's exception); empty: it may not
+    int supersample = 1;  ///< rendered at this many times the panel size and box-filtered down (hard edges)
 };
 
 struct FigureSpec {

@@ -58,6 +58,20 @@ std::string quoteArg(const std::string& s) {
     return r + "'";
 }
 
+// Each pixel the mean of an n × n block (in the encoded values: a display filter, not lighting).
+Image downsample(const Image& big, int n) {
+    Image out(big.width / n, big.height / n);
+    for (int y = 0; y < out.height; ++y)
+        for (int x = 0; x < out.width; ++x)
+            for (int c = 0; c < 3; ++c) {
+                int sum = 0;
+                for (int j = 0; j < n; ++j)
+                    for (int i = 0; i < n; ++i) sum += big.pixel(x * n + i, y * n + j)[c];
+                out.pixel(x, y)[c] = static_cast<std::uint8_t>((sum + n * n / 2) / (n * n));
+            }
+    return out;
+}
+
 bool isNumbered(const std::vector<std::string>& numbers) {
     return std::all_of(numbers.begin(), numbers.end(),
                        [](const std::string& n) { return n.find_first_not_of("0123456789-") == std::string::npos; });
@@ -72,9 +86,15 @@ public:
     Image renderPanel(const FigureSpec& f, const PanelSpec& p, Scene& scene) {
         std::vector<SceneOverride> sets;
         for (const auto& s : p.sets) sets.push_back(parseOverride(s));
-        sets.push_back({"image.width", std::to_string(f.panelW)});
-        sets.push_back({"image.height", std::to_string(f.panelH)});
+        sets.push_back({"image.width", std::to_string(f.panelW * p.supersample)});
+        sets.push_back({"image.height", std::to_string(f.panelH * p.supersample)});
         scene = loadSceneFile((fs::path(o_.sceneDir) / sceneOf(f, p)).string(), sets);
+        if (p.supersample > 1) {
+            const Image big = renderer_->render(scene);
+            scene.image.width = f.panelW;
+            scene.image.height = f.panelH;
+            return downsample(big, p.supersample);
+        }
         if (p.normals) {
             RenderOptions ro;
             ro.threads = o_.threads;
@@ -92,9 +112,11 @@ public:
 
     std::string panelCommand(const FigureSpec& f, const PanelSpec& p) const {
         const std::string file = (fs::path("scenes/gallery") / sceneOf(f, p)).lexically_normal().string();
-        std::string cmd = fmt::format("shadelab render {} -o panel.png --width {} --height {}", file, f.panelW, f.panelH);
+        std::string cmd = fmt::format("shadelab render {} -o panel.png --width {} --height {}", file, f.panelW * p.supersample,
+                                      f.panelH * p.supersample);
         if (p.pathtrace) cmd += fmt::format(" --backend pathtrace --samples {}", p.samples);
         for (const auto& s : p.sets) cmd += " --set " + quoteArg(s);
+        if (p.supersample > 1) cmd += fmt::format("   # shown {}× smaller, each pixel the mean of {} × {}", p.supersample, p.supersample, p.supersample);
         return cmd;
     }
 

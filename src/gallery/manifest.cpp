@@ -195,6 +195,9 @@ void readPlot(const Reader& r, const json& p, const std::string& path, std::size
     } else if (kind == "matrices" || kind == "gl-calls" || kind == "channels") {
         r.onlyKeys(p, path, {"kind", "figure", "label", "panel"});
         panel(true);
+    } else if (kind == "emitters") {
+        r.onlyKeys(p, path, {"kind", "figure", "label"});
+        if (panels == 0) r.fail(path, "\"emitters\" draws the lights on the rendered panels, and this figure has none");
     } else if (kind == "diagram") {
         r.onlyKeys(p, path, {"kind", "figure", "label", "name"});
         const std::string name = r.str(p, "name", path, true, "\"pipeline\"");
@@ -286,7 +289,8 @@ Manifest readManifest(const std::string& path) {
                 const json& p = panels[k];
                 const std::string pwhere = fmt::format("{}.panels.{}", where, k);
                 r.object(p, pwhere);
-                r.onlyKeys(p, pwhere, {"label", "figure", "caption_en", "caption_ko", "set", "output", "backend", "samples", "scene", "clips"});
+                r.onlyKeys(p, pwhere, {"label", "figure", "caption_en", "caption_ko", "set", "output", "backend", "samples", "scene", "clips",
+                                          "supersample"});
                 PanelSpec ps;
                 ps.label = r.str(p, "label", pwhere, true);
                 ps.figure = r.str(p, "figure", pwhere, false);
@@ -310,6 +314,7 @@ Manifest readManifest(const std::string& path) {
                 }
                 ps.scene = r.str(p, "scene", pwhere, false);
                 ps.clips = r.str(p, "clips", pwhere, false);
+                ps.supersample = r.integer(p, "supersample", pwhere, 1, 1, 4);
                 if (p.contains("clips") && ps.clips.empty()) r.fail(join(pwhere, "clips"), "say why this panel may clip");
                 if (s.scene.empty() && ps.scene.empty()) r.fail(pwhere, "a panel needs a \"scene\" (its own or the figure's)");
                 s.panels.push_back(ps);

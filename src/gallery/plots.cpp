@@ -30,7 +30,7 @@ Cell FigureContext::cell(const json& plot, const std::string& kind, const std::s
 
 const std::vector<std::string>& plotKinds() {
     static const std::vector<std::string> kinds{"vectors", "polar-diffuse", "polar-specular", "cosine-power", "falloff", "profile",
-                                                "perceived", "mach-bands", "matrices", "gl-calls", "channels", "diagram"};
+                                                "perceived", "mach-bands", "matrices", "gl-calls", "channels", "emitters", "diagram"};
     return kinds;
 }
 
@@ -437,6 +437,86 @@ void channels(const json& plot, FigureContext& fc) {
     }
 }
 
+// The lights of every rendered panel of the figure, drawn where they are (Figs 10-6 … 10-12):
+// a point light as a glowing dot; a spot light as its dot and the cone's edge where it meets
+// the ground (y = 0); a directional light as parallel arrows along its direction; an area light
+// as its rectangle and the sample points it is expanded into.
+void emitters(const json& /*plot*/, FigureContext& fc) {
+    const int W = fc.width(), H = fc.height();
+    const Rgb glow(0.95f, 0.85f, 0.35f), edge(0.95f, 0.8f, 0.3f);
+    for (std::size_t pi = 0; pi < fc.scenes.size(); ++pi) {
+        if (fc.cells[pi].kind != "render") continue;
+        const Scene& s = fc.scenes[pi];
+        const Mat4 vp = projectionMatrix(s.camera, float(W) / float(H)) * viewMatrix(s.camera);
+        auto project = [&](Vec3 p, Vec2& out) {
+            const Vec4 c4 = vp * Vec4(p, 1.0f);
+            if (c4.w <= 1e-4f) return false;
+            out = Vec2((c4.x / c4.w + 1.0f) * 0.5f * W, (1.0f - c4.y / c4.w) * 0.5f * H);
+            return true;
+        };
+        Canvas cv(W, H, kPaper);
+        cv.image(fc.cells[pi].image, 0, 0);
+        auto dot = [&](Vec3 p, double r) {
+            Vec2 q;
+            if (!project(p, q)) return;
+            cv.circle(q.x, q.y, r + (r > 2 ? 3 : 1), Rgb(0.55f, 0.45f, 0.15f), true);
+            cv.circle(q.x, q.y, r, glow, true);
+        };
+        for (const Light& light : s.lights) {
+            if (const auto* pl = std::get_if<PointLight>(&light)) {
+                dot(pl->position, 4);
+            } else if (const auto* sl = std::get_if<SpotLight>(&light)) {
+                dot(sl->position, 4);
+                const Vec3 axis = glm::normalize(sl->direction);
+                if (sl->cutoff < 89.0f && axis.y < -1e-3f) {
+                    // The cone's edge on the ground: the rays at the cutoff from the axis.
+                    const Vec3 side = glm::normalize(glm::abs(axis.x) < 0.9f ? glm::cross(axis, Vec3(1, 0, 0)) : glm::cross(axis, Vec3(0, 0, 1)));
+                    const Vec3 up = glm::cross(axis, side);
+                    const float t = std::tan(sl->cutoff * float(M_PI) / 180.0f);
+                    std::vector<Vec2> ring;
+                    for (int k = 0; k <= 96; ++k) {
+                        const float a = float(k) * 2.0f * float(M_PI) / 96.0f;
+                        const Vec3 d = axis + t * (std::cos(a) * side + std::sin(a) * up);
+                        if (d.y >= -1e-4f) continue;
+                        const Vec3 g = sl->position + d * (-sl->position.y / d.y);
+                        Vec2 q;
+                        if (project(g, q)) ring.push_back(q);
+                    }
+                    cv.polyline(ring, edge, 1.2);
+                    for (int k = 0; k < 4 && ring.size() > 8; ++k) {  // four generators of the cone
+                        Vec2 apex;
+                        if (!project(sl->position, apex)) break;
+                        const Vec2 q = ring[ring.size() * static_cast<std::size_t>(k) / 4];
+                        cv.dashed(apex.x, apex.y, q.x, q.y, edge, 0.8, 3);
+                    }
+                }
+            } else if (const auto* dl = std::get_if<DirectionalLight>(&light)) {
+                // Parallel rays through points above the scene's centre.
+                const Vec3 d = glm::normalize(dl->direction);
+                const Vec3 side = glm::normalize(glm::cross(d, glm::abs(d.y) < 0.9f ? Vec3(0, 1, 0) : Vec3(1, 0, 0)));
+                for (int k = -2; k <= 2; ++k) {
+                    const Vec3 end = s.camera.target + side * (0.9f * float(k)) + Vec3(0, 0.3f, 0);
+                    Vec2 a, b;
+                    if (project(end - d * 1.4f, a) && project(end - d * 0.35f, b)) cv.arrow(a.x, a.y, b.x, b.y, edge, 1.6);
+                }
+            } else if (const auto* al = std::get_if<AreaLight>(&light)) {
+                const Vec3 c0 = al->position - 0.5f * al->edgeU - 0.5f * al->edgeV;
+                std::vector<Vec2> rect;
+                for (Vec3 corner : {c0, c0 + al->edgeU, c0 + al->edgeU + al->edgeV, c0 + al->edgeV}) {
+                    Vec2 q;
+                    if (project(corner, q)) rect.push_back(q);
+                }
+                if (rect.size() == 4) cv.polygon(rect, edge, false, 1.4);
+                for (int j = 0; j < al->samplesV; ++j)
+                    for (int i = 0; i < al->samplesU; ++i)
+                        dot(c0 + al->edgeU * ((i + 0.5f) / float(al->samplesU)) + al->edgeV * ((j + 0.5f) / float(al->samplesV)),
+                            al->samplesU * al->samplesV > 16 ? 1.3 : 2.5);
+            }
+        }
+        fc.cells[pi].image = cv.toImage();
+    }
+}
+
 }  // namespace
 
 void addPlot(const json& plot, FigureContext& fc) {
@@ -449,6 +529,7 @@ void addPlot(const json& plot, FigureContext& fc) {
     else if (kind == "matrices") matrices(plot, fc);
     else if (kind == "gl-calls") glCalls(plot, fc);
     else if (kind == "channels") channels(plot, fc);
+    else if (kind == "emitters") emitters(plot, fc);
     else if (kind == "profile" || kind == "perceived" || kind == "mach-bands") addProfile(plot, fc);
     else if (kind == "diagram") addDiagram(plot, fc);
 }

@@ -556,3 +556,16 @@ TEST_F(Gallery, TheDirectionalDiffuserIsBrighterFromTheLightsSide) {  // 10-19, 
     EXPECT_GT(centre(p[3]), 1.4 * centre(p[0]));          // brighter from the light's side
     EXPECT_NEAR(centre(p[5]), centre(p[2]), 6.0);         // and not from the far side
 }
+
+TEST_F(Gallery, TheSpotlightSweepsShowCutoffAndExponentApart) {  // 10-11, 10-12
+    const auto p = panels("10-11");
+    ASSERT_EQ(p.size(), 8u);  // positional, directional, cutoff 15°/30°/45°, exponent 2/10/40
+    // Cutoff 15°, 30°, 45° over a floor 2.2 below: the lit disc's radius 2.2·tan(cutoff) = 0.59,
+    // 1.27, 2.2, so its area grows about 4.6× and then 3×.
+    EXPECT_GT(p[3].count(60), 3 * p[2].count(60));
+    EXPECT_GT(p[4].count(60), 2 * p[3].count(60));
+    // The exponent concentrates the light: fewer pixels within half the peak as n grows.
+    auto half = [](const Panel& q) { return q.count(q.max() / 2); };
+    EXPECT_GT(half(p[5]), 2 * half(p[6]));
+    EXPECT_GT(half(p[6]), 2 * half(p[7]));
+}
