@@ -195,6 +195,10 @@ void readPlot(const Reader& r, const json& p, const std::string& path, std::size
     } else if (kind == "matrices" || kind == "gl-calls" || kind == "channels") {
         r.onlyKeys(p, path, {"kind", "figure", "label", "panel"});
         panel(true);
+    } else if (kind == "contours") {
+        r.onlyKeys(p, path, {"kind", "figure", "label", "levels"});
+        r.list(p, "levels", path, true, false);
+        if (panels == 0) r.fail(path, "\"contours\" draws on the rendered panels, and this figure has none");
     } else if (kind == "emitters") {
         r.onlyKeys(p, path, {"kind", "figure", "label"});
         if (panels == 0) r.fail(path, "\"emitters\" draws the lights on the rendered panels, and this figure has none");

@@ -30,7 +30,7 @@ Cell FigureContext::cell(const json& plot, const std::string& kind, const std::s
 
 const std::vector<std::string>& plotKinds() {
     static const std::vector<std::string> kinds{"vectors", "polar-diffuse", "polar-specular", "cosine-power", "falloff", "profile",
-                                                "perceived", "mach-bands", "matrices", "gl-calls", "channels", "emitters", "diagram"};
+                                                "perceived", "mach-bands", "matrices", "gl-calls", "channels", "emitters", "contours", "diagram"};
     return kinds;
 }
 
@@ -517,6 +517,46 @@ void emitters(const json& /*plot*/, FigureContext& fc) {
     }
 }
 
+// Contour lines on every rendered panel where the brightness falls to the given fractions of the
+// panel's brightest pixel (Figs 10-29/30/31: how far each falloff carries the light).
+void contours(const json& plot, FigureContext& fc) {
+    const int W = fc.width(), H = fc.height();
+    const Rgb colors[] = {{0.95f, 0.55f, 0.1f}, {0.2f, 0.8f, 0.9f}, {0.6f, 0.9f, 0.3f}, {0.9f, 0.4f, 0.8f}};
+    std::vector<double> levels;
+    for (const auto& l : plot.at("levels")) levels.push_back(l.get<double>());
+    json radii = json::array();
+    for (std::size_t pi = 0; pi < fc.scenes.size(); ++pi) {
+        if (fc.cells[pi].kind != "render") continue;
+        Image& img = fc.cells[pi].image;
+        std::vector<double> lum(static_cast<std::size_t>(W) * H);
+        double peak = 0;
+        for (int y = 0; y < H; ++y)
+            for (int x = 0; x < W; ++x) {
+                const std::uint8_t* q = img.pixel(x, y);
+                peak = std::max(peak, lum[static_cast<std::size_t>(y) * W + x] = (q[0] + q[1] + q[2]) / 3.0);
+            }
+        json own = json::array();
+        for (std::size_t k = 0; k < levels.size(); ++k) {
+            const double t = levels[k] * peak;
+            auto above = [&](int x, int y) { return lum[static_cast<std::size_t>(y) * W + x] >= t; };
+            Image marked = img;
+            int area = 0;
+            for (int y = 1; y + 1 < H; ++y)
+                for (int x = 1; x + 1 < W; ++x) {
+                    area += above(x, y);
+                    if (above(x, y) && (!above(x - 1, y) || !above(x + 1, y) || !above(x, y - 1) || !above(x, y + 1))) {
+                        std::uint8_t* q = marked.pixel(x, y);
+                        for (int c = 0; c < 3; ++c) q[c] = static_cast<std::uint8_t>(std::lround(255 * (&colors[k % 4].r)[c]));
+                    }
+                }
+            img = std::move(marked);
+            own.push_back(std::sqrt(area / M_PI));  // the radius of a disc of that area, in pixels
+        }
+        radii.push_back(own);
+    }
+    fc.data["contours"] = {{"levels", levels}, {"radius_px", radii}};
+}
+
 }  // namespace
 
 void addPlot(const json& plot, FigureContext& fc) {
@@ -530,6 +570,7 @@ void addPlot(const json& plot, FigureContext& fc) {
     else if (kind == "gl-calls") glCalls(plot, fc);
     else if (kind == "channels") channels(plot, fc);
     else if (kind == "emitters") emitters(plot, fc);
+    else if (kind == "contours") contours(plot, fc);
     else if (kind == "profile" || kind == "perceived" || kind == "mach-bands") addProfile(plot, fc);
     else if (kind == "diagram") addDiagram(plot, fc);
 }

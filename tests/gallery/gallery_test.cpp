@@ -178,6 +178,15 @@ TEST_F(Gallery, AttenuationFalloffOrder) {  // 10-29/30/31
         EXPECT_NEAR(p[k].lum(p[k].w / 2, p[k].h / 2), 229.5, 1.0) << k;
         EXPECT_LT(p[k].max(), 232.0) << k;
     }
+    // The contours at half and a tenth of the centre: on a floor 1 below the light the
+    // brightness is f_att(D)·cos θ = f_att(D)/D, D = √(1 + r²). Half: 1/D³ = ½ at D = 1.26 for
+    // c = 1, 1/D² = ½ at D = 1.41 for b = 1, so r = 0.77 and 1.0: the linear ring is wider.
+    const auto& radii = figure("10-29")["data"]["contours"]["radius_px"];
+    ASSERT_EQ(radii.size(), 3u);
+    for (int level = 0; level < 2; ++level) {
+        EXPECT_GT(radii[1][level].get<double>(), radii[0][level].get<double>() * 1.1) << level;
+        EXPECT_GT(radii[2][level].get<double>(), radii[1][level].get<double>() * 1.1) << level;
+    }
 }
 
 TEST_F(Gallery, MachBandProfileIsAStaircase) {  // 10-39/40/41
