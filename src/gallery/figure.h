@@ -65,8 +65,8 @@ struct Cell {
     std::string kind = "render";
     std::string alt;      ///< what the cell shows, for the page's alt text
     std::string clips;    ///< why the cell may clip, where it may
-    bool marked = false;  ///< a profile's row is drawn on it; `clean` is the image without
-    Image clean;
+    bool marked = false;  ///< a profile's row is drawn on it
+    Image clean;          ///< a rendered panel as the renderer made it, before anything was drawn on it
 };
 
 // What a plot or a diagram is drawn into: the figure, its cells so far (the rendered panels

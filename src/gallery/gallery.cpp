@@ -133,6 +133,7 @@ public:
             if (p.normals) c.kind = "normals";
             scenes.emplace_back();
             c.image = renderPanel(f, p, scenes.back());
+            c.clean = c.image;
             c.command = panelCommand(f, p);
             cells.push_back(std::move(c));
         }

@@ -192,7 +192,7 @@ void readPlot(const Reader& r, const json& p, const std::string& path, std::size
         r.integer(p, "to", path, 0, 0, 1 << 15);
         r.number(p, "surround", path);
         r.number(p, "inhibition", path);
-    } else if (kind == "matrices" || kind == "gl-calls" || kind == "channels") {
+    } else if (kind == "matrices" || kind == "gl-calls" || kind == "channels" || kind == "wireframe") {
         r.onlyKeys(p, path, {"kind", "figure", "label", "panel"});
         panel(true);
     } else if (kind == "contours") {

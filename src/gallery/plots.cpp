@@ -12,6 +12,7 @@
 #include <shadelab/light.h>
 #include <shadelab/microfacet.h>
 #include <shadelab/probe.h>
+#include <shadelab/scene.h>
 
 #include "gallery/figure.h"
 
@@ -30,7 +31,7 @@ Cell FigureContext::cell(const json& plot, const std::string& kind, const std::s
 
 const std::vector<std::string>& plotKinds() {
     static const std::vector<std::string> kinds{"vectors", "polar-diffuse", "polar-specular", "cosine-power", "falloff", "profile",
-                                                "perceived", "mach-bands", "matrices", "gl-calls", "channels", "emitters", "contours", "diagram"};
+                                                "perceived", "mach-bands", "matrices", "gl-calls", "channels", "emitters", "contours", "wireframe", "diagram"};
     return kinds;
 }
 
@@ -392,7 +393,7 @@ void glCalls(const json& plot, FigureContext& fc) {
 void channels(const json& plot, FigureContext& fc) {
     const int W = fc.width(), H = fc.height();
     const std::size_t pi = plot.value("panel", 0);
-    const Image src = fc.cells.at(pi).image;  // copies: cells grow below
+    const Image src = fc.cells.at(pi).clean;  // copies: cells grow below
     const std::string panelLabel = fc.cells[pi].label;
     const Scene& s = fc.scenes.at(pi);
     const std::uint8_t bg[3] = {static_cast<std::uint8_t>(std::lround(255 * std::clamp(s.image.background.r, 0.0f, 1.0f))),
@@ -517,6 +518,43 @@ void emitters(const json& /*plot*/, FigureContext& fc) {
     }
 }
 
+// A panel's faces drawn over it: every face's edges and its vertices (Fig 10-44: the faces
+// the intensity is interpolated across, and the vertices where it is computed).
+void wireframe(const json& plot, FigureContext& fc) {
+    const int W = fc.width(), H = fc.height();
+    const std::size_t pi = plot.value("panel", 0);
+    const Scene& s = fc.scenes.at(pi);
+    const Mat4 vp = projectionMatrix(s.camera, float(W) / float(H)) * viewMatrix(s.camera);
+    Canvas cv(W, H, kPaper);
+    cv.image(fc.cells[pi].image, 0, 0);
+    const Rgb edgeColor(0.95f, 0.75f, 0.3f);
+    for (const Object& o : s.objects) {
+        const Mat4 mvp = vp * modelMatrix(o.transform);
+        std::vector<Vec2> at(o.mesh.positions.size());
+        std::vector<bool> seen(o.mesh.positions.size());
+        for (std::size_t v = 0; v < at.size(); ++v) {
+            const Vec4 c4 = mvp * Vec4(o.mesh.positions[v], 1.0f);
+            seen[v] = c4.w > 1e-4f;
+            if (seen[v]) at[v] = Vec2((c4.x / c4.w + 1.0f) * 0.5f * W, (1.0f - c4.y / c4.w) * 0.5f * H);
+        }
+        for (std::size_t f = 0; f < o.mesh.faceCount(); ++f) {
+            std::vector<Vec2> poly;
+            bool all = true;
+            for (std::uint32_t k = o.mesh.faceStart[f]; k < o.mesh.faceStart[f + 1]; ++k) {
+                all = all && seen[o.mesh.corners[k]];
+                poly.push_back(at[o.mesh.corners[k]]);
+            }
+            if (!all) continue;
+            cv.polygon(poly, edgeColor, false, 1.0);
+            for (std::size_t k = 2; k + 1 < poly.size(); ++k)  // the fan the face is drawn as triangles by
+                cv.dashed(poly[0].x, poly[0].y, poly[k].x, poly[k].y, edgeColor, 0.8, 3);
+        }
+        for (std::size_t v = 0; v < at.size(); ++v)
+            if (seen[v]) cv.circle(at[v].x, at[v].y, 2.5, edgeColor, true);
+    }
+    fc.cells[pi].image = cv.toImage();
+}
+
 // Contour lines on every rendered panel where the brightness falls to the given fractions of the
 // panel's brightest pixel (Figs 10-29/30/31: how far each falloff carries the light).
 void contours(const json& plot, FigureContext& fc) {
@@ -532,7 +570,7 @@ void contours(const json& plot, FigureContext& fc) {
         double peak = 0;
         for (int y = 0; y < H; ++y)
             for (int x = 0; x < W; ++x) {
-                const std::uint8_t* q = img.pixel(x, y);
+                const std::uint8_t* q = fc.cells[pi].clean.pixel(x, y);
                 peak = std::max(peak, lum[static_cast<std::size_t>(y) * W + x] = (q[0] + q[1] + q[2]) / 3.0);
             }
         json own = json::array();
@@ -571,6 +609,7 @@ void addPlot(const json& plot, FigureContext& fc) {
     else if (kind == "channels") channels(plot, fc);
     else if (kind == "emitters") emitters(plot, fc);
     else if (kind == "contours") contours(plot, fc);
+    else if (kind == "wireframe") wireframe(plot, fc);
     else if (kind == "profile" || kind == "perceived" || kind == "mach-bands") addProfile(plot, fc);
     else if (kind == "diagram") addDiagram(plot, fc);
 }

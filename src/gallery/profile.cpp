@@ -84,7 +84,6 @@ void addProfile(const json& plot, FigureContext& fc) {
     const int x0 = std::min(plot.value("from", 0), W - 1), x1 = std::clamp(plot.value("to", W - 1), x0, W - 1);
     Cell& panel = fc.cells.at(pi);
     if (!panel.marked) {  // the row, marked on the panel once (the figure's plots may share it)
-        panel.clean = panel.image;
         Canvas marked(W, H, kPaper);
         marked.image(panel.image, 0, 0);
         marked.line(x0, row + 0.5, x1, row + 0.5, Rgb(0.95f, 0.2f, 0.2f), 1.0);

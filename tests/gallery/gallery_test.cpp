@@ -424,7 +424,7 @@ TEST_F(Gallery, PerceivedBrightnessOvershootsAtEveryStep) {  // 10-40, 10-41
     }
     EXPECT_EQ(cells, 1);
     EXPECT_GT(banded, 2 * steps);
-    EXPECT_GT(same, banded);
+    EXPECT_GT(same, 3 * steps);  // and plateau columns in every strip where the two agree
 }
 
 TEST_F(Gallery, TheLightingVectorsAreDrawnInTheirPlane) {  // 10-14
