@@ -42,6 +42,13 @@ void label(Canvas& c, const std::string& markup, double x, double y, double size
     c.text(markup, x0, y, w, size, col, al);
 }
 
+// A label on a box of paper, for text over shapes.
+void tag(Canvas& c, const std::string& markup, double x, double y, double size, Rgb col) {
+    const double w = c.textWidth(markup, size), h = c.textHeight(markup, 400, size);
+    c.rect(x - 2, y, w + 4, h, Rgb(0.99f), true);
+    c.text(markup, x, y, w + 4, size, col);
+}
+
 // An arrow from a point along a direction, with its symbol at the tip.
 void vec(Canvas& c, Vec2 o, Vec2 d, double len, Rgb col, const std::string& sym, double width = 2.5) {
     const double tx = o.x + d.x * len, ty = o.y + d.y * len;
@@ -80,7 +87,7 @@ void eye(Canvas& c, double x, double y, double /*dir*/, double s = 12) {
 
 // A lit disc (a sphere seen from the front) drawn pixel by pixel with the chapter's model:
 // Ka·Ia + Kd·(N·L), L the direction to the light in screen terms (x right, y up, z out).
-void sphere(Canvas& c, double cx, double cy, double r, Vec3 L, Rgb kd, float ambient) {
+void sphere(Canvas& c, double cx, double cy, double r, Vec3 L, Rgb kd, float ambient, Vec3 L2 = Vec3(0.0f), float k2 = 0.0f) {
     const int n = static_cast<int>(std::ceil(2 * r)) + 2;
     Image img(n, n);
     L = glm::normalize(L);
@@ -94,7 +101,8 @@ void sphere(Canvas& c, double cx, double cy, double r, Vec3 L, Rgb kd, float amb
                 continue;
             }
             const Vec3 N(static_cast<float>(x), static_cast<float>(y), static_cast<float>(std::sqrt(1 - rr)));
-            const float d = std::max(0.0f, glm::dot(N, L));
+            // The second light, if any, lights by its own cosine (indirect light from one side).
+            const float d = std::max(0.0f, glm::dot(N, L)) + (k2 > 0 ? k2 * std::max(0.0f, glm::dot(N, glm::normalize(L2))) : 0.0f);
             for (int k = 0; k < 3; ++k) p[k] = static_cast<std::uint8_t>(std::lround(255 * std::min(1.0f, (&kd.r)[k] * (ambient + d))));
         }
     c.image(img, cx - n / 2.0, cy - n / 2.0);
@@ -109,10 +117,10 @@ void pipeline(Canvas& c, int W, int /*H*/) {
     };
     const Stage stages[] = {{"vertices, normals", "정점 · 법선", false},
                             {"modelview transform", "모델뷰 변환", false},
-                            {"<b>LIGHTING</b>\nper vertex", "<b>조명</b> · 물체(시점) 공간", true},
+                            {"<b>LIGHTING</b> · Gouraud:\nhere, per vertex", "<b>조명</b> · 물체(시점) 공간", true},
                             {"projection, clipping", "투영 · 클리핑", false},
                             {"viewport, rasterization", "뷰포트 · 래스터화", false},
-                            {"<b>SHADING</b>\nper fragment", "<b>음영</b> · 영상 공간", true},
+                            {"<b>SHADING</b> · Phong:\nlighting per fragment", "<b>음영</b> · 영상 공간", true},
                             {"frame buffer", "프레임 버퍼", false}};
     const int n = 7, perRow = 4;
     const double gap = 26, bw = (W - 24 - (perRow - 1) * gap) / perRow, bh = 62;
@@ -152,7 +160,7 @@ void pathsOfLight(Canvas& c, int W, int H) {
     const Vec2 P(static_cast<float>(W * 0.42), static_cast<float>(sy));
     const double sx = W * 0.1, sunY = H * 0.13;
     sun(c, sx, sunY, 13);
-    label(c, "light source / 광원", sx - 10, sunY + 26, 11, kInk);
+    label(c, "light source / 광원", sx + 26, sunY - 8, 11, kInk);
     c.arrow(sx + 14, sunY + 10, P.x, P.y, kLight, 3.0);
     // Reflection, towards an eye.
     const Vec2 in = glm::normalize(P - Vec2(static_cast<float>(sx), static_cast<float>(sunY)));
@@ -188,7 +196,7 @@ void illuminationModel(Canvas& c, int W, int H) {
     c.line(0, floorY, W, floorY, kInk, 1.5);
     const double sx = W * 0.12, syy = H * 0.12;
     sun(c, sx, syy, 12);
-    label(c, "light source / 광원", sx - 10, syy + 24, 11, kInk);
+    label(c, "light source / 광원", sx + 26, syy - 18, 11, kInk);
     const double orr = 30, ox = W * 0.56, oy = floorY - orr - 4;
     sphere(c, ox, oy, orr, Vec3(-0.8f, 0.6f, 0.5f), Rgb(0.35f, 0.5f, 0.85f), 0.15f);
     const double ex = W * 0.94, ey = floorY - 34;
@@ -203,9 +211,10 @@ void illuminationModel(Canvas& c, int W, int H) {
     const Vec2 hit2(static_cast<float>(ox + orr * 0.8), static_cast<float>(oy + orr * 0.6));
     c.dashed(sx + 8, syy + 14, f.x, f.y, kLightDim, 2.2, 6);
     c.dashed(f.x, f.y, hit2.x, hit2.y, kLightDim, 2.2, 6);
-    c.arrow(hit2.x, hit2.y, ex - 18, ey + 3, kLightDim, 1.8);
+    c.dashed(hit2.x, hit2.y, ex - 24, ey + 2.6, kLightDim, 2.2, 6);
+    c.arrow(ex - 30, ey + 2.2, ex - 18, ey + 3, kLightDim, 1.8);
     label(c, "<b>local</b>: straight from the light\n<b>지역 조명모델</b>: 광원에서 직접", W * 0.2, H * 0.02, 11, kInk, Align::Left, 230);
-    label(c, "<b>global</b>: also light other surfaces reflect (dashed)\n<b>전역 조명모델</b>: 다른 면에서 반사된 빛까지",
+    label(c, "<b>global</b>: also the light other surfaces reflect (dashed)\n<b>전역 조명모델</b>: 다른 면에서 반사된 빛까지",
           W * 0.02, floorY + 6, 11, kInk, Align::Left, W * 0.9);
 }
 
@@ -216,21 +225,21 @@ void ambient(Canvas& c, int W, int H) {
     const double y = H * 0.5;
     // The real light: direct from the left, indirect from everywhere onto the unlit side.
     const double x0 = W * 0.25;
-    sphere(c, x0, y, r, Vec3(-1.0f, 0.3f, 0.4f), Rgb(0.85f, 0.55f, 0.3f), 0.0f);
-    c.arrow(x0 - r * 2.1, y - r * 0.6, x0 - r * 1.05, y - r * 0.25, kLight, 2.6);
-    for (int k = 0; k < 7; ++k) {
-        const double a = deg(-40 + 22 * k);  // around the unlit side
+    sphere(c, x0, y, r, Vec3(-1.0f, 0.3f, 0.4f), Rgb(0.85f, 0.55f, 0.3f), 0.0f, Vec3(0.8f, -0.6f, 0.3f), 0.3f);
+    c.arrow(x0 - r * 1.9, y - r * 0.6, x0 - r * 1.05, y - r * 0.25, kLight, 2.6);
+    for (int k = 0; k < 6; ++k) {
+        const double a = deg(-40 + 20 * k);  // around the unlit side
         const double dx = std::cos(a), dy = std::sin(a);
         c.arrow(x0 + dx * r * 1.9, y + dy * r * 1.9, x0 + dx * r * 1.08, y + dy * r * 1.08, kLightDim, 1.4);
     }
-    label(c, "countless indirect paths\n셀 수 없는 간접 경로", x0, H - 38, 11, kInk, Align::Center, W / 2.0 - 10);
+    label(c, "countless indirect paths, uneven\n셀 수 없는 간접 경로", x0, H - 34, 11, kInk, Align::Center, W / 2.0 - 10);
     // The model: one constant everywhere.
     const double x1 = W * 0.75;
     sphere(c, x1, y, r, Vec3(-1.0f, 0.3f, 0.4f), Rgb(0.85f, 0.55f, 0.3f), 0.25f);
-    c.arrow(x1 - r * 2.1, y - r * 0.6, x1 - r * 1.05, y - r * 0.25, kLight, 2.6);
+    c.arrow(x1 - r * 1.6, y - r * 0.6, x1 - r * 1.05, y - r * 0.25, kLight, 2.6);
     c.circle(x1, y, r * 1.25, kLightDim, false);
     label(c, "+ Ka·Ia", x1 + r * 0.9, y - r * 1.35, 13, kInk, Align::Left, 90);
-    label(c, "one constant, no direction\n면마다 상수 크기의 밝기", x1, H - 38, 11, kInk, Align::Center, W / 2.0 - 10);
+    label(c, "one constant, no direction\n면마다 상수 크기의 밝기", x1, H - 34, 11, kInk, Align::Center, W / 2.0 - 10);
     c.line(W / 2.0, 10, W / 2.0, H - 10, Rgb(0.85f), 1.0);
     label(c, "real / 실제", x0, 8, 12, kMuted, Align::Center, 120);
     label(c, "model / 모델", x1, 8, 12, kMuted, Align::Center, 120);
@@ -246,6 +255,10 @@ void distance(Canvas& c, int W, int H) {
         c.arc(lx, ly, rr, -deg(30), deg(30), Rgb(0.85f), 0.8);
         c.arc(lx, ly, rr, -spread, spread, kLight, 5.0);
         label(c, k == 1 ? "area A\n면적 A" : "area 4A\n면적 4A", lx + rr + 8, ly - 15, 11, kInk, Align::Left, 80);
+        // The patch seen face on: 1 cell at D, 2 × 2 cells of the same size at 2D.
+        const double cell = 13, px = lx + rr + 8, py = ly + 16;
+        for (int j = 0; j < k; ++j)
+            for (int i = 0; i < k; ++i) c.rect(px + i * cell, py + j * cell, cell, cell, kLight, false, 1.2);
         // The distance, below the cone.
         const double y = ly + 2.1 * d * std::sin(spread) + 6 + 16 * (k - 1);
         c.line(lx, y, lx + rr, y, kInk, 1.0);
@@ -255,9 +268,9 @@ void distance(Canvas& c, int W, int H) {
     }
     c.circle(lx, ly, 6, kLight, true);
     label(c, "light / 광원", lx - 24, ly - 30, 11, kInk, Align::Left, 90);
-    c.text("The same light spreads over 4× the area at twice the distance: its intensity falls as 1/D².\n"
-           "거리 제곱에 반비례:  Ambient = Ka·Ia / D²  (10.2)",
-           12, H - 40, W - 24, 11, kMuted);
+    c.text("twice as far: twice as wide and twice as tall, 4× the area, ¼ the intensity: 1/D²\n"
+           "거리 제곱에 반비례 · Ambient = Ka·Ia / D²  (10.2)",
+           12, H - 36, W - 24, 11, kMuted);
 }
 
 void diffuseCosine(Canvas& c, int W, int H) {
@@ -288,7 +301,7 @@ void diffuseCosine(Canvas& c, int W, int H) {
         } else {
             label(c, "<b>L</b>", cx - 26, sy - H * 0.55, 14, kVecL, Align::Left, 30);
         }
-        label(c, k == 0 ? "θ = 0: width w, all of it\n전부: cos 0 = 1" : "θ = 60°: spread over w / cos θ = 2w\n절반: cos 60° = 0.5",
+        label(c, k == 0 ? "θ = 0: width w, all of it\n빛을 모두 받음: cos 0 = 1" : "θ = 60°: spread over w / cos θ = 2w\n절반만 받음: cos 60° = 0.5",
               cx, sy + 10, 11, kInk, Align::Center, W * 0.42);
     }
     c.text("Lambert: brightness ∝ cos θ = N·L (10.3);  Diffuse = Kd·Id·(N·L) / D²  (10.4)", 12, 8, W - 24, 11, kMuted);
@@ -329,7 +342,7 @@ void phongAngle(Canvas& c, int W, int H) {
     angle(c, P, -th, 0, 36, kVecL, "θ");
     angle(c, P, 0, th, 36, kVecR, "θ");
     angle(c, P, th, th + ph, len * 0.62, kVecV, "φ");
-    c.text("Specular = Ks·Is·cosⁿ φ / D² = Ks·Is·(R·V)ⁿ / D²  (10.5)\nφ: between R and V / R과 V 사이각", 12, 8, W - 24, 11, kMuted);
+    c.text("Specular = Ks·Is·cosⁿ φ / D² = Ks·Is·(R·V)ⁿ / D²  (10.5)\nφ: between R and V / R과 V의 사이각", 12, 8, W - 24, 11, kMuted);
 }
 
 // ----- 10.3 ------------------------------------------------------------------------------------
@@ -353,7 +366,7 @@ void vertexNormal(Canvas& c, int W, int H) {
     // Four triangular faces around one vertex: a low square pyramid, its apex the vertex.
     const Vec3 apex(0.0f, 0.75f, 0.0f);
     const Vec3 base[4] = {{-1, 0, 1}, {1, 0, 1}, {1, 0, -1}, {-1, 0, -1}};
-    const View view{W * 0.4, H * 0.66, std::min(W, H) * 0.3, deg(28), deg(38)};
+    const View view{W * 0.42, H * 0.6, std::min(W, H) * 0.29, deg(30), deg(40)};
     const Vec3 light = glm::normalize(Vec3(-0.5f, 1.0f, 0.7f));
     struct Face {
         Vec3 n, centre;
@@ -379,7 +392,7 @@ void vertexNormal(Canvas& c, int W, int H) {
         const Vec2 p = view(f.centre), q = view(f.centre + 0.8f * f.n);
         c.circle(p.x, p.y, 2.5, kInk, true);
         c.arrow(p.x, p.y, q.x, q.y, kVecL, 2.0);
-        label(c, fmt::format("<b>n{}</b>", f.index + 1), q.x + 4, q.y - 14, 13, kVecL, Align::Left, 40);
+        tag(c, fmt::format("<b>n{}</b>", f.index + 1), q.x + 4, q.y - 16, 13, kVecL);
     }
     const Vec3 n = glm::normalize(sum);
     const Vec2 p = view(apex), q = view(apex + 1.0f * n);
@@ -430,7 +443,7 @@ void fillTriangle(Canvas& c, const ScanTriangle& t, int W, int H, const std::fun
 
 ScanTriangle scanTriangle(int W, int H) {
     return {{static_cast<float>(W * 0.22), static_cast<float>(H * 0.24)},
-            {static_cast<float>(W * 0.12), static_cast<float>(H * 0.9)},
+            {static_cast<float>(W * 0.16), static_cast<float>(H * 0.9)},
             {static_cast<float>(W * 0.4), static_cast<float>(H * 0.7)},
             H * 0.58};
 }
@@ -467,7 +480,7 @@ void gouraudInterpolation(Canvas& c, int W, int H) {
                        "here I1 = {:.2f}, I2 = {:.2f}, I3 = {:.2f}:\n"
                        "Ia = {:.3f}, Ib = {:.3f}, Ip = {:.3f}",
                        I1, I2, I3, ia, ib, ip),
-           W * 0.52, 12, W * 0.48 - 6, 10.5, kInk);
+           W * 0.55, 12, W * 0.45 - 6, 10.5, kInk);
 }
 
 void edgeNormals(Canvas& c, int W, int H) {
@@ -508,7 +521,7 @@ void edgeNormals(Canvas& c, int W, int H) {
            "Np = Nb − (Nb − Na)·\n        (xb − xp)/(xb − xa)\n"
            "then normalized: Np / |Np|\n\n"
            "The lighting model is evaluated with Np at every pixel: the triangle is shaded so.",
-           W * 0.52, 12, W * 0.48 - 6, 10.5, kInk);
+           W * 0.55, 12, W * 0.45 - 6, 10.5, kInk);
 }
 
 }  // namespace

@@ -37,6 +37,7 @@ struct FigureSpec {
     std::vector<std::string> numbers;
     std::string section;  ///< the chapter's section it belongs to ("10.2"), a key of Manifest::sections
     std::string title, titleKo, captionEn, captionKo, explain, explainKo, scene;
+    std::vector<std::string> titlesEn;  ///< one per number, for the numbers' own images (empty: `title`)
     std::vector<PanelSpec> panels;
     std::vector<nlohmann::json> plots;  ///< validated by readManifest: kinds and keys known, types right
     int panelW = 300, panelH = 225;

@@ -72,6 +72,23 @@ Image downsample(const Image& big, int n) {
     return out;
 }
 
+// Korean breaks lines between words, not inside them: a word joiner (U+2060) between the
+// syllables of each word keeps pango from splitting "광원" into "광" and "원".
+std::string keepAll(const std::string& s) {
+    std::string out;
+    bool prevHangul = false;
+    for (std::size_t i = 0; i < s.size();) {
+        const unsigned char c = static_cast<unsigned char>(s[i]);
+        const std::size_t n = c < 0x80 ? 1 : c < 0xE0 ? 2 : c < 0xF0 ? 3 : 4;
+        const bool hangul = n == 3 && c == 0xEA ? static_cast<unsigned char>(s[i + 1]) >= 0xB0 : n == 3 && c >= 0xEB && c <= 0xED;
+        if (hangul && prevHangul) out += "\u2060";
+        out.append(s, i, n);
+        prevHangul = hangul;
+        i += n;
+    }
+    return out;
+}
+
 bool isNumbered(const std::vector<std::string>& numbers) {
     return std::all_of(numbers.begin(), numbers.end(),
                        [](const std::string& n) { return n.find_first_not_of("0123456789-") == std::string::npos; });
@@ -139,6 +156,12 @@ public:
         }
         FigureContext fc{f, cells, scenes, data};
         for (const json& plot : f.plots) addPlot(plot, fc);
+        // In the chapter's order: the cells of each number together, the untagged ones last.
+        auto rank = [&](const Cell& c) {
+            const auto it = std::find(f.numbers.begin(), f.numbers.end(), c.figure);
+            return it == f.numbers.end() ? f.numbers.size() : static_cast<std::size_t>(it - f.numbers.begin());
+        };
+        std::stable_sort(cells.begin(), cells.end(), [&](const Cell& a, const Cell& b) { return rank(a) < rank(b); });
         return cells;
     }
 
@@ -163,8 +186,12 @@ public:
         const int width = 2 * kMargin + columns * W + (columns - 1) * kGap;
         std::string nums;
         for (const auto& n : numbers) nums += (nums.empty() ? "" : ", ") + n;
-        const std::string ko = numbers.size() == 1 && f.numbers.size() > 1 ? ownCaption(f, numbers[0]) : f.titleKo;
-        const std::string title = ko.empty() ? escapeMarkup(f.title) : escapeMarkup(ko) + " · " + escapeMarkup(f.title);
+        const bool single = numbers.size() == 1 && f.numbers.size() > 1;
+        const std::string ko = single ? ownCaption(f, numbers[0]) : f.titleKo;
+        std::string en = f.title;
+        if (single && !f.titlesEn.empty())
+            en = f.titlesEn[static_cast<std::size_t>(std::find(f.numbers.begin(), f.numbers.end(), numbers[0]) - f.numbers.begin())];
+        const std::string title = ko.empty() ? escapeMarkup(en) : keepAll(escapeMarkup(ko)) + " · " + escapeMarkup(en);
         const std::string head = isNumbered(numbers) ? fmt::format("<b>그림 {} · Figure {}</b>   {}", nums, nums, title)
                                                      : fmt::format("<b>{}</b>", title);
         Canvas probe(10, 10, kPaper);

@@ -193,8 +193,10 @@ void readPlot(const Reader& r, const json& p, const std::string& path, std::size
         r.number(p, "surround", path);
         r.number(p, "inhibition", path);
     } else if (kind == "matrices" || kind == "gl-calls" || kind == "channels" || kind == "wireframe") {
-        r.onlyKeys(p, path, {"kind", "figure", "label", "panel"});
+        r.onlyKeys(p, path, {"kind", "figure", "label", "panel", "outline"});
         panel(true);
+        if (p.contains("outline") && kind != "channels") r.fail(join(path, "outline"), "only a \"channels\" plot takes an outline panel", true);
+        r.integer(p, "outline", path, 0, 0, static_cast<int>(panels) - 1);
     } else if (kind == "contours") {
         r.onlyKeys(p, path, {"kind", "figure", "label", "levels"});
         r.list(p, "levels", path, true, false);
@@ -252,8 +254,8 @@ Manifest readManifest(const std::string& path) {
         const json& f = figs[i];
         const std::string where = fmt::format("figures.{}", i);
         r.object(f, where);
-        r.onlyKeys(f, where, {"numbers", "section", "title", "title_ko", "caption_en", "caption_ko", "explain", "explain_ko",
-                              "scene", "panel", "columns", "panels", "plots"});
+        r.onlyKeys(f, where, {"numbers", "section", "title", "title_ko", "titles_en", "caption_en", "caption_ko", "explain",
+                              "explain_ko", "scene", "panel", "columns", "panels", "plots"});
         FigureSpec s;
         r.list(f, "numbers", where, true, true);
         for (std::size_t k = 0; k < f["numbers"].size(); ++k) {
@@ -268,6 +270,10 @@ Manifest readManifest(const std::string& path) {
         if (!s.section.empty() && !sectionIds.count(s.section))
             r.fail(join(where, "section"), fmt::format("no section \"{}\" in \"sections\"", s.section));
         s.title = r.str(f, "title", where, true);
+        if (f.contains("titles_en")) {  // one per number, for the numbers' own images
+            r.list(f, "titles_en", where, false, true, s.numbers.size());
+            for (const auto& t : f["titles_en"]) s.titlesEn.push_back(t.get<std::string>());
+        }
         s.titleKo = r.str(f, "title_ko", where, false);
         s.captionEn = r.str(f, "caption_en", where, false);
         s.captionKo = r.str(f, "caption_ko", where, false);

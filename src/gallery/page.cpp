@@ -73,6 +73,7 @@ std::string pageHtml(const json& figures, const std::vector<Section>& sections, 
 <title>조명과 음영 — 모든 그림 · Lighting and Shading — every figure (shadelab)</title>
 <style>
  body { font-family: "Noto Sans CJK KR", "DejaVu Sans", sans-serif; margin: 0; color: #1a1a1f; background: #f4f4f6; line-height: 1.5; }
+ :lang(ko) { word-break: keep-all; }
  header { background: #22242c; color: #fff; padding: 22px 32px; }
  header h1 { margin: 0 0 6px 0; font-size: 24px; } header p { margin: 0; color: #c8cad4; }
  .layout { display: flex; align-items: flex-start; }

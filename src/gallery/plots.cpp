@@ -98,13 +98,14 @@ void polar(Canvas& c, PlotBox b, const std::vector<std::vector<double>>& r, cons
     const double cx = b.x + b.w / 2, cy = b.y + b.h - 24, R = std::min(b.w / 2 - 34, b.h - 40 - legendH);
     for (int k = 1; k <= 4; ++k) {
         c.arc(cx, cy, R * k / 4.0, M_PI, 2 * M_PI, Rgb(0.85f), 0.8);
-        c.text(fmt::format("{}%", 25 * k), cx + R * k / 4.0 - 14, cy + 3, 28, 9, kMuted, Align::Center);
+        if (k % 2 == 0) c.text(fmt::format("{}%", 25 * k), cx + R * k / 4.0 - 16, cy + 3, 32, 10, kMuted, Align::Center);
     }
-    for (int deg = -90; deg <= 90; deg += 30) {
+    for (int deg = -60; deg <= 60; deg += 30) {  // ±90° lie on the surface line
         const double a = deg * M_PI / 180.0;
         c.line(cx, cy, cx + R * std::sin(a), cy - R * std::cos(a), Rgb(0.88f), 0.8);
-        c.text(fmt::format("{}°", deg), cx + (R + 14) * std::sin(a) - 16, cy - (R + 14) * std::cos(a) - 7, 32, 9, kMuted,
-               Align::Center);
+        if (deg != 0)
+            c.text(fmt::format("{}°", deg), cx + (R + 15) * std::sin(a) - 18, cy - (R + 15) * std::cos(a) - 8, 36, 10, kMuted,
+                   Align::Center);
     }
     c.line(b.x + 8, cy, b.x + b.w - 8, cy, kInk, 1.5);  // the surface
     c.text("surface / 표면", b.x + 8, cy + 4, 120, 10, kMuted);
@@ -112,7 +113,8 @@ void polar(Canvas& c, PlotBox b, const std::vector<std::vector<double>>& r, cons
     c.text("<b>N</b>", cx + 4, cy - R * 1.02 - 6, 20, 12, kVecN);
     if (incidenceDeg >= 0) {  // the incoming light, and its mirror direction
         const double a = incidenceDeg * M_PI / 180.0;
-        c.arrow(cx - R * std::sin(a), cy - R * std::cos(a), cx - 4 * std::sin(a), cy - 4 * std::cos(a), kVecL, 2.0);
+        // L as the chapter defines it: from the surface towards the light.
+        c.arrow(cx, cy, cx - R * std::sin(a), cy - R * std::cos(a), kVecL, 2.0);
         c.text("<b>L</b>", cx - R * std::sin(a) - 16, cy - R * std::cos(a) - 12, 20, 12, kVecL);
         if (mirrorLabel) {
             c.dashed(cx, cy, cx + R * std::sin(a), cy - R * std::cos(a), kVecR, 1.2);
@@ -383,7 +385,7 @@ void glCalls(const json& plot, FigureContext& fc) {
         "glMaterialf (GL_FRONT, <b>GL_SHININESS</b>, {:.3g});\n"
         "glEnable(GL_LIGHTING); glEnable(GL_LIGHT0);</tt>",
         l4(0), l4(1), l4(2), v4(m.ka), v4(m.kd), v4(m.ks), m.shininess);
-    cv.text(code, 8, 10, W - 12, 9, kInk);
+    cv.text(code, 8, 10, W - 12, 10.5, kInk);
     c.image = cv.toImage();
     fc.cells.push_back(std::move(c));
 }
@@ -395,12 +397,14 @@ void channels(const json& plot, FigureContext& fc) {
     const std::size_t pi = plot.value("panel", 0);
     const Image src = fc.cells.at(pi).clean;  // copies: cells grow below
     const std::string panelLabel = fc.cells[pi].label;
+    // The objects' outlines come from the panel "outline" names (one where every object is lit).
+    const Image shape = fc.cells.at(plot.value("outline", static_cast<int>(pi))).clean;
     const Scene& s = fc.scenes.at(pi);
     const std::uint8_t bg[3] = {static_cast<std::uint8_t>(std::lround(255 * std::clamp(s.image.background.r, 0.0f, 1.0f))),
                                 static_cast<std::uint8_t>(std::lround(255 * std::clamp(s.image.background.g, 0.0f, 1.0f))),
                                 static_cast<std::uint8_t>(std::lround(255 * std::clamp(s.image.background.b, 0.0f, 1.0f)))};
     auto object = [&](int x, int y) {
-        const std::uint8_t* p = src.pixel(x, y);
+        const std::uint8_t* p = shape.pixel(x, y);
         return p[0] != bg[0] || p[1] != bg[1] || p[2] != bg[2];
     };
     for (int ch = 0; ch < 3; ++ch) {
@@ -466,6 +470,12 @@ void emitters(const json& /*plot*/, FigureContext& fc) {
         for (const Light& light : s.lights) {
             if (const auto* pl = std::get_if<PointLight>(&light)) {
                 dot(pl->position, 4);
+                Vec2 q;
+                if (project(pl->position, q))  // it radiates in all directions
+                    for (int k = 0; k < 8; ++k) {
+                        const double a = k * M_PI / 4 + M_PI / 8;
+                        cv.arrow(q.x + 9 * std::cos(a), q.y + 9 * std::sin(a), q.x + 24 * std::cos(a), q.y + 24 * std::sin(a), edge, 1.2);
+                    }
             } else if (const auto* sl = std::get_if<SpotLight>(&light)) {
                 dot(sl->position, 4);
                 const Vec3 axis = glm::normalize(sl->direction);
@@ -507,7 +517,7 @@ void emitters(const json& /*plot*/, FigureContext& fc) {
                     Vec2 q;
                     if (project(corner, q)) rect.push_back(q);
                 }
-                if (rect.size() == 4) cv.polygon(rect, edge, false, 1.4);
+                if (rect.size() == 4 && al->samplesU * al->samplesV > 1) cv.polygon(rect, edge, false, 1.4);
                 for (int j = 0; j < al->samplesV; ++j)
                     for (int i = 0; i < al->samplesU; ++i)
                         dot(c0 + al->edgeU * ((i + 0.5f) / float(al->samplesU)) + al->edgeV * ((j + 0.5f) / float(al->samplesV)),

@@ -55,7 +55,7 @@ void plotProfiles(Canvas& cv, const FigureContext& fc, int x0, const std::vector
                   const std::vector<std::string>& names, const std::vector<Rgb>& colors, const std::vector<double>& widths) {
     const double legendH = names.size() > 1 ? 15.0 * static_cast<double>(names.size()) + 10 : 0;
     Axes a{{0, 0, double(fc.width()), double(fc.height())}, double(x0), double(x0 + curves[0].size() - 1), 0, 255};
-    a.top = 14 + legendH;
+    a.top = 26 + legendH;
     const double span = a.u1 - a.u0;
     drawAxes(cv, a, "x along the marked row (pixels)", "", span > 200 ? 50 : span > 80 ? 20 : 10, 50);
     cv.text("intensity (0–255)", 4, a.plotTop() - 18, 140, 11, kInk);

@@ -578,3 +578,24 @@ TEST_F(Gallery, TheSpotlightSweepsShowCutoffAndExponentApart) {  // 10-11, 10-12
     EXPECT_GT(half(p[5]), 2 * half(p[6]));
     EXPECT_GT(half(p[6]), 2 * half(p[7]));
 }
+
+TEST_F(Gallery, MetalsStandOutFromTheirBackground) {  // 10-microfacet, 10-roughness
+    // The metal's body is seen: its pixels' mean is well above the background's (15, 15, 20),
+    // and away from its highlights it keeps the metal's hue (red above blue for copper and gold).
+    for (const char* n : {"10-microfacet", "10-roughness"}) {
+        for (const Panel& q : panels(n)) {
+            double r = 0, b = 0, lum = 0;
+            int count = 0;
+            for (int j = 0; j < q.h; ++j)
+                for (int i = 0; i < q.w; ++i) {
+                    const unsigned char* c = q.px(i, j);
+                    if (std::abs(c[0] - 15) + std::abs(c[1] - 15) + std::abs(c[2] - 20) <= 6) continue;  // background
+                    if (c[0] > 230 && c[1] > 230) continue;                                               // a highlight's core
+                    r += c[0], b += c[2], lum += (c[0] + c[1] + c[2]) / 3.0, ++count;
+                }
+            ASSERT_GT(count, q.w * q.h / 5) << n;
+            EXPECT_GT(lum / count, 30.0) << n << ": the body is lost in the background";
+            EXPECT_GT(r, 1.5 * b) << n << ": the metal's colour is lost";
+        }
+    }
+}
