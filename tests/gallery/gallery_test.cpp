@@ -147,6 +147,12 @@ TEST_F(Gallery, AmbientPanelsBrightenLeftToRight) {  // 10-17 and 10-18
         ASSERT_EQ(p.size(), 4u);
         for (std::size_t i = 1; i < p.size(); ++i) EXPECT_GT(p[i].mean(), p[i - 1].mean() + 1.0) << n << " panel " << i;
     }
+    // 10-17's first disc (Ka·Ia = 0.2 → 51) stands off its grey background (0.3 → 77), and the
+    // unlit side of 10-18's Ka = 0 sphere (black) does too.
+    const auto a = panels("10-17");
+    EXPECT_GT(std::abs(a[0].lum(a[0].w / 2, a[0].h / 2) - a[0].lum(2, 2)), 20.0);
+    const auto b = panels("10-18");
+    EXPECT_GT(b[0].lum(2, 2) - b[0].lum(b[0].w / 2 - b[0].h / 3, b[0].h / 2 + b[0].h / 6), 40.0);
 }
 
 TEST_F(Gallery, GlobalIlluminationLightsWhatTheLightDoesNot) {  // 10-5
@@ -209,6 +215,9 @@ TEST_F(Gallery, MachBandProfileIsAStaircase) {  // 10-39/40/41
     int down = 0;
     for (std::size_t i = 1; i + 1 < wide.size(); ++i) down += wide[i].first < wide[i - 1].first;
     EXPECT_GE(down, static_cast<int>(wide.size()) - 3);  // monotone but for the background at the ends
+    // Even steps: the facets' N·L fall by 0.1 each, Kd = 0.9, so each step is 0.09 → 23 grey
+    // levels (rounding moves a step by at most one level).
+    for (std::size_t i = 1; i < wide.size(); ++i) EXPECT_NEAR(wide[i - 1].first - wide[i].first, 22.95, 1.5) << "step " << i;
     // No overshoot: no pixel is brighter than the brightest run or darker than the darkest.
     double lo = 255, hi = 0;
     for (const auto& r : wide) lo = std::min(lo, r.first), hi = std::max(hi, r.first);
