@@ -160,7 +160,7 @@ void pathsOfLight(Canvas& c, int W, int H) {
     const Vec2 P(static_cast<float>(W * 0.42), static_cast<float>(sy));
     const double sx = W * 0.1, sunY = H * 0.13;
     sun(c, sx, sunY, 13);
-    label(c, "light source / 광원", sx + 26, sunY - 8, 11, kInk);
+    label(c, "light source\n광원", 4, sunY + 24, 11, kInk, Align::Left, 80);
     c.arrow(sx + 14, sunY + 10, P.x, P.y, kLight, 3.0);
     // Reflection, towards an eye.
     const Vec2 in = glm::normalize(P - Vec2(static_cast<float>(sx), static_cast<float>(sunY)));
@@ -196,7 +196,7 @@ void illuminationModel(Canvas& c, int W, int H) {
     c.line(0, floorY, W, floorY, kInk, 1.5);
     const double sx = W * 0.12, syy = H * 0.12;
     sun(c, sx, syy, 12);
-    label(c, "light source / 광원", sx + 26, syy - 18, 11, kInk);
+    label(c, "light source\n광원", 4, syy + 22, 11, kInk, Align::Left, 80);
     const double orr = 30, ox = W * 0.56, oy = floorY - orr - 4;
     sphere(c, ox, oy, orr, Vec3(-0.8f, 0.6f, 0.5f), Rgb(0.35f, 0.5f, 0.85f), 0.15f);
     const double ex = W * 0.94, ey = floorY - 34;
@@ -214,7 +214,7 @@ void illuminationModel(Canvas& c, int W, int H) {
     c.dashed(hit2.x, hit2.y, ex - 24, ey + 2.6, kLightDim, 2.2, 6);
     c.arrow(ex - 30, ey + 2.2, ex - 18, ey + 3, kLightDim, 1.8);
     label(c, "<b>local</b>: straight from the light\n<b>지역 조명모델</b>: 광원에서 직접", W * 0.2, H * 0.02, 11, kInk, Align::Left, 230);
-    label(c, "<b>global</b>: also the light other surfaces reflect (dashed)\n<b>전역 조명모델</b>: 다른 면에서 반사된 빛까지",
+    label(c, "<b>global</b>: also light reflected by other surfaces (dashed)\n<b>전역 조명모델</b>: 다른 면에서 반사된 빛까지",
           W * 0.02, floorY + 6, 11, kInk, Align::Left, W * 0.9);
 }
 
@@ -227,7 +227,7 @@ void ambient(Canvas& c, int W, int H) {
     const double x0 = W * 0.25;
     sphere(c, x0, y, r, Vec3(-1.0f, 0.3f, 0.4f), Rgb(0.85f, 0.55f, 0.3f), 0.0f, Vec3(0.8f, -0.6f, 0.3f), 0.3f);
     c.arrow(x0 - r * 1.9, y - r * 0.6, x0 - r * 1.05, y - r * 0.25, kLight, 2.6);
-    for (int k = 0; k < 6; ++k) {
+    for (int k = 0; k < 5; ++k) {
         const double a = deg(-40 + 20 * k);  // around the unlit side
         const double dx = std::cos(a), dy = std::sin(a);
         c.arrow(x0 + dx * r * 1.9, y + dy * r * 1.9, x0 + dx * r * 1.08, y + dy * r * 1.08, kLightDim, 1.4);
@@ -252,7 +252,7 @@ void distance(Canvas& c, int W, int H) {
     c.dashed(lx, ly, lx + 2 * d, ly, kMuted, 1.0, 3);
     for (int k = 1; k <= 2; ++k) {
         const double rr = k * d;
-        c.arc(lx, ly, rr, -deg(30), deg(30), Rgb(0.85f), 0.8);
+        c.arc(lx, ly, rr, -deg(17), deg(17), Rgb(0.85f), 0.8);
         c.arc(lx, ly, rr, -spread, spread, kLight, 5.0);
         label(c, k == 1 ? "area A\n면적 A" : "area 4A\n면적 4A", lx + rr + 8, ly - 15, 11, kInk, Align::Left, 80);
         // The patch seen face on: 1 cell at D, 2 × 2 cells of the same size at 2D.
@@ -298,8 +298,8 @@ void diffuseCosine(Canvas& c, int W, int H) {
         if (k == 1) {
             vec(c, P, Ld, H * 0.5, kVecL, "L", 2.0);
             angle(c, P, -th, 0, H * 0.22, kInk, "θ");
-        } else {
-            label(c, "<b>L</b>", cx - 26, sy - H * 0.55, 14, kVecL, Align::Left, 30);
+        } else {  // L = N: towards the light, straight up
+            label(c, "<b>L</b> = <b>N</b>", cx + 8, sy - H * 0.5 + 18, 14, kVecL, Align::Left, 60);
         }
         label(c, k == 0 ? "θ = 0: width w, all of it\n빛을 모두 받음: cos 0 = 1" : "θ = 60°: spread over w / cos θ = 2w\n절반만 받음: cos 60° = 0.5",
               cx, sy + 10, 11, kInk, Align::Center, W * 0.42);

@@ -191,7 +191,10 @@ public:
         std::string en = f.title;
         if (single && !f.titlesEn.empty())
             en = f.titlesEn[static_cast<std::size_t>(std::find(f.numbers.begin(), f.numbers.end(), numbers[0]) - f.numbers.begin())];
-        const std::string title = ko.empty() ? escapeMarkup(en) : keepAll(escapeMarkup(ko)) + " · " + escapeMarkup(en);
+        // Formulas stay on one line: no break at the spaces around "=".
+        std::string enKept = escapeMarkup(en);
+        for (std::size_t at; (at = enKept.find(" = ")) != std::string::npos;) enKept.replace(at, 3, "\u00a0=\u00a0");
+        const std::string title = ko.empty() ? enKept : keepAll(escapeMarkup(ko)) + " · " + enKept;
         const std::string head = isNumbered(numbers) ? fmt::format("<b>그림 {} · Figure {}</b>   {}", nums, nums, title)
                                                      : fmt::format("<b>{}</b>", title);
         Canvas probe(10, 10, kPaper);

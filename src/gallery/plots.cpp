@@ -312,7 +312,7 @@ void falloff(const json& plot, FigureContext& fc) {
     if (height > 0) {
         const Vec2 p = a.at(height, 0);
         cv.dashed(p.x, a.plotTop(), p.x, a.plotBottom(), kMuted, 1.0);
-        cv.text(fmt::format("below the light, D = {:g}", height), p.x + 4, a.plotBottom() - 16, 160, 10, kMuted);
+        cv.text(fmt::format("straight below the light: D = {:g}", height), p.x + 4, a.plotTop() + 2, 200, 10, kMuted);
     }
     std::size_t k = 0;
     for (const auto& aj : plot.at("attenuations")) {
@@ -375,17 +375,17 @@ void glCalls(const json& plot, FigureContext& fc) {
     Canvas cv(W, H, kPlotBack);
     const std::string code = fmt::format(
         "<tt><span foreground='#777777'>// light: Ia, Id, Is · 광원</span>\n"
-        "glLightfv(GL_LIGHT0, <b>GL_AMBIENT</b>,  {});\n"
-        "glLightfv(GL_LIGHT0, <b>GL_DIFFUSE</b>,  {});\n"
-        "glLightfv(GL_LIGHT0, <b>GL_SPECULAR</b>, {});\n"
+        "glLightfv(GL_LIGHT0, <b>GL_AMBIENT</b>,\n          {});\n"
+        "glLightfv(GL_LIGHT0, <b>GL_DIFFUSE</b>,\n          {});\n"
+        "glLightfv(GL_LIGHT0, <b>GL_SPECULAR</b>,\n          {});\n"
         "<span foreground='#777777'>// material: Ka, Kd, Ks, n · 물체</span>\n"
-        "glMaterialfv(GL_FRONT, <b>GL_AMBIENT</b>,  {});\n"
-        "glMaterialfv(GL_FRONT, <b>GL_DIFFUSE</b>,  {});\n"
-        "glMaterialfv(GL_FRONT, <b>GL_SPECULAR</b>, {});\n"
-        "glMaterialf (GL_FRONT, <b>GL_SHININESS</b>, {:.3g});\n"
+        "glMaterialfv(GL_FRONT, <b>GL_AMBIENT</b>,\n          {});\n"
+        "glMaterialfv(GL_FRONT, <b>GL_DIFFUSE</b>,\n          {});\n"
+        "glMaterialfv(GL_FRONT, <b>GL_SPECULAR</b>,\n          {});\n"
+        "glMaterialf(GL_FRONT, <b>GL_SHININESS</b>, {:.3g});\n"
         "glEnable(GL_LIGHTING); glEnable(GL_LIGHT0);</tt>",
         l4(0), l4(1), l4(2), v4(m.ka), v4(m.kd), v4(m.ks), m.shininess);
-    cv.text(code, 8, 10, W - 12, 10.5, kInk);
+    cv.text(code, 8, 8, W - 12, 11, kInk);
     c.image = cv.toImage();
     fc.cells.push_back(std::move(c));
 }
