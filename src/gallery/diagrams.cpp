@@ -29,8 +29,6 @@ namespace {
 
 const Rgb kLight(0.95f, 0.72f, 0.1f);      // rays of light
 const Rgb kLightDim(0.85f, 0.75f, 0.45f);  // indirect light
-const Rgb kSurface(0.55f, 0.58f, 0.64f);
-const Rgb kHighlight(0.99f, 0.93f, 0.75f);
 
 constexpr double deg(double d) { return d * M_PI / 180.0; }
 
@@ -284,14 +282,11 @@ void diffuseCosine(Canvas& c, int W, int H) {
         const Vec2 Ld = fromUp(-th);
         const double foot = beam / std::cos(th);  // the beam's footprint on the surface
         c.rect(cx - foot / 2, sy - 3, foot, 6, kLight, true);
-        // The beam: parallel rays of width `beam` across it.
-        const Vec2 across(static_cast<float>(std::cos(th)), static_cast<float>(std::sin(th)));
+        // The beam: five parallel rays, `beam` wide across, landing `foot` apart.
         for (int i = 0; i <= 4; ++i) {
             const double t = -0.5 + i / 4.0;
-            const Vec2 q = P + across * static_cast<float>(t * beam) * 1.0f;
             const Vec2 qs(static_cast<float>(cx + t * foot), static_cast<float>(sy));
             const Vec2 from = qs + Ld * static_cast<float>(H * 0.45);
-            (void)q;
             c.arrow(from.x, from.y, qs.x, qs.y - 3, kLight, 1.4);
         }
         vec(c, P, fromUp(0), H * 0.5, kVecN, "N", 2.0);

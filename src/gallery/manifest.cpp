@@ -37,11 +37,7 @@ public:
         try {
             doc_ = json::parse(text_);
         } catch (const json::parse_error& e) {
-            const auto p = detail::positionOf(text_, e.byte > 0 ? e.byte - 1 : 0);
-            std::string what = e.what();
-            const auto at = what.find("syntax error");
-            throw InputError(fmt::format("{}:{}:{}: invalid JSON: {}", file_, p.line, p.column,
-                                         at == std::string::npos ? what : what.substr(at)));
+            throw InputError(detail::invalidJsonMessage(file_, text_, e.byte, e.what()));
         } catch (const json::exception& e) {
             throw InputError(fmt::format("{}: invalid JSON: {}", file_, e.what()));
         }

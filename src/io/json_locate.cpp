@@ -148,4 +148,12 @@ JsonLocations locateJson(const std::string& text) { return Locator(text).run(); 
 
 TextPosition positionOf(const std::string& text, std::size_t offset) { return positionIn(text, lineStarts(text), offset); }
 
+std::string invalidJsonMessage(const std::string& file, const std::string& text, std::size_t byte, const std::string& what) {
+    // nlohmann's message already names line and column; lead with ours for the file.
+    const TextPosition p = positionOf(text, byte > 0 ? byte - 1 : 0);
+    const auto at = what.find("syntax error");
+    return file + ":" + std::to_string(p.line) + ":" + std::to_string(p.column) + ": invalid JSON: " +
+           (at == std::string::npos ? what : what.substr(at));
+}
+
 }  // namespace shadelab::detail

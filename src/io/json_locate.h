@@ -39,4 +39,8 @@ JsonLocations locateJson(const std::string& text);
 /// Line and column of a byte offset.
 TextPosition positionOf(const std::string& text, std::size_t offset);
 
+/// "FILE:LINE:COLUMN: invalid JSON: syntax error …" for a parse error nlohmann reported at
+/// `byte` (1-based, as its parse_error::byte) with message `what`.
+std::string invalidJsonMessage(const std::string& file, const std::string& text, std::size_t byte, const std::string& what);
+
 }  // namespace shadelab::detail

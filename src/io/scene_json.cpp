@@ -756,12 +756,7 @@ Scene parseScene(const std::string& text, const std::string& fileName, const std
     try {
         doc = json::parse(text);
     } catch (const json::parse_error& e) {
-        // nlohmann's message already names line and column; lead with ours for the file.
-        const auto pos = detail::positionOf(text, e.byte > 0 ? e.byte - 1 : 0);
-        std::string what = e.what();
-        const auto colon = what.find("syntax error");
-        throw InputError(fmt::format("{}:{}:{}: invalid JSON: {}", fileName, pos.line, pos.column,
-                                     colon == std::string::npos ? what : what.substr(colon)));
+        throw InputError(detail::invalidJsonMessage(fileName, text, e.byte, e.what()));
     } catch (const json::out_of_range& e) {
         // A number too large for a double (1e400): nlohmann names the literal, not its place.
         std::string what = e.what();
