@@ -18,13 +18,6 @@ namespace shadelab::gallery {
 
 using nlohmann::json;
 
-const std::vector<std::string>& diagramNames() {
-    static const std::vector<std::string> names{"pipeline",       "paths-of-light", "illumination-model", "ambient",
-                                                "distance",       "diffuse-cosine", "mirror",             "phong-angle",
-                                                "vertex-normal",  "gouraud-interpolation", "edge-normals"};
-    return names;
-}
-
 namespace {
 
 const Rgb kLight(0.95f, 0.72f, 0.1f);      // rays of light
@@ -519,47 +512,53 @@ void edgeNormals(Canvas& c, int W, int H) {
            W * 0.55, 12, W * 0.45 - 6, 10.5, kInk);
 }
 
+// The drawings, by the name figures.json gives them.
+struct Entry {
+    const char* name;
+    void (*draw)(Canvas&, int, int);
+    const char *label, *alt;
+};
+const Entry kEntries[] = {
+    {"pipeline", pipeline, "lighting and shading in the GL pipeline",
+     "the GL pipeline as boxes: vertices, modelview transform, lighting (highlighted), projection and clipping, viewport and "
+     "rasterization, shading (highlighted), frame buffer"},
+    {"paths-of-light", pathsOfLight, "at a surface: absorbed, reflected, transmitted",
+     "a ray from the sun meets a slab: part is reflected to an eye, part is refracted through it, part is absorbed"},
+    {"illumination-model", illuminationModel, "direct light (local) and light from other surfaces (global)",
+     "a light, a sphere on a floor and an eye; a solid ray goes light–sphere–eye, a dashed one light–floor–sphere–eye"},
+    {"ambient", ambient, "many indirect paths, modelled as one constant",
+     "left, a sphere lit from the left with many small arrows of indirect light onto its dark side; right, the same sphere "
+     "with a constant Ka·Ia lifting the dark side"},
+    {"distance", distance, "twice as far: four times the area",
+     "rays from a point light cut an arc of area A at distance D and of area 4A at distance 2D"},
+    {"diffuse-cosine", diffuseCosine, "a beam of width w covers w / cos θ",
+     "the same beam of parallel rays hits a surface head on and at 60°: at 60° it covers twice the length, half as bright"},
+    {"mirror", mirror, "angle of incidence = angle of reflection",
+     "L and R at equal angles θ on either side of N on a mirror; an eye on R sees the light, one off R does not"},
+    {"phong-angle", phongAngle, "φ: the angle between R and V",
+     "N, L and R with their angles θ, and V at the angle φ from R"},
+    {"vertex-normal", vertexNormal, "n: the average of n1 … n4",
+     "four shaded faces meet at a raised vertex; each has its normal n1 to n4, the vertex has their normalized sum n"},
+    {"gouraud-interpolation", gouraudInterpolation, "I1, I2, I3 → Ia, Ib → Ip",
+     "a triangle filled by interpolating vertex intensities I1, I2, I3; a scanline crosses its edges at Ia and Ib, Ip between, "
+     "with the formulas"},
+    {"edge-normals", edgeNormals, "N1, N2, N3 → Na, Nb → Np",
+     "a triangle with vertex normals N1 to N3; on a scanline the edge normals Na and Nb and between them Np, with the formulas"},
+};
+
 }  // namespace
+
+const std::vector<std::string>& diagramNames() {
+    static const std::vector<std::string> names = namesOf(kEntries);
+    return names;
+}
 
 void addDiagram(const json& plot, FigureContext& fc) {
     const std::string name = plot.at("name").get<std::string>();
-    const int W = fc.width(), H = fc.height();
-    Canvas c(W, H, kPlotBack);
-    struct Entry {
-        const char* name;
-        void (*draw)(Canvas&, int, int);
-        const char *label, *alt;
-    };
-    static const Entry entries[] = {
-        {"pipeline", pipeline, "lighting and shading in the GL pipeline",
-         "the GL pipeline as boxes: vertices, modelview transform, lighting (highlighted), projection and clipping, viewport and "
-         "rasterization, shading (highlighted), frame buffer"},
-        {"paths-of-light", pathsOfLight, "at a surface: absorbed, reflected, transmitted",
-         "a ray from the sun meets a slab: part is reflected to an eye, part is refracted through it, part is absorbed"},
-        {"illumination-model", illuminationModel, "direct light (local) and light from other surfaces (global)",
-         "a light, a sphere on a floor and an eye; a solid ray goes light–sphere–eye, a dashed one light–floor–sphere–eye"},
-        {"ambient", ambient, "many indirect paths, modelled as one constant",
-         "left, a sphere lit from the left with many small arrows of indirect light onto its dark side; right, the same sphere "
-         "with a constant Ka·Ia lifting the dark side"},
-        {"distance", distance, "twice as far: four times the area",
-         "rays from a point light cut an arc of area A at distance D and of area 4A at distance 2D"},
-        {"diffuse-cosine", diffuseCosine, "a beam of width w covers w / cos θ",
-         "the same beam of parallel rays hits a surface head on and at 60°: at 60° it covers twice the length, half as bright"},
-        {"mirror", mirror, "angle of incidence = angle of reflection",
-         "L and R at equal angles θ on either side of N on a mirror; an eye on R sees the light, one off R does not"},
-        {"phong-angle", phongAngle, "φ: the angle between R and V",
-         "N, L and R with their angles θ, and V at the angle φ from R"},
-        {"vertex-normal", vertexNormal, "n: the average of n1 … n4",
-         "four shaded faces meet at a raised vertex; each has its normal n1 to n4, the vertex has their normalized sum n"},
-        {"gouraud-interpolation", gouraudInterpolation, "I1, I2, I3 → Ia, Ib → Ip",
-         "a triangle filled by interpolating vertex intensities I1, I2, I3; a scanline crosses its edges at Ia and Ib, Ip between, "
-         "with the formulas"},
-        {"edge-normals", edgeNormals, "N1, N2, N3 → Na, Nb → Np",
-         "a triangle with vertex normals N1 to N3; on a scanline the edge normals Na and Nb and between them Np, with the formulas"},
-    };
-    for (const Entry& e : entries)
+    for (const Entry& e : kEntries)
         if (name == e.name) {
-            e.draw(c, W, H);
+            Canvas c(fc.width(), fc.height(), kPlotBack);
+            e.draw(c, fc.width(), fc.height());
             Cell cell = fc.cell(plot, "diagram", e.label, e.alt);
             cell.image = c.toImage();
             fc.cells.push_back(std::move(cell));

@@ -53,6 +53,9 @@ struct Manifest {
     std::vector<FigureSpec> figures;
 };
 
+/// Whether a figure's number is one of the chapter's ("10-29"), not a name ("10-microfacet").
+inline bool isChapterNumber(const std::string& n) { return n.find_first_not_of("0123456789-") == std::string::npos; }
+
 /// Reads figures.json; every error names file:line:column and the key path (InputError).
 Manifest readManifest(const std::string& path);
 
@@ -87,6 +90,14 @@ struct FigureContext {
 void addPlot(const nlohmann::json& plot, FigureContext& fc);     // plots.cpp: dispatches every kind
 void addProfile(const nlohmann::json& plot, FigureContext& fc);  // profile.cpp
 void addDiagram(const nlohmann::json& plot, FigureContext& fc);  // diagrams.cpp
+
+/// The `name`s of a table of named entries, in order.
+template <class Entry, std::size_t N>
+std::vector<std::string> namesOf(const Entry (&table)[N]) {
+    std::vector<std::string> out;
+    for (const Entry& e : table) out.push_back(e.name);
+    return out;
+}
 
 /// The plot kinds and the diagram names figures.json may use.
 const std::vector<std::string>& plotKinds();

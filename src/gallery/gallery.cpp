@@ -90,8 +90,7 @@ std::string keepAll(const std::string& s) {
 }
 
 bool isNumbered(const std::vector<std::string>& numbers) {
-    return std::all_of(numbers.begin(), numbers.end(),
-                       [](const std::string& n) { return n.find_first_not_of("0123456789-") == std::string::npos; });
+    return std::all_of(numbers.begin(), numbers.end(), isChapterNumber);
 }
 
 class Builder {

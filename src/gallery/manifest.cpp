@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
 #include <shadelab/error.h>
 
@@ -60,11 +61,7 @@ public:
         for (const auto& [k, v] : j.items()) {
             bool ok = false;
             for (const char* n : known) ok |= k == n;
-            if (!ok) {
-                std::string list;
-                for (const char* n : known) list += (list.empty() ? "" : ", ") + std::string(n);
-                fail(join(path, k), fmt::format("unknown key; expected one of {}", list), true);
-            }
+            if (!ok) fail(join(path, k), fmt::format("unknown key; expected one of {}", fmt::join(known, ", ")), true);
         }
     }
 
@@ -139,16 +136,18 @@ private:
     detail::JsonLocations locations_;
 };
 
+// Fails at `path` unless `value` is one of `choices`, listing them.
+void oneOf(const Reader& r, const std::string& path, const std::string& value, const std::vector<std::string>& choices,
+           const char* what) {
+    if (std::find(choices.begin(), choices.end(), value) != choices.end()) return;
+    r.fail(path, fmt::format("unknown {} \"{}\"; expected one of {}", what, value, fmt::join(choices, ", ")));
+}
+
 // A plot's keys, by kind ("figure" and "label" are allowed on every kind).
 void readPlot(const Reader& r, const json& p, const std::string& path, std::size_t panels) {
     r.object(p, path);
     const std::string kind = r.str(p, "kind", path, true, "\"falloff\"");
-    const auto& kinds = plotKinds();
-    if (std::find(kinds.begin(), kinds.end(), kind) == kinds.end()) {
-        std::string list;
-        for (const auto& k : kinds) list += (list.empty() ? "" : ", ") + k;
-        r.fail(join(path, "kind"), fmt::format("unknown plot kind \"{}\"; expected one of {}", kind, list));
-    }
+    oneOf(r, join(path, "kind"), kind, plotKinds(), "plot kind");
     r.str(p, "figure", path, false);
     r.str(p, "label", path, false);
     auto panel = [&](bool required) {
@@ -202,13 +201,7 @@ void readPlot(const Reader& r, const json& p, const std::string& path, std::size
         if (panels == 0) r.fail(path, "\"emitters\" draws the lights on the rendered panels, and this figure has none");
     } else if (kind == "diagram") {
         r.onlyKeys(p, path, {"kind", "figure", "label", "name"});
-        const std::string name = r.str(p, "name", path, true, "\"pipeline\"");
-        const auto& names = diagramNames();
-        if (std::find(names.begin(), names.end(), name) == names.end()) {
-            std::string list;
-            for (const auto& k : names) list += (list.empty() ? "" : ", ") + k;
-            r.fail(join(path, "name"), fmt::format("unknown diagram \"{}\"; expected one of {}", name, list));
-        }
+        oneOf(r, join(path, "name"), r.str(p, "name", path, true, "\"pipeline\""), diagramNames(), "diagram");
     }
 }
 

@@ -1,6 +1,8 @@
 // index.html: the figures grouped by the chapter's sections, with a table of contents; Korean
 // first, as the chapter, then English; what to look for under each image; how to reproduce a
 // panel folded away. Self-contained: no script or style from elsewhere, so it works offline.
+#include <algorithm>
+
 #include <fmt/format.h>
 
 #include <sstream>
@@ -30,9 +32,7 @@ std::string esc(const std::string& s) {
 std::string s(const json& j, const char* key) { return j.contains(key) && j[key].is_string() ? j[key].get<std::string>() : ""; }
 
 bool numbered(const json& numbers) {
-    for (const auto& n : numbers)
-        if (n.get<std::string>().find_first_not_of("0123456789-") != std::string::npos) return false;
-    return true;
+    return std::all_of(numbers.begin(), numbers.end(), [](const json& n) { return isChapterNumber(n.get<std::string>()); });
 }
 
 std::string numberList(const json& numbers) {

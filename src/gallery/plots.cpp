@@ -29,11 +29,6 @@ Cell FigureContext::cell(const json& plot, const std::string& kind, const std::s
     return c;
 }
 
-const std::vector<std::string>& plotKinds() {
-    static const std::vector<std::string> kinds{"vectors", "polar-diffuse", "polar-specular", "cosine-power", "falloff", "profile",
-                                                "perceived", "mach-bands", "matrices", "gl-calls", "channels", "emitters", "contours", "wireframe", "diagram"};
-    return kinds;
-}
 
 Vec2 Axes::at(double u, double v) const {
     const double px = plotLeft() + (u - u0) / (u1 - u0) * (plotRight() - plotLeft());
@@ -81,6 +76,22 @@ void drawLegend(Canvas& c, double right, double top, const std::vector<std::stri
 }
 
 namespace {
+
+// World points to a panel's pixels, through its scene's camera (and an object's transform).
+struct PanelView {
+    Mat4 m;
+    int W, H;
+    PanelView(const Scene& s, int w, int h) : m(projectionMatrix(s.camera, float(w) / float(h)) * viewMatrix(s.camera)), W(w), H(h) {}
+    PanelView(const Mat4& matrix, int w, int h) : m(matrix), W(w), H(h) {}
+    PanelView of(const Object& o) const { return {m * modelMatrix(o.transform), W, H}; }
+    /// False for a point behind the camera.
+    bool project(Vec3 p, Vec2& out) const {
+        const Vec4 c4 = m * Vec4(p, 1.0f);
+        if (c4.w <= 1e-4f) return false;
+        out = Vec2((c4.x / c4.w + 1.0f) * 0.5f * W, (1.0f - c4.y / c4.w) * 0.5f * H);
+        return true;
+    }
+};
 
 std::vector<Rgb> palette(std::size_t n) {
     std::vector<Rgb> out;
@@ -150,29 +161,25 @@ void vectors(const json& plot, FigureContext& fc) {
     if (!r.hit || r.evaluations.empty() || r.evaluations[0].lights.empty())
         throw InputError(fmt::format("figure {}: vectors: pixel {},{} shows no lit surface", fc.figure.numbers.front(), px, py));
     const Evaluation& e = r.evaluations[0];
-    const Mat4 vp = projectionMatrix(s.camera, float(W) / float(H)) * viewMatrix(s.camera);
-    auto project = [&](Vec3 p) {
-        const Vec4 c4 = vp * Vec4(p, 1.0f);
-        return Vec2((c4.x / c4.w + 1.0f) * 0.5f * W, (1.0f - c4.y / c4.w) * 0.5f * H);
-    };
     const LightTerms& t = e.lights[0];
     const Vec3 N = e.at.N, L = t.inc.L, V = e.at.V;
     const Vec3 R = 2.0f * glm::dot(N, L) * N - L;  // R and H as the chapter defines them
     const Vec3 Hv = glm::normalize(L + V);
     const std::pair<const char*, Vec3> vecs[] = {{"N", N}, {"L", L}, {"V", V}, {"R", R}, {"H", Hv}};
-    const Rgb bright[] = {{0.95f, 0.95f, 0.95f}};
+    const Rgb mark(0.95f);  // below 255: the exposure rule counts what is drawn on a render too
     const Rgb dark[] = {kVecN, kVecL, kVecV, kVecR, kVecH};
 
     // On the render only the point: the plane of N, L and V contains the eye, so seen from
     // the eye all five vectors lie along one line through it.
     Canvas cv(W, H, kPaper);
     cv.image(fc.cells[pi].image, 0, 0);
-    const Vec2 o = project(e.at.P);
+    Vec2 o;
+    PanelView(s, W, H).project(e.at.P, o);  // in front of the camera: the probe hit it
     json dirs;
     for (int k = 0; k < 5; ++k) dirs[vecs[k].first] = {vecs[k].second.x, vecs[k].second.y, vecs[k].second.z};
-    cv.circle(o.x, o.y, 7, bright[0], false);
-    cv.circle(o.x, o.y, 2, bright[0], true);
-    cv.text("<b>P</b>", o.x + 9, o.y - 20, 30, 14, bright[0]);
+    cv.circle(o.x, o.y, 7, mark, false);
+    cv.circle(o.x, o.y, 2, mark, true);
+    cv.text("<b>P</b>", o.x + 9, o.y - 20, 30, 14, mark);
     fc.cells[pi].image = cv.toImage();
     fc.cells[pi].alt = fmt::format("the lit sphere with the probed point P (pixel {}, {}) marked", px, py);
 
@@ -182,10 +189,10 @@ void vectors(const json& plot, FigureContext& fc) {
     const float outOfPlane = glm::dot(V, glm::normalize(glm::cross(N, e2)));
     const double theta = std::acos(std::clamp(double(glm::dot(N, L)), -1.0, 1.0)) * 180.0 / M_PI;
     const double phi = std::acos(std::clamp(double(glm::dot(R, V)), -1.0, 1.0)) * 180.0 / M_PI;
-    Cell d = fc.cell(plot, "diagram", "the same vectors in the plane of N and L", "");
-    d.label = "the same vectors in the plane of N, L and V";
-    d.alt = fmt::format("N up from the surface; L at θ = {:.0f}° on one side, R at θ on the other, V at φ = {:.0f}° from R, H between L and V",
-                        theta, phi);
+    Cell d = fc.cell(plot, "diagram", "the same vectors in the plane of N, L and V",
+                     fmt::format("N up from the surface; L at θ = {:.0f}° on one side, R at θ on the other, V at φ = {:.0f}° "
+                                 "from R, H between L and V",
+                                 theta, phi));
     Canvas dv(W, H, kPlotBack);
     const double cx = W / 2.0, cy = H - 40.0, radius = std::min(W / 2.0 - 40.0, H - 90.0);
     dv.line(30, cy, W - 30, cy, kInk, 2.0);
@@ -452,18 +459,12 @@ void emitters(const json& /*plot*/, FigureContext& fc) {
     for (std::size_t pi = 0; pi < fc.scenes.size(); ++pi) {
         if (fc.cells[pi].kind != "render") continue;
         const Scene& s = fc.scenes[pi];
-        const Mat4 vp = projectionMatrix(s.camera, float(W) / float(H)) * viewMatrix(s.camera);
-        auto project = [&](Vec3 p, Vec2& out) {
-            const Vec4 c4 = vp * Vec4(p, 1.0f);
-            if (c4.w <= 1e-4f) return false;
-            out = Vec2((c4.x / c4.w + 1.0f) * 0.5f * W, (1.0f - c4.y / c4.w) * 0.5f * H);
-            return true;
-        };
+        const PanelView view(s, W, H);
         Canvas cv(W, H, kPaper);
         cv.image(fc.cells[pi].image, 0, 0);
         auto dot = [&](Vec3 p, double r) {
             Vec2 q;
-            if (!project(p, q)) return;
+            if (!view.project(p, q)) return;
             cv.circle(q.x, q.y, r + (r > 2 ? 3 : 1), Rgb(0.55f, 0.45f, 0.15f), true);
             cv.circle(q.x, q.y, r, glow, true);
         };
@@ -471,7 +472,7 @@ void emitters(const json& /*plot*/, FigureContext& fc) {
             if (const auto* pl = std::get_if<PointLight>(&light)) {
                 dot(pl->position, 4);
                 Vec2 q;
-                if (project(pl->position, q))  // it radiates in all directions
+                if (view.project(pl->position, q))  // it radiates in all directions
                     for (int k = 0; k < 8; ++k) {
                         const double a = k * M_PI / 4 + M_PI / 8;
                         cv.arrow(q.x + 9 * std::cos(a), q.y + 9 * std::sin(a), q.x + 24 * std::cos(a), q.y + 24 * std::sin(a), edge, 1.2);
@@ -491,12 +492,12 @@ void emitters(const json& /*plot*/, FigureContext& fc) {
                         if (d.y >= -1e-4f) continue;
                         const Vec3 g = sl->position + d * (-sl->position.y / d.y);
                         Vec2 q;
-                        if (project(g, q)) ring.push_back(q);
+                        if (view.project(g, q)) ring.push_back(q);
                     }
                     cv.polyline(ring, edge, 1.2);
                     for (int k = 0; k < 4 && ring.size() > 8; ++k) {  // four generators of the cone
                         Vec2 apex;
-                        if (!project(sl->position, apex)) break;
+                        if (!view.project(sl->position, apex)) break;
                         const Vec2 q = ring[ring.size() * static_cast<std::size_t>(k) / 4];
                         cv.dashed(apex.x, apex.y, q.x, q.y, edge, 0.8, 3);
                     }
@@ -508,14 +509,14 @@ void emitters(const json& /*plot*/, FigureContext& fc) {
                 for (int k = -2; k <= 2; ++k) {
                     const Vec3 end = s.camera.target + side * (0.9f * float(k)) + Vec3(0, 0.3f, 0);
                     Vec2 a, b;
-                    if (project(end - d * 1.4f, a) && project(end - d * 0.35f, b)) cv.arrow(a.x, a.y, b.x, b.y, edge, 1.6);
+                    if (view.project(end - d * 1.4f, a) && view.project(end - d * 0.35f, b)) cv.arrow(a.x, a.y, b.x, b.y, edge, 1.6);
                 }
             } else if (const auto* al = std::get_if<AreaLight>(&light)) {
                 const Vec3 c0 = al->position - 0.5f * al->edgeU - 0.5f * al->edgeV;
                 std::vector<Vec2> rect;
                 for (Vec3 corner : {c0, c0 + al->edgeU, c0 + al->edgeU + al->edgeV, c0 + al->edgeV}) {
                     Vec2 q;
-                    if (project(corner, q)) rect.push_back(q);
+                    if (view.project(corner, q)) rect.push_back(q);
                 }
                 if (rect.size() == 4 && al->samplesU * al->samplesV > 1) cv.polygon(rect, edge, false, 1.4);
                 for (int j = 0; j < al->samplesV; ++j)
@@ -534,19 +535,15 @@ void wireframe(const json& plot, FigureContext& fc) {
     const int W = fc.width(), H = fc.height();
     const std::size_t pi = plot.value("panel", 0);
     const Scene& s = fc.scenes.at(pi);
-    const Mat4 vp = projectionMatrix(s.camera, float(W) / float(H)) * viewMatrix(s.camera);
+    const PanelView view(s, W, H);
     Canvas cv(W, H, kPaper);
     cv.image(fc.cells[pi].image, 0, 0);
     const Rgb edgeColor(0.95f, 0.75f, 0.3f);
     for (const Object& o : s.objects) {
-        const Mat4 mvp = vp * modelMatrix(o.transform);
+        const PanelView model = view.of(o);
         std::vector<Vec2> at(o.mesh.positions.size());
         std::vector<bool> seen(o.mesh.positions.size());
-        for (std::size_t v = 0; v < at.size(); ++v) {
-            const Vec4 c4 = mvp * Vec4(o.mesh.positions[v], 1.0f);
-            seen[v] = c4.w > 1e-4f;
-            if (seen[v]) at[v] = Vec2((c4.x / c4.w + 1.0f) * 0.5f * W, (1.0f - c4.y / c4.w) * 0.5f * H);
-        }
+        for (std::size_t v = 0; v < at.size(); ++v) seen[v] = model.project(o.mesh.positions[v], at[v]);
         for (std::size_t f = 0; f < o.mesh.faceCount(); ++f) {
             std::vector<Vec2> poly;
             bool all = true;
@@ -586,18 +583,16 @@ void contours(const json& plot, FigureContext& fc) {
         json own = json::array();
         for (std::size_t k = 0; k < levels.size(); ++k) {
             const double t = levels[k] * peak;
-            auto above = [&](int x, int y) { return lum[static_cast<std::size_t>(y) * W + x] >= t; };
-            Image marked = img;
+            auto above = [&](int x, int y) { return lum[static_cast<std::size_t>(y) * W + x] >= t; };  // of the clean render
             int area = 0;
             for (int y = 1; y + 1 < H; ++y)
                 for (int x = 1; x + 1 < W; ++x) {
                     area += above(x, y);
                     if (above(x, y) && (!above(x - 1, y) || !above(x + 1, y) || !above(x, y - 1) || !above(x, y + 1))) {
-                        std::uint8_t* q = marked.pixel(x, y);
+                        std::uint8_t* q = img.pixel(x, y);
                         for (int c = 0; c < 3; ++c) q[c] = static_cast<std::uint8_t>(std::lround(255 * (&colors[k % 4].r)[c]));
                     }
                 }
-            img = std::move(marked);
             own.push_back(std::sqrt(area / M_PI));  // the radius of a disc of that area, in pixels
         }
         radii.push_back(own);
@@ -605,23 +600,29 @@ void contours(const json& plot, FigureContext& fc) {
     fc.data["contours"] = {{"levels", levels}, {"radius_px", radii}};
 }
 
+// Every plot kind figures.json may name, and what draws it.
+struct PlotKind {
+    const char* name;
+    void (*draw)(const json&, FigureContext&);
+};
+const PlotKind kPlotKinds[] = {
+    {"vectors", vectors},     {"polar-diffuse", polarDiffuse}, {"polar-specular", polarSpecular}, {"cosine-power", cosinePower},
+    {"falloff", falloff},     {"profile", addProfile},         {"perceived", addProfile},         {"mach-bands", addProfile},
+    {"matrices", matrices},   {"gl-calls", glCalls},           {"channels", channels},            {"emitters", emitters},
+    {"contours", contours},   {"wireframe", wireframe},        {"diagram", addDiagram},
+};
+
 }  // namespace
+
+const std::vector<std::string>& plotKinds() {
+    static const std::vector<std::string> names = namesOf(kPlotKinds);
+    return names;
+}
 
 void addPlot(const json& plot, FigureContext& fc) {
     const std::string kind = plot.at("kind").get<std::string>();
-    if (kind == "vectors") vectors(plot, fc);
-    else if (kind == "polar-diffuse") polarDiffuse(plot, fc);
-    else if (kind == "polar-specular") polarSpecular(plot, fc);
-    else if (kind == "cosine-power") cosinePower(plot, fc);
-    else if (kind == "falloff") falloff(plot, fc);
-    else if (kind == "matrices") matrices(plot, fc);
-    else if (kind == "gl-calls") glCalls(plot, fc);
-    else if (kind == "channels") channels(plot, fc);
-    else if (kind == "emitters") emitters(plot, fc);
-    else if (kind == "contours") contours(plot, fc);
-    else if (kind == "wireframe") wireframe(plot, fc);
-    else if (kind == "profile" || kind == "perceived" || kind == "mach-bands") addProfile(plot, fc);
-    else if (kind == "diagram") addDiagram(plot, fc);
+    for (const PlotKind& k : kPlotKinds)
+        if (kind == k.name) return k.draw(plot, fc);
 }
 
 }  // namespace shadelab::gallery
