@@ -181,7 +181,7 @@ if(SHADELAB_BUILD_VIEWER AND SHADELAB_WITH_GL)
     pkg_check_modules(IMGUI IMPORTED_TARGET imgui)
     if(glfw3_FOUND AND IMGUI_FOUND)
         add_executable(shadelab-view apps/view/main.cpp apps/view/app.cpp apps/view/panels.cpp apps/view/script.cpp apps/view/text.cpp)
-        target_link_libraries(shadelab-view PRIVATE shadelab::io shadelab::backends PkgConfig::IMGUI glfw PkgConfig::EPOXY
+        target_link_libraries(shadelab-view PRIVATE shadelab::io shadelab::backends shadelab::gallery PkgConfig::IMGUI glfw PkgConfig::EPOXY
                                                     CLI11::CLI11 fmt::fmt ${CMAKE_DL_LIBS} shadelab::warnings)
         target_include_directories(shadelab-view PRIVATE ${PROJECT_SOURCE_DIR}/src)
         target_compile_definitions(shadelab-view PRIVATE SHADELAB_GALLERY_DIR="${PROJECT_SOURCE_DIR}/scenes/gallery"

@@ -10,6 +10,8 @@
 #include <optional>
 #include <sstream>
 
+#include <unistd.h>
+
 #include <epoxy/gl.h>
 #define GLFW_INCLUDE_NONE
 #include <GLFW/glfw3.h>
@@ -24,6 +26,7 @@
 
 #include <shadelab/backend.h>
 #include <shadelab/error.h>
+#include <shadelab/gallery.h>
 #include <shadelab/material.h>
 #include <shadelab/microfacet.h>
 #include <shadelab/names.h>
@@ -31,8 +34,10 @@
 #include <shadelab/probe.h>
 #include <shadelab/probe_json.h>
 #include <shadelab/scene_document.h>
+#include <shadelab/texture.h>
 
 #include "app.h"
+#include "gallery/manifest.h"
 #include "util/keep_loaded.h"
 #include "text.h"
 
@@ -153,30 +158,37 @@ void App::loadPresets() {
             if (e.path().extension() == ".json") demoScenes_.push_back(e.path().string());
     std::sort(demoScenes_.begin(), demoScenes_.end());
     const std::string manifest = opt_.galleryDir + "/figures.json";
-    std::ifstream in(manifest);
-    if (!in) return;
+    if (!fs::exists(manifest)) return;
     try {
-        const Json m = Json::parse(in);
-        for (const Json& f : m.at("figures")) {
-            if (!f.contains("scene")) continue;
-            Figure fig;
-            for (const Json& n : f.at("numbers")) fig.numbers += (fig.numbers.empty() ? "" : ", ") + n.get<std::string>();
-            fig.title = f.value("title", "");
-            fig.captionEn = f.value("caption_en", "");
-            fig.captionKo = f.value("caption_ko", "");
-            fig.scene = opt_.galleryDir + "/" + f.at("scene").get<std::string>();
-            if (f.contains("panels"))
-                for (const Json& p : f["panels"]) {
-                    std::vector<std::string> sets;
-                    if (p.contains("set"))
-                        for (const Json& s : p["set"]) sets.push_back(s.get<std::string>());
-                    fig.panels.emplace_back(p.value("label", ""), sets);
-                }
-            figures_.push_back(std::move(fig));
-        }
+        // The gallery's own reader: the same figures, checked the same way (located errors).
+        const gallery::Manifest m = gallery::readManifest(manifest);
+        for (const gallery::FigureSpec& spec : m.figures)
+            for (std::size_t n = 0; n < spec.numbers.size(); ++n) {
+                Figure fig;
+                fig.number = spec.numbers[n];
+                for (const std::string& num : spec.numbers) fig.numbers += (fig.numbers.empty() ? "" : ", ") + num;
+                fig.title = n < spec.titlesEn.size() ? spec.titlesEn[n] : spec.title;
+                fig.titleKo = spec.titleKo;
+                fig.captionEn = spec.captionEn;
+                fig.captionKo = spec.captionKo;
+                if (!spec.scene.empty()) fig.scene = opt_.galleryDir + "/" + spec.scene;
+                // The panels tagged with this number; a number drawn by plots alone (or a figure
+                // whose panels are not tagged) gets all of them.
+                for (int pass = 0; pass < 2 && fig.panels.empty(); ++pass)
+                    for (const gallery::PanelSpec& p : spec.panels)
+                        if (pass == 1 || p.figure == fig.number)
+                            fig.panels.push_back({p.label, p.scene.empty() ? "" : opt_.galleryDir + "/" + p.scene, p.sets});
+                figures_.push_back(std::move(fig));
+            }
     } catch (const std::exception& e) {
-        status_ = fmt::format("{}: {}", manifest, e.what());
+        status_ = e.what();
     }
+}
+
+std::optional<std::size_t> App::findFigure(const std::string& number) const {
+    for (std::size_t i = 0; i < figures_.size(); ++i)
+        if (figures_[i].number == number) return i;
+    return std::nullopt;
 }
 
 // --- scene -------------------------------------------------------------------------------------
@@ -252,13 +264,27 @@ void App::setSplit(const std::vector<std::string>& words) {
 
 void App::openFigure(std::size_t index) {
     const Figure& f = figures_.at(index);
+    if (f.scene.empty()) {  // a drawing: shown over the current scene, which stays
+        showDrawing(index);
+        return;
+    }
     openScene(f.scene);
     if (pending_ != Pending::None) return;
+    closeDrawing();
     std::vector<Pane> panes;
-    for (const auto& [label, sets] : f.panels) {
+    for (const Figure::Panel& fp : f.panels) {
         Pane p;
-        p.label = label;
-        for (const std::string& s : sets) p.sets.push_back(parseOverride(s));
+        p.label = fp.label;
+        for (const std::string& s : fp.sets) p.sets.push_back(parseOverride(s));
+        if (!fp.scene.empty()) {
+            try {
+                auto own = std::make_shared<SceneDocument>();
+                own->openFile(fp.scene);
+                p.own = std::move(own);
+            } catch (const std::exception& e) {
+                p.error = e.what();
+            }
+        }
         panes.push_back(std::move(p));
         if (panes.size() == 4) break;  // at most four side by side
     }
@@ -266,8 +292,47 @@ void App::openFigure(std::size_t index) {
     panes_ = std::move(panes);
     dividers_.clear();
     for (std::size_t i = 1; i < panes_.size(); ++i) dividers_.push_back(static_cast<float>(i) / static_cast<float>(panes_.size()));
-    splitName_ = fmt::format("figure {}", f.numbers);
+    splitName_ = fmt::format("figure {}", f.number);
     figure_ = index;
+}
+
+// The gallery draws the figure (its diagrams and plots, with cairo and pango) into a folder of
+// its own; the image is read back and the folder removed.
+void App::showDrawing(std::size_t index) {
+    const Figure& f = figures_.at(index);
+    closeDrawing();
+    const fs::path dir = fs::temp_directory_path() / fmt::format("shadelab-view-{}-{}", static_cast<long>(getpid()), f.number);
+    try {
+        GalleryOptions go;
+        go.outDir = dir.string();
+        go.sceneDir = opt_.galleryDir;
+        go.only = {f.number};
+        makeGallery(go);
+        Drawing d;
+        d.figure = index;
+        // As a texture file without decoding (linear = byte / 255), row 0 at the bottom.
+        const std::shared_ptr<Texture> t = loadTexture((dir / figureFileName(f.number)).string(), false);
+        const TextureLevel& l = t->levels.at(0);
+        d.image.width = l.width;
+        d.image.height = l.height;
+        d.image.rgb.resize(static_cast<std::size_t>(l.width) * l.height * 3);
+        for (int y = 0; y < l.height; ++y)
+            for (int x = 0; x < l.width; ++x)
+                for (int c = 0; c < 3; ++c)
+                    d.image.rgb[(static_cast<std::size_t>(y) * l.width + x) * 3 + c] =
+                        static_cast<unsigned char>(std::lround(255.0f * l.rgb[(static_cast<std::size_t>(l.height - 1 - y) * l.width + x) * 3 + c]));
+        drawing_ = std::move(d);
+        status_ = fmt::format(fmt::runtime(tr("figure {}: a drawing of the chapter, nothing to light")), f.number);
+    } catch (const std::exception& e) {
+        status_ = e.what();
+    }
+    std::error_code ec;
+    fs::remove_all(dir, ec);
+}
+
+void App::closeDrawing() {
+    if (drawing_ && drawing_->texture) glDeleteTextures(1, &drawing_->texture);
+    drawing_.reset();
 }
 
 // --- drawing -----------------------------------------------------------------------------------
@@ -300,7 +365,12 @@ void App::paneColumns(std::size_t i, int W, int& x0, int& x1) const {
 
 // The pane's scene: the document read with the pane's settings, at the view's size.
 void App::updateScene(Pane& p, int W, int H) {
-    if (p.sceneVersion != doc_.version()) {
+    if (p.own) {
+        if (p.sceneVersion == 0) {  // read once: the main document's edits do not reach it
+            p.own->readWith(p.sets, p.scene, p.cache);
+            p.sceneVersion = 1;
+        }
+    } else if (p.sceneVersion != doc_.version()) {
         doc_.readWith(p.sets, p.scene, p.cache);
         if (p.shading) {
             p.scene.render.shading = *p.shading;
@@ -453,12 +523,17 @@ bool App::project(Vec3 p, ImVec2& out, std::size_t pane) const {
     int x0 = 0, x1 = 0;
     paneColumns(std::min(pane, panes_.size() - 1), static_cast<int>(vw), x0, x1);
     const float pw = static_cast<float>(std::max(1, x1 - x0));
-    const Camera& c = doc_.scene().camera;
+    const Camera& c = paneScene(std::min(pane, panes_.size() - 1)).camera;
     const Vec4 clip = projectionMatrix(c, pw / vh) * viewMatrix(c) * Vec4(p, 1.0f);
     if (clip.w <= 1e-6f) return false;
     const float nx = clip.x / clip.w, ny = clip.y / clip.w;
     out = ImVec2(vx + static_cast<float>(x0) + (nx * 0.5f + 0.5f) * pw, vy + (1.0f - (ny * 0.5f + 0.5f)) * vh);
     return true;
+}
+
+const Scene& App::paneScene(std::size_t i) const {
+    const Pane& p = panes_.at(i);
+    return p.w > 0 && (p.own || p.sceneVersion == doc_.version()) ? p.scene : doc_.scene();
 }
 
 // A click at view pixel (x, y): the probe of the pane under it, at the pane's own pixel.
@@ -611,6 +686,7 @@ void App::frame() {
     panelMain();
     panelProbe();
     panelHelp();
+    panelDrawing();
     modals();
     handleViewInput();
 
@@ -737,14 +813,12 @@ int App::run() {
     int code = 0;
     loadPresets();
     if (!opt_.figure.empty()) {
-        const auto it = std::find_if(figures_.begin(), figures_.end(), [&](const Figure& f) {
-            return (", " + f.numbers + ",").find(", " + opt_.figure + ",") != std::string::npos;
-        });
-        if (it == figures_.end()) {
+        const std::optional<std::size_t> it = findFigure(opt_.figure);
+        if (!it) {
             std::fprintf(stderr, "shadelab-view: --figure %s: no gallery figure has that number\n", opt_.figure.c_str());
             code = 2;
         } else {
-            openFigure(static_cast<std::size_t>(it - figures_.begin()));
+            openFigure(*it);
         }
     }
 

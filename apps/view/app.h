@@ -41,6 +41,9 @@ struct Pane {
     std::optional<ShadingMode> shading;
     std::optional<ReflectionModel> reflection;
     std::string backend;  // empty: the view's backend
+    // A gallery panel's own scene file (figure 10-46's corrugated surface beside the smooth
+    // one): the pane shows it as the gallery renders it; edits go to the main document.
+    std::shared_ptr<const SceneDocument> own;
     ShapeCache cache;
     Scene scene;
     std::string error;
@@ -114,6 +117,9 @@ private:
     std::size_t paneAt(int x) const;
     std::pair<int, int> saveSize() const;
     bool project(Vec3 p, ImVec2& out, std::size_t pane) const;
+    /// The scene pane i shows (its settings or its own file applied), once it has drawn; the
+    /// document's before.
+    const Scene& paneScene(std::size_t i) const;
 
     // Panels
     void panelMain();
@@ -166,13 +172,30 @@ private:
     // Questions asked before discarding changes
     enum class Pending { None, Quit, Open } pending_ = Pending::None;
     std::string pendingPath_;
-    // Presets
+    // Presets: one per figure number of the gallery's manifest (figures that share an image
+    // are opened one number at a time, each with the panels tagged with its number).
     struct Figure {
-        std::string numbers, title, scene, captionEn, captionKo;
-        std::vector<std::pair<std::string, std::vector<std::string>>> panels;
+        std::string number, numbers, title, titleKo, captionEn, captionKo;
+        std::string scene;  // empty: a drawing or plots only, shown as the gallery draws it
+        struct Panel {
+            std::string label, scene;  // scene: the panel's own file, empty for the figure's
+            std::vector<std::string> sets;
+        };
+        std::vector<Panel> panels;
     };
     std::vector<Figure> figures_;
     std::optional<std::size_t> figure_;  // the figure open, if any (its caption is shown)
+    std::optional<std::size_t> findFigure(const std::string& number) const;
+    // A figure without a scene: its image from the gallery, shown over the view until closed.
+    struct Drawing {
+        std::size_t figure = 0;
+        Image image;
+        GLuint texture = 0;
+    };
+    std::optional<Drawing> drawing_;
+    void showDrawing(std::size_t figure);
+    void closeDrawing();
+    void panelDrawing();
     std::vector<std::string> demoScenes_;
     std::string fontNote_;
 };

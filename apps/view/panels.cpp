@@ -124,11 +124,15 @@ void App::panelFile() {
     tooltip("The same scene in two or three settings side by side; drag the divider");
     // Figures
     if (!figures_.empty() && ImGui::BeginCombo(L("Open figure").c_str(), "")) {
-        for (std::size_t i = 0; i < figures_.size(); ++i)
-            if (ImGui::Selectable(fmt::format("{} — {}", figures_[i].numbers, figures_[i].title).c_str())) openFigure(i);
+        for (std::size_t i = 0; i < figures_.size(); ++i) {
+            const Figure& f = figures_[i];
+            const std::string& title = language() == Language::Korean && !f.titleKo.empty() ? f.titleKo : f.title;
+            const std::string item = fmt::format("{} — {}{}", f.number, title, f.scene.empty() ? fmt::format(" ({})", tr("a drawing")) : "");
+            if (ImGui::Selectable(item.c_str())) openFigure(i);
+        }
         ImGui::EndCombo();
     }
-    tooltip("The chapter's figures from the gallery, their panels side by side");
+    tooltip("The chapter's figures from the gallery, their panels side by side (a drawing is shown as the gallery draws it)");
     if (!demoScenes_.empty() && ImGui::BeginCombo(L("Open demo scene").c_str(), "")) {
         for (const std::string& s : demoScenes_)
             if (ImGui::Selectable(fs::path(s).filename().string().c_str())) openScene(s);
@@ -651,6 +655,41 @@ void App::panelHelp() {
     ImGui::End();
 }
 
+// A figure that is a drawing (or plots alone): the gallery's image of it over the view, fitted,
+// with its caption, until it is closed.
+void App::panelDrawing() {
+    if (!drawing_) return;
+    Drawing& d = *drawing_;
+    if (!d.texture) {
+        glGenTextures(1, &d.texture);
+        glBindTexture(GL_TEXTURE_2D, d.texture);
+        glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+        glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+        glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+        glTexImage2D(GL_TEXTURE_2D, 0, GL_RGB8, d.image.width, d.image.height, 0, GL_RGB, GL_UNSIGNED_BYTE, d.image.rgb.data());
+    }
+    const Figure& f = figures_[d.figure];
+    int fw = 0, fh = 0;
+    glfwGetFramebufferSize(window_, &fw, &fh);
+    const float aw = static_cast<float>(fw) - panelWidth_, ah = static_cast<float>(fh);
+    ImGui::SetNextWindowPos(ImVec2(panelWidth_ + 10.0f, 10.0f), ImGuiCond_Always);
+    ImGui::SetNextWindowSize(ImVec2(aw - 20.0f, ah - 20.0f), ImGuiCond_Always);
+    bool open = true;
+    const std::string title = fmt::format("{} {} — {}###drawing", tr("Figure"), f.number,
+                                          language() == Language::Korean && !f.titleKo.empty() ? f.titleKo : f.title);
+    if (ImGui::Begin(title.c_str(), &open, ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoCollapse)) {
+        const std::string& caption = language() == Language::Korean ? f.captionKo : f.captionEn;
+        ImGui::TextWrapped("%s", caption.c_str());
+        const ImVec2 room = ImGui::GetContentRegionAvail();
+        const float scale = std::min(room.x / static_cast<float>(d.image.width), room.y / static_cast<float>(d.image.height));
+        const ImVec2 size(static_cast<float>(d.image.width) * scale, static_cast<float>(d.image.height) * scale);
+        ImGui::SetCursorPosX(ImGui::GetCursorPosX() + 0.5f * (room.x - size.x));
+        ImGui::Image(reinterpret_cast<ImTextureID>(static_cast<std::intptr_t>(d.texture)), size);
+    }
+    ImGui::End();
+    if (!open) closeDrawing();
+}
+
 void App::overlays() {
     ImDrawList* dl = ImGui::GetBackgroundDrawList();
     float vx, vy, vw, vh;
@@ -680,7 +719,8 @@ void App::overlays() {
     // The figure open: its number, title and caption along the bottom of the view.
     if (figure_) {
         const Figure& f = figures_[*figure_];
-        const std::string caption = fmt::format("{} {} — {}{}{}", tr("Figure"), f.numbers, f.title,
+        const std::string caption = fmt::format("{} {} — {}{}{}", tr("Figure"), f.number,
+                                                language() == Language::Korean && !f.titleKo.empty() ? f.titleKo : f.title,
                                                 (language() == Language::Korean ? f.captionKo : f.captionEn).empty() ? "" : ": ",
                                                 language() == Language::Korean ? f.captionKo : f.captionEn);
         const float wrap = vw - 20.0f;
@@ -699,14 +739,17 @@ void App::overlays() {
     };
     for (pp = 0; showMarkers_ && pp < panes_.size(); ++pp) {
         clipTo(pp);
-        for (std::size_t i = 0; i < scene.lights.size(); ++i) {
+        const Scene& ps = paneScene(pp);  // its own lights: a pane's settings may change them
+        const Camera& pc = ps.camera;
+        const float pd = glm::length(pc.target - pc.eye);
+        for (std::size_t i = 0; i < ps.lights.size(); ++i) {
             const ImU32 col = static_cast<int>(i) == selectedLight_ ? IM_COL32(255, 230, 80, 255) : IM_COL32(255, 200, 60, 220);
             std::visit([&](const auto& l) {
                 using T = std::decay_t<decltype(l)>;
                 ImVec2 s, e;
                 if constexpr (std::is_same_v<T, DirectionalLight>) {
-                    const Vec3 at = cam.target - glm::normalize(l.direction) * (0.5f * dist);
-                    if (proj(at, s) && proj(at + glm::normalize(l.direction) * (0.15f * dist), e)) {
+                    const Vec3 at = pc.target - glm::normalize(l.direction) * (0.5f * pd);
+                    if (proj(at, s) && proj(at + glm::normalize(l.direction) * (0.15f * pd), e)) {
                         dl->AddLine(s, e, col, 2.0f);
                         dl->AddCircle(s, 7.0f, col, 12, 2.0f);
                     }
@@ -717,7 +760,7 @@ void App::overlays() {
                     if constexpr (std::is_same_v<T, SpotLight>) {
                         // The cone: its axis and a circle at the cutoff, a quarter of the view's depth out.
                         const Vec3 S = glm::normalize(l.direction);
-                        const float len = 0.3f * dist;
+                        const float len = 0.3f * pd;
                         if (proj(l.position + S * len, e)) dl->AddLine(s, e, col, 1.5f);
                         if (l.cutoff < 90.0f) {
                             const Vec3 a = glm::normalize(glm::cross(S, std::abs(S.y) < 0.9f ? Vec3(0, 1, 0) : Vec3(1, 0, 0)));
@@ -754,7 +797,7 @@ void App::overlays() {
                             }
                     }
                 }
-            }, scene.lights[i]);
+            }, ps.lights[i]);
         }
         dl->PopClipRect();
     }

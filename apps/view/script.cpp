@@ -84,11 +84,9 @@ bool App::scriptStep() {
                 bad(e.what());
             }
         } else if (cmd == "figure") {
-            const auto it = std::find_if(figures_.begin(), figures_.end(), [&](const Figure& f) {
-                return (", " + f.numbers + ",").find(", " + rest + ",") != std::string::npos;
-            });
-            if (rest.empty() || it == figures_.end()) bad("no gallery figure numbered '" + rest + "'");
-            openFigure(static_cast<std::size_t>(it - figures_.begin()));
+            const std::optional<std::size_t> it = findFigure(rest);
+            if (!it) bad("no gallery figure numbered '" + rest + "'");
+            openFigure(*it);
         } else if (cmd == "open") {  // as the UI opens: a scene that does not read leaves a message and the current scene
             openScene(rest);
         } else if (cmd == "status") {  // the panel's status line, to a file

@@ -100,7 +100,6 @@ const std::map<std::string_view, const char*>& table() {
         {"Spot exponent", "스폿 지수"},
         {"The 24 classic OpenGL materials, the 6 metals and the scene's own", "고전 OpenGL 재질 24가지, 금속 6가지, 장면의 재질"},
         {"The camera of the file as it was opened (R)", "파일을 열었을 때의 카메라 (R)"},
-        {"The chapter's figures from the gallery, their panels side by side", "갤러리의 장 그림들, 패널을 나란히"},
         {"The distribution of microfacet normals", "미세면 법선의 분포"},
         {"The exponent of (R·V)^n or (N·H)^n", "(R·V)^n 또는 (N·H)^n의 지수"},
         {"The language of every label (L)", "모든 이름표의 언어 (L)"},
@@ -140,6 +139,10 @@ const std::map<std::string_view, const char*>& table() {
         {"frames/s", "프레임/초"},
         {"last drawn in", "마지막 그리기"},
         {"Figure", "그림"},
+        {"a drawing", "도식"},
+        {"figure {}: a drawing of the chapter, nothing to light", "그림 {}: 이 장의 그림 (조명할 장면이 없음)"},
+        {"The chapter's figures from the gallery, their panels side by side (a drawing is shown as the gallery draws it)",
+         "갤러리의 이 장 그림: 패널을 나란히 (장면이 없는 그림은 갤러리가 그린 대로)"},
         // Scene-file names, shown after the name in Korean menus
         {"flat", "플랫"},
         {"gouraud", "구로"},

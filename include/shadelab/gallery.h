@@ -30,4 +30,7 @@ struct GalleryResult {
 /// or --only, IoError when something cannot be written.
 GalleryResult makeGallery(const GalleryOptions& options);
 
+/// The image file of one figure number: "10-6" → "fig10-06.png" (two-digit numbers in names).
+std::string figureFileName(const std::string& number);
+
 }  // namespace shadelab

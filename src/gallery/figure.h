@@ -19,45 +19,9 @@
 #include <shadelab/scene.h>
 
 #include "gallery/canvas.h"
+#include "gallery/manifest.h"
 
 namespace shadelab::gallery {
-
-struct PanelSpec {
-    std::string label, figure, captionEn, captionKo;
-    std::string scene;  ///< this panel's scene file, when not the figure's
-    std::vector<std::string> sets;
-    bool normals = false;
-    bool pathtrace = false;  ///< "backend": "pathtrace": the global solution, with `samples` paths a pixel
-    int samples = 64;
-    std::string clips;  ///< why this panel may clip (the exposure rule's exception); empty: it may not
-    int supersample = 1;  ///< rendered at this many times the panel size and box-filtered down (hard edges)
-};
-
-struct FigureSpec {
-    std::vector<std::string> numbers;
-    std::string section;  ///< the chapter's section it belongs to ("10.2"), a key of Manifest::sections
-    std::string title, titleKo, captionEn, captionKo, explain, explainKo, scene;
-    std::vector<std::string> titlesEn;  ///< one per number, for the numbers' own images (empty: `title`)
-    std::vector<PanelSpec> panels;
-    std::vector<nlohmann::json> plots;  ///< validated by readManifest: kinds and keys known, types right
-    int panelW = 300, panelH = 225;
-    int columns = 4;  ///< cells per row, at most
-};
-
-struct Section {
-    std::string id, en, ko;
-};
-
-struct Manifest {
-    std::vector<Section> sections;  ///< in the chapter's order
-    std::vector<FigureSpec> figures;
-};
-
-/// Whether a figure's number is one of the chapter's ("10-29"), not a name ("10-microfacet").
-inline bool isChapterNumber(const std::string& n) { return n.find_first_not_of("0123456789-") == std::string::npos; }
-
-/// Reads figures.json; every error names file:line:column and the key path (InputError).
-Manifest readManifest(const std::string& path);
 
 // A cell of a figure: a rendered panel, a plot or a diagram, with its label, the figure number
 // it belongs to (for figures that share an image) and where it was placed.

@@ -261,7 +261,7 @@ public:
                             own.push_back(c);
                             any |= c.figure == n;
                         }
-                    const std::string sf = fmt::format("fig{}.png", padded(n));
+                    const std::string sf = figureFileName(n);
                     if (!any) {  // nothing of its own: the shared image stands for it
                         writeImage(sf, img, result);
                         singles.push_back({{"number", n}, {"file", sf}, {"shared", true}, {"width", data["width"]}, {"height", data["height"]}});
@@ -317,5 +317,7 @@ GalleryResult makeGallery(const GalleryOptions& options) {
     Builder b(options, manifest);
     return b.run(figures);
 }
+
+std::string figureFileName(const std::string& number) { return fmt::format("fig{}.png", padded(number)); }
 
 }  // namespace shadelab

@@ -258,6 +258,72 @@ TEST_F(View, SplitPanesShowTheirSettings) {
     }
 }
 
+// A gallery figure opens one number at a time, with the panels tagged with that number: figure
+// 10-12 is the spot exponent sweep (three of the group's eight panels), each the gallery's `set`
+// over the figure's scene; figure 10-46's corrugated panels show their own scene file. Each pane
+// is `shadelab render --backend gl` of that scene and those settings at the pane's size.
+TEST_F(View, FiguresOpenWithTheirOwnPanelsAndScenes) {
+    std::ifstream in(std::string(SHADELAB_SOURCE_DIR) + "/scenes/gallery/figures.json");
+    const nlohmann::json manifest = nlohmann::json::parse(in);
+    const std::string gallery = std::string(SHADELAB_SOURCE_DIR) + "/scenes/gallery/";
+    struct Expect {
+        std::string scene, sets;
+    };
+    for (const std::string number : {"10-12", "10-46"}) {
+        SCOPED_TRACE(number);
+        std::vector<Expect> expected;
+        for (const auto& f : manifest["figures"]) {
+            if (std::find(f["numbers"].begin(), f["numbers"].end(), number) == f["numbers"].end()) continue;
+            for (const auto& p : f["panels"]) {
+                if (p.contains("figure") && p["figure"] != number) continue;
+                Expect e{gallery + p.value("scene", f["scene"].get<std::string>()), ""};
+                for (const auto& s : p["set"]) e.sets += " --set '" + s.get<std::string>() + "'";
+                expected.push_back(e);
+            }
+        }
+        ASSERT_EQ(expected.size(), number == "10-12" ? 3u : 4u);
+        const RunResult r = view(scene("shading.json"), "figure " + number + "\nwait 1\nviewport " + path("v.png") + "\nsave-scene " +
+                                                            path("s.json") + "\n",
+                                 "1800x400");
+        ASSERT_EQ(r.code, 0) << r.out;
+        const Png v = load(path("v.png"));
+        const int n = static_cast<int>(expected.size());
+        for (int i = 0; i < n; ++i) {
+            SCOPED_TRACE(expected[i].scene + expected[i].sets);
+            // The pane's columns, as the view divides them (dividers at i/n of the width).
+            const int x0 = i == 0 ? 0 : static_cast<int>(std::lround(static_cast<float>(i) / static_cast<float>(n) * static_cast<float>(v.w)));
+            const int x1 = i + 1 == n ? v.w : static_cast<int>(std::lround(static_cast<float>(i + 1) / static_cast<float>(n) * static_cast<float>(v.w)));
+            ASSERT_EQ(cli("render " + expected[i].scene + expected[i].sets + " --backend gl --width " + std::to_string(x1 - x0) +
+                          " --height " + std::to_string(v.h) + " -o " + path("p.png"))
+                          .code,
+                      0);
+            const Png p = load(path("p.png"));
+            int worst = 0;
+            for (int y = 0; y < p.h; ++y)
+                for (int x = 0; x < p.w; ++x)
+                    for (int c = 0; c < 3; ++c) worst = std::max(worst, std::abs(int(v.px(x0 + x, y)[c]) - int(p.px(x, y)[c])));
+            EXPECT_LE(worst, 1);
+        }
+    }
+}
+
+// A figure with no scene (a drawing of the chapter) opens as the gallery draws it, over the view.
+TEST_F(View, ADrawnFigureShowsTheGallerysImage) {
+    const RunResult r = view(scene("shading.json"), "figure 10-1\nwait 1\nstatus " + path("st.txt") + "\nscreenshot " + path("w.png") + "\n",
+                             "640x400");
+    ASSERT_EQ(r.code, 0) << r.out;
+    std::ifstream st(path("st.txt"));
+    const std::string status((std::istreambuf_iterator<char>(st)), std::istreambuf_iterator<char>());
+    EXPECT_THAT(status, HasSubstr("a drawing"));
+    // The drawing's white paper fills the middle of the view (the 3D view there is dark).
+    const Png w = load(path("w.png"));
+    const int cx = w.w - 320, cy = w.h / 2;
+    double sum = 0.0;
+    for (int y = cy - 20; y < cy + 20; ++y)
+        for (int x = cx - 40; x < cx + 40; ++x) sum += w.lum(x, y);
+    EXPECT_GT(sum / (40.0 * 80.0), 200.0);
+}
+
 TEST_F(View, ABadScriptLineIsNamed) {
     const RunResult r = view(scene("shading.json"), "wait 1\nset render.shading=glossy\n");
     EXPECT_EQ(r.code, 2);
