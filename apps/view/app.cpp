@@ -680,6 +680,14 @@ void App::handleViewInput() {
 
 void App::frame() {
     ImGui_ImplOpenGL3_NewFrame();
+    if (!fontNearest_ && ImGui::GetIO().Fonts->TexID) {
+        // Text is drawn at the atlas's own size on whole pixels: nearest sampling gives the same
+        // pixels as bilinear, and on llvmpipe costs less for every fragment of the panels.
+        glBindTexture(GL_TEXTURE_2D, static_cast<GLuint>(reinterpret_cast<std::intptr_t>(ImGui::GetIO().Fonts->TexID)));
+        glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+        glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+        fontNearest_ = true;
+    }
     ImGui_ImplGlfw_NewFrame();
     ImGui::NewFrame();
 

@@ -169,6 +169,7 @@ private:
     int exitCode_ = -1;
     std::vector<Capture> captures_;
     bool forceDraw_ = false;
+    bool fontNearest_ = false;
     // Questions asked before discarding changes
     enum class Pending { None, Quit, Open } pending_ = Pending::None;
     std::string pendingPath_;
