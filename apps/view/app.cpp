@@ -398,48 +398,84 @@ Surface& App::surface(std::size_t pane, const std::string& backend) {
     return *s;
 }
 
+// While the user drags (the camera, a light, a slider) or turns the wheel, a pane whose last
+// full-size frame took longer than kPreviewMs is drawn at 1/d of its size in each direction,
+// d = ⌈√(ms / kPreviewMs)⌉ ≤ 4, and scaled up; the full-size frame follows when the input
+// stops. Scripts and captures always see full-size frames.
+constexpr double kPreviewMs = 33.0;
+
+bool App::interacting() const {
+    if (benchPreview_) return true;
+    if (!script_.empty() || !opt_.bench.empty()) return false;
+    return drag_ != Drag::None || ImGui::IsAnyItemActive() || Clock::now() - lastWheel_ < std::chrono::milliseconds(300);
+}
+
+bool App::previewShown() const {
+    return std::any_of(panes_.begin(), panes_.end(), [](const Pane& p) { return p.divisor > 1; });
+}
+
 void App::drawPanes(bool force) {
     float vx, vy, vw, vh;
     viewRect(vx, vy, vw, vh);
     const int W = static_cast<int>(vw), H = static_cast<int>(vh);
+    const bool live = interacting();
     for (std::size_t i = 0; i < panes_.size(); ++i) {
         Pane& p = panes_[i];
         const std::string backend = p.backend.empty() ? backend_ : p.backend;
         int x0 = 0, x1 = W;
         paneColumns(i, W, x0, x1);
         const int PW = std::max(1, x1 - x0);
-        if (!force && p.version == doc_.version() && p.w == PW && p.h == H && p.drawnBackend == backend) continue;
+        const bool stale = p.version != doc_.version() || p.w != PW || p.h != H || p.drawnBackend != backend;
+        if (!force && !stale && !(p.divisor > 1 && !live)) continue;
+        const int divisor =
+            live && p.fullMs > kPreviewMs ? std::min(4, static_cast<int>(std::ceil(std::sqrt(p.fullMs / kPreviewMs)))) : 1;
+        const int DW = std::max(1, PW / divisor), DH = std::max(1, H / divisor);
         const auto t0 = Clock::now();
         p.error.clear();
         try {
             updateScene(p, PW, H);
             Surface& s = surface(i, backend);
             if (backend == "gl-fixed") checkFixedFunction(p.scene);
+            // The scene keeps the pane's size (the probe reads it); the preview is drawn smaller.
+            p.scene.image.width = DW;
+            p.scene.image.height = DH;
+            struct Restore {
+                Scene& scene;
+                int w, h;
+                ~Restore() {
+                    scene.image.width = w;
+                    scene.image.height = h;
+                }
+            } restore{p.scene, PW, H};
             if (backend == "cpu") {
                 s.renderer->render(p.scene, s.image);
-                if (!s.texture || s.w != PW || s.h != H) {
+                if (!s.texture || s.w != DW || s.h != DH) {
                     if (!s.texture) glGenTextures(1, &s.texture);
                     glBindTexture(GL_TEXTURE_2D, s.texture);
-                    glTexImage2D(GL_TEXTURE_2D, 0, GL_RGB8, PW, H, 0, GL_RGB, GL_UNSIGNED_BYTE, nullptr);
+                    glTexImage2D(GL_TEXTURE_2D, 0, GL_RGB8, DW, DH, 0, GL_RGB, GL_UNSIGNED_BYTE, nullptr);
                     glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
                     glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
                     if (!s.fbo) glGenFramebuffers(1, &s.fbo);
                     glBindFramebuffer(GL_FRAMEBUFFER, s.fbo);
                     glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, s.texture, 0);
-                    s.w = PW;
-                    s.h = H;
+                    s.w = DW;
+                    s.h = DH;
                 }
                 glBindTexture(GL_TEXTURE_2D, s.texture);
                 glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
-                glTexSubImage2D(GL_TEXTURE_2D, 0, 0, 0, PW, H, GL_RGB, GL_UNSIGNED_BYTE, s.image.rgb.data());
+                glTexSubImage2D(GL_TEXTURE_2D, 0, 0, 0, DW, DH, GL_RGB, GL_UNSIGNED_BYTE, s.image.rgb.data());
             } else {
                 s.renderer->draw(p.scene);
+                s.w = DW;
+                s.h = DH;
             }
         } catch (const std::exception& e) {
             p.error = e.what();
         }
         glBindFramebuffer(GL_FRAMEBUFFER, 0);
         p.ms = std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
+        if (divisor == 1) p.fullMs = p.ms;
+        p.divisor = divisor;
         p.version = doc_.version();
         p.w = PW;
         p.h = H;
@@ -470,9 +506,10 @@ void App::blit(std::size_t pane, int x0, int x1) {
     glBindFramebuffer(GL_READ_FRAMEBUFFER, cpu ? s.fbo : s.renderer->glFramebuffer());
     glBindFramebuffer(GL_DRAW_FRAMEBUFFER, 0);
     glDisable(GL_SCISSOR_TEST);
-    // The CPU image's row 0 is its top: its texture is read upside down.
-    if (cpu) glBlitFramebuffer(0, p.h, p.w, 0, vx + x0, dy0, vx + x1, dy0 + p.h, GL_COLOR_BUFFER_BIT, GL_NEAREST);
-    else glBlitFramebuffer(0, 0, p.w, p.h, vx + x0, dy0, vx + x1, dy0 + p.h, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+    // The CPU image's row 0 is its top: its texture is read upside down. A preview is scaled up.
+    const GLenum filter = p.divisor > 1 ? GL_LINEAR : GL_NEAREST;
+    if (cpu) glBlitFramebuffer(0, s.h, s.w, 0, vx + x0, dy0, vx + x1, dy0 + p.h, GL_COLOR_BUFFER_BIT, filter);
+    else glBlitFramebuffer(0, 0, s.w, s.h, vx + x0, dy0, vx + x1, dy0 + p.h, GL_COLOR_BUFFER_BIT, filter);
     glBindFramebuffer(GL_FRAMEBUFFER, 0);
 }
 
@@ -592,6 +629,7 @@ void App::handleViewInput() {
         if (io.MouseWheel != 0.0f) {
             const float k = std::pow(0.88f, io.MouseWheel);
             setCamera(cam.target - forward * (dist * k), cam.target);
+            lastWheel_ = Clock::now();
         }
         for (int button = 0; button < 3; ++button) {
             if (!ImGui::IsMouseClicked(button)) continue;
@@ -837,7 +875,7 @@ int App::run() {
         } else {
             while (exitCode_ < 0) {
                 const bool scripted = !script_.empty();
-                if (scripted || settle_ > 0 || drag_ != Drag::None || pending_ != Pending::None) {
+                if (scripted || settle_ > 0 || drag_ != Drag::None || pending_ != Pending::None || previewShown()) {
                     glfwPollEvents();
                     if (settle_ > 0) --settle_;
                 } else {

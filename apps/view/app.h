@@ -48,6 +48,8 @@ struct Pane {
     Scene scene;
     std::string error;
     double ms = 0.0;
+    double fullMs = 0.0;  // the last full-size frame's time (decides the preview's size)
+    int divisor = 1;      // on screen: drawn at 1/divisor of the pane's size (a preview while dragging)
     // What is on screen: drawn from this version of the document at this size with this backend.
     std::uint64_t version = 0, sceneVersion = 0;
     int w = 0, h = 0;
@@ -107,6 +109,8 @@ private:
     void frame();
     void viewRect(float& x, float& y, float& w, float& h) const;
     void drawPanes(bool force);
+    bool interacting() const;   // a drag, a slider held, or the wheel just now
+    bool previewShown() const;  // a pane shows a preview: the full frame is still to come
     void updateScene(Pane& p, int W, int H);
     void paneColumns(std::size_t i, int W, int& x0, int& x1) const;
     Surface& surface(std::size_t pane, const std::string& backend);
@@ -170,6 +174,8 @@ private:
     std::vector<Capture> captures_;
     bool forceDraw_ = false;
     bool fontNearest_ = false;
+    bool benchPreview_ = false;  // --bench: time the previews a drag draws
+    Clock::time_point lastWheel_{};
     // Questions asked before discarding changes
     enum class Pending { None, Quit, Open } pending_ = Pending::None;
     std::string pendingPath_;

@@ -705,6 +705,7 @@ void App::overlays() {
         const bool named = fromName<ShadingMode>(p.label) || fromName<ReflectionModel>(p.label);  // a split's word, not a figure's label
         std::string label = panes_.size() > 1 ? (named ? enumLabel(p.label) : p.label) + "  · " : "";
         label += p.drawnBackend;
+        if (p.divisor > 1) label += "  · " + fmt::format(fmt::runtime(tr("preview at 1/{} size")), p.divisor);
         dl->AddRectFilled(ImVec2(x0 + 6, vy + 6), ImVec2(x0 + 14 + ImGui::CalcTextSize(label.c_str()).x, vy + 28), IM_COL32(0, 0, 0, 150));
         dl->AddText(ImVec2(x0 + 10, vy + 8), IM_COL32(255, 255, 255, 255), label.c_str());
         if (!p.error.empty()) {

@@ -179,6 +179,22 @@ int App::bench() {
         const double s = std::chrono::duration<double>(Clock::now() - t0).count();
         fmt::print("  {:<8} {:7.1f} frames/s  ({:.2f} ms a frame, {:.2f} ms of it drawing the scene; {} frames)\n", b,
                    opt_.benchFrames / s, 1000.0 * s / opt_.benchFrames, draw / opt_.benchFrames, opt_.benchFrames);
+        // What a drag shows: panes slower than kPreviewMs drawn smaller and scaled up.
+        benchPreview_ = true;
+        frame();
+        int divisor = 1;
+        for (const Pane& p : panes_) divisor = std::max(divisor, p.divisor);
+        if (divisor > 1) {
+            const auto t1 = Clock::now();
+            for (int i = 0; i < opt_.benchFrames; ++i) {
+                glfwPollEvents();
+                frame();
+            }
+            const double sp = std::chrono::duration<double>(Clock::now() - t1).count();
+            fmt::print("  {:<8} {:7.1f} frames/s  while dragging (previews at 1/{} of the size each way)\n", "", opt_.benchFrames / sp,
+                       divisor);
+        }
+        benchPreview_ = false;
     }
     return 0;
 }

@@ -140,6 +140,7 @@ const std::map<std::string_view, const char*>& table() {
         {"last drawn in", "마지막 그리기"},
         {"Figure", "그림"},
         {"a drawing", "도식"},
+        {"preview at 1/{} size", "미리보기: 크기 1/{}"},
         {"figure {}: a drawing of the chapter, nothing to light", "그림 {}: 이 장의 그림 (조명할 장면이 없음)"},
         {"The chapter's figures from the gallery, their panels side by side (a drawing is shown as the gallery draws it)",
          "갤러리의 이 장 그림: 패널을 나란히 (장면이 없는 그림은 갤러리가 그린 대로)"},
