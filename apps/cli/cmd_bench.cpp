@@ -8,6 +8,8 @@
 #include <fstream>
 #include <memory>
 #include <optional>
+#include <thread>
+#include <vector>
 
 #include <spawn.h>
 #include <sys/wait.h>
@@ -50,6 +52,35 @@ double median(std::vector<double> v) {
 
 // prepare(), then the first frame, `warmup` more, and up to `frames` timed frames (at least 3,
 // stopping after `maxSeconds`).
+// What this machine's cores give side by side: the same fixed work (arithmetic and stores over a
+// private 256 KiB buffer) on 1 thread, then on n threads at once, each its own copy, in
+// alternating rounds; the median round's n × t(1) / t(n). n on separate idle cores; less when
+// the "cores" share execution units or the host is busy. Context for the thread scaling
+// measured beside it, not a ceiling: store-heavy work suffers more from a shared core than the
+// renderer's mix does.
+double hostParallelSpeedup(int n, int rounds = 9) {
+    auto work = [] {
+        std::vector<float> x(65536, 1.0f);
+        for (int pass = 0; pass < 1500; ++pass)
+            for (float& v : x) v = v * 0.999f + 0.001f;
+        volatile float sink = x[12345];
+        (void)sink;
+    };
+    auto timeWith = [&](int threads) {
+        const auto t0 = Clock::now();
+        std::vector<std::thread> pool;
+        for (int i = 0; i < threads; ++i) pool.emplace_back(work);
+        for (std::thread& t : pool) t.join();
+        return msSince(t0);
+    };
+    std::vector<double> ratios;
+    for (int round = 0; round < rounds; ++round) {
+        const double one = timeWith(1), many = timeWith(n);
+        ratios.push_back(static_cast<double>(n) * one / many);
+    }
+    return median(ratios);
+}
+
 Timing timeFrames(Renderer& r, const Scene& scene, int frames, int warmup, double maxSeconds) {
     Timing t;
     Image image;
@@ -203,9 +234,14 @@ int runSuite(const SuiteOptions& o) {
     }
 
     Json report = {{"threads", threads}, {"simd", resolveSimd(o.simd)}, {"runs", Json::array()}};
+    const std::optional<double> host = threads > 1 ? std::optional<double>(hostParallelSpeedup(threads)) : std::nullopt;
+    if (host) report["host_parallel_speedup"] = round3(*host);
     if (!o.json) {
         fmt::print("shadelab bench: {} thread(s), SIMD {}; llvmpipe through glbench with LP_NUM_THREADS={}{}\n", threads,
                    resolveSimd(o.simd), threads, haveAnchors ? "" : " (no anchors: pass --anchors DIR, or run make bench)");
+        if (host)
+            fmt::print("host: {} copies of one store-heavy loop side by side run {:.2f}× as fast as one{}\n", threads, *host,
+                       *host < 0.9 * threads ? fmt::format(" (below {}: the cores share execution units, or the host is busy)", threads) : "");
         fmt::print("each figure: the best of {} rounds' median frame (first: the round with the median first/steady ratio)\n", o.rounds);
         if (!glError.empty()) fmt::print("gl: none — {}\n", glError);
         fmt::print("{:<22} {:>9} {:>8} {:>7} {:>7} {:>7} | {:>10} {:>8} | {:>11} {:>8} | {:>7} {:>8}\n", "scene",
@@ -226,7 +262,7 @@ int runSuite(const SuiteOptions& o) {
         // this machine hits them alike; each figure is the best round's median.
         Timing cpu;
         std::vector<std::pair<double, double>> firsts;  // per round: first / that round's median, first
-        std::optional<double> glMs, glbTuned, glbDefault, shade, oneThread, speedup;
+        std::optional<double> glMs, glbTuned, glbDefault, shade, oneThread, speedup, speedupHost;
         auto best = [](std::optional<double>& slot, std::optional<double> v) {
             if (v && (!slot || *v < *slot)) slot = v;
         };
@@ -263,8 +299,13 @@ int runSuite(const SuiteOptions& o) {
                 auto r1 = makeRenderer("cpu", one);
                 auto rn = makeRenderer("cpu", ro);
                 const auto [t1, tn] = timeAlternating(*r1, *rn, scene, o.frames, 1.0);
+                // What the host gave independent work in the same moments (it changes by the second).
+                const double hostNow = hostParallelSpeedup(threads, 5);
                 best(oneThread, t1);
-                if (!speedup || t1 / tn > *speedup) speedup = t1 / tn;
+                if (!speedup || t1 / tn > *speedup) {
+                    speedup = t1 / tn;
+                    speedupHost = hostNow;
+                }
             }
         }
         row["triangles"] = cpu.stats.triangles;
@@ -281,7 +322,11 @@ int runSuite(const SuiteOptions& o) {
         if (oneThread) row["cpu_1_thread_ms"] = round3(*oneThread);
         if (speedup) {
             row["thread_speedup"] = round3(*speedup);
-            if (*speedup < 1.8) failures.push_back(fmt::format("{}: {} threads {:.2f}× 1 thread (goal ≥ 1.8×)", name, threads, *speedup));
+            row["thread_speedup_host"] = round3(speedupHost.value_or(0.0));
+            if (*speedup < 1.8)
+                failures.push_back(fmt::format("{}: {} threads {:.2f}× 1 thread (goal ≥ 1.8×){}", name, threads, *speedup,
+                                               fmt::format("; in the same round {} copies of independent work ran {:.2f}× as fast as one",
+                                                           threads, speedupHost.value_or(0.0))));
         }
         if (glMs) row["gl_ms"] = round3(*glMs);
 
@@ -316,7 +361,9 @@ int runSuite(const SuiteOptions& o) {
                        cpu.stats.triangles, cpu.median, mpix, cpu.first, cell(oneThread), cell(glbTuned),
                        cell(xTuned) + verdict(xTuned, 3.0, true), cell(glbDefault), cell(xDefault) + verdict(xDefault, 10.0, true),
                        cell(glMs), cell(glRatio) + verdict(glRatio, 1.25, false));
-            if (speedup) fmt::print("{:<22} {} threads {:.2f}× 1 thread{}\n", "", threads, *speedup, verdict(speedup, 1.8, true));
+            if (speedup)
+                fmt::print("{:<22} {} threads {:.2f}× 1 thread{}{}\n", "", threads, *speedup, verdict(speedup, 1.8, true),
+                           fmt::format(" (independent work, the same round: {:.2f}×)", speedupHost.value_or(0.0)));
             if (shade) fmt::print("{:<22} shadebench {:.2f} ms: cpu {:.2f}× the shading floor{}\n", "", *shade, *shadeRatio, verdict(shadeRatio, 2.0, false));
         }
     }
