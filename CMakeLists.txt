@@ -1,18 +1,23 @@
 cmake_minimum_required(VERSION 3.25)
-project(shadelab VERSION 0.1.0 DESCRIPTION "Lighting and shading, exactly" LANGUAGES CXX)
+project(shadelab VERSION 0.2.0 DESCRIPTION "Lighting and shading, exactly" LANGUAGES CXX)
 
-set(CMAKE_CXX_STANDARD 20)
-set(CMAKE_CXX_STANDARD_REQUIRED ON)
-set(CMAKE_CXX_EXTENSIONS OFF)
-set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
-if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
-    set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+# C++20 comes from the targets (target_compile_features); a project that includes this one with
+# add_subdirectory keeps its own build type and flags.
+if(PROJECT_IS_TOP_LEVEL)
+    set(CMAKE_CXX_EXTENSIONS OFF)
+    set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+    if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+        set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+    endif()
 endif()
 
+# What to build (docs/building.md). The libraries always; the tools, by default, only at the top.
+option(SHADELAB_WITH_GL "Build the OpenGL backends (gl, gl-fixed; needs libepoxy)" ON)
+option(SHADELAB_BUILD_CLI "Build the shadelab command-line tool (needs CLI11)" ${PROJECT_IS_TOP_LEVEL})
+option(SHADELAB_BUILD_GALLERY "Build shadelab::gallery, the chapter's figures (needs pango and cairo)" ${PROJECT_IS_TOP_LEVEL})
+option(SHADELAB_BUILD_VIEWER "Build shadelab-view (needs GLFW 3 and Dear ImGui, and the GL backends)" ${PROJECT_IS_TOP_LEVEL})
 option(SHADELAB_BUILD_TESTS "Build the tests" ${PROJECT_IS_TOP_LEVEL})
 option(SHADELAB_WERROR "Treat warnings as errors" OFF)
-option(SHADELAB_WITH_GL "Build the OpenGL backends (gl, gl-fixed; needs libepoxy)" ON)
-option(SHADELAB_BUILD_VIEWER "Build shadelab-view (needs GLFW 3 and Dear ImGui, and the GL backends)" ON)
 set(SHADELAB_SANITIZE "" CACHE STRING "Sanitizers for every target, e.g. address,undefined (make test-asan)")
 option(SHADELAB_FUZZ "Build the libFuzzer targets fuzz/fuzz_* (clang; make fuzz)" OFF)
 
@@ -28,6 +33,7 @@ if(SHADELAB_FUZZ)
     add_link_options(-fsanitize=address,undefined)
 endif()
 
+include(GNUInstallDirs)
 find_package(PkgConfig REQUIRED)
 find_package(Threads REQUIRED)
 find_package(glm REQUIRED)
@@ -37,7 +43,9 @@ find_package(embree 3 REQUIRED)
 find_package(nlohmann_json 3.11 REQUIRED)
 find_package(tinyobjloader REQUIRED)
 find_package(TinyGLTF REQUIRED)
-find_package(CLI11 REQUIRED)
+if(SHADELAB_BUILD_CLI OR SHADELAB_BUILD_VIEWER)
+    find_package(CLI11 REQUIRED)
+endif()
 find_package(fmt REQUIRED)
 find_package(PNG REQUIRED)
 find_package(JPEG REQUIRED)
@@ -81,11 +89,12 @@ add_library(shadelab_core STATIC
     src/util/parallel.cpp
 )
 add_library(shadelab::core ALIAS shadelab_core)
-target_include_directories(shadelab_core PUBLIC ${PROJECT_SOURCE_DIR}/include
+target_include_directories(shadelab_core PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>
                                          PRIVATE ${PROJECT_SOURCE_DIR}/src)
 # GLM is a system include so its headers don't trip our warnings.
 target_link_libraries(shadelab_core PUBLIC glm::glm Threads::Threads
-                                    PRIVATE fmt::fmt TBB::tbb hwy::hwy embree shadelab::warnings)
+                                    PRIVATE fmt::fmt TBB::tbb hwy::hwy embree $<BUILD_INTERFACE:shadelab::warnings>)
+target_compile_features(shadelab_core PUBLIC cxx_std_20)
 target_compile_definitions(shadelab_core PUBLIC GLM_ENABLE_EXPERIMENTAL)
 # Every path computes coverage, depth, weights and colours with the same float operations in the
 # same order (the SIMD kernels mirror the scalar reference): no implicit fused multiply-adds.
@@ -117,13 +126,14 @@ add_library(shadelab_io STATIC
     src/io/png.cpp
     src/io/probe_json.cpp
     src/io/scene_document.cpp
+    src/util/data_dir.cpp
 )
 add_library(shadelab::io ALIAS shadelab_io)
-target_include_directories(shadelab_io PUBLIC ${PROJECT_SOURCE_DIR}/include
+target_include_directories(shadelab_io PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>
                                        PRIVATE ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(shadelab_io PUBLIC shadelab::core nlohmann_json::nlohmann_json
                                   PRIVATE tinyobjloader::tinyobjloader TinyGLTF::TinyGLTF PNG::PNG JPEG::JPEG fmt::fmt
-                                          shadelab::warnings)
+                                          $<BUILD_INTERFACE:shadelab::warnings>)
 
 # shadelab::backends — the renderers behind --backend: cpu, and with GL, gl and gl-fixed.
 set(SHADELAB_SHADERS ${PROJECT_SOURCE_DIR}/shaders/common.glsl ${PROJECT_SOURCE_DIR}/shaders/lighting.glsl
@@ -132,8 +142,8 @@ set(SHADELAB_SHADERS ${PROJECT_SOURCE_DIR}/shaders/common.glsl ${PROJECT_SOURCE_
     ${PROJECT_SOURCE_DIR}/shaders/shadow.frag)
 add_library(shadelab_backends STATIC src/render/backend.cpp)
 add_library(shadelab::backends ALIAS shadelab_backends)
-target_include_directories(shadelab_backends PUBLIC ${PROJECT_SOURCE_DIR}/include PRIVATE ${PROJECT_SOURCE_DIR}/src)
-target_link_libraries(shadelab_backends PUBLIC shadelab::core PRIVATE fmt::fmt shadelab::warnings)
+target_include_directories(shadelab_backends PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}> PRIVATE ${PROJECT_SOURCE_DIR}/src)
+target_link_libraries(shadelab_backends PUBLIC shadelab::core PRIVATE fmt::fmt $<BUILD_INTERFACE:shadelab::warnings>)
 if(SHADELAB_WITH_GL)
     # Shaders are real files in shaders/, embedded as string literals at build time.
     set(embedded ${CMAKE_BINARY_DIR}/generated/shaders_embedded.cpp)
@@ -151,29 +161,39 @@ if(SHADELAB_WITH_GL)
 endif()
 
 # shadelab::gallery — the chapter's figures: panels, plots and captions (cairo + pango).
-pkg_check_modules(PANGOCAIRO REQUIRED IMPORTED_TARGET pangocairo)
-add_library(shadelab_gallery STATIC src/gallery/canvas.cpp src/gallery/gallery.cpp src/gallery/manifest.cpp
-            src/gallery/plots.cpp src/gallery/profile.cpp src/gallery/diagrams.cpp src/gallery/page.cpp)
-add_library(shadelab::gallery ALIAS shadelab_gallery)
-target_include_directories(shadelab_gallery PUBLIC ${PROJECT_SOURCE_DIR}/include PRIVATE ${PROJECT_SOURCE_DIR}/src)
-target_link_libraries(shadelab_gallery PUBLIC shadelab::io shadelab::backends
-                                       PRIVATE PkgConfig::PANGOCAIRO fmt::fmt shadelab::warnings)
+if(SHADELAB_BUILD_GALLERY)
+    pkg_check_modules(PANGOCAIRO REQUIRED IMPORTED_TARGET pangocairo)
+    add_library(shadelab_gallery STATIC src/gallery/canvas.cpp src/gallery/gallery.cpp src/gallery/manifest.cpp
+                src/gallery/plots.cpp src/gallery/profile.cpp src/gallery/diagrams.cpp src/gallery/page.cpp)
+    add_library(shadelab::gallery ALIAS shadelab_gallery)
+    target_include_directories(shadelab_gallery PUBLIC ${PROJECT_SOURCE_DIR}/include PRIVATE ${PROJECT_SOURCE_DIR}/src)
+    target_link_libraries(shadelab_gallery PUBLIC shadelab::io shadelab::backends
+                                           PRIVATE PkgConfig::PANGOCAIRO fmt::fmt shadelab::warnings)
+    target_compile_definitions(shadelab_gallery PUBLIC SHADELAB_WITH_GALLERY)
+endif()
+
+# The data the tools read at run time (the demo and gallery scenes) is found beside the
+# executable: <bin>/../share/shadelab once installed, <build>/share/shadelab (a link to the
+# source tree's) in a build tree; no source path is compiled in.
+file(MAKE_DIRECTORY ${CMAKE_BINARY_DIR}/share/shadelab)
+file(CREATE_LINK ${PROJECT_SOURCE_DIR}/scenes ${CMAKE_BINARY_DIR}/share/shadelab/scenes SYMBOLIC)
 
 # The command-line tool: build/shadelab
-add_executable(shadelab
-    apps/cli/main.cpp
-    apps/cli/cmd_render.cpp
-    apps/cli/cmd_bench.cpp
-    apps/cli/cmd_info.cpp
-    apps/cli/cmd_probe.cpp
-    apps/cli/cmd_gallery.cpp
-)
-target_include_directories(shadelab PRIVATE ${PROJECT_SOURCE_DIR}/apps/cli)
-target_link_libraries(shadelab PRIVATE shadelab::io shadelab::backends shadelab::gallery CLI11::CLI11 fmt::fmt
-                                       shadelab::warnings)
-target_compile_definitions(shadelab PRIVATE SHADELAB_VERSION="${PROJECT_VERSION}"
-                                            SHADELAB_GALLERY_DIR="${PROJECT_SOURCE_DIR}/scenes/gallery")
-set_target_properties(shadelab PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
+if(SHADELAB_BUILD_CLI)
+    add_executable(shadelab
+        apps/cli/main.cpp
+        apps/cli/cmd_render.cpp
+        apps/cli/cmd_bench.cpp
+        apps/cli/cmd_info.cpp
+        apps/cli/cmd_probe.cpp
+        $<$<BOOL:${SHADELAB_BUILD_GALLERY}>:apps/cli/cmd_gallery.cpp>
+    )
+    target_include_directories(shadelab PRIVATE ${PROJECT_SOURCE_DIR}/apps/cli ${PROJECT_SOURCE_DIR}/src)
+    target_link_libraries(shadelab PRIVATE shadelab::io shadelab::backends $<TARGET_NAME_IF_EXISTS:shadelab::gallery>
+                                           CLI11::CLI11 fmt::fmt shadelab::warnings)
+    target_compile_definitions(shadelab PRIVATE SHADELAB_VERSION="${PROJECT_VERSION}")
+    set_target_properties(shadelab PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
+endif()
 
 # The interactive viewer: build/shadelab-view (GLFW 3 + Dear ImGui over the renderers).
 if(SHADELAB_BUILD_VIEWER AND SHADELAB_WITH_GL)
@@ -181,11 +201,10 @@ if(SHADELAB_BUILD_VIEWER AND SHADELAB_WITH_GL)
     pkg_check_modules(IMGUI IMPORTED_TARGET imgui)
     if(glfw3_FOUND AND IMGUI_FOUND)
         add_executable(shadelab-view apps/view/main.cpp apps/view/app.cpp apps/view/panels.cpp apps/view/script.cpp apps/view/text.cpp)
-        target_link_libraries(shadelab-view PRIVATE shadelab::io shadelab::backends shadelab::gallery PkgConfig::IMGUI glfw PkgConfig::EPOXY
-                                                    CLI11::CLI11 fmt::fmt ${CMAKE_DL_LIBS} shadelab::warnings)
+        target_link_libraries(shadelab-view PRIVATE shadelab::io shadelab::backends $<TARGET_NAME_IF_EXISTS:shadelab::gallery>
+                                                    PkgConfig::IMGUI glfw PkgConfig::EPOXY CLI11::CLI11 fmt::fmt ${CMAKE_DL_LIBS}
+                                                    shadelab::warnings)
         target_include_directories(shadelab-view PRIVATE ${PROJECT_SOURCE_DIR}/src)
-        target_compile_definitions(shadelab-view PRIVATE SHADELAB_GALLERY_DIR="${PROJECT_SOURCE_DIR}/scenes/gallery"
-                                                         SHADELAB_SCENES_DIR="${PROJECT_SOURCE_DIR}/scenes")
         set_target_properties(shadelab-view PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
     else()
         message(WARNING "GLFW 3 or Dear ImGui not found: building without shadelab-view (scripts/install-deps.sh installs them)")
@@ -193,6 +212,41 @@ if(SHADELAB_BUILD_VIEWER AND SHADELAB_WITH_GL)
     endif()
 else()
     set(SHADELAB_BUILD_VIEWER OFF)
+endif()
+
+# The package: `cmake --install build --prefix P` puts the headers, the libraries, the tools, the
+# data they read and shadelabConfig.cmake + shadelab.pc under P; find_package(shadelab 0.2)
+# then gives shadelab::core, shadelab::io and shadelab::backends (docs/building.md).
+include(CMakePackageConfigHelpers)
+set_target_properties(shadelab_core PROPERTIES EXPORT_NAME core)
+set_target_properties(shadelab_io PROPERTIES EXPORT_NAME io)
+set_target_properties(shadelab_backends PROPERTIES EXPORT_NAME backends)
+set(SHADELAB_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/shadelab)
+install(TARGETS shadelab_core shadelab_io shadelab_backends EXPORT shadelabTargets
+        ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
+install(DIRECTORY include/shadelab DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(EXPORT shadelabTargets NAMESPACE shadelab:: DESTINATION ${SHADELAB_CMAKE_DIR})
+configure_package_config_file(cmake/shadelabConfig.cmake.in ${CMAKE_BINARY_DIR}/shadelabConfig.cmake
+                              INSTALL_DESTINATION ${SHADELAB_CMAKE_DIR})
+write_basic_package_version_file(${CMAKE_BINARY_DIR}/shadelabConfigVersion.cmake COMPATIBILITY SameMinorVersion)
+install(FILES ${CMAKE_BINARY_DIR}/shadelabConfig.cmake ${CMAKE_BINARY_DIR}/shadelabConfigVersion.cmake
+        DESTINATION ${SHADELAB_CMAKE_DIR})
+set(SHADELAB_PC_GL "")
+if(SHADELAB_WITH_GL)
+    set(SHADELAB_PC_GL " epoxy")
+endif()
+# Relocatable: the prefix is found from the .pc file's own folder (pkg-config's pcfiledir).
+file(RELATIVE_PATH SHADELAB_PC_UP /${CMAKE_INSTALL_LIBDIR}/pkgconfig /)
+string(REGEX REPLACE "/$" "" SHADELAB_PC_UP "${SHADELAB_PC_UP}")
+configure_file(cmake/shadelab.pc.in ${CMAKE_BINARY_DIR}/shadelab.pc @ONLY)
+install(FILES ${CMAKE_BINARY_DIR}/shadelab.pc DESTINATION ${CMAKE_INSTALL_LIBDIR}/pkgconfig)
+foreach(tool shadelab shadelab-view)
+    if(TARGET ${tool})
+        install(TARGETS ${tool} RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+    endif()
+endforeach()
+if(TARGET shadelab OR TARGET shadelab-view)
+    install(DIRECTORY scenes/ DESTINATION ${CMAKE_INSTALL_DATADIR}/shadelab/scenes)
 endif()
 
 if(SHADELAB_BUILD_TESTS)

@@ -10,7 +10,8 @@ function(shadelab_test name label)
     target_compile_definitions(${name} PRIVATE
         SHADELAB_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"
         SHADELAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-        SHADELAB_BINARY="$<TARGET_FILE:shadelab>")
+        $<$<TARGET_EXISTS:shadelab>:SHADELAB_BINARY="$<TARGET_FILE:shadelab>">
+        SHADELAB_TESTS_WITH_GL=$<BOOL:${SHADELAB_WITH_GL}>)
     if(SHADELAB_TEST_WHOLE_${name})
         # One process for the whole executable (one GL context, Mesa initialised once): 7 CPU-s
         # where a process per test case took 35.
@@ -46,12 +47,14 @@ shadelab_test(render_tests render
     render/pathtrace_test.cpp)
 target_link_libraries(render_tests PRIVATE TBB::tbb)  # the tests read the renderer's internal frame
 
-set(SHADELAB_TEST_WHOLE_gl_tests ON)
-shadelab_test(gl_tests gl
-    gl/parity_test.cpp
-    gl/shader_function_test.cpp
-    gl/shadow_map_test.cpp)
-target_link_libraries(gl_tests PRIVATE shadelab::backends)
+if(SHADELAB_WITH_GL)
+    set(SHADELAB_TEST_WHOLE_gl_tests ON)
+    shadelab_test(gl_tests gl
+        gl/parity_test.cpp
+        gl/shader_function_test.cpp
+        gl/shadow_map_test.cpp)
+    target_link_libraries(gl_tests PRIVATE shadelab::backends)
+endif()
 
 # Third-party models (scripts/fetch-test-models.sh fills the cache; `make test` runs it).
 set(SHADELAB_MODELS ${PROJECT_SOURCE_DIR}/.cache/models CACHE PATH "the test-model cache (scripts/fetch-test-models.sh)")
@@ -59,41 +62,55 @@ set(SHADELAB_TEST_PROPERTIES_model_tests ENVIRONMENT SHADELAB_MODELS=${SHADELAB_
 shadelab_test(model_tests models
     models/models_test.cpp)
 
-# The gallery is rendered once per test run (the fixture Gallery.Render), and every gallery test
-# reads it: one render of the figures (a path-traced panel among them), not one per test.
-set(gallery_dir ${CMAKE_CURRENT_BINARY_DIR}/gallery-fixture)
-add_test(NAME Gallery.Render COMMAND shadelab gallery -o ${gallery_dir} --scenes ${PROJECT_SOURCE_DIR}/scenes/gallery)
-set_tests_properties(Gallery.Render PROPERTIES LABELS gallery FIXTURES_SETUP gallery_render)
-set(SHADELAB_TEST_PROPERTIES_gallery_tests FIXTURES_REQUIRED gallery_render ENVIRONMENT SHADELAB_GALLERY_DIR=${gallery_dir})
-shadelab_test(gallery_tests gallery
-    gallery/gallery_test.cpp)
-target_link_libraries(gallery_tests PRIVATE shadelab::gallery PkgConfig::STB)
-# index.html in headless Chromium: every image decodes (skips without Chromium unless
-# SHADELAB_REQUIRE_BROWSER is set; .ci/run installs Chromium and sets it).
-add_test(NAME Gallery.BrowserDecodesEveryImage
-         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/gallery/browser_check.sh $<TARGET_FILE:shadelab> ${PROJECT_SOURCE_DIR})
-set_tests_properties(Gallery.BrowserDecodesEveryImage PROPERTIES LABELS gallery SKIP_RETURN_CODE 77)
+if(TARGET shadelab AND TARGET shadelab_gallery)
+    # The gallery is rendered once per test run (the fixture Gallery.Render), and every gallery test
+    # reads it: one render of the figures (a path-traced panel among them), not one per test.
+    set(gallery_dir ${CMAKE_CURRENT_BINARY_DIR}/gallery-fixture)
+    add_test(NAME Gallery.Render COMMAND shadelab gallery -o ${gallery_dir} --scenes ${PROJECT_SOURCE_DIR}/scenes/gallery)
+    set_tests_properties(Gallery.Render PROPERTIES LABELS gallery FIXTURES_SETUP gallery_render)
+    set(SHADELAB_TEST_PROPERTIES_gallery_tests FIXTURES_REQUIRED gallery_render ENVIRONMENT SHADELAB_GALLERY_DIR=${gallery_dir})
+    shadelab_test(gallery_tests gallery
+        gallery/gallery_test.cpp)
+    target_link_libraries(gallery_tests PRIVATE shadelab::gallery PkgConfig::STB)
+    # index.html in headless Chromium: every image decodes (skips without Chromium unless
+    # SHADELAB_REQUIRE_BROWSER is set; .ci/run installs Chromium and sets it).
+    add_test(NAME Gallery.BrowserDecodesEveryImage
+             COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/gallery/browser_check.sh $<TARGET_FILE:shadelab> ${PROJECT_SOURCE_DIR})
+    set_tests_properties(Gallery.BrowserDecodesEveryImage PROPERTIES LABELS gallery SKIP_RETURN_CODE 77)
+endif()
 
-shadelab_test(cli_tests cli
-    cli/cli_test.cpp)
-add_dependencies(cli_tests shadelab)
-target_link_libraries(cli_tests PRIVATE PkgConfig::STB)
+if(TARGET shadelab)
+    shadelab_test(cli_tests cli
+        cli/cli_test.cpp)
+    add_dependencies(cli_tests shadelab)
+    target_link_libraries(cli_tests PRIVATE PkgConfig::STB)
 
-# probe --json validates against docs/probe.schema.json (Debian's python3-jsonschema).
-add_test(NAME ProbeJson.ValidatesAgainstSchema
-         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/cli/validate_probe.py $<TARGET_FILE:shadelab> ${PROJECT_SOURCE_DIR})
-set_tests_properties(ProbeJson.ValidatesAgainstSchema PROPERTIES LABELS cli)
+    # probe --json validates against docs/probe.schema.json (Debian's python3-jsonschema).
+    find_package(Python3 REQUIRED COMPONENTS Interpreter)
+    add_test(NAME ProbeJson.ValidatesAgainstSchema
+             COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/cli/validate_probe.py $<TARGET_FILE:shadelab> ${PROJECT_SOURCE_DIR})
+    set_tests_properties(ProbeJson.ValidatesAgainstSchema PROPERTIES LABELS cli)
+endif()
 
 # shadelab-view under Xvfb (skips without Xvfb unless SHADELAB_REQUIRE_VIEWER is set; .ci/run sets it).
-if(SHADELAB_BUILD_VIEWER)
+if(SHADELAB_BUILD_VIEWER AND TARGET shadelab)
     add_executable(view_tests view/view_test.cpp)
     target_link_libraries(view_tests PRIVATE GTest::gtest GTest::gmock nlohmann_json::nlohmann_json PkgConfig::STB shadelab::warnings)
     target_include_directories(view_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/support)
     target_compile_definitions(view_tests PRIVATE SHADELAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                                                   SHADELAB_BINARY="$<TARGET_FILE:shadelab>"
-                                                  SHADELAB_VIEW_BINARY="$<TARGET_FILE:shadelab-view>")
+                                                  SHADELAB_VIEW_BINARY="$<TARGET_FILE:shadelab-view>"
+                                                  SHADELAB_TESTS_WITH_GALLERY=$<TARGET_EXISTS:shadelab_gallery>)
     add_dependencies(view_tests shadelab shadelab-view)
     # Alone: two of them drive the window with real input (xdotool), whose timing a loaded machine
     # (the gallery's path-traced panel, the GL tests) upset.
     gtest_discover_tests(view_tests PROPERTIES LABELS view RUN_SERIAL TRUE DISCOVERY_TIMEOUT 60)
+endif()
+
+# The installed package, built against from a separate tree (examples/; docs/building.md).
+if(PROJECT_IS_TOP_LEVEL AND NOT SHADELAB_SANITIZE)  # an instrumented library needs an instrumented program
+    add_test(NAME Package.InstalledExampleBuildsAndRuns
+             COMMAND ${CMAKE_COMMAND} -DBUILD=${PROJECT_BINARY_DIR} -DSOURCE=${PROJECT_SOURCE_DIR} -DCXX=${CMAKE_CXX_COMPILER}
+                     -DWORK=${CMAKE_CURRENT_BINARY_DIR}/package-test -P ${CMAKE_CURRENT_SOURCE_DIR}/package/install_and_build.cmake)
+    set_tests_properties(Package.InstalledExampleBuildsAndRuns PROPERTIES LABELS package TIMEOUT 600)
 endif()

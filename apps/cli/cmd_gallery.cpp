@@ -5,9 +5,11 @@
 
 #include <fmt/format.h>
 
+#include <shadelab/error.h>
 #include <shadelab/gallery.h>
 
 #include "commands.h"
+#include "util/data_dir.h"
 
 namespace shadelab::cli {
 
@@ -28,8 +30,12 @@ Command addGallery(CLI::App& app) {
     cmd->add_option("--scenes", o->sceneDir, "Folder with figures.json and the figure scenes (default: scenes/gallery)");
     cmd->add_option("--threads", o->threads, "Worker threads for the CPU renderer (0: one per core)")->check(CLI::Range(0, 1024));
     return {cmd, [o, only] {
-                if (o->sceneDir.empty())
-                    o->sceneDir = std::filesystem::exists("scenes/gallery/figures.json") ? "scenes/gallery" : SHADELAB_GALLERY_DIR;
+                if (o->sceneDir.empty()) {
+                    o->sceneDir = std::filesystem::exists("scenes/gallery/figures.json") ? "scenes/gallery"
+                                                                                         : detail::findDataDir("scenes/gallery");
+                    if (o->sceneDir.empty())
+                        throw InputError("no scenes/gallery here or in the installed data (share/shadelab): pass --scenes DIR");
+                }
                 std::stringstream ss(*only);
                 for (std::string n; std::getline(ss, n, ',');)
                     if (!n.empty()) o->only.push_back(n);

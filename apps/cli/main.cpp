@@ -113,13 +113,18 @@ int main(int argc, char** argv) {
     CLI::App app{"shadelab — the lighting and shading of the classic OpenGL chapter, exactly.\n"
                  "Render a scene:    shadelab render scenes/shading.json -o out.png\n"
                  "Explain a pixel:   shadelab probe scenes/shading.json --pixel 450,130\n"
+#ifdef SHADELAB_WITH_GALLERY
                  "Every figure:      shadelab gallery -o out/gallery\n"
-                 "Measure it:        shadelab bench bench/sphere-80k.json\n"
+#endif
+                 "Measure it:        shadelab bench bench/sphere-80k-phong-1.json\n"
                  "What is built in:  shadelab info",
                  "shadelab"};
     app.require_subcommand(1);
     app.set_version_flag("--version", SHADELAB_VERSION);
-    const std::vector<cli::Command> commands{cli::addRender(app), cli::addProbe(app), cli::addGallery(app),
+    const std::vector<cli::Command> commands{cli::addRender(app), cli::addProbe(app),
+#ifdef SHADELAB_WITH_GALLERY
+                                             cli::addGallery(app),
+#endif
                                              cli::addBench(app), cli::addInfo(app)};
     try {
         app.parse(argc, argv);

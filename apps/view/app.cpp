@@ -26,7 +26,9 @@
 
 #include <shadelab/backend.h>
 #include <shadelab/error.h>
+#ifdef SHADELAB_WITH_GALLERY
 #include <shadelab/gallery.h>
+#endif
 #include <shadelab/material.h>
 #include <shadelab/microfacet.h>
 #include <shadelab/names.h>
@@ -37,7 +39,9 @@
 #include <shadelab/texture.h>
 
 #include "app.h"
+#ifdef SHADELAB_WITH_GALLERY
 #include "gallery/manifest.h"
+#endif
 #include "util/keep_loaded.h"
 #include "text.h"
 
@@ -157,8 +161,9 @@ void App::loadPresets() {
         for (const auto& e : fs::directory_iterator(opt_.scenesDir))
             if (e.path().extension() == ".json") demoScenes_.push_back(e.path().string());
     std::sort(demoScenes_.begin(), demoScenes_.end());
+#ifdef SHADELAB_WITH_GALLERY
     const std::string manifest = opt_.galleryDir + "/figures.json";
-    if (!fs::exists(manifest)) return;
+    if (opt_.galleryDir.empty() || !fs::exists(manifest)) return;
     try {
         // The gallery's own reader: the same figures, checked the same way (located errors).
         const gallery::Manifest m = gallery::readManifest(manifest);
@@ -183,6 +188,7 @@ void App::loadPresets() {
     } catch (const std::exception& e) {
         status_ = e.what();
     }
+#endif  // without the gallery library: no figure presets
 }
 
 std::optional<std::size_t> App::findFigure(const std::string& number) const {
@@ -301,6 +307,7 @@ void App::openFigure(std::size_t index) {
 void App::showDrawing(std::size_t index) {
     const Figure& f = figures_.at(index);
     closeDrawing();
+#ifdef SHADELAB_WITH_GALLERY
     const fs::path dir = fs::temp_directory_path() / fmt::format("shadelab-view-{}-{}", static_cast<long>(getpid()), f.number);
     try {
         GalleryOptions go;
@@ -328,6 +335,9 @@ void App::showDrawing(std::size_t index) {
     }
     std::error_code ec;
     fs::remove_all(dir, ec);
+#else
+    (void)f;
+#endif
 }
 
 void App::closeDrawing() {

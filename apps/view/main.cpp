@@ -5,12 +5,13 @@
 
 #include <CLI/CLI.hpp>
 
+#include "util/data_dir.h"
 #include "viewer.h"
 
 int main(int argc, char** argv) {
     shadelab::view::Options o;
-    o.galleryDir = SHADELAB_GALLERY_DIR;
-    o.scenesDir = SHADELAB_SCENES_DIR;
+    o.galleryDir = shadelab::detail::findDataDir("scenes/gallery");  // empty: no figure presets
+    o.scenesDir = shadelab::detail::findDataDir("scenes");
     CLI::App app{"shadelab-view — the chapter's lighting and shading, live: change a coefficient and watch the surface\n"
                  "change, click a pixel and read the equation that coloured it.",
                  "shadelab-view"};

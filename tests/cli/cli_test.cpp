@@ -171,6 +171,7 @@ TEST_F(Cli, ThreadsGiveIdenticalFiles) {
 }
 
 TEST_F(Cli, FixedFunctionRefusesWhatGl1Lacks) {
+    if (!SHADELAB_TESTS_WITH_GL) GTEST_SKIP() << "built without the GL backends";
     // Checked before any GL context is made: the same answer on machines with and without GL.
     const std::string base = R"({"image": {"width": 16, "height": 16}, "render": {"shading": "gouraud",
         "reflection": "blinn-phong"}, "lights": [{"type": "point"}], "objects": [{"shape": "cube"}]})";
@@ -196,6 +197,7 @@ TEST_F(Cli, FixedFunctionRefusesWhatGl1Lacks) {
 }
 
 TEST_F(Cli, NoGlContextIsExitOneAndSaysWhatWasTried) {
+    if (!SHADELAB_TESTS_WITH_GL) GTEST_SKIP() << "built without the GL backends";
     // Point glvnd at no EGL vendor at all: there is then no way to make a context.
     const std::string noGl = "__EGL_VENDOR_LIBRARY_FILENAMES=/nonexistent.json ";
     const std::string scene = write("s.json", kGood);
@@ -247,6 +249,7 @@ TEST_F(Cli, SetIsRepeatableAndTakesOneValueEach) {
 // render.shadows: cpu traces shadow rays, gl draws shadow maps, fixed-function GL has neither and
 // refuses it as bad input.
 TEST_F(Cli, ShadowsAreRefusedByFixedFunctionGl) {
+    if (!SHADELAB_TESTS_WITH_GL) GTEST_SKIP() << "built without the GL backends";
     const std::string scene = write("s.json", R"({"render": {"shadows": true, "shading": "gouraud", "reflection": "blinn-phong",
         "flat_source": "provoking"}, "lights": [{"type": "point", "position": [0, 3, 0]}], "objects": [{"shape": "cube"}]})");
     const RunResult rr = run("render " + scene + " --backend gl-fixed -o " + path("o.png"));

@@ -21,8 +21,10 @@ using ::testing::HasSubstr;
 
 namespace {
 
+// A folder for each test (CTest runs them side by side, and several write a file of one name).
 std::filesystem::path dir() {
-    const auto d = std::filesystem::temp_directory_path() / "shadelab_model_test";
+    const auto d = std::filesystem::temp_directory_path() /
+                   (std::string("shadelab_model_test_") + ::testing::UnitTest::GetInstance()->current_test_info()->name());
     std::filesystem::create_directories(d);
     return d;
 }

@@ -13,7 +13,9 @@ using namespace shadelab;
 namespace {
 
 std::string writeTemp(const std::string& name, const std::string& text) {
-    const auto dir = std::filesystem::temp_directory_path() / "shadelab_obj_test";
+    // A folder for each test: CTest runs them side by side.
+    const auto dir = std::filesystem::temp_directory_path() /
+                     (std::string("shadelab_obj_test_") + ::testing::UnitTest::GetInstance()->current_test_info()->name());
     std::filesystem::create_directories(dir);
     const auto p = dir / name;
     std::ofstream(p) << text;

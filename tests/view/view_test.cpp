@@ -263,6 +263,7 @@ TEST_F(View, SplitPanesShowTheirSettings) {
 // over the figure's scene; figure 10-46's corrugated panels show their own scene file. Each pane
 // is `shadelab render --backend gl` of that scene and those settings at the pane's size.
 TEST_F(View, FiguresOpenWithTheirOwnPanelsAndScenes) {
+    if (!SHADELAB_TESTS_WITH_GALLERY) GTEST_SKIP() << "built without the gallery";
     std::ifstream in(std::string(SHADELAB_SOURCE_DIR) + "/scenes/gallery/figures.json");
     const nlohmann::json manifest = nlohmann::json::parse(in);
     const std::string gallery = std::string(SHADELAB_SOURCE_DIR) + "/scenes/gallery/";
@@ -309,6 +310,7 @@ TEST_F(View, FiguresOpenWithTheirOwnPanelsAndScenes) {
 
 // A figure with no scene (a drawing of the chapter) opens as the gallery draws it, over the view.
 TEST_F(View, ADrawnFigureShowsTheGallerysImage) {
+    if (!SHADELAB_TESTS_WITH_GALLERY) GTEST_SKIP() << "built without the gallery";
     const RunResult r = view(scene("shading.json"), "figure 10-1\nwait 1\nstatus " + path("st.txt") + "\nscreenshot " + path("w.png") + "\n",
                              "640x400");
     ASSERT_EQ(r.code, 0) << r.out;
