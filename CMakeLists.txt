@@ -13,6 +13,10 @@ endif()
 
 # What to build (docs/building.md). The libraries always; the tools, by default, only at the top.
 option(SHADELAB_WITH_GL "Build the OpenGL backends (gl, gl-fixed; needs libepoxy)" ON)
+# The CPU renderer's accelerators; without all three shadelab::core needs only GLM.
+option(SHADELAB_WITH_TBB "The CPU renderer's worker pool on oneTBB (OFF: every loop on the calling thread)" ON)
+option(SHADELAB_WITH_HIGHWAY "The CPU renderer's SIMD kernels through Google Highway (OFF: the scalar reference alone)" ON)
+option(SHADELAB_WITH_EMBREE "Shadow rays and the path tracer through Embree 3 (OFF: neither)" ON)
 option(SHADELAB_BUILD_CLI "Build the shadelab command-line tool (needs CLI11)" ${PROJECT_IS_TOP_LEVEL})
 option(SHADELAB_BUILD_GALLERY "Build shadelab::gallery, the chapter's figures (needs pango and cairo)" ${PROJECT_IS_TOP_LEVEL})
 option(SHADELAB_BUILD_VIEWER "Build shadelab-view (needs GLFW 3 and Dear ImGui, and the GL backends)" ${PROJECT_IS_TOP_LEVEL})
@@ -37,9 +41,15 @@ include(GNUInstallDirs)
 find_package(PkgConfig REQUIRED)
 find_package(Threads REQUIRED)
 find_package(glm REQUIRED)
-find_package(TBB REQUIRED)
-find_package(hwy REQUIRED)
-find_package(embree 3 REQUIRED)
+if(SHADELAB_WITH_TBB)
+    find_package(TBB REQUIRED)
+endif()
+if(SHADELAB_WITH_HIGHWAY)
+    find_package(hwy REQUIRED)
+endif()
+if(SHADELAB_WITH_EMBREE)
+    find_package(embree 3 REQUIRED)
+endif()
 find_package(nlohmann_json 3.11 REQUIRED)
 find_package(tinyobjloader REQUIRED)
 find_package(TinyGLTF REQUIRED)
@@ -80,7 +90,7 @@ add_library(shadelab_core STATIC
     src/raster/setup.cpp
     src/render/frame.cpp
     src/render/kernels_ref.cpp
-    src/render/kernels_simd.cpp
+    $<$<BOOL:${SHADELAB_WITH_HIGHWAY}>:src/render/kernels_simd.cpp>
     src/render/render.cpp
     src/render/probe.cpp
     src/render/occlusion.cpp
@@ -93,7 +103,12 @@ target_include_directories(shadelab_core PUBLIC $<BUILD_INTERFACE:${PROJECT_SOUR
                                          PRIVATE ${PROJECT_SOURCE_DIR}/src)
 # GLM is a system include so its headers don't trip our warnings.
 target_link_libraries(shadelab_core PUBLIC glm::glm Threads::Threads
-                                    PRIVATE fmt::fmt TBB::tbb hwy::hwy embree $<BUILD_INTERFACE:shadelab::warnings>)
+                                    PRIVATE $<$<BOOL:${SHADELAB_WITH_TBB}>:TBB::tbb> $<$<BOOL:${SHADELAB_WITH_HIGHWAY}>:hwy::hwy>
+                                            $<$<BOOL:${SHADELAB_WITH_EMBREE}>:embree> $<BUILD_INTERFACE:shadelab::warnings>)
+# Public: the internal headers the tests read (util/parallel.h) depend on them too.
+target_compile_definitions(shadelab_core PUBLIC SHADELAB_WITH_TBB=$<BOOL:${SHADELAB_WITH_TBB}>
+                                                 SHADELAB_WITH_HIGHWAY=$<BOOL:${SHADELAB_WITH_HIGHWAY}>
+                                                 SHADELAB_WITH_EMBREE=$<BOOL:${SHADELAB_WITH_EMBREE}>)
 target_compile_features(shadelab_core PUBLIC cxx_std_20)
 target_compile_definitions(shadelab_core PUBLIC GLM_ENABLE_EXPERIMENTAL)
 # Every path computes coverage, depth, weights and colours with the same float operations in the
@@ -231,9 +246,19 @@ configure_package_config_file(cmake/shadelabConfig.cmake.in ${CMAKE_BINARY_DIR}/
 write_basic_package_version_file(${CMAKE_BINARY_DIR}/shadelabConfigVersion.cmake COMPATIBILITY SameMinorVersion)
 install(FILES ${CMAKE_BINARY_DIR}/shadelabConfig.cmake ${CMAKE_BINARY_DIR}/shadelabConfigVersion.cmake
         DESTINATION ${SHADELAB_CMAKE_DIR})
-set(SHADELAB_PC_GL "")
+set(SHADELAB_PC_REQUIRES "fmt tinyobjloader libpng libjpeg")
+set(SHADELAB_PC_LIBS "-lpthread")
+if(SHADELAB_WITH_TBB)
+    string(APPEND SHADELAB_PC_REQUIRES " tbb")
+endif()
+if(SHADELAB_WITH_HIGHWAY)
+    string(APPEND SHADELAB_PC_REQUIRES " libhwy")
+endif()
+if(SHADELAB_WITH_EMBREE)
+    string(PREPEND SHADELAB_PC_LIBS "-lembree3 ")
+endif()
 if(SHADELAB_WITH_GL)
-    set(SHADELAB_PC_GL " epoxy")
+    string(APPEND SHADELAB_PC_REQUIRES " epoxy")
 endif()
 # Relocatable: the prefix is found from the .pc file's own folder (pkg-config's pcfiledir).
 file(RELATIVE_PATH SHADELAB_PC_UP /${CMAKE_INSTALL_LIBDIR}/pkgconfig /)

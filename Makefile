@@ -3,7 +3,7 @@ BUILD     ?= build
 JOBS      ?= $(shell nproc 2>/dev/null || echo 2)
 STAMP     := $(BUILD)/.deps-installed
 
-.PHONY: all deps build models test test-asan fuzz run view bench clean
+.PHONY: all deps build models test test-core test-asan fuzz run view bench clean
 
 all: build
 
@@ -62,6 +62,17 @@ fuzz: deps
 	cmake --build $(FUZZ_BUILD) -j $(JOBS) --target fuzz-all
 	scripts/fuzz.sh $(FUZZ_BUILD) $(FUZZ_SECONDS)
 
+# The libraries alone: no GL backends, no tools, none of the CPU renderer's accelerators
+# (oneTBB, Highway, Embree), so that shadelab::core needs only GLM; built and tested on their own
+# (docs/building.md).
+CORE_BUILD ?= build-core
+test-core: deps models
+	cmake -S . -B $(CORE_BUILD) -DCMAKE_BUILD_TYPE=Release -DSHADELAB_WITH_GL=OFF -DSHADELAB_BUILD_CLI=OFF \
+	    -DSHADELAB_BUILD_GALLERY=OFF -DSHADELAB_BUILD_VIEWER=OFF -DSHADELAB_WITH_TBB=OFF -DSHADELAB_WITH_HIGHWAY=OFF \
+	    -DSHADELAB_WITH_EMBREE=OFF > /dev/null
+	cmake --build $(CORE_BUILD) -j $(JOBS)
+	ctest --test-dir $(CORE_BUILD) --output-on-failure -j $(JOBS)
+
 # The whole suite under AddressSanitizer + UndefinedBehaviorSanitizer (Mesa's and X's own
 # leaks suppressed by tests/lsan.supp, nothing else).
 ASAN_BUILD ?= build-asan
@@ -75,4 +86,4 @@ test-asan: deps models
 	    ctest --test-dir $(ASAN_BUILD) --output-on-failure -j $(JOBS) --timeout 1200
 
 clean:
-	rm -rf $(BUILD) $(FUZZ_BUILD) $(ASAN_BUILD) out
+	rm -rf $(BUILD) $(FUZZ_BUILD) $(ASAN_BUILD) $(CORE_BUILD) out

@@ -31,6 +31,9 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     scene.image.height = std::min(scene.image.height, 24);
     shadelab::RenderOptions options;
     options.threads = 1;
+#if !SHADELAB_WITH_EMBREE
+    scene.render.shadows = false;  // a build without Embree has no shadow rays
+#endif
     const shadelab::Image img = shadelab::renderCpu(scene, options);
     if (img.rgb.size() != static_cast<std::size_t>(img.width) * static_cast<std::size_t>(img.height) * 3) __builtin_trap();
     return 0;

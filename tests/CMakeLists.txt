@@ -11,7 +11,8 @@ function(shadelab_test name label)
         SHADELAB_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"
         SHADELAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
         $<$<TARGET_EXISTS:shadelab>:SHADELAB_BINARY="$<TARGET_FILE:shadelab>">
-        SHADELAB_TESTS_WITH_GL=$<BOOL:${SHADELAB_WITH_GL}>)
+        SHADELAB_TESTS_WITH_GL=$<BOOL:${SHADELAB_WITH_GL}>
+        SHADELAB_TESTS_WITH_EMBREE=$<BOOL:${SHADELAB_WITH_EMBREE}>)
     if(SHADELAB_TEST_WHOLE_${name})
         # One process for the whole executable (one GL context, Mesa initialised once): 7 CPU-s
         # where a process per test case took 35.
@@ -35,17 +36,16 @@ shadelab_test(unit_tests unit
     unit/names_test.cpp
     unit/scene_document_test.cpp
     unit/texture_test.cpp)
-target_link_libraries(unit_tests PRIVATE TBB::tbb fmt::fmt)  # fastmath_test reads the kernel tables
+target_link_libraries(unit_tests PRIVATE $<TARGET_NAME_IF_EXISTS:TBB::tbb> fmt::fmt)  # fastmath_test reads the kernel tables
 
+# Shadow rays and the path tracer need Embree (SHADELAB_WITH_EMBREE).
 shadelab_test(render_tests render
     render/analytic_sphere_test.cpp
     render/render_test.cpp
     render/probe_test.cpp
     render/fastpath_test.cpp
-    render/occlusion_test.cpp
-    render/shadow_test.cpp
-    render/pathtrace_test.cpp)
-target_link_libraries(render_tests PRIVATE TBB::tbb)  # the tests read the renderer's internal frame
+    $<$<BOOL:${SHADELAB_WITH_EMBREE}>:render/occlusion_test.cpp render/shadow_test.cpp render/pathtrace_test.cpp>)
+target_link_libraries(render_tests PRIVATE $<TARGET_NAME_IF_EXISTS:TBB::tbb>)  # the tests read the renderer's internal frame
 
 if(SHADELAB_WITH_GL)
     set(SHADELAB_TEST_WHOLE_gl_tests ON)

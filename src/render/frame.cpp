@@ -6,10 +6,10 @@
 #include "raster/setup_impl.h"
 
 #include <chrono>
+#include <cstdio>
 #include <cstring>
 #include <cmath>
 
-#include <fmt/format.h>
 #include <glm/gtc/matrix_inverse.hpp>
 
 #include <shadelab/error.h>
@@ -115,10 +115,14 @@ void checkFrameMemory(const Scene& scene) {
     const bool shadows = scene.render.shadows;
     const std::uint64_t bytes = vertices * 90ull + faces * 72ull + triangles * (176ull + (shadows ? 128ull : 0)) + pixels * 11ull;
     if (bytes > kMaxRenderBytes)
-        throw InputError(fmt::format("the render would need about {:.1f} GiB of frame memory ({} triangles, {} vertices, {}×{} "
-                                     "pixels{}); the limit is {} GiB",
-                                     static_cast<double>(bytes) / (1ull << 30), triangles, vertices, scene.image.width,
-                                     scene.image.height, shadows ? ", shadows" : "", kMaxRenderBytes >> 30));
+    {
+        char gib[32];
+        std::snprintf(gib, sizeof gib, "%.1f", static_cast<double>(bytes) / (1ull << 30));
+        throw InputError("the render would need about " + std::string(gib) + " GiB of frame memory (" + std::to_string(triangles) +
+                         " triangles, " + std::to_string(vertices) + " vertices, " + std::to_string(scene.image.width) + "×" +
+                         std::to_string(scene.image.height) + " pixels" + (shadows ? ", shadows" : "") + "); the limit is " +
+                         std::to_string(kMaxRenderBytes >> 30) + " GiB");
+    }
 }
 
 void beginFrame(const Scene& scene, const RenderOptions& options, const KernelTable& k, NormalCache& normals,

@@ -4,10 +4,10 @@
 #include <limits>
 #include <vector>
 
-#include <embree3/rtcore.h>
-#include <fmt/format.h>
-
 #include <shadelab/error.h>
+
+#if SHADELAB_WITH_EMBREE
+#include <embree3/rtcore.h>
 
 namespace shadelab {
 
@@ -37,7 +37,7 @@ namespace {
 
 void check(RTCDevice device, const char* what) {
     const RTCError e = rtcGetDeviceError(device);
-    if (e != RTC_ERROR_NONE) throw IoError(fmt::format("Embree: {} failed (error {})", what, static_cast<int>(e)));
+    if (e != RTC_ERROR_NONE) throw IoError(std::string("Embree: ") + what + " failed (error " + std::to_string(static_cast<int>(e)) + ")");
 }
 
 RTCRay segmentRay(Vec3 from, Vec3 dir, float tnear, float tfar) {
@@ -248,3 +248,26 @@ bool OcclusionScene::occludedRay(Vec3 origin, Vec3 direction, float tnear, float
 }
 
 }  // namespace shadelab
+#else  // SHADELAB_WITH_EMBREE: a build without Embree has no shadow rays and no path tracer
+
+namespace shadelab {
+
+struct OcclusionScene::Impl {};
+
+OcclusionScene::OcclusionScene(const Scene&) {
+    throw IoError("this build has no Embree (SHADELAB_WITH_EMBREE=OFF): no shadows (render.shadows) and no path tracer");
+}
+OcclusionScene::~OcclusionScene() = default;
+bool OcclusionScene::occluded(Vec3, Vec3) const { return false; }
+bool OcclusionScene::occludedTowards(Vec3, Vec3) const { return false; }
+bool OcclusionScene::occludedFrom(std::uint32_t, std::uint32_t, Vec3, Vec3) const { return false; }
+bool OcclusionScene::occludedTowardsFrom(std::uint32_t, std::uint32_t, Vec3, Vec3) const { return false; }
+std::uint32_t OcclusionScene::faceOfTriangle(std::uint32_t, std::uint32_t triangle) const { return triangle; }
+std::optional<Occluder> OcclusionScene::firstOccluder(Vec3, Vec3) const { return std::nullopt; }
+std::optional<Occluder> OcclusionScene::firstOccluderTowards(Vec3, Vec3) const { return std::nullopt; }
+std::optional<RayHit> OcclusionScene::intersect(Vec3, Vec3, float, float) const { return std::nullopt; }
+bool OcclusionScene::occludedRay(Vec3, Vec3, float, float) const { return false; }
+bool OcclusionScene::blockedFrom(std::uint32_t, std::uint32_t, Vec3, Vec3, float, float, const Vec3*) const { return false; }
+
+}  // namespace shadelab
+#endif

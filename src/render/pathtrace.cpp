@@ -7,7 +7,6 @@
 #include <optional>
 #include <vector>
 
-#include <fmt/format.h>
 #include <glm/gtc/matrix_inverse.hpp>
 
 #include <shadelab/bsdf.h>
@@ -308,8 +307,8 @@ Image encodeImage(const LinearImage& image, Encoding encoding) {
 }
 
 LinearImage pathTrace(const Scene& scene, const PathTraceSettings& settings, PathTraceStats* stats) {
-    if (settings.samples < 1) throw InputError(fmt::format("--samples must be at least 1 (got {})", settings.samples));
-    if (settings.maxDepth < 1) throw InputError(fmt::format("--max-depth must be at least 1 (got {})", settings.maxDepth));
+    if (settings.samples < 1) throw InputError("--samples must be at least 1 (got " + std::to_string(settings.samples) + ")");
+    if (settings.maxDepth < 1) throw InputError("--max-depth must be at least 1 (got " + std::to_string(settings.maxDepth) + ")");
     using Clock = std::chrono::steady_clock;
     const auto t0 = Clock::now();
     const Tracer tracer(scene, settings);

@@ -1,6 +1,5 @@
 #include <shadelab/probe.h>
 
-#include <fmt/format.h>
 
 #include <shadelab/error.h>
 
@@ -23,9 +22,10 @@ Evaluation evaluate(const detail::FrameData& f, const detail::KernelTable& k, co
 
 ProbeResult probePixel(const Scene& scene, int x, int y, std::string_view simd) {
     if (x < 0 || y < 0 || x >= scene.image.width || y >= scene.image.height)
-        throw InputError(fmt::format("--pixel {},{} is outside the {}×{} image (x in 0..{}, y in 0..{}, row 0 at the top)",
-                                     x, y, scene.image.width, scene.image.height, scene.image.width - 1,
-                                     scene.image.height - 1));
+        throw InputError("--pixel " + std::to_string(x) + "," + std::to_string(y) + " is outside the " +
+                         std::to_string(scene.image.width) + "×" + std::to_string(scene.image.height) + " image (x in 0.." +
+                         std::to_string(scene.image.width - 1) + ", y in 0.." + std::to_string(scene.image.height - 1) +
+                         ", row 0 at the top)");
     // The frame as the renderer builds it.
     const detail::KernelTable& k = detail::kernelsFor(simd);
     RenderOptions options;

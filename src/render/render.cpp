@@ -4,7 +4,6 @@
 #include <cstring>
 #include <thread>
 
-#include <fmt/format.h>
 
 #include <shadelab/error.h>
 
@@ -26,15 +25,23 @@ std::vector<std::string> simdTargets() {
 
 namespace detail {
 
+#if !SHADELAB_WITH_HIGHWAY
+// A build without Highway (SHADELAB_WITH_HIGHWAY=OFF) has the scalar reference alone.
+const std::vector<const KernelTable*>& simdKernels() {
+    static const std::vector<const KernelTable*> none;
+    return none;
+}
+#endif
+
 const KernelTable& kernelsFor(std::string_view simd) {
     if (simd == "off") return referenceKernels();
     const auto& tables = simdKernels();
-    if (simd == "auto" || simd.empty()) return *tables.front();
+    if (simd == "auto" || simd.empty()) return tables.empty() ? referenceKernels() : *tables.front();
     for (const KernelTable* k : tables)
         if (simd == k->name) return *k;
     std::string choices = "auto, off";
-    for (const KernelTable* k : tables) choices += fmt::format(", {}", k->name);
-    throw InputError(fmt::format("--simd {}: not a SIMD target of this build and CPU; expected one of {}", simd, choices));
+    for (const KernelTable* k : tables) choices += std::string(", ") + k->name;
+    throw InputError("--simd " + std::string(simd) + ": not a SIMD target of this build and CPU; expected one of " + choices);
 }
 
 }  // namespace detail

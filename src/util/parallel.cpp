@@ -1,5 +1,7 @@
 #include "util/parallel.h"
 
+#if SHADELAB_WITH_TBB
+
 #include <memory>
 #include <mutex>
 
@@ -18,3 +20,4 @@ void allowParallelism(int threads) {
 }
 
 }  // namespace shadelab::detail
+#endif

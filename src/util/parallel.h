@@ -1,4 +1,5 @@
-// Parallel loops on a persistent oneTBB worker pool.
+// Parallel loops on a persistent oneTBB worker pool (a build without oneTBB,
+// SHADELAB_WITH_TBB=OFF, runs every loop on the calling thread: the same results, one core).
 //
 // A WorkerPool is a task arena of N slots over TBB's process-wide threads: no thread is created
 // per frame. `forEach(n, f)` hands out the indices 0..n−1 one at a time from an atomic counter
@@ -12,11 +13,15 @@
 #include <cstddef>
 #include <type_traits>
 
+#if SHADELAB_WITH_TBB
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
 #include <tbb/task_arena.h>
+#endif
 
 namespace shadelab::detail {
+
+#if SHADELAB_WITH_TBB
 
 /// Lets TBB run at least `threads` threads in all (it allows one per core by default), so that
 /// --threads N really runs N, even on fewer cores.
@@ -68,6 +73,26 @@ private:
     int threads_;
     tbb::task_arena arena_;
 };
+
+#else  // one thread: the loops run in order on the caller
+
+inline void allowParallelism(int) {}
+
+class WorkerPool {
+public:
+    explicit WorkerPool(int) {}
+    int threads() const { return 1; }
+    static int slot() { return 0; }
+    template <class F>
+    void forEach(std::size_t n, F&& f) {
+        for (std::size_t i = 0; i < n; ++i) {
+            if constexpr (std::is_invocable_v<F&, std::size_t, int>) f(i, 0);
+            else f(i);
+        }
+    }
+};
+
+#endif
 
 /// For one-off loops outside a renderer: a pool of `threads` for this call.
 template <class F>

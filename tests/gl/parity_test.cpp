@@ -159,7 +159,9 @@ void checkParity(Renderer& r, Scene s, const std::string& label, int maxAllowed 
     t.worstCoverage = std::max(t.worstCoverage, p.coverageMismatch);
     EXPECT_GT(p.compared, 5000) << label;
     EXPECT_LE(p.maxDiff, maxAllowed) << label << " (mean " << p.meanDiff << ")";
-    if (meanAllowed > 0.0) EXPECT_LE(p.meanDiff, meanAllowed) << label;
+    if (meanAllowed > 0.0) {
+        EXPECT_LE(p.meanDiff, meanAllowed) << label;
+    }
     EXPECT_LE(p.coverageMismatch, 0.001) << label;
 }
 

@@ -12,8 +12,12 @@ function(step)
     set(last_output "${out}" PARENT_SCOPE)
 endfunction()
 step(${CMAKE_COMMAND} --install ${BUILD} --prefix ${WORK}/prefix)
-foreach(f include/shadelab/scene.h lib/cmake/shadelab/shadelabConfig.cmake lib/cmake/shadelab/shadelabConfigVersion.cmake
-          lib/pkgconfig/shadelab.pc share/shadelab/scenes/gallery/figures.json)
+set(expected include/shadelab/scene.h lib/cmake/shadelab/shadelabConfig.cmake lib/cmake/shadelab/shadelabConfigVersion.cmake
+    lib/pkgconfig/shadelab.pc)
+if(EXISTS ${WORK}/prefix/bin/shadelab)  # the tools come with the data they read
+    list(APPEND expected share/shadelab/scenes/gallery/figures.json)
+endif()
+foreach(f ${expected})
     if(NOT EXISTS ${WORK}/prefix/${f})
         message(FATAL_ERROR "the install has no ${f}")
     endif()

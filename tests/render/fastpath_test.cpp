@@ -20,7 +20,12 @@ namespace fs = std::filesystem;
 
 namespace {
 
-std::vector<std::string> targets() { return simdTargets(); }
+// The SIMD targets of this build and CPU; a build without Highway has the reference alone ("off").
+std::vector<std::string> targets() {
+    std::vector<std::string> t = simdTargets();
+    if (t.empty()) t.push_back("off");
+    return t;
+}
 
 Image render(const Scene& s, const std::string& simd, int threads = 2, Output output = Output::Color) {
     RenderOptions o;
@@ -110,6 +115,7 @@ std::vector<std::pair<std::string, Scene>> sceneFiles() {
             if (!fs::exists("/usr/share/glmark2/models/bunny.obj") && f.filename() == "bunny-phong-2.json") continue;
             if (f.filename().string().find("1m") != std::string::npos) continue;  // the 80k ones have the same modes
             Scene s = loadSceneFile(f.string());
+            if (s.render.shadows && !SHADELAB_TESTS_WITH_EMBREE) continue;  // no shadow rays in this build
             if (s.image.width > 320) {
                 const float k = 320.0f / static_cast<float>(s.image.width);
                 s.image.width = 320;
