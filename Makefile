@@ -3,7 +3,7 @@ BUILD     ?= build
 JOBS      ?= $(shell nproc 2>/dev/null || echo 2)
 STAMP     := $(BUILD)/.deps-installed
 
-.PHONY: all deps build models test test-core test-asan fuzz run view bench clean
+.PHONY: all deps build models test test-core test-asan fuzz run view bench deb clean
 
 all: build
 
@@ -61,6 +61,10 @@ fuzz: deps
 	    -DSHADELAB_BUILD_TESTS=OFF -DSHADELAB_WITH_GL=OFF -DSHADELAB_BUILD_VIEWER=OFF > /dev/null
 	cmake --build $(FUZZ_BUILD) -j $(JOBS) --target fuzz-all
 	scripts/fuzz.sh $(FUZZ_BUILD) $(FUZZ_SECONDS)
+
+# The Debian package of the install: build/shadelab_VERSION_amd64.deb (docs/building.md).
+deb: build
+	cd $(BUILD) && cpack -G DEB
 
 # The libraries alone: no GL backends, no tools, none of the CPU renderer's accelerators
 # (oneTBB, Highway, Embree), so that shadelab::core needs only GLM; built and tested on their own

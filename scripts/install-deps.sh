@@ -29,6 +29,7 @@ packages=(
     glmark2-data                       # make bench: the Stanford bunny (/usr/share/glmark2/models/bunny.obj)
     libglfw3-dev libimgui-dev          # shadelab-view: the window and its panels (GLFW 3, Dear ImGui 1.86)
     xvfb xauth xdotool                 # shadelab-view's tests: an X server without a screen, and real input
+    help2man dpkg-dev                  # the package: man pages from --help, the .deb's dependencies
 )
 
 if [[ ${1:-} == fuzz ]]; then

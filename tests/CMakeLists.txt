@@ -113,4 +113,11 @@ if(PROJECT_IS_TOP_LEVEL AND NOT SHADELAB_SANITIZE)  # an instrumented library ne
              COMMAND ${CMAKE_COMMAND} -DBUILD=${PROJECT_BINARY_DIR} -DSOURCE=${PROJECT_SOURCE_DIR} -DCXX=${CMAKE_CXX_COMPILER}
                      -DWORK=${CMAKE_CURRENT_BINARY_DIR}/package-test -P ${CMAKE_CURRENT_SOURCE_DIR}/package/install_and_build.cmake)
     set_tests_properties(Package.InstalledExampleBuildsAndRuns PROPERTIES LABELS package TIMEOUT 600)
+    find_program(DPKG_DEB dpkg-deb)
+    if(DPKG_DEB AND TARGET shadelab AND TARGET shadelab_gallery)
+        add_test(NAME Package.DebUnpacksAndRendersTheGallery
+                 COMMAND ${CMAKE_COMMAND} -DBUILD=${PROJECT_BINARY_DIR} -DWORK=${CMAKE_CURRENT_BINARY_DIR}/deb-test
+                         -P ${CMAKE_CURRENT_SOURCE_DIR}/package/deb.cmake)
+        set_tests_properties(Package.DebUnpacksAndRendersTheGallery PROPERTIES LABELS package TIMEOUT 600)
+    endif()
 endif()

@@ -14,8 +14,9 @@ endfunction()
 step(${CMAKE_COMMAND} --install ${BUILD} --prefix ${WORK}/prefix)
 set(expected include/shadelab/scene.h lib/cmake/shadelab/shadelabConfig.cmake lib/cmake/shadelab/shadelabConfigVersion.cmake
     lib/pkgconfig/shadelab.pc)
-if(EXISTS ${WORK}/prefix/bin/shadelab)  # the tools come with the data they read
-    list(APPEND expected share/shadelab/scenes/gallery/figures.json)
+if(EXISTS ${WORK}/prefix/bin/shadelab)  # the tools come with the data they read and their man pages
+    list(APPEND expected share/shadelab/scenes/gallery/figures.json share/shadelab/shaders/lighting.glsl
+         share/man/man1/shadelab.1 share/man/man1/shadelab-render.1)
 endif()
 foreach(f ${expected})
     if(NOT EXISTS ${WORK}/prefix/${f})
