@@ -22,6 +22,7 @@ option(SHADELAB_BUILD_GALLERY "Build shadelab::gallery, the chapter's figures (n
 option(SHADELAB_BUILD_VIEWER "Build shadelab-view (needs GLFW 3 and Dear ImGui, and the GL backends)" ${PROJECT_IS_TOP_LEVEL})
 option(SHADELAB_BUILD_TESTS "Build the tests" ${PROJECT_IS_TOP_LEVEL})
 option(SHADELAB_WERROR "Treat warnings as errors" OFF)
+option(SHADELAB_WCONVERSION "Warn about implicit conversions that may change a value (-Wconversion -Wsign-conversion)" OFF)
 set(SHADELAB_SANITIZE "" CACHE STRING "Sanitizers for every target, e.g. address,undefined (make test-asan)")
 option(SHADELAB_FUZZ "Build the libFuzzer targets fuzz/fuzz_* (clang; make fuzz)" OFF)
 
@@ -72,6 +73,7 @@ endif()
 add_library(shadelab_warnings INTERFACE)
 add_library(shadelab::warnings ALIAS shadelab_warnings)
 target_compile_options(shadelab_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow
+    $<$<BOOL:${SHADELAB_WCONVERSION}>:-Wconversion -Wsign-conversion>
     $<$<BOOL:${SHADELAB_WERROR}>:-Werror>)
 
 # shadelab::core — the chapter's equations, shapes, scene model, CPU rasterizer. No I/O.
