@@ -21,6 +21,8 @@ option(SHADELAB_BUILD_CLI "Build the shadelab command-line tool (needs CLI11)" $
 option(SHADELAB_BUILD_GALLERY "Build shadelab::gallery, the chapter's figures (needs pango and cairo)" ${PROJECT_IS_TOP_LEVEL})
 option(SHADELAB_BUILD_VIEWER "Build shadelab-view (needs GLFW 3 and Dear ImGui, and the GL backends)" ${PROJECT_IS_TOP_LEVEL})
 option(SHADELAB_BUILD_TESTS "Build the tests" ${PROJECT_IS_TOP_LEVEL})
+option(SHADELAB_BUILD_SHARED "Also build libshadelab.so: core, io and backends in one shared library (shadelab::shared)"
+       ${PROJECT_IS_TOP_LEVEL})
 option(SHADELAB_WERROR "Treat warnings as errors" OFF)
 option(SHADELAB_WCONVERSION "Warn about implicit conversions that may change a value (-Wconversion -Wsign-conversion)" OFF)
 set(SHADELAB_SANITIZE "" CACHE STRING "Sanitizers for every target, e.g. address,undefined (make test-asan)")
@@ -177,6 +179,30 @@ if(SHADELAB_WITH_GL)
     target_link_libraries(shadelab_backends PUBLIC PkgConfig::EPOXY)
 endif()
 
+# shadelab::shared — the same three libraries as one shared library, libshadelab.so, from the same
+# objects (compiled position-independent for it; calls within a library stay direct).
+if(SHADELAB_BUILD_SHARED)
+    set_target_properties(shadelab_core shadelab_io shadelab_backends PROPERTIES POSITION_INDEPENDENT_CODE ON)
+    foreach(t shadelab_core shadelab_io shadelab_backends)
+        target_compile_options(${t} PRIVATE -fno-semantic-interposition)
+    endforeach()
+    add_library(shadelab_shared SHARED $<TARGET_OBJECTS:shadelab_core> $<TARGET_OBJECTS:shadelab_io>
+                                       $<TARGET_OBJECTS:shadelab_backends>)
+    add_library(shadelab::shared ALIAS shadelab_shared)
+    set_target_properties(shadelab_shared PROPERTIES OUTPUT_NAME shadelab EXPORT_NAME shared VERSION ${PROJECT_VERSION}
+                                                     SOVERSION ${PROJECT_VERSION_MAJOR}.${PROJECT_VERSION_MINOR})
+    target_include_directories(shadelab_shared PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
+                                                      $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+    target_compile_features(shadelab_shared PUBLIC cxx_std_20)
+    target_compile_definitions(shadelab_shared PUBLIC GLM_ENABLE_EXPERIMENTAL SHADELAB_WITH_TBB=$<BOOL:${SHADELAB_WITH_TBB}>
+                                                      SHADELAB_WITH_HIGHWAY=$<BOOL:${SHADELAB_WITH_HIGHWAY}>
+                                                      SHADELAB_WITH_EMBREE=$<BOOL:${SHADELAB_WITH_EMBREE}>
+                                                      $<$<BOOL:${SHADELAB_WITH_GL}>:SHADELAB_WITH_GL>)
+    target_link_libraries(shadelab_shared PUBLIC glm::glm nlohmann_json::nlohmann_json Threads::Threads
+        PRIVATE fmt::fmt $<TARGET_NAME_IF_EXISTS:TBB::tbb> $<TARGET_NAME_IF_EXISTS:hwy::hwy> $<TARGET_NAME_IF_EXISTS:embree>
+                tinyobjloader::tinyobjloader TinyGLTF::TinyGLTF PNG::PNG JPEG::JPEG $<TARGET_NAME_IF_EXISTS:PkgConfig::EPOXY>)
+endif()
+
 # shadelab::gallery — the chapter's figures: panels, plots and captions (cairo + pango).
 if(SHADELAB_BUILD_GALLERY)
     pkg_check_modules(PANGOCAIRO REQUIRED IMPORTED_TARGET pangocairo)
@@ -240,6 +266,9 @@ set_target_properties(shadelab_io PROPERTIES EXPORT_NAME io)
 set_target_properties(shadelab_backends PROPERTIES EXPORT_NAME backends)
 set(SHADELAB_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/shadelab)
 set(SHADELAB_EXPORTED shadelab_core shadelab_io shadelab_backends)
+if(TARGET shadelab_shared)
+    list(APPEND SHADELAB_EXPORTED shadelab_shared)
+endif()
 if(SHADELAB_WITH_GL)
     # shadelab::gl: what a program that draws with the GL backends links (they are in backends).
     add_library(shadelab_gl INTERFACE)

@@ -73,7 +73,7 @@ CORE_BUILD ?= build-core
 test-core: deps models
 	cmake -S . -B $(CORE_BUILD) -DCMAKE_BUILD_TYPE=Release -DSHADELAB_WITH_GL=OFF -DSHADELAB_BUILD_CLI=OFF \
 	    -DSHADELAB_BUILD_GALLERY=OFF -DSHADELAB_BUILD_VIEWER=OFF -DSHADELAB_WITH_TBB=OFF -DSHADELAB_WITH_HIGHWAY=OFF \
-	    -DSHADELAB_WITH_EMBREE=OFF > /dev/null
+	    -DSHADELAB_WITH_EMBREE=OFF -DSHADELAB_BUILD_SHARED=OFF > /dev/null
 	cmake --build $(CORE_BUILD) -j $(JOBS)
 	ctest --test-dir $(CORE_BUILD) --output-on-failure -j $(JOBS)
 
@@ -82,7 +82,7 @@ test-core: deps models
 ASAN_BUILD ?= build-asan
 test-asan: deps models
 	cmake -S . -B $(ASAN_BUILD) -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g1" \
-	    -DSHADELAB_SANITIZE=address,undefined > /dev/null
+	    -DSHADELAB_SANITIZE=address,undefined -DSHADELAB_BUILD_SHARED=OFF > /dev/null
 	cmake --build $(ASAN_BUILD) -j $(JOBS)
 	ASAN_OPTIONS=detect_leaks=1:abort_on_error=1:detect_stack_use_after_return=0 \
 	UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
