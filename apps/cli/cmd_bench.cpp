@@ -50,8 +50,6 @@ double median(std::vector<double> v) {
     return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
 }
 
-// prepare(), then the first frame, `warmup` more, and up to `frames` timed frames (at least 3,
-// stopping after `maxSeconds`).
 // What this machine's cores give side by side: the same fixed work (arithmetic and stores over a
 // private 256 KiB buffer) on 1 thread, then on n threads at once, each its own copy, in
 // alternating rounds; the median round's n × t(1) / t(n). n on separate idle cores; less when
@@ -81,6 +79,8 @@ double hostParallelSpeedup(int n, int rounds = 9) {
     return median(ratios);
 }
 
+// prepare(), then the first frame, `warmup` more, and up to `frames` timed frames (at least 3,
+// stopping after `maxSeconds`).
 Timing timeFrames(Renderer& r, const Scene& scene, int frames, int warmup, double maxSeconds) {
     Timing t;
     Image image;
@@ -262,7 +262,8 @@ int runSuite(const SuiteOptions& o) {
         // this machine hits them alike; each figure is the best round's median.
         Timing cpu;
         std::vector<std::pair<double, double>> firsts;  // per round: first / that round's median, first
-        std::optional<double> glMs, glbTuned, glbDefault, shade, oneThread, speedup, speedupHost;
+        std::optional<double> glMs, glbTuned, glbDefault, shade, oneThread, speedup;
+        double speedupHost = 0.0;  // independent work side by side, in the round of the best speedup
         auto best = [](std::optional<double>& slot, std::optional<double> v) {
             if (v && (!slot || *v < *slot)) slot = v;
         };
@@ -322,11 +323,11 @@ int runSuite(const SuiteOptions& o) {
         if (oneThread) row["cpu_1_thread_ms"] = round3(*oneThread);
         if (speedup) {
             row["thread_speedup"] = round3(*speedup);
-            row["thread_speedup_host"] = round3(speedupHost.value_or(0.0));
+            row["thread_speedup_host"] = round3(speedupHost);
             if (*speedup < 1.8)
-                failures.push_back(fmt::format("{}: {} threads {:.2f}× 1 thread (goal ≥ 1.8×){}", name, threads, *speedup,
-                                               fmt::format("; in the same round {} copies of independent work ran {:.2f}× as fast as one",
-                                                           threads, speedupHost.value_or(0.0))));
+                failures.push_back(fmt::format("{}: {} threads {:.2f}× 1 thread (goal ≥ 1.8×); in the same round {} copies of "
+                                               "independent work ran {:.2f}× as fast as one",
+                                               name, threads, *speedup, threads, speedupHost));
         }
         if (glMs) row["gl_ms"] = round3(*glMs);
 
@@ -362,8 +363,8 @@ int runSuite(const SuiteOptions& o) {
                        cell(xTuned) + verdict(xTuned, 3.0, true), cell(glbDefault), cell(xDefault) + verdict(xDefault, 10.0, true),
                        cell(glMs), cell(glRatio) + verdict(glRatio, 1.25, false));
             if (speedup)
-                fmt::print("{:<22} {} threads {:.2f}× 1 thread{}{}\n", "", threads, *speedup, verdict(speedup, 1.8, true),
-                           fmt::format(" (independent work, the same round: {:.2f}×)", speedupHost.value_or(0.0)));
+                fmt::print("{:<22} {} threads {:.2f}× 1 thread{} (independent work, the same round: {:.2f}×)\n", "", threads,
+                           *speedup, verdict(speedup, 1.8, true), speedupHost);
             if (shade) fmt::print("{:<22} shadebench {:.2f} ms: cpu {:.2f}× the shading floor{}\n", "", *shade, *shadeRatio, verdict(shadeRatio, 2.0, false));
         }
     }

@@ -169,14 +169,18 @@ int App::bench() {
             fmt::print("  {:<8} —  {}\n", b, panes_[0].error);
             continue;
         }
-        const auto t0 = Clock::now();
+        // benchFrames frames drawn again: seconds, and the milliseconds that drew the panes.
+        auto timed = [&](double& draw) {
+            const auto t0 = Clock::now();
+            for (int i = 0; i < opt_.benchFrames; ++i) {
+                glfwPollEvents();
+                frame();
+                for (const Pane& p : panes_) draw += p.ms;
+            }
+            return std::chrono::duration<double>(Clock::now() - t0).count();
+        };
         double draw = 0.0;
-        for (int i = 0; i < opt_.benchFrames; ++i) {
-            glfwPollEvents();
-            frame();
-            for (const Pane& p : panes_) draw += p.ms;
-        }
-        const double s = std::chrono::duration<double>(Clock::now() - t0).count();
+        const double s = timed(draw);
         fmt::print("  {:<8} {:7.1f} frames/s  ({:.2f} ms a frame, {:.2f} ms of it drawing the scene; {} frames)\n", b,
                    opt_.benchFrames / s, 1000.0 * s / opt_.benchFrames, draw / opt_.benchFrames, opt_.benchFrames);
         // What a drag shows: panes slower than kPreviewMs drawn smaller and scaled up.
@@ -185,12 +189,8 @@ int App::bench() {
         int divisor = 1;
         for (const Pane& p : panes_) divisor = std::max(divisor, p.divisor);
         if (divisor > 1) {
-            const auto t1 = Clock::now();
-            for (int i = 0; i < opt_.benchFrames; ++i) {
-                glfwPollEvents();
-                frame();
-            }
-            const double sp = std::chrono::duration<double>(Clock::now() - t1).count();
+            double previewDraw = 0.0;
+            const double sp = timed(previewDraw);
             fmt::print("  {:<8} {:7.1f} frames/s  while dragging (previews at 1/{} of the size each way)\n", "", opt_.benchFrames / sp,
                        divisor);
         }

@@ -2,15 +2,7 @@
 # libraries dpkg-shlibdeps found, the fonts and Mesa named), its files unpacked into a scratch
 # root, and the unpacked shadelab renders figures of the gallery from the data beside it.
 # cmake -DBUILD=<build tree> -DWORK=<scratch folder> -P deb.cmake
-file(REMOVE_RECURSE ${WORK})
-file(MAKE_DIRECTORY ${WORK})
-function(step)
-    execute_process(COMMAND ${ARGN} WORKING_DIRECTORY ${WORK} RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
-    if(NOT rc EQUAL 0)
-        message(FATAL_ERROR "failed (${rc}): ${ARGN}\n${out}\n${err}")
-    endif()
-    set(last_output "${out}" PARENT_SCOPE)
-endfunction()
+include(${CMAKE_CURRENT_LIST_DIR}/common.cmake)
 step(cpack -G DEB -B ${WORK}/cpack --config ${BUILD}/CPackConfig.cmake)
 file(GLOB deb ${WORK}/cpack/shadelab_*.deb)
 if(NOT deb)

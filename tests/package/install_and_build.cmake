@@ -2,15 +2,7 @@
 # examples/ configured against it with find_package(shadelab 0.2) in a build tree of its own,
 # built, and run (it renders a scene and checks that the probe equals the rendered pixel).
 # cmake -DBUILD=<build tree> -DSOURCE=<source tree> -DWORK=<scratch folder> -DCXX=<compiler> -P install_and_build.cmake
-file(REMOVE_RECURSE ${WORK})
-file(MAKE_DIRECTORY ${WORK})
-function(step)
-    execute_process(COMMAND ${ARGN} WORKING_DIRECTORY ${WORK} RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
-    if(NOT rc EQUAL 0)
-        message(FATAL_ERROR "failed (${rc}): ${ARGN}\n${out}\n${err}")
-    endif()
-    set(last_output "${out}" PARENT_SCOPE)
-endfunction()
+include(${CMAKE_CURRENT_LIST_DIR}/common.cmake)
 step(${CMAKE_COMMAND} --install ${BUILD} --prefix ${WORK}/prefix)
 set(expected include/shadelab/scene.h lib/cmake/shadelab/shadelabConfig.cmake lib/cmake/shadelab/shadelabConfigVersion.cmake
     lib/pkgconfig/shadelab.pc)
