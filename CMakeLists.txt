@@ -28,6 +28,15 @@ option(SHADELAB_WCONVERSION "Warn about implicit conversions that may change a v
 set(SHADELAB_SANITIZE "" CACHE STRING "Sanitizers for every target, e.g. address,undefined (make test-asan)")
 option(SHADELAB_FUZZ "Build the libFuzzer targets fuzz/fuzz_* (clang; make fuzz)" OFF)
 
+if(EMSCRIPTEN)
+    # The browser build (make web, docs/web.md): the libraries and the viewer's page, nothing else;
+    # single-threaded, so none of the CPU renderer's accelerators.
+    foreach(o SHADELAB_WITH_TBB SHADELAB_WITH_HIGHWAY SHADELAB_WITH_EMBREE SHADELAB_BUILD_CLI SHADELAB_BUILD_GALLERY
+              SHADELAB_BUILD_TESTS SHADELAB_BUILD_SHARED)
+        set(${o} OFF CACHE BOOL "" FORCE)
+    endforeach()
+endif()
+
 if(SHADELAB_SANITIZE)
     add_compile_options(-fsanitize=${SHADELAB_SANITIZE} -fno-omit-frame-pointer -fno-sanitize-recover=all)
     add_link_options(-fsanitize=${SHADELAB_SANITIZE})
@@ -41,6 +50,9 @@ if(SHADELAB_FUZZ)
 endif()
 
 include(GNUInstallDirs)
+if(EMSCRIPTEN)
+    include(cmake/WebDependencies.cmake)
+else()
 find_package(PkgConfig REQUIRED)
 find_package(Threads REQUIRED)
 find_package(glm REQUIRED)
@@ -70,6 +82,7 @@ if(SHADELAB_WITH_GL)
         set(SHADELAB_WITH_GL OFF)
     endif()
 endif()
+endif()  # EMSCRIPTEN
 
 # Warnings live in an interface target, not in global flags.
 add_library(shadelab_warnings INTERFACE)
@@ -148,6 +161,9 @@ add_library(shadelab_io STATIC
     src/util/data_dir.cpp
 )
 add_library(shadelab::io ALIAS shadelab_io)
+if(EMSCRIPTEN)
+    target_sources(shadelab_io PRIVATE web/third_party.cpp)
+endif()
 target_include_directories(shadelab_io PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>
                                        PRIVATE ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(shadelab_io PUBLIC shadelab::core nlohmann_json::nlohmann_json
@@ -174,9 +190,11 @@ if(SHADELAB_WITH_GL)
         DEPENDS ${SHADELAB_SHADERS} ${PROJECT_SOURCE_DIR}/cmake/EmbedShaders.cmake
         COMMENT "Embedding shaders/*.glsl")
     target_sources(shadelab_backends PRIVATE src/gl/context.cpp src/gl/program.cpp src/gl/backend_gl.cpp
-                                             src/gl/shadow_maps.cpp src/gl/backend_gl_fixed.cpp ${embedded})
+                                             src/gl/shadow_maps.cpp $<$<NOT:$<BOOL:${EMSCRIPTEN}>>:src/gl/backend_gl_fixed.cpp> ${embedded})
     target_compile_definitions(shadelab_backends PUBLIC SHADELAB_WITH_GL)
-    target_link_libraries(shadelab_backends PUBLIC PkgConfig::EPOXY)
+    if(NOT EMSCRIPTEN)  # the browser's WebGL 2 comes with emscripten's link options (cmake/WebPage.cmake)
+        target_link_libraries(shadelab_backends PUBLIC PkgConfig::EPOXY)
+    endif()
 endif()
 
 # shadelab::shared — the same three libraries as one shared library, libshadelab.so, from the same
@@ -238,8 +256,11 @@ if(SHADELAB_BUILD_CLI)
     set_target_properties(shadelab PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
 endif()
 
-# The interactive viewer: build/shadelab-view (GLFW 3 + Dear ImGui over the renderers).
-if(SHADELAB_BUILD_VIEWER AND SHADELAB_WITH_GL)
+# The interactive viewer: build/shadelab-view (GLFW 3 + Dear ImGui over the renderers), or in the
+# browser build the page (cmake/WebPage.cmake).
+if(EMSCRIPTEN)
+    include(cmake/WebPage.cmake)
+elseif(SHADELAB_BUILD_VIEWER AND SHADELAB_WITH_GL)
     find_package(glfw3 3.3 QUIET)
     pkg_check_modules(IMGUI IMPORTED_TARGET imgui)
     if(glfw3_FOUND AND IMGUI_FOUND)
@@ -255,6 +276,10 @@ if(SHADELAB_BUILD_VIEWER AND SHADELAB_WITH_GL)
     endif()
 else()
     set(SHADELAB_BUILD_VIEWER OFF)
+endif()
+
+if(EMSCRIPTEN)
+    return()  # the page is the browser build's only product: no package, no tests (tests/web drives it)
 endif()
 
 # The package: `cmake --install build --prefix P` puts the headers, the libraries, the tools, the

@@ -3,7 +3,7 @@ BUILD     ?= build
 JOBS      ?= $(shell nproc 2>/dev/null || echo 2)
 STAMP     := $(BUILD)/.deps-installed
 
-.PHONY: all deps build models test test-core test-asan fuzz run view bench deb clean
+.PHONY: all deps build models test test-core test-asan fuzz run view bench deb web web-serve test-web clean
 
 all: build
 
@@ -66,6 +66,27 @@ fuzz: deps
 deb: build
 	cd $(BUILD) && cpack -G DEB
 
+# The browser build (docs/web.md): the viewer's page on WebGL 2, built with Debian's emscripten
+# into $(WEB_BUILD)/site; the native build draws the figures that have no scene for it.
+WEB_BUILD ?= build-web
+PORT      ?= 8765
+# emscripten's own JavaScript tools need Debian's node-acorn, which NodeSource's node does not find.
+WEB_ENV   := NODE_PATH=/usr/share/nodejs
+web: build
+	scripts/install-deps.sh web
+	$(WEB_ENV) emcmake cmake -S . -B $(WEB_BUILD) -DCMAKE_BUILD_TYPE=Release -DSHADELAB_IMGUI_SOURCE=$(CURDIR)/.cache/imgui \
+	    -DSHADELAB_NATIVE_BUILD=$(CURDIR)/$(BUILD) > /dev/null
+	$(WEB_ENV) cmake --build $(WEB_BUILD) -j $(JOBS)
+	@echo "the page: $(WEB_BUILD)/site/index.html (make web-serve serves it on 127.0.0.1:$(PORT))"
+
+# Serves the page on http://127.0.0.1:$(PORT)/index.html until interrupted.
+web-serve: web
+	python3 web/serve.py $(WEB_BUILD)/site $(PORT)
+
+# The page in headless Chromium (tests/web), checked against the native CLI.
+test-web: web
+	SHADELAB_WEB_SITE=$(CURDIR)/$(WEB_BUILD)/site SHADELAB_REQUIRE_WEB=1 ctest --test-dir $(BUILD) -L web --output-on-failure
+
 # The libraries alone: no GL backends, no tools, none of the CPU renderer's accelerators
 # (oneTBB, Highway, Embree), so that shadelab::core needs only GLM; built and tested on their own
 # (docs/building.md).
@@ -90,4 +111,4 @@ test-asan: deps models
 	    ctest --test-dir $(ASAN_BUILD) --output-on-failure -j $(JOBS) --timeout 1200
 
 clean:
-	rm -rf $(BUILD) $(FUZZ_BUILD) $(ASAN_BUILD) $(CORE_BUILD) out
+	rm -rf $(BUILD) $(FUZZ_BUILD) $(ASAN_BUILD) $(CORE_BUILD) $(WEB_BUILD) out

@@ -3,6 +3,11 @@
 # are already installed are skipped, and nothing is done when all of them are present.
 # Usage: scripts/install-deps.sh        (as root, or with sudo available)
 #        scripts/install-deps.sh fuzz   also clang and its libFuzzer runtime (make fuzz)
+#        scripts/install-deps.sh web    also what the browser build needs (make web, docs/web.md):
+#                                       emscripten, Chromium, fonttools, Node; Dear ImGui's source
+#                                       (Debian's source package, into .cache/imgui: a deb-src entry
+#                                       is added to APT's sources if none is there) and
+#                                       playwright-core from npm (into .cache/node)
 set -euo pipefail
 
 packages=(
@@ -35,20 +40,53 @@ packages=(
 if [[ ${1:-} == fuzz ]]; then
     packages+=(clang libclang-rt-dev)  # make fuzz: clang's libFuzzer, ASan and UBSan runtimes
 fi
+if [[ ${1:-} == web ]]; then
+    packages+=(
+        emscripten                     # C++ to WebAssembly (3.1.6), with WebGL 2 and GLFW in JavaScript
+        chromium                       # the page's test: headless, WebGL 2 on SwiftShader
+        fonttools                      # pyftsubset: the page's fonts, cut to the glyphs it shows
+    )
+    command -v node > /dev/null || packages+=(nodejs npm)  # the page's test driver (playwright-core)
+fi
 
 missing=()
 for p in "${packages[@]}"; do
     dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
 done
 
-if ((${#missing[@]} == 0)); then
-    echo "install-deps: all ${#packages[@]} packages present"
-    exit 0
-fi
-
-echo "install-deps: installing ${missing[*]}"
 sudo=""
 if [[ $(id -u) -ne 0 ]]; then sudo="sudo"; fi
 export DEBIAN_FRONTEND=noninteractive
-$sudo apt-get update -qq
-$sudo apt-get install -y -qq --no-install-recommends "${missing[@]}"
+if ((${#missing[@]} == 0)); then
+    echo "install-deps: all ${#packages[@]} packages present"
+else
+    echo "install-deps: installing ${missing[*]}"
+    $sudo apt-get update -qq
+    $sudo apt-get install -y -qq --no-install-recommends "${missing[@]}"
+fi
+
+if [[ ${1:-} == web ]]; then
+    cache="$(cd "$(dirname "$0")/.." && pwd)/.cache"
+    # Dear ImGui's sources (libimgui-dev has its headers only): the same version, from Debian.
+    if [[ ! -f $cache/imgui/imgui.cpp ]]; then
+        if ! apt-get source --print-uris -qq imgui > /dev/null 2>&1; then
+            echo "install-deps: adding a deb-src entry for bookworm main (/etc/apt/sources.list.d/shadelab-deb-src.sources)"
+            printf 'Types: deb-src\nURIs: http://deb.debian.org/debian\nSuites: bookworm\nComponents: main\nSigned-By: /usr/share/keyrings/debian-archive-keyring.gpg\n' |
+                $sudo tee /etc/apt/sources.list.d/shadelab-deb-src.sources > /dev/null
+            $sudo apt-get update -qq
+        fi
+        work=$(mktemp -d)
+        (cd "$work" && apt-get source -qq imgui > /dev/null 2>&1)
+        mkdir -p "$cache"
+        rm -rf "$cache/imgui"
+        mv "$work"/imgui-*/ "$cache/imgui"
+        rm -rf "$work"
+        echo "install-deps: Dear ImGui's source in $cache/imgui"
+    fi
+    # playwright-core, which drives Chromium in the page's test.
+    if [[ ! -f $cache/node/node_modules/playwright-core/package.json ]]; then
+        mkdir -p "$cache/node"
+        npm install --prefix "$cache/node" --no-audit --no-fund --silent playwright-core@1.66.0
+        echo "install-deps: playwright-core in $cache/node"
+    fi
+fi

@@ -1,7 +1,8 @@
 // lighting.glsl — light sources and how each reaches a surface point (chapter §10.1, eq. 10.6).
 // Mirror of include/shadelab/light.h and src/core/light.cpp; keep in sync.
 //
-// Lights live in a buffer texture, 6 RGBA32F texels each (area lights already expanded):
+// Lights live in a buffer texture (ES: a 2-D texture), 6 RGBA32F texels each (area lights
+// already expanded):
 //   0: position.xyz, type (0 point, 1 directional, 2 spot)   3: id.rgb, exponent
 //   1: direction.xyz, cosCutoff                              4: is.rgb, 0
 //   2: ia.rgb, hasCone (0 or 1)                              5: attenuation a, b, c, 0
@@ -23,7 +24,15 @@ struct PunctualLight {
     int shadow;  // the first layer of its shadow map in uShadowMaps, or −1
 };
 
+#ifdef GL_ES
+// OpenGL ES 3.0 (the browser build's WebGL 2) has no buffer textures: there the same texels are
+// a 6 × N RGBA32F texture, one row a light.
+uniform highp sampler2D uLights;
+vec4 lightTexel(int i, int k) { return texelFetch(uLights, ivec2(k, i), 0); }
+#else
 uniform samplerBuffer uLights;
+vec4 lightTexel(int i, int k) { return texelFetch(uLights, 6 * i + k); }
+#endif
 uniform int uLightCount;
 
 #ifdef SL_LIGHT_BLOCK
@@ -57,12 +66,12 @@ PunctualLight blockLight(int i, int type) {
 #endif
 
 PunctualLight fetchLight(int i) {
-    vec4 t0 = texelFetch(uLights, 6 * i + 0);
-    vec4 t1 = texelFetch(uLights, 6 * i + 1);
-    vec4 t2 = texelFetch(uLights, 6 * i + 2);
-    vec4 t3 = texelFetch(uLights, 6 * i + 3);
-    vec4 t4 = texelFetch(uLights, 6 * i + 4);
-    vec4 t5 = texelFetch(uLights, 6 * i + 5);
+    vec4 t0 = lightTexel(i, 0);
+    vec4 t1 = lightTexel(i, 1);
+    vec4 t2 = lightTexel(i, 2);
+    vec4 t3 = lightTexel(i, 3);
+    vec4 t4 = lightTexel(i, 4);
+    vec4 t5 = lightTexel(i, 5);
     PunctualLight l;
     l.type = int(t0.w + 0.5);
     l.position = t0.xyz;

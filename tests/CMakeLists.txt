@@ -107,6 +107,22 @@ if(SHADELAB_BUILD_VIEWER AND TARGET shadelab)
     gtest_discover_tests(view_tests PROPERTIES LABELS view RUN_SERIAL TRUE DISCOVERY_TIMEOUT 60)
 endif()
 
+# The browser build (make web) driven in headless Chromium by playwright-core, checked against the
+# native CLI (skips without the web build unless SHADELAB_REQUIRE_WEB is set; make test-web).
+if(TARGET shadelab)
+    set(SHADELAB_WEB_SITE ${PROJECT_SOURCE_DIR}/build-web/site CACHE PATH "The browser build's page (make web) that tests/web drives")
+    set(SHADELAB_NODE_MODULES ${PROJECT_SOURCE_DIR}/.cache/node/node_modules CACHE PATH "Where playwright-core is (make web)")
+    add_executable(web_tests web/web_test.cpp)
+    target_link_libraries(web_tests PRIVATE GTest::gtest nlohmann_json::nlohmann_json PkgConfig::STB shadelab::warnings)
+    target_include_directories(web_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/support)
+    target_compile_definitions(web_tests PRIVATE SHADELAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}" SHADELAB_BINARY="$<TARGET_FILE:shadelab>"
+                                                 SHADELAB_WEB_SITE="${SHADELAB_WEB_SITE}" SHADELAB_NODE_MODULES="${SHADELAB_NODE_MODULES}")
+    add_dependencies(web_tests shadelab)
+    # One run of the page for all its checks (the driver takes about a minute).
+    add_test(NAME Web.ThePageInChromium COMMAND web_tests)
+    set_tests_properties(Web.ThePageInChromium PROPERTIES LABELS web SKIP_RETURN_CODE 77 TIMEOUT 900 RUN_SERIAL TRUE)
+endif()
+
 # The installed package, built against from a separate tree (examples/; docs/building.md).
 if(PROJECT_IS_TOP_LEVEL AND NOT SHADELAB_SANITIZE)  # an instrumented library needs an instrumented program
     add_test(NAME Package.InstalledExampleBuildsAndRuns

@@ -12,7 +12,7 @@
 
 #include <unistd.h>
 
-#include <epoxy/gl.h>
+#include "gl/api.h"
 #define GLFW_INCLUDE_NONE
 #include <GLFW/glfw3.h>
 #include <backends/imgui_impl_glfw.h>
@@ -26,9 +26,7 @@
 
 #include <shadelab/backend.h>
 #include <shadelab/error.h>
-#ifdef SHADELAB_WITH_GALLERY
-#include <shadelab/gallery.h>
-#endif
+#include <shadelab/gallery.h>  // figureFileName
 #include <shadelab/material.h>
 #include <shadelab/microfacet.h>
 #include <shadelab/names.h>
@@ -39,7 +37,8 @@
 #include <shadelab/texture.h>
 
 #include "app.h"
-#ifdef SHADELAB_WITH_GALLERY
+#if defined(SHADELAB_WITH_GALLERY) || defined(__EMSCRIPTEN__)
+#define SHADELAB_FIGURE_PRESETS 1  // the gallery's manifest reader is built in
 #include "gallery/manifest.h"
 #endif
 #include "util/keep_loaded.h"
@@ -73,6 +72,16 @@ const char* const kDefaultScene = R"({
 bool App::openWindow(int width, int height) {
     glfwSetErrorCallback([](int, const char*) {});
     if (!glfwInit()) return false;
+#ifdef __EMSCRIPTEN__
+    // The page's canvas, as a WebGL 2 context (OpenGL ES 3.0): the gl and cpu backends.
+    glfwDefaultWindowHints();
+    glfwWindowHint(GLFW_CLIENT_API, GLFW_OPENGL_ES_API);
+    glfwWindowHint(GLFW_CONTEXT_VERSION_MAJOR, 3);
+    glfwWindowHint(GLFW_CONTEXT_VERSION_MINOR, 0);
+    window_ = glfwCreateWindow(width, height, "shadelab", nullptr, nullptr);
+    if (!window_) return false;
+    glfwMakeContextCurrent(window_);
+#else
     // A compatibility context runs all three backends in the window; core 3.3 if none is offered.
     for (const bool compat : {true, false}) {
         glfwDefaultWindowHints();
@@ -96,6 +105,7 @@ bool App::openWindow(int width, int height) {
     }
     if (!window_) return false;
     glfwSwapInterval(0);
+#endif
     glfwSetWindowUserPointer(window_, this);
     glfwSetDropCallback(window_, [](GLFWwindow* w, int count, const char** paths) {
         App* app = static_cast<App*>(glfwGetWindowUserPointer(w));
@@ -117,8 +127,17 @@ bool App::openWindow(int width, int height) {
 void App::loadFonts() {
     ImGuiIO& io = ImGui::GetIO();
     const float size = static_cast<float>(opt_.fontSize);
+#ifdef __EMSCRIPTEN__
+    // The page's own: subsets of the same two fonts made at build time (web/CMakeLists.txt), the
+    // Korean one a plain OpenType file.
+    const char* latin = "/share/shadelab/fonts/latin.ttf";
+    const char* cjk = "/share/shadelab/fonts/korean.otf";
+    const int cjkFace = 0;
+#else
     const char* latin = "/usr/share/fonts/truetype/dejavu/DejaVuSans.ttf";
     const char* cjk = "/usr/share/fonts/opentype/noto/NotoSansCJK-Regular.ttc";
+    const int cjkFace = 1;  // the .ttc's Korean face (Noto Sans CJK KR)
+#endif
     // Latin, Greek (α σ θ), punctuation (— …), super- and subscripts (²), arrows and maths
     // (→ Σ ×), and of Korean only the glyphs the texts use (all 11,172 syllables would make a
     // large atlas).
@@ -134,7 +153,7 @@ void App::loadFonts() {
     if (fs::exists(cjk)) {
         ImFontConfig cfg;
         cfg.MergeMode = true;
-        cfg.FontNo = 1;  // the .ttc's Korean face (Noto Sans CJK KR)
+        cfg.FontNo = cjkFace;
         io.Fonts->AddFontFromFileTTF(cjk, size * 1.08f, &cfg, ranges.Data);  // Noto CJK draws smaller than DejaVu at one size
     } else {
         fontNote_ = "no CJK font (fonts-noto-cjk): Korean labels fall back to ImGui's font";
@@ -161,7 +180,7 @@ void App::loadPresets() {
         for (const auto& e : fs::directory_iterator(opt_.scenesDir))
             if (e.path().extension() == ".json") demoScenes_.push_back(e.path().string());
     std::sort(demoScenes_.begin(), demoScenes_.end());
-#ifdef SHADELAB_WITH_GALLERY
+#ifdef SHADELAB_FIGURE_PRESETS
     const std::string manifest = opt_.galleryDir + "/figures.json";
     if (opt_.galleryDir.empty() || !fs::exists(manifest)) return;
     try {
@@ -307,14 +326,21 @@ void App::openFigure(std::size_t index) {
 void App::showDrawing(std::size_t index) {
     const Figure& f = figures_.at(index);
     closeDrawing();
-#ifdef SHADELAB_WITH_GALLERY
+#if defined(SHADELAB_WITH_GALLERY) || defined(__EMSCRIPTEN__)
+#ifdef __EMSCRIPTEN__
+    // The page has no cairo: the gallery drew these figures when the page was built.
+    const fs::path dir = opt_.drawingsDir;
+#else
     const fs::path dir = fs::temp_directory_path() / fmt::format("shadelab-view-{}-{}", static_cast<long>(getpid()), f.number);
+#endif
     try {
+#ifndef __EMSCRIPTEN__
         GalleryOptions go;
         go.outDir = dir.string();
         go.sceneDir = opt_.galleryDir;
         go.only = {f.number};
         makeGallery(go);
+#endif
         Drawing d;
         d.figure = index;
         // As a texture file without decoding (linear = byte / 255), row 0 at the bottom.
@@ -333,8 +359,10 @@ void App::showDrawing(std::size_t index) {
     } catch (const std::exception& e) {
         status_ = e.what();
     }
+#ifndef __EMSCRIPTEN__
     std::error_code ec;
     fs::remove_all(dir, ec);
+#endif
 #else
     (void)f;
 #endif
@@ -779,6 +807,12 @@ void App::frame() {
     // No clear of the view: the panes cover it and the panel the left (on llvmpipe a clear of
     // the window costs as much as drawing a simple scene); only the bars beside or above and
     // below a view of another aspect.
+#ifdef SHADELAB_GLES
+    // WebGL clears the canvas lazily after each frame is shown, at the first clear or draw after
+    // (Chromium: not at a blit, which the clear would then wipe): clear it first.
+    glClearColor(0.11f, 0.11f, 0.13f, 1.0f);
+    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+#endif
     {
         float bx, by, bw, bh;
         viewRect(bx, by, bw, bh);
@@ -816,14 +850,60 @@ void App::frame() {
     for (const Capture& c : captures_) writePngAtomic(c.path, readPixels(0, 0, fw, fh));  // the whole window
     captures_.clear();
     glfwSwapBuffers(window_);
+    ++framesDrawn_;
     const auto now = Clock::now();
     frameMs_ = std::chrono::duration<double, std::milli>(now - lastFrame_).count();
     lastFrame_ = now;
 }
 
+// --- what the page reads ----------------------------------------------------------------------
+
+void App::noteItem(const std::string& key) {
+    const ImVec2 a = ImGui::GetItemRectMin(), b = ImGui::GetItemRectMax();
+    itemRects_[key] = {a.x, a.y, b.x - a.x, b.y - a.y};
+}
+
+Json App::itemRectJson(const std::string& key) const {
+    const auto it = itemRects_.find(key);
+    if (it == itemRects_.end()) return nullptr;
+    return {{"x", it->second[0]}, {"y", it->second[1]}, {"w", it->second[2]}, {"h", it->second[3]}};
+}
+
+Json App::viewRectJson() const {
+    float x, y, w, h;
+    viewRect(x, y, w, h);
+    return {{"x", x}, {"y", y}, {"w", w}, {"h", h}};
+}
+
+std::string App::sceneJson() const { return doc_.text(saveSize()); }
+
+double App::lastPaneMs() const {
+    double ms = 0.0;
+    for (const Pane& p : panes_) ms += p.ms;
+    return ms;
+}
+
 // --- run ---------------------------------------------------------------------------------------
 
 int App::run() {
+    int code = start();
+    if (code < 0) {
+        try {
+            while (step()) {
+            }
+            code = exitCode_;
+        } catch (const InputError& e) {
+            std::fprintf(stderr, "shadelab-view: %s\n", e.what());
+            code = 2;
+        } catch (const std::exception& e) {
+            std::fprintf(stderr, "shadelab-view: %s\n", e.what());
+            code = 1;
+        }
+    }
+    return finish(code);
+}
+
+int App::start() {
     if (opt_.language == "ko") setLanguage(Language::Korean);
     backend_ = opt_.backend;
     panelWidth_ = std::round(470.0f * static_cast<float>(opt_.fontSize) / 17.0f);
@@ -855,6 +935,7 @@ int App::run() {
         glfwTerminate();
         return 1;
     }
+    windowOpen_ = true;
     IMGUI_CHECKVERSION();
     ImGui::CreateContext();
     ImGui::GetIO().IniFilename = nullptr;  // no imgui.ini next to the user's files
@@ -865,64 +946,82 @@ int App::run() {
     ImGui::GetStyle().AntiAliasedFill = false;
     loadFonts();
     ImGui_ImplGlfw_InitForOpenGL(window_, true);
+#ifdef SHADELAB_GLES
+    // Emscripten 3.1.6's GLFW passes the browser's wheel deltas as they are (pixels, positive
+    // down); GLFW's are steps, positive up (100 pixels a step, as emscripten's own GLFW 2 path).
+    glfwSetScrollCallback(window_, [](GLFWwindow* w, double x, double y) { ImGui_ImplGlfw_ScrollCallback(w, -x / 100.0, -y / 100.0); });
+    ImGui_ImplOpenGL3_Init("#version 300 es");
+#else
     ImGui_ImplOpenGL3_Init(compatContext_ ? "#version 130" : "#version 330");
-    int code = 0;
+#endif
     loadPresets();
     if (!opt_.figure.empty()) {
         const std::optional<std::size_t> it = findFigure(opt_.figure);
         if (!it) {
             std::fprintf(stderr, "shadelab-view: --figure %s: no gallery figure has that number\n", opt_.figure.c_str());
-            code = 2;
-        } else {
-            openFigure(*it);
+            return 2;
+        }
+        openFigure(*it);
+    }
+    if (!opt_.bench.empty()) {
+        try {
+            return bench();
+        } catch (const InputError& e) {
+            std::fprintf(stderr, "shadelab-view: %s\n", e.what());
+            return 2;
+        } catch (const std::exception& e) {
+            std::fprintf(stderr, "shadelab-view: %s\n", e.what());
+            return 1;
         }
     }
+    return -1;
+}
 
-    try {
-        if (code != 0) {
-        } else if (!opt_.bench.empty()) {
-            code = bench();
-        } else {
-            while (exitCode_ < 0) {
-                const bool scripted = !script_.empty();
-                if (scripted || settle_ > 0 || drag_ != Drag::None || pending_ != Pending::None || previewShown()) {
-                    glfwPollEvents();
-                    if (settle_ > 0) --settle_;
-                } else {
-                    glfwWaitEventsTimeout(1.0);  // idle: nothing to draw until an event (or a second)
-                }
-                if (glfwWindowShouldClose(window_)) {
-                    glfwSetWindowShouldClose(window_, GLFW_FALSE);
-                    if (doc_.modified() && !scripted) pending_ = Pending::Quit;
-                    else exitCode_ = 0;
-                }
-                if (scripted && !scriptStep() && captures_.empty()) {
-                    frame();  // the last command's frame
-                    exitCode_ = 0;
-                    break;
-                }
-                frame();
-            }
-            code = exitCode_;
-        }
-    } catch (const InputError& e) {
-        std::fprintf(stderr, "shadelab-view: %s\n", e.what());
-        code = 2;
-    } catch (const std::exception& e) {
-        std::fprintf(stderr, "shadelab-view: %s\n", e.what());
-        code = 1;
+bool App::step() {
+    if (exitCode_ >= 0) return false;
+    const bool scripted = !script_.empty();
+    const bool busy = scripted || settle_ > 0 || drag_ != Drag::None || pending_ != Pending::None || previewShown();
+#ifdef __EMSCRIPTEN__
+    // The page calls this once per animation frame; the browser delivers the events between.
+    // Idle, nothing is drawn: the canvas keeps the last frame.
+    if (!busy) return true;
+    if (settle_ > 0) --settle_;
+#else
+    if (busy) {
+        glfwPollEvents();
+        if (settle_ > 0) --settle_;
+    } else {
+        glfwWaitEventsTimeout(1.0);  // idle: nothing to draw until an event (or a second)
     }
+#endif
+    if (glfwWindowShouldClose(window_)) {
+        glfwSetWindowShouldClose(window_, GLFW_FALSE);
+        if (doc_.modified() && !scripted) pending_ = Pending::Quit;
+        else exitCode_ = 0;
+    }
+    if (scripted && !scriptStep() && captures_.empty()) {
+        frame();  // the last command's frame
+        exitCode_ = 0;
+        return false;
+    }
+    frame();
+    return exitCode_ < 0;
+}
+
+int App::finish(int code) {
     if (!untranslated().empty()) {
         std::string all;
         for (const auto& s : untranslated()) all += "\n  " + s;
         std::fprintf(stderr, "shadelab-view: untranslated into Korean:%s\n", all.c_str());
     }
+    if (!windowOpen_) return code;
     surfaces_.clear();  // GL objects go while the context is current
     ImGui_ImplOpenGL3_Shutdown();
     ImGui_ImplGlfw_Shutdown();
     ImGui::DestroyContext();
     glfwDestroyWindow(window_);
     glfwTerminate();
+    windowOpen_ = false;
     return code;
 }
 

@@ -3,6 +3,7 @@
 // modes). docs/viewer.md has the design.
 #pragma once
 
+#include <array>
 #include <chrono>
 #include <cstdint>
 #include <map>
@@ -12,7 +13,7 @@
 #include <utility>
 #include <vector>
 
-#include <epoxy/gl.h>
+#include "gl/api.h"
 #define GLFW_INCLUDE_NONE
 #include <GLFW/glfw3.h>
 #include <imgui.h>
@@ -86,7 +87,28 @@ struct Capture {
 class App {
 public:
     explicit App(const Options& o) : opt_(o) {}
-    int run();
+    int run();  ///< start(), step() until the end, finish()
+    /// Opens the scene and the window; an exit code (≥ 0: bad input, no display, a bench run
+    /// done), or −1 to go on with step().
+    int start();
+    /// One turn of the event loop: events, a frame if one is needed. False once it should end
+    /// (exitCode_ says how). The browser calls it once per animation frame.
+    bool step();
+    int finish(int code);  ///< closes the window; returns code
+    int exitCode() const { return exitCode_; }
+
+    // What the browser page and its test read (apps/view/main_web.cpp).
+    std::string probeJson() const { return probe_.open ? probe_.json.dump() : std::string(); }
+    std::string sceneJson() const;  ///< the document as saved, with the view's size as the image size
+    Json viewRectJson() const;
+    Json itemRectJson(const std::string& key) const;
+    std::string status() const { return status_; }
+    std::uint64_t framesDrawn() const { return framesDrawn_; }
+    double lastPaneMs() const;
+    void openFromPage(const std::string& path) {
+        settle_ = 4;
+        openScene(path);
+    }
     int settle_ = 4;  // frames still to draw after the last input before sleeping until the next
 
 private:
@@ -145,6 +167,11 @@ private:
 
     Options opt_;
     GLFWwindow* window_ = nullptr;
+    bool windowOpen_ = false;
+    std::uint64_t framesDrawn_ = 0;
+    // Widgets whose place the page's test reads (noteItem after the widget).
+    std::map<std::string, std::array<float, 4>> itemRects_;
+    void noteItem(const std::string& key);
     bool compatContext_ = false;
     SceneDocument doc_;
     std::string originalCamera_;

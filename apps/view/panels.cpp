@@ -10,7 +10,7 @@
 #include <optional>
 #include <sstream>
 
-#include <epoxy/gl.h>
+#include "gl/api.h"
 #define GLFW_INCLUDE_NONE
 #include <GLFW/glfw3.h>
 #include <backends/imgui_impl_glfw.h>
@@ -104,8 +104,13 @@ void App::panelFile() {
     // Backend
     const char* backends[] = {"gl", "cpu", "gl-fixed"};
     int b = static_cast<int>(std::find(std::begin(backends), std::end(backends), backend_) - std::begin(backends));
+#ifdef SHADELAB_GLES  // WebGL has no fixed-function pipeline
+    if (ImGui::Combo(L("Renderer").c_str(), &b, "gl (GLSL)\0cpu (the reference)\0")) backend_ = backends[b];
+    tooltip("gl: WebGL 2 shaders (GLSL ES 3.00); cpu: the reference renderer, shown as a texture (1, 2)");
+#else
     if (ImGui::Combo(L("Renderer").c_str(), &b, "gl (GLSL)\0cpu (the reference)\0gl-fixed (fixed-function)\0")) backend_ = backends[b];
     tooltip("gl: OpenGL 3.3 shaders; cpu: the reference renderer, shown as a texture; gl-fixed: the legacy fixed-function pipeline (1, 2, 3)");
+#endif
     // Split
     const std::vector<std::pair<const char*, std::vector<std::string>>> splits = {
         {"off", {"off"}},
@@ -445,6 +450,7 @@ void App::panelObjects() {
             }
             if (ImGui::SliderFloat(L("Shininess n").c_str(), &m.shininess, 0.0f, 256.0f, "%.1f", ImGuiSliderFlags_Logarithmic))
                 setCoefficient("shininess", m.shininess);
+            noteItem("shininess");
             tooltip("The exponent of (R·V)^n or (N·H)^n");
             if (ImGui::SliderFloat(L("Roughness").c_str(), &m.roughness, 0.0f, 1.0f)) setCoefficient("roughness", m.roughness);
             tooltip("Cook-Torrance: α = roughness²; Oren-Nayar: σ in radians");
@@ -871,6 +877,7 @@ void App::modals() {
         }
         ImGui::SameLine();
         if (ImGui::Button(L("Discard").c_str())) proceed();
+        noteItem("discard");
         ImGui::SameLine();
         if (ImGui::Button(L("Cancel").c_str())) {
             pending_ = Pending::None;

@@ -167,6 +167,8 @@ const std::map<std::string_view, const char*>& table() {
         {"area", "면광원"},
         {"gl: OpenGL 3.3 shaders; cpu: the reference renderer, shown as a texture; gl-fixed: the legacy fixed-function pipeline (1, 2, 3)",
          "gl: OpenGL 3.3 셰이더, cpu: 기준 렌더러 (텍스처로 표시), gl-fixed: 옛 고정 기능 파이프라인 (1, 2, 3)"},
+        {"gl: WebGL 2 shaders (GLSL ES 3.00); cpu: the reference renderer, shown as a texture (1, 2)",
+         "gl: WebGL 2 셰이더 (GLSL ES 3.00), cpu: 기준 렌더러 (텍스처로 표시) (1, 2)"},
         {"height", "높이"},
         {"intensity", "세기"},
         {"left drag", "왼쪽 끌기"},

@@ -19,6 +19,7 @@ struct Options {
     int fontSize = 17;         ///< pixels; larger for a projector
     std::string galleryDir;    ///< scenes/gallery (figure presets)
     std::string scenesDir;     ///< scenes (the demo scenes)
+    std::string drawingsDir;   ///< the browser build: the gallery's images of the drawn figures
 };
 
 /// Runs the viewer; the exit code (0, 1 no display or no GL, 2 bad input or a bad script line).

@@ -33,14 +33,6 @@ constexpr int kGap = 12;
 constexpr int kLabel = 38;  // room for a cell's label and figure number under it
 
 // "10-6" → "10-06": figure numbers in file names have two digits (fig10-06.png).
-std::string padded(const std::string& number) {
-    const auto dash = number.find('-');
-    const std::string tail = dash == std::string::npos ? number : number.substr(dash + 1);
-    const bool digits = !tail.empty() && std::all_of(tail.begin(), tail.end(), [](char c) { return c >= '0' && c <= '9'; });
-    if (dash == std::string::npos || !digits || tail.size() >= 2) return number;
-    return fmt::format("{}-0{}", number.substr(0, dash), tail);
-}
-
 // "10-29" → "fig10-29"; several numbers → "fig10-29-31".
 std::string fileStem(const std::vector<std::string>& numbers) {
     std::string stem = fmt::format("fig{}", padded(numbers.front()));
@@ -318,6 +310,5 @@ GalleryResult makeGallery(const GalleryOptions& options) {
     return b.run(figures);
 }
 
-std::string figureFileName(const std::string& number) { return fmt::format("fig{}.png", padded(number)); }
 
 }  // namespace shadelab

@@ -1,6 +1,7 @@
 // figures.json: the gallery's manifest, read with the same located errors as scene files —
 // file:line:column, the key path, what was expected. Unknown keys are errors too (a typo in
 // "caption_ko" would otherwise silently drop a caption).
+#include <algorithm>
 #include <fstream>
 #include <set>
 #include <sstream>
@@ -9,8 +10,13 @@
 #include <fmt/ranges.h>
 
 #include <shadelab/error.h>
+#include <shadelab/gallery.h>
 
+#ifdef __EMSCRIPTEN__
+#include "gallery/manifest.h"  // figure.h's cells and canvas need cairo
+#else
 #include "gallery/figure.h"
+#endif
 #include "io/json_locate.h"
 
 namespace shadelab::gallery {
@@ -139,15 +145,30 @@ private:
 // Fails at `path` unless `value` is one of `choices`, listing them.
 void oneOf(const Reader& r, const std::string& path, const std::string& value, const std::vector<std::string>& choices,
            const char* what) {
-    if (std::find(choices.begin(), choices.end(), value) != choices.end()) return;
+    if (choices.empty() || std::find(choices.begin(), choices.end(), value) != choices.end()) return;  // empty: any (the browser build)
     r.fail(path, fmt::format("unknown {} \"{}\"; expected one of {}", what, value, fmt::join(choices, ", ")));
 }
+
+// The plots and diagrams the gallery can draw (plots.cpp, diagrams.cpp: cairo). The browser
+// build reads the manifest for the viewer's figure presets alone, without cairo: there any name
+// passes (it shows the figures the native gallery drew from the same manifest, whose names the
+// native build has checked).
+#ifdef __EMSCRIPTEN__
+const std::vector<std::string>& knownPlotKinds() {
+    static const std::vector<std::string> any;
+    return any;
+}
+const std::vector<std::string>& knownDiagrams() { return knownPlotKinds(); }
+#else
+const std::vector<std::string>& knownPlotKinds() { return plotKinds(); }
+const std::vector<std::string>& knownDiagrams() { return diagramNames(); }
+#endif
 
 // A plot's keys, by kind ("figure" and "label" are allowed on every kind).
 void readPlot(const Reader& r, const json& p, const std::string& path, std::size_t panels) {
     r.object(p, path);
     const std::string kind = r.str(p, "kind", path, true, "\"falloff\"");
-    oneOf(r, join(path, "kind"), kind, plotKinds(), "plot kind");
+    oneOf(r, join(path, "kind"), kind, knownPlotKinds(), "plot kind");
     r.str(p, "figure", path, false);
     r.str(p, "label", path, false);
     auto panel = [&](bool required) {
@@ -201,7 +222,7 @@ void readPlot(const Reader& r, const json& p, const std::string& path, std::size
         if (panels == 0) r.fail(path, "\"emitters\" draws the lights on the rendered panels, and this figure has none");
     } else if (kind == "diagram") {
         r.onlyKeys(p, path, {"kind", "figure", "label", "name"});
-        oneOf(r, join(path, "name"), r.str(p, "name", path, true, "\"pipeline\""), diagramNames(), "diagram");
+        oneOf(r, join(path, "name"), r.str(p, "name", path, true, "\"pipeline\""), knownDiagrams(), "diagram");
     }
 }
 
@@ -335,3 +356,17 @@ Manifest readManifest(const std::string& path) {
 }
 
 }  // namespace shadelab::gallery
+
+namespace shadelab {
+
+std::string gallery::padded(const std::string& number) {
+    const auto dash = number.find('-');
+    const std::string tail = dash == std::string::npos ? number : number.substr(dash + 1);
+    const bool digits = !tail.empty() && std::all_of(tail.begin(), tail.end(), [](char c) { return c >= '0' && c <= '9'; });
+    if (dash == std::string::npos || !digits || tail.size() >= 2) return number;
+    return fmt::format("{}-0{}", number.substr(0, dash), tail);
+}
+
+std::string figureFileName(const std::string& number) { return fmt::format("fig{}.png", gallery::padded(number)); }
+
+}  // namespace shadelab

@@ -46,4 +46,8 @@ inline bool isChapterNumber(const std::string& n) { return n.find_first_not_of("
 /// Reads figures.json; every error names file:line:column and the key path (InputError).
 Manifest readManifest(const std::string& path);
 
+/// A figure number with its part after the dash in two digits at least: "10-6" → "10-06" (file
+/// names that sort in the chapter's order).
+std::string padded(const std::string& number);
+
 }  // namespace shadelab::gallery

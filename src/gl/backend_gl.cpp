@@ -233,7 +233,11 @@ public:
             }
             if (!block) {
                 glActiveTexture(GL_TEXTURE0);
+#ifdef SHADELAB_GLES
+                glBindTexture(GL_TEXTURE_2D, lightTexture_);
+#else
                 glBindTexture(GL_TEXTURE_BUFFER, lightTexture_);
+#endif
                 glUniform1i(p.lights, 0);
                 glUniform1i(p.lightCount, static_cast<GLint>(lights.size()));
             }
@@ -429,10 +433,17 @@ private:
             glBufferData(GL_UNIFORM_BUFFER, static_cast<GLsizeiptr>(data.size() * sizeof(float)), data.data(), GL_DYNAMIC_DRAW);
             glBindBufferBase(GL_UNIFORM_BUFFER, 0, lightBlock_);
         } else {
+#ifdef SHADELAB_GLES  // no buffer textures: a 6 × N texture, one row a light (lighting.glsl)
+            glBindTexture(GL_TEXTURE_2D, lightTexture_);
+            glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA32F, 6, static_cast<GLsizei>(data.size() / 24), 0, GL_RGBA, GL_FLOAT, data.data());
+            glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);  // complete without mipmaps
+            glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+#else
             glBindBuffer(GL_TEXTURE_BUFFER, lightBuffer_);
             glBufferData(GL_TEXTURE_BUFFER, static_cast<GLsizeiptr>(data.size() * sizeof(float)), data.data(), GL_DYNAMIC_DRAW);
             glBindTexture(GL_TEXTURE_BUFFER, lightTexture_);
             glTexBuffer(GL_TEXTURE_BUFFER, GL_RGBA32F, lightBuffer_);
+#endif
         }
     }
 

@@ -7,6 +7,12 @@
 
 namespace shadelab::gl {
 
+#ifdef __EMSCRIPTEN__
+Context::Context(Profile) {
+    throw GlUnavailable("no OpenGL context of its own in the browser: the gl backend draws in the page's WebGL 2 context");
+}
+Context::~Context() = default;
+#else
 namespace {
 
 std::string eglErrorName(EGLint e) {
@@ -102,6 +108,7 @@ Context::~Context() {
         eglTerminate(display_);
     }
 }
+#endif  // __EMSCRIPTEN__
 
 std::string Context::vendor() const { return reinterpret_cast<const char*>(glGetString(GL_VENDOR)); }
 std::string Context::renderer() const { return reinterpret_cast<const char*>(glGetString(GL_RENDERER)); }
@@ -180,7 +187,11 @@ void beginFrameState() {
 
 void clearTo(const unsigned char rgb[3]) {
     glClearColor(rgb[0] / 255.0f, rgb[1] / 255.0f, rgb[2] / 255.0f, 1.0f);
+#ifdef SHADELAB_GLES
+    glClearDepthf(1.0f);
+#else
     glClearDepth(1.0);
+#endif
     glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
 }
 

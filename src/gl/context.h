@@ -1,11 +1,14 @@
 // A headless OpenGL context through EGL (Mesa's surfaceless platform, else the default
-// display), rendering into framebuffer objects: no window and no X server.
+// display), rendering into framebuffer objects: no window and no X server. (In the browser
+// build the page's WebGL 2 context is the only one: Context throws GlUnavailable there.)
 #pragma once
 
 #include <string>
 
+#ifndef __EMSCRIPTEN__
 #include <epoxy/egl.h>
-#include <epoxy/gl.h>
+#endif
+#include "gl/api.h"
 
 #include <shadelab/error.h>
 
@@ -34,8 +37,10 @@ public:
     std::string version() const;
 
 private:
+#ifndef __EMSCRIPTEN__
     EGLDisplay display_ = EGL_NO_DISPLAY;
     EGLContext context_ = EGL_NO_CONTEXT;
+#endif
 };
 
 /// An offscreen target: a colour and a depth renderbuffer of the given size, bound.

@@ -4,14 +4,24 @@
 
 namespace shadelab::gl {
 
+// The one line that differs between GLSL 3.30 and GLSL ES 3.00: the version, and ES's default
+// precisions (highp throughout, as the CPU's floats). Everything else is the same source;
+// lighting.glsl's #ifdef GL_ES picks ES's light texture.
+const char* const kVersionLine =
+#ifdef SHADELAB_GLES
+    "#version 300 es\nprecision highp float;\nprecision highp int;\nprecision highp sampler2DArray;\n";
+#else
+    "#version 330 core\n";
+#endif
+
 std::string shaderLibrary() {
-    return std::string("#version 330 core\n") + kGlsl_common_glsl + kGlsl_lighting_glsl + kGlsl_reflection_glsl;
+    return std::string(kVersionLine) + kGlsl_common_glsl + kGlsl_lighting_glsl + kGlsl_reflection_glsl;
 }
 
 namespace {
 
 GLuint compile(GLenum stage, const std::string& body, const std::string& defines, const std::string& afterLibrary) {
-    const std::string src = std::string("#version 330 core\n") + defines + kGlsl_common_glsl + kGlsl_lighting_glsl +
+    const std::string src = std::string(kVersionLine) + defines + kGlsl_common_glsl + kGlsl_lighting_glsl +
                             kGlsl_reflection_glsl + afterLibrary + body;
     const GLuint sh = glCreateShader(stage);
     const char* p = src.c_str();
@@ -41,7 +51,9 @@ GLuint buildProgram(const std::string& vertex, const std::string& fragment,
     glAttachShader(prog, vs);
     glAttachShader(prog, fs);
     for (const auto& [index, name] : attributes) glBindAttribLocation(prog, index, name);
+#ifndef SHADELAB_GLES  // ES: a fragment shader's only output is at location 0
     glBindFragDataLocation(prog, 0, "fragColor");
+#endif
     glLinkProgram(prog);
     glDeleteShader(vs);
     glDeleteShader(fs);

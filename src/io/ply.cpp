@@ -18,6 +18,8 @@
 
 #include <shadelab/error.h>
 
+#include "util/parse_number.h"
+
 namespace shadelab {
 
 namespace {
@@ -110,8 +112,7 @@ private:
         while (end < b_.size() && !std::isspace(static_cast<unsigned char>(b_[end]))) ++end;
         const std::string_view word = b_.substr(pos_, end - pos_);
         double v = 0.0;
-        const auto [p, ec] = std::from_chars(word.data(), word.data() + word.size(), v);
-        if (ec != std::errc() || p != word.data() + word.size() || !std::isfinite(v))
+        if (!detail::parseNumber(word, v) || !std::isfinite(v))
             fail(fmt::format("{}: expected a finite number, got '{}'", what, word.substr(0, 40)));
         if (t != Type::F32 && t != Type::F64 && v != std::floor(v))
             fail(fmt::format("{}: expected an integer, got '{}'", what, word.substr(0, 40)));

@@ -13,7 +13,11 @@
 #include <unistd.h>
 
 #include <fmt/format.h>
+#ifdef SHADELAB_IMAGES_STB
+#include <stb/stb_image_write.h>
+#else
 #include <png.h>
+#endif
 
 #include <shadelab/error.h>
 
@@ -23,6 +27,19 @@ namespace {
 
 constexpr int kMaxPfmSide = 1 << 16;
 
+#ifdef SHADELAB_IMAGES_STB
+// The browser build: stb_image_write's encoder (its defaults).
+std::vector<unsigned char> encodePng(const std::string& path, const Image& image) {
+    std::vector<unsigned char> bytes;
+    const auto append = [](void* context, void* data, int n) {
+        auto* out = static_cast<std::vector<unsigned char>*>(context);
+        out->insert(out->end(), static_cast<unsigned char*>(data), static_cast<unsigned char*>(data) + n);
+    };
+    if (!stbi_write_png_to_func(append, &bytes, image.width, image.height, 3, image.rgb.data(), image.width * 3))
+        throw IoError(fmt::format("{}: could not encode the PNG", path));
+    return bytes;
+}
+#else
 // Encodes with libpng: zlib level 3 and the Paeth filter (a 1080p frame in a few tens of
 // milliseconds instead of ~100 ms at stb's level 8 with adaptive filtering, for files a few
 // per cent larger).
@@ -55,6 +72,7 @@ std::vector<unsigned char> encodePng(const std::string& path, const Image& image
     png_destroy_write_struct(&png, &info);
     return bytes;
 }
+#endif  // SHADELAB_IMAGES_STB
 
 }  // namespace
 

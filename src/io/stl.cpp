@@ -19,6 +19,8 @@
 
 #include <shadelab/error.h>
 
+#include "util/parse_number.h"
+
 namespace shadelab {
 
 namespace {
@@ -103,8 +105,7 @@ Model asciiStl(std::string_view b, const std::string& name) {
     auto number = [&](const char* what) {
         const std::string_view w = word();
         float v = 0.0f;
-        const auto [p, ec] = std::from_chars(w.data(), w.data() + w.size(), v);
-        if (w.empty() || ec != std::errc() || p != w.data() + w.size() || !std::isfinite(v) || std::abs(v) > 1e9f)
+        if (!detail::parseNumber(w, v) || !std::isfinite(v) || std::abs(v) > 1e9f)
             fail(name, line, fmt::format("{}: expected a finite number within ±1e9, got '{}'", what, w.substr(0, 40)));
         return v;
     };

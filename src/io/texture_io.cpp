@@ -3,9 +3,18 @@
 // its header before any pixel is decoded. (stb_image was the first decoder here; its JPEG reader
 // in Debian's copy writes past a Huffman table on a crafted file, which fuzz_texture found in
 // seconds. libpng and libjpeg-turbo are fuzzed continuously by OSS-Fuzz.)
+//
+// The browser build (SHADELAB_IMAGES_STB: no libpng or libjpeg for WebAssembly) decodes PNG with
+// stb_image's PNG reader alone and refuses JPEG, so that the reader with the known fault is not
+// compiled in.
 #include <shadelab/texture.h>
 
+#ifdef SHADELAB_IMAGES_STB
+#include <stb/stb_image.h>
+#else
 #include <png.h>
+#include <jpeglib.h>
+#endif
 
 #include <algorithm>
 #include <cctype>
@@ -17,8 +26,6 @@
 #include <limits>
 #include <memory>
 #include <vector>
-
-#include <jpeglib.h>
 
 #include <fmt/format.h>
 
@@ -41,6 +48,22 @@ void checkSize(const std::string& name, unsigned long long w, unsigned long long
                                      kMaxTextureSide, kMaxTextureTexels));
 }
 
+#ifdef SHADELAB_IMAGES_STB
+std::shared_ptr<Texture> decodePng(const std::string& bytes, const std::string& name, bool srgb) {
+    int w = 0, h = 0, n = 0;
+    const auto* data = reinterpret_cast<const stbi_uc*>(bytes.data());
+    const int size = static_cast<int>(std::min<std::size_t>(bytes.size(), std::numeric_limits<int>::max()));
+    if (!stbi_info_from_memory(data, size, &w, &h, &n)) throw InputError(fmt::format("texture '{}': cannot read the PNG: {}", name, stbi_failure_reason()));
+    checkSize(name, static_cast<unsigned>(w), static_cast<unsigned>(h));
+    std::unique_ptr<stbi_uc, void (*)(void*)> pixels(stbi_load_from_memory(data, size, &w, &h, &n, 4), stbi_image_free);
+    if (!pixels) throw InputError(fmt::format("texture '{}': cannot decode the PNG: {}", name, stbi_failure_reason()));
+    return makeTexture(name, w, h, 4, pixels.get(), srgb);
+}
+
+std::shared_ptr<Texture> decodeJpeg(const std::string&, const std::string& name, bool) {
+    throw InputError(fmt::format("texture '{}': JPEG textures are not read in the browser build (convert it to PNG)", name));
+}
+#else
 std::shared_ptr<Texture> decodePng(const std::string& bytes, const std::string& name, bool srgb) {
     png_image img;
     std::memset(&img, 0, sizeof img);
@@ -131,6 +154,8 @@ std::shared_ptr<Texture> decodeJpeg(const std::string& bytes, const std::string&
     std::unique_ptr<unsigned char, void (*)(void*)> hold(pixels, std::free);
     return makeTexture(name, w, h, 3, pixels, srgb);
 }
+
+#endif  // SHADELAB_IMAGES_STB
 
 }  // namespace
 

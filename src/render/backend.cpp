@@ -74,7 +74,11 @@ std::unique_ptr<Renderer> makeRenderer(std::string_view backend, const RenderOpt
     if (backend == "pathtrace") return std::make_unique<PathTraceBackend>(options);
 #ifdef SHADELAB_WITH_GL
     if (backend == "gl") return makeGlslRenderer(options);
+#ifdef __EMSCRIPTEN__
+    if (backend == "gl-fixed") throw IoError("backend 'gl-fixed' needs desktop OpenGL's fixed-function pipeline, which WebGL does not have");
+#else
     if (backend == "gl-fixed") return makeFixedRenderer(options);
+#endif
 #else
     if (backend == "gl" || backend == "gl-fixed")
         throw IoError(fmt::format("backend '{}' is not in this build (built without libepoxy); use --backend cpu", backend));

@@ -1,0 +1,100 @@
+// The browser build's shadelab-view: the same App on the page's canvas (WebGL 2), one step per
+// animation frame, single-threaded (docs/web.md). The page passes its settings in the address
+// (?lang=ko&figure=10-12&scene=lights.json&backend=cpu&size=960x540) and reads the viewer's state
+// through the functions below (web/index.html; tests/web drives them in Chromium).
+#include <cstdio>
+#include <exception>
+#include <memory>
+#include <string>
+
+#include <emscripten.h>
+
+#include "app.h"
+
+namespace {
+
+using shadelab::view::App;
+
+std::unique_ptr<App> app;
+std::string reply;  // what the last call below returned: valid until the next call
+
+// A parameter of the page's address, or "".
+std::string query(const char* name) {
+    const std::string script = std::string("(new URLSearchParams(location.search)).get('") + name + "') || ''";
+    return emscripten_run_script_string(script.c_str());
+}
+
+void step() {
+    try {
+        if (app->step()) return;
+        std::printf("shadelab: the viewer ended (%d)\n", app->finish(app->exitCode()));
+    } catch (const std::exception& e) {
+        std::fprintf(stderr, "shadelab: %s\n", e.what());
+    }
+    emscripten_cancel_main_loop();
+}
+
+}  // namespace
+
+extern "C" {
+
+/// The probe panel's data (`shadelab probe --json` for the pixel clicked), or "" before a click.
+EMSCRIPTEN_KEEPALIVE const char* shadelab_probe() {
+    reply = app ? app->probeJson() : "";
+    return reply.c_str();
+}
+
+/// The scene as shown, as a scene file (image.width/height: the view's size), for the CLI.
+EMSCRIPTEN_KEEPALIVE const char* shadelab_scene() {
+    reply = app ? app->sceneJson() : "";
+    return reply.c_str();
+}
+
+/// Frames drawn, the view's rectangle on the canvas, the places of the widgets the test moves,
+/// the status line and the last frame's drawing time of the panes.
+EMSCRIPTEN_KEEPALIVE const char* shadelab_state() {
+    if (!app) return "{}";
+    const shadelab::view::Json s = {{"frames", app->framesDrawn()},
+                                    {"view", app->viewRectJson()},
+                                    {"items", {{"shininess", app->itemRectJson("shininess")}, {"discard", app->itemRectJson("discard")}}},
+                                    {"status", app->status()},
+                                    {"pane_ms", app->lastPaneMs()}};
+    reply = s.dump();
+    return reply.c_str();
+}
+
+/// Opens a scene file from the page's file system (the page writes a dropped file there first).
+EMSCRIPTEN_KEEPALIVE void shadelab_open(const char* path) {
+    if (app) app->openFromPage(path);
+}
+
+}  // extern "C"
+
+int main() {
+    shadelab::view::Options o;
+    o.scenesDir = "/share/shadelab/scenes";
+    o.galleryDir = o.scenesDir + "/gallery";
+    o.drawingsDir = "/share/shadelab/drawings";
+    o.width = 960;
+    o.height = 540;
+    if (const std::string l = query("lang"); l == "ko" || l == "en") o.language = l;
+    if (const std::string b = query("backend"); b == "gl" || b == "cpu") o.backend = b;
+    o.figure = query("figure");
+    if (const std::string s = query("scene"); !s.empty() && s.find('/') == std::string::npos) o.scene = o.scenesDir + "/" + s;
+    if (const std::string size = query("size"); !size.empty()) {
+        int w = 0, h = 0;
+        if (std::sscanf(size.c_str(), "%dx%d", &w, &h) == 2 && w >= 64 && h >= 64 && w <= 4096 && h <= 4096) {
+            o.width = w;
+            o.height = h;
+        }
+    }
+    app = std::make_unique<App>(o);
+    const int code = app->start();
+    if (code >= 0) {
+        std::fprintf(stderr, "shadelab: the viewer could not start (%d)\n", code);
+        return code;
+    }
+    std::printf("shadelab: ready\n");
+    emscripten_set_main_loop(step, 0, false);
+    return 0;
+}

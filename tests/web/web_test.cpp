@@ -1,0 +1,268 @@
+// The browser build (make web) in Debian's Chromium, headless, WebGL 2 on SwiftShader: the page is
+// driven once by tests/web/drive.js (playwright-core) as a user would, and what it saw is checked
+// here against the native tools: the canvas against `shadelab render --backend cpu` of the scene
+// the page shows, within the GL parity bound; the probe panel against `shadelab probe --json`.
+// Skips without the web build, node or playwright-core (make test-web builds and installs them),
+// unless SHADELAB_REQUIRE_WEB is set.
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <nlohmann/json.hpp>
+
+#include "test_util.h"
+
+namespace fs = std::filesystem;
+using shadelab::test::Png;
+
+namespace {
+
+// The page: SHADELAB_WEB_SITE from the environment (make test-web), else the build's default.
+const fs::path kSite = std::getenv("SHADELAB_WEB_SITE") ? std::getenv("SHADELAB_WEB_SITE") : SHADELAB_WEB_SITE;
+const fs::path kNodeModules = SHADELAB_NODE_MODULES;
+const fs::path kSource = SHADELAB_SOURCE_DIR;
+fs::path out;  // what the driver wrote
+std::string skipWhy, driverLog;
+
+std::string slurp(const fs::path& p) {
+    std::ifstream in(p);
+    std::ostringstream s;
+    s << in.rdbuf();
+    return s.str();
+}
+nlohmann::json readJson(const fs::path& p) { return nlohmann::json::parse(slurp(p)); }
+
+// The page is served (web/serve.py on a free port) and driven once for the whole suite.
+class Page : public ::testing::Environment {
+public:
+    void SetUp() override {
+        if (!fs::exists(kSite / "shadelab.wasm")) skipWhy = "no browser build in " + kSite.string() + " (make web)";
+        else if (shadelab::test::runCommand("command -v node").code != 0) skipWhy = "node is not installed";
+        else if (!fs::exists(kNodeModules / "playwright-core")) skipWhy = "playwright-core is not in " + kNodeModules.string() + " (make web)";
+        else if (shadelab::test::runCommand("command -v chromium").code != 0) skipWhy = "chromium is not installed";
+        if (!skipWhy.empty()) return;
+        out = fs::temp_directory_path() / ("shadelab-web-" + std::to_string(getpid()));
+        fs::remove_all(out);
+        fs::create_directories(out);
+        // The server, its address on its first line.
+        int fds[2];
+        if (pipe(fds) != 0) return;
+        server_ = fork();
+        if (server_ == 0) {
+            dup2(fds[1], 1);
+            close(fds[0]);
+            execlp("python3", "python3", (kSource / "web/serve.py").c_str(), kSite.c_str(), "0", static_cast<char*>(nullptr));
+            _exit(127);
+        }
+        close(fds[1]);
+        std::string url;
+        char c;
+        while (read(fds[0], &c, 1) == 1 && c != '\n') url += c;
+        close(fds[0]);
+        const std::string cmd = "NODE_PATH=" + kNodeModules.string() + " timeout 600 node " + (kSource / "tests/web/drive.js").string() +
+                                " " + url + " " + out.string() + " " + (kSource / "scenes/lights.json").string();
+        driverLog = shadelab::test::runCommand(cmd).out;
+    }
+    void TearDown() override {
+        if (server_ > 0) {
+            kill(server_, SIGTERM);
+            waitpid(server_, nullptr, 0);
+        }
+        if (!out.empty() && !::testing::UnitTest::GetInstance()->Failed()) fs::remove_all(out);
+        else if (!out.empty()) std::printf("the page's files are kept in %s\n", out.c_str());
+    }
+
+private:
+    pid_t server_ = -1;
+};
+
+class Web : public ::testing::Test {
+protected:
+    void SetUp() override {
+        if (!skipWhy.empty()) {
+            if (std::getenv("SHADELAB_REQUIRE_WEB")) FAIL() << "SHADELAB_REQUIRE_WEB is set but " << skipWhy;
+            GTEST_SKIP() << skipWhy;
+        }
+    }
+    static shadelab::test::RunResult cli(const std::string& args) {
+        return shadelab::test::runCommand(std::string(SHADELAB_BINARY) + " " + args);
+    }
+    // The native CPU renderer's image of a scene the page wrote.
+    static Png cpuImage(const std::string& scene) {
+        const fs::path png = out / (scene + "-native.png");
+        const auto r = cli("render " + (out / scene).string() + " --backend cpu -o " + png.string());
+        EXPECT_EQ(r.code, 0) << r.out;
+        return shadelab::test::loadPng(png);
+    }
+};
+
+// The GL parity bound (tests/gl/parity_test.cpp): where both cover a pixel with the same surface,
+// at most 1/255 per channel; pixels that differ by more (edges rasterized apart) at most 0.1 %.
+struct Parity {
+    int maxDiff = 0;
+    double meanDiff = 0.0, beyond = 0.0;  // beyond: the fraction of pixels more than 1/255 apart
+};
+
+Parity compare(const Png& a, const Png& b) {
+    Parity p;
+    long long sum = 0, far = 0;
+    for (int y = 0; y < a.h; ++y)
+        for (int x = 0; x < a.w; ++x) {
+            int m = 0;
+            for (int k = 0; k < 3; ++k) {
+                const int d = std::abs(int(a.px(x, y)[k]) - int(b.px(x, y)[k]));
+                sum += d;
+                m = std::max(m, d);
+            }
+            if (m > 1) ++far;
+            else p.maxDiff = std::max(p.maxDiff, m);
+        }
+    p.meanDiff = double(sum) / (3.0 * a.w * a.h);
+    p.beyond = double(far) / (double(a.w) * a.h);
+    return p;
+}
+
+// The view less its top and bottom kLabelRows rows, where the viewer writes the pane's label and
+// the frame rate over the image.
+constexpr int kLabelRows = 32;
+
+Png withoutLabels(const Png& p) {
+    Png c;
+    c.w = p.w;
+    c.h = std::max(p.h - 2 * kLabelRows, 0);
+    c.rgb.assign(p.rgb.begin() + static_cast<std::ptrdiff_t>(kLabelRows) * p.w * 3,
+                 p.rgb.begin() + static_cast<std::ptrdiff_t>(kLabelRows + c.h) * p.w * 3);
+    return c;
+}
+
+void expectParity(const Png& pageShot, const Png& nativeImage, const char* what) {
+    ASSERT_GT(pageShot.w, 0) << what << ": the page's screenshot does not read";
+    ASSERT_EQ(pageShot.w, nativeImage.w) << what;
+    ASSERT_EQ(pageShot.h, nativeImage.h) << what;
+    const Png page = withoutLabels(pageShot), native = withoutLabels(nativeImage);
+    const Parity p = compare(page, native);
+    std::printf("[web] %s: max %d/255 where within the bound, mean %.4f/255, %.4f %% of pixels beyond 1/255\n", what, p.maxDiff,
+                p.meanDiff, 100.0 * p.beyond);
+    EXPECT_LE(p.maxDiff, 1) << what;
+    EXPECT_LE(p.beyond, 0.001) << what;
+}
+
+int changedPixels(const Png& a, const Png& b) {
+    int n = 0;
+    for (std::size_t i = 0; i + 2 < a.rgb.size(); i += 3)
+        if (a.rgb[i] != b.rgb[i] || a.rgb[i + 1] != b.rgb[i + 1] || a.rgb[i + 2] != b.rgb[i + 2]) ++n;
+    return n;
+}
+
+TEST_F(Web, ThePageLoadsWithoutConsoleErrors) {
+    ASSERT_TRUE(fs::exists(out / "console.json")) << driverLog;
+    int errors = 0;
+    for (const auto& m : readJson(out / "console.json")) {
+        const std::string type = m.at("type"), text = m.at("text");
+        // SwiftShader's note on its own readback of the canvas for the screenshots (ANGLE's
+        // debug output) is the one warning expected; anything else counts.
+        if (type == "log" || (type == "warning" && text.find("GPU stall due to ReadPixels") != std::string::npos)) continue;
+        ADD_FAILURE() << type << ": " << text;
+        ++errors;
+    }
+    EXPECT_EQ(errors, 0) << driverLog;
+    EXPECT_TRUE(fs::exists(out / "timing.json")) << "the driver did not finish: " << driverLog;
+}
+
+// The default scene, as the gl backend draws it on WebGL 2, is the CPU renderer's image of it.
+TEST_F(Web, TheCanvasIsTheCpuRenderersImage) {
+    ASSERT_TRUE(fs::exists(out / "scene.json")) << driverLog;
+    const nlohmann::json scene = readJson(out / "scene.json");
+    EXPECT_EQ(scene.at("objects").size(), 3u);  // the default scene
+    expectParity(shadelab::test::loadPng(out / "default.png"), cpuImage("scene.json"), "default scene, gl on WebGL 2");
+}
+
+// Dragging the shininess slider changes the scene and the image, and the new image is again
+// the CPU renderer's.
+TEST_F(Web, ASliderChangesTheImage) {
+    ASSERT_TRUE(fs::exists(out / "slider.json")) << driverLog;
+    const double before = readJson(out / "scene.json").at("materials").at("blue").at("shininess");
+    const double after = readJson(out / "slider.json").at("materials").at("blue").at("shininess");
+    EXPECT_EQ(before, 40.0);
+    EXPECT_LT(after, before);
+    const Png a = shadelab::test::loadPng(out / "default.png"), b = shadelab::test::loadPng(out / "slider.png");
+    EXPECT_GT(changedPixels(a, b), 5000);
+    expectParity(b, cpuImage("slider.json"), "after the slider, gl on WebGL 2");
+}
+
+// A click on the canvas opens the probe with `shadelab probe --json`'s data for that pixel.
+TEST_F(Web, TheProbeAnswersAClickAsTheCliDoes) {
+    ASSERT_TRUE(fs::exists(out / "probe.json")) << driverLog;
+    const nlohmann::json click = readJson(out / "click.json"), panel = readJson(out / "probe.json");
+    const auto r = cli("probe " + (out / "probe-scene.json").string() + " --pixel " + std::to_string(click.at("x").get<int>()) + "," +
+                       std::to_string(click.at("y").get<int>()) + " --json");
+    ASSERT_EQ(r.code, 0) << r.out;
+    EXPECT_TRUE(panel.at("hit").get<bool>());
+    EXPECT_EQ(panel, nlohmann::json::parse(r.out));
+}
+
+// The cpu backend runs in WebAssembly (the scalar reference, single-threaded): its image is the
+// native renderer's within the fast path's bound (1/255).
+TEST_F(Web, TheCpuBackendInTheBrowserIsTheNativeOne) {
+    ASSERT_TRUE(fs::exists(out / "cpu.json")) << driverLog;
+    const Png page = withoutLabels(shadelab::test::loadPng(out / "cpu.png")), native = withoutLabels(cpuImage("cpu.json"));
+    ASSERT_EQ(page.w, native.w);
+    ASSERT_EQ(page.h, native.h);
+    int m = 0;
+    for (std::size_t i = 0; i < page.rgb.size(); ++i) m = std::max(m, std::abs(int(page.rgb[i]) - int(native.rgb[i])));
+    EXPECT_LE(m, 1);
+}
+
+// A scene file dropped on the canvas opens (after the page asked whether to discard the change).
+TEST_F(Web, ADroppedSceneFileOpens) {
+    ASSERT_TRUE(fs::exists(out / "dropped.json")) << driverLog;
+    const nlohmann::json dropped = readJson(out / "dropped.json"), file = readJson(kSource / "scenes/lights.json");
+    EXPECT_EQ(dropped.at("lights"), file.at("lights"));
+}
+
+// The page in Korean (?lang=ko): the panel's labels change, the view does not.
+TEST_F(Web, ThePageSpeaksKorean) {
+    ASSERT_TRUE(fs::exists(out / "ko.png")) << driverLog;
+    const Png en = shadelab::test::loadPng(out / "en.png"), ko = shadelab::test::loadPng(out / "ko.png");
+    ASSERT_EQ(en.w, ko.w);
+    ASSERT_EQ(en.h, ko.h);
+    const nlohmann::json view = readJson(out / "view.json");  // the view's rectangle on the page
+    const int vx = view.at("x"), vy = view.at("y"), vw = view.at("w"), vh = view.at("h");
+    int panel = 0, inView = 0;
+    for (int y = 0; y < en.h; ++y)
+        for (int x = 0; x < en.w; ++x) {
+            bool same = true;
+            for (int k = 0; k < 3; ++k) same = same && en.px(x, y)[k] == ko.px(x, y)[k];
+            if (same) continue;
+            const bool v = x >= vx && x < vx + vw && y >= vy + 40 && y < vy + vh - 40;  // less the labels at its top and bottom
+            (v ? inView : panel) += 1;
+        }
+    EXPECT_GT(panel, 3000);
+    EXPECT_EQ(inView, 0);
+    const nlohmann::json t = readJson(out / "timing.json");
+    std::printf("[web] wasm %.2f MB; page loaded in %.0f ms; pane frame %.1f ms (gl), %.1f ms (cpu); %.1f frames/s while dragging (gl)\n",
+                t.at("wasm_bytes").get<double>() / 1e6, t.at("load_ms").get<double>(), t.at("gl_ms").get<double>(),
+                t.at("cpu_ms").get<double>(), t.value("drag_fps", 0.0));
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+    ::testing::InitGoogleTest(&argc, argv);
+    ::testing::AddGlobalTestEnvironment(new Page);
+    const int code = RUN_ALL_TESTS();
+    if (code == 0 && !skipWhy.empty() && !std::getenv("SHADELAB_REQUIRE_WEB")) {
+        std::printf("skipped: %s\n", skipWhy.c_str());
+        return 77;  // CTest's SKIP_RETURN_CODE
+    }
+    return code;
+}
