@@ -386,7 +386,9 @@ set(CPACK_DEBIAN_PACKAGE_SECTION graphics)
 set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
 set(CPACK_DEBIAN_PACKAGE_DEPENDS "fonts-dejavu-core, fonts-noto-cjk")
 if(SHADELAB_WITH_GL)
-    string(APPEND CPACK_DEBIAN_PACKAGE_DEPENDS ", libegl-mesa0, libgl1-mesa-dri")
+    # libepoxy opens libEGL and libGL at run time (dpkg-shlibdeps cannot see them), and aborts
+    # the process when they are not there; Mesa's EGL and its drivers (llvmpipe) do the drawing.
+    string(APPEND CPACK_DEBIAN_PACKAGE_DEPENDS ", libegl1, libgl1, libegl-mesa0, libgl1-mesa-dri")
 endif()
 include(CPack)
 

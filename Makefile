@@ -3,7 +3,7 @@ BUILD     ?= build
 JOBS      ?= $(shell nproc 2>/dev/null || echo 2)
 STAMP     := $(BUILD)/.deps-installed
 
-.PHONY: all deps build models test test-core test-asan fuzz run view bench deb web web-serve test-web clean
+.PHONY: all deps build models test test-core test-asan fuzz run view bench deb test-deb web web-serve test-web clean
 
 all: build
 
@@ -65,6 +65,11 @@ fuzz: deps
 # The Debian package of the install: build/shadelab_VERSION_amd64.deb (docs/building.md).
 deb: build
 	cd $(BUILD) && cpack -G DEB
+
+# The .deb installed with apt on a clean Debian 12 root (mmdebstrap; root and Debian's mirror),
+# where it renders the gallery and draws through GL.
+test-deb: deb
+	SHADELAB_REQUIRE_DEB=1 tests/package/clean_debian.sh $(BUILD)/shadelab_$$(sed -n 's/^project(shadelab VERSION \([0-9.]*\).*/\1/p' CMakeLists.txt)_amd64.deb
 
 # The browser build (docs/web.md): the viewer's page on WebGL 2, built with Debian's emscripten
 # into $(WEB_BUILD)/site; the native build draws the figures that have no scene for it.

@@ -35,6 +35,7 @@ packages=(
     libglfw3-dev libimgui-dev          # shadelab-view: the window and its panels (GLFW 3, Dear ImGui 1.86)
     xvfb xauth xdotool                 # shadelab-view's tests: an X server without a screen, and real input
     help2man dpkg-dev                  # the package: man pages from --help, the .deb's dependencies
+    mmdebstrap                         # make test-deb: a clean Debian 12 root to install the .deb in
 )
 
 if [[ ${1:-} == fuzz ]]; then
