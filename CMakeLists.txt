@@ -221,7 +221,12 @@ if(SHADELAB_BUILD_SHARED)
                 tinyobjloader::tinyobjloader TinyGLTF::TinyGLTF PNG::PNG JPEG::JPEG $<TARGET_NAME_IF_EXISTS:PkgConfig::EPOXY>)
 endif()
 
-# shadelab::gallery — the chapter's figures: panels, plots and captions (cairo + pango).
+# shadelab::gallery — the chapter's figures: panels, plots and captions (cairo + pango). Figures
+# 10-5 and others are path traced and shadowed, so it needs Embree.
+if(SHADELAB_BUILD_GALLERY AND NOT SHADELAB_WITH_EMBREE)
+    message(WARNING "SHADELAB_BUILD_GALLERY needs SHADELAB_WITH_EMBREE (path-traced and shadowed figures): building without the gallery")
+    set(SHADELAB_BUILD_GALLERY OFF)
+endif()
 if(SHADELAB_BUILD_GALLERY)
     pkg_check_modules(PANGOCAIRO REQUIRED IMPORTED_TARGET pangocairo)
     add_library(shadelab_gallery STATIC src/gallery/canvas.cpp src/gallery/gallery.cpp src/gallery/manifest.cpp

@@ -3,7 +3,7 @@ BUILD     ?= build
 JOBS      ?= $(shell nproc 2>/dev/null || echo 2)
 STAMP     := $(BUILD)/.deps-installed
 
-.PHONY: all deps build models test test-core test-asan fuzz run view bench deb test-deb web web-serve test-web clean
+.PHONY: all deps build models test test-core test-asan fuzz run view bench deb test-deb test-options web web-serve test-web clean
 
 all: build
 
@@ -92,6 +92,11 @@ web-serve: web
 test-web: web
 	SHADELAB_WEB_SITE=$(CURDIR)/$(WEB_BUILD)/site SHADELAB_REQUIRE_WEB=1 ctest --test-dir $(BUILD) -L web --output-on-failure
 
+# Every combination of the five build options configures with the targets it names; GL off with
+# the tools is built and tested (scripts/option-matrix.sh, docs/building.md).
+test-options: deps models
+	scripts/option-matrix.sh build-options
+
 # The libraries alone: no GL backends, no tools, none of the CPU renderer's accelerators
 # (oneTBB, Highway, Embree), so that shadelab::core needs only GLM; built and tested on their own
 # (docs/building.md).
@@ -113,7 +118,7 @@ test-asan: deps models
 	ASAN_OPTIONS=detect_leaks=1:abort_on_error=1:detect_stack_use_after_return=0 \
 	UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
 	LSAN_OPTIONS=suppressions=$(CURDIR)/tests/lsan.supp:print_suppressions=0 \
-	    ctest --test-dir $(ASAN_BUILD) --output-on-failure -j $(JOBS) --timeout 1200
+	    ctest --test-dir $(ASAN_BUILD) --output-on-failure -j $(JOBS) --timeout 1200 -LE web  # the page: make test-web
 
 clean:
-	rm -rf $(BUILD) $(FUZZ_BUILD) $(ASAN_BUILD) $(CORE_BUILD) $(WEB_BUILD) out
+	rm -rf $(BUILD) $(FUZZ_BUILD) $(ASAN_BUILD) $(CORE_BUILD) $(WEB_BUILD) build-options out

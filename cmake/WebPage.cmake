@@ -42,6 +42,7 @@ set(page_data ${stage}/fonts/latin.ttf ${stage}/fonts/korean.otf ${stage}/scenes
 # now: the page shows them as the desktop viewer does.
 if(SHADELAB_NATIVE_BUILD AND EXISTS ${SHADELAB_NATIVE_BUILD}/shadelab)
     file(READ ${PROJECT_SOURCE_DIR}/scenes/gallery/figures.json manifest)
+    set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/scenes/gallery/figures.json)
     string(JSON count LENGTH "${manifest}" figures)
     math(EXPR last "${count} - 1")
     set(drawn "")
@@ -90,5 +91,7 @@ target_link_options(shadelab_page PRIVATE -sUSE_WEBGL2=1 -sMIN_WEBGL_VERSION=2 -
                     ${preload})
 set_target_properties(shadelab_page PROPERTIES OUTPUT_NAME shadelab SUFFIX .js RUNTIME_OUTPUT_DIRECTORY ${site}
                                                LINK_DEPENDS "${page_data}")
-add_custom_command(TARGET shadelab_page POST_BUILD
-    COMMAND ${CMAKE_COMMAND} -E copy ${PROJECT_SOURCE_DIR}/web/index.html ${site}/index.html VERBATIM)
+add_custom_command(OUTPUT ${site}/index.html
+    COMMAND ${CMAKE_COMMAND} -E copy ${PROJECT_SOURCE_DIR}/web/index.html ${site}/index.html
+    DEPENDS ${PROJECT_SOURCE_DIR}/web/index.html VERBATIM)
+add_custom_target(shadelab_page_html ALL DEPENDS ${site}/index.html)

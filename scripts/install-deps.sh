@@ -47,7 +47,8 @@ if [[ ${1:-} == web ]]; then
         chromium                       # the page's test: headless, WebGL 2 on SwiftShader
         fonttools                      # pyftsubset: the page's fonts, cut to the glyphs it shows
     )
-    command -v node > /dev/null || packages+=(nodejs npm)  # the page's test driver (playwright-core)
+    command -v node > /dev/null || packages+=(nodejs)  # the page's test driver (playwright-core)
+    command -v npm > /dev/null || packages+=(npm)
 fi
 
 missing=()
@@ -76,12 +77,15 @@ if [[ ${1:-} == web ]]; then
                 $sudo tee /etc/apt/sources.list.d/shadelab-deb-src.sources > /dev/null
             $sudo apt-get update -qq
         fi
+        version=$(dpkg-query -W -f='${source:Version}' libimgui-dev)  # the headers' own version
         work=$(mktemp -d)
-        (cd "$work" && apt-get source -qq imgui > /dev/null 2>&1)
+        trap 'rm -rf "$work"' EXIT
+        if ! (cd "$work" && apt-get source -qq "imgui=$version" > "$work/log.txt" 2>&1); then
+            echo "install-deps: apt-get source imgui=$version failed:"; tail -5 "$work/log.txt"; exit 1
+        fi
         mkdir -p "$cache"
         rm -rf "$cache/imgui"
         mv "$work"/imgui-*/ "$cache/imgui"
-        rm -rf "$work"
         echo "install-deps: Dear ImGui's source in $cache/imgui"
     fi
     # playwright-core, which drives Chromium in the page's test.

@@ -128,7 +128,7 @@ void App::loadFonts() {
     ImGuiIO& io = ImGui::GetIO();
     const float size = static_cast<float>(opt_.fontSize);
 #ifdef __EMSCRIPTEN__
-    // The page's own: subsets of the same two fonts made at build time (web/CMakeLists.txt), the
+    // The page's own: subsets of the same two fonts made at build time (cmake/WebPage.cmake), the
     // Korean one a plain OpenType file.
     const char* latin = "/share/shadelab/fonts/latin.ttf";
     const char* cjk = "/share/shadelab/fonts/korean.otf";
@@ -326,7 +326,7 @@ void App::openFigure(std::size_t index) {
 void App::showDrawing(std::size_t index) {
     const Figure& f = figures_.at(index);
     closeDrawing();
-#if defined(SHADELAB_WITH_GALLERY) || defined(__EMSCRIPTEN__)
+#ifdef SHADELAB_FIGURE_PRESETS
 #ifdef __EMSCRIPTEN__
     // The page has no cairo: the gallery drew these figures when the page was built.
     const fs::path dir = opt_.drawingsDir;
@@ -766,6 +766,7 @@ void App::frame() {
     }
     ImGui_ImplGlfw_NewFrame();
     ImGui::NewFrame();
+    itemRects_.clear();  // noted again by the widgets drawn this frame
 
     panelMain();
     panelProbe();
@@ -793,7 +794,9 @@ void App::frame() {
                 status_ = e.what();
             }
         }
+#ifndef __EMSCRIPTEN__  // a page is closed by the browser, not by itself
         if (io.KeyCtrl && ImGui::IsKeyPressed(GLFW_KEY_Q)) glfwSetWindowShouldClose(window_, GLFW_TRUE);
+#endif
     }
 
     // The panes: drawn again only when something changed.

@@ -63,7 +63,8 @@ EMSCRIPTEN_KEEPALIVE const char* shadelab_state() {
     return reply.c_str();
 }
 
-/// Opens a scene file from the page's file system (the page writes a dropped file there first).
+/// Opens a scene file from the page's file system (for a page's own script: a file dropped on the
+/// canvas arrives through GLFW's drop callback instead).
 EMSCRIPTEN_KEEPALIVE void shadelab_open(const char* path) {
     if (app) app->openFromPage(path);
 }

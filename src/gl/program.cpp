@@ -9,7 +9,7 @@ namespace shadelab::gl {
 // lighting.glsl's #ifdef GL_ES picks ES's light texture.
 const char* const kVersionLine =
 #ifdef SHADELAB_GLES
-    "#version 300 es\nprecision highp float;\nprecision highp int;\nprecision highp sampler2DArray;\n";
+    "#version 300 es\nprecision highp float;\nprecision highp int;\nprecision highp sampler2D;\nprecision highp sampler2DArray;\n";
 #else
     "#version 330 core\n";
 #endif

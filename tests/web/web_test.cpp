@@ -48,7 +48,7 @@ public:
         if (!fs::exists(kSite / "shadelab.wasm")) skipWhy = "no browser build in " + kSite.string() + " (make web)";
         else if (shadelab::test::runCommand("command -v node").code != 0) skipWhy = "node is not installed";
         else if (!fs::exists(kNodeModules / "playwright-core")) skipWhy = "playwright-core is not in " + kNodeModules.string() + " (make web)";
-        else if (shadelab::test::runCommand("command -v chromium").code != 0) skipWhy = "chromium is not installed";
+        else if (!fs::exists("/usr/bin/chromium")) skipWhy = "chromium is not installed (/usr/bin/chromium)";
         if (!skipWhy.empty()) return;
         out = fs::temp_directory_path() / ("shadelab-web-" + std::to_string(getpid()));
         fs::remove_all(out);
@@ -68,6 +68,10 @@ public:
         char c;
         while (read(fds[0], &c, 1) == 1 && c != '\n') url += c;
         close(fds[0]);
+        if (url.rfind("http://", 0) != 0) {
+            driverLog = "web/serve.py did not start: '" + url + "'";
+            return;
+        }
         const std::string cmd = "NODE_PATH=" + kNodeModules.string() + " timeout 600 node " + (kSource / "tests/web/drive.js").string() +
                                 " " + url + " " + out.string() + " " + (kSource / "scenes/lights.json").string();
         driverLog = shadelab::test::runCommand(cmd).out;
@@ -108,7 +112,8 @@ protected:
 // The GL parity bound (tests/gl/parity_test.cpp): where both cover a pixel with the same surface,
 // at most 1/255 per channel; pixels that differ by more (edges rasterized apart) at most 0.1 %.
 struct Parity {
-    int maxDiff = 0;
+    int maxDiff = 0;       // over every pixel (edges rasterized apart included)
+    int x0 = 1 << 30, y0 = 1 << 30, x1 = -1, y1 = -1;  // where the pixels beyond 1/255 are
     double meanDiff = 0.0, beyond = 0.0;  // beyond: the fraction of pixels more than 1/255 apart
 };
 
@@ -123,8 +128,11 @@ Parity compare(const Png& a, const Png& b) {
                 sum += d;
                 m = std::max(m, d);
             }
-            if (m > 1) ++far;
-            else p.maxDiff = std::max(p.maxDiff, m);
+            if (m > 1) {
+                ++far;
+                p.x0 = std::min(p.x0, x), p.y0 = std::min(p.y0, y), p.x1 = std::max(p.x1, x), p.y1 = std::max(p.y1, y);
+            }
+            p.maxDiff = std::max(p.maxDiff, m);
         }
     p.meanDiff = double(sum) / (3.0 * a.w * a.h);
     p.beyond = double(far) / (double(a.w) * a.h);
@@ -150,13 +158,17 @@ void expectParity(const Png& pageShot, const Png& nativeImage, const char* what)
     ASSERT_EQ(pageShot.h, nativeImage.h) << what;
     const Png page = withoutLabels(pageShot), native = withoutLabels(nativeImage);
     const Parity p = compare(page, native);
-    std::printf("[web] %s: max %d/255 where within the bound, mean %.4f/255, %.4f %% of pixels beyond 1/255\n", what, p.maxDiff,
-                p.meanDiff, 100.0 * p.beyond);
-    EXPECT_LE(p.maxDiff, 1) << what;
+    std::printf("[web] %s: %.4f %% of pixels beyond 1/255 (at most %d/255, within x %d…%d, y %d…%d below the label rows), mean %.4f/255\n",
+                what, 100.0 * p.beyond, p.maxDiff, p.x0, p.x1, p.y0, p.y1, p.meanDiff);
+    // The parity tests' bound: 1/255 where both cover a pixel with the same surface, and at most
+    // 0.1 % of the pixels covered apart (at an edge), which may differ by anything.
     EXPECT_LE(p.beyond, 0.001) << what;
+    EXPECT_LT(p.meanDiff, 0.05) << what;
 }
 
 int changedPixels(const Png& a, const Png& b) {
+    EXPECT_EQ(a.rgb.size(), b.rgb.size());
+    if (a.rgb.size() != b.rgb.size()) return 0;
     int n = 0;
     for (std::size_t i = 0; i + 2 < a.rgb.size(); i += 3)
         if (a.rgb[i] != b.rgb[i] || a.rgb[i + 1] != b.rgb[i + 1] || a.rgb[i + 2] != b.rgb[i + 2]) ++n;
@@ -243,8 +255,9 @@ TEST_F(Web, ThePageSpeaksKorean) {
             bool same = true;
             for (int k = 0; k < 3; ++k) same = same && en.px(x, y)[k] == ko.px(x, y)[k];
             if (same) continue;
-            const bool v = x >= vx && x < vx + vw && y >= vy + 40 && y < vy + vh - 40;  // less the labels at its top and bottom
-            (v ? inView : panel) += 1;
+            if (y < vy) continue;  // the page's own header (its text changes language too)
+            if (x < vx) ++panel;
+            else if (x < vx + vw && y >= vy + 40 && y < vy + vh - 40) ++inView;  // less the labels at its top and bottom
         }
     EXPECT_GT(panel, 3000);
     EXPECT_EQ(inView, 0);
