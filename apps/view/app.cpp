@@ -888,21 +888,33 @@ double App::lastPaneMs() const {
 
 // --- run ---------------------------------------------------------------------------------------
 
+namespace {
+
+// Runs f, which returns an exit code; an error out of it is said on stderr and becomes one (2
+// for bad input, 1 for anything else).
+template <class F>
+int exitCodeOf(F&& f) {
+    try {
+        return f();
+    } catch (const InputError& e) {
+        std::fprintf(stderr, "shadelab-view: %s\n", e.what());
+        return 2;
+    } catch (const std::exception& e) {
+        std::fprintf(stderr, "shadelab-view: %s\n", e.what());
+        return 1;
+    }
+}
+
+}  // namespace
+
 int App::run() {
     int code = start();
-    if (code < 0) {
-        try {
+    if (code < 0)
+        code = exitCodeOf([&] {
             while (step()) {
             }
-            code = exitCode_;
-        } catch (const InputError& e) {
-            std::fprintf(stderr, "shadelab-view: %s\n", e.what());
-            code = 2;
-        } catch (const std::exception& e) {
-            std::fprintf(stderr, "shadelab-view: %s\n", e.what());
-            code = 1;
-        }
-    }
+            return exitCode_;
+        });
     return finish(code);
 }
 
@@ -966,17 +978,7 @@ int App::start() {
         }
         openFigure(*it);
     }
-    if (!opt_.bench.empty()) {
-        try {
-            return bench();
-        } catch (const InputError& e) {
-            std::fprintf(stderr, "shadelab-view: %s\n", e.what());
-            return 2;
-        } catch (const std::exception& e) {
-            std::fprintf(stderr, "shadelab-view: %s\n", e.what());
-            return 1;
-        }
-    }
+    if (!opt_.bench.empty()) return exitCodeOf([&] { return bench(); });
     return -1;
 }
 

@@ -45,12 +45,8 @@ int main(int argc, char** argv) {
         app.parse(argc, argv);
         benchFlag = app.count("--bench") > 0;
         if (benchFlag && o.bench.empty()) o.bench = o.scene.empty() ? "-" : o.scene;  // "-": the figure or the default scene
-        int w = 0, h = 0;
-        char x = 0;
-        if (std::sscanf(size.c_str(), "%d%c%d", &w, &x, &h) != 3 || (x != 'x' && x != 'X') || w < 64 || h < 64 || w > 8192 || h > 8192)
+        if (!shadelab::view::parseSize(size, o.width, o.height))
             throw CLI::ValidationError("--size", "expected WxH with each side in [64, 8192], got '" + size + "'");
-        o.width = w;
-        o.height = h;
     } catch (const CLI::CallForHelp&) {
         std::printf("%s", app.help().c_str());
         return 0;

@@ -82,13 +82,9 @@ int main() {
     if (const std::string b = query("backend"); b == "gl" || b == "cpu") o.backend = b;
     o.figure = query("figure");
     if (const std::string s = query("scene"); !s.empty() && s.find('/') == std::string::npos) o.scene = o.scenesDir + "/" + s;
-    if (const std::string size = query("size"); !size.empty()) {
-        int w = 0, h = 0;
-        if (std::sscanf(size.c_str(), "%dx%d", &w, &h) == 2 && w >= 64 && h >= 64 && w <= 4096 && h <= 4096) {
-            o.width = w;
-            o.height = h;
-        }
-    }
+    if (const std::string size = query("size"); !size.empty() && !shadelab::view::parseSize(size, o.width, o.height))
+        std::fprintf(stderr, "shadelab: size=%s: expected WxH with each side in [64, 8192]; the view is %dx%d\n", size.c_str(), o.width,
+                     o.height);
     app = std::make_unique<App>(o);
     const int code = app->start();
     if (code >= 0) {

@@ -3,6 +3,7 @@
 // split views, the probe under the mouse, and a scripted mode for tests and demos.
 #pragma once
 
+#include <cstdio>
 #include <string>
 
 namespace shadelab::view {
@@ -21,6 +22,17 @@ struct Options {
     std::string scenesDir;     ///< scenes (the demo scenes)
     std::string drawingsDir;   ///< the browser build: the gallery's images of the drawn figures
 };
+
+/// The view's size from "WxH" (or "WXH"), each side in [64, 8192]; false when it is not that.
+inline bool parseSize(const std::string& text, int& width, int& height) {
+    int w = 0, h = 0;
+    char x = 0;
+    if (std::sscanf(text.c_str(), "%d%c%d", &w, &x, &h) != 3 || (x != 'x' && x != 'X') || w < 64 || h < 64 || w > 8192 || h > 8192)
+        return false;
+    width = w;
+    height = h;
+    return true;
+}
 
 /// Runs the viewer; the exit code (0, 1 no display or no GL, 2 bad input or a bad script line).
 int run(const Options& options);

@@ -1,7 +1,9 @@
 // Helpers of the end-to-end tests: run a command and capture its output, read a PNG back.
 #pragma once
 
+#include <algorithm>
 #include <array>
+#include <cstdlib>
 #include <cstdio>
 #include <filesystem>
 #include <string>
@@ -48,6 +50,14 @@ inline Png loadPng(const std::filesystem::path& p) {
         stbi_image_free(d);
     }
     return l;
+}
+
+/// The largest difference of one channel between two images, in 1/255 (255 when their sizes differ).
+inline int maxDifference(const Png& a, const Png& b) {
+    if (a.w != b.w || a.h != b.h) return 255;
+    int m = 0;
+    for (std::size_t i = 0; i < a.rgb.size(); ++i) m = std::max(m, std::abs(int(a.rgb[i]) - int(b.rgb[i])));
+    return m;
 }
 
 }  // namespace shadelab::test

@@ -43,11 +43,7 @@ using shadelab::test::RunResult;
 const auto run = shadelab::test::runCommand;
 Png load(const fs::path& p) { return shadelab::test::loadPng(p); }
 
-int maxDifference(const Png& a, const Png& b) {
-    int m = 0;
-    for (std::size_t i = 0; i < a.rgb.size(); ++i) m = std::max(m, std::abs(int(a.rgb[i]) - int(b.rgb[i])));
-    return m;
-}
+using shadelab::test::maxDifference;
 
 // One X server for the whole suite (Xvfb picks a free display number).
 class XServer : public ::testing::Environment {

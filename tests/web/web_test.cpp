@@ -229,9 +229,7 @@ TEST_F(Web, TheCpuBackendInTheBrowserIsTheNativeOne) {
     const Png page = withoutLabels(shadelab::test::loadPng(out / "cpu.png")), native = withoutLabels(cpuImage("cpu.json"));
     ASSERT_EQ(page.w, native.w);
     ASSERT_EQ(page.h, native.h);
-    int m = 0;
-    for (std::size_t i = 0; i < page.rgb.size(); ++i) m = std::max(m, std::abs(int(page.rgb[i]) - int(native.rgb[i])));
-    EXPECT_LE(m, 1);
+    EXPECT_LE(shadelab::test::maxDifference(page, native), 1);
 }
 
 // A scene file dropped on the canvas opens (after the page asked whether to discard the change).
