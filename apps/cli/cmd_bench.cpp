@@ -42,6 +42,8 @@ struct Timing {
     double prepare = 0.0, first = 0.0, median = 0.0, min = 0.0;
     int frames = 0;
     RenderStats stats;
+    // The median of each cpu stage over the timed frames: beginFrame, vertex, triangle, tiles.
+    double setupMs = 0.0, vertexMs = 0.0, triangleMs = 0.0, tilesMs = 0.0;
 };
 
 double median(std::vector<double> v) {
@@ -91,16 +93,24 @@ Timing timeFrames(Renderer& r, const Scene& scene, int frames, int warmup, doubl
     r.draw(scene, &t.stats);
     t.first = msSince(t0);
     for (int i = 0; i < warmup; ++i) r.draw(scene, &t.stats);
-    std::vector<double> ms;
+    std::vector<double> ms, setup, vertex, triangle, tiles;
     const auto start = Clock::now();
     for (int i = 0; i < frames; ++i) {
         t0 = Clock::now();
         r.draw(scene, &t.stats);
         ms.push_back(msSince(t0));
+        setup.push_back(t.stats.setupMs);
+        vertex.push_back(t.stats.vertexMs);
+        triangle.push_back(t.stats.triangleMs);
+        tiles.push_back(t.stats.tilesMs);
         if (ms.size() >= 3 && msSince(start) > maxSeconds * 1000.0) break;
     }
     t.frames = static_cast<int>(ms.size());
     t.median = median(ms);
+    t.setupMs = median(setup);
+    t.vertexMs = median(vertex);
+    t.triangleMs = median(triangle);
+    t.tilesMs = median(tiles);
     t.min = *std::min_element(ms.begin(), ms.end());
     return t;
 }
@@ -439,6 +449,11 @@ Command addBench(CLI::App& app) {
                           {"first_ms", round3(t.first)},
                           {"mpix_per_s", std::round(mpix * 100.0) / 100.0},
                           {"scene", fs::path(opts->scene).stem().string()}};
+                if (opts->backend == "cpu")
+                    j["stages_ms"] = {{"setup", round3(t.setupMs)},
+                                      {"vertex", round3(t.vertexMs)},
+                                      {"triangle", round3(t.triangleMs)},
+                                      {"tiles", round3(t.tilesMs)}};
                 if (opts->backend == "pathtrace") {  // the last frame's rays, over its tracing time
                     j["samples"] = opts->samples;
                     j["max_depth"] = opts->maxDepth;

@@ -325,6 +325,24 @@ void lightFaces(FrameData& f, const ObjectFrame& o, const TriangleChunk& ch, con
     }
 }
 
+// Triangle records ahead of the one being written that the setup asks for, for writing (on the
+// 80k sphere 4 gained less than 16; 16 and 64 gained the same).
+constexpr std::size_t kWriteAhead = 16;
+
+// Brings record i of `records` into this core's cache, owned, without waiting for it. x86-64:
+// PREFETCHW (a no-op on the few CPUs without it); elsewhere the compiler's write prefetch. A
+// prefetch never faults, so i may lie past the buffer's end.
+static_assert(sizeof(raster::ScreenTriangle) == 128, "a record is two cache lines");
+inline void prefetchForWriting(const raster::ScreenTriangle* records, std::size_t i) {
+    const void* q = reinterpret_cast<const void*>(reinterpret_cast<std::uintptr_t>(records) + i * sizeof *records);
+#if defined(__x86_64__) && (defined(__GNUC__) || defined(__clang__))
+    asm volatile("prefetchw (%0)\n\tprefetchw 64(%0)" : : "r"(q));
+#else
+    __builtin_prefetch(q, 1, 3);
+    __builtin_prefetch(static_cast<const char*>(q) + 64, 1, 3);
+#endif
+}
+
 // Clipping, setup and binning of one chunk's triangles.
 void setupChunk(FrameData& f, TriangleChunk& ch, FrameData::Candidates& cand, const KernelTable& k) {
     const ObjectFrame& o = f.objects[ch.object];
@@ -376,6 +394,11 @@ void setupChunk(FrameData& f, TriangleChunk& ch, FrameData::Candidates& cand, co
                 for (std::uint32_t ty = ty0; ty <= ty1; ++ty)
                     for (std::uint32_t tx = tx0; tx <= tx1; ++tx) ++start[ty * tilesX + tx + 1];
                 ch.tris.commit();
+                // The line a record a few places on will take: asked for, for writing, now. The
+                // tile pass of the last frame read these lines on whichever core drew each tile;
+                // a store to one the other core holds waits for it to be given up, and without
+                // this, two threads spent 1.8 × one thread's time here (docs/rasterizer.md).
+                prefetchForWriting(ch.tris.data(), ch.tris.size() + kWriteAhead);
             };
             if (cand.keep[ki] & kSetUp) {
                 raster::ScreenTriangle& t = ch.tris.next();
