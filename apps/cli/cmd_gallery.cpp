@@ -3,6 +3,8 @@
 #include <memory>
 #include <sstream>
 
+#include <unistd.h>
+
 #include <fmt/format.h>
 
 #include <shadelab/error.h>
@@ -10,38 +12,77 @@
 
 #include "commands.h"
 #include "util/data_dir.h"
+#include "util/shell_quote.h"
 
 namespace shadelab::cli {
 
 Command addGallery(CLI::App& app) {
-    auto* cmd = app.add_subcommand("gallery", "Render every figure of the chapter, labelled, with index.html");
+    auto* cmd = app.add_subcommand("gallery", "Render a gallery of labelled figures, with index.html: the chapter's, or your own");
     cmd->footer(
-        "Writes fig10-NN.png for each figure (figures that belong together also share one image,\n"
-        "fig10-AA-BB.png), gallery.json and a self-contained index.html into DIR. The figures are\n"
-        "described by scenes/gallery/figures.json and rendered from the scene files beside it.\n"
+        "Writes figNN.png for each figure of the manifest (figures.json) in the scene folder — one image\n"
+        "per entry; numbers that share an entry also get an image each — plus gallery.json and a\n"
+        "self-contained index.html, into DIR. Without --scenes: the chapter's 49 figures\n"
+        "(scenes/gallery). Your own figures: a folder with a figures.json and its scene files\n"
+        "(docs/gallery.md says every key; examples/slides is a worked example).\n"
         "Examples:\n"
         "  shadelab gallery -o out/gallery\n"
-        "  shadelab gallery -o out/gallery --only 10-29,10-50 --backend gl");
+        "  shadelab gallery -o out/gallery --only 10-29,10-50 --backend gl\n"
+        "  shadelab gallery --scenes examples/slides -o out/slides --slide 16:9");
     auto o = std::make_shared<GalleryOptions>();
     auto only = std::make_shared<std::string>();
+    auto slide = std::make_shared<std::string>();
     cmd->add_option("-o,--output", o->outDir, "Output folder (created if needed)")->required();
     cmd->add_option("--backend", o->backend, "Renderer for the panels: cpu or gl")->check(CLI::IsMember({"cpu", "gl"}));
     cmd->add_option("--only", *only, "Only these figures, by number: e.g. 10-29,10-50");
-    cmd->add_option("--scenes", o->sceneDir, "Folder with figures.json and the figure scenes (default: scenes/gallery)");
+    cmd->add_option("--scenes", o->sceneDir, "Folder with figures.json and the figure scenes (default: scenes/gallery, the chapter's)");
+    cmd->add_option("--slide", *slide,
+                    "Each figure as one slide: 16:9 (1920x1080), 4:3 (1440x1080) or WxH in pixels; the panels fill it "
+                    "and the text reads on a projector (labels 30 px)");
+    cmd->add_option("--label-size", o->labelSize, "Panel label size in pixels (default 12, or 30 on a slide); the heading scales with it")
+        ->check(CLI::Range(6, 200));
     cmd->add_option("--threads", o->threads, "Worker threads for the CPU renderer (0: one per core)")->check(CLI::Range(0, 1024));
-    return {cmd, [o, only] {
+    return {cmd, [o, only, slide] {
                 if (o->sceneDir.empty()) {
                     o->sceneDir = std::filesystem::exists("scenes/gallery/figures.json") ? "scenes/gallery"
                                                                                          : detail::findDataDir("scenes/gallery");
                     if (o->sceneDir.empty())
                         throw InputError("no scenes/gallery here or in the installed data (share/shadelab): pass --scenes DIR");
+                } else {
+                    o->commandArgs += " --scenes " + detail::shellQuote(o->sceneDir);
                 }
+                if (!slide->empty()) {
+                    if (*slide == "16:9") o->slideWidth = 1920, o->slideHeight = 1080;
+                    else if (*slide == "4:3") o->slideWidth = 1440, o->slideHeight = 1080;
+                    else {
+                        int w = 0, h = 0, end = 0;
+                        if (std::sscanf(slide->c_str(), "%dx%d%n", &w, &h, &end) != 2 || end != static_cast<int>(slide->size()) ||
+                            w > 16384 || h > 16384)
+                            throw InputError(fmt::format("--slide {}: expected 16:9, 4:3 or WxH in pixels (e.g. 1920x1080)", *slide));
+                        o->slideWidth = w, o->slideHeight = h;
+                    }
+                    if (o->slideWidth < 320 || o->slideHeight < 240)
+                        throw InputError(fmt::format("--slide {}: a slide is at least 320x240 pixels", *slide));
+                    o->commandArgs += " --slide " + *slide;
+                }
+                if (o->labelSize > 0) o->commandArgs += fmt::format(" --label-size {}", o->labelSize);
                 std::stringstream ss(*only);
                 for (std::string n; std::getline(ss, n, ',');)
                     if (!n.empty()) o->only.push_back(n);
-                o->progress = [](int done, int total, const std::string& file, const std::string& title) {
-                    if (file.empty()) std::fprintf(stderr, "\r[%d/%d] done%*s\n", done, total, 60, "");
-                    else std::fprintf(stderr, "\r[%d/%d] %-14s %-56.56s", done + 1, total, file.c_str(), title.c_str());
+                // On a terminal one line that is redrawn; otherwise (a log, CI) one line a figure.
+                const bool terminal = isatty(fileno(stderr)) != 0;
+                o->progress = [terminal](int done, int total, const std::string& file, const std::string& title) {
+                    if (!terminal) {
+                        if (file.empty()) std::fprintf(stderr, "[%d/%d] done\n", done, total);
+                        else std::fprintf(stderr, "[%d/%d] %s  %s\n", done + 1, total, file.c_str(), title.c_str());
+                    } else if (file.empty()) {
+                        std::fprintf(stderr, "\r\033[K[%d/%d] done\n", done, total);
+                    } else {
+                        constexpr int kBar = 24;
+                        const int filled = total > 0 ? done * kBar / total : 0;
+                        std::string bar(static_cast<std::size_t>(filled), '#');
+                        bar.append(static_cast<std::size_t>(kBar - filled), '.');
+                        std::fprintf(stderr, "\r\033[K[%s] %d/%d %s  %.48s", bar.c_str(), done + 1, total, file.c_str(), title.c_str());
+                    }
                     std::fflush(stderr);
                 };
                 const GalleryResult r = makeGallery(*o);

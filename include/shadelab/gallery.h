@@ -18,6 +18,16 @@ struct GalleryOptions {
     std::string backend = "cpu";   ///< cpu or gl
     std::vector<std::string> only; ///< figure numbers ("10-29"); empty: all
     int threads = 0;
+    /// Text size of the panel labels in pixels (the heading is 17/12 of it, the number under a
+    /// panel 10/12); 0: 12, or 30 on a slide.
+    int labelSize = 0;
+    /// Each figure as one slide of exactly this many pixels (e.g. 1920 × 1080 for 16:9): the
+    /// panels scaled to fill it and the text sized for a projector. 0 × 0: the manifest's panel
+    /// size, as for a page.
+    int slideWidth = 0, slideHeight = 0;
+    /// The options of this run that the page's reproduce-it commands repeat, each with a
+    /// leading space (" --scenes lecture7 --slide 16:9"); empty for the chapter's gallery.
+    std::string commandArgs;
     /// Called before each image with (done, total, file, title).
     std::function<void(int, int, const std::string&, const std::string&)> progress;
 };

@@ -8,7 +8,7 @@
 // 1(1), 1982); Walter et al., "Microfacet Models for Refraction through Rough Surfaces" (EGSR
 // 2007); Heitz, "Understanding the Masking-Shadowing Function" (JCGT 3(2), 2014); Schlick,
 // "An Inexpensive BRDF Model" (1994); Oren & Nayar, "Generalization of Lambert's Reflectance
-// Model" (SIGGRAPH 1994). The formulas are the ones PRODUCT.md gives (see docs/shading.md).
+// Model" (SIGGRAPH 1994). The formulas are in docs/microfacet.md and docs/shading.md.
 #pragma once
 
 #include <shadelab/math.h>
@@ -60,7 +60,7 @@ float microfacetG(float NoL, float NoV, float NoH, float VoH, float alpha, const
 /// The Cook–Torrance BRDF D·G·F / (4·(N·L)(N·V)); 0 where N·L ≤ 0 or N·V ≤ 0.
 Rgb brdfCookTorrance(float NoL, float NoV, float NoH, float VoH, float alpha, Rgb f0, const Microfacet& mf);
 
-/// The terms PRODUCT.md's specular S is made of, for the probe and the renderer.
+/// The terms the Cook–Torrance specular S is made of, for the probe and the renderer.
 struct CookTorranceTerms {
     float D = 0.0f, G = 0.0f;
     Rgb F{0.0f};

@@ -1,4 +1,4 @@
-// shadelab/scene.h — a scene as the scene file describes it (PRODUCT.md "Scene files").
+// shadelab/scene.h — a scene as the scene file describes it (docs/scene-format.md).
 //
 // World space, right-handed, y up. Objects are meshes with a material, a transform (scale,
 // then rotate about x, y, z in degrees, then translate) and optional per-object shading and

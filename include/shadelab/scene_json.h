@@ -1,4 +1,4 @@
-// shadelab/scene_json.h — reading scene files (PRODUCT.md "Scene files").
+// shadelab/scene_json.h — reading scene files (docs/scene-format.md).
 //
 // Every error is an InputError whose message names the file, the line and column, the key
 // path (e.g. `lights.0.cutoff`) and what was expected. Unknown keys, wrong types, values out of

@@ -1,4 +1,4 @@
-// shadelab/shapes.h — the built-in shapes of PRODUCT.md, centred at the origin, y up.
+// shadelab/shapes.h — the built-in shapes of scene files (docs/scene-format.md), centred at the origin, y up.
 //
 // Every shape carries its exact normals, split at creases (cube edges, cylinder and cone rims),
 // and counter-clockwise front faces. Faces are the natural polygons (quads of a UV sphere, a

@@ -71,8 +71,17 @@ const std::vector<std::string>& diagramNames();
 /// centre–surround (difference of Gaussians) filter; see profile.cpp for the model.
 std::vector<double> perceivedProfile(const std::vector<double>& measured, double surroundSigma, double inhibition);
 
+/// What index.html says about the gallery as a whole.
+struct PageInfo {
+    std::string title, titleKo;  ///< the manifest's; empty: "Figures"
+    bool korean = false;         ///< headings in Korean and English
+    std::string sceneDir;        ///< where the scene files are, as the commands name it
+    std::string command;         ///< the command that makes this gallery again
+    std::string backend;
+};
+
 /// index.html for gallery.json's figures.
-std::string pageHtml(const nlohmann::json& figures, const std::vector<Section>& sections, const std::string& backend);
+std::string pageHtml(const nlohmann::json& figures, const std::vector<Section>& sections, const PageInfo& info);
 
 // The palette.
 inline const Rgb kPaper(1.0f, 1.0f, 1.0f);

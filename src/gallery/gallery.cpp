@@ -18,6 +18,7 @@
 #include <shadelab/scene_json.h>
 
 #include "gallery/figure.h"
+#include "util/shell_quote.h"
 
 namespace shadelab {
 
@@ -27,10 +28,29 @@ using namespace gallery;
 
 namespace {
 
-// Layout, in pixels.
-constexpr int kMargin = 16;
-constexpr int kGap = 12;
-constexpr int kLabel = 38;  // room for a cell's label and figure number under it
+// Text sizes and spacing of a figure's image, in pixels: a page's (the manifest's panel size,
+// 12 px labels), or a slide's (the panels scaled to fill it, 30 px labels).
+struct Layout {
+    int margin = 16, gap = 12;
+    double label = 12, number = 10, heading = 17;
+    double caption = 0;  ///< the figure's caption under the heading, at this size; 0: none (the page shows it)
+    // Room under a cell for its label and, under that, its figure number.
+    int labelRoom(bool withNumber = true) const { return static_cast<int>(std::ceil(label * 1.65 + (withNumber ? number * 1.8 : 0.0))); }
+};
+
+Layout layoutFor(const GalleryOptions& o) {
+    Layout l;
+    const bool slide = o.slideWidth > 0;
+    l.label = o.labelSize > 0 ? o.labelSize : slide ? 30 : 12;
+    l.number = l.label * 10.0 / 12.0;
+    l.heading = l.label * 17.0 / 12.0;
+    if (slide) {
+        l.margin = static_cast<int>(std::lround(l.label * 1.9));
+        l.gap = static_cast<int>(std::lround(l.label * 0.9));
+        l.caption = l.label * 0.9;
+    }
+    return l;
+}
 
 // "10-6" → "10-06": figure numbers in file names have two digits (fig10-06.png).
 // "10-29" → "fig10-29"; several numbers → "fig10-29-31".
@@ -43,12 +63,7 @@ std::string fileStem(const std::vector<std::string>& numbers) {
     return stem;
 }
 
-std::string quoteArg(const std::string& s) {
-    if (s.find_first_of(" \"'[]{}*?$;&|<>()") == std::string::npos) return s;
-    std::string r = "'";
-    for (char c : s) r += c == '\'' ? std::string("'\\''") : std::string(1, c);
-    return r + "'";
-}
+std::string quoteArg(const std::string& s) { return detail::shellQuote(s); }
 
 // Each pixel the mean of an n × n block (in the encoded values: a display filter, not lighting).
 Image downsample(const Image& big, int n) {
@@ -87,7 +102,9 @@ bool isNumbered(const std::vector<std::string>& numbers) {
 
 class Builder {
 public:
-    Builder(const GalleryOptions& o, const Manifest& m) : o_(o), manifest_(m) { renderer_ = makeRenderer(o.backend, {o.threads}); }
+    Builder(const GalleryOptions& o, const Manifest& m) : o_(o), manifest_(m), layout_(layoutFor(o)) {
+        renderer_ = makeRenderer(o.backend, {o.threads});
+    }
 
     static const std::string& sceneOf(const FigureSpec& f, const PanelSpec& p) { return p.scene.empty() ? f.scene : p.scene; }
 
@@ -119,8 +136,8 @@ public:
     }
 
     std::string panelCommand(const FigureSpec& f, const PanelSpec& p) const {
-        const std::string file = (fs::path("scenes/gallery") / sceneOf(f, p)).lexically_normal().string();
-        std::string cmd = fmt::format("shadelab render {} -o panel.png --width {} --height {}", file, f.panelW * p.supersample,
+        const std::string file = (fs::path(o_.sceneDir) / sceneOf(f, p)).lexically_normal().string();
+        std::string cmd = fmt::format("shadelab render {} -o panel.png --width {} --height {}", quoteArg(file), f.panelW * p.supersample,
                                       f.panelH * p.supersample);
         if (p.pathtrace) cmd += fmt::format(" --backend pathtrace --samples {}", p.samples);
         for (const auto& s : p.sets) cmd += " --set " + quoteArg(s);
@@ -169,14 +186,20 @@ public:
         return parts.size() == f.numbers.size() ? parts[static_cast<std::size_t>(i)] : f.titleKo;
     }
 
-    // Lays cells out under the figure's number and title; returns the image and fills `data`.
-    Image compose(const std::vector<std::string>& numbers, const FigureSpec& f, std::vector<Cell> cells, json& data) const {
-        const int W = f.panelW, H = f.panelH;
-        const int columns = std::min<int>(f.columns, static_cast<int>(cells.size()));
-        const int rows = (static_cast<int>(cells.size()) + columns - 1) / columns;
-        const int width = 2 * kMargin + columns * W + (columns - 1) * kGap;
+    static std::string numberList(const std::vector<std::string>& numbers) {
         std::string nums;
         for (const auto& n : numbers) nums += (nums.empty() ? "" : ", ") + n;
+        return nums;
+    }
+
+    // "Figure 7-1", or "그림 10-29 · Figure 10-29" where the manifest has Korean.
+    std::string figureWord(const std::string& nums) const {
+        return manifest_.korean ? fmt::format("그림 {} · Figure {}", nums, nums) : fmt::format("Figure {}", nums);
+    }
+
+    // The heading of an image of `numbers` of figure f, as pango markup.
+    std::string heading(const std::vector<std::string>& numbers, const FigureSpec& f) const {
+        const std::string nums = numberList(numbers);
         const bool single = numbers.size() == 1 && f.numbers.size() > 1;
         const std::string ko = single ? ownCaption(f, numbers[0]) : f.titleKo;
         std::string en = f.title;
@@ -185,26 +208,85 @@ public:
         // Formulas stay on one line: no break at the spaces around "=".
         std::string enKept = escapeMarkup(en);
         for (std::size_t at; (at = enKept.find(" = ")) != std::string::npos;) enKept.replace(at, 3, "\u00a0=\u00a0");
-        const std::string title = ko.empty() ? enKept : keepAll(escapeMarkup(ko)) + " · " + enKept;
-        const std::string head = isNumbered(numbers) ? fmt::format("<b>그림 {} · Figure {}</b>   {}", nums, nums, title)
-                                                     : fmt::format("<b>{}</b>", title);
+        const std::string title = ko.empty() || !manifest_.korean ? enKept : keepAll(escapeMarkup(ko)) + " · " + enKept;
+        if (!isNumbered(numbers)) return fmt::format("<b>{}</b>", title);
+        const std::string word = escapeMarkup(figureWord(nums));
+        return title.empty() ? fmt::format("<b>{}</b>", word) : fmt::format("<b>{}</b>   {}", word, title);
+    }
+
+    // Where the cells start: under the heading (and on a slide the caption), for an image
+    // `width` wide.
+    int cellsTop(const std::string& head, const FigureSpec& f, int width) const {
+        const Layout& l = layout_;
         Canvas probe(10, 10, kPaper);
-        const int top = kMargin + static_cast<int>(std::ceil(probe.textHeight(head, width - 2 * kMargin, 17))) + 10;
-        const int height = top + rows * (H + kLabel) + (rows - 1) * kGap / 2 + kMargin / 2;
+        double top = l.margin + std::ceil(probe.textHeight(head, width - 2 * l.margin, l.heading)) + l.heading * 0.6;
+        if (l.caption > 0 && !f.captionEn.empty())
+            top += std::ceil(probe.textHeight(escapeMarkup(f.captionEn), width - 2 * l.margin, l.caption)) + l.caption * 0.6;
+        return static_cast<int>(top);
+    }
+
+    // A slide: the panel size at which `count` cells of figure f (in its columns, at the
+    // manifest's aspect ratio) fill it under its heading.
+    FigureSpec fittedToSlide(const FigureSpec& f, int count) const {
+        const Layout& l = layout_;
+        const int columns = std::max(1, std::min(f.columns, count)), rows = (count + columns - 1) / columns;
+        const int top = cellsTop(heading(f.numbers, f), f, o_.slideWidth);
+        const double width = (o_.slideWidth - 2.0 * l.margin - (columns - 1) * l.gap) / columns;
+        const int room = l.labelRoom(f.numbers.size() > 1);  // a slide of one number: no number under the cells
+        const double height = (o_.slideHeight - top - l.margin / 2.0 - rows * room - (rows - 1) * l.gap / 2.0) / rows;
+        const double aspect = static_cast<double>(f.panelH) / f.panelW;
+        const double w = std::min(width, height / aspect);
+        if (w < 16)
+            throw InputError(fmt::format("--slide {}x{}: figure {} has {} cells, too many for the slide at labels of {} px "
+                                         "(fewer \"columns\", a larger slide or a smaller --label-size)",
+                                         o_.slideWidth, o_.slideHeight, f.numbers.front(), count, l.label));
+        FigureSpec sized = f;
+        sized.panelW = static_cast<int>(w);
+        sized.panelH = static_cast<int>(w * aspect);
+        return sized;
+    }
+
+    // Lays cells out under the figure's number and title; returns the image and fills `data`.
+    Image compose(const std::vector<std::string>& numbers, const FigureSpec& f, std::vector<Cell> cells, json& data) const {
+        const Layout& l = layout_;
+        const int W = f.panelW, H = f.panelH;
+        const int columns = std::min<int>(f.columns, static_cast<int>(cells.size()));
+        const int rows = (static_cast<int>(cells.size()) + columns - 1) / columns;
+        const int gridW = columns * W + (columns - 1) * l.gap;
+        const bool slide = o_.slideWidth > 0;
+        const int width = slide ? o_.slideWidth : 2 * l.margin + gridW;
+        const std::string head = heading(numbers, f);
+        const int top = cellsTop(head, f, width);
+        const bool numberUnder = isNumbered(numbers) && !(slide && f.numbers.size() == 1);
+        const int room = l.labelRoom(numberUnder);
+        const int gridH = rows * (H + room) + (rows - 1) * l.gap / 2;
+        const int height = slide ? o_.slideHeight : top + gridH + l.margin / 2;
+        // On a slide the grid is centred in the room left under the heading.
+        const int x0 = slide ? (width - gridW) / 2 : l.margin;
+        const int y0 = slide ? top + std::max(0, (height - l.margin / 2 - top - gridH) / 2) : top;
+        const std::string nums = numberList(numbers);
         Canvas cv(width, height, kPaper);
-        cv.text(head, kMargin, kMargin, width - 2 * kMargin, 17, kInk);
+        cv.text(head, l.margin, l.margin, width - 2 * l.margin, l.heading, kInk);
+        if (l.caption > 0 && !f.captionEn.empty()) {
+            Canvas probe(10, 10, kPaper);
+            const double y = l.margin + std::ceil(probe.textHeight(head, width - 2 * l.margin, l.heading)) + l.heading * 0.6;
+            cv.text(escapeMarkup(f.captionEn), l.margin, y, width - 2 * l.margin, l.caption, kMuted);
+        }
         json panels = json::array();
         for (std::size_t i = 0; i < cells.size(); ++i) {
             const int col = static_cast<int>(i) % columns, row = static_cast<int>(i) / columns;
             Cell& c = cells[i];
-            c.x = kMargin + col * (W + kGap);
-            c.y = top + row * (H + kLabel + kGap / 2);
+            c.x = x0 + col * (W + l.gap);
+            c.y = y0 + row * (H + room + l.gap / 2);
             cv.image(c.image, c.x, c.y);
             cv.rect(c.x - 0.5, c.y - 0.5, W + 1, H + 1, Rgb(0.8f), false);
-            cv.text(escapeMarkup(c.label), c.x, c.y + H + 3, W, 12, kInk, Align::Center);
+            cv.text(escapeMarkup(c.label), c.x, c.y + H + l.label * 0.25, W, l.label, kInk, Align::Center);
             // The figure number under every cell: its own, or the figure's.
             const std::string number = !c.figure.empty() ? c.figure : nums;
-            if (isNumbered(numbers)) cv.text(fmt::format("그림 {}", escapeMarkup(number)), c.x, c.y + H + 20, W, 10, kMuted, Align::Center);
+            // (On a slide of one number that is the heading's: left out.)
+            if (numberUnder)
+                cv.text(escapeMarkup(manifest_.korean ? fmt::format("그림 {}", number) : fmt::format("Figure {}", number)), c.x,
+                        c.y + H + l.label * 1.65, W, l.number, kMuted, Align::Center);
             json p = {{"label", c.label}, {"kind", c.kind}, {"rect", {c.x, c.y, W, H}}, {"figure", c.figure}, {"alt", c.alt}};
             if (!c.command.empty()) p["command"] = c.command;
             if (!c.clips.empty()) p["clips"] = c.clips;
@@ -226,21 +308,32 @@ public:
         fs::create_directories(o_.outDir);
         json list = json::array();
         int done = 0;
-        for (const FigureSpec& f : figures) {
-            const std::string stem = fileStem(f.numbers);
-            if (o_.progress) o_.progress(done, static_cast<int>(figures.size()), stem, f.title);
-            json entry = {{"numbers", f.numbers},         {"section", f.section},       {"title", f.title},
-                          {"title_ko", f.titleKo},        {"caption_en", f.captionEn},  {"caption_ko", f.captionKo},
-                          {"explain", f.explain},         {"explain_ko", f.explainKo},
-                          {"scene", f.scene.empty() ? std::string() : fmt::format("scenes/gallery/{}", f.scene)}};
+        for (const FigureSpec& spec : figures) {
+            const std::string stem = fileStem(spec.numbers);
+            if (o_.progress) o_.progress(done, static_cast<int>(figures.size()), stem, spec.title);
+            json entry = {{"numbers", spec.numbers},      {"section", spec.section},      {"title", spec.title},
+                          {"title_ko", spec.titleKo},     {"caption_en", spec.captionEn}, {"caption_ko", spec.captionKo},
+                          {"explain", spec.explain},      {"explain_ko", spec.explainKo},
+                          {"scene", spec.scene.empty() ? std::string() : (fs::path(o_.sceneDir) / spec.scene).lexically_normal().string()}};
             json data;
-            const std::vector<Cell> cells = figureCells(f, data);
+            // A slide's panels are rendered at the size that fills it. The cells a figure makes
+            // are its panels and (mostly) one per plot; where a plot makes more, it is fitted again.
+            FigureSpec f = spec;
+            std::vector<Cell> cells;
+            int count = static_cast<int>(spec.panels.size() + spec.plots.size());
+            for (int pass = 0; pass < 2; ++pass) {
+                if (o_.slideWidth > 0) f = fittedToSlide(spec, count);
+                data = json::object();
+                cells = figureCells(f, data);
+                if (o_.slideWidth == 0 || static_cast<int>(cells.size()) == count) break;
+                count = static_cast<int>(cells.size());
+            }
             const Image img = compose(f.numbers, f, cells, data);
             const std::string file = fmt::format("{}.png", stem);
             writeImage(file, img, result);
             entry["file"] = file;
             entry["data"] = data;
-            entry["command"] = fmt::format("shadelab gallery -o DIR --only {}", f.numbers.front());
+            entry["command"] = fmt::format("shadelab gallery -o DIR{} --only {}", o_.commandArgs, quoteArg(f.numbers.front()));
             // Figures that share an image are also written singly, each with its own cells.
             json singles = json::array();
             if (f.numbers.size() > 1)
@@ -271,7 +364,14 @@ public:
         if (o_.progress) o_.progress(done, static_cast<int>(figures.size()), "", "");
         writeText("gallery.json", json({{"backend", o_.backend}, {"figures", list}}).dump(1));
         result.files.push_back("gallery.json");
-        writeText("index.html", pageHtml(list, manifest_.sections, o_.backend));
+        PageInfo page;
+        page.title = manifest_.title;
+        page.titleKo = manifest_.titleKo;
+        page.korean = manifest_.korean;
+        page.sceneDir = o_.sceneDir;
+        page.command = "shadelab gallery -o DIR" + o_.commandArgs;
+        page.backend = o_.backend;
+        writeText("index.html", pageHtml(list, manifest_.sections, page));
         result.files.push_back("index.html");
         return result;
     }
@@ -281,6 +381,7 @@ public:
 private:
     const GalleryOptions& o_;
     const Manifest& manifest_;
+    Layout layout_;
     std::unique_ptr<Renderer> renderer_;
 };
 

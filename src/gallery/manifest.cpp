@@ -235,7 +235,7 @@ Manifest readManifest(const std::string& path) {
     ss << in.rdbuf();
     const Reader r(path, ss.str());
     const json& doc = r.object(r.doc(), "");
-    r.onlyKeys(doc, "", {"panel", "sections", "figures"});
+    r.onlyKeys(doc, "", {"title", "title_ko", "panel", "sections", "figures"});
     int pw = 300, ph = 225;
     if (doc.contains("panel")) {
         r.object(doc["panel"], "panel");
@@ -244,6 +244,8 @@ Manifest readManifest(const std::string& path) {
         ph = r.integer(doc["panel"], "height", "panel", ph, 16, 4096);
     }
     Manifest m;
+    m.title = r.str(doc, "title", "", false);
+    m.titleKo = r.str(doc, "title_ko", "", false);
     std::set<std::string> sectionIds;
     if (doc.contains("sections")) {
         const json& secs = r.array(doc["sections"], "sections");
@@ -279,7 +281,7 @@ Manifest readManifest(const std::string& path) {
         s.section = r.str(f, "section", where, false);
         if (!s.section.empty() && !sectionIds.count(s.section))
             r.fail(join(where, "section"), fmt::format("no section \"{}\" in \"sections\"", s.section));
-        s.title = r.str(f, "title", where, true);
+        s.title = r.str(f, "title", where, false);
         if (f.contains("titles_en")) {  // one per number, for the numbers' own images
             r.list(f, "titles_en", where, false, true, s.numbers.size());
             for (const auto& t : f["titles_en"]) s.titlesEn.push_back(t.get<std::string>());
@@ -350,8 +352,12 @@ Manifest readManifest(const std::string& path) {
             }
         }
         if (s.panels.empty() && s.plots.empty()) r.fail(where, "a figure needs \"panels\" or \"plots\"");
+        m.korean |= !s.titleKo.empty() || !s.captionKo.empty() || !s.explainKo.empty();
+        for (const PanelSpec& p : s.panels) m.korean |= !p.captionKo.empty();
         m.figures.push_back(std::move(s));
     }
+    m.korean |= !m.titleKo.empty();
+    for (const Section& sec : m.sections) m.korean |= !sec.ko.empty();
     return m;
 }
 

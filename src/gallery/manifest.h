@@ -36,8 +36,10 @@ struct Section {
 };
 
 struct Manifest {
+    std::string title, titleKo;     ///< the page's heading ("title", "title_ko"); empty: "Figures"
     std::vector<Section> sections;  ///< in the chapter's order
     std::vector<FigureSpec> figures;
+    bool korean = false;  ///< some Korean text is given: headings and labels in both languages
 };
 
 /// Whether a figure's number is one of the chapter's ("10-29"), not a name ("10-microfacet").

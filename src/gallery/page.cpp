@@ -41,12 +41,15 @@ std::string numberList(const json& numbers) {
     return r;
 }
 
-// "그림 10-29, 10-30 · Figure 10-29, 10-30"; unnumbered figures by their title alone.
-std::string heading(const json& f) {
-    const std::string ko = s(f, "title_ko"), en = s(f, "title");
+// "그림 10-29, 10-30 · Figure 10-29, 10-30" (or "Figure 7-1" where the gallery has no Korean);
+// unnumbered figures by their title alone.
+std::string heading(const json& f, bool korean) {
+    const std::string ko = korean ? s(f, "title_ko") : "", en = s(f, "title");
     const std::string title = ko.empty() ? esc(en) : fmt::format("<span lang=\"ko\">{}</span> · {}", esc(ko), esc(en));
     if (!numbered(f["numbers"])) return title;
-    return fmt::format("<span class=\"num\">그림 {} · Figure {}</span> {}", esc(numberList(f["numbers"])), esc(numberList(f["numbers"])), title);
+    const std::string nums = esc(numberList(f["numbers"]));
+    return korean ? fmt::format("<span class=\"num\">그림 {} · Figure {}</span> {}", nums, nums, title)
+                  : fmt::format("<span class=\"num\">Figure {}</span> {}", nums, title);
 }
 
 // What the image shows, for readers who cannot see it: the figure, then each cell.
@@ -63,14 +66,18 @@ std::string altText(const json& f) {
 
 }  // namespace
 
-std::string pageHtml(const json& figures, const std::vector<Section>& sections, const std::string& backend) {
+std::string pageHtml(const json& figures, const std::vector<Section>& sections, const PageInfo& info) {
     std::ostringstream h;
+    const bool ko = info.korean;
     int count = 0;
     for (const auto& f : figures)
         if (numbered(f["numbers"])) count += static_cast<int>(f["numbers"].size());
-    h << R"(<!DOCTYPE html>
-<html lang="ko"><head><meta charset="utf-8"><meta name="viewport" content="width=device-width, initial-scale=1">
-<title>조명과 음영 — 모든 그림 · Lighting and Shading — every figure (shadelab)</title>
+    if (count == 0) count = static_cast<int>(figures.size());  // none numbered: count the figures
+    const std::string en = info.title.empty() ? "Figures" : info.title;
+    const std::string title = ko && !info.titleKo.empty() ? esc(info.titleKo) + " · " + esc(en) : esc(en);
+    h << "<!DOCTYPE html>\n<html lang=\"" << (ko ? "ko" : "en")
+      << R"("><head><meta charset="utf-8"><meta name="viewport" content="width=device-width, initial-scale=1">
+<title>)" << title << R"( (shadelab)</title>
 <style>
  body { font-family: "Noto Sans CJK KR", "DejaVu Sans", sans-serif; margin: 0; color: #1a1a1f; background: #f4f4f6; line-height: 1.5; }
  :lang(ko) { word-break: keep-all; }
@@ -94,36 +101,42 @@ std::string pageHtml(const json& figures, const std::vector<Section>& sections, 
  .singles a { margin-right: 10px; } footer { color: #777; padding: 0 32px 24px; font-size: 12px; }
  @media (max-width: 900px) { .layout { display: block; } nav { position: static; width: auto; max-height: none; } }
 </style></head><body>
-<header><h1>조명과 음영 — 장의 모든 그림 · Lighting and Shading — every figure of the chapter</h1>
-<p>)" << count
-      << R"( figure numbers, each rendered or drawn by shadelab from the scene files in scenes/gallery/ · 그림마다 장면 파일에서 렌더링 (backend: )"
-      << esc(backend) << R"()</p></header>
-<div class="layout"><nav aria-label="차례 · Contents">
+<header><h1>)" << title << "</h1>\n<p>" << count << (count == 1 ? " figure" : " figures")
+      << ", each rendered or drawn by shadelab from the scene files in " << esc(info.sceneDir)
+      << (ko ? " · 그림마다 장면 파일에서 렌더링" : "") << " (backend: " << esc(info.backend) << R"()</p></header>
+<div class="layout"><nav aria-label=")" << (ko ? "차례 · Contents" : "Contents") << R"(">
 )";
     // Sections in the manifest's order; figures without one go last, under "Other".
     std::vector<Section> order = sections;
     bool other = false;
     for (const auto& f : figures) other |= s(f, "section").empty();
-    if (other) order.push_back({"", "Other figures", "그 밖의 그림"});
+    // A gallery without sections is one list, under no heading.
+    if (other) order.push_back({"", sections.empty() ? "" : "Other figures", sections.empty() ? "" : "그 밖의 그림"});
     auto inSection = [&](const json& f, const Section& sec) { return s(f, "section") == sec.id; };
+    // "10.2 지역 조명모델 · The local illumination model"; "Other figures".
+    auto sectionName = [&](const Section& sec, bool html) {
+        std::string r = sec.id.empty() ? "" : esc(sec.id) + " ";
+        if (ko && !sec.ko.empty()) r += (html ? "<span lang=\"ko\">" + esc(sec.ko) + "</span>" : esc(sec.ko)) + " · ";
+        return r + esc(sec.en);
+    };
     for (const Section& sec : order) {
-        h << "<h2><a href=\"#sec-" << esc(sec.id) << "\">" << esc(sec.id) << " " << esc(sec.ko) << " · " << esc(sec.en)
-          << "</a></h2>\n<ol>\n";
+        if (!sec.en.empty())
+            h << "<h2><a href=\"#sec-" << esc(sec.id) << "\">" << sectionName(sec, false) << "</a></h2>\n";
+        h << "<ol>\n";
         for (const auto& f : figures)
             if (inSection(f, sec)) {
                 const std::string label = numbered(f["numbers"]) ? numberList(f["numbers"]) : std::string("·");
-                const std::string t = s(f, "title_ko").empty() ? s(f, "title") : s(f, "title_ko");
+                const std::string t = !ko || s(f, "title_ko").empty() ? s(f, "title") : s(f, "title_ko");
                 h << "<li><a href=\"#" << esc(s(f, "file")) << "\">" << esc(label) << " " << esc(t) << "</a></li>\n";
             }
         h << "</ol>\n";
     }
     h << "</nav>\n<main>\n";
     for (const Section& sec : order) {
-        h << "<h2 class=\"section\" id=\"sec-" << esc(sec.id) << "\">" << esc(sec.id) << " <span lang=\"ko\">" << esc(sec.ko)
-          << "</span> · " << esc(sec.en) << "</h2>\n";
+        if (!sec.en.empty()) h << "<h2 class=\"section\" id=\"sec-" << esc(sec.id) << "\">" << sectionName(sec, true) << "</h2>\n";
         for (const auto& f : figures) {
             if (!inSection(f, sec)) continue;
-            h << "<article id=\"" << esc(s(f, "file")) << "\">\n<h3>" << heading(f) << "</h3>\n";
+            h << "<article id=\"" << esc(s(f, "file")) << "\">\n<h3>" << heading(f, ko) << "</h3>\n";
             if (!s(f, "caption_ko").empty() && s(f, "caption_ko") != s(f, "title_ko"))
                 h << "<p class=\"cap-ko\" lang=\"ko\">" << esc(s(f, "caption_ko")) << "</p>\n";
             if (!s(f, "caption_en").empty()) h << "<p class=\"cap-en\" lang=\"en\">" << esc(s(f, "caption_en")) << "</p>\n";
@@ -136,12 +149,13 @@ std::string pageHtml(const json& figures, const std::vector<Section>& sections, 
                 h << "</div>\n";
             }
             if (!f["singles"].empty()) {
-                h << "<p class=\"singles\">각 그림 · each figure alone: ";
+                h << "<p class=\"singles\">" << (ko ? "각 그림 · each figure alone: " : "each figure alone: ");
                 for (const auto& sg : f["singles"])
-                    h << "<a href=\"" << esc(s(sg, "file")) << "\">그림 " << esc(s(sg, "number")) << "</a>";
+                    h << "<a href=\"" << esc(s(sg, "file")) << "\">" << (ko ? "그림 " : "Figure ") << esc(s(sg, "number")) << "</a>";
                 h << "</p>\n";
             }
-            h << "<details><summary>다시 만들기 · Reproduce it</summary>\n<pre>" << esc(s(f, "command")) << "</pre>\n";
+            h << "<details><summary>" << (ko ? "다시 만들기 · Reproduce it" : "Reproduce it") << "</summary>\n<pre>"
+              << esc(s(f, "command")) << "</pre>\n";
             bool any = false;
             for (const auto& p : f["data"]["panels"]) any |= p.contains("command");
             if (any) {
@@ -155,7 +169,8 @@ std::string pageHtml(const json& figures, const std::vector<Section>& sections, 
         }
     }
     h << R"(</main></div>
-<footer id="status">장면 파일 · scene files: scenes/gallery/ in the shadelab source tree. 다시 만들기 · regenerate: <code>shadelab gallery -o DIR</code>.</footer>
+<footer id="status">)" << (ko ? "장면 파일 · scene files: " : "Scene files: ") << esc(info.sceneDir) << ". "
+      << (ko ? "다시 만들기 · regenerate: " : "Regenerate: ") << "<code>" << esc(info.command) << R"(</code>.</footer>
 <script>
  window.addEventListener('load', function () {
    var imgs = document.images, ok = 0;

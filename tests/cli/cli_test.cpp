@@ -4,12 +4,16 @@
 
 #include <shadelab/png.h>
 
+#include <algorithm>
 #include <array>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <tuple>
 #include <sys/wait.h>
+
+#include <nlohmann/json.hpp>
 
 #include "test_util.h"
 
@@ -352,4 +356,115 @@ TEST_F(Cli, MessagesStayOnOneLine) {
     EXPECT_EQ(r.code, 2);
     EXPECT_EQ(std::count(r.out.begin(), r.out.end(), '\n'), 1) << r.out;
     EXPECT_THAT(r.out, HasSubstr("camera.fo\\nv: unknown key"));
+}
+
+// The rows of `img` in [y0, y1) that have ink (a pixel darker than mid-grey) in [x0, x1): how
+// tall the text there is drawn, from its highest to its lowest inked row.
+int inkHeight(const shadelab::test::Png& img, int x0, int x1, int y0, int y1) {
+    int top = -1, bottom = -1;
+    for (int y = y0; y < std::min(y1, img.h); ++y)
+        for (int x = x0; x < std::min(x1, img.w); ++x)
+            if (img.lum(x, y) < 128) {
+                if (top < 0) top = y;
+                bottom = y;
+                break;
+            }
+    return top < 0 ? 0 : bottom - top + 1;
+}
+
+// The README's slide example, as a teacher runs it: three 1920 × 1080 slides from
+// examples/slides, labels that read on a projector, and reproduce-it commands that work as
+// printed and give the very pixels of the slide's panels.
+TEST_F(Cli, TheSlideExampleWorksAsPrinted) {
+    if (run("gallery --help").code != 0) GTEST_SKIP() << "this build has no gallery";
+    const std::string src = SHADELAB_SOURCE_DIR, bin = SHADELAB_BINARY;
+    const std::string out = path("slides");
+    // stderr is a pipe here: one progress line per figure, no carriage returns.
+    const RunResult r = shadelab::test::runCommand("cd " + src + " && " + bin + " gallery --scenes examples/slides -o " + out + " --slide 16:9");
+    ASSERT_EQ(r.code, 0) << r.out;
+    EXPECT_EQ(r.out.find('\r'), std::string::npos) << r.out;
+    EXPECT_THAT(r.out, HasSubstr("[1/3] fig7-01  Flat, Gouraud and Phong shading of the same sphere\n"));
+    EXPECT_THAT(r.out, HasSubstr("[3/3] done\n"));
+
+    std::ifstream in(out + "/gallery.json");
+    const nlohmann::json g = nlohmann::json::parse(in);
+    ASSERT_EQ(g["figures"].size(), 3u);
+    int commands = 0;
+    for (const auto& f : g["figures"]) {
+        const std::string file = f["file"];
+        const shadelab::test::Png slide = shadelab::test::loadPng(out + "/" + file);
+        EXPECT_EQ(slide.w, 1920) << file;
+        EXPECT_EQ(slide.h, 1080) << file;
+        EXPECT_EQ(f["command"].get<std::string>().rfind("shadelab gallery -o DIR --scenes examples/slides --slide 16:9 --only 7-", 0), 0u)
+            << f["command"];
+        for (const auto& p : f["data"]["panels"]) {
+            const int x = p["rect"][0], y = p["rect"][1], w = p["rect"][2], h = p["rect"][3];
+            // Three panels across a 1920-pixel slide: each well over a quarter of its width.
+            EXPECT_GT(w, 500) << file;
+            // The label under the panel is drawn 30 px tall (its inked rows: over 20; a page's
+            // 12 px labels ink about 11).
+            EXPECT_GT(inkHeight(slide, x, x + w, y + h + 2, y + h + 60), 20) << file << " " << p["label"];
+            // The panel's command, as printed, from the folder the gallery was made in.
+            std::string cmd = p["command"];
+            ASSERT_EQ(cmd.rfind("shadelab render ", 0), 0u) << cmd;
+            const std::string png = path("panel.png");
+            cmd = bin + cmd.substr(std::string("shadelab").size());
+            cmd.replace(cmd.find("-o panel.png"), 12, "-o " + png);
+            const RunResult pr = shadelab::test::runCommand("cd " + src + " && " + cmd);
+            ASSERT_EQ(pr.code, 0) << cmd << "\n" << pr.out;
+            const shadelab::test::Png alone = shadelab::test::loadPng(png);
+            ASSERT_EQ(alone.w, w);
+            ASSERT_EQ(alone.h, h);
+            int worst = 0;
+            for (int j = 0; j < h; ++j)
+                for (int i = 0; i < w; ++i)
+                    for (int c = 0; c < 3; ++c) worst = std::max(worst, std::abs(alone.px(i, j)[c] - slide.px(x + i, y + j)[c]));
+            EXPECT_EQ(worst, 0) << cmd << ": the panel on the slide and the command's image differ";
+            ++commands;
+        }
+    }
+    EXPECT_EQ(commands, 9);
+    // The page is the teacher's: their title, English only, the scene folder they gave.
+    std::ifstream page(out + "/index.html");
+    const std::string html((std::istreambuf_iterator<char>(page)), std::istreambuf_iterator<char>());
+    EXPECT_THAT(html, HasSubstr("<h1>Lecture 7 — Shading and light sources</h1>"));
+    EXPECT_THAT(html, HasSubstr("Figure 7-1</span>"));
+    EXPECT_THAT(html, HasSubstr("Regenerate: <code>shadelab gallery -o DIR --scenes examples/slides --slide 16:9</code>"));
+    EXPECT_EQ(html.find("그림"), std::string::npos) << "Korean on a page whose manifest has none";
+    EXPECT_EQ(html.find("scenes/gallery"), std::string::npos);
+
+    // Without --slide: the manifest's panel size (300 × 225) and 12 px labels; --label-size 20
+    // makes them larger.
+    // (The label's rows only: the figure number under it starts 1.65 label sizes below the panel.)
+    for (const auto& [args, size, lo, hi] : {std::tuple<std::string, int, int, int>{"", 12, 6, 14}, {" --label-size 20", 20, 15, 26}}) {
+        const std::string page2 = path("page");
+        fs::remove_all(page2);
+        const RunResult pr = shadelab::test::runCommand("cd " + src + " && " + bin + " gallery --scenes examples/slides -o " + page2 +
+                                                        " --only 7-1" + args);
+        ASSERT_EQ(pr.code, 0) << pr.out;
+        std::ifstream in2(page2 + "/gallery.json");
+        const nlohmann::json p = nlohmann::json::parse(in2)["figures"][0]["data"]["panels"][0];
+        EXPECT_EQ(p["rect"][2], 300);
+        const shadelab::test::Png img = shadelab::test::loadPng(page2 + "/fig7-01.png");
+        const int x = p["rect"][0], y = p["rect"][1];
+        const int ink = inkHeight(img, x, x + 300, y + 225 + 2, y + 225 + size * 16 / 10);
+        EXPECT_GE(ink, lo) << args;
+        EXPECT_LE(ink, hi) << args;
+    }
+}
+
+// --slide takes 16:9, 4:3 or WxH; anything else is a located refusal (exit 2).
+TEST_F(Cli, SlideSizes) {
+    if (run("gallery --help").code != 0) GTEST_SKIP() << "this build has no gallery";
+    const std::string src = SHADELAB_SOURCE_DIR;
+    for (const char* bad : {"16x", "wide", "100x100", "1920x1080x3"}) {
+        const RunResult r = run("gallery --scenes " + src + "/examples/slides -o " + path("s") + " --slide " + bad);
+        EXPECT_EQ(r.code, 2) << bad << ": " << r.out;
+        EXPECT_THAT(r.out, HasSubstr(std::string("--slide ") + bad)) << r.out;
+    }
+    const RunResult ok = run("gallery --scenes " + src + "/examples/slides -o " + path("s") + " --slide 4:3 --only 7-3");
+    ASSERT_EQ(ok.code, 0) << ok.out;
+    const shadelab::test::Png img = shadelab::test::loadPng(path("s") + "/fig7-03.png");
+    EXPECT_EQ(img.w, 1440);
+    EXPECT_EQ(img.h, 1080);
 }

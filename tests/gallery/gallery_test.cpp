@@ -527,8 +527,8 @@ TEST(GalleryManifest, ErrorsNameFileLineAndColumn) {
         // line 2, column 58: the unknown plot kind's value
         {"{\"figures\": [\n  {\"numbers\": [\"10-1\"], \"title\": \"t\", \"plots\": [{\"kind\": \"pie\"}]}\n]}", ":2:58:",
          "unknown plot kind"},
-        // line 2, column 3: the figure without a title
-        {"{\"figures\": [\n  {\"numbers\": [\"10-1\"]}\n]}", ":2:3:", "missing \"title\""},
+        // line 2, column 3: the figure with nothing to show (a title is optional)
+        {"{\"figures\": [\n  {\"numbers\": [\"10-1\"]}\n]}", ":2:3:", "needs \"panels\" or \"plots\""},
         // invalid JSON: line 2, column 14
         {"{\"figures\": [\n  {\"numbers\" [\"10-1\"]}\n]}", ":2:14:", "invalid JSON"},
         // a panel's "figure" that is not one of the figure's numbers: line 3, column 40

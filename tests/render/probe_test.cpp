@@ -161,7 +161,7 @@ TEST(Probe, HandCheckedBreakdown) {
     EXPECT_NEAR(e.globalAmbient.r, 0.02f, 1e-7f);
     EXPECT_NEAR(r.color.r, 0.6f, 1e-6f);
     EXPECT_EQ(r.rgb8[0], 153);
-    // The same numbers in the JSON, under PRODUCT.md's names.
+    // The same numbers in the JSON, under the documented names (docs/probe.md).
     const auto j = probeToJson(r);
     EXPECT_EQ(j["pixel"], nlohmann::ordered_json::array({50, 50}));
     EXPECT_EQ(j["hit"], true);
