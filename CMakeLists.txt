@@ -110,6 +110,7 @@ add_library(shadelab_core STATIC
     $<$<BOOL:${SHADELAB_WITH_HIGHWAY}>:src/render/kernels_simd.cpp>
     src/render/render.cpp
     src/render/probe.cpp
+    src/render/scene_check.cpp
     src/render/occlusion.cpp
     src/render/pathtrace.cpp
     src/util/buffer.cpp
@@ -252,6 +253,7 @@ if(SHADELAB_BUILD_CLI)
         apps/cli/cmd_bench.cpp
         apps/cli/cmd_info.cpp
         apps/cli/cmd_probe.cpp
+        apps/cli/cmd_check.cpp
         $<$<BOOL:${SHADELAB_BUILD_GALLERY}>:apps/cli/cmd_gallery.cpp>
     )
     target_include_directories(shadelab PRIVATE ${PROJECT_SOURCE_DIR}/apps/cli ${PROJECT_SOURCE_DIR}/src)
@@ -348,7 +350,7 @@ if(SHADELAB_TOOLS)
     # Man pages from each tool's --help (help2man; scripts/install-deps.sh installs it).
     find_program(HELP2MAN help2man)
     if(HELP2MAN AND NOT SHADELAB_SANITIZE AND NOT SHADELAB_FUZZ)  # instrumented tools: no pages
-        set(subcommands render probe bench info)
+        set(subcommands render probe check bench info)
         if(TARGET shadelab_gallery)
             list(APPEND subcommands gallery)
         endif()

@@ -35,7 +35,8 @@ shadelab_test(unit_tests unit
     unit/fastmath_test.cpp
     unit/names_test.cpp
     unit/scene_document_test.cpp
-    unit/texture_test.cpp)
+    unit/texture_test.cpp
+    unit/scene_check_test.cpp)
 target_link_libraries(unit_tests PRIVATE $<TARGET_NAME_IF_EXISTS:TBB::tbb> fmt::fmt)  # fastmath_test reads the kernel tables
 
 # Shadow rays and the path tracer need Embree (SHADELAB_WITH_EMBREE).

@@ -31,6 +31,7 @@ struct SceneOptions {
     std::vector<std::string> sets;
     int samples = 64, maxDepth = 8;  ///< pathtrace
     std::uint64_t seed = 1;
+    bool noWarnings = false, warningsAsErrors = false;  ///< the warnings pass (shadelab/scene_check.h)
 };
 
 /// `withBackend` false leaves out --backend and --threads (the probe's answer needs neither);
@@ -39,8 +40,12 @@ void addSceneOptions(CLI::App& cmd, SceneOptions& o, bool withBackend = true, bo
 /// A message on one line: newlines, tabs and other control characters (from names in the input)
 /// written as escapes.
 std::string oneLine(std::string_view message);
-/// Loads the scene with --set applied, then the --width/--height/--shading/--reflection options.
+/// Loads the scene with --set applied, then the --width/--height/--shading/--reflection options,
+/// and prints the warnings pass's findings on stderr (unless --no-warnings; with
+/// --warnings-as-errors, any finding is an InputError).
 Scene loadScene(const SceneOptions& o);
+/// The warnings for a loaded scene, each on one located line on stderr; how many.
+std::size_t printWarnings(const SceneOptions& o, const Scene& scene);
 /// The renderer for --backend. What gl-fixed cannot express is reported (exit 2) before any
 /// GL context is made, so the answer does not depend on the machine having GL.
 std::unique_ptr<Renderer> makeBackend(const SceneOptions& o, const Scene& scene);
@@ -50,5 +55,6 @@ Command addBench(CLI::App& app);
 Command addInfo(CLI::App& app);
 Command addProbe(CLI::App& app);
 Command addGallery(CLI::App& app);
+Command addCheck(CLI::App& app);
 
 }  // namespace shadelab::cli

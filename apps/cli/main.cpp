@@ -10,6 +10,7 @@
 
 #include <shadelab/error.h>
 #include <shadelab/render.h>
+#include <shadelab/scene_check.h>
 #include <shadelab/scene_json.h>
 
 #include "commands.h"
@@ -53,6 +54,20 @@ void addSceneOptions(CLI::App& cmd, SceneOptions& o, bool withBackend, bool scen
                    "--set lights.0.attenuation=[0,0,1]  --set materials.red_plastic.shininess=100")
         ->allow_extra_args(false)  // one value per --set, repeatable; a positional after it stays positional
         ->take_all();
+    cmd.add_flag("--no-warnings", o.noWarnings, "Do not print the warnings for plausible mistakes (see `shadelab check --help`)");
+    cmd.add_flag("--warnings-as-errors", o.warningsAsErrors, "A warning stops the command with exit status 2, nothing written");
+}
+
+std::size_t printWarnings(const SceneOptions& o, const Scene& scene) {
+    std::vector<SceneOverride> overrides;
+    for (const auto& s : o.sets) overrides.push_back(parseOverride(s));
+    const std::vector<SceneWarning> warnings = checkScene(scene);
+    for (const SceneWarning& w : warnings) {
+        std::string path;
+        const std::string where = locateInSceneFile(o.scene, overrides, w.paths, &path);
+        fmt::print(stderr, "shadelab: {}: warning: {}{}\n", where, path.empty() ? "" : path + ": ", oneLine(w.message));
+    }
+    return warnings.size();
 }
 
 std::string oneLine(std::string_view message) {
@@ -86,6 +101,11 @@ Scene loadScene(const SceneOptions& o) {
         scene.render.reflection = *fromName<ReflectionModel>(o.reflection);
         for (auto& obj : scene.objects) obj.reflection.reset();
     }
+    if (!o.noWarnings) {
+        const std::size_t n = printWarnings(o, scene);
+        if (n && o.warningsAsErrors)
+            throw InputError(fmt::format("{}: {} warning{} above, and --warnings-as-errors", o.scene, n, n == 1 ? "" : "s"));
+    }
     return scene;
 }
 
@@ -116,6 +136,7 @@ int main(int argc, char** argv) {
 #ifdef SHADELAB_WITH_GALLERY
                  "Every figure:      shadelab gallery -o out/gallery\n"
 #endif
+                 "Check a scene:     shadelab check scenes/shading.json\n"
                  "Measure it:        shadelab bench bench/sphere-80k-phong-1.json\n"
                  "What is built in:  shadelab info",
                  "shadelab"};
@@ -125,7 +146,7 @@ int main(int argc, char** argv) {
 #ifdef SHADELAB_WITH_GALLERY
                                              cli::addGallery(app),
 #endif
-                                             cli::addBench(app), cli::addInfo(app)};
+                                             cli::addCheck(app), cli::addBench(app), cli::addInfo(app)};
     try {
         app.parse(argc, argv);
     } catch (const CLI::CallForHelp& e) {

@@ -8,6 +8,7 @@
 #include <map>
 #include <span>
 #include <string>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
@@ -71,6 +72,13 @@ ModelScene modelScene(const std::string& path, ShapeCache* cache = nullptr);
 /// Reads a scene file (mesh paths relative to the file's folder), or a model file as a scene
 /// (modelScene).
 Scene loadSceneFile(const std::string& path, std::span<const SceneOverride> overrides = {});
+
+/// Where in a scene file a value is, for messages about it: "FILE:LINE:COLUMN" of the first
+/// of `paths` the file gives (else of the nearest enclosing value of the first), "FILE (--set
+/// PATH)" for one an override gives, or "FILE" (a model file). `chosen`, when given, is set to
+/// the path it located.
+std::string locateInSceneFile(const std::string& file, std::span<const SceneOverride> overrides, const std::vector<std::string>& paths,
+                              std::string* chosen = nullptr);
 
 /// Limits a scene must keep (refused with a message naming the limit and the value; `shadelab
 /// info` lists them):

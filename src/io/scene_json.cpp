@@ -90,6 +90,9 @@ public:
 
     const std::string& file() const { return file_; }
 
+    /// Whether the file (or a --set) gives the value at `path` itself.
+    bool gives(const std::string& path) const { return setPaths_.count(path) || locations_.value.count(path); }
+
 private:
     static std::string parent(const std::string& p) {
         const auto dot = p.rfind('.');
@@ -951,6 +954,31 @@ ModelScene modelScene(const std::string& path, ShapeCache* cache) {
     }
     out.text = doc.dump(2);
     return out;
+}
+
+std::string locateInSceneFile(const std::string& file, std::span<const SceneOverride> overrides, const std::vector<std::string>& paths,
+                              std::string* chosen) {
+    const std::string first = paths.empty() ? std::string() : paths.front();
+    if (chosen) *chosen = first;
+    if (isModelFile(file)) return file;
+    std::ifstream in(file, std::ios::binary);
+    std::stringstream ss;
+    ss << in.rdbuf();
+    const std::string text = ss.str();
+    if (!in || !json::accept(text)) return file;
+    std::set<std::string> setPaths;
+    for (const auto& o : overrides) setPaths.insert(o.path);
+    try {
+        const Context ctx(file, text, setPaths);
+        for (const std::string& p : paths)
+            if (ctx.gives(p)) {
+                if (chosen) *chosen = p;
+                return ctx.where(p, false);
+            }
+        return ctx.where(first, false);
+    } catch (const InputError&) {
+        return file;
+    }
 }
 
 Scene loadSceneFile(const std::string& path, std::span<const SceneOverride> overrides) {

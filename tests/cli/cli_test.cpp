@@ -468,3 +468,45 @@ TEST_F(Cli, SlideSizes) {
     EXPECT_EQ(img.w, 1440);
     EXPECT_EQ(img.h, 1080);
 }
+
+// The warnings pass: a located line on stderr and exit 0; --no-warnings silences it;
+// --warnings-as-errors makes it exit 2 with nothing written; `check` runs only the pass.
+TEST_F(Cli, WarningsAreLocatedAndCanBeSilencedOrFatal) {
+    const std::string scene = write("spot.json", R"({
+  "camera": {"eye": [0, 5, 6], "target": [0, 0, 0]},
+  "lights": [{"type": "spot", "position": [0, 4, 0], "direction": [0, -1, 0], "cutoff": 0.5}],
+  "objects": [{"shape": "plane", "size": 8, "subdivisions": 32, "material": "white_plastic"}]
+})");
+    const std::string line = "shadelab: " + scene + ":3:89: warning: lights.0.cutoff: a cone of 0.5°: the cutoff is in degrees — did you mean 28.6° (0.5 radians)?\n";
+    const RunResult r = run("render " + scene + " -o " + path("a.png") + " --width 64 --height 48");
+    EXPECT_EQ(r.code, 0) << r.out;
+    EXPECT_THAT(r.out, HasSubstr(line));
+    EXPECT_TRUE(fs::exists(path("a.png")));
+
+    const RunResult quiet = run("render " + scene + " -o " + path("b.png") + " --width 64 --height 48 --no-warnings");
+    EXPECT_EQ(quiet.code, 0);
+    EXPECT_THAT(quiet.out, Not(HasSubstr("warning")));
+
+    const RunResult fatal = run("render " + scene + " -o " + path("c.png") + " --width 64 --height 48 --warnings-as-errors");
+    EXPECT_EQ(fatal.code, 2);
+    EXPECT_THAT(fatal.out, HasSubstr(line));
+    EXPECT_THAT(fatal.out, HasSubstr("1 warning above, and --warnings-as-errors"));
+    EXPECT_FALSE(fs::exists(path("c.png")));
+
+    // check: the same line, a summary, exit 0; the fixed scene (via --set) has none.
+    const RunResult c = run("check " + scene);
+    EXPECT_EQ(c.code, 0);
+    EXPECT_THAT(c.out, HasSubstr(line));
+    EXPECT_THAT(c.out, HasSubstr(scene + ": 1 warning\n"));
+    const RunResult fixed = run("check " + scene + " --set lights.0.cutoff=28.6");
+    EXPECT_EQ(fixed.code, 0);
+    EXPECT_EQ(fixed.out, scene + ": no warnings\n");
+    // A value a --set gives is located at the --set.
+    const RunResult set = run("check " + scene + " --set lights.0.cutoff=0.25");
+    EXPECT_THAT(set.out, HasSubstr(scene + " (--set lights.0.cutoff): warning: lights.0.cutoff: a cone of 0.25°"));
+    EXPECT_EQ(run("check " + scene + " --warnings-as-errors").code, 2);
+    // The probe warns too (and still answers).
+    const RunResult p = run("probe " + scene + " --pixel 10,10");
+    EXPECT_EQ(p.code, 0);
+    EXPECT_THAT(p.out, HasSubstr("warning: lights.0.cutoff"));
+}

@@ -1,0 +1,292 @@
+// Warnings for plausible mistakes (shadelab/scene_check.h; docs/warnings.md says what each
+// tests). The scene is sampled where it is lit: every vertex of every object, with its vertex
+// normal, and every face's centroid, with the face normal, in world space. A light "reaches" a
+// point when the point is inside its cone, faces it, and receives a diffuse or peak specular
+// term of at least 1/255 (one step of an 8-bit image).
+#include <shadelab/scene_check.h>
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <set>
+
+#include <fmt/format.h>
+#include <glm/gtc/matrix_inverse.hpp>
+
+#include <shadelab/names.h>
+#include <shadelab/shade.h>
+
+namespace shadelab {
+
+namespace {
+
+constexpr float kStep = 1.0f / 255.0f;           // the smallest change an 8-bit image shows
+constexpr float kNarrowCutoffDegrees = 2.0f;     // below this a cutoff was most likely meant in radians
+constexpr std::size_t kMaxSamples = 1u << 18;    // per object (more: every k-th vertex and face)
+constexpr std::size_t kSaturationSamples = 4096; // per object, for the shaded sum
+constexpr double kSaturatedShare = 0.5;          // "most of the object"
+
+float maxChannel(Rgb c) { return std::max({c.r, c.g, c.b}); }
+
+std::string vec(Vec3 v) { return fmt::format("({:.3g}, {:.3g}, {:.3g})", v.x, v.y, v.z); }
+
+struct Sample {
+    Vec3 P, N;
+    bool vertex;  ///< a vertex (else a face centroid)
+};
+
+// The object's sample points in world space.
+std::vector<Sample> samplesOf(const Object& o, NormalWeighting w) {
+    Mesh storage;
+    const Mesh& m = withVertexNormals(o.mesh, w, storage);
+    const Mat4 M = modelMatrix(o.transform);
+    const Mat3 NM = glm::inverseTranspose(Mat3(M));
+    const std::size_t nv = m.positions.size(), nf = m.faceCount();
+    const std::size_t stride = std::max<std::size_t>(1, (nv + nf) / kMaxSamples);
+    std::vector<Sample> out;
+    out.reserve((nv + nf) / stride + 2);
+    auto normal = [&](Vec3 n) {
+        const Vec3 t = NM * n;
+        const float len = glm::length(t);
+        return len > 0.0f ? t / len : Vec3(0.0f);
+    };
+    for (std::size_t i = 0; i < nv; i += stride)
+        out.push_back({Vec3(M * Vec4(m.positions[i], 1.0f)), i < m.normals.size() ? normal(m.normals[i]) : Vec3(0.0f), true});
+    for (std::size_t f = 0; f < nf; f += stride)
+        out.push_back({Vec3(M * Vec4(faceCentroid(m, f), 1.0f)), normal(newellNormal(m, f)), false});
+    return out;
+}
+
+// Whether the ray from `origin` along `dir` meets a triangle of the object (its faces fanned
+// from their first corner), world space.
+bool rayHits(const Object& o, Vec3 origin, Vec3 dir) {
+    const Mat4 M = modelMatrix(o.transform);
+    const Mesh& m = o.mesh;
+    auto world = [&](std::uint32_t v) { return Vec3(M * Vec4(m.positions[v], 1.0f)); };
+    for (std::size_t f = 0; f < m.faceCount(); ++f) {
+        const std::uint32_t b = m.faceStart[f], e = m.faceStart[f + 1];
+        const Vec3 p0 = world(m.corners[b]);
+        for (std::uint32_t c = b + 1; c + 1 < e; ++c) {
+            // Möller–Trumbore.
+            const Vec3 e1 = world(m.corners[c]) - p0, e2 = world(m.corners[c + 1]) - p0;
+            const Vec3 p = glm::cross(dir, e2);
+            const float det = glm::dot(e1, p);
+            if (std::abs(det) < 1e-12f) continue;
+            const Vec3 t = origin - p0;
+            const float u = glm::dot(t, p) / det;
+            if (u < 0.0f || u > 1.0f) continue;
+            const Vec3 q = glm::cross(t, e1);
+            const float v = glm::dot(dir, q) / det;
+            if (v < 0.0f || u + v > 1.0f) continue;
+            if (glm::dot(e2, q) / det > 0.0f) return true;
+        }
+    }
+    return false;
+}
+
+// What one light does to one sample.
+struct Reach {
+    bool inCone = false, facing = false;
+    float term = 0.0f;  ///< f_att·f_spot·max(N·L)·max(Kd·Id, Ks·Is), the largest channel
+};
+
+Reach reachOf(const PunctualLight& l, const Sample& s, const Material& mat, bool twoSided) {
+    Reach r;
+    const Incidence in = incidence(l, s.P);
+    r.inCone = in.fSpot > 0.0f;
+    float NoL = glm::dot(s.N, in.L);
+    if (twoSided) NoL = std::abs(NoL);
+    r.facing = NoL > 0.0f;
+    if (!r.inCone || !r.facing) return r;
+    const float strength = std::max(maxChannel(mat.kd * l.color.id), maxChannel(mat.ks * l.color.is));
+    r.term = in.fAtt * in.fSpot * NoL * strength;
+    return r;
+}
+
+// The scene file's key path of an object's material, best first.
+std::vector<std::string> materialPaths(const Object& o, const char* key) {
+    const std::string obj = fmt::format("objects.{}.material", o.source);
+    if (o.materialName == "(inline)") return {obj + "." + key, obj};
+    return {fmt::format("materials.{}.{}", o.materialName, key), fmt::format("materials.{}", o.materialName), obj};
+}
+
+std::string lightName(std::size_t i, const Light& l) {
+    static const char* kinds[] = {"point", "directional", "spot", "area"};
+    return fmt::format("light {} ({})", i, kinds[l.index()]);
+}
+
+}  // namespace
+
+std::vector<SceneWarning> checkScene(const Scene& scene) {
+    std::vector<SceneWarning> out;
+    auto warn = [&](std::vector<std::string> paths, std::string message) { out.push_back({std::move(paths), std::move(message)}); };
+
+    // A spot cutoff below 2°: most likely radians.
+    for (std::size_t i = 0; i < scene.lights.size(); ++i) {
+        const auto* spot = std::get_if<SpotLight>(&scene.lights[i]);
+        if (!spot || spot->cutoff >= kNarrowCutoffDegrees) continue;
+        const std::string path = fmt::format("lights.{}.cutoff", i);
+        if (spot->cutoff <= 0.0f)
+            warn({path}, "cutoff 0°: the cone is a line and lights nothing; the cutoff is the cone's half-angle in degrees "
+                         "(0 to 90, or 180 for no cone)");
+        else
+            warn({path}, fmt::format("a cone of {:g}°: the cutoff is in degrees — did you mean {:.1f}° ({:g} radians)?", spot->cutoff,
+                                     spot->cutoff * 180.0 / 3.14159265358979323846, spot->cutoff));
+    }
+
+    const std::vector<PunctualLight> lights = expandLights(scene.lights);
+    // Objects by the scene file's entry they came from (an OBJ gives several).
+    std::map<std::size_t, std::vector<std::size_t>> bySource;
+    for (std::size_t oi = 0; oi < scene.objects.size(); ++oi) bySource[scene.objects[oi].source].push_back(oi);
+    std::vector<std::vector<Sample>> samples(scene.objects.size());
+    for (std::size_t oi = 0; oi < scene.objects.size(); ++oi) samples[oi] = samplesOf(scene.objects[oi], scene.render.normalWeighting);
+
+    // Which scene light reaches which object, and for those that reach none, why.
+    struct LightFinding {
+        bool carries = false;  ///< Id or Is is not zero (a light of ambient alone lights nothing directly)
+        bool inCone = false, facing = false, reaches = false;
+        float best = 0.0f;
+    };
+    std::vector<LightFinding> found(scene.lights.size());
+    std::vector<bool> objectReached(scene.objects.size(), false);
+    for (const PunctualLight& l : lights) {
+        LightFinding& lf = found[static_cast<std::size_t>(l.source)];
+        if (maxChannel(l.color.id) <= 0.0f && maxChannel(l.color.is) <= 0.0f) continue;
+        lf.carries = true;
+        for (std::size_t oi = 0; oi < scene.objects.size(); ++oi) {
+            const Material& mat = scene.objects[oi].material;
+            for (const Sample& s : samples[oi]) {
+                const Reach r = reachOf(l, s, mat, scene.render.twoSided);
+                lf.inCone |= r.inCone;
+                lf.facing |= r.inCone && r.facing;
+                lf.best = std::max(lf.best, r.term);
+                if (r.term >= kStep) {
+                    lf.reaches = true;
+                    objectReached[oi] = true;
+                    break;
+                }
+            }
+        }
+    }
+    bool anyReaches = false;
+    for (std::size_t i = 0; i < scene.lights.size(); ++i) {
+        const LightFinding& lf = found[i];
+        anyReaches |= lf.reaches;
+        if (!lf.carries || lf.reaches || scene.objects.empty()) continue;
+        const Light& l = scene.lights[i];
+        const std::string at = fmt::format("lights.{}", i);
+        if (!lf.inCone) {
+            const auto* spot = std::get_if<SpotLight>(&l);
+            warn({at + ".direction", at},
+                 fmt::format("{} reaches no object: its cone (cutoff {:g}°, axis {}) contains no point of any object", lightName(i, l),
+                             spot ? spot->cutoff : 90.0f, spot ? vec(spot->direction) : std::string("the area's normal")));
+        } else if (!lf.facing) {
+            const bool directional = std::holds_alternative<DirectionalLight>(l);
+            warn({at + (directional ? ".direction" : ".position"), at},
+                 fmt::format("{} reaches no object: every surface it could light faces away from it (N·L ≤ 0 at every point); "
+                             "{}",
+                             lightName(i, l),
+                             directional ? "\"direction\" is the way the light travels: towards the objects, not from them"
+                                         : "is it inside an object, or behind the surfaces the camera sees?"));
+        } else {
+            warn({at + ".attenuation", at},
+                 fmt::format("{} reaches no object: attenuated below 1/255 everywhere (its largest diffuse or specular term on any "
+                             "object is {:.2g}); lower \"attenuation\" or raise its intensities",
+                             lightName(i, l), lf.best));
+        }
+    }
+
+    for (const auto& [source, members] : bySource) {
+        const Object& first = scene.objects[members.front()];
+        const std::string at = fmt::format("objects.{}", source);
+        // No light reaches it (said once per light instead when no light reaches anything).
+        bool reached = false;
+        for (std::size_t oi : members) reached |= objectReached[oi];
+        if (!reached && anyReaches)
+            warn({at}, fmt::format("no light reaches this {}: only its emission Ke and the ambient terms light it (in the local model: "
+                                   "shadows aside, no light's cone holds a point of it that faces the light and receives 1/255)",
+                                   first.shape));
+
+        for (std::size_t oi : members) {
+            const Object& o = scene.objects[oi];
+            const ShadingMode shading = o.shading.value_or(scene.render.shading);
+            const ReflectionModel model = o.reflection.value_or(scene.render.reflection);
+
+            // Gouraud under a spot whose cone falls inside its faces but holds none of its vertices.
+            if (shading == ShadingMode::Gouraud)
+                for (std::size_t li = 0; li < lights.size(); ++li) {
+                    const PunctualLight& l = lights[li];
+                    if (l.type != PunctualLight::Type::Spot || !l.hasCone || l.sample >= 0) continue;
+                    std::size_t vertices = 0, lit = 0;
+                    bool interior = false;
+                    for (const Sample& s : samples[oi]) {
+                        const Reach r = reachOf(l, s, o.material, scene.render.twoSided);
+                        if (s.vertex) {
+                            ++vertices;
+                            lit += r.inCone && r.facing;
+                        } else {
+                            interior |= r.inCone && r.facing;
+                        }
+                    }
+                    if (lit > 0 || vertices == 0) continue;
+                    if (!interior) interior = rayHits(o, l.position, l.direction);
+                    if (!interior) continue;
+                    const std::size_t sceneLight = static_cast<std::size_t>(l.source);
+                    warn({fmt::format("objects.{}.shading", o.source), at},
+                         fmt::format("too coarse for Gouraud shading: none of its {} vertices is inside the cone of {}, which "
+                                     "falls on its faces; Gouraud shading lights the vertices only, so the spot does not show. "
+                                     "Shade it \"phong\", or give it more vertices (e.g. \"subdivisions\")",
+                                     vertices, lightName(sceneLight, scene.lights[sceneLight])));
+                }
+
+            // Shininess 0 with a specular coefficient.
+            if ((model == ReflectionModel::Phong || model == ReflectionModel::BlinnPhong) && o.material.shininess <= 0.0f &&
+                maxChannel(o.material.ks) > 0.0f)
+                warn(materialPaths(o, "shininess"),
+                     fmt::format("shininess 0 with Ks = {}: (R·V)^0 = 1 wherever N·L > 0, so the specular term adds Ks·Is evenly "
+                                 "over the whole lit side instead of a highlight; give a shininess (GL allows 0 to 128; 10 to 100 "
+                                 "make highlights), or Ks = 0",
+                                 vec(o.material.ks)));
+
+            // Most of the visible surface saturates.
+            const Reflection reflection(model, o.microfacet.value_or(scene.render.microfacet));
+            const std::vector<Sample>& ss = samples[oi];
+            const std::size_t stride = std::max<std::size_t>(1, ss.size() / kSaturationSamples);
+            std::size_t visible = 0, saturated = 0;
+            Rgb peak(0.0f);
+            for (std::size_t k = 0; k < ss.size(); k += stride) {
+                const Sample& s = ss[k];
+                if (s.N == Vec3(0.0f)) continue;
+                const Vec3 V = scene.render.viewer == Viewer::Infinite ? backwardAxis(scene.camera) : glm::normalize(scene.camera.eye - s.P);
+                SurfacePoint sp{s.P, s.N, V};
+                if (glm::dot(s.N, V) <= 0.0f) {
+                    if (!scene.render.twoSided) continue;
+                    sp.N = -s.N;
+                }
+                ++visible;
+                const Rgb I = shadePoint(sp, o.material, reflection, lights, scene.ambient);
+                if (maxChannel(I) > 1.0f + kStep) {
+                    ++saturated;
+                    peak = glm::max(peak, I);
+                }
+            }
+            if (visible >= 8 && static_cast<double>(saturated) > kSaturatedShare * static_cast<double>(visible)) {
+                const Rgb base = o.material.ke + o.material.ka * scene.ambient;
+                warn(materialPaths(o, "kd"),
+                     fmt::format("Ke + Ka·A + the lights' terms exceed 1 at {:.0f} % of the visible points of this {} (up to {}), "
+                                 "which clip to a flat colour{}",
+                                 100.0 * static_cast<double>(saturated) / static_cast<double>(visible), o.shape, vec(peak),
+                                 maxChannel(base) >= 1.0f ? fmt::format(": Ke + Ka·A alone is {}", vec(base))
+                                                          : std::string(": lower Kd or Ks, or the lights' intensities")));
+            }
+        }
+    }
+    // One warning per place and message (an OBJ's parts share their entry and material).
+    std::vector<SceneWarning> unique;
+    std::set<std::pair<std::string, std::string>> seen;
+    for (SceneWarning& w : out)
+        if (seen.insert({w.paths.front(), w.message}).second) unique.push_back(std::move(w));
+    return unique;
+}
+
+}  // namespace shadelab

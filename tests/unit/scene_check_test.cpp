@@ -1,0 +1,171 @@
+// The warnings pass (shadelab/scene_check.h): each warning fires on the mistake it is for and
+// stays silent on the same scene made right. The scenes are small: a floor (the xz-plane,
+// facing +y, 8 × 8) or a sphere, and one or two lights.
+#include <gtest/gtest.h>
+
+#include <string>
+
+#include <shadelab/scene_check.h>
+#include <shadelab/scene_json.h>
+
+using namespace shadelab;
+
+namespace {
+
+std::vector<SceneWarning> check(const std::string& json) { return checkScene(parseScene(json, "t.json", ".")); }
+
+// The warnings whose first path is `path`.
+int count(const std::vector<SceneWarning>& ws, const std::string& path, const std::string& word = "") {
+    int n = 0;
+    for (const SceneWarning& w : ws) n += w.paths.front() == path && w.message.find(word) != std::string::npos;
+    return n;
+}
+
+std::string all(const std::vector<SceneWarning>& ws) {
+    std::string s;
+    for (const SceneWarning& w : ws) s += w.paths.front() + ": " + w.message + "\n";
+    return s;
+}
+
+// A floor of 32 × 32 cells under one light (given as JSON), seen from above, Phong-shaded.
+std::string floorUnder(const std::string& light, const std::string& extra = "") {
+    return R"({"camera": {"eye": [0, 5, 6], "target": [0, 0, 0]}, "lights": [)" + light +
+           R"(], "objects": [{"shape": "plane", "size": 8, "subdivisions": 32, "material": "white_plastic", "shading": "phong")" +
+           extra + "}]}";
+}
+
+}  // namespace
+
+TEST(SceneCheck, TheDemoScenesAreSilent) {
+    const std::string spot = R"({"type": "spot", "position": [0, 4, 0], "direction": [0, -1, 0], "cutoff": 30})";
+    EXPECT_TRUE(check(floorUnder(spot)).empty()) << all(check(floorUnder(spot)));
+    for (const char* f : {"shading.json", "materials.json", "lights.json", "attenuation.json", "teapot.json", "shapes.json"}) {
+        const auto ws = checkScene(loadSceneFile(std::string(SHADELAB_SOURCE_DIR) + "/scenes/" + f));
+        EXPECT_TRUE(ws.empty()) << f << ":\n" << all(ws);
+    }
+}
+
+TEST(SceneCheck, ACutoffInRadiansIsNamed) {
+    // 0.5 rad = 0.5 × 180/π = 28.6479°.
+    const auto ws = check(floorUnder(R"({"type": "spot", "position": [0, 4, 0], "direction": [0, -1, 0], "cutoff": 0.5})"));
+    ASSERT_EQ(count(ws, "lights.0.cutoff", "did you mean 28.6°"), 1) << all(ws);
+    // 2° and more is a narrow cone someone may mean.
+    EXPECT_EQ(count(check(floorUnder(R"({"type": "spot", "position": [0, 4, 0], "direction": [0, -1, 0], "cutoff": 2})")),
+                    "lights.0.cutoff"),
+              0);
+    EXPECT_EQ(count(check(floorUnder(R"({"type": "spot", "position": [0, 4, 0], "direction": [0, -1, 0], "cutoff": 0})")),
+                    "lights.0.cutoff", "lights nothing"),
+              1);
+}
+
+TEST(SceneCheck, ASpotPointingAwayReachesNothing) {
+    const auto up = check(floorUnder(R"({"type": "spot", "position": [0, 4, 0], "direction": [0, 1, 0], "cutoff": 30})"));
+    EXPECT_EQ(count(up, "lights.0.direction", "contains no point of any object"), 1) << all(up);
+    // 4 units above a floor that reaches 4 units out: a 30° cone (radius 4·tan 30° = 2.3) lands on it.
+    EXPECT_TRUE(check(floorUnder(R"({"type": "spot", "position": [0, 4, 0], "direction": [0, -1, 0], "cutoff": 30})")).empty());
+    // Aimed off the floor's edge: at (10, 0, 0) from (10, 4, 0), a 20° cone reaches x ≥ 10 − 1.46: none of it.
+    const auto off = check(floorUnder(R"({"type": "spot", "position": [10, 4, 0], "direction": [0, -1, 0], "cutoff": 20})"));
+    EXPECT_EQ(count(off, "lights.0.direction", "no point of any object"), 1) << all(off);
+}
+
+TEST(SceneCheck, ALightBehindEverySurfaceIsNamed) {
+    // Below the floor, which faces up.
+    const auto below = check(floorUnder(R"({"type": "point", "position": [0, -3, 0]})"));
+    EXPECT_EQ(count(below, "lights.0.position", "faces away"), 1) << all(below);
+    EXPECT_TRUE(check(floorUnder(R"({"type": "point", "position": [0, 3, 0]})")).empty());
+    // A directional light travelling up (from below) says which way "direction" goes.
+    const auto dir = check(floorUnder(R"({"type": "directional", "direction": [0, 1, 0]})"));
+    EXPECT_EQ(count(dir, "lights.0.direction", "the way the light travels"), 1) << all(dir);
+    EXPECT_TRUE(check(floorUnder(R"({"type": "directional", "direction": [0, -1, 0]})")).empty());
+    // Two-sided lighting lights the back: then the light below does reach it.
+    EXPECT_TRUE(check(R"({"render": {"two_sided": true}, "lights": [{"type": "point", "position": [0, -3, 0]}],
+                          "objects": [{"shape": "plane", "size": 8, "material": "white_plastic"}]})")
+                    .empty());
+}
+
+TEST(SceneCheck, ALightAttenuatedToNothingIsNamed) {
+    // 3 above the floor: f_att ≤ 1/(1 + 100·9) = 0.0011, × Kd 0.55 < 1/255 everywhere.
+    const auto dim = check(floorUnder(R"({"type": "point", "position": [0, 3, 0], "attenuation": [1, 0, 100]})"));
+    EXPECT_EQ(count(dim, "lights.0.attenuation", "below 1/255"), 1) << all(dim);
+    // c = 1: f_att = 1/9 at the centre, × 0.55 = 0.061: seen.
+    EXPECT_TRUE(check(floorUnder(R"({"type": "point", "position": [0, 3, 0], "attenuation": [1, 0, 1]})")).empty());
+}
+
+TEST(SceneCheck, AnObjectNoLightReachesIsNamed) {
+    // A spot on the floor (cone radius 4·tan 20° = 1.46) and a sphere 3 units to the side.
+    const std::string scene = R"({"camera": {"eye": [0, 5, 6], "target": [0, 0, 0]},
+        "lights": [{"type": "spot", "position": [0, 4, 0], "direction": [0, -1, 0], "cutoff": 20}],
+        "objects": [{"shape": "plane", "size": 8, "subdivisions": 32, "material": "white_plastic"},
+                    {"shape": "sphere", "radius": 0.5, "material": "red_plastic", "transform": {"translate": [3, 0.5, 0]}}]})";
+    const auto ws = check(scene);
+    EXPECT_EQ(count(ws, "objects.1", "no light reaches this sphere"), 1) << all(ws);
+    EXPECT_EQ(count(ws, "objects.0"), 0) << all(ws);
+    // Widen the cone to 45° (radius 4): the sphere is inside it.
+    std::string wide = scene;
+    wide.replace(wide.find("\"cutoff\": 20"), 12, "\"cutoff\": 45");
+    EXPECT_TRUE(check(wide).empty()) << all(check(wide));
+}
+
+TEST(SceneCheck, AGouraudFloorTooCoarseForItsSpotIsNamed) {
+    // The plane of 1 cell has its 4 vertices at (±4, 0, ±4): outside a 20° cone from 4 above
+    // (radius 1.46), which falls on its one face. Gouraud lights the corners only: the spot vanishes.
+    const std::string spot = R"({"type": "spot", "position": [0, 4, 0], "direction": [0, -1, 0], "cutoff": 20})";
+    const std::string coarse = R"({"lights": [)" + spot +
+                               R"(], "objects": [{"shape": "plane", "size": 8, "material": "white_plastic", "shading": "gouraud"}]})";
+    const auto ws = check(coarse);
+    EXPECT_EQ(count(ws, "objects.0.shading", "none of its 4 vertices"), 1) << all(ws);
+    // Phong lights every pixel; 32 × 32 cells put vertices under the cone: both are right.
+    std::string phong = coarse;
+    phong.replace(phong.find("gouraud"), 7, "phong");
+    EXPECT_TRUE(check(phong).empty()) << all(check(phong));
+    std::string fine = coarse;
+    fine.replace(fine.find("\"size\": 8"), 9, "\"size\": 8, \"subdivisions\": 32");
+    EXPECT_TRUE(check(fine).empty()) << all(check(fine));
+}
+
+TEST(SceneCheck, AMaterialThatSaturatesIsNamed) {
+    // Ka·A = 0.5 and Kd·Id·(N·L) up to 2: the sum passes 1 over most of the lit half and more.
+    const std::string hot = R"({"camera": {"eye": [0, 0, 5], "target": [0, 0, 0]}, "ambient": [0.5, 0.5, 0.5],
+        "materials": {"hot": {"ka": [1, 1, 1], "kd": [1, 1, 1], "ks": [0, 0, 0]}},
+        "lights": [{"type": "point", "position": [0, 0, 5], "id": [2, 2, 2]}],
+        "objects": [{"shape": "sphere", "material": "hot"}]})";
+    const auto ws = check(hot);
+    EXPECT_EQ(count(ws, "materials.hot.kd", "exceed 1 at"), 1) << all(ws);
+    // Id = 0.4 and A = 0.1: at most 0.1 + 0.4 = 0.5.
+    std::string mild = hot;
+    mild.replace(mild.find("\"id\": [2, 2, 2]"), 15, "\"id\": [0.4, 0.4, 0.4]");
+    mild.replace(mild.find("\"ambient\": [0.5, 0.5, 0.5]"), 26, "\"ambient\": [0.1, 0.1, 0.1]");
+    EXPECT_TRUE(check(mild).empty()) << all(check(mild));
+}
+
+TEST(SceneCheck, ShininessZeroWithSpecularIsNamed) {
+    const std::string flat = R"({"materials": {"m": {"kd": [0.5, 0.5, 0.5], "ks": [0.5, 0.5, 0.5], "shininess": 0}},
+        "lights": [{"type": "point", "position": [2, 2, 5]}], "objects": [{"shape": "sphere", "material": "m"}]})";
+    const auto ws = check(flat);
+    EXPECT_EQ(count(ws, "materials.m.shininess", "(R·V)^0 = 1"), 1) << all(ws);
+    // An inline material is named at the object.
+    const auto inl = check(R"({"lights": [{"type": "point", "position": [2, 2, 5]}],
+        "objects": [{"shape": "sphere", "material": {"kd": [0.5, 0.5, 0.5], "ks": [0.5, 0.5, 0.5], "shininess": 0}}]})");
+    EXPECT_EQ(count(inl, "objects.0.material.shininess"), 1) << all(inl);
+    // Shininess 30, or Ks 0, or a model without an exponent (Lambert): silent.
+    std::string ok = flat;
+    ok.replace(ok.find("\"shininess\": 0"), 14, "\"shininess\": 30");
+    EXPECT_TRUE(check(ok).empty()) << all(check(ok));
+    std::string lambert = flat;
+    lambert.replace(lambert.find("\"objects\""), 9, "\"render\": {\"reflection\": \"lambert\"}, \"objects\"");
+    EXPECT_TRUE(check(lambert).empty()) << all(check(lambert));
+}
+
+TEST(SceneCheck, WarningsAreLocatedInTheFile) {
+    // locateInSceneFile points at the value the warning names, or at an override.
+    const std::string file = std::string(SHADELAB_SOURCE_DIR) + "/examples/slides/spot.json";
+    std::string chosen;
+    const std::string at = locateInSceneFile(file, {}, {"lights.0.cutoff"}, &chosen);
+    EXPECT_EQ(chosen, "lights.0.cutoff");
+    EXPECT_NE(at.find("spot.json:9:"), std::string::npos) << at;
+    const SceneOverride set{"lights.0.cutoff", "0.5"};
+    EXPECT_NE(locateInSceneFile(file, {&set, 1}, {"lights.0.cutoff"}).find("(--set lights.0.cutoff)"), std::string::npos);
+    // A path the file does not give falls back to the next one, then to the enclosing value.
+    locateInSceneFile(file, {}, {"materials.white_plastic.kd", "objects.0.material"}, &chosen);
+    EXPECT_EQ(chosen, "objects.0.material");
+}
