@@ -32,7 +32,11 @@ const char* lightName(const PunctualLight& l) {
     return nameOf(l.type).data();  // the table's names are literals
 }
 
-void printEvaluation(const ProbeResult& r, const Evaluation& e, Rgb clamped, const std::string& indent) {
+bool isZero(Rgb c) { return c.r == 0.0f && c.g == 0.0f && c.b == 0.0f; }
+
+// One evaluation of eq. 10.7, a line per term. `brief`: rows that are 0 left out, and a light
+// that adds nothing in one line that says why.
+void printEvaluation(const ProbeResult& r, const Evaluation& e, Rgb clamped, const std::string& indent, bool brief) {
     const ReflectionModel m = r.reflection.model;
     fmt::print("{}P = {}   N = {}   V = {}\n", indent, v3(e.at.P), v3(e.at.N), v3(e.at.V));
     const char* diffuse = m == ReflectionModel::OrenNayar ? "Kd·Id·(N·L)·ON" : "Kd·Id·(N·L)";
@@ -42,6 +46,12 @@ void printEvaluation(const ProbeResult& r, const Evaluation& e, Rgb clamped, con
         std::string what = fmt::format("light {} ({}", i, lightName(l));
         if (l.sample >= 0) what += fmt::format(" {} of light {}", l.sample, l.source);
         what += ")";
+        const LightWhy why = explainLight(l, t);
+        const std::string because = describe(why);
+        if (brief && isZero(t.ambient) && isZero(t.diffuse) && isZero(t.specular)) {
+            fmt::print("{}{}: adds nothing{}\n", indent, what, because.empty() ? "" : ": " + because);
+            continue;
+        }
         fmt::print("{}{}: L = {}", indent, what, v3(t.inc.L));
         if (l.type != PunctualLight::Type::Directional) fmt::print("  D = {:.4f}", t.inc.distance);
         fmt::print("  f_att = {:.5f}  f_spot = {:.5f}  N·L = {:.5f}{}\n", t.inc.fAtt, t.inc.fSpot, t.NoL,
@@ -49,33 +59,36 @@ void printEvaluation(const ProbeResult& r, const Evaluation& e, Rgb clamped, con
                    : t.occluder >= 0
                        ? fmt::format("  in shadow: object {} blocks it (no diffuse, no specular)", t.occluder)
                        : std::string("  in shadow: the segment to the light is blocked (no diffuse, no specular)"));
+        if (!because.empty() && why.zero != LightWhy::Zero::Shadowed) fmt::print("{}    {}\n", indent, because);
+        const bool specular = !(brief && isZero(t.specular));
         switch (m) {
             case ReflectionModel::Phong:
-                fmt::print("{}    R = {}  R·V = {:.5f}  (R·V)^n = {:.6f}\n", indent, v3(t.R), t.RoV, t.specFactor);
+                if (specular) fmt::print("{}    R = {}  R·V = {:.5f}  (R·V)^n = {:.6f}\n", indent, v3(t.R), t.RoV, t.specFactor);
                 break;
             case ReflectionModel::OrenNayar:
                 fmt::print("{}    ON = A + B·max(0, cos(φi−φr))·sin a·tan b = {:.5f}\n", indent, t.orenNayar);
                 [[fallthrough]];
             case ReflectionModel::BlinnPhong:
-                fmt::print("{}    H = {}  N·H = {:.5f}  (N·H)^n = {:.6f}\n", indent, v3(t.H), t.NoH, t.specFactor);
+                if (specular) fmt::print("{}    H = {}  N·H = {:.5f}  (N·H)^n = {:.6f}\n", indent, v3(t.H), t.NoH, t.specFactor);
                 break;
             case ReflectionModel::CookTorrance:
+                if (!specular) break;
                 fmt::print("{}    H = {}  N·H = {:.5f}  N·V = {:.5f}  V·H = {:.5f}\n", indent, v3(t.H), t.NoH, t.NoV, t.VoH);
                 fmt::print("{}    D = {:.5f}  G = {:.5f}  F = {}\n", indent, t.D, t.G, v3(t.F));
                 break;
             case ReflectionModel::Lambert: break;
         }
-        fmt::print("{}    f_att·f_spot·Ka·Ia             = {}\n", indent, v3(t.ambient));
-        fmt::print("{}    f_att·f_spot·{:<18}= {}\n", indent, diffuse, v3(t.diffuse));
-        fmt::print("{}    f_att·f_spot·{:<18}= {}\n", indent, specularSymbol(m), v3(t.specular));
+        if (!(brief && isZero(t.ambient))) fmt::print("{}    f_att·f_spot·Ka·Ia             = {}\n", indent, v3(t.ambient));
+        if (!(brief && isZero(t.diffuse))) fmt::print("{}    f_att·f_spot·{:<18}= {}\n", indent, diffuse, v3(t.diffuse));
+        if (specular) fmt::print("{}    f_att·f_spot·{:<18}= {}\n", indent, specularSymbol(m), v3(t.specular));
     }
-    fmt::print("{}Ke                               = {}\n", indent, v3(e.emission));
-    fmt::print("{}Ka·A                             = {}\n", indent, v3(e.globalAmbient));
+    if (!(brief && isZero(e.emission))) fmt::print("{}Ke                               = {}\n", indent, v3(e.emission));
+    if (!(brief && isZero(e.globalAmbient))) fmt::print("{}Ka·A                             = {}\n", indent, v3(e.globalAmbient));
     fmt::print("{}I = Ke + Ka·A + Σ(…)             = {}\n", indent, v3(e.sum));
     fmt::print("{}clamped                          = {}\n", indent, v3(clamped));
 }
 
-void printHuman(const ProbeResult& r) {
+void printHuman(const ProbeResult& r, bool brief) {
     fmt::print("pixel ({}, {}): ", r.x, r.y);
     if (!r.hit) {
         fmt::print("no surface; background {} → 8-bit ({}, {}, {})\n", v3(r.background), r.rgb8[0], r.rgb8[1], r.rgb8[2]);
@@ -101,20 +114,20 @@ void printHuman(const ProbeResult& r) {
     switch (r.shading) {
         case ShadingMode::Phong:
             fmt::print("Phong shading: N interpolated from the vertex normals and renormalized, lit here:\n");
-            printEvaluation(r, r.evaluations[0], r.evaluationsClamped[0], "  ");
+            printEvaluation(r, r.evaluations[0], r.evaluationsClamped[0], "  ", brief);
             break;
         case ShadingMode::Flat:
             fmt::print("flat shading: the whole face has one colour, lit {}:\n",
                        r.flatSource == FlatSource::Provoking ? "at its last vertex with that vertex's normal (GL's rule)"
                                                               : "at its centroid with the face normal (the chapter's rule)");
-            printEvaluation(r, r.evaluations[0], r.evaluationsClamped[0], "  ");
+            printEvaluation(r, r.evaluations[0], r.evaluationsClamped[0], "  ", brief);
             break;
         case ShadingMode::Gouraud:
             fmt::print("Gouraud shading: the three vertices are lit, clamped, and interpolated with weights "
                        "({:.5f}, {:.5f}, {:.5f}):\n", r.weights.x, r.weights.y, r.weights.z);
             for (int k = 0; k < 3; ++k) {
                 fmt::print("  vertex {} (weight {:.5f}):\n", k, r.weights[k]);
-                printEvaluation(r, r.evaluations[k], r.evaluationsClamped[k], "    ");
+                printEvaluation(r, r.evaluations[k], r.evaluationsClamped[k], "    ", brief);
             }
             if (!r.texture) fmt::print("Σ weightᵢ·clampedᵢ                 = {}\n", v3(r.color));
             break;
@@ -127,6 +140,7 @@ void printHuman(const ProbeResult& r) {
         fmt::print("  rest + texel × diffuse = {}\n", v3(r.color));
     }
     fmt::print("8-bit{}: ({}, {}, {})\n", r.srgb ? " (sRGB-encoded)" : "", r.rgb8[0], r.rgb8[1], r.rgb8[2]);
+    fmt::print("why: {}\n", describe(dominantTerm(r)));
 }
 
 }  // namespace
@@ -138,14 +152,20 @@ Command addProbe(CLI::App& app) {
         "made its colour; the 8-bit value is what `shadelab render` writes there.\n"
         "Examples:\n"
         "  shadelab probe scenes/shading.json --pixel 450,130\n"
-        "  shadelab probe scenes/shading.json --pixel 450,130 --shading gouraud --json");
+        "  shadelab probe scenes/shading.json --pixel 450,130 --brief\n"
+        "  shadelab probe scenes/shading.json --pixel 450,130 --shading gouraud --json\n"
+        "Each light says why its terms are zero where they are (outside the cone, with the angle\n"
+        "beside the cutoff; facing away; in shadow; attenuated), and the last line names the term\n"
+        "that makes most of the colour.");
     auto opts = std::make_shared<SceneOptions>();
     auto pixel = std::make_shared<std::string>();
     auto asJson = std::make_shared<bool>(false);
+    auto brief = std::make_shared<bool>(false);
     addSceneOptions(*cmd, *opts, false);
     cmd->add_option("--pixel", *pixel, "The pixel X,Y (row 0 at the top)")->required();
     cmd->add_flag("--json", *asJson, "Print one JSON object (schema: docs/probe.schema.json)");
-    return {cmd, [opts, pixel, asJson] {
+    cmd->add_flag("--brief", *brief, "Leave out the terms that are 0; a light that adds nothing in one line that says why");
+    return {cmd, [opts, pixel, asJson, brief] {
                 // Two integers that fit an image side (sscanf's %d would wrap 99999999999 silently).
                 long long xl = 0, yl = 0;
                 char tail = 0;
@@ -158,7 +178,7 @@ Command addProbe(CLI::App& app) {
                 const Scene scene = loadScene(*opts);
                 const ProbeResult r = probePixel(scene, x, y, opts->simd);
                 if (*asJson) fmt::print("{}\n", probeToJson(r).dump(2));
-                else printHuman(r);
+                else printHuman(r, *brief);
                 return 0;
             }};
 }

@@ -53,6 +53,26 @@ static std::string enumLabel(std::string_view name) {
     return ko == n || std::strcmp(ko, n.c_str()) == 0 ? n : n + " (" + ko + ")";
 }
 
+// The probe's closing line (DominantTerm) in the panel's language.
+static std::string dominantText(const DominantTerm& d) {
+    const double share = 100.0 * d.share;
+    switch (d.kind) {
+        case DominantTerm::Kind::None: return tr("black: every term is 0");
+        case DominantTerm::Kind::Emission: return fmt::format(fmt::runtime(tr("mostly the emission Ke ({:.0f} % of I)")), share);
+        case DominantTerm::Kind::GlobalAmbient:
+            return fmt::format(fmt::runtime(tr("mostly the global ambient term Ka·A ({:.0f} % of I)")), share);
+        case DominantTerm::Kind::Ambient:
+            return fmt::format(fmt::runtime(tr("mostly the ambient term of light {} ({:.0f} % of I)")), d.light, share);
+        case DominantTerm::Kind::Diffuse:
+            return fmt::format(fmt::runtime(tr("mostly the diffuse term of light {} ({:.0f} % of I): {} = {:.3g}")), d.light, share, d.factor,
+                               d.factorValue);
+        case DominantTerm::Kind::Specular:
+            return fmt::format(fmt::runtime(tr("mostly the specular term of light {} ({:.0f} % of I): {} = {:.3g}")), d.light, share,
+                               d.factor, d.factorValue);
+    }
+    return {};
+}
+
 static void tooltip(const char* english) {
     if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", tr(english));
 }
@@ -480,14 +500,14 @@ void App::panelProbe() {
             if (b.w >= 380 && b.h >= 150 && (!best || b.w * b.h > best->w * best->h)) best = &b;
         ImVec2 pos, size;
         if (best) {
-            size = ImVec2(std::min(620.0f, best->w - 20), best->h - 20);
+            size = ImVec2(std::min(800.0f, best->w - 20), best->h - 20);  // room for the "why" column
             pos = ImVec2(best->x + 0.5f * (best->w - size.x), best->y + 10);
         } else {
             int x0 = 0, x1 = 0;
             paneColumns(static_cast<std::size_t>(probe_.pane), static_cast<int>(vw), x0, x1);
             const float clickX = vx + static_cast<float>(x0 + probe_.x);
             const bool right = clickX < panelWidth_ + 0.5f * areaW;
-            size = ImVec2(std::min(560.0f, areaW * 0.5f - 10.0f), H - 20.0f);
+            size = ImVec2(std::min(720.0f, areaW * 0.5f - 10.0f), H - 20.0f);
             pos = ImVec2(right ? W - size.x - 10.0f : panelWidth_ + 10.0f, 10.0f);
         }
         ImGui::SetNextWindowPos(pos, ImGuiCond_Always);
@@ -559,10 +579,27 @@ void App::panelProbe() {
                 }
                 ImGui::EndTable();
             }
+            // Why a light's terms are zero where they are, and a spot's angle beside its cutoff:
+            // a line for each light that has something to say.
+            for (const LightTerms& t : ev.lights) {
+                const LightWhy why = explainLight(r.lights[static_cast<std::size_t>(t.index)], t);
+                const char* reason = why.zero == LightWhy::Zero::OutsideCone ? tr("outside the cone")
+                                     : why.zero == LightWhy::Zero::FacingAway ? tr("faces away (N·L ≤ 0)")
+                                     : why.zero == LightWhy::Zero::Shadowed   ? tr("in shadow")
+                                     : why.zero == LightWhy::Zero::Faint      ? tr("too faint (below 1/255)")
+                                                                              : "";
+                const std::string angle =
+                    why.spotAngle >= 0.0f
+                        ? fmt::format(fmt::runtime(tr("{:.1f}° from the spot axis, cutoff {:.4g}°")), why.spotAngle, why.cutoff)
+                        : std::string();
+                if (!*reason && angle.empty()) continue;
+                ImGui::TextWrapped("%s %d: %s%s%s", tr("light"), t.index, reason, *reason && !angle.empty() ? "; " : "", angle.c_str());
+            }
             ImGui::Text("%s (%.4f %.4f %.4f)", tr("sum"), ev.sum.r, ev.sum.g, ev.sum.b);
         }
         ImGui::Text("%s (%.4f %.4f %.4f) → %s (%.4f %.4f %.4f)", tr("colour"), r.color.r, r.color.g, r.color.b, tr("clamped"), r.clamped.r,
                     r.clamped.g, r.clamped.b);
+        ImGui::TextWrapped("%s: %s", tr("why"), dominantText(dominantTerm(r)).c_str());
     }
     ImGui::Text("%s (%u, %u, %u)", tr("8-bit"), r.rgb8[0], r.rgb8[1], r.rgb8[2]);
     ImGui::PushStyleColor(ImGuiCol_Text, ImGui::GetStyleColorVec4(ImGuiCol_TextDisabled));

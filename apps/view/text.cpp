@@ -17,6 +17,18 @@ std::vector<std::string> missing;
 const std::map<std::string_view, const char*>& table() {
     static const std::map<std::string_view, const char*> t = {
         {" (faces away)", " (등지고 있음)"},
+        {"black: every term is 0", "검정: 모든 항이 0"},
+        {"faces away (N·L ≤ 0)", "등지고 있음 (N·L ≤ 0)"},
+        {"{:.1f}° from the spot axis, cutoff {:.4g}°", "스폿 축에서 {:.1f}°, 차단각 {:.4g}°"},
+        {"in shadow", "그림자 속"},
+        {"mostly the ambient term of light {} ({:.0f} % of I)", "주로 광원 {}의 주변광 항 (I의 {:.0f} %)"},
+        {"mostly the diffuse term of light {} ({:.0f} % of I): {} = {:.3g}", "주로 광원 {}의 난반사 항 (I의 {:.0f} %): {} = {:.3g}"},
+        {"mostly the emission Ke ({:.0f} % of I)", "주로 방출 Ke (I의 {:.0f} %)"},
+        {"mostly the global ambient term Ka·A ({:.0f} % of I)", "주로 전역 주변광 항 Ka·A (I의 {:.0f} %)"},
+        {"mostly the specular term of light {} ({:.0f} % of I): {} = {:.3g}", "주로 광원 {}의 정반사 항 (I의 {:.0f} %): {} = {:.3g}"},
+        {"outside the cone", "원뿔 밖"},
+        {"too faint (below 1/255)", "너무 약함 (1/255 미만)"},
+        {"why", "이유"},
         {" (in shadow)", " (그림자 속)"},
         {" (in shadow of object)", " (그림자를 드리운 물체)"},
         {"(N·H)^n against the angle between N and H", "N과 H 사이 각도에 따른 (N·H)^n"},

@@ -84,4 +84,42 @@ struct ProbeResult {
 /// RenderOptions::simd). Throws InputError when the pixel is outside the image.
 ProbeResult probePixel(const Scene& scene, int x, int y, std::string_view simd = "auto");
 
+/// Why one light's terms at one evaluation are what they are: the spot's angle beside its
+/// cutoff, and, where its diffuse and specular terms are zero (or too small to see), the reason.
+struct LightWhy {
+    enum class Zero {
+        None,         ///< it lights the point
+        OutsideCone,  ///< f_spot = 0: the angle between −L and the spot axis exceeds the cutoff
+        FacingAway,   ///< N·L ≤ 0: the surface faces away from the light
+        Shadowed,     ///< render.shadows: something lies between
+        Faint,        ///< in the cone and facing it, but attenuated: its terms are below 1/255
+    };
+    Zero zero = Zero::None;
+    float spotAngle = -1.0f;  ///< degrees between −L and the spot axis (lights with a cone; else −1)
+    float cutoff = -1.0f;     ///< the cone's half-angle in degrees (else −1)
+    float attenuation = 1.0f; ///< f_att·f_spot
+};
+LightWhy explainLight(const PunctualLight& light, const LightTerms& terms);
+/// One line for people: "outside the cone: 34.2° from the spot axis, cutoff 20°"; "" for None
+/// on a light without a cone.
+std::string describe(const LightWhy& why);
+/// "outside_cone", "facing_away", "shadowed", "faint", or "lit" (for JSON).
+std::string_view nameOf(LightWhy::Zero zero);
+
+/// The term that makes most of the pixel's colour: its share of I (the sum of its channels over
+/// the sum of I's; Gouraud: weighted by the vertices' weights), and the factor that shaped it.
+struct DominantTerm {
+    enum class Kind { None, Emission, GlobalAmbient, Ambient, Diffuse, Specular };
+    Kind kind = Kind::None;  ///< None: every term is 0 (or no surface)
+    int light = -1;          ///< Ambient, Diffuse, Specular: the light (index into ProbeResult::lights)
+    float share = 0.0f;      ///< of I, in [0, 1]
+    const char* factor = "";  ///< "N·L", "(R·V)^n", "(N·H)^n", "D" (Cook–Torrance), or "" (emission, ambient)
+    float factorValue = 0.0f;  ///< at the evaluation (Gouraud: the heaviest vertex)
+};
+DominantTerm dominantTerm(const ProbeResult& r);
+/// "mostly the specular term of light 0 (71 % of I): (R·V)^n = 0.99"; "black: every term is 0".
+std::string describe(const DominantTerm& d);
+/// "emission", "global_ambient", "ambient", "diffuse", "specular", "none" (for JSON).
+std::string_view nameOf(DominantTerm::Kind kind);
+
 }  // namespace shadelab

@@ -12,7 +12,7 @@ using J = nlohmann::ordered_json;
 
 J vec(Vec3 v) { return J::array({v.x, v.y, v.z}); }
 
-J terms(const LightTerms& t, const Reflection& r, bool shadows) {
+J terms(const LightTerms& t, const PunctualLight& l, const Reflection& r, bool shadows) {
     J j;
     j["L"] = vec(t.inc.L);
     j["D"] = t.inc.distance;  // 0 for directional lights (no position)
@@ -49,10 +49,18 @@ J terms(const LightTerms& t, const Reflection& r, bool shadows) {
         j["shadowed"] = t.shadowed;
         if (t.shadowed && t.occluder >= 0) j["occluder"] = t.occluder;
     }
+    // Why its terms are what they are (probe.h: LightWhy).
+    const LightWhy why = explainLight(l, t);
+    j["why"] = std::string(nameOf(why.zero));
+    if (why.spotAngle >= 0.0f) {
+        j["spot_angle"] = why.spotAngle;
+        j["cutoff"] = why.cutoff;
+    }
+    if (const std::string note = describe(why); !note.empty()) j["note"] = note;
     return j;
 }
 
-J evaluation(const Evaluation& e, Rgb clamped, const Reflection& r, bool shadows) {
+J evaluation(const Evaluation& e, Rgb clamped, const std::vector<PunctualLight>& ls, const Reflection& r, bool shadows) {
     J j;
     j["P"] = vec(e.at.P);
     j["N"] = vec(e.at.N);
@@ -60,7 +68,7 @@ J evaluation(const Evaluation& e, Rgb clamped, const Reflection& r, bool shadows
     j["emission"] = vec(e.emission);
     j["global_ambient"] = vec(e.globalAmbient);
     J lights = J::array();
-    for (const auto& t : e.lights) lights.push_back(terms(t, r, shadows));
+    for (std::size_t i = 0; i < e.lights.size(); ++i) lights.push_back(terms(e.lights[i], ls[i], r, shadows));
     j["lights"] = lights;
     j["sum"] = vec(e.sum);
     j["clamped"] = vec(clamped);
@@ -116,10 +124,10 @@ J probeToJson(const ProbeResult& r) {
         else e["direction"] = vec(l.direction);
         if (r.shading == ShadingMode::Gouraud) {
             J per = J::array();
-            for (const auto& ev : r.evaluations) per.push_back(terms(ev.lights[i], r.reflection, r.shadows));
+            for (const auto& ev : r.evaluations) per.push_back(terms(ev.lights[i], l, r.reflection, r.shadows));
             e["per_vertex"] = per;
         } else {
-            e["terms"] = terms(r.evaluations[0].lights[i], r.reflection, r.shadows);
+            e["terms"] = terms(r.evaluations[0].lights[i], l, r.reflection, r.shadows);
         }
         lights.push_back(e);
     }
@@ -158,7 +166,7 @@ J probeToJson(const ProbeResult& r) {
     if (r.shading == ShadingMode::Gouraud) {
         J vertices = J::array();
         for (std::size_t k = 0; k < 3; ++k) {
-            J vj = evaluation(r.evaluations[k], r.evaluationsClamped[k], r.reflection, r.shadows);
+            J vj = evaluation(r.evaluations[k], r.evaluationsClamped[k], r.lights, r.reflection, r.shadows);
             vj["weight"] = r.weights[static_cast<int>(k)];
             vertices.push_back(vj);
         }
@@ -195,6 +203,18 @@ J probeToJson(const ProbeResult& r) {
     j["color"] = vec(r.color);
     j["clamped"] = vec(r.clamped);
     j["rgb8"] = {r.rgb8[0], r.rgb8[1], r.rgb8[2]};
+    // The term that makes most of the colour (probe.h: DominantTerm).
+    const DominantTerm d = dominantTerm(r);
+    J dj;
+    dj["term"] = std::string(nameOf(d.kind));
+    if (d.light >= 0) dj["light"] = d.light;
+    dj["share"] = d.share;
+    if (*d.factor) {
+        dj["factor"] = d.factor;
+        dj["factor_value"] = d.factorValue;
+    }
+    dj["text"] = describe(d);
+    j["dominant"] = dj;
     return j;
 }
 

@@ -1,7 +1,11 @@
 #include <shadelab/probe.h>
 
-
 #include <shadelab/error.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include <fmt/format.h>
 
 #include "render/frame.h"
 
@@ -146,6 +150,141 @@ ProbeResult probePixel(const Scene& scene, int x, int y, std::string_view simd) 
     r.clamped = saturate(r.color);
     k.toBytes(&r.color[0], 1, f.srgb, r.rgb8.data());
     return r;
+}
+
+// ----- explanations ------------------------------------------------------------------------
+
+namespace {
+
+constexpr float kStep = 1.0f / 255.0f;
+constexpr double kDegrees = 180.0 / 3.14159265358979323846;
+
+float channels(Rgb c) { return c.r + c.g + c.b; }
+
+}  // namespace
+
+LightWhy explainLight(const PunctualLight& light, const LightTerms& t) {
+    LightWhy w;
+    w.attenuation = t.inc.fAtt * t.inc.fSpot;
+    if (light.hasCone) {
+        const float cosAngle = glm::clamp(glm::dot(-t.inc.L, light.direction), -1.0f, 1.0f);
+        w.spotAngle = static_cast<float>(std::acos(cosAngle) * kDegrees);
+        w.cutoff = static_cast<float>(std::acos(glm::clamp(light.cosCutoff, -1.0f, 1.0f)) * kDegrees);
+    }
+    if (t.inc.fSpot <= 0.0f) w.zero = LightWhy::Zero::OutsideCone;
+    else if (t.NoL <= 0.0f) w.zero = LightWhy::Zero::FacingAway;
+    else if (t.shadowed) w.zero = LightWhy::Zero::Shadowed;
+    else if (std::max({t.diffuse.r, t.diffuse.g, t.diffuse.b, t.specular.r, t.specular.g, t.specular.b}) < kStep &&
+             w.attenuation < 1.0f && light.sample < 0)  // an area light's samples add up: each alone may be faint
+        w.zero = LightWhy::Zero::Faint;
+    return w;
+}
+
+std::string describe(const LightWhy& w) {
+    const std::string angle = w.spotAngle >= 0.0f
+                                  ? fmt::format("{:.1f}° from the spot axis, cutoff {:.4g}°", w.spotAngle, w.cutoff)
+                                  : std::string();
+    const std::string also = angle.empty() ? std::string() : fmt::format("; {}", angle);
+    switch (w.zero) {
+        case LightWhy::Zero::OutsideCone: return fmt::format("outside the cone: {} (f_spot = 0: no ambient, diffuse or specular)", angle);
+        case LightWhy::Zero::FacingAway: return fmt::format("facing away (N·L ≤ 0): no diffuse, no specular{}", also);
+        case LightWhy::Zero::Shadowed: return fmt::format("in shadow: no diffuse, no specular{}", also);
+        case LightWhy::Zero::Faint:
+            return fmt::format("attenuated to f_att·f_spot = {:.3g}: its diffuse and specular terms are below 1/255{}", w.attenuation, also);
+        case LightWhy::Zero::None: return angle.empty() ? std::string() : fmt::format("inside the cone: {}", angle);
+    }
+    return {};
+}
+
+std::string_view nameOf(LightWhy::Zero z) {
+    switch (z) {
+        case LightWhy::Zero::OutsideCone: return "outside_cone";
+        case LightWhy::Zero::FacingAway: return "facing_away";
+        case LightWhy::Zero::Shadowed: return "shadowed";
+        case LightWhy::Zero::Faint: return "faint";
+        case LightWhy::Zero::None: break;
+    }
+    return "lit";
+}
+
+DominantTerm dominantTerm(const ProbeResult& r) {
+    DominantTerm d;
+    if (!r.hit || r.evaluations.empty()) return d;
+    // Each evaluation's weight in the pixel: Gouraud's vertex weights, else 1.
+    std::vector<float> weight(r.evaluations.size(), 1.0f);
+    if (r.shading == ShadingMode::Gouraud)
+        for (std::size_t v = 0; v < weight.size() && v < 3; ++v) weight[v] = r.weights[static_cast<int>(v)];
+    const std::size_t nl = r.evaluations.front().lights.size();
+    // Terms in a fixed order: Ke, Ka·A, then per light ambient, diffuse, specular.
+    std::vector<float> amount(2 + 3 * nl, 0.0f);
+    float total = 0.0f;
+    for (std::size_t e = 0; e < r.evaluations.size(); ++e) {
+        const Evaluation& ev = r.evaluations[e];
+        const float w = weight[e];
+        amount[0] += w * channels(ev.emission);
+        amount[1] += w * channels(ev.globalAmbient);
+        for (std::size_t i = 0; i < nl && i < ev.lights.size(); ++i) {
+            amount[2 + 3 * i] += w * channels(ev.lights[i].ambient);
+            amount[3 + 3 * i] += w * channels(ev.lights[i].diffuse);
+            amount[4 + 3 * i] += w * channels(ev.lights[i].specular);
+        }
+    }
+    for (float a : amount) total += a;
+    const std::size_t best = static_cast<std::size_t>(std::max_element(amount.begin(), amount.end()) - amount.begin());
+    if (!(total > 0.0f) || !(amount[best] > 0.0f)) return d;
+    d.share = amount[best] / total;
+    if (best == 0) d.kind = DominantTerm::Kind::Emission;
+    else if (best == 1) d.kind = DominantTerm::Kind::GlobalAmbient;
+    else {
+        d.light = static_cast<int>((best - 2) / 3);
+        d.kind = (best - 2) % 3 == 0 ? DominantTerm::Kind::Ambient : (best - 2) % 3 == 1 ? DominantTerm::Kind::Diffuse
+                                                                                          : DominantTerm::Kind::Specular;
+        // The factor at the evaluation that weighs most.
+        const std::size_t e = static_cast<std::size_t>(std::max_element(weight.begin(), weight.end()) - weight.begin());
+        const LightTerms& t = r.evaluations[e].lights[static_cast<std::size_t>(d.light)];
+        if (d.kind == DominantTerm::Kind::Diffuse) {
+            d.factor = "N·L";
+            d.factorValue = t.NoL;
+        } else if (d.kind == DominantTerm::Kind::Specular) {
+            switch (r.reflection.model) {
+                case ReflectionModel::Phong: d.factor = "(R·V)^n", d.factorValue = t.specFactor; break;
+                case ReflectionModel::BlinnPhong:
+                case ReflectionModel::OrenNayar: d.factor = "(N·H)^n", d.factorValue = t.specFactor; break;
+                case ReflectionModel::CookTorrance:
+                    d.factor = "D";
+                    d.factorValue = t.D;
+                    break;
+                case ReflectionModel::Lambert: break;
+            }
+        }
+    }
+    return d;
+}
+
+std::string describe(const DominantTerm& d) {
+    const std::string share = fmt::format("{:.0f} % of I", 100.0 * d.share);
+    const std::string factor = *d.factor ? fmt::format(": {} = {:.3g}", d.factor, d.factorValue) : std::string();
+    switch (d.kind) {
+        case DominantTerm::Kind::None: return "black: every term is 0";
+        case DominantTerm::Kind::Emission: return fmt::format("mostly the emission Ke ({})", share);
+        case DominantTerm::Kind::GlobalAmbient: return fmt::format("mostly the global ambient term Ka·A ({})", share);
+        case DominantTerm::Kind::Ambient: return fmt::format("mostly the ambient term of light {}, f_att·f_spot·Ka·Ia ({})", d.light, share);
+        case DominantTerm::Kind::Diffuse: return fmt::format("mostly the diffuse term of light {} ({}){}", d.light, share, factor);
+        case DominantTerm::Kind::Specular: return fmt::format("mostly the specular term of light {} ({}){}", d.light, share, factor);
+    }
+    return {};
+}
+
+std::string_view nameOf(DominantTerm::Kind k) {
+    switch (k) {
+        case DominantTerm::Kind::Emission: return "emission";
+        case DominantTerm::Kind::GlobalAmbient: return "global_ambient";
+        case DominantTerm::Kind::Ambient: return "ambient";
+        case DominantTerm::Kind::Diffuse: return "diffuse";
+        case DominantTerm::Kind::Specular: return "specular";
+        case DominantTerm::Kind::None: break;
+    }
+    return "none";
 }
 
 }  // namespace shadelab

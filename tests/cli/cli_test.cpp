@@ -510,3 +510,32 @@ TEST_F(Cli, WarningsAreLocatedAndCanBeSilencedOrFatal) {
     EXPECT_EQ(p.code, 0);
     EXPECT_THAT(p.out, HasSubstr("warning: lights.0.cutoff"));
 }
+
+// The probe says why a light adds nothing (the spot of scenes/lights.json, aimed at the middle,
+// seen from a floor point at the left: 66.3° off its axis, cutoff 28°), --brief leaves the zero
+// rows out, and the last line (and the JSON's "dominant") names the term that makes the colour.
+TEST_F(Cli, TheProbeExplainsItsZeros) {
+    const std::string scene = std::string(SHADELAB_SOURCE_DIR) + "/scenes/lights.json";
+    const RunResult full = run("probe " + scene + " --pixel 120,200");
+    ASSERT_EQ(full.code, 0) << full.out;
+    EXPECT_THAT(full.out, HasSubstr("    outside the cone: 66.3° from the spot axis, cutoff 28° (f_spot = 0: no ambient, diffuse or specular)\n"));
+    EXPECT_THAT(full.out, HasSubstr("= (0.0000, 0.0000, 0.0000)"));
+    EXPECT_THAT(full.out, HasSubstr("\nwhy: mostly the diffuse term of light 0 (93 % of I): N·L = 0.626\n"));
+    const RunResult brief = run("probe " + scene + " --pixel 120,200 --brief");
+    ASSERT_EQ(brief.code, 0) << brief.out;
+    EXPECT_THAT(brief.out, HasSubstr("  light 1 (spot): adds nothing: outside the cone: 66.3° from the spot axis, cutoff 28°"));
+    EXPECT_THAT(brief.out, Not(HasSubstr("(0.0000, 0.0000, 0.0000)")));
+    EXPECT_THAT(brief.out, HasSubstr("8-bit: (79, 68, 49)\n"));  // the same pixel, the same answer
+    EXPECT_THAT(full.out, HasSubstr("8-bit: (79, 68, 49)\n"));
+    const RunResult json = run("probe " + scene + " --pixel 120,200 --json");
+    ASSERT_EQ(json.code, 0);
+    const nlohmann::json j = nlohmann::json::parse(json.out);
+    const nlohmann::json& spot = j["lights"][1]["terms"];
+    EXPECT_EQ(spot["why"], "outside_cone");
+    EXPECT_NEAR(spot["spot_angle"].get<double>(), 66.33, 0.01);
+    EXPECT_NEAR(spot["cutoff"].get<double>(), 28.0, 1e-4);
+    EXPECT_EQ(j["lights"][0]["terms"]["why"], "lit");
+    EXPECT_EQ(j["dominant"]["term"], "diffuse");
+    EXPECT_EQ(j["dominant"]["light"], 0);
+    EXPECT_EQ(j["dominant"]["text"], "mostly the diffuse term of light 0 (93 % of I): N·L = 0.626");
+}

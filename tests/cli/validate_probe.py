@@ -18,6 +18,7 @@ cases = [
     ("scenes/shading.json", "450,130", []),                       # gouraud
     ("scenes/shading.json", "5,5", []),                           # background
     ("scenes/lights.json", "830,100", []),                        # area light samples
+    ("scenes/lights.json", "120,200", []),                        # a spot that adds nothing: outside its cone
     ("scenes/lights.json", "500,200", ["--shading", "gouraud"]),  # gouraud with every light type
     ("scenes/microfacet-comparison.json", "1020,150", []),        # cook-torrance
     ("scenes/roughness-sweep.json", "700,330", []),               # ggx + smith

@@ -180,3 +180,118 @@ TEST(Probe, BackgroundAndOutside) {
     EXPECT_THROW(probePixel(s, 72, 0), InputError);
     EXPECT_THROW(probePixel(s, 0, -1), InputError);
 }
+
+// ----- why the terms are what they are ----------------------------------------------------
+
+namespace {
+
+// One light's terms at P with normal N (Phong, a white material), and the light as shaded.
+std::pair<PunctualLight, LightTerms> termsAt(const Light& light, Vec3 P, Vec3 N) {
+    const std::vector<PunctualLight> ls = expandLights(std::span<const Light>(&light, 1));
+    Material m;
+    m.kd = Rgb(0.8f);
+    m.ks = Rgb(0.5f);
+    m.shininess = 20;
+    const SurfacePoint s{P, N, glm::normalize(Vec3(0, 5, 5) - P)};
+    return {ls[0], lightTerms(s, m, Reflection(ReflectionModel::Phong), ls[0], 0)};
+}
+
+}  // namespace
+
+TEST(ProbeWhy, ASpotSaysItsAngleBesideItsCutoff) {
+    // A spot 4 above the origin pointing down, the floor point (3, 0, 0): −L = (3, −4, 0)/5, so
+    // −L·S = 4/5 and the angle is acos(0.8) = 36.87°.
+    SpotLight sp;
+    sp.position = {0, 4, 0};
+    sp.direction = {0, -1, 0};
+    sp.cutoff = 20;
+    sp.color = {Rgb(0.0f), Rgb(1.0f), Rgb(1.0f)};
+    auto [l, t] = termsAt(sp, {3, 0, 0}, {0, 1, 0});
+    LightWhy w = explainLight(l, t);
+    EXPECT_EQ(w.zero, LightWhy::Zero::OutsideCone);
+    EXPECT_NEAR(w.spotAngle, 36.8699f, 1e-3f);
+    EXPECT_NEAR(w.cutoff, 20.0f, 1e-3f);
+    EXPECT_EQ(describe(w), "outside the cone: 36.9° from the spot axis, cutoff 20° (f_spot = 0: no ambient, diffuse or specular)");
+    // A 40° cone holds it: lit, and the angle is still said.
+    sp.cutoff = 40;
+    std::tie(l, t) = termsAt(sp, {3, 0, 0}, {0, 1, 0});
+    w = explainLight(l, t);
+    EXPECT_EQ(w.zero, LightWhy::Zero::None);
+    EXPECT_EQ(describe(w), "inside the cone: 36.9° from the spot axis, cutoff 40°");
+    EXPECT_EQ(nameOf(w.zero), "lit");
+}
+
+TEST(ProbeWhy, FacingAwayAndFaintAreNamed) {
+    // A point light below a floor that faces up: N·L = −1.
+    PointLight below;
+    below.position = {0, -2, 0};
+    below.color = {Rgb(0.0f), Rgb(1.0f), Rgb(1.0f)};
+    auto [l, t] = termsAt(below, {0, 0, 0}, {0, 1, 0});
+    EXPECT_EQ(explainLight(l, t).zero, LightWhy::Zero::FacingAway);
+    EXPECT_EQ(describe(explainLight(l, t)), "facing away (N·L ≤ 0): no diffuse, no specular");
+    // 3 above with attenuation c = 100: f_att = 1/(1 + 900) = 0.00111; Kd·Id·N·L = 0.8 · 0.00111
+    // = 0.00089 < 1/255 = 0.0039, and the specular term is at most 0.5 · 0.00111.
+    PointLight dim;
+    dim.position = {0, 3, 0};
+    dim.color = {Rgb(0.0f), Rgb(1.0f), Rgb(1.0f)};
+    dim.attenuation = {1, 0, 100};
+    std::tie(l, t) = termsAt(dim, {0, 0, 0}, {0, 1, 0});
+    const LightWhy w = explainLight(l, t);
+    EXPECT_EQ(w.zero, LightWhy::Zero::Faint);
+    EXPECT_NEAR(w.attenuation, 1.0f / 901.0f, 1e-6f);
+    EXPECT_EQ(describe(w), "attenuated to f_att·f_spot = 0.00111: its diffuse and specular terms are below 1/255");
+    // c = 1: f_att = 1/10, diffuse 0.08: lit, nothing to say.
+    dim.attenuation = {1, 0, 1};
+    std::tie(l, t) = termsAt(dim, {0, 0, 0}, {0, 1, 0});
+    EXPECT_EQ(explainLight(l, t).zero, LightWhy::Zero::None);
+    EXPECT_EQ(describe(explainLight(l, t)), "");
+}
+
+TEST(ProbeWhy, TheDominantTermIsTheLargestShareOfI) {
+    // An object lit by emission alone: Ke = 0.5, nothing else. The dominant term is Ke, 100 %.
+    Scene s;
+    s.image = {32, 32, Rgb(0.0f)};
+    s.ambient = Rgb(0.0f);
+    Object o;
+    o.shape = "sphere";
+    o.mesh = makeSphere(1.0f, 24, 12);
+    o.material.ke = Rgb(0.5f);
+    o.material.ka = o.material.kd = Rgb(0.0f);
+    s.objects.push_back(o);
+    ProbeResult r = probePixel(s, 16, 16);
+    ASSERT_TRUE(r.hit);
+    DominantTerm d = dominantTerm(r);
+    EXPECT_EQ(d.kind, DominantTerm::Kind::Emission);
+    EXPECT_FLOAT_EQ(d.share, 1.0f);
+    EXPECT_EQ(describe(d), "mostly the emission Ke (100 % of I)");
+    // Nothing at all: black.
+    s.objects[0].material.ke = Rgb(0.0f);
+    EXPECT_EQ(describe(dominantTerm(probePixel(s, 16, 16))), "black: every term is 0");
+    // The probe scene's pixels, each mode: the share is the term's channels over I's, computed
+    // here from the result's own terms.
+    const Scene ps = probeScene();
+    for (ShadingMode mode : {ShadingMode::Phong, ShadingMode::Flat, ShadingMode::Gouraud}) {
+        Scene m = ps;
+        m.render.shading = mode;
+        r = probePixel(m, 36, 27);
+        ASSERT_TRUE(r.hit);
+        d = dominantTerm(r);
+        ASSERT_NE(d.kind, DominantTerm::Kind::None);
+        double part = 0, total = 0;
+        for (std::size_t e = 0; e < r.evaluations.size(); ++e) {
+            const Evaluation& ev = r.evaluations[e];
+            const double w = mode == ShadingMode::Gouraud ? r.weights[static_cast<int>(e)] : 1.0;
+            auto sum = [](Rgb c) { return double(c.r) + c.g + c.b; };
+            total += w * (sum(ev.emission) + sum(ev.globalAmbient));
+            for (const LightTerms& t : ev.lights) total += w * (sum(t.ambient) + sum(t.diffuse) + sum(t.specular));
+            if (d.light >= 0) {
+                const LightTerms& t = ev.lights[static_cast<std::size_t>(d.light)];
+                part += w * sum(d.kind == DominantTerm::Kind::Diffuse ? t.diffuse
+                                : d.kind == DominantTerm::Kind::Specular ? t.specular : t.ambient);
+            }
+        }
+        if (d.light >= 0) EXPECT_NEAR(d.share, part / total, 1e-5) << static_cast<int>(mode);
+        EXPECT_GT(d.share, 0.0f);
+        EXPECT_LE(d.share, 1.0f);
+    }
+}
