@@ -110,7 +110,6 @@ add_library(shadelab_core STATIC
     $<$<BOOL:${SHADELAB_WITH_HIGHWAY}>:src/render/kernels_simd.cpp>
     src/render/render.cpp
     src/render/probe.cpp
-    src/render/scene_check.cpp
     src/render/occlusion.cpp
     src/render/pathtrace.cpp
     src/util/buffer.cpp
@@ -150,6 +149,8 @@ endif()
 add_library(shadelab_io STATIC
     src/io/json_locate.cpp
     src/io/scene_json.cpp
+    src/io/scene_check.cpp
+    src/io/probe_text.cpp
     src/io/obj.cpp
     src/io/model.cpp
     src/io/gltf.cpp

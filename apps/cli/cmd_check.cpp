@@ -29,6 +29,10 @@ Command addCheck(CLI::App& app) {
                 SceneOptions quiet = *opts;
                 quiet.noWarnings = true;  // printed once, below
                 const Scene scene = loadScene(quiet);
+                if (opts->noWarnings) {  // read and checked for errors only
+                    fmt::print("{}: read without errors (--no-warnings: the warnings pass left out)\n", opts->scene);
+                    return 0;
+                }
                 const std::size_t n = printWarnings(*opts, scene);
                 if (n == 0) fmt::print("{}: no warnings\n", opts->scene);
                 else fmt::print("{}: {} warning{}\n", opts->scene, n, n == 1 ? "" : "s");

@@ -41,7 +41,11 @@ Command addGallery(CLI::App& app) {
     cmd->add_option("--label-size", o->labelSize, "Panel label size in pixels (default 12, or 30 on a slide); the heading scales with it")
         ->check(CLI::Range(6, 200));
     cmd->add_option("--threads", o->threads, "Worker threads for the CPU renderer (0: one per core)")->check(CLI::Range(0, 1024));
-    return {cmd, [o, only, slide] {
+    auto noWarnings = std::make_shared<bool>(false), warningsAsErrors = std::make_shared<bool>(false);
+    cmd->add_flag("--no-warnings", *noWarnings, "Do not look for plausible mistakes in the panels' scenes (see `shadelab check --help`)");
+    cmd->add_flag("--warnings-as-errors", *warningsAsErrors, "A warning about a panel's scene stops the gallery with exit status 2");
+    return {cmd, [o, only, slide, noWarnings, warningsAsErrors] {
+                o->program = programName();
                 if (o->sceneDir.empty()) {
                     o->sceneDir = std::filesystem::exists("scenes/gallery/figures.json") ? "scenes/gallery"
                                                                                          : detail::findDataDir("scenes/gallery");
@@ -55,9 +59,10 @@ Command addGallery(CLI::App& app) {
                     else if (*slide == "4:3") o->slideWidth = 1440, o->slideHeight = 1080;
                     else {
                         int w = 0, h = 0, end = 0;
-                        if (std::sscanf(slide->c_str(), "%dx%d%n", &w, &h, &end) != 2 || end != static_cast<int>(slide->size()) ||
-                            w > 16384 || h > 16384)
+                        if (std::sscanf(slide->c_str(), "%dx%d%n", &w, &h, &end) != 2 || end != static_cast<int>(slide->size()))
                             throw InputError(fmt::format("--slide {}: expected 16:9, 4:3 or WxH in pixels (e.g. 1920x1080)", *slide));
+                        if (w > 8192 || h > 8192)
+                            throw InputError(fmt::format("--slide {}: at most 8192 pixels a side", *slide));
                         o->slideWidth = w, o->slideHeight = h;
                     }
                     if (o->slideWidth < 320 || o->slideHeight < 240)
@@ -85,6 +90,12 @@ Command addGallery(CLI::App& app) {
                     }
                     std::fflush(stderr);
                 };
+                if (!*noWarnings) {
+                    o->warn = [terminal, fatal = *warningsAsErrors](const std::string& line) {
+                        std::fprintf(stderr, "%sshadelab: %s\n", terminal ? "\r\033[K" : "", oneLine(line).c_str());
+                        if (fatal) throw InputError("a warning above, and --warnings-as-errors");
+                    };
+                }
                 const GalleryResult r = makeGallery(*o);
                 fmt::print("{} files in {}; open {}/index.html\n", r.files.size(), o->outDir, o->outDir);
                 return 0;

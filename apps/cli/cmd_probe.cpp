@@ -1,5 +1,7 @@
 // shadelab probe: the illumination equation at one pixel, term by term, in the chapter's
 // symbols (Ka·Ia, Kd·Id·(N·L), Ks·Is·(R·V)^n, …), or as JSON (docs/probe.md).
+#include <algorithm>
+#include <cmath>
 #include <memory>
 
 #include <fmt/format.h>
@@ -32,7 +34,8 @@ const char* lightName(const PunctualLight& l) {
     return nameOf(l.type).data();  // the table's names are literals
 }
 
-bool isZero(Rgb c) { return c.r == 0.0f && c.g == 0.0f && c.b == 0.0f; }
+// A row that prints as (0.0000, 0.0000, 0.0000).
+bool isZero(Rgb c) { return std::max({std::abs(c.r), std::abs(c.g), std::abs(c.b)}) < 0.00005f; }
 
 // One evaluation of eq. 10.7, a line per term. `brief`: rows that are 0 left out, and a light
 // that adds nothing in one line that says why.
@@ -48,8 +51,25 @@ void printEvaluation(const ProbeResult& r, const Evaluation& e, Rgb clamped, con
         what += ")";
         const LightWhy why = explainLight(l, t);
         const std::string because = describe(why);
+        // After an area light's last sample: the sums of its samples' terms.
+        auto areaSum = [&] {
+            if (l.sample < 0 || (i + 1 < e.lights.size() && r.lights[i + 1].source == l.source)) return;
+            Rgb amb(0.0f), dif(0.0f), spec(0.0f);
+            std::size_t n = 0;
+            for (std::size_t k = i + 1; k-- > 0 && r.lights[k].source == l.source && r.lights[k].sample >= 0;) {
+                amb += e.lights[k].ambient;
+                dif += e.lights[k].diffuse;
+                spec += e.lights[k].specular;
+                ++n;
+            }
+            std::string sums;
+            for (const auto& [name, v] : {std::pair<const char*, Rgb>{"ambient", amb}, {"diffuse", dif}, {"specular", spec}})
+                if (!(brief && isZero(v))) sums += fmt::format("  Σ {} = {}", name, v3(v));
+            fmt::print("{}area light {} ({} samples):{}\n", indent, l.source, n, sums.empty() ? std::string("  adds nothing") : sums);
+        };
         if (brief && isZero(t.ambient) && isZero(t.diffuse) && isZero(t.specular)) {
             fmt::print("{}{}: adds nothing{}\n", indent, what, because.empty() ? "" : ": " + because);
+            areaSum();
             continue;
         }
         fmt::print("{}{}: L = {}", indent, what, v3(t.inc.L));
@@ -81,6 +101,7 @@ void printEvaluation(const ProbeResult& r, const Evaluation& e, Rgb clamped, con
         if (!(brief && isZero(t.ambient))) fmt::print("{}    f_att·f_spot·Ka·Ia             = {}\n", indent, v3(t.ambient));
         if (!(brief && isZero(t.diffuse))) fmt::print("{}    f_att·f_spot·{:<18}= {}\n", indent, diffuse, v3(t.diffuse));
         if (specular) fmt::print("{}    f_att·f_spot·{:<18}= {}\n", indent, specularSymbol(m), v3(t.specular));
+        areaSum();
     }
     if (!(brief && isZero(e.emission))) fmt::print("{}Ke                               = {}\n", indent, v3(e.emission));
     if (!(brief && isZero(e.globalAmbient))) fmt::print("{}Ka·A                             = {}\n", indent, v3(e.globalAmbient));

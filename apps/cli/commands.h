@@ -44,6 +44,9 @@ std::string oneLine(std::string_view message);
 /// and prints the warnings pass's findings on stderr (unless --no-warnings; with
 /// --warnings-as-errors, any finding is an InputError).
 Scene loadScene(const SceneOptions& o);
+/// How the tool was called (argv[0]: "build/shadelab"), for the commands it prints.
+const std::string& programName();
+void setProgramName(std::string name);
 /// The warnings for a loaded scene, each on one located line on stderr; how many.
 std::size_t printWarnings(const SceneOptions& o, const Scene& scene);
 /// The renderer for --backend. What gl-fixed cannot express is reported (exit 2) before any

@@ -58,6 +58,16 @@ void addSceneOptions(CLI::App& cmd, SceneOptions& o, bool withBackend, bool scen
     cmd.add_flag("--warnings-as-errors", o.warningsAsErrors, "A warning stops the command with exit status 2, nothing written");
 }
 
+namespace {
+std::string& program() {
+    static std::string name = "shadelab";
+    return name;
+}
+}  // namespace
+
+const std::string& programName() { return program(); }
+void setProgramName(std::string name) { program() = std::move(name); }
+
 std::size_t printWarnings(const SceneOptions& o, const Scene& scene) {
     std::vector<SceneOverride> overrides;
     for (const auto& s : o.sets) overrides.push_back(parseOverride(s));
@@ -141,6 +151,7 @@ int main(int argc, char** argv) {
                  "What is built in:  shadelab info",
                  "shadelab"};
     app.require_subcommand(1);
+    if (argc > 0 && argv[0] && *argv[0]) cli::setProgramName(argv[0]);
     app.set_version_flag("--version", SHADELAB_VERSION);
     const std::vector<cli::Command> commands{cli::addRender(app), cli::addProbe(app),
 #ifdef SHADELAB_WITH_GALLERY

@@ -56,6 +56,11 @@ static std::string enumLabel(std::string_view name) {
 // The probe's closing line (DominantTerm) in the panel's language.
 static std::string dominantText(const DominantTerm& d) {
     const double share = 100.0 * d.share;
+    if (d.samples > 1 && d.kind != DominantTerm::Kind::None)
+        return fmt::format(fmt::runtime(tr(d.kind == DominantTerm::Kind::Ambient   ? "mostly the ambient terms of area light {} ({} samples, {:.0f} % of I)"
+                                           : d.kind == DominantTerm::Kind::Diffuse ? "mostly the diffuse terms of area light {} ({} samples, {:.0f} % of I)"
+                                                                                   : "mostly the specular terms of area light {} ({} samples, {:.0f} % of I)")),
+                           d.sceneLight, d.samples, share);
     switch (d.kind) {
         case DominantTerm::Kind::None: return tr("black: every term is 0");
         case DominantTerm::Kind::Emission: return fmt::format(fmt::runtime(tr("mostly the emission Ke ({:.0f} % of I)")), share);

@@ -1,9 +1,10 @@
-// shadelab/gallery.h — every figure of the chapter, rendered, labelled, in one page.
+// shadelab/gallery.h — a gallery of labelled figures, rendered, in one page: the chapter's, or
+// your own.
 //
-// The figures are described by scenes/gallery/figures.json (one entry per image: the figure
-// numbers, captions in English and the chapter's Korean, what to look for, a scene file, and
-// panels, each a set of --set overrides with a label) and the scene files beside it. Text and
-// plots are drawn with cairo and pango. See docs/gallery.md.
+// A gallery is a folder: figures.json (one entry per image: the figure numbers, titles and
+// captions, what to look for, a scene file, and panels, each a set of --set overrides with a
+// label) and the scene files it names. The chapter's is scenes/gallery; examples/slides is a
+// lecture's three slides. Text and plots are drawn with cairo and pango. See docs/gallery.md.
 #pragma once
 
 #include <functional>
@@ -28,6 +29,12 @@ struct GalleryOptions {
     /// The options of this run that the page's reproduce-it commands repeat, each with a
     /// leading space (" --scenes lecture7 --slide 16:9"); empty for the chapter's gallery.
     std::string commandArgs;
+    /// How the reproduce-it commands call the tool: as it was called ("build/shadelab"), so that
+    /// they work as printed from the folder the gallery was made in.
+    std::string program = "shadelab";
+    /// Called with one located line per warning of a panel's scene (shadelab/scene_check.h);
+    /// empty: the warnings are not looked for.
+    std::function<void(const std::string&)> warn;
     /// Called before each image with (done, total, file, title).
     std::function<void(int, int, const std::string&, const std::string&)> progress;
 };

@@ -100,9 +100,7 @@ struct LightWhy {
     float attenuation = 1.0f; ///< f_att·f_spot
 };
 LightWhy explainLight(const PunctualLight& light, const LightTerms& terms);
-/// One line for people: "outside the cone: 34.2° from the spot axis, cutoff 20°"; "" for None
-/// on a light without a cone.
-std::string describe(const LightWhy& why);
+/// (describe(LightWhy), in words, is in probe_json.h: shadelab::io.)
 /// "outside_cone", "facing_away", "shadowed", "faint", or "lit" (for JSON).
 std::string_view nameOf(LightWhy::Zero zero);
 
@@ -111,14 +109,14 @@ std::string_view nameOf(LightWhy::Zero zero);
 struct DominantTerm {
     enum class Kind { None, Emission, GlobalAmbient, Ambient, Diffuse, Specular };
     Kind kind = Kind::None;  ///< None: every term is 0 (or no surface)
-    int light = -1;          ///< Ambient, Diffuse, Specular: the light (index into ProbeResult::lights)
+    int light = -1;          ///< Ambient, Diffuse, Specular: the light (index into ProbeResult::lights; an area light's first sample)
+    int sceneLight = -1;     ///< the scene's light it is (PunctualLight::source)
+    int samples = 1;         ///< an area light: its samples, whose terms count together (then no factor)
     float share = 0.0f;      ///< of I, in [0, 1]
     const char* factor = "";  ///< "N·L", "(R·V)^n", "(N·H)^n", "D" (Cook–Torrance), or "" (emission, ambient)
     float factorValue = 0.0f;  ///< at the evaluation (Gouraud: the heaviest vertex)
 };
 DominantTerm dominantTerm(const ProbeResult& r);
-/// "mostly the specular term of light 0 (71 % of I): (R·V)^n = 0.99"; "black: every term is 0".
-std::string describe(const DominantTerm& d);
 /// "emission", "global_ambient", "ambient", "diffuse", "specular", "none" (for JSON).
 std::string_view nameOf(DominantTerm::Kind kind);
 

@@ -15,6 +15,15 @@
 namespace shadelab {
 
 struct SceneWarning {
+    enum class Kind {
+        NarrowCutoff,      ///< a spot cutoff below 2°
+        LightReachesNone,  ///< a light reaches no object
+        ObjectUnlit,       ///< an object no light reaches
+        TooCoarseGouraud,  ///< a Gouraud object's vertices all outside a spot's cone that falls on it
+        ShininessZero,     ///< shininess 0 with Ks ≠ 0
+        Saturates,         ///< most of an object's visible surface passes 1
+    };
+    Kind kind = Kind::NarrowCutoff;
     /// Key paths of the scene file the warning is about, best first ("materials.shiny.shininess",
     /// then "objects.2.material"): it is located at the first one the file gives.
     std::vector<std::string> paths;

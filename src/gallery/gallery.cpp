@@ -15,6 +15,7 @@
 #include <shadelab/error.h>
 #include <shadelab/pathtrace.h>
 #include <shadelab/png.h>
+#include <shadelab/scene_check.h>
 #include <shadelab/scene_json.h>
 
 #include "gallery/figure.h"
@@ -113,7 +114,22 @@ public:
         for (const auto& s : p.sets) sets.push_back(parseOverride(s));
         sets.push_back({"image.width", std::to_string(f.panelW * p.supersample)});
         sets.push_back({"image.height", std::to_string(f.panelH * p.supersample)});
-        scene = loadSceneFile((fs::path(o_.sceneDir) / sceneOf(f, p)).string(), sets);
+        const std::string file = (fs::path(o_.sceneDir) / sceneOf(f, p)).string();
+        try {
+            scene = loadSceneFile(file, sets);
+        } catch (const InputError& e) {  // located at the panel too: the manifest made the --set
+            throw InputError(fmt::format("{}: {}: {}", p.where, p.path, e.what()));
+        }
+        if (o_.warn) {
+            for (const SceneWarning& w : checkScene(scene)) {
+                // An object lit by light reflected from others (the path tracer's), or unlit on purpose.
+                if (w.kind == SceneWarning::Kind::ObjectUnlit && (p.pathtrace || !p.unlit.empty())) continue;
+                std::string path;
+                const std::string at = locateInSceneFile(file, sets, w.paths, &path);
+                o_.warn(fmt::format("{}: warning: {}: {} (figure {}, panel \"{}\", {})", at, path, w.message, f.numbers.front(), p.label,
+                                    p.where));
+            }
+        }
         if (p.supersample > 1) {
             const Image big = renderer_->render(scene);
             scene.image.width = f.panelW;
@@ -137,7 +153,8 @@ public:
 
     std::string panelCommand(const FigureSpec& f, const PanelSpec& p) const {
         const std::string file = (fs::path(o_.sceneDir) / sceneOf(f, p)).lexically_normal().string();
-        std::string cmd = fmt::format("shadelab render {} -o panel.png --width {} --height {}", quoteArg(file), f.panelW * p.supersample,
+        std::string cmd = fmt::format("{} render {} -o panel.png --width {} --height {}", quoteArg(o_.program), quoteArg(file),
+                                      f.panelW * p.supersample,
                                       f.panelH * p.supersample);
         if (p.pathtrace) cmd += fmt::format(" --backend pathtrace --samples {}", p.samples);
         for (const auto& s : p.sets) cmd += " --set " + quoteArg(s);
@@ -223,6 +240,28 @@ public:
         if (l.caption > 0 && !f.captionEn.empty())
             top += std::ceil(probe.textHeight(escapeMarkup(f.captionEn), width - 2 * l.margin, l.caption)) + l.caption * 0.6;
         return static_cast<int>(top);
+    }
+
+    // A figure whose manifest gives no "panel" size: its first panel scene's aspect, 300 px on
+    // the long side (so that a scene of another shape is not cropped).
+    FigureSpec withPanelSize(const FigureSpec& f) const {
+        if (f.panelGiven || f.panels.empty()) return f;
+        const PanelSpec& p = f.panels.front();
+        std::vector<SceneOverride> sets;
+        for (const auto& s : p.sets) sets.push_back(parseOverride(s));
+        Scene scene;
+        try {
+            scene = loadSceneFile((fs::path(o_.sceneDir) / sceneOf(f, p)).string(), sets);
+        } catch (const InputError& e) {
+            throw InputError(fmt::format("{}: {}: {}", p.where, p.path, e.what()));
+        }
+        FigureSpec sized = f;
+        const double w = scene.image.width, h = scene.image.height, side = 300;
+        sized.panelW = static_cast<int>(std::lround(w >= h ? side : side * w / h));
+        sized.panelH = static_cast<int>(std::lround(w >= h ? side * h / w : side));
+        sized.panelW = std::clamp(sized.panelW, 16, 4096);
+        sized.panelH = std::clamp(sized.panelH, 16, 4096);
+        return sized;
     }
 
     // A slide: the panel size at which `count` cells of figure f (in its columns, at the
@@ -318,11 +357,12 @@ public:
             json data;
             // A slide's panels are rendered at the size that fills it. The cells a figure makes
             // are its panels and (mostly) one per plot; where a plot makes more, it is fitted again.
-            FigureSpec f = spec;
+            const FigureSpec sized = withPanelSize(spec);
+            FigureSpec f = sized;
             std::vector<Cell> cells;
             int count = static_cast<int>(spec.panels.size() + spec.plots.size());
             for (int pass = 0; pass < 2; ++pass) {
-                if (o_.slideWidth > 0) f = fittedToSlide(spec, count);
+                if (o_.slideWidth > 0) f = fittedToSlide(sized, count);
                 data = json::object();
                 cells = figureCells(f, data);
                 if (o_.slideWidth == 0 || static_cast<int>(cells.size()) == count) break;
@@ -333,7 +373,8 @@ public:
             writeImage(file, img, result);
             entry["file"] = file;
             entry["data"] = data;
-            entry["command"] = fmt::format("shadelab gallery -o DIR{} --only {}", o_.commandArgs, quoteArg(f.numbers.front()));
+            entry["command"] = fmt::format("{} gallery -o {}{} --only {}", quoteArg(o_.program), quoteArg(o_.outDir), o_.commandArgs,
+                                           quoteArg(f.numbers.front()));
             // Figures that share an image are also written singly, each with its own cells.
             json singles = json::array();
             if (f.numbers.size() > 1)
@@ -369,7 +410,7 @@ public:
         page.titleKo = manifest_.titleKo;
         page.korean = manifest_.korean;
         page.sceneDir = o_.sceneDir;
-        page.command = "shadelab gallery -o DIR" + o_.commandArgs;
+        page.command = fmt::format("{} gallery -o {}{}", quoteArg(o_.program), quoteArg(o_.outDir), o_.commandArgs);
         page.backend = o_.backend;
         writeText("index.html", pageHtml(list, manifest_.sections, page));
         result.files.push_back("index.html");

@@ -2,6 +2,7 @@
 // file:line:column, the key path, what was expected. Unknown keys are errors too (a typo in
 // "caption_ko" would otherwise silently drop a caption).
 #include <algorithm>
+#include <filesystem>
 #include <fstream>
 #include <set>
 #include <sstream>
@@ -119,6 +120,22 @@ public:
                 fail(join(p, std::to_string(i)), fmt::format("expected {}, got {}", strings ? "a string" : "a number", typeName(v)));
         }
     }
+
+    /// A scene file the manifest names must be there, beside figures.json, before anything renders.
+    void sceneExists(const std::string& scene, const std::string& at) const {
+#ifdef __EMSCRIPTEN__
+        return;  // the page's figure presets: the scenes are in its own data, checked by the native build
+#endif
+        if (scene.empty()) return;
+        const std::filesystem::path folder = std::filesystem::path(file_).parent_path();
+        std::error_code ec;
+        if (!std::filesystem::is_regular_file(folder / scene, ec))
+            fail(at, fmt::format("no scene file \"{}\" in {} (a figure's scenes are found beside figures.json)", scene,
+                                 folder.empty() ? std::string(".") : folder.string()));
+    }
+
+    /// "figures.json:LINE:COLUMN" of the value at `path` (or of the nearest enclosing one).
+    std::string located(const std::string& path) const { return where(path, false); }
 
 private:
     std::string where(const std::string& path, bool atKey) const {
@@ -292,8 +309,10 @@ Manifest readManifest(const std::string& path) {
         s.explain = r.str(f, "explain", where, false);
         s.explainKo = r.str(f, "explain_ko", where, false);
         s.scene = r.str(f, "scene", where, false);
+        r.sceneExists(s.scene, join(where, "scene"));
         s.panelW = pw;
         s.panelH = ph;
+        s.panelGiven = doc.contains("panel") || f.contains("panel");
         if (f.contains("panel")) {
             r.object(f["panel"], join(where, "panel"));
             r.onlyKeys(f["panel"], join(where, "panel"), {"width", "height"});
@@ -312,7 +331,7 @@ Manifest readManifest(const std::string& path) {
                 const std::string pwhere = fmt::format("{}.panels.{}", where, k);
                 r.object(p, pwhere);
                 r.onlyKeys(p, pwhere, {"label", "figure", "caption_en", "caption_ko", "set", "output", "backend", "samples", "scene", "clips",
-                                          "supersample"});
+                                          "unlit", "supersample"});
                 PanelSpec ps;
                 ps.label = r.str(p, "label", pwhere, true);
                 ps.figure = r.str(p, "figure", pwhere, false);
@@ -335,9 +354,15 @@ Manifest readManifest(const std::string& path) {
                     r.fail(join(pwhere, "samples"), "\"samples\" goes with \"backend\": \"pathtrace\"", true);
                 }
                 ps.scene = r.str(p, "scene", pwhere, false);
+                r.sceneExists(ps.scene, join(pwhere, "scene"));
+                ps.where = r.located(pwhere);
+                ps.path = pwhere;
                 ps.clips = r.str(p, "clips", pwhere, false);
                 ps.supersample = r.integer(p, "supersample", pwhere, 1, 1, 4);
                 if (p.contains("clips") && ps.clips.empty()) r.fail(join(pwhere, "clips"), "say why this panel may clip");
+                ps.unlit = r.str(p, "unlit", pwhere, false);
+                if (p.contains("unlit") && ps.unlit.empty())
+                    r.fail(join(pwhere, "unlit"), "say why objects no light reaches are this panel's point");
                 if (s.scene.empty() && ps.scene.empty()) r.fail(pwhere, "a panel needs a \"scene\" (its own or the figure's)");
                 s.panels.push_back(ps);
             }

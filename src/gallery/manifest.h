@@ -17,7 +17,10 @@ struct PanelSpec {
     bool pathtrace = false;  ///< "backend": "pathtrace": the global solution, with `samples` paths a pixel
     int samples = 64;
     std::string clips;  ///< why this panel may clip (the exposure rule's exception); empty: it may not
+    std::string unlit;  ///< why objects no light reaches are the panel's point (no such warning); empty: warn
     int supersample = 1;  ///< rendered at this many times the panel size and box-filtered down (hard edges)
+    std::string where;    ///< "figures.json:LINE:COLUMN" of the panel, for messages about it
+    std::string path;     ///< its key path, "figures.3.panels.1"
 };
 
 struct FigureSpec {
@@ -28,6 +31,7 @@ struct FigureSpec {
     std::vector<PanelSpec> panels;
     std::vector<nlohmann::json> plots;  ///< validated by readManifest: kinds and keys known, types right
     int panelW = 300, panelH = 225;
+    bool panelGiven = false;  ///< the manifest sets "panel" (else the first panel scene's aspect, 300 px on its long side)
     int columns = 4;  ///< cells per row, at most
 };
 

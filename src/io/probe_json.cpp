@@ -53,8 +53,9 @@ J terms(const LightTerms& t, const PunctualLight& l, const Reflection& r, bool s
     const LightWhy why = explainLight(l, t);
     j["why"] = std::string(nameOf(why.zero));
     if (why.spotAngle >= 0.0f) {
-        j["spot_angle"] = why.spotAngle;
-        j["cutoff"] = why.cutoff;
+        // To 1e-4°: the cutoff is stored as its cosine, and comes back as 28.000003 unrounded.
+        j["spot_angle"] = std::round(why.spotAngle * 1e4) / 1e4;
+        j["cutoff"] = std::round(why.cutoff * 1e4) / 1e4;
     }
     if (const std::string note = describe(why); !note.empty()) j["note"] = note;
     return j;
@@ -207,7 +208,11 @@ J probeToJson(const ProbeResult& r) {
     const DominantTerm d = dominantTerm(r);
     J dj;
     dj["term"] = std::string(nameOf(d.kind));
-    if (d.light >= 0) dj["light"] = d.light;
+    if (d.light >= 0) {
+        dj["light"] = d.light;
+        dj["scene_light"] = d.sceneLight;
+        if (d.samples > 1) dj["samples"] = d.samples;
+    }
     dj["share"] = d.share;
     if (*d.factor) {
         dj["factor"] = d.factor;

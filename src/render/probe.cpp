@@ -5,7 +5,6 @@
 #include <algorithm>
 #include <cmath>
 
-#include <fmt/format.h>
 
 #include "render/frame.h"
 
@@ -180,22 +179,6 @@ LightWhy explainLight(const PunctualLight& light, const LightTerms& t) {
     return w;
 }
 
-std::string describe(const LightWhy& w) {
-    const std::string angle = w.spotAngle >= 0.0f
-                                  ? fmt::format("{:.1f}° from the spot axis, cutoff {:.4g}°", w.spotAngle, w.cutoff)
-                                  : std::string();
-    const std::string also = angle.empty() ? std::string() : fmt::format("; {}", angle);
-    switch (w.zero) {
-        case LightWhy::Zero::OutsideCone: return fmt::format("outside the cone: {} (f_spot = 0: no ambient, diffuse or specular)", angle);
-        case LightWhy::Zero::FacingAway: return fmt::format("facing away (N·L ≤ 0): no diffuse, no specular{}", also);
-        case LightWhy::Zero::Shadowed: return fmt::format("in shadow: no diffuse, no specular{}", also);
-        case LightWhy::Zero::Faint:
-            return fmt::format("attenuated to f_att·f_spot = {:.3g}: its diffuse and specular terms are below 1/255{}", w.attenuation, also);
-        case LightWhy::Zero::None: return angle.empty() ? std::string() : fmt::format("inside the cone: {}", angle);
-    }
-    return {};
-}
-
 std::string_view nameOf(LightWhy::Zero z) {
     switch (z) {
         case LightWhy::Zero::OutsideCone: return "outside_cone";
@@ -215,7 +198,12 @@ DominantTerm dominantTerm(const ProbeResult& r) {
     if (r.shading == ShadingMode::Gouraud)
         for (std::size_t v = 0; v < weight.size() && v < 3; ++v) weight[v] = r.weights[static_cast<int>(v)];
     const std::size_t nl = r.evaluations.front().lights.size();
-    // Terms in a fixed order: Ke, Ka·A, then per light ambient, diffuse, specular.
+    // An area light's samples count together, as one light: group g of light i is the first
+    // punctual light of its scene light (itself for the others).
+    std::vector<std::size_t> group(nl);
+    for (std::size_t i = 0; i < nl; ++i)
+        group[i] = i > 0 && i < r.lights.size() && r.lights[i].sample > 0 && r.lights[i].source == r.lights[i - 1].source ? group[i - 1] : i;
+    // Terms in a fixed order: Ke, Ka·A, then per light (group) ambient, diffuse, specular.
     std::vector<float> amount(2 + 3 * nl, 0.0f);
     float total = 0.0f;
     for (std::size_t e = 0; e < r.evaluations.size(); ++e) {
@@ -224,9 +212,10 @@ DominantTerm dominantTerm(const ProbeResult& r) {
         amount[0] += w * channels(ev.emission);
         amount[1] += w * channels(ev.globalAmbient);
         for (std::size_t i = 0; i < nl && i < ev.lights.size(); ++i) {
-            amount[2 + 3 * i] += w * channels(ev.lights[i].ambient);
-            amount[3 + 3 * i] += w * channels(ev.lights[i].diffuse);
-            amount[4 + 3 * i] += w * channels(ev.lights[i].specular);
+            const std::size_t g = group[i];
+            amount[2 + 3 * g] += w * channels(ev.lights[i].ambient);
+            amount[3 + 3 * g] += w * channels(ev.lights[i].diffuse);
+            amount[4 + 3 * g] += w * channels(ev.lights[i].specular);
         }
     }
     for (float a : amount) total += a;
@@ -239,6 +228,10 @@ DominantTerm dominantTerm(const ProbeResult& r) {
         d.light = static_cast<int>((best - 2) / 3);
         d.kind = (best - 2) % 3 == 0 ? DominantTerm::Kind::Ambient : (best - 2) % 3 == 1 ? DominantTerm::Kind::Diffuse
                                                                                           : DominantTerm::Kind::Specular;
+        const std::size_t first = static_cast<std::size_t>(d.light);
+        d.sceneLight = first < r.lights.size() ? r.lights[first].source : d.light;
+        d.samples = static_cast<int>(std::count(group.begin(), group.end(), first));
+        if (d.samples > 1) return d;  // an area light: its samples' factors differ
         // The factor at the evaluation that weighs most.
         const std::size_t e = static_cast<std::size_t>(std::max_element(weight.begin(), weight.end()) - weight.begin());
         const LightTerms& t = r.evaluations[e].lights[static_cast<std::size_t>(d.light)];
@@ -259,20 +252,6 @@ DominantTerm dominantTerm(const ProbeResult& r) {
         }
     }
     return d;
-}
-
-std::string describe(const DominantTerm& d) {
-    const std::string share = fmt::format("{:.0f} % of I", 100.0 * d.share);
-    const std::string factor = *d.factor ? fmt::format(": {} = {:.3g}", d.factor, d.factorValue) : std::string();
-    switch (d.kind) {
-        case DominantTerm::Kind::None: return "black: every term is 0";
-        case DominantTerm::Kind::Emission: return fmt::format("mostly the emission Ke ({})", share);
-        case DominantTerm::Kind::GlobalAmbient: return fmt::format("mostly the global ambient term Ka·A ({})", share);
-        case DominantTerm::Kind::Ambient: return fmt::format("mostly the ambient term of light {}, f_att·f_spot·Ka·Ia ({})", d.light, share);
-        case DominantTerm::Kind::Diffuse: return fmt::format("mostly the diffuse term of light {} ({}){}", d.light, share, factor);
-        case DominantTerm::Kind::Specular: return fmt::format("mostly the specular term of light {} ({}){}", d.light, share, factor);
-    }
-    return {};
 }
 
 std::string_view nameOf(DominantTerm::Kind k) {

@@ -395,7 +395,7 @@ TEST_F(Cli, TheSlideExampleWorksAsPrinted) {
         const shadelab::test::Png slide = shadelab::test::loadPng(out + "/" + file);
         EXPECT_EQ(slide.w, 1920) << file;
         EXPECT_EQ(slide.h, 1080) << file;
-        EXPECT_EQ(f["command"].get<std::string>().rfind("shadelab gallery -o DIR --scenes examples/slides --slide 16:9 --only 7-", 0), 0u)
+        EXPECT_EQ(f["command"].get<std::string>().rfind(bin + " gallery -o " + out + " --scenes examples/slides --slide 16:9 --only 7-", 0), 0u)
             << f["command"];
         for (const auto& p : f["data"]["panels"]) {
             const int x = p["rect"][0], y = p["rect"][1], w = p["rect"][2], h = p["rect"][3];
@@ -404,11 +404,11 @@ TEST_F(Cli, TheSlideExampleWorksAsPrinted) {
             // The label under the panel is drawn 30 px tall (its inked rows: over 20; a page's
             // 12 px labels ink about 11).
             EXPECT_GT(inkHeight(slide, x, x + w, y + h + 2, y + h + 60), 20) << file << " " << p["label"];
-            // The panel's command, as printed, from the folder the gallery was made in.
+            // The panel's command, as printed (the tool as it was called), from the folder the
+            // gallery was made in; only its output file moved.
             std::string cmd = p["command"];
-            ASSERT_EQ(cmd.rfind("shadelab render ", 0), 0u) << cmd;
+            ASSERT_EQ(cmd.rfind(bin + " render ", 0), 0u) << cmd;
             const std::string png = path("panel.png");
-            cmd = bin + cmd.substr(std::string("shadelab").size());
             cmd.replace(cmd.find("-o panel.png"), 12, "-o " + png);
             const RunResult pr = shadelab::test::runCommand("cd " + src + " && " + cmd);
             ASSERT_EQ(pr.code, 0) << cmd << "\n" << pr.out;
@@ -429,7 +429,7 @@ TEST_F(Cli, TheSlideExampleWorksAsPrinted) {
     const std::string html((std::istreambuf_iterator<char>(page)), std::istreambuf_iterator<char>());
     EXPECT_THAT(html, HasSubstr("<h1>Lecture 7 — Shading and light sources</h1>"));
     EXPECT_THAT(html, HasSubstr("Figure 7-1</span>"));
-    EXPECT_THAT(html, HasSubstr("Regenerate: <code>shadelab gallery -o DIR --scenes examples/slides --slide 16:9</code>"));
+    EXPECT_THAT(html, HasSubstr("Regenerate: <code>" + bin + " gallery -o " + out + " --scenes examples/slides --slide 16:9</code>"));
     EXPECT_EQ(html.find("그림"), std::string::npos) << "Korean on a page whose manifest has none";
     EXPECT_EQ(html.find("scenes/gallery"), std::string::npos);
 
@@ -538,4 +538,37 @@ TEST_F(Cli, TheProbeExplainsItsZeros) {
     EXPECT_EQ(j["dominant"]["term"], "diffuse");
     EXPECT_EQ(j["dominant"]["light"], 0);
     EXPECT_EQ(j["dominant"]["text"], "mostly the diffuse term of light 0 (93 % of I): N·L = 0.626");
+}
+
+// Your own manifest: a panel's scene is checked for plausible mistakes like any scene (located
+// in the scene, with the figure and panel), --warnings-as-errors stops it, and without a
+// "panel" size the panels take the scene's aspect (a 900 × 320 scene: 300 × 107, not cropped).
+TEST_F(Cli, AGalleryWarnsAboutItsPanelsScenes) {
+    if (run("gallery --help").code != 0) GTEST_SKIP() << "this build has no gallery";
+    const std::string src = SHADELAB_SOURCE_DIR;
+    fs::create_directories(path("mine"));
+    fs::copy_file(src + "/examples/slides/spot.json", path("mine/spot.json"));
+    fs::copy_file(src + "/scenes/shading.json", path("mine/wide.json"));
+    write("mine/figures.json", R"({"figures": [
+  {"numbers": ["1-1"], "scene": "spot.json",
+   "panels": [{"label": "right", "set": ["lights.0.cutoff=20"]}, {"label": "bad", "set": ["lights.0.cutoff=0.5"]}]},
+  {"numbers": ["1-2"], "panels": [{"label": "wide", "scene": "wide.json"}]}
+]})");
+    const RunResult r = run("gallery --scenes " + path("mine") + " -o " + path("out"));
+    ASSERT_EQ(r.code, 0) << r.out;
+    EXPECT_THAT(r.out, HasSubstr(path("mine/spot.json") + " (--set lights.0.cutoff): warning: lights.0.cutoff: a cone of 0.5°"));
+    EXPECT_THAT(r.out, HasSubstr("(figure 1-1, panel \"bad\", " + path("mine/figures.json") + ":3:66)"));
+    EXPECT_EQ(r.out.find("panel \"right\""), std::string::npos) << r.out;
+    std::ifstream in(path("out") + "/gallery.json");
+    const nlohmann::json g = nlohmann::json::parse(in);
+    const nlohmann::json& rect = g["figures"][1]["data"]["panels"][0]["rect"];
+    EXPECT_EQ(rect[2], 300);
+    EXPECT_EQ(rect[3], 107);  // 300 × 320 / 900 = 106.7
+    EXPECT_EQ(g["figures"][0]["data"]["panels"][0]["rect"][3], 225);  // spot.json is 640 × 480
+    const RunResult fatal = run("gallery --scenes " + path("mine") + " -o " + path("out2") + " --warnings-as-errors");
+    EXPECT_EQ(fatal.code, 2) << fatal.out;
+    EXPECT_FALSE(fs::exists(path("out2") + "/index.html"));
+    const RunResult quiet = run("gallery --scenes " + path("mine") + " -o " + path("out3") + " --no-warnings");
+    EXPECT_EQ(quiet.code, 0);
+    EXPECT_EQ(quiet.out.find("warning"), std::string::npos) << quiet.out;
 }

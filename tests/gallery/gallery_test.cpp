@@ -534,7 +534,17 @@ TEST(GalleryManifest, ErrorsNameFileLineAndColumn) {
         // a panel's "figure" that is not one of the figure's numbers: line 3, column 40
         {"{\"figures\": [\n  {\"numbers\": [\"10-1\"], \"title\": \"t\", \"scene\": \"s.json\",\n   \"panels\": [{\"label\": \"a\", \"figure\": \"10-2\"}]}\n]}",
          ":3:40:", "not one of this figure's numbers"},
+        // a scene file that is not there, found before anything renders: line 3, column 39
+        {"{\"figures\": [\n  {\"numbers\": [\"10-1\"], \"scene\": \"s.json\",\n   \"panels\": [{\"label\": \"a\", \"scene\": \"shadng.json\"}]}\n]}",
+         ":3:39:", "no scene file \"shadng.json\""},
+        // a --set of a panel that the scene refuses: located at the panel, then in the scene
+        {"{\"figures\": [\n  {\"numbers\": [\"10-1\"], \"scene\": \"s.json\",\n   \"panels\": [{\"label\": \"a\", \"set\": [\"lights.0.cutof=3\"]}]}\n]}",
+         ":3:15: figures.0.panels.0: ", "lights.0.cutof"},
     };
+    {
+        std::ofstream s(dir / "s.json");
+        s << R"({"lights": [{"type": "spot", "position": [0, 4, 0], "direction": [0, -1, 0]}], "objects": [{"shape": "sphere"}]})";
+    }
     for (const Case& c : cases) {
         {
             std::ofstream out(dir / "figures.json");

@@ -290,7 +290,9 @@ TEST(ProbeWhy, TheDominantTermIsTheLargestShareOfI) {
                                 : d.kind == DominantTerm::Kind::Specular ? t.specular : t.ambient);
             }
         }
-        if (d.light >= 0) EXPECT_NEAR(d.share, part / total, 1e-5) << static_cast<int>(mode);
+        if (d.light >= 0) {
+            EXPECT_NEAR(d.share, part / total, 1e-5) << static_cast<int>(mode);
+        }
         EXPECT_GT(d.share, 0.0f);
         EXPECT_LE(d.share, 1.0f);
     }

@@ -130,7 +130,7 @@ TEST(SceneCheck, AMaterialThatSaturatesIsNamed) {
         "lights": [{"type": "point", "position": [0, 0, 5], "id": [2, 2, 2]}],
         "objects": [{"shape": "sphere", "material": "hot"}]})";
     const auto ws = check(hot);
-    EXPECT_EQ(count(ws, "materials.hot.kd", "exceed 1 at"), 1) << all(ws);
+    EXPECT_EQ(count(ws, "materials.hot.kd", "exceed 1 over"), 1) << all(ws);
     // Id = 0.4 and A = 0.1: at most 0.1 + 0.4 = 0.5.
     std::string mild = hot;
     mild.replace(mild.find("\"id\": [2, 2, 2]"), 15, "\"id\": [0.4, 0.4, 0.4]");

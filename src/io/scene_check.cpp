@@ -1,5 +1,5 @@
-// Warnings for plausible mistakes (shadelab/scene_check.h; docs/warnings.md says what each
-// tests). The scene is sampled where it is lit: every vertex of every object, with its vertex
+// Warnings for plausible mistakes (shadelab/scene_check.h, in shadelab::io; docs/warnings.md
+// says what each tests). The scene is sampled where it is lit: every vertex of every object, with its vertex
 // normal, and every face's centroid, with the face normal, in world space. A light "reaches" a
 // point when the point is inside its cone, faces it, and receives a diffuse or peak specular
 // term of at least 1/255 (one step of an 8-bit image).
@@ -119,7 +119,10 @@ std::string lightName(std::size_t i, const Light& l) {
 
 std::vector<SceneWarning> checkScene(const Scene& scene) {
     std::vector<SceneWarning> out;
-    auto warn = [&](std::vector<std::string> paths, std::string message) { out.push_back({std::move(paths), std::move(message)}); };
+    using Kind = SceneWarning::Kind;
+    auto warn = [&](Kind kind, std::vector<std::string> paths, std::string message) {
+        out.push_back({kind, std::move(paths), std::move(message)});
+    };
 
     // A spot cutoff below 2°: most likely radians.
     for (std::size_t i = 0; i < scene.lights.size(); ++i) {
@@ -127,10 +130,10 @@ std::vector<SceneWarning> checkScene(const Scene& scene) {
         if (!spot || spot->cutoff >= kNarrowCutoffDegrees) continue;
         const std::string path = fmt::format("lights.{}.cutoff", i);
         if (spot->cutoff <= 0.0f)
-            warn({path}, "cutoff 0°: the cone is a line and lights nothing; the cutoff is the cone's half-angle in degrees "
+            warn(Kind::NarrowCutoff, {path}, "cutoff 0°: the cone is a line and lights nothing; the cutoff is the cone's half-angle in degrees "
                          "(0 to 90, or 180 for no cone)");
         else
-            warn({path}, fmt::format("a cone of {:g}°: the cutoff is in degrees — did you mean {:.1f}° ({:g} radians)?", spot->cutoff,
+            warn(Kind::NarrowCutoff, {path}, fmt::format("a cone of {:g}°: the cutoff is in degrees — did you mean {:.1f}° ({:g} radians)?", spot->cutoff,
                                      spot->cutoff * 180.0 / 3.14159265358979323846, spot->cutoff));
     }
 
@@ -160,7 +163,10 @@ std::vector<SceneWarning> checkScene(const Scene& scene) {
                 lf.inCone |= r.inCone;
                 lf.facing |= r.inCone && r.facing;
                 lf.best = std::max(lf.best, r.term);
-                if (r.term >= kStep) {
+                // A material without diffuse or specular terms (Kd = Ks = 0) is lit as it asks:
+                // the light reaches it.
+                const bool dark = maxChannel(mat.kd) <= 0.0f && maxChannel(mat.ks) <= 0.0f;
+                if (r.term >= kStep || (dark && r.inCone && r.facing)) {
                     lf.reaches = true;
                     objectReached[oi] = true;
                     break;
@@ -177,19 +183,19 @@ std::vector<SceneWarning> checkScene(const Scene& scene) {
         const std::string at = fmt::format("lights.{}", i);
         if (!lf.inCone) {
             const auto* spot = std::get_if<SpotLight>(&l);
-            warn({at + ".direction", at},
+            warn(Kind::LightReachesNone, {at + ".direction", at},
                  fmt::format("{} reaches no object: its cone (cutoff {:g}°, axis {}) contains no point of any object", lightName(i, l),
                              spot ? spot->cutoff : 90.0f, spot ? vec(spot->direction) : std::string("the area's normal")));
         } else if (!lf.facing) {
             const bool directional = std::holds_alternative<DirectionalLight>(l);
-            warn({at + (directional ? ".direction" : ".position"), at},
+            warn(Kind::LightReachesNone, {at + (directional ? ".direction" : ".position"), at},
                  fmt::format("{} reaches no object: every surface it could light faces away from it (N·L ≤ 0 at every point); "
                              "{}",
                              lightName(i, l),
                              directional ? "\"direction\" is the way the light travels: towards the objects, not from them"
                                          : "is it inside an object, or behind the surfaces the camera sees?"));
         } else {
-            warn({at + ".attenuation", at},
+            warn(Kind::LightReachesNone, {at + ".attenuation", at},
                  fmt::format("{} reaches no object: attenuated below 1/255 everywhere (its largest diffuse or specular term on any "
                              "object is {:.2g}); lower \"attenuation\" or raise its intensities",
                              lightName(i, l), lf.best));
@@ -203,8 +209,8 @@ std::vector<SceneWarning> checkScene(const Scene& scene) {
         bool reached = false;
         for (std::size_t oi : members) reached |= objectReached[oi];
         if (!reached && anyReaches)
-            warn({at}, fmt::format("no light reaches this {}: only its emission Ke and the ambient terms light it (in the local model: "
-                                   "shadows aside, no light's cone holds a point of it that faces the light and receives 1/255)",
+            warn(Kind::ObjectUnlit, {at}, fmt::format("no light reaches this {}: only its emission Ke and the ambient terms light it (in the local "
+                                   "model, shadows aside)",
                                    first.shape));
 
         for (std::size_t oi : members) {
@@ -232,7 +238,7 @@ std::vector<SceneWarning> checkScene(const Scene& scene) {
                     if (!interior) interior = rayHits(o, l.position, l.direction);
                     if (!interior) continue;
                     const std::size_t sceneLight = static_cast<std::size_t>(l.source);
-                    warn({fmt::format("objects.{}.shading", o.source), at},
+                    warn(Kind::TooCoarseGouraud, {fmt::format("objects.{}.shading", o.source), at},
                          fmt::format("too coarse for Gouraud shading: none of its {} vertices is inside the cone of {}, which "
                                      "falls on its faces; Gouraud shading lights the vertices only, so the spot does not show. "
                                      "Shade it \"phong\", or give it more vertices (e.g. \"subdivisions\")",
@@ -242,40 +248,74 @@ std::vector<SceneWarning> checkScene(const Scene& scene) {
             // Shininess 0 with a specular coefficient.
             if ((model == ReflectionModel::Phong || model == ReflectionModel::BlinnPhong) && o.material.shininess <= 0.0f &&
                 maxChannel(o.material.ks) > 0.0f)
-                warn(materialPaths(o, "shininess"),
+                warn(Kind::ShininessZero, materialPaths(o, "shininess"),
                      fmt::format("shininess 0 with Ks = {}: (R·V)^0 = 1 wherever N·L > 0, so the specular term adds Ks·Is evenly "
                                  "over the whole lit side instead of a highlight; give a shininess (GL allows 0 to 128; 10 to 100 "
                                  "make highlights), or Ks = 0",
                                  vec(o.material.ks)));
 
-            // Most of the visible surface saturates.
+            // Most of the visible surface saturates: points of each face (its centre and halfway to
+            // each corner, each with its share of the face's area), weighted by area × N·V, the
+            // area the camera sees.
             const Reflection reflection(model, o.microfacet.value_or(scene.render.microfacet));
-            const std::vector<Sample>& ss = samples[oi];
-            const std::size_t stride = std::max<std::size_t>(1, ss.size() / kSaturationSamples);
-            std::size_t visible = 0, saturated = 0;
+            double visible = 0.0, saturated = 0.0;
             Rgb peak(0.0f);
-            for (std::size_t k = 0; k < ss.size(); k += stride) {
-                const Sample& s = ss[k];
-                if (s.N == Vec3(0.0f)) continue;
-                const Vec3 V = scene.render.viewer == Viewer::Infinite ? backwardAxis(scene.camera) : glm::normalize(scene.camera.eye - s.P);
-                SurfacePoint sp{s.P, s.N, V};
-                if (glm::dot(s.N, V) <= 0.0f) {
-                    if (!scene.render.twoSided) continue;
-                    sp.N = -s.N;
-                }
-                ++visible;
-                const Rgb I = shadePoint(sp, o.material, reflection, lights, scene.ambient);
-                if (maxChannel(I) > 1.0f + kStep) {
-                    ++saturated;
-                    peak = glm::max(peak, I);
+            {
+                Mesh storage;
+                const Mesh& m = withVertexNormals(o.mesh, scene.render.normalWeighting, storage);
+                const Mat4 M = modelMatrix(o.transform);
+                const Mat3 NM = glm::inverseTranspose(Mat3(M));
+                const std::size_t nf = m.faceCount(), stride = std::max<std::size_t>(1, nf / kSaturationSamples);
+                std::vector<Vec3> P, N;
+                for (std::size_t f = 0; f < nf; f += stride) {
+                    const std::uint32_t b0 = m.faceStart[f], e0 = m.faceStart[f + 1];
+                    P.clear();
+                    N.clear();
+                    for (std::uint32_t c = b0; c < e0; ++c) {
+                        P.push_back(Vec3(M * Vec4(m.positions[m.corners[c]], 1.0f)));
+                        N.push_back(glm::normalize(NM * m.normals[m.corners[c]]));
+                    }
+                    Vec3 area(0.0f), centre(0.0f), normal(0.0f);  // Newell's area vector, in world space
+                    for (std::size_t k = 0; k < P.size(); ++k) {
+                        area += glm::cross(P[k], P[(k + 1) % P.size()]);
+                        centre += P[k];
+                        normal += N[k];
+                    }
+                    centre /= static_cast<float>(P.size());
+                    const float faceArea = 0.5f * glm::length(area);
+                    if (!(faceArea > 0.0f)) continue;
+                    const Vec3 faceN = area / (2.0f * faceArea);
+                    const bool flat = shading == ShadingMode::Flat;
+                    auto sample = [&](Vec3 p, Vec3 n, float weight) {
+                        if (flat || !(glm::length(n) > 0.0f)) n = faceN;
+                        n = glm::normalize(n);
+                        const Vec3 V =
+                            scene.render.viewer == Viewer::Infinite ? backwardAxis(scene.camera) : glm::normalize(scene.camera.eye - p);
+                        float seen = glm::dot(faceN, V);
+                        if (seen <= 0.0f) {
+                            if (!scene.render.twoSided) return;
+                            n = -n;
+                            seen = -seen;
+                        }
+                        const double w = static_cast<double>(weight) * seen;
+                        visible += w;
+                        const Rgb I = shadePoint(SurfacePoint{p, n, V}, o.material, reflection, lights, scene.ambient);
+                        if (maxChannel(I) > 1.0f + kStep) {
+                            saturated += w;
+                            peak = glm::max(peak, I);
+                        }
+                    };
+                    const float share = faceArea / static_cast<float>(P.size() + 1);
+                    sample(centre, normal, share);
+                    for (std::size_t k = 0; k < P.size(); ++k) sample(0.5f * (centre + P[k]), 0.5f * (normal / static_cast<float>(P.size())) + 0.5f * N[k], share);
                 }
             }
-            if (visible >= 8 && static_cast<double>(saturated) > kSaturatedShare * static_cast<double>(visible)) {
+            if (visible > 0.0 && saturated > kSaturatedShare * visible) {
                 const Rgb base = o.material.ke + o.material.ka * scene.ambient;
-                warn(materialPaths(o, "kd"),
-                     fmt::format("Ke + Ka·A + the lights' terms exceed 1 at {:.0f} % of the visible points of this {} (up to {}), "
-                                 "which clip to a flat colour{}",
-                                 100.0 * static_cast<double>(saturated) / static_cast<double>(visible), o.shape, vec(peak),
+                warn(Kind::Saturates, materialPaths(o, "kd"),
+                     fmt::format("Ke + Ka·A + the lights' terms exceed 1 over {:.0f} % of the visible surface of this {} (up to {}), "
+                                 "which clips to a flat colour{}",
+                                 100.0 * saturated / visible, o.shape, vec(peak),
                                  maxChannel(base) >= 1.0f ? fmt::format(": Ke + Ka·A alone is {}", vec(base))
                                                           : std::string(": lower Kd or Ks, or the lights' intensities")));
             }
