@@ -7,8 +7,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <deque>
 #include <map>
 #include <set>
+#include <span>
 
 #include <fmt/format.h>
 #include <glm/gtc/matrix_inverse.hpp>
@@ -35,25 +37,92 @@ struct Sample {
     bool vertex;  ///< a vertex (else a face centroid)
 };
 
-// The object's sample points in world space.
-std::vector<Sample> samplesOf(const Object& o, NormalWeighting w) {
+// An object in world space: its mesh with vertex normals (eq. 10.9 where it had none) and the
+// matrices that place it. Not copied or moved: `mesh` may point into `storage`.
+struct Placed {
     Mesh storage;
-    const Mesh& m = withVertexNormals(o.mesh, w, storage);
-    const Mat4 M = modelMatrix(o.transform);
-    const Mat3 NM = glm::inverseTranspose(Mat3(M));
+    const Mesh* mesh;
+    Mat4 M;
+    Mat3 NM;  ///< normals transform by M^-T
+    Placed(const Object& o, NormalWeighting w)
+        : mesh(&withVertexNormals(o.mesh, w, storage)), M(modelMatrix(o.transform)), NM(glm::inverseTranspose(Mat3(M))) {}
+    Placed(const Placed&) = delete;
+    Placed& operator=(const Placed&) = delete;
+};
+
+// The object's sample points in world space.
+std::vector<Sample> samplesOf(const Placed& pl) {
+    const Mesh& m = *pl.mesh;
     const std::size_t nv = m.positions.size(), nf = m.faceCount();
     const std::size_t stride = std::max<std::size_t>(1, (nv + nf) / kMaxSamples);
     std::vector<Sample> out;
     out.reserve((nv + nf) / stride + 2);
     auto normal = [&](Vec3 n) {
-        const Vec3 t = NM * n;
+        const Vec3 t = pl.NM * n;
         const float len = glm::length(t);
         return len > 0.0f ? t / len : Vec3(0.0f);
     };
     for (std::size_t i = 0; i < nv; i += stride)
-        out.push_back({Vec3(M * Vec4(m.positions[i], 1.0f)), i < m.normals.size() ? normal(m.normals[i]) : Vec3(0.0f), true});
+        out.push_back({Vec3(pl.M * Vec4(m.positions[i], 1.0f)), i < m.normals.size() ? normal(m.normals[i]) : Vec3(0.0f), true});
     for (std::size_t f = 0; f < nf; f += stride)
-        out.push_back({Vec3(M * Vec4(faceCentroid(m, f), 1.0f)), normal(newellNormal(m, f)), false});
+        out.push_back({Vec3(pl.M * Vec4(faceCentroid(m, f), 1.0f)), normal(newellNormal(m, f)), false});
+    return out;
+}
+
+// How much of an object's visible surface saturates: points of each face (its centre and
+// halfway to each corner, each with its share of the face's area), weighted by area × N·V, the
+// area the camera sees.
+struct Saturation {
+    double visible = 0.0, saturated = 0.0;  ///< weights
+    Rgb peak{0.0f};                          ///< the brightest saturated sum
+};
+
+Saturation saturationOf(const Object& o, const Placed& pl, const Scene& scene, std::span<const PunctualLight> lights,
+                        ShadingMode shading, const Reflection& reflection) {
+    Saturation out;
+    const Mesh& m = *pl.mesh;
+    const std::size_t nf = m.faceCount(), stride = std::max<std::size_t>(1, nf / kSaturationSamples);
+    auto sample = [&](Vec3 p, Vec3 n, Vec3 faceN, float weight) {
+        if (shading == ShadingMode::Flat || !(glm::length(n) > 0.0f)) n = faceN;
+        n = glm::normalize(n);
+        const Vec3 V = scene.render.viewer == Viewer::Infinite ? backwardAxis(scene.camera) : glm::normalize(scene.camera.eye - p);
+        float seen = glm::dot(faceN, V);
+        if (seen <= 0.0f) {
+            if (!scene.render.twoSided) return;
+            n = -n;
+            seen = -seen;
+        }
+        const double w = static_cast<double>(weight) * seen;
+        out.visible += w;
+        const Rgb I = shadePoint(SurfacePoint{p, n, V}, o.material, reflection, lights, scene.ambient);
+        if (maxChannel(I) > 1.0f + kStep) {
+            out.saturated += w;
+            out.peak = glm::max(out.peak, I);
+        }
+    };
+    std::vector<Vec3> P, N;
+    for (std::size_t f = 0; f < nf; f += stride) {
+        P.clear();
+        N.clear();
+        for (std::uint32_t c = m.faceStart[f]; c < m.faceStart[f + 1]; ++c) {
+            P.push_back(Vec3(pl.M * Vec4(m.positions[m.corners[c]], 1.0f)));
+            N.push_back(glm::normalize(pl.NM * m.normals[m.corners[c]]));
+        }
+        Vec3 area(0.0f), centre(0.0f), normal(0.0f);  // Newell's area vector, in world space
+        for (std::size_t k = 0; k < P.size(); ++k) {
+            area += glm::cross(P[k], P[(k + 1) % P.size()]);
+            centre += P[k];
+            normal += N[k];
+        }
+        centre /= static_cast<float>(P.size());
+        const float faceArea = 0.5f * glm::length(area);
+        if (!(faceArea > 0.0f)) continue;
+        const Vec3 faceN = area / (2.0f * faceArea);
+        const float share = faceArea / static_cast<float>(P.size() + 1);
+        sample(centre, normal, faceN, share);
+        for (std::size_t k = 0; k < P.size(); ++k)
+            sample(0.5f * (centre + P[k]), 0.5f * (normal / static_cast<float>(P.size())) + 0.5f * N[k], faceN, share);
+    }
     return out;
 }
 
@@ -141,8 +210,12 @@ std::vector<SceneWarning> checkScene(const Scene& scene) {
     // Objects by the scene file's entry they came from (an OBJ gives several).
     std::map<std::size_t, std::vector<std::size_t>> bySource;
     for (std::size_t oi = 0; oi < scene.objects.size(); ++oi) bySource[scene.objects[oi].source].push_back(oi);
+    std::deque<Placed> placed;  // a deque: its elements stay where they are built
     std::vector<std::vector<Sample>> samples(scene.objects.size());
-    for (std::size_t oi = 0; oi < scene.objects.size(); ++oi) samples[oi] = samplesOf(scene.objects[oi], scene.render.normalWeighting);
+    for (std::size_t oi = 0; oi < scene.objects.size(); ++oi) {
+        placed.emplace_back(scene.objects[oi], scene.render.normalWeighting);
+        samples[oi] = samplesOf(placed.back());
+    }
 
     // Which scene light reaches which object, and for those that reach none, why.
     struct LightFinding {
@@ -254,68 +327,15 @@ std::vector<SceneWarning> checkScene(const Scene& scene) {
                                  "make highlights), or Ks = 0",
                                  vec(o.material.ks)));
 
-            // Most of the visible surface saturates: points of each face (its centre and halfway to
-            // each corner, each with its share of the face's area), weighted by area × N·V, the
-            // area the camera sees.
+            // Most of the visible surface saturates.
             const Reflection reflection(model, o.microfacet.value_or(scene.render.microfacet));
-            double visible = 0.0, saturated = 0.0;
-            Rgb peak(0.0f);
-            {
-                Mesh storage;
-                const Mesh& m = withVertexNormals(o.mesh, scene.render.normalWeighting, storage);
-                const Mat4 M = modelMatrix(o.transform);
-                const Mat3 NM = glm::inverseTranspose(Mat3(M));
-                const std::size_t nf = m.faceCount(), stride = std::max<std::size_t>(1, nf / kSaturationSamples);
-                std::vector<Vec3> P, N;
-                for (std::size_t f = 0; f < nf; f += stride) {
-                    const std::uint32_t b0 = m.faceStart[f], e0 = m.faceStart[f + 1];
-                    P.clear();
-                    N.clear();
-                    for (std::uint32_t c = b0; c < e0; ++c) {
-                        P.push_back(Vec3(M * Vec4(m.positions[m.corners[c]], 1.0f)));
-                        N.push_back(glm::normalize(NM * m.normals[m.corners[c]]));
-                    }
-                    Vec3 area(0.0f), centre(0.0f), normal(0.0f);  // Newell's area vector, in world space
-                    for (std::size_t k = 0; k < P.size(); ++k) {
-                        area += glm::cross(P[k], P[(k + 1) % P.size()]);
-                        centre += P[k];
-                        normal += N[k];
-                    }
-                    centre /= static_cast<float>(P.size());
-                    const float faceArea = 0.5f * glm::length(area);
-                    if (!(faceArea > 0.0f)) continue;
-                    const Vec3 faceN = area / (2.0f * faceArea);
-                    const bool flat = shading == ShadingMode::Flat;
-                    auto sample = [&](Vec3 p, Vec3 n, float weight) {
-                        if (flat || !(glm::length(n) > 0.0f)) n = faceN;
-                        n = glm::normalize(n);
-                        const Vec3 V =
-                            scene.render.viewer == Viewer::Infinite ? backwardAxis(scene.camera) : glm::normalize(scene.camera.eye - p);
-                        float seen = glm::dot(faceN, V);
-                        if (seen <= 0.0f) {
-                            if (!scene.render.twoSided) return;
-                            n = -n;
-                            seen = -seen;
-                        }
-                        const double w = static_cast<double>(weight) * seen;
-                        visible += w;
-                        const Rgb I = shadePoint(SurfacePoint{p, n, V}, o.material, reflection, lights, scene.ambient);
-                        if (maxChannel(I) > 1.0f + kStep) {
-                            saturated += w;
-                            peak = glm::max(peak, I);
-                        }
-                    };
-                    const float share = faceArea / static_cast<float>(P.size() + 1);
-                    sample(centre, normal, share);
-                    for (std::size_t k = 0; k < P.size(); ++k) sample(0.5f * (centre + P[k]), 0.5f * (normal / static_cast<float>(P.size())) + 0.5f * N[k], share);
-                }
-            }
-            if (visible > 0.0 && saturated > kSaturatedShare * visible) {
+            const Saturation sat = saturationOf(o, placed[oi], scene, lights, shading, reflection);
+            if (sat.visible > 0.0 && sat.saturated > kSaturatedShare * sat.visible) {
                 const Rgb base = o.material.ke + o.material.ka * scene.ambient;
                 warn(Kind::Saturates, materialPaths(o, "kd"),
                      fmt::format("Ke + Ka·A + the lights' terms exceed 1 over {:.0f} % of the visible surface of this {} (up to {}), "
                                  "which clips to a flat colour{}",
-                                 100.0 * saturated / visible, o.shape, vec(peak),
+                                 100.0 * sat.saturated / sat.visible, o.shape, vec(sat.peak),
                                  maxChannel(base) >= 1.0f ? fmt::format(": Ke + Ka·A alone is {}", vec(base))
                                                           : std::string(": lower Kd or Ks, or the lights' intensities")));
             }

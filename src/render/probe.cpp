@@ -5,7 +5,6 @@
 #include <algorithm>
 #include <cmath>
 
-
 #include "render/frame.h"
 
 namespace shadelab {
