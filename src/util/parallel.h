@@ -2,15 +2,24 @@
 // SHADELAB_WITH_TBB=OFF, runs every loop on the calling thread: the same results, one core).
 //
 // A WorkerPool is a task arena of N slots over TBB's process-wide threads: no thread is created
-// per frame. `forEach(n, f)` hands out the indices 0..n−1 one at a time from an atomic counter
-// to whichever slot is free, so each index is one unit of work (a chunk of vertices, of faces,
-// a tile). Results must not depend on which slot ran an index — every caller writes disjoint
-// outputs per index — so the output is the same for any thread count.
+// per frame. `forEach(n, f)` runs f on the indices 0..n−1, each index one unit of work (a chunk
+// of vertices, of faces, a tile). Results must not depend on which slot ran an index — every
+// caller writes disjoint outputs per index — so the output is the same for any thread count.
+//
+// Which slot runs an index is nearly the same from one call to the next: slot s owns the s-th
+// of N contiguous ranges of [0, n) and takes its indices from the front; a slot whose range is
+// empty takes from the back of the others'. So the chunk of vertices a slot transformed is, as
+// a rule, the one whose triangles it sets up, and a frame's chunks and tiles go to the cores
+// that held their data the frame before. Handing out indices from one shared counter instead
+// gave each stage's data to either core by chance: on 2 threads a frame of the 1M sphere took
+// 12.5 ms that way and 11.1 ms this way (docs/rasterizer.md "Where the time goes").
 #pragma once
 
 #include <algorithm>
 #include <atomic>
 #include <cstddef>
+#include <cstdint>
+#include <memory>
 #include <type_traits>
 
 #if SHADELAB_WITH_TBB
@@ -29,7 +38,10 @@ void allowParallelism(int threads);
 
 class WorkerPool {
 public:
-    explicit WorkerPool(int threads) : threads_(threads < 1 ? 1 : threads), arena_((allowParallelism(threads_), threads_)) {}
+    explicit WorkerPool(int threads)
+        : threads_(threads < 1 ? 1 : threads),
+          ranges_(std::make_unique<Range[]>(static_cast<std::size_t>(threads_))),
+          arena_((allowParallelism(threads_), threads_)) {}
 
     int threads() const { return threads_; }
 
@@ -39,7 +51,8 @@ public:
         return s < 0 ? 0 : s;
     }
 
-    /// f(i) for i in [0, n), on up to threads() workers; f(i, slot) when f takes two arguments.
+    /// f(i) for i in [0, n) (n < 2³²), on up to threads() workers; f(i, slot) when f takes two
+    /// arguments.
     template <class F>
     void forEach(std::size_t n, F&& f) {
         if (n == 0) return;
@@ -53,24 +66,51 @@ public:
             });
             return;
         }
-        std::atomic<std::size_t> next{0};
         const int workers = static_cast<int>(std::min<std::size_t>(n, static_cast<std::size_t>(threads_)));
-        // One task per worker — a range split down to single tasks, which idle workers steal —
-        // each pulling indices from the counter. (An integer-range parallel_for with
-        // static_partitioner runs them one after the other here: its tasks are bound to
-        // threads, and the caller drains the counter before the bound worker starts.)
+        const std::size_t ranges = static_cast<std::size_t>(threads_);
+        for (std::size_t r = 0; r < ranges; ++r) ranges_[r].reset(r * n / ranges, (r + 1) * n / ranges);
+        // One task per worker — a range split down to single tasks, which idle workers steal.
+        // (An integer-range parallel_for with static_partitioner runs them one after the other
+        // here: its tasks are bound to threads, and the caller takes every index before the
+        // bound worker starts.)
         arena_.execute([&] {
             tbb::parallel_for(
                 tbb::blocked_range<int>(0, workers, 1),
                 [&](const tbb::blocked_range<int>&) {
-                    for (std::size_t i; (i = next.fetch_add(1, std::memory_order_relaxed)) < n;) call(i);
+                    const std::size_t own = static_cast<std::size_t>(slot()) % ranges;
+                    for (std::size_t i; ranges_[own].takeFront(i);) call(i);
+                    for (std::size_t k = 1; k < ranges; ++k)
+                        for (std::size_t i; ranges_[(own + k) % ranges].takeBack(i);) call(i);
                 },
                 tbb::simple_partitioner());
         });
     }
 
 private:
+    // Indices [front, back) not yet taken, in one word: front | back << 32.
+    struct alignas(64) Range {
+        std::atomic<std::uint64_t> word{0};
+        void reset(std::size_t front, std::size_t back) {
+            word.store(std::uint64_t{front} | std::uint64_t{back} << 32, std::memory_order_relaxed);
+        }
+        bool takeFront(std::size_t& i) { return take(i, false); }
+        bool takeBack(std::size_t& i) { return take(i, true); }
+        bool take(std::size_t& i, bool back) {
+            std::uint64_t w = word.load(std::memory_order_relaxed);
+            for (;;) {
+                const std::uint64_t front = w & 0xFFFFFFFFu, end = w >> 32;
+                if (front >= end) return false;
+                const std::uint64_t next = back ? w - (std::uint64_t{1} << 32) : w + 1;
+                if (word.compare_exchange_weak(w, next, std::memory_order_relaxed)) {
+                    i = static_cast<std::size_t>(back ? end - 1 : front);
+                    return true;
+                }
+            }
+        }
+    };
+
     int threads_;
+    std::unique_ptr<Range[]> ranges_;  // one per slot; forEach is not reentrant
     tbb::task_arena arena_;
 };
 

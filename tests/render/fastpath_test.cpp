@@ -4,6 +4,8 @@
 // the same bits on every path; a prepared renderer allocates no frame memory per frame.
 #include <gtest/gtest.h>
 
+#include <atomic>
+#include <chrono>
 #include <cstddef>
 #include <cstring>
 #include <filesystem>
@@ -14,6 +16,7 @@
 
 #include "render/frame.h"
 #include "util/buffer.h"
+#include "util/parallel.h"
 
 using namespace shadelab;
 namespace fs = std::filesystem;
@@ -236,5 +239,36 @@ TEST(FastPath, APreparedRendererAllocatesNoFrameMemoryPerFrame) {
         s.lights.pop_back();  // a changed scene of the same size too
         r.render(s, img);
         EXPECT_EQ(detail::frameAllocations(), before) << t;
+    }
+}
+
+TEST(WorkerPool, RunsEveryIndexOnceWhoeverTakesIt) {
+    // Each slot owns a contiguous range and takes from its front, then from the back of the
+    // others': whatever the split, every index in [0, n) runs exactly once. Uneven costs (every
+    // seventh index spins ~50 µs) make slots finish their own ranges at different times, so the
+    // taking from the back is exercised too; the slot an index ran on is recorded.
+    for (int threads : {1, 2, 3, 5}) {
+        detail::WorkerPool pool(threads);
+        for (std::size_t n : {std::size_t{0}, std::size_t{1}, std::size_t{2}, std::size_t{3}, std::size_t{7},
+                              std::size_t{64}, std::size_t{1000}}) {
+            for (int call = 0; call < 3; ++call) {  // the ranges are reset per call
+                std::vector<std::atomic<int>> runs(n);
+                std::vector<int> slotOf(n, -1);
+                pool.forEach(n, [&](std::size_t i, int slot) {
+                    runs[i].fetch_add(1, std::memory_order_relaxed);
+                    slotOf[i] = slot;
+                    if (i % 7 == 0) {
+                        const auto until = std::chrono::steady_clock::now() + std::chrono::microseconds(50);
+                        while (std::chrono::steady_clock::now() < until) {
+                        }
+                    }
+                });
+                for (std::size_t i = 0; i < n; ++i) {
+                    ASSERT_EQ(runs[i].load(), 1) << threads << " threads, n " << n << ", index " << i;
+                    ASSERT_GE(slotOf[i], 0);
+                    ASSERT_LT(slotOf[i], threads);
+                }
+            }
+        }
     }
 }
