@@ -272,8 +272,8 @@ int runSuite(const SuiteOptions& o) {
         // this machine hits them alike; each figure is the best round's median.
         Timing cpu;
         std::vector<std::pair<double, double>> firsts;  // per round: first / that round's median, first
-        std::optional<double> glMs, glbTuned, glbDefault, shade, oneThread, speedup;
-        double speedupHost = 0.0;  // independent work side by side, in the round of the best speedup
+        std::optional<double> glMs, glbTuned, glbDefault, shade, oneThread, nThreads;
+        double speedupHost = 0.0;  // independent work side by side, in the round of the best N-thread time
         auto best = [](std::optional<double>& slot, std::optional<double> v) {
             if (v && (!slot || *v < *slot)) slot = v;
         };
@@ -312,11 +312,12 @@ int runSuite(const SuiteOptions& o) {
                 const auto [t1, tn] = timeAlternating(*r1, *rn, scene, o.frames, 1.0);
                 // What the host gave independent work in the same moments (it changes by the second).
                 const double hostNow = hostParallelSpeedup(threads, 5);
+                // The scaling is best over best, like every figure here: the best of the rounds'
+                // 1-thread medians over the best of their N-thread medians. (The best of the
+                // rounds' ratios would count a round where only the 1-thread runs were slowed.)
                 best(oneThread, t1);
-                if (!speedup || t1 / tn > *speedup) {
-                    speedup = t1 / tn;
-                    speedupHost = hostNow;
-                }
+                if (!nThreads || tn < *nThreads) speedupHost = hostNow;
+                best(nThreads, tn);
             }
         }
         row["triangles"] = cpu.stats.triangles;
@@ -331,13 +332,15 @@ int runSuite(const SuiteOptions& o) {
         row["first_over_steady"] = std::round(firstRatio * 100.0) / 100.0;
         if (firstRatio > 1.5) failures.push_back(fmt::format("{}: first frame {:.2f}× the steady one (goal ≤ 1.5×)", name, firstRatio));
         if (oneThread) row["cpu_1_thread_ms"] = round3(*oneThread);
+        std::optional<double> speedup;
+        if (oneThread && nThreads) speedup = *oneThread / *nThreads;
         if (speedup) {
             row["thread_speedup"] = round3(*speedup);
             row["thread_speedup_host"] = round3(speedupHost);
             if (*speedup < 1.8)
-                failures.push_back(fmt::format("{}: {} threads {:.2f}× 1 thread (goal ≥ 1.8×); in the same round {} copies of "
+                failures.push_back(fmt::format("{}: {} threads {:.2f}× 1 thread (goal ≥ 1.8×); in the best {}-thread round {} copies of "
                                                "independent work ran {:.2f}× as fast as one",
-                                               name, threads, *speedup, threads, speedupHost));
+                                               name, threads, *speedup, threads, threads, speedupHost));
         }
         if (glMs) row["gl_ms"] = round3(*glMs);
 
@@ -373,8 +376,8 @@ int runSuite(const SuiteOptions& o) {
                        cell(xTuned) + verdict(xTuned, 3.0, true), cell(glbDefault), cell(xDefault) + verdict(xDefault, 10.0, true),
                        cell(glMs), cell(glRatio) + verdict(glRatio, 1.25, false));
             if (speedup)
-                fmt::print("{:<22} {} threads {:.2f}× 1 thread{} (independent work, the same round: {:.2f}×)\n", "", threads,
-                           *speedup, verdict(speedup, 1.8, true), speedupHost);
+                fmt::print("{:<22} {} threads {:.2f}× 1 thread{} (independent work, in the best {}-thread round: {:.2f}×)\n", "", threads,
+                           *speedup, verdict(speedup, 1.8, true), threads, speedupHost);
             if (shade) fmt::print("{:<22} shadebench {:.2f} ms: cpu {:.2f}× the shading floor{}\n", "", *shade, *shadeRatio, verdict(shadeRatio, 2.0, false));
         }
     }
@@ -403,7 +406,8 @@ Command addBench(CLI::App& app) {
         "Mesa's llvmpipe (glbench, tuned malloc and out of the box) and shadebench from --anchors, in one table:\n"
         "  shadelab bench --suite bench/suite.json --anchors build/anchors\n"
         "Each figure is the best of --rounds rounds' median frame; 1 vs N threads alternate runs of 6 frames\n"
-        "(the first of each untimed); the first frame after prepare() is compared with its own round's median.\n"
+        "(the first of each untimed), and the scaling is the best 1-thread median over the best N-thread one;\n"
+        "the first frame after prepare() is compared with its own round's median.\n"
         "The goals (cpu ≥ 3× llvmpipe tuned and ≥ 10× out of the box, the plane within 2× of shadebench, gl\n"
         "within 1.25× of glbench, 2 threads ≥ 1.8× 1, first ≤ 1.5× steady) are checked and listed at the end.\n"
         "--json prints the same as one JSON object. A frame is a whole render: vertex stage, setup, tiles, and\n"
