@@ -116,8 +116,9 @@ void CpuRenderer::prepare(const Scene& scene, Image& target) {
         s->list.reserve(4096);
         s->units.reserve(static_cast<std::size_t>(detail::kTileBlockCount) * 16);
     }
-    // Wake the pool's workers once, so the first frame does not wait for them to start.
-    m.pool.forEach(static_cast<std::size_t>(m.pool.threads()) * 4, [](std::size_t) {});
+    // Wake the pool's workers and wait for them (up to 20 ms), so the first frame does not run
+    // short of threads while they start.
+    m.pool.wake();
 }
 
 void CpuRenderer::render(const Scene& scene, Image& target, RenderStats* stats) {

@@ -17,6 +17,7 @@
 
 #include <algorithm>
 #include <atomic>
+#include <chrono>
 #include <cstddef>
 #include <cstdint>
 #include <memory>
@@ -86,6 +87,21 @@ public:
         });
     }
 
+    /// Returns once every slot has a thread running in it, or after `limit`. A worker that sat
+    /// idle (while the scene loaded, or another program ran) is asleep, and the call that
+    /// wakes it runs on fewer threads until it arrives: `CpuRenderer::prepare` calls this last,
+    /// so that the first frame starts with every worker awake.
+    void wake(std::chrono::microseconds limit = std::chrono::microseconds(20000)) {
+        if (threads_ == 1) return;
+        std::atomic<int> arrived{0};
+        const auto deadline = std::chrono::steady_clock::now() + limit;
+        forEach(static_cast<std::size_t>(threads_), [&](std::size_t) {
+            arrived.fetch_add(1);
+            while (arrived.load() < threads_ && std::chrono::steady_clock::now() < deadline) {
+            }
+        });
+    }
+
 private:
     // Indices [front, back) not yet taken, in one word: front | back << 32.
     struct alignas(64) Range {
@@ -130,6 +146,7 @@ public:
             else f(i);
         }
     }
+    void wake(std::chrono::microseconds = {}) {}
 };
 
 #endif
