@@ -108,18 +108,27 @@ public:
     }
 
     static const std::string& sceneOf(const FigureSpec& f, const PanelSpec& p) { return p.scene.empty() ? f.scene : p.scene; }
+    fs::path sceneFile(const FigureSpec& f, const PanelSpec& p) const { return fs::path(o_.sceneDir) / sceneOf(f, p); }
 
-    Image renderPanel(const FigureSpec& f, const PanelSpec& p, Scene& scene) {
-        std::vector<SceneOverride> sets;
+    // Panel p's scene file with its --set overrides, then `extra`; an error in either is located
+    // at the panel too (the manifest made the --set).
+    static Scene loadPanelScene(const std::string& file, const PanelSpec& p, std::vector<SceneOverride>& sets,
+                                std::vector<SceneOverride> extra = {}) {
         for (const auto& s : p.sets) sets.push_back(parseOverride(s));
-        sets.push_back({"image.width", std::to_string(f.panelW * p.supersample)});
-        sets.push_back({"image.height", std::to_string(f.panelH * p.supersample)});
-        const std::string file = (fs::path(o_.sceneDir) / sceneOf(f, p)).string();
+        sets.insert(sets.end(), extra.begin(), extra.end());
         try {
-            scene = loadSceneFile(file, sets);
-        } catch (const InputError& e) {  // located at the panel too: the manifest made the --set
+            return loadSceneFile(file, sets);
+        } catch (const InputError& e) {
             throw InputError(fmt::format("{}: {}: {}", p.where, p.path, e.what()));
         }
+    }
+
+    Image renderPanel(const FigureSpec& f, const PanelSpec& p, Scene& scene) {
+        const std::string file = sceneFile(f, p).string();
+        std::vector<SceneOverride> sets;
+        scene = loadPanelScene(file, p, sets,
+                               {{"image.width", std::to_string(f.panelW * p.supersample)},
+                                {"image.height", std::to_string(f.panelH * p.supersample)}});
         if (o_.warn) {
             for (const SceneWarning& w : checkScene(scene)) {
                 // An object lit by light reflected from others (the path tracer's), or unlit on purpose.
@@ -152,7 +161,7 @@ public:
     }
 
     std::string panelCommand(const FigureSpec& f, const PanelSpec& p) const {
-        const std::string file = (fs::path(o_.sceneDir) / sceneOf(f, p)).lexically_normal().string();
+        const std::string file = sceneFile(f, p).lexically_normal().string();
         std::string cmd = fmt::format("{} render {} -o panel.png --width {} --height {}", quoteArg(o_.program), quoteArg(file),
                                       f.panelW * p.supersample,
                                       f.panelH * p.supersample);
@@ -248,13 +257,7 @@ public:
         if (f.panelGiven || f.panels.empty()) return f;
         const PanelSpec& p = f.panels.front();
         std::vector<SceneOverride> sets;
-        for (const auto& s : p.sets) sets.push_back(parseOverride(s));
-        Scene scene;
-        try {
-            scene = loadSceneFile((fs::path(o_.sceneDir) / sceneOf(f, p)).string(), sets);
-        } catch (const InputError& e) {
-            throw InputError(fmt::format("{}: {}: {}", p.where, p.path, e.what()));
-        }
+        const Scene scene = loadPanelScene(sceneFile(f, p).string(), p, sets);
         FigureSpec sized = f;
         const double w = scene.image.width, h = scene.image.height, side = 300;
         sized.panelW = static_cast<int>(std::lround(w >= h ? side : side * w / h));

@@ -57,13 +57,14 @@ public:
     template <class F>
     void forEach(std::size_t n, F&& f) {
         if (n == 0) return;
-        auto call = [&](std::size_t i) {
-            if constexpr (std::is_invocable_v<F&, std::size_t, int>) f(i, slot());
+        auto call = [&](std::size_t i, int slot) {
+            if constexpr (std::is_invocable_v<F&, std::size_t, int>) f(i, slot);
             else f(i);
         };
         if (threads_ == 1 || n == 1) {
             arena_.execute([&] {
-                for (std::size_t i = 0; i < n; ++i) call(i);
+                const int s = slot();
+                for (std::size_t i = 0; i < n; ++i) call(i, s);
             });
             return;
         }
@@ -78,10 +79,11 @@ public:
             tbb::parallel_for(
                 tbb::blocked_range<int>(0, workers, 1),
                 [&](const tbb::blocked_range<int>&) {
-                    const std::size_t own = static_cast<std::size_t>(slot()) % ranges;
-                    for (std::size_t i; ranges_[own].takeFront(i);) call(i);
+                    const int s = slot();  // in [0, threads): the range it owns
+                    const std::size_t own = static_cast<std::size_t>(s);
+                    for (std::size_t i; ranges_[own].takeFront(i);) call(i, s);
                     for (std::size_t k = 1; k < ranges; ++k)
-                        for (std::size_t i; ranges_[(own + k) % ranges].takeBack(i);) call(i);
+                        for (std::size_t i; ranges_[(own + k) % ranges].takeBack(i);) call(i, s);
                 },
                 tbb::simple_partitioner());
         });
