@@ -141,8 +141,12 @@ public:
             ensureGeometry(g, o.mesh, normals, flat);
             triangles += g.vertices / 3;
 
+            const Mat4 model = modelMatrix(o.transform);
+            // A mirroring matrix turns the winding round on screen: front faces are then the
+            // clockwise ones, and lighting's sides follow them (as the cpu renderer's setup).
+            glFrontFace(glm::determinant(Mat3(model)) < 0.0f ? GL_CW : GL_CCW);
             glPushMatrix();
-            glMultMatrixf(glm::value_ptr(modelMatrix(o.transform)));
+            glMultMatrixf(glm::value_ptr(model));
             glBindBuffer(GL_ARRAY_BUFFER, g.vbo);
             glEnableClientState(GL_VERTEX_ARRAY);
             glEnableClientState(GL_NORMAL_ARRAY);
@@ -154,6 +158,7 @@ public:
             glBindBuffer(GL_ARRAY_BUFFER, 0);
             glPopMatrix();
         }
+        glFrontFace(GL_CCW);
         gl::checkGl("fixed-function drawing");
         glFinish();
         if (stats) stats->triangles = stats->rasterized = triangles;

@@ -117,7 +117,8 @@ Saturation saturationOf(const Object& o, const Placed& pl, const Scene& scene, s
         centre /= static_cast<float>(P.size());
         const float faceArea = 0.5f * glm::length(area);
         if (!(faceArea > 0.0f)) continue;
-        const Vec3 faceN = area / (2.0f * faceArea);
+        // Outward: a mirroring matrix turns the world-space winding round (as the renderer's setup).
+        const Vec3 faceN = area / (2.0f * faceArea) * (glm::determinant(Mat3(pl.M)) < 0.0f ? -1.0f : 1.0f);
         const float share = faceArea / static_cast<float>(P.size() + 1);
         sample(centre, normal, faceN, share);
         for (std::size_t k = 0; k < P.size(); ++k)

@@ -190,6 +190,7 @@ void beginFrame(const Scene& scene, const RenderOptions& options, const KernelTa
                         : &normals.normalsFor(oi, obj.mesh, scene.render.normalWeighting);
         o.model = modelMatrix(obj.transform);
         o.normalMatrix = glm::inverseTranspose(Mat3(o.model));  // normals transform by M^-T
+        o.mirrored = glm::determinant(Mat3(o.model)) < 0.0f;
         if (obj.texture && !obj.texture->levels.empty() && obj.mesh.uvs.size() == obj.mesh.positions.size() &&
             f.output == Output::Color) {
             o.texture = obj.texture.get();
@@ -354,16 +355,18 @@ void setupChunk(FrameData& f, TriangleChunk& ch, FrameData::Candidates& cand, co
     static constexpr Vec3 kCorner[3] = {{1, 0, 0}, {0, 1, 0}, {0, 0, 1}};
     static const Vec3 kIdentity[3] = {kCorner[0], kCorner[1], kCorner[2]};
 
-    // The candidates: each face's fan from its first corner, in order.
+    // The candidates: each face's fan from its first corner, in order. A mirroring model matrix
+    // turns the fan's winding on screen round; its last two corners swapped turn it back.
     const std::size_t estimate = ch.triangleEstimate;
     for (PodBuffer<std::uint32_t>* b : {&cand.v0, &cand.v1, &cand.v2, &cand.face}) b->resize(estimate);
+    const std::uint32_t second = o.mirrored ? 1 : 0, third = o.mirrored ? 0 : 1;
     std::size_t n = 0;
     for (std::uint32_t lf = ch.faceBegin; lf < ch.faceEnd; ++lf) {
         const std::uint32_t b = m.faceStart[lf], e = m.faceStart[lf + 1];
         for (std::uint32_t c = b + 1; c + 1 < e; ++c, ++n) {
             cand.v0[n] = o.firstVertex + m.corners[b];
-            cand.v1[n] = o.firstVertex + m.corners[c];
-            cand.v2[n] = o.firstVertex + m.corners[c + 1];
+            cand.v1[n] = o.firstVertex + m.corners[c + second];
+            cand.v2[n] = o.firstVertex + m.corners[c + third];
             cand.face[n] = o.firstFace + lf;
         }
     }

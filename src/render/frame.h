@@ -56,6 +56,10 @@ struct ObjectFrame {
     const std::vector<Vec3>* normals = nullptr;  ///< object-space vertex normals (the mesh's, or eq. 10.9's)
     Mat4 model{1.0f};
     Mat3 normalMatrix{1.0f};
+    /// The model matrix mirrors (det < 0): the object's triangles are set up with their last two
+    /// corners swapped, so that its front faces stay the ones the mesh winds counter-clockwise
+    /// seen from outside (GL: glFrontFace(GL_CW) for such an object).
+    bool mirrored = false;
     /// The diffuse texture, when the object has one and texture coordinates for it, and the
     /// output is colour; then `uvs` are the mesh's (s, t) per vertex.
     const Texture* texture = nullptr;

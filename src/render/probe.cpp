@@ -79,7 +79,9 @@ ProbeResult probePixel(const Scene& scene, int x, int y, std::string_view simd) 
     std::uint32_t triangle = 0;
     for (std::uint32_t lf = 0; lf < localFace; ++lf) triangle += mesh.faceStart[lf + 1] - mesh.faceStart[lf] - 2;
     for (std::uint32_t c = mesh.faceStart[localFace] + 1; c + 1 < mesh.faceStart[localFace + 1]; ++c, ++triangle)
-        if (o.firstVertex + mesh.corners[c] == t.vertex[1] && o.firstVertex + mesh.corners[c + 1] == t.vertex[2]) break;
+        if (o.firstVertex + mesh.corners[c + (o.mirrored ? 1 : 0)] == t.vertex[1] &&
+            o.firstVertex + mesh.corners[c + (o.mirrored ? 0 : 1)] == t.vertex[2])
+            break;
     r.triangle = triangle;
     r.frontFacing = t.frontFacing();
     r.shading = o.shading;

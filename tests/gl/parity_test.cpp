@@ -262,6 +262,42 @@ INSTANTIATE_TEST_SUITE_P(All, FixedParity, ::testing::ValuesIn(allFixedCases()),
            (p.param.viewer == Viewer::Local ? "local" : "infinite") + "_" + name(p.param.lights);
 });
 
+// Mirroring transforms (det < 0) on the sphere and the cube: on screen their triangles wind
+// the other way, and each backend still takes their outside for the front (glFrontFace(GL_CW)
+// for those objects on GL; the cpu setup swaps their corners), culled and two-sided alike.
+Scene mirroredScene(Lights l, int areaSamples = 3) {
+    Scene s = makeScene(l, areaSamples);
+    s.objects[0].transform.scale = {-1.0f, 1.0f, 1.0f};
+    s.objects[1].transform.scale = {1.0f, 1.2f, -1.0f};
+    return s;
+}
+
+TEST(GlslParity, MirroringTransforms) {
+    SHADELAB_GL_RENDERER_OR_SKIP(r, "gl");
+    for (ShadingMode m : {ShadingMode::Flat, ShadingMode::Gouraud, ShadingMode::Phong})
+        for (bool twoSided : {false, true}) {
+            Scene s = mirroredScene(Lights::All);
+            s.render.shading = m;
+            s.render.twoSided = twoSided;
+            s.render.cullBackfaces = !twoSided;
+            checkParity(*r, s, fmt::format("gl, mirrored, {}, two-sided {}", toString(m), twoSided));
+        }
+}
+
+TEST(FixedParity, MirroringTransforms) {
+    SHADELAB_GL_RENDERER_OR_SKIP(r, "gl-fixed");
+    for (ShadingMode m : {ShadingMode::Flat, ShadingMode::Gouraud})
+        for (bool twoSided : {false, true}) {
+            Scene s = mirroredScene(Lights::Point, 2);
+            s.render.shading = m;
+            s.render.reflection = ReflectionModel::BlinnPhong;
+            s.render.flatSource = FlatSource::Provoking;
+            s.render.twoSided = twoSided;
+            s.render.cullBackfaces = !twoSided;
+            checkParity(*r, s, fmt::format("gl-fixed, mirrored, {}, two-sided {}", toString(m), twoSided));
+        }
+}
+
 TEST(GlslParity, TwoHundredFiftySixLights) {
     // No artificial light limit: a 16 × 16 area light is 256 point lights.
     SHADELAB_GL_RENDERER_OR_SKIP(r, "gl");

@@ -114,6 +114,40 @@ TEST(Probe, EqualsTheRenderedPixelForEveryModeAndModel) {
     EXPECT_GT(hits, probed / 2);
 }
 
+TEST(Probe, MirroredObjectsAreProbedAsRendered) {
+    // A scale of −1 on the sphere (x) and the cube (z): the probe finds the same triangles as
+    // the renderer, front-facing where culling leaves only front faces, with their triangle
+    // number in the object's fans (each face fanned from its first corner).
+    for (bool twoSided : {false, true})
+        for (ShadingMode mode : {ShadingMode::Flat, ShadingMode::Gouraud, ShadingMode::Phong}) {
+            Scene s = probeScene();
+            s.objects[0].transform.scale = {-1.0f, 1.0f, 1.0f};
+            s.objects[1].transform.scale = {1.0f, 1.0f, -1.0f};
+            s.render.shading = mode;
+            s.render.twoSided = twoSided;
+            s.render.cullBackfaces = !twoSided;
+            const Image img = renderCpu(s, {});
+            int hits = 0;
+            for (int y = 1; y < s.image.height; y += 2)
+                for (int x = 2; x < s.image.width; x += 3) {
+                    const ProbeResult r = probePixel(s, x, y, "auto");
+                    const std::uint8_t* px = img.pixel(x, y);
+                    ASSERT_EQ(r.rgb8[0], px[0]) << toString(mode) << " at " << x << "," << y;
+                    ASSERT_EQ(r.rgb8[1], px[1]);
+                    ASSERT_EQ(r.rgb8[2], px[2]);
+                    if (!r.hit || r.object == 2) continue;
+                    ++hits;
+                    if (!twoSided) EXPECT_TRUE(r.frontFacing) << x << "," << y;
+                    const Mesh& m = s.objects[static_cast<std::size_t>(r.object)].mesh;
+                    std::uint32_t fan = 0;
+                    for (std::uint32_t f = 0; f < r.face; ++f) fan += m.faceStart[f + 1] - m.faceStart[f] - 2;
+                    EXPECT_GE(r.triangle, fan);
+                    EXPECT_LT(r.triangle, fan + m.faceStart[r.face + 1] - m.faceStart[r.face] - 2);
+                }
+            EXPECT_GT(hits, 100) << toString(mode);
+        }
+}
+
 TEST(Probe, HandCheckedBreakdown) {
     // Plane y = 0 seen from straight above; the centre pixel of a 101 × 101 image looks at
     // P = (0, 0, 0), N = (0, 1, 0), V = (0, 1, 0). Point light at (0, 4, 3): D = 5,

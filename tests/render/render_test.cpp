@@ -156,6 +156,35 @@ TEST(Render, TwoSidedLighting) {
     }
 }
 
+TEST(Render, AMirroringTransformKeepsTheFrontFacesInFront) {
+    // The plane (normal +y) seen from above, lit from above by a directional light. A scale of
+    // −1 along x or z mirrors it: on screen its triangles wind the other way, but its top side
+    // is still its front (the normal matrix keeps N = +y). Lit: ka·A + kd·Id·(N·L) =
+    // 0.2·0.2 + 0.8·1·1 = 0.84 → 214. Read as back faces, it would be culled (0) or, two-sided,
+    // lit from its other side (ka·A only: 10).
+    for (Vec3 scale : {Vec3(-1, 1, 1), Vec3(1, 1, -1), Vec3(-2, 1, 0.5f)})
+        for (bool twoSided : {false, true}) {
+            Scene s = topDown();
+            s.render.twoSided = twoSided;
+            s.render.cullBackfaces = !twoSided;
+            DirectionalLight d;
+            d.direction = {0, -1, 0};  // travelling down
+            d.color.id = Rgb(1.0f);
+            s.lights = {d};
+            Object plane = object(makePlane(4.0f, 2));
+            plane.transform.scale = scale;
+            plane.transform.rotate = {0.0f, 30.0f, 0.0f};
+            s.objects = {plane};
+            for (ShadingMode mode : {ShadingMode::Flat, ShadingMode::Gouraud, ShadingMode::Phong}) {
+                s.render.shading = mode;
+                for (const char* simd : {"off", "auto"})
+                    EXPECT_EQ(centre(renderCpu(s, {.simd = simd}))[0], 214)
+                        << toString(mode) << ", scale " << scale.x << " " << scale.y << " " << scale.z << ", two-sided " << twoSided
+                        << ", simd " << simd;
+            }
+        }
+}
+
 TEST(Render, GouraudClampsVertexColoursBeforeInterpolating) {
     // A plane whose vertices are over-lit (colour 2 before clamping) on one side and dark on
     // the other: GL clamps each vertex to 1 first, so the middle is (1 + 0)/2 = 0.5, not 1.
