@@ -136,6 +136,11 @@ TEST(SceneCheck, AMaterialThatSaturatesIsNamed) {
     mild.replace(mild.find("\"id\": [2, 2, 2]"), 15, "\"id\": [0.4, 0.4, 0.4]");
     mild.replace(mild.find("\"ambient\": [0.5, 0.5, 0.5]"), 26, "\"ambient\": [0.1, 0.1, 0.1]");
     EXPECT_TRUE(check(mild).empty()) << all(check(mild));
+    // Mirrored (scale −1 along x), the sphere's outside still faces the camera: the same warning.
+    std::string mirrored = hot;
+    mirrored.replace(mirrored.find("\"material\": \"hot\"}"), 18, "\"material\": \"hot\", \"transform\": {\"scale\": [-1, 1, 1]}}");
+    const auto wm = check(mirrored);
+    EXPECT_EQ(count(wm, "materials.hot.kd", "exceed 1 over"), 1) << all(wm);
 }
 
 TEST(SceneCheck, ShininessZeroWithSpecularIsNamed) {
