@@ -973,10 +973,17 @@ int App::start() {
     if (!opt_.figure.empty()) {
         const std::optional<std::size_t> it = findFigure(opt_.figure);
         if (!it) {
+#ifdef __EMSCRIPTEN__
+            // The page (?figure=): it opens with its default scene and says why in the status line.
+            std::printf("shadelab: figure=%s: no gallery figure has that number\n", opt_.figure.c_str());
+            status_ = fmt::format(fmt::runtime(tr("no gallery figure is numbered {}")), opt_.figure);
+#else
             std::fprintf(stderr, "shadelab-view: --figure %s: no gallery figure has that number\n", opt_.figure.c_str());
             return 2;
+#endif
+        } else {
+            openFigure(*it);
         }
-        openFigure(*it);
     }
     if (!opt_.bench.empty()) return exitCodeOf([&] { return bench(); });
     return -1;

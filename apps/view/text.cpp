@@ -202,6 +202,7 @@ const std::map<std::string_view, const char*>& table() {
         {"nu × nv point lights at the cells' centres, each with 1/(nu·nv) of the intensity",
          "칸의 중심마다 점광원 nu × nv개, 각각 세기의 1/(nu·nv)"},
         {"object", "물체"},
+        {"no gallery figure is numbered {}", "번호가 {}인 갤러리 그림이 없음"},
         {"opened {}", "{} 열림"},
         {"orbit the camera round its target", "카메라를 목표점 둘레로 회전"},
         {"pan", "평행 이동"},

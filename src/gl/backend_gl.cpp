@@ -7,6 +7,7 @@
 // shading mode, reflection model, two-sidedness, viewer, encoding and light list (each light's
 // type a constant, the lights in a uniform block), compiled once and kept: a generic shader
 // would run every branch on Mesa's llvmpipe, which executes branches under masks.
+#include <algorithm>
 #include <cctype>
 #include <cstddef>
 #include <cstring>
@@ -250,6 +251,7 @@ public:
         }
         glFrontFace(GL_CCW);
         glBindVertexArray(0);
+        releaseUnusedTextures(scene);
         gl::checkGl("drawing");
         glFinish();
         if (stats) {
@@ -271,6 +273,21 @@ public:
 private:
     static bool textured(const Object& obj) {
         return obj.texture && !obj.texture->levels.empty() && obj.mesh.uvs.size() == obj.mesh.positions.size();
+    }
+
+    // Textures that no object of this frame's scene draws with: deleted, and the renderer's hold
+    // on them let go (a viewer opens scene after scene; each would otherwise stay on the GPU).
+    void releaseUnusedTextures(const Scene& scene) {
+        for (auto it = textures_.begin(); it != textures_.end();) {
+            const bool used = std::any_of(scene.objects.begin(), scene.objects.end(),
+                                          [&](const Object& o) { return textured(o) && o.texture.get() == it->first; });
+            if (used) {
+                ++it;
+                continue;
+            }
+            glDeleteTextures(1, &it->second.id);
+            it = textures_.erase(it);
+        }
     }
 
     // The texture's GL name, uploaded the first time it is drawn (every level, GL_RGB32F).

@@ -344,6 +344,21 @@ TEST(GlslParity, Textured) {
             }
 }
 
+// A texture is kept on the GPU while some object draws with it, and let go when none does.
+TEST(GlslGeometry, ATextureNoLongerDrawnIsLetGo) {
+    SHADELAB_GL_RENDERER_OR_SKIP(r, "gl");
+    Scene s = makeScene(Lights::Point);
+    const auto tex = testTexture();
+    s.objects[0].texture = tex;
+    r->draw(s);
+    EXPECT_EQ(tex.use_count(), 3);  // this test's, the scene's and the renderer's
+    r->draw(s);
+    EXPECT_EQ(tex.use_count(), 3);  // still drawn: kept (not uploaded again)
+    s.objects[0].texture = nullptr;
+    r->draw(s);
+    EXPECT_EQ(tex.use_count(), 1);  // no longer drawn: deleted, and let go
+}
+
 // The viewer edits materials and lights every frame: the geometry stays on the GPU. Only a
 // changed mesh is uploaded again (shadelab-view, docs/gl.md "Geometry").
 TEST(GlslGeometry, OnlyAChangedMeshIsUploaded) {

@@ -155,6 +155,13 @@ const sleep = ms => new Promise(r => setTimeout(r, ms));
     s = await settle();
     write('dropped.json', await page.evaluate(() => window.shadelab.scene()));
 
+    // A figure number no gallery figure has: the page opens with its default scene, and its
+    // status line says why.
+    await page.goto(url + (url.includes('?') ? '&' : '?') + 'figure=99-99');
+    await page.waitForFunction(() => (window.__logs || []).some(l => l.startsWith('shadelab: ready')), null, { timeout: 60000 });
+    await settle(2);
+    write('bad-figure.json', await state());
+
     // In Korean.
     await page.goto(url + (url.includes('?') ? '&' : '?') + 'lang=ko');
     await page.waitForFunction(() => (window.__logs || []).some(l => l.startsWith('shadelab: ready')), null, { timeout: 60000 });

@@ -239,6 +239,14 @@ TEST_F(Web, ADroppedSceneFileOpens) {
     EXPECT_EQ(dropped.at("lights"), file.at("lights"));
 }
 
+// ?figure= with a number no gallery figure has: the page still opens, and says why.
+TEST_F(Web, AnUnknownFigureIsNamedAndThePageOpens) {
+    ASSERT_TRUE(fs::exists(out / "bad-figure.json")) << driverLog;
+    const nlohmann::json s = readJson(out / "bad-figure.json");
+    EXPECT_NE(s.at("status").get<std::string>().find("no gallery figure is numbered 99-99"), std::string::npos) << s.dump();
+    EXPECT_GT(s.at("frames").get<int>(), 0) << s.dump();
+}
+
 // The page in Korean (?lang=ko): the panel's labels change, the view does not.
 TEST_F(Web, ThePageSpeaksKorean) {
     ASSERT_TRUE(fs::exists(out / "ko.png")) << driverLog;
