@@ -348,6 +348,8 @@ endforeach()
 if(SHADELAB_TOOLS)
     install(DIRECTORY scenes/ DESTINATION ${CMAKE_INSTALL_DATADIR}/shadelab/scenes)
     install(DIRECTORY shaders/ DESTINATION ${CMAKE_INSTALL_DATADIR}/shadelab/shaders)  # for reading: the tools embed them
+    # A gallery of one's own, worked: `shadelab gallery --scenes <datadir>/shadelab/examples/slides`.
+    install(DIRECTORY examples/slides DESTINATION ${CMAKE_INSTALL_DATADIR}/shadelab/examples)
     # Man pages from each tool's --help (help2man; scripts/install-deps.sh installs it).
     find_program(HELP2MAN help2man)
     if(HELP2MAN AND NOT SHADELAB_SANITIZE AND NOT SHADELAB_FUZZ)  # instrumented tools: no pages
