@@ -65,6 +65,7 @@ struct Surface {
     std::vector<Vec3> P, N;            // world space
     std::vector<std::uint32_t> tri;    // 3 vertex indices per triangle, as OcclusionScene numbers them
     bool smooth = true;
+    float outward = 1.0f;  // −1 when the model matrix mirrors: the corners' winding is turned round
     Bsdf bsdf;
     Rgb ke{0.0f};
     // A diffuse texture: Kd × the texel at the hit (level 0, bilinear: a path has no pixel
@@ -125,6 +126,7 @@ public:
                     sf.tri.push_back(m.corners[c + 1]);
                 }
             }
+            sf.outward = glm::determinant(Mat3(M)) < 0.0f ? -1.0f : 1.0f;
             sf.smooth = obj.shading.value_or(scene.render.shading) != ShadingMode::Flat;
             sf.bsdf = Bsdf(obj.material, Reflection(obj.reflection.value_or(scene.render.reflection),
                                                    obj.microfacet.value_or(scene.render.microfacet)));
@@ -196,7 +198,7 @@ public:
             const std::uint32_t* t3 = &s.tri[3 * static_cast<std::size_t>(hit->triangle)];
             const float w0 = 1.0f - hit->u - hit->v;
             const Vec3 P = w0 * s.P[t3[0]] + hit->u * s.P[t3[1]] + hit->v * s.P[t3[2]];
-            Vec3 Ng = glm::cross(s.P[t3[1]] - s.P[t3[0]], s.P[t3[2]] - s.P[t3[0]]);
+            Vec3 Ng = s.outward * glm::cross(s.P[t3[1]] - s.P[t3[0]], s.P[t3[2]] - s.P[t3[0]]);
             const float ngLen = glm::length(Ng);
             if (!(ngLen > 0.0f)) break;
             Ng /= ngLen;

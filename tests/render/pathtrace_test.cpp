@@ -205,7 +205,11 @@ TEST(PathTrace, DirectLightingEqualsLocalModelWithoutAmbient) {
     dl.direction = glm::normalize(Vec3(-1.0f, -2.0f, -0.5f));
     dl.color.id = Rgb(0.15f, 0.2f, 0.3f);
     s.lights = {p, sp, dl};
-
+    // And with the sphere mirrored (scale −1 along x): its outside is still its front, for the
+    // shadow rays' convex-body shortcut and the path tracer's face normal alike.
+    for (bool mirrored : {false, true}) {
+    SCOPED_TRACE(mirrored ? "sphere mirrored" : "sphere as made");
+    s.objects[1].transform.scale = mirrored ? Vec3(-1.0f, 1.0f, 1.0f) : Vec3(1.0f);
     IdBuffers ids;
     RenderOptions ro;
     ro.ids = &ids;
@@ -216,7 +220,12 @@ TEST(PathTrace, DirectLightingEqualsLocalModelWithoutAmbient) {
     ps.jitter = false;
     const Image traced = encodeImage(pathTrace(s, ps), s.render.encoding);
 
-    int compared = 0, worst = 0;
+    // Mirrored, the sphere's vertices are not the bit-for-bit mirror images of its own (sin and
+    // cos of other angles), and a shadow ray that grazes it at the spot light's terminator
+    // (N·L ≈ 0.004) is decided by rounding: two pixels there differ by 2/255. Inside out, most
+    // of the lit side would be black (the convex-body test) or faceted (the tracer's normal).
+    const int allowed = mirrored ? 2 : 1, allowedOver1 = mirrored ? 3 : 0;
+    int compared = 0, worst = 0, over1 = 0;
     for (int y = 1; y + 1 < s.image.height; ++y)
         for (int x = 1; x + 1 < s.image.width; ++x) {
             const std::uint32_t id = ids.object[static_cast<std::size_t>(y) * s.image.width + x];
@@ -229,12 +238,16 @@ TEST(PathTrace, DirectLightingEqualsLocalModelWithoutAmbient) {
             for (int c = 0; c < 3; ++c) {
                 const int d = std::abs(int(local.pixel(x, y)[c]) - int(traced.pixel(x, y)[c]));
                 worst = std::max(worst, d);
-                EXPECT_LE(d, 1) << "pixel " << x << "," << y << " channel " << c << " (object " << id << "): local "
+                over1 += d > 1;
+                EXPECT_LE(d, allowed) << "pixel " << x << "," << y << " channel " << c << " (object " << id << "): local "
                                 << int(local.pixel(x, y)[c]) << ", traced " << int(traced.pixel(x, y)[c]);
             }
         }
     EXPECT_GT(compared, s.image.width * s.image.height / 2);
-    std::cout << "direct lighting: " << compared << " pixels compared, largest difference " << worst << "/255\n";
+    EXPECT_LE(over1, allowedOver1);
+    std::cout << "direct lighting" << (mirrored ? ", sphere mirrored: " : ": ") << compared << " pixels compared, largest difference "
+              << worst << "/255\n";
+    }
 }
 
 // The error against a high-sample render of the Cornell box falls as 1/√N: the log-log slope of

@@ -139,6 +139,38 @@ TEST(Shadows, FastPathThreadsAndProbeAgree) {
     }
 }
 
+// The sphere mirrored along x is the same sphere (its vertices within rounding of their mirror
+// images): with shadows on, each pixel of it is what it is unmirrored. (Its faces' planes face
+// out: read inside out, the convex-body test would call the lit side blocked, ambient alone.)
+TEST(Shadows, AMirroredBodyIsLitAsItself) {
+    const Scene s = sphereOverPlane(ShadingMode::Phong);
+    Scene mirrored = s;
+    mirrored.objects[1].transform.scale = {-1.0f, 1.0f, 1.0f};
+    IdBuffers ids;
+    RenderOptions o;
+    o.ids = &ids;
+    const Image a = renderCpu(s, o);
+    const Image b = renderCpu(mirrored, {});
+    int onSphere = 0, differ = 0;
+    for (int y = 0; y < a.height; ++y)
+        for (int x = 0; x < a.width; ++x) {
+            if (ids.object[static_cast<std::size_t>(y) * a.width + x] != 1) continue;
+            ++onSphere;
+            bool same = true;
+            for (int c = 0; c < 3; ++c) same = same && std::abs(int(a.pixel(x, y)[c]) - int(b.pixel(x, y)[c])) <= 1;
+            differ += !same;
+        }
+    EXPECT_GT(onSphere, 2000);
+    EXPECT_LE(differ, onSphere / 200) << onSphere << " sphere pixels";  // its outline's pixels at most
+    // Its top, straight under the light, is lit on both (the probe agrees).
+    int top = 0;
+    while (top < a.height && ids.object[static_cast<std::size_t>(top) * a.width + a.width / 2] != 1) ++top;
+    const ProbeResult r = probePixel(mirrored, a.width / 2, top + 3);
+    ASSERT_TRUE(r.hit);
+    EXPECT_EQ(r.object, 1);
+    EXPECT_FALSE(r.evaluations[0].lights[0].shadowed);
+}
+
 TEST(Shadows, SceneFileKeys) {
     const Scene s = parseScene(R"({"render": {"shadows": true}, "lights": [{"type": "spot", "shadows": false}, {"type": "point"}]})",
                                "s.json", ".");
