@@ -12,6 +12,7 @@
 #include <filesystem>
 #include <map>
 #include <numbers>
+#include <set>
 #include <string_view>
 
 #include <fmt/format.h>
@@ -337,6 +338,7 @@ Model parseGltf(const std::string& bytes, const std::string& path, const std::st
         return it->second;
     };
     bool skippedModes = false, skippedRange = false;
+    std::set<int> doubleSided;  // the materials that say doubleSided, by index
 
     // The nodes of the scene to draw (the default one, else the first, else every root node).
     std::vector<int> roots;
@@ -502,6 +504,7 @@ Model parseGltf(const std::string& bytes, const std::string& path, const std::st
                 const tg::Material& gmat = g.materials[static_cast<std::size_t>(prim.material)];
                 part.material = materialOf(gmat);
                 part.materialName = gmat.name.empty() ? fmt::format("material {}", prim.material) : gmat.name;
+                if (gmat.doubleSided) doubleSided.insert(prim.material);
                 if (!mesh.uvs.empty()) part.texture = baseColorTexture(gmat, fmt::format("materials[{}]", prim.material));
                 else if (gmat.pbrMetallicRoughness.baseColorTexture.index >= 0)
                     model.notes.push_back(fmt::format("{}: baseColorTexture not used: the primitive has no TEXCOORD_0", where));
@@ -514,6 +517,13 @@ Model parseGltf(const std::string& bytes, const std::string& path, const std::st
         }
     }
     if (skippedRange) model.notes.push_back("light range is not used: the chapter's f_att has no cut-off (docs/models.md)");
+    if (!doubleSided.empty()) {
+        std::string which;
+        for (const int m : doubleSided) which += fmt::format("{}materials[{}]", which.empty() ? "" : ", ", m);
+        model.notes.push_back(fmt::format("{} double-sided: culling and two-sided lighting are the scene's, not a material's; "
+                                          "render.cull_backfaces false and render.two_sided true show both sides (docs/models.md)",
+                                          which + (doubleSided.size() == 1 ? " is" : " are")));
+    }
     if (model.parts.empty())
         throw InputError(fmt::format("glTF file '{}' has no triangles in its scene{}", path,
                                      skippedModes ? " (only points or lines, which have no surface to shade)" : ""));

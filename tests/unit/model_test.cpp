@@ -273,6 +273,18 @@ TEST(Gltf, ExternalBufferAndGlbGiveTheSameModel) {
     expectTriangleModel(loadGltf(writeTemp("tri.glb", glb(gltfJson(""), triangleBuffer()))));
 }
 
+TEST(Gltf, ADoubleSidedMaterialIsNoted) {
+    writeTemp("tri.bin", triangleBuffer());
+    EXPECT_TRUE(loadGltf(writeTemp("one.gltf", gltfJson("tri.bin"))).notes.empty());
+    std::string json = gltfJson("tri.bin");
+    const std::string name = "\"name\": \"half metal\"";
+    json.replace(json.find(name), name.size(), name + ", \"doubleSided\": true");
+    const Model m = loadGltf(writeTemp("two.gltf", json));
+    ASSERT_EQ(m.notes.size(), 1u);
+    EXPECT_THAT(m.notes[0], HasSubstr("materials[0] is double-sided"));
+    EXPECT_THAT(m.notes[0], HasSubstr("render.two_sided"));
+}
+
 TEST(Gltf, HostileInputIsRefused) {
     writeTemp("tri.bin", triangleBuffer());
     // An index past the vertices, an accessor past its view, a node that is its own ancestor,
