@@ -28,6 +28,10 @@ inline Rgb saturate(Rgb c) { return {saturate(c.r), saturate(c.g), saturate(c.b)
 /// x⊙y of the GL spec: max(dot(x, y), 0).
 inline float dotClamped(Vec3 a, Vec3 b) { return glm::max(glm::dot(a, b), 0.0f); }
 
+/// Whether M mirrors (the determinant of its upper 3×3 is negative): it turns every triangle's
+/// winding round, and each renderer keeps the object's outside its front (docs/conventions.md).
+inline bool mirrors(const Mat4& m) { return glm::determinant(Mat3(m)) < 0.0f; }
+
 /// x^n for x ≥ 0 with the convention x^0 = 1 (also for x = 0), which GLSL's pow leaves
 /// undefined. Every exponent in the chapter's model (shininess, spot exponent) goes
 /// through this, so 0^0 means the same on every backend.

@@ -244,7 +244,7 @@ public:
             }
             // A mirroring matrix turns the winding round on screen: front faces (culling,
             // gl_FrontFacing) are then the clockwise ones, as the cpu renderer's setup has it.
-            glFrontFace(glm::determinant(Mat3(model)) < 0.0f ? GL_CW : GL_CCW);
+            glFrontFace(mirrors(model) ? GL_CW : GL_CCW);
             glBindVertexArray(g.vao);
             if (g.layout == Layout::Expanded) glDrawArrays(GL_TRIANGLES, 0, g.count);
             else glDrawElements(GL_TRIANGLES, g.count, GL_UNSIGNED_INT, nullptr);

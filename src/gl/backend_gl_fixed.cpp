@@ -144,7 +144,7 @@ public:
             const Mat4 model = modelMatrix(o.transform);
             // A mirroring matrix turns the winding round on screen: front faces are then the
             // clockwise ones, and lighting's sides follow them (as the cpu renderer's setup).
-            glFrontFace(glm::determinant(Mat3(model)) < 0.0f ? GL_CW : GL_CCW);
+            glFrontFace(mirrors(model) ? GL_CW : GL_CCW);
             glPushMatrix();
             glMultMatrixf(glm::value_ptr(model));
             glBindBuffer(GL_ARRAY_BUFFER, g.vbo);

@@ -438,7 +438,7 @@ Model parseGltf(const std::string& bytes, const std::string& path, const std::st
         if (static_cast<std::size_t>(node.mesh) >= g.meshes.size()) r.fail(fmt::format("node {}: mesh {} does not exist", ni, node.mesh));
         const tg::Mesh& gm = g.meshes[static_cast<std::size_t>(node.mesh)];
         const glm::mat3 normalMatrix = glm::transpose(glm::inverse(glm::mat3(world)));
-        const bool mirrored = glm::determinant(glm::mat3(world)) < 0.0f;
+        const bool mirrored = mirrors(world);
         for (std::size_t pi = 0; pi < gm.primitives.size(); ++pi) {
             const tg::Primitive& prim = gm.primitives[pi];
             const std::string where = fmt::format("meshes[{}].primitives[{}]", node.mesh, pi);

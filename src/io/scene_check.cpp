@@ -118,7 +118,7 @@ Saturation saturationOf(const Object& o, const Placed& pl, const Scene& scene, s
         const float faceArea = 0.5f * glm::length(area);
         if (!(faceArea > 0.0f)) continue;
         // Outward: a mirroring matrix turns the world-space winding round (as the renderer's setup).
-        const Vec3 faceN = area / (2.0f * faceArea) * (glm::determinant(Mat3(pl.M)) < 0.0f ? -1.0f : 1.0f);
+        const Vec3 faceN = area / (2.0f * faceArea) * (mirrors(pl.M) ? -1.0f : 1.0f);
         const float share = faceArea / static_cast<float>(P.size() + 1);
         sample(centre, normal, faceN, share);
         for (std::size_t k = 0; k < P.size(); ++k)

@@ -190,7 +190,7 @@ void beginFrame(const Scene& scene, const RenderOptions& options, const KernelTa
                         : &normals.normalsFor(oi, obj.mesh, scene.render.normalWeighting);
         o.model = modelMatrix(obj.transform);
         o.normalMatrix = glm::inverseTranspose(Mat3(o.model));  // normals transform by M^-T
-        o.mirrored = glm::determinant(Mat3(o.model)) < 0.0f;
+        o.mirrored = mirrors(o.model);
         if (obj.texture && !obj.texture->levels.empty() && obj.mesh.uvs.size() == obj.mesh.positions.size() &&
             f.output == Output::Color) {
             o.texture = obj.texture.get();

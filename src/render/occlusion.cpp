@@ -120,7 +120,7 @@ OcclusionScene::OcclusionScene(const Scene& s) : impl_(std::make_unique<Impl>())
             g.planes.reserve(m.faceCount());
             // Outward: a mirroring matrix turns the world-space winding round, and with it Newell's
             // normal (conventions.md: the object's outside stays its front).
-            const float outward = glm::determinant(Mat3(M)) < 0.0f ? -1.0f : 1.0f;
+            const float outward = mirrors(M) ? -1.0f : 1.0f;
             auto world = [&](std::uint32_t v) { return Vec3(g.vertices[3 * v], g.vertices[3 * v + 1], g.vertices[3 * v + 2]); };
             for (std::size_t f = 0; f < m.faceCount(); ++f) {
                 const std::uint32_t b = m.faceStart[f], e = m.faceStart[f + 1];

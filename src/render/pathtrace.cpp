@@ -126,7 +126,7 @@ public:
                     sf.tri.push_back(m.corners[c + 1]);
                 }
             }
-            sf.outward = glm::determinant(Mat3(M)) < 0.0f ? -1.0f : 1.0f;
+            sf.outward = mirrors(M) ? -1.0f : 1.0f;
             sf.smooth = obj.shading.value_or(scene.render.shading) != ShadingMode::Flat;
             sf.bsdf = Bsdf(obj.material, Reflection(obj.reflection.value_or(scene.render.reflection),
                                                    obj.microfacet.value_or(scene.render.microfacet)));
