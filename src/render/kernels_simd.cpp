@@ -1463,10 +1463,31 @@ void WriteNoIds(IdBuffers* ids, int width, int x0, int y0, int cols, int rows) {
     }
 }
 
+// The bytes of one vector of a block (values 0–255, as ToByte gives them) into the block's
+// rows, row j of the block at kRowPitch·j. With 128-bit parts each part is one block row of
+// 4 pixels: their bytes packed as r | g << 8 | b << 16 and the row's 12 RGB bytes gathered to
+// the front of the part (16 bytes a row); one lane at a time (scalar) they are interleaved.
+#if HWY_TARGET == HWY_SCALAR
+constexpr std::size_t kRowPitch = 12;
+HWY_INLINE void StoreBlockRows(DF, VI r, VI g, VI b, std::uint8_t* out) {
+    const D8 d8;
+    hn::StoreInterleaved3(hn::DemoteTo(d8, r), hn::DemoteTo(d8, g), hn::DemoteTo(d8, b), d8, out);
+}
+#else
+constexpr std::size_t kRowPitch = 16;
+HWY_INLINE void StoreBlockRows(DF, VI r, VI g, VI b, std::uint8_t* out) {
+    const hn::Repartition<std::uint8_t, DF> d8;
+    alignas(64) static constexpr std::uint8_t kGather[64] = {
+        0, 1, 2, 4, 5, 6, 8, 9, 10, 12, 13, 14, 0x80, 0x80, 0x80, 0x80, 0, 1, 2, 4, 5, 6, 8, 9, 10, 12, 13, 14, 0x80, 0x80, 0x80, 0x80,
+        0, 1, 2, 4, 5, 6, 8, 9, 10, 12, 13, 14, 0x80, 0x80, 0x80, 0x80, 0, 1, 2, 4, 5, 6, 8, 9, 10, 12, 13, 14, 0x80, 0x80, 0x80, 0x80};
+    const VI rgb = hn::Or(hn::Or(r, hn::ShiftLeft<8>(g)), hn::ShiftLeft<16>(b));
+    hn::StoreU(hn::TableLookupBytes(hn::BitCast(d8, rgb), hn::Load(d8, kGather)), d8, out);
+}
+#endif
+
 void ResolveTile(const FrameData& f, const TileTask& tile, TileScratch& s, Image& img, IdBuffers* ids) {
     const DF d;
     const DU du;
-    const D8 d8;
     const int blocksX = (tile.x1 - tile.x0) / 4 + 1, blocksY = (tile.y1 - tile.y0) / 4 + 1;
 
     // (1) Units: (block, vector) × object, for the objects lit here. A tile of one object (its
@@ -1519,7 +1540,7 @@ void ResolveTile(const FrameData& f, const TileTask& tile, TileScratch& s, Image
     const int tileWidth = tile.x1 - tile.x0 + 1;
     const std::size_t rowBytes = static_cast<std::size_t>(3 * tileWidth);
     const VF bg[3] = {hn::Set(d, f.background.r), hn::Set(d, f.background.g), hn::Set(d, f.background.b)};
-    alignas(64) std::uint8_t blocks[kTileBlocks][48];  // a row of blocks, each as 4 rows of 4 RGB pixels
+    alignas(64) std::uint8_t blocks[kTileBlocks][64];  // a row of blocks, each as 4 rows of 4 RGB pixels
     alignas(64) std::uint8_t stage[4][3 * kTile];     // the same as 4 image rows
     for (int by = 0; by < blocksY; ++by) {
         const int yAbs = tile.y0 + 4 * by;
@@ -1536,17 +1557,17 @@ void ResolveTile(const FrameData& f, const TileTask& tile, TileScratch& s, Image
             for (std::size_t sv = 0; sv < kSub; ++sv) {
                 const std::size_t k0 = sv * kN;
                 const MF covered = hn::Load(d, blk.depth + k0) < hn::Set(d, 1.0f);
-                const auto r8 = hn::DemoteTo(d8, ToByte(d, hn::IfThenElse(covered, hn::Load(d, blk.attr[0] + k0), bg[0]), f.srgb));
-                const auto g8 = hn::DemoteTo(d8, ToByte(d, hn::IfThenElse(covered, hn::Load(d, blk.attr[1] + k0), bg[1]), f.srgb));
-                const auto b8 = hn::DemoteTo(d8, ToByte(d, hn::IfThenElse(covered, hn::Load(d, blk.attr[2] + k0), bg[2]), f.srgb));
-                hn::StoreInterleaved3(r8, g8, b8, d8, blocks[bx] + 3 * k0);
+                const VI r = ToByte(d, hn::IfThenElse(covered, hn::Load(d, blk.attr[0] + k0), bg[0]), f.srgb);
+                const VI g = ToByte(d, hn::IfThenElse(covered, hn::Load(d, blk.attr[1] + k0), bg[1]), f.srgb);
+                const VI b = ToByte(d, hn::IfThenElse(covered, hn::Load(d, blk.attr[2] + k0), bg[2]), f.srgb);
+                StoreBlockRows(d, r, g, b, blocks[bx] + kRowPitch * kN / 4 * sv);
             }
         }
         // Rows from the blocks (read well after they were written: no store-forwarding stall).
         for (int bx = 0; bx < blocksX; ++bx) {
             const bool lit = (rowBits >> bx) & 1;
             for (int j = 0; j < 4; ++j)
-                std::memcpy(stage[j] + 12 * bx, lit ? blocks[bx] + 12 * j : f.backgroundRow.data(), 12);
+                std::memcpy(stage[j] + 12 * bx, lit ? blocks[bx] + kRowPitch * j : f.backgroundRow.data(), 12);
         }
         for (int j = 0; j < rows; ++j) WriteRow(img.pixel(tile.x0, yAbs + j), stage[j], rowBytes);
         if (ids) {

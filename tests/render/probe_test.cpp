@@ -137,12 +137,16 @@ TEST(Probe, MirroredObjectsAreProbedAsRendered) {
                     ASSERT_EQ(r.rgb8[2], px[2]);
                     if (!r.hit || r.object == 2) continue;
                     ++hits;
-                    if (!twoSided) EXPECT_TRUE(r.frontFacing) << x << "," << y;
+                    if (!twoSided) {
+                        EXPECT_TRUE(r.frontFacing) << x << "," << y;
+                    }
                     // The outside is what is seen: the normal the pixel is lit with faces the viewer
                     // (a flat face's, exactly; Phong's interpolated one here too; Gouraud lights the
                     // vertices, whose normals may face away at the outline).
                     const SurfacePoint& at = r.evaluations.back().at;
-                    if (mode != ShadingMode::Gouraud) EXPECT_GT(glm::dot(at.N, at.V), 0.0f) << toString(mode) << " at " << x << "," << y;
+                    if (mode != ShadingMode::Gouraud) {
+                        EXPECT_GT(glm::dot(at.N, at.V), 0.0f) << toString(mode) << " at " << x << "," << y;
+                    }
                     const Mesh& m = s.objects[static_cast<std::size_t>(r.object)].mesh;
                     std::uint32_t fan = 0;
                     for (std::uint32_t f = 0; f < r.face; ++f) fan += m.faceStart[f + 1] - m.faceStart[f] - 2;
