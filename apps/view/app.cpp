@@ -33,6 +33,8 @@
 #include <shadelab/png.h>
 #include <shadelab/probe.h>
 #include <shadelab/probe_json.h>
+#include <shadelab/scene_check.h>
+#include <shadelab/scene_json.h>  // locateInSceneFile
 #include <shadelab/scene_document.h>
 #include <shadelab/texture.h>
 
@@ -231,6 +233,14 @@ void App::openScene(const std::string& path) {
         pathField_ = path;
         figure_.reset();
         status_ = fmt::format(fmt::runtime(tr("opened {}")), path);
+        // The warnings `shadelab render` prints for this file (scene_check.h), each located.
+        for (const SceneWarning& w : checkScene(doc_.scene())) {
+            std::string key;
+            const std::string where = locateInSceneFile(path, {}, w.paths, &key);
+            const std::string said = key.empty() ? fmt::format("{}: {}", where, w.message) : fmt::format("{}: {}: {}", where, key, w.message);
+            status_ += '\n';
+            status_ += fmt::format(fmt::runtime(tr("warning: {}")), said);
+        }
         probe_.open = false;
         selectedLight_ = selectedObject_ = 0;
     } catch (const std::exception& e) {

@@ -204,6 +204,7 @@ const std::map<std::string_view, const char*>& table() {
         {"object", "물체"},
         {"no gallery figure is numbered {}", "번호가 {}인 갤러리 그림이 없음"},
         {"opened {}", "{} 열림"},
+        {"warning: {}", "경고: {}"},
         {"orbit the camera round its target", "카메라를 목표점 둘레로 회전"},
         {"pan", "평행 이동"},
         {"pixel", "픽셀"},

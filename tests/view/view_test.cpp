@@ -332,6 +332,28 @@ TEST_F(View, ABadScriptLineIsNamed) {
     EXPECT_THAT(u.out, HasSubstr("script.txt:1: frobnicate: unknown command"));
 }
 
+// A scene that reads but is plausibly a mistake opens, and its status line gives the warnings
+// `shadelab render` prints, each located in the file (here a cutoff of 0.5, in radians).
+TEST_F(View, ASceneWithAMistakeOpensWithItsWarnings) {
+    std::ofstream(path("spot.json")) << "{\"lights\": [{\"type\": \"spot\", \"position\": [0, 2, 2], \"direction\": [0, -1, -1],\n"
+                                        "  \"cutoff\": 0.5}],\n \"objects\": [{\"shape\": \"sphere\"}]}";
+    const RunResult r = view(scene("shading.json"), "open " + path("spot.json") + "\nstatus " + path("status.txt") + "\n");
+    ASSERT_EQ(r.code, 0) << r.out;
+    std::ifstream in(path("status.txt"));
+    std::string status((std::istreambuf_iterator<char>(in)), {});
+    EXPECT_THAT(status, HasSubstr("opened"));
+    EXPECT_THAT(status, HasSubstr("warning: "));
+    EXPECT_THAT(status, HasSubstr("spot.json:2:13: lights.0.cutoff: a cone of 0.5°"));
+    // The same scene without the mistake opens with no warning.
+    std::ofstream(path("fine.json")) << "{\"lights\": [{\"type\": \"point\", \"position\": [0, 2, 2]}], \"objects\": [{\"shape\": \"sphere\"}]}";
+    const RunResult f = view(scene("shading.json"), "open " + path("fine.json") + "\nstatus " + path("fine.txt") + "\n");
+    ASSERT_EQ(f.code, 0) << f.out;
+    std::ifstream fin(path("fine.txt"));
+    const std::string fineStatus((std::istreambuf_iterator<char>(fin)), {});
+    EXPECT_THAT(fineStatus, HasSubstr("opened"));
+    EXPECT_THAT(fineStatus, Not(HasSubstr("warning")));
+}
+
 // A scene that does not read leaves its located message and the current scene.
 TEST_F(View, ASceneThatFailsToLoadKeepsTheCurrentOne) {
     std::ofstream(path("bad.json")) << "{\"lights\": [{\"type\": \"point\", \"position\": [0, 0]}]}";
