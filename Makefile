@@ -25,7 +25,10 @@ MODELS ?= .cache/models
 models:
 	@scripts/fetch-test-models.sh $(MODELS) || echo "models: could not fetch the test models; their tests will skip"
 
+# A checkout with a browser build has it rebuilt first, so that the web test drives the page of
+# these sources, not an older one.
 test: build models
+	@if [ -f $(WEB_BUILD)/CMakeCache.txt ]; then $(MAKE) --no-print-directory web; fi
 	ctest --test-dir $(BUILD) --output-on-failure -j $(JOBS)
 
 # Renders the chapter gallery into out/gallery/ and every demo scene in scenes/ into out/.
