@@ -1540,7 +1540,7 @@ void ResolveTile(const FrameData& f, const TileTask& tile, TileScratch& s, Image
     const int tileWidth = tile.x1 - tile.x0 + 1;
     const std::size_t rowBytes = static_cast<std::size_t>(3 * tileWidth);
     const VF bg[3] = {hn::Set(d, f.background.r), hn::Set(d, f.background.g), hn::Set(d, f.background.b)};
-    alignas(64) std::uint8_t blocks[kTileBlocks][64];  // a row of blocks, each as 4 rows of 4 RGB pixels
+    alignas(64) std::uint8_t blocks[kTileBlocks][64];  // a row of blocks, each as 4 rows of 4 RGB pixels kRowPitch apart
     alignas(64) std::uint8_t stage[4][3 * kTile];     // the same as 4 image rows
     for (int by = 0; by < blocksY; ++by) {
         const int yAbs = tile.y0 + 4 * by;

@@ -208,45 +208,45 @@ TEST(PathTrace, DirectLightingEqualsLocalModelWithoutAmbient) {
     // And with the sphere mirrored (scale −1 along x): its outside is still its front, for the
     // shadow rays' convex-body shortcut and the path tracer's face normal alike.
     for (bool mirrored : {false, true}) {
-    SCOPED_TRACE(mirrored ? "sphere mirrored" : "sphere as made");
-    s.objects[1].transform.scale = mirrored ? Vec3(-1.0f, 1.0f, 1.0f) : Vec3(1.0f);
-    IdBuffers ids;
-    RenderOptions ro;
-    ro.ids = &ids;
-    const Image local = renderCpu(s, ro);
-    PathTraceSettings ps;
-    ps.samples = 1;
-    ps.maxDepth = 1;
-    ps.jitter = false;
-    const Image traced = encodeImage(pathTrace(s, ps), s.render.encoding);
+        SCOPED_TRACE(mirrored ? "sphere mirrored" : "sphere as made");
+        s.objects[1].transform.scale = mirrored ? Vec3(-1.0f, 1.0f, 1.0f) : Vec3(1.0f);
+        IdBuffers ids;
+        RenderOptions ro;
+        ro.ids = &ids;
+        const Image local = renderCpu(s, ro);
+        PathTraceSettings ps;
+        ps.samples = 1;
+        ps.maxDepth = 1;
+        ps.jitter = false;
+        const Image traced = encodeImage(pathTrace(s, ps), s.render.encoding);
 
-    // Mirrored, the sphere's vertices are not the bit-for-bit mirror images of its own (sin and
-    // cos of other angles), and a shadow ray that grazes it at the spot light's terminator
-    // (N·L ≈ 0.004) is decided by rounding: two pixels there differ by 2/255. Inside out, most
-    // of the lit side would be black (the convex-body test) or faceted (the tracer's normal).
-    const int allowed = mirrored ? 2 : 1, allowedOver1 = mirrored ? 3 : 0;
-    int compared = 0, worst = 0, over1 = 0;
-    for (int y = 1; y + 1 < s.image.height; ++y)
-        for (int x = 1; x + 1 < s.image.width; ++x) {
-            const std::uint32_t id = ids.object[static_cast<std::size_t>(y) * s.image.width + x];
-            bool edge = false;
-            for (int dy = -1; dy <= 1; ++dy)
-                for (int dx = -1; dx <= 1; ++dx)
-                    edge |= ids.object[static_cast<std::size_t>(y + dy) * s.image.width + x + dx] != id;
-            if (edge) continue;
-            ++compared;
-            for (int c = 0; c < 3; ++c) {
-                const int d = std::abs(int(local.pixel(x, y)[c]) - int(traced.pixel(x, y)[c]));
-                worst = std::max(worst, d);
-                over1 += d > 1;
-                EXPECT_LE(d, allowed) << "pixel " << x << "," << y << " channel " << c << " (object " << id << "): local "
-                                << int(local.pixel(x, y)[c]) << ", traced " << int(traced.pixel(x, y)[c]);
+        // Mirrored, the sphere's vertices are not the bit-for-bit mirror images of its own (sin and
+        // cos of other angles), and a shadow ray that grazes it at the spot light's terminator
+        // (N·L ≈ 0.004) is decided by rounding: two pixels there differ by 2/255. Inside out, most
+        // of the lit side would be black (the convex-body test) or faceted (the tracer's normal).
+        const int allowed = mirrored ? 2 : 1, allowedOver1 = mirrored ? 3 : 0;
+        int compared = 0, worst = 0, over1 = 0;
+        for (int y = 1; y + 1 < s.image.height; ++y)
+            for (int x = 1; x + 1 < s.image.width; ++x) {
+                const std::uint32_t id = ids.object[static_cast<std::size_t>(y) * s.image.width + x];
+                bool edge = false;
+                for (int dy = -1; dy <= 1; ++dy)
+                    for (int dx = -1; dx <= 1; ++dx)
+                        edge |= ids.object[static_cast<std::size_t>(y + dy) * s.image.width + x + dx] != id;
+                if (edge) continue;
+                ++compared;
+                for (int c = 0; c < 3; ++c) {
+                    const int d = std::abs(int(local.pixel(x, y)[c]) - int(traced.pixel(x, y)[c]));
+                    worst = std::max(worst, d);
+                    over1 += d > 1;
+                    EXPECT_LE(d, allowed) << "pixel " << x << "," << y << " channel " << c << " (object " << id << "): local "
+                                    << int(local.pixel(x, y)[c]) << ", traced " << int(traced.pixel(x, y)[c]);
+                }
             }
-        }
-    EXPECT_GT(compared, s.image.width * s.image.height / 2);
-    EXPECT_LE(over1, allowedOver1);
-    std::cout << "direct lighting" << (mirrored ? ", sphere mirrored: " : ": ") << compared << " pixels compared, largest difference "
-              << worst << "/255\n";
+        EXPECT_GT(compared, s.image.width * s.image.height / 2);
+        EXPECT_LE(over1, allowedOver1);
+        std::cout << "direct lighting" << (mirrored ? ", sphere mirrored: " : ": ") << compared << " pixels compared, largest difference "
+                  << worst << "/255\n";
     }
 }
 
