@@ -114,8 +114,25 @@ add_library(shadelab_core STATIC
     src/render/pathtrace.cpp
     src/util/buffer.cpp
     src/util/parallel.cpp
+    src/core/i18n.cpp
 )
 add_library(shadelab::core ALIAS shadelab_core)
+# The message catalogue (po/ko.po, docs/i18n.md): msgfmt checks and compiles it, and the .mo is
+# embedded in the library, so Korean needs no installed locale or data file (the page too).
+find_program(SHADELAB_MSGFMT msgfmt)
+if(NOT SHADELAB_MSGFMT)
+    message(FATAL_ERROR "msgfmt not found (Debian package gettext; scripts/install-deps.sh installs it): it compiles po/ko.po")
+endif()
+file(MAKE_DIRECTORY ${CMAKE_BINARY_DIR}/generated)
+set(SHADELAB_CATALOGUE ${CMAKE_BINARY_DIR}/generated/catalogue_ko.cpp)
+add_custom_command(OUTPUT ${SHADELAB_CATALOGUE}
+    COMMAND ${SHADELAB_MSGFMT} --check -o ${CMAKE_BINARY_DIR}/generated/ko.mo ${PROJECT_SOURCE_DIR}/po/ko.po
+    COMMAND ${CMAKE_COMMAND} -DINPUT=${CMAKE_BINARY_DIR}/generated/ko.mo -DOUTPUT=${SHADELAB_CATALOGUE}
+            -P ${PROJECT_SOURCE_DIR}/cmake/EmbedCatalogue.cmake
+    VERBATIM
+    DEPENDS ${PROJECT_SOURCE_DIR}/po/ko.po ${PROJECT_SOURCE_DIR}/cmake/EmbedCatalogue.cmake
+    COMMENT "Compiling po/ko.po")
+target_sources(shadelab_core PRIVATE ${SHADELAB_CATALOGUE})
 target_include_directories(shadelab_core PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>
                                          PRIVATE ${PROJECT_SOURCE_DIR}/src)
 # GLM is a system include so its headers don't trip our warnings.

@@ -3,7 +3,7 @@ BUILD     ?= build
 JOBS      ?= $(shell nproc 2>/dev/null || echo 2)
 STAMP     := $(BUILD)/.deps-installed
 
-.PHONY: all deps build models test test-core test-asan fuzz run view bench deb test-deb test-options web web-serve test-web clean
+.PHONY: all deps build po glossary models test test-core test-asan fuzz run view bench deb test-deb test-options web web-serve test-web clean
 
 all: build
 
@@ -19,6 +19,15 @@ $(BUILD)/CMakeCache.txt: $(STAMP)
 
 build: $(BUILD)/CMakeCache.txt
 	cmake --build $(BUILD) -j $(JOBS)
+
+# The message catalogue brought up to the sources: strings newly marked are added to po/ko.po
+# untranslated (a test fails until they have their Korean), gone ones marked obsolete (docs/i18n.md).
+po:
+	scripts/po.sh update
+
+# The glossary a teacher hands out, printed from i18n/glossary.json.
+glossary:
+	scripts/glossary.py > docs/ko/glossary.md
 
 # Third-party test models from Debian packages, into a cache (not committed; tests skip without).
 MODELS ?= .cache/models

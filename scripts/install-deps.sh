@@ -24,6 +24,7 @@ packages=(
     libtinygltf-dev                    # glTF 2.0 models
     libcli11-dev                       # command line
     libfmt-dev                         # formatting (gcc 12 has no std::format)
+    gettext                            # the message catalogue: msgfmt compiles po/ko.po, xgettext finds the strings (docs/i18n.md)
     libgtest-dev                       # tests
     libepoxy-dev                       # GL function loading (gl, gl-fixed backends)
     libegl-dev libegl-mesa0            # EGL, Mesa's implementation (headless, surfaceless)

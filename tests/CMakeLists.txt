@@ -36,7 +36,8 @@ shadelab_test(unit_tests unit
     unit/names_test.cpp
     unit/scene_document_test.cpp
     unit/texture_test.cpp
-    unit/scene_check_test.cpp)
+    unit/scene_check_test.cpp
+    unit/i18n_test.cpp)
 target_link_libraries(unit_tests PRIVATE $<TARGET_NAME_IF_EXISTS:TBB::tbb> fmt::fmt)  # fastmath_test reads the kernel tables
 
 # Shadow rays and the path tracer need Embree (SHADELAB_WITH_EMBREE).
@@ -92,6 +93,16 @@ if(TARGET shadelab)
              COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/cli/validate_probe.py $<TARGET_FILE:shadelab> ${PROJECT_SOURCE_DIR})
     set_tests_properties(ProbeJson.ValidatesAgainstSchema PROPERTIES LABELS cli)
 endif()
+
+# The catalogue and the chapter's terms (docs/i18n.md): po/ko.po covers every string the sources
+# mark, with the msgids' arguments; no Korean text uses a form i18n/glossary.json avoids; the
+# glossary's page is printed from the current glossary.
+find_package(Python3 REQUIRED COMPONENTS Interpreter)
+add_test(NAME I18n.CatalogueCoversTheSources COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/i18n/check_catalogue.py ${PROJECT_SOURCE_DIR})
+add_test(NAME I18n.TheChaptersTermsEverywhere COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/i18n/check_terms.py ${PROJECT_SOURCE_DIR})
+add_test(NAME I18n.GlossaryPageIsCurrent
+         COMMAND ${CMAKE_COMMAND} -DSOURCE=${PROJECT_SOURCE_DIR} -DPYTHON=${Python3_EXECUTABLE} -P ${CMAKE_CURRENT_SOURCE_DIR}/i18n/glossary_current.cmake)
+set_tests_properties(I18n.CatalogueCoversTheSources I18n.TheChaptersTermsEverywhere I18n.GlossaryPageIsCurrent PROPERTIES LABELS i18n)
 
 # shadelab-view under Xvfb (skips without Xvfb unless SHADELAB_REQUIRE_VIEWER is set; .ci/run sets it).
 if(SHADELAB_BUILD_VIEWER AND TARGET shadelab)

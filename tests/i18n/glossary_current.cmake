@@ -1,0 +1,10 @@
+# docs/ko/glossary.md is what scripts/glossary.py prints from i18n/glossary.json (make glossary).
+execute_process(COMMAND ${PYTHON} ${SOURCE}/scripts/glossary.py OUTPUT_VARIABLE printed RESULT_VARIABLE rc)
+if(NOT rc EQUAL 0)
+    message(FATAL_ERROR "scripts/glossary.py failed (${rc})")
+endif()
+file(READ ${SOURCE}/docs/ko/glossary.md committed)
+if(NOT printed STREQUAL committed)
+    message(FATAL_ERROR "docs/ko/glossary.md is not what i18n/glossary.json prints: run `make glossary`")
+endif()
+message(STATUS "docs/ko/glossary.md is current")
