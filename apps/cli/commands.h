@@ -3,6 +3,7 @@
 
 #include <cstdint>
 #include <functional>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -10,6 +11,7 @@
 #include <CLI/CLI.hpp>
 
 #include <shadelab/backend.h>
+#include <shadelab/i18n.h>
 #include <shadelab/names.h>
 #include <shadelab/scene.h>
 
@@ -44,6 +46,11 @@ std::string oneLine(std::string_view message);
 /// and prints the warnings pass's findings on stderr (unless --no-warnings; with
 /// --warnings-as-errors, any finding is an InputError).
 Scene loadScene(const SceneOptions& o);
+/// Sets the process's language from --language (en, ko) anywhere in argv, else from the
+/// environment (i18n::languageFromEnvironment), before any option is made; returns it.
+Language chooseLanguage(int argc, char** argv);
+/// The language --language named, if it was given (the gallery draws that one alone).
+std::optional<Language> explicitLanguage();
 /// How the tool was called (argv[0]: "build/shadelab"), for the commands it prints.
 const std::string& programName();
 void setProgramName(std::string name);

@@ -9,6 +9,7 @@
 #include <fmt/format.h>
 
 #include <shadelab/error.h>
+#include <shadelab/i18n.h>
 #include <shadelab/render.h>
 #include <shadelab/scene_check.h>
 #include <shadelab/scene_json.h>
@@ -63,10 +64,27 @@ std::string& program() {
     static std::string name = "shadelab";
     return name;
 }
+std::optional<Language> givenLanguage;
 }  // namespace
 
 const std::string& programName() { return program(); }
 void setProgramName(std::string name) { program() = std::move(name); }
+
+std::optional<Language> explicitLanguage() { return givenLanguage; }
+
+Language chooseLanguage(int argc, char** argv) {
+    // Before any option is made: the help and the messages of the parse are in this language.
+    for (int i = 1; i < argc; ++i) {
+        const std::string_view a = argv[i] ? argv[i] : "";
+        std::optional<std::string_view> value;
+        if (a == "--language" && i + 1 < argc) value = argv[i + 1];
+        else if (a.rfind("--language=", 0) == 0) value = a.substr(11);
+        if (value && (*value == "ko" || *value == "en")) givenLanguage = *i18n::parseLanguage(*value);
+    }
+    const Language l = givenLanguage.value_or(i18n::languageFromEnvironment());
+    i18n::setLanguage(l);
+    return l;
+}
 
 std::size_t printWarnings(const SceneOptions& o, const Scene& scene) {
     std::vector<SceneOverride> overrides;
@@ -152,12 +170,18 @@ int main(int argc, char** argv) {
                  "shadelab"};
     app.require_subcommand(1);
     if (argc > 0 && argv[0] && *argv[0]) cli::setProgramName(argv[0]);
+    cli::chooseLanguage(argc, argv);
     app.set_version_flag("--version", SHADELAB_VERSION);
     const std::vector<cli::Command> commands{cli::addRender(app), cli::addProbe(app),
 #ifdef SHADELAB_WITH_GALLERY
                                              cli::addGallery(app),
 #endif
                                              cli::addCheck(app), cli::addBench(app), cli::addInfo(app)};
+    // Every command takes --language (chooseLanguage read it already; here it is checked and shown in --help).
+    std::string language;
+    for (const cli::Command& c : commands)
+        c.app->add_option("--language", language, "The language of the messages and the help: en or ko (default: from LANGUAGE, LC_ALL, LC_MESSAGES or LANG)")
+            ->check(CLI::IsMember({"en", "ko"}));
     try {
         app.parse(argc, argv);
     } catch (const CLI::CallForHelp& e) {

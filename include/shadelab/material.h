@@ -38,6 +38,10 @@ struct MaterialPreset {
 /// metal_copper, metal_aluminium, metal_iron, metal_chromium.
 std::span<const MaterialPreset> materialPresets();
 
+/// A preset's name as a reader sees it: the name, or in Korean its word (brass is 황동); null
+/// for a name that is no preset (a scene's own material is shown by its name).
+const char* materialDisplayName(std::string_view name);
+
 /// The preset called `name`, if there is one.
 std::optional<Material> findMaterialPreset(std::string_view name);
 

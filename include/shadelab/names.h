@@ -11,6 +11,7 @@
 #include <utility>
 #include <vector>
 
+#include <shadelab/i18n.h>
 #include <shadelab/light.h>
 #include <shadelab/mesh.h>
 #include <shadelab/microfacet.h>
@@ -26,32 +27,43 @@ enum class LightKind { Point, Directional, Spot, Area };
 inline LightKind kindOf(const Light& l) { return static_cast<LightKind>(l.index()); }
 
 template <class E>
-struct NameTable;  // specialized below: `entries`, every value with its name, in the enum's order
+struct NameTable;  // specialized below: `entries`, every value with its name, in the enum's order,
+                   // and `context`, the catalogue's context for the names shown as words
 
 template <class E>
 using NameEntries = std::span<const std::pair<E, std::string_view>>;
 
-#define SHADELAB_NAMES(E, N, ...)                                                              \
+// The names are marked for the catalogue (NC_) in their enum's context: displayName() shows a
+// value in the reader's language ("phong" in the context "shading method" is 퐁 셰이딩).
+#define SHADELAB_NAMES(E, C, N, ...)                                                           \
     template <>                                                                                \
     struct NameTable<E> {                                                                      \
+        static constexpr const char* context = C;                                              \
         static constexpr std::array<std::pair<E, std::string_view>, N> entries{{__VA_ARGS__}}; \
     }
 
-SHADELAB_NAMES(ShadingMode, 3, {ShadingMode::Flat, "flat"}, {ShadingMode::Gouraud, "gouraud"}, {ShadingMode::Phong, "phong"});
-SHADELAB_NAMES(ReflectionModel, 5, {ReflectionModel::Lambert, "lambert"}, {ReflectionModel::Phong, "phong"},
-               {ReflectionModel::BlinnPhong, "blinn-phong"}, {ReflectionModel::CookTorrance, "cook-torrance"},
-               {ReflectionModel::OrenNayar, "oren-nayar"});
-SHADELAB_NAMES(Distribution, 2, {Distribution::Beckmann, "beckmann"}, {Distribution::GGX, "ggx"});
-SHADELAB_NAMES(Geometry, 2, {Geometry::CookTorrance, "cook-torrance"}, {Geometry::Smith, "smith"});
-SHADELAB_NAMES(Encoding, 2, {Encoding::Linear, "linear"}, {Encoding::Srgb, "srgb"});
-SHADELAB_NAMES(Viewer, 2, {Viewer::Local, "local"}, {Viewer::Infinite, "infinite"});
-SHADELAB_NAMES(FlatSource, 2, {FlatSource::Centroid, "centroid"}, {FlatSource::Provoking, "provoking"});
-SHADELAB_NAMES(NormalWeighting, 3, {NormalWeighting::Area, "area"}, {NormalWeighting::Uniform, "uniform"},
-               {NormalWeighting::Angle, "angle"});
-SHADELAB_NAMES(LightKind, 4, {LightKind::Point, "point"}, {LightKind::Directional, "directional"}, {LightKind::Spot, "spot"},
-               {LightKind::Area, "area"});
-SHADELAB_NAMES(PunctualLight::Type, 3, {PunctualLight::Type::Point, "point"}, {PunctualLight::Type::Directional, "directional"},
-               {PunctualLight::Type::Spot, "spot"});
+SHADELAB_NAMES(ShadingMode, "shading method", 3, {ShadingMode::Flat, NC_("shading method", "flat")},
+               {ShadingMode::Gouraud, NC_("shading method", "gouraud")}, {ShadingMode::Phong, NC_("shading method", "phong")});
+SHADELAB_NAMES(ReflectionModel, "reflection model", 5, {ReflectionModel::Lambert, NC_("reflection model", "lambert")},
+               {ReflectionModel::Phong, NC_("reflection model", "phong")},
+               {ReflectionModel::BlinnPhong, NC_("reflection model", "blinn-phong")},
+               {ReflectionModel::CookTorrance, NC_("reflection model", "cook-torrance")},
+               {ReflectionModel::OrenNayar, NC_("reflection model", "oren-nayar")});
+SHADELAB_NAMES(Distribution, "microfacet distribution", 2, {Distribution::Beckmann, NC_("microfacet distribution", "beckmann")},
+               {Distribution::GGX, NC_("microfacet distribution", "ggx")});
+SHADELAB_NAMES(Geometry, "microfacet geometry", 2, {Geometry::CookTorrance, NC_("microfacet geometry", "cook-torrance")},
+               {Geometry::Smith, NC_("microfacet geometry", "smith")});
+SHADELAB_NAMES(Encoding, "encoding", 2, {Encoding::Linear, NC_("encoding", "linear")}, {Encoding::Srgb, NC_("encoding", "srgb")});
+SHADELAB_NAMES(Viewer, "viewer", 2, {Viewer::Local, NC_("viewer", "local")}, {Viewer::Infinite, NC_("viewer", "infinite")});
+SHADELAB_NAMES(FlatSource, "flat source", 2, {FlatSource::Centroid, NC_("flat source", "centroid")},
+               {FlatSource::Provoking, NC_("flat source", "provoking")});
+SHADELAB_NAMES(NormalWeighting, "normal weighting", 3, {NormalWeighting::Area, NC_("normal weighting", "area")},
+               {NormalWeighting::Uniform, NC_("normal weighting", "uniform")}, {NormalWeighting::Angle, NC_("normal weighting", "angle")});
+SHADELAB_NAMES(LightKind, "light type", 4, {LightKind::Point, NC_("light type", "point")},
+               {LightKind::Directional, NC_("light type", "directional")}, {LightKind::Spot, NC_("light type", "spot")},
+               {LightKind::Area, NC_("light type", "area")});
+SHADELAB_NAMES(PunctualLight::Type, "light type", 3, {PunctualLight::Type::Point, "point"},
+               {PunctualLight::Type::Directional, "directional"}, {PunctualLight::Type::Spot, "spot"});
 
 #undef SHADELAB_NAMES
 
@@ -66,6 +78,15 @@ template <class E>
 constexpr std::string_view nameOf(E e) {
     for (const auto& [v, n] : NameTable<E>::entries)
         if (v == e) return n;
+    return "?";
+}
+
+/// A value as a reader sees it: its name, or in Korean the chapter's word for it
+/// (displayName(ShadingMode::Gouraud) is "gouraud", in Korean 구로 셰이딩).
+template <class E>
+const char* displayName(E e) {
+    for (const auto& [v, n] : NameTable<E>::entries)
+        if (v == e) return i18n::trc(NameTable<E>::context, n.data());  // the table's names are literals: NUL-terminated
     return "?";
 }
 
