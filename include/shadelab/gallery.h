@@ -11,6 +11,8 @@
 #include <string>
 #include <vector>
 
+#include <shadelab/i18n.h>
+
 namespace shadelab {
 
 struct GalleryOptions {
@@ -19,6 +21,9 @@ struct GalleryOptions {
     std::string backend = "cpu";   ///< cpu or gl
     std::vector<std::string> only; ///< figure numbers ("10-29"); empty: all
     int threads = 0;
+    /// The languages each figure is drawn in, each a set of images with every word in that
+    /// language (docs/i18n.md); empty: English, and Korean too where the manifest has Korean.
+    std::vector<Language> languages;
     /// Text size of the panel labels in pixels (the heading is 17/12 of it, the number under a
     /// panel 10/12); 0: 12, or 30 on a slide.
     int labelSize = 0;
@@ -47,7 +52,8 @@ struct GalleryResult {
 /// or --only, IoError when something cannot be written.
 GalleryResult makeGallery(const GalleryOptions& options);
 
-/// The image file of one figure number: "10-6" → "fig10-06.png" (two-digit numbers in names).
-std::string figureFileName(const std::string& number);
+/// The image file of one figure number: "10-6" → "fig10-06.png" (two-digit numbers in names),
+/// in Korean "fig10-06.ko.png".
+std::string figureFileName(const std::string& number, Language language = Language::English);
 
 }  // namespace shadelab

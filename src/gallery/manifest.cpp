@@ -398,6 +398,8 @@ std::string gallery::padded(const std::string& number) {
     return fmt::format("{}-0{}", number.substr(0, dash), tail);
 }
 
-std::string figureFileName(const std::string& number) { return fmt::format("fig{}.png", gallery::padded(number)); }
+std::string figureFileName(const std::string& number, Language language) {
+    return fmt::format("fig{}{}.png", gallery::padded(number), language == Language::Korean ? ".ko" : "");
+}
 
 }  // namespace shadelab
