@@ -181,31 +181,32 @@ const std::vector<std::string>& knownPlotKinds() { return plotKinds(); }
 const std::vector<std::string>& knownDiagrams() { return diagramNames(); }
 #endif
 
-// A plot's keys, by kind ("figure" and "label" are allowed on every kind).
+// A plot's keys, by kind ("figure", "label" and "label_ko" are allowed on every kind).
 void readPlot(const Reader& r, const json& p, const std::string& path, std::size_t panels) {
     r.object(p, path);
     const std::string kind = r.str(p, "kind", path, true, "\"falloff\"");
     oneOf(r, join(path, "kind"), kind, knownPlotKinds(), "plot kind");
     r.str(p, "figure", path, false);
     r.str(p, "label", path, false);
+    r.str(p, "label_ko", path, false);
     auto panel = [&](bool required) {
         if (required && panels == 0) r.fail(path, fmt::format("a \"{}\" plot draws on a rendered panel, and this figure has none", kind));
         r.integer(p, "panel", path, 0, 0, static_cast<int>(panels) - 1);
     };
     if (kind == "vectors") {
-        r.onlyKeys(p, path, {"kind", "figure", "label", "panel", "pixel"});
+        r.onlyKeys(p, path, {"kind", "figure", "label", "label_ko", "panel", "pixel"});
         panel(true);
         r.list(p, "pixel", path, true, false, 2);
     } else if (kind == "polar-diffuse") {
-        r.onlyKeys(p, path, {"kind", "figure", "label", "incidence", "sigma"});
+        r.onlyKeys(p, path, {"kind", "figure", "label", "label_ko", "incidence", "sigma"});
         r.number(p, "incidence", path);
         r.list(p, "sigma", path, true, false);
     } else if (kind == "polar-specular" || kind == "cosine-power") {
-        r.onlyKeys(p, path, {"kind", "figure", "label", "incidence", "exponents"});
+        r.onlyKeys(p, path, {"kind", "figure", "label", "label_ko", "incidence", "exponents"});
         r.number(p, "incidence", path);
         r.list(p, "exponents", path, true, false);
     } else if (kind == "falloff") {
-        r.onlyKeys(p, path, {"kind", "figure", "label", "attenuations", "labels", "height"});
+        r.onlyKeys(p, path, {"kind", "figure", "label", "label_ko", "attenuations", "labels", "labels_ko", "height"});
         if (!p.contains("attenuations")) r.fail(path, "missing \"attenuations\": [[a, b, c], …]");
         r.array(p["attenuations"], join(path, "attenuations"));
         for (std::size_t i = 0; i < p["attenuations"].size(); ++i) {
@@ -215,9 +216,10 @@ void readPlot(const Reader& r, const json& p, const std::string& path, std::size
                 r.fail(ap, "expected [a, b, c]: three numbers, the constant, linear and quadratic attenuation");
         }
         r.list(p, "labels", path, true, true, p["attenuations"].size());
+        r.list(p, "labels_ko", path, false, true, p["attenuations"].size());
         r.number(p, "height", path);
     } else if (kind == "profile" || kind == "perceived" || kind == "mach-bands") {
-        r.onlyKeys(p, path, {"kind", "figure", "label", "panel", "row", "from", "to", "surround", "inhibition"});
+        r.onlyKeys(p, path, {"kind", "figure", "label", "label_ko", "panel", "row", "from", "to", "surround", "inhibition"});
         panel(true);
         if (!p.contains("row")) r.fail(path, "missing \"row\": the panel row to follow, in pixels from the top");
         r.integer(p, "row", path, 0, 0, 1 << 15);
@@ -226,19 +228,19 @@ void readPlot(const Reader& r, const json& p, const std::string& path, std::size
         r.number(p, "surround", path);
         r.number(p, "inhibition", path);
     } else if (kind == "matrices" || kind == "gl-calls" || kind == "channels" || kind == "wireframe") {
-        r.onlyKeys(p, path, {"kind", "figure", "label", "panel", "outline"});
+        r.onlyKeys(p, path, {"kind", "figure", "label", "label_ko", "panel", "outline"});
         panel(true);
         if (p.contains("outline") && kind != "channels") r.fail(join(path, "outline"), "only a \"channels\" plot takes an outline panel", true);
         r.integer(p, "outline", path, 0, 0, static_cast<int>(panels) - 1);
     } else if (kind == "contours") {
-        r.onlyKeys(p, path, {"kind", "figure", "label", "levels"});
+        r.onlyKeys(p, path, {"kind", "figure", "label", "label_ko", "levels"});
         r.list(p, "levels", path, true, false);
         if (panels == 0) r.fail(path, "\"contours\" draws on the rendered panels, and this figure has none");
     } else if (kind == "emitters") {
-        r.onlyKeys(p, path, {"kind", "figure", "label"});
+        r.onlyKeys(p, path, {"kind", "figure", "label", "label_ko"});
         if (panels == 0) r.fail(path, "\"emitters\" draws the lights on the rendered panels, and this figure has none");
     } else if (kind == "diagram") {
-        r.onlyKeys(p, path, {"kind", "figure", "label", "name"});
+        r.onlyKeys(p, path, {"kind", "figure", "label", "label_ko", "name"});
         oneOf(r, join(path, "name"), r.str(p, "name", path, true, "\"pipeline\""), knownDiagrams(), "diagram");
     }
 }
@@ -283,7 +285,7 @@ Manifest readManifest(const std::string& path) {
         const json& f = figs[i];
         const std::string where = fmt::format("figures.{}", i);
         r.object(f, where);
-        r.onlyKeys(f, where, {"numbers", "section", "title", "title_ko", "titles_en", "caption_en", "caption_ko", "explain",
+        r.onlyKeys(f, where, {"numbers", "section", "title", "title_ko", "titles_en", "titles_ko", "caption_en", "caption_ko", "explain",
                               "explain_ko", "scene", "panel", "columns", "panels", "plots"});
         FigureSpec s;
         r.list(f, "numbers", where, true, true);
@@ -304,6 +306,10 @@ Manifest readManifest(const std::string& path) {
             for (const auto& t : f["titles_en"]) s.titlesEn.push_back(t.get<std::string>());
         }
         s.titleKo = r.str(f, "title_ko", where, false);
+        if (f.contains("titles_ko")) {  // one per number, as titles_en
+            r.list(f, "titles_ko", where, false, true, s.numbers.size());
+            for (const auto& t : f["titles_ko"]) s.titlesKo.push_back(t.get<std::string>());
+        }
         s.captionEn = r.str(f, "caption_en", where, false);
         s.captionKo = r.str(f, "caption_ko", where, false);
         s.explain = r.str(f, "explain", where, false);
@@ -330,10 +336,11 @@ Manifest readManifest(const std::string& path) {
                 const json& p = panels[k];
                 const std::string pwhere = fmt::format("{}.panels.{}", where, k);
                 r.object(p, pwhere);
-                r.onlyKeys(p, pwhere, {"label", "figure", "caption_en", "caption_ko", "set", "output", "backend", "samples", "scene", "clips",
+                r.onlyKeys(p, pwhere, {"label", "label_ko", "figure", "caption_en", "caption_ko", "set", "output", "backend", "samples", "scene", "clips",
                                           "unlit", "supersample"});
                 PanelSpec ps;
                 ps.label = r.str(p, "label", pwhere, true);
+                ps.labelKo = r.str(p, "label_ko", pwhere, false);
                 ps.figure = r.str(p, "figure", pwhere, false);
                 tagged(ps.figure, pwhere);
                 ps.captionEn = r.str(p, "caption_en", pwhere, false);
@@ -378,7 +385,7 @@ Manifest readManifest(const std::string& path) {
         }
         if (s.panels.empty() && s.plots.empty()) r.fail(where, "a figure needs \"panels\" or \"plots\"");
         m.korean |= !s.titleKo.empty() || !s.captionKo.empty() || !s.explainKo.empty();
-        for (const PanelSpec& p : s.panels) m.korean |= !p.captionKo.empty();
+        for (const PanelSpec& p : s.panels) m.korean |= !p.captionKo.empty() || !p.labelKo.empty();
         m.figures.push_back(std::move(s));
     }
     m.korean |= !m.titleKo.empty();

@@ -10,7 +10,7 @@
 namespace shadelab::gallery {
 
 struct PanelSpec {
-    std::string label, figure, captionEn, captionKo;
+    std::string label, labelKo, figure, captionEn, captionKo;  ///< labelKo: "label_ko", the label in Korean (empty: none given)
     std::string scene;  ///< this panel's scene file, when not the figure's
     std::vector<std::string> sets;
     bool normals = false;
@@ -28,6 +28,7 @@ struct FigureSpec {
     std::string section;  ///< the chapter's section it belongs to ("10.2"), a key of Manifest::sections
     std::string title, titleKo, captionEn, captionKo, explain, explainKo, scene;
     std::vector<std::string> titlesEn;  ///< one per number, for the numbers' own images (empty: `title`)
+    std::vector<std::string> titlesKo;  ///< "titles_ko": the same in Korean (empty: `titleKo`)
     std::vector<PanelSpec> panels;
     std::vector<nlohmann::json> plots;  ///< validated by readManifest: kinds and keys known, types right
     int panelW = 300, panelH = 225;
