@@ -104,6 +104,13 @@ add_test(NAME I18n.GlossaryPageIsCurrent
          COMMAND ${CMAKE_COMMAND} -DSOURCE=${PROJECT_SOURCE_DIR} -DPYTHON=${Python3_EXECUTABLE} -P ${CMAKE_CURRENT_SOURCE_DIR}/i18n/glossary_current.cmake)
 set_tests_properties(I18n.CatalogueCoversTheSources I18n.TheChaptersTermsEverywhere I18n.GlossaryPageIsCurrent PROPERTIES LABELS i18n)
 
+# Every command of the Korean pages (README.ko.md, docs/ko/) runs as printed, the viewer's under Xvfb.
+if(TARGET shadelab)
+    add_test(NAME Docs.KoreanCommandsRunAsPrinted
+             COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/docs/check_commands.py ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR})
+    set_tests_properties(Docs.KoreanCommandsRunAsPrinted PROPERTIES LABELS docs TIMEOUT 900)
+endif()
+
 # shadelab-view under Xvfb (skips without Xvfb unless SHADELAB_REQUIRE_VIEWER is set; .ci/run sets it).
 if(SHADELAB_BUILD_VIEWER AND TARGET shadelab)
     add_executable(view_tests view/view_test.cpp)
