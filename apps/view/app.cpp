@@ -44,7 +44,6 @@
 #include "gallery/manifest.h"
 #endif
 #include "util/keep_loaded.h"
-#include "text.h"
 
 namespace shadelab::view {
 
@@ -126,55 +125,160 @@ bool App::openWindow(int width, int height) {
     return true;
 }
 
+namespace {
+
+std::vector<unsigned char> readFile(const char* path) {
+    std::ifstream in(path, std::ios::binary);
+    if (!in) return {};
+    return std::vector<unsigned char>((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+}
+
+std::string utf8(std::uint32_t cp) {
+    std::string s;
+    if (cp < 0x80) {
+        s += static_cast<char>(cp);
+    } else if (cp < 0x800) {
+        s += static_cast<char>(0xC0 | (cp >> 6));
+        s += static_cast<char>(0x80 | (cp & 0x3F));
+    } else if (cp < 0x10000) {
+        s += static_cast<char>(0xE0 | (cp >> 12));
+        s += static_cast<char>(0x80 | ((cp >> 6) & 0x3F));
+        s += static_cast<char>(0x80 | (cp & 0x3F));
+    } else {
+        s += static_cast<char>(0xF0 | (cp >> 18));
+        s += static_cast<char>(0x80 | ((cp >> 12) & 0x3F));
+        s += static_cast<char>(0x80 | ((cp >> 6) & 0x3F));
+        s += static_cast<char>(0x80 | (cp & 0x3F));
+    }
+    return s;
+}
+
+}  // namespace
+
+// The fonts: DejaVu Sans for Latin, Greek and symbols, Noto Sans CJK KR merged in for Korean,
+// each file read once; the atlas (buildFonts) holds the characters of every text the viewer can
+// show, not all 11,172 Hangul syllables (a large atlas).
 void App::loadFonts() {
-    ImGuiIO& io = ImGui::GetIO();
-    const float size = static_cast<float>(opt_.fontSize);
 #ifdef __EMSCRIPTEN__
     // The page's own: subsets of the same two fonts made at build time (cmake/WebPage.cmake), the
     // Korean one a plain OpenType file.
-    const char* latin = "/share/shadelab/fonts/latin.ttf";
-    const char* cjk = "/share/shadelab/fonts/korean.otf";
-    const int cjkFace = 0;
+    latinFont_ = readFile("/share/shadelab/fonts/latin.ttf");
+    cjkFont_ = readFile("/share/shadelab/fonts/korean.otf");
 #else
-    const char* latin = "/usr/share/fonts/truetype/dejavu/DejaVuSans.ttf";
-    const char* cjk = "/usr/share/fonts/opentype/noto/NotoSansCJK-Regular.ttc";
-    const int cjkFace = 1;  // the .ttc's Korean face (Noto Sans CJK KR)
+    latinFont_ = readFile("/usr/share/fonts/truetype/dejavu/DejaVuSans.ttf");
+    cjkFont_ = readFile("/usr/share/fonts/opentype/noto/NotoSansCJK-Regular.ttc");
 #endif
-    // Latin, Greek (α σ θ), punctuation (— …), super- and subscripts (²), arrows and maths
-    // (→ Σ ×), and of Korean only the glyphs the texts use (all 11,172 syllables would make a
-    // large atlas).
-    static ImVector<ImWchar> ranges;
+    if (cjkFont_.empty()) {
+        fontNote_ = tr("no CJK font (fonts-noto-cjk): Korean labels fall back to ImGui's font");
+        std::fprintf(stderr, "shadelab-view: %s\n", fontNote_.c_str());
+    }
+    // All of the catalogue's Korean (the language changes at any time, and a message may come
+    // from any part of the library), and the menu's name of the language.
+    for (const std::string_view t : i18n::translations(Language::Korean)) glyphs_.add(t);
+    glyphs_.add("한국어");
+    fontsStale_ = true;  // built before the first frame
+}
+
+void App::wantGlyphs(std::string_view text) {
+    if (glyphs_.add(text)) fontsStale_ = true;
+}
+
+// What an opened scene brings: its file's name, its materials' names; and the status line (a
+// message may quote a path).
+void App::wantSceneGlyphs() {
+    if (glyphsVersion_ != doc_.version()) {
+        glyphsVersion_ = doc_.version();
+        wantGlyphs(doc_.name());
+        wantGlyphs(pathField_);
+        for (const Object& o : doc_.scene().objects) wantGlyphs(o.materialName);
+        if (const Json* mats = doc_.at("materials"); mats && mats->is_object())
+            for (auto m = mats->begin(); m != mats->end(); ++m) wantGlyphs(m.key());
+    }
+    if (glyphsStatus_ != status_) {
+        glyphsStatus_ = status_;
+        wantGlyphs(status_);
+    }
+    for (const Pane& p : panes_) wantGlyphs(p.error);
+    wantGlyphs(probe_.error);
+}
+
+// A character drawn that the atlas has no glyph for is drawn as ImGui's fallback glyph (U+FFFD):
+// looked for in what the frame drew (a glyph is a quad, its first two corners at the glyph's
+// top-left and top-right in the atlas), and said once, on stderr and in the status line.
+void App::checkDrawnGlyphs() {
+    if (fallbackSaid_) return;
+    const ImFontGlyph* g = ImGui::GetIO().Fonts->Fonts[0]->FallbackGlyph;
+    const ImDrawData* dd = ImGui::GetDrawData();
+    if (!g || !g->Visible || !dd) return;
+    for (int n = 0; n < dd->CmdListsCount; ++n) {
+        const ImVector<ImDrawVert>& v = dd->CmdLists[n]->VtxBuffer;
+        for (int i = 0; i + 1 < v.Size; ++i)
+            if (v[i].uv.x == g->U0 && v[i].uv.y == g->V0 && v[i + 1].uv.x == g->U1 && v[i + 1].uv.y == g->V0) {
+                fallbackSaid_ = true;
+                const std::string said = tr("a character with no glyph in the fonts was drawn as a replacement mark");
+                std::fprintf(stderr, "shadelab-view: %s\n", said.c_str());
+                status_ += status_.empty() ? said : "\n" + said;
+                return;
+            }
+    }
+}
+
+// The atlas, from the characters wanted (ImGui 1.86: cleared, the fonts added, built, and the GL
+// font texture made again); a character no font has is said once, on stderr and in the status line.
+void App::buildFonts() {
+    fontsStale_ = false;
+    ImGuiIO& io = ImGui::GetIO();
+    const float size = static_cast<float>(opt_.fontSize);
+    // Latin-1, Greek (α σ θ), punctuation (— …), super- and subscripts (ⁿ), arrows and maths
+    // (→ Σ ×), shapes; then every character wanted.
     static const ImWchar symbols[] = {0x0370, 0x03FF, 0x2000, 0x206F, 0x2070, 0x209F, 0x2190, 0x21FF, 0x2200, 0x22FF, 0x25A0, 0x25FF, 0};
     ImFontGlyphRangesBuilder b;
-    for (const char* t : koreanTexts()) b.AddText(t);
     b.AddRanges(io.Fonts->GetGlyphRangesDefault());
     b.AddRanges(symbols);
-    b.BuildRanges(&ranges);
-    if (fs::exists(latin)) io.Fonts->AddFontFromFileTTF(latin, size, nullptr, ranges.Data);
-    else io.Fonts->AddFontDefault();
-    if (fs::exists(cjk)) {
+    for (const std::uint32_t cp : glyphs_.all())
+        if (cp <= IM_UNICODE_CODEPOINT_MAX) b.AddChar(static_cast<ImWchar>(cp));
+    b.AddChar(static_cast<ImWchar>(IM_UNICODE_CODEPOINT_INVALID));  // U+FFFD: ImGui's fallback glyph, which checkDrawnGlyphs looks for
+    fontRanges_.clear();
+    b.BuildRanges(&fontRanges_);
+    io.Fonts->Clear();
+    if (!latinFont_.empty()) {
+        ImFontConfig cfg;
+        cfg.FontDataOwnedByAtlas = false;  // read once, kept by the App
+        io.Fonts->AddFontFromMemoryTTF(latinFont_.data(), static_cast<int>(latinFont_.size()), size, &cfg, fontRanges_.Data);
+    } else {
+        io.Fonts->AddFontDefault();
+    }
+    if (!cjkFont_.empty()) {
         ImFontConfig cfg;
         cfg.MergeMode = true;
-        cfg.FontNo = cjkFace;
-        io.Fonts->AddFontFromFileTTF(cjk, size * 1.08f, &cfg, ranges.Data);  // Noto CJK draws smaller than DejaVu at one size
-    } else {
-        fontNote_ = "no CJK font (fonts-noto-cjk): Korean labels fall back to ImGui's font";
-        std::fprintf(stderr, "shadelab-view: %s\n", fontNote_.c_str());
+        cfg.FontDataOwnedByAtlas = false;
+#ifndef __EMSCRIPTEN__
+        cfg.FontNo = 1;  // the .ttc's Korean face (Noto Sans CJK KR)
+#endif
+        // Noto CJK draws smaller than DejaVu at one size.
+        io.Fonts->AddFontFromMemoryTTF(cjkFont_.data(), static_cast<int>(cjkFont_.size()), size * 1.08f, &cfg, fontRanges_.Data);
     }
     io.Fonts->Build();
-    // Every character of every Korean text must have a glyph: say so if one has none.
-    const ImFont* font = io.Fonts->Fonts[0];
-    int missingGlyphs = 0;
-    for (const char* t : koreanTexts())
-        for (const char* c = t; *c;) {
-            unsigned int cp = 0;
-            c += ImTextCharFromUtf8(&cp, c, nullptr);
-            if (cp >= 0x80 && !font->FindGlyphNoFallback(static_cast<ImWchar>(cp))) ++missingGlyphs;
-        }
-    if (missingGlyphs > 0) {
-        fontNote_ = fmt::format("{} Korean characters have no glyph in the fonts", missingGlyphs);
-        std::fprintf(stderr, "shadelab-view: %s\n", fontNote_.c_str());
+    if (fontTexture_) {  // after the first frame: the texture the GL backend made is made again
+        ImGui_ImplOpenGL3_DestroyFontsTexture();
+        ImGui_ImplOpenGL3_CreateFontsTexture();
+        fontNearest_ = false;
     }
+    // Every character wanted must have a glyph: say which have none, once.
+    const ImFont* font = io.Fonts->Fonts[0];
+    std::string chars;
+    int count = 0;
+    for (const std::uint32_t cp : glyphs_.all()) {
+        if (missingGlyphs_.count(cp)) continue;
+        if (cp <= IM_UNICODE_CODEPOINT_MAX && font->FindGlyphNoFallback(static_cast<ImWchar>(cp))) continue;
+        missingGlyphs_.insert(cp);
+        if (++count <= 40) chars += fmt::format("{}{} (U+{:04X})", chars.empty() ? "" : ", ", utf8(cp), cp);
+    }
+    if (count == 0) return;
+    if (count > 40) chars += trf(" and {} more", count - 40);
+    const std::string said = trf("characters with no glyph in the fonts: {}", chars);
+    std::fprintf(stderr, "shadelab-view: %s\n", said.c_str());
+    status_ += status_.empty() ? said : "\n" + said;
 }
 
 void App::loadPresets() {
@@ -193,17 +297,47 @@ void App::loadPresets() {
                 Figure fig;
                 fig.number = spec.numbers[n];
                 for (const std::string& num : spec.numbers) fig.numbers += (fig.numbers.empty() ? "" : ", ") + num;
+                // A number of a group has its own title: titles_en / titles_ko, else its part of
+                // the chapter's caption_ko (which lists the group's captions, " · " between them,
+                // as the gallery heads its image), else the group's title.
+                const bool grouped = spec.numbers.size() > 1;
+                std::vector<std::string> koParts;
+                if (grouped) {
+                    std::size_t at = 0;
+                    for (std::size_t next; (next = spec.captionKo.find(" · ", at)) != std::string::npos; at = next + 3)
+                        koParts.push_back(spec.captionKo.substr(at, next - at));
+                    koParts.push_back(spec.captionKo.substr(at));
+                    if (koParts.size() != spec.numbers.size()) koParts.clear();
+                }
                 fig.title = n < spec.titlesEn.size() ? spec.titlesEn[n] : spec.title;
-                fig.titleKo = spec.titleKo;
-                fig.captionEn = spec.captionEn;
-                fig.captionKo = spec.captionKo;
+                fig.titleKo = n < spec.titlesKo.size() ? spec.titlesKo[n] : !koParts.empty() ? koParts[n] : spec.titleKo;
+                // Its caption: the captions of its own panels, else (Korean) its part of the
+                // group's, else the figure's.
+                std::string ownEn, ownKo;
+                if (grouped)
+                    for (const gallery::PanelSpec& p : spec.panels)
+                        if (p.figure == fig.number) {
+                            if (!p.captionEn.empty()) ownEn += (ownEn.empty() ? "" : " ") + p.captionEn;
+                            if (!p.captionKo.empty()) ownKo += (ownKo.empty() ? "" : " ") + p.captionKo;
+                        }
+                fig.captionEn = !ownEn.empty() ? ownEn : spec.captionEn;
+                fig.captionKo = !koParts.empty() ? koParts[n] : !ownKo.empty() ? ownKo : spec.captionKo;
+                fig.explainEn = spec.explain;
+                fig.explainKo = spec.explainKo;
                 if (!spec.scene.empty()) fig.scene = opt_.galleryDir + "/" + spec.scene;
                 // The panels tagged with this number; a number drawn by plots alone (or a figure
                 // whose panels are not tagged) gets all of them.
                 for (int pass = 0; pass < 2 && fig.panels.empty(); ++pass)
                     for (const gallery::PanelSpec& p : spec.panels)
                         if (pass == 1 || p.figure == fig.number)
-                            fig.panels.push_back({p.label, p.scene.empty() ? "" : opt_.galleryDir + "/" + p.scene, p.sets});
+                            fig.panels.push_back({p.label, p.labelKo, p.scene.empty() ? "" : opt_.galleryDir + "/" + p.scene, p.sets});
+                // Their characters, for the font.
+                for (const std::string* t : {&fig.title, &fig.titleKo, &fig.captionEn, &fig.captionKo, &fig.explainEn, &fig.explainKo})
+                    wantGlyphs(*t);
+                for (const Figure::Panel& p : fig.panels) {
+                    wantGlyphs(p.label);
+                    wantGlyphs(p.labelKo);
+                }
                 figures_.push_back(std::move(fig));
             }
     } catch (const std::exception& e) {
@@ -232,14 +366,14 @@ void App::openScene(const std::string& path) {
         originalCamera_ = cam ? cam->dump() : "{}";
         pathField_ = path;
         figure_.reset();
-        status_ = fmt::format(fmt::runtime(tr("opened {}")), path);
+        status_ = trf("opened {}", path);
         // The warnings `shadelab render` prints for this file (scene_check.h), each located.
         for (const SceneWarning& w : checkScene(doc_.scene())) {
             std::string key;
             const std::string where = locateInSceneFile(path, {}, w.paths, &key);
             const std::string said = key.empty() ? fmt::format("{}: {}", where, w.message) : fmt::format("{}: {}: {}", where, key, w.message);
             status_ += '\n';
-            status_ += fmt::format(fmt::runtime(tr("warning: {}")), said);
+            status_ += trf("warning: {}", said);
         }
         probe_.open = false;
         selectedLight_ = selectedObject_ = 0;
@@ -285,16 +419,36 @@ void App::setSplit(const std::vector<std::string>& words) {
         if (allShading) p.shading = fromName<ShadingMode>(w);
         else if (auto r = fromName<ReflectionModel>(w)) p.reflection = r;
         else if (w == "cpu" || w == "gl" || w == "gl-fixed") p.backend = w;
-        else throw InputError(fmt::format("split: '{}' is not a shading mode ({}), a reflection model ({}) or a backend (cpu, gl, gl-fixed)",
-                                          w, nameList<ShadingMode>(), nameList<ReflectionModel>()));
+        else throw InputError(trf("split: '{}' is not a shading method ({}), a reflection model ({}) or a renderer (cpu, gl, gl-fixed)", w,
+                                  nameList<ShadingMode>(), nameList<ReflectionModel>()));
         panes.push_back(std::move(p));
     }
     if (panes.empty()) panes.resize(1);
     panes_ = std::move(panes);
     dividers_.clear();
     for (std::size_t i = 1; i < panes_.size(); ++i) dividers_.push_back(static_cast<float>(i) / static_cast<float>(panes_.size()));
-    splitName_ = words.empty() ? "off" : fmt::format("{}", fmt::join(words, " | "));
+    splitWords_.clear();
+    for (const Pane& p : panes_)
+        if (!p.label.empty()) splitWords_.push_back(p.label);
     figure_.reset();
+}
+
+// What the Split view box says: the split's words ("flat | gouraud | phong", in Korean the
+// chapter's words), the figure open, or that there is none.
+std::string App::splitLabel() const {
+    if (figure_) return trf("figure {}", figures_[*figure_].number);
+    if (splitWords_.empty()) return tr("off");
+    std::string out;
+    for (const Pane& p : panes_) out += (out.empty() ? "" : " | ") + paneLabel(p);
+    return out;
+}
+
+// A pane's name: a figure's panel label in the UI's language, or a split's word (a shading
+// method or reflection model as the menus name it, a renderer as it is).
+std::string App::paneLabel(const Pane& p) const {
+    if (p.shading) return korean() ? displayName(*p.shading) : p.label;
+    if (p.reflection) return korean() ? displayName(*p.reflection) : p.label;
+    return korean() && !p.labelKo.empty() ? p.labelKo : p.label;
 }
 
 void App::openFigure(std::size_t index) {
@@ -310,6 +464,7 @@ void App::openFigure(std::size_t index) {
     for (const Figure::Panel& fp : f.panels) {
         Pane p;
         p.label = fp.label;
+        p.labelKo = fp.labelKo;
         for (const std::string& s : fp.sets) p.sets.push_back(parseOverride(s));
         if (!fp.scene.empty()) {
             try {
@@ -327,16 +482,18 @@ void App::openFigure(std::size_t index) {
     panes_ = std::move(panes);
     dividers_.clear();
     for (std::size_t i = 1; i < panes_.size(); ++i) dividers_.push_back(static_cast<float>(i) / static_cast<float>(panes_.size()));
-    splitName_ = fmt::format("figure {}", f.number);
+    splitWords_.clear();
     figure_ = index;
 }
 
-// The gallery draws the figure (its diagrams and plots, with cairo and pango) into a folder of
-// its own; the image is read back and the folder removed.
+// The gallery draws the figure (its diagrams and plots, with cairo and pango) in the UI's
+// language into a folder of its own; the image is read back and the folder removed. The Korean
+// image is fig10-01.ko.png; where the gallery wrote none (a figure without Korean), the English.
 void App::showDrawing(std::size_t index) {
     const Figure& f = figures_.at(index);
     closeDrawing();
 #ifdef SHADELAB_FIGURE_PRESETS
+    const Language lang = i18n::language();
 #ifdef __EMSCRIPTEN__
     // The page has no cairo: the gallery drew these figures when the page was built.
     const fs::path dir = opt_.drawingsDir;
@@ -344,17 +501,25 @@ void App::showDrawing(std::size_t index) {
     const fs::path dir = fs::temp_directory_path() / fmt::format("shadelab-view-{}-{}", static_cast<long>(getpid()), f.number);
 #endif
     try {
+        auto drawn = [&](Language l) { return dir / figureFileName(f.number, l); };
 #ifndef __EMSCRIPTEN__
         GalleryOptions go;
         go.outDir = dir.string();
         go.sceneDir = opt_.galleryDir;
         go.only = {f.number};
+        go.languages = {lang};
         makeGallery(go);
+        if (lang != Language::English && !fs::exists(drawn(lang)) && !fs::exists(drawn(Language::English))) {  // none in that language: the English one
+            go.languages = {Language::English};
+            makeGallery(go);
+        }
 #endif
+        const fs::path file = fs::exists(drawn(lang)) ? drawn(lang) : drawn(Language::English);
         Drawing d;
         d.figure = index;
+        d.language = lang;
         // As a texture file without decoding (linear = byte / 255), row 0 at the bottom.
-        const std::shared_ptr<Texture> t = loadTexture((dir / figureFileName(f.number)).string(), false);
+        const std::shared_ptr<Texture> t = loadTexture(file.string(), false);
         const TextureLevel& l = t->levels.at(0);
         d.image.width = l.width;
         d.image.height = l.height;
@@ -365,7 +530,7 @@ void App::showDrawing(std::size_t index) {
                     d.image.rgb[(static_cast<std::size_t>(y) * l.width + x) * 3 + c] =
                         static_cast<unsigned char>(std::lround(255.0f * l.rgb[(static_cast<std::size_t>(l.height - 1 - y) * l.width + x) * 3 + c]));
         drawing_ = std::move(d);
-        status_ = fmt::format(fmt::runtime(tr("figure {}: a drawing of the chapter, nothing to light")), f.number);
+        status_ = trf("figure {}: a drawing of the chapter, nothing to light", f.number);
     } catch (const std::exception& e) {
         status_ = e.what();
     }
@@ -440,7 +605,7 @@ Surface& App::surface(std::size_t pane, const std::string& backend) {
         s = std::make_unique<Surface>();
         RenderOptions ro;
         ro.glCurrentContext = true;
-        if (backend == "gl-fixed" && !compatContext_) throw IoError("gl-fixed needs a compatibility GL context, which this display does not offer");
+        if (backend == "gl-fixed" && !compatContext_) throw IoError(tr("gl-fixed needs a compatibility GL context, which this display does not offer"));
         s->renderer = makeRenderer(backend, ro);
     }
     return *s;
@@ -640,6 +805,8 @@ void App::clickAt(int x, int y) {
         const Scene& s = p.scene;
         probe_.result = probePixel(s, probe_.x, probe_.y);
         probe_.json = probeToJson(probe_.result);
+        wantGlyphs(probe_.result.material);  // a pane's own scene may name its materials in any script
+        if (probe_.result.texture) wantGlyphs(probe_.result.texture->name);
         if (probe_.result.hit) {
             const std::size_t obj = static_cast<std::size_t>(probe_.result.object);
             if (obj < s.objects.size()) selectedObject_ = static_cast<int>(s.objects[obj].source);
@@ -765,7 +932,10 @@ void App::handleViewInput() {
 // --- the frame ---------------------------------------------------------------------------------
 
 void App::frame() {
+    wantSceneGlyphs();
+    if (fontsStale_) buildFonts();  // between frames: a new scene or figure brought characters the atlas lacks
     ImGui_ImplOpenGL3_NewFrame();
+    fontTexture_ = true;
     if (!fontNearest_ && ImGui::GetIO().Fonts->TexID) {
         // Text is drawn at the atlas's own size on whole pixels: nearest sampling gives the same
         // pixels as bilinear, and on llvmpipe costs less for every fragment of the panels.
@@ -778,6 +948,8 @@ void App::frame() {
     ImGui::NewFrame();
     itemRects_.clear();  // noted again by the widgets drawn this frame
 
+    // A drawn figure open when the language changed is drawn again in the new one.
+    if (drawing_ && drawing_->language != i18n::language()) showDrawing(drawing_->figure);
     panelMain();
     panelProbe();
     panelHelp();
@@ -795,11 +967,11 @@ void App::frame() {
         if (ImGui::IsKeyPressed(GLFW_KEY_R) && !originalCamera_.empty()) setValue("camera", Json::parse(originalCamera_));
         if (ImGui::IsKeyPressed(GLFW_KEY_M)) showMarkers_ = !showMarkers_;
         if (ImGui::IsKeyPressed(GLFW_KEY_P)) showPlots_ = !showPlots_;
-        if (ImGui::IsKeyPressed(GLFW_KEY_L)) setLanguage(language() == Language::English ? Language::Korean : Language::English);
+        if (ImGui::IsKeyPressed(GLFW_KEY_L)) i18n::setLanguage(korean() ? Language::English : Language::Korean);
         if (io.KeyCtrl && ImGui::IsKeyPressed(GLFW_KEY_S)) {
             try {
                 doc_.save(doc_.name());
-                status_ = fmt::format(fmt::runtime(tr("saved {}")), doc_.name());
+                status_ = trf("saved {}", doc_.name());
             } catch (const std::exception& e) {
                 status_ = e.what();
             }
@@ -859,6 +1031,7 @@ void App::frame() {
 
     overlays();
     ImGui::Render();
+    checkDrawnGlyphs();
     ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
     for (const Capture& c : captures_) writePngAtomic(c.path, readPixels(0, 0, fw, fh));  // the whole window
     captures_.clear();
@@ -929,13 +1102,16 @@ int App::run() {
 }
 
 int App::start() {
-    if (opt_.language == "ko") setLanguage(Language::Korean);
+    // --language (the page: ?lang=), else the environment as gettext reads it (LANGUAGE, LC_ALL,
+    // LC_MESSAGES, LANG; in the browser, its language).
+    const std::optional<Language> asked = opt_.language.empty() ? std::nullopt : i18n::parseLanguage(opt_.language);
+    i18n::setLanguage(asked.value_or(i18n::languageFromEnvironment()));
     backend_ = opt_.backend;
     panelWidth_ = std::round(470.0f * static_cast<float>(opt_.fontSize) / 17.0f);
     if (!opt_.script.empty()) {
         std::ifstream in(opt_.script);
         if (!in) {
-            std::fprintf(stderr, "shadelab-view: %s: cannot read the script\n", opt_.script.c_str());
+            std::fprintf(stderr, "shadelab-view: %s\n", trf("{}: cannot read the script", opt_.script).c_str());
             return 2;
         }
         for (std::string line; std::getline(in, line);) script_.push_back(line);
@@ -954,9 +1130,9 @@ int App::start() {
     }
     if (!openWindow(opt_.width + static_cast<int>(panelWidth_), opt_.height)) {
         const char* display = std::getenv("DISPLAY");
-        std::fprintf(stderr, "shadelab-view: no display to open a window on (%s); the CLI renders without one: shadelab render SCENE\n",
-                     display && *display ? fmt::format("DISPLAY={} cannot be opened or offers no OpenGL 3.3", display).c_str()
-                                         : "DISPLAY is not set");
+        const std::string why = display && *display ? trf("DISPLAY={} cannot be opened or offers no OpenGL 3.3", display) : tr("DISPLAY is not set");
+        std::fprintf(stderr, "shadelab-view: %s\n",
+                     trf("no display to open a window on ({}); the CLI renders without one: shadelab render SCENE", why).c_str());
         glfwTerminate();
         return 1;
     }
@@ -985,10 +1161,10 @@ int App::start() {
         if (!it) {
 #ifdef __EMSCRIPTEN__
             // The page (?figure=): it opens with its default scene and says why in the status line.
-            std::printf("shadelab: figure=%s: no gallery figure has that number\n", opt_.figure.c_str());
-            status_ = fmt::format(fmt::runtime(tr("no gallery figure is numbered {}")), opt_.figure);
+            std::printf("shadelab: %s\n", trf("figure={}: no gallery figure has that number", opt_.figure).c_str());
+            status_ = trf("no gallery figure is numbered {}", opt_.figure);
 #else
-            std::fprintf(stderr, "shadelab-view: --figure %s: no gallery figure has that number\n", opt_.figure.c_str());
+            std::fprintf(stderr, "shadelab-view: %s\n", trf("--figure {}: no gallery figure has that number", opt_.figure).c_str());
             return 2;
 #endif
         } else {
@@ -1031,10 +1207,12 @@ bool App::step() {
 }
 
 int App::finish(int code) {
-    if (!untranslated().empty()) {
+    // A msgid shown in Korean that the catalogue lacks (a string that went through tr() without
+    // being marked): the tests fail on any.
+    if (const std::vector<std::string> missing = i18n::untranslated(); !missing.empty()) {
         std::string all;
-        for (const auto& s : untranslated()) all += "\n  " + s;
-        std::fprintf(stderr, "shadelab-view: untranslated into Korean:%s\n", all.c_str());
+        for (const auto& s : missing) all += "\n  " + s;
+        std::fprintf(stderr, "shadelab-view: %s%s\n", tr("untranslated into Korean:"), all.c_str());
     }
     if (!windowOpen_) return code;
     surfaces_.clear();  // GL objects go while the context is current

@@ -9,6 +9,7 @@
 #include <map>
 #include <memory>
 #include <optional>
+#include <set>
 #include <string>
 #include <utility>
 #include <vector>
@@ -22,6 +23,7 @@
 #include <shadelab/probe.h>
 #include <shadelab/scene_document.h>
 
+#include "text.h"
 #include "viewer.h"
 
 namespace shadelab::view {
@@ -37,7 +39,7 @@ inline Json rgbJson(Rgb v) { return Json::array({v.r, v.g, v.b}); }
 
 // One side of a split view: its settings over the document's, and what it drew.
 struct Pane {
-    std::string label;
+    std::string label, labelKo;  // a figure's panel: its label, and in Korean (empty: none given); a split: its word
     std::vector<SceneOverride> sets;
     std::optional<ShadingMode> shading;
     std::optional<ReflectionModel> reflection;
@@ -117,6 +119,10 @@ private:
     // Set-up
     bool openWindow(int width, int height);
     void loadFonts();
+    void buildFonts();               // the atlas from glyphs_, the GL font texture made again
+    void wantGlyphs(std::string_view text);  // the atlas is built again before the next frame if text brings new characters
+    void wantSceneGlyphs();          // the open scene's names and the status line
+    void checkDrawnGlyphs();         // after a frame: a character drawn without a glyph
     void loadPresets();
 
     // Scene
@@ -157,6 +163,7 @@ private:
     void panelPlots();
     void plots();
     void panelHelp();
+    void panelFigure();
     void overlays();
     void modals();
 
@@ -183,7 +190,9 @@ private:
     bool showMarkers_ = true, showHelp_ = false, showPlots_ = true;
     std::string status_;
     std::string pathField_;
-    std::string splitName_ = "off";
+    std::vector<std::string> splitWords_;  // the split view's words ("flat", "gouraud", …); empty: none, or a figure's panels
+    std::string splitLabel() const;       // what the Split view box shows, in the UI's language
+    std::string paneLabel(const Pane& p) const;
     int selectedLight_ = 0, selectedObject_ = 0;
     double frameMs_ = 0.0;
     Clock::time_point lastFrame_ = Clock::now();
@@ -209,13 +218,20 @@ private:
     // Presets: one per figure number of the gallery's manifest (figures that share an image
     // are opened one number at a time, each with the panels tagged with its number).
     struct Figure {
-        std::string number, numbers, title, titleKo, captionEn, captionKo;
+        std::string number, numbers;
+        // This number's title and caption (a grouped figure's own, else the group's), and what
+        // to look for in it (the gallery's "눈여겨볼 점"), in English and Korean (empty: none given).
+        std::string title, titleKo, captionEn, captionKo, explainEn, explainKo;
         std::string scene;  // empty: a drawing or plots only, shown as the gallery draws it
         struct Panel {
-            std::string label, scene;  // scene: the panel's own file, empty for the figure's
+            std::string label, labelKo, scene;  // scene: the panel's own file, empty for the figure's
             std::vector<std::string> sets;
         };
         std::vector<Panel> panels;
+        // In the UI's language (English where the manifest has no Korean).
+        const std::string& shownTitle() const { return korean() && !titleKo.empty() ? titleKo : title; }
+        const std::string& shownCaption() const { return korean() && !captionKo.empty() ? captionKo : captionEn; }
+        const std::string& shownExplain() const { return korean() && !explainKo.empty() ? explainKo : explainEn; }
     };
     std::vector<Figure> figures_;
     std::optional<std::size_t> figure_;  // the figure open, if any (its caption is shown)
@@ -223,6 +239,7 @@ private:
     // A figure without a scene: its image from the gallery, shown over the view until closed.
     struct Drawing {
         std::size_t figure = 0;
+        Language language = Language::English;  // drawn again when the UI's language changes
         Image image;
         GLuint texture = 0;
     };
@@ -232,6 +249,17 @@ private:
     void panelDrawing();
     std::vector<std::string> demoScenes_;
     std::string fontNote_;
+    // The font atlas: the characters it must hold, built again when a scene or figure brings new
+    // ones (before the frame); the fonts' files read once; the characters no font has, said once.
+    Glyphs glyphs_;
+    bool fontsStale_ = true;
+    bool fontTexture_ = false;  // the GL backend has made its font texture (at the first frame)
+    ImVector<ImWchar> fontRanges_;
+    std::vector<unsigned char> latinFont_, cjkFont_;
+    std::set<std::uint32_t> missingGlyphs_;
+    bool fallbackSaid_ = false;
+    std::uint64_t glyphsVersion_ = ~std::uint64_t{0};
+    std::string glyphsStatus_;
 };
 
 }  // namespace shadelab::view

@@ -1,7 +1,8 @@
 // The browser build's shadelab-view: the same App on the page's canvas (WebGL 2), one step per
 // animation frame, single-threaded (docs/web.md). The page passes its settings in the address
 // (?lang=ko&figure=10-12&scene=lights.json&backend=cpu&size=960x540) and reads the viewer's state
-// through the functions below (web/index.html; tests/web drives them in Chromium).
+// through the functions below (web/index.html; tests/web drives them in Chromium). The page's own
+// words come from the same catalogue as the viewer's (shadelab_tr), in the viewer's language.
 #include <cstdio>
 #include <exception>
 #include <memory>
@@ -9,11 +10,25 @@
 
 #include <emscripten.h>
 
+#include <shadelab/i18n.h>
+
 #include "app.h"
+#include "util/i18n_format.h"
 
 namespace {
 
 using shadelab::view::App;
+using shadelab::tr;
+using shadelab::trf;
+namespace i18n = shadelab::i18n;
+
+// The page's own text (web/index.html's data-msgid elements and its title): marked here for the
+// catalogue, translated by shadelab_tr() when the page fills them in.
+[[maybe_unused]] const char* const kPageTexts[] = {
+    N_("shadelab — lighting and shading, live"),
+    N_("The chapter's lighting and shading, live: drag to orbit, click a pixel to ask why it has its colour, drop a scene file (.json) "
+       "on the picture."),
+};
 
 std::unique_ptr<App> app;
 std::string reply;  // what the last call below returned: valid until the next call
@@ -24,10 +39,21 @@ std::string query(const char* name) {
     return emscripten_run_script_string(script.c_str());
 }
 
+// The page's words follow the viewer's language (the Language box, the L key).
+void pageLanguage() {
+    static int shown = -1;
+    const int now = static_cast<int>(i18n::language());
+    if (now == shown) return;
+    shown = now;
+    emscripten_run_script("if (window.shadelabPageText) window.shadelabPageText();");
+}
+
 void step() {
     try {
-        if (app->step()) return;
-        std::printf("shadelab: the viewer ended (%d)\n", app->finish(app->exitCode()));
+        const bool more = app->step();
+        pageLanguage();
+        if (more) return;
+        std::printf("shadelab: %s\n", trf("the viewer ended ({})", app->finish(app->exitCode())).c_str());
     } catch (const std::exception& e) {
         std::fprintf(stderr, "shadelab: %s\n", e.what());
     }
@@ -63,6 +89,12 @@ EMSCRIPTEN_KEEPALIVE const char* shadelab_state() {
     return reply.c_str();
 }
 
+/// msgid in the viewer's language, from the catalogue compiled into the page ("" for null).
+EMSCRIPTEN_KEEPALIVE const char* shadelab_tr(const char* msgid) { return msgid ? tr(msgid) : ""; }
+
+/// The viewer's language: "en" or "ko".
+EMSCRIPTEN_KEEPALIVE const char* shadelab_language() { return i18n::languageCode(i18n::language()); }
+
 /// Opens a scene file from the page's file system (for a page's own script: a file dropped on the
 /// canvas arrives through GLFW's drop callback instead).
 EMSCRIPTEN_KEEPALIVE void shadelab_open(const char* path) {
@@ -78,17 +110,19 @@ int main() {
     o.drawingsDir = "/share/shadelab/drawings";
     o.width = 960;
     o.height = 540;
+    // ?lang=, else the browser's language (emscripten's LANG is navigator.language's).
     if (const std::string l = query("lang"); l == "ko" || l == "en") o.language = l;
+    i18n::setLanguage(o.language.empty() ? i18n::languageFromEnvironment() : *i18n::parseLanguage(o.language));  // (App::start sets it the same)
     if (const std::string b = query("backend"); b == "gl" || b == "cpu") o.backend = b;
     o.figure = query("figure");
     if (const std::string s = query("scene"); !s.empty() && s.find('/') == std::string::npos) o.scene = o.scenesDir + "/" + s;
     if (const std::string size = query("size"); !size.empty() && !shadelab::view::parseSize(size, o.width, o.height))
-        std::fprintf(stderr, "shadelab: size=%s: expected WxH with each side in [64, 8192]; the view is %dx%d\n", size.c_str(), o.width,
-                     o.height);
+        std::fprintf(stderr, "shadelab: %s\n",
+                     trf("size={}: expected WxH with each side in [64, 8192]; the view is {}x{}", size, o.width, o.height).c_str());
     app = std::make_unique<App>(o);
     const int code = app->start();
     if (code >= 0) {
-        std::fprintf(stderr, "shadelab: the viewer could not start (%d)\n", code);
+        std::fprintf(stderr, "shadelab: %s\n", trf("the viewer could not start ({})", code).c_str());
         return code;
     }
     std::printf("shadelab: ready\n");

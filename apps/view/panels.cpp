@@ -41,53 +41,21 @@ namespace fs = std::filesystem;
 
 // --- panels ------------------------------------------------------------------------------------
 
-// A label with a stable id: the text changes with the language, the id does not.
-static std::string L(const char* english) { return std::string(tr(english)) + "##" + english; }
+// A label with a stable id: the text changes with the language, the id ("###" and the msgid)
+// does not, so a header stays open across a change of language.
+static std::string L(const char* msgid) { return std::string(tr(msgid)) + "###" + msgid; }
 
-// A scene-file name (phong, local, spot…) as the menus show it: the name itself, which is what
-// the file says, and in Korean its Korean after it.
-static std::string enumLabel(std::string_view name) {
-    const std::string n(name);
-    if (language() == Language::English) return n;
-    const char* ko = tr(n.c_str());
-    return ko == n || std::strcmp(ko, n.c_str()) == 0 ? n : n + " (" + ko + ")";
+static void tooltip(const char* msgid) {
+    if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", tr(msgid));
 }
 
-// The probe's closing line (DominantTerm) in the panel's language.
-static std::string dominantText(const DominantTerm& d) {
-    const double share = 100.0 * d.share;
-    if (d.samples > 1 && d.kind != DominantTerm::Kind::None)
-        return fmt::format(fmt::runtime(tr(d.kind == DominantTerm::Kind::Ambient   ? "mostly the ambient terms of area light {} ({} samples, {:.0f} % of I)"
-                                           : d.kind == DominantTerm::Kind::Diffuse ? "mostly the diffuse terms of area light {} ({} samples, {:.0f} % of I)"
-                                                                                   : "mostly the specular terms of area light {} ({} samples, {:.0f} % of I)")),
-                           d.sceneLight, d.samples, share);
-    switch (d.kind) {
-        case DominantTerm::Kind::None: return tr("black: every term is 0");
-        case DominantTerm::Kind::Emission: return fmt::format(fmt::runtime(tr("mostly the emission Ke ({:.0f} % of I)")), share);
-        case DominantTerm::Kind::GlobalAmbient:
-            return fmt::format(fmt::runtime(tr("mostly the global ambient term Ka·A ({:.0f} % of I)")), share);
-        case DominantTerm::Kind::Ambient:
-            return fmt::format(fmt::runtime(tr("mostly the ambient term of light {} ({:.0f} % of I)")), d.light, share);
-        case DominantTerm::Kind::Diffuse:
-            return fmt::format(fmt::runtime(tr("mostly the diffuse term of light {} ({:.0f} % of I): {} = {:.3g}")), d.light, share, d.factor,
-                               d.factorValue);
-        case DominantTerm::Kind::Specular:
-            return fmt::format(fmt::runtime(tr("mostly the specular term of light {} ({:.0f} % of I): {} = {:.3g}")), d.light, share,
-                               d.factor, d.factorValue);
-    }
-    return {};
-}
-
-static void tooltip(const char* english) {
-    if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", tr(english));
-}
-
+// A combo box of an enum's values, each as the menus name it ("구로 셰이딩 (gouraud)").
 template <class E>
 bool comboEnum(const char* label, E& value, const char* help) {
     bool changed = false;
-    if (ImGui::BeginCombo(L(label).c_str(), enumLabel(nameOf(value)).c_str())) {
+    if (ImGui::BeginCombo(L(label).c_str(), enumLabel(value).c_str())) {
         for (const auto& [v, n] : names<E>())
-            if (ImGui::Selectable(enumLabel(n).c_str(), v == value)) {
+            if (ImGui::Selectable(enumLabel(v).c_str(), v == value)) {
                 value = v;
                 changed = true;
             }
@@ -95,6 +63,16 @@ bool comboEnum(const char* label, E& value, const char* help) {
     }
     tooltip(help);
     return changed;
+}
+
+// ImGui::Combo's items: the texts, each ended by a NUL.
+static std::string comboItems(std::initializer_list<std::string> items) {
+    std::string out;
+    for (const std::string& i : items) {
+        out += i;
+        out += '\0';
+    }
+    return out;
 }
 
 void App::panelMain() {
@@ -111,6 +89,7 @@ void App::panelMain() {
         ImGui::TextWrapped("%s", status_.c_str());
         ImGui::PopStyleColor();
     }
+    panelFigure();
     panelFile();
     panelRender();
     panelLights();
@@ -120,44 +99,66 @@ void App::panelMain() {
     ImGui::End();
 }
 
+// The figure open (a scene's, or a drawing): its number, title and caption, and what to look for
+// in it — the gallery's "눈여겨볼 점", what a student reads beside the figure.
+void App::panelFigure() {
+    // A drawing is shown over the scene's figure: it is the one looked at.
+    const std::optional<std::size_t> open = drawing_ ? std::optional<std::size_t>(drawing_->figure) : figure_;
+    if (!open) return;
+    const Figure& f = figures_[*open];
+    const std::string head = fmt::format("{} — {}###figure", trf("Figure {}", f.number), f.shownTitle());
+    if (!ImGui::CollapsingHeader(head.c_str(), ImGuiTreeNodeFlags_DefaultOpen)) return;
+    if (!f.shownCaption().empty() && f.shownCaption() != f.shownTitle()) ImGui::TextWrapped("%s", f.shownCaption().c_str());
+    if (!f.shownExplain().empty()) {
+        ImGui::PushStyleColor(ImGuiCol_Text, ImVec4(0.62f, 0.82f, 1.0f, 1.0f));
+        ImGui::TextUnformatted(tr("What to look for"));
+        ImGui::PopStyleColor();
+        ImGui::TextWrapped("%s", f.shownExplain().c_str());
+    }
+    ImGui::Spacing();
+}
+
 void App::panelFile() {
     if (!ImGui::CollapsingHeader(L("Scene and view").c_str(), ImGuiTreeNodeFlags_DefaultOpen)) return;
     // Language
-    int lang = language() == Language::Korean ? 1 : 0;
-    if (ImGui::Combo(L("Language").c_str(), &lang, "English\0한국어\0")) setLanguage(lang ? Language::Korean : Language::English);
+    int lang = korean() ? 1 : 0;
+    if (ImGui::Combo(L("Language").c_str(), &lang, "English\0한국어\0")) i18n::setLanguage(lang ? Language::Korean : Language::English);
     tooltip("The language of every label (L)");
     // Backend
     const char* backends[] = {"gl", "cpu", "gl-fixed"};
     int b = static_cast<int>(std::find(std::begin(backends), std::end(backends), backend_) - std::begin(backends));
 #ifdef SHADELAB_GLES  // WebGL has no fixed-function pipeline
-    if (ImGui::Combo(L("Renderer").c_str(), &b, "gl (GLSL)\0cpu (the reference)\0")) backend_ = backends[b];
+    if (ImGui::Combo(L("Renderer").c_str(), &b, comboItems({"gl (GLSL)", tr("cpu (the reference)")}).c_str())) backend_ = backends[b];
     tooltip("gl: WebGL 2 shaders (GLSL ES 3.00); cpu: the reference renderer, shown as a texture (1, 2)");
 #else
-    if (ImGui::Combo(L("Renderer").c_str(), &b, "gl (GLSL)\0cpu (the reference)\0gl-fixed (fixed-function)\0")) backend_ = backends[b];
+    if (ImGui::Combo(L("Renderer").c_str(), &b, comboItems({"gl (GLSL)", tr("cpu (the reference)"), tr("gl-fixed (fixed-function)")}).c_str()))
+        backend_ = backends[b];
     tooltip("gl: OpenGL 3.3 shaders; cpu: the reference renderer, shown as a texture; gl-fixed: the legacy fixed-function pipeline (1, 2, 3)");
 #endif
-    // Split
-    const std::vector<std::pair<const char*, std::vector<std::string>>> splits = {
-        {"off", {"off"}},
-        {"flat | gouraud | phong", {"flat", "gouraud", "phong"}},
-        {"gouraud | phong", {"gouraud", "phong"}},
-        {"phong | blinn-phong", {"phong", "blinn-phong"}},
-        {"phong | cook-torrance", {"phong", "cook-torrance"}},
-        {"lambert | oren-nayar", {"lambert", "oren-nayar"}},
-        {"cpu | gl", {"cpu", "gl"}},
+    // Split: each choice shown as the panes will be named (the chapter's words in Korean).
+    const std::vector<std::vector<std::string>> splits = {
+        {}, {"flat", "gouraud", "phong"}, {"gouraud", "phong"}, {"phong", "blinn-phong"}, {"phong", "cook-torrance"}, {"lambert", "oren-nayar"}, {"cpu", "gl"},
     };
-    if (ImGui::BeginCombo(L("Split view").c_str(), splitName_.c_str())) {
-        for (const auto& [name, words] : splits)
-            if (ImGui::Selectable(name, splitName_ == name)) setSplit(words);
+    if (ImGui::BeginCombo(L("Split view").c_str(), splitLabel().c_str())) {
+        for (const auto& words : splits) {
+            std::string name;
+            const bool allShading = std::all_of(words.begin(), words.end(), [](const std::string& w) { return fromName<ShadingMode>(w).has_value(); });
+            for (const std::string& w : words) {
+                const auto s = allShading ? fromName<ShadingMode>(w) : std::nullopt;
+                const auto r = allShading ? std::nullopt : fromName<ReflectionModel>(w);
+                name += (name.empty() ? "" : " | ") + (s ? enumLabel(*s) : r ? enumLabel(*r) : w);
+            }
+            if (words.empty()) name = tr("off");
+            if (ImGui::Selectable(name.c_str(), !figure_ && splitWords_ == words)) setSplit(words);
+        }
         ImGui::EndCombo();
     }
     tooltip("The same scene in two or three settings side by side; drag the divider");
-    // Figures
+    // Figures, each number by its own title
     if (!figures_.empty() && ImGui::BeginCombo(L("Open figure").c_str(), "")) {
         for (std::size_t i = 0; i < figures_.size(); ++i) {
             const Figure& f = figures_[i];
-            const std::string& title = language() == Language::Korean && !f.titleKo.empty() ? f.titleKo : f.title;
-            const std::string item = fmt::format("{} — {}{}", f.number, title, f.scene.empty() ? fmt::format(" ({})", tr("a drawing")) : "");
+            const std::string item = fmt::format("{} — {}{}###fig{}", f.number, f.shownTitle(), f.scene.empty() ? fmt::format(" ({})", tr("a drawing")) : "", i);
             if (ImGui::Selectable(item.c_str())) openFigure(i);
         }
         ImGui::EndCombo();
@@ -180,7 +181,7 @@ void App::panelFile() {
             float vx, vy, vw, vh;
             viewRect(vx, vy, vw, vh);
             doc_.save(pathField_.empty() ? doc_.name() : pathField_, saveSize());
-            status_ = fmt::format(fmt::runtime(tr("saved {}")), doc_.name());
+            status_ = trf("saved {}", doc_.name());
         } catch (const std::exception& e) {
             status_ = e.what();
         }
@@ -190,7 +191,7 @@ void App::panelFile() {
     if (ImGui::Button(L("Screenshot").c_str())) {
         const std::string path = fs::path(doc_.name()).stem().string() + "-view.png";
         captures_.push_back({path, true});  // the 3D view, as `viewport` writes it
-        status_ = fmt::format(fmt::runtime(tr("screenshot {}")), path);
+        status_ = trf("screenshot {}", path);
     }
     tooltip("Writes the 3D view as a PNG (<scene>-view.png) in the current folder");
     // Camera
@@ -227,21 +228,21 @@ void App::panelFile() {
 void App::panelRender() {
     if (!ImGui::CollapsingHeader(L("Render").c_str(), ImGuiTreeNodeFlags_DefaultOpen)) return;
     RenderSettings r = doc_.scene().render;
-    if (comboEnum("Shading", r.shading, "flat: one colour per face; gouraud: colours at the vertices, interpolated; phong: normals interpolated, lit per pixel"))
+    if (comboEnum(N_("Shading"), r.shading, N_("flat: one colour per face; gouraud: colours at the vertices, interpolated; phong: normals interpolated, lit per pixel")))
         setValue("render.shading", std::string(nameOf(r.shading)));
-    if (comboEnum("Reflection", r.reflection, "The specular model of eq. 10.7 (and Oren-Nayar's diffuse)"))
+    if (comboEnum(N_("Reflection"), r.reflection, N_("The specular model of eq. 10.7 (and Oren-Nayar's diffuse)")))
         setValue("render.reflection", std::string(nameOf(r.reflection)));
     if (r.reflection == ReflectionModel::CookTorrance) {
-        if (comboEnum("Microfacet D", r.microfacet.distribution, "The distribution of microfacet normals"))
+        if (comboEnum(N_("Microfacet D"), r.microfacet.distribution, N_("The distribution of microfacet normals")))
             setValue("render.microfacet.distribution", std::string(nameOf(r.microfacet.distribution)));
-        if (comboEnum("Microfacet G", r.microfacet.geometry, "Shadowing and masking"))
+        if (comboEnum(N_("Microfacet G"), r.microfacet.geometry, N_("Shadowing and masking")))
             setValue("render.microfacet.geometry", std::string(nameOf(r.microfacet.geometry)));
     }
-    if (comboEnum("Viewer", r.viewer, "local: V towards the eye at every point; infinite: one V for the whole image"))
+    if (comboEnum(N_("Viewer"), r.viewer, N_("local: V towards the eye at every point; infinite: one V for the whole image")))
         setValue("render.viewer", std::string(nameOf(r.viewer)));
-    if (comboEnum("Flat source", r.flatSource, "centroid: the face lit at its centre (the chapter); provoking: GL's last vertex"))
+    if (comboEnum(N_("Flat source"), r.flatSource, N_("centroid: the face lit at its centre (the chapter); provoking: GL's last vertex")))
         setValue("render.flat_source", std::string(nameOf(r.flatSource)));
-    if (comboEnum("Encoding", r.encoding, "linear: GL's default; srgb: brighter on a projector"))
+    if (comboEnum(N_("Encoding"), r.encoding, N_("linear: GL's default; srgb: brighter on a projector")))
         setValue("render.encoding", std::string(nameOf(r.encoding)));
     if (ImGui::Checkbox(L("Two-sided").c_str(), &r.twoSided)) setValue("render.two_sided", r.twoSided);
     tooltip("Light back faces with the flipped normal");
@@ -259,8 +260,9 @@ void App::panelLights() {
     if (!ImGui::CollapsingHeader(L("Lights").c_str(), ImGuiTreeNodeFlags_DefaultOpen)) return;
     const Scene& scene = doc_.scene();
     static int addKind = 0;
-    ImGui::SetNextItemWidth(120);
-    ImGui::Combo("##addkind", &addKind, "point\0directional\0spot\0area\0");
+    ImGui::SetNextItemWidth(std::round((korean() ? 140.0f : 120.0f) * static_cast<float>(opt_.fontSize) / 17.0f));
+    ImGui::Combo("##addkind", &addKind, comboItems({displayName(LightKind::Point), displayName(LightKind::Directional), displayName(LightKind::Spot),
+                                                    displayName(LightKind::Area)}).c_str());
     ImGui::SameLine();
     if (ImGui::Button(L("Add light").c_str())) {
         const char* kinds[] = {"point", "directional", "spot", "area"};
@@ -276,11 +278,11 @@ void App::panelLights() {
         const std::string base = fmt::format("lights.{}", i);
         ImGui::PushID(static_cast<int>(i));
         const bool open = ImGui::TreeNodeEx("light", selectedLight_ == static_cast<int>(i) ? ImGuiTreeNodeFlags_DefaultOpen : 0, "%s %zu: %s",
-                                            tr("Light"), i, enumLabel(nameOf(kindOf(light))).c_str());
+                                            tr("Light"), i, enumLabel(kindOf(light)).c_str());
         if (ImGui::IsItemClicked()) selectedLight_ = static_cast<int>(i);
         if (open) {
             LightKind kind = kindOf(light);
-            if (comboEnum("Type", kind, "point, directional, spot or area (distributed point lights)")) {
+            if (comboEnum(N_("Type"), kind, N_("point, directional, spot or area (distributed point lights)"))) {
                 Json l = *doc_.at(base);
                 l["type"] = std::string(nameOf(kind));
                 for (const char* k : {"position", "direction", "cutoff", "exponent", "edge_u", "edge_v", "samples", "attenuation"}) l.erase(k);
@@ -329,7 +331,7 @@ void App::panelLights() {
                     Rgb c = k > 0.0f ? value / k : Rgb(0.0f);
                     float strength = k;
                     ImGui::PushID(key);
-                    const std::string label = fmt::format("I{} ({})", key + 1, tr(key[1] == 'a' ? "ambient" : key[1] == 'd' ? "diffuse" : "specular"));
+                    const std::string label = fmt::format("I{} ({})", key + 1, tr(key[1] == 'a' ? N_("ambient") : key[1] == 'd' ? N_("diffuse") : N_("specular")));
                     bool changed = ImGui::ColorEdit3(label.c_str(), &c[0], ImGuiColorEditFlags_NoInputs);
                     ImGui::SameLine();
                     ImGui::SetNextItemWidth(110);
@@ -346,9 +348,9 @@ void App::panelLights() {
                         setValue(base + ".attenuation", Json::array({att[0], att[1], att[2]}));
                     tooltip("f_att = 1 / (a + b·D + c·D²) (eq. 10.6)");
                     const std::pair<const char*, std::array<float, 3>> presets[] = {
-                        {"constant", {1, 0, 0}}, {"linear in D", {0, 1, 0}}, {"quadratic in D", {0, 0, 1}}, {"all three", {1, 0.1f, 0.01f}}};
+                        {N_("constant"), {1, 0, 0}}, {N_("linear in D"), {0, 1, 0}}, {N_("quadratic in D"), {0, 0, 1}}, {N_("all three"), {1, 0.1f, 0.01f}}};
                     for (const auto& [name, p] : presets) {
-                        if (ImGui::SmallButton(tr(name))) setValue(base + ".attenuation", Json::array({p[0], p[1], p[2]}));
+                        if (ImGui::SmallButton(fmt::format("{}###{}", tr(name), name).c_str())) setValue(base + ".attenuation", Json::array({p[0], p[1], p[2]}));
                         ImGui::SameLine();
                     }
                     ImGui::NewLine();
@@ -366,21 +368,21 @@ void App::panelLights() {
     }
 }
 
-// Each shape's keys with their defaults and ranges (docs/scene-format.md).
+// Each shape's keys with their defaults and ranges (docs/scene-format.md); a key is its slider's label.
 struct ShapeKey {
     const char* key;
     float def, lo, hi;
     bool integer;
 };
 static std::vector<ShapeKey> shapeKeys(const std::string& shape) {
-    if (shape == "sphere") return {{"radius", 1, 0.01f, 100, false}, {"segments", 64, 3, 512, true}, {"rings", 32, 2, 512, true}};
-    if (shape == "icosphere") return {{"radius", 1, 0.01f, 100, false}, {"subdivisions", 3, 0, 6, true}};
-    if (shape == "cube") return {{"size", 1, 0.01f, 100, false}};
-    if (shape == "plane") return {{"size", 1, 0.01f, 100, false}, {"subdivisions", 1, 1, 256, true}};
-    if (shape == "cylinder" || shape == "cone") return {{"radius", 0.5f, 0.01f, 100, false}, {"height", 1, 0.01f, 100, false}, {"segments", 64, 3, 512, true}};
+    if (shape == "sphere") return {{N_("radius"), 1, 0.01f, 100, false}, {N_("segments"), 64, 3, 512, true}, {N_("rings"), 32, 2, 512, true}};
+    if (shape == "icosphere") return {{N_("radius"), 1, 0.01f, 100, false}, {N_("subdivisions"), 3, 0, 6, true}};
+    if (shape == "cube") return {{N_("size"), 1, 0.01f, 100, false}};
+    if (shape == "plane") return {{N_("size"), 1, 0.01f, 100, false}, {N_("subdivisions"), 1, 1, 256, true}};
+    if (shape == "cylinder" || shape == "cone") return {{N_("radius"), 0.5f, 0.01f, 100, false}, {N_("height"), 1, 0.01f, 100, false}, {N_("segments"), 64, 3, 512, true}};
     if (shape == "torus")
-        return {{"major_radius", 1, 0.01f, 100, false}, {"minor_radius", 0.25f, 0.01f, 100, false}, {"segments", 64, 3, 512, true}, {"rings", 32, 3, 512, true}};
-    if (shape == "teapot") return {{"size", 1, 0.01f, 100, false}, {"subdivisions", 8, 1, 64, true}};
+        return {{N_("major_radius"), 1, 0.01f, 100, false}, {N_("minor_radius"), 0.25f, 0.01f, 100, false}, {N_("segments"), 64, 3, 512, true}, {N_("rings"), 32, 3, 512, true}};
+    if (shape == "teapot") return {{N_("size"), 1, 0.01f, 100, false}, {N_("subdivisions"), 8, 1, 64, true}};
     return {};
 }
 
@@ -397,14 +399,14 @@ void App::panelObjects() {
         const std::string base = fmt::format("objects.{}", i);
         ImGui::PushID(static_cast<int>(i));
         if (selectedObject_ == static_cast<int>(i)) ImGui::SetNextItemOpen(true, ImGuiCond_Appearing);
-        const bool open = ImGui::TreeNodeEx("object", 0, "%s %zu: %s (%s)", tr("Object"), i, o.shape.c_str(),
-                                            o.materialName.empty() ? tr("GL default material") : o.materialName.c_str());
+        const bool open = ImGui::TreeNodeEx("object", 0, "%s %zu: %s (%s)", tr("Object"), i, shapeLabel(o.shape).c_str(),
+                                            o.materialName.empty() ? tr("GL default material") : materialLabel(o.materialName).c_str());
         if (ImGui::IsItemClicked()) selectedObject_ = static_cast<int>(i);
         if (open) {
             // The shape and its parameters: a change tessellates this object alone.
-            if (o.shape != "mesh" && ImGui::BeginCombo(L("Shape").c_str(), o.shape.c_str())) {
+            if (o.shape != "mesh" && ImGui::BeginCombo(L("Shape").c_str(), shapeLabel(o.shape).c_str())) {
                 for (const char* name : {"sphere", "icosphere", "cube", "plane", "cylinder", "cone", "torus", "teapot"})
-                    if (ImGui::Selectable(name, o.shape == name) && o.shape != name) {
+                    if (ImGui::Selectable(shapeLabel(name).c_str(), o.shape == name) && o.shape != name) {
                         Json changed = oj;
                         for (const ShapeKey& k : shapeKeys(o.shape)) changed.erase(k.key);
                         changed["shape"] = name;
@@ -429,23 +431,23 @@ void App::panelObjects() {
                 setValue(base + ".transform.scale", vec3Json(t.scale));
             // Per-object overrides of the render settings.
             const char* def = tr("(scene's)");
-            if (ImGui::BeginCombo(L("Object shading").c_str(), o.shading ? enumLabel(nameOf(*o.shading)).c_str() : def)) {
+            if (ImGui::BeginCombo(L("Object shading").c_str(), o.shading ? enumLabel(*o.shading).c_str() : def)) {
                 if (ImGui::Selectable(def, !o.shading) && oj.contains("shading")) eraseValue(base + ".shading");
                 for (const auto& [v, n] : names<ShadingMode>())
-                    if (ImGui::Selectable(enumLabel(n).c_str(), o.shading == v)) setValue(base + ".shading", std::string(n));
+                    if (ImGui::Selectable(enumLabel(v).c_str(), o.shading == v)) setValue(base + ".shading", std::string(n));
                 ImGui::EndCombo();
             }
-            if (ImGui::BeginCombo(L("Object reflection").c_str(), o.reflection ? enumLabel(nameOf(*o.reflection)).c_str() : def)) {
+            if (ImGui::BeginCombo(L("Object reflection").c_str(), o.reflection ? enumLabel(*o.reflection).c_str() : def)) {
                 if (ImGui::Selectable(def, !o.reflection) && oj.contains("reflection")) eraseValue(base + ".reflection");
                 for (const auto& [v, n] : names<ReflectionModel>())
-                    if (ImGui::Selectable(enumLabel(n).c_str(), o.reflection == v)) setValue(base + ".reflection", std::string(n));
+                    if (ImGui::Selectable(enumLabel(v).c_str(), o.reflection == v)) setValue(base + ".reflection", std::string(n));
                 ImGui::EndCombo();
             }
             // The material: a preset, or coefficients. A scene material is edited where it is
             // defined (every object that names it changes); a preset becomes {"base": preset, …}.
-            if (ImGui::BeginCombo(L("Material preset").c_str(), o.materialName.c_str())) {
+            if (ImGui::BeginCombo(L("Material preset").c_str(), materialLabel(o.materialName).c_str())) {
                 for (const auto& p : materialPresets())
-                    if (ImGui::Selectable(std::string(p.name).c_str(), o.materialName == p.name)) setValue(base + ".material", std::string(p.name));
+                    if (ImGui::Selectable(materialLabel(p.name).c_str(), o.materialName == p.name)) setValue(base + ".material", std::string(p.name));
                 if (const Json* mats = doc_.at("materials"); mats && mats->is_object())
                     for (auto m = mats->begin(); m != mats->end(); ++m)
                         if (ImGui::Selectable(m.key().c_str(), o.materialName == m.key())) setValue(base + ".material", m.key());
@@ -471,7 +473,7 @@ void App::panelObjects() {
                 const std::string label = fmt::format("K{}##{}", key + 1, key);
                 if (ImGui::ColorEdit3(label.c_str(), &(*value)[0], ImGuiColorEditFlags_Float)) setCoefficient(key, rgbJson(*value));
                 ImGui::SameLine();
-                ImGui::TextDisabled("%s", tr(key[1] == 'a' ? "ambient" : key[1] == 'd' ? "diffuse" : key[1] == 's' ? "specular" : "emission"));
+                ImGui::TextDisabled("%s", tr(key[1] == 'a' ? N_("ambient") : key[1] == 'd' ? N_("diffuse") : key[1] == 's' ? N_("specular") : N_("emission")));
             }
             if (ImGui::SliderFloat(L("Shininess n").c_str(), &m.shininess, 0.0f, 256.0f, "%.1f", ImGuiSliderFlags_Logarithmic))
                 setCoefficient("shininess", m.shininess);
@@ -530,17 +532,17 @@ void App::panelProbe() {
         ImGui::End();
         return;
     }
-    ImGui::Text("%s (%d, %d)%s", tr("pixel"), r.x, r.y, panes_.size() > 1 ? fmt::format(" — {}", panes_[static_cast<std::size_t>(probe_.pane)].label).c_str() : "");
+    const std::string pane = panes_.size() > 1 ? fmt::format(" — {}", paneLabel(panes_[static_cast<std::size_t>(probe_.pane)])) : std::string();
+    ImGui::Text("%s (%d, %d)%s", tr("pixel"), r.x, r.y, pane.c_str());
     if (!r.hit) {
         ImGui::TextUnformatted(tr("no surface: the background"));
     } else {
-        ImGui::Text("%s %d: %s, %s %s, %s %u", tr("object"), r.object, r.shape.c_str(), tr("material"),
-                    r.material.empty() ? tr("GL default material") : r.material.c_str(), tr("face"), r.face);
-        ImGui::Text("%s %s, %s %s", tr("shading"), enumLabel(nameOf(r.shading)).c_str(), tr("reflection"),
-                    enumLabel(nameOf(r.reflection.model)).c_str());
-        ImGui::TextWrapped("%s", tr(r.shading == ShadingMode::Phong ? "Phong: the normal interpolated and renormalized, lit at this pixel"
-                                    : r.shading == ShadingMode::Gouraud ? "Gouraud: lit at the three vertices, the colours interpolated"
-                                                                        : "flat: one colour for the face"));
+        ImGui::TextWrapped("%s %d: %s, %s %s, %s %u", tr("object"), r.object, shapeLabel(r.shape).c_str(), tr("material"),
+                           r.material.empty() ? tr("GL default material") : materialLabel(r.material).c_str(), tr("face"), r.face);
+        ImGui::TextWrapped("%s %s, %s %s", tr("shading"), enumLabel(r.shading).c_str(), tr("reflection"), enumLabel(r.reflection.model).c_str());
+        ImGui::TextWrapped("%s", tr(r.shading == ShadingMode::Phong     ? N_("Phong: the normal interpolated and renormalized, lit at this pixel")
+                                    : r.shading == ShadingMode::Gouraud ? N_("Gouraud: lit at the three vertices, the colours interpolated")
+                                                                        : N_("flat: one colour for the face")));
         ImGui::TextUnformatted("I = Ke + Ka·A + Σ f_att·f_spot·(Ka·Ia + Kd·Id·max(N·L,0) + S)   (10.7)");
         if (r.texture) {  // the lookup that gave Kd here (docs/textures.md)
             const ProbeTexture& t = *r.texture;
@@ -562,7 +564,7 @@ void App::panelProbe() {
             ImGui::Text("Ke (%.4f %.4f %.4f)   Ka·A (%.4f %.4f %.4f)", ev.emission.r, ev.emission.g, ev.emission.b, ev.globalAmbient.r,
                         ev.globalAmbient.g, ev.globalAmbient.b);
             if (ImGui::BeginTable(fmt::format("terms{}", e).c_str(), 6, ImGuiTableFlags_Borders | ImGuiTableFlags_SizingFixedFit)) {
-                for (const char* h : {"light", "N·L", "f_att", "f_spot", "diffuse", "specular"}) ImGui::TableSetupColumn(tr(h));
+                for (const char* h : {tr("light"), "N·L", "f_att", "f_spot", tr("diffuse"), tr("specular")}) ImGui::TableSetupColumn(h);
                 ImGui::TableHeadersRow();
                 for (const LightTerms& t : ev.lights) {
                     ImGui::TableNextRow();
@@ -585,26 +587,16 @@ void App::panelProbe() {
                 ImGui::EndTable();
             }
             // Why a light's terms are zero where they are, and a spot's angle beside its cutoff:
-            // a line for each light that has something to say.
+            // a line for each light that has something to say, as `shadelab probe` says it.
             for (const LightTerms& t : ev.lights) {
-                const LightWhy why = explainLight(r.lights[static_cast<std::size_t>(t.index)], t);
-                const char* reason = why.zero == LightWhy::Zero::OutsideCone ? tr("outside the cone")
-                                     : why.zero == LightWhy::Zero::FacingAway ? tr("faces away (N·L ≤ 0)")
-                                     : why.zero == LightWhy::Zero::Shadowed   ? tr("in shadow")
-                                     : why.zero == LightWhy::Zero::Faint      ? tr("too faint (below 1/255)")
-                                                                              : "";
-                const std::string angle =
-                    why.spotAngle >= 0.0f
-                        ? fmt::format(fmt::runtime(tr("{:.1f}° from the spot axis, cutoff {:.4g}°")), why.spotAngle, why.cutoff)
-                        : std::string();
-                if (!*reason && angle.empty()) continue;
-                ImGui::TextWrapped("%s %d: %s%s%s", tr("light"), t.index, reason, *reason && !angle.empty() ? "; " : "", angle.c_str());
+                const std::string said = describe(explainLight(r.lights[static_cast<std::size_t>(t.index)], t));
+                if (!said.empty()) ImGui::TextWrapped("%s", trf("light {}: {}", t.index, said).c_str());
             }
             ImGui::Text("%s (%.4f %.4f %.4f)", tr("sum"), ev.sum.r, ev.sum.g, ev.sum.b);
         }
         ImGui::Text("%s (%.4f %.4f %.4f) → %s (%.4f %.4f %.4f)", tr("colour"), r.color.r, r.color.g, r.color.b, tr("clamped"), r.clamped.r,
                     r.clamped.g, r.clamped.b);
-        ImGui::TextWrapped("%s: %s", tr("why"), dominantText(dominantTerm(r)).c_str());
+        ImGui::TextWrapped("%s", trf("why: {}", describe(dominantTerm(r))).c_str());
     }
     ImGui::Text("%s (%u, %u, %u)", tr("8-bit"), r.rgb8[0], r.rgb8[1], r.rgb8[2]);
     ImGui::PushStyleColor(ImGuiCol_Text, ImGui::GetStyleColorVec4(ImGuiCol_TextDisabled));
@@ -643,11 +635,11 @@ void App::plots() {
                 case ReflectionModel::OrenNayar: values[a] = c; break;
             }
         }
-        const char* what = model == ReflectionModel::Phong ? "(R·V)^n against the angle between R and V"
-                           : model == ReflectionModel::BlinnPhong ? "(N·H)^n against the angle between N and H"
-                           : model == ReflectionModel::CookTorrance ? "D against the angle between N and H"
-                                                                    : "cos θ: no specular lobe";
-        ImGui::TextWrapped("%s", fmt::format("{} {}: {}", tr("object"), selectedObject_, tr(what)).c_str());
+        const char* what = model == ReflectionModel::Phong          ? N_("(R·V)^n against the angle between R and V")
+                           : model == ReflectionModel::BlinnPhong   ? N_("(N·H)^n against the angle between N and H")
+                           : model == ReflectionModel::CookTorrance ? N_("D against the angle between N and H")
+                                                                    : N_("cos θ: no specular lobe");
+        ImGui::TextWrapped("%s", trf("object {}: {}", selectedObject_, tr(what)).c_str());
         ImGui::PlotLines("##lobe", values, 91, 0, "0° … 90°", 0.0f, FLT_MAX, ImVec2(ImGui::GetContentRegionAvail().x, 70));
     }
     if (selectedLight_ >= 0 && static_cast<std::size_t>(selectedLight_) < scene.lights.size()) {
@@ -661,7 +653,7 @@ void App::plots() {
         if (attenuated) {
             float values[101];
             for (int i = 0; i <= 100; ++i) values[i] = attenuationFactor(att, 0.1f * static_cast<float>(i));
-            ImGui::TextWrapped("%s", fmt::format("{} {}: f_att = 1/({} + {}·D + {}·D²), D 0 … 10", tr("light"), selectedLight_, att.a, att.b, att.c).c_str());
+            ImGui::TextWrapped("%s", trf("light {}: f_att = 1/({} + {}·D + {}·D²), D 0 … 10", selectedLight_, att.a, att.b, att.c).c_str());
             ImGui::PlotLines("##att", values, 101, 0, nullptr, 0.0f, FLT_MAX, ImVec2(ImGui::GetContentRegionAvail().x, 70));
         } else {
             ImGui::TextUnformatted(tr("a directional light is not attenuated"));
@@ -676,27 +668,33 @@ void App::panelHelp() {
         ImGui::End();
         return;
     }
-    const char* rows[][2] = {{"left drag", "orbit the camera round its target"},
-                             {"right or middle drag", "pan"},
-                             {"wheel", "zoom"},
-                             {"click", "probe the pixel: the equation, term by term"},
-                             {"drag a light marker", "move the light"},
-                             {"drag a divider", "move the split"},
-                             {"1 2 3", "renderer gl, cpu, gl-fixed"},
-                             {"R", "reset the camera"},
-                             {"M", "light markers on or off"},
-                             {"P", "the lobe and attenuation plots"},
-                             {"L", "English or Korean"},
-                             {"Ctrl+S", "save the scene"},
-                             {"Ctrl+Q", "quit"},
-                             {"F1", "this list"}};
+    // The mouse's actions in words, the keys as they are.
+    struct Row {
+        const char* what;
+        bool words;
+        const char* does;
+    };
+    const Row rows[] = {{N_("left drag"), true, N_("orbit the camera round its target")},
+                        {N_("right or middle drag"), true, N_("pan")},
+                        {N_("wheel"), true, N_("zoom")},
+                        {N_("click"), true, N_("probe the pixel: the equation, term by term")},
+                        {N_("drag a light marker"), true, N_("move the light")},
+                        {N_("drag a divider"), true, N_("move the split")},
+                        {"1 2 3", false, N_("renderer gl, cpu, gl-fixed")},
+                        {"R", false, N_("reset the camera")},
+                        {"M", false, N_("light markers on or off")},
+                        {"P", false, N_("the lobe and attenuation plots")},
+                        {"L", false, N_("English or Korean")},
+                        {"Ctrl+S", false, N_("save the scene")},
+                        {"Ctrl+Q", false, N_("quit")},
+                        {"F1", false, N_("this list")}};
     if (ImGui::BeginTable("keys", 2, ImGuiTableFlags_SizingFixedFit)) {
-        for (const auto& r : rows) {
+        for (const Row& r : rows) {
             ImGui::TableNextRow();
             ImGui::TableNextColumn();
-            ImGui::TextUnformatted(tr(r[0]));
+            ImGui::TextUnformatted(r.words ? tr(r.what) : r.what);
             ImGui::TableNextColumn();
-            ImGui::TextUnformatted(tr(r[1]));
+            ImGui::TextUnformatted(tr(r.does));
         }
         ImGui::EndTable();
     }
@@ -723,11 +721,9 @@ void App::panelDrawing() {
     ImGui::SetNextWindowPos(ImVec2(panelWidth_ + 10.0f, 10.0f), ImGuiCond_Always);
     ImGui::SetNextWindowSize(ImVec2(aw - 20.0f, ah - 20.0f), ImGuiCond_Always);
     bool open = true;
-    const std::string title = fmt::format("{} {} — {}###drawing", tr("Figure"), f.number,
-                                          language() == Language::Korean && !f.titleKo.empty() ? f.titleKo : f.title);
+    const std::string title = fmt::format("{} — {}###drawing", trf("Figure {}", f.number), f.shownTitle());
     if (ImGui::Begin(title.c_str(), &open, ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoCollapse)) {
-        const std::string& caption = language() == Language::Korean ? f.captionKo : f.captionEn;
-        ImGui::TextWrapped("%s", caption.c_str());
+        if (!f.shownCaption().empty() && f.shownCaption() != f.shownTitle()) ImGui::TextWrapped("%s", f.shownCaption().c_str());
         const ImVec2 room = ImGui::GetContentRegionAvail();
         const float scale = std::min(room.x / static_cast<float>(d.image.width), room.y / static_cast<float>(d.image.height));
         const ImVec2 size(static_cast<float>(d.image.width) * scale, static_cast<float>(d.image.height) * scale);
@@ -750,10 +746,11 @@ void App::overlays() {
         const float x0 = vx + (i == 0 ? 0.0f : dividers_[i - 1] * vw);
         if (i > 0) dl->AddLine(ImVec2(x0, vy), ImVec2(x0, vy + vh), IM_COL32(255, 255, 255, 200), 2.0f);
         const Pane& p = panes_[i];
-        const bool named = fromName<ShadingMode>(p.label) || fromName<ReflectionModel>(p.label);  // a split's word, not a figure's label
-        std::string label = panes_.size() > 1 ? (named ? enumLabel(p.label) : p.label) + "  · " : "";
+        // A split's word as the menus name it, or a figure's panel label in the UI's language.
+        const std::string name = p.shading ? enumLabel(*p.shading) : p.reflection ? enumLabel(*p.reflection) : paneLabel(p);
+        std::string label = panes_.size() > 1 ? name + "  · " : "";
         label += p.drawnBackend;
-        if (p.divisor > 1) label += "  · " + fmt::format(fmt::runtime(tr("preview at 1/{} size")), p.divisor);
+        if (p.divisor > 1) label += "  · " + trf("preview at 1/{} size", p.divisor);
         dl->AddRectFilled(ImVec2(x0 + 6, vy + 6), ImVec2(x0 + 14 + ImGui::CalcTextSize(label.c_str()).x, vy + 28), IM_COL32(0, 0, 0, 150));
         dl->AddText(ImVec2(x0 + 10, vy + 8), IM_COL32(255, 255, 255, 255), label.c_str());
         if (!p.error.empty()) {
@@ -765,13 +762,12 @@ void App::overlays() {
     for (const Pane& p : panes_) drawn += p.ms;
     const std::string fps = fmt::format("{:.0f} {}  ·  {} {:.1f} ms", frameMs_ > 0 ? 1000.0 / frameMs_ : 0.0, tr("frames/s"),
                                         tr("last drawn in"), drawn);
-    // The figure open: its number, title and caption along the bottom of the view.
+    // The figure open: its number and title along the bottom of the view, and under them its
+    // caption where that says more than the title.
     if (figure_) {
         const Figure& f = figures_[*figure_];
-        const std::string caption = fmt::format("{} {} — {}{}{}", tr("Figure"), f.number,
-                                                language() == Language::Korean && !f.titleKo.empty() ? f.titleKo : f.title,
-                                                (language() == Language::Korean ? f.captionKo : f.captionEn).empty() ? "" : ": ",
-                                                language() == Language::Korean ? f.captionKo : f.captionEn);
+        std::string caption = fmt::format("{} — {}", trf("Figure {}", f.number), f.shownTitle());
+        if (!f.shownCaption().empty() && f.shownCaption() != f.shownTitle()) caption += "\n" + f.shownCaption();
         const float wrap = vw - 20.0f;
         const ImVec2 size = ImGui::CalcTextSize(caption.c_str(), nullptr, false, wrap);
         dl->AddRectFilled(ImVec2(vx, vy + vh - size.y - 40), ImVec2(vx + vw, vy + vh - 30), IM_COL32(0, 0, 0, 170));
@@ -895,7 +891,7 @@ void App::modals() {
     if (pending_ == Pending::None) return;
     ImGui::OpenPopup(L("Unsaved changes").c_str());
     if (ImGui::BeginPopupModal(L("Unsaved changes").c_str(), nullptr, ImGuiWindowFlags_AlwaysAutoResize)) {
-        ImGui::TextUnformatted(fmt::format(fmt::runtime(tr("{} has changes that are not saved.")), doc_.name()).c_str());
+        ImGui::TextUnformatted(trf("{} has changes that are not saved.", doc_.name()).c_str());
         auto proceed = [&] {
             const Pending p = pending_;
             pending_ = Pending::None;

@@ -33,7 +33,6 @@
 #include <shadelab/scene_document.h>
 
 #include "app.h"
-#include "text.h"
 
 namespace shadelab::view {
 
@@ -72,7 +71,7 @@ bool App::scriptStep() {
                 bad(e.what());
             }
         } else if (cmd == "backend") {
-            if (rest != "cpu" && rest != "gl" && rest != "gl-fixed") bad("expected cpu, gl or gl-fixed, got '" + rest + "'");
+            if (rest != "cpu" && rest != "gl" && rest != "gl-fixed") bad(trf("expected cpu, gl or gl-fixed, got '{}'", rest));
             backend_ = rest;
         } else if (cmd == "split") {
             std::istringstream w(rest);
@@ -85,69 +84,69 @@ bool App::scriptStep() {
             }
         } else if (cmd == "figure") {
             const std::optional<std::size_t> it = findFigure(rest);
-            if (!it) bad("no gallery figure numbered '" + rest + "'");
+            if (!it) bad(trf("no gallery figure is numbered {}", rest));
             openFigure(*it);
         } else if (cmd == "open") {  // as the UI opens: a scene that does not read leaves a message and the current scene
             openScene(rest);
         } else if (cmd == "status") {  // the panel's status line, to a file
-            if (rest.empty()) bad("expected a path");
+            if (rest.empty()) bad(tr("expected a path"));
             std::ofstream(rest) << status_ << "\n";
         } else if (cmd == "wait-for") {  // frames pass until the file exists (20 s at most)
-            if (rest.empty()) bad("expected a path");
+            if (rest.empty()) bad(tr("expected a path"));
             if (!fs::exists(rest)) {
                 if (waitForSince_ == Clock::time_point{}) waitForSince_ = Clock::now();
-                if (Clock::now() - waitForSince_ > std::chrono::seconds(20)) bad(rest + " did not appear within 20 s");
+                if (Clock::now() - waitForSince_ > std::chrono::seconds(20)) bad(trf("{} did not appear within 20 s", rest));
                 --scriptLine_;  // the same command again next frame
                 return true;
             }
             waitForSince_ = Clock::time_point{};
         } else if (cmd == "language") {
-            if (rest == "ko") setLanguage(Language::Korean);
-            else if (rest == "en") setLanguage(Language::English);
-            else bad("expected ko or en, got '" + rest + "'");
+            if (rest == "ko") i18n::setLanguage(Language::Korean);
+            else if (rest == "en") i18n::setLanguage(Language::English);
+            else bad(trf("expected ko or en, got '{}'", rest));
         } else if (cmd == "click") {
             std::istringstream w(rest);
             int x = -1, y = -1;
             std::string extra;
-            if (!(w >> x >> y) || (w >> extra)) bad("expected X Y (viewport pixels), got '" + rest + "'");
+            if (!(w >> x >> y) || (w >> extra)) bad(trf("expected X Y (view pixels), got '{}'", rest));
             if (x < 0 || y < 0 || x >= static_cast<int>(vw) || y >= static_cast<int>(vh))
-                bad(fmt::format("({}, {}) is outside the {}×{} view", x, y, vw, vh));
+                bad(trf("({}, {}) is outside the {}×{} view", x, y, vw, vh));
             clickAt(x, y);
             return true;  // the panel appears in the next frame
         } else if (cmd == "wait") {
             char* end = nullptr;
             const long n = std::strtol(rest.c_str(), &end, 10);
-            if (rest.empty() || *end || n < 0 || n > 100000) bad("expected a number of frames, got '" + rest + "'");
+            if (rest.empty() || *end || n < 0 || n > 100000) bad(trf("expected a number of frames, got '{}'", rest));
             waitFrames_ = static_cast<int>(n);
             return true;
         } else if (cmd == "viewport" || cmd == "screenshot") {
-            if (rest.empty()) bad("expected a PNG path");
+            if (rest.empty()) bad(tr("expected a PNG path"));
             captures_.push_back({rest, cmd == "viewport"});
             return true;  // written by this frame
         } else if (cmd == "save-scene") {
-            if (rest.empty()) bad("expected a path");
+            if (rest.empty()) bad(tr("expected a path"));
             try {
                 doc_.save(rest, saveSize());
             } catch (const std::exception& e) {
                 bad(e.what());
             }
         } else if (cmd == "probe-json") {
-            if (rest.empty()) bad("expected a path");
-            if (!probe_.open) bad("no pixel has been clicked");
+            if (rest.empty()) bad(tr("expected a path"));
+            if (!probe_.open) bad(tr("no pixel has been clicked"));
             std::ofstream f(rest);
             f << probe_.json.dump(2) << "\n";
-            if (!f) bad("cannot write " + rest);
+            if (!f) bad(trf("cannot write the file {}", rest));
         } else if (cmd == "panel") {
             if (rest == "help") showHelp_ = true;
             else if (rest == "plots") showPlots_ = true;
             else if (rest == "no-plots") showPlots_ = false;
-            else bad("expected help, plots or no-plots");
+            else bad(tr("expected help, plots or no-plots"));
         } else if (cmd == "quit") {
             scriptLine_ = script_.size();
             return false;
         } else {
-            bad("unknown command; expected set, backend, split, figure, open, language, click, wait, wait-for, viewport, "
-                "screenshot, save-scene, probe-json, status, panel or quit");
+            bad(tr("unknown command; expected set, backend, split, figure, open, language, click, wait, wait-for, viewport, "
+                   "screenshot, save-scene, probe-json, status, panel or quit"));
         }
     }
     return waitFrames_ > 0 || !captures_.empty();
@@ -158,9 +157,10 @@ bool App::scriptStep() {
 int App::bench() {
     float vx, vy, vw, vh;
     viewRect(vx, vy, vw, vh);
-    fmt::print("shadelab-view --bench {}{} at {}×{}, {} pane(s) ({}):\n", opt_.bench == "-" ? doc_.name() : opt_.bench,
-               opt_.figure.empty() ? "" : " (figure " + opt_.figure + ")", vw, vh, panes_.size(),
-               reinterpret_cast<const char*>(glGetString(GL_RENDERER)));
+    fmt::print("{}\n", trnf("shadelab-view --bench {}{} at {}×{}, {} pane ({}):", "shadelab-view --bench {}{} at {}×{}, {} panes ({}):",
+                             panes_.size(), opt_.bench == "-" ? doc_.name() : opt_.bench,
+                             opt_.figure.empty() ? std::string() : trf(" (figure {})", opt_.figure), vw, vh, panes_.size(),
+                             reinterpret_cast<const char*>(glGetString(GL_RENDERER))));
     forceDraw_ = true;
     for (const std::string b : {"gl", "cpu", "gl-fixed"}) {
         backend_ = b;
@@ -181,8 +181,8 @@ int App::bench() {
         };
         double draw = 0.0;
         const double s = timed(draw);
-        fmt::print("  {:<8} {:7.1f} frames/s  ({:.2f} ms a frame, {:.2f} ms of it drawing the scene; {} frames)\n", b,
-                   opt_.benchFrames / s, 1000.0 * s / opt_.benchFrames, draw / opt_.benchFrames, opt_.benchFrames);
+        fmt::print("{}\n", trf("  {:<8} {:7.1f} frames/s  ({:.2f} ms a frame, {:.2f} ms of it drawing the scene; {} frames)", b,
+                                opt_.benchFrames / s, 1000.0 * s / opt_.benchFrames, draw / opt_.benchFrames, opt_.benchFrames));
         // What a drag shows: panes slower than kPreviewMs drawn smaller and scaled up.
         benchPreview_ = true;
         frame();
@@ -191,8 +191,8 @@ int App::bench() {
         if (divisor > 1) {
             double previewDraw = 0.0;
             const double sp = timed(previewDraw);
-            fmt::print("  {:<8} {:7.1f} frames/s  while dragging (previews at 1/{} of the size each way)\n", "", opt_.benchFrames / sp,
-                       divisor);
+            fmt::print("{}\n", trf("  {:<8} {:7.1f} frames/s  while dragging (previews at 1/{} of the size each way)", "",
+                                    opt_.benchFrames / sp, divisor));
         }
         benchPreview_ = false;
     }

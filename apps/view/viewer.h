@@ -16,7 +16,7 @@ struct Options {
     std::string figure;        ///< a gallery figure to start with (its scene and panels)
     int benchFrames = 120;
     std::string backend = "gl";
-    std::string language = "en";
+    std::string language;      ///< "en" or "ko"; empty: the environment's (i18n::languageFromEnvironment)
     int fontSize = 17;         ///< pixels; larger for a projector
     std::string galleryDir;    ///< scenes/gallery (figure presets)
     std::string scenesDir;     ///< scenes (the demo scenes)

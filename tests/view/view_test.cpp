@@ -11,6 +11,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <regex>
 #include <sstream>
 #include <thread>
@@ -187,6 +188,18 @@ TEST_F(View, TheProbePanelIsTheProbe) {
     }
 }
 
+// What the viewer says on stderr when a string shown in Korean has no translation, or a
+// character no glyph (one it was asked to hold, named with its code point, "적 (U+C801)"; or one
+// drawn as the fallback glyph), in either language: the message is in the UI's.
+void expectEveryWordAndGlyph(const RunResult& r) {
+    EXPECT_THAT(r.out, Not(HasSubstr("untranslated into Korean"))) << r.out;
+    EXPECT_THAT(r.out, Not(HasSubstr("한국어 번역이 없는 문자열"))) << r.out;
+    EXPECT_THAT(r.out, Not(HasSubstr("no glyph"))) << r.out;
+    EXPECT_THAT(r.out, Not(HasSubstr("글리프가 없는"))) << r.out;
+    EXPECT_THAT(r.out, Not(HasSubstr("(U+"))) << r.out;
+    EXPECT_THAT(r.out, Not(HasSubstr("fonts-noto-cjk"))) << r.out;  // the CJK font is there
+}
+
 // Korean: every label the panels show has a translation and a glyph, and the panel changes.
 TEST_F(View, KoreanLabelsRender) {
     auto with = [&](const std::string& lang) {
@@ -196,9 +209,7 @@ TEST_F(View, KoreanLabelsRender) {
     const RunResult en = with("en"), ko = with("ko");
     ASSERT_EQ(en.code, 0) << en.out;
     ASSERT_EQ(ko.code, 0) << ko.out;
-    EXPECT_THAT(ko.out, Not(HasSubstr("untranslated"))) << ko.out;
-    EXPECT_THAT(ko.out, Not(HasSubstr("no glyph"))) << ko.out;
-    EXPECT_THAT(ko.out, Not(HasSubstr("no CJK font"))) << ko.out;
+    expectEveryWordAndGlyph(ko);
     const Png a = load(path("en.png")), b = load(path("ko.png"));
     ASSERT_EQ(a.w, b.w);
     int panelChanged = 0;  // the left panel's labels are another language
@@ -207,26 +218,157 @@ TEST_F(View, KoreanLabelsRender) {
     EXPECT_GT(panelChanged, 2000);
 }
 
-// Every literal the viewer passes to tr(), L(), tooltip() or comboEnum() has a Korean entry in
-// text.cpp — tooltips too, which the scripted runs cannot hover.
+// The gallery's figures in Korean: their titles, captions, panel labels and what to look for
+// come from the manifest, not the catalogue, and the atlas is built again for the characters a
+// figure brings (figure 10-6's 면적광원 once lacked its 적). Every one has a glyph, and every string
+// shown went through the catalogue.
+TEST_F(View, KoreanFiguresHaveEveryWordAndGlyph) {
+    if (!SHADELAB_TESTS_WITH_GALLERY) GTEST_SKIP() << "built without the gallery";
+    const RunResult r = view(scene("shading.json"),
+                             "figure 10-6\nwait 2\nstatus " + path("st.txt") + "\nscreenshot " + path("f6.png") + "\nfigure 10-50\nclick 450 150\n"
+                             "wait 2\nscreenshot " + path("f50.png") + "\nfigure 10-1\nwait 1\nscreenshot " + path("f1.png") + "\n",
+                             "1280x480", "--language ko");
+    ASSERT_EQ(r.code, 0) << r.out;
+    expectEveryWordAndGlyph(r);
+    std::ifstream st(path("st.txt"));
+    const std::string status((std::istreambuf_iterator<char>(st)), {});
+    EXPECT_THAT(status, HasSubstr("area-light.json 파일을 열었습니다"));
+    EXPECT_THAT(status, Not(HasSubstr("글리프가 없는")));
+    for (const char* shot : {"f6.png", "f50.png", "f1.png"}) EXPECT_GT(load(path(shot)).w, 0) << shot;
+}
+
+// The language: --language, else the environment as gettext reads it (whether or not the locale
+// is generated), and the script's `language` at any time.
+TEST_F(View, TheLanguageComesFromTheEnvironmentUnlessGiven) {
+    std::ofstream(path("fine.json")) << "{\"lights\": [{\"type\": \"point\", \"position\": [0, 2, 2]}], \"objects\": [{\"shape\": \"sphere\"}]}";
+    auto opened = [&](const std::string& env, const std::string& extra, const std::string& first = "") {
+        std::ofstream(dir_ / "script.txt") << first << "open " << path("fine.json") << "\nstatus " << path("st.txt") << "\n";
+        const RunResult r = run(env + " " + SHADELAB_VIEW_BINARY + " " + scene("shading.json") + " --size 320x200 --script " + path("script.txt") +
+                                " " + extra);
+        EXPECT_EQ(r.code, 0) << r.out;
+        std::ifstream in(path("st.txt"));
+        return std::string((std::istreambuf_iterator<char>(in)), {});
+    };
+    EXPECT_THAT(opened("LANG=ko_KR.UTF-8", ""), HasSubstr("fine.json 파일을 열었습니다"));
+    EXPECT_THAT(opened("LANGUAGE=ko:en LANG=C", ""), HasSubstr("파일을 열었습니다"));
+    EXPECT_THAT(opened("LANG=ko_KR.UTF-8", "--language en"), HasSubstr("opened "));
+    EXPECT_THAT(opened("LANG=C", "--language ko"), HasSubstr("파일을 열었습니다"));
+    EXPECT_THAT(opened("LANG=C", ""), HasSubstr("opened "));
+    EXPECT_THAT(opened("LANG=C", "", "language ko\n"), HasSubstr("파일을 열었습니다"));
+}
+
+// --help in Korean: CLI11's own words too, the columns lined up on screen; in English as before.
+TEST(ViewHelp, SpeaksTheLanguageAsked) {
+    const RunResult ko = shadelab::test::runCommand(std::string(SHADELAB_VIEW_BINARY) + " --help --language ko");
+    ASSERT_EQ(ko.code, 0) << ko.out;
+    EXPECT_THAT(ko.out, HasSubstr("사용법: shadelab-view [옵션]"));
+    EXPECT_THAT(ko.out, HasSubstr("「조명과 음영」"));
+    EXPECT_THAT(ko.out, HasSubstr("\n옵션:\n"));
+    EXPECT_THAT(ko.out, Not(HasSubstr("Print this help")));
+    EXPECT_THAT(ko.out, Not(HasSubstr("Usage")));
+    // Each description starts in the same screen column: "  --script 파일" (a Hangul syllable two
+    // columns wide) is padded as "  --size WxH" is.
+    auto column = [&](const std::string& option) -> std::size_t {
+        const std::size_t at = ko.out.find("\n  " + option + " ");
+        if (at == std::string::npos) return 0;
+        const std::string line = ko.out.substr(at + 1, ko.out.find('\n', at + 1) - at - 1);
+        std::size_t col = 0;
+        for (std::size_t i = 0; i < line.size(); ++i) {
+            const auto c = static_cast<unsigned char>(line[i]);
+            if ((c & 0xC0) == 0x80) continue;  // a continuation byte
+            if (col > 2 && c != ' ' && line[i - 1] == ' ' && line[i - 2] == ' ') return col;  // the description
+            col += c >= 0xEA && c <= 0xED ? 2 : 1;  // a Hangul syllable (U+AC00 … U+D7A3) is two columns
+        }
+        return 0;
+    };
+    EXPECT_GT(column("--size"), 10u);
+    EXPECT_EQ(column("--script"), column("--size"));
+    EXPECT_EQ(column("--font-size"), column("--size"));
+    const RunResult en = shadelab::test::runCommand("LANG=C " + std::string(SHADELAB_VIEW_BINARY) + " --help");
+    EXPECT_THAT(en.out, HasSubstr("Usage: shadelab-view [OPTIONS]"));
+    EXPECT_THAT(en.out, HasSubstr("Print this help message and exit"));
+    // A mistake on the command line, in the language asked.
+    const RunResult bad = shadelab::test::runCommand(std::string(SHADELAB_VIEW_BINARY) + " --language ko --frames 0");
+    EXPECT_EQ(bad.code, 2);
+    EXPECT_THAT(bad.out, HasSubstr("--frames: 1부터 100000까지의 정수여야 하는데 '0'입니다"));
+}
+
+// Every literal the viewer passes to tr(), trf(), L(), tooltip() or marks with N_() has its Korean
+// in po/ko.po — tooltips too, which the scripted runs cannot hover — and the labels of comboEnum()
+// are marked (xgettext does not know comboEnum).
 TEST(ViewTexts, EveryLiteralHasAKoreanEntry) {
     auto read = [](const std::string& p) {
         std::ifstream in(std::string(SHADELAB_SOURCE_DIR) + "/" + p);
         return std::string((std::istreambuf_iterator<char>(in)), {});
     };
-    const std::string code = read("apps/view/app.cpp") + read("apps/view/panels.cpp") + read("apps/view/script.cpp");
-    const std::string table = read("apps/view/text.cpp");
+    std::string code;
+    for (const char* f : {"app.cpp", "panels.cpp", "script.cpp", "main.cpp", "main_web.cpp", "text.cpp"}) code += read(std::string("apps/view/") + f);
     ASSERT_FALSE(code.empty());
-    const std::regex call(R"re(\b(?:tr|L|tooltip)\("((?:[^"\\]|\\.)*)"\))re");
-    const std::regex combo(R"re(comboEnum\("((?:[^"\\]|\\.)*)",[^,]*,\s*"((?:[^"\\]|\\.)*)"\))re");
-    std::vector<std::string> keys;
-    for (std::sregex_iterator it(code.begin(), code.end(), call), end; it != end; ++it) keys.push_back((*it)[1]);
-    for (std::sregex_iterator it(code.begin(), code.end(), combo), end; it != end; ++it) {
-        keys.push_back((*it)[1]);
-        keys.push_back((*it)[2]);
+    // po/ko.po's entries: msgid (with its context) → msgstr, the strings' continuation lines joined.
+    std::map<std::string, std::string> ko;
+    {
+        std::istringstream po(read("po/ko.po"));
+        std::string line, ctx, id, str, *cur = nullptr;
+        auto flush = [&] {
+            if (!id.empty()) ko[ctx + "\x04" + id] = str;
+            ctx.clear(), id.clear(), str.clear(), cur = nullptr;
+        };
+        auto unquote = [](const std::string& q) {
+            std::string out;
+            for (std::size_t i = 1; i + 1 < q.size(); ++i) {
+                if (q[i] == '\\' && i + 2 < q.size()) {
+                    const char e = q[++i];
+                    out += e == 'n' ? '\n' : e == 't' ? '\t' : e;
+                } else {
+                    out += q[i];
+                }
+            }
+            return out;
+        };
+        while (std::getline(po, line)) {
+            if (line.rfind("#~", 0) == 0) continue;
+            if (line.rfind("msgctxt ", 0) == 0) flush(), ctx = unquote(line.substr(8)), cur = &ctx;
+            else if (line.rfind("msgid ", 0) == 0) (ctx.empty() ? flush() : void()), id = unquote(line.substr(6)), cur = &id;
+            else if (line.rfind("msgid_plural ", 0) == 0) cur = nullptr;
+            else if (line.rfind("msgstr ", 0) == 0) str = unquote(line.substr(7)), cur = &str;
+            else if (line.rfind("msgstr[0] ", 0) == 0) str = unquote(line.substr(10)), cur = &str;
+            else if (!line.empty() && line[0] == '"' && cur) *cur += unquote(line);
+        }
+        flush();
     }
-    EXPECT_GT(keys.size(), 100u);
-    for (const std::string& k : keys) EXPECT_NE(table.find("{\"" + k + "\","), std::string::npos) << "no Korean for \"" << k << "\"";
+    // Adjacent literals are one string, as the compiler and xgettext join them.
+    const std::string lit = R"re("((?:[^"\\]|\\.)*)"(?:\s*"((?:[^"\\]|\\.)*)")*)re";
+    const std::regex call(R"re(\b(?:tr|trf|trnf|L|tooltip|N_)\(\s*)re" + lit);
+    const std::regex ctxCall(R"re(\b(?:trc|NC_)\(\s*"([^"]*)",\s*"((?:[^"\\]|\\.)*)")re");
+    auto joined = [&](const std::string& text) {  // the literals of "a" "b" as one string, escapes undone
+        std::string out;
+        const std::regex one(R"re("((?:[^"\\]|\\.)*)")re");
+        for (std::sregex_iterator it(text.begin(), text.end(), one), end; it != end; ++it) {
+            const std::string q = (*it)[1];
+            for (std::size_t i = 0; i < q.size(); ++i) {
+                if (q[i] == '\\' && i + 1 < q.size()) {
+                    const char e = q[++i];
+                    out += e == 'n' ? '\n' : e;
+                } else {
+                    out += q[i];
+                }
+            }
+        }
+        return out;
+    };
+    int keys = 0;
+    for (std::sregex_iterator it(code.begin(), code.end(), call), end; it != end; ++it, ++keys) {
+        const std::string m = (*it)[0];
+        const std::string id = joined(m.substr(m.find('"')));
+        const auto e = ko.find(std::string("\x04") + id);
+        EXPECT_TRUE(e != ko.end() && !e->second.empty()) << "no Korean in po/ko.po for \"" << id << "\"";
+    }
+    for (std::sregex_iterator it(code.begin(), code.end(), ctxCall), end; it != end; ++it, ++keys) {
+        const auto e = ko.find(std::string((*it)[1]) + "\x04" + std::string((*it)[2]));
+        EXPECT_TRUE(e != ko.end() && !e->second.empty()) << "no Korean in po/ko.po for \"" << (*it)[2] << "\" (" << (*it)[1] << ")";
+    }
+    EXPECT_GT(keys, 200);
+    EXPECT_EQ(code.find("comboEnum(\""), std::string::npos) << "a comboEnum label not marked with N_()";
 }
 
 // Split view: side by side, each pane the whole scene in its own setting — the image
@@ -486,6 +628,10 @@ TEST_F(View, QuitAsksAboutUnsavedChanges) {
 
 int main(int argc, char** argv) {
     ::testing::InitGoogleTest(&argc, argv);
+    // The viewer speaks the environment's language: these tests read its English unless they ask
+    // for Korean.
+    for (const char* v : {"LANGUAGE", "LC_ALL", "LC_MESSAGES"}) unsetenv(v);
+    setenv("LANG", "C.UTF-8", 1);
     ::testing::AddGlobalTestEnvironment(new XServer);
     return RUN_ALL_TESTS();
 }
