@@ -13,11 +13,13 @@ set(stage ${CMAKE_BINARY_DIR}/stage)
 set(latin_font /usr/share/fonts/truetype/dejavu/DejaVuSans.ttf)
 set(cjk_font /usr/share/fonts/opentype/noto/NotoSansCJK-Regular.ttc)
 
-# The fonts: the glyphs the native viewer asks of DejaVu Sans (apps/view/app.cpp's loadFonts:
+# The fonts: the glyphs the native viewer asks of DejaVu Sans (apps/view/app.cpp's buildFonts:
 # Latin-1, Greek, punctuation, super- and subscripts, arrows, maths, shapes), and of Noto Sans
-# CJK KR the characters the panels' Korean and the figures' Korean captions use.
+# CJK KR every character of the catalogue (po/ko.po: all the Korean the viewer can say, which is
+# what its atlas asks for) and of the gallery's manifest (the figures' Korean titles, captions,
+# labels and what to look for in them).
 set(latin_ranges U+0020-00FF,U+0370-03FF,U+2000-206F,U+2070-209F,U+2190-21FF,U+2200-22FF,U+25A0-25FF)
-set(korean_sources ${PROJECT_SOURCE_DIR}/apps/view/text.cpp ${PROJECT_SOURCE_DIR}/scenes/gallery/figures.json)
+set(korean_sources ${PROJECT_SOURCE_DIR}/po/ko.po ${PROJECT_SOURCE_DIR}/scenes/gallery/figures.json)
 add_custom_command(OUTPUT ${stage}/fonts/latin.ttf
     COMMAND ${CMAKE_COMMAND} -E make_directory ${stage}/fonts
     COMMAND ${PYFTSUBSET} ${latin_font} --unicodes=${latin_ranges} --output-file=${stage}/fonts/latin.ttf
@@ -87,7 +89,7 @@ target_include_directories(shadelab_page SYSTEM PRIVATE ${imgui})
 target_link_libraries(shadelab_page PRIVATE shadelab::io shadelab::backends fmt::fmt)
 add_dependencies(shadelab_page shadelab_page_data)
 target_link_options(shadelab_page PRIVATE -sUSE_WEBGL2=1 -sMIN_WEBGL_VERSION=2 -sMAX_WEBGL_VERSION=2 -sUSE_GLFW=3
-                    -sALLOW_MEMORY_GROWTH=1 -sEXPORTED_RUNTIME_METHODS=UTF8ToString,FS
+                    -sALLOW_MEMORY_GROWTH=1 -sEXPORTED_RUNTIME_METHODS=UTF8ToString,FS,ccall
                     ${preload})
 set_target_properties(shadelab_page PROPERTIES OUTPUT_NAME shadelab SUFFIX .js RUNTIME_OUTPUT_DIRECTORY ${site}
                                                LINK_DEPENDS "${page_data}")

@@ -82,7 +82,8 @@ void App::panelMain() {
     ImGui::SetNextWindowSize(ImVec2(panelWidth_, static_cast<float>(fh)));
     ImGui::Begin("shadelab##main", nullptr, ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoCollapse |
                                                   ImGuiWindowFlags_NoTitleBar);
-    ImGui::PushItemWidth(std::round(245.0f * static_cast<float>(opt_.fontSize) / 17.0f));  // room for the labels beside the fields
+    // Room for the labels beside the fields (a Korean menu's word and scene key take more).
+    ImGui::PushItemWidth(std::round((korean() ? 265.0f : 245.0f) * static_cast<float>(opt_.fontSize) / 17.0f));
     ImGui::TextUnformatted(fmt::format("shadelab-view — {}{}", fs::path(doc_.name()).filename().string(), doc_.modified() ? " *" : "").c_str());
     if (!status_.empty()) {  // the last message (a scene that did not read, a save), where it is seen
         ImGui::PushStyleColor(ImGuiCol_Text, ImVec4(1.0f, 0.78f, 0.45f, 1.0f));

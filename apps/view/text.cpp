@@ -7,7 +7,12 @@ namespace shadelab::view {
 std::string wordAndName(const char* word, std::string_view name) {
     if (!korean() || !word || name == word) return std::string(name);
     std::string out(word);
-    out += " (";
+    if (!out.empty() && out.back() == ')') {  // a word with its gloss, "쿡/토렌스 (메탈 셰이딩)": the name joins the gloss
+        out.pop_back();
+        out += ", ";
+    } else {
+        out += " (";
+    }
     out += name;
     out += ')';
     return out;

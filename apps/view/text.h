@@ -20,8 +20,8 @@ namespace shadelab::view {
 inline bool korean() { return i18n::language() == Language::Korean; }
 
 /// A word and the scene file's name for it, as a menu shows them: the name alone in English;
-/// in Korean the word first and the name after it, "구로 셰이딩 (gouraud)" (the name is what
-/// the file and `--set` say).
+/// in Korean the word first and the name after it, "구로 셰이딩 (gouraud)", "쿡/토렌스 (메탈
+/// 셰이딩, cook-torrance)" (the name is what the file and `--set` say).
 std::string wordAndName(const char* word, std::string_view name);
 
 /// An enum value as the menus show it (displayName, the chapter's word; wordAndName).

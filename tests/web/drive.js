@@ -10,6 +10,9 @@
 //   cpu.png, cpu.json       the view with the cpu backend (key 2)
 //   ko.png, dropped.json    the page in Korean; the scene after a file was dropped on it
 //   en.png, view.json       the whole page at first, and where the view is on it
+//   page-en.json, page-ko.json, page-ko-l.json
+//                           the page's own words (title, header, html lang): at first, in
+//                           Korean (?lang=ko), and in Korean after the L key switched to English
 //   timing.json             the load time; frames/s while the camera is dragged and the pane's
 //                           drawing time after, gl and cpu; the .wasm's size
 // Usage: node drive.js URL OUTDIR DROP_FILE
@@ -25,7 +28,7 @@ const sleep = ms => new Promise(r => setTimeout(r, ms));
   const messages = [];
   const ctx = await chromium.launchPersistentContext(profile, {
     executablePath: process.env.CHROMIUM || '/usr/bin/chromium', headless: true,
-    viewport: { width: 1500, height: 700 }, deviceScaleFactor: 1,
+    viewport: { width: 1500, height: 700 }, deviceScaleFactor: 1, locale: 'en-US',  // the page's language without ?lang=
     args: ['--headless', '--no-sandbox', '--disable-gpu', '--disable-quic', '--no-first-run', '--disable-background-networking',
            '--disable-component-update', '--disable-sync', '--force-color-profile=srgb'] });
   try {
@@ -69,6 +72,8 @@ const sleep = ms => new Promise(r => setTimeout(r, ms));
       await page.screenshot({ path: path.join(out, name), clip: { x: b.x + v.x, y: b.y + v.y, width: v.w, height: v.h } });
     };
 
+    const pageText = () => page.evaluate(() => ({ title: document.title, lang: document.documentElement.lang,
+                                                  header: document.querySelector('header').innerText }));
     const t0 = Date.now();
     await page.goto(url);
     await page.waitForFunction(() => (window.__logs || []).some(l => l.startsWith('shadelab: ready')), null, { timeout: 60000 });
@@ -76,6 +81,7 @@ const sleep = ms => new Promise(r => setTimeout(r, ms));
     let s = await settle(2);
     await shotView('default.png');
     await page.screenshot({ path: path.join(out, 'en.png') });
+    write('page-en.json', await pageText());
     const box0 = await canvasBox();
     write('view.json', { x: box0.x + s.view.x, y: box0.y + s.view.y, w: s.view.w, h: s.view.h });
     write('scene.json', await page.evaluate(() => window.shadelab.scene()));
@@ -167,6 +173,10 @@ const sleep = ms => new Promise(r => setTimeout(r, ms));
     await page.waitForFunction(() => (window.__logs || []).some(l => l.startsWith('shadelab: ready')), null, { timeout: 60000 });
     await settle(2);
     await page.screenshot({ path: path.join(out, 'ko.png') });
+    write('page-ko.json', await pageText());
+    await press('l');  // the viewer's language, and the page's words with it
+    await settle();
+    write('page-ko-l.json', await pageText());
 
     const wasm = await page.evaluate(async () => (await (await fetch('shadelab.wasm')).arrayBuffer()).byteLength);
     write('timing.json', { load_ms: loadMs, gl_ms: glDrag.ms, cpu_ms: cpuDrag.ms, drag_fps: glDrag.fps, cpu_drag_fps: cpuDrag.fps,

@@ -9,9 +9,12 @@
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
+#include <algorithm>
 #include <fstream>
+#include <regex>
 #include <sstream>
 #include <string>
+#include <vector>
 
 #include <signal.h>
 #include <sys/wait.h>
@@ -271,6 +274,54 @@ TEST_F(Web, ThePageSpeaksKorean) {
     std::printf("[web] wasm %.2f MB; page loaded in %.0f ms; pane frame %.1f ms (gl), %.1f ms (cpu); %.1f frames/s while dragging (gl)\n",
                 t.at("wasm_bytes").get<double>() / 1e6, t.at("load_ms").get<double>(), t.at("gl_ms").get<double>(),
                 t.at("cpu_ms").get<double>(), t.value("drag_fps", 0.0));
+}
+
+// The page's own words are the catalogue's, in the viewer's language: English at first (the
+// browser's language, en-US here), Korean with ?lang=ko — the chapter's title 「조명과 음영」 —
+// and English again after the L key switched the viewer.
+TEST_F(Web, ThePagesOwnWordsFollowTheViewersLanguage) {
+    ASSERT_TRUE(fs::exists(out / "page-ko-l.json")) << driverLog;
+    const nlohmann::json en = readJson(out / "page-en.json"), ko = readJson(out / "page-ko.json"), back = readJson(out / "page-ko-l.json");
+    EXPECT_EQ(en.at("lang"), "en");
+    EXPECT_EQ(ko.at("lang"), "ko");
+    EXPECT_EQ(back.at("lang"), "en");
+    const std::string enHeader = en.at("header"), koHeader = ko.at("header"), koTitle = ko.at("title");
+    EXPECT_NE(enHeader.find("The chapter's lighting and shading, live"), std::string::npos) << enHeader;
+    EXPECT_NE(koTitle.find("「조명과 음영」"), std::string::npos) << koTitle;
+    EXPECT_NE(koHeader.find("「조명과 음영」"), std::string::npos) << koHeader;
+    EXPECT_EQ(koHeader.find("The chapter"), std::string::npos) << koHeader;
+    EXPECT_EQ(koHeader.find("셰이딩"), std::string::npos) << koHeader;  // the chapter's title is 조명과 음영
+    EXPECT_EQ(back.at("header"), en.at("header"));
+    EXPECT_EQ(back.at("title"), en.at("title"));
+}
+
+// Every word web/index.html shows is a msgid apps/view/main_web.cpp marks for the catalogue, and
+// po/ko.po has its Korean (the page fills its data-msgid elements through shadelab_tr()).
+TEST(WebPage, EveryWordOfThePageIsInTheCatalogue) {
+    const std::string html = slurp(kSource / "web/index.html"), code = slurp(kSource / "apps/view/main_web.cpp"),
+                      po = slurp(kSource / "po/ko.po");
+    ASSERT_FALSE(html.empty());
+    // The msgids main_web.cpp marks: N_("…" "…"), the adjacent literals joined.
+    std::vector<std::string> marked;
+    const std::regex mark(R"re(N_\(((?:\s*"(?:[^"\\]|\\.)*")+)\))re");
+    const std::regex literal(R"re("((?:[^"\\]|\\.)*)")re");
+    for (std::sregex_iterator it(code.begin(), code.end(), mark), end; it != end; ++it) {
+        const std::string lits = (*it)[1];
+        std::string id;
+        for (std::sregex_iterator l(lits.begin(), lits.end(), literal); l != end; ++l) id += (*l)[1];
+        marked.push_back(id);
+    }
+    int words = 0;
+    const std::regex attr(R"re(data-msgid="([^"]*)")re");
+    for (std::sregex_iterator it(html.begin(), html.end(), attr), end; it != end; ++it, ++words) {
+        const std::string id = (*it)[1];
+        EXPECT_NE(std::find(marked.begin(), marked.end(), id), marked.end()) << "not marked in apps/view/main_web.cpp: " << id;
+        const std::size_t at = po.find("\nmsgid \"" + id + "\"\n");
+        ASSERT_NE(at, std::string::npos) << "not in po/ko.po: " << id;
+        const std::size_t str = po.find("msgstr \"", at);
+        EXPECT_NE(po.compare(str, 9, "msgstr \"\""), 0) << "no Korean in po/ko.po for: " << id;
+    }
+    EXPECT_GE(words, 2);
 }
 
 }  // namespace
