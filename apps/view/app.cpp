@@ -303,8 +303,9 @@ void App::loadPresets() {
                 const bool grouped = spec.numbers.size() > 1;
                 std::vector<std::string> koParts;
                 if (grouped) {
+                    const std::string sep = " · ";
                     std::size_t at = 0;
-                    for (std::size_t next; (next = spec.captionKo.find(" · ", at)) != std::string::npos; at = next + 3)
+                    for (std::size_t next; (next = spec.captionKo.find(sep, at)) != std::string::npos; at = next + sep.size())
                         koParts.push_back(spec.captionKo.substr(at, next - at));
                     koParts.push_back(spec.captionKo.substr(at));
                     if (koParts.size() != spec.numbers.size()) koParts.clear();

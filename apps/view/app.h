@@ -226,12 +226,15 @@ private:
         struct Panel {
             std::string label, labelKo, scene;  // scene: the panel's own file, empty for the figure's
             std::vector<std::string> sets;
+            const std::string& shownLabel() const { return korean() && !labelKo.empty() ? labelKo : label; }
         };
         std::vector<Panel> panels;
         // In the UI's language (English where the manifest has no Korean).
         const std::string& shownTitle() const { return korean() && !titleKo.empty() ? titleKo : title; }
         const std::string& shownCaption() const { return korean() && !captionKo.empty() ? captionKo : captionEn; }
         const std::string& shownExplain() const { return korean() && !explainKo.empty() ? explainKo : explainEn; }
+        /// The caption as shown under the title: none where it only repeats the title.
+        std::string captionBeyondTitle() const { return shownCaption() == shownTitle() ? std::string() : shownCaption(); }
     };
     std::vector<Figure> figures_;
     std::optional<std::size_t> figure_;  // the figure open, if any (its caption is shown)

@@ -109,7 +109,7 @@ void App::panelFigure() {
     const Figure& f = figures_[*open];
     const std::string head = fmt::format("{} — {}###figure", trf("Figure {}", f.number), f.shownTitle());
     if (!ImGui::CollapsingHeader(head.c_str(), ImGuiTreeNodeFlags_DefaultOpen)) return;
-    if (!f.shownCaption().empty() && f.shownCaption() != f.shownTitle()) ImGui::TextWrapped("%s", f.shownCaption().c_str());
+    if (const std::string caption = f.captionBeyondTitle(); !caption.empty()) ImGui::TextWrapped("%s", caption.c_str());
     if (!f.shownExplain().empty()) {
         ImGui::PushStyleColor(ImGuiCol_Text, ImVec4(0.62f, 0.82f, 1.0f, 1.0f));
         ImGui::TextUnformatted(tr("What to look for"));
@@ -724,7 +724,7 @@ void App::panelDrawing() {
     bool open = true;
     const std::string title = fmt::format("{} — {}###drawing", trf("Figure {}", f.number), f.shownTitle());
     if (ImGui::Begin(title.c_str(), &open, ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoCollapse)) {
-        if (!f.shownCaption().empty() && f.shownCaption() != f.shownTitle()) ImGui::TextWrapped("%s", f.shownCaption().c_str());
+        if (const std::string caption = f.captionBeyondTitle(); !caption.empty()) ImGui::TextWrapped("%s", caption.c_str());
         const ImVec2 room = ImGui::GetContentRegionAvail();
         const float scale = std::min(room.x / static_cast<float>(d.image.width), room.y / static_cast<float>(d.image.height));
         const ImVec2 size(static_cast<float>(d.image.width) * scale, static_cast<float>(d.image.height) * scale);
@@ -768,7 +768,7 @@ void App::overlays() {
     if (figure_) {
         const Figure& f = figures_[*figure_];
         std::string caption = fmt::format("{} — {}", trf("Figure {}", f.number), f.shownTitle());
-        if (!f.shownCaption().empty() && f.shownCaption() != f.shownTitle()) caption += "\n" + f.shownCaption();
+        if (const std::string more = f.captionBeyondTitle(); !more.empty()) caption += "\n" + more;
         const float wrap = vw - 20.0f;
         const ImVec2 size = ImGui::CalcTextSize(caption.c_str(), nullptr, false, wrap);
         dl->AddRectFilled(ImVec2(vx, vy + vh - size.y - 40), ImVec2(vx + vw, vy + vh - 30), IM_COL32(0, 0, 0, 170));

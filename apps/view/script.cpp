@@ -91,6 +91,15 @@ bool App::scriptStep() {
         } else if (cmd == "status") {  // the panel's status line, to a file
             if (rest.empty()) bad(tr("expected a path"));
             std::ofstream(rest) << status_ << "\n";
+        } else if (cmd == "figures") {  // the figure presets as the Open figure menu and the overlay name them, to a file
+            if (rest.empty()) bad(tr("expected a path"));
+            std::ofstream f(rest);
+            for (const Figure& fig : figures_) {
+                f << fig.number << '\t' << fig.shownTitle() << '\t' << fig.captionBeyondTitle() << '\t';
+                for (std::size_t i = 0; i < fig.panels.size(); ++i) f << (i ? " | " : "") << fig.panels[i].shownLabel();
+                f << '\n';
+            }
+            if (!f) bad(trf("cannot write the file {}", rest));
         } else if (cmd == "wait-for") {  // frames pass until the file exists (20 s at most)
             if (rest.empty()) bad(tr("expected a path"));
             if (!fs::exists(rest)) {
@@ -145,7 +154,7 @@ bool App::scriptStep() {
             scriptLine_ = script_.size();
             return false;
         } else {
-            bad(tr("unknown command; expected set, backend, split, figure, open, language, click, wait, wait-for, viewport, "
+            bad(tr("unknown command; expected set, backend, split, figure, figures, open, language, click, wait, wait-for, viewport, "
                    "screenshot, save-scene, probe-json, status, panel or quit"));
         }
     }

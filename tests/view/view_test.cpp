@@ -237,6 +237,48 @@ TEST_F(View, KoreanFiguresHaveEveryWordAndGlyph) {
     for (const char* shot : {"f6.png", "f50.png", "f1.png"}) EXPECT_GT(load(path(shot)).w, 0) << shot;
 }
 
+// Each number of a grouped figure has its own title in the menu and the overlay (its manifest
+// titles_ko, else its part of the group's caption_ko, else the group's title); a caption that only
+// repeats the title is not shown again; panels are labelled in the UI's language.
+TEST_F(View, EachFigureNumberHasItsOwnTitle) {
+    if (!SHADELAB_TESTS_WITH_GALLERY) GTEST_SKIP() << "built without the gallery";
+    auto figures = [&](const std::string& lang) {
+        const RunResult r = view(scene("shading.json"), "figures " + path("f.tsv") + "\n", "320x200", "--language " + lang);
+        EXPECT_EQ(r.code, 0) << r.out;
+        std::map<std::string, std::vector<std::string>> rows;  // number → title, caption, panel labels
+        std::ifstream in(path("f.tsv"));
+        for (std::string line; std::getline(in, line);) {
+            std::vector<std::string> cells;
+            std::stringstream ls(line);
+            for (std::string c; std::getline(ls, c, '\t');) cells.push_back(c);
+            cells.resize(4);
+            rows[cells[0]] = {cells[1], cells[2], cells[3]};
+        }
+        return rows;
+    };
+    const auto ko = figures("ko"), en = figures("en");
+    ASSERT_TRUE(ko.count("10-47") && ko.count("10-48") && ko.count("10-49") && ko.count("10-6")) << ko.size();
+    // One group's numbers, three titles, none the group's whole one.
+    EXPECT_NE(ko.at("10-47")[0], ko.at("10-48")[0]);
+    EXPECT_NE(ko.at("10-48")[0], ko.at("10-49")[0]);
+    for (const char* n : {"10-6", "10-7", "10-8", "10-47", "10-48", "10-49"}) {
+        SCOPED_TRACE(n);
+        EXPECT_EQ(ko.at(n)[0].find(" · "), std::string::npos) << ko.at(n)[0];
+        EXPECT_NE(ko.at(n)[1], ko.at(n)[0]);  // a caption equal to the title is not repeated
+    }
+    EXPECT_THAT(ko.at("10-6")[0], HasSubstr("면적광원"));
+    EXPECT_EQ(en.at("10-6")[0], "Area light");
+    // The panels' labels: label_ko where the manifest gives one, else the label.
+    std::ifstream in(std::string(SHADELAB_SOURCE_DIR) + "/scenes/gallery/figures.json");
+    const nlohmann::json manifest = nlohmann::json::parse(in);
+    for (const auto& f : manifest["figures"])
+        if (f["numbers"] == nlohmann::json::array({"10-50"})) {
+            std::string want;
+            for (const auto& p : f["panels"]) want += (want.empty() ? "" : " | ") + p.value("label_ko", p["label"].get<std::string>());
+            EXPECT_EQ(ko.at("10-50")[2], want);
+        }
+}
+
 // The language: --language, else the environment as gettext reads it (whether or not the locale
 // is generated), and the script's `language` at any time.
 TEST_F(View, TheLanguageComesFromTheEnvironmentUnlessGiven) {
