@@ -4,7 +4,10 @@
 #         -DSUBCOMMANDS="render;probe;…" -P ManPages.cmake
 file(MAKE_DIRECTORY ${OUT})
 function(page program output name)
-    execute_process(COMMAND ${HELP2MAN} -N -L C.UTF-8 --version-string=${VERSION} "--name=${name}" -o ${output} ${program}
+    # The pages are English: the tools speak the language of LANGUAGE, LC_ALL, LC_MESSAGES or LANG
+    # (docs/i18n.md), and a build machine set to Korean would give Korean pages under English names.
+    execute_process(COMMAND ${CMAKE_COMMAND} -E env LANGUAGE=en LC_ALL=C.UTF-8 LC_MESSAGES=C.UTF-8 LANG=C.UTF-8
+                            ${HELP2MAN} -N -L C.UTF-8 --version-string=${VERSION} "--name=${name}" -o ${output} ${program}
                     RESULT_VARIABLE rc ERROR_VARIABLE err)
     if(NOT rc EQUAL 0)
         message(FATAL_ERROR "help2man ${program}: ${err}")

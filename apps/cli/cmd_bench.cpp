@@ -24,6 +24,7 @@
 #include <shadelab/scene_json.h>
 
 #include "commands.h"
+#include "util/i18n_format.h"
 
 extern char** environ;
 
@@ -216,15 +217,15 @@ std::string verdict(const std::optional<double>& ratio, double goal, bool atLeas
 
 int runSuite(const SuiteOptions& o) {
     std::ifstream in(o.suite);
-    if (!in) throw InputError(fmt::format("{}: cannot open the bench suite", o.suite));
+    if (!in) throw InputError(trf("{}: cannot open the bench suite", o.suite));
     Json suite;
     try {
         suite = Json::parse(in);
     } catch (const std::exception& e) {
-        throw InputError(fmt::format("{}: not valid JSON ({})", o.suite, e.what()));
+        throw InputError(trf("{}: not valid JSON ({})", o.suite, e.what()));
     }
     if (!suite.contains("runs") || !suite["runs"].is_array())
-        throw InputError(fmt::format("{}: expected an object with a \"runs\" array", o.suite));
+        throw InputError(trf("{}: expected an object with a \"runs\" array", o.suite));
     const fs::path dir = fs::path(o.suite).parent_path();
     const int threads = resolveThreads(o.threads);
     const std::string glbench = o.anchors.empty() ? "" : (fs::path(o.anchors) / "glbench").string();
@@ -244,19 +245,27 @@ int runSuite(const SuiteOptions& o) {
     }
 
     Json report = {{"threads", threads}, {"simd", resolveSimd(o.simd)}, {"runs", Json::array()}};
-    const std::optional<double> host = threads > 1 ? std::optional<double>(hostParallelSpeedup(threads)) : std::nullopt;
+    const double hostSpeedup = threads > 1 ? hostParallelSpeedup(threads) : 0.0;
+    const std::optional<double> host = threads > 1 ? std::optional<double>(hostSpeedup) : std::nullopt;
     if (host) report["host_parallel_speedup"] = round3(*host);
     if (!o.json) {
-        fmt::print("shadelab bench: {} thread(s), SIMD {}; llvmpipe through glbench with LP_NUM_THREADS={}{}\n", threads,
-                   resolveSimd(o.simd), threads, haveAnchors ? "" : " (no anchors: pass --anchors DIR, or run make bench)");
-        if (host)
-            fmt::print("host: {} copies of one store-heavy loop side by side run {:.2f}× as fast as one{}\n", threads, *host,
-                       *host < 0.9 * threads ? fmt::format(" (below {}: the cores share execution units, or the host is busy)", threads) : "");
-        fmt::print("each figure: the best of {} rounds' median frame (first: the round with the median first/steady ratio)\n", o.rounds);
-        if (!glError.empty()) fmt::print("gl: none — {}\n", glError);
-        fmt::print("{:<22} {:>9} {:>8} {:>7} {:>7} {:>7} | {:>10} {:>8} | {:>11} {:>8} | {:>7} {:>8}\n", "scene",
-                   "triangles", "cpu ms", "Mpix/s", "first", "1 thr", "llvm tuned", "×cpu", "llvm default", "×cpu",
-                   "gl ms", "gl/glb");
+        fmt::print("{}\n", haveAnchors ? trf("shadelab bench: {} thread(s), SIMD {}; llvmpipe through glbench with LP_NUM_THREADS={}",
+                                             threads, resolveSimd(o.simd), threads)
+                                       : trf("shadelab bench: {} thread(s), SIMD {}; llvmpipe through glbench with LP_NUM_THREADS={} "
+                                             "(no anchors: pass --anchors DIR, or run make bench)",
+                                             threads, resolveSimd(o.simd), threads));
+        if (const double h = hostSpeedup; host)
+            fmt::print("{}\n", h < 0.9 * threads
+                                   ? trf("host: {} copies of one store-heavy loop side by side run {:.2f}× as fast as one (below {}: the "
+                                         "cores share execution units, or the host is busy)",
+                                         threads, h, threads)
+                                   : trf("host: {} copies of one store-heavy loop side by side run {:.2f}× as fast as one", threads, h));
+        fmt::print("{}\n", trf("each figure: the best of {} rounds' median frame (first: the round with the median first/steady ratio)",
+                               o.rounds));
+        if (!glError.empty()) fmt::print("{}\n", trf("gl: none — {}", glError));
+        fmt::print("{:<22} {:>9} {:>8} {:>7} {:>7} {:>7} | {:>10} {:>8} | {:>11} {:>8} | {:>7} {:>8}\n", trc("bench column", "scene"),
+                   trc("bench column", "triangles"), "cpu ms", "Mpix/s", trc("bench column", "first"), trc("bench column", "1 thr"),
+                   "llvm tuned", "×cpu", "llvm default", "×cpu", "gl ms", "gl/glb");
     }
     std::vector<std::string> failures;
     for (const Json& run : suite["runs"]) {
@@ -330,7 +339,7 @@ int runSuite(const SuiteOptions& o) {
         const double firstRatio = firsts[firsts.size() / 2].first;
         cpu.first = firsts[firsts.size() / 2].second;
         row["first_over_steady"] = std::round(firstRatio * 100.0) / 100.0;
-        if (firstRatio > 1.5) failures.push_back(fmt::format("{}: first frame {:.2f}× the steady one (goal ≤ 1.5×)", name, firstRatio));
+        if (firstRatio > 1.5) failures.push_back(trf("{}: first frame {:.2f}× the steady one (goal ≤ 1.5×)", name, firstRatio));
         if (oneThread) row["cpu_1_thread_ms"] = round3(*oneThread);
         std::optional<double> speedup;
         if (oneThread && nThreads) speedup = *oneThread / *nThreads;
@@ -338,7 +347,7 @@ int runSuite(const SuiteOptions& o) {
             row["thread_speedup"] = round3(*speedup);
             row["thread_speedup_host"] = round3(speedupHost);
             if (*speedup < 1.8)
-                failures.push_back(fmt::format("{}: {} threads {:.2f}× 1 thread (goal ≥ 1.8×); in the best {}-thread round {} copies of "
+                failures.push_back(trf("{}: {} threads {:.2f}× 1 thread (goal ≥ 1.8×); in the best {}-thread round {} copies of "
                                                "independent work ran {:.2f}× as fast as one",
                                                name, threads, *speedup, threads, threads, speedupHost));
         }
@@ -349,24 +358,24 @@ int runSuite(const SuiteOptions& o) {
             xTuned = *glbTuned / cpu.median;
             row["llvmpipe_tuned_ms"] = *glbTuned;
             row["cpu_speedup_tuned"] = round3(*xTuned);
-            if (*xTuned < 3.0) failures.push_back(fmt::format("{}: {:.2f}× llvmpipe tuned (goal ≥ 3×)", name, *xTuned));
+            if (*xTuned < 3.0) failures.push_back(trf("{}: {:.2f}× llvmpipe tuned (goal ≥ 3×)", name, *xTuned));
             if (glMs) {
                 glRatio = *glMs / *glbTuned;
                 row["gl_over_glbench"] = round3(*glRatio);
-                if (*glRatio > 1.25) failures.push_back(fmt::format("{}: gl {:.2f}× glbench (goal ≤ 1.25×)", name, *glRatio));
+                if (*glRatio > 1.25) failures.push_back(trf("{}: gl {:.2f}× glbench (goal ≤ 1.25×)", name, *glRatio));
             }
         }
         if (glbDefault) {
             xDefault = *glbDefault / cpu.median;
             row["llvmpipe_default_ms"] = *glbDefault;
             row["cpu_speedup_default"] = round3(*xDefault);
-            if (*xDefault < 10.0) failures.push_back(fmt::format("{}: {:.2f}× llvmpipe out of the box (goal ≥ 10×)", name, *xDefault));
+            if (*xDefault < 10.0) failures.push_back(trf("{}: {:.2f}× llvmpipe out of the box (goal ≥ 10×)", name, *xDefault));
         }
         if (shade) {
             shadeRatio = cpu.median / *shade;
             row["shadebench_ms"] = *shade;
             row["cpu_over_shadebench"] = round3(*shadeRatio);
-            if (*shadeRatio > 2.0) failures.push_back(fmt::format("{}: {:.2f}× shadebench (goal ≤ 2×)", name, *shadeRatio));
+            if (*shadeRatio > 2.0) failures.push_back(trf("{}: {:.2f}× shadebench (goal ≤ 2×)", name, *shadeRatio));
         }
         report["runs"].push_back(row);
         if (!o.json) {
@@ -376,18 +385,20 @@ int runSuite(const SuiteOptions& o) {
                        cell(xTuned) + verdict(xTuned, 3.0, true), cell(glbDefault), cell(xDefault) + verdict(xDefault, 10.0, true),
                        cell(glMs), cell(glRatio) + verdict(glRatio, 1.25, false));
             if (speedup)
-                fmt::print("{:<22} {} threads {:.2f}× 1 thread{} (independent work, in the best {}-thread round: {:.2f}×)\n", "", threads,
-                           *speedup, verdict(speedup, 1.8, true), threads, speedupHost);
-            if (shade) fmt::print("{:<22} shadebench {:.2f} ms: cpu {:.2f}× the shading floor{}\n", "", *shade, *shadeRatio, verdict(shadeRatio, 2.0, false));
+                fmt::print("{:<22} {}\n", "", trf("{} threads {:.2f}× 1 thread{} (independent work, in the best {}-thread round: {:.2f}×)",
+                                                  threads, *speedup, verdict(speedup, 1.8, true), threads, speedupHost));
+            if (shade)
+                fmt::print("{:<22} {}\n", "", trf("shadebench {:.2f} ms: cpu {:.2f}× the shading floor{}", *shade, *shadeRatio,
+                                                  verdict(shadeRatio, 2.0, false)));
         }
     }
     report["unmet"] = failures;
     if (o.json) {
         fmt::print("{}\n", report.dump());
     } else {
-        fmt::print("first = the first frame after prepare() (frame memory allocated once, there); ×cpu = llvmpipe ms / cpu ms\n");
-        if (failures.empty()) fmt::print("every goal met\n");
-        for (const auto& f : failures) fmt::print("goal not met: {}\n", f);
+        fmt::print("{}\n", tr("first = the first frame after prepare() (frame memory allocated once, there); ×cpu = llvmpipe ms / cpu ms"));
+        if (failures.empty()) fmt::print("{}\n", tr("every goal met"));
+        for (const auto& f : failures) fmt::print("{}\n", trf("goal not met: {}", f));
     }
     return 0;
 }
@@ -395,8 +406,8 @@ int runSuite(const SuiteOptions& o) {
 }  // namespace
 
 Command addBench(CLI::App& app) {
-    auto* cmd = app.add_subcommand("bench", "Time the rendering of a scene, or a suite side by side with llvmpipe");
-    cmd->footer(
+    auto* cmd = app.add_subcommand("bench", tr("Time the rendering of a scene, or a suite side by side with llvmpipe"));
+    cmd->footer(tr(
         "One scene: renders --frames frames after a warm-up and prints one line of key=value fields:\n"
         "  backend threads width height triangles rasterized frames median_ms min_ms first_ms mpix_per_s scene\n"
         "  shadelab bench bench/sphere-80k-phong-1.json --threads 2\n"
@@ -411,21 +422,21 @@ Command addBench(CLI::App& app) {
         "The goals (cpu ≥ 3× llvmpipe tuned and ≥ 10× out of the box, the plane within 2× of shadebench, gl\n"
         "within 1.25× of glbench, 2 threads ≥ 1.8× 1, first ≤ 1.5× steady) are checked and listed at the end.\n"
         "--json prints the same as one JSON object. A frame is a whole render: vertex stage, setup, tiles, and\n"
-        "the RGB image in memory (gl: the framebuffer, finished, not read back).");
+        "the RGB image in memory (gl: the framebuffer, finished, not read back)."));
     auto opts = std::make_shared<SceneOptions>();
     auto frames = std::make_shared<int>(50);
     auto warmup = std::make_shared<int>(3);
     auto asJson = std::make_shared<bool>(false);
     auto suite = std::make_shared<SuiteOptions>();
     addSceneOptions(*cmd, *opts, true, false);
-    cmd->add_option("--frames", *frames, "Frames to time (after the warm-up)")->check(CLI::Range(1, 100000));
-    cmd->add_option("--warmup", *warmup, "Untimed frames rendered first")->check(CLI::Range(0, 1000));
-    cmd->add_flag("--json", *asJson, "Print the result as one JSON object");
-    cmd->add_option("--suite", suite->suite, "A bench suite (bench/suite.json): time all its scenes side by side");
-    cmd->add_option("--anchors", suite->anchors, "Folder with glbench and shadebench (../shared/tools/glbench/build.sh DIR)");
-    cmd->add_flag("--no-gl", suite->noGl, "Suite: leave out the gl backend");
-    cmd->add_option("--rounds", suite->rounds, "Suite: rounds per scene (each figure is the best round's median)")
-        ->check(CLI::Range(1, 100));
+    cmd->add_option("--frames", *frames, tr("Frames to time (after the warm-up)"))->check(rangeCheck(1, 100000));
+    cmd->add_option("--warmup", *warmup, tr("Untimed frames rendered first"))->check(rangeCheck(0, 1000));
+    cmd->add_flag("--json", *asJson, tr("Print the result as one JSON object"));
+    cmd->add_option("--suite", suite->suite, tr("A bench suite (bench/suite.json): time all its scenes side by side"));
+    cmd->add_option("--anchors", suite->anchors, tr("Folder with glbench and shadebench (../shared/tools/glbench/build.sh DIR)"));
+    cmd->add_flag("--no-gl", suite->noGl, tr("Suite: leave out the gl backend"));
+    cmd->add_option("--rounds", suite->rounds, tr("Suite: rounds per scene (each figure is the best round's median)"))
+        ->check(rangeCheck(1, 100));
     return {cmd, [opts, frames, warmup, asJson, suite] {
                 if (!suite->suite.empty()) {
                     SuiteOptions s = *suite;
@@ -436,7 +447,7 @@ Command addBench(CLI::App& app) {
                     resolveSimd(s.simd);
                     return runSuite(s);
                 }
-                if (opts->scene.empty()) throw InputError("bench: give a scene file, or --suite FILE");
+                if (opts->scene.empty()) throw InputError(tr("bench: give a scene file, or --suite FILE"));
                 const Scene scene = loadScene(*opts);
                 const auto renderer = makeBackend(*opts, scene);
                 const Timing t = timeFrames(*renderer, scene, *frames, *warmup, 1e9);

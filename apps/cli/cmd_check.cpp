@@ -3,12 +3,13 @@
 #include <shadelab/error.h>
 
 #include "commands.h"
+#include "util/i18n_format.h"
 
 namespace shadelab::cli {
 
 Command addCheck(CLI::App& app) {
-    auto* cmd = app.add_subcommand("check", "Read a scene and report plausible mistakes, without rendering");
-    cmd->footer(
+    auto* cmd = app.add_subcommand("check", tr("Read a scene and report plausible mistakes, without rendering"));
+    cmd->footer(tr(
         "Reads the scene as render does (every error is located, exit 2), then runs the warnings\n"
         "pass alone: one located line on stderr for each plausible mistake, and exit 0. It warns of\n"
         "  a spot cutoff below 2° (degrees were meant: 0.5 is 0.5°, not 28.6°);\n"
@@ -22,7 +23,7 @@ Command addCheck(CLI::App& app) {
         "docs/warnings.md.\n"
         "Examples:\n"
         "  shadelab check scenes/shading.json\n"
-        "  shadelab check my.json --set lights.0.cutoff=0.5 --warnings-as-errors");
+        "  shadelab check my.json --set lights.0.cutoff=0.5 --warnings-as-errors"));
     auto opts = std::make_shared<SceneOptions>();
     addSceneOptions(*cmd, *opts, false);
     return {cmd, [opts] {
@@ -30,14 +31,15 @@ Command addCheck(CLI::App& app) {
                 quiet.noWarnings = true;  // printed once, below
                 const Scene scene = loadScene(quiet);
                 if (opts->noWarnings) {  // read and checked for errors only
-                    fmt::print("{}: read without errors (--no-warnings: the warnings pass left out)\n", opts->scene);
+                    fmt::print("{}\n", trf("{}: read without errors (--no-warnings: the warnings pass left out)", opts->scene));
                     return 0;
                 }
                 const std::size_t n = printWarnings(*opts, scene);
-                if (n == 0) fmt::print("{}: no warnings\n", opts->scene);
-                else fmt::print("{}: {} warning{}\n", opts->scene, n, n == 1 ? "" : "s");
+                if (n == 0) fmt::print("{}\n", trf("{}: no warnings", opts->scene));
+                else fmt::print("{}\n", trnf("{}: {} warning", "{}: {} warnings", n, opts->scene, n));
                 if (n && opts->warningsAsErrors)
-                    throw InputError(fmt::format("{}: {} warning{} above, and --warnings-as-errors", opts->scene, n, n == 1 ? "" : "s"));
+                    throw InputError(trnf("{}: {} warning above, and --warnings-as-errors", "{}: {} warnings above, and --warnings-as-errors",
+                                          n, opts->scene, n));
                 return 0;
             }};
 }

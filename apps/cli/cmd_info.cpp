@@ -11,45 +11,72 @@
 #include <shadelab/scene.h>
 
 #include "commands.h"
+#include "util/i18n_format.h"
 
 namespace shadelab::cli {
 
+namespace {
+
+// The names of E as the command line spells them, and in Korean each with its word:
+// "flat (플랫 셰이딩), gouraud (구로 셰이딩), phong (퐁 셰이딩)".
+template <class E>
+std::string namesShown(std::string_view sep = ", ") {
+    std::string out;
+    for (const auto& [v, n] : names<E>()) {
+        if (!out.empty()) out += sep;
+        out += n;
+        if (i18n::language() == Language::English) continue;
+        // "cook-torrance (쿡/토렌스, 메탈 셰이딩)": a gloss in the word's own parentheses joins the one parenthesis.
+        std::string word = displayName(v);
+        if (const auto open = word.find(" ("); open != std::string::npos && word.back() == ')')
+            word = word.substr(0, open) + ", " + word.substr(open + 2, word.size() - open - 3);
+        out += " (" + word + ")";
+    }
+    return out;
+}
+
+// "label:" padded to the column the values start in (14, by display width).
+void line(const char* label, const std::string& value) { fmt::print("{}{}\n", padRight(std::string(label) + ":", 14), value); }
+
+}  // namespace
 
 Command addInfo(CLI::App& app) {
-    auto* cmd = app.add_subcommand("info", "Version, backends, threads, SIMD target, limits");
+    auto* cmd = app.add_subcommand("info", tr("Version, backends, threads, SIMD target, limits"));
     return {cmd, [] {
                 fmt::print("shadelab {}\n", SHADELAB_VERSION);
-                fmt::print("backends:     cpu (default){}\n", glBackendsBuilt() ? ", gl (OpenGL 3.3 core, GLSL), gl-fixed (fixed-function GL)" : "");
+                line(trc("info", "backends"), glBackendsBuilt() ? tr("cpu (default), gl (OpenGL 3.3 core, GLSL), gl-fixed (fixed-function GL)")
+                                                       : tr("cpu (default)"));
                 const GlInfo gl = probeGl();
                 if (gl.available) {
-                    fmt::print("GL vendor:    {}\n", gl.vendor);
-                    fmt::print("GL renderer:  {}\n", gl.renderer);
-                    fmt::print("GL version:   {}\n", gl.version);
+                    line(trc("info", "GL vendor"), gl.vendor);
+                    line(trc("info", "GL renderer"), gl.renderer);
+                    line(trc("info", "GL version"), gl.version);
                 } else {
-                    fmt::print("GL:           none — {}\n", gl.error);
+                    line(trc("info", "GL"), trf("none — {}", gl.error));
                 }
-                fmt::print("threads:      {} hardware thread(s)\n", resolveThreads(0));
+                line(trc("info", "threads"), trf("{} hardware thread(s)", resolveThreads(0)));
                 // The CPU renderer's kernels: chosen when it starts, for this CPU (--simd).
                 std::string targets;
                 for (const std::string& t : simdTargets()) targets += (targets.empty() ? "" : ", ") + t;
-                fmt::print("SIMD target:  {} (runs by default; this CPU can run {}; --simd off: the scalar reference)\n",
-                           resolveSimd("auto"), targets);
-                fmt::print("shading:      {}\n", nameList<ShadingMode>());
-                fmt::print("reflection:   {} (microfacet D: {}; G: {})\n", nameList<ReflectionModel>(),
-                           nameList<Distribution>(" | "), nameList<Geometry>(" | "));
-                fmt::print("lights:       {}\n", nameList<LightKind>());
-                fmt::print("shapes:       sphere, icosphere, cube, plane, cylinder, cone, torus, teapot, mesh (a model file)\n");
-                fmt::print("models:       {} (also in place of a scene file)\n", modelExtensions());
+                line(trc("info", "SIMD target"), trf("{} (runs by default; this CPU can run {}; --simd off: the scalar reference)",
+                                            resolveSimd("auto"), targets));
+                line(trc("info", "shading"), namesShown<ShadingMode>());
+                line(trc("info", "reflection"), trf("{} (microfacet D: {}; G: {})", namesShown<ReflectionModel>(), namesShown<Distribution>(" | "),
+                                           namesShown<Geometry>(" | ")));
+                line(trc("info", "lights"), namesShown<LightKind>());
+                line(trc("info", "shapes"), tr("sphere, icosphere, cube, plane, cylinder, cone, torus, teapot, mesh (a model file)"));
+                line(trc("info", "models"), trf("{} (also in place of a scene file)", modelExtensions()));
                 std::string names;
                 for (const auto& p : materialPresets()) names += (names.empty() ? "" : " ") + std::string(p.name);
-                fmt::print("materials:    {}\n", names);
-                fmt::print("image limit:  {} px per side, {} pixels; {} GiB of frame memory for one CPU render\n", kMaxImageSide,
-                           kMaxImagePixels, kMaxRenderBytes >> 30);
-                fmt::print("textures:     PNG (libpng), JPEG (libjpeg); {} texels per side, {} texels\n", kMaxTextureSide, kMaxTextureTexels);
-                fmt::print("scene limits: numbers within ±{:g}; a scene file {} MiB, a model file {} GiB; {} triangles a model and a scene; {} point lights "
-                           "(area lights counted as their samples, at most 64 × 64 each); objects and arrays nested 64 deep; "
-                           "64 materials in a chain of \"base\"\n",
-                           kMaxSceneMagnitude, kMaxSceneFileBytes >> 20, kMaxMeshFileBytes >> 30, kMaxSceneTriangles, kMaxPointLights);
+                line(trc("info", "materials"), names);
+                line(trc("info", "image limit"), trf("{} px per side, {} pixels; {} GiB of frame memory for one CPU render", kMaxImageSide,
+                                            kMaxImagePixels, kMaxRenderBytes >> 30));
+                line(trc("info", "textures"), trf("PNG (libpng), JPEG (libjpeg); {} texels per side, {} texels", kMaxTextureSide, kMaxTextureTexels));
+                line(trc("info", "scene limits"),
+                     trf("numbers within ±{:g}; a scene file {} MiB, a model file {} GiB; {} triangles a model and a scene; {} point lights "
+                         "(area lights counted as their samples, at most 64 × 64 each); objects and arrays nested 64 deep; "
+                         "64 materials in a chain of \"base\"",
+                         kMaxSceneMagnitude, kMaxSceneFileBytes >> 20, kMaxMeshFileBytes >> 30, kMaxSceneTriangles, kMaxPointLights));
                 return 0;
             }};
 }

@@ -13,6 +13,7 @@
 #include <shadelab/render.h>
 
 #include "commands.h"
+#include "util/i18n_format.h"
 
 namespace shadelab::cli {
 
@@ -27,8 +28,8 @@ void drawProgress(int done, int total, double seconds) {
     constexpr int kWidth = 30;
     const int filled = static_cast<int>(static_cast<long long>(kWidth) * done / total);
     const double left = done > 0 ? seconds * (total - done) / done : 0.0;
-    std::fprintf(stderr, "\r  pathtrace [%s%s] %3d%%  %d/%d spp  %.1f s, %.1f s left ", std::string(filled, '#').c_str(),
-                 std::string(kWidth - filled, '-').c_str(), 100 * done / total, done, total, seconds, left);
+    fmt::print(stderr, "\r  {}", trf("pathtrace [{}{}] {:3d}%  {}/{} spp  {:.1f} s, {:.1f} s left ", std::string(filled, '#'),
+                                     std::string(kWidth - filled, '-'), 100 * done / total, done, total, seconds, left));
     if (done == total) std::fputc('\n', stderr);
     std::fflush(stderr);
 }
@@ -46,8 +47,7 @@ int renderPathTraced(const SceneOptions& o, const std::string& out, const std::s
     settings.seed = o.seed;
     settings.threads = o.threads;
     if (isatty(STDERR_FILENO)) settings.progress = drawProgress;
-    std::fprintf(stderr,
-                 "pathtrace: no ambient terms (Ka·Ia, Ka·A): the light reflected between surfaces takes their place\n");
+    fmt::print(stderr, "{}\n", tr("pathtrace: no ambient terms (Ka·Ia, Ka·A): the light reflected between surfaces takes their place"));
     PathTraceStats stats;
     const LinearImage img = pathTrace(scene, settings, &stats);
     const auto t2 = Clock::now();
@@ -56,38 +56,37 @@ int renderPathTraced(const SceneOptions& o, const std::string& out, const std::s
     if (!pfm.empty()) writePfmAtomic(pfm, img);
     const auto t3 = Clock::now();
     auto ms = [](Clock::time_point a, Clock::time_point b) { return std::chrono::duration<double, std::milli>(b - a).count(); };
-    fmt::print("{}: {}x{}, {} spp, max depth {}, {} thread(s): scene {:.1f} ms, BVH {:.1f} ms, trace {:.1f} ms "
-               "({:.1f} Mrays/s), write {:.1f} ms\n",
-               out, img.width, img.height, settings.samples, settings.maxDepth, resolveThreads(o.threads), ms(t0, t1),
-               stats.buildMs, stats.traceMs, stats.mraysPerSecond(), ms(t2, t3));
+    fmt::print("{}\n", trf("{}: {}x{}, {} spp, max depth {}, {} thread(s): scene {:.1f} ms, BVH {:.1f} ms, trace {:.1f} ms "
+                           "({:.1f} Mrays/s), write {:.1f} ms",
+                           out, img.width, img.height, settings.samples, settings.maxDepth, resolveThreads(o.threads), ms(t0, t1),
+                           stats.buildMs, stats.traceMs, stats.mraysPerSecond(), ms(t2, t3)));
     return 0;
 }
 
 }  // namespace
 
 Command addRender(CLI::App& app) {
-    auto* cmd = app.add_subcommand("render", "Render a scene to a PNG image");
-    cmd->footer(
-        "Examples:\n"
-        "  shadelab render scenes/shading.json -o shading.png\n"
-        "  shadelab render scenes/shading.json -o flat.png --shading flat\n"
-        "  shadelab render scenes/attenuation.json -o a.png --set 'lights.0.attenuation=[0,0,1]'\n"
-        "  shadelab render scenes/cornell-box.json -o cornell.png --backend pathtrace --samples 256\n"
-        "  shadelab render model.glb -o model.png   (a model file as a scene: its camera and lights,\n"
-        "                                           or a framing camera and a key light)\n"
-        "The PNG is written to a temporary file and renamed into place: a failed run leaves\n"
-        "no partial file, and an existing file is only replaced by a complete image.");
+    auto* cmd = app.add_subcommand("render", tr("Render a scene to a PNG image"));
+    cmd->footer(tr("Examples:\n"
+                   "  shadelab render scenes/shading.json -o shading.png\n"
+                   "  shadelab render scenes/shading.json -o flat.png --shading flat\n"
+                   "  shadelab render scenes/attenuation.json -o a.png --set 'lights.0.attenuation=[0,0,1]'\n"
+                   "  shadelab render scenes/cornell-box.json -o cornell.png --backend pathtrace --samples 256\n"
+                   "  shadelab render model.glb -o model.png   (a model file as a scene: its camera and lights,\n"
+                   "                                           or a framing camera and a key light)\n"
+                   "The PNG is written to a temporary file and renamed into place: a failed run leaves\n"
+                   "no partial file, and an existing file is only replaced by a complete image."));
     auto opts = std::make_shared<SceneOptions>();
     auto out = std::make_shared<std::string>();
     addSceneOptions(*cmd, *opts);
     auto pfm = std::make_shared<std::string>();
-    cmd->add_option("-o,--output", *out, "Output PNG file (with --backend pathtrace, a name ending .pfm writes the linear image)")
+    cmd->add_option("-o,--output", *out, tr("Output PNG file (with --backend pathtrace, a name ending .pfm writes the linear image)"))
         ->required();
-    cmd->add_option("--pfm", *pfm, "pathtrace: also write the linear radiance as a PFM (float) image, for checks");
+    cmd->add_option("--pfm", *pfm, tr("pathtrace: also write the linear radiance as a PFM (float) image, for checks"));
     return {cmd, [opts, out, pfm] {
                 if (opts->backend == "pathtrace") return renderPathTraced(*opts, *out, *pfm);
                 if (!pfm->empty() || endsWith(*out, ".pfm"))
-                    throw InputError("a .pfm image is the path tracer's linear radiance: use it with --backend pathtrace");
+                    throw InputError(tr("a .pfm image is the path tracer's linear radiance: use it with --backend pathtrace"));
                 using Clock = std::chrono::steady_clock;
                 auto ms = [](Clock::time_point a, Clock::time_point b) {
                     return std::chrono::duration<double, std::milli>(b - a).count();
@@ -101,10 +100,9 @@ Command addRender(CLI::App& app) {
                 const auto t2 = Clock::now();
                 writePngAtomic(*out, img);
                 const auto t3 = Clock::now();
-                const std::string who = opts->backend == "cpu" ? fmt::format("{} thread(s)", resolveThreads(opts->threads))
-                                                               : opts->backend;
-                fmt::print("{}: {}x{}, {} triangles, {}: scene {:.1f} ms, render {:.1f} ms, PNG {:.1f} ms\n", *out,
-                           img.width, img.height, stats.triangles, who, ms(t0, t1), ms(t1, t2), ms(t2, t3));
+                const std::string who = opts->backend == "cpu" ? trf("{} thread(s)", resolveThreads(opts->threads)) : opts->backend;
+                fmt::print("{}\n", trf("{}: {}x{}, {} triangles, {}: scene {:.1f} ms, render {:.1f} ms, PNG {:.1f} ms", *out,
+                                       img.width, img.height, stats.triangles, who, ms(t0, t1), ms(t1, t2), ms(t2, t3)));
                 return 0;
             }};
 }

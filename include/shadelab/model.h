@@ -20,6 +20,7 @@
 #include <vector>
 
 #include <shadelab/camera.h>
+#include <shadelab/i18n.h>
 #include <shadelab/light.h>
 #include <shadelab/material.h>
 #include <shadelab/mesh.h>
@@ -75,6 +76,6 @@ inline constexpr std::size_t kMaxMeshFileBytes = std::size_t{1} << 30;
 inline constexpr std::size_t kMaxModelTriangles = std::size_t{1} << 25;  // 33,554,432
 
 /// Checks that `path` is a regular file of at most kMaxMeshFileBytes and reads it whole.
-std::string readModelBytes(const std::string& path, const char* what = "mesh file");
+std::string readModelBytes(const std::string& path, const char* what = NC_("file kind", "mesh file"));
 
 }  // namespace shadelab

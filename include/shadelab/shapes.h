@@ -5,6 +5,9 @@
 // cylinder cap as one polygon), so flat shading shows the facets a student expects.
 #pragma once
 
+#include <string>
+#include <string_view>
+
 #include <shadelab/mesh.h>
 
 namespace shadelab {
@@ -19,5 +22,9 @@ Mesh makeTorus(float majorRadius, float minorRadius, int segments, int rings);
 /// Newell's teapot from its 32 bicubic Bézier patches, turned y-up, base on y = 0, spout
 /// towards +x, scaled so that its height is `size`; `subdivisions` segments per patch edge.
 Mesh makeTeapot(float size, int subdivisions);
+
+/// A scene file's "shape" as a reader sees it: the name itself, or in Korean the shape's word
+/// ("sphere" is 구; a name that is not a shape is itself).
+std::string shapeDisplayName(std::string_view shape);
 
 }  // namespace shadelab

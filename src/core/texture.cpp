@@ -6,8 +6,9 @@
 #include <cmath>
 #include <limits>
 
-
 #include <shadelab/error.h>
+
+#include "util/i18n_text.h"
 
 namespace shadelab {
 
@@ -85,10 +86,11 @@ std::shared_ptr<Texture> makeTexture(std::string name, int width, int height, in
                                            bool srgb) {
     if (width <= 0 || height <= 0 || width > kMaxTextureSide || height > kMaxTextureSide ||
         static_cast<std::size_t>(width) * static_cast<std::size_t>(height) > kMaxTextureTexels)
-        throw InputError("texture '" + name + "': " + std::to_string(width) + "×" + std::to_string(height) +
-                         " is outside the limits (sides 1.." + std::to_string(kMaxTextureSide) + ", at most " +
-                         std::to_string(kMaxTextureTexels) + " texels)");
-    if (channels < 1 || channels > 4) throw InputError("texture '" + name + "': " + std::to_string(channels) + " channels (expected 1 to 4)");
+        throw InputError(fillFields(tr("texture '{}': {}×{} is outside the limits (sides 1..{}, at most {} texels)"),
+                                    {name, std::to_string(width), std::to_string(height), std::to_string(kMaxTextureSide),
+                                     std::to_string(kMaxTextureTexels)}));
+    if (channels < 1 || channels > 4)
+        throw InputError(fillFields(tr("texture '{}': {} channels (expected 1 to 4)"), {name, std::to_string(channels)}));
     auto t = std::make_shared<Texture>();
     t->name = std::move(name);
     TextureLevel base;

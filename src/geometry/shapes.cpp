@@ -4,6 +4,8 @@
 #include <cmath>
 #include <map>
 
+#include <shadelab/i18n.h>
+
 namespace shadelab {
 
 namespace {
@@ -203,6 +205,15 @@ Mesh makeTorus(float R, float r, int segments, int rings) {
         for (int k = 0; k < rings; ++k)
             addOrientedFace(m, {index(s, k), index(s + 1, k), index(s + 1, k + 1), index(s, k + 1)});
     return m;
+}
+
+std::string shapeDisplayName(std::string_view shape) {
+    static constexpr const char* kShapes[] = {NC_("shape", "sphere"),   NC_("shape", "icosphere"), NC_("shape", "cube"),
+                                              NC_("shape", "plane"),    NC_("shape", "cylinder"),  NC_("shape", "cone"),
+                                              NC_("shape", "torus"),    NC_("shape", "teapot"),    NC_("shape", "mesh")};
+    for (const char* s : kShapes)
+        if (shape == s) return i18n::trc("shape", s);
+    return std::string(shape);
 }
 
 }  // namespace shadelab

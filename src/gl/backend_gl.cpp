@@ -21,6 +21,7 @@
 #include <glm/gtc/matrix_inverse.hpp>
 
 #include <shadelab/backend.h>
+#include <shadelab/i18n.h>
 
 #include "gl/context.h"
 #include "gl/program.h"
@@ -252,7 +253,7 @@ public:
         glFrontFace(GL_CCW);
         glBindVertexArray(0);
         releaseUnusedTextures(scene);
-        gl::checkGl("drawing");
+        gl::checkGl(N_("drawing"));
         glFinish();
         if (stats) {
             stats->triangles = stats->rasterized = triangles;
@@ -313,7 +314,7 @@ private:
         };
         glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, wrap(t->wrapS));
         glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, wrap(t->wrapT));
-        gl::checkGl("uploading a texture");
+        gl::checkGl(N_("uploading a texture"));
         return g.id;
     }
 
@@ -434,7 +435,7 @@ private:
             g.count = static_cast<GLsizei>(idx.size());
         }
         glBindVertexArray(0);
-        gl::checkGl("uploading geometry");
+        gl::checkGl(N_("uploading geometry"));
         return true;
     }
 
@@ -556,7 +557,7 @@ private:
             const GLuint index = glGetUniformBlockIndex(p.id, "LightBlock");
             if (index != GL_INVALID_INDEX) glUniformBlockBinding(p.id, index, 0);
         }
-        gl::checkGl("building a program");
+        gl::checkGl(N_("building a program"));
         return programs_.emplace(key, p).first->second;
     }
 

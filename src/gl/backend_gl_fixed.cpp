@@ -13,6 +13,7 @@
 #include <glm/gtc/type_ptr.hpp>
 
 #include <shadelab/backend.h>
+#include <shadelab/i18n.h>
 
 #include "gl/context.h"
 
@@ -159,7 +160,7 @@ public:
             glPopMatrix();
         }
         glFrontFace(GL_CCW);
-        gl::checkGl("fixed-function drawing");
+        gl::checkGl(N_("fixed-function drawing"));
         glFinish();
         if (stats) stats->triangles = stats->rasterized = triangles;
     }
@@ -207,7 +208,7 @@ private:
         glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(v.size() * sizeof(float)), v.data(), GL_STATIC_DRAW);
         glBindBuffer(GL_ARRAY_BUFFER, 0);
         g.vertices = static_cast<GLsizei>(v.size() / 6);
-        gl::checkGl("uploading geometry");
+        gl::checkGl(N_("uploading geometry"));
     }
 
     std::optional<gl::Context> context_;

@@ -1,4 +1,5 @@
 #include "gl/context.h"
+#include "util/i18n_format.h"
 #include "util/keep_loaded.h"
 
 #include <vector>
@@ -49,36 +50,36 @@ Context::Context(Profile profile) {
         display_ = eglGetPlatformDisplayEXT(EGL_PLATFORM_SURFACELESS_MESA, EGL_DEFAULT_DISPLAY, nullptr);
         EGLint major = 0, minor = 0;
         if (display_ == EGL_NO_DISPLAY || !eglInitialize(display_, &major, &minor)) {
-            tried.push_back("EGL surfaceless platform: " + eglErrorName(eglGetError()));
+            tried.push_back(trf("EGL surfaceless platform: {}", eglErrorName(eglGetError())));
             display_ = EGL_NO_DISPLAY;
         }
     } else {
-        tried.push_back("EGL surfaceless platform: EGL_MESA_platform_surfaceless not offered");
+        tried.push_back(tr("EGL surfaceless platform: EGL_MESA_platform_surfaceless not offered"));
     }
     if (display_ == EGL_NO_DISPLAY) {
         display_ = eglGetDisplay(EGL_DEFAULT_DISPLAY);
         EGLint major = 0, minor = 0;
         if (display_ == EGL_NO_DISPLAY || !eglInitialize(display_, &major, &minor)) {
-            tried.push_back("EGL default display: " + eglErrorName(eglGetError()));
+            tried.push_back(trf("EGL default display: {}", eglErrorName(eglGetError())));
             display_ = EGL_NO_DISPLAY;
         }
     }
     auto fail = [&](const std::string& why) {
         tried.push_back(why);
-        std::string msg = "no OpenGL context could be created; tried: ";
+        std::string msg = tr("no OpenGL context could be created; tried: ");
         for (std::size_t i = 0; i < tried.size(); ++i) msg += (i ? "; " : "") + tried[i];
         if (display_ != EGL_NO_DISPLAY) eglTerminate(display_);
         display_ = EGL_NO_DISPLAY;
         throw GlUnavailable(msg);
     };
-    if (display_ == EGL_NO_DISPLAY) fail("(no EGL display)");
+    if (display_ == EGL_NO_DISPLAY) fail(tr("(no EGL display)"));
     if (!eglBindAPI(EGL_OPENGL_API)) fail("eglBindAPI(EGL_OPENGL_API): " + eglErrorName(eglGetError()));
     const EGLint configAttribs[] = {EGL_RENDERABLE_TYPE, EGL_OPENGL_BIT, EGL_NONE};
     EGLConfig config = nullptr;
     EGLint count = 0;
     const bool noConfig = hasExtension(eglQueryString(display_, EGL_EXTENSIONS), "EGL_KHR_no_config_context");
     if (!eglChooseConfig(display_, configAttribs, &config, 1, &count) || count == 0) {
-        if (!noConfig) fail("eglChooseConfig: no OpenGL-renderable config");
+        if (!noConfig) fail(tr("eglChooseConfig: no OpenGL-renderable config"));
         config = EGL_NO_CONFIG_KHR;
     }
     std::vector<EGLint> attribs;
@@ -90,13 +91,13 @@ Context::Context(Profile profile) {
     }
     context_ = eglCreateContext(display_, config, EGL_NO_CONTEXT, attribs.data());
     if (context_ == EGL_NO_CONTEXT)
-        fail(fmt::format("eglCreateContext ({}): {}", profile == Profile::Core33 ? "OpenGL 3.3 core" : "compatibility",
+        fail(fmt::format("eglCreateContext ({}): {}", profile == Profile::Core33 ? "OpenGL 3.3 core" : tr("compatibility"),
                          eglErrorName(eglGetError())));
     if (!eglMakeCurrent(display_, EGL_NO_SURFACE, EGL_NO_SURFACE, context_)) {
         const std::string e = eglErrorName(eglGetError());
         eglDestroyContext(display_, context_);
         context_ = EGL_NO_CONTEXT;
-        fail("eglMakeCurrent without a surface: " + e);
+        fail(trf("eglMakeCurrent without a surface: {}", e));
     }
     ::shadelab::detail::keepLoadedLibraries();  // sanitizer builds: the driver stays loaded (util/keep_loaded.h)
 }
@@ -126,7 +127,7 @@ Framebuffer::Framebuffer(int width, int height, GLenum colorFormat) : width_(wid
     glRenderbufferStorage(GL_RENDERBUFFER, GL_DEPTH_COMPONENT24, width, height);
     glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, depth_);
     if (glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
-        throw IoError(fmt::format("GL: a {}×{} framebuffer is not complete", width, height));
+        throw IoError(trf("GL: a {}×{} framebuffer is not complete", width, height));
     glViewport(0, 0, width, height);
 }
 
@@ -144,7 +145,7 @@ Framebuffer::~Framebuffer() {
 
 void checkGl(const char* what) {
     const GLenum e = glGetError();
-    if (e != GL_NO_ERROR) throw IoError(fmt::format("GL error 0x{:04x} in {}", e, what));
+    if (e != GL_NO_ERROR) throw IoError(trf("GL error 0x{:04x} in {}", e, tr(what)));
 }
 
 }  // namespace shadelab::gl
@@ -165,7 +166,7 @@ void readImage(int width, int height, Image& img) {
     std::vector<unsigned char> rgba(static_cast<std::size_t>(width) * height * 4);
     glPixelStorei(GL_PACK_ALIGNMENT, 1);
     glReadPixels(0, 0, width, height, GL_RGBA, GL_UNSIGNED_BYTE, rgba.data());
-    checkGl("glReadPixels");
+    checkGl(N_("glReadPixels"));
     img.width = width;
     img.height = height;
     img.rgb.resize(static_cast<std::size_t>(width) * height * 3);

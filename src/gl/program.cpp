@@ -1,4 +1,5 @@
 #include "gl/program.h"
+#include "util/i18n_format.h"
 
 #include <fmt/format.h>
 
@@ -35,7 +36,8 @@ GLuint compile(GLenum stage, const std::string& body, const std::string& defines
         std::string log(static_cast<std::size_t>(std::max(len, 1)), '\0');
         glGetShaderInfoLog(sh, len, nullptr, log.data());
         glDeleteShader(sh);
-        throw IoError(fmt::format("GLSL {} shader does not compile: {}", stage == GL_VERTEX_SHADER ? "vertex" : "fragment", log));
+        throw IoError(stage == GL_VERTEX_SHADER ? trf("GLSL vertex shader does not compile: {}", log)
+                                                   : trf("GLSL fragment shader does not compile: {}", log));
     }
     return sh;
 }
@@ -65,7 +67,7 @@ GLuint buildProgram(const std::string& vertex, const std::string& fragment,
         std::string log(static_cast<std::size_t>(std::max(len, 1)), '\0');
         glGetProgramInfoLog(prog, len, nullptr, log.data());
         glDeleteProgram(prog);
-        throw IoError("GLSL program does not link: " + log);
+        throw IoError(trf("GLSL program does not link: {}", log));
     }
     return prog;
 }

@@ -10,6 +10,7 @@
 #include <shadelab/occlusion.h>
 
 #include "gl/program.h"
+#include "util/i18n_format.h"
 
 namespace shadelab::gl {
 
@@ -55,7 +56,7 @@ ShadowMaps::ShadowMaps() {
     uAxis_ = glGetUniformLocation(program_, "uShadowAxis");
     uDirectional_ = glGetUniformLocation(program_, "uShadowDirectional");
     glGenFramebuffers(1, &fbo_);
-    checkGl("creating the shadow maps");
+    checkGl(N_("creating the shadow maps"));
 }
 
 ShadowMaps::~ShadowMaps() {
@@ -116,7 +117,7 @@ void ShadowMaps::update(std::span<const PunctualLight> lights, std::span<const i
         glRenderbufferStorage(GL_RENDERBUFFER, GL_DEPTH_COMPONENT24, size, size);
         glBindFramebuffer(GL_FRAMEBUFFER, fbo_);
         glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, depth_);
-        checkGl("allocating the shadow maps");
+        checkGl(N_("allocating the shadow maps"));
     }
 
     glBindFramebuffer(GL_FRAMEBUFFER, fbo_);
@@ -129,7 +130,7 @@ void ShadowMaps::update(std::span<const PunctualLight> lights, std::span<const i
     auto drawLayer = [&](int layer, const Mat4& clip) {
         glFramebufferTextureLayer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, texture_, 0, layer);
         if (layer == 0 && glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
-            throw IoError(fmt::format("GL: the {0}×{0} shadow map framebuffer is not complete", size));
+            throw IoError(trf("GL: the {0}×{0} shadow map framebuffer is not complete", size));
         const float clear[4] = {far, 0.0f, 0.0f, 1.0f};
         glClearBufferfv(GL_COLOR, 0, clear);
         glClear(GL_DEPTH_BUFFER_BIT);
@@ -159,7 +160,7 @@ void ShadowMaps::update(std::span<const PunctualLight> lights, std::span<const i
         }
     }
     glBindVertexArray(0);
-    checkGl("rendering the shadow maps");
+    checkGl(N_("rendering the shadow maps"));
     ++renders_;
 }
 

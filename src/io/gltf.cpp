@@ -23,6 +23,8 @@
 #include <shadelab/error.h>
 #include <shadelab/microfacet.h>
 
+#include "util/i18n_format.h"
+
 namespace shadelab {
 
 namespace {
@@ -32,11 +34,11 @@ namespace tg = tinygltf;
 // Files named by the glTF (buffers, images): regular files within the size limit only.
 bool readWhole(std::vector<unsigned char>* out, std::string* err, const std::string& path, void* allowFiles) {
     if (!allowFiles) {
-        if (err) *err += fmt::format("external file '{}' not read (parsing from memory)", path);
+        if (err) *err += trf("external file '{}' not read (parsing from memory)", path);
         return false;
     }
     try {
-        const std::string bytes = readModelBytes(path, "glTF buffer");
+        const std::string bytes = readModelBytes(path, NC_("file kind", "glTF buffer"));
         out->assign(bytes.begin(), bytes.end());
         return true;
     } catch (const InputError& e) {
@@ -62,7 +64,7 @@ bool keepImage(tg::Image* image, const int index, std::string* err, std::string*
         const tg::BufferView& v = m->bufferViews[static_cast<std::size_t>(image->bufferView)];  // checked by tinygltf
         const tg::Buffer& b = m->buffers[static_cast<std::size_t>(v.buffer)];
         if (v.byteOffset > b.data.size() || v.byteLength > b.data.size() - v.byteOffset) {
-            if (err) *err += fmt::format("image {}: bufferView {} reaches past the end of its buffer", index, image->bufferView);
+            if (err) *err += trf("image {}: bufferView {} reaches past the end of its buffer", index, image->bufferView);
             return false;
         }
     }
@@ -75,22 +77,22 @@ public:
     Reader(const tg::Model& m, const std::string& name) : m_(m), name_(name) {}
 
     [[noreturn]] void fail(const std::string& what) const {
-        throw InputError(fmt::format("mesh file '{}': {}", name_, what));
+        throw InputError(trf("mesh file '{}': {}", name_, what));
     }
 
     // The texture coordinates of an accessor (TEXCOORD_n: float, or normalized unsigned byte or
     // short, VEC2), with t turned up: glTF's (0, 0) is the image's top-left corner.
     std::vector<Vec2> uv(int index, const std::string& where) const {
         const tg::Accessor& a = accessor(index, where);
-        if (a.type != TINYGLTF_TYPE_VEC2) fail(fmt::format("{}: expected a VEC2 accessor", where));
+        if (a.type != TINYGLTF_TYPE_VEC2) fail(trf("{}: expected a VEC2 accessor", where));
         std::size_t size = 0;
         switch (a.componentType) {
         case TINYGLTF_COMPONENT_TYPE_FLOAT: size = 4; break;
         case TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE: size = 1; break;
         case TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT: size = 2; break;
-        default: fail(fmt::format("{}: texture coordinates must be floats or normalized unsigned bytes or shorts", where));
+        default: fail(trf("{}: texture coordinates must be floats or normalized unsigned bytes or shorts", where));
         }
-        if (size != 4 && !a.normalized) fail(fmt::format("{}: integer texture coordinates must be normalized", where));
+        if (size != 4 && !a.normalized) fail(trf("{}: integer texture coordinates must be normalized", where));
         const auto [data, stride] = span(a, 2 * size, where);
         std::vector<Vec2> out(a.count);
         for (std::size_t i = 0; i < a.count; ++i) {
@@ -105,7 +107,7 @@ public:
                     v[k] = static_cast<float>(s) / 65535.0f;
                 }
                 if (!std::isfinite(v[k]) || std::abs(v[k]) > 1e9f)
-                    fail(fmt::format("{}: element {} is not a finite number within ±1e9", where, i));
+                    fail(trf("{}: element {} is not a finite number within ±1e9", where, i));
             }
             out[i] = Vec2(v[0], 1.0f - v[1]);
         }
@@ -116,7 +118,7 @@ public:
     std::vector<Vec3> vec3(int index, const std::string& where) const {
         const tg::Accessor& a = accessor(index, where);
         if (a.type != TINYGLTF_TYPE_VEC3 || a.componentType != TINYGLTF_COMPONENT_TYPE_FLOAT)
-            fail(fmt::format("{}: expected an accessor of float VEC3 (quantized attributes are not supported)", where));
+            fail(trf("{}: expected an accessor of float VEC3 (quantized attributes are not supported)", where));
         const auto [data, stride] = span(a, 12, where);
         std::vector<Vec3> out(a.count);
         for (std::size_t i = 0; i < a.count; ++i) {
@@ -124,7 +126,7 @@ public:
             std::memcpy(v, data + i * stride, 12);
             for (int k = 0; k < 3; ++k)
                 if (!std::isfinite(v[k]) || std::abs(v[k]) > 1e9f)
-                    fail(fmt::format("{}: element {} is not a finite number within ±1e9", where, i));
+                    fail(trf("{}: element {} is not a finite number within ±1e9", where, i));
             out[i] = Vec3(v[0], v[1], v[2]);
         }
         return out;
@@ -138,9 +140,9 @@ public:
         case TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE: size = 1; break;
         case TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT: size = 2; break;
         case TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT: size = 4; break;
-        default: fail(fmt::format("{}: indices must be unsigned bytes, shorts or ints", where));
+        default: fail(trf("{}: indices must be unsigned bytes, shorts or ints", where));
         }
-        if (a.type != TINYGLTF_TYPE_SCALAR) fail(fmt::format("{}: indices must be scalars", where));
+        if (a.type != TINYGLTF_TYPE_SCALAR) fail(trf("{}: indices must be scalars", where));
         const auto [data, stride] = span(a, static_cast<std::size_t>(size), where);
         std::vector<std::uint32_t> out(a.count);
         for (std::size_t i = 0; i < a.count; ++i) {
@@ -158,30 +160,30 @@ public:
 private:
     const tg::Accessor& accessor(int index, const std::string& where) const {
         if (index < 0 || static_cast<std::size_t>(index) >= m_.accessors.size())
-            fail(fmt::format("{}: accessor {} does not exist (the file has {})", where, index, m_.accessors.size()));
+            fail(trf("{}: accessor {} does not exist (the file has {})", where, index, m_.accessors.size()));
         const tg::Accessor& a = m_.accessors[static_cast<std::size_t>(index)];
-        if (a.sparse.isSparse) fail(fmt::format("{}: sparse accessors are not supported", where));
-        if (a.bufferView < 0) fail(fmt::format("{}: accessor {} has no bufferView", where, index));
+        if (a.sparse.isSparse) fail(trf("{}: sparse accessors are not supported", where));
+        if (a.bufferView < 0) fail(trf("{}: accessor {} has no bufferView", where, index));
         return a;
     }
 
     // The accessor's first byte and stride, with every element checked to lie in its buffer.
     std::pair<const unsigned char*, std::size_t> span(const tg::Accessor& a, std::size_t element, const std::string& where) const {
         if (static_cast<std::size_t>(a.bufferView) >= m_.bufferViews.size())
-            fail(fmt::format("{}: bufferView {} does not exist", where, a.bufferView));
+            fail(trf("{}: bufferView {} does not exist", where, a.bufferView));
         const tg::BufferView& v = m_.bufferViews[static_cast<std::size_t>(a.bufferView)];
         if (v.buffer < 0 || static_cast<std::size_t>(v.buffer) >= m_.buffers.size())
-            fail(fmt::format("{}: buffer {} does not exist", where, v.buffer));
+            fail(trf("{}: buffer {} does not exist", where, v.buffer));
         const tg::Buffer& b = m_.buffers[static_cast<std::size_t>(v.buffer)];
         const std::size_t stride = v.byteStride ? v.byteStride : element;
-        if (stride < element) fail(fmt::format("{}: byteStride {} is smaller than an element ({} bytes)", where, stride, element));
+        if (stride < element) fail(trf("{}: byteStride {} is smaller than an element ({} bytes)", where, stride, element));
         if (v.byteOffset > b.data.size() || v.byteLength > b.data.size() - v.byteOffset)
-            fail(fmt::format("{}: bufferView {} reaches past the end of its buffer", where, a.bufferView));
+            fail(trf("{}: bufferView {} reaches past the end of its buffer", where, a.bufferView));
         if (a.count == 0) return {b.data.data(), stride};
         const std::size_t count = a.count;
         if (a.byteOffset > v.byteLength || (count - 1) > (v.byteLength - a.byteOffset) / stride ||
             a.byteOffset + (count - 1) * stride + element > v.byteLength)
-            fail(fmt::format("{}: accessor of {} elements reaches past the end of its bufferView", where, count));
+            fail(trf("{}: accessor of {} elements reaches past the end of its bufferView", where, count));
         return {b.data.data() + v.byteOffset + a.byteOffset, stride};
     }
 
@@ -278,7 +280,7 @@ Model parseGltf(const std::string& bytes, const std::string& path, const std::st
     loader.SetImageLoader(keepImage, &g);
     std::string err, warn;
     const bool binary = bytes.size() >= 4 && std::memcmp(bytes.data(), "glTF", 4) == 0;
-    if (bytes.size() > 0xFFFFFFFFu) throw InputError(fmt::format("mesh file '{}' is too large for glTF", path));
+    if (bytes.size() > 0xFFFFFFFFu) throw InputError(trf("mesh file '{}' is too large for glTF", path));
     const bool ok = binary ? loader.LoadBinaryFromMemory(&g, &err, &warn, reinterpret_cast<const unsigned char*>(bytes.data()),
                                                          static_cast<unsigned int>(bytes.size()), base)
                            : loader.LoadASCIIFromString(&g, &err, &warn, bytes.data(), static_cast<unsigned int>(bytes.size()), base);
@@ -286,11 +288,11 @@ Model parseGltf(const std::string& bytes, const std::string& path, const std::st
         std::string what = err.empty() ? warn : err;
         while (!what.empty() && (what.back() == '\n' || what.back() == ' ')) what.pop_back();
         std::replace(what.begin(), what.end(), '\n', ';');
-        throw InputError(fmt::format("cannot read glTF file '{}': {}", path, what.empty() ? "unknown error" : what));
+        throw InputError(trf("cannot read glTF file '{}': {}", path, what.empty() ? std::string(tr("unknown error")) : what));
     }
     for (const std::string& e : g.extensionsRequired)
         if (e != "KHR_lights_punctual" && e != "KHR_materials_emissive_strength")
-            throw InputError(fmt::format("glTF file '{}' requires extension {}, which shadelab does not support", path, e));
+            throw InputError(trf("glTF file '{}' requires extension {}, which shadelab does not support", path, e));
 
     const Reader r(g, path);
     Model model;
@@ -302,22 +304,22 @@ Model parseGltf(const std::string& bytes, const std::string& path, const std::st
         const tg::TextureInfo& info = gm.pbrMetallicRoughness.baseColorTexture;
         if (info.index < 0) return nullptr;
         if (info.texCoord != 0) {
-            model.notes.push_back(fmt::format("{}: baseColorTexture uses TEXCOORD_{}; only TEXCOORD_0 is read, texture not used", where,
+            model.notes.push_back(trf("{}: baseColorTexture uses TEXCOORD_{}; only TEXCOORD_0 is read, texture not used", where,
                                               info.texCoord));
             return nullptr;
         }
         if (info.extensions.count("KHR_texture_transform"))
-            model.notes.push_back(fmt::format("{}: KHR_texture_transform is not applied", where));
+            model.notes.push_back(trf("{}: KHR_texture_transform is not applied", where));
         auto [it, fresh] = textures.try_emplace(info.index);
         if (!fresh) return it->second;
-        if (static_cast<std::size_t>(info.index) >= g.textures.size()) r.fail(fmt::format("{}: texture {} does not exist", where, info.index));
+        if (static_cast<std::size_t>(info.index) >= g.textures.size()) r.fail(trf("{}: texture {} does not exist", where, info.index));
         const tg::Texture& tex = g.textures[static_cast<std::size_t>(info.index)];
         if (tex.source < 0 || static_cast<std::size_t>(tex.source) >= g.images.size()) {
-            model.notes.push_back(fmt::format("{}: texture {} has no image it can use; texture not used", where, info.index));
+            model.notes.push_back(trf("{}: texture {} has no image it can use; texture not used", where, info.index));
             return nullptr;
         }
         const tg::Image& img = g.images[static_cast<std::size_t>(tex.source)];
-        const std::string name = img.uri.empty() || img.uri.rfind("data:", 0) == 0 ? fmt::format("{} image {}", path, tex.source)
+        const std::string name = img.uri.empty() || img.uri.rfind("data:", 0) == 0 ? trf("{} image {}", path, tex.source)
                                                                                    : img.uri;
         try {
             auto t = decodeTexture(std::string(img.image.begin(), img.image.end()), name);
@@ -333,7 +335,7 @@ Model parseGltf(const std::string& bytes, const std::string& path, const std::st
             }
             it->second = std::move(t);
         } catch (const InputError& e) {
-            model.notes.push_back(fmt::format("{}: baseColorTexture not used: {}", where, e.what()));
+            model.notes.push_back(trf("{}: baseColorTexture not used: {}", where, e.what()));
         }
         return it->second;
     };
@@ -344,7 +346,7 @@ Model parseGltf(const std::string& bytes, const std::string& path, const std::st
     std::vector<int> roots;
     const int sceneIndex = g.defaultScene >= 0 ? g.defaultScene : 0;
     if (!g.scenes.empty()) {
-        if (static_cast<std::size_t>(sceneIndex) >= g.scenes.size()) r.fail(fmt::format("scene {} does not exist", sceneIndex));
+        if (static_cast<std::size_t>(sceneIndex) >= g.scenes.size()) r.fail(trf("scene {} does not exist", sceneIndex));
         roots = g.scenes[static_cast<std::size_t>(sceneIndex)].nodes;
     } else {
         std::vector<bool> child(g.nodes.size(), false);
@@ -362,19 +364,19 @@ Model parseGltf(const std::string& bytes, const std::string& path, const std::st
         const auto [ni, parent] = stack.back();
         stack.pop_back();
         if (ni < 0 || static_cast<std::size_t>(ni) >= g.nodes.size())
-            r.fail(fmt::format("node {} does not exist (the file has {})", ni, g.nodes.size()));
+            r.fail(trf("node {} does not exist (the file has {})", ni, g.nodes.size()));
         if (visited[static_cast<std::size_t>(ni)])
-            r.fail(fmt::format("node {} appears twice in the scene's hierarchy (glTF's nodes form a tree)", ni));
+            r.fail(trf("node {} appears twice in the scene's hierarchy (glTF's nodes form a tree)", ni));
         visited[static_cast<std::size_t>(ni)] = true;
         const tg::Node& node = g.nodes[static_cast<std::size_t>(ni)];
         const Mat4 world = parent * localMatrix(node);
-        if (!finiteMatrix(world)) r.fail(fmt::format("node {}: its transform is not finite (or exceeds ±1e9)", ni));
+        if (!finiteMatrix(world)) r.fail(trf("node {}: its transform is not finite (or exceeds ±1e9)", ni));
         for (auto c = node.children.rbegin(); c != node.children.rend(); ++c) stack.emplace_back(*c, world);
 
         const Vec3 origin = Vec3(world * Vec4(0, 0, 0, 1));
         const Vec3 forward = Vec3(world * Vec4(0, 0, -1, 0)), up = Vec3(world * Vec4(0, 1, 0, 0));
         if (node.camera >= 0) {
-            if (static_cast<std::size_t>(node.camera) >= g.cameras.size()) r.fail(fmt::format("node {}: camera {} does not exist", ni, node.camera));
+            if (static_cast<std::size_t>(node.camera) >= g.cameras.size()) r.fail(trf("node {}: camera {} does not exist", ni, node.camera));
             const tg::Camera& c = g.cameras[static_cast<std::size_t>(node.camera)];
             if (c.type == "perspective" && glm::length(forward) > 0.0f && glm::length(up) > 0.0f) {
                 ModelCamera mc;
@@ -390,12 +392,12 @@ Model parseGltf(const std::string& bytes, const std::string& path, const std::st
                 mc.aspect = static_cast<float>(std::isfinite(c.perspective.aspectRatio) ? std::max(c.perspective.aspectRatio, 0.0) : 0.0);
                 model.cameras.push_back(mc);
             } else if (c.type != "perspective") {
-                model.notes.push_back(fmt::format("camera {} is {}: only perspective cameras are used", node.camera, c.type));
+                model.notes.push_back(trf("camera {} is {}: only perspective cameras are used", node.camera, c.type));
             }
         }
         if (const auto ext = node.extensions.find("KHR_lights_punctual"); ext != node.extensions.end()) {
             const int li = static_cast<int>(num(ext->second, "light", -1));
-            if (li < 0 || static_cast<std::size_t>(li) >= g.lights.size()) r.fail(fmt::format("node {}: light {} does not exist", ni, li));
+            if (li < 0 || static_cast<std::size_t>(li) >= g.lights.size()) r.fail(trf("node {}: light {} does not exist", ni, li));
             const tg::Light& gl = g.lights[static_cast<std::size_t>(li)];
             const double intensity = std::isfinite(gl.intensity) ? std::clamp(gl.intensity, 0.0, 1e9) : 1.0;
             const Rgb c = rgbOf(gl.color, Rgb(1.0f)) * static_cast<float>(intensity);
@@ -431,11 +433,11 @@ Model parseGltf(const std::string& bytes, const std::string& path, const std::st
                     model.lights.emplace_back(l);
                 }
             } else {
-                model.notes.push_back(fmt::format("light {} has unknown type '{}'; left out", li, gl.type));
+                model.notes.push_back(trf("light {} has unknown type '{}'; left out", li, gl.type));
             }
         }
         if (node.mesh < 0) continue;
-        if (static_cast<std::size_t>(node.mesh) >= g.meshes.size()) r.fail(fmt::format("node {}: mesh {} does not exist", ni, node.mesh));
+        if (static_cast<std::size_t>(node.mesh) >= g.meshes.size()) r.fail(trf("node {}: mesh {} does not exist", ni, node.mesh));
         const tg::Mesh& gm = g.meshes[static_cast<std::size_t>(node.mesh)];
         const glm::mat3 normalMatrix = glm::transpose(glm::inverse(glm::mat3(world)));
         const bool mirrored = mirrors(world);
@@ -445,28 +447,28 @@ Model parseGltf(const std::string& bytes, const std::string& path, const std::st
             if (prim.mode != TINYGLTF_MODE_TRIANGLES && prim.mode != TINYGLTF_MODE_TRIANGLE_STRIP &&
                 prim.mode != TINYGLTF_MODE_TRIANGLE_FAN && prim.mode != -1) {
                 skippedModes = true;
-                model.notes.push_back(fmt::format("{}: mode {} (points or lines) has no surface; left out", where, prim.mode));
+                model.notes.push_back(trf("{}: mode {} (points or lines) has no surface; left out", where, prim.mode));
                 continue;
             }
             const auto pos = prim.attributes.find("POSITION");
-            if (pos == prim.attributes.end()) r.fail(where + ": no POSITION attribute");
+            if (pos == prim.attributes.end()) r.fail(trf("{}: no POSITION attribute", where));
             const std::vector<Vec3> P = r.vec3(pos->second, where + ".attributes.POSITION");
             std::vector<Vec3> N;
             if (const auto nit = prim.attributes.find("NORMAL"); nit != prim.attributes.end()) {
                 N = r.vec3(nit->second, where + ".attributes.NORMAL");
-                if (N.size() != P.size()) r.fail(fmt::format("{}: {} normals for {} positions", where, N.size(), P.size()));
+                if (N.size() != P.size()) r.fail(trf("{}: {} normals for {} positions", where, N.size(), P.size()));
             }
             std::vector<Vec2> UV;
             if (const auto tit = prim.attributes.find("TEXCOORD_0"); tit != prim.attributes.end()) {
                 UV = r.uv(tit->second, where + ".attributes.TEXCOORD_0");
-                if (UV.size() != P.size()) r.fail(fmt::format("{}: {} texture coordinates for {} positions", where, UV.size(), P.size()));
+                if (UV.size() != P.size()) r.fail(trf("{}: {} texture coordinates for {} positions", where, UV.size(), P.size()));
             }
             std::vector<std::uint32_t> idx;
             if (prim.indices >= 0) {
                 idx = r.indices(prim.indices, where + ".indices");
                 for (std::size_t i = 0; i < idx.size(); ++i)
                     if (idx[i] >= P.size())
-                        r.fail(fmt::format("{}.indices: element {} is {}, but there are {} vertices", where, i, idx[i], P.size()));
+                        r.fail(trf("{}.indices: element {} is {}, but there are {} vertices", where, i, idx[i], P.size()));
             } else {
                 idx.resize(P.size());
                 for (std::size_t i = 0; i < idx.size(); ++i) idx[i] = static_cast<std::uint32_t>(i);
@@ -499,15 +501,15 @@ Model parseGltf(const std::string& bytes, const std::string& path, const std::st
             }
             if (mesh.faceCount() == 0) continue;
             triangles += mesh.faceCount();
-            if (triangles > kMaxModelTriangles) r.fail(fmt::format("more than {} triangles (the limit for one model)", kMaxModelTriangles));
+            if (triangles > kMaxModelTriangles) r.fail(trf("more than {} triangles (the limit for one model)", kMaxModelTriangles));
             if (prim.material >= 0 && static_cast<std::size_t>(prim.material) < g.materials.size()) {
                 const tg::Material& gmat = g.materials[static_cast<std::size_t>(prim.material)];
                 part.material = materialOf(gmat);
-                part.materialName = gmat.name.empty() ? fmt::format("material {}", prim.material) : gmat.name;
+                part.materialName = gmat.name.empty() ? trf("material {}", prim.material) : gmat.name;
                 if (gmat.doubleSided) doubleSided.insert(prim.material);
                 if (!mesh.uvs.empty()) part.texture = baseColorTexture(gmat, fmt::format("materials[{}]", prim.material));
                 else if (gmat.pbrMetallicRoughness.baseColorTexture.index >= 0)
-                    model.notes.push_back(fmt::format("{}: baseColorTexture not used: the primitive has no TEXCOORD_0", where));
+                    model.notes.push_back(trf("{}: baseColorTexture not used: the primitive has no TEXCOORD_0", where));
             } else {
                 part.material = materialOf(tg::Material{});  // glTF's default material
                 part.materialName = "(glTF default)";
@@ -516,17 +518,20 @@ Model parseGltf(const std::string& bytes, const std::string& path, const std::st
             model.parts.push_back(std::move(part));
         }
     }
-    if (skippedRange) model.notes.push_back("light range is not used: the chapter's f_att has no cut-off (docs/models.md)");
+    if (skippedRange) model.notes.push_back(tr("light range is not used: the chapter's f_att has no cut-off (docs/models.md)"));
     if (!doubleSided.empty()) {
         std::string which;
         for (const int m : doubleSided) which += fmt::format("{}materials[{}]", which.empty() ? "" : ", ", m);
-        model.notes.push_back(fmt::format("{} double-sided: culling and two-sided lighting are the scene's, not a material's; "
-                                          "render.cull_backfaces false and render.two_sided true show both sides (docs/models.md)",
-                                          which + (doubleSided.size() == 1 ? " is" : " are")));
+        model.notes.push_back(trnf("{} is double-sided: culling and two-sided lighting are the scene's, not a material's; "
+                                   "render.cull_backfaces false and render.two_sided true show both sides (docs/models.md)",
+                                   "{} are double-sided: culling and two-sided lighting are the scene's, not a material's; "
+                                   "render.cull_backfaces false and render.two_sided true show both sides (docs/models.md)",
+                                   doubleSided.size(), which));
     }
     if (model.parts.empty())
-        throw InputError(fmt::format("glTF file '{}' has no triangles in its scene{}", path,
-                                     skippedModes ? " (only points or lines, which have no surface to shade)" : ""));
+        throw InputError(skippedModes ? trf("glTF file '{}' has no triangles in its scene (only points or lines, which have no "
+                                            "surface to shade)", path)
+                                      : trf("glTF file '{}' has no triangles in its scene", path));
     return model;
 }
 

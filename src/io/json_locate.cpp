@@ -1,6 +1,11 @@
 #include "io/json_locate.h"
 
 #include <stdexcept>
+#include <string_view>
+
+#include <shadelab/i18n.h>
+
+#include "util/i18n_format.h"
 
 namespace shadelab::detail {
 
@@ -148,12 +153,81 @@ JsonLocations locateJson(const std::string& text) { return Locator(text).run(); 
 
 TextPosition positionOf(const std::string& text, std::size_t offset) { return positionIn(text, lineStarts(text), offset); }
 
+namespace {
+
+// nlohmann's parse messages in the reader's language: "syntax error while parsing CONTEXT -
+// unexpected TOKEN; expected TOKEN", or "… - LEXER ERROR; last read: 'TEXT'". Its words (the
+// contexts, the token names, the lexer's commoner errors) are the catalogue's; the tokens that are
+// symbols ("','", "'{'") and a message of another shape stay as nlohmann wrote them.
+const char* jsonWord(std::string_view w) {
+    static constexpr const char* kWords[] = {
+        NC_("JSON parser", "value"), NC_("JSON parser", "object key"), NC_("JSON parser", "object separator"),
+        NC_("JSON parser", "object"), NC_("JSON parser", "array"), NC_("JSON parser", "string literal"),
+        NC_("JSON parser", "number literal"), NC_("JSON parser", "true literal"), NC_("JSON parser", "false literal"),
+        NC_("JSON parser", "null literal"), NC_("JSON parser", "end of input"), NC_("JSON parser", "'[', '{', or a literal"),
+        NC_("JSON parser", "<parse error>"), NC_("JSON parser", "<uninitialized>"), NC_("JSON parser", "unknown token"),
+        NC_("JSON parser", "invalid literal"), NC_("JSON parser", "invalid string: missing closing quote"),
+        NC_("JSON parser", "invalid string: forbidden character after backslash"),
+        NC_("JSON parser", "invalid string: ill-formed UTF-8 byte"),
+        NC_("JSON parser", "invalid number; expected digit after '-'"),
+        NC_("JSON parser", "invalid number; expected digit after '.'"),
+        NC_("JSON parser", "invalid number; expected '+', '-', or digit after exponent"),
+        NC_("JSON parser", "invalid number; expected digit after exponent sign"),
+        NC_("JSON parser", "invalid comment; expecting '/' or '*' after '/'"),
+        NC_("JSON parser", "invalid comment; missing closing '*/'"),
+    };
+    for (const char* k : kWords)
+        if (w == k) return i18n::trc("JSON parser", k);
+    return nullptr;
+}
+
+std::string jsonWords(std::string_view w) {
+    const char* t = jsonWord(w);
+    return t ? std::string(t) : std::string(w);
+}
+
+std::string jsonErrorInWords(std::string_view what) {
+    constexpr std::string_view kSyntax = "syntax error ", kWhile = "while parsing ", kUnexpected = "unexpected ",
+                               kExpected = "; expected ", kLastRead = "; last read: ";
+    if (i18n::language() == Language::English || what.substr(0, kSyntax.size()) != kSyntax) return std::string(what);
+    std::string_view rest = what.substr(kSyntax.size());
+    std::string context;
+    if (rest.substr(0, kWhile.size()) == kWhile) {
+        const auto dash = rest.find(" - ");
+        if (dash == std::string_view::npos) return std::string(what);
+        context = jsonWords(rest.substr(kWhile.size(), dash - kWhile.size()));
+        rest = rest.substr(dash + 3);
+    } else if (rest.substr(0, 2) == "- ") {
+        rest = rest.substr(2);
+    } else {
+        return std::string(what);
+    }
+    std::string expected;
+    const auto e = rest.rfind(kExpected), l = rest.find(kLastRead);
+    if (e != std::string_view::npos && (l == std::string_view::npos || e > l)) {
+        expected = jsonWords(rest.substr(e + kExpected.size()));
+        rest = rest.substr(0, e);
+    }
+    std::string detail;
+    if (rest.substr(0, kUnexpected.size()) == kUnexpected) {
+        detail = trf("unexpected {}", jsonWords(rest.substr(kUnexpected.size())));
+    } else if (const auto last = rest.find(kLastRead); last != std::string_view::npos) {
+        detail = trf("{}; last read: {}", jsonWords(rest.substr(0, last)), rest.substr(last + kLastRead.size()));
+    } else {
+        detail = jsonWords(rest);
+    }
+    if (!expected.empty()) detail = trf("{}; expected {}", detail, expected);
+    return context.empty() ? trf("syntax error - {}", detail) : trf("syntax error while parsing {} - {}", context, detail);
+}
+
+}  // namespace
+
 std::string invalidJsonMessage(const std::string& file, const std::string& text, std::size_t byte, const std::string& what) {
     // nlohmann's message already names line and column; lead with ours for the file.
     const TextPosition p = positionOf(text, byte > 0 ? byte - 1 : 0);
     const auto at = what.find("syntax error");
-    return file + ":" + std::to_string(p.line) + ":" + std::to_string(p.column) + ": invalid JSON: " +
-           (at == std::string::npos ? what : what.substr(at));
+    return trf("{}:{}:{}: invalid JSON: {}", file, p.line, p.column,
+               jsonErrorInWords(at == std::string::npos ? std::string_view(what) : std::string_view(what).substr(at)));
 }
 
 }  // namespace shadelab::detail

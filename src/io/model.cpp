@@ -13,6 +13,8 @@
 #include <shadelab/error.h>
 #include <shadelab/obj.h>
 
+#include "util/i18n_format.h"
+
 namespace shadelab {
 
 namespace {
@@ -37,20 +39,20 @@ std::string readModelBytes(const std::string& path, const char* what) {
     std::error_code ec;
     const fs::file_status st = fs::status(path, ec);  // follows symlinks; a loop is an error here
     if (ec && ec != std::errc::no_such_file_or_directory)
-        throw InputError(fmt::format("cannot open {} '{}': {}", what, path, ec.message()));
-    if (!fs::exists(st)) throw InputError(fmt::format("cannot open {} '{}': no such file", what, path));
-    if (fs::is_directory(st)) throw InputError(fmt::format("{} '{}' is a directory", what, path));
-    if (!fs::is_regular_file(st)) throw InputError(fmt::format("{} '{}' is not a regular file (a device or a FIFO?)", what, path));
+        throw InputError(trf("cannot open {} '{}': {}", trc("file kind", what), path, systemError(ec)));
+    if (!fs::exists(st)) throw InputError(trf("cannot open {} '{}': no such file", trc("file kind", what), path));
+    if (fs::is_directory(st)) throw InputError(trf("{} '{}' is a directory", trc("file kind", what), path));
+    if (!fs::is_regular_file(st)) throw InputError(trf("{} '{}' is not a regular file (a device or a FIFO?)", trc("file kind", what), path));
     const auto size = fs::file_size(path, ec);
-    if (ec) throw InputError(fmt::format("cannot open {} '{}': {}", what, path, ec.message()));
+    if (ec) throw InputError(trf("cannot open {} '{}': {}", trc("file kind", what), path, systemError(ec)));
     if (size > kMaxMeshFileBytes)
-        throw InputError(fmt::format("{} '{}' is {} bytes, more than the {} GiB a model file may be", what, path, size,
+        throw InputError(trf("{} '{}' is {} bytes, more than the {} GiB a model file may be", trc("file kind", what), path, size,
                                      kMaxMeshFileBytes >> 30));
     std::ifstream in(path, std::ios::binary);
-    if (!in) throw InputError(fmt::format("cannot open {} '{}': {}", what, path, std::strerror(errno)));
+    if (!in) throw InputError(trf("cannot open {} '{}': {}", trc("file kind", what), path, systemError(errno)));
     std::string bytes(static_cast<std::size_t>(size), '\0');
     in.read(bytes.data(), static_cast<std::streamsize>(size));
-    if (static_cast<std::size_t>(in.gcount()) != size) throw InputError(fmt::format("cannot read {} '{}'", what, path));
+    if (static_cast<std::size_t>(in.gcount()) != size) throw InputError(trf("cannot read {} '{}'", trc("file kind", what), path));
     return bytes;
 }
 
@@ -65,21 +67,21 @@ Model loadModel(const std::string& path) {
         m.parts = loadObj(path, &m.notes);
         return m;
     }
-    throw InputError(fmt::format("mesh file '{}': unknown model format '{}'; expected one of {}", path, e, modelExtensions()));
+    throw InputError(trf("mesh file '{}': unknown model format '{}'; expected one of {}", path, e, modelExtensions()));
 }
 
 Model loadPly(const std::string& path) {
     Model m = parsePly(readModelBytes(path), path);
     if (m.textureFile.empty()) return m;
     if (m.parts.front().mesh.uvs.empty()) {
-        m.notes.push_back(fmt::format("TextureFile '{}' not used: the vertices have no texture coordinates (u, v)", m.textureFile));
+        m.notes.push_back(trf("TextureFile '{}' not used: the vertices have no texture coordinates (u, v)", m.textureFile));
         return m;
     }
     const std::filesystem::path p(path);
     try {
         m.parts.front().texture = loadTexture(((p.has_parent_path() ? p.parent_path() : std::filesystem::path(".")) / m.textureFile).string());
     } catch (const InputError& e) {
-        m.notes.push_back(fmt::format("TextureFile not used: {}", e.what()));
+        m.notes.push_back(trf("TextureFile not used: {}", e.what()));
     }
     return m;
 }

@@ -16,6 +16,8 @@
 
 #include <shadelab/error.h>
 
+#include "util/i18n_format.h"
+
 namespace shadelab {
 
 namespace {
@@ -39,13 +41,13 @@ public:
     bool operator()(const std::string& matId, std::vector<tinyobj::material_t>* materials, std::map<std::string, int>* matMap,
                     std::string* warn, std::string* err) override {
         if (dir_.empty()) {  // parsing from memory: no files
-            if (warn) *warn += fmt::format("material file '{}' not read (no folder)\n", matId);
+            if (warn) *warn += trf("material file '{}' not read (no folder)\n", matId);
             return false;
         }
         const std::string path = (std::filesystem::path(dir_) / matId).string();
         std::string bytes;
         try {
-            bytes = readModelBytes(path, "material file");
+            bytes = readModelBytes(path, NC_("file kind", "material file"));
         } catch (const InputError& e) {
             if (std::filesystem::exists(path)) throw;  // there, but a device, a folder or too large
             if (warn) *warn += fmt::format("{}\n", e.what());
@@ -79,7 +81,7 @@ std::vector<ObjPart> parseObj(const std::string& bytes, const std::string& path,
         SafeMaterialReader mtl(mtlDir);
         // Polygons kept (not triangulated): a face is a polygon as the source gave it.
         if (!tinyobj::LoadObj(&attribStore, &shapesStore, &materialsStore, &warn, &err, &in, &mtl, false, false))
-            throw InputError(fmt::format("cannot parse mesh file '{}': {}", path, err));
+            throw InputError(trf("cannot parse mesh file '{}': {}", path, err));
     }
     const tinyobj::attrib_t& attrib = attribStore;
     const auto& materials = materialsStore;
@@ -104,7 +106,7 @@ std::vector<ObjPart> parseObj(const std::string& bytes, const std::string& path,
                 errno = 0;
                 const float v = std::strtof(w.c_str(), &end);
                 if (end != w.c_str() + w.size() || !std::isfinite(v) || errno == ERANGE || std::abs(v) > 1e9f)
-                    throw InputError(fmt::format("mesh file '{}' line {}: '{}' line: expected finite numbers within ±1e9, got '{}'", path,
+                    throw InputError(trf("mesh file '{}' line {}: '{}' line: expected finite numbers within ±1e9, got '{}'", path,
                                                  number, key, w));
             }
         }
@@ -121,7 +123,7 @@ std::vector<ObjPart> parseObj(const std::string& bytes, const std::string& path,
             ++faceNumber;
             if (n >= 3) triangles += n - 2u;
             if (triangles > kMaxModelTriangles)
-                throw InputError(fmt::format("mesh file '{}': more than {} triangles (the limit for one model)", path,
+                throw InputError(trf("mesh file '{}': more than {} triangles (the limit for one model)", path,
                                              kMaxModelTriangles));
             for (std::size_t k = 0; k < n; ++k) {
                 const tinyobj::index_t& idx = shape.mesh.indices[offset + k];
@@ -129,15 +131,15 @@ std::vector<ObjPart> parseObj(const std::string& bytes, const std::string& path,
                 // tinyobj has turned relative (negative) indices into 0-based ones; what is still
                 // out of range names a vertex the file does not have.
                 if (idx.vertex_index < 0 || static_cast<std::size_t>(idx.vertex_index) >= vertexCount)
-                    throw InputError(fmt::format("mesh file '{}': face {} refers to vertex {}, but the file has {} vertices "
+                    throw InputError(trf("mesh file '{}': face {} refers to vertex {}, but the file has {} vertices "
                                                  "('v' lines; indices count from 1, or back from -1)",
                                                  path, faceNumber, static_cast<long long>(idx.vertex_index) + 1, vertexCount));
                 if (idx.normal_index >= 0 && static_cast<std::size_t>(idx.normal_index) >= normalCount)
-                    throw InputError(fmt::format("mesh file '{}': face {} refers to normal {}, but the file has {} normals "
+                    throw InputError(trf("mesh file '{}': face {} refers to normal {}, but the file has {} normals "
                                                  "('vn' lines)",
                                                  path, faceNumber, static_cast<long long>(idx.normal_index) + 1, normalCount));
                 if (idx.texcoord_index >= 0 && static_cast<std::size_t>(idx.texcoord_index) >= uvCount)
-                    throw InputError(fmt::format("mesh file '{}': face {} refers to texture coordinates {}, but the file has {} "
+                    throw InputError(trf("mesh file '{}': face {} refers to texture coordinates {}, but the file has {} "
                                                  "('vt' lines)",
                                                  path, faceNumber, static_cast<long long>(idx.texcoord_index) + 1, uvCount));
                 if (idx.normal_index < 0) allNormals = false;
@@ -146,7 +148,7 @@ std::vector<ObjPart> parseObj(const std::string& bytes, const std::string& path,
             offset += n;
         }
     }
-    if (cornerCount == 0) throw InputError(fmt::format("mesh file '{}' has no faces", path));
+    if (cornerCount == 0) throw InputError(trf("mesh file '{}' has no faces", path));
 
     // Diffuse textures, each file read once (several materials may name the same one). One that
     // cannot be read leaves the material's Kd, with a note.
@@ -158,7 +160,7 @@ std::vector<ObjPart> parseObj(const std::string& bytes, const std::string& path,
         auto [it, fresh] = textures.try_emplace(file);
         if (!fresh) return it->second;
         if (!allUvs) {
-            if (notes) notes->push_back(fmt::format("material '{}': map_Kd '{}' not used: not every corner has texture coordinates ('vt')",
+            if (notes) notes->push_back(trf("material '{}': map_Kd '{}' not used: not every corner has texture coordinates ('vt')",
                                                     m.name, m.diffuse_texname));
             return nullptr;
         }
@@ -166,7 +168,7 @@ std::vector<ObjPart> parseObj(const std::string& bytes, const std::string& path,
         try {
             it->second = loadTexture((std::filesystem::path(mtlDir) / file).string());
         } catch (const InputError& e) {
-            if (notes) notes->push_back(fmt::format("material '{}': map_Kd not used: {}", m.name, e.what()));
+            if (notes) notes->push_back(trf("material '{}': map_Kd not used: {}", m.name, e.what()));
         }
         return it->second;
     };
@@ -238,7 +240,7 @@ std::vector<ObjPart> parseObj(const std::string& bytes, const std::string& path,
             offset += n;
         }
     }
-    if (builders.empty()) throw InputError(fmt::format("mesh file '{}' has no polygons (only points or lines)", path));
+    if (builders.empty()) throw InputError(trf("mesh file '{}' has no polygons (only points or lines)", path));
     std::vector<ObjPart> parts;
     for (auto& b : builders) parts.push_back(std::move(b.part));
     return parts;

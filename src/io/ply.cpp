@@ -18,6 +18,7 @@
 
 #include <shadelab/error.h>
 
+#include "util/i18n_format.h"
 #include "util/parse_number.h"
 
 namespace shadelab {
@@ -75,14 +76,14 @@ public:
     Format format() const { return format_; }
 
     [[noreturn]] void fail(const std::string& what) const {
-        if (format_ == Format::Ascii) throw InputError(fmt::format("mesh file '{}' line {}: {}", name_, line_, what));
-        throw InputError(fmt::format("mesh file '{}' byte {}: {}", name_, pos_, what));
+        if (format_ == Format::Ascii) throw InputError(trf("mesh file '{}' line {}: {}", name_, line_, what));
+        throw InputError(trf("mesh file '{}' byte {}: {}", name_, pos_, what));
     }
 
     double read(Type t, const char* what) {
         if (format_ == Format::Ascii) return readAscii(t, what);
         const int n = sizeOf(t);
-        if (remaining() < static_cast<std::size_t>(n)) fail(fmt::format("the file ends inside {}", what));
+        if (remaining() < static_cast<std::size_t>(n)) fail(trf("the file ends inside {}", tr(what)));
         unsigned char raw[8];
         std::memcpy(raw, b_.data() + pos_, static_cast<std::size_t>(n));
         pos_ += static_cast<std::size_t>(n);
@@ -107,15 +108,15 @@ private:
             if (b_[pos_] == '\n') ++line_;
             ++pos_;
         }
-        if (pos_ == b_.size()) fail(fmt::format("the file ends before {}", what));
+        if (pos_ == b_.size()) fail(trf("the file ends before {}", tr(what)));
         std::size_t end = pos_;
         while (end < b_.size() && !std::isspace(static_cast<unsigned char>(b_[end]))) ++end;
         const std::string_view word = b_.substr(pos_, end - pos_);
         double v = 0.0;
         if (!detail::parseNumber(word, v) || !std::isfinite(v))
-            fail(fmt::format("{}: expected a finite number, got '{}'", what, word.substr(0, 40)));
+            fail(trf("{}: expected a finite number, got '{}'", tr(what), word.substr(0, 40)));
         if (t != Type::F32 && t != Type::F64 && v != std::floor(v))
-            fail(fmt::format("{}: expected an integer, got '{}'", what, word.substr(0, 40)));
+            fail(trf("{}: expected an integer, got '{}'", tr(what), word.substr(0, 40)));
         pos_ = end;
         return v;
     }
@@ -131,7 +132,7 @@ private:
 Model parsePly(const std::string& bytes, const std::string& name) {
     const std::string_view all(bytes);
     auto fail = [&](std::size_t line, const std::string& what) -> void {
-        throw InputError(fmt::format("mesh file '{}' line {}: {}", name, line, what));
+        throw InputError(trf("mesh file '{}' line {}: {}", name, line, what));
     };
     // The header: lines up to `end_header`.
     std::size_t pos = 0, line = 0;
@@ -158,7 +159,7 @@ Model parsePly(const std::string& bytes, const std::string& name) {
         return w;
     };
     std::string_view l;
-    if (!nextLine(l) || l != "ply") fail(1, "expected a PLY file (its first line 'ply')");
+    if (!nextLine(l) || l != "ply") fail(1, tr("expected a PLY file (its first line 'ply')"));
     Format format = Format::Ascii;
     bool haveFormat = false, ended = false;
     std::vector<Element> elements;
@@ -179,33 +180,33 @@ Model parsePly(const std::string& bytes, const std::string& name) {
             break;
         }
         if (w[0] == "format") {
-            if (w.size() != 3 || w[2] != "1.0") fail(line, "expected 'format ascii|binary_little_endian|binary_big_endian 1.0'");
+            if (w.size() != 3 || w[2] != "1.0") fail(line, tr("expected 'format ascii|binary_little_endian|binary_big_endian 1.0'"));
             if (w[1] == "ascii") format = Format::Ascii;
             else if (w[1] == "binary_little_endian") format = Format::BinaryLE;
             else if (w[1] == "binary_big_endian") format = Format::BinaryBE;
-            else fail(line, fmt::format("unknown format '{}'; expected ascii, binary_little_endian or binary_big_endian", w[1]));
+            else fail(line, trf("unknown format '{}'; expected ascii, binary_little_endian or binary_big_endian", w[1]));
             haveFormat = true;
         } else if (w[0] == "element") {
-            if (w.size() != 3) fail(line, "expected 'element NAME COUNT'");
+            if (w.size() != 3) fail(line, tr("expected 'element NAME COUNT'"));
             Element e;
             e.name = std::string(w[1]);
             const auto [p, ec] = std::from_chars(w[2].data(), w[2].data() + w[2].size(), e.count);
             if (ec != std::errc() || p != w[2].data() + w[2].size())
-                fail(line, fmt::format("element {}: expected a count, got '{}'", e.name, w[2].substr(0, 40)));
+                fail(line, trf("element {}: expected a count, got '{}'", e.name, w[2].substr(0, 40)));
             elements.push_back(std::move(e));
         } else if (w[0] == "property") {
-            if (elements.empty()) fail(line, "a property before any element");
+            if (elements.empty()) fail(line, tr("a property before any element"));
             Property p;
             if (w.size() == 5 && w[1] == "list") {
                 p.list = true;
-                if (!typeOf(w[2], p.countType) || !typeOf(w[3], p.type)) fail(line, "expected 'property list COUNTTYPE TYPE NAME'");
-                if (p.countType == Type::F32 || p.countType == Type::F64) fail(line, "a list's count must have an integer type");
+                if (!typeOf(w[2], p.countType) || !typeOf(w[3], p.type)) fail(line, tr("expected 'property list COUNTTYPE TYPE NAME'"));
+                if (p.countType == Type::F32 || p.countType == Type::F64) fail(line, tr("a list's count must have an integer type"));
                 p.name = std::string(w[4]);
             } else if (w.size() == 3) {
-                if (!typeOf(w[1], p.type)) fail(line, fmt::format("unknown property type '{}'", w[1].substr(0, 40)));
+                if (!typeOf(w[1], p.type)) fail(line, trf("unknown property type '{}'", w[1].substr(0, 40)));
                 p.name = std::string(w[2]);
             } else {
-                fail(line, "expected 'property TYPE NAME' or 'property list COUNTTYPE TYPE NAME'");
+                fail(line, tr("expected 'property TYPE NAME' or 'property list COUNTTYPE TYPE NAME'"));
             }
             elements.back().properties.push_back(std::move(p));
         } else {
@@ -214,15 +215,17 @@ Model parsePly(const std::string& bytes, const std::string& name) {
             unknownLines.push_back(line);
         }
     }
-    if (!ended) fail(line, "the header has no 'end_header'");
-    if (!haveFormat) fail(line, "the header has no 'format' line");
+    if (!ended) fail(line, tr("the header has no 'end_header'"));
+    if (!haveFormat) fail(line, tr("the header has no 'format' line"));
 
     Model model;
     model.format = "ply";
     model.textureFile = textureFile;
     if (!unknownLines.empty())
-        model.notes.push_back(fmt::format("header line {} is not a PLY keyword; read as a comment{}", unknownLines.front(),
-                                          unknownLines.size() > 1 ? fmt::format(" (and {} more)", unknownLines.size() - 1) : ""));
+        model.notes.push_back(unknownLines.size() > 1
+                                  ? trf("header line {} is not a PLY keyword; read as a comment (and {} more)", unknownLines.front(),
+                                        unknownLines.size() - 1)
+                                  : trf("header line {} is not a PLY keyword; read as a comment", unknownLines.front()));
     ModelPart part;
     Mesh& mesh = part.mesh;
     std::uint64_t vertexCount = 0;
@@ -236,11 +239,11 @@ Model parsePly(const std::string& bytes, const std::string& name) {
         for (const Property& p : e.properties)
             least += format == Format::Ascii ? 1 : static_cast<std::size_t>(sizeOf(p.list ? p.countType : p.type));
         if (least > 0 && e.count > body.remaining() / least)
-            body.fail(fmt::format("element {} declares {} entries, more than the rest of the file ({} bytes) can hold", e.name,
+            body.fail(trf("element {} declares {} entries, more than the rest of the file ({} bytes) can hold", e.name,
                                   e.count, body.remaining()));
-        if (least == 0 && e.count > 0 && e.name == "vertex") body.fail("element vertex has no properties");
+        if (least == 0 && e.count > 0 && e.name == "vertex") body.fail(tr("element vertex has no properties"));
         if (e.name == "vertex") {
-            if (haveVertices) body.fail("a second element vertex");
+            if (haveVertices) body.fail(tr("a second element vertex"));
             haveVertices = true;
             vertexCount = e.count;
             int xyz[3] = {-1, -1, -1}, nxyz[3] = {-1, -1, -1}, st[2] = {-1, -1};
@@ -258,7 +261,7 @@ Model parsePly(const std::string& bytes, const std::string& name) {
                 if (kt >= 0) st[kt] = static_cast<int>(i);
             }
             const bool uvs = st[0] >= 0 && st[1] >= 0;
-            if (xyz[0] < 0 || xyz[1] < 0 || xyz[2] < 0) body.fail("element vertex needs properties x, y and z");
+            if (xyz[0] < 0 || xyz[1] < 0 || xyz[2] < 0) body.fail(tr("element vertex needs properties x, y and z"));
             const bool normals = nxyz[0] >= 0 && nxyz[1] >= 0 && nxyz[2] >= 0;
             const std::size_t reserve = static_cast<std::size_t>(std::min<std::uint64_t>(e.count, 1u << 22));
             mesh.positions.reserve(reserve);
@@ -268,18 +271,18 @@ Model parsePly(const std::string& bytes, const std::string& name) {
                 for (std::size_t i = 0; i < e.properties.size(); ++i) {
                     const Property& p = e.properties[i];
                     if (p.list) {
-                        const double n = body.read(p.countType, "a list count");
-                        if (n < 0 || n > 1e6) body.fail(fmt::format("vertex {}: list {} of {} entries", v, p.name, n));
-                        for (int j = 0; j < static_cast<int>(n); ++j) body.read(p.type, "a list entry");
+                        const double n = body.read(p.countType, N_("a list count"));
+                        if (n < 0 || n > 1e6) body.fail(trf("vertex {}: list {} of {} entries", v, p.name, n));
+                        for (int j = 0; j < static_cast<int>(n); ++j) body.read(p.type, N_("a list entry"));
                         continue;
                     }
-                    values[i] = body.read(p.type, "a vertex property");
+                    values[i] = body.read(p.type, N_("a vertex property"));
                     const bool used = static_cast<int>(i) == xyz[0] || static_cast<int>(i) == xyz[1] || static_cast<int>(i) == xyz[2] ||
                                       (normals && (static_cast<int>(i) == nxyz[0] || static_cast<int>(i) == nxyz[1] ||
                                                    static_cast<int>(i) == nxyz[2])) ||
                                       (uvs && (static_cast<int>(i) == st[0] || static_cast<int>(i) == st[1]));
                     if (used && !(std::isfinite(values[i]) && std::abs(values[i]) <= 1e9))
-                        body.fail(fmt::format("vertex {} {}: expected a finite number within ±1e9, got {}", v, p.name, values[i]));
+                        body.fail(trf("vertex {} {}: expected a finite number within ±1e9, got {}", v, p.name, values[i]));
                 }
                 mesh.positions.emplace_back(values[static_cast<std::size_t>(xyz[0])], values[static_cast<std::size_t>(xyz[1])],
                                             values[static_cast<std::size_t>(xyz[2])]);
@@ -292,38 +295,38 @@ Model parsePly(const std::string& bytes, const std::string& name) {
                 if (uvs) mesh.uvs.emplace_back(values[static_cast<std::size_t>(st[0])], values[static_cast<std::size_t>(st[1])]);
             }
         } else if (e.name == "face") {
-            if (!haveVertices) body.fail("element face comes before element vertex");
+            if (!haveVertices) body.fail(tr("element face comes before element vertex"));
             int list = -1;
             for (std::size_t i = 0; i < e.properties.size(); ++i)
                 if (e.properties[i].list && (e.properties[i].name == "vertex_indices" || e.properties[i].name == "vertex_index"))
                     list = static_cast<int>(i);
-            if (list < 0) body.fail("element face needs a list property vertex_indices (or vertex_index)");
+            if (list < 0) body.fail(tr("element face needs a list property vertex_indices (or vertex_index)"));
             if (e.properties[static_cast<std::size_t>(list)].type == Type::F32 ||
                 e.properties[static_cast<std::size_t>(list)].type == Type::F64)
-                body.fail("a face's vertex indices must have an integer type");
+                body.fail(tr("a face's vertex indices must have an integer type"));
             for (std::uint64_t f = 0; f < e.count; ++f) {
                 for (std::size_t i = 0; i < e.properties.size(); ++i) {
                     const Property& p = e.properties[i];
                     if (!p.list) {
-                        body.read(p.type, "a face property");
+                        body.read(p.type, N_("a face property"));
                         continue;
                     }
-                    const double n = body.read(p.countType, "a face's corner count");
-                    if (n < 0 || n > 65536) body.fail(fmt::format("face {}: {} corners (at most 65,536)", f, n));
+                    const double n = body.read(p.countType, N_("a face's corner count"));
+                    if (n < 0 || n > 65536) body.fail(trf("face {}: {} corners (at most 65,536)", f, n));
                     const bool mine = static_cast<int>(i) == list;
                     if (mine) corners.clear();
                     for (int j = 0; j < static_cast<int>(n); ++j) {
-                        const double idx = body.read(p.type, "a vertex index");
+                        const double idx = body.read(p.type, N_("a vertex index"));
                         if (!mine) continue;
                         if (idx < 0 || idx >= static_cast<double>(vertexCount))
-                            body.fail(fmt::format("face {} refers to vertex {}, but the file has {} vertices (indices count from 0)",
+                            body.fail(trf("face {} refers to vertex {}, but the file has {} vertices (indices count from 0)",
                                                   f, idx, vertexCount));
                         corners.push_back(static_cast<std::uint32_t>(idx));
                     }
                     if (mine && corners.size() >= 3) {
                         triangles += corners.size() - 2;
                         if (triangles > kMaxModelTriangles)
-                            body.fail(fmt::format("more than {} triangles (the limit for one model)", kMaxModelTriangles));
+                            body.fail(trf("more than {} triangles (the limit for one model)", kMaxModelTriangles));
                         mesh.addFace(corners);
                     }
                 }
@@ -332,17 +335,17 @@ Model parsePly(const std::string& bytes, const std::string& name) {
             for (std::uint64_t k = 0; k < e.count; ++k)
                 for (const Property& p : e.properties) {
                     if (!p.list) {
-                        body.read(p.type, "a property");
+                        body.read(p.type, N_("a property"));
                         continue;
                     }
-                    const double n = body.read(p.countType, "a list count");
-                    if (n < 0 || n > 1e6) body.fail(fmt::format("element {} entry {}: list of {} entries", e.name, k, n));
-                    for (int j = 0; j < static_cast<int>(n); ++j) body.read(p.type, "a list entry");
+                    const double n = body.read(p.countType, N_("a list count"));
+                    if (n < 0 || n > 1e6) body.fail(trf("element {} entry {}: list of {} entries", e.name, k, n));
+                    for (int j = 0; j < static_cast<int>(n); ++j) body.read(p.type, N_("a list entry"));
                 }
         }
     }
     if (mesh.faceCount() == 0)
-        throw InputError(fmt::format("mesh file '{}' has no faces (a point cloud? shadelab draws surfaces)", name));
+        throw InputError(trf("mesh file '{}' has no faces (a point cloud? shadelab draws surfaces)", name));
     model.parts.push_back(std::move(part));
     return model;
 }

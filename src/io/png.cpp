@@ -21,6 +21,8 @@
 
 #include <shadelab/error.h>
 
+#include "util/i18n_format.h"
+
 namespace shadelab {
 
 namespace {
@@ -36,7 +38,7 @@ std::vector<unsigned char> encodePng(const std::string& path, const Image& image
         out->insert(out->end(), static_cast<unsigned char*>(data), static_cast<unsigned char*>(data) + n);
     };
     if (!stbi_write_png_to_func(append, &bytes, image.width, image.height, 3, image.rgb.data(), image.width * 3))
-        throw IoError(fmt::format("{}: could not encode the PNG", path));
+        throw IoError(trf("{}: could not encode the PNG", path));
     return bytes;
 }
 #else
@@ -49,11 +51,11 @@ std::vector<unsigned char> encodePng(const std::string& path, const Image& image
     png_infop info = png ? png_create_info_struct(png) : nullptr;
     if (!png || !info) {
         png_destroy_write_struct(&png, &info);
-        throw IoError(fmt::format("{}: could not start the PNG encoder", path));
+        throw IoError(trf("{}: could not start the PNG encoder", path));
     }
     if (setjmp(png_jmpbuf(png))) {
         png_destroy_write_struct(&png, &info);
-        throw IoError(fmt::format("{}: could not encode the PNG", path));
+        throw IoError(trf("{}: could not encode the PNG", path));
     }
     png_set_write_fn(
         png, &bytes,
@@ -84,17 +86,20 @@ void writeFileAtomic(const std::string& path, std::string_view bytes) {
     for (int hops = 0;; ++hops) {
         const fs::file_status link = fs::symlink_status(target, ec);
         if (!fs::is_symlink(link)) break;
-        if (hops == 40) throw InputError(fmt::format("{}: the symbolic links do not end (a loop?)", path));
+        if (hops == 40) throw InputError(trf("{}: the symbolic links do not end (a loop?)", path));
         const fs::path next = fs::read_symlink(target, ec);
-        if (ec) throw IoError(fmt::format("{}: cannot read the link: {}", path, ec.message()));
+        if (ec) throw IoError(trf("{}: cannot read the link: {}", path, systemError(ec)));
         target = next.is_absolute() ? next : target.parent_path() / next;
     }
     const fs::file_status st = fs::status(target, ec);
     const bool exists = fs::exists(st);
     if (exists && !fs::is_regular_file(st)) {
-        const char* what = fs::is_directory(st) ? "a directory" : fs::is_character_file(st) || fs::is_block_file(st) ? "a device"
-                           : fs::is_fifo(st) ? "a FIFO" : fs::is_socket(st) ? "a socket" : "not a regular file";
-        throw InputError(fmt::format("{}: is {}; an output is written to a regular file only", path, what));
+        if (fs::is_directory(st)) throw InputError(trf("{}: is a directory; an output is written to a regular file only", path));
+        if (fs::is_character_file(st) || fs::is_block_file(st))
+            throw InputError(trf("{}: is a device; an output is written to a regular file only", path));
+        if (fs::is_fifo(st)) throw InputError(trf("{}: is a FIFO; an output is written to a regular file only", path));
+        if (fs::is_socket(st)) throw InputError(trf("{}: is a socket; an output is written to a regular file only", path));
+        throw InputError(trf("{}: is not a regular file; an output is written to a regular file only", path));
     }
     mode_t mode = 0;
     if (exists) {
@@ -111,7 +116,7 @@ void writeFileAtomic(const std::string& path, std::string_view bytes) {
     hidden.replace_filename(std::string(".").append(target.filename().string()).append(".tmp-XXXXXX"));
     std::string tmpl = hidden.string();
     const int fd = mkstemp(tmpl.data());
-    if (fd < 0) throw IoError(fmt::format("{}: cannot create a file there: {}", path, std::strerror(errno)));
+    if (fd < 0) throw IoError(trf("{}: cannot create a file there: {}", path, systemError(errno)));
     std::size_t done = 0;
     while (done < bytes.size()) {
         const ssize_t n = ::write(fd, bytes.data() + done, bytes.size() - done);
@@ -120,7 +125,7 @@ void writeFileAtomic(const std::string& path, std::string_view bytes) {
             const int err = errno;
             ::close(fd);
             std::remove(tmpl.c_str());
-            throw IoError(fmt::format("{}: write failed: {}", path, std::strerror(err)));
+            throw IoError(trf("{}: write failed: {}", path, systemError(err)));
         }
         done += static_cast<std::size_t>(n);
     }
@@ -128,7 +133,7 @@ void writeFileAtomic(const std::string& path, std::string_view bytes) {
     if (::close(fd) != 0 || std::rename(tmpl.c_str(), target.c_str()) != 0) {
         const int err = errno;
         std::remove(tmpl.c_str());
-        throw IoError(fmt::format("{}: cannot write the file: {}", path, std::strerror(err)));
+        throw IoError(trf("{}: cannot write the file: {}", path, systemError(err)));
     }
 }
 
@@ -153,21 +158,21 @@ void writePfmAtomic(const std::string& path, const LinearImage& image) {
 
 LinearImage readPfm(const std::string& path) {
     std::FILE* f = std::fopen(path.c_str(), "rb");
-    if (!f) throw InputError(fmt::format("{}: cannot open: {}", path, std::strerror(errno)));
+    if (!f) throw InputError(trf("{}: cannot open: {}", path, systemError(errno)));
     char magic[3] = {};
     int w = 0, h = 0;
     double scale = 0.0;
     const bool ok = std::fscanf(f, "%2s %d %d %lf", magic, &w, &h, &scale) == 4 && std::fgetc(f) != EOF;
     if (!ok || std::string(magic) != "PF" || w <= 0 || h <= 0 || w > kMaxPfmSide || h > kMaxPfmSide || scale == 0.0) {
         std::fclose(f);
-        throw InputError(fmt::format("{}: not an RGB PFM image (expected \"PF\", width, height, scale)", path));
+        throw InputError(trf("{}: not an RGB PFM image (expected \"PF\", width, height, scale)", path));
     }
     LinearImage img(w, h);
     const std::size_t n = static_cast<std::size_t>(w) * 3;
     for (int y = h - 1; y >= 0; --y) {
         if (std::fread(img.pixel(0, y), sizeof(float), n, f) != n) {
             std::fclose(f);
-            throw InputError(fmt::format("{}: the image data ends early", path));
+            throw InputError(trf("{}: the image data ends early", path));
         }
     }
     std::fclose(f);

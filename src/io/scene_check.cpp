@@ -17,6 +17,9 @@
 
 #include <shadelab/names.h>
 #include <shadelab/shade.h>
+#include <shadelab/shapes.h>
+
+#include "util/i18n_format.h"
 
 namespace shadelab {
 
@@ -180,10 +183,7 @@ std::vector<std::string> materialPaths(const Object& o, const char* key) {
     return {fmt::format("materials.{}.{}", o.materialName, key), fmt::format("materials.{}", o.materialName), obj};
 }
 
-std::string lightName(std::size_t i, const Light& l) {
-    static const char* kinds[] = {"point", "directional", "spot", "area"};
-    return fmt::format("light {} ({})", i, kinds[l.index()]);
-}
+std::string lightName(std::size_t i, const Light& l) { return trf("light {} ({})", i, displayName(kindOf(l))); }
 
 }  // namespace
 
@@ -200,10 +200,10 @@ std::vector<SceneWarning> checkScene(const Scene& scene) {
         if (!spot || spot->cutoff >= kNarrowCutoffDegrees) continue;
         const std::string path = fmt::format("lights.{}.cutoff", i);
         if (spot->cutoff <= 0.0f)
-            warn(Kind::NarrowCutoff, {path}, "cutoff 0°: the cone is a line and lights nothing; the cutoff is the cone's half-angle in degrees "
-                         "(0 to 90, or 180 for no cone)");
+            warn(Kind::NarrowCutoff, {path}, tr("cutoff 0°: the cone is a line and lights nothing; the cutoff is the cone's half-angle in degrees "
+                                                "(0 to 90, or 180 for no cone)"));
         else
-            warn(Kind::NarrowCutoff, {path}, fmt::format("a cone of {:g}°: the cutoff is in degrees — did you mean {:.1f}° ({:g} radians)?", spot->cutoff,
+            warn(Kind::NarrowCutoff, {path}, trf("a cone of {:g}°: the cutoff is in degrees — did you mean {:.1f}° ({:g} radians)?", spot->cutoff,
                                      spot->cutoff * 180.0 / 3.14159265358979323846, spot->cutoff));
     }
 
@@ -258,19 +258,19 @@ std::vector<SceneWarning> checkScene(const Scene& scene) {
         if (!lf.inCone) {
             const auto* spot = std::get_if<SpotLight>(&l);
             warn(Kind::LightReachesNone, {at + ".direction", at},
-                 fmt::format("{} reaches no object: its cone (cutoff {:g}°, axis {}) contains no point of any object", lightName(i, l),
-                             spot ? spot->cutoff : 90.0f, spot ? vec(spot->direction) : std::string("the area's normal")));
+                 trf("{} reaches no object: its cone (cutoff {:g}°, axis {}) contains no point of any object", lightName(i, l),
+                     spot ? spot->cutoff : 90.0f, spot ? vec(spot->direction) : std::string(tr("the area's normal"))));
         } else if (!lf.facing) {
             const bool directional = std::holds_alternative<DirectionalLight>(l);
             warn(Kind::LightReachesNone, {at + (directional ? ".direction" : ".position"), at},
-                 fmt::format("{} reaches no object: every surface it could light faces away from it (N·L ≤ 0 at every point); "
-                             "{}",
-                             lightName(i, l),
-                             directional ? "\"direction\" is the way the light travels: towards the objects, not from them"
-                                         : "is it inside an object, or behind the surfaces the camera sees?"));
+                 trf("{} reaches no object: every surface it could light faces away from it (N·L ≤ 0 at every point); "
+                     "{}",
+                     lightName(i, l),
+                     directional ? tr("\"direction\" is the way the light travels: towards the objects, not from them")
+                                 : tr("is it inside an object, or behind the surfaces the camera sees?")));
         } else {
             warn(Kind::LightReachesNone, {at + ".attenuation", at},
-                 fmt::format("{} reaches no object: attenuated below 1/255 everywhere (its largest diffuse or specular term on any "
+                 trf("{} reaches no object: attenuated below 1/255 everywhere (its largest diffuse or specular term on any "
                              "object is {:.2g}); lower \"attenuation\" or raise its intensities",
                              lightName(i, l), lf.best));
         }
@@ -283,9 +283,9 @@ std::vector<SceneWarning> checkScene(const Scene& scene) {
         bool reached = false;
         for (std::size_t oi : members) reached |= objectReached[oi];
         if (!reached && anyReaches)
-            warn(Kind::ObjectUnlit, {at}, fmt::format("no light reaches this {}: only its emission Ke and the ambient terms light it (in the local "
-                                   "model, shadows aside)",
-                                   first.shape));
+            warn(Kind::ObjectUnlit, {at}, trf("no light reaches this {}: only its emission Ke and the ambient terms light it (in the local "
+                                              "model, shadows aside)",
+                                              shapeDisplayName(first.shape)));
 
         for (std::size_t oi : members) {
             const Object& o = scene.objects[oi];
@@ -313,7 +313,7 @@ std::vector<SceneWarning> checkScene(const Scene& scene) {
                     if (!interior) continue;
                     const std::size_t sceneLight = static_cast<std::size_t>(l.source);
                     warn(Kind::TooCoarseGouraud, {fmt::format("objects.{}.shading", o.source), at},
-                         fmt::format("too coarse for Gouraud shading: none of its {} vertices is inside the cone of {}, which "
+                         trf("too coarse for Gouraud shading: none of its {} vertices is inside the cone of {}, which "
                                      "falls on its faces; Gouraud shading lights the vertices only, so the spot does not show. "
                                      "Shade it \"phong\", or give it more vertices (e.g. \"subdivisions\")",
                                      vertices, lightName(sceneLight, scene.lights[sceneLight])));
@@ -323,7 +323,7 @@ std::vector<SceneWarning> checkScene(const Scene& scene) {
             if ((model == ReflectionModel::Phong || model == ReflectionModel::BlinnPhong) && o.material.shininess <= 0.0f &&
                 maxChannel(o.material.ks) > 0.0f)
                 warn(Kind::ShininessZero, materialPaths(o, "shininess"),
-                     fmt::format("shininess 0 with Ks = {}: (R·V)^0 = 1 wherever N·L > 0, so the specular term adds Ks·Is evenly "
+                     trf("shininess 0 with Ks = {}: (R·V)^0 = 1 wherever N·L > 0, so the specular term adds Ks·Is evenly "
                                  "over the whole lit side instead of a highlight; give a shininess (GL allows 0 to 128; 10 to 100 "
                                  "make highlights), or Ks = 0",
                                  vec(o.material.ks)));
@@ -334,11 +334,11 @@ std::vector<SceneWarning> checkScene(const Scene& scene) {
             if (sat.visible > 0.0 && sat.saturated > kSaturatedShare * sat.visible) {
                 const Rgb base = o.material.ke + o.material.ka * scene.ambient;
                 warn(Kind::Saturates, materialPaths(o, "kd"),
-                     fmt::format("Ke + Ka·A + the lights' terms exceed 1 over {:.0f} % of the visible surface of this {} (up to {}), "
-                                 "which clips to a flat colour{}",
-                                 100.0 * sat.saturated / sat.visible, o.shape, vec(sat.peak),
-                                 maxChannel(base) >= 1.0f ? fmt::format(": Ke + Ka·A alone is {}", vec(base))
-                                                          : std::string(": lower Kd or Ks, or the lights' intensities")));
+                     trf("Ke + Ka·A + the lights' terms exceed 1 over {:.0f} % of the visible surface of this {} (up to {}), "
+                         "which clips to a flat colour{}",
+                         100.0 * sat.saturated / sat.visible, shapeDisplayName(o.shape), vec(sat.peak),
+                         maxChannel(base) >= 1.0f ? trf(": Ke + Ka·A alone is {}", vec(base))
+                                                  : std::string(tr(": lower Kd or Ks, or the lights' intensities"))));
             }
         }
     }

@@ -15,6 +15,8 @@
 
 #include <shadelab/error.h>
 
+#include "util/i18n_format.h"
+
 namespace shadelab {
 
 namespace fs = std::filesystem;
@@ -85,7 +87,7 @@ void SceneDocument::open(const std::string& text, const std::string& name, const
 }
 
 void SceneDocument::openFile(const std::string& path) {
-    if (fs::is_directory(path)) throw InputError(fmt::format("{}: is a folder, not a scene file", path));
+    if (fs::is_directory(path)) throw InputError(trf("{}: is a folder, not a scene file", path));
     if (isModelFile(path)) {  // a model as a scene, saved beside it as STEM.json (never over the model)
         ShapeCache cache;
         ModelScene ms = modelScene(path, &cache);
@@ -98,7 +100,7 @@ void SceneDocument::openFile(const std::string& path) {
         return;
     }
     std::ifstream in(path, std::ios::binary);
-    if (!in) throw InputError(fmt::format("{}: cannot open the scene file: {}", path, std::strerror(errno)));
+    if (!in) throw InputError(trf("{}: cannot open the scene file: {}", path, systemError(errno)));
     std::stringstream ss;
     ss << in.rdbuf();
     const fs::path p(path);

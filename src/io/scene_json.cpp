@@ -25,6 +25,7 @@
 #include <shadelab/shapes.h>
 
 #include "io/json_locate.h"
+#include "util/i18n_format.h"
 
 namespace shadelab {
 
@@ -43,9 +44,9 @@ std::string typeName(const J& j) {
     switch (j.type()) {
         case json::value_t::null: return "null";
         case json::value_t::boolean: return j.template get<bool>() ? "true" : "false";
-        case json::value_t::string: return fmt::format("the string \"{}\"", j.template get<std::string>());
-        case json::value_t::array: return fmt::format("an array of {}", j.size());
-        case json::value_t::object: return "an object";
+        case json::value_t::string: return trf("the string \"{}\"", j.template get<std::string>());
+        case json::value_t::array: return trf("an array of {}", j.size());
+        case json::value_t::object: return tr("an object");
         default: return j.dump();
     }
 }
@@ -59,7 +60,7 @@ public:
             locations_ = detail::locateJson(text);
         } catch (const detail::JsonTooDeep& e) {
             const detail::TextPosition p = detail::positionOf(text, e.offset);
-            throw InputError(fmt::format("{}:{}:{}: objects and arrays nested deeper than {} levels", file, p.line, p.column,
+            throw InputError(trf("{}:{}:{}: objects and arrays nested deeper than {} levels", file, p.line, p.column,
                                          detail::kMaxJsonDepth));
         }
     }
@@ -111,7 +112,7 @@ std::string join(const std::string& path, const std::string& key) { return path.
 class ObjectReader {
 public:
     ObjectReader(const Context& ctx, const json& j, std::string path) : ctx_(ctx), j_(j), path_(std::move(path)) {
-        if (!j.is_object()) ctx.fail(path_, "expected an object, got " + typeName(j));
+        if (!j.is_object()) ctx.fail(path_, trf("expected an object, got {}", typeName(j)));
     }
 
     const std::string& path() const { return path_; }
@@ -140,14 +141,14 @@ public:
     bool boolean(const std::string& key, bool def) {
         const json* v = find(key);
         if (!v) return def;
-        if (!v->is_boolean()) ctx_.fail(child(key), "expected true or false, got " + typeName(*v));
+        if (!v->is_boolean()) ctx_.fail(child(key), trf("expected true or false, got {}", typeName(*v)));
         return v->get<bool>();
     }
 
     std::string string(const std::string& key, const std::string& def) {
         const json* v = find(key);
         if (!v) return def;
-        if (!v->is_string()) ctx_.fail(child(key), "expected a string, got " + typeName(*v));
+        if (!v->is_string()) ctx_.fail(child(key), trf("expected a string, got {}", typeName(*v)));
         return v->get<std::string>();
     }
 
@@ -158,14 +159,14 @@ public:
         if (!v) return def;
         if (v->is_string())
             if (const auto e = fromName<E>(v->get<std::string>())) return *e;
-        ctx_.fail(child(key), fmt::format("expected one of \"{}\", got {}", nameList<E>("\", \""), typeName(*v)));
+        ctx_.fail(child(key), trf("expected one of \"{}\", got {}", nameList<E>("\", \""), typeName(*v)));
     }
 
     Vec3 vec3(const std::string& key, Vec3 def, bool nonZero = false) {
         const json* v = find(key);
         if (!v) return def;
-        const Vec3 r = checkVec3(*v, child(key), -HUGE_VAL, HUGE_VAL, "3 numbers");
-        if (nonZero && r == Vec3(0.0f)) ctx_.fail(child(key), "expected a non-zero vector, got [0, 0, 0]");
+        const Vec3 r = checkVec3(*v, child(key), -HUGE_VAL, HUGE_VAL, N_("3 numbers"));
+        if (nonZero && r == Vec3(0.0f)) ctx_.fail(child(key), tr("expected a non-zero vector, got [0, 0, 0]"));
         return r;
     }
 
@@ -173,7 +174,7 @@ public:
         const json* v = find(key);
         if (!v) return def;
         return checkVec3(*v, child(key), 0.0, hi,
-                         hi == 1.0 ? "3 numbers in [0, 1]" : "3 non-negative numbers (R, G, B)");
+                         hi == 1.0 ? N_("3 numbers in [0, 1]") : N_("3 non-negative numbers (R, G, B)"));
     }
 
     void finish() const {
@@ -181,47 +182,47 @@ public:
             if (std::find(allowed_.begin(), allowed_.end(), it.key()) != allowed_.end()) continue;
             std::string names;
             for (const auto& a : allowed_) names += (names.empty() ? "" : ", ") + a;
-            ctx_.fail(child(it.key()), fmt::format("unknown key \"{}\"; expected one of: {}", it.key(), names), true);
+            ctx_.fail(child(it.key()), trf("unknown key \"{}\"; expected one of: {}", it.key(), names), true);
         }
     }
 
     double checkNumber(const json& v, const std::string& path, double lo, double hi, bool loOpen = false) const {
-        if (!v.is_number()) ctx_.fail(path, "expected a number, got " + typeName(v));
+        if (!v.is_number()) ctx_.fail(path, trf("expected a number, got {}", typeName(v)));
         const double x = v.get<double>();
-        if (!std::isfinite(x)) ctx_.fail(path, "expected a finite number, got " + v.dump());
+        if (!std::isfinite(x)) ctx_.fail(path, trf("expected a finite number, got {}", v.dump()));
         checkMagnitude(x, path, v);
-        if (x < lo || (loOpen && x == lo) || x > hi) ctx_.fail(path, fmt::format("expected {}, got {}", rangeText(lo, hi, loOpen), v.dump()));
+        if (x < lo || (loOpen && x == lo) || x > hi) ctx_.fail(path, trf("expected {}, got {}", rangeText(lo, hi, loOpen), v.dump()));
         // A positive quantity must stay positive in float (1e-300 is 0 there).
         if (loOpen && lo == 0.0 && !(std::abs(static_cast<float>(x)) >= 1e-30f))
-            ctx_.fail(path, fmt::format("expected a number of at least 1e-30, got {} (0 as a float)", v.dump()));
+            ctx_.fail(path, trf("expected a number of at least 1e-30, got {} (0 as a float)", v.dump()));
         return x;
     }
 
     void checkMagnitude(double x, const std::string& path, const json& v) const {
         if (std::abs(x) > kMaxSceneMagnitude)
-            ctx_.fail(path, fmt::format("expected a number within ±{:g} (the limit of a scene's numbers), got {}", kMaxSceneMagnitude,
+            ctx_.fail(path, trf("expected a number within ±{:g} (the limit of a scene's numbers), got {}", kMaxSceneMagnitude,
                                         v.dump()));
     }
 
     int checkInteger(const json& v, const std::string& path, int lo, int hi) const {
         if (!v.is_number_integer() && !(v.is_number_float() && std::floor(v.get<double>()) == v.get<double>()))
-            ctx_.fail(path, fmt::format("expected an integer in [{}, {}], got {}", lo, hi, typeName(v)));
+            ctx_.fail(path, trf("expected an integer in [{}, {}], got {}", lo, hi, typeName(v)));
         const double x = v.get<double>();
-        if (x < lo || x > hi) ctx_.fail(path, fmt::format("expected an integer in [{}, {}], got {}", lo, hi, v.dump()));
+        if (x < lo || x > hi) ctx_.fail(path, trf("expected an integer in [{}, {}], got {}", lo, hi, v.dump()));
         return static_cast<int>(x);
     }
 
     Vec3 checkVec3(const json& v, const std::string& path, double lo, double hi, const char* what) const {
-        if (!v.is_array() || v.size() != 3) ctx_.fail(path, fmt::format("expected {}, got {}", what, typeName(v)));
+        if (!v.is_array() || v.size() != 3) ctx_.fail(path, trf("expected {}, got {}", tr(what), typeName(v)));
         Vec3 r;
         for (int i = 0; i < 3; ++i) {
             const json& c = v[static_cast<std::size_t>(i)];
             const std::string p = join(path, std::to_string(i));
-            if (!c.is_number()) ctx_.fail(p, fmt::format("expected {}, got {}", what, typeName(c)));
+            if (!c.is_number()) ctx_.fail(p, trf("expected {}, got {}", tr(what), typeName(c)));
             const double x = c.get<double>();
-            if (!std::isfinite(x)) ctx_.fail(p, "expected a finite number, got " + c.dump());
+            if (!std::isfinite(x)) ctx_.fail(p, trf("expected a finite number, got {}", c.dump()));
             checkMagnitude(x, p, c);
-            if (x < lo || x > hi) ctx_.fail(p, fmt::format("expected {}, got {}", what, c.dump()));
+            if (x < lo || x > hi) ctx_.fail(p, trf("expected {}, got {}", tr(what), c.dump()));
             r[i] = static_cast<float>(x);
         }
         return r;
@@ -231,8 +232,8 @@ public:
 
 private:
     static std::string rangeText(double lo, double hi, bool loOpen) {
-        if (hi == HUGE_VAL) return loOpen ? fmt::format("a number > {}", lo) : fmt::format("a number ≥ {}", lo);
-        return fmt::format("a number in {}{}, {}]", loOpen ? "(" : "[", lo, hi);
+        if (hi == HUGE_VAL) return loOpen ? trf("a number > {}", lo) : trf("a number ≥ {}", lo);
+        return loOpen ? trf("a number in ({}, {}]", lo, hi) : trf("a number in [{}, {}]", lo, hi);
     }
 
     const Context& ctx_;
@@ -246,7 +247,7 @@ ImageSettings readImage(ObjectReader r) {
     s.width = r.integer("width", s.width, 1, kMaxImageSide);
     s.height = r.integer("height", s.height, 1, kMaxImageSide);
     if (static_cast<long long>(s.width) * s.height > kMaxImagePixels)
-        r.ctx().fail(r.path(), fmt::format("{}×{} is more than the limit of {} pixels", s.width, s.height, kMaxImagePixels));
+        r.ctx().fail(r.path(), trf("{}×{} is more than the limit of {} pixels", s.width, s.height, kMaxImagePixels));
     s.background = r.color("background", s.background, 1.0);
     r.finish();
     return s;
@@ -259,15 +260,15 @@ Camera readCamera(ObjectReader r, bool& fit) {
     c.target = r.vec3("target", c.target);
     c.up = r.vec3("up", c.up, true);
     c.fovY = static_cast<float>(r.number("fov_y", c.fovY, 0.0, 180.0, true));
-    if (c.fovY >= 180.0f) r.ctx().fail(r.child("fov_y"), "expected a number in (0, 180), got 180");
+    if (c.fovY >= 180.0f) r.ctx().fail(r.child("fov_y"), tr("expected a number in (0, 180), got 180"));
     c.nearPlane = static_cast<float>(r.number("near", c.nearPlane, 0.0, HUGE_VAL, true));
     c.farPlane = static_cast<float>(r.number("far", c.farPlane, 0.0, HUGE_VAL, true));
     if (c.farPlane <= c.nearPlane)
-        r.ctx().fail(r.child("far"), fmt::format("expected a number > near ({}), got {}", c.nearPlane, c.farPlane));
+        r.ctx().fail(r.child("far"), trf("expected a number > near ({}), got {}", c.nearPlane, c.farPlane));
     const Vec3 forward = c.target - c.eye;
-    if (forward == Vec3(0.0f)) r.ctx().fail(r.child("target"), "expected a target different from eye");
+    if (forward == Vec3(0.0f)) r.ctx().fail(r.child("target"), tr("expected a target different from eye"));
     if (glm::length(glm::cross(glm::normalize(forward), glm::normalize(c.up))) < 1e-6f)
-        r.ctx().fail(r.child("up"), "expected an up vector not parallel to the view direction (target − eye)");
+        r.ctx().fail(r.child("up"), tr("expected an up vector not parallel to the view direction (target − eye)"));
     r.finish();
     return c;
 }
@@ -334,10 +335,10 @@ std::optional<Material> lookupMaterial(const MaterialTable& table, const std::st
     std::string names;
     constexpr std::size_t kListed = 24;  // of the scene's own; a scene may have thousands
     for (std::size_t i = 0; i < table.entries.size() && i < kListed; ++i) names += table.entries[i].first + ", ";
-    if (table.entries.size() > kListed) names += fmt::format("(and {} more of the scene's), ", table.entries.size() - kListed);
+    if (table.entries.size() > kListed) names += trf("(and {} more of the scene's), ", table.entries.size() - kListed);
     for (const auto& pr : materialPresets()) names += std::string(pr.name) + ", ";
     names.resize(names.size() - 2);
-    ctx.fail(path, fmt::format("unknown material \"{}\"; expected one of the scene's materials or a preset: {}", name, names));
+    ctx.fail(path, trf("unknown material \"{}\"; expected one of the scene's materials or a preset: {}", name, names));
 }
 
 // Coefficients over GL's defaults, or over `base` (a preset or an earlier scene material).
@@ -365,8 +366,8 @@ Attenuation readAttenuation(ObjectReader& r) {
     Attenuation a;
     const json* v = r.find("attenuation");
     if (!v) return a;
-    const Vec3 k = r.checkVec3(*v, r.child("attenuation"), 0.0, HUGE_VAL, "3 non-negative numbers [a, b, c]");
-    if (k == Vec3(0.0f)) r.ctx().fail(r.child("attenuation"), "expected [a, b, c] with at least one positive, got [0, 0, 0]");
+    const Vec3 k = r.checkVec3(*v, r.child("attenuation"), 0.0, HUGE_VAL, N_("3 non-negative numbers [a, b, c]"));
+    if (k == Vec3(0.0f)) r.ctx().fail(r.child("attenuation"), tr("expected [a, b, c] with at least one positive, got [0, 0, 0]"));
     return {k.x, k.y, k.z};
 }
 
@@ -383,9 +384,9 @@ LightColor readLightColor(ObjectReader& r) {
 
 Light readLight(ObjectReader r) {
     const std::string type = r.string("type", "");
-    if (!r.has("type")) r.ctx().fail(r.path(), fmt::format("a light needs \"type\": one of \"{}\"", nameList<LightKind>("\", \"")));
+    if (!r.has("type")) r.ctx().fail(r.path(), trf("a light needs \"type\": one of \"{}\"", nameList<LightKind>("\", \"")));
     const std::optional<LightKind> kind = fromName<LightKind>(type);
-    if (!kind) r.ctx().fail(r.child("type"), fmt::format("expected one of \"{}\", got \"{}\"", nameList<LightKind>("\", \""), type));
+    if (!kind) r.ctx().fail(r.child("type"), trf("expected one of \"{}\", got \"{}\"", nameList<LightKind>("\", \""), type));
     switch (*kind) {  // every kind (the compiler checks)
     case LightKind::Point: {
         PointLight l;
@@ -410,10 +411,10 @@ Light readLight(ObjectReader r) {
         l.direction = r.vec3("direction", l.direction, true);
         if (const json* v = r.find("cutoff")) {
             const std::string p = r.child("cutoff");
-            if (!v->is_number()) r.ctx().fail(p, "expected a number in [0, 90] or 180, got " + typeName(*v));
+            if (!v->is_number()) r.ctx().fail(p, trf("expected a number in [0, 90] or 180, got {}", typeName(*v)));
             const double c = v->get<double>();
             if (!std::isfinite(c) || !((c >= 0.0 && c <= 90.0) || c == 180.0))
-                r.ctx().fail(p, "expected a number in [0, 90] or 180, got " + v->dump());
+                r.ctx().fail(p, trf("expected a number in [0, 90] or 180, got {}", v->dump()));
             l.cutoff = static_cast<float>(c);
         }
         l.exponent = static_cast<float>(r.number("exponent", l.exponent, 0.0, HUGE_VAL));
@@ -430,8 +431,8 @@ Light readLight(ObjectReader r) {
         l.edgeV = r.vec3("edge_v", l.edgeV, true);
         if (const json* v = r.find("samples")) {
             const std::string p = r.child("samples");
-            const std::string what = fmt::format("[nu, nv], two integers in [1, {}]", kMaxAreaSamples);
-            if (!v->is_array() || v->size() != 2) r.ctx().fail(p, "expected " + what + ", got " + typeName(*v));
+            const std::string what = trf("[nu, nv], two integers in [1, {}]", kMaxAreaSamples);
+            if (!v->is_array() || v->size() != 2) r.ctx().fail(p, trf("expected {}, got {}", what, typeName(*v)));
             l.samplesU = r.checkInteger((*v)[0], join(p, "0"), 1, kMaxAreaSamples);
             l.samplesV = r.checkInteger((*v)[1], join(p, "1"), 1, kMaxAreaSamples);
         }
@@ -452,35 +453,35 @@ Transform readTransform(ObjectReader r) {
     if (const json* m = r.find("matrix")) {
         const std::string p = r.child("matrix");
         for (const char* k : {"translate", "rotate", "quaternion", "scale"})
-            if (r.has(k)) r.ctx().fail(r.child(k), "\"matrix\" replaces translate, rotate, quaternion and scale: give one or the other");
-        const char* what = "16 numbers, an affine matrix column after column (as in glTF)";
-        if (!m->is_array() || m->size() != 16) r.ctx().fail(p, fmt::format("expected {}, got {}", what, typeName(*m)));
+            if (r.has(k)) r.ctx().fail(r.child(k), tr("\"matrix\" replaces translate, rotate, quaternion and scale: give one or the other"));
+        const char* what = tr("16 numbers, an affine matrix column after column (as in glTF)");
+        if (!m->is_array() || m->size() != 16) r.ctx().fail(p, trf("expected {}, got {}", what, typeName(*m)));
         Mat4 M;
         for (int i = 0; i < 16; ++i) M[i / 4][i % 4] = static_cast<float>(r.checkNumber((*m)[static_cast<std::size_t>(i)],
                                                                                       join(p, std::to_string(i)), -HUGE_VAL, HUGE_VAL));
         if (M[0][3] != 0.0f || M[1][3] != 0.0f || M[2][3] != 0.0f || M[3][3] != 1.0f)
-            r.ctx().fail(p, "expected an affine matrix: its last row (elements 3, 7, 11, 15) must be 0, 0, 0, 1");
-        if (glm::determinant(glm::mat3(M)) == 0.0f) r.ctx().fail(p, "expected an invertible matrix (its 3×3 part is singular)");
+            r.ctx().fail(p, tr("expected an affine matrix: its last row (elements 3, 7, 11, 15) must be 0, 0, 0, 1"));
+        if (glm::determinant(glm::mat3(M)) == 0.0f) r.ctx().fail(p, tr("expected an invertible matrix (its 3×3 part is singular)"));
         t.matrix = M;
         r.finish();
         return t;
     }
     if (const json* q = r.find("quaternion")) {
         const std::string p = r.child("quaternion");
-        if (r.has("rotate")) r.ctx().fail(r.child("rotate"), "\"quaternion\" replaces \"rotate\": give one or the other");
+        if (r.has("rotate")) r.ctx().fail(r.child("rotate"), tr("\"quaternion\" replaces \"rotate\": give one or the other"));
         if (!q->is_array() || q->size() != 4)
-            r.ctx().fail(p, "expected 4 numbers [x, y, z, w] (a rotation quaternion, glTF's order), got " + typeName(*q));
+            r.ctx().fail(p, trf("expected 4 numbers [x, y, z, w] (a rotation quaternion, glTF's order), got {}", typeName(*q)));
         Vec4 v;
         for (int i = 0; i < 4; ++i)
             v[i] = static_cast<float>(r.checkNumber((*q)[static_cast<std::size_t>(i)], join(p, std::to_string(i)), -HUGE_VAL, HUGE_VAL));
-        if (v == Vec4(0.0f)) r.ctx().fail(p, "expected a non-zero quaternion, got [0, 0, 0, 0]");
+        if (v == Vec4(0.0f)) r.ctx().fail(p, tr("expected a non-zero quaternion, got [0, 0, 0, 0]"));
         t.quaternion = v;
     }
     t.translate = r.vec3("translate", t.translate);
     t.rotate = r.vec3("rotate", t.rotate);
     t.scale = r.vec3("scale", t.scale);
     for (int i = 0; i < 3; ++i)
-        if (t.scale[i] == 0.0f) r.ctx().fail(join(r.child("scale"), std::to_string(i)), "expected a non-zero scale factor, got 0");
+        if (t.scale[i] == 0.0f) r.ctx().fail(join(r.child("scale"), std::to_string(i)), tr("expected a non-zero scale factor, got 0"));
     r.finish();
     return t;
 }
@@ -495,7 +496,7 @@ std::optional<Material> readObjectMaterial(ObjectReader& r, const MaterialTable&
         name = "(inline)";
         return readMaterial(ObjectReader(r.ctx(), *v, p), table);
     }
-    if (!v->is_string()) r.ctx().fail(p, "expected a material name or an object of coefficients, got " + typeName(*v));
+    if (!v->is_string()) r.ctx().fail(p, trf("expected a material name or an object of coefficients, got {}", typeName(*v)));
     name = v->get<std::string>();
     if (auto m = lookupMaterial(table, name)) return m;
     failUnknownMaterial(r.ctx(), p, name, table);
@@ -528,7 +529,7 @@ void readObject(ObjectReader r, std::size_t source, const MaterialTable& table, 
         parts[0].mesh = make();
         return cache->insert(shapeKey, std::move(parts)).front().mesh;
     };
-    if (!r.has("shape")) r.ctx().fail(r.path(), "an object needs \"shape\"");
+    if (!r.has("shape")) r.ctx().fail(r.path(), tr("an object needs \"shape\""));
     o.shape = r.string("shape", "");
     const std::optional<Material> material = readObjectMaterial(r, table, o.materialName);
     if (r.has("shading")) o.shading = readShading(r, ShadingMode::Phong);
@@ -546,7 +547,7 @@ void readObject(ObjectReader r, std::size_t source, const MaterialTable& table, 
     if (const json* t = r.find("texture")) {
         textureGiven = true;
         if (!t->is_null()) {
-            if (!t->is_string()) r.ctx().fail(r.child("texture"), "expected an image file name (PNG, JPEG, …) or null, got " + typeName(*t));
+            if (!t->is_string()) r.ctx().fail(r.child("texture"), trf("expected an image file name (PNG, JPEG, …) or null, got {}", typeName(*t)));
             const std::string file = t->get<std::string>();
             const std::filesystem::path fp(file);
             const std::string resolved = fp.is_absolute() ? file : (std::filesystem::path(baseDir) / fp).string();
@@ -572,7 +573,7 @@ void readObject(ObjectReader r, std::size_t source, const MaterialTable& table, 
     if (const json* t = r.find("texture_repeat")) {
         const std::string where = r.child("texture_repeat");
         if (t->is_array()) {
-            if (t->size() != 2) r.ctx().fail(where, fmt::format("expected a number or [s, t], got an array of {}", t->size()));
+            if (t->size() != 2) r.ctx().fail(where, trf("expected a number or [s, t], got an array of {}", t->size()));
             repeat = Vec2(static_cast<float>(r.checkNumber((*t)[0], where + ".0", 0.0, 1e6, true)),
                           static_cast<float>(r.checkNumber((*t)[1], where + ".1", 0.0, 1e6, true)));
         } else {
@@ -580,7 +581,7 @@ void readObject(ObjectReader r, std::size_t source, const MaterialTable& table, 
         }
     }
     auto noCoordinates = [&](const std::string& what) {
-        r.ctx().fail(r.child("texture"), fmt::format("{} has no texture coordinates (the sphere, cube and plane have; a model "
+        r.ctx().fail(r.child("texture"), trf("{} has no texture coordinates (the sphere, cube and plane have; a model "
                                                      "needs OBJ 'vt', glTF TEXCOORD_0 or PLY u, v)", what));
     };
 
@@ -620,7 +621,7 @@ void readObject(ObjectReader r, std::size_t source, const MaterialTable& table, 
         const int subdivisions = r.integer("subdivisions", 8, 1, kMaxPatchSubdivisions);
         o.mesh = tessellate([&] { return makeTeapot(size, subdivisions); });
     } else if (s == "mesh") {
-        if (!r.has("file")) r.ctx().fail(r.path(), fmt::format("a mesh object needs \"file\" (a model file: {}; relative to the scene file)", modelExtensions()));
+        if (!r.has("file")) r.ctx().fail(r.path(), trf("a mesh object needs \"file\" (a model file: {}; relative to the scene file)", modelExtensions()));
         const std::string file = r.string("file", "");
         const std::filesystem::path fp(file);
         const std::string resolved = fp.is_absolute() ? file : (std::filesystem::path(baseDir) / fp).string();
@@ -646,7 +647,8 @@ void readObject(ObjectReader r, std::size_t source, const MaterialTable& table, 
             po.texture = textureGiven ? texture : part.texture;
             if (repeat != Vec2(1.0f))
                 for (Vec2& uv : po.mesh.uvs) uv *= repeat;
-            if (po.texture && po.mesh.uvs.empty()) noCoordinates(fmt::format("mesh '{}' ({})", file, part.materialName.empty() ? "a part" : part.materialName));
+            if (po.texture && po.mesh.uvs.empty())
+                noCoordinates(part.materialName.empty() ? trf("mesh '{}' (a part)", file) : trf("mesh '{}' ({})", file, part.materialName));
             if (material) po.material = *material;
             else if (part.material) {
                 po.material = *part.material;
@@ -656,13 +658,13 @@ void readObject(ObjectReader r, std::size_t source, const MaterialTable& table, 
         }
         return;
     } else {
-        r.ctx().fail(r.child("shape"), fmt::format("unknown shape \"{}\"; expected one of sphere, icosphere, cube, "
+        r.ctx().fail(r.child("shape"), trf("unknown shape \"{}\"; expected one of sphere, icosphere, cube, "
                                                    "plane, cylinder, cone, torus, teapot, mesh", s));
     }
     r.finish();
     if (material) o.material = *material;
     if (texture) {
-        if (o.mesh.uvs.empty()) noCoordinates(fmt::format("shape \"{}\"", s));
+        if (o.mesh.uvs.empty()) noCoordinates(trf("shape \"{}\"", s));
         o.texture = texture;
         if (repeat != Vec2(1.0f))
             for (Vec2& uv : o.mesh.uvs) uv *= repeat;
@@ -680,14 +682,14 @@ void applyOverrideTo(J& doc, const SceneOverride& o, const std::string& file) {
     } catch (const typename J::parse_error&) {
         value = o.value;  // not JSON: take it as a string (`--set render.shading=flat`)
     } catch (const typename J::out_of_range&) {
-        throw InputError(fmt::format("--set {}={}: expected a finite number, got {} (too large for a double)", o.path, o.value,
+        throw InputError(trf("--set {}={}: expected a finite number, got {} (too large for a double)", o.path, o.value,
                                      o.value));
     }
     std::vector<std::string> keys;
     std::stringstream ss(o.path);
     for (std::string k; std::getline(ss, k, '.');) keys.push_back(k);
     if (keys.empty() || std::find(keys.begin(), keys.end(), "") != keys.end())
-        throw InputError(fmt::format("--set {}={}: expected KEY.PATH=JSON with a non-empty key path", o.path, o.value));
+        throw InputError(trf("--set {}={}: expected KEY.PATH=JSON with a non-empty key path", o.path, o.value));
     J* cur = &doc;
     std::string walked;
     for (std::size_t i = 0; i < keys.size(); ++i) {
@@ -704,12 +706,12 @@ void applyOverrideTo(J& doc, const SceneOverride& o, const std::string& file) {
             char* end = nullptr;
             const unsigned long idx = std::strtoul(k.c_str(), &end, 10);
             if (k.empty() || *end != '\0' || idx >= cur->size())
-                throw InputError(fmt::format("{}: --set {}: there is no element {} (the array has {}; --set does not add "
+                throw InputError(trf("{}: --set {}: there is no element {} (the array has {}; --set does not add "
                                              "array elements)", file, o.path, walked, cur->size()));
             if (last) (*cur)[idx] = value;
             else cur = &(*cur)[idx];
         } else {
-            throw InputError(fmt::format("{}: --set {}: {} is {}, not an object or array", file, o.path,
+            throw InputError(trf("{}: --set {}: {} is {}, not an object or array", file, o.path,
                                          walked.substr(0, walked.size() - k.size() - (walked.size() > k.size() ? 1 : 0)),
                                          typeName(*cur)));
         }
@@ -725,7 +727,7 @@ void applyOverride(nlohmann::ordered_json& doc, const SceneOverride& o, const st
 SceneOverride parseOverride(const std::string& arg) {
     const auto eq = arg.find('=');
     if (eq == std::string::npos || eq == 0)
-        throw InputError(fmt::format("--set {}: expected KEY.PATH=JSON, e.g. --set lights.0.attenuation=[0,0,1]", arg));
+        throw InputError(trf("--set {}: expected KEY.PATH=JSON, e.g. --set lights.0.attenuation=[0,0,1]", arg));
     return {arg.substr(0, eq), arg.substr(eq + 1)};
 }
 
@@ -776,8 +778,8 @@ Scene parseScene(const std::string& text, const std::string& fileName, const std
                     if (where == at) key = path + ": ";
         } catch (const std::exception&) {
         }
-        throw InputError(fmt::format("{}:{}:{}: {}expected a finite number, got {} (too large for a double)", fileName,
-                                     pos.line, pos.column, key, literal.empty() ? "a number" : literal));
+        throw InputError(trf("{}:{}:{}: {}expected a finite number, got {} (too large for a double)", fileName,
+                                     pos.line, pos.column, key, literal.empty() ? std::string(tr("a number")) : literal));
     }
     std::set<std::string> setPaths;
     for (const auto& o : overrides) {
@@ -795,7 +797,7 @@ Scene parseScene(const std::string& text, const std::string& fileName, const std
 
     MaterialTable table;
     if (const json* v = root.find("materials")) {
-        if (!v->is_object()) ctx.fail("materials", "expected an object of named materials, got " + typeName(*v));
+        if (!v->is_object()) ctx.fail("materials", trf("expected an object of named materials, got {}", typeName(*v)));
         // A material's "base" may name another scene material: read those first, so the order of
         // the keys does not matter. Each chain of bases is walked without recursion to the first
         // material already read (or a preset), then read back to front; a cycle is refused, and
@@ -806,7 +808,7 @@ Scene parseScene(const std::string& text, const std::string& fileName, const std
             chain.clear();
             inChain.clear();
             for (std::string name = it.key(); !table.contains(name);) {
-                if (inChain.count(name)) ctx.fail(join(join("materials", name), "base"), "materials form a cycle through \"base\"");
+                if (inChain.count(name)) ctx.fail(join(join("materials", name), "base"), tr("materials form a cycle through \"base\""));
                 inChain.insert(name);
                 chain.push_back(name);
                 const json& m = (*v)[name];
@@ -820,13 +822,13 @@ Scene parseScene(const std::string& text, const std::string& fileName, const std
                     1 + (m.is_object() && m.contains("base") && m["base"].is_string() ? table.depthOf(m["base"].get<std::string>()) : 0);
                 if (depth > kMaxBaseChain)
                     ctx.fail(join(join("materials", *n), "base"),
-                             fmt::format("a chain of more than {} materials through \"base\"", kMaxBaseChain));
+                             trf("a chain of more than {} materials through \"base\"", kMaxBaseChain));
                 table.add(*n, readMaterial(ObjectReader(ctx, m, join("materials", *n)), table), depth);
             }
         }
     }
     if (const json* v = root.find("lights")) {
-        if (!v->is_array()) ctx.fail("lights", "expected an array of lights, got " + typeName(*v));
+        if (!v->is_array()) ctx.fail("lights", trf("expected an array of lights, got {}", typeName(*v)));
         std::size_t points = 0;
         for (std::size_t i = 0; i < v->size(); ++i) {
             const std::string where = join("lights", std::to_string(i));
@@ -834,13 +836,13 @@ Scene parseScene(const std::string& text, const std::string& fileName, const std
             const auto* a = std::get_if<AreaLight>(&scene.lights.back());
             points += a ? static_cast<std::size_t>(a->samplesU) * static_cast<std::size_t>(a->samplesV) : 1;
             if (points > kMaxPointLights)
-                ctx.fail(where, fmt::format("the lights so far are {} point lights (an area light counts as its samples); the "
+                ctx.fail(where, trf("the lights so far are {} point lights (an area light counts as its samples); the "
                                             "limit is {}",
                                             points, kMaxPointLights));
         }
     }
     if (const json* v = root.find("objects")) {
-        if (!v->is_array()) ctx.fail("objects", "expected an array of objects, got " + typeName(*v));
+        if (!v->is_array()) ctx.fail("objects", trf("expected an array of objects, got {}", typeName(*v)));
         for (std::size_t i = 0; i < v->size(); ++i)
             readObject(ObjectReader(ctx, (*v)[i], join("objects", std::to_string(i))), i, table, baseDir, scene.render,
                        cache, scene.objects, scene.notes);
@@ -849,7 +851,7 @@ Scene parseScene(const std::string& text, const std::string& fileName, const std
     std::size_t triangles = 0;
     for (const Object& o : scene.objects) triangles += o.mesh.triangleCount();
     if (triangles > kMaxSceneTriangles)
-        ctx.fail("objects", fmt::format("the objects are {} triangles; the limit for a scene is {}", triangles, kMaxSceneTriangles));
+        ctx.fail("objects", trf("the objects are {} triangles; the limit for a scene is {}", triangles, kMaxSceneTriangles));
     scene.cameraFit = fit;
     if (fit) frameObjects(scene);
     return scene;
@@ -917,12 +919,13 @@ ModelScene modelScene(const std::string& path, ShapeCache* cache) {
         }
         doc["camera"] = {{"eye", vec(c.eye)}, {"target", vec(c.target)}, {"up", vec(c.up)},
                          {"fov_y", c.fovY},   {"near", c.nearPlane},     {"far", c.farPlane}};
-        out.notes.push_back(fmt::format("{}: the view of its camera {}{}", name, mc.name.empty() ? "0" : "\"" + mc.name + "\"",
-                                        model.cameras.size() > 1 ? fmt::format(" (of {})", model.cameras.size()) : ""));
+        const std::string camera = mc.name.empty() ? "0" : "\"" + mc.name + "\"";
+        out.notes.push_back(model.cameras.size() > 1 ? trf("{}: the view of its camera {} (of {})", name, camera, model.cameras.size())
+                                                     : trf("{}: the view of its camera {}", name, camera));
     } else {
         // Looking down −z from a little above, framing the model.
         doc["camera"] = {{"eye", {0.0, 0.25, 1.0}}, {"target", {0.0, 0.0, 0.0}}, {"fit", true}};
-        out.notes.push_back(fmt::format("{}: no camera in the file: one that frames the model (\"camera\": {{\"fit\": true}})", name));
+        out.notes.push_back(trf("{}: no camera in the file: one that frames the model (\"camera\": {{\"fit\": true}})", name));
     }
     nlohmann::ordered_json lights = nlohmann::ordered_json::array();
     for (const Light& l : model.lights) lights.push_back(lightJson(l));
@@ -930,11 +933,12 @@ ModelScene modelScene(const std::string& path, ShapeCache* cache) {
         // A key light over the viewer's right shoulder, travelling into the scene.
         lights.push_back({{"type", "directional"}, {"direction", {-0.4, -0.5, -1.0}}, {"ia", {0.0, 0.0, 0.0}},
                           {"id", {1.0, 1.0, 1.0}}, {"is", {1.0, 1.0, 1.0}}});
-        out.notes.push_back(fmt::format("{}: no lights in the file: a white directional light from over the viewer's right shoulder",
+        out.notes.push_back(trf("{}: no lights in the file: a white directional light from over the viewer's right shoulder",
                                         name));
     } else {
-        out.notes.push_back(fmt::format("{}: its {} light{} (KHR_lights_punctual; docs/models.md gives the mapping)", name,
-                                        lights.size(), lights.size() == 1 ? "" : "s"));
+        out.notes.push_back(trnf("{}: its {} light (KHR_lights_punctual; docs/models.md gives the mapping)",
+                                 "{}: its {} lights (KHR_lights_punctual; docs/models.md gives the mapping)", lights.size(), name,
+                                 lights.size()));
     }
     doc["lights"] = lights;
     // Texels are decoded to linear light; written out linearly (GL's default framebuffer, the
@@ -942,7 +946,7 @@ ModelScene modelScene(const std::string& path, ShapeCache* cache) {
     // sRGB-encoded, as model viewers show it.
     if (std::any_of(model.parts.begin(), model.parts.end(), [](const ModelPart& part) { return part.texture != nullptr; })) {
         doc["render"] = {{"encoding", "srgb"}};
-        out.notes.push_back(fmt::format("{}: textured: the output is sRGB-encoded (render.encoding \"srgb\"; texels are "
+        out.notes.push_back(trf("{}: textured: the output is sRGB-encoded (render.encoding \"srgb\"; texels are "
                                         "linear light, docs/textures.md)", name));
     }
     nlohmann::ordered_json object = {{"shape", "mesh"}, {"file", name}};
@@ -993,17 +997,17 @@ Scene loadSceneFile(const std::string& path, std::span<const SceneOverride> over
     }
     std::error_code ec;
     const fs::file_status st = fs::status(path, ec);
-    if (fs::is_directory(st)) throw InputError(fmt::format("{}: is a directory, not a scene file", path));
+    if (fs::is_directory(st)) throw InputError(trf("{}: is a directory, not a scene file", path));
     if (fs::exists(st) && !fs::is_regular_file(st))
-        throw InputError(fmt::format("{}: is not a regular file (a device or a FIFO?); a scene is read from a file", path));
+        throw InputError(trf("{}: is not a regular file (a device or a FIFO?); a scene is read from a file", path));
     if (fs::exists(st) && fs::file_size(path, ec) > kMaxSceneFileBytes)
-        throw InputError(fmt::format("{}: {} bytes is larger than a scene file may be ({} MiB)", path, fs::file_size(path, ec),
+        throw InputError(trf("{}: {} bytes is larger than a scene file may be ({} MiB)", path, fs::file_size(path, ec),
                                      kMaxSceneFileBytes >> 20));
     std::ifstream in(path, std::ios::binary);
-    if (!in) throw InputError(fmt::format("{}: cannot open the scene file: {}", path, std::strerror(errno)));
+    if (!in) throw InputError(trf("{}: cannot open the scene file: {}", path, systemError(errno)));
     std::stringstream ss;
     ss << in.rdbuf();
-    if (in.bad()) throw InputError(fmt::format("{}: cannot read the scene file", path));
+    if (in.bad()) throw InputError(trf("{}: cannot read the scene file", path));
     const std::filesystem::path p(path);
     return parseScene(ss.str(), path, p.has_parent_path() ? p.parent_path().string() : ".", overrides);
 }

@@ -19,6 +19,7 @@
 
 #include <shadelab/error.h>
 
+#include "util/i18n_format.h"
 #include "util/parse_number.h"
 
 namespace shadelab {
@@ -52,14 +53,14 @@ struct Welder {
 };
 
 [[noreturn]] void fail(const std::string& name, std::size_t line, const std::string& what) {
-    throw InputError(fmt::format("mesh file '{}' line {}: {}", name, line, what));
+    throw InputError(trf("mesh file '{}' line {}: {}", name, line, what));
 }
 
 void checkFinite(const std::string& name, std::size_t where, const char* unit, Vec3 p) {
     for (int i = 0; i < 3; ++i)
         if (!std::isfinite(p[i]) || std::abs(p[i]) > 1e9f)
-            throw InputError(fmt::format("mesh file '{}' {} {}: expected a vertex of finite numbers within ±1e9, got ({}, {}, {})",
-                                         name, unit, where, p.x, p.y, p.z));
+            throw InputError(trf("mesh file '{}' {} {}: expected a vertex of finite numbers within ±1e9, got ({}, {}, {})",
+                                         name, tr(unit), where, p.x, p.y, p.z));
 }
 
 Model binaryStl(std::string_view b, std::uint32_t count, const std::string& name) {
@@ -68,7 +69,7 @@ Model binaryStl(std::string_view b, std::uint32_t count, const std::string& name
     ModelPart part;
     Welder weld{part.mesh};
     if (count > kMaxModelTriangles)
-        throw InputError(fmt::format("mesh file '{}': {} triangles, more than the {} one model may have", name, count,
+        throw InputError(trf("mesh file '{}': {} triangles, more than the {} one model may have", name, count,
                                      kMaxModelTriangles));
     for (std::uint32_t t = 0; t < count; ++t) {
         const char* rec = b.data() + 84 + 50 * static_cast<std::size_t>(t);
@@ -77,12 +78,12 @@ Model binaryStl(std::string_view b, std::uint32_t count, const std::string& name
             float xyz[3];
             std::memcpy(xyz, rec + 12 + 12 * k, 12);  // little endian, as the format says
             const Vec3 p(xyz[0], xyz[1], xyz[2]);
-            checkFinite(name, t, "triangle", p);
+            checkFinite(name, t, N_("triangle"), p);
             c[k] = weld.vertex(p);
         }
         part.mesh.addFace({c[0], c[1], c[2]});
     }
-    if (part.mesh.faceCount() == 0) throw InputError(fmt::format("mesh file '{}' has no triangles", name));
+    if (part.mesh.faceCount() == 0) throw InputError(trf("mesh file '{}' has no triangles", name));
     model.parts.push_back(std::move(part));
     return model;
 }
@@ -106,39 +107,39 @@ Model asciiStl(std::string_view b, const std::string& name) {
         const std::string_view w = word();
         float v = 0.0f;
         if (!detail::parseNumber(w, v) || !std::isfinite(v) || std::abs(v) > 1e9f)
-            fail(name, line, fmt::format("{}: expected a finite number within ±1e9, got '{}'", what, w.substr(0, 40)));
+            fail(name, line, trf("{}: expected a finite number within ±1e9, got '{}'", what, w.substr(0, 40)));
         return v;
     };
     auto restOfLine = [&] {
         while (pos < b.size() && b[pos] != '\n') ++pos;
     };
-    if (word() != "solid") fail(name, line, "expected an STL file ('solid' first, or a binary file of 84 + 50 × count bytes)");
+    if (word() != "solid") fail(name, line, tr("expected an STL file ('solid' first, or a binary file of 84 + 50 × count bytes)"));
     restOfLine();  // the solid's name
     std::vector<std::uint32_t> corners;
     std::size_t triangles = 0;
     for (;;) {
         const std::string_view w = word();
-        if (w.empty()) fail(name, line, "the file ends before 'endsolid'");
+        if (w.empty()) fail(name, line, tr("the file ends before 'endsolid'"));
         if (w == "endsolid") break;
-        if (w != "facet") fail(name, line, fmt::format("expected 'facet' or 'endsolid', got '{}'", w.substr(0, 40)));
-        if (word() != "normal") fail(name, line, "expected 'facet normal nx ny nz'");
+        if (w != "facet") fail(name, line, trf("expected 'facet' or 'endsolid', got '{}'", w.substr(0, 40)));
+        if (word() != "normal") fail(name, line, tr("expected 'facet normal nx ny nz'"));
         for (int i = 0; i < 3; ++i) number("facet normal");
-        if (word() != "outer" || word() != "loop") fail(name, line, "expected 'outer loop'");
+        if (word() != "outer" || word() != "loop") fail(name, line, tr("expected 'outer loop'"));
         corners.clear();
         for (std::string_view v = word(); v != "endloop"; v = word()) {
-            if (v != "vertex") fail(name, line, fmt::format("expected 'vertex x y z' or 'endloop', got '{}'", v.substr(0, 40)));
+            if (v != "vertex") fail(name, line, trf("expected 'vertex x y z' or 'endloop', got '{}'", v.substr(0, 40)));
             const float x = number("vertex"), y = number("vertex"), z = number("vertex");
-            if (corners.size() >= 65536) fail(name, line, "a facet of more than 65,536 vertices");
+            if (corners.size() >= 65536) fail(name, line, tr("a facet of more than 65,536 vertices"));
             corners.push_back(weld.vertex(Vec3(x, y, z)));
         }
-        if (word() != "endfacet") fail(name, line, "expected 'endfacet'");
-        if (corners.size() < 3) fail(name, line, fmt::format("a facet of {} vertices (at least 3)", corners.size()));
+        if (word() != "endfacet") fail(name, line, tr("expected 'endfacet'"));
+        if (corners.size() < 3) fail(name, line, trf("a facet of {} vertices (at least 3)", corners.size()));
         triangles += corners.size() - 2;
         if (triangles > kMaxModelTriangles)
-            fail(name, line, fmt::format("more than {} triangles (the limit for one model)", kMaxModelTriangles));
+            fail(name, line, trf("more than {} triangles (the limit for one model)", kMaxModelTriangles));
         part.mesh.addFace(corners);
     }
-    if (part.mesh.faceCount() == 0) throw InputError(fmt::format("mesh file '{}' has no facets", name));
+    if (part.mesh.faceCount() == 0) throw InputError(trf("mesh file '{}' has no facets", name));
     model.parts.push_back(std::move(part));
     return model;
 }
@@ -155,7 +156,7 @@ Model parseStl(const std::string& bytes, const std::string& name) {
     std::size_t i = 0;
     while (i < b.size() && std::isspace(static_cast<unsigned char>(b[i]))) ++i;
     if (b.substr(i, 5) == "solid") return asciiStl(b, name);
-    throw InputError(fmt::format("mesh file '{}': not an STL file: neither ASCII ('solid …') nor binary (84 + 50 × count bytes; "
+    throw InputError(trf("mesh file '{}': not an STL file: neither ASCII ('solid …') nor binary (84 + 50 × count bytes; "
                                  "this file has {} bytes)",
                                  name, b.size()));
 }

@@ -32,6 +32,8 @@
 #include <shadelab/error.h>
 #include <shadelab/model.h>
 
+#include "util/i18n_format.h"
+
 namespace shadelab {
 
 namespace {
@@ -44,7 +46,7 @@ std::string lower(std::string s) {
 void checkSize(const std::string& name, unsigned long long w, unsigned long long h) {
     if (w == 0 || h == 0 || w > static_cast<unsigned long long>(kMaxTextureSide) || h > static_cast<unsigned long long>(kMaxTextureSide) ||
         w * h > kMaxTextureTexels)
-        throw InputError(fmt::format("texture '{}': {}×{} is outside the limits (sides 1..{}, at most {} texels)", name, w, h,
+        throw InputError(trf("texture '{}': {}×{} is outside the limits (sides 1..{}, at most {} texels)", name, w, h,
                                      kMaxTextureSide, kMaxTextureTexels));
 }
 
@@ -53,15 +55,15 @@ std::shared_ptr<Texture> decodePng(const std::string& bytes, const std::string& 
     int w = 0, h = 0, n = 0;
     const auto* data = reinterpret_cast<const stbi_uc*>(bytes.data());
     const int size = static_cast<int>(std::min<std::size_t>(bytes.size(), std::numeric_limits<int>::max()));
-    if (!stbi_info_from_memory(data, size, &w, &h, &n)) throw InputError(fmt::format("texture '{}': cannot read the PNG: {}", name, stbi_failure_reason()));
+    if (!stbi_info_from_memory(data, size, &w, &h, &n)) throw InputError(trf("texture '{}': cannot read the PNG: {}", name, stbi_failure_reason()));
     checkSize(name, static_cast<unsigned>(w), static_cast<unsigned>(h));
     std::unique_ptr<stbi_uc, void (*)(void*)> pixels(stbi_load_from_memory(data, size, &w, &h, &n, 4), stbi_image_free);
-    if (!pixels) throw InputError(fmt::format("texture '{}': cannot decode the PNG: {}", name, stbi_failure_reason()));
+    if (!pixels) throw InputError(trf("texture '{}': cannot decode the PNG: {}", name, stbi_failure_reason()));
     return makeTexture(name, w, h, 4, pixels.get(), srgb);
 }
 
 std::shared_ptr<Texture> decodeJpeg(const std::string&, const std::string& name, bool) {
-    throw InputError(fmt::format("texture '{}': JPEG textures are not read in the browser build (convert it to PNG)", name));
+    throw InputError(trf("texture '{}': JPEG textures are not read in the browser build (convert it to PNG)", name));
 }
 #else
 std::shared_ptr<Texture> decodePng(const std::string& bytes, const std::string& name, bool srgb) {
@@ -69,7 +71,7 @@ std::shared_ptr<Texture> decodePng(const std::string& bytes, const std::string& 
     std::memset(&img, 0, sizeof img);
     img.version = PNG_IMAGE_VERSION;
     if (!png_image_begin_read_from_memory(&img, bytes.data(), bytes.size()))
-        throw InputError(fmt::format("texture '{}': cannot read the PNG: {}", name, img.message));
+        throw InputError(trf("texture '{}': cannot read the PNG: {}", name, img.message));
     struct Free {
         png_image* p;
         ~Free() { png_image_free(p); }
@@ -78,7 +80,7 @@ std::shared_ptr<Texture> decodePng(const std::string& bytes, const std::string& 
     img.format = PNG_FORMAT_RGBA;  // 8-bit sRGB; the alpha channel is not used
     std::vector<std::uint8_t> pixels(PNG_IMAGE_SIZE(img));
     if (!png_image_finish_read(&img, nullptr, pixels.data(), 0, nullptr))
-        throw InputError(fmt::format("texture '{}': cannot decode the PNG: {}", name, img.message));
+        throw InputError(trf("texture '{}': cannot decode the PNG: {}", name, img.message));
     return makeTexture(name, static_cast<int>(img.width), static_cast<int>(img.height), 4, pixels.data(), srgb);
 }
 
@@ -150,7 +152,7 @@ std::shared_ptr<Texture> decodeJpeg(const std::string& bytes, const std::string&
     char message[JMSG_LENGTH_MAX] = "";
     const JpegResult r = decodeJpegRgb(reinterpret_cast<const unsigned char*>(bytes.data()), bytes.size(), w, h, pixels, message);
     if (r == JpegResult::TooLarge) checkSize(name, static_cast<unsigned>(w), static_cast<unsigned>(h));
-    if (r != JpegResult::Ok) throw InputError(fmt::format("texture '{}': cannot decode the JPEG: {}", name, message));
+    if (r != JpegResult::Ok) throw InputError(trf("texture '{}': cannot decode the JPEG: {}", name, message));
     std::unique_ptr<unsigned char, void (*)(void*)> hold(pixels, std::free);
     return makeTexture(name, w, h, 3, pixels, srgb);
 }
@@ -163,11 +165,11 @@ std::shared_ptr<Texture> decodeTexture(const std::string& bytes, const std::stri
     const auto* b = reinterpret_cast<const unsigned char*>(bytes.data());
     if (bytes.size() >= 8 && std::memcmp(b, "\x89PNG\r\n\x1a\n", 8) == 0) return decodePng(bytes, name, srgb);
     if (bytes.size() >= 3 && b[0] == 0xFF && b[1] == 0xD8 && b[2] == 0xFF) return decodeJpeg(bytes, name, srgb);
-    throw InputError(fmt::format("texture '{}': not a PNG or JPEG image (shadelab reads those two; convert others)", name));
+    throw InputError(trf("texture '{}': not a PNG or JPEG image (shadelab reads those two; convert others)", name));
 }
 
 std::shared_ptr<Texture> loadTexture(const std::string& path, bool srgb) {
-    return decodeTexture(readModelBytes(path, "texture"), path, srgb);
+    return decodeTexture(readModelBytes(path, NC_("file kind", "texture")), path, srgb);
 }
 
 bool isImageFile(const std::string& path) {

@@ -5,6 +5,8 @@
 #include <shadelab/error.h>
 #include <shadelab/pathtrace.h>
 
+#include "util/i18n_format.h"
+
 namespace shadelab {
 
 namespace {
@@ -75,32 +77,32 @@ std::unique_ptr<Renderer> makeRenderer(std::string_view backend, const RenderOpt
 #ifdef SHADELAB_WITH_GL
     if (backend == "gl") return makeGlslRenderer(options);
 #ifdef __EMSCRIPTEN__
-    if (backend == "gl-fixed") throw IoError("backend 'gl-fixed' needs desktop OpenGL's fixed-function pipeline, which WebGL does not have");
+    if (backend == "gl-fixed") throw IoError(tr("backend 'gl-fixed' needs desktop OpenGL's fixed-function pipeline, which WebGL does not have"));
 #else
     if (backend == "gl-fixed") return makeFixedRenderer(options);
 #endif
 #else
     if (backend == "gl" || backend == "gl-fixed")
-        throw IoError(fmt::format("backend '{}' is not in this build (built without libepoxy); use --backend cpu", backend));
+        throw IoError(trf("backend '{}' is not in this build (built without libepoxy); use --backend cpu", backend));
 #endif
-    throw InputError(fmt::format("unknown backend '{}'; expected cpu, gl, gl-fixed or pathtrace", backend));
+    throw InputError(trf("unknown backend '{}'; expected cpu, gl, gl-fixed or pathtrace", backend));
 }
 
 void checkFixedFunction(const Scene& scene) {
     auto lacks = [](const std::string& what) {
-        throw InputError("--backend gl-fixed: fixed-function GL has no " + what);
+        throw InputError(trf("--backend gl-fixed: fixed-function GL has no {}", what));
     };
-    if (scene.render.encoding == Encoding::Srgb) lacks("sRGB output encoding (use render.encoding \"linear\")");
-    if (scene.render.shadows) lacks("shadows (render.shadows: use --backend cpu)");
+    if (scene.render.encoding == Encoding::Srgb) lacks(tr("sRGB output encoding (use render.encoding \"linear\")"));
+    if (scene.render.shadows) lacks(tr("shadows (render.shadows: use --backend cpu)"));
     std::size_t lights = 0;
     for (const Light& l : scene.lights) {
         if (const auto* a = std::get_if<AreaLight>(&l)) lights += static_cast<std::size_t>(a->samplesU * a->samplesV);
         else ++lights;
         if (const auto* s = std::get_if<SpotLight>(&l); s && s->exponent > 128.0f)
-            lacks(fmt::format("spot exponent above 128 (GL_SPOT_EXPONENT is in [0, 128]; the scene has {})", s->exponent));
+            lacks(trf("spot exponent above 128 (GL_SPOT_EXPONENT is in [0, 128]; the scene has {})", s->exponent));
     }
     if (lights > 8)
-        lacks(fmt::format("more than 8 lights (GL_MAX_LIGHTS is 8; the scene has {}, area lights counting as their samples)",
+        lacks(trf("more than 8 lights (GL_MAX_LIGHTS is 8; the scene has {}, area lights counting as their samples)",
                           lights));
     for (std::size_t i = 0; i < scene.objects.size(); ++i) {
         const Object& o = scene.objects[i];
@@ -108,18 +110,18 @@ void checkFixedFunction(const Scene& scene) {
         const ReflectionModel model = o.reflection.value_or(scene.render.reflection);
         const std::string who = fmt::format(" (objects.{})", i);
         if (o.texture && o.mesh.uvs.size() == o.mesh.positions.size())
-            lacks("per-pixel Kd from a texture: GL_MODULATE would scale the whole lit colour, ambient and emission too"
-                  " (use --backend gl or cpu)" + who);
+            lacks(tr("per-pixel Kd from a texture: GL_MODULATE would scale the whole lit colour, ambient and emission too"
+                     " (use --backend gl or cpu)") + who);
         if (shading == ShadingMode::Phong)
-            lacks("Phong shading: it lights vertices only (use --shading gouraud or flat)" + who);
+            lacks(tr("Phong shading: it lights vertices only (use --shading gouraud or flat)") + who);
         if (shading == ShadingMode::Flat && scene.render.flatSource == FlatSource::Centroid)
-            lacks("centroid flat shading: glShadeModel(GL_FLAT) takes the provoking vertex's colour "
-                  "(set render.flat_source to \"provoking\")" + who);
+            lacks(tr("centroid flat shading: glShadeModel(GL_FLAT) takes the provoking vertex's colour "
+                     "(set render.flat_source to \"provoking\")") + who);
         if (model != ReflectionModel::BlinnPhong && model != ReflectionModel::Lambert)
-            lacks(fmt::format("'{}' reflection: its specular term is Blinn's (use blinn-phong or lambert){}",
+            lacks(trf("'{}' reflection: its specular term is Blinn's (use blinn-phong or lambert){}",
                               toString(model), who));
         if (model == ReflectionModel::BlinnPhong && o.material.shininess > 128.0f)
-            lacks(fmt::format("shininess above 128 (GL_SHININESS is in [0, 128]; objects.{} has {})", i, o.material.shininess));
+            lacks(trf("shininess above 128 (GL_SHININESS is in [0, 128]; objects.{} has {})", i, o.material.shininess));
     }
 }
 

@@ -4,6 +4,7 @@
 #include "render/frame.h"
 
 #include "raster/setup_impl.h"
+#include "util/i18n_text.h"
 
 #include <chrono>
 #include <cstdio>
@@ -118,10 +119,12 @@ void checkFrameMemory(const Scene& scene) {
     {
         char gib[32];
         std::snprintf(gib, sizeof gib, "%.1f", static_cast<double>(bytes) / (1ull << 30));
-        throw InputError("the render would need about " + std::string(gib) + " GiB of frame memory (" + std::to_string(triangles) +
-                         " triangles, " + std::to_string(vertices) + " vertices, " + std::to_string(scene.image.width) + "×" +
-                         std::to_string(scene.image.height) + " pixels" + (shadows ? ", shadows" : "") + "); the limit is " +
-                         std::to_string(kMaxRenderBytes >> 30) + " GiB");
+        throw InputError(fillFields(shadows ? i18n::tr("the render would need about {} GiB of frame memory ({} triangles, {} vertices, "
+                                                       "{}×{} pixels, shadows); the limit is {} GiB")
+                                            : i18n::tr("the render would need about {} GiB of frame memory ({} triangles, {} vertices, "
+                                                       "{}×{} pixels); the limit is {} GiB"),
+                                    {gib, std::to_string(triangles), std::to_string(vertices), std::to_string(scene.image.width),
+                                     std::to_string(scene.image.height), std::to_string(kMaxRenderBytes >> 30)}));
     }
 }
 

@@ -6,6 +6,8 @@
 
 #include <shadelab/error.h>
 
+#include "util/i18n_text.h"
+
 #if SHADELAB_WITH_EMBREE
 #include <embree3/rtcore.h>
 
@@ -37,7 +39,8 @@ namespace {
 
 void check(RTCDevice device, const char* what) {
     const RTCError e = rtcGetDeviceError(device);
-    if (e != RTC_ERROR_NONE) throw IoError(std::string("Embree: ") + what + " failed (error " + std::to_string(static_cast<int>(e)) + ")");
+    if (e != RTC_ERROR_NONE)
+        throw IoError(fillFields(i18n::tr("Embree: {} failed (error {})"), {i18n::tr(what), std::to_string(static_cast<int>(e))}));
 }
 
 RTCRay segmentRay(Vec3 from, Vec3 dir, float tnear, float tfar) {
@@ -78,7 +81,7 @@ RTCGeometry triangleGeometry(RTCDevice device, const ObjectGeometry& o) {
 
 OcclusionScene::OcclusionScene(const Scene& s) : impl_(std::make_unique<Impl>()) {
     impl_->device = rtcNewDevice(nullptr);
-    if (!impl_->device) throw IoError("Embree: no device (rtcNewDevice failed)");
+    if (!impl_->device) throw IoError(i18n::tr("Embree: no device (rtcNewDevice failed)"));
     impl_->scene = rtcNewScene(impl_->device);
     rtcSetSceneFlags(impl_->scene, RTC_SCENE_FLAG_ROBUST);  // watertight: no ray slips between two triangles
     Vec3 lo(std::numeric_limits<float>::max()), hi(-std::numeric_limits<float>::max());
@@ -138,11 +141,11 @@ OcclusionScene::OcclusionScene(const Scene& s) : impl_(std::make_unique<Impl>())
         RTCGeometry geom = triangleGeometry(impl_->device, g);
         rtcAttachGeometryByID(impl_->scene, geom, static_cast<unsigned>(i));
         rtcReleaseGeometry(geom);
-        check(impl_->device, "allocating geometry");
+        check(impl_->device, N_("allocating geometry"));
         triangles_ += tris;
     }
     rtcCommitScene(impl_->scene);
-    check(impl_->device, "building the BVH");
+    check(impl_->device, N_("building the BVH"));
     impl_->nonEmpty = nonEmpty;
     extent_ = lo.x <= hi.x ? glm::length(hi - lo) : 1.0f;
     if (!(extent_ > 0.0f) || !std::isfinite(extent_)) extent_ = 1.0f;
@@ -259,7 +262,7 @@ namespace shadelab {
 struct OcclusionScene::Impl {};
 
 OcclusionScene::OcclusionScene(const Scene&) {
-    throw IoError("this build has no Embree (SHADELAB_WITH_EMBREE=OFF): no shadows (render.shadows) and no path tracer");
+    throw IoError(i18n::tr("this build has no Embree (SHADELAB_WITH_EMBREE=OFF): no shadows (render.shadows) and no path tracer"));
 }
 OcclusionScene::~OcclusionScene() = default;
 bool OcclusionScene::occluded(Vec3, Vec3) const { return false; }

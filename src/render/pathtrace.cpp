@@ -15,6 +15,7 @@
 #include <shadelab/render.h>
 
 #include "util/parallel.h"
+#include "util/i18n_text.h"
 
 namespace shadelab {
 
@@ -309,8 +310,10 @@ Image encodeImage(const LinearImage& image, Encoding encoding) {
 }
 
 LinearImage pathTrace(const Scene& scene, const PathTraceSettings& settings, PathTraceStats* stats) {
-    if (settings.samples < 1) throw InputError("--samples must be at least 1 (got " + std::to_string(settings.samples) + ")");
-    if (settings.maxDepth < 1) throw InputError("--max-depth must be at least 1 (got " + std::to_string(settings.maxDepth) + ")");
+    if (settings.samples < 1)
+        throw InputError(fillFields(i18n::tr("--samples must be at least 1 (got {})"), {std::to_string(settings.samples)}));
+    if (settings.maxDepth < 1)
+        throw InputError(fillFields(i18n::tr("--max-depth must be at least 1 (got {})"), {std::to_string(settings.maxDepth)}));
     using Clock = std::chrono::steady_clock;
     const auto t0 = Clock::now();
     const Tracer tracer(scene, settings);

@@ -6,6 +6,7 @@
 #include <cmath>
 
 #include "render/frame.h"
+#include "util/i18n_text.h"
 
 namespace shadelab {
 
@@ -24,10 +25,10 @@ Evaluation evaluate(const detail::FrameData& f, const detail::KernelTable& k, co
 
 ProbeResult probePixel(const Scene& scene, int x, int y, std::string_view simd) {
     if (x < 0 || y < 0 || x >= scene.image.width || y >= scene.image.height)
-        throw InputError("--pixel " + std::to_string(x) + "," + std::to_string(y) + " is outside the " +
-                         std::to_string(scene.image.width) + "×" + std::to_string(scene.image.height) + " image (x in 0.." +
-                         std::to_string(scene.image.width - 1) + ", y in 0.." + std::to_string(scene.image.height - 1) +
-                         ", row 0 at the top)");
+        throw InputError(fillFields(i18n::tr("--pixel {},{} is outside the {}×{} image (x in 0..{}, y in 0..{}, row 0 at the top)"),
+                                    {std::to_string(x), std::to_string(y), std::to_string(scene.image.width),
+                                     std::to_string(scene.image.height), std::to_string(scene.image.width - 1),
+                                     std::to_string(scene.image.height - 1)}));
     // The frame as the renderer builds it.
     const detail::KernelTable& k = detail::kernelsFor(simd);
     RenderOptions options;

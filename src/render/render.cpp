@@ -8,6 +8,7 @@
 #include <shadelab/error.h>
 
 #include "render/frame.h"
+#include "util/i18n_text.h"
 
 namespace shadelab {
 
@@ -41,7 +42,7 @@ const KernelTable& kernelsFor(std::string_view simd) {
         if (simd == k->name) return *k;
     std::string choices = "auto, off";
     for (const KernelTable* k : tables) choices += std::string(", ") + k->name;
-    throw InputError("--simd " + std::string(simd) + ": not a SIMD target of this build and CPU; expected one of " + choices);
+    throw InputError(fillFields(i18n::tr("--simd {}: not a SIMD target of this build and CPU; expected one of {}"), {simd, choices}));
 }
 
 }  // namespace detail

@@ -9,6 +9,8 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <regex>
+#include <set>
 #include <sstream>
 #include <tuple>
 #include <sys/wait.h>
@@ -24,9 +26,12 @@ namespace {
 
 using shadelab::test::RunResult;
 
-// Runs the binary with `args` (and `env`, "NAME=value " assignments, before it).
+// Runs the binary with `args` (and `env`, "NAME=value " assignments, before it), in English
+// unless `env` or `args` name another language: the expectations here are the English messages,
+// whatever the locale of the machine that runs them.
 RunResult run(const std::string& args, const std::string& env = "") {
-    return shadelab::test::runCommand(env + std::string(SHADELAB_BINARY) + " " + args);
+    return shadelab::test::runCommand("env -u LANGUAGE -u LC_ALL -u LC_MESSAGES LANG=C.UTF-8 " + env + std::string(SHADELAB_BINARY) +
+                                      " " + args);
 }
 
 class Cli : public ::testing::Test {
@@ -571,4 +576,214 @@ TEST_F(Cli, AGalleryWarnsAboutItsPanelsScenes) {
     const RunResult quiet = run("gallery --scenes " + path("mine") + " -o " + path("out3") + " --no-warnings");
     EXPECT_EQ(quiet.code, 0);
     EXPECT_EQ(quiet.out.find("warning"), std::string::npos) << quiet.out;
+}
+
+// ---- Korean (docs/i18n.md): --language ko, or LANG=ko_KR.UTF-8 as gettext reads it ----
+
+namespace {
+
+// Whether the UTF-8 text has a Hangul syllable (U+AC00–U+D7A3).
+bool hasHangul(const std::string& s) {
+    for (std::size_t i = 0; i + 2 < s.size(); ++i) {
+        const auto c0 = static_cast<unsigned char>(s[i]), c1 = static_cast<unsigned char>(s[i + 1]),
+                   c2 = static_cast<unsigned char>(s[i + 2]);
+        if ((c0 & 0xF0) != 0xE0 || (c1 & 0xC0) != 0x80 || (c2 & 0xC0) != 0x80) continue;
+        const unsigned cp = ((c0 & 0x0Fu) << 12) | ((c1 & 0x3Fu) << 6) | (c2 & 0x3Fu);
+        if (cp >= 0xAC00 && cp <= 0xD7A3) return true;
+    }
+    return false;
+}
+
+// The runs of three or more English words in a Korean text: an English sentence left in it. Not
+// words here: a line that is a command ("  shadelab render …"), anything in backquotes or braces,
+// option names (-o, --set), file names and paths, keys (with '.', '_', '=', '/' or digits),
+// acronyms and symbols (TEXT, PNG, N·L), and the values the command line and the scene file take
+// as they are spelled (phong, gouraud, cpu, pathtrace, …: `values`).
+std::vector<std::string> englishRuns(const std::string& text) {
+    static const std::set<std::string> values{
+        // --backend, --simd, --language, the scene's enums and shapes (shadelab/names.h), the bench's keys
+        "cpu", "gl", "gl-fixed", "pathtrace", "auto", "off", "scalar", "en", "ko", "flat", "gouraud", "phong", "lambert", "blinn-phong",
+        "cook-torrance", "oren-nayar", "provoking", "centroid", "beckmann", "ggx", "smith", "linear", "srgb", "local", "infinite",
+        "point", "directional", "spot", "area", "sphere", "icosphere", "cube", "plane", "cylinder", "cone", "torus", "teapot", "mesh",
+        "backend", "threads", "width", "height", "triangles", "rasterized", "frames", "scene", "samples", "rays", "true", "false",
+        "null", "obj", "gltf", "glb", "ply", "stl", "llvmpipe", "glbench", "shadebench", "malloc", "libpng", "libjpeg", "shadelab"};
+    std::vector<std::string> runs;
+    std::istringstream lines(text);
+    for (std::string line; std::getline(lines, line);) {
+        const std::size_t start = line.find_first_not_of(' ');
+        if (start == std::string::npos || line.compare(start, 9, "shadelab ") == 0) continue;
+        line = std::regex_replace(line, std::regex("`[^`]*`|\\{[^}]*\\}"), " ");
+        std::istringstream words(line);
+        std::vector<std::string> run;
+        auto flush = [&] {
+            if (run.size() >= 3) {
+                std::string r;
+                for (const auto& w : run) r += (r.empty() ? "" : " ") + w;
+                runs.push_back(r + "   [in: " + line + "]");
+            }
+            run.clear();
+        };
+        for (std::string w; words >> w;) {
+            const std::string bare = std::regex_replace(w, std::regex("^[(\\[\"']+|[)\\]\"',.;:!?]+$"), "");
+            const bool english = std::regex_match(bare, std::regex("[A-Za-z][a-z]+(-[a-z]+)*('s)?")) && !values.count(bare);
+            if (english) run.push_back(bare);
+            else flush();
+        }
+        flush();
+    }
+    return runs;
+}
+
+std::string joined(const std::vector<std::string>& lines) {
+    std::string out;
+    for (const auto& l : lines) out += l + "\n";
+    return out;
+}
+
+// The numbers of a text, in order of size (the Korean transcript says them in another order where
+// Korean puts the words round them in another order).
+std::vector<std::string> numbers(const std::string& text) {
+    std::vector<std::string> out;
+    const std::regex number("-?[0-9]+(\\.[0-9]+)?");
+    for (std::sregex_iterator m(text.begin(), text.end(), number), end; m != end; ++m) out.push_back(m->str());
+    std::sort(out.begin(), out.end());
+    return out;
+}
+
+const char* kOnlyLang = "LANG=ko_KR.UTF-8 ";  // run() unsets LANGUAGE, LC_ALL and LC_MESSAGES
+
+}  // namespace
+
+// LANG=ko_KR.UTF-8 alone (whether or not this machine has generated that locale) and --language ko
+// speak Korean; --language en speaks English whatever LANG says; so does an unknown language.
+TEST_F(Cli, TheLanguageComesFromLangOrTheOption) {
+    const RunResult byLang = run("info", kOnlyLang);
+    EXPECT_EQ(byLang.code, 0) << byLang.out;
+    EXPECT_THAT(byLang.out, HasSubstr("렌더러:"));
+    EXPECT_THAT(byLang.out, Not(HasSubstr("backends:")));
+    const RunResult byOption = run("info --language ko");
+    EXPECT_THAT(byOption.out, HasSubstr("렌더러:"));
+    const RunResult english = run("info --language en", kOnlyLang);
+    EXPECT_EQ(english.code, 0);
+    EXPECT_THAT(english.out, HasSubstr("backends:"));
+    EXPECT_FALSE(hasHangul(english.out)) << english.out;
+    const RunResult list = run("info", "LANGUAGE=fr:ko LANG=C.UTF-8 ");  // the first language shadelab knows
+    EXPECT_THAT(list.out, HasSubstr("렌더러:"));
+    const RunResult french = run("info", "LANG=fr_FR.UTF-8 ");
+    EXPECT_THAT(french.out, HasSubstr("backends:"));
+    const RunResult bad = run("info --language fr");
+    EXPECT_EQ(bad.code, 2);
+    EXPECT_THAT(bad.out, HasSubstr("--language: fr not in {en,ko}"));
+}
+
+// A bad scene in Korean: exit 2, one line that starts with the file:line:column and the key path
+// as in English, the rest Korean, and nothing written.
+TEST_F(Cli, AKoreanErrorIsLocatedFirstAndWritesNothing) {
+    struct Case {
+        const char* scene;
+        const char* args;
+        const char* english;  // the English message's location and key path
+        const char* korean;   // the words after it
+    };
+    for (const Case& c : {Case{"{\"camera\": {\"fovy\": 40}}", "", "bad.json:1:13: camera.fovy: ", "알 수 없는 키 \"fovy\"입니다"},
+                          Case{"{\"image\": {\"width\": 32,,}}", "", "bad.json:1:24: ", "올바르지 않은 JSON: 구문 오류"},
+                          Case{"{\"lights\": [{\"type\": \"spot\", \"cutoff\": 120}]}", "", "bad.json:1:40: lights.0.cutoff: ",
+                               "[0, 90] 범위의 숫자나 180이어야 하는데 120입니다"},
+                          Case{"{\"objects\": [{\"shape\": \"mesh\", \"file\": \"gone.obj\"}]}", "", "bad.json:1:", "열 수 없습니다"},
+                          Case{"{}", "--set render.shading=\"toon\"", "bad.json (--set render.shading): render.shading: ",
+                               "가운데 하나여야 하는데 문자열 \"toon\"입니다"}}) {
+        const std::string scene = write("bad.json", c.scene);
+        const std::string out = path("out.png");
+        for (const std::string& env : {std::string(kOnlyLang), std::string()}) {
+            const RunResult r = run("render " + scene + " -o " + out + " " + c.args + (env.empty() ? " --language ko" : ""), env);
+            EXPECT_EQ(r.code, 2) << r.out;
+            EXPECT_EQ(r.out.rfind("shadelab: " + path(c.english), 0), 0u) << r.out;
+            EXPECT_THAT(r.out, HasSubstr(c.korean));
+            EXPECT_EQ(std::count(r.out.begin(), r.out.end(), '\n'), 1) << r.out;
+            EXPECT_FALSE(fs::exists(out));
+        }
+    }
+    // The option errors too: one line, the option first, where the help is.
+    const RunResult option = run("render --shading toon x.json -o " + path("o.png"), kOnlyLang);
+    EXPECT_EQ(option.code, 2);
+    EXPECT_EQ(option.out, "shadelab: --shading: toon: {flat,gouraud,phong} 가운데 하나여야 합니다 (옵션 설명: shadelab render --help)\n");
+    const RunResult missing = run("render -o " + path("o.png"), kOnlyLang);
+    EXPECT_EQ(missing.code, 2);
+    EXPECT_EQ(missing.out, "shadelab: scene: 꼭 주어야 합니다 (옵션 설명: shadelab render --help)\n");
+    EXPECT_EQ(run("", kOnlyLang).code, 2);
+    EXPECT_TRUE(hasHangul(run("", kOnlyLang).out));
+    EXPECT_THAT(run("render x.json -o o.png extra", kOnlyLang).out, HasSubstr("받지 않는 인수: extra"));
+    EXPECT_THAT(run("probe x.json --pixel", kOnlyLang).out, HasSubstr("--pixel: 값 1개가 빠졌습니다"));
+    EXPECT_THAT(run("render x.json -o o.png --width 0", kOnlyLang).out, HasSubstr("--width: 값 0: 1부터 16384까지의 범위 밖입니다"));
+}
+
+// The probe of a known pixel (the spot of scenes/lights.json seen from the floor at the left) in
+// Korean: the chapter's words, and the very numbers of the English transcript.
+TEST_F(Cli, TheKoreanProbeSaysTheChaptersWordsWithTheSameNumbers) {
+    const std::string scene = std::string(SHADELAB_SOURCE_DIR) + "/scenes/lights.json";
+    for (const char* brief : {"", " --brief"}) {
+        const RunResult en = run("probe " + scene + " --pixel 120,200" + brief);
+        const RunResult ko = run("probe " + scene + " --pixel 120,200" + brief + " --language ko");
+        ASSERT_EQ(en.code, 0) << en.out;
+        ASSERT_EQ(ko.code, 0) << ko.out;
+        EXPECT_EQ(numbers(ko.out), numbers(en.out)) << ko.out;
+        for (const char* word : {"픽셀 (120, 200): 물체 0 (평면, 재질 floor)", "음영방법 퐁 셰이딩, 반사모델 퐁 반사모델", "광원 1 (스포트라이트)",
+                                 "원뿔 밖: 스포트라이트 축에서 66.3°, 차단각 28°", "8비트: (79, 68, 49)\n",
+                                 "이유: 대부분 광원 0의 확산광 항 (I의 93 %): N·L = 0.626\n"})
+            EXPECT_THAT(ko.out, HasSubstr(word)) << brief;
+        EXPECT_EQ(joined(englishRuns(ko.out)), "") << ko.out;
+    }
+    // The chapter's own example pixel, Korean from top to bottom.
+    const RunResult shading = run("probe " + std::string(SHADELAB_SOURCE_DIR) + "/scenes/shading.json --pixel 700,120 --language ko");
+    ASSERT_EQ(shading.code, 0) << shading.out;
+    for (const char* word : {"음영방법 퐁 셰이딩, 반사모델 퐁 반사모델", "정점의 법선벡터", "광원 0 (위치성 광원)", "8비트: (172, 209, 255)",
+                             "이유: 대부분 광원 0의 경면광 항 (I의 51 %): (R·V)^n = 0.589"})
+        EXPECT_THAT(shading.out, HasSubstr(word));
+    EXPECT_EQ(joined(englishRuns(shading.out)), "") << shading.out;
+    // --json: the same keys and numbers; its sentences in Korean.
+    const nlohmann::json je = nlohmann::json::parse(run("probe " + scene + " --pixel 120,200 --json").out);
+    const nlohmann::json jk = nlohmann::json::parse(run("probe " + scene + " --pixel 120,200 --json --language ko").out);
+    EXPECT_EQ(jk["dominant"]["text"], "대부분 광원 0의 확산광 항 (I의 93 %): N·L = 0.626");
+    EXPECT_EQ(jk["lights"][1]["terms"]["note"], "원뿔 밖: 스포트라이트 축에서 66.3°, 차단각 28° (f_spot = 0: 주변광도 확산광도 경면광도 없음)");
+    nlohmann::json words = je;
+    words["dominant"]["text"] = jk["dominant"]["text"];
+    for (std::size_t i = 0; i < je["lights"].size(); ++i)
+        if (je["lights"][i]["terms"].contains("note")) words["lights"][i]["terms"]["note"] = jk["lights"][i]["terms"]["note"];
+    EXPECT_EQ(jk, words) << "the Korean JSON differs from the English in more than its sentences";
+}
+
+// The warnings in Korean: located as in English, "경고:" for "warning:", the summary counted.
+TEST_F(Cli, KoreanWarningsAreLocated) {
+    const std::string scene = write("spot.json", R"({
+  "camera": {"eye": [0, 5, 6], "target": [0, 0, 0]},
+  "lights": [{"type": "spot", "position": [0, 4, 0], "direction": [0, -1, 0], "cutoff": 0.5}],
+  "objects": [{"shape": "plane", "size": 8, "subdivisions": 32, "material": "white_plastic"}]
+})");
+    const RunResult c = run("check " + scene, kOnlyLang);
+    EXPECT_EQ(c.code, 0);
+    EXPECT_THAT(c.out, HasSubstr("shadelab: " + scene + ":3:89: 경고: lights.0.cutoff: 원뿔 0.5°: 차단각의 단위는 도입니다"));
+    EXPECT_THAT(c.out, HasSubstr(scene + ": 경고 1개\n"));
+    const RunResult fatal = run("render " + scene + " -o " + path("c.png") + " --warnings-as-errors", kOnlyLang);
+    EXPECT_EQ(fatal.code, 2);
+    EXPECT_THAT(fatal.out, HasSubstr(scene + ": 위의 경고 1개와 --warnings-as-errors"));
+    EXPECT_FALSE(fs::exists(path("c.png")));
+    EXPECT_EQ(run("check " + scene + " --set lights.0.cutoff=28.6", kOnlyLang).out, scene + ": 경고 없음\n");
+}
+
+// Every command's --help in Korean, CLI11's words (Usage, OPTIONS, REQUIRED, the groups, the
+// checks' descriptions) included: no English sentence left in it.
+TEST_F(Cli, EveryHelpIsKorean) {
+    std::vector<std::string> commands{"", "render", "probe", "check", "bench", "info"};
+    if (run("gallery --help").code == 0) commands.push_back("gallery");
+    for (const std::string& c : commands) {
+        const RunResult r = run(c + (c.empty() ? "" : " ") + "--help", kOnlyLang);
+        EXPECT_EQ(r.code, 0) << c;
+        EXPECT_THAT(r.out, HasSubstr("사용법: shadelab")) << c;
+        EXPECT_THAT(r.out, HasSubstr("옵션:")) << c;
+        EXPECT_THAT(r.out, Not(HasSubstr("Usage"))) << c;
+        EXPECT_EQ(joined(englishRuns(r.out)), "") << "shadelab " << c << " --help:\n" << r.out;
+    }
+    // The columns line up by display width: a description starts in column 31 after a Korean type name.
+    const RunResult render = run("render --help --language ko");
+    EXPECT_THAT(render.out, HasSubstr("\n  --seed 부호 없는 정수       pathtrace: "));
 }

@@ -2,9 +2,12 @@
 // name or the environment asks for, the thread's language, lookups in and out of the catalogue.
 // What the catalogue says is checked against the sources by tests/i18n/check_catalogue.py.
 #include <algorithm>
+#include <cerrno>
 #include <cstdlib>
 #include <cstring>
+#include <ios>
 #include <string>
+#include <system_error>
 #include <optional>
 #include <thread>
 #include <vector>
@@ -14,6 +17,7 @@
 #include <shadelab/i18n.h>
 
 #include "util/i18n_format.h"
+#include "util/i18n_text.h"
 
 namespace shadelab {
 namespace {
@@ -157,6 +161,32 @@ TEST(I18n, ABrokenTranslationFallsBackToItsEnglish) {
     // the English of the msgid is formatted instead of throwing.
     EXPECT_EQ(detail::formatTranslated("{0} {2}", "{} then {}", 1, 2), "1 then 2");
     EXPECT_EQ(detail::formatTranslated("{1}, {0}", "{} then {}", 1, 2), "2, 1");  // reordered: fine
+}
+
+// shadelab::core does not link fmt: its messages fill their fields with fillFields (util/i18n_text.h).
+TEST(I18n, FieldsAreFilledWithoutFmt) {
+    EXPECT_EQ(fillFields("texture '{}': {} channels", {"a.png", "5"}), "texture 'a.png': 5 channels");
+    EXPECT_EQ(fillFields("{1}에서 {0}", {"x", "y"}), "y에서 x");                        // numbered: reordered
+    EXPECT_EQ(fillFields("{{literal}} {}", {"v"}), "{literal} v");                     // braces
+    EXPECT_EQ(fillFields("{} and {} and {}", {"one"}), "one and {} and {}");          // a field with no argument stays
+    EXPECT_EQ(fillFields("{2} {x}", {"a", "b"}), "{2} {x}");
+    const LanguageScope ko(Language::Korean);
+    EXPECT_EQ(fillFields(tr("--samples must be at least 1 (got {})"), {"0"}), "--samples는 1 이상이어야 합니다 (받은 값: 0)");
+}
+
+// The C library's words for an error: English as strerror says them, Korean from the catalogue.
+TEST(I18n, SystemErrorsInTheReadersLanguage) {
+    {
+        const LanguageScope en(Language::English);
+        EXPECT_EQ(systemError(ENOENT), std::strerror(ENOENT));
+        EXPECT_EQ(systemError(std::make_error_code(std::errc::permission_denied)), std::strerror(EACCES));
+    }
+    const LanguageScope ko(Language::Korean);
+    if (std::string(std::strerror(ENOENT)) == "No such file or directory") {  // glibc's words, untranslated (no ko locale)
+        EXPECT_EQ(systemError(ENOENT), "그런 파일이나 디렉터리가 없습니다");
+        EXPECT_EQ(systemError(std::make_error_code(std::errc::is_a_directory)), "디렉터리입니다");
+    }
+    EXPECT_EQ(systemError(std::error_code(1, std::iostream_category())), std::error_code(1, std::iostream_category()).message());
 }
 
 TEST(I18n, LanguageCodes) {

@@ -3,8 +3,11 @@
 // facing +y, 8 × 8) or a sphere, and one or two lights.
 #include <gtest/gtest.h>
 
+#include <regex>
+#include <set>
 #include <string>
 
+#include <shadelab/i18n.h>
 #include <shadelab/scene_check.h>
 #include <shadelab/scene_json.h>
 
@@ -32,6 +35,18 @@ std::string floorUnder(const std::string& light, const std::string& extra = "") 
     return R"({"camera": {"eye": [0, 5, 6], "target": [0, 0, 0]}, "lights": [)" + light +
            R"(], "objects": [{"shape": "plane", "size": 8, "subdivisions": 32, "material": "white_plastic", "shading": "phong")" +
            extra + "}]}";
+}
+
+// Whether the UTF-8 text has a Hangul syllable (U+AC00–U+D7A3).
+bool hasHangul(const std::string& s) {
+    for (std::size_t i = 0; i + 2 < s.size(); ++i) {
+        const auto c0 = static_cast<unsigned char>(s[i]), c1 = static_cast<unsigned char>(s[i + 1]),
+                   c2 = static_cast<unsigned char>(s[i + 2]);
+        if ((c0 & 0xF0) != 0xE0 || (c1 & 0xC0) != 0x80 || (c2 & 0xC0) != 0x80) continue;
+        const unsigned cp = ((c0 & 0x0Fu) << 12) | ((c1 & 0x3Fu) << 6) | (c2 & 0x3Fu);
+        if (cp >= 0xAC00 && cp <= 0xD7A3) return true;
+    }
+    return false;
 }
 
 }  // namespace
@@ -173,4 +188,68 @@ TEST(SceneCheck, WarningsAreLocatedInTheFile) {
     // A path the file does not give falls back to the next one, then to the enclosing value.
     locateInSceneFile(file, {}, {"materials.white_plastic.kd", "objects.0.material"}, &chosen);
     EXPECT_EQ(chosen, "objects.0.material");
+}
+
+// Every sentence of the warnings pass in Korean (docs/i18n.md): each scene above that warns, read
+// again with the thread speaking Korean, gives the same warnings at the same places, each one
+// from the catalogue (no msgid asked for that po/ko.po lacks) and Korean throughout: its only
+// Latin letters are the chapter's symbols and the scene's keys and values, which stay as the file
+// spells them ("direction", "phong").
+TEST(SceneCheck, EveryWarningInKorean) {
+    const std::string spot = R"({"type": "spot", "position": [0, 4, 0], "direction": [0, -1, 0], "cutoff": 20})";
+    const std::vector<std::string> scenes{
+        floorUnder(R"({"type": "spot", "position": [0, 4, 0], "direction": [0, -1, 0], "cutoff": 0.5})"),
+        floorUnder(R"({"type": "spot", "position": [0, 4, 0], "direction": [0, -1, 0], "cutoff": 0})"),
+        floorUnder(R"({"type": "spot", "position": [0, 4, 0], "direction": [0, 1, 0], "cutoff": 30})"),
+        floorUnder(R"({"type": "area", "position": [-1, 3, -1], "edge_u": [0, 0, 2], "edge_v": [2, 0, 0], "cosine": true})"),
+        floorUnder(R"({"type": "point", "position": [0, -3, 0]})"),
+        floorUnder(R"({"type": "directional", "direction": [0, 1, 0]})"),
+        floorUnder(R"({"type": "point", "position": [0, 3, 0], "attenuation": [1, 0, 100]})"),
+        R"({"camera": {"eye": [0, 5, 6], "target": [0, 0, 0]}, "lights": [)" + spot +
+            R"(], "objects": [{"shape": "plane", "size": 8, "subdivisions": 32, "material": "white_plastic"},
+            {"shape": "sphere", "radius": 0.5, "material": "red_plastic", "transform": {"translate": [3, 0.5, 0]}}]})",
+        R"({"lights": [)" + spot + R"(], "objects": [{"shape": "plane", "size": 8, "material": "white_plastic", "shading": "gouraud"}]})",
+        R"({"camera": {"eye": [0, 0, 5], "target": [0, 0, 0]}, "ambient": [0.5, 0.5, 0.5],
+            "materials": {"hot": {"ka": [1, 1, 1], "kd": [1, 1, 1], "ks": [0, 0, 0]}},
+            "lights": [{"type": "point", "position": [0, 0, 5], "id": [2, 2, 2]}], "objects": [{"shape": "sphere", "material": "hot"}]})",
+        R"({"camera": {"eye": [0, 0, 5], "target": [0, 0, 0]}, "ambient": [1, 1, 1],
+            "materials": {"hot": {"ka": [1, 1, 1], "kd": [1, 1, 1], "ks": [0, 0, 0]}},
+            "lights": [{"type": "point", "position": [0, 0, 5]}], "objects": [{"shape": "sphere", "material": "hot"}]})",
+        R"({"materials": {"m": {"kd": [0.5, 0.5, 0.5], "ks": [0.5, 0.5, 0.5], "shininess": 0}},
+            "lights": [{"type": "point", "position": [2, 2, 5]}], "objects": [{"shape": "sphere", "material": "m"}]})",
+    };
+    // The chapter's symbols: Ka·A, Ks·Is, N·L, (R·V)^0, f_att, f_spot.
+    const std::set<std::string> symbols{"Ke", "Ka", "Kd", "Ks", "Ia", "Id", "Is", "A", "N", "L", "V", "R", "H", "D", "n", "f_att", "f_spot"};
+    const std::size_t missingBefore = i18n::untranslated().size();
+    std::set<std::string> sentences;
+    for (const std::string& json : scenes) {
+        const Scene scene = parseScene(json, "t.json", ".");
+        const std::vector<SceneWarning> en = checkScene(scene);
+        std::vector<SceneWarning> ko;
+        {
+            const i18n::LanguageScope korean(Language::Korean);
+            ko = checkScene(scene);
+        }
+        ASSERT_FALSE(en.empty()) << json;
+        ASSERT_EQ(ko.size(), en.size()) << json;
+        for (std::size_t i = 0; i < ko.size(); ++i) {
+            EXPECT_EQ(ko[i].kind, en[i].kind);
+            EXPECT_EQ(ko[i].paths, en[i].paths);
+            const std::string& m = ko[i].message;
+            EXPECT_NE(m, en[i].message);
+            sentences.insert(std::regex_replace(en[i].message, std::regex("[-0-9.e+]+"), "#"));
+            // Quoted keys and values aside ("direction", "subdivisions"), every word of Latin
+            // letters is a symbol of the chapter's.
+            const std::string unquoted = std::regex_replace(m, std::regex("\"[^\"]*\""), "\"\"");
+            const std::regex word("[A-Za-z_]+");
+            for (std::sregex_iterator w(unquoted.begin(), unquoted.end(), word), end; w != end; ++w)
+                EXPECT_TRUE(symbols.count(w->str())) << "\"" << w->str() << "\" in a Korean warning: " << m;
+            EXPECT_TRUE(hasHangul(m)) << m;
+        }
+    }
+    std::string said;
+    for (const auto& x : sentences) said += x + "\n";
+    EXPECT_EQ(sentences.size(), 12u) << "a scene above stopped warning as it did:\n" << said;
+    const std::vector<std::string> missing = i18n::untranslated();
+    EXPECT_EQ(missing.size(), missingBefore) << "a warning asked for a msgid po/ko.po lacks: " << missing.back();
 }
