@@ -11,47 +11,50 @@
 #include <shadelab/gallery.h>
 
 #include "commands.h"
+#include "util/i18n_format.h"
 #include "util/data_dir.h"
 #include "util/shell_quote.h"
 
 namespace shadelab::cli {
 
 Command addGallery(CLI::App& app) {
-    auto* cmd = app.add_subcommand("gallery", "Render a gallery of labelled figures, with index.html: the chapter's, or your own");
-    cmd->footer(
+    auto* cmd = app.add_subcommand("gallery", tr("Render a gallery of labelled figures, with index.html: the chapter's, or your own"));
+    cmd->footer(std::string(tr(
         "Writes figNN.png for each figure of the manifest (figures.json) in the scene folder — one image\n"
-        "per entry; numbers that share an entry also get an image each — plus gallery.json and a\n"
-        "self-contained index.html, into DIR. Without --scenes: the chapter's 49 figures\n"
-        "(scenes/gallery). Your own figures: a folder with a figures.json and its scene files\n"
-        "(docs/gallery.md says every key; examples/slides is a worked example, installed in\n"
-        "share/shadelab/examples/slides).\n"
-        "Examples:\n"
+        "per entry; numbers that share an entry also get an image each — with every word in English,\n"
+        "and figNN.ko.png with every word in Korean where the manifest has Korean; plus gallery.json\n"
+        "and a self-contained page in each language (index.html, Korean where it is drawn;\n"
+        "index.en.html), into DIR. --language en or ko draws that language alone. Without --scenes:\n"
+        "the chapter's 49 figures (scenes/gallery). Your own figures: a folder with a figures.json and\n"
+        "its scene files (docs/gallery.md says every key; examples/slides is a worked example,\n"
+        "installed in share/shadelab/examples/slides).\n"
+        "Examples:\n")) +
         "  shadelab gallery -o out/gallery\n"
         "  shadelab gallery -o out/gallery --only 10-29,10-50 --backend gl\n"
-        "  shadelab gallery --scenes examples/slides -o out/slides --slide 16:9");
+        "  shadelab gallery --scenes examples/slides -o out/slides --slide 16:9 --language ko");
     auto o = std::make_shared<GalleryOptions>();
     auto only = std::make_shared<std::string>();
     auto slide = std::make_shared<std::string>();
-    cmd->add_option("-o,--output", o->outDir, "Output folder (created if needed)")->required();
-    cmd->add_option("--backend", o->backend, "Renderer for the panels: cpu or gl")->check(CLI::IsMember({"cpu", "gl"}));
-    cmd->add_option("--only", *only, "Only these figures, by number: e.g. 10-29,10-50");
-    cmd->add_option("--scenes", o->sceneDir, "Folder with figures.json and the figure scenes (default: scenes/gallery, the chapter's)");
+    cmd->add_option("-o,--output", o->outDir, tr("Output folder (created if needed)"))->required();
+    cmd->add_option("--backend", o->backend, tr("Renderer for the panels: cpu or gl"))->check(CLI::IsMember({"cpu", "gl"}));
+    cmd->add_option("--only", *only, tr("Only these figures, by number: e.g. 10-29,10-50"));
+    cmd->add_option("--scenes", o->sceneDir, tr("Folder with figures.json and the figure scenes (default: scenes/gallery, the chapter's)"));
     cmd->add_option("--slide", *slide,
-                    "Each figure as one slide: 16:9 (1920x1080), 4:3 (1440x1080) or WxH in pixels; the panels fill it "
-                    "and the text reads on a projector (labels 30 px)");
-    cmd->add_option("--label-size", o->labelSize, "Panel label size in pixels (default 12, or 30 on a slide); the heading scales with it")
+                    tr("Each figure as one slide: 16:9 (1920x1080), 4:3 (1440x1080) or WxH in pixels; the panels fill it "
+                       "and the text reads on a projector (labels 30 px)"));
+    cmd->add_option("--label-size", o->labelSize, tr("Panel label size in pixels (default 12, or 30 on a slide); the heading scales with it"))
         ->check(CLI::Range(6, 200));
-    cmd->add_option("--threads", o->threads, "Worker threads for the CPU renderer (0: one per core)")->check(CLI::Range(0, 1024));
+    cmd->add_option("--threads", o->threads, tr("Worker threads for the CPU renderer (0: one per core)"))->check(CLI::Range(0, 1024));
     auto noWarnings = std::make_shared<bool>(false), warningsAsErrors = std::make_shared<bool>(false);
-    cmd->add_flag("--no-warnings", *noWarnings, "Do not look for plausible mistakes in the panels' scenes (see `shadelab check --help`)");
-    cmd->add_flag("--warnings-as-errors", *warningsAsErrors, "A warning about a panel's scene stops the gallery with exit status 2");
+    cmd->add_flag("--no-warnings", *noWarnings, tr("Do not look for plausible mistakes in the panels' scenes (see `shadelab check --help`)"));
+    cmd->add_flag("--warnings-as-errors", *warningsAsErrors, tr("A warning about a panel's scene stops the gallery with exit status 2"));
     return {cmd, [o, only, slide, noWarnings, warningsAsErrors] {
                 o->program = programName();
                 if (o->sceneDir.empty()) {
                     o->sceneDir = std::filesystem::exists("scenes/gallery/figures.json") ? "scenes/gallery"
                                                                                          : detail::findDataDir("scenes/gallery");
                     if (o->sceneDir.empty())
-                        throw InputError("no scenes/gallery here or in the installed data (share/shadelab): pass --scenes DIR");
+                        throw InputError(tr("no scenes/gallery here or in the installed data (share/shadelab): pass --scenes DIR"));
                 } else {
                     o->commandArgs += " --scenes " + detail::shellQuote(o->sceneDir);
                 }
@@ -61,16 +64,22 @@ Command addGallery(CLI::App& app) {
                     else {
                         int w = 0, h = 0, end = 0;
                         if (std::sscanf(slide->c_str(), "%dx%d%n", &w, &h, &end) != 2 || end != static_cast<int>(slide->size()))
-                            throw InputError(fmt::format("--slide {}: expected 16:9, 4:3 or WxH in pixels (e.g. 1920x1080)", *slide));
+                            throw InputError(trf("--slide {}: expected 16:9, 4:3 or WxH in pixels (e.g. 1920x1080)", *slide));
                         if (w > 8192 || h > 8192)
-                            throw InputError(fmt::format("--slide {}: at most 8192 pixels a side", *slide));
+                            throw InputError(trf("--slide {}: at most 8192 pixels a side", *slide));
                         o->slideWidth = w, o->slideHeight = h;
                     }
                     if (o->slideWidth < 320 || o->slideHeight < 240)
-                        throw InputError(fmt::format("--slide {}: a slide is at least 320x240 pixels", *slide));
+                        throw InputError(trf("--slide {}: a slide is at least 320x240 pixels", *slide));
                     o->commandArgs += " --slide " + *slide;
                 }
                 if (o->labelSize > 0) o->commandArgs += fmt::format(" --label-size {}", o->labelSize);
+                // --language draws that language alone (and the page's commands say so); without
+                // it, English and, where the manifest has Korean, Korean.
+                if (const std::optional<Language> language = explicitLanguage()) {
+                    o->languages = {*language};
+                    o->commandArgs += fmt::format(" --language {}", i18n::languageCode(*language));
+                }
                 std::stringstream ss(*only);
                 for (std::string n; std::getline(ss, n, ',');)
                     if (!n.empty()) o->only.push_back(n);
@@ -94,11 +103,11 @@ Command addGallery(CLI::App& app) {
                 if (!*noWarnings) {
                     o->warn = [terminal, fatal = *warningsAsErrors](const std::string& line) {
                         std::fprintf(stderr, "%sshadelab: %s\n", terminal ? "\r\033[K" : "", oneLine(line).c_str());
-                        if (fatal) throw InputError("a warning above, and --warnings-as-errors");
+                        if (fatal) throw InputError(tr("a warning above, and --warnings-as-errors"));
                     };
                 }
                 const GalleryResult r = makeGallery(*o);
-                fmt::print("{} files in {}; open {}/index.html\n", r.files.size(), o->outDir, o->outDir);
+                fmt::print("{}\n", trf("{0} files in {1}; open {1}/index.html", r.files.size(), o->outDir));
                 return 0;
             }};
 }

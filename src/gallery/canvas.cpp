@@ -1,6 +1,9 @@
 #include "gallery/canvas.h"
 
+#include <algorithm>
 #include <cmath>
+
+#include <fmt/format.h>
 
 #include <pango/pangocairo.h>
 
@@ -8,11 +11,17 @@ namespace shadelab::gallery {
 
 namespace {
 
+// DejaVu Sans for the Latin letters and the chapter's symbols (θ, φ, ⁿ, ·), then the CJK font
+// for Hangul, found at run time by fontconfig (Debian: fonts-noto-cjk). Where neither has a
+// character, pango falls back to any font that has it, and MissingGlyphs is thrown where none does.
 constexpr const char* kFont = "DejaVu Sans, Noto Sans CJK KR";
 
 void setColor(cairo_t* cr, Rgb c) { cairo_set_source_rgb(cr, c.r, c.g, c.b); }
 
-PangoLayout* layout(cairo_t* cr, const std::string& markup, double width, double size) {
+PangoLayout* layout(cairo_t* cr, const std::string& text, double width, double size) {
+    // Korean breaks between words, and a formula never at the spaces around "=".
+    std::string markup = keepAll(text);
+    for (std::size_t at; (at = markup.find(" = ")) != std::string::npos;) markup.replace(at, 3, "\u00a0=\u00a0");
     PangoLayout* l = pango_cairo_create_layout(cr);
     PangoFontDescription* fd = pango_font_description_from_string(kFont);
     pango_font_description_set_absolute_size(fd, size * PANGO_SCALE);
@@ -57,10 +66,28 @@ void Canvas::image(const Image& img, double x, double y) {
     cairo_surface_mark_dirty(surface_);
 }
 
+MissingGlyphs::MissingGlyphs(std::string text, int count)
+    : IoError(fmt::format("{} characters of \"{}\" are in no installed font", count, text)), text_(std::move(text)), count_(count) {}
+
 double Canvas::text(const std::string& markup, double x, double y, double width, double size, Rgb color, Align align) {
     PangoLayout* l = layout(cr_, markup, width, size);
     pango_layout_set_alignment(l, align == Align::Center ? PANGO_ALIGN_CENTER
                                   : align == Align::Right ? PANGO_ALIGN_RIGHT : PANGO_ALIGN_LEFT);
+    const std::string plain = withoutJoiners(pango_layout_get_text(l));
+    if (const int unknown = pango_layout_get_unknown_glyphs_count(l); unknown > 0 && !boxes_) {
+        g_object_unref(l);
+        throw MissingGlyphs(plain, unknown);
+    }
+    texts_.push_back(plain);
+    PangoLayoutIter* it = pango_layout_get_iter(l);
+    do {
+        if (const PangoLayoutRun* run = pango_layout_iter_get_run_readonly(it); run && run->item->analysis.font) {
+            PangoFontDescription* d = pango_font_describe(run->item->analysis.font);
+            if (const char* family = pango_font_description_get_family(d)) fonts_.insert(family);
+            pango_font_description_free(d);
+        }
+    } while (pango_layout_iter_next_run(it));
+    pango_layout_iter_free(it);
     int w = 0, h = 0;
     pango_layout_get_pixel_size(l, &w, &h);
     setColor(cr_, color);
@@ -178,6 +205,46 @@ Image Canvas::toImage() const {
             p[2] = v & 0xFF;
         }
     return img;
+}
+
+std::string keepAll(const std::string& s) {
+    std::string out;
+    bool prevHangul = false;
+    for (std::size_t i = 0; i < s.size();) {
+        const unsigned char c = static_cast<unsigned char>(s[i]);
+        const std::size_t n = std::min(s.size() - i, std::size_t(c < 0x80 ? 1 : c < 0xE0 ? 2 : c < 0xF0 ? 3 : 4));
+        // Hangul syllables, U+AC00 … U+D7A3: EA B0 80 … ED 9E A3.
+        const bool hangul = n == 3 && (c == 0xEA ? static_cast<unsigned char>(s[i + 1]) >= 0xB0 : c >= 0xEB && c <= 0xED);
+        if (hangul && prevHangul) out += "\u2060";
+        out.append(s, i, n);
+        prevHangul = hangul;
+        i += n;
+    }
+    return out;
+}
+
+std::string withoutJoiners(const std::string& s) {
+    std::string out = s;
+    for (std::size_t at; (at = out.find("\u2060")) != std::string::npos;) out.erase(at, 3);
+    for (std::size_t at; (at = out.find("\u00a0")) != std::string::npos;) out.replace(at, 2, " ");
+    return out;
+}
+
+Image textImage(const std::string& markup, int width, int height, double y, double size, Align align, bool boxes) {
+    Canvas c(width, height, Rgb(1.0f));
+    c.boxes_ = boxes;
+    c.text(markup, 0, y, width, size, Rgb(0.1f, 0.1f, 0.12f), align);
+    return c.toImage();
+}
+
+int unknownGlyphs(const std::string& markup, double size) {
+    Canvas probe(4, 4, Rgb(1.0f));
+    try {
+        probe.text(markup, 0, 0, -1, size, Rgb(0.0f));
+    } catch (const MissingGlyphs& e) {
+        return e.count();
+    }
+    return 0;
 }
 
 std::string escapeMarkup(const std::string& s) {

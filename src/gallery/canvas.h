@@ -1,18 +1,37 @@
 // A drawing surface for the gallery's figures: rendered panels, text (pango, so Korean and
 // math symbols lay out properly), lines, arrows and plots (cairo).
+//
+// Every text drawn is kept (texts(): what the image says, for gallery.json and its tests) with
+// the font families pango drew it in (fonts()), and a text with a character no installed font
+// has fails (MissingGlyphs) rather than drawing pango's empty box: a Korean image on a machine
+// without a Korean font is an error that says which font to install, never a slide of boxes.
 #pragma once
 
+#include <set>
 #include <string>
 #include <vector>
 
 #include <cairo.h>
 
+#include <shadelab/error.h>
 #include <shadelab/image.h>
 #include <shadelab/math.h>
 
 namespace shadelab::gallery {
 
 enum class Align { Left, Center, Right };
+
+/// A text with characters that no installed font can draw (pango's unknown glyphs).
+class MissingGlyphs : public IoError {
+public:
+    MissingGlyphs(std::string text, int count);
+    const std::string& text() const { return text_; }
+    int count() const { return count_; }
+
+private:
+    std::string text_;
+    int count_;
+};
 
 class Canvas {
 public:
@@ -26,7 +45,8 @@ public:
 
     /// Draws an image with its top-left corner at (x, y).
     void image(const Image& img, double x, double y);
-    /// Lays out pango markup in a box `width` wide; returns the height used.
+    /// Lays out pango markup in a box `width` wide; returns the height used. Korean breaks
+    /// between words only (keepAll). Throws MissingGlyphs for a character no font has.
     double text(const std::string& markup, double x, double y, double width, double size, Rgb color,
                 Align align = Align::Left);
     /// The height `text` would use.
@@ -48,13 +68,38 @@ public:
     /// The pixels, as an RGB image.
     Image toImage() const;
 
+    /// Every text drawn so far, as plain text (no markup, no word joiners), in order.
+    const std::vector<std::string>& texts() const { return texts_; }
+    /// The font families pango drew them in.
+    const std::set<std::string>& fonts() const { return fonts_; }
+
 private:
     int width_, height_;
     cairo_surface_t* surface_;
     cairo_t* cr_;
+    std::vector<std::string> texts_;
+    std::set<std::string> fonts_;
+    bool boxes_ = false;  ///< draw pango's box for a missing glyph instead of failing (textImage)
+    friend Image textImage(const std::string&, int, int, double, double, Align, bool);
 };
 
 /// Escapes text for pango markup.
 std::string escapeMarkup(const std::string& s);
+
+/// Korean breaks lines between words, not inside them: a word joiner (U+2060) between the
+/// syllables of each word keeps pango from splitting "광원" into "광" and "원" (CSS's
+/// word-break: keep-all). Text without Hangul is returned as it is.
+std::string keepAll(const std::string& s);
+
+/// s as it reads: without the word joiners keepAll puts in, its no-break spaces plain spaces.
+std::string withoutJoiners(const std::string& s);
+
+/// How many characters of the markup's text no installed font can draw, at `size` pixels.
+int unknownGlyphs(const std::string& markup, double size = 12);
+
+/// The markup alone on paper (kPaper's white), `width` × `height`, laid out as Canvas::text lays
+/// it out at (0, y) in ink; where `boxes`, a character no font has is drawn as pango draws it
+/// (its box) instead of failing: what a missing glyph looks like, for the tests to tell apart.
+Image textImage(const std::string& markup, int width, int height, double y, double size, Align align, bool boxes);
 
 }  // namespace shadelab::gallery

@@ -5,7 +5,9 @@
 // the normals Phong shading interpolates along the edges (10-48).
 //
 // Every shaded shape in a drawing is lit by the chapter's own terms (ambient + Kd·(N·L)), so
-// even the diagrams show the model they explain.
+// even the diagrams show the model they explain. Their words come from the catalogue, in the
+// language of the image being drawn (tr, under the gallery's LanguageScope); the symbols are
+// the chapter's in both.
 #include <algorithm>
 #include <cmath>
 #include <functional>
@@ -13,6 +15,7 @@
 #include <fmt/format.h>
 
 #include "gallery/figure.h"
+#include "util/i18n_format.h"
 
 namespace shadelab::gallery {
 
@@ -32,6 +35,10 @@ void label(Canvas& c, const std::string& markup, double x, double y, double size
     const double x0 = al == Align::Center ? x - w / 2 : al == Align::Right ? x - w : x;
     c.text(markup, x0, y, w, size, col, al);
 }
+
+// A text as markup (a translation may hold "&" or "<"), and the same in bold.
+std::string txt(const char* text) { return escapeMarkup(text); }
+std::string bold(const char* text) { return "<b>" + escapeMarkup(text) + "</b>"; }
 
 // A label on a box of paper, for text over shapes.
 void tag(Canvas& c, const std::string& markup, double x, double y, double size, Rgb col) {
@@ -103,27 +110,31 @@ void sphere(Canvas& c, double cx, double cy, double r, Vec3 L, Rgb kd, float amb
 
 void pipeline(Canvas& c, int W, int /*H*/) {
     struct Stage {
-        const char *en, *ko;
+        const char *name, *note;  // the stage, and for the two the figure is about what happens there
         bool lit;
     };
-    const Stage stages[] = {{"vertices, normals", "정점 · 법선", false},
-                            {"modelview transform", "모델뷰 변환", false},
-                            {"<b>LIGHTING</b> · Gouraud:\nhere, per vertex", "<b>조명</b> · 물체(시점) 공간", true},
-                            {"projection, clipping", "투영 · 클리핑", false},
-                            {"viewport, rasterization", "뷰포트 · 래스터화", false},
-                            {"<b>SHADING</b> · Phong:\nlighting per fragment", "<b>음영</b> · 영상 공간", true},
-                            {"frame buffer", "프레임 버퍼", false}};
+    // The stages in the context "gallery": "shading" is the chapter's 음영 here, not a menu's word.
+    const Stage stages[] = {{NC_("gallery", "vertices, normals"), nullptr, false},
+                            {NC_("gallery", "modelview transform"), nullptr, false},
+                            {NC_("gallery", "lighting"), N_("Gouraud shading: here, per vertex (object space)"), true},
+                            {NC_("gallery", "projection, clipping"), nullptr, false},
+                            {NC_("gallery", "viewport, rasterization"), nullptr, false},
+                            {NC_("gallery", "shading"), N_("Phong shading: lighting per fragment (image space)"), true},
+                            {NC_("gallery", "frame buffer"), nullptr, false}};
     const int n = 7, perRow = 4;
     const double gap = 26, bw = (W - 24 - (perRow - 1) * gap) / perRow, bh = 62;
     const double rowY[] = {46, 46 + bh + 40};
-    label(c, "<b>the GL pipeline</b> / 지엘 파이프라인", 12, 10, 14, kInk, Align::Left, W - 24);
+    label(c, bold(tr("the GL pipeline")), 12, 10, 14, kInk, Align::Left, W - 24);
     std::vector<Vec2> centre;
     for (int i = 0; i < n; ++i) {
         const int row = i / perRow, col = row == 0 ? i : (perRow - 1) - (i - perRow);  // the second row runs back
         const double x = 12 + col * (bw + gap), y = rowY[row];
         c.rect(x, y, bw, bh, stages[i].lit ? Rgb(1.0f, 0.93f, 0.7f) : Rgb(1.0f), true);
         c.rect(x, y, bw, bh, stages[i].lit ? Rgb(0.85f, 0.6f, 0.1f) : kMuted, false, stages[i].lit ? 2.5 : 1.2);
-        c.text(std::string(stages[i].en) + "\n" + stages[i].ko, x + 4, y + 8, bw - 8, 11, kInk, Align::Center);
+        const char* name = trc("gallery", stages[i].name);
+        const std::string text = stages[i].note ? bold(name) + "\n" + txt(tr(stages[i].note)) : txt(name);
+        const double h = c.textHeight(text, bw - 8, 11);  // in the middle of its box
+        c.text(text, x + 4, y + std::max(4.0, (bh - h) / 2), bw - 8, 11, kInk, Align::Center);
         centre.push_back({static_cast<float>(x + bw / 2), static_cast<float>(y + bh / 2)});
     }
     for (int i = 0; i + 1 < n; ++i) {
@@ -136,9 +147,9 @@ void pipeline(Canvas& c, int W, int /*H*/) {
         }
     }
     const double y = rowY[1] + bh + 18;
-    c.text("Lighting gives a colour to points of the object (object space); shading uses it to colour the faces in the image "
-           "(image space). Gouraud: light the vertices, interpolate the colours. Phong: interpolate the normals, light every "
-           "fragment.\n조명은 물체의 점에 색을 주고(물체 공간), 음영은 그 결과로 영상의 면을 칠한다(영상 공간).",
+    c.text(txt(tr("Lighting gives a colour to points of the object (object space); shading uses it to colour the faces in the "
+                  "image (image space). Gouraud shading lights the vertices and interpolates their colours; Phong shading "
+                  "interpolates the normals and lights every fragment.")),
            12, y, W - 24, 11, kMuted);
 }
 
@@ -147,11 +158,11 @@ void pathsOfLight(Canvas& c, int W, int H) {
     c.rect(0, sy, W, bottom - sy, Rgb(0.8f, 0.86f, 0.93f), true);
     c.line(0, sy, W, sy, kInk, 2.0);
     c.line(0, bottom, W, bottom, kMuted, 1.0);
-    label(c, "object / 물체", W - 10, bottom - 18, 11, kMuted, Align::Right);
+    label(c, escapeMarkup(trc("gallery", "object")), W - 10, bottom - 18, 11, kMuted, Align::Right);
     const Vec2 P(static_cast<float>(W * 0.42), static_cast<float>(sy));
     const double sx = W * 0.1, sunY = H * 0.13;
     sun(c, sx, sunY, 13);
-    label(c, "light source\n광원", 4, sunY + 24, 11, kInk, Align::Left, 80);
+    label(c, txt(tr("light source")), 4, sunY + 24, 11, kInk, Align::Left, 80);
     c.arrow(sx + 14, sunY + 10, P.x, P.y, kLight, 3.0);
     // Reflection, towards an eye.
     const Vec2 in = glm::normalize(P - Vec2(static_cast<float>(sx), static_cast<float>(sunY)));
@@ -159,15 +170,15 @@ void pathsOfLight(Canvas& c, int W, int H) {
     const Vec2 eyeAt = P + out * static_cast<float>(W * 0.42);
     c.arrow(P.x, P.y, eyeAt.x - out.x * 16, eyeAt.y - out.y * 16, kLight, 2.5);
     eye(c, eyeAt.x, eyeAt.y, std::atan2(-out.y, -out.x), 13);
-    label(c, "<b>reflection</b> 반사", P.x + out.x * W * 0.22 + 8, P.y + out.y * W * 0.22 - 6, 12, kInk);
-    label(c, "we see the light that enters the eye\n눈으로 들어오는 빛으로 본다", W - 8, eyeAt.y + 18, 10, kMuted, Align::Right, 200);
+    label(c, bold(trc("gallery", "reflection")), P.x + out.x * W * 0.22 + 8, P.y + out.y * W * 0.22 - 6, 12, kInk);
+    label(c, txt(tr("we see the light that enters the eye")), W - 8, eyeAt.y + 18, 10, kMuted, Align::Right, 200);
     // Refraction: bent towards the normal inside, out through the bottom (transmission).
     const double sinIn = in.x, sinOut = sinIn / 1.5;
     const Vec2 t(static_cast<float>(sinOut), static_cast<float>(std::sqrt(1 - sinOut * sinOut)));
     const Vec2 exitAt = P + t * static_cast<float>((bottom - sy) / t.y);
     c.line(P.x, P.y, exitAt.x, exitAt.y, Rgb(0.9f, 0.6f, 0.1f), 2.2);
     c.arrow(exitAt.x, exitAt.y, exitAt.x + in.x * 40, exitAt.y + in.y * 40, Rgb(0.9f, 0.6f, 0.1f), 2.2);
-    label(c, "<b>transmission, refraction</b>\n투과 · 굴절", exitAt.x + 14, exitAt.y - 30, 12, kInk, Align::Left, 220);
+    label(c, bold(tr("transmission, refraction")), exitAt.x + 14, exitAt.y - 30, 12, kInk, Align::Left, 220);
     // Absorption: a ray that fades out inside.
     const Vec2 ab = glm::normalize(Vec2(-0.45f, 1.0f));
     for (int k = 0; k < 7; ++k) {  // a ray that weakens and ends inside, turned into heat
@@ -177,7 +188,7 @@ void pathsOfLight(Canvas& c, int W, int H) {
     }
     const Vec2 end = P + ab * 66.0f;
     c.text("≋", end.x - 8, end.y - 4, 20, 14, Rgb(0.7f, 0.2f, 0.1f));
-    label(c, "<b>absorption</b> 흡수\n(becomes heat · 열)", end.x - 14, end.y - 8, 12, kInk, Align::Right, 160);
+    label(c, bold(tr("absorption")) + "\n" + txt(tr("(becomes heat)")), end.x - 14, end.y - 8, 12, kInk, Align::Right, 160);
     c.circle(P.x, P.y, 3.5, kInk, true);
 }
 
@@ -187,12 +198,12 @@ void illuminationModel(Canvas& c, int W, int H) {
     c.line(0, floorY, W, floorY, kInk, 1.5);
     const double sx = W * 0.12, syy = H * 0.12;
     sun(c, sx, syy, 12);
-    label(c, "light source\n광원", 4, syy + 22, 11, kInk, Align::Left, 80);
+    label(c, txt(tr("light source")), 4, syy + 22, 11, kInk, Align::Left, 80);
     const double orr = 30, ox = W * 0.56, oy = floorY - orr - 4;
     sphere(c, ox, oy, orr, Vec3(-0.8f, 0.6f, 0.5f), Rgb(0.35f, 0.5f, 0.85f), 0.15f);
     const double ex = W * 0.94, ey = floorY - 34;
     eye(c, ex, ey, M_PI, 12);
-    label(c, "viewer / 관찰자", ex + 14, ey - 30, 11, kInk, Align::Right, 120);
+    label(c, txt(tr("viewer")), ex + 14, ey - 30, 11, kInk, Align::Right, 120);
     // Direct: source → object → eye.
     const Vec2 hit1(static_cast<float>(ox - orr * 0.3), static_cast<float>(oy - orr * 0.95));
     c.arrow(sx + 12, syy + 8, hit1.x, hit1.y, kLight, 2.6);
@@ -204,9 +215,10 @@ void illuminationModel(Canvas& c, int W, int H) {
     c.dashed(f.x, f.y, hit2.x, hit2.y, kLightDim, 2.2, 6);
     c.dashed(hit2.x, hit2.y, ex - 24, ey + 2.6, kLightDim, 2.2, 6);
     c.arrow(ex - 30, ey + 2.2, ex - 18, ey + 3, kLightDim, 1.8);
-    label(c, "<b>local</b>: straight from the light\n<b>지역 조명모델</b>: 광원에서 직접", W * 0.2, H * 0.02, 11, kInk, Align::Left, 230);
-    label(c, "<b>global</b>: also light reflected by other surfaces (dashed)\n<b>전역 조명모델</b>: 다른 면에서 반사된 빛까지",
-          W * 0.02, floorY + 6, 11, kInk, Align::Left, W * 0.9);
+    label(c, bold(tr("local illumination model")) + "\n" + txt(tr("light straight from the source")), W * 0.2, H * 0.02, 11, kInk, Align::Left,
+          230);
+    label(c, bold(tr("global illumination model")) + "\n" + txt(tr("also the light other surfaces reflect (dashed)")), W * 0.02, floorY + 6, 11,
+          kInk, Align::Left, W * 0.9);
 }
 
 // ----- 10.2 ------------------------------------------------------------------------------------
@@ -223,17 +235,17 @@ void ambient(Canvas& c, int W, int H) {
         const double dx = std::cos(a), dy = std::sin(a);
         c.arrow(x0 + dx * r * 1.9, y + dy * r * 1.9, x0 + dx * r * 1.08, y + dy * r * 1.08, kLightDim, 1.4);
     }
-    label(c, "countless indirect paths, uneven\n셀 수 없는 간접 경로", x0, H - 34, 11, kInk, Align::Center, W / 2.0 - 10);
+    label(c, txt(tr("countless indirect paths, uneven")), x0, H - 34, 11, kInk, Align::Center, W / 2.0 - 10);
     // The model: one constant everywhere.
     const double x1 = W * 0.75;
     sphere(c, x1, y, r, Vec3(-1.0f, 0.3f, 0.4f), Rgb(0.85f, 0.55f, 0.3f), 0.25f);
     c.arrow(x1 - r * 1.6, y - r * 0.6, x1 - r * 1.05, y - r * 0.25, kLight, 2.6);
     c.circle(x1, y, r * 1.25, kLightDim, false);
     label(c, "+ Ka·Ia", x1 + r * 0.9, y - r * 1.35, 13, kInk, Align::Left, 90);
-    label(c, "one constant, no direction\n면마다 상수 크기의 밝기", x1, H - 34, 11, kInk, Align::Center, W / 2.0 - 10);
+    label(c, txt(tr("one constant, no direction")), x1, H - 34, 11, kInk, Align::Center, W / 2.0 - 10);
     c.line(W / 2.0, 10, W / 2.0, H - 10, Rgb(0.85f), 1.0);
-    label(c, "real / 실제", x0, 8, 12, kMuted, Align::Center, 120);
-    label(c, "model / 모델", x1, 8, 12, kMuted, Align::Center, 120);
+    label(c, escapeMarkup(trc("gallery", "real")), x0, 8, 12, kMuted, Align::Center, 120);
+    label(c, escapeMarkup(trc("gallery", "model")), x1, 8, 12, kMuted, Align::Center, 120);
 }
 
 void distance(Canvas& c, int W, int H) {
@@ -245,7 +257,7 @@ void distance(Canvas& c, int W, int H) {
         const double rr = k * d;
         c.arc(lx, ly, rr, -deg(17), deg(17), Rgb(0.85f), 0.8);
         c.arc(lx, ly, rr, -spread, spread, kLight, 5.0);
-        label(c, k == 1 ? "area A\n면적 A" : "area 4A\n면적 4A", lx + rr + 8, ly - 15, 11, kInk, Align::Left, 80);
+        label(c, k == 1 ? txt(tr("area A")) : txt(tr("area 4A")), lx + rr + 8, ly - 15, 11, kInk, Align::Left, 80);
         // The patch seen face on: 1 cell at D, 2 × 2 cells of the same size at 2D.
         const double cell = 13, px = lx + rr + 8, py = ly + 16;
         for (int j = 0; j < k; ++j)
@@ -258,9 +270,9 @@ void distance(Canvas& c, int W, int H) {
         label(c, k == 1 ? "D" : "2D", lx + rr / 2 + (k == 1 ? 0 : d / 2), y - 14, 12, kInk, Align::Center, 30);
     }
     c.circle(lx, ly, 6, kLight, true);
-    label(c, "light / 광원", lx - 24, ly - 30, 11, kInk, Align::Left, 90);
-    c.text("twice as far: twice as wide and twice as tall, 4× the area, ¼ the intensity: 1/D²\n"
-           "거리 제곱에 반비례 · Ambient = Ka·Ia / D²  (10.2)",
+    label(c, txt(tr("light source")), lx - 24, ly - 30, 11, kInk, Align::Left, 90);
+    c.text(txt(tr("twice as far: twice as wide and twice as tall, 4× the area, ¼ the intensity, 1/D²")) + "\n" +
+               txt(tr("Ambient reflection = Ka·Ia / D²  (10.2)")),
            12, H - 36, W - 24, 11, kMuted);
 }
 
@@ -289,17 +301,18 @@ void diffuseCosine(Canvas& c, int W, int H) {
         } else {  // L = N: towards the light, straight up
             label(c, "<b>L</b> = <b>N</b>", cx + 8, sy - H * 0.5 + 18, 14, kVecL, Align::Left, 60);
         }
-        label(c, k == 0 ? "θ = 0: width w, all of it\n빛을 모두 받음: cos 0 = 1" : "θ = 60°: spread over w / cos θ = 2w\n절반만 받음: cos 60° = 0.5",
+        label(c, k == 0 ? txt(tr("θ = 0: the whole beam on a width w")) + "\ncos 0 = 1" : txt(tr("θ = 60°: spread over w / cos θ = 2w")) + "\n" + txt(tr("half as bright: cos 60° = 0.5")),
               cx, sy + 10, 11, kInk, Align::Center, W * 0.42);
     }
-    c.text("Lambert: brightness ∝ cos θ = N·L (10.3);  Diffuse = Kd·Id·(N·L) / D²  (10.4)", 12, 8, W - 24, 11, kMuted);
+    c.text(txt(tr("Lambert's law: brightness ∝ cos θ = N·L  (10.3)")) + "\n" + txt(tr("Diffuse reflection = Kd·Id·(N·L) / D²  (10.4)")), 12, 8,
+           W - 24, 11, kMuted);
 }
 
 void mirror(Canvas& c, int W, int H) {
     const double sy = H * 0.78;
     c.rect(20, sy, W - 40, 8, Rgb(0.75f, 0.8f, 0.88f), true);
     c.line(20, sy, W - 20, sy, kInk, 2.0);
-    label(c, "mirror / 거울면", W - 24, sy + 10, 11, kMuted, Align::Right, 120);
+    label(c, txt(tr("mirror")), W - 24, sy + 10, 11, kMuted, Align::Right, 120);
     const Vec2 P(static_cast<float>(W / 2.0), static_cast<float>(sy));
     const double th = deg(45), len = H * 0.6;
     vec(c, P, fromUp(0), len, kVecN, "N");
@@ -310,11 +323,11 @@ void mirror(Canvas& c, int W, int H) {
     angle(c, P, 0, th, 40, kVecR, "θ");
     const Vec2 e1 = P + fromUp(th) * static_cast<float>(len + 40);
     eye(c, e1.x, e1.y, std::atan2(P.y - e1.y, P.x - e1.x), 11);
-    label(c, "on R: seen · 보임", e1.x, e1.y - 28, 11, kInk, Align::Center, 130);
+    label(c, txt(tr("on R: seen")), e1.x, e1.y - 28, 11, kInk, Align::Center, 130);
     const Vec2 e2 = P + fromUp(deg(72)) * static_cast<float>(len * 0.75);
     eye(c, e2.x, e2.y, std::atan2(P.y - e2.y, P.x - e2.x), 11);
-    label(c, "off R: not seen · 안 보임", e2.x - 60, e2.y + 14, 11, kMuted, Align::Left, 150);
-    c.text("angle of incidence = angle of reflection: the viewer sees the mirrored light only along R\n입사각 = 반사각", 12, 8, W - 24,
+    label(c, txt(tr("off R: not seen")), e2.x - 60, e2.y + 14, 11, kMuted, Align::Left, 150);
+    c.text(txt(tr("angle of incidence = angle of reflection")) + "\n" + txt(tr("the viewer sees the mirrored light only along R")), 12, 8, W - 24,
            11, kMuted);
 }
 
@@ -330,7 +343,8 @@ void phongAngle(Canvas& c, int W, int H) {
     angle(c, P, -th, 0, 36, kVecL, "θ");
     angle(c, P, 0, th, 36, kVecR, "θ");
     angle(c, P, th, th + ph, len * 0.62, kVecV, "φ");
-    c.text("Specular = Ks·Is·cosⁿ φ / D² = Ks·Is·(R·V)ⁿ / D²  (10.5)\nφ: between R and V / R과 V의 사이각", 12, 8, W - 24, 11, kMuted);
+    c.text(txt(tr("Specular reflection = Ks·Is·cosⁿ φ / D² = Ks·Is·(R·V)ⁿ / D²  (10.5)")) + "\n" + txt(tr("φ: the angle between R and V")), 12, 8,
+           W - 24, 11, kMuted);
 }
 
 // ----- 10.3 ------------------------------------------------------------------------------------
@@ -387,9 +401,7 @@ void vertexNormal(Canvas& c, int W, int H) {
     c.circle(p.x, p.y, 4, kInk, true);
     c.arrow(p.x, p.y, q.x, q.y, kVecR, 3.2);
     label(c, "<b>n</b>", q.x + 6, q.y - 10, 15, kVecR, Align::Left, 30);
-    c.text("the vertex normal: the normalized sum of the normals of the faces that share the vertex\n"
-           "정점의 법선벡터 = 인접면 법선벡터의 평균",
-           12, 8, W - 24, 11, kMuted);
+    c.text(txt(tr("the vertex normal: the normalized sum of the normals of the faces that share the vertex")), 12, 8, W - 24, 11, kMuted);
     c.text("n = (n1 + n2 + n3 + n4) / |n1 + n2 + n3 + n4|   (10.9)", 12, H - 24, W - 24, 12, kInk, Align::Center);
 }
 
@@ -460,14 +472,15 @@ void gouraudInterpolation(Canvas& c, int W, int H) {
     const double ys = t.ys;
     const double ia = I1 - (I1 - I2) * (t.p1.y - ys) / (t.p1.y - t.p2.y), ib = I1 - (I1 - I3) * (t.p1.y - ys) / (t.p1.y - t.p3.y);
     const double ip = ib - (ib - ia) * (b.x - p.x) / (b.x - a.x);
-    c.text(fmt::format("<b>along the edges</b> · 변을 따라\n"
+    c.text(fmt::format("{}\n"
                        "Ia = I1 − (I1 − I2)·\n        (y1 − ys)/(y1 − y2)\n"
                        "Ib = I1 − (I1 − I3)·\n        (y1 − ys)/(y1 − y3)\n\n"
-                       "<b>along the scanline</b> · 주사선을 따라\n"
+                       "{}\n"
                        "Ip = Ib − (Ib − Ia)·\n        (xb − xp)/(xb − xa)\n\n"
-                       "here I1 = {:.2f}, I2 = {:.2f}, I3 = {:.2f}:\n"
+                       "{}\n"
                        "Ia = {:.3f}, Ib = {:.3f}, Ip = {:.3f}",
-                       I1, I2, I3, ia, ib, ip),
+                       bold(tr("along the edges")), bold(tr("along the scanline")),
+                       escapeMarkup(fmt::format("{}\nI1 = {:.2f}, I2 = {:.2f}, I3 = {:.2f}", tr("the values of this drawing"), I1, I2, I3)), ia, ib, ip),
            W * 0.55, 12, W * 0.45 - 6, 10.5, kInk);
 }
 
@@ -501,14 +514,10 @@ void edgeNormals(Canvas& c, int W, int H) {
     draw(b, Nb, kVecL, "Nb");
     draw(p, Np, kVecR, "Np");
     c.circle(p.x, p.y, 3.5, kVecR, true);
-    c.text("<b>normals on the edges</b>\n경계선 법선벡터\n"
-           "Na: N1 → N2 along the edge 1–2\n"
-           "Nb: N1 → N3 along the edge 1–3\n"
-           "(as Ia and Ib in Gouraud shading)\n\n"
-           "<b>along the scanline</b> · 주사선\n"
-           "Np = Nb − (Nb − Na)·\n        (xb − xp)/(xb − xa)\n"
-           "then normalized: Np / |Np|\n\n"
-           "The lighting model is evaluated with Np at every pixel: the triangle is shaded so.",
+    c.text(bold(tr("normals on the edges")) + "\n" + txt(tr("Na: N1 → N2 along the edge 1–2")) + "\n" + txt(tr("Nb: N1 → N3 along the edge 1–3")) + "\n" +
+               txt(tr("(as Ia and Ib in Gouraud shading)")) + "\n\n" + bold(tr("along the scanline")) +
+               "\nNp = Nb − (Nb − Na)·\n        (xb − xp)/(xb − xa)\n" + txt(tr("then normalized: Np / |Np|")) + "\n\n" +
+               txt(tr("The lighting model is evaluated with Np at every pixel: so the triangle is shaded.")),
            W * 0.55, 12, W * 0.45 - 6, 10.5, kInk);
 }
 
@@ -517,33 +526,36 @@ struct Entry {
     const char* name;
     void (*draw)(Canvas&, int, int);
     const char *label, *alt;
+    bool words = true;  ///< the label has words to translate (false: symbols only, the same in every language)
 };
 const Entry kEntries[] = {
-    {"pipeline", pipeline, "lighting and shading in the GL pipeline",
-     "the GL pipeline as boxes: vertices, modelview transform, lighting (highlighted), projection and clipping, viewport and "
-     "rasterization, shading (highlighted), frame buffer"},
-    {"paths-of-light", pathsOfLight, "at a surface: absorbed, reflected, transmitted",
-     "a ray from the sun meets a slab: part is reflected to an eye, part is refracted through it, part is absorbed"},
-    {"illumination-model", illuminationModel, "direct light (local) and light from other surfaces (global)",
-     "a light, a sphere on a floor and an eye; a solid ray goes light–sphere–eye, a dashed one light–floor–sphere–eye"},
-    {"ambient", ambient, "many indirect paths, modelled as one constant",
-     "left, a sphere lit from the left with many small arrows of indirect light onto its dark side; right, the same sphere "
-     "with a constant Ka·Ia lifting the dark side"},
-    {"distance", distance, "twice as far: four times the area",
-     "rays from a point light cut an arc of area A at distance D and of area 4A at distance 2D"},
-    {"diffuse-cosine", diffuseCosine, "a beam of width w covers w / cos θ",
-     "the same beam of parallel rays hits a surface head on and at 60°: at 60° it covers twice the length, half as bright"},
-    {"mirror", mirror, "angle of incidence = angle of reflection",
-     "L and R at equal angles θ on either side of N on a mirror; an eye on R sees the light, one off R does not"},
-    {"phong-angle", phongAngle, "φ: the angle between R and V",
-     "N, L and R with their angles θ, and V at the angle φ from R"},
-    {"vertex-normal", vertexNormal, "n: the average of n1 … n4",
-     "four shaded faces meet at a raised vertex; each has its normal n1 to n4, the vertex has their normalized sum n"},
+    {"pipeline", pipeline, N_("lighting and shading in the GL pipeline"),
+     N_("the GL pipeline as boxes: vertices, modelview transform, lighting (highlighted), projection and clipping, viewport and "
+        "rasterization, shading (highlighted), frame buffer")},
+    {"paths-of-light", pathsOfLight, N_("at a surface: absorbed, reflected, transmitted"),
+     N_("a ray from the sun meets a slab: part is reflected to an eye, part is refracted through it, part is absorbed")},
+    {"illumination-model", illuminationModel, N_("direct light (local) and light from other surfaces (global)"),
+     N_("a light, a sphere on a floor and an eye; a solid ray goes light–sphere–eye, a dashed one light–floor–sphere–eye")},
+    {"ambient", ambient, N_("many indirect paths, modelled as one constant"),
+     N_("left, a sphere lit from the left with many small arrows of indirect light onto its dark side; right, the same sphere "
+        "with a constant Ka·Ia lifting the dark side")},
+    {"distance", distance, N_("twice as far: four times the area"),
+     N_("rays from a point light cut an arc of area A at distance D and of area 4A at distance 2D")},
+    {"diffuse-cosine", diffuseCosine, N_("a beam of width w covers w / cos θ"),
+     N_("the same beam of parallel rays hits a surface head on and at 60°: at 60° it covers twice the length, half as bright")},
+    {"mirror", mirror, N_("angle of incidence = angle of reflection"),
+     N_("L and R at equal angles θ on either side of N on a mirror; an eye on R sees the light, one off R does not")},
+    {"phong-angle", phongAngle, N_("φ: the angle between R and V"),
+     N_("N, L and R with their angles θ, and V at the angle φ from R")},
+    {"vertex-normal", vertexNormal, N_("n: the average of n1 … n4"),
+     N_("four shaded faces meet at a raised vertex; each has its normal n1 to n4, the vertex has their normalized sum n")},
     {"gouraud-interpolation", gouraudInterpolation, "I1, I2, I3 → Ia, Ib → Ip",
-     "a triangle filled by interpolating vertex intensities I1, I2, I3; a scanline crosses its edges at Ia and Ib, Ip between, "
-     "with the formulas"},
+     N_("a triangle filled by interpolating vertex intensities I1, I2, I3; a scanline crosses its edges at Ia and Ib, Ip between, "
+        "with the formulas"),
+     false},
     {"edge-normals", edgeNormals, "N1, N2, N3 → Na, Nb → Np",
-     "a triangle with vertex normals N1 to N3; on a scanline the edge normals Na and Nb and between them Np, with the formulas"},
+     N_("a triangle with vertex normals N1 to N3; on a scanline the edge normals Na and Nb and between them Np, with the formulas"),
+     false},
 };
 
 }  // namespace
@@ -559,8 +571,8 @@ void addDiagram(const json& plot, FigureContext& fc) {
         if (name == e.name) {
             Canvas c(fc.width(), fc.height(), kPlotBack);
             e.draw(c, fc.width(), fc.height());
-            Cell cell = fc.cell(plot, "diagram", e.label, e.alt);
-            cell.image = c.toImage();
+            Cell cell = fc.cell(plot, "diagram", e.words ? tr(e.label) : e.label, tr(e.alt));
+            cell.take(c);
             fc.cells.push_back(std::move(cell));
             return;
         }

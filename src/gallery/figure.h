@@ -10,11 +10,13 @@
 #pragma once
 
 #include <map>
+#include <set>
 #include <string>
 #include <vector>
 
 #include <nlohmann/json.hpp>
 
+#include <shadelab/i18n.h>
 #include <shadelab/image.h>
 #include <shadelab/scene.h>
 
@@ -24,7 +26,9 @@
 namespace shadelab::gallery {
 
 // A cell of a figure: a rendered panel, a plot or a diagram, with its label, the figure number
-// it belongs to (for figures that share an image) and where it was placed.
+// it belongs to (for figures that share an image) and where it was placed. A figure's cells are
+// drawn once per language (the rendered panels only once): the label, the alt text and every
+// text drawn on the image are in that language.
 struct Cell {
     std::string label, figure;
     Image image;
@@ -35,6 +39,10 @@ struct Cell {
     std::string clips;    ///< why the cell may clip, where it may
     bool marked = false;  ///< a profile's row is drawn on it
     Image clean;          ///< a rendered panel as the renderer made it, before anything was drawn on it
+    std::vector<std::string> texts;  ///< every text drawn on the image, as plain text
+    std::set<std::string> fonts;     ///< the font families they were drawn in
+    /// The canvas's pixels become the image; the texts drawn on the canvas are added to the cell's.
+    void take(const Canvas& canvas);
 };
 
 // What a plot or a diagram is drawn into: the figure, its cells so far (the rendered panels
@@ -47,7 +55,8 @@ struct FigureContext {
     nlohmann::json& data;
     int width() const { return figure.panelW; }
     int height() const { return figure.panelH; }
-    /// A new cell of the given kind, tagged with the plot's "figure" number.
+    /// A new cell of the given kind, tagged with the plot's "figure" number, labelled with the
+    /// plot's "label" (in Korean "label_ko"), else `label` (the plot's own, through the catalogue).
     Cell cell(const nlohmann::json& plot, const std::string& kind, const std::string& label, const std::string& alt) const;
 };
 
@@ -71,16 +80,17 @@ const std::vector<std::string>& diagramNames();
 /// centre–surround (difference of Gaussians) filter; see profile.cpp for the model.
 std::vector<double> perceivedProfile(const std::vector<double>& measured, double surroundSigma, double inhibition);
 
-/// What index.html says about the gallery as a whole.
+/// What a page says about the gallery as a whole.
 struct PageInfo {
     std::string title, titleKo;  ///< the manifest's; empty: "Figures"
-    bool korean = false;         ///< headings in Korean and English
+    Language language = Language::English;  ///< the page's: every word of it, and the images it shows
+    std::vector<std::pair<Language, std::string>> pages;  ///< every language's page (index.html, index.en.html), linked at the top
     std::string sceneDir;        ///< where the scene files are, as the commands name it
     std::string command;         ///< the command that makes this gallery again
     std::string backend;
 };
 
-/// index.html for gallery.json's figures.
+/// The page of gallery.json's figures in info.language (its "images" of that language).
 std::string pageHtml(const nlohmann::json& figures, const std::vector<Section>& sections, const PageInfo& info);
 
 // The palette.

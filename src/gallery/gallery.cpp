@@ -1,6 +1,8 @@
 // The chapter gallery: figures.json → rendered panels, plots and diagrams → one PNG per figure
-// (and one per figure number where several share an image), gallery.json and index.html.
-// The parts: figure.h.
+// and language (and one per figure number where several share an image), gallery.json and a
+// page per language (index.html, index.en.html). The panels of a figure are rendered once; its
+// plots, diagrams and words are drawn again in each language, under an i18n::LanguageScope, so
+// that every word of an image is in one language. The parts: figure.h.
 #include <shadelab/gallery.h>
 
 #include <algorithm>
@@ -19,6 +21,7 @@
 #include <shadelab/scene_json.h>
 
 #include "gallery/figure.h"
+#include "util/i18n_format.h"
 #include "util/shell_quote.h"
 
 namespace shadelab {
@@ -64,6 +67,16 @@ std::string fileStem(const std::vector<std::string>& numbers) {
     return stem;
 }
 
+// "fig10-29-31" → "fig10-29-31.png", in Korean "fig10-29-31.ko.png" (as figureFileName).
+std::string imageFile(const std::string& stem, Language language) {
+    return fmt::format("{}{}.png", stem, language == Language::Korean ? ".ko" : "");
+}
+
+// The manifest's text in a language: its Korean where it has one, else its English.
+const std::string& inLanguage(const std::string& en, const std::string& ko, Language language) {
+    return language == Language::Korean && !ko.empty() ? ko : en;
+}
+
 std::string quoteArg(const std::string& s) { return detail::shellQuote(s); }
 
 // Each pixel the mean of an n × n block (in the encoded values: a display filter, not lighting).
@@ -80,30 +93,21 @@ Image downsample(const Image& big, int n) {
     return out;
 }
 
-// Korean breaks lines between words, not inside them: a word joiner (U+2060) between the
-// syllables of each word keeps pango from splitting "광원" into "광" and "원".
-std::string keepAll(const std::string& s) {
-    std::string out;
-    bool prevHangul = false;
-    for (std::size_t i = 0; i < s.size();) {
-        const unsigned char c = static_cast<unsigned char>(s[i]);
-        const std::size_t n = c < 0x80 ? 1 : c < 0xE0 ? 2 : c < 0xF0 ? 3 : 4;
-        const bool hangul = n == 3 && c == 0xEA ? static_cast<unsigned char>(s[i + 1]) >= 0xB0 : n == 3 && c >= 0xEB && c <= 0xED;
-        if (hangul && prevHangul) out += "\u2060";
-        out.append(s, i, n);
-        prevHangul = hangul;
-        i += n;
-    }
-    return out;
-}
-
 bool isNumbered(const std::vector<std::string>& numbers) {
     return std::all_of(numbers.begin(), numbers.end(), isChapterNumber);
 }
 
+// The rendered panels of a figure, before anything is drawn on them: the expensive part, done
+// once for every language.
+struct Rendered {
+    std::vector<Cell> cells;
+    std::vector<Scene> scenes;
+};
+
 class Builder {
 public:
-    Builder(const GalleryOptions& o, const Manifest& m) : o_(o), manifest_(m), layout_(layoutFor(o)) {
+    Builder(const GalleryOptions& o, const Manifest& m, std::vector<Language> languages)
+        : o_(o), manifest_(m), layout_(layoutFor(o)), languages_(std::move(languages)) {
         renderer_ = makeRenderer(o.backend, {o.threads});
     }
 
@@ -135,8 +139,9 @@ public:
                 if (w.kind == SceneWarning::Kind::ObjectUnlit && (p.pathtrace || !p.unlit.empty())) continue;
                 std::string path;
                 const std::string at = locateInSceneFile(file, sets, w.paths, &path);
-                o_.warn(fmt::format("{}: warning: {}: {} (figure {}, panel \"{}\", {})", at, path, w.message, f.numbers.front(), p.label,
-                                    p.where));
+                // In the tool's language, as its other messages.
+                o_.warn(trf("{0}: warning: {1}: {2} (figure {3}, panel \"{4}\", {5})", at, path, w.message, f.numbers.front(),
+                            inLanguage(p.label, p.labelKo, i18n::language()), p.where));
             }
         }
         if (p.supersample > 1) {
@@ -171,24 +176,30 @@ public:
         return cmd;
     }
 
-    // Every cell of a figure: its rendered panels (in the manifest's order), then its plots and
-    // diagrams, which may draw on those panels.
-    std::vector<Cell> figureCells(const FigureSpec& f, json& data) {
-        std::vector<Cell> cells;
-        std::vector<Scene> scenes;
+    // A figure's rendered panels, in the manifest's order.
+    Rendered renderPanels(const FigureSpec& f) {
+        Rendered r;
         for (const PanelSpec& p : f.panels) {
             Cell c;
-            c.label = p.label;
             c.figure = p.figure;
             c.clips = p.clips;
             if (p.normals) c.kind = "normals";
-            scenes.emplace_back();
-            c.image = renderPanel(f, p, scenes.back());
+            r.scenes.emplace_back();
+            c.image = renderPanel(f, p, r.scenes.back());
             c.clean = c.image;
             c.command = panelCommand(f, p);
-            cells.push_back(std::move(c));
+            r.cells.push_back(std::move(c));
         }
-        FigureContext fc{f, cells, scenes, data};
+        return r;
+    }
+
+    // Every cell of a figure in the calling thread's language: its rendered panels with their
+    // labels, then its plots and diagrams, which may draw on those panels.
+    static std::vector<Cell> drawCells(const FigureSpec& f, Rendered& r, json& data) {
+        const Language language = i18n::language();
+        std::vector<Cell> cells = r.cells;
+        for (std::size_t i = 0; i < cells.size(); ++i) cells[i].label = inLanguage(f.panels[i].label, f.panels[i].labelKo, language);
+        FigureContext fc{f, cells, r.scenes, data};
         for (const json& plot : f.plots) addPlot(plot, fc);
         // In the chapter's order: the cells of each number together, the untagged ones last.
         auto rank = [&](const Cell& c) {
@@ -200,7 +211,7 @@ public:
     }
 
     // The chapter's own caption of one number of a group: its part of caption_ko, which lists
-    // them in order, separated by " · ".
+    // them in order, separated by " · " (empty where it does not).
     static std::string ownCaption(const FigureSpec& f, const std::string& number) {
         std::vector<std::string> parts;
         const std::string sep = " · ";
@@ -209,7 +220,7 @@ public:
             parts.push_back(f.captionKo.substr(at, next - at));
         parts.push_back(f.captionKo.substr(at));
         const auto i = std::find(f.numbers.begin(), f.numbers.end(), number) - f.numbers.begin();
-        return parts.size() == f.numbers.size() ? parts[static_cast<std::size_t>(i)] : f.titleKo;
+        return parts.size() == f.numbers.size() ? parts[static_cast<std::size_t>(i)] : std::string();
     }
 
     static std::string numberList(const std::vector<std::string>& numbers) {
@@ -218,37 +229,75 @@ public:
         return nums;
     }
 
-    // "Figure 7-1", or "그림 10-29 · Figure 10-29" where the manifest has Korean.
-    std::string figureWord(const std::string& nums) const {
-        return manifest_.korean ? fmt::format("그림 {} · Figure {}", nums, nums) : fmt::format("Figure {}", nums);
+    // The title of an image of `numbers` of figure f in the calling thread's language: a number
+    // of a group by its own (titles_en, titles_ko; in Korean else its part of caption_ko), the
+    // group by the figure's.
+    static std::string titleOf(const std::vector<std::string>& numbers, const FigureSpec& f) {
+        const Language language = i18n::language();
+        if (numbers.size() != 1 || f.numbers.size() == 1) return inLanguage(f.title, f.titleKo, language);
+        const auto i = static_cast<std::size_t>(std::find(f.numbers.begin(), f.numbers.end(), numbers[0]) - f.numbers.begin());
+        if (language == Language::Korean) {
+            if (!f.titlesKo.empty() && !f.titlesKo[i].empty()) return f.titlesKo[i];
+            if (const std::string own = ownCaption(f, numbers[0]); !own.empty()) return own;
+            if (!f.titleKo.empty()) return f.titleKo;
+        }
+        return f.titlesEn.empty() || f.titlesEn[i].empty() ? f.title : f.titlesEn[i];
     }
 
-    // The heading of an image of `numbers` of figure f, as pango markup.
-    std::string heading(const std::vector<std::string>& numbers, const FigureSpec& f) const {
-        const std::string nums = numberList(numbers);
-        const bool single = numbers.size() == 1 && f.numbers.size() > 1;
-        const std::string ko = single ? ownCaption(f, numbers[0]) : f.titleKo;
-        std::string en = f.title;
-        if (single && !f.titlesEn.empty())
-            en = f.titlesEn[static_cast<std::size_t>(std::find(f.numbers.begin(), f.numbers.end(), numbers[0]) - f.numbers.begin())];
-        // Formulas stay on one line: no break at the spaces around "=".
-        std::string enKept = escapeMarkup(en);
-        for (std::size_t at; (at = enKept.find(" = ")) != std::string::npos;) enKept.replace(at, 3, "\u00a0=\u00a0");
-        const std::string title = ko.empty() || !manifest_.korean ? enKept : keepAll(escapeMarkup(ko)) + " · " + enKept;
+    // The caption a slide shows under the heading, in the calling thread's language: none where
+    // it says what the title says.
+    std::string captionOf(const std::vector<std::string>& numbers, const FigureSpec& f) const {
+        if (layout_.caption <= 0) return "";
+        const Language language = i18n::language();
+        std::string caption = inLanguage(f.captionEn, f.captionKo, language);
+        if (language == Language::Korean && numbers.size() == 1 && f.numbers.size() > 1)
+            if (const std::string own = ownCaption(f, numbers[0]); !own.empty()) caption = own;
+        return caption == titleOf(numbers, f) ? std::string() : caption;
+    }
+
+    // The heading of an image of `numbers` of figure f, as pango markup: "Figure 10-29   …",
+    // in Korean "그림 10-29   …", as the chapter captions its figures.
+    static std::string heading(const std::vector<std::string>& numbers, const FigureSpec& f) {
+        // (Formulas stay on one line: the canvas breaks no line at the spaces around "=".)
+        const std::string title = escapeMarkup(titleOf(numbers, f));
         if (!isNumbered(numbers)) return fmt::format("<b>{}</b>", title);
-        const std::string word = escapeMarkup(figureWord(nums));
+        const std::string word = escapeMarkup(trf("Figure {}", numberList(numbers)));
         return title.empty() ? fmt::format("<b>{}</b>", word) : fmt::format("<b>{}</b>   {}", word, title);
     }
 
     // Where the cells start: under the heading (and on a slide the caption), for an image
-    // `width` wide.
-    int cellsTop(const std::string& head, const FigureSpec& f, int width) const {
+    // `width` wide, in the calling thread's language.
+    int cellsTop(const std::vector<std::string>& numbers, const FigureSpec& f, int width) const {
         const Layout& l = layout_;
         Canvas probe(10, 10, kPaper);
-        double top = l.margin + std::ceil(probe.textHeight(head, width - 2 * l.margin, l.heading)) + l.heading * 0.6;
-        if (l.caption > 0 && !f.captionEn.empty())
-            top += std::ceil(probe.textHeight(escapeMarkup(f.captionEn), width - 2 * l.margin, l.caption)) + l.caption * 0.6;
+        double top = l.margin + std::ceil(probe.textHeight(heading(numbers, f), width - 2 * l.margin, l.heading)) + l.heading * 0.6;
+        if (const std::string caption = captionOf(numbers, f); !caption.empty())
+            top += std::ceil(probe.textHeight(escapeMarkup(caption), width - 2 * l.margin, l.caption)) + l.caption * 0.6;
         return static_cast<int>(top);
+    }
+
+    // How much taller than one line of Latin type the tallest label is (a label that wraps, or
+    // a line of Korean, whose font is taller), at labels `width` wide.
+    double labelExtra(const std::vector<std::string>& labels, double width) const {
+        Canvas probe(10, 10, kPaper);
+        const double line = probe.textHeight("Ag", -1, layout_.label);
+        double extra = 0;
+        for (const std::string& label : labels) extra = std::max(extra, probe.textHeight(escapeMarkup(label), width, layout_.label) - line);
+        return std::ceil(extra);
+    }
+
+    // The labels the manifest gives figure f's cells, in every language drawn (for a slide's
+    // first fit: the plots' own labels are known once they are drawn).
+    std::vector<std::string> manifestLabels(const FigureSpec& f) const {
+        std::vector<std::string> labels;
+        for (const Language language : languages_) {
+            for (const PanelSpec& p : f.panels) labels.push_back(inLanguage(p.label, p.labelKo, language));
+            for (const json& plot : f.plots)
+                if (const std::string label = inLanguage(plot.value("label", std::string()), plot.value("label_ko", std::string()), language);
+                    !label.empty())
+                    labels.push_back(label);
+        }
+        return labels;
     }
 
     // A figure whose manifest gives no "panel" size: its first panel scene's aspect, 300 px on
@@ -268,27 +317,33 @@ public:
     }
 
     // A slide: the panel size at which `count` cells of figure f (in its columns, at the
-    // manifest's aspect ratio) fill it under its heading.
-    FigureSpec fittedToSlide(const FigureSpec& f, int count) const {
+    // manifest's aspect ratio) fill it under its heading in every language drawn, with labels
+    // `extra` pixels taller than one line.
+    FigureSpec fittedToSlide(const FigureSpec& f, int count, double extra) const {
         const Layout& l = layout_;
         const int columns = std::max(1, std::min(f.columns, count)), rows = (count + columns - 1) / columns;
-        const int top = cellsTop(heading(f.numbers, f), f, o_.slideWidth);
+        int top = 0;
+        for (const Language language : languages_) {
+            i18n::LanguageScope scope(language);
+            top = std::max(top, cellsTop(f.numbers, f, o_.slideWidth));
+        }
         const double width = (o_.slideWidth - 2.0 * l.margin - (columns - 1) * l.gap) / columns;
-        const int room = l.labelRoom(f.numbers.size() > 1);  // a slide of one number: no number under the cells
+        const double room = l.labelRoom(f.numbers.size() > 1) + extra;  // a slide of one number: no number under the cells
         const double height = (o_.slideHeight - top - l.margin / 2.0 - rows * room - (rows - 1) * l.gap / 2.0) / rows;
         const double aspect = static_cast<double>(f.panelH) / f.panelW;
         const double w = std::min(width, height / aspect);
         if (w < 16)
-            throw InputError(fmt::format("--slide {}x{}: figure {} has {} cells, too many for the slide at labels of {} px "
-                                         "(fewer \"columns\", a larger slide or a smaller --label-size)",
-                                         o_.slideWidth, o_.slideHeight, f.numbers.front(), count, l.label));
+            throw InputError(trf("--slide {0}x{1}: figure {2} has {3} cells, too many for the slide at labels of {4} px "
+                                 "(fewer \"columns\", a larger slide or a smaller --label-size)",
+                                 o_.slideWidth, o_.slideHeight, f.numbers.front(), count, l.label));
         FigureSpec sized = f;
         sized.panelW = static_cast<int>(w);
         sized.panelH = static_cast<int>(w * aspect);
         return sized;
     }
 
-    // Lays cells out under the figure's number and title; returns the image and fills `data`.
+    // Lays cells out under the figure's number and title, in the calling thread's language;
+    // returns the image and fills `data` with where each cell went and every text drawn.
     Image compose(const std::vector<std::string>& numbers, const FigureSpec& f, std::vector<Cell> cells, json& data) const {
         const Layout& l = layout_;
         const int W = f.panelW, H = f.panelH;
@@ -297,11 +352,20 @@ public:
         const int gridW = columns * W + (columns - 1) * l.gap;
         const bool slide = o_.slideWidth > 0;
         const int width = slide ? o_.slideWidth : 2 * l.margin + gridW;
-        const std::string head = heading(numbers, f);
-        const int top = cellsTop(head, f, width);
+        const std::string head = heading(numbers, f), caption = captionOf(numbers, f);
+        const int top = cellsTop(numbers, f, width);
         const bool numberUnder = isNumbered(numbers) && !(slide && f.numbers.size() == 1);
+        // Each row as tall as its tallest label needs: a label that wraps, or a line of Korean.
+        std::vector<int> extra(static_cast<std::size_t>(rows), 0);
+        for (int row = 0; row < rows; ++row) {
+            std::vector<std::string> labels;
+            for (int i = row * columns; i < std::min<int>((row + 1) * columns, static_cast<int>(cells.size())); ++i)
+                labels.push_back(cells[static_cast<std::size_t>(i)].label);
+            extra[static_cast<std::size_t>(row)] = static_cast<int>(labelExtra(labels, W));
+        }
         const int room = l.labelRoom(numberUnder);
-        const int gridH = rows * (H + room) + (rows - 1) * l.gap / 2;
+        int gridH = (rows - 1) * l.gap / 2;
+        for (int e : extra) gridH += H + room + e;
         const int height = slide ? o_.slideHeight : top + gridH + l.margin / 2;
         // On a slide the grid is centred in the room left under the heading.
         const int x0 = slide ? (width - gridW) / 2 : l.margin;
@@ -309,34 +373,47 @@ public:
         const std::string nums = numberList(numbers);
         Canvas cv(width, height, kPaper);
         cv.text(head, l.margin, l.margin, width - 2 * l.margin, l.heading, kInk);
-        if (l.caption > 0 && !f.captionEn.empty()) {
+        if (!caption.empty()) {
             Canvas probe(10, 10, kPaper);
             const double y = l.margin + std::ceil(probe.textHeight(head, width - 2 * l.margin, l.heading)) + l.heading * 0.6;
-            cv.text(escapeMarkup(f.captionEn), l.margin, y, width - 2 * l.margin, l.caption, kMuted);
+            cv.text(escapeMarkup(caption), l.margin, y, width - 2 * l.margin, l.caption, kMuted);
         }
         json panels = json::array();
+        std::set<std::string> fonts;
+        std::vector<std::string> texts;
+        int rowY = y0;
         for (std::size_t i = 0; i < cells.size(); ++i) {
             const int col = static_cast<int>(i) % columns, row = static_cast<int>(i) / columns;
+            if (i > 0 && col == 0) rowY += H + room + extra[static_cast<std::size_t>(row - 1)] + l.gap / 2;
             Cell& c = cells[i];
             c.x = x0 + col * (W + l.gap);
-            c.y = y0 + row * (H + room + l.gap / 2);
+            c.y = rowY;
             cv.image(c.image, c.x, c.y);
             cv.rect(c.x - 0.5, c.y - 0.5, W + 1, H + 1, Rgb(0.8f), false);
-            cv.text(escapeMarkup(c.label), c.x, c.y + H + l.label * 0.25, W, l.label, kInk, Align::Center);
+            const double labelY = c.y + H + l.label * 0.25;
+            cv.text(escapeMarkup(c.label), c.x, labelY, W, l.label, kInk, Align::Center);
             // The figure number under every cell: its own, or the figure's.
             const std::string number = !c.figure.empty() ? c.figure : nums;
             // (On a slide of one number that is the heading's: left out.)
             if (numberUnder)
-                cv.text(escapeMarkup(manifest_.korean ? fmt::format("그림 {}", number) : fmt::format("Figure {}", number)), c.x,
-                        c.y + H + l.label * 1.65, W, l.number, kMuted, Align::Center);
-            json p = {{"label", c.label}, {"kind", c.kind}, {"rect", {c.x, c.y, W, H}}, {"figure", c.figure}, {"alt", c.alt}};
+                cv.text(escapeMarkup(trf("Figure {}", number)), c.x, c.y + H + l.label * 1.65 + extra[static_cast<std::size_t>(row)], W,
+                        l.number, kMuted, Align::Center);
+            json p = {{"label", c.label}, {"kind", c.kind},    {"rect", {c.x, c.y, W, H}},
+                      {"figure", c.figure}, {"alt", c.alt},    {"label_at", {c.x, labelY, W, l.label}}};
             if (!c.command.empty()) p["command"] = c.command;
             if (!c.clips.empty()) p["clips"] = c.clips;
             panels.push_back(p);
+            texts.insert(texts.end(), c.texts.begin(), c.texts.end());
+            fonts.insert(c.fonts.begin(), c.fonts.end());
         }
+        // What the image says: its own words (heading, caption, labels, numbers), then its cells'.
+        texts.insert(texts.begin(), cv.texts().begin(), cv.texts().end());
+        fonts.insert(cv.fonts().begin(), cv.fonts().end());
         data["panels"] = panels;
         data["width"] = width;
         data["height"] = height;
+        data["texts"] = texts;
+        data["fonts"] = fonts;
         return cv.toImage();
     }
 
@@ -345,78 +422,156 @@ public:
         result.files.push_back(file);
     }
 
+    // One figure's images in the calling thread's language, from its cells in that language:
+    // the figure's, and where several numbers share it, each number's own. Returns its record
+    // for gallery.json ("images" of the language).
+    json writeFigure(const FigureSpec& f, const std::vector<Cell>& cells, GalleryResult& result) const {
+        const Language language = i18n::language();
+        json data;
+        const Image img = compose(f.numbers, f, cells, data);
+        const std::string file = imageFile(fileStem(f.numbers), language);
+        writeImage(file, img, result);
+        json record = {{"file", file},           {"width", data["width"]}, {"height", data["height"]},
+                       {"panels", data["panels"]}, {"texts", data["texts"]}, {"fonts", data["fonts"]}};
+        // Figures that share an image are also written singly, each with its own cells.
+        json singles = json::array();
+        if (f.numbers.size() > 1)
+            for (const std::string& n : f.numbers) {
+                // Its own cells and the untagged ones, which belong to every number.
+                std::vector<Cell> own;
+                bool any = false;
+                for (const Cell& c : cells)
+                    if (c.figure == n || c.figure.empty()) {
+                        own.push_back(c);
+                        any |= c.figure == n;
+                    }
+                const std::string sf = figureFileName(n, language);
+                if (!any) {  // nothing of its own: the shared image stands for it
+                    writeImage(sf, img, result);
+                    singles.push_back({{"number", n}, {"file", sf}, {"shared", true}, {"width", data["width"]}, {"height", data["height"]},
+                                       {"texts", data["texts"]}});
+                    continue;
+                }
+                json sd;
+                const Image single = compose({n}, f, own, sd);
+                writeImage(sf, single, result);
+                singles.push_back({{"number", n},          {"file", sf},           {"width", sd["width"]}, {"height", sd["height"]},
+                                   {"panels", sd["panels"]}, {"texts", sd["texts"]}, {"fonts", sd["fonts"]}});
+            }
+        record["singles"] = singles;
+        return record;
+    }
+
+    // A text no installed font can draw fails its figure, naming the text and the image.
+    [[noreturn]] static void missingGlyphs(const FigureSpec& f, const MissingGlyphs& e) {
+        throw IoError(trf("figure {0} ({1} image): no installed font has {2} of the characters of \"{3}\"; the Korean images need a "
+                          "font with Hangul, such as Noto Sans CJK KR (Debian: fonts-noto-cjk), or draw the English alone with "
+                          "--language en",
+                          f.numbers.front(), i18n::languageCode(i18n::language()), e.count(), e.text()));
+    }
+
     GalleryResult run(const std::vector<FigureSpec>& figures) {
         GalleryResult result;
         fs::create_directories(o_.outDir);
         json list = json::array();
         int done = 0;
+        const bool slide = o_.slideWidth > 0;
         for (const FigureSpec& spec : figures) {
             const std::string stem = fileStem(spec.numbers);
-            if (o_.progress) o_.progress(done, static_cast<int>(figures.size()), stem, spec.title);
+            if (o_.progress) o_.progress(done, static_cast<int>(figures.size()), stem, inLanguage(spec.title, spec.titleKo, i18n::language()));
             json entry = {{"numbers", spec.numbers},      {"section", spec.section},      {"title", spec.title},
                           {"title_ko", spec.titleKo},     {"caption_en", spec.captionEn}, {"caption_ko", spec.captionKo},
                           {"explain", spec.explain},      {"explain_ko", spec.explainKo},
                           {"scene", spec.scene.empty() ? std::string() : (fs::path(o_.sceneDir) / spec.scene).lexically_normal().string()}};
-            json data;
-            // A slide's panels are rendered at the size that fills it. The cells a figure makes
-            // are its panels and (mostly) one per plot; where a plot makes more, it is fitted again.
+            if (!spec.titlesEn.empty()) entry["titles_en"] = spec.titlesEn;
+            if (!spec.titlesKo.empty()) entry["titles_ko"] = spec.titlesKo;
+            // The panels are rendered once, at the size that fits every language's heading and
+            // labels on a slide. The cells a figure makes are its panels and (mostly) one per
+            // plot, its labels mostly the manifest's; where the plots make more, or labels that
+            // need more room, it is fitted again.
             const FigureSpec sized = withPanelSize(spec);
             FigureSpec f = sized;
-            std::vector<Cell> cells;
+            Rendered rendered;
+            std::vector<std::vector<Cell>> cells(languages_.size());
+            std::vector<json> data(languages_.size());
             int count = static_cast<int>(spec.panels.size() + spec.plots.size());
-            for (int pass = 0; pass < 2; ++pass) {
-                if (o_.slideWidth > 0) f = fittedToSlide(sized, count);
-                data = json::object();
-                cells = figureCells(f, data);
-                if (o_.slideWidth == 0 || static_cast<int>(cells.size()) == count) break;
-                count = static_cast<int>(cells.size());
+            double extra = 0;
+            if (slide) extra = labelExtra(manifestLabels(spec), fittedToSlide(sized, count, 0).panelW);
+            for (int pass = 0; pass < 3; ++pass) {
+                if (slide) f = fittedToSlide(sized, count, extra);
+                rendered = renderPanels(f);
+                for (std::size_t k = 0; k < languages_.size(); ++k) {
+                    i18n::LanguageScope scope(languages_[k]);
+                    data[k] = json::object();
+                    try {
+                        cells[k] = drawCells(f, rendered, data[k]);
+                    } catch (const MissingGlyphs& e) {
+                        missingGlyphs(f, e);
+                    }
+                }
+                if (!slide) break;
+                double needed = 0;
+                for (const auto& own : cells) {
+                    std::vector<std::string> labels;
+                    for (const Cell& c : own) labels.push_back(c.label);
+                    needed = std::max(needed, labelExtra(labels, f.panelW));
+                }
+                if (static_cast<int>(cells[0].size()) == count && needed <= extra) break;
+                count = static_cast<int>(cells[0].size());
+                extra = std::max(extra, needed);
             }
-            const Image img = compose(f.numbers, f, cells, data);
-            const std::string file = fmt::format("{}.png", stem);
-            writeImage(file, img, result);
-            entry["file"] = file;
-            entry["data"] = data;
+            json images = json::object();
+            for (std::size_t k = 0; k < languages_.size(); ++k) {
+                i18n::LanguageScope scope(languages_[k]);
+                try {
+                    images[i18n::languageCode(languages_[k])] = writeFigure(f, cells[k], result);
+                } catch (const MissingGlyphs& e) {
+                    missingGlyphs(f, e);
+                }
+            }
+            // The English images where they are drawn (else the one language's) stand for the
+            // figure as before: "file", "data" (with what the plots measured), "singles".
+            const std::size_t main = std::find(languages_.begin(), languages_.end(), Language::English) != languages_.end()
+                                         ? static_cast<std::size_t>(std::find(languages_.begin(), languages_.end(), Language::English) -
+                                                                    languages_.begin())
+                                         : 0;
+            const json& first = images[i18n::languageCode(languages_[main])];
+            json d = data[main];
+            d["panels"] = first["panels"];
+            d["width"] = first["width"];
+            d["height"] = first["height"];
+            entry["file"] = first["file"];
+            entry["data"] = d;
+            entry["singles"] = first["singles"];
+            entry["images"] = images;
             entry["command"] = fmt::format("{} gallery -o {}{} --only {}", quoteArg(o_.program), quoteArg(o_.outDir), o_.commandArgs,
                                            quoteArg(f.numbers.front()));
-            // Figures that share an image are also written singly, each with its own cells.
-            json singles = json::array();
-            if (f.numbers.size() > 1)
-                for (const std::string& n : f.numbers) {
-                    // Its own cells and the untagged ones, which belong to every number.
-                    std::vector<Cell> own;
-                    bool any = false;
-                    for (const Cell& c : cells)
-                        if (c.figure == n || c.figure.empty()) {
-                            own.push_back(c);
-                            any |= c.figure == n;
-                        }
-                    const std::string sf = figureFileName(n);
-                    if (!any) {  // nothing of its own: the shared image stands for it
-                        writeImage(sf, img, result);
-                        singles.push_back({{"number", n}, {"file", sf}, {"shared", true}, {"width", data["width"]}, {"height", data["height"]}});
-                        continue;
-                    }
-                    json sd;
-                    const Image single = compose({n}, f, own, sd);
-                    writeImage(sf, single, result);
-                    singles.push_back({{"number", n}, {"file", sf}, {"width", sd["width"]}, {"height", sd["height"]}, {"panels", sd["panels"]}});
-                }
-            entry["singles"] = singles;
             list.push_back(entry);
             ++done;
         }
         if (o_.progress) o_.progress(done, static_cast<int>(figures.size()), "", "");
-        writeText("gallery.json", json({{"backend", o_.backend}, {"figures", list}}).dump(1));
+        // A page per language, the first (Korean where it is drawn) index.html.
+        json pages = json::object(), codes = json::array();
+        for (std::size_t k = 0; k < languages_.size(); ++k) {
+            pages[i18n::languageCode(languages_[k])] = k == 0 ? "index.html" : fmt::format("index.{}.html", i18n::languageCode(languages_[k]));
+            codes.push_back(i18n::languageCode(languages_[k]));
+        }
+        writeText("gallery.json", json({{"backend", o_.backend}, {"languages", codes}, {"pages", pages}, {"figures", list}}).dump(1));
         result.files.push_back("gallery.json");
         PageInfo page;
         page.title = manifest_.title;
         page.titleKo = manifest_.titleKo;
-        page.korean = manifest_.korean;
         page.sceneDir = o_.sceneDir;
         page.command = fmt::format("{} gallery -o {}{}", quoteArg(o_.program), quoteArg(o_.outDir), o_.commandArgs);
         page.backend = o_.backend;
-        writeText("index.html", pageHtml(list, manifest_.sections, page));
-        result.files.push_back("index.html");
+        for (std::size_t k = 0; k < languages_.size(); ++k) {
+            page.language = languages_[k];
+            page.pages.clear();
+            for (const Language other : languages_) page.pages.push_back({other, pages[i18n::languageCode(other)].get<std::string>()});
+            const std::string name = pages[i18n::languageCode(languages_[k])];
+            writeText(name, pageHtml(list, manifest_.sections, page));
+            result.files.push_back(name);
+        }
         return result;
     }
 
@@ -426,6 +581,7 @@ private:
     const GalleryOptions& o_;
     const Manifest& manifest_;
     Layout layout_;
+    std::vector<Language> languages_;  ///< in the pages' order: Korean first where it is drawn
     std::unique_ptr<Renderer> renderer_;
 };
 
@@ -441,7 +597,7 @@ GalleryResult makeGallery(const GalleryOptions& options) {
             if (!known.count(n)) {
                 std::string list;
                 for (const auto& k : known) list += (list.empty() ? "" : ", ") + k;
-                throw InputError(fmt::format("--only {}: there is no figure {}; the gallery has {}", n, n, list));
+                throw InputError(trf("--only {0}: there is no figure {0}; the gallery has {1}", n, list));
             }
         std::vector<FigureSpec> kept;
         for (const auto& f : figures)
@@ -451,9 +607,23 @@ GalleryResult makeGallery(const GalleryOptions& options) {
                 kept.push_back(f);
         figures.swap(kept);
     }
-    Builder b(options, manifest);
+    // The languages asked for, else English and, where the manifest has Korean, Korean; the
+    // pages' order: Korean first, the chapter's language.
+    std::vector<Language> languages = options.languages;
+    if (languages.empty()) {
+        languages.push_back(Language::English);
+        if (manifest.korean) languages.push_back(Language::Korean);
+    }
+    std::vector<Language> ordered;
+    for (const Language l : {Language::Korean, Language::English})
+        if (std::find(languages.begin(), languages.end(), l) != languages.end()) ordered.push_back(l);
+    // The Korean images need a font with Hangul: found now, before anything is rendered.
+    const char* hangul = "\uac00\ub098\ub2e4 \uad11\uc6d0";  // a sample of Hangul syllables
+    if (std::find(ordered.begin(), ordered.end(), Language::Korean) != ordered.end() && unknownGlyphs(hangul) > 0)
+        throw IoError(tr("no installed font has Hangul, which the Korean images need: install one, such as Noto Sans CJK KR "
+                         "(Debian: fonts-noto-cjk), or draw the English alone with --language en"));
+    Builder b(options, manifest, ordered);
     return b.run(figures);
 }
-
 
 }  // namespace shadelab

@@ -384,8 +384,10 @@ Manifest readManifest(const std::string& path) {
             }
         }
         if (s.panels.empty() && s.plots.empty()) r.fail(where, "a figure needs \"panels\" or \"plots\"");
-        m.korean |= !s.titleKo.empty() || !s.captionKo.empty() || !s.explainKo.empty();
+        // Any Korean text makes the gallery Korean too (docs/gallery.md, "Languages").
+        m.korean |= !s.titleKo.empty() || !s.captionKo.empty() || !s.explainKo.empty() || !s.titlesKo.empty();
         for (const PanelSpec& p : s.panels) m.korean |= !p.captionKo.empty() || !p.labelKo.empty();
+        for (const json& p : s.plots) m.korean |= p.contains("label_ko") || p.contains("labels_ko");
         m.figures.push_back(std::move(s));
     }
     m.korean |= !m.titleKo.empty();

@@ -1,6 +1,8 @@
-// index.html: the figures grouped by the chapter's sections, with a table of contents; Korean
-// first, as the chapter, then English; what to look for under each image; how to reproduce a
-// panel folded away. Self-contained: no script or style from elsewhere, so it works offline.
+// The gallery's pages, one per language (index.html in the first, Korean where it is drawn;
+// index.en.html in English), each entirely in its language and showing that language's images:
+// the figures grouped by the chapter's sections, with a table of contents; what to look for
+// under each image; how to reproduce a panel folded away; a link to the other language's page
+// at the top. Self-contained: no script or style from elsewhere, so it works offline.
 #include <algorithm>
 
 #include <fmt/format.h>
@@ -8,6 +10,7 @@
 #include <sstream>
 
 #include "gallery/figure.h"
+#include "util/i18n_format.h"
 
 namespace shadelab::gallery {
 
@@ -41,25 +44,44 @@ std::string numberList(const json& numbers) {
     return r;
 }
 
-// "그림 10-29, 10-30 · Figure 10-29, 10-30" (or "Figure 7-1" where the gallery has no Korean);
-// unnumbered figures by their title alone.
-std::string heading(const json& f, bool korean) {
-    const std::string ko = korean ? s(f, "title_ko") : "", en = s(f, "title");
-    const std::string title = ko.empty() ? esc(en) : fmt::format("<span lang=\"ko\">{}</span> · {}", esc(ko), esc(en));
-    if (!numbered(f["numbers"])) return title;
-    const std::string nums = esc(numberList(f["numbers"]));
-    return korean ? fmt::format("<span class=\"num\">그림 {} · Figure {}</span> {}", nums, nums, title)
-                  : fmt::format("<span class=\"num\">Figure {}</span> {}", nums, title);
+// The manifest's text in the page's language: its Korean where it has one.
+std::string inLanguage(const json& f, const char* en, const char* ko, Language language) {
+    return language == Language::Korean && !s(f, ko).empty() ? s(f, ko) : s(f, en);
 }
 
-// What the image shows, for readers who cannot see it: the figure, then each cell.
-std::string altText(const json& f) {
-    std::string alt = numbered(f["numbers"]) ? fmt::format("Figure {}: {}. ", numberList(f["numbers"]), s(f, "title"))
-                                             : fmt::format("{}. ", s(f, "title"));
+// The figure's anchor on every page: its file's stem ("fig10-29-31"), the same in every language,
+// so that a link to a figure works on both pages.
+std::string anchorOf(const json& f) {
+    const std::string file = s(f, "file");
+    return file.substr(0, file.rfind(".png"));
+}
+
+// The figure's image of the page's language ("images" in gallery.json).
+const json& imageOf(const json& f, Language language) { return f["images"][i18n::languageCode(language)]; }
+
+// "Figure 10-29, 10-30 Attenuation …" ("그림 10-29, 10-30 약화함수 …"); unnumbered figures by
+// their title alone.
+std::string heading(const json& f, Language language) {
+    const std::string title = esc(inLanguage(f, "title", "title_ko", language));
+    if (!numbered(f["numbers"])) return title;
+    return fmt::format("<span class=\"num\">{}</span> {}", esc(trf("Figure {}", numberList(f["numbers"]))), title);
+}
+
+// What the image shows, for readers who cannot see it: the figure, then each cell, in the
+// page's language (the cells' alt texts are the image's).
+std::string altText(const json& f, Language language) {
+    const std::string title = inLanguage(f, "title", "title_ko", language);
+    std::string alt = numbered(f["numbers"]) ? trf("Figure {}", numberList(f["numbers"])) + " " + title + ". " : title + ". ";
     int k = 0;
-    for (const auto& p : f["data"]["panels"]) {
+    for (const auto& p : imageOf(f, language)["panels"]) {
         const std::string what = s(p, "alt").empty() ? s(p, "label") : s(p, "alt");
-        alt += fmt::format("{}{}: {}", k++ ? "; " : "", s(p, "figure").empty() ? s(p, "kind") : "figure " + s(p, "figure"), what);
+        const std::string kind = s(p, "kind");
+        const std::string which = !s(p, "figure").empty() ? trf("Figure {}", s(p, "figure"))
+                                  : kind == "plot"        ? tr("plot")
+                                  : kind == "diagram"     ? tr("drawing")
+                                  : kind == "drawing"     ? tr("drawing")
+                                                          : tr("render");
+        alt += fmt::format("{}{} — {}", k++ ? "; " : "", which, what);
     }
     return alt + ".";
 }
@@ -67,22 +89,29 @@ std::string altText(const json& f) {
 }  // namespace
 
 std::string pageHtml(const json& figures, const std::vector<Section>& sections, const PageInfo& info) {
+    i18n::LanguageScope scope(info.language);
+    const Language language = info.language;
+    const bool ko = language == Language::Korean;
     std::ostringstream h;
-    const bool ko = info.korean;
     int count = 0;
     for (const auto& f : figures)
         if (numbered(f["numbers"])) count += static_cast<int>(f["numbers"].size());
     if (count == 0) count = static_cast<int>(figures.size());  // none numbered: count the figures
-    const std::string en = info.title.empty() ? "Figures" : info.title;
-    const std::string title = ko && !info.titleKo.empty() ? esc(info.titleKo) + " · " + esc(en) : esc(en);
-    h << "<!DOCTYPE html>\n<html lang=\"" << (ko ? "ko" : "en")
+    const std::string own = ko && !info.titleKo.empty() ? info.titleKo : info.title;
+    const std::string title = esc(own.empty() ? tr("Figures") : own);
+    h << "<!DOCTYPE html>\n<html lang=\"" << i18n::languageCode(language)
       << R"("><head><meta charset="utf-8"><meta name="viewport" content="width=device-width, initial-scale=1">
 <title>)" << title << R"( (shadelab)</title>
-<style>
- body { font-family: "Noto Sans CJK KR", "DejaVu Sans", sans-serif; margin: 0; color: #1a1a1f; background: #f4f4f6; line-height: 1.5; }
+)";
+    for (const auto& [other, file] : info.pages)
+        if (other != language)
+            h << "<link rel=\"alternate\" hreflang=\"" << i18n::languageCode(other) << "\" href=\"" << esc(file) << "\">\n";
+    h << R"(<style>
+ body { font-family: )" << (ko ? R"("Noto Sans CJK KR", "DejaVu Sans")" : R"("DejaVu Sans", "Noto Sans CJK KR")") << R"(, sans-serif; margin: 0; color: #1a1a1f; background: #f4f4f6; line-height: 1.5; }
  :lang(ko) { word-break: keep-all; }
  header { background: #22242c; color: #fff; padding: 22px 32px; }
  header h1 { margin: 0 0 6px 0; font-size: 24px; } header p { margin: 0; color: #c8cad4; }
+ header .languages { float: right; margin: 0 0 0 16px; } header .languages a { color: #ffd866; }
  .layout { display: flex; align-items: flex-start; }
  nav { position: sticky; top: 0; max-height: 100vh; overflow-y: auto; width: 300px; flex: none; padding: 14px 18px;
        background: #fff; border-right: 1px solid #ddd; font-size: 13px; box-sizing: border-box; }
@@ -92,75 +121,83 @@ std::string pageHtml(const json& figures, const std::vector<Section>& sections, 
  h2.section { margin: 28px 0 6px; font-size: 21px; border-bottom: 2px solid #d9a520; padding-bottom: 4px; }
  article { background: #fff; border-radius: 8px; padding: 18px 22px; margin: 18px 0; box-shadow: 0 1px 3px rgba(0,0,0,.08); }
  h3 { margin: 0 0 6px 0; font-size: 18px; } .num { color: #8a6a10; margin-right: 6px; }
- .cap-ko { font-size: 15px; margin: 2px 0; } .cap-en { color: #555; margin: 2px 0 12px; }
+ .caption { color: #444; margin: 2px 0 12px; }
  figure { margin: 0; } img { max-width: 100%; height: auto; border: 1px solid #e2e2e6; }
  .look { background: #f7f3e6; border-left: 4px solid #d9a520; padding: 8px 12px; margin: 12px 0; }
- .look p { margin: 4px 0; } details { margin: 8px 0; font-size: 13px; } summary { cursor: pointer; color: #3050a0; }
+ .look h4 { margin: 2px 0; font-size: 14px; } .look p { margin: 4px 0; }
+ details { margin: 8px 0; font-size: 13px; } summary { cursor: pointer; color: #3050a0; }
  pre { background: #f0f1f4; padding: 8px 12px; overflow-x: auto; font-size: 12px; }
  table { border-collapse: collapse; font-size: 12px; margin: 8px 0; } td, th { border: 1px solid #ddd; padding: 3px 8px; text-align: left; vertical-align: top; }
- .singles a { margin-right: 10px; } footer { color: #777; padding: 0 32px 24px; font-size: 12px; }
+ .singles a { margin-left: 10px; } footer { color: #777; padding: 0 32px 24px; font-size: 12px; }
  @media (max-width: 900px) { .layout { display: block; } nav { position: static; width: auto; max-height: none; } }
 </style></head><body>
-<header><h1>)" << title << "</h1>\n<p>" << count << (count == 1 ? " figure" : " figures")
-      << ", each rendered or drawn by shadelab from the scene files in " << esc(info.sceneDir)
-      << (ko ? " · 그림마다 장면 파일에서 렌더링" : "") << " (backend: " << esc(info.backend) << R"()</p></header>
-<div class="layout"><nav aria-label=")" << (ko ? "차례 · Contents" : "Contents") << R"(">
+<header>)";
+    // The other languages' pages, each named in its own language.
+    if (info.pages.size() > 1) {
+        h << "<p class=\"languages\">";
+        for (const auto& [other, file] : info.pages)
+            if (other != language)
+                h << "<a href=\"" << esc(file) << "\" hreflang=\"" << i18n::languageCode(other) << "\" lang=\"" << i18n::languageCode(other) << "\">"
+                  << (other == Language::Korean ? "한국어" : "English") << "</a>";
+        h << "</p>";
+    }
+    h << "<h1>" << title << "</h1>\n<p>"
+      << esc(trnf("{0} figure, rendered or drawn by shadelab from the scene files in {1} (backend {2})",
+                  "{0} figures, each rendered or drawn by shadelab from the scene files in {1} (backend {2})",
+                  static_cast<unsigned long>(count), count, info.sceneDir, info.backend))
+      << R"(</p></header>
+<div class="layout"><nav aria-label=")" << esc(tr("Contents")) << R"(">
 )";
-    // Sections in the manifest's order; figures without one go last, under "Other".
+    // Sections in the manifest's order; figures without one go last, under "Other figures".
     std::vector<Section> order = sections;
     bool other = false;
     for (const auto& f : figures) other |= s(f, "section").empty();
     // A gallery without sections is one list, under no heading.
-    if (other) order.push_back({"", sections.empty() ? "" : "Other figures", sections.empty() ? "" : "그 밖의 그림"});
+    if (other) order.push_back({"", sections.empty() ? "" : "Other figures", ""});
     auto inSection = [&](const json& f, const Section& sec) { return s(f, "section") == sec.id; };
-    // "10.2 지역 조명모델 · The local illumination model"; "Other figures".
-    auto sectionName = [&](const Section& sec, bool html) {
-        std::string r = sec.id.empty() ? "" : esc(sec.id) + " ";
-        if (ko && !sec.ko.empty()) r += (html ? "<span lang=\"ko\">" + esc(sec.ko) + "</span>" : esc(sec.ko)) + " · ";
-        return r + esc(sec.en);
+    // "10.2 지역 조명모델" or "10.2 The local illumination model"; "Other figures".
+    auto sectionName = [&](const Section& sec) {
+        const std::string name = sec.id.empty() ? tr("Other figures") : ko && !sec.ko.empty() ? sec.ko : sec.en;
+        return (sec.id.empty() ? "" : esc(sec.id) + " ") + esc(name);
     };
     for (const Section& sec : order) {
-        if (!sec.en.empty())
-            h << "<h2><a href=\"#sec-" << esc(sec.id) << "\">" << sectionName(sec, false) << "</a></h2>\n";
+        if (!sec.en.empty()) h << "<h2><a href=\"#sec-" << esc(sec.id) << "\">" << sectionName(sec) << "</a></h2>\n";
         h << "<ol>\n";
         for (const auto& f : figures)
             if (inSection(f, sec)) {
                 const std::string label = numbered(f["numbers"]) ? numberList(f["numbers"]) : std::string("·");
-                const std::string t = !ko || s(f, "title_ko").empty() ? s(f, "title") : s(f, "title_ko");
-                h << "<li><a href=\"#" << esc(s(f, "file")) << "\">" << esc(label) << " " << esc(t) << "</a></li>\n";
+                h << "<li><a href=\"#" << esc(anchorOf(f)) << "\">" << esc(label) << " " << esc(inLanguage(f, "title", "title_ko", language))
+                  << "</a></li>\n";
             }
         h << "</ol>\n";
     }
     h << "</nav>\n<main>\n";
     for (const Section& sec : order) {
-        if (!sec.en.empty()) h << "<h2 class=\"section\" id=\"sec-" << esc(sec.id) << "\">" << sectionName(sec, true) << "</h2>\n";
+        if (!sec.en.empty()) h << "<h2 class=\"section\" id=\"sec-" << esc(sec.id) << "\">" << sectionName(sec) << "</h2>\n";
         for (const auto& f : figures) {
             if (!inSection(f, sec)) continue;
-            h << "<article id=\"" << esc(s(f, "file")) << "\">\n<h3>" << heading(f, ko) << "</h3>\n";
-            if (!s(f, "caption_ko").empty() && s(f, "caption_ko") != s(f, "title_ko"))
-                h << "<p class=\"cap-ko\" lang=\"ko\">" << esc(s(f, "caption_ko")) << "</p>\n";
-            if (!s(f, "caption_en").empty()) h << "<p class=\"cap-en\" lang=\"en\">" << esc(s(f, "caption_en")) << "</p>\n";
-            h << "<figure><img src=\"" << esc(s(f, "file")) << "\" alt=\"" << esc(altText(f)) << "\" width=\"" << f["data"]["width"]
-              << "\" height=\"" << f["data"]["height"] << "\"></figure>\n";
-            if (!s(f, "explain").empty() || !s(f, "explain_ko").empty()) {
-                h << "<div class=\"look\">";
-                if (!s(f, "explain_ko").empty()) h << "<p lang=\"ko\"><b>볼 것.</b> " << esc(s(f, "explain_ko")) << "</p>";
-                if (!s(f, "explain").empty()) h << "<p lang=\"en\"><b>What to look for.</b> " << esc(s(f, "explain")) << "</p>";
-                h << "</div>\n";
-            }
-            if (!f["singles"].empty()) {
-                h << "<p class=\"singles\">" << (ko ? "각 그림 · each figure alone: " : "each figure alone: ");
-                for (const auto& sg : f["singles"])
-                    h << "<a href=\"" << esc(s(sg, "file")) << "\">" << (ko ? "그림 " : "Figure ") << esc(s(sg, "number")) << "</a>";
+            const json& img = imageOf(f, language);
+            h << "<article id=\"" << esc(anchorOf(f)) << "\">\n<h3>" << heading(f, language) << "</h3>\n";
+            // The caption, where it says more than the title.
+            const std::string caption = inLanguage(f, "caption_en", "caption_ko", language);
+            if (!caption.empty() && caption != inLanguage(f, "title", "title_ko", language))
+                h << "<p class=\"caption\">" << esc(caption) << "</p>\n";
+            h << "<figure><img src=\"" << esc(s(img, "file")) << "\" alt=\"" << esc(altText(f, language)) << "\" width=\"" << img["width"]
+              << "\" height=\"" << img["height"] << "\"></figure>\n";
+            if (const std::string look = inLanguage(f, "explain", "explain_ko", language); !look.empty())
+                h << "<div class=\"look\"><h4>" << esc(tr("What to look for")) << "</h4><p>" << esc(look) << "</p></div>\n";
+            if (!img["singles"].empty()) {
+                h << "<p class=\"singles\">" << esc(tr("Each figure alone:"));
+                for (const auto& sg : img["singles"])
+                    h << "<a href=\"" << esc(s(sg, "file")) << "\">" << esc(trf("Figure {}", s(sg, "number"))) << "</a>";
                 h << "</p>\n";
             }
-            h << "<details><summary>" << (ko ? "다시 만들기 · Reproduce it" : "Reproduce it") << "</summary>\n<pre>"
-              << esc(s(f, "command")) << "</pre>\n";
+            h << "<details><summary>" << esc(tr("Reproduce it")) << "</summary>\n<pre>" << esc(s(f, "command")) << "</pre>\n";
             bool any = false;
-            for (const auto& p : f["data"]["panels"]) any |= p.contains("command");
+            for (const auto& p : img["panels"]) any |= p.contains("command");
             if (any) {
-                h << "<table><tr><th>panel</th><th>render it alone</th></tr>\n";
-                for (const auto& p : f["data"]["panels"])
+                h << "<table><tr><th>" << esc(tr("panel")) << "</th><th>" << esc(tr("render it alone")) << "</th></tr>\n";
+                for (const auto& p : img["panels"])
                     if (p.contains("command"))
                         h << "<tr><td>" << esc(s(p, "label")) << "</td><td><code>" << esc(s(p, "command")) << "</code></td></tr>\n";
                 h << "</table>\n";
@@ -169,8 +206,8 @@ std::string pageHtml(const json& figures, const std::vector<Section>& sections, 
         }
     }
     h << R"(</main></div>
-<footer id="status">)" << (ko ? "장면 파일 · scene files: " : "Scene files: ") << esc(info.sceneDir) << ". "
-      << (ko ? "다시 만들기 · regenerate: " : "Regenerate: ") << "<code>" << esc(info.command) << R"(</code>.</footer>
+<footer id="status">)" << esc(trf("Scene files: {}.", info.sceneDir)) << " "
+      << trf("Regenerate: {}.", "<code>" + esc(info.command) + "</code>") << R"(</footer>
 <script>
  window.addEventListener('load', function () {
    var imgs = document.images, ok = 0;

@@ -15,15 +15,25 @@
 #include <shadelab/scene.h>
 
 #include "gallery/figure.h"
+#include "util/i18n_format.h"
 
 namespace shadelab::gallery {
 
 using nlohmann::json;
 
+void Cell::take(const Canvas& canvas) {
+    image = canvas.toImage();
+    texts.insert(texts.end(), canvas.texts().begin(), canvas.texts().end());
+    fonts.insert(canvas.fonts().begin(), canvas.fonts().end());
+}
+
 Cell FigureContext::cell(const json& plot, const std::string& kind, const std::string& label, const std::string& alt) const {
     Cell c;
     c.kind = kind;
-    c.label = plot.value("label", label);
+    // The manifest's label in the image's language; else the plot's own, which the catalogue
+    // has in every language (an English "label" is not drawn on a Korean image).
+    const char* key = i18n::language() == Language::Korean ? "label_ko" : "label";
+    c.label = plot.contains(key) ? plot[key].get<std::string>() : label;
     c.figure = plot.value("figure", std::string());
     c.alt = alt;
     return c;
@@ -119,7 +129,7 @@ void polar(Canvas& c, PlotBox b, const std::vector<std::vector<double>>& r, cons
                    Align::Center);
     }
     c.line(b.x + 8, cy, b.x + b.w - 8, cy, kInk, 1.5);  // the surface
-    c.text("surface / 표면", b.x + 8, cy + 4, 120, 10, kMuted);
+    c.text(escapeMarkup(trc("gallery", "surface")), b.x + 8, cy + 4, 120, 10, kMuted);
     c.arrow(cx, cy, cx, cy - R * 1.02, kVecN, 1.2);
     c.text("<b>N</b>", cx + 4, cy - R * 1.02 - 6, 20, 12, kVecN);
     if (incidenceDeg >= 0) {  // the incoming light, and its mirror direction
@@ -180,8 +190,8 @@ void vectors(const json& plot, FigureContext& fc) {
     cv.circle(o.x, o.y, 7, mark, false);
     cv.circle(o.x, o.y, 2, mark, true);
     cv.text("<b>P</b>", o.x + 9, o.y - 20, 30, 14, mark);
-    fc.cells[pi].image = cv.toImage();
-    fc.cells[pi].alt = fmt::format("the lit sphere with the probed point P (pixel {}, {}) marked", px, py);
+    fc.cells[pi].take(cv);
+    fc.cells[pi].alt = trf("the lit sphere with the probed point P (pixel {}, {}) marked", px, py);
 
     // In the plane of N and L: e1 = N up, e2 along the surface, away from L.
     Vec3 e2 = L - glm::dot(L, N) * N;
@@ -189,14 +199,14 @@ void vectors(const json& plot, FigureContext& fc) {
     const float outOfPlane = glm::dot(V, glm::normalize(glm::cross(N, e2)));
     const double theta = std::acos(std::clamp(double(glm::dot(N, L)), -1.0, 1.0)) * 180.0 / M_PI;
     const double phi = std::acos(std::clamp(double(glm::dot(R, V)), -1.0, 1.0)) * 180.0 / M_PI;
-    Cell d = fc.cell(plot, "diagram", "the same vectors in the plane of N, L and V",
-                     fmt::format("N up from the surface; L at θ = {:.0f}° on one side, R at θ on the other, V at φ = {:.0f}° "
-                                 "from R, H between L and V",
-                                 theta, phi));
+    Cell d = fc.cell(plot, "diagram", tr("the same vectors in the plane of N, L and V"),
+                     trf("N up from the surface; L at θ = {:.0f}° on one side, R at θ on the other, V at φ = {:.0f}° "
+                         "from R, H between L and V",
+                         theta, phi));
     Canvas dv(W, H, kPlotBack);
     const double cx = W / 2.0, cy = H - 40.0, radius = std::min(W / 2.0 - 40.0, H - 90.0);
     dv.line(30, cy, W - 30, cy, kInk, 2.0);
-    dv.text("surface / 표면", W - 130, cy + 4, 100, 11, kMuted, Align::Right);
+    dv.text(escapeMarkup(trc("gallery", "surface")), W - 130, cy + 4, 100, 11, kMuted, Align::Right);
     auto dir2 = [&](Vec3 v) { return std::atan2(double(glm::dot(v, e2)), double(glm::dot(v, N))); };  // angle from N, + towards R
     auto arcBetween = [&](double a0, double a1, double rad, Rgb col, const std::string& label) {
         // Screen angle of a direction at angle a from N: −90° (up) + a.
@@ -217,7 +227,7 @@ void vectors(const json& plot, FigureContext& fc) {
     dv.text(fmt::format("θ = {:.1f}°: N·L = cos θ = {:.3f}\nφ = {:.1f}°: R·V = cos φ = {:.3f}\nN·H = {:.3f}", theta, t.NoL, phi,
                         glm::dot(R, V), glm::dot(N, Hv)),
             10, 8, W - 20, 12, kInk);
-    d.image = dv.toImage();
+    d.take(dv);
     fc.cells.push_back(std::move(d));
     fc.data["vectors"] = {{"pixel", {px, py}},           {"P", {e.at.P.x, e.at.P.y, e.at.P.z}}, {"directions", dirs},
                           {"theta_deg", theta},          {"phi_deg", phi},
@@ -241,14 +251,14 @@ void polarDiffuse(const json& plot, FigureContext& fc) {
             row.push_back(std::max(glm::dot(N, L), 0.0f) * orenNayarFactor(N, L, V, sigma) * matched);
         }
         r.push_back(row);
-        names.push_back(sigma == 0.0f ? "Lambert" : fmt::format("Oren–Nayar σ = {}, Kd / A", sigma));
+        names.push_back(sigma == 0.0f ? tr("Lambert") : trf("Oren–Nayar σ = {}, Kd / A", sigma));
     }
-    Cell c = fc.cell(plot, "plot", fmt::format("reflected radiance against the view angle, light at {}°", inc),
-                     "polar plot: Lambert's reflection is a half circle, the same in every direction; the rough (Oren–Nayar) "
-                     "surfaces reflect more back towards the light");
+    Cell c = fc.cell(plot, "plot", trf("reflected radiance against the view angle, light at {}°", inc),
+                     tr("polar plot: Lambert's reflection is a half circle, the same in every direction; the rough (Oren–Nayar) "
+                        "surfaces reflect more back towards the light"));
     Canvas cv(fc.width(), fc.height(), kPaper);
     polar(cv, {0, 0, double(fc.width()), double(fc.height())}, r, names, inc, nullptr);
-    c.image = cv.toImage();
+    c.take(cv);
     fc.cells.push_back(std::move(c));
 }
 
@@ -267,24 +277,24 @@ void polarSpecular(const json& plot, FigureContext& fc) {
         r.push_back(row);
         names.push_back(fmt::format("n = {}", n));
     }
-    Cell c = fc.cell(plot, "plot", "(R·V)ⁿ = cosⁿ φ around the mirror direction R",
-                     "polar plot: lobes around the mirror direction R, narrower as the exponent n grows");
+    Cell c = fc.cell(plot, "plot", tr("(R·V)ⁿ = cosⁿ φ around the mirror direction R"),
+                     tr("polar plot: lobes around the mirror direction R, narrower as the exponent n grows"));
     Canvas cv(fc.width(), fc.height(), kPaper);
     polar(cv, {0, 0, double(fc.width()), double(fc.height())}, r, names, inc, "R");
-    c.image = cv.toImage();
+    c.take(cv);
     fc.cells.push_back(std::move(c));
 }
 
 // Fig 10-27: the cosine law of Phong's model, cosⁿ φ against φ.
 void cosinePower(const json& plot, FigureContext& fc) {
-    Cell c = fc.cell(plot, "plot", "cosⁿ φ against φ, the angle between R and V",
-                     "curves of cos to the power n against the angle φ: the larger n, the narrower the peak at φ = 0");
+    Cell c = fc.cell(plot, "plot", tr("cosⁿ φ against φ, the angle between R and V"),
+                     tr("curves of cos to the power n against the angle φ: the larger n, the narrower the peak at φ = 0"));
     Canvas cv(fc.width(), fc.height(), kPaper);
     std::vector<std::string> names;
     for (const auto& nj : plot.at("exponents")) names.push_back(fmt::format("n = {}", nj.get<double>()));
     Axes a{{0, 0, double(fc.width()), double(fc.height())}, -90, 90, 0, 1};
     a.top = 14 + 15.0 * static_cast<double>(names.size()) + 10;
-    drawAxes(cv, a, "φ (degrees)", "", 30, 0.25, "{:g}°", "{:.2f}");
+    drawAxes(cv, a, tr("φ (degrees)"), "", 30, 0.25, "{:g}°", "{:.2f}");
     cv.text("cosⁿ φ", 4, a.plotTop() - 18, 60, 11, kInk);
     std::size_t k = 0;
     for (const auto& nj : plot.at("exponents")) {
@@ -297,29 +307,31 @@ void cosinePower(const json& plot, FigureContext& fc) {
         cv.polyline(pts, kPlotColors[k++ % 5], 2.0);
     }
     drawLegend(cv, a.plotRight(), 6, names, palette(names.size()));
-    c.image = cv.toImage();
+    c.take(cv);
     fc.cells.push_back(std::move(c));
 }
 
 // Fig 10-29/30/31: f_att against D; the floor's distance from the light runs from `height`
 // (straight below it) upwards.
 void falloff(const json& plot, FigureContext& fc) {
-    Cell c = fc.cell(plot, "plot", "f_att = 1/(a + b·D + c·D²) against the distance D",
-                     "three falloff curves against the distance from the light, with ticks: quadratic falls fastest, linear slowest");
+    Cell c = fc.cell(plot, "plot", tr("f_att = 1/(a + b·D + c·D²) against the distance D"),
+                     tr("three falloff curves against the distance from the light, with ticks: quadratic falls fastest, linear "
+                        "slowest"));
     Canvas cv(fc.width(), fc.height(), kPaper);
     const double height = plot.value("height", 1.0);
     std::vector<std::string> names;
-    for (const auto& l : plot.at("labels")) names.push_back(l.get<std::string>());
+    const char* key = i18n::language() == Language::Korean && plot.contains("labels_ko") ? "labels_ko" : "labels";
+    for (const auto& l : plot.at(key)) names.push_back(l.get<std::string>());
     const double legendH = 15.0 * static_cast<double>(names.size()) + 10;
     Axes a{{0, 0, double(fc.width()), double(fc.height())}, 0, 4, 0, 1.5};
     a.top = 14 + legendH;
-    drawAxes(cv, a, "D, distance to the light (scene units)", "", 0.5, 0.25, "{:g}", "{:.2f}");
+    drawAxes(cv, a, tr("D, distance to the light (scene units)"), "", 0.5, 0.25, "{:g}", "{:.2f}");
     cv.text("f_att", 4, a.plotTop() - 18, 60, 11, kInk);
     // The floor's nearest point: D = height; nearer distances do not occur in the render.
     if (height > 0) {
         const Vec2 p = a.at(height, 0);
         cv.dashed(p.x, a.plotTop(), p.x, a.plotBottom(), kMuted, 1.0);
-        cv.text(fmt::format("straight below the light: D = {:g}", height), p.x + 4, a.plotTop() + 2, 200, 10, kMuted);
+        cv.text(escapeMarkup(trf("straight below the light: D = {:g}", height)), p.x + 4, a.plotTop() + 2, 200, 10, kMuted);
     }
     std::size_t k = 0;
     for (const auto& aj : plot.at("attenuations")) {
@@ -334,7 +346,7 @@ void falloff(const json& plot, FigureContext& fc) {
         cv.polyline(pts, kPlotColors[k++ % 5], 2.2);
     }
     drawLegend(cv, a.plotRight(), 6, names, palette(names.size()));
-    c.image = cv.toImage();
+    c.take(cv);
     fc.cells.push_back(std::move(c));
 }
 
@@ -349,21 +361,21 @@ std::pair<Material, LightColor> materialAndLight(const json& plot, const FigureC
 void matrices(const json& plot, FigureContext& fc) {
     const int W = fc.width(), H = fc.height();
     const auto [m, lc] = materialAndLight(plot, fc);
-    Cell c = fc.cell(plot, "diagram", "material [Ka; Kd; Ks] and light [Ia Id Is]",
-                     "the 3 × 3 material matrix, rows Ka, Kd, Ks and columns R, G, B, and the 3 × 3 light matrix, rows R, G, B "
-                     "and columns Ia, Id, Is, with the numbers the teapot is lit with");
+    Cell c = fc.cell(plot, "diagram", tr("material [Ka; Kd; Ks] and light [Ia Id Is]"),
+                     tr("the 3 × 3 material matrix, rows Ka, Kd, Ks and columns R, G, B, and the 3 × 3 light matrix, rows R, G, B "
+                        "and columns Ia, Id, Is, with the numbers the teapot is lit with"));
     Canvas cv(W, H, kPlotBack);
-    std::string mat = "<b>material</b> · 물체 파라미터\n<tt>      R     G     B\n";
+    std::string mat = fmt::format("<b>{}</b>\n<tt>      R     G     B\n", escapeMarkup(tr("object parameters")));
     for (auto [name, v] : {std::pair{"Ka", m.ka}, {"Kd", m.kd}, {"Ks", m.ks}})
         mat += fmt::format("{}  {:5.3f} {:5.3f} {:5.3f}\n", name, v.r, v.g, v.b);
     mat += fmt::format("n   {:.1f}</tt>", m.shininess);
-    std::string lt = "<b>light 0</b> · 광원 파라미터\n<tt>     Ia    Id    Is\n";
+    std::string lt = fmt::format("<b>{}</b>\n<tt>     Ia    Id    Is\n", escapeMarkup(tr("light parameters (light 0)")));
     for (int ch = 0; ch < 3; ++ch) lt += fmt::format("{}  {:5.3f} {:5.3f} {:5.3f}\n", "RGB"[ch], lc.ia[ch], lc.id[ch], lc.is[ch]);
     lt += "</tt>";
     cv.text(mat, 14, 12, W - 28, 13, kInk);
     cv.text(lt, 14, H / 2.0 + 6, W - 28, 13, kInk);
     cv.line(8, H / 2.0, W - 8, H / 2.0, Rgb(0.8f), 1.0);
-    c.image = cv.toImage();
+    c.take(cv);
     fc.cells.push_back(std::move(c));
 }
 
@@ -376,24 +388,26 @@ void glCalls(const json& plot, FigureContext& fc) {
         const Vec3& v = k == 0 ? lc.ia : k == 1 ? lc.id : lc.is;
         return fmt::format("{{{:.3g}, {:.3g}, {:.3g}, 1}}", v[0], v[1], v[2]);
     };
-    Cell c = fc.cell(plot, "diagram", "the GL calls that set them",
-                     "the OpenGL calls glLightfv with GL_AMBIENT, GL_DIFFUSE, GL_SPECULAR and glMaterialfv with the same names "
-                     "and GL_SHININESS, with the values of the rendered teapot");
+    Cell c = fc.cell(plot, "diagram", tr("the GL calls that set them"),
+                     tr("the OpenGL calls glLightfv with GL_AMBIENT, GL_DIFFUSE, GL_SPECULAR and glMaterialfv with the same names "
+                        "and GL_SHININESS, with the values of the rendered teapot"));
     Canvas cv(W, H, kPlotBack);
+    // The calls as a program has them; only the comments are in the image's language.
     const std::string code = fmt::format(
-        "<tt><span foreground='#777777'>// light: Ia, Id, Is · 광원</span>\n"
+        "<tt><span foreground='#777777'>// {}</span>\n"
         "glLightfv(GL_LIGHT0, <b>GL_AMBIENT</b>,\n          {});\n"
         "glLightfv(GL_LIGHT0, <b>GL_DIFFUSE</b>,\n          {});\n"
         "glLightfv(GL_LIGHT0, <b>GL_SPECULAR</b>,\n          {});\n"
-        "<span foreground='#777777'>// material: Ka, Kd, Ks, n · 물체</span>\n"
+        "<span foreground='#777777'>// {}</span>\n"
         "glMaterialfv(GL_FRONT, <b>GL_AMBIENT</b>,\n          {});\n"
         "glMaterialfv(GL_FRONT, <b>GL_DIFFUSE</b>,\n          {});\n"
         "glMaterialfv(GL_FRONT, <b>GL_SPECULAR</b>,\n          {});\n"
         "glMaterialf(GL_FRONT, <b>GL_SHININESS</b>, {:.3g});\n"
         "glEnable(GL_LIGHTING); glEnable(GL_LIGHT0);</tt>",
-        l4(0), l4(1), l4(2), v4(m.ka), v4(m.kd), v4(m.ks), m.shininess);
+        escapeMarkup(tr("light: Ia, Id, Is")), l4(0), l4(1), l4(2), escapeMarkup(tr("material: Ka, Kd, Ks, n")), v4(m.ka), v4(m.kd),
+        v4(m.ks), m.shininess);
     cv.text(code, 8, 8, W - 12, 11, kInk);
-    c.image = cv.toImage();
+    c.take(cv);
     fc.cells.push_back(std::move(c));
 }
 
@@ -416,7 +430,7 @@ void channels(const json& plot, FigureContext& fc) {
     };
     for (int ch = 0; ch < 3; ++ch) {
         const char* name[] = {"R", "G", "B"};
-        Cell c = fc.cell(json::object(), "render", fmt::format("{} channel of “{}”", name[ch], panelLabel), "");
+        Cell c = fc.cell(json::object(), "render", trf("{} channel of “{}”", name[ch], panelLabel), "");
         c.figure = plot.value("figure", std::string());
         Image img(W, H);
         int peak = 0;
@@ -437,14 +451,16 @@ void channels(const json& plot, FigureContext& fc) {
                     }
             Canvas cv(W, H, Rgb(0.0f));
             cv.image(img, 0, 0);
-            cv.text(fmt::format("{} = 0 everywhere: the light has no {}", name[ch], ch == 0 ? "red" : ch == 1 ? "green" : "blue"), 6,
-                    H - 22, W - 12, 11, Rgb(0.85f), Align::Center);
-            img = cv.toImage();
-            c.alt = fmt::format("the {} channel: zero everywhere, the objects' outlines drawn in grey", name[ch]);
+            const char* why = ch == 0 ? tr("R = 0 everywhere: the light has no red")
+                              : ch == 1 ? tr("G = 0 everywhere: the light has no green")
+                                        : tr("B = 0 everywhere: the light has no blue");
+            cv.text(escapeMarkup(why), 6, H - 22, W - 12, 11, Rgb(0.85f), Align::Center);
+            c.take(cv);
+            c.alt = trf("the {} channel: zero everywhere, the objects' outlines drawn in grey", name[ch]);
         } else {
-            c.alt = fmt::format("the {} channel, shown in its colour", name[ch]);
+            c.image = std::move(img);
+            c.alt = trf("the {} channel, shown in its colour", name[ch]);
         }
-        c.image = std::move(img);
         fc.cells.push_back(std::move(c));
     }
 }
@@ -525,7 +541,7 @@ void emitters(const json& /*plot*/, FigureContext& fc) {
                             al->samplesU * al->samplesV > 16 ? 1.3 : 2.5);
             }
         }
-        fc.cells[pi].image = cv.toImage();
+        fc.cells[pi].take(cv);
     }
 }
 
@@ -559,7 +575,7 @@ void wireframe(const json& plot, FigureContext& fc) {
         for (std::size_t v = 0; v < at.size(); ++v)
             if (seen[v]) cv.circle(at[v].x, at[v].y, 2.5, edgeColor, true);
     }
-    fc.cells[pi].image = cv.toImage();
+    fc.cells[pi].take(cv);
 }
 
 // Contour lines on every rendered panel where the brightness falls to the given fractions of the

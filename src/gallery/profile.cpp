@@ -21,6 +21,7 @@
 #include <fmt/format.h>
 
 #include "gallery/figure.h"
+#include "util/i18n_format.h"
 
 namespace shadelab::gallery {
 
@@ -57,8 +58,8 @@ void plotProfiles(Canvas& cv, const FigureContext& fc, int x0, const std::vector
     Axes a{{0, 0, double(fc.width()), double(fc.height())}, double(x0), double(x0 + curves[0].size() - 1), 0, 255};
     a.top = 26 + legendH;
     const double span = a.u1 - a.u0;
-    drawAxes(cv, a, "x along the marked row (pixels)", "", span > 200 ? 50 : span > 80 ? 20 : 10, 50);
-    cv.text("intensity (0–255)", 4, a.plotTop() - 18, 140, 11, kInk);
+    drawAxes(cv, a, tr("x along the marked row (pixels)"), "", span > 200 ? 50 : span > 80 ? 20 : 10, 50);
+    cv.text(escapeMarkup(tr("intensity (0–255)")), 4, a.plotTop() - 18, 140, 11, kInk);
     for (std::size_t k = 0; k < curves.size(); ++k) {
         std::vector<Vec2> pts;
         for (std::size_t i = 0; i < curves[k].size(); ++i) pts.push_back(a.at(double(x0 + i), std::clamp(curves[k][i], 0.0, 255.0)));
@@ -87,36 +88,36 @@ void addProfile(const json& plot, FigureContext& fc) {
         Canvas marked(W, H, kPaper);
         marked.image(panel.image, 0, 0);
         marked.line(x0, row + 0.5, x1, row + 0.5, Rgb(0.95f, 0.2f, 0.2f), 1.0);
-        panel.image = marked.toImage();
+        panel.take(marked);
         panel.marked = true;
     }
     const std::vector<double> m = measuredRow(panel.clean, row, x0, x1);
     const double surround = plot.value("surround", 6.0), k = plot.value("inhibition", 0.8);
     if (kind == "profile") {
-        Cell c = fc.cell(plot, "plot", "intensity along the marked row",
-                         "the measured pixel intensity along the red row, plotted with axes from 0 to 255");
+        Cell c = fc.cell(plot, "plot", tr("intensity along the marked row"),
+                         tr("the measured pixel intensity along the red row, plotted with axes from 0 to 255"));
         Canvas cv(W, H, kPaper);
-        plotProfiles(cv, fc, x0, {m}, {"measured"}, {kPlotColors[0]}, {1.8});
-        c.image = cv.toImage();
+        plotProfiles(cv, fc, x0, {m}, {trc("gallery", "measured")}, {kPlotColors[0]}, {1.8});
+        c.take(cv);
         fc.cells.push_back(std::move(c));
         fc.data["profile"] = {{"panel", pi}, {"row", row}, {"from", x0}, {"values", m}};
     } else if (kind == "perceived") {
         const std::vector<double> p = perceivedProfile(m, surround, k);
-        Cell c = fc.cell(plot, "plot", "measured and perceived intensity",
-                         "the measured staircase in grey and, over it, the perceived profile of a centre–surround model: a "
-                         "bright overshoot and a dark undershoot at every step");
+        Cell c = fc.cell(plot, "plot", tr("measured and perceived intensity"),
+                         tr("the measured staircase in grey and, over it, the perceived profile of a centre–surround model: a "
+                            "bright overshoot and a dark undershoot at every step"));
         Canvas cv(W, H, kPaper);
-        plotProfiles(cv, fc, x0, {m, p}, {"measured · 측정", "perceived (model) · 인식"},
-                     {Rgb(0.55f), kPlotColors[0]}, {3.0, 1.8});
-        c.image = cv.toImage();
+        plotProfiles(cv, fc, x0, {m, p}, {trc("gallery", "measured"), tr("perceived (model)")}, {Rgb(0.55f), kPlotColors[0]},
+                     {3.0, 1.8});
+        c.take(cv);
         fc.cells.push_back(std::move(c));
         fc.data["perceived"] = {{"panel", pi}, {"row", row}, {"from", x0}, {"measured", m}, {"values", p},
                                 {"surround_sigma", surround}, {"inhibition", k}};
     } else {  // mach-bands: the measured bars above, what the model says one sees below
         const std::vector<double> p = perceivedProfile(m, surround, k);
-        Cell c = fc.cell(plot, "drawing", "above: the pixels · below: as seen (model)",
-                         "grey bars of the flat-shaded facets; above, uniform as the image holds them; below, with a bright band "
-                         "and a dark band at every edge, as the eye reports them");
+        Cell c = fc.cell(plot, "drawing", tr("above: the pixels · below: as seen (model)"),
+                         tr("grey bars of the flat-shaded facets; above, uniform as the image holds them; below, with a bright band "
+                            "and a dark band at every edge, as the eye reports them"));
         Image img(W, H);
         for (int y = 0; y < H; ++y)
             for (int x = 0; x < W; ++x) {
@@ -128,7 +129,7 @@ void addProfile(const json& plot, FigureContext& fc) {
         Canvas cv(W, H, kPaper);
         cv.image(img, 0, 0);
         cv.line(0, H / 2.0, W, H / 2.0, Rgb(0.95f, 0.2f, 0.2f), 1.0);
-        c.image = cv.toImage();
+        c.take(cv);
         fc.cells.push_back(std::move(c));
     }
 }
