@@ -73,7 +73,7 @@ if(TARGET shadelab AND TARGET shadelab_gallery)
     set(SHADELAB_TEST_PROPERTIES_gallery_tests FIXTURES_REQUIRED gallery_render ENVIRONMENT SHADELAB_GALLERY_DIR=${gallery_dir})
     shadelab_test(gallery_tests gallery
         gallery/gallery_test.cpp)
-    target_link_libraries(gallery_tests PRIVATE shadelab::gallery PkgConfig::STB)
+    target_link_libraries(gallery_tests PRIVATE shadelab::gallery PkgConfig::STB PkgConfig::PANGOCAIRO)  # the canvas, for the glyph test
     # index.html in headless Chromium: every image decodes (skips without Chromium unless
     # SHADELAB_REQUIRE_BROWSER is set; .ci/run installs Chromium and sets it).
     add_test(NAME Gallery.BrowserDecodesEveryImage

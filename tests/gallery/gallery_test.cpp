@@ -1,5 +1,6 @@
-// The gallery: every figure file is written at the size gallery.json gives, the page links
-// them all, and each figure makes its point on its pixels.
+// The gallery: every figure file is written at the size gallery.json gives, in English and in
+// Korean, each language's page links its own, every word of an image is in its language and
+// drawn in a font that has it, and each figure makes its point on its pixels.
 #include <gtest/gtest.h>
 
 #include <cstdlib>
@@ -7,6 +8,7 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <set>
 #include <sstream>
 
 #include <unistd.h>
@@ -18,6 +20,8 @@
 #include <shadelab/error.h>
 #include <shadelab/gallery.h>
 #include <shadelab/image.h>
+
+#include "gallery/canvas.h"
 
 using namespace shadelab;
 namespace fs = std::filesystem;
@@ -87,6 +91,16 @@ protected:
         const unsigned char* px(int i, int j) const { return img.px(x + i, y + j); }
     };
 
+    static std::string read(const fs::path& file) {
+        std::ifstream in(file);
+        std::stringstream ss;
+        ss << in.rdbuf();
+        return ss.str();
+    }
+
+    // The page of a language, as gallery.json names it.
+    static std::string page(const char* language) { return read(dir_ / manifest_["pages"][language].get<std::string>()); }
+
     static std::vector<Panel> panels(const std::string& number) {
         const json& f = figure(number);
         const Loaded img = load(dir_ / f["file"].get<std::string>());
@@ -108,37 +122,47 @@ bool Gallery::own_ = false;
 }  // namespace
 
 TEST_F(Gallery, EveryFigureIsWrittenAtItsSizeAndLinked) {
-    std::ifstream in(dir_ / "index.html");
-    std::stringstream ss;
-    ss << in.rdbuf();
-    const std::string html = ss.str();
+    // Both languages, each with its page: Korean (the chapter's) in index.html, English in
+    // index.en.html; each language's page links its own images and none of the other's.
+    ASSERT_EQ(manifest_["languages"], json::array({"ko", "en"}));
+    EXPECT_EQ(manifest_["pages"]["ko"], "index.html");
+    EXPECT_EQ(manifest_["pages"]["en"], "index.en.html");
     int images = 0;
-    for (const auto& f : manifest_["figures"]) {
-        std::vector<std::pair<std::string, std::pair<int, int>>> files{
-            {f["file"], {f["data"]["width"], f["data"]["height"]}}};
-        for (const auto& s : f["singles"]) files.push_back({s["file"], {s["width"], s["height"]}});
-        for (const auto& [file, size] : files) {
-            const Loaded l = load(dir_ / file);
-            EXPECT_EQ(l.w, size.first) << file;
-            EXPECT_EQ(l.h, size.second) << file;
-            EXPECT_NE(html.find("\"" + file + "\""), std::string::npos) << file << " is not linked from index.html";
-            ++images;
+    for (const char* language : {"ko", "en"}) {
+        const char* other = std::string(language) == "ko" ? "en" : "ko";
+        const std::string html = page(language), otherHtml = page(other);
+        for (const auto& f : manifest_["figures"]) {
+            const json& img = f["images"][language];
+            std::vector<std::pair<std::string, std::pair<int, int>>> files{{img["file"], {img["width"], img["height"]}}};
+            for (const auto& s : img["singles"]) files.push_back({s["file"], {s["width"], s["height"]}});
+            for (const auto& [file, size] : files) {
+                const Loaded l = load(dir_ / file);
+                EXPECT_EQ(l.w, size.first) << file;
+                EXPECT_EQ(l.h, size.second) << file;
+                EXPECT_NE(html.find("\"" + file + "\""), std::string::npos) << file << " is not linked from the " << language << " page";
+                EXPECT_EQ(otherHtml.find("\"" + file + "\""), std::string::npos) << file << " is linked from the " << other << " page";
+                EXPECT_EQ(file.find(".ko.png") != std::string::npos, std::string(language) == "ko") << file;
+                ++images;
+            }
         }
     }
-    // Every figure number of the chapter has its own file: 10-1 … 10-51 but for 10-36 and
-    // 10-43, which the chapter does not have.
+    // Every figure number of the chapter has its own file in each language: 10-1 … 10-51 but
+    // for 10-36 and 10-43, which the chapter does not have.
     int numbers = 0;
     for (int k = 1; k <= 51; ++k) {
         if (k == 36 || k == 43) continue;
-        const std::string file = fmt::format("fig10-{:02d}.png", k);
-        EXPECT_TRUE(fs::exists(dir_ / file)) << file;
-        EXPECT_NE(html.find("\"" + file + "\""), std::string::npos) << file << " is not linked from index.html";
+        for (const Language language : {Language::English, Language::Korean}) {
+            const std::string file = figureFileName(fmt::format("10-{}", k), language);
+            EXPECT_TRUE(fs::exists(dir_ / file)) << file;
+            EXPECT_NE(page(i18n::languageCode(language)).find("\"" + file + "\""), std::string::npos) << file << " is not linked";
+        }
         ++numbers;
     }
     EXPECT_EQ(numbers, 49);
-    EXPECT_TRUE(fs::exists(dir_ / "fig10-microfacet.png"));
-    EXPECT_TRUE(fs::exists(dir_ / "fig10-roughness.png"));
-    EXPECT_GT(images, 40);
+    EXPECT_EQ(figureFileName("10-6", Language::Korean), "fig10-06.ko.png");
+    for (const char* file : {"fig10-microfacet.png", "fig10-roughness.png", "fig10-microfacet.ko.png", "fig10-roughness.ko.png"})
+        EXPECT_TRUE(fs::exists(dir_ / file)) << file;
+    EXPECT_GT(images, 80);
 }
 
 TEST_F(Gallery, AmbientPanelsBrightenLeftToRight) {  // 10-17 and 10-18
@@ -367,29 +391,237 @@ TEST_F(Gallery, EveryNumberOfAGroupHasCellsOfItsOwn) {
     }
 }
 
+namespace {
+
+// Whether a text has Hangul in it (U+1100–U+11FF, U+3130–U+318F, U+AC00–U+D7A3 in UTF-8).
+bool hasHangul(const std::string& s) {
+    for (std::size_t i = 0; i + 2 < s.size(); ++i) {
+        const unsigned char a = s[i], b = s[i + 1];
+        if ((a == 0xEA && b >= 0xB0) || (a >= 0xEB && a <= 0xEC) || (a == 0xED && b < 0x9F) || (a == 0xE1 && b >= 0x84 && b <= 0x87) ||
+            (a == 0xE3 && (b == 0x84 || b == 0x85 || b == 0x86)))
+            return true;
+    }
+    return false;
+}
+
+// The Latin words of a text, and whether each is one of the chapter's symbols, a GL name, a key
+// or a unit, which a Korean text keeps as they are.
+std::vector<std::string> latinWords(const std::string& s) {
+    std::vector<std::string> words;
+    std::string w;
+    for (char c : s + " ") {
+        if (std::isalnum(static_cast<unsigned char>(c)) || c == '_') {
+            w += c;
+        } else {
+            if (std::any_of(w.begin(), w.end(), [](char ch) { return std::isalpha(static_cast<unsigned char>(ch)); })) words.push_back(w);
+            w.clear();
+        }
+    }
+    return words;
+}
+
+bool symbolOrKey(const std::string& w) {
+    static const std::set<std::string> symbols = {
+        // the chapter's symbols (N, L, V, R, H, the coefficients, the intensities, f_att, D, the
+        // scanline's) and the channels
+        "N", "L", "V", "R", "H", "P", "n", "D", "A", "a", "b", "c", "d", "w", "x", "ys", "xa", "xb", "xp", "cos", "f_att", "Ka", "Kd",
+        "Ks", "Ia", "Id", "Is", "Ib", "Ip", "Na", "Nb", "Np", "G", "B", "RGB", "f",
+        // the chapter's numbering of a pair of figures: 빛의 진행 I, II
+        "I", "II",
+        // the program's name and the code the chapter's GL calls are (10-37)
+        "OpenGL", "GL_FRONT"};
+    if (symbols.count(w)) return true;
+    if (w.rfind("GL_", 0) == 0 || (w.size() > 2 && w.rfind("gl", 0) == 0 && std::isupper(static_cast<unsigned char>(w[2]))))
+        return true;  // GL_AMBIENT, glLightfv
+    // Indexed symbols: I1, N2, n4, y1, 2D, 4A, 2w.
+    const bool digits = std::any_of(w.begin(), w.end(), [](char ch) { return std::isdigit(static_cast<unsigned char>(ch)); });
+    return digits && w.size() <= 3;
+}
+
+}  // namespace
+
 TEST_F(Gallery, EveryFigureSpeaksBothLanguages) {
     for (const auto& f : manifest_["figures"]) {
         const std::string n = f["numbers"][0];
         for (const char* key : {"section", "title", "title_ko", "caption_ko", "explain", "explain_ko"})
             EXPECT_FALSE(f[key].get<std::string>().empty()) << n << " has no " << key;
-        // Korean text is Hangul: UTF-8 lead bytes 0xEA–0xED.
-        const std::string ko = f["explain_ko"];
-        EXPECT_TRUE(std::any_of(ko.begin(), ko.end(), [](char c) { return (unsigned char)c >= 0xEA && (unsigned char)c <= 0xED; }))
-            << n;
-        for (const auto& p : f["data"]["panels"])
-            if (p["kind"] == "plot" || p["kind"] == "diagram") {
-                EXPECT_FALSE(p["alt"].get<std::string>().empty()) << n;
-            }
+        EXPECT_TRUE(hasHangul(f["explain_ko"])) << n;
+        for (const char* language : {"ko", "en"})
+            for (const auto& p : f["images"][language]["panels"])
+                if (p["kind"] == "plot" || p["kind"] == "diagram") {
+                    EXPECT_FALSE(p["alt"].get<std::string>().empty()) << n;
+                    EXPECT_EQ(hasHangul(p["alt"]), std::string(language) == "ko") << n << " " << language << ": " << p["alt"];
+                }
     }
-    std::ifstream in(dir_ / "index.html");
-    std::stringstream ss;
-    ss << in.rdbuf();
-    const std::string html = ss.str();
-    EXPECT_NE(html.find("<html lang=\"ko\">"), std::string::npos);
-    EXPECT_NE(html.find("id=\"sec-10.1\""), std::string::npos);
-    EXPECT_NE(html.find("id=\"sec-10.3\""), std::string::npos);
-    EXPECT_NE(html.find("<details>"), std::string::npos);
-    EXPECT_NE(html.find("볼 것"), std::string::npos);
+}
+
+TEST_F(Gallery, EachPageIsInItsLanguage) {
+    // index.html in Korean, index.en.html in English, each linking the other at the top.
+    const std::string ko = page("ko"), en = page("en");
+    EXPECT_NE(ko.find("<html lang=\"ko\">"), std::string::npos);
+    EXPECT_NE(en.find("<html lang=\"en\">"), std::string::npos);
+    EXPECT_NE(ko.find("<a href=\"index.en.html\" hreflang=\"en\" lang=\"en\">English</a>"), std::string::npos);
+    EXPECT_NE(en.find("<a href=\"index.html\" hreflang=\"ko\" lang=\"ko\">한국어</a>"), std::string::npos);
+    EXPECT_LT(ko.find("index.en.html"), ko.find("<h1>"));
+    EXPECT_LT(en.find("index.html"), en.find("<h1>"));
+    for (const std::string* html : {&ko, &en}) {
+        EXPECT_NE(html->find("id=\"sec-10.1\""), std::string::npos);
+        EXPECT_NE(html->find("id=\"sec-10.3\""), std::string::npos);
+        EXPECT_NE(html->find("<details>"), std::string::npos);
+    }
+    // The Korean page's own words are Korean: its table of contents, what to look for, the
+    // reproduce-it commands, the singles line, the panel table, the footer.
+    for (const char* word : {"aria-label=\"차례\"", "<h4>눈여겨볼 점</h4>", "<summary>다시 만들기</summary>", "그림 하나씩 보기",
+                             "<th>패널</th><th>따로 렌더링하기</th>", "장면 파일은 ", "<span class=\"num\">그림 10-29, 10-30, 10-31</span>",
+                             "10.2 지역 조명모델"})
+        EXPECT_NE(ko.find(word), std::string::npos) << word;
+    for (const char* word : {"볼 것", "What to look for", "Reproduce it", "Contents", "Figure 10-", "render it alone", "each figure alone",
+                             "Each figure alone", "Scene files", "Regenerate", "The local illumination model", "lang=\"en\">What"})
+        EXPECT_EQ(ko.find(word), std::string::npos) << word;
+    for (const char* word : {"aria-label=\"Contents\"", "<h4>What to look for</h4>", "<summary>Reproduce it</summary>", "Each figure alone:",
+                             "<span class=\"num\">Figure 10-29, 10-30, 10-31</span>", "10.2 The local illumination model"})
+        EXPECT_NE(en.find(word), std::string::npos) << word;
+    // No Korean on the English page but the name of the Korean page's language.
+    std::string enText = en;
+    enText.erase(enText.find("한국어"), std::string("한국어").size());
+    EXPECT_FALSE(hasHangul(enText)) << "Korean on the English page";
+    // The pages' alt texts describe the cells in the page's language; a caption that says what
+    // the title says is shown once (10-2's Korean caption is its title).
+    EXPECT_NE(ko.find("alt=\"그림 10-14 "), std::string::npos);
+    EXPECT_NE(en.find("alt=\"Figure 10-14 "), std::string::npos);
+    const std::string article = ko.substr(ko.find("<article id=\"fig10-02\">"));
+    EXPECT_EQ(article.substr(0, article.find("</article>")).find("class=\"caption\""), std::string::npos);
+}
+
+TEST_F(Gallery, EachImageSpeaksOneLanguage) {
+    // Every text drawn on a Korean image is Korean, but for the chapter's symbols, GL names,
+    // keys and units; no text on an English image has Korean in it. gallery.json records what
+    // each image drew.
+    int korean = 0, checked = 0;
+    for (const auto& f : manifest_["figures"]) {
+        for (const char* language : {"ko", "en"}) {
+            const json& img = f["images"][language];
+            std::vector<std::pair<std::string, const json*>> all{{img["file"], &img["texts"]}};
+            for (const auto& s : img["singles"]) all.push_back({s["file"], &s["texts"]});
+            for (const auto& [file, texts] : all) {
+                ASSERT_FALSE(texts->empty()) << file;
+                for (const auto& t : *texts) {
+                    const std::string text = t;
+                    ++checked;
+                    if (std::string(language) == "en") {
+                        EXPECT_FALSE(hasHangul(text)) << file << ": \"" << text << "\"";
+                        continue;
+                    }
+                    korean += hasHangul(text);
+                    for (const std::string& w : latinWords(text))
+                        EXPECT_TRUE(symbolOrKey(w)) << file << ": \"" << w << "\" in \"" << text << "\"";
+                }
+            }
+        }
+    }
+    EXPECT_GT(checked, 1000);
+    EXPECT_GT(korean, 300);
+    // The Korean headings in the chapter's style: "그림 10-29   약화함수 a = b = 0, c = 1".
+    const json& single = figure("10-29")["images"]["ko"]["singles"][0];
+    EXPECT_EQ(single["texts"][0], "그림 10-29   약화함수 a = b = 0, c = 1");
+    EXPECT_EQ(figure("10-29")["images"]["en"]["singles"][0]["texts"][0], "Figure 10-29   Attenuation a = b = 0, c = 1");
+}
+
+TEST_F(Gallery, TheManifestHasKoreanForEveryLabel) {
+    // Every panel's label and every labelled plot's have their Korean (label_ko), every number
+    // of a group its own Korean title (titles_ko), the falloff plot its legend (labels_ko).
+    std::ifstream in(std::string(SHADELAB_SOURCE_DIR) + "/scenes/gallery/figures.json");
+    const json m = json::parse(in);
+    int labels = 0;
+    for (const auto& f : m["figures"]) {
+        const std::string n = f["numbers"][0];
+        if (f["numbers"].size() > 1) {
+            ASSERT_TRUE(f.contains("titles_ko")) << n;
+            std::set<std::string> distinct;
+            for (const auto& t : f["titles_ko"]) {
+                EXPECT_TRUE(hasHangul(t)) << n << ": " << t;
+                distinct.insert(t.get<std::string>());
+            }
+            EXPECT_EQ(distinct.size(), f["numbers"].size()) << n << ": two numbers share a Korean title";
+        }
+        for (const char* key : {"panels", "plots"})
+            if (f.contains(key))
+                for (const auto& p : f[key]) {
+                    if (!p.contains("label")) continue;
+                    ASSERT_TRUE(p.contains("label_ko")) << n << ": " << p["label"];
+                    // Korean, unless the label is symbols and numbers alone ("Ka = 0.2").
+                    const std::vector<std::string> latin = latinWords(p["label"]);
+                    const bool words = std::any_of(latin.begin(), latin.end(), [](const std::string& w) { return !symbolOrKey(w); });
+                    EXPECT_EQ(hasHangul(p["label_ko"]), words) << n << ": " << p["label_ko"];
+                    ++labels;
+                }
+        if (f.contains("plots"))
+            for (const auto& p : f["plots"])
+                if (p["kind"] == "falloff") {
+                    EXPECT_EQ(p["labels_ko"].size(), p["labels"].size()) << n;
+                }
+    }
+    EXPECT_EQ(labels, 89);
+}
+
+TEST_F(Gallery, KoreanIsDrawnInItsGlyphs) {
+    // A character no font has is the error the canvas throws, and on the pixels a box: the
+    // check is real where the character really is missing.
+    const std::string missing = "\U0010FFFD";
+    ASSERT_EQ(gallery::unknownGlyphs(missing), 1) << "U+10FFFD is in an installed font: choose another missing character";
+    EXPECT_EQ(gallery::unknownGlyphs("광원 · 법선벡터 θ φ ⁿ Ka·Ia"), 0);
+    {
+        gallery::Canvas c(100, 20, Rgb(1.0f));
+        EXPECT_THROW(c.text("a" + missing, 0, 0, 100, 12, Rgb(0.0f)), gallery::MissingGlyphs);
+    }
+    // Every Korean label on the Korean images is drawn in the glyphs of its text where
+    // gallery.json says it is: the pixels are the label's own rendering, and differ from the
+    // boxes the same label would show with its Hangul missing.
+    int checked = 0;
+    for (const auto& f : manifest_["figures"]) {
+        const json& img = f["images"]["ko"];
+        const Loaded png = load(dir_ / img["file"].get<std::string>());
+        for (const auto& p : img["panels"]) {
+            const std::string label = p["label"];
+            if (!hasHangul(label)) continue;
+            const int x = p["label_at"][0], w = p["label_at"][2];
+            const double y = p["label_at"][1].get<double>(), size = p["label_at"][3].get<double>();
+            const int y0 = static_cast<int>(std::floor(y)), h = static_cast<int>(std::ceil(size * 1.35));
+            const Image drawn = gallery::textImage(gallery::escapeMarkup(label), w, h, y - y0, size, gallery::Align::Center, false);
+            std::string boxed;  // each Hangul syllable (3 bytes in UTF-8) replaced by the missing character
+            for (std::size_t i = 0; i < label.size();) {
+                const unsigned char c = label[i];
+                const std::size_t n = c < 0x80 ? 1 : c < 0xE0 ? 2 : c < 0xF0 ? 3 : 4;
+                boxed += hasHangul(label.substr(i, n)) ? missing : label.substr(i, n);
+                i += n;
+            }
+            const Image tofu = gallery::textImage(gallery::escapeMarkup(boxed), w, h, y - y0, size, gallery::Align::Center, true);
+            int ink = 0, unlike = 0, unlikeTofu = 0;
+            for (int j = 0; j < h; ++j)
+                for (int i = 0; i < w; ++i) {
+                    const unsigned char* q = png.px(x + i, y0 + j);
+                    const double v = (q[0] + q[1] + q[2]) / 3.0;
+                    const std::uint8_t* d = drawn.pixel(i, j);
+                    const std::uint8_t* t = tofu.pixel(i, j);
+                    ink += v < 128;
+                    unlike += std::abs(v - (d[0] + d[1] + d[2]) / 3.0) > 48;
+                    unlikeTofu += std::abs(v - (t[0] + t[1] + t[2]) / 3.0) > 48;
+                }
+            EXPECT_GT(ink, 20) << img["file"] << ": no ink for “" << label << "”";
+            EXPECT_LE(unlike, 2) << img["file"] << ": “" << label << "” is not drawn where gallery.json says";
+            EXPECT_GT(unlikeTofu, ink / 4) << img["file"] << ": “" << label << "” looks like missing glyphs";
+            ++checked;
+        }
+    }
+    EXPECT_GT(checked, 60);
+    // And in a font that has them: besides DejaVu Sans, a Korean image's texts used a font
+    // fontconfig found for the Hangul (Noto Sans CJK KR where fonts-noto-cjk is installed).
+    for (const auto& f : manifest_["figures"]) {
+        const json& fonts = f["images"]["ko"]["fonts"];
+        EXPECT_TRUE(std::any_of(fonts.begin(), fonts.end(), [](const json& family) {
+            return family.get<std::string>().find("DejaVu") == std::string::npos;
+        })) << f["images"]["ko"]["file"] << ": " << fonts;
+    }
 }
 
 TEST_F(Gallery, PerceivedBrightnessOvershootsAtEveryStep) {  // 10-40, 10-41
@@ -617,4 +849,90 @@ TEST_F(Gallery, MetalsStandOutFromTheirBackground) {  // 10-microfacet, 10-rough
             EXPECT_GT(r, 1.5 * b) << n << ": the metal's colour is lost";
         }
     }
+}
+
+namespace {
+
+std::string readFile(const fs::path& file) {
+    std::ifstream in(file);
+    std::stringstream ss;
+    ss << in.rdbuf();
+    return ss.str();
+}
+
+fs::path freshDir(const std::string& name) {
+    const fs::path dir = fs::temp_directory_path() / (name + "_" + std::to_string(::getpid()));
+    fs::remove_all(dir);
+    return dir;
+}
+
+}  // namespace
+
+TEST(GalleryLanguages, OneLanguageAlone) {
+    // --language ko (GalleryOptions::languages): the Korean images alone and a Korean
+    // index.html, linking no other page; --language en: the English alone, index.html English.
+    for (const Language language : {Language::Korean, Language::English}) {
+        const fs::path dir = freshDir("shadelab_gallery_one_language");
+        GalleryOptions o;
+        o.outDir = dir.string();
+        o.sceneDir = std::string(SHADELAB_SOURCE_DIR) + "/scenes/gallery";
+        o.only = {"10-42"};
+        o.languages = {language};
+        const GalleryResult r = makeGallery(o);
+        const bool ko = language == Language::Korean;
+        EXPECT_EQ(r.files, (std::vector<std::string>{ko ? "fig10-42.ko.png" : "fig10-42.png", "gallery.json", "index.html"}));
+        const std::string html = readFile(dir / "index.html");
+        EXPECT_NE(html.find(ko ? "<html lang=\"ko\">" : "<html lang=\"en\">"), std::string::npos);
+        EXPECT_EQ(html.find("index.en.html"), std::string::npos);
+        EXPECT_EQ(html.find("class=\"languages\""), std::string::npos);
+        const json g = json::parse(readFile(dir / "gallery.json"));
+        EXPECT_EQ(g["languages"], json::array({i18n::languageCode(language)}));
+        EXPECT_EQ(g["figures"][0]["file"], ko ? "fig10-42.ko.png" : "fig10-42.png");
+        fs::remove_all(dir);
+    }
+}
+
+TEST(GalleryLanguages, TheViewersDrawingOfOneFigure) {
+    // The viewer draws a figure of a group by makeGallery of its number and reads
+    // figureFileName(number, language): both are there, each in its language.
+    const fs::path dir = freshDir("shadelab_gallery_viewer");
+    GalleryOptions o;
+    o.outDir = dir.string();
+    o.sceneDir = std::string(SHADELAB_SOURCE_DIR) + "/scenes/gallery";
+    o.only = {"10-48"};
+    makeGallery(o);
+    const json g = json::parse(readFile(dir / "gallery.json"));
+    for (const Language language : {Language::English, Language::Korean}) {
+        const std::string file = figureFileName("10-48", language);
+        ASSERT_TRUE(fs::exists(dir / file)) << file;
+        for (const auto& s : g["figures"][0]["images"][i18n::languageCode(language)]["singles"])
+            if (s["number"] == "10-48") {
+                EXPECT_EQ(s["file"], file);
+                EXPECT_EQ(s["texts"][0], language == Language::Korean ? "그림 10-48   경계선 법선벡터" : "Figure 10-48   The normals on the edges");
+            }
+    }
+    fs::remove_all(dir);
+}
+
+TEST(GalleryLanguages, AManifestWithoutKoreanIsEnglish) {
+    // No Korean in the manifest: English images and an English index.html, as ever.
+    const fs::path dir = freshDir("shadelab_gallery_english");
+    fs::create_directories(dir);
+    {
+        std::ofstream out(dir / "figures.json");
+        out << R"({"title": "Lecture 7", "figures": [{"numbers": ["7-1"], "title": "The mirror", "plots": [{"kind": "diagram", "name": "mirror"}]}]})";
+    }
+    GalleryOptions o;
+    o.outDir = (dir / "out").string();
+    o.sceneDir = dir.string();
+    const GalleryResult r = makeGallery(o);
+    EXPECT_EQ(r.files, (std::vector<std::string>{"fig7-01.png", "gallery.json", "index.html"}));
+    const std::string html = readFile(dir / "out" / "index.html");
+    EXPECT_NE(html.find("<html lang=\"en\">"), std::string::npos);
+    EXPECT_NE(html.find("<h1>Lecture 7</h1>"), std::string::npos);
+    EXPECT_EQ(html.find("한국어"), std::string::npos);
+    const json g = json::parse(readFile(dir / "out" / "gallery.json"));
+    EXPECT_EQ(g["languages"], json::array({"en"}));
+    EXPECT_EQ(g["figures"][0]["images"]["en"]["texts"][0], "Figure 7-1   The mirror");
+    fs::remove_all(dir);
 }
