@@ -53,8 +53,11 @@ struct FigureContext {
     std::vector<Cell>& cells;
     std::vector<Scene>& scenes;
     nlohmann::json& data;
+    double scale = 1.0;  ///< the panels' size over the manifest's (a slide's are larger)
     int width() const { return figure.panelW; }
     int height() const { return figure.panelH; }
+    /// A pixel coordinate the manifest gives (a probed pixel, a profile's row) at the panels' size.
+    int px(int manifestPixel) const { return static_cast<int>(manifestPixel * scale); }
     /// A new cell of the given kind, tagged with the plot's "figure" number, labelled with the
     /// plot's "label" (in Korean "label_ko"), else `label` (the plot's own, through the catalogue).
     Cell cell(const nlohmann::json& plot, const std::string& kind, const std::string& label, const std::string& alt) const;
@@ -89,6 +92,11 @@ struct PageInfo {
     std::string command;         ///< the command that makes this gallery again
     std::string backend;
 };
+
+/// Whether a caption says no more than the title: the same text, or the chapter's captions of a
+/// group (" · " between them) that repeat one another into it ("스포트라이트 · 스포트라이트").
+/// Such a caption is not shown under the title, on a slide or on the page.
+bool saysNoMore(const std::string& caption, const std::string& title);
 
 /// The page of gallery.json's figures in info.language (its "images" of that language).
 std::string pageHtml(const nlohmann::json& figures, const std::vector<Section>& sections, const PageInfo& info);

@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <optional>
 #include <set>
 
 #include <fmt/format.h>
@@ -107,7 +108,7 @@ struct Rendered {
 class Builder {
 public:
     Builder(const GalleryOptions& o, const Manifest& m, std::vector<Language> languages)
-        : o_(o), manifest_(m), layout_(layoutFor(o)), languages_(std::move(languages)) {
+        : o_(o), manifest_(m), base_(layoutFor(o)), layout_(base_), languages_(std::move(languages)) {
         renderer_ = makeRenderer(o.backend, {o.threads});
     }
 
@@ -195,11 +196,12 @@ public:
 
     // Every cell of a figure in the calling thread's language: its rendered panels with their
     // labels, then its plots and diagrams, which may draw on those panels.
-    static std::vector<Cell> drawCells(const FigureSpec& f, Rendered& r, json& data) {
+    // (`scale`: the panels' size over the manifest's, for the pixels a plot names.)
+    static std::vector<Cell> drawCells(const FigureSpec& f, Rendered& r, json& data, double scale) {
         const Language language = i18n::language();
         std::vector<Cell> cells = r.cells;
         for (std::size_t i = 0; i < cells.size(); ++i) cells[i].label = inLanguage(f.panels[i].label, f.panels[i].labelKo, language);
-        FigureContext fc{f, cells, r.scenes, data};
+        FigureContext fc{f, cells, r.scenes, data, scale};
         for (const json& plot : f.plots) addPlot(plot, fc);
         // In the chapter's order: the cells of each number together, the untagged ones last.
         auto rank = [&](const Cell& c) {
@@ -252,7 +254,7 @@ public:
         std::string caption = inLanguage(f.captionEn, f.captionKo, language);
         if (language == Language::Korean && numbers.size() == 1 && f.numbers.size() > 1)
             if (const std::string own = ownCaption(f, numbers[0]); !own.empty()) caption = own;
-        return caption == titleOf(numbers, f) ? std::string() : caption;
+        return saysNoMore(caption, titleOf(numbers, f)) ? std::string() : caption;
     }
 
     // The heading of an image of `numbers` of figure f, as pango markup: "Figure 10-29   …",
@@ -286,18 +288,37 @@ public:
         return std::ceil(extra);
     }
 
-    // The labels the manifest gives figure f's cells, in every language drawn (for a slide's
-    // first fit: the plots' own labels are known once they are drawn).
-    std::vector<std::string> manifestLabels(const FigureSpec& f) const {
-        std::vector<std::string> labels;
+    // The labels of figure f's cells as the manifest gives them, in each language drawn, in the
+    // order of the cells (for a slide's first fit: the plots' own labels are known once they
+    // are drawn, and untagged cells go last).
+    std::vector<std::vector<std::string>> manifestLabels(const FigureSpec& f) const {
+        std::vector<std::vector<std::string>> all;
         for (const Language language : languages_) {
-            for (const PanelSpec& p : f.panels) labels.push_back(inLanguage(p.label, p.labelKo, language));
+            std::vector<std::pair<std::size_t, std::string>> ranked;
+            auto rank = [&](const std::string& n) {
+                return static_cast<std::size_t>(std::find(f.numbers.begin(), f.numbers.end(), n) - f.numbers.begin());
+            };
+            for (const PanelSpec& p : f.panels) ranked.push_back({rank(p.figure), inLanguage(p.label, p.labelKo, language)});
             for (const json& plot : f.plots)
                 if (const std::string label = inLanguage(plot.value("label", std::string()), plot.value("label_ko", std::string()), language);
                     !label.empty())
-                    labels.push_back(label);
+                    ranked.push_back({rank(plot.value("figure", std::string())), label});
+            std::stable_sort(ranked.begin(), ranked.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+            std::vector<std::string> labels;
+            for (auto& r : ranked) labels.push_back(std::move(r.second));
+            all.push_back(std::move(labels));
         }
-        return labels;
+        return all;
+    }
+
+    // The labels of cells drawn, in each language.
+    static std::vector<std::vector<std::string>> labelsOf(const std::vector<std::vector<Cell>>& cells) {
+        std::vector<std::vector<std::string>> all;
+        for (const auto& own : cells) {
+            all.emplace_back();
+            for (const Cell& c : own) all.back().push_back(c.label);
+        }
+        return all;
     }
 
     // A figure whose manifest gives no "panel" size: its first panel scene's aspect, 300 px on
@@ -316,10 +337,11 @@ public:
         return sized;
     }
 
-    // A slide: the panel size at which `count` cells of figure f (in its columns, at the
-    // manifest's aspect ratio) fill it under its heading in every language drawn, with labels
-    // `extra` pixels taller than one line.
-    FigureSpec fittedToSlide(const FigureSpec& f, int count, double extra) const {
+    // A slide: the largest panel size at which `count` cells of figure f (in its columns, at
+    // the manifest's aspect ratio) fill it under its heading in every language drawn, with room
+    // under each row for the tallest of `labels` at that width (a label that wraps, a line of
+    // Korean).
+    std::optional<FigureSpec> fittedToSlide(const FigureSpec& f, int count, const std::vector<std::vector<std::string>>& labels) const {
         const Layout& l = layout_;
         const int columns = std::max(1, std::min(f.columns, count)), rows = (count + columns - 1) / columns;
         int top = 0;
@@ -327,19 +349,65 @@ public:
             i18n::LanguageScope scope(language);
             top = std::max(top, cellsTop(f.numbers, f, o_.slideWidth));
         }
-        const double width = (o_.slideWidth - 2.0 * l.margin - (columns - 1) * l.gap) / columns;
-        const double room = l.labelRoom(f.numbers.size() > 1) + extra;  // a slide of one number: no number under the cells
-        const double height = (o_.slideHeight - top - l.margin / 2.0 - rows * room - (rows - 1) * l.gap / 2.0) / rows;
+        const int room = l.labelRoom(f.numbers.size() > 1);  // a slide of one number: no number under the cells
         const double aspect = static_cast<double>(f.panelH) / f.panelW;
-        const double w = std::min(width, height / aspect);
-        if (w < 16)
+        const double available = o_.slideHeight - top - l.margin / 2.0 - (rows - 1) * l.gap / 2.0;
+        const std::vector<std::vector<std::string>> none(1);  // no labels: rows of one line each
+        auto fits = [&](int w) {
+            for (const auto& own : labels.empty() ? none : labels) {  // each language's cells, row by row
+                double height = 0;
+                for (int row = 0; row < rows; ++row) {
+                    const auto first = std::min(own.size(), static_cast<std::size_t>(row * columns));
+                    const auto last = std::min(own.size(), static_cast<std::size_t>((row + 1) * columns));
+                    height += static_cast<int>(w * aspect) + room + labelExtra({own.begin() + first, own.begin() + last}, w);
+                }
+                if (height > available) return false;
+            }
+            return true;
+        };
+        // The widest panels the slide's width allows, narrowed until the rows fit its height:
+        // in steps of 2 %, then to the pixel. (Narrower panels are shorter but their labels
+        // wrap onto more lines, so the widths that fit need not reach down to the narrowest.)
+        const int widest = static_cast<int>((o_.slideWidth - 2.0 * l.margin - (columns - 1) * l.gap) / columns);
+        int lo = widest, hi = widest;
+        while (lo >= 16 && !fits(lo)) hi = lo, lo = std::min(lo - 1, static_cast<int>(lo * 0.98));
+        if (lo < 16) return std::nullopt;
+        while (lo + 1 < hi) {  // lo fits, hi does not (or is the widest, which lo is then)
+            const int mid = (lo + hi) / 2;
+            if (fits(mid)) lo = mid;
+            else hi = mid;
+        }
+        FigureSpec sized = f;
+        sized.panelW = lo;
+        sized.panelH = static_cast<int>(lo * aspect);
+        return sized;
+    }
+
+    // A slide's panel size, as fittedToSlide. Where long labels, wrapped at the slide's label
+    // size, would shrink the panels to under three quarters of what one line each would leave
+    // them, the labels are set smaller (down to 60 %) for this figure's images: of the sizes
+    // tried, the first that leaves the panels that much, else the one that leaves them most.
+    FigureSpec fitSlide(const FigureSpec& f, int count, const std::vector<std::vector<std::string>>& labels) {
+        layout_.label = base_.label;
+        layout_.number = base_.number;
+        const std::optional<FigureSpec> oneLine = fittedToSlide(f, count, {});
+        std::optional<FigureSpec> best;
+        double bestScale = 1.0;
+        for (const double scale : {1.0, 0.9, 0.8, 0.7, 0.6}) {
+            layout_.label = base_.label * scale;
+            layout_.number = base_.number * scale;
+            const std::optional<FigureSpec> fitted = fittedToSlide(f, count, labels);
+            if (!fitted) continue;
+            if (oneLine && fitted->panelW >= oneLine->panelW * 3 / 4) return *fitted;
+            if (!best || fitted->panelW > best->panelW) best = fitted, bestScale = scale;
+        }
+        if (!best)
             throw InputError(trf("--slide {0}x{1}: figure {2} has {3} cells, too many for the slide at labels of {4} px "
                                  "(fewer \"columns\", a larger slide or a smaller --label-size)",
-                                 o_.slideWidth, o_.slideHeight, f.numbers.front(), count, l.label));
-        FigureSpec sized = f;
-        sized.panelW = static_cast<int>(w);
-        sized.panelH = static_cast<int>(w * aspect);
-        return sized;
+                                 o_.slideWidth, o_.slideHeight, f.numbers.front(), count, base_.label));
+        layout_.label = base_.label * bestScale;
+        layout_.number = base_.number * bestScale;
+        return *best;
     }
 
     // Lays cells out under the figure's number and title, in the calling thread's language;
@@ -486,39 +554,42 @@ public:
             if (!spec.titlesEn.empty()) entry["titles_en"] = spec.titlesEn;
             if (!spec.titlesKo.empty()) entry["titles_ko"] = spec.titlesKo;
             // The panels are rendered once, at the size that fits every language's heading and
-            // labels on a slide. The cells a figure makes are its panels and (mostly) one per
-            // plot, its labels mostly the manifest's; where the plots make more, or labels that
-            // need more room, it is fitted again.
+            // labels on a slide. The cells a figure makes are its panels and its plots' (none for
+            // an overlay), its labels mostly the manifest's; where the plots make others, or
+            // labels that need more room, it is fitted and rendered again.
+            layout_ = base_;
             const FigureSpec sized = withPanelSize(spec);
             FigureSpec f = sized;
             Rendered rendered;
             std::vector<std::vector<Cell>> cells(languages_.size());
             std::vector<json> data(languages_.size());
-            int count = static_cast<int>(spec.panels.size() + spec.plots.size());
-            double extra = 0;
-            if (slide) extra = labelExtra(manifestLabels(spec), fittedToSlide(sized, count, 0).panelW);
-            for (int pass = 0; pass < 3; ++pass) {
-                if (slide) f = fittedToSlide(sized, count, extra);
+            int count = static_cast<int>(spec.panels.size());
+            for (const json& plot : spec.plots) {
+                const std::string kind = plot.at("kind");  // overlays draw on the panels; "channels" makes three
+                count += kind == "emitters" || kind == "contours" || kind == "wireframe" ? 0 : kind == "channels" ? 3 : 1;
+            }
+            std::vector<std::vector<std::string>> labels = manifestLabels(spec);
+            for (int pass = 0; pass < 2; ++pass) {
+                if (slide) f = fitSlide(sized, count, labels);
                 rendered = renderPanels(f);
                 for (std::size_t k = 0; k < languages_.size(); ++k) {
                     i18n::LanguageScope scope(languages_[k]);
                     data[k] = json::object();
                     try {
-                        cells[k] = drawCells(f, rendered, data[k]);
+                        cells[k] = drawCells(f, rendered, data[k], static_cast<double>(f.panelW) / sized.panelW);
                     } catch (const MissingGlyphs& e) {
                         missingGlyphs(f, e);
                     }
                 }
                 if (!slide) break;
-                double needed = 0;
-                for (const auto& own : cells) {
-                    std::vector<std::string> labels;
-                    for (const Cell& c : own) labels.push_back(c.label);
-                    needed = std::max(needed, labelExtra(labels, f.panelW));
+                const std::vector<std::vector<std::string>> drawn = labelsOf(cells);
+                const int n = static_cast<int>(cells[0].size());
+                if (n == count) {  // the same cells: fitted again with their labels, at the label size found
+                    const std::optional<FigureSpec> again = fittedToSlide(sized, n, drawn);
+                    if (again && again->panelW == f.panelW) break;
                 }
-                if (static_cast<int>(cells[0].size()) == count && needed <= extra) break;
-                count = static_cast<int>(cells[0].size());
-                extra = std::max(extra, needed);
+                count = n;
+                labels = drawn;
             }
             json images = json::object();
             for (std::size_t k = 0; k < languages_.size(); ++k) {
@@ -580,7 +651,8 @@ public:
 private:
     const GalleryOptions& o_;
     const Manifest& manifest_;
-    Layout layout_;
+    Layout base_;    ///< the run's sizes
+    Layout layout_;  ///< the figure's: on a slide its labels may be smaller (fitSlide)
     std::vector<Language> languages_;  ///< in the pages' order: Korean first where it is drawn
     std::unique_ptr<Renderer> renderer_;
 };

@@ -88,6 +88,24 @@ std::string altText(const json& f, Language language) {
 
 }  // namespace
 
+bool saysNoMore(const std::string& caption, const std::string& title) {
+    if (caption == title) return true;
+    const std::string sep = " \u00b7 ";
+    std::vector<std::string> parts;
+    std::string distinct;
+    for (std::size_t at = 0;;) {
+        const std::size_t next = caption.find(sep, at);
+        const std::string part = caption.substr(at, next == std::string::npos ? std::string::npos : next - at);
+        if (std::find(parts.begin(), parts.end(), part) == parts.end()) {
+            distinct += (parts.empty() ? "" : sep) + part;
+            parts.push_back(part);
+        }
+        if (next == std::string::npos) break;
+        at = next + sep.size();
+    }
+    return distinct == title;
+}
+
 std::string pageHtml(const json& figures, const std::vector<Section>& sections, const PageInfo& info) {
     i18n::LanguageScope scope(info.language);
     const Language language = info.language;
@@ -180,7 +198,7 @@ std::string pageHtml(const json& figures, const std::vector<Section>& sections, 
             h << "<article id=\"" << esc(anchorOf(f)) << "\">\n<h3>" << heading(f, language) << "</h3>\n";
             // The caption, where it says more than the title.
             const std::string caption = inLanguage(f, "caption_en", "caption_ko", language);
-            if (!caption.empty() && caption != inLanguage(f, "title", "title_ko", language))
+            if (!caption.empty() && !saysNoMore(caption, inLanguage(f, "title", "title_ko", language)))
                 h << "<p class=\"caption\">" << esc(caption) << "</p>\n";
             h << "<figure><img src=\"" << esc(s(img, "file")) << "\" alt=\"" << esc(altText(f, language)) << "\" width=\"" << img["width"]
               << "\" height=\"" << img["height"] << "\"></figure>\n";

@@ -165,7 +165,7 @@ void polar(Canvas& c, PlotBox b, const std::vector<std::vector<double>>& r, cons
 void vectors(const json& plot, FigureContext& fc) {
     const int W = fc.width(), H = fc.height();
     const std::size_t pi = plot.value("panel", 0);
-    const int px = plot.at("pixel")[0], py = plot.at("pixel")[1];
+    const int px = fc.px(plot.at("pixel")[0]), py = fc.px(plot.at("pixel")[1]);
     const Scene& s = fc.scenes.at(pi);
     const ProbeResult r = probePixel(s, px, py);
     if (!r.hit || r.evaluations.empty() || r.evaluations[0].lights.empty())

@@ -81,8 +81,9 @@ void addProfile(const json& plot, FigureContext& fc) {
     const std::string kind = plot.at("kind").get<std::string>();
     const int W = fc.width(), H = fc.height();
     const std::size_t pi = plot.value("panel", 0);
-    const int row = std::min(plot.at("row").get<int>(), H - 1);
-    const int x0 = std::min(plot.value("from", 0), W - 1), x1 = std::clamp(plot.value("to", W - 1), x0, W - 1);
+    const int row = std::min(fc.px(plot.at("row").get<int>()), H - 1);
+    const int x0 = std::min(fc.px(plot.value("from", 0)), W - 1);
+    const int x1 = plot.contains("to") ? std::clamp(fc.px(plot["to"].get<int>()), x0, W - 1) : W - 1;
     Cell& panel = fc.cells.at(pi);
     if (!panel.marked) {  // the row, marked on the panel once (the figure's plots may share it)
         Canvas marked(W, H, kPaper);
