@@ -79,6 +79,11 @@ if(TARGET shadelab AND TARGET shadelab_gallery)
     add_test(NAME Gallery.BrowserDecodesEveryImage
              COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/gallery/browser_check.sh $<TARGET_FILE:shadelab> ${PROJECT_SOURCE_DIR})
     set_tests_properties(Gallery.BrowserDecodesEveryImage PROPERTIES LABELS gallery SKIP_RETURN_CODE 77)
+    # Without a font that has Hangul: the default leaves the Korean out with a warning,
+    # --language ko fails naming the font to install.
+    add_test(NAME Gallery.WithoutAKoreanFont
+             COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/gallery/no_korean_font.sh $<TARGET_FILE:shadelab> ${PROJECT_SOURCE_DIR})
+    set_tests_properties(Gallery.WithoutAKoreanFont PROPERTIES LABELS gallery SKIP_RETURN_CODE 77)
 endif()
 
 if(TARGET shadelab)

@@ -689,11 +689,19 @@ GalleryResult makeGallery(const GalleryOptions& options) {
     std::vector<Language> ordered;
     for (const Language l : {Language::Korean, Language::English})
         if (std::find(languages.begin(), languages.end(), l) != languages.end()) ordered.push_back(l);
-    // The Korean images need a font with Hangul: found now, before anything is rendered.
+    // The Korean images need a font with Hangul: found now, before anything is rendered. Asked
+    // for, they fail without one; drawn by default, they are left out with a warning (an English
+    // gallery, or the viewer's drawing, on a machine without a Korean font).
     const char* hangul = "\uac00\ub098\ub2e4 \uad11\uc6d0";  // a sample of Hangul syllables
-    if (std::find(ordered.begin(), ordered.end(), Language::Korean) != ordered.end() && unknownGlyphs(hangul) > 0)
-        throw IoError(tr("no installed font has Hangul, which the Korean images need: install one, such as Noto Sans CJK KR "
-                         "(Debian: fonts-noto-cjk), or draw the English alone with --language en"));
+    if (std::find(ordered.begin(), ordered.end(), Language::Korean) != ordered.end() && unknownGlyphs(hangul) > 0) {
+        if (!options.languages.empty())
+            throw IoError(tr("no installed font has Hangul, which the Korean images need: install one, such as Noto Sans CJK KR "
+                             "(Debian: fonts-noto-cjk), or draw the English alone with --language en"));
+        if (options.warn)
+            options.warn(tr("warning: no installed font has Hangul: the Korean images and page are left out; install one, such as "
+                            "Noto Sans CJK KR (Debian: fonts-noto-cjk)"));
+        ordered = {Language::English};
+    }
     Builder b(options, manifest, ordered);
     return b.run(figures);
 }
