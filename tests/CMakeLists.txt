@@ -73,12 +73,17 @@ if(TARGET shadelab AND TARGET shadelab_gallery)
     set(SHADELAB_TEST_PROPERTIES_gallery_tests FIXTURES_REQUIRED gallery_render ENVIRONMENT SHADELAB_GALLERY_DIR=${gallery_dir})
     shadelab_test(gallery_tests gallery
         gallery/gallery_test.cpp)
-    target_link_libraries(gallery_tests PRIVATE shadelab::gallery PkgConfig::STB)
+    target_link_libraries(gallery_tests PRIVATE shadelab::gallery PkgConfig::STB PkgConfig::PANGOCAIRO)  # the canvas, for the glyph test
     # index.html in headless Chromium: every image decodes (skips without Chromium unless
     # SHADELAB_REQUIRE_BROWSER is set; .ci/run installs Chromium and sets it).
     add_test(NAME Gallery.BrowserDecodesEveryImage
              COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/gallery/browser_check.sh $<TARGET_FILE:shadelab> ${PROJECT_SOURCE_DIR})
     set_tests_properties(Gallery.BrowserDecodesEveryImage PROPERTIES LABELS gallery SKIP_RETURN_CODE 77)
+    # Without a font that has Hangul: the default leaves the Korean out with a warning,
+    # --language ko fails naming the font to install.
+    add_test(NAME Gallery.WithoutAKoreanFont
+             COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/gallery/no_korean_font.sh $<TARGET_FILE:shadelab> ${PROJECT_SOURCE_DIR})
+    set_tests_properties(Gallery.WithoutAKoreanFont PROPERTIES LABELS gallery SKIP_RETURN_CODE 77)
 endif()
 
 if(TARGET shadelab)
