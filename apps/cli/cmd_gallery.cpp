@@ -36,15 +36,15 @@ Command addGallery(CLI::App& app) {
     auto only = std::make_shared<std::string>();
     auto slide = std::make_shared<std::string>();
     cmd->add_option("-o,--output", o->outDir, tr("Output folder (created if needed)"))->required();
-    cmd->add_option("--backend", o->backend, tr("Renderer for the panels: cpu or gl"))->check(CLI::IsMember({"cpu", "gl"}));
+    cmd->add_option("--backend", o->backend, tr("Renderer for the panels: cpu or gl"))->check(memberCheck({"cpu", "gl"}));
     cmd->add_option("--only", *only, tr("Only these figures, by number: e.g. 10-29,10-50"));
     cmd->add_option("--scenes", o->sceneDir, tr("Folder with figures.json and the figure scenes (default: scenes/gallery, the chapter's)"));
     cmd->add_option("--slide", *slide,
                     tr("Each figure as one slide: 16:9 (1920x1080), 4:3 (1440x1080) or WxH in pixels; the panels fill it "
                        "and the text reads on a projector (labels 30 px)"));
     cmd->add_option("--label-size", o->labelSize, tr("Panel label size in pixels (default 12, or 30 on a slide); the heading scales with it"))
-        ->check(CLI::Range(6, 200));
-    cmd->add_option("--threads", o->threads, tr("Worker threads for the CPU renderer (0: one per core)"))->check(CLI::Range(0, 1024));
+        ->check(rangeCheck(6, 200));
+    cmd->add_option("--threads", o->threads, tr("Worker threads for the CPU renderer (0: one per core)"))->check(rangeCheck(0, 1024));
     auto noWarnings = std::make_shared<bool>(false), warningsAsErrors = std::make_shared<bool>(false);
     cmd->add_flag("--no-warnings", *noWarnings, tr("Do not look for plausible mistakes in the panels' scenes (see `shadelab check --help`)"));
     cmd->add_flag("--warnings-as-errors", *warningsAsErrors, tr("A warning about a panel's scene stops the gallery with exit status 2"));

@@ -224,9 +224,19 @@ std::string keepAll(const std::string& s) {
 }
 
 std::string withoutJoiners(const std::string& s) {
-    std::string out = s;
-    for (std::size_t at; (at = out.find("\u2060")) != std::string::npos;) out.erase(at, 3);
-    for (std::size_t at; (at = out.find("\u00a0")) != std::string::npos;) out.replace(at, 2, " ");
+    // U+2060 is E2 81 A0 in UTF-8, U+00A0 is C2 A0.
+    std::string out;
+    out.reserve(s.size());
+    for (std::size_t i = 0; i < s.size(); ++i) {
+        if (s.compare(i, 3, "\u2060") == 0) {
+            i += 2;
+        } else if (s.compare(i, 2, "\u00a0") == 0) {
+            out += ' ';
+            i += 1;
+        } else {
+            out += s[i];
+        }
+    }
     return out;
 }
 

@@ -429,14 +429,20 @@ TEST_F(Cli, TheSlideExampleWorksAsPrinted) {
         }
     }
     EXPECT_EQ(commands, 9);
-    // The page is the teacher's: their title, English only, the scene folder they gave.
-    std::ifstream page(out + "/index.html");
+    // The pages are the teacher's: their title, the scene folder they gave; the example has
+    // Korean beside its English, so index.html is Korean and index.en.html English.
+    std::ifstream page(out + "/index.en.html");
     const std::string html((std::istreambuf_iterator<char>(page)), std::istreambuf_iterator<char>());
     EXPECT_THAT(html, HasSubstr("<h1>Lecture 7 — Shading and light sources</h1>"));
     EXPECT_THAT(html, HasSubstr("Figure 7-1</span>"));
     EXPECT_THAT(html, HasSubstr("Regenerate: <code>" + bin + " gallery -o " + out + " --scenes examples/slides --slide 16:9</code>"));
-    EXPECT_EQ(html.find("그림"), std::string::npos) << "Korean on a page whose manifest has none";
+    EXPECT_EQ(html.find("그림"), std::string::npos) << "Korean on the English page";
     EXPECT_EQ(html.find("scenes/gallery"), std::string::npos);
+    std::ifstream koPage(out + "/index.html");
+    const std::string ko((std::istreambuf_iterator<char>(koPage)), std::istreambuf_iterator<char>());
+    EXPECT_THAT(ko, HasSubstr("<h1>7강 — 음영과 광원</h1>"));
+    EXPECT_THAT(ko, HasSubstr("그림 7-1</span>"));
+    EXPECT_EQ(ko.find("Lecture 7"), std::string::npos) << "English on the Korean page";
 
     // Without --slide: the manifest's panel size (300 × 225) and 12 px labels; --label-size 20
     // makes them larger.

@@ -485,12 +485,13 @@ TEST_F(Gallery, EachPageIsInItsLanguage) {
     std::string enText = en;
     enText.erase(enText.find("한국어"), std::string("한국어").size());
     EXPECT_FALSE(hasHangul(enText)) << "Korean on the English page";
-    // The pages' alt texts describe the cells in the page's language; a caption that says what
-    // the title says is shown once (10-2's Korean caption is its title).
+    // The pages' alt texts describe the cells in the page's language; a caption that says more
+    // than the title is shown under it (GalleryLanguages.ACaptionThatRepeatsTheTitleIsShownOnce
+    // has one that does not).
     EXPECT_NE(ko.find("alt=\"그림 10-14 "), std::string::npos);
     EXPECT_NE(en.find("alt=\"Figure 10-14 "), std::string::npos);
     const std::string article = ko.substr(ko.find("<article id=\"fig10-02\">"));
-    EXPECT_EQ(article.substr(0, article.find("</article>")).find("class=\"caption\""), std::string::npos);
+    EXPECT_NE(article.substr(0, article.find("</article>")).find("class=\"caption\""), std::string::npos);
 }
 
 TEST_F(Gallery, EachImageSpeaksOneLanguage) {
@@ -934,5 +935,32 @@ TEST(GalleryLanguages, AManifestWithoutKoreanIsEnglish) {
     const json g = json::parse(readFile(dir / "out" / "gallery.json"));
     EXPECT_EQ(g["languages"], json::array({"en"}));
     EXPECT_EQ(g["figures"][0]["images"]["en"]["texts"][0], "Figure 7-1   The mirror");
+    fs::remove_all(dir);
+}
+
+TEST(GalleryLanguages, ACaptionThatRepeatsTheTitleIsShownOnce) {
+    // The Korean caption is the title again, the English one a sentence of its own: the Korean
+    // page shows the title alone, the English page the title and the caption.
+    const fs::path dir = freshDir("shadelab_gallery_caption");
+    fs::create_directories(dir);
+    {
+        std::ofstream out(dir / "figures.json");
+        out << R"({"figures": [{"numbers": ["7-1"], "title": "The mirror", "title_ko": "거울",
+                   "caption_en": "The angle of incidence equals the angle of reflection.", "caption_ko": "거울",
+                   "plots": [{"kind": "diagram", "name": "mirror"}]}]})";
+    }
+    GalleryOptions o;
+    o.outDir = (dir / "out").string();
+    o.sceneDir = dir.string();
+    makeGallery(o);
+    auto captions = [](const std::string& html) {
+        int n = 0;
+        for (std::size_t at = 0; (at = html.find("class=\"caption\"", at)) != std::string::npos; ++at) ++n;
+        return n;
+    };
+    EXPECT_EQ(captions(readFile(dir / "out" / "index.html")), 0);
+    const std::string en = readFile(dir / "out" / "index.en.html");
+    EXPECT_EQ(captions(en), 1);
+    EXPECT_NE(en.find("The angle of incidence equals the angle of reflection."), std::string::npos);
     fs::remove_all(dir);
 }

@@ -369,8 +369,9 @@ TEST(ViewTexts, EveryLiteralHasAKoreanEntry) {
         };
         while (std::getline(po, line)) {
             if (line.rfind("#~", 0) == 0) continue;
-            if (line.rfind("msgctxt ", 0) == 0) flush(), ctx = unquote(line.substr(8)), cur = &ctx;
-            else if (line.rfind("msgid ", 0) == 0) (ctx.empty() ? flush() : void()), id = unquote(line.substr(6)), cur = &id;
+            if (line.empty()) flush();  // entries are separated by blank lines
+            else if (line.rfind("msgctxt ", 0) == 0) flush(), ctx = unquote(line.substr(8)), cur = &ctx;
+            else if (line.rfind("msgid ", 0) == 0) id = unquote(line.substr(6)), cur = &id;
             else if (line.rfind("msgid_plural ", 0) == 0) cur = nullptr;
             else if (line.rfind("msgstr ", 0) == 0) str = unquote(line.substr(7)), cur = &str;
             else if (line.rfind("msgstr[0] ", 0) == 0) str = unquote(line.substr(10)), cur = &str;
