@@ -734,7 +734,7 @@ TEST_F(Cli, TheKoreanProbeSaysTheChaptersWordsWithTheSameNumbers) {
         ASSERT_EQ(ko.code, 0) << ko.out;
         EXPECT_EQ(numbers(ko.out), numbers(en.out)) << ko.out;
         for (const char* word : {"픽셀 (120, 200): 물체 0 (평면, 재질 floor)", "음영방법 퐁 셰이딩, 반사모델 퐁 반사모델", "광원 1 (스포트라이트)",
-                                 "원뿔 밖: 스포트라이트 축에서 66.3°, 차단각 28°", "8비트: (79, 68, 49)\n",
+                                 "원뿔 밖입니다(스포트라이트 축에서 66.3°, 차단각 28°)", "8비트: (79, 68, 49)\n",
                                  "이유: 대부분 광원 0의 확산광 항 (I의 93 %): N·L = 0.626\n"})
             EXPECT_THAT(ko.out, HasSubstr(word)) << brief;
         EXPECT_EQ(joined(englishRuns(ko.out)), "") << ko.out;
@@ -750,7 +750,7 @@ TEST_F(Cli, TheKoreanProbeSaysTheChaptersWordsWithTheSameNumbers) {
     const nlohmann::json je = nlohmann::json::parse(run("probe " + scene + " --pixel 120,200 --json").out);
     const nlohmann::json jk = nlohmann::json::parse(run("probe " + scene + " --pixel 120,200 --json --language ko").out);
     EXPECT_EQ(jk["dominant"]["text"], "대부분 광원 0의 확산광 항 (I의 93 %): N·L = 0.626");
-    EXPECT_EQ(jk["lights"][1]["terms"]["note"], "원뿔 밖: 스포트라이트 축에서 66.3°, 차단각 28° (f_spot = 0: 주변광도 확산광도 경면광도 없음)");
+    EXPECT_EQ(jk["lights"][1]["terms"]["note"], "원뿔 밖입니다(스포트라이트 축에서 66.3°, 차단각 28°). f_spot = 0이라 주변광도 확산광도 경면광도 없습니다");
     nlohmann::json words = je;
     words["dominant"]["text"] = jk["dominant"]["text"];
     for (std::size_t i = 0; i < je["lights"].size(); ++i)
