@@ -20,10 +20,14 @@ set(cjk_font /usr/share/fonts/opentype/noto/NotoSansCJK-Regular.ttc)
 # labels and what to look for in them).
 set(latin_ranges U+0020-00FF,U+0370-03FF,U+2000-206F,U+2070-209F,U+2190-21FF,U+2200-22FF,U+25A0-25FF)
 set(korean_sources ${PROJECT_SOURCE_DIR}/po/ko.po ${PROJECT_SOURCE_DIR}/scenes/gallery/figures.json)
+# DejaVu also gets every character of the catalogue and the manifest that it has (a symbol such
+# as the subscript ᵢ outside the ranges above: the viewer's atlas asks for it, and Noto CJK lacks it).
 add_custom_command(OUTPUT ${stage}/fonts/latin.ttf
     COMMAND ${CMAKE_COMMAND} -E make_directory ${stage}/fonts
-    COMMAND ${PYFTSUBSET} ${latin_font} --unicodes=${latin_ranges} --output-file=${stage}/fonts/latin.ttf
-    DEPENDS ${latin_font} COMMENT "Subsetting DejaVu Sans for the page" VERBATIM)
+    COMMAND ${CMAKE_COMMAND} -E cat ${korean_sources} > ${CMAKE_BINARY_DIR}/latin-text.txt
+    COMMAND ${PYFTSUBSET} ${latin_font} --unicodes=${latin_ranges} --text-file=${CMAKE_BINARY_DIR}/latin-text.txt
+            --output-file=${stage}/fonts/latin.ttf
+    DEPENDS ${latin_font} ${korean_sources} COMMENT "Subsetting DejaVu Sans for the page")
 add_custom_command(OUTPUT ${stage}/fonts/korean.otf
     COMMAND ${CMAKE_COMMAND} -E make_directory ${stage}/fonts
     COMMAND ${CMAKE_COMMAND} -E cat ${korean_sources} > ${CMAKE_BINARY_DIR}/korean-text.txt

@@ -8,7 +8,7 @@ FILE.json is a list of objects {"msgid": "…", "msgstr": "…"} with an optiona
 entry of po/ko.po with that context and msgid gets the msgstr if it has none (or always, with
 --force); a plural entry gets it as its one Korean form. Translations that match no entry are
 listed and the exit status is 1 (run `make po` first, so that po/ko.po has the sources' strings).
-po/ko.po is written by msgmerge --no-wrap: each msgid and msgstr is one line.
+A msgid or msgstr split over lines (msgmerge breaks them after each "\\n") is read whole.
 """
 import json
 import os
@@ -22,6 +22,19 @@ def unquote(s):
 
 def quote(s):
     return json.dumps(s, ensure_ascii=False)
+
+
+def joined(lines, keyword):
+    """The string after `keyword`, with its continuation lines ("…" alone on a line) joined; None if absent."""
+    for k, l in enumerate(lines):
+        if l.startswith(keyword):
+            value = unquote(l[len(keyword):])
+            for more in lines[k + 1:]:
+                if not more.startswith('"'):
+                    break
+                value += unquote(more)
+            return value
+    return None if keyword == "msgid " else ""
 
 
 def main():
@@ -39,17 +52,23 @@ def main():
     used, filled = set(), 0
     for i, b in enumerate(blocks):
         lines = b.split("\n")
-        ctx = next((unquote(l[8:]) for l in lines if l.startswith("msgctxt ")), "")
-        mid = next((unquote(l[6:]) for l in lines if l.startswith("msgid ")), None)
-        if mid is None or (ctx, mid) not in wanted or any(l.startswith("#~") for l in lines):
+        ctx = joined(lines, "msgctxt ")
+        mid = joined(lines, "msgid ")
+        if not mid or (ctx, mid) not in wanted or any(l.startswith("#~") for l in lines):  # "": the header
             continue
         used.add((ctx, mid))
         value = wanted[(ctx, mid)]
         for k, l in enumerate(lines):
             m = re.match(r'^(msgstr(\[0\])?) (".*")$', l)
-            if m and (force or unquote(m.group(3)) == ""):
-                lines[k] = f"{m.group(1)} {quote(value)}"
-                filled += 1
+            if m:
+                end = k + 1  # the msgstr's continuation lines go with it
+                while end < len(lines) and lines[end].startswith('"'):
+                    end += 1
+                current = unquote(m.group(3)) + "".join(unquote(x) for x in lines[k + 1:end])
+                if force or current == "":
+                    lines[k:end] = [f"{m.group(1)} {quote(value)}"]
+                    filled += 1
+                break
         blocks[i] = "\n".join(lines)
     open(po_path, "w", encoding="utf-8").write("\n\n".join(blocks))
     unused = [k for k in wanted if k not in used]

@@ -141,7 +141,7 @@ int main(int argc, char** argv) {
                                           "gl-fixed), the scene drawn again every frame, then exit"))
         ->expected(0, 1)
         ->type_name(tr("SCENE"));
-    app.add_option("--figure", o.figure, tr("Start with a gallery figure's scene and panels side by side (e.g. 10-50)"))->type_name(tr("NUMBER"));
+    app.add_option("--figure", o.figure, tr("Start with a gallery figure's scene and panels side by side (e.g. 10-50)"))->type_name(trc("figure number", "NUMBER"));
     app.add_option("--frames", o.benchFrames, tr("Frames per backend for --bench (120)"))->check(wholeNumber(1, 100000))->type_name("N");
     app.add_option("--backend", o.backend, tr("The renderer to start with"))->check(oneOf({"gl", "cpu", "gl-fixed"}))->type_name("gl|cpu|gl-fixed");
     app.add_option("--language", o.language, tr("The language of the labels and messages (without it, the environment's: LANG=ko_KR.UTF-8)"))

@@ -571,7 +571,7 @@ void App::panelProbe() {
                     ImGui::TableNextRow();
                     ImGui::TableNextColumn();
                     if (t.shadowed && t.occluder >= 0)
-                        ImGui::Text("%d%s %d", t.index, tr(" (in shadow of object)"), t.occluder);
+                        ImGui::TextUnformatted(trf("{} (in the shadow of object {})", t.index, t.occluder).c_str());
                     else
                         ImGui::Text("%d%s", t.index, t.shadowed ? tr(" (in shadow)") : t.NoL <= 0.0f ? tr(" (faces away)") : "");
                     ImGui::TableNextColumn();

@@ -78,8 +78,8 @@ std::string altText(const json& f, Language language) {
         const std::string kind = s(p, "kind");
         const std::string which = !s(p, "figure").empty() ? trf("Figure {}", s(p, "figure"))
                                   : kind == "plot"        ? tr("plot")
-                                  : kind == "diagram"     ? tr("drawing")
-                                  : kind == "drawing"     ? tr("drawing")
+                                  : kind == "diagram"     ? trc("gallery cell", "drawing")
+                                  : kind == "drawing"     ? trc("gallery cell", "drawing")
                                                           : tr("render");
         alt += fmt::format("{}{} — {}", k++ ? "; " : "", which, what);
     }

@@ -767,11 +767,11 @@ TEST_F(Cli, KoreanWarningsAreLocated) {
 })");
     const RunResult c = run("check " + scene, kOnlyLang);
     EXPECT_EQ(c.code, 0);
-    EXPECT_THAT(c.out, HasSubstr("shadelab: " + scene + ":3:89: 경고: lights.0.cutoff: 원뿔 0.5°: 차단각의 단위는 도입니다"));
+    EXPECT_THAT(c.out, HasSubstr("shadelab: " + scene + ":3:89: 경고: lights.0.cutoff: 원뿔이 0.5°입니다. 차단각의 단위는 도입니다"));
     EXPECT_THAT(c.out, HasSubstr(scene + ": 경고 1개\n"));
     const RunResult fatal = run("render " + scene + " -o " + path("c.png") + " --warnings-as-errors", kOnlyLang);
     EXPECT_EQ(fatal.code, 2);
-    EXPECT_THAT(fatal.out, HasSubstr(scene + ": 위의 경고 1개와 --warnings-as-errors"));
+    EXPECT_THAT(fatal.out, HasSubstr(scene + ": 위에 경고가 1개 있고 --warnings-as-errors가 주어졌습니다"));
     EXPECT_FALSE(fs::exists(path("c.png")));
     EXPECT_EQ(run("check " + scene + " --set lights.0.cutoff=28.6", kOnlyLang).out, scene + ": 경고 없음\n");
 }
