@@ -17,12 +17,15 @@
 
 #include <nlohmann/json.hpp>
 
+#include "hangul.h"
 #include "test_util.h"
 
 using ::testing::HasSubstr;
 namespace fs = std::filesystem;
 
 namespace {
+
+using shadelab::test::hasHangul;
 
 using shadelab::test::RunResult;
 
@@ -588,17 +591,6 @@ TEST_F(Cli, AGalleryWarnsAboutItsPanelsScenes) {
 
 namespace {
 
-// Whether the UTF-8 text has a Hangul syllable (U+AC00–U+D7A3).
-bool hasHangul(const std::string& s) {
-    for (std::size_t i = 0; i + 2 < s.size(); ++i) {
-        const auto c0 = static_cast<unsigned char>(s[i]), c1 = static_cast<unsigned char>(s[i + 1]),
-                   c2 = static_cast<unsigned char>(s[i + 2]);
-        if ((c0 & 0xF0) != 0xE0 || (c1 & 0xC0) != 0x80 || (c2 & 0xC0) != 0x80) continue;
-        const unsigned cp = ((c0 & 0x0Fu) << 12) | ((c1 & 0x3Fu) << 6) | (c2 & 0x3Fu);
-        if (cp >= 0xAC00 && cp <= 0xD7A3) return true;
-    }
-    return false;
-}
 
 // The runs of three or more English words in a Korean text: an English sentence left in it. Not
 // words here: a line that is a command ("  shadelab render …"), anything in backquotes or braces,

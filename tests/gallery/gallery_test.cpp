@@ -15,6 +15,7 @@
 
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
+#include "hangul.h"
 #include "test_util.h"
 
 #include <shadelab/error.h>
@@ -28,6 +29,8 @@ namespace fs = std::filesystem;
 using nlohmann::json;
 
 namespace {
+
+using shadelab::test::hasHangul;
 
 using Loaded = shadelab::test::Png;
 const auto load = shadelab::test::loadPng;
@@ -393,16 +396,6 @@ TEST_F(Gallery, EveryNumberOfAGroupHasCellsOfItsOwn) {
 
 namespace {
 
-// Whether a text has Hangul in it (U+1100–U+11FF, U+3130–U+318F, U+AC00–U+D7A3 in UTF-8).
-bool hasHangul(const std::string& s) {
-    for (std::size_t i = 0; i + 2 < s.size(); ++i) {
-        const unsigned char a = s[i], b = s[i + 1];
-        if ((a == 0xEA && b >= 0xB0) || (a >= 0xEB && a <= 0xEC) || (a == 0xED && b < 0x9F) || (a == 0xE1 && b >= 0x84 && b <= 0x87) ||
-            (a == 0xE3 && (b == 0x84 || b == 0x85 || b == 0x86)))
-            return true;
-    }
-    return false;
-}
 
 // The Latin words of a text, and whether each is one of the chapter's symbols, a GL name, a key
 // or a unit, which a Korean text keeps as they are.

@@ -11,9 +11,13 @@
 #include <shadelab/scene_check.h>
 #include <shadelab/scene_json.h>
 
+#include "hangul.h"
+
 using namespace shadelab;
 
 namespace {
+
+using shadelab::test::hasHangul;
 
 std::vector<SceneWarning> check(const std::string& json) { return checkScene(parseScene(json, "t.json", ".")); }
 
@@ -37,17 +41,6 @@ std::string floorUnder(const std::string& light, const std::string& extra = "") 
            extra + "}]}";
 }
 
-// Whether the UTF-8 text has a Hangul syllable (U+AC00–U+D7A3).
-bool hasHangul(const std::string& s) {
-    for (std::size_t i = 0; i + 2 < s.size(); ++i) {
-        const auto c0 = static_cast<unsigned char>(s[i]), c1 = static_cast<unsigned char>(s[i + 1]),
-                   c2 = static_cast<unsigned char>(s[i + 2]);
-        if ((c0 & 0xF0) != 0xE0 || (c1 & 0xC0) != 0x80 || (c2 & 0xC0) != 0x80) continue;
-        const unsigned cp = ((c0 & 0x0Fu) << 12) | ((c1 & 0x3Fu) << 6) | (c2 & 0x3Fu);
-        if (cp >= 0xAC00 && cp <= 0xD7A3) return true;
-    }
-    return false;
-}
 
 }  // namespace
 
