@@ -112,7 +112,8 @@ set_tests_properties(I18n.CatalogueCoversTheSources I18n.TheChaptersTermsEverywh
 # Every command of the Korean pages (README.ko.md, docs/ko/) runs as printed, the viewer's under Xvfb.
 if(TARGET shadelab)
     add_test(NAME Docs.KoreanCommandsRunAsPrinted
-             COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/docs/check_commands.py ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR})
+             COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/docs/check_commands.py ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR}
+                     $<BOOL:${SHADELAB_WITH_GL}>)
     set_tests_properties(Docs.KoreanCommandsRunAsPrinted PROPERTIES LABELS docs TIMEOUT 900)
 endif()
 

@@ -1,14 +1,16 @@
 #!/usr/bin/env python3
 """Every command the Korean pages print runs as printed (README.ko.md, docs/ko/*.md).
 
-    tests/docs/check_commands.py SOURCE BUILD
+    tests/docs/check_commands.py SOURCE BUILD [WITH_GL]
 
 Each line of a ```sh block is run from a scratch folder laid out as a checkout (build/ is the
 build tree, scenes/ and examples/ the sources'), so `build/shadelab render scenes/… -o out/…`
 works as a reader types it; each must exit 0 (a "#" comment after it is the page's, not the
 shell's concern). The viewer's commands open a window under Xvfb: they must still be running
 after a few seconds (a bad option or file would have ended them with status 2). The set-up
-commands (`make run`, `make test`, `make web-serve`) are CI's own job and are not run here.
+commands (`make run`, `make test`, `make web-serve`) are CI's own job and are not run here; in a
+build without GL (WITH_GL 0) neither are the ones that need it (the viewer, --backend gl or
+gl-fixed), nor the viewer's where the build has none.
 """
 import os
 import re
@@ -31,6 +33,8 @@ def commands(path):
 
 def main():
     src, build = sys.argv[1], sys.argv[2]
+    with_gl = len(sys.argv) < 4 or sys.argv[3] not in ("0", "OFF", "FALSE", "")
+    has_viewer = os.path.exists(os.path.join(build, "shadelab-view"))
     pages = [os.path.join(src, "README.ko.md")] + sorted(
         os.path.join(src, "docs/ko", n) for n in os.listdir(os.path.join(src, "docs/ko")) if n.endswith(".md"))
     work = tempfile.mkdtemp(prefix="shadelab-docs-")
@@ -50,6 +54,11 @@ def main():
                 skipped += 1
                 continue
             viewer = cmd.startswith("build/shadelab-view")
+            needs_gl = viewer or re.search(r"--backend gl(-fixed)?\b", cmd) is not None
+            if (needs_gl and not with_gl) or (viewer and not has_viewer):
+                skipped += 1
+                print(f"[not in this build] {rel}: {cmd}")
+                continue
             if viewer:
                 if not xvfb:
                     if os.environ.get("SHADELAB_REQUIRE_VIEWER"):
@@ -70,7 +79,7 @@ def main():
     shutil.rmtree(work, ignore_errors=True)
     for f in failed:
         print("FAILED", f)
-    print(f"[docs] {ran} commands run from {len(pages)} Korean pages, {skipped} set-up commands left to CI; {len(failed)} failed")
+    print(f"[docs] {ran} commands run from {len(pages)} Korean pages, {skipped} left out (set-up commands, or what this build lacks); {len(failed)} failed")
     return 1 if failed or ran == 0 else 0
 
 
