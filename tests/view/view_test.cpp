@@ -41,7 +41,20 @@ std::chrono::milliseconds ms(int n) { return std::chrono::milliseconds(n * kSlow
 
 using shadelab::test::Png;
 using shadelab::test::RunResult;
-const auto run = shadelab::test::runCommand;
+// Runs a command line. Under AddressSanitizer, LeakSanitizer's own stop-the-world tracer now and
+// then crashes while the viewer exits ("Tracer caught signal 11 … LeakSanitizer has encountered a
+// fatal error", status 134, after the test's work is done: a known fault of the sanitizer runtime,
+// not a leak report). Such a run is made once more; any other failure, or the same crash twice,
+// stands.
+RunResult run(const std::string& cmd) {
+    RunResult r = shadelab::test::runCommand(cmd);
+#if defined(__SANITIZE_ADDRESS__)
+    if (r.code == 134 && r.out.find("Tracer caught signal") != std::string::npos &&
+        r.out.find("LeakSanitizer has encountered a fatal error") != std::string::npos)
+        r = shadelab::test::runCommand(cmd);
+#endif
+    return r;
+}
 Png load(const fs::path& p) { return shadelab::test::loadPng(p); }
 
 using shadelab::test::maxDifference;
@@ -301,7 +314,7 @@ TEST_F(View, TheLanguageComesFromTheEnvironmentUnlessGiven) {
 
 // --help in Korean: CLI11's own words too, the columns lined up on screen; in English as before.
 TEST(ViewHelp, SpeaksTheLanguageAsked) {
-    const RunResult ko = shadelab::test::runCommand(std::string(SHADELAB_VIEW_BINARY) + " --help --language ko");
+    const RunResult ko = run(std::string(SHADELAB_VIEW_BINARY) + " --help --language ko");
     ASSERT_EQ(ko.code, 0) << ko.out;
     EXPECT_THAT(ko.out, HasSubstr("사용법: shadelab-view [옵션]"));
     EXPECT_THAT(ko.out, HasSubstr("「조명과 음영」"));
@@ -326,11 +339,11 @@ TEST(ViewHelp, SpeaksTheLanguageAsked) {
     EXPECT_GT(column("--size"), 10u);
     EXPECT_EQ(column("--script"), column("--size"));
     EXPECT_EQ(column("--font-size"), column("--size"));
-    const RunResult en = shadelab::test::runCommand("LANG=C " + std::string(SHADELAB_VIEW_BINARY) + " --help");
+    const RunResult en = run("LANG=C " + std::string(SHADELAB_VIEW_BINARY) + " --help");
     EXPECT_THAT(en.out, HasSubstr("Usage: shadelab-view [OPTIONS]"));
     EXPECT_THAT(en.out, HasSubstr("Print this help message and exit"));
     // A mistake on the command line, in the language asked.
-    const RunResult bad = shadelab::test::runCommand(std::string(SHADELAB_VIEW_BINARY) + " --language ko --frames 0");
+    const RunResult bad = run(std::string(SHADELAB_VIEW_BINARY) + " --language ko --frames 0");
     EXPECT_EQ(bad.code, 2);
     EXPECT_THAT(bad.out, HasSubstr("--frames: 1부터 100000까지의 정수여야 하는데 '0'입니다"));
 }
