@@ -272,6 +272,7 @@ if(SHADELAB_BUILD_CLI)
         apps/cli/cmd_info.cpp
         apps/cli/cmd_probe.cpp
         apps/cli/cmd_check.cpp
+        src/util/cli_words.cpp
         $<$<BOOL:${SHADELAB_BUILD_GALLERY}>:apps/cli/cmd_gallery.cpp>
     )
     target_include_directories(shadelab PRIVATE ${PROJECT_SOURCE_DIR}/apps/cli ${PROJECT_SOURCE_DIR}/src)
@@ -289,7 +290,8 @@ elseif(SHADELAB_BUILD_VIEWER AND SHADELAB_WITH_GL)
     find_package(glfw3 3.3 QUIET)
     pkg_check_modules(IMGUI IMPORTED_TARGET imgui)
     if(glfw3_FOUND AND IMGUI_FOUND)
-        add_executable(shadelab-view apps/view/main.cpp apps/view/app.cpp apps/view/panels.cpp apps/view/script.cpp apps/view/text.cpp)
+        add_executable(shadelab-view apps/view/main.cpp apps/view/app.cpp apps/view/panels.cpp apps/view/script.cpp apps/view/text.cpp
+                                     src/util/cli_words.cpp)
         target_link_libraries(shadelab-view PRIVATE shadelab::io shadelab::backends $<TARGET_NAME_IF_EXISTS:shadelab::gallery>
                                                     PkgConfig::IMGUI glfw PkgConfig::EPOXY CLI11::CLI11 fmt::fmt ${CMAKE_DL_LIBS}
                                                     shadelab::warnings)

@@ -15,6 +15,8 @@
 #include <shadelab/names.h>
 #include <shadelab/scene.h>
 
+#include "util/cli_words.h"  // rangeCheck, memberCheck, padRight, the help's words
+
 namespace shadelab::cli {
 
 struct Command {
@@ -42,14 +44,6 @@ void addSceneOptions(CLI::App& cmd, SceneOptions& o, bool withBackend = true, bo
 /// A message on one line: newlines, tabs and other control characters (from names in the input)
 /// written as escapes.
 std::string oneLine(std::string_view message);
-/// The columns a UTF-8 string takes on a terminal (a Hangul syllable: two), and the string padded
-/// with spaces to `width` columns: Korean labels line up as English ones do.
-std::size_t displayWidth(std::string_view s);
-std::string padRight(std::string_view s, std::size_t width);
-/// Option checks whose help and messages are in the reader's language (CLI::Range and
-/// CLI::IsMember speak English): an integer in [lo, hi]; one of `names`.
-CLI::Validator rangeCheck(long long lo, long long hi);
-CLI::Validator memberCheck(std::vector<std::string> names);
 /// Loads the scene with --set applied, then the --width/--height/--shading/--reflection options,
 /// and prints the warnings pass's findings on stderr (unless --no-warnings; with
 /// --warnings-as-errors, any finding is an InputError).

@@ -297,23 +297,11 @@ void App::loadPresets() {
                 Figure fig;
                 fig.number = spec.numbers[n];
                 for (const std::string& num : spec.numbers) fig.numbers += (fig.numbers.empty() ? "" : ", ") + num;
-                // A number of a group has its own title: titles_en / titles_ko, else its part of
-                // the chapter's caption_ko (which lists the group's captions, " · " between them,
-                // as the gallery heads its image), else the group's title.
+                // A number of a group has its own title (titles_en, titles_ko), and its own
+                // panels' captions, else the figure's.
                 const bool grouped = spec.numbers.size() > 1;
-                std::vector<std::string> koParts;
-                if (grouped) {
-                    const std::string sep = " · ";
-                    std::size_t at = 0;
-                    for (std::size_t next; (next = spec.captionKo.find(sep, at)) != std::string::npos; at = next + sep.size())
-                        koParts.push_back(spec.captionKo.substr(at, next - at));
-                    koParts.push_back(spec.captionKo.substr(at));
-                    if (koParts.size() != spec.numbers.size()) koParts.clear();
-                }
-                fig.title = n < spec.titlesEn.size() ? spec.titlesEn[n] : spec.title;
-                fig.titleKo = n < spec.titlesKo.size() ? spec.titlesKo[n] : !koParts.empty() ? koParts[n] : spec.titleKo;
-                // Its caption: the captions of its own panels, else (Korean) its part of the
-                // group's, else the figure's.
+                fig.title = gallery::numberTitle(spec, fig.number, Language::English);
+                fig.titleKo = gallery::numberTitle(spec, fig.number, Language::Korean);
                 std::string ownEn, ownKo;
                 if (grouped)
                     for (const gallery::PanelSpec& p : spec.panels)
@@ -322,7 +310,7 @@ void App::loadPresets() {
                             if (!p.captionKo.empty()) ownKo += (ownKo.empty() ? "" : " ") + p.captionKo;
                         }
                 fig.captionEn = !ownEn.empty() ? ownEn : spec.captionEn;
-                fig.captionKo = !koParts.empty() ? koParts[n] : !ownKo.empty() ? ownKo : spec.captionKo;
+                fig.captionKo = !ownKo.empty() ? ownKo : spec.captionKo;
                 fig.explainEn = spec.explain;
                 fig.explainKo = spec.explainKo;
                 if (!spec.scene.empty()) fig.scene = opt_.galleryDir + "/" + spec.scene;

@@ -1,6 +1,7 @@
 #include "text.h"
 
 #include <shadelab/material.h>
+#include <shadelab/shapes.h>
 
 namespace shadelab::view {
 
@@ -20,15 +21,7 @@ std::string wordAndName(const char* word, std::string_view name) {
 
 std::string materialLabel(std::string_view name) { return wordAndName(materialDisplayName(name), name); }
 
-std::string shapeLabel(std::string_view shape) {
-    // The scene file's shapes (docs/scene-format.md), in the context "shape".
-    static const char* const shapes[] = {NC_("shape", "sphere"),   NC_("shape", "icosphere"), NC_("shape", "cube"),
-                                         NC_("shape", "plane"),    NC_("shape", "cylinder"),  NC_("shape", "cone"),
-                                         NC_("shape", "torus"),    NC_("shape", "teapot"),    NC_("shape", "mesh")};
-    for (const char* s : shapes)
-        if (shape == s) return wordAndName(trc("shape", s), shape);
-    return std::string(shape);
-}
+std::string shapeLabel(std::string_view shape) { return wordAndName(shapeDisplayName(shape).c_str(), shape); }
 
 std::vector<std::uint32_t> codePoints(std::string_view s) {
     std::vector<std::uint32_t> out;

@@ -33,7 +33,9 @@ namespace {
 constexpr char kContextSeparator = '\x04';
 
 struct Catalogue {
-    std::unordered_map<std::string, std::string_view> map;  ///< "context\x04msgid" or "msgid" → the translation's first form
+    /// "context\x04msgid" or "msgid" (a view into the embedded bytes, as the .mo writes it) → the
+    /// translation's first form
+    std::unordered_map<std::string_view, std::string_view> map;
     std::vector<Entry> list;                               ///< in the file's order
 };
 
@@ -74,7 +76,7 @@ Catalogue parse(const unsigned char* data, std::size_t size) {
             e.msgid = original;
         }
         e.translation = translation;
-        c.map.emplace(std::string(original), translation);
+        c.map.emplace(original, translation);
         c.list.push_back(e);
     }
     return c;
@@ -96,21 +98,24 @@ thread_local int scopeLanguage = -1;
 std::mutex missingMutex;
 std::vector<std::string> missing;
 
-std::string key(const char* context, const char* msgid) {
-    if (!context || !*context) return msgid;
-    std::string k(context);
-    k += kContextSeparator;
-    k += msgid;
-    return k;
+// The catalogue's entry for msgid in context (none: null): a msgid alone is looked up as it is,
+// one in a context as the .mo spells it, "context\x04msgid".
+const std::string_view* find(const Catalogue& c, const char* context, const char* msgid) {
+    std::string keyed;
+    std::string_view k = msgid;
+    if (context && *context) {
+        keyed = std::string(context) + kContextSeparator + msgid;
+        k = keyed;
+    }
+    const auto it = c.map.find(k);
+    return it == c.map.end() ? nullptr : &it->second;
 }
 
 const char* lookup(Language l, const char* context, const char* msgid) {
     if (l == Language::English || !msgid || !*msgid) return msgid;
-    const Catalogue& c = catalogueOf(l);
-    const std::string k = key(context, msgid);
-    const auto it = c.map.find(k);
+    const std::string_view* found = find(catalogueOf(l), context, msgid);
     // The translation is a view into the embedded bytes: msgfmt ends each string with a NUL.
-    if (it != c.map.end() && !it->second.empty()) return it->second.data();
+    if (found && !found->empty()) return found->data();
     const std::lock_guard<std::mutex> lock(missingMutex);
     const std::string shown = context && *context ? std::string(context) + " | " + msgid : std::string(msgid);
     if (std::find(missing.begin(), missing.end(), shown) == missing.end()) missing.push_back(shown);
@@ -169,9 +174,8 @@ const char* trn(const char* singular, const char* plural, unsigned long n) {
 
 bool hasTranslation(Language language, const char* context, const char* msgid) {
     if (language == Language::English) return true;
-    const Catalogue& c = catalogueOf(language);
-    const auto it = c.map.find(key(context, msgid));
-    return it != c.map.end() && !it->second.empty();
+    const std::string_view* found = find(catalogueOf(language), context, msgid);
+    return found && !found->empty();
 }
 
 std::vector<std::string_view> translations(Language language) {

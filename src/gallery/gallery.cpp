@@ -212,19 +212,6 @@ public:
         return cells;
     }
 
-    // The chapter's own caption of one number of a group: its part of caption_ko, which lists
-    // them in order, separated by " · " (empty where it does not).
-    static std::string ownCaption(const FigureSpec& f, const std::string& number) {
-        std::vector<std::string> parts;
-        const std::string sep = " · ";
-        std::size_t at = 0;
-        for (std::size_t next; (next = f.captionKo.find(sep, at)) != std::string::npos; at = next + sep.size())
-            parts.push_back(f.captionKo.substr(at, next - at));
-        parts.push_back(f.captionKo.substr(at));
-        const auto i = std::find(f.numbers.begin(), f.numbers.end(), number) - f.numbers.begin();
-        return parts.size() == f.numbers.size() ? parts[static_cast<std::size_t>(i)] : std::string();
-    }
-
     static std::string numberList(const std::vector<std::string>& numbers) {
         std::string nums;
         for (const auto& n : numbers) nums += (nums.empty() ? "" : ", ") + n;
@@ -232,28 +219,17 @@ public:
     }
 
     // The title of an image of `numbers` of figure f in the calling thread's language: a number
-    // of a group by its own (titles_en, titles_ko; in Korean else its part of caption_ko), the
-    // group by the figure's.
+    // of a group by its own, the group by the figure's.
     static std::string titleOf(const std::vector<std::string>& numbers, const FigureSpec& f) {
         const Language language = i18n::language();
-        if (numbers.size() != 1 || f.numbers.size() == 1) return inLanguage(f.title, f.titleKo, language);
-        const auto i = static_cast<std::size_t>(std::find(f.numbers.begin(), f.numbers.end(), numbers[0]) - f.numbers.begin());
-        if (language == Language::Korean) {
-            if (!f.titlesKo.empty() && !f.titlesKo[i].empty()) return f.titlesKo[i];
-            if (const std::string own = ownCaption(f, numbers[0]); !own.empty()) return own;
-            if (!f.titleKo.empty()) return f.titleKo;
-        }
-        return f.titlesEn.empty() || f.titlesEn[i].empty() ? f.title : f.titlesEn[i];
+        return numbers.size() == 1 ? numberTitle(f, numbers[0], language) : inLanguage(f.title, f.titleKo, language);
     }
 
     // The caption a slide shows under the heading, in the calling thread's language: none where
     // it says what the title says.
     std::string captionOf(const std::vector<std::string>& numbers, const FigureSpec& f) const {
         if (layout_.caption <= 0) return "";
-        const Language language = i18n::language();
-        std::string caption = inLanguage(f.captionEn, f.captionKo, language);
-        if (language == Language::Korean && numbers.size() == 1 && f.numbers.size() > 1)
-            if (const std::string own = ownCaption(f, numbers[0]); !own.empty()) caption = own;
+        const std::string caption = inLanguage(f.captionEn, f.captionKo, i18n::language());
         return saysNoMore(caption, titleOf(numbers, f)) ? std::string() : caption;
     }
 
@@ -602,10 +578,8 @@ public:
             }
             // The English images where they are drawn (else the one language's) stand for the
             // figure as before: "file", "data" (with what the plots measured), "singles".
-            const std::size_t main = std::find(languages_.begin(), languages_.end(), Language::English) != languages_.end()
-                                         ? static_cast<std::size_t>(std::find(languages_.begin(), languages_.end(), Language::English) -
-                                                                    languages_.begin())
-                                         : 0;
+            const auto english = std::find(languages_.begin(), languages_.end(), Language::English);
+            const std::size_t main = english == languages_.end() ? 0 : static_cast<std::size_t>(english - languages_.begin());
             const json& first = images[i18n::languageCode(languages_[main])];
             json d = data[main];
             d["panels"] = first["panels"];

@@ -395,6 +395,17 @@ Manifest readManifest(const std::string& path) {
     return m;
 }
 
+std::string numberTitle(const FigureSpec& f, const std::string& number, Language language) {
+    const auto it = std::find(f.numbers.begin(), f.numbers.end(), number);
+    const std::size_t i = static_cast<std::size_t>(it - f.numbers.begin());
+    const bool grouped = f.numbers.size() > 1 && it != f.numbers.end();
+    if (language == Language::Korean) {
+        if (grouped && i < f.titlesKo.size() && !f.titlesKo[i].empty()) return f.titlesKo[i];
+        if (!f.titleKo.empty()) return f.titleKo;
+    }
+    return grouped && i < f.titlesEn.size() && !f.titlesEn[i].empty() ? f.titlesEn[i] : f.title;
+}
+
 }  // namespace shadelab::gallery
 
 namespace shadelab {

@@ -7,6 +7,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include <shadelab/i18n.h>
+
 namespace shadelab::gallery {
 
 struct PanelSpec {
@@ -49,6 +51,11 @@ struct Manifest {
 
 /// Whether a figure's number is one of the chapter's ("10-29"), not a name ("10-microfacet").
 inline bool isChapterNumber(const std::string& n) { return n.find_first_not_of("0123456789-") == std::string::npos; }
+
+/// The title of the image of one of figure f's numbers in a language: of a number of a group,
+/// its own (titles_en, titles_ko), else the figure's (title, title_ko); English where the
+/// manifest has no Korean. (The gallery heads its images with it, the viewer names its presets.)
+std::string numberTitle(const FigureSpec& f, const std::string& number, Language language);
 
 /// Reads figures.json; every error names file:line:column and the key path (InputError).
 Manifest readManifest(const std::string& path);

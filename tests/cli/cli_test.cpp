@@ -704,7 +704,7 @@ TEST_F(Cli, AKoreanErrorIsLocatedFirstAndWritesNothing) {
     // The option errors too: one line, the option first, where the help is.
     const RunResult option = run("render --shading toon x.json -o " + path("o.png"), kOnlyLang);
     EXPECT_EQ(option.code, 2);
-    EXPECT_EQ(option.out, "shadelab: --shading: toon: {flat,gouraud,phong} 가운데 하나여야 합니다 (옵션 설명: shadelab render --help)\n");
+    EXPECT_EQ(option.out, "shadelab: --shading: {flat,gouraud,phong} 가운데 하나여야 하는데 toon입니다 (옵션 설명: shadelab render --help)\n");
     const RunResult missing = run("render -o " + path("o.png"), kOnlyLang);
     EXPECT_EQ(missing.code, 2);
     EXPECT_EQ(missing.out, "shadelab: scene: 꼭 주어야 합니다 (옵션 설명: shadelab render --help)\n");
@@ -712,7 +712,7 @@ TEST_F(Cli, AKoreanErrorIsLocatedFirstAndWritesNothing) {
     EXPECT_TRUE(hasHangul(run("", kOnlyLang).out));
     EXPECT_THAT(run("render x.json -o o.png extra", kOnlyLang).out, HasSubstr("받지 않는 인수: extra"));
     EXPECT_THAT(run("probe x.json --pixel", kOnlyLang).out, HasSubstr("--pixel: 값 1개가 빠졌습니다"));
-    EXPECT_THAT(run("render x.json -o o.png --width 0", kOnlyLang).out, HasSubstr("--width: 값 0: 1부터 16384까지의 범위 밖입니다"));
+    EXPECT_THAT(run("render x.json -o o.png --width 0", kOnlyLang).out, HasSubstr("--width: 1부터 16384까지의 정수여야 하는데 0입니다"));
 }
 
 // The probe of a known pixel (the spot of scenes/lights.json seen from the floor at the left) in

@@ -345,7 +345,7 @@ TEST(ViewHelp, SpeaksTheLanguageAsked) {
     // A mistake on the command line, in the language asked.
     const RunResult bad = run(std::string(SHADELAB_VIEW_BINARY) + " --language ko --frames 0");
     EXPECT_EQ(bad.code, 2);
-    EXPECT_THAT(bad.out, HasSubstr("--frames: 1부터 100000까지의 정수여야 하는데 '0'입니다"));
+    EXPECT_THAT(bad.out, HasSubstr("--frames: 1부터 100000까지의 정수여야 하는데 0입니다"));
 }
 
 // Every literal the viewer passes to tr(), trf(), L(), tooltip() or marks with N_() has its Korean
