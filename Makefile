@@ -121,13 +121,16 @@ test-core: deps models
 	ctest --test-dir $(CORE_BUILD) --output-on-failure -j $(JOBS)
 
 # The whole suite under AddressSanitizer + UndefinedBehaviorSanitizer (Mesa's and X's own
-# leaks suppressed by tests/lsan.supp, nothing else).
+# leaks suppressed by tests/lsan.supp, nothing else). intercept_tls_get_addr=0: GCC 12's runtime
+# takes a malloc'd dynamic-TLS block at offset 16 of a page for a pre-2.25 glibc header and its
+# leak tracer then crashes at exit ("Tracer caught signal 11"), the same way on every run of that
+# layout; without the interceptor the tracer reads no such header.
 ASAN_BUILD ?= build-asan
 test-asan: deps models
 	cmake -S . -B $(ASAN_BUILD) -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g1" \
 	    -DSHADELAB_SANITIZE=address,undefined -DSHADELAB_BUILD_SHARED=OFF > /dev/null
 	cmake --build $(ASAN_BUILD) -j $(JOBS)
-	ASAN_OPTIONS=detect_leaks=1:abort_on_error=1:detect_stack_use_after_return=0 \
+	ASAN_OPTIONS=detect_leaks=1:abort_on_error=1:detect_stack_use_after_return=0:intercept_tls_get_addr=0 \
 	UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
 	LSAN_OPTIONS=suppressions=$(CURDIR)/tests/lsan.supp:print_suppressions=0 \
 	    ctest --test-dir $(ASAN_BUILD) --output-on-failure -j $(JOBS) --timeout 1200 -LE "web|docs"  # the page: make test-web; the pages' commands: make test

@@ -41,20 +41,7 @@ std::chrono::milliseconds ms(int n) { return std::chrono::milliseconds(n * kSlow
 
 using shadelab::test::Png;
 using shadelab::test::RunResult;
-// Runs a command line. Under AddressSanitizer, LeakSanitizer's own stop-the-world tracer now and
-// then crashes while the viewer exits ("Tracer caught signal 11 … LeakSanitizer has encountered a
-// fatal error", status 134, after the test's work is done: a known fault of the sanitizer runtime,
-// not a leak report). Such a run is made once more; any other failure, or the same crash twice,
-// stands.
-RunResult run(const std::string& cmd) {
-    RunResult r = shadelab::test::runCommand(cmd);
-#if defined(__SANITIZE_ADDRESS__)
-    if (r.code == 134 && r.out.find("Tracer caught signal") != std::string::npos &&
-        r.out.find("LeakSanitizer has encountered a fatal error") != std::string::npos)
-        r = shadelab::test::runCommand(cmd);
-#endif
-    return r;
-}
+RunResult run(const std::string& cmd) { return shadelab::test::runCommand(cmd); }
 Png load(const fs::path& p) { return shadelab::test::loadPng(p); }
 
 using shadelab::test::maxDifference;
