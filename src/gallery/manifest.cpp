@@ -201,6 +201,10 @@ void readPlot(const Reader& r, const json& p, const std::string& path, std::size
         r.onlyKeys(p, path, {"kind", "figure", "label", "label_ko", "incidence", "sigma"});
         r.number(p, "incidence", path);
         r.list(p, "sigma", path, true, false);
+    } else if (kind == "polar-components") {
+        r.onlyKeys(p, path, {"kind", "figure", "label", "label_ko", "incidence", "panel"});
+        r.number(p, "incidence", path);
+        panel(true);
     } else if (kind == "polar-specular" || kind == "cosine-power") {
         r.onlyKeys(p, path, {"kind", "figure", "label", "label_ko", "incidence", "exponents"});
         r.number(p, "incidence", path);

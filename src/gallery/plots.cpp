@@ -285,6 +285,39 @@ void polarSpecular(const json& plot, FigureContext& fc) {
     fc.cells.push_back(std::move(c));
 }
 
+// Fig 10-35: the components of eq. 10.7 at one surface point lit at `incidence`, against the view
+// direction, with the material and light of a rendered panel (its red channel, D = 0 attenuation
+// aside): ambient Ka·Ia and diffuse Kd·Id·cos θ are the same seen from anywhere (half circles),
+// specular Ks·Is·cosⁿ φ is a lobe around R, and the reflected light is their sum.
+void polarComponents(const json& plot, FigureContext& fc) {
+    const double inc = plot.value("incidence", 45.0);
+    const Scene& s = fc.scenes.at(plot.value("panel", 0));
+    if (s.objects.empty() || s.lights.empty())
+        throw InputError(fmt::format("figure {}: polar-components: the panel's scene needs an object and a light", fc.figure.numbers.front()));
+    const Material& m = s.objects.front().material;
+    const LightColor lc = std::visit([](const auto& l) { return l.color; }, s.lights.front());
+    const double ambient = double(m.ka.r) * (lc.ia.r + s.ambient.r);
+    const double diffuse = double(m.kd.r) * lc.id.r * std::cos(inc * M_PI / 180.0);
+    std::vector<std::vector<double>> r(4);
+    for (int i = 0; i <= 360; ++i) {
+        const double a = -90.0 + 0.5 * i;  // view angle from N, degrees
+        const double c = std::cos((a - inc) * M_PI / 180.0);
+        const double specular = double(m.ks.r) * lc.is.r * (c > 0 ? std::pow(c, double(m.shininess)) : 0.0);
+        r[0].push_back(ambient);
+        r[1].push_back(diffuse);
+        r[2].push_back(specular);
+        r[3].push_back(ambient + diffuse + specular);
+    }
+    const std::vector<std::string> names = {tr("ambient Ka·Ia"), tr("diffuse Kd·Id·(N·L)"), tr("specular Ks·Is·(R·V)ⁿ"), tr("sum")};
+    Cell c = fc.cell(plot, "plot", trf("the components against the view direction, light at {}°", inc),
+                     tr("polar plot: ambient and diffuse are half circles, the same seen from any direction; specular is a lobe "
+                        "around the mirror direction R; their sum is the half circle with the lobe on it"));
+    Canvas cv(fc.width(), fc.height(), kPaper);
+    polar(cv, {0, 0, double(fc.width()), double(fc.height())}, r, names, inc, "R");
+    c.take(cv);
+    fc.cells.push_back(std::move(c));
+}
+
 // Fig 10-27: the cosine law of Phong's model, cosⁿ φ against φ.
 void cosinePower(const json& plot, FigureContext& fc) {
     Cell c = fc.cell(plot, "plot", tr("cosⁿ φ against φ, the angle between R and V"),
@@ -411,7 +444,8 @@ void glCalls(const json& plot, FigureContext& fc) {
     fc.cells.push_back(std::move(c));
 }
 
-// Fig 10-13: each colour channel of a panel on its own, in its colour. A channel that is zero
+// Fig 10-13: each colour channel of a panel on its own, as a grey image of its amount (in its own
+// colour the B channel would look just like the blue-lit panel). A channel that is zero
 // everywhere says so over the objects' outlines (a black panel alone looks like a failure).
 void channels(const json& plot, FigureContext& fc) {
     const int W = fc.width(), H = fc.height();
@@ -439,8 +473,7 @@ void channels(const json& plot, FigureContext& fc) {
                 const std::uint8_t v = src.pixel(x, y)[ch];
                 peak = std::max<int>(peak, v);
                 std::uint8_t* q = img.pixel(x, y);
-                q[0] = q[1] = q[2] = 0;
-                q[ch] = v;
+                q[0] = q[1] = q[2] = v;  // as a grey: its amount, not its hue
             }
         if (peak == 0) {  // draw the outlines of what is there, and say why it is dark
             for (int y = 1; y + 1 < H; ++y)
@@ -459,7 +492,7 @@ void channels(const json& plot, FigureContext& fc) {
             c.alt = trf("the {} channel: zero everywhere, the objects' outlines drawn in grey", name[ch]);
         } else {
             c.image = std::move(img);
-            c.alt = trf("the {} channel, shown in its colour", name[ch]);
+            c.alt = trf("the {} channel, its amount shown as grey", name[ch]);
         }
         fc.cells.push_back(std::move(c));
     }
@@ -534,11 +567,18 @@ void emitters(const json& /*plot*/, FigureContext& fc) {
                     Vec2 q;
                     if (view.project(corner, q)) rect.push_back(q);
                 }
-                if (rect.size() == 4 && al->samplesU * al->samplesV > 1) cv.polygon(rect, edge, false, 1.4);
+                // Many samples stand for the area light itself (Fig 10-6): its whole rectangle glows.
+                // A few are the distributed points (Fig 10-8), drawn one by one on its outline.
+                const int n = al->samplesU * al->samplesV;
+                if (rect.size() == 4 && n > 16) {
+                    cv.polygon(rect, Rgb(1.0f, 0.95f, 0.7f), true, 1.0);
+                    cv.polygon(rect, edge, false, 1.8);
+                    continue;
+                }
+                if (rect.size() == 4 && n > 1) cv.polygon(rect, edge, false, 1.4);
                 for (int j = 0; j < al->samplesV; ++j)
                     for (int i = 0; i < al->samplesU; ++i)
-                        dot(c0 + al->edgeU * ((i + 0.5f) / float(al->samplesU)) + al->edgeV * ((j + 0.5f) / float(al->samplesV)),
-                            al->samplesU * al->samplesV > 16 ? 1.3 : 2.5);
+                        dot(c0 + al->edgeU * ((i + 0.5f) / float(al->samplesU)) + al->edgeV * ((j + 0.5f) / float(al->samplesV)), 2.5);
             }
         }
         fc.cells[pi].take(cv);
@@ -622,7 +662,7 @@ struct PlotKind {
     void (*draw)(const json&, FigureContext&);
 };
 const PlotKind kPlotKinds[] = {
-    {"vectors", vectors},     {"polar-diffuse", polarDiffuse}, {"polar-specular", polarSpecular}, {"cosine-power", cosinePower},
+    {"vectors", vectors},     {"polar-diffuse", polarDiffuse}, {"polar-specular", polarSpecular}, {"polar-components", polarComponents}, {"cosine-power", cosinePower},
     {"falloff", falloff},     {"profile", addProfile},         {"perceived", addProfile},         {"mach-bands", addProfile},
     {"matrices", matrices},   {"gl-calls", glCalls},           {"channels", channels},            {"emitters", emitters},
     {"contours", contours},   {"wireframe", wireframe},        {"diagram", addDiagram},

@@ -18,9 +18,11 @@
 #include "hangul.h"
 #include "test_util.h"
 
+#include <shadelab/camera.h>
 #include <shadelab/error.h>
 #include <shadelab/gallery.h>
 #include <shadelab/image.h>
+#include <shadelab/scene_json.h>
 
 #include "gallery/canvas.h"
 
@@ -199,27 +201,24 @@ TEST_F(Gallery, GlobalIlluminationLightsWhatTheLightDoesNot) {  // 10-5
 }
 
 TEST_F(Gallery, AttenuationFalloffOrder) {  // 10-29/30/31
-    // Far from the light (a corner of the floor, D ≈ 2.4): 1/D (10-31) brightest, the mixed
-    // setting (10-30) next, 1/D² (10-29) darkest; all equal under the light, where f_att = 1 for
-    // all three (a + b + c = 1 at D = 1): Kd·Id·(N·L) = 0.9 → 230, unclipped.
+    // Four cards face the light at the origin, their lit faces at D = 1, 2, 3, 4 (a card 0.7 ×
+    // 0.04 thick, centred 0.014 further out); at a face's centre N·L = 1, so the pixel is
+    // 255·Kd·f(D), Kd = 0.9:
+    //   c = 1:            f = 1, 1/4, 1/9, 1/16          → 229.5, 57.4, 25.5, 14.3
+    //   a = b = .25, c=.5: f = 1/(.25 + .25·D + .5·D²)  → 229.5, 83.5, 41.7, 24.8
+    //   b = 1:            f = 1/D                        → 229.5, 114.8, 76.5, 57.4
     const auto p = panels("10-29");
     ASSERT_GE(p.size(), 3u);
-    auto far = [&](const Panel& q) { return q.lum(30, 30); };
-    EXPECT_GT(far(p[2]), far(p[1]) + 2.0);
-    EXPECT_GT(far(p[1]), far(p[0]) + 2.0);
-    for (int k = 0; k < 3; ++k) {
-        EXPECT_NEAR(p[k].lum(p[k].w / 2, p[k].h / 2), 229.5, 1.0) << k;
-        EXPECT_LT(p[k].max(), 232.0) << k;
-    }
-    // The contours at half and a tenth of the centre: on a floor 1 below the light the
-    // brightness is f_att(D)·cos θ = f_att(D)/D, D = √(1 + r²). Half: 1/D³ = ½ at D = 1.26 for
-    // c = 1, 1/D² = ½ at D = 1.41 for b = 1, so r = 0.77 and 1.0: the linear ring is wider.
-    const auto& radii = figure("10-29")["data"]["contours"]["radius_px"];
-    ASSERT_EQ(radii.size(), 3u);
-    for (int level = 0; level < 2; ++level) {
-        EXPECT_GT(radii[1][level].get<double>(), radii[0][level].get<double>() * 1.1) << level;
-        EXPECT_GT(radii[2][level].get<double>(), radii[1][level].get<double>() * 1.1) << level;
-    }
+    const Scene s = loadSceneFile(std::string(SHADELAB_SOURCE_DIR) + "/scenes/gallery/attenuation-cards.json");
+    const float aspect = float(p[0].w) / float(p[0].h);
+    const Mat4 pv = projectionMatrix(s.camera, aspect) * viewMatrix(s.camera);
+    const double want[3][4] = {{229.5, 57.4, 25.5, 14.3}, {229.5, 83.5, 41.7, 24.8}, {229.5, 114.8, 76.5, 57.4}};
+    for (int row = 0; row < 3; ++row)
+        for (int d = 1; d <= 4; ++d) {
+            const Vec4 c = pv * Vec4(float(d), 0.0f, 0.0f, 1.0f);
+            const int x = int((c.x / c.w * 0.5f + 0.5f) * float(p[row].w)), y = int((0.5f - c.y / c.w * 0.5f) * float(p[row].h));
+            EXPECT_NEAR(p[row].lum(x, y), want[row][d - 1], 1.5) << "row " << row << ", D = " << d << " at " << x << "," << y;
+        }
 }
 
 TEST_F(Gallery, MachBandProfileIsAStaircase) {  // 10-39/40/41
@@ -312,7 +311,7 @@ TEST_F(Gallery, CoefficientSweepsGoTheRightWay) {
 
 TEST_F(Gallery, ComponentsAddUp) {  // 10-35: the sum panel is the sum of the other three
     const auto p = panels("10-35");
-    ASSERT_EQ(p.size(), 4u);
+    ASSERT_EQ(p.size(), 5u);  // the three terms, their sum, and the components' distribution
     int checked = 0, off = 0;
     for (int j = 0; j < p[0].h; j += 3)
         for (int i = 0; i < p[0].w; i += 3)
@@ -555,7 +554,7 @@ TEST_F(Gallery, TheManifestHasKoreanForEveryLabel) {
                     EXPECT_EQ(p["labels_ko"].size(), p["labels"].size()) << n;
                 }
     }
-    EXPECT_EQ(labels, 89);
+    EXPECT_EQ(labels, 91);
 }
 
 TEST_F(Gallery, KoreanIsDrawnInItsGlyphs) {
