@@ -398,12 +398,12 @@ void matrices(const json& plot, FigureContext& fc) {
                      tr("the 3 × 3 material matrix, rows Ka, Kd, Ks and columns R, G, B, and the 3 × 3 light matrix, rows R, G, B "
                         "and columns Ia, Id, Is, with the numbers the teapot is lit with"));
     Canvas cv(W, H, kPlotBack);
-    std::string mat = fmt::format("<b>{}</b>\n<tt>      R     G     B\n", escapeMarkup(tr("object parameters")));
+    std::string mat = fmt::format("<b>{}</b>\n<tt>         R      G      B\n", escapeMarkup(tr("object parameters")));
     for (auto [name, v] : {std::pair{"Ka", m.ka}, {"Kd", m.kd}, {"Ks", m.ks}})
-        mat += fmt::format("{}  {:5.3f} {:5.3f} {:5.3f}\n", name, v.r, v.g, v.b);
+        mat += fmt::format("{}  {:6.3g} {:6.3g} {:6.3g}\n", name, v.r, v.g, v.b);  // as the GL calls print them
     mat += fmt::format("n   {:.1f}</tt>", m.shininess);
-    std::string lt = fmt::format("<b>{}</b>\n<tt>     Ia    Id    Is\n", escapeMarkup(tr("light parameters (light 0)")));
-    for (int ch = 0; ch < 3; ++ch) lt += fmt::format("{}  {:5.3f} {:5.3f} {:5.3f}\n", "RGB"[ch], lc.ia[ch], lc.id[ch], lc.is[ch]);
+    std::string lt = fmt::format("<b>{}</b>\n<tt>       Ia     Id     Is\n", escapeMarkup(tr("light parameters (light 0)")));
+    for (int ch = 0; ch < 3; ++ch) lt += fmt::format("{}  {:6.3g} {:6.3g} {:6.3g}\n", "RGB"[ch], lc.ia[ch], lc.id[ch], lc.is[ch]);
     lt += "</tt>";
     cv.text(mat, 14, 12, W - 28, 13, kInk);
     cv.text(lt, 14, H / 2.0 + 6, W - 28, 13, kInk);
@@ -436,6 +436,7 @@ void glCalls(const json& plot, FigureContext& fc) {
         "glMaterialfv(GL_FRONT, <b>GL_DIFFUSE</b>,\n          {});\n"
         "glMaterialfv(GL_FRONT, <b>GL_SPECULAR</b>,\n          {});\n"
         "glMaterialf(GL_FRONT, <b>GL_SHININESS</b>, {:.3g});\n"
+        "glShadeModel(GL_SMOOTH);\n"
         "glEnable(GL_LIGHTING); glEnable(GL_LIGHT0);</tt>",
         escapeMarkup(tr("light: Ia, Id, Is")), l4(0), l4(1), l4(2), escapeMarkup(tr("material: Ka, Kd, Ks, n")), v4(m.ka), v4(m.kd),
         v4(m.ks), m.shininess);

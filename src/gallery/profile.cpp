@@ -105,11 +105,12 @@ void addProfile(const json& plot, FigureContext& fc) {
     } else if (kind == "perceived") {
         const std::vector<double> p = perceivedProfile(m, surround, k);
         Cell c = fc.cell(plot, "plot", tr("measured and perceived intensity"),
-                         tr("the measured staircase in grey and, over it, the perceived profile of a centre–surround model: a "
-                            "bright overshoot and a dark undershoot at every step"));
+                         tr("the perceived profile of a centre–surround model, with a bright overshoot and a dark undershoot at "
+                            "every step, and over it the measured staircase in dark grey"));
         Canvas cv(W, H, kPaper);
-        plotProfiles(cv, fc, x0, {m, p}, {trc("gallery", "measured"), tr("perceived (model)")}, {Rgb(0.55f), kPlotColors[0]},
-                     {3.0, 1.8});
+        // The measured line last, thin and dark, so that it shows on top of the perceived one.
+        plotProfiles(cv, fc, x0, {p, m}, {tr("perceived (model)"), trc("gallery", "measured")}, {kPlotColors[0], Rgb(0.2f)},
+                     {2.4, 1.3});
         c.take(cv);
         fc.cells.push_back(std::move(c));
         fc.data["perceived"] = {{"panel", pi}, {"row", row}, {"from", x0}, {"measured", m}, {"values", p},
