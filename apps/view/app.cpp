@@ -1192,6 +1192,13 @@ bool App::step() {
         return false;
     }
     frame();
+#ifndef __EMSCRIPTEN__
+    // The window's title says whether there is something to save, as an editor's does.
+    if (doc_.modified() != titleModified_) {
+        titleModified_ = doc_.modified();
+        glfwSetWindowTitle(window_, titleModified_ ? "shadelab-view *" : "shadelab-view");
+    }
+#endif
     return exitCode_ < 0;
 }
 

@@ -181,6 +181,7 @@ private:
     void noteItem(const std::string& key);
     bool compatContext_ = false;
     SceneDocument doc_;
+    bool titleModified_ = false;  ///< the window's title ends in " *" (unsaved changes)
     std::string originalCamera_;
     std::vector<Pane> panes_ = std::vector<Pane>(1);
     std::vector<float> dividers_;

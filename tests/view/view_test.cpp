@@ -656,8 +656,19 @@ TEST_F(View, QuitAsksAboutUnsavedChanges) {
         const auto [pid, wid] = start("edited.txt");
         ASSERT_FALSE(wid.empty());
         std::this_thread::sleep_for(ms(500));
-        run("xdotool mousemove --window " + wid + " 50 472 mousedown 1 sleep " + secs(0.2) + " mousemove --window " + wid +
-            " 90 472 sleep " + secs(0.2) + " mouseup 1 sleep " + secs(0.3));
+        // The drag, again if a busy machine dropped it, until the window's title says there is
+        // something to save.
+        bool edited = false;
+        for (int attempt = 0; attempt < 3 && !edited; ++attempt) {
+            run("xdotool mousemove --window " + wid + " 50 472 mousedown 1 sleep " + secs(0.2) + " mousemove --window " + wid +
+                " 90 472 sleep " + secs(0.2) + " mouseup 1 sleep " + secs(0.3));
+            for (int i = 0; i < 20 && !edited; ++i) {
+                edited = run("xdotool getwindowname " + wid).out.find("shadelab-view *") != std::string::npos;
+                if (!edited) std::this_thread::sleep_for(ms(100));
+            }
+        }
+        if (!edited) kill(pid, SIGTERM);
+        ASSERT_TRUE(edited) << "the drag did not change the ambient colour";
         for (int attempt = 0; attempt < 3; ++attempt) {
             run("xdotool mousemove --window " + wid + " 900 240 sleep " + secs(0.3) + " key ctrl+q");
             std::this_thread::sleep_for(ms(700));
