@@ -201,6 +201,12 @@ void readPlot(const Reader& r, const json& p, const std::string& path, std::size
         r.onlyKeys(p, path, {"kind", "figure", "label", "label_ko", "incidence", "sigma"});
         r.number(p, "incidence", path);
         r.list(p, "sigma", path, true, false);
+    } else if (kind == "polar-directional") {
+        r.onlyKeys(p, path, {"kind", "figure", "label", "label_ko", "incidence", "lambert", "directional", "views"});
+        r.number(p, "incidence", path);
+        r.number(p, "lambert", path);
+        r.list(p, "directional", path, true, false, 3);
+        r.list(p, "views", path, false, false);
     } else if (kind == "polar-components") {
         r.onlyKeys(p, path, {"kind", "figure", "label", "label_ko", "incidence", "panel"});
         r.number(p, "incidence", path);

@@ -285,6 +285,46 @@ void polarSpecular(const json& plot, FigureContext& fc) {
     fc.cells.push_back(std::move(c));
 }
 
+// Fig 10-21: a perfect diffuser against a directional one, in the chapter's sense: seen from the
+// direction it scatters into (around the mirror direction R) the directional diffuser is
+// brighter. Lambert: Kd·cos θ; the directional diffuser: Kd·cos θ + Ks·cosⁿ φ, a broad lobe
+// around R on a smaller diffuse part ("directional": [Kd, Ks, n]). The views of the rendered
+// panels are marked V1, V2, … at their angles from N ("views", degrees, negative on the light's
+// side).
+void polarDirectional(const json& plot, FigureContext& fc) {
+    const double inc = plot.value("incidence", 45.0), kdL = plot.value("lambert", 0.6);
+    const json& d = plot.at("directional");
+    const double kd = d[0].get<double>(), ks = d[1].get<double>(), n = d[2].get<double>();
+    const double cosI = std::cos(inc * M_PI / 180.0);
+    std::vector<std::vector<double>> r(2);
+    for (int i = 0; i <= 360; ++i) {
+        const double a = -90.0 + 0.5 * i;  // view angle from N, degrees
+        const double c = std::cos((a - inc) * M_PI / 180.0);
+        r[0].push_back(kdL * cosI);
+        r[1].push_back(kd * cosI + ks * (c > 0 ? std::pow(c, n) : 0.0));
+    }
+    const std::vector<std::string> names = {tr("perfect diffuser (Lambert)"), trf("directional diffuser: Kd·(N·L) + Ks·(R·V)ⁿ, n = {:g}", n)};
+    Cell c = fc.cell(plot, "plot", trf("reflected light against the view direction, light at {}°", inc),
+                     tr("polar plot: the perfect diffuser is a half circle, the same in every direction; the directional "
+                        "diffuser leans towards the mirror direction R, brightest seen from there"));
+    const int W = fc.width(), H = fc.height();
+    Canvas cv(W, H, kPaper);
+    polar(cv, {0, 0, double(W), double(H)}, r, names, inc, "R");
+    // The rendered panels' views, where polar() puts its centre and radius.
+    const double legendH = 15.0 * static_cast<double>(names.size()) + 10;
+    const double cx = W / 2.0, cy = H - 24.0, R = std::min(W / 2.0 - 34, H - 40 - legendH);
+    int k = 0;
+    if (plot.contains("views"))
+        for (const auto& v : plot["views"]) {
+            const double a = v.get<double>() * M_PI / 180.0;
+            cv.dashed(cx, cy, cx + R * 0.95 * std::sin(a), cy - R * 0.95 * std::cos(a), kMuted, 1.0);
+            // The name beside its line at 0.7 R (the top of the N axis has N's own).
+            cv.text(fmt::format("<b>V{}</b>", ++k), cx + R * 0.7 * std::sin(a) + 4, cy - R * 0.7 * std::cos(a) - 6, 24, 11, kInk);
+        }
+    c.take(cv);
+    fc.cells.push_back(std::move(c));
+}
+
 // Fig 10-35: the components of eq. 10.7 at one surface point lit at `incidence`, against the view
 // direction, with the material and light of a rendered panel (its red channel, D = 0 attenuation
 // aside): ambient Ka·Ia and diffuse Kd·Id·cos θ are the same seen from anywhere (half circles),
@@ -663,7 +703,7 @@ struct PlotKind {
     void (*draw)(const json&, FigureContext&);
 };
 const PlotKind kPlotKinds[] = {
-    {"vectors", vectors},     {"polar-diffuse", polarDiffuse}, {"polar-specular", polarSpecular}, {"polar-components", polarComponents}, {"cosine-power", cosinePower},
+    {"vectors", vectors},     {"polar-diffuse", polarDiffuse}, {"polar-specular", polarSpecular}, {"polar-components", polarComponents}, {"polar-directional", polarDirectional}, {"cosine-power", cosinePower},
     {"falloff", falloff},     {"profile", addProfile},         {"perceived", addProfile},         {"mach-bands", addProfile},
     {"matrices", matrices},   {"gl-calls", glCalls},           {"channels", channels},            {"emitters", emitters},
     {"contours", contours},   {"wireframe", wireframe},        {"diagram", addDiagram},

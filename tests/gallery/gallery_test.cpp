@@ -791,11 +791,14 @@ TEST(GalleryManifest, ErrorsNameFileLineAndColumn) {
     fs::remove_all(dir);
 }
 
-TEST_F(Gallery, TheDirectionalDiffuserIsBrighterFromTheLightsSide) {  // 10-19, 10-20
-    // The same tile, light at 45° from the left, seen from the light's side, from above and from
-    // the far side. Lambert: Kd·Id·cos 45° = 0.6 · 0.707 → 108 in red, from everywhere. Oren–Nayar
-    // σ = 1 with Kd / A (A = 0.624): the same from above, ×1.5 from the light's side
-    // (A + B·sin 50°·tan 45° = 0.624 + 0.413·0.766 = 0.94, over A), ×1 from the far side.
+TEST_F(Gallery, TheDirectionalDiffuserIsBrighterInItsDirection) {  // 10-19, 10-20
+    // The same tile, light at 45° from the left, seen at 50° from N on the light's side (V1),
+    // from above (V2) and at 50° on the far side (V3), where R points. Red channel at the tile's
+    // centre. Perfect diffuser: Kd·Id·cos 45° = 0.6 · 0.7071 = 0.4243 → 108.2, from everywhere.
+    // Directional diffuser, Kd·(N·L) + Ks·(R·V)², Kd = 0.3, Ks = 0.4243:
+    //   V1: R·V = cos 95° < 0           → 0.3 · 0.7071               = 0.2121 → 54.1
+    //   V2: R·V = cos 45°, squared 0.5  → 0.2121 + 0.4243 · 0.5      = 0.4243 → 108.2
+    //   V3: R·V = cos 5°, squared 0.9924 → 0.2121 + 0.4243 · 0.9924  = 0.6332 → 161.5
     const auto p = panels("10-19");
     ASSERT_GE(p.size(), 6u);
     auto centre = [](const Panel& q) {
@@ -804,10 +807,10 @@ TEST_F(Gallery, TheDirectionalDiffuserIsBrighterFromTheLightsSide) {  // 10-19, 
             for (int i = -8; i < 8; ++i) s += q.px(q.w / 2 + i, q.h / 2 + j)[0];
         return s / 256.0;
     };
-    for (int k = 0; k < 3; ++k) EXPECT_NEAR(centre(p[k]), 108.0, 3.0) << "Lambert view " << k;
-    EXPECT_NEAR(centre(p[4]), centre(p[1]), 3.0);         // albedo matched: equal seen from above
-    EXPECT_GT(centre(p[3]), 1.4 * centre(p[0]));          // brighter from the light's side
-    EXPECT_NEAR(centre(p[5]), centre(p[2]), 6.0);         // and not from the far side
+    for (int k = 0; k < 3; ++k) EXPECT_NEAR(centre(p[k]), 108.2, 3.0) << "perfect diffuser, view " << k;
+    EXPECT_NEAR(centre(p[3]), 54.1, 4.0);   // V1: dimmer, the lobe points away
+    EXPECT_NEAR(centre(p[4]), 108.2, 3.0);  // V2: chosen equal seen from above
+    EXPECT_NEAR(centre(p[5]), 161.5, 5.0);  // V3: brighter in the direction it scatters into
 }
 
 TEST_F(Gallery, TheSpotlightSweepsShowCutoffAndExponentApart) {  // 10-11, 10-12
