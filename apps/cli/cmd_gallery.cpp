@@ -42,8 +42,12 @@ Command addGallery(CLI::App& app) {
     cmd->add_option("--slide", *slide,
                     tr("Each figure as one slide: 16:9 (1920x1080), 4:3 (1440x1080) or WxH in pixels; the panels fill it "
                        "and the text reads on a projector (labels 30 px)"));
-    cmd->add_option("--label-size", o->labelSize, tr("Panel label size in pixels (default 12, or 30 on a slide); the heading scales with it"))
+    cmd->add_option("--label-size", o->labelSize,
+                    tr("Panel label size in pixels (default 20, or 30 on a slide); the heading, the figure numbers and the "
+                       "words of plots and diagrams scale with it"))
         ->check(rangeCheck(6, 200));
+    cmd->add_flag("--no-title", [o](std::int64_t) { o->title = false; },
+                  tr("Leave the heading (figure number and title) out of the images, for slides with a title of their own"));
     cmd->add_option("--threads", o->threads, tr("Worker threads for the CPU renderer (0: one per core)"))->check(rangeCheck(0, 1024));
     auto noWarnings = std::make_shared<bool>(false), warningsAsErrors = std::make_shared<bool>(false);
     cmd->add_flag("--no-warnings", *noWarnings, tr("Do not look for plausible mistakes in the panels' scenes (see `shadelab check --help`)"));
@@ -74,6 +78,7 @@ Command addGallery(CLI::App& app) {
                     o->commandArgs += " --slide " + *slide;
                 }
                 if (o->labelSize > 0) o->commandArgs += fmt::format(" --label-size {}", o->labelSize);
+                if (!o->title) o->commandArgs += " --no-title";
                 // --language draws that language alone (and the page's commands say so); without
                 // it, English and, where the manifest has Korean, Korean.
                 if (const std::optional<Language> language = explicitLanguage()) {

@@ -25,8 +25,12 @@ struct GalleryOptions {
     /// language (docs/i18n.md); empty: English, and Korean too where the manifest has Korean.
     std::vector<Language> languages;
     /// Text size of the panel labels in pixels (the heading is 17/12 of it, the number under a
-    /// panel 10/12); 0: 12, or 30 on a slide.
+    /// panel 10/12, and the words of plots and diagrams grow with it); 0: 20, or 30 on a slide.
     int labelSize = 0;
+    /// The heading (the figure's number and title, on a slide its caption) at the top of each
+    /// image; false (--no-title): left out, the cells from the top margin, for slides that
+    /// have their own title.
+    bool title = true;
     /// Each figure as one slide of exactly this many pixels (e.g. 1920 × 1080 for 16:9): the
     /// panels scaled to fill it and the text sized for a projector. 0 × 0: the manifest's panel
     /// size, as for a page.

@@ -28,18 +28,42 @@ PangoLayout* layout(cairo_t* cr, const std::string& text, double width, double s
     pango_layout_set_font_description(l, fd);
     pango_font_description_free(fd);
     pango_layout_set_width(l, width < 0 ? -1 : static_cast<int>(width * PANGO_SCALE));
-    pango_layout_set_wrap(l, PANGO_WRAP_WORD_CHAR);
+    // At spaces only: a word that does not fit is not cut into pieces (fitted instead).
+    pango_layout_set_wrap(l, PANGO_WRAP_WORD);
     pango_layout_set_markup(l, markup.c_str(), -1);
     return l;
 }
 
+// Whether every line of the layout fits its width (pango leaves a word wider than the box
+// whole, sticking out of it).
+bool fits(PangoLayout* l, double width) {
+    if (width < 0) return true;
+    PangoRectangle ink, logical;
+    pango_layout_get_pixel_extents(l, &ink, &logical);
+    return logical.x >= -0.5 && logical.x + logical.width <= width + 0.5;
+}
+
+// The size at which the markup's words each fit in `width`: `size`, or 5 % smaller at a time
+// (to a third of it).
+double fitSize(cairo_t* cr, const std::string& markup, double width, double size) {
+    if (width < 0) return size;
+    for (double s = size; s >= size / 3; s *= 0.95) {
+        PangoLayout* l = layout(cr, markup, width, s);
+        const bool ok = fits(l, width);
+        g_object_unref(l);
+        if (ok) return s;
+    }
+    return size / 3;
+}
+
 }  // namespace
 
-Canvas::Canvas(int width, int height, Rgb background) : width_(width), height_(height) {
+Canvas::Canvas(int width, int height, Rgb background, double zoom) : width_(width), height_(height), zoom_(zoom) {
     surface_ = cairo_image_surface_create(CAIRO_FORMAT_RGB24, width, height);
     cr_ = cairo_create(surface_);
     setColor(cr_, background);
     cairo_paint(cr_);
+    if (zoom_ != 1.0) cairo_scale(cr_, zoom_, zoom_);
 }
 
 Canvas::~Canvas() {
@@ -51,7 +75,7 @@ void Canvas::image(const Image& img, double x, double y) {
     cairo_surface_flush(surface_);
     unsigned char* data = cairo_image_surface_get_data(surface_);
     const int stride = cairo_image_surface_get_stride(surface_);
-    const int x0 = static_cast<int>(std::lround(x)), y0 = static_cast<int>(std::lround(y));
+    const int x0 = static_cast<int>(std::lround(x * zoom_)), y0 = static_cast<int>(std::lround(y * zoom_));
     for (int j = 0; j < img.height; ++j) {
         const int yy = y0 + j;
         if (yy < 0 || yy >= height_) continue;
@@ -69,8 +93,10 @@ void Canvas::image(const Image& img, double x, double y) {
 MissingGlyphs::MissingGlyphs(std::string text, int count)
     : IoError(fmt::format("{} characters of \"{}\" are in no installed font", count, text)), text_(std::move(text)), count_(count) {}
 
+double Canvas::fittedSize(const std::string& markup, double width, double size) { return fitSize(cr_, markup, width, size); }
+
 double Canvas::text(const std::string& markup, double x, double y, double width, double size, Rgb color, Align align) {
-    PangoLayout* l = layout(cr_, markup, width, size);
+    PangoLayout* l = layout(cr_, markup, width, fitSize(cr_, markup, width, size));
     pango_layout_set_alignment(l, align == Align::Center ? PANGO_ALIGN_CENTER
                                   : align == Align::Right ? PANGO_ALIGN_RIGHT : PANGO_ALIGN_LEFT);
     const std::string plain = withoutJoiners(pango_layout_get_text(l));
@@ -98,7 +124,7 @@ double Canvas::text(const std::string& markup, double x, double y, double width,
 }
 
 double Canvas::textHeight(const std::string& markup, double width, double size) {
-    PangoLayout* l = layout(cr_, markup, width, size);
+    PangoLayout* l = layout(cr_, markup, width, fitSize(cr_, markup, width, size));
     int w = 0, h = 0;
     pango_layout_get_pixel_size(l, &w, &h);
     g_object_unref(l);

@@ -35,22 +35,32 @@ private:
 
 class Canvas {
 public:
-    Canvas(int width, int height, Rgb background);
+    /// A surface of width × height pixels. At `zoom` ≠ 1 everything drawn on it is in units of
+    /// 1/zoom pixel (cairo's scale): a drawing laid out for a width / zoom × height / zoom cell,
+    /// its lines and words `zoom` times as large; image() still puts one pixel per pixel.
+    Canvas(int width, int height, Rgb background, double zoom = 1.0);
     ~Canvas();
     Canvas(const Canvas&) = delete;
     Canvas& operator=(const Canvas&) = delete;
 
     int width() const { return width_; }
     int height() const { return height_; }
+    double zoom() const { return zoom_; }
 
-    /// Draws an image with its top-left corner at (x, y).
+    /// Draws an image with its top-left corner at (x, y), one of its pixels to each of the
+    /// surface's (at a zoom, (x, y) is in the drawing's units).
     void image(const Image& img, double x, double y);
-    /// Lays out pango markup in a box `width` wide; returns the height used. Korean breaks
-    /// between words only (keepAll). Throws MissingGlyphs for a character no font has.
+    /// Lays out pango markup in a box `width` wide; returns the height used. Lines break at
+    /// spaces only, in Korean too (keepAll), never inside a word: a word wider than the box
+    /// sets the whole text smaller until it fits (fittedSize). Throws MissingGlyphs for a
+    /// character no font has.
     double text(const std::string& markup, double x, double y, double width, double size, Rgb color,
                 Align align = Align::Left);
     /// The height `text` would use.
     double textHeight(const std::string& markup, double width, double size);
+    /// The size text() draws `markup` at in a box `width` wide: `size`, or smaller where a
+    /// word of it is wider than the box (down to a third of it).
+    double fittedSize(const std::string& markup, double width, double size);
     void line(double x0, double y0, double x1, double y1, Rgb color, double width = 1.0);
     void polyline(const std::vector<Vec2>& points, Rgb color, double width = 1.5);
     void arrow(double x0, double y0, double x1, double y1, Rgb color, double width = 2.0);
@@ -75,6 +85,7 @@ public:
 
 private:
     int width_, height_;
+    double zoom_ = 1.0;
     cairo_surface_t* surface_;
     cairo_t* cr_;
     std::vector<std::string> texts_;

@@ -86,13 +86,15 @@ void eye(Canvas& c, double x, double y, double /*dir*/, double s = 12) {
 // A lit disc (a sphere seen from the front) drawn pixel by pixel with the chapter's model:
 // Ka·Ia + Kd·(N·L), L the direction to the light in screen terms (x right, y up, z out).
 void sphere(Canvas& c, double cx, double cy, double r, Vec3 L, Rgb kd, float ambient, Vec3 L2 = Vec3(0.0f), float k2 = 0.0f) {
-    const int n = static_cast<int>(std::ceil(2 * r)) + 2;
+    // In the surface's pixels, r · zoom of them.
+    const double rp = r * c.zoom();
+    const int n = static_cast<int>(std::ceil(2 * rp)) + 2;
     Image img(n, n);
     L = glm::normalize(L);
     for (int j = 0; j < n; ++j)
         for (int i = 0; i < n; ++i) {
             std::uint8_t* p = img.pixel(i, j);
-            const double x = (i + 0.5 - n / 2.0) / r, y = -(j + 0.5 - n / 2.0) / r, rr = x * x + y * y;
+            const double x = (i + 0.5 - n / 2.0) / rp, y = -(j + 0.5 - n / 2.0) / rp, rr = x * x + y * y;
             const float* bg = &kPlotBack.r;
             if (rr > 1) {
                 p[0] = p[1] = p[2] = static_cast<std::uint8_t>(std::lround(255 * bg[0]));
@@ -103,7 +105,7 @@ void sphere(Canvas& c, double cx, double cy, double r, Vec3 L, Rgb kd, float amb
             const float d = std::max(0.0f, glm::dot(N, L)) + (k2 > 0 ? k2 * std::max(0.0f, glm::dot(N, glm::normalize(L2))) : 0.0f);
             for (int k = 0; k < 3; ++k) p[k] = static_cast<std::uint8_t>(std::lround(255 * std::min(1.0f, (&kd.r)[k] * (ambient + d))));
         }
-    c.image(img, cx - n / 2.0, cy - n / 2.0);
+    c.image(img, cx - n / 2.0 / c.zoom(), cy - n / 2.0 / c.zoom());
 }
 
 // ----- 10.1 ------------------------------------------------------------------------------------
@@ -426,13 +428,14 @@ struct ScanTriangle {
     }
 };
 
-void fillTriangle(Canvas& c, const ScanTriangle& t, int W, int H, const std::function<Rgb(double, double, double)>& color) {
-    Image img(W, H);
-    for (int y = 0; y < H; ++y)
-        for (int x = 0; x < W; ++x) {
+void fillTriangle(Canvas& c, const ScanTriangle& t, const std::function<Rgb(double, double, double)>& color) {
+    Image img(c.width(), c.height());  // every pixel of the surface, at the drawing's points (x, y) / zoom
+    const double z = c.zoom();
+    for (int y = 0; y < img.height; ++y)
+        for (int x = 0; x < img.width; ++x) {
             double w1, w2, w3;
             std::uint8_t* p = img.pixel(x, y);
-            const Rgb col = t.weights(x + 0.5, y + 0.5, w1, w2, w3) ? color(w1, w2, w3) : kPlotBack;
+            const Rgb col = t.weights((x + 0.5) / z, (y + 0.5) / z, w1, w2, w3) ? color(w1, w2, w3) : kPlotBack;
             p[0] = static_cast<std::uint8_t>(std::lround(255 * std::clamp(col.r, 0.0f, 1.0f)));
             p[1] = static_cast<std::uint8_t>(std::lround(255 * std::clamp(col.g, 0.0f, 1.0f)));
             p[2] = static_cast<std::uint8_t>(std::lround(255 * std::clamp(col.b, 0.0f, 1.0f)));
@@ -458,7 +461,7 @@ void scanline(Canvas& c, const ScanTriangle& t, int W) {
 void gouraudInterpolation(Canvas& c, int W, int H) {
     const ScanTriangle t = scanTriangle(W, H);
     const double I1 = 0.95, I2 = 0.2, I3 = 0.6;
-    fillTriangle(c, t, W, H, [&](double w1, double w2, double w3) { return Rgb(static_cast<float>(w1 * I1 + w2 * I2 + w3 * I3)); });
+    fillTriangle(c, t, [&](double w1, double w2, double w3) { return Rgb(static_cast<float>(w1 * I1 + w2 * I2 + w3 * I3)); });
     scanline(c, t, W);
     const Vec2 a = t.a(), b = t.b();
     const Vec2 p(static_cast<float>(a.x + 0.55 * (b.x - a.x)), a.y);
@@ -496,7 +499,7 @@ void edgeNormals(Canvas& c, int W, int H) {
         const float d = std::max(0.0f, glm::dot(n, light));
         return Rgb(0.15f + 0.72f * d, 0.17f + 0.74f * d, 0.24f + 0.7f * d);
     };
-    fillTriangle(c, t, W, H, [&](double w1, double w2, double w3) {  // Phong shading of these normals
+    fillTriangle(c, t, [&](double w1, double w2, double w3) {  // Phong shading of these normals
         return lit(unit(float(w1) * unit(N1) + float(w2) * unit(N2) + float(w3) * unit(N3)));
     });
     scanline(c, t, W);
@@ -569,8 +572,9 @@ void addDiagram(const json& plot, FigureContext& fc) {
     const std::string name = plot.at("name").get<std::string>();
     for (const Entry& e : kEntries)
         if (name == e.name) {
-            Canvas c(fc.width(), fc.height(), kPlotBack);
-            e.draw(c, fc.width(), fc.height());
+            // Drawn at the manifest's size (in its units), zoomed to the cell's.
+            Canvas c = fc.canvas(kPlotBack);
+            e.draw(c, static_cast<int>(std::floor(fc.drawW() + 1e-6)), static_cast<int>(std::floor(fc.drawH() + 1e-6)));
             Cell cell = fc.cell(plot, "diagram", e.words ? tr(e.label) : e.label, tr(e.alt));
             cell.take(c);
             fc.cells.push_back(std::move(cell));

@@ -38,6 +38,10 @@ struct Cell {
     std::string alt;      ///< what the cell shows, for the page's alt text
     std::string clips;    ///< why the cell may clip, where it may
     bool marked = false;  ///< a profile's row is drawn on it
+    std::string renderer;  ///< what rendered a panel: "cpu", "gl", "pathtrace"; empty for plots and diagrams
+    /// What plots drew on top of a rendered panel, which its command does not make: "lights",
+    /// "wireframe", "contours", "row" (a profile's), "point" (the probed point).
+    std::vector<std::string> marks;
     Image clean;          ///< a rendered panel as the renderer made it, before anything was drawn on it
     std::vector<std::string> texts;  ///< every text drawn on the image, as plain text
     std::set<std::string> fonts;     ///< the font families they were drawn in
@@ -53,9 +57,18 @@ struct FigureContext {
     std::vector<Cell>& cells;
     std::vector<Scene>& scenes;
     nlohmann::json& data;
-    double scale = 1.0;  ///< the panels' size over the manifest's (a slide's are larger)
+    double scale = 1.0;  ///< the panels' size over the manifest's (a page's are kPageScale times, a slide's larger)
+    /// How much larger than the manifest's size plots and diagrams are drawn, words, lines and
+    /// all (the panels' scale, times a --label-size's share of the default).
+    double zoom = 1.0;
+    /// The cells' size in pixels.
     int width() const { return figure.panelW; }
     int height() const { return figure.panelH; }
+    /// The cells' size in the units plots and diagrams are drawn in (a canvas()'s).
+    double drawW() const { return figure.panelW / zoom; }
+    double drawH() const { return figure.panelH / zoom; }
+    /// A canvas of a cell's size at the drawing's zoom.
+    Canvas canvas(Rgb background) const { return Canvas(figure.panelW, figure.panelH, background, zoom); }
     /// A pixel coordinate the manifest gives (a probed pixel, a profile's row) at the panels' size.
     int px(int manifestPixel) const { return static_cast<int>(manifestPixel * scale); }
     /// A new cell of the given kind, tagged with the plot's "figure" number, labelled with the
@@ -91,6 +104,7 @@ struct PageInfo {
     std::string sceneDir;        ///< where the scene files are, as the commands name it
     std::string command;         ///< the command that makes this gallery again
     std::string backend;
+    std::vector<std::string> absent;  ///< numbers the chapter skips (the manifest's "absent")
 };
 
 /// Whether a caption says no more than the title: the same text, or the chapter's captions of a

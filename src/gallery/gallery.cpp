@@ -33,28 +33,62 @@ using namespace gallery;
 
 namespace {
 
-// Text sizes and spacing of a figure's image, in pixels: a page's (the manifest's panel size,
-// 12 px labels), or a slide's (the panels scaled to fill it, 30 px labels).
+// A page's panels, plots and diagrams are this many times the manifest's size: at 20 px
+// labels the smallest word a plot or a diagram draws (10 of the manifest's pixels) is 14 px.
+constexpr double kPageScale = 1.4;
+// The label sizes when --label-size does not give one: a page's, a slide's.
+constexpr double kPageLabel = 20, kSlideLabel = 30;
+
+// Text sizes and spacing of a figure's image, in pixels: a page's (the manifest's panel size
+// times kPageScale, 20 px labels), or a slide's (the panels scaled to fill it, 30 px labels).
+// The heading is 17/12 of the label, the figure number under a cell 10/12.
 struct Layout {
-    int margin = 16, gap = 12;
-    double label = 12, number = 10, heading = 17;
+    int margin = 22, gap = 16;
+    double label = kPageLabel, number = kPageLabel * 10 / 12, heading = kPageLabel * 17 / 12;
     double caption = 0;  ///< the figure's caption under the heading, at this size; 0: none (the page shows it)
-    // Room under a cell for its label and, under that, its figure number.
-    int labelRoom(bool withNumber = true) const { return static_cast<int>(std::ceil(label * 1.65 + (withNumber ? number * 1.8 : 0.0))); }
 };
 
 Layout layoutFor(const GalleryOptions& o) {
     Layout l;
     const bool slide = o.slideWidth > 0;
-    l.label = o.labelSize > 0 ? o.labelSize : slide ? 30 : 12;
+    l.label = o.labelSize > 0 ? o.labelSize : slide ? kSlideLabel : kPageLabel;
     l.number = l.label * 10.0 / 12.0;
     l.heading = l.label * 17.0 / 12.0;
     if (slide) {
         l.margin = static_cast<int>(std::lround(l.label * 1.9));
         l.gap = static_cast<int>(std::lround(l.label * 0.9));
         l.caption = l.label * 0.9;
+    } else {
+        l.margin = static_cast<int>(std::lround(l.label * 1.1));
+        l.gap = static_cast<int>(std::lround(l.label * 0.8));
     }
     return l;
+}
+
+// How much larger than the default a --label-size sets the words: the plots' and diagrams'
+// words (and lines) grow with the labels.
+double wordScale(const GalleryOptions& o) {
+    return o.labelSize > 0 ? o.labelSize / (o.slideWidth > 0 ? kSlideLabel : kPageLabel) : 1.0;
+}
+
+// Where a text may break: at spaces, but not inside a phrase of it that fits on a line of
+// `width` at `size` (the parts between " · ", as "위치성 광원" or "마하 밴드 효과", each a
+// term of the chapter), nor just before a " · ". No-break spaces hold a phrase together.
+std::string keepPhrases(const std::string& text, double width, double size) {
+    Canvas probe(10, 10, kPaper);
+    const std::string sep = " \u00b7 ";
+    std::string out;
+    for (std::size_t at = 0;;) {
+        const std::size_t next = text.find(sep, at);
+        std::string part = text.substr(at, next == std::string::npos ? std::string::npos : next - at);
+        if (probe.textWidth(escapeMarkup(part), size) <= width)
+            for (std::size_t k; (k = part.find(' ')) != std::string::npos;) part.replace(k, 1, "\u00a0");
+        out += part;
+        if (next == std::string::npos) break;
+        out += "\u00a0\u00b7 ";
+        at = next + sep.size();
+    }
+    return out;
 }
 
 // "10-6" → "10-06": figure numbers in file names have two digits (fig10-06.png).
@@ -189,6 +223,7 @@ public:
             c.image = renderPanel(f, p, r.scenes.back());
             c.clean = c.image;
             c.command = panelCommand(f, p);
+            c.renderer = p.pathtrace ? "pathtrace" : p.normals ? "cpu" : o_.backend;
             r.cells.push_back(std::move(c));
         }
         return r;
@@ -196,12 +231,13 @@ public:
 
     // Every cell of a figure in the calling thread's language: its rendered panels with their
     // labels, then its plots and diagrams, which may draw on those panels.
-    // (`scale`: the panels' size over the manifest's, for the pixels a plot names.)
-    static std::vector<Cell> drawCells(const FigureSpec& f, Rendered& r, json& data, double scale) {
+    // (`scale`: the panels' size over the manifest's, for the pixels a plot names; `zoom`: how
+    // much larger than the manifest's size plots and diagrams are drawn.)
+    static std::vector<Cell> drawCells(const FigureSpec& f, Rendered& r, json& data, double scale, double zoom) {
         const Language language = i18n::language();
         std::vector<Cell> cells = r.cells;
         for (std::size_t i = 0; i < cells.size(); ++i) cells[i].label = inLanguage(f.panels[i].label, f.panels[i].labelKo, language);
-        FigureContext fc{f, cells, r.scenes, data, scale};
+        FigureContext fc{f, cells, r.scenes, data, scale, zoom};
         for (const json& plot : f.plots) addPlot(plot, fc);
         // In the chapter's order: the cells of each number together, the untagged ones last.
         auto rank = [&](const Cell& c) {
@@ -233,35 +269,52 @@ public:
         return saysNoMore(caption, titleOf(numbers, f)) ? std::string() : caption;
     }
 
-    // The heading of an image of `numbers` of figure f, as pango markup: "Figure 10-29   …",
-    // in Korean "그림 10-29   …", as the chapter captions its figures.
-    static std::string heading(const std::vector<std::string>& numbers, const FigureSpec& f) {
+    // The heading of an image of `numbers` of figure f, as pango markup, for a line `width`
+    // wide: "Figure 10-29   …", in Korean "그림 10-29   …", as the chapter captions its figures.
+    // It breaks after the number and between the parts of the title, not inside a term.
+    std::string heading(const std::vector<std::string>& numbers, const FigureSpec& f, double width) const {
         // (Formulas stay on one line: the canvas breaks no line at the spaces around "=".)
-        const std::string title = escapeMarkup(titleOf(numbers, f));
+        const std::string title = escapeMarkup(keepPhrases(titleOf(numbers, f), width, layout_.heading));
         if (!isNumbered(numbers)) return fmt::format("<b>{}</b>", title);
-        const std::string word = escapeMarkup(trf("Figure {}", numberList(numbers)));
+        const std::string word = escapeMarkup(keepPhrases(trf("Figure {}", numberList(numbers)), width, layout_.heading));
         return title.empty() ? fmt::format("<b>{}</b>", word) : fmt::format("<b>{}</b>   {}", word, title);
     }
 
     // Where the cells start: under the heading (and on a slide the caption), for an image
-    // `width` wide, in the calling thread's language.
+    // `width` wide, in the calling thread's language; with --no-title, under the margin.
     int cellsTop(const std::vector<std::string>& numbers, const FigureSpec& f, int width) const {
         const Layout& l = layout_;
+        if (!o_.title) return l.margin;
         Canvas probe(10, 10, kPaper);
-        double top = l.margin + std::ceil(probe.textHeight(heading(numbers, f), width - 2 * l.margin, l.heading)) + l.heading * 0.6;
+        const double line = width - 2 * l.margin;
+        double top = l.margin + std::ceil(probe.textHeight(heading(numbers, f, line), line, l.heading)) + l.heading * 0.6;
         if (const std::string caption = captionOf(numbers, f); !caption.empty())
-            top += std::ceil(probe.textHeight(escapeMarkup(caption), width - 2 * l.margin, l.caption)) + l.caption * 0.6;
+            top += std::ceil(probe.textHeight(escapeMarkup(caption), line, l.caption)) + l.caption * 0.6;
         return static_cast<int>(top);
     }
 
-    // How much taller than one line of Latin type the tallest label is (a label that wraps, or
-    // a line of Korean, whose font is taller), at labels `width` wide.
-    double labelExtra(const std::vector<std::string>& labels, double width) const {
+    // A label as drawn under a cell `width` wide: its phrases kept together where they fit.
+    std::string labelMarkup(const std::string& label, double width) const { return escapeMarkup(keepPhrases(label, width, layout_.label)); }
+
+    // The room under a row of cells `width` wide: the tallest of their labels (a label that
+    // wraps, a line of Korean; one line where there are none) and, where `withNumber`, the
+    // figure number under it.
+    int rowRoom(const std::vector<std::string>& labels, double width, bool withNumber) const {
+        const Layout& l = layout_;
         Canvas probe(10, 10, kPaper);
-        const double line = probe.textHeight("Ag", -1, layout_.label);
-        double extra = 0;
-        for (const std::string& label : labels) extra = std::max(extra, probe.textHeight(escapeMarkup(label), width, layout_.label) - line);
-        return std::ceil(extra);
+        double tallest = labels.empty() ? probe.textHeight("Ag", -1, l.label) : 0;
+        for (const std::string& label : labels) tallest = std::max(tallest, probe.textHeight(labelMarkup(label, width), width, l.label));
+        double room = l.label * 0.25 + tallest;
+        if (withNumber) room += l.label * 0.1 + probe.textHeight(escapeMarkup(trf("Figure {}", "10-00")), width, l.number);
+        return static_cast<int>(std::ceil(room + l.label * 0.2));
+    }
+
+    // The height the labels of a row take, their top to their bottom.
+    double labelsHeight(const std::vector<std::string>& labels, double width) const {
+        Canvas probe(10, 10, kPaper);
+        double tallest = 0;
+        for (const std::string& label : labels) tallest = std::max(tallest, probe.textHeight(labelMarkup(label, width), width, layout_.label));
+        return tallest;
     }
 
     // The labels of figure f's cells as the manifest gives them, in each language drawn, in the
@@ -313,6 +366,14 @@ public:
         return sized;
     }
 
+    // A page's figure: its panels kPageScale times the manifest's size.
+    static FigureSpec pageSize(const FigureSpec& f) {
+        FigureSpec sized = f;
+        sized.panelW = static_cast<int>(std::lround(f.panelW * kPageScale));
+        sized.panelH = static_cast<int>(std::lround(f.panelH * kPageScale));
+        return sized;
+    }
+
     // A slide: the largest panel size at which `count` cells of figure f (in its columns, at
     // the manifest's aspect ratio) fill it under its heading in every language drawn, with room
     // under each row for the tallest of `labels` at that width (a label that wraps, a line of
@@ -325,7 +386,8 @@ public:
             i18n::LanguageScope scope(language);
             top = std::max(top, cellsTop(f.numbers, f, o_.slideWidth));
         }
-        const int room = l.labelRoom(f.numbers.size() > 1);  // a slide of one number: no number under the cells
+        // A slide of one number: no number under the cells (the heading has it), but for --no-title.
+        const bool withNumber = f.numbers.size() > 1 || !o_.title;
         const double aspect = static_cast<double>(f.panelH) / f.panelW;
         const double available = o_.slideHeight - top - l.margin / 2.0 - (rows - 1) * l.gap / 2.0;
         const std::vector<std::vector<std::string>> none(1);  // no labels: rows of one line each
@@ -335,7 +397,7 @@ public:
                 for (int row = 0; row < rows; ++row) {
                     const auto first = std::min(own.size(), static_cast<std::size_t>(row * columns));
                     const auto last = std::min(own.size(), static_cast<std::size_t>((row + 1) * columns));
-                    height += static_cast<int>(w * aspect) + room + labelExtra({own.begin() + first, own.begin() + last}, w);
+                    height += static_cast<int>(w * aspect) + rowRoom({own.begin() + first, own.begin() + last}, w, withNumber);
                 }
                 if (height > available) return false;
             }
@@ -396,28 +458,29 @@ public:
         const int gridW = columns * W + (columns - 1) * l.gap;
         const bool slide = o_.slideWidth > 0;
         const int width = slide ? o_.slideWidth : 2 * l.margin + gridW;
-        const std::string head = heading(numbers, f), caption = captionOf(numbers, f);
+        const std::string head = heading(numbers, f, width - 2 * l.margin), caption = captionOf(numbers, f);
         const int top = cellsTop(numbers, f, width);
-        const bool numberUnder = isNumbered(numbers) && !(slide && f.numbers.size() == 1);
+        const bool numberUnder = isNumbered(numbers) && !(slide && f.numbers.size() == 1 && o_.title);
         // Each row as tall as its tallest label needs: a label that wraps, or a line of Korean.
-        std::vector<int> extra(static_cast<std::size_t>(rows), 0);
+        std::vector<int> room(static_cast<std::size_t>(rows), 0);
+        std::vector<double> labelsH(static_cast<std::size_t>(rows), 0);
         for (int row = 0; row < rows; ++row) {
             std::vector<std::string> labels;
             for (int i = row * columns; i < std::min<int>((row + 1) * columns, static_cast<int>(cells.size())); ++i)
                 labels.push_back(cells[static_cast<std::size_t>(i)].label);
-            extra[static_cast<std::size_t>(row)] = static_cast<int>(labelExtra(labels, W));
+            room[static_cast<std::size_t>(row)] = rowRoom(labels, W, numberUnder);
+            labelsH[static_cast<std::size_t>(row)] = labelsHeight(labels, W);
         }
-        const int room = l.labelRoom(numberUnder);
         int gridH = (rows - 1) * l.gap / 2;
-        for (int e : extra) gridH += H + room + e;
+        for (int r : room) gridH += H + r;
         const int height = slide ? o_.slideHeight : top + gridH + l.margin / 2;
         // On a slide the grid is centred in the room left under the heading.
         const int x0 = slide ? (width - gridW) / 2 : l.margin;
         const int y0 = slide ? top + std::max(0, (height - l.margin / 2 - top - gridH) / 2) : top;
         const std::string nums = numberList(numbers);
         Canvas cv(width, height, kPaper);
-        cv.text(head, l.margin, l.margin, width - 2 * l.margin, l.heading, kInk);
-        if (!caption.empty()) {
+        if (o_.title) cv.text(head, l.margin, l.margin, width - 2 * l.margin, l.heading, kInk);
+        if (o_.title && !caption.empty()) {
             Canvas probe(10, 10, kPaper);
             const double y = l.margin + std::ceil(probe.textHeight(head, width - 2 * l.margin, l.heading)) + l.heading * 0.6;
             cv.text(escapeMarkup(caption), l.margin, y, width - 2 * l.margin, l.caption, kMuted);
@@ -428,24 +491,27 @@ public:
         int rowY = y0;
         for (std::size_t i = 0; i < cells.size(); ++i) {
             const int col = static_cast<int>(i) % columns, row = static_cast<int>(i) / columns;
-            if (i > 0 && col == 0) rowY += H + room + extra[static_cast<std::size_t>(row - 1)] + l.gap / 2;
+            if (i > 0 && col == 0) rowY += H + room[static_cast<std::size_t>(row - 1)] + l.gap / 2;
             Cell& c = cells[i];
             c.x = x0 + col * (W + l.gap);
             c.y = rowY;
             cv.image(c.image, c.x, c.y);
             cv.rect(c.x - 0.5, c.y - 0.5, W + 1, H + 1, Rgb(0.8f), false);
             const double labelY = c.y + H + l.label * 0.25;
-            cv.text(escapeMarkup(c.label), c.x, labelY, W, l.label, kInk, Align::Center);
+            cv.text(labelMarkup(c.label, W), c.x, labelY, W, l.label, kInk, Align::Center);
             // The figure number under every cell: its own, or the figure's.
             const std::string number = !c.figure.empty() ? c.figure : nums;
             // (On a slide of one number that is the heading's: left out.)
             if (numberUnder)
-                cv.text(escapeMarkup(trf("Figure {}", number)), c.x, c.y + H + l.label * 1.65 + extra[static_cast<std::size_t>(row)], W,
+                cv.text(escapeMarkup(trf("Figure {}", number)), c.x, labelY + labelsH[static_cast<std::size_t>(row)] + l.label * 0.1, W,
                         l.number, kMuted, Align::Center);
             json p = {{"label", c.label}, {"kind", c.kind},    {"rect", {c.x, c.y, W, H}},
                       {"figure", c.figure}, {"alt", c.alt},    {"label_at", {c.x, labelY, W, l.label}}};
+            if (numberUnder) p["number_at"] = {c.x, labelY + labelsH[static_cast<std::size_t>(row)] + l.label * 0.1, W, l.number};
             if (!c.command.empty()) p["command"] = c.command;
             if (!c.clips.empty()) p["clips"] = c.clips;
+            if (!c.renderer.empty()) p["renderer"] = c.renderer;
+            if (!c.marks.empty()) p["marks"] = c.marks;
             panels.push_back(p);
             texts.insert(texts.end(), c.texts.begin(), c.texts.end());
             fonts.insert(c.fonts.begin(), c.fonts.end());
@@ -535,7 +601,7 @@ public:
             // labels that need more room, it is fitted and rendered again.
             layout_ = base_;
             const FigureSpec sized = withPanelSize(spec);
-            FigureSpec f = sized;
+            FigureSpec f = slide ? sized : pageSize(sized);
             Rendered rendered;
             std::vector<std::vector<Cell>> cells(languages_.size());
             std::vector<json> data(languages_.size());
@@ -552,7 +618,8 @@ public:
                     i18n::LanguageScope scope(languages_[k]);
                     data[k] = json::object();
                     try {
-                        cells[k] = drawCells(f, rendered, data[k], static_cast<double>(f.panelW) / sized.panelW);
+                        const double scale = static_cast<double>(f.panelW) / sized.panelW;
+                        cells[k] = drawCells(f, rendered, data[k], scale, scale * wordScale(o_));
                     } catch (const MissingGlyphs& e) {
                         missingGlyphs(f, e);
                     }
@@ -609,6 +676,7 @@ public:
         page.sceneDir = o_.sceneDir;
         page.command = fmt::format("{} gallery -o {}{}", quoteArg(o_.program), quoteArg(o_.outDir), o_.commandArgs);
         page.backend = o_.backend;
+        page.absent = manifest_.absent;
         for (std::size_t k = 0; k < languages_.size(); ++k) {
             page.language = languages_[k];
             page.pages.clear();

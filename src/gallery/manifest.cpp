@@ -254,7 +254,7 @@ Manifest readManifest(const std::string& path) {
     ss << in.rdbuf();
     const Reader r(path, ss.str());
     const json& doc = r.object(r.doc(), "");
-    r.onlyKeys(doc, "", {"title", "title_ko", "panel", "sections", "figures"});
+    r.onlyKeys(doc, "", {"title", "title_ko", "panel", "sections", "absent", "figures"});
     int pw = 300, ph = 225;
     if (doc.contains("panel")) {
         r.object(doc["panel"], "panel");
@@ -389,6 +389,18 @@ Manifest readManifest(const std::string& path) {
         for (const PanelSpec& p : s.panels) m.korean |= !p.captionKo.empty() || !p.labelKo.empty();
         for (const json& p : s.plots) m.korean |= p.contains("label_ko") || p.contains("labels_ko");
         m.figures.push_back(std::move(s));
+    }
+    // The numbers the chapter skips: each a chapter number that no figure has.
+    if (doc.contains("absent")) {
+        r.list(doc, "absent", "", false, true);
+        for (std::size_t k = 0; k < doc["absent"].size(); ++k) {
+            const std::string n = doc["absent"][k].get<std::string>();
+            const std::string at = fmt::format("absent.{}", k);
+            if (!isChapterNumber(n) || n.find('-') == std::string::npos || n.front() == '-' || n.back() == '-')
+                r.fail(at, "expected a figure number such as \"10-36\"");
+            if (seen.count(n)) r.fail(at, fmt::format("figure {} is absent, but a figure has it", n));
+            m.absent.push_back(n);
+        }
     }
     m.korean |= !m.titleKo.empty();
     for (const Section& sec : m.sections) m.korean |= !sec.ko.empty();

@@ -46,6 +46,7 @@ struct Manifest {
     std::string title, titleKo;     ///< the page's heading ("title", "title_ko"); empty: "Figures"
     std::vector<Section> sections;  ///< in the chapter's order
     std::vector<FigureSpec> figures;
+    std::vector<std::string> absent;  ///< "absent": numbers the chapter skips ("10-36"), said so on the page where they would be
     bool korean = false;  ///< some Korean text is given: headings and labels in both languages
 };
 

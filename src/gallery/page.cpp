@@ -9,6 +9,8 @@
 
 #include <sstream>
 
+#include <shadelab/gallery.h>
+
 #include "gallery/figure.h"
 #include "util/i18n_format.h"
 
@@ -54,6 +56,92 @@ std::string inLanguage(const json& f, const char* en, const char* ko, Language l
 std::string anchorOf(const json& f) {
     const std::string file = s(f, "file");
     return file.substr(0, file.rfind(".png"));
+}
+
+// A figure number's anchor: "10-7" → "fig10-07", as its image's file is named; a figure of
+// one number has it as its anchor, a group has one for each of its numbers besides its own.
+std::string numberAnchor(const std::string& number) {
+    const std::string file = figureFileName(number);
+    return file.substr(0, file.rfind(".png"));
+}
+
+// "10-36" → {10, 36}, to put numbers in the chapter's order; {-1, -1} for a name.
+std::pair<int, int> numberKey(const std::string& number) {
+    const auto dash = number.find('-');
+    if (!isChapterNumber(number) || dash == std::string::npos || dash == 0 || dash + 1 >= number.size()) return {-1, -1};
+    return {std::stoi(number.substr(0, dash)), std::stoi(number.substr(dash + 1))};
+}
+
+// Which renderer drew a figure's panels, in the page's language: "Rendered by the CPU
+// renderer (3 panels)", several where they differ; for a figure of plots and drawings alone,
+// that nothing of it is rendered.
+std::string drawnBy(const json& panels) {
+    std::vector<std::pair<std::string, int>> by;  // in the order met
+    int cells = 0;
+    for (const auto& p : panels) {
+        ++cells;
+        const std::string r = s(p, "renderer");
+        if (r.empty()) continue;
+        auto it = std::find_if(by.begin(), by.end(), [&](const auto& e) { return e.first == r; });
+        if (it == by.end()) by.push_back({r, 1});
+        else ++it->second;
+    }
+    if (by.empty()) return tr("Nothing here is rendered: every cell is a plot or a drawing the gallery draws.");
+    std::string list;
+    for (const auto& [r, n] : by) {
+        const std::string name = r == "pathtrace" ? tr("path tracing")
+                                 : r == "gl"      ? tr("the OpenGL renderer")
+                                                  : tr("the CPU renderer");
+        list += (list.empty() ? "" : ", ") + trnf("{0} ({1} panel)", "{0} ({1} panels)", static_cast<unsigned long>(n), name, n);
+    }
+    int rendered = 0;
+    for (const auto& e : by) rendered += e.second;
+    return rendered < cells ? trf("Rendered by {}; the other cells are plots and drawings the gallery draws.", list)
+                            : trf("Rendered by {}.", list);
+}
+
+// What the gallery drew on top of the rendered panels, which their commands do not make: one
+// line per kind of mark, with the panels it is on.
+std::string marksOn(const json& f, const json& panels) {
+    std::vector<std::pair<std::string, std::vector<std::string>>> marks;
+    for (const auto& p : panels)
+        if (p.contains("marks"))
+            for (const auto& m : p["marks"]) {
+                auto it = std::find_if(marks.begin(), marks.end(), [&](const auto& e) { return e.first == m.get<std::string>(); });
+                if (it == marks.end()) marks.push_back({m.get<std::string>(), {s(p, "label")}});
+                else it->second.push_back(s(p, "label"));
+            }
+    if (marks.empty()) return "";
+    std::string out = "<p class=\"marks\">" + esc(tr("Drawn on top of the rendered panels by the gallery, so not in the images the "
+                                                     "commands above make:")) + "</p>\n<ul class=\"marks\">\n";
+    for (const auto& [kind, on] : marks) {
+        std::string what;
+        if (kind == "lights")
+            what = tr("the lights where they are: a dot with rays for a positional light, the cone's edge on "
+                      "the floor and its dashed sides for a spotlight, parallel arrows for a directional light, the rectangle and "
+                      "its sample points for an area light");
+        else if (kind == "wireframe")
+            what = tr("the faces' edges and vertices (dashed: the triangles each face is drawn as)");
+        else if (kind == "contours") {
+            // In the colours plots.cpp draws them in, level by level.
+            static const char* const colours[] = {N_("orange"), N_("cyan"), N_("green"), N_("pink")};
+            std::string levels;
+            std::size_t k = 0;
+            if (f.contains("data") && f["data"].contains("contours"))
+                for (const auto& l : f["data"]["contours"]["levels"])
+                    levels += (levels.empty() ? "" : ", ") + fmt::format("{:g} % ({})", l.get<double>() * 100, tr(colours[k++ % 4]));
+            what = trf("contour lines where the brightness falls to a fraction of the panel's brightest pixel: {}", levels);
+        } else if (kind == "row")
+            what = tr("the red line of the row the intensity is measured along");
+        else if (kind == "point")
+            what = tr("the probed point P, a ring and a dot");
+        else
+            what = kind;
+        std::string labels;
+        for (const auto& l : on) labels += (labels.empty() ? "" : ", ") + ("“" + l + "”");
+        out += "<li>" + esc(what) + " — " + esc(labels) + "</li>\n";
+    }
+    return out + "</ul>\n";
 }
 
 // The figure's image of the page's language ("images" in gallery.json).
@@ -146,6 +234,8 @@ std::string pageHtml(const json& figures, const std::vector<Section>& sections, 
  details { margin: 8px 0; font-size: 13px; } summary { cursor: pointer; color: #3050a0; }
  pre { background: #f0f1f4; padding: 8px 12px; overflow-x: auto; font-size: 12px; }
  table { border-collapse: collapse; font-size: 12px; margin: 8px 0; } td, th { border: 1px solid #ddd; padding: 3px 8px; text-align: left; vertical-align: top; }
+ .drawn { color: #555; font-size: 13px; margin: 6px 0; } .absent { color: #555; font-style: italic; margin: 18px 4px; }
+ ul.marks { font-size: 13px; margin: 4px 0 8px; }
  .singles a { margin-left: 10px; } footer { color: #777; padding: 0 32px 24px; font-size: 12px; }
  @media (max-width: 900px) { .layout { display: block; } nav { position: static; width: auto; max-height: none; } }
 </style></head><body>
@@ -160,9 +250,9 @@ std::string pageHtml(const json& figures, const std::vector<Section>& sections, 
         h << "</p>";
     }
     h << "<h1>" << title << "</h1>\n<p>"
-      << esc(trnf("{0} figure, rendered or drawn by shadelab from the scene files in {1} (backend {2})",
-                  "{0} figures, each rendered or drawn by shadelab from the scene files in {1} (backend {2})",
-                  static_cast<unsigned long>(count), count, info.sceneDir, info.backend))
+      << esc(trnf("{0} figure, rendered or drawn by shadelab from the scene files in {1}; under each, which renderer drew it",
+                  "{0} figures, each rendered or drawn by shadelab from the scene files in {1}; under each, which renderer drew it",
+                  static_cast<unsigned long>(count), count, info.sceneDir))
       << R"(</p></header>
 <div class="layout"><nav aria-label=")" << esc(tr("Contents")) << R"(">
 )";
@@ -190,18 +280,47 @@ std::string pageHtml(const json& figures, const std::vector<Section>& sections, 
         h << "</ol>\n";
     }
     h << "</nav>\n<main>\n";
+    // The numbers the chapter skips, each said where it would be: before the first figure after
+    // it, where the page has figures on both sides of it.
+    std::vector<std::pair<std::pair<int, int>, std::string>> absent;
+    for (const std::string& n : info.absent)
+        if (numberKey(n).first >= 0) absent.push_back({numberKey(n), n});
+    std::sort(absent.begin(), absent.end());
+    auto firstKey = [](const json& f) {
+        std::pair<int, int> k{-1, -1};
+        for (const auto& n : f["numbers"])
+            if (const auto nk = numberKey(n.get<std::string>()); nk.first >= 0 && (k.first < 0 || nk < k)) k = nk;
+        return k;
+    };
+    std::pair<int, int> before{-1, -1};  // the highest number of the figures so far
+    std::string prevNumber;
     for (const Section& sec : order) {
         if (!sec.en.empty()) h << "<h2 class=\"section\" id=\"sec-" << esc(sec.id) << "\">" << sectionName(sec) << "</h2>\n";
         for (const auto& f : figures) {
             if (!inSection(f, sec)) continue;
             const json& img = imageOf(f, language);
-            h << "<article id=\"" << esc(anchorOf(f)) << "\">\n<h3>" << heading(f, language) << "</h3>\n";
+            if (const auto k = firstKey(f); k.first >= 0) {
+                for (const auto& [ak, an] : absent)
+                    if (before.first >= 0 && before < ak && ak < k)
+                        h << "<p class=\"absent\" id=\"" << esc(numberAnchor(an)) << "\">"
+                          << esc(trf("The chapter has no Figure {0}: its numbering goes from {1} to {2}.", an, prevNumber,
+                                     f["numbers"][0].get<std::string>()))
+                          << "</p>\n";
+                for (const auto& n : f["numbers"])
+                    if (const auto nk = numberKey(n.get<std::string>()); nk.first >= 0 && nk > before) before = nk, prevNumber = n.get<std::string>();
+            }
+            h << "<article id=\"" << esc(anchorOf(f)) << "\">\n";
+            // Each number of a group has its anchor too (#fig10-07 in fig10-06-08).
+            for (const auto& n : f["numbers"])
+                if (numberAnchor(n.get<std::string>()) != anchorOf(f)) h << "<span id=\"" << esc(numberAnchor(n.get<std::string>())) << "\"></span>";
+            h << "<h3>" << heading(f, language) << "</h3>\n";
             // The caption, where it says more than the title.
             const std::string caption = inLanguage(f, "caption_en", "caption_ko", language);
             if (!caption.empty() && !saysNoMore(caption, inLanguage(f, "title", "title_ko", language)))
                 h << "<p class=\"caption\">" << esc(caption) << "</p>\n";
             h << "<figure><img src=\"" << esc(s(img, "file")) << "\" alt=\"" << esc(altText(f, language)) << "\" width=\"" << img["width"]
               << "\" height=\"" << img["height"] << "\"></figure>\n";
+            h << "<p class=\"drawn\">" << esc(drawnBy(img["panels"])) << "</p>\n";
             if (const std::string look = inLanguage(f, "explain", "explain_ko", language); !look.empty())
                 h << "<div class=\"look\"><h4>" << esc(tr("What to look for")) << "</h4><p>" << esc(look) << "</p></div>\n";
             if (!img["singles"].empty()) {
@@ -220,6 +339,7 @@ std::string pageHtml(const json& figures, const std::vector<Section>& sections, 
                         h << "<tr><td>" << esc(s(p, "label")) << "</td><td><code>" << esc(s(p, "command")) << "</code></td></tr>\n";
                 h << "</table>\n";
             }
+            h << marksOn(f, img["panels"]);
             h << "</details>\n</article>\n";
         }
     }

@@ -90,15 +90,15 @@ namespace {
 // World points to a panel's pixels, through its scene's camera (and an object's transform).
 struct PanelView {
     Mat4 m;
-    int W, H;
-    PanelView(const Scene& s, int w, int h) : m(projectionMatrix(s.camera, float(w) / float(h)) * viewMatrix(s.camera)), W(w), H(h) {}
-    PanelView(const Mat4& matrix, int w, int h) : m(matrix), W(w), H(h) {}
+    double W, H;  ///< the panel's size in the units drawn in
+    PanelView(const Scene& s, double w, double h) : m(projectionMatrix(s.camera, float(w / h)) * viewMatrix(s.camera)), W(w), H(h) {}
+    PanelView(const Mat4& matrix, double w, double h) : m(matrix), W(w), H(h) {}
     PanelView of(const Object& o) const { return {m * modelMatrix(o.transform), W, H}; }
     /// False for a point behind the camera.
     bool project(Vec3 p, Vec2& out) const {
         const Vec4 c4 = m * Vec4(p, 1.0f);
         if (c4.w <= 1e-4f) return false;
-        out = Vec2((c4.x / c4.w + 1.0f) * 0.5f * W, (1.0f - c4.y / c4.w) * 0.5f * H);
+        out = Vec2((c4.x / c4.w + 1.0f) * 0.5f * float(W), (1.0f - c4.y / c4.w) * 0.5f * float(H));
         return true;
     }
 };
@@ -163,7 +163,7 @@ void polar(Canvas& c, PlotBox b, const std::vector<std::vector<double>>& r, cons
 // and V at that point, so the drawing is true to the printed numbers; the data records how far
 // V is out of the plane.
 void vectors(const json& plot, FigureContext& fc) {
-    const int W = fc.width(), H = fc.height();
+    const double W = fc.drawW(), H = fc.drawH();
     const std::size_t pi = plot.value("panel", 0);
     const int px = fc.px(plot.at("pixel")[0]), py = fc.px(plot.at("pixel")[1]);
     const Scene& s = fc.scenes.at(pi);
@@ -181,7 +181,7 @@ void vectors(const json& plot, FigureContext& fc) {
 
     // On the render only the point: the plane of N, L and V contains the eye, so seen from
     // the eye all five vectors lie along one line through it.
-    Canvas cv(W, H, kPaper);
+    Canvas cv = fc.canvas(kPaper);
     cv.image(fc.cells[pi].image, 0, 0);
     Vec2 o;
     PanelView(s, W, H).project(e.at.P, o);  // in front of the camera: the probe hit it
@@ -191,6 +191,7 @@ void vectors(const json& plot, FigureContext& fc) {
     cv.circle(o.x, o.y, 2, mark, true);
     cv.text("<b>P</b>", o.x + 9, o.y - 20, 30, 14, mark);
     fc.cells[pi].take(cv);
+    fc.cells[pi].marks.push_back("point");
     fc.cells[pi].alt = trf("the lit sphere with the probed point P (pixel {}, {}) marked", px, py);
 
     // In the plane of N and L: e1 = N up, e2 along the surface, away from L.
@@ -203,7 +204,7 @@ void vectors(const json& plot, FigureContext& fc) {
                      trf("N up from the surface; L at θ = {:.0f}° on one side, R at θ on the other, V at φ = {:.0f}° "
                          "from R, H between L and V",
                          theta, phi));
-    Canvas dv(W, H, kPlotBack);
+    Canvas dv = fc.canvas(kPlotBack);
     const double cx = W / 2.0, cy = H - 40.0, radius = std::min(W / 2.0 - 40.0, H - 90.0);
     dv.line(30, cy, W - 30, cy, kInk, 2.0);
     dv.text(escapeMarkup(trc("gallery", "surface")), W - 130, cy + 4, 100, 11, kMuted, Align::Right);
@@ -256,8 +257,8 @@ void polarDiffuse(const json& plot, FigureContext& fc) {
     Cell c = fc.cell(plot, "plot", trf("reflected radiance against the view angle, light at {}°", inc),
                      tr("polar plot: Lambert's reflection is a half circle, the same in every direction; the rough (Oren–Nayar) "
                         "surfaces reflect more back towards the light"));
-    Canvas cv(fc.width(), fc.height(), kPaper);
-    polar(cv, {0, 0, double(fc.width()), double(fc.height())}, r, names, inc, nullptr);
+    Canvas cv = fc.canvas(kPaper);
+    polar(cv, {0, 0, fc.drawW(), fc.drawH()}, r, names, inc, nullptr);
     c.take(cv);
     fc.cells.push_back(std::move(c));
 }
@@ -279,8 +280,8 @@ void polarSpecular(const json& plot, FigureContext& fc) {
     }
     Cell c = fc.cell(plot, "plot", tr("(R·V)ⁿ = cosⁿ φ around the mirror direction R"),
                      tr("polar plot: lobes around the mirror direction R, narrower as the exponent n grows"));
-    Canvas cv(fc.width(), fc.height(), kPaper);
-    polar(cv, {0, 0, double(fc.width()), double(fc.height())}, r, names, inc, "R");
+    Canvas cv = fc.canvas(kPaper);
+    polar(cv, {0, 0, fc.drawW(), fc.drawH()}, r, names, inc, "R");
     c.take(cv);
     fc.cells.push_back(std::move(c));
 }
@@ -289,10 +290,10 @@ void polarSpecular(const json& plot, FigureContext& fc) {
 void cosinePower(const json& plot, FigureContext& fc) {
     Cell c = fc.cell(plot, "plot", tr("cosⁿ φ against φ, the angle between R and V"),
                      tr("curves of cos to the power n against the angle φ: the larger n, the narrower the peak at φ = 0"));
-    Canvas cv(fc.width(), fc.height(), kPaper);
+    Canvas cv = fc.canvas(kPaper);
     std::vector<std::string> names;
     for (const auto& nj : plot.at("exponents")) names.push_back(fmt::format("n = {}", nj.get<double>()));
-    Axes a{{0, 0, double(fc.width()), double(fc.height())}, -90, 90, 0, 1};
+    Axes a{{0, 0, fc.drawW(), fc.drawH()}, -90, 90, 0, 1};
     a.top = 14 + 15.0 * static_cast<double>(names.size()) + 10;
     drawAxes(cv, a, tr("φ (degrees)"), "", 30, 0.25, "{:g}°", "{:.2f}");
     cv.text("cosⁿ φ", 4, a.plotTop() - 18, 60, 11, kInk);
@@ -317,13 +318,13 @@ void falloff(const json& plot, FigureContext& fc) {
     Cell c = fc.cell(plot, "plot", tr("f_att = 1/(a + b·D + c·D²) against the distance D"),
                      tr("three falloff curves against the distance from the light, with ticks: quadratic falls fastest, linear "
                         "slowest"));
-    Canvas cv(fc.width(), fc.height(), kPaper);
+    Canvas cv = fc.canvas(kPaper);
     const double height = plot.value("height", 1.0);
     std::vector<std::string> names;
     const char* key = i18n::language() == Language::Korean && plot.contains("labels_ko") ? "labels_ko" : "labels";
     for (const auto& l : plot.at(key)) names.push_back(l.get<std::string>());
     const double legendH = 15.0 * static_cast<double>(names.size()) + 10;
-    Axes a{{0, 0, double(fc.width()), double(fc.height())}, 0, 4, 0, 1.5};
+    Axes a{{0, 0, fc.drawW(), fc.drawH()}, 0, 4, 0, 1.5};
     a.top = 14 + legendH;
     drawAxes(cv, a, tr("D, distance to the light (scene units)"), "", 0.5, 0.25, "{:g}", "{:.2f}");
     cv.text("f_att", 4, a.plotTop() - 18, 60, 11, kInk);
@@ -359,12 +360,12 @@ std::pair<Material, LightColor> materialAndLight(const json& plot, const FigureC
 
 // Fig 10-38: the material and light matrices of the chapter, with the panel's numbers.
 void matrices(const json& plot, FigureContext& fc) {
-    const int W = fc.width(), H = fc.height();
+    const double W = fc.drawW(), H = fc.drawH();
     const auto [m, lc] = materialAndLight(plot, fc);
     Cell c = fc.cell(plot, "diagram", tr("material [Ka; Kd; Ks] and light [Ia Id Is]"),
                      tr("the 3 × 3 material matrix, rows Ka, Kd, Ks and columns R, G, B, and the 3 × 3 light matrix, rows R, G, B "
                         "and columns Ia, Id, Is, with the numbers the teapot is lit with"));
-    Canvas cv(W, H, kPlotBack);
+    Canvas cv = fc.canvas(kPlotBack);
     std::string mat = fmt::format("<b>{}</b>\n<tt>      R     G     B\n", escapeMarkup(tr("object parameters")));
     for (auto [name, v] : {std::pair{"Ka", m.ka}, {"Kd", m.kd}, {"Ks", m.ks}})
         mat += fmt::format("{}  {:5.3f} {:5.3f} {:5.3f}\n", name, v.r, v.g, v.b);
@@ -381,7 +382,7 @@ void matrices(const json& plot, FigureContext& fc) {
 
 // Fig 10-37: the GL calls that give the light and the material those numbers.
 void glCalls(const json& plot, FigureContext& fc) {
-    const int W = fc.width(), H = fc.height();
+    const double W = fc.drawW();
     const auto [m, lc] = materialAndLight(plot, fc);
     auto v4 = [](Rgb v) { return fmt::format("{{{:.3g}, {:.3g}, {:.3g}, 1}}", v.r, v.g, v.b); };
     auto l4 = [&](int k) {
@@ -391,7 +392,7 @@ void glCalls(const json& plot, FigureContext& fc) {
     Cell c = fc.cell(plot, "diagram", tr("the GL calls that set them"),
                      tr("the OpenGL calls glLightfv with GL_AMBIENT, GL_DIFFUSE, GL_SPECULAR and glMaterialfv with the same names "
                         "and GL_SHININESS, with the values of the rendered teapot"));
-    Canvas cv(W, H, kPlotBack);
+    Canvas cv = fc.canvas(kPlotBack);
     // The calls as a program has them; only the comments are in the image's language.
     const std::string code = fmt::format(
         "<tt><span foreground='#777777'>// {}</span>\n"
@@ -449,12 +450,12 @@ void channels(const json& plot, FigureContext& fc) {
                         std::uint8_t* q = img.pixel(x, y);
                         q[0] = q[1] = q[2] = 110;
                     }
-            Canvas cv(W, H, Rgb(0.0f));
+            Canvas cv = fc.canvas(Rgb(0.0f));
             cv.image(img, 0, 0);
             const char* why = ch == 0 ? tr("R = 0 everywhere: the light has no red")
                               : ch == 1 ? tr("G = 0 everywhere: the light has no green")
                                         : tr("B = 0 everywhere: the light has no blue");
-            cv.text(escapeMarkup(why), 6, H - 22, W - 12, 11, Rgb(0.85f), Align::Center);
+            cv.text(escapeMarkup(why), 6, fc.drawH() - 22, fc.drawW() - 12, 11, Rgb(0.85f), Align::Center);
             c.take(cv);
             c.alt = trf("the {} channel: zero everywhere, the objects' outlines drawn in grey", name[ch]);
         } else {
@@ -470,13 +471,13 @@ void channels(const json& plot, FigureContext& fc) {
 // the ground (y = 0); a directional light as parallel arrows along its direction; an area light
 // as its rectangle and the sample points it is expanded into.
 void emitters(const json& /*plot*/, FigureContext& fc) {
-    const int W = fc.width(), H = fc.height();
+    const double W = fc.drawW(), H = fc.drawH();
     const Rgb glow(0.95f, 0.85f, 0.35f), edge(0.95f, 0.8f, 0.3f);
     for (std::size_t pi = 0; pi < fc.scenes.size(); ++pi) {
         if (fc.cells[pi].kind != "render") continue;
         const Scene& s = fc.scenes[pi];
         const PanelView view(s, W, H);
-        Canvas cv(W, H, kPaper);
+        Canvas cv = fc.canvas(kPaper);
         cv.image(fc.cells[pi].image, 0, 0);
         auto dot = [&](Vec3 p, double r) {
             Vec2 q;
@@ -542,17 +543,17 @@ void emitters(const json& /*plot*/, FigureContext& fc) {
             }
         }
         fc.cells[pi].take(cv);
+        fc.cells[pi].marks.push_back("lights");
     }
 }
 
 // A panel's faces drawn over it: every face's edges and its vertices (Fig 10-44: the faces
 // the intensity is interpolated across, and the vertices where it is computed).
 void wireframe(const json& plot, FigureContext& fc) {
-    const int W = fc.width(), H = fc.height();
     const std::size_t pi = plot.value("panel", 0);
     const Scene& s = fc.scenes.at(pi);
-    const PanelView view(s, W, H);
-    Canvas cv(W, H, kPaper);
+    const PanelView view(s, fc.drawW(), fc.drawH());
+    Canvas cv = fc.canvas(kPaper);
     cv.image(fc.cells[pi].image, 0, 0);
     const Rgb edgeColor(0.95f, 0.75f, 0.3f);
     for (const Object& o : s.objects) {
@@ -576,6 +577,7 @@ void wireframe(const json& plot, FigureContext& fc) {
             if (seen[v]) cv.circle(at[v].x, at[v].y, 2.5, edgeColor, true);
     }
     fc.cells[pi].take(cv);
+    fc.cells[pi].marks.push_back("wireframe");
 }
 
 // Contour lines on every rendered panel where the brightness falls to the given fractions of the
@@ -612,6 +614,7 @@ void contours(const json& plot, FigureContext& fc) {
             own.push_back(std::sqrt(area / M_PI));  // the radius of a disc of that area, in pixels
         }
         radii.push_back(own);
+        fc.cells[pi].marks.push_back("contours");
     }
     fc.data["contours"] = {{"levels", levels}, {"radius_px", radii}};
 }

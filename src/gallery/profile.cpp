@@ -55,7 +55,7 @@ std::vector<double> measuredRow(const Image& img, int row, int x0, int x1) {
 void plotProfiles(Canvas& cv, const FigureContext& fc, int x0, const std::vector<std::vector<double>>& curves,
                   const std::vector<std::string>& names, const std::vector<Rgb>& colors, const std::vector<double>& widths) {
     const double legendH = names.size() > 1 ? 15.0 * static_cast<double>(names.size()) + 10 : 0;
-    Axes a{{0, 0, double(fc.width()), double(fc.height())}, double(x0), double(x0 + curves[0].size() - 1), 0, 255};
+    Axes a{{0, 0, fc.drawW(), fc.drawH()}, double(x0), double(x0 + curves[0].size() - 1), 0, 255};
     a.top = 26 + legendH;
     const double span = a.u1 - a.u0;
     drawAxes(cv, a, tr("x along the marked row (pixels)"), "", span > 200 ? 50 : span > 80 ? 20 : 10, 50);
@@ -91,13 +91,14 @@ void addProfile(const json& plot, FigureContext& fc) {
         marked.line(x0, row + 0.5, x1, row + 0.5, Rgb(0.95f, 0.2f, 0.2f), 1.0);
         panel.take(marked);
         panel.marked = true;
+        panel.marks.push_back("row");
     }
     const std::vector<double> m = measuredRow(panel.clean, row, x0, x1);
     const double surround = plot.value("surround", 6.0), k = plot.value("inhibition", 0.8);
     if (kind == "profile") {
         Cell c = fc.cell(plot, "plot", tr("intensity along the marked row"),
                          tr("the measured pixel intensity along the red row, plotted with axes from 0 to 255"));
-        Canvas cv(W, H, kPaper);
+        Canvas cv = fc.canvas(kPaper);
         plotProfiles(cv, fc, x0, {m}, {trc("gallery", "measured")}, {kPlotColors[0]}, {1.8});
         c.take(cv);
         fc.cells.push_back(std::move(c));
@@ -107,7 +108,7 @@ void addProfile(const json& plot, FigureContext& fc) {
         Cell c = fc.cell(plot, "plot", tr("measured and perceived intensity"),
                          tr("the measured staircase in grey and, over it, the perceived profile of a centre–surround model: a "
                             "bright overshoot and a dark undershoot at every step"));
-        Canvas cv(W, H, kPaper);
+        Canvas cv = fc.canvas(kPaper);
         plotProfiles(cv, fc, x0, {m, p}, {trc("gallery", "measured"), tr("perceived (model)")}, {Rgb(0.55f), kPlotColors[0]},
                      {3.0, 1.8});
         c.take(cv);
@@ -127,9 +128,9 @@ void addProfile(const json& plot, FigureContext& fc) {
                 std::uint8_t* q = img.pixel(x, y);
                 q[0] = q[1] = q[2] = static_cast<std::uint8_t>(std::lround(std::clamp(v, 0.0, 255.0)));
             }
-        Canvas cv(W, H, kPaper);
+        Canvas cv = fc.canvas(kPaper);
         cv.image(img, 0, 0);
-        cv.line(0, H / 2.0, W, H / 2.0, Rgb(0.95f, 0.2f, 0.2f), 1.0);
+        cv.line(0, fc.drawH() / 2.0, fc.drawW(), fc.drawH() / 2.0, Rgb(0.95f, 0.2f, 0.2f), 1.0);
         c.take(cv);
         fc.cells.push_back(std::move(c));
     }

@@ -23,6 +23,7 @@
 #include <shadelab/image.h>
 
 #include "gallery/canvas.h"
+#include "gallery/manifest.h"
 
 using namespace shadelab;
 namespace fs = std::filesystem;
@@ -956,4 +957,184 @@ TEST(GalleryLanguages, ACaptionThatRepeatsTheTitleIsShownOnce) {
     EXPECT_EQ(captions(en), 1);
     EXPECT_NE(en.find("The angle of incidence equals the angle of reflection."), std::string::npos);
     fs::remove_all(dir);
+}
+
+namespace {
+
+// The rows of a box of an image that have ink (a pixel darker than `below`): the first and the
+// last, or {-1, -1} where none has.
+std::pair<int, int> inkRows(const Loaded& png, int x, int y, int w, int h, double below = 160) {
+    int first = -1, last = -1;
+    for (int j = std::max(0, y); j < std::min(png.h, y + h); ++j)
+        for (int i = std::max(0, x); i < std::min(png.w, x + w); ++i)
+            if (png.lum(i, j) < below) {
+                if (first < 0) first = j;
+                last = j;
+                break;
+            }
+    return {first, last};
+}
+
+// Every image of the gallery, each language's figures and their singles.
+std::vector<std::string> everyImage(const json& manifest) {
+    std::vector<std::string> files;
+    for (const auto& f : manifest["figures"])
+        for (const char* language : {"ko", "en"}) {
+            files.push_back(f["images"][language]["file"]);
+            for (const auto& s : f["images"][language]["singles"]) files.push_back(s["file"]);
+        }
+    return files;
+}
+
+}  // namespace
+
+TEST_F(Gallery, LabelsReadOnAProjector) {
+    // The labels under the cells are 20 px by default and the figure numbers under them 10/12 of
+    // that: measured on the pixels, the ink of a label's first line (a Hangul syllable is
+    // 0.85–0.9 of the size, a capital or a digit of DejaVu Sans 0.73, "(" and "g" more) is at
+    // least 14 px tall, of a label of small letters alone ("sum": DejaVu's x-height, 0.55) at
+    // least 10 px, of a number ("그림 10-5", "Figure 10-5": its digits' 0.73) at least 11 px. At
+    // the old 12 px labels and 10 px numbers they measured about 10 (6 for "sum") and 8.
+    int labels = 0, numbers = 0;
+    for (const auto& f : manifest_["figures"])
+        for (const char* language : {"ko", "en"}) {
+            const json& img = f["images"][language];
+            const Loaded png = load(dir_ / img["file"].get<std::string>());
+            for (const auto& p : img["panels"]) {
+                const double size = p["label_at"][3];
+                EXPECT_GE(size, 20.0) << img["file"];
+                const int x = p["label_at"][0], w = p["label_at"][2];
+                const int y = static_cast<int>(std::floor(p["label_at"][1].get<double>()));
+                const auto [top, bottom] = inkRows(png, x, y, w, static_cast<int>(size * 1.2));
+                ASSERT_GE(top, 0) << img["file"] << ": no ink for the label “" << p["label"] << "”";
+                const std::string label = p["label"];
+                const bool tall = std::any_of(label.begin(), label.end(), [](char ch) {
+                    return (ch & 0x80) || std::isupper(static_cast<unsigned char>(ch)) || std::isdigit(static_cast<unsigned char>(ch)) ||
+                           std::string("bdfhiklt()").find(ch) != std::string::npos;
+                });
+                EXPECT_GE(bottom - top + 1, tall ? 14 : 10) << img["file"] << ": the label “" << label << "”";
+                ++labels;
+                if (!p.contains("number_at")) continue;
+                const double nsize = p["number_at"][3];
+                EXPECT_GE(nsize, 16.0) << img["file"];
+                const int ny = static_cast<int>(std::floor(p["number_at"][1].get<double>()));
+                const auto [ntop, nbottom] = inkRows(png, x, ny, w, static_cast<int>(nsize * 1.2), 200);  // the number is grey
+                ASSERT_GE(ntop, 0) << img["file"] << ": no ink for the number under “" << p["label"] << "”";
+                EXPECT_GE(nbottom - ntop + 1, 11) << img["file"] << ": the number under “" << p["label"] << "”";
+                ++numbers;
+            }
+        }
+    EXPECT_GT(labels, 200);
+    EXPECT_GT(numbers, 150);
+}
+
+TEST_F(Gallery, NoTextTouchesTheImageEdge) {
+    // Nothing is cut at an edge: every image's outer 4 px are paper on all four sides (a label
+    // that wrapped past the bottom, a heading past the right, would put ink there).
+    int checked = 0;
+    for (const std::string& file : everyImage(manifest_)) {
+        const Loaded png = load(dir_ / file);
+        int ink = 0;
+        for (int j = 0; j < png.h; ++j)
+            for (int i = 0; i < png.w; ++i)
+                if ((i < 4 || j < 4 || i >= png.w - 4 || j >= png.h - 4) && png.lum(i, j) < 250) ++ink;
+        EXPECT_EQ(ink, 0) << file << ": ink at the edge";
+        ++checked;
+    }
+    EXPECT_GT(checked, 100);
+}
+
+TEST(GalleryCanvas, AWordTooWideIsSetSmallerNotCut) {
+    // A word wider than its box is not broken into pieces or left sticking out: the text is
+    // set smaller until it fits. At 24 px "Supercalifragilistic" is some 280 px wide; in a box
+    // of 120 px on a canvas of 200 no ink lies right of 120, and it stays on one line.
+    gallery::Canvas c(200, 60, Rgb(1.0f));
+    const double h = c.text("Supercalifragilistic", 0, 0, 120, 24, Rgb(0.0f));
+    EXPECT_LT(h, 24 * 1.5) << "one line";
+    EXPECT_LT(c.fittedSize("Supercalifragilistic", 120, 24), 14.0);
+    EXPECT_GT(c.fittedSize("Supercalifragilistic", 120, 24), 8.0);
+    EXPECT_EQ(c.fittedSize("Super", 120, 24), 24.0);
+    const Image img = c.toImage();
+    int right = 0, left = 0;
+    for (int y = 0; y < img.height; ++y)
+        for (int x = 0; x < img.width; ++x)
+            if (img.pixel(x, y)[0] < 128) ++(x > 120 ? right : left);
+    EXPECT_EQ(right, 0);
+    EXPECT_GT(left, 50);
+}
+
+TEST(GalleryCanvas, AZoomedCanvasDrawsItsWordsLarger) {
+    // The plots and diagrams are drawn in the manifest's units on a canvas zoomed to the
+    // cell: a capital H of 10 units is 0.73 · 10 ≈ 7 px tall at zoom 1, ≈ 10 px at zoom 1.4.
+    auto capHeight = [](double zoom) {
+        gallery::Canvas c(100, 60, Rgb(1.0f), zoom);
+        c.text("H", 5, 5, 60, 10, Rgb(0.0f));
+        const Image img = c.toImage();
+        int first = -1, last = -1;
+        for (int y = 0; y < img.height; ++y)
+            for (int x = 0; x < img.width; ++x)
+                if (img.pixel(x, y)[0] < 128) {
+                    if (first < 0) first = y;
+                    last = y;
+                }
+        return last - first + 1;
+    };
+    EXPECT_NEAR(capHeight(1.0), 7, 1);
+    EXPECT_NEAR(capHeight(1.4), 10, 1);
+}
+
+TEST(GalleryLanguages, NoTitleLeavesTheHeadingOut) {
+    // --no-title (GalleryOptions::title = false): the same cells, without the heading's rows
+    // above them: the image is shorter by them, its first ink is the first cell's frame at the
+    // top margin, and the heading is not among the texts drawn (the labels and numbers are).
+    const fs::path dir = freshDir("shadelab_gallery_no_title");
+    GalleryOptions o;
+    o.sceneDir = std::string(SHADELAB_SOURCE_DIR) + "/scenes/gallery";
+    o.only = {"10-42"};
+    o.outDir = (dir / "with").string();
+    makeGallery(o);
+    o.title = false;
+    o.outDir = (dir / "without").string();
+    makeGallery(o);
+    for (const char* language : {"en", "ko"}) {
+        const json with = json::parse(readFile(dir / "with" / "gallery.json"))["figures"][0]["images"][language];
+        const json without = json::parse(readFile(dir / "without" / "gallery.json"))["figures"][0]["images"][language];
+        const int cellTop = without["panels"][0]["rect"][1], headed = with["panels"][0]["rect"][1];
+        EXPECT_GT(headed - cellTop, 30) << "the heading's rows";
+        EXPECT_EQ(with["height"].get<int>() - without["height"].get<int>(), headed - cellTop);
+        const Loaded png = load(dir / "without" / without["file"].get<std::string>());
+        EXPECT_EQ(inkRows(png, 0, 0, png.w, png.h, 250).first, cellTop - 1) << language;
+        const std::string heading = with["texts"][0];
+        EXPECT_NE(heading.find("10-42"), std::string::npos);
+        for (const auto& t : without["texts"]) EXPECT_NE(t.get<std::string>(), heading);
+        EXPECT_EQ(without["texts"][0], without["panels"][0]["label"]);
+    }
+    fs::remove_all(dir);
+}
+
+TEST_F(Gallery, EveryNumberHasItsAnchorAndTheAbsentOnesAreSaid) {
+    // Both pages: an anchor for each number of the chapter, "#fig10-07" too where 10-7 is drawn
+    // in fig10-06-08 (which keeps its own); where 10-36 and 10-43 would be, a line in the page's
+    // language that the chapter has none, between the figures before and after.
+    for (const char* language : {"ko", "en"}) {
+        const std::string html = page(language);
+        for (int k = 1; k <= 50; ++k) {
+            const std::string id = fmt::format("id=\"fig10-{:02}\"", k);
+            const std::size_t at = html.find(id);
+            ASSERT_NE(at, std::string::npos) << language << ": no anchor for 10-" << k;
+            EXPECT_EQ(html.find(id, at + 1), std::string::npos) << language << ": two anchors for 10-" << k;
+            const bool absent = k == 36 || k == 43;
+            if (absent) EXPECT_EQ(html.compare(html.rfind('<', at), 17, "<p class=\"absent\""), 0) << language << " 10-" << k;
+            else EXPECT_NE(html.compare(html.rfind('<', at), 17, "<p class=\"absent\""), 0) << language << " 10-" << k;
+        }
+        EXPECT_NE(html.find("id=\"fig10-06-08\""), std::string::npos);
+        for (const auto& [n, prev, next] : {std::tuple{"10-36", "10-35", "10-37"}, std::tuple{"10-43", "10-42", "10-44"}}) {
+            const std::string line = std::string(language) == "ko" ? fmt::format("이 장에는 그림 {}이 없다. 그림 번호가 {}에서 {}로 건너뛴다.", n, prev, next)
+                                                                  : fmt::format("The chapter has no Figure {}: its numbering goes from {} to {}.", n, prev, next);
+            const std::size_t at = html.find(line);
+            ASSERT_NE(at, std::string::npos) << language << ": " << line;
+            EXPECT_LT(html.find(fmt::format("id=\"fig{}\"", gallery::padded(prev))), at);
+            EXPECT_GT(html.find(fmt::format("id=\"fig{}\"", gallery::padded(next))), at);
+        }
+    }
 }
