@@ -447,10 +447,10 @@ TEST_F(Cli, TheSlideExampleWorksAsPrinted) {
     EXPECT_THAT(ko, HasSubstr("그림 7-1</span>"));
     EXPECT_EQ(ko.find("Lecture 7"), std::string::npos) << "English on the Korean page";
 
-    // Without --slide: the manifest's panel size (300 × 225) and 12 px labels; --label-size 20
-    // makes them larger.
-    // (The label's rows only: the figure number under it starts 1.65 label sizes below the panel.)
-    for (const auto& [args, size, lo, hi] : {std::tuple<std::string, int, int, int>{"", 12, 6, 14}, {" --label-size 20", 20, 15, 26}}) {
+    // Without --slide: 1.4 times the manifest's panel size (300 × 225: 420 × 315) and 20 px
+    // labels; --label-size 30 makes them larger.
+    // (The label's rows only: the figure number under it starts 1.35 label sizes below the panel.)
+    for (const auto& [args, size, lo, hi] : {std::tuple<std::string, int, int, int>{"", 20, 15, 26}, {" --label-size 30", 30, 22, 39}}) {
         const std::string page2 = path("page");
         fs::remove_all(page2);
         const RunResult pr = shadelab::test::runCommand("cd " + src + " && " + bin + " gallery --scenes examples/slides -o " + page2 +
@@ -458,10 +458,11 @@ TEST_F(Cli, TheSlideExampleWorksAsPrinted) {
         ASSERT_EQ(pr.code, 0) << pr.out;
         std::ifstream in2(page2 + "/gallery.json");
         const nlohmann::json p = nlohmann::json::parse(in2)["figures"][0]["data"]["panels"][0];
-        EXPECT_EQ(p["rect"][2], 300);
+        EXPECT_EQ(p["rect"][2], 420);
+        EXPECT_EQ(p["rect"][3], 315);
         const shadelab::test::Png img = shadelab::test::loadPng(page2 + "/fig7-01.png");
         const int x = p["rect"][0], y = p["rect"][1];
-        const int ink = inkHeight(img, x, x + 300, y + 225 + 2, y + 225 + size * 16 / 10);
+        const int ink = inkHeight(img, x, x + 420, y + 315 + 2, y + 315 + size * 13 / 10);
         EXPECT_GE(ink, lo) << args;
         EXPECT_LE(ink, hi) << args;
     }
@@ -576,9 +577,10 @@ TEST_F(Cli, AGalleryWarnsAboutItsPanelsScenes) {
     std::ifstream in(path("out") + "/gallery.json");
     const nlohmann::json g = nlohmann::json::parse(in);
     const nlohmann::json& rect = g["figures"][1]["data"]["panels"][0]["rect"];
-    EXPECT_EQ(rect[2], 300);
-    EXPECT_EQ(rect[3], 107);  // 300 × 320 / 900 = 106.7
-    EXPECT_EQ(g["figures"][0]["data"]["panels"][0]["rect"][3], 225);  // spot.json is 640 × 480
+    // 300 × 107 (300 × 320 / 900 = 106.7), on the page 1.4 times that.
+    EXPECT_EQ(rect[2], 420);
+    EXPECT_EQ(rect[3], 150);
+    EXPECT_EQ(g["figures"][0]["data"]["panels"][0]["rect"][3], 315);  // spot.json is 640 × 480: 300 × 225
     const RunResult fatal = run("gallery --scenes " + path("mine") + " -o " + path("out2") + " --warnings-as-errors");
     EXPECT_EQ(fatal.code, 2) << fatal.out;
     EXPECT_FALSE(fs::exists(path("out2") + "/index.html"));

@@ -994,7 +994,7 @@ TEST_F(Gallery, LabelsReadOnAProjector) {
     // 0.85–0.9 of the size, a capital or a digit of DejaVu Sans 0.73, "(" and "g" more) is at
     // least 14 px tall, of a label of small letters alone ("sum": DejaVu's x-height, 0.55) at
     // least 10 px, of a number ("그림 10-5", "Figure 10-5": its digits' 0.73) at least 11 px. At
-    // the old 12 px labels and 10 px numbers they measured about 10 (6 for "sum") and 8.
+    // the old 12 px labels and 10 px numbers they measured 11 (about 7 for "sum") and about 8.
     int labels = 0, numbers = 0;
     for (const auto& f : manifest_["figures"])
         for (const char* language : {"ko", "en"}) {
