@@ -112,6 +112,7 @@ add_library(shadelab_core STATIC
     src/render/probe.cpp
     src/render/occlusion.cpp
     src/render/pathtrace.cpp
+    src/render/supersample.cpp
     src/util/buffer.cpp
     src/util/parallel.cpp
     src/core/i18n.cpp

@@ -37,7 +37,8 @@ shadelab_test(unit_tests unit
     unit/scene_document_test.cpp
     unit/texture_test.cpp
     unit/scene_check_test.cpp
-    unit/i18n_test.cpp)
+    unit/i18n_test.cpp
+    unit/supersample_test.cpp)
 target_link_libraries(unit_tests PRIVATE $<TARGET_NAME_IF_EXISTS:TBB::tbb> fmt::fmt)  # fastmath_test reads the kernel tables
 
 # Shadow rays and the path tracer need Embree (SHADELAB_WITH_EMBREE).
@@ -47,7 +48,8 @@ shadelab_test(render_tests render
     render/probe_test.cpp
     render/fastpath_test.cpp
     $<$<BOOL:${SHADELAB_WITH_EMBREE}>:render/occlusion_test.cpp render/shadow_test.cpp render/pathtrace_test.cpp>)
-target_link_libraries(render_tests PRIVATE $<TARGET_NAME_IF_EXISTS:TBB::tbb>)  # the tests read the renderer's internal frame
+target_link_libraries(render_tests PRIVATE $<TARGET_NAME_IF_EXISTS:TBB::tbb>  # the tests read the renderer's internal frame
+                                           shadelab::backends)  # Renderer::render, which supersamples
 
 if(SHADELAB_WITH_GL)
     set(SHADELAB_TEST_WHOLE_gl_tests ON)

@@ -11,6 +11,7 @@
 #include <shadelab/pathtrace.h>
 #include <shadelab/png.h>
 #include <shadelab/render.h>
+#include <shadelab/supersample.h>
 
 #include "commands.h"
 #include "util/i18n_format.h"
@@ -80,10 +81,23 @@ Command addRender(CLI::App& app) {
     auto out = std::make_shared<std::string>();
     addSceneOptions(*cmd, *opts);
     auto pfm = std::make_shared<std::string>();
-    cmd->add_option("-o,--output", *out, tr("Output PNG file (with --backend pathtrace, a name ending .pfm writes the linear image)"))
+    auto output = std::make_shared<std::string>("color");
+    cmd->add_option("-o", *out, tr("Output PNG file (with --backend pathtrace, a name ending .pfm writes the linear image)"))
         ->required();
     cmd->add_option("--pfm", *pfm, tr("pathtrace: also write the linear radiance as a PFM (float) image, for checks"));
-    return {cmd, [opts, out, pfm] {
+    cmd->add_option("--supersample", opts->supersample,
+                    tr("K × K samples per pixel, box-filtered (overrides render.supersample; 1 to 8). Every backend;\n"
+                       "the path tracer traces K² times the paths. `shadelab-view` and `bench` draw one sample a pixel"))
+        ->check(rangeCheck(1, kMaxSupersample));
+    cmd->add_option("--output", *output,
+                    tr("What to draw: color (the lit image) or normals (the normal each shading mode uses, as\n"
+                       "0.5 + 0.5·N: flat the face's, Gouraud interpolated, Phong renormalized; --backend cpu only)"))
+        ->check(memberCheck({"color", "normals"}));
+    return {cmd, [opts, out, pfm, output] {
+                const bool normals = *output == "normals";
+                if (normals && opts->backend != "cpu")
+                    throw InputError(trf("--output normals: backend '{}' draws the lit colour only; the normals view is the CPU "
+                                         "renderer's (use --backend cpu)", opts->backend));
                 if (opts->backend == "pathtrace") return renderPathTraced(*opts, *out, *pfm);
                 if (!pfm->empty() || endsWith(*out, ".pfm"))
                     throw InputError(tr("a .pfm image is the path tracer's linear radiance: use it with --backend pathtrace"));
@@ -93,7 +107,7 @@ Command addRender(CLI::App& app) {
                 };
                 const auto t0 = Clock::now();
                 const Scene scene = loadScene(*opts);
-                const auto renderer = makeBackend(*opts, scene);
+                const auto renderer = makeBackend(*opts, scene, normals ? Output::Normals : Output::Color);
                 const auto t1 = Clock::now();
                 RenderStats stats;
                 const Image img = renderer->render(scene, &stats);

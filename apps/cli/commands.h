@@ -28,6 +28,7 @@ struct Command {
 struct SceneOptions {
     std::string scene;
     int width = 0, height = 0;  ///< 0: the scene's
+    int supersample = 0;        ///< render --supersample; 0: the scene's render.supersample
     std::string backend = "cpu";
     std::string shading, reflection;  ///< empty: the scene's (and each object's own)
     int threads = 0;
@@ -44,7 +45,7 @@ void addSceneOptions(CLI::App& cmd, SceneOptions& o, bool withBackend = true, bo
 /// A message on one line: newlines, tabs and other control characters (from names in the input)
 /// written as escapes.
 std::string oneLine(std::string_view message);
-/// Loads the scene with --set applied, then the --width/--height/--shading/--reflection options,
+/// Loads the scene with --set applied, then the --width/--height/--supersample/--shading/--reflection options,
 /// and prints the warnings pass's findings on stderr (unless --no-warnings; with
 /// --warnings-as-errors, any finding is an InputError).
 Scene loadScene(const SceneOptions& o);
@@ -60,7 +61,7 @@ void setProgramName(std::string name);
 std::size_t printWarnings(const SceneOptions& o, const Scene& scene);
 /// The renderer for --backend. What gl-fixed cannot express is reported (exit 2) before any
 /// GL context is made, so the answer does not depend on the machine having GL.
-std::unique_ptr<Renderer> makeBackend(const SceneOptions& o, const Scene& scene);
+std::unique_ptr<Renderer> makeBackend(const SceneOptions& o, const Scene& scene, Output output = Output::Color);
 
 Command addRender(CLI::App& app);
 Command addBench(CLI::App& app);

@@ -13,6 +13,7 @@
 #include <shadelab/render.h>
 #include <shadelab/scene_check.h>
 #include <shadelab/scene_json.h>
+#include <shadelab/supersample.h>
 
 #include "commands.h"
 #include "util/i18n_format.h"
@@ -113,6 +114,8 @@ Scene loadScene(const SceneOptions& o) {
     if (scene.cameraFit && (o.width || o.height)) frameObjects(scene);  // framed for the new aspect
     if (static_cast<long long>(scene.image.width) * scene.image.height > kMaxImagePixels)
         throw InputError(trf("{}×{} is more than the limit of {} pixels", scene.image.width, scene.image.height, kMaxImagePixels));
+    if (o.supersample) scene.render.supersample = o.supersample;
+    checkSupersample(scene);  // the samples' image fits a render at this size too
     if (!o.shading.empty()) {
         scene.render.shading = *fromName<ShadingMode>(o.shading);
         for (auto& obj : scene.objects) obj.shading.reset();
@@ -130,7 +133,7 @@ Scene loadScene(const SceneOptions& o) {
     return scene;
 }
 
-std::unique_ptr<Renderer> makeBackend(const SceneOptions& o, const Scene& scene) {
+std::unique_ptr<Renderer> makeBackend(const SceneOptions& o, const Scene& scene, Output output) {
     if (o.backend == "gl-fixed") checkFixedFunction(scene);
     resolveSimd(o.simd);  // an unknown target is bad input (exit 2), for every backend
     RenderOptions ro;
@@ -139,6 +142,7 @@ std::unique_ptr<Renderer> makeBackend(const SceneOptions& o, const Scene& scene)
     ro.samples = o.samples;
     ro.maxDepth = o.maxDepth;
     ro.seed = o.seed;
+    ro.output = output;
     return makeRenderer(o.backend, ro);
 }
 

@@ -24,10 +24,13 @@ public:
         (void)target;
     }
     /// Renders the scene into `target` (resized if needed; its storage is reused). Throws
-    /// InputError for what this backend cannot express (exit 2).
-    virtual void render(const Scene& scene, Image& target, RenderStats* stats = nullptr) = 0;
+    /// InputError for what this backend cannot express (exit 2). Honours render.supersample on
+    /// every backend (supersample.h: the samples rendered by renderSamples, box-filtered here;
+    /// the path tracer traces them itself).
+    void render(const Scene& scene, Image& target, RenderStats* stats = nullptr);
     /// Renders a frame and keeps it: cpu in its own image, GL in its framebuffer, finished
-    /// (glFinish) but not read back. What `shadelab bench` times.
+    /// (glFinish) but not read back. What `shadelab bench` times and the viewer shows: one
+    /// sample per pixel (render.supersample is render()'s).
     virtual void draw(const Scene& scene, RenderStats* stats = nullptr) = 0;
     /// Renders into a new image.
     Image render(const Scene& scene, RenderStats* stats = nullptr) {
@@ -40,6 +43,17 @@ public:
     /// 0, row 0 at the bottom, the scene's image size), to blit or read in the caller's context.
     /// 0 for cpu.
     virtual unsigned glFramebuffer() const { return 0; }
+
+protected:
+    /// One sample per pixel of the scene's image into `target`: what render() filters.
+    virtual void renderSamples(const Scene& scene, Image& target, RenderStats* stats) = 0;
+    /// Whether renderSamples honours render.supersample itself (the path tracer: k² times the paths).
+    virtual bool supersamplesItself() const { return false; }
+    /// The id buffers renderSamples fills (cpu's RenderOptions::ids), cut to the centre samples.
+    virtual IdBuffers* idBuffers() const { return nullptr; }
+
+private:
+    Image samples_;  ///< a supersampled frame's samples, kept for the next
 };
 
 /// "cpu", "gl", "gl-fixed" or "pathtrace" (pathtrace.h; RenderOptions' samples, maxDepth, seed). A GL backend creates its context here: GlUnavailable (an

@@ -49,7 +49,9 @@ struct PathTraceStats {
 };
 
 /// Renders the scene: each pixel the mean of `samples` path estimates of the radiance reaching
-/// the camera through it. Throws InputError for settings out of range.
+/// the camera through it; with render.supersample k, of k × k sub-pixels' `samples` each (each
+/// traced as the pixel of a k× larger image: k² times the paths). Throws InputError for settings
+/// out of range.
 LinearImage pathTrace(const Scene& scene, const PathTraceSettings& settings, PathTraceStats* stats = nullptr);
 
 /// The radiance of an area light's parallelogram: π·Id / |edge_u × edge_v|.

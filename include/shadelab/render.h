@@ -94,7 +94,8 @@ public:
     /// Allocates and touches everything frames of `scene` need (and sizes `target`), so the
     /// first frame runs at the speed of the next ones. Optional: render() does it when needed.
     void prepare(const Scene& scene, Image& target);
-    /// Renders into `target` (resized to the scene's image size if needed).
+    /// Renders into `target` (resized to the scene's image size if needed), one sample at each
+    /// pixel centre: render.supersample is renderCpu's and Renderer::render's (supersample.h).
     void render(const Scene& scene, Image& target, RenderStats* stats = nullptr);
     /// The id buffers of the next render (nullptr: none).
     void setIdBuffers(IdBuffers* ids);
@@ -107,7 +108,7 @@ private:
     std::unique_ptr<Impl> impl_;
 };
 
-/// Renders the scene on the CPU (a one-off CpuRenderer).
+/// Renders the scene on the CPU (a one-off CpuRenderer), render.supersample honoured.
 Image renderCpu(const Scene& scene, const RenderOptions& options, RenderStats* stats = nullptr);
 
 /// Number of threads `threads` means (0: hardware concurrency, at least 1).

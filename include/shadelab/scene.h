@@ -49,6 +49,8 @@ struct RenderSettings {
     /// The local model with shadows: a light's diffuse and specular terms count only where the
     /// segment from the point to it is unoccluded (occlusion.h); ambient terms are unaffected.
     bool shadows = false;
+    /// k × k samples per pixel, box-filtered (supersample.h); 1: one sample at each pixel centre.
+    int supersample = 1;
 };
 
 struct Transform {

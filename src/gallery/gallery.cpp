@@ -80,20 +80,6 @@ const std::string& inLanguage(const std::string& en, const std::string& ko, Lang
 
 std::string quoteArg(const std::string& s) { return detail::shellQuote(s); }
 
-// Each pixel the mean of an n × n block (in the encoded values: a display filter, not lighting).
-Image downsample(const Image& big, int n) {
-    Image out(big.width / n, big.height / n);
-    for (int y = 0; y < out.height; ++y)
-        for (int x = 0; x < out.width; ++x)
-            for (int c = 0; c < 3; ++c) {
-                int sum = 0;
-                for (int j = 0; j < n; ++j)
-                    for (int i = 0; i < n; ++i) sum += big.pixel(x * n + i, y * n + j)[c];
-                out.pixel(x, y)[c] = static_cast<std::uint8_t>((sum + n * n / 2) / (n * n));
-            }
-    return out;
-}
-
 bool isNumbered(const std::vector<std::string>& numbers) {
     return std::all_of(numbers.begin(), numbers.end(), isChapterNumber);
 }
@@ -128,12 +114,16 @@ public:
         }
     }
 
+    // Panel p at the panel's size: its scene file with its --set overrides, the panel size and
+    // render.supersample (the manifest's "supersample"), rendered by --backend, the CPU reference
+    // for a normals panel, the path tracer for a path-traced one. What panelCommand prints makes
+    // the same bytes.
     Image renderPanel(const FigureSpec& f, const PanelSpec& p, Scene& scene) {
         const std::string file = sceneFile(f, p).string();
         std::vector<SceneOverride> sets;
-        scene = loadPanelScene(file, p, sets,
-                               {{"image.width", std::to_string(f.panelW * p.supersample)},
-                                {"image.height", std::to_string(f.panelH * p.supersample)}});
+        std::vector<SceneOverride> extra{{"image.width", std::to_string(f.panelW)}, {"image.height", std::to_string(f.panelH)}};
+        if (p.supersample > 1) extra.push_back({"render.supersample", std::to_string(p.supersample)});
+        scene = loadPanelScene(file, p, sets, extra);
         if (o_.warn) {
             for (const SceneWarning& w : checkScene(scene)) {
                 // An object lit by light reflected from others (the path tracer's), or unlit on purpose.
@@ -144,12 +134,6 @@ public:
                 o_.warn(trf("{0}: warning: {1}: {2} (figure {3}, panel \"{4}\", {5})", at, path, w.message, f.numbers.front(),
                             inLanguage(p.label, p.labelKo, i18n::language()), p.where));
             }
-        }
-        if (p.supersample > 1) {
-            const Image big = renderer_->render(scene);
-            scene.image.width = f.panelW;
-            scene.image.height = f.panelH;
-            return downsample(big, p.supersample);
         }
         if (p.normals) {
             RenderOptions ro;
@@ -166,14 +150,22 @@ public:
         return renderer_->render(scene);
     }
 
+    // The command that renders panel p's bytes (its Cell's clean image) by itself, as the
+    // gallery made them: the panel's size, its supersampling and --set overrides, and the
+    // renderer (pathtrace with its paths, the normals view on the CPU, else --backend).
     std::string panelCommand(const FigureSpec& f, const PanelSpec& p) const {
         const std::string file = sceneFile(f, p).lexically_normal().string();
         std::string cmd = fmt::format("{} render {} -o panel.png --width {} --height {}", quoteArg(o_.program), quoteArg(file),
-                                      f.panelW * p.supersample,
-                                      f.panelH * p.supersample);
-        if (p.pathtrace) cmd += fmt::format(" --backend pathtrace --samples {}", p.samples);
+                                      f.panelW, f.panelH);
+        if (p.supersample > 1) cmd += fmt::format(" --supersample {}", p.supersample);
+        if (p.pathtrace) {
+            cmd += fmt::format(" --backend pathtrace --samples {}", p.samples);  // the default seed and depth, as the gallery's
+        } else if (p.normals) {
+            cmd += " --output normals";
+        } else if (o_.backend != "cpu") {
+            cmd += " --backend " + quoteArg(o_.backend);
+        }
         for (const auto& s : p.sets) cmd += " --set " + quoteArg(s);
-        if (p.supersample > 1) cmd += fmt::format("   # shown {}× smaller, each pixel the mean of {} × {}", p.supersample, p.supersample, p.supersample);
         return cmd;
     }
 

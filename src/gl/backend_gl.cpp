@@ -262,11 +262,14 @@ public:
         }
     }
 
-    void render(const Scene& scene, Image& target, RenderStats* stats) override {
+protected:
+    void renderSamples(const Scene& scene, Image& target, RenderStats* stats) override {
         draw(scene, stats);
         fb_->bind();
         gl::readImage(fbW_, fbH_, target);
     }
+
+public:
 
     /// How many times the shadow maps were rendered (tests: none when nothing moved).
     std::uint64_t shadowMapRenders() const { return shadowMaps_ ? shadowMaps_->renders() : 0; }

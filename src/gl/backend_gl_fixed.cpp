@@ -165,11 +165,14 @@ public:
         if (stats) stats->triangles = stats->rasterized = triangles;
     }
 
-    void render(const Scene& scene, Image& target, RenderStats* stats) override {
+protected:
+    void renderSamples(const Scene& scene, Image& target, RenderStats* stats) override {
         draw(scene, stats);
         fb_->bind();
         gl::readImage(fbW_, fbH_, target);
     }
+
+public:
 
 private:
     // An object's triangles on the GPU (position, normal per vertex), and what they were built from.

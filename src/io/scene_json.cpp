@@ -23,6 +23,7 @@
 #include <shadelab/model.h>
 #include <shadelab/obj.h>
 #include <shadelab/shapes.h>
+#include <shadelab/supersample.h>
 
 #include "io/json_locate.h"
 #include "util/i18n_format.h"
@@ -300,6 +301,7 @@ RenderSettings readRender(ObjectReader r) {
     s.twoSided = r.boolean("two_sided", s.twoSided);
     s.cullBackfaces = r.boolean("cull_backfaces", s.cullBackfaces);
     s.shadows = r.boolean("shadows", s.shadows);
+    s.supersample = r.integer("supersample", s.supersample, 1, kMaxSupersample);
     r.finish();
     return s;
 }
@@ -793,6 +795,8 @@ Scene parseScene(const std::string& text, const std::string& fileName, const std
     bool fit = false;
     if (const json* v = root.find("camera")) scene.camera = readCamera(ObjectReader(ctx, *v, "camera"), fit);
     if (const json* v = root.find("render")) scene.render = readRender(ObjectReader(ctx, *v, "render"));
+    if (const std::string problem = supersampleProblem(scene); !problem.empty())  // the samples' image must fit a render too
+        ctx.fail("render.supersample", problem);
     scene.ambient = root.color("ambient", scene.ambient);
 
     MaterialTable table;

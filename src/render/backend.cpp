@@ -4,6 +4,7 @@
 
 #include <shadelab/error.h>
 #include <shadelab/pathtrace.h>
+#include <shadelab/supersample.h>
 
 #include "util/i18n_format.h"
 
@@ -13,17 +14,21 @@ namespace {
 
 class CpuBackend final : public Renderer {
 public:
-    explicit CpuBackend(const RenderOptions& o) : renderer_(o) {}
+    explicit CpuBackend(const RenderOptions& o) : renderer_(o), ids_(o.ids) {}
     void prepare(const Scene& scene, Image& target) override {
         renderer_.prepare(scene, target);
         renderer_.prepare(scene, own_);
     }
-    void render(const Scene& scene, Image& target, RenderStats* stats) override { renderer_.render(scene, target, stats); }
     void draw(const Scene& scene, RenderStats* stats) override { renderer_.render(scene, own_, stats); }
     std::string_view name() const override { return "cpu"; }
 
+protected:
+    void renderSamples(const Scene& scene, Image& target, RenderStats* stats) override { renderer_.render(scene, target, stats); }
+    IdBuffers* idBuffers() const override { return ids_; }
+
 private:
     CpuRenderer renderer_;
+    IdBuffers* ids_;
     Image own_;
 };
 
@@ -36,12 +41,15 @@ public:
         settings_.seed = o.seed;
         settings_.threads = o.threads;
     }
-    void render(const Scene& scene, Image& target, RenderStats* stats) override {
-        target = encodeImage(trace(scene, stats), scene.render.encoding);
-    }
     void draw(const Scene& scene, RenderStats* stats) override { own_ = trace(scene, stats); }
     std::string_view name() const override { return "pathtrace"; }
     const PathTraceStats& lastStats() const { return last_; }
+
+protected:
+    void renderSamples(const Scene& scene, Image& target, RenderStats* stats) override {
+        target = encodeImage(trace(scene, stats), scene.render.encoding);
+    }
+    bool supersamplesItself() const override { return true; }
 
 private:
     LinearImage trace(const Scene& scene, RenderStats* stats) {
@@ -62,6 +70,16 @@ private:
 
 }  // namespace
 
+void Renderer::render(const Scene& scene, Image& target, RenderStats* stats) {
+    if (supersamplesItself()) {
+        checkSupersample(scene);
+        renderSamples(scene, target, stats);
+        return;
+    }
+    renderSupersampled(scene, target, samples_, idBuffers(),
+                       [&](const Scene& s, Image& img) { renderSamples(s, img, stats); });
+}
+
 #ifdef SHADELAB_WITH_GL
 std::unique_ptr<Renderer> makeGlslRenderer(const RenderOptions& options);
 std::unique_ptr<Renderer> makeFixedRenderer(const RenderOptions& options);
@@ -72,6 +90,9 @@ GlInfo probeGl() { return {false, "", "", "", "this build has no OpenGL backends
 #endif
 
 std::unique_ptr<Renderer> makeRenderer(std::string_view backend, const RenderOptions& options) {
+    if (options.output == Output::Normals && (backend == "gl" || backend == "gl-fixed" || backend == "pathtrace"))
+        throw InputError(trf("--output normals: backend '{}' draws the lit colour only; the normals view is the CPU renderer's "
+                             "(use --backend cpu)", backend));
     if (backend == "cpu") return std::make_unique<CpuBackend>(options);
     if (backend == "pathtrace") return std::make_unique<PathTraceBackend>(options);
 #ifdef SHADELAB_WITH_GL

@@ -1,4 +1,5 @@
 #include <shadelab/pathtrace.h>
+#include <shadelab/supersample.h>
 
 #include <algorithm>
 #include <chrono>
@@ -319,7 +320,13 @@ LinearImage pathTrace(const Scene& scene, const PathTraceSettings& settings, Pat
     const Tracer tracer(scene, settings);
     const auto t1 = Clock::now();
 
+    // render.supersample k: each pixel k × k sub-pixels of `samples` paths each, as a k·W × k·H
+    // image's pixels would be traced (their random numbers drawn for that image's pixel
+    // indices), all k²·samples estimates summed in order and averaged.
+    checkSupersample(scene);
+    const int k = scene.render.supersample;
     const int W = scene.image.width, H = scene.image.height;
+    const int SW = W * k, SH = H * k;  // the samples' image
     const Camera& cam = scene.camera;
     const Vec3 forward = glm::normalize(cam.target - cam.eye);
     const Vec3 right = glm::normalize(glm::cross(forward, cam.up));
@@ -345,21 +352,25 @@ LinearImage pathTrace(const Scene& scene, const PathTraceSettings& settings, Pat
             const int ty = static_cast<int>(tile / static_cast<std::size_t>(tilesX)) * kTile;
             for (int y = ty; y < std::min(H, ty + kTile); ++y)
                 for (int x = tx; x < std::min(W, tx + kTile); ++x) {
-                    const std::size_t pixel = static_cast<std::size_t>(y) * W + x;
-                    double* acc = &sum[pixel * 3];
-                    for (int s = s0; s < s1; ++s) {
-                        Rng rng(settings.seed, pixel, static_cast<std::uint64_t>(s));
-                        const float jx = settings.jitter ? rng.uniform() : 0.5f;
-                        const float jy = settings.jitter ? rng.uniform() : 0.5f;
-                        const float sx = (2.0f * (static_cast<float>(x) + jx) / static_cast<float>(W) - 1.0f) * tanHalf * aspect;
-                        const float sy = (1.0f - 2.0f * (static_cast<float>(y) + jy) / static_cast<float>(H)) * tanHalf;
-                        const Vec3 d = glm::normalize(forward + sx * right + sy * up);
-                        const float cosF = glm::dot(d, forward);  // the near and far planes, as the rasterizer clips
-                        const Rgb L = tracer.radiance(cam.eye, d, cam.nearPlane / cosF, cam.farPlane / cosF, rng, c);
-                        acc[0] += L.r;
-                        acc[1] += L.g;
-                        acc[2] += L.b;
-                    }
+                    double* acc = &sum[(static_cast<std::size_t>(y) * W + x) * 3];
+                    for (int j = 0; j < k; ++j)
+                        for (int i = 0; i < k; ++i) {
+                            const int px = k * x + i, py = k * y + j;
+                            const std::size_t pixel = static_cast<std::size_t>(py) * SW + px;
+                            for (int s = s0; s < s1; ++s) {
+                                Rng rng(settings.seed, pixel, static_cast<std::uint64_t>(s));
+                                const float jx = settings.jitter ? rng.uniform() : 0.5f;
+                                const float jy = settings.jitter ? rng.uniform() : 0.5f;
+                                const float sx = (2.0f * (static_cast<float>(px) + jx) / static_cast<float>(SW) - 1.0f) * tanHalf * aspect;
+                                const float sy = (1.0f - 2.0f * (static_cast<float>(py) + jy) / static_cast<float>(SH)) * tanHalf;
+                                const Vec3 d = glm::normalize(forward + sx * right + sy * up);
+                                const float cosF = glm::dot(d, forward);  // the near and far planes, as the rasterizer clips
+                                const Rgb L = tracer.radiance(cam.eye, d, cam.nearPlane / cosF, cam.farPlane / cosF, rng, c);
+                                acc[0] += L.r;
+                                acc[1] += L.g;
+                                acc[2] += L.b;
+                            }
+                        }
                 }
         });
         if (settings.progress)
@@ -368,7 +379,7 @@ LinearImage pathTrace(const Scene& scene, const PathTraceSettings& settings, Pat
     const auto t2 = Clock::now();
 
     LinearImage img(W, H);
-    const double inv = 1.0 / settings.samples;
+    const double inv = 1.0 / (static_cast<double>(settings.samples) * k * k);
     for (std::size_t i = 0; i < sum.size(); ++i) img.rgb[i] = static_cast<float>(sum[i] * inv);
     if (stats) {
         *stats = {};

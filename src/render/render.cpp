@@ -6,6 +6,7 @@
 
 
 #include <shadelab/error.h>
+#include <shadelab/supersample.h>
 
 #include "render/frame.h"
 #include "util/i18n_text.h"
@@ -144,8 +145,8 @@ void CpuRenderer::render(const Scene& scene, Image& target, RenderStats* stats) 
 
 Image renderCpu(const Scene& scene, const RenderOptions& options, RenderStats* stats) {
     CpuRenderer r(options);
-    Image img;
-    r.render(scene, img, stats);
+    Image img, samples;
+    renderSupersampled(scene, img, samples, options.ids, [&](const Scene& s, Image& out) { r.render(s, out, stats); });
     return img;
 }
 

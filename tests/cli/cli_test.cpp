@@ -133,7 +133,21 @@ INSTANTIATE_TEST_SUITE_P(
         BadInput{"bad_set", "{}", "--set render.shading=\"toon\"", "--set render.shading"},
         BadInput{"set_no_equals", "{}", "--set render.shading", "expected KEY.PATH=JSON"},
         BadInput{"missing_scene", "", "", "cannot open the scene file"},
-        BadInput{"bad_option", "{}", "--shading toon", "--shading"}),
+        BadInput{"bad_option", "{}", "--shading toon", "--shading"},
+        BadInput{"supersample_zero", "{\"render\": {\"supersample\": 0}}", "", "bad.json:1:28: render.supersample: expected an integer in [1, 8], got 0"},
+        BadInput{"supersample_nine", "{\"render\": {\"supersample\": 9}}", "", "bad.json:1:28: render.supersample: expected an integer in [1, 8], got 9"},
+        BadInput{"supersample_fraction", "{\"render\": {\"supersample\": 2.5}}", "", "bad.json:1:28: render.supersample: expected an integer in [1, 8], got 2.5"},
+        BadInput{"supersample_string", "{\"render\": {\"supersample\": \"x\"}}", "", "bad.json:1:28: render.supersample: expected an integer in [1, 8], got the string \"x\""},
+        BadInput{"supersample_set", "{}", "--set render.supersample=0", "(--set render.supersample): render.supersample: expected an integer in [1, 8]"},
+        BadInput{"supersample_option", "{}", "--supersample 9", "--supersample"},
+        // 2000 × 8 = 16000 a side fits, but 16000 × 16000 samples are more than 8192² in all.
+        BadInput{"supersample_too_many", "{\"image\": {\"width\": 2000, \"height\": 2000}, \"render\": {\"supersample\": 8}}", "",
+                 "render.supersample: 8 × 8 samples a pixel of a 2000×2000 image are 16000×16000 samples"},
+        BadInput{"supersample_option_too_many", "{\"image\": {\"width\": 3000, \"height\": 10}}", "--supersample 6",
+                 "render.supersample: 6 × 6 samples a pixel of a 3000×10 image are 18000×60 samples"},
+        BadInput{"output_kind", "{}", "--output depth", "--output"},
+        BadInput{"normals_pathtrace", "{}", "--output normals --backend pathtrace", "--output normals: backend 'pathtrace' draws the lit colour only"},
+        BadInput{"normals_gl", "{}", "--output normals --backend gl", "--output normals: backend 'gl' draws the lit colour only"}),
     [](const auto& p) { return std::string(p.param.name); });
 
 TEST_F(Cli, UnreadableMeshIsAnInputError) {
@@ -784,4 +798,91 @@ TEST_F(Cli, EveryHelpIsKorean) {
     // The columns line up by display width: a description starts in column 31 after a Korean type name.
     const RunResult render = run("render --help --language ko");
     EXPECT_THAT(render.out, HasSubstr("\n  --seed 부호 없는 정수       pathtrace: "));
+}
+
+// A white emitting plane's edge 13 samples of 32 into a 8×8 image at render.supersample 4, the
+// rest black: column 3 holds samples 12..15, one white and three black in each of its 4 rows.
+// A white emitting plane (size 6, turned to face the camera, its right edge at x = 3 − 3.1875 =
+// −0.1875), seen from z = 1 with fov_y 90°: on the plane x_ndc = x, so the edge is at
+// x_ndc = 2·13/32 − 1 = −0.1875, 13 samples of 32 into the 8×8 image at render.supersample 4.
+// Column 3 holds samples 12..15: in each of its 4 rows one white and three black.
+const char* kEdge = R"({"image": {"width": 8, "height": 8, "background": [0, 0, 0]},
+  "camera": {"eye": [0, 0, 1], "target": [0, 0, 0], "up": [0, 1, 0], "fov_y": 90, "near": 0.1, "far": 10},
+  "ambient": [0, 0, 0], "lights": [],
+  "materials": {"white": {"ka": [0, 0, 0], "kd": [0, 0, 0], "ks": [0, 0, 0], "ke": [1, 1, 1]}},
+  "objects": [{"shape": "plane", "size": 6, "material": "white",
+               "transform": {"rotate": [90, 0, 0], "translate": [-3.1875, 0, 0]}}]})";
+
+TEST_F(Cli, SupersampleIsTheMeanOfTheSamples) {
+    const std::string scene = write("edge.json", kEdge);
+    ASSERT_EQ(run("render " + scene + " -o " + path("k4.png") + " --supersample 4").code, 0);
+    const shadelab::test::Png img = shadelab::test::loadPng(path("k4.png"));
+    ASSERT_EQ(img.w, 8);
+    ASSERT_EQ(img.h, 8);
+    // The edge is at x_ndc = 2·13/32 − 1 = −0.1875 (the plane at distance 1, fovy 90°: x = x_ndc).
+    // Column 3: 4 white samples of 16, (4·255 + ⌊16/2⌋) / 16 = 1028 / 16 = 64 (64.25 floored).
+    for (int y = 0; y < 8; ++y) {
+        for (int x = 0; x < 8; ++x) {
+            const int want = x < 3 ? 255 : x == 3 ? 64 : 0;
+            EXPECT_EQ(img.px(x, y)[0], want) << x << "," << y;
+            EXPECT_EQ(img.px(x, y)[2], want) << x << "," << y;
+        }
+    }
+    // --set render.supersample and the option give the same file; so do 1 and 3 threads.
+    ASSERT_EQ(run("render " + scene + " -o " + path("set.png") + " --set render.supersample=4 --threads 1").code, 0);
+    ASSERT_EQ(run("render " + scene + " -o " + path("t3.png") + " --supersample 4 --threads 3").code, 0);
+    EXPECT_EQ(slurp(path("k4.png")), slurp(path("set.png")));
+    EXPECT_EQ(slurp(path("k4.png")), slurp(path("t3.png")));
+    // sRGB: the samples decoded, averaged and encoded: 1/4 of white is 0.25 linear,
+    // 255·(1.055·0.25^(1/2.4) − 0.055) = 255·0.53709 = 136.96 → 137.
+    ASSERT_EQ(run("render " + scene + " -o " + path("srgb.png") + " --supersample 4 --set render.encoding=srgb").code, 0);
+    const shadelab::test::Png s = shadelab::test::loadPng(path("srgb.png"));
+    EXPECT_EQ(s.px(3, 0)[0], 137);
+    EXPECT_EQ(s.px(2, 0)[0], 255);
+    EXPECT_EQ(s.px(4, 0)[0], 0);
+    // Without supersampling the edge pixel's centre (x_ndc = 2·3.5/8 − 1 = −0.125) is right of the edge: black.
+    ASSERT_EQ(run("render " + scene + " -o " + path("k1.png")).code, 0);
+    const shadelab::test::Png one = shadelab::test::loadPng(path("k1.png"));
+    EXPECT_EQ(one.px(2, 0)[0], 255);
+    EXPECT_EQ(one.px(3, 0)[0], 0);
+    // --supersample 1 is the plain render, byte for byte.
+    ASSERT_EQ(run("render " + scene + " -o " + path("one.png") + " --supersample 1").code, 0);
+    EXPECT_EQ(slurp(path("k1.png")), slurp(path("one.png")));
+}
+
+TEST_F(Cli, SupersampleOnEveryBackend) {
+    const std::string scene = write("edge.json", kEdge);
+    std::vector<std::string> backends{"pathtrace"};
+    if (SHADELAB_TESTS_WITH_GL) backends.insert(backends.end(), {"gl", "gl-fixed"});
+    for (const std::string& b : backends) {
+        const std::string extra = b == "pathtrace" ? " --samples 1" : " --shading gouraud --reflection blinn-phong";
+        const RunResult r = run("render " + scene + " -o " + path(b + ".png") + " --supersample 4 --backend " + b + extra);
+        if (r.code == 1 && r.out.find("no OpenGL context") != std::string::npos) continue;  // a machine without GL
+        ASSERT_EQ(r.code, 0) << b << ": " << r.out;
+        const shadelab::test::Png img = shadelab::test::loadPng(path(b + ".png"));
+        ASSERT_EQ(img.w, 8) << b;
+        EXPECT_EQ(img.px(2, 4)[0], 255) << b;
+        EXPECT_EQ(img.px(4, 4)[0], 0) << b;
+        // 4 of 16 samples: the bytes' mean (4·255 + 8) / 16 = 64; the path tracer's radiance
+        // mean 4·1/16 = 0.25 → 255·0.25 = 63.75 → 64 (its jittered paths stay in their sub-pixel,
+        // and the edge is on a sub-pixel boundary).
+        EXPECT_EQ(img.px(3, 4)[0], 64) << b;
+    }
+}
+
+TEST_F(Cli, OutputNormalsIsTheCpuRenderersNormalView) {
+    const std::string scene = write("s.json", kGood);
+    const RunResult r = run("render " + scene + " -o " + path("n.png") + " --output normals --shading flat");
+    ASSERT_EQ(r.code, 0) << r.out;
+    const shadelab::test::Png n = shadelab::test::loadPng(path("n.png"));
+    ASSERT_EQ(n.w, 32);
+    // The sphere's centre faces the camera (on +z, 3 units away by default): N ≈ (0, 0, 1) → (128, 128, 255) within a facet's tilt.
+    const unsigned char* c = n.px(16, 12);
+    EXPECT_NEAR(c[0], 128, 40);
+    EXPECT_NEAR(c[1], 128, 40);
+    EXPECT_GT(c[2], 230);
+    ASSERT_EQ(run("render " + scene + " -o " + path("c.png") + " --output color").code, 0);
+    ASSERT_EQ(run("render " + scene + " -o " + path("d.png")).code, 0);
+    EXPECT_EQ(slurp(path("c.png")), slurp(path("d.png")));
+    EXPECT_NE(slurp(path("c.png")), slurp(path("n.png")));
 }

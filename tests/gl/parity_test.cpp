@@ -388,3 +388,37 @@ TEST(GlslGeometry, OnlyAChangedMeshIsUploaded) {
     r->draw(s, &st);
     EXPECT_EQ(st.uploads, 1u);  // that sphere alone
 }
+
+// render.supersample on the GL backends: Renderer::render draws the samples' image (k× the size,
+// one sample a pixel) and box-filters it, byte for byte as the filter applied to that image.
+TEST(GlslParity, SupersampleIsTheFilteredSamples) {
+    for (const char* backend : {"gl", "gl-fixed"}) {
+        SHADELAB_GL_RENDERER_OR_SKIP(r, backend);
+        Scene s = makeScene(Lights::Point, 2);
+        s.image.width = 37;
+        s.image.height = 23;
+        s.render.shading = ShadingMode::Gouraud;
+        s.render.reflection = ReflectionModel::BlinnPhong;
+        s.render.flatSource = FlatSource::Provoking;
+        for (int k : {2, 3}) {
+            s.render.supersample = k;
+            const Image img = r->render(s);
+            ASSERT_EQ(img.width, 37);
+            ASSERT_EQ(img.height, 23);
+            Scene big = s;
+            big.image.width *= k;
+            big.image.height *= k;
+            big.render.supersample = 1;
+            const Image samples = r->render(big);
+            // The mean of each k × k block, rounded half up: (Σ + ⌊k²/2⌋) / k².
+            for (int y = 0; y < 23; ++y)
+                for (int x = 0; x < 37; ++x)
+                    for (int c = 0; c < 3; ++c) {
+                        int sum = 0;
+                        for (int j = 0; j < k; ++j)
+                            for (int i = 0; i < k; ++i) sum += samples.pixel(k * x + i, k * y + j)[c];
+                        ASSERT_EQ(img.pixel(x, y)[c], (sum + k * k / 2) / (k * k)) << backend << " k " << k << " at " << x << "," << y;
+                    }
+        }
+    }
+}

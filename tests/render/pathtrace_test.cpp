@@ -309,5 +309,36 @@ TEST(PathTrace, DeterministicForAnyThreadCount) {
     EXPECT_NE(0, std::memcmp(one.rgb.data(), other.rgb.data(), one.rgb.size() * sizeof(float)));
 }
 
+TEST(PathTrace, SupersampleTracesEachSubPixel) {
+    // render.supersample k: each pixel the mean of the k × k sub-pixels' paths, each sub-pixel
+    // traced as the pixel of a k× larger image would be (the same random numbers): so the
+    // image is the mean of the larger image's blocks, to float rounding, and the same for any
+    // thread count.
+    Scene s = loadSceneFile(std::string(SHADELAB_SOURCE_DIR) + "/scenes/cornell-box.json");
+    s.image.width = 12;
+    s.image.height = 10;
+    PathTraceSettings ps;
+    ps.samples = 2;
+    ps.threads = 1;
+    s.render.supersample = 2;
+    const LinearImage img = pathTrace(s, ps);
+    ASSERT_EQ(img.width, 12);
+    ASSERT_EQ(img.height, 10);
+    ps.threads = 3;
+    EXPECT_EQ(pathTrace(s, ps).rgb, img.rgb);
+    Scene big = s;
+    big.render.supersample = 1;
+    big.image.width = 24;
+    big.image.height = 20;
+    const LinearImage samples = pathTrace(big, ps);
+    for (int y = 0; y < 10; ++y)
+        for (int x = 0; x < 12; ++x)
+            for (int c = 0; c < 3; ++c) {
+                const double mean = (samples.pixel(2 * x, 2 * y)[c] + samples.pixel(2 * x + 1, 2 * y)[c] +
+                                     samples.pixel(2 * x, 2 * y + 1)[c] + samples.pixel(2 * x + 1, 2 * y + 1)[c]) / 4.0;
+                ASSERT_NEAR(img.pixel(x, y)[c], mean, 1e-5 + 1e-5 * mean) << x << "," << y;
+            }
+}
+
 }  // namespace
 }  // namespace shadelab

@@ -1,6 +1,7 @@
 // Whole-image invariants and hand-computed pixels of the CPU renderer.
 #include <gtest/gtest.h>
 
+#include <shadelab/backend.h>
 #include <shadelab/render.h>
 #include <shadelab/shapes.h>
 
@@ -291,4 +292,96 @@ TEST(Render, EveryShadingModeWithEveryReflectionModel) {
             for (const auto& other : images) EXPECT_NE(img.rgb, other) << toString(mode) << " × " << toString(model);
             images.push_back(img.rgb);
         }
+}
+
+namespace {
+
+// A lit sphere over a plane, with edges of every kind in a small image, for the supersample tests.
+Scene supersampleScene(int k) {
+    Scene s;
+    s.image = {41, 29, Rgb(0.1f, 0.2f, 0.3f)};
+    s.camera.eye = {0.3f, 1.2f, 4.0f};
+    PointLight p;
+    p.position = {2.0f, 3.0f, 2.0f};
+    p.color.id = p.color.is = Rgb(1.0f);
+    s.lights = {p};
+    Object sphere = object(makeSphere(0.8f, 24, 12), *findMaterialPreset("red_plastic"));
+    Object ground = object(makePlane(6.0f, 2));
+    ground.transform.translate = {0.0f, -0.8f, 0.0f};
+    ground.shading = ShadingMode::Flat;
+    s.objects = {sphere, ground};
+    s.render.supersample = k;
+    return s;
+}
+
+}  // namespace
+
+TEST(Supersample, IsTheRoundedMeanOfTheSamplesImage) {
+    // Each pixel the mean of its k × k samples of the render at k× the size with one sample a
+    // pixel, (Σ + ⌊k²/2⌋) / k², colour and normals alike; 1 is the plain render.
+    for (const Output output : {Output::Color, Output::Normals})
+        for (int k : {1, 2, 3}) {
+            RenderOptions o;
+            o.output = output;
+            const Scene s = supersampleScene(k);
+            const Image img = renderCpu(s, o);
+            ASSERT_EQ(img.width, 41);
+            ASSERT_EQ(img.height, 29);
+            Scene big = supersampleScene(1);
+            big.image.width *= k;
+            big.image.height *= k;
+            Image samples;
+            CpuRenderer(o).render(big, samples);
+            for (int y = 0; y < 29; ++y)
+                for (int x = 0; x < 41; ++x)
+                    for (int c = 0; c < 3; ++c) {
+                        int sum = 0;
+                        for (int j = 0; j < k; ++j)
+                            for (int i = 0; i < k; ++i) sum += samples.pixel(k * x + i, k * y + j)[c];
+                        ASSERT_EQ(img.pixel(x, y)[c], (sum + k * k / 2) / (k * k)) << "k " << k << " at " << x << "," << y;
+                    }
+        }
+}
+
+TEST(Supersample, TheSameBytesForAnyThreadCount) {
+    for (int k : {2, 3, 4}) {
+        const Scene s = supersampleScene(k);
+        const Image ref = renderCpu(s, {1});
+        for (int threads : {2, 3, 7}) EXPECT_EQ(renderCpu(s, {threads}).rgb, ref.rgb) << "k " << k << ", threads " << threads;
+        // Through the Renderer interface too, a frame after a frame.
+        const auto r = makeRenderer("cpu", {5});
+        Image img;
+        r->render(s, img);
+        r->render(s, img);
+        EXPECT_EQ(img.rgb, ref.rgb) << "k " << k;
+    }
+}
+
+TEST(Supersample, IdsAreTheCentreSamplesIds) {
+    // Pixel (x, y)'s ids are those of sample (k·x + ⌊k/2⌋, k·y + ⌊k/2⌋) of the samples' image.
+    for (int k : {2, 3}) {
+        IdBuffers ids, bigIds;
+        RenderOptions o;
+        o.ids = &ids;
+        renderCpu(supersampleScene(k), o);
+        Scene big = supersampleScene(1);
+        big.image.width *= k;
+        big.image.height *= k;
+        RenderOptions ob;
+        ob.ids = &bigIds;
+        renderCpu(big, ob);
+        ASSERT_EQ(ids.object.size(), 41u * 29u);
+        bool sphere = false, ground = false, none = false;
+        for (int y = 0; y < 29; ++y)
+            for (int x = 0; x < 41; ++x) {
+                const std::size_t at = static_cast<std::size_t>(y) * 41 + x;
+                const std::size_t from = static_cast<std::size_t>(k * y + k / 2) * (41 * k) + static_cast<std::size_t>(k * x + k / 2);
+                ASSERT_EQ(ids.object[at], bigIds.object[from]) << k << ": " << x << "," << y;
+                ASSERT_EQ(ids.face[at], bigIds.face[from]) << k << ": " << x << "," << y;
+                sphere |= ids.object[at] == 0;
+                ground |= ids.object[at] == 1;
+                none |= ids.object[at] == IdBuffers::kNone;
+            }
+        EXPECT_TRUE(sphere && ground && none);  // the test sees all three
+    }
 }
