@@ -70,12 +70,18 @@ if(TARGET shadelab AND TARGET shadelab_gallery)
     # The gallery is rendered once per test run (the fixture Gallery.Render), and every gallery test
     # reads it: one render of the figures (a path-traced panel among them), not one per test.
     set(gallery_dir ${CMAKE_CURRENT_BINARY_DIR}/gallery-fixture)
-    add_test(NAME Gallery.Render COMMAND shadelab gallery -o ${gallery_dir} --scenes ${PROJECT_SOURCE_DIR}/scenes/gallery)
+    add_test(NAME Gallery.Render COMMAND shadelab gallery -o ${gallery_dir} --scenes ${PROJECT_SOURCE_DIR}/scenes/gallery --panels)
     set_tests_properties(Gallery.Render PROPERTIES LABELS gallery FIXTURES_SETUP gallery_render)
     set(SHADELAB_TEST_PROPERTIES_gallery_tests FIXTURES_REQUIRED gallery_render ENVIRONMENT SHADELAB_GALLERY_DIR=${gallery_dir})
     shadelab_test(gallery_tests gallery
         gallery/gallery_test.cpp)
     target_link_libraries(gallery_tests PRIVATE shadelab::gallery PkgConfig::STB PkgConfig::PANGOCAIRO)  # the canvas, for the glyph test
+    # Every panel's reproduce-it command, run as printed (two at a time), writes the panel's bytes.
+    find_package(Python3 REQUIRED COMPONENTS Interpreter)
+    add_test(NAME Gallery.PanelCommandsReproduceThePanels
+             COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/gallery/panel_commands.py ${gallery_dir})
+    set_tests_properties(Gallery.PanelCommandsReproduceThePanels PROPERTIES LABELS gallery FIXTURES_REQUIRED gallery_render
+                         PROCESSORS 2 TIMEOUT 300)
     # index.html in headless Chromium: every image decodes (skips without Chromium unless
     # SHADELAB_REQUIRE_BROWSER is set; .ci/run installs Chromium and sets it).
     add_test(NAME Gallery.BrowserDecodesEveryImage

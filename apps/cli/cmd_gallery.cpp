@@ -44,6 +44,9 @@ Command addGallery(CLI::App& app) {
                        "and the text reads on a projector (labels 30 px)"));
     cmd->add_option("--label-size", o->labelSize, tr("Panel label size in pixels (default 12, or 30 on a slide); the heading scales with it"))
         ->check(rangeCheck(6, 200));
+    cmd->add_flag("--panels", o->panels,
+                  tr("Also write each panel as rendered, before its label and overlays, to DIR/panels/figNN-a.png\n"
+                     "(named in gallery.json with the command that renders exactly those bytes)"));
     cmd->add_option("--threads", o->threads, tr("Worker threads for the CPU renderer (0: one per core)"))->check(rangeCheck(0, 1024));
     auto noWarnings = std::make_shared<bool>(false), warningsAsErrors = std::make_shared<bool>(false);
     cmd->add_flag("--no-warnings", *noWarnings, tr("Do not look for plausible mistakes in the panels' scenes (see `shadelab check --help`)"));
@@ -73,6 +76,7 @@ Command addGallery(CLI::App& app) {
                         throw InputError(trf("--slide {}: a slide is at least 320x240 pixels", *slide));
                     o->commandArgs += " --slide " + *slide;
                 }
+                if (o->panels) o->commandArgs += " --panels";
                 if (o->labelSize > 0) o->commandArgs += fmt::format(" --label-size {}", o->labelSize);
                 // --language draws that language alone (and the page's commands say so); without
                 // it, English and, where the manifest has Korean, Korean.

@@ -31,6 +31,10 @@ struct GalleryOptions {
     /// panels scaled to fill it and the text sized for a projector. 0 × 0: the manifest's panel
     /// size, as for a page.
     int slideWidth = 0, slideHeight = 0;
+    /// Also write each rendered panel as it was rendered, before labels and overlays, to
+    /// panels/<stem>-<a, b, …>.png (gallery.json's "panel_renders": each panel's "file"): the bytes
+    /// its "command" reproduces.
+    bool panels = false;
     /// The options of this run that the page's reproduce-it commands repeat, each with a
     /// leading space (" --scenes lecture7 --slide 16:9"); empty for the chapter's gallery.
     std::string commandArgs;

@@ -80,6 +80,9 @@ const std::string& inLanguage(const std::string& en, const std::string& ko, Lang
 
 std::string quoteArg(const std::string& s) { return detail::shellQuote(s); }
 
+// A panel's letter in its file name: a, b, … z, then p26, p27, ….
+std::string panelLetter(std::size_t i) { return i < 26 ? std::string(1, static_cast<char>('a' + i)) : fmt::format("p{}", i); }
+
 bool isNumbered(const std::vector<std::string>& numbers) {
     return std::all_of(numbers.begin(), numbers.end(), isChapterNumber);
 }
@@ -559,6 +562,19 @@ public:
                 count = n;
                 labels = drawn;
             }
+            // Each panel as rendered, with the command that renders the same bytes.
+            json renders = json::array();
+            for (std::size_t i = 0; i < rendered.cells.size(); ++i) {
+                json pr = {{"index", i}, {"label", f.panels[i].label}, {"command", rendered.cells[i].command}};
+                if (o_.panels) {
+                    const std::string file = fmt::format("panels/{}-{}.png", stem, panelLetter(i));
+                    fs::create_directories(fs::path(o_.outDir) / "panels");
+                    writeImage(file, rendered.cells[i].clean, result);
+                    pr["file"] = file;
+                }
+                renders.push_back(pr);
+            }
+            entry["panel_renders"] = renders;
             json images = json::object();
             for (std::size_t k = 0; k < languages_.size(); ++k) {
                 i18n::LanguageScope scope(languages_[k]);
