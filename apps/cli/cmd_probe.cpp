@@ -131,9 +131,20 @@ void printEvaluation(const ProbeResult& r, const Evaluation& e, Rgb clamped, con
 }
 
 void printHuman(const ProbeResult& r, bool brief) {
-    fmt::print("{}", trf("pixel ({}, {}): ", r.x, r.y));
+    // Supersampled: the terms are the centre sample's, and so is this 8-bit value; the pixel's
+    // (their mean) comes last.
+    const std::array<std::uint8_t, 3>& b8 = r.supersample ? r.supersample->sample : r.rgb8;
+    if (r.supersample)
+        fmt::print("{}", trf("pixel ({}, {}), its sample ({}, {}) of {}: ", r.x, r.y, r.supersample->sampleX, r.supersample->sampleY,
+                             r.supersample->k * r.supersample->k));
+    else
+        fmt::print("{}", trf("pixel ({}, {}): ", r.x, r.y));
+    auto supersampled = [&] {
+        if (r.supersample) fmt::print("{}\n", trf("supersampled: {}", describe(*r.supersample, r.rgb8)));
+    };
     if (!r.hit) {
-        fmt::print("{}\n", trf("no surface; background {} → 8-bit ({}, {}, {})", v3(r.background), r.rgb8[0], r.rgb8[1], r.rgb8[2]));
+        fmt::print("{}\n", trf("no surface; background {} → 8-bit ({}, {}, {})", v3(r.background), b8[0], b8[1], b8[2]));
+        supersampled();
         return;
     }
     const std::string shape = shapeDisplayName(r.shape), material = materialShown(r.material);
@@ -187,9 +198,10 @@ void printHuman(const ProbeResult& r, bool brief) {
         fmt::print("{}\n", trf("  diffuse (Σ f_att·f_spot·Kd·Id·max(N·L, 0)) = {}", v3(r.texture->diffuse)));
         fmt::print("{}\n", trf("  rest + texel × diffuse = {}", v3(r.color)));
     }
-    fmt::print("{}\n", r.srgb ? trf("8-bit (sRGB-encoded): ({}, {}, {})", r.rgb8[0], r.rgb8[1], r.rgb8[2])
-                              : trf("8-bit: ({}, {}, {})", r.rgb8[0], r.rgb8[1], r.rgb8[2]));
+    fmt::print("{}\n", r.srgb ? trf("8-bit (sRGB-encoded): ({}, {}, {})", b8[0], b8[1], b8[2])
+                              : trf("8-bit: ({}, {}, {})", b8[0], b8[1], b8[2]));
     fmt::print("{}\n", trf("why: {}", describe(dominantTerm(r))));
+    supersampled();
 }
 
 }  // namespace
@@ -197,7 +209,9 @@ void printHuman(const ProbeResult& r, bool brief) {
 Command addProbe(CLI::App& app) {
     auto* cmd = app.add_subcommand("probe", tr("Explain one pixel: the illumination equation, term by term"));
     cmd->footer(tr("Runs the CPU renderer's own pipeline for one pixel and prints every term of eq. 10.7 that\n"
-                   "made its colour; the 8-bit value is what `shadelab render` writes there.\n"
+                   "made its colour; the 8-bit value is what `shadelab render` writes there. In a supersampled\n"
+                   "scene (render.supersample K) it explains the sample nearest the pixel centre, and says the\n"
+                   "pixel is the mean of K² samples, with their smallest and largest value per channel.\n"
                    "Examples:\n"
                    "  shadelab probe scenes/shading.json --pixel 450,130\n"
                    "  shadelab probe scenes/shading.json --pixel 450,130 --brief\n"

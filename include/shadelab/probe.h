@@ -49,6 +49,15 @@ struct ProbeTexture {
     Rgb rest{0.0f}, diffuse{0.0f};
 };
 
+/// A supersampled scene's pixel (render.supersample k > 1): the mean of k × k samples, of which
+/// the probe explains the one nearest the pixel centre (supersample.h's centreSample).
+struct ProbeSupersample {
+    int k = 1;
+    int sampleX = 0, sampleY = 0;  ///< the explained sample in the samples' image (k·width × k·height)
+    std::array<std::uint8_t, 3> sample{};    ///< its 8-bit value: what the terms above add up to
+    std::array<std::uint8_t, 3> min{}, max{};  ///< the k² samples' smallest and largest value, per channel
+};
+
 struct ProbeResult {
     int x = 0, y = 0;
     bool hit = false;
@@ -77,7 +86,10 @@ struct ProbeResult {
 
     Rgb color{0.0f};    ///< the unclamped value (Gouraud: Σ weightᵢ·clamp(vertex colourᵢ))
     Rgb clamped{0.0f};  ///< clamped to [0, 1]
-    std::array<std::uint8_t, 3> rgb8{};  ///< what `render` writes at the pixel
+    std::array<std::uint8_t, 3> rgb8{};  ///< what `render` writes at the pixel (supersampled: the samples' mean)
+    /// render.supersample k > 1: the terms, color and clamped are the centre sample's; rgb8 is the
+    /// box-filtered mean of the pixel's k² samples, rendered for the probe.
+    std::optional<ProbeSupersample> supersample;
 };
 
 /// Probes pixel (x, y) of the scene (row 0 at the top) with the arithmetic of `simd` (as

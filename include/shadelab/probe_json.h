@@ -2,6 +2,8 @@
 // docs/probe.schema.json (described in docs/probe.md).
 #pragma once
 
+#include <array>
+#include <cstdint>
 #include <string>
 
 #include <nlohmann/json.hpp>
@@ -17,5 +19,8 @@ nlohmann::ordered_json probeToJson(const ProbeResult& r);
 std::string describe(const LightWhy& why);
 /// "mostly the specular term of light 0 (71 % of I): (R·V)^n = 0.99"; "black: every term is 0".
 std::string describe(const DominantTerm& d);
+/// A supersampled pixel: the mean of its k² samples (`pixel`), their spread, and which sample the
+/// terms explain.
+std::string describe(const ProbeSupersample& s, const std::array<std::uint8_t, 3>& pixel);
 
 }  // namespace shadelab

@@ -83,6 +83,18 @@ J probeToJson(const ProbeResult& r) {
     j["pixel"] = {r.x, r.y};
     j["hit"] = r.hit;
     j["encoding"] = std::string(nameOf(r.srgb ? Encoding::Srgb : Encoding::Linear));
+    if (r.supersample) {
+        // The pixel is the mean of k² samples; what follows explains the one nearest its centre.
+        const ProbeSupersample& s = *r.supersample;
+        auto bytes = [](const std::array<std::uint8_t, 3>& b) { return J::array({b[0], b[1], b[2]}); };
+        j["supersample"] = {{"k", s.k},
+                            {"samples", s.k * s.k},
+                            {"sample", {s.sampleX, s.sampleY}},
+                            {"sample_rgb8", bytes(s.sample)},
+                            {"min", bytes(s.min)},
+                            {"max", bytes(s.max)},
+                            {"text", describe(s, r.rgb8)}};
+    }
     if (!r.hit) {
         j["background"] = vec(r.background);
         j["color"] = vec(r.color);

@@ -45,4 +45,12 @@ std::string describe(const DominantTerm& d) {
     return {};
 }
 
+std::string describe(const ProbeSupersample& s, const std::array<std::uint8_t, 3>& pixel) {
+    return trf("the pixel is the mean of {0} samples ({1} × {1}, render.supersample {1}): ({2}, {3}, {4}); the samples range from "
+               "({5}, {6}, {7}) to ({8}, {9}, {10}); the terms are those of the sample nearest the pixel centre, ({11}, {12}) of the "
+               "samples' image, whose 8-bit value is ({13}, {14}, {15})",
+               s.k * s.k, s.k, pixel[0], pixel[1], pixel[2], s.min[0], s.min[1], s.min[2], s.max[0], s.max[1], s.max[2], s.sampleX,
+               s.sampleY, s.sample[0], s.sample[1], s.sample[2]);
+}
+
 }  // namespace shadelab

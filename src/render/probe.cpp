@@ -1,6 +1,8 @@
 #include <shadelab/probe.h>
 
 #include <shadelab/error.h>
+#include <shadelab/render.h>
+#include <shadelab/supersample.h>
 
 #include <algorithm>
 #include <cmath>
@@ -21,14 +23,9 @@ Evaluation evaluate(const detail::FrameData& f, const detail::KernelTable& k, co
     return e;
 }
 
-}  // namespace
 
-ProbeResult probePixel(const Scene& scene, int x, int y, std::string_view simd) {
-    if (x < 0 || y < 0 || x >= scene.image.width || y >= scene.image.height)
-        throw InputError(fillFields(i18n::tr("--pixel {},{} is outside the {}×{} image (x in 0..{}, y in 0..{}, row 0 at the top)"),
-                                    {std::to_string(x), std::to_string(y), std::to_string(scene.image.width),
-                                     std::to_string(scene.image.height), std::to_string(scene.image.width - 1),
-                                     std::to_string(scene.image.height - 1)}));
+// One sample: pixel (x, y) of the scene as rendered with one sample a pixel.
+ProbeResult probeSample(const Scene& scene, int x, int y, std::string_view simd) {
     // The frame as the renderer builds it.
     const detail::KernelTable& k = detail::kernelsFor(simd);
     RenderOptions options;
@@ -150,6 +147,46 @@ ProbeResult probePixel(const Scene& scene, int x, int y, std::string_view simd) 
     for (const auto& e : r.evaluations) r.evaluationsClamped.push_back(saturate(e.sum));
     r.clamped = saturate(r.color);
     k.toBytes(&r.color[0], 1, f.srgb, r.rgb8.data());
+    return r;
+}
+
+}  // namespace
+
+ProbeResult probePixel(const Scene& scene, int x, int y, std::string_view simd) {
+    if (x < 0 || y < 0 || x >= scene.image.width || y >= scene.image.height)
+        throw InputError(fillFields(i18n::tr("--pixel {},{} is outside the {}×{} image (x in 0..{}, y in 0..{}, row 0 at the top)"),
+                                    {std::to_string(x), std::to_string(y), std::to_string(scene.image.width),
+                                     std::to_string(scene.image.height), std::to_string(scene.image.width - 1),
+                                     std::to_string(scene.image.height - 1)}));
+    const int n = scene.render.supersample;
+    if (n <= 1) return probeSample(scene, x, y, simd);
+    // Supersampled: the sample nearest the pixel centre explained, and the pixel's k² samples
+    // rendered (as renderCpu renders them) for their mean, which is the pixel, and their spread.
+    const Scene samples = samplesScene(scene);
+    const int c = centreSample(n);
+    ProbeResult r = probeSample(samples, n * x + c, n * y + c, simd);
+    RenderOptions options;
+    options.simd = std::string(simd);
+    CpuRenderer renderer(options);
+    Image img;
+    renderer.render(samples, img);
+    ProbeSupersample ss;
+    ss.k = n;
+    ss.sampleX = n * x + c;
+    ss.sampleY = n * y + c;
+    ss.sample = r.rgb8;
+    std::vector<std::uint8_t> block;
+    for (int ch = 0; ch < 3; ++ch) {
+        block.clear();
+        for (int j = 0; j < n; ++j)
+            for (int i = 0; i < n; ++i) block.push_back(img.pixel(n * x + i, n * y + j)[ch]);
+        ss.min[ch] = *std::min_element(block.begin(), block.end());
+        ss.max[ch] = *std::max_element(block.begin(), block.end());
+        r.rgb8[ch] = boxFilterValue(block.data(), static_cast<int>(block.size()), scene.render.encoding);
+    }
+    r.x = x;
+    r.y = y;
+    r.supersample = ss;
     return r;
 }
 

@@ -886,3 +886,40 @@ TEST_F(Cli, OutputNormalsIsTheCpuRenderersNormalView) {
     EXPECT_EQ(slurp(path("c.png")), slurp(path("d.png")));
     EXPECT_NE(slurp(path("c.png")), slurp(path("n.png")));
 }
+
+TEST_F(Cli, TheProbeOfASupersampledPixel) {
+    // The probe explains the sample nearest the pixel centre and says the pixel is their mean:
+    // its rgb8 is the supersampled render's pixel, its sample_rgb8 the pixel of a render with one
+    // sample a pixel at 3× the size, (3x + 1, 3y + 1).
+    const std::string scene = write("s.json", kGood);
+    ASSERT_EQ(run("render " + scene + " -o " + path("k3.png") + " --set render.supersample=3").code, 0);
+    ASSERT_EQ(run("render " + scene + " -o " + path("big.png") + " --width 96 --height 72").code, 0);
+    const shadelab::test::Png k3 = shadelab::test::loadPng(path("k3.png")), big = shadelab::test::loadPng(path("big.png"));
+    for (const auto& [x, y] : {std::pair{16, 12}, std::pair{9, 12}, std::pair{0, 0}}) {
+        const RunResult j = run("probe " + scene + " --pixel " + std::to_string(x) + "," + std::to_string(y) +
+                                " --json --set render.supersample=3");
+        ASSERT_EQ(j.code, 0) << j.out;
+        const nlohmann::json p = nlohmann::json::parse(j.out);
+        const nlohmann::json& ss = p.at("supersample");
+        EXPECT_EQ(ss.at("k"), 3);
+        EXPECT_EQ(ss.at("samples"), 9);
+        EXPECT_EQ(ss.at("sample"), nlohmann::json::array({3 * x + 1, 3 * y + 1}));
+        for (int c = 0; c < 3; ++c) {
+            EXPECT_EQ(p.at("rgb8")[c], k3.px(x, y)[c]) << x << "," << y;
+            EXPECT_EQ(ss.at("sample_rgb8")[c], big.px(3 * x + 1, 3 * y + 1)[c]) << x << "," << y;
+            int lo = 255, hi = 0;
+            for (int j2 = 0; j2 < 3; ++j2)
+                for (int i = 0; i < 3; ++i) {
+                    lo = std::min<int>(lo, big.px(3 * x + i, 3 * y + j2)[c]);
+                    hi = std::max<int>(hi, big.px(3 * x + i, 3 * y + j2)[c]);
+                }
+            EXPECT_EQ(ss.at("min")[c], lo);
+            EXPECT_EQ(ss.at("max")[c], hi);
+        }
+    }
+    const RunResult t = run("probe " + scene + " --pixel 9,12 --set render.supersample=3");
+    ASSERT_EQ(t.code, 0) << t.out;
+    EXPECT_THAT(t.out, HasSubstr("pixel (9, 12), its sample (28, 37) of 9:"));
+    EXPECT_THAT(t.out, HasSubstr("supersampled: the pixel is the mean of 9 samples (3 × 3, render.supersample 3)"));
+}
+
