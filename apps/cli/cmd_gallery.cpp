@@ -48,6 +48,9 @@ Command addGallery(CLI::App& app) {
         ->check(rangeCheck(6, 200));
     cmd->add_flag("--no-title", [o](std::int64_t) { o->title = false; },
                   tr("Leave the heading (figure number and title) out of the images, for slides with a title of their own"));
+    cmd->add_flag("--panels", o->panels,
+                  tr("Also write each panel as rendered, before its label and overlays, to DIR/panels/figNN-a.png\n"
+                     "(named in gallery.json with the command that renders exactly those bytes)"));
     cmd->add_option("--threads", o->threads, tr("Worker threads for the CPU renderer (0: one per core)"))->check(rangeCheck(0, 1024));
     auto noWarnings = std::make_shared<bool>(false), warningsAsErrors = std::make_shared<bool>(false);
     cmd->add_flag("--no-warnings", *noWarnings, tr("Do not look for plausible mistakes in the panels' scenes (see `shadelab check --help`)"));
@@ -77,6 +80,7 @@ Command addGallery(CLI::App& app) {
                         throw InputError(trf("--slide {}: a slide is at least 320x240 pixels", *slide));
                     o->commandArgs += " --slide " + *slide;
                 }
+                if (o->panels) o->commandArgs += " --panels";
                 if (o->labelSize > 0) o->commandArgs += fmt::format(" --label-size {}", o->labelSize);
                 if (!o->title) o->commandArgs += " --no-title";
                 // --language draws that language alone (and the page's commands say so); without
