@@ -375,7 +375,10 @@ Manifest readManifest(const std::string& path) {
                 ps.where = r.located(pwhere);
                 ps.path = pwhere;
                 ps.clips = r.str(p, "clips", pwhere, false);
-                ps.supersample = r.integer(p, "supersample", pwhere, 1, 1, 4);
+                // Anti-aliased unless the manifest says otherwise: 3 × 3 samples a pixel. A path-traced
+                // panel's paths already spread over each pixel, and a normals panel shows each pixel's
+                // normal exactly (a mean of normals' colours is no normal's).
+                ps.supersample = r.integer(p, "supersample", pwhere, ps.pathtrace || ps.normals ? 1 : 3, 1, 4);
                 if (p.contains("clips") && ps.clips.empty()) r.fail(join(pwhere, "clips"), "say why this panel may clip");
                 ps.unlit = r.str(p, "unlit", pwhere, false);
                 if (p.contains("unlit") && ps.unlit.empty())

@@ -20,7 +20,7 @@ struct PanelSpec {
     int samples = 64;
     std::string clips;  ///< why this panel may clip (the exposure rule's exception); empty: it may not
     std::string unlit;  ///< why objects no light reaches are the panel's point (no such warning); empty: warn
-    int supersample = 1;  ///< rendered at this many times the panel size and box-filtered down (hard edges)
+    int supersample = 3;  ///< the scene's render.supersample: N × N samples a pixel (default 3; 1 when path-traced or normals)
     std::string where;    ///< "figures.json:LINE:COLUMN" of the panel, for messages about it
     std::string path;     ///< its key path, "figures.3.panels.1"
 };

@@ -88,7 +88,7 @@ void addProfile(const json& plot, FigureContext& fc) {
     if (!panel.marked) {  // the row, marked on the panel once (the figure's plots may share it)
         Canvas marked(W, H, kPaper);
         marked.image(panel.image, 0, 0);
-        marked.line(x0, row + 0.5, x1, row + 0.5, Rgb(0.95f, 0.2f, 0.2f), 1.0);
+        marked.line(x0, row + 0.5, x1, row + 0.5, Rgb(0.95f, 0.2f, 0.2f), 2.5);  // wide enough to see on a projector
         panel.take(marked);
         panel.marked = true;
         panel.marks.push_back("row");
