@@ -293,15 +293,16 @@ void diffuseCosine(Canvas& c, int W, int H) {
         for (int i = 0; i <= 4; ++i) {
             const double t = -0.5 + i / 4.0;
             const Vec2 qs(static_cast<float>(cx + t * foot), static_cast<float>(sy));
-            const Vec2 from = qs + Ld * static_cast<float>(H * 0.45);
+            const Vec2 from = qs + Ld * static_cast<float>(H * 0.42);
             c.arrow(from.x, from.y, qs.x, qs.y - 3, kLight, 1.4);
         }
-        vec(c, P, fromUp(0), H * 0.5, kVecN, "N", 2.0);
+        // Short enough that N's name stays clear of the equations at the top.
+        vec(c, P, fromUp(0), H * 0.44, kVecN, "N", 2.0);
         if (k == 1) {
-            vec(c, P, Ld, H * 0.5, kVecL, "L", 2.0);
+            vec(c, P, Ld, H * 0.44, kVecL, "L", 2.0);
             angle(c, P, -th, 0, H * 0.22, kInk, "θ");
         } else {  // L = N: towards the light, straight up
-            label(c, "<b>L</b> = <b>N</b>", cx + 8, sy - H * 0.5 + 18, 14, kVecL, Align::Left, 60);
+            label(c, "<b>L</b> = <b>N</b>", cx + foot / 2 + 10, sy - H * 0.3, 14, kVecL, Align::Left, 60);  // beside the beam
         }
         label(c, k == 0 ? txt(tr("θ = 0: the whole beam on a width w")) + "\ncos 0 = 1" : txt(tr("θ = 60°: spread over w / cos θ = 2w")) + "\n" + txt(tr("half as bright: cos 60° = 0.5")),
               cx, sy + 10, 11, kInk, Align::Center, W * 0.42);
