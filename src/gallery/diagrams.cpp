@@ -455,7 +455,7 @@ ScanTriangle scanTriangle(int W, int H) {
 void scanline(Canvas& c, const ScanTriangle& t, int W) {
     const Vec2 a = t.a(), b = t.b();
     c.dashed(4, t.ys, W * 0.46, t.ys, kInk, 1.0, 4);
-    label(c, "ys", W * 0.46 + 2, t.ys - 8, 11, kMuted, Align::Left, 30);
+    label(c, "ys", 6, t.ys - 18, 11, kMuted, Align::Left, 30);  // at the left end: the right one meets the edge vectors
     for (Vec2 q : {a, b}) c.circle(q.x, q.y, 3.5, kInk, true);
 }
 
