@@ -597,13 +597,21 @@ void emitters(const json& /*plot*/, FigureContext& fc) {
                     }
                 }
             } else if (const auto* dl = std::get_if<DirectionalLight>(&light)) {
-                // Parallel rays through points above the scene's centre.
+                // Parallel rays: the direction as seen above the scene's centre, drawn as a row of
+                // parallel arrows side by side across the panel (offset across the direction on
+                // screen, so that they read as a beam and not as one chain).
                 const Vec3 d = glm::normalize(dl->direction);
-                const Vec3 side = glm::normalize(glm::cross(d, glm::abs(d.y) < 0.9f ? Vec3(0, 1, 0) : Vec3(1, 0, 0)));
-                for (int k = -2; k <= 2; ++k) {
-                    const Vec3 end = s.camera.target + side * (0.9f * float(k)) + Vec3(0, 0.3f, 0);
-                    Vec2 a, b;
-                    if (view.project(end - d * 1.4f, a) && view.project(end - d * 0.35f, b)) cv.arrow(a.x, a.y, b.x, b.y, edge, 1.6);
+                const Vec3 end = s.camera.target + Vec3(0, 0.3f, 0);
+                Vec2 a, b;
+                if (view.project(end - d * 1.4f, a) && view.project(end - d * 0.35f, b) && glm::length(b - a) > 1.0f) {
+                    const Vec2 along = glm::normalize(b - a), across(-along.y, along.x);
+                    const float len = std::min(glm::length(b - a), float(H) * 0.26f), gap = float(W) * 0.1f;
+                    const Vec2 tip0(float(W) * 0.4f, float(H) * 0.42f);
+                    for (int k = -2; k <= 2; ++k) {
+                        const Vec2 tip = tip0 + across * (gap * float(k));
+                        const Vec2 tail = tip - along * len;
+                        cv.arrow(tail.x, tail.y, tip.x, tip.y, edge, 1.6);
+                    }
                 }
             } else if (const auto* al = std::get_if<AreaLight>(&light)) {
                 const Vec3 c0 = al->position - 0.5f * al->edgeU - 0.5f * al->edgeV;
