@@ -455,7 +455,9 @@ public:
         const int width = slide ? o_.slideWidth : 2 * l.margin + gridW;
         const std::string head = heading(numbers, f, width - 2 * l.margin), caption = captionOf(numbers, f);
         const int top = cellsTop(numbers, f, width);
-        const bool numberUnder = isNumbered(numbers) && !(slide && f.numbers.size() == 1 && o_.title);
+        // Each cell's number under it where the image has several, or no heading to say it: an
+        // image of one number says it once, in its heading.
+        const bool numberUnder = isNumbered(numbers) && (numbers.size() > 1 || !o_.title);
         // Each row as tall as its tallest label needs: a label that wraps, or a line of Korean.
         std::vector<int> room(static_cast<std::size_t>(rows), 0);
         std::vector<double> labelsH(static_cast<std::size_t>(rows), 0);

@@ -514,7 +514,7 @@ TEST_F(Gallery, EachImageSpeaksOneLanguage) {
         }
     }
     EXPECT_GT(checked, 1000);
-    EXPECT_GT(korean, 300);
+    EXPECT_GT(korean, 250);
     // The Korean headings in the chapter's style: "그림 10-29   약화함수 a = b = 0, c = 1".
     const json& single = figure("10-29")["images"]["ko"]["singles"][0];
     EXPECT_EQ(single["texts"][0], "그림 10-29   약화함수 a = b = 0, c = 1");
@@ -1027,7 +1027,7 @@ TEST_F(Gallery, LabelsReadOnAProjector) {
             }
         }
     EXPECT_GT(labels, 200);
-    EXPECT_GT(numbers, 150);
+    EXPECT_GT(numbers, 60);  // under the cells of the images of several numbers
 }
 
 TEST_F(Gallery, NoTextTouchesTheImageEdge) {
@@ -1092,7 +1092,7 @@ TEST(GalleryLanguages, NoTitleLeavesTheHeadingOut) {
     const fs::path dir = freshDir("shadelab_gallery_no_title");
     GalleryOptions o;
     o.sceneDir = std::string(SHADELAB_SOURCE_DIR) + "/scenes/gallery";
-    o.only = {"10-42"};
+    o.only = {"10-39"};  // a group: its cells have their numbers under them either way
     o.outDir = (dir / "with").string();
     makeGallery(o);
     o.title = false;
@@ -1107,9 +1107,15 @@ TEST(GalleryLanguages, NoTitleLeavesTheHeadingOut) {
         const Loaded png = load(dir / "without" / without["file"].get<std::string>());
         EXPECT_EQ(inkRows(png, 0, 0, png.w, png.h, 250).first, cellTop - 1) << language;
         const std::string heading = with["texts"][0];
-        EXPECT_NE(heading.find("10-42"), std::string::npos);
+        EXPECT_NE(heading.find("10-39"), std::string::npos);
         for (const auto& t : without["texts"]) EXPECT_NE(t.get<std::string>(), heading);
         EXPECT_EQ(without["texts"][0], without["panels"][0]["label"]);
+        // One number's image says its number in its heading alone; without the heading, under
+        // each cell.
+        const json single = json::parse(readFile(dir / "with" / "gallery.json"))["figures"][0]["images"][language]["singles"][0];
+        const json bare = json::parse(readFile(dir / "without" / "gallery.json"))["figures"][0]["images"][language]["singles"][0];
+        EXPECT_FALSE(single["panels"][0].contains("number_at"));
+        EXPECT_TRUE(bare["panels"][0].contains("number_at"));
     }
     fs::remove_all(dir);
 }
