@@ -95,9 +95,7 @@ Command addRender(CLI::App& app) {
         ->check(memberCheck({"color", "normals"}));
     return {cmd, [opts, out, pfm, output] {
                 const bool normals = *output == "normals";
-                if (normals && opts->backend != "cpu")
-                    throw InputError(trf("--output normals: backend '{}' draws the lit colour only; the normals view is the CPU "
-                                         "renderer's (use --backend cpu)", opts->backend));
+                checkOutput(opts->backend, normals ? Output::Normals : Output::Color);  // before the path tracer's own path
                 if (opts->backend == "pathtrace") return renderPathTraced(*opts, *out, *pfm);
                 if (!pfm->empty() || endsWith(*out, ".pfm"))
                     throw InputError(tr("a .pfm image is the path tracer's linear radiance: use it with --backend pathtrace"));

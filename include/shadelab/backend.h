@@ -59,6 +59,9 @@ private:
 /// "cpu", "gl", "gl-fixed" or "pathtrace" (pathtrace.h; RenderOptions' samples, maxDepth, seed). A GL backend creates its context here: GlUnavailable (an
 /// IoError, exit 1) if there is none, saying what was tried.
 std::unique_ptr<Renderer> makeRenderer(std::string_view backend, const RenderOptions& options);
+/// Throws InputError where `backend` cannot draw `output`: the normals view is the CPU
+/// renderer's alone (makeRenderer checks it; the CLI's own path-traced render too).
+void checkOutput(std::string_view backend, Output output);
 
 /// Whether this build has the GL backends at all.
 bool glBackendsBuilt();

@@ -16,7 +16,6 @@
 
 #include <shadelab/backend.h>
 #include <shadelab/error.h>
-#include <shadelab/pathtrace.h>
 #include <shadelab/png.h>
 #include <shadelab/scene_check.h>
 #include <shadelab/scene_json.h>
@@ -172,17 +171,14 @@ public:
                             inLanguage(p.label, p.labelKo, i18n::language()), p.where));
             }
         }
-        if (p.normals) {
+        // The renderers `shadelab render` uses for the printed command: the normals view on the
+        // CPU, the path tracer with the panel's paths (default seed and depth), else --backend's.
+        if (p.normals || p.pathtrace) {
             RenderOptions ro;
             ro.threads = o_.threads;
-            ro.output = Output::Normals;
-            return renderCpu(scene, ro);  // the normals view is the CPU reference's
-        }
-        if (p.pathtrace) {
-            PathTraceSettings ps;
-            ps.samples = p.samples;
-            ps.threads = o_.threads;
-            return encodeImage(pathTrace(scene, ps), scene.render.encoding);
+            ro.output = p.normals ? Output::Normals : Output::Color;
+            ro.samples = p.samples;
+            return makeRenderer(p.pathtrace ? "pathtrace" : "cpu", ro)->render(scene);
         }
         return renderer_->render(scene);
     }

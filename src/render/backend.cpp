@@ -89,10 +89,14 @@ bool glBackendsBuilt() { return false; }
 GlInfo probeGl() { return {false, "", "", "", "this build has no OpenGL backends (built without libepoxy)"}; }
 #endif
 
-std::unique_ptr<Renderer> makeRenderer(std::string_view backend, const RenderOptions& options) {
-    if (options.output == Output::Normals && (backend == "gl" || backend == "gl-fixed" || backend == "pathtrace"))
+void checkOutput(std::string_view backend, Output output) {
+    if (output == Output::Normals && backend != "cpu")
         throw InputError(trf("--output normals: backend '{}' draws the lit colour only; the normals view is the CPU renderer's "
                              "(use --backend cpu)", backend));
+}
+
+std::unique_ptr<Renderer> makeRenderer(std::string_view backend, const RenderOptions& options) {
+    if (backend == "cpu" || backend == "gl" || backend == "gl-fixed" || backend == "pathtrace") checkOutput(backend, options.output);
     if (backend == "cpu") return std::make_unique<CpuBackend>(options);
     if (backend == "pathtrace") return std::make_unique<PathTraceBackend>(options);
 #ifdef SHADELAB_WITH_GL
