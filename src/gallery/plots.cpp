@@ -449,8 +449,8 @@ void matrices(const json& plot, FigureContext& fc) {
     std::string lt = fmt::format("<b>{}</b>\n<tt>       Ia     Id     Is\n", escapeMarkup(tr("light parameters (light 0)")));
     for (int ch = 0; ch < 3; ++ch) lt += fmt::format("{}  {:6.3g} {:6.3g} {:6.3g}\n", "RGB"[ch], lc.ia[ch], lc.id[ch], lc.is[ch]);
     lt += "</tt>";
-    cv.text(mat, 14, 12, W - 28, 13, kInk);
-    cv.text(lt, 14, H / 2.0 + 6, W - 28, 13, kInk);
+    cv.text(mat, 14, 12, W - 28, 15, kInk);
+    cv.text(lt, 14, H / 2.0 + 10, W - 28, 15, kInk);
     cv.line(8, H / 2.0, W - 8, H / 2.0, Rgb(0.8f), 1.0);
     c.take(cv);
     fc.cells.push_back(std::move(c));
@@ -484,7 +484,14 @@ void glCalls(const json& plot, FigureContext& fc) {
         "glEnable(GL_LIGHTING); glEnable(GL_LIGHT0);</tt>",
         escapeMarkup(tr("light: Ia, Id, Is")), l4(0), l4(1), l4(2), escapeMarkup(tr("material: Ka, Kd, Ks, n")), v4(m.ka), v4(m.kd),
         v4(m.ks), m.shininess);
-    cv.text(code, 8, 8, W - 12, 11, kInk);
+    // As large as the cell holds without a call wrapping: the code is what the figure teaches.
+    double size = 15;
+    auto fits = [&](double sz) {
+        const double h = cv.textHeight(code, W - 16, sz);
+        return h <= fc.drawH() - 16 && h <= cv.textHeight(code, 1e6, sz);
+    };
+    while (size > 10 && !fits(size)) size -= 0.5;
+    cv.text(code, 8, 8, W - 16, size, kInk);
     c.take(cv);
     fc.cells.push_back(std::move(c));
 }
