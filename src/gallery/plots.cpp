@@ -532,14 +532,14 @@ void channels(const json& plot, FigureContext& fc) {
                 for (int x = 1; x + 1 < W; ++x)
                     if (object(x, y) && (!object(x - 1, y) || !object(x + 1, y) || !object(x, y - 1) || !object(x, y + 1))) {
                         std::uint8_t* q = img.pixel(x, y);
-                        q[0] = q[1] = q[2] = 110;
+                        q[0] = q[1] = q[2] = 150;
                     }
             Canvas cv = fc.canvas(Rgb(0.0f));
             cv.image(img, 0, 0);
             const char* why = ch == 0 ? tr("R = 0 everywhere: the light has no red")
                               : ch == 1 ? tr("G = 0 everywhere: the light has no green")
                                         : tr("B = 0 everywhere: the light has no blue");
-            cv.text(escapeMarkup(why), 6, fc.drawH() - 22, fc.drawW() - 12, 11, Rgb(0.85f), Align::Center);
+            cv.text(escapeMarkup(why), 6, fc.drawH() - 26, fc.drawW() - 12, 14, Rgb(0.9f), Align::Center);
             c.take(cv);
             c.alt = trf("the {} channel: zero everywhere, the objects' outlines drawn in grey", name[ch]);
         } else {
