@@ -486,7 +486,9 @@ public:
             const int col = static_cast<int>(i) % columns, row = static_cast<int>(i) / columns;
             if (i > 0 && col == 0) rowY += H + room[static_cast<std::size_t>(row - 1)] + l.gap / 2;
             Cell& c = cells[i];
-            c.x = x0 + col * (W + l.gap);
+            // A short last row is centred under the full ones (a lone cell at the left looks left over).
+            const int inRow = std::min<int>(columns, static_cast<int>(cells.size()) - row * columns);
+            c.x = x0 + (columns - inRow) * (W + l.gap) / 2 + col * (W + l.gap);
             c.y = rowY;
             cv.image(c.image, c.x, c.y);
             cv.rect(c.x - 0.5, c.y - 0.5, W + 1, H + 1, Rgb(0.8f), false);
