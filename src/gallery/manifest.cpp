@@ -249,6 +249,13 @@ void readPlot(const Reader& r, const json& p, const std::string& path, std::size
     } else if (kind == "emitters") {
         r.onlyKeys(p, path, {"kind", "figure", "label", "label_ko"});
         if (panels == 0) r.fail(path, "\"emitters\" draws the lights on the rendered panels, and this figure has none");
+    } else if (kind == "inset") {
+        r.onlyKeys(p, path, {"kind", "figure", "label", "label_ko", "at", "size", "zoom"});
+        if (!p.contains("at")) r.fail(path, "missing \"at\": [x, y], the pixel of the panels to magnify around");
+        r.list(p, "at", path, true, false, 2);
+        r.integer(p, "size", path, 20, 4, 200);
+        r.integer(p, "zoom", path, 5, 2, 16);
+        if (panels == 0) r.fail(path, "\"inset\" magnifies a part of the rendered panels, and this figure has none");
     } else if (kind == "diagram") {
         r.onlyKeys(p, path, {"kind", "figure", "label", "label_ko", "name"});
         oneOf(r, join(path, "name"), r.str(p, "name", path, true, "\"pipeline\""), knownDiagrams(), "diagram");

@@ -135,6 +135,9 @@ std::string marksOn(const json& f, const json& panels) {
             what = tr("the red line of the row the intensity is measured along");
         else if (kind == "point")
             what = tr("the probed point P, a ring and a dot");
+        else if (kind == "inset" && f.contains("data") && f["data"].contains("inset"))
+            what = trf("a magnified view (× {}) of the small framed square, in the top-right corner, pixel for pixel",
+                       f["data"]["inset"]["zoom"].get<int>());
         else
             what = kind;
         std::string labels;

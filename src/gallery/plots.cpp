@@ -718,6 +718,40 @@ void contours(const json& plot, FigureContext& fc) {
     fc.data["contours"] = {{"levels", levels}, {"radius_px", radii}};
 }
 
+// A square of every rendered panel around the manifest's pixel "at", magnified "zoom" times
+// (pixel for pixel, nearest) into the panel's top-right corner and framed, with the square it
+// shows outlined where it is (Fig 10-8: the distributed points' highlights, one per point, a
+// few pixels each at the panel's size).
+void inset(const json& plot, FigureContext& fc) {
+    const int W = fc.width(), H = fc.height();
+    const int side = std::max(2, fc.px(plot.value("size", 20))), zoom = plot.value("zoom", 5);
+    const int cx = fc.px(plot.at("at")[0].get<int>()), cy = fc.px(plot.at("at")[1].get<int>());
+    const int sx = std::clamp(cx - side / 2, 0, std::max(0, W - side)), sy = std::clamp(cy - side / 2, 0, std::max(0, H - side));
+    const int big = std::min({side * zoom, W / 2, H / 2}), margin = std::max(4, W / 60);
+    const int ix = W - margin - big, iy = margin;
+    const Rgb frame(0.95f, 0.85f, 0.35f);
+    for (std::size_t pi = 0; pi < fc.scenes.size(); ++pi) {
+        if (fc.cells[pi].kind != "render") continue;
+        const Image& src = fc.cells[pi].clean;
+        Image& img = fc.cells[pi].image;
+        for (int y = 0; y < big; ++y)
+            for (int x = 0; x < big; ++x) {
+                const int u = std::min(W - 1, sx + x * side / big), v = std::min(H - 1, sy + y * side / big);
+                std::copy_n(src.pixel(u, v), 3, img.pixel(ix + x, iy + y));
+            }
+        Canvas cv(W, H, kPaper);
+        cv.image(img, 0, 0);
+        cv.rect(sx - 0.5, sy - 0.5, side + 1, side + 1, frame, false, 1.5);
+        cv.rect(ix - 1, iy - 1, big + 2, big + 2, frame, false, 2.0);
+        cv.dashed(sx + side, sy, ix, iy + big, frame, 1.0, 3);
+        const double size = 14 * fc.zoom;
+        cv.text(fmt::format("× {}", zoom), ix + 5, iy + big - 6 - 1.3 * size, big - 10, size, frame, Align::Left);
+        fc.cells[pi].take(cv);
+        fc.cells[pi].marks.push_back("inset");
+    }
+    fc.data["inset"] = {{"square", {sx, sy, side, side}}, {"zoom", zoom}, {"at", {ix, iy, big, big}}};
+}
+
 // Every plot kind figures.json may name, and what draws it.
 struct PlotKind {
     const char* name;
@@ -727,7 +761,7 @@ const PlotKind kPlotKinds[] = {
     {"vectors", vectors},     {"polar-diffuse", polarDiffuse}, {"polar-specular", polarSpecular}, {"polar-components", polarComponents}, {"polar-directional", polarDirectional}, {"cosine-power", cosinePower},
     {"falloff", falloff},     {"profile", addProfile},         {"perceived", addProfile},         {"mach-bands", addProfile},
     {"matrices", matrices},   {"gl-calls", glCalls},           {"channels", channels},            {"emitters", emitters},
-    {"contours", contours},   {"wireframe", wireframe},        {"diagram", addDiagram},
+    {"contours", contours},   {"wireframe", wireframe},        {"diagram", addDiagram},           {"inset", inset},
 };
 
 }  // namespace

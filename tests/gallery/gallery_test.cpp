@@ -1146,3 +1146,29 @@ TEST_F(Gallery, EveryNumberHasItsAnchorAndTheAbsentOnesAreSaid) {
         }
     }
 }
+
+TEST_F(Gallery, TheInsetMagnifiesTheHighlightPixelForPixel) {  // 10-6 … 10-8
+    // gallery.json says which square of each panel the inset shows, where, and how many times
+    // larger; inside its frame (and above its "× 5") every pixel is the square's pixel under it,
+    // nearest, as the renderer made it: the square's inside is not drawn over.
+    const json& inset = figure("10-8")["data"]["inset"];
+    const int sx = inset["square"][0], sy = inset["square"][1], side = inset["square"][2];
+    const int ix = inset["at"][0], iy = inset["at"][1], big = inset["at"][2];
+    ASSERT_EQ(inset["zoom"].get<int>(), 5);
+    ASSERT_GT(big, side);
+    const auto p = panels("10-8");
+    ASSERT_EQ(p.size(), 4u);
+    for (const Panel& q : p) {
+        int differ = 0, checked = 0;
+        for (int y = 3; y < big * 2 / 3; ++y)
+            for (int x = 3; x < big - 3; ++x) {
+                const int u = sx + x * side / big, v = sy + y * side / big;
+                if (u < sx + 2 || v < sy + 2 || u >= sx + side - 2 || v >= sy + side - 2) continue;  // the square's frame
+                const unsigned char *a = q.px(ix + x, iy + y), *b = q.px(u, v);
+                differ += a[0] != b[0] || a[1] != b[1] || a[2] != b[2];
+                ++checked;
+            }
+        EXPECT_GT(checked, big * big / 3);
+        EXPECT_EQ(differ, 0);
+    }
+}
