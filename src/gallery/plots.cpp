@@ -569,8 +569,11 @@ void emitters(const json& /*plot*/, FigureContext& fc) {
             cv.circle(q.x, q.y, r + (r > 2 ? 3 : 1), Rgb(0.55f, 0.45f, 0.15f), true);
             cv.circle(q.x, q.y, r, glow, true);
         };
-        for (const Light& light : s.lights) {
-            if (const auto* pl = std::get_if<PointLight>(&light)) {
+        // One branch per light type; a new type fails to compile (the static_assert).
+        for (const Light& light : s.lights) std::visit([&](const auto& l) {
+            using T = std::decay_t<decltype(l)>;
+            if constexpr (std::is_same_v<T, PointLight>) {
+                const PointLight* pl = &l;
                 dot(pl->position, 4);
                 Vec2 q;
                 if (view.project(pl->position, q))  // it radiates in all directions
@@ -578,7 +581,8 @@ void emitters(const json& /*plot*/, FigureContext& fc) {
                         const double a = k * M_PI / 4 + M_PI / 8;
                         cv.arrow(q.x + 9 * std::cos(a), q.y + 9 * std::sin(a), q.x + 24 * std::cos(a), q.y + 24 * std::sin(a), edge, 1.2);
                     }
-            } else if (const auto* sl = std::get_if<SpotLight>(&light)) {
+            } else if constexpr (std::is_same_v<T, SpotLight>) {
+                const SpotLight* sl = &l;
                 dot(sl->position, 4);
                 const Vec3 axis = glm::normalize(sl->direction);
                 if (sl->cutoff < 89.0f && axis.y < -1e-3f) {
@@ -603,7 +607,8 @@ void emitters(const json& /*plot*/, FigureContext& fc) {
                         cv.dashed(apex.x, apex.y, q.x, q.y, edge, 0.8, 3);
                     }
                 }
-            } else if (const auto* dl = std::get_if<DirectionalLight>(&light)) {
+            } else if constexpr (std::is_same_v<T, DirectionalLight>) {
+                const DirectionalLight* dl = &l;
                 // Parallel rays: the direction as seen above the scene's centre, drawn as a row of
                 // parallel arrows side by side across the panel (offset across the direction on
                 // screen, so that they read as a beam and not as one chain).
@@ -620,7 +625,8 @@ void emitters(const json& /*plot*/, FigureContext& fc) {
                         cv.arrow(tail.x, tail.y, tip.x, tip.y, edge, 1.6);
                     }
                 }
-            } else if (const auto* al = std::get_if<AreaLight>(&light)) {
+            } else if constexpr (std::is_same_v<T, AreaLight>) {
+                const AreaLight* al = &l;
                 const Vec3 c0 = al->position - 0.5f * al->edgeU - 0.5f * al->edgeV;
                 std::vector<Vec2> rect;
                 for (Vec3 corner : {c0, c0 + al->edgeU, c0 + al->edgeU + al->edgeV, c0 + al->edgeV}) {
@@ -633,14 +639,16 @@ void emitters(const json& /*plot*/, FigureContext& fc) {
                 if (rect.size() == 4 && n > 16) {
                     cv.polygon(rect, Rgb(1.0f, 0.95f, 0.7f), true, 1.0);
                     cv.polygon(rect, edge, false, 1.8);
-                    continue;
+                    return;
                 }
                 if (rect.size() == 4 && n > 1) cv.polygon(rect, edge, false, 1.4);
                 for (int j = 0; j < al->samplesV; ++j)
                     for (int i = 0; i < al->samplesU; ++i)
                         dot(c0 + al->edgeU * ((i + 0.5f) / float(al->samplesU)) + al->edgeV * ((j + 0.5f) / float(al->samplesV)), 2.5);
+            } else {
+                static_assert(sizeof(T) == 0, "emitters: a light type it does not draw");
             }
-        }
+        }, light);
         fc.cells[pi].take(cv);
         fc.cells[pi].marks.push_back("lights");
     }

@@ -15,6 +15,7 @@
 #include <map>
 #include <memory>
 #include <optional>
+#include <stdexcept>
 
 #include <fmt/format.h>
 
@@ -30,6 +31,27 @@
 namespace shadelab {
 
 namespace {
+
+// A light's type as one letter of a program's key, and the GLSL constant that letter selects
+// (shaders/lighting.glsl); a new type fails to compile here (-Wswitch) or throws, never falls
+// through to another type's arithmetic.
+char typeLetter(PunctualLight::Type t) {
+    switch (t) {
+    case PunctualLight::Type::Point: return 'P';
+    case PunctualLight::Type::Directional: return 'D';
+    case PunctualLight::Type::Spot: return 'S';
+    }
+    throw std::logic_error("typeLetter: a light type without its letter");
+}
+
+const char* glslLightType(char letter) {
+    switch (letter) {
+    case 'P': return "kLightPoint";
+    case 'D': return "kLightDirectional";
+    case 'S': return "kLightSpot";
+    default: throw std::logic_error(fmt::format("glslLightType: no light type '{}'", letter));
+    }
+}
 
 enum Attribute : GLuint { kPosition = 0, kNormal = 1, kFlatP = 2, kFlatN = 3, kUv = 4 };
 
@@ -146,7 +168,7 @@ public:
         // one colour ('=': the program then reads one).
         std::string lightTypes, lightColors;
         for (const PunctualLight& l : lights) {
-            const char c = l.type == PunctualLight::Type::Point ? 'P' : l.type == PunctualLight::Type::Directional ? 'D' : 'S';
+            const char c = typeLetter(l.type);
             const bool ambient = l.color.ia != Rgb(0.0f);
             lightTypes += ambient ? c : static_cast<char>(c - 'A' + 'a');
             lightColors += l.color.id == l.color.is ? '=' : '+';
@@ -506,7 +528,7 @@ private:
         if (block) {
             for (std::size_t i = 0; i < lightTypes.size(); ++i) {
                 const char t = static_cast<char>(std::toupper(static_cast<unsigned char>(lightTypes[i])));
-                const char* type = t == 'P' ? "kLightPoint" : t == 'D' ? "kLightDirectional" : "kLightSpot";
+                const char* type = glslLightType(t);
                 if (textured) {
                     shade += fmt::format("    I += lightTermsWith(P, N, V, m, {}, blockLight({}, {}), {});\n", model, i, type,
                                          t == lightTypes[i] ? "true" : "false");

@@ -893,7 +893,20 @@ nlohmann::ordered_json lightJson(const Light& light) {
                 j["exponent"] = l.exponent;
                 color(l.color);
                 att(l.attenuation);
+            } else if constexpr (std::is_same_v<T, AreaLight>) {
+                j["type"] = "area";
+                j["position"] = vec(l.position);
+                j["edge_u"] = vec(l.edgeU);
+                j["edge_v"] = vec(l.edgeV);
+                j["samples"] = {l.samplesU, l.samplesV};
+                color(l.color);
+                att(l.attenuation);
+                j["visible"] = l.visible;
+                j["cosine"] = l.cosine;
+            } else {
+                static_assert(sizeof(T) == 0, "lightJson: a light type without its keys");
             }
+            j["shadows"] = l.shadows;
         },
         light);
     return j;
