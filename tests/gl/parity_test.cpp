@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <map>
 
+#include <shadelab/names.h>
 #include <shadelab/backend.h>
 #include <shadelab/shapes.h>
 #include <shadelab/texture.h>
@@ -207,9 +208,8 @@ TEST_P(GlslParity, MatchesCpu) {
 
 std::vector<GlCase> allGlCases() {
     std::vector<GlCase> v;
-    for (ShadingMode m : {ShadingMode::Flat, ShadingMode::Gouraud, ShadingMode::Phong})
-        for (ReflectionModel r : {ReflectionModel::Lambert, ReflectionModel::Phong, ReflectionModel::BlinnPhong,
-                                  ReflectionModel::CookTorrance, ReflectionModel::OrenNayar})
+    for (const auto& [m, mName] : names<ShadingMode>())
+        for (const auto& [r, rName] : names<ReflectionModel>())
             for (Lights l : {Lights::Point, Lights::Directional, Lights::Spot, Lights::Area, Lights::All})
                 v.push_back({m, r, l});
     return v;
@@ -274,7 +274,7 @@ Scene mirroredScene(Lights l, int areaSamples = 3) {
 
 TEST(GlslParity, MirroringTransforms) {
     SHADELAB_GL_RENDERER_OR_SKIP(r, "gl");
-    for (ShadingMode m : {ShadingMode::Flat, ShadingMode::Gouraud, ShadingMode::Phong})
+    for (const auto& [m, mName] : names<ShadingMode>())
         for (bool twoSided : {false, true}) {
             Scene s = mirroredScene(Lights::All);
             s.render.shading = m;
@@ -331,7 +331,7 @@ TEST(GlslParity, Textured) {
     SHADELAB_GL_RENDERER_OR_SKIP(r, "gl");
     const auto tex = testTexture();
     for (Lights l : {Lights::Point, Lights::All})
-        for (ShadingMode m : {ShadingMode::Flat, ShadingMode::Gouraud, ShadingMode::Phong})
+        for (const auto& [m, mName] : names<ShadingMode>())
             for (ReflectionModel rm : {ReflectionModel::BlinnPhong, ReflectionModel::CookTorrance, ReflectionModel::OrenNayar}) {
                 Scene s = makeScene(l);
                 for (Object& o : s.objects) o.texture = tex;

@@ -10,6 +10,7 @@
 #include <cstring>
 #include <filesystem>
 
+#include <shadelab/names.h>
 #include <shadelab/render.h>
 #include <shadelab/scene_json.h>
 #include <shadelab/shapes.h>
@@ -134,8 +135,7 @@ std::vector<std::pair<std::string, Scene>> sceneFiles() {
 
 TEST(FastPath, EveryTargetMatchesTheReferenceOnEveryTestScene) {
     auto scenes = sceneFiles();
-    for (ReflectionModel m : {ReflectionModel::Lambert, ReflectionModel::Phong, ReflectionModel::BlinnPhong,
-                              ReflectionModel::CookTorrance, ReflectionModel::OrenNayar})
+    for (const auto& [m, mName] : names<ReflectionModel>())
         for (bool twoSided : {false, true})
             scenes.emplace_back("everything " + std::string(toString(m)) + (twoSided ? " two-sided" : " one-sided"), everything(m, twoSided));
     Scene srgb = everything(ReflectionModel::BlinnPhong, false);

@@ -3,6 +3,7 @@
 // terms add up to its sum. Plus one breakdown checked by hand.
 #include <gtest/gtest.h>
 
+#include <shadelab/names.h>
 #include <shadelab/error.h>
 #include <shadelab/probe.h>
 #include <shadelab/probe_json.h>
@@ -70,9 +71,8 @@ TEST(Probe, EqualsTheRenderedPixelForEveryModeAndModel) {
     paths.push_back("off");
     int probed = 0, hits = 0;
     for (const std::string& simd : paths)
-    for (ShadingMode mode : {ShadingMode::Flat, ShadingMode::Gouraud, ShadingMode::Phong})
-        for (ReflectionModel model : {ReflectionModel::Lambert, ReflectionModel::Phong, ReflectionModel::BlinnPhong,
-                                      ReflectionModel::CookTorrance, ReflectionModel::OrenNayar})
+    for (const auto& [mode, modeName] : names<ShadingMode>())
+        for (const auto& [model, modelName] : names<ReflectionModel>())
             for (int variant : {0, 1, 2}) {  // one-sided; two-sided; two-sided and textured
                 const bool twoSided = variant > 0;
                 Scene s = probeScene();
@@ -119,7 +119,7 @@ TEST(Probe, MirroredObjectsAreProbedAsRendered) {
     // the renderer, front-facing where culling leaves only front faces, with their triangle
     // number in the object's fans (each face fanned from its first corner).
     for (bool twoSided : {false, true})
-        for (ShadingMode mode : {ShadingMode::Flat, ShadingMode::Gouraud, ShadingMode::Phong}) {
+        for (const auto& [mode, modeName] : names<ShadingMode>()) {
             Scene s = probeScene();
             s.objects[0].transform.scale = {-1.0f, 1.0f, 1.0f};
             s.objects[1].transform.scale = {1.0f, 1.0f, -1.0f};

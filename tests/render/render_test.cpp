@@ -1,6 +1,7 @@
 // Whole-image invariants and hand-computed pixels of the CPU renderer.
 #include <gtest/gtest.h>
 
+#include <shadelab/names.h>
 #include <shadelab/backend.h>
 #include <shadelab/render.h>
 #include <shadelab/shapes.h>
@@ -72,7 +73,7 @@ TEST(Render, ThreadCountDeterminism) {
 TEST(Render, AttenuatedCentrePixel) {
     // Plane y = 0 (kd 0.5, ka 0), point light 2 above the centre, attenuation [0, 0, 1]
     // (Fig 10-29): centre = kd·id·(N·L)/D² = 0.5·1·1/4 = 0.125 → round(31.875) = 32.
-    for (ShadingMode mode : {ShadingMode::Flat, ShadingMode::Gouraud, ShadingMode::Phong}) {
+    for (const auto& [mode, modeName] : names<ShadingMode>()) {
         Scene s = topDown();
         s.ambient = Rgb(0.0f);
         s.render.shading = mode;
@@ -99,7 +100,7 @@ TEST(Render, FlatGouraudPhongAgreeOnAPlaneUnderADirectionalLight) {
     // Lambert under a directional light on one planar face: the colour is the same constant
     // everywhere in all three modes. 0.2·0.2 + 0.8·0.8·(N·L) with N·L = cos 60° = 0.5:
     // 0.04 + 0.32 = 0.36 → round(91.8) = 92.
-    for (ShadingMode mode : {ShadingMode::Flat, ShadingMode::Gouraud, ShadingMode::Phong}) {
+    for (const auto& [mode, modeName] : names<ShadingMode>()) {
         Scene s = topDown(64);
         s.render.shading = mode;
         s.render.reflection = ReflectionModel::Lambert;
@@ -148,7 +149,7 @@ TEST(Render, TwoSidedLighting) {
         d.color.id = Rgb(1.0f);
         s.lights = {d};
         s.objects = {object(makePlane(4.0f, 1))};
-        for (ShadingMode mode : {ShadingMode::Flat, ShadingMode::Gouraud, ShadingMode::Phong}) {
+        for (const auto& [mode, modeName] : names<ShadingMode>()) {
             s.render.shading = mode;
             EXPECT_EQ(centre(renderCpu(s, {}))[0], twoSided ? 214 : 10) << toString(mode);
         }
@@ -176,7 +177,7 @@ TEST(Render, AMirroringTransformKeepsTheFrontFacesInFront) {
             plane.transform.scale = scale;
             plane.transform.rotate = {0.0f, 30.0f, 0.0f};
             s.objects = {plane};
-            for (ShadingMode mode : {ShadingMode::Flat, ShadingMode::Gouraud, ShadingMode::Phong}) {
+            for (const auto& [mode, modeName] : names<ShadingMode>()) {
                 s.render.shading = mode;
                 for (const char* simd : {"off", "auto"})
                     EXPECT_EQ(centre(renderCpu(s, {.simd = simd}))[0], 214)
@@ -282,9 +283,8 @@ TEST(Render, EveryShadingModeWithEveryReflectionModel) {
     m.roughness = 0.5f;
     s.objects = {object(makeSphere(1.0f, 12, 6), m)};
     std::vector<ImageBytes> images;
-    for (ShadingMode mode : {ShadingMode::Flat, ShadingMode::Gouraud, ShadingMode::Phong})
-        for (ReflectionModel model : {ReflectionModel::Lambert, ReflectionModel::Phong, ReflectionModel::BlinnPhong,
-                                      ReflectionModel::CookTorrance, ReflectionModel::OrenNayar}) {
+    for (const auto& [mode, modeName] : names<ShadingMode>())
+        for (const auto& [model, modelName] : names<ReflectionModel>()) {
             s.render.shading = mode;
             s.render.reflection = model;
             const Image img = renderCpu(s, {});
