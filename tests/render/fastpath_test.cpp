@@ -134,6 +134,7 @@ std::vector<std::pair<std::string, Scene>> sceneFiles() {
 }  // namespace
 
 TEST(FastPath, EveryTargetMatchesTheReferenceOnEveryTestScene) {
+    if (simdTargets().empty()) GTEST_SKIP() << "a build without Highway has the reference alone: nothing to compare it with";
     auto scenes = sceneFiles();
     for (const auto& [m, mName] : names<ReflectionModel>())
         for (bool twoSided : {false, true})
@@ -181,6 +182,7 @@ TEST(FastPath, ByteIdenticalForAnyThreadCountOnEveryTarget) {
 }
 
 TEST(FastPath, VertexStageAndTrianglesAreTheSameBitsOnEveryPath) {
+    if (detail::simdKernels().empty()) GTEST_SKIP() << "a build without Highway has no SIMD kernels to check";
     // The geometry does not depend on the kernels: the same world and window positions,
     // outcodes and triangle records (the SIMD triage drops exactly what setup would).
     for (bool twoSided : {false, true}) {

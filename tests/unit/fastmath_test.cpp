@@ -28,6 +28,7 @@ std::vector<float> unitInterval() {
 }  // namespace
 
 TEST(FastMath, WholeExponentsWithinTheirRoundingBound) {
+    if (detail::simdKernels().empty()) GTEST_SKIP() << "a build without Highway has no SIMD kernels to check";
     const std::vector<float> x = unitInterval();
     std::vector<float> out(x.size());
     for (const detail::KernelTable* k : detail::simdKernels()) {
@@ -48,6 +49,7 @@ TEST(FastMath, WholeExponentsWithinTheirRoundingBound) {
 }
 
 TEST(FastMath, OtherExponentsWithinTheirStatedError) {
+    if (detail::simdKernels().empty()) GTEST_SKIP() << "a build without Highway has no SIMD kernels to check";
     const std::vector<float> x = unitInterval();
     std::vector<float> out(x.size());
     for (const detail::KernelTable* k : detail::simdKernels()) {
@@ -71,6 +73,7 @@ TEST(FastMath, OtherExponentsWithinTheirStatedError) {
 }
 
 TEST(FastMath, PowSafeConventions) {
+    if (detail::simdKernels().empty()) GTEST_SKIP() << "a build without Highway has no SIMD kernels to check";
     // x^0 = 1 for every x (0^0 too), and x ≤ 0 gives 0 for n > 0, as powSafe.
     const std::vector<float> x = {0.0f, -0.0f, -1.0f, 0.5f, 1.0f, 2.0f};
     std::vector<float> out(x.size());
@@ -90,6 +93,7 @@ TEST(FastMath, PowSafeConventions) {
 }
 
 TEST(FastMath, ExponentialOfBeckmannsRange) {
+    if (detail::simdKernels().empty()) GTEST_SKIP() << "a build without Highway has no SIMD kernels to check";
     std::vector<float> e, x, out;
     for (int i = 0; i <= 80000; ++i) e.push_back(static_cast<float>(i) / 1000.0f);
     for (float v : e) x.push_back(-v);
@@ -108,6 +112,7 @@ TEST(FastMath, ExponentialOfBeckmannsRange) {
 }
 
 TEST(FastMath, PixelBytesAreTheReferences) {
+    if (detail::simdKernels().empty()) GTEST_SKIP() << "a build without Highway has no SIMD kernels to check";
     // Linear: round(255·clamp(c)) half away from zero, bit for bit (k + ½ over 255 included);
     // sRGB within 1 (its power is the fast one).
     std::vector<float> c;
