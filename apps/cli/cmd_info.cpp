@@ -9,6 +9,7 @@
 #include <shadelab/render.h>
 #include <shadelab/scene_json.h>
 #include <shadelab/scene.h>
+#include <shadelab/shapes.h>
 
 #include "commands.h"
 #include "util/i18n_format.h"
@@ -33,6 +34,21 @@ std::string namesShown(std::string_view sep = ", ") {
         out += " (" + word + ")";
     }
     return out;
+}
+
+// Each built-in shape with its keys, their defaults and a count's range, as the scene reader
+// takes them: "sphere (radius 1, segments 64 [3–4096], …); …; mesh (a model file)".
+std::string shapesShown() {
+    std::string out;
+    for (const ShapeSpec& s : shapeTable()) {
+        std::string keys;
+        for (const ShapeParam& p : s.params)
+            keys += (keys.empty() ? "" : ", ") +
+                    (p.integer ? fmt::format("{} {:g} [{:g}–{:g}]", p.key, p.def, p.min, p.max) : fmt::format("{} {:g}", p.key, p.def));
+        const std::string word = shapeDisplayName(s.name);
+        out += fmt::format("{}{}{} ({}); ", s.name, word == s.name ? "" : " ", word == s.name ? "" : word, keys);
+    }
+    return out + tr("mesh (a model file)");
 }
 
 // "label:" padded to the column the values start in (14, by display width).
@@ -64,7 +80,7 @@ Command addInfo(CLI::App& app) {
                 line(trc("info", "reflection"), trf("{} (microfacet D: {}; G: {})", namesShown<ReflectionModel>(), namesShown<Distribution>(" | "),
                                            namesShown<Geometry>(" | ")));
                 line(trc("info", "lights"), namesShown<LightKind>());
-                line(trc("info", "shapes"), tr("sphere, icosphere, cube, plane, cylinder, cone, torus, teapot, mesh (a model file)"));
+                line(trc("info", "shapes"), shapesShown());
                 line(trc("info", "models"), trf("{} (also in place of a scene file)", modelExtensions()));
                 std::string names;
                 for (const auto& p : materialPresets()) names += (names.empty() ? "" : " ") + std::string(p.name);

@@ -31,6 +31,7 @@
 #include <shadelab/probe.h>
 #include <shadelab/probe_json.h>
 #include <shadelab/scene_document.h>
+#include <shadelab/shapes.h>
 
 #include "app.h"
 #include "text.h"
@@ -369,22 +370,11 @@ void App::panelLights() {
     }
 }
 
-// Each shape's keys with their defaults and ranges (docs/scene-format.md); a key is its slider's label.
-struct ShapeKey {
-    const char* key;
-    float def, lo, hi;
-    bool integer;
-};
-static std::vector<ShapeKey> shapeKeys(const std::string& shape) {
-    if (shape == "sphere") return {{N_("radius"), 1, 0.01f, 100, false}, {N_("segments"), 64, 3, 512, true}, {N_("rings"), 32, 2, 512, true}};
-    if (shape == "icosphere") return {{N_("radius"), 1, 0.01f, 100, false}, {N_("subdivisions"), 3, 0, 6, true}};
-    if (shape == "cube") return {{N_("size"), 1, 0.01f, 100, false}};
-    if (shape == "plane") return {{N_("size"), 1, 0.01f, 100, false}, {N_("subdivisions"), 1, 1, 256, true}};
-    if (shape == "cylinder" || shape == "cone") return {{N_("radius"), 0.5f, 0.01f, 100, false}, {N_("height"), 1, 0.01f, 100, false}, {N_("segments"), 64, 3, 512, true}};
-    if (shape == "torus")
-        return {{N_("major_radius"), 1, 0.01f, 100, false}, {N_("minor_radius"), 0.25f, 0.01f, 100, false}, {N_("segments"), 64, 3, 512, true}, {N_("rings"), 32, 3, 512, true}};
-    if (shape == "teapot") return {{N_("size"), 1, 0.01f, 100, false}, {N_("subdivisions"), 8, 1, 64, true}};
-    return {};
+// A shape's keys (the library's shape table), each its slider, labelled with the key.
+static const std::vector<ShapeParam>& shapeKeys(const std::string& shape) {
+    static const std::vector<ShapeParam> none;
+    const ShapeSpec* spec = findShape(shape);
+    return spec ? spec->params : none;
 }
 
 void App::panelObjects() {
@@ -406,23 +396,25 @@ void App::panelObjects() {
         if (open) {
             // The shape and its parameters: a change tessellates this object alone.
             if (o.shape != "mesh" && ImGui::BeginCombo(L("Shape").c_str(), shapeLabel(o.shape).c_str())) {
-                for (const char* name : {"sphere", "icosphere", "cube", "plane", "cylinder", "cone", "torus", "teapot"})
-                    if (ImGui::Selectable(shapeLabel(name).c_str(), o.shape == name) && o.shape != name) {
+                for (const ShapeSpec& spec : shapeTable())
+                    if (const std::string name = spec.name; ImGui::Selectable(shapeLabel(name).c_str(), o.shape == name) && o.shape != name) {
                         Json changed = oj;
-                        for (const ShapeKey& k : shapeKeys(o.shape)) changed.erase(k.key);
+                        for (const ShapeParam& k : shapeKeys(o.shape)) changed.erase(k.key);
                         changed["shape"] = name;
                         setValue(base, changed);
                     }
                 ImGui::EndCombo();
             }
-            for (const ShapeKey& k : shapeKeys(o.shape)) {
-                const float cur = oj.contains(k.key) && oj[k.key].is_number() ? oj[k.key].get<float>() : k.def;
+            for (const ShapeParam& k : shapeKeys(o.shape)) {
+                const float cur = oj.contains(k.key) && oj[k.key].is_number() ? oj[k.key].get<float>() : static_cast<float>(k.def);
                 if (k.integer) {
                     int v = static_cast<int>(cur);
-                    if (ImGui::SliderInt(L(k.key).c_str(), &v, static_cast<int>(k.lo), static_cast<int>(k.hi))) setValue(base + "." + k.key, v);
+                    if (ImGui::SliderInt(L(k.key).c_str(), &v, static_cast<int>(k.sliderMin), static_cast<int>(k.sliderMax)))
+                        setValue(base + "." + k.key, v);
                 } else {
                     float v = cur;
-                    if (ImGui::DragFloat(L(k.key).c_str(), &v, 0.01f, k.lo, k.hi)) setValue(base + "." + k.key, v);
+                    if (ImGui::DragFloat(L(k.key).c_str(), &v, 0.01f, static_cast<float>(k.sliderMin), static_cast<float>(k.sliderMax)))
+                        setValue(base + "." + k.key, v);
                 }
             }
             Transform t = o.transform;

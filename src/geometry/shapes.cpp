@@ -207,12 +207,61 @@ Mesh makeTorus(float R, float r, int segments, int rings) {
     return m;
 }
 
+namespace {
+
+// Limits that keep a tessellation within memory: 4096 segments, an icosphere's 20·4^8 ≈ 1.3 M
+// triangles, a teapot's 32·2·128² ≈ 1 M.
+constexpr int kMaxSegments = 4096, kMaxSubdivisions = 8, kMaxPatchSubdivisions = 128;
+
+ShapeParam size(const char* key, double def) { return {key, def}; }
+ShapeParam count(const char* key, int def, int min, int max, int sliderMax) {
+    return {key, static_cast<double>(def), true, static_cast<double>(min), static_cast<double>(max), static_cast<double>(min),
+            static_cast<double>(sliderMax)};
+}
+float f(std::span<const double> v, std::size_t i) { return static_cast<float>(v[i]); }
+int n(std::span<const double> v, std::size_t i) { return static_cast<int>(v[i]); }
+
+}  // namespace
+
+// The keys are marked for the catalogue: the viewer labels its sliders with them.
+const std::vector<ShapeSpec>& shapeTable() {
+    static const std::vector<ShapeSpec> table = {
+        {NC_("shape", "sphere"),
+         {size(N_("radius"), 1), count(N_("segments"), 64, 3, kMaxSegments, 512), count(N_("rings"), 32, 2, kMaxSegments, 512)},
+         [](std::span<const double> v) { return makeSphere(f(v, 0), n(v, 1), n(v, 2)); }},
+        {NC_("shape", "icosphere"),
+         {size(N_("radius"), 1), count(N_("subdivisions"), 3, 0, kMaxSubdivisions, 6)},
+         [](std::span<const double> v) { return makeIcosphere(f(v, 0), n(v, 1)); }},
+        {NC_("shape", "cube"), {size(N_("size"), 1)}, [](std::span<const double> v) { return makeCube(f(v, 0)); }},
+        {NC_("shape", "plane"),
+         {size(N_("size"), 1), count(N_("subdivisions"), 1, 1, kMaxSegments, 256)},
+         [](std::span<const double> v) { return makePlane(f(v, 0), n(v, 1)); }},
+        {NC_("shape", "cylinder"),
+         {size(N_("radius"), 0.5), size(N_("height"), 1), count(N_("segments"), 64, 3, kMaxSegments, 512)},
+         [](std::span<const double> v) { return makeCylinder(f(v, 0), f(v, 1), n(v, 2)); }},
+        {NC_("shape", "cone"),
+         {size(N_("radius"), 0.5), size(N_("height"), 1), count(N_("segments"), 64, 3, kMaxSegments, 512)},
+         [](std::span<const double> v) { return makeCone(f(v, 0), f(v, 1), n(v, 2)); }},
+        {NC_("shape", "torus"),
+         {size(N_("major_radius"), 1), size(N_("minor_radius"), 0.25), count(N_("segments"), 64, 3, kMaxSegments, 512),
+          count(N_("rings"), 32, 3, kMaxSegments, 512)},
+         [](std::span<const double> v) { return makeTorus(f(v, 0), f(v, 1), n(v, 2), n(v, 3)); }},
+        {NC_("shape", "teapot"),
+         {size(N_("size"), 1), count(N_("subdivisions"), 8, 1, kMaxPatchSubdivisions, 64)},
+         [](std::span<const double> v) { return makeTeapot(f(v, 0), n(v, 1)); }},
+    };
+    return table;
+}
+
+const ShapeSpec* findShape(std::string_view name) {
+    for (const ShapeSpec& s : shapeTable())
+        if (name == s.name) return &s;
+    return nullptr;
+}
+
 std::string shapeDisplayName(std::string_view shape) {
-    static constexpr const char* kShapes[] = {NC_("shape", "sphere"),   NC_("shape", "icosphere"), NC_("shape", "cube"),
-                                              NC_("shape", "plane"),    NC_("shape", "cylinder"),  NC_("shape", "cone"),
-                                              NC_("shape", "torus"),    NC_("shape", "teapot"),    NC_("shape", "mesh")};
-    for (const char* s : kShapes)
-        if (shape == s) return i18n::trc("shape", s);
+    if (const ShapeSpec* s = findShape(shape)) return i18n::trc("shape", s->name);
+    if (shape == "mesh") return i18n::trc("shape", NC_("shape", "mesh"));
     return std::string(shape);
 }
 

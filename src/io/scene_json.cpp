@@ -16,6 +16,7 @@
 #include <variant>
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 #include <nlohmann/json.hpp>
 
 #include <shadelab/error.h>
@@ -35,9 +36,6 @@ using nlohmann::json;
 namespace {
 
 // Limits that keep a scene renderable in memory; documented in docs/scene-format.md.
-constexpr int kMaxSegments = 4096;
-constexpr int kMaxSubdivisions = 8;        // icosphere: 20·4^8 ≈ 1.3 M triangles
-constexpr int kMaxPatchSubdivisions = 128; // teapot: 32·2·128² ≈ 1 M triangles
 constexpr int kMaxAreaSamples = 64;        // per side
 
 template <class J>
@@ -587,41 +585,15 @@ void readObject(ObjectReader r, std::size_t source, const MaterialTable& table, 
                                                      "needs OBJ 'vt', glTF TEXCOORD_0 or PLY u, v)", what));
     };
 
-    auto positive = [&](const char* key, double def) {
-        return static_cast<float>(r.number(key, def, 0.0, HUGE_VAL, true));
-    };
     const std::string& s = o.shape;
-    if (s == "sphere") {
-        const float radius = positive("radius", 1.0);
-        const int segments = r.integer("segments", 64, 3, kMaxSegments);
-        const int rings = r.integer("rings", 32, 2, kMaxSegments);
-        o.mesh = tessellate([&] { return makeSphere(radius, segments, rings); });
-    } else if (s == "icosphere") {
-        const float radius = positive("radius", 1.0);
-        const int subdivisions = r.integer("subdivisions", 3, 0, kMaxSubdivisions);
-        o.mesh = tessellate([&] { return makeIcosphere(radius, subdivisions); });
-    } else if (s == "cube") {
-        const float size = positive("size", 1.0);
-        o.mesh = tessellate([&] { return makeCube(size); });
-    } else if (s == "plane") {
-        const float size = positive("size", 1.0);
-        const int subdivisions = r.integer("subdivisions", 1, 1, kMaxSegments);
-        o.mesh = tessellate([&] { return makePlane(size, subdivisions); });
-    } else if (s == "cylinder" || s == "cone") {
-        const float radius = positive("radius", 0.5);
-        const float height = positive("height", 1.0);
-        const int segments = r.integer("segments", 64, 3, kMaxSegments);
-        o.mesh = tessellate([&] { return s == "cylinder" ? makeCylinder(radius, height, segments) : makeCone(radius, height, segments); });
-    } else if (s == "torus") {
-        const float major = positive("major_radius", 1.0);
-        const float minor = positive("minor_radius", 0.25);
-        const int segments = r.integer("segments", 64, 3, kMaxSegments);
-        const int rings = r.integer("rings", 32, 3, kMaxSegments);
-        o.mesh = tessellate([&] { return makeTorus(major, minor, segments, rings); });
-    } else if (s == "teapot") {
-        const float size = positive("size", 1.0);
-        const int subdivisions = r.integer("subdivisions", 8, 1, kMaxPatchSubdivisions);
-        o.mesh = tessellate([&] { return makeTeapot(size, subdivisions); });
+    if (const ShapeSpec* spec = findShape(s)) {
+        // Its keys in the table's order, then the mesh: the values name its cache entry.
+        std::vector<double> values;
+        for (const ShapeParam& p : spec->params)
+            values.push_back(p.integer ? r.integer(p.key, static_cast<int>(p.def), static_cast<int>(p.min), static_cast<int>(p.max))
+                                       : r.number(p.key, p.def, 0.0, HUGE_VAL, true));
+        if (cache) shapeKey = fmt::format("{}({})", spec->name, fmt::join(values, ","));
+        o.mesh = tessellate([&] { return spec->make(values); });
     } else if (s == "mesh") {
         if (!r.has("file")) r.ctx().fail(r.path(), trf("a mesh object needs \"file\" (a model file: {}; relative to the scene file)", modelExtensions()));
         const std::string file = r.string("file", "");
@@ -660,8 +632,10 @@ void readObject(ObjectReader r, std::size_t source, const MaterialTable& table, 
         }
         return;
     } else {
-        r.ctx().fail(r.child("shape"), trf("unknown shape \"{}\"; expected one of sphere, icosphere, cube, "
-                                                   "plane, cylinder, cone, torus, teapot, mesh", s));
+        std::vector<std::string> known;
+        for (const ShapeSpec& other : shapeTable()) known.push_back(other.name);
+        known.push_back("mesh");
+        r.ctx().fail(r.child("shape"), trf("unknown shape \"{}\"; expected one of {}", s, fmt::join(known, ", ")));
     }
     r.finish();
     if (material) o.material = *material;

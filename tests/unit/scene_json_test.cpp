@@ -4,8 +4,12 @@
 #include <fmt/format.h>
 #include <gmock/gmock.h>
 
+#include <fstream>
+#include <sstream>
+
 #include <shadelab/error.h>
 #include <shadelab/scene_json.h>
+#include <shadelab/shapes.h>
 
 using namespace shadelab;
 using ::testing::HasSubstr;
@@ -259,4 +263,58 @@ TEST(SceneJson, LimitsAreEnforced) {
     many += "]}";
     // 4 × 4096 = 16384 is the limit: the fifth area light passes it.
     EXPECT_THAT(errorOf(many), HasSubstr("lights.4: the lights so far are 20480 point lights"));
+}
+
+// Every shape of the table, read as the table says: its keys' defaults are the table's function
+// of the defaults (the same triangles), a count past its limit is refused naming the key and the
+// range, a size must be > 0, and the viewer's sliders stay within what the reader accepts.
+TEST(SceneJson, EveryShapeReadsAsItsTableSays) {
+    for (const ShapeSpec& spec : shapeTable()) {
+        SCOPED_TRACE(spec.name);
+        const Scene s = parse(fmt::format(R"({{"objects": [{{"shape": "{}"}}]}})", spec.name));
+        std::vector<double> defaults;
+        for (const ShapeParam& p : spec.params) defaults.push_back(p.def);
+        const Mesh direct = spec.make(defaults);
+        ASSERT_GT(direct.faceCount(), 0u);
+        EXPECT_EQ(s.objects.at(0).mesh.positions, direct.positions);
+        EXPECT_EQ(s.objects.at(0).mesh.corners, direct.corners);
+        for (const ShapeParam& p : spec.params) {
+            SCOPED_TRACE(p.key);
+            if (p.integer) {
+                EXPECT_THAT(errorOf(fmt::format(R"({{"objects": [{{"shape": "{}", "{}": {}}}]}})", spec.name, p.key, p.max + 1)),
+                            HasSubstr(fmt::format("objects.0.{}", p.key)));
+                EXPECT_THAT(errorOf(fmt::format(R"({{"objects": [{{"shape": "{}", "{}": {}}}]}})", spec.name, p.key, p.min - 1)),
+                            HasSubstr(fmt::format("{}", p.min)));
+                EXPECT_LE(p.min, p.sliderMin);
+                EXPECT_LE(p.sliderMax, p.max);
+            } else {
+                EXPECT_THAT(errorOf(fmt::format(R"({{"objects": [{{"shape": "{}", "{}": 0}}]}})", spec.name, p.key)),
+                            HasSubstr(fmt::format("objects.0.{}", p.key)));
+                EXPECT_GT(p.sliderMin, 0.0);
+            }
+            EXPECT_GE(p.def, p.integer ? p.min : p.sliderMin);
+        }
+    }
+    EXPECT_THAT(errorOf(R"({"objects": [{"shape": "dodecahedron"}]})"),
+                HasSubstr("expected one of sphere, icosphere, cube, plane, cylinder, cone, torus, teapot, mesh"));
+}
+
+// docs/scene-format.md's table of shapes says what the shape table holds: a row for each
+// shape, with each key and its default.
+TEST(SceneJson, TheShapeDocsAreTheTable) {
+    std::ifstream in(std::string(SHADELAB_SOURCE_DIR) + "/docs/scene-format.md");
+    std::stringstream ss;
+    ss << in.rdbuf();
+    std::vector<std::string> rows;
+    for (std::string line; std::getline(ss, line);)
+        if (line.rfind("| `", 0) == 0) rows.push_back(line);
+    for (const ShapeSpec& spec : shapeTable()) {
+        const std::string name = fmt::format("`{}`", spec.name);
+        const auto row = std::find_if(rows.begin(), rows.end(), [&](const std::string& r) {
+            return r.substr(0, r.find(" | ", 2)).find(name) != std::string::npos;
+        });
+        ASSERT_NE(row, rows.end()) << spec.name << " has no row in docs/scene-format.md";
+        for (const ShapeParam& p : spec.params)
+            EXPECT_THAT(*row, HasSubstr(fmt::format("`{}` {:g}", p.key, p.def))) << spec.name;
+    }
 }
