@@ -30,7 +30,7 @@ void addSceneOptions(CLI::App& cmd, SceneOptions& o, bool withBackend, bool scen
                        tr("Renderer: cpu (the reference), gl (OpenGL 3.3, GLSL), gl-fixed (fixed-function GL: gouraud or\n"
                           "provoking flat, blinn-phong or lambert, up to 8 lights) or pathtrace (global illumination:\n"
                           "light reflected between surfaces, soft shadows of area lights; docs/pathtrace.md)"))
-            ->check(memberCheck({"cpu", "gl", "gl-fixed", "pathtrace"}));
+            ->check(memberCheck(backendNames()));
     cmd.add_option("--shading", o.shading, trf("Force one shading mode on every object: {}", nameList<ShadingMode>()))
         ->check(memberCheck(nameStrings<ShadingMode>()));
     cmd.add_option("--reflection", o.reflection, trf("Force one reflection model on every object: {}", nameList<ReflectionModel>()))
@@ -134,7 +134,7 @@ Scene loadScene(const SceneOptions& o) {
 }
 
 std::unique_ptr<Renderer> makeBackend(const SceneOptions& o, const Scene& scene, Output output) {
-    if (o.backend == "gl-fixed") checkFixedFunction(scene);
+    checkDrawable(o.backend, scene);  // what the backend cannot draw, before a context is made
     resolveSimd(o.simd);  // an unknown target is bad input (exit 2), for every backend
     RenderOptions ro;
     ro.threads = o.threads;

@@ -407,9 +407,9 @@ void App::setSplit(const std::vector<std::string>& words) {
         p.label = w;
         if (allShading) p.shading = fromName<ShadingMode>(w);
         else if (auto r = fromName<ReflectionModel>(w)) p.reflection = r;
-        else if (w == "cpu" || w == "gl" || w == "gl-fixed") p.backend = w;
-        else throw InputError(trf("split: '{}' is not a shading method ({}), a reflection model ({}) or a renderer (cpu, gl, gl-fixed)", w,
-                                  nameList<ShadingMode>(), nameList<ReflectionModel>()));
+        else if (const BackendSpec* b = findBackend(w); b && b->live) p.backend = w;
+        else throw InputError(trf("split: '{}' is not a shading method ({}), a reflection model ({}) or a renderer ({})", w,
+                                  nameList<ShadingMode>(), nameList<ReflectionModel>(), backendList(true)));
         panes.push_back(std::move(p));
     }
     if (panes.empty()) panes.resize(1);
@@ -637,7 +637,7 @@ void App::drawPanes(bool force) {
         try {
             updateScene(p, PW, H);
             Surface& s = surface(i, backend);
-            if (backend == "gl-fixed") checkFixedFunction(p.scene);
+            checkDrawable(backend, p.scene);
             // The scene keeps the pane's size (the probe reads it); the preview is drawn smaller.
             p.scene.image.width = DW;
             p.scene.image.height = DH;
@@ -950,9 +950,8 @@ void App::frame() {
     ImGuiIO& io = ImGui::GetIO();
     if (!io.WantTextInput) {
         if (ImGui::IsKeyPressed(GLFW_KEY_F1)) showHelp_ = !showHelp_;
-        if (ImGui::IsKeyPressed(GLFW_KEY_1)) backend_ = "gl";
-        if (ImGui::IsKeyPressed(GLFW_KEY_2)) backend_ = "cpu";
-        if (ImGui::IsKeyPressed(GLFW_KEY_3)) backend_ = "gl-fixed";
+        for (const BackendSpec& b : backendTable())  // 1 gl, 2 cpu, 3 gl-fixed
+            if (b.viewerKey > 0 && ImGui::IsKeyPressed(GLFW_KEY_0 + b.viewerKey)) backend_ = b.name;
         if (ImGui::IsKeyPressed(GLFW_KEY_R) && !originalCamera_.empty()) setValue("camera", Json::parse(originalCamera_));
         if (ImGui::IsKeyPressed(GLFW_KEY_M)) showMarkers_ = !showMarkers_;
         if (ImGui::IsKeyPressed(GLFW_KEY_P)) showPlots_ = !showPlots_;

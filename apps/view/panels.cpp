@@ -67,7 +67,7 @@ bool comboEnum(const char* label, E& value, const char* help) {
 }
 
 // ImGui::Combo's items: the texts, each ended by a NUL.
-static std::string comboItems(std::initializer_list<std::string> items) {
+static std::string comboItems(const std::vector<std::string>& items) {
     std::string out;
     for (const std::string& i : items) {
         out += i;
@@ -127,14 +127,21 @@ void App::panelFile() {
     if (ImGui::Combo(L("Language").c_str(), &lang, "English\0한국어\0")) i18n::setLanguage(lang ? Language::Korean : Language::English);
     tooltip("The language of every label (L)");
     // Backend
-    const char* backends[] = {"gl", "cpu", "gl-fixed"};
-    int b = static_cast<int>(std::find(std::begin(backends), std::end(backends), backend_) - std::begin(backends));
-#ifdef SHADELAB_GLES  // WebGL has no fixed-function pipeline
-    if (ImGui::Combo(L("Renderer").c_str(), &b, comboItems({"gl (GLSL)", tr("cpu (the reference)")}).c_str())) backend_ = backends[b];
+    // The viewer's renderers in its order (1, 2, 3), those WebGL has in the browser.
+    std::vector<std::string> backends, items;
+    for (const std::string& name : backendNames(true)) {
+        const BackendSpec& spec = *findBackend(name);
+#ifdef SHADELAB_GLES
+        if (!spec.inBrowser) continue;
+#endif
+        backends.push_back(name);
+        items.push_back(fmt::format("{} ({})", name, tr(spec.label)));
+    }
+    int b = static_cast<int>(std::find(backends.begin(), backends.end(), backend_) - backends.begin());
+    if (ImGui::Combo(L("Renderer").c_str(), &b, comboItems(items).c_str())) backend_ = backends[static_cast<std::size_t>(b)];
+#ifdef SHADELAB_GLES
     tooltip("gl: WebGL 2 shaders (GLSL ES 3.00); cpu: the reference renderer, shown as a texture (1, 2)");
 #else
-    if (ImGui::Combo(L("Renderer").c_str(), &b, comboItems({"gl (GLSL)", tr("cpu (the reference)"), tr("gl-fixed (fixed-function)")}).c_str()))
-        backend_ = backends[b];
     tooltip("gl: OpenGL 3.3 shaders; cpu: the reference renderer, shown as a texture; gl-fixed: the legacy fixed-function pipeline (1, 2, 3)");
 #endif
     // Split: each choice shown as the panes will be named (the chapter's words in Korean).

@@ -71,7 +71,8 @@ bool App::scriptStep() {
                 bad(e.what());
             }
         } else if (cmd == "backend") {
-            if (rest != "cpu" && rest != "gl" && rest != "gl-fixed") bad(trf("expected cpu, gl or gl-fixed, got '{}'", rest));
+            const BackendSpec* b = findBackend(rest);
+            if (!b || !b->live) bad(trf("expected {}, got '{}'", backendList(true), rest));
             backend_ = rest;
         } else if (cmd == "split") {
             std::istringstream w(rest);
@@ -171,7 +172,7 @@ int App::bench() {
                              opt_.figure.empty() ? std::string() : trf(" (figure {})", opt_.figure), vw, vh, panes_.size(),
                              reinterpret_cast<const char*>(glGetString(GL_RENDERER))));
     forceDraw_ = true;
-    for (const std::string b : {"gl", "cpu", "gl-fixed"}) {
+    for (const std::string& b : backendNames(true)) {
         backend_ = b;
         for (int i = 0; i < 5; ++i) frame();  // warm up: programs, geometry, pools
         if (!panes_[0].error.empty()) {

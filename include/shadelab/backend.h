@@ -5,8 +5,10 @@
 #pragma once
 
 #include <memory>
+#include <span>
 #include <string>
 #include <string_view>
+#include <vector>
 
 #include <shadelab/image.h>
 #include <shadelab/render.h>
@@ -56,12 +58,40 @@ private:
     Image samples_;  ///< a supersampled frame's samples, kept for the next
 };
 
-/// "cpu", "gl", "gl-fixed" or "pathtrace" (pathtrace.h; RenderOptions' samples, maxDepth, seed). A GL backend creates its context here: GlUnavailable (an
-/// IoError, exit 1) if there is none, saying what was tried.
+/// A backend as its callers see it before they make one: the one list of backends, read by
+/// makeRenderer, the command line's --backend, the viewer's menu, keys, split panes and script,
+/// and `shadelab info`. Each says what it cannot draw: callers ask it (check) rather than know.
+struct BackendSpec {
+    const char* name;    ///< as --backend spells it
+    const char* label;   ///< what it is, in a word or two: "cpu (the reference)" (marked for the catalogue)
+    bool live;           ///< the viewer draws it interactively (pathtrace is the CLI's alone)
+    int viewerKey;       ///< the viewer's shortcut digit (0: none), and its place in the viewer's menu
+    bool needsGl;        ///< needs a GL context (and a build with libepoxy)
+    bool inBrowser;      ///< WebGL can run it (fixed-function GL it cannot)
+    bool normals;        ///< draws --output normals (the normals view is the CPU renderer's)
+    /// Throws InputError naming the first thing of `scene` it cannot draw; null: every scene.
+    void (*check)(const Scene& scene);
+};
+
+/// Every backend, the default (cpu) first.
+std::span<const BackendSpec> backendTable();
+/// The backend of that name, or nullptr.
+const BackendSpec* findBackend(std::string_view name);
+/// Their names, for a command line's choices (a build without GL refuses gl by name, exit 1):
+/// all in the table's order, or the viewer's (live) alone in the viewer's order.
+std::vector<std::string> backendNames(bool liveOnly = false);
+/// "cpu, gl, gl-fixed or pathtrace" (the names above, joined for a message).
+std::string backendList(bool liveOnly = false);
+
+/// One of backendTable()'s names (pathtrace.h: RenderOptions' samples, maxDepth, seed). A GL
+/// backend creates its context here: GlUnavailable (an IoError, exit 1) if there is none,
+/// saying what was tried. InputError (exit 2) for an unknown name or an output it cannot draw.
 std::unique_ptr<Renderer> makeRenderer(std::string_view backend, const RenderOptions& options);
-/// Throws InputError where `backend` cannot draw `output`: the normals view is the CPU
-/// renderer's alone (makeRenderer checks it; the CLI's own path-traced render too).
+/// Throws InputError where `backend` cannot draw `output` (the table's `normals`; makeRenderer
+/// checks it, the CLI's own path-traced render too).
 void checkOutput(std::string_view backend, Output output);
+/// Throws InputError naming what of `scene` `backend` cannot draw (the table's `check`).
+void checkDrawable(std::string_view backend, const Scene& scene);
 
 /// Whether this build has the GL backends at all.
 bool glBackendsBuilt();

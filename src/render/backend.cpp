@@ -1,5 +1,8 @@
 #include <shadelab/backend.h>
 
+#include <algorithm>
+#include <stdexcept>
+
 #include <fmt/format.h>
 
 #include <shadelab/error.h>
@@ -89,14 +92,54 @@ bool glBackendsBuilt() { return false; }
 GlInfo probeGl() { return {false, "", "", "", "this build has no OpenGL backends (built without libepoxy)"}; }
 #endif
 
+std::span<const BackendSpec> backendTable() {
+    static const BackendSpec table[] = {
+        {"cpu", N_("the reference"), true, 2, false, true, true, nullptr},
+        {"gl", N_("GLSL"), true, 1, true, true, false, nullptr},
+        {"gl-fixed", N_("fixed-function"), true, 3, true, false, false, checkFixedFunction},
+        {"pathtrace", N_("path traced"), false, 0, false, true, false, nullptr},
+    };
+    return table;
+}
+
+const BackendSpec* findBackend(std::string_view name) {
+    for (const BackendSpec& b : backendTable())
+        if (name == b.name) return &b;
+    return nullptr;
+}
+
+std::vector<std::string> backendNames(bool liveOnly) {
+    std::vector<const BackendSpec*> chosen;
+    for (const BackendSpec& b : backendTable())
+        if (!liveOnly || b.live) chosen.push_back(&b);
+    if (liveOnly) std::stable_sort(chosen.begin(), chosen.end(), [](auto* a, auto* b) { return a->viewerKey < b->viewerKey; });
+    std::vector<std::string> out;
+    for (const BackendSpec* b : chosen) out.push_back(b->name);
+    return out;
+}
+
+std::string backendList(bool liveOnly) {
+    const std::vector<std::string> n = backendNames(liveOnly);
+    std::string out;
+    for (std::size_t i = 0; i < n.size(); ++i) out += (i == 0 ? "" : i + 1 == n.size() ? tr(" or ") : ", ") + n[i];
+    return out;
+}
+
 void checkOutput(std::string_view backend, Output output) {
-    if (output == Output::Normals && backend != "cpu")
+    const BackendSpec* b = findBackend(backend);
+    if (output == Output::Normals && b && !b->normals)
         throw InputError(trf("--output normals: backend '{}' draws the lit colour only; the normals view is the CPU renderer's "
                              "(use --backend cpu)", backend));
 }
 
+void checkDrawable(std::string_view backend, const Scene& scene) {
+    if (const BackendSpec* b = findBackend(backend); b && b->check) b->check(scene);
+}
+
 std::unique_ptr<Renderer> makeRenderer(std::string_view backend, const RenderOptions& options) {
-    if (backend == "cpu" || backend == "gl" || backend == "gl-fixed" || backend == "pathtrace") checkOutput(backend, options.output);
+    const BackendSpec* spec = findBackend(backend);
+    if (!spec) throw InputError(trf("unknown backend '{}'; expected {}", backend, backendList()));
+    checkOutput(backend, options.output);
     if (backend == "cpu") return std::make_unique<CpuBackend>(options);
     if (backend == "pathtrace") return std::make_unique<PathTraceBackend>(options);
 #ifdef SHADELAB_WITH_GL
@@ -107,10 +150,9 @@ std::unique_ptr<Renderer> makeRenderer(std::string_view backend, const RenderOpt
     if (backend == "gl-fixed") return makeFixedRenderer(options);
 #endif
 #else
-    if (backend == "gl" || backend == "gl-fixed")
-        throw IoError(trf("backend '{}' is not in this build (built without libepoxy); use --backend cpu", backend));
+    if (spec->needsGl) throw IoError(trf("backend '{}' is not in this build (built without libepoxy); use --backend cpu", backend));
 #endif
-    throw InputError(trf("unknown backend '{}'; expected cpu, gl, gl-fixed or pathtrace", backend));
+    throw std::logic_error(fmt::format("makeRenderer: backend '{}' is in the table but not made here", backend));
 }
 
 void checkFixedFunction(const Scene& scene) {

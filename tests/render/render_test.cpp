@@ -1,8 +1,9 @@
 // Whole-image invariants and hand-computed pixels of the CPU renderer.
 #include <gtest/gtest.h>
 
-#include <shadelab/names.h>
 #include <shadelab/backend.h>
+#include <shadelab/error.h>
+#include <shadelab/names.h>
 #include <shadelab/render.h>
 #include <shadelab/shapes.h>
 
@@ -384,4 +385,45 @@ TEST(Supersample, IdsAreTheCentreSamplesIds) {
             }
         EXPECT_TRUE(sphere && ground && none);  // the test sees all three
     }
+}
+
+// The backend table is what callers ask: every name makes its renderer (or, for a GL one
+// without a context or a GL build, says why: IoError, exit 1), an unknown name is bad input
+// naming the choices, only the backends that can draw the normals view accept it, and what a
+// backend cannot draw of a scene it says (gl-fixed: no per-pixel Phong shading).
+TEST(Backends, TheTableIsWhatCallersAsk) {
+    Scene s;
+    s.objects.push_back(Object{});
+    s.objects.back().mesh = makeSphere(1.0f, 8, 4);
+    s.lights.push_back(PointLight{});
+    s.image.width = s.image.height = 8;
+    for (const BackendSpec& b : backendTable()) {
+        SCOPED_TRACE(b.name);
+        EXPECT_EQ(findBackend(b.name), &b);
+        RenderOptions o;
+        o.samples = 1;
+        try {
+            const auto r = makeRenderer(b.name, o);
+            EXPECT_EQ(r->name(), b.name);
+        } catch (const IoError& e) {
+            EXPECT_TRUE(b.needsGl) << e.what();
+        }
+        o.output = Output::Normals;
+        if (b.normals) {
+            EXPECT_NO_THROW(checkOutput(b.name, Output::Normals));
+        } else {
+            EXPECT_THROW(checkOutput(b.name, Output::Normals), InputError);
+            EXPECT_THROW(makeRenderer(b.name, o), InputError);
+        }
+        s.render.shading = ShadingMode::Phong;
+        if (b.check) EXPECT_THROW(checkDrawable(b.name, s), InputError);
+        else EXPECT_NO_THROW(checkDrawable(b.name, s));
+    }
+    try {
+        makeRenderer("vulkan", {});
+        ADD_FAILURE() << "an unknown backend was made";
+    } catch (const InputError& e) {
+        EXPECT_NE(std::string(e.what()).find("cpu, gl, gl-fixed or pathtrace"), std::string::npos) << e.what();
+    }
+    EXPECT_EQ(backendNames(true), (std::vector<std::string>{"gl", "cpu", "gl-fixed"}));  // the viewer's 1, 2, 3
 }
