@@ -110,7 +110,21 @@ void sphere(Canvas& c, double cx, double cy, double r, Vec3 L, Rgb kd, float amb
 
 // ----- 10.1 ------------------------------------------------------------------------------------
 
-void pipeline(Canvas& c, int W, int /*H*/) {
+// A stage's words in its box: its name at 13 units (bold where it has a note), under it the note
+// at 12. Measured in the language drawn, so that every box can be as tall as the tallest needs.
+struct BoxText {
+    std::string name, note;
+    double nameH, height;
+};
+
+BoxText boxText(Canvas& c, const char* name, const char* note, double width) {
+    BoxText t{note ? bold(name) : txt(name), note ? txt(note) : "", 0, 0};
+    t.nameH = c.textHeight(t.name, width, 13);
+    t.height = t.nameH + (note ? 2 + c.textHeight(t.note, width, 12) : 0);
+    return t;
+}
+
+void pipeline(Canvas& c, int W, int H) {
     struct Stage {
         const char *name, *note;  // the stage, and for the two the figure is about what happens there
         bool lit;
@@ -124,19 +138,34 @@ void pipeline(Canvas& c, int W, int /*H*/) {
                             {NC_("gallery", "shading"), N_("Phong shading: lighting per fragment (image space)"), true},
                             {NC_("gallery", "frame buffer"), nullptr, false}};
     const int n = 7, perRow = 4;
-    const double gap = 26, bw = (W - 24 - (perRow - 1) * gap) / perRow, bh = 62;
-    const double rowY[] = {46, 46 + bh + 40};
-    label(c, bold(tr("the GL pipeline")), 12, 10, 14, kInk, Align::Left, W - 24);
+    const double gap = 26, pad = 8, bw = (W - 24 - (perRow - 1) * gap) / perRow, tw = bw - 2 * pad;
+    std::vector<BoxText> texts;
+    double tallest = 0;
+    for (const Stage& s : stages) {
+        texts.push_back(boxText(c, trc("gallery", s.name), s.note ? tr(s.note) : nullptr, tw));
+        tallest = std::max(tallest, texts.back().height);
+    }
+    const double bh = std::max(62.0, tallest + 2 * pad);
+    const std::string title = bold(tr("the GL pipeline"));
+    const std::string note = txt(tr("Lighting gives a colour to points of the object (object space); shading uses it to colour the faces in "
+                                    "the image (image space). Gouraud shading lights the vertices and interpolates their colours; Phong "
+                                    "shading interpolates the normals and lights every fragment."));
+    // The title, the two rows and the note, as tall as the language drawn makes them, in the
+    // middle of the drawing.
+    const double titleH = c.textHeight(title, W - 24, 15), noteH = c.textHeight(note, W - 24, 12);
+    const double top = std::max(10.0, (H - (titleH + 14 + 2 * bh + 40 + 18 + noteH)) / 2);
+    const double rowY[] = {top + titleH + 14, top + titleH + 14 + bh + 40};
+    label(c, title, 12, top, 15, kInk, Align::Left, W - 24);
     std::vector<Vec2> centre;
     for (int i = 0; i < n; ++i) {
         const int row = i / perRow, col = row == 0 ? i : (perRow - 1) - (i - perRow);  // the second row runs back
         const double x = 12 + col * (bw + gap), y = rowY[row];
         c.rect(x, y, bw, bh, stages[i].lit ? Rgb(1.0f, 0.93f, 0.7f) : Rgb(1.0f), true);
         c.rect(x, y, bw, bh, stages[i].lit ? Rgb(0.85f, 0.6f, 0.1f) : kMuted, false, stages[i].lit ? 2.5 : 1.2);
-        const char* name = trc("gallery", stages[i].name);
-        const std::string text = stages[i].note ? bold(name) + "\n" + txt(tr(stages[i].note)) : txt(name);
-        const double h = c.textHeight(text, bw - 8, 11);  // in the middle of its box
-        c.text(text, x + 4, y + std::max(4.0, (bh - h) / 2), bw - 8, 11, kInk, Align::Center);
+        const BoxText& t = texts[static_cast<std::size_t>(i)];
+        const double ty = y + (bh - t.height) / 2;  // in the middle of its box
+        c.text(t.name, x + pad, ty, tw, 13, kInk, Align::Center);
+        if (!t.note.empty()) c.text(t.note, x + pad, ty + t.nameH + 2, tw, 12, kInk, Align::Center);
         centre.push_back({static_cast<float>(x + bw / 2), static_cast<float>(y + bh / 2)});
     }
     for (int i = 0; i + 1 < n; ++i) {
@@ -148,11 +177,7 @@ void pipeline(Canvas& c, int W, int /*H*/) {
             c.arrow(a.x, a.y + bh / 2, b.x, b.y - bh / 2, kInk, 1.8);
         }
     }
-    const double y = rowY[1] + bh + 18;
-    c.text(txt(tr("Lighting gives a colour to points of the object (object space); shading uses it to colour the faces in the "
-                  "image (image space). Gouraud shading lights the vertices and interpolates their colours; Phong shading "
-                  "interpolates the normals and lights every fragment.")),
-           12, y, W - 24, 11, kMuted);
+    c.text(note, 12, rowY[1] + bh + 18, W - 24, 12, kMuted);
 }
 
 void pathsOfLight(Canvas& c, int W, int H) {
