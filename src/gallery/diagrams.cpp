@@ -47,6 +47,18 @@ void tag(Canvas& c, const std::string& markup, double x, double y, double size, 
     c.text(markup, x, y, w + 4, size, col);
 }
 
+// The narrowest width, at most `width`, that sets `markup` in as few lines as `width` does: its
+// lines as even as they go, no word left alone on the last one.
+double evenWidth(Canvas& c, const std::string& markup, double width, double size) {
+    const double h = c.textHeight(markup, width, size);
+    double lo = 0, hi = width;
+    while (hi - lo > 1) {
+        const double m = (lo + hi) / 2;
+        (c.fittedSize(markup, m, size) < size || c.textHeight(markup, m, size) > h ? lo : hi) = m;
+    }
+    return hi;
+}
+
 // An arrow from a point along a direction, with its symbol at the tip.
 void vec(Canvas& c, Vec2 o, Vec2 d, double len, Rgb col, const std::string& sym, double width = 2.5) {
     const double tx = o.x + d.x * len, ty = o.y + d.y * len;
@@ -185,27 +197,32 @@ void pathsOfLight(Canvas& c, int W, int H) {
     c.rect(0, sy, W, bottom - sy, Rgb(0.8f, 0.86f, 0.93f), true);
     c.line(0, sy, W, sy, kInk, 2.0);
     c.line(0, bottom, W, bottom, kMuted, 1.0);
-    label(c, escapeMarkup(trc("gallery", "object")), W - 10, bottom - 18, 11, kMuted, Align::Right);
-    const Vec2 P(static_cast<float>(W * 0.42), static_cast<float>(sy));
-    const double sx = W * 0.1, sunY = H * 0.13;
-    sun(c, sx, sunY, 13);
-    label(c, txt(tr("light source")), 4, sunY + 24, 11, kInk, Align::Left, 80);
+    label(c, escapeMarkup(trc("gallery", "object")), W - 10, sy + 6, 13, kMuted, Align::Right);
+    const Vec2 P(static_cast<float>(W * 0.4), static_cast<float>(sy));
+    const double sx = W * 0.16, sunY = H * 0.14, r = 13;
+    sun(c, sx, sunY, r);
+    // Its name under it, no further right than the disc: the ray it sends leaves to the right.
+    const std::string source = txt(tr("light source"));
+    label(c, source, std::min(sx + c.textWidth(source, 13) / 2, sx + r), sunY + 1.8 * r + 4, 13, kInk, Align::Right, 2 * sx);
     c.arrow(sx + 14, sunY + 10, P.x, P.y, kLight, 3.0);
-    // Reflection, towards an eye.
+    // Reflection, towards an eye; what the eye makes of it beside the eye, clear of the ray.
     const Vec2 in = glm::normalize(P - Vec2(static_cast<float>(sx), static_cast<float>(sunY)));
     const Vec2 out(in.x, -in.y);
-    const Vec2 eyeAt = P + out * static_cast<float>(W * 0.42);
+    const float len = static_cast<float>(W * 0.34);
+    const Vec2 eyeAt = P + out * len, mid = P + out * (len / 2);
     c.arrow(P.x, P.y, eyeAt.x - out.x * 16, eyeAt.y - out.y * 16, kLight, 2.5);
     eye(c, eyeAt.x, eyeAt.y, std::atan2(-out.y, -out.x), 13);
-    label(c, bold(trc("gallery", "reflection")), P.x + out.x * W * 0.22 + 8, P.y + out.y * W * 0.22 - 6, 12, kInk);
-    label(c, txt(tr("we see the light that enters the eye")), W - 8, eyeAt.y + 18, 10, kMuted, Align::Right, 200);
+    label(c, bold(trc("gallery", "reflection")), mid.x + 12, mid.y, 13, kInk);
+    const std::string seen = txt(tr("we see the light that enters the eye"));
+    const double noteX = eyeAt.x + 13 * 1.3 + 12, noteW = evenWidth(c, seen, W - 10 - noteX, 12);
+    c.text(seen, noteX, eyeAt.y - c.textHeight(seen, noteW, 12) / 2, noteW, 12, kMuted);
     // Refraction: bent towards the normal inside, out through the bottom (transmission).
     const double sinIn = in.x, sinOut = sinIn / 1.5;
     const Vec2 t(static_cast<float>(sinOut), static_cast<float>(std::sqrt(1 - sinOut * sinOut)));
     const Vec2 exitAt = P + t * static_cast<float>((bottom - sy) / t.y);
     c.line(P.x, P.y, exitAt.x, exitAt.y, Rgb(0.9f, 0.6f, 0.1f), 2.2);
     c.arrow(exitAt.x, exitAt.y, exitAt.x + in.x * 40, exitAt.y + in.y * 40, Rgb(0.9f, 0.6f, 0.1f), 2.2);
-    label(c, bold(tr("transmission, refraction")), exitAt.x + 14, exitAt.y - 30, 12, kInk, Align::Left, 220);
+    label(c, bold(tr("transmission, refraction")), exitAt.x + 14, exitAt.y - 32, 13, kInk, Align::Left, W - exitAt.x - 24);
     // Absorption: a ray that fades out inside.
     const Vec2 ab = glm::normalize(Vec2(-0.45f, 1.0f));
     for (int k = 0; k < 7; ++k) {  // a ray that weakens and ends inside, turned into heat
@@ -215,7 +232,9 @@ void pathsOfLight(Canvas& c, int W, int H) {
     }
     const Vec2 end = P + ab * 66.0f;
     c.text("≋", end.x - 8, end.y - 4, 20, 14, Rgb(0.7f, 0.2f, 0.1f));
-    label(c, bold(tr("absorption")) + "\n" + txt(tr("(becomes heat)")), end.x - 14, end.y - 8, 12, kInk, Align::Right, 160);
+    const std::string absorbed = bold(tr("absorption"));
+    label(c, absorbed, end.x - 14, end.y - 10, 13, kInk, Align::Right, end.x - 24);
+    label(c, txt(tr("(becomes heat)")), end.x - 14, end.y - 10 + c.textHeight(absorbed, 400, 13), 12, kInk, Align::Right, end.x - 24);
     c.circle(P.x, P.y, 3.5, kInk, true);
 }
 
