@@ -47,6 +47,16 @@ void tag(Canvas& c, const std::string& markup, double x, double y, double size, 
     c.text(markup, x, y, w + 4, size, col);
 }
 
+// A name in bold at 13 units with its note at 12 under it, in a box `w` wide; and their height.
+double namedHeight(Canvas& c, const char* name, const char* note, double w) {
+    return c.textHeight(bold(name), w, 13) + c.textHeight(txt(note), w, 12);
+}
+
+void named(Canvas& c, const char* name, const char* note, double x, double y, double w, Rgb col, Align al = Align::Left) {
+    label(c, bold(name), x, y, 13, col, al, w);
+    label(c, txt(note), x, y + c.textHeight(bold(name), w, 13), 12, col, al, w);
+}
+
 // The narrowest width, at most `width`, that sets `markup` in as few lines as `width` does: its
 // lines as even as they go, no word left alone on the last one.
 double evenWidth(Canvas& c, const std::string& markup, double width, double size) {
@@ -232,39 +242,60 @@ void pathsOfLight(Canvas& c, int W, int H) {
     }
     const Vec2 end = P + ab * 66.0f;
     c.text("≋", end.x - 8, end.y - 4, 20, 14, Rgb(0.7f, 0.2f, 0.1f));
-    const std::string absorbed = bold(tr("absorption"));
-    label(c, absorbed, end.x - 14, end.y - 10, 13, kInk, Align::Right, end.x - 24);
-    label(c, txt(tr("(becomes heat)")), end.x - 14, end.y - 10 + c.textHeight(absorbed, 400, 13), 12, kInk, Align::Right, end.x - 24);
+    named(c, tr("absorption"), tr("(becomes heat)"), end.x - 14, end.y - 10, end.x - 24, kInk, Align::Right);
     c.circle(P.x, P.y, 3.5, kInk, true);
 }
 
+// A ray of light along `points`, solid or dashed: each leg shows its direction by a head at its
+// middle, so that the legs meet cleanly where the ray is reflected, and the last one ends in a
+// head where the ray arrives (at the eye).
+void ray(Canvas& c, const std::vector<Vec2>& points, Rgb col, double width, bool dashed) {
+    const float head = static_cast<float>(4.0 + 3.0 * width);  // the length of the canvas's arrowheads
+    for (std::size_t i = 0; i + 1 < points.size(); ++i) {
+        const Vec2 a = points[i], b = points[i + 1], d = glm::normalize(b - a);
+        const Vec2 tip = i + 2 == points.size() ? b : (a + b) * 0.5f + d * (head / 2), neck = tip - d * head;
+        if (dashed) {
+            c.dashed(a.x, a.y, b.x, b.y, col, width, 6);
+        } else {
+            c.line(a.x, a.y, b.x, b.y, col, width);
+        }
+        c.arrow(neck.x, neck.y, tip.x, tip.y, col, width);
+    }
+}
+
+// The viewer stands on the light's side, so that the two paths to the eye never cross: the
+// solid one passes over the eye to the sphere's lit side and comes back; the dashed one comes
+// down behind the eye to the floor, goes along it to the sphere and comes back from below.
 void illuminationModel(Canvas& c, int W, int H) {
     const double floorY = H * 0.8;
     c.rect(0, floorY, W, H - floorY, Rgb(0.86f, 0.84f, 0.8f), true);
     c.line(0, floorY, W, floorY, kInk, 1.5);
-    const double sx = W * 0.12, syy = H * 0.12;
-    sun(c, sx, syy, 12);
-    label(c, txt(tr("light source")), 4, syy + 22, 11, kInk, Align::Left, 80);
-    const double orr = 30, ox = W * 0.56, oy = floorY - orr - 4;
-    sphere(c, ox, oy, orr, Vec3(-0.8f, 0.6f, 0.5f), Rgb(0.35f, 0.5f, 0.85f), 0.15f);
-    const double ex = W * 0.94, ey = floorY - 34;
-    eye(c, ex, ey, M_PI, 12);
-    label(c, txt(tr("viewer")), ex + 14, ey - 30, 11, kInk, Align::Right, 120);
-    // Direct: source → object → eye.
-    const Vec2 hit1(static_cast<float>(ox - orr * 0.3), static_cast<float>(oy - orr * 0.95));
-    c.arrow(sx + 12, syy + 8, hit1.x, hit1.y, kLight, 2.6);
-    c.arrow(hit1.x, hit1.y, ex - 18, ey - 4, kLight, 2.6);
-    // Indirect: source → floor (past the object) → the object's dark side → eye.
-    const Vec2 f(static_cast<float>(W * 0.86), static_cast<float>(floorY));
-    const Vec2 hit2(static_cast<float>(ox + orr * 0.8), static_cast<float>(oy + orr * 0.6));
-    c.dashed(sx + 8, syy + 14, f.x, f.y, kLightDim, 2.2, 6);
-    c.dashed(f.x, f.y, hit2.x, hit2.y, kLightDim, 2.2, 6);
-    c.dashed(hit2.x, hit2.y, ex - 24, ey + 2.6, kLightDim, 2.2, 6);
-    c.arrow(ex - 30, ey + 2.2, ex - 18, ey + 3, kLightDim, 1.8);
-    label(c, bold(tr("local illumination model")) + "\n" + txt(tr("light straight from the source")), W * 0.2, H * 0.02, 11, kInk, Align::Left,
-          230);
-    label(c, bold(tr("global illumination model")) + "\n" + txt(tr("also the light other surfaces reflect (dashed)")), W * 0.02, floorY + 6, 11,
-          kInk, Align::Left, W * 0.9);
+    const Vec2 sun0(static_cast<float>(W * 0.2), static_cast<float>(H * 0.2));
+    sun(c, sun0.x, sun0.y, 12);
+    const std::string source = txt(tr("light source"));
+    label(c, source, sun0.x, sun0.y - 26 - c.textHeight(source, 400, 13), 13, kInk, Align::Center, 160);
+    const float orr = 40;
+    const Vec2 ball(static_cast<float>(W * 0.72), static_cast<float>(floorY) - orr - 2);
+    // Lit by the source from the upper left and, less, by the floor from the lower left.
+    sphere(c, ball.x, ball.y, orr, Vec3(-0.88f, 0.48f, 0.4f), Rgb(0.35f, 0.5f, 0.85f), 0.12f, Vec3(-1.0f, -0.3f, 0.3f), 0.3f);
+    const Vec2 eyeAt(static_cast<float>(W * 0.37), static_cast<float>(H * 0.56));
+    eye(c, eyeAt.x, eyeAt.y, 0, 12);
+    const std::string viewer = txt(tr("viewer"));
+    label(c, viewer, eyeAt.x, eyeAt.y - 14 - c.textHeight(viewer, 400, 13), 13, kInk, Align::Center, 160);
+    // Where each ray meets the sphere, and where it ends at the eye: on a circle round the eye,
+    // so that the two heads stand apart.
+    const Vec2 lit = ball + fromUp(deg(-30)) * orr, under = ball + fromUp(deg(-115)) * orr;
+    auto atEye = [&](Vec2 from) { return eyeAt + glm::normalize(from - eyeAt) * 24.0f; };
+    ray(c, {sun0 + Vec2(12, 6), lit, atEye(lit)}, kLight, 2.6, false);  // direct: source → sphere → eye
+    // Indirect: source → the floor behind the eye → the sphere's lower side → eye.
+    const Vec2 bounce(static_cast<float>(W * 0.27), static_cast<float>(floorY));
+    ray(c, {sun0 + Vec2(2, 14), bounce, under, atEye(under)}, kLightDim, 2.2, true);
+    // Each model's name by the ray it follows: the local one over the direct ray, the global
+    // one on the floor, under the ray the floor reflects.
+    const Vec2 mid = (sun0 + lit) * 0.5f;
+    const char *local = tr("local illumination model"), *direct = tr("light straight from the source");
+    named(c, local, direct, mid.x + 16, mid.y - 16 - namedHeight(c, local, direct, 240), 240, kInk);
+    named(c, tr("global illumination model"), tr("also the light other surfaces reflect (dashed)"), bounce.x, floorY + 8, W - bounce.x - 10, kInk);
 }
 
 // ----- 10.2 ------------------------------------------------------------------------------------
