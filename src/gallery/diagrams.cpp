@@ -483,13 +483,14 @@ void vertexNormal(Canvas& c, int W, int H) {
     c.text("n = (n1 + n2 + n3 + n4) / |n1 + n2 + n3 + n4|   (10.9)", 12, H - 24, W - 24, 12, kInk, Align::Center);
 }
 
-// The classic scanline figure: vertices 1 (top), 2 (lower left), 3 (right); the scanline ys
-// meets edge 1–2 at a and edge 1–3 at b; p lies between. `value` fills the triangle.
+// The classic scanline figure (Hearn & Baker's): vertices 1 (top), 2 (lower left), 3 (right);
+// the scanline ys meets edge 1–2 at point 4 and edge 1–3 at point 5; p lies between. `value`
+// fills the triangle.
 struct ScanTriangle {
     Vec2 p1, p2, p3;
     double ys;
-    Vec2 a() const { return lerpY(p1, p2); }
-    Vec2 b() const { return lerpY(p1, p3); }
+    Vec2 p4() const { return lerpY(p1, p2); }
+    Vec2 p5() const { return lerpY(p1, p3); }
     Vec2 lerpY(Vec2 u, Vec2 w) const {
         const double t = (ys - u.y) / (w.y - u.y);
         return {static_cast<float>(u.x + t * (w.x - u.x)), static_cast<float>(ys)};
@@ -528,10 +529,9 @@ ScanTriangle scanTriangle(int W, int H) {
 }
 
 void scanline(Canvas& c, const ScanTriangle& t, int W) {
-    const Vec2 a = t.a(), b = t.b();
     c.dashed(4, t.ys, W * 0.46, t.ys, kInk, 1.0, 4);
     label(c, "ys", 6, t.ys - 18, 11, kMuted, Align::Left, 30);  // at the left end: the right one meets the edge vectors
-    for (Vec2 q : {a, b}) c.circle(q.x, q.y, 3.5, kInk, true);
+    for (Vec2 q : {t.p4(), t.p5()}) c.circle(q.x, q.y, 3.5, kInk, true);
 }
 
 void gouraudInterpolation(Canvas& c, int W, int H) {
@@ -539,27 +539,27 @@ void gouraudInterpolation(Canvas& c, int W, int H) {
     const double I1 = 0.95, I2 = 0.2, I3 = 0.6;
     fillTriangle(c, t, [&](double w1, double w2, double w3) { return Rgb(static_cast<float>(w1 * I1 + w2 * I2 + w3 * I3)); });
     scanline(c, t, W);
-    const Vec2 a = t.a(), b = t.b();
-    const Vec2 p(static_cast<float>(a.x + 0.55 * (b.x - a.x)), a.y);
+    const Vec2 p4 = t.p4(), p5 = t.p5();
+    const Vec2 p(static_cast<float>(p4.x + 0.55 * (p5.x - p4.x)), p4.y);
     c.circle(p.x, p.y, 3.5, kVecR, true);
     label(c, "<b>I1</b>", t.p1.x, t.p1.y - 18, 13, kInk, Align::Center, 40);
     label(c, "<b>I2</b>", t.p2.x + 4, t.p2.y + 2, 13, kInk, Align::Left, 40);
     label(c, "<b>I3</b>", t.p3.x + 6, t.p3.y - 8, 13, kInk, Align::Left, 40);
-    label(c, "<b>Ia</b>", a.x - 6, a.y - 20, 13, kVecL, Align::Right, 40);
-    label(c, "<b>Ib</b>", b.x + 6, b.y - 20, 13, kVecL, Align::Left, 40);
+    label(c, "<b>I4</b>", p4.x - 6, p4.y - 20, 13, kVecL, Align::Right, 40);
+    label(c, "<b>I5</b>", p5.x + 6, p5.y - 20, 13, kVecL, Align::Left, 40);
     label(c, "<b>Ip</b>", p.x, p.y + 4, 13, kVecR, Align::Center, 40);
     const double ys = t.ys;
-    const double ia = I1 - (I1 - I2) * (t.p1.y - ys) / (t.p1.y - t.p2.y), ib = I1 - (I1 - I3) * (t.p1.y - ys) / (t.p1.y - t.p3.y);
-    const double ip = ib - (ib - ia) * (b.x - p.x) / (b.x - a.x);
+    const double i4 = I1 - (I1 - I2) * (t.p1.y - ys) / (t.p1.y - t.p2.y), i5 = I1 - (I1 - I3) * (t.p1.y - ys) / (t.p1.y - t.p3.y);
+    const double ip = i5 - (i5 - i4) * (p5.x - p.x) / (p5.x - p4.x);
     c.text(fmt::format("{}\n"
-                       "Ia = I1 − (I1 − I2)·\n        (y1 − ys)/(y1 − y2)\n"
-                       "Ib = I1 − (I1 − I3)·\n        (y1 − ys)/(y1 − y3)\n\n"
+                       "I4 = I1 − (I1 − I2)·\n        (y1 − ys)/(y1 − y2)\n"
+                       "I5 = I1 − (I1 − I3)·\n        (y1 − ys)/(y1 − y3)\n\n"
                        "{}\n"
-                       "Ip = Ib − (Ib − Ia)·\n        (xb − xp)/(xb − xa)\n\n"
+                       "Ip = I5 − (I5 − I4)·\n        (x5 − xp)/(x5 − x4)\n\n"
                        "{}\n"
-                       "Ia = {:.3f}, Ib = {:.3f}, Ip = {:.3f}",
+                       "I4 = {:.3f}, I5 = {:.3f}, Ip = {:.3f}",
                        bold(tr("along the edges")), bold(tr("along the scanline")),
-                       escapeMarkup(fmt::format("{}\nI1 = {:.2f}, I2 = {:.2f}, I3 = {:.2f}", tr("the values of this drawing"), I1, I2, I3)), ia, ib, ip),
+                       escapeMarkup(fmt::format("{}\nI1 = {:.2f}, I2 = {:.2f}, I3 = {:.2f}", tr("the values of this drawing"), I1, I2, I3)), i4, i5, ip),
            W * 0.55, 12, W * 0.45 - 6, 10.5, kInk);
 }
 
@@ -579,23 +579,23 @@ void edgeNormals(Canvas& c, int W, int H) {
         return lit(unit(float(w1) * unit(N1) + float(w2) * unit(N2) + float(w3) * unit(N3)));
     });
     scanline(c, t, W);
-    const Vec2 a = t.a(), b = t.b();
-    const float ta = float((t.ys - t.p1.y) / (t.p2.y - t.p1.y)), tb = float((t.ys - t.p1.y) / (t.p3.y - t.p1.y));
-    const Vec2 Na = unit((1 - ta) * unit(N1) + ta * unit(N2)), Nb = unit((1 - tb) * unit(N1) + tb * unit(N3));
-    const Vec2 p(a.x + 0.55f * (b.x - a.x), a.y);
-    const Vec2 Np = unit(0.45f * Na + 0.55f * Nb);
+    const Vec2 p4 = t.p4(), p5 = t.p5();
+    const float t4 = float((t.ys - t.p1.y) / (t.p2.y - t.p1.y)), t5 = float((t.ys - t.p1.y) / (t.p3.y - t.p1.y));
+    const Vec2 N4 = unit((1 - t4) * unit(N1) + t4 * unit(N2)), N5 = unit((1 - t5) * unit(N1) + t5 * unit(N3));
+    const Vec2 p(p4.x + 0.55f * (p5.x - p4.x), p4.y);
+    const Vec2 Np = unit(0.45f * N4 + 0.55f * N5);
     const double len = H * 0.14;
     auto draw = [&](Vec2 at, Vec2 n, Rgb col, const std::string& sym) { vec(c, at, Vec2(n.x, -n.y), len, col, sym, 2.2); };
     draw(t.p1, unit(N1), kVecN, "N1");
     draw(t.p2, unit(N2), kVecN, "N2");
     draw(t.p3, unit(N3), kVecN, "N3");
-    draw(a, Na, kVecL, "Na");
-    draw(b, Nb, kVecL, "Nb");
+    draw(p4, N4, kVecL, "N4");
+    draw(p5, N5, kVecL, "N5");
     draw(p, Np, kVecR, "Np");
     c.circle(p.x, p.y, 3.5, kVecR, true);
-    c.text(bold(tr("normals on the edges")) + "\n" + txt(tr("Na: N1 → N2 along the edge 1–2")) + "\n" + txt(tr("Nb: N1 → N3 along the edge 1–3")) + "\n" +
-               txt(tr("(as Ia and Ib in Gouraud shading)")) + "\n\n" + bold(tr("along the scanline")) +
-               "\nNp = Nb − (Nb − Na)·\n        (xb − xp)/(xb − xa)\n" + txt(tr("then normalized: Np / |Np|")) + "\n\n" +
+    c.text(bold(tr("normals on the edges")) + "\n" + txt(tr("N4: N1 → N2 along the edge 1–2")) + "\n" + txt(tr("N5: N1 → N3 along the edge 1–3")) + "\n" +
+               txt(tr("(as I4 and I5 in Gouraud shading)")) + "\n\n" + bold(tr("along the scanline")) +
+               "\nNp = N5 − (N5 − N4)·\n        (x5 − xp)/(x5 − x4)\n" + txt(tr("then normalized: Np / |Np|")) + "\n\n" +
                txt(tr("The lighting model is evaluated with Np at every pixel: so the triangle is shaded.")),
            W * 0.55, 12, W * 0.45 - 6, 10.5, kInk);
 }
@@ -628,12 +628,12 @@ const Entry kEntries[] = {
      N_("N, L and R with their angles θ, and V at the angle φ from R")},
     {"vertex-normal", vertexNormal, N_("n: the average of n1 … n4"),
      N_("four shaded faces meet at a raised vertex; each has its normal n1 to n4, the vertex has their normalized sum n")},
-    {"gouraud-interpolation", gouraudInterpolation, "I1, I2, I3 → Ia, Ib → Ip",
-     N_("a triangle filled by interpolating vertex intensities I1, I2, I3; a scanline crosses its edges at Ia and Ib, Ip between, "
+    {"gouraud-interpolation", gouraudInterpolation, "I1, I2, I3 → I4, I5 → Ip",
+     N_("a triangle filled by interpolating vertex intensities I1, I2, I3; a scanline crosses its edges at I4 and I5, Ip between, "
         "with the formulas"),
      false},
-    {"edge-normals", edgeNormals, "N1, N2, N3 → Na, Nb → Np",
-     N_("a triangle with vertex normals N1 to N3; on a scanline the edge normals Na and Nb and between them Np, with the formulas"),
+    {"edge-normals", edgeNormals, "N1, N2, N3 → N4, N5 → Np",
+     N_("a triangle with vertex normals N1 to N3; on a scanline the edge normals N4 and N5 and between them Np, with the formulas"),
      false},
 };
 

@@ -417,8 +417,8 @@ bool symbolOrKey(const std::string& w) {
     static const std::set<std::string> symbols = {
         // the chapter's symbols (N, L, V, R, H, the coefficients, the intensities, f_att, D, the
         // scanline's) and the channels
-        "N", "L", "V", "R", "H", "P", "n", "D", "A", "a", "b", "c", "d", "w", "x", "ys", "xa", "xb", "xp", "cos", "f_att", "Ka", "Kd",
-        "Ks", "Ia", "Id", "Is", "Ib", "Ip", "Na", "Nb", "Np", "G", "B", "RGB", "f",
+        "N", "L", "V", "R", "H", "P", "n", "D", "A", "a", "b", "c", "d", "w", "x", "ys", "xp", "cos", "f_att", "Ka", "Kd", "Ks", "Ia",
+        "Id", "Is", "Ip", "Np", "G", "B", "RGB", "f",
         // the chapter's numbering of a pair of figures: 빛의 진행 I, II
         "I", "II",
         // the program's name and the code the chapter's GL calls are (10-37)
