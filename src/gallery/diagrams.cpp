@@ -521,24 +521,33 @@ void fillTriangle(Canvas& c, const ScanTriangle& t, const std::function<Rgb(doub
     c.polygon({t.p1, t.p2, t.p3}, kInk, false, 1.5);
 }
 
-ScanTriangle scanTriangle(int W, int H) {
-    return {{static_cast<float>(W * 0.22), static_cast<float>(H * 0.24)},
-            {static_cast<float>(W * 0.16), static_cast<float>(H * 0.9)},
-            {static_cast<float>(W * 0.4), static_cast<float>(H * 0.7)},
-            H * 0.58};
+// The triangle with its vertices spanning [x0, x1] × [y0, y1]: the same shape in both drawings,
+// each giving it the room its labels leave.
+ScanTriangle scanTriangle(double x0, double x1, double y0, double y1) {
+    auto at = [&](double u, double v) { return Vec2(static_cast<float>(x0 + u * (x1 - x0)), static_cast<float>(y0 + v * (y1 - y0))); };
+    return {at(0.25, 0), at(0, 1), at(1, 0.7), y0 + 0.52 * (y1 - y0)};
 }
 
-void scanline(Canvas& c, const ScanTriangle& t, int W) {
-    c.dashed(4, t.ys, W * 0.46, t.ys, kInk, 1.0, 4);
-    label(c, "ys", 6, t.ys - 18, 11, kMuted, Align::Left, 30);  // at the left end: the right one meets the edge vectors
+// The scanline, from the left edge to `x1`, named at its left end (the right one meets the edge
+// vectors), and the points 4 and 5 where it crosses the edges.
+void scanline(Canvas& c, const ScanTriangle& t, double x1) {
+    c.dashed(4, t.ys, x1, t.ys, kInk, 1.0, 4);
+    label(c, "ys", 6, t.ys - 19, 13, kMuted, Align::Left, 30);
     for (Vec2 q : {t.p4(), t.p5()}) c.circle(q.x, q.y, 3.5, kInk, true);
 }
 
+// The formulas beside the triangle, at 12 units in a column from x to the drawing's right edge,
+// in the middle of the drawing's height.
+void formulas(Canvas& c, const std::string& text, double x, int W, int H) {
+    const double w = W - 6 - x;
+    c.text(text, x, std::max(8.0, (H - c.textHeight(text, w, 12)) / 2), w, 12, kInk);
+}
+
 void gouraudInterpolation(Canvas& c, int W, int H) {
-    const ScanTriangle t = scanTriangle(W, H);
+    const ScanTriangle t = scanTriangle(W * 0.16, W * 0.4, H * 0.24, H * 0.9);
     const double I1 = 0.95, I2 = 0.2, I3 = 0.6;
     fillTriangle(c, t, [&](double w1, double w2, double w3) { return Rgb(static_cast<float>(w1 * I1 + w2 * I2 + w3 * I3)); });
-    scanline(c, t, W);
+    scanline(c, t, W * 0.46);
     const Vec2 p4 = t.p4(), p5 = t.p5();
     const Vec2 p(static_cast<float>(p4.x + 0.55 * (p5.x - p4.x)), p4.y);
     c.circle(p.x, p.y, 3.5, kVecR, true);
@@ -548,28 +557,36 @@ void gouraudInterpolation(Canvas& c, int W, int H) {
     label(c, "<b>I4</b>", p4.x - 6, p4.y - 20, 13, kVecL, Align::Right, 40);
     label(c, "<b>I5</b>", p5.x + 6, p5.y - 20, 13, kVecL, Align::Left, 40);
     label(c, "<b>Ip</b>", p.x, p.y + 4, 13, kVecR, Align::Center, 40);
+    // The values at 4, 5 and p by the formulas printed (their ratios are the same in the drawing's
+    // downward y): the fill's values there, so that the numbers are the picture's.
     const double ys = t.ys;
     const double i4 = I1 - (I1 - I2) * (t.p1.y - ys) / (t.p1.y - t.p2.y), i5 = I1 - (I1 - I3) * (t.p1.y - ys) / (t.p1.y - t.p3.y);
     const double ip = i5 - (i5 - i4) * (p5.x - p.x) / (p5.x - p4.x);
-    c.text(fmt::format("{}\n"
-                       "I4 = I1 − (I1 − I2)·\n        (y1 − ys)/(y1 − y2)\n"
-                       "I5 = I1 − (I1 − I3)·\n        (y1 − ys)/(y1 − y3)\n\n"
-                       "{}\n"
-                       "Ip = I5 − (I5 − I4)·\n        (x5 − xp)/(x5 − x4)\n\n"
-                       "{}\n"
-                       "I4 = {:.3f}, I5 = {:.3f}, Ip = {:.3f}",
-                       bold(tr("along the edges")), bold(tr("along the scanline")),
-                       escapeMarkup(fmt::format("{}\nI1 = {:.2f}, I2 = {:.2f}, I3 = {:.2f}", tr("the values of this drawing"), I1, I2, I3)), i4, i5, ip),
-           W * 0.55, 12, W * 0.45 - 6, 10.5, kInk);
+    formulas(c,
+             fmt::format("{}\n"
+                         "I4 = I1 − (I1 − I2)·\n        (y1 − ys)/(y1 − y2)\n"
+                         "I5 = I1 − (I1 − I3)·\n        (y1 − ys)/(y1 − y3)\n\n"
+                         "{}\n"
+                         "Ip = I5 − (I5 − I4)·\n        (x5 − xp)/(x5 − x4)\n\n"
+                         "{}\n"
+                         "I4 = {:.3f}, I5 = {:.3f}, Ip = {:.3f}",
+                         bold(tr("along the edges")), bold(tr("along the scanline")),
+                         escapeMarkup(fmt::format("{}\nI1 = {:.2f}, I2 = {:.2f}, I3 = {:.2f}", tr("the values of this drawing"), I1, I2, I3)), i4,
+                         i5, ip),
+             W * 0.5, W, H);
 }
 
 void edgeNormals(Canvas& c, int W, int H) {
-    const ScanTriangle t = scanTriangle(W, H);
+    // The formulas take the right half (at 12 units "then normalized: Np / |Np|" needs 161 of its
+    // 164), the triangle and its normals the left.
+    const double column = W * 0.5;
+    const ScanTriangle t = scanTriangle(W * 0.16, W * 0.385, H * 0.2, H * 0.9);
     // The vertex normals as the chapter draws them: arrows in the plane of the page (x right,
-    // y up), each leaning its own way; lit as if they also pointed out of the page (z = 0.8).
-    const Vec2 N1(0.15f, 1.0f), N2(-0.85f, 0.5f), N3(0.9f, 0.45f);
+    // y up), each leaning its own way (N3 steeply enough that its name stays clear of the
+    // formulas); lit as if they also pointed out of the page (z = 0.8).
+    const Vec2 N1(0.15f, 1.0f), N2(-0.85f, 0.5f), N3(0.42f, 0.9f);
     auto unit = [](Vec2 v) { return v / glm::length(v); };
-    const Vec3 light = glm::normalize(Vec3(-0.4f, 0.7f, 0.6f));
+    const Vec3 light = glm::normalize(Vec3(-0.6f, 0.5f, 0.6f));
     auto lit = [&](Vec2 n2) {
         const Vec3 n = glm::normalize(Vec3(n2.x, n2.y, 0.8f));
         const float d = std::max(0.0f, glm::dot(n, light));
@@ -578,13 +595,13 @@ void edgeNormals(Canvas& c, int W, int H) {
     fillTriangle(c, t, [&](double w1, double w2, double w3) {  // Phong shading of these normals
         return lit(unit(float(w1) * unit(N1) + float(w2) * unit(N2) + float(w3) * unit(N3)));
     });
-    scanline(c, t, W);
+    scanline(c, t, t.p5().x + 22);  // short of N3's name
     const Vec2 p4 = t.p4(), p5 = t.p5();
     const float t4 = float((t.ys - t.p1.y) / (t.p2.y - t.p1.y)), t5 = float((t.ys - t.p1.y) / (t.p3.y - t.p1.y));
     const Vec2 N4 = unit((1 - t4) * unit(N1) + t4 * unit(N2)), N5 = unit((1 - t5) * unit(N1) + t5 * unit(N3));
     const Vec2 p(p4.x + 0.55f * (p5.x - p4.x), p4.y);
     const Vec2 Np = unit(0.45f * N4 + 0.55f * N5);
-    const double len = H * 0.14;
+    const double len = H * 0.12;
     auto draw = [&](Vec2 at, Vec2 n, Rgb col, const std::string& sym) { vec(c, at, Vec2(n.x, -n.y), len, col, sym, 2.2); };
     draw(t.p1, unit(N1), kVecN, "N1");
     draw(t.p2, unit(N2), kVecN, "N2");
@@ -593,11 +610,12 @@ void edgeNormals(Canvas& c, int W, int H) {
     draw(p5, N5, kVecL, "N5");
     draw(p, Np, kVecR, "Np");
     c.circle(p.x, p.y, 3.5, kVecR, true);
-    c.text(bold(tr("normals on the edges")) + "\n" + txt(tr("N4: N1 → N2 along the edge 1–2")) + "\n" + txt(tr("N5: N1 → N3 along the edge 1–3")) + "\n" +
-               txt(tr("(as I4 and I5 in Gouraud shading)")) + "\n\n" + bold(tr("along the scanline")) +
-               "\nNp = N5 − (N5 − N4)·\n        (x5 − xp)/(x5 − x4)\n" + txt(tr("then normalized: Np / |Np|")) + "\n\n" +
-               txt(tr("The lighting model is evaluated with Np at every pixel: so the triangle is shaded.")),
-           W * 0.55, 12, W * 0.45 - 6, 10.5, kInk);
+    formulas(c,
+             bold(tr("normals on the edges")) + "\n" + txt(tr("N4: N1 → N2 along the edge 1–2")) + "\n" + txt(tr("N5: N1 → N3 along the edge 1–3")) +
+                 "\n" + txt(tr("(as I4 and I5 in Gouraud shading)")) + "\n\n" + bold(tr("along the scanline")) +
+                 "\nNp = N5 − (N5 − N4)·\n        (x5 − xp)/(x5 − x4)\n" + txt(tr("then normalized: Np / |Np|")) + "\n\n" +
+                 txt(tr("The lighting model is evaluated with Np at every pixel: so the triangle is shaded.")),
+             column, W, H);
 }
 
 // The drawings, by the name figures.json gives them.
