@@ -47,6 +47,28 @@ void tag(Canvas& c, const std::string& markup, double x, double y, double size, 
     c.text(markup, x, y, w + 4, size, col);
 }
 
+// A name in bold at 13 units with its note at 12 under it, in a box `w` wide; and their height.
+double namedHeight(Canvas& c, const char* name, const char* note, double w) {
+    return c.textHeight(bold(name), w, 13) + c.textHeight(txt(note), w, 12);
+}
+
+void named(Canvas& c, const char* name, const char* note, double x, double y, double w, Rgb col, Align al = Align::Left) {
+    label(c, bold(name), x, y, 13, col, al, w);
+    label(c, txt(note), x, y + c.textHeight(bold(name), w, 13), 12, col, al, w);
+}
+
+// The narrowest width, at most `width`, that sets `markup` in as few lines as `width` does: its
+// lines as even as they go, no word left alone on the last one.
+double evenWidth(Canvas& c, const std::string& markup, double width, double size) {
+    const double h = c.textHeight(markup, width, size);
+    double lo = 0, hi = width;
+    while (hi - lo > 1) {
+        const double m = (lo + hi) / 2;
+        (c.fittedSize(markup, m, size) < size || c.textHeight(markup, m, size) > h ? lo : hi) = m;
+    }
+    return hi;
+}
+
 // An arrow from a point along a direction, with its symbol at the tip.
 void vec(Canvas& c, Vec2 o, Vec2 d, double len, Rgb col, const std::string& sym, double width = 2.5) {
     const double tx = o.x + d.x * len, ty = o.y + d.y * len;
@@ -110,7 +132,21 @@ void sphere(Canvas& c, double cx, double cy, double r, Vec3 L, Rgb kd, float amb
 
 // ----- 10.1 ------------------------------------------------------------------------------------
 
-void pipeline(Canvas& c, int W, int /*H*/) {
+// A stage's words in its box: its name at 13 units (bold where it has a note), under it the note
+// at 12. Measured in the language drawn, so that every box can be as tall as the tallest needs.
+struct BoxText {
+    std::string name, note;
+    double nameH, height;
+};
+
+BoxText boxText(Canvas& c, const char* name, const char* note, double width) {
+    BoxText t{note ? bold(name) : txt(name), note ? txt(note) : "", 0, 0};
+    t.nameH = c.textHeight(t.name, width, 13);
+    t.height = t.nameH + (note ? 2 + c.textHeight(t.note, width, 12) : 0);
+    return t;
+}
+
+void pipeline(Canvas& c, int W, int H) {
     struct Stage {
         const char *name, *note;  // the stage, and for the two the figure is about what happens there
         bool lit;
@@ -124,19 +160,34 @@ void pipeline(Canvas& c, int W, int /*H*/) {
                             {NC_("gallery", "shading"), N_("Phong shading: lighting per fragment (image space)"), true},
                             {NC_("gallery", "frame buffer"), nullptr, false}};
     const int n = 7, perRow = 4;
-    const double gap = 26, bw = (W - 24 - (perRow - 1) * gap) / perRow, bh = 62;
-    const double rowY[] = {46, 46 + bh + 40};
-    label(c, bold(tr("the GL pipeline")), 12, 10, 14, kInk, Align::Left, W - 24);
+    const double gap = 26, pad = 8, bw = (W - 24 - (perRow - 1) * gap) / perRow, tw = bw - 2 * pad;
+    std::vector<BoxText> texts;
+    double tallest = 0;
+    for (const Stage& s : stages) {
+        texts.push_back(boxText(c, trc("gallery", s.name), s.note ? tr(s.note) : nullptr, tw));
+        tallest = std::max(tallest, texts.back().height);
+    }
+    const double bh = std::max(62.0, tallest + 2 * pad);
+    const std::string title = bold(tr("the GL pipeline"));
+    const std::string note = txt(tr("Lighting gives a colour to points of the object (object space); shading uses it to colour the faces in "
+                                    "the image (image space). Gouraud shading lights the vertices and interpolates their colours; Phong "
+                                    "shading interpolates the normals and lights every fragment."));
+    // The title, the two rows and the note, as tall as the language drawn makes them, in the
+    // middle of the drawing.
+    const double titleH = c.textHeight(title, W - 24, 15), noteH = c.textHeight(note, W - 24, 12);
+    const double top = std::max(10.0, (H - (titleH + 14 + 2 * bh + 40 + 18 + noteH)) / 2);
+    const double rowY[] = {top + titleH + 14, top + titleH + 14 + bh + 40};
+    label(c, title, 12, top, 15, kInk, Align::Left, W - 24);
     std::vector<Vec2> centre;
     for (int i = 0; i < n; ++i) {
         const int row = i / perRow, col = row == 0 ? i : (perRow - 1) - (i - perRow);  // the second row runs back
         const double x = 12 + col * (bw + gap), y = rowY[row];
         c.rect(x, y, bw, bh, stages[i].lit ? Rgb(1.0f, 0.93f, 0.7f) : Rgb(1.0f), true);
         c.rect(x, y, bw, bh, stages[i].lit ? Rgb(0.85f, 0.6f, 0.1f) : kMuted, false, stages[i].lit ? 2.5 : 1.2);
-        const char* name = trc("gallery", stages[i].name);
-        const std::string text = stages[i].note ? bold(name) + "\n" + txt(tr(stages[i].note)) : txt(name);
-        const double h = c.textHeight(text, bw - 8, 11);  // in the middle of its box
-        c.text(text, x + 4, y + std::max(4.0, (bh - h) / 2), bw - 8, 11, kInk, Align::Center);
+        const BoxText& t = texts[static_cast<std::size_t>(i)];
+        const double ty = y + (bh - t.height) / 2;  // in the middle of its box
+        c.text(t.name, x + pad, ty, tw, 13, kInk, Align::Center);
+        if (!t.note.empty()) c.text(t.note, x + pad, ty + t.nameH + 2, tw, 12, kInk, Align::Center);
         centre.push_back({static_cast<float>(x + bw / 2), static_cast<float>(y + bh / 2)});
     }
     for (int i = 0; i + 1 < n; ++i) {
@@ -148,11 +199,7 @@ void pipeline(Canvas& c, int W, int /*H*/) {
             c.arrow(a.x, a.y + bh / 2, b.x, b.y - bh / 2, kInk, 1.8);
         }
     }
-    const double y = rowY[1] + bh + 18;
-    c.text(txt(tr("Lighting gives a colour to points of the object (object space); shading uses it to colour the faces in the "
-                  "image (image space). Gouraud shading lights the vertices and interpolates their colours; Phong shading "
-                  "interpolates the normals and lights every fragment.")),
-           12, y, W - 24, 11, kMuted);
+    c.text(note, 12, rowY[1] + bh + 18, W - 24, 12, kMuted);
 }
 
 void pathsOfLight(Canvas& c, int W, int H) {
@@ -160,27 +207,32 @@ void pathsOfLight(Canvas& c, int W, int H) {
     c.rect(0, sy, W, bottom - sy, Rgb(0.8f, 0.86f, 0.93f), true);
     c.line(0, sy, W, sy, kInk, 2.0);
     c.line(0, bottom, W, bottom, kMuted, 1.0);
-    label(c, escapeMarkup(trc("gallery", "object")), W - 10, bottom - 18, 11, kMuted, Align::Right);
-    const Vec2 P(static_cast<float>(W * 0.42), static_cast<float>(sy));
-    const double sx = W * 0.1, sunY = H * 0.13;
-    sun(c, sx, sunY, 13);
-    label(c, txt(tr("light source")), 4, sunY + 24, 11, kInk, Align::Left, 80);
+    label(c, escapeMarkup(trc("gallery", "object")), W - 10, sy + 6, 13, kMuted, Align::Right);
+    const Vec2 P(static_cast<float>(W * 0.4), static_cast<float>(sy));
+    const double sx = W * 0.16, sunY = H * 0.14, r = 13;
+    sun(c, sx, sunY, r);
+    // Its name under it, no further right than the disc: the ray it sends leaves to the right.
+    const std::string source = txt(tr("light source"));
+    label(c, source, std::min(sx + c.textWidth(source, 13) / 2, sx + r), sunY + 1.8 * r + 4, 13, kInk, Align::Right, 2 * sx);
     c.arrow(sx + 14, sunY + 10, P.x, P.y, kLight, 3.0);
-    // Reflection, towards an eye.
+    // Reflection, towards an eye; what the eye makes of it beside the eye, clear of the ray.
     const Vec2 in = glm::normalize(P - Vec2(static_cast<float>(sx), static_cast<float>(sunY)));
     const Vec2 out(in.x, -in.y);
-    const Vec2 eyeAt = P + out * static_cast<float>(W * 0.42);
+    const float len = static_cast<float>(W * 0.34);
+    const Vec2 eyeAt = P + out * len, mid = P + out * (len / 2);
     c.arrow(P.x, P.y, eyeAt.x - out.x * 16, eyeAt.y - out.y * 16, kLight, 2.5);
     eye(c, eyeAt.x, eyeAt.y, std::atan2(-out.y, -out.x), 13);
-    label(c, bold(trc("gallery", "reflection")), P.x + out.x * W * 0.22 + 8, P.y + out.y * W * 0.22 - 6, 12, kInk);
-    label(c, txt(tr("we see the light that enters the eye")), W - 8, eyeAt.y + 18, 10, kMuted, Align::Right, 200);
+    label(c, bold(trc("gallery", "reflection")), mid.x + 12, mid.y, 13, kInk);
+    const std::string seen = txt(tr("we see the light that enters the eye"));
+    const double noteX = eyeAt.x + 13 * 1.3 + 12, noteW = evenWidth(c, seen, W - 10 - noteX, 12);
+    c.text(seen, noteX, eyeAt.y - c.textHeight(seen, noteW, 12) / 2, noteW, 12, kMuted);
     // Refraction: bent towards the normal inside, out through the bottom (transmission).
     const double sinIn = in.x, sinOut = sinIn / 1.5;
     const Vec2 t(static_cast<float>(sinOut), static_cast<float>(std::sqrt(1 - sinOut * sinOut)));
     const Vec2 exitAt = P + t * static_cast<float>((bottom - sy) / t.y);
     c.line(P.x, P.y, exitAt.x, exitAt.y, Rgb(0.9f, 0.6f, 0.1f), 2.2);
     c.arrow(exitAt.x, exitAt.y, exitAt.x + in.x * 40, exitAt.y + in.y * 40, Rgb(0.9f, 0.6f, 0.1f), 2.2);
-    label(c, bold(tr("transmission, refraction")), exitAt.x + 14, exitAt.y - 30, 12, kInk, Align::Left, 220);
+    label(c, bold(tr("transmission, refraction")), exitAt.x + 14, exitAt.y - 32, 13, kInk, Align::Left, W - exitAt.x - 24);
     // Absorption: a ray that fades out inside.
     const Vec2 ab = glm::normalize(Vec2(-0.45f, 1.0f));
     for (int k = 0; k < 7; ++k) {  // a ray that weakens and ends inside, turned into heat
@@ -190,37 +242,60 @@ void pathsOfLight(Canvas& c, int W, int H) {
     }
     const Vec2 end = P + ab * 66.0f;
     c.text("≋", end.x - 8, end.y - 4, 20, 14, Rgb(0.7f, 0.2f, 0.1f));
-    label(c, bold(tr("absorption")) + "\n" + txt(tr("(becomes heat)")), end.x - 14, end.y - 8, 12, kInk, Align::Right, 160);
+    named(c, tr("absorption"), tr("(becomes heat)"), end.x - 14, end.y - 10, end.x - 24, kInk, Align::Right);
     c.circle(P.x, P.y, 3.5, kInk, true);
 }
 
+// A ray of light along `points`, solid or dashed: each leg shows its direction by a head at its
+// middle, so that the legs meet cleanly where the ray is reflected, and the last one ends in a
+// head where the ray arrives (at the eye).
+void ray(Canvas& c, const std::vector<Vec2>& points, Rgb col, double width, bool dashed) {
+    const float head = static_cast<float>(4.0 + 3.0 * width);  // the length of the canvas's arrowheads
+    for (std::size_t i = 0; i + 1 < points.size(); ++i) {
+        const Vec2 a = points[i], b = points[i + 1], d = glm::normalize(b - a);
+        const Vec2 tip = i + 2 == points.size() ? b : (a + b) * 0.5f + d * (head / 2), neck = tip - d * head;
+        if (dashed) {
+            c.dashed(a.x, a.y, b.x, b.y, col, width, 6);
+        } else {
+            c.line(a.x, a.y, b.x, b.y, col, width);
+        }
+        c.arrow(neck.x, neck.y, tip.x, tip.y, col, width);
+    }
+}
+
+// The viewer stands on the light's side, so that the two paths to the eye never cross: the
+// solid one passes over the eye to the sphere's lit side and comes back; the dashed one comes
+// down behind the eye to the floor, goes along it to the sphere and comes back from below.
 void illuminationModel(Canvas& c, int W, int H) {
     const double floorY = H * 0.8;
     c.rect(0, floorY, W, H - floorY, Rgb(0.86f, 0.84f, 0.8f), true);
     c.line(0, floorY, W, floorY, kInk, 1.5);
-    const double sx = W * 0.12, syy = H * 0.12;
-    sun(c, sx, syy, 12);
-    label(c, txt(tr("light source")), 4, syy + 22, 11, kInk, Align::Left, 80);
-    const double orr = 30, ox = W * 0.56, oy = floorY - orr - 4;
-    sphere(c, ox, oy, orr, Vec3(-0.8f, 0.6f, 0.5f), Rgb(0.35f, 0.5f, 0.85f), 0.15f);
-    const double ex = W * 0.94, ey = floorY - 34;
-    eye(c, ex, ey, M_PI, 12);
-    label(c, txt(tr("viewer")), ex + 14, ey - 30, 11, kInk, Align::Right, 120);
-    // Direct: source → object → eye.
-    const Vec2 hit1(static_cast<float>(ox - orr * 0.3), static_cast<float>(oy - orr * 0.95));
-    c.arrow(sx + 12, syy + 8, hit1.x, hit1.y, kLight, 2.6);
-    c.arrow(hit1.x, hit1.y, ex - 18, ey - 4, kLight, 2.6);
-    // Indirect: source → floor (past the object) → the object's dark side → eye.
-    const Vec2 f(static_cast<float>(W * 0.86), static_cast<float>(floorY));
-    const Vec2 hit2(static_cast<float>(ox + orr * 0.8), static_cast<float>(oy + orr * 0.6));
-    c.dashed(sx + 8, syy + 14, f.x, f.y, kLightDim, 2.2, 6);
-    c.dashed(f.x, f.y, hit2.x, hit2.y, kLightDim, 2.2, 6);
-    c.dashed(hit2.x, hit2.y, ex - 24, ey + 2.6, kLightDim, 2.2, 6);
-    c.arrow(ex - 30, ey + 2.2, ex - 18, ey + 3, kLightDim, 1.8);
-    label(c, bold(tr("local illumination model")) + "\n" + txt(tr("light straight from the source")), W * 0.2, H * 0.02, 11, kInk, Align::Left,
-          230);
-    label(c, bold(tr("global illumination model")) + "\n" + txt(tr("also the light other surfaces reflect (dashed)")), W * 0.02, floorY + 6, 11,
-          kInk, Align::Left, W * 0.9);
+    const Vec2 sun0(static_cast<float>(W * 0.2), static_cast<float>(H * 0.2));
+    sun(c, sun0.x, sun0.y, 12);
+    const std::string source = txt(tr("light source"));
+    label(c, source, sun0.x, sun0.y - 26 - c.textHeight(source, 400, 13), 13, kInk, Align::Center, 160);
+    const float orr = 40;
+    const Vec2 ball(static_cast<float>(W * 0.72), static_cast<float>(floorY) - orr - 2);
+    // Lit by the source from the upper left and, less, by the floor from the lower left.
+    sphere(c, ball.x, ball.y, orr, Vec3(-0.88f, 0.48f, 0.4f), Rgb(0.35f, 0.5f, 0.85f), 0.12f, Vec3(-1.0f, -0.3f, 0.3f), 0.3f);
+    const Vec2 eyeAt(static_cast<float>(W * 0.37), static_cast<float>(H * 0.56));
+    eye(c, eyeAt.x, eyeAt.y, 0, 12);
+    const std::string viewer = txt(tr("viewer"));
+    label(c, viewer, eyeAt.x, eyeAt.y - 14 - c.textHeight(viewer, 400, 13), 13, kInk, Align::Center, 160);
+    // Where each ray meets the sphere, and where it ends at the eye: on a circle round the eye,
+    // so that the two heads stand apart.
+    const Vec2 lit = ball + fromUp(deg(-30)) * orr, under = ball + fromUp(deg(-115)) * orr;
+    auto atEye = [&](Vec2 from) { return eyeAt + glm::normalize(from - eyeAt) * 24.0f; };
+    ray(c, {sun0 + Vec2(12, 6), lit, atEye(lit)}, kLight, 2.6, false);  // direct: source → sphere → eye
+    // Indirect: source → the floor behind the eye → the sphere's lower side → eye.
+    const Vec2 bounce(static_cast<float>(W * 0.27), static_cast<float>(floorY));
+    ray(c, {sun0 + Vec2(2, 14), bounce, under, atEye(under)}, kLightDim, 2.2, true);
+    // Each model's name by the ray it follows: the local one over the direct ray, the global
+    // one on the floor, under the ray the floor reflects.
+    const Vec2 mid = (sun0 + lit) * 0.5f;
+    const char *local = tr("local illumination model"), *direct = tr("light straight from the source");
+    named(c, local, direct, mid.x + 16, mid.y - 16 - namedHeight(c, local, direct, 240), 240, kInk);
+    named(c, tr("global illumination model"), tr("also the light other surfaces reflect (dashed)"), bounce.x, floorY + 8, W - bounce.x - 10, kInk);
 }
 
 // ----- 10.2 ------------------------------------------------------------------------------------
@@ -408,13 +483,14 @@ void vertexNormal(Canvas& c, int W, int H) {
     c.text("n = (n1 + n2 + n3 + n4) / |n1 + n2 + n3 + n4|   (10.9)", 12, H - 24, W - 24, 12, kInk, Align::Center);
 }
 
-// The classic scanline figure: vertices 1 (top), 2 (lower left), 3 (right); the scanline ys
-// meets edge 1–2 at a and edge 1–3 at b; p lies between. `value` fills the triangle.
+// The classic scanline figure (Hearn & Baker's): vertices 1 (top), 2 (lower left), 3 (right);
+// the scanline ys meets edge 1–2 at point 4 and edge 1–3 at point 5; p lies between. `value`
+// fills the triangle.
 struct ScanTriangle {
     Vec2 p1, p2, p3;
     double ys;
-    Vec2 a() const { return lerpY(p1, p2); }
-    Vec2 b() const { return lerpY(p1, p3); }
+    Vec2 p4() const { return lerpY(p1, p2); }
+    Vec2 p5() const { return lerpY(p1, p3); }
     Vec2 lerpY(Vec2 u, Vec2 w) const {
         const double t = (ys - u.y) / (w.y - u.y);
         return {static_cast<float>(u.x + t * (w.x - u.x)), static_cast<float>(ys)};
@@ -445,56 +521,72 @@ void fillTriangle(Canvas& c, const ScanTriangle& t, const std::function<Rgb(doub
     c.polygon({t.p1, t.p2, t.p3}, kInk, false, 1.5);
 }
 
-ScanTriangle scanTriangle(int W, int H) {
-    return {{static_cast<float>(W * 0.22), static_cast<float>(H * 0.24)},
-            {static_cast<float>(W * 0.16), static_cast<float>(H * 0.9)},
-            {static_cast<float>(W * 0.4), static_cast<float>(H * 0.7)},
-            H * 0.58};
+// The triangle with its vertices spanning [x0, x1] × [y0, y1]: the same shape in both drawings,
+// each giving it the room its labels leave.
+ScanTriangle scanTriangle(double x0, double x1, double y0, double y1) {
+    auto at = [&](double u, double v) { return Vec2(static_cast<float>(x0 + u * (x1 - x0)), static_cast<float>(y0 + v * (y1 - y0))); };
+    return {at(0.25, 0), at(0, 1), at(1, 0.7), y0 + 0.52 * (y1 - y0)};
 }
 
-void scanline(Canvas& c, const ScanTriangle& t, int W) {
-    const Vec2 a = t.a(), b = t.b();
-    c.dashed(4, t.ys, W * 0.46, t.ys, kInk, 1.0, 4);
-    label(c, "ys", 6, t.ys - 18, 11, kMuted, Align::Left, 30);  // at the left end: the right one meets the edge vectors
-    for (Vec2 q : {a, b}) c.circle(q.x, q.y, 3.5, kInk, true);
+// The scanline, from the left edge to `x1`, named at its left end (the right one meets the edge
+// vectors), and the points 4 and 5 where it crosses the edges.
+void scanline(Canvas& c, const ScanTriangle& t, double x1) {
+    c.dashed(4, t.ys, x1, t.ys, kInk, 1.0, 4);
+    label(c, "ys", 6, t.ys - 19, 13, kMuted, Align::Left, 30);
+    for (Vec2 q : {t.p4(), t.p5()}) c.circle(q.x, q.y, 3.5, kInk, true);
+}
+
+// The formulas beside the triangle, at 12 units in a column from x to the drawing's right edge,
+// in the middle of the drawing's height.
+void formulas(Canvas& c, const std::string& text, double x, int W, int H) {
+    const double w = W - 6 - x;
+    c.text(text, x, std::max(8.0, (H - c.textHeight(text, w, 12)) / 2), w, 12, kInk);
 }
 
 void gouraudInterpolation(Canvas& c, int W, int H) {
-    const ScanTriangle t = scanTriangle(W, H);
+    const ScanTriangle t = scanTriangle(W * 0.16, W * 0.4, H * 0.24, H * 0.9);
     const double I1 = 0.95, I2 = 0.2, I3 = 0.6;
     fillTriangle(c, t, [&](double w1, double w2, double w3) { return Rgb(static_cast<float>(w1 * I1 + w2 * I2 + w3 * I3)); });
-    scanline(c, t, W);
-    const Vec2 a = t.a(), b = t.b();
-    const Vec2 p(static_cast<float>(a.x + 0.55 * (b.x - a.x)), a.y);
+    scanline(c, t, W * 0.46);
+    const Vec2 p4 = t.p4(), p5 = t.p5();
+    const Vec2 p(static_cast<float>(p4.x + 0.55 * (p5.x - p4.x)), p4.y);
     c.circle(p.x, p.y, 3.5, kVecR, true);
     label(c, "<b>I1</b>", t.p1.x, t.p1.y - 18, 13, kInk, Align::Center, 40);
     label(c, "<b>I2</b>", t.p2.x + 4, t.p2.y + 2, 13, kInk, Align::Left, 40);
     label(c, "<b>I3</b>", t.p3.x + 6, t.p3.y - 8, 13, kInk, Align::Left, 40);
-    label(c, "<b>Ia</b>", a.x - 6, a.y - 20, 13, kVecL, Align::Right, 40);
-    label(c, "<b>Ib</b>", b.x + 6, b.y - 20, 13, kVecL, Align::Left, 40);
+    label(c, "<b>I4</b>", p4.x - 6, p4.y - 20, 13, kVecL, Align::Right, 40);
+    label(c, "<b>I5</b>", p5.x + 6, p5.y - 20, 13, kVecL, Align::Left, 40);
     label(c, "<b>Ip</b>", p.x, p.y + 4, 13, kVecR, Align::Center, 40);
+    // The values at 4, 5 and p by the formulas printed (their ratios are the same in the drawing's
+    // downward y): the fill's values there, so that the numbers are the picture's.
     const double ys = t.ys;
-    const double ia = I1 - (I1 - I2) * (t.p1.y - ys) / (t.p1.y - t.p2.y), ib = I1 - (I1 - I3) * (t.p1.y - ys) / (t.p1.y - t.p3.y);
-    const double ip = ib - (ib - ia) * (b.x - p.x) / (b.x - a.x);
-    c.text(fmt::format("{}\n"
-                       "Ia = I1 − (I1 − I2)·\n        (y1 − ys)/(y1 − y2)\n"
-                       "Ib = I1 − (I1 − I3)·\n        (y1 − ys)/(y1 − y3)\n\n"
-                       "{}\n"
-                       "Ip = Ib − (Ib − Ia)·\n        (xb − xp)/(xb − xa)\n\n"
-                       "{}\n"
-                       "Ia = {:.3f}, Ib = {:.3f}, Ip = {:.3f}",
-                       bold(tr("along the edges")), bold(tr("along the scanline")),
-                       escapeMarkup(fmt::format("{}\nI1 = {:.2f}, I2 = {:.2f}, I3 = {:.2f}", tr("the values of this drawing"), I1, I2, I3)), ia, ib, ip),
-           W * 0.55, 12, W * 0.45 - 6, 10.5, kInk);
+    const double i4 = I1 - (I1 - I2) * (t.p1.y - ys) / (t.p1.y - t.p2.y), i5 = I1 - (I1 - I3) * (t.p1.y - ys) / (t.p1.y - t.p3.y);
+    const double ip = i5 - (i5 - i4) * (p5.x - p.x) / (p5.x - p4.x);
+    formulas(c,
+             fmt::format("{}\n"
+                         "I4 = I1 − (I1 − I2)·\n        (y1 − ys)/(y1 − y2)\n"
+                         "I5 = I1 − (I1 − I3)·\n        (y1 − ys)/(y1 − y3)\n\n"
+                         "{}\n"
+                         "Ip = I5 − (I5 − I4)·\n        (x5 − xp)/(x5 − x4)\n\n"
+                         "{}\n"
+                         "I4 = {:.3f}, I5 = {:.3f}, Ip = {:.3f}",
+                         bold(tr("along the edges")), bold(tr("along the scanline")),
+                         escapeMarkup(fmt::format("{}\nI1 = {:.2f}, I2 = {:.2f}, I3 = {:.2f}", tr("the values of this drawing"), I1, I2, I3)), i4,
+                         i5, ip),
+             W * 0.5, W, H);
 }
 
 void edgeNormals(Canvas& c, int W, int H) {
-    const ScanTriangle t = scanTriangle(W, H);
+    // The formulas take the right half (at 12 units "then normalized: Np / |Np|" needs 161 of its
+    // 164), the triangle and its normals the left.
+    const double column = W * 0.5;
+    const ScanTriangle t = scanTriangle(W * 0.16, W * 0.385, H * 0.2, H * 0.9);
     // The vertex normals as the chapter draws them: arrows in the plane of the page (x right,
-    // y up), each leaning its own way; lit as if they also pointed out of the page (z = 0.8).
-    const Vec2 N1(0.15f, 1.0f), N2(-0.85f, 0.5f), N3(0.9f, 0.45f);
+    // y up), each leaning its own way (N3 steeply enough that its name stays clear of the
+    // formulas); lit as if they also pointed out of the page (z = 0.8).
+    const Vec2 N1(0.15f, 1.0f), N2(-0.85f, 0.5f), N3(0.42f, 0.9f);
     auto unit = [](Vec2 v) { return v / glm::length(v); };
-    const Vec3 light = glm::normalize(Vec3(-0.4f, 0.7f, 0.6f));
+    const Vec3 light = glm::normalize(Vec3(-0.6f, 0.5f, 0.6f));
     auto lit = [&](Vec2 n2) {
         const Vec3 n = glm::normalize(Vec3(n2.x, n2.y, 0.8f));
         const float d = std::max(0.0f, glm::dot(n, light));
@@ -503,26 +595,27 @@ void edgeNormals(Canvas& c, int W, int H) {
     fillTriangle(c, t, [&](double w1, double w2, double w3) {  // Phong shading of these normals
         return lit(unit(float(w1) * unit(N1) + float(w2) * unit(N2) + float(w3) * unit(N3)));
     });
-    scanline(c, t, W);
-    const Vec2 a = t.a(), b = t.b();
-    const float ta = float((t.ys - t.p1.y) / (t.p2.y - t.p1.y)), tb = float((t.ys - t.p1.y) / (t.p3.y - t.p1.y));
-    const Vec2 Na = unit((1 - ta) * unit(N1) + ta * unit(N2)), Nb = unit((1 - tb) * unit(N1) + tb * unit(N3));
-    const Vec2 p(a.x + 0.55f * (b.x - a.x), a.y);
-    const Vec2 Np = unit(0.45f * Na + 0.55f * Nb);
-    const double len = H * 0.14;
+    scanline(c, t, t.p5().x + 22);  // short of N3's name
+    const Vec2 p4 = t.p4(), p5 = t.p5();
+    const float t4 = float((t.ys - t.p1.y) / (t.p2.y - t.p1.y)), t5 = float((t.ys - t.p1.y) / (t.p3.y - t.p1.y));
+    const Vec2 N4 = unit((1 - t4) * unit(N1) + t4 * unit(N2)), N5 = unit((1 - t5) * unit(N1) + t5 * unit(N3));
+    const Vec2 p(p4.x + 0.55f * (p5.x - p4.x), p4.y);
+    const Vec2 Np = unit(0.45f * N4 + 0.55f * N5);
+    const double len = H * 0.12;
     auto draw = [&](Vec2 at, Vec2 n, Rgb col, const std::string& sym) { vec(c, at, Vec2(n.x, -n.y), len, col, sym, 2.2); };
     draw(t.p1, unit(N1), kVecN, "N1");
     draw(t.p2, unit(N2), kVecN, "N2");
     draw(t.p3, unit(N3), kVecN, "N3");
-    draw(a, Na, kVecL, "Na");
-    draw(b, Nb, kVecL, "Nb");
+    draw(p4, N4, kVecL, "N4");
+    draw(p5, N5, kVecL, "N5");
     draw(p, Np, kVecR, "Np");
     c.circle(p.x, p.y, 3.5, kVecR, true);
-    c.text(bold(tr("normals on the edges")) + "\n" + txt(tr("Na: N1 → N2 along the edge 1–2")) + "\n" + txt(tr("Nb: N1 → N3 along the edge 1–3")) + "\n" +
-               txt(tr("(as Ia and Ib in Gouraud shading)")) + "\n\n" + bold(tr("along the scanline")) +
-               "\nNp = Nb − (Nb − Na)·\n        (xb − xp)/(xb − xa)\n" + txt(tr("then normalized: Np / |Np|")) + "\n\n" +
-               txt(tr("The lighting model is evaluated with Np at every pixel: so the triangle is shaded.")),
-           W * 0.55, 12, W * 0.45 - 6, 10.5, kInk);
+    formulas(c,
+             bold(tr("normals on the edges")) + "\n" + txt(tr("N4: N1 → N2 along the edge 1–2")) + "\n" + txt(tr("N5: N1 → N3 along the edge 1–3")) +
+                 "\n" + txt(tr("(as I4 and I5 in Gouraud shading)")) + "\n\n" + bold(tr("along the scanline")) +
+                 "\nNp = N5 − (N5 − N4)·\n        (x5 − xp)/(x5 − x4)\n" + txt(tr("then normalized: Np / |Np|")) + "\n\n" +
+                 txt(tr("The lighting model is evaluated with Np at every pixel: so the triangle is shaded.")),
+             column, W, H);
 }
 
 // The drawings, by the name figures.json gives them.
@@ -553,12 +646,12 @@ const Entry kEntries[] = {
      N_("N, L and R with their angles θ, and V at the angle φ from R")},
     {"vertex-normal", vertexNormal, N_("n: the average of n1 … n4"),
      N_("four shaded faces meet at a raised vertex; each has its normal n1 to n4, the vertex has their normalized sum n")},
-    {"gouraud-interpolation", gouraudInterpolation, "I1, I2, I3 → Ia, Ib → Ip",
-     N_("a triangle filled by interpolating vertex intensities I1, I2, I3; a scanline crosses its edges at Ia and Ib, Ip between, "
+    {"gouraud-interpolation", gouraudInterpolation, "I1, I2, I3 → I4, I5 → Ip",
+     N_("a triangle filled by interpolating vertex intensities I1, I2, I3; a scanline crosses its edges at I4 and I5, Ip between, "
         "with the formulas"),
      false},
-    {"edge-normals", edgeNormals, "N1, N2, N3 → Na, Nb → Np",
-     N_("a triangle with vertex normals N1 to N3; on a scanline the edge normals Na and Nb and between them Np, with the formulas"),
+    {"edge-normals", edgeNormals, "N1, N2, N3 → N4, N5 → Np",
+     N_("a triangle with vertex normals N1 to N3; on a scanline the edge normals N4 and N5 and between them Np, with the formulas"),
      false},
 };
 
