@@ -312,14 +312,14 @@ void ambient(Canvas& c, int W, int H) {
         const double dx = std::cos(a), dy = std::sin(a);
         c.arrow(x0 + dx * r * 1.9, y + dy * r * 1.9, x0 + dx * r * 1.08, y + dy * r * 1.08, kLightDim, 1.4);
     }
-    label(c, txt(tr("countless indirect paths, uneven")), x0, H - 34, 11, kInk, Align::Center, W / 2.0 - 10);
+    label(c, txt(tr("countless indirect paths, uneven")), x0, H - 34, 12, kInk, Align::Center, W / 2.0 - 10);
     // The model: one constant everywhere.
     const double x1 = W * 0.75;
     sphere(c, x1, y, r, Vec3(-1.0f, 0.3f, 0.4f), Rgb(0.85f, 0.55f, 0.3f), 0.25f);
     c.arrow(x1 - r * 1.6, y - r * 0.6, x1 - r * 1.05, y - r * 0.25, kLight, 2.6);
     c.circle(x1, y, r * 1.25, kLightDim, false);
     label(c, "+ Ka·Ia", x1 + r * 0.9, y - r * 1.35, 13, kInk, Align::Left, 90);
-    label(c, txt(tr("one constant, no direction")), x1, H - 34, 11, kInk, Align::Center, W / 2.0 - 10);
+    label(c, txt(tr("one constant, no direction")), x1, H - 34, 12, kInk, Align::Center, W / 2.0 - 10);
     c.line(W / 2.0, 10, W / 2.0, H - 10, Rgb(0.85f), 1.0);
     label(c, escapeMarkup(trc("gallery", "real")), x0, 8, 12, kMuted, Align::Center, 120);
     label(c, escapeMarkup(trc("gallery", "model")), x1, 8, 12, kMuted, Align::Center, 120);
@@ -334,7 +334,7 @@ void distance(Canvas& c, int W, int H) {
         const double rr = k * d;
         c.arc(lx, ly, rr, -deg(17), deg(17), Rgb(0.85f), 0.8);
         c.arc(lx, ly, rr, -spread, spread, kLight, 5.0);
-        label(c, k == 1 ? txt(tr("area A")) : txt(tr("area 4A")), lx + rr + 8, ly - 15, 11, kInk, Align::Left, 80);
+        label(c, k == 1 ? txt(tr("area A")) : txt(tr("area 4A")), lx + rr + 8, ly - 15, 12, kInk, Align::Left, 80);
         // The patch seen face on: 1 cell at D, 2 × 2 cells of the same size at 2D.
         const double cell = 13, px = lx + rr + 8, py = ly + 16;
         for (int j = 0; j < k; ++j)
@@ -347,10 +347,10 @@ void distance(Canvas& c, int W, int H) {
         label(c, k == 1 ? "D" : "2D", lx + rr / 2 + (k == 1 ? 0 : d / 2), y - 14, 12, kInk, Align::Center, 30);
     }
     c.circle(lx, ly, 6, kLight, true);
-    label(c, txt(tr("light source")), lx - 24, ly - 30, 11, kInk, Align::Left, 90);
+    label(c, txt(tr("light source")), lx - 24, ly - 30, 12, kInk, Align::Left, 90);
     c.text(txt(tr("twice as far: twice as wide and twice as tall, 4× the area, ¼ the intensity, 1/D²")) + "\n" +
                txt(tr("Ambient reflection = Ka·Ia / D²  (10.2)")),
-           12, H - 36, W - 24, 11, kMuted);
+           12, H - 40, W - 24, 12, kMuted);
 }
 
 void diffuseCosine(Canvas& c, int W, int H) {
@@ -380,17 +380,17 @@ void diffuseCosine(Canvas& c, int W, int H) {
             label(c, "<b>L</b> = <b>N</b>", cx + foot / 2 + 10, sy - H * 0.3, 14, kVecL, Align::Left, 60);  // beside the beam
         }
         label(c, k == 0 ? txt(tr("θ = 0: the whole beam on a width w")) + "\ncos 0 = 1" : txt(tr("θ = 60°: spread over w / cos θ = 2w")) + "\n" + txt(tr("half as bright: cos 60° = 0.5")),
-              cx, sy + 10, 11, kInk, Align::Center, W * 0.42);
+              cx, sy + 10, 12, kInk, Align::Center, W * 0.42);
     }
     c.text(txt(tr("Lambert's law: brightness ∝ cos θ = N·L  (10.3)")) + "\n" + txt(tr("Diffuse reflection = Kd·Id·(N·L) / D²  (10.4)")), 12, 8,
-           W - 24, 11, kMuted);
+           W - 24, 12, kMuted);
 }
 
 void mirror(Canvas& c, int W, int H) {
     const double sy = H * 0.78;
     c.rect(20, sy, W - 40, 8, Rgb(0.75f, 0.8f, 0.88f), true);
     c.line(20, sy, W - 20, sy, kInk, 2.0);
-    label(c, txt(tr("mirror")), W - 24, sy + 10, 11, kMuted, Align::Right, 120);
+    label(c, txt(tr("mirror")), W - 24, sy + 10, 12, kMuted, Align::Right, 120);
     const Vec2 P(static_cast<float>(W / 2.0), static_cast<float>(sy));
     const double th = deg(45), len = H * 0.6;
     vec(c, P, fromUp(0), len, kVecN, "N");
@@ -401,10 +401,10 @@ void mirror(Canvas& c, int W, int H) {
     angle(c, P, 0, th, 40, kVecR, "θ");
     const Vec2 e1 = P + fromUp(th) * static_cast<float>(len + 40);
     eye(c, e1.x, e1.y, std::atan2(P.y - e1.y, P.x - e1.x), 11);
-    label(c, txt(tr("on R: seen")), e1.x, e1.y - 28, 11, kInk, Align::Center, 130);
+    label(c, txt(tr("on R: seen")), e1.x, e1.y - 28, 12, kInk, Align::Center, 130);
     const Vec2 e2 = P + fromUp(deg(72)) * static_cast<float>(len * 0.75);
     eye(c, e2.x, e2.y, std::atan2(P.y - e2.y, P.x - e2.x), 11);
-    label(c, txt(tr("off R: not seen")), e2.x - 60, e2.y + 14, 11, kMuted, Align::Left, 150);
+    label(c, txt(tr("off R: not seen")), e2.x - 60, e2.y + 14, 12, kMuted, Align::Left, 150);
     c.text(txt(tr("angle of incidence = angle of reflection")) + "\n" + txt(tr("the viewer sees the mirrored light only along R")), 12, 8, W - 24,
            11, kMuted);
 }
@@ -422,7 +422,7 @@ void phongAngle(Canvas& c, int W, int H) {
     angle(c, P, 0, th, 36, kVecR, "θ");
     angle(c, P, th, th + ph, len * 0.62, kVecV, "φ");
     c.text(txt(tr("Specular reflection = Ks·Is·cosⁿ φ / D² = Ks·Is·(R·V)ⁿ / D²  (10.5)")) + "\n" + txt(tr("φ: the angle between R and V")), 12, 8,
-           W - 24, 11, kMuted);
+           W - 24, 12, kMuted);
 }
 
 // ----- 10.3 ------------------------------------------------------------------------------------
@@ -479,7 +479,7 @@ void vertexNormal(Canvas& c, int W, int H) {
     c.circle(p.x, p.y, 4, kInk, true);
     c.arrow(p.x, p.y, q.x, q.y, kVecR, 3.2);
     label(c, "<b>n</b>", q.x + 6, q.y - 10, 15, kVecR, Align::Left, 30);
-    c.text(txt(tr("the vertex normal: the normalized sum of the normals of the faces that share the vertex")), 12, 8, W - 24, 11, kMuted);
+    c.text(txt(tr("the vertex normal: the normalized sum of the normals of the faces that share the vertex")), 12, 8, W - 24, 12, kMuted);
     c.text("n = (n1 + n2 + n3 + n4) / |n1 + n2 + n3 + n4|   (10.9)", 12, H - 24, W - 24, 12, kInk, Align::Center);
 }
 
