@@ -86,6 +86,8 @@ std::string backendList(bool liveOnly = false);
 /// One of backendTable()'s names (pathtrace.h: RenderOptions' samples, maxDepth, seed). A GL
 /// backend creates its context here: GlUnavailable (an IoError, exit 1) if there is none,
 /// saying what was tried. InputError (exit 2) for an unknown name or an output it cannot draw.
+/// A GL renderer that makes its own context makes it current once, when it is made: keep one
+/// alive at a time (or pass RenderOptions::glCurrentContext and draw in your own).
 std::unique_ptr<Renderer> makeRenderer(std::string_view backend, const RenderOptions& options);
 /// Throws InputError where `backend` cannot draw `output` (the table's `normals`; makeRenderer
 /// checks it, the CLI's own path-traced render too).
