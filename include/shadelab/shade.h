@@ -4,9 +4,13 @@
 //
 // evaluated per R, G, B in float, unclamped (the caller clamps). N, L, V, R, H are unit
 // vectors in world space: N the normal, L towards the light, V towards the eye,
-// R = 2(N·L)N − L, H = normalize(L + V). One function, `shadePoint`, computes the colour for
-// every shading mode and backend path on the CPU; it reports each term to a Sink, which the
-// renderer leaves empty (compiled away) and the probe fills, so both explain the same arithmetic.
+// R = 2(N·L)N − L, H = normalize(L + V). `shadePoint` is the reference: the CPU renderer's
+// scalar path (--simd off) and the probe call it; it reports each
+// term to a Sink, which the renderer leaves empty (compiled away) and the probe fills, so both
+// explain the same arithmetic. Two twins compute the same equation and are tested against it:
+// the SIMD kernels (src/render/kernels_simd.cpp, within 1/255 per pixel on every scene of the
+// repository and every microfacet branch) and the GLSL of the GL backend (shaders/, parity
+// tests).
 #pragma once
 
 #include <span>

@@ -2,12 +2,14 @@
 //
 // One source, compiled by Highway for each x86 target (AVX-512, AVX2, SSE4, and a one-lane
 // scalar fallback) and chosen at run time. A block is 16 lanes: one vector on AVX-512, two on
-// AVX2, four on SSE4. Every lane's arithmetic is the reference's (src/render/kernels_ref.cpp,
-// shade.h, microfacet.cpp) operation for operation — the same order, IEEE division and square
-// root, no fused multiply-add — so coverage, depth, weights, positions, normals and every
-// comparison (the spot cone, N·L > 0, …) give the same bits as the reference. The one exception
-// is the power function and exp: `Pow`/`Exp` below, with a stated error, replace libm's. The
-// output is therefore the same on every target, and within 1/255 of the reference.
+// AVX2, four on SSE4. The geometry's arithmetic is the reference's (src/render/kernels_ref.cpp)
+// operation for operation — the same order, IEEE division and square root, no fused
+// multiply-add — so coverage, depth, weights, positions and normals give the same bits. The
+// shading follows shade.h and microfacet.cpp term by term, with two departures: `Pow`/`Exp`
+// below, with a stated error, replace libm's; and GGX × Smith is evaluated in a rearranged form
+// with one division (ShadeModel's microfacet branch derives it), equal to rounding. The output
+// is the same on every target, and within 1/255 of the reference (tests/render/fastpath_test.cpp,
+// every microfacet branch).
 #undef HWY_TARGET_INCLUDE
 #define HWY_TARGET_INCLUDE "render/kernels_simd.cpp"
 #include <hwy/foreach_target.h>  // IWYU pragma: keep

@@ -10,6 +10,8 @@
 #include <cstring>
 #include <filesystem>
 
+#include <fmt/format.h>
+
 #include <shadelab/names.h>
 #include <shadelab/render.h>
 #include <shadelab/scene_json.h>
@@ -144,9 +146,14 @@ TEST(FastPath, EveryTargetMatchesTheReferenceOnEveryTestScene) {
     srgb.render.viewer = Viewer::Infinite;
     srgb.render.flatSource = FlatSource::Provoking;
     scenes.emplace_back("everything srgb, infinite viewer, provoking", srgb);
-    Scene beckmann = everything(ReflectionModel::CookTorrance, false);
-    beckmann.render.microfacet = {Distribution::Beckmann, Geometry::CookTorrance};
-    scenes.emplace_back("everything beckmann", beckmann);
+    // Every microfacet branch of the SIMD kernels against the reference, pixel for pixel: each
+    // distribution with each geometry term (everything() itself is GGX × Smith).
+    for (const auto& [d, dName] : names<Distribution>())
+        for (const auto& [g, gName] : names<Geometry>()) {
+            Scene ct = everything(ReflectionModel::CookTorrance, false);
+            ct.render.microfacet = {d, g};
+            scenes.emplace_back(fmt::format("everything cook-torrance {} × {}", dName, gName), ct);
+        }
 
     int worst = 0;
     std::size_t pixels = 0, off = 0;
