@@ -166,6 +166,7 @@ endif()
 # shadelab::io — scene JSON (line:column errors), models (OBJ/MTL, glTF, PLY, STL), PNG.
 add_library(shadelab_io STATIC
     src/io/json_locate.cpp
+    src/io/json_reader.cpp
     src/io/scene_json.cpp
     src/io/scene_check.cpp
     src/io/probe_text.cpp

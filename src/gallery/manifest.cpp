@@ -18,7 +18,7 @@
 #else
 #include "gallery/figure.h"
 #endif
-#include "io/json_locate.h"
+#include "io/json_reader.h"
 
 namespace shadelab::gallery {
 
@@ -26,58 +26,33 @@ namespace {
 
 using nlohmann::json;
 
-std::string join(const std::string& path, const std::string& key) { return path.empty() ? key : path + "." + key; }
-
-const char* typeName(const json& j) {
-    switch (j.type()) {
-        case json::value_t::null: return "null";
-        case json::value_t::boolean: return "a boolean";
-        case json::value_t::string: return "a string";
-        case json::value_t::array: return "an array";
-        case json::value_t::object: return "an object";
-        default: return "a number";
-    }
-}
+using detail::describeJson;
+using detail::joinPath;
 
 class Reader {
 public:
-    Reader(std::string file, std::string text) : file_(std::move(file)), text_(std::move(text)) {
-        try {
-            doc_ = json::parse(text_);
-        } catch (const json::parse_error& e) {
-            throw InputError(detail::invalidJsonMessage(file_, text_, e.byte, e.what()));
-        } catch (const json::exception& e) {
-            throw InputError(fmt::format("{}: invalid JSON: {}", file_, e.what()));
-        }
-        try {
-            locations_ = detail::locateJson(text_);
-        } catch (const detail::JsonTooDeep& e) {
-            const auto p = detail::positionOf(text_, e.offset);
-            throw InputError(fmt::format("{}:{}:{}: nested deeper than {} levels", file_, p.line, p.column, detail::kMaxJsonDepth));
-        }
-    }
+    Reader(std::string file, std::string text)
+        : file_(std::move(file)), text_(std::move(text)), doc_(detail::parseLocated(file_, text_)), located_(file_, text_) {}
 
     const json& doc() const { return doc_; }
 
-    [[noreturn]] void fail(const std::string& path, const std::string& what, bool atKey = false) const {
-        throw InputError(fmt::format("{}: {}{}", where(path, atKey), path.empty() ? "" : path + ": ", what));
-    }
+    [[noreturn]] void fail(const std::string& path, const std::string& what, bool atKey = false) const { located_.fail(path, what, atKey); }
 
     // Keys of an object that are not in `known` are errors, located at the key.
     void onlyKeys(const json& j, const std::string& path, std::initializer_list<const char*> known) const {
         for (const auto& [k, v] : j.items()) {
             bool ok = false;
             for (const char* n : known) ok |= k == n;
-            if (!ok) fail(join(path, k), fmt::format("unknown key; expected one of {}", fmt::join(known, ", ")), true);
+            if (!ok) fail(joinPath(path, k), fmt::format("unknown key; expected one of {}", fmt::join(known, ", ")), true);
         }
     }
 
     const json& object(const json& j, const std::string& path) const {
-        if (!j.is_object()) fail(path, fmt::format("expected an object, got {}", typeName(j)));
+        if (!j.is_object()) fail(path, fmt::format("expected an object, got {}", describeJson(j)));
         return j;
     }
     const json& array(const json& j, const std::string& path) const {
-        if (!j.is_array()) fail(path, fmt::format("expected an array, got {}", typeName(j)));
+        if (!j.is_array()) fail(path, fmt::format("expected an array, got {}", describeJson(j)));
         return j;
     }
 
@@ -86,7 +61,7 @@ public:
             if (required) fail(path, fmt::format("missing \"{}\"{}", key, *example ? fmt::format(", e.g. {}", example) : ""));
             return "";
         }
-        if (!j[key].is_string()) fail(join(path, key), fmt::format("expected a string, got {}", typeName(j[key])));
+        if (!j[key].is_string()) fail(joinPath(path, key), fmt::format("expected a string, got {}", describeJson(j[key])));
         return j[key].get<std::string>();
     }
 
@@ -94,15 +69,15 @@ public:
         if (!j.contains(key)) return fallback;
         const json& v = j[key];
         if (!v.is_number_integer() && !v.is_number_unsigned())
-            fail(join(path, key), fmt::format("expected a whole number in [{}, {}], got {}", lo, hi, v.is_number() ? v.dump() : typeName(v)));
+            fail(joinPath(path, key), fmt::format("expected a whole number in [{}, {}], got {}", lo, hi, v.is_number() ? v.dump() : describeJson(v)));
         const long long n = v.get<long long>();
-        if (n < lo || n > hi) fail(join(path, key), fmt::format("expected a whole number in [{}, {}], got {}", lo, hi, n));
+        if (n < lo || n > hi) fail(joinPath(path, key), fmt::format("expected a whole number in [{}, {}], got {}", lo, hi, n));
         return static_cast<int>(n);
     }
 
     void number(const json& j, const char* key, const std::string& path) const {
         if (j.contains(key) && !j[key].is_number())
-            fail(join(path, key), fmt::format("expected a number, got {}", typeName(j[key])));
+            fail(joinPath(path, key), fmt::format("expected a number, got {}", describeJson(j[key])));
     }
 
     // An array of `count` numbers (any count when 0), or of strings when `strings`.
@@ -111,13 +86,13 @@ public:
             if (required) fail(path, fmt::format("missing \"{}\"", key));
             return;
         }
-        const std::string p = join(path, key);
+        const std::string p = joinPath(path, key);
         array(j[key], p);
         if (count && j[key].size() != count) fail(p, fmt::format("expected {} values, got {}", count, j[key].size()));
         for (std::size_t i = 0; i < j[key].size(); ++i) {
             const json& v = j[key][i];
             if (strings ? !v.is_string() : !v.is_number())
-                fail(join(p, std::to_string(i)), fmt::format("expected {}, got {}", strings ? "a string" : "a number", typeName(v)));
+                fail(joinPath(p, std::to_string(i)), fmt::format("expected {}, got {}", strings ? "a string" : "a number", describeJson(v)));
         }
     }
 
@@ -135,28 +110,12 @@ public:
     }
 
     /// "figures.json:LINE:COLUMN" of the value at `path` (or of the nearest enclosing one).
-    std::string located(const std::string& path) const { return where(path, false); }
+    std::string located(const std::string& path) const { return located_.where(path); }
 
 private:
-    std::string where(const std::string& path, bool atKey) const {
-        auto at = [&](std::size_t offset) {
-            const detail::TextPosition t = locations_.at(text_, offset);
-            return fmt::format("{}:{}:{}", file_, t.line, t.column);
-        };
-        if (atKey)
-            if (auto it = locations_.key.find(path); it != locations_.key.end()) return at(it->second);
-        for (std::string p = path;;) {
-            if (auto it = locations_.value.find(p); it != locations_.value.end()) return at(it->second);
-            if (p.empty()) break;
-            const auto dot = p.rfind('.');
-            p = dot == std::string::npos ? std::string() : p.substr(0, dot);
-        }
-        return file_;
-    }
-
-    std::string file_, text_;
+    std::string file_, text_;  // (declared before what is made from them)
     json doc_;
-    detail::JsonLocations locations_;
+    detail::LocatedJson located_;
 };
 
 // Fails at `path` unless `value` is one of `choices`, listing them.
@@ -185,7 +144,7 @@ const std::vector<std::string>& knownDiagrams() { return diagramNames(); }
 void readPlot(const Reader& r, const json& p, const std::string& path, std::size_t panels) {
     r.object(p, path);
     const std::string kind = r.str(p, "kind", path, true, "\"falloff\"");
-    oneOf(r, join(path, "kind"), kind, knownPlotKinds(), "plot kind");
+    oneOf(r, joinPath(path, "kind"), kind, knownPlotKinds(), "plot kind");
     r.str(p, "figure", path, false);
     r.str(p, "label", path, false);
     r.str(p, "label_ko", path, false);
@@ -218,7 +177,7 @@ void readPlot(const Reader& r, const json& p, const std::string& path, std::size
     } else if (kind == "falloff") {
         r.onlyKeys(p, path, {"kind", "figure", "label", "label_ko", "attenuations", "labels", "labels_ko", "height"});
         if (!p.contains("attenuations")) r.fail(path, "missing \"attenuations\": [[a, b, c], …]");
-        r.array(p["attenuations"], join(path, "attenuations"));
+        r.array(p["attenuations"], joinPath(path, "attenuations"));
         for (std::size_t i = 0; i < p["attenuations"].size(); ++i) {
             const json& a = p["attenuations"][i];
             const std::string ap = fmt::format("{}.attenuations.{}", path, i);
@@ -240,7 +199,7 @@ void readPlot(const Reader& r, const json& p, const std::string& path, std::size
     } else if (kind == "matrices" || kind == "gl-calls" || kind == "channels" || kind == "wireframe") {
         r.onlyKeys(p, path, {"kind", "figure", "label", "label_ko", "panel", "outline"});
         panel(true);
-        if (p.contains("outline") && kind != "channels") r.fail(join(path, "outline"), "only a \"channels\" plot takes an outline panel", true);
+        if (p.contains("outline") && kind != "channels") r.fail(joinPath(path, "outline"), "only a \"channels\" plot takes an outline panel", true);
         r.integer(p, "outline", path, 0, 0, static_cast<int>(panels) - 1);
     } else if (kind == "contours") {
         r.onlyKeys(p, path, {"kind", "figure", "label", "label_ko", "levels"});
@@ -258,7 +217,7 @@ void readPlot(const Reader& r, const json& p, const std::string& path, std::size
         if (panels == 0) r.fail(path, "\"inset\" magnifies a part of the rendered panels, and this figure has none");
     } else if (kind == "diagram") {
         r.onlyKeys(p, path, {"kind", "figure", "label", "label_ko", "name"});
-        oneOf(r, join(path, "name"), r.str(p, "name", path, true, "\"pipeline\""), knownDiagrams(), "diagram");
+        oneOf(r, joinPath(path, "name"), r.str(p, "name", path, true, "\"pipeline\""), knownDiagrams(), "diagram");
     }
 }
 
@@ -291,7 +250,7 @@ Manifest readManifest(const std::string& path) {
             r.onlyKeys(secs[i], where, {"id", "en", "ko"});
             Section s{r.str(secs[i], "id", where, true, "\"10.2\""), r.str(secs[i], "en", where, true),
                       r.str(secs[i], "ko", where, false)};
-            if (!sectionIds.insert(s.id).second) r.fail(join(where, "id"), fmt::format("section \"{}\" is given twice", s.id));
+            if (!sectionIds.insert(s.id).second) r.fail(joinPath(where, "id"), fmt::format("section \"{}\" is given twice", s.id));
             m.sections.push_back(s);
         }
     }
@@ -313,10 +272,10 @@ Manifest readManifest(const std::string& path) {
             if (!seen.insert(n).second) r.fail(fmt::format("{}.numbers.{}", where, k), fmt::format("figure {} is given twice", n));
             s.numbers.push_back(n);
         }
-        if (s.numbers.empty()) r.fail(join(where, "numbers"), "a figure needs at least one number, e.g. [\"10-29\"]");
+        if (s.numbers.empty()) r.fail(joinPath(where, "numbers"), "a figure needs at least one number, e.g. [\"10-29\"]");
         s.section = r.str(f, "section", where, false);
         if (!s.section.empty() && !sectionIds.count(s.section))
-            r.fail(join(where, "section"), fmt::format("no section \"{}\" in \"sections\"", s.section));
+            r.fail(joinPath(where, "section"), fmt::format("no section \"{}\" in \"sections\"", s.section));
         s.title = r.str(f, "title", where, false);
         if (f.contains("titles_en")) {  // one per number, for the numbers' own images
             r.list(f, "titles_en", where, false, true, s.numbers.size());
@@ -332,23 +291,23 @@ Manifest readManifest(const std::string& path) {
         s.explain = r.str(f, "explain", where, false);
         s.explainKo = r.str(f, "explain_ko", where, false);
         s.scene = r.str(f, "scene", where, false);
-        r.sceneExists(s.scene, join(where, "scene"));
+        r.sceneExists(s.scene, joinPath(where, "scene"));
         s.panelW = pw;
         s.panelH = ph;
         s.panelGiven = doc.contains("panel") || f.contains("panel");
         if (f.contains("panel")) {
-            r.object(f["panel"], join(where, "panel"));
-            r.onlyKeys(f["panel"], join(where, "panel"), {"width", "height"});
-            s.panelW = r.integer(f["panel"], "width", join(where, "panel"), pw, 16, 4096);
-            s.panelH = r.integer(f["panel"], "height", join(where, "panel"), ph, 16, 4096);
+            r.object(f["panel"], joinPath(where, "panel"));
+            r.onlyKeys(f["panel"], joinPath(where, "panel"), {"width", "height"});
+            s.panelW = r.integer(f["panel"], "width", joinPath(where, "panel"), pw, 16, 4096);
+            s.panelH = r.integer(f["panel"], "height", joinPath(where, "panel"), ph, 16, 4096);
         }
         s.columns = r.integer(f, "columns", where, 4, 1, 16);
         auto tagged = [&](const std::string& n, const std::string& p) {
             if (!n.empty() && std::find(s.numbers.begin(), s.numbers.end(), n) == s.numbers.end())
-                r.fail(join(p, "figure"), fmt::format("\"{}\" is not one of this figure's numbers", n));
+                r.fail(joinPath(p, "figure"), fmt::format("\"{}\" is not one of this figure's numbers", n));
         };
         if (f.contains("panels")) {
-            const json& panels = r.array(f["panels"], join(where, "panels"));
+            const json& panels = r.array(f["panels"], joinPath(where, "panels"));
             for (std::size_t k = 0; k < panels.size(); ++k) {
                 const json& p = panels[k];
                 const std::string pwhere = fmt::format("{}.panels.{}", where, k);
@@ -367,18 +326,18 @@ Manifest readManifest(const std::string& path) {
                     for (const auto& v : p["set"]) ps.sets.push_back(v.get<std::string>());
                 const std::string output = r.str(p, "output", pwhere, false);
                 if (!output.empty() && output != "color" && output != "normals")
-                    r.fail(join(pwhere, "output"), fmt::format("expected \"color\" or \"normals\", got \"{}\"", output));
+                    r.fail(joinPath(pwhere, "output"), fmt::format("expected \"color\" or \"normals\", got \"{}\"", output));
                 ps.normals = output == "normals";
                 if (p.contains("backend")) {
                     if (r.str(p, "backend", pwhere, true) != "pathtrace")
-                        r.fail(join(pwhere, "backend"), "a panel's backend can only be \"pathtrace\" (the others follow --backend)");
+                        r.fail(joinPath(pwhere, "backend"), "a panel's backend can only be \"pathtrace\" (the others follow --backend)");
                     ps.pathtrace = true;
                     ps.samples = r.integer(p, "samples", pwhere, ps.samples, 1, 65536);
                 } else if (p.contains("samples")) {
-                    r.fail(join(pwhere, "samples"), "\"samples\" goes with \"backend\": \"pathtrace\"", true);
+                    r.fail(joinPath(pwhere, "samples"), "\"samples\" goes with \"backend\": \"pathtrace\"", true);
                 }
                 ps.scene = r.str(p, "scene", pwhere, false);
-                r.sceneExists(ps.scene, join(pwhere, "scene"));
+                r.sceneExists(ps.scene, joinPath(pwhere, "scene"));
                 ps.where = r.located(pwhere);
                 ps.path = pwhere;
                 ps.clips = r.str(p, "clips", pwhere, false);
@@ -386,16 +345,16 @@ Manifest readManifest(const std::string& path) {
                 // panel's paths already spread over each pixel, and a normals panel shows each pixel's
                 // normal exactly (a mean of normals' colours is no normal's).
                 ps.supersample = r.integer(p, "supersample", pwhere, ps.pathtrace || ps.normals ? 1 : 3, 1, 4);
-                if (p.contains("clips") && ps.clips.empty()) r.fail(join(pwhere, "clips"), "say why this panel may clip");
+                if (p.contains("clips") && ps.clips.empty()) r.fail(joinPath(pwhere, "clips"), "say why this panel may clip");
                 ps.unlit = r.str(p, "unlit", pwhere, false);
                 if (p.contains("unlit") && ps.unlit.empty())
-                    r.fail(join(pwhere, "unlit"), "say why objects no light reaches are this panel's point");
+                    r.fail(joinPath(pwhere, "unlit"), "say why objects no light reaches are this panel's point");
                 if (s.scene.empty() && ps.scene.empty()) r.fail(pwhere, "a panel needs a \"scene\" (its own or the figure's)");
                 s.panels.push_back(ps);
             }
         }
         if (f.contains("plots")) {
-            const json& plots = r.array(f["plots"], join(where, "plots"));
+            const json& plots = r.array(f["plots"], joinPath(where, "plots"));
             for (std::size_t k = 0; k < plots.size(); ++k) {
                 const std::string pwhere = fmt::format("{}.plots.{}", where, k);
                 readPlot(r, plots[k], pwhere, s.panels.size());

@@ -27,6 +27,7 @@
 #include <shadelab/supersample.h>
 
 #include "io/json_locate.h"
+#include "io/json_reader.h"
 #include "util/i18n_format.h"
 
 namespace shadelab {
@@ -38,84 +39,19 @@ namespace {
 // Limits that keep a scene renderable in memory; documented in docs/scene-format.md.
 constexpr int kMaxAreaSamples = 64;        // per side
 
-template <class J>
-std::string typeName(const J& j) {
-    switch (j.type()) {
-        case json::value_t::null: return "null";
-        case json::value_t::boolean: return j.template get<bool>() ? "true" : "false";
-        case json::value_t::string: return trf("the string \"{}\"", j.template get<std::string>());
-        case json::value_t::array: return trf("an array of {}", j.size());
-        case json::value_t::object: return tr("an object");
-        default: return j.dump();
-    }
-}
-
-// Where errors point: the scene file and each value's position, or the --set that made it.
-class Context {
-public:
-    Context(const std::string& file, const std::string& text, std::set<std::string> setPaths)
-        : file_(file), text_(text), setPaths_(std::move(setPaths)) {
-        try {
-            locations_ = detail::locateJson(text);
-        } catch (const detail::JsonTooDeep& e) {
-            const detail::TextPosition p = detail::positionOf(text, e.offset);
-            throw InputError(trf("{}:{}:{}: objects and arrays nested deeper than {} levels", file, p.line, p.column,
-                                         detail::kMaxJsonDepth));
-        }
-    }
-
-    [[noreturn]] void fail(const std::string& path, const std::string& message, bool atKey = false) const {
-        throw InputError(fmt::format("{}: {}{}", where(path, atKey), path.empty() ? "" : path + ": ", message));
-    }
-
-    std::string where(const std::string& path, bool atKey) const {
-        for (std::string p = path;; p = parent(p)) {
-            if (setPaths_.count(p)) return fmt::format("{} (--set {})", file_, p);
-            if (p.empty()) break;
-        }
-        // The key itself for unknown keys, else the value; a value the file does not give
-        // (a default that failed a cross-check) points at its nearest enclosing value.
-        auto at = [&](std::size_t offset) {
-            const detail::TextPosition t = locations_.at(text_, offset);
-            return fmt::format("{}:{}:{}", file_, t.line, t.column);
-        };
-        if (atKey)
-            if (auto it = locations_.key.find(path); it != locations_.key.end()) return at(it->second);
-        for (std::string p = path;; p = parent(p)) {
-            if (auto it = locations_.value.find(p); it != locations_.value.end()) return at(it->second);
-            if (p.empty()) break;
-        }
-        return file_;
-    }
-
-    const std::string& file() const { return file_; }
-
-    /// Whether the file (or a --set) gives the value at `path` itself.
-    bool gives(const std::string& path) const { return setPaths_.count(path) || locations_.value.count(path); }
-
-private:
-    static std::string parent(const std::string& p) {
-        const auto dot = p.rfind('.');
-        return dot == std::string::npos ? std::string() : p.substr(0, dot);
-    }
-
-    std::string file_;
-    const std::string& text_;  // the text being read (outlives the Context)
-    std::set<std::string> setPaths_;
-    detail::JsonLocations locations_;
-};
-
-std::string join(const std::string& path, const std::string& key) { return path.empty() ? key : path + "." + key; }
+using Context = detail::LocatedJson;  // where errors point: the file's places, or the --set that gave a value
+using detail::describeJson;
+using detail::joinPath;
 
 // Reads one JSON object: typed getters mark keys as used; finish() rejects the rest.
 class ObjectReader {
 public:
     ObjectReader(const Context& ctx, const json& j, std::string path) : ctx_(ctx), j_(j), path_(std::move(path)) {
-        if (!j.is_object()) ctx.fail(path_, trf("expected an object, got {}", typeName(j)));
+        if (!j.is_object()) ctx.fail(path_, trf("expected an object, got {}", describeJson(j)));
     }
 
     const std::string& path() const { return path_; }
-    std::string child(const std::string& key) const { return join(path_, key); }
+    std::string child(const std::string& key) const { return joinPath(path_, key); }
 
     const json& node() const { return j_; }
 
@@ -140,14 +76,14 @@ public:
     bool boolean(const std::string& key, bool def) {
         const json* v = find(key);
         if (!v) return def;
-        if (!v->is_boolean()) ctx_.fail(child(key), trf("expected true or false, got {}", typeName(*v)));
+        if (!v->is_boolean()) ctx_.fail(child(key), trf("expected true or false, got {}", describeJson(*v)));
         return v->get<bool>();
     }
 
     std::string string(const std::string& key, const std::string& def) {
         const json* v = find(key);
         if (!v) return def;
-        if (!v->is_string()) ctx_.fail(child(key), trf("expected a string, got {}", typeName(*v)));
+        if (!v->is_string()) ctx_.fail(child(key), trf("expected a string, got {}", describeJson(*v)));
         return v->get<std::string>();
     }
 
@@ -158,7 +94,7 @@ public:
         if (!v) return def;
         if (v->is_string())
             if (const auto e = fromName<E>(v->get<std::string>())) return *e;
-        ctx_.fail(child(key), trf("expected one of \"{}\", got {}", nameList<E>("\", \""), typeName(*v)));
+        ctx_.fail(child(key), trf("expected one of \"{}\", got {}", nameList<E>("\", \""), describeJson(*v)));
     }
 
     Vec3 vec3(const std::string& key, Vec3 def, bool nonZero = false) {
@@ -186,7 +122,7 @@ public:
     }
 
     double checkNumber(const json& v, const std::string& path, double lo, double hi, bool loOpen = false) const {
-        if (!v.is_number()) ctx_.fail(path, trf("expected a number, got {}", typeName(v)));
+        if (!v.is_number()) ctx_.fail(path, trf("expected a number, got {}", describeJson(v)));
         const double x = v.get<double>();
         if (!std::isfinite(x)) ctx_.fail(path, trf("expected a finite number, got {}", v.dump()));
         checkMagnitude(x, path, v);
@@ -205,19 +141,19 @@ public:
 
     int checkInteger(const json& v, const std::string& path, int lo, int hi) const {
         if (!v.is_number_integer() && !(v.is_number_float() && std::floor(v.get<double>()) == v.get<double>()))
-            ctx_.fail(path, trf("expected an integer in [{}, {}], got {}", lo, hi, typeName(v)));
+            ctx_.fail(path, trf("expected an integer in [{}, {}], got {}", lo, hi, describeJson(v)));
         const double x = v.get<double>();
         if (x < lo || x > hi) ctx_.fail(path, trf("expected an integer in [{}, {}], got {}", lo, hi, v.dump()));
         return static_cast<int>(x);
     }
 
     Vec3 checkVec3(const json& v, const std::string& path, double lo, double hi, const char* what) const {
-        if (!v.is_array() || v.size() != 3) ctx_.fail(path, trf("expected {}, got {}", tr(what), typeName(v)));
+        if (!v.is_array() || v.size() != 3) ctx_.fail(path, trf("expected {}, got {}", tr(what), describeJson(v)));
         Vec3 r;
         for (int i = 0; i < 3; ++i) {
             const json& c = v[static_cast<std::size_t>(i)];
-            const std::string p = join(path, std::to_string(i));
-            if (!c.is_number()) ctx_.fail(p, trf("expected {}, got {}", tr(what), typeName(c)));
+            const std::string p = joinPath(path, std::to_string(i));
+            if (!c.is_number()) ctx_.fail(p, trf("expected {}, got {}", tr(what), describeJson(c)));
             const double x = c.get<double>();
             if (!std::isfinite(x)) ctx_.fail(p, trf("expected a finite number, got {}", c.dump()));
             checkMagnitude(x, p, c);
@@ -411,7 +347,7 @@ Light readLight(ObjectReader r) {
         l.direction = r.vec3("direction", l.direction, true);
         if (const json* v = r.find("cutoff")) {
             const std::string p = r.child("cutoff");
-            if (!v->is_number()) r.ctx().fail(p, trf("expected a number in [0, 90] or 180, got {}", typeName(*v)));
+            if (!v->is_number()) r.ctx().fail(p, trf("expected a number in [0, 90] or 180, got {}", describeJson(*v)));
             const double c = v->get<double>();
             if (!std::isfinite(c) || !((c >= 0.0 && c <= 90.0) || c == 180.0))
                 r.ctx().fail(p, trf("expected a number in [0, 90] or 180, got {}", v->dump()));
@@ -432,9 +368,9 @@ Light readLight(ObjectReader r) {
         if (const json* v = r.find("samples")) {
             const std::string p = r.child("samples");
             const std::string what = trf("[nu, nv], two integers in [1, {}]", kMaxAreaSamples);
-            if (!v->is_array() || v->size() != 2) r.ctx().fail(p, trf("expected {}, got {}", what, typeName(*v)));
-            l.samplesU = r.checkInteger((*v)[0], join(p, "0"), 1, kMaxAreaSamples);
-            l.samplesV = r.checkInteger((*v)[1], join(p, "1"), 1, kMaxAreaSamples);
+            if (!v->is_array() || v->size() != 2) r.ctx().fail(p, trf("expected {}, got {}", what, describeJson(*v)));
+            l.samplesU = r.checkInteger((*v)[0], joinPath(p, "0"), 1, kMaxAreaSamples);
+            l.samplesV = r.checkInteger((*v)[1], joinPath(p, "1"), 1, kMaxAreaSamples);
         }
         l.color = readLightColor(r);
         l.shadows = r.boolean("shadows", l.shadows);
@@ -455,10 +391,10 @@ Transform readTransform(ObjectReader r) {
         for (const char* k : {"translate", "rotate", "quaternion", "scale"})
             if (r.has(k)) r.ctx().fail(r.child(k), tr("\"matrix\" replaces translate, rotate, quaternion and scale: give one or the other"));
         const char* what = tr("16 numbers, an affine matrix column after column (as in glTF)");
-        if (!m->is_array() || m->size() != 16) r.ctx().fail(p, trf("expected {}, got {}", what, typeName(*m)));
+        if (!m->is_array() || m->size() != 16) r.ctx().fail(p, trf("expected {}, got {}", what, describeJson(*m)));
         Mat4 M;
         for (int i = 0; i < 16; ++i) M[i / 4][i % 4] = static_cast<float>(r.checkNumber((*m)[static_cast<std::size_t>(i)],
-                                                                                      join(p, std::to_string(i)), -HUGE_VAL, HUGE_VAL));
+                                                                                      joinPath(p, std::to_string(i)), -HUGE_VAL, HUGE_VAL));
         if (M[0][3] != 0.0f || M[1][3] != 0.0f || M[2][3] != 0.0f || M[3][3] != 1.0f)
             r.ctx().fail(p, tr("expected an affine matrix: its last row (elements 3, 7, 11, 15) must be 0, 0, 0, 1"));
         if (glm::determinant(glm::mat3(M)) == 0.0f) r.ctx().fail(p, tr("expected an invertible matrix (its 3×3 part is singular)"));
@@ -470,10 +406,10 @@ Transform readTransform(ObjectReader r) {
         const std::string p = r.child("quaternion");
         if (r.has("rotate")) r.ctx().fail(r.child("rotate"), tr("\"quaternion\" replaces \"rotate\": give one or the other"));
         if (!q->is_array() || q->size() != 4)
-            r.ctx().fail(p, trf("expected 4 numbers [x, y, z, w] (a rotation quaternion, glTF's order), got {}", typeName(*q)));
+            r.ctx().fail(p, trf("expected 4 numbers [x, y, z, w] (a rotation quaternion, glTF's order), got {}", describeJson(*q)));
         Vec4 v;
         for (int i = 0; i < 4; ++i)
-            v[i] = static_cast<float>(r.checkNumber((*q)[static_cast<std::size_t>(i)], join(p, std::to_string(i)), -HUGE_VAL, HUGE_VAL));
+            v[i] = static_cast<float>(r.checkNumber((*q)[static_cast<std::size_t>(i)], joinPath(p, std::to_string(i)), -HUGE_VAL, HUGE_VAL));
         if (v == Vec4(0.0f)) r.ctx().fail(p, tr("expected a non-zero quaternion, got [0, 0, 0, 0]"));
         t.quaternion = v;
     }
@@ -481,7 +417,7 @@ Transform readTransform(ObjectReader r) {
     t.rotate = r.vec3("rotate", t.rotate);
     t.scale = r.vec3("scale", t.scale);
     for (int i = 0; i < 3; ++i)
-        if (t.scale[i] == 0.0f) r.ctx().fail(join(r.child("scale"), std::to_string(i)), tr("expected a non-zero scale factor, got 0"));
+        if (t.scale[i] == 0.0f) r.ctx().fail(joinPath(r.child("scale"), std::to_string(i)), tr("expected a non-zero scale factor, got 0"));
     r.finish();
     return t;
 }
@@ -496,7 +432,7 @@ std::optional<Material> readObjectMaterial(ObjectReader& r, const MaterialTable&
         name = "(inline)";
         return readMaterial(ObjectReader(r.ctx(), *v, p), table);
     }
-    if (!v->is_string()) r.ctx().fail(p, trf("expected a material name or an object of coefficients, got {}", typeName(*v)));
+    if (!v->is_string()) r.ctx().fail(p, trf("expected a material name or an object of coefficients, got {}", describeJson(*v)));
     name = v->get<std::string>();
     if (auto m = lookupMaterial(table, name)) return m;
     failUnknownMaterial(r.ctx(), p, name, table);
@@ -547,7 +483,7 @@ void readObject(ObjectReader r, std::size_t source, const MaterialTable& table, 
     if (const json* t = r.find("texture")) {
         textureGiven = true;
         if (!t->is_null()) {
-            if (!t->is_string()) r.ctx().fail(r.child("texture"), trf("expected an image file name (PNG, JPEG, …) or null, got {}", typeName(*t)));
+            if (!t->is_string()) r.ctx().fail(r.child("texture"), trf("expected an image file name (PNG, JPEG, …) or null, got {}", describeJson(*t)));
             const std::string file = t->get<std::string>();
             const std::filesystem::path fp(file);
             const std::string resolved = fp.is_absolute() ? file : (std::filesystem::path(baseDir) / fp).string();
@@ -671,7 +607,7 @@ void applyOverrideTo(J& doc, const SceneOverride& o, const std::string& file) {
     for (std::size_t i = 0; i < keys.size(); ++i) {
         const std::string& k = keys[i];
         const bool last = i + 1 == keys.size();
-        walked = join(walked, k);
+        walked = joinPath(walked, k);
         if (cur->is_object()) {
             if (last) (*cur)[k] = value;
             else {
@@ -689,7 +625,7 @@ void applyOverrideTo(J& doc, const SceneOverride& o, const std::string& file) {
         } else {
             throw InputError(trf("{}: --set {}: {} is {}, not an object or array", file, o.path,
                                          walked.substr(0, walked.size() - k.size() - (walked.size() > k.size() ? 1 : 0)),
-                                         typeName(*cur)));
+                                         describeJson(*cur)));
         }
     }
 }
@@ -733,30 +669,7 @@ void ShapeCache::beginRead() {
 Scene parseScene(const std::string& text, const std::string& fileName, const std::string& baseDir,
                  std::span<const SceneOverride> overrides, ShapeCache* cache) {
     if (cache) cache->beginRead();
-    json doc;
-    try {
-        doc = json::parse(text);
-    } catch (const json::parse_error& e) {
-        throw InputError(detail::invalidJsonMessage(fileName, text, e.byte, e.what()));
-    } catch (const json::out_of_range& e) {
-        // A number too large for a double (1e400): nlohmann names the literal, not its place.
-        std::string what = e.what();
-        const auto q0 = what.find('\''), q1 = what.rfind('\'');
-        const std::string literal = q0 != std::string::npos && q1 > q0 ? what.substr(q0 + 1, q1 - q0 - 1) : "";
-        const auto at = literal.empty() ? std::string::npos : text.find(literal);
-        const auto pos = detail::positionOf(text, at == std::string::npos ? 0 : at);
-        // Which key it is: the text is valid JSON but for the number's range, which the locator
-        // does not read.
-        std::string key;
-        try {
-            if (at != std::string::npos)
-                for (const auto& [path, where] : detail::locateJson(text).value)
-                    if (where == at) key = path + ": ";
-        } catch (const std::exception&) {
-        }
-        throw InputError(trf("{}:{}:{}: {}expected a finite number, got {} (too large for a double)", fileName,
-                                     pos.line, pos.column, key, literal.empty() ? std::string(tr("a number")) : literal));
-    }
+    json doc = detail::parseLocated(fileName, text);
     std::set<std::string> setPaths;
     for (const auto& o : overrides) {
         applyOverrideTo(doc, o, fileName);
@@ -775,7 +688,7 @@ Scene parseScene(const std::string& text, const std::string& fileName, const std
 
     MaterialTable table;
     if (const json* v = root.find("materials")) {
-        if (!v->is_object()) ctx.fail("materials", trf("expected an object of named materials, got {}", typeName(*v)));
+        if (!v->is_object()) ctx.fail("materials", trf("expected an object of named materials, got {}", describeJson(*v)));
         // A material's "base" may name another scene material: read those first, so the order of
         // the keys does not matter. Each chain of bases is walked without recursion to the first
         // material already read (or a preset), then read back to front; a cycle is refused, and
@@ -786,7 +699,7 @@ Scene parseScene(const std::string& text, const std::string& fileName, const std
             chain.clear();
             inChain.clear();
             for (std::string name = it.key(); !table.contains(name);) {
-                if (inChain.count(name)) ctx.fail(join(join("materials", name), "base"), tr("materials form a cycle through \"base\""));
+                if (inChain.count(name)) ctx.fail(joinPath(joinPath("materials", name), "base"), tr("materials form a cycle through \"base\""));
                 inChain.insert(name);
                 chain.push_back(name);
                 const json& m = (*v)[name];
@@ -799,17 +712,17 @@ Scene parseScene(const std::string& text, const std::string& fileName, const std
                 const std::size_t depth =
                     1 + (m.is_object() && m.contains("base") && m["base"].is_string() ? table.depthOf(m["base"].get<std::string>()) : 0);
                 if (depth > kMaxBaseChain)
-                    ctx.fail(join(join("materials", *n), "base"),
+                    ctx.fail(joinPath(joinPath("materials", *n), "base"),
                              trf("a chain of more than {} materials through \"base\"", kMaxBaseChain));
-                table.add(*n, readMaterial(ObjectReader(ctx, m, join("materials", *n)), table), depth);
+                table.add(*n, readMaterial(ObjectReader(ctx, m, joinPath("materials", *n)), table), depth);
             }
         }
     }
     if (const json* v = root.find("lights")) {
-        if (!v->is_array()) ctx.fail("lights", trf("expected an array of lights, got {}", typeName(*v)));
+        if (!v->is_array()) ctx.fail("lights", trf("expected an array of lights, got {}", describeJson(*v)));
         std::size_t points = 0;
         for (std::size_t i = 0; i < v->size(); ++i) {
-            const std::string where = join("lights", std::to_string(i));
+            const std::string where = joinPath("lights", std::to_string(i));
             scene.lights.push_back(readLight(ObjectReader(ctx, (*v)[i], where)));
             const auto* a = std::get_if<AreaLight>(&scene.lights.back());
             points += a ? static_cast<std::size_t>(a->samplesU) * static_cast<std::size_t>(a->samplesV) : 1;
@@ -820,9 +733,9 @@ Scene parseScene(const std::string& text, const std::string& fileName, const std
         }
     }
     if (const json* v = root.find("objects")) {
-        if (!v->is_array()) ctx.fail("objects", trf("expected an array of objects, got {}", typeName(*v)));
+        if (!v->is_array()) ctx.fail("objects", trf("expected an array of objects, got {}", describeJson(*v)));
         for (std::size_t i = 0; i < v->size(); ++i)
-            readObject(ObjectReader(ctx, (*v)[i], join("objects", std::to_string(i))), i, table, baseDir, scene.render,
+            readObject(ObjectReader(ctx, (*v)[i], joinPath("objects", std::to_string(i))), i, table, baseDir, scene.render,
                        cache, scene.objects, scene.notes);
     }
     root.finish();
