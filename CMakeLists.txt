@@ -274,10 +274,11 @@ if(SHADELAB_BUILD_CLI)
         apps/cli/cmd_info.cpp
         apps/cli/cmd_probe.cpp
         apps/cli/cmd_check.cpp
-        src/util/cli_words.cpp
+        apps/common/cli_words.cpp
         $<$<BOOL:${SHADELAB_BUILD_GALLERY}>:apps/cli/cmd_gallery.cpp>
     )
-    target_include_directories(shadelab PRIVATE ${PROJECT_SOURCE_DIR}/apps/cli ${PROJECT_SOURCE_DIR}/src)
+    # The tools see the installed headers (include/shadelab) and their own, never src/.
+    target_include_directories(shadelab PRIVATE ${PROJECT_SOURCE_DIR}/apps/cli ${PROJECT_SOURCE_DIR}/apps/common)
     target_link_libraries(shadelab PRIVATE shadelab::io shadelab::backends $<TARGET_NAME_IF_EXISTS:shadelab::gallery>
                                            CLI11::CLI11 fmt::fmt shadelab::warnings)
     target_compile_definitions(shadelab PRIVATE SHADELAB_VERSION="${PROJECT_VERSION}")
@@ -293,11 +294,11 @@ elseif(SHADELAB_BUILD_VIEWER AND SHADELAB_WITH_GL)
     pkg_check_modules(IMGUI IMPORTED_TARGET imgui)
     if(glfw3_FOUND AND IMGUI_FOUND)
         add_executable(shadelab-view apps/view/main.cpp apps/view/app.cpp apps/view/panels.cpp apps/view/script.cpp apps/view/text.cpp
-                                     src/util/cli_words.cpp)
+                                     apps/common/cli_words.cpp)
         target_link_libraries(shadelab-view PRIVATE shadelab::io shadelab::backends $<TARGET_NAME_IF_EXISTS:shadelab::gallery>
                                                     PkgConfig::IMGUI glfw PkgConfig::EPOXY CLI11::CLI11 fmt::fmt ${CMAKE_DL_LIBS}
                                                     shadelab::warnings)
-        target_include_directories(shadelab-view PRIVATE ${PROJECT_SOURCE_DIR}/src)
+        target_include_directories(shadelab-view PRIVATE ${PROJECT_SOURCE_DIR}/apps/common)
         set_target_properties(shadelab-view PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
     else()
         message(WARNING "GLFW 3 or Dear ImGui not found: building without shadelab-view (scripts/install-deps.sh installs them)")

@@ -24,7 +24,7 @@
 #include <shadelab/scene_json.h>
 
 #include "commands.h"
-#include "util/i18n_format.h"
+#include <shadelab/i18n_format.h>
 
 extern char** environ;
 

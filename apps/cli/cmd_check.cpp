@@ -3,7 +3,7 @@
 #include <shadelab/error.h>
 
 #include "commands.h"
-#include "util/i18n_format.h"
+#include <shadelab/i18n_format.h>
 
 namespace shadelab::cli {
 

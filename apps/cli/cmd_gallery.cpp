@@ -11,9 +11,9 @@
 #include <shadelab/gallery.h>
 
 #include "commands.h"
-#include "util/i18n_format.h"
-#include "util/data_dir.h"
-#include "util/shell_quote.h"
+#include <shadelab/i18n_format.h>
+#include <shadelab/data_dir.h>
+#include <shadelab/detail/shell_quote.h>
 
 namespace shadelab::cli {
 

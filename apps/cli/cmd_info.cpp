@@ -12,7 +12,7 @@
 #include <shadelab/shapes.h>
 
 #include "commands.h"
-#include "util/i18n_format.h"
+#include <shadelab/i18n_format.h>
 
 namespace shadelab::cli {
 

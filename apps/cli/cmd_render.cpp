@@ -14,7 +14,7 @@
 #include <shadelab/supersample.h>
 
 #include "commands.h"
-#include "util/i18n_format.h"
+#include <shadelab/i18n_format.h>
 
 namespace shadelab::cli {
 

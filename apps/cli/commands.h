@@ -15,7 +15,7 @@
 #include <shadelab/names.h>
 #include <shadelab/scene.h>
 
-#include "util/cli_words.h"  // rangeCheck, memberCheck, padRight, the help's words
+#include "cli_words.h"  // rangeCheck, memberCheck, padRight, the help's words
 
 namespace shadelab::cli {
 

@@ -12,7 +12,7 @@
 
 #include <unistd.h>
 
-#include "gl/api.h"
+#include <shadelab/gl_api.h>
 #define GLFW_INCLUDE_NONE
 #include <GLFW/glfw3.h>
 #include <backends/imgui_impl_glfw.h>
@@ -41,9 +41,9 @@
 #include "app.h"
 #if defined(SHADELAB_WITH_GALLERY) || defined(__EMSCRIPTEN__)
 #define SHADELAB_FIGURE_PRESETS 1  // the gallery's manifest reader is built in
-#include "gallery/manifest.h"
+#include <shadelab/gallery_manifest.h>
 #endif
-#include "util/keep_loaded.h"
+#include <shadelab/detail/keep_loaded.h>
 
 namespace shadelab::view {
 
@@ -95,7 +95,7 @@ bool App::openWindow(int width, int height) {
         window_ = glfwCreateWindow(width, height, "shadelab-view", nullptr, nullptr);
         if (window_) {
             glfwMakeContextCurrent(window_);
-            ::shadelab::detail::keepLoadedLibraries();  // sanitizer builds: the driver stays loaded (util/keep_loaded.h)
+            ::shadelab::detail::keepLoadedLibraries();  // sanitizer builds: the driver stays loaded (shadelab/detail/keep_loaded.h)
             if (epoxy_gl_version() >= 33) {
                 compatContext_ = compat;
                 break;

@@ -14,7 +14,7 @@
 #include <utility>
 #include <vector>
 
-#include "gl/api.h"
+#include <shadelab/gl_api.h>
 #define GLFW_INCLUDE_NONE
 #include <GLFW/glfw3.h>
 #include <imgui.h>

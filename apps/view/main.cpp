@@ -11,9 +11,9 @@
 #include <shadelab/backend.h>
 #include <shadelab/i18n.h>
 
-#include "util/cli_words.h"
-#include "util/data_dir.h"
-#include "util/i18n_format.h"
+#include "cli_words.h"
+#include <shadelab/data_dir.h>
+#include <shadelab/i18n_format.h>
 #include "viewer.h"
 
 using namespace shadelab;

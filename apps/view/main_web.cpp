@@ -14,7 +14,7 @@
 #include <shadelab/i18n.h>
 
 #include "app.h"
-#include "util/i18n_format.h"
+#include <shadelab/i18n_format.h>
 
 namespace {
 

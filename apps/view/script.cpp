@@ -10,7 +10,7 @@
 #include <optional>
 #include <sstream>
 
-#include "gl/api.h"
+#include <shadelab/gl_api.h>
 #define GLFW_INCLUDE_NONE
 #include <GLFW/glfw3.h>
 #include <backends/imgui_impl_glfw.h>

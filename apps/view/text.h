@@ -13,7 +13,7 @@
 #include <shadelab/i18n.h>
 #include <shadelab/names.h>
 
-#include "util/i18n_format.h"
+#include <shadelab/i18n_format.h>
 
 namespace shadelab::view {
 

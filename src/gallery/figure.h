@@ -21,7 +21,7 @@
 #include <shadelab/scene.h>
 
 #include "gallery/canvas.h"
-#include "gallery/manifest.h"
+#include <shadelab/gallery_manifest.h>
 
 namespace shadelab::gallery {
 

@@ -21,8 +21,8 @@
 #include <shadelab/scene_json.h>
 
 #include "gallery/figure.h"
-#include "util/i18n_format.h"
-#include "util/shell_quote.h"
+#include <shadelab/i18n_format.h>
+#include <shadelab/detail/shell_quote.h>
 
 namespace shadelab {
 

@@ -14,7 +14,7 @@
 #include <shadelab/gallery.h>
 
 #ifdef __EMSCRIPTEN__
-#include "gallery/manifest.h"  // figure.h's cells and canvas need cairo
+#include <shadelab/gallery_manifest.h>  // figure.h's cells and canvas need cairo
 #else
 #include "gallery/figure.h"
 #endif

@@ -12,7 +12,7 @@
 #include <shadelab/gallery.h>
 
 #include "gallery/figure.h"
-#include "util/i18n_format.h"
+#include <shadelab/i18n_format.h>
 
 namespace shadelab::gallery {
 

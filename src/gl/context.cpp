@@ -1,6 +1,6 @@
 #include "gl/context.h"
-#include "util/i18n_format.h"
-#include "util/keep_loaded.h"
+#include <shadelab/i18n_format.h>
+#include <shadelab/detail/keep_loaded.h>
 
 #include <vector>
 
@@ -99,7 +99,7 @@ Context::Context(Profile profile) {
         context_ = EGL_NO_CONTEXT;
         fail(trf("eglMakeCurrent without a surface: {}", e));
     }
-    ::shadelab::detail::keepLoadedLibraries();  // sanitizer builds: the driver stays loaded (util/keep_loaded.h)
+    ::shadelab::detail::keepLoadedLibraries();  // sanitizer builds: the driver stays loaded (shadelab/detail/keep_loaded.h)
 }
 
 Context::~Context() {

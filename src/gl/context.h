@@ -8,7 +8,7 @@
 #ifndef __EMSCRIPTEN__
 #include <epoxy/egl.h>
 #endif
-#include "gl/api.h"
+#include <shadelab/gl_api.h>
 
 #include <shadelab/error.h>
 

@@ -1,5 +1,5 @@
 #include "gl/program.h"
-#include "util/i18n_format.h"
+#include <shadelab/i18n_format.h>
 
 #include <fmt/format.h>
 

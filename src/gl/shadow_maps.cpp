@@ -10,7 +10,7 @@
 #include <shadelab/occlusion.h>
 
 #include "gl/program.h"
-#include "util/i18n_format.h"
+#include <shadelab/i18n_format.h>
 
 namespace shadelab::gl {
 

@@ -23,7 +23,7 @@
 #include <shadelab/error.h>
 #include <shadelab/microfacet.h>
 
-#include "util/i18n_format.h"
+#include <shadelab/i18n_format.h>
 
 namespace shadelab {
 

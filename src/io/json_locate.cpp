@@ -5,7 +5,7 @@
 
 #include <shadelab/i18n.h>
 
-#include "util/i18n_format.h"
+#include <shadelab/i18n_format.h>
 
 namespace shadelab::detail {
 

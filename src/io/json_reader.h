@@ -9,7 +9,7 @@
 #include <nlohmann/json.hpp>
 
 #include "io/json_locate.h"
-#include "util/i18n_format.h"
+#include <shadelab/i18n_format.h>
 
 namespace shadelab::detail {
 

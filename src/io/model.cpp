@@ -13,7 +13,7 @@
 #include <shadelab/error.h>
 #include <shadelab/obj.h>
 
-#include "util/i18n_format.h"
+#include <shadelab/i18n_format.h>
 
 namespace shadelab {
 

@@ -18,7 +18,7 @@
 
 #include <shadelab/error.h>
 
-#include "util/i18n_format.h"
+#include <shadelab/i18n_format.h>
 #include "util/parse_number.h"
 
 namespace shadelab {

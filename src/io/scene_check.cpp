@@ -19,7 +19,7 @@
 #include <shadelab/shade.h>
 #include <shadelab/shapes.h>
 
-#include "util/i18n_format.h"
+#include <shadelab/i18n_format.h>
 
 namespace shadelab {
 

@@ -15,7 +15,7 @@
 
 #include <shadelab/error.h>
 
-#include "util/i18n_format.h"
+#include <shadelab/i18n_format.h>
 
 namespace shadelab {
 

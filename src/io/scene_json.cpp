@@ -28,7 +28,7 @@
 
 #include "io/json_locate.h"
 #include "io/json_reader.h"
-#include "util/i18n_format.h"
+#include <shadelab/i18n_format.h>
 
 namespace shadelab {
 

@@ -32,7 +32,7 @@
 #include <shadelab/error.h>
 #include <shadelab/model.h>
 
-#include "util/i18n_format.h"
+#include <shadelab/i18n_format.h>
 
 namespace shadelab {
 

@@ -9,7 +9,7 @@
 #include <shadelab/pathtrace.h>
 #include <shadelab/supersample.h>
 
-#include "util/i18n_format.h"
+#include <shadelab/i18n_format.h>
 
 namespace shadelab {
 

@@ -1,4 +1,4 @@
-#include "util/data_dir.h"
+#include <shadelab/data_dir.h>
 
 #include <filesystem>
 #include <system_error>

@@ -25,7 +25,7 @@
 #include <shadelab/scene_json.h>
 
 #include "gallery/canvas.h"
-#include "gallery/manifest.h"
+#include <shadelab/gallery_manifest.h>
 
 using namespace shadelab;
 namespace fs = std::filesystem;

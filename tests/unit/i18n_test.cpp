@@ -1,4 +1,4 @@
-// The message catalogue's machinery (src/core/i18n.cpp, src/util/i18n_format.h): the language a
+// The message catalogue's machinery (src/core/i18n.cpp, include/shadelab/i18n_format.h): the language a
 // name or the environment asks for, the thread's language, lookups in and out of the catalogue.
 // What the catalogue says is checked against the sources by tests/i18n/check_catalogue.py.
 #include <algorithm>
@@ -16,7 +16,7 @@
 
 #include <shadelab/i18n.h>
 
-#include "util/i18n_format.h"
+#include <shadelab/i18n_format.h>
 #include "util/i18n_text.h"
 
 namespace shadelab {

@@ -1,9 +1,9 @@
-#include "util/cli_words.h"
+#include "cli_words.h"
 
 #include <algorithm>
 #include <regex>
 
-#include "util/i18n_format.h"
+#include <shadelab/i18n_format.h>
 
 namespace shadelab::cli {
 
