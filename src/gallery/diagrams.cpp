@@ -334,7 +334,7 @@ void distance(Canvas& c, int W, int H) {
         const double rr = k * d;
         c.arc(lx, ly, rr, -deg(17), deg(17), Rgb(0.85f), 0.8);
         c.arc(lx, ly, rr, -spread, spread, kLight, 5.0);
-        label(c, k == 1 ? txt(tr("area A")) : txt(tr("area 4A")), lx + rr + 8, ly - 15, 12, kInk, Align::Left, 80);
+        label(c, k == 1 ? txt(tr("area A")) : txt(tr("area 4A")), lx + rr + 8, ly - 24, 12, kInk, Align::Left, 80);
         // The patch seen face on: 1 cell at D, 2 × 2 cells of the same size at 2D.
         const double cell = 13, px = lx + rr + 8, py = ly + 16;
         for (int j = 0; j < k; ++j)
@@ -348,9 +348,10 @@ void distance(Canvas& c, int W, int H) {
     }
     c.circle(lx, ly, 6, kLight, true);
     label(c, txt(tr("light source")), lx - 24, ly - 30, 12, kInk, Align::Left, 90);
-    c.text(txt(tr("twice as far: twice as wide and twice as tall, 4× the area, ¼ the intensity, 1/D²")) + "\n" +
-               txt(tr("Ambient reflection = Ka·Ia / D²  (10.2)")),
-           12, H - 40, W - 24, 12, kMuted);
+    // At the bottom, as many lines as it takes in the image's language.
+    const std::string note = txt(tr("twice as far: twice as wide and twice as tall, 4× the area, ¼ the intensity, 1/D²")) + "\n" +
+                             txt(tr("Ambient reflection = Ka·Ia / D²  (10.2)"));
+    c.text(note, 12, H - 8 - c.textHeight(note, W - 24, 12), W - 24, 12, kMuted);
 }
 
 void diffuseCosine(Canvas& c, int W, int H) {
@@ -377,7 +378,8 @@ void diffuseCosine(Canvas& c, int W, int H) {
             vec(c, P, Ld, H * 0.44, kVecL, "L", 2.0);
             angle(c, P, -th, 0, H * 0.22, kInk, "θ");
         } else {  // L = N: towards the light, straight up
-            label(c, "<b>L</b> = <b>N</b>", cx + foot / 2 + 10, sy - H * 0.3, 14, kVecL, Align::Left, 60);  // beside the beam
+            // Left of its own beam (on the right it would read as the other drawing's).
+            label(c, "<b>L</b> = <b>N</b>", cx - foot / 2 - 12, sy - H * 0.3, 14, kVecL, Align::Right, 60);
         }
         label(c, k == 0 ? txt(tr("θ = 0: the whole beam on a width w")) + "\ncos 0 = 1" : txt(tr("θ = 60°: spread over w / cos θ = 2w")) + "\n" + txt(tr("half as bright: cos 60° = 0.5")),
               cx, sy + 10, 12, kInk, Align::Center, W * 0.42);
@@ -406,14 +408,18 @@ void mirror(Canvas& c, int W, int H) {
     eye(c, e2.x, e2.y, std::atan2(P.y - e2.y, P.x - e2.x), 11);
     label(c, txt(tr("off R: not seen")), e2.x - 60, e2.y + 14, 12, kMuted, Align::Left, 150);
     c.text(txt(tr("angle of incidence = angle of reflection")) + "\n" + txt(tr("the viewer sees the mirrored light only along R")), 12, 8, W - 24,
-           11, kMuted);
+           12, kMuted);
 }
 
 void phongAngle(Canvas& c, int W, int H) {
+    const std::string note = txt(tr("Specular reflection = Ks·Is·cosⁿ φ / D² = Ks·Is·(R·V)ⁿ / D²  (10.5)")) + "\n" +
+                             txt(tr("φ: the angle between R and V"));
+    const double noteH = c.textHeight(note, W - 24, 12);
     const double sy = H * 0.8;
     c.line(20, sy, W - 20, sy, kInk, 2.0);
     const Vec2 P(static_cast<float>(W / 2.0), static_cast<float>(sy));
-    const double th = deg(40), ph = deg(22), len = H * 0.58;
+    // The vectors reach up to just under the note (it wraps to three lines in English).
+    const double th = deg(40), ph = deg(22), len = std::min(H * 0.58, sy - 8 - noteH - 26);
     vec(c, P, fromUp(0), len, kVecN, "N");
     vec(c, P, fromUp(-th), len, kVecL, "L");
     vec(c, P, fromUp(th), len, kVecR, "R");
@@ -421,8 +427,7 @@ void phongAngle(Canvas& c, int W, int H) {
     angle(c, P, -th, 0, 36, kVecL, "θ");
     angle(c, P, 0, th, 36, kVecR, "θ");
     angle(c, P, th, th + ph, len * 0.62, kVecV, "φ");
-    c.text(txt(tr("Specular reflection = Ks·Is·cosⁿ φ / D² = Ks·Is·(R·V)ⁿ / D²  (10.5)")) + "\n" + txt(tr("φ: the angle between R and V")), 12, 8,
-           W - 24, 12, kMuted);
+    c.text(note, 12, 8, W - 24, 12, kMuted);
 }
 
 // ----- 10.3 ------------------------------------------------------------------------------------
@@ -608,7 +613,12 @@ void edgeNormals(Canvas& c, int W, int H) {
     draw(t.p3, unit(N3), kVecN, "N3");
     draw(p4, N4, kVecL, "N4");
     draw(p5, N5, kVecL, "N5");
-    draw(p, Np, kVecR, "Np");
+    draw(p, Np, kVecR, "");
+    {  // Np's name on paper: it sits over the triangle's edge
+        const Vec2 tip = p + Vec2(Np.x, -Np.y) * static_cast<float>(len + 10);
+        const std::string name = "<b>Np</b>";
+        tag(c, name, tip.x - c.textWidth(name, 15) / 2, tip.y - 9, 15, kVecR);
+    }
     c.circle(p.x, p.y, 3.5, kVecR, true);
     formulas(c,
              bold(tr("normals on the edges")) + "\n" + txt(tr("N4: N1 → N2 along the edge 1–2")) + "\n" + txt(tr("N5: N1 → N3 along the edge 1–3")) +

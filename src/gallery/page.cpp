@@ -118,8 +118,8 @@ std::string marksOn(const json& f, const json& panels) {
         std::string what;
         if (kind == "lights")
             what = tr("the lights where they are: a dot with rays for a positional light, the cone's edge on "
-                      "the floor and its dashed sides for a spotlight, parallel arrows for a directional light, the rectangle and "
-                      "its sample points for an area light");
+                      "the floor and its dashed sides for a spotlight, parallel arrows for a directional light, an area light's "
+                      "rectangle with its sample points (filled, without them, where it has more than 16: the area light itself)");
         else if (kind == "wireframe")
             what = tr("the faces' edges and vertices (dashed: the triangles each face is drawn as)");
         else if (kind == "contours") {
@@ -133,6 +133,8 @@ std::string marksOn(const json& f, const json& panels) {
             what = trf("contour lines where the brightness falls to a fraction of the panel's brightest pixel: {}", levels);
         } else if (kind == "row")
             what = tr("the red line of the row the intensity is measured along");
+        else if (kind == "outline")
+            what = tr("grey outlines of the objects the panel shows black (the light has none of their colour)");
         else if (kind == "point")
             what = tr("the probed point P, a ring and a dot");
         else if (kind == "inset" && f.contains("data") && f["data"].contains("inset"))

@@ -73,15 +73,21 @@ void drawAxes(Canvas& c, const Axes& a, const std::string& xLabel, const std::st
 }
 
 void drawLegend(Canvas& c, double right, double top, const std::vector<std::string>& names, const std::vector<Rgb>& colors) {
-    double w = 0;
-    for (const auto& n : names) w = std::max(w, c.textWidth(escapeMarkup(n), 11));
-    const double boxW = w + 34, boxH = 15.0 * static_cast<double>(names.size()) + 6;
+    // At 11 units, or smaller where the longest name would push the box past the drawing's
+    // left edge (a long English name in a narrow cell).
+    double size = 11, w = 0;
+    for (;; size -= 0.5) {
+        w = 0;
+        for (const auto& n : names) w = std::max(w, c.textWidth(escapeMarkup(n), size));
+        if (w + 34 <= right - 4 || size <= 7) break;
+    }
+    const double boxW = std::min(w + 34, right - 2), boxH = 15.0 * static_cast<double>(names.size()) + 6;
     c.rect(right - boxW, top, boxW, boxH, Rgb(1.0f), true);
     c.rect(right - boxW, top, boxW, boxH, Rgb(0.8f), false);
     for (std::size_t i = 0; i < names.size(); ++i) {
         const double y = top + 4 + 15.0 * static_cast<double>(i);
         c.line(right - boxW + 6, y + 7, right - boxW + 24, y + 7, colors[i % colors.size()], 2.5);
-        c.text(escapeMarkup(names[i]), right - boxW + 28, y, w + 4, 11, kInk);
+        c.text(escapeMarkup(names[i]), right - boxW + 28, y, w + 4, size, kInk);
     }
 }
 
@@ -514,6 +520,19 @@ void channels(const json& plot, FigureContext& fc) {
         const std::uint8_t* p = shape.pixel(x, y);
         return p[0] != bg[0] || p[1] != bg[1] || p[2] != bg[2];
     };
+    // On the panel itself, the outlines of the objects it shows black (a red ball under blue
+    // light): black on the black ground, they would not be seen to be there at all.
+    bool outlined = false;
+    for (int y = 1; y + 1 < H; ++y)
+        for (int x = 1; x + 1 < W; ++x) {
+            const std::uint8_t* p = src.pixel(x, y);
+            if (p[0] + p[1] + p[2] > 12 || !object(x, y)) continue;
+            if (object(x - 1, y) && object(x + 1, y) && object(x, y - 1) && object(x, y + 1)) continue;
+            std::uint8_t* q = fc.cells[pi].image.pixel(x, y);
+            q[0] = q[1] = q[2] = 150;
+            outlined = true;
+        }
+    if (outlined) fc.cells[pi].marks.push_back("outline");
     for (int ch = 0; ch < 3; ++ch) {
         const char* name[] = {"R", "G", "B"};
         Cell c = fc.cell(json::object(), "render", trf("{} channel of “{}”", name[ch], panelLabel), "");
@@ -600,11 +619,24 @@ void emitters(const json& /*plot*/, FigureContext& fc) {
                         if (view.project(g, q)) ring.push_back(q);
                     }
                     cv.polyline(ring, edge, 1.2);
-                    for (int k = 0; k < 4 && ring.size() > 8; ++k) {  // four generators of the cone
-                        Vec2 apex;
-                        if (!view.project(sl->position, apex)) break;
-                        const Vec2 q = ring[ring.size() * static_cast<std::size_t>(k) / 4];
-                        cv.dashed(apex.x, apex.y, q.x, q.y, edge, 0.8, 3);
+                    // The cone's outline as seen: the two generators tangent to the ring, the
+                    // ring's points at the least and the greatest angle about the apex (measured
+                    // from the direction to the ring's centre), and its axis.
+                    Vec2 apex;
+                    if (ring.size() > 8 && view.project(sl->position, apex)) {
+                        Vec2 centre(0.0f);
+                        for (const Vec2& q : ring) centre += q / float(ring.size());
+                        const Vec2 mid = glm::normalize(centre - apex);
+                        auto angleOf = [&](const Vec2& q) {
+                            const Vec2 d = q - apex;
+                            return std::atan2(mid.x * d.y - mid.y * d.x, glm::dot(mid, d));
+                        };
+                        const auto [lo, hi] = std::minmax_element(ring.begin(), ring.end(),
+                                                                  [&](const Vec2& a, const Vec2& b) { return angleOf(a) < angleOf(b); });
+                        for (const Vec2& q : {*lo, *hi}) cv.dashed(apex.x, apex.y, q.x, q.y, edge, 0.9, 3);
+                        Vec2 foot;  // where the axis meets the ground
+                        if (axis.y < -1e-3f && view.project(sl->position + axis * (-sl->position.y / axis.y), foot))
+                            cv.dashed(apex.x, apex.y, foot.x, foot.y, edge, 0.6, 2);
                     }
                 }
             } else if constexpr (std::is_same_v<T, DirectionalLight>) {
@@ -644,7 +676,7 @@ void emitters(const json& /*plot*/, FigureContext& fc) {
                 if (rect.size() == 4 && n > 1) cv.polygon(rect, edge, false, 1.4);
                 for (int j = 0; j < al->samplesV; ++j)
                     for (int i = 0; i < al->samplesU; ++i)
-                        dot(c0 + al->edgeU * ((i + 0.5f) / float(al->samplesU)) + al->edgeV * ((j + 0.5f) / float(al->samplesV)), 2.5);
+                        dot(c0 + al->edgeU * ((i + 0.5f) / float(al->samplesU)) + al->edgeV * ((j + 0.5f) / float(al->samplesV)), n > 4 ? 1.6 : 2.5);
             } else {
                 static_assert(sizeof(T) == 0, "emitters: a light type it does not draw");
             }

@@ -330,13 +330,20 @@ TEST_F(Gallery, BlueLightLeavesOnlyTheBlueChannel) {  // 10-13
     const auto p = panels("10-13");
     ASSERT_GE(p.size(), 5u);  // white light, blue light, and the R, G, B channels of the latter
     double r = 0, g = 0, b = 0;
+    int outline = 0;  // the grey outlines drawn round the balls it shows black (a mark, not the render)
     for (int j = 0; j < p[1].h; ++j)
         for (int i = 0; i < p[1].w; ++i) {
+            const unsigned char* c = p[1].px(i, j);
+            if (c[0] == c[1] && c[1] == c[2] && c[0] > 0) {
+                ++outline;
+                continue;
+            }
             r += p[1].px(i, j)[0];
             g += p[1].px(i, j)[1];
             b += p[1].px(i, j)[2];
         }
     EXPECT_GT(b, 20.0 * (r + g + 1.0) / 2.0);
+    EXPECT_GT(outline, 200) << "the red and the green ball, black under blue light, are not outlined";
     double blue = 0;  // the B channel panel has the picture, in blue
     for (int j = 0; j < p[4].h; ++j)
         for (int i = 0; i < p[4].w; ++i) blue += p[4].px(i, j)[2];
