@@ -51,6 +51,16 @@ std::string shapesShown() {
     return out + tr("mesh (a model file)");
 }
 
+// The backend table as this build has it: "cpu (the reference; default), gl (GLSL), …".
+std::string backendsShown() {
+    std::string out;
+    for (const BackendSpec& b : backendTable()) {
+        if (b.needsGl && !glBackendsBuilt()) continue;
+        out += fmt::format("{}{} ({}{})", out.empty() ? "" : ", ", b.name, tr(b.label), out.empty() ? tr("; default") : "");
+    }
+    return out;
+}
+
 // "label:" padded to the column the values start in (14, by display width).
 void line(const char* label, const std::string& value) { fmt::print("{}{}\n", padRight(std::string(label) + ":", 14), value); }
 
@@ -60,8 +70,7 @@ Command addInfo(CLI::App& app) {
     auto* cmd = app.add_subcommand("info", tr("Version, backends, threads, SIMD target, limits"));
     return {cmd, [] {
                 fmt::print("shadelab {}\n", SHADELAB_VERSION);
-                line(trc("info", "backends"), glBackendsBuilt() ? tr("cpu (default), gl (OpenGL 3.3 core, GLSL), gl-fixed (fixed-function GL)")
-                                                       : tr("cpu (default)"));
+                line(trc("info", "backends"), backendsShown());
                 const GlInfo gl = probeGl();
                 if (gl.available) {
                     line(trc("info", "GL vendor"), gl.vendor);
