@@ -175,7 +175,8 @@ void readPlot(const Reader& r, const json& p, const std::string& path, std::size
         r.number(p, "incidence", path);
         r.list(p, "exponents", path, true, false);
     } else if (kind == "falloff") {
-        r.onlyKeys(p, path, {"kind", "figure", "label", "label_ko", "attenuations", "labels", "labels_ko", "height"});
+        r.onlyKeys(p, path, {"kind", "figure", "label", "label_ko", "attenuations", "labels", "labels_ko", "height", "at"});
+        r.list(p, "at", path, false, false);
         if (!p.contains("attenuations")) r.fail(path, "missing \"attenuations\": [[a, b, c], …]");
         r.array(p["attenuations"], joinPath(path, "attenuations"));
         for (std::size_t i = 0; i < p["attenuations"].size(); ++i) {

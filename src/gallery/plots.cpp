@@ -56,20 +56,20 @@ void drawAxes(Canvas& c, const Axes& a, const std::string& xLabel, const std::st
         const Vec2 p = a.at(u, a.v0);
         c.line(p.x, t, p.x, b, grid, 0.8);
         c.line(p.x, b, p.x, b + 4, kInk, 1.0);
-        c.text(escapeMarkup(fmt::format(fmt::runtime(uFormat), std::abs(u) < 1e-12 ? 0.0 : u)), p.x - 30, b + 4, 60, 10, kMuted,
+        c.text(escapeMarkup(fmt::format(fmt::runtime(uFormat), std::abs(u) < 1e-12 ? 0.0 : u)), p.x - 30, b + 3, 60, 11, kMuted,
                Align::Center);
     }
     for (double v = std::ceil(a.v0 / vStep - 1e-9) * vStep; v <= a.v1 + 1e-9 * vStep; v += vStep) {
         const Vec2 p = a.at(a.u0, v);
         c.line(l, p.y, r, p.y, grid, 0.8);
         c.line(l - 4, p.y, l, p.y, kInk, 1.0);
-        c.text(escapeMarkup(fmt::format(fmt::runtime(vFormat), std::abs(v) < 1e-12 ? 0.0 : v)), a.box.x + 2, p.y - 7, l - a.box.x - 8, 10,
+        c.text(escapeMarkup(fmt::format(fmt::runtime(vFormat), std::abs(v) < 1e-12 ? 0.0 : v)), a.box.x + 2, p.y - 8, l - a.box.x - 7, 11,
                kMuted, Align::Right);
     }
     c.line(l, b, r, b, kInk, 1.2);
     c.line(l, t, l, b, kInk, 1.2);
-    c.text(escapeMarkup(xLabel), l, b + 18, r - l, 11, kInk, Align::Center);
-    c.text(escapeMarkup(yLabel), l + 6, t + 2, r - l - 12, 11, kInk);
+    c.text(escapeMarkup(xLabel), l, b + 18, r - l, 12, kInk, Align::Center);
+    c.text(escapeMarkup(yLabel), l + 6, t + 2, r - l - 12, 12, kInk);
 }
 
 void drawLegend(Canvas& c, double right, double top, const std::vector<std::string>& names, const std::vector<Rgb>& colors) {
@@ -130,17 +130,17 @@ PolarFrame polar(Canvas& c, PlotBox b, const std::vector<std::vector<double>>& r
     const double cx = b.x + b.w / 2, cy = b.y + b.h - 24, R = std::min(b.w / 2 - 34, b.h - 40 - legendH);
     for (int k = 1; k <= 4; ++k) {
         c.arc(cx, cy, R * k / 4.0, M_PI, 2 * M_PI, Rgb(0.85f), 0.8);
-        if (k % 2 == 0) c.text(fmt::format("{}%", 25 * k), cx + R * k / 4.0 - 16, cy + 3, 32, 10, kMuted, Align::Center);
+        if (k % 2 == 0) c.text(fmt::format("{}%", 25 * k), cx + R * k / 4.0 - 18, cy + 3, 36, 11, kMuted, Align::Center);
     }
     for (int deg = -60; deg <= 60; deg += 30) {  // ±90° lie on the surface line
         const double a = deg * M_PI / 180.0;
         c.line(cx, cy, cx + R * std::sin(a), cy - R * std::cos(a), Rgb(0.88f), 0.8);
         if (deg != 0)
-            c.text(fmt::format("{}°", deg), cx + (R + 15) * std::sin(a) - 18, cy - (R + 15) * std::cos(a) - 8, 36, 10, kMuted,
+            c.text(fmt::format("{}°", deg), cx + (R + 15) * std::sin(a) - 18, cy - (R + 15) * std::cos(a) - 8, 36, 11, kMuted,
                    Align::Center);
     }
     c.line(b.x + 8, cy, b.x + b.w - 8, cy, kInk, 1.5);  // the surface
-    c.text(escapeMarkup(trc("gallery", "surface")), b.x + 8, cy + 4, 120, 10, kMuted);
+    c.text(escapeMarkup(trc("gallery", "surface")), b.x + 8, cy + 4, 120, 11, kMuted);
     c.arrow(cx, cy, cx, cy - R * 1.02, kVecN, 1.2);
     c.text("<b>N</b>", cx + 4, cy - R * 1.02 - 6, 20, 12, kVecN);
     if (incidenceDeg >= 0) {  // the incoming light, and its mirror direction
@@ -409,7 +409,7 @@ void falloff(const json& plot, FigureContext& fc) {
     Axes a{{0, 0, fc.drawW(), fc.drawH()}, 0, 4, 0, 1.5};
     a.top = 14 + legendH;
     drawAxes(cv, a, tr("D, distance to the light (scene units)"), "", 0.5, 0.25, "{:g}", "{:.2f}");
-    cv.text("f_att", 4, a.plotTop() - 18, 60, 11, kInk);
+    cv.text("f_att", 4, a.plotTop() - 24, 60, 12, kInk);
     // The floor's nearest point: D = height; nearer distances do not occur in the render.
     if (height > 0) {
         const Vec2 p = a.at(height, 0);
@@ -426,7 +426,17 @@ void falloff(const json& plot, FigureContext& fc) {
             if (f > 1.5) continue;  // off the top of the axes
             pts.push_back(a.at(D, f));
         }
-        cv.polyline(pts, kPlotColors[k++ % 5], 2.2);
+        cv.polyline(pts, kPlotColors[k % 5], 2.2);
+        // The distances the figure's renders sample ("at": its cards at D = 1, 2, 3, 4), as dots.
+        for (const auto& d : plot.value("at", json::array())) {
+            const double f = attenuationFactor(att, d.get<float>());
+            if (f <= 1.5) {
+                const Vec2 q = a.at(d.get<double>(), f);
+                cv.circle(q.x, q.y, 3.6, kPlotColors[k % 5], true);
+                cv.circle(q.x, q.y, 3.6, kPaper, false);
+            }
+        }
+        ++k;
     }
     drawLegend(cv, a.plotRight(), 6, names, palette(names.size()));
     c.take(cv);
