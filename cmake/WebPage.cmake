@@ -89,6 +89,9 @@ add_executable(shadelab_page apps/view/main_web.cpp apps/view/app.cpp apps/view/
                ${imgui}/imgui.cpp ${imgui}/imgui_draw.cpp ${imgui}/imgui_widgets.cpp ${imgui}/imgui_tables.cpp
                ${imgui}/backends/imgui_impl_glfw.cpp ${imgui}/backends/imgui_impl_opengl3.cpp)
 target_include_directories(shadelab_page PRIVATE ${PROJECT_SOURCE_DIR}/apps/view ${PROJECT_SOURCE_DIR}/apps/common)
+# The gallery's manifest reader is the library's own code, compiled here without the gallery
+# (cairo): it alone sees src/.
+set_source_files_properties(src/gallery/manifest.cpp PROPERTIES INCLUDE_DIRECTORIES ${PROJECT_SOURCE_DIR}/src)
 target_include_directories(shadelab_page SYSTEM PRIVATE ${imgui})
 target_link_libraries(shadelab_page PRIVATE shadelab::io shadelab::backends fmt::fmt)
 add_dependencies(shadelab_page shadelab_page_data)
