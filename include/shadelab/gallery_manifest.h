@@ -36,6 +36,10 @@ struct FigureSpec {
     int panelW = 300, panelH = 225;
     bool panelGiven = false;  ///< the manifest sets "panel" (else the first panel scene's aspect, 300 px on its long side)
     int columns = 4;  ///< cells per row, at most
+    /// "order": "panels": the cells as the manifest lists them (a sequence that reads left to
+    /// right across numbers, 1 → 4 → 16 → 64 samples); else each number's cells together, in the
+    /// order of "numbers".
+    bool listedOrder = false;
 };
 
 struct Section {

@@ -24,7 +24,7 @@ using nlohmann::json;
 namespace {
 
 const Rgb kLight(0.95f, 0.72f, 0.1f);      // rays of light
-const Rgb kLightDim(0.85f, 0.75f, 0.45f);  // indirect light
+const Rgb kLightDim(0.72f, 0.52f, 0.16f);  // indirect light: darker than the direct rays, and still seen on a projector
 
 constexpr double deg(double d) { return d * M_PI / 180.0; }
 
@@ -118,14 +118,21 @@ void sphere(Canvas& c, double cx, double cy, double r, Vec3 L, Rgb kd, float amb
             std::uint8_t* p = img.pixel(i, j);
             const double x = (i + 0.5 - n / 2.0) / rp, y = -(j + 0.5 - n / 2.0) / rp, rr = x * x + y * y;
             const float* bg = &kPlotBack.r;
-            if (rr > 1) {
+            // The share of the pixel inside the disc, from its distance to the rim (the edge
+            // anti-aliased over one pixel).
+            const double cover = std::clamp((1.0 - std::sqrt(rr)) * rp + 0.5, 0.0, 1.0);
+            if (cover <= 0) {
                 p[0] = p[1] = p[2] = static_cast<std::uint8_t>(std::lround(255 * bg[0]));
                 continue;
             }
-            const Vec3 N(static_cast<float>(x), static_cast<float>(y), static_cast<float>(std::sqrt(1 - rr)));
+            const double inside = std::min(rr, 1.0);
+            const Vec3 N(static_cast<float>(x), static_cast<float>(y), static_cast<float>(std::sqrt(1 - inside)));
             // The second light, if any, lights by its own cosine (indirect light from one side).
             const float d = std::max(0.0f, glm::dot(N, L)) + (k2 > 0 ? k2 * std::max(0.0f, glm::dot(N, glm::normalize(L2))) : 0.0f);
-            for (int k = 0; k < 3; ++k) p[k] = static_cast<std::uint8_t>(std::lround(255 * std::min(1.0f, (&kd.r)[k] * (ambient + d))));
+            for (int k = 0; k < 3; ++k) {
+                const double lit = std::min(1.0f, (&kd.r)[k] * (ambient + d));
+                p[k] = static_cast<std::uint8_t>(std::lround(255 * (bg[k] + cover * (lit - bg[k]))));
+            }
         }
     c.image(img, cx - n / 2.0 / c.zoom(), cy - n / 2.0 / c.zoom());
 }
@@ -157,7 +164,7 @@ void pipeline(Canvas& c, int W, int H) {
                             {NC_("gallery", "lighting"), N_("Gouraud shading: here, per vertex (object space)"), true},
                             {NC_("gallery", "projection, clipping"), nullptr, false},
                             {NC_("gallery", "viewport, rasterization"), nullptr, false},
-                            {NC_("gallery", "shading"), N_("Phong shading: lighting per fragment (image space)"), true},
+                            {NC_("gallery", "shading"), N_("Gouraud shading: the vertices' colours interpolated\nPhong shading: lighting per fragment (image space)"), true},
                             {NC_("gallery", "frame buffer"), nullptr, false}};
     const int n = 7, perRow = 4;
     const double gap = 26, pad = 8, bw = (W - 24 - (perRow - 1) * gap) / perRow, tw = bw - 2 * pad;
@@ -277,7 +284,7 @@ void illuminationModel(Canvas& c, int W, int H) {
     const float orr = 40;
     const Vec2 ball(static_cast<float>(W * 0.72), static_cast<float>(floorY) - orr - 2);
     // Lit by the source from the upper left and, less, by the floor from the lower left.
-    sphere(c, ball.x, ball.y, orr, Vec3(-0.88f, 0.48f, 0.4f), Rgb(0.35f, 0.5f, 0.85f), 0.12f, Vec3(-1.0f, -0.3f, 0.3f), 0.3f);
+    sphere(c, ball.x, ball.y, orr, Vec3(-0.88f, 0.48f, 0.4f), Rgb(0.35f, 0.5f, 0.85f), 0.12f, Vec3(-0.35f, -1.0f, 0.35f), 0.4f);  // the floor's light on its underside
     const Vec2 eyeAt(static_cast<float>(W * 0.37), static_cast<float>(H * 0.56));
     eye(c, eyeAt.x, eyeAt.y, 0, 12);
     const std::string viewer = txt(tr("viewer"));
@@ -395,7 +402,7 @@ void mirror(Canvas& c, int W, int H) {
     label(c, txt(tr("mirror")), W - 24, sy + 10, 12, kMuted, Align::Right, 120);
     const Vec2 P(static_cast<float>(W / 2.0), static_cast<float>(sy));
     const double th = deg(45), len = H * 0.6;
-    vec(c, P, fromUp(0), len, kVecN, "N");
+    vec(c, P, fromUp(0), len * 0.82, kVecN, "N");  // shorter: its name stays under the note
     vec(c, P, fromUp(-th), len, kVecL, "L");
     vec(c, P, fromUp(th), len, kVecR, "R");
     sun(c, P.x + fromUp(-th).x * (len + 40), P.y + fromUp(-th).y * (len + 40), 8);

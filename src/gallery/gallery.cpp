@@ -235,7 +235,7 @@ public:
             const auto it = std::find(f.numbers.begin(), f.numbers.end(), c.figure);
             return it == f.numbers.end() ? f.numbers.size() : static_cast<std::size_t>(it - f.numbers.begin());
         };
-        std::stable_sort(cells.begin(), cells.end(), [&](const Cell& a, const Cell& b) { return rank(a) < rank(b); });
+        if (!f.listedOrder) std::stable_sort(cells.begin(), cells.end(), [&](const Cell& a, const Cell& b) { return rank(a) < rank(b); });
         return cells;
     }
 

@@ -263,7 +263,7 @@ Manifest readManifest(const std::string& path) {
         const std::string where = fmt::format("figures.{}", i);
         r.object(f, where);
         r.onlyKeys(f, where, {"numbers", "section", "title", "title_ko", "titles_en", "titles_ko", "caption_en", "caption_ko", "explain",
-                              "explain_ko", "scene", "panel", "columns", "panels", "plots"});
+                              "explain_ko", "scene", "panel", "columns", "order", "panels", "plots"});
         FigureSpec s;
         r.list(f, "numbers", where, true, true);
         for (std::size_t k = 0; k < f["numbers"].size(); ++k) {
@@ -303,6 +303,10 @@ Manifest readManifest(const std::string& path) {
             s.panelH = r.integer(f["panel"], "height", joinPath(where, "panel"), ph, 16, 4096);
         }
         s.columns = r.integer(f, "columns", where, 4, 1, 16);
+        if (const std::string order = r.str(f, "order", where, false); !order.empty()) {
+            oneOf(r, joinPath(where, "order"), order, {"panels", "numbers"}, "order");
+            s.listedOrder = order == "panels";
+        }
         auto tagged = [&](const std::string& n, const std::string& p) {
             if (!n.empty() && std::find(s.numbers.begin(), s.numbers.end(), n) == s.numbers.end())
                 r.fail(joinPath(p, "figure"), fmt::format("\"{}\" is not one of this figure's numbers", n));

@@ -538,6 +538,15 @@ void channels(const json& plot, FigureContext& fc) {
             const std::uint8_t* p = src.pixel(x, y);
             if (p[0] + p[1] + p[2] > 12 || !object(x, y)) continue;
             if (object(x - 1, y) && object(x + 1, y) && object(x, y - 1) && object(x, y + 1)) continue;
+            // Only round an object that is dark all through here (not a lit ball's shadowed rim).
+            bool dark = true;
+            for (int dy = -5; dark && dy <= 5; ++dy)
+                for (int dx = -5; dark && dx <= 5; ++dx) {
+                    const int u = std::clamp(x + dx, 0, W - 1), v = std::clamp(y + dy, 0, H - 1);
+                    const std::uint8_t* o = src.pixel(u, v);
+                    dark = !object(u, v) || o[0] + o[1] + o[2] <= 24;
+                }
+            if (!dark) continue;
             std::uint8_t* q = fc.cells[pi].image.pixel(x, y);
             q[0] = q[1] = q[2] = 150;
             outlined = true;
@@ -660,11 +669,13 @@ void emitters(const json& /*plot*/, FigureContext& fc) {
                 if (view.project(end - d * 1.4f, a) && view.project(end - d * 0.35f, b) && glm::length(b - a) > 1.0f) {
                     const Vec2 along = glm::normalize(b - a), across(-along.y, along.x);
                     const float len = std::min(glm::length(b - a), float(H) * 0.26f), gap = float(W) * 0.1f;
-                    const Vec2 tip0(float(W) * 0.4f, float(H) * 0.42f);
+                    const Vec2 tip0(float(W) * 0.36f, float(H) * 0.4f);
                     for (int k = -2; k <= 2; ++k) {
                         const Vec2 tip = tip0 + across * (gap * float(k));
                         const Vec2 tail = tip - along * len;
-                        cv.arrow(tail.x, tail.y, tip.x, tip.y, edge, 1.6);
+                        // Dark under the yellow: seen on a lit floor as on a dark one.
+                        cv.arrow(tail.x, tail.y, tip.x, tip.y, Rgb(0.3f, 0.22f, 0.05f), 3.6);
+                        cv.arrow(tail.x, tail.y, tip.x, tip.y, edge, 1.8);
                     }
                 }
             } else if constexpr (std::is_same_v<T, AreaLight>) {

@@ -57,8 +57,12 @@ void plotProfiles(Canvas& cv, const FigureContext& fc, int x0, const std::vector
     const double legendH = names.size() > 1 ? 15.0 * static_cast<double>(names.size()) + 10 : 0;
     Axes a{{0, 0, fc.drawW(), fc.drawH()}, double(x0), double(x0 + curves[0].size() - 1), 0, 255};
     a.top = 26 + legendH;
-    const double span = a.u1 - a.u0;
-    drawAxes(cv, a, tr("x along the marked row (pixels)"), "", span > 200 ? 50 : span > 80 ? 20 : 10, 50);
+    // Ticks at least 45 units apart (a three-digit number at 11 units is about 25 wide).
+    const double span = a.u1 - a.u0, room = (a.plotRight() - a.plotLeft()) / 45.0;
+    double step = 10;
+    for (double s : {10.0, 20.0, 25.0, 50.0, 100.0, 200.0, 500.0})
+        if (step = s; span / s <= room) break;
+    drawAxes(cv, a, tr("x along the marked row (pixels)"), "", step, 50);
     cv.text(escapeMarkup(tr("intensity (0–255)")), 4, a.plotTop() - 18, 140, 11, kInk);
     for (std::size_t k = 0; k < curves.size(); ++k) {
         std::vector<Vec2> pts;

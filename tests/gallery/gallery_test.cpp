@@ -802,11 +802,12 @@ TEST(GalleryManifest, ErrorsNameFileLineAndColumn) {
 TEST_F(Gallery, TheDirectionalDiffuserIsBrighterInItsDirection) {  // 10-19, 10-20
     // The same tile, light at 45° from the left, seen at 50° from N on the light's side (V1),
     // from above (V2) and at 50° on the far side (V3), where R points. Red channel at the tile's
-    // centre. Perfect diffuser: Kd·Id·cos 45° = 0.6 · 0.7071 = 0.4243 → 108.2, from everywhere.
-    // Directional diffuser, Kd·(N·L) + Ks·(R·V)², Kd = 0.3, Ks = 0.4243:
-    //   V1: R·V = cos 95° < 0           → 0.3 · 0.7071               = 0.2121 → 54.1
-    //   V2: R·V = cos 45°, squared 0.5  → 0.2121 + 0.4243 · 0.5      = 0.4243 → 108.2
-    //   V3: R·V = cos 5°, squared 0.9924 → 0.2121 + 0.4243 · 0.9924  = 0.6332 → 161.5
+    // centre. The light: Id = Is = 1.35. Perfect diffuser: Kd·Id·cos 45° = 0.6 · 1.35 · 0.7071
+    // = 0.5728 → 146.1, from everywhere. Directional diffuser, Id·(Kd·(N·L) + Ks·(R·V)²), Kd = 0.3,
+    // Ks = 0.4243:
+    //   V1: R·V = cos 95° < 0           → 1.35 · 0.3 · 0.7071                 = 0.2864 → 73.0
+    //   V2: R·V = cos 45°, squared 0.5  → 1.35 · (0.2121 + 0.4243 · 0.5)      = 0.5728 → 146.1
+    //   V3: R·V = cos 5°, squared 0.9924 → 1.35 · (0.2121 + 0.4243 · 0.9924)  = 0.8548 → 218.0
     const auto p = panels("10-19");
     ASSERT_GE(p.size(), 6u);
     auto centre = [](const Panel& q) {
@@ -815,10 +816,10 @@ TEST_F(Gallery, TheDirectionalDiffuserIsBrighterInItsDirection) {  // 10-19, 10-
             for (int i = -8; i < 8; ++i) s += q.px(q.w / 2 + i, q.h / 2 + j)[0];
         return s / 256.0;
     };
-    for (int k = 0; k < 3; ++k) EXPECT_NEAR(centre(p[k]), 108.2, 3.0) << "perfect diffuser, view " << k;
-    EXPECT_NEAR(centre(p[3]), 54.1, 4.0);   // V1: dimmer, the lobe points away
-    EXPECT_NEAR(centre(p[4]), 108.2, 3.0);  // V2: chosen equal seen from above
-    EXPECT_NEAR(centre(p[5]), 161.5, 5.0);  // V3: brighter in the direction it scatters into
+    for (int k = 0; k < 3; ++k) EXPECT_NEAR(centre(p[k]), 146.1, 3.0) << "perfect diffuser, view " << k;
+    EXPECT_NEAR(centre(p[3]), 73.0, 4.0);   // V1: dimmer, the lobe points away
+    EXPECT_NEAR(centre(p[4]), 146.1, 3.0);  // V2: chosen equal seen from above
+    EXPECT_NEAR(centre(p[5]), 218.0, 5.0);  // V3: brighter in the direction it scatters into
 }
 
 TEST_F(Gallery, TheSpotlightSweepsShowCutoffAndExponentApart) {  // 10-11, 10-12
@@ -835,16 +836,19 @@ TEST_F(Gallery, TheSpotlightSweepsShowCutoffAndExponentApart) {  // 10-11, 10-12
 }
 
 TEST_F(Gallery, MetalsStandOutFromTheirBackground) {  // 10-microfacet, 10-roughness
-    // The metal's body is seen: its pixels' mean is well above the background's (15, 15, 20),
-    // and away from its highlights it keeps the metal's hue (red above blue for copper and gold).
+    // The metal's body is seen: its pixels' mean is well above the background's (the panel's
+    // corner), and away from its highlights it keeps the metal's hue (red above blue for copper
+    // and gold).
     for (const char* n : {"10-microfacet", "10-roughness"}) {
         for (const Panel& q : panels(n)) {
             double r = 0, b = 0, lum = 0;
             int count = 0;
+            const unsigned char* bg = q.px(1, 1);
+            const int bgR = bg[0], bgG = bg[1], bgB = bg[2];
             for (int j = 0; j < q.h; ++j)
                 for (int i = 0; i < q.w; ++i) {
                     const unsigned char* c = q.px(i, j);
-                    if (std::abs(c[0] - 15) + std::abs(c[1] - 15) + std::abs(c[2] - 20) <= 6) continue;  // background
+                    if (std::abs(c[0] - bgR) + std::abs(c[1] - bgG) + std::abs(c[2] - bgB) <= 6) continue;  // background
                     if (c[0] > 230 && c[1] > 230) continue;                                               // a highlight's core
                     r += c[0], b += c[2], lum += (c[0] + c[1] + c[2]) / 3.0, ++count;
                 }
