@@ -378,7 +378,7 @@ void cosinePower(const json& plot, FigureContext& fc) {
     Axes a{{0, 0, fc.drawW(), fc.drawH()}, -90, 90, 0, 1};
     a.top = 14 + 15.0 * static_cast<double>(names.size()) + 10;
     drawAxes(cv, a, tr("φ (degrees)"), "", 30, 0.25, "{:g}°", "{:.2f}");
-    cv.text("cosⁿ φ", 4, a.plotTop() - 18, 60, 11, kInk);
+    cv.text("cosⁿ φ", 4, a.plotTop() - 24, 60, 12, kInk);
     std::size_t k = 0;
     for (const auto& nj : plot.at("exponents")) {
         const double n = nj.get<double>();
@@ -405,9 +405,8 @@ void falloff(const json& plot, FigureContext& fc) {
     std::vector<std::string> names;
     const char* key = i18n::language() == Language::Korean && plot.contains("labels_ko") ? "labels_ko" : "labels";
     for (const auto& l : plot.at(key)) names.push_back(l.get<std::string>());
-    const double legendH = 15.0 * static_cast<double>(names.size()) + 10;
     Axes a{{0, 0, fc.drawW(), fc.drawH()}, 0, 4, 0, 1.5};
-    a.top = 14 + legendH;
+    a.top = 30;  // the legend goes inside, over the far distances, where every curve is below 0.6
     drawAxes(cv, a, tr("D, distance to the light (scene units)"), "", 0.5, 0.25, "{:g}", "{:.2f}");
     cv.text("f_att", 4, a.plotTop() - 24, 60, 12, kInk);
     // The floor's nearest point: D = height; nearer distances do not occur in the render.
@@ -438,7 +437,7 @@ void falloff(const json& plot, FigureContext& fc) {
         }
         ++k;
     }
-    drawLegend(cv, a.plotRight(), 6, names, palette(names.size()));
+    drawLegend(cv, a.plotRight() - 4, a.plotTop() + 4, names, palette(names.size()));
     c.take(cv);
     fc.cells.push_back(std::move(c));
 }
