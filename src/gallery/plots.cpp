@@ -529,14 +529,17 @@ void channels(const json& plot, FigureContext& fc) {
         const std::uint8_t* p = shape.pixel(x, y);
         return p[0] != bg[0] || p[1] != bg[1] || p[2] != bg[2];
     };
+    // An object's pixel with the ground beside it: its outline (x, y inside the image's border).
+    auto rim = [&](int x, int y) {
+        return object(x, y) && (!object(x - 1, y) || !object(x + 1, y) || !object(x, y - 1) || !object(x, y + 1));
+    };
     // On the panel itself, the outlines of the objects it shows black (a red ball under blue
     // light): black on the black ground, they would not be seen to be there at all.
     bool outlined = false;
     for (int y = 1; y + 1 < H; ++y)
         for (int x = 1; x + 1 < W; ++x) {
             const std::uint8_t* p = src.pixel(x, y);
-            if (p[0] + p[1] + p[2] > 12 || !object(x, y)) continue;
-            if (object(x - 1, y) && object(x + 1, y) && object(x, y - 1) && object(x, y + 1)) continue;
+            if (p[0] + p[1] + p[2] > 12 || !rim(x, y)) continue;
             // Only round an object that is dark all through here (not a lit ball's shadowed rim).
             bool dark = true;
             for (int dy = -5; dark && dy <= 5; ++dy)
@@ -567,7 +570,7 @@ void channels(const json& plot, FigureContext& fc) {
         if (peak == 0) {  // draw the outlines of what is there, and say why it is dark
             for (int y = 1; y + 1 < H; ++y)
                 for (int x = 1; x + 1 < W; ++x)
-                    if (object(x, y) && (!object(x - 1, y) || !object(x + 1, y) || !object(x, y - 1) || !object(x, y + 1))) {
+                    if (rim(x, y)) {
                         std::uint8_t* q = img.pixel(x, y);
                         q[0] = q[1] = q[2] = 150;
                     }
