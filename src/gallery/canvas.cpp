@@ -18,9 +18,42 @@ constexpr const char* kFont = "DejaVu Sans, Noto Sans CJK KR";
 
 void setColor(cairo_t* cr, Rgb c) { cairo_set_source_rgb(cr, c.r, c.g, c.b); }
 
+// The intensity symbols I, Ia, Id, Is, Ip, I1 … in a serif "I": in DejaVu Sans a capital I is the
+// bar of a small l, so "Ia" and "I1" would read as "la" and "l1". An "I" is a symbol where it
+// starts a word and at most its subscript (a, d, s, p or a digit) follows before the word ends.
+// Markup tags are passed over, and so is monospaced text (<tt>), whose I has serifs and whose
+// columns must stay aligned.
+std::string serifSymbols(const std::string& m) {
+    const auto alnum = [](char c) { return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9'); };
+    const auto subscript = [](char c) { return c == 'a' || c == 'd' || c == 's' || c == 'p' || (c >= '0' && c <= '9'); };
+    std::string out;
+    out.reserve(m.size());
+    int mono = 0;
+    for (std::size_t i = 0; i < m.size(); ++i) {
+        if (m[i] == '<') {
+            const std::size_t close = m.find('>', i);
+            const std::string tag = m.substr(i, close == std::string::npos ? std::string::npos : close - i + 1);
+            if (tag == "<tt>") ++mono;
+            if (tag == "</tt>") --mono;
+            out += tag;
+            if (close == std::string::npos) break;
+            i = close;
+            continue;
+        }
+        std::size_t end = i + 1;
+        if (end < m.size() && subscript(m[end])) ++end;
+        if (m[i] == 'I' && mono == 0 && (i == 0 || !alnum(m[i - 1])) && (end == m.size() || !alnum(m[end]))) {
+            out += "<span font_family=\"DejaVu Serif\">I</span>";
+        } else {
+            out += m[i];
+        }
+    }
+    return out;
+}
+
 PangoLayout* layout(cairo_t* cr, const std::string& text, double width, double size) {
     // Korean breaks between words, and a formula never at the spaces around "=".
-    std::string markup = keepAll(text);
+    std::string markup = serifSymbols(keepAll(text));
     for (std::size_t at; (at = markup.find(" = ")) != std::string::npos;) markup.replace(at, 3, "\u00a0=\u00a0");
     PangoLayout* l = pango_cairo_create_layout(cr);
     PangoFontDescription* fd = pango_font_description_from_string(kFont);

@@ -372,13 +372,30 @@ void diffuseCosine(Canvas& c, int W, int H) {
         const Vec2 Ld = fromUp(-th);
         const double foot = beam / std::cos(th);  // the beam's footprint on the surface
         c.rect(cx - foot / 2, sy - 3, foot, 6, kLight, true);
-        // The beam: five parallel rays, `beam` wide across, landing `foot` apart.
+        // The beam: five parallel rays, `beam` wide across, landing `foot` apart. They start on
+        // one wavefront (a line across the beam), where the beam's width w is marked.
+        const Vec2 u(1.0f, 0.0f);
+        const float along = glm::dot(u, Ld);  // how much further back the right-hand rays start
+        const float s0 = static_cast<float>(H * (k == 0 ? 0.3 : 0.46));
+        const auto start = [&](double t) {
+            return Vec2(static_cast<float>(cx + t * foot), static_cast<float>(sy)) + Ld * (s0 - along * static_cast<float>(foot * (t + 0.5)));
+        };
         for (int i = 0; i <= 4; ++i) {
             const double t = -0.5 + i / 4.0;
-            const Vec2 qs(static_cast<float>(cx + t * foot), static_cast<float>(sy));
-            const Vec2 from = qs + Ld * static_cast<float>(H * 0.42);
-            c.arrow(from.x, from.y, qs.x, qs.y - 3, kLight, 1.4);
+            const Vec2 from = start(t);
+            c.arrow(from.x, from.y, cx + t * foot, sy - 3, kLight, 1.4);
         }
+        // The width across the beam, just behind its wavefront, and the footprint under the surface.
+        // (Its name beside the line's middle; at θ = 0 left of the line, where N's arrow is not.)
+        const auto dimension = [&](Vec2 a, Vec2 b, Vec2 out, Vec2 at, const std::string& name, double w) {
+            c.line(a.x, a.y, b.x, b.y, kInk, 1.2);
+            for (const Vec2 e : {a, b}) c.line(e.x - out.x * 5, e.y - out.y * 5, e.x + out.x * 5, e.y + out.y * 5, kInk, 1.2);
+            label(c, name, at.x, at.y - 9, 13, kInk, Align::Center, w);
+        };
+        const Vec2 a = start(-0.5) + Ld * 8.0f, b = start(0.5) + Ld * 8.0f;
+        dimension(a, b, Ld, k == 0 ? a - Vec2(14.0f, 0.0f) : (a + b) * 0.5f + Ld * 16.0f, "w", 30);
+        dimension(Vec2(static_cast<float>(cx - foot / 2), static_cast<float>(sy + 12)), Vec2(static_cast<float>(cx + foot / 2), static_cast<float>(sy + 12)),
+                  Vec2(0.0f, 1.0f), Vec2(static_cast<float>(cx), static_cast<float>(sy + 28)), k == 0 ? "w" : "w / cos θ", 100);
         // Short enough that N's name stays clear of the equations at the top.
         vec(c, P, fromUp(0), H * 0.44, kVecN, "N", 2.0);
         if (k == 1) {
@@ -386,10 +403,10 @@ void diffuseCosine(Canvas& c, int W, int H) {
             angle(c, P, -th, 0, H * 0.22, kInk, "θ");
         } else {  // L = N: towards the light, straight up
             // Left of its own beam (on the right it would read as the other drawing's).
-            label(c, "<b>L</b> = <b>N</b>", cx - foot / 2 - 12, sy - H * 0.3, 14, kVecL, Align::Right, 60);
+            label(c, "<b>L</b> = <b>N</b>", cx - foot / 2 - 12, sy - H * 0.17, 14, kVecL, Align::Right, 60);
         }
         label(c, k == 0 ? txt(tr("θ = 0: the whole beam on a width w")) + "\ncos 0 = 1" : txt(tr("θ = 60°: spread over w / cos θ = 2w")) + "\n" + txt(tr("half as bright: cos 60° = 0.5")),
-              cx, sy + 10, 12, kInk, Align::Center, W * 0.42);
+              cx, sy + 40, 12, kInk, Align::Center, W * 0.42);
     }
     c.text(txt(tr("Lambert's law: brightness ∝ cos θ = N·L  (10.3)")) + "\n" + txt(tr("Diffuse reflection = Kd·Id·(N·L) / D²  (10.4)")), 12, 8,
            W - 24, 12, kMuted);
@@ -484,7 +501,11 @@ void vertexNormal(Canvas& c, int W, int H) {
         const Vec2 p = view(f.centre), q = view(f.centre + 0.8f * f.n);
         c.circle(p.x, p.y, 2.5, kInk, true);
         c.arrow(p.x, p.y, q.x, q.y, kVecL, 2.0);
-        tag(c, fmt::format("<b>n{}</b>", f.index + 1), q.x + 4, q.y - 16, 13, kVecL);
+        // The name beyond the arrowhead, along the arrow, clear of its tip whichever way it points.
+        const std::string name = fmt::format("<b>n{}</b>", f.index + 1);
+        const double w = c.textWidth(name, 13), h = c.textHeight(name, 400, 13);
+        const Vec2 d = glm::normalize(q - p);
+        tag(c, name, q.x + d.x * (w / 2 + 6) - w / 2, q.y + d.y * (h / 2 + 6) - h / 2, 13, kVecL);
     }
     const Vec3 n = glm::normalize(sum);
     const Vec2 p = view(apex), q = view(apex + 1.0f * n);
@@ -592,11 +613,12 @@ void edgeNormals(Canvas& c, int W, int H) {
     // The formulas take the right half (at 12 units "then normalized: Np / |Np|" needs 161 of its
     // 164), the triangle and its normals the left.
     const double column = W * 0.5;
-    const ScanTriangle t = scanTriangle(W * 0.16, W * 0.385, H * 0.2, H * 0.9);
+    // A little left of 10-44's, so that N3 can lean out to the right, away from the scanline and
+    // N5, and still end short of the formulas.
+    const ScanTriangle t = scanTriangle(W * 0.14, W * 0.355, H * 0.2, H * 0.9);
     // The vertex normals as the chapter draws them: arrows in the plane of the page (x right,
-    // y up), each leaning its own way (N3 steeply enough that its name stays clear of the
-    // formulas); lit as if they also pointed out of the page (z = 0.8).
-    const Vec2 N1(0.15f, 1.0f), N2(-0.85f, 0.5f), N3(0.42f, 0.9f);
+    // y up), each leaning its own way; lit as if they also pointed out of the page (z = 0.8).
+    const Vec2 N1(0.15f, 1.0f), N2(-0.75f, 0.62f), N3(0.8f, 0.6f);
     auto unit = [](Vec2 v) { return v / glm::length(v); };
     const Vec3 light = glm::normalize(Vec3(-0.6f, 0.5f, 0.6f));
     auto lit = [&](Vec2 n2) {
@@ -607,7 +629,7 @@ void edgeNormals(Canvas& c, int W, int H) {
     fillTriangle(c, t, [&](double w1, double w2, double w3) {  // Phong shading of these normals
         return lit(unit(float(w1) * unit(N1) + float(w2) * unit(N2) + float(w3) * unit(N3)));
     });
-    scanline(c, t, t.p5().x + 22);  // short of N3's name
+    scanline(c, t, t.p5().x + 14);
     const Vec2 p4 = t.p4(), p5 = t.p5();
     const float t4 = float((t.ys - t.p1.y) / (t.p2.y - t.p1.y)), t5 = float((t.ys - t.p1.y) / (t.p3.y - t.p1.y));
     const Vec2 N4 = unit((1 - t4) * unit(N1) + t4 * unit(N2)), N5 = unit((1 - t5) * unit(N1) + t5 * unit(N3));

@@ -3,6 +3,7 @@
 // drawn at a probed surface point. Every plot has axes with ticks, numbers and units, and its
 // legend in a strip of its own above the curves.
 #include <algorithm>
+#include <array>
 #include <cmath>
 
 #include <fmt/format.h>
@@ -457,16 +458,33 @@ void matrices(const json& plot, FigureContext& fc) {
                      tr("the 3 × 3 material matrix, rows Ka, Kd, Ks and columns R, G, B, and the 3 × 3 light matrix, rows R, G, B "
                         "and columns Ia, Id, Is, with the numbers the teapot is lit with"));
     Canvas cv = fc.canvas(kPlotBack);
-    std::string mat = fmt::format("<b>{}</b>\n<tt>         R      G      B\n", escapeMarkup(tr("object parameters")));
-    for (auto [name, v] : {std::pair{"Ka", m.ka}, {"Kd", m.kd}, {"Ks", m.ks}})
-        mat += fmt::format("{}  {:6.3g} {:6.3g} {:6.3g}\n", name, v.r, v.g, v.b);  // as the GL calls print them
-    mat += fmt::format("n   {:.1f}</tt>", m.shininess);
-    std::string lt = fmt::format("<b>{}</b>\n<tt>       Ia     Id     Is\n", escapeMarkup(tr("light parameters (light 0)")));
-    for (int ch = 0; ch < 3; ++ch) lt += fmt::format("{}  {:6.3g} {:6.3g} {:6.3g}\n", "RGB"[ch], lc.ia[ch], lc.id[ch], lc.is[ch]);
-    lt += "</tt>";
-    cv.text(mat, 14, 12, W - 28, 15, kInk);
-    cv.text(lt, 14, H / 2.0 + 10, W - 28, 15, kInk);
+    // Each as the chapter sets it, a 3 × 3 matrix in parentheses: its columns named above it and
+    // its rows to its left, each number right-aligned in its column; the shininess n beside the
+    // material's. The two halves of the cell, one matrix each.
+    const double size = 14, rowH = 21, colW = 64, nameW = 34, x0 = W / 2 - 1.5 * colW + 10;
+    const auto matrix = [&](double y, const std::string& title, const std::array<std::string, 3>& cols,
+                            const std::array<std::string, 3>& rows, const std::array<Vec3, 3>& v) {
+        cv.text("<b>" + escapeMarkup(title) + "</b>", 14, y, W - 28, 13, kInk);
+        const double top = y + 24, m0 = top + rowH + 1, m1 = m0 + 3 * rowH;
+        for (int j = 0; j < 3; ++j) cv.text(cols[j], x0 + j * colW, top, colW - 10, size, kMuted, Align::Right);
+        for (int i = 0; i < 3; ++i) {
+            cv.text(rows[i], x0 - nameW - 10, m0 + i * rowH, nameW, size, kInk, Align::Right);
+            for (int j = 0; j < 3; ++j)
+                cv.text(fmt::format("{:.3g}", v[i][j]), x0 + j * colW, m0 + i * rowH, colW - 10, size, kInk, Align::Right);
+        }
+        // The parentheses: arcs of a circle whose chord is the matrix's height, bulging 6 units.
+        const double h = m1 - m0 + 4, sag = 6, r = (h * h / 4 + sag * sag) / (2 * sag), half = std::asin(h / 2 / r);
+        const double mid = (m0 + m1 - 4) / 2, left = x0 - 2, right = x0 + 3 * colW - 2;
+        cv.arc(left + r, mid, r, M_PI - half, M_PI + half, kInk, 1.6);
+        cv.arc(right - r, mid, r, -half, half, kInk, 1.6);
+        return std::pair{right, mid};
+    };
+    const auto row = [](Rgb v) { return Vec3(v.r, v.g, v.b); };
+    const auto [right, mid] = matrix(10, tr("object parameters"), {"R", "G", "B"}, {"Ka", "Kd", "Ks"}, {row(m.ka), row(m.kd), row(m.ks)});
+    cv.text(fmt::format("n = {:.1f}", m.shininess), right + 18, mid - 10, W - right - 24, size, kInk);
     cv.line(8, H / 2.0, W - 8, H / 2.0, Rgb(0.8f), 1.0);
+    matrix(H / 2.0 + 10, tr("light parameters (light 0)"), {"Ia", "Id", "Is"}, {"R", "G", "B"},
+           {Vec3(lc.ia[0], lc.id[0], lc.is[0]), Vec3(lc.ia[1], lc.id[1], lc.is[1]), Vec3(lc.ia[2], lc.id[2], lc.is[2])});
     c.take(cv);
     fc.cells.push_back(std::move(c));
 }
