@@ -836,12 +836,12 @@ TEST_F(Gallery, TheSpotlightSweepsShowCutoffAndExponentApart) {  // 10-11, 10-12
 }
 
 TEST_F(Gallery, MetalsStandOutFromTheirBackground) {  // 10-microfacet, 10-roughness
-    // The metal's body is seen: its pixels' mean is well above the background's (the panel's
-    // corner), and away from its highlights it keeps the metal's hue (red above blue for copper
-    // and gold).
+    // The metal's body is seen: its pixels are on average well apart from the background (the
+    // panel's corner) in brightness, darker or lighter, and away from its highlights it keeps
+    // the metal's hue (red above blue for copper and gold).
     for (const char* n : {"10-microfacet", "10-roughness"}) {
         for (const Panel& q : panels(n)) {
-            double r = 0, b = 0, lum = 0;
+            double r = 0, b = 0, apart = 0;
             int count = 0;
             const unsigned char* bg = q.px(1, 1);
             const int bgR = bg[0], bgG = bg[1], bgB = bg[2];
@@ -850,10 +850,10 @@ TEST_F(Gallery, MetalsStandOutFromTheirBackground) {  // 10-microfacet, 10-rough
                     const unsigned char* c = q.px(i, j);
                     if (std::abs(c[0] - bgR) + std::abs(c[1] - bgG) + std::abs(c[2] - bgB) <= 6) continue;  // background
                     if (c[0] > 230 && c[1] > 230) continue;                                               // a highlight's core
-                    r += c[0], b += c[2], lum += (c[0] + c[1] + c[2]) / 3.0, ++count;
+                    r += c[0], b += c[2], apart += std::abs(c[0] + c[1] + c[2] - bgR - bgG - bgB) / 3.0, ++count;
                 }
             ASSERT_GT(count, q.w * q.h / 5) << n;
-            EXPECT_GT(lum / count, 30.0) << n << ": the body is lost in the background";
+            EXPECT_GT(apart / count, 15.0) << n << ": the body is lost in the background";  // 6 % of the range
             EXPECT_GT(r, 1.5 * b) << n << ": the metal's colour is lost";
         }
     }
