@@ -4,13 +4,14 @@
 //
 // evaluated per R, G, B in float, unclamped (the caller clamps). N, L, V, R, H are unit
 // vectors in world space: N the normal, L towards the light, V towards the eye,
-// R = 2(N·L)N − L, H = normalize(L + V). `shadePoint` is the reference: the CPU renderer's
-// scalar path (--simd off) and the probe call it; it reports each
-// term to a Sink, which the renderer leaves empty (compiled away) and the probe fills, so both
-// explain the same arithmetic. Two twins compute the same equation and are tested against it:
-// the SIMD kernels (src/render/kernels_simd.cpp, within 1/255 per pixel on every scene of the
-// repository and every microfacet branch) and the GLSL of the GL backend (shaders/, parity
-// tests).
+// R = 2(N·L)N − L, H = normalize(L + V). One light's terms are written once, over a lane type,
+// in shadelab/detail/local_model-inl.h: `lightTerms` below is its scalar instance, and the SIMD
+// kernels (src/render/kernels_simd.cpp) instantiate the same templates for their packs of lanes.
+// `shadePoint` sums them: it is the reference (the CPU renderer's --simd off path and the probe
+// call it). It reports each term to a Sink, which the renderer leaves empty (compiled away) and
+// the probe fills, so both explain the same arithmetic. The GLSL of the GL backend (shaders/) is
+// the equation's twin, held to it by parity tests; the SIMD kernels are held within 1/255 per
+// pixel (every scene of the repository and every microfacet branch).
 #pragma once
 
 #include <span>
@@ -39,6 +40,12 @@ struct Reflection {
     Reflection() = default;
     Reflection(ReflectionModel m, Microfacet mf = {}) : model(m), microfacet(mf) {}  // NOLINT: implicit on purpose
 };
+
+}  // namespace shadelab
+
+#include <shadelab/detail/local_model.h>
+
+namespace shadelab {
 
 /// Lambert's law (eq. 10.3/10.4 without Kd·Id): max(N·L, 0).
 inline float diffuseLambert(float NoL) { return glm::max(NoL, 0.0f); }
@@ -90,61 +97,43 @@ struct NullSink {
     void light(const LightTerms&) {}
 };
 
-/// Per-light terms: ambient, diffuse, specular of eq. 10.7 for one light (inline: it is the
-/// innermost loop of every renderer path). The order of every operation is fixed (and mirrored by
-/// the SIMD kernels, src/render/kernels_simd.cpp): unit vectors are v·(1/|v|), products with the
-/// material are taken as k·(Ka·Ia), (k·max(N·L,0))·(Kd·Id), (k·s)·(Ks·Is).
-inline LightTerms lightTerms(const SurfacePoint& s, const Material& m, const Reflection& r,
-                             const PunctualLight& light, int index) {
+/// One light's terms at s, with the light's and the material's constants already formed
+/// (shadePoint forms them once per point). The arithmetic is local_model-inl.h's lightTermsOf.
+inline LightTerms lightTerms(const SurfacePoint& s, const lanes::LightConstants& lc, const lanes::ModelConstants& mc,
+                             ReflectionModel model, int index) {
+    lanes::LightTermsOf<float, Vec3> g{};  // zeros: what the model leaves alone reads as 0
+    const auto kdid = [&] { return lc.kdid; };
+    switch (model) {
+        case ReflectionModel::Lambert: lanes::lightTermsOf<ReflectionModel::Lambert, true>(g, s.P, s.N, s.V, lc, mc, kdid); break;
+        case ReflectionModel::Phong: lanes::lightTermsOf<ReflectionModel::Phong, true>(g, s.P, s.N, s.V, lc, mc, kdid); break;
+        case ReflectionModel::BlinnPhong: lanes::lightTermsOf<ReflectionModel::BlinnPhong, true>(g, s.P, s.N, s.V, lc, mc, kdid); break;
+        case ReflectionModel::CookTorrance: lanes::lightTermsOf<ReflectionModel::CookTorrance, true>(g, s.P, s.N, s.V, lc, mc, kdid); break;
+        case ReflectionModel::OrenNayar: lanes::lightTermsOf<ReflectionModel::OrenNayar, true>(g, s.P, s.N, s.V, lc, mc, kdid); break;
+    }
     LightTerms t;
     t.index = index;
-    t.inc = incidence(light, s.P);
-    const float k = t.inc.fAtt * t.inc.fSpot;  // multiplies the whole bracket of eq. 10.7
-    const Vec3& N = s.N;
-    const Vec3& L = t.inc.L;
-    t.NoL = glm::dot(N, L);
-    t.ambient = k * (m.ka * light.color.ia);
-    float diffuse = diffuseLambert(t.NoL);
-    auto halfVector = [&] {
-        const Vec3 LV = L + s.V;
-        const float len = glm::length(LV);
-        // L = −V has no half vector; N·H is then taken as 0 (no highlight).
-        t.H = len > 0.0f ? LV * (1.0f / len) : Vec3(0.0f);
-        t.NoH = glm::dot(N, t.H);
-    };
-    switch (r.model) {
-        case ReflectionModel::Lambert:
-            break;
-        case ReflectionModel::Phong:
-            t.R = 2.0f * t.NoL * N - L;  // R = 2(N·L)N − L
-            t.RoV = glm::dot(t.R, s.V);
-            t.specFactor = specularPhong(t.NoL, t.RoV, m.shininess);
-            break;
-        case ReflectionModel::OrenNayar:  // the directional diffuser; specular as blinn-phong
-            if (t.NoL > 0.0f) t.orenNayar = orenNayarFactor(N, L, s.V, m.roughness);
-            diffuse *= t.orenNayar;
-            [[fallthrough]];
-        case ReflectionModel::BlinnPhong:
-            halfVector();
-            t.specFactor = specularBlinnPhong(t.NoL, t.NoH, m.shininess);
-            break;
-        case ReflectionModel::CookTorrance: {
-            halfVector();
-            t.NoV = glm::dot(N, s.V);
-            t.VoH = glm::dot(s.V, t.H);
-            const CookTorranceTerms ct = specularCookTorrance(t.NoL, t.NoV, t.NoH, t.VoH,
-                                                              alphaFromRoughness(m.roughness), m.ks, r.microfacet);
-            t.D = ct.D;
-            t.G = ct.G;
-            t.F = ct.F;
-            t.diffuse = (k * diffuse) * (m.kd * light.color.id);
-            t.specular = k * (light.color.is * ct.S);  // F carries Ks (F0 = Ks)
-            return t;
-        }
-    }
-    t.diffuse = (k * diffuse) * (m.kd * light.color.id);
-    t.specular = (k * t.specFactor) * (m.ks * light.color.is);
+    t.inc = {g.L, g.distance, g.fAtt, g.fSpot};
+    t.R = g.R;
+    t.H = g.H;
+    t.NoL = g.NoL;
+    t.RoV = g.RoV;
+    t.NoH = g.NoH;
+    t.NoV = g.NoV;
+    t.VoH = g.VoH;
+    t.specFactor = g.specFactor;
+    t.D = g.D;
+    t.G = g.G;
+    t.F = g.F;
+    t.orenNayar = g.orenNayar;
+    t.ambient = g.ambient;
+    t.diffuse = g.diffuse;
+    t.specular = g.specular;
     return t;
+}
+
+/// Per-light terms: ambient, diffuse, specular of eq. 10.7 for one light.
+inline LightTerms lightTerms(const SurfacePoint& s, const Material& m, const Reflection& r, const PunctualLight& light, int index) {
+    return lightTerms(s, lanes::lightConstants(light, m), lanes::modelConstants(m, r.microfacet), r.model, index);
 }
 
 /// No shadows: every light reaches every point.
@@ -162,8 +151,9 @@ Rgb shadePoint(const SurfacePoint& s, const Material& m, const Reflection& r,
                std::span<const PunctualLight> lights, Rgb globalAmbient, Sink& sink, const Shadowed& shadowed = {},
                Terms terms = Terms::All) {
     Rgb I = terms == Terms::Diffuse ? Rgb(0.0f) : m.ke + m.ka * globalAmbient;
+    const lanes::ModelConstants mc = lanes::modelConstants(m, r.microfacet);
     for (std::size_t i = 0; i < lights.size(); ++i) {
-        LightTerms t = lightTerms(s, m, r, lights[i], static_cast<int>(i));
+        LightTerms t = lightTerms(s, lanes::lightConstants(lights[i], m), mc, r.model, static_cast<int>(i));
         // Only a light that faces the point can be blocked from it: where N·L ≤ 0 its diffuse
         // and specular terms are 0 already, and no shadow ray is cast.
         if (t.NoL > 0.0f && shadowed(i, s.P)) {

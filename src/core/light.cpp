@@ -1,5 +1,7 @@
 #include <shadelab/light.h>
 
+#include <shadelab/shade.h>  // shadelab/detail/local_model.h
+
 #include <cmath>
 #include <limits>
 
@@ -17,21 +19,10 @@ float spotFactor(float cosAngle, bool hasCone, float cosCutoff, float exponent) 
 }
 
 Incidence incidence(const PunctualLight& light, Vec3 P) {
-    Incidence r;
-    if (light.type == PunctualLight::Type::Directional) {
-        r.L = -light.direction;  // directional lights are not attenuated
-        return r;
-    }
-    const Vec3 toLight = light.position - P;
-    r.distance = glm::length(toLight);
-    // A light exactly at the surface point has no direction; call it "along nothing" so that
-    // N·L = 0 and only its ambient term remains (no NaN reaches the pixel).
-    r.L = r.distance > 0.0f ? toLight * (1.0f / r.distance) : Vec3(0.0f);
-    r.fAtt = attenuationFactor(light.attenuation, r.distance);
-    if (light.type == PunctualLight::Type::Spot)
-        r.fSpot = spotFactor(glm::dot(-r.L, light.direction), light.hasCone, light.cosCutoff,
-                             light.exponent);
-    return r;
+    // local_model-inl.h's incidenceOf, the one the renderers' light terms use.
+    lanes::LightTermsOf<float, Vec3> t{};
+    lanes::incidenceOf(t, lanes::lightConstants(light, Material{}), P);
+    return {t.L, t.distance, t.fAtt, t.fSpot};
 }
 
 Vec3 areaSamplePosition(const AreaLight& a, int i, int j) {

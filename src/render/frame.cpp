@@ -201,25 +201,7 @@ void beginFrame(const Scene& scene, const RenderOptions& options, const KernelTa
         }
         for (std::size_t li = 0; li < nl; ++li) {
             const PunctualLight& l = f.lights[li];
-            LightParams p{};
-            p.type = static_cast<int>(l.type);
-            p.hasCone = l.hasCone ? 1 : 0;
-            p.shadows = f.occlusion && l.castsShadow ? 1 : 0;
-            for (int c = 0; c < 3; ++c) {
-                p.position[c] = l.position[c];
-                p.direction[c] = l.direction[c];
-                p.kaia[c] = o.material.ka[c] * l.color.ia[c];
-                p.kdid[c] = o.material.kd[c] * l.color.id[c];
-                p.ksis[c] = o.material.ks[c] * l.color.is[c];
-                p.is[c] = l.color.is[c];
-                p.id[c] = l.color.id[c];
-            }
-            p.att[0] = l.attenuation.a;
-            p.att[1] = l.attenuation.b;
-            p.att[2] = l.attenuation.c;
-            p.cosCutoff = l.cosCutoff;
-            p.exponent = l.exponent;
-            f.lightParams.push_back(p);
+            f.lightParams.push_back(lanes::lightConstants(l, o.material, f.occlusion && l.castsShadow));
         }
         f.objects.push_back(o);
         vBase += o.vertexCount;

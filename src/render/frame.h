@@ -16,6 +16,7 @@
 #include <shadelab/raster.h>
 #include <shadelab/render.h>
 #include <shadelab/scene.h>
+#include <shadelab/shade.h>
 #include <shadelab/texture.h>
 
 #include "util/buffer.h"
@@ -27,19 +28,6 @@ inline constexpr int kTile = 64;                     ///< tiles are 64 × 64 pix
 inline constexpr int kBlock = 4;                     ///< of 4 × 4-pixel blocks
 inline constexpr int kTileBlocks = kTile / kBlock;   ///< 16 blocks a side
 inline constexpr int kTileBlockCount = kTileBlocks * kTileBlocks;
-
-/// Per object and light: the constants of eq. 10.7 that do not depend on the point, laid out
-/// for broadcasting. The products are rounded exactly as shadePoint rounds them.
-struct LightParams {
-    int type;               ///< PunctualLight::Type
-    int hasCone;
-    int shadows;            ///< render.shadows and the light casts them: each point asks occlusion
-    float position[3], direction[3];
-    float att[3];           ///< a, b, c
-    float cosCutoff, exponent;
-    float kaia[3], kdid[3], ksis[3], is[3];  ///< Ka·Ia, Kd·Id, Ks·Is, Is
-    float id[3];            ///< Id (a textured surface's Kd·Id is (Kd·T)·Id per pixel)
-};
 
 /// An object as the frame draws it.
 struct ObjectFrame {
@@ -105,7 +93,8 @@ struct FrameData {
 
     std::vector<PunctualLight> lights;
     std::vector<ObjectFrame> objects;
-    std::vector<LightParams> lightParams;  ///< objects × lights
+    /// Per object and light: the constants of eq. 10.7 that do not depend on the point.
+    std::vector<lanes::LightConstants> lightParams;  ///< objects × lights
     std::unique_ptr<OcclusionScene> occlusion;  ///< render.shadows: the scene's triangles in a BVH
     std::uint64_t occlusionKey = 0;             ///< the digest of the geometry it was built from
 

@@ -5,11 +5,12 @@
 // AVX2, four on SSE4. The geometry's arithmetic is the reference's (src/render/kernels_ref.cpp)
 // operation for operation — the same order, IEEE division and square root, no fused
 // multiply-add — so coverage, depth, weights, positions and normals give the same bits. The
-// shading follows shade.h and microfacet.cpp term by term, with two departures: `Pow`/`Exp`
-// below, with a stated error, replace libm's; and GGX × Smith is evaluated in a rearranged form
-// with one division (ShadeModel's microfacet branch derives it), equal to rounding. The output
-// is the same on every target, and within 1/255 of the reference (tests/render/fastpath_test.cpp,
-// every microfacet branch).
+// shading is the reference's own: the templates of shadelab/detail/local_model-inl.h (one
+// light's terms of eq. 10.7, the microfacet D, G, F), included below into each target's
+// namespace and instantiated for packs of lanes, differing from the scalar instance only in
+// `Pow`/`Exp` below, with a stated error, in place of libm's. The output is the same on every
+// target, and within 1/255 of the reference (tests/render/fastpath_test.cpp, every microfacet
+// branch).
 #undef HWY_TARGET_INCLUDE
 #define HWY_TARGET_INCLUDE "render/kernels_simd.cpp"
 #include <hwy/foreach_target.h>  // IWYU pragma: keep
@@ -277,10 +278,6 @@ HWY_INLINE V3<K> Splat(Vec3 v) {
     return {C<K>(v.x), C<K>(v.y), C<K>(v.z)};
 }
 template <int K>
-HWY_INLINE V3<K> Splat(const float* v) {
-    return {C<K>(v[0]), C<K>(v[1]), C<K>(v[2])};
-}
-template <int K>
 HWY_INLINE Pk<K> Dot(const V3<K>& a, const V3<K>& b) {  // ((ax·bx + ay·by) + az·bz), as glm::dot
     return a.x * b.x + a.y * b.y + a.z * b.z;
 }
@@ -318,20 +315,68 @@ HWY_INLINE Pk<K> Saturate(const Pk<K>& x) {
     const Pk<K> zero = C<K>(0.0f), one = C<K>(1.0f);
     return IfThenElse(x < zero, zero, IfThenElse(x > one, one, x));
 }
-// glm::clamp(x, lo, hi) = min(max(x, lo), hi).
-template <int K>
-HWY_INLINE Pk<K> Clamp(const Pk<K>& x, const Pk<K>& lo, const Pk<K>& hi) {
-    return Min(Max(x, lo), hi);
-}
 
 // ---------------------------------------------------------------------------------------------
-// Eq. 10.7 at the points in the lanes (shade.h's lightTerms and shadePoint, lane-wise).
+// Eq. 10.7 at the points in the lanes: the templates of shadelab/detail/local_model-inl.h,
+// compiled here for this target with a pack as their lane type (what they ask of it:
+// local_model.h).
 
-// What the probe records of one light (lane 0 of each).
 template <int K>
-struct LaneTerms {
-    V3<K> L, R, H, F, ambient, diffuse, specular;
-    Pk<K> distance, fAtt, fSpot, NoL, RoV, NoH, NoV, VoH, specFactor, D, G, orenNayar;
+HWY_INLINE Pk<K> operator-(const Pk<K>& a) {
+    return Neg(a);
+}
+template <int K>
+HWY_INLINE V3<K> operator+(const V3<K>& a, const V3<K>& b) {
+    return Add(a, b);
+}
+template <int K>
+HWY_INLINE V3<K> operator-(const V3<K>& a, const V3<K>& b) {
+    return Sub(a, b);
+}
+template <int K>
+HWY_INLINE V3<K> operator-(const V3<K>& a) {
+    return Neg(a);
+}
+template <int K>
+HWY_INLINE V3<K> operator*(const V3<K>& a, const Pk<K>& s) {
+    return Scale(a, s);
+}
+template <int K>
+HWY_INLINE Pk<K> laneOf(const Pk<K>*, float x) {
+    return C<K>(x);
+}
+template <int K>
+HWY_INLINE V3<K> laneOf(const V3<K>*, const Vec3& v) {
+    return Splat<K>(v);
+}
+template <int K>
+HWY_INLINE Pk<K> Select(const Mk<K>& m, const Pk<K>& a, const Pk<K>& b) {
+    return IfThenElse(m, a, b);
+}
+template <int K>
+HWY_INLINE Pk<K> SelectZero(const Mk<K>& m, const Pk<K>& a) {
+    return IfThenElseZero(m, a);
+}
+template <int K>
+HWY_INLINE V3<K> SelectZero(const Mk<K>& m, const V3<K>& a) {
+    return SelectOrZero(m, a);
+}
+template <int K>
+HWY_INLINE Pk<K> ZeroIf(const Mk<K>& m, const Pk<K>& a) {
+    return IfThenZeroElse(m, a);
+}
+
+using lanes::kMinCos;
+using lanes::LightConstants;
+using lanes::ModelConstants;
+
+#include <shadelab/detail/local_model-inl.h>  // NOLINT(bugprone-suspicious-include): once per target
+
+
+// One light's terms at the lanes' points (lane 0 of each is what the probe records), and
+// whether render.shadows found the light blocked there.
+template <int K>
+struct LaneTerms : LightTermsOf<Pk<K>, V3<K>> {
     Pk<K> shadowed;  ///< 1 where render.shadows found the light blocked, else 0
 };
 
@@ -378,102 +423,6 @@ struct Lane0Sink {
         terms->push_back(r);
     }
 };
-
-// Oren–Nayar's factor (microfacet.cpp orenNayarFactor) for σ > 0.
-template <int K>
-HWY_INLINE Pk<K> OrenNayar(const ObjectFrame& o, const V3<K>& N, const V3<K>& L, const V3<K>& V) {
-    const Pk<K> one = C<K>(1.0f), zero = C<K>(0.0f), minusOne = C<K>(-1.0f);
-    const Pk<K> NoL = Clamp(Dot(N, L), minusOne, one);
-    const Pk<K> NoV = Clamp(Dot(N, V), minusOne, one);
-    const V3<K> Lp = Sub(L, Scale(N, NoL)), Vp = Sub(V, Scale(N, NoV));
-    const Pk<K> lp = Sqrt(Dot(Lp, Lp)), vp = Sqrt(Dot(Vp, Vp));
-    const Mk<K> both = And(lp > zero, vp > zero);
-    const Pk<K> cosPhi = IfThenElseZero(both, Max(Dot(Lp, Vp) / (lp * vp), zero));
-    const Pk<K> cosA = Min(NoL, NoV), cosB = Max(NoL, NoV);
-    const Pk<K> sinA = Sqrt(Max(one - cosA * cosA, zero));
-    const Pk<K> sinB = Sqrt(Max(one - cosB * cosB, zero));
-    const Pk<K> tanB = sinB / Max(cosB, C<K>(1e-6f));
-    return C<K>(o.onA) + C<K>(o.onB) * cosPhi * sinA * tanB;
-}
-
-// Smith's Λ (microfacet.cpp lambdaSmith).
-template <int K>
-HWY_INLINE Pk<K> LambdaSmith(const Pk<K>& NoX, float alpha, Distribution dist) {
-    const Pk<K> one = C<K>(1.0f), zero = C<K>(0.0f);
-    const Pk<K> c2 = Min(NoX * NoX, one);
-    const Pk<K> tan2 = (one - c2) / c2;
-    Pk<K> r;
-    if (dist == Distribution::GGX) {
-        r = C<K>(0.5f) * (Sqrt(one + C<K>(alpha * alpha) * tan2) - one);
-    } else {
-        const Pk<K> a = one / (C<K>(alpha) * Sqrt(tan2));
-        const Pk<K> num = one - C<K>(1.259f) * a + C<K>(0.396f) * a * a;
-        const Pk<K> den = C<K>(3.535f) * a + C<K>(2.181f) * a * a;
-        r = IfThenZeroElse(Or(tan2 == zero, a >= C<K>(1.6f)), num / den);
-    }
-    return IfThenZeroElse(NoX <= zero, r);
-}
-
-// Cook–Torrance: D, G, F (into t) and S/Is (microfacet.cpp specularCookTorrance).
-template <int K>
-HWY_INLINE V3<K> CookTorrance(const ObjectFrame& o, const Pk<K>& NoL, const Pk<K>& NoV, const Pk<K>& NoH, const Pk<K>& VoH,
-                   LaneTerms<K>& t) {
-    const Pk<K> one = C<K>(1.0f), zero = C<K>(0.0f);
-    const float alpha = o.alpha;
-    const Microfacet& mf = o.reflection.microfacet;
-    const Mk<K> valid = And(NoL > zero, NoV > zero);
-    const Pk<K> a2 = C<K>(alpha * alpha);
-    const Pk<K> maxNoV = Max(NoV, C<K>(1e-6f));
-    if (mf.distribution == Distribution::GGX && mf.geometry == Geometry::Smith) {
-        // GGX with Smith's correlated G, one division per lane for S (the reference's
-        // D, G, S agree to rounding). With c = min(N·X, 1) and s_X = √(α² + (1 − α²)c²):
-        // 1 + 2Λ(X) = s_X / c, so G = 1/(1 + Λ(V) + Λ(L)) = 2 c_V c_L / (s_V c_L + s_L c_V), and
-        // π D G / (4 N·V) = α² c_V c_L / (2 dd² max(N·V, 1e-6) (s_V c_L + s_L c_V)),
-        // dd = (N·H)²(α² − 1) + 1. D and G themselves are only read by the probe's records.
-        const Pk<K> cv = Min(NoV, one), cl = Min(NoL, one);
-        const Pk<K> b = one - a2;
-        const Pk<K> sv = Sqrt(a2 + b * (cv * cv)), sl = Sqrt(a2 + b * (cl * cl));
-        const Pk<K> den = sv * cl + sl * cv;
-        const Pk<K> dd = NoH * NoH * (a2 - one) + one;
-        const Mk<K> live = And(valid, NoH > zero);
-        t.D = IfThenElseZero(live, a2 / (C<K>(kPi) * dd * dd));
-        t.G = IfThenElseZero(valid, C<K>(2.0f) * cv * cl / den);
-        const Pk<K> m = Clamp(one - VoH, zero, one);
-        const Pk<K> m5 = (m * m) * (m * m) * m;
-        const Rgb& f0 = o.material.ks;
-        t.F = SelectOrZero(valid, V3<K>{C<K>(f0.r) + C<K>(1.0f - f0.r) * m5, C<K>(f0.g) + C<K>(1.0f - f0.g) * m5,
-                                        C<K>(f0.b) + C<K>(1.0f - f0.b) * m5});
-        const Pk<K> s = IfThenElseZero(live, a2 * cv * cl / (C<K>(2.0f) * (dd * dd) * maxNoV * den));
-        return Scale(t.F, s);
-    }
-    Pk<K> D;
-    if (mf.distribution == Distribution::GGX) {
-        const Pk<K> dd = NoH * NoH * (a2 - one) + one;
-        D = IfThenElseZero(NoH > zero, a2 / (C<K>(kPi) * dd * dd));
-    } else {
-        const Pk<K> c2 = NoH * NoH;
-        const Pk<K> e = Max(one - c2, zero) / (c2 * a2);
-        const Mk<K> live = And(NoH > zero, e < C<K>(80.0f));
-        D = IfThenElseZero(live, Exp(Neg(e)) / (C<K>(kPi) * a2 * c2 * c2));
-    }
-    Pk<K> G;
-    if (mf.geometry == Geometry::Smith) {
-        G = one / (one + LambdaSmith(NoV, alpha, mf.distribution) + LambdaSmith(NoL, alpha, mf.distribution));
-    } else {
-        const Pk<K> k = C<K>(2.0f) * NoH / VoH;
-        G = IfThenElseZero(VoH > zero, Min(one, Min(k * NoV, k * NoL)));
-    }
-    const Pk<K> m = Clamp(one - VoH, zero, one);
-    const Pk<K> m5 = (m * m) * (m * m) * m;
-    const Rgb& f0 = o.material.ks;
-    const V3<K> F{C<K>(f0.r) + C<K>(1.0f - f0.r) * m5, C<K>(f0.g) + C<K>(1.0f - f0.g) * m5,
-                  C<K>(f0.b) + C<K>(1.0f - f0.b) * m5};
-    t.D = IfThenElseZero(valid, D);
-    t.G = IfThenElseZero(valid, G);
-    t.F = SelectOrZero(valid, F);
-    const Pk<K> s = C<K>(kPi) * t.D * t.G / (C<K>(4.0f) * maxNoV);
-    return Scale(t.F, s);
-}
 
 // The unclamped colour at the lanes' points (N unit, already flipped); V from P.
 // render.shadows: the lanes whose point light li cannot reach (FrameData::shadowed, one
@@ -524,81 +473,21 @@ V3<K> ShadeModel(const FrameData& f, const ObjectFrame& o, const V3<K>& P, const
     }
     if constexpr (Sink::kRecords) sink.view(V);
     V3<K> I = kTextured && terms == Terms::Diffuse ? Splat<K>(Vec3(0.0f)) : Splat<K>(o.globalTerm);
-    const float shininess = o.material.shininess;
+    const ModelConstants mc{o.material.shininess, o.material.roughness, o.onA, o.onB, o.alpha, o.material.ks, o.reflection.microfacet};
     const std::size_t nl = f.lights.size();
     for (std::size_t li = 0; li < nl; ++li) {
-        const LightParams& lp = f.lightParams[o.firstLight + li];
+        const LightConstants& lp = f.lightParams[o.firstLight + li];
         LaneTerms<K> t;
-        // Incidence (light.cpp incidence): L, D, f_att, f_spot.
-        if (lp.type == static_cast<int>(PunctualLight::Type::Directional)) {
-            t.L = Neg(Splat<K>(lp.direction));
-            t.distance = zero;
-            t.fAtt = one;
-            t.fSpot = one;
-        } else {
-            const V3<K> toLight = Sub(Splat<K>(lp.position), P);
-            t.distance = Sqrt(Dot(toLight, toLight));
-            t.L = SelectOrZero(t.distance > zero, Scale(toLight, one / t.distance));
-            const Pk<K> denom = C<K>(lp.att[0]) + t.distance * (C<K>(lp.att[1]) + t.distance * C<K>(lp.att[2]));
-            t.fAtt = one / Max(denom, C<K>(std::numeric_limits<float>::min()));
-            if (lp.type == static_cast<int>(PunctualLight::Type::Spot) && lp.hasCone) {
-                const Pk<K> cosAngle = Dot(Neg(t.L), Splat<K>(lp.direction));
-                t.fSpot = IfThenZeroElse(cosAngle < C<K>(lp.cosCutoff), Pow(Max(cosAngle, zero), lp.exponent));
-            } else {
-                t.fSpot = one;
-            }
-        }
-        const Pk<K> k = t.fAtt * t.fSpot;
-        t.NoL = Dot(N, t.L);
-        t.ambient = {k * C<K>(lp.kaia[0]), k * C<K>(lp.kaia[1]), k * C<K>(lp.kaia[2])};
-        Pk<K> diffuse = Max(t.NoL, zero);
-        const Mk<K> lit = t.NoL > zero;
-        if constexpr (Sink::kRecords) {  // what the model does not set is 0 (1 for the Oren–Nayar factor)
-            t.R = t.H = t.F = Splat<K>(Vec3(0.0f));
-            t.RoV = t.NoH = t.NoV = t.VoH = t.specFactor = t.D = t.G = zero;
-        }
-        t.orenNayar = one;
-        auto halfVector = [&] {
-            const V3<K> LV = Add(t.L, V);
-            const Pk<K> len = Sqrt(Dot(LV, LV));
-            t.H = SelectOrZero(len > zero, Scale(LV, one / len));
-            t.NoH = Dot(N, t.H);
+        // Kd·Id; a texel's Kd·T formed here, per light, from memory: held across the loop it
+        // would take six registers from the untextured path.
+        const auto kdid = [&] {
+            if (kTextured && texel)
+                return V3<K>{(C<K>(o.material.kd.x) * texel->x) * C<K>(lp.id.r), (C<K>(o.material.kd.y) * texel->y) * C<K>(lp.id.g),
+                             (C<K>(o.material.kd.z) * texel->z) * C<K>(lp.id.b)};
+            return Splat<K>(lp.kdid);
         };
-        V3<K> S;
-        if constexpr (kModel == ReflectionModel::Phong) {
-            const Pk<K> twoNoL = C<K>(2.0f) * t.NoL;
-            t.R = Sub(Scale(N, twoNoL), t.L);
-            t.RoV = Dot(t.R, V);
-            t.specFactor = IfThenElseZero(lit, Pow(Max(t.RoV, zero), shininess));
-        } else if constexpr (kModel == ReflectionModel::BlinnPhong || kModel == ReflectionModel::OrenNayar) {
-            if constexpr (kModel == ReflectionModel::OrenNayar) {
-                if (o.material.roughness > 0.0f) t.orenNayar = IfThenElse(lit, OrenNayar(o, N, t.L, V), one);
-                diffuse = diffuse * t.orenNayar;
-            }
-            halfVector();
-            t.specFactor = IfThenElseZero(lit, Pow(Max(t.NoH, zero), shininess));
-        } else if constexpr (kModel == ReflectionModel::CookTorrance) {
-            halfVector();
-            t.NoV = Dot(N, V);
-            t.VoH = Dot(V, t.H);
-            S = CookTorrance(o, t.NoL, t.NoV, t.NoH, t.VoH, t);
-        } else {
-            t.specFactor = zero;
-        }
-        const Pk<K> kd = k * diffuse;
-        // Kd·T formed here, per light, from memory: held across the loop it would take six
-        // registers from the untextured path.
-        if (kTextured && texel)
-            t.diffuse = {kd * ((C<K>(o.material.kd.x) * texel->x) * C<K>(lp.id[0])),
-                         kd * ((C<K>(o.material.kd.y) * texel->y) * C<K>(lp.id[1])),
-                         kd * ((C<K>(o.material.kd.z) * texel->z) * C<K>(lp.id[2]))};
-        else t.diffuse = {kd * C<K>(lp.kdid[0]), kd * C<K>(lp.kdid[1]), kd * C<K>(lp.kdid[2])};
-        if constexpr (kModel == ReflectionModel::CookTorrance) {
-            t.specular = {k * (C<K>(lp.is[0]) * S.x), k * (C<K>(lp.is[1]) * S.y), k * (C<K>(lp.is[2]) * S.z)};
-        } else {
-            const Pk<K> ks = k * t.specFactor;
-            t.specular = {ks * C<K>(lp.ksis[0]), ks * C<K>(lp.ksis[1]), ks * C<K>(lp.ksis[2])};
-        }
+        lightTermsOf<kModel, Sink::kRecords>(t, P, N, V, lp, mc, kdid);
+        const Mk<K> lit = t.NoL > zero;
         if constexpr (Sink::kRecords) t.shadowed = zero;
         bool anyLit = false;  // asked only with shadows on: the unshadowed path pays nothing
         if (lp.shadows)
