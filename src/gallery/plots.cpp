@@ -1,7 +1,8 @@
 // Plots of the model's functions (the diffuse and specular lobes, cosⁿ φ, the attenuation
 // falloff), the GL parameter matrices, a render's colour channels, and the lighting vectors
 // drawn at a probed surface point. Every plot has axes with ticks, numbers and units, and its
-// legend in a strip of its own above the curves.
+// legend where no curve goes: above the curves, in a corner of the polar plots' cell, or inside
+// the axes over the far distances (the falloff).
 #include <algorithm>
 #include <cmath>
 
@@ -115,42 +116,174 @@ std::vector<Rgb> palette(std::size_t n) {
     return out;
 }
 
+// A polar plot's curves: none of them red, yellow or black, the colours of R, L and N drawn
+// with them, so that a curve never reads as one of the vectors (its lobe around R least of all).
+const Rgb kPolarColors[] = {{0.2f, 0.45f, 0.85f}, {0.15f, 0.6f, 0.3f}, {0.62f, 0.28f, 0.72f}, {0.3f, 0.3f, 0.33f}};
+
+// A box a name or a legend takes, in the drawing's units.
+struct Box {
+    double x, y, w, h;
+    bool overlaps(const Box& o, double gap = 0) const {
+        return x < o.x + o.w + gap && o.x < x + w + gap && y < o.y + o.h + gap && o.y < y + h + gap;
+    }
+};
+// A legend's name may take more than one line ("\n" between them), each after the first under it.
+std::vector<std::string> linesOf(const std::string& name) {
+    std::vector<std::string> out;
+    for (std::size_t from = 0;;) {
+        const std::size_t to = name.find('\n', from);
+        out.push_back(name.substr(from, to == std::string::npos ? std::string::npos : to - from));
+        if (to == std::string::npos) return out;
+        from = to + 1;
+    }
+}
+// The lines of the legend's row that begins at name `first`: its tallest name's.
+std::size_t rowLines(const std::vector<std::string>& names, std::size_t first, std::size_t columns) {
+    std::size_t most = 1;
+    for (std::size_t i = first; i < std::min(names.size(), first + columns); ++i) most = std::max(most, linesOf(names[i]).size());
+    return most;
+}
+// A legend of coloured lines and names at 11 units in a grid of `columns` columns, its top right
+// corner at (right, top): the box it takes (legendBox) and the legend drawn in it (drawLegendGrid).
+Box legendBox(Canvas& c, const std::vector<std::string>& names, std::size_t columns, double right, double top) {
+    double w = 0;
+    std::size_t lines = 0;
+    for (const auto& n : names)
+        for (const auto& l : linesOf(n)) w = std::max(w, c.textWidth(escapeMarkup(l), 11));
+    for (std::size_t first = 0; first < names.size(); first += columns) lines += rowLines(names, first, columns);
+    const double cellW = w + 34;
+    return {right - cellW * double(columns), top, cellW * double(columns), 15.0 * double(lines) + 6};
+}
+void drawLegendGrid(Canvas& c, const Box& box, const std::vector<std::string>& names, std::size_t columns, const Rgb (&colors)[4]) {
+    c.rect(box.x, box.y, box.w, box.h, Rgb(1.0f), true);
+    c.rect(box.x, box.y, box.w, box.h, Rgb(0.8f), false);
+    const double cellW = box.w / double(columns);
+    double y = box.y + 4;
+    for (std::size_t first = 0; first < names.size(); first += columns) {
+        for (std::size_t i = first; i < std::min(names.size(), first + columns); ++i) {
+            const double x = box.x + cellW * double(i - first);
+            c.line(x + 6, y + 7, x + 24, y + 7, colors[i % 4], 2.5);
+            const std::vector<std::string> lines = linesOf(names[i]);
+            for (std::size_t k = 0; k < lines.size(); ++k) c.text(escapeMarkup(lines[k]), x + 28, y + 15.0 * double(k), cellW - 30, 11, kInk);
+        }
+        y += 15.0 * double(rowLines(names, first, columns));
+    }
+}
+
 // A polar plot of intensity against the angle from the normal, in the plane of incidence: the
 // surface is the horizontal line, N points up, the light comes in at `incidenceDeg` from the
-// left. Rings at 25 %, 50 %, 75 % and 100 % of the peak, angle ticks every 30°.
+// left. Rings at 25 %, 50 %, 75 % and 100 % of the peak, angle ticks every 30°. The marks:
+// the mirror direction (dashed, its name `mirror`), and views V1, V2, … (dashed grey lines at
+// their angles from N, negative on the light's side, each named past the outer ring, where no
+// curve goes). The half disc is as large as the cell holds with the legend in a corner or a
+// strip above it and every name clear of the legend, the edges and one another.
+struct PolarMarks {
+    const char* mirror = nullptr;
+    std::vector<double> views;
+};
 // Where polar() put its centre (on the surface line) and the radius of 100 %.
 struct PolarFrame {
     double cx, cy, R;
 };
 
 PolarFrame polar(Canvas& c, PlotBox b, const std::vector<std::vector<double>>& r, const std::vector<std::string>& names,
-                 double incidenceDeg, const char* mirrorLabel) {
+                 double incidenceDeg, const PolarMarks& marks = {}) {
     c.rect(b.x, b.y, b.w, b.h, kPlotBack, true);
-    const double legendH = 15.0 * static_cast<double>(names.size()) + 10;
-    const double cx = b.x + b.w / 2, cy = b.y + b.h - 24, R = std::min(b.w / 2 - 34, b.h - 40 - legendH);
-    for (int k = 1; k <= 4; ++k) {
-        c.arc(cx, cy, R * k / 4.0, M_PI, 2 * M_PI, Rgb(0.85f), 0.8);
-        if (k % 2 == 0) c.text(fmt::format("{}%", 25 * k), cx + R * k / 4.0 - 18, cy + 3, 36, 11, kMuted, Align::Center);
+    const double cx = b.x + b.w / 2, cy = b.y + b.h - 24;
+    const double inc = incidenceDeg * M_PI / 180.0;
+    struct Label {
+        std::string markup;
+        Box box;
+        double size;
+        Rgb color;
+    };
+    auto at = [&](double rad, double a) { return Vec2(float(cx + rad * std::sin(a)), float(cy - rad * std::cos(a))); };
+    // Every name drawn outside the curves, for a radius R: the box of each.
+    auto labels = [&](double R) {
+        std::vector<Label> out;
+        auto centred = [&](const std::string& m, double x, double y, double size, Rgb col) {
+            const double w = c.textWidth(m, size) + 2, h = 1.35 * size;
+            out.push_back({m, {x - w / 2, y - h / 2, w, h}, size, col});
+        };
+        // Just past the end of a direction at angle a: the box's nearest side `gap` beyond it.
+        auto past = [&](const std::string& m, double rad, double a, double gap, double size, Rgb col) {
+            const double w = c.textWidth(m, size) + 2, h = 1.35 * size;
+            const Vec2 p = at(rad + gap + 0.5 * (w * std::abs(std::sin(a)) + h * std::abs(std::cos(a))), a);
+            out.push_back({m, {p.x - w / 2, p.y - h / 2, w, h}, size, col});
+        };
+        for (int k = 2; k <= 4; k += 2) centred(fmt::format("{}%", 25 * k), cx + R * k / 4.0, cy + 10, 11, kMuted);
+        for (int deg = -60; deg <= 60; deg += 30)
+            if (deg != 0) {
+                const Vec2 p = at(R + 15, deg * M_PI / 180.0);
+                centred(fmt::format("{}°", deg), p.x, p.y, 11, kMuted);
+            }
+        const double nTop = cy - R * 1.02;
+        out.push_back({"<b>N</b>", {cx + 4, nTop - 8, c.textWidth("<b>N</b>", 12) + 2, 16}, 12, kVecN});
+        if (incidenceDeg >= 0) {
+            // L's name on the side of its tip towards N, clear of a view line beside it.
+            const Vec2 tip = at(R, -inc);
+            const double w = c.textWidth("<b>L</b>", 12) + 2;
+            out.push_back({"<b>L</b>", {tip.x + 5, tip.y - 17, w, 16}, 12, kVecL});
+            if (marks.mirror) past(fmt::format("<b>{}</b>", marks.mirror), R, inc, 3, 12, kVecR);
+        }
+        int k = 0;
+        for (double v : marks.views) {
+            const std::string m = fmt::format("<b>V{}</b>", ++k);
+            if (std::abs(v) < 8) {  // along N: beside N's name, on the other side of the axis
+                const double w = c.textWidth(m, 12) + 2;
+                out.push_back({m, {cx - 4 - w, nTop - 8, w, 16}, 12, kInk});
+            } else {
+                past(m, R + 18, v * M_PI / 180.0, 3, 12, kInk);
+            }
+        }
+        return out;
+    };
+    // The largest R at which every name and the outer ring stay in the cell, off the legend and
+    // off one another, for each way of laying the legend out; the best of them.
+    double R = 0;
+    std::size_t columns = 1;
+    Box legend{};
+    for (std::size_t cols = 1; cols <= names.size(); ++cols) {
+        const Box lb = legendBox(c, names, cols, b.x + b.w - 6, b.y + 6);
+        if (lb.x < b.x + 4) break;
+        for (double rad = std::min(b.w / 2 - 8, b.h - 30); rad > 20; rad -= 1) {
+            const std::vector<Label> ls = labels(rad);
+            bool fits = true;
+            for (std::size_t i = 0; fits && i < ls.size(); ++i) {
+                const Box& q = ls[i].box;
+                fits = q.x >= b.x + 3 && q.x + q.w <= b.x + b.w - 3 && q.y >= b.y + 2 && !q.overlaps(lb, 2);
+                for (std::size_t j = 0; fits && j < i; ++j) fits = !q.overlaps(ls[j].box, 2);
+            }
+            for (int i = 0; fits && i <= 90; ++i) {  // the outer ring, off the legend
+                const Vec2 p = at(rad + 2, (-90.0 + 2.0 * i) * M_PI / 180.0);
+                fits = !Box{p.x - 1, p.y - 1, 2, 2}.overlaps(lb);
+            }
+            if (!fits) continue;
+            if (rad > R + 0.5) R = rad, columns = cols, legend = lb;
+            break;
+        }
     }
+    if (R == 0) R = 20, legend = legendBox(c, names, 1, b.x + b.w - 6, b.y + 6);  // a cell too small for any: at least drawn
+    for (int k = 1; k <= 4; ++k) c.arc(cx, cy, R * k / 4.0, M_PI, 2 * M_PI, Rgb(0.85f), 0.8);
     for (int deg = -60; deg <= 60; deg += 30) {  // ±90° lie on the surface line
-        const double a = deg * M_PI / 180.0;
-        c.line(cx, cy, cx + R * std::sin(a), cy - R * std::cos(a), Rgb(0.88f), 0.8);
-        if (deg != 0)
-            c.text(fmt::format("{}°", deg), cx + (R + 15) * std::sin(a) - 18, cy - (R + 15) * std::cos(a) - 8, 36, 11, kMuted,
-                   Align::Center);
+        const Vec2 p = at(R, deg * M_PI / 180.0);
+        c.line(cx, cy, p.x, p.y, Rgb(0.88f), 0.8);
     }
     c.line(b.x + 8, cy, b.x + b.w - 8, cy, kInk, 1.5);  // the surface
     c.text(escapeMarkup(trc("gallery", "surface")), b.x + 8, cy + 4, 120, 11, kMuted);
+    for (double v : marks.views)  // under the curves: the curves are what is measured along them
+        if (std::abs(v) >= 8) {     // (a view along N is N's arrow)
+            const Vec2 p = at(R + 18, v * M_PI / 180.0);
+            c.dashed(cx, cy, p.x, p.y, kMuted, 1.0);
+        }
     c.arrow(cx, cy, cx, cy - R * 1.02, kVecN, 1.2);
-    c.text("<b>N</b>", cx + 4, cy - R * 1.02 - 6, 20, 12, kVecN);
     if (incidenceDeg >= 0) {  // the incoming light, and its mirror direction
-        const double a = incidenceDeg * M_PI / 180.0;
         // L as the chapter defines it: from the surface towards the light.
-        c.arrow(cx, cy, cx - R * std::sin(a), cy - R * std::cos(a), kVecL, 2.0);
-        c.text("<b>L</b>", cx - R * std::sin(a) - 16, cy - R * std::cos(a) - 12, 20, 12, kVecL);
-        if (mirrorLabel) {
-            c.dashed(cx, cy, cx + R * std::sin(a), cy - R * std::cos(a), kVecR, 1.2);
-            c.text(fmt::format("<b>{}</b>", mirrorLabel), cx + R * std::sin(a) + 4, cy - R * std::cos(a) - 12, 20, 12, kVecR);
+        const Vec2 l = at(R, -inc);
+        c.arrow(cx, cy, l.x, l.y, kVecL, 2.0);
+        if (marks.mirror) {
+            const Vec2 m = at(R, inc);
+            c.dashed(cx, cy, m.x, m.y, kVecR, 1.2);
         }
     }
     double peak = 0.0;
@@ -161,12 +294,12 @@ PolarFrame polar(Canvas& c, PlotBox b, const std::vector<std::vector<double>>& r
         const std::size_t n = r[k].size();
         for (std::size_t i = 0; i < n; ++i) {
             const double a = -M_PI / 2 + M_PI * static_cast<double>(i) / static_cast<double>(n - 1);  // −90° … 90°
-            const double len = R * r[k][i] / std::max(peak, 1e-9);
-            pts.push_back({static_cast<float>(cx + len * std::sin(a)), static_cast<float>(cy - len * std::cos(a))});
+            pts.push_back(at(R * r[k][i] / std::max(peak, 1e-9), a));
         }
-        c.polyline(pts, kPlotColors[k % 5], 2.0);
+        c.polyline(pts, kPolarColors[k % 4], 2.2);
     }
-    drawLegend(c, b.x + b.w - 6, b.y + 6, names, palette(names.size()));
+    for (const Label& l : labels(R)) c.text(l.markup, l.box.x, l.box.y, l.box.w + 2, l.size, l.color, Align::Left);
+    drawLegendGrid(c, legend, names, columns, kPolarColors);
     return {cx, cy, R};
 }
 
@@ -270,7 +403,7 @@ void polarDiffuse(const json& plot, FigureContext& fc) {
                      tr("polar plot: Lambert's reflection is a half circle, the same in every direction; the rough (Oren–Nayar) "
                         "surfaces reflect more back towards the light"));
     Canvas cv = fc.canvas(kPaper);
-    polar(cv, {0, 0, fc.drawW(), fc.drawH()}, r, names, inc, nullptr);
+    polar(cv, {0, 0, fc.drawW(), fc.drawH()}, r, names, inc);
     c.take(cv);
     fc.cells.push_back(std::move(c));
 }
@@ -293,7 +426,7 @@ void polarSpecular(const json& plot, FigureContext& fc) {
     Cell c = fc.cell(plot, "plot", tr("(R·V)ⁿ = cosⁿ φ around the mirror direction R"),
                      tr("polar plot: lobes around the mirror direction R, narrower as the exponent n grows"));
     Canvas cv = fc.canvas(kPaper);
-    polar(cv, {0, 0, fc.drawW(), fc.drawH()}, r, names, inc, "R");
+    polar(cv, {0, 0, fc.drawW(), fc.drawH()}, r, names, inc, {.mirror = "R", .views = {}});
     c.take(cv);
     fc.cells.push_back(std::move(c));
 }
@@ -316,21 +449,15 @@ void polarDirectional(const json& plot, FigureContext& fc) {
         r[0].push_back(kdL * cosI);
         r[1].push_back(kd * cosI + ks * (c > 0 ? std::pow(c, n) : 0.0));
     }
-    const std::vector<std::string> names = {tr("perfect diffuser (Lambert)"), trf("directional diffuser: Kd·(N·L) + Ks·(R·V)ⁿ, n = {:g}", n)};
+    const std::vector<std::string> names = {tr("perfect diffuser (Lambert)"), trf("directional diffuser:\nKd·(N·L) + Ks·(R·V)ⁿ, n = {:g}", n)};
     Cell c = fc.cell(plot, "plot", trf("reflected light against the view direction, light at {}°", inc),
                      tr("polar plot: the perfect diffuser is a half circle, the same in every direction; the directional "
                         "diffuser leans towards the mirror direction R, brightest seen from there"));
     Canvas cv = fc.canvas(kPaper);
-    const auto [cx, cy, R] = polar(cv, {0, 0, fc.drawW(), fc.drawH()}, r, names, inc, "R");
+    PolarMarks marks{.mirror = "R", .views = {}};
     // The rendered panels' views.
-    int k = 0;
-    if (plot.contains("views"))
-        for (const auto& v : plot["views"]) {
-            const double a = v.get<double>() * M_PI / 180.0;
-            cv.dashed(cx, cy, cx + R * 0.95 * std::sin(a), cy - R * 0.95 * std::cos(a), kMuted, 1.0);
-            // The name beside its line at 0.7 R (the top of the N axis has N's own).
-            cv.text(fmt::format("<b>V{}</b>", ++k), cx + R * 0.7 * std::sin(a) + 4, cy - R * 0.7 * std::cos(a) - 6, 24, 11, kInk);
-        }
+    for (const auto& v : plot.value("views", json::array())) marks.views.push_back(v.get<double>());
+    polar(cv, {0, 0, fc.drawW(), fc.drawH()}, r, names, inc, marks);
     c.take(cv);
     fc.cells.push_back(std::move(c));
 }
@@ -358,12 +485,13 @@ void polarComponents(const json& plot, FigureContext& fc) {
         r[2].push_back(specular);
         r[3].push_back(ambient + diffuse + specular);
     }
-    const std::vector<std::string> names = {tr("ambient Ka·Ia"), tr("diffuse Kd·Id·(N·L)"), tr("specular Ks·Is·(R·V)ⁿ"), tr("sum")};
+    // The terms' names alone: the panels beside the plot are labelled with their formulas.
+    const std::vector<std::string> names = {tr("ambient"), tr("diffuse"), tr("specular"), tr("sum")};
     Cell c = fc.cell(plot, "plot", trf("the components against the view direction, light at {}°", inc),
                      tr("polar plot: ambient and diffuse are half circles, the same seen from any direction; specular is a lobe "
                         "around the mirror direction R; their sum is the half circle with the lobe on it"));
     Canvas cv = fc.canvas(kPaper);
-    polar(cv, {0, 0, fc.drawW(), fc.drawH()}, r, names, inc, "R");
+    polar(cv, {0, 0, fc.drawW(), fc.drawH()}, r, names, inc, {.mirror = "R", .views = {}});
     c.take(cv);
     fc.cells.push_back(std::move(c));
 }
