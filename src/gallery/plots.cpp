@@ -522,8 +522,10 @@ void cosinePower(const json& plot, FigureContext& fc) {
     fc.cells.push_back(std::move(c));
 }
 
-// Fig 10-29/30/31: f_att against D; the floor's distance from the light runs from `height`
-// (straight below it) upwards.
+// Fig 10-29/30/31: f_att against D over the distances the renders sample ("at": the cards at
+// D = 1, 2, 3, 4, each a dot on every curve), a tenth of a unit beyond them on either side; the
+// f axis up to the next quarter above the highest curve, so that every curve is whole. Without
+// "at", from `height` (the floor straight below the light; 1 without one) to D = 4.
 void falloff(const json& plot, FigureContext& fc) {
     Cell c = fc.cell(plot, "plot", tr("f_att = 1/(a + b·D + c·D²) against the distance D"),
                      tr("three falloff curves against the distance from the light, with ticks: quadratic falls fastest, linear "
@@ -533,37 +535,35 @@ void falloff(const json& plot, FigureContext& fc) {
     std::vector<std::string> names;
     const char* key = i18n::language() == Language::Korean && plot.contains("labels_ko") ? "labels_ko" : "labels";
     for (const auto& l : plot.at(key)) names.push_back(l.get<std::string>());
-    Axes a{{0, 0, fc.drawW(), fc.drawH()}, 0, 4, 0, 1.5};
-    a.top = 30;  // the legend goes inside, over the far distances, where every curve is below 0.6
+    std::vector<double> at;
+    for (const auto& d : plot.value("at", json::array())) at.push_back(d.get<double>());
+    const double lo = at.empty() ? (height > 0 ? height : 1.0) : *std::min_element(at.begin(), at.end()) - 0.1;
+    const double hi = at.empty() ? 4.0 : *std::max_element(at.begin(), at.end()) + 0.1;
+    std::vector<Attenuation> atts;
+    for (const auto& aj : plot.at("attenuations")) atts.push_back({aj[0].get<float>(), aj[1].get<float>(), aj[2].get<float>()});
+    auto dAt = [&](int i) { return lo + (hi - lo) * i / 400.0; };
+    double top = 0;
+    for (const Attenuation& att : atts)
+        for (int i = 0; i <= 400; ++i) top = std::max(top, double(attenuationFactor(att, float(dAt(i)))));
+    Axes a{{0, 0, fc.drawW(), fc.drawH()}, lo, hi, 0, std::ceil(top / 0.25 - 1e-6) * 0.25};
+    a.top = 30;  // the legend goes inside, over the far distances, where every curve is low
     drawAxes(cv, a, tr("D, distance to the light (scene units)"), "", 0.5, 0.25, "{:g}", "{:.2f}");
     cv.text("f_att", 4, a.plotTop() - 24, 60, 12, kInk);
     // The floor's nearest point: D = height; nearer distances do not occur in the render.
-    if (height > 0) {
+    if (height > lo && height < hi) {
         const Vec2 p = a.at(height, 0);
         cv.dashed(p.x, a.plotTop(), p.x, a.plotBottom(), kMuted, 1.0);
-        cv.text(escapeMarkup(trf("straight below the light: D = {:g}", height)), p.x + 4, a.plotTop() + 2, 200, 10, kMuted);
+        cv.text(escapeMarkup(trf("straight below the light: D = {:g}", height)), p.x + 4, a.plotTop() + 2, 200, 11, kMuted);
     }
-    std::size_t k = 0;
-    for (const auto& aj : plot.at("attenuations")) {
-        const Attenuation att{aj[0].get<float>(), aj[1].get<float>(), aj[2].get<float>()};
+    for (std::size_t k = 0; k < atts.size(); ++k) {
         std::vector<Vec2> pts;
-        for (int i = 0; i <= 400; ++i) {
-            const double D = 0.05 + 3.95 * i / 400.0;
-            const double f = attenuationFactor(att, float(D));
-            if (f > 1.5) continue;  // off the top of the axes
-            pts.push_back(a.at(D, f));
-        }
+        for (int i = 0; i <= 400; ++i) pts.push_back(a.at(dAt(i), attenuationFactor(atts[k], float(dAt(i)))));
         cv.polyline(pts, kPlotColors[k % 5], 2.2);
-        // The distances the figure's renders sample ("at": its cards at D = 1, 2, 3, 4), as dots.
-        for (const auto& d : plot.value("at", json::array())) {
-            const double f = attenuationFactor(att, d.get<float>());
-            if (f <= 1.5) {
-                const Vec2 q = a.at(d.get<double>(), f);
-                cv.circle(q.x, q.y, 3.6, kPlotColors[k % 5], true);
-                cv.circle(q.x, q.y, 3.6, kPaper, false);
-            }
+        for (double d : at) {
+            const Vec2 q = a.at(d, attenuationFactor(atts[k], float(d)));
+            cv.circle(q.x, q.y, 3.6, kPlotColors[k % 5], true);
+            cv.circle(q.x, q.y, 3.6, kPaper, false);
         }
-        ++k;
     }
     drawLegend(cv, a.plotRight() - 4, a.plotTop() + 4, names, palette(names.size()));
     c.take(cv);
