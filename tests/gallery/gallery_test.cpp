@@ -310,20 +310,44 @@ TEST_F(Gallery, CoefficientSweepsGoTheRightWay) {
     EXPECT_NEAR(n[0].max(), n[2].max(), 3.0);
 }
 
-TEST_F(Gallery, ComponentsAddUp) {  // 10-35: the sum panel is the sum of the other three
+TEST_F(Gallery, ComponentsAddUp) {  // 10-35: on the sphere, the sum panel is the sum of the other three
     const auto p = panels("10-35");
     ASSERT_EQ(p.size(), 5u);  // the three terms, their sum, and the components' distribution
-    int checked = 0, off = 0;
+    // The panels stand on a grey ground, where a projector shows the dark ambient sphere and the
+    // unlit limbs: the ground is in each panel once, so it is the sphere's pixels that add up,
+    // those with no ground within 2 pixels in any panel (the outline's pixels mix the two).
+    const Scene s = loadSceneFile(std::string(SHADELAB_SOURCE_DIR) + "/scenes/gallery/components.json");
+    const float groundRgb[3] = {s.image.background.r, s.image.background.g, s.image.background.b};
+    int bg[3];
+    for (int c = 0; c < 3; ++c) bg[c] = int(std::lround(255 * std::clamp(groundRgb[c], 0.0f, 1.0f)));
+    ASSERT_GT(bg[0] + bg[1] + bg[2], 3 * 40);  // a ground a projector shows apart from black
+    auto ground = [&](int k, int i, int j) {
+        const unsigned char* q = p[k].px(std::clamp(i, 0, p[k].w - 1), std::clamp(j, 0, p[k].h - 1));
+        return q[0] == bg[0] && q[1] == bg[1] && q[2] == bg[2];
+    };
+    int checked = 0, off = 0, grounds = 0, split = 0;
     for (int j = 0; j < p[0].h; j += 3)
-        for (int i = 0; i < p[0].w; i += 3)
+        for (int i = 0; i < p[0].w; i += 3) {
+            // The ground is the same in all four: the sphere covers the same pixels in each.
+            const int here = ground(0, i, j) + ground(1, i, j) + ground(2, i, j) + ground(3, i, j);
+            grounds += here == 4;
+            split += here != 0 && here != 4;
+            bool nearGround = false;
+            for (int dj = -2; dj <= 2 && !nearGround; ++dj)
+                for (int di = -2; di <= 2 && !nearGround; ++di)
+                    for (int k = 0; k < 4 && !nearGround; ++k) nearGround = ground(k, i + di, j + dj);
+            if (nearGround) continue;
             for (int c = 0; c < 3; ++c) {
                 const int sum = p[0].px(i, j)[c] + p[1].px(i, j)[c] + p[2].px(i, j)[c];
                 if (sum >= 250) continue;  // clamped
                 ++checked;
                 off += std::abs(sum - p[3].px(i, j)[c]) > 2;  // each panel rounds once
             }
+        }
     EXPECT_GT(checked, 2000);
     EXPECT_EQ(off, 0);
+    EXPECT_GT(grounds, 1000);
+    EXPECT_EQ(split, 0);
 }
 
 TEST_F(Gallery, BlueLightLeavesOnlyTheBlueChannel) {  // 10-13
