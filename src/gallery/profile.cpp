@@ -54,9 +54,10 @@ std::vector<double> measuredRow(const Image& img, int row, int x0, int x1) {
 
 void plotProfiles(Canvas& cv, const FigureContext& fc, int x0, const std::vector<std::vector<double>>& curves,
                   const std::vector<std::string>& names, const std::vector<Rgb>& colors, const std::vector<double>& widths) {
-    const double legendH = names.size() > 1 ? 15.0 * static_cast<double>(names.size()) + 10 : 0;
+    // One frame for every profile, legend or not (a figure's profiles stand side by side): the
+    // legend goes inside, in the corner of the plot farthest from every curve.
     Axes a{{0, 0, fc.drawW(), fc.drawH()}, double(x0), double(x0 + curves[0].size() - 1), 0, 255};
-    a.top = 26 + legendH;
+    a.top = 26;
     // Ticks at least 45 units apart (a three-digit number at 11 units is about 25 wide).
     const double span = a.u1 - a.u0, room = (a.plotRight() - a.plotLeft()) / 45.0;
     double step = 10;
@@ -64,12 +65,31 @@ void plotProfiles(Canvas& cv, const FigureContext& fc, int x0, const std::vector
         if (step = s; span / s <= room) break;
     drawAxes(cv, a, tr("x along the marked row (pixels)"), "", step, 50);
     cv.text(escapeMarkup(tr("intensity (0–255)")), 4, a.plotTop() - 18, 140, 11, kInk);
+    std::vector<Vec2> drawn;
     for (std::size_t k = 0; k < curves.size(); ++k) {
         std::vector<Vec2> pts;
         for (std::size_t i = 0; i < curves[k].size(); ++i) pts.push_back(a.at(double(x0 + i), std::clamp(curves[k][i], 0.0, 255.0)));
         cv.polyline(pts, colors[k], widths[k]);
+        drawn.insert(drawn.end(), pts.begin(), pts.end());
     }
-    if (names.size() > 1) drawLegend(cv, a.plotRight(), 6, names, colors);
+    if (names.size() < 2) return;
+    // The legend's box as drawLegend() draws it (at 11 units here: the names are short).
+    double w = 0;
+    for (const auto& n : names) w = std::max(w, cv.textWidth(escapeMarkup(n), 11));
+    const double boxW = w + 34, boxH = 15.0 * static_cast<double>(names.size()) + 6;
+    double bestRight = a.plotRight() - 4, bestTop = a.plotTop() + 4, bestGap = -1;
+    for (const bool right : {true, false})
+        for (const bool top : {true, false}) {
+            const double r = right ? a.plotRight() - 4 : a.plotLeft() + 6 + boxW;
+            const double t = top ? a.plotTop() + 4 : a.plotBottom() - 6 - boxH;
+            double gap = 1e9;  // from the box to the nearest point of a curve
+            for (const Vec2& p : drawn) {
+                const double dx = std::max({r - boxW - p.x, 0.0, p.x - r}), dy = std::max({t - p.y, 0.0, p.y - (t + boxH)});
+                gap = std::min(gap, std::hypot(dx, dy));
+            }
+            if (gap > bestGap + 0.5) bestGap = gap, bestRight = r, bestTop = t;
+        }
+    drawLegend(cv, bestRight, bestTop, names, colors);
 }
 
 }  // namespace
