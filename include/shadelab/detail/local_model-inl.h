@@ -5,10 +5,12 @@
 // each Highway target's namespace, so that every function here is compiled for that target.
 // The names it uses from shadelab (Vec3, Rgb, PunctualLight, Microfacet, ReflectionModel, kPi)
 // are found from either place; lanes::LightConstants and lanes::ModelConstants are named in full.
+// Every function is forced inline (SHADELAB_LANES_INLINE): called through a function, a pack of
+// lanes would go through memory, and a scene of 64 lights takes 40 % longer.
 
 // The constant x in every lane of T (a lane type, or one of its 3-vectors).
 template <class T, class X>
-inline T lane(const X& x) {
+SHADELAB_LANES_INLINE T lane(const X& x) {
     return laneOf(static_cast<const T*>(nullptr), x);
 }
 
@@ -18,7 +20,7 @@ inline T lane(const X& x) {
 // exp(−e) < 2·10⁻³⁵ outruns 1/cos⁴ for every α ≥ kMinAlpha (D is 0 to float precision, and this
 // avoids 0·∞ when cos θh underflows).
 template <class T>
-inline T dBeckmann(const T& NoH, float alpha) {
+SHADELAB_LANES_INLINE T dBeckmann(const T& NoH, float alpha) {
     const T one = lane<T>(1.0f), zero = lane<T>(0.0f);
     const T c2 = NoH * NoH;
     const T a2 = lane<T>(alpha * alpha);
@@ -28,7 +30,7 @@ inline T dBeckmann(const T& NoH, float alpha) {
 
 // GGX / Trowbridge–Reitz: α² / (π·((N·H)²(α² − 1) + 1)²); 0 for N·H ≤ 0.
 template <class T>
-inline T dGgx(const T& NoH, float alpha) {
+SHADELAB_LANES_INLINE T dGgx(const T& NoH, float alpha) {
     const T one = lane<T>(1.0f), zero = lane<T>(0.0f);
     const T a2 = lane<T>(alpha * alpha);
     const T d = NoH * NoH * (a2 - one) + one;  // ≥ α² > 0 for N·H in (0, 1]
@@ -38,7 +40,7 @@ inline T dGgx(const T& NoH, float alpha) {
 // Cook–Torrance's V-cavities: min(1, 2(N·H)(N·V)/(V·H), 2(N·H)(N·L)/(V·H)); 0 unless N·L, N·V
 // and V·H are all positive.
 template <class T>
-inline T gCookTorrance(const T& NoL, const T& NoV, const T& NoH, const T& VoH) {
+SHADELAB_LANES_INLINE T gCookTorrance(const T& NoL, const T& NoV, const T& NoH, const T& VoH) {
     const T one = lane<T>(1.0f), zero = lane<T>(0.0f);
     const T k = lane<T>(2.0f) * NoH / VoH;
     return SelectZero(And(And(NoL > zero, NoV > zero), VoH > zero), Min(one, Min(k * NoV, k * NoL)));
@@ -48,7 +50,7 @@ inline T gCookTorrance(const T& NoL, const T& NoV, const T& NoH, const T& VoH) {
 // rational approximation for Beckmann, a = 1/(α tanθ), (1 − 1.259a + 0.396a²)/(3.535a + 2.181a²)
 // for a < 1.6, else 0. 0 where N·X ≤ 0 (the BRDF is 0 there).
 template <class T>
-inline T lambdaSmithOf(const T& NoX, float alpha, Distribution d) {
+SHADELAB_LANES_INLINE T lambdaSmithOf(const T& NoX, float alpha, Distribution d) {
     const T one = lane<T>(1.0f), zero = lane<T>(0.0f);
     const T c2 = Min(NoX * NoX, one);
     const T tan2 = (one - c2) / c2;
@@ -66,14 +68,14 @@ inline T lambdaSmithOf(const T& NoX, float alpha, Distribution d) {
 
 // Height-correlated Smith: 1 / (1 + Λ(v) + Λ(l)); 0 unless N·L and N·V are positive.
 template <class T>
-inline T gSmith(const T& NoL, const T& NoV, float alpha, Distribution d) {
+SHADELAB_LANES_INLINE T gSmith(const T& NoL, const T& NoV, float alpha, Distribution d) {
     const T one = lane<T>(1.0f), zero = lane<T>(0.0f);
     return SelectZero(And(NoL > zero, NoV > zero), one / (one + lambdaSmithOf(NoV, alpha, d) + lambdaSmithOf(NoL, alpha, d)));
 }
 
 // Schlick's Fresnel with f90 = 1, per channel: F0 + (1 − F0)(1 − V·H)⁵.
 template <class T, class V>
-inline V fSchlick(const Rgb& f0, const T& VoH) {
+SHADELAB_LANES_INLINE V fSchlick(const Rgb& f0, const T& VoH) {
     const T m = Min(Max(lane<T>(1.0f) - VoH, lane<T>(0.0f)), lane<T>(1.0f));  // glm::clamp(1 − V·H, 0, 1)
     const T m5 = (m * m) * (m * m) * m;
     return V{lane<T>(f0.r) + lane<T>(1.0f - f0.r) * m5, lane<T>(f0.g) + lane<T>(1.0f - f0.g) * m5,
@@ -95,7 +97,7 @@ struct CookTorranceOf {
 // π D G / (4 N·V) = α² q / (2 dd² max(N·V, 1e-6)), dd = (N·H)²(α² − 1) + 1. q ≤ ½ first, then S:
 // one quotient of the whole would underflow its denominator (to 0/0) where N·L and N·V are ~1e-30.
 template <class T, class V>
-inline CookTorranceOf<T, V> ggxSmith(const T& NoL, const T& NoV, const T& NoH, const T& VoH, float alpha, const Rgb& f0) {
+SHADELAB_LANES_INLINE CookTorranceOf<T, V> ggxSmith(const T& NoL, const T& NoV, const T& NoH, const T& VoH, float alpha, const Rgb& f0) {
     const T one = lane<T>(1.0f), zero = lane<T>(0.0f);
     const auto valid = And(NoL > zero, NoV > zero);
     const T a2 = lane<T>(alpha * alpha);
@@ -114,7 +116,7 @@ inline CookTorranceOf<T, V> ggxSmith(const T& NoL, const T& NoV, const T& NoH, c
 }
 
 template <class T, class V>
-inline CookTorranceOf<T, V> cookTorrance(const T& NoL, const T& NoV, const T& NoH, const T& VoH, float alpha, const Rgb& f0,
+SHADELAB_LANES_INLINE CookTorranceOf<T, V> cookTorrance(const T& NoL, const T& NoV, const T& NoH, const T& VoH, float alpha, const Rgb& f0,
                                          const Microfacet& mf) {
     if (mf.distribution == Distribution::GGX && mf.geometry == Geometry::Smith) return ggxSmith<T, V>(NoL, NoV, NoH, VoH, alpha, f0);
     const T zero = lane<T>(0.0f);
@@ -134,7 +136,7 @@ inline CookTorranceOf<T, V> cookTorrance(const T& NoL, const T& NoV, const T& No
 // along N, where φ is undefined and the term vanishes with sin a or tan b); a = max(θi, θr) has
 // the smaller cosine, b = min(θi, θr) the larger one.
 template <class T, class V>
-inline T orenNayar(const V& N, const V& L, const V& Vw, float A, float B) {
+SHADELAB_LANES_INLINE T orenNayar(const V& N, const V& L, const V& Vw, float A, float B) {
     const T one = lane<T>(1.0f), zero = lane<T>(0.0f), minusOne = lane<T>(-1.0f);
     const T NoL = Min(Max(Dot(N, L), minusOne), one);
     const T NoV = Min(Max(Dot(N, Vw), minusOne), one);
@@ -166,7 +168,7 @@ struct LightTermsOf {
 // the spot factor (GL 2.1 eq. 2.5: 0 outside the cone, max(cos, 0)^exponent inside). A light
 // exactly at the point has no direction: L = 0, so N·L = 0 and only its ambient term remains.
 template <class T, class V>
-inline void incidenceOf(LightTermsOf<T, V>& t, const ::shadelab::lanes::LightConstants& l, const V& P) {
+SHADELAB_LANES_INLINE void incidenceOf(LightTermsOf<T, V>& t, const ::shadelab::lanes::LightConstants& l, const V& P) {
     const T one = lane<T>(1.0f), zero = lane<T>(0.0f);
     switch (l.type) {
         case PunctualLight::Type::Directional:  // not attenuated
@@ -176,20 +178,28 @@ inline void incidenceOf(LightTermsOf<T, V>& t, const ::shadelab::lanes::LightCon
             t.fSpot = one;
             return;
         case PunctualLight::Type::Point:
-        case PunctualLight::Type::Spot: {
-            const V toLight = lane<V>(l.position) - P;
-            t.distance = Sqrt(Dot(toLight, toLight));
-            t.L = SelectZero(t.distance > zero, toLight * (one / t.distance));
-            const T denom = lane<T>(l.att[0]) + t.distance * (lane<T>(l.att[1]) + t.distance * lane<T>(l.att[2]));
-            t.fAtt = one / Max(denom, lane<T>(std::numeric_limits<float>::min()));
-            t.fSpot = one;
-            if (l.type == PunctualLight::Type::Spot && l.hasCone) {  // a cutoff of 180° is no cone: spot = 1
-                const T cosAngle = Dot(-t.L, lane<V>(l.direction));
-                t.fSpot = ZeroIf(cosAngle < lane<T>(l.cosCutoff), Pow(Max(cosAngle, zero), l.exponent));
-            }
-            return;
-        }
+        case PunctualLight::Type::Spot:
+            break;
     }
+    const V toLight = lane<V>(l.position) - P;
+    t.distance = Sqrt(Dot(toLight, toLight));
+    t.L = SelectZero(t.distance > zero, toLight * (one / t.distance));
+    const T denom = lane<T>(l.att[0]) + t.distance * (lane<T>(l.att[1]) + t.distance * lane<T>(l.att[2]));
+    t.fAtt = one / Max(denom, lane<T>(std::numeric_limits<float>::min()));
+    t.fSpot = one;
+    if (l.type == PunctualLight::Type::Spot && l.hasCone) {  // a cutoff of 180° is no cone: spot = 1
+        const T cosAngle = Dot(-t.L, lane<V>(l.direction));
+        t.fSpot = ZeroIf(cosAngle < lane<T>(l.cosCutoff), Pow(Max(cosAngle, zero), l.exponent));
+    }
+}
+
+// H = normalize(L + V) and N·H. L = −V has no half vector; N·H is then taken as 0 (no highlight).
+template <class T, class V>
+SHADELAB_LANES_INLINE void halfVectorOf(LightTermsOf<T, V>& t, const V& N, const V& Vw) {
+    const V LV = t.L + Vw;
+    const T len = Sqrt(Dot(LV, LV));
+    t.H = SelectZero(len > lane<T>(0.0f), LV * (lane<T>(1.0f) / len));
+    t.NoH = Dot(N, t.H);
 }
 
 // One light's terms at points P with unit normals N (already flipped for a lit back face) and
@@ -199,7 +209,7 @@ inline void incidenceOf(LightTermsOf<T, V>& t, const ::shadelab::lanes::LightCon
 // the reference's: unit vectors are v·(1/|v|), products with the material are taken as
 // k·(Ka·Ia), (k·max(N·L, 0))·(Kd·Id), (k·s)·(Ks·Is), and k·(Is·S) for Cook–Torrance.
 template <ReflectionModel kModel, bool kRecords, class T, class V, class KdId>
-inline void lightTermsOf(LightTermsOf<T, V>& t, const V& P, const V& N, const V& Vw, const ::shadelab::lanes::LightConstants& l,
+SHADELAB_LANES_INLINE void lightTermsOf(LightTermsOf<T, V>& t, const V& P, const V& N, const V& Vw, const ::shadelab::lanes::LightConstants& l,
                          const ::shadelab::lanes::ModelConstants& mc, const KdId& kdid) {
     const T one = lane<T>(1.0f), zero = lane<T>(0.0f);
     incidenceOf(t, l, P);
@@ -213,13 +223,6 @@ inline void lightTermsOf(LightTermsOf<T, V>& t, const V& P, const V& N, const V&
         t.RoV = t.NoH = t.NoV = t.VoH = t.specFactor = t.D = t.G = zero;
     }
     t.orenNayar = one;
-    const auto halfVector = [&] {
-        const V LV = t.L + Vw;
-        const T len = Sqrt(Dot(LV, LV));
-        // L = −V has no half vector; N·H is then taken as 0 (no highlight).
-        t.H = SelectZero(len > zero, LV * (one / len));
-        t.NoH = Dot(N, t.H);
-    };
     V S{};  // Cook–Torrance's S / Is
     if constexpr (kModel == ReflectionModel::Phong) {  // eq. 10.5: R = 2(N·L)N − L, max(R·V, 0)ⁿ
         t.R = N * (lane<T>(2.0f) * t.NoL) - t.L;
@@ -230,10 +233,10 @@ inline void lightTermsOf(LightTermsOf<T, V>& t, const V& P, const V& N, const V&
             if (mc.roughness > 0.0f) t.orenNayar = Select(lit, orenNayar<T>(N, t.L, Vw, mc.onA, mc.onB), one);
             diffuse = diffuse * t.orenNayar;
         }
-        halfVector();
+        halfVectorOf(t, N, Vw);
         t.specFactor = SelectZero(lit, Pow(Max(t.NoH, zero), mc.shininess));  // GL 2.1 eq. 2.2: max(N·H, 0)ⁿ
     } else if constexpr (kModel == ReflectionModel::CookTorrance) {
-        halfVector();
+        halfVectorOf(t, N, Vw);
         t.NoV = Dot(N, Vw);
         t.VoH = Dot(Vw, t.H);
         const CookTorranceOf<T, V> ct = cookTorrance<T, V>(t.NoL, t.NoV, t.NoH, t.VoH, mc.alpha, mc.f0, mc.microfacet);

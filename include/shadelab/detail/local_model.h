@@ -115,6 +115,12 @@ inline float Dot(const Vec3& a, const Vec3& b) { return glm::dot(a, b); }
 inline Vec3 Select(bool m, const Vec3& a, const Vec3& b) { return m ? a : b; }
 inline Vec3 SelectZero(bool m, const Vec3& a) { return m ? a : Vec3(0.0f); }
 
+#if defined(__GNUC__)
+#define SHADELAB_LANES_INLINE inline __attribute__((always_inline))
+#else
+#define SHADELAB_LANES_INLINE inline
+#endif
+
 #include <shadelab/detail/local_model-inl.h>
 
 }  // namespace shadelab::lanes
