@@ -6,7 +6,8 @@
 //   0: position.xyz, type (0 point, 1 directional, 2 spot)   3: id.rgb, exponent
 //   1: direction.xyz, cosCutoff                              4: is.rgb, 0
 //   2: ia.rgb, hasCone (0 or 1)                              5: attenuation a, b, c, 0
-// (4.w: the first layer of the light's shadow map, or −1 when it has none.)
+// (4.w: the first layer of the light's shadow map, or −1 when it has none.) The fields are read by
+// SL_UNPACK_LIGHT, which src/gl/program.cpp defines from the same table packLight writes by.
 
 const int kLightPoint = 0;
 const int kLightDirectional = 1;
@@ -50,17 +51,8 @@ PunctualLight blockLight(int i, int type) {
     vec4 t4 = uLightData[6 * i + 4];
     vec4 t5 = uLightData[6 * i + 5];
     PunctualLight l;
-    l.type = type;
-    l.position = t0.xyz;
-    l.direction = t1.xyz;
-    l.cosCutoff = t1.w;
-    l.ia = t2.rgb;
-    l.hasCone = t2.w > 0.5;
-    l.id = t3.rgb;
-    l.exponent = t3.w;
-    l.is = t4.rgb;
-    l.shadow = int(floor(t4.w + 0.5));
-    l.attenuation = t5.xyz;
+    SL_UNPACK_LIGHT(l, t0, t1, t2, t3, t4, t5)
+    l.type = type;  // the program's constant, in place of the texel's
     return l;
 }
 #endif
@@ -73,17 +65,7 @@ PunctualLight fetchLight(int i) {
     vec4 t4 = lightTexel(i, 4);
     vec4 t5 = lightTexel(i, 5);
     PunctualLight l;
-    l.type = int(t0.w + 0.5);
-    l.position = t0.xyz;
-    l.direction = t1.xyz;
-    l.cosCutoff = t1.w;
-    l.ia = t2.rgb;
-    l.hasCone = t2.w > 0.5;
-    l.id = t3.rgb;
-    l.exponent = t3.w;
-    l.is = t4.rgb;
-    l.shadow = int(floor(t4.w + 0.5));
-    l.attenuation = t5.xyz;
+    SL_UNPACK_LIGHT(l, t0, t1, t2, t3, t4, t5)
     return l;
 }
 
