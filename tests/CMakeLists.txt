@@ -8,13 +8,12 @@ function(shadelab_test name label)
     target_link_libraries(${name} PRIVATE shadelab::io GTest::gtest_main shadelab::warnings)
     target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/src ${CMAKE_CURRENT_SOURCE_DIR}/support)
     target_compile_definitions(${name} PRIVATE
-        SHADELAB_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"
         SHADELAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
         $<$<TARGET_EXISTS:shadelab>:SHADELAB_BINARY="$<TARGET_FILE:shadelab>">
         SHADELAB_TESTS_WITH_GL=$<BOOL:${SHADELAB_WITH_GL}>
         SHADELAB_TESTS_WITH_EMBREE=$<BOOL:${SHADELAB_WITH_EMBREE}>)
     if(SHADELAB_TEST_WHOLE_${name})
-        # One process for the whole executable (one GL context, Mesa initialised once): 7 CPU-s
+        # One process for the whole executable (Mesa initialised once; each test its own context): 7 CPU-s
         # where a process per test case took 35.
         add_test(NAME ${name} COMMAND ${name})
         set_tests_properties(${name} PROPERTIES LABELS ${label} ${SHADELAB_TEST_PROPERTIES_${name}})

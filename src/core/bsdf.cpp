@@ -73,7 +73,9 @@ Bsdf::Bsdf(const Material& m, const Reflection& r)
             // black, so it is always sampled a little.
             specularWeight_ = glm::max(mean(ks_), 0.05f);
             break;
-        default:
+        case ReflectionModel::Phong:
+        case ReflectionModel::BlinnPhong:
+        case ReflectionModel::OrenNayar:
             specularWeight_ = glm::max(mean(ks_), 0.0f);
             break;
     }

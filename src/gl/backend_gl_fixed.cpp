@@ -39,12 +39,17 @@ void setLight(GLenum id, const PunctualLight& l) {
     glColor4(id, GL_AMBIENT, l.color.ia);
     glColor4(id, GL_DIFFUSE, l.color.id);
     glColor4(id, GL_SPECULAR, l.color.is);
-    if (l.type == PunctualLight::Type::Directional) {
-        // w = 0: a direction towards the light (ours is the way the light travels).
-        const GLfloat towards[4] = {-l.direction.x, -l.direction.y, -l.direction.z, 0.0f};
-        glLightfv(id, GL_POSITION, towards);
-        glLightf(id, GL_SPOT_CUTOFF, 180.0f);
-        return;
+    switch (l.type) {
+        case PunctualLight::Type::Directional: {
+            // w = 0: a direction towards the light (ours is the way the light travels).
+            const GLfloat towards[4] = {-l.direction.x, -l.direction.y, -l.direction.z, 0.0f};
+            glLightfv(id, GL_POSITION, towards);
+            glLightf(id, GL_SPOT_CUTOFF, 180.0f);
+            return;
+        }
+        case PunctualLight::Type::Point:
+        case PunctualLight::Type::Spot:
+            break;
     }
     const GLfloat position[4] = {l.position.x, l.position.y, l.position.z, 1.0f};
     glLightfv(id, GL_POSITION, position);
@@ -56,7 +61,7 @@ void setLight(GLenum id, const PunctualLight& l) {
         glLightf(id, GL_SPOT_CUTOFF, glm::degrees(std::acos(l.cosCutoff)));
         glLightf(id, GL_SPOT_EXPONENT, l.exponent);
     } else {
-        glLightf(id, GL_SPOT_CUTOFF, 180.0f);  // no cone
+        glLightf(id, GL_SPOT_CUTOFF, 180.0f);  // no cone (a point light, or a spot with a cutoff of 180°)
     }
 }
 
