@@ -476,37 +476,22 @@ void App::openFigure(std::size_t index) {
 }
 
 // The gallery draws the figure (its diagrams and plots, with cairo and pango) in the UI's
-// language into a folder of its own; the image is read back and the folder removed. The Korean
-// image is fig10-01.ko.png; where the gallery wrote none (a figure without Korean), the English.
+// language, in memory (drawFigure); where it draws none in that language, the English. The page
+// has no cairo: there the gallery drew these figures when the page was built, and they are read
+// from its folder (fig10-01.ko.png, else fig10-01.png).
 void App::showDrawing(std::size_t index) {
     const Figure& f = figures_.at(index);
     closeDrawing();
 #ifdef SHADELAB_FIGURE_PRESETS
     const Language lang = i18n::language();
-#ifdef __EMSCRIPTEN__
-    // The page has no cairo: the gallery drew these figures when the page was built.
-    const fs::path dir = opt_.drawingsDir;
-#else
-    const fs::path dir = fs::temp_directory_path() / fmt::format("shadelab-view-{}-{}", static_cast<long>(getpid()), f.number);
-#endif
     try {
-        auto drawn = [&](Language l) { return dir / figureFileName(f.number, l); };
-#ifndef __EMSCRIPTEN__
-        GalleryOptions go;
-        go.outDir = dir.string();
-        go.sceneDir = opt_.galleryDir;
-        go.only = {f.number};
-        go.languages = {lang};
-        makeGallery(go);
-        if (lang != Language::English && !fs::exists(drawn(lang)) && !fs::exists(drawn(Language::English))) {  // none in that language: the English one
-            go.languages = {Language::English};
-            makeGallery(go);
-        }
-#endif
-        const fs::path file = fs::exists(drawn(lang)) ? drawn(lang) : drawn(Language::English);
         Drawing d;
         d.figure = index;
         d.language = lang;
+#ifdef __EMSCRIPTEN__
+        const fs::path dir = opt_.drawingsDir;
+        auto drawn = [&](Language l) { return dir / figureFileName(f.number, l); };
+        const fs::path file = fs::exists(drawn(lang)) ? drawn(lang) : drawn(Language::English);
         // As a texture file without decoding (linear = byte / 255), row 0 at the bottom.
         const std::shared_ptr<Texture> t = loadTexture(file.string(), false);
         const TextureLevel& l = t->levels.at(0);
@@ -518,15 +503,16 @@ void App::showDrawing(std::size_t index) {
                 for (int c = 0; c < 3; ++c)
                     d.image.rgb[(static_cast<std::size_t>(y) * l.width + x) * 3 + c] =
                         static_cast<unsigned char>(std::lround(255.0f * l.rgb[(static_cast<std::size_t>(l.height - 1 - y) * l.width + x) * 3 + c]));
+#else
+        GalleryOptions go;
+        go.sceneDir = opt_.galleryDir;
+        d.image = drawFigure(go, f.number, lang);
+#endif
         drawing_ = std::move(d);
         status_ = trf("figure {}: a drawing of the chapter, nothing to light", f.number);
     } catch (const std::exception& e) {
         status_ = e.what();
     }
-#ifndef __EMSCRIPTEN__
-    std::error_code ec;
-    fs::remove_all(dir, ec);
-#endif
 #else
     (void)f;
 #endif

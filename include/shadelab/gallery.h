@@ -12,6 +12,7 @@
 #include <vector>
 
 #include <shadelab/i18n.h>
+#include <shadelab/image.h>
 
 namespace shadelab {
 
@@ -50,6 +51,9 @@ struct GalleryOptions {
     std::function<void(const std::string&)> warn;
     /// Called before each image with (done, total, file, title).
     std::function<void(int, int, const std::string&, const std::string&)> progress;
+    /// Set: each image is handed here, with the name its file would have had ("fig10-06.ko.png",
+    /// "panels/…"), and nothing is written: no folder, image, page or gallery.json (drawFigure).
+    std::function<void(const std::string& file, const Image& image)> images;
 };
 
 struct GalleryResult {
@@ -59,6 +63,12 @@ struct GalleryResult {
 /// Renders the figures into outDir (created if needed). Throws InputError for a bad manifest
 /// or --only, IoError when something cannot be written.
 GalleryResult makeGallery(const GalleryOptions& options);
+
+/// One figure drawn in memory as the gallery draws it, in `language` (where the gallery draws
+/// none in it, in English): `options` give the gallery (sceneDir), the backend and the sizes;
+/// their outDir, only, languages and images are not used. Nothing is written. Throws as
+/// makeGallery does, and InputError for a number the gallery does not have.
+Image drawFigure(const GalleryOptions& options, const std::string& number, Language language);
 
 /// The image file of one figure number: "10-6" → "fig10-06.png" (two-digit numbers in names),
 /// in Korean "fig10-06.ko.png".

@@ -523,6 +523,10 @@ public:
     }
 
     void writeImage(const std::string& file, const Image& img, GalleryResult& result) const {
+        if (o_.images) {
+            o_.images(file, img);
+            return;
+        }
         writePngAtomic((fs::path(o_.outDir) / file).string(), img);
         result.files.push_back(file);
     }
@@ -577,7 +581,7 @@ public:
 
     GalleryResult run(const std::vector<FigureSpec>& figures) {
         GalleryResult result;
-        fs::create_directories(o_.outDir);
+        if (!o_.images) fs::create_directories(o_.outDir);
         json list = json::array();
         int done = 0;
         const bool slide = o_.slideWidth > 0;
@@ -635,7 +639,7 @@ public:
                 json pr = {{"index", i}, {"label", f.panels[i].label}, {"command", rendered.cells[i].command}};
                 if (o_.panels) {
                     const std::string file = fmt::format("panels/{}-{}.png", stem, panelLetter(i));
-                    fs::create_directories(fs::path(o_.outDir) / "panels");
+                    if (!o_.images) fs::create_directories(fs::path(o_.outDir) / "panels");
                     writeImage(file, rendered.cells[i].clean, result);
                     pr["file"] = file;
                 }
@@ -696,7 +700,9 @@ public:
         return result;
     }
 
-    void writeText(const std::string& name, const std::string& text) const { writeFileAtomic((fs::path(o_.outDir) / name).string(), text); }
+    void writeText(const std::string& name, const std::string& text) const {
+        if (!o_.images) writeFileAtomic((fs::path(o_.outDir) / name).string(), text);
+    }
 
 private:
     const GalleryOptions& o_;
@@ -754,6 +760,24 @@ GalleryResult makeGallery(const GalleryOptions& options) {
     }
     Builder b(options, manifest, ordered);
     return b.run(figures);
+}
+
+Image drawFigure(const GalleryOptions& options, const std::string& number, Language language) {
+    GalleryOptions o = options;
+    o.only = {number};
+    o.panels = false;
+    o.progress = nullptr;
+    std::optional<Image> drawn;
+    for (const Language l : {language, Language::English}) {
+        const std::string want = figureFileName(number, l);
+        o.languages = {l};
+        o.images = [&](const std::string& file, const Image& img) {
+            if (file == want) drawn = img;
+        };
+        makeGallery(o);
+        if (drawn) return *drawn;
+    }
+    throw IoError(trf("figure {}: the gallery drew no image of it", number));
 }
 
 }  // namespace shadelab

@@ -171,6 +171,29 @@ TEST_F(Gallery, EveryFigureIsWrittenAtItsSizeAndLinked) {
     EXPECT_GT(images, 80);
 }
 
+TEST_F(Gallery, AFigureDrawnInMemoryIsItsFile) {
+    // drawFigure (the viewer's way to show a drawing) gives the gallery's image of the number,
+    // pixel for pixel, and writes nothing: a drawing (10-22), a composite's single (10-7, in
+    // Korean where a font has Hangul) and a plot over renders (10-26).
+    std::vector<std::pair<std::string, Language>> cases = {{"10-22", Language::English}, {"10-26", Language::English}};
+    if (fs::exists(dir_ / figureFileName("10-7", Language::Korean))) cases.push_back({"10-7", Language::Korean});
+    const fs::path nowhere = fs::temp_directory_path() / ("shadelab_draw_figure_" + std::to_string(::getpid()));
+    for (const auto& [number, language] : cases) {
+        GalleryOptions o;
+        o.outDir = nowhere.string();
+        o.sceneDir = std::string(SHADELAB_SOURCE_DIR) + "/scenes/gallery";
+        const Image img = drawFigure(o, number, language);
+        const Loaded file = load(dir_ / figureFileName(number, language));
+        ASSERT_EQ(img.width, file.w) << number;
+        ASSERT_EQ(img.height, file.h) << number;
+        EXPECT_TRUE(std::equal(file.rgb.begin(), file.rgb.end(), img.rgb.begin())) << number << ": the pixels differ from the file's";
+    }
+    EXPECT_FALSE(fs::exists(nowhere)) << "drawFigure wrote " << nowhere;
+    GalleryOptions o;
+    o.sceneDir = std::string(SHADELAB_SOURCE_DIR) + "/scenes/gallery";
+    EXPECT_THROW(drawFigure(o, "10-36", Language::English), InputError);  // the chapter has no figure 10-36
+}
+
 TEST_F(Gallery, AmbientPanelsBrightenLeftToRight) {  // 10-17 and 10-18
     for (const char* n : {"10-17", "10-18"}) {
         const auto p = panels(n);
