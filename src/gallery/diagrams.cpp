@@ -181,9 +181,12 @@ void pipeline(Canvas& c, int W, int H) {
                                     "shading interpolates the normals and lights every fragment."));
     // The title, the two rows and the note, as tall as the language drawn makes them, in the
     // middle of the drawing.
+    // The rows 40 units apart, or as little as 24 where a language's longer notes make the boxes
+    // tall (English), so that the note under them stays in the drawing.
     const double titleH = c.textHeight(title, W - 24, 15), noteH = c.textHeight(note, W - 24, 12);
-    const double top = std::max(10.0, (H - (titleH + 14 + 2 * bh + 40 + 18 + noteH)) / 2);
-    const double rowY[] = {top + titleH + 14, top + titleH + 14 + bh + 40};
+    const double rowGap = std::clamp(H - 20 - (titleH + 14 + 2 * bh + 18 + noteH), 24.0, 40.0);
+    const double top = std::max(10.0, (H - (titleH + 14 + 2 * bh + rowGap + 18 + noteH)) / 2);
+    const double rowY[] = {top + titleH + 14, top + titleH + 14 + bh + rowGap};
     label(c, title, 12, top, 15, kInk, Align::Left, W - 24);
     std::vector<Vec2> centre;
     for (int i = 0; i < n; ++i) {
@@ -381,6 +384,7 @@ void diffuseCosine(Canvas& c, int W, int H) {
             return Vec2(static_cast<float>(cx + t * foot), static_cast<float>(sy)) + Ld * (s0 - along * static_cast<float>(foot * (t + 0.5)));
         };
         for (int i = 0; i <= 4; ++i) {
+            if (k == 1 && i == 2) continue;  // the middle ray is where L is drawn: L alone stands for it
             const double t = -0.5 + i / 4.0;
             const Vec2 from = start(t);
             c.arrow(from.x, from.y, cx + t * foot, sy - 3, kLight, 1.4);

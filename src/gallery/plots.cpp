@@ -630,16 +630,19 @@ void glCalls(const json& plot, FigureContext& fc) {
                      tr("the OpenGL calls glLightfv with GL_AMBIENT, GL_DIFFUSE, GL_SPECULAR and glMaterialfv with the same names "
                         "and GL_SHININESS, with the values of the rendered teapot"));
     Canvas cv = fc.canvas(kPlotBack);
-    // The calls as a program has them; only the comments are in the image's language.
+    // The calls as a program has them, each vector an array first (a brace list is no argument in
+    // C); only the comments are in the image's language.
     const std::string code = fmt::format(
         "<tt><span foreground='#777777'>// {}</span>\n"
-        "glLightfv(GL_LIGHT0, <b>GL_AMBIENT</b>,\n          {});\n"
-        "glLightfv(GL_LIGHT0, <b>GL_DIFFUSE</b>,\n          {});\n"
-        "glLightfv(GL_LIGHT0, <b>GL_SPECULAR</b>,\n          {});\n"
+        "GLfloat Ia[] = {},\n        Id[] = {},\n        Is[] = {};\n"
+        "glLightfv(GL_LIGHT0, <b>GL_AMBIENT</b>, Ia);\n"
+        "glLightfv(GL_LIGHT0, <b>GL_DIFFUSE</b>, Id);\n"
+        "glLightfv(GL_LIGHT0, <b>GL_SPECULAR</b>, Is);\n"
         "<span foreground='#777777'>// {}</span>\n"
-        "glMaterialfv(GL_FRONT, <b>GL_AMBIENT</b>,\n          {});\n"
-        "glMaterialfv(GL_FRONT, <b>GL_DIFFUSE</b>,\n          {});\n"
-        "glMaterialfv(GL_FRONT, <b>GL_SPECULAR</b>,\n          {});\n"
+        "GLfloat Ka[] = {},\n        Kd[] = {},\n        Ks[] = {};\n"
+        "glMaterialfv(GL_FRONT, <b>GL_AMBIENT</b>, Ka);\n"
+        "glMaterialfv(GL_FRONT, <b>GL_DIFFUSE</b>, Kd);\n"
+        "glMaterialfv(GL_FRONT, <b>GL_SPECULAR</b>, Ks);\n"
         "glMaterialf(GL_FRONT, <b>GL_SHININESS</b>, {:.3g});\n"
         "glShadeModel(GL_SMOOTH);\n"
         "glEnable(GL_LIGHTING); glEnable(GL_LIGHT0);</tt>",

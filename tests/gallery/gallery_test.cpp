@@ -476,7 +476,7 @@ bool symbolOrKey(const std::string& w) {
         // the chapter's numbering of a pair of figures: 빛의 진행 I, II
         "I", "II",
         // the program's name and the code the chapter's GL calls are (10-37)
-        "OpenGL", "GL_FRONT"};
+        "OpenGL", "GL_FRONT", "GLfloat"};
     if (symbols.count(w)) return true;
     if (w.rfind("GL_", 0) == 0 || (w.size() > 2 && w.rfind("gl", 0) == 0 && std::isupper(static_cast<unsigned char>(w[2]))))
         return true;  // GL_AMBIENT, glLightfv
