@@ -626,6 +626,17 @@ void glCalls(const json& plot, FigureContext& fc) {
         const Vec3& v = k == 0 ? lc.ia : k == 1 ? lc.id : lc.is;
         return fmt::format("{{{:.3g}, {:.3g}, {:.3g}, 1}}", v[0], v[1], v[2]);
     };
+    // Where the light is, as GL takes it: a point (w = 1), or for a directional light the way
+    // towards it (w = 0).
+    const Scene& scene = fc.scenes.at(plot.value("panel", 0));
+    const auto lights = expandLights(scene.lights);
+    std::string position = "{0, 0, 1, 0}";  // GL's default: towards the viewer
+    if (!lights.empty()) {
+        const PunctualLight& l = lights[0];
+        position = l.type == PunctualLight::Type::Directional
+                       ? fmt::format("{{{:.3g}, {:.3g}, {:.3g}, 0}}", -l.direction.x, -l.direction.y, -l.direction.z)
+                       : fmt::format("{{{:.3g}, {:.3g}, {:.3g}, 1}}", l.position.x, l.position.y, l.position.z);
+    }
     Cell c = fc.cell(plot, "diagram", tr("the GL calls that set them"),
                      tr("the OpenGL calls glLightfv with GL_AMBIENT, GL_DIFFUSE, GL_SPECULAR and glMaterialfv with the same names "
                         "and GL_SHININESS, with the values of the rendered teapot"));
@@ -634,7 +645,8 @@ void glCalls(const json& plot, FigureContext& fc) {
     // C); only the comments are in the image's language.
     const std::string code = fmt::format(
         "<tt><span foreground='#777777'>// {}</span>\n"
-        "GLfloat Ia[] = {},\n        Id[] = {},\n        Is[] = {};\n"
+        "GLfloat P[] = {},\n        Ia[] = {},\n        Id[] = {},\n        Is[] = {};\n"
+        "glLightfv(GL_LIGHT0, <b>GL_POSITION</b>, P);\n"
         "glLightfv(GL_LIGHT0, <b>GL_AMBIENT</b>, Ia);\n"
         "glLightfv(GL_LIGHT0, <b>GL_DIFFUSE</b>, Id);\n"
         "glLightfv(GL_LIGHT0, <b>GL_SPECULAR</b>, Is);\n"
@@ -646,7 +658,7 @@ void glCalls(const json& plot, FigureContext& fc) {
         "glMaterialf(GL_FRONT, <b>GL_SHININESS</b>, {:.3g});\n"
         "glShadeModel(GL_SMOOTH);\n"
         "glEnable(GL_LIGHTING); glEnable(GL_LIGHT0);</tt>",
-        escapeMarkup(tr("light: Ia, Id, Is")), l4(0), l4(1), l4(2), escapeMarkup(tr("material: Ka, Kd, Ks, n")), v4(m.ka), v4(m.kd),
+        escapeMarkup(tr("light: Ia, Id, Is")), position, l4(0), l4(1), l4(2), escapeMarkup(tr("material: Ka, Kd, Ks, n")), v4(m.ka), v4(m.kd),
         v4(m.ks), m.shininess);
     // As large as the cell holds without a call wrapping: the code is what the figure teaches.
     double size = 15;
