@@ -23,6 +23,7 @@
 
 #include <shadelab/backend.h>
 #include <shadelab/i18n.h>
+#include <shadelab/names.h>
 
 #include "gl/context.h"
 #include "gl/program.h"
@@ -606,6 +607,10 @@ static_assert(static_cast<int>(ReflectionModel::Lambert) == 0 && static_cast<int
                   static_cast<int>(ReflectionModel::BlinnPhong) == 2 && static_cast<int>(ReflectionModel::CookTorrance) == 3 &&
                   static_cast<int>(ReflectionModel::OrenNayar) == 4,
               "reflection.glsl's kModel* constants follow ReflectionModel's order");
+static_assert(NameTable<ReflectionModel>::entries.size() == 5,
+              "a new reflection model: its kModel* constant in shaders/reflection.glsl, its branch of lightTermsProducts and, "
+              "if it changes the diffuse term, of diffuseTermOnly (ifs: no warning, and no test checks the second); then the "
+              "order above and this count (docs/architecture.md, \"A reflection model\")");
 static_assert(static_cast<int>(ShadingMode::Flat) == 0 && static_cast<int>(ShadingMode::Gouraud) == 1 &&
                   static_cast<int>(ShadingMode::Phong) == 2,
               "shade.vert's SL_SHADING follows ShadingMode's order");

@@ -7,6 +7,7 @@
 #include <functional>
 
 #include <shadelab/microfacet.h>
+#include <shadelab/names.h>
 #include <shadelab/shade.h>
 
 #include "gl/context.h"
@@ -245,7 +246,7 @@ TEST_F(ShaderFunctions, ShadePointWithEveryModelAndLightType) {
     m.ke = Rgb(0.01f, 0.02f, 0.03f);
     m.roughness = 0.45f;
     std::vector<Vec4x4> v;
-    for (int model = 0; model < 5; ++model)
+    for (int model = 0; model < static_cast<int>(names<ReflectionModel>().size()); ++model)
         for (int i = 0; i < 40; ++i) {
             const Vec3 P(0.1f * (i % 7) - 0.3f, 0.05f * (i % 5), 0.08f * (i % 3));
             v.push_back({{P, 0}, {direction(i, 40, 0.1f), 0}, {direction(39 - i, 40, 0.1f), 0},
