@@ -656,10 +656,13 @@ void glCalls(const json& plot, FigureContext& fc) {
         "glMaterialfv(GL_FRONT, <b>GL_DIFFUSE</b>, Kd);\n"
         "glMaterialfv(GL_FRONT, <b>GL_SPECULAR</b>, Ks);\n"
         "glMaterialf(GL_FRONT, <b>GL_SHININESS</b>, {:.3g});\n"
+        "{}"
         "glShadeModel(GL_SMOOTH);\n"
         "glEnable(GL_LIGHTING); glEnable(GL_LIGHT0);</tt>",
         escapeMarkup(tr("light: Ia, Id, Is")), position, l4(0), l4(1), l4(2), escapeMarkup(tr("material: Ka, Kd, Ks, n")), v4(m.ka), v4(m.kd),
-        v4(m.ks), m.shininess);
+        v4(m.ks), m.shininess,
+        // V from each point, as the scene's viewer is local (GL's default is an infinite viewer).
+        scene.render.viewer == Viewer::Local ? "glLightModeli(<b>GL_LIGHT_MODEL_LOCAL_VIEWER</b>, GL_TRUE);\n" : "");
     // As large as the cell holds without a call wrapping: the code is what the figure teaches.
     double size = 15;
     auto fits = [&](double sz) {
