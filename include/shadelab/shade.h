@@ -110,25 +110,7 @@ inline LightTerms lightTerms(const SurfacePoint& s, const lanes::LightConstants&
         case ReflectionModel::CookTorrance: lanes::lightTermsOf<ReflectionModel::CookTorrance, true>(g, s.P, s.N, s.V, lc, mc, kdid); break;
         case ReflectionModel::OrenNayar: lanes::lightTermsOf<ReflectionModel::OrenNayar, true>(g, s.P, s.N, s.V, lc, mc, kdid); break;
     }
-    LightTerms t;
-    t.index = index;
-    t.inc = {g.L, g.distance, g.fAtt, g.fSpot};
-    t.R = g.R;
-    t.H = g.H;
-    t.NoL = g.NoL;
-    t.RoV = g.RoV;
-    t.NoH = g.NoH;
-    t.NoV = g.NoV;
-    t.VoH = g.VoH;
-    t.specFactor = g.specFactor;
-    t.D = g.D;
-    t.G = g.G;
-    t.F = g.F;
-    t.orenNayar = g.orenNayar;
-    t.ambient = g.ambient;
-    t.diffuse = g.diffuse;
-    t.specular = g.specular;
-    return t;
+    return lanes::recordedTerms<LightTerms>(g, index, [](const auto& x) { return x; });
 }
 
 /// Per-light terms: ambient, diffuse, specular of eq. 10.7 for one light.

@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <optional>
 
 #include <fmt/format.h>
 
@@ -571,17 +572,18 @@ void falloff(const json& plot, FigureContext& fc) {
     fc.cells.push_back(std::move(c));
 }
 
-// The first object's material and the first light's colours of a panel's scene.
-std::pair<Material, LightColor> materialAndLight(const json& plot, const FigureContext& fc) {
+// The first object's material and the first light (none where there is none) of a panel's scene.
+std::pair<Material, std::optional<PunctualLight>> materialAndLight(const json& plot, const FigureContext& fc) {
     const Scene& s = fc.scenes.at(plot.value("panel", 0));
     const auto lights = expandLights(s.lights);
-    return {s.objects.at(0).material, lights.empty() ? LightColor{} : lights[0].color};
+    return {s.objects.at(0).material, lights.empty() ? std::nullopt : std::optional<PunctualLight>(lights[0])};
 }
 
 // Fig 10-38: the material and light matrices of the chapter, with the panel's numbers.
 void matrices(const json& plot, FigureContext& fc) {
     const double W = fc.drawW(), H = fc.drawH();
-    const auto [m, lc] = materialAndLight(plot, fc);
+    const auto [m, light] = materialAndLight(plot, fc);
+    const LightColor lc = light ? light->color : LightColor{};
     Cell c = fc.cell(plot, "diagram", tr("material [Ka; Kd; Ks] and light [Ia Id Is]"),
                      tr("the 3 × 3 material matrix, rows Ka, Kd, Ks and columns R, G, B, and the 3 × 3 light matrix, rows R, G, B "
                         "and columns Ia, Id, Is, with the numbers the teapot is lit with"));
@@ -620,7 +622,8 @@ void matrices(const json& plot, FigureContext& fc) {
 // Fig 10-37: the GL calls that give the light and the material those numbers.
 void glCalls(const json& plot, FigureContext& fc) {
     const double W = fc.drawW();
-    const auto [m, lc] = materialAndLight(plot, fc);
+    const auto [m, light] = materialAndLight(plot, fc);
+    const LightColor lc = light ? light->color : LightColor{};
     auto v4 = [](Rgb v) { return fmt::format("{{{:.3g}, {:.3g}, {:.3g}, 1}}", v.r, v.g, v.b); };
     auto l4 = [&](int k) {
         const Vec3& v = k == 0 ? lc.ia : k == 1 ? lc.id : lc.is;
@@ -628,11 +631,9 @@ void glCalls(const json& plot, FigureContext& fc) {
     };
     // Where the light is, as GL takes it: a point (w = 1), or for a directional light the way
     // towards it (w = 0).
-    const Scene& scene = fc.scenes.at(plot.value("panel", 0));
-    const auto lights = expandLights(scene.lights);
     std::string position = "{0, 0, 1, 0}";  // GL's default: towards the viewer
-    if (!lights.empty()) {
-        const PunctualLight& l = lights[0];
+    if (light) {
+        const PunctualLight& l = *light;
         position = l.type == PunctualLight::Type::Directional
                        ? fmt::format("{{{:.3g}, {:.3g}, {:.3g}, 0}}", -l.direction.x, -l.direction.y, -l.direction.z)
                        : fmt::format("{{{:.3g}, {:.3g}, {:.3g}, 1}}", l.position.x, l.position.y, l.position.z);
@@ -662,7 +663,7 @@ void glCalls(const json& plot, FigureContext& fc) {
         escapeMarkup(tr("light: Ia, Id, Is")), position, l4(0), l4(1), l4(2), escapeMarkup(tr("material: Ka, Kd, Ks, n")), v4(m.ka), v4(m.kd),
         v4(m.ks), m.shininess,
         // V from each point, as the scene's viewer is local (GL's default is an infinite viewer).
-        scene.render.viewer == Viewer::Local ? "glLightModeli(<b>GL_LIGHT_MODEL_LOCAL_VIEWER</b>, GL_TRUE);\n" : "");
+        fc.scenes.at(plot.value("panel", 0)).render.viewer == Viewer::Local ? "glLightModeli(<b>GL_LIGHT_MODEL_LOCAL_VIEWER</b>, GL_TRUE);\n" : "");
     // As large as the cell holds without a call wrapping: the code is what the figure teaches.
     double size = 15;
     auto fits = [&](double sz) {

@@ -175,12 +175,7 @@ void beginFrame(const Scene& scene, const RenderOptions& options, const KernelTa
         o.shading = obj.shading.value_or(scene.render.shading);
         o.reflection = {obj.reflection.value_or(scene.render.reflection), obj.microfacet.value_or(scene.render.microfacet)};
         o.material = obj.material;
-        o.alpha = alphaFromRoughness(o.material.roughness);
-        if (o.material.roughness > 0.0f) {  // as orenNayarFactor computes them
-            const float s2 = o.material.roughness * o.material.roughness;
-            o.onA = 1.0f - s2 / (2.0f * (s2 + 0.33f));
-            o.onB = 0.45f * s2 / (s2 + 0.09f);
-        }
+        o.modelConstants = lanes::modelConstants(o.material, o.reflection.microfacet);
         o.globalTerm = o.material.ke + o.material.ka * f.ambient;
         o.firstVertex = vBase;
         o.vertexCount = static_cast<std::uint32_t>(obj.mesh.positions.size());

@@ -34,8 +34,7 @@ struct ObjectFrame {
     ShadingMode shading = ShadingMode::Phong;
     Reflection reflection;
     Material material;
-    float alpha = 0.0f;            ///< microfacet α = max(roughness², kMinAlpha)
-    float onA = 1.0f, onB = 0.0f;  ///< Oren–Nayar A, B for σ = roughness
+    lanes::ModelConstants modelConstants;  ///< what the reflection models read of the material (n, α, Oren–Nayar's A, B, F0)
     Rgb globalTerm{0.0f};          ///< Ke + Ka·A
     std::uint32_t firstVertex = 0, vertexCount = 0;
     std::uint32_t firstFace = 0, faceCount = 0;

@@ -258,3 +258,32 @@ SHADELAB_LANES_INLINE void lightTermsOf(LightTermsOf<T, V>& t, const V& P, const
         t.specular = V{ks * lane<T>(l.ksis.r), ks * lane<T>(l.ksis.g), ks * lane<T>(l.ksis.b)};
     }
 }
+
+// One light's terms as the probe records them, `pick` taking one value of a lane (lane 0 of a
+// pack; the value itself for float): Out is shade.h's LightTerms (a template parameter, as this
+// file is read before shade.h defines it).
+template <class Out, class T, class V, class Pick>
+SHADELAB_LANES_INLINE Out recordedTerms(const LightTermsOf<T, V>& g, int index, const Pick& pick) {
+    Out t;
+    t.index = index;
+    t.inc.L = pick(g.L);
+    t.inc.distance = pick(g.distance);
+    t.inc.fAtt = pick(g.fAtt);
+    t.inc.fSpot = pick(g.fSpot);
+    t.R = pick(g.R);
+    t.H = pick(g.H);
+    t.NoL = pick(g.NoL);
+    t.RoV = pick(g.RoV);
+    t.NoH = pick(g.NoH);
+    t.NoV = pick(g.NoV);
+    t.VoH = pick(g.VoH);
+    t.specFactor = pick(g.specFactor);
+    t.D = pick(g.D);
+    t.G = pick(g.G);
+    t.F = pick(g.F);
+    t.orenNayar = pick(g.orenNayar);
+    t.ambient = pick(g.ambient);
+    t.diffuse = pick(g.diffuse);
+    t.specular = pick(g.specular);
+    return t;
+}

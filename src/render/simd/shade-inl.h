@@ -124,19 +124,19 @@ HWY_INLINE Mk<K> Or(const Mk<K>& a, const Mk<K>& b) {
     return r;
 }
 template <int K>
-HWY_INLINE Pk<K> IfThenElse(const Mk<K>& m, const Pk<K>& a, const Pk<K>& b) {
+HWY_INLINE Pk<K> Select(const Mk<K>& m, const Pk<K>& a, const Pk<K>& b) {
     Pk<K> r;
     for (int k = 0; k < K; ++k) r.v[k] = hn::IfThenElse(m.m[k], a.v[k], b.v[k]);
     return r;
 }
 template <int K>
-HWY_INLINE Pk<K> IfThenElseZero(const Mk<K>& m, const Pk<K>& a) {
+HWY_INLINE Pk<K> SelectZero(const Mk<K>& m, const Pk<K>& a) {
     Pk<K> r;
     for (int k = 0; k < K; ++k) r.v[k] = hn::IfThenElseZero(m.m[k], a.v[k]);
     return r;
 }
 template <int K>
-HWY_INLINE Pk<K> IfThenZeroElse(const Mk<K>& m, const Pk<K>& a) {
+HWY_INLINE Pk<K> ZeroIf(const Mk<K>& m, const Pk<K>& a) {
     Pk<K> r;
     for (int k = 0; k < K; ++k) r.v[k] = hn::IfThenZeroElse(m.m[k], a.v[k]);
     return r;
@@ -180,11 +180,11 @@ HWY_INLINE V3<K> Neg(const V3<K>& a) {
 }
 template <int K>
 HWY_INLINE V3<K> Select(const Mk<K>& m, const V3<K>& a, const V3<K>& b) {
-    return {IfThenElse(m, a.x, b.x), IfThenElse(m, a.y, b.y), IfThenElse(m, a.z, b.z)};
+    return {Select(m, a.x, b.x), Select(m, a.y, b.y), Select(m, a.z, b.z)};
 }
 template <int K>
-HWY_INLINE V3<K> SelectOrZero(const Mk<K>& m, const V3<K>& a) {
-    return {IfThenElseZero(m, a.x), IfThenElseZero(m, a.y), IfThenElseZero(m, a.z)};
+HWY_INLINE V3<K> SelectZero(const Mk<K>& m, const V3<K>& a) {
+    return {SelectZero(m, a.x), SelectZero(m, a.y), SelectZero(m, a.z)};
 }
 template <int K>
 HWY_INLINE Vec3 Lane0(const V3<K>& v) {
@@ -194,7 +194,7 @@ HWY_INLINE Vec3 Lane0(const V3<K>& v) {
 template <int K>
 HWY_INLINE Pk<K> Saturate(const Pk<K>& x) {
     const Pk<K> zero = C<K>(0.0f), one = C<K>(1.0f);
-    return IfThenElse(x < zero, zero, IfThenElse(x > one, one, x));
+    return Select(x < zero, zero, Select(x > one, one, x));
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -230,26 +230,9 @@ template <int K>
 HWY_INLINE V3<K> laneOf(const V3<K>*, const Vec3& v) {
     return Splat<K>(v);
 }
-template <int K>
-HWY_INLINE Pk<K> Select(const Mk<K>& m, const Pk<K>& a, const Pk<K>& b) {
-    return IfThenElse(m, a, b);
-}
-template <int K>
-HWY_INLINE Pk<K> SelectZero(const Mk<K>& m, const Pk<K>& a) {
-    return IfThenElseZero(m, a);
-}
-template <int K>
-HWY_INLINE V3<K> SelectZero(const Mk<K>& m, const V3<K>& a) {
-    return SelectOrZero(m, a);
-}
-template <int K>
-HWY_INLINE Pk<K> ZeroIf(const Mk<K>& m, const Pk<K>& a) {
-    return IfThenZeroElse(m, a);
-}
 
 using lanes::kMinCos;
 using lanes::LightConstants;
-using lanes::ModelConstants;
 
 #include <shadelab/detail/local_model-inl.h>  // NOLINT(bugprone-suspicious-include): once per target
 
@@ -279,27 +262,7 @@ struct Lane0Sink {
     }
     template <int K>
     void light(int index, const LaneTerms<K>& t) {
-        LightTerms r;
-        r.index = index;
-        r.inc.L = Lane0(t.L);
-        r.inc.distance = Lane0(t.distance);
-        r.inc.fAtt = Lane0(t.fAtt);
-        r.inc.fSpot = Lane0(t.fSpot);
-        r.R = Lane0(t.R);
-        r.H = Lane0(t.H);
-        r.NoL = Lane0(t.NoL);
-        r.RoV = Lane0(t.RoV);
-        r.NoH = Lane0(t.NoH);
-        r.NoV = Lane0(t.NoV);
-        r.VoH = Lane0(t.VoH);
-        r.specFactor = Lane0(t.specFactor);
-        r.D = Lane0(t.D);
-        r.G = Lane0(t.G);
-        r.F = Lane0(t.F);
-        r.orenNayar = Lane0(t.orenNayar);
-        r.ambient = Lane0(t.ambient);
-        r.diffuse = Lane0(t.diffuse);
-        r.specular = Lane0(t.specular);
+        LightTerms r = recordedTerms<LightTerms>(t, index, [](const auto& x) { return Lane0(x); });
         r.shadowed = Lane0(t.shadowed) > 0.5f;
         terms->push_back(r);
     }
@@ -354,7 +317,6 @@ V3<K> ShadeModel(const FrameData& f, const ObjectFrame& o, const V3<K>& P, const
     }
     if constexpr (Sink::kRecords) sink.view(V);
     V3<K> I = kTextured && terms == Terms::Diffuse ? Splat<K>(Vec3(0.0f)) : Splat<K>(o.globalTerm);
-    const ModelConstants mc{o.material.shininess, o.material.roughness, o.onA, o.onB, o.alpha, o.material.ks, o.reflection.microfacet};
     const std::size_t nl = f.lights.size();
     for (std::size_t li = 0; li < nl; ++li) {
         const LightConstants& lp = f.lightParams[o.firstLight + li];
@@ -367,7 +329,7 @@ V3<K> ShadeModel(const FrameData& f, const ObjectFrame& o, const V3<K>& P, const
                              (C<K>(o.material.kd.z) * texel->z) * C<K>(lp.id.b)};
             return Splat<K>(lp.kdid);
         };
-        lightTermsOf<kModel, Sink::kRecords>(t, P, N, V, lp, mc, kdid);
+        lightTermsOf<kModel, Sink::kRecords>(t, P, N, V, lp, o.modelConstants, kdid);
         const Mk<K> lit = t.NoL > zero;
         if constexpr (Sink::kRecords) t.shadowed = zero;
         bool anyLit = false;  // asked only with shadows on: the unshadowed path pays nothing
@@ -375,10 +337,10 @@ V3<K> ShadeModel(const FrameData& f, const ObjectFrame& o, const V3<K>& P, const
             for (int kk = 0; kk < K; ++kk) anyLit = anyLit || !hn::AllFalse(DF(), lit.m[kk]);
         if (anyLit) {  // blocked: no diffuse or specular term (shadePoint's zeros, lane-wise)
             const Mk<K> blocked = Blocked<K>(f, o, li, P, lit, faces);
-            t.diffuse = {IfThenZeroElse(blocked, t.diffuse.x), IfThenZeroElse(blocked, t.diffuse.y), IfThenZeroElse(blocked, t.diffuse.z)};
-            t.specular = {IfThenZeroElse(blocked, t.specular.x), IfThenZeroElse(blocked, t.specular.y),
-                          IfThenZeroElse(blocked, t.specular.z)};
-            if constexpr (Sink::kRecords) t.shadowed = IfThenElseZero(blocked, one);
+            t.diffuse = {ZeroIf(blocked, t.diffuse.x), ZeroIf(blocked, t.diffuse.y), ZeroIf(blocked, t.diffuse.z)};
+            t.specular = {ZeroIf(blocked, t.specular.x), ZeroIf(blocked, t.specular.y),
+                          ZeroIf(blocked, t.specular.z)};
+            if constexpr (Sink::kRecords) t.shadowed = SelectZero(blocked, one);
         }
         if (!kTextured || terms == Terms::All) I = Add(I, Add(Add(t.ambient, t.diffuse), t.specular));
         else if (terms == Terms::NoDiffuse) I = Add(I, Add(t.ambient, t.specular));
