@@ -286,15 +286,16 @@ if(SHADELAB_BUILD_CLI)
 endif()
 
 # The interactive viewer: build/shadelab-view (GLFW 3 + Dear ImGui over the renderers), or in the
-# browser build the page (cmake/WebPage.cmake).
+# browser build the page (cmake/WebPage.cmake). Its parts (docs/viewer.md), for both:
+set(SHADELAB_VIEW_SOURCES apps/view/app.cpp apps/view/panels.cpp apps/view/script.cpp apps/view/panes.cpp apps/view/input.cpp
+                          apps/view/fonts.cpp apps/view/presets.cpp apps/view/text.cpp)
 if(EMSCRIPTEN)
     include(cmake/WebPage.cmake)
 elseif(SHADELAB_BUILD_VIEWER AND SHADELAB_WITH_GL)
     find_package(glfw3 3.3 QUIET)
     pkg_check_modules(IMGUI IMPORTED_TARGET imgui)
     if(glfw3_FOUND AND IMGUI_FOUND)
-        add_executable(shadelab-view apps/view/main.cpp apps/view/app.cpp apps/view/panels.cpp apps/view/script.cpp apps/view/text.cpp
-                                     apps/common/cli_words.cpp)
+        add_executable(shadelab-view apps/view/main.cpp ${SHADELAB_VIEW_SOURCES} apps/common/cli_words.cpp)
         target_link_libraries(shadelab-view PRIVATE shadelab::io shadelab::backends $<TARGET_NAME_IF_EXISTS:shadelab::gallery>
                                                     PkgConfig::IMGUI glfw PkgConfig::EPOXY CLI11::CLI11 fmt::fmt ${CMAKE_DL_LIBS}
                                                     shadelab::warnings)

@@ -13,7 +13,7 @@ set(stage ${CMAKE_BINARY_DIR}/stage)
 set(latin_font /usr/share/fonts/truetype/dejavu/DejaVuSans.ttf)
 set(cjk_font /usr/share/fonts/opentype/noto/NotoSansCJK-Regular.ttc)
 
-# The fonts: the glyphs the native viewer asks of DejaVu Sans (apps/view/app.cpp's buildFonts:
+# The fonts: the glyphs the native viewer asks of DejaVu Sans (apps/view/fonts.cpp's FontAtlas::build:
 # Latin-1, Greek, punctuation, super- and subscripts, arrows, maths, shapes), and of Noto Sans
 # CJK KR every character of the catalogue (po/ko.po: all the Korean the viewer can say, which is
 # what its atlas asks for) and of the gallery's manifest (the figures' Korean titles, captions,
@@ -84,8 +84,7 @@ if(drawn)
 endif()
 
 set(imgui ${SHADELAB_IMGUI_SOURCE})
-add_executable(shadelab_page apps/view/main_web.cpp apps/view/app.cpp apps/view/panels.cpp apps/view/script.cpp
-               apps/view/text.cpp src/gallery/manifest.cpp
+add_executable(shadelab_page apps/view/main_web.cpp ${SHADELAB_VIEW_SOURCES} src/gallery/manifest.cpp
                ${imgui}/imgui.cpp ${imgui}/imgui_draw.cpp ${imgui}/imgui_widgets.cpp ${imgui}/imgui_tables.cpp
                ${imgui}/backends/imgui_impl_glfw.cpp ${imgui}/backends/imgui_impl_opengl3.cpp)
 target_include_directories(shadelab_page PRIVATE ${PROJECT_SOURCE_DIR}/apps/view ${PROJECT_SOURCE_DIR}/apps/common)

@@ -114,7 +114,7 @@ int main() {
     // ?lang=, else the browser's language (emscripten's LANG is navigator.language's).
     if (const std::string l = query("lang"); l == "ko" || l == "en") o.language = l;
     i18n::setLanguage(o.language.empty() ? i18n::languageFromEnvironment() : *i18n::parseLanguage(o.language));  // (App::start sets it the same)
-    if (const shadelab::BackendSpec* b = shadelab::findBackend(query("backend")); b && b->live && b->inBrowser) o.backend = b->name;
+    if (const shadelab::BackendSpec* b = shadelab::findBackend(query("backend")); b && b->live && !b->fixedFunction) o.backend = b->name;
     o.figure = query("figure");
     if (const std::string s = query("scene"); !s.empty() && s.find('/') == std::string::npos) o.scene = o.scenesDir + "/" + s;
     if (const std::string size = query("size"); !size.empty() && !shadelab::view::parseSize(size, o.width, o.height))

@@ -107,15 +107,15 @@ void App::panelFigure() {
     // A drawing is shown over the scene's figure: it is the one looked at.
     const std::optional<std::size_t> open = drawing_ ? std::optional<std::size_t>(drawing_->figure) : figure_;
     if (!open) return;
-    const Figure& f = figures_[*open];
-    const std::string head = fmt::format("{} — {}###figure", trf("Figure {}", f.number), f.shownTitle());
+    const Figure& f = presets_.figure(*open);
+    const std::string head = fmt::format("{} — {}###figure", trf("Figure {}", f.number()), f.title());
     if (!ImGui::CollapsingHeader(head.c_str(), ImGuiTreeNodeFlags_DefaultOpen)) return;
     if (const std::string caption = f.captionBeyondTitle(); !caption.empty()) ImGui::TextWrapped("%s", caption.c_str());
-    if (!f.shownExplain().empty()) {
+    if (!f.explain().empty()) {
         ImGui::PushStyleColor(ImGuiCol_Text, ImVec4(0.62f, 0.82f, 1.0f, 1.0f));
         ImGui::TextUnformatted(tr("What to look for"));
         ImGui::PopStyleColor();
-        ImGui::TextWrapped("%s", f.shownExplain().c_str());
+        ImGui::TextWrapped("%s", f.explain().c_str());
     }
     ImGui::Spacing();
 }
@@ -132,7 +132,7 @@ void App::panelFile() {
     for (const std::string& name : backendNames(true)) {
         const BackendSpec& spec = *findBackend(name);
 #ifdef SHADELAB_GLES
-        if (!spec.inBrowser) continue;
+        if (spec.fixedFunction) continue;
 #endif
         backends.push_back(name);
         items.push_back(fmt::format("{} ({})", name, tr(spec.label)));
@@ -164,17 +164,17 @@ void App::panelFile() {
     }
     tooltip("The same scene in two or three settings side by side; drag the divider");
     // Figures, each number by its own title
-    if (!figures_.empty() && ImGui::BeginCombo(L("Open figure").c_str(), "")) {
-        for (std::size_t i = 0; i < figures_.size(); ++i) {
-            const Figure& f = figures_[i];
-            const std::string item = fmt::format("{} — {}{}###fig{}", f.number, f.shownTitle(), f.scene.empty() ? fmt::format(" ({})", tr("a drawing")) : "", i);
+    if (!presets_.figures().empty() && ImGui::BeginCombo(L("Open figure").c_str(), "")) {
+        for (std::size_t i = 0; i < presets_.figures().size(); ++i) {
+            const Figure& f = presets_.figure(i);
+            const std::string item = fmt::format("{} — {}{}###fig{}", f.number(), f.title(), f.scene().empty() ? fmt::format(" ({})", tr("a drawing")) : "", i);
             if (ImGui::Selectable(item.c_str())) openFigure(i);
         }
         ImGui::EndCombo();
     }
     tooltip("The chapter's figures from the gallery, their panels side by side (a drawing is shown as the gallery draws it)");
-    if (!demoScenes_.empty() && ImGui::BeginCombo(L("Open demo scene").c_str(), "")) {
-        for (const std::string& s : demoScenes_)
+    if (!presets_.scenes().empty() && ImGui::BeginCombo(L("Open demo scene").c_str(), "")) {
+        for (const std::string& s : presets_.scenes())
             if (ImGui::Selectable(fs::path(s).filename().string().c_str())) openScene(s);
         ImGui::EndCombo();
     }
@@ -714,14 +714,14 @@ void App::panelDrawing() {
         glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
         glTexImage2D(GL_TEXTURE_2D, 0, GL_RGB8, d.image.width, d.image.height, 0, GL_RGB, GL_UNSIGNED_BYTE, d.image.rgb.data());
     }
-    const Figure& f = figures_[d.figure];
+    const Figure& f = presets_.figure(d.figure);
     int fw = 0, fh = 0;
     glfwGetFramebufferSize(window_, &fw, &fh);
     const float aw = static_cast<float>(fw) - panelWidth_, ah = static_cast<float>(fh);
     ImGui::SetNextWindowPos(ImVec2(panelWidth_ + 10.0f, 10.0f), ImGuiCond_Always);
     ImGui::SetNextWindowSize(ImVec2(aw - 20.0f, ah - 20.0f), ImGuiCond_Always);
     bool open = true;
-    const std::string title = fmt::format("{} — {}###drawing", trf("Figure {}", f.number), f.shownTitle());
+    const std::string title = fmt::format("{} — {}###drawing", trf("Figure {}", f.number()), f.title());
     if (ImGui::Begin(title.c_str(), &open, ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoCollapse)) {
         if (const std::string caption = f.captionBeyondTitle(); !caption.empty()) ImGui::TextWrapped("%s", caption.c_str());
         const ImVec2 room = ImGui::GetContentRegionAvail();
@@ -743,7 +743,7 @@ void App::overlays() {
     const float dist = glm::length(cam.target - cam.eye);
     // Dividers and pane labels
     for (std::size_t i = 0; i < panes_.size(); ++i) {
-        const float x0 = vx + (i == 0 ? 0.0f : dividers_[i - 1] * vw);
+        const float x0 = vx + (i == 0 ? 0.0f : panes_.dividers()[i - 1] * vw);
         if (i > 0) dl->AddLine(ImVec2(x0, vy), ImVec2(x0, vy + vh), IM_COL32(255, 255, 255, 200), 2.0f);
         const Pane& p = panes_[i];
         // A split's word as the menus name it, or a figure's panel label in the UI's language.
@@ -765,8 +765,8 @@ void App::overlays() {
     // The figure open: its number and title along the bottom of the view, and under them its
     // caption where that says more than the title.
     if (figure_) {
-        const Figure& f = figures_[*figure_];
-        std::string caption = fmt::format("{} — {}", trf("Figure {}", f.number), f.shownTitle());
+        const Figure& f = presets_.figure(*figure_);
+        std::string caption = fmt::format("{} — {}", trf("Figure {}", f.number()), f.title());
         if (const std::string more = f.captionBeyondTitle(); !more.empty()) caption += "\n" + more;
         const float wrap = vw - 20.0f;
         const ImVec2 size = ImGui::CalcTextSize(caption.c_str(), nullptr, false, wrap);

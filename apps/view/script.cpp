@@ -84,7 +84,7 @@ bool App::scriptStep() {
                 bad(e.what());
             }
         } else if (cmd == "figure") {
-            const std::optional<std::size_t> it = findFigure(rest);
+            const std::optional<std::size_t> it = presets_.find(rest);
             if (!it) bad(trf("no gallery figure is numbered {}", rest));
             openFigure(*it);
         } else if (cmd == "open") {  // as the UI opens: a scene that does not read leaves a message and the current scene
@@ -95,9 +95,9 @@ bool App::scriptStep() {
         } else if (cmd == "figures") {  // the figure presets as the Open figure menu and the overlay name them, to a file
             if (rest.empty()) bad(tr("expected a path"));
             std::ofstream f(rest);
-            for (const Figure& fig : figures_) {
-                f << fig.number << '\t' << fig.shownTitle() << '\t' << fig.captionBeyondTitle() << '\t';
-                for (std::size_t i = 0; i < fig.panels.size(); ++i) f << (i ? " | " : "") << fig.panels[i].shownLabel();
+            for (const Figure& fig : presets_.figures()) {
+                f << fig.number() << '\t' << fig.title() << '\t' << fig.captionBeyondTitle() << '\t';
+                for (std::size_t i = 0; i < fig.n.panels.size(); ++i) f << (i ? " | " : "") << Figure::label(*fig.n.panels[i]);
                 f << '\n';
             }
             if (!f) bad(trf("cannot write the file {}", rest));

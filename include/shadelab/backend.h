@@ -67,7 +67,9 @@ struct BackendSpec {
     bool live;           ///< the viewer draws it interactively (pathtrace is the CLI's alone)
     int viewerKey;       ///< the viewer's shortcut digit (0: none), and its place in the viewer's menu
     bool needsGl;        ///< needs a GL context (and a build with libepoxy)
-    bool inBrowser;      ///< WebGL can run it (fixed-function GL it cannot)
+    /// Needs desktop GL's fixed-function pipeline: a compatibility-profile context, which WebGL and
+    /// a core-profile window do not offer (the viewer and the page ask this before drawing it).
+    bool fixedFunction;
     bool normals;        ///< draws --output normals (the normals view is the CPU renderer's)
     /// Throws InputError naming the first thing of `scene` it cannot draw; null: every scene.
     void (*check)(const Scene& scene);

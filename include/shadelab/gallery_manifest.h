@@ -2,6 +2,7 @@
 // plots. manifest.cpp reads it with located errors; the gallery and the viewer's presets use it.
 #pragma once
 
+#include <algorithm>
 #include <string>
 #include <vector>
 
@@ -60,7 +61,43 @@ inline bool isChapterNumber(const std::string& n) { return n.find_first_not_of("
 /// The title of the image of one of figure f's numbers in a language: of a number of a group,
 /// its own (titles_en, titles_ko), else the figure's (title, title_ko); English where the
 /// manifest has no Korean. (The gallery heads its images with it, the viewer names its presets.)
-std::string numberTitle(const FigureSpec& f, const std::string& number, Language language);
+inline std::string numberTitle(const FigureSpec& f, const std::string& number, Language language) {
+    const auto it = std::find(f.numbers.begin(), f.numbers.end(), number);
+    const std::size_t i = static_cast<std::size_t>(it - f.numbers.begin());
+    const bool grouped = f.numbers.size() > 1 && it != f.numbers.end();
+    if (language == Language::Korean) {
+        if (grouped && i < f.titlesKo.size() && !f.titlesKo[i].empty()) return f.titlesKo[i];
+        if (!f.titleKo.empty()) return f.titleKo;
+    }
+    return grouped && i < f.titlesEn.size() && !f.titlesEn[i].empty() ? f.titlesEn[i] : f.title;
+}
+
+/// One number of a figure as it stands alone (its own image, fig10-07.png; the viewer's preset
+/// of that number). A number of a group has its own title (titles_en, titles_ko), its own
+/// caption (its panels' captions, each once), and its own panels: those tagged with it and the untagged,
+/// which belong to every number; a number none is tagged with has all of them.
+struct FigureNumber {
+    std::string number;                    ///< "10-7"
+    const FigureSpec* figure = nullptr;    ///< the figure it is one of (its numbers, explanation and scene)
+    std::vector<const PanelSpec*> panels;  ///< this number's, in the manifest's order
+    /// Its title (numberTitle) and its caption in a language, English where there is none in it.
+    std::string title(Language language) const { return numberTitle(*figure, number, language); }
+    std::string caption(Language language) const {
+        const bool korean = language == Language::Korean;
+        std::string own;
+        if (figure->numbers.size() > 1)
+            for (const PanelSpec* p : panels)
+                if (p->figure == number) {
+                    const std::string& c = korean && !p->captionKo.empty() ? p->captionKo : p->captionEn;
+                    if (!c.empty() && own.find(c) == std::string::npos) own += (own.empty() ? "" : " ") + c;  // each once
+                }
+        if (!own.empty()) return own;
+        return korean && !figure->captionKo.empty() ? figure->captionKo : figure->captionEn;
+    }
+};
+
+/// Every number of the manifest, in its order; each points into `m`, which must outlive them.
+std::vector<FigureNumber> figureNumbers(const Manifest& m);
 
 /// Reads figures.json; every error names file:line:column and the key path (InputError).
 Manifest readManifest(const std::string& path);

@@ -391,15 +391,17 @@ Manifest readManifest(const std::string& path) {
     return m;
 }
 
-std::string numberTitle(const FigureSpec& f, const std::string& number, Language language) {
-    const auto it = std::find(f.numbers.begin(), f.numbers.end(), number);
-    const std::size_t i = static_cast<std::size_t>(it - f.numbers.begin());
-    const bool grouped = f.numbers.size() > 1 && it != f.numbers.end();
-    if (language == Language::Korean) {
-        if (grouped && i < f.titlesKo.size() && !f.titlesKo[i].empty()) return f.titlesKo[i];
-        if (!f.titleKo.empty()) return f.titleKo;
-    }
-    return grouped && i < f.titlesEn.size() && !f.titlesEn[i].empty() ? f.titlesEn[i] : f.title;
+std::vector<FigureNumber> figureNumbers(const Manifest& m) {
+    std::vector<FigureNumber> out;
+    for (const FigureSpec& f : m.figures)
+        for (const std::string& n : f.numbers) {
+            FigureNumber fn{n, &f, {}};
+            const bool tagged = std::any_of(f.panels.begin(), f.panels.end(), [&](const PanelSpec& p) { return p.figure == n; });
+            for (const PanelSpec& p : f.panels)
+                if (!tagged || p.figure == n || p.figure.empty()) fn.panels.push_back(&p);
+            out.push_back(std::move(fn));
+        }
+    return out;
 }
 
 }  // namespace shadelab::gallery

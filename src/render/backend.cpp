@@ -94,10 +94,10 @@ GlInfo probeGl() { return {false, "", "", "", "this build has no OpenGL backends
 
 std::span<const BackendSpec> backendTable() {
     static const BackendSpec table[] = {
-        {"cpu", N_("the reference"), true, 2, false, true, true, nullptr},
-        {"gl", N_("GLSL"), true, 1, true, true, false, nullptr},
-        {"gl-fixed", N_("fixed-function"), true, 3, true, false, false, checkFixedFunction},
-        {"pathtrace", N_("path traced"), false, 0, false, true, false, nullptr},
+        {"cpu", N_("the reference"), true, 2, false, false, true, nullptr},
+        {"gl", N_("GLSL"), true, 1, true, false, false, nullptr},
+        {"gl-fixed", N_("fixed-function"), true, 3, true, true, false, checkFixedFunction},
+        {"pathtrace", N_("path traced"), false, 0, false, false, false, nullptr},
     };
     return table;
 }

@@ -9,6 +9,7 @@
 #include <csignal>
 #include <cstdio>
 #include <cstdlib>
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -344,7 +345,13 @@ TEST(ViewTexts, EveryLiteralHasAKoreanEntry) {
         return std::string((std::istreambuf_iterator<char>(in)), {});
     };
     std::string code;
-    for (const char* f : {"app.cpp", "panels.cpp", "script.cpp", "main.cpp", "main_web.cpp", "text.cpp"}) code += read(std::string("apps/view/") + f);
+    // Every source file of the viewer, whatever its parts are called.
+    std::vector<std::string> files;
+    for (const auto& e : std::filesystem::directory_iterator(std::string(SHADELAB_SOURCE_DIR) + "/apps/view"))
+        if (e.path().extension() == ".cpp") files.push_back("apps/view/" + e.path().filename().string());
+    std::sort(files.begin(), files.end());
+    EXPECT_GE(files.size(), 8u);
+    for (const std::string& f : files) code += read(f);
     ASSERT_FALSE(code.empty());
     // po/ko.po's entries: msgid (with its context) → msgstr, the strings' continuation lines joined.
     std::map<std::string, std::string> ko;

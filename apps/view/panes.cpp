@@ -1,0 +1,187 @@
+#include "panes.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+
+#include <shadelab/error.h>
+#include <shadelab/i18n_format.h>
+
+namespace shadelab::view {
+
+using Clock = std::chrono::steady_clock;
+
+Panes::Surface::~Surface() {
+    if (fbo) glDeleteFramebuffers(1, &fbo);
+    if (texture) glDeleteTextures(1, &texture);
+}
+
+Panes::~Panes() = default;
+
+void Panes::set(std::vector<Pane> panes) {
+    if (panes.empty()) panes.resize(1);
+    panes_ = std::move(panes);
+    dividers_.clear();
+    for (std::size_t i = 1; i < panes_.size(); ++i) dividers_.push_back(static_cast<float>(i) / static_cast<float>(panes_.size()));
+}
+
+void Panes::columns(std::size_t i, int W, int& x0, int& x1) const {
+    x0 = i == 0 ? 0 : static_cast<int>(std::lround(dividers_[i - 1] * static_cast<float>(W)));
+    x1 = i + 1 == panes_.size() ? W : static_cast<int>(std::lround(dividers_[i] * static_cast<float>(W)));
+}
+
+std::size_t Panes::at(int x, int W) const {
+    for (std::size_t i = 0; i + 1 < panes_.size(); ++i) {
+        int x0 = 0, x1 = 0;
+        columns(i, W, x0, x1);
+        if (x < x1) return i;
+    }
+    return panes_.size() - 1;
+}
+
+void Panes::updateScene(Pane& p, const SceneDocument& doc, int W, int H) const {
+    if (p.own) {
+        if (p.sceneVersion == 0) {  // read once: the main document's edits do not reach it
+            p.own->readWith(p.sets, p.scene, p.cache);
+            p.sceneVersion = 1;
+        }
+    } else if (p.sceneVersion != doc.version()) {
+        doc.readWith(p.sets, p.scene, p.cache);
+        if (p.shading) {
+            p.scene.render.shading = *p.shading;
+            for (auto& o : p.scene.objects) o.shading.reset();
+        }
+        if (p.reflection) {
+            p.scene.render.reflection = *p.reflection;
+            for (auto& o : p.scene.objects) o.reflection.reset();
+        }
+        p.sceneVersion = doc.version();
+    }
+    p.scene.image.width = W;
+    p.scene.image.height = H;
+}
+
+const Scene& Panes::scene(std::size_t i, const SceneDocument& doc) const {
+    const Pane& p = panes_.at(i);
+    return p.w > 0 && (p.own || p.sceneVersion == doc.version()) ? p.scene : doc.scene();
+}
+
+// A backend that needs the fixed-function pipeline (the table's fixedFunction) says so where
+// the window's context is a core profile.
+Panes::Surface& Panes::surface(std::size_t pane, const std::string& backend, bool compatContext) {
+    auto& s = surfaces_[{pane, backend}];
+    if (!s) {
+        if (const BackendSpec* b = findBackend(backend); b && b->fixedFunction && !compatContext)
+            throw IoError(trf("{} needs a compatibility GL context, which this display does not offer", backend));
+        auto made = std::make_unique<Surface>();
+        RenderOptions ro;
+        ro.glCurrentContext = true;
+        made->renderer = makeRenderer(backend, ro);
+        s = std::move(made);
+    }
+    return *s;
+}
+
+bool Panes::previewShown() const {
+    return std::any_of(panes_.begin(), panes_.end(), [](const Pane& p) { return p.divisor > 1; });
+}
+
+double Panes::lastMs() const {
+    double ms = 0.0;
+    for (const Pane& p : panes_) ms += p.ms;
+    return ms;
+}
+
+void Panes::draw(const SceneDocument& doc, const std::string& viewBackend, int W, int H, bool live, bool force, bool compatContext) {
+    for (std::size_t i = 0; i < panes_.size(); ++i) {
+        Pane& p = panes_[i];
+        const std::string backend = p.backend.empty() ? viewBackend : p.backend;
+        int x0 = 0, x1 = W;
+        columns(i, W, x0, x1);
+        const int PW = std::max(1, x1 - x0);
+        const bool stale = p.version != doc.version() || p.w != PW || p.h != H || p.drawnBackend != backend;
+        if (!force && !stale && !(p.divisor > 1 && !live)) continue;
+        const int divisor =
+            live && p.fullMs > kPreviewMs ? std::min(4, static_cast<int>(std::ceil(std::sqrt(p.fullMs / kPreviewMs)))) : 1;
+        const int DW = std::max(1, PW / divisor), DH = std::max(1, H / divisor);
+        const auto t0 = Clock::now();
+        p.error.clear();
+        try {
+            updateScene(p, doc, PW, H);
+            Surface& s = surface(i, backend, compatContext);
+            checkDrawable(backend, p.scene);
+            // The scene keeps the pane's size (the probe reads it); the preview is drawn smaller.
+            p.scene.image.width = DW;
+            p.scene.image.height = DH;
+            struct Restore {
+                Scene& scene;
+                int w, h;
+                ~Restore() {
+                    scene.image.width = w;
+                    scene.image.height = h;
+                }
+            } restore{p.scene, PW, H};
+            if (!findBackend(backend)->needsGl) {  // a CPU image: uploaded to the surface's texture
+                s.renderer->render(p.scene, s.image);
+                if (!s.texture || s.w != DW || s.h != DH) {
+                    if (!s.texture) glGenTextures(1, &s.texture);
+                    glBindTexture(GL_TEXTURE_2D, s.texture);
+                    glTexImage2D(GL_TEXTURE_2D, 0, GL_RGB8, DW, DH, 0, GL_RGB, GL_UNSIGNED_BYTE, nullptr);
+                    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+                    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+                    if (!s.fbo) glGenFramebuffers(1, &s.fbo);
+                    glBindFramebuffer(GL_FRAMEBUFFER, s.fbo);
+                    glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, s.texture, 0);
+                    s.w = DW;
+                    s.h = DH;
+                }
+                glBindTexture(GL_TEXTURE_2D, s.texture);
+                glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+                glTexSubImage2D(GL_TEXTURE_2D, 0, 0, 0, DW, DH, GL_RGB, GL_UNSIGNED_BYTE, s.image.rgb.data());
+            } else {
+                s.renderer->draw(p.scene);
+                s.w = DW;
+                s.h = DH;
+            }
+        } catch (const std::exception& e) {
+            p.error = e.what();
+        }
+        glBindFramebuffer(GL_FRAMEBUFFER, 0);
+        p.ms = std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
+        if (divisor == 1) p.fullMs = p.ms;
+        p.divisor = divisor;
+        p.version = doc.version();
+        p.w = PW;
+        p.h = H;
+        p.drawnBackend = backend;
+    }
+}
+
+void Panes::blit(int vx, int y0, int W, int H) const {
+    for (std::size_t i = 0; i < panes_.size(); ++i) {
+        const Pane& p = panes_[i];
+        int x0 = 0, x1 = 0;
+        columns(i, W, x0, x1);
+        const auto it = surfaces_.find({i, p.drawnBackend});
+        if (!p.error.empty() || it == surfaces_.end() || p.w != x1 - x0 || p.h != H) {
+            glEnable(GL_SCISSOR_TEST);
+            glScissor(vx + x0, y0, x1 - x0, H);
+            glClearColor(0.11f, 0.11f, 0.13f, 1.0f);
+            glClear(GL_COLOR_BUFFER_BIT);
+            glDisable(GL_SCISSOR_TEST);
+            continue;
+        }
+        const Surface& s = *it->second;
+        const bool cpu = s.fbo != 0;  // its texture (a GL backend draws into a framebuffer of its own)
+        glBindFramebuffer(GL_READ_FRAMEBUFFER, cpu ? s.fbo : s.renderer->glFramebuffer());
+        glBindFramebuffer(GL_DRAW_FRAMEBUFFER, 0);
+        glDisable(GL_SCISSOR_TEST);
+        // The CPU image's row 0 is its top: its texture is read upside down. A preview is scaled up.
+        const GLenum filter = p.divisor > 1 ? GL_LINEAR : GL_NEAREST;
+        if (cpu) glBlitFramebuffer(0, s.h, s.w, 0, vx + x0, y0, vx + x1, y0 + p.h, GL_COLOR_BUFFER_BIT, filter);
+        else glBlitFramebuffer(0, 0, s.w, s.h, vx + x0, y0, vx + x1, y0 + p.h, GL_COLOR_BUFFER_BIT, filter);
+        glBindFramebuffer(GL_FRAMEBUFFER, 0);
+    }
+}
+
+}  // namespace shadelab::view

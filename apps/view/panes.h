@@ -1,0 +1,106 @@
+// The view's panes and their renderers: one pane, or a split (the same scene in two to four
+// settings side by side, or a figure's panels), each drawn by its backend into its own surface
+// and copied to its columns of the view. It knows nothing of the window, the panels or the input:
+// the App gives it the document, the view's size and whether the user is dragging.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <map>
+#include <memory>
+#include <optional>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include <shadelab/backend.h>
+#include <shadelab/gl_api.h>
+#include <shadelab/scene_document.h>
+
+namespace shadelab::view {
+
+// One side of a split view: its settings over the document's, and what it drew.
+struct Pane {
+    std::string label, labelKo;  // a figure's panel: its label, and in Korean (empty: none given); a split: its word
+    std::vector<SceneOverride> sets;
+    std::optional<ShadingMode> shading;
+    std::optional<ReflectionModel> reflection;
+    std::string backend;  // empty: the view's backend
+    // A gallery panel's own scene file (figure 10-46's corrugated surface beside the smooth
+    // one): the pane shows it as the gallery renders it; edits go to the main document.
+    std::shared_ptr<const SceneDocument> own;
+    ShapeCache cache;
+    Scene scene;
+    std::string error;
+    double ms = 0.0;
+    double fullMs = 0.0;  // the last full-size frame's time (decides the preview's size)
+    int divisor = 1;      // on screen: drawn at 1/divisor of the pane's size (a preview while dragging)
+    // What is on screen: drawn from this version of the document at this size with this backend.
+    std::uint64_t version = 0, sceneVersion = 0;
+    int w = 0, h = 0;
+    std::string drawnBackend;
+};
+
+class Panes {
+public:
+    Panes() : panes_(1) {}
+    ~Panes();  // the surfaces' GL objects: the context must still be current (or clear() first)
+
+    /// The panes shown from now on, side by side in equal columns (none: one plain pane).
+    void set(std::vector<Pane> panes);
+    std::size_t size() const { return panes_.size(); }
+    Pane& operator[](std::size_t i) { return panes_.at(i); }
+    const Pane& operator[](std::size_t i) const { return panes_.at(i); }
+    auto begin() const { return panes_.begin(); }
+    auto end() const { return panes_.end(); }
+
+    /// The dividers between the panes, as fractions of the view's width (one fewer than panes).
+    std::vector<float>& dividers() { return dividers_; }
+    const std::vector<float>& dividers() const { return dividers_; }
+    /// Columns [x0, x1) of a view W pixels wide that pane i fills.
+    void columns(std::size_t i, int W, int& x0, int& x1) const;
+    /// The pane whose columns hold view column x.
+    std::size_t at(int x, int W) const;
+
+    /// Pane p's scene: the document read with its settings (or its own file), at W × H.
+    void updateScene(Pane& p, const SceneDocument& doc, int W, int H) const;
+    /// The scene pane i shows, once it has drawn; the document's before.
+    const Scene& scene(std::size_t i, const SceneDocument& doc) const;
+
+    /// Draws the panes a view of W × H needs drawn again: stale ones (the document, the size or
+    /// the backend changed), all with `force`. While `live` (the user drags), a pane slower than
+    /// kPreviewMs is drawn smaller and scaled up; the full-size frame follows when it ends.
+    /// `compatContext`: the window's context offers the fixed-function pipeline.
+    void draw(const SceneDocument& doc, const std::string& viewBackend, int W, int H, bool live, bool force, bool compatContext);
+    /// Copies each pane's frame to its columns of a W × H view whose bottom-left corner is at
+    /// window pixel (vx, y0); a pane that could not draw (its message is shown over it) is cleared.
+    void blit(int vx, int y0, int W, int H) const;
+    /// A pane shows a preview: the full frame is still to come.
+    bool previewShown() const;
+    /// The milliseconds the panes' last frames took, together.
+    double lastMs() const;
+    /// The GL objects go (while the context is current).
+    void clear() { surfaces_.clear(); }
+
+    /// While the user drags, a pane whose last full-size frame took longer than this is drawn
+    /// at 1/d of its size in each direction, d = ⌈√(ms / kPreviewMs)⌉ ≤ 4.
+    static constexpr double kPreviewMs = 33.0;
+
+private:
+    // Where a backend's frames end up for blitting: its own framebuffer (GL), or a texture the
+    // CPU image is uploaded to.
+    struct Surface {
+        std::unique_ptr<Renderer> renderer;
+        Image image;
+        GLuint texture = 0, fbo = 0;
+        int w = 0, h = 0;
+        ~Surface();
+    };
+    Surface& surface(std::size_t pane, const std::string& backend, bool compatContext);
+
+    std::vector<Pane> panes_;
+    std::vector<float> dividers_;
+    std::map<std::pair<std::size_t, std::string>, std::unique_ptr<Surface>> surfaces_;
+};
+
+}  // namespace shadelab::view
