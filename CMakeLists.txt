@@ -287,8 +287,8 @@ endif()
 
 # The interactive viewer: build/shadelab-view (GLFW 3 + Dear ImGui over the renderers), or in the
 # browser build the page (cmake/WebPage.cmake). Its parts (docs/viewer.md), for both:
-set(SHADELAB_VIEW_SOURCES apps/view/app.cpp apps/view/panels.cpp apps/view/script.cpp apps/view/panes.cpp apps/view/input.cpp
-                          apps/view/fonts.cpp apps/view/presets.cpp apps/view/text.cpp)
+set(SHADELAB_VIEW_SOURCES apps/view/app.cpp apps/view/panels.cpp apps/view/scene_panels.cpp apps/view/script.cpp apps/view/panes.cpp
+                          apps/view/input.cpp apps/view/fonts.cpp apps/view/presets.cpp apps/view/text.cpp)
 if(EMSCRIPTEN)
     include(cmake/WebPage.cmake)
 elseif(SHADELAB_BUILD_VIEWER AND SHADELAB_WITH_GL)

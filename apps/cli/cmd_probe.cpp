@@ -32,6 +32,17 @@ const char* specularSymbol(ReflectionModel m) {
     return "?";
 }
 
+const char* diffuseSymbol(ReflectionModel m) {
+    switch (m) {
+        case ReflectionModel::OrenNayar: return "Kd·Id·(N·L)·ON";  // times Oren–Nayar's factor
+        case ReflectionModel::Phong:
+        case ReflectionModel::BlinnPhong:
+        case ReflectionModel::CookTorrance:
+        case ReflectionModel::Lambert: return "Kd·Id·(N·L)";
+    }
+    return "?";
+}
+
 // "light 2 (spot)", "light 3 (area sample 1 of light 2)".
 std::string lightName(std::size_t i, const PunctualLight& l) {
     if (l.sample >= 0) return trf("light {} (area sample {} of light {})", i, l.sample, l.source);
@@ -61,7 +72,7 @@ bool isZero(Rgb c) { return std::max({std::abs(c.r), std::abs(c.g), std::abs(c.b
 void printEvaluation(const ProbeResult& r, const Evaluation& e, Rgb clamped, const std::string& indent, bool brief) {
     const ReflectionModel m = r.reflection.model;
     fmt::print("{}P = {}   N = {}   V = {}\n", indent, v3(e.at.P), v3(e.at.N), v3(e.at.V));
-    const char* diffuse = m == ReflectionModel::OrenNayar ? "Kd·Id·(N·L)·ON" : "Kd·Id·(N·L)";
+    const char* diffuse = diffuseSymbol(m);
     for (std::size_t i = 0; i < e.lights.size(); ++i) {
         const LightTerms& t = e.lights[i];
         const PunctualLight& l = r.lights[i];

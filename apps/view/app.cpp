@@ -147,7 +147,7 @@ void App::say(const std::string& message) {
 // --- scene -------------------------------------------------------------------------------------
 
 void App::openScene(const std::string& path) {
-    if (doc_.modified() && pending_ == Pending::None && script_.empty()) {
+    if (doc_.modified() && pending_ == Pending::None && !script_.given()) {
         pending_ = Pending::Open;
         pendingPath_ = path;
         return;
@@ -347,7 +347,7 @@ void App::viewRect(float& x, float& y, float& w, float& h) const {
 // previews (Panes::kPreviewMs). Scripts and captures always see full-size frames.
 bool App::interacting() const {
     if (benchPreview_) return true;
-    if (!script_.empty() || !opt_.bench.empty()) return false;
+    if (script_.given() || !opt_.bench.empty()) return false;
     return input_.dragging() || ImGui::IsAnyItemActive() || input_.wheeling();
 }
 
@@ -438,8 +438,16 @@ void App::clickAt(int x, int y) {
 
 // The mouse's edits go to the document as the panel's do; a grabbed light is selected in the
 // panel; a click asks the probe.
+void App::apply(const SceneEdits& edits) {
+    for (const SceneEdit& e : edits.all()) switch (e.kind) {
+            case SceneEdit::Kind::Set: setValue(e.path, e.value); break;
+            case SceneEdit::Kind::Erase: eraseValue(e.path); break;
+            case SceneEdit::Kind::Append: appendValue(e.path, e.value); break;
+        }
+}
+
 void App::apply(const ViewGesture& g) {
-    for (const auto& [path, value] : g.edits) setValue(path, value);
+    apply(g.edits);
     if (g.light) selectedLight_ = static_cast<int>(*g.light);
     if (g.click) clickAt(g.click->first, g.click->second);
 }
@@ -607,13 +615,9 @@ int App::start() {
     i18n::setLanguage(asked.value_or(i18n::languageFromEnvironment()));
     backend_ = opt_.backend;
     panelWidth_ = std::round(470.0f * static_cast<float>(opt_.fontSize) / 17.0f);
-    if (!opt_.script.empty()) {
-        std::ifstream in(opt_.script);
-        if (!in) {
-            std::fprintf(stderr, "shadelab-view: %s\n", trf("{}: cannot read the script", opt_.script).c_str());
-            return 2;
-        }
-        for (std::string line; std::getline(in, line);) script_.push_back(line);
+    if (!opt_.script.empty() && !script_.read(opt_.script)) {
+        std::fprintf(stderr, "shadelab-view: %s\n", trf("{}: cannot read the script", opt_.script).c_str());
+        return 2;
     }
     // The scene first: a bad file is bad input (exit 2) before any window opens.
     try {
@@ -677,7 +681,7 @@ int App::start() {
 
 bool App::step() {
     if (exitCode_ >= 0) return false;
-    const bool scripted = !script_.empty();
+    const bool scripted = script_.given();
     const bool busy = scripted || settle_ > 0 || input_.dragging() || pending_ != Pending::None || panes_.previewShown();
 #ifdef __EMSCRIPTEN__
     // The page calls this once per animation frame; the browser delivers the events between.

@@ -1,8 +1,9 @@
-// shadelab-view's application: the window and the frame, over parts with one job each — the
-// panes and their renderers (panes.h), the mouse as scene edits (input.h), the font atlas
-// (fonts.h), the figure and scene presets (presets.h). app.cpp: set-up, the document, the frame;
-// panels.cpp: the ImGui panels and overlays; script.cpp: scripted and bench modes.
-// docs/viewer.md has the design.
+// shadelab-view's application: the window, the document and the frame, over parts with one job
+// each — the panes and their renderers (panes.h), the mouse as scene edits (input.h), the panels
+// that edit the scene (scene_panels.h), the font atlas (fonts.h), the figure and scene presets
+// (presets.h), a script's lines (script.h). app.cpp: set-up, the document, the frame; panels.cpp:
+// the view's panels and overlays; script.cpp: what script commands do, and the bench mode.
+// docs/viewer.md ("Its parts") has the design.
 #pragma once
 
 #include <array>
@@ -29,6 +30,8 @@
 #include "input.h"
 #include "panes.h"
 #include "presets.h"
+#include "scene_panels.h"
+#include "script.h"
 #include "text.h"
 #include "viewer.h"
 
@@ -40,8 +43,6 @@ extern const char* const kDefaultScene;
 using Clock = std::chrono::steady_clock;
 using Json = SceneDocument::Json;
 
-inline Json vec3Json(Vec3 v) { return Json::array({v.x, v.y, v.z}); }
-inline Json rgbJson(Rgb v) { return Json::array({v.r, v.g, v.b}); }
 
 struct Probe {
     bool open = false;
@@ -97,7 +98,8 @@ private:
     void setValue(const std::string& path, const Json& value);
     void eraseValue(const std::string& path);
     void appendValue(const std::string& path, const Json& value);
-    void apply(const ViewGesture& g);  // the mouse's edits, a click's probe
+    void apply(const SceneEdits& edits);  // the panels' and the mouse's edits, in order
+    void apply(const ViewGesture& g);     // the mouse's edits, a grabbed light, a click's probe
     void setSplit(const std::vector<std::string>& words);
     void openFigure(std::size_t index);
 
@@ -118,9 +120,6 @@ private:
     // Panels
     void panelMain();
     void panelFile();
-    void panelRender();
-    void panelLights();
-    void panelObjects();
     void panelProbe();
     void panelPlots();
     void plots();
@@ -159,10 +158,7 @@ private:
     Clock::time_point lastFrame_ = Clock::now();
     ViewInput input_;  // the mouse in the view
     // Script
-    std::vector<std::string> script_;
-    std::size_t scriptLine_ = 0;
-    int waitFrames_ = 0;
-    Clock::time_point waitForSince_{};
+    Script script_;
     int exitCode_ = -1;
     std::vector<Capture> captures_;
     bool forceDraw_ = false;

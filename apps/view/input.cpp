@@ -18,8 +18,6 @@ namespace {
 
 using Json = SceneDocument::Json;
 
-Json vec3(Vec3 v) { return Json::array({v.x, v.y, v.z}); }
-
 // Where a light's marker is drawn: at its position, or a directional light's half-way from the
 // target towards it.
 Vec3 markerOf(const Light& light, const Camera& cam) {
@@ -49,9 +47,9 @@ ViewGesture ViewInput::handle(const Scene& scene, const Json* camera, Rect view,
 
     auto setCamera = [&](Vec3 eye, Vec3 target) {
         Json c = camera ? *camera : Json::object();
-        c["eye"] = vec3(eye);
-        c["target"] = vec3(target);
-        out.edits.emplace_back("camera", std::move(c));
+        c["eye"] = vec3Json(eye);
+        c["target"] = vec3Json(target);
+        out.edits.set("camera", std::move(c));
     };
 
     std::vector<float>& dividers = panes.dividers();
@@ -122,10 +120,10 @@ ViewGesture ViewInput::handle(const Scene& scene, const Json* camera, Rect view,
                         if constexpr (std::is_same_v<T, DirectionalLight>) {
                             const Vec3 at = markerOf(scene.lights[i], cam);
                             const Vec3 moved = at + (d.x * right - d.y * up) * (pixelSize * glm::dot(at - cam.eye, forward));
-                            out.edits.emplace_back(base + ".direction", vec3(glm::normalize(cam.target - moved)));
+                            out.edits.set(base + ".direction", vec3Json(glm::normalize(cam.target - moved)));
                         } else {
                             const float depth = std::max(glm::dot(l.position - cam.eye, forward), 0.01f);
-                            out.edits.emplace_back(base + ".position", vec3(l.position + (d.x * right - d.y * up) * (pixelSize * depth)));
+                            out.edits.set(base + ".position", vec3Json(l.position + (d.x * right - d.y * up) * (pixelSize * depth)));
                         }
                     },
                     scene.lights[i]);

@@ -18,13 +18,15 @@
 #include <shadelab/scene.h>
 #include <shadelab/scene_document.h>
 
+#include "scene_panels.h"  // SceneEdits
+
 namespace shadelab::view {
 
 class Panes;
 
 /// What one frame's input did.
 struct ViewGesture {
-    std::vector<std::pair<std::string, SceneDocument::Json>> edits;  ///< key path and value, in order
+    SceneEdits edits;  ///< in order
     std::optional<std::pair<int, int>> click;  ///< a click without a drag, at this view pixel
     std::optional<std::size_t> light;          ///< the light whose marker was grabbed (selected in the panel)
 };

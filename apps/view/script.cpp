@@ -33,6 +33,7 @@
 #include <shadelab/scene_document.h>
 
 #include "app.h"
+#include "script.h"
 
 namespace shadelab::view {
 
@@ -40,26 +41,54 @@ namespace fs = std::filesystem;
 
 // --- script ------------------------------------------------------------------------------------
 
-// Runs script commands until one needs a frame to pass. Returns false when the script ended.
-bool App::scriptStep() {
-    if (waitFrames_ > 0) {
-        --waitFrames_;
-        return true;
-    }
-    while (scriptLine_ < script_.size()) {
-        const std::size_t lineNo = scriptLine_ + 1;
-        std::string line = script_[scriptLine_++];
+bool Script::read(const std::string& path) {
+    std::ifstream in(path);
+    if (!in) return false;
+    path_ = path;
+    lines_.clear();
+    for (std::string line; std::getline(in, line);) lines_.push_back(line);
+    at_ = 0;
+    return true;
+}
+
+std::optional<Script::Command> Script::next() {
+    while (at_ < lines_.size()) {
+        Command c;
+        c.line = at_ + 1;
+        std::string line = lines_[at_++];
         if (const auto hash = line.find('#'); hash != std::string::npos && line.rfind("set ", 0) != 0) line.resize(hash);
         std::istringstream in(line);
-        std::string cmd;
-        if (!(in >> cmd)) continue;
-        std::string rest;
-        std::getline(in, rest);
-        rest.erase(0, rest.find_first_not_of(' '));
-        while (!rest.empty() && (rest.back() == ' ' || rest.back() == '\r')) rest.pop_back();
-        auto bad = [&](const std::string& why) {
-            throw InputError(fmt::format("{}:{}: {}: {}", opt_.script, lineNo, cmd, why));
-        };
+        if (!(in >> c.name)) continue;
+        std::getline(in, c.rest);
+        c.rest.erase(0, c.rest.find_first_not_of(' '));
+        while (!c.rest.empty() && (c.rest.back() == ' ' || c.rest.back() == '\r')) c.rest.pop_back();
+        return c;
+    }
+    return std::nullopt;
+}
+
+void Script::fail(const Command& c, const std::string& why) const {
+    throw InputError(fmt::format("{}:{}: {}: {}", path_, c.line, c.name, why));
+}
+
+bool Script::fileAppeared(const Command& c, const std::string& path) {
+    if (fs::exists(path)) {
+        waitingSince_ = {};
+        return true;
+    }
+    const auto now = std::chrono::steady_clock::now();
+    if (waitingSince_ == std::chrono::steady_clock::time_point{}) waitingSince_ = now;
+    if (now - waitingSince_ > std::chrono::seconds(20)) fail(c, trf("{} did not appear within 20 s", path));
+    return false;
+}
+
+// Runs script commands until one needs a frame to pass. Returns false when the script ended.
+bool App::scriptStep() {
+    if (script_.waiting()) return true;
+    while (const std::optional<Script::Command> c = script_.next()) {
+        const std::string& cmd = c->name;
+        const std::string& rest = c->rest;
+        auto bad = [&](const std::string& why) { script_.fail(*c, why); };
         float vx, vy, vw, vh;
         viewRect(vx, vy, vw, vh);
         if (cmd == "set") {
@@ -103,13 +132,10 @@ bool App::scriptStep() {
             if (!f) bad(trf("cannot write the file {}", rest));
         } else if (cmd == "wait-for") {  // frames pass until the file exists (20 s at most)
             if (rest.empty()) bad(tr("expected a path"));
-            if (!fs::exists(rest)) {
-                if (waitForSince_ == Clock::time_point{}) waitForSince_ = Clock::now();
-                if (Clock::now() - waitForSince_ > std::chrono::seconds(20)) bad(trf("{} did not appear within 20 s", rest));
-                --scriptLine_;  // the same command again next frame
+            if (!script_.fileAppeared(*c, rest)) {
+                script_.again();  // the same command next frame
                 return true;
             }
-            waitForSince_ = Clock::time_point{};
         } else if (cmd == "language") {
             if (rest == "ko") i18n::setLanguage(Language::Korean);
             else if (rest == "en") i18n::setLanguage(Language::English);
@@ -127,7 +153,7 @@ bool App::scriptStep() {
             char* end = nullptr;
             const long n = std::strtol(rest.c_str(), &end, 10);
             if (rest.empty() || *end || n < 0 || n > 100000) bad(trf("expected a number of frames, got '{}'", rest));
-            waitFrames_ = static_cast<int>(n);
+            script_.waitFrames(static_cast<int>(n));
             return true;
         } else if (cmd == "viewport" || cmd == "screenshot") {
             if (rest.empty()) bad(tr("expected a PNG path"));
@@ -152,14 +178,14 @@ bool App::scriptStep() {
             else if (rest == "no-plots") showPlots_ = false;
             else bad(tr("expected help, plots or no-plots"));
         } else if (cmd == "quit") {
-            scriptLine_ = script_.size();
+            script_.end();
             return false;
         } else {
             bad(tr("unknown command; expected set, backend, split, figure, figures, open, language, click, wait, wait-for, viewport, "
                    "screenshot, save-scene, probe-json, status, panel or quit"));
         }
     }
-    return waitFrames_ > 0 || !captures_.empty();
+    return script_.framesLeft() || !captures_.empty();
 }
 
 // --- bench -------------------------------------------------------------------------------------

@@ -438,33 +438,18 @@ std::optional<Material> readObjectMaterial(ObjectReader& r, const MaterialTable&
     failUnknownMaterial(r.ctx(), p, name, table);
 }
 
-// A mesh object's entry in the ShapeCache: its shape keys, the file, the file's time stamp (a
+// A file's entry in the ShapeCache: what it holds ("mesh"), the file, the file's time stamp (a
 // file changed on disk is read again).
-std::string meshCacheKey(const std::string& shapeKey, const std::string& resolved) {
+std::string fileCacheKey(const std::string& kind, const std::string& resolved) {
     std::error_code ec;
     const auto stamp = std::filesystem::last_write_time(resolved, ec);
-    return fmt::format("{}|{}|{}", shapeKey, resolved, ec ? 0 : stamp.time_since_epoch().count());
+    return fmt::format("{}|{}|{}", kind, resolved, ec ? 0 : stamp.time_since_epoch().count());
 }
 
 void readObject(ObjectReader r, std::size_t source, const MaterialTable& table, const std::string& baseDir,
                 const RenderSettings& render, ShapeCache* cache, std::vector<Object>& out, std::vector<std::string>& notes) {
     Object o;
     o.source = source;
-    // The shape's own keys (what its tessellation depends on) name its entry in the cache.
-    std::string shapeKey;
-    if (cache) {
-        json shapeKeys = r.node();
-        for (const char* k : {"material", "shading", "reflection", "microfacet", "transform", "texture", "texture_repeat"})
-            shapeKeys.erase(k);
-        shapeKey = shapeKeys.dump();
-    }
-    const auto tessellate = [&](auto&& make) -> Mesh {
-        if (!cache) return make();
-        if (const auto* parts = cache->find(shapeKey)) return parts->front().mesh;
-        std::vector<ObjPart> parts(1);
-        parts[0].mesh = make();
-        return cache->insert(shapeKey, std::move(parts)).front().mesh;
-    };
     if (!r.has("shape")) r.ctx().fail(r.path(), tr("an object needs \"shape\""));
     o.shape = r.string("shape", "");
     const std::optional<Material> material = readObjectMaterial(r, table, o.materialName);
@@ -487,7 +472,7 @@ void readObject(ObjectReader r, std::size_t source, const MaterialTable& table, 
             const std::string file = t->get<std::string>();
             const std::filesystem::path fp(file);
             const std::string resolved = fp.is_absolute() ? file : (std::filesystem::path(baseDir) / fp).string();
-            const std::string key = "texture|" + meshCacheKey("", resolved);
+            const std::string key = fileCacheKey("texture", resolved);
             if (const auto* cached = cache ? cache->find(key) : nullptr) {
                 texture = cached->front().texture;
             } else {
@@ -523,20 +508,30 @@ void readObject(ObjectReader r, std::size_t source, const MaterialTable& table, 
 
     const std::string& s = o.shape;
     if (const ShapeSpec* spec = findShape(s)) {
-        // Its keys in the table's order, then the mesh: the values name its cache entry.
+        // Its keys in the table's order, then the mesh: the shape's name and the values (all its
+        // tessellation depends on) name its cache entry, "sphere(1,64,32)".
         std::vector<double> values;
         for (const ShapeParam& p : spec->params)
             values.push_back(p.integer ? r.integer(p.key, static_cast<int>(p.def), static_cast<int>(p.min), static_cast<int>(p.max))
                                        : r.number(p.key, p.def, 0.0, HUGE_VAL, true));
-        if (cache) shapeKey = fmt::format("{}({})", spec->name, fmt::join(values, ","));
-        o.mesh = tessellate([&] { return spec->make(values); });
+        const std::string key = cache ? fmt::format("{}({})", spec->name, fmt::join(values, ",")) : std::string();
+        if (const auto* cached = cache ? cache->find(key) : nullptr) {
+            o.mesh = cached->front().mesh;
+        } else {
+            o.mesh = spec->make(values);
+            if (cache) {
+                std::vector<ObjPart> parts(1);
+                parts[0].mesh = o.mesh;
+                cache->insert(key, std::move(parts));
+            }
+        }
     } else if (s == "mesh") {
         if (!r.has("file")) r.ctx().fail(r.path(), trf("a mesh object needs \"file\" (a model file: {}; relative to the scene file)", modelExtensions()));
         const std::string file = r.string("file", "");
         const std::filesystem::path fp(file);
         const std::string resolved = fp.is_absolute() ? file : (std::filesystem::path(baseDir) / fp).string();
         std::vector<ObjPart> parts;
-        const std::string meshKey = meshCacheKey(shapeKey, resolved);
+        const std::string meshKey = fileCacheKey("mesh", resolved);  // the file's parts: its name and time alone
         if (const auto* cached = cache ? cache->find(meshKey) : nullptr) {
             parts = *cached;
         } else {
@@ -858,7 +853,7 @@ ModelScene modelScene(const std::string& path, ShapeCache* cache) {
     if (cache) {
         cache->beginRead();
         const std::string baseDir = p.has_parent_path() ? p.parent_path().string() : ".";
-        cache->insert(meshCacheKey(json(object).dump(), (std::filesystem::path(baseDir) / name).string()), std::move(model.parts));
+        cache->insert(fileCacheKey("mesh", (std::filesystem::path(baseDir) / name).string()), std::move(model.parts));
     }
     out.text = doc.dump(2);
     return out;
