@@ -20,6 +20,7 @@
 
 #include <shadelab/backend.h>
 #include <shadelab/error.h>
+#include <shadelab/png.h>
 #include <shadelab/render.h>
 #include <shadelab/scene_json.h>
 
@@ -329,6 +330,33 @@ int runSuite(const SuiteOptions& o) {
                 best(nThreads, tn);
             }
         }
+        // The cold path: `shadelab render SCENE -o FILE` as a user runs it once (a process: the
+        // scene read and tessellated, frame memory allocated, one frame, the PNG encoded),
+        // against what a warm renderer takes for the same frame and its encoding.
+        std::optional<double> coldMs, warmMs;
+        if (run.value("cold", false)) {
+            const std::string png = (fs::temp_directory_path() / fmt::format("shadelab-bench-cold-{}.png", getpid())).string();
+            for (int round = 0; round < o.rounds; ++round) {
+                const auto t0 = std::chrono::steady_clock::now();
+                const auto out = runProgram("/proc/self/exe", {"render", (dir / file).string(), "-o", png, "--threads", std::to_string(threads)}, {});
+                if (out) best(coldMs, std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
+                auto r = makeRenderer("cpu", ro);
+                Image img;
+                r->render(scene, img);  // prepared and warm
+                const auto t1 = std::chrono::steady_clock::now();
+                r->render(scene, img);
+                writePngAtomic(png, img);
+                best(warmMs, std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t1).count());
+            }
+            std::error_code ec;
+            fs::remove(png, ec);
+            if (coldMs && warmMs) {
+                row["cold_render_ms"] = round3(*coldMs);
+                row["warm_frame_and_png_ms"] = round3(*warmMs);
+                if (*coldMs > 3.0 * *warmMs)
+                    failures.push_back(trf("{}: cold render {:.0f} ms, {:.2f}× a warm frame and its PNG (goal ≤ 3×)", name, *coldMs, *coldMs / *warmMs));
+            }
+        }
         row["triangles"] = cpu.stats.triangles;
         row["rasterized"] = cpu.stats.rasterized;
         row["cpu"] = timingJson(cpu, scene);
@@ -390,6 +418,11 @@ int runSuite(const SuiteOptions& o) {
             if (shade)
                 fmt::print("{:<22} {}\n", "", trf("shadebench {:.2f} ms: cpu {:.2f}× the shading floor{}", *shade, *shadeRatio,
                                                   verdict(shadeRatio, 2.0, false)));
+            if (coldMs && warmMs) {
+                const std::optional<double> coldRatio = *coldMs / *warmMs;
+                fmt::print("{:<22} {}\n", "", trf("cold `shadelab render`: {:.0f} ms, {:.2f}× a warm frame and its PNG ({:.0f} ms){}", *coldMs,
+                                                  *coldRatio, *warmMs, verdict(coldRatio, 3.0, false)));
+            }
         }
     }
     report["unmet"] = failures;

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <map>
+#include <span>
 
 #include <shadelab/i18n.h>
 
@@ -12,16 +13,17 @@ namespace {
 
 // Adds a face and makes it counter-clockwise seen from the side its vertex normals point to,
 // so each generator can list corners in whatever order its loops give them.
-void addOrientedFace(Mesh& m, std::vector<std::uint32_t> c) {
+// (No allocation: a 1M-triangle sphere adds half a million faces.)
+void addOrientedFace(Mesh& m, std::span<const std::uint32_t> c) {
     const std::size_t f = m.faceCount();
-    m.addFace(c);
+    m.corners.insert(m.corners.end(), c.begin(), c.end());
+    m.faceStart.push_back(static_cast<std::uint32_t>(m.corners.size()));
     Vec3 n(0.0f);
     for (auto v : c) n += m.normals[v];
-    if (glm::dot(newellNormal(m, f), n) < 0.0f) {
-        std::reverse(c.begin(), c.end());
-        std::copy(c.begin(), c.end(), m.corners.begin() + m.faceStart[f]);
-    }
+    if (glm::dot(newellNormal(m, f), n) < 0.0f) std::reverse(m.corners.begin() + m.faceStart[f], m.corners.end());
 }
+
+void addOrientedFace(Mesh& m, std::initializer_list<std::uint32_t> c) { addOrientedFace(m, std::span<const std::uint32_t>(c.begin(), c.size())); }
 
 constexpr float kTwoPi = 2.0f * kPi;
 
@@ -32,6 +34,13 @@ Mesh makeSphere(float radius, int segments, int rings) {
     // Vertex (r, s): polar angle θ = π·r/rings from +y, azimuth φ = 2π·s/segments; the seam
     // column s = segments repeats s = 0. Exact normal = position / radius.
     auto index = [&](int r, int s) { return static_cast<std::uint32_t>(r * (segments + 1) + s); };
+    const std::size_t vertices = static_cast<std::size_t>(rings + 1) * static_cast<std::size_t>(segments + 1);
+    const std::size_t faces = static_cast<std::size_t>(rings) * static_cast<std::size_t>(segments);
+    m.positions.reserve(vertices);
+    m.normals.reserve(vertices);
+    m.uvs.reserve(vertices);
+    m.corners.reserve(4 * faces);
+    m.faceStart.reserve(faces + 1);
     for (int r = 0; r <= rings; ++r) {
         const float theta = kPi * static_cast<float>(r) / static_cast<float>(rings);
         for (int s = 0; s <= segments; ++s) {

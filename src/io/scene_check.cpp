@@ -27,7 +27,7 @@ namespace {
 
 constexpr float kStep = 1.0f / 255.0f;           // the smallest change an 8-bit image shows
 constexpr float kNarrowCutoffDegrees = 2.0f;     // below this a cutoff was most likely meant in radians
-constexpr std::size_t kMaxSamples = 1u << 18;    // per object (more: every k-th vertex and face)
+constexpr std::size_t kMaxSamples = 1u << 16;    // per object (more: every k-th vertex and face)
 constexpr std::size_t kSaturationSamples = 4096; // per object, for the shaded sum
 constexpr double kSaturatedShare = 0.5;          // "most of the object"
 

@@ -220,7 +220,7 @@ void beginFrame(const Scene& scene, const RenderOptions& options, const KernelTa
     }
 }
 
-void reserveFrame(FrameData& f, int slots) {
+void reserveFrame(FrameData& f, int slots, Reserve triangles) {
     if (f.candidates.size() < static_cast<std::size_t>(slots)) f.candidates.resize(static_cast<std::size_t>(slots));
     std::size_t nv = 0, nf = 0;
     bool gouraud = false, flat = false, gouraudTextured = false, flatTextured = false;
@@ -254,13 +254,14 @@ void reserveFrame(FrameData& f, int slots) {
         c.set.resize(kTriageBatch);
     }
     for (TriangleChunk& ch : f.chunks) {
-        // Every triangle may survive (no culling, nothing clipped); clipping adds a few more,
-        // which grow the buffer if it ever happens.
-        ch.tris.reserve(ch.triangleEstimate + 16);
+        // Everything: every triangle may survive (no culling, nothing clipped); clipping adds a
+        // few more, which grow the buffer if it ever happens. A quarter: setupChunk grows them.
+        const std::size_t kept = triangles == Reserve::Everything ? ch.triangleEstimate : ch.triangleEstimate / 4;
+        ch.tris.reserve(kept + 16);
         ch.binStart.resize(tiles + 1);
         ch.binCursor.resize(tiles);
-        ch.binEntries.reserve(ch.triangleEstimate + ch.triangleEstimate / 4 + 64);
-        ch.tileRange.reserve(ch.triangleEstimate + 16);
+        ch.binEntries.reserve(kept + kept / 4 + 64);
+        ch.tileRange.reserve(kept + 16);
     }
 }
 
@@ -430,7 +431,7 @@ void setupChunk(FrameData& f, TriangleChunk& ch, FrameData::Candidates& cand, co
 void runGeometry(FrameData& f, const KernelTable& k, WorkerPool& pool, RenderStats* stats) {
     using Clock = std::chrono::steady_clock;
     auto t0 = Clock::now();
-    reserveFrame(f, pool.threads());  // a no-op once the buffers are big enough
+    reserveFrame(f, pool.threads(), Reserve::Quarter);  // a no-op once the buffers are big enough
     // Vertex stage: fixed chunks of each object's vertices.
     std::vector<FrameData::VertexRange>& ranges = f.vertexRanges;
     ranges.clear();

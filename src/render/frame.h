@@ -298,9 +298,20 @@ const KernelTable& kernelsFor(std::string_view simd);
 void beginFrame(const Scene& scene, const RenderOptions& options, const KernelTable& k, NormalCache& normals,
                 FrameData& f);
 
+/// How much triangle storage reserveFrame makes room for.
+enum class Reserve {
+    /// Every candidate triangle kept (nothing culled or off screen): no frame allocates after
+    /// it (CpuRenderer::prepare, for the frames that follow).
+    Everything,
+    /// A quarter of them, more as a frame needs it: a one-shot frame touches about the memory it
+    /// uses (a 1M-triangle sphere keeps a fifth of its triangles; the rest, 100 MB, was faulted
+    /// in for nothing).
+    Quarter,
+};
+
 /// Sizes the frame's buffers for the scene (beginFrame must have run) and `slots` workers:
 /// vertex, face and triangle storage, touched once now.
-void reserveFrame(FrameData& f, int slots);
+void reserveFrame(FrameData& f, int slots, Reserve triangles);
 
 /// The vertex stage (world and window positions, Gouraud colours) and the triangle stage
 /// (flat colours, clipping, setup, binning), on the pool.

@@ -112,7 +112,7 @@ void CpuRenderer::setIdBuffers(IdBuffers* ids) { impl_->options.ids = ids; }
 void CpuRenderer::prepare(const Scene& scene, Image& target) {
     Impl& m = *impl_;
     detail::beginFrame(scene, m.options, *m.kernels, m.normals, m.frame);
-    detail::reserveFrame(m.frame, m.pool.threads());
+    detail::reserveFrame(m.frame, m.pool.threads(), detail::Reserve::Everything);
     m.sizeTarget(target);
     for (auto& s : m.scratch) {
         s->list.reserve(4096);

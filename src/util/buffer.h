@@ -45,9 +45,11 @@ public:
         if (n <= capacity_) return;
         const std::size_t grown = std::max(n, capacity_ + capacity_ / 2);
         T* fresh = static_cast<T*>(allocateFrameMemory(grown * sizeof(T)));
-        if (size_) std::memcpy(static_cast<void*>(fresh), data_, size_ * sizeof(T));
-        release();
+        const std::size_t kept = size_;
+        if (kept) std::memcpy(static_cast<void*>(fresh), data_, kept * sizeof(T));
+        release();  // (which empties it)
         data_ = fresh;
+        size_ = kept;
         capacity_ = grown;
     }
     /// n values; new ones are uninitialized.

@@ -251,6 +251,65 @@ TEST(FastPath, APreparedRendererAllocatesNoFrameMemoryPerFrame) {
     }
 }
 
+// Growing keeps what a buffer holds: its size and every value, across a block from the heap
+// (< 1 MiB) to a mapped one (≥ 1 MiB), one value at a time (next and commit) and by resize.
+TEST(PodBuffer, GrowingKeepsTheValues) {
+    detail::PodBuffer<std::uint32_t> b;
+    b.reserve(4);
+    const std::size_t n = (std::size_t{1} << 20) / sizeof(std::uint32_t) + 1000;  // past 1 MiB
+    for (std::uint32_t i = 0; i < n; ++i) {
+        if (i % 2) {
+            b.next() = i;
+            b.commit();
+        } else {
+            b.push_back(i);
+        }
+    }
+    ASSERT_EQ(b.size(), n);
+    for (std::uint32_t i = 0; i < n; ++i) ASSERT_EQ(b[i], i) << i;
+    b.resize(3 * n);  // by resize: the first n kept
+    ASSERT_EQ(b.size(), 3 * n);
+    for (std::uint32_t i = 0; i < n; ++i) ASSERT_EQ(b[i], i) << i;
+}
+
+// A one-shot frame (runGeometry without a reservation for everything) makes room for a quarter
+// of each chunk's candidate triangles and grows it as the frame needs: the same records as a
+// frame that reserved for all of them, and the same image. Two-sided and unculled, the scene
+// keeps more than a quarter of some chunks, so their buffers do grow.
+TEST(FastPath, AOneShotFrameThatGrowsItsBuffersIsThePreparedFrame) {
+    Scene s = everything(ReflectionModel::Phong, true);
+    s.render.cullBackfaces = false;
+    auto frame = [&](bool reserveAll) {
+        auto f = std::make_unique<detail::FrameData>();
+        NormalCache normals;
+        detail::WorkerPool pool(2);
+        detail::beginFrame(s, {}, detail::referenceKernels(), normals, *f);
+        if (reserveAll) detail::reserveFrame(*f, pool.threads(), detail::Reserve::Everything);
+        detail::runGeometry(*f, detail::referenceKernels(), pool);
+        return f;
+    };
+    const auto all = frame(true), grown = frame(false);
+    bool grew = false;
+    ASSERT_EQ(all->chunks.size(), grown->chunks.size());
+    for (std::size_t c = 0; c < all->chunks.size(); ++c) {
+        const auto &a = all->chunks[c], &b = grown->chunks[c];
+        grew |= b.tris.size() > b.triangleEstimate / 4 + 16;
+        ASSERT_EQ(a.tris.size(), b.tris.size()) << "chunk " << c;
+        ASSERT_EQ(std::memcmp(a.tris.data(), b.tris.data(), a.tris.size() * sizeof(raster::ScreenTriangle)), 0) << "chunk " << c;
+        ASSERT_EQ(a.binEntries.size(), b.binEntries.size()) << "chunk " << c;
+        ASSERT_EQ(std::memcmp(a.binEntries.data(), b.binEntries.data(), a.binEntries.size() * 4), 0) << "chunk " << c;
+    }
+    EXPECT_TRUE(grew) << "no chunk kept more than a quarter: the test grows nothing";
+    RenderOptions o;
+    o.threads = 2;
+    CpuRenderer prepared(o), oneShot(o);
+    Image ia, ib;
+    prepared.prepare(s, ia);
+    prepared.render(s, ia);
+    oneShot.render(s, ib);
+    EXPECT_EQ(ia.rgb, ib.rgb);
+}
+
 TEST(WorkerPool, RunsEveryIndexOnceWhoeverTakesIt) {
     // Each slot owns a contiguous range and takes from its front, then from the back of the
     // others': whatever the split, every index in [0, n) runs exactly once. Uneven costs (every
