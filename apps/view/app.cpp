@@ -410,28 +410,58 @@ void App::clickAt(int x, int y) {
     const std::size_t pane = paneAt(x);
     int x0 = 0, x1 = 0;
     paneColumns(pane, static_cast<int>(vw), x0, x1);
-    probe_.open = true;
     probe_.placed = false;
-    probe_.x = x - x0;
+    probeAt(pane, x - x0, y);
+    if (probe_.result.hit) {  // the object clicked is the one the panel opens
+        const Scene& s = panes_[pane].scene;
+        const std::size_t obj = static_cast<std::size_t>(probe_.result.object);
+        if (obj < s.objects.size()) selectedObject_ = static_cast<int>(s.objects[obj].source);
+    }
+}
+
+void App::probeAt(std::size_t pane, int x, int y) {
+    float vx, vy, vw, vh;
+    viewRect(vx, vy, vw, vh);
+    int x0 = 0, x1 = 0;
+    paneColumns(pane, static_cast<int>(vw), x0, x1);
+    probe_.open = true;
+    probe_.x = x;
     probe_.y = y;
     probe_.pane = static_cast<int>(pane);
+    probe_.panes = panes_.generation();
+    probe_.version = doc_.version();
     probe_.error.clear();
     try {
         Pane& p = panes_[pane];
         panes_.updateScene(p, doc_, std::max(1, x1 - x0), static_cast<int>(vh));
-        const Scene& s = p.scene;
-        probe_.result = probePixel(s, probe_.x, probe_.y);
+        probe_.result = probePixel(p.scene, probe_.x, probe_.y);
         probe_.json = probeToJson(probe_.result);
         fonts_.want(probe_.result.material);  // a pane's own scene may name its materials in any script
         if (probe_.result.texture) fonts_.want(probe_.result.texture->name);
-        if (probe_.result.hit) {
-            const std::size_t obj = static_cast<std::size_t>(probe_.result.object);
-            if (obj < s.objects.size()) selectedObject_ = static_cast<int>(s.objects[obj].source);
-        }
     } catch (const std::exception& e) {
+        probe_.result = ProbeResult();
         probe_.error = e.what();
         probe_.json = Json();
     }
+}
+
+// The probe says what the pixel shows now: after a split or a figure changed the panes, the same
+// pane's same pixel is probed again (closed where that pane or pixel is gone); after an edit,
+// once the input that made it has stopped (a drag probes once, when it ends).
+void App::refreshProbe() {
+    if (!probe_.open) return;
+    const bool panesChanged = probe_.panes != panes_.generation();
+    if (!panesChanged && (probe_.version == doc_.version() || interacting())) return;
+    float vx, vy, vw, vh;
+    viewRect(vx, vy, vw, vh);
+    const std::size_t pane = static_cast<std::size_t>(probe_.pane);
+    int x0 = 0, x1 = 0;
+    if (pane < panes_.size()) paneColumns(pane, static_cast<int>(vw), x0, x1);
+    if (pane >= panes_.size() || probe_.x >= x1 - x0 || probe_.y >= static_cast<int>(vh)) {
+        probe_.open = false;
+        return;
+    }
+    probeAt(pane, probe_.x, probe_.y);
 }
 
 // --- input in the view -------------------------------------------------------------------------
@@ -498,6 +528,7 @@ void App::frame() {
 #endif
     }
 
+    refreshProbe();
     // The panes: drawn again only when something changed.
     float vx, vy, vw, vh;
     viewRect(vx, vy, vw, vh);

@@ -47,7 +47,8 @@ using Json = SceneDocument::Json;
 struct Probe {
     bool open = false;
     bool placed = false;  // the window was put beside the click (again after each click)
-    int x = 0, y = 0, pane = 0;
+    int x = 0, y = 0, pane = 0;  // the pane's own pixel
+    std::uint64_t panes = 0, version = 0;  // what it probed: the panes' generation, the document's version
     ProbeResult result;
     Json json;
     std::string error;
@@ -110,6 +111,8 @@ private:
     void paneColumns(std::size_t i, int W, int& x0, int& x1) const { panes_.columns(i, W, x0, x1); }
     Image readPixels(int x, int y, int w, int h);
     void clickAt(int x, int y);
+    void probeAt(std::size_t pane, int x, int y);  // the probe of pane's pixel (x, y)
+    void refreshProbe();  // a probe of panes or a document since changed: probed again, or closed
     std::size_t paneAt(int x) const;
     std::pair<int, int> saveSize() const;
     bool project(Vec3 p, ImVec2& out, std::size_t pane) const;

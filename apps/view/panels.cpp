@@ -238,7 +238,7 @@ void App::panelProbe() {
         ImGui::SetNextWindowSize(size, ImGuiCond_Always);
         probe_.placed = true;
     }
-    ImGui::SetNextWindowBgAlpha(0.85f);
+    ImGui::SetNextWindowBgAlpha(1.0f);  // opaque: the panels' text under it does not show through its own
     if (!ImGui::Begin(L("Probe: the equation at this pixel").c_str(), &probe_.open)) {
         ImGui::End();
         return;

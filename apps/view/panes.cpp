@@ -21,6 +21,7 @@ Panes::~Panes() = default;
 void Panes::set(std::vector<Pane> panes) {
     if (panes.empty()) panes.resize(1);
     panes_ = std::move(panes);
+    ++generation_;
     dividers_.clear();
     for (std::size_t i = 1; i < panes_.size(); ++i) dividers_.push_back(static_cast<float>(i) / static_cast<float>(panes_.size()));
 }

@@ -48,6 +48,8 @@ public:
 
     /// The panes shown from now on, side by side in equal columns (none: one plain pane).
     void set(std::vector<Pane> panes);
+    /// How many times set() has been called: what was probed in a pane is stale once it changes.
+    std::uint64_t generation() const { return generation_; }
     std::size_t size() const { return panes_.size(); }
     Pane& operator[](std::size_t i) { return panes_.at(i); }
     const Pane& operator[](std::size_t i) const { return panes_.at(i); }
@@ -99,6 +101,7 @@ private:
     Surface& surface(std::size_t pane, const std::string& backend, bool compatContext);
 
     std::vector<Pane> panes_;
+    std::uint64_t generation_ = 0;
     std::vector<float> dividers_;
     std::map<std::pair<std::size_t, std::string>, std::unique_ptr<Surface>> surfaces_;
 };

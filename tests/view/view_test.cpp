@@ -189,6 +189,30 @@ TEST_F(View, TheProbePanelIsTheProbe) {
     }
 }
 
+// The probe says what the pixel shows now: clicked in one pane of a split, then the split changed
+// or the scene edited, the same pane's pixel is probed again — the CLI's probe of the scene as
+// the pane now draws it.
+TEST_F(View, AProbeAfterASplitOrAnEditIsOfTheNewPixel) {
+    const RunResult r = view(scene("shading.json"),
+                             "split flat gouraud\nclick 225 80\nwait 1\nsplit gouraud phong\nwait 1\nprobe-json " + path("split.json") +
+                                 "\nset materials.blue.shininess=7\nwait 2\nprobe-json " + path("edit.json") + "\nsave-scene " +
+                                 path("s.json") + "\n",
+                             "900x320");
+    ASSERT_EQ(r.code, 0) << r.out;
+    auto read = [&](const std::string& f) {
+        std::ifstream in(path(f));
+        return nlohmann::json::parse(in);
+    };
+    const nlohmann::json split = read("split.json"), edit = read("edit.json");
+    EXPECT_TRUE(split.at("hit").get<bool>()) << split.dump();
+    EXPECT_EQ(split.at("shading").get<std::string>(), "gouraud") << split.dump();  // not the flat pane clicked
+    // The edit: the pane is Gouraud over the saved scene (its own setting over the document's).
+    const RunResult p = cli("probe " + path("s.json") + " --pixel 225,80 --shading gouraud --json");  // the pane's size: 450 × 160
+    ASSERT_EQ(p.code, 0) << p.out;
+    EXPECT_EQ(edit, nlohmann::json::parse(p.out));
+    EXPECT_NE(edit, split);
+}
+
 // What the viewer says on stderr when a string shown in Korean has no translation, or a
 // character no glyph (one it was asked to hold, named with its code point, "적 (U+C801)"; or one
 // drawn as the fallback glyph), in either language: the message is in the UI's.
