@@ -202,16 +202,24 @@ void App::appendValue(const std::string& path, const Json& value) {
 // (a word that is both, "phong", is a shading mode only when every word is one); `split cpu gl`:
 // backends; `split off`: one pane.
 void App::setSplit(const std::vector<std::string>& words) {
+    // The chapter's two models by name: the local one (its reference renderer) and the global
+    // one (the path tracer).
+    struct ModelWord {
+        const char *word, *backend, *label;
+    };
+    static const ModelWord kModels[] = {{"local", "cpu", N_("local illumination model")}, {"global", "pathtrace", N_("global illumination model")}};
     std::vector<Pane> panes;
     const bool allShading = std::all_of(words.begin(), words.end(), [](const std::string& w) { return fromName<ShadingMode>(w).has_value(); });
     for (const std::string& w : words) {
         if (w == "off") break;
         Pane p;
         p.label = w;
+        const auto model = std::find_if(std::begin(kModels), std::end(kModels), [&](const ModelWord& m) { return w == m.word; });
         if (allShading) p.shading = fromName<ShadingMode>(w);
+        else if (model != std::end(kModels)) p.backend = model->backend, p.model = model->label;
         else if (auto r = fromName<ReflectionModel>(w)) p.reflection = r;
         else if (const BackendSpec* b = findBackend(w); b && b->live) p.backend = w;
-        else throw InputError(trf("split: '{}' is not a shading method ({}), a reflection model ({}) or a renderer ({})", w,
+        else throw InputError(trf("split: '{}' is not a shading method ({}), a reflection model ({}), a renderer ({}) or local or global", w,
                                   nameList<ShadingMode>(), nameList<ReflectionModel>(), backendList(true)));
         panes.push_back(std::move(p));
     }
@@ -237,6 +245,7 @@ std::string App::splitLabel() const {
 std::string App::paneLabel(const Pane& p) const {
     if (p.shading) return korean() ? displayName(*p.shading) : p.label;
     if (p.reflection) return korean() ? displayName(*p.reflection) : p.label;
+    if (p.model) return tr(p.model);
     return korean() && !p.labelKo.empty() ? p.labelKo : p.label;
 }
 
@@ -714,17 +723,20 @@ bool App::step() {
     if (exitCode_ >= 0) return false;
     const bool scripted = script_.given();
     const bool busy = scripted || settle_ > 0 || input_.dragging() || pending_ != Pending::None || panes_.previewShown();
+    const bool refining = panes_.refining();  // a path-traced pane's next pass is coming
 #ifdef __EMSCRIPTEN__
     // The page calls this once per animation frame; the browser delivers the events between.
     // Idle, nothing is drawn: the canvas keeps the last frame.
-    if (!busy) return true;
+    if (!busy && !refining) return true;
     if (settle_ > 0) --settle_;
 #else
     if (busy) {
         glfwPollEvents();
         if (settle_ > 0) --settle_;
     } else {
-        glfwWaitEventsTimeout(1.0);  // idle: nothing to draw until an event (or a second)
+        // Idle: nothing to draw until an event (or a second); refining, a frame every 30 ms
+        // shows each pass as it comes without taking the tracer's cores.
+        glfwWaitEventsTimeout(refining ? 0.03 : 1.0);
     }
 #endif
     if (glfwWindowShouldClose(window_)) {

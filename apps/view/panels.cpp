@@ -90,6 +90,16 @@ void App::panelFigure() {
     ImGui::Spacing();
 }
 
+// A split's word as the menu names it: a shading method or a reflection model by the chapter's
+// word, local and global by the model's name ("지역 조명모델 (local)"), a renderer as it is.
+static std::string splitWordLabel(const std::string& w, bool allShading) {
+    if (const auto s = fromName<ShadingMode>(w); s && allShading) return enumLabel(*s);
+    if (const auto r = fromName<ReflectionModel>(w); r && !allShading) return enumLabel(*r);
+    if (w == "local") return wordAndName(tr("local illumination model"), w);
+    if (w == "global") return wordAndName(tr("global illumination model"), w);
+    return w;
+}
+
 void App::panelFile() {
     if (!ImGui::CollapsingHeader(L("Scene and view").c_str(), ImGuiTreeNodeFlags_DefaultOpen)) return;
     // Language
@@ -97,36 +107,37 @@ void App::panelFile() {
     if (ImGui::Combo(L("Language").c_str(), &lang, "English\0한국어\0")) i18n::setLanguage(lang ? Language::Korean : Language::English);
     tooltip("The language of every label (L)");
     // Backend
-    // The viewer's renderers in its order (1, 2, 3), those WebGL has in the browser.
+    // The viewer's renderers in its order (1, 2, 3, 4), those WebGL has in the browser, the path
+    // tracer where the build has it (Embree, threads).
     std::vector<std::string> backends, items;
     for (const std::string& name : backendNames(true)) {
         const BackendSpec& spec = *findBackend(name);
 #ifdef SHADELAB_GLES
         if (spec.fixedFunction) continue;
 #endif
+        if (!SHADELAB_WITH_EMBREE && name == "pathtrace") continue;
         backends.push_back(name);
         items.push_back(fmt::format("{} ({})", name, tr(spec.label)));
     }
     int b = static_cast<int>(std::find(backends.begin(), backends.end(), backend_) - backends.begin());
     if (ImGui::Combo(L("Renderer").c_str(), &b, comboItems(items).c_str())) backend_ = backends[static_cast<std::size_t>(b)];
 #ifdef SHADELAB_GLES
-    tooltip("gl: WebGL 2 shaders (GLSL ES 3.00); cpu: the reference renderer, shown as a texture (1, 2)");
+    tooltip("gl: WebGL 2 shaders (GLSL ES 3.00); cpu: the reference renderer, shown as a texture; pathtrace: the global model, refined a sample per pixel at a time (1, 2, 4)");
 #else
-    tooltip("gl: OpenGL 3.3 shaders; cpu: the reference renderer, shown as a texture; gl-fixed: the legacy fixed-function pipeline (1, 2, 3)");
+    tooltip("gl: OpenGL 3.3 shaders; cpu: the reference renderer, shown as a texture; gl-fixed: the legacy fixed-function pipeline; pathtrace: the global model, refined a sample per pixel at a time (1, 2, 3, 4)");
 #endif
     // Split: each choice shown as the panes will be named (the chapter's words in Korean).
     const std::vector<std::vector<std::string>> splits = {
         {}, {"flat", "gouraud", "phong"}, {"gouraud", "phong"}, {"phong", "blinn-phong"}, {"phong", "cook-torrance"}, {"lambert", "oren-nayar"}, {"cpu", "gl"},
+#if SHADELAB_WITH_EMBREE
+        {"local", "global"},
+#endif
     };
     if (ImGui::BeginCombo(L("Split view").c_str(), splitLabel().c_str())) {
         for (const auto& words : splits) {
             std::string name;
             const bool allShading = std::all_of(words.begin(), words.end(), [](const std::string& w) { return fromName<ShadingMode>(w).has_value(); });
-            for (const std::string& w : words) {
-                const auto s = allShading ? fromName<ShadingMode>(w) : std::nullopt;
-                const auto r = allShading ? std::nullopt : fromName<ReflectionModel>(w);
-                name += (name.empty() ? "" : " | ") + (s ? enumLabel(*s) : r ? enumLabel(*r) : w);
-            }
+            for (const std::string& w : words) name += (name.empty() ? "" : " | ") + splitWordLabel(w, allShading);
             if (words.empty()) name = tr("off");
             if (ImGui::Selectable(name.c_str(), !figure_ && splitWords_ == words)) setSplit(words);
         }
@@ -398,7 +409,7 @@ void App::panelHelp() {
                         {N_("click"), true, N_("probe the pixel: the equation, term by term")},
                         {N_("drag a light marker"), true, N_("move the light")},
                         {N_("drag a divider"), true, N_("move the split")},
-                        {"1 2 3", false, N_("renderer gl, cpu, gl-fixed")},
+                        {"1 2 3 4", false, N_("renderer gl, cpu, gl-fixed, pathtrace")},
                         {"R", false, N_("reset the camera")},
                         {"M", false, N_("light markers on or off")},
                         {"P", false, N_("the lobe and attenuation plots")},
@@ -466,8 +477,10 @@ void App::overlays() {
         const Pane& p = panes_[i];
         // A split's word as the menus name it, or a figure's panel label in the UI's language.
         const std::string name = p.shading ? enumLabel(*p.shading) : p.reflection ? enumLabel(*p.reflection) : paneLabel(p);
-        std::string label = panes_.size() > 1 ? name + "  · " : "";
+        // The pane's name, then its renderer (not twice where the split names renderers).
+        std::string label = panes_.size() > 1 && name != p.drawnBackend ? name + "  · " : "";
         label += p.drawnBackend;
+        if (p.trace) label += "  · " + trf("{} samples, {:.1f}/s", p.samples, p.samplesPerSecond);
         if (p.divisor > 1) label += "  · " + trf("preview at 1/{} size", p.divisor);
         dl->AddRectFilled(ImVec2(x0 + 6, vy + 6), ImVec2(x0 + 14 + ImGui::CalcTextSize(label.c_str()).x, vy + 28), IM_COL32(0, 0, 0, 150));
         dl->AddText(ImVec2(x0 + 10, vy + 8), IM_COL32(255, 255, 255, 255), label.c_str());

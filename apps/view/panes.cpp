@@ -3,13 +3,66 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <mutex>
+#include <thread>
 
 #include <shadelab/error.h>
 #include <shadelab/i18n_format.h>
+#include <shadelab/pathtrace.h>
 
 namespace shadelab::view {
 
 using Clock = std::chrono::steady_clock;
+
+// A path-traced pane's image, refined on a thread of its own: a PathTracer of the pane's scene
+// at one sub-pixel (the live view draws one sample a pixel, as the other panes do), a sample per
+// pixel a pass, each pass's mean encoded and handed over. An edit makes a new one; the old one
+// is cancelled mid-pass and joined.
+struct LiveTrace {
+    std::atomic<bool> cancel{false};
+    std::atomic<int> target;
+    std::mutex mutex;  // guards what follows
+    Image image;
+    int samples = 0;
+    double perSecond = 0.0;
+    std::string error;
+    bool fresh = false, finished = false;
+    std::thread worker;
+
+    LiveTrace(Scene scene, int stopAt) : target(stopAt) {
+        scene.render.supersample = 1;
+        worker = std::thread([this, scene = std::move(scene)]() mutable { run(std::move(scene)); });
+    }
+    ~LiveTrace() {
+        cancel = true;
+        if (worker.joinable()) worker.join();
+    }
+    void run(Scene scene) {
+        try {
+            PathTracer tracer(std::move(scene), PathTraceSettings{});  // the CLI's defaults: seed 1, 8 bounces
+            const auto t0 = Clock::now();
+            while (!cancel && tracer.samples() < target.load()) {
+                if (!tracer.addSamples(1, &cancel)) break;
+                Image img = encodeImage(tracer.image(), tracer.scene().render.encoding);
+                const double s = std::chrono::duration<double>(Clock::now() - t0).count();
+                std::lock_guard<std::mutex> lock(mutex);
+                image = std::move(img);
+                samples = tracer.samples();
+                perSecond = s > 0.0 ? samples / s : 0.0;
+                fresh = true;
+            }
+        } catch (const std::exception& e) {
+            std::lock_guard<std::mutex> lock(mutex);
+            error = e.what();
+        }
+        std::lock_guard<std::mutex> lock(mutex);
+        finished = true;
+    }
+    bool done() {
+        std::lock_guard<std::mutex> lock(mutex);
+        return finished || !error.empty() || samples >= target.load();
+    }
+};
 
 Panes::Surface::~Surface() {
     if (fbo) glDeleteFramebuffers(1, &fbo);
@@ -87,6 +140,46 @@ bool Panes::previewShown() const {
     return std::any_of(panes_.begin(), panes_.end(), [](const Pane& p) { return p.divisor > 1; });
 }
 
+bool Panes::refining() const {
+    return std::any_of(panes_.begin(), panes_.end(), [](const Pane& p) { return p.trace && !p.trace->done(); });
+}
+
+void Panes::setSampleTarget(int samples) {
+    sampleTarget_ = samples;
+    for (Pane& p : panes_)
+        if (p.trace) p.trace->target = samples;
+}
+
+bool Panes::samplesReached(const SceneDocument& doc, const std::string& viewBackend) const {
+    return std::all_of(panes_.begin(), panes_.end(), [&](const Pane& p) {
+        if ((p.backend.empty() ? viewBackend : p.backend) != "pathtrace") return true;
+        if (p.version != doc.version() || p.drawnBackend != "pathtrace") return false;  // its trace is not of this document yet
+        if (!p.error.empty() || !p.trace) return true;  // it failed: nothing to wait for
+        std::lock_guard<std::mutex> lock(p.trace->mutex);
+        return !p.trace->error.empty() || (p.samples >= sampleTarget_ && !p.trace->fresh);  // the last pass is on screen
+    });
+}
+
+void Panes::upload(Surface& s, const Image& image) {
+    const int DW = image.width, DH = image.height;
+    if (!s.texture || s.w != DW || s.h != DH) {
+        if (!s.texture) glGenTextures(1, &s.texture);
+        glBindTexture(GL_TEXTURE_2D, s.texture);
+        glTexImage2D(GL_TEXTURE_2D, 0, GL_RGB8, DW, DH, 0, GL_RGB, GL_UNSIGNED_BYTE, nullptr);
+        glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+        glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+        if (!s.fbo) glGenFramebuffers(1, &s.fbo);
+        glBindFramebuffer(GL_FRAMEBUFFER, s.fbo);
+        glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, s.texture, 0);
+        s.w = DW;
+        s.h = DH;
+    }
+    glBindTexture(GL_TEXTURE_2D, s.texture);
+    glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+    glTexSubImage2D(GL_TEXTURE_2D, 0, 0, 0, DW, DH, GL_RGB, GL_UNSIGNED_BYTE, image.rgb.data());
+    glBindFramebuffer(GL_FRAMEBUFFER, 0);
+}
+
 double Panes::lastMs() const {
     double ms = 0.0;
     for (const Pane& p : panes_) ms += p.ms;
@@ -101,6 +194,11 @@ void Panes::draw(const SceneDocument& doc, const std::string& viewBackend, int W
         columns(i, W, x0, x1);
         const int PW = std::max(1, x1 - x0);
         const bool stale = p.version != doc.version() || p.w != PW || p.h != H || p.drawnBackend != backend;
+        if (backend == "pathtrace") {  // refined off this thread: a new trace when stale, else its latest pass shown
+            drawTraced(i, doc, PW, H, stale, compatContext);
+            continue;
+        }
+        p.trace.reset();
         if (!force && !stale && !(p.divisor > 1 && !live)) continue;
         const int divisor =
             live && p.fullMs > kPreviewMs ? std::min(4, static_cast<int>(std::ceil(std::sqrt(p.fullMs / kPreviewMs)))) : 1;
@@ -124,21 +222,7 @@ void Panes::draw(const SceneDocument& doc, const std::string& viewBackend, int W
             } restore{p.scene, PW, H};
             if (!findBackend(backend)->needsGl) {  // a CPU image: uploaded to the surface's texture
                 s.renderer->render(p.scene, s.image);
-                if (!s.texture || s.w != DW || s.h != DH) {
-                    if (!s.texture) glGenTextures(1, &s.texture);
-                    glBindTexture(GL_TEXTURE_2D, s.texture);
-                    glTexImage2D(GL_TEXTURE_2D, 0, GL_RGB8, DW, DH, 0, GL_RGB, GL_UNSIGNED_BYTE, nullptr);
-                    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
-                    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
-                    if (!s.fbo) glGenFramebuffers(1, &s.fbo);
-                    glBindFramebuffer(GL_FRAMEBUFFER, s.fbo);
-                    glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, s.texture, 0);
-                    s.w = DW;
-                    s.h = DH;
-                }
-                glBindTexture(GL_TEXTURE_2D, s.texture);
-                glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
-                glTexSubImage2D(GL_TEXTURE_2D, 0, 0, 0, DW, DH, GL_RGB, GL_UNSIGNED_BYTE, s.image.rgb.data());
+                upload(s, s.image);
             } else {
                 s.renderer->draw(p.scene);
                 s.w = DW;
@@ -156,6 +240,46 @@ void Panes::draw(const SceneDocument& doc, const std::string& viewBackend, int W
         p.h = H;
         p.drawnBackend = backend;
     }
+}
+
+void Panes::drawTraced(std::size_t i, const SceneDocument& doc, int PW, int H, bool stale, bool compatContext) {
+    Pane& p = panes_[i];
+    if (stale) {
+        p.error.clear();
+        p.trace.reset();  // cancelled and joined
+        p.samples = 0;
+        p.samplesPerSecond = 0.0;
+        try {
+            updateScene(p, doc, PW, H);
+            checkDrawable("pathtrace", p.scene);
+#if !SHADELAB_WITH_EMBREE
+            throw IoError(tr("this build has no Embree (SHADELAB_WITH_EMBREE=OFF): no shadows (render.shadows) and no path tracer"));
+#endif
+            surface(i, "pathtrace", compatContext);
+            p.trace = std::make_shared<LiveTrace>(p.scene, sampleTarget_);
+        } catch (const std::exception& e) {
+            p.error = e.what();
+        }
+        p.version = doc.version();
+        p.w = PW;
+        p.h = H;
+        p.divisor = 1;
+        p.drawnBackend = "pathtrace";
+    }
+    if (!p.trace) return;
+    Image image;
+    {
+        std::lock_guard<std::mutex> lock(p.trace->mutex);
+        if (!p.trace->error.empty()) p.error = p.trace->error;
+        if (!p.trace->fresh) return;
+        p.trace->fresh = false;
+        image = p.trace->image;
+        p.samples = p.trace->samples;
+        p.samplesPerSecond = p.trace->perSecond;
+    }
+    const auto t0 = Clock::now();
+    upload(*surfaces_.at({i, std::string("pathtrace")}), image);
+    p.ms = std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
 }
 
 void Panes::blit(int vx, int y0, int W, int H) const {

@@ -19,6 +19,8 @@
 
 namespace shadelab::view {
 
+struct LiveTrace;  // panes.cpp
+
 // One side of a split view: its settings over the document's, and what it drew.
 struct Pane {
     std::string label, labelKo;  // a figure's panel: its label, and in Korean (empty: none given); a split: its word
@@ -26,6 +28,7 @@ struct Pane {
     std::optional<ShadingMode> shading;
     std::optional<ReflectionModel> reflection;
     std::string backend;  // empty: the view's backend
+    const char* model = nullptr;  // `split local global`: the chapter's model the pane is (a msgid), drawn by `backend`
     // A gallery panel's own scene file (figure 10-46's corrugated surface beside the smooth
     // one): the pane shows it as the gallery renders it; edits go to the main document.
     std::shared_ptr<const SceneDocument> own;
@@ -39,6 +42,11 @@ struct Pane {
     std::uint64_t version = 0, sceneVersion = 0;
     int w = 0, h = 0;
     std::string drawnBackend;
+    // pathtrace: the image refined on a thread of its own, a sample per pixel a pass; on screen
+    // the latest pass's (samples so far, and how fast they come).
+    std::shared_ptr<LiveTrace> trace;
+    int samples = 0;
+    double samplesPerSecond = 0.0;
 };
 
 class Panes {
@@ -81,6 +89,13 @@ public:
     bool previewShown() const;
     /// The milliseconds the panes' last frames took, together.
     double lastMs() const;
+    /// A path-traced pane is still adding samples (its next pass will be shown).
+    bool refining() const;
+    /// Path-traced panes stop at this many samples per pixel (a script's `samples N`); the
+    /// default 4096. samplesReached: every pane that `viewBackend` or its own makes path-traced
+    /// shows that many, traced from this version of the document (or failed).
+    void setSampleTarget(int samples);
+    bool samplesReached(const SceneDocument& doc, const std::string& viewBackend) const;
     /// The GL objects go (while the context is current).
     void clear() { surfaces_.clear(); }
 
@@ -99,6 +114,9 @@ private:
         ~Surface();
     };
     Surface& surface(std::size_t pane, const std::string& backend, bool compatContext);
+    static void upload(Surface& s, const Image& image);  // an image drawn on the CPU, to the surface's texture
+    void drawTraced(std::size_t i, const SceneDocument& doc, int W, int H, bool stale, bool compatContext);
+    int sampleTarget_ = 4096;
 
     std::vector<Pane> panes_;
     std::uint64_t generation_ = 0;

@@ -71,15 +71,19 @@ void Script::fail(const Command& c, const std::string& why) const {
     throw InputError(fmt::format("{}:{}: {}: {}", path_, c.line, c.name, why));
 }
 
-bool Script::fileAppeared(const Command& c, const std::string& path) {
-    if (fs::exists(path)) {
+bool Script::until(const Command& c, bool ready, int seconds, const std::string& why) {
+    if (ready) {
         waitingSince_ = {};
         return true;
     }
     const auto now = std::chrono::steady_clock::now();
     if (waitingSince_ == std::chrono::steady_clock::time_point{}) waitingSince_ = now;
-    if (now - waitingSince_ > std::chrono::seconds(20)) fail(c, trf("{} did not appear within 20 s", path));
+    if (now - waitingSince_ > std::chrono::seconds(seconds)) fail(c, why);
     return false;
+}
+
+bool Script::fileAppeared(const Command& c, const std::string& path) {
+    return until(c, fs::exists(path), 20, trf("{} did not appear within 20 s", path));
 }
 
 // Runs script commands until one needs a frame to pass. Returns false when the script ended.
@@ -136,6 +140,15 @@ bool App::scriptStep() {
                 script_.again();  // the same command next frame
                 return true;
             }
+        } else if (cmd == "samples") {  // path-traced panes stop at N samples per pixel; the script waits for them (5 min at most)
+            char* end = nullptr;
+            const long n = std::strtol(rest.c_str(), &end, 10);
+            if (rest.empty() || *end || n < 1 || n > 65536) bad(trf("expected a number of samples per pixel (1 to 65536), got '{}'", rest));
+            panes_.setSampleTarget(static_cast<int>(n));
+            if (!script_.until(*c, panes_.samplesReached(doc_, backend_), 300, trf("the path-traced panes did not reach {} samples within 300 s", n))) {
+                script_.again();  // the same command next frame
+                return true;
+            }
         } else if (cmd == "language") {
             if (rest == "ko") i18n::setLanguage(Language::Korean);
             else if (rest == "en") i18n::setLanguage(Language::English);
@@ -181,8 +194,8 @@ bool App::scriptStep() {
             script_.end();
             return false;
         } else {
-            bad(tr("unknown command; expected set, backend, split, figure, figures, open, language, click, wait, wait-for, viewport, "
-                   "screenshot, save-scene, probe-json, status, panel or quit"));
+            bad(tr("unknown command; expected set, backend, split, figure, figures, open, language, click, wait, wait-for, samples, "
+                   "viewport, screenshot, save-scene, probe-json, status, panel or quit"));
         }
     }
     return script_.framesLeft() || !captures_.empty();
@@ -203,6 +216,23 @@ int App::bench() {
         for (int i = 0; i < 5; ++i) frame();  // warm up: programs, geometry, pools
         if (!panes_[0].error.empty()) {
             fmt::print("  {:<8} —  {}\n", b, panes_[0].error);
+            continue;
+        }
+        if (b == "pathtrace") {  // refined off the UI thread: its passes (a sample per pixel each) a second, over 5 s
+            const auto t0 = Clock::now();
+            while (Clock::now() - t0 < std::chrono::seconds(5)) {
+                glfwWaitEventsTimeout(0.03);
+                frame();
+            }
+            int samples = 0;
+            double perSecond = 0.0;
+            for (const Pane& p : panes_) {
+                samples += p.samples;
+                perSecond += p.samplesPerSecond;
+            }
+            fmt::print("{}\n", trf("  {:<8} {:7.1f} passes/s (a sample per pixel each; {} samples in 5 s), the UI at {:.0f} frames/s", b,
+                                    perSecond / static_cast<double>(panes_.size()), samples / static_cast<int>(panes_.size()),
+                                    frameMs_ > 0.0 ? 1000.0 / frameMs_ : 0.0));
             continue;
         }
         // benchFrames frames drawn again: seconds, and the milliseconds that drew the panes.

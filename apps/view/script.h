@@ -42,6 +42,8 @@ public:
     bool framesLeft() const { return frames_ > 0; }
     /// `wait-for PATH`: whether the file is there; after 20 s without it, fails the command.
     bool fileAppeared(const Command& c, const std::string& path);
+    /// Whether `ready`; a command that waits for it fails after `seconds` without it, saying `why`.
+    bool until(const Command& c, bool ready, int seconds, const std::string& why);
 
 private:
     std::string path_;

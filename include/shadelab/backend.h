@@ -64,7 +64,7 @@ private:
 struct BackendSpec {
     const char* name;    ///< as --backend spells it
     const char* label;   ///< what it is, in a word or two: "cpu (the reference)" (marked for the catalogue)
-    bool live;           ///< the viewer draws it interactively (pathtrace is the CLI's alone)
+    bool live;           ///< the viewer draws it (pathtrace: refined pass by pass, off the UI thread)
     int viewerKey;       ///< the viewer's shortcut digit (0: none), and its place in the viewer's menu
     bool needsGl;        ///< needs a GL context (and a build with libepoxy)
     /// Needs desktop GL's fixed-function pipeline: a compatibility-profile context, which WebGL and

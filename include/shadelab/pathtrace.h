@@ -20,7 +20,9 @@
 // are summed in sample order, so the image is the same for any thread count.
 #pragma once
 
+#include <atomic>
 #include <cstdint>
+#include <memory>
 #include <functional>
 
 #include <shadelab/image.h>
@@ -53,6 +55,34 @@ struct PathTraceStats {
 /// traced as the pixel of a k× larger image: k² times the paths). Throws InputError for settings
 /// out of range.
 LinearImage pathTrace(const Scene& scene, const PathTraceSettings& settings, PathTraceStats* stats = nullptr);
+
+/// A path-traced image refined pass by pass (the viewer's live pane): after n samples per pixel
+/// in all, image() is pathTrace's with settings.samples = n, bit for bit, however the n were
+/// split into passes (each pixel's estimates are summed in sample order). It holds its own copy
+/// of the scene; settings.samples and progress are not used.
+class PathTracer {
+public:
+    /// Builds the tracer's BVH and tables. Throws InputError for settings out of range.
+    PathTracer(Scene scene, const PathTraceSettings& settings);
+    ~PathTracer();
+    PathTracer(const PathTracer&) = delete;
+    PathTracer& operator=(const PathTracer&) = delete;
+
+    /// Traces n more samples of every pixel, on the settings' threads. With `cancel` set (by
+    /// another thread) the pass stops early and returns false: its sums are then a mixture, and
+    /// the tracer adds nothing more (a new one is made for the next image).
+    bool addSamples(int n, const std::atomic<bool>* cancel = nullptr);
+    /// The samples per pixel so far.
+    int samples() const;
+    /// The mean of the samples so far (black before the first).
+    LinearImage image() const;
+    PathTraceStats stats() const;
+    const Scene& scene() const;
+
+private:
+    struct Impl;
+    std::unique_ptr<Impl> impl_;
+};
 
 /// The radiance of an area light's parallelogram: π·Id / |edge_u × edge_v|.
 Rgb areaLightRadiance(const AreaLight& light);

@@ -97,7 +97,7 @@ std::span<const BackendSpec> backendTable() {
         {"cpu", N_("the reference"), true, 2, false, false, true, nullptr},
         {"gl", N_("GLSL"), true, 1, true, false, false, nullptr},
         {"gl-fixed", N_("fixed-function"), true, 3, true, true, false, checkFixedFunction},
-        {"pathtrace", N_("path traced"), false, 0, false, false, false, nullptr},
+        {"pathtrace", N_("path traced"), true, 4, false, false, false, nullptr},
     };
     return table;
 }

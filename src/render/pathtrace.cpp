@@ -2,6 +2,7 @@
 #include <shadelab/supersample.h>
 
 #include <algorithm>
+#include <atomic>
 #include <chrono>
 #include <cmath>
 #include <limits>
@@ -310,54 +311,80 @@ Image encodeImage(const LinearImage& image, Encoding encoding) {
     return out;
 }
 
-LinearImage pathTrace(const Scene& scene, const PathTraceSettings& settings, PathTraceStats* stats) {
+namespace {
+
+void checkSettings(const PathTraceSettings& settings) {
     if (settings.samples < 1)
         throw InputError(fillFields(i18n::tr("--samples must be at least 1 (got {})"), {std::to_string(settings.samples)}));
     if (settings.maxDepth < 1)
         throw InputError(fillFields(i18n::tr("--max-depth must be at least 1 (got {})"), {std::to_string(settings.maxDepth)}));
+}
+
+}  // namespace
+
+struct PathTracer::Impl {
     using Clock = std::chrono::steady_clock;
-    const auto t0 = Clock::now();
-    const Tracer tracer(scene, settings);
-    const auto t1 = Clock::now();
+    Scene scene;  // its own copy: the tracer may run on another thread than the one that edits
+    PathTraceSettings settings;
+    Clock::time_point start = Clock::now();
+    std::optional<Tracer> tracer;
+    double buildMs = 0.0, traceMs = 0.0;
+    int k = 1, W = 0, H = 0, SW = 0, SH = 0;
+    Vec3 forward{0.0f}, right{0.0f}, up{0.0f};
+    float tanHalf = 0.0f, aspect = 1.0f;
+    static constexpr int kTile = 16;
+    int tilesX = 0, tilesY = 0;
+    detail::WorkerPool pool;
+    std::vector<Counters> counters;
+    std::vector<double> sum;
+    int done = 0;
 
-    // render.supersample k: each pixel k × k sub-pixels of `samples` paths each, as a k·W × k·H
-    // image's pixels would be traced (their random numbers drawn for that image's pixel
-    // indices), all k²·samples estimates summed in order and averaged.
-    checkSupersample(scene);
-    const int k = scene.render.supersample;
-    const int W = scene.image.width, H = scene.image.height;
-    const int SW = W * k, SH = H * k;  // the samples' image
-    const Camera& cam = scene.camera;
-    const Vec3 forward = glm::normalize(cam.target - cam.eye);
-    const Vec3 right = glm::normalize(glm::cross(forward, cam.up));
-    const Vec3 up = glm::cross(right, forward);
-    const float tanHalf = std::tan(glm::radians(cam.fovY) * 0.5f);
-    const float aspect = static_cast<float>(W) / static_cast<float>(H);
+    Impl(Scene s, const PathTraceSettings& st) : scene(std::move(s)), settings(st), pool(resolveThreads(st.threads)) {
+        checkSettings(settings);
+        tracer.emplace(scene, settings);
+        buildMs = std::chrono::duration<double, std::milli>(Clock::now() - start).count();
+        // render.supersample k: each pixel k × k sub-pixels, as a k·W × k·H image's pixels would
+        // be traced (their random numbers drawn for that image's pixel indices).
+        checkSupersample(scene);
+        k = scene.render.supersample;
+        W = scene.image.width;
+        H = scene.image.height;
+        SW = W * k;
+        SH = H * k;
+        const Camera& cam = scene.camera;
+        forward = glm::normalize(cam.target - cam.eye);
+        right = glm::normalize(glm::cross(forward, cam.up));
+        up = glm::cross(right, forward);
+        tanHalf = std::tan(glm::radians(cam.fovY) * 0.5f);
+        aspect = static_cast<float>(W) / static_cast<float>(H);
+        tilesX = (W + kTile - 1) / kTile;
+        tilesY = (H + kTile - 1) / kTile;
+        counters.resize(static_cast<std::size_t>(pool.threads()));
+        sum.assign(static_cast<std::size_t>(W) * H * 3, 0.0);
+    }
 
-    constexpr int kTile = 16;
-    const int tilesX = (W + kTile - 1) / kTile, tilesY = (H + kTile - 1) / kTile;
-    detail::WorkerPool pool(resolveThreads(settings.threads));
-    std::vector<Counters> counters(static_cast<std::size_t>(pool.threads()));
-    std::vector<double> sum(static_cast<std::size_t>(W) * H * 3, 0.0);
-
-    // Passes of a few samples per pixel each, so that progress can be reported; a pixel's
-    // samples are summed in sample order whatever the passes, so the image does not depend on
-    // them or on the threads.
-    const int perPass = std::max(1, settings.samples / 32);
-    for (int s0 = 0; s0 < settings.samples; s0 += perPass) {
-        const int s1 = std::min(settings.samples, s0 + perPass);
+    // Samples [s0, s1) of every pixel, each pixel's sum taken sample by sample and within a
+    // sample sub-pixel by sub-pixel: the same order however the samples are split into passes.
+    bool pass(int s0, int s1, const std::atomic<bool>* cancel) {
+        const auto t0 = Clock::now();
+        const Camera& cam = scene.camera;
+        std::atomic<bool> stopped{false};
         pool.forEach(static_cast<std::size_t>(tilesX) * tilesY, [&](std::size_t tile, int slot) {
+            if (cancel && cancel->load(std::memory_order_relaxed)) {
+                stopped.store(true, std::memory_order_relaxed);
+                return;
+            }
             Counters& c = counters[static_cast<std::size_t>(slot)];
             const int tx = static_cast<int>(tile % static_cast<std::size_t>(tilesX)) * kTile;
             const int ty = static_cast<int>(tile / static_cast<std::size_t>(tilesX)) * kTile;
             for (int y = ty; y < std::min(H, ty + kTile); ++y)
                 for (int x = tx; x < std::min(W, tx + kTile); ++x) {
                     double* acc = &sum[(static_cast<std::size_t>(y) * W + x) * 3];
-                    for (int j = 0; j < k; ++j)
-                        for (int i = 0; i < k; ++i) {
-                            const int px = k * x + i, py = k * y + j;
-                            const std::size_t pixel = static_cast<std::size_t>(py) * SW + px;
-                            for (int s = s0; s < s1; ++s) {
+                    for (int s = s0; s < s1; ++s)
+                        for (int j = 0; j < k; ++j)
+                            for (int i = 0; i < k; ++i) {
+                                const int px = k * x + i, py = k * y + j;
+                                const std::size_t pixel = static_cast<std::size_t>(py) * SW + px;
                                 Rng rng(settings.seed, pixel, static_cast<std::uint64_t>(s));
                                 const float jx = settings.jitter ? rng.uniform() : 0.5f;
                                 const float jy = settings.jitter ? rng.uniform() : 0.5f;
@@ -365,33 +392,73 @@ LinearImage pathTrace(const Scene& scene, const PathTraceSettings& settings, Pat
                                 const float sy = (1.0f - 2.0f * (static_cast<float>(py) + jy) / static_cast<float>(SH)) * tanHalf;
                                 const Vec3 d = glm::normalize(forward + sx * right + sy * up);
                                 const float cosF = glm::dot(d, forward);  // the near and far planes, as the rasterizer clips
-                                const Rgb L = tracer.radiance(cam.eye, d, cam.nearPlane / cosF, cam.farPlane / cosF, rng, c);
+                                const Rgb L = tracer->radiance(cam.eye, d, cam.nearPlane / cosF, cam.farPlane / cosF, rng, c);
                                 acc[0] += L.r;
                                 acc[1] += L.g;
                                 acc[2] += L.b;
                             }
-                        }
                 }
         });
-        if (settings.progress)
-            settings.progress(s1, settings.samples, std::chrono::duration<double>(Clock::now() - t0).count());
+        traceMs += std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
+        return !stopped.load();
     }
-    const auto t2 = Clock::now();
+};
 
-    LinearImage img(W, H);
-    const double inv = 1.0 / (static_cast<double>(settings.samples) * k * k);
-    for (std::size_t i = 0; i < sum.size(); ++i) img.rgb[i] = static_cast<float>(sum[i] * inv);
-    if (stats) {
-        *stats = {};
-        for (const Counters& c : counters) {
-            stats->cameraRays += c.camera;
-            stats->bounceRays += c.bounce;
-            stats->shadowRays += c.shadow;
-        }
-        stats->buildMs = std::chrono::duration<double, std::milli>(t1 - t0).count();
-        stats->traceMs = std::chrono::duration<double, std::milli>(t2 - t1).count();
+PathTracer::PathTracer(Scene scene, const PathTraceSettings& settings) : impl_(std::make_unique<Impl>(std::move(scene), settings)) {}
+PathTracer::~PathTracer() = default;
+
+bool PathTracer::addSamples(int n, const std::atomic<bool>* cancel) {
+    Impl& m = *impl_;
+    if (m.done < 0 || n <= 0) return m.done >= 0;
+    if (!m.pass(m.done, m.done + n, cancel)) {
+        m.done = -1;  // a pass cut short: the sums are a mixture, the tracer is done with
+        return false;
     }
+    m.done += n;
+    return true;
+}
+
+int PathTracer::samples() const { return std::max(impl_->done, 0); }
+
+const Scene& PathTracer::scene() const { return impl_->scene; }
+
+LinearImage PathTracer::image() const {
+    const Impl& m = *impl_;
+    LinearImage img(m.W, m.H);
+    if (m.done <= 0) return img;
+    const double inv = 1.0 / (static_cast<double>(m.done) * m.k * m.k);
+    for (std::size_t i = 0; i < m.sum.size(); ++i) img.rgb[i] = static_cast<float>(m.sum[i] * inv);
     return img;
+}
+
+PathTraceStats PathTracer::stats() const {
+    const Impl& m = *impl_;
+    PathTraceStats st;
+    for (const Counters& c : m.counters) {
+        st.cameraRays += c.camera;
+        st.bounceRays += c.bounce;
+        st.shadowRays += c.shadow;
+    }
+    st.buildMs = m.buildMs;
+    st.traceMs = m.traceMs;
+    return st;
+}
+
+LinearImage pathTrace(const Scene& scene, const PathTraceSettings& settings, PathTraceStats* stats) {
+    checkSettings(settings);
+    PathTracer t(scene, settings);
+    // Passes of a few samples per pixel each, so that progress can be reported (the image does
+    // not depend on them, or on the threads).
+    const int perPass = std::max(1, settings.samples / 32);
+    const auto t0 = std::chrono::steady_clock::now();
+    for (int s0 = 0; s0 < settings.samples; s0 += perPass) {
+        const int s1 = std::min(settings.samples, s0 + perPass);
+        t.addSamples(s1 - s0);
+        if (settings.progress)
+            settings.progress(s1, settings.samples, std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+    }
+    if (stats) *stats = t.stats();
+    return t.image();
 }
 
 }  // namespace shadelab

@@ -4,6 +4,8 @@
 // 1/√N fall of its error. Plus determinism: any thread count, the same image.
 #include <gtest/gtest.h>
 
+#include <atomic>
+
 #include <cmath>
 #include <cstring>
 #include <iostream>
@@ -338,6 +340,38 @@ TEST(PathTrace, SupersampleTracesEachSubPixel) {
                                      samples.pixel(2 * x, 2 * y + 1)[c] + samples.pixel(2 * x + 1, 2 * y + 1)[c]) / 4.0;
                 ASSERT_NEAR(img.pixel(x, y)[c], mean, 1e-5 + 1e-5 * mean) << x << "," << y;
             }
+}
+
+// The viewer's live pane: samples added pass by pass, in passes of any size, give pathTrace's
+// image for the same total, bit for bit — with supersampling too, whose sub-pixels are summed
+// sample by sample whatever the passes. A cancelled pass says so and the tracer adds no more.
+TEST(PathTrace, PassesOfAnySizeAreTheOneShotImage) {
+    Scene s = loadSceneFile(std::string(SHADELAB_SOURCE_DIR) + "/scenes/cornell-box.json");
+    s.image.width = 24;
+    s.image.height = 20;
+    for (int k : {1, 2}) {
+        s.render.supersample = k;
+        PathTraceSettings ps;
+        ps.samples = 8;
+        ps.threads = 2;
+        const LinearImage once = pathTrace(s, ps);
+        PathTracer live(s, ps);
+        EXPECT_EQ(live.samples(), 0);
+        for (int n : {1, 3, 4}) ASSERT_TRUE(live.addSamples(n));
+        EXPECT_EQ(live.samples(), 8);
+        EXPECT_EQ(0, std::memcmp(live.image().rgb.data(), once.rgb.data(), once.rgb.size() * sizeof(float))) << "supersample " << k;
+        // After 4: the one-shot image of 4 samples (a pass of 4 vs passes 1 + 3).
+        PathTracer half(s, ps);
+        half.addSamples(1);
+        half.addSamples(3);
+        ps.samples = 4;
+        EXPECT_EQ(0, std::memcmp(half.image().rgb.data(), pathTrace(s, ps).rgb.data(), once.rgb.size() * sizeof(float)));
+    }
+    PathTracer cut(s, {});
+    std::atomic<bool> cancel{true};
+    EXPECT_FALSE(cut.addSamples(4, &cancel));
+    EXPECT_EQ(cut.samples(), 0);
+    EXPECT_FALSE(cut.addSamples(1));  // done with
 }
 
 }  // namespace

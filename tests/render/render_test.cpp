@@ -425,5 +425,5 @@ TEST(Backends, TheTableIsWhatCallersAsk) {
     } catch (const InputError& e) {
         EXPECT_NE(std::string(e.what()).find("cpu, gl, gl-fixed or pathtrace"), std::string::npos) << e.what();
     }
-    EXPECT_EQ(backendNames(true), (std::vector<std::string>{"gl", "cpu", "gl-fixed"}));  // the viewer's 1, 2, 3
+    EXPECT_EQ(backendNames(true), (std::vector<std::string>{"gl", "cpu", "gl-fixed", "pathtrace"}));  // the viewer's 1, 2, 3, 4
 }

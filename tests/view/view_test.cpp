@@ -189,6 +189,26 @@ TEST_F(View, TheProbePanelIsTheProbe) {
     }
 }
 
+// The path tracer live: the pane adds a sample per pixel a pass off the UI thread; after N it is
+// `shadelab render --backend pathtrace --samples N` of the scene it saves (at one sub-pixel, as
+// the live view draws), byte for byte; an edit starts it again, and the new image is the CLI's too.
+TEST_F(View, APathTracedPaneConvergesToTheClisImage) {
+    const RunResult r = view(scene("cornell-box.json"), "backend pathtrace\nsamples 3\nviewport " + path("v3.png") + "\nsave-scene " +
+                                                            path("s3.json") + "\nset lights.0.id=[2,2,2]\nsamples 2\nviewport " +
+                                                            path("v2.png") + "\nsave-scene " + path("s2.json") + "\n",
+                             "160x160");
+    ASSERT_EQ(r.code, 0) << r.out;
+    for (const std::string n : {"3", "2"}) {
+        SCOPED_TRACE(n);
+        ASSERT_EQ(cli("render " + path("s" + n + ".json") + " --backend pathtrace --samples " + n + " --supersample 1 -o " + path("r.png")).code, 0);
+        const Png v = load(path("v" + n + ".png")), ref = load(path("r.png"));
+        ASSERT_EQ(v.w, ref.w);
+        ASSERT_EQ(v.h, ref.h);
+        EXPECT_EQ(v.rgb, ref.rgb);
+    }
+    EXPECT_NE(load(path("v3.png")).rgb, load(path("v2.png")).rgb);
+}
+
 // The probe says what the pixel shows now: clicked in one pane of a split, then the split changed
 // or the scene edited, the same pane's pixel is probed again — the CLI's probe of the scene as
 // the pane now draws it.
