@@ -264,6 +264,7 @@ void App::openFigure(std::size_t index) {
         Pane p;
         p.label = fp->label;
         p.labelKo = fp->labelKo;
+        if (fp->pathtrace) p.backend = "pathtrace";  // the global model's panel (10-5), traced live
         for (const std::string& s : fp->sets) p.sets.push_back(parseOverride(s));
         if (const std::string own = f.sceneOf(*fp); !own.empty()) {
             try {
