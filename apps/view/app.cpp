@@ -45,6 +45,9 @@ namespace shadelab::view {
 
 namespace fs = std::filesystem;
 
+// GL renderers that draw on the CPU (GL_RENDERER contains one of these).
+constexpr const char* kSoftwareRenderers[] = {"llvmpipe", "softpipe", "SwiftShader", "swrast"};
+
 // The scene shown when none is given: the chapter's three shading methods on one sphere each.
 const char* const kDefaultScene = R"({
   "image": {"width": 1280, "height": 720, "background": [0.08, 0.08, 0.1]},
@@ -638,6 +641,24 @@ int exitCodeOf(F&& f) {
 
 }  // namespace
 
+// Without --backend: gl, or cpu where the window's OpenGL is drawn in software (Mesa's llvmpipe
+// and softpipe, SwiftShader): there the CPU renderer draws the same image several times as fast
+// (lights.json at 1280 × 720: 75.7 frames/s on cpu, 23.4 on gl). Said in the status line. The
+// page keeps gl: its cpu is WebAssembly on one thread.
+std::string App::startBackend() {
+#ifdef __EMSCRIPTEN__
+    return "gl";
+#else
+    const auto* name = reinterpret_cast<const char*>(glGetString(GL_RENDERER));
+    const std::string renderer = name ? name : "";
+    const bool software = std::any_of(std::begin(kSoftwareRenderers), std::end(kSoftwareRenderers),
+                                      [&](const char* r) { return renderer.find(r) != std::string::npos; });
+    if (!software) return "gl";
+    status_ = trf("{} draws OpenGL in software here: the view starts on cpu, the faster renderer of the same image (key 1: gl)", renderer);
+    return "cpu";
+#endif
+}
+
 int App::run() {
     int code = start();
     if (code < 0)
@@ -654,7 +675,6 @@ int App::start() {
     // LC_MESSAGES, LANG; in the browser, its language).
     const std::optional<Language> asked = opt_.language.empty() ? std::nullopt : i18n::parseLanguage(opt_.language);
     i18n::setLanguage(asked.value_or(i18n::languageFromEnvironment()));
-    backend_ = opt_.backend;
     panelWidth_ = std::round(470.0f * static_cast<float>(opt_.fontSize) / 17.0f);
     if (!opt_.script.empty() && !script_.read(opt_.script)) {
         std::fprintf(stderr, "shadelab-view: %s\n", trf("{}: cannot read the script", opt_.script).c_str());
@@ -681,6 +701,7 @@ int App::start() {
         return 1;
     }
     windowOpen_ = true;
+    backend_ = opt_.backend.empty() ? startBackend() : opt_.backend;
     IMGUI_CHECKVERSION();
     ImGui::CreateContext();
     ImGui::GetIO().IniFilename = nullptr;  // no imgui.ini next to the user's files

@@ -91,6 +91,7 @@ private:
 
     // Set-up
     bool openWindow(int width, int height);
+    std::string startBackend();  // without --backend: gl, or cpu where GL is drawn in software
     void wantSceneGlyphs();          // the open scene's names and the status line
     void say(const std::string& message);  // added to the status line (nothing if empty)
 

@@ -113,7 +113,10 @@ protected:
     RunResult view(const std::string& sceneFile, const std::string& script, const std::string& size = "640x400",
                    const std::string& extra = "") {
         std::ofstream(dir_ / "script.txt") << script;
-        return run(std::string(SHADELAB_VIEW_BINARY) + " " + sceneFile + " --size " + size + " --script " + path("script.txt") + " " + extra);
+        // gl unless the test says: without --backend the viewer starts on cpu where GL is llvmpipe
+        // (View.StartsOnTheFasterRendererOfTheMachine).
+        const std::string backend = extra.find("--backend") == std::string::npos ? " --backend gl" : "";
+        return run(std::string(SHADELAB_VIEW_BINARY) + " " + sceneFile + " --size " + size + " --script " + path("script.txt") + backend + " " + extra);
     }
     RunResult cli(const std::string& args) { return run(std::string(SHADELAB_BINARY) + " " + args); }
     fs::path dir_;
@@ -207,6 +210,26 @@ TEST_F(View, APathTracedPaneConvergesToTheClisImage) {
         EXPECT_EQ(v.rgb, ref.rgb);
     }
     EXPECT_NE(load(path("v3.png")).rgb, load(path("v2.png")).rgb);
+}
+
+// Without --backend the viewer starts on gl, or on cpu where the window's GL is drawn in software
+// (llvmpipe, as here and in CI), and says so in the status line; either way the view is that
+// renderer's image of the scene it saves.
+TEST_F(View, StartsOnTheFasterRendererOfTheMachine) {
+    std::ofstream(path("script.txt")) << "wait 1\nviewport " << path("v.png") << "\nsave-scene " << path("s.json") << "\nstatus "
+                                      << path("status.txt") << "\n";
+    const RunResult r = run(std::string(SHADELAB_VIEW_BINARY) + " " + scene("shading.json") + " --size 640x400 --script " + path("script.txt"));
+    ASSERT_EQ(r.code, 0) << r.out;
+    std::ifstream in(path("status.txt"));
+    const std::string status((std::istreambuf_iterator<char>(in)), {});
+    const bool software = status.find("draws OpenGL in software") != std::string::npos;
+    const std::string backend = software ? "cpu" : "gl";
+    SCOPED_TRACE(status);
+    if (software) {
+        EXPECT_THAT(status, HasSubstr("starts on cpu"));
+    }
+    ASSERT_EQ(cli("render " + path("s.json") + " --backend " + backend + " -o " + path("r.png")).code, 0);
+    EXPECT_LE(maxDifference(load(path("v.png")), load(path("r.png"))), software ? 0 : 1);
 }
 
 // The probe says what the pixel shows now: clicked in one pane of a split, then the split changed
@@ -623,7 +646,9 @@ TEST_F(View, RealMouseInputDragsAndProbes) {
     }
     std::ofstream(dir_ / "script.txt") << "wait-for " << path("done") << "\nprobe-json " << path("p.json") << "\nsave-scene "
                                         << path("s.json") << "\nscreenshot " << path("shot.png") << "\n";
-    const std::string cmd = std::string(SHADELAB_VIEW_BINARY) + " " + scene("shading.json") + " --size 900x480 --script " +
+    // --backend gl: without it, on llvmpipe, the status line says the view starts on cpu, and the
+    // panel's fields sit lower than the positions below.
+    const std::string cmd = std::string(SHADELAB_VIEW_BINARY) + " " + scene("shading.json") + " --size 900x480 --backend gl --script " +
                             path("script.txt") + " > " + path("log.txt") + " 2>&1";
     std::thread viewer([&] { std::system(cmd.c_str()); });
     std::string wid;
@@ -670,7 +695,7 @@ TEST_F(View, QuitAsksAboutUnsavedChanges) {
         GTEST_SKIP() << "no xdotool";
     }
     auto start = [&](const std::string& log) {
-        std::system((std::string(SHADELAB_VIEW_BINARY) + " " + scene("shading.json") + " --size 900x480 > " + path(log) + " 2>&1 & echo $! > " +
+        std::system((std::string(SHADELAB_VIEW_BINARY) + " " + scene("shading.json") + " --size 900x480 --backend gl > " + path(log) + " 2>&1 & echo $! > " +
                      path(log + ".pid"))
                         .c_str());
         std::this_thread::sleep_for(ms(300));
