@@ -545,7 +545,9 @@ void App::frame() {
     // The panes: drawn again only when something changed.
     float vx, vy, vw, vh;
     viewRect(vx, vy, vw, vh);
-    panes_.draw(doc_, backend_, static_cast<int>(vw), static_cast<int>(vh), interacting(), forceDraw_, compatContext_);
+    // Interactively the cpu backend draws off this thread; scripts and --bench see each frame drawn.
+    const bool background = (!script_.given() || scriptBackground_) && opt_.bench.empty();
+    panes_.draw(doc_, backend_, static_cast<int>(vw), static_cast<int>(vh), interacting(), forceDraw_, compatContext_, background);
     int fw = 0, fh = 0;
     glfwGetFramebufferSize(window_, &fw, &fh);
     glBindFramebuffer(GL_FRAMEBUFFER, 0);

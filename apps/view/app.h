@@ -167,6 +167,7 @@ private:
     std::vector<Capture> captures_;
     bool forceDraw_ = false;
     bool benchPreview_ = false;  // --bench: time the previews a drag draws
+    bool scriptBackground_ = false;  // a script's `background on`: cpu frames off the UI thread, as interactively
     // Questions asked before discarding changes
     enum class Pending { None, Quit, Open } pending_ = Pending::None;
     std::string pendingPath_;

@@ -481,7 +481,7 @@ void App::overlays() {
         std::string label = panes_.size() > 1 && name != p.drawnBackend ? name + "  · " : "";
         label += p.drawnBackend;
         if (p.trace) label += "  · " + trf("{} samples, {:.1f}/s", p.samples, p.samplesPerSecond);
-        if (p.divisor > 1) label += "  · " + trf("preview at 1/{} size", p.divisor);
+        if (p.shown > 1) label += "  · " + trf("preview at 1/{} size", p.shown);
         dl->AddRectFilled(ImVec2(x0 + 6, vy + 6), ImVec2(x0 + 14 + ImGui::CalcTextSize(label.c_str()).x, vy + 28), IM_COL32(0, 0, 0, 150));
         dl->AddText(ImVec2(x0 + 10, vy + 8), IM_COL32(255, 255, 255, 255), label.c_str());
         if (!p.error.empty()) {

@@ -3,7 +3,9 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <condition_variable>
 #include <mutex>
+#include <optional>
 #include <thread>
 
 #include <shadelab/error.h>
@@ -61,6 +63,78 @@ struct LiveTrace {
     bool done() {
         std::lock_guard<std::mutex> lock(mutex);
         return finished || !error.empty() || samples >= target.load();
+    }
+};
+
+// A cpu pane's frames, drawn on a thread of its own with a renderer of its own: submit() hands it
+// the latest scene (one waiting is replaced: only the newest is drawn); the last one finished is
+// taken by showFinished. A frame being drawn is not cut short; the next starts from the newest.
+struct CpuJob {
+    std::mutex mutex;  // guards what follows
+    std::condition_variable wake;
+    std::optional<Scene> pending;
+    Image finished;
+    int pendingDivisor = 1, finishedDivisor = 1;  // the preview divisor of the frame waiting, and of the one finished
+    double ms = 0.0;
+    std::string error;
+    bool fresh = false, busy = false, quit = false;
+    std::unique_ptr<Renderer> renderer;
+    std::thread worker;
+
+    CpuJob() {
+        RenderOptions ro;
+        renderer = makeRenderer("cpu", ro);
+        worker = std::thread([this] { run(); });
+    }
+    ~CpuJob() {
+        {
+            std::lock_guard<std::mutex> lock(mutex);
+            quit = true;
+        }
+        wake.notify_all();
+        worker.join();
+    }
+    void submit(Scene scene, int divisor) {
+        {
+            std::lock_guard<std::mutex> lock(mutex);
+            pending = std::move(scene);
+            pendingDivisor = divisor;
+        }
+        wake.notify_all();
+    }
+    bool working() {
+        std::lock_guard<std::mutex> lock(mutex);
+        return busy || pending.has_value() || fresh;
+    }
+    void run() {
+        Image image;
+        for (;;) {
+            Scene scene;
+            int divisor = 1;
+            {
+                std::unique_lock<std::mutex> lock(mutex);
+                wake.wait(lock, [&] { return quit || pending.has_value(); });
+                if (quit) return;
+                scene = std::move(*pending);
+                pending.reset();
+                divisor = pendingDivisor;
+                busy = true;
+            }
+            const auto t0 = Clock::now();
+            std::string failed;
+            try {
+                renderer->render(scene, image);
+            } catch (const std::exception& e) {
+                failed = e.what();
+            }
+            std::lock_guard<std::mutex> lock(mutex);
+            busy = false;
+            ms = std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
+            error = failed;
+            if (failed.empty()) std::swap(finished, image);
+            finishedDivisor = divisor;
+            fresh = true;
+        }
     }
 };
 
@@ -141,7 +215,25 @@ bool Panes::previewShown() const {
 }
 
 bool Panes::refining() const {
-    return std::any_of(panes_.begin(), panes_.end(), [](const Pane& p) { return p.trace && !p.trace->done(); });
+    return std::any_of(panes_.begin(), panes_.end(), [](const Pane& p) { return (p.trace && !p.trace->done()) || (p.job && p.job->working()); });
+}
+
+void Panes::showFinished(std::size_t i) {
+    Pane& p = panes_[i];
+    if (!p.job) return;
+    Image image;
+    {
+        std::lock_guard<std::mutex> lock(p.job->mutex);
+        if (!p.job->fresh) return;
+        p.job->fresh = false;
+        p.error = p.job->error;
+        p.ms = p.job->ms;
+        p.shown = p.job->finishedDivisor;
+        if (p.shown == 1) p.fullMs = p.ms;
+        if (!p.error.empty()) return;
+        image = std::move(p.job->finished);
+    }
+    if (const auto it = surfaces_.find({i, std::string("cpu")}); it != surfaces_.end()) upload(*it->second, image);
 }
 
 void Panes::setSampleTarget(int samples) {
@@ -186,7 +278,8 @@ double Panes::lastMs() const {
     return ms;
 }
 
-void Panes::draw(const SceneDocument& doc, const std::string& viewBackend, int W, int H, bool live, bool force, bool compatContext) {
+void Panes::draw(const SceneDocument& doc, const std::string& viewBackend, int W, int H, bool live, bool force, bool compatContext,
+                 bool background) {
     for (std::size_t i = 0; i < panes_.size(); ++i) {
         Pane& p = panes_[i];
         const std::string backend = p.backend.empty() ? viewBackend : p.backend;
@@ -199,6 +292,9 @@ void Panes::draw(const SceneDocument& doc, const std::string& viewBackend, int W
             continue;
         }
         p.trace.reset();
+        const bool async = background && backend == "cpu";
+        if (!async) p.job.reset();
+        if (async) showFinished(i);  // the last frame the pane's thread finished, if new
         if (!force && !stale && !(p.divisor > 1 && !live)) continue;
         const int divisor =
             live && p.fullMs > kPreviewMs ? std::min(4, static_cast<int>(std::ceil(std::sqrt(p.fullMs / kPreviewMs)))) : 1;
@@ -220,7 +316,10 @@ void Panes::draw(const SceneDocument& doc, const std::string& viewBackend, int W
                     scene.image.height = h;
                 }
             } restore{p.scene, PW, H};
-            if (!findBackend(backend)->needsGl) {  // a CPU image: uploaded to the surface's texture
+            if (async) {  // drawn on the pane's thread; shown by a later frame, when it is finished
+                if (!p.job) p.job = std::make_shared<CpuJob>();
+                p.job->submit(p.scene, divisor);
+            } else if (!findBackend(backend)->needsGl) {  // a CPU image: uploaded to the surface's texture
                 s.renderer->render(p.scene, s.image);
                 upload(s, s.image);
             } else {
@@ -232,8 +331,11 @@ void Panes::draw(const SceneDocument& doc, const std::string& viewBackend, int W
             p.error = e.what();
         }
         glBindFramebuffer(GL_FRAMEBUFFER, 0);
-        p.ms = std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
-        if (divisor == 1) p.fullMs = p.ms;
+        if (!async) {  // (a background frame's time, and its divisor, come with it: showFinished)
+            p.ms = std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
+            if (divisor == 1) p.fullMs = p.ms;
+            p.shown = divisor;
+        }
         p.divisor = divisor;
         p.version = doc.version();
         p.w = PW;
@@ -263,7 +365,7 @@ void Panes::drawTraced(std::size_t i, const SceneDocument& doc, int PW, int H, b
         p.version = doc.version();
         p.w = PW;
         p.h = H;
-        p.divisor = 1;
+        p.divisor = p.shown = 1;
         p.drawnBackend = "pathtrace";
     }
     if (!p.trace) return;
@@ -288,7 +390,9 @@ void Panes::blit(int vx, int y0, int W, int H) const {
         int x0 = 0, x1 = 0;
         columns(i, W, x0, x1);
         const auto it = surfaces_.find({i, p.drawnBackend});
-        if (!p.error.empty() || it == surfaces_.end() || p.w != x1 - x0 || p.h != H) {
+        const BackendSpec* spec = findBackend(p.drawnBackend);
+        // Nothing to show: a failed pane, one not drawn yet at this size, or a CPU image not uploaded yet.
+        if (!p.error.empty() || it == surfaces_.end() || p.w != x1 - x0 || p.h != H || !spec || (!spec->needsGl && it->second->fbo == 0)) {
             glEnable(GL_SCISSOR_TEST);
             glScissor(vx + x0, y0, x1 - x0, H);
             glClearColor(0.11f, 0.11f, 0.13f, 1.0f);
@@ -302,7 +406,7 @@ void Panes::blit(int vx, int y0, int W, int H) const {
         glBindFramebuffer(GL_DRAW_FRAMEBUFFER, 0);
         glDisable(GL_SCISSOR_TEST);
         // The CPU image's row 0 is its top: its texture is read upside down. A preview is scaled up.
-        const GLenum filter = p.divisor > 1 ? GL_LINEAR : GL_NEAREST;
+        const GLenum filter = p.shown > 1 ? GL_LINEAR : GL_NEAREST;
         if (cpu) glBlitFramebuffer(0, s.h, s.w, 0, vx + x0, y0, vx + x1, y0 + p.h, GL_COLOR_BUFFER_BIT, filter);
         else glBlitFramebuffer(0, 0, s.w, s.h, vx + x0, y0, vx + x1, y0 + p.h, GL_COLOR_BUFFER_BIT, filter);
         glBindFramebuffer(GL_FRAMEBUFFER, 0);

@@ -20,6 +20,7 @@
 namespace shadelab::view {
 
 struct LiveTrace;  // panes.cpp
+struct CpuJob;     // panes.cpp
 
 // One side of a split view: its settings over the document's, and what it drew.
 struct Pane {
@@ -37,7 +38,8 @@ struct Pane {
     std::string error;
     double ms = 0.0;
     double fullMs = 0.0;  // the last full-size frame's time (decides the preview's size)
-    int divisor = 1;      // on screen: drawn at 1/divisor of the pane's size (a preview while dragging)
+    int divisor = 1;      // drawn at 1/divisor of the pane's size (a preview while dragging)
+    int shown = 1;        // the divisor of the frame on screen (a cpu pane's thread may still be drawing the next)
     // What is on screen: drawn from this version of the document at this size with this backend.
     std::uint64_t version = 0, sceneVersion = 0;
     int w = 0, h = 0;
@@ -47,6 +49,9 @@ struct Pane {
     std::shared_ptr<LiveTrace> trace;
     int samples = 0;
     double samplesPerSecond = 0.0;
+    // cpu, interactively: frames drawn on a thread of the pane's own, the last finished one on
+    // screen until the next is ready (the panels never wait for a slow frame).
+    std::shared_ptr<CpuJob> job;
 };
 
 class Panes {
@@ -81,7 +86,10 @@ public:
     /// the backend changed), all with `force`. While `live` (the user drags), a pane slower than
     /// kPreviewMs is drawn smaller and scaled up; the full-size frame follows when it ends.
     /// `compatContext`: the window's context offers the fixed-function pipeline.
-    void draw(const SceneDocument& doc, const std::string& viewBackend, int W, int H, bool live, bool force, bool compatContext);
+    /// `background`: the cpu backend draws off this thread (the UI's), its frames shown as they
+    /// finish; else (scripts, --bench) each frame is drawn before draw returns.
+    void draw(const SceneDocument& doc, const std::string& viewBackend, int W, int H, bool live, bool force, bool compatContext,
+              bool background = false);
     /// Copies each pane's frame to its columns of a W × H view whose bottom-left corner is at
     /// window pixel (vx, y0); a pane that could not draw (its message is shown over it) is cleared.
     void blit(int vx, int y0, int W, int H) const;
@@ -89,7 +97,8 @@ public:
     bool previewShown() const;
     /// The milliseconds the panes' last frames took, together.
     double lastMs() const;
-    /// A path-traced pane is still adding samples (its next pass will be shown).
+    /// A path-traced pane is still adding samples, or a cpu pane's frame is being drawn: a frame
+    /// to show is coming.
     bool refining() const;
     /// Path-traced panes stop at this many samples per pixel (a script's `samples N`); the
     /// default 4096. samplesReached: every pane that `viewBackend` or its own makes path-traced
@@ -116,6 +125,7 @@ private:
     Surface& surface(std::size_t pane, const std::string& backend, bool compatContext);
     static void upload(Surface& s, const Image& image);  // an image drawn on the CPU, to the surface's texture
     void drawTraced(std::size_t i, const SceneDocument& doc, int W, int H, bool stale, bool compatContext);
+    void showFinished(std::size_t i);  // a cpu pane's finished background frame, uploaded
     int sampleTarget_ = 4096;
 
     std::vector<Pane> panes_;

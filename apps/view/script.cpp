@@ -149,6 +149,15 @@ bool App::scriptStep() {
                 script_.again();  // the same command next frame
                 return true;
             }
+        } else if (cmd == "background") {  // cpu panes drawn off the UI thread, as they are interactively
+            if (rest == "on") scriptBackground_ = true;
+            else if (rest == "off") scriptBackground_ = false;
+            else bad(trf("expected on or off, got '{}'", rest));
+        } else if (cmd == "settle") {  // frames pass until no pane has a frame coming (300 s at most)
+            if (!script_.until(*c, !panes_.refining() && !panes_.previewShown(), 300, tr("the panes did not settle within 300 s"))) {
+                script_.again();
+                return true;
+            }
         } else if (cmd == "language") {
             if (rest == "ko") i18n::setLanguage(Language::Korean);
             else if (rest == "en") i18n::setLanguage(Language::English);
@@ -195,7 +204,7 @@ bool App::scriptStep() {
             return false;
         } else {
             bad(tr("unknown command; expected set, backend, split, figure, figures, open, language, click, wait, wait-for, samples, "
-                   "viewport, screenshot, save-scene, probe-json, status, panel or quit"));
+                   "background, settle, viewport, screenshot, save-scene, probe-json, status, panel or quit"));
         }
     }
     return script_.framesLeft() || !captures_.empty();

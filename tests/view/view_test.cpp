@@ -232,6 +232,22 @@ TEST_F(View, StartsOnTheFasterRendererOfTheMachine) {
     EXPECT_LE(maxDifference(load(path("v.png")), load(path("r.png"))), software ? 0 : 1);
 }
 
+// Interactively the cpu backend draws on a thread of the pane's own and the UI shows the last
+// finished frame meanwhile (`background on` in a script): edits made while a frame is being
+// drawn are all in the frame that settles, which is `shadelab render` of the saved scene, byte
+// for byte.
+TEST_F(View, ACpuFrameDrawnOffTheUiThreadSettlesOnTheRenderersImage) {
+    const RunResult r = view(scene("shadows.json"), "backend cpu\nbackend cpu\nbackground on\nwait 2\nset ambient=[0.3,0.2,0.1]\nwait 1\n"
+                                                    "set lights.0.id=[0.5,0.5,0.5]\nsettle\nviewport " + path("v.png") + "\nsave-scene " +
+                                                    path("s.json") + "\n",
+                             "480x320");
+    ASSERT_EQ(r.code, 0) << r.out;
+    ASSERT_EQ(cli("render " + path("s.json") + " --backend cpu -o " + path("r.png")).code, 0);
+    const Png v = load(path("v.png")), ref = load(path("r.png"));
+    ASSERT_EQ(v.w, ref.w);
+    EXPECT_EQ(v.rgb, ref.rgb);
+}
+
 // The probe says what the pixel shows now: clicked in one pane of a split, then the split changed
 // or the scene edited, the same pane's pixel is probed again — the CLI's probe of the scene as
 // the pane now draws it.
