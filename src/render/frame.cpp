@@ -9,6 +9,7 @@
 #include <chrono>
 #include <cstdio>
 #include <cstring>
+#include <iterator>
 #include <cmath>
 
 #include <glm/gtc/matrix_inverse.hpp>
@@ -162,6 +163,27 @@ void beginFrame(const Scene& scene, const RenderOptions& options, const KernelTa
         }
     } else {
         f.occlusion.reset();
+    }
+    f.visibilityKey = 0;
+    if (f.occlusion) {  // what the tile stage's shadow queries depend on (FrameData::visibilityKey)
+        std::uint64_t h = f.occlusionKey ^ 0x5851F42D4C957F2Dull;
+        const Camera& c = scene.camera;
+        const float camera[] = {c.eye.x, c.eye.y, c.eye.z, c.target.x, c.target.y, c.target.z, c.up.x, c.up.y, c.up.z, c.fovY, c.nearPlane, c.farPlane};
+        mix(h, camera, std::size(camera));
+        const int sizes[] = {f.width, f.height, scene.render.twoSided ? 1 : 0, scene.render.cullBackfaces ? 1 : 0,
+                             static_cast<int>(scene.render.flatSource), static_cast<int>(scene.render.normalWeighting),
+                             static_cast<int>(scene.render.shading)};
+        mix(h, sizes, std::size(sizes));
+        for (const Object& o : scene.objects) {
+            const int own[] = {o.shading ? static_cast<int>(*o.shading) + 1 : 0, o.texture ? 1 : 0};
+            mix(h, own, std::size(own));
+        }
+        for (const PunctualLight& l : f.lights) {
+            const float where[] = {static_cast<float>(l.type), l.position.x, l.position.y, l.position.z,
+                                   l.direction.x, l.direction.y, l.direction.z, l.castsShadow ? 1.0f : 0.0f};
+            mix(h, where, std::size(where));
+        }
+        f.visibilityKey = h | 1;  // never 0
     }
 
     const std::size_t nl = f.lights.size();

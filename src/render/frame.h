@@ -72,6 +72,17 @@ struct alignas(128) TriangleChunk {
 
 struct KernelTable;
 
+// The answers of one tile's shadow queries, in the order the tile asked them (a tile's order is
+// fixed: the same pixels, lanes and lights each frame). Recorded by one frame and replayed by the
+// next while nothing a query depends on has changed (FrameData::visibilityKey). The tile stage
+// sets it for the thread drawing a tile; other stages leave it null and ask the BVH.
+struct VisibilityLog {
+    std::vector<std::uint8_t>* answers = nullptr;
+    std::size_t next = 0;
+    bool replay = false;
+};
+inline thread_local VisibilityLog* tileVisibility = nullptr;
+
 struct FrameData {
     // Scene-wide settings.
     int width = 0, height = 0;
@@ -96,14 +107,35 @@ struct FrameData {
     std::vector<lanes::LightConstants> lightParams;  ///< objects × lights
     std::unique_ptr<OcclusionScene> occlusion;  ///< render.shadows: the scene's triangles in a BVH
     std::uint64_t occlusionKey = 0;             ///< the digest of the geometry it was built from
+    /// render.shadows: a digest of all the tile stage's shadow queries depend on — the geometry,
+    /// the camera and image size, each object's shading method, texture and transform, the
+    /// lights' kinds, places, directions and `shadows`; not materials, colours, reflection models,
+    /// attenuation, cones or the encoding. 0: none (no shadows).
+    std::uint64_t visibilityKey = 0;
+    /// The key the logs below were recorded under (0: none complete), and the logs, per tile.
+    std::uint64_t visibilityRecorded = 0;
+    std::vector<std::vector<std::uint8_t>> visibility;
 
     /// Whether light li is blocked from the point `at`: render.shadows, the light casts shadows, and the
     /// segment to it (a directional light: the ray towards it) meets the scene.
     bool shadowed(std::size_t li, Vec3 at) const {
         const PunctualLight& l = lights[li];
         if (!occlusion || !l.castsShadow) return false;
-        return l.type == PunctualLight::Type::Directional ? occlusion->occludedTowards(at, -l.direction)
-                                                          : occlusion->occluded(at, l.position);
+        return logged([&] {
+            return l.type == PunctualLight::Type::Directional ? occlusion->occludedTowards(at, -l.direction)
+                                                              : occlusion->occluded(at, l.position);
+        });
+    }
+    /// A query's answer: the tile's log's next one when it replays, else asked (and, while a
+    /// tile records, written to its log).
+    template <class Ask>
+    static bool logged(Ask&& ask) {
+        VisibilityLog* log = tileVisibility;
+        if (!log) return ask();
+        if (log->replay && log->next < log->answers->size()) return (*log->answers)[log->next++] != 0;
+        const bool blocked = ask();
+        if (!log->replay) log->answers->push_back(blocked ? 1 : 0), ++log->next;
+        return blocked;
     }
     /// No face: a point that is not on one face (a vertex), for the kernels' face arguments.
     static constexpr std::uint32_t kNoFace = 0xFFFFFFFFu;
@@ -114,8 +146,10 @@ struct FrameData {
         const PunctualLight& l = lights[li];
         if (!occlusion || !l.castsShadow) return false;
         const std::uint32_t local = face - objects[object].firstFace;
-        return l.type == PunctualLight::Type::Directional ? occlusion->occludedTowardsFrom(object, local, at, -l.direction)
-                                                          : occlusion->occludedFrom(object, local, at, l.position);
+        return logged([&] {
+            return l.type == PunctualLight::Type::Directional ? occlusion->occludedTowardsFrom(object, local, at, -l.direction)
+                                                              : occlusion->occludedFrom(object, local, at, l.position);
+        });
     }
 
     // Per vertex, all objects' vertices in one range (object o from objects[o].firstVertex).

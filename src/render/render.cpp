@@ -80,7 +80,21 @@ struct CpuRenderer::Impl {
             ids->object.assign(n, IdBuffers::kNone);
             ids->face.assign(n, IdBuffers::kNone);
         }
+        // Shadows: each tile's queries recorded, or replayed from the last frame where nothing they
+        // depend on has changed (a material or colour edit re-shades without a ray).
+        const bool logs = f.visibilityKey != 0;
+        const bool replay = logs && f.visibilityRecorded == f.visibilityKey && f.visibility.size() == tileCount;
+        if (logs && !replay) {
+            f.visibility.resize(tileCount);
+            for (auto& v : f.visibility) v.clear();
+        }
+        f.visibilityRecorded = 0;  // until this frame's logs are whole
         pool.forEach(tileCount, [&](std::size_t tile, int slot) {
+            VisibilityLog log{logs ? &f.visibility[tile] : nullptr, 0, replay};
+            tileVisibility = logs ? &log : nullptr;
+            struct Done {
+                ~Done() { tileVisibility = nullptr; }
+            } done;
             TileScratch& s = *scratch[static_cast<std::size_t>(slot)];
             const int tx = static_cast<int>(tile % f.tilesX), ty = static_cast<int>(tile / f.tilesX);
             const TileTask task{tx * kTile, ty * kTile, std::min(tx * kTile + kTile, f.width) - 1,
@@ -98,6 +112,7 @@ struct CpuRenderer::Impl {
             else kernels->rasterTile(f, task, s);
             kernels->resolveTile(f, task, s, img, ids);
         });
+        if (logs) f.visibilityRecorded = f.visibilityKey;
     }
 };
 

@@ -6,6 +6,8 @@
 
 #include <gtest/gtest.h>
 
+#include <functional>
+
 #include <shadelab/error.h>
 #include <shadelab/probe.h>
 #include <shadelab/render.h>
@@ -197,6 +199,50 @@ TEST(Shadows, AKeptRendererFollowsTheGeometry) {
     s.objects.pop_back();  // no sphere: no shadow
     kept.render(s, img);
     EXPECT_EQ(img.rgb, renderCpu(s, {}).rgb);
+}
+
+// A kept renderer replays the last frame's shadow answers while nothing they depend on changed,
+// and asks again when something did: after every edit below, on the reference and the SIMD
+// path, its image is a fresh renderer's, byte for byte — the edits that replay (materials,
+// reflection models, colours, attenuation, encoding) and those that must not (a light moved, the
+// camera, a shading method, an object's shading, two-sided lighting, the size).
+TEST(Shadows, AKeptRendererReplaysShadowAnswersOnlyWhileTheyHold) {
+    for (const std::string simd : {"off", "auto"}) {
+        SCOPED_TRACE(simd);
+        RenderOptions o;
+        o.simd = simd;
+        o.threads = 2;
+        Scene s = sphereOverPlane();
+        s.lights.push_back(DirectionalLight{});
+        std::get<DirectionalLight>(s.lights[1]).direction = Vec3(0.3f, -1.0f, -0.2f);
+        CpuRenderer kept(o);
+        Image img;
+        kept.render(s, img);
+        EXPECT_EQ(img.rgb, renderCpu(s, o).rgb);
+        const std::vector<std::pair<const char*, std::function<void(Scene&)>>> edits = {
+            {"a material", [](Scene& x) { x.objects[0].material.kd = Rgb(0.2f, 0.6f, 0.3f); }},
+            {"shininess", [](Scene& x) { x.objects[1].material.shininess = 5.0f; }},
+            {"a reflection model", [](Scene& x) { x.render.reflection = ReflectionModel::CookTorrance; }},
+            {"a light's colour", [](Scene& x) { std::get<PointLight>(x.lights[0]).color.id = Rgb(0.4f); }},
+            {"attenuation", [](Scene& x) { std::get<PointLight>(x.lights[0]).attenuation = {1.0f, 0.2f, 0.0f}; }},
+            {"the encoding", [](Scene& x) { x.render.encoding = Encoding::Srgb; }},
+            {"a light moved", [](Scene& x) { std::get<PointLight>(x.lights[0]).position.x += 0.7f; }},
+            {"a light's direction", [](Scene& x) { std::get<DirectionalLight>(x.lights[1]).direction = Vec3(-0.4f, -1.0f, 0.1f); }},
+            {"a light that casts none", [](Scene& x) { std::get<DirectionalLight>(x.lights[1]).shadows = false; }},
+            {"the camera", [](Scene& x) { x.camera.eye.x += 0.3f; }},
+            {"gouraud", [](Scene& x) { x.render.shading = ShadingMode::Gouraud; }},
+            {"an object's flat shading", [](Scene& x) { x.objects[1].shading = ShadingMode::Flat; }},
+            {"two-sided", [](Scene& x) { x.render.twoSided = !x.render.twoSided; }},
+            {"the size", [](Scene& x) { x.image.width -= 16; }},
+            {"the sphere moved", [](Scene& x) { x.objects[1].transform.translate.y += 0.2f; }},
+        };
+        for (const auto& [what, edit] : edits) {
+            SCOPED_TRACE(what);
+            edit(s);
+            kept.render(s, img);
+            ASSERT_EQ(img.rgb, renderCpu(s, o).rgb);
+        }
+    }
 }
 
 // The probe names what blocks a light: the sphere, for the plane under it.
