@@ -135,6 +135,7 @@ private:
     // Script and bench
     bool scriptStep();
     int bench();
+    void benchEdit(int frame);  // --edit: frame's change of the scene
     void fail(const std::string& message) { status_ = message; }
 
     Options opt_;

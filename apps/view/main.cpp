@@ -50,6 +50,10 @@ int main(int argc, char** argv) {
         ->expected(0, 1)
         ->type_name(tr("SCENE"));
     app.add_option("--figure", o.figure, tr("Start with a gallery figure's scene and panels side by side (e.g. 10-50)"))->type_name(trc("figure number", "NUMBER"));
+    app.add_option("--edit", o.benchEdit, tr("With --bench: each timed frame first changes the first object's Kd (material), moves the first\n"
+                                             "light (light) or orbits the camera a degree (camera), as a slider or a drag does"))
+        ->check(cli::memberCheck({"material", "light", "camera"}).description(""))
+        ->type_name("material|light|camera");
     app.add_option("--frames", o.benchFrames, tr("Frames per backend for --bench (120)"))->check(cli::rangeCheck(1, 100000).description(""))->type_name("N");
     app.add_option("--backend", o.backend, tr("The renderer to start with (without it: gl, or cpu where OpenGL is drawn in software, as\nMesa's llvmpipe draws it: the faster there)"))->check(cli::memberCheck(backendNames(true)).description(""))->type_name(fmt::format("{}", fmt::join(backendNames(true), "|")));
     app.add_option("--language", o.language, tr("The language of the labels and messages (without it, the environment's: LANG=ko_KR.UTF-8)"))

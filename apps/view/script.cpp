@@ -9,6 +9,8 @@
 #include <memory>
 #include <optional>
 #include <sstream>
+#include <type_traits>
+#include <variant>
 
 #include <shadelab/gl_api.h>
 #define GLFW_INCLUDE_NONE
@@ -212,6 +214,39 @@ bool App::scriptStep() {
 
 // --- bench -------------------------------------------------------------------------------------
 
+// --bench --edit: the change a timed frame makes before it is drawn — the first object's Kd (in
+// the scene material it names, or over the preset it names), the first light moved 2 cm (a
+// directional light turned), or the camera orbited a degree round its target.
+void App::benchEdit(int frame) {
+    const Scene& s = doc_.scene();
+    const float t = static_cast<float>(frame % 2);
+    if (opt_.benchEdit == "material" && !s.objects.empty()) {
+        const Json kd = Json::array({0.5f + 0.1f * t, 0.4f, 0.3f});
+        const std::size_t source = s.objects[0].source;
+        const std::string object = fmt::format("objects.{}.material", source);
+        const Json* m = doc_.at(object);
+        if (m && m->is_string() && doc_.at("materials." + m->get<std::string>())) setValue("materials." + m->get<std::string>() + ".kd", kd);
+        else if (m && m->is_string()) setValue(object, Json{{"base", m->get<std::string>()}, {"kd", kd}});
+        else if (m && m->is_object()) setValue(object + ".kd", kd);
+        else setValue(object, Json{{"kd", kd}});
+    } else if (opt_.benchEdit == "light" && !s.lights.empty()) {
+        std::visit(
+            [&](const auto& l) {
+                using T = std::decay_t<decltype(l)>;
+                if constexpr (std::is_same_v<T, DirectionalLight>)
+                    setValue("lights.0.direction", vec3Json(l.direction + Vec3(0.01f * (t - 0.5f), 0.0f, 0.0f)));
+                else setValue("lights.0.position", vec3Json(l.position + Vec3(0.02f * (t - 0.5f), 0.0f, 0.0f)));
+            },
+            s.lights[0]);
+    } else if (opt_.benchEdit == "camera") {
+        const Camera& c = s.camera;
+        const Vec3 offset = glm::rotate(Mat4(1.0f), glm::radians(1.0f), glm::normalize(c.up)) * Vec4(c.eye - c.target, 0.0f);
+        Json cam = doc_.at("camera") ? *doc_.at("camera") : Json::object();
+        cam["eye"] = vec3Json(c.target + offset);
+        setValue("camera", cam);
+    }
+}
+
 int App::bench() {
     float vx, vy, vw, vh;
     viewRect(vx, vy, vw, vh);
@@ -219,7 +254,9 @@ int App::bench() {
                              panes_.size(), opt_.bench == "-" ? doc_.name() : opt_.bench,
                              opt_.figure.empty() ? std::string() : trf(" (figure {})", opt_.figure), vw, vh, panes_.size(),
                              reinterpret_cast<const char*>(glGetString(GL_RENDERER))));
-    forceDraw_ = true;
+    if (!opt_.benchEdit.empty())
+        fmt::print("{}\n", trf("  each frame: --edit {} (the scene changed, then drawn)", opt_.benchEdit));
+    forceDraw_ = opt_.benchEdit.empty();  // without --edit the unchanged scene is drawn again every frame
     for (const std::string& b : backendNames(true)) {
         backend_ = b;
         for (int i = 0; i < 5; ++i) frame();  // warm up: programs, geometry, pools
@@ -249,6 +286,7 @@ int App::bench() {
             const auto t0 = Clock::now();
             for (int i = 0; i < opt_.benchFrames; ++i) {
                 glfwPollEvents();
+                if (!opt_.benchEdit.empty()) benchEdit(i);
                 frame();
                 for (const Pane& p : panes_) draw += p.ms;
             }
@@ -258,8 +296,14 @@ int App::bench() {
         const double s = timed(draw);
         fmt::print("{}\n", trf("  {:<8} {:7.1f} frames/s  ({:.2f} ms a frame, {:.2f} ms of it drawing the scene; {} frames)", b,
                                 opt_.benchFrames / s, 1000.0 * s / opt_.benchFrames, draw / opt_.benchFrames, opt_.benchFrames));
-        // What a drag shows: panes slower than kPreviewMs drawn smaller and scaled up.
+        // What a drag shows: panes slower than kPreviewMs drawn smaller and scaled up (a
+        // material slider's too); then the full frame that settles it when the input stops.
+        if (opt_.benchEdit == "material") {
+            fmt::print("{}\n", trf("  {:<8} settles {:.0f} ms after the last edit (a full frame)", "", draw / opt_.benchFrames));
+            continue;  // a slider held previews too, but the goal is at full size
+        }
         benchPreview_ = true;
+        if (!opt_.benchEdit.empty()) benchEdit(1);
         frame();
         int divisor = 1;
         for (const Pane& p : panes_) divisor = std::max(divisor, p.divisor);
@@ -270,6 +314,14 @@ int App::bench() {
                                     opt_.benchFrames / sp, divisor));
         }
         benchPreview_ = false;
+        if (!opt_.benchEdit.empty() && divisor > 1) {  // the input stops: the full frame that settles the view
+            const auto t0 = Clock::now();
+            frame();
+            fmt::print("{}\n", trf("  {:<8} settles {:.0f} ms after the input stops (a full frame)", "",
+                                    std::chrono::duration<double, std::milli>(Clock::now() - t0).count()));
+        } else if (!opt_.benchEdit.empty()) {
+            fmt::print("{}\n", trf("  {:<8} settled: every frame of the drag is full size", ""));
+        }
     }
     return 0;
 }

@@ -15,6 +15,7 @@ struct Options {
     std::string bench;         ///< a scene to time: frames/s per backend ("-": the figure's, or the default)
     std::string figure;        ///< a gallery figure to start with (its scene and panels)
     int benchFrames = 120;
+    std::string benchEdit;     ///< --edit: each timed frame changes a material coefficient, moves the first light or orbits the camera (empty: none)
     std::string backend;       ///< empty: gl, or cpu where the window's OpenGL is drawn in software (llvmpipe: cpu is faster there)
     std::string language;      ///< "en" or "ko"; empty: the environment's (i18n::languageFromEnvironment)
     int fontSize = 17;         ///< pixels; larger for a projector
