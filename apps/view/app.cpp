@@ -546,7 +546,11 @@ void App::frame() {
     float vx, vy, vw, vh;
     viewRect(vx, vy, vw, vh);
     // Interactively the cpu backend draws off this thread; scripts and --bench see each frame drawn.
+#ifdef __EMSCRIPTEN__
+    const bool background = false;  // the page has one thread
+#else
     const bool background = (!script_.given() || scriptBackground_) && opt_.bench.empty();
+#endif
     panes_.draw(doc_, backend_, static_cast<int>(vw), static_cast<int>(vh), interacting(), forceDraw_, compatContext_, background);
     int fw = 0, fh = 0;
     glfwGetFramebufferSize(window_, &fw, &fh);

@@ -62,7 +62,7 @@ struct LiveTrace {
     }
     bool done() {
         std::lock_guard<std::mutex> lock(mutex);
-        return finished || !error.empty() || samples >= target.load();
+        return (finished || !error.empty() || samples >= target.load()) && !fresh;  // its last pass shown too
     }
 };
 
@@ -238,8 +238,22 @@ void Panes::showFinished(std::size_t i) {
 
 void Panes::setSampleTarget(int samples) {
     sampleTarget_ = samples;
-    for (Pane& p : panes_)
-        if (p.trace) p.trace->target = samples;
+    for (Pane& p : panes_) {
+        if (!p.trace) continue;
+        p.trace->target = samples;
+        // A trace past the new count, or one that stopped short of it, starts again (traced
+        // anew at the next frame): the pane then shows exactly that many samples.
+        std::lock_guard<std::mutex> lock(p.trace->mutex);
+        if (p.trace->samples > samples || (p.trace->finished && p.trace->samples < samples && p.trace->error.empty()))
+            p.drawnBackend.clear();
+    }
+}
+
+bool Panes::settled(const SceneDocument& doc, const std::string& viewBackend) const {
+    if (refining() || previewShown()) return false;
+    return std::all_of(panes_.begin(), panes_.end(), [&](const Pane& p) {
+        return !p.error.empty() || (p.version == doc.version() && p.drawnBackend == (p.backend.empty() ? viewBackend : p.backend));
+    });
 }
 
 bool Panes::samplesReached(const SceneDocument& doc, const std::string& viewBackend) const {
@@ -286,14 +300,17 @@ void Panes::draw(const SceneDocument& doc, const std::string& viewBackend, int W
         int x0 = 0, x1 = W;
         columns(i, W, x0, x1);
         const int PW = std::max(1, x1 - x0);
+        const bool async = background && backend == "cpu";
+        if (!async && p.job) {  // drawn here from now on; a frame the job had not shown is drawn again
+            if (p.job->working()) p.drawnBackend.clear();
+            p.job.reset();
+        }
         const bool stale = p.version != doc.version() || p.w != PW || p.h != H || p.drawnBackend != backend;
         if (backend == "pathtrace") {  // refined off this thread: a new trace when stale, else its latest pass shown
             drawTraced(i, doc, PW, H, stale, compatContext);
             continue;
         }
         p.trace.reset();
-        const bool async = background && backend == "cpu";
-        if (!async) p.job.reset();
         if (async) showFinished(i);  // the last frame the pane's thread finished, if new
         if (!force && !stale && !(p.divisor > 1 && !live)) continue;
         const int divisor =
@@ -329,6 +346,7 @@ void Panes::draw(const SceneDocument& doc, const std::string& viewBackend, int W
             }
         } catch (const std::exception& e) {
             p.error = e.what();
+            p.job.reset();  // a frame still being drawn is of a scene that no longer draws: not shown
         }
         glBindFramebuffer(GL_FRAMEBUFFER, 0);
         if (!async) {  // (a background frame's time, and its divisor, come with it: showFinished)

@@ -105,6 +105,9 @@ public:
     /// shows that many, traced from this version of the document (or failed).
     void setSampleTarget(int samples);
     bool samplesReached(const SceneDocument& doc, const std::string& viewBackend) const;
+    /// Every pane shows this version of the document with its backend, fully drawn: no frame
+    /// or pass coming, no preview (a script's `settle`).
+    bool settled(const SceneDocument& doc, const std::string& viewBackend) const;
     /// The GL objects go (while the context is current).
     void clear() { surfaces_.clear(); }
 

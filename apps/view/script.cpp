@@ -156,7 +156,7 @@ bool App::scriptStep() {
             else if (rest == "off") scriptBackground_ = false;
             else bad(trf("expected on or off, got '{}'", rest));
         } else if (cmd == "settle") {  // frames pass until no pane has a frame coming (300 s at most)
-            if (!script_.until(*c, !panes_.refining() && !panes_.previewShown(), 300, tr("the panes did not settle within 300 s"))) {
+            if (!script_.until(*c, panes_.settled(doc_, backend_), 300, tr("the panes did not settle within 300 s"))) {
                 script_.again();
                 return true;
             }

@@ -177,6 +177,9 @@ void beginFrame(const Scene& scene, const RenderOptions& options, const KernelTa
         for (const Object& o : scene.objects) {
             const int own[] = {o.shading ? static_cast<int>(*o.shading) + 1 : 0, o.texture ? 1 : 0};
             mix(h, own, std::size(own));
+            // N·L decides which points ask: the normals given and the groups they are averaged in.
+            mix(h, o.mesh.normals.data(), o.mesh.normals.size());
+            mix(h, o.mesh.smoothGroup.data(), o.mesh.smoothGroup.size());
         }
         for (const PunctualLight& l : f.lights) {
             const float where[] = {static_cast<float>(l.type), l.position.x, l.position.y, l.position.z,

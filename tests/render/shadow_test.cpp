@@ -215,6 +215,9 @@ TEST(Shadows, AKeptRendererReplaysShadowAnswersOnlyWhileTheyHold) {
         Scene s = sphereOverPlane();
         s.lights.push_back(DirectionalLight{});
         std::get<DirectionalLight>(s.lights[1]).direction = Vec3(0.3f, -1.0f, -0.2f);
+        // From farther, so that the plane's and the sphere's edges meet the background in tiles
+        // (lanes of a tile no surface covers must ask nothing).
+        s.camera.eye = s.camera.target + 3.0f * (s.camera.eye - s.camera.target);
         CpuRenderer kept(o);
         Image img;
         kept.render(s, img);

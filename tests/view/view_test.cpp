@@ -196,8 +196,10 @@ TEST_F(View, TheProbePanelIsTheProbe) {
 // `shadelab render --backend pathtrace --samples N` of the scene it saves (at one sub-pixel, as
 // the live view draws), byte for byte; an edit starts it again, and the new image is the CLI's too.
 TEST_F(View, APathTracedPaneConvergesToTheClisImage) {
-    const RunResult r = view(scene("cornell-box.json"), "backend pathtrace\nsamples 3\nviewport " + path("v3.png") + "\nsave-scene " +
-                                                            path("s3.json") + "\nset lights.0.id=[2,2,2]\nsamples 2\nviewport " +
+    // The limit raised after a trace stopped (2 → 3), and lowered under what a trace has (4 → 2):
+    // either way the pane ends with exactly the samples asked.
+    const RunResult r = view(scene("cornell-box.json"), "backend pathtrace\nsamples 2\nsamples 3\nviewport " + path("v3.png") +
+                                                            "\nsave-scene " + path("s3.json") + "\nset lights.0.id=[2,2,2]\nsamples 4\nsamples 2\nviewport " +
                                                             path("v2.png") + "\nsave-scene " + path("s2.json") + "\n",
                              "160x160");
     ASSERT_EQ(r.code, 0) << r.out;

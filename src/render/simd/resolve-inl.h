@@ -108,7 +108,15 @@ void ShadeUnits(const FrameData& f, const ObjectFrame& o, TileScratch& s, const 
         }
     }
     if (o.shading == ShadingMode::Phong) {
-        const V3<K> N = PhongNormal(f, n, mine, faces, objects);
+        // Lanes not this object's keep another tile's attributes: their N zeroed, they are lit
+        // by no light and ask no shadow ray (a tile's queries must be the same frame after frame
+        // for its visibility log, FrameData::visibility, whichever tile this scratch drew last).
+        V3<K> N = PhongNormal(f, n, mine, faces, objects);
+        for (int k = 0; k < K; ++k) {
+            N.x.v[k] = hn::IfThenElseZero(mine.m[k], N.x.v[k]);
+            N.y.v[k] = hn::IfThenElseZero(mine.m[k], N.y.v[k]);
+            N.z.v[k] = hn::IfThenElseZero(mine.m[k], N.z.v[k]);
+        }
         NoSink sink;
         c = f.output == Output::Color ? Shade(f, o, a, N, sink, faces, Terms::All, o.texture ? &texel : nullptr)
                                       : Add(Scale(N, half), Splat<K>(Vec3(0.5f)));
