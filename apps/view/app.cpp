@@ -205,21 +205,14 @@ void App::appendValue(const std::string& path, const Json& value) {
 // (a word that is both, "phong", is a shading mode only when every word is one); `split cpu gl`:
 // backends; `split off`: one pane.
 void App::setSplit(const std::vector<std::string>& words) {
-    // The chapter's two models by name: the local one (its reference renderer) and the global
-    // one (the path tracer).
-    struct ModelWord {
-        const char *word, *backend, *label;
-    };
-    static const ModelWord kModels[] = {{"local", "cpu", N_("local illumination model")}, {"global", "pathtrace", N_("global illumination model")}};
     std::vector<Pane> panes;
     const bool allShading = std::all_of(words.begin(), words.end(), [](const std::string& w) { return fromName<ShadingMode>(w).has_value(); });
     for (const std::string& w : words) {
         if (w == "off") break;
         Pane p;
         p.label = w;
-        const auto model = std::find_if(std::begin(kModels), std::end(kModels), [&](const ModelWord& m) { return w == m.word; });
         if (allShading) p.shading = fromName<ShadingMode>(w);
-        else if (model != std::end(kModels)) p.backend = model->backend, p.model = model->label;
+        else if (const ModelWord* model = modelWord(w)) p.backend = model->backend, p.model = model->label;
         else if (auto r = fromName<ReflectionModel>(w)) p.reflection = r;
         else if (const BackendSpec* b = findBackend(w); b && b->live) p.backend = w;
         else throw InputError(trf("split: '{}' is not a shading method ({}), a reflection model ({}), a renderer ({}) or local or global", w,

@@ -95,8 +95,7 @@ void App::panelFigure() {
 static std::string splitWordLabel(const std::string& w, bool allShading) {
     if (const auto s = fromName<ShadingMode>(w); s && allShading) return enumLabel(*s);
     if (const auto r = fromName<ReflectionModel>(w); r && !allShading) return enumLabel(*r);
-    if (w == "local") return wordAndName(tr("local illumination model"), w);
-    if (w == "global") return wordAndName(tr("global illumination model"), w);
+    if (const ModelWord* m = modelWord(w)) return wordAndName(tr(m->label), w);
     return w;
 }
 

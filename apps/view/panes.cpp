@@ -201,13 +201,20 @@ Panes::Surface& Panes::surface(std::size_t pane, const std::string& backend, boo
     if (!s) {
         if (const BackendSpec* b = findBackend(backend); b && b->fixedFunction && !compatContext)
             throw IoError(trf("{} needs a compatibility GL context, which this display does not offer", backend));
-        auto made = std::make_unique<Surface>();
-        RenderOptions ro;
-        ro.glCurrentContext = true;
-        made->renderer = makeRenderer(backend, ro);
-        s = std::move(made);
+        s = std::make_unique<Surface>();
     }
     return *s;
+}
+
+// A surface's renderer, made when a frame is first drawn here (a cpu pane drawing on its own
+// thread, or a path-traced one, has its own and needs none).
+Renderer& Panes::rendererOf(Surface& s, const std::string& backend) {
+    if (!s.renderer) {
+        RenderOptions ro;
+        ro.glCurrentContext = true;
+        s.renderer = makeRenderer(backend, ro);
+    }
+    return *s.renderer;
 }
 
 bool Panes::previewShown() const {
@@ -337,10 +344,10 @@ void Panes::draw(const SceneDocument& doc, const std::string& viewBackend, int W
                 if (!p.job) p.job = std::make_shared<CpuJob>();
                 p.job->submit(p.scene, divisor);
             } else if (!findBackend(backend)->needsGl) {  // a CPU image: uploaded to the surface's texture
-                s.renderer->render(p.scene, s.image);
+                rendererOf(s, backend).render(p.scene, s.image);
                 upload(s, s.image);
             } else {
-                s.renderer->draw(p.scene);
+                rendererOf(s, backend).draw(p.scene);
                 s.w = DW;
                 s.h = DH;
             }
@@ -410,7 +417,8 @@ void Panes::blit(int vx, int y0, int W, int H) const {
         const auto it = surfaces_.find({i, p.drawnBackend});
         const BackendSpec* spec = findBackend(p.drawnBackend);
         // Nothing to show: a failed pane, one not drawn yet at this size, or a CPU image not uploaded yet.
-        if (!p.error.empty() || it == surfaces_.end() || p.w != x1 - x0 || p.h != H || !spec || (!spec->needsGl && it->second->fbo == 0)) {
+        if (!p.error.empty() || it == surfaces_.end() || p.w != x1 - x0 || p.h != H || !spec ||
+            (spec->needsGl ? !it->second->renderer : it->second->fbo == 0)) {
             glEnable(GL_SCISSOR_TEST);
             glScissor(vx + x0, y0, x1 - x0, H);
             glClearColor(0.11f, 0.11f, 0.13f, 1.0f);

@@ -126,6 +126,7 @@ private:
         ~Surface();
     };
     Surface& surface(std::size_t pane, const std::string& backend, bool compatContext);
+    static Renderer& rendererOf(Surface& s, const std::string& backend);
     static void upload(Surface& s, const Image& image);  // an image drawn on the CPU, to the surface's texture
     void drawTraced(std::size_t i, const SceneDocument& doc, int W, int H, bool stale, bool compatContext);
     void showFinished(std::size_t i);  // a cpu pane's finished background frame, uploaded

@@ -41,6 +41,14 @@ std::vector<std::uint32_t> codePoints(std::string_view s) {
     return out;
 }
 
+const ModelWord* modelWord(std::string_view word) {
+    // The local model by its reference renderer, the global one by the path tracer.
+    static const ModelWord kModels[] = {{"local", "cpu", N_("local illumination model")}, {"global", "pathtrace", N_("global illumination model")}};
+    for (const ModelWord& m : kModels)
+        if (word == m.word) return &m;
+    return nullptr;
+}
+
 bool Glyphs::add(std::string_view utf8) {
     bool added = false;
     for (const std::uint32_t cp : codePoints(utf8))

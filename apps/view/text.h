@@ -37,6 +37,13 @@ std::string materialLabel(std::string_view name);
 /// A shape ("sphere") as the menus show it ("구 (sphere)").
 std::string shapeLabel(std::string_view shape);
 
+/// The chapter's two illumination models as split words (`split local global`): the word, the
+/// backend that draws it and its name (a msgid, "지역 조명모델"); null for any other word.
+struct ModelWord {
+    const char *word, *backend, *label;
+};
+const ModelWord* modelWord(std::string_view word);
+
 /// The characters the viewer has to draw: every Korean text of the catalogue, the gallery's
 /// Korean, and the names an opened scene brings (its file, its materials). add() says whether a
 /// character was new, so that the font atlas is built again before the next frame.
