@@ -118,4 +118,26 @@ std::vector<PunctualLight> expandLights(std::span<const Light> lights);
 /// edgeV·((j+½)/nv − ½).
 Vec3 areaSamplePosition(const AreaLight& light, int i, int j);
 
+/// Progressive refinement (the viewer redraws a slow frame while a light or the camera is
+/// dragged from part of each area light's samples, then adds the rest): the order in which an
+/// area light's nu × nv samples (index j·nu + i) are taken, evenly spread over the rectangle.
+/// It is an ordered-dither (Bayer) order centred on the grid: the first sample is the cell at
+/// (⌊nu/2⌋, ⌊nv/2⌋), and on a 2^k × 2^k grid the first 4^m samples are a regular sub-grid
+/// (every 2^(k−m)-th cell each way).
+std::vector<int> areaSampleOrder(int samplesU, int samplesV);
+
+/// The parts a refinement divides every area light's samples into: the largest power of two
+/// not above the sample count of any area light of more than one sample, at most 64; 1 where
+/// the lights have no such area light (nothing to refine).
+int refinementChunks(std::span<const Light> lights);
+
+/// The lights of parts [first, last) of `chunks`: each area light of more than one sample
+/// becomes point lights (with `cosine`, spot lights of axis n, cutoff 90° and exponent 1, as its
+/// expansion) at its samples areaSampleOrder(nu, nv)[k], k in [⌊first·N/chunks⌋,
+/// ⌊last·N/chunks⌋), each carrying 1/count of its colour; every other light is unchanged. An
+/// image of these lights estimates the full one: before clamping, the images of parts that
+/// tile [0, chunks), weighted by (last − first)/chunks, sum to the full image (exactly where
+/// chunks divides each N, as for every 2^k grid).
+std::vector<Light> partialLights(std::span<const Light> lights, int first, int last, int chunks);
+
 }  // namespace shadelab

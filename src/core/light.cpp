@@ -2,8 +2,10 @@
 
 #include <shadelab/shade.h>  // shadelab/detail/local_model.h
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
+#include <numeric>
 
 namespace shadelab {
 
@@ -106,6 +108,71 @@ std::vector<PunctualLight> expandLights(std::span<const Light> lights) {
     std::vector<PunctualLight> out;
     for (std::size_t k = 0; k < lights.size(); ++k)
         std::visit(Expander{out, static_cast<int>(k)}, lights[k]);
+    return out;
+}
+
+std::vector<int> areaSampleOrder(int nu, int nv) {
+    nu = std::max(nu, 1);
+    nv = std::max(nv, 1);
+    int levels = 0;
+    while ((1 << levels) < std::max(nu, nv)) ++levels;
+    const int side = 1 << levels;
+    // The Bayer index of cell (x, y) shifted so that (⌊nu/2⌋, ⌊nv/2⌋) is cell (0, 0): the
+    // coordinates' lowest bits give its most significant base-4 digit, so each coarser lattice
+    // comes first.
+    const auto rank = [&](int i, int j) {
+        const int x = (i - nu / 2 + side) % side, y = (j - nv / 2 + side) % side;
+        long long r = 0;
+        for (int l = 0; l < levels; ++l) r = r * 4 + 2 * (((x >> l) ^ (y >> l)) & 1) + ((y >> l) & 1);
+        return r;
+    };
+    std::vector<int> order(static_cast<std::size_t>(nu) * static_cast<std::size_t>(nv));
+    std::iota(order.begin(), order.end(), 0);
+    std::stable_sort(order.begin(), order.end(), [&](int a, int b) { return rank(a % nu, a / nu) < rank(b % nu, b / nu); });
+    return order;
+}
+
+int refinementChunks(std::span<const Light> lights) {
+    int fewest = 0;
+    for (const Light& l : lights)
+        if (const auto* a = std::get_if<AreaLight>(&l); a && a->samplesU * a->samplesV > 1)
+            fewest = fewest == 0 ? a->samplesU * a->samplesV : std::min(fewest, a->samplesU * a->samplesV);
+    int chunks = 1;
+    while (chunks * 2 <= std::min(fewest, 64)) chunks *= 2;
+    return chunks;
+}
+
+std::vector<Light> partialLights(std::span<const Light> lights, int first, int last, int chunks) {
+    std::vector<Light> out;
+    for (const Light& l : lights) {
+        const auto* a = std::get_if<AreaLight>(&l);
+        const int n = a ? a->samplesU * a->samplesV : 1;
+        if (!a || n <= 1 || chunks <= 1) {
+            out.push_back(l);
+            continue;
+        }
+        const std::vector<int> order = areaSampleOrder(a->samplesU, a->samplesV);
+        const auto from = static_cast<std::size_t>(static_cast<long long>(first) * n / chunks);
+        const auto to = std::max(from + 1, static_cast<std::size_t>(static_cast<long long>(last) * n / chunks));
+        const float share = 1.0f / static_cast<float>(to - from);
+        const LightColor color{a->color.ia * share, a->color.id * share, a->color.is * share};
+        for (std::size_t k = from; k < to && k < order.size(); ++k) {
+            const Vec3 at = areaSamplePosition(*a, order[k] % a->samplesU, order[k] / a->samplesU);
+            if (a->cosine) {
+                SpotLight s;
+                s.position = at;
+                s.direction = glm::normalize(glm::cross(a->edgeU, a->edgeV));
+                s.cutoff = 90.0f;
+                s.exponent = 1.0f;
+                s.color = color;
+                s.attenuation = a->attenuation;
+                s.shadows = a->shadows;
+                out.push_back(s);
+            } else {
+                out.push_back(PointLight{at, color, a->attenuation, a->shadows});
+            }
+        }
+    }
     return out;
 }
 

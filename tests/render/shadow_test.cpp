@@ -1,8 +1,12 @@
 // The local model with shadows (render.shadows): a light's diffuse and specular terms count only
 // where the segment from the point to it is unoccluded; its ambient term stays. Checked on the
 // pixels against the analytic shadow of a sphere, on both arithmetic paths, and by the probe.
+#include <algorithm>
 #include <cmath>
+#include <tuple>
 #include <utility>
+#include <variant>
+#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -257,4 +261,99 @@ TEST(Shadows, TheProbeNamesTheOccluder) {
     ASSERT_EQ(r.evaluations.size(), 1u);
     ASSERT_TRUE(r.evaluations[0].lights[0].shadowed);
     EXPECT_EQ(r.evaluations[0].lights[0].occluder, 1);  // objects[1], the sphere
+}
+
+// Progressive refinement (partialLights): an area light's samples taken in parts. The order is
+// the grid's, each sample once; on an 8 × 8 grid the first 4 are every 4th cell each way (from
+// the centre cell (4, 4): cells (4,4), (0,0), (0,4), (4,0) — indices 36, 0, 32, 4 in some order)
+// and the first 16 every 2nd.
+TEST(Refinement, TheSampleOrderIsEveryCellOnceCoarseLatticesFirst) {
+    for (auto [nu, nv] : {std::pair{8, 8}, std::pair{4, 4}, std::pair{5, 3}, std::pair{1, 6}}) {
+        std::vector<int> order = areaSampleOrder(nu, nv);
+        ASSERT_EQ(order.size(), std::size_t(nu * nv));
+        EXPECT_EQ(order[0], (nv / 2) * nu + nu / 2) << "the centre cell first";
+        std::sort(order.begin(), order.end());
+        for (int k = 0; k < nu * nv; ++k) EXPECT_EQ(order[std::size_t(k)], k);
+    }
+    const std::vector<int> o = areaSampleOrder(8, 8);
+    std::vector<int> first4(o.begin(), o.begin() + 4);
+    std::sort(first4.begin(), first4.end());
+    EXPECT_EQ(first4, (std::vector<int>{0, 4, 32, 36}));
+    for (int k = 0; k < 16; ++k) {
+        EXPECT_EQ(o[std::size_t(k)] % 2, 0) << "i even";
+        EXPECT_EQ((o[std::size_t(k)] / 8) % 2, 0) << "j even";
+    }
+}
+
+// The parts tile the samples: over parts [0, 1), [1, 2), [2, 4), [4, 16) of 16 a 4 × 4 area
+// light's points are its expansion's, each once, and each part's points carry its whole colour
+// between them (1 part: 1 point of Id; [4, 16): 12 points of Id/12). Other lights stay.
+TEST(Refinement, PartsTileTheSamplesEachCarryingTheWholeLight) {
+    AreaLight a;
+    a.position = {0, 4, 0};
+    a.edgeU = {2, 0, 0};
+    a.edgeV = {0, 0, 1};
+    a.color.id = Rgb(0.6f, 0.3f, 0.9f);
+    a.cosine = true;
+    const std::vector<Light> lights = {PointLight{}, a};
+    ASSERT_EQ(refinementChunks(lights), 16);
+    EXPECT_EQ(refinementChunks(std::vector<Light>{PointLight{}}), 1) << "nothing to refine";
+    std::vector<Vec3> seen;
+    for (auto [first, last] : {std::pair{0, 1}, std::pair{1, 2}, std::pair{2, 4}, std::pair{4, 16}}) {
+        const std::vector<Light> part = partialLights(lights, first, last, 16);
+        ASSERT_EQ(part.size(), std::size_t(1 + last - first));
+        EXPECT_TRUE(std::holds_alternative<PointLight>(part[0]));
+        Rgb sum(0.0f);
+        for (std::size_t k = 1; k < part.size(); ++k) {
+            const SpotLight& s = std::get<SpotLight>(part[k]);  // cosine: a spot of cutoff 90°, exponent 1
+            EXPECT_EQ(s.cutoff, 90.0f);
+            EXPECT_EQ(s.exponent, 1.0f);
+            sum += s.color.id;
+            seen.push_back(s.position);
+        }
+        EXPECT_NEAR(sum.r, 0.6f, 1e-6f);
+        EXPECT_NEAR(sum.b, 0.9f, 1e-6f);
+    }
+    std::vector<Vec3> all;
+    for (const PunctualLight& p : expandLights(std::vector<Light>{a})) all.push_back(p.position);
+    const auto less = [](Vec3 p, Vec3 q) { return std::tie(p.x, p.y, p.z) < std::tie(q.x, q.y, q.z); };
+    std::sort(seen.begin(), seen.end(), less);
+    std::sort(all.begin(), all.end(), less);
+    EXPECT_EQ(seen, all);
+}
+
+// Unbiased: the 16 one-part images of a plane and sphere under a 4 × 4 area light with shadows
+// (its soft shadow's penumbra made of 16 hard shadows), averaged before encoding, are the full
+// image within 1/255 at every pixel (linear encoding, nothing near clamping; each image rounds
+// within ½ LSB, so their mean and the full one are within 1 LSB). One part alone is not.
+TEST(Refinement, TheMeanOfThePartsIsTheFullImage) {
+    Scene s = sphereOverPlane();
+    AreaLight a;
+    a.position = {0.5f, 5, 0};
+    a.edgeU = {3, 0, 0};
+    a.edgeV = {0, 0, 3};
+    a.color.ia = Rgb(0.05f);
+    a.color.id = Rgb(0.6f);
+    s.lights = {a};
+    const int chunks = refinementChunks(s.lights);
+    ASSERT_EQ(chunks, 16);
+    const Image full = renderCpu(s, {});
+    std::vector<double> mean(full.rgb.size(), 0.0);
+    int worstSingle = 0;
+    for (int c = 0; c < chunks; ++c) {
+        Scene part = s;
+        part.lights = partialLights(s.lights, c, c + 1, chunks);
+        const Image img = renderCpu(part, {});
+        for (std::size_t i = 0; i < mean.size(); ++i) {
+            mean[i] += img.rgb[i] / double(chunks);
+            if (c == 0) worstSingle = std::max(worstSingle, std::abs(int(img.rgb[i]) - int(full.rgb[i])));
+        }
+    }
+    double worst = 0.0;
+    for (std::size_t i = 0; i < mean.size(); ++i) {
+        ASSERT_LT(full.rgb[i], 250) << "nothing clamps";
+        worst = std::max(worst, std::abs(mean[i] - full.rgb[i]));
+    }
+    EXPECT_LE(worst, 1.0 + 1e-9);
+    EXPECT_GT(worstSingle, 20) << "one part alone shows 1 of the 16 hard shadows";
 }
