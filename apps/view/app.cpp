@@ -349,10 +349,10 @@ void App::viewRect(float& x, float& y, float& w, float& h) const {
     y = std::floor(0.5f * (ah - h));
 }
 
-// While the user drags (a camera, a light, a slider) or turns the wheel, slow panes are drawn as
-// previews (Panes::kPreviewMs). Scripts and captures always see full-size frames.
+// While the user drags (a camera, a light, a slider) or turns the wheel, slow panes refine (or
+// preview: Panes::kPreviewMs). Scripts see exact frames unless they say `drag on`.
 bool App::interacting() const {
-    if (benchPreview_) return true;
+    if (dragging_) return true;
     if (script_.given() || !opt_.bench.empty()) return false;
     return input_.dragging() || ImGui::IsAnyItemActive() || input_.wheeling();
 }

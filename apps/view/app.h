@@ -158,6 +158,7 @@ private:
     std::vector<std::string> splitWords_;  // the split view's words ("flat", "gouraud", …); empty: none, or a figure's panels
     std::string splitLabel() const;       // what the Split view box shows, in the UI's language
     std::string paneLabel(const Pane& p) const;
+    std::string overlayLabel(const Pane& p) const;  // the label drawn over the pane's corner
     int selectedLight_ = 0, selectedObject_ = 0;
     double frameMs_ = 0.0;
     Clock::time_point lastFrame_ = Clock::now();
@@ -167,7 +168,7 @@ private:
     int exitCode_ = -1;
     std::vector<Capture> captures_;
     bool forceDraw_ = false;
-    bool benchPreview_ = false;  // --bench: time the previews a drag draws
+    bool dragging_ = false;  // --bench, a script's `drag on`: frames drawn as while the user drags
     bool scriptBackground_ = false;  // a script's `background on`: cpu frames off the UI thread, as interactively
     // Questions asked before discarding changes
     enum class Pending { None, Quit, Open } pending_ = Pending::None;

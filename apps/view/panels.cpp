@@ -462,6 +462,20 @@ void App::panelDrawing() {
     if (!open) closeDrawing();
 }
 
+// A pane's label over its corner: its name (a split's word as the menus name it, or a figure's
+// panel label in the UI's language), its renderer (not twice where the split names renderers),
+// and what is still coming: a trace's samples, a preview, a refinement's parts.
+std::string App::overlayLabel(const Pane& p) const {
+    const std::string name = p.shading ? enumLabel(*p.shading) : p.reflection ? enumLabel(*p.reflection) : paneLabel(p);
+    std::string label = panes_.size() > 1 && name != p.drawnBackend ? name + "  · " : "";
+    label += p.drawnBackend;
+    if (p.trace) label += "  · " + trf("{} samples, {:.1f}/s", p.samples, p.samplesPerSecond);
+    if (p.shown > 1) label += "  · " + trf("preview at 1/{} size", p.shown);
+    // Refining: the image sums k of the N parts of each area light's samples; the exact frame follows.
+    if (p.refine.done > 0) label += "  · " + trf("refining {}/{}", p.refine.done, p.refine.chunks);
+    return label;
+}
+
 void App::overlays() {
     ImDrawList* dl = ImGui::GetBackgroundDrawList();
     float vx, vy, vw, vh;
@@ -474,13 +488,7 @@ void App::overlays() {
         const float x0 = vx + (i == 0 ? 0.0f : panes_.dividers()[i - 1] * vw);
         if (i > 0) dl->AddLine(ImVec2(x0, vy), ImVec2(x0, vy + vh), IM_COL32(255, 255, 255, 200), 2.0f);
         const Pane& p = panes_[i];
-        // A split's word as the menus name it, or a figure's panel label in the UI's language.
-        const std::string name = p.shading ? enumLabel(*p.shading) : p.reflection ? enumLabel(*p.reflection) : paneLabel(p);
-        // The pane's name, then its renderer (not twice where the split names renderers).
-        std::string label = panes_.size() > 1 && name != p.drawnBackend ? name + "  · " : "";
-        label += p.drawnBackend;
-        if (p.trace) label += "  · " + trf("{} samples, {:.1f}/s", p.samples, p.samplesPerSecond);
-        if (p.shown > 1) label += "  · " + trf("preview at 1/{} size", p.shown);
+        const std::string label = overlayLabel(p);
         dl->AddRectFilled(ImVec2(x0 + 6, vy + 6), ImVec2(x0 + 14 + ImGui::CalcTextSize(label.c_str()).x, vy + 28), IM_COL32(0, 0, 0, 150));
         dl->AddText(ImVec2(x0 + 10, vy + 8), IM_COL32(255, 255, 255, 255), label.c_str());
         if (!p.error.empty()) {

@@ -10,6 +10,7 @@
 
 #include <shadelab/error.h>
 #include <shadelab/i18n_format.h>
+#include <shadelab/light.h>
 #include <shadelab/pathtrace.h>
 
 namespace shadelab::view {
@@ -75,6 +76,7 @@ struct CpuJob {
     std::optional<Scene> pending;
     Image finished;
     int pendingDivisor = 1, finishedDivisor = 1;  // the preview divisor of the frame waiting, and of the one finished
+    RefineStep pendingStep, finishedStep;         // the refinement step of each (its lights already the step's)
     double ms = 0.0;
     std::string error;
     bool fresh = false, busy = false, quit = false;
@@ -94,11 +96,12 @@ struct CpuJob {
         wake.notify_all();
         worker.join();
     }
-    void submit(Scene scene, int divisor) {
+    void submit(Scene scene, int divisor, RefineStep step) {
         {
             std::lock_guard<std::mutex> lock(mutex);
             pending = std::move(scene);
             pendingDivisor = divisor;
+            pendingStep = step;
         }
         wake.notify_all();
     }
@@ -111,6 +114,7 @@ struct CpuJob {
         for (;;) {
             Scene scene;
             int divisor = 1;
+            RefineStep step;
             {
                 std::unique_lock<std::mutex> lock(mutex);
                 wake.wait(lock, [&] { return quit || pending.has_value(); });
@@ -118,6 +122,7 @@ struct CpuJob {
                 scene = std::move(*pending);
                 pending.reset();
                 divisor = pendingDivisor;
+                step = pendingStep;
                 busy = true;
             }
             const auto t0 = Clock::now();
@@ -133,10 +138,105 @@ struct CpuJob {
             error = failed;
             if (failed.empty()) std::swap(finished, image);
             finishedDivisor = divisor;
+            finishedStep = step;
             fresh = true;
         }
     }
 };
+
+namespace {
+
+// A refinement's pixels: bytes decoded to linear values (the scene's encoding undone), and
+// linear values in [0, 1] in 65536 steps encoded as encodeImage does.
+struct Codec {
+    float decode[256];
+    std::vector<std::uint8_t> encode;
+    explicit Codec(Encoding e) {
+        for (int b = 0; b < 256; ++b) {
+            const double x = b / 255.0;
+            decode[b] = static_cast<float>(e == Encoding::Srgb ? (x <= 0.04045 ? x / 12.92 : std::pow((x + 0.055) / 1.055, 2.4)) : x);
+        }
+        LinearImage ramp(65536, 1);
+        for (int k = 0; k < 65536; ++k) ramp.rgb[static_cast<std::size_t>(k) * 3] = static_cast<float>(k) / 65535.0f;
+        const Image bytes = encodeImage(ramp, e);
+        encode.resize(65536);
+        for (std::size_t k = 0; k < 65536; ++k) encode[k] = bytes.rgb[k * 3];
+    }
+};
+
+const Codec& codec(Encoding e) {
+    static const Codec linear(Encoding::Linear), srgb(Encoding::Srgb);
+    return e == Encoding::Srgb ? srgb : linear;
+}
+
+// A GL renderer's frame (its framebuffer, row 0 at the bottom) read into an image (row 0 at the top).
+void readFramebuffer(GLuint fbo, int w, int h, Image& out) {
+    static std::vector<unsigned char> rgba;
+    rgba.resize(static_cast<std::size_t>(w) * h * 4);
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, fbo);
+    glPixelStorei(GL_PACK_ALIGNMENT, 1);
+    glReadPixels(0, 0, w, h, GL_RGBA, GL_UNSIGNED_BYTE, rgba.data());
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, 0);
+    out.width = w;
+    out.height = h;
+    out.rgb.resize(static_cast<std::size_t>(w) * h * 3);
+    for (int r = 0; r < h; ++r)
+        for (int c = 0; c < w; ++c)
+            for (int k = 0; k < 3; ++k)
+                out.rgb[(static_cast<std::size_t>(r) * w + c) * 3 + k] = rgba[(static_cast<std::size_t>(h - 1 - r) * w + c) * 4 + k];
+}
+
+}  // namespace
+
+// Each step's image estimates the whole (partialLights): the steps so far, weighted by their
+// parts, average to the mean over parts [0, done), shown encoded again.
+const Image& Panes::refined(Pane& p, const Image& image, const RefineStep& step) {
+    Pane::Refinement& r = p.refine;
+    const Codec& c = codec(p.scene.render.encoding);
+    const std::size_t n = image.rgb.size();
+    if (step.from == 0 || r.sum.size() != n) r.sum.assign(n, 0.0f);
+    const float w = static_cast<float>(step.to - step.from);
+    for (std::size_t i = 0; i < n; ++i) r.sum[i] += w * c.decode[image.rgb[i]];
+    r.done = step.to;
+    const float scale = 65535.0f / static_cast<float>(step.to);
+    static Image shown;  // (the UI thread's)
+    shown.width = image.width;
+    shown.height = image.height;
+    shown.rgb.resize(n);
+    for (std::size_t i = 0; i < n; ++i)
+        shown.rgb[i] = c.encode[static_cast<std::size_t>(std::clamp(r.sum[i] * scale + 0.5f, 0.0f, 65535.0f))];
+    return shown;
+}
+
+// While the user drags, the first parts: as many as fit kPreviewMs by the last exact frame's
+// time, then halved or doubled by each drag frame's own. When the input stops, the parts summed
+// so far doubled while under a quarter of them (so at most a quarter of the light samples are
+// drawn twice), then the exact frame. A fast pane, or one without area lights, draws exact.
+RefineStep Panes::nextStep(Pane& p, bool live) {
+    Pane::Refinement& r = p.refine;
+    r.chunks = refinementChunks(p.scene.lights);
+    if (r.chunks <= 1 || p.fullMs <= kPreviewMs) return {};
+    if (live) {
+        if (r.dragParts == 0) {
+            r.dragParts = 1;
+            while (r.dragParts * 2 <= r.chunks && p.fullMs * (r.dragParts * 2) / r.chunks <= kPreviewMs) r.dragParts *= 2;
+        }
+        r.dragParts = std::min(r.dragParts, r.chunks);
+        if (r.dragParts >= r.chunks) return {};
+        return {0, r.dragParts, r.chunks};
+    }
+    if (r.done == 0 || r.done * 4 >= r.chunks) return {};
+    return {r.done, std::min(r.chunks, 2 * r.done), r.chunks};
+}
+
+// A drag frame's time decides the next one's parts: halved above 1.5 × kPreviewMs, doubled
+// below 0.4 ×.
+static void adaptDragParts(Pane& p, const RefineStep& step, double ms) {
+    if (step.exact() || step.from != 0) return;
+    Pane::Refinement& r = p.refine;
+    if (ms > 1.5 * Panes::kPreviewMs && r.dragParts > 1) r.dragParts /= 2;
+    else if (ms < 0.4 * Panes::kPreviewMs && r.dragParts * 2 < r.chunks) r.dragParts *= 2;
+}
 
 Panes::Surface::~Surface() {
     if (fbo) glDeleteFramebuffers(1, &fbo);
@@ -218,7 +318,7 @@ Renderer& Panes::rendererOf(Surface& s, const std::string& backend) {
 }
 
 bool Panes::previewShown() const {
-    return std::any_of(panes_.begin(), panes_.end(), [](const Pane& p) { return p.divisor > 1; });
+    return std::any_of(panes_.begin(), panes_.end(), [](const Pane& p) { return p.divisor > 1 || p.refine.done > 0; });
 }
 
 bool Panes::refining() const {
@@ -229,6 +329,7 @@ void Panes::showFinished(std::size_t i) {
     Pane& p = panes_[i];
     if (!p.job) return;
     Image image;
+    RefineStep step;
     {
         std::lock_guard<std::mutex> lock(p.job->mutex);
         if (!p.job->fresh) return;
@@ -236,11 +337,15 @@ void Panes::showFinished(std::size_t i) {
         p.error = p.job->error;
         p.ms = p.job->ms;
         p.shown = p.job->finishedDivisor;
-        if (p.shown == 1) p.fullMs = p.ms;
+        step = p.job->finishedStep;
+        if (p.shown == 1 && step.exact()) p.fullMs = p.ms;
         if (!p.error.empty()) return;
         image = std::move(p.job->finished);
     }
-    if (const auto it = surfaces_.find({i, std::string("cpu")}); it != surfaces_.end()) upload(*it->second, image);
+    adaptDragParts(p, step, p.ms);
+    if (step.exact()) p.refine.done = 0;
+    if (const auto it = surfaces_.find({i, std::string("cpu")}); it != surfaces_.end())
+        upload(*it->second, step.exact() ? image : refined(p, image, step));
 }
 
 void Panes::setSampleTarget(int samples) {
@@ -291,6 +396,7 @@ void Panes::upload(Surface& s, const Image& image) {
     glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
     glTexSubImage2D(GL_TEXTURE_2D, 0, 0, 0, DW, DH, GL_RGB, GL_UNSIGNED_BYTE, image.rgb.data());
     glBindFramebuffer(GL_FRAMEBUFFER, 0);
+    s.textureShown = true;
 }
 
 double Panes::lastMs() const {
@@ -319,16 +425,22 @@ void Panes::draw(const SceneDocument& doc, const std::string& viewBackend, int W
         }
         p.trace.reset();
         if (async) showFinished(i);  // the last frame the pane's thread finished, if new
-        if (!force && !stale && !(p.divisor > 1 && !live)) continue;
-        const int divisor =
-            live && p.fullMs > kPreviewMs ? std::min(4, static_cast<int>(std::ceil(std::sqrt(p.fullMs / kPreviewMs)))) : 1;
-        const int DW = std::max(1, PW / divisor), DH = std::max(1, H / divisor);
+        // A refinement's next step, once the input stops (the pane's thread idle: its step shown).
+        const bool refineOn = !live && !stale && p.refine.done > 0 && !(async && p.job && p.job->working());
+        if (!force && !stale && !(p.divisor > 1 && !live) && !refineOn) continue;
+        if (stale && !live) p.refine.done = 0;  // an edit not dragged (or another size): drawn exact
+        int divisor = 1;
+        RefineStep step;
         const auto t0 = Clock::now();
         p.error.clear();
         try {
             updateScene(p, doc, PW, H);
             Surface& s = surface(i, backend, compatContext);
             checkDrawable(backend, p.scene);
+            step = nextStep(p, live);
+            if (step.exact() && p.refine.chunks <= 1 && live && p.fullMs > kPreviewMs)  // nothing to take in parts: a preview
+                divisor = std::min(4, static_cast<int>(std::ceil(std::sqrt(p.fullMs / kPreviewMs))));
+            const int DW = std::max(1, PW / divisor), DH = std::max(1, H / divisor);
             // The scene keeps the pane's size (the probe reads it); the preview is drawn smaller.
             p.scene.image.width = DW;
             p.scene.image.height = DH;
@@ -340,26 +452,48 @@ void Panes::draw(const SceneDocument& doc, const std::string& viewBackend, int W
                     scene.image.height = h;
                 }
             } restore{p.scene, PW, H};
+            // A refinement step draws the scene with its part of the area lights' samples.
+            std::vector<Light> lights;
+            if (!step.exact()) {
+                lights = std::move(p.scene.lights);
+                p.scene.lights = partialLights(lights, step.from, step.to, step.chunks);
+            }
+            struct RestoreLights {
+                Scene& scene;
+                std::vector<Light>& lights;
+                bool partial;
+                ~RestoreLights() {
+                    if (partial) scene.lights = std::move(lights);
+                }
+            } restoreLights{p.scene, lights, !step.exact()};
             if (async) {  // drawn on the pane's thread; shown by a later frame, when it is finished
                 if (!p.job) p.job = std::make_shared<CpuJob>();
-                p.job->submit(p.scene, divisor);
+                p.job->submit(p.scene, divisor, step);
             } else if (!findBackend(backend)->needsGl) {  // a CPU image: uploaded to the surface's texture
                 rendererOf(s, backend).render(p.scene, s.image);
-                upload(s, s.image);
+                upload(s, step.exact() ? s.image : refined(p, s.image, step));
+            } else if (!step.exact()) {  // read back, summed, shown from the surface's texture
+                Renderer& r = rendererOf(s, backend);
+                r.draw(p.scene);
+                readFramebuffer(r.glFramebuffer(), DW, DH, s.image);
+                upload(s, refined(p, s.image, step));
             } else {
                 rendererOf(s, backend).draw(p.scene);
                 s.w = DW;
                 s.h = DH;
+                s.textureShown = false;
             }
         } catch (const std::exception& e) {
             p.error = e.what();
             p.job.reset();  // a frame still being drawn is of a scene that no longer draws: not shown
         }
         glBindFramebuffer(GL_FRAMEBUFFER, 0);
-        if (!async) {  // (a background frame's time, and its divisor, come with it: showFinished)
+        if (!async) {  // (a background frame's time, its divisor and its step come with it: showFinished)
             p.ms = std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
-            if (divisor == 1) p.fullMs = p.ms;
+            if (divisor == 1 && step.exact()) p.fullMs = p.ms;
             p.shown = divisor;
+            adaptDragParts(p, step, p.ms);
+            if (step.exact() || !p.error.empty()) p.refine.done = 0;
         }
         p.divisor = divisor;
         p.version = doc.version();
@@ -418,7 +552,7 @@ void Panes::blit(int vx, int y0, int W, int H) const {
         const BackendSpec* spec = findBackend(p.drawnBackend);
         // Nothing to show: a failed pane, one not drawn yet at this size, or a CPU image not uploaded yet.
         if (!p.error.empty() || it == surfaces_.end() || p.w != x1 - x0 || p.h != H || !spec ||
-            (spec->needsGl ? !it->second->renderer : it->second->fbo == 0)) {
+            (it->second->textureShown ? it->second->fbo == 0 : !it->second->renderer)) {
             glEnable(GL_SCISSOR_TEST);
             glScissor(vx + x0, y0, x1 - x0, H);
             glClearColor(0.11f, 0.11f, 0.13f, 1.0f);
@@ -427,7 +561,7 @@ void Panes::blit(int vx, int y0, int W, int H) const {
             continue;
         }
         const Surface& s = *it->second;
-        const bool cpu = s.fbo != 0;  // its texture (a GL backend draws into a framebuffer of its own)
+        const bool cpu = s.textureShown;  // its texture (a GL backend draws into a framebuffer of its own)
         glBindFramebuffer(GL_READ_FRAMEBUFFER, cpu ? s.fbo : s.renderer->glFramebuffer());
         glBindFramebuffer(GL_DRAW_FRAMEBUFFER, 0);
         glDisable(GL_SCISSOR_TEST);

@@ -52,6 +52,20 @@ struct Pane {
     // cpu, interactively: frames drawn on a thread of the pane's own, the last finished one on
     // screen until the next is ready (the panels never wait for a slow frame).
     std::shared_ptr<CpuJob> job;
+    // Progressive refinement: a slow frame whose area lights can be drawn in parts
+    // (partialLights), while the user drags and for a few frames after.
+    struct Refinement {
+        int chunks = 1;          // the parts of every area light's samples (refinementChunks)
+        int done = 0;            // the image on screen sums parts [0, done); 0: it is the exact frame
+        int dragParts = 0;       // the parts a drag frame draws (0: not chosen yet)
+        std::vector<float> sum;  // each step's pixels, linear, times its parts, summed
+    } refine;
+};
+
+/// One step of a refinement: parts [from, to) of `chunks`; chunks 1: the exact frame.
+struct RefineStep {
+    int from = 0, to = 1, chunks = 1;
+    bool exact() const { return chunks <= 1; }
 };
 
 class Panes {
@@ -84,7 +98,9 @@ public:
 
     /// Draws the panes a view of W × H needs drawn again: stale ones (the document, the size or
     /// the backend changed), all with `force`. While `live` (the user drags), a pane slower than
-    /// kPreviewMs is drawn smaller and scaled up; the full-size frame follows when it ends.
+    /// kPreviewMs whose area lights can be taken in parts draws part of their samples at full
+    /// size (refinement); when it ends, the rest are added over the next frames, then the exact
+    /// frame is drawn. A slow pane without such lights is drawn smaller and scaled up instead.
     /// `compatContext`: the window's context offers the fixed-function pipeline.
     /// `background`: the cpu backend draws off this thread (the UI's), its frames shown as they
     /// finish; else (scripts, --bench) each frame is drawn before draw returns.
@@ -93,7 +109,7 @@ public:
     /// Copies each pane's frame to its columns of a W × H view whose bottom-left corner is at
     /// window pixel (vx, y0); a pane that could not draw (its message is shown over it) is cleared.
     void blit(int vx, int y0, int W, int H) const;
-    /// A pane shows a preview: the full frame is still to come.
+    /// A pane shows a preview or a partial (refining) image: the exact frame is still to come.
     bool previewShown() const;
     /// The milliseconds the panes' last frames took, together.
     double lastMs() const;
@@ -123,11 +139,16 @@ private:
         Image image;
         GLuint texture = 0, fbo = 0;
         int w = 0, h = 0;
+        bool textureShown = false;  // the texture is what blit copies (a GL backend's refining image too), not the renderer's framebuffer
         ~Surface();
     };
     Surface& surface(std::size_t pane, const std::string& backend, bool compatContext);
     static Renderer& rendererOf(Surface& s, const std::string& backend);
     static void upload(Surface& s, const Image& image);  // an image drawn on the CPU, to the surface's texture
+    // A refinement step's image summed into the pane's refinement; the mean so far, encoded.
+    static const Image& refined(Pane& p, const Image& image, const RefineStep& step);
+    // The step a frame of pane p draws now: the drag's first parts, the next parts, or exact.
+    static RefineStep nextStep(Pane& p, bool live);
     void drawTraced(std::size_t i, const SceneDocument& doc, int W, int H, bool stale, bool compatContext);
     void showFinished(std::size_t i);  // a cpu pane's finished background frame, uploaded
     int sampleTarget_ = 4096;

@@ -127,6 +127,11 @@ bool App::scriptStep() {
         } else if (cmd == "status") {  // the panel's status line, to a file
             if (rest.empty()) bad(tr("expected a path"));
             std::ofstream(rest) << status_ << "\n";
+        } else if (cmd == "labels") {  // each pane's label as drawn over its corner, a line each, to a file
+            if (rest.empty()) bad(tr("expected a path"));
+            std::ofstream f(rest);
+            for (const Pane& p : panes_) f << overlayLabel(p) << '\n';
+            if (!f) bad(trf("cannot write the file {}", rest));
         } else if (cmd == "figures") {  // the figure presets as the Open figure menu and the overlay name them, to a file
             if (rest.empty()) bad(tr("expected a path"));
             std::ofstream f(rest);
@@ -154,6 +159,10 @@ bool App::scriptStep() {
         } else if (cmd == "background") {  // cpu panes drawn off the UI thread, as they are interactively
             if (rest == "on") scriptBackground_ = true;
             else if (rest == "off") scriptBackground_ = false;
+            else bad(trf("expected on or off, got '{}'", rest));
+        } else if (cmd == "drag") {  // frames drawn as while the user drags (refining, or previews) until `drag off`
+            if (rest == "on") dragging_ = true;
+            else if (rest == "off") dragging_ = false;
             else bad(trf("expected on or off, got '{}'", rest));
         } else if (cmd == "settle") {  // frames pass until no pane has a frame coming (300 s at most)
             if (!script_.until(*c, panes_.settled(doc_, backend_), 300, tr("the panes did not settle within 300 s"))) {
@@ -296,29 +305,45 @@ int App::bench() {
         const double s = timed(draw);
         fmt::print("{}\n", trf("  {:<8} {:7.1f} frames/s  ({:.2f} ms a frame, {:.2f} ms of it drawing the scene; {} frames)", b,
                                 opt_.benchFrames / s, 1000.0 * s / opt_.benchFrames, draw / opt_.benchFrames, opt_.benchFrames));
-        // What a drag shows: panes slower than kPreviewMs drawn smaller and scaled up (a
-        // material slider's too); then the full frame that settles it when the input stops.
+        // What a drag shows: panes slower than kPreviewMs refining (part of each area light's
+        // samples at full size) or, without area lights, drawn smaller and scaled up (a material
+        // slider's too); then the steps and the exact frame that settle it when the input stops.
         if (opt_.benchEdit == "material") {
             fmt::print("{}\n", trf("  {:<8} settles {:.0f} ms after the last edit (a full frame)", "", draw / opt_.benchFrames));
-            continue;  // a slider held previews too, but the goal is at full size
+            continue;  // a slider held refines too, but the goal is at full size
         }
-        benchPreview_ = true;
+        dragging_ = true;
         if (!opt_.benchEdit.empty()) benchEdit(1);
         frame();
-        int divisor = 1;
-        for (const Pane& p : panes_) divisor = std::max(divisor, p.divisor);
-        if (divisor > 1) {
-            double previewDraw = 0.0;
-            const double sp = timed(previewDraw);
-            fmt::print("{}\n", trf("  {:<8} {:7.1f} frames/s  while dragging (previews at 1/{} of the size each way)", "",
-                                    opt_.benchFrames / sp, divisor));
+        const auto partial = [&] {
+            return std::any_of(panes_.begin(), panes_.end(), [](const Pane& p) { return p.divisor > 1 || p.refine.done > 0; });
+        };
+        const bool dragShown = partial();
+        if (dragShown) {
+            double dragDraw = 0.0;
+            const double sp = timed(dragDraw);
+            int divisor = 1, parts = 0, chunks = 1;
+            for (const Pane& p : panes_) {
+                divisor = std::max(divisor, p.divisor);
+                if (p.refine.done > 0) parts = std::max(parts, p.refine.done), chunks = std::max(chunks, p.refine.chunks);
+            }
+            if (parts > 0)
+                fmt::print("{}\n", trf("  {:<8} {:7.1f} frames/s  while dragging (refining, full size: {} of each area light's {} parts a frame)", "",
+                                        opt_.benchFrames / sp, parts, chunks));
+            else
+                fmt::print("{}\n", trf("  {:<8} {:7.1f} frames/s  while dragging (previews at 1/{} of the size each way)", "",
+                                        opt_.benchFrames / sp, divisor));
         }
-        benchPreview_ = false;
-        if (!opt_.benchEdit.empty() && divisor > 1) {  // the input stops: the full frame that settles the view
+        dragging_ = false;
+        if (!opt_.benchEdit.empty() && dragShown) {  // the input stops: the steps, then the exact frame that settles the view
             const auto t0 = Clock::now();
-            frame();
-            fmt::print("{}\n", trf("  {:<8} settles {:.0f} ms after the input stops (a full frame)", "",
-                                    std::chrono::duration<double, std::milli>(Clock::now() - t0).count()));
+            int frames = 0;
+            do {
+                frame();
+                ++frames;
+            } while (partial() && Clock::now() - t0 < std::chrono::seconds(60));
+            fmt::print("{}\n", trf("  {:<8} settles {:.0f} ms after the input stops ({} frames: the refining steps, then the exact one)", "",
+                                    std::chrono::duration<double, std::milli>(Clock::now() - t0).count(), frames));
         } else if (!opt_.benchEdit.empty()) {
             fmt::print("{}\n", trf("  {:<8} settled: every frame of the drag is full size", ""));
         }

@@ -250,6 +250,40 @@ TEST_F(View, ACpuFrameDrawnOffTheUiThreadSettlesOnTheRenderersImage) {
     EXPECT_EQ(v.rgb, ref.rgb);
 }
 
+// A light dragged on the Cornell box (64 area-light samples, shadows: a frame of several hundred
+// ms): while dragging, the pane is drawn at full size from part of the samples and its label says
+// "refining k/64"; the partial image is not the exact one (its soft shadows are made of fewer
+// hard ones). When the drag stops, the rest are added and the pane settles on the CLI's image of
+// the saved scene, byte for byte, its label without "refining". cpu drawn off the UI thread (as
+// interactively) and gl (its steps read back and summed).
+TEST_F(View, ALightDraggedRefinesAtFullSizeAndSettlesOnTheClisImage) {
+    for (const std::string backend : {"cpu", "gl"}) {
+        SCOPED_TRACE(backend);
+        const RunResult r = view(scene("cornell-box.json"),
+                                 "backend " + backend + "\nbackground on\nsettle\ndrag on\nset lights.0.position=[2.6,5.485,2.6]\nwait 2\n"
+                                 "set lights.0.position=[2.4,5.485,2.5]\nwait 2\nlabels " + path("dragging.txt") + "\nviewport " +
+                                     path("partial.png") + "\ndrag off\nsettle\nlabels " + path("settled.txt") + "\nviewport " +
+                                     path("v.png") + "\nsave-scene " + path("s.json") + "\n",
+                                 "400x400");
+        ASSERT_EQ(r.code, 0) << r.out;
+        auto text = [&](const std::string& f) {
+            std::ifstream in(path(f));
+            return std::string(std::istreambuf_iterator<char>(in), {});
+        };
+        EXPECT_THAT(text("dragging.txt"), HasSubstr("refining "));
+        EXPECT_THAT(text("dragging.txt"), HasSubstr("/64"));
+        EXPECT_THAT(text("settled.txt"), Not(HasSubstr("refining")));
+        ASSERT_EQ(cli("render " + path("s.json") + " --backend " + backend + " -o " + path("r.png")).code, 0);
+        const Png v = load(path("v.png")), partial = load(path("partial.png")), ref = load(path("r.png"));
+        ASSERT_EQ(v.w, ref.w);
+        ASSERT_EQ(partial.w, ref.w);
+        EXPECT_EQ(v.rgb, ref.rgb);
+        int worst = 0;
+        for (std::size_t i = 0; i < ref.rgb.size(); ++i) worst = std::max(worst, std::abs(int(partial.rgb[i]) - int(ref.rgb[i])));
+        EXPECT_GT(worst, 10) << "the frame shown while dragging is the partial one";
+    }
+}
+
 // The probe says what the pixel shows now: clicked in one pane of a split, then the split changed
 // or the scene edited, the same pane's pixel is probed again — the CLI's probe of the scene as
 // the pane now draws it.
