@@ -1,6 +1,7 @@
 #include "panes.h"
 
 #include <algorithm>
+#include <atomic>
 #include <chrono>
 #include <cmath>
 #include <condition_variable>
@@ -69,8 +70,12 @@ struct LiveTrace {
 
 // A cpu pane's frames, drawn on a thread of its own with a renderer of its own: submit() hands it
 // the latest scene (one waiting is replaced: only the newest is drawn); the last one finished is
-// taken by showFinished. A frame being drawn is not cut short; the next starts from the newest.
+// taken by showFinished. A drag's frame (a refinement's first parts, or a preview) cancels the
+// frame being drawn unless that is a drag's frame too (RenderOptions::cancel: it stops between
+// tiles), so a drag resumed while the exact frame is drawn is answered at once; drag frames are
+// short and are not cut short, so one always reaches the screen.
 struct CpuJob {
+    std::atomic<bool> cancel{false};
     std::mutex mutex;  // guards what follows
     std::condition_variable wake;
     std::optional<Scene> pending;
@@ -80,11 +85,16 @@ struct CpuJob {
     double ms = 0.0;
     std::string error;
     bool fresh = false, busy = false, quit = false;
+    bool drawingDrag = false;  // the frame being drawn is a drag's
+    int cancelled = 0;         // frames given up (for the tests)
     std::unique_ptr<Renderer> renderer;
     std::thread worker;
 
+    static bool dragFrame(int divisor, const RefineStep& step) { return divisor > 1 || (!step.exact() && step.from == 0); }
+
     CpuJob() {
         RenderOptions ro;
+        ro.cancel = &cancel;
         renderer = makeRenderer("cpu", ro);
         worker = std::thread([this] { run(); });
     }
@@ -102,6 +112,7 @@ struct CpuJob {
             pending = std::move(scene);
             pendingDivisor = divisor;
             pendingStep = step;
+            if (busy && !drawingDrag && dragFrame(divisor, step)) cancel = true;
         }
         wake.notify_all();
     }
@@ -124,11 +135,18 @@ struct CpuJob {
                 divisor = pendingDivisor;
                 step = pendingStep;
                 busy = true;
+                drawingDrag = dragFrame(divisor, step);
+                cancel = false;
             }
             const auto t0 = Clock::now();
             std::string failed;
             try {
                 renderer->render(scene, image);
+            } catch (const Cancelled&) {
+                std::lock_guard<std::mutex> lock(mutex);
+                busy = false;
+                ++cancelled;
+                continue;  // the newer scene waiting is drawn next
             } catch (const std::exception& e) {
                 failed = e.what();
             }

@@ -20,4 +20,11 @@ public:
     using std::runtime_error::runtime_error;
 };
 
+/// A frame given up because its RenderOptions::cancel became true (the viewer's stale work):
+/// nothing anyone is told about.
+class Cancelled : public std::runtime_error {
+public:
+    using std::runtime_error::runtime_error;
+};
+
 }  // namespace shadelab

@@ -16,6 +16,7 @@
 // reference, which differs only in using libm's pow and exp.
 #pragma once
 
+#include <atomic>
 #include <cstdint>
 #include <memory>
 #include <string>
@@ -52,6 +53,10 @@ struct RenderOptions {
     /// viewer's) instead of creating a headless EGL one. The caller keeps that context current
     /// whenever the renderer is used or destroyed; gl-fixed needs a compatibility profile.
     bool glCurrentContext = false;
+    /// cpu: read before each tile; once true, the tiles left are not drawn and render() throws
+    /// Cancelled (the image is then incomplete; the renderer's next frame is whole). The flag
+    /// must outlive the renderer.
+    const std::atomic<bool>* cancel = nullptr;
     /// pathtrace: paths per pixel, bounces, the seed (pathtrace.h).
     int samples = 64;
     int maxDepth = 8;

@@ -89,7 +89,13 @@ struct CpuRenderer::Impl {
             for (auto& v : f.visibility) v.clear();
         }
         f.visibilityRecorded = 0;  // until this frame's logs are whole
+        const std::atomic<bool>* cancel = options.cancel;
+        std::atomic<bool> skipped{false};
         pool.forEach(tileCount, [&](std::size_t tile, int slot) {
+            if (cancel && cancel->load(std::memory_order_relaxed)) {
+                skipped.store(true, std::memory_order_relaxed);
+                return;
+            }
             VisibilityLog log{logs ? &f.visibility[tile] : nullptr, 0, replay};
             tileVisibility = logs ? &log : nullptr;
             struct Done {
@@ -112,6 +118,10 @@ struct CpuRenderer::Impl {
             else kernels->rasterTile(f, task, s);
             kernels->resolveTile(f, task, s, img, ids);
         });
+        if (skipped.load()) {
+            if (replay) f.visibilityRecorded = f.visibilityKey;  // replayed logs are untouched; recorded ones are not whole
+            throw Cancelled("the frame was cancelled");
+        }
         if (logs) f.visibilityRecorded = f.visibilityKey;
     }
 };

@@ -2,6 +2,7 @@
 // where the segment from the point to it is unoccluded; its ambient term stays. Checked on the
 // pixels against the analytic shadow of a sphere, on both arithmetic paths, and by the probe.
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <tuple>
 #include <utility>
@@ -250,6 +251,34 @@ TEST(Shadows, AKeptRendererReplaysShadowAnswersOnlyWhileTheyHold) {
             ASSERT_EQ(img.rgb, renderCpu(s, o).rgb);
         }
     }
+}
+
+// A cancelled frame (RenderOptions::cancel set: the viewer's stale work) throws Cancelled and
+// leaves nothing behind: the kept renderer's next frame is a fresh renderer's — also where the
+// cancelled frame was recording shadow answers (a light moved) and the next one, a material
+// edit, could otherwise replay that frame's empty logs — and a replaying frame cancelled keeps
+// its answers.
+TEST(Shadows, ACancelledFrameLeavesTheNextWhole) {
+    std::atomic<bool> cancel{false};
+    RenderOptions o;
+    o.cancel = &cancel;
+    Scene s = sphereOverPlane();
+    CpuRenderer kept(o);
+    Image img;
+    kept.render(s, img);
+    std::get<PointLight>(s.lights[0]).position.x += 0.7f;  // the shadow answers change
+    cancel = true;
+    EXPECT_THROW(kept.render(s, img), Cancelled);
+    cancel = false;
+    s.objects[0].material.kd = Rgb(0.3f, 0.5f, 0.7f);  // visibility as in the cancelled frame
+    kept.render(s, img);
+    EXPECT_EQ(img.rgb, renderCpu(s, {}).rgb);
+    s.objects[0].material.kd = Rgb(0.6f, 0.2f, 0.2f);
+    cancel = true;
+    EXPECT_THROW(kept.render(s, img), Cancelled);  // replaying
+    cancel = false;
+    kept.render(s, img);
+    EXPECT_EQ(img.rgb, renderCpu(s, {}).rgb);
 }
 
 // The probe names what blocks a light: the sphere, for the plane under it.

@@ -254,7 +254,8 @@ TEST_F(View, ACpuFrameDrawnOffTheUiThreadSettlesOnTheRenderersImage) {
 // ms): while dragging, the pane is drawn at full size from part of the samples and its label says
 // "refining k/64"; the partial image is not the exact one (its soft shadows are made of fewer
 // hard ones). When the drag stops, the rest are added and the pane settles on the CLI's image of
-// the saved scene, byte for byte, its label without "refining". cpu drawn off the UI thread (as
+// the saved scene, byte for byte, its label without "refining" — also after the drag resumed
+// while the view was settling (the stale frame given up). cpu drawn off the UI thread (as
 // interactively) and gl (its steps read back and summed).
 TEST_F(View, ALightDraggedRefinesAtFullSizeAndSettlesOnTheClisImage) {
     for (const std::string backend : {"cpu", "gl"}) {
@@ -262,7 +263,11 @@ TEST_F(View, ALightDraggedRefinesAtFullSizeAndSettlesOnTheClisImage) {
         const RunResult r = view(scene("cornell-box.json"),
                                  "backend " + backend + "\nbackground on\nsettle\ndrag on\nset lights.0.position=[2.6,5.485,2.6]\nwait 2\n"
                                  "set lights.0.position=[2.4,5.485,2.5]\nwait 2\nlabels " + path("dragging.txt") + "\nviewport " +
-                                     path("partial.png") + "\ndrag off\nsettle\nlabels " + path("settled.txt") + "\nviewport " +
+                                     path("partial.png") +
+                                     // The drag stops, then resumes while the steps or the exact frame are drawn
+                                     // (a cpu frame is then cancelled), then stops again.
+                                     "\ndrag off\nwait 2\ndrag on\nset lights.0.position=[2.3,5.485,2.45]\nwait 2\n"
+                                     "drag off\nsettle\nlabels " + path("settled.txt") + "\nviewport " +
                                      path("v.png") + "\nsave-scene " + path("s.json") + "\n",
                                  "400x400");
         ASSERT_EQ(r.code, 0) << r.out;
