@@ -65,6 +65,15 @@ public:
     std::uint32_t faceOfTriangle(std::uint32_t object, std::uint32_t triangle) const;
     /// occludedTowards likewise, for a directional light.
     bool occludedTowardsFrom(std::uint32_t object, std::uint32_t face, Vec3 from, Vec3 direction) const;
+    /// Many questions towards one light at once, each answered as one at a time would answer it:
+    /// for each i < n with ask[i], blocked[i] = occludedFrom(object, faces[i], from[i], light)
+    /// (with `directional`, occludedTowardsFrom(…, from[i], light) — `light` the direction
+    /// towards it); with no `faces` (points on no one face, or no object), occluded(from[i],
+    /// light) or occludedTowards likewise. blocked[i] = false where not asked. The rays needed
+    /// are traced 16 at a time (a packet: Embree's rtcOccluded16), as pixels' rays to one light
+    /// are alike; the same geometric test as one ray's (watertight), so the same answers.
+    void occludedMany(std::uint32_t object, const std::uint32_t* faces, const Vec3* from, const bool* ask, std::size_t n,
+                      Vec3 light, bool directional, bool* blocked) const;
     /// The first occluder of the segment, if any (what the probe names).
     std::optional<Occluder> firstOccluder(Vec3 from, Vec3 to) const;
     /// The first occluder of the ray from `from` along `direction`, if any.
@@ -82,6 +91,8 @@ public:
 private:
     bool blockedFrom(std::uint32_t object, std::uint32_t face, Vec3 from, Vec3 dir, float tnear, float tfar,
                      const Vec3* light) const;
+    // What the object a segment starts on decides without a ray: 1 blocked, 0 clear, −1 the ray decides.
+    int decidedByOwn(std::uint32_t object, std::uint32_t face, Vec3 dir, const Vec3* light) const;
     struct Impl;
     std::unique_ptr<Impl> impl_;
     std::size_t triangles_ = 0;

@@ -152,6 +152,36 @@ struct FrameData {
         });
     }
 
+    /// The most points shadowedMany takes at once.
+    static constexpr std::size_t kManyMax = 64;
+    /// shadowedFrom (with `faces`: each point's global face on object `object`) or shadowed (no
+    /// faces) for the n ≤ kManyMax points at[i] where ask[i], at once: the same answers, logged
+    /// and replayed in the same order (i), the rays traced as packets (occludedMany).
+    void shadowedMany(std::size_t li, const Vec3* at, const bool* ask, std::size_t n, std::uint32_t object,
+                      const std::uint32_t* faces, bool* blocked) const {
+        const PunctualLight& l = lights[li];
+        for (std::size_t i = 0; i < n; ++i) blocked[i] = false;
+        if (!occlusion || !l.castsShadow) return;
+        VisibilityLog* log = tileVisibility;
+        bool toAsk[kManyMax], answer[kManyMax];
+        std::uint32_t local[kManyMax];
+        for (std::size_t i = 0; i < n; ++i) {
+            toAsk[i] = ask[i];
+            if (faces) local[i] = faces[i] - objects[object].firstFace;
+            if (toAsk[i] && log && log->replay && log->next < log->answers->size()) {  // replayed: no ray
+                blocked[i] = (*log->answers)[log->next++] != 0;
+                toAsk[i] = false;
+            }
+        }
+        const bool directional = l.type == PunctualLight::Type::Directional;
+        occlusion->occludedMany(object, faces ? local : nullptr, at, toAsk, n, directional ? -l.direction : l.position, directional, answer);
+        for (std::size_t i = 0; i < n; ++i) {
+            if (!toAsk[i]) continue;
+            blocked[i] = answer[i];
+            if (log && !log->replay) log->answers->push_back(answer[i] ? 1 : 0), ++log->next;
+        }
+    }
+
     // Per vertex, all objects' vertices in one range (object o from objects[o].firstVertex).
     PodBuffer<Vec3> P, N;                      ///< world position, unit normal
     PodBuffer<raster::ProjectedVertex> proj;   ///< window position; X = kOutsideX where the outcode is not 0

@@ -154,7 +154,13 @@ OcclusionScene::OcclusionScene(const Scene& s) : impl_(std::make_unique<Impl>())
 
 bool OcclusionScene::blockedFrom(std::uint32_t object, std::uint32_t face, Vec3 from, Vec3 dir, float tnear, float tfar,
                                  const Vec3* light) const {
-    if (object >= impl_->objects.size()) return occludedIn(impl_->scene, from, dir, tnear, tfar);
+    const int own = decidedByOwn(object, face, dir, light);
+    if (own >= 0) return own == 1;
+    return occludedIn(impl_->scene, from, dir, tnear, tfar);
+}
+
+int OcclusionScene::decidedByOwn(std::uint32_t object, std::uint32_t face, Vec3 dir, const Vec3* light) const {
+    if (object >= impl_->objects.size()) return -1;
     const ObjectGeometry& own = impl_->objects[object];
     bool ownDecided = false;
     if (own.convexity == Convexity::Flat) {
@@ -170,15 +176,74 @@ bool OcclusionScene::blockedFrom(std::uint32_t object, std::uint32_t face, Vec3 
         if (!lightInBox) {
             const Vec4& pl = own.planes[face];
             const float side = light ? glm::dot(Vec3(pl), *light) - pl.w : glm::dot(Vec3(pl), dir);
-            if (!(side > 0.0f)) return true;
+            if (!(side > 0.0f)) return 1;
             ownDecided = true;
         }
     }
     // The object alone in the scene, and not in its own way: nothing to trace. Otherwise the ray
     // decides (its own object included, which it will not meet but in the degenerate grazing
     // cases where rounding decides).
-    if (ownDecided && impl_->nonEmpty <= 1) return false;
-    return occludedIn(impl_->scene, from, dir, tnear, tfar);
+    if (ownDecided && impl_->nonEmpty <= 1) return 0;
+    return -1;
+}
+
+void OcclusionScene::occludedMany(std::uint32_t object, const std::uint32_t* faces, const Vec3* from, const bool* ask,
+                                  std::size_t n, Vec3 light, bool directional, bool* blocked) const {
+    // The rays still to trace, as a packet's lanes (structure of arrays), and the answer each fills.
+    alignas(64) RTCRay16 packet;
+    alignas(64) int valid[16];
+    std::size_t lane[16];
+    int count = 0;
+    const auto flush = [&] {
+        for (int k = count; k < 16; ++k) valid[k] = 0;
+        RTCIntersectContext ctx;
+        rtcInitIntersectContext(&ctx);
+        rtcOccluded16(valid, impl_->scene, &ctx, &packet);
+        for (int k = 0; k < count; ++k) blocked[lane[k]] = packet.tfar[k] < 0.0f;  // −∞ where something is hit
+        count = 0;
+    };
+    for (std::size_t i = 0; i < n; ++i) {
+        blocked[i] = false;
+        if (!ask[i]) continue;
+        // occludedFrom's and occludedTowardsFrom's segment (occluded's and occludedTowards' without a face).
+        Vec3 dir;
+        float tfar = std::numeric_limits<float>::infinity();
+        if (directional) {
+            const float len = glm::length(light);
+            if (!(len > 0.0f)) continue;
+            dir = light / len;
+        } else {
+            const Vec3 d = light - from[i];
+            const float len = glm::length(d);
+            if (!(len > 2.0f * bias_)) continue;
+            dir = d / len;
+            tfar = len - bias_;
+        }
+        if (faces) {
+            const int own = decidedByOwn(object, faces[i], dir, directional ? nullptr : &light);
+            if (own >= 0) {
+                blocked[i] = own == 1;
+                continue;
+            }
+        }
+        const int k = count++;
+        packet.org_x[k] = from[i].x;
+        packet.org_y[k] = from[i].y;
+        packet.org_z[k] = from[i].z;
+        packet.dir_x[k] = dir.x;
+        packet.dir_y[k] = dir.y;
+        packet.dir_z[k] = dir.z;
+        packet.tnear[k] = bias_;
+        packet.tfar[k] = tfar;
+        packet.time[k] = 0.0f;
+        packet.mask[k] = 0xFFFFFFFFu;
+        packet.id[k] = 0;
+        packet.flags[k] = 0;
+        valid[k] = -1;
+        lane[k] = i;
+        if (count == 16) flush();
+    }
+    if (count > 0) flush();
 }
 
 std::uint32_t OcclusionScene::faceOfTriangle(std::uint32_t object, std::uint32_t triangle) const {
@@ -275,6 +340,10 @@ std::optional<Occluder> OcclusionScene::firstOccluderTowards(Vec3, Vec3) const {
 std::optional<RayHit> OcclusionScene::intersect(Vec3, Vec3, float, float) const { return std::nullopt; }
 bool OcclusionScene::occludedRay(Vec3, Vec3, float, float) const { return false; }
 bool OcclusionScene::blockedFrom(std::uint32_t, std::uint32_t, Vec3, Vec3, float, float, const Vec3*) const { return false; }
+int OcclusionScene::decidedByOwn(std::uint32_t, std::uint32_t, Vec3, const Vec3*) const { return 0; }
+void OcclusionScene::occludedMany(std::uint32_t, const std::uint32_t*, const Vec3*, const bool*, std::size_t n, Vec3, bool, bool* blocked) const {
+    for (std::size_t i = 0; i < n; ++i) blocked[i] = false;
+}
 
 }  // namespace shadelab
 #endif

@@ -1,6 +1,8 @@
 // OcclusionScene: exact visibility against the scene's triangles (Embree 3). The answers are
 // checked against the analytic solid they tessellate.
 #include <cmath>
+#include <iterator>
+#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -143,4 +145,65 @@ TEST(Occlusion, AConvexObjectAloneShadowsOnlyItsFarSide) {
     }
     EXPECT_GT(top, 50u);
     EXPECT_GT(bottom, 50u);
+}
+
+// Packets (occludedMany, 16 rays a trace) answer each question as it is answered alone — on
+// faces (with the shapes' shortcuts) and off them, towards points and directions, in batches
+// that leave packets part-filled and lanes unasked (false) — including the grazing rays around
+// the sphere's silhouette on the plane, where a different test would first disagree.
+TEST(Occlusion, PacketsAnswerAsOneRayAtATime) {
+    const Scene scene = test::sphereOverPlane(8.0f, 6);
+    const OcclusionScene occ(scene);
+    const Vec3 lights[] = {{0, 5, 0}, {3, 2, 1}, {-2, 0.5f, -3}, {0.3f, 4.5f, 0.2f}};
+    const Vec3 directions[] = {{0, 1, 0}, {1, 0.2f, 0}, {-0.3f, 1, 0.6f}};
+    std::vector<Vec3> points;
+    std::vector<std::uint32_t> faces;
+    std::vector<std::uint32_t> objects;
+    for (std::uint32_t o = 0; o < scene.objects.size(); ++o) {
+        const Mesh& m = scene.objects[o].mesh;
+        const Mat4 M = modelMatrix(scene.objects[o].transform);
+        for (std::uint32_t f = 0; f < m.faceCount(); ++f) {
+            points.push_back(Vec3(M * Vec4(faceCentroid(m, f), 1.0f)));
+            faces.push_back(f);
+            objects.push_back(o);
+        }
+    }
+    // The plane around the shadow's edge from (0, 5, 0): radius 2·5/3 ≈ 3.35 (the sphere's
+    // tangent cone), a fine ring of points across it.
+    for (int k = 0; k < 4000; ++k) {
+        const float a = 0.00157f * static_cast<float>(k), r = 3.2f + 0.3f * static_cast<float>(k % 97) / 97.0f;
+        points.push_back({r * std::cos(a), 0.0f, r * std::sin(a)});
+        faces.push_back(0);
+        objects.push_back(0);
+    }
+    int asked = 0, blockedCount = 0;
+    constexpr std::size_t kBatch = 37;
+    for (bool directional : {false, true})
+        for (std::size_t li = 0; li < (directional ? std::size(directions) : std::size(lights)); ++li) {
+            const Vec3 L = directional ? directions[li] : lights[li];
+            for (bool onFaces : {true, false})
+                for (std::size_t b = 0; b + kBatch <= points.size(); b += kBatch) {
+                    // One object a batch (as the renderer asks): its points only.
+                    std::vector<Vec3> at;
+                    std::vector<std::uint32_t> fs;
+                    const std::uint32_t o = objects[b];
+                    for (std::size_t i = b; i < b + kBatch; ++i)
+                        if (objects[i] == o) at.push_back(points[i]), fs.push_back(faces[i]);
+                    bool ask[kBatch], blocked[kBatch];
+                    for (std::size_t i = 0; i < at.size(); ++i) ask[i] = (i * 7 + b) % 5 != 0;
+                    occ.occludedMany(o, onFaces ? fs.data() : nullptr, at.data(), ask, at.size(), L, directional, blocked);
+                    for (std::size_t i = 0; i < at.size(); ++i) {
+                        bool alone = false;
+                        if (ask[i]) {
+                            alone = onFaces ? (directional ? occ.occludedTowardsFrom(o, fs[i], at[i], L) : occ.occludedFrom(o, fs[i], at[i], L))
+                                            : (directional ? occ.occludedTowards(at[i], L) : occ.occluded(at[i], L));
+                            ++asked;
+                            blockedCount += alone;
+                        }
+                        ASSERT_EQ(blocked[i], alone) << (directional ? "direction " : "light ") << li << " point " << b + i;
+                    }
+                }
+        }
+    EXPECT_GT(asked, 50000);
+    EXPECT_GT(blockedCount, 5000);
 }

@@ -284,17 +284,20 @@ Mk<K> Blocked(const FrameData& f, const ObjectFrame& o, std::size_t li, const V3
         hn::Store(P.z.v[k], d, z + k * kN);
         hn::Store(hn::IfThenElseZero(lit.m[k], hn::Set(d, 1.0f)), d, ask + k * kN);
     }
-    // Only where the light faces the point (N·L > 0), as shadePoint asks.
+    // Only where the light faces the point (N·L > 0), as shadePoint asks; the lanes' rays as
+    // packets (FrameData::shadowedMany: the answers shadowedFrom and shadowed give one by one).
+    static_assert(K * kN <= FrameData::kManyMax);
     const auto oi = static_cast<std::uint32_t>(&o - f.objects.data());
+    Vec3 at[K * kN];
+    bool asked[K * kN], blocked[K * kN];
+    std::uint32_t face[K * kN];
     for (std::size_t j = 0; j < K * kN; ++j) {
-        if (!(ask[j] > 0.0f)) {
-            b[j] = 0.0f;
-            continue;
-        }
-        const Vec3 at(x[j], y[j], z[j]);
-        const bool blocked = faces ? f.shadowedFrom(li, at, oi, faces[j / kN][j % kN]) : f.shadowed(li, at);
-        b[j] = blocked ? 1.0f : 0.0f;
+        at[j] = Vec3(x[j], y[j], z[j]);
+        asked[j] = ask[j] > 0.0f;
+        if (faces) face[j] = faces[j / kN][j % kN];
     }
+    f.shadowedMany(li, at, asked, K * kN, oi, faces ? face : nullptr, blocked);
+    for (std::size_t j = 0; j < K * kN; ++j) b[j] = blocked[j] ? 1.0f : 0.0f;
     Mk<K> m;
     for (int k = 0; k < K; ++k) m.m[k] = hn::Gt(hn::Load(d, b + k * kN), hn::Zero(d));
     return m;
