@@ -226,34 +226,36 @@ const Image& Panes::refined(Pane& p, const Image& image, const RefineStep& step)
     return shown;
 }
 
-// While the user drags, the first parts: as many as fit kPreviewMs by the last exact frame's
-// time, then halved or doubled by each drag frame's own. When the input stops, the parts summed
-// so far doubled while under a quarter of them (so at most a quarter of the light samples are
-// drawn twice), then the exact frame. A fast pane, or one without area lights, draws exact.
-RefineStep Panes::nextStep(Pane& p, bool live) {
+// While the user drags, the first parts: as many as fit the pane's budget (kPreviewMs shared by
+// the panes) by the last exact frame's time, then halved or doubled by each drag frame's own.
+// When the input stops, the parts summed so far doubled while under a quarter of them (so at
+// most a quarter of the light samples are drawn twice), then the exact frame; on gl the exact
+// frame at once (a gl step draws its lights' shadow maps, six 1024² layers each, and costs more
+// than it shows). A fast pane, or one without area lights, draws exact.
+RefineStep Panes::nextStep(Pane& p, bool live, double budget, bool gl) {
     Pane::Refinement& r = p.refine;
     r.chunks = refinementChunks(p.scene.lights);
-    if (r.chunks <= 1 || p.fullMs <= kPreviewMs) return {};
+    if (r.chunks <= 1 || p.fullMs <= budget) return {};
     if (live) {
         if (r.dragParts == 0) {
             r.dragParts = 1;
-            while (r.dragParts * 2 <= r.chunks && p.fullMs * (r.dragParts * 2) / r.chunks <= kPreviewMs) r.dragParts *= 2;
+            while (r.dragParts * 2 <= r.chunks && p.fullMs * (r.dragParts * 2) / r.chunks <= budget) r.dragParts *= 2;
         }
         r.dragParts = std::min(r.dragParts, r.chunks);
         if (r.dragParts >= r.chunks) return {};
         return {0, r.dragParts, r.chunks};
     }
-    if (r.done == 0 || r.done * 4 >= r.chunks) return {};
+    if (gl || r.done == 0 || r.done * 4 >= r.chunks) return {};
     return {r.done, std::min(r.chunks, 2 * r.done), r.chunks};
 }
 
-// A drag frame's time decides the next one's parts: halved above 1.5 × kPreviewMs, doubled
+// A drag frame's time decides the next one's parts: halved above 1.5 × the budget, doubled
 // below 0.4 ×.
-static void adaptDragParts(Pane& p, const RefineStep& step, double ms) {
+static void adaptDragParts(Pane& p, const RefineStep& step, double ms, double budget) {
     if (step.exact() || step.from != 0) return;
     Pane::Refinement& r = p.refine;
-    if (ms > 1.5 * Panes::kPreviewMs && r.dragParts > 1) r.dragParts /= 2;
-    else if (ms < 0.4 * Panes::kPreviewMs && r.dragParts * 2 < r.chunks) r.dragParts *= 2;
+    if (ms > 1.5 * budget && r.dragParts > 1) r.dragParts /= 2;
+    else if (ms < 0.4 * budget && r.dragParts * 2 < r.chunks) r.dragParts *= 2;
 }
 
 Panes::Surface::~Surface() {
@@ -360,7 +362,7 @@ void Panes::showFinished(std::size_t i) {
         if (!p.error.empty()) return;
         image = std::move(p.job->finished);
     }
-    adaptDragParts(p, step, p.ms);
+    adaptDragParts(p, step, p.ms, kPreviewMs / static_cast<double>(panes_.size()));
     if (step.exact()) p.refine.done = 0;
     if (const auto it = surfaces_.find({i, std::string("cpu")}); it != surfaces_.end())
         upload(*it->second, step.exact() ? image : refined(p, image, step));
@@ -455,7 +457,7 @@ void Panes::draw(const SceneDocument& doc, const std::string& viewBackend, int W
             updateScene(p, doc, PW, H);
             Surface& s = surface(i, backend, compatContext);
             checkDrawable(backend, p.scene);
-            step = nextStep(p, live);
+            step = nextStep(p, live, kPreviewMs / static_cast<double>(panes_.size()), findBackend(backend)->needsGl);
             if (step.exact() && p.refine.chunks <= 1 && live && p.fullMs > kPreviewMs)  // nothing to take in parts: a preview
                 divisor = std::min(4, static_cast<int>(std::ceil(std::sqrt(p.fullMs / kPreviewMs))));
             const int DW = std::max(1, PW / divisor), DH = std::max(1, H / divisor);
@@ -510,7 +512,7 @@ void Panes::draw(const SceneDocument& doc, const std::string& viewBackend, int W
             p.ms = std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
             if (divisor == 1 && step.exact()) p.fullMs = p.ms;
             p.shown = divisor;
-            adaptDragParts(p, step, p.ms);
+            adaptDragParts(p, step, p.ms, kPreviewMs / static_cast<double>(panes_.size()));
             if (step.exact() || !p.error.empty()) p.refine.done = 0;
         }
         p.divisor = divisor;

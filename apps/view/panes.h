@@ -148,7 +148,8 @@ private:
     // A refinement step's image summed into the pane's refinement; the mean so far, encoded.
     static const Image& refined(Pane& p, const Image& image, const RefineStep& step);
     // The step a frame of pane p draws now: the drag's first parts, the next parts, or exact.
-    static RefineStep nextStep(Pane& p, bool live);
+    // `budget`: the milliseconds a drag frame of this pane may take; `gl`: a GL backend's pane.
+    static RefineStep nextStep(Pane& p, bool live, double budget, bool gl);
     void drawTraced(std::size_t i, const SceneDocument& doc, int W, int H, bool stale, bool compatContext);
     void showFinished(std::size_t i);  // a cpu pane's finished background frame, uploaded
     int sampleTarget_ = 4096;

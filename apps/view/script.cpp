@@ -319,6 +319,22 @@ int App::bench() {
             return std::any_of(panes_.begin(), panes_.end(), [](const Pane& p) { return p.divisor > 1 || p.refine.done > 0; });
         };
         const bool dragShown = partial();
+        const auto settleAll = [&] {  // frames until no pane shows a partial image (60 s at most)
+            const auto t0 = Clock::now();
+            int frames = 0;
+            do {
+                frame();
+                ++frames;
+            } while (partial() && Clock::now() - t0 < std::chrono::seconds(60));
+            return frames;
+        };
+        if (dragShown) {  // warm up: a drag and its settling once (a GL program per light count is built the first time)
+            dragging_ = false;
+            settleAll();
+            dragging_ = true;
+            benchEdit(2);
+            frame();
+        }
         if (dragShown) {
             double dragDraw = 0.0;
             const double sp = timed(dragDraw);
@@ -337,11 +353,7 @@ int App::bench() {
         dragging_ = false;
         if (!opt_.benchEdit.empty() && dragShown) {  // the input stops: the steps, then the exact frame that settles the view
             const auto t0 = Clock::now();
-            int frames = 0;
-            do {
-                frame();
-                ++frames;
-            } while (partial() && Clock::now() - t0 < std::chrono::seconds(60));
+            const int frames = settleAll();
             fmt::print("{}\n", trf("  {:<8} settles {:.0f} ms after the input stops ({} frames: the refining steps, then the exact one)", "",
                                     std::chrono::duration<double, std::milli>(Clock::now() - t0).count(), frames));
         } else if (!opt_.benchEdit.empty()) {

@@ -77,6 +77,12 @@ struct RenderStats {
     /// gl: 1 when the shadow maps were rendered again in this frame (a shadow-casting light or an
     /// object moved), else 0.
     std::size_t shadowMapUpdates = 0;
+    /// gl: the shadow-map layers drawn in this frame (a point or spot light's six, a directional
+    /// light's one): a moved light's alone while nothing else the maps show changed.
+    std::size_t shadowLayersDrawn = 0;
+    /// cpu, render.shadows: the shadow queries the tile stage answered by a ray or by a shape in
+    /// this frame; those a kept renderer replays from its last frame are not counted.
+    std::uint64_t shadowQueries = 0;
 };
 
 /// The SIMD targets this build has and this CPU runs, best first ("avx512", "avx2", "sse4",

@@ -189,6 +189,7 @@ public:
             triangles += objects_[i].triangles;
         }
         const std::uint64_t shadowRendersBefore = shadowMapRenders();
+        const std::uint64_t shadowLayersBefore = shadowMaps_ ? shadowMaps_->layerRenders() : 0;
         if (withShadows) {
             updateShadowMaps(scene, lights, shadowLayers, layers, shadowSize);
             fb_->bind();
@@ -282,6 +283,7 @@ public:
             stats->triangles = stats->rasterized = triangles;
             stats->uploads = uploads;
             stats->shadowMapUpdates = static_cast<std::size_t>(shadowMapRenders() - shadowRendersBefore);
+            stats->shadowLayersDrawn = static_cast<std::size_t>((shadowMaps_ ? shadowMaps_->layerRenders() : 0) - shadowLayersBefore);
         }
     }
 

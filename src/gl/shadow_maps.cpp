@@ -84,18 +84,28 @@ void ShadowMaps::update(std::span<const PunctualLight> lights, std::span<const i
                         std::span<const ShadowCaster> casters, Vec3 centre, float radius) {
     if (!(radius > 0.0f) || !std::isfinite(radius)) radius = 1.0f;
     std::vector<float> key{static_cast<float>(size), static_cast<float>(layers), centre.x, centre.y, centre.z, radius};
-    for (std::size_t i = 0; i < lights.size(); ++i) {
-        if (firstLayer[i] < 0) continue;
-        const PunctualLight& l = lights[i];
-        key.insert(key.end(), {static_cast<float>(l.type), l.position.x, l.position.y, l.position.z, l.direction.x,
-                               l.direction.y, l.direction.z});
-    }
     for (const ShadowCaster& c : casters) {
         key.insert(key.end(), {static_cast<float>(c.vao), static_cast<float>(c.count), c.arrays ? 1.0f : 0.0f});
         key.insert(key.end(), &c.model[0][0], &c.model[0][0] + 16);
     }
-    if (key == key_ && texture_) return;
+    std::vector<std::vector<float>> lightKeys(lights.size());
+    for (std::size_t i = 0; i < lights.size(); ++i) {
+        if (firstLayer[i] < 0) continue;
+        const PunctualLight& l = lights[i];
+        lightKeys[i] = {static_cast<float>(firstLayer[i]), static_cast<float>(l.type), l.position.x, l.position.y, l.position.z,
+                        l.direction.x, l.direction.y, l.direction.z};
+    }
+    // Everything drawn again when what every map shows changed; else the lights that moved.
+    const bool all = key != key_ || !texture_ || lightKeys.size() != lightKeys_.size();
+    std::vector<bool> redraw(lights.size(), all);
+    bool any = all;
+    for (std::size_t i = 0; i < lights.size() && !all; ++i) {
+        redraw[i] = firstLayer[i] >= 0 && lightKeys[i] != lightKeys_[i];
+        any = any || redraw[i];
+    }
+    if (!any) return;
     key_ = std::move(key);
+    lightKeys_ = std::move(lightKeys);
     centre_ = centre;
     radius_ = radius;
     bias_ = kShadowBias * 2.0f * radius;  // as the CPU's shadow rays start, relative to the scene's size
@@ -144,8 +154,9 @@ void ShadowMaps::update(std::span<const PunctualLight> lights, std::span<const i
         }
     };
     for (std::size_t i = 0; i < lights.size(); ++i) {
-        if (firstLayer[i] < 0) continue;
+        if (firstLayer[i] < 0 || !redraw[i]) continue;
         const PunctualLight& l = lights[i];
+        layerRenders_ += l.type == PunctualLight::Type::Directional ? 1 : 6;
         if (l.type == PunctualLight::Type::Directional) {
             glUniform3fv(uOrigin_, 1, &centre[0]);
             glUniform3fv(uAxis_, 1, &l.direction[0]);

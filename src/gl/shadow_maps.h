@@ -6,8 +6,9 @@
 // distance from the light to the nearest surface in its direction; a directional light one, an
 // orthographic view along it of the scene's bounding sphere, each texel the nearest surface's
 // depth along the light. lighting.glsl's shadowVisibility reads them back with 3 × 3
-// percentage-closer filtering. The maps are re-rendered only when what they show changes (a
-// shadow-casting light moves, an object moves or its mesh changes).
+// percentage-closer filtering. The maps are re-rendered only when what they show changes: a
+// light's layers when that light moves (the others kept), all of them when an object moves or
+// its mesh changes, or the lights' layers are laid out anew.
 #pragma once
 
 #include <cstdint>
@@ -42,8 +43,9 @@ public:
     /// so that the maps stay within 96 MiB (an 8 × 8 area light: 384 layers of 256²).
     static std::vector<int> assignLayers(std::span<const PunctualLight> lights, int& layers, int& size);
 
-    /// Renders the maps for these lights and casters (the scene's bounding sphere given), unless
-    /// they show what they showed last time. Leaves the framebuffer binding to the caller.
+    /// Renders the maps for these lights and casters (the scene's bounding sphere given) that do
+    /// not show what they showed last time: a moved light's alone while the casters, the layout
+    /// and the sphere are unchanged. Leaves the framebuffer binding to the caller.
     void update(std::span<const PunctualLight> lights, std::span<const int> firstLayer, int layers, int size,
                 std::span<const ShadowCaster> casters, Vec3 centre, float radius);
 
@@ -53,8 +55,10 @@ public:
     float bias() const { return bias_; }
     Vec3 centre() const { return centre_; }
     float radius() const { return radius_; }
-    /// How many times the maps were rendered (for tests: 0 more when nothing moved).
+    /// How many times the maps were rendered (for tests: 0 more when nothing moved), and how
+    /// many layers (a point light's 6, a directional light's 1) in all.
     std::uint64_t renders() const { return renders_; }
+    std::uint64_t layerRenders() const { return layerRenders_; }
 
 private:
     GLuint program_ = 0, fbo_ = 0, depth_ = 0, texture_ = 0;
@@ -62,8 +66,9 @@ private:
     int size_ = 0, layers_ = 0;
     float bias_ = 0.0f, radius_ = 1.0f;
     Vec3 centre_{0.0f};
-    std::vector<float> key_;  // what the maps show, to skip re-rendering
-    std::uint64_t renders_ = 0;
+    std::vector<float> key_;                     // what every map shows (casters, layout, sphere), to skip re-rendering
+    std::vector<std::vector<float>> lightKeys_;  // and each light's own (where it is, its first layer)
+    std::uint64_t renders_ = 0, layerRenders_ = 0;
 };
 
 }  // namespace shadelab::gl

@@ -181,12 +181,16 @@ void beginFrame(const Scene& scene, const RenderOptions& options, const KernelTa
             mix(h, o.mesh.normals.data(), o.mesh.normals.size());
             mix(h, o.mesh.smoothGroup.data(), o.mesh.smoothGroup.size());
         }
-        for (const PunctualLight& l : f.lights) {
+        f.visibilityKey = h | 1;  // never 0
+        f.lightVisibilityKeys.resize(f.lights.size());
+        for (std::size_t li = 0; li < f.lights.size(); ++li) {
+            const PunctualLight& l = f.lights[li];
+            std::uint64_t k = 0x9E3779B97F4A7C15ull;
             const float where[] = {static_cast<float>(l.type), l.position.x, l.position.y, l.position.z,
                                    l.direction.x, l.direction.y, l.direction.z, l.castsShadow ? 1.0f : 0.0f};
-            mix(h, where, std::size(where));
+            mix(k, where, std::size(where));
+            f.lightVisibilityKeys[li] = k | 1;
         }
-        f.visibilityKey = h | 1;  // never 0
     }
 
     const std::size_t nl = f.lights.size();

@@ -72,14 +72,17 @@ struct alignas(128) TriangleChunk {
 
 struct KernelTable;
 
-// The answers of one tile's shadow queries, in the order the tile asked them (a tile's order is
-// fixed: the same pixels, lanes and lights each frame). Recorded by one frame and replayed by the
-// next while nothing a query depends on has changed (FrameData::visibilityKey). The tile stage
-// sets it for the thread drawing a tile; other stages leave it null and ask the BVH.
+// The answers of one tile's shadow queries, a log per light, each in the order the tile asked
+// that light's (a tile's order is fixed: the same pixels, lanes and lights each frame). A light's
+// log is recorded by one frame and replayed by the next while nothing its queries depend on has
+// changed (FrameData::visibilityKey and the light's own key): a moved light asks its rays again,
+// the others replay. The tile stage sets it for the thread drawing a tile; other stages leave it
+// null and ask the BVH.
 struct VisibilityLog {
-    std::vector<std::uint8_t>* answers = nullptr;
-    std::size_t next = 0;
-    bool replay = false;
+    std::vector<std::uint8_t>* answers = nullptr;  // per light
+    std::size_t* next = nullptr;                   // per light: the next answer to replay
+    const std::uint8_t* replay = nullptr;          // per light: 1 replayed, 0 recorded
+    std::size_t asked = 0;                         // queries answered by the BVH or a shape (not replayed)
 };
 inline thread_local VisibilityLog* tileVisibility = nullptr;
 
@@ -107,34 +110,43 @@ struct FrameData {
     std::vector<lanes::LightConstants> lightParams;  ///< objects × lights
     std::unique_ptr<OcclusionScene> occlusion;  ///< render.shadows: the scene's triangles in a BVH
     std::uint64_t occlusionKey = 0;             ///< the digest of the geometry it was built from
-    /// render.shadows: a digest of all the tile stage's shadow queries depend on — the geometry,
-    /// the camera and image size, each object's shading method, texture and transform, the
-    /// lights' kinds, places, directions and `shadows`; not materials, colours, reflection models,
-    /// attenuation, cones or the encoding. 0: none (no shadows).
+    /// render.shadows: a digest of all the tile stage's shadow queries depend on but the lights —
+    /// the geometry, the camera and image size, each object's shading method, texture and
+    /// transform; and per light, of its kind, place, direction and `shadows`. Not materials,
+    /// colours, reflection models, attenuation, cones or the encoding. 0: none (no shadows).
     std::uint64_t visibilityKey = 0;
-    /// The key the logs below were recorded under (0: none complete), and the logs, per tile.
+    std::vector<std::uint64_t> lightVisibilityKeys;
+    /// The keys the logs below were recorded under (0: none whole), and the logs, per tile and
+    /// light ([tile · lights + light]); which lights this frame replays.
     std::uint64_t visibilityRecorded = 0;
+    std::vector<std::uint64_t> lightsRecorded;
     std::vector<std::vector<std::uint8_t>> visibility;
+    std::vector<std::uint8_t> replayLight;
 
     /// Whether light li is blocked from the point `at`: render.shadows, the light casts shadows, and the
     /// segment to it (a directional light: the ray towards it) meets the scene.
     bool shadowed(std::size_t li, Vec3 at) const {
         const PunctualLight& l = lights[li];
         if (!occlusion || !l.castsShadow) return false;
-        return logged([&] {
+        return logged(li, [&] {
             return l.type == PunctualLight::Type::Directional ? occlusion->occludedTowards(at, -l.direction)
                                                               : occlusion->occluded(at, l.position);
         });
     }
-    /// A query's answer: the tile's log's next one when it replays, else asked (and, while a
-    /// tile records, written to its log).
+    /// A query's answer for light li: the next one of the tile's log for it when that replays,
+    /// else asked (and, while it records, written to it).
     template <class Ask>
-    static bool logged(Ask&& ask) {
+    static bool logged(std::size_t li, Ask&& ask) {
         VisibilityLog* log = tileVisibility;
         if (!log) return ask();
-        if (log->replay && log->next < log->answers->size()) return (*log->answers)[log->next++] != 0;
+        std::vector<std::uint8_t>& answers = log->answers[li];
+        std::size_t& next = log->next[li];
+        if (log->replay[li] && next < answers.size()) return answers[next++] != 0;
+        ++log->asked;
         const bool blocked = ask();
-        if (!log->replay) log->answers->push_back(blocked ? 1 : 0), ++log->next;
+        if (log->replay[li]) return blocked;
+        answers.push_back(blocked ? 1 : 0);
+        ++next;
         return blocked;
     }
     /// No face: a point that is not on one face (a vertex), for the kernels' face arguments.
@@ -146,12 +158,27 @@ struct FrameData {
         const PunctualLight& l = lights[li];
         if (!occlusion || !l.castsShadow) return false;
         const std::uint32_t local = face - objects[object].firstFace;
-        return logged([&] {
+        return logged(li, [&] {
             return l.type == PunctualLight::Type::Directional ? occlusion->occludedTowardsFrom(object, local, at, -l.direction)
                                                               : occlusion->occludedFrom(object, local, at, l.position);
         });
     }
 
+    /// When the tile replays light li and its log holds an answer for every lane asked
+    /// (ask[i] > 0): blocked[i] = 1 or 0 from it, in lane order (0 where not asked), and true;
+    /// else false and nothing read (shadowedMany asks).
+    bool replaysAll(std::size_t li, const float* ask, std::size_t n, float* blocked) const {
+        VisibilityLog* log = tileVisibility;
+        if (!log || !log->replay[li] || !occlusion || !lights[li].castsShadow) return false;
+        const std::vector<std::uint8_t>& answers = log->answers[li];
+        std::size_t next = log->next[li];
+        std::size_t count = 0;
+        for (std::size_t i = 0; i < n; ++i) count += ask[i] > 0.0f;
+        if (next + count > answers.size()) return false;
+        for (std::size_t i = 0; i < n; ++i) blocked[i] = ask[i] > 0.0f && answers[next++] != 0 ? 1.0f : 0.0f;
+        log->next[li] = next;
+        return true;
+    }
     /// The most points shadowedMany takes at once.
     static constexpr std::size_t kManyMax = 64;
     /// shadowedFrom (with `faces`: each point's global face on object `object`) or shadowed (no
@@ -163,13 +190,14 @@ struct FrameData {
         for (std::size_t i = 0; i < n; ++i) blocked[i] = false;
         if (!occlusion || !l.castsShadow) return;
         VisibilityLog* log = tileVisibility;
+        const bool replay = log && log->replay[li];
         bool toAsk[kManyMax], answer[kManyMax];
         std::uint32_t local[kManyMax];
         for (std::size_t i = 0; i < n; ++i) {
             toAsk[i] = ask[i];
             if (faces) local[i] = faces[i] - objects[object].firstFace;
-            if (toAsk[i] && log && log->replay && log->next < log->answers->size()) {  // replayed: no ray
-                blocked[i] = (*log->answers)[log->next++] != 0;
+            if (toAsk[i] && replay && log->next[li] < log->answers[li].size()) {  // replayed: no ray
+                blocked[i] = log->answers[li][log->next[li]++] != 0;
                 toAsk[i] = false;
             }
         }
@@ -178,7 +206,8 @@ struct FrameData {
         for (std::size_t i = 0; i < n; ++i) {
             if (!toAsk[i]) continue;
             blocked[i] = answer[i];
-            if (log && !log->replay) log->answers->push_back(answer[i] ? 1 : 0), ++log->next;
+            if (log) ++log->asked;
+            if (log && !replay) log->answers[li].push_back(answer[i] ? 1 : 0), ++log->next[li];
         }
     }
 

@@ -62,6 +62,7 @@ struct CpuRenderer::Impl {
     NormalCache normals;
     detail::FrameData frame;
     std::vector<std::unique_ptr<detail::TileScratch>> scratch;  // one per worker slot
+    std::uint64_t shadowQueries = 0;  // the last frame's tile stage's (RenderStats::shadowQueries)
 
     void sizeTarget(Image& target) const {
         const auto n = static_cast<std::size_t>(frame.width) * frame.height * 3;
@@ -80,27 +81,45 @@ struct CpuRenderer::Impl {
             ids->object.assign(n, IdBuffers::kNone);
             ids->face.assign(n, IdBuffers::kNone);
         }
-        // Shadows: each tile's queries recorded, or replayed from the last frame where nothing they
-        // depend on has changed (a material or colour edit re-shades without a ray).
+        // Shadows: each tile's queries recorded, or replayed light by light from the last frame
+        // where nothing they depend on has changed (a material or colour edit re-shades without a
+        // ray; a moved light asks its own again).
+        const std::size_t nl = f.lights.size();
         const bool logs = f.visibilityKey != 0;
-        const bool replay = logs && f.visibilityRecorded == f.visibilityKey && f.visibility.size() == tileCount;
-        if (logs && !replay) {
-            f.visibility.resize(tileCount);
-            for (auto& v : f.visibility) v.clear();
+        const bool whole = logs && f.visibilityRecorded == f.visibilityKey && f.visibility.size() == tileCount * nl &&
+                           f.lightsRecorded.size() == nl;
+        f.replayLight.assign(nl, 0);
+        if (logs) {
+            if (!whole) {
+                f.visibility.resize(tileCount * nl);
+                f.lightsRecorded.assign(nl, 0);
+            }
+            for (std::size_t li = 0; li < nl; ++li) f.replayLight[li] = whole && f.lightsRecorded[li] == f.lightVisibilityKeys[li];
+            for (std::size_t t = 0; t < tileCount; ++t)
+                for (std::size_t li = 0; li < nl; ++li)
+                    if (!f.replayLight[li]) f.visibility[t * nl + li].clear();
         }
         f.visibilityRecorded = 0;  // until this frame's logs are whole
         const std::atomic<bool>* cancel = options.cancel;
         std::atomic<bool> skipped{false};
+        std::atomic<std::uint64_t> asked{0};
         pool.forEach(tileCount, [&](std::size_t tile, int slot) {
             if (cancel && cancel->load(std::memory_order_relaxed)) {
                 skipped.store(true, std::memory_order_relaxed);
                 return;
             }
-            VisibilityLog log{logs ? &f.visibility[tile] : nullptr, 0, replay};
+            thread_local std::vector<std::size_t> next;
+            next.assign(nl, 0);
+            VisibilityLog log{logs ? f.visibility.data() + tile * nl : nullptr, next.data(), f.replayLight.data()};
             tileVisibility = logs ? &log : nullptr;
             struct Done {
-                ~Done() { tileVisibility = nullptr; }
-            } done;
+                VisibilityLog& log;
+                std::atomic<std::uint64_t>& asked;
+                ~Done() {
+                    tileVisibility = nullptr;
+                    asked.fetch_add(log.asked, std::memory_order_relaxed);
+                }
+            } done{log, asked};
             TileScratch& s = *scratch[static_cast<std::size_t>(slot)];
             const int tx = static_cast<int>(tile % f.tilesX), ty = static_cast<int>(tile / f.tilesX);
             const TileTask task{tx * kTile, ty * kTile, std::min(tx * kTile + kTile, f.width) - 1,
@@ -119,10 +138,18 @@ struct CpuRenderer::Impl {
             kernels->resolveTile(f, task, s, img, ids);
         });
         if (skipped.load()) {
-            if (replay) f.visibilityRecorded = f.visibilityKey;  // replayed logs are untouched; recorded ones are not whole
+            if (logs) {  // replayed logs are untouched; recorded ones are not whole
+                for (std::size_t li = 0; li < nl; ++li)
+                    if (!f.replayLight[li]) f.lightsRecorded[li] = 0;
+                f.visibilityRecorded = f.visibilityKey;
+            }
             throw Cancelled("the frame was cancelled");
         }
-        if (logs) f.visibilityRecorded = f.visibilityKey;
+        if (logs) {
+            f.visibilityRecorded = f.visibilityKey;
+            f.lightsRecorded = f.lightVisibilityKeys;
+        }
+        shadowQueries = asked.load();
     }
 };
 
@@ -161,6 +188,7 @@ void CpuRenderer::render(const Scene& scene, Image& target, RenderStats* stats) 
     if (stats) {
         stats->setupMs = std::chrono::duration<double, std::milli>(t1 - t0).count();
         stats->tilesMs = std::chrono::duration<double, std::milli>(Clock::now() - t2).count();
+        stats->shadowQueries = m.shadowQueries;
         stats->triangles = 0;
         for (const Object& o : scene.objects) stats->triangles += o.mesh.triangleCount();
         stats->rasterized = 0;

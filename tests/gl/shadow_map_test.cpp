@@ -184,4 +184,27 @@ TEST(ShadowMaps, ExcludedLightsAndReuse) {
     EXPECT_EQ(st.shadowMapUpdates, 1u);  // the sphere moved
 }
 
+// Two point lights: moving one draws its six layers again and keeps the other's, and the frame is
+// a fresh renderer's (the kept maps still show the other light's view); moving the sphere draws
+// all twelve.
+TEST(ShadowMaps, AMovedLightAloneIsDrawnAgain) {
+    SHADELAB_GL_RENDERER_OR_SKIP(gl, "gl");
+    Scene s = shadowScene(point(), ShadingMode::Phong);
+    PointLight second = point();
+    second.position = {-2.0f, 5.0f, -1.0f};
+    s.lights.push_back(second);
+    RenderStats st;
+    gl->draw(s, &st);
+    EXPECT_EQ(st.shadowLayersDrawn, 12u);
+    std::get<PointLight>(s.lights[1]).position.x += 0.4f;
+    Image kept;
+    gl->render(s, kept, &st);
+    EXPECT_EQ(st.shadowLayersDrawn, 6u);
+    auto fresh = makeRenderer("gl", {});
+    EXPECT_EQ(kept.rgb, fresh->render(s).rgb);
+    s.objects[1].transform.translate.x = 0.3f;
+    gl->draw(s, &st);
+    EXPECT_EQ(st.shadowLayersDrawn, 12u);
+}
+
 }  // namespace

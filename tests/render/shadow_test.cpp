@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <atomic>
 #include <cmath>
+#include <cstdio>
 #include <tuple>
 #include <utility>
 #include <variant>
@@ -250,6 +251,25 @@ TEST(Shadows, AKeptRendererReplaysShadowAnswersOnlyWhileTheyHold) {
             kept.render(s, img);
             ASSERT_EQ(img.rgb, renderCpu(s, o).rgb);
         }
+        // Per light: moving the point light asks its queries again and replays the directional
+        // light's (fewer asked than by a fresh renderer, which asks both; none when nothing moved).
+        // Phong pixels: the tile stage's queries (Gouraud and flat light vertices and faces
+        // before it, unlogged).
+        s.render.shading = ShadingMode::Phong;
+        s.objects[1].shading.reset();
+        std::get<DirectionalLight>(s.lights[1]).shadows = true;
+        kept.render(s, img);
+        RenderStats all, moved, none;
+        CpuRenderer(o).render(s, img, &all);
+        kept.render(s, img, &none);
+        EXPECT_EQ(none.shadowQueries, 0u);
+        std::get<PointLight>(s.lights[0]).position.z += 0.5f;
+        kept.render(s, img, &moved);
+        ASSERT_EQ(img.rgb, renderCpu(s, o).rgb);
+        EXPECT_GT(moved.shadowQueries, 0u);
+        EXPECT_LT(moved.shadowQueries, all.shadowQueries);
+        std::printf("[replay] %s: a fresh frame asks %llu shadow queries, the point light moved %llu\n", simd.c_str(),
+                    static_cast<unsigned long long>(all.shadowQueries), static_cast<unsigned long long>(moved.shadowQueries));
     }
 }
 

@@ -278,11 +278,17 @@ Mk<K> Blocked(const FrameData& f, const ObjectFrame& o, std::size_t li, const V3
               const std::uint32_t* const* faces) {
     const DF d;
     alignas(64) float x[K * kN], y[K * kN], z[K * kN], b[K * kN], ask[K * kN];
+    for (int k = 0; k < K; ++k) hn::Store(hn::IfThenElseZero(lit.m[k], hn::Set(d, 1.0f)), d, ask + k * kN);
+    // A light whose answers the tile replays: read in lane order, no point needed.
+    if (f.replaysAll(li, ask, K * kN, b)) {
+        Mk<K> m;
+        for (int k = 0; k < K; ++k) m.m[k] = hn::Gt(hn::Load(d, b + k * kN), hn::Zero(d));
+        return m;
+    }
     for (int k = 0; k < K; ++k) {
         hn::Store(P.x.v[k], d, x + k * kN);
         hn::Store(P.y.v[k], d, y + k * kN);
         hn::Store(P.z.v[k], d, z + k * kN);
-        hn::Store(hn::IfThenElseZero(lit.m[k], hn::Set(d, 1.0f)), d, ask + k * kN);
     }
     // Only where the light faces the point (N·L > 0), as shadePoint asks; the lanes' rays as
     // packets (FrameData::shadowedMany: the answers shadowedFrom and shadowed give one by one).
