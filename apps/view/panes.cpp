@@ -102,6 +102,7 @@ struct CpuJob {
         {
             std::lock_guard<std::mutex> lock(mutex);
             quit = true;
+            cancel = true;  // a frame being drawn is given up: the UI does not wait for it
         }
         wake.notify_all();
         worker.join();
@@ -234,7 +235,9 @@ const Image& Panes::refined(Pane& p, const Image& image, const RefineStep& step)
 // than it shows). A fast pane, or one without area lights, draws exact.
 RefineStep Panes::nextStep(Pane& p, bool live, double budget, bool gl) {
     Pane::Refinement& r = p.refine;
-    r.chunks = refinementChunks(p.scene.lights);
+    const int chunks = refinementChunks(p.scene.lights);
+    if (chunks != r.chunks) r.dragParts = 0;  // chosen again for these lights
+    r.chunks = chunks;
     if (r.chunks <= 1 || p.fullMs <= budget) return {};
     if (live) {
         if (r.dragParts == 0) {
@@ -359,7 +362,10 @@ void Panes::showFinished(std::size_t i) {
         p.shown = p.job->finishedDivisor;
         step = p.job->finishedStep;
         if (p.shown == 1 && step.exact()) p.fullMs = p.ms;
-        if (!p.error.empty()) return;
+        if (!p.error.empty()) {
+            p.refine.done = 0;
+            return;
+        }
         image = std::move(p.job->finished);
     }
     adaptDragParts(p, step, p.ms, kPreviewMs / static_cast<double>(panes_.size()));
@@ -400,7 +406,7 @@ bool Panes::samplesReached(const SceneDocument& doc, const std::string& viewBack
 
 void Panes::upload(Surface& s, const Image& image) {
     const int DW = image.width, DH = image.height;
-    if (!s.texture || s.w != DW || s.h != DH) {
+    if (!s.texture || s.texW != DW || s.texH != DH) {
         if (!s.texture) glGenTextures(1, &s.texture);
         glBindTexture(GL_TEXTURE_2D, s.texture);
         glTexImage2D(GL_TEXTURE_2D, 0, GL_RGB8, DW, DH, 0, GL_RGB, GL_UNSIGNED_BYTE, nullptr);
@@ -409,9 +415,11 @@ void Panes::upload(Surface& s, const Image& image) {
         if (!s.fbo) glGenFramebuffers(1, &s.fbo);
         glBindFramebuffer(GL_FRAMEBUFFER, s.fbo);
         glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, s.texture, 0);
-        s.w = DW;
-        s.h = DH;
+        s.texW = DW;
+        s.texH = DH;
     }
+    s.w = DW;
+    s.h = DH;
     glBindTexture(GL_TEXTURE_2D, s.texture);
     glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
     glTexSubImage2D(GL_TEXTURE_2D, 0, 0, 0, DW, DH, GL_RGB, GL_UNSIGNED_BYTE, image.rgb.data());
@@ -440,6 +448,7 @@ void Panes::draw(const SceneDocument& doc, const std::string& viewBackend, int W
         }
         const bool stale = p.version != doc.version() || p.w != PW || p.h != H || p.drawnBackend != backend;
         if (backend == "pathtrace") {  // refined off this thread: a new trace when stale, else its latest pass shown
+            p.refine.done = 0;
             drawTraced(i, doc, PW, H, stale, compatContext);
             continue;
         }
@@ -505,6 +514,7 @@ void Panes::draw(const SceneDocument& doc, const std::string& viewBackend, int W
             }
         } catch (const std::exception& e) {
             p.error = e.what();
+            p.refine.done = 0;
             p.job.reset();  // a frame still being drawn is of a scene that no longer draws: not shown
         }
         glBindFramebuffer(GL_FRAMEBUFFER, 0);

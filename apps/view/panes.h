@@ -98,8 +98,8 @@ public:
 
     /// Draws the panes a view of W × H needs drawn again: stale ones (the document, the size or
     /// the backend changed), all with `force`. While `live` (the user drags), a pane slower than
-    /// kPreviewMs whose area lights can be taken in parts draws part of their samples at full
-    /// size (refinement); when it ends, the rest are added over the next frames, then the exact
+    /// kPreviewMs / (the number of panes) whose area lights can be taken in parts draws part of
+    /// their samples at full size within that budget (refinement); when it ends, the rest are added over the next frames, then the exact
     /// frame is drawn. A slow pane without such lights is drawn smaller and scaled up instead.
     /// `compatContext`: the window's context offers the fixed-function pipeline.
     /// `background`: the cpu backend draws off this thread (the UI's), its frames shown as they
@@ -138,7 +138,8 @@ private:
         std::unique_ptr<Renderer> renderer;
         Image image;
         GLuint texture = 0, fbo = 0;
-        int w = 0, h = 0;
+        int w = 0, h = 0;        // the frame blit copies (the texture's or the renderer's framebuffer's)
+        int texW = 0, texH = 0;  // the texture's own size
         bool textureShown = false;  // the texture is what blit copies (a GL backend's refining image too), not the renderer's framebuffer
         ~Surface();
     };

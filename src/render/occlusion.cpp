@@ -29,6 +29,7 @@ struct OcclusionScene::Impl {
     RTCScene scene = nullptr;
     std::vector<ObjectGeometry> objects;
     std::size_t nonEmpty = 0;  // objects with triangles
+    bool packets = false;      // this Embree traces packets of 16 (built with them)
     ~Impl() {
         if (scene) rtcReleaseScene(scene);
         if (device) rtcReleaseDevice(device);
@@ -82,6 +83,7 @@ RTCGeometry triangleGeometry(RTCDevice device, const ObjectGeometry& o) {
 OcclusionScene::OcclusionScene(const Scene& s) : impl_(std::make_unique<Impl>()) {
     impl_->device = rtcNewDevice(nullptr);
     if (!impl_->device) throw IoError(i18n::tr("Embree: no device (rtcNewDevice failed)"));
+    impl_->packets = rtcGetDeviceProperty(impl_->device, RTC_DEVICE_PROPERTY_RAY_STREAM_SUPPORTED) != 0;  // EMBREE_RAY_PACKETS: packets and streams
     impl_->scene = rtcNewScene(impl_->device);
     rtcSetSceneFlags(impl_->scene, RTC_SCENE_FLAG_ROBUST);  // watertight: no ray slips between two triangles
     Vec3 lo(std::numeric_limits<float>::max()), hi(-std::numeric_limits<float>::max());
@@ -225,6 +227,10 @@ void OcclusionScene::occludedMany(std::uint32_t object, const std::uint32_t* fac
                 blocked[i] = own == 1;
                 continue;
             }
+        }
+        if (!impl_->packets) {  // an Embree without packets: one ray at a time
+            blocked[i] = occludedIn(impl_->scene, from[i], dir, bias_, tfar);
+            continue;
         }
         const int k = count++;
         packet.org_x[k] = from[i].x;
