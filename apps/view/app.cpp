@@ -360,19 +360,8 @@ bool App::interacting() const {
 Image App::readPixels(int x, int y, int w, int h) {
     int fw = 0, fh = 0;
     glfwGetFramebufferSize(window_, &fw, &fh);
-    glBindFramebuffer(GL_READ_FRAMEBUFFER, 0);
-    glReadBuffer(GL_BACK);
-    std::vector<unsigned char> rgba(static_cast<std::size_t>(w) * h * 4);
-    glPixelStorei(GL_PACK_ALIGNMENT, 1);
-    glReadPixels(x, fh - y - h, w, h, GL_RGBA, GL_UNSIGNED_BYTE, rgba.data());
     Image img;
-    img.width = w;
-    img.height = h;
-    img.rgb.resize(static_cast<std::size_t>(w) * h * 3);
-    for (int r = 0; r < h; ++r)
-        for (int c = 0; c < w; ++c)
-            for (int k = 0; k < 3; ++k)
-                img.rgb[(static_cast<std::size_t>(r) * w + c) * 3 + k] = rgba[(static_cast<std::size_t>(h - 1 - r) * w + c) * 4 + k];
+    readFramebuffer(0, x, fh - y - h, w, h, img);
     return img;
 }
 

@@ -188,13 +188,15 @@ const Codec& codec(Encoding e) {
     return e == Encoding::Srgb ? srgb : linear;
 }
 
-// A GL renderer's frame (its framebuffer, row 0 at the bottom) read into an image (row 0 at the top).
-void readFramebuffer(GLuint fbo, int w, int h, Image& out) {
-    static std::vector<unsigned char> rgba;
+}  // namespace
+
+void readFramebuffer(GLuint fbo, int x, int y, int w, int h, Image& out) {
+    static std::vector<unsigned char> rgba;  // (the UI thread's)
     rgba.resize(static_cast<std::size_t>(w) * h * 4);
     glBindFramebuffer(GL_READ_FRAMEBUFFER, fbo);
+    if (fbo == 0) glReadBuffer(GL_BACK);
     glPixelStorei(GL_PACK_ALIGNMENT, 1);
-    glReadPixels(0, 0, w, h, GL_RGBA, GL_UNSIGNED_BYTE, rgba.data());
+    glReadPixels(x, y, w, h, GL_RGBA, GL_UNSIGNED_BYTE, rgba.data());
     glBindFramebuffer(GL_READ_FRAMEBUFFER, 0);
     out.width = w;
     out.height = h;
@@ -204,8 +206,6 @@ void readFramebuffer(GLuint fbo, int w, int h, Image& out) {
             for (int k = 0; k < 3; ++k)
                 out.rgb[(static_cast<std::size_t>(r) * w + c) * 3 + k] = rgba[(static_cast<std::size_t>(h - 1 - r) * w + c) * 4 + k];
 }
-
-}  // namespace
 
 // Each step's image estimates the whole (partialLights): the steps so far, weighted by their
 // parts, average to the mean over parts [0, done), shown encoded again.
@@ -504,7 +504,7 @@ void Panes::draw(const SceneDocument& doc, const std::string& viewBackend, int W
             } else if (!step.exact()) {  // read back, summed, shown from the surface's texture
                 Renderer& r = rendererOf(s, backend);
                 r.draw(p.scene);
-                readFramebuffer(r.glFramebuffer(), DW, DH, s.image);
+                readFramebuffer(r.glFramebuffer(), 0, 0, DW, DH, s.image);
                 upload(s, refined(p, s.image, step));
             } else {
                 rendererOf(s, backend).draw(p.scene);

@@ -19,6 +19,10 @@
 
 namespace shadelab::view {
 
+/// Pixels [x, x + w) × [y, y + h) of framebuffer `fbo` (0: the window's back buffer), y counted
+/// from the bottom as GL counts, into `out` with row 0 at the top (as images are).
+void readFramebuffer(GLuint fbo, int x, int y, int w, int h, Image& out);
+
 struct LiveTrace;  // panes.cpp
 struct CpuJob;     // panes.cpp
 
