@@ -13,6 +13,7 @@
 #include <shadelab/i18n_format.h>
 #include <shadelab/light.h>
 #include <shadelab/pathtrace.h>
+#include <shadelab/supersample.h>
 
 namespace shadelab::view {
 
@@ -86,7 +87,6 @@ struct CpuJob {
     std::string error;
     bool fresh = false, busy = false, quit = false;
     bool drawingDrag = false;  // the frame being drawn is a drag's
-    int cancelled = 0;         // frames given up (for the tests)
     std::unique_ptr<Renderer> renderer;
     std::thread worker;
 
@@ -146,7 +146,6 @@ struct CpuJob {
             } catch (const Cancelled&) {
                 std::lock_guard<std::mutex> lock(mutex);
                 busy = false;
-                ++cancelled;
                 continue;  // the newer scene waiting is drawn next
             } catch (const std::exception& e) {
                 failed = e.what();
@@ -171,10 +170,9 @@ struct Codec {
     float decode[256];
     std::vector<std::uint8_t> encode;
     explicit Codec(Encoding e) {
-        for (int b = 0; b < 256; ++b) {
-            const double x = b / 255.0;
-            decode[b] = static_cast<float>(e == Encoding::Srgb ? (x <= 0.04045 ? x / 12.92 : std::pow((x + 0.055) / 1.055, 2.4)) : x);
-        }
+        for (int b = 0; b < 256; ++b)  // the box filter's decoding (supersample.h), 24-bit fixed point
+            decode[b] = e == Encoding::Srgb ? static_cast<float>(srgbSampleLinear(static_cast<std::uint8_t>(b))) * 0x1p-24f
+                                            : static_cast<float>(b) / 255.0f;
         LinearImage ramp(65536, 1);
         for (int k = 0; k < 65536; ++k) ramp.rgb[static_cast<std::size_t>(k) * 3] = static_cast<float>(k) / 65535.0f;
         const Image bytes = encodeImage(ramp, e);
@@ -233,7 +231,8 @@ const Image& Panes::refined(Pane& p, const Image& image, const RefineStep& step)
 // most a quarter of the light samples are drawn twice), then the exact frame; on gl the exact
 // frame at once (a gl step draws its lights' shadow maps, six 1024² layers each, and costs more
 // than it shows). A fast pane, or one without area lights, draws exact.
-RefineStep Panes::nextStep(Pane& p, bool live, double budget, bool gl) {
+RefineStep Panes::nextStep(Pane& p, bool live, bool gl) const {
+    const double budget = kPreviewMs / static_cast<double>(panes_.size());
     Pane::Refinement& r = p.refine;
     const int chunks = refinementChunks(p.scene.lights);
     if (chunks != r.chunks) r.dragParts = 0;  // chosen again for these lights
@@ -252,11 +251,20 @@ RefineStep Panes::nextStep(Pane& p, bool live, double budget, bool gl) {
     return {r.done, std::min(r.chunks, 2 * r.done), r.chunks};
 }
 
-// A drag frame's time decides the next one's parts: halved above 1.5 × the budget, doubled
-// below 0.4 ×.
-static void adaptDragParts(Pane& p, const RefineStep& step, double ms, double budget) {
-    if (step.exact() || step.from != 0) return;
+// A frame of pane p now on screen (or failed: p.error), drawn in `ms` at 1/divisor size: an exact
+// full-size frame's time decides the next drag's parts; a drag frame's own halves them above
+// 1.5 × the budget and doubles them below 0.4 ×; an exact or failed frame ends the refinement.
+void Panes::frameShown(Pane& p, double ms, int divisor, const RefineStep& step) const {
+    p.ms = ms;
+    p.shown = divisor;
+    if (divisor == 1 && step.exact()) p.fullMs = ms;
     Pane::Refinement& r = p.refine;
+    if (step.exact() || !p.error.empty()) {
+        r.done = 0;
+        return;
+    }
+    const double budget = kPreviewMs / static_cast<double>(panes_.size());
+    if (step.from != 0) return;
     if (ms > 1.5 * budget && r.dragParts > 1) r.dragParts /= 2;
     else if (ms < 0.4 * budget && r.dragParts * 2 < r.chunks) r.dragParts *= 2;
 }
@@ -358,18 +366,11 @@ void Panes::showFinished(std::size_t i) {
         if (!p.job->fresh) return;
         p.job->fresh = false;
         p.error = p.job->error;
-        p.ms = p.job->ms;
-        p.shown = p.job->finishedDivisor;
         step = p.job->finishedStep;
-        if (p.shown == 1 && step.exact()) p.fullMs = p.ms;
-        if (!p.error.empty()) {
-            p.refine.done = 0;
-            return;
-        }
+        frameShown(p, p.job->ms, p.job->finishedDivisor, step);
+        if (!p.error.empty()) return;
         image = std::move(p.job->finished);
     }
-    adaptDragParts(p, step, p.ms, kPreviewMs / static_cast<double>(panes_.size()));
-    if (step.exact()) p.refine.done = 0;
     if (const auto it = surfaces_.find({i, std::string("cpu")}); it != surfaces_.end())
         upload(*it->second, step.exact() ? image : refined(p, image, step));
 }
@@ -466,7 +467,7 @@ void Panes::draw(const SceneDocument& doc, const std::string& viewBackend, int W
             updateScene(p, doc, PW, H);
             Surface& s = surface(i, backend, compatContext);
             checkDrawable(backend, p.scene);
-            step = nextStep(p, live, kPreviewMs / static_cast<double>(panes_.size()), findBackend(backend)->needsGl);
+            step = nextStep(p, live, findBackend(backend)->needsGl);
             if (step.exact() && p.refine.chunks <= 1 && live && p.fullMs > kPreviewMs)  // nothing to take in parts: a preview
                 divisor = std::min(4, static_cast<int>(std::ceil(std::sqrt(p.fullMs / kPreviewMs))));
             const int DW = std::max(1, PW / divisor), DH = std::max(1, H / divisor);
@@ -518,13 +519,8 @@ void Panes::draw(const SceneDocument& doc, const std::string& viewBackend, int W
             p.job.reset();  // a frame still being drawn is of a scene that no longer draws: not shown
         }
         glBindFramebuffer(GL_FRAMEBUFFER, 0);
-        if (!async) {  // (a background frame's time, its divisor and its step come with it: showFinished)
-            p.ms = std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
-            if (divisor == 1 && step.exact()) p.fullMs = p.ms;
-            p.shown = divisor;
-            adaptDragParts(p, step, p.ms, kPreviewMs / static_cast<double>(panes_.size()));
-            if (step.exact() || !p.error.empty()) p.refine.done = 0;
-        }
+        if (!async)  // (a background frame's time, its divisor and its step come with it: showFinished)
+            frameShown(p, std::chrono::duration<double, std::milli>(Clock::now() - t0).count(), divisor, step);
         p.divisor = divisor;
         p.version = doc.version();
         p.w = PW;

@@ -152,9 +152,11 @@ private:
     static void upload(Surface& s, const Image& image);  // an image drawn on the CPU, to the surface's texture
     // A refinement step's image summed into the pane's refinement; the mean so far, encoded.
     static const Image& refined(Pane& p, const Image& image, const RefineStep& step);
-    // The step a frame of pane p draws now: the drag's first parts, the next parts, or exact.
-    // `budget`: the milliseconds a drag frame of this pane may take; `gl`: a GL backend's pane.
-    static RefineStep nextStep(Pane& p, bool live, double budget, bool gl);
+    // The step a frame of pane p draws now: the drag's first parts, the next parts, or exact
+    // (a drag frame's budget: kPreviewMs shared by the panes). `gl`: a GL backend's pane.
+    RefineStep nextStep(Pane& p, bool live, bool gl) const;
+    // Pane p's frame is on screen (or failed): its time, its size and the refinement's state.
+    void frameShown(Pane& p, double ms, int divisor, const RefineStep& step) const;
     void drawTraced(std::size_t i, const SceneDocument& doc, int W, int H, bool stale, bool compatContext);
     void showFinished(std::size_t i);  // a cpu pane's finished background frame, uploaded
     int sampleTarget_ = 4096;

@@ -91,6 +91,8 @@ public:
 private:
     bool blockedFrom(std::uint32_t object, std::uint32_t face, Vec3 from, Vec3 dir, float tnear, float tfar,
                      const Vec3* light) const;
+    // The segment a query asks about (its direction, and its end along it); false: nothing between.
+    bool segment(Vec3 from, Vec3 light, bool directional, Vec3& dir, float& tfar) const;
     // What the object a segment starts on decides without a ray: 1 blocked, 0 clear, −1 the ray decides.
     int decidedByOwn(std::uint32_t object, std::uint32_t face, Vec3 dir, const Vec3* light) const;
     struct Impl;

@@ -207,20 +207,10 @@ void OcclusionScene::occludedMany(std::uint32_t object, const std::uint32_t* fac
     for (std::size_t i = 0; i < n; ++i) {
         blocked[i] = false;
         if (!ask[i]) continue;
-        // occludedFrom's and occludedTowardsFrom's segment (occluded's and occludedTowards' without a face).
+        // The segment occludedFrom and the others ask about.
         Vec3 dir;
-        float tfar = std::numeric_limits<float>::infinity();
-        if (directional) {
-            const float len = glm::length(light);
-            if (!(len > 0.0f)) continue;
-            dir = light / len;
-        } else {
-            const Vec3 d = light - from[i];
-            const float len = glm::length(d);
-            if (!(len > 2.0f * bias_)) continue;
-            dir = d / len;
-            tfar = len - bias_;
-        }
+        float tfar = 0.0f;
+        if (!segment(from[i], light, directional, dir, tfar)) continue;
         if (faces) {
             const int own = decidedByOwn(object, faces[i], dir, directional ? nullptr : &light);
             if (own >= 0) {
@@ -258,32 +248,49 @@ std::uint32_t OcclusionScene::faceOfTriangle(std::uint32_t object, std::uint32_t
     return triangle < faceOf.size() ? faceOf[triangle] : 0;
 }
 
-bool OcclusionScene::occludedFrom(std::uint32_t object, std::uint32_t face, Vec3 from, Vec3 to) const {
-    const Vec3 d = to - from;
+// The query segment from `from` to the light at `light` (directional: towards the direction
+// `light`): its unit direction and where it ends (the ray starts at bias_); false where there is
+// nothing between (the light at the point itself, or no direction).
+bool OcclusionScene::segment(Vec3 from, Vec3 light, bool directional, Vec3& dir, float& tfar) const {
+    if (directional) {
+        const float len = glm::length(light);
+        if (!(len > 0.0f)) return false;
+        dir = light / len;
+        tfar = std::numeric_limits<float>::infinity();
+        return true;
+    }
+    const Vec3 d = light - from;
     const float len = glm::length(d);
-    if (!(len > 2.0f * bias_)) return false;  // the light at the point itself: nothing between
-    return blockedFrom(object, face, from, d / len, bias_, len - bias_, &to);
+    if (!(len > 2.0f * bias_)) return false;
+    dir = d / len;
+    tfar = len - bias_;
+    return true;
+}
+
+bool OcclusionScene::occludedFrom(std::uint32_t object, std::uint32_t face, Vec3 from, Vec3 to) const {
+    Vec3 dir;
+    float tfar = 0.0f;
+    return segment(from, to, false, dir, tfar) && blockedFrom(object, face, from, dir, bias_, tfar, &to);
 }
 
 bool OcclusionScene::occludedTowardsFrom(std::uint32_t object, std::uint32_t face, Vec3 from, Vec3 direction) const {
-    const float len = glm::length(direction);
-    if (!(len > 0.0f)) return false;
-    return blockedFrom(object, face, from, direction / len, bias_, std::numeric_limits<float>::infinity(), nullptr);
+    Vec3 dir;
+    float tfar = 0.0f;
+    return segment(from, direction, true, dir, tfar) && blockedFrom(object, face, from, dir, bias_, tfar, nullptr);
 }
 
 OcclusionScene::~OcclusionScene() = default;
 
 bool OcclusionScene::occluded(Vec3 from, Vec3 to) const {
-    const Vec3 d = to - from;
-    const float len = glm::length(d);
-    if (!(len > 2.0f * bias_)) return false;  // the light at the point itself: nothing between
-    return occludedIn(impl_->scene, from, d / len, bias_, len - bias_);
+    Vec3 dir;
+    float tfar = 0.0f;
+    return segment(from, to, false, dir, tfar) && occludedIn(impl_->scene, from, dir, bias_, tfar);
 }
 
 bool OcclusionScene::occludedTowards(Vec3 from, Vec3 direction) const {
-    const float len = glm::length(direction);
-    if (!(len > 0.0f)) return false;
-    return occludedIn(impl_->scene, from, direction / len, bias_, std::numeric_limits<float>::infinity());
+    Vec3 dir;
+    float tfar = 0.0f;
+    return segment(from, direction, true, dir, tfar) && occludedIn(impl_->scene, from, dir, bias_, tfar);
 }
 
 std::optional<Occluder> OcclusionScene::firstOccluder(Vec3 from, Vec3 to) const {
@@ -347,6 +354,7 @@ std::optional<RayHit> OcclusionScene::intersect(Vec3, Vec3, float, float) const 
 bool OcclusionScene::occludedRay(Vec3, Vec3, float, float) const { return false; }
 bool OcclusionScene::blockedFrom(std::uint32_t, std::uint32_t, Vec3, Vec3, float, float, const Vec3*) const { return false; }
 int OcclusionScene::decidedByOwn(std::uint32_t, std::uint32_t, Vec3, const Vec3*) const { return 0; }
+bool OcclusionScene::segment(Vec3, Vec3, bool, Vec3&, float&) const { return false; }
 void OcclusionScene::occludedMany(std::uint32_t, const std::uint32_t*, const Vec3*, const bool*, std::size_t n, Vec3, bool, bool* blocked) const {
     for (std::size_t i = 0; i < n; ++i) blocked[i] = false;
 }
