@@ -20,6 +20,7 @@
 
 #include <shadelab/backend.h>
 #include <shadelab/error.h>
+#include <shadelab/pathtrace.h>
 #include <shadelab/png.h>
 #include <shadelab/render.h>
 #include <shadelab/scene_json.h>
@@ -423,6 +424,55 @@ int runSuite(const SuiteOptions& o) {
                 fmt::print("{:<22} {}\n", "", trf("cold `shadelab render`: {:.0f} ms, {:.2f}× a warm frame and its PNG ({:.0f} ms){}", *coldMs,
                                                   *coldRatio, *warmMs, verdict(coldRatio, 3.0, false)));
             }
+        }
+    }
+    // The path tracer: its shadow rays in packets against one at a time (the same image), in
+    // alternating rounds; a pass is a sample per pixel of the whole image, as in the viewer.
+    if (suite.contains("pathtrace") && suite["pathtrace"].is_array()) {
+        if (!o.json)
+            fmt::print("{}\n{:<22} {:>9} {:>12} {:>12} {:>9} {:>12}\n",
+                       tr("path tracer (--backend pathtrace; a pass: a sample per pixel), shadow rays 16 to a packet against one at a time:"),
+                       trc("bench column", "scene"), trc("bench column", "size"), trc("bench column", "packets ms"),
+                       trc("bench column", "single ms"), trc("bench column", "×"), trc("bench column", "passes/s"));
+        report["pathtrace"] = Json::array();
+        for (const Json& run : suite["pathtrace"]) {
+            const std::string file = run.value("scene", "");
+            Scene scene = loadSceneFile((dir / file).string(), {});
+            scene.image.width = run.value("width", scene.image.width);
+            scene.image.height = run.value("height", scene.image.height);
+            scene.render.supersample = 1;
+            PathTraceSettings ps;
+            ps.samples = run.value("samples", 4);
+            ps.threads = threads;
+            std::optional<double> packed, single;
+            const auto best = [](std::optional<double>& slot, double v) {
+                if (!slot || v < *slot) slot = v;
+            };
+            PathTraceStats stats;
+            for (int round = 0; round < o.rounds; ++round)
+                for (const bool packets : {true, false}) {
+                    ps.packets = packets;
+                    PathTraceStats st;
+                    (void)pathTrace(scene, ps, &st);
+                    best(packets ? packed : single, st.traceMs / ps.samples);
+                    if (packets) stats = st;
+                }
+            const double passes = 1000.0 / *packed, ratio = *single / *packed;
+            const std::string name = fs::path(file).stem().string();
+            Json row = {{"scene", name}, {"width", scene.image.width}, {"height", scene.image.height},
+                        {"pass_ms_packets", round3(*packed)}, {"pass_ms_single", round3(*single)},
+                        {"packets_speedup", round3(ratio)}, {"passes_per_s", round3(passes)},
+                        {"mrays_per_s", round3(static_cast<double>(stats.rays()) / ps.samples / (*packed * 1e3))}};
+            std::optional<double> goal;
+            if (run.contains("goal_passes_per_s")) goal = run["goal_passes_per_s"].get<double>();
+            if (goal && passes < *goal)
+                failures.push_back(trf("{}: the path tracer {:.1f} passes/s at {}×{} (goal ≥ {:.0f})", name, passes,
+                                       scene.image.width, scene.image.height, *goal));
+            report["pathtrace"].push_back(row);
+            if (!o.json)
+                fmt::print("{:<22} {:>9} {:>12.1f} {:>12.1f} {:>9.2f} {:>12}\n", name,
+                           fmt::format("{}×{}", scene.image.width, scene.image.height), *packed, *single, ratio,
+                           fmt::format("{:.1f}", passes) + (goal ? verdict(passes, *goal, true) : std::string()));
         }
     }
     report["unmet"] = failures;

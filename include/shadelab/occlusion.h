@@ -41,6 +41,14 @@ struct RayHit {
     float t = 0.0f, u = 0.0f, v = 0.0f;
 };
 
+/// One question of OcclusionScene::occludedEach: occludedFrom(object, face, from, light) — with
+/// `directional`, occludedTowardsFrom(object, face, from, light), `light` the direction towards it.
+struct ShadowQuery {
+    Vec3 from{0.0f}, light{0.0f};
+    std::uint32_t object = 0, face = 0;
+    bool directional = false;
+};
+
 class OcclusionScene {
 public:
     /// Builds the BVH of the scene's triangles (world space). Throws IoError if Embree fails.
@@ -74,6 +82,13 @@ public:
     /// are alike; the same geometric test as one ray's (watertight), so the same answers.
     void occludedMany(std::uint32_t object, const std::uint32_t* faces, const Vec3* from, const bool* ask, std::size_t n,
                       Vec3 light, bool directional, bool* blocked) const;
+    /// Unrelated questions at once (the path tracer's, from its paths' vertices to the lights):
+    /// blocked[i] = the answer to queries[i], as one at a time would give it; the rays needed are
+    /// traced 16 at a time, in the order given (put alike rays next to each other).
+    void occludedEach(const ShadowQuery* queries, std::size_t n, bool* blocked) const;
+    /// Whether this build traces packets (Embree built with them); without, the "Many" and
+    /// "Each" queries trace one ray at a time.
+    bool packets() const;
     /// The first occluder of the segment, if any (what the probe names).
     std::optional<Occluder> firstOccluder(Vec3 from, Vec3 to) const;
     /// The first occluder of the ray from `from` along `direction`, if any.
@@ -95,6 +110,9 @@ private:
     bool segment(Vec3 from, Vec3 light, bool directional, Vec3& dir, float& tfar) const;
     // What the object a segment starts on decides without a ray: 1 blocked, 0 clear, −1 the ray decides.
     int decidedByOwn(std::uint32_t object, std::uint32_t face, Vec3 dir, const Vec3* light) const;
+    // Answers n questions, the rays left after the shapes' shortcuts 16 at a time; ask(i, q) fills
+    // question i (q.object = no object: a point on no face) and says whether it is asked.
+    template <class Ask> void answerInPackets(std::size_t n, Ask ask, bool* blocked) const;
     struct Impl;
     std::unique_ptr<Impl> impl_;
     std::size_t triangles_ = 0;

@@ -37,6 +37,9 @@ struct PathTraceSettings {
     std::uint64_t seed = 1;  ///< the same seed gives the same image
     int threads = 0;         ///< 0: one per hardware thread
     bool jitter = true;      ///< each sample at a random point of its pixel (false: the pixel centre)
+    /// Shadow rays asked 16 at a time (Embree's packets, where this build has them) or one at a
+    /// time: the same answers, so the same image either way.
+    bool packets = true;
     /// Called on the calling thread after each pass over the image with the samples per pixel
     /// done so far, the total, and the seconds spent.
     std::function<void(int done, int total, double seconds)> progress;

@@ -189,8 +189,7 @@ int OcclusionScene::decidedByOwn(std::uint32_t object, std::uint32_t face, Vec3 
     return -1;
 }
 
-void OcclusionScene::occludedMany(std::uint32_t object, const std::uint32_t* faces, const Vec3* from, const bool* ask,
-                                  std::size_t n, Vec3 light, bool directional, bool* blocked) const {
+template <class Ask> void OcclusionScene::answerInPackets(std::size_t n, Ask ask, bool* blocked) const {
     // The rays still to trace, as a packet's lanes (structure of arrays), and the answer each fills.
     alignas(64) RTCRay16 packet;
     alignas(64) int valid[16];
@@ -204,28 +203,27 @@ void OcclusionScene::occludedMany(std::uint32_t object, const std::uint32_t* fac
         for (int k = 0; k < count; ++k) blocked[lane[k]] = packet.tfar[k] < 0.0f;  // −∞ where something is hit
         count = 0;
     };
+    ShadowQuery q;
     for (std::size_t i = 0; i < n; ++i) {
         blocked[i] = false;
-        if (!ask[i]) continue;
+        if (!ask(i, q)) continue;
         // The segment occludedFrom and the others ask about.
         Vec3 dir;
         float tfar = 0.0f;
-        if (!segment(from[i], light, directional, dir, tfar)) continue;
-        if (faces) {
-            const int own = decidedByOwn(object, faces[i], dir, directional ? nullptr : &light);
-            if (own >= 0) {
-                blocked[i] = own == 1;
-                continue;
-            }
+        if (!segment(q.from, q.light, q.directional, dir, tfar)) continue;
+        const int own = decidedByOwn(q.object, q.face, dir, q.directional ? nullptr : &q.light);
+        if (own >= 0) {
+            blocked[i] = own == 1;
+            continue;
         }
         if (!impl_->packets) {  // an Embree without packets: one ray at a time
-            blocked[i] = occludedIn(impl_->scene, from[i], dir, bias_, tfar);
+            blocked[i] = occludedIn(impl_->scene, q.from, dir, bias_, tfar);
             continue;
         }
         const int k = count++;
-        packet.org_x[k] = from[i].x;
-        packet.org_y[k] = from[i].y;
-        packet.org_z[k] = from[i].z;
+        packet.org_x[k] = q.from.x;
+        packet.org_y[k] = q.from.y;
+        packet.org_z[k] = q.from.z;
         packet.dir_x[k] = dir.x;
         packet.dir_y[k] = dir.y;
         packet.dir_z[k] = dir.z;
@@ -241,6 +239,29 @@ void OcclusionScene::occludedMany(std::uint32_t object, const std::uint32_t* fac
     }
     if (count > 0) flush();
 }
+
+void OcclusionScene::occludedMany(std::uint32_t object, const std::uint32_t* faces, const Vec3* from, const bool* ask,
+                                  std::size_t n, Vec3 light, bool directional, bool* blocked) const {
+    // Without faces the points lie on no object's face: no object's shape decides for them.
+    const auto noObject = static_cast<std::uint32_t>(impl_->objects.size());
+    answerInPackets(n, [&](std::size_t i, ShadowQuery& q) {
+        q.from = from[i];
+        q.light = light;
+        q.directional = directional;
+        q.object = faces ? object : noObject;
+        q.face = faces ? faces[i] : 0;
+        return ask[i];
+    }, blocked);
+}
+
+void OcclusionScene::occludedEach(const ShadowQuery* queries, std::size_t n, bool* blocked) const {
+    answerInPackets(n, [&](std::size_t i, ShadowQuery& q) {
+        q = queries[i];
+        return true;
+    }, blocked);
+}
+
+bool OcclusionScene::packets() const { return impl_->packets; }
 
 std::uint32_t OcclusionScene::faceOfTriangle(std::uint32_t object, std::uint32_t triangle) const {
     if (object >= impl_->objects.size()) return 0;
@@ -358,6 +379,10 @@ bool OcclusionScene::segment(Vec3, Vec3, bool, Vec3&, float&) const { return fal
 void OcclusionScene::occludedMany(std::uint32_t, const std::uint32_t*, const Vec3*, const bool*, std::size_t n, Vec3, bool, bool* blocked) const {
     for (std::size_t i = 0; i < n; ++i) blocked[i] = false;
 }
+void OcclusionScene::occludedEach(const ShadowQuery*, std::size_t n, bool* blocked) const {
+    for (std::size_t i = 0; i < n; ++i) blocked[i] = false;
+}
+bool OcclusionScene::packets() const { return false; }
 
 }  // namespace shadelab
 #endif

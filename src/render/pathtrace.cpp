@@ -6,6 +6,7 @@
 #include <chrono>
 #include <cmath>
 #include <limits>
+#include <memory>
 #include <optional>
 #include <vector>
 
@@ -104,6 +105,82 @@ struct Counters {
     char pad[64 - 3 * sizeof(std::uint64_t)];  // one cache line per worker
 };
 
+// A batch of paths traced together: each path's terms in the order its estimator adds them —
+// certain ones (what a surface or a light seen emits, the background) and a light's share at a
+// vertex, which counts where its shadow ray is clear — and the batch's shadow rays, asked all at
+// once (16 to a packet) when its paths are done. Summed term by term in that order, a path's
+// estimate is the one a tracer asking each ray at once would sum, bit for bit.
+struct Batch {
+    struct Term {
+        Rgb value;
+        std::int32_t query;  // −1: certain
+    };
+    std::vector<Term> terms;
+    std::vector<std::size_t> pathEnd;      // path p's terms: [pathEnd[p − 1], pathEnd[p])
+    std::vector<ShadowQuery> queries;
+    std::vector<std::uint16_t> depthOf;    // each query's path vertex, to put alike rays together
+    std::vector<std::uint32_t> order, count;
+    std::vector<ShadowQuery> sorted;
+    std::unique_ptr<bool[]> blocked, blockedSorted;
+    std::size_t capacity = 0;
+
+    void clear() {
+        terms.clear();
+        pathEnd.clear();
+        queries.clear();
+        depthOf.clear();
+    }
+    void add(Rgb value) { terms.push_back({value, -1}); }
+    void addIfClear(Rgb value, const ShadowQuery& q, int depth) {
+        terms.push_back({value, static_cast<std::int32_t>(queries.size())});
+        queries.push_back(q);
+        depthOf.push_back(static_cast<std::uint16_t>(std::min(depth, 0xFFFF)));
+    }
+    void endPath() { pathEnd.push_back(terms.size()); }
+    std::size_t paths() const { return pathEnd.size(); }
+
+    // Answers the queries: the first vertices' rays of all paths first, then the second's…
+    // (neighbouring pixels' rays from their first hits are alike: a packet's lanes), or one at a
+    // time without packets.
+    void answer(const OcclusionScene& occ, bool packets) {
+        const std::size_t n = queries.size();
+        if (n > capacity) {
+            capacity = std::max(n, 2 * capacity);
+            blocked = std::make_unique<bool[]>(capacity);
+            blockedSorted = std::make_unique<bool[]>(capacity);
+        }
+        if (!packets) {
+            for (std::size_t i = 0; i < n; ++i) {
+                const ShadowQuery& q = queries[i];
+                blocked[i] = q.directional ? occ.occludedTowardsFrom(q.object, q.face, q.from, q.light)
+                                           : occ.occludedFrom(q.object, q.face, q.from, q.light);
+            }
+            return;
+        }
+        std::uint16_t deepest = 0;
+        for (const std::uint16_t d : depthOf) deepest = std::max(deepest, d);
+        count.assign(static_cast<std::size_t>(deepest) + 2, 0);
+        for (const std::uint16_t d : depthOf) ++count[d + 1u];
+        for (std::size_t d = 1; d < count.size(); ++d) count[d] += count[d - 1];
+        order.resize(n);
+        sorted.resize(n);
+        for (std::size_t i = 0; i < n; ++i) {
+            const std::uint32_t at = count[depthOf[i]]++;
+            order[at] = static_cast<std::uint32_t>(i);
+            sorted[at] = queries[i];
+        }
+        occ.occludedEach(sorted.data(), n, blockedSorted.get());
+        for (std::size_t k = 0; k < n; ++k) blocked[order[k]] = blockedSorted[k];
+    }
+    // Path p's estimate, its terms summed in order (those of blocked rays left out).
+    Rgb estimate(std::size_t p) const {
+        Rgb L(0.0f);
+        for (std::size_t t = p == 0 ? 0 : pathEnd[p - 1]; t < pathEnd[p]; ++t)
+            if (terms[t].query < 0 || !blocked[static_cast<std::size_t>(terms[t].query)]) L += terms[t].value;
+        return L;
+    }
+};
+
 class Tracer {
 public:
     Tracer(const Scene& scene, const PathTraceSettings& s) : scene_(scene), settings_(s), occlusion_(scene) {
@@ -164,9 +241,11 @@ public:
         bias_ = occlusion_.bias();
     }
 
-    // The radiance arriving at the camera along the ray (o, d) within (tnear, tfar).
-    Rgb radiance(Vec3 o, Vec3 d, float tnear, float tfar, Rng& rng, Counters& c) const {
-        Rgb L(0.0f), beta(1.0f);
+    // The radiance arriving at the camera along the ray (o, d) within (tnear, tfar): the terms
+    // of its estimate, as one path of the batch (Batch::estimate sums them once its shadow rays
+    // are answered).
+    void radiance(Vec3 o, Vec3 d, float tnear, float tfar, Rng& rng, Counters& c, Batch& batch) const {
+        Rgb beta(1.0f);
         float prevPdf = 0.0f;  // the BRDF sample's density that chose d (0 for the camera ray)
         for (int depth = 1;; ++depth) {
             const bool camera = depth == 1;
@@ -184,16 +263,16 @@ public:
             }
             if (lightHit) {
                 if (camera) {
-                    L += beta * lightHit->Le;
+                    batch.add(beta * lightHit->Le);
                 } else {  // weighted against sampling the light at the previous vertex
                     const float cosL = -glm::dot(d, lightHit->n);
                     const float lightPdf = tHit * tHit / (lightHit->area * cosL);
-                    L += beta * lightHit->Le * powerHeuristic(prevPdf, lightPdf);
+                    batch.add(beta * lightHit->Le * powerHeuristic(prevPdf, lightPdf));
                 }
                 break;
             }
             if (!hit) {
-                if (camera) L = scene_.image.background;
+                if (camera) batch.add(scene_.image.background);
                 break;
             }
 
@@ -225,7 +304,7 @@ public:
                 textured.emplace(m, s.reflection);
             }
             const Bsdf& bsdf = textured ? *textured : s.bsdf;
-            L += beta * s.ke;
+            batch.add(beta * s.ke);
             if (depth > settings_.maxDepth) break;
             // Shadow rays ask as the local model's do, from the face the point lies on.
             const std::uint32_t face = occlusion_.faceOfTriangle(hit->object, hit->triangle);
@@ -241,10 +320,9 @@ public:
                 const Rgb f = bsdf.eval(N, wo, inc.L);
                 if (maxComponent(f) <= 0.0f) continue;
                 ++c.shadow;
-                const bool blocked = light.type == PunctualLight::Type::Directional
-                                         ? occlusion_.occludedTowardsFrom(hit->object, face, P, inc.L)
-                                         : occlusion_.occludedFrom(hit->object, face, P, light.position);
-                if (!blocked) L += beta * f * light.color.id * (kPi * k * NoL);
+                const bool directional = light.type == PunctualLight::Type::Directional;
+                batch.addIfClear(beta * f * light.color.id * (kPi * k * NoL),
+                                 ShadowQuery{P, directional ? inc.L : light.position, hit->object, face, directional}, depth);
             }
             for (const Emitter& e : emitters_) {
                 const Vec3 y = e.corner + rng.uniform() * e.u + rng.uniform() * e.v;
@@ -258,8 +336,8 @@ public:
                 if (maxComponent(f) <= 0.0f) continue;
                 const float lightPdf = dist2 / (e.area * cosL);
                 ++c.shadow;
-                if (occlusion_.occludedFrom(hit->object, face, P, y)) continue;
-                L += beta * f * e.Le * (NoL * powerHeuristic(lightPdf, bsdf.pdf(N, wo, wi)) / lightPdf);
+                batch.addIfClear(beta * f * e.Le * (NoL * powerHeuristic(lightPdf, bsdf.pdf(N, wo, wi)) / lightPdf),
+                                 ShadowQuery{P, y, hit->object, face, false}, depth);
             }
 
             // The next direction, by the BRDF.
@@ -282,7 +360,7 @@ public:
             tnear = bias_;
             tfar = kInf;
         }
-        return L;
+        batch.endPath();
     }
 
     const OcclusionScene& occlusion() const { return occlusion_; }
@@ -336,6 +414,9 @@ struct PathTracer::Impl {
     int tilesX = 0, tilesY = 0;
     detail::WorkerPool pool;
     std::vector<Counters> counters;
+    static constexpr std::size_t kBatch = 64;  // paths traced before their shadow rays are asked
+    std::vector<Batch> batches;                // one per worker
+    std::vector<double*> pixelOf;              // each worker's batch: the pixel sum each path adds to
     std::vector<double> sum;
     int done = 0;
 
@@ -360,6 +441,8 @@ struct PathTracer::Impl {
         tilesX = (W + kTile - 1) / kTile;
         tilesY = (H + kTile - 1) / kTile;
         counters.resize(static_cast<std::size_t>(pool.threads()));
+        batches.resize(static_cast<std::size_t>(pool.threads()));
+        pixelOf.resize(static_cast<std::size_t>(pool.threads()) * kBatch);
         sum.assign(static_cast<std::size_t>(W) * H * 3, 0.0);
     }
 
@@ -375,11 +458,26 @@ struct PathTracer::Impl {
                 return;
             }
             Counters& c = counters[static_cast<std::size_t>(slot)];
+            Batch& batch = batches[static_cast<std::size_t>(slot)];
             const int tx = static_cast<int>(tile % static_cast<std::size_t>(tilesX)) * kTile;
             const int ty = static_cast<int>(tile / static_cast<std::size_t>(tilesX)) * kTile;
+            // The tile's paths in batches, each pixel's in sample order; a batch's estimates are
+            // added once its shadow rays are answered, in the order its paths were traced.
+            double** acc = &pixelOf[static_cast<std::size_t>(slot) * kBatch];
+            const auto finish = [&] {
+                batch.answer(tracer->occlusion(), settings.packets);
+                for (std::size_t p = 0; p < batch.paths(); ++p) {
+                    const Rgb L = batch.estimate(p);
+                    acc[p][0] += L.r;
+                    acc[p][1] += L.g;
+                    acc[p][2] += L.b;
+                }
+                batch.clear();
+            };
+            batch.clear();
             for (int y = ty; y < std::min(H, ty + kTile); ++y)
                 for (int x = tx; x < std::min(W, tx + kTile); ++x) {
-                    double* acc = &sum[(static_cast<std::size_t>(y) * W + x) * 3];
+                    double* pixelSum = &sum[(static_cast<std::size_t>(y) * W + x) * 3];
                     for (int s = s0; s < s1; ++s)
                         for (int j = 0; j < k; ++j)
                             for (int i = 0; i < k; ++i) {
@@ -392,12 +490,12 @@ struct PathTracer::Impl {
                                 const float sy = (1.0f - 2.0f * (static_cast<float>(py) + jy) / static_cast<float>(SH)) * tanHalf;
                                 const Vec3 d = glm::normalize(forward + sx * right + sy * up);
                                 const float cosF = glm::dot(d, forward);  // the near and far planes, as the rasterizer clips
-                                const Rgb L = tracer->radiance(cam.eye, d, cam.nearPlane / cosF, cam.farPlane / cosF, rng, c);
-                                acc[0] += L.r;
-                                acc[1] += L.g;
-                                acc[2] += L.b;
+                                acc[batch.paths()] = pixelSum;
+                                tracer->radiance(cam.eye, d, cam.nearPlane / cosF, cam.farPlane / cosF, rng, c, batch);
+                                if (batch.paths() == kBatch) finish();
                             }
                 }
+            if (batch.paths() > 0) finish();
         });
         traceMs += std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
         return !stopped.load();

@@ -342,6 +342,27 @@ TEST(PathTrace, SupersampleTracesEachSubPixel) {
             }
 }
 
+// Shadow rays asked 16 to a packet, in the batch's order, answer as one at a time would: the
+// same image, bit for bit — point, spot, directional and area lights, shadows from convex
+// shapes (their shortcuts) and from meshes, at several bounces.
+TEST(PathTrace, PacketsGiveTheImageOfOneRayAtATime) {
+    for (const char* name : {"shadows", "lights", "materials", "cornell-box"}) {
+        Scene s = loadSceneFile(std::string(SHADELAB_SOURCE_DIR) + "/scenes/" + name + ".json");
+        s.image.width = 48;
+        s.image.height = 36;
+        PathTraceSettings ps;
+        ps.samples = 3;
+        ps.threads = 2;
+        PathTraceStats packed, single;
+        const LinearImage a = pathTrace(s, ps, &packed);
+        ps.packets = false;
+        const LinearImage b = pathTrace(s, ps, &single);
+        EXPECT_GT(packed.shadowRays, 1000u) << name;
+        EXPECT_EQ(packed.shadowRays, single.shadowRays) << name;
+        EXPECT_EQ(0, std::memcmp(a.rgb.data(), b.rgb.data(), a.rgb.size() * sizeof(float))) << name;
+    }
+}
+
 // The viewer's live pane: samples added pass by pass, in passes of any size, give pathTrace's
 // image for the same total, bit for bit — with supersampling too, whose sub-pixels are summed
 // sample by sample whatever the passes. A cancelled pass says so and the tracer adds no more.
