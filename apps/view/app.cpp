@@ -105,6 +105,7 @@ bool App::openWindow(int width, int height) {
     }
     if (!window_) return false;
     glfwSwapInterval(0);
+    panes_.onReady([] { glfwPostEmptyEvent(); });  // a pane's thread has a frame or a pass: draw it
 #endif
     glfwSetWindowUserPointer(window_, this);
     glfwSetDropCallback(window_, [](GLFWwindow* w, int count, const char** paths) {
@@ -744,9 +745,10 @@ bool App::step() {
         glfwPollEvents();
         if (settle_ > 0) --settle_;
     } else {
-        // Idle: nothing to draw until an event (or a second); refining, a frame every 30 ms
-        // shows each pass as it comes without taking the tracer's cores.
-        glfwWaitEventsTimeout(refining ? 0.03 : 1.0);
+        // Idle: nothing to draw until an event (or a second). A pane's thread finishing a frame
+        // or a path-traced pass posts one, so each is shown as it comes and nothing in between
+        // takes the tracer's cores (a quarter of a second at most, should a wake be missed).
+        glfwWaitEventsTimeout(refining ? 0.25 : 1.0);
     }
 #endif
     if (glfwWindowShouldClose(window_)) {

@@ -5,6 +5,7 @@
 #include <chrono>
 #include <cmath>
 #include <condition_variable>
+#include <functional>
 #include <mutex>
 #include <optional>
 #include <thread>
@@ -24,8 +25,13 @@ using Clock = std::chrono::steady_clock;
 // pixel a pass, each pass's mean encoded and handed over. An edit makes a new one; the old one
 // is cancelled mid-pass and joined.
 struct LiveTrace {
+    // Edits in quick succession (a slider dragged) each make a new trace: one waits this long
+    // before it starts, so that a trace an edit would cancel at once takes no time from the
+    // panes being drawn for the edits.
+    static constexpr auto kQuiet = std::chrono::milliseconds(120);
     std::atomic<bool> cancel{false};
     std::atomic<int> target;
+    std::function<void()> ready;  // called (on the trace's thread) when a pass is there to show
     std::mutex mutex;  // guards what follows
     Image image;
     int samples = 0;
@@ -34,7 +40,7 @@ struct LiveTrace {
     bool fresh = false, finished = false;
     std::thread worker;
 
-    LiveTrace(Scene scene, int stopAt) : target(stopAt) {
+    LiveTrace(Scene scene, int stopAt, std::function<void()> onReady) : target(stopAt), ready(std::move(onReady)) {
         scene.render.supersample = 1;
         worker = std::thread([this, scene = std::move(scene)]() mutable { run(std::move(scene)); });
     }
@@ -44,24 +50,35 @@ struct LiveTrace {
     }
     void run(Scene scene) {
         try {
+            for (const auto until = Clock::now() + kQuiet; Clock::now() < until;) {
+                if (cancel) return finish();
+                std::this_thread::sleep_for(std::chrono::milliseconds(10));
+            }
             PathTracer tracer(std::move(scene), PathTraceSettings{});  // the CLI's defaults: seed 1, 8 bounces
             const auto t0 = Clock::now();
             while (!cancel && tracer.samples() < target.load()) {
                 if (!tracer.addSamples(1, &cancel)) break;
-                Image img = encodeImage(tracer.image(), tracer.scene().render.encoding);
+                Image img = tracer.encoded();
                 const double s = std::chrono::duration<double>(Clock::now() - t0).count();
                 std::lock_guard<std::mutex> lock(mutex);
                 image = std::move(img);
                 samples = tracer.samples();
                 perSecond = s > 0.0 ? samples / s : 0.0;
                 fresh = true;
+                if (ready) ready();
             }
         } catch (const std::exception& e) {
             std::lock_guard<std::mutex> lock(mutex);
             error = e.what();
         }
-        std::lock_guard<std::mutex> lock(mutex);
-        finished = true;
+        finish();
+    }
+    void finish() {
+        {
+            std::lock_guard<std::mutex> lock(mutex);
+            finished = true;
+        }
+        if (ready) ready();
     }
     bool done() {
         std::lock_guard<std::mutex> lock(mutex);
@@ -92,7 +109,9 @@ struct CpuJob {
 
     static bool dragFrame(int divisor, const RefineStep& step) { return divisor > 1 || (!step.exact() && step.from == 0); }
 
-    CpuJob() {
+    std::function<void()> ready;  // called (on the job's thread) when a frame is there to show
+
+    explicit CpuJob(std::function<void()> onReady) : ready(std::move(onReady)) {
         RenderOptions ro;
         ro.cancel = &cancel;
         renderer = makeRenderer("cpu", ro);
@@ -158,6 +177,7 @@ struct CpuJob {
             finishedDivisor = divisor;
             finishedStep = step;
             fresh = true;
+            if (ready) ready();
         }
     }
 };
@@ -497,7 +517,7 @@ void Panes::draw(const SceneDocument& doc, const std::string& viewBackend, int W
                 }
             } restoreLights{p.scene, lights, !step.exact()};
             if (async) {  // drawn on the pane's thread; shown by a later frame, when it is finished
-                if (!p.job) p.job = std::make_shared<CpuJob>();
+                if (!p.job) p.job = std::make_shared<CpuJob>(wake_);
                 p.job->submit(p.scene, divisor, step);
             } else if (!findBackend(backend)->needsGl) {  // a CPU image: uploaded to the surface's texture
                 rendererOf(s, backend).render(p.scene, s.image);
@@ -543,7 +563,7 @@ void Panes::drawTraced(std::size_t i, const SceneDocument& doc, int PW, int H, b
             throw IoError(tr("this build has no Embree (SHADELAB_WITH_EMBREE=OFF): no shadows (render.shadows) and no path tracer"));
 #endif
             surface(i, "pathtrace", compatContext);
-            p.trace = std::make_shared<LiveTrace>(p.scene, sampleTarget_);
+            p.trace = std::make_shared<LiveTrace>(p.scene, sampleTarget_, wake_);
         } catch (const std::exception& e) {
             p.error = e.what();
         }

@@ -6,6 +6,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <functional>
 #include <map>
 #include <memory>
 #include <optional>
@@ -79,6 +80,9 @@ public:
 
     /// The panes shown from now on, side by side in equal columns (none: one plain pane).
     void set(std::vector<Pane> panes);
+    /// What a pane's own thread (a cpu frame, a path-traced pass) calls when it has something to
+    /// show: the UI thread can sleep until then.
+    void onReady(std::function<void()> wake) { wake_ = std::move(wake); }
     /// How many times set() has been called: what was probed in a pane is stale once it changes.
     std::uint64_t generation() const { return generation_; }
     std::size_t size() const { return panes_.size(); }
@@ -160,6 +164,7 @@ private:
     void drawTraced(std::size_t i, const SceneDocument& doc, int W, int H, bool stale, bool compatContext);
     void showFinished(std::size_t i);  // a cpu pane's finished background frame, uploaded
     int sampleTarget_ = 4096;
+    std::function<void()> wake_;  // wakes the UI thread: a pane's thread has a frame or a pass to show
 
     std::vector<Pane> panes_;
     std::uint64_t generation_ = 0;

@@ -276,7 +276,7 @@ int App::bench() {
         if (b == "pathtrace") {  // refined off the UI thread: its passes (a sample per pixel each) a second, over 5 s
             const auto t0 = Clock::now();
             while (Clock::now() - t0 < std::chrono::seconds(5)) {
-                glfwWaitEventsTimeout(0.03);
+                glfwWaitEventsTimeout(0.25);  // as the viewer waits: woken by each pass
                 frame();
             }
             int samples = 0;

@@ -79,6 +79,8 @@ public:
     int samples() const;
     /// The mean of the samples so far (black before the first).
     LinearImage image() const;
+    /// image() encoded as the scene's render.encoding says (encodeImage), on the tracer's threads.
+    Image encoded() const;
     PathTraceStats stats() const;
     const Scene& scene() const;
 

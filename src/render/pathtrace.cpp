@@ -529,6 +529,20 @@ LinearImage PathTracer::image() const {
     return img;
 }
 
+Image PathTracer::encoded() const {
+    Impl& m = *impl_;
+    Image out(m.W, m.H);
+    if (m.done <= 0) return encodeImage(LinearImage(m.W, m.H), m.scene.render.encoding);
+    const double inv = 1.0 / (static_cast<double>(m.done) * m.k * m.k);
+    const bool srgb = m.scene.render.encoding == Encoding::Srgb;
+    const std::size_t row = static_cast<std::size_t>(m.W) * 3;
+    // Each value as image() then encodeImage make it: the same bytes, rows on the pool.
+    m.pool.forEach(static_cast<std::size_t>(m.H), [&](std::size_t y, int) {
+        for (std::size_t i = y * row; i < (y + 1) * row; ++i) out.rgb[i] = toByte(static_cast<float>(m.sum[i] * inv), srgb);
+    });
+    return out;
+}
+
 PathTraceStats PathTracer::stats() const {
     const Impl& m = *impl_;
     PathTraceStats st;
