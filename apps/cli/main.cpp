@@ -2,6 +2,10 @@
 // message on stderr naming the file, key path or line:column, and what was expected); 1 any
 // other failure.
 #include <malloc.h>
+#include <sys/mman.h>
+#include <unistd.h>
+#include <cstdint>
+#include <cstdlib>
 
 #include <cstdio>
 #include <exception>
@@ -149,6 +153,31 @@ std::unique_ptr<Renderer> makeBackend(const SceneOptions& o, const Scene& scene,
 
 }  // namespace shadelab::cli
 
+namespace {
+
+// A one-shot render touches its memory once: ~130 MB for a 1M-triangle sphere at 1080p, 30 000
+// faults of 4 KiB pages that cost as much as the scene and the frame together. So the heap's
+// next stretch is reserved at once (1 GiB of address space, paged in only where written) and
+// marked for transparent huge pages (2 MiB: 500 times fewer faults, and fewer TLB misses), and
+// every thread allocates from that one heap (threads allocate rarely: frame memory is kept
+// between frames). Advisory: where the kernel has no huge pages it is 4 KiB pages as before.
+void preferHugePages() {
+#if !defined(__SANITIZE_ADDRESS__) && !defined(__SANITIZE_THREAD__)
+    constexpr std::uintptr_t kHuge = std::uintptr_t{2} << 20, kReserve = std::uintptr_t{1} << 30;
+    mallopt(M_ARENA_MAX, 1);
+    mallopt(M_TOP_PAD, static_cast<int>(kReserve));
+    void* probe = std::malloc(1 << 20);  // more than the heap has left: it grows by the pad
+    const auto at = reinterpret_cast<std::uintptr_t>(probe), top = reinterpret_cast<std::uintptr_t>(sbrk(0));
+    const std::uintptr_t from = (at + kHuge - 1) & ~(kHuge - 1);
+    if (probe && at < top && from < top && top - from <= 2 * kReserve)  // the block is in the brk heap
+        madvise(reinterpret_cast<void*>(from), top - from, MADV_HUGEPAGE);
+    std::free(probe);
+    mallopt(M_TOP_PAD, 0);  // later growth as usual
+#endif
+}
+
+}  // namespace
+
 int main(int argc, char** argv) {
     using namespace shadelab;
     // Keep large buffers (images, vertex arrays) in the heap between frames instead of
@@ -156,6 +185,7 @@ int main(int argc, char** argv) {
     // thousands. This makes repeated renders (bench, gallery) measure rendering, not paging.
     mallopt(M_MMAP_THRESHOLD, 512 << 20);
     mallopt(M_TRIM_THRESHOLD, 1 << 30);
+    preferHugePages();
     // The language first: the help and the messages of the parse are in it.
     cli::chooseLanguage(argc, argv);
     CLI::App app{std::string(tr("shadelab — the lighting and shading of the classic OpenGL chapter, exactly.\n"
