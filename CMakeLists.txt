@@ -16,7 +16,7 @@ option(SHADELAB_WITH_GL "Build the OpenGL backends (gl, gl-fixed; needs libepoxy
 # The CPU renderer's accelerators; without all three shadelab::core needs only GLM.
 option(SHADELAB_WITH_TBB "The CPU renderer's worker pool on oneTBB (OFF: every loop on the calling thread)" ON)
 option(SHADELAB_WITH_HIGHWAY "The CPU renderer's SIMD kernels through Google Highway (OFF: the scalar reference alone)" ON)
-option(SHADELAB_WITH_EMBREE "Shadow rays and the path tracer through Embree 3 (OFF: neither)" ON)
+option(SHADELAB_WITH_EMBREE "Shadow rays and the path tracer through Embree 3 (OFF: through the library's own BVH)" ON)
 option(SHADELAB_BUILD_CLI "Build the shadelab command-line tool (needs CLI11)" ${PROJECT_IS_TOP_LEVEL})
 option(SHADELAB_BUILD_GALLERY "Build shadelab::gallery, the chapter's figures (needs pango and cairo)" ${PROJECT_IS_TOP_LEVEL})
 option(SHADELAB_BUILD_VIEWER "Build shadelab-view (needs GLFW 3 and Dear ImGui, and the GL backends)" ${PROJECT_IS_TOP_LEVEL})
@@ -111,6 +111,7 @@ add_library(shadelab_core STATIC
     src/render/render.cpp
     src/render/probe.cpp
     src/render/occlusion.cpp
+    src/render/bvh.cpp
     src/render/pathtrace.cpp
     src/render/supersample.cpp
     src/util/buffer.cpp
@@ -243,7 +244,7 @@ if(SHADELAB_BUILD_SHARED)
 endif()
 
 # shadelab::gallery — the chapter's figures: panels, plots and captions (cairo + pango). Figures
-# 10-5 and others are path traced and shadowed, so it needs Embree.
+# 10-5 and others are path traced and shadowed, and their checks are of Embree's rays.
 if(SHADELAB_BUILD_GALLERY AND NOT SHADELAB_WITH_EMBREE)
     message(WARNING "SHADELAB_BUILD_GALLERY needs SHADELAB_WITH_EMBREE (path-traced and shadowed figures): building without the gallery")
     set(SHADELAB_BUILD_GALLERY OFF)

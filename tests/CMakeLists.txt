@@ -40,13 +40,17 @@ shadelab_test(unit_tests unit
     unit/supersample_test.cpp)
 target_link_libraries(unit_tests PRIVATE $<TARGET_NAME_IF_EXISTS:TBB::tbb> fmt::fmt)  # fastmath_test reads the kernel tables
 
-# Shadow rays and the path tracer need Embree (SHADELAB_WITH_EMBREE).
+# Shadow rays and the path tracer: through Embree, or without it (SHADELAB_WITH_EMBREE=OFF, the
+# page's build) through src/render/bvh.cpp — the same tests either way.
 shadelab_test(render_tests render
     render/analytic_sphere_test.cpp
     render/render_test.cpp
     render/probe_test.cpp
     render/fastpath_test.cpp
-    $<$<BOOL:${SHADELAB_WITH_EMBREE}>:render/occlusion_test.cpp render/shadow_test.cpp render/pathtrace_test.cpp>)
+    render/bvh_test.cpp
+    render/occlusion_test.cpp
+    render/shadow_test.cpp
+    render/pathtrace_test.cpp)
 target_link_libraries(render_tests PRIVATE $<TARGET_NAME_IF_EXISTS:TBB::tbb>  # the tests read the renderer's internal frame
                                            shadelab::backends)  # Renderer::render, which supersamples
 

@@ -609,6 +609,13 @@ std::string App::sceneJson() const { return doc_.text(saveSize()); }
 
 double App::lastPaneMs() const { return panes_.lastMs(); }
 
+int App::tracedSamples() const {
+    int fewest = -1;
+    for (const Pane& p : panes_)
+        if (p.trace) fewest = fewest < 0 ? p.samples : std::min(fewest, p.samples);
+    return std::max(fewest, 0);
+}
+
 // --- run ---------------------------------------------------------------------------------------
 
 namespace {

@@ -80,6 +80,10 @@ public:
     std::string status() const { return status_; }
     std::uint64_t framesDrawn() const { return framesDrawn_; }
     double lastPaneMs() const;
+    /// The path-traced panes' samples per pixel: where they stop (as a script's `samples N`), and
+    /// the fewest any has so far (0 without one).
+    void setSampleTarget(int samples) { panes_.setSampleTarget(samples); }
+    int tracedSamples() const;
     void openFromPage(const std::string& path) {
         settle_ = 4;
         openScene(path);

@@ -78,16 +78,23 @@ EMSCRIPTEN_KEEPALIVE const char* shadelab_scene() {
 }
 
 /// Frames drawn, the view's rectangle on the canvas, the places of the widgets the test moves,
-/// the status line and the last frame's drawing time of the panes.
+/// the status line, the last frame's drawing time of the panes, and the path-traced panes'
+/// samples per pixel.
 EMSCRIPTEN_KEEPALIVE const char* shadelab_state() {
     if (!app) return "{}";
     const shadelab::view::Json s = {{"frames", app->framesDrawn()},
                                     {"view", app->viewRectJson()},
                                     {"items", {{"shininess", app->itemRectJson("shininess")}, {"discard", app->itemRectJson("discard")}}},
                                     {"status", app->status()},
-                                    {"pane_ms", app->lastPaneMs()}};
+                                    {"pane_ms", app->lastPaneMs()},
+                                    {"samples", app->tracedSamples()}};
     reply = s.dump();
     return reply.c_str();
+}
+
+/// Where the path-traced panes stop: n samples per pixel (as a script's `samples N`).
+EMSCRIPTEN_KEEPALIVE void shadelab_samples(int n) {
+    if (app && n >= 1) app->setSampleTarget(n);
 }
 
 /// msgid in the viewer's language, from the catalogue compiled into the page ("" for null).

@@ -106,15 +106,14 @@ void App::panelFile() {
     if (ImGui::Combo(L("Language").c_str(), &lang, "English\0한국어\0")) i18n::setLanguage(lang ? Language::Korean : Language::English);
     tooltip("The language of every label (L)");
     // Backend
-    // The viewer's renderers in its order (1, 2, 3, 4), those WebGL has in the browser, the path
-    // tracer where the build has it (Embree, threads).
+    // The viewer's renderers in its order (1, 2, 3, 4), those WebGL has in the browser (there the
+    // path tracer's rays go through the page's own BVH, on the UI thread in steps).
     std::vector<std::string> backends, items;
     for (const std::string& name : backendNames(true)) {
         const BackendSpec& spec = *findBackend(name);
 #ifdef SHADELAB_GLES
         if (spec.fixedFunction) continue;
 #endif
-        if (!SHADELAB_WITH_EMBREE && name == "pathtrace") continue;
         backends.push_back(name);
         items.push_back(fmt::format("{} ({})", name, tr(spec.label)));
     }
@@ -128,9 +127,7 @@ void App::panelFile() {
     // Split: each choice shown as the panes will be named (the chapter's words in Korean).
     const std::vector<std::vector<std::string>> splits = {
         {}, {"flat", "gouraud", "phong"}, {"gouraud", "phong"}, {"phong", "blinn-phong"}, {"phong", "cook-torrance"}, {"lambert", "oren-nayar"}, {"cpu", "gl"},
-#if SHADELAB_WITH_EMBREE
         {"local", "global"},
-#endif
     };
     if (ImGui::BeginCombo(L("Split view").c_str(), splitLabel().c_str())) {
         for (const auto& words : splits) {

@@ -23,12 +23,19 @@ using Clock = std::chrono::steady_clock;
 // A path-traced pane's image, refined on a thread of its own: a PathTracer of the pane's scene
 // at one sub-pixel (the live view draws one sample a pixel, as the other panes do), a sample per
 // pixel a pass, each pass's mean encoded and handed over. An edit makes a new one; the old one
-// is cancelled mid-pass and joined.
+// is cancelled mid-pass and joined. Where there are no threads (the page), the UI thread traces
+// it in steps instead (step(), a few milliseconds a frame: PathTracer::advance).
 struct LiveTrace {
     // Edits in quick succession (a slider dragged) each make a new trace: one waits this long
     // before it starts, so that a trace an edit would cancel at once takes no time from the
     // panes being drawn for the edits.
     static constexpr auto kQuiet = std::chrono::milliseconds(120);
+#ifdef __EMSCRIPTEN__
+    static constexpr bool kThreaded = false;
+#else
+    static constexpr bool kThreaded = true;
+#endif
+    static constexpr double kStepMs = 30.0;  // the UI thread's share of a frame when it traces
     std::atomic<bool> cancel{false};
     std::atomic<int> target;
     std::function<void()> ready;  // called (on the trace's thread) when a pass is there to show
@@ -39,39 +46,65 @@ struct LiveTrace {
     std::string error;
     bool fresh = false, finished = false;
     std::thread worker;
+    // Traced in steps: the scene until the first, then the tracer, and the time spent tracing.
+    std::optional<Scene> scene;
+    std::unique_ptr<PathTracer> stepped;
+    double steppedSeconds = 0.0;
+    const Clock::time_point made = Clock::now();
 
-    LiveTrace(Scene scene, int stopAt, std::function<void()> onReady) : target(stopAt), ready(std::move(onReady)) {
-        scene.render.supersample = 1;
-        worker = std::thread([this, scene = std::move(scene)]() mutable { run(std::move(scene)); });
+    LiveTrace(Scene s, int stopAt, std::function<void()> onReady) : target(stopAt), ready(std::move(onReady)) {
+        s.render.supersample = 1;
+        if (kThreaded) worker = std::thread([this, s = std::move(s)]() mutable { run(std::move(s)); });
+        else scene = std::move(s);
     }
     ~LiveTrace() {
         cancel = true;
         if (worker.joinable()) worker.join();
     }
-    void run(Scene scene) {
+    void run(Scene s) {
         try {
             for (const auto until = Clock::now() + kQuiet; Clock::now() < until;) {
                 if (cancel) return finish();
                 std::this_thread::sleep_for(std::chrono::milliseconds(10));
             }
-            PathTracer tracer(std::move(scene), PathTraceSettings{});  // the CLI's defaults: seed 1, 8 bounces
+            PathTracer tracer(std::move(s), PathTraceSettings{});  // the CLI's defaults: seed 1, 8 bounces
             const auto t0 = Clock::now();
             while (!cancel && tracer.samples() < target.load()) {
                 if (!tracer.addSamples(1, &cancel)) break;
-                Image img = tracer.encoded();
-                const double s = std::chrono::duration<double>(Clock::now() - t0).count();
-                std::lock_guard<std::mutex> lock(mutex);
-                image = std::move(img);
-                samples = tracer.samples();
-                perSecond = s > 0.0 ? samples / s : 0.0;
-                fresh = true;
-                if (ready) ready();
+                publish(tracer, std::chrono::duration<double>(Clock::now() - t0).count());
             }
         } catch (const std::exception& e) {
             std::lock_guard<std::mutex> lock(mutex);
             error = e.what();
         }
         finish();
+    }
+    // Without threads: the next few milliseconds of the trace, on the calling (UI) thread.
+    void step() {
+        if (kThreaded || finished || Clock::now() - made < kQuiet) return;
+        try {
+            const auto t0 = Clock::now();
+            if (!stepped) {
+                stepped = std::make_unique<PathTracer>(std::move(*scene), PathTraceSettings{});
+                scene.reset();
+            }
+            const bool pass = stepped->samples() < target.load() && stepped->advance(kStepMs);
+            steppedSeconds += std::chrono::duration<double>(Clock::now() - t0).count();
+            if (pass) publish(*stepped, steppedSeconds);
+            if (stepped->samples() >= target.load()) finished = true;
+        } catch (const std::exception& e) {
+            error = e.what();
+            finished = true;
+        }
+    }
+    void publish(const PathTracer& tracer, double seconds) {
+        Image img = tracer.encoded();
+        std::lock_guard<std::mutex> lock(mutex);
+        image = std::move(img);
+        samples = tracer.samples();
+        perSecond = seconds > 0.0 ? samples / seconds : 0.0;
+        fresh = true;
+        if (ready) ready();
     }
     void finish() {
         {
@@ -559,9 +592,6 @@ void Panes::drawTraced(std::size_t i, const SceneDocument& doc, int PW, int H, b
         try {
             updateScene(p, doc, PW, H);
             checkDrawable("pathtrace", p.scene);
-#if !SHADELAB_WITH_EMBREE
-            throw IoError(tr("this build has no Embree (SHADELAB_WITH_EMBREE=OFF): no shadows (render.shadows) and no path tracer"));
-#endif
             surface(i, "pathtrace", compatContext);
             p.trace = std::make_shared<LiveTrace>(p.scene, sampleTarget_, wake_);
         } catch (const std::exception& e) {
@@ -574,6 +604,7 @@ void Panes::drawTraced(std::size_t i, const SceneDocument& doc, int PW, int H, b
         p.drawnBackend = "pathtrace";
     }
     if (!p.trace) return;
+    p.trace->step();  // without threads: traced here, a few milliseconds a frame
     Image image;
     {
         std::lock_guard<std::mutex> lock(p.trace->mutex);

@@ -75,6 +75,12 @@ public:
     /// another thread) the pass stops early and returns false: its sums are then a mixture, and
     /// the tracer adds nothing more (a new one is made for the next image).
     bool addSamples(int n, const std::atomic<bool>* cancel = nullptr);
+    /// Traces the next sample of every pixel tile by tile for about `budgetMs` milliseconds
+    /// (at least one tile a worker), then returns: true when that finished the pass (samples()
+    /// one more), false while tiles remain (the next call goes on from there) — a pass in
+    /// steps, for a caller with no thread to spare (the page). image() counts whole passes only;
+    /// addSamples finishes a pass begun here first.
+    bool advance(double budgetMs);
     /// The samples per pixel so far.
     int samples() const;
     /// The mean of the samples so far (black before the first).

@@ -10,6 +10,9 @@
 
 #if SHADELAB_WITH_EMBREE
 #include <embree3/rtcore.h>
+#else
+#include "bvh.h"  // Embree has no WebAssembly build: the page's rays go through this BVH
+#endif
 
 namespace shadelab {
 
@@ -25,19 +28,26 @@ struct ObjectGeometry {
 };
 
 struct OcclusionScene::Impl {
-    RTCDevice device = nullptr;
-    RTCScene scene = nullptr;
     std::vector<ObjectGeometry> objects;
     std::size_t nonEmpty = 0;  // objects with triangles
     bool packets = false;      // this Embree traces packets of 16 (built with them)
+#if SHADELAB_WITH_EMBREE
+    RTCDevice device = nullptr;
+    RTCScene scene = nullptr;
     ~Impl() {
         if (scene) rtcReleaseScene(scene);
         if (device) rtcReleaseDevice(device);
     }
+    RTCScene accel() const { return scene; }
+#else
+    detail::Bvh bvh;
+    const detail::Bvh& accel() const { return bvh; }
+#endif
 };
 
 namespace {
 
+#if SHADELAB_WITH_EMBREE
 void check(RTCDevice device, const char* what) {
     const RTCError e = rtcGetDeviceError(device);
     if (e != RTC_ERROR_NONE)
@@ -68,6 +78,19 @@ bool occludedIn(RTCScene scene, Vec3 from, Vec3 dir, float tnear, float tfar) {
     return r.tfar < 0.0f;  // Embree sets tfar to −∞ when something is hit
 }
 
+// The nearest hit of the ray within (tnear, tfar), if any.
+std::optional<RayHit> intersectIn(RTCScene scene, Vec3 origin, Vec3 dir, float tnear, float tfar) {
+    RTCIntersectContext ctx;
+    rtcInitIntersectContext(&ctx);
+    RTCRayHit rh{};
+    rh.ray = segmentRay(origin, dir, tnear, tfar);
+    rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
+    rh.hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
+    rtcIntersect1(scene, &ctx, &rh);
+    if (rh.hit.geomID == RTC_INVALID_GEOMETRY_ID) return std::nullopt;
+    return RayHit{rh.hit.geomID, rh.hit.primID, rh.ray.tfar, rh.hit.u, rh.hit.v};
+}
+
 RTCGeometry triangleGeometry(RTCDevice device, const ObjectGeometry& o) {
     RTCGeometry g = rtcNewGeometry(device, RTC_GEOMETRY_TYPE_TRIANGLE);
     rtcSetSharedGeometryBuffer(g, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3, o.vertices.data(), 0, 3 * sizeof(float),
@@ -78,14 +101,30 @@ RTCGeometry triangleGeometry(RTCDevice device, const ObjectGeometry& o) {
     return g;
 }
 
+#else
+bool occludedIn(const detail::Bvh& bvh, Vec3 from, Vec3 dir, float tnear, float tfar) {
+    return bvh.occluded(from, dir, tnear, tfar);
+}
+
+std::optional<RayHit> intersectIn(const detail::Bvh& bvh, Vec3 origin, Vec3 dir, float tnear, float tfar) {
+    detail::Bvh::Hit h;
+    if (!bvh.intersect(origin, dir, tnear, tfar, h)) return std::nullopt;
+    return RayHit{h.geom, h.prim, h.t, h.u, h.v};
+}
+#endif
+
 }  // namespace
 
 OcclusionScene::OcclusionScene(const Scene& s) : impl_(std::make_unique<Impl>()) {
+#if SHADELAB_WITH_EMBREE
     impl_->device = rtcNewDevice(nullptr);
     if (!impl_->device) throw IoError(i18n::tr("Embree: no device (rtcNewDevice failed)"));
     impl_->packets = rtcGetDeviceProperty(impl_->device, RTC_DEVICE_PROPERTY_RAY_STREAM_SUPPORTED) != 0;  // EMBREE_RAY_PACKETS: packets and streams
     impl_->scene = rtcNewScene(impl_->device);
     rtcSetSceneFlags(impl_->scene, RTC_SCENE_FLAG_ROBUST);  // watertight: no ray slips between two triangles
+#else
+    std::vector<detail::Bvh::Triangle> soup;
+#endif
     Vec3 lo(std::numeric_limits<float>::max()), hi(-std::numeric_limits<float>::max());
     std::size_t nonEmpty = 0;
     impl_->objects.resize(s.objects.size());
@@ -140,14 +179,25 @@ OcclusionScene::OcclusionScene(const Scene& s) : impl_(std::make_unique<Impl>())
                 g.planes.emplace_back(n, glm::dot(n, c));
             }
         }
+#if SHADELAB_WITH_EMBREE
         RTCGeometry geom = triangleGeometry(impl_->device, g);
         rtcAttachGeometryByID(impl_->scene, geom, static_cast<unsigned>(i));
         rtcReleaseGeometry(geom);
         check(impl_->device, N_("allocating geometry"));
+#else
+        auto world = [&](std::uint32_t v) { return Vec3(g.vertices[3 * v], g.vertices[3 * v + 1], g.vertices[3 * v + 2]); };
+        for (std::size_t t = 0; 3 * t < g.indices.size(); ++t)
+            soup.push_back({world(g.indices[3 * t]), world(g.indices[3 * t + 1]), world(g.indices[3 * t + 2]),
+                            static_cast<std::uint32_t>(i), static_cast<std::uint32_t>(t)});
+#endif
         triangles_ += tris;
     }
+#if SHADELAB_WITH_EMBREE
     rtcCommitScene(impl_->scene);
     check(impl_->device, N_("building the BVH"));
+#else
+    impl_->bvh = detail::Bvh(std::move(soup));
+#endif
     impl_->nonEmpty = nonEmpty;
     extent_ = lo.x <= hi.x ? glm::length(hi - lo) : 1.0f;
     if (!(extent_ > 0.0f) || !std::isfinite(extent_)) extent_ = 1.0f;
@@ -158,7 +208,7 @@ bool OcclusionScene::blockedFrom(std::uint32_t object, std::uint32_t face, Vec3 
                                  const Vec3* light) const {
     const int own = decidedByOwn(object, face, dir, light);
     if (own >= 0) return own == 1;
-    return occludedIn(impl_->scene, from, dir, tnear, tfar);
+    return occludedIn(impl_->accel(), from, dir, tnear, tfar);
 }
 
 int OcclusionScene::decidedByOwn(std::uint32_t object, std::uint32_t face, Vec3 dir, const Vec3* light) const {
@@ -190,6 +240,7 @@ int OcclusionScene::decidedByOwn(std::uint32_t object, std::uint32_t face, Vec3 
 }
 
 template <class Ask> void OcclusionScene::answerInPackets(std::size_t n, Ask ask, bool* blocked) const {
+#if SHADELAB_WITH_EMBREE
     // The rays still to trace, as a packet's lanes (structure of arrays), and the answer each fills.
     alignas(64) RTCRay16 packet;
     alignas(64) int valid[16];
@@ -203,6 +254,7 @@ template <class Ask> void OcclusionScene::answerInPackets(std::size_t n, Ask ask
         for (int k = 0; k < count; ++k) blocked[lane[k]] = packet.tfar[k] < 0.0f;  // −∞ where something is hit
         count = 0;
     };
+#endif
     ShadowQuery q;
     for (std::size_t i = 0; i < n; ++i) {
         blocked[i] = false;
@@ -216,10 +268,11 @@ template <class Ask> void OcclusionScene::answerInPackets(std::size_t n, Ask ask
             blocked[i] = own == 1;
             continue;
         }
-        if (!impl_->packets) {  // an Embree without packets: one ray at a time
-            blocked[i] = occludedIn(impl_->scene, q.from, dir, bias_, tfar);
+        if (!impl_->packets) {  // an Embree without packets, or none: one ray at a time
+            blocked[i] = occludedIn(impl_->accel(), q.from, dir, bias_, tfar);
             continue;
         }
+#if SHADELAB_WITH_EMBREE
         const int k = count++;
         packet.org_x[k] = q.from.x;
         packet.org_y[k] = q.from.y;
@@ -236,8 +289,11 @@ template <class Ask> void OcclusionScene::answerInPackets(std::size_t n, Ask ask
         valid[k] = -1;
         lane[k] = i;
         if (count == 16) flush();
+#endif
     }
+#if SHADELAB_WITH_EMBREE
     if (count > 0) flush();
+#endif
 }
 
 void OcclusionScene::occludedMany(std::uint32_t object, const std::uint32_t* faces, const Vec3* from, const bool* ask,
@@ -305,28 +361,22 @@ OcclusionScene::~OcclusionScene() = default;
 bool OcclusionScene::occluded(Vec3 from, Vec3 to) const {
     Vec3 dir;
     float tfar = 0.0f;
-    return segment(from, to, false, dir, tfar) && occludedIn(impl_->scene, from, dir, bias_, tfar);
+    return segment(from, to, false, dir, tfar) && occludedIn(impl_->accel(), from, dir, bias_, tfar);
 }
 
 bool OcclusionScene::occludedTowards(Vec3 from, Vec3 direction) const {
     Vec3 dir;
     float tfar = 0.0f;
-    return segment(from, direction, true, dir, tfar) && occludedIn(impl_->scene, from, dir, bias_, tfar);
+    return segment(from, direction, true, dir, tfar) && occludedIn(impl_->accel(), from, dir, bias_, tfar);
 }
 
 std::optional<Occluder> OcclusionScene::firstOccluder(Vec3 from, Vec3 to) const {
     const Vec3 d = to - from;
     const float len = glm::length(d);
     if (!(len > 2.0f * bias_)) return std::nullopt;
-    RTCIntersectContext ctx;
-    rtcInitIntersectContext(&ctx);
-    RTCRayHit rh{};
-    rh.ray = segmentRay(from, d / len, bias_, len - bias_);
-    rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
-    rh.hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
-    rtcIntersect1(impl_->scene, &ctx, &rh);
-    if (rh.hit.geomID == RTC_INVALID_GEOMETRY_ID) return std::nullopt;
-    return Occluder{rh.hit.geomID, rh.hit.primID, rh.ray.tfar};
+    const std::optional<RayHit> hit = intersectIn(impl_->accel(), from, d / len, bias_, len - bias_);
+    if (!hit) return std::nullopt;
+    return Occluder{hit->object, hit->triangle, hit->t};
 }
 
 std::optional<Occluder> OcclusionScene::firstOccluderTowards(Vec3 from, Vec3 direction) const {
@@ -337,52 +387,12 @@ std::optional<Occluder> OcclusionScene::firstOccluderTowards(Vec3 from, Vec3 dir
 }
 
 std::optional<RayHit> OcclusionScene::intersect(Vec3 origin, Vec3 direction, float tnear, float tfar) const {
-    RTCIntersectContext ctx;
-    rtcInitIntersectContext(&ctx);
-    RTCRayHit rh{};
-    rh.ray = segmentRay(origin, direction, tnear, tfar);
-    rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
-    rh.hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
-    rtcIntersect1(impl_->scene, &ctx, &rh);
-    if (rh.hit.geomID == RTC_INVALID_GEOMETRY_ID) return std::nullopt;
-    return RayHit{rh.hit.geomID, rh.hit.primID, rh.ray.tfar, rh.hit.u, rh.hit.v};
+    return intersectIn(impl_->accel(), origin, direction, tnear, tfar);
 }
 
 bool OcclusionScene::occludedRay(Vec3 origin, Vec3 direction, float tnear, float tfar) const {
     if (!(tfar > tnear)) return false;
-    return occludedIn(impl_->scene, origin, direction, tnear, tfar);
+    return occludedIn(impl_->accel(), origin, direction, tnear, tfar);
 }
 
 }  // namespace shadelab
-#else  // SHADELAB_WITH_EMBREE: a build without Embree has no shadow rays and no path tracer
-
-namespace shadelab {
-
-struct OcclusionScene::Impl {};
-
-OcclusionScene::OcclusionScene(const Scene&) {
-    throw IoError(i18n::tr("this build has no Embree (SHADELAB_WITH_EMBREE=OFF): no shadows (render.shadows) and no path tracer"));
-}
-OcclusionScene::~OcclusionScene() = default;
-bool OcclusionScene::occluded(Vec3, Vec3) const { return false; }
-bool OcclusionScene::occludedTowards(Vec3, Vec3) const { return false; }
-bool OcclusionScene::occludedFrom(std::uint32_t, std::uint32_t, Vec3, Vec3) const { return false; }
-bool OcclusionScene::occludedTowardsFrom(std::uint32_t, std::uint32_t, Vec3, Vec3) const { return false; }
-std::uint32_t OcclusionScene::faceOfTriangle(std::uint32_t, std::uint32_t triangle) const { return triangle; }
-std::optional<Occluder> OcclusionScene::firstOccluder(Vec3, Vec3) const { return std::nullopt; }
-std::optional<Occluder> OcclusionScene::firstOccluderTowards(Vec3, Vec3) const { return std::nullopt; }
-std::optional<RayHit> OcclusionScene::intersect(Vec3, Vec3, float, float) const { return std::nullopt; }
-bool OcclusionScene::occludedRay(Vec3, Vec3, float, float) const { return false; }
-bool OcclusionScene::blockedFrom(std::uint32_t, std::uint32_t, Vec3, Vec3, float, float, const Vec3*) const { return false; }
-int OcclusionScene::decidedByOwn(std::uint32_t, std::uint32_t, Vec3, const Vec3*) const { return 0; }
-bool OcclusionScene::segment(Vec3, Vec3, bool, Vec3&, float&) const { return false; }
-void OcclusionScene::occludedMany(std::uint32_t, const std::uint32_t*, const Vec3*, const bool*, std::size_t n, Vec3, bool, bool* blocked) const {
-    for (std::size_t i = 0; i < n; ++i) blocked[i] = false;
-}
-void OcclusionScene::occludedEach(const ShadowQuery*, std::size_t n, bool* blocked) const {
-    for (std::size_t i = 0; i < n; ++i) blocked[i] = false;
-}
-bool OcclusionScene::packets() const { return false; }
-
-}  // namespace shadelab
-#endif

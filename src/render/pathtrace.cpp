@@ -5,6 +5,7 @@
 #include <atomic>
 #include <chrono>
 #include <cmath>
+#include <cstdint>
 #include <limits>
 #include <memory>
 #include <optional>
@@ -419,6 +420,7 @@ struct PathTracer::Impl {
     std::vector<double*> pixelOf;              // each worker's batch: the pixel sum each path adds to
     std::vector<double> sum;
     int done = 0;
+    std::size_t nextTile = 0;  // advance(): the tiles of sample `done` traced so far
 
     Impl(Scene s, const PathTraceSettings& st) : scene(std::move(s)), settings(st), pool(resolveThreads(st.threads)) {
         checkSettings(settings);
@@ -448,11 +450,17 @@ struct PathTracer::Impl {
 
     // Samples [s0, s1) of every pixel, each pixel's sum taken sample by sample and within a
     // sample sub-pixel by sub-pixel: the same order however the samples are split into passes.
-    bool pass(int s0, int s1, const std::atomic<bool>* cancel) {
+    std::size_t tiles() const { return static_cast<std::size_t>(tilesX) * tilesY; }
+
+    // Tiles [from, to) of samples [s0, s1) (the whole image by default).
+    bool pass(int s0, int s1, const std::atomic<bool>* cancel, std::size_t from = 0, std::size_t to = SIZE_MAX) {
         const auto t0 = Clock::now();
         const Camera& cam = scene.camera;
         std::atomic<bool> stopped{false};
-        pool.forEach(static_cast<std::size_t>(tilesX) * tilesY, [&](std::size_t tile, int slot) {
+        to = std::min(to, tiles());
+        if (from >= to) return true;
+        pool.forEach(to - from, [&](std::size_t index, int slot) {
+            const std::size_t tile = from + index;
             if (cancel && cancel->load(std::memory_order_relaxed)) {
                 stopped.store(true, std::memory_order_relaxed);
                 return;
@@ -508,11 +516,36 @@ PathTracer::~PathTracer() = default;
 bool PathTracer::addSamples(int n, const std::atomic<bool>* cancel) {
     Impl& m = *impl_;
     if (m.done < 0 || n <= 0) return m.done >= 0;
+    if (m.nextTile > 0) {  // a pass advance() began: its other tiles first
+        if (!m.pass(m.done, m.done + 1, cancel, m.nextTile)) {
+            m.done = -1;
+            return false;
+        }
+        m.nextTile = 0;
+        ++m.done;
+        if (--n == 0) return true;
+    }
     if (!m.pass(m.done, m.done + n, cancel)) {
         m.done = -1;  // a pass cut short: the sums are a mixture, the tracer is done with
         return false;
     }
     m.done += n;
+    return true;
+}
+
+bool PathTracer::advance(double budgetMs) {
+    Impl& m = *impl_;
+    if (m.done < 0) return false;
+    const auto t0 = Impl::Clock::now();
+    const auto chunk = static_cast<std::size_t>(m.pool.threads());  // a tile a worker at a time
+    while (m.nextTile < m.tiles()) {
+        m.pass(m.done, m.done + 1, nullptr, m.nextTile, m.nextTile + chunk);
+        m.nextTile += chunk;
+        if (std::chrono::duration<double, std::milli>(Impl::Clock::now() - t0).count() >= budgetMs) break;
+    }
+    if (m.nextTile < m.tiles()) return false;
+    m.nextTile = 0;
+    ++m.done;
     return true;
 }
 

@@ -288,13 +288,6 @@ TEST_F(Cli, ShadowsAreRefusedByFixedFunctionGl) {
 
 // --backend pathtrace: the PNG and the linear PFM, the note about ambient terms, and its errors.
 TEST_F(Cli, PathTraceWritesPngAndPfm) {
-    if (!SHADELAB_TESTS_WITH_EMBREE) {  // the path tracer is refused, and says why
-        const std::string scene = write("p.json", R"({"objects": [{"shape": "sphere"}]})");
-        const RunResult rr = run("render " + scene + " --backend pathtrace -o " + path("p.png"));
-        EXPECT_EQ(rr.code, 1) << rr.out;
-        EXPECT_THAT(rr.out, HasSubstr("SHADELAB_WITH_EMBREE"));
-        GTEST_SKIP() << "this build has no Embree: no path tracer";
-    }
     const std::string scene = write("p.json", R"({"image": {"width": 24, "height": 16}, "render": {"reflection": "lambert"},
         "lights": [{"type": "point", "position": [0, 3, 2]}], "objects": [{"shape": "sphere", "segments": 12, "rings": 6}]})");
     const RunResult rr = run("render " + scene + " --backend pathtrace --samples 2 --max-depth 2 --seed 7 -o " + path("p.png") +

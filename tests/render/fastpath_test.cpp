@@ -121,7 +121,6 @@ std::vector<std::pair<std::string, Scene>> sceneFiles() {
             if (!fs::exists("/usr/share/glmark2/models/bunny.obj") && f.filename() == "bunny-phong-2.json") continue;
             if (f.filename().string().find("1m") != std::string::npos) continue;  // the 80k ones have the same modes
             Scene s = loadSceneFile(f.string());
-            if (s.render.shadows && !SHADELAB_TESTS_WITH_EMBREE) continue;  // no shadow rays in this build
             if (s.image.width > 320) {
                 const float k = 320.0f / static_cast<float>(s.image.width);
                 s.image.width = 320;

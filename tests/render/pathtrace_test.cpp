@@ -388,6 +388,28 @@ TEST(PathTrace, PassesOfAnySizeAreTheOneShotImage) {
         ps.samples = 4;
         EXPECT_EQ(0, std::memcmp(half.image().rgb.data(), pathTrace(s, ps).rgb.data(), once.rgb.size() * sizeof(float)));
     }
+    // A pass in steps of a tile a worker (the page's, with no thread to spare): the same image
+    // after 3 passes; a pass begun in steps and finished by addSamples counts once.
+    s.render.supersample = 1;
+    PathTraceSettings ps;
+    ps.samples = 3;
+    ps.threads = 2;
+    PathTracer steps(s, ps);
+    int calls = 0;
+    while (steps.samples() < 3) {
+        const bool finished = steps.advance(0.0);
+        ++calls;
+        EXPECT_EQ(finished, calls % 2 == 0);  // 24 × 20 pixels: 2 × 2 tiles of 16, two at a time
+    }
+    const LinearImage three = pathTrace(s, ps);
+    EXPECT_EQ(0, std::memcmp(steps.image().rgb.data(), three.rgb.data(), three.rgb.size() * sizeof(float)));
+    PathTracer mixed(s, ps);
+    EXPECT_FALSE(mixed.advance(0.0));
+    EXPECT_EQ(mixed.samples(), 0);
+    ASSERT_TRUE(mixed.addSamples(2));
+    EXPECT_EQ(mixed.samples(), 2);
+    EXPECT_TRUE(mixed.advance(1e9));
+    EXPECT_EQ(0, std::memcmp(mixed.image().rgb.data(), three.rgb.data(), three.rgb.size() * sizeof(float)));
     PathTracer cut(s, {});
     std::atomic<bool> cancel{true};
     EXPECT_FALSE(cut.addSamples(4, &cancel));

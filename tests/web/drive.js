@@ -8,13 +8,16 @@
 //   probe.json, click.json  the probe panel's data for the pixel clicked, which pixel, and
 //   probe-scene.json        the scene then
 //   cpu.png, cpu.json       the view with the cpu backend (key 2)
+//   pathtrace.png, pathtrace.json, pathtrace-state.json
+//                           the view path-traced (key 4) at 2 samples per pixel, its scene, and
+//                           the viewer's state then (its samples)
 //   ko.png, dropped.json    the page in Korean; the scene after a file was dropped on it
 //   en.png, view.json       the whole page at first, and where the view is on it
 //   page-en.json, page-ko.json, page-ko-l.json
 //                           the page's own words (title, header, html lang): at first, in
 //                           Korean (?lang=ko), and in Korean after the L key switched to English
 //   timing.json             the load time; frames/s while the camera is dragged and the pane's
-//                           drawing time after, gl and cpu; the .wasm's size
+//                           drawing time after, gl and cpu; the path tracer's 2 passes; the .wasm's size
 // Usage: node drive.js URL OUTDIR DROP_FILE
 const { chromium } = require('playwright-core');
 const fs = require('fs'), os = require('os'), path = require('path');
@@ -131,6 +134,17 @@ const sleep = ms => new Promise(r => setTimeout(r, ms));
     const cpuDrag = await dragFps();
     await press('r');
 
+    // The path tracer (key 4), in the page: traced on the UI thread in steps through the page's
+    // BVH, 2 samples a pixel; the view settles when the second pass is shown.
+    await page.evaluate(() => window.Module._shadelab_samples(2));
+    await press('4');
+    const traceStart = Date.now();
+    s = await settle();
+    const traceSeconds = (Date.now() - traceStart) / 1000;
+    write('pathtrace-state.json', s);
+    await shotView('pathtrace.png');
+    write('pathtrace.json', await page.evaluate(() => window.shadelab.scene()));
+
     // A click on the middle of the view: the probe.
     const px = Math.floor(s.view.w / 2), py = Math.floor(s.view.h / 2);
     await press('1');  // back to gl
@@ -180,7 +194,7 @@ const sleep = ms => new Promise(r => setTimeout(r, ms));
 
     const wasm = await page.evaluate(async () => (await (await fetch('shadelab.wasm')).arrayBuffer()).byteLength);
     write('timing.json', { load_ms: loadMs, gl_ms: glDrag.ms, cpu_ms: cpuDrag.ms, drag_fps: glDrag.fps, cpu_drag_fps: cpuDrag.fps,
-                           wasm_bytes: wasm });
+                           pathtrace_seconds: traceSeconds, wasm_bytes: wasm });
   } catch (e) {
     messages.push({ type: 'driver', text: String(e && e.stack || e) });
     process.exitCode = 1;

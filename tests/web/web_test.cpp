@@ -84,7 +84,8 @@ public:
             kill(server_, SIGTERM);
             waitpid(server_, nullptr, 0);
         }
-        if (!out.empty() && !::testing::UnitTest::GetInstance()->Failed()) fs::remove_all(out);
+        // Kept where a test failed, or with SHADELAB_WEB_KEEP=1 (to look at what the page drew).
+        if (!out.empty() && !::testing::UnitTest::GetInstance()->Failed() && !std::getenv("SHADELAB_WEB_KEEP")) fs::remove_all(out);
         else if (!out.empty()) std::printf("the page's files are kept in %s\n", out.c_str());
     }
 
@@ -233,6 +234,39 @@ TEST_F(Web, TheCpuBackendInTheBrowserIsTheNativeOne) {
     ASSERT_EQ(page.w, native.w);
     ASSERT_EQ(page.h, native.h);
     EXPECT_LE(shadelab::test::maxDifference(page, native), 1);
+}
+
+// The path tracer runs in the page (WebAssembly: one thread, the page's own BVH instead of
+// Embree): after 2 samples per pixel it shows the CLI's 2-sample image of the same scene. Its
+// random numbers are drawn from (seed, pixel, sample) alone, so a pixel's paths are the native
+// ones wherever the two BVHs' hits agree to the bit, and nearly so elsewhere (a hit's distance
+// rounded apart can send a path another way): most pixels are the same, and the image's mean
+// is the same within its noise.
+TEST_F(Web, ThePathTracerRunsInThePage) {
+    ASSERT_TRUE(fs::exists(out / "pathtrace.json")) << driverLog;
+    EXPECT_EQ(readJson(out / "pathtrace-state.json").at("samples").get<int>(), 2);
+    const fs::path png = out / "pathtrace-native.png";
+    const auto r = cli("render " + (out / "pathtrace.json").string() + " --backend pathtrace --samples 2 --supersample 1 -o " + png.string());
+    ASSERT_EQ(r.code, 0) << r.out;
+    const Png page = withoutLabels(shadelab::test::loadPng(out / "pathtrace.png")), native = withoutLabels(shadelab::test::loadPng(png));
+    ASSERT_EQ(page.w, native.w);
+    ASSERT_EQ(page.h, native.h);
+    long long same = 0, sumPage = 0, sumNative = 0;
+    for (int y = 0; y < page.h; ++y)
+        for (int x = 0; x < page.w; ++x) {
+            int m = 0;
+            for (int k = 0; k < 3; ++k) {
+                m = std::max(m, std::abs(int(page.px(x, y)[k]) - int(native.px(x, y)[k])));
+                sumPage += page.px(x, y)[k];
+                sumNative += native.px(x, y)[k];
+            }
+            if (m <= 1) ++same;
+        }
+    const double fraction = double(same) / (double(page.w) * page.h), ratio = double(sumPage) / double(sumNative);
+    std::printf("[web] path tracer: %.2f %% of pixels within 1/255 of the CLI's, mean %.4f× the CLI's\n", 100.0 * fraction, ratio);
+    EXPECT_GT(fraction, 0.9);
+    EXPECT_NEAR(ratio, 1.0, 0.01);
+    EXPECT_GT(changedPixels(page, withoutLabels(shadelab::test::loadPng(out / "cpu.png"))), 1000);  // not the local model's image
 }
 
 // A scene file dropped on the canvas opens (after the page asked whether to discard the change).
