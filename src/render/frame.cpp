@@ -185,11 +185,11 @@ void beginFrame(const Scene& scene, const RenderOptions& options, const KernelTa
         f.lightVisibilityKeys.resize(f.lights.size());
         for (std::size_t li = 0; li < f.lights.size(); ++li) {
             const PunctualLight& l = f.lights[li];
-            std::uint64_t k = 0x9E3779B97F4A7C15ull;
+            std::uint64_t key = 0x9E3779B97F4A7C15ull;
             const float where[] = {static_cast<float>(l.type), l.position.x, l.position.y, l.position.z,
                                    l.direction.x, l.direction.y, l.direction.z, l.castsShadow ? 1.0f : 0.0f};
-            mix(k, where, std::size(where));
-            f.lightVisibilityKeys[li] = k | 1;
+            mix(key, where, std::size(where));
+            f.lightVisibilityKeys[li] = key | 1;
         }
     }
 

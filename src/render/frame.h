@@ -164,6 +164,17 @@ struct FrameData {
         });
     }
 
+    /// When the tile replays light li, every one of n lanes asks and the log holds n more
+    /// answers: those (the lanes read them in order, 1 blocked), taken; else null, none taken.
+    const std::uint8_t* replayRun(std::size_t li, std::size_t n) const {
+        VisibilityLog* log = tileVisibility;
+        if (!log || !log->replay[li] || !occlusion || !lights[li].castsShadow) return nullptr;
+        const std::vector<std::uint8_t>& answers = log->answers[li];
+        const std::size_t next = log->next[li];
+        if (next + n > answers.size()) return nullptr;
+        log->next[li] = next + n;
+        return answers.data() + next;
+    }
     /// When the tile replays light li and its log holds an answer for every lane asked
     /// (ask[i] > 0): blocked[i] = 1 or 0 from it, in lane order (0 where not asked), and true;
     /// else false and nothing read (shadowedMany asks).

@@ -277,6 +277,19 @@ template <int K>
 Mk<K> Blocked(const FrameData& f, const ObjectFrame& o, std::size_t li, const V3<K>& P, const Mk<K>& lit,
               const std::uint32_t* const* faces) {
     const DF d;
+    // Every lane lit, and the tile replays the light: its next answers, a byte a lane, as masks
+    // (the common case of a material edit: no point, no per-lane branch).
+    bool all = true;
+    for (int k = 0; k < K; ++k) all = all && hn::AllTrue(d, lit.m[k]);
+    if (all) {
+        if (const std::uint8_t* a = f.replayRun(li, K * kN)) {
+            const hn::Rebind<std::uint8_t, DF> d8;
+            const hn::Rebind<std::int32_t, DF> di;
+            Mk<K> m;
+            for (int k = 0; k < K; ++k) m.m[k] = hn::RebindMask(d, hn::Ne(hn::PromoteTo(di, hn::LoadU(d8, a + k * kN)), hn::Zero(di)));
+            return m;
+        }
+    }
     alignas(64) float x[K * kN], y[K * kN], z[K * kN], b[K * kN], ask[K * kN];
     for (int k = 0; k < K; ++k) hn::Store(hn::IfThenElseZero(lit.m[k], hn::Set(d, 1.0f)), d, ask + k * kN);
     // A light whose answers the tile replays: read in lane order, no point needed.
