@@ -431,7 +431,7 @@ int runSuite(const SuiteOptions& o) {
     if (suite.contains("pathtrace") && suite["pathtrace"].is_array()) {
         if (!o.json)
             fmt::print("{}\n{:<22} {:>9} {:>12} {:>12} {:>9} {:>12}\n",
-                       tr("path tracer (--backend pathtrace; a pass: a sample per pixel), shadow rays 16 to a packet against one at a time:"),
+                       tr("path tracer (--backend pathtrace; a pass: a sample per pixel), shadow rays 16 to a packet (where Embree has packets) against one at a time:"),
                        trc("bench column", "scene"), trc("bench column", "size"), trc("bench column", "packets ms"),
                        trc("bench column", "single ms"), trc("bench column", "×"), trc("bench column", "passes/s"));
         report["pathtrace"] = Json::array();

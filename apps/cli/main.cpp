@@ -4,6 +4,7 @@
 #include <malloc.h>
 #include <sys/mman.h>
 #include <unistd.h>
+#include <climits>
 #include <cstdint>
 #include <cstdlib>
 
@@ -160,11 +161,14 @@ namespace {
 // next stretch is reserved at once (1 GiB of address space, paged in only where written) and
 // marked for transparent huge pages (2 MiB: 500 times fewer faults, and fewer TLB misses), and
 // every thread allocates from that one heap (threads allocate rarely: frame memory is kept
-// between frames). Advisory: where the kernel has no huge pages it is 4 KiB pages as before.
+// between frames). Advisory: where the kernel has no huge pages it is 4 KiB pages as before,
+// and where malloc serves the probe from its own map (a glibc capping M_MMAP_THRESHOLD below
+// 512 MiB: before 2.35) nothing is marked.
 void preferHugePages() {
 #if !defined(__SANITIZE_ADDRESS__) && !defined(__SANITIZE_THREAD__)
     constexpr std::uintptr_t kHuge = std::uintptr_t{2} << 20, kReserve = std::uintptr_t{1} << 30;
     mallopt(M_ARENA_MAX, 1);
+    mallopt(M_TRIM_THRESHOLD, INT_MAX);  // above the reserve: a free never gives it back
     mallopt(M_TOP_PAD, static_cast<int>(kReserve));
     void* probe = std::malloc(1 << 20);  // more than the heap has left: it grows by the pad
     const auto at = reinterpret_cast<std::uintptr_t>(probe), top = reinterpret_cast<std::uintptr_t>(sbrk(0));
@@ -172,7 +176,7 @@ void preferHugePages() {
     if (probe && at < top && from < top && top - from <= 2 * kReserve)  // the block is in the brk heap
         madvise(reinterpret_cast<void*>(from), top - from, MADV_HUGEPAGE);
     std::free(probe);
-    mallopt(M_TOP_PAD, 0);  // later growth as usual
+    mallopt(M_TOP_PAD, 128 << 10);  // later growth as glibc's default
 #endif
 }
 

@@ -788,7 +788,7 @@ int App::finish(int code) {
         std::fprintf(stderr, "shadelab-view: %s%s\n", tr("untranslated into Korean:"), all.c_str());
     }
     if (!windowOpen_) return code;
-    panes_.clear();  // GL objects go while the context is current
+    panes_.clear();  // the panes' threads joined (no wake after GLFW is gone), GL objects while the context is current
     ImGui_ImplOpenGL3_Shutdown();
     ImGui_ImplGlfw_Shutdown();
     ImGui::DestroyContext();

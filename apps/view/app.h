@@ -82,7 +82,10 @@ public:
     double lastPaneMs() const;
     /// The path-traced panes' samples per pixel: where they stop (as a script's `samples N`), and
     /// the fewest any has so far (0 without one).
-    void setSampleTarget(int samples) { panes_.setSampleTarget(samples); }
+    void setSampleTarget(int samples) {
+        panes_.setSampleTarget(samples);
+        settle_ = 4;  // a finished trace restarts at the next frame: draw it
+    }
     int tracedSamples() const;
     void openFromPage(const std::string& path) {
         settle_ = 4;

@@ -133,7 +133,15 @@ public:
     /// or pass coming, no preview (a script's `settle`).
     bool settled(const SceneDocument& doc, const std::string& viewBackend) const;
     /// The GL objects go (while the context is current).
-    void clear() { surfaces_.clear(); }
+    /// The panes' own threads stopped (each trace and cpu job cancelled and joined: none calls
+    /// onReady's wake after this) and the surfaces' GL objects gone.
+    void clear() {
+        for (Pane& p : panes_) {
+            p.trace.reset();
+            p.job.reset();
+        }
+        surfaces_.clear();
+    }
 
     /// While the user drags, a pane whose last full-size frame took longer than this is drawn
     /// at 1/d of its size in each direction, d = ⌈√(ms / kPreviewMs)⌉ ≤ 4.

@@ -78,14 +78,16 @@ public:
     /// Traces the next sample of every pixel tile by tile for about `budgetMs` milliseconds
     /// (at least one tile a worker), then returns: true when that finished the pass (samples()
     /// one more), false while tiles remain (the next call goes on from there) — a pass in
-    /// steps, for a caller with no thread to spare (the page). image() counts whole passes only;
+    /// steps, for a caller with no thread to spare (the page). Take image() or encoded() when it
+    /// returns true (while a pass is part done its tiles are in the sums, not yet in the count);
     /// addSamples finishes a pass begun here first.
     bool advance(double budgetMs);
     /// The samples per pixel so far.
     int samples() const;
     /// The mean of the samples so far (black before the first).
     LinearImage image() const;
-    /// image() encoded as the scene's render.encoding says (encodeImage), on the tracer's threads.
+    /// image() encoded as the scene's render.encoding says (encodeImage), on the tracer's threads
+    /// (so from the thread that adds the samples, not while a pass runs).
     Image encoded() const;
     PathTraceStats stats() const;
     const Scene& scene() const;

@@ -80,7 +80,10 @@ bool hitTriangle(const WatertightRay& r, Vec3 o, const Bvh::Triangle& tri, float
 // missed by rounding where it holds a triangle the ray meets.
 bool hitBox(Vec3 lo, Vec3 hi, Vec3 o, Vec3 inv, float tnear, float tfar, float& entry) {
     constexpr float eps = 0x1p-24f, gamma3 = 3.0f * eps / (1.0f - 3.0f * eps), widen = 1.0f + 2.0f * gamma3;
-    float t0 = tnear, t1 = tfar;
+    // The far end widened too: a triangle on a box's face (an axis-aligned wall) at the nearest
+    // distance so far must not lose its box to the entry's rounding (ties are then decided by
+    // the triangles, as testing every one decides them).
+    float t0 = tnear, t1 = tfar * widen;
     for (int a = 0; a < 3; ++a) {
         if (std::isinf(inv[a])) {  // along the slab's planes: inside it or never
             if (o[a] < lo[a] || o[a] > hi[a]) return false;
@@ -89,7 +92,7 @@ bool hitBox(Vec3 lo, Vec3 hi, Vec3 o, Vec3 inv, float tnear, float tfar, float& 
         float n = (lo[a] - o[a]) * inv[a], f = (hi[a] - o[a]) * inv[a];
         if (n > f) std::swap(n, f);
         t0 = std::max(t0, n);
-        t1 = std::min(t1, f * widen);
+        t1 = std::min(t1, f * widen);  // (t1 starts at tfar widened: see below)
         if (t0 > t1) return false;
     }
     entry = t0;
@@ -137,8 +140,9 @@ Bvh::Bvh(std::vector<Triangle> triangles) : tris_(std::move(triangles)) {
             std::array<Box, kBins> bin;
             std::array<std::uint32_t, kBins> count{};
             const float scale = kBins / extent[axis];
-            auto binOf = [&](const Triangle& t) {
-                return std::min(kBins - 1, static_cast<int>((centroid(t)[axis] - cbounds.lo[axis]) * scale));
+            auto binOf = [&](const Triangle& t) {  // clamped before the cast (NaN, ∞ from a denormal extent: bin 0 or the last)
+                const float at = (centroid(t)[axis] - cbounds.lo[axis]) * scale;
+                return at >= static_cast<float>(kBins - 1) ? kBins - 1 : (at > 0.0f ? static_cast<int>(at) : 0);
             };
             for (std::uint32_t i = task.begin; i < task.end; ++i) {
                 const int b = binOf(tris_[i]);

@@ -61,6 +61,48 @@ TEST(Bvh, HitsAreThoseOfTestingEveryTriangle) {
     EXPECT_GT(hits, 2000);  // the comparison is of hits (2,730 of them), not only of misses
 }
 
+// Axis-aligned walls (a box's faces, as the Cornell box has): triangles lying on the boxes'
+// faces, and rays aimed at their shared edges and corners, where two triangles tie — the same
+// hit as testing every triangle (the lower triangle of a tie), and the same answer near tfar.
+TEST(Bvh, TiesOnAxisAlignedWallsAreThoseOfTestingEveryTriangle) {
+    std::vector<Bvh::Triangle> tris;
+    const int n = 12;
+    auto square = [&](Vec3 o, Vec3 u, Vec3 v) {
+        for (int i = 0; i < n; ++i)
+            for (int j = 0; j < n; ++j) {
+                const Vec3 a = o + (static_cast<float>(i) / n) * u + (static_cast<float>(j) / n) * v;
+                const Vec3 b = a + u / static_cast<float>(n), c = a + v / static_cast<float>(n), d = b + v / static_cast<float>(n);
+                tris.push_back({a, b, d, 0, static_cast<std::uint32_t>(tris.size())});
+                tris.push_back({a, d, c, 0, static_cast<std::uint32_t>(tris.size())});
+            }
+    };
+    square(Vec3(0, 0, 0), Vec3(1, 0, 0), Vec3(0, 0, 1));  // floor y = 0
+    square(Vec3(0, 0, 0), Vec3(0, 1, 0), Vec3(0, 0, 1));  // wall x = 0
+    square(Vec3(0, 0, 0), Vec3(1, 0, 0), Vec3(0, 1, 0));  // wall z = 0
+    const Bvh bvh(tris);
+    std::mt19937 rng(3);
+    int hits = 0;
+    for (const Bvh::Triangle& t : tris)
+        for (const Vec3 target : {t.p0, 0.5f * (t.p0 + t.p1), 0.5f * (t.p0 + t.p2)}) {
+            const Vec3 o = randomIn(rng, 0.2f, 1.5f);
+            const Vec3 d = glm::normalize(target - o);
+            const float dist = glm::length(target - o);
+            for (const float tfar : {std::numeric_limits<float>::infinity(), dist, std::nextafter(dist, 0.0f)}) {
+                Bvh::Hit a, b;
+                const bool ha = bvh.intersect(o, d, 1e-4f, tfar, a), hb = bvh.intersectAll(o, d, 1e-4f, tfar, b);
+                ASSERT_EQ(ha, hb);
+                ASSERT_EQ(bvh.occluded(o, d, 1e-4f, tfar), hb);
+                if (!ha) continue;
+                ++hits;
+                ASSERT_EQ(a.prim, b.prim);
+                ASSERT_EQ(a.t, b.t);
+                ASSERT_EQ(a.u, b.u);
+                ASSERT_EQ(a.v, b.v);
+            }
+        }
+    EXPECT_GT(hits, 2000);
+}
+
 // A hit's t and barycentric coordinates, by hand: the triangle (0,0,0), (2,0,0), (0,2,0) and the
 // ray from (0.5, 0.5, 3) straight down meet at t = 3, p = (1−u−v)·p0 + u·p1 + v·p2 with
 // u = 0.5/2 = 0.25, v = 0.25.
