@@ -395,12 +395,17 @@ TEST(PathTrace, PassesOfAnySizeAreTheOneShotImage) {
     ps.samples = 3;
     ps.threads = 2;
     PathTracer steps(s, ps);
-    int calls = 0;
+    int calls = 0, passes = 0;
     while (steps.samples() < 3) {
+        const int before = steps.samples();
         const bool finished = steps.advance(0.0);
-        ++calls;
-        EXPECT_EQ(finished, calls % 2 == 0);  // 24 × 20 pixels: 2 × 2 tiles of 16, two at a time
+        EXPECT_EQ(finished, steps.samples() == before + 1);
+        passes += finished;
+        ASSERT_LT(++calls, 100);
     }
+    // 24 × 20 pixels: 2 × 2 tiles of 16, a tile a worker a step (2 workers, or 1 without oneTBB).
+    EXPECT_EQ(passes, 3);
+    EXPECT_GE(calls, 6);
     const LinearImage three = pathTrace(s, ps);
     EXPECT_EQ(0, std::memcmp(steps.image().rgb.data(), three.rgb.data(), three.rgb.size() * sizeof(float)));
     PathTracer mixed(s, ps);
