@@ -202,11 +202,67 @@ void App::appendValue(const std::string& path, const Json& value) {
     }
 }
 
+// A split that sweeps a parameter (`split shininess 2 20 200`): each pane the document with one
+// value set where the word names — `shininess` every material's 광택계수 n, `attenuation` every
+// positional light's 약화함수 [a, b, c] (a value "1,0.2,0" or [1,0.2,0]), or one key path
+// (`materials.blue.shininess`). Empty when the first word is none of these.
+std::vector<Pane> App::sweepPanes(const std::vector<std::string>& words) const {
+    const std::string& key = words.front();
+    const bool shininess = key == "shininess", attenuation = key == "attenuation";
+    if (!shininess && !attenuation && key.find('.') == std::string::npos) return {};
+    if (words.size() < 2) throw InputError(trf("split {}: expected one value a pane after it, e.g. split shininess 2 20 200", key));
+    std::vector<std::string> paths;
+    if (shininess) {
+        if (const Json* m = doc_.at("materials"); m && m->is_object())
+            for (const auto& [name, value] : m->items()) paths.push_back("materials." + name + ".shininess");
+        if (const Json* objects = doc_.at("objects"); objects && objects->is_array())
+            for (std::size_t i = 0; i < objects->size(); ++i)
+                if ((*objects)[i].contains("material") && (*objects)[i]["material"].is_object())
+                    paths.push_back("objects." + std::to_string(i) + ".material.shininess");
+        if (paths.empty()) throw InputError(tr("split shininess: the scene has no material of its own to set it in (materials, or an object's material)"));
+    } else if (attenuation) {
+        const Scene& s = doc_.scene();
+        for (std::size_t i = 0; i < s.lights.size(); ++i)
+            if (!std::holds_alternative<DirectionalLight>(s.lights[i])) paths.push_back("lights." + std::to_string(i) + ".attenuation");
+        if (paths.empty()) throw InputError(tr("split attenuation: the scene has no point, spot or area light (a directional light is not attenuated)"));
+    } else {
+        paths.push_back(key);
+    }
+    std::vector<Pane> panes;
+    for (std::size_t v = 1; v < words.size(); ++v) {
+        std::string value = words[v];
+        if (value.find(',') != std::string::npos && value.front() != '[') value = "[" + value + "]";  // 1,0.2,0 → [1,0.2,0]
+        Pane p;
+        for (const std::string& path : paths) p.sets.push_back({path, value});
+        // The value as the scene will read it: a key path or a value that is not one says so now.
+        try {
+            Scene check;
+            ShapeCache cache;
+            doc_.readWith(p.sets, check, cache);
+        } catch (const std::exception& e) {
+            throw InputError(trf("split {} {}: {}", key, words[v], e.what()));
+        }
+        const std::string shown = Json::parse(value).dump();
+        p.label = shininess ? "n = " + shown : attenuation ? "a, b, c = " + shown : key + " = " + shown;
+        p.labelKo = shininess ? "광택계수 n = " + shown : attenuation ? "약화함수 a, b, c = " + shown : p.label;
+        panes.push_back(std::move(p));
+    }
+    return panes;
+}
+
 // `split flat gouraud phong`: shading modes; `split phong cook-torrance`: reflection models
 // (a word that is both, "phong", is a shading mode only when every word is one); `split cpu gl`:
-// backends; `split off`: one pane.
+// backends; `split shininess 2 20 200` and the like: a parameter swept (sweepPanes); `split off`:
+// one pane.
 void App::setSplit(const std::vector<std::string>& words) {
     std::vector<Pane> panes;
+    if (!words.empty() && words.front() != "off") panes = sweepPanes(words);
+    if (!panes.empty()) {
+        panes_.set(std::move(panes));
+        splitWords_ = words;
+        figure_.reset();
+        return;
+    }
     const bool allShading = std::all_of(words.begin(), words.end(), [](const std::string& w) { return fromName<ShadingMode>(w).has_value(); });
     for (const std::string& w : words) {
         if (w == "off") break;
@@ -216,7 +272,8 @@ void App::setSplit(const std::vector<std::string>& words) {
         else if (const ModelWord* model = modelWord(w)) p.backend = model->backend, p.model = model->label;
         else if (auto r = fromName<ReflectionModel>(w)) p.reflection = r;
         else if (const BackendSpec* b = findBackend(w); b && b->live) p.backend = w;
-        else throw InputError(trf("split: '{}' is not a shading method ({}), a reflection model ({}), a renderer ({}) or local or global", w,
+        else throw InputError(trf("split: '{}' is not a shading method ({}), a reflection model ({}), a renderer ({}), local or global, or "
+                                  "a parameter to sweep (shininess, attenuation or a key path, then its values)", w,
                                   nameList<ShadingMode>(), nameList<ReflectionModel>(), backendList(true)));
         panes.push_back(std::move(p));
     }
@@ -232,6 +289,8 @@ void App::setSplit(const std::vector<std::string>& words) {
 std::string App::splitLabel() const {
     if (figure_) return trf("figure {}", presets_.figure(*figure_).number());
     if (splitWords_.empty()) return tr("off");
+    if (splitWords_.front() == "shininess")  // a sweep of n, as the menu names it
+        return trf("shininess n = {}", fmt::format("{}", fmt::join(splitWords_.begin() + 1, splitWords_.end(), " | ")));
     std::string out;
     for (const Pane& p : panes_) out += (out.empty() ? "" : " | ") + paneLabel(p);
     return out;

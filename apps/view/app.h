@@ -110,6 +110,7 @@ private:
     void apply(const SceneEdits& edits);  // the panels' and the mouse's edits, in order
     void apply(const ViewGesture& g);     // the mouse's edits, a grabbed light, a click's probe
     void setSplit(const std::vector<std::string>& words);
+    std::vector<Pane> sweepPanes(const std::vector<std::string>& words) const;
     void openFigure(std::size_t index);
 
     // Frame

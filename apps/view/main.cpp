@@ -43,7 +43,7 @@ int main(int argc, char** argv) {
                    tr("Run commands from FILE, one a line, then exit (2 naming the line of a bad one): set KEY=VALUE,\n"
                       "backend NAME, split MODE..., figure N, open FILE, language ko|en, click X Y, wait N, viewport PNG,\n"
                       "screenshot PNG, save-scene PATH, probe-json PATH, status PATH, wait-for FILE, samples N,\n"
-                      "background on|off, drag on|off, settle, labels PATH, panel help|plots|no-plots, quit (docs/viewer.md)"))
+                      "background on|off, drag on|off, shown, settle, labels PATH, panel help|plots|no-plots, quit (docs/viewer.md)"))
         ->type_name(tr("FILE"));
     app.add_option("--bench", o.bench, tr("Time SCENE (or with --figure, that figure): frames/s with each backend (gl, cpu,\n"
                                           "gl-fixed), the scene drawn again every frame, and the path tracer's passes/s, then exit"))

@@ -127,7 +127,7 @@ void App::panelFile() {
     // Split: each choice shown as the panes will be named (the chapter's words in Korean).
     const std::vector<std::vector<std::string>> splits = {
         {}, {"flat", "gouraud", "phong"}, {"gouraud", "phong"}, {"phong", "blinn-phong"}, {"phong", "cook-torrance"}, {"lambert", "oren-nayar"}, {"cpu", "gl"},
-        {"local", "global"},
+        {"local", "global"}, {"shininess", "2", "20", "200"},
     };
     if (ImGui::BeginCombo(L("Split view").c_str(), splitLabel().c_str())) {
         for (const auto& words : splits) {
@@ -135,11 +135,19 @@ void App::panelFile() {
             const bool allShading = std::all_of(words.begin(), words.end(), [](const std::string& w) { return fromName<ShadingMode>(w).has_value(); });
             for (const std::string& w : words) name += (name.empty() ? "" : " | ") + splitWordLabel(w, allShading);
             if (words.empty()) name = tr("off");
-            if (ImGui::Selectable(name.c_str(), !figure_ && splitWords_ == words)) setSplit(words);
+            if (!words.empty() && words.front() == "shininess")  // a sweep: the values of n
+                name = trf("shininess n = {}", fmt::format("{}", fmt::join(words.begin() + 1, words.end(), " | ")));
+            if (ImGui::Selectable(name.c_str(), !figure_ && splitWords_ == words)) {
+                try {
+                    setSplit(words);
+                } catch (const std::exception& e) {
+                    status_ = e.what();  // (a scene with no material of its own to sweep)
+                }
+            }
         }
         ImGui::EndCombo();
     }
-    tooltip("The same scene in two or three settings side by side; drag the divider");
+    tooltip("The same scene in two or three settings side by side, or with a parameter swept (a script's split shininess 2 20 200, split attenuation 1,0,0 1,0.2,0); drag the divider");
     // Figures, each number by its own title
     if (!presets_.figures().empty() && ImGui::BeginCombo(L("Open figure").c_str(), "")) {
         for (std::size_t i = 0; i < presets_.figures().size(); ++i) {

@@ -405,6 +405,10 @@ bool Panes::previewShown() const {
     return std::any_of(panes_.begin(), panes_.end(), [](const Pane& p) { return p.divisor > 1 || p.refine.done > 0; });
 }
 
+bool Panes::jobsShown() const {
+    return std::none_of(panes_.begin(), panes_.end(), [](const Pane& p) { return p.job && p.job->working(); });
+}
+
 bool Panes::refining() const {
     return std::any_of(panes_.begin(), panes_.end(), [](const Pane& p) { return (p.trace && !p.trace->done()) || (p.job && p.job->working()); });
 }

@@ -128,6 +128,9 @@ public:
     /// default 4096. samplesReached: every pane that `viewBackend` or its own makes path-traced
     /// shows that many, traced from this version of the document (or failed).
     void setSampleTarget(int samples);
+    /// Whether every cpu pane drawn on its own thread has shown the last frame it was given (a
+    /// drag's frame included): what a script waits for before it looks at a drag.
+    bool jobsShown() const;
     bool samplesReached(const SceneDocument& doc, const std::string& viewBackend) const;
     /// Every pane shows this version of the document with its backend, fully drawn: no frame
     /// or pass coming, no preview (a script's `settle`).

@@ -164,6 +164,11 @@ bool App::scriptStep() {
             if (rest == "on") dragging_ = true;
             else if (rest == "off") dragging_ = false;
             else bad(trf("expected on or off, got '{}'", rest));
+        } else if (cmd == "shown") {  // frames pass until each cpu pane's thread has shown the frame it was given (300 s at most)
+            if (!script_.until(*c, panes_.jobsShown(), 300, tr("the panes' threads did not show their frames within 300 s"))) {
+                script_.again();
+                return true;
+            }
         } else if (cmd == "settle") {  // frames pass until no pane has a frame coming (300 s at most)
             if (!script_.until(*c, panes_.settled(doc_, backend_), 300, tr("the panes did not settle within 300 s"))) {
                 script_.again();
@@ -215,7 +220,7 @@ bool App::scriptStep() {
             return false;
         } else {
             bad(tr("unknown command; expected set, backend, split, figure, figures, open, language, click, wait, wait-for, samples, "
-                   "background, settle, viewport, screenshot, save-scene, probe-json, status, panel or quit"));
+                   "background, drag, shown, settle, labels, viewport, screenshot, save-scene, probe-json, status, panel or quit"));
         }
     }
     return script_.framesLeft() || !captures_.empty();

@@ -110,6 +110,25 @@ protected:
     std::string path(const std::string& name) const { return (dir_ / name).string(); }
     std::string scene(const std::string& name) const { return std::string(SHADELAB_SOURCE_DIR) + "/scenes/" + name; }
     // Runs the viewer on `sceneFile` with the script's lines.
+    // Pane i of n in view v (its columns as the view divides them: dividers at i/n of the width)
+    // against `shadelab COMMAND` at the pane's size: the largest difference of a channel (256, more
+    // than any, when the command fails or the sizes differ).
+    int paneAgainstCli(const Png& v, int i, int n, const std::string& command) {
+        const int x0 = i == 0 ? 0 : static_cast<int>(std::lround(static_cast<float>(i) / static_cast<float>(n) * static_cast<float>(v.w)));
+        const int x1 = i + 1 == n ? v.w : static_cast<int>(std::lround(static_cast<float>(i + 1) / static_cast<float>(n) * static_cast<float>(v.w)));
+        const RunResult r = cli(command + " --width " + std::to_string(x1 - x0) + " --height " + std::to_string(v.h) + " -o " + path("p.png"));
+        if (r.code != 0) {
+            ADD_FAILURE() << r.out;
+            return 256;
+        }
+        const Png p = load(path("p.png"));
+        if (p.w != x1 - x0 || p.h != v.h) return 256;
+        int worst = 0;
+        for (int y = 0; y < p.h; ++y)
+            for (int x = 0; x < p.w; ++x)
+                for (int c = 0; c < 3; ++c) worst = std::max(worst, std::abs(int(v.px(x0 + x, y)[c]) - int(p.px(x, y)[c])));
+        return worst;
+    }
     RunResult view(const std::string& sceneFile, const std::string& script, const std::string& size = "640x400",
                    const std::string& extra = "") {
         std::ofstream(dir_ / "script.txt") << script;
@@ -262,7 +281,7 @@ TEST_F(View, ALightDraggedRefinesAtFullSizeAndSettlesOnTheClisImage) {
         SCOPED_TRACE(backend);
         const RunResult r = view(scene("cornell-box.json"),
                                  "backend " + backend + "\nbackground on\nsettle\ndrag on\nset lights.0.position=[2.6,5.485,2.6]\nwait 2\n"
-                                 "set lights.0.position=[2.4,5.485,2.5]\nwait 2\nlabels " + path("dragging.txt") + "\nviewport " +
+                                 "set lights.0.position=[2.4,5.485,2.5]\nwait 2\nshown\nlabels " + path("dragging.txt") + "\nviewport " +
                                      path("partial.png") +
                                      // The drag stops, then resumes while the steps or the exact frame are drawn
                                      // (a cpu frame is then cancelled), then stops again.
@@ -570,6 +589,46 @@ TEST_F(View, SplitPanesShowTheirSettings) {
     }
 }
 
+// A split that sweeps a parameter, as the chapter's comparison figures do: `split shininess 2 20
+// 200` sets every material's n in its pane (shading.json has one, "blue"), `split attenuation
+// …` every positional light's a, b, c; each pane is `shadelab render --set` of the saved scene
+// with that value (gl, within 1/255), and its label names the value ("광택계수 n = 20" in Korean).
+// A sweep that cannot apply says why.
+TEST_F(View, ASplitSweepsAParameterAcrossThePanes) {
+    struct Sweep {
+        std::string words;
+        std::vector<std::string> sets, labels;
+    };
+    const std::vector<Sweep> sweeps = {
+        {"shininess 2 20 200", {"materials.blue.shininess=2", "materials.blue.shininess=20", "materials.blue.shininess=200"},
+         {"광택계수 n = 2", "광택계수 n = 20", "광택계수 n = 200"}},
+        {"attenuation 1,0,0 1,0.2,0", {"lights.0.attenuation=[1,0,0]", "lights.0.attenuation=[1,0.2,0]"},
+         {"약화함수 a, b, c = [1,0,0]", "약화함수 a, b, c = [1,0.2,0]"}},
+    };
+    for (const Sweep& sw : sweeps) {
+        SCOPED_TRACE(sw.words);
+        const RunResult r = view(scene("shading.json"), "language ko\nsplit " + sw.words + "\nviewport " + path("v.png") + "\nlabels " +
+                                                            path("labels.txt") + "\nsave-scene " + path("s.json") + "\n",
+                                 "1800x400");
+        ASSERT_EQ(r.code, 0) << r.out;
+        std::ifstream in(path("labels.txt"));
+        const std::string labels((std::istreambuf_iterator<char>(in)), {});
+        for (const std::string& l : sw.labels) EXPECT_THAT(labels, HasSubstr(l));
+        const Png v = load(path("v.png"));
+        const int n = static_cast<int>(sw.sets.size());
+        for (int i = 0; i < n; ++i) {
+            SCOPED_TRACE(sw.sets[i]);
+            EXPECT_LE(paneAgainstCli(v, i, n, "render " + path("s.json") + " --set '" + sw.sets[i] + "' --backend gl"), 1);
+        }
+    }
+    const RunResult bad = view(scene("shading.json"), "split nosuch.key 1 2\n", "640x400");
+    EXPECT_EQ(bad.code, 2);
+    EXPECT_THAT(bad.out, HasSubstr("split nosuch.key 1"));
+    const RunResult none = view(scene("shading.json"), "split shininess\n", "640x400");
+    EXPECT_EQ(none.code, 2);
+    EXPECT_THAT(none.out, HasSubstr("expected one value a pane"));
+}
+
 // A gallery figure opens one number at a time, with the panels tagged with that number: figure
 // 10-12 is the spot exponent sweep (three of the group's eight panels), each the gallery's `set`
 // over the figure's scene; figure 10-46's corrugated panels show their own scene file. Each pane
@@ -603,19 +662,7 @@ TEST_F(View, FiguresOpenWithTheirOwnPanelsAndScenes) {
         const int n = static_cast<int>(expected.size());
         for (int i = 0; i < n; ++i) {
             SCOPED_TRACE(expected[i].scene + expected[i].sets);
-            // The pane's columns, as the view divides them (dividers at i/n of the width).
-            const int x0 = i == 0 ? 0 : static_cast<int>(std::lround(static_cast<float>(i) / static_cast<float>(n) * static_cast<float>(v.w)));
-            const int x1 = i + 1 == n ? v.w : static_cast<int>(std::lround(static_cast<float>(i + 1) / static_cast<float>(n) * static_cast<float>(v.w)));
-            ASSERT_EQ(cli("render " + expected[i].scene + expected[i].sets + " --backend gl --width " + std::to_string(x1 - x0) +
-                          " --height " + std::to_string(v.h) + " -o " + path("p.png"))
-                          .code,
-                      0);
-            const Png p = load(path("p.png"));
-            int worst = 0;
-            for (int y = 0; y < p.h; ++y)
-                for (int x = 0; x < p.w; ++x)
-                    for (int c = 0; c < 3; ++c) worst = std::max(worst, std::abs(int(v.px(x0 + x, y)[c]) - int(p.px(x, y)[c])));
-            EXPECT_LE(worst, 1);
+            EXPECT_LE(paneAgainstCli(v, i, n, "render " + expected[i].scene + expected[i].sets + " --backend gl"), 1);
         }
     }
 }
