@@ -240,11 +240,10 @@ std::vector<Pane> App::sweepPanes(const std::vector<std::string>& words) const {
             ShapeCache cache;
             doc_.readWith(p.sets, check, cache);
         } catch (const std::exception& e) {
-            throw InputError(trf("split {} {}: {}", key, words[v], e.what()));
+            throw InputError(fmt::format("split {} {}: {}", key, words[v], e.what()));
         }
-        const std::string shown = Json::parse(value).dump();
-        p.label = shininess ? "n = " + shown : attenuation ? "a, b, c = " + shown : key + " = " + shown;
-        p.labelKo = shininess ? "광택계수 n = " + shown : attenuation ? "약화함수 a, b, c = " + shown : p.label;
+        p.sweepKey = key;
+        p.sweepValue = Json::parse(value).dump();
         panes.push_back(std::move(p));
     }
     return panes;
@@ -299,6 +298,9 @@ std::string App::splitLabel() const {
 // A pane's name: a figure's panel label in the UI's language, or a split's word (a shading
 // method or reflection model as the menus name it, a renderer as it is).
 std::string App::paneLabel(const Pane& p) const {
+    if (p.sweepKey == "shininess") return trf("shininess n = {}", p.sweepValue);
+    if (p.sweepKey == "attenuation") return trf("attenuation a, b, c = {}", p.sweepValue);
+    if (!p.sweepKey.empty()) return p.sweepKey + " = " + p.sweepValue;
     if (p.shading) return korean() ? displayName(*p.shading) : p.label;
     if (p.reflection) return korean() ? displayName(*p.reflection) : p.label;
     if (p.model) return tr(p.model);

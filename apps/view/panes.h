@@ -31,6 +31,7 @@ struct CpuJob;     // panes.cpp
 struct Pane {
     std::string label, labelKo;  // a figure's panel: its label, and in Korean (empty: none given); a split: its word
     std::vector<SceneOverride> sets;
+    std::string sweepKey, sweepValue;  // a split sweeping a parameter: its word and this pane's value (the label)
     std::optional<ShadingMode> shading;
     std::optional<ReflectionModel> reflection;
     std::string backend;  // empty: the view's backend
