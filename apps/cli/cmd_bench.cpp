@@ -270,6 +270,10 @@ int runSuite(const SuiteOptions& o) {
                    "llvm tuned", "×cpu", "llvm default", "×cpu", "gl ms", "gl/glb");
     }
     std::vector<std::string> failures;
+    // The lowest of the values a figure was measured at (the best round).
+    const auto best = [](std::optional<double>& slot, std::optional<double> v) {
+        if (v && (!slot || *v < *slot)) slot = v;
+    };
     for (const Json& run : suite["runs"]) {
         const std::string file = run.value("scene", "");
         const std::string name = fs::path(file).stem().string();
@@ -285,9 +289,6 @@ int runSuite(const SuiteOptions& o) {
         std::vector<std::pair<double, double>> firsts;  // per round: first / that round's median, first
         std::optional<double> glMs, glbTuned, glbDefault, shade, oneThread, nThreads;
         double speedupHost = 0.0;  // independent work side by side, in the round of the best N-thread time
-        auto best = [](std::optional<double>& slot, std::optional<double> v) {
-            if (v && (!slot || *v < *slot)) slot = v;
-        };
         for (int round = 0; round < o.rounds; ++round) {
             {
                 auto r = makeRenderer("cpu", ro);
@@ -445,9 +446,6 @@ int runSuite(const SuiteOptions& o) {
             ps.samples = run.value("samples", 4);
             ps.threads = threads;
             std::optional<double> packed, single;
-            const auto best = [](std::optional<double>& slot, double v) {
-                if (!slot || v < *slot) slot = v;
-            };
             PathTraceStats stats;
             for (int round = 0; round < o.rounds; ++round)
                 for (const bool packets : {true, false}) {

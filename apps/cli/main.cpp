@@ -168,7 +168,6 @@ void preferHugePages() {
 #if !defined(__SANITIZE_ADDRESS__) && !defined(__SANITIZE_THREAD__)
     constexpr std::uintptr_t kHuge = std::uintptr_t{2} << 20, kReserve = std::uintptr_t{1} << 30;
     mallopt(M_ARENA_MAX, 1);
-    mallopt(M_TRIM_THRESHOLD, INT_MAX);  // above the reserve: a free never gives it back
     mallopt(M_TOP_PAD, static_cast<int>(kReserve));
     void* probe = std::malloc(1 << 20);  // more than the heap has left: it grows by the pad
     const auto at = reinterpret_cast<std::uintptr_t>(probe), top = reinterpret_cast<std::uintptr_t>(sbrk(0));
@@ -188,7 +187,7 @@ int main(int argc, char** argv) {
     // returning them to the kernel: each fresh page costs a fault, and a 1080p frame touches
     // thousands. This makes repeated renders (bench, gallery) measure rendering, not paging.
     mallopt(M_MMAP_THRESHOLD, 512 << 20);
-    mallopt(M_TRIM_THRESHOLD, 1 << 30);
+    mallopt(M_TRIM_THRESHOLD, INT_MAX);  // (above preferHugePages' reserve: a free never gives it back)
     preferHugePages();
     // The language first: the help and the messages of the parse are in it.
     cli::chooseLanguage(argc, argv);

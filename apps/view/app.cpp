@@ -249,6 +249,13 @@ std::vector<Pane> App::sweepPanes(const std::vector<std::string>& words) const {
     return panes;
 }
 
+// A sweep of the shininess as the Split view box names it ("광택계수 n = 2 | 20 | 200"); empty for
+// other words.
+std::string App::sweepOfN(const std::vector<std::string>& words) {
+    if (words.empty() || words.front() != "shininess") return {};
+    return trf("shininess n = {}", fmt::format("{}", fmt::join(words.begin() + 1, words.end(), " | ")));
+}
+
 // `split flat gouraud phong`: shading modes; `split phong cook-torrance`: reflection models
 // (a word that is both, "phong", is a shading mode only when every word is one); `split cpu gl`:
 // backends; `split shininess 2 20 200` and the like: a parameter swept (sweepPanes); `split off`:
@@ -288,8 +295,7 @@ void App::setSplit(const std::vector<std::string>& words) {
 std::string App::splitLabel() const {
     if (figure_) return trf("figure {}", presets_.figure(*figure_).number());
     if (splitWords_.empty()) return tr("off");
-    if (splitWords_.front() == "shininess")  // a sweep of n, as the menu names it
-        return trf("shininess n = {}", fmt::format("{}", fmt::join(splitWords_.begin() + 1, splitWords_.end(), " | ")));
+    if (const std::string sweep = sweepOfN(splitWords_); !sweep.empty()) return sweep;
     std::string out;
     for (const Pane& p : panes_) out += (out.empty() ? "" : " | ") + paneLabel(p);
     return out;

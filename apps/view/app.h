@@ -111,6 +111,7 @@ private:
     void apply(const ViewGesture& g);     // the mouse's edits, a grabbed light, a click's probe
     void setSplit(const std::vector<std::string>& words);
     std::vector<Pane> sweepPanes(const std::vector<std::string>& words) const;
+    static std::string sweepOfN(const std::vector<std::string>& words);
     void openFigure(std::size_t index);
 
     // Frame

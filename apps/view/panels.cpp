@@ -135,8 +135,7 @@ void App::panelFile() {
             const bool allShading = std::all_of(words.begin(), words.end(), [](const std::string& w) { return fromName<ShadingMode>(w).has_value(); });
             for (const std::string& w : words) name += (name.empty() ? "" : " | ") + splitWordLabel(w, allShading);
             if (words.empty()) name = tr("off");
-            if (!words.empty() && words.front() == "shininess")  // a sweep: the values of n
-                name = trf("shininess n = {}", fmt::format("{}", fmt::join(words.begin() + 1, words.end(), " | ")));
+            if (const std::string sweep = sweepOfN(words); !sweep.empty()) name = sweep;
             if (ImGui::Selectable(name.c_str(), !figure_ && splitWords_ == words)) {
                 try {
                     setSplit(words);

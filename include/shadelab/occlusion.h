@@ -86,9 +86,6 @@ public:
     /// blocked[i] = the answer to queries[i], as one at a time would give it; the rays needed are
     /// traced 16 at a time, in the order given (put alike rays next to each other).
     void occludedEach(const ShadowQuery* queries, std::size_t n, bool* blocked) const;
-    /// Whether this build traces packets (Embree built with them); without, the "Many" and
-    /// "Each" queries trace one ray at a time.
-    bool packets() const;
     /// The first occluder of the segment, if any (what the probe names).
     std::optional<Occluder> firstOccluder(Vec3 from, Vec3 to) const;
     /// The first occluder of the ray from `from` along `direction`, if any.

@@ -101,6 +101,16 @@ bool hitBox(Vec3 lo, Vec3 hi, Vec3 o, Vec3 inv, float tnear, float tfar, float& 
 
 Vec3 centroid(const Bvh::Triangle& t) { return (t.p0 + t.p1 + t.p2) * (1.0f / 3.0f); }
 
+// Triangle tri met at (t, u, v), no farther than `best`: kept as the nearest so far unless it
+// ties the one kept and that one is lower in (geom, prim) — the same hit whatever the order the
+// triangles are met in.
+void keepNearest(const Bvh::Triangle& tri, float t, float u, float v, bool& found, float& best, Bvh::Hit& hit) {
+    if (found && t == best && std::pair(tri.geom, tri.prim) > std::pair(hit.geom, hit.prim)) return;
+    found = true;
+    best = t;
+    hit = {tri.geom, tri.prim, t, u, v};
+}
+
 }  // namespace
 
 Bvh::Bvh(std::vector<Triangle> triangles) : tris_(std::move(triangles)) {
@@ -216,11 +226,7 @@ template <bool AnyHit> bool Bvh::traverse(Vec3 o, Vec3 d, float tnear, float tfa
                 float t = 0.0f, u = 0.0f, v = 0.0f;
                 if (!hitTriangle(wr, o, tris_[i], tnear, best, t, u, v)) continue;
                 if constexpr (AnyHit) return true;
-                // The nearest; at equal distances the lower (geom, prim), whatever the tree's order.
-                if (found && t == best && std::pair(tris_[i].geom, tris_[i].prim) > std::pair(hit->geom, hit->prim)) continue;
-                found = true;
-                best = t;
-                *hit = {tris_[i].geom, tris_[i].prim, t, u, v};
+                keepNearest(tris_[i], t, u, v, found, best, *hit);
             }
             continue;
         }
@@ -251,11 +257,7 @@ bool Bvh::intersectAll(Vec3 o, Vec3 d, float tnear, float tfar, Hit& hit) const 
     float best = tfar;
     for (const Triangle& tri : tris_) {
         float t = 0.0f, u = 0.0f, v = 0.0f;
-        if (!hitTriangle(wr, o, tri, tnear, best, t, u, v)) continue;
-        if (found && t == best && std::pair(tri.geom, tri.prim) > std::pair(hit.geom, hit.prim)) continue;
-        found = true;
-        best = t;
-        hit = {tri.geom, tri.prim, t, u, v};
+        if (hitTriangle(wr, o, tri, tnear, best, t, u, v)) keepNearest(tri, t, u, v, found, best, hit);
     }
     return found;
 }

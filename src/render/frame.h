@@ -164,30 +164,28 @@ struct FrameData {
         });
     }
 
-    /// When the tile replays light li, every one of n lanes asks and the log holds n more
-    /// answers: those (the lanes read them in order, 1 blocked), taken; else null, none taken.
-    const std::uint8_t* replayRun(std::size_t li, std::size_t n) const {
+    /// When the tile replays light li and its log holds n more answers: `answers` at them (a
+    /// byte each, 1 blocked, in the order they were asked), taken, and true; else false and none
+    /// taken. Where every one of n lanes asks, the lanes read them in order (the kernels' masks).
+    bool replayNext(std::size_t li, std::size_t n, const std::uint8_t*& answers) const {
         VisibilityLog* log = tileVisibility;
-        if (!log || !log->replay[li] || !occlusion || !lights[li].castsShadow) return nullptr;
-        const std::vector<std::uint8_t>& answers = log->answers[li];
+        if (!log || !log->replay[li] || !occlusion || !lights[li].castsShadow) return false;
+        const std::vector<std::uint8_t>& all = log->answers[li];
         const std::size_t next = log->next[li];
-        if (next + n > answers.size()) return nullptr;
+        if (next + n > all.size()) return false;
         log->next[li] = next + n;
-        return answers.data() + next;
+        answers = all.data() + next;
+        return true;
     }
     /// When the tile replays light li and its log holds an answer for every lane asked
     /// (ask[i] > 0): blocked[i] = 1 or 0 from it, in lane order (0 where not asked), and true;
     /// else false and nothing read (shadowedMany asks).
     bool replaysAll(std::size_t li, const float* ask, std::size_t n, float* blocked) const {
-        VisibilityLog* log = tileVisibility;
-        if (!log || !log->replay[li] || !occlusion || !lights[li].castsShadow) return false;
-        const std::vector<std::uint8_t>& answers = log->answers[li];
-        std::size_t next = log->next[li];
         std::size_t count = 0;
         for (std::size_t i = 0; i < n; ++i) count += ask[i] > 0.0f;
-        if (next + count > answers.size()) return false;
-        for (std::size_t i = 0; i < n; ++i) blocked[i] = ask[i] > 0.0f && answers[next++] != 0 ? 1.0f : 0.0f;
-        log->next[li] = next;
+        const std::uint8_t* answer = nullptr;
+        if (!replayNext(li, count, answer)) return false;
+        for (std::size_t i = 0; i < n; ++i) blocked[i] = ask[i] > 0.0f && *answer++ != 0 ? 1.0f : 0.0f;
         return true;
     }
     /// The most points shadowedMany takes at once.

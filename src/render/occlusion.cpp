@@ -160,12 +160,12 @@ OcclusionScene::OcclusionScene(const Scene& s) : impl_(std::make_unique<Impl>())
             }
         }
         g.convexity = m.convexity;
+        auto world = [&](std::uint32_t v) { return Vec3(g.vertices[3 * v], g.vertices[3 * v + 1], g.vertices[3 * v + 2]); };
         if (g.convexity == Convexity::Closed) {
             g.planes.reserve(m.faceCount());
             // Outward: a mirroring matrix turns the world-space winding round, and with it Newell's
             // normal (conventions.md: the object's outside stays its front).
             const float outward = mirrors(M) ? -1.0f : 1.0f;
-            auto world = [&](std::uint32_t v) { return Vec3(g.vertices[3 * v], g.vertices[3 * v + 1], g.vertices[3 * v + 2]); };
             for (std::size_t f = 0; f < m.faceCount(); ++f) {
                 const std::uint32_t b = m.faceStart[f], e = m.faceStart[f + 1];
                 Vec3 n(0.0f), c(0.0f);
@@ -185,7 +185,6 @@ OcclusionScene::OcclusionScene(const Scene& s) : impl_(std::make_unique<Impl>())
         rtcReleaseGeometry(geom);
         check(impl_->device, N_("allocating geometry"));
 #else
-        auto world = [&](std::uint32_t v) { return Vec3(g.vertices[3 * v], g.vertices[3 * v + 1], g.vertices[3 * v + 2]); };
         for (std::size_t t = 0; 3 * t < g.indices.size(); ++t)
             soup.push_back({world(g.indices[3 * t]), world(g.indices[3 * t + 1]), world(g.indices[3 * t + 2]),
                             static_cast<std::uint32_t>(i), static_cast<std::uint32_t>(t)});
@@ -316,8 +315,6 @@ void OcclusionScene::occludedEach(const ShadowQuery* queries, std::size_t n, boo
         return true;
     }, blocked);
 }
-
-bool OcclusionScene::packets() const { return impl_->packets; }
 
 std::uint32_t OcclusionScene::faceOfTriangle(std::uint32_t object, std::uint32_t triangle) const {
     if (object >= impl_->objects.size()) return 0;

@@ -564,8 +564,8 @@ LinearImage PathTracer::image() const {
 
 Image PathTracer::encoded() const {
     Impl& m = *impl_;
-    Image out(m.W, m.H);
     if (m.done <= 0) return encodeImage(LinearImage(m.W, m.H), m.scene.render.encoding);
+    Image out(m.W, m.H);
     const double inv = 1.0 / (static_cast<double>(m.done) * m.k * m.k);
     const bool srgb = m.scene.render.encoding == Encoding::Srgb;
     const std::size_t row = static_cast<std::size_t>(m.W) * 3;

@@ -282,7 +282,7 @@ Mk<K> Blocked(const FrameData& f, const ObjectFrame& o, std::size_t li, const V3
     bool all = true;
     for (int k = 0; k < K; ++k) all = all && hn::AllTrue(d, lit.m[k]);
     if (all) {
-        if (const std::uint8_t* a = f.replayRun(li, K * kN)) {
+        if (const std::uint8_t* a = nullptr; f.replayNext(li, K * kN, a)) {
             const hn::Rebind<std::uint8_t, DF> d8;
             const hn::Rebind<std::int32_t, DF> di;
             Mk<K> m;
