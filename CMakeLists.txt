@@ -180,6 +180,7 @@ add_library(shadelab_io STATIC
     src/io/png.cpp
     src/io/probe_json.cpp
     src/io/scene_document.cpp
+    src/io/tour.cpp
     src/util/data_dir.cpp
 )
 add_library(shadelab::io ALIAS shadelab_io)
@@ -252,7 +253,8 @@ endif()
 if(SHADELAB_BUILD_GALLERY)
     pkg_check_modules(PANGOCAIRO REQUIRED IMPORTED_TARGET pangocairo)
     add_library(shadelab_gallery STATIC src/gallery/canvas.cpp src/gallery/gallery.cpp src/gallery/manifest.cpp
-                src/gallery/plots.cpp src/gallery/profile.cpp src/gallery/diagrams.cpp src/gallery/page.cpp)
+                src/gallery/plots.cpp src/gallery/profile.cpp src/gallery/diagrams.cpp src/gallery/page.cpp
+                src/gallery/tour_page.cpp)
     add_library(shadelab::gallery ALIAS shadelab_gallery)
     target_include_directories(shadelab_gallery PUBLIC ${PROJECT_SOURCE_DIR}/include PRIVATE ${PROJECT_SOURCE_DIR}/src)
     target_link_libraries(shadelab_gallery PUBLIC shadelab::io shadelab::backends
@@ -265,6 +267,7 @@ endif()
 # source tree's) in a build tree; no source path is compiled in.
 file(MAKE_DIRECTORY ${CMAKE_BINARY_DIR}/share/shadelab)
 file(CREATE_LINK ${PROJECT_SOURCE_DIR}/scenes ${CMAKE_BINARY_DIR}/share/shadelab/scenes SYMBOLIC)
+file(CREATE_LINK ${PROJECT_SOURCE_DIR}/tours ${CMAKE_BINARY_DIR}/share/shadelab/tours SYMBOLIC)
 
 # The command-line tool: build/shadelab
 if(SHADELAB_BUILD_CLI)
@@ -289,7 +292,8 @@ endif()
 # The interactive viewer: build/shadelab-view (GLFW 3 + Dear ImGui over the renderers), or in the
 # browser build the page (cmake/WebPage.cmake). Its parts (docs/viewer.md), for both:
 set(SHADELAB_VIEW_SOURCES apps/view/app.cpp apps/view/panels.cpp apps/view/scene_panels.cpp apps/view/script.cpp apps/view/panes.cpp
-                          apps/view/input.cpp apps/view/fonts.cpp apps/view/presets.cpp apps/view/text.cpp)
+                          apps/view/input.cpp apps/view/fonts.cpp apps/view/presets.cpp apps/view/text.cpp
+                          apps/view/tour.cpp)
 if(EMSCRIPTEN)
     include(cmake/WebPage.cmake)
 elseif(SHADELAB_BUILD_VIEWER AND SHADELAB_WITH_GL)
@@ -371,6 +375,7 @@ foreach(tool shadelab shadelab-view)
 endforeach()
 if(SHADELAB_TOOLS)
     install(DIRECTORY scenes/ DESTINATION ${CMAKE_INSTALL_DATADIR}/shadelab/scenes)
+    install(DIRECTORY tours/ DESTINATION ${CMAKE_INSTALL_DATADIR}/shadelab/tours)
     install(DIRECTORY shaders/ DESTINATION ${CMAKE_INSTALL_DATADIR}/shadelab/shaders)  # for reading: the tools embed them
     # A gallery of one's own, worked: `shadelab gallery --scenes <datadir>/shadelab/examples/slides`.
     install(DIRECTORY examples/slides DESTINATION ${CMAKE_INSTALL_DATADIR}/shadelab/examples)

@@ -1,6 +1,6 @@
 # The browser build's page (make web; docs/web.md): shadelab-view's App on a WebGL 2 canvas,
 # built into <build>/site: index.html, shadelab.js, shadelab.wasm and shadelab.data (the page's
-# file system: the scenes, the fonts, the drawn figures, mounted at /share/shadelab).
+# file system: the scenes, the tours, the fonts, the drawn figures, mounted at /share/shadelab).
 set(SHADELAB_IMGUI_SOURCE "" CACHE PATH "Dear ImGui's source tree (Debian's source package imgui; scripts/install-deps.sh web fetches it)")
 set(SHADELAB_NATIVE_BUILD "" CACHE PATH "A native build folder: its shadelab draws the figures that have no scene")
 if(NOT EXISTS ${SHADELAB_IMGUI_SOURCE}/imgui.cpp)
@@ -19,7 +19,8 @@ set(cjk_font /usr/share/fonts/opentype/noto/NotoSansCJK-Regular.ttc)
 # what its atlas asks for) and of the gallery's manifest (the figures' Korean titles, captions,
 # labels and what to look for in them).
 set(latin_ranges U+0020-00FF,U+0370-03FF,U+2000-206F,U+2070-209F,U+2190-21FF,U+2200-22FF,U+25A0-25FF)
-set(korean_sources ${PROJECT_SOURCE_DIR}/po/ko.po ${PROJECT_SOURCE_DIR}/scenes/gallery/figures.json)
+file(GLOB tour_files CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/tours/*.json)
+set(korean_sources ${PROJECT_SOURCE_DIR}/po/ko.po ${PROJECT_SOURCE_DIR}/scenes/gallery/figures.json ${tour_files})
 # DejaVu also gets every character of the catalogue and the manifest that it has (a symbol such
 # as the subscript ᵢ outside the ranges above: the viewer's atlas asks for it, and Noto CJK lacks it).
 add_custom_command(OUTPUT ${stage}/fonts/latin.ttf
@@ -42,7 +43,13 @@ add_custom_command(OUTPUT ${stage}/scenes.stamp
     COMMAND ${CMAKE_COMMAND} -E copy_directory ${PROJECT_SOURCE_DIR}/scenes ${stage}/scenes
     COMMAND ${CMAKE_COMMAND} -E touch ${stage}/scenes.stamp
     DEPENDS ${scene_files} COMMENT "Copying the scenes for the page" VERBATIM)
-set(page_data ${stage}/fonts/latin.ttf ${stage}/fonts/korean.otf ${stage}/scenes.stamp)
+# The tours (docs/tour.md): ?tour=chapter10.
+add_custom_command(OUTPUT ${stage}/tours.stamp
+    COMMAND ${CMAKE_COMMAND} -E rm -rf ${stage}/tours
+    COMMAND ${CMAKE_COMMAND} -E copy_directory ${PROJECT_SOURCE_DIR}/tours ${stage}/tours
+    COMMAND ${CMAKE_COMMAND} -E touch ${stage}/tours.stamp
+    DEPENDS ${tour_files} COMMENT "Copying the tours for the page" VERBATIM)
+set(page_data ${stage}/fonts/latin.ttf ${stage}/fonts/korean.otf ${stage}/scenes.stamp ${stage}/tours.stamp)
 
 # The figures without a scene (diagrams and plots, drawn with cairo), drawn by the native gallery
 # now: the page shows them as the desktop viewer does.
@@ -78,7 +85,8 @@ else()
 endif()
 add_custom_target(shadelab_page_data DEPENDS ${page_data})
 
-set(preload "SHELL:--preload-file ${stage}/scenes@/share/shadelab/scenes" "SHELL:--preload-file ${stage}/fonts@/share/shadelab/fonts")
+set(preload "SHELL:--preload-file ${stage}/scenes@/share/shadelab/scenes" "SHELL:--preload-file ${stage}/fonts@/share/shadelab/fonts"
+            "SHELL:--preload-file ${stage}/tours@/share/shadelab/tours")
 if(drawn)
     list(APPEND preload "SHELL:--preload-file ${stage}/drawings@/share/shadelab/drawings")
 endif()

@@ -37,7 +37,8 @@ shadelab_test(unit_tests unit
     unit/texture_test.cpp
     unit/scene_check_test.cpp
     unit/i18n_test.cpp
-    unit/supersample_test.cpp)
+    unit/supersample_test.cpp
+    unit/tour_test.cpp)
 target_link_libraries(unit_tests PRIVATE $<TARGET_NAME_IF_EXISTS:TBB::tbb> fmt::fmt)  # fastmath_test reads the kernel tables
 
 # Shadow rays and the path tracer: through Embree, or without it (SHADELAB_WITH_EMBREE=OFF, the

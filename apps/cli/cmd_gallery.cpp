@@ -31,7 +31,8 @@ Command addGallery(CLI::App& app) {
         "Examples:\n")) +
         "  shadelab gallery -o out/gallery\n"
         "  shadelab gallery -o out/gallery --only 10-29,10-50 --backend gl\n"
-        "  shadelab gallery --scenes examples/slides -o out/slides --slide 16:9 --language ko");
+        "  shadelab gallery --scenes examples/slides -o out/slides --slide 16:9 --language ko\n"
+        "  shadelab gallery --tour tours/chapter10.json -o out/tour");
     auto o = std::make_shared<GalleryOptions>();
     auto only = std::make_shared<std::string>();
     auto slide = std::make_shared<std::string>();
@@ -52,10 +53,14 @@ Command addGallery(CLI::App& app) {
                   tr("Also write each panel as rendered, before its label and overlays, to DIR/panels/figNN-a.png\n"
                      "(named in gallery.json with the command that renders exactly those bytes)"));
     cmd->add_option("--threads", o->threads, tr("Worker threads for the CPU renderer (0: one per core)"))->check(rangeCheck(0, 1024));
+    auto tour = std::make_shared<std::string>();
+    cmd->add_option("--tour", *tour, tr("Print a tour instead (docs/tour.md): each step's text, picture, task and question on one page a\n"
+                                        "language, for students without the viewer (e.g. tours/chapter10.json)"))
+        ->type_name(tr("FILE"));
     auto noWarnings = std::make_shared<bool>(false), warningsAsErrors = std::make_shared<bool>(false);
     cmd->add_flag("--no-warnings", *noWarnings, tr("Do not look for plausible mistakes in the panels' scenes (see `shadelab check --help`)"));
     cmd->add_flag("--warnings-as-errors", *warningsAsErrors, tr("A warning about a panel's scene stops the gallery with exit status 2"));
-    return {cmd, [o, only, slide, noWarnings, warningsAsErrors] {
+    return {cmd, [o, only, slide, tour, noWarnings, warningsAsErrors] {
                 o->program = programName();
                 if (o->sceneDir.empty()) {
                     o->sceneDir = std::filesystem::exists("scenes/gallery/figures.json") ? "scenes/gallery"
@@ -114,6 +119,21 @@ Command addGallery(CLI::App& app) {
                         std::fprintf(stderr, "%sshadelab: %s\n", terminal ? "\r\033[K" : "", oneLine(line).c_str());
                         if (fatal) throw InputError(tr("a warning above, and --warnings-as-errors"));
                     };
+                }
+                if (!tour->empty()) {  // the tour printed: its figure steps from the gallery (--scenes)
+                    if (!only->empty() || !slide->empty() || o->panels)
+                        throw InputError(tr("--tour prints a tour: --only, --slide and --panels are the gallery's"));
+                    TourPrintOptions t;
+                    t.tour = *tour;
+                    t.outDir = o->outDir;
+                    t.galleryDir = o->sceneDir;
+                    t.backend = o->backend;
+                    t.threads = o->threads;
+                    if (const std::optional<Language> language = explicitLanguage()) t.languages = {*language};
+                    t.progress = o->progress;
+                    const GalleryResult r = printTour(t);
+                    fmt::print("{}\n", trf("{0} files in {1}; open {1}/index.html", r.files.size(), o->outDir));
+                    return 0;
                 }
                 const GalleryResult r = makeGallery(*o);
                 fmt::print("{}\n", trf("{0} files in {1}; open {1}/index.html", r.files.size(), o->outDir));

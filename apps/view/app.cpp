@@ -151,7 +151,7 @@ void App::say(const std::string& message) {
 // --- scene -------------------------------------------------------------------------------------
 
 void App::openScene(const std::string& path) {
-    if (doc_.modified() && pending_ == Pending::None && !script_.given()) {
+    if (doc_.modified() && pending_ == Pending::None && !script_.given() && !discardChanges_) {
         pending_ = Pending::Open;
         pendingPath_ = path;
         return;
@@ -183,6 +183,26 @@ void App::setValue(const std::string& path, const Json& value) {
         doc_.set(path, value);
     } catch (const std::exception& e) {
         status_ = e.what();
+        return;
+    }
+    notePinned(path);
+}
+
+// An edit a pane does not show, because the pane sets that key itself (a figure's panel, a
+// split's setting or sweep): the pane's label says so, with its own value ("이 칸은 n = 5로 고정").
+void App::notePinned(const std::string& path) {
+    const auto covers = [&](const std::string& set) {
+        return set == path || path.rfind(set + ".", 0) == 0 || set.rfind(path + ".", 0) == 0;
+    };
+    const auto lastKey = [](const std::string& p) { return p.substr(p.rfind('.') + 1); };
+    const bool shading = lastKey(path) == "shading", reflection = lastKey(path) == "reflection";
+    for (std::size_t i = 0; i < panes_.size(); ++i) {
+        Pane& p = panes_[i];
+        if (p.own) continue;  // its own file: no edit reaches it (it says so already)
+        for (const SceneOverride& o : p.sets)
+            if (covers(o.path)) p.pinned = fmt::format("{} = {}", o.path, o.value);
+        if (shading && p.shading) p.pinned = fmt::format("shading = {}", nameOf(*p.shading));
+        if (reflection && p.reflection) p.pinned = fmt::format("reflection = {}", nameOf(*p.reflection));
     }
 }
 
@@ -498,11 +518,13 @@ void App::probeAt(std::size_t pane, int x, int y) {
         Pane& p = panes_[pane];
         panes_.updateScene(p, doc_, std::max(1, x1 - x0), static_cast<int>(vh));
         probe_.result = probePixel(p.scene, probe_.x, probe_.y);
+        probe_.gouraud = gouraudSpecular(p.scene, probe_.result);
         probe_.json = probeToJson(probe_.result);
         fonts_.want(probe_.result.material);  // a pane's own scene may name its materials in any script
         if (probe_.result.texture) fonts_.want(probe_.result.texture->name);
     } catch (const std::exception& e) {
         probe_.result = ProbeResult();
+        probe_.gouraud.reset();
         probe_.error = e.what();
         probe_.json = Json();
     }
@@ -592,6 +614,7 @@ void App::frame() {
     }
 
     refreshProbe();
+    tourCheck();
     // The panes: drawn again only when something changed.
     float vx, vy, vw, vh;
     viewRect(vx, vy, vw, vh);
@@ -798,6 +821,19 @@ int App::start() {
 #endif
         } else {
             openFigure(*it);
+        }
+    }
+    if (!opt_.tour.empty()) {
+        try {
+            openTour(opt_.tour, opt_.tourStep > 0 ? std::optional<std::size_t>(opt_.tourStep - 1) : std::nullopt);
+        } catch (const InputError& e) {
+#ifdef __EMSCRIPTEN__
+            std::printf("shadelab: %s\n", e.what());
+            status_ = e.what();
+#else
+            std::fprintf(stderr, "shadelab-view: %s\n", e.what());
+            return 2;
+#endif
         }
     }
     if (!opt_.bench.empty()) return exitCodeOf([&] { return bench(); });

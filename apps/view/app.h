@@ -25,6 +25,7 @@
 #include <shadelab/backend.h>
 #include <shadelab/probe.h>
 #include <shadelab/scene_document.h>
+#include <shadelab/tour.h>
 
 #include "fonts.h"
 #include "input.h"
@@ -50,6 +51,7 @@ struct Probe {
     int x = 0, y = 0, pane = 0;  // the pane's own pixel
     std::uint64_t panes = 0, version = 0;  // what it probed: the panes' generation, the document's version
     ProbeResult result;
+    std::optional<GouraudSpecular> gouraud;  // a Gouraud pixel: its vertices' specular factors beside Phong's here
     Json json;
     std::string error;
 };
@@ -92,6 +94,12 @@ public:
         openScene(path);
     }
     int settle_ = 4;  // frames still to draw after the last input before sleeping until the next
+    /// Opens a tour (docs/tour.md) at step `at` (0-based), or where the student left it.
+    /// Throws InputError for a tour that does not read.
+    void openTour(const std::string& path, std::optional<std::size_t> at = std::nullopt);
+    /// The tour's state, as a script's `tour-state` writes it (the page's test reads it too).
+    Json tourStateJson();
+    bool touring() const { return tour_ && tour_->open; }
 
 private:
     float panelWidth_ = 470.0f;  // the left panel, scaled with the font
@@ -105,6 +113,7 @@ private:
     // Scene
     void openScene(const std::string& path);
     void setValue(const std::string& path, const Json& value);
+    void notePinned(const std::string& path);  // a pane that sets `path` itself says it keeps its own value
     void eraseValue(const std::string& path);
     void appendValue(const std::string& path, const Json& value);
     void apply(const SceneEdits& edits);  // the panels' and the mouse's edits, in order
@@ -141,6 +150,33 @@ private:
     void overlays();
     void modals();
 
+    // The tour (tour.cpp)
+    struct TourRun {
+        tour::Tour tour;
+        std::size_t step = 0;
+        bool open = true;
+        Clock::time_point since;
+        bool taskDone = false, answered = false, hintShown = false;
+        std::string why;            // the probe's why line once the question was answered
+        std::set<std::string> done; // the steps whose task is done (kept with the step)
+        std::map<std::string, Json> fixed;  // the probes of the conditions' fixed pixels
+        std::uint64_t fixedVersion[2] = {0, 0};  // of this document version and panes' generation
+    };
+    std::optional<TourRun> tour_;
+    bool discardChanges_ = false;
+    float tourBottom_ = 0.0f;  // where the tour's panel ends: a probe opened on a tour goes under it  // openScene does not ask first (a tour's step)
+    void tourGo(std::size_t step);
+    void tourCheck();
+    bool tourHolds(const tour::Condition& c);
+    bool tourHolds(const std::vector<tour::Condition>& all);
+    const Json& tourProbe(std::size_t pane, const std::array<float, 2>& at);
+    void tourShowMe(const tour::ShowMe& m);
+    std::string tourSaved() const;
+    void tourSave() const;
+    void panelTour();
+    void tourProgress();
+    void tourControl(const tour::Control& c);
+
     // Script and bench
     bool scriptStep();
     int bench();
@@ -162,6 +198,7 @@ private:
     std::string backend_ = "gl";
     Probe probe_;
     bool showMarkers_ = true, showHelp_ = false, showPlots_ = true;
+    bool showSamples_ = false;  // the probe's table: an area light's samples a row each
     std::string status_;
     std::string pathField_;
     std::vector<std::string> splitWords_;  // the split view's words ("flat", "gouraud", …); empty: none, or a figure's panels

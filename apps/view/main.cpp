@@ -26,6 +26,7 @@ int main(int argc, char** argv) {
     o.language = i18n::languageCode(i18n::language());
     o.galleryDir = detail::findDataDir("scenes/gallery");  // empty: no figure presets
     o.scenesDir = detail::findDataDir("scenes");
+    if (const std::string tours = detail::findDataDir("tours"); !tours.empty()) o.tourDefault = tours + "/chapter10.json";
     CLI::App app{tr("shadelab-view — the chapter's lighting and shading, live: change a coefficient and watch the surface\n"
                      "change, click a pixel and read the equation that coloured it."),
                  "shadelab-view"};
@@ -43,12 +44,20 @@ int main(int argc, char** argv) {
                    tr("Run commands from FILE, one a line, then exit (2 naming the line of a bad one): set KEY=VALUE,\n"
                       "backend NAME, split MODE..., figure N, open FILE, language ko|en, click X Y, wait N, viewport PNG,\n"
                       "screenshot PNG, save-scene PATH, probe-json PATH, status PATH, wait-for FILE, samples N,\n"
-                      "background on|off, drag on|off, shown, settle, labels PATH, panel help|plots|no-plots, quit (docs/viewer.md)"))
+                      "background on|off, drag on|off, shown, settle, labels PATH, panel help|plots|no-plots, tour N|ID, next, back,\n"
+                      "show-me task|question, tour-state PATH, quit (docs/viewer.md)"))
         ->type_name(tr("FILE"));
     app.add_option("--bench", o.bench, tr("Time SCENE (or with --figure, that figure): frames/s with each backend (gl, cpu,\n"
                                           "gl-fixed), the scene drawn again every frame, and the path tracer's passes/s, then exit"))
         ->expected(0, 1)
         ->type_name(tr("SCENE"));
+    app.add_option("--tour", o.tour, tr("Walk through the chapter step by step (a text, a scene, a task and a question each; docs/tour.md);\n"
+                                        "FILE: a tour of your own (without it, the chapter's: tours/chapter10.json). It resumes where it was left"))
+        ->expected(0, 1)
+        ->type_name(tr("[FILE]"));
+    app.add_option("--tour-step", o.tourStep, tr("With --tour: start at step N (1 is the first), not where it was left"))
+        ->check(cli::rangeCheck(1, 1000).description(""))
+        ->type_name("N");
     app.add_option("--figure", o.figure, tr("Start with a gallery figure's scene and panels side by side (e.g. 10-50)"))->type_name(trc("figure number", "NUMBER"));
     app.add_option("--edit", o.benchEdit, tr("With --bench: each timed frame first changes the first object's Kd (material), moves the first\n"
                                              "light (light) or orbits the camera a degree (camera), as a slider or a drag does"))
@@ -67,11 +76,17 @@ int main(int argc, char** argv) {
                   "  shadelab-view scenes/shading.json\n"
                   "  shadelab-view scenes/shading.json --script demo.txt --size 960x540\n"
                   "  shadelab-view --figure 10-50\n"
+                  "  shadelab-view --tour --language ko\n"
                   "  shadelab-view --bench scenes/teapot.json"));
     cli::translateGroups(app);
     try {
         app.parse(argc, argv);
         if (app.count("--bench") > 0 && o.bench.empty()) o.bench = o.scene.empty() ? "-" : o.scene;  // "-": the figure or the default scene
+        if (app.count("--tour") > 0 && o.tour.empty()) {
+            if (o.tourDefault.empty()) throw CLI::ValidationError("--tour", tr("the chapter's tour is not installed here (share/shadelab/tours): pass --tour FILE"));
+            o.tour = o.tourDefault;
+        }
+        if (app.count("--tour-step") > 0 && app.count("--tour") == 0) throw CLI::ValidationError("--tour-step", tr("needs --tour"));
         if (!view::parseSize(size, o.width, o.height))
             throw CLI::ValidationError("--size", trf("expected WxH with each side in [64, 8192], got '{}'", size));
     } catch (const CLI::CallForHelp&) {

@@ -1,9 +1,10 @@
 // The browser build's shadelab-view: the same App on the page's canvas (WebGL 2), one step per
 // animation frame, single-threaded (docs/web.md). The page passes its settings in the address
-// (?lang=ko&figure=10-12&scene=lights.json&backend=cpu&size=960x540) and reads the viewer's state
+// (?lang=ko&figure=10-12&scene=lights.json&backend=cpu&size=960x540&tour=chapter10&step=3) and reads the viewer's state
 // through the functions below (web/index.html; tests/web drives them in Chromium). The page's own
 // words come from the same catalogue as the viewer's (shadelab_tr), in the viewer's language.
 #include <cstdio>
+#include <cstdlib>
 #include <exception>
 #include <memory>
 #include <string>
@@ -92,6 +93,12 @@ EMSCRIPTEN_KEEPALIVE const char* shadelab_state() {
     return reply.c_str();
 }
 
+/// The tour's state (as a script's tour-state writes it), or "{}" without one open.
+EMSCRIPTEN_KEEPALIVE const char* shadelab_tour_state() {
+    reply = app && app->touring() ? app->tourStateJson().dump() : "{}";
+    return reply.c_str();
+}
+
 /// Where the path-traced panes stop: n samples per pixel (as a script's `samples N`).
 EMSCRIPTEN_KEEPALIVE void shadelab_samples(int n) {
     if (app && n >= 1) app->setSampleTarget(n);
@@ -123,6 +130,13 @@ int main() {
     i18n::setLanguage(o.language.empty() ? i18n::languageFromEnvironment() : *i18n::parseLanguage(o.language));  // (App::start sets it the same)
     if (const shadelab::BackendSpec* b = shadelab::findBackend(query("backend")); b && b->live && !b->fixedFunction) o.backend = b->name;
     o.figure = query("figure");
+    // ?tour=chapter10 (a tour of the page's own, by name), ?step=N: docs/tour.md.
+    o.tourDefault = "/share/shadelab/tours/chapter10.json";
+    if (const std::string t = query("tour"); !t.empty()) {
+        if (t.find_first_not_of("abcdefghijklmnopqrstuvwxyz0123456789-_") == std::string::npos) o.tour = "/share/shadelab/tours/" + t + ".json";
+        else std::fprintf(stderr, "shadelab: %s\n", trf("tour={}: expected a tour's name, e.g. chapter10", t).c_str());
+        if (const std::string n = query("step"); !n.empty()) o.tourStep = std::atoi(n.c_str());
+    }
     if (const std::string s = query("scene"); !s.empty() && s.find('/') == std::string::npos) o.scene = o.scenesDir + "/" + s;
     if (const std::string size = query("size"); !size.empty() && !shadelab::view::parseSize(size, o.width, o.height))
         std::fprintf(stderr, "shadelab: %s\n",

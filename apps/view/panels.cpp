@@ -58,15 +58,20 @@ void App::panelMain() {
         ImGui::TextWrapped("%s", status_.c_str());
         ImGui::PopStyleColor();
     }
-    panelFigure();
-    panelFile();
-    // The panels over the scene: what they change is applied after all three are drawn.
-    SceneEdits edits;
-    renderPanel(doc_, edits);
-    lightsPanel(doc_, selectedLight_, static_cast<float>(opt_.fontSize) / 17.0f, edits);
-    objectsPanel(doc_, selectedObject_, edits, [&](const char* key) { noteItem(key); });
-    apply(edits);
-    panelPlots();
+    // On a tour its step comes first, and the rest is folded away under one header.
+    const bool touring = this->touring();
+    if (touring) panelTour();
+    if (!touring || ImGui::CollapsingHeader(L("All controls").c_str())) {
+        panelFigure();
+        panelFile();
+        // The panels over the scene: what they change is applied after all three are drawn.
+        SceneEdits edits;
+        renderPanel(doc_, edits);
+        lightsPanel(doc_, selectedLight_, static_cast<float>(opt_.fontSize) / 17.0f, edits);
+        objectsPanel(doc_, selectedObject_, edits, [&](const char* key) { noteItem(key); });
+        apply(edits);
+        panelPlots();
+    }
     ImGui::PopItemWidth();
     ImGui::End();
 }
@@ -87,6 +92,28 @@ void App::panelFigure() {
         ImGui::PopStyleColor();
         ImGui::TextWrapped("%s", f.explain().c_str());
     }
+    // What each pane sets itself: the panels below show the scene's value, not the panes' (the
+    // Render panel's shading, a light's samples), and an edit of these keys shows in no pane.
+    if (!drawing_) {
+        std::vector<std::string> paths;
+        for (const Pane& p : panes_)
+            for (const SceneOverride& o : p.sets)
+                if (std::find(paths.begin(), paths.end(), o.path) == paths.end()) paths.push_back(o.path);
+        std::string fixed;
+        for (const std::string& path : paths) {
+            std::string values;
+            for (const Pane& p : panes_) {
+                const auto o = std::find_if(p.sets.begin(), p.sets.end(), [&](const SceneOverride& x) { return x.path == path; });
+                values += (values.empty() ? "" : " | ") + (o == p.sets.end() ? std::string("—") : o->value);
+            }
+            fixed += fmt::format("\n  {} = {}", path, values);
+        }
+        if (!fixed.empty()) {
+            ImGui::PushStyleColor(ImGuiCol_Text, ImGui::GetStyleColorVec4(ImGuiCol_TextDisabled));
+            ImGui::TextWrapped("%s", (tr("Each pane sets these itself, left to right (the panels below show the scene's own value):") + fixed).c_str());
+            ImGui::PopStyleColor();
+        }
+    }
     ImGui::Spacing();
 }
 
@@ -105,6 +132,19 @@ void App::panelFile() {
     int lang = korean() ? 1 : 0;
     if (ImGui::Combo(L("Language").c_str(), &lang, "English\0한국어\0")) i18n::setLanguage(lang ? Language::Korean : Language::English);
     tooltip("The language of every label (L)");
+    // The tour: the chapter step by step (docs/tour.md)
+    if (!opt_.tourDefault.empty() || tour_) {
+        if (ImGui::Button(L("Tour: the chapter step by step").c_str())) {
+            try {
+                if (tour_) tour_->open = true;
+                else openTour(opt_.tourDefault);
+            } catch (const std::exception& e) {
+                status_ = e.what();
+            }
+        }
+        noteItem("tour");
+        tooltip("A guided walk through the chapter's sections: each step a scene, a task and a question the probe answers");
+    }
     // Backend
     // The viewer's renderers in its order (1, 2, 3, 4), those WebGL has in the browser (there the
     // path tracer's rays go through the page's own BVH, on the UI thread in steps).
@@ -224,7 +264,10 @@ void App::panelProbe() {
     viewRect(vx, vy, vw, vh);
     // Placed after each click (it can be moved): in the largest free band around a letterboxed
     // view if there is room, else beside the click on the other half of the view, window-tall.
-    if (!probe_.placed) {
+    int fw0 = 0, fh0 = 0;
+    glfwGetFramebufferSize(window_, &fw0, &fh0);
+    const bool underTour = touring() && static_cast<float>(fh0) - tourBottom_ >= 300.0f;
+    if (!probe_.placed || underTour) {  // on a tour, under its panel as it grows (a task done, an answer shown)
         int fw = 0, fh = 0;
         glfwGetFramebufferSize(window_, &fw, &fh);
         const float W = static_cast<float>(fw), H = static_cast<float>(fh), areaW = W - panelWidth_;
@@ -237,7 +280,10 @@ void App::panelProbe() {
         for (const Band& b : bands)
             if (b.w >= 380 && b.h >= 150 && (!best || b.w * b.h > best->w * best->h)) best = &b;
         ImVec2 pos, size;
-        if (best) {
+        if (underTour) {  // under the tour's panel, the view left free
+            size = ImVec2(std::max(panelWidth_, std::min(680.0f, 0.5f * W)), H - tourBottom_ - 8.0f);
+            pos = ImVec2(0.0f, tourBottom_ + 4.0f);
+        } else if (best) {
             size = ImVec2(std::min(800.0f, best->w - 20), best->h - 20);  // room for the "why" column
             pos = ImVec2(best->x + 0.5f * (best->w - size.x), best->y + 10);
         } else {
@@ -250,6 +296,9 @@ void App::panelProbe() {
         }
         ImGui::SetNextWindowPos(pos, ImGuiCond_Always);
         ImGui::SetNextWindowSize(size, ImGuiCond_Always);
+        // On a tour with no room under its panel: folded to its title over the view (the tour's
+        // panel says what the question needs; a click on the title opens it).
+        if (!probe_.placed && touring()) ImGui::SetNextWindowCollapsed(!underTour, ImGuiCond_Always);
         probe_.placed = true;
     }
     ImGui::SetNextWindowBgAlpha(1.0f);  // opaque: the panels' text under it does not show through its own
@@ -294,42 +343,122 @@ void App::panelProbe() {
             ImGui::Text("P (%.3f %.3f %.3f)  N (%.3f %.3f %.3f)", ev.at.P.x, ev.at.P.y, ev.at.P.z, ev.at.N.x, ev.at.N.y, ev.at.N.z);
             ImGui::Text("Ke (%.4f %.4f %.4f)   Ka·A (%.4f %.4f %.4f)", ev.emission.r, ev.emission.g, ev.emission.b, ev.globalAmbient.r,
                         ev.globalAmbient.g, ev.globalAmbient.b);
-            if (ImGui::BeginTable(fmt::format("terms{}", e).c_str(), 6, ImGuiTableFlags_Borders | ImGuiTableFlags_SizingFixedFit)) {
-                for (const char* h : {tr("light"), "N·L", "f_att", "f_spot", tr("diffuse"), tr("specular")}) ImGui::TableSetupColumn(h);
+            // The columns eq. 10.7 needs: the distance, N·L, the specular lobe's cosine and its
+            // factor, f_att and f_spot, and the two terms. An area light is one row, its samples
+            // summed (each sample a row when asked).
+            const ReflectionModel model = r.reflection.model;
+            const bool ct = model == ReflectionModel::CookTorrance, lobe = model != ReflectionModel::Lambert;
+            const char* cosine = model == ReflectionModel::Phong ? "R·V" : "N·H";
+            const char* factor = model == ReflectionModel::Phong ? "(R·V)^n" : ct ? tr("microfacet D") : "(N·H)^n";
+            const std::vector<AreaSamples> areas = areaSamples(r, ev);
+            // A column only where it says something: D beside a light with a position, f_att where
+            // some light is attenuated, f_spot where one has a cone.
+            bool anyD = false, anyAtt = false, anySpot = false;
+            for (const LightTerms& t : ev.lights) {
+                const PunctualLight& l = r.lights[static_cast<std::size_t>(t.index)];
+                anyD |= l.type != PunctualLight::Type::Directional;
+                anyAtt |= t.inc.fAtt != 1.0f;
+                anySpot |= l.hasCone;
+            }
+            const int columns = 4 + anyD + 2 * lobe + anyAtt + anySpot;
+            int rows = static_cast<int>(ev.lights.size());
+            for (const AreaSamples& a : areas) rows += showSamples_ ? 1 : 1 - a.samples;
+            // Scrolled sideways in a narrow window: as tall as its rows, and the scroll bar.
+            const float height = static_cast<float>(rows + 1) * (ImGui::GetTextLineHeight() + 2.0f * ImGui::GetStyle().CellPadding.y + 1.0f) +
+                                 ImGui::GetStyle().ScrollbarSize + 4.0f;
+            if (ImGui::BeginTable(fmt::format("terms{}", e).c_str(), columns,
+                                  ImGuiTableFlags_Borders | ImGuiTableFlags_SizingFixedFit | ImGuiTableFlags_ScrollX, ImVec2(0.0f, height))) {
+                ImGui::TableSetupColumn(tr("light"));
+                if (anyD) ImGui::TableSetupColumn("D");
+                ImGui::TableSetupColumn("N·L");
+                if (lobe) ImGui::TableSetupColumn(cosine), ImGui::TableSetupColumn(factor);
+                if (anyAtt) ImGui::TableSetupColumn("f_att");
+                if (anySpot) ImGui::TableSetupColumn("f_spot");
+                for (const char* h : {tr("diffuse"), tr("specular")}) ImGui::TableSetupColumn(h);
                 ImGui::TableHeadersRow();
-                for (const LightTerms& t : ev.lights) {
+                auto row = [&](const std::string& name, const LightTerms* t, Rgb diffuse, Rgb specular) {
                     ImGui::TableNextRow();
                     ImGui::TableNextColumn();
-                    if (t.shadowed && t.occluder >= 0)
-                        ImGui::TextUnformatted(trf("{} (in the shadow of object {})", t.index, t.occluder).c_str());
-                    else
-                        ImGui::Text("%d%s", t.index, t.shadowed ? tr(" (in shadow)") : t.NoL <= 0.0f ? tr(" (faces away)") : "");
-                    ImGui::TableNextColumn();
-                    ImGui::Text("%.4f", t.NoL);
-                    ImGui::TableNextColumn();
-                    ImGui::Text("%.4f", t.inc.fAtt);
-                    ImGui::TableNextColumn();
-                    ImGui::Text("%.4f", t.inc.fSpot);
-                    ImGui::TableNextColumn();
-                    ImGui::Text("%.3f %.3f %.3f", t.diffuse.r, t.diffuse.g, t.diffuse.b);
-                    ImGui::TableNextColumn();
-                    ImGui::Text("%.3f %.3f %.3f", t.specular.r, t.specular.g, t.specular.b);
+                    ImGui::TextUnformatted(name.c_str());
+                    auto num = [&](float v) {
+                        ImGui::TableNextColumn();
+                        if (t) ImGui::Text("%.4g", v);
+                    };
+                    if (anyD) num(t ? t->inc.distance : 0.0f);
+                    num(t ? t->NoL : 0.0f);
+                    if (lobe) {
+                        num(t ? (model == ReflectionModel::Phong ? t->RoV : t->NoH) : 0.0f);
+                        num(t ? (ct ? t->D : t->specFactor) : 0.0f);
+                    }
+                    if (anyAtt) num(t ? t->inc.fAtt : 0.0f);
+                    if (anySpot) num(t ? t->inc.fSpot : 0.0f);
+                    // A grey term as one number (white light on a grey surface), a colour as three.
+                    for (const Rgb& c : {diffuse, specular}) {
+                        ImGui::TableNextColumn();
+                        if (c.r == c.g && c.g == c.b) ImGui::Text("%.3f", c.r);
+                        else ImGui::Text("%.3f %.3f %.3f", c.r, c.g, c.b);
+                    }
+                };
+                for (std::size_t i = 0; i < ev.lights.size(); ++i) {
+                    const LightTerms& t = ev.lights[i];
+                    const auto area = std::find_if(areas.begin(), areas.end(), [&](const AreaSamples& a) { return a.first == t.index; });
+                    if (area != areas.end()) {  // the area light's samples summed, in one row
+                        Rgb d(0.0f), sp(0.0f);
+                        for (int k = 0; k < area->samples && i + static_cast<std::size_t>(k) < ev.lights.size(); ++k)
+                            d += ev.lights[i + static_cast<std::size_t>(k)].diffuse, sp += ev.lights[i + static_cast<std::size_t>(k)].specular;
+                        row(trf("{} (area, {} samples)", area->sceneLight, area->samples), nullptr, d, sp);
+                        if (!showSamples_) {
+                            i += static_cast<std::size_t>(area->samples) - 1;
+                            continue;
+                        }
+                    }
+                    std::string name;
+                    if (t.shadowed && t.occluder >= 0) name = trf("{} (in the shadow of object {})", t.index, t.occluder);
+                    else name = fmt::format("{}{}", t.index, t.shadowed ? tr(" (in shadow)") : t.NoL <= 0.0f ? tr(" (faces away)") : "");
+                    row(name, &t, t.diffuse, t.specular);
                 }
                 ImGui::EndTable();
             }
-            // Why a light's terms are zero where they are, and a spot's angle beside its cutoff:
-            // a line for each light that has something to say, as `shadelab probe` says it.
+            if (!areas.empty()) {
+                for (const AreaSamples& a : areas) ImGui::TextWrapped("%s", describe(a).c_str());
+                ImGui::Checkbox(L("Each sample a row").c_str(), &showSamples_);
+            }
+            // What kind each light is (its L, D and f_att here), and why a light's terms are zero
+            // where they are, a spot's angle beside its cutoff: a line each, as `shadelab probe` says it.
             for (const LightTerms& t : ev.lights) {
-                const std::string said = describe(explainLight(r.lights[static_cast<std::size_t>(t.index)], t));
-                if (!said.empty()) ImGui::TextWrapped("%s", trf("light {}: {}", t.index, said).c_str());
+                const PunctualLight& l = r.lights[static_cast<std::size_t>(t.index)];
+                if (l.sample > 0) continue;  // an area light's first sample speaks for it
+                const std::string said = describe(explainLight(l, t));
+                const std::string kind = l.sample == 0 || e > 0 ? std::string() : describeKind(l, t);  // (Gouraud: the first vertex's)
+                if (!kind.empty()) ImGui::TextWrapped("%s", trf("light {}: {}", t.index, kind).c_str());
+                if (!said.empty() && l.sample < 0) ImGui::TextWrapped("%s", trf("light {}: {}", t.index, said).c_str());
             }
             ImGui::Text("%s (%.4f %.4f %.4f)", tr("sum"), ev.sum.r, ev.sum.g, ev.sum.b);
+        }
+        if (probe_.gouraud) {
+            ImGui::PushStyleColor(ImGuiCol_Text, ImVec4(1.0f, 0.86f, 0.45f, 1.0f));
+            ImGui::TextWrapped("%s", describe(*probe_.gouraud).c_str());
+            ImGui::PopStyleColor();
         }
         ImGui::Text("%s (%.4f %.4f %.4f) → %s (%.4f %.4f %.4f)", tr("colour"), r.color.r, r.color.g, r.color.b, tr("clamped"), r.clamped.r,
                     r.clamped.g, r.clamped.b);
         ImGui::TextWrapped("%s", trf("why: {}", describe(dominantTerm(r))).c_str());
     }
     ImGui::Text("%s (%u, %u, %u)", tr("8-bit"), r.rgb8[0], r.rgb8[1], r.rgb8[2]);
+    // A dark pixel written linearly (as GL writes, the chapter's images too) looks darker than the
+    // light it stands for: what sRGB encoding would write, for comparison.
+    if (!r.srgb && std::max({r.rgb8[0], r.rgb8[1], r.rgb8[2]}) < 64) {
+        auto srgb = [](float c) {
+            c = std::clamp(c, 0.0f, 1.0f);
+            return static_cast<int>(std::lround(255.0f * (c <= 0.0031308f ? 12.92f * c : 1.055f * std::pow(c, 1.0f / 2.4f) - 0.055f)));
+        };
+        const Rgb& c = r.hit ? r.clamped : r.background;
+        ImGui::PushStyleColor(ImGuiCol_Text, ImGui::GetStyleColorVec4(ImGuiCol_TextDisabled));
+        ImGui::TextWrapped("%s", trf("linear encoding (render.encoding): a dark value on screen is darker than the light it stands for; "
+                                     "encoded as sRGB it would be ({}, {}, {})",
+                                     srgb(c.r), srgb(c.g), srgb(c.b)).c_str());
+        ImGui::PopStyleColor();
+    }
     ImGui::PushStyleColor(ImGuiCol_Text, ImGui::GetStyleColorVec4(ImGuiCol_TextDisabled));
     ImGui::TextWrapped("%s", tr("as the cpu reference computes it; arrows in the view: N white, L yellow, V cyan, R magenta, H green"));
     ImGui::PopStyleColor();
@@ -344,7 +473,51 @@ void App::panelPlots() {
     if (showPlots_) plots();
 }
 
-// The specular lobe of the selected object's material and the attenuation of the selected light.
+// A curve with numbered axes: n values at even steps of x over [x0, x1], y from 0 to the largest;
+// a numbered tick every `step` of x; the probed x marked (NaN: none); the x and y under the
+// mouse in a tooltip.
+// The y axis reaches the largest value from index `from` on (an attenuation that is huge near
+// D = 0 leaves the rest of its curve visible: the line leaves the top there).
+static void curve(const char* id, const float* v, int n, float x0, float x1, float step, const char* unit, float mark, int from = 0) {
+    const float W = ImGui::GetContentRegionAvail().x, H = 84.0f, line = ImGui::GetTextLineHeight();
+    const ImVec2 p0 = ImGui::GetCursorScreenPos();
+    float top = 0.0f;
+    for (int i = from; i < n; ++i) top = std::max(top, v[i]);
+    if (!(top > 0.0f)) top = 1.0f;
+    const std::string topText = fmt::format("{:.3g}", top);
+    const float left = ImGui::CalcTextSize(topText.c_str()).x + 6.0f;
+    const ImVec2 a(p0.x + left, p0.y + 4.0f), b(p0.x + W - 8.0f, p0.y + H);
+    ImDrawList* dl = ImGui::GetWindowDrawList();
+    dl->AddRectFilled(a, b, IM_COL32(30, 36, 52, 255));
+    const ImU32 text = ImGui::GetColorU32(ImGuiCol_TextDisabled);
+    auto X = [&](float x) { return a.x + (x - x0) / (x1 - x0) * (b.x - a.x); };
+    auto Y = [&](float y) { return b.y - std::min(y, 1.05f * top) / top * (b.y - a.y); };
+    for (float x = x0; x <= x1 + 1e-3f; x += step) {  // the ticks and their numbers
+        dl->AddLine(ImVec2(X(x), b.y), ImVec2(X(x), b.y + 4.0f), text);
+        const std::string t = fmt::format("{:g}{}", x, unit);
+        const float tw = ImGui::CalcTextSize(t.c_str()).x;
+        dl->AddText(ImVec2(std::clamp(X(x) - 0.5f * tw, a.x, b.x - tw), b.y + 5.0f), text, t.c_str());
+    }
+    dl->AddText(ImVec2(p0.x, a.y - 2.0f), text, topText.c_str());
+    dl->AddText(ImVec2(p0.x + left - 6.0f - ImGui::CalcTextSize("0").x, b.y - line), text, "0");
+    for (int i = 1; i < n; ++i)
+        dl->AddLine(ImVec2(X(x0 + (x1 - x0) * static_cast<float>(i - 1) / static_cast<float>(n - 1)), Y(v[i - 1])),
+                    ImVec2(X(x0 + (x1 - x0) * static_cast<float>(i) / static_cast<float>(n - 1)), Y(v[i])), IM_COL32(220, 220, 230, 255), 1.5f);
+    if (mark >= x0 && mark <= x1) {  // the probed pixel's value
+        const int k = static_cast<int>(std::lround((mark - x0) / (x1 - x0) * static_cast<float>(n - 1)));
+        dl->AddLine(ImVec2(X(mark), a.y), ImVec2(X(mark), b.y), IM_COL32(255, 200, 90, 200));
+        dl->AddCircleFilled(ImVec2(X(mark), Y(v[std::clamp(k, 0, n - 1)])), 4.0f, IM_COL32(255, 200, 90, 255));
+    }
+    ImGui::InvisibleButton(id, ImVec2(W, H + line + 8.0f));
+    if (ImGui::IsItemHovered()) {
+        const float x = std::clamp(x0 + (ImGui::GetIO().MousePos.x - a.x) / (b.x - a.x) * (x1 - x0), x0, x1);
+        const int k = std::clamp(static_cast<int>(std::lround((x - x0) / (x1 - x0) * static_cast<float>(n - 1))), 0, n - 1);
+        ImGui::SetTooltip("%s", fmt::format("{:.3g}{} → {:.4g}", x0 + (x1 - x0) * static_cast<float>(k) / static_cast<float>(n - 1), unit, v[k]).c_str());
+    }
+}
+
+// The specular lobe of the selected object's material and the attenuation of the selected light,
+// each with its parameter in the legend and the probed pixel's angle or distance marked.
 void App::plots() {
     const Scene& scene = doc_.scene();
     const auto it = std::find_if(scene.objects.begin(), scene.objects.end(),
@@ -371,8 +544,22 @@ void App::plots() {
         float values[91];
         for (int a = 0; a <= 90; ++a) values[a] = lobe(std::cos(glm::radians(static_cast<float>(a)))).first;
         const char* what = lobe(1.0f).second;
+        const std::string parameter = model == ReflectionModel::CookTorrance ? trf("roughness m = {:.3g}", m.roughness)
+                                      : model == ReflectionModel::Phong || model == ReflectionModel::BlinnPhong ? trf("shininess n = {}", fmt::format("{:.3g}", m.shininess))
+                                                                                                                : std::string();
         ImGui::TextWrapped("%s", trf("object {}: {}", selectedObject_, tr(what)).c_str());
-        ImGui::PlotLines("##lobe", values, 91, 0, "0° … 90°", 0.0f, FLT_MAX, ImVec2(ImGui::GetContentRegionAvail().x, 70));
+        if (!parameter.empty()) ImGui::TextUnformatted(parameter.c_str());
+        // The probed pixel's angle, where it shows this object: from its first light's cosine.
+        float mark = std::nanf("");
+        const ProbeResult& pr = probe_.result;
+        if (probe_.open && pr.hit && !pr.evaluations.empty() && !pr.evaluations.front().lights.empty() &&
+            static_cast<std::size_t>(pr.object) < paneScene(static_cast<std::size_t>(probe_.pane)).objects.size() &&
+            paneScene(static_cast<std::size_t>(probe_.pane)).objects[static_cast<std::size_t>(pr.object)].source == it->source) {
+            const LightTerms& t = pr.evaluations.front().lights.front();
+            const float c = model == ReflectionModel::Phong ? t.RoV : t.NoH;
+            if (c > 0.0f) mark = glm::degrees(std::acos(std::min(c, 1.0f)));
+        }
+        curve("##lobe", values, 91, 0.0f, 90.0f, 15.0f, "°", mark);
     }
     if (selectedLight_ >= 0 && static_cast<std::size_t>(selectedLight_) < scene.lights.size()) {
         const Light& l = scene.lights[static_cast<std::size_t>(selectedLight_)];
@@ -386,7 +573,16 @@ void App::plots() {
             float values[101];
             for (int i = 0; i <= 100; ++i) values[i] = attenuationFactor(att, 0.1f * static_cast<float>(i));
             ImGui::TextWrapped("%s", trf("light {}: f_att = 1/({} + {}·D + {}·D²), D 0 … 10", selectedLight_, att.a, att.b, att.c).c_str());
-            ImGui::PlotLines("##att", values, 101, 0, nullptr, 0.0f, FLT_MAX, ImVec2(ImGui::GetContentRegionAvail().x, 70));
+            // The probed pixel's distance to this light (its first sample, for an area light).
+            float mark = std::nanf("");
+            const ProbeResult& pr = probe_.result;
+            if (probe_.open && pr.hit && !pr.evaluations.empty())
+                for (const LightTerms& t : pr.evaluations.front().lights)
+                    if (static_cast<std::size_t>(t.index) < pr.lights.size() && pr.lights[static_cast<std::size_t>(t.index)].source == selectedLight_) {
+                        mark = t.inc.distance;
+                        break;
+                    }
+            curve("##att", values, 101, 0.0f, 10.0f, 1.0f, "", mark, 5);  // from D = 0.5: 1/D² is infinite at 0
         } else {
             ImGui::TextUnformatted(tr("a directional light is not attenuated"));
         }
@@ -477,6 +673,7 @@ std::string App::overlayLabel(const Pane& p) const {
     if (p.shown > 1) label += "  · " + trf("preview at 1/{} size", p.shown);
     // Refining: the image sums k of the N parts of each area light's samples; the exact frame follows.
     if (p.refine.done > 0) label += "  · " + trf("refining {}/{}", p.refine.done, p.refine.chunks);
+    if (!p.pinned.empty()) label += "\n" + trf("this pane keeps its own {}", p.pinned);
     return label;
 }
 
@@ -570,7 +767,8 @@ void App::overlays() {
                             }
                         }
                     }
-                    if constexpr (std::is_same_v<T, AreaLight>) {
+                    // An area light of one sample is a point light (figure 10-7): its marker alone.
+                    if constexpr (std::is_same_v<T, AreaLight>) if (l.samplesU * l.samplesV > 1) {
                         const Vec3 c[4] = {l.position - 0.5f * l.edgeU - 0.5f * l.edgeV, l.position + 0.5f * l.edgeU - 0.5f * l.edgeV,
                                            l.position + 0.5f * l.edgeU + 0.5f * l.edgeV, l.position - 0.5f * l.edgeU + 0.5f * l.edgeV};
                         for (int k = 0; k < 4; ++k) {

@@ -32,6 +32,7 @@ struct Pane {
     std::string label, labelKo;  // a figure's panel: its label, and in Korean (empty: none given); a split: its word
     std::vector<SceneOverride> sets;
     std::string sweepKey, sweepValue;  // a split sweeping a parameter: its word and this pane's value (the label)
+    std::string pinned;  // the last edit this pane does not show, its own value said instead ("materials.m.shininess = 5")
     std::optional<ShadingMode> shading;
     std::optional<ReflectionModel> reflection;
     std::string backend;  // empty: the view's backend

@@ -102,6 +102,7 @@ bool App::scriptStep() {
             try {
                 o = parseOverride(rest);
                 doc_.set(o);
+                notePinned(o.path);
             } catch (const std::exception& e) {
                 bad(e.what());
             }
@@ -215,12 +216,45 @@ bool App::scriptStep() {
             else if (rest == "plots") showPlots_ = true;
             else if (rest == "no-plots") showPlots_ = false;
             else bad(tr("expected help, plots or no-plots"));
+        } else if (cmd == "tour") {  // step N of the tour (1 the first) or the step with that id; without a tour open, the chapter's
+            try {
+                if (!tour_) {
+                    if (opt_.tourDefault.empty()) bad(tr("no tour is open, and the chapter's is not installed"));
+                    openTour(opt_.tourDefault, 0);
+                }
+                tour_->open = true;
+                std::optional<std::size_t> at;
+                for (std::size_t i = 0; i < tour_->tour.steps.size(); ++i)
+                    if (tour_->tour.steps[i].id == rest || std::to_string(i + 1) == rest) at = i;
+                if (!at) bad(trf("expected a step's number (1 to {}) or id, got '{}'", tour_->tour.steps.size(), rest));
+                tourGo(*at);
+            } catch (const InputError& e) {
+                bad(e.what());
+            }
+        } else if (cmd == "next" || cmd == "back") {
+            if (!tour_) bad(tr("no tour is open"));
+            if (cmd == "next" && tour_->step + 1 < tour_->tour.steps.size()) tourGo(tour_->step + 1);
+            if (cmd == "back" && tour_->step > 0) tourGo(tour_->step - 1);
+        } else if (cmd == "show-me") {  // what the step's Show me does: its task's, or its question's
+            if (!tour_) bad(tr("no tour is open"));
+            const tour::Step& s = tour_->tour.steps[tour_->step];
+            if (rest == "task" && s.task) tourShowMe(s.task->showMe);
+            else if (rest == "question" && s.question) tourShowMe(s.question->showMe);
+            else bad(trf("expected task or question (what the step {} has), got '{}'", s.id, rest));
+            return true;  // a click's probe is there in the next frame
+        } else if (cmd == "tour-state") {  // the step, its task's and question's conditions, to a file (JSON)
+            if (rest.empty()) bad(tr("expected a path"));
+            if (!tour_) bad(tr("no tour is open"));
+            std::ofstream f(rest);
+            f << tourStateJson().dump(2) << "\n";
+            if (!f) bad(trf("cannot write the file {}", rest));
         } else if (cmd == "quit") {
             script_.end();
             return false;
         } else {
             bad(tr("unknown command; expected set, backend, split, figure, figures, open, language, click, wait, wait-for, samples, "
-                   "background, drag, shown, settle, labels, viewport, screenshot, save-scene, probe-json, status, panel or quit"));
+                   "background, drag, shown, settle, labels, viewport, screenshot, save-scene, probe-json, status, panel, tour, next, back, "
+                   "show-me, tour-state or quit"));
         }
     }
     return script_.framesLeft() || !captures_.empty();

@@ -22,6 +22,9 @@ struct Options {
     std::string galleryDir;    ///< scenes/gallery (figure presets)
     std::string scenesDir;     ///< scenes (the demo scenes)
     std::string drawingsDir;   ///< the browser build: the gallery's images of the drawn figures
+    std::string tour;          ///< a tour to start (docs/tour.md); empty: none
+    std::string tourDefault;   ///< the chapter's tour (tours/chapter10.json), which the Tour button opens
+    int tourStep = 0;          ///< --tour-step N: start at step N (1-based); 0: where it was left
 };
 
 /// The view's size from "WxH" (or "WXH"), each side in [64, 8192]; false when it is not that.

@@ -70,6 +70,25 @@ GalleryResult makeGallery(const GalleryOptions& options);
 /// makeGallery does, and InputError for a number the gallery does not have.
 Image drawFigure(const GalleryOptions& options, const std::string& number, Language language);
 
+/// A tour (shadelab/tour.h, docs/tour.md) printed: `shadelab gallery --tour FILE -o DIR`.
+struct TourPrintOptions {
+    std::string tour;        ///< the tour file
+    std::string outDir;
+    std::string galleryDir;  ///< the gallery whose figures the tour's figure steps show (scenes/gallery)
+    std::string backend = "cpu";  ///< cpu or gl, for the steps' scenes (a `global` pane is path traced)
+    int threads = 0;
+    std::vector<Language> languages;  ///< empty: Korean (index.html) and English (index.en.html)
+    int width = 960;  ///< a step's picture, all its panes together, in pixels
+    /// Called before each step's picture with (done, total, file, title), and once at the end.
+    std::function<void(int, int, const std::string&, const std::string&)> progress;
+};
+
+/// Writes a page a language (index.html; with two, the other index.en.html) with each step's
+/// text, picture (stepNN-ID.png: its scene as the viewer opens it, or its figure as the gallery
+/// draws it, stepNN-ID.ko.png in Korean), task and question. Throws InputError for a tour that
+/// does not read, IoError when something cannot be written.
+GalleryResult printTour(const TourPrintOptions& options);
+
 /// The image file of one figure number: "10-6" → "fig10-06.png" (two-digit numbers in names),
 /// in Korean "fig10-06.ko.png".
 std::string figureFileName(const std::string& number, Language language = Language::English);

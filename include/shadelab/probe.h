@@ -129,6 +129,30 @@ struct DominantTerm {
     float factorValue = 0.0f;  ///< at the evaluation (Gouraud: the heaviest vertex)
 };
 DominantTerm dominantTerm(const ProbeResult& r);
+
+/// An area light's samples at one evaluation, counted together (the chapter's distributed point
+/// lights): how many of them the point sees, which is what makes a penumbra.
+struct AreaSamples {
+    int sceneLight = -1;  ///< the scene's light (PunctualLight::source)
+    int first = 0;        ///< the first sample's index into ProbeResult::lights
+    int samples = 0;      ///< how many
+    int visible = 0;      ///< not shadowed (render.shadows), in the cone, and facing the surface (N·L > 0)
+    int shadowed = 0;     ///< blocked by an object
+};
+/// Each area light of the evaluation, in the order of its first sample.
+std::vector<AreaSamples> areaSamples(const ProbeResult& r, const Evaluation& e);
+
+/// A Gouraud pixel's specular term as its vertices made it: the largest specular factor
+/// ((R·V)^n, (N·H)^n or D) of each vertex over the lights, and that of the same pixel lit where it
+/// is (Phong shading), which is what a highlight inside the face would have been.
+struct GouraudSpecular {
+    std::array<float, 3> vertex{};  ///< each vertex's largest factor
+    float atPixel = 0.0f;           ///< the factor at the pixel itself, with the normal interpolated
+    const char* factor = "";        ///< "(R·V)^n", "(N·H)^n" or "D"
+};
+/// For a Gouraud pixel (three evaluations); probes the pixel again with Phong shading. None for
+/// another shading method or a model without a specular lobe (Lambert, Oren–Nayar).
+std::optional<GouraudSpecular> gouraudSpecular(const Scene& scene, const ProbeResult& r);
 /// "emission", "global_ambient", "ambient", "diffuse", "specular", "none" (for JSON).
 std::string_view nameOf(DominantTerm::Kind kind);
 

@@ -2,6 +2,8 @@
 // the reader's language (shadelab/i18n.h).
 #include <shadelab/probe_json.h>
 
+#include <algorithm>
+
 #include <fmt/format.h>
 
 #include <shadelab/i18n_format.h>
@@ -41,6 +43,45 @@ std::string describe(const DominantTerm& d) {
                                : trf("mostly the specular terms of area light {}'s {} samples ({})", d.sceneLight, d.samples, share);
             return diffuse ? trf("mostly the diffuse term of light {} ({}){}", d.light, share, factor)
                            : trf("mostly the specular term of light {} ({}){}", d.light, share, factor);
+    }
+    return {};
+}
+
+std::string describe(const AreaSamples& a) {
+    const std::string shadowed = a.shadowed > 0 ? trf(" ({} in the shadow of an object)", a.shadowed) : std::string();
+    const std::string what = a.visible == 0 ? tr("no sample reaches it: the umbra (or it faces away)")
+                             : a.visible == a.samples ? tr("all reach it: fully lit")
+                                                      : tr("some do: the penumbra, a soft shadow");
+    return trf("area light {}: {} of its {} samples reach the point{} → {}", a.sceneLight, a.visible, a.samples, shadowed, what);
+}
+
+std::string describe(const GouraudSpecular& g) {
+    const std::string vertices = trf("{:.2g}, {:.2g} and {:.2g}", g.vertex[0], g.vertex[1], g.vertex[2]);
+    const float most = std::max({g.vertex[0], g.vertex[1], g.vertex[2]});
+    if (most < 1e-3f && g.atPixel < 1e-3f)
+        return trf("Gouraud: the vertices' {} are {}, and lit here (Phong shading) it would be {:.2g}: no highlight here either way",
+                   g.factor, vertices, g.atPixel);
+    if (g.atPixel > 4.0f * most + 0.01f)
+        return trf("Gouraud: the vertices' {} are {}, the colours between them interpolated; lit here (Phong shading) it would be {:.2g} "
+                   "— a highlight inside the face is missed",
+                   g.factor, vertices, g.atPixel);
+    if (most > 4.0f * g.atPixel + 0.01f)
+        return trf("Gouraud: the vertices' {} are {}; lit here (Phong shading) it would be {:.2g} — a vertex's highlight is smeared "
+                   "across the face",
+                   g.factor, vertices, g.atPixel);
+    return trf("Gouraud: the vertices' {} are {}; lit here (Phong shading) it would be {:.2g}: interpolating the colours is close",
+               g.factor, vertices, g.atPixel);
+}
+
+std::string describeKind(const PunctualLight& l, const LightTerms& t) {
+    const std::string att = fmt::format("f_att = 1/({} + {}·D + {}·D²) = {:.3g}", l.attenuation.a, l.attenuation.b, l.attenuation.c, t.inc.fAtt);
+    if (l.sample >= 0) return trf("a sample of area light {} (a distributed point light): D = {:.3g}, {}", l.source, t.inc.distance, att);
+    switch (l.type) {
+        case PunctualLight::Type::Directional: return tr("directional light: the same L everywhere, no distance, so no attenuation (f_att = 1)");
+        case PunctualLight::Type::Point: return trf("positional light: L from the point to the light, D = {:.3g}, {}", t.inc.distance, att);
+        case PunctualLight::Type::Spot:
+            return trf("spotlight: a positional light that shines only inside its cone: D = {:.3g}, {}, f_spot = {:.3g}", t.inc.distance, att,
+                       t.inc.fSpot);
     }
     return {};
 }

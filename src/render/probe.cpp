@@ -293,6 +293,41 @@ DominantTerm dominantTerm(const ProbeResult& r) {
     return d;
 }
 
+std::vector<AreaSamples> areaSamples(const ProbeResult& r, const Evaluation& e) {
+    std::vector<AreaSamples> out;
+    for (std::size_t i = 0; i < e.lights.size(); ++i) {
+        const LightTerms& t = e.lights[i];
+        const std::size_t li = static_cast<std::size_t>(t.index);
+        if (li >= r.lights.size() || r.lights[li].sample < 0) continue;
+        if (out.empty() || out.back().sceneLight != r.lights[li].source || r.lights[li].sample == 0)
+            out.push_back({r.lights[li].source, static_cast<int>(li), 0, 0, 0});
+        AreaSamples& a = out.back();
+        ++a.samples;
+        a.shadowed += t.shadowed;
+        a.visible += !t.shadowed && t.NoL > 0.0f && t.inc.fSpot > 0.0f;
+    }
+    return out;
+}
+
+std::optional<GouraudSpecular> gouraudSpecular(const Scene& scene, const ProbeResult& r) {
+    if (!r.hit || r.shading != ShadingMode::Gouraud || r.evaluations.size() != 3) return std::nullopt;
+    GouraudSpecular g;
+    const ReflectionModel model = r.reflection.model;
+    if (model == ReflectionModel::Lambert || model == ReflectionModel::OrenNayar) return std::nullopt;
+    g.factor = model == ReflectionModel::Phong ? "(R·V)^n" : model == ReflectionModel::BlinnPhong ? "(N·H)^n" : "D";
+    const auto factor = [&](const LightTerms& t) { return model == ReflectionModel::CookTorrance ? t.D : t.specFactor; };
+    for (std::size_t v = 0; v < 3; ++v)
+        for (const LightTerms& t : r.evaluations[v].lights) g.vertex[v] = std::max(g.vertex[v], factor(t));
+    // The same pixel lit where it is: the object shaded with Phong's interpolated normal.
+    if (r.object < 0 || static_cast<std::size_t>(r.object) >= scene.objects.size()) return g;
+    Scene phong = scene;
+    phong.objects[static_cast<std::size_t>(r.object)].shading = ShadingMode::Phong;
+    const ProbeResult p = probePixel(phong, r.x, r.y);
+    if (p.hit && p.object == r.object && !p.evaluations.empty())
+        for (const LightTerms& t : p.evaluations.front().lights) g.atPixel = std::max(g.atPixel, factor(t));
+    return g;
+}
+
 std::string_view nameOf(DominantTerm::Kind k) {
     switch (k) {
         case DominantTerm::Kind::Emission: return "emission";

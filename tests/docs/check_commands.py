@@ -4,7 +4,7 @@
     tests/docs/check_commands.py SOURCE BUILD [WITH_GL]
 
 Each line of a ```sh block is run from a scratch folder laid out as a checkout (build/ is the
-build tree, scenes/ and examples/ the sources'), so `build/shadelab render scenes/… -o out/…`
+build tree, scenes/, examples/ and tours/ the sources'), so `build/shadelab render scenes/… -o out/…`
 works as a reader types it; each must exit 0 (a "#" comment after it is the page's, not the
 shell's concern). The viewer's commands open a window under Xvfb: they must still be running
 after a few seconds (a bad option or file would have ended them with status 2). The set-up
@@ -38,13 +38,14 @@ def main():
     pages = [os.path.join(src, "README.ko.md")] + sorted(
         os.path.join(src, "docs/ko", n) for n in os.listdir(os.path.join(src, "docs/ko")) if n.endswith(".md"))
     work = tempfile.mkdtemp(prefix="shadelab-docs-")
-    for name in ("scenes", "examples"):
+    for name in ("scenes", "examples", "tours"):
         os.symlink(os.path.join(src, name), os.path.join(work, name))
     os.symlink(build, os.path.join(work, "build"))
     env = dict(os.environ)
     for v in ("LANGUAGE", "LC_ALL", "LC_MESSAGES"):
         env.pop(v, None)
     env["LANG"] = "C.UTF-8"
+    env["XDG_CONFIG_HOME"] = os.path.join(work, "config")  # where a tour keeps its step: not the reader's
     xvfb = shutil.which("xvfb-run")
     failed, ran, skipped = [], 0, 0
     for page in pages:

@@ -869,3 +869,89 @@ int main(int argc, char** argv) {
     ::testing::AddGlobalTestEnvironment(new XServer);
     return RUN_ALL_TESTS();
 }
+
+// The chapter's tour, every step: it opens (its scene or figure drawn by gl and by cpu, no pane
+// failing, the two within a few levels of each other), its task's condition is false as the step
+// opens and true after its Show me, and its question is answered by its Show me's click — in
+// Korean, as a student would take it.
+TEST_F(View, TheChaptersTourWalksEveryStep) {
+    std::ifstream in(std::string(SHADELAB_SOURCE_DIR) + "/tours/chapter10.json");
+    const nlohmann::json tour = nlohmann::json::parse(in);
+    const auto& steps = tour["steps"];
+    std::string script = "language ko\nsamples 4\n";
+    for (std::size_t i = 0; i < steps.size(); ++i) {
+        const std::string n = std::to_string(i + 1);
+        script += "backend gl\ntour " + n + "\nsettle\ntour-state " + path("a" + n + ".json") + "\nviewport " + path("gl" + n + ".png") +
+                  "\nbackend cpu\nsettle\nviewport " + path("cpu" + n + ".png") + "\n";
+        if (steps[i].contains("task")) script += "show-me task\nsettle\nwait 1\ntour-state " + path("b" + n + ".json") + "\n";
+        if (steps[i].contains("question")) script += "show-me question\nsettle\nwait 2\ntour-state " + path("c" + n + ".json") + "\n";
+    }
+    setenv("XDG_CONFIG_HOME", path("config").c_str(), 1);  // where it keeps the step: not the user's
+    const RunResult r = view("", script, "960x540", "--tour " + std::string(SHADELAB_SOURCE_DIR) + "/tours/chapter10.json --tour-step 1");
+    unsetenv("XDG_CONFIG_HOME");
+    ASSERT_EQ(r.code, 0) << r.out;
+    EXPECT_THAT(r.out, Not(HasSubstr("untranslated")));
+    auto state = [&](const std::string& name) {
+        std::ifstream f(path(name));
+        return nlohmann::json::parse(f);
+    };
+    for (std::size_t i = 0; i < steps.size(); ++i) {
+        const std::string n = std::to_string(i + 1), id = steps[i]["id"];
+        SCOPED_TRACE("step " + n + " " + id);
+        const nlohmann::json a = state("a" + n + ".json");
+        EXPECT_EQ(a["id"], id);
+        EXPECT_TRUE(a["errors"].empty()) << a.dump(1);
+        const Png gl = load(path("gl" + n + ".png")), cpu = load(path("cpu" + n + ".png"));
+        ASSERT_EQ(gl.w, cpu.w);
+        ASSERT_EQ(gl.h, cpu.h);
+        int differ = 0, lo = 255, hi = 0;
+        for (int y = 0; y < gl.h; ++y)
+            for (int x = 0; x < gl.w; ++x) {
+                int d = 0;
+                for (int c = 0; c < 3; ++c) d = std::max(d, std::abs(gl.px(x, y)[c] - cpu.px(x, y)[c]));
+                differ += d > 8;
+                lo = std::min(lo, static_cast<int>(gl.lum(x, y)));
+                hi = std::max(hi, static_cast<int>(gl.lum(x, y)));
+            }
+        EXPECT_GT(hi - lo, 20) << "the view shows next to nothing";  // a scene is drawn, not one colour
+        EXPECT_LT(differ, gl.w * gl.h / 50) << "gl and cpu differ by more than 8 levels at " << differ << " pixels";
+        if (steps[i].contains("task")) {
+            EXPECT_FALSE(a["task"]["done"]) << a.dump(1);
+            const nlohmann::json b = state("b" + n + ".json");
+            EXPECT_TRUE(b["task"]["done"]) << b.dump(1);
+        }
+        if (steps[i].contains("question")) {
+            const nlohmann::json c = state("c" + n + ".json");
+            EXPECT_TRUE(c["question"]["answered"]) << c.dump(1);
+            EXPECT_FALSE(c["question"]["why"].get<std::string>().empty());
+        }
+    }
+}
+
+// The tour resumes where it was left (a file under the user's config folder); Next and Back move
+// a step; a bad step or a tour that does not read is bad input.
+TEST_F(View, TheTourResumesWhereItWasLeft) {
+    const std::string tourFile = std::string(SHADELAB_SOURCE_DIR) + "/examples/tour/three-steps.json";
+    const std::string env = "XDG_CONFIG_HOME=" + path("config") + " ";
+    const std::string viewer = env + SHADELAB_VIEW_BINARY + " --size 640x400 --backend cpu --tour " + tourFile;
+    std::ofstream(path("s1.txt")) << "next\nnext\nback\ntour-state " << path("t1.json") << "\n";
+    RunResult r = run(viewer + " --script " + path("s1.txt"));
+    ASSERT_EQ(r.code, 0) << r.out;
+    std::ifstream f1(path("t1.json"));
+    EXPECT_EQ(nlohmann::json::parse(f1)["id"], "shininess");
+    EXPECT_TRUE(fs::exists(path("config/shadelab/tour-three-steps.json")));
+    std::ofstream(path("s2.txt")) << "tour-state " << path("t2.json") << "\n";
+    r = run(viewer + " --script " + path("s2.txt"));
+    ASSERT_EQ(r.code, 0) << r.out;
+    std::ifstream f2(path("t2.json"));
+    const nlohmann::json t2 = nlohmann::json::parse(f2);
+    EXPECT_EQ(t2["id"], "shininess");  // where the first run left it
+    EXPECT_EQ(t2["step"], 2);
+    r = run(viewer + " --tour-step 9 --script " + path("s2.txt"));
+    EXPECT_EQ(r.code, 2);
+    EXPECT_THAT(r.out, HasSubstr("step 9: the tour three-steps has 3 steps"));
+    std::ofstream(path("bad.json")) << "{\"tour\": \"x\",\n \"title\": 3}";
+    r = run(env + SHADELAB_VIEW_BINARY + " --size 640x400 --tour " + path("bad.json") + " --script " + path("s2.txt"));
+    EXPECT_EQ(r.code, 2);
+    EXPECT_THAT(r.out, HasSubstr("bad.json:2:11: title: expected an object"));
+}
