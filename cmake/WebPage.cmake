@@ -14,11 +14,12 @@ set(latin_font /usr/share/fonts/truetype/dejavu/DejaVuSans.ttf)
 set(cjk_font /usr/share/fonts/opentype/noto/NotoSansCJK-Regular.ttc)
 
 # The fonts: the glyphs the native viewer asks of DejaVu Sans (apps/view/fonts.cpp's FontAtlas::build:
-# Latin-1, Greek, punctuation, super- and subscripts, arrows, maths, shapes), and of Noto Sans
+# Latin-1, Greek, punctuation, super- and subscripts, arrows, maths, shapes, and U+FFFD: without it
+# ImGui's fallback glyph would be '?', and every question mark would read as a missing glyph), and of Noto Sans
 # CJK KR every character of the catalogue (po/ko.po: all the Korean the viewer can say, which is
 # what its atlas asks for) and of the gallery's manifest (the figures' Korean titles, captions,
 # labels and what to look for in them).
-set(latin_ranges U+0020-00FF,U+0370-03FF,U+2000-206F,U+2070-209F,U+2190-21FF,U+2200-22FF,U+25A0-25FF)
+set(latin_ranges U+0020-00FF,U+0370-03FF,U+2000-206F,U+2070-209F,U+2190-21FF,U+2200-22FF,U+25A0-25FF,U+FFFD)
 file(GLOB tour_files CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/tours/*.json)
 set(korean_sources ${PROJECT_SOURCE_DIR}/po/ko.po ${PROJECT_SOURCE_DIR}/scenes/gallery/figures.json ${tour_files})
 # DejaVu also gets every character of the catalogue and the manifest that it has (a symbol such

@@ -155,6 +155,10 @@ if(TARGET shadelab)
     target_compile_definitions(web_tests PRIVATE SHADELAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}" SHADELAB_BINARY="$<TARGET_FILE:shadelab>"
                                                  SHADELAB_WEB_SITE="${SHADELAB_WEB_SITE}" SHADELAB_NODE_MODULES="${SHADELAB_NODE_MODULES}")
     add_dependencies(web_tests shadelab)
+    if(TARGET shadelab-view)  # the tour's steps in the page against the native viewer's
+        target_compile_definitions(web_tests PRIVATE SHADELAB_VIEW_BINARY="$<TARGET_FILE:shadelab-view>")
+        add_dependencies(web_tests shadelab-view)
+    endif()
     # One run of the page for all its checks (the driver takes about a minute).
     add_test(NAME Web.ThePageInChromium COMMAND web_tests)
     set_tests_properties(Web.ThePageInChromium PROPERTIES LABELS web SKIP_RETURN_CODE 77 TIMEOUT 900 RUN_SERIAL TRUE)

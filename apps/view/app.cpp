@@ -423,7 +423,7 @@ void App::closeDrawing() {
 void App::viewRect(float& x, float& y, float& w, float& h) const {
     int fw = 0, fh = 0;
     glfwGetFramebufferSize(window_, &fw, &fh);
-    const float aw = std::max(1.0f, static_cast<float>(fw) - panelWidth_), ah = std::max(1.0f, static_cast<float>(fh));
+    const float aw = std::max(1.0f, static_cast<float>(fw) - panelSpace()), ah = std::max(1.0f, static_cast<float>(fh));
     const Scene& s = doc_.scene();
     const float aspect = static_cast<float>(panes_.size()) * static_cast<float>(s.image.width) / static_cast<float>(std::max(1, s.image.height));
     if (aw / ah > aspect) {
@@ -433,8 +433,25 @@ void App::viewRect(float& x, float& y, float& w, float& h) const {
         w = aw;
         h = std::max(1.0f, std::round(aw / aspect));
     }
-    x = panelWidth_ + std::floor(0.5f * (aw - w));
+    x = panelSpace() + std::floor(0.5f * (aw - w));
     y = std::floor(0.5f * (ah - h));
+}
+
+// The page only: there the window is the browser's, a phone's or a tablet's (the desktop
+// viewer's window is the view's --size and the panel beside it).
+bool App::panelFolded() const {
+#ifdef __EMSCRIPTEN__
+    int fw = 0, fh = 0;
+    glfwGetFramebufferSize(window_, &fw, &fh);
+    return static_cast<float>(fw) < 2.0f * panelWidth_;
+#else
+    return false;
+#endif
+}
+
+void App::resize(int width, int height) {
+    glfwSetWindowSize(window_, std::max(64, width), std::max(64, height));
+    settle_ = 4;
 }
 
 // While the user drags (a camera, a light, a slider) or turns the wheel, slow panes refine (or
@@ -645,7 +662,7 @@ void App::frame() {
         glEnable(GL_SCISSOR_TEST);
         glClearColor(0.11f, 0.11f, 0.13f, 1.0f);
         const int X = static_cast<int>(bx), Y = static_cast<int>(by), Wv = static_cast<int>(bw), Hv = static_cast<int>(bh);
-        const int panel = static_cast<int>(panelWidth_);
+        const int panel = static_cast<int>(panelSpace());
         const int bars[4][4] = {{panel, 0, X - panel, fh}, {X + Wv, 0, fw - X - Wv, fh}, {X, 0, Wv, fh - Y - Hv}, {X, fh - Y, Wv, Y}};
         for (const auto& b : bars)
             if (b[2] > 0 && b[3] > 0) {

@@ -101,8 +101,16 @@ public:
     Json tourStateJson();
     bool touring() const { return tour_ && tour_->open; }
 
+    /// The page: the window (the canvas) follows the browser's to this size in pixels.
+    void resize(int width, int height);
+
 private:
     float panelWidth_ = 470.0f;  // the left panel, scaled with the font
+    // A window too narrow for the panel beside the view (a phone): the panel folds away to a
+    // button over the view, and opens over it when asked.
+    bool panelFolded() const;
+    float panelSpace() const { return panelFolded() ? 0.0f : panelWidth_; }  // what the panel takes from the view's width
+    bool panelShown_ = false;  // folded, and opened over the view
 
     // Set-up
     bool openWindow(int width, int height);

@@ -85,7 +85,11 @@ EMSCRIPTEN_KEEPALIVE const char* shadelab_state() {
     if (!app) return "{}";
     const shadelab::view::Json s = {{"frames", app->framesDrawn()},
                                     {"view", app->viewRectJson()},
-                                    {"items", {{"shininess", app->itemRectJson("shininess")}, {"discard", app->itemRectJson("discard")}}},
+                                    {"items", {{"shininess", app->itemRectJson("shininess")}, {"discard", app->itemRectJson("discard")},
+                                               {"panel", app->itemRectJson("panel")}, {"tour", app->itemRectJson("tour")},
+                                               {"tour.next", app->itemRectJson("tour.next")}, {"tour.back", app->itemRectJson("tour.back")},
+                                               {"tour.show-task", app->itemRectJson("tour.show-task")},
+                                               {"tour.show-question", app->itemRectJson("tour.show-question")}}},
                                     {"status", app->status()},
                                     {"pane_ms", app->lastPaneMs()},
                                     {"samples", app->tracedSamples()}};
@@ -97,6 +101,11 @@ EMSCRIPTEN_KEEPALIVE const char* shadelab_state() {
 EMSCRIPTEN_KEEPALIVE const char* shadelab_tour_state() {
     reply = app && app->touring() ? app->tourStateJson().dump() : "{}";
     return reply.c_str();
+}
+
+/// The canvas follows the browser's window: w × h pixels for the panel and the view together.
+EMSCRIPTEN_KEEPALIVE void shadelab_resize(int w, int h) {
+    if (app) app->resize(w, h);
 }
 
 /// Where the path-traced panes stop: n samples per pixel (as a script's `samples N`).

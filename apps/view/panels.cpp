@@ -46,13 +46,42 @@ namespace fs = std::filesystem;
 void App::panelMain() {
     int fw = 0, fh = 0;
     glfwGetFramebufferSize(window_, &fw, &fh);
-    ImGui::SetNextWindowPos(ImVec2(0, 0));
-    ImGui::SetNextWindowSize(ImVec2(panelWidth_, static_cast<float>(fh)));
+    // Folded (a narrow window): a button over the view's corner opens the panel over the view.
+    if (panelFolded()) {
+        ImGui::SetNextWindowPos(ImVec2(4, 4));
+        ImGui::Begin("##panels", nullptr, ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoTitleBar |
+                                              ImGuiWindowFlags_AlwaysAutoResize | ImGuiWindowFlags_NoBackground);
+        if (ImGui::Button(panelShown_ ? L("Hide the panel").c_str() : L("≡ Panel").c_str())) panelShown_ = !panelShown_;
+        noteItem("panel");
+        ImGui::End();
+        if (!panelShown_) return;
+    }
+    const float top = panelFolded() ? 40.0f : 0.0f;
+    ImGui::SetNextWindowPos(ImVec2(0, top));
+    ImGui::SetNextWindowSize(ImVec2(std::min(panelWidth_, static_cast<float>(fw)), static_cast<float>(fh) - top));
     ImGui::Begin("shadelab##main", nullptr, ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoCollapse |
                                                   ImGuiWindowFlags_NoTitleBar);
     // Room for the labels beside the fields (a Korean menu's word and scene key take more).
     ImGui::PushItemWidth(std::round((korean() ? 265.0f : 245.0f) * static_cast<float>(opt_.fontSize) / 17.0f));
     ImGui::TextUnformatted(fmt::format("shadelab-view — {}{}", fs::path(doc_.name()).filename().string(), doc_.modified() ? " *" : "").c_str());
+    // The tour (docs/tour.md): the chapter step by step, from the title's line (its right end, where
+    // there is room) — not while its own panel is open.
+    if ((!opt_.tourDefault.empty() || tour_) && !touring()) {
+        const std::string label = L("Tour");
+        const float w = ImGui::CalcTextSize(tr("Tour")).x + 2.0f * ImGui::GetStyle().FramePadding.x;
+        const float right = ImGui::GetWindowContentRegionMax().x - w;
+        if (ImGui::GetItemRectMax().x - ImGui::GetWindowPos().x + 8.0f < right) ImGui::SameLine(right);
+        if (ImGui::SmallButton(label.c_str())) {
+            try {
+                if (tour_) tour_->open = true;
+                else openTour(opt_.tourDefault);
+            } catch (const std::exception& e) {
+                status_ = e.what();
+            }
+        }
+        noteItem("tour");
+        tooltip("The chapter step by step: each step a scene, a task and a question the probe answers");
+    }
     if (!status_.empty()) {  // the last message (a scene that did not read, a save), where it is seen
         ImGui::PushStyleColor(ImGuiCol_Text, ImVec4(1.0f, 0.78f, 0.45f, 1.0f));
         ImGui::TextWrapped("%s", status_.c_str());
@@ -132,19 +161,6 @@ void App::panelFile() {
     int lang = korean() ? 1 : 0;
     if (ImGui::Combo(L("Language").c_str(), &lang, "English\0한국어\0")) i18n::setLanguage(lang ? Language::Korean : Language::English);
     tooltip("The language of every label (L)");
-    // The tour: the chapter step by step (docs/tour.md)
-    if (!opt_.tourDefault.empty() || tour_) {
-        if (ImGui::Button(L("Tour: the chapter step by step").c_str())) {
-            try {
-                if (tour_) tour_->open = true;
-                else openTour(opt_.tourDefault);
-            } catch (const std::exception& e) {
-                status_ = e.what();
-            }
-        }
-        noteItem("tour");
-        tooltip("A guided walk through the chapter's sections: each step a scene, a task and a question the probe answers");
-    }
     // Backend
     // The viewer's renderers in its order (1, 2, 3, 4), those WebGL has in the browser (there the
     // path tracer's rays go through the page's own BVH, on the UI thread in steps).
@@ -270,18 +286,18 @@ void App::panelProbe() {
     if (!probe_.placed || underTour) {  // on a tour, under its panel as it grows (a task done, an answer shown)
         int fw = 0, fh = 0;
         glfwGetFramebufferSize(window_, &fw, &fh);
-        const float W = static_cast<float>(fw), H = static_cast<float>(fh), areaW = W - panelWidth_;
+        const float W = static_cast<float>(fw), H = static_cast<float>(fh), panel = panelSpace(), areaW = W - panel;
         struct Band {
             float x, y, w, h;
         };
-        const Band bands[] = {{panelWidth_, 0, areaW, vy}, {panelWidth_, vy + vh, areaW, H - vy - vh},
-                              {panelWidth_, 0, vx - panelWidth_, H}, {vx + vw, 0, W - vx - vw, H}};
+        const Band bands[] = {{panel, 0, areaW, vy}, {panel, vy + vh, areaW, H - vy - vh},
+                              {panel, 0, vx - panel, H}, {vx + vw, 0, W - vx - vw, H}};
         const Band* best = nullptr;
         for (const Band& b : bands)
             if (b.w >= 380 && b.h >= 150 && (!best || b.w * b.h > best->w * best->h)) best = &b;
         ImVec2 pos, size;
         if (underTour) {  // under the tour's panel, the view left free
-            size = ImVec2(std::max(panelWidth_, std::min(680.0f, 0.5f * W)), H - tourBottom_ - 8.0f);
+            size = ImVec2(panelWidth_, H - tourBottom_ - 8.0f);  // the panel's width: the table scrolls sideways
             pos = ImVec2(0.0f, tourBottom_ + 4.0f);
         } else if (best) {
             size = ImVec2(std::min(800.0f, best->w - 20), best->h - 20);  // room for the "why" column
@@ -290,9 +306,9 @@ void App::panelProbe() {
             int x0 = 0, x1 = 0;
             paneColumns(static_cast<std::size_t>(probe_.pane), static_cast<int>(vw), x0, x1);
             const float clickX = vx + static_cast<float>(x0 + probe_.x);
-            const bool right = clickX < panelWidth_ + 0.5f * areaW;
-            size = ImVec2(std::min(720.0f, areaW * 0.5f - 10.0f), H - 20.0f);
-            pos = ImVec2(right ? W - size.x - 10.0f : panelWidth_ + 10.0f, 10.0f);
+            const bool right = clickX < panel + 0.5f * areaW;
+            size = ImVec2(std::max(std::min(720.0f, areaW * 0.5f - 10.0f), std::min(360.0f, W - 20.0f)), H - 20.0f);
+            pos = ImVec2(right ? W - size.x - 10.0f : panel + 10.0f, 10.0f);
         }
         ImGui::SetNextWindowPos(pos, ImGuiCond_Always);
         ImGui::SetNextWindowSize(size, ImGuiCond_Always);
@@ -591,7 +607,7 @@ void App::plots() {
 
 void App::panelHelp() {
     if (!showHelp_) return;
-    ImGui::SetNextWindowPos(ImVec2(panelWidth_ + 40, 40), ImGuiCond_FirstUseEver);
+    ImGui::SetNextWindowPos(ImVec2(panelSpace() + 40, 40), ImGuiCond_FirstUseEver);
     if (!ImGui::Begin(L("Keys and mouse (F1)").c_str(), &showHelp_, ImGuiWindowFlags_AlwaysAutoResize)) {
         ImGui::End();
         return;
@@ -645,8 +661,8 @@ void App::panelDrawing() {
     const Figure& f = presets_.figure(d.figure);
     int fw = 0, fh = 0;
     glfwGetFramebufferSize(window_, &fw, &fh);
-    const float aw = static_cast<float>(fw) - panelWidth_, ah = static_cast<float>(fh);
-    ImGui::SetNextWindowPos(ImVec2(panelWidth_ + 10.0f, 10.0f), ImGuiCond_Always);
+    const float aw = static_cast<float>(fw) - panelSpace(), ah = static_cast<float>(fh);
+    ImGui::SetNextWindowPos(ImVec2(panelSpace() + 10.0f, 10.0f), ImGuiCond_Always);
     ImGui::SetNextWindowSize(ImVec2(aw - 20.0f, ah - 20.0f), ImGuiCond_Always);
     bool open = true;
     const std::string title = fmt::format("{} — {}###drawing", trf("Figure {}", f.number()), f.title());
@@ -660,6 +676,16 @@ void App::panelDrawing() {
     }
     ImGui::End();
     if (!open) closeDrawing();
+}
+
+// The lowest point of the scene's objects, world space: where a spotlight's cone meets the floor.
+static float lowestY(const Scene& scene) {
+    float y = 1e30f;
+    for (const Object& o : scene.objects) {
+        const Mat4 M = modelMatrix(o.transform);
+        for (const Vec3& p : o.mesh.positions) y = std::min(y, (M * Vec4(p, 1.0f)).y);
+    }
+    return y;
 }
 
 // A pane's label over its corner: its name (a split's word as the menus name it, or a figure's
@@ -703,7 +729,7 @@ void App::overlays() {
                                         tr("last drawn in"), drawn);
     // The figure open: its number and title along the bottom of the view, and under them its
     // caption where that says more than the title.
-    if (figure_) {
+    if (figure_ && !touring()) {  // (on a tour, its panel says what the figure is: the panes stay clear)
         const Figure& f = presets_.figure(*figure_);
         std::string caption = fmt::format("{} — {}", trf("Figure {}", f.number()), f.title());
         if (const std::string more = f.captionBeyondTitle(); !more.empty()) caption += "\n" + more;
@@ -742,19 +768,24 @@ void App::overlays() {
                     dl->AddCircleFilled(s, 6.0f, col);
                     dl->AddCircle(s, 9.0f, IM_COL32(0, 0, 0, 200), 16, 1.5f);
                     if constexpr (std::is_same_v<T, SpotLight>) {
-                        // The cone: its axis and a circle at the cutoff, a quarter of the view's depth out.
+                        // The cone: its axis and its edge, drawn to where it meets the lowest surface
+                        // (the floor: the lit disc's edge there), else a quarter of the view's depth out.
                         const Vec3 S = glm::normalize(l.direction);
-                        const float len = 0.3f * pd;
-                        if (proj(l.position + S * len, e)) dl->AddLine(s, e, col, 1.5f);
+                        const float len = 0.3f * pd, floorY = lowestY(ps);
+                        const auto toFloor = [&](Vec3 d, float fallback) {
+                            const float t = d.y < -1e-3f && l.position.y > floorY ? (floorY - l.position.y) / d.y : -1.0f;
+                            return l.position + d * (t > 0.0f && t < 4.0f * pd ? t : fallback);
+                        };
+                        if (proj(toFloor(S, len), e)) dl->AddLine(s, e, col, 1.5f);
                         if (l.cutoff < 90.0f) {
                             const Vec3 a = glm::normalize(glm::cross(S, std::abs(S.y) < 0.9f ? Vec3(0, 1, 0) : Vec3(1, 0, 0)));
                             const Vec3 b = glm::cross(S, a);
-                            const float r = len * std::tan(glm::radians(l.cutoff));
+                            const float cc = std::cos(glm::radians(l.cutoff)), sc = std::sin(glm::radians(l.cutoff));
                             ImVec2 prev;
                             bool havePrev = false;
                             for (int k = 0; k <= 32; ++k) {
                                 const float t = 6.2831853f * static_cast<float>(k) / 32.0f;
-                                const Vec3 p = l.position + S * len + (a * std::cos(t) + b * std::sin(t)) * r;
+                                const Vec3 p = toFloor(glm::normalize(S * cc + (a * std::cos(t) + b * std::sin(t)) * sc), len / cc);
                                 ImVec2 q;
                                 if (!proj(p, q)) {
                                     havePrev = false;

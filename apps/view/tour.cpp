@@ -18,6 +18,7 @@
 #include <fmt/format.h>
 
 #include <shadelab/error.h>
+#include <shadelab/names.h>
 #include <shadelab/probe_json.h>
 #include <shadelab/scene_json.h>
 
@@ -55,7 +56,20 @@ std::string defaultLabel(const std::string& key) {
     if (last.size() == 2 && (last[0] == 'k' || last[0] == 'i') && std::string("ades").find(last[1]) != std::string::npos)
         return fmt::format("{}{} ({})", static_cast<char>(std::toupper(last[0])), last[1],
                            tr(last[1] == 'a' ? N_("ambient") : last[1] == 'd' ? N_("diffuse") : last[1] == 's' ? N_("specular") : N_("emission")));
+    // An element of a vector: attenuation's a, b, c; samples' across and down.
+    const std::size_t dot = key.rfind('.');
+    const std::string parent = dot == std::string::npos ? "" : key.substr(0, dot);
+    const std::string owner = parent.substr(parent.rfind('.') + 1);
+    if (owner == "attenuation" && last.size() == 1) {
+        static const char* const kAbc[] = {N_("a (constant term)"), N_("b (linear term)"), N_("c (quadratic term)")};
+        if (last[0] >= '0' && last[0] <= '2') return tr(kAbc[last[0] - '0']);
+    }
+    if (owner == "samples" && (last == "0" || last == "1")) {
+        const bool across = last == "0";
+        return tr(across ? N_("samples across") : N_("samples down"));
+    }
     static const std::pair<const char*, const char*> kNames[] = {
+        {"segments", N_("segments (around)")}, {"rings", N_("rings (pole to pole)")}, {"subdivisions", N_("subdivisions")},
         {"shininess", N_("Shininess n")},     {"cutoff", N_("Cutoff (degrees)")}, {"exponent", N_("Spot exponent")},
         {"position", N_("Position")},         {"direction", N_("Direction")},     {"roughness", N_("Roughness")},
         {"samples", N_("Samples")},           {"shadows", N_("Shadows")},         {"ambient", N_("Global ambient A")},
@@ -64,6 +78,28 @@ std::string defaultLabel(const std::string& key) {
     for (const auto& [k, msgid] : kNames)
         if (last == k) return tr(msgid);
     return {};
+}
+
+// Whether a key holds a count, which the scene reads as a whole number (a slider of integers):
+// a sphere's segments and rings, a mesh's subdivisions, an area light's samples.
+bool countKey(const std::string& key) {
+    const std::string last = key.substr(key.rfind('.') + 1);
+    if (last == "segments" || last == "rings" || last == "subdivisions" || last == "samples" || last == "supersample") return true;
+    const std::size_t dot = key.rfind('.');
+    return dot != std::string::npos && key.substr(0, dot).size() >= 7 && key.compare(dot - 7, 7, "samples") == 0;
+}
+
+// Whether a key holds a colour (a light's intensities, a material's coefficients, the ambient A).
+bool colourKey(const std::string& key) {
+    const std::string last = key.substr(key.rfind('.') + 1);
+    return last == "ka" || last == "kd" || last == "ks" || last == "ke" || last == "ia" || last == "id" || last == "is" || last == "ambient";
+}
+
+// A choice as the menus name it: a shading method or reflection model by the chapter's word.
+std::string choiceLabel(const std::string& v) {
+    if (const auto s = fromName<ShadingMode>(v)) return displayName(*s);
+    if (const auto r = fromName<ReflectionModel>(v)) return displayName(*r);
+    return v;
 }
 
 }  // namespace
@@ -350,24 +386,55 @@ void App::tourControl(const tour::Control& c) {
     ImGui::TextDisabled("%s", c.key.c_str());
     ImGui::SetNextItemWidth(ImGui::GetContentRegionAvail().x);
     const std::string label = "###tour." + c.key;
+    const auto numbers = [&](std::size_t n) {
+        return v->is_array() && v->size() == n && std::all_of(v->begin(), v->end(), [](const Json& e) { return e.is_number(); });
+    };
     if (!c.choices.empty() && v->is_string()) {
         const std::string now = v->get<std::string>();
-        if (ImGui::BeginCombo(label.c_str(), now.c_str())) {
+        if (ImGui::BeginCombo(label.c_str(), choiceLabel(now).c_str())) {
             for (const std::string& ch : c.choices)
-                if (ImGui::Selectable(ch.c_str(), ch == now)) setValue(c.key, ch);
+                if (ImGui::Selectable(choiceLabel(ch).c_str(), ch == now)) setValue(c.key, ch);
             ImGui::EndCombo();
         }
     } else if (v->is_boolean()) {
         bool b = v->get<bool>();
         if (ImGui::Checkbox(label.c_str(), &b)) setValue(c.key, b);
+    } else if (v->is_number() && countKey(c.key)) {  // a count: whole numbers, as the scene reads them
+        int x = static_cast<int>(std::lround(v->get<double>()));
+        if (ImGui::SliderInt(label.c_str(), &x, static_cast<int>(c.min), static_cast<int>(c.max), "%d",
+                             c.log ? ImGuiSliderFlags_Logarithmic : ImGuiSliderFlags_None))
+            setValue(c.key, x);
     } else if (v->is_number()) {
         float x = v->get<float>();
         const ImGuiSliderFlags flags = c.log ? ImGuiSliderFlags_Logarithmic : ImGuiSliderFlags_None;
         if (ImGui::SliderFloat(label.c_str(), &x, static_cast<float>(c.min), static_cast<float>(c.max), "%.3g", flags)) setValue(c.key, x);
-    } else if (v->is_array() && v->size() == 3 && std::all_of(v->begin(), v->end(), [](const Json& e) { return e.is_number(); })) {
+    } else if (countKey(c.key) && (numbers(2) || numbers(3))) {  // [nu, nv] samples
+        int x[3] = {};
+        const int n = static_cast<int>(v->size());
+        for (int k = 0; k < n; ++k) x[k] = static_cast<int>(std::lround((*v)[static_cast<std::size_t>(k)].get<double>()));
+        const int lo = c.ranged ? static_cast<int>(c.min) : 1, hi = c.ranged ? static_cast<int>(c.max) : 16;
+        if (ImGui::SliderScalarN(label.c_str(), ImGuiDataType_S32, x, n, &lo, &hi)) {
+            Json out = Json::array();
+            for (int k = 0; k < n; ++k) out.push_back(x[k]);
+            setValue(c.key, out);
+        }
+    } else if (numbers(3)) {
         float x[3] = {(*v)[0].get<float>(), (*v)[1].get<float>(), (*v)[2].get<float>()};
-        const bool changed = c.color ? ImGui::ColorEdit3(label.c_str(), x, ImGuiColorEditFlags_Float)
-                                     : ImGui::DragFloat3(label.c_str(), x, 0.02f, static_cast<float>(c.min), static_cast<float>(c.max), "%.2f");
+        bool changed = false;
+        if (c.color || colourKey(c.key)) {
+            changed = ImGui::ColorEdit3(label.c_str(), x, ImGuiColorEditFlags_Float | ImGuiColorEditFlags_HDR);  // (an intensity may exceed 1)
+        } else {  // a position or a direction: x, y and z each named, dragged without bounds unless the tour gives them
+            const float lo = c.ranged ? static_cast<float>(c.min) : 0.0f, hi = c.ranged ? static_cast<float>(c.max) : 0.0f;
+            const float w = (ImGui::GetContentRegionAvail().x - 2.0f * ImGui::GetStyle().ItemInnerSpacing.x) / 3.0f;
+            static const char* const kAxes[] = {"x %.2f", "y %.2f", "z %.2f"};
+            ImGui::PushID(c.key.c_str());
+            for (int k = 0; k < 3; ++k) {
+                if (k > 0) ImGui::SameLine(0.0f, ImGui::GetStyle().ItemInnerSpacing.x);
+                ImGui::SetNextItemWidth(w);
+                changed |= ImGui::DragFloat(fmt::format("##{}", k).c_str(), &x[k], 0.02f, lo, hi, kAxes[k]);
+            }
+            ImGui::PopID();
+        }
         if (changed) setValue(c.key, Json::array({x[0], x[1], x[2]}));
     } else {
         ImGui::TextDisabled("%s = %s", c.key.c_str(), v->dump().c_str());
@@ -405,6 +472,7 @@ void App::panelTour() {
             else if (ImGui::SmallButton(L("Hint").c_str())) t.hintShown = true;
             ImGui::SameLine();
             if (ImGui::SmallButton(L("Show me").c_str())) tourShowMe(s.task->showMe);
+            noteItem("tour.show-task");
             tooltip("Does it for you: the scene changed as the task asks");
         }
     }
@@ -424,6 +492,7 @@ void App::panelTour() {
             else ImGui::TextDisabled("%s", tr("Click a pixel in the view: the probe answers."));
             ImGui::PushID("question");
             if (ImGui::SmallButton(L("Show me").c_str())) tourShowMe(s.question->showMe);
+            noteItem("tour.show-question");
             ImGui::PopID();
             tooltip("Clicks a pixel that answers it");
         }
@@ -431,6 +500,7 @@ void App::panelTour() {
     ImGui::Spacing();
     ImGui::BeginDisabled(t.step == 0);
     if (ImGui::Button(L("< Back").c_str())) tourGo(t.step - 1);
+    noteItem("tour.back");
     ImGui::EndDisabled();
     ImGui::SameLine();
     ImGui::BeginDisabled(t.step + 1 >= t.tour.steps.size());
@@ -439,7 +509,7 @@ void App::panelTour() {
     ImGui::EndDisabled();
     ImGui::SameLine();
     if (ImGui::Button(L("Close tour").c_str())) t.open = false;
-    tooltip("The tour's panel folds away; the Tour button above the renderer brings it back at the same step");
+    tooltip("The tour's panel folds away; the Tour button beside the title brings it back at the same step");
     ImGui::SetNextItemWidth(ImGui::GetContentRegionAvail().x);
     if (ImGui::BeginCombo("###tour.steps", fmt::format("{}. {}", t.step + 1, s.title.in(lang)).c_str(), ImGuiComboFlags_HeightLarge)) {
         for (std::size_t i = 0; i < t.tour.steps.size(); ++i) {

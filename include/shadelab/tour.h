@@ -53,6 +53,7 @@ struct Control {
     std::string key;
     Text label;  ///< empty: the key is its label
     double min = 0.0, max = 1.0;
+    bool ranged = false;  ///< min and max were given (a vector is dragged without bounds otherwise)
     bool log = false;
     bool color = false;  ///< a 3-vector edited as a colour (else dragged)
     std::vector<std::string> choices;  ///< a string chosen among these

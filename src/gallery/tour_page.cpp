@@ -209,7 +209,7 @@ GalleryResult printTour(const TourPrintOptions& o) {
         h << "<h1>" << esc(t.title.in(l)) << "</h1>\n<p class=\"lead\">"
           << esc(trf("{} steps. Live, each step is shadelab-view --tour {} (a task is checked as you do it); here, what to do and "
                      "what to look for.",
-                     t.steps.size(), fs::path(o.tour).filename().string()))
+                     t.steps.size(), o.tour))
           << "</p>\n";
         std::string section;
         for (std::size_t i = 0; i < t.steps.size(); ++i) {

@@ -150,6 +150,7 @@ private:
         if (j.contains("label")) c.label = text(j, "label", p, true);
         c.min = number(j, "min", p, 0.0);
         c.max = number(j, "max", p, 1.0);
+        c.ranged = j.contains("min") || j.contains("max");
         if (c.max <= c.min) fail(joinPath(p, "max"), trf("expected more than min ({}), got {}", c.min, c.max));
         c.log = boolean(j, "log", p);
         if (c.log && c.min <= 0.0) fail(joinPath(p, "min"), trf("a log slider starts above 0, got {}", c.min));
@@ -177,7 +178,8 @@ private:
             Condition cond;
             cond.where = located_.where(cp);
             int ops = 0;
-            for (const auto& [k, v] : c.items()) {
+            for (const auto& [key, v] : c.items()) {
+                const std::string k = key;  // (a structured binding is not captured before C++20 in clang 14)
                 const auto op = std::find_if(std::begin(kOps), std::end(kOps), [&](const OpName& o) { return k == o.key; });
                 if (op != std::end(kOps)) {
                     ++ops;
@@ -298,9 +300,11 @@ private:
         return v.get<int>();
     }
     void onlyKeys(const json& j, const std::string& p, std::initializer_list<const char*> known) const {
-        for (const auto& [k, v] : j.items())
+        for (const auto& item : j.items()) {
+            const std::string k = item.key();
             if (std::none_of(known.begin(), known.end(), [&](const char* n) { return k == n; }))
                 fail(joinPath(p, k), trf("unknown key; expected one of {}", fmt::join(known, ", ")), true);
+        }
     }
     [[noreturn]] void fail(const std::string& p, const std::string& what, bool atKey = false) const { located_.fail(p, what, atKey); }
 

@@ -7,7 +7,8 @@ Each line of a ```sh block is run from a scratch folder laid out as a checkout (
 build tree, scenes/, examples/ and tours/ the sources'), so `build/shadelab render scenes/… -o out/…`
 works as a reader types it; each must exit 0 (a "#" comment after it is the page's, not the
 shell's concern). The viewer's commands open a window under Xvfb: they must still be running
-after a few seconds (a bad option or file would have ended them with status 2). The set-up
+after a few seconds (a bad option or file would have ended them with status 2), or, running a
+--script, end with 0. The set-up
 commands (`make run`, `make test`, `make web-serve`) are CI's own job and are not run here; in a
 build without GL (WITH_GL 0) neither are the ones that need it (the viewer, --backend gl or
 gl-fixed), nor the viewer's where the build has none.
@@ -72,7 +73,8 @@ def main():
                 run = ["bash", "-c", cmd]
             r = subprocess.run(run, cwd=work, env=env, capture_output=True, text=True, timeout=600)
             ran += 1
-            ok = r.returncode == 124 if viewer else r.returncode == 0
+            # A window stays open until the timeout; a script's run ends by itself, with 0.
+            ok = (r.returncode == 124 or ("--script" in cmd and r.returncode == 0)) if viewer else r.returncode == 0
             if not ok:
                 failed.append(f"{rel}: {cmd}: exit {r.returncode}\n{(r.stdout + r.stderr)[-2000:]}")
             else:

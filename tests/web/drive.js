@@ -18,11 +18,18 @@
 //                           Korean (?lang=ko), and in Korean after the L key switched to English
 //   timing.json             the load time; frames/s while the camera is dragged and the pane's
 //                           drawing time after, gl and cpu; the path tracer's 2 passes; the .wasm's size
-// Usage: node drive.js URL OUTDIR DROP_FILE
+//   tourN.png, tourN.json, tourN-view.json, tourN-scene.json, tourN-done.json, tourN-page.png
+//                           ?tour=chapter10 in Korean, three steps (one a section): the view, the
+//                           tour's state, the scene, after Show me; tour-resumed.json: reopened
+//   touch.json              the camera before and after a finger's drag and a pinch; the probe after a tap
+//   sizes.json, phone.png, tablet.png, projector.png, phone-panel.png
+//                           the canvas, view and scroll sizes at three window sizes
+// Usage: node drive.js URL OUTDIR DROP_FILE TOUR_STEPS (e.g. 4,13,24)
 const { chromium } = require('playwright-core');
 const fs = require('fs'), os = require('os'), path = require('path');
 
-const [url, out, dropFile] = process.argv.slice(2);
+const [url, out, dropFile, tourArg] = process.argv.slice(2);
+const tourSteps = (tourArg || '').split(',').filter(x => x).map(Number);  // the tour's steps to drive, 1 the first
 const write = (name, data) => fs.writeFileSync(path.join(out, name), typeof data === 'string' ? data : JSON.stringify(data, null, 2));
 const sleep = ms => new Promise(r => setTimeout(r, ms));
 
@@ -70,9 +77,10 @@ const sleep = ms => new Promise(r => setTimeout(r, ms));
       await held(() => page.mouse.down(), () => page.mouse.up());
     };
     const canvasBox = async () => page.locator('#canvas').boundingBox();
-    const shotView = async (name) => {
+    const shotView = async (name) => {  // the view's rectangle it took, returned
       const b = await canvasBox(), v = (await state()).view;
       await page.screenshot({ path: path.join(out, name), clip: { x: b.x + v.x, y: b.y + v.y, width: v.w, height: v.h } });
+      return v;
     };
 
     const pageText = () => page.evaluate(() => ({ title: document.title, lang: document.documentElement.lang,
@@ -191,6 +199,90 @@ const sleep = ms => new Promise(r => setTimeout(r, ms));
     await press('l');  // the viewer's language, and the page's words with it
     await settle();
     write('page-ko-l.json', await pageText());
+
+    // The tour (?tour=chapter10), in Korean, through one step of each section: each step as it
+    // opens (tourN.png, tourN.json: its state, tourN-scene.json), then its Show me clicked
+    // (tourN-done.json); the second step is reached with the Next button from the one before.
+    const go = async (query) => {
+      await page.goto(url + (url.includes('?') ? '&' : '?') + query);
+      await page.waitForFunction(() => (window.__logs || []).some(l => l.startsWith('shadelab: ready')), null, { timeout: 60000 });
+      return settle(2);
+    };
+    const clickItem = async (name) => {
+      const it = (await state()).items[name];
+      if (!it) throw new Error('no ' + name + ' on the panel: ' + JSON.stringify((await state()).items));
+      const c = await canvasBox();
+      await click(c.x + it.x + it.w / 2, c.y + it.y + it.h / 2);
+      return settle();
+    };
+    for (let k = 0; k < tourSteps.length; ++k) {
+      const n = tourSteps[k];
+      if (k === 1) {
+        await go('lang=ko&tour=chapter10&step=' + (n - 1));
+        await clickItem('tour.next');
+      } else {
+        await go('lang=ko&tour=chapter10&step=' + n);
+      }
+      write('tour' + (k + 1) + '.json', await page.evaluate(() => window.shadelab.tour()));
+      write('tour' + (k + 1) + '-scene.json', await page.evaluate(() => window.shadelab.scene()));
+      write('tour' + (k + 1) + '-view.json', await shotView('tour' + (k + 1) + '.png'));
+      await page.screenshot({ path: path.join(out, 'tour' + (k + 1) + '-page.png') });
+      await clickItem('tour.show-task');
+      write('tour' + (k + 1) + '-done.json', await page.evaluate(() => window.shadelab.tour()));
+    }
+    // The tour resumes where it was left: the page opened again without ?step= (local storage).
+    await go('lang=ko&tour=chapter10');
+    write('tour-resumed.json', await page.evaluate(() => window.shadelab.tour()));
+
+    // Touch (through the DevTools protocol, as a phone's finger): one finger dragged orbits, two
+    // spread apart zoom, a tap probes.
+    await go('tour=none-such&lang=en');  // (an unknown tour: the page opens with its default scene and says why)
+    write('bad-tour.json', await state());
+    const cdp = await page.context().newCDPSession(page);
+    await cdp.send('Emulation.setTouchEmulationEnabled', { enabled: true, maxTouchPoints: 5 });
+    const touch = async (type, points) => cdp.send('Input.dispatchTouchEvent', { type, touchPoints: points.map(([x, y], id) => ({ x, y, id })) });
+    const cb = await canvasBox();
+    let v = (await state()).view;
+    const at = (fx, fy) => [cb.x + v.x + v.w * fx, cb.y + v.y + v.h * fy];
+    const camera = async () => JSON.parse(await page.evaluate(() => window.shadelab.scene())).camera;
+    const touches = { before: await camera() };
+    await touch('touchStart', [at(0.3, 0.5)]);
+    for (let k = 1; k <= 10; ++k) { await touch('touchMove', [at(0.3 + 0.03 * k, 0.5)]); await sleep(30); }
+    await touch('touchEnd', []);
+    await settle();
+    touches.orbited = await camera();
+    await touch('touchStart', [at(0.45, 0.5), at(0.55, 0.5)]);
+    for (let k = 1; k <= 10; ++k) { await touch('touchMove', [at(0.45 - 0.02 * k, 0.5), at(0.55 + 0.02 * k, 0.5)]); await sleep(30); }
+    await touch('touchEnd', []);
+    await settle();
+    touches.zoomed = await camera();
+    touches.probeBefore = await page.evaluate(() => window.shadelab.probe());
+    await touch('touchStart', [at(0.5, 0.5)]);
+    await sleep(50);
+    await touch('touchEnd', []);
+    await sleep(300);
+    await settle();
+    touches.probe = await page.evaluate(() => window.shadelab.probe());
+    write('touch.json', touches);
+
+    // The window's size: a phone, a tablet, a projector. The canvas fills the window below the
+    // header, with no scroll bar; on the phone the panel folds away to a button over the view.
+    const sizes = {};
+    for (const [name, w, h] of [['phone', 390, 844], ['tablet', 1024, 768], ['projector', 1920, 1080]]) {
+      await page.setViewportSize({ width: w, height: h });
+      await sleep(300);
+      const st = await settle();
+      const c = await canvasBox();
+      sizes[name] = { window: [w, h], canvas: [c.width, c.height], top: c.y, view: st.view, panel: st.items.panel,
+                      scroll: await page.evaluate(() => [document.documentElement.scrollWidth, document.documentElement.scrollHeight]) };
+      await page.screenshot({ path: path.join(out, name + '.png') });
+      if (name === 'phone') {  // the folded panel opens over the view
+        await clickItem('panel');
+        sizes.phoneOpened = (await state()).items;
+        await page.screenshot({ path: path.join(out, 'phone-panel.png') });
+      }
+    }
+    write('sizes.json', sizes);
 
     const wasm = await page.evaluate(async () => (await (await fetch('shadelab.wasm')).arrayBuffer()).byteLength);
     write('timing.json', { load_ms: loadMs, gl_ms: glDrag.ms, cpu_ms: cpuDrag.ms, drag_fps: glDrag.fps, cpu_drag_fps: cpuDrag.fps,

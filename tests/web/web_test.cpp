@@ -8,6 +8,7 @@
 
 #include <cstdio>
 #include <cstdlib>
+#include <cmath>
 #include <filesystem>
 #include <algorithm>
 #include <fstream>
@@ -44,6 +45,17 @@ std::string slurp(const fs::path& p) {
 }
 nlohmann::json readJson(const fs::path& p) { return nlohmann::json::parse(slurp(p)); }
 
+// The chapter's tour steps the page is driven through, one a section (1 the first): "4,13,24".
+const char* const kTourSteps[] = {"positional-light", "shininess", "phong-shading"};
+std::string tourSteps() {
+    const nlohmann::json tour = readJson(kSource / "tours/chapter10.json");
+    std::string steps;
+    for (const char* id : kTourSteps)
+        for (std::size_t i = 0; i < tour.at("steps").size(); ++i)
+            if (tour["steps"][i].at("id") == id) steps += (steps.empty() ? "" : ",") + std::to_string(i + 1);
+    return steps;
+}
+
 // The page is served (web/serve.py on a free port) and driven once for the whole suite.
 class Page : public ::testing::Environment {
 public:
@@ -76,7 +88,7 @@ public:
             return;
         }
         const std::string cmd = "NODE_PATH=" + kNodeModules.string() + " timeout 600 node " + (kSource / "tests/web/drive.js").string() +
-                                " " + url + " " + out.string() + " " + (kSource / "scenes/lights.json").string();
+                                " " + url + " " + out.string() + " " + (kSource / "scenes/lights.json").string() + " " + tourSteps();
         driverLog = shadelab::test::runCommand(cmd).out;
     }
     void TearDown() override {
@@ -327,6 +339,80 @@ TEST_F(Web, ThePagesOwnWordsFollowTheViewersLanguage) {
     EXPECT_EQ(koHeader.find("셰이딩"), std::string::npos) << koHeader;  // the chapter's title is 조명과 음영
     EXPECT_EQ(back.at("header"), en.at("header"));
     EXPECT_EQ(back.at("title"), en.at("title"));
+}
+
+// The tour in the page (?tour=chapter10&lang=ko), a step of each section: each opens with its
+// task not done, Next reaches the next step, Show me does the task, the page reopened resumes at
+// the last step; and each step's view is the native viewer's of the same step at the same size
+// (within the parity bound of gl on WebGL 2 against gl native).
+TEST_F(Web, TheTourRunsInThePageAsInTheViewer) {
+    ASSERT_TRUE(fs::exists(out / "tour3-done.json")) << driverLog;
+    const nlohmann::json tour = readJson(kSource / "tours/chapter10.json");
+    for (int k = 0; k < 3; ++k) {
+        const std::string n = std::to_string(k + 1);
+        SCOPED_TRACE(kTourSteps[k]);
+        const nlohmann::json at = readJson(out / ("tour" + n + ".json")), done = readJson(out / ("tour" + n + "-done.json"));
+        EXPECT_EQ(at.at("id"), kTourSteps[k]);
+        EXPECT_EQ(at.at("section"), std::string("10.") + std::to_string(k + 1));
+        EXPECT_FALSE(at.at("task").at("done").get<bool>()) << at.dump();
+        EXPECT_TRUE(done.at("task").at("done").get<bool>()) << done.dump();
+#ifdef SHADELAB_VIEW_BINARY
+        // The native viewer at this step, the page's view size.
+        const nlohmann::json view = readJson(out / ("tour" + n + "-view.json"));
+        const int w = view.at("w"), h = view.at("h"), step = at.at("step");
+        const fs::path script = out / ("native" + n + ".txt"), png = out / ("native" + n + ".png");
+        std::ofstream(script) << "language ko\nsettle\nviewport " << png.string() << "\n";
+        const auto r = shadelab::test::runCommand("XDG_CONFIG_HOME=" + (out / "config").string() + " xvfb-run -a -s '-screen 0 " +
+                                                  std::to_string(w + 600) + "x" + std::to_string(h + 100) + "x24' " + SHADELAB_VIEW_BINARY +
+                                                  " --tour " + (kSource / "tours/chapter10.json").string() + " --tour-step " +
+                                                  std::to_string(step) + " --backend gl --size " + std::to_string(w) + "x" +
+                                                  std::to_string(h) + " --script " + script.string());
+        ASSERT_EQ(r.code, 0) << r.out;
+        expectParity(shadelab::test::loadPng(out / ("tour" + n + ".png")), shadelab::test::loadPng(png),
+                     ("tour step " + std::to_string(step) + " " + kTourSteps[k] + ", page against the viewer").c_str());
+#endif
+    }
+    const nlohmann::json resumed = readJson(out / "tour-resumed.json");
+    EXPECT_EQ(resumed.at("id"), kTourSteps[2]);  // where the last visit left it (local storage)
+    const nlohmann::json bad = readJson(out / "bad-tour.json");
+    EXPECT_NE(bad.at("status").get<std::string>().find("none-such.json"), std::string::npos) << bad.dump();
+}
+
+// Touch: a finger dragged orbits the camera, two spread apart bring it nearer, a tap probes.
+TEST_F(Web, TouchOrbitsZoomsAndProbes) {
+    ASSERT_TRUE(fs::exists(out / "touch.json")) << driverLog;
+    const nlohmann::json t = readJson(out / "touch.json");
+    auto distance = [](const nlohmann::json& cam) {
+        double d = 0.0;
+        for (int i = 0; i < 3; ++i) d += std::pow(cam.at("eye")[i].get<double>() - cam.at("target")[i].get<double>(), 2);
+        return std::sqrt(d);
+    };
+    EXPECT_NE(t.at("orbited").at("eye"), t.at("before").at("eye")) << t.dump();
+    EXPECT_NEAR(distance(t.at("orbited")), distance(t.at("before")), 1e-3) << "an orbit keeps the distance";
+    EXPECT_LT(distance(t.at("zoomed")), distance(t.at("orbited")) - 0.05) << t.dump();
+    EXPECT_TRUE(t.at("probeBefore").is_null()) << "a drag or a pinch is no click";
+    ASSERT_TRUE(t.at("probe").is_object()) << t.dump();
+}
+
+// The canvas fills the window below the header at a phone's, a tablet's and a projector's size,
+// with no scroll bar; on the phone the panel folds to a button over a view as wide as the window.
+TEST_F(Web, ThePageFillsTheWindowAtEverySize) {
+    ASSERT_TRUE(fs::exists(out / "sizes.json")) << driverLog;
+    const nlohmann::json s = readJson(out / "sizes.json");
+    for (const char* name : {"phone", "tablet", "projector"}) {
+        SCOPED_TRACE(name);
+        const nlohmann::json& z = s.at(name);
+        const double W = z.at("window")[0], H = z.at("window")[1];
+        EXPECT_NEAR(z.at("canvas")[0].get<double>(), W, 1.0);
+        EXPECT_NEAR(z.at("canvas")[1].get<double>() + z.at("top").get<double>(), H, 1.0);
+        EXPECT_LE(z.at("scroll")[0].get<double>(), W) << "a horizontal scroll bar";
+        EXPECT_LE(z.at("scroll")[1].get<double>(), H) << "a vertical scroll bar";
+        EXPECT_GT(z.at("view").at("w").get<double>(), 0.0);
+    }
+    EXPECT_EQ(s.at("phone").at("view").at("x").get<double>(), 0.0) << "the panel folds away on a phone";
+    EXPECT_FALSE(s.at("phone").at("panel").is_null());
+    EXPECT_TRUE(s.at("tablet").at("panel").is_null()) << "a tablet has room for the panel";
+    EXPECT_GT(s.at("tablet").at("view").at("x").get<double>(), 0.0);
 }
 
 // Every word web/index.html shows is a msgid apps/view/main_web.cpp marks for the catalogue, and
