@@ -632,6 +632,12 @@ void App::frame() {
 
     refreshProbe();
     tourCheck();
+    {  // the window resized (the page's, a phone turned): the probe's window placed again
+        int fw = 0, fh = 0;
+        glfwGetFramebufferSize(window_, &fw, &fh);
+        if (fw != lastSize_[0] || fh != lastSize_[1]) probe_.placed = false;
+        lastSize_[0] = fw, lastSize_[1] = fh;
+    }
     // The panes: drawn again only when something changed.
     float vx, vy, vw, vh;
     viewRect(vx, vy, vw, vh);

@@ -111,6 +111,7 @@ private:
     bool panelFolded() const;
     float panelSpace() const { return panelFolded() ? 0.0f : panelWidth_; }  // what the panel takes from the view's width
     bool panelShown_ = false;  // folded, and opened over the view
+    int lastSize_[2] = {0, 0};  // the framebuffer's size at the last frame
 
     // Set-up
     bool openWindow(int width, int height);

@@ -314,7 +314,10 @@ void App::panelProbe() {
         ImGui::SetNextWindowSize(size, ImGuiCond_Always);
         // On a tour with no room under its panel: folded to its title over the view (the tour's
         // panel says what the question needs; a click on the title opens it).
-        if (!probe_.placed && touring()) ImGui::SetNextWindowCollapsed(!underTour, ImGuiCond_Always);
+        if (!probe_.placed && touring()) {
+            ImGui::SetNextWindowCollapsed(!underTour, ImGuiCond_Always);
+            if (!underTour) ImGui::SetNextWindowPos(ImVec2(W - size.x - 10.0f, 10.0f), ImGuiCond_Always);  // folded: the view's top right, clear of a pane's label
+        }
         probe_.placed = true;
     }
     ImGui::SetNextWindowBgAlpha(1.0f);  // opaque: the panels' text under it does not show through its own

@@ -19,6 +19,7 @@
 
 #include <shadelab/error.h>
 #include <shadelab/names.h>
+#include <shadelab/probe.h>
 #include <shadelab/probe_json.h>
 #include <shadelab/scene_json.h>
 
@@ -287,6 +288,9 @@ void App::tourCheck() {
     if (s.question && !t.answered && tourHolds(s.question->when)) {
         t.answered = true;
         t.why = describe(dominantTerm(probe_.result));
+        // An area light's samples counted (the penumbra's question): the probe's own line.
+        if (!probe_.result.evaluations.empty())
+            for (const AreaSamples& a : areaSamples(probe_.result, probe_.result.evaluations.front())) t.why += "\n" + describe(a);
         fonts_.want(t.why);
     }
     if (s.task && !t.taskDone && !t.hintShown && std::chrono::duration<double>(Clock::now() - t.since).count() >= s.task->hintAfter)
@@ -458,19 +462,20 @@ void App::panelTour() {
         ImGui::Spacing();
         for (const tour::Control& c : s.controls) tourControl(c);
     }
+    const auto coloured = [](const ImVec4& colour, const std::string& text) {
+        ImGui::PushStyleColor(ImGuiCol_Text, colour);
+        ImGui::TextWrapped("%s", text.c_str());
+        ImGui::PopStyleColor();
+    };
     if (s.task) {
         ImGui::Spacing();
-        ImGui::PushStyleColor(ImGuiCol_Text, t.taskDone ? kDoneColour : kTaskColour);
-        ImGui::TextWrapped("%s", trf("Task: {}", s.task->text.in(lang)).c_str());
-        ImGui::PopStyleColor();
+        coloured(t.taskDone ? kDoneColour : kTaskColour, trf("Task: {}", s.task->text.in(lang)));
         if (t.taskDone) {
-            ImGui::PushStyleColor(ImGuiCol_Text, kDoneColour);
-            ImGui::TextWrapped("%s", trf("Done. {}", s.task->done.in(lang)).c_str());
-            ImGui::PopStyleColor();
+            coloured(kDoneColour, trf("Done. {}", s.task->done.in(lang)));
         } else {
             if (t.hintShown) ImGui::TextWrapped("%s", trf("Hint: {}", s.task->hint.in(lang)).c_str());
             else if (ImGui::SmallButton(L("Hint").c_str())) t.hintShown = true;
-            ImGui::SameLine();
+            if (!t.hintShown) ImGui::SameLine();
             if (ImGui::SmallButton(L("Show me").c_str())) tourShowMe(s.task->showMe);
             noteItem("tour.show-task");
             tooltip("Does it for you: the scene changed as the task asks");
@@ -478,18 +483,14 @@ void App::panelTour() {
     }
     if (s.question) {
         ImGui::Spacing();
-        ImGui::PushStyleColor(ImGuiCol_Text, t.answered ? kDoneColour : kTaskColour);
-        ImGui::TextWrapped("%s", trf("Question: {}", s.question->text.in(lang)).c_str());
-        ImGui::PopStyleColor();
+        coloured(t.answered ? kDoneColour : kTaskColour, trf("Question: {}", s.question->text.in(lang)));
         if (t.answered) {
             ImGui::TextWrapped("%s", trf("The probe: {}", t.why).c_str());
-            ImGui::PushStyleColor(ImGuiCol_Text, kDoneColour);
-            ImGui::TextWrapped("%s", s.question->answer.in(lang).c_str());
-            ImGui::PopStyleColor();
+            coloured(kDoneColour, s.question->answer.in(lang));
         } else {
-            if (probe_.open && probe_.error.empty())
-                ImGui::TextDisabled("%s", tr("Not this pixel: the probe window says what it is. Try another."));
-            else ImGui::TextDisabled("%s", tr("Click a pixel in the view: the probe answers."));
+            coloured(ImGui::GetStyleColorVec4(ImGuiCol_TextDisabled),
+                     probe_.open && probe_.error.empty() ? tr("Not this pixel: the probe window says what it is. Try another.")
+                                                         : tr("Click a pixel in the view: the probe answers."));
             ImGui::PushID("question");
             if (ImGui::SmallButton(L("Show me").c_str())) tourShowMe(s.question->showMe);
             noteItem("tour.show-question");

@@ -14,25 +14,15 @@
 #include "gallery/figure.h"
 #include <shadelab/i18n_format.h>
 
+#include "gallery/html.h"
+
 namespace shadelab::gallery {
 
 using nlohmann::json;
 
 namespace {
 
-std::string esc(const std::string& s) {
-    std::string r;
-    for (char c : s) {
-        switch (c) {
-            case '<': r += "&lt;"; break;
-            case '>': r += "&gt;"; break;
-            case '&': r += "&amp;"; break;
-            case '"': r += "&quot;"; break;
-            default: r += c;
-        }
-    }
-    return r;
-}
+std::string esc(const std::string& s) { return gallery::htmlEscape(s); }
 
 std::string s(const json& j, const char* key) { return j.contains(key) && j[key].is_string() ? j[key].get<std::string>() : ""; }
 

@@ -21,25 +21,15 @@
 
 #include <shadelab/i18n_format.h>
 
+#include "gallery/html.h"
+
 namespace shadelab {
 
 namespace {
 
 namespace fs = std::filesystem;
 
-std::string esc(const std::string& s) {
-    std::string r;
-    for (char c : s) {
-        switch (c) {
-            case '<': r += "&lt;"; break;
-            case '>': r += "&gt;"; break;
-            case '&': r += "&amp;"; break;
-            case '"': r += "&quot;"; break;
-            default: r += c;
-        }
-    }
-    return r;
-}
+std::string esc(const std::string& s) { return gallery::htmlEscape(s); }
 
 // One pane of a step's split, as the viewer makes it: overrides, a shading method or reflection
 // model for every object, or the path tracer (`local global`'s global pane). Its label is a

@@ -29,6 +29,22 @@ std::string describe(const DominantTerm& d) {
     const std::string share = trf("{:.0f} % of I", 100.0 * d.share);
     const std::string factor = *d.factor ? fmt::format(": {} = {:.3g}", d.factor, d.factorValue) : std::string();
     const bool diffuse = d.kind == DominantTerm::Kind::Diffuse;
+    // One term is all there is (what rounds to 100 %): said so, not "mostly".
+    if (d.share >= 0.995f) switch (d.kind) {
+            case DominantTerm::Kind::None: break;
+            case DominantTerm::Kind::Emission: return tr("the emission Ke alone (all of I)");
+            case DominantTerm::Kind::GlobalAmbient: return tr("the global ambient term Ka·A alone (all of I)");
+            case DominantTerm::Kind::Ambient:
+                if (d.samples > 1) return trf("the ambient terms of area light {}'s {} samples alone (all of I)", d.sceneLight, d.samples);
+                return trf("the ambient term of light {} alone, f_att·f_spot·Ka·Ia (all of I)", d.light);
+            case DominantTerm::Kind::Diffuse:
+            case DominantTerm::Kind::Specular:
+                if (d.samples > 1)
+                    return diffuse ? trf("the diffuse terms of area light {}'s {} samples alone (all of I)", d.sceneLight, d.samples)
+                                   : trf("the specular terms of area light {}'s {} samples alone (all of I)", d.sceneLight, d.samples);
+                return diffuse ? trf("the diffuse term of light {} alone (all of I){}", d.light, factor)
+                               : trf("the specular term of light {} alone (all of I){}", d.light, factor);
+        }
     switch (d.kind) {
         case DominantTerm::Kind::None: return tr("black: every term is 0");
         case DominantTerm::Kind::Emission: return trf("mostly the emission Ke ({})", share);

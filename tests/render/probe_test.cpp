@@ -306,7 +306,7 @@ TEST(ProbeWhy, TheDominantTermIsTheLargestShareOfI) {
     DominantTerm d = dominantTerm(r);
     EXPECT_EQ(d.kind, DominantTerm::Kind::Emission);
     EXPECT_FLOAT_EQ(d.share, 1.0f);
-    EXPECT_EQ(describe(d), "mostly the emission Ke (100 % of I)");
+    EXPECT_EQ(describe(d), "the emission Ke alone (all of I)");  // not "mostly": it is all there is
     // Nothing at all: black.
     s.objects[0].material.ke = Rgb(0.0f);
     EXPECT_EQ(describe(dominantTerm(probePixel(s, 16, 16))), "black: every term is 0");
