@@ -1230,3 +1230,54 @@ TEST_F(Gallery, TheInsetMagnifiesTheHighlightPixelForPixel) {  // 10-6 … 10-8
         EXPECT_EQ(differ, 0);
     }
 }
+
+// `shadelab gallery --tour`: a page a language with each step's text, task and question, and a
+// picture a step — a split's panes side by side, each its own setting.
+TEST(GalleryTour, ATourPrintsAPageALanguageAndAPictureAStep) {
+    const fs::path dir = fs::temp_directory_path() / ("shadelab_tour_print_" + std::to_string(getpid()));
+    fs::remove_all(dir);
+    fs::create_directories(dir);
+    const std::string src = SHADELAB_SOURCE_DIR;
+    // A two-step tour: the three-step example's shininess step, and a split of the shading methods.
+    std::ofstream(dir / "t.json") << R"({"tour": "t", "title": {"en": "Two steps", "ko": "두 단계"},
+      "sections": [{"id": "10.3", "en": "Shading", "ko": "음영"}],
+      "steps": [
+        {"id": "one", "section": "10.3", "title": {"en": "One sphere", "ko": "구 하나"}, "text": {"en": "n = 20", "ko": "광택계수 n = 20"},
+         "scene": ")" << src << R"(/scenes/gallery/coefficients.json", "set": ["materials.m.shininess=20"],
+         "task": {"text": {"en": "Make n 80.", "ko": "n을 80으로."}, "hint": {"en": "Four times.", "ko": "네 배."},
+                  "done": {"en": "Half as wide.", "ko": "폭이 절반."}, "when": [{"scene": "materials.m.shininess", ">=": 80}],
+                  "show_me": {"set": ["materials.m.shininess=80"]}}},
+        {"id": "three", "section": "10.3", "title": {"en": "Three shadings", "ko": "음영방법 셋"}, "text": {"en": "Flat, Gouraud, Phong.", "ko": "플랫, 구로, 퐁."},
+         "scene": ")" << src << R"(/scenes/shading.json", "split": "flat gouraud phong",
+         "question": {"text": {"en": "Which?", "ko": "어느 것?"}, "answer": {"en": "Phong.", "ko": "퐁."},
+                      "when": [{"probe": "hit", "==": true}], "show_me": {"click": [0.5, 0.5]}}}]})";
+    TourPrintOptions o;
+    o.tour = (dir / "t.json").string();
+    o.outDir = (dir / "out").string();
+    o.galleryDir = src + "/scenes/gallery";
+    o.width = 960;
+    const GalleryResult r = printTour(o);
+    EXPECT_EQ(r.files.size(), 4u);  // two pictures, two pages
+    const auto slurp = [](const fs::path& p) {
+        std::ifstream in(p);
+        return std::string((std::istreambuf_iterator<char>(in)), {});
+    };
+    const std::string ko = slurp(dir / "out/index.html"), en = slurp(dir / "out/index.en.html");
+    for (const char* s : {"구 하나", "음영방법 셋", "n을 80으로.", "materials.m.shininess=80", "어느 것?", "<details>"}) EXPECT_NE(ko.find(s), std::string::npos) << s;
+    for (const char* s : {"One sphere", "Three shadings", "Make n 80.", "Which?"}) EXPECT_NE(en.find(s), std::string::npos) << s;
+    // One pane: 640 wide (no wider than a page's column) at the scene's 4:3.
+    const shadelab::test::Png one = shadelab::test::loadPng(dir / "out/step01-one.png");
+    EXPECT_EQ(one.w, 640);
+    EXPECT_EQ(one.h, 480);
+    // Three panes of (960 − 2·6)/3 = 316 pixels, 6-pixel white gaps between them; the flat pane's
+    // sphere is another image than the Phong pane's.
+    const shadelab::test::Png three = shadelab::test::loadPng(dir / "out/step02-three.png");
+    ASSERT_EQ(three.w, 3 * 316 + 2 * 6);
+    for (int y = 0; y < three.h; y += 17)
+        for (int k = 0; k < 3; ++k) EXPECT_EQ(three.px(316 + 2, y)[k], 255);
+    long long differ = 0;
+    for (int y = 0; y < three.h; ++y)
+        for (int x = 0; x < 316; ++x) differ += std::abs(int(three.px(x, y)[0]) - int(three.px(x + 2 * (316 + 6), y)[0]));
+    EXPECT_GT(differ, 1000);
+    fs::remove_all(dir);
+}
