@@ -150,14 +150,15 @@ void App::say(const std::string& message) {
 
 // --- scene -------------------------------------------------------------------------------------
 
-void App::openScene(const std::string& path) {
+bool App::openScene(const std::string& path) {
     if (doc_.modified() && pending_ == Pending::None && !script_.given() && !discardChanges_) {
         pending_ = Pending::Open;
         pendingPath_ = path;
-        return;
+        return false;
     }
     try {
         doc_.openFile(path);
+        tourDocument_ = false;  // (a tour's step says so after it opened its own)
         const Json* cam = doc_.at("camera");
         originalCamera_ = cam ? cam->dump() : "{}";
         pathField_ = path;
@@ -173,8 +174,10 @@ void App::openScene(const std::string& path) {
         }
         probe_.open = false;
         selectedLight_ = selectedObject_ = 0;
+        return true;
     } catch (const std::exception& e) {
         status_ = e.what();  // the current scene stays
+        return false;
     }
 }
 
@@ -333,15 +336,14 @@ std::string App::paneLabel(const Pane& p) const {
     return korean() && !p.labelKo.empty() ? p.labelKo : p.label;
 }
 
-void App::openFigure(std::size_t index) {
+bool App::openFigure(std::size_t index) {
     const Figure& f = presets_.figure(index);
     const std::string scene = f.scene();
     if (scene.empty()) {  // a drawing: shown over the current scene, which stays
         showDrawing(index);
-        return;
+        return true;
     }
-    openScene(scene);
-    if (pending_ != Pending::None) return;
+    if (!openScene(scene)) return false;
     closeDrawing();
     std::vector<Pane> panes;
     for (const gallery::PanelSpec* fp : f.n.panels) {
@@ -365,6 +367,7 @@ void App::openFigure(std::size_t index) {
     panes_.set(std::move(panes));
     splitWords_.clear();
     figure_ = index;
+    return true;
 }
 
 // The gallery draws the figure (its diagrams and plots, with cairo and pango) in the UI's
@@ -595,6 +598,7 @@ void App::frame() {
 
     // A drawn figure open when the language changed is drawn again in the new one.
     if (drawing_ && drawing_->language != i18n::language()) showDrawing(drawing_->figure);
+    tourBottom_ = 0.0f;  // (set again by the tour's panel if it is drawn)
     panelMain();
     panelProbe();
     panelHelp();
@@ -721,6 +725,14 @@ Json App::viewRectJson() const {
 std::string App::sceneJson() const { return doc_.text(saveSize()); }
 
 double App::lastPaneMs() const { return panes_.lastMs(); }
+
+Json App::panelRectJson() const {
+    if (panelFolded() && !panelShown_) return nullptr;
+    int fw = 0, fh = 0;
+    glfwGetFramebufferSize(window_, &fw, &fh);
+    const float top = panelFolded() ? 40.0f : 0.0f;
+    return {{"x", 0}, {"y", top}, {"w", std::min(panelWidth_, static_cast<float>(fw))}, {"h", static_cast<float>(fh) - top}};
+}
 
 int App::tracedSamples() const {
     int fewest = -1;

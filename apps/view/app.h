@@ -100,6 +100,9 @@ public:
     /// The tour's state, as a script's `tour-state` writes it (the page's test reads it too).
     Json tourStateJson();
     bool touring() const { return tour_ && tour_->open; }
+    /// The panel's rectangle on the window (the page's touch: two fingers over it scroll it), or
+    /// null while it is folded away.
+    Json panelRectJson() const;
 
     /// The page: the window (the canvas) follows the browser's to this size in pixels.
     void resize(int width, int height);
@@ -120,7 +123,7 @@ private:
     void say(const std::string& message);  // added to the status line (nothing if empty)
 
     // Scene
-    void openScene(const std::string& path);
+    bool openScene(const std::string& path);  // false: it did not open (the reason in the status line), or a question is pending
     void setValue(const std::string& path, const Json& value);
     void notePinned(const std::string& path);  // a pane that sets `path` itself says it keeps its own value
     void eraseValue(const std::string& path);
@@ -130,7 +133,7 @@ private:
     void setSplit(const std::vector<std::string>& words);
     std::vector<Pane> sweepPanes(const std::vector<std::string>& words) const;
     static std::string sweepOfN(const std::vector<std::string>& words);
-    void openFigure(std::size_t index);
+    bool openFigure(std::size_t index);  // false as openScene
 
     // Frame
     void frame();
@@ -172,9 +175,12 @@ private:
         std::uint64_t fixedVersion[2] = {0, 0};  // of this document version and panes' generation
     };
     std::optional<TourRun> tour_;
-    bool discardChanges_ = false;
-    float tourBottom_ = 0.0f;  // where the tour's panel ends: a probe opened on a tour goes under it  // openScene does not ask first (a tour's step)
+    bool discardChanges_ = false;  // openScene does not ask first (a tour's step)
+    bool tourDocument_ = false;    // the document is a tour step's own, as it opened it (its edits the student's trying)
+    float tourBottom_ = 0.0f;      // where the tour's panel ends: a probe opened on a tour goes under it
     void tourGo(std::size_t step);
+    void startTour();  // the Tour button: the tour opened (or shown again), after asking about unsaved changes
+    std::string tourErrors_;  // what went wrong opening the step (its scene, an override, its split), with the step's place
     void tourCheck();
     bool tourHolds(const tour::Condition& c);
     bool tourHolds(const std::vector<tour::Condition>& all);
@@ -226,7 +232,8 @@ private:
     bool dragging_ = false;  // --bench, a script's `drag on`: frames drawn as while the user drags
     bool scriptBackground_ = false;  // a script's `background on`: cpu frames off the UI thread, as interactively
     // Questions asked before discarding changes
-    enum class Pending { None, Quit, Open } pending_ = Pending::None;
+    enum class Pending { None, Quit, Open, Tour, TourStep } pending_ = Pending::None;
+    std::size_t pendingStep_ = 0;  // Pending::TourStep: the step to open once asked
     std::string pendingPath_;
     Presets presets_;  // the demo scenes, and one figure per number of the gallery
     std::optional<std::size_t> figure_;  // the figure open, if any (its caption is shown)

@@ -78,7 +78,7 @@ EMSCRIPTEN_KEEPALIVE const char* shadelab_scene() {
     return reply.c_str();
 }
 
-/// Frames drawn, the view's rectangle on the canvas, the places of the widgets the test moves,
+/// Frames drawn, the view's rectangle on the canvas, the panel's (null while folded), the places of the widgets the test moves,
 /// the status line, the last frame's drawing time of the panes, and the path-traced panes'
 /// samples per pixel.
 EMSCRIPTEN_KEEPALIVE const char* shadelab_state() {
@@ -90,6 +90,7 @@ EMSCRIPTEN_KEEPALIVE const char* shadelab_state() {
                                                {"tour.next", app->itemRectJson("tour.next")}, {"tour.back", app->itemRectJson("tour.back")},
                                                {"tour.show-task", app->itemRectJson("tour.show-task")},
                                                {"tour.show-question", app->itemRectJson("tour.show-question")}}},
+                                    {"panel", app->panelRectJson()},
                                     {"status", app->status()},
                                     {"pane_ms", app->lastPaneMs()},
                                     {"samples", app->tracedSamples()}};

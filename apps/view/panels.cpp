@@ -71,14 +71,7 @@ void App::panelMain() {
         const float w = ImGui::CalcTextSize(tr("Tour")).x + 2.0f * ImGui::GetStyle().FramePadding.x;
         const float right = ImGui::GetWindowContentRegionMax().x - w;
         if (ImGui::GetItemRectMax().x - ImGui::GetWindowPos().x + 8.0f < right) ImGui::SameLine(right);
-        if (ImGui::SmallButton(label.c_str())) {
-            try {
-                if (tour_) tour_->open = true;
-                else openTour(opt_.tourDefault);
-            } catch (const std::exception& e) {
-                status_ = e.what();
-            }
-        }
+        if (ImGui::SmallButton(label.c_str())) startTour();
         noteItem("tour");
         tooltip("The chapter step by step: each step a scene, a task and a question the probe answers");
     }
@@ -282,7 +275,7 @@ void App::panelProbe() {
     // view if there is room, else beside the click on the other half of the view, window-tall.
     int fw0 = 0, fh0 = 0;
     glfwGetFramebufferSize(window_, &fw0, &fh0);
-    const bool underTour = touring() && static_cast<float>(fh0) - tourBottom_ >= 300.0f;
+    const bool underTour = touring() && tourBottom_ > 0.0f && (!panelFolded() || panelShown_) && static_cast<float>(fh0) - tourBottom_ >= 300.0f;
     if (!probe_.placed || underTour) {  // on a tour, under its panel as it grows (a task done, an answer shown)
         int fw = 0, fh = 0;
         glfwGetFramebufferSize(window_, &fw, &fh);
@@ -297,7 +290,7 @@ void App::panelProbe() {
             if (b.w >= 380 && b.h >= 150 && (!best || b.w * b.h > best->w * best->h)) best = &b;
         ImVec2 pos, size;
         if (underTour) {  // under the tour's panel, the view left free
-            size = ImVec2(panelWidth_, H - tourBottom_ - 8.0f);  // the panel's width: the table scrolls sideways
+            size = ImVec2(std::min(panelWidth_, W), H - tourBottom_ - 8.0f);  // the panel's width: the table scrolls sideways
             pos = ImVec2(0.0f, tourBottom_ + 4.0f);
         } else if (best) {
             size = ImVec2(std::min(800.0f, best->w - 20), best->h - 20);  // room for the "why" column
@@ -356,6 +349,7 @@ void App::panelProbe() {
                                    tr("textured: the diffuse terms lit apart, colour = rest + texel × diffuse"), t.rest.r, t.rest.g, t.rest.b,
                                    tr("texel"), t.diffuse.r, t.diffuse.g, t.diffuse.b);
         }
+        bool anyArea = false;  // an area light's samples counted: each may be a row
         for (std::size_t e = 0; e < r.evaluations.size(); ++e) {
             const Evaluation& ev = r.evaluations[e];
             if (r.evaluations.size() > 1) ImGui::Text("%s %zu (%s %.3f)", tr("vertex"), e, tr("weight"), r.weights[static_cast<int>(e)]);
@@ -366,7 +360,7 @@ void App::panelProbe() {
             // factor, f_att and f_spot, and the two terms. An area light is one row, its samples
             // summed (each sample a row when asked).
             const ReflectionModel model = r.reflection.model;
-            const bool ct = model == ReflectionModel::CookTorrance, lobe = model != ReflectionModel::Lambert;
+            const bool ct = model == ReflectionModel::CookTorrance, lobe = model != ReflectionModel::Lambert && model != ReflectionModel::OrenNayar;
             const char* cosine = model == ReflectionModel::Phong ? "R·V" : "N·H";
             const char* factor = model == ReflectionModel::Phong ? "(R·V)^n" : ct ? tr("microfacet D") : "(N·H)^n";
             const std::vector<AreaSamples> areas = areaSamples(r, ev);
@@ -440,7 +434,7 @@ void App::panelProbe() {
             }
             if (!areas.empty()) {
                 for (const AreaSamples& a : areas) ImGui::TextWrapped("%s", describe(a).c_str());
-                ImGui::Checkbox(L("Each sample a row").c_str(), &showSamples_);
+                anyArea = true;
             }
             // What kind each light is (its L, D and f_att here), and why a light's terms are zero
             // where they are, a spot's angle beside its cutoff: a line each, as `shadelab probe` says it.
@@ -454,6 +448,7 @@ void App::panelProbe() {
             }
             ImGui::Text("%s (%.4f %.4f %.4f)", tr("sum"), ev.sum.r, ev.sum.g, ev.sum.b);
         }
+        if (anyArea) ImGui::Checkbox(L("Each sample a row").c_str(), &showSamples_);
         if (probe_.gouraud) {
             ImGui::PushStyleColor(ImGuiCol_Text, ImVec4(1.0f, 0.86f, 0.45f, 1.0f));
             ImGui::TextWrapped("%s", describe(*probe_.gouraud).c_str());
@@ -572,6 +567,7 @@ void App::plots() {
         float mark = std::nanf("");
         const ProbeResult& pr = probe_.result;
         if (probe_.open && pr.hit && !pr.evaluations.empty() && !pr.evaluations.front().lights.empty() &&
+            probe_.panes == panes_.generation() && static_cast<std::size_t>(probe_.pane) < panes_.size() &&
             static_cast<std::size_t>(pr.object) < paneScene(static_cast<std::size_t>(probe_.pane)).objects.size() &&
             paneScene(static_cast<std::size_t>(probe_.pane)).objects[static_cast<std::size_t>(pr.object)].source == it->source) {
             const LightTerms& t = pr.evaluations.front().lights.front();
@@ -871,6 +867,11 @@ void App::modals() {
             pending_ = Pending::None;
             if (p == Pending::Quit) {
                 exitCode_ = 0;
+            } else if (p == Pending::Tour || p == Pending::TourStep) {  // the tour's step replaces the scene
+                doc_.markSaved();
+                tourDocument_ = true;
+                if (p == Pending::Tour) startTour();
+                else tourGo(pendingStep_);
             } else {
                 doc_.markSaved();
                 openScene(pendingPath_);

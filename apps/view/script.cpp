@@ -217,20 +217,20 @@ bool App::scriptStep() {
             else if (rest == "no-plots") showPlots_ = false;
             else bad(tr("expected help, plots or no-plots"));
         } else if (cmd == "tour") {  // step N of the tour (1 the first) or the step with that id; without a tour open, the chapter's
-            try {
-                if (!tour_) {
-                    if (opt_.tourDefault.empty()) bad(tr("no tour is open, and the chapter's is not installed"));
+            if (!tour_) {
+                if (opt_.tourDefault.empty()) bad(tr("no tour is open, and the chapter's is not installed"));
+                try {
                     openTour(opt_.tourDefault, 0);
+                } catch (const InputError& e) {
+                    bad(e.what());
                 }
-                tour_->open = true;
-                std::optional<std::size_t> at;
-                for (std::size_t i = 0; i < tour_->tour.steps.size(); ++i)
-                    if (tour_->tour.steps[i].id == rest || std::to_string(i + 1) == rest) at = i;
-                if (!at) bad(trf("expected a step's number (1 to {}) or id, got '{}'", tour_->tour.steps.size(), rest));
-                tourGo(*at);
-            } catch (const InputError& e) {
-                bad(e.what());
             }
+            tour_->open = true;
+            std::optional<std::size_t> at;
+            for (std::size_t i = 0; i < tour_->tour.steps.size(); ++i)
+                if (tour_->tour.steps[i].id == rest || std::to_string(i + 1) == rest) at = i;
+            if (!at) bad(trf("expected a step's number (1 to {}) or id, got '{}'", tour_->tour.steps.size(), rest));
+            tourGo(*at);
         } else if (cmd == "next" || cmd == "back") {
             if (!tour_) bad(tr("no tour is open"));
             if (cmd == "next" && tour_->step + 1 < tour_->tour.steps.size()) tourGo(tour_->step + 1);

@@ -136,10 +136,12 @@ void App::tourSave() const {
     std::error_code ec;
     fs::create_directories(f.parent_path(), ec);
     const fs::path tmp = f.string() + ".tmp";
-    {
-        std::ofstream out(tmp);
-        out << text << "\n";
-        if (!out) return;  // nowhere to keep it: the tour starts at its beginning next time
+    std::ofstream out(tmp);
+    out << text << "\n";
+    out.close();
+    if (!out) {  // nowhere to keep it: the tour starts at its beginning next time
+        fs::remove(tmp, ec);
+        return;
     }
     fs::rename(tmp, f, ec);
 #endif
@@ -157,6 +159,8 @@ void App::openTour(const std::string& path, std::optional<std::size_t> at) {
     for (const tour::Step& s : run.tour.steps)
         if (!s.figure.empty() && !presets_.find(s.figure))
             throw InputError(trf("{}: step {}: no gallery figure is numbered {}", s.where, s.id, s.figure));
+    if (at && *at >= run.tour.steps.size())
+        throw InputError(trf("step {}: the tour {} has {} steps", *at + 1, run.tour.name, run.tour.steps.size()));
     tour_ = std::move(run);
     // Every text it can show, for the font atlas.
     auto want = [&](const tour::Text& t) {
@@ -172,27 +176,50 @@ void App::openTour(const std::string& path, std::optional<std::size_t> at) {
         if (s.task) want(s.task->text), want(s.task->hint), want(s.task->done);
         if (s.question) want(s.question->text), want(s.question->answer);
     }
-    std::size_t start = 0;
-    if (at) {
-        if (*at >= tour_->tour.steps.size())
-            throw InputError(trf("step {}: the tour {} has {} steps", *at + 1, tour_->tour.name, tour_->tour.steps.size()));
-        start = *at;
-    } else {  // where it was left
-        try {
-            const Json saved = Json::parse(tourSaved());
+    // What was kept: the steps done (always), and where it was left (unless a step is asked for).
+    std::size_t start = at.value_or(0);
+    try {
+        const std::string kept = tourSaved();
+        if (!kept.empty()) {
+            const Json saved = Json::parse(kept);
             for (const Json& id : saved.value("done", Json::array()))
                 if (id.is_string()) tour_->done.insert(id.get<std::string>());
             const std::string id = saved.value("step", "");
-            for (std::size_t i = 0; i < tour_->tour.steps.size(); ++i)
+            for (std::size_t i = 0; i < tour_->tour.steps.size() && !at; ++i)
                 if (tour_->tour.steps[i].id == id) start = i;
-        } catch (const std::exception&) {
-            // nothing kept, or not readable: from the beginning
         }
+    } catch (const std::exception&) {
+        // not readable: from the beginning, nothing done
     }
     tourGo(start);
 }
 
+// The Tour button: the tour shown again where it was, or opened — after asking, where the scene
+// has changes of the user's own (not a step's trying) that are not saved.
+void App::startTour() {
+    if (tour_) {
+        tour_->open = true;
+        return;
+    }
+    if (doc_.modified() && !tourDocument_ && !script_.given() && pending_ == Pending::None) {
+        pending_ = Pending::Tour;
+        return;
+    }
+    try {
+        openTour(opt_.tourDefault);
+    } catch (const std::exception& e) {
+        status_ = e.what();
+    }
+}
+
 void App::tourGo(std::size_t index) {
+    // The user's own unsaved changes (a scene they opened on the way) are asked about first; a
+    // step's own edits were the student's trying, and go.
+    if (doc_.modified() && !tourDocument_ && !script_.given() && pending_ == Pending::None) {
+        pending_ = Pending::TourStep;
+        pendingStep_ = index;
+        return;
+    }
     TourRun& t = *tour_;
     t.step = std::min(index, t.tour.steps.size() - 1);
     t.since = Clock::now();
@@ -200,34 +227,49 @@ void App::tourGo(std::size_t index) {
     t.why.clear();
     t.fixed.clear();
     const tour::Step& s = t.tour.steps[t.step];
+    // What goes wrong opening it is said with the step's place in the tour (and tour-state says it).
+    tourErrors_.clear();
+    auto error = [&](const std::string& what) {
+        if (!tourErrors_.empty()) tourErrors_ += '\n';
+        tourErrors_ += trf("{}: step {}: {}", s.where, s.id, what);
+    };
     closeDrawing();
-    discardChanges_ = true;  // a step starts from its own scene: the last one's edits were the student's trying
-    if (!s.figure.empty()) {
-        if (const std::optional<std::size_t> f = presets_.find(s.figure)) openFigure(*f);
-    } else {
-        openScene(s.scene);
-        setSplit({});
+    bool opened = false;  // the step's own document is open (a drawn figure leaves the one there)
+    discardChanges_ = true;
+    try {
+        if (!s.figure.empty()) {
+            if (const std::optional<std::size_t> f = presets_.find(s.figure)) opened = openFigure(*f) && figure_.has_value();
+        } else {
+            opened = openScene(s.scene);
+            if (opened) setSplit({});
+        }
+    } catch (const std::exception& e) {
+        status_ = e.what();
     }
     discardChanges_ = false;
-    for (const std::string& o : s.set) {
-        try {
-            doc_.set(parseOverride(o));
-        } catch (const std::exception& e) {
-            status_ = e.what();
+    if (!s.figure.empty() ? !opened && !drawing_ : !opened) error(status_);
+    if (opened) {
+        for (const std::string& o : s.set) {
+            try {
+                doc_.set(parseOverride(o));
+            } catch (const std::exception& e) {
+                error(e.what());
+            }
         }
-    }
-    if (!s.split.empty()) {
-        std::istringstream w(s.split);
-        std::vector<std::string> words;
-        for (std::string x; w >> x;) words.push_back(x);
-        try {
-            setSplit(words);
-        } catch (const std::exception& e) {
-            status_ = e.what();
+        if (!s.split.empty()) {
+            std::istringstream w(s.split);
+            std::vector<std::string> words;
+            for (std::string x; w >> x;) words.push_back(x);
+            try {
+                setSplit(words);
+            } catch (const std::exception& e) {
+                error(e.what());
+            }
         }
+        doc_.markSaved();  // the step as it opens is nothing to save
+        tourDocument_ = true;
     }
-    doc_.markSaved();  // the step as it opens is nothing to save
-    status_.clear();
+    status_ = tourErrors_;
     tourSave();
     settle_ = 4;
 }
@@ -287,9 +329,10 @@ void App::tourCheck() {
     }
     if (s.question && !t.answered && tourHolds(s.question->when)) {
         t.answered = true;
-        t.why = describe(dominantTerm(probe_.result));
+        const bool fresh = probe_.open && probe_.version == doc_.version() && probe_.panes == panes_.generation();
+        t.why = fresh ? describe(dominantTerm(probe_.result)) : std::string();
         // An area light's samples counted (the penumbra's question): the probe's own line.
-        if (!probe_.result.evaluations.empty())
+        if (fresh && !probe_.result.evaluations.empty())
             for (const AreaSamples& a : areaSamples(probe_.result, probe_.result.evaluations.front())) t.why += "\n" + describe(a);
         fonts_.want(t.why);
     }
@@ -333,6 +376,7 @@ Json App::tourStateJson() {
     out["figure"] = figure_ ? presets_.figure(*figure_).number() : "";
     out["drawing"] = drawing_.has_value();
     out["errors"] = Json::array();
+    if (!tourErrors_.empty()) out["errors"].push_back(tourErrors_);  // the step's scene, an override, its split
     for (const Pane& p : panes_)
         if (!p.error.empty()) out["errors"].push_back(p.error);
     return out;

@@ -12,6 +12,7 @@
 #include <fmt/format.h>
 
 #include <shadelab/backend.h>
+#include <shadelab/gallery_manifest.h>
 #include <shadelab/error.h>
 #include <shadelab/names.h>
 #include <shadelab/png.h>
@@ -51,9 +52,13 @@ std::vector<PrintPane> panesOf(const tour::Step& s, const SceneDocument& doc) {
     const std::string& key = words.front();
     if (key == "shininess" || key == "attenuation" || key.find('.') != std::string::npos) {  // a sweep
         std::vector<std::string> paths;
-        if (key == "shininess") {
+        if (key == "shininess") {  // as the viewer sweeps it: every material of the scene's, and every object's own
             if (const auto* m = doc.at("materials"); m && m->is_object())
                 for (const auto& [name, v] : m->items()) paths.push_back("materials." + name + ".shininess");
+            if (const auto* objects = doc.at("objects"); objects && objects->is_array())
+                for (std::size_t i = 0; i < objects->size(); ++i)
+                    if ((*objects)[i].contains("material") && (*objects)[i]["material"].is_object())
+                        paths.push_back(fmt::format("objects.{}.material.shininess", i));
         } else if (key == "attenuation") {
             for (std::size_t i = 0; i < doc.scene().lights.size(); ++i)
                 if (!std::holds_alternative<DirectionalLight>(doc.scene().lights[i])) paths.push_back(fmt::format("lights.{}.attenuation", i));
@@ -68,6 +73,7 @@ std::vector<PrintPane> panesOf(const tour::Step& s, const SceneDocument& doc) {
             p.label = key + " = " + value;
             panes.push_back(std::move(p));
         }
+        if (panes.empty()) throw InputError(trf("split {}: expected one value a pane after it", key));
         return panes;
     }
     const bool allShading = std::all_of(words.begin(), words.end(), [](const std::string& w) { return fromName<ShadingMode>(w).has_value(); });
@@ -148,6 +154,26 @@ GalleryResult printTour(const TourPrintOptions& o) {
     if (ec) throw IoError(trf("cannot create the folder {}: {}", o.outDir, ec.message()));
     const std::vector<Language> languages = o.languages.empty() ? std::vector<Language>{Language::Korean, Language::English} : o.languages;
     GalleryResult r;
+    // Every step checked before anything is written: its figure in the gallery, its scene, its
+    // overrides and split — each mistake said with the step's place in the tour.
+    const gallery::Manifest manifest = gallery::readManifest((fs::path(o.galleryDir) / "figures.json").string());
+    for (const tour::Step& s : t.steps) {
+        try {
+            if (!s.figure.empty()) {
+                const bool known = std::any_of(manifest.figures.begin(), manifest.figures.end(), [&](const gallery::FigureSpec& f) {
+                    return std::find(f.numbers.begin(), f.numbers.end(), s.figure) != f.numbers.end();
+                });
+                if (!known) throw InputError(trf("no gallery figure is numbered {}", s.figure));
+            } else {
+                SceneDocument doc;
+                doc.openFile(s.scene);
+                for (const std::string& set : s.set) doc.set(parseOverride(set));
+                panesOf(s, doc);
+            }
+        } catch (const std::exception& e) {
+            throw InputError(trf("{}: step {}: {}", s.where, s.id, e.what()));
+        }
+    }
     // The pictures: a scene's once (it has no words), a figure's in each language.
     const int total = static_cast<int>(t.steps.size());
     for (std::size_t i = 0; i < t.steps.size(); ++i) {
@@ -234,10 +260,12 @@ GalleryResult printTour(const TourPrintOptions& o) {
         h << "</body></html>\n";
         const std::string file = (fs::path(o.outDir) / page).string();
         const std::string tmp = file + ".tmp";
-        {
-            std::ofstream f(tmp, std::ios::binary);
-            f << h.str();
-            if (!f) throw IoError(trf("cannot write the file {}", file));
+        std::ofstream f(tmp, std::ios::binary);
+        f << h.str();
+        f.close();
+        if (!f) {
+            fs::remove(tmp, ec);
+            throw IoError(trf("cannot write the file {}", file));
         }
         fs::rename(tmp, file, ec);
         if (ec) throw IoError(trf("cannot write the file {}: {}", file, ec.message()));

@@ -3,6 +3,7 @@
 #include <shadelab/tour.h>
 
 #include <algorithm>
+#include <charconv>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -14,6 +15,7 @@
 #include <fmt/ranges.h>
 
 #include <shadelab/error.h>
+#include <shadelab/names.h>
 #include <shadelab/scene_json.h>
 
 #include "io/json_reader.h"
@@ -105,6 +107,7 @@ private:
         }
         s.set = overrides(j, "set", p);
         s.split = str(j, "split", p, false);
+        if (!s.split.empty()) checkSplit(s.split, joinPath(p, "split"));
         if (j.contains("controls")) {
             const std::string cp = joinPath(p, "controls");
             const json& cs = array(j["controls"], cp);
@@ -140,6 +143,29 @@ private:
             s.question = std::move(question);
         }
         return s;
+    }
+
+    // A split's words as the viewer's `split` takes them: shading methods, reflection models,
+    // renderers, local and global; or a parameter swept (shininess, attenuation or a key path)
+    // and one value a pane after it.
+    void checkSplit(const std::string& split, const std::string& p) const {
+        std::istringstream in(split);
+        std::vector<std::string> words;
+        for (std::string w; in >> w;) words.push_back(w);
+        const std::string& first = words.front();
+        if (first == "shininess" || first == "attenuation" || first.find('.') != std::string::npos) {
+            if (words.size() < 2) fail(p, trf("split {}: expected one value a pane after it, e.g. split shininess 2 20 200", first));
+            if (words.size() > 5) fail(p, trf("expected at most 4 panes, got {}", words.size() - 1));
+            return;
+        }
+        if (words.size() > 4) fail(p, trf("expected at most 4 panes, got {}", words.size()));
+        static const char* const kOthers[] = {"local", "global", "cpu", "gl", "gl-fixed", "pathtrace"};
+        for (const std::string& w : words)
+            if (!fromName<ShadingMode>(w) && !fromName<ReflectionModel>(w) &&
+                std::none_of(std::begin(kOthers), std::end(kOthers), [&](const char* o) { return w == o; }))
+                fail(p, trf("split: '{}' is not a shading method ({}), a reflection model ({}), a renderer, local or global, or a "
+                            "parameter to sweep (shininess, attenuation or a key path, then its values)",
+                            w, nameList<ShadingMode>(), nameList<ReflectionModel>()));
     }
 
     Control control(const json& j, const std::string& p) const {
@@ -200,6 +226,8 @@ private:
             cond.key = str(c, scene ? "scene" : "probe", cp, true);
             if (cond.key.empty()) fail(joinPath(cp, scene ? "scene" : "probe"), tr("expected a key path, e.g. materials.m.shininess"));
             if (scene && (c.contains("at") || c.contains("pane"))) fail(cp, tr("at and pane belong to a probe condition"));
+            if (c.contains("pane") && !c.contains("at"))
+                fail(joinPath(cp, "pane"), tr("pane goes with at (a fixed pixel); without at the condition is about the pixel clicked, in any pane"), true);
             if (c.contains("at")) cond.at = fraction(c["at"], joinPath(cp, "at"));
             cond.pane = integer(c, "pane", cp);
             out.push_back(std::move(cond));
@@ -328,8 +356,9 @@ void findInto(const Json& at, const std::vector<std::string>& parts, std::size_t
     }
     if (at.is_object()) {
         if (const auto it = at.find(k); it != at.end()) findInto(*it, parts, i + 1, out);
-    } else if (at.is_array() && !k.empty() && k.find_first_not_of("0123456789") == std::string::npos) {
-        const std::size_t n = std::stoul(k);
+    } else if (at.is_array() && !k.empty() && k.size() <= 9 && k.find_first_not_of("0123456789") == std::string::npos) {
+        std::size_t n = 0;
+        std::from_chars(k.data(), k.data() + k.size(), n);
         if (n < at.size()) findInto(at[n], parts, i + 1, out);
     }
 }

@@ -83,6 +83,10 @@ TEST(Tour, AMistakeIsLocatedAndSaysWhatWasExpected) {
          "steps.0.task.show_me.set.0"},
         {R"(, "controls": [{"key": "a"}, {"key": "b"}, {"key": "c"}, {"key": "d"}])", "expected at most 3 controls"},
         {R"(, "split": 3)", "steps.0.split: expected a string, got 3"},
+        {R"(, "split": "flat goraud")", "steps.0.split: split: 'goraud' is not a shading method"},
+        {R"(, "split": "shininess")", "expected one value a pane"},
+        {R"(, "task": {"text": {"en": "a", "ko": "ㄱ"}, "hint": {"en": "h", "ko": "ㅎ"}, "done": {"en": "d", "ko": "ㄷ"}, "when": [{"probe": "hit", "pane": 1, "==": true}], "show_me": {"click": [0.1, 0.1]}})",
+         "steps.0.task.when.0.pane: pane goes with at"},
     };
     for (const Case& c : cases) {
         SCOPED_TRACE(c.extra);

@@ -921,6 +921,7 @@ TEST_F(View, TheChaptersTourWalksEveryStep) {
             EXPECT_TRUE(b["task"]["done"]) << b.dump(1);
         }
         if (steps[i].contains("question")) {
+            EXPECT_FALSE(a["question"]["answered"]) << "answered before any click: " << a.dump(1);
             const nlohmann::json c = state("c" + n + ".json");
             EXPECT_TRUE(c["question"]["answered"]) << c.dump(1);
             EXPECT_FALSE(c["question"]["why"].get<std::string>().empty());
@@ -947,6 +948,16 @@ TEST_F(View, TheTourResumesWhereItWasLeft) {
     const nlohmann::json t2 = nlohmann::json::parse(f2);
     EXPECT_EQ(t2["id"], "shininess");  // where the first run left it
     EXPECT_EQ(t2["step"], 2);
+    // A step's task done is kept, and a start elsewhere (--tour-step) keeps it too.
+    std::ofstream(path("s3.txt")) << "show-me task\nsettle\nwait 1\n";
+    r = run(viewer + " --script " + path("s3.txt"));
+    ASSERT_EQ(r.code, 0) << r.out;
+    r = run(viewer + " --tour-step 1 --script " + path("s2.txt"));
+    ASSERT_EQ(r.code, 0) << r.out;
+    std::ifstream kept(path("config/shadelab/tour-three-steps.json"));
+    const nlohmann::json k = nlohmann::json::parse(kept);
+    EXPECT_EQ(k["step"], "highlight");
+    EXPECT_EQ(k["done"], nlohmann::json::array({"shininess"}));
     r = run(viewer + " --tour-step 9 --script " + path("s2.txt"));
     EXPECT_EQ(r.code, 2);
     EXPECT_THAT(r.out, HasSubstr("step 9: the tour three-steps has 3 steps"));

@@ -411,6 +411,7 @@ TEST_F(Web, ThePageFillsTheWindowAtEverySize) {
     }
     EXPECT_EQ(s.at("phone").at("view").at("x").get<double>(), 0.0) << "the panel folds away on a phone";
     EXPECT_FALSE(s.at("phone").at("panel").is_null());
+    EXPECT_FALSE(s.at("phoneOpened").at("shininess").is_null()) << "the folded panel opens with its controls";
     EXPECT_TRUE(s.at("tablet").at("panel").is_null()) << "a tablet has room for the panel";
     EXPECT_GT(s.at("tablet").at("view").at("x").get<double>(), 0.0);
 }
