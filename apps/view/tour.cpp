@@ -334,6 +334,7 @@ void App::tourCheck() {
         // An area light's samples counted (the penumbra's question): the probe's own line.
         if (fresh && !probe_.result.evaluations.empty())
             for (const AreaSamples& a : areaSamples(probe_.result, probe_.result.evaluations.front())) t.why += "\n" + describe(a);
+        if (fresh && probe_.gouraud) t.why += "\n" + describe(*probe_.gouraud);  // a Gouraud pixel: its vertices against Phong here
         fonts_.want(t.why);
     }
     if (s.task && !t.taskDone && !t.hintShown && std::chrono::duration<double>(Clock::now() - t.since).count() >= s.task->hintAfter)
