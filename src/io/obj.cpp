@@ -77,7 +77,18 @@ std::vector<ObjPart> parseObj(const std::string& bytes, const std::string& path,
     std::vector<tinyobj::material_t> materialsStore;
     {
         std::string warn, err;
-        std::istringstream in(bytes);
+        // Skin weights (`vw` lines) are not read: each goes as an empty comment, so that the lines
+        // keep their numbers. tinyobjloader casts a weight's joint to int unchecked (undefined
+        // behaviour for 1e13, which the fuzzer found: fuzz/regressions/obj/).
+        std::string kept = bytes;
+        for (std::size_t at = 0; at < kept.size();) {
+            std::size_t start = kept.find_first_not_of(" \t", at);
+            const std::size_t end = std::min(kept.find('\n', at), kept.size());
+            if (start < end && kept.compare(start, 2, "vw") == 0 && (start + 2 == end || kept[start + 2] == ' ' || kept[start + 2] == '\t'))
+                kept[start] = '#';
+            at = end + 1;
+        }
+        std::istringstream in(kept);
         SafeMaterialReader mtl(mtlDir);
         // Polygons kept (not triangulated): a face is a polygon as the source gave it.
         if (!tinyobj::LoadObj(&attribStore, &shapesStore, &materialsStore, &warn, &err, &in, &mtl, false, false))

@@ -93,3 +93,19 @@ TEST(Obj, OutOfRangeIndicesAndNonFiniteValuesAreRefused) {
     const std::string huge = message("huge.obj", "v 0 0 0\nv 1e39 0 0\nv 0 1 0\nf 1 2 3\n");
     EXPECT_NE(huge.find("line 2: 'v' line: expected finite numbers within ±1e9, got '1e39'"), std::string::npos) << huge;
 }
+
+// Skin weights (`vw`) are not read: a joint too large for an int (1e13, which tinyobjloader would
+// cast unchecked) does not reach it, and the lines after keep their numbers in messages.
+TEST(Obj, SkinWeightsAreNotRead) {
+    const std::string obj = writeTemp("w.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\n  vw 0 1e13 1.0\nvw\nf 1 2 3\n");
+    const auto parts = loadObj(obj);
+    ASSERT_EQ(parts.size(), 1u);
+    EXPECT_EQ(parts[0].mesh.triangleCount(), 1u);
+    const std::string bad = writeTemp("b.obj", "v 0 0 0\nvw 0 1e13 1.0\nv 1 nan 0\n");
+    try {
+        loadObj(bad);
+        FAIL() << "a vertex of nan was read";
+    } catch (const InputError& e) {
+        EXPECT_NE(std::string(e.what()).find("line 3"), std::string::npos) << e.what();  // its own line still
+    }
+}
