@@ -230,40 +230,20 @@ void App::appendValue(const std::string& path, const Json& value) {
 // positional light's 약화함수 [a, b, c] (a value "1,0.2,0" or [1,0.2,0]), or one key path
 // (`materials.blue.shininess`). Empty when the first word is none of these.
 std::vector<Pane> App::sweepPanes(const std::vector<std::string>& words) const {
+    const std::vector<std::vector<SceneOverride>> sweep = sweepOverrides(doc_, words);
     const std::string& key = words.front();
-    const bool shininess = key == "shininess", attenuation = key == "attenuation";
-    if (!shininess && !attenuation && key.find('.') == std::string::npos) return {};
-    if (words.size() < 2) throw InputError(trf("split {}: expected one value a pane after it, e.g. split shininess 2 20 200", key));
-    std::vector<std::string> paths;
-    if (shininess) {
-        if (const Json* m = doc_.at("materials"); m && m->is_object())
-            for (const auto& [name, value] : m->items()) paths.push_back("materials." + name + ".shininess");
-        if (const Json* objects = doc_.at("objects"); objects && objects->is_array())
-            for (std::size_t i = 0; i < objects->size(); ++i)
-                if ((*objects)[i].contains("material") && (*objects)[i]["material"].is_object())
-                    paths.push_back("objects." + std::to_string(i) + ".material.shininess");
-        if (paths.empty()) throw InputError(tr("split shininess: the scene has no material of its own to set it in (materials, or an object's material)"));
-    } else if (attenuation) {
-        const Scene& s = doc_.scene();
-        for (std::size_t i = 0; i < s.lights.size(); ++i)
-            if (!std::holds_alternative<DirectionalLight>(s.lights[i])) paths.push_back("lights." + std::to_string(i) + ".attenuation");
-        if (paths.empty()) throw InputError(tr("split attenuation: the scene has no point, spot or area light (a directional light is not attenuated)"));
-    } else {
-        paths.push_back(key);
-    }
     std::vector<Pane> panes;
-    for (std::size_t v = 1; v < words.size(); ++v) {
-        std::string value = words[v];
-        if (value.find(',') != std::string::npos && value.front() != '[') value = "[" + value + "]";  // 1,0.2,0 → [1,0.2,0]
+    for (std::size_t v = 0; v < sweep.size(); ++v) {
         Pane p;
-        for (const std::string& path : paths) p.sets.push_back({path, value});
+        p.sets = sweep[v];
+        const std::string& value = p.sets.front().value;
         // The value as the scene will read it: a key path or a value that is not one says so now.
         try {
             Scene check;
             ShapeCache cache;
             doc_.readWith(p.sets, check, cache);
         } catch (const std::exception& e) {
-            throw InputError(fmt::format("split {} {}: {}", key, words[v], e.what()));
+            throw InputError(fmt::format("split {} {}: {}", key, words[v + 1], e.what()));
         }
         p.sweepKey = key;
         p.sweepValue = Json::parse(value).dump();

@@ -160,6 +160,8 @@ private:
     void panelHelp();
     void panelFigure();
     void overlays();
+    float paneFloor(std::size_t pane);  // the lowest point of its objects (a spotlight's cone ends there)
+    std::map<std::size_t, std::pair<std::pair<std::uint64_t, std::uint64_t>, float>> floors_;  // by pane: (generation, scene version), y
     void modals();
 
     // The tour (tour.cpp)

@@ -242,15 +242,8 @@ void App::panelFile() {
     ImGui::SameLine();
     if (ImGui::Button(L("Fit to scene").c_str())) {
         // The bounding sphere of every object's world-space vertices.
-        Vec3 lo(1e30f), hi(-1e30f);
-        for (const Object& o : doc_.scene().objects) {
-            const Mat4 M = modelMatrix(o.transform);
-            for (const Vec3& p : o.mesh.positions) {
-                const Vec3 w = Vec3(M * Vec4(p, 1.0f));
-                lo = glm::min(lo, w);
-                hi = glm::max(hi, w);
-            }
-        }
+        const Bounds bounds = worldBounds(doc_.scene().objects);
+        const Vec3 lo = bounds.lo, hi = bounds.hi;
         if (lo.x <= hi.x) {
             const Camera& c = doc_.scene().camera;
             const Vec3 centre = 0.5f * (lo + hi);
@@ -677,12 +670,15 @@ void App::panelDrawing() {
     if (!open) closeDrawing();
 }
 
-// The lowest point of the scene's objects, world space: where a spotlight's cone meets the floor.
-static float lowestY(const Scene& scene) {
-    float y = 1e30f;
-    for (const Object& o : scene.objects) {
-        const Mat4 M = modelMatrix(o.transform);
-        for (const Vec3& p : o.mesh.positions) y = std::min(y, (M * Vec4(p, 1.0f)).y);
+// The lowest point of pane i's objects, world space (where a spotlight's cone meets the floor),
+// kept until the pane's scene changes.
+float App::paneFloor(std::size_t i) {
+    const Pane& p = panes_[i];
+    const std::pair<std::uint64_t, std::uint64_t> key{panes_.generation(), p.sceneVersion};
+    auto& [seen, y] = floors_[i];
+    if (seen != key) {
+        seen = key;
+        y = worldBounds(paneScene(i).objects).lo.y;
     }
     return y;
 }
@@ -770,7 +766,7 @@ void App::overlays() {
                         // The cone: its axis and its edge, drawn to where it meets the lowest surface
                         // (the floor: the lit disc's edge there), else a quarter of the view's depth out.
                         const Vec3 S = glm::normalize(l.direction);
-                        const float len = 0.3f * pd, floorY = lowestY(ps);
+                        const float len = 0.3f * pd, floorY = paneFloor(pp);
                         const auto toFloor = [&](Vec3 d, float fallback) {
                             const float t = d.y < -1e-3f && l.position.y > floorY ? (floorY - l.position.y) / d.y : -1.0f;
                             return l.position + d * (t > 0.0f && t < 4.0f * pd ? t : fallback);

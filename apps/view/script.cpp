@@ -111,11 +111,8 @@ bool App::scriptStep() {
             if (!b || !b->live) bad(trf("expected {}, got '{}'", backendList(true), rest));
             backend_ = rest;
         } else if (cmd == "split") {
-            std::istringstream w(rest);
-            std::vector<std::string> words;
-            for (std::string s; w >> s;) words.push_back(s);
             try {
-                setSplit(words);
+                setSplit(splitWords(rest));
             } catch (const std::exception& e) {
                 bad(e.what());
             }

@@ -257,11 +257,8 @@ void App::tourGo(std::size_t index) {
             }
         }
         if (!s.split.empty()) {
-            std::istringstream w(s.split);
-            std::vector<std::string> words;
-            for (std::string x; w >> x;) words.push_back(x);
             try {
-                setSplit(words);
+                setSplit(splitWords(s.split));
             } catch (const std::exception& e) {
                 error(e.what());
             }

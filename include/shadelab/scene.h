@@ -5,6 +5,8 @@
 // reflection overrides of the scene's `render` defaults.
 #pragma once
 
+#include <cmath>
+
 #include <memory>
 #include <optional>
 #include <string>
@@ -103,5 +105,12 @@ inline constexpr std::size_t kMaxSceneTriangles = std::size_t{1} << 25;  // 33,5
 /// the image (both fields of view, 5 % margin); near and far enclose the sphere. No objects:
 /// no change.
 void frameObjects(Scene& scene);
+
+/// The box around every object's vertices in world space (lo > hi on every axis: no vertices).
+struct Bounds {
+    Vec3 lo{HUGE_VALF}, hi{-HUGE_VALF};
+    bool empty() const { return !(lo.x <= hi.x); }
+};
+Bounds worldBounds(const std::vector<Object>& objects);
 
 }  // namespace shadelab

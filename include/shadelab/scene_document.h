@@ -88,4 +88,15 @@ private:
 /// Splits a key path "a.b.0.c" into its keys.
 std::vector<std::string> splitKeyPath(const std::string& path);
 
+/// The words of a text, split at spaces and tabs ("flat gouraud phong": a split's words).
+std::vector<std::string> splitWords(const std::string& text);
+
+/// A split that sweeps a parameter (`split shininess 2 20 200`; docs/viewer.md): the overrides of
+/// each pane, one pane a value — `shininess` sets every material's n (the scene's materials and
+/// the objects' own), `attenuation` every light's with a position [a, b, c] (a value "1,0.2,0" or
+/// [1,0.2,0]), a key path itself. Empty when the first word is none of these; InputError when no
+/// value follows it or the scene has nothing it sets. The viewer's split and `shadelab gallery
+/// --tour` both make their panes with it.
+std::vector<std::vector<SceneOverride>> sweepOverrides(const SceneDocument& doc, const std::vector<std::string>& words);
+
 }  // namespace shadelab

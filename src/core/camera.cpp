@@ -33,23 +33,28 @@ Mat4 modelMatrix(const Transform& t) {
     return glm::scale(m, t.scale);
 }
 
-void frameObjects(Scene& scene) {
-    Vec3 lo(HUGE_VALF), hi(-HUGE_VALF);
-    std::vector<std::pair<Mat4, const Mesh*>> world;
-    for (const Object& o : scene.objects) {
+Bounds worldBounds(const std::vector<Object>& objects) {
+    Bounds b;
+    for (const Object& o : objects) {
         const Mat4 m = modelMatrix(o.transform);
         for (const Vec3& p : o.mesh.positions) {
             const Vec3 w = Vec3(m * Vec4(p, 1.0f));
-            lo = glm::min(lo, w);
-            hi = glm::max(hi, w);
+            b.lo = glm::min(b.lo, w);
+            b.hi = glm::max(b.hi, w);
         }
-        world.emplace_back(m, &o.mesh);
     }
-    if (!(lo.x <= hi.x)) return;  // no vertices
-    const Vec3 centre = 0.5f * (lo + hi);
+    return b;
+}
+
+void frameObjects(Scene& scene) {
+    const Bounds b = worldBounds(scene.objects);
+    if (b.empty()) return;  // no vertices
+    const Vec3 centre = 0.5f * (b.lo + b.hi);
     float radius = 0.0f;
-    for (const auto& [m, mesh] : world)
-        for (const Vec3& p : mesh->positions) radius = std::max(radius, glm::length(Vec3(m * Vec4(p, 1.0f)) - centre));
+    for (const Object& o : scene.objects) {
+        const Mat4 m = modelMatrix(o.transform);
+        for (const Vec3& p : o.mesh.positions) radius = std::max(radius, glm::length(Vec3(m * Vec4(p, 1.0f)) - centre));
+    }
     radius = std::max(radius, 1e-6f);
     Camera& c = scene.camera;
     const Vec3 dir = glm::normalize(c.target - c.eye);

@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <filesystem>
 #include <fstream>
+#include <memory>
 #include <sstream>
 
 #include <fmt/format.h>
@@ -40,66 +41,66 @@ struct PrintPane {
     std::optional<ShadingMode> shading;
     std::optional<ReflectionModel> reflection;
     bool traced = false;
-    std::string label;
+    std::string word;   ///< the split's word, or a sweep's first word ("shininess")
+    std::string value;  ///< a sweep's value for this pane ("20")
 };
 
+// A pane's name in the page's language (a shading method or reflection model by the chapter's word).
+std::string labelOf(const PrintPane& p) {
+    if (p.shading) return displayName(*p.shading);
+    if (p.reflection) return displayName(*p.reflection);
+    if (p.word == "local") return tr("local illumination model");
+    if (p.traced) return tr("global illumination model (path traced)");
+    if (p.word == "shininess") return trf("shininess n = {}", p.value);  // a sweep, as the viewer's panes are named
+    if (p.word == "attenuation") return trf("attenuation a, b, c = {}", p.value);
+    return p.value.empty() ? p.word : p.word + " = " + p.value;
+}
+
 std::vector<PrintPane> panesOf(const tour::Step& s, const SceneDocument& doc) {
-    std::vector<std::string> words;
-    std::istringstream in(s.split);
-    for (std::string w; in >> w;) words.push_back(w);
+    const std::vector<std::string> words = splitWords(s.split);
     if (words.empty()) return {PrintPane{}};
     std::vector<PrintPane> panes;
-    const std::string& key = words.front();
-    if (key == "shininess" || key == "attenuation" || key.find('.') != std::string::npos) {  // a sweep
-        std::vector<std::string> paths;
-        if (key == "shininess") {  // as the viewer sweeps it: every material of the scene's, and every object's own
-            if (const auto* m = doc.at("materials"); m && m->is_object())
-                for (const auto& [name, v] : m->items()) paths.push_back("materials." + name + ".shininess");
-            if (const auto* objects = doc.at("objects"); objects && objects->is_array())
-                for (std::size_t i = 0; i < objects->size(); ++i)
-                    if ((*objects)[i].contains("material") && (*objects)[i]["material"].is_object())
-                        paths.push_back(fmt::format("objects.{}.material.shininess", i));
-        } else if (key == "attenuation") {
-            for (std::size_t i = 0; i < doc.scene().lights.size(); ++i)
-                if (!std::holds_alternative<DirectionalLight>(doc.scene().lights[i])) paths.push_back(fmt::format("lights.{}.attenuation", i));
-        } else {
-            paths.push_back(key);
-        }
-        for (std::size_t v = 1; v < words.size(); ++v) {
-            std::string value = words[v];
-            if (value.find(',') != std::string::npos && value.front() != '[') value = "[" + value + "]";
+    if (const auto sweep = sweepOverrides(doc, words); !sweep.empty()) {  // a parameter swept, as the viewer sweeps it
+        for (const std::vector<SceneOverride>& sets : sweep) {
             PrintPane p;
-            for (const std::string& path : paths) p.sets.push_back({path, value});
-            p.label = key + " = " + value;
+            p.sets = sets;
+            p.word = words.front();
+            p.value = sets.front().value;
             panes.push_back(std::move(p));
         }
-        if (panes.empty()) throw InputError(trf("split {}: expected one value a pane after it", key));
         return panes;
     }
     const bool allShading = std::all_of(words.begin(), words.end(), [](const std::string& w) { return fromName<ShadingMode>(w).has_value(); });
     for (const std::string& w : words) {
         PrintPane p;
-        p.label = w;
-        if (allShading) p.shading = fromName<ShadingMode>(w), p.label = displayName(*p.shading);
-        else if (w == "local") p.label = tr("local illumination model");
-        else if (w == "global") p.traced = true, p.label = tr("global illumination model (path traced)");
-        else if (const auto r = fromName<ReflectionModel>(w)) p.reflection = r, p.label = displayName(*r);
+        p.word = w;
+        if (allShading) p.shading = fromName<ShadingMode>(w);
+        else if (w == "global") p.traced = true;
+        else if (w != "local") p.reflection = fromName<ReflectionModel>(w);
         panes.push_back(std::move(p));
     }
     return panes;
 }
 
-// The step's scene as the viewer opens it (its overrides applied), each pane rendered at the
-// scene's aspect, `width` pixels across in all, side by side with a 6-pixel gap.
-Image renderStep(const tour::Step& s, const TourPrintOptions& o) {
+// A scene step as the viewer opens it: its document with its overrides applied, and its panes.
+struct PrintScene {
     SceneDocument doc;
-    doc.openFile(s.scene);
-    for (const std::string& set : s.set) doc.set(parseOverride(set));
     std::vector<PrintPane> panes;
-    {
-        const i18n::LanguageScope english(Language::English);
-        panes = panesOf(s, doc);
-    }
+};
+
+std::unique_ptr<PrintScene> openStep(const tour::Step& s) {
+    auto p = std::make_unique<PrintScene>();
+    p->doc.openFile(s.scene);
+    for (const std::string& set : s.set) p->doc.set(parseOverride(set));
+    p->panes = panesOf(s, p->doc);
+    return p;
+}
+
+// Each pane rendered at the scene's aspect, `width` pixels across in all, side by side with a
+// 6-pixel gap.
+Image renderStep(const PrintScene& step, const TourPrintOptions& o) {
+    const std::vector<PrintPane>& panes = step.panes;
+    const SceneDocument& doc = step.doc;
     const int n = static_cast<int>(panes.size()), gap = 6;
     const Scene& base = doc.scene();
     const int w = std::max(64, std::min(640, (o.width - gap * (n - 1)) / n));  // one pane: no wider than a page's column
@@ -130,17 +131,6 @@ Image renderStep(const tour::Step& s, const TourPrintOptions& o) {
     return out;
 }
 
-// What the panes are, left to right, in the page's language.
-std::string paneLabels(const tour::Step& s) {
-    if (s.split.empty()) return {};
-    SceneDocument doc;
-    doc.openFile(s.scene);
-    for (const std::string& set : s.set) doc.set(parseOverride(set));
-    std::string out;
-    for (const PrintPane& p : panesOf(s, doc)) out += (out.empty() ? "" : " | ") + p.label;
-    return out;
-}
-
 std::string stepFile(std::size_t i, const tour::Step& s, bool languageOwn, Language l) {
     return fmt::format("step{:02}-{}{}.png", i + 1, s.id, languageOwn && l == Language::Korean ? ".ko" : "");
 }
@@ -157,7 +147,9 @@ GalleryResult printTour(const TourPrintOptions& o) {
     // Every step checked before anything is written: its figure in the gallery, its scene, its
     // overrides and split — each mistake said with the step's place in the tour.
     const gallery::Manifest manifest = gallery::readManifest((fs::path(o.galleryDir) / "figures.json").string());
-    for (const tour::Step& s : t.steps) {
+    std::vector<std::unique_ptr<PrintScene>> scenes(t.steps.size());  // each scene step opened once, here
+    for (std::size_t i = 0; i < t.steps.size(); ++i) {
+        const tour::Step& s = t.steps[i];
         try {
             if (!s.figure.empty()) {
                 const bool known = std::any_of(manifest.figures.begin(), manifest.figures.end(), [&](const gallery::FigureSpec& f) {
@@ -165,10 +157,7 @@ GalleryResult printTour(const TourPrintOptions& o) {
                 });
                 if (!known) throw InputError(trf("no gallery figure is numbered {}", s.figure));
             } else {
-                SceneDocument doc;
-                doc.openFile(s.scene);
-                for (const std::string& set : s.set) doc.set(parseOverride(set));
-                panesOf(s, doc);
+                scenes[i] = openStep(s);
             }
         } catch (const std::exception& e) {
             throw InputError(trf("{}: step {}: {}", s.where, s.id, e.what()));
@@ -191,7 +180,7 @@ GalleryResult printTour(const TourPrintOptions& o) {
             }
         } else {
             const std::string file = (fs::path(o.outDir) / stepFile(i, s, false, Language::English)).string();
-            writePngAtomic(file, renderStep(s, o));
+            writePngAtomic(file, renderStep(*scenes[i], o));
             r.files.push_back(file);
         }
     }
@@ -239,8 +228,11 @@ GalleryResult printTour(const TourPrintOptions& o) {
               << "</h3>\n<p>" << esc(s.text.in(l)) << "</p>\n";
             h << "<img src=\"" << esc(stepFile(i, s, !s.figure.empty(), l)) << "\" alt=\"" << esc(s.title.in(l)) << "\">\n";
             if (!s.figure.empty()) h << "<p class=\"panes\">" << esc(trf("Figure {}", s.figure)) << "</p>\n";
-            else if (const std::string panes = paneLabels(s); !panes.empty())
+            else if (!s.split.empty()) {
+                std::string panes;
+                for (const PrintPane& p : scenes[i]->panes) panes += (panes.empty() ? "" : " | ") + labelOf(p);
                 h << "<p class=\"panes\">" << esc(trf("left to right: {}", panes)) << "</p>\n";
+            }
             if (s.task) {
                 h << "<div class=\"task\"><p><b>" << esc(tr("Task")) << ":</b> " << esc(s.task->text.in(l)) << "</p>\n";
                 h << "<p class=\"small\">" << esc(trf("Hint: {}", s.task->hint.in(l))) << "</p>\n";

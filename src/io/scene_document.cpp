@@ -1,4 +1,5 @@
 #include <shadelab/scene_document.h>
+
 #include <shadelab/model.h>
 
 #include <shadelab/png.h>
@@ -10,6 +11,7 @@
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <variant>
 
 #include <fmt/format.h>
 
@@ -27,6 +29,46 @@ std::vector<std::string> splitKeyPath(const std::string& path) {
     std::stringstream ss(path);
     for (std::string k; std::getline(ss, k, '.');) keys.push_back(k);
     return keys;
+}
+
+std::vector<std::string> splitWords(const std::string& text) {
+    std::istringstream in(text);
+    std::vector<std::string> words;
+    for (std::string w; in >> w;) words.push_back(w);
+    return words;
+}
+
+std::vector<std::vector<SceneOverride>> sweepOverrides(const SceneDocument& doc, const std::vector<std::string>& words) {
+    if (words.empty()) return {};
+    const std::string& key = words.front();
+    const bool shininess = key == "shininess", attenuation = key == "attenuation";
+    if (!shininess && !attenuation && key.find('.') == std::string::npos) return {};
+    if (words.size() < 2) throw InputError(trf("split {}: expected one value a pane after it, e.g. split shininess 2 20 200", key));
+    std::vector<std::string> paths;
+    if (shininess) {
+        if (const SceneDocument::Json* m = doc.at("materials"); m && m->is_object())
+            for (const auto& [name, value] : m->items()) paths.push_back("materials." + name + ".shininess");
+        if (const SceneDocument::Json* objects = doc.at("objects"); objects && objects->is_array())
+            for (std::size_t i = 0; i < objects->size(); ++i)
+                if ((*objects)[i].contains("material") && (*objects)[i]["material"].is_object())
+                    paths.push_back("objects." + std::to_string(i) + ".material.shininess");
+        if (paths.empty()) throw InputError(tr("split shininess: the scene has no material of its own to set it in (materials, or an object's material)"));
+    } else if (attenuation) {
+        const Scene& s = doc.scene();
+        for (std::size_t i = 0; i < s.lights.size(); ++i)
+            if (!std::holds_alternative<DirectionalLight>(s.lights[i])) paths.push_back("lights." + std::to_string(i) + ".attenuation");
+        if (paths.empty()) throw InputError(tr("split attenuation: the scene has no point, spot or area light (a directional light is not attenuated)"));
+    } else {
+        paths.push_back(key);
+    }
+    std::vector<std::vector<SceneOverride>> panes;
+    for (std::size_t v = 1; v < words.size(); ++v) {
+        std::string value = words[v];
+        if (value.find(',') != std::string::npos && value.front() != '[') value = "[" + value + "]";  // 1,0.2,0 → [1,0.2,0]
+        std::vector<SceneOverride>& sets = panes.emplace_back();
+        for (const std::string& path : paths) sets.push_back({path, value});
+    }
+    return panes;
 }
 
 // Two-space indentation with arrays of numbers on one line, as scene files are written by hand:

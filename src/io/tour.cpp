@@ -16,6 +16,7 @@
 
 #include <shadelab/error.h>
 #include <shadelab/names.h>
+#include <shadelab/scene_document.h>
 #include <shadelab/scene_json.h>
 
 #include "io/json_reader.h"
@@ -149,9 +150,7 @@ private:
     // renderers, local and global; or a parameter swept (shininess, attenuation or a key path)
     // and one value a pane after it.
     void checkSplit(const std::string& split, const std::string& p) const {
-        std::istringstream in(split);
-        std::vector<std::string> words;
-        for (std::string w; in >> w;) words.push_back(w);
+        const std::vector<std::string> words = splitWords(split);
         const std::string& first = words.front();
         if (first == "shininess" || first == "attenuation" || first.find('.') != std::string::npos) {
             if (words.size() < 2) fail(p, trf("split {}: expected one value a pane after it, e.g. split shininess 2 20 200", first));
