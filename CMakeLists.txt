@@ -213,7 +213,7 @@ if(SHADELAB_WITH_GL)
         DEPENDS ${SHADELAB_SHADERS} ${PROJECT_SOURCE_DIR}/cmake/EmbedShaders.cmake
         COMMENT "Embedding shaders/*.glsl")
     target_sources(shadelab_backends PRIVATE src/gl/context.cpp src/gl/program.cpp src/gl/backend_gl.cpp
-                                             src/gl/shadow_maps.cpp $<$<NOT:$<BOOL:${EMSCRIPTEN}>>:src/gl/backend_gl_fixed.cpp> ${embedded})
+                                             src/gl/shadow_maps.cpp src/gl/export_program.cpp $<$<NOT:$<BOOL:${EMSCRIPTEN}>>:src/gl/backend_gl_fixed.cpp> ${embedded})
     target_compile_definitions(shadelab_backends PUBLIC SHADELAB_WITH_GL)
     if(NOT EMSCRIPTEN)  # the browser's WebGL 2 comes with emscripten's link options (cmake/WebPage.cmake)
         target_link_libraries(shadelab_backends PUBLIC PkgConfig::EPOXY)
@@ -278,6 +278,7 @@ if(SHADELAB_BUILD_CLI)
         apps/cli/cmd_info.cpp
         apps/cli/cmd_probe.cpp
         apps/cli/cmd_check.cpp
+        apps/cli/cmd_export.cpp
         apps/common/cli_words.cpp
         $<$<BOOL:${SHADELAB_BUILD_GALLERY}>:apps/cli/cmd_gallery.cpp>
     )

@@ -69,5 +69,6 @@ Command addInfo(CLI::App& app);
 Command addProbe(CLI::App& app);
 Command addGallery(CLI::App& app);
 Command addCheck(CLI::App& app);
+Command addExport(CLI::App& app);
 
 }  // namespace shadelab::cli

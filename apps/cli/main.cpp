@@ -210,7 +210,7 @@ int main(int argc, char** argv) {
 #ifdef SHADELAB_WITH_GALLERY
                                              cli::addGallery(app),
 #endif
-                                             cli::addCheck(app), cli::addBench(app), cli::addInfo(app)};
+                                             cli::addCheck(app), cli::addExport(app), cli::addBench(app), cli::addInfo(app)};
     // Every command takes --language (chooseLanguage read it already; here it is checked and shown in --help).
     std::string language;
     std::vector<CLI::App*> all{&app};

@@ -13,6 +13,8 @@
 
 #include <shadelab/i18n.h>
 #include <shadelab/image.h>
+#include <shadelab/scene.h>
+#include <shadelab/scene_json.h>
 
 namespace shadelab {
 
@@ -69,6 +71,24 @@ GalleryResult makeGallery(const GalleryOptions& options);
 /// their outDir, only, languages and images are not used. Nothing is written. Throws as
 /// makeGallery does, and InputError for a number the gallery does not have.
 Image drawFigure(const GalleryOptions& options, const std::string& number, Language language);
+
+/// One panel of a figure as the gallery renders it: its scene (the scene file, the panel's --set
+/// overrides, the panel's size and supersampling), its label, and where it came from.
+struct FigurePanel {
+    Scene scene;
+    std::string label;      ///< in the calling thread's language
+    std::string sceneFile;  ///< the scene file it was read from
+    std::vector<std::string> sets;  ///< the panel's --set overrides, as the manifest gives them
+    bool pathtraced = false;  ///< drawn by the path tracer (no GL program draws it)
+    bool normals = false;     ///< the normals view (no GL program draws it)
+};
+
+/// The panels of figure `number` of the gallery in `sceneDir`, each as FigurePanel says. Throws
+/// InputError for a number the gallery does not have, and for a figure that is a diagram or a
+/// plot (it has no scene: "figure 10-1 is a diagram drawn by the gallery; it has no scene"). `extra`:
+/// overrides applied after each panel's own (--set on the command line).
+std::vector<FigurePanel> figurePanels(const std::string& sceneDir, const std::string& number,
+                                      const std::vector<SceneOverride>& extra = {});
 
 /// A tour (shadelab/tour.h, docs/tour.md) printed: `shadelab gallery --tour FILE -o DIR`.
 struct TourPrintOptions {

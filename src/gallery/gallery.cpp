@@ -780,4 +780,34 @@ Image drawFigure(const GalleryOptions& options, const std::string& number, Langu
     throw IoError(trf("figure {}: the gallery drew no image of it", number));
 }
 
+std::vector<FigurePanel> figurePanels(const std::string& sceneDir, const std::string& number,
+                                      const std::vector<SceneOverride>& extraSets) {
+    const Manifest manifest = readManifest((fs::path(sceneDir) / "figures.json").string());
+    const std::vector<FigureNumber> numbers = figureNumbers(manifest);
+    const auto it = std::find_if(numbers.begin(), numbers.end(), [&](const FigureNumber& n) { return n.number == number; });
+    if (it == numbers.end()) {
+        std::string known;
+        for (const FigureNumber& n : numbers) known += (known.empty() ? "" : ", ") + n.number;
+        throw InputError(trf("figure {}: the gallery has no such figure (it has {})", number, known));
+    }
+    if (it->panels.empty()) throw InputError(trf("figure {} is a diagram drawn by the gallery: it has no scene", number));
+    std::vector<FigurePanel> out;
+    for (const PanelSpec* p : it->panels) {
+        FigurePanel fp;
+        const FigureSpec& f = *it->figure;
+        fp.sceneFile = (fs::path(sceneDir) / Builder::sceneOf(f, *p)).lexically_normal().string();
+        fp.label = inLanguage(p->label, p->labelKo, i18n::language());
+        fp.sets = p->sets;
+        fp.pathtraced = p->pathtrace;
+        fp.normals = p->normals;
+        std::vector<SceneOverride> sets;
+        std::vector<SceneOverride> extra{{"image.width", std::to_string(f.panelW)}, {"image.height", std::to_string(f.panelH)}};
+        if (p->supersample > 1) extra.push_back({"render.supersample", std::to_string(p->supersample)});
+        extra.insert(extra.end(), extraSets.begin(), extraSets.end());
+        fp.scene = Builder::loadPanelScene(fp.sceneFile, *p, sets, extra);
+        out.push_back(std::move(fp));
+    }
+    return out;
+}
+
 }  // namespace shadelab

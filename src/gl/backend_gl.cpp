@@ -33,32 +33,7 @@ namespace shadelab {
 
 namespace {
 
-// A light's type as one letter of a program's key, and the GLSL constant that letter selects
-// (shaders/lighting.glsl); a new type fails to compile here (-Wswitch) or throws, never falls
-// through to another type's arithmetic.
-char typeLetter(PunctualLight::Type t) {
-    switch (t) {
-    case PunctualLight::Type::Point: return 'P';
-    case PunctualLight::Type::Directional: return 'D';
-    case PunctualLight::Type::Spot: return 'S';
-    }
-    throw std::logic_error("typeLetter: a light type without its letter");
-}
-
-const char* glslLightType(char letter) {
-    switch (letter) {
-    case 'P': return "kLightPoint";
-    case 'D': return "kLightDirectional";
-    case 'S': return "kLightSpot";
-    default: throw std::logic_error(fmt::format("glslLightType: no light type '{}'", letter));
-    }
-}
-
 enum Attribute : GLuint { kPosition = 0, kNormal = 1, kFlatP = 2, kFlatN = 3, kUv = 4 };
-
-// The most lights a program takes from the uniform block (6 vec4 each within GL 3.3's
-// guaranteed 16 KiB); more go through the buffer texture in a loop.
-constexpr std::size_t kMaxBlockLights = 160;
 
 // How an object's vertices are laid out on the GPU.
 enum class Layout {
@@ -162,18 +137,13 @@ public:
             glDisable(GL_CULL_FACE);
         }
 
-        const bool block = lights.size() <= kMaxBlockLights;
+        const bool block = lights.size() <= gl::kMaxBlockLights;
         uploadLights(lights, block, shadowLayers);
         // Each light's type, lower case when it has no ambient intensity (the program then
         // leaves out its ambient term), and whether its diffuse and specular intensities are
         // one colour ('=': the program then reads one).
         std::string lightTypes, lightColors;
-        for (const PunctualLight& l : lights) {
-            const char c = typeLetter(l.type);
-            const bool ambient = l.color.ia != Rgb(0.0f);
-            lightTypes += ambient ? c : static_cast<char>(c - 'A' + 'a');
-            lightColors += l.color.id == l.color.is ? '=' : '+';
-        }
+        gl::lightLetters(lights, lightTypes, lightColors);
 
         const Mat4 viewProj = projectionMatrix(scene.camera, static_cast<float>(W) / static_cast<float>(H)) * viewMatrix(scene.camera);
         const Vec3 backward = backwardAxis(scene.camera);
@@ -503,59 +473,11 @@ private:
                            bool positiveShininess, bool shadows, bool textured) {
         auto it = programs_.find(key);
         if (it != programs_.end()) return it->second;
-        std::string defines = fmt::format(
-            "#define SL_SHADING {}\n#define SL_TWO_SIDED {}\n#define SL_LOCAL_VIEWER {}\n#define SL_SRGB {}\n"
-            "#define SL_FLAT_CENTROID {}\n",
-            static_cast<int>(shading), rs.twoSided ? 1 : 0, rs.viewer == Viewer::Local ? 1 : 0, srgb ? 1 : 0, centroid ? 1 : 0);
-        if (block) defines += fmt::format("#define SL_LIGHT_BLOCK {}\n", std::max<std::size_t>(lightTypes.size(), 1));
-        if (positiveShininess) defines += "#define SL_POSITIVE_SHININESS\n";
-        if (shadows) defines += "#define SL_SHADOWS\n";
-        if (textured) defines += "#define SL_TEXTURE\n";
-        // eq. 10.7 for this object: the model and the light types are constants, so the
-        // compiler keeps only the branches they take.
-        const std::string model = fmt::format("{}, {}, {}", static_cast<int>(r.model), static_cast<int>(r.microfacet.distribution),
-                                              static_cast<int>(r.microfacet.geometry));
-        std::string shade = block ? fmt::format("uniform vec4 uLightProducts[{}];\nuniform vec3 uBase;\n",
-                                                3 * std::max<std::size_t>(lightTypes.size(), 1))
-                                  : std::string();
-        shade += "uniform Material uMaterial;\nuniform vec3 uAmbient;\n";
-        // A textured object: shadeWith(P, N, V, m) for any material (Kd × texel per pixel, or Kd =
-        // 0 for the vertices' colour without the diffuse terms), whose products Kd·Id are then
-        // formed per point; and shadeDiffuse, the diffuse terms alone.
-        shade += textured ? "vec3 shadeWith(vec3 P, vec3 N, vec3 V, Material m) {\n"
-                          : "vec3 shadeAll(vec3 P, vec3 N, vec3 V) {\n    Material m = uMaterial;\n";
-        // Ke + Ka·A: per object in the specialized programs (the same float operations).
-        shade += block ? "    vec3 I = uBase;\n" : "    vec3 I = m.ke + m.ka * uAmbient;\n";
-        std::string diffuse = "vec3 shadeDiffuse(vec3 P, vec3 N, vec3 V) {\n    Material m = uMaterial;\n    vec3 I = vec3(0.0);\n";
-        const int modelIndex = static_cast<int>(r.model);
-        if (block) {
-            for (std::size_t i = 0; i < lightTypes.size(); ++i) {
-                const char t = static_cast<char>(std::toupper(static_cast<unsigned char>(lightTypes[i])));
-                const char* type = glslLightType(t);
-                if (textured) {
-                    shade += fmt::format("    I += lightTermsWith(P, N, V, m, {}, blockLight({}, {}), {});\n", model, i, type,
-                                         t == lightTypes[i] ? "true" : "false");
-                    diffuse += fmt::format("    I += diffuseTermOnly(P, N, V, m, {}, blockLight({}, {}));\n", modelIndex, i, type);
-                    continue;
-                }
-                shade += fmt::format(
-                    "    I += lightTermsProducts(P, N, V, m, {}, blockLight({}, {}), {}, {}, uLightProducts[{}].rgb, "
-                    "uLightProducts[{}].rgb, uLightProducts[{}].rgb);\n",
-                    model, i, type, t == lightTypes[i] ? "true" : "false", lightColors[i] == '=' ? "true" : "false", 3 * i,
-                    3 * i + 1, 3 * i + 2);
-            }
-        } else {
-            shade += fmt::format("    for (int i = 0; i < uLightCount; ++i) I += lightTerms(P, N, V, m, {}, fetchLight(i));\n", model);
-            diffuse += fmt::format("    for (int i = 0; i < uLightCount; ++i) I += diffuseTermOnly(P, N, V, m, {}, fetchLight(i));\n",
-                                   modelIndex);
-        }
-        shade += "    return I;\n}\n";
-        if (textured) {
-            shade += diffuse + "    return I;\n}\n";
-            shade += "vec3 shadeAll(vec3 P, vec3 N, vec3 V) { return shadeWith(P, N, V, uMaterial); }\n";
-            shade += "vec3 shadeRest(vec3 P, vec3 N, vec3 V) {\n    Material m = uMaterial;\n    m.kd = vec3(0.0);\n"
-                     "    return shadeWith(P, N, V, m);\n}\n";
-        }
+        const gl::ProgramText text =
+            gl::programText({shading, r, rs.twoSided, rs.viewer == Viewer::Local, srgb, centroid, lightTypes, lightColors, block,
+                             positiveShininess, shadows, textured});
+        const std::string& defines = text.defines;
+        const std::string& shade = text.afterLibrary;
         Program p;
         p.id = gl::buildProgram(gl::kGlsl_shade_vert, gl::kGlsl_shade_frag,
                                 {{kPosition, "aPosition"}, {kNormal, "aNormal"}, {kFlatP, "aFlatP"}, {kFlatN, "aFlatN"}, {kUv, "aUv"}},

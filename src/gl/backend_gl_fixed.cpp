@@ -71,8 +71,10 @@ public:
         if (!o.glCurrentContext) context_.emplace(gl::Profile::Compatibility);
     }
     ~FixedRenderer() override {
-        for (Geometry& g : objects_)
+        for (Geometry& g : objects_) {
             if (g.vbo) glDeleteBuffers(1, &g.vbo);
+            if (g.ebo) glDeleteBuffers(1, &g.ebo);
+        }
     }
     unsigned glFramebuffer() const override { return fb_ ? fb_->id() : 0; }
     std::string_view name() const override { return "gl-fixed"; }
@@ -135,7 +137,7 @@ public:
             const bool flat = o.shading.value_or(scene.render.shading) == ShadingMode::Flat;
             glShadeModel(flat ? GL_FLAT : GL_SMOOTH);
 
-            // Triangles in object space, each face as a fan, kept in a buffer while the mesh is
+            // Triangles in object space, each face as a fan, kept in buffers while the mesh is
             // unchanged. For GL_FLAT the fan turns round the face's last corner, so that corner
             // is every triangle's provoking (last) vertex.
             const std::size_t i = static_cast<std::size_t>(&o - scene.objects.data());
@@ -158,7 +160,9 @@ public:
             glEnableClientState(GL_NORMAL_ARRAY);
             glVertexPointer(3, GL_FLOAT, 6 * sizeof(float), nullptr);
             glNormalPointer(GL_FLOAT, 6 * sizeof(float), reinterpret_cast<const void*>(3 * sizeof(float)));
-            glDrawArrays(GL_TRIANGLES, 0, g.vertices);
+            glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, g.ebo);
+            glDrawElements(GL_TRIANGLES, g.vertices, GL_UNSIGNED_INT, nullptr);
+            glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, 0);
             glDisableClientState(GL_NORMAL_ARRAY);
             glDisableClientState(GL_VERTEX_ARRAY);
             glBindBuffer(GL_ARRAY_BUFFER, 0);
@@ -185,8 +189,8 @@ private:
         std::vector<Vec3> positions, normals;
         std::vector<std::uint32_t> corners, faceStart;
         bool flat = false;
-        GLuint vbo = 0;
-        GLsizei vertices = 0;
+        GLuint vbo = 0, ebo = 0;
+        GLsizei vertices = 0;  // indices: three a triangle
     };
 
     // Rebuilds the object's buffer when its mesh, normals or shading model changed.
@@ -199,23 +203,31 @@ private:
         g.corners = mesh.corners;
         g.faceStart = mesh.faceStart;
         g.flat = flat;
+        // Shared vertices (position, normal) and each triangle's three indices: the arrays a GL 1.x
+        // program draws with glDrawElements (and `shadelab export --gl-fixed` writes), so that both
+        // reach GL's vertex stage in the same order.
         std::vector<float> v;
-        v.reserve(18 * mesh.triangleCount());
+        v.reserve(6 * mesh.positions.size());
+        for (std::size_t i = 0; i < mesh.positions.size(); ++i)
+            v.insert(v.end(), {mesh.positions[i].x, mesh.positions[i].y, mesh.positions[i].z, normals[i].x, normals[i].y, normals[i].z});
+        std::vector<std::uint32_t> idx;
+        idx.reserve(3 * mesh.triangleCount());
         for (std::size_t f = 0; f < mesh.faceCount(); ++f) {
             const std::uint32_t b = mesh.faceStart[f], e = mesh.faceStart[f + 1], n = e - b;
             for (std::uint32_t k = 1; k + 1 < n; ++k) {
-                const std::uint32_t tri[3] = {mesh.corners[b], mesh.corners[b + k], mesh.corners[b + k + 1]};
-                const std::uint32_t fan[3] = {mesh.corners[b + k - 1], mesh.corners[b + k], mesh.corners[e - 1]};
-                for (std::uint32_t c : flat ? fan : tri)
-                    v.insert(v.end(), {mesh.positions[c].x, mesh.positions[c].y, mesh.positions[c].z, normals[c].x, normals[c].y,
-                                       normals[c].z});
+                if (flat) idx.insert(idx.end(), {mesh.corners[b + k - 1], mesh.corners[b + k], mesh.corners[e - 1]});
+                else idx.insert(idx.end(), {mesh.corners[b], mesh.corners[b + k], mesh.corners[b + k + 1]});
             }
         }
         if (!g.vbo) glGenBuffers(1, &g.vbo);
+        if (!g.ebo) glGenBuffers(1, &g.ebo);
         glBindBuffer(GL_ARRAY_BUFFER, g.vbo);
         glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(v.size() * sizeof(float)), v.data(), GL_STATIC_DRAW);
         glBindBuffer(GL_ARRAY_BUFFER, 0);
-        g.vertices = static_cast<GLsizei>(v.size() / 6);
+        glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, g.ebo);
+        glBufferData(GL_ELEMENT_ARRAY_BUFFER, static_cast<GLsizeiptr>(idx.size() * sizeof(std::uint32_t)), idx.data(), GL_STATIC_DRAW);
+        glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, 0);
+        g.vertices = static_cast<GLsizei>(idx.size());
         gl::checkGl(N_("uploading geometry"));
     }
 

@@ -1,6 +1,10 @@
 #include "gl/program.h"
 #include <shadelab/i18n_format.h>
 
+#include <algorithm>
+#include <cctype>
+#include <stdexcept>
+
 #include <fmt/format.h>
 
 namespace shadelab::gl {
@@ -75,8 +79,7 @@ std::string shaderLibrary() {
 namespace {
 
 GLuint compile(GLenum stage, const std::string& body, const std::string& defines, const std::string& afterLibrary) {
-    const std::string src = std::string(kVersionLine) + defines + unpackLightMacro() + kGlsl_common_glsl + kGlsl_lighting_glsl +
-                            kGlsl_reflection_glsl + afterLibrary + body;
+    const std::string src = stageSource(body, {defines, afterLibrary});
     const GLuint sh = glCreateShader(stage);
     const char* p = src.c_str();
     glShaderSource(sh, 1, &p, nullptr);
@@ -123,6 +126,103 @@ GLuint buildProgram(const std::string& vertex, const std::string& fragment,
         throw IoError(trf("GLSL program does not link: {}", log));
     }
     return prog;
+}
+
+namespace {
+
+// A light's type as one letter of a program's key, and the GLSL constant that letter selects
+// (shaders/lighting.glsl); a new type fails to compile here (-Wswitch) or throws, never falls
+// through to another type's arithmetic.
+char typeLetter(PunctualLight::Type t) {
+    switch (t) {
+    case PunctualLight::Type::Point: return 'P';
+    case PunctualLight::Type::Directional: return 'D';
+    case PunctualLight::Type::Spot: return 'S';
+    }
+    throw std::logic_error("typeLetter: a light type without its letter");
+}
+
+const char* glslLightType(char letter) {
+    switch (letter) {
+    case 'P': return "kLightPoint";
+    case 'D': return "kLightDirectional";
+    case 'S': return "kLightSpot";
+    default: throw std::logic_error(fmt::format("glslLightType: no light type '{}'", letter));
+    }
+}
+
+}  // namespace
+
+void lightLetters(const std::vector<PunctualLight>& lights, std::string& types, std::string& colors) {
+    types.clear();
+    colors.clear();
+    for (const PunctualLight& l : lights) {
+        const char c = typeLetter(l.type);
+        types += l.color.ia != Rgb(0.0f) ? c : static_cast<char>(c - 'A' + 'a');
+        colors += l.color.id == l.color.is ? '=' : '+';
+    }
+}
+
+ProgramText programText(const ProgramChoice& c) {
+    std::string defines = fmt::format(
+        "#define SL_SHADING {}\n#define SL_TWO_SIDED {}\n#define SL_LOCAL_VIEWER {}\n#define SL_SRGB {}\n"
+        "#define SL_FLAT_CENTROID {}\n",
+        static_cast<int>(c.shading), c.twoSided ? 1 : 0, c.localViewer ? 1 : 0, c.srgb ? 1 : 0, c.centroid ? 1 : 0);
+    if (c.block) defines += fmt::format("#define SL_LIGHT_BLOCK {}\n", std::max<std::size_t>(c.lightTypes.size(), 1));
+    if (c.positiveShininess) defines += "#define SL_POSITIVE_SHININESS\n";
+    if (c.shadows) defines += "#define SL_SHADOWS\n";
+    if (c.textured) defines += "#define SL_TEXTURE\n";
+    // eq. 10.7 for this object: the model and the light types are constants, so the
+    // compiler keeps only the branches they take.
+    const std::string model = fmt::format("{}, {}, {}", static_cast<int>(c.reflection.model), static_cast<int>(c.reflection.microfacet.distribution),
+                                          static_cast<int>(c.reflection.microfacet.geometry));
+    std::string shade = c.block ? fmt::format("uniform vec4 uLightProducts[{}];\nuniform vec3 uBase;\n",
+                                            3 * std::max<std::size_t>(c.lightTypes.size(), 1))
+                              : std::string();
+    shade += "uniform Material uMaterial;\nuniform vec3 uAmbient;\n";
+    // A textured object: shadeWith(P, N, V, m) for any material (Kd × texel per pixel, or Kd =
+    // 0 for the vertices' colour without the diffuse terms), whose products Kd·Id are then
+    // formed per point; and shadeDiffuse, the diffuse terms alone.
+    shade += c.textured ? "vec3 shadeWith(vec3 P, vec3 N, vec3 V, Material m) {\n"
+                      : "vec3 shadeAll(vec3 P, vec3 N, vec3 V) {\n    Material m = uMaterial;\n";
+    // Ke + Ka·A: per object in the specialized programs (the same float operations).
+    shade += c.block ? "    vec3 I = uBase;\n" : "    vec3 I = m.ke + m.ka * uAmbient;\n";
+    std::string diffuse = "vec3 shadeDiffuse(vec3 P, vec3 N, vec3 V) {\n    Material m = uMaterial;\n    vec3 I = vec3(0.0);\n";
+    const int modelIndex = static_cast<int>(c.reflection.model);
+    if (c.block) {
+        for (std::size_t i = 0; i < c.lightTypes.size(); ++i) {
+            const char t = static_cast<char>(std::toupper(static_cast<unsigned char>(c.lightTypes[i])));
+            const char* type = glslLightType(t);
+            if (c.textured) {
+                shade += fmt::format("    I += lightTermsWith(P, N, V, m, {}, blockLight({}, {}), {});\n", model, i, type,
+                                     t == c.lightTypes[i] ? "true" : "false");
+                diffuse += fmt::format("    I += diffuseTermOnly(P, N, V, m, {}, blockLight({}, {}));\n", modelIndex, i, type);
+                continue;
+            }
+            shade += fmt::format(
+                "    I += lightTermsProducts(P, N, V, m, {}, blockLight({}, {}), {}, {}, uLightProducts[{}].rgb, "
+                "uLightProducts[{}].rgb, uLightProducts[{}].rgb);\n",
+                model, i, type, t == c.lightTypes[i] ? "true" : "false", c.lightColors[i] == '=' ? "true" : "false", 3 * i,
+                3 * i + 1, 3 * i + 2);
+        }
+    } else {
+        shade += fmt::format("    for (int i = 0; i < uLightCount; ++i) I += lightTerms(P, N, V, m, {}, fetchLight(i));\n", model);
+        diffuse += fmt::format("    for (int i = 0; i < uLightCount; ++i) I += diffuseTermOnly(P, N, V, m, {}, fetchLight(i));\n",
+                               modelIndex);
+    }
+    shade += "    return I;\n}\n";
+    if (c.textured) {
+        shade += diffuse + "    return I;\n}\n";
+        shade += "vec3 shadeAll(vec3 P, vec3 N, vec3 V) { return shadeWith(P, N, V, uMaterial); }\n";
+        shade += "vec3 shadeRest(vec3 P, vec3 N, vec3 V) {\n    Material m = uMaterial;\n    m.kd = vec3(0.0);\n"
+                 "    return shadeWith(P, N, V, m);\n}\n";
+    }
+    return {defines, shade};
+}
+
+std::string stageSource(const std::string& body, const ProgramText& text, const char* versionLine) {
+    return std::string(versionLine ? versionLine : kVersionLine) + text.defines + unpackLightMacro() + kGlsl_common_glsl +
+           kGlsl_lighting_glsl + kGlsl_reflection_glsl + text.afterLibrary + body;
 }
 
 void packLight(const PunctualLight& l, std::vector<float>& out, int shadowLayer) {

@@ -5,6 +5,7 @@
 #include <vector>
 
 #include <shadelab/light.h>
+#include <shadelab/shade.h>
 
 #include "gl/context.h"
 
@@ -29,6 +30,39 @@ std::string shaderLibrary();
 GLuint buildProgram(const std::string& vertex, const std::string& fragment,
                     const std::vector<std::pair<GLuint, const char*>>& attributes, const std::string& defines = "",
                     const std::string& afterLibrary = "");
+
+/// The most lights a program takes from the uniform block (6 vec4 each within GL 3.3's
+/// guaranteed 16 KiB); more go through the buffer texture in a loop.
+inline constexpr std::size_t kMaxBlockLights = 160;
+
+/// What one GLSL program is specialized for (the gl backend compiles one per combination and
+/// `shadelab export --glsl` writes the one each object needs): the shading mode, the reflection
+/// model, the render settings it reads, and the light list as one letter a light (P, D, S; lower
+/// case without an ambient intensity) and one a light's colours ('=': Id equals Is).
+struct ProgramChoice {
+    ShadingMode shading = ShadingMode::Phong;
+    Reflection reflection;
+    bool twoSided = false, localViewer = true, srgb = false, centroid = false;
+    std::string lightTypes, lightColors;
+    bool block = true;  ///< the lights in the uniform block (else the buffer texture, in a loop)
+    bool positiveShininess = false, shadows = false, textured = false;
+};
+
+/// The light list's letters of a ProgramChoice: each light's type (lower case when it has no
+/// ambient intensity: the program leaves its ambient term out) and '=' where its Id equals its Is
+/// (the program reads one colour).
+void lightLetters(const std::vector<PunctualLight>& lights, std::string& types, std::string& colors);
+
+/// The text a program adds to the library: its #defines (after the version line) and the GLSL
+/// after the library (its uniforms and shadeAll: eq. 10.7 with the lights and model as constants).
+struct ProgramText {
+    std::string defines, afterLibrary;
+};
+ProgramText programText(const ProgramChoice& choice);
+
+/// One stage's whole source as it is compiled: the version line (the build's, unless given), the
+/// defines, the light unpacking macro, the library, `afterLibrary`, then the stage's body.
+std::string stageSource(const std::string& body, const ProgramText& text, const char* versionLine = nullptr);
 
 /// Appends one light's 6 RGBA32F texels, the layout lighting.glsl's fetchLight reads;
 /// `shadowLayer` is the first layer of its shadow map, or −1.

@@ -1,4 +1,5 @@
 #include <shadelab/backend.h>
+#include <shadelab/export.h>
 
 #include <algorithm>
 #include <stdexcept>
@@ -90,6 +91,10 @@ bool glBackendsBuilt() { return true; }
 #else
 bool glBackendsBuilt() { return false; }
 GlInfo probeGl() { return {false, "", "", "", "this build has no OpenGL backends (built without libepoxy)"}; }
+std::string exportProblem(const Scene&, ExportKind) { return tr("this build has no OpenGL backends (built without libepoxy)"); }
+std::string exportProgram(const Scene&, const ExportOptions&) {
+    throw IoError(tr("export: this build has no OpenGL backends (built without libepoxy), and so no shaders to export"));
+}
 #endif
 
 std::span<const BackendSpec> backendTable() {

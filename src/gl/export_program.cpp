@@ -1,0 +1,1096 @@
+// `shadelab export`: a scene as the C program that draws it with OpenGL (shadelab/export.h).
+//
+// The program is written for a student to read beside the chapter: its parts in the order a GL
+// program sets them (the camera, the lights, the lighting model, each object's material and
+// shading model, then the triangles), each call's comment naming the chapter's symbol it sets.
+// Every number is the one the gl-fixed (or gl) backend hands GL, printed so that it reads back as
+// the same float: the exported program draws the backend's image, byte for byte on the same GL.
+#include <algorithm>
+#include <charconv>
+#include <cmath>
+#include <cstdint>
+#include <map>
+#include <string>
+#include <tuple>
+#include <vector>
+
+#include <fmt/format.h>
+
+#include <glm/gtc/matrix_inverse.hpp>
+
+#include <shadelab/backend.h>
+#include <shadelab/error.h>
+#include <shadelab/export.h>
+#include <shadelab/i18n_format.h>
+#include <shadelab/names.h>
+#include <shadelab/supersample.h>
+
+#include "gl/program.h"
+
+namespace shadelab {
+
+namespace {
+
+// A float as a C literal that reads back as the same float: the shortest decimal that does, with
+// an 'f' (and a ".0" where it would otherwise be an integer).
+std::string cf(float v) {
+    if (v == 0.0f) v = 0.0f;  // no "-0.0f" in a teaching text (GL treats both alike)
+    char buf[32];
+    const auto r = std::to_chars(buf, buf + sizeof buf, v);
+    std::string s(buf, r.ptr);
+    if (s.find_first_of(".e") == std::string::npos) s += ".0";
+    return s + "f";
+}
+
+std::string cf4(Rgb c, float w = 1.0f) { return fmt::format("{{{}, {}, {}, {}}}", cf(c.r), cf(c.g), cf(c.b), cf(w)); }
+std::string cf3(Vec3 v) { return fmt::format("{}, {}, {}", cf(v.x), cf(v.y), cf(v.z)); }
+
+// A comment block at `indent`: "/* text" with each further line " * …", closed " */". The text's
+// own lines are kept; none may close the comment early.
+std::string comment(const std::string& text, int indent = 0) {
+    const std::string pad(static_cast<std::size_t>(indent), ' ');
+    std::string t = text;
+    for (std::size_t p; (p = t.find("*/")) != std::string::npos;) t.replace(p, 2, "* /");
+    std::vector<std::string> lines;
+    std::size_t b = 0;
+    for (std::size_t e; (e = t.find('\n', b)) != std::string::npos; b = e + 1) lines.push_back(t.substr(b, e - b));
+    lines.push_back(t.substr(b));
+    if (lines.size() == 1) return pad + "/* " + lines[0] + " */\n";
+    std::string out = pad + "/* " + lines[0] + "\n";
+    for (std::size_t i = 1; i < lines.size(); ++i) out += pad + (lines[i].empty() ? " *" : " * " + lines[i]) + "\n";
+    return out + pad + " */\n";
+}
+
+// A C string literal of one line of GLSL (quotes and backslashes escaped), with its newline.
+std::string cString(const std::string& line) {
+    std::string s = "    \"";
+    for (char c : line) {
+        if (c == '"' || c == '\\') s += '\\';
+        s += c;
+    }
+    return s + "\\n\",\n";
+}
+
+std::string stemOf(const std::string& file) {
+    std::string name = file.substr(file.find_last_of('/') == std::string::npos ? 0 : file.find_last_of('/') + 1);
+    const std::size_t dot = name.rfind('.');
+    return dot == std::string::npos || dot == 0 ? name : name.substr(0, dot);
+}
+
+// ---- The conditionals of the shaders, decided for one program --------------------------------
+
+// #if/#ifdef/#elif conditions over names this program defines (SL_*) and GL_ES (not defined on
+// desktop GL): integers, names, defined(NAME), !, ==, !=, &&, || and parentheses. A condition
+// with any other name is left to the GLSL compiler (`known` false).
+class Condition {
+public:
+    Condition(const std::string& text, const std::map<std::string, long>& defs) : s_(text), defs_(defs) {}
+    bool evaluate(bool& known) {
+        known = true;
+        known_ = true;
+        const long v = orExpr();
+        skip();
+        if (p_ != s_.size()) known_ = false;
+        known = known_;
+        return v != 0;
+    }
+
+private:
+    void skip() {
+        while (p_ < s_.size() && std::isspace(static_cast<unsigned char>(s_[p_]))) ++p_;
+    }
+    bool eat(const char* tok) {
+        skip();
+        const std::size_t n = std::char_traits<char>::length(tok);
+        if (s_.compare(p_, n, tok) != 0) return false;
+        p_ += n;
+        return true;
+    }
+    std::string name() {
+        skip();
+        const std::size_t b = p_;
+        while (p_ < s_.size() && (std::isalnum(static_cast<unsigned char>(s_[p_])) || s_[p_] == '_')) ++p_;
+        return s_.substr(b, p_ - b);
+    }
+    long value(const std::string& n) {
+        if (const auto it = defs_.find(n); it != defs_.end()) return it->second;
+        if (n == "GL_ES" || n.rfind("SL_", 0) == 0) return 0;  // not defined: 0, as the preprocessor has it
+        known_ = false;
+        return 0;
+    }
+    long primary() {
+        if (eat("(")) {
+            const long v = orExpr();
+            if (!eat(")")) known_ = false;
+            return v;
+        }
+        if (eat("!")) return !primary();
+        skip();
+        if (p_ < s_.size() && std::isdigit(static_cast<unsigned char>(s_[p_]))) {
+            long v = 0;
+            while (p_ < s_.size() && std::isdigit(static_cast<unsigned char>(s_[p_]))) v = 10 * v + (s_[p_++] - '0');
+            return v;
+        }
+        const std::string n = name();
+        if (n.empty()) {
+            known_ = false;
+            p_ = s_.size();
+            return 0;
+        }
+        if (n == "defined") {
+            const bool paren = eat("(");
+            const std::string d = name();
+            if (paren && !eat(")")) known_ = false;
+            if (d != "GL_ES" && d.rfind("SL_", 0) != 0) known_ = false;
+            return defs_.count(d) ? 1 : 0;
+        }
+        return value(n);
+    }
+    long compare() {
+        long v = primary();
+        for (;;) {
+            if (eat("==")) v = v == primary();
+            else if (eat("!=")) v = v != primary();
+            else return v;
+        }
+    }
+    long andExpr() {
+        long v = compare();
+        while (eat("&&")) v = (compare() != 0) && v;
+        return v;
+    }
+    long orExpr() {
+        long v = andExpr();
+        while (eat("||")) v = (andExpr() != 0) || v;
+        return v;
+    }
+    std::string s_;
+    const std::map<std::string, long>& defs_;
+    std::size_t p_ = 0;
+    bool known_ = true;
+};
+
+// The source with every conditional this program decides resolved: the branches it does not take
+// removed, the directives of those it does dropped. Other conditionals stay as they are.
+std::string resolveConditionals(const std::string& src, const std::map<std::string, long>& defs) {
+    struct Level {
+        bool known, parentOn, on, taken;
+    };
+    std::vector<Level> stack;
+    auto emitting = [&] { return stack.empty() || stack.back().on; };
+    std::string out;
+    std::size_t b = 0;
+    while (b < src.size()) {
+        std::size_t e = src.find('\n', b);
+        if (e == std::string::npos) e = src.size();
+        const std::string line = src.substr(b, e - b);
+        b = e + 1;
+        std::size_t f = line.find_first_not_of(" \t");
+        std::string directive, rest;
+        if (f != std::string::npos && line[f] == '#') {
+            std::size_t w = line.find_first_not_of(" \t", f + 1);
+            std::size_t we = w == std::string::npos ? line.size() : line.find_first_of(" \t", w);
+            if (w != std::string::npos) {
+                directive = line.substr(w, we - w);
+                rest = we < line.size() ? line.substr(we) : "";
+                if (const std::size_t c = rest.find("//"); c != std::string::npos) rest.erase(c);
+            }
+        }
+        auto decide = [&](const std::string& d, const std::string& r, bool& known) {
+            if (d == "ifdef" || d == "ifndef") {
+                const std::string n = r.substr(r.find_first_not_of(" \t") == std::string::npos ? r.size() : r.find_first_not_of(" \t"));
+                const std::string name = n.substr(0, n.find_first_of(" \t"));
+                known = name == "GL_ES" || name.rfind("SL_", 0) == 0;
+                return (defs.count(name) != 0) == (d == "ifdef");
+            }
+            return Condition(r, defs).evaluate(known);
+        };
+        if (directive == "if" || directive == "ifdef" || directive == "ifndef") {
+            bool known = false;
+            const bool v = decide(directive, rest, known);
+            const bool parent = emitting();
+            if (!known) {
+                stack.push_back({false, parent, parent, false});
+                if (parent) out += line + "\n";
+            } else {
+                stack.push_back({true, parent, parent && v, v});
+            }
+            continue;
+        }
+        if (!stack.empty() && (directive == "elif" || directive == "else" || directive == "endif")) {
+            Level& l = stack.back();
+            if (!l.known) {
+                if (l.parentOn) out += line + "\n";
+                if (directive == "endif") stack.pop_back();
+                continue;
+            }
+            if (directive == "endif") {
+                stack.pop_back();
+            } else if (directive == "else") {
+                l.on = l.parentOn && !l.taken;
+                l.taken = true;
+            } else {
+                bool known = true;
+                const bool v = Condition(rest, defs).evaluate(known);
+                l.on = l.parentOn && !l.taken && v;
+                l.taken = l.taken || v;
+            }
+            continue;
+        }
+        if (emitting()) out += line + "\n";
+    }
+    return out;
+}
+
+// The #define NAME VALUE lines of a program's defines, as the conditionals read them.
+std::map<std::string, long> definesOf(const std::string& defines) {
+    std::map<std::string, long> m;
+    std::size_t b = 0;
+    for (std::size_t e; (e = defines.find('\n', b)) != std::string::npos; b = e + 1) {
+        const std::string line = defines.substr(b, e - b);
+        if (line.rfind("#define ", 0) != 0) continue;
+        const std::string rest = line.substr(8);
+        const std::size_t sp = rest.find(' ');
+        const std::string name = rest.substr(0, sp);
+        long v = 1;
+        if (sp != std::string::npos) std::from_chars(rest.data() + sp + 1, rest.data() + rest.size(), v);
+        m[name] = v;
+    }
+    return m;
+}
+
+// ---- The scene's parts as the backends hand them to GL --------------------------------------
+
+enum class Layout { Indexed, ProvokingFan, Expanded };
+
+Layout layoutFor(const Scene& scene, const Object& o) {
+    const ShadingMode s = o.shading.value_or(scene.render.shading);
+    return s != ShadingMode::Flat ? Layout::Indexed
+           : scene.render.flatSource == FlatSource::Provoking ? Layout::ProvokingFan
+                                                               : Layout::Expanded;
+}
+
+// One array of numbers the program holds: its C name and its elements as text.
+struct MeshArrays {
+    std::string name;  // "mesh0"
+    std::vector<Vec3> positions, normals, flatP, flatN;  // flatP/flatN: Expanded only
+    std::vector<std::uint32_t> indices;                   // empty: Expanded (drawn as arrays)
+    std::size_t vertices() const { return positions.size(); }
+    bool operator==(const MeshArrays& o) const {
+        return positions == o.positions && normals == o.normals && flatP == o.flatP && flatN == o.flatN && indices == o.indices;
+    }
+};
+
+MeshArrays meshArrays(const Mesh& mesh, const std::vector<Vec3>& normals, Layout layout) {
+    MeshArrays a;
+    if (layout == Layout::Expanded) {
+        for (std::size_t f = 0; f < mesh.faceCount(); ++f) {
+            const Vec3 c = faceCentroid(mesh, f), fn = newellNormal(mesh, f);
+            const std::uint32_t b = mesh.faceStart[f], e = mesh.faceStart[f + 1];
+            for (std::uint32_t k = b + 1; k + 1 < e; ++k)
+                for (std::uint32_t corner : {mesh.corners[b], mesh.corners[k], mesh.corners[k + 1]}) {
+                    a.positions.push_back(mesh.positions[corner]);
+                    a.normals.push_back(normals[corner]);
+                    a.flatP.push_back(c);
+                    a.flatN.push_back(fn);
+                }
+        }
+        return a;
+    }
+    a.positions = mesh.positions;
+    a.normals = normals;
+    for (std::size_t f = 0; f < mesh.faceCount(); ++f) {
+        const std::uint32_t b = mesh.faceStart[f], e = mesh.faceStart[f + 1];
+        for (std::uint32_t k = b + 1; k + 1 < e; ++k) {
+            if (layout == Layout::Indexed)
+                a.indices.insert(a.indices.end(), {mesh.corners[b], mesh.corners[k], mesh.corners[k + 1]});
+            else  // a fan round the face's last corner: every triangle's provoking (last) vertex
+                a.indices.insert(a.indices.end(), {mesh.corners[k - 1], mesh.corners[k], mesh.corners[e - 1]});
+        }
+    }
+    return a;
+}
+
+std::string vec3Array(const std::string& name, const std::vector<Vec3>& v) {
+    std::string s = fmt::format("const float {}[{}] = {{\n", name, 3 * std::max<std::size_t>(v.size(), 1));
+    for (const Vec3& p : v) s += "    " + cf3(p) + ",\n";
+    if (v.empty()) s += "    0.0f\n";
+    return s + "};\n";
+}
+
+std::string indexArray(const std::string& name, const std::vector<std::uint32_t>& idx) {
+    std::string s = fmt::format("const unsigned int {}[{}] = {{\n", name, std::max<std::size_t>(idx.size(), 1));
+    for (std::size_t i = 0; i < idx.size(); i += 3)
+        s += fmt::format("    {}, {}, {},\n", idx[i], idx[i + 1], idx[i + 2]);
+    if (idx.empty()) s += "    0\n";
+    return s + "};\n";
+}
+
+std::string matrixLiteral(const Mat4& m) {
+    std::string s = "{";
+    for (int c = 0; c < 4; ++c) {
+        s += c == 0 ? "" : ",";
+        s += "\n        ";
+        for (int r = 0; r < 4; ++r) s += (r == 0 ? "" : ", ") + cf(m[c][r]);
+    }
+    return s + "}";
+}
+
+std::string mat3Literal(const Mat3& m) {
+    std::string s = "{";
+    for (int c = 0; c < 3; ++c) s += (c == 0 ? "" : ", ") + fmt::format("{}, {}, {}", cf(m[c][0]), cf(m[c][1]), cf(m[c][2]));
+    return s + "}";
+}
+
+// What the object is, for the comment above its drawing: "objects.0: a sphere, material gold".
+std::string objectTitle(const Object& o, std::size_t i) {
+    std::string s = fmt::format("objects.{}", o.source == i ? i : o.source);
+    if (!o.shape.empty()) s += trf(": {}", o.shape);
+    if (!o.materialName.empty()) s += trf(", material \"{}\"", o.materialName);
+    return s;
+}
+
+// The transform as the calls it equals (the program multiplies by the matrix itself: GL's own
+// glRotatef computes its sines in another order, and would move the edges by a pixel here and there).
+std::string transformWords(const Transform& t) {
+    if (t.matrix) return tr("the scene's own 4 × 4 matrix");
+    std::string s;
+    if (t.translate != Vec3(0.0f)) s += fmt::format("glTranslatef({}, {}, {}); ", t.translate.x, t.translate.y, t.translate.z);
+    if (t.quaternion) s += fmt::format("(rotation by the quaternion {}, {}, {}, {}) ", (*t.quaternion).x, (*t.quaternion).y, (*t.quaternion).z, (*t.quaternion).w);
+    else {
+        if (t.rotate.z != 0.0f) s += fmt::format("glRotatef({}, 0, 0, 1); ", t.rotate.z);
+        if (t.rotate.y != 0.0f) s += fmt::format("glRotatef({}, 0, 1, 0); ", t.rotate.y);
+        if (t.rotate.x != 0.0f) s += fmt::format("glRotatef({}, 1, 0, 0); ", t.rotate.x);
+    }
+    if (t.scale != Vec3(1.0f)) s += fmt::format("glScalef({}, {}, {}); ", t.scale.x, t.scale.y, t.scale.z);
+    if (!s.empty() && s.back() == ' ') s.pop_back();
+    return s;
+}
+
+bool textured(const Object& o) {
+    return o.texture && !o.texture->levels.empty() && o.mesh.uvs.size() == o.mesh.positions.size();
+}
+
+std::string glslProblem(const Scene& scene) {
+    if (scene.render.shadows) return tr("shadows (render.shadows): the exported programs have no shadow maps yet; use shadelab render");
+    std::size_t lights = expandLights(scene.lights).size();
+    if (lights > gl::kMaxBlockLights)
+        return trf("more than {} lights (the scene has {}, area lights counting as their samples)", gl::kMaxBlockLights, lights);
+    for (std::size_t i = 0; i < scene.objects.size(); ++i)
+        if (textured(scene.objects[i]))
+            return trf("a texture (objects.{}): the exported programs do not carry texels yet; use shadelab render", i);
+    return {};
+}
+
+// ---- The parts every program shares -----------------------------------------------------------
+
+// The headless path's PNG writer: stored (uncompressed) deflate blocks, so that no library is needed.
+const char* const kPngWriter = R"(static unsigned long crc_table[256];
+
+static unsigned long crc(unsigned long c, const unsigned char *p, size_t n) {
+    size_t i;
+    if (!crc_table[1]) {
+        unsigned long k;
+        for (k = 0; k < 256; ++k) {
+            unsigned long v = k;
+            int j;
+            for (j = 0; j < 8; ++j) v = v & 1 ? 0xedb88320UL ^ (v >> 1) : v >> 1;
+            crc_table[k] = v;
+        }
+    }
+    c ^= 0xffffffffUL;
+    for (i = 0; i < n; ++i) c = crc_table[(c ^ p[i]) & 0xff] ^ (c >> 8);
+    return c ^ 0xffffffffUL;
+}
+
+static void put32(unsigned char *p, unsigned long v) {
+    p[0] = (unsigned char)(v >> 24); p[1] = (unsigned char)(v >> 16);
+    p[2] = (unsigned char)(v >> 8);  p[3] = (unsigned char)v;
+}
+
+static void chunk(FILE *f, const char *type, const unsigned char *data, size_t n) {
+    unsigned char head[8], tail[4];
+    put32(head, (unsigned long)n);
+    memcpy(head + 4, type, 4);
+    put32(tail, crc(crc(0, head + 4, 4), data, n));
+    fwrite(head, 1, 8, f);
+    fwrite(data, 1, n, f);
+    fwrite(tail, 1, 4, f);
+}
+
+static int write_png(const char *path, const unsigned char *rgb, int w, int h) {
+    size_t row = 1 + 3 * (size_t)w, raw_n = row * (size_t)h, blocks = raw_n / 65535 + 1, i, at = 0;
+    unsigned char *raw = malloc(raw_n), *z = malloc(raw_n + 5 * blocks + 6), ihdr[13];
+    unsigned long a = 1, b = 0;
+    size_t zn = 0;
+    int y;
+    FILE *f;
+    if (!raw || !z) return 0;
+    for (y = 0; y < h; ++y) {
+        raw[row * (size_t)y] = 0; /* filter: none */
+        memcpy(raw + row * (size_t)y + 1, rgb + 3 * (size_t)w * (size_t)y, 3 * (size_t)w);
+    }
+    z[zn++] = 0x78; z[zn++] = 0x01;
+    for (i = 0; i < blocks; ++i) {
+        size_t n = raw_n - at < 65535 ? raw_n - at : 65535;
+        z[zn++] = (unsigned char)(i + 1 == blocks);
+        z[zn++] = (unsigned char)n; z[zn++] = (unsigned char)(n >> 8);
+        z[zn++] = (unsigned char)~n; z[zn++] = (unsigned char)(~n >> 8);
+        memcpy(z + zn, raw + at, n);
+        zn += n;
+        at += n;
+    }
+    for (i = 0; i < raw_n; ++i) {
+        a = (a + raw[i]) % 65521;
+        b = (b + a) % 65521;
+    }
+    put32(z + zn, (b << 16) | a);
+    zn += 4;
+    put32(ihdr, (unsigned long)w);
+    put32(ihdr + 4, (unsigned long)h);
+    ihdr[8] = 8; ihdr[9] = 2; ihdr[10] = 0; ihdr[11] = 0; ihdr[12] = 0; /* 8-bit RGB */
+    f = fopen(path, "wb");
+    if (!f) return 0;
+    fwrite("\211PNG\r\n\032\n", 1, 8, f);
+    chunk(f, "IHDR", ihdr, 13);
+    chunk(f, "IDAT", z, zn);
+    chunk(f, "IEND", ihdr, 0);
+    free(raw);
+    free(z);
+    return fclose(f) == 0;
+}
+)";
+
+// What both programs say first: where they came from, and how to build and run them.
+std::string header(const Scene& scene, const ExportOptions& o, const std::string& what) {
+    const std::string& file = o.fileName;
+    std::string text = fmt::format("{} — {}\n", file, what);
+    if (!o.source.empty()) text += trf("The scene: {}.\n", o.source);
+    if (!o.command.empty()) text += trf("Made by: {}\n", o.command);
+    text += "\n";
+    const std::string windowed = fmt::format("cc {} $(pkg-config --cflags --libs glfw3 gl) -lm -o {}", file, stemOf(file));
+    const std::string headless = fmt::format("cc -DHEADLESS=1 {} $(pkg-config --cflags --libs egl gl) -lm -o {}", file, stemOf(file));
+    if (o.headless) {
+        text += trf("Build and run (no window: it writes {0}.png):\n    {1}\n    ./{0}\n", stemOf(file), headless);
+        text += trf("In a window instead (Esc closes it):\n    {}\n", windowed);
+    } else {
+        text += trf("Build and run (a window; Esc closes it):\n    {}\n    ./{}\n", windowed, stemOf(file));
+        text += trf("Without a window (it writes {}.png, the bytes `shadelab render` makes):\n    {}\n", stemOf(file), headless);
+    }
+    (void)scene;
+    return comment(text);
+}
+
+// The includes and the switch between the two ways to run.
+std::string preamble(bool headless) {
+    std::string s = fmt::format("#ifndef HEADLESS\n#define HEADLESS {}\n#endif\n\n", headless ? 1 : 0);
+    s += "#include <math.h>\n#include <stdio.h>\n#include <stdlib.h>\n#include <string.h>\n\n";
+    s += "#define GL_GLEXT_PROTOTYPES 1\n";
+    s += "#if HEADLESS\n#include <EGL/egl.h>\n#include <EGL/eglext.h>\n#else\n#define GLFW_INCLUDE_NONE\n#include <GLFW/glfw3.h>\n#endif\n";
+    s += "#include <GL/gl.h>\n#include <GL/glext.h>\n";
+    return s + "\n";
+}
+
+// main(): a window drawn until closed, or (HEADLESS) an EGL pbuffer drawn once, read, box-filtered
+// when the scene asks for supersampling, and written as a PNG.
+std::string mainFunction(const Scene& scene, const ExportOptions& o, bool core) {
+    const int k = scene.render.supersample;
+    const bool srgb = scene.render.encoding == Encoding::Srgb;
+    std::string s;
+    s += "#if HEADLESS\n";
+    if (k > 1) {
+        s += comment(trf("The scene asks for {0} × {0} samples a pixel (render.supersample): the image is drawn {0} times as "
+                         "wide and high,\nand each pixel is the mean of its {1} samples, as shadelab filters them.",
+                         k, k * k));
+        if (srgb)
+            s += R"(static unsigned long linear_of[256], threshold_of[256]; /* 2^24 x the sRGB decoding of b, of b - 1/2 */
+
+static double decode_srgb(double c) { return c <= 0.04045 ? c / 12.92 : pow((c + 0.055) / 1.055, 2.4); }
+
+static unsigned char mean_of(const unsigned char *s, int stride_x, int stride_y) {
+    unsigned long sum = 0, q;
+    int i, j, b;
+    if (!linear_of[255])
+        for (b = 0; b < 256; ++b) {
+            linear_of[b] = (unsigned long)lround(16777216.0 * decode_srgb(b / 255.0));
+            threshold_of[b] = b == 0 ? 0 : (unsigned long)lround(16777216.0 * decode_srgb((b - 0.5) / 255.0));
+        }
+    for (j = 0; j < SUPERSAMPLE; ++j)
+        for (i = 0; i < SUPERSAMPLE; ++i) sum += linear_of[s[j * stride_y + i * stride_x]];
+    q = sum / (SUPERSAMPLE * SUPERSAMPLE);
+    for (b = 255; b > 0 && threshold_of[b] > q; --b) {}
+    return (unsigned char)b;
+}
+)";
+        else
+            s += R"(static unsigned char mean_of(const unsigned char *s, int stride_x, int stride_y) {
+    unsigned long sum = 0, n = SUPERSAMPLE * SUPERSAMPLE;
+    int i, j;
+    for (j = 0; j < SUPERSAMPLE; ++j)
+        for (i = 0; i < SUPERSAMPLE; ++i) sum += s[j * stride_y + i * stride_x];
+    return (unsigned char)((sum + n / 2) / n);
+}
+)";
+        s += "\n";
+    }
+    s += kPngWriter;
+    s += "\nint main(int argc, char **argv) {\n";
+    s += "    const char *out = argc > 1 ? argv[1] : \"" + stemOf(o.fileName) + ".png\";\n";
+    s += "    const int w = WIDTH * SUPERSAMPLE, h = HEIGHT * SUPERSAMPLE;\n";
+    s += "    const EGLint config_wanted[] = {EGL_SURFACE_TYPE, EGL_PBUFFER_BIT, EGL_RENDERABLE_TYPE, EGL_OPENGL_BIT,\n"
+         "                                    EGL_RED_SIZE, 8, EGL_GREEN_SIZE, 8, EGL_BLUE_SIZE, 8, EGL_ALPHA_SIZE, 8,\n"
+         "                                    EGL_DEPTH_SIZE, 24, EGL_NONE};\n";
+    s += "    const EGLint size[] = {EGL_WIDTH, 1, EGL_HEIGHT, 1, EGL_NONE};\n";
+    if (core)
+        s += "    const EGLint version[] = {EGL_CONTEXT_MAJOR_VERSION, 3, EGL_CONTEXT_MINOR_VERSION, 3,\n"
+             "                              EGL_CONTEXT_OPENGL_PROFILE_MASK, EGL_CONTEXT_OPENGL_CORE_PROFILE_BIT, EGL_NONE};\n";
+    s += "    EGLDisplay display;\n    EGLConfig config;\n    EGLint configs = 0;\n    EGLSurface surface;\n    EGLContext context;\n";
+    s += "    unsigned char *rgba = malloc((size_t)w * h * 4), *rgb = malloc((size_t)WIDTH * HEIGHT * 3);\n    int x, y, c;\n\n";
+    s += comment(tr("EGL without a window system (Mesa's surfaceless platform), else the default display, and a\n"
+                    "context made current on a small off-screen pbuffer."),
+                 4);
+    s += "    display = eglGetPlatformDisplay(EGL_PLATFORM_SURFACELESS_MESA, EGL_DEFAULT_DISPLAY, NULL);\n";
+    s += "    if (display == EGL_NO_DISPLAY || !eglInitialize(display, NULL, NULL)) {\n"
+         "        display = eglGetDisplay(EGL_DEFAULT_DISPLAY);\n"
+         "        if (!eglInitialize(display, NULL, NULL)) {\n"
+         "            fprintf(stderr, \"no EGL display\\n\");\n            return 1;\n        }\n    }\n";
+    s += "    if (!rgba || !rgb || !eglBindAPI(EGL_OPENGL_API) || !eglChooseConfig(display, config_wanted, &config, 1, &configs) ||\n"
+         "        configs < 1) {\n        fprintf(stderr, \"no EGL configuration for OpenGL with a pbuffer\\n\");\n        return 1;\n    }\n";
+    s += "    surface = eglCreatePbufferSurface(display, config, size);\n";
+    s += fmt::format("    context = eglCreateContext(display, config, EGL_NO_CONTEXT, {});\n", core ? "version" : "NULL");
+    s += "    if (surface == EGL_NO_SURFACE || context == EGL_NO_CONTEXT || !eglMakeCurrent(display, surface, surface, context)) {\n"
+         "        fprintf(stderr, \"no OpenGL context (EGL error 0x%04x)\\n\", (unsigned)eglGetError());\n        return 1;\n    }\n";
+    s += comment(tr("The image is drawn into a frame buffer object of 8-bit RGBA and a 24-bit depth buffer, as shadelab draws\n"
+                    "(a pbuffer's own format may round colours differently)."),
+                 4);
+    s += "    {\n        GLuint framebuffer, colour, depth;\n"
+         "        glGenFramebuffers(1, &framebuffer);\n        glBindFramebuffer(GL_FRAMEBUFFER, framebuffer);\n"
+         "        glGenRenderbuffers(1, &colour);\n        glBindRenderbuffer(GL_RENDERBUFFER, colour);\n"
+         "        glRenderbufferStorage(GL_RENDERBUFFER, GL_RGBA8, w, h);\n"
+         "        glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, colour);\n"
+         "        glGenRenderbuffers(1, &depth);\n        glBindRenderbuffer(GL_RENDERBUFFER, depth);\n"
+         "        glRenderbufferStorage(GL_RENDERBUFFER, GL_DEPTH_COMPONENT24, w, h);\n"
+         "        glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, depth);\n"
+         "        if (glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE) {\n"
+         "            fprintf(stderr, \"no %dx%d frame buffer\\n\", w, h);\n            return 1;\n        }\n    }\n";
+    s += "    glViewport(0, 0, w, h);\n";
+    s += "    setup();\n    draw_scene();\n    glFinish();\n";
+    s += "    if (glGetError() != GL_NO_ERROR) {\n        fprintf(stderr, \"a GL error in drawing\\n\");\n        return 1;\n    }\n\n";
+    s += comment(tr("GL's rows go up from the bottom, a PNG's down from the top."), 4);
+    s += "    glPixelStorei(GL_PACK_ALIGNMENT, 1);\n    glReadPixels(0, 0, w, h, GL_RGBA, GL_UNSIGNED_BYTE, rgba);\n";
+    s += "    for (y = 0; y < HEIGHT; ++y)\n        for (x = 0; x < WIDTH; ++x)\n            for (c = 0; c < 3; ++c) {\n";
+    if (k > 1)
+        s += "                const unsigned char *s = rgba + 4 * ((size_t)(h - 1 - SUPERSAMPLE * y) * w + (size_t)SUPERSAMPLE * x) + c;\n"
+             "                rgb[3 * ((size_t)y * WIDTH + x) + c] = mean_of(s, 4, -4 * w);\n";
+    else
+        s += "                rgb[3 * ((size_t)y * WIDTH + x) + c] = rgba[4 * ((size_t)(h - 1 - y) * w + x) + c];\n";
+    s += "            }\n";
+    s += "    if (!write_png(out, rgb, WIDTH, HEIGHT)) {\n        fprintf(stderr, \"cannot write %s\\n\", out);\n        return 1;\n    }\n";
+    s += "    printf(\"%s: %dx%d\\n\", out, WIDTH, HEIGHT);\n";
+    s += "    eglMakeCurrent(display, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT);\n    eglTerminate(display);\n";
+    s += "    free(rgba);\n    free(rgb);\n    return 0;\n}\n";
+    s += "#else\n";
+    s += "static void on_key(GLFWwindow *window, int key, int scancode, int action, int mods) {\n"
+         "    (void)scancode;\n    (void)mods;\n"
+         "    if (key == GLFW_KEY_ESCAPE && action == GLFW_PRESS) glfwSetWindowShouldClose(window, GLFW_TRUE);\n}\n\n";
+    s += "int main(void) {\n    GLFWwindow *window;\n";
+    s += "    if (!glfwInit()) {\n        fprintf(stderr, \"GLFW cannot start\\n\");\n        return 1;\n    }\n";
+    if (core)
+        s += "    glfwWindowHint(GLFW_CONTEXT_VERSION_MAJOR, 3);\n    glfwWindowHint(GLFW_CONTEXT_VERSION_MINOR, 3);\n"
+             "    glfwWindowHint(GLFW_OPENGL_PROFILE, GLFW_OPENGL_CORE_PROFILE);\n    glfwWindowHint(GLFW_OPENGL_FORWARD_COMPAT, GLFW_TRUE);\n";
+    s += "    glfwWindowHint(GLFW_RESIZABLE, GLFW_FALSE);\n";
+    s += fmt::format("    window = glfwCreateWindow(WIDTH, HEIGHT, \"{}\", NULL, NULL);\n", stemOf(o.fileName));
+    s += "    if (!window) {\n        fprintf(stderr, \"no window with this OpenGL\\n\");\n        glfwTerminate();\n        return 1;\n    }\n";
+    s += "    glfwMakeContextCurrent(window);\n    glfwSetKeyCallback(window, on_key);\n    setup();\n";
+    s += "    while (!glfwWindowShouldClose(window)) {\n        int fw, fh;\n"
+         "        glfwGetFramebufferSize(window, &fw, &fh);\n        glViewport(0, 0, fw, fh);\n"
+         "        draw_scene();\n        glfwSwapBuffers(window);\n        glfwWaitEvents();\n    }\n";
+    s += "    glfwDestroyWindow(window);\n    glfwTerminate();\n    return 0;\n}\n#endif\n";
+    return s;
+}
+
+// The meshes the objects draw, each once (objects that share a mesh and layout share its arrays).
+struct MeshTable {
+    std::vector<MeshArrays> meshes;
+    std::vector<std::size_t> ofObject;  // index into meshes, per object
+};
+
+MeshTable meshTable(const Scene& scene) {
+    MeshTable t;
+    NormalCache cache;
+    for (std::size_t i = 0; i < scene.objects.size(); ++i) {
+        const Object& o = scene.objects[i];
+        const std::vector<Vec3>& normals = o.mesh.normals.size() == o.mesh.positions.size()
+                                               ? o.mesh.normals
+                                               : cache.normalsFor(i, o.mesh, scene.render.normalWeighting);
+        MeshArrays a = meshArrays(o.mesh, normals, layoutFor(scene, o));
+        const auto it = std::find(t.meshes.begin(), t.meshes.end(), a);
+        if (it != t.meshes.end()) {
+            t.ofObject.push_back(static_cast<std::size_t>(it - t.meshes.begin()));
+            continue;
+        }
+        a.name = fmt::format("mesh{}", t.meshes.size());
+        t.ofObject.push_back(t.meshes.size());
+        t.meshes.push_back(std::move(a));
+    }
+    return t;
+}
+
+std::string meshDeclarations(const MeshTable& t) {
+    std::string s;
+    for (const MeshArrays& m : t.meshes) {
+        s += fmt::format("extern const float {0}_positions[], {0}_normals[];\n", m.name);
+        if (!m.flatP.empty()) s += fmt::format("extern const float {0}_face_points[], {0}_face_normals[];\n", m.name);
+        if (!m.indices.empty()) s += fmt::format("extern const unsigned int {}_triangles[];\n", m.name);
+    }
+    return s;
+}
+
+std::string meshDefinitions(const Scene& scene, const MeshTable& t) {
+    std::string s = comment(tr("The meshes: each vertex's position and normal (x, y, z) in object space, and each triangle's\n"
+                               "three vertices. Normals the scene file did not give are eq. 10.9's, as shadelab computes them."));
+    for (std::size_t m = 0; m < t.meshes.size(); ++m) {
+        const MeshArrays& a = t.meshes[m];
+        std::string users;
+        for (std::size_t i = 0; i < t.ofObject.size(); ++i)
+            if (t.ofObject[i] == m) users += (users.empty() ? "" : ", ") + objectTitle(scene.objects[i], i);
+        s += "\n" + comment(trf("{}: {} vertices, {} triangles ({})", a.name, a.vertices(),
+                                a.indices.empty() ? a.vertices() / 3 : a.indices.size() / 3, users));
+        s += vec3Array(a.name + "_positions", a.positions);
+        s += vec3Array(a.name + "_normals", a.normals);
+        if (!a.flatP.empty()) {
+            s += vec3Array(a.name + "_face_points", a.flatP);
+            s += vec3Array(a.name + "_face_normals", a.flatN);
+        }
+        if (!a.indices.empty()) s += indexArray(a.name + "_triangles", a.indices);
+    }
+    return s;
+}
+
+std::string sizeConstants(const Scene& scene) {
+    return fmt::format("enum {{ WIDTH = {}, HEIGHT = {}, SUPERSAMPLE = {} }};\n\n", scene.image.width, scene.image.height,
+                       scene.render.supersample);
+}
+
+// The clear colour: the background's bytes, so that GL clears to exactly them.
+std::string clearColour(const Scene& scene, bool srgb) {
+    unsigned char bg[3];
+    for (int c = 0; c < 3; ++c) bg[c] = toByte(scene.image.background[c], srgb);
+    return fmt::format("    glClearColor({} / 255.0f, {} / 255.0f, {} / 255.0f, 1.0f);\n", bg[0], bg[1], bg[2]);
+}
+
+std::string cameraComment(const Scene& scene, int W, int H) {
+    const Camera& c = scene.camera;
+    const float aspect = static_cast<float>(W) / static_cast<float>(H);
+    const double top = c.nearPlane * std::tan(glm::radians(static_cast<double>(c.fovY)) / 2.0);
+    return trf("The camera. The projection is gluPerspective({}, {}/{}, {}, {}), that is\n"
+               "glFrustum({:.6g}, {:.6g}, {:.6g}, {:.6g}, {}, {}); the view is gluLookAt(eye {}, {}, {}; target {}, {}, {}; up {}, {}, {}).\n"
+               "They are given here as the matrices shadelab computes, so that every edge falls where it does there.",
+               c.fovY, W, H, c.nearPlane, c.farPlane, -top * aspect, top * aspect, -top, top, c.nearPlane, c.farPlane, c.eye.x,
+               c.eye.y, c.eye.z, c.target.x, c.target.y, c.target.z, c.up.x, c.up.y, c.up.z);
+}
+
+// ---- The fixed-function program -------------------------------------------------------------
+
+std::string lightCalls(const Scene& scene) {
+    const std::vector<PunctualLight> lights = expandLights(scene.lights);
+    std::string s;
+    for (std::size_t i = 0; i < lights.size(); ++i) {
+        const PunctualLight& l = lights[i];
+        const std::string id = fmt::format("GL_LIGHT{}", i);
+        std::string what;
+        switch (l.type) {
+            case PunctualLight::Type::Directional: what = tr("a directional light (the sun: parallel rays)"); break;
+            case PunctualLight::Type::Point: what = tr("a point light"); break;
+            case PunctualLight::Type::Spot: what = l.hasCone ? tr("a spotlight") : tr("a spotlight without a cone (cutoff 180°)"); break;
+        }
+        if (l.sample >= 0) what += trf(", sample {} of the area light lights.{}", l.sample, l.source);
+        else what += fmt::format(" (lights.{})", l.source);
+        s += "\n" + comment(trf("{}: {}.", id, what), 4);
+        s += fmt::format("    glEnable({});\n", id);
+        s += "    {\n";
+        s += fmt::format("        const GLfloat ia[4] = {}, id[4] = {}, is[4] = {};\n", cf4(l.color.ia), cf4(l.color.id), cf4(l.color.is));
+        s += fmt::format("        glLightfv({}, GL_AMBIENT, ia);   /* {} */\n", id, tr("Ia: the light's share of the ambient light"));
+        s += fmt::format("        glLightfv({}, GL_DIFFUSE, id);   /* {} */\n", id, tr("Id: what diffuse reflection (Kd) reflects"));
+        s += fmt::format("        glLightfv({}, GL_SPECULAR, is);  /* {} */\n", id, tr("Is: what the highlight (Ks) reflects"));
+        if (l.type == PunctualLight::Type::Directional) {
+            s += fmt::format("        {{\n            const GLfloat towards[4] = {{{}, {}, {}, 0.0f}};\n", cf(-l.direction.x),
+                             cf(-l.direction.y), cf(-l.direction.z));
+            s += comment(tr("w = 0: a direction, towards the light; GL transforms it by the modelview matrix now,\n"
+                            "so it is given in world space while the camera's matrix is loaded."),
+                         12);
+            s += fmt::format("            glLightfv({}, GL_POSITION, towards);\n        }}\n", id);
+            s += fmt::format("        glLightf({}, GL_SPOT_CUTOFF, 180.0f);\n", id);
+        } else {
+            s += fmt::format("        {{\n            const GLfloat position[4] = {{{}, 1.0f}};\n", cf3(l.position));
+            s += comment(tr("w = 1: a position in world space (transformed by the camera's matrix, loaded now)."), 12);
+            s += fmt::format("            glLightfv({}, GL_POSITION, position);\n        }}\n", id);
+            s += comment(trf("f_att = 1 / (a + b·D + c·D²) (eq. 10.6): a = {}, b = {}, c = {}.", l.attenuation.a, l.attenuation.b,
+                             l.attenuation.c),
+                         8);
+            s += fmt::format("        glLightf({}, GL_CONSTANT_ATTENUATION, {});   /* a */\n", id, cf(l.attenuation.a));
+            s += fmt::format("        glLightf({}, GL_LINEAR_ATTENUATION, {});     /* b */\n", id, cf(l.attenuation.b));
+            s += fmt::format("        glLightf({}, GL_QUADRATIC_ATTENUATION, {});  /* c */\n", id, cf(l.attenuation.c));
+            if (l.type == PunctualLight::Type::Spot && l.hasCone) {
+                const float cutoff = glm::degrees(std::acos(l.cosCutoff));
+                s += fmt::format("        {{\n            const GLfloat axis[3] = {{{}}};\n", cf3(l.direction));
+                s += comment(trf("The spotlight: its axis S, its cutoff angle ({}°) and exponent ({}): f_spot = (−L·S)^exponent\n"
+                                 "inside the cone, 0 outside.",
+                                 cutoff, l.exponent),
+                             12);
+                s += fmt::format("            glLightfv({}, GL_SPOT_DIRECTION, axis);\n        }}\n", id);
+                s += fmt::format("        glLightf({}, GL_SPOT_CUTOFF, {});\n", id, cf(cutoff));
+                s += fmt::format("        glLightf({}, GL_SPOT_EXPONENT, {});\n", id, cf(l.exponent));
+            } else {
+                s += fmt::format("        glLightf({}, GL_SPOT_CUTOFF, 180.0f);  /* {} */\n", id, tr("no cone: light every way"));
+            }
+        }
+        s += "    }\n";
+    }
+    for (std::size_t i = lights.size(); i < 8; ++i) s += fmt::format("    glDisable(GL_LIGHT{});\n", i);
+    return s;
+}
+
+std::string fixedProgram(const Scene& scene, const ExportOptions& o) {
+    const Scene samples = scene.render.supersample > 1 ? samplesScene(scene) : scene;
+    const int W = samples.image.width, H = samples.image.height;
+    const MeshTable meshes = meshTable(scene);
+    std::string s = header(scene, o, tr("the scene drawn with OpenGL's fixed-function pipeline (glLight, glMaterial, glShadeModel)"));
+    s += comment(tr("How to read it: setup() gives GL the lighting model once; draw_scene() loads the camera, places the\n"
+                    "lights, and draws each object with its material and shading model. GL then lights every vertex\n"
+                    "with eq. 10.7 — I = Ke + Ka·A + Σ f_att·f_spot·(Ka·Ia + Kd·Id·(N·L) + Ks·Is·(N·H)^n) — clamps it\n"
+                    "to [0, 1], and fills each triangle (GL_SMOOTH: Gouraud's interpolation; GL_FLAT: one colour)."));
+    s += "\n" + preamble(o.headless);
+    s += sizeConstants(scene);
+    s += meshDeclarations(meshes) + "\n";
+
+    // setup()
+    s += comment(tr("The lighting model (glLightModel) and the state every frame shares.")) + "static void setup(void) {\n";
+    s += fmt::format("    const GLfloat global_ambient[4] = {};\n", cf4(scene.ambient));
+    s += fmt::format("    glLightModelfv(GL_LIGHT_MODEL_AMBIENT, global_ambient);  /* {} */\n", tr("A: the global ambient light, Ka·A"));
+    s += fmt::format("    glLightModeli(GL_LIGHT_MODEL_LOCAL_VIEWER, {});  /* {} */\n",
+                     scene.render.viewer == Viewer::Local ? "GL_TRUE" : "GL_FALSE",
+                     scene.render.viewer == Viewer::Local ? tr("V from each point to the eye") : tr("one V for every point (an infinite viewer)"));
+    s += fmt::format("    glLightModeli(GL_LIGHT_MODEL_TWO_SIDE, {});  /* {} */\n", scene.render.twoSided ? "GL_TRUE" : "GL_FALSE",
+                     scene.render.twoSided ? tr("back faces lit with their own normal, −N") : tr("back faces lit as the front"));
+    s += "    glEnable(GL_LIGHTING);\n";
+    s += fmt::format("    glEnable(GL_NORMALIZE);  /* {} */\n", tr("unit normals after scaling"));
+    s += "    glEnable(GL_DEPTH_TEST);\n    glDepthFunc(GL_LESS);\n";
+    if (scene.render.cullBackfaces) s += fmt::format("    glEnable(GL_CULL_FACE);  /* {} */\n    glCullFace(GL_BACK);\n", tr("back faces are not drawn"));
+    else s += "    glDisable(GL_CULL_FACE);\n";
+    s += "    glEnableClientState(GL_VERTEX_ARRAY);\n    glEnableClientState(GL_NORMAL_ARRAY);\n}\n\n";
+
+    // draw_scene()
+    s += comment(tr("One frame.")) + "static void draw_scene(void) {\n";
+    s += clearColour(scene, false);
+    s += "    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);\n\n";
+    s += comment(cameraComment(scene, scene.image.width, scene.image.height), 4);
+    s += "    {\n        static const GLfloat projection[16] = " +
+         matrixLiteral(projectionMatrix(samples.camera, static_cast<float>(W) / static_cast<float>(H))) + ";\n";
+    s += "        static const GLfloat view[16] = " + matrixLiteral(viewMatrix(samples.camera)) + ";\n";
+    s += "        glMatrixMode(GL_PROJECTION);\n        glLoadMatrixf(projection);\n";
+    s += "        glMatrixMode(GL_MODELVIEW);\n        glLoadMatrixf(view);\n    }\n\n";
+    s += comment(tr("The lights, placed while the modelview matrix holds the camera alone: GL keeps their positions\n"
+                    "and directions in eye space."),
+                 4);
+    s += lightCalls(scene);
+
+    for (std::size_t i = 0; i < scene.objects.size(); ++i) {
+        const Object& obj = scene.objects[i];
+        const Material& m = obj.material;
+        const MeshArrays& mesh = meshes.meshes[meshes.ofObject[i]];
+        const bool lambert = obj.reflection.value_or(scene.render.reflection) == ReflectionModel::Lambert;
+        const bool flat = obj.shading.value_or(scene.render.shading) == ShadingMode::Flat;
+        s += "\n" + comment(objectTitle(obj, i), 4) + "    {\n";
+        s += fmt::format("        const GLfloat ka[4] = {}, kd[4] = {}, ks[4] = {}, ke[4] = {};\n", cf4(m.ka), cf4(m.kd),
+                         cf4(lambert ? Rgb(0.0f) : m.ks), cf4(m.ke));
+        s += fmt::format("        glMaterialfv(GL_FRONT_AND_BACK, GL_AMBIENT, ka);   /* {} */\n", tr("Ka"));
+        s += fmt::format("        glMaterialfv(GL_FRONT_AND_BACK, GL_DIFFUSE, kd);   /* {} */\n", tr("Kd"));
+        s += fmt::format("        glMaterialfv(GL_FRONT_AND_BACK, GL_SPECULAR, ks);  /* {} */\n",
+                         lambert ? tr("Ks = 0: Lambert's model, no highlight") : tr("Ks"));
+        s += fmt::format("        glMaterialfv(GL_FRONT_AND_BACK, GL_EMISSION, ke);  /* {} */\n", tr("Ke: the surface's own light"));
+        s += fmt::format("        glMaterialf(GL_FRONT_AND_BACK, GL_SHININESS, {});  /* {} */\n", cf(m.shininess), tr("n, the shininess"));
+        s += fmt::format("        glShadeModel({});  /* {} */\n", flat ? "GL_FLAT" : "GL_SMOOTH",
+                         flat ? tr("flat: each triangle the colour of its last (provoking) vertex")
+                              : tr("Gouraud: the vertices' colours interpolated"));
+        const Mat4 model = modelMatrix(obj.transform);
+        const bool identity = model == Mat4(1.0f);
+        if (mirrors(model)) s += fmt::format("        glFrontFace(GL_CW);  /* {} */\n", tr("the matrix mirrors: front faces turn clockwise"));
+        if (!identity) {
+            s += "        {\n            static const GLfloat model[16] = " + matrixLiteral(model) + ";\n";
+            const std::string words = transformWords(obj.transform);
+            if (!words.empty()) s += comment(trf("The object's transform: {}", words), 12);
+            s += "            glPushMatrix();\n            glMultMatrixf(model);\n        }\n";
+        }
+        s += fmt::format("        glVertexPointer(3, GL_FLOAT, 0, {}_positions);\n", mesh.name);
+        s += fmt::format("        glNormalPointer(GL_FLOAT, 0, {}_normals);\n", mesh.name);
+        s += fmt::format("        glDrawElements(GL_TRIANGLES, {}, GL_UNSIGNED_INT, {}_triangles);\n", mesh.indices.size(), mesh.name);
+        if (!identity) s += "        glPopMatrix();\n";
+        if (mirrors(model)) s += "        glFrontFace(GL_CCW);\n";
+        s += "    }\n";
+    }
+    s += "}\n\n";
+    s += mainFunction(scene, o, false);
+    s += "\n" + meshDefinitions(scene, meshes);
+    return s;
+}
+
+// ---- The GLSL program -----------------------------------------------------------------------
+
+enum Attribute { kPosition = 0, kNormal = 1, kFlatP = 2, kFlatN = 3 };
+
+std::string glslProgram(const Scene& scene, const ExportOptions& o) {
+    const Scene samples = scene.render.supersample > 1 ? samplesScene(scene) : scene;
+    const int W = samples.image.width, H = samples.image.height;
+    const bool srgb = scene.render.encoding == Encoding::Srgb;
+    const MeshTable meshes = meshTable(scene);
+    const std::vector<PunctualLight> lights = expandLights(scene.lights);
+    std::string lightTypes, lightColors;
+    gl::lightLetters(lights, lightTypes, lightColors);
+
+    // One program per distinct choice, in the order the objects first need them.
+    std::vector<gl::ProgramChoice> choices;
+    std::vector<std::size_t> programOf;
+    auto same = [](const gl::ProgramChoice& a, const gl::ProgramChoice& b) {
+        return std::tie(a.shading, a.reflection.model, a.reflection.microfacet.distribution, a.reflection.microfacet.geometry,
+                        a.twoSided, a.localViewer, a.srgb, a.centroid, a.lightTypes, a.lightColors, a.positiveShininess) ==
+               std::tie(b.shading, b.reflection.model, b.reflection.microfacet.distribution, b.reflection.microfacet.geometry,
+                        b.twoSided, b.localViewer, b.srgb, b.centroid, b.lightTypes, b.lightColors, b.positiveShininess);
+    };
+    for (const Object& obj : scene.objects) {
+        gl::ProgramChoice c;
+        c.shading = obj.shading.value_or(scene.render.shading);
+        c.reflection = Reflection{obj.reflection.value_or(scene.render.reflection), obj.microfacet.value_or(scene.render.microfacet)};
+        c.twoSided = scene.render.twoSided;
+        c.localViewer = scene.render.viewer == Viewer::Local;
+        c.srgb = srgb;
+        c.centroid = layoutFor(scene, obj) == Layout::Expanded;
+        c.lightTypes = lightTypes;
+        c.lightColors = lightColors;
+        c.positiveShininess = obj.material.shininess > 0.0f;
+        const auto it = std::find_if(choices.begin(), choices.end(), [&](const gl::ProgramChoice& x) { return same(x, c); });
+        programOf.push_back(static_cast<std::size_t>(it - choices.begin()));
+        if (it == choices.end()) choices.push_back(c);
+    }
+
+    std::string s = header(scene, o, tr("the scene drawn with OpenGL 3.3 and shadelab's GLSL shaders"));
+    s += comment(tr("How to read it: the shaders below are shadelab's own, specialized for this scene (the #if branches\n"
+                    "it does not take are left out; its lights' types and its reflection model are constants in\n"
+                    "shadeAll). The C part gives them the camera, the lights (a uniform block, 6 vec4 a light) and each\n"
+                    "object's material, and draws the triangles."));
+    s += "\n" + preamble(o.headless);
+    s += sizeConstants(scene);
+    s += meshDeclarations(meshes) + "\n";
+
+    for (std::size_t p = 0; p < choices.size(); ++p) {
+        const gl::ProgramText text = gl::programText(choices[p]);
+        const std::map<std::string, long> defs = definesOf(text.defines);
+        const gl::ProgramChoice& c = choices[p];
+        std::string used;
+        for (std::size_t i = 0; i < programOf.size(); ++i)
+            if (programOf[i] == p) used += (used.empty() ? "" : ", ") + fmt::format("objects.{}", i);
+        s += comment(trf("Program {}: {} shading, the {} model ({}).", p, toString(c.shading), toString(c.reflection.model), used));
+        for (const auto& [stage, body] : {std::pair{"vertex", gl::kGlsl_shade_vert}, std::pair{"fragment", gl::kGlsl_shade_frag}}) {
+            const std::string src = resolveConditionals(gl::stageSource(body, text, "#version 330 core\n"), defs);
+            // One string a line (glShaderSource joins them): C99 promises string literals of 4095
+            // characters, not a whole shader's.
+            s += fmt::format("static const char *const program{}_{}[] = {{\n", p, stage);
+            std::size_t b = 0;
+            for (std::size_t e; (e = src.find('\n', b)) != std::string::npos; b = e + 1) s += cString(src.substr(b, e - b));
+            if (b < src.size()) s += cString(src.substr(b));
+            s += "};\n\n";
+        }
+    }
+
+    // The light block: what packLight writes, light by light.
+    std::vector<float> data;
+    for (const PunctualLight& l : lights) gl::packLight(l, data);
+    if (data.empty()) data.assign(24, 0.0f);
+    s += comment(tr("The lights as the shaders read them (lighting.glsl's blockLight): 6 vec4 a light —\n"
+                    "position and type, direction (S) and cos(cutoff), Ia and whether it has a cone, Id and the\n"
+                    "spot exponent, Is, and the attenuation a, b, c (eq. 10.6)."));
+    s += fmt::format("static const float light_block[{}] = {{\n", data.size());
+    for (std::size_t i = 0; i < data.size(); i += 24) {
+        const PunctualLight& l = lights.empty() ? PunctualLight{} : lights[i / 24];
+        if (!lights.empty()) {
+            const char* type = l.type == PunctualLight::Type::Directional ? "directional" : l.type == PunctualLight::Type::Spot ? "spot" : "point";
+            s += comment(l.sample >= 0 ? fmt::format("{} (lights.{}, sample {})", type, l.source, l.sample)
+                                       : fmt::format("{} (lights.{})", type, l.source),
+                         4);
+        }
+        for (std::size_t k = 0; k < 24; k += 4)
+            s += fmt::format("    {}, {}, {}, {},\n", cf(data[i + k]), cf(data[i + k + 1]), cf(data[i + k + 2]), cf(data[i + k + 3]));
+    }
+    s += "};\n\n";
+
+    // Objects.
+    s += "struct object {\n    GLuint program, vao;\n    GLsizei count;\n    int indexed;\n};\n";
+    s += fmt::format("static struct object objects[{}];\n\n", std::max<std::size_t>(scene.objects.size(), 1));
+    s += R"(static GLuint compile(GLenum stage, const char *const *lines, GLsizei count) {
+    GLuint shader = glCreateShader(stage);
+    GLint ok = 0;
+    glShaderSource(shader, count, lines, NULL);
+    glCompileShader(shader);
+    glGetShaderiv(shader, GL_COMPILE_STATUS, &ok);
+    if (!ok) {
+        char log[4096];
+        glGetShaderInfoLog(shader, sizeof log, NULL, log);
+        fprintf(stderr, "a shader does not compile: %s\n", log);
+        exit(1);
+    }
+    return shader;
+}
+
+static GLuint link(const char *const *vertex, GLsizei vertex_lines, const char *const *fragment, GLsizei fragment_lines) {
+    GLuint program = glCreateProgram();
+    GLint ok = 0;
+    glAttachShader(program, compile(GL_VERTEX_SHADER, vertex, vertex_lines));
+    glAttachShader(program, compile(GL_FRAGMENT_SHADER, fragment, fragment_lines));
+    glBindAttribLocation(program, 0, "aPosition");
+    glBindAttribLocation(program, 1, "aNormal");
+    glBindAttribLocation(program, 2, "aFlatP");
+    glBindAttribLocation(program, 3, "aFlatN");
+    glBindFragDataLocation(program, 0, "fragColor");
+    glLinkProgram(program);
+    glGetProgramiv(program, GL_LINK_STATUS, &ok);
+    if (!ok) {
+        char log[4096];
+        glGetProgramInfoLog(program, sizeof log, NULL, log);
+        fprintf(stderr, "the program does not link: %s\n", log);
+        exit(1);
+    }
+    if (glGetUniformBlockIndex(program, "LightBlock") != GL_INVALID_INDEX)
+        glUniformBlockBinding(program, glGetUniformBlockIndex(program, "LightBlock"), 0);
+    return program;
+}
+
+/* One vertex attribute from a client array, copied into a buffer of the bound vertex array. */
+static void attribute(GLuint index, const float *data, GLsizei vertices) {
+    GLuint buffer;
+    glGenBuffers(1, &buffer);
+    glBindBuffer(GL_ARRAY_BUFFER, buffer);
+    glBufferData(GL_ARRAY_BUFFER, (GLsizeiptr)(3 * sizeof(float) * (size_t)vertices), data, GL_STATIC_DRAW);
+    glEnableVertexAttribArray(index);
+    glVertexAttribPointer(index, 3, GL_FLOAT, GL_FALSE, 0, NULL);
+}
+
+#define LINES(a) ((GLsizei)(sizeof a / sizeof a[0]))
+
+static void set3(GLuint program, const char *name, float x, float y, float z) {
+    glUniform3f(glGetUniformLocation(program, name), x, y, z);
+}
+
+)";
+    // setup()
+    s += comment(tr("Compiles the programs, puts the meshes and the lights on the GPU, and sets the state every frame shares."));
+    s += "static void setup(void) {\n";
+    s += fmt::format("    GLuint programs[{}], lights;\n", std::max<std::size_t>(choices.size(), 1));
+    for (std::size_t p = 0; p < choices.size(); ++p)
+        s += fmt::format("    programs[{0}] = link(program{0}_vertex, LINES(program{0}_vertex), program{0}_fragment, LINES(program{0}_fragment));\n", p);
+    s += "    glGenBuffers(1, &lights);\n    glBindBuffer(GL_UNIFORM_BUFFER, lights);\n";
+    s += "    glBufferData(GL_UNIFORM_BUFFER, sizeof light_block, light_block, GL_STATIC_DRAW);\n";
+    s += "    glBindBufferBase(GL_UNIFORM_BUFFER, 0, lights);\n";
+    for (std::size_t i = 0; i < scene.objects.size(); ++i) {
+        const MeshArrays& m = meshes.meshes[meshes.ofObject[i]];
+        s += fmt::format("    objects[{}].program = programs[{}];\n", i, programOf[i]);
+        s += fmt::format("    glGenVertexArrays(1, &objects[{0}].vao);\n    glBindVertexArray(objects[{0}].vao);\n", i);
+        s += fmt::format("    attribute(0, {0}_positions, {1});\n    attribute(1, {0}_normals, {1});\n", m.name, m.vertices());
+        if (!m.flatP.empty())
+            s += fmt::format("    attribute(2, {0}_face_points, {1});\n    attribute(3, {0}_face_normals, {1});\n", m.name, m.vertices());
+        if (!m.indices.empty()) {
+            s += fmt::format("    {{\n        GLuint triangles;\n        glGenBuffers(1, &triangles);\n"
+                             "        glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, triangles);\n"
+                             "        glBufferData(GL_ELEMENT_ARRAY_BUFFER, {} * sizeof(unsigned int), {}_triangles, GL_STATIC_DRAW);\n    }}\n",
+                             m.indices.size(), m.name);
+            s += fmt::format("    objects[{}].count = {};\n    objects[{}].indexed = 1;\n", i, m.indices.size(), i);
+        } else {
+            s += fmt::format("    objects[{}].count = {};\n    objects[{}].indexed = 0;\n", i, m.vertices(), i);
+        }
+    }
+    s += "    glBindVertexArray(0);\n";
+    s += "    glEnable(GL_DEPTH_TEST);\n    glDepthFunc(GL_LESS);\n";
+    if (scene.render.cullBackfaces) s += "    glEnable(GL_CULL_FACE);\n    glCullFace(GL_BACK);\n";
+    s += "}\n\n";
+
+    // draw_scene()
+    const Mat4 viewProj = projectionMatrix(samples.camera, static_cast<float>(W) / static_cast<float>(H)) * viewMatrix(samples.camera);
+    const Vec3 backward = backwardAxis(scene.camera);
+    s += comment(tr("One frame.")) + "static void draw_scene(void) {\n";
+    s += comment(cameraComment(scene, scene.image.width, scene.image.height) + "\n" +
+                     tr("The shaders take their product, projection × view."),
+                 4);
+    s += "    static const GLfloat view_projection[16] = " + matrixLiteral(viewProj) + ";\n";
+    s += clearColour(scene, srgb);
+    s += "    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);\n";
+    for (std::size_t i = 0; i < scene.objects.size(); ++i) {
+        const Object& obj = scene.objects[i];
+        const Material& m = obj.material;
+        const Mat4 model = modelMatrix(obj.transform);
+        const Mat3 normalMatrix = glm::inverseTranspose(Mat3(model));
+        s += "\n" + comment(objectTitle(obj, i), 4) + "    {\n";
+        s += fmt::format("        const GLuint p = objects[{}].program;\n", i);
+        s += "        static const GLfloat model[16] = " + matrixLiteral(model) + ";\n";
+        s += "        static const GLfloat normal_matrix[9] = " + mat3Literal(normalMatrix) + ";\n";
+        s += "        glUseProgram(p);\n";
+        s += "        glUniformMatrix4fv(glGetUniformLocation(p, \"uViewProj\"), 1, GL_FALSE, view_projection);\n";
+        s += "        glUniformMatrix4fv(glGetUniformLocation(p, \"uModelMatrix\"), 1, GL_FALSE, model);\n";
+        s += fmt::format("        glUniformMatrix3fv(glGetUniformLocation(p, \"uNormalMatrix\"), 1, GL_FALSE, normal_matrix);  /* {} */\n",
+                         tr("the inverse transpose of the model matrix: normals stay perpendicular"));
+        s += fmt::format("        set3(p, \"uEye\", {});\n", cf3(scene.camera.eye));
+        s += fmt::format("        set3(p, \"uBackward\", {});  /* {} */\n", cf3(backward), tr("V of an infinite viewer"));
+        s += fmt::format("        set3(p, \"uAmbient\", {});  /* {} */\n", cf3(Vec3(scene.ambient.r, scene.ambient.g, scene.ambient.b)),
+                         tr("A, the global ambient light"));
+        s += fmt::format("        set3(p, \"uMaterial.ka\", {});\n", cf3(Vec3(m.ka.r, m.ka.g, m.ka.b)));
+        s += fmt::format("        set3(p, \"uMaterial.kd\", {});\n", cf3(Vec3(m.kd.r, m.kd.g, m.kd.b)));
+        s += fmt::format("        set3(p, \"uMaterial.ks\", {});\n", cf3(Vec3(m.ks.r, m.ks.g, m.ks.b)));
+        s += fmt::format("        set3(p, \"uMaterial.ke\", {});\n", cf3(Vec3(m.ke.r, m.ke.g, m.ke.b)));
+        s += fmt::format("        glUniform1f(glGetUniformLocation(p, \"uMaterial.shininess\"), {});  /* n */\n", cf(m.shininess));
+        s += fmt::format("        glUniform1f(glGetUniformLocation(p, \"uMaterial.roughness\"), {});\n", cf(m.roughness));
+        // Ka·Ia, Kd·Id, Ks·Is of each light, and Ke + Ka·A: formed here, as the gl backend forms them.
+        std::vector<float> products;
+        for (const PunctualLight& l : lights)
+            for (const Rgb v : {m.ka * l.color.ia, m.kd * l.color.id, m.ks * l.color.is}) products.insert(products.end(), {v.r, v.g, v.b, 0.0f});
+        if (!products.empty()) {
+            s += comment(tr("Ka·Ia, Kd·Id and Ks·Is of each light for this material, formed once here."), 8);
+            s += fmt::format("        {{\n            static const GLfloat products[{}] = {{\n", products.size());
+            for (std::size_t k = 0; k < products.size(); k += 4)
+                s += fmt::format("                {}, {}, {}, 0.0f,\n", cf(products[k]), cf(products[k + 1]), cf(products[k + 2]));
+            s += "            };\n";
+            s += fmt::format("            glUniform4fv(glGetUniformLocation(p, \"uLightProducts\"), {}, products);\n        }}\n",
+                             products.size() / 4);
+        }
+        const Rgb base = m.ke + m.ka * scene.ambient;
+        s += fmt::format("        set3(p, \"uBase\", {});  /* {} */\n", cf3(Vec3(base.r, base.g, base.b)), tr("Ke + Ka·A"));
+        if (mirrors(model)) s += "        glFrontFace(GL_CW);\n";
+        s += fmt::format("        glBindVertexArray(objects[{}].vao);\n", i);
+        s += fmt::format("        if (objects[{0}].indexed) glDrawElements(GL_TRIANGLES, objects[{0}].count, GL_UNSIGNED_INT, NULL);\n"
+                         "        else glDrawArrays(GL_TRIANGLES, 0, objects[{0}].count);\n", i);
+        if (mirrors(model)) s += "        glFrontFace(GL_CCW);\n";
+        s += "    }\n";
+    }
+    s += "    glBindVertexArray(0);\n}\n\n";
+    s += mainFunction(scene, o, true);
+    s += "\n" + meshDefinitions(scene, meshes);
+    return s;
+}
+
+}  // namespace
+
+std::string exportProblem(const Scene& scene, ExportKind kind) {
+    const std::string glsl = glslProblem(scene);
+    if (kind == ExportKind::Glsl) return glsl.empty() ? std::string() : trf("export --glsl: the program cannot draw {}", glsl);
+    try {
+        checkFixedFunction(scene);
+    } catch (const InputError& e) {
+        return glsl.empty() ? trf("{}; `shadelab export --glsl` exports it as a GLSL program", e.what()) : std::string(e.what());
+    }
+    return {};
+}
+
+std::string exportProgram(const Scene& scene, const ExportOptions& options) {
+    checkSupersample(scene);
+    if (const std::string problem = exportProblem(scene, options.kind); !problem.empty()) throw InputError(problem);
+    return options.kind == ExportKind::Fixed ? fixedProgram(scene, options) : glslProgram(scene, options);
+}
+
+}  // namespace shadelab
