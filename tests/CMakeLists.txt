@@ -62,6 +62,12 @@ if(SHADELAB_WITH_GL)
         gl/shader_function_test.cpp
         gl/shadow_map_test.cpp)
     target_link_libraries(gl_tests PRIVATE shadelab::backends)
+    if(TARGET shadelab_gallery)
+        # `shadelab export`: each program compiled with the system's cc, run headless, compared.
+        shadelab_test(export_tests export
+            gl/export_test.cpp)
+        target_link_libraries(export_tests PRIVATE shadelab::backends shadelab::gallery PkgConfig::STB fmt::fmt)
+    endif()
 endif()
 
 # Third-party models (scripts/fetch-test-models.sh fills the cache; `make test` runs it).

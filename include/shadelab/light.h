@@ -83,6 +83,7 @@ struct PunctualLight {
     LightColor color;
     Attenuation attenuation;
     float cosCutoff = -1.0f;  ///< spot: cos(cutoff); no cone when hasCone is false
+    float cutoff = 180.0f;    ///< spot: the cutoff in degrees as the scene gives it (GL_SPOT_CUTOFF)
     bool hasCone = false;
     float exponent = 0.0f;
     int source = 0;   ///< index of the scene light this came from

@@ -73,6 +73,7 @@ struct Expander {
         p.attenuation = l.attenuation;
         p.hasCone = l.cutoff != 180.0f;
         p.cosCutoff = p.hasCone ? cosDegrees(l.cutoff) : -1.0f;
+        p.cutoff = l.cutoff;
         p.exponent = l.exponent;
         p.source = source;
         p.castsShadow = l.shadows;
@@ -90,6 +91,7 @@ struct Expander {
                     p.direction = glm::normalize(glm::cross(l.edgeU, l.edgeV));
                     p.hasCone = true;
                     p.cosCutoff = 0.0f;
+                    p.cutoff = 90.0f;
                     p.exponent = 1.0f;
                 }
                 p.color = {l.color.ia * share, l.color.id * share, l.color.is * share};

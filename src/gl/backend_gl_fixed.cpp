@@ -58,7 +58,7 @@ void setLight(GLenum id, const PunctualLight& l) {
     glLightf(id, GL_QUADRATIC_ATTENUATION, l.attenuation.c);
     if (l.type == PunctualLight::Type::Spot && l.hasCone) {
         glLightfv(id, GL_SPOT_DIRECTION, glm::value_ptr(l.direction));
-        glLightf(id, GL_SPOT_CUTOFF, glm::degrees(std::acos(l.cosCutoff)));
+        glLightf(id, GL_SPOT_CUTOFF, l.cutoff);
         glLightf(id, GL_SPOT_EXPONENT, l.exponent);
     } else {
         glLightf(id, GL_SPOT_CUTOFF, 180.0f);  // no cone (a point light, or a spot with a cutoff of 180°)

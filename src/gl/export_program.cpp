@@ -9,6 +9,7 @@
 #include <charconv>
 #include <cmath>
 #include <cstdint>
+#include <limits>
 #include <map>
 #include <string>
 #include <tuple>
@@ -26,6 +27,7 @@
 #include <shadelab/supersample.h>
 
 #include "gl/program.h"
+#include "gl/shadow_maps.h"
 
 namespace shadelab {
 
@@ -372,7 +374,6 @@ bool textured(const Object& o) {
 }
 
 std::string glslProblem(const Scene& scene) {
-    if (scene.render.shadows) return tr("shadows (render.shadows): the exported programs have no shadow maps yet; use shadelab render");
     std::size_t lights = expandLights(scene.lights).size();
     if (lights > gl::kMaxBlockLights)
         return trf("more than {} lights (the scene has {}, area lights counting as their samples)", gl::kMaxBlockLights, lights);
@@ -653,9 +654,13 @@ std::string meshDefinitions(const Scene& scene, const MeshTable& t) {
         const MeshArrays& a = t.meshes[m];
         std::string users;
         for (std::size_t i = 0; i < t.ofObject.size(); ++i)
-            if (t.ofObject[i] == m) users += (users.empty() ? "" : ", ") + objectTitle(scene.objects[i], i);
-        s += "\n" + comment(trf("{}: {} vertices, {} triangles ({})", a.name, a.vertices(),
-                                a.indices.empty() ? a.vertices() / 3 : a.indices.size() / 3, users));
+            if (t.ofObject[i] == m) {
+                if (!users.empty()) users += ", ";
+                users += objectTitle(scene.objects[i], i);
+            }
+        s += '\n';
+        s += comment(trf("{}: {} vertices, {} triangles ({})", a.name, a.vertices(),
+                         a.indices.empty() ? a.vertices() / 3 : a.indices.size() / 3, users));
         s += vec3Array(a.name + "_positions", a.positions);
         s += vec3Array(a.name + "_normals", a.normals);
         if (!a.flatP.empty()) {
@@ -706,7 +711,8 @@ std::string lightCalls(const Scene& scene) {
         }
         if (l.sample >= 0) what += trf(", sample {} of the area light lights.{}", l.sample, l.source);
         else what += fmt::format(" (lights.{})", l.source);
-        s += "\n" + comment(trf("{}: {}.", id, what), 4);
+        s += '\n';
+        s += comment(trf("{}: {}.", id, what), 4);
         s += fmt::format("    glEnable({});\n", id);
         s += "    {\n";
         s += fmt::format("        const GLfloat ia[4] = {}, id[4] = {}, is[4] = {};\n", cf4(l.color.ia), cf4(l.color.id), cf4(l.color.is));
@@ -732,7 +738,7 @@ std::string lightCalls(const Scene& scene) {
             s += fmt::format("        glLightf({}, GL_LINEAR_ATTENUATION, {});     /* b */\n", id, cf(l.attenuation.b));
             s += fmt::format("        glLightf({}, GL_QUADRATIC_ATTENUATION, {});  /* c */\n", id, cf(l.attenuation.c));
             if (l.type == PunctualLight::Type::Spot && l.hasCone) {
-                const float cutoff = glm::degrees(std::acos(l.cosCutoff));
+                const float cutoff = l.cutoff;
                 s += fmt::format("        {{\n            const GLfloat axis[3] = {{{}}};\n", cf3(l.direction));
                 s += comment(trf("The spotlight: its axis S, its cutoff angle ({}°) and exponent ({}): f_spot = (−L·S)^exponent\n"
                                  "inside the cone, 0 outside.",
@@ -760,7 +766,8 @@ std::string fixedProgram(const Scene& scene, const ExportOptions& o) {
                     "lights, and draws each object with its material and shading model. GL then lights every vertex\n"
                     "with eq. 10.7 — I = Ke + Ka·A + Σ f_att·f_spot·(Ka·Ia + Kd·Id·(N·L) + Ks·Is·(N·H)^n) — clamps it\n"
                     "to [0, 1], and fills each triangle (GL_SMOOTH: Gouraud's interpolation; GL_FLAT: one colour)."));
-    s += "\n" + preamble(o.headless);
+    s += '\n';
+    s += preamble(o.headless);
     s += sizeConstants(scene);
     s += meshDeclarations(meshes) + "\n";
 
@@ -801,7 +808,8 @@ std::string fixedProgram(const Scene& scene, const ExportOptions& o) {
         const MeshArrays& mesh = meshes.meshes[meshes.ofObject[i]];
         const bool lambert = obj.reflection.value_or(scene.render.reflection) == ReflectionModel::Lambert;
         const bool flat = obj.shading.value_or(scene.render.shading) == ShadingMode::Flat;
-        s += "\n" + comment(objectTitle(obj, i), 4) + "    {\n";
+        s += '\n';
+        s += comment(objectTitle(obj, i), 4) + "    {\n";
         s += fmt::format("        const GLfloat ka[4] = {}, kd[4] = {}, ks[4] = {}, ke[4] = {};\n", cf4(m.ka), cf4(m.kd),
                          cf4(lambert ? Rgb(0.0f) : m.ks), cf4(m.ke));
         s += fmt::format("        glMaterialfv(GL_FRONT_AND_BACK, GL_AMBIENT, ka);   /* {} */\n", tr("Ka"));
@@ -831,7 +839,8 @@ std::string fixedProgram(const Scene& scene, const ExportOptions& o) {
     }
     s += "}\n\n";
     s += mainFunction(scene, o, false);
-    s += "\n" + meshDefinitions(scene, meshes);
+    s += '\n';
+    s += meshDefinitions(scene, meshes);
     return s;
 }
 
@@ -847,6 +856,34 @@ std::string glslProgram(const Scene& scene, const ExportOptions& o) {
     const std::vector<PunctualLight> lights = expandLights(scene.lights);
     std::string lightTypes, lightColors;
     gl::lightLetters(lights, lightTypes, lightColors);
+    // Shadows as the gl backend draws them: a shadow map for each light that casts one, its layers
+    // in one texture array, over the sphere round every object's box.
+    std::vector<int> shadowLayers(lights.size(), -1);
+    int layers = 0, shadowSize = 0;
+    if (scene.render.shadows) shadowLayers = gl::ShadowMaps::assignLayers(lights, layers, shadowSize);
+    const bool withShadows = scene.render.shadows && layers > 0;
+    Vec3 lo(std::numeric_limits<float>::max()), hi(-std::numeric_limits<float>::max());
+    bool anyCaster = false;
+    for (const Object& obj : scene.objects) {
+        if (obj.mesh.triangleCount() == 0) continue;
+        anyCaster = true;
+        Vec3 olo = obj.mesh.positions.empty() ? Vec3(0.0f) : obj.mesh.positions[0], ohi = olo;
+        for (const Vec3& p : obj.mesh.positions) {
+            olo = glm::min(olo, p);
+            ohi = glm::max(ohi, p);
+        }
+        const Mat4 model = modelMatrix(obj.transform);
+        for (int k = 0; k < 8; ++k) {
+            const Vec3 corner((k & 1) ? ohi.x : olo.x, (k & 2) ? ohi.y : olo.y, (k & 4) ? ohi.z : olo.z);
+            const Vec3 w = Vec3(model * Vec4(corner, 1.0f));
+            lo = glm::min(lo, w);
+            hi = glm::max(hi, w);
+        }
+    }
+    if (!anyCaster) lo = hi = Vec3(0.0f);
+    const Vec3 shadowCentre = 0.5f * (lo + hi);
+    float shadowRadius = 0.5f * glm::length(hi - lo);
+    if (!(shadowRadius > 0.0f) || !std::isfinite(shadowRadius)) shadowRadius = 1.0f;
 
     // One program per distinct choice, in the order the objects first need them.
     std::vector<gl::ProgramChoice> choices;
@@ -868,6 +905,7 @@ std::string glslProgram(const Scene& scene, const ExportOptions& o) {
         c.lightTypes = lightTypes;
         c.lightColors = lightColors;
         c.positiveShininess = obj.material.shininess > 0.0f;
+        c.shadows = withShadows;
         const auto it = std::find_if(choices.begin(), choices.end(), [&](const gl::ProgramChoice& x) { return same(x, c); });
         programOf.push_back(static_cast<std::size_t>(it - choices.begin()));
         if (it == choices.end()) choices.push_back(c);
@@ -878,7 +916,8 @@ std::string glslProgram(const Scene& scene, const ExportOptions& o) {
                     "it does not take are left out; its lights' types and its reflection model are constants in\n"
                     "shadeAll). The C part gives them the camera, the lights (a uniform block, 6 vec4 a light) and each\n"
                     "object's material, and draws the triangles."));
-    s += "\n" + preamble(o.headless);
+    s += '\n';
+    s += preamble(o.headless);
     s += sizeConstants(scene);
     s += meshDeclarations(meshes) + "\n";
 
@@ -904,11 +943,11 @@ std::string glslProgram(const Scene& scene, const ExportOptions& o) {
 
     // The light block: what packLight writes, light by light.
     std::vector<float> data;
-    for (const PunctualLight& l : lights) gl::packLight(l, data);
+    for (std::size_t i = 0; i < lights.size(); ++i) gl::packLight(lights[i], data, shadowLayers[i]);
     if (data.empty()) data.assign(24, 0.0f);
     s += comment(tr("The lights as the shaders read them (lighting.glsl's blockLight): 6 vec4 a light —\n"
                     "position and type, direction (S) and cos(cutoff), Ia and whether it has a cone, Id and the\n"
-                    "spot exponent, Is, and the attenuation a, b, c (eq. 10.6)."));
+                    "spot exponent, Is and its shadow map's first layer, and the attenuation a, b, c (eq. 10.6)."));
     s += fmt::format("static const float light_block[{}] = {{\n", data.size());
     for (std::size_t i = 0; i < data.size(); i += 24) {
         const PunctualLight& l = lights.empty() ? PunctualLight{} : lights[i / 24];
@@ -923,9 +962,41 @@ std::string glslProgram(const Scene& scene, const ExportOptions& o) {
     }
     s += "};\n\n";
 
-    // Objects.
+    // Objects, and their model matrices (the shadow pass draws them too).
     s += "struct object {\n    GLuint program, vao;\n    GLsizei count;\n    int indexed;\n};\n";
-    s += fmt::format("static struct object objects[{}];\n\n", std::max<std::size_t>(scene.objects.size(), 1));
+    s += fmt::format("static struct object objects[{}];\n", std::max<std::size_t>(scene.objects.size(), 1));
+    s += fmt::format("static const GLfloat object_models[{}][16] = {{", std::max<std::size_t>(scene.objects.size(), 1));
+    for (std::size_t i = 0; i < scene.objects.size(); ++i) {
+        if (i) s += ", ";
+        s += matrixLiteral(modelMatrix(scene.objects[i].transform));
+    }
+    if (scene.objects.empty()) s += "{0}";
+    s += "};\n\n";
+
+    std::vector<gl::ShadowLayerView> views;
+    if (withShadows) {
+        for (std::size_t i = 0; i < lights.size(); ++i)
+            if (shadowLayers[i] >= 0)
+                for (const gl::ShadowLayerView& v : gl::shadowLayerViews(lights[i], shadowLayers[i], shadowCentre, shadowRadius)) views.push_back(v);
+        s += comment(trf("Shadows (render.shadows), as shadelab's gl backend draws them: each light that casts one has a\n"
+                         "shadow map, the distance from the light to the nearest surface in each direction (six {0}×{0}\n"
+                         "layers round a point light, the faces of a cube; one for a directional light), {1} layers in all.\n"
+                         "A point is in shadow where it is farther from the light than what the map holds.",
+                         shadowSize, layers));
+        for (const auto& [stage, body] : {std::pair{"vertex", gl::kGlsl_shadow_vert}, std::pair{"fragment", gl::kGlsl_shadow_frag}}) {
+            const std::string src = resolveConditionals(gl::stageSource(body, {}, "#version 330 core\n"), {});
+            s += fmt::format("static const char *const shadow_{}[] = {{\n", stage);
+            std::size_t b = 0;
+            for (std::size_t e; (e = src.find('\n', b)) != std::string::npos; b = e + 1) s += cString(src.substr(b, e - b));
+            s += "};\n\n";
+        }
+        s += fmt::format("enum {{ SHADOW_SIZE = {}, SHADOW_LAYERS = {}, SHADOW_VIEWS = {} }};\n", shadowSize, layers, views.size());
+        s += "struct shadow_view {\n    int layer;\n    GLfloat clip[16], origin[3], axis[3];\n    int directional;\n};\n";
+        s += fmt::format("static const struct shadow_view shadow_views[{}] = {{\n", views.size());
+        for (const gl::ShadowLayerView& v : views)
+            s += fmt::format("    {{{}, {}, {{{}}}, {{{}}}, {}}},\n", v.layer, matrixLiteral(v.clip), cf3(v.origin), cf3(v.axis), v.directional ? 1 : 0);
+        s += "};\nstatic GLuint shadow_maps;\n\n";
+    }
     s += R"(static GLuint compile(GLenum stage, const char *const *lines, GLsizei count) {
     GLuint shader = glCreateShader(stage);
     GLint ok = 0;
@@ -981,6 +1052,59 @@ static void set3(GLuint program, const char *name, float x, float y, float z) {
 }
 
 )";
+    if (withShadows) {
+        s += comment(tr("Draws every shadow map layer once (the scene does not move), then gives back the frame buffer."));
+        s += fmt::format(R"(static void draw_shadow_maps(void) {{
+    const GLfloat nothing[4] = {{{}, 0.0f, 0.0f, 1.0f}};  /* {} */
+    GLuint program = link(shadow_vertex, LINES(shadow_vertex), shadow_fragment, LINES(shadow_fragment)), framebuffer, depth;
+    GLint before, viewport[4];
+    int v, k;
+    glGetIntegerv(GL_FRAMEBUFFER_BINDING, &before);
+    glGetIntegerv(GL_VIEWPORT, viewport);
+    glGenTextures(1, &shadow_maps);
+    glBindTexture(GL_TEXTURE_2D_ARRAY, shadow_maps);
+    glTexImage3D(GL_TEXTURE_2D_ARRAY, 0, GL_R32F, SHADOW_SIZE, SHADOW_SIZE, SHADOW_LAYERS, 0, GL_RED, GL_FLOAT, NULL);
+    glTexParameteri(GL_TEXTURE_2D_ARRAY, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+    glTexParameteri(GL_TEXTURE_2D_ARRAY, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+    glTexParameteri(GL_TEXTURE_2D_ARRAY, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+    glTexParameteri(GL_TEXTURE_2D_ARRAY, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+    glGenRenderbuffers(1, &depth);
+    glBindRenderbuffer(GL_RENDERBUFFER, depth);
+    glRenderbufferStorage(GL_RENDERBUFFER, GL_DEPTH_COMPONENT24, SHADOW_SIZE, SHADOW_SIZE);
+    glGenFramebuffers(1, &framebuffer);
+    glBindFramebuffer(GL_FRAMEBUFFER, framebuffer);
+    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, depth);
+    glViewport(0, 0, SHADOW_SIZE, SHADOW_SIZE);
+    glUseProgram(program);
+    glEnable(GL_DEPTH_TEST);
+    glDepthFunc(GL_LESS);
+    glDisable(GL_CULL_FACE);  /* {} */
+    for (v = 0; v < SHADOW_VIEWS; ++v) {{
+        const struct shadow_view *view = &shadow_views[v];
+        glUniform3fv(glGetUniformLocation(program, "uShadowOrigin"), 1, view->origin);
+        glUniform3fv(glGetUniformLocation(program, "uShadowAxis"), 1, view->axis);
+        glUniform1i(glGetUniformLocation(program, "uShadowDirectional"), view->directional);
+        glFramebufferTextureLayer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, shadow_maps, 0, view->layer);
+        glClearBufferfv(GL_COLOR, 0, nothing);
+        glClear(GL_DEPTH_BUFFER_BIT);
+        glUniformMatrix4fv(glGetUniformLocation(program, "uShadowClip"), 1, GL_FALSE, view->clip);
+        for (k = 0; k < {}; ++k) {{
+            if (objects[k].count == 0) continue;
+            glUniformMatrix4fv(glGetUniformLocation(program, "uModelMatrix"), 1, GL_FALSE, object_models[k]);
+            glBindVertexArray(objects[k].vao);
+            if (objects[k].indexed) glDrawElements(GL_TRIANGLES, objects[k].count, GL_UNSIGNED_INT, NULL);
+            else glDrawArrays(GL_TRIANGLES, 0, objects[k].count);
+        }}
+    }}
+    glBindVertexArray(0);
+    glBindFramebuffer(GL_FRAMEBUFFER, (GLuint)before);
+    glViewport(viewport[0], viewport[1], viewport[2], viewport[3]);
+}}
+
+)",
+                         cf(gl::kShadowClearDistance), tr("nothing there: farther than anything"), tr("both sides of a face block light"),
+                         scene.objects.size());
+    }
     // setup()
     s += comment(tr("Compiles the programs, puts the meshes and the lights on the GPU, and sets the state every frame shares."));
     s += "static void setup(void) {\n";
@@ -1008,6 +1132,7 @@ static void set3(GLuint program, const char *name, float x, float y, float z) {
         }
     }
     s += "    glBindVertexArray(0);\n";
+    if (withShadows) s += "    draw_shadow_maps();\n";
     s += "    glEnable(GL_DEPTH_TEST);\n    glDepthFunc(GL_LESS);\n";
     if (scene.render.cullBackfaces) s += "    glEnable(GL_CULL_FACE);\n    glCullFace(GL_BACK);\n";
     s += "}\n\n";
@@ -1027,13 +1152,22 @@ static void set3(GLuint program, const char *name, float x, float y, float z) {
         const Material& m = obj.material;
         const Mat4 model = modelMatrix(obj.transform);
         const Mat3 normalMatrix = glm::inverseTranspose(Mat3(model));
-        s += "\n" + comment(objectTitle(obj, i), 4) + "    {\n";
+        s += '\n';
+        s += comment(objectTitle(obj, i), 4) + "    {\n";
         s += fmt::format("        const GLuint p = objects[{}].program;\n", i);
-        s += "        static const GLfloat model[16] = " + matrixLiteral(model) + ";\n";
         s += "        static const GLfloat normal_matrix[9] = " + mat3Literal(normalMatrix) + ";\n";
         s += "        glUseProgram(p);\n";
+        if (withShadows) {
+            s += "        glActiveTexture(GL_TEXTURE1);\n        glBindTexture(GL_TEXTURE_2D_ARRAY, shadow_maps);\n"
+                 "        glActiveTexture(GL_TEXTURE0);\n";
+            s += "        glUniform1i(glGetUniformLocation(p, \"uShadowMaps\"), 1);\n";
+            s += fmt::format("        glUniform4f(glGetUniformLocation(p, \"uShadowScene\"), {}, {});  /* {} */\n", cf3(shadowCentre),
+                             cf(shadowRadius), tr("the sphere the maps cover"));
+            s += fmt::format("        glUniform2f(glGetUniformLocation(p, \"uShadowParams\"), {}, {});  /* {} */\n",
+                             cf(static_cast<float>(shadowSize)), cf(gl::shadowBias(shadowRadius)), tr("the maps' size and the depth bias"));
+        }
         s += "        glUniformMatrix4fv(glGetUniformLocation(p, \"uViewProj\"), 1, GL_FALSE, view_projection);\n";
-        s += "        glUniformMatrix4fv(glGetUniformLocation(p, \"uModelMatrix\"), 1, GL_FALSE, model);\n";
+        s += fmt::format("        glUniformMatrix4fv(glGetUniformLocation(p, \"uModelMatrix\"), 1, GL_FALSE, object_models[{}]);\n", i);
         s += fmt::format("        glUniformMatrix3fv(glGetUniformLocation(p, \"uNormalMatrix\"), 1, GL_FALSE, normal_matrix);  /* {} */\n",
                          tr("the inverse transpose of the model matrix: normals stay perpendicular"));
         s += fmt::format("        set3(p, \"uEye\", {});\n", cf3(scene.camera.eye));
@@ -1070,7 +1204,8 @@ static void set3(GLuint program, const char *name, float x, float y, float z) {
     }
     s += "    glBindVertexArray(0);\n}\n\n";
     s += mainFunction(scene, o, true);
-    s += "\n" + meshDefinitions(scene, meshes);
+    s += '\n';
+    s += meshDefinitions(scene, meshes);
     return s;
 }
 

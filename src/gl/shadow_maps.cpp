@@ -48,6 +48,20 @@ Mat4 directionalClip(Vec3 A, Vec3 c, float r) {
 
 }  // namespace
 
+std::vector<ShadowLayerView> shadowLayerViews(const PunctualLight& l, int first, Vec3 centre, float radius) {
+    std::vector<ShadowLayerView> v;
+    if (l.type == PunctualLight::Type::Directional) {
+        v.push_back({first, directionalClip(l.direction, centre, radius), centre, l.direction, true});
+        return v;
+    }
+    const float near = 1e-3f * radius;
+    const float farPlane = glm::length(l.position - centre) + 1.01f * radius;
+    for (int f = 0; f < 6; ++f) v.push_back({first + f, faceClip(kCubeFaces[f], l.position, near, farPlane), l.position, Vec3(0.0f), false});
+    return v;
+}
+
+float shadowBias(float radius) { return kShadowBias * 2.0f * radius; }
+
 ShadowMaps::ShadowMaps() {
     program_ = buildProgram(kGlsl_shadow_vert, kGlsl_shadow_frag, {{0, "aPosition"}});
     uModel_ = glGetUniformLocation(program_, "uModelMatrix");
@@ -108,7 +122,7 @@ void ShadowMaps::update(std::span<const PunctualLight> lights, std::span<const i
     lightKeys_ = std::move(lightKeys);
     centre_ = centre;
     radius_ = radius;
-    bias_ = kShadowBias * 2.0f * radius;  // as the CPU's shadow rays start, relative to the scene's size
+    bias_ = shadowBias(radius);
 
     if (size != size_ || layers != layers_ || !texture_) {
         if (texture_) glDeleteTextures(1, &texture_);
@@ -136,12 +150,11 @@ void ShadowMaps::update(std::span<const PunctualLight> lights, std::span<const i
     glEnable(GL_DEPTH_TEST);
     glDepthFunc(GL_LESS);
     glDisable(GL_CULL_FACE);  // both sides of a face block light, as for the CPU's shadow rays
-    const float far = 1e30f;  // "nothing there": farther than anything
     auto drawLayer = [&](int layer, const Mat4& clip) {
         glFramebufferTextureLayer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, texture_, 0, layer);
         if (layer == 0 && glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
             throw IoError(trf("GL: the {0}×{0} shadow map framebuffer is not complete", size));
-        const float clear[4] = {far, 0.0f, 0.0f, 1.0f};
+        const float clear[4] = {kShadowClearDistance, 0.0f, 0.0f, 1.0f};
         glClearBufferfv(GL_COLOR, 0, clear);
         glClear(GL_DEPTH_BUFFER_BIT);
         glUniformMatrix4fv(uClip_, 1, GL_FALSE, &clip[0][0]);
@@ -155,19 +168,12 @@ void ShadowMaps::update(std::span<const PunctualLight> lights, std::span<const i
     };
     for (std::size_t i = 0; i < lights.size(); ++i) {
         if (firstLayer[i] < 0 || !redraw[i]) continue;
-        const PunctualLight& l = lights[i];
-        layerRenders_ += l.type == PunctualLight::Type::Directional ? 1 : 6;
-        if (l.type == PunctualLight::Type::Directional) {
-            glUniform3fv(uOrigin_, 1, &centre[0]);
-            glUniform3fv(uAxis_, 1, &l.direction[0]);
-            glUniform1i(uDirectional_, 1);
-            drawLayer(firstLayer[i], directionalClip(l.direction, centre, radius));
-        } else {
-            glUniform3fv(uOrigin_, 1, &l.position[0]);
-            glUniform1i(uDirectional_, 0);
-            const float near = 1e-3f * radius;
-            const float farPlane = glm::length(l.position - centre) + 1.01f * radius;
-            for (int f = 0; f < 6; ++f) drawLayer(firstLayer[i] + f, faceClip(kCubeFaces[f], l.position, near, farPlane));
+        for (const ShadowLayerView& v : shadowLayerViews(lights[i], firstLayer[i], centre, radius)) {
+            ++layerRenders_;
+            glUniform3fv(uOrigin_, 1, &v.origin[0]);
+            glUniform3fv(uAxis_, 1, &v.axis[0]);
+            glUniform1i(uDirectional_, v.directional ? 1 : 0);
+            drawLayer(v.layer, v.clip);
         }
     }
     glBindVertexArray(0);

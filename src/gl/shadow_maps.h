@@ -31,6 +31,24 @@ struct ShadowCaster {
     Mat4 model{1.0f};
 };
 
+/// One layer of the maps as the shadow pass draws it: world → the layer's clip space, and what
+/// shadow.frag stores (the distance from `origin`, or the depth along `axis` from it).
+struct ShadowLayerView {
+    int layer = 0;
+    Mat4 clip{1.0f};
+    Vec3 origin{0.0f}, axis{0.0f};
+    bool directional = false;
+};
+
+/// The layers of one light whose first layer is `first` (six cube faces about a point or spot
+/// light, one orthographic view of the sphere (centre, radius) for a directional light).
+std::vector<ShadowLayerView> shadowLayerViews(const PunctualLight& light, int first, Vec3 centre, float radius);
+
+/// The pass's constants: the value a layer is cleared to ("nothing there"), and the bias for a
+/// scene of this radius (as the CPU's shadow rays start, relative to the scene's size).
+inline constexpr float kShadowClearDistance = 1e30f;
+float shadowBias(float radius);
+
 class ShadowMaps {
 public:
     ShadowMaps();
