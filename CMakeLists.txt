@@ -294,7 +294,7 @@ endif()
 # browser build the page (cmake/WebPage.cmake). Its parts (docs/viewer.md), for both:
 set(SHADELAB_VIEW_SOURCES apps/view/app.cpp apps/view/panels.cpp apps/view/scene_panels.cpp apps/view/script.cpp apps/view/panes.cpp
                           apps/view/input.cpp apps/view/fonts.cpp apps/view/presets.cpp apps/view/text.cpp
-                          apps/view/tour.cpp)
+                          apps/view/tour.cpp apps/view/code.cpp)
 if(EMSCRIPTEN)
     include(cmake/WebPage.cmake)
 elseif(SHADELAB_BUILD_VIEWER AND SHADELAB_WITH_GL)

@@ -583,6 +583,7 @@ void App::frame() {
     panelProbe();
     panelHelp();
     panelDrawing();
+    codeWindow();
     modals();
     {
         float vx, vy, vw, vh;

@@ -250,6 +250,18 @@ private:
     void showDrawing(std::size_t figure);
     void closeDrawing();
     void panelDrawing();
+    // "GL code" (code.cpp): the view's program as `shadelab export` writes it.
+    struct CodeView {
+        bool open = false, glsl = false;
+        std::string key, text, shown, problem;  // what it was made from; the program; what the window shows; why not
+        Clock::time_point made{};
+    } code_;
+    void panelCode();
+    void codeWindow();
+    void codeUpdate(bool now);
+    void codeSave();
+    std::size_t codePane() const;
+    std::string codeFileName() const;
     // The font atlas, and a note over the view where Korean cannot be drawn.
     FontAtlas fonts_;
     std::string fontNote_;

@@ -93,6 +93,7 @@ void App::panelMain() {
         objectsPanel(doc_, selectedObject_, edits, [&](const char* key) { noteItem(key); });
         apply(edits);
         panelPlots();
+        panelCode();
     }
     ImGui::PopItemWidth();
     ImGui::End();

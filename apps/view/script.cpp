@@ -245,13 +245,27 @@ bool App::scriptStep() {
             std::ofstream f(rest);
             f << tourStateJson().dump(2) << "\n";
             if (!f) bad(trf("cannot write the file {}", rest));
+        } else if (cmd == "code") {  // the GL code window: code fixed|glsl (shown), code off, code save PATH (the whole program)
+            if (rest == "fixed" || rest == "glsl") {
+                code_.glsl = rest == "glsl";
+                code_.open = true;
+                codeUpdate(true);
+            } else if (rest == "off") {
+                code_.open = false;
+            } else if (rest.rfind("save ", 0) == 0) {
+                codeUpdate(true);
+                if (code_.text.empty()) bad(code_.problem);
+                writeFileAtomic(rest.substr(5), code_.text);
+            } else {
+                bad(trf("expected fixed, glsl, off or save PATH, got '{}'", rest));
+            }
         } else if (cmd == "quit") {
             script_.end();
             return false;
         } else {
             bad(tr("unknown command; expected set, backend, split, figure, figures, open, language, click, wait, wait-for, samples, "
                    "background, drag, shown, settle, labels, viewport, screenshot, save-scene, probe-json, status, panel, tour, next, back, "
-                   "show-me, tour-state or quit"));
+                   "show-me, tour-state, code or quit"));
         }
     }
     return script_.framesLeft() || !captures_.empty();

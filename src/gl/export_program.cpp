@@ -11,6 +11,7 @@
 #include <cstdint>
 #include <limits>
 #include <map>
+#include <set>
 #include <string>
 #include <tuple>
 #include <vector>
@@ -244,6 +245,120 @@ std::string resolveConditionals(const std::string& src, const std::map<std::stri
     return out;
 }
 
+// The source without the functions `main` never reaches (the library's other models' and modes'
+// helpers), each with the comment lines right above it, and without the #defines nothing reads
+// any more. A function is a line at brace depth 0 of the form `type name(…` up to the `}` that
+// closes it; what a function reaches is every name in its body.
+std::string pruneFunctions(const std::string& src) {
+    std::vector<std::string> lines;
+    for (std::size_t b = 0, e; b < src.size(); b = e + 1) {
+        e = src.find('\n', b);
+        if (e == std::string::npos) e = src.size();
+        lines.push_back(src.substr(b, e - b));
+    }
+    struct Function {
+        std::string name;
+        std::size_t first, last;  // lines, its comment included
+        std::set<std::string> uses;
+    };
+    auto words = [](const std::string& text, std::set<std::string>& into) {
+        for (std::size_t i = 0; i < text.size();) {
+            if (std::isalpha(static_cast<unsigned char>(text[i])) || text[i] == '_') {
+                std::size_t j = i;
+                while (j < text.size() && (std::isalnum(static_cast<unsigned char>(text[j])) || text[j] == '_')) ++j;
+                into.insert(text.substr(i, j - i));
+                i = j;
+            } else {
+                ++i;
+            }
+        }
+    };
+    std::vector<Function> functions;
+    std::vector<bool> inFunction(lines.size(), false);
+    int depth = 0;
+    for (std::size_t i = 0; i < lines.size(); ++i) {
+        const std::string& l = lines[i];
+        if (depth == 0 && !l.empty() && (std::isalpha(static_cast<unsigned char>(l[0])) || l[0] == '_') && l.find('(') != std::string::npos &&
+            l.find('=') == std::string::npos && l.rfind("layout", 0) != 0 && l.find(';') > l.find('{')) {
+            // "type name(" : the word before the first parenthesis
+            const std::size_t paren = l.find('(');
+            std::size_t e = paren;
+            while (e > 0 && l[e - 1] == ' ') --e;
+            std::size_t b = e;
+            while (b > 0 && (std::isalnum(static_cast<unsigned char>(l[b - 1])) || l[b - 1] == '_')) --b;
+            if (b == 0 || b == e) continue;  // no return type before the name
+            Function f{l.substr(b, e - b), i, i, {}};
+            int d = 0;
+            bool opened = false;
+            std::size_t j = i;
+            for (; j < lines.size(); ++j) {
+                for (char c : lines[j]) {
+                    if (c == '{') d++, opened = true;
+                    else if (c == '}') d--;
+                }
+                if (opened && d == 0) break;
+            }
+            if (!opened || j == lines.size()) continue;
+            f.last = j;
+            std::string body;
+            for (std::size_t k = i; k <= j; ++k) body += lines[k] + "\n";
+            body.erase(0, body.find('('));  // its own name is not a use
+            words(body, f.uses);
+            while (f.first > 0 && lines[f.first - 1].rfind("//", 0) == 0) --f.first;
+            for (std::size_t k = f.first; k <= f.last; ++k) inFunction[k] = true;
+            functions.push_back(std::move(f));
+            i = j;
+            continue;
+        }
+        for (char c : l) depth += c == '{' ? 1 : c == '}' ? -1 : 0;
+    }
+    // Reached: main, whatever the code outside functions names, and what those reach.
+    std::set<std::string> reached{"main"};
+    for (std::size_t i = 0; i < lines.size(); ++i)
+        if (!inFunction[i] && lines[i].rfind("//", 0) != 0) words(lines[i], reached);
+    for (bool more = true; more;) {
+        more = false;
+        for (const Function& f : functions)
+            if (reached.count(f.name))
+                for (const std::string& u : f.uses) more |= reached.insert(u).second;
+    }
+    std::vector<bool> keep(lines.size(), true);
+    for (const Function& f : functions)
+        if (!reached.count(f.name))
+            for (std::size_t k = f.first; k <= f.last; ++k) keep[k] = false;
+    std::string out;
+    bool blank = false;
+    for (std::size_t i = 0; i < lines.size(); ++i) {
+        if (!keep[i]) continue;
+        if (lines[i].empty() && blank) continue;  // one blank line where functions went
+        blank = lines[i].empty();
+        out += lines[i] + "\n";
+    }
+    // #defines of names nothing else mentions (the conditionals that read them are decided).
+    std::set<std::string> used;
+    for (std::size_t b = 0, e; b < out.size(); b = e + 1) {
+        e = out.find('\n', b);
+        const std::string l = out.substr(b, e - b);
+        if (l.rfind("#define ", 0) == 0) {
+            std::set<std::string> w;
+            words(l.substr(8), w);
+            const std::string name = l.substr(8, l.find_first_of(" (", 8) - 8);
+            w.erase(name);
+            used.insert(w.begin(), w.end());
+        } else {
+            words(l, used);
+        }
+    }
+    std::string result;
+    for (std::size_t b = 0, e; b < out.size(); b = e + 1) {
+        e = out.find('\n', b);
+        const std::string l = out.substr(b, e - b);
+        if (l.rfind("#define SL_", 0) == 0 && !used.count(l.substr(8, l.find_first_of(" (", 8) - 8))) continue;
+        result += l + "\n";
+    }
+    return result;
+}
+
 // The #define NAME VALUE lines of a program's defines, as the conditionals read them.
 std::map<std::string, long> definesOf(const std::string& defines) {
     std::map<std::string, long> m;
@@ -328,11 +443,13 @@ std::string indexArray(const std::string& name, const std::vector<std::uint32_t>
     return s + "};\n";
 }
 
-std::string matrixLiteral(const Mat4& m) {
+// A 4 × 4 matrix as GL takes it, column after column, a column a line at `indent` + 4 spaces.
+std::string matrixLiteral(const Mat4& m, int indent = 4) {
     std::string s = "{";
     for (int c = 0; c < 4; ++c) {
         s += c == 0 ? "" : ",";
-        s += "\n        ";
+        s += '\n';
+        s.append(static_cast<std::size_t>(indent) + 4, ' ');
         for (int r = 0; r < 4; ++r) s += (r == 0 ? "" : ", ") + cf(m[c][r]);
     }
     return s + "}";
@@ -471,13 +588,12 @@ std::string header(const Scene& scene, const ExportOptions& o, const std::string
     text += "\n";
     const std::string windowed = fmt::format("cc {} $(pkg-config --cflags --libs glfw3 gl) -lm -o {}", file, stemOf(file));
     const std::string headless = fmt::format("cc -DHEADLESS=1 {} $(pkg-config --cflags --libs egl gl) -lm -o {}", file, stemOf(file));
-    if (o.headless) {
-        text += trf("Build and run (no window: it writes {0}.png):\n    {1}\n    ./{0}\n", stemOf(file), headless);
-        text += trf("In a window instead (Esc closes it):\n    {}\n", windowed);
-    } else {
-        text += trf("Build and run (a window; Esc closes it):\n    {}\n    ./{}\n", windowed, stemOf(file));
-        text += trf("Without a window (it writes {}.png, the bytes `shadelab render` makes):\n    {}\n", stemOf(file), headless);
-    }
+    const std::string windowedText = trf("In a window (Esc closes it):\n    {0}\n    ./{1}", windowed, stemOf(file));
+    const std::string headlessText =
+        trf("Without a window (it writes {0}.png, the bytes `shadelab render` makes on this GL):\n    {1}\n    ./{0}", stemOf(file), headless);
+    text += o.headless ? headlessText : windowedText;
+    text += '\n';
+    text += o.headless ? windowedText : headlessText;
     (void)scene;
     return comment(text);
 }
@@ -499,10 +615,10 @@ std::string mainFunction(const Scene& scene, const ExportOptions& o, bool core) 
     const bool srgb = scene.render.encoding == Encoding::Srgb;
     std::string s;
     s += "#if HEADLESS\n";
-    if (k > 1) {
-        s += comment(trf("The scene asks for {0} × {0} samples a pixel (render.supersample): the image is drawn {0} times as "
-                         "wide and high,\nand each pixel is the mean of its {1} samples, as shadelab filters them.",
-                         k, k * k));
+    {
+        s += comment(trf("Each pixel is the mean of its SUPERSAMPLE × SUPERSAMPLE samples, as shadelab filters them\n"
+                         "(render.supersample: {0} here; the image is drawn {0} times as wide and high).",
+                         k));
         if (srgb)
             s += R"(static unsigned long linear_of[256], threshold_of[256]; /* 2^24 x the sRGB decoding of b, of b - 1/2 */
 
@@ -580,11 +696,9 @@ static unsigned char mean_of(const unsigned char *s, int stride_x, int stride_y)
     s += comment(tr("GL's rows go up from the bottom, a PNG's down from the top."), 4);
     s += "    glPixelStorei(GL_PACK_ALIGNMENT, 1);\n    glReadPixels(0, 0, w, h, GL_RGBA, GL_UNSIGNED_BYTE, rgba);\n";
     s += "    for (y = 0; y < HEIGHT; ++y)\n        for (x = 0; x < WIDTH; ++x)\n            for (c = 0; c < 3; ++c) {\n";
-    if (k > 1)
-        s += "                const unsigned char *s = rgba + 4 * ((size_t)(h - 1 - SUPERSAMPLE * y) * w + (size_t)SUPERSAMPLE * x) + c;\n"
+    (void)k;
+    s += "                const unsigned char *s = rgba + 4 * ((size_t)(h - 1 - SUPERSAMPLE * y) * w + (size_t)SUPERSAMPLE * x) + c;\n"
              "                rgb[3 * ((size_t)y * WIDTH + x) + c] = mean_of(s, 4, -4 * w);\n";
-    else
-        s += "                rgb[3 * ((size_t)y * WIDTH + x) + c] = rgba[4 * ((size_t)(h - 1 - y) * w + x) + c];\n";
     s += "            }\n";
     s += "    if (!write_png(out, rgb, WIDTH, HEIGHT)) {\n        fprintf(stderr, \"cannot write %s\\n\", out);\n        return 1;\n    }\n";
     s += "    printf(\"%s: %dx%d\\n\", out, WIDTH, HEIGHT);\n";
@@ -729,19 +843,22 @@ std::string lightCalls(const Scene& scene) {
             s += fmt::format("        glLightf({}, GL_SPOT_CUTOFF, 180.0f);\n", id);
         } else {
             s += fmt::format("        {{\n            const GLfloat position[4] = {{{}, 1.0f}};\n", cf3(l.position));
-            s += comment(tr("w = 1: a position in world space (transformed by the camera's matrix, loaded now)."), 12);
+            s += comment(tr("w = 1: a position in world space (transformed by the camera's matrix, loaded now); w = 0 would make\n"
+                            "a directional light, (x, y, z) pointing towards it and no attenuation."),
+                         12);
             s += fmt::format("            glLightfv({}, GL_POSITION, position);\n        }}\n", id);
-            s += comment(trf("f_att = 1 / (a + b·D + c·D²) (eq. 10.6): a = {}, b = {}, c = {}.", l.attenuation.a, l.attenuation.b,
-                             l.attenuation.c),
-                         8);
+            std::string att = trf("f_att = 1 / (a + b·D + c·D²) (eq. 10.6): a = {}, b = {}, c = {}.", l.attenuation.a, l.attenuation.b,
+                                  l.attenuation.c);
+            if (l.attenuation.b == 0.0f && l.attenuation.c == 0.0f) att += ' ' + tr("(b = c = 0: no fall-off with the distance D)");
+            s += comment(att, 8);
             s += fmt::format("        glLightf({}, GL_CONSTANT_ATTENUATION, {});   /* a */\n", id, cf(l.attenuation.a));
             s += fmt::format("        glLightf({}, GL_LINEAR_ATTENUATION, {});     /* b */\n", id, cf(l.attenuation.b));
             s += fmt::format("        glLightf({}, GL_QUADRATIC_ATTENUATION, {});  /* c */\n", id, cf(l.attenuation.c));
             if (l.type == PunctualLight::Type::Spot && l.hasCone) {
                 const float cutoff = l.cutoff;
                 s += fmt::format("        {{\n            const GLfloat axis[3] = {{{}}};\n", cf3(l.direction));
-                s += comment(trf("The spotlight: its axis S, its cutoff angle ({}°) and exponent ({}): f_spot = (−L·S)^exponent\n"
-                                 "inside the cone, 0 outside.",
+                s += comment(trf("The spotlight: its axis S, its cutoff ({}°, the half-angle between the axis and the cone's edge) and\n"
+                                 "its exponent ({}): f_spot = (−L·S)^exponent inside the cone, 0 outside.",
                                  cutoff, l.exponent),
                              12);
                 s += fmt::format("            glLightfv({}, GL_SPOT_DIRECTION, axis);\n        }}\n", id);
@@ -753,7 +870,6 @@ std::string lightCalls(const Scene& scene) {
         }
         s += "    }\n";
     }
-    for (std::size_t i = lights.size(); i < 8; ++i) s += fmt::format("    glDisable(GL_LIGHT{});\n", i);
     return s;
 }
 
@@ -764,8 +880,11 @@ std::string fixedProgram(const Scene& scene, const ExportOptions& o) {
     std::string s = header(scene, o, tr("the scene drawn with OpenGL's fixed-function pipeline (glLight, glMaterial, glShadeModel)"));
     s += comment(tr("How to read it: setup() gives GL the lighting model once; draw_scene() loads the camera, places the\n"
                     "lights, and draws each object with its material and shading model. GL then lights every vertex\n"
-                    "with eq. 10.7 — I = Ke + Ka·A + Σ f_att·f_spot·(Ka·Ia + Kd·Id·(N·L) + Ks·Is·(N·H)^n) — clamps it\n"
-                    "to [0, 1], and fills each triangle (GL_SMOOTH: Gouraud's interpolation; GL_FLAT: one colour)."));
+                    "with its form of eq. 10.7, I = Ke + Ka·A + Σ f_att·f_spot·(Ka·Ia + Kd·Id·max(N·L, 0) + Ks·Is·max(N·H, 0)^n):\n"
+                    "the chapter's terms, with the surface's own light Ke, the global ambient A, the spotlight's f_spot, and\n"
+                    "Blinn's halfway vector H = (L + V)/|L + V| in place of R·V (a like highlight wants an n about 4 times as\n"
+                    "large). It clamps I to [0, 1] and fills each triangle (GL_SMOOTH: Gouraud's interpolation; GL_FLAT: one\n"
+                    "colour). Matrices are given column after column, a column a line, as GL takes them."));
     s += '\n';
     s += preamble(o.headless);
     s += sizeConstants(scene);
@@ -777,9 +896,9 @@ std::string fixedProgram(const Scene& scene, const ExportOptions& o) {
     s += fmt::format("    glLightModelfv(GL_LIGHT_MODEL_AMBIENT, global_ambient);  /* {} */\n", tr("A: the global ambient light, Ka·A"));
     s += fmt::format("    glLightModeli(GL_LIGHT_MODEL_LOCAL_VIEWER, {});  /* {} */\n",
                      scene.render.viewer == Viewer::Local ? "GL_TRUE" : "GL_FALSE",
-                     scene.render.viewer == Viewer::Local ? tr("V from each point to the eye") : tr("one V for every point (an infinite viewer)"));
+                     scene.render.viewer == Viewer::Local ? tr("V from each point to the eye (GL_FALSE: V = (0, 0, 1) in eye space for every point); it changes the specular term alone") : tr("one V for every point (an infinite viewer)"));
     s += fmt::format("    glLightModeli(GL_LIGHT_MODEL_TWO_SIDE, {});  /* {} */\n", scene.render.twoSided ? "GL_TRUE" : "GL_FALSE",
-                     scene.render.twoSided ? tr("back faces lit with their own normal, −N") : tr("back faces lit as the front"));
+                     scene.render.twoSided ? tr("back faces lit with their own normal, −N") : tr("one-sided: a back face is lit with the front's normal N"));
     s += "    glEnable(GL_LIGHTING);\n";
     s += fmt::format("    glEnable(GL_NORMALIZE);  /* {} */\n", tr("unit normals after scaling"));
     s += "    glEnable(GL_DEPTH_TEST);\n    glDepthFunc(GL_LESS);\n";
@@ -793,8 +912,8 @@ std::string fixedProgram(const Scene& scene, const ExportOptions& o) {
     s += "    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);\n\n";
     s += comment(cameraComment(scene, scene.image.width, scene.image.height), 4);
     s += "    {\n        static const GLfloat projection[16] = " +
-         matrixLiteral(projectionMatrix(samples.camera, static_cast<float>(W) / static_cast<float>(H))) + ";\n";
-    s += "        static const GLfloat view[16] = " + matrixLiteral(viewMatrix(samples.camera)) + ";\n";
+         matrixLiteral(projectionMatrix(samples.camera, static_cast<float>(W) / static_cast<float>(H)), 8) + ";\n";
+    s += "        static const GLfloat view[16] = " + matrixLiteral(viewMatrix(samples.camera), 8) + ";\n";
     s += "        glMatrixMode(GL_PROJECTION);\n        glLoadMatrixf(projection);\n";
     s += "        glMatrixMode(GL_MODELVIEW);\n        glLoadMatrixf(view);\n    }\n\n";
     s += comment(tr("The lights, placed while the modelview matrix holds the camera alone: GL keeps their positions\n"
@@ -810,25 +929,31 @@ std::string fixedProgram(const Scene& scene, const ExportOptions& o) {
         const bool flat = obj.shading.value_or(scene.render.shading) == ShadingMode::Flat;
         s += '\n';
         s += comment(objectTitle(obj, i), 4) + "    {\n";
+        if (i == 0)
+            s += comment(tr("Fig 10-38: the material's Ka, Kd and Ks (each R, G, B) meet the light's Ia, Id and Is colour by\n"
+                            "colour — Ka_R·Ia_R, Kd_G·Id_G, … — not as a matrix product."),
+                         8);
         s += fmt::format("        const GLfloat ka[4] = {}, kd[4] = {}, ks[4] = {}, ke[4] = {};\n", cf4(m.ka), cf4(m.kd),
                          cf4(lambert ? Rgb(0.0f) : m.ks), cf4(m.ke));
-        s += fmt::format("        glMaterialfv(GL_FRONT_AND_BACK, GL_AMBIENT, ka);   /* {} */\n", tr("Ka"));
-        s += fmt::format("        glMaterialfv(GL_FRONT_AND_BACK, GL_DIFFUSE, kd);   /* {} */\n", tr("Kd"));
+        s += fmt::format("        glMaterialfv(GL_FRONT_AND_BACK, GL_AMBIENT, ka);   /* {} */\n", tr("Ka: the ambient reflection coefficient"));
+        s += fmt::format("        glMaterialfv(GL_FRONT_AND_BACK, GL_DIFFUSE, kd);   /* {} */\n", tr("Kd: the diffuse reflection coefficient"));
         s += fmt::format("        glMaterialfv(GL_FRONT_AND_BACK, GL_SPECULAR, ks);  /* {} */\n",
-                         lambert ? tr("Ks = 0: Lambert's model, no highlight") : tr("Ks"));
+                         lambert ? tr("Ks = 0: Lambert's model, no highlight") : tr("Ks: the specular reflection coefficient"));
         s += fmt::format("        glMaterialfv(GL_FRONT_AND_BACK, GL_EMISSION, ke);  /* {} */\n", tr("Ke: the surface's own light"));
-        s += fmt::format("        glMaterialf(GL_FRONT_AND_BACK, GL_SHININESS, {});  /* {} */\n", cf(m.shininess), tr("n, the shininess"));
+        s += fmt::format("        glMaterialf(GL_FRONT_AND_BACK, GL_SHININESS, {});  /* {} */\n", cf(m.shininess), tr("n: the shininess (the highlight's exponent)"));
         s += fmt::format("        glShadeModel({});  /* {} */\n", flat ? "GL_FLAT" : "GL_SMOOTH",
-                         flat ? tr("flat: each triangle the colour of its last (provoking) vertex")
-                              : tr("Gouraud: the vertices' colours interpolated"));
+                         flat ? tr("flat: each triangle the colour GL lit at its last (provoking) vertex, with that vertex's normal (the chapter lights the face's centroid)")
+                              : tr("Gouraud: each vertex lit, highlight and spotlight cone included, and the colours interpolated across"));
         const Mat4 model = modelMatrix(obj.transform);
         const bool identity = model == Mat4(1.0f);
         if (mirrors(model)) s += fmt::format("        glFrontFace(GL_CW);  /* {} */\n", tr("the matrix mirrors: front faces turn clockwise"));
         if (!identity) {
-            s += "        {\n            static const GLfloat model[16] = " + matrixLiteral(model) + ";\n";
             const std::string words = transformWords(obj.transform);
-            if (!words.empty()) s += comment(trf("The object's transform: {}", words), 12);
-            s += "            glPushMatrix();\n            glMultMatrixf(model);\n        }\n";
+            s += std::string("        glPushMatrix();  /* ") + tr("the camera's matrix is kept for the next object") + " */\n";
+            s += "        {\n";
+            if (!words.empty()) s += comment(trf("The object's transform, as this matrix: {}", words), 12);
+            s += "            static const GLfloat model[16] = " + matrixLiteral(model, 12) + ";\n";
+            s += "            glMultMatrixf(model);\n        }\n";
         }
         s += fmt::format("        glVertexPointer(3, GL_FLOAT, 0, {}_positions);\n", mesh.name);
         s += fmt::format("        glNormalPointer(GL_FLOAT, 0, {}_normals);\n", mesh.name);
@@ -930,7 +1055,7 @@ std::string glslProgram(const Scene& scene, const ExportOptions& o) {
             if (programOf[i] == p) used += (used.empty() ? "" : ", ") + fmt::format("objects.{}", i);
         s += comment(trf("Program {}: {} shading, the {} model ({}).", p, toString(c.shading), toString(c.reflection.model), used));
         for (const auto& [stage, body] : {std::pair{"vertex", gl::kGlsl_shade_vert}, std::pair{"fragment", gl::kGlsl_shade_frag}}) {
-            const std::string src = resolveConditionals(gl::stageSource(body, text, "#version 330 core\n"), defs);
+            const std::string src = pruneFunctions(resolveConditionals(gl::stageSource(body, text, "#version 330 core\n"), defs));
             // One string a line (glShaderSource joins them): C99 promises string literals of 4095
             // characters, not a whole shader's.
             s += fmt::format("static const char *const program{}_{}[] = {{\n", p, stage);
@@ -945,7 +1070,8 @@ std::string glslProgram(const Scene& scene, const ExportOptions& o) {
     std::vector<float> data;
     for (std::size_t i = 0; i < lights.size(); ++i) gl::packLight(lights[i], data, shadowLayers[i]);
     if (data.empty()) data.assign(24, 0.0f);
-    s += comment(tr("The lights as the shaders read them (lighting.glsl's blockLight): 6 vec4 a light —\n"
+    s += comment(tr("The lights as the shaders read them (lighting.glsl's blockLight), in world space, where these shaders\n"
+                    "light (the fixed-function pipeline lights in eye space; the result is the same): 6 vec4 a light —\n"
                     "position and type, direction (S) and cos(cutoff), Ia and whether it has a cone, Id and the\n"
                     "spot exponent, Is and its shadow map's first layer, and the attenuation a, b, c (eq. 10.6)."));
     s += fmt::format("static const float light_block[{}] = {{\n", data.size());
@@ -968,7 +1094,7 @@ std::string glslProgram(const Scene& scene, const ExportOptions& o) {
     s += fmt::format("static const GLfloat object_models[{}][16] = {{", std::max<std::size_t>(scene.objects.size(), 1));
     for (std::size_t i = 0; i < scene.objects.size(); ++i) {
         if (i) s += ", ";
-        s += matrixLiteral(modelMatrix(scene.objects[i].transform));
+        s += matrixLiteral(modelMatrix(scene.objects[i].transform), 0);
     }
     if (scene.objects.empty()) s += "{0}";
     s += "};\n\n";
@@ -984,7 +1110,7 @@ std::string glslProgram(const Scene& scene, const ExportOptions& o) {
                          "A point is in shadow where it is farther from the light than what the map holds.",
                          shadowSize, layers));
         for (const auto& [stage, body] : {std::pair{"vertex", gl::kGlsl_shadow_vert}, std::pair{"fragment", gl::kGlsl_shadow_frag}}) {
-            const std::string src = resolveConditionals(gl::stageSource(body, {}, "#version 330 core\n"), {});
+            const std::string src = pruneFunctions(resolveConditionals(gl::stageSource(body, {}, "#version 330 core\n"), {}));
             s += fmt::format("static const char *const shadow_{}[] = {{\n", stage);
             std::size_t b = 0;
             for (std::size_t e; (e = src.find('\n', b)) != std::string::npos; b = e + 1) s += cString(src.substr(b, e - b));
@@ -994,7 +1120,7 @@ std::string glslProgram(const Scene& scene, const ExportOptions& o) {
         s += "struct shadow_view {\n    int layer;\n    GLfloat clip[16], origin[3], axis[3];\n    int directional;\n};\n";
         s += fmt::format("static const struct shadow_view shadow_views[{}] = {{\n", views.size());
         for (const gl::ShadowLayerView& v : views)
-            s += fmt::format("    {{{}, {}, {{{}}}, {{{}}}, {}}},\n", v.layer, matrixLiteral(v.clip), cf3(v.origin), cf3(v.axis), v.directional ? 1 : 0);
+            s += fmt::format("    {{{}, {}, {{{}}}, {{{}}}, {}}},\n", v.layer, matrixLiteral(v.clip, 4), cf3(v.origin), cf3(v.axis), v.directional ? 1 : 0);
         s += "};\nstatic GLuint shadow_maps;\n\n";
     }
     s += R"(static GLuint compile(GLenum stage, const char *const *lines, GLsizei count) {
@@ -1052,6 +1178,35 @@ static void set3(GLuint program, const char *name, float x, float y, float z) {
 }
 
 )";
+    // The material as the shaders take it, formed from the light's colours here.
+    if (!lights.empty()) {
+        s += comment(tr("Each light's Ia, Id and Is, for the material's products below."));
+        s += fmt::format("enum {{ LIGHTS = {} }};\nstatic const GLfloat light_colours[LIGHTS][3][3] = {{\n", lights.size());
+        for (const PunctualLight& l : lights)
+            s += fmt::format("    {{{{{}}}, {{{}}}, {{{}}}}},\n", cf3(Vec3(l.color.ia.r, l.color.ia.g, l.color.ia.b)),
+                             cf3(Vec3(l.color.id.r, l.color.id.g, l.color.id.b)), cf3(Vec3(l.color.is.r, l.color.is.g, l.color.is.b)));
+        s += "};\n\n";
+    }
+    s += comment(tr("An object's material for program p: Ka, Kd, Ks, Ke, n and the roughness, and what the shaders read of\n"
+                    "them — Ka·Ia, Kd·Id and Ks·Is of each light, and Ke + Ka·A — formed here once for the object."));
+    s += "static void set_material(GLuint p, const GLfloat ka[3], const GLfloat kd[3], const GLfloat ks[3], const GLfloat ke[3],\n"
+         "                         const GLfloat ambient[3], GLfloat n, GLfloat roughness) {\n";
+    if (!lights.empty()) s += "    GLfloat products[3 * LIGHTS][4];\n    int i, c;\n";
+    s += "    glUniform3fv(glGetUniformLocation(p, \"uMaterial.ka\"), 1, ka);\n"
+         "    glUniform3fv(glGetUniformLocation(p, \"uMaterial.kd\"), 1, kd);\n"
+         "    glUniform3fv(glGetUniformLocation(p, \"uMaterial.ks\"), 1, ks);\n"
+         "    glUniform3fv(glGetUniformLocation(p, \"uMaterial.ke\"), 1, ke);\n";
+    s += fmt::format("    glUniform1f(glGetUniformLocation(p, \"uMaterial.shininess\"), n);  /* {} */\n", tr("n: the shininess (the highlight's exponent)"));
+    s += "    glUniform1f(glGetUniformLocation(p, \"uMaterial.roughness\"), roughness);\n";
+    if (!lights.empty())
+        s += "    for (i = 0; i < LIGHTS; ++i)\n        for (c = 0; c < 4; ++c) {\n"
+             "            products[3 * i + 0][c] = c < 3 ? ka[c] * light_colours[i][0][c] : 0.0f;  /* Ka·Ia */\n"
+             "            products[3 * i + 1][c] = c < 3 ? kd[c] * light_colours[i][1][c] : 0.0f;  /* Kd·Id */\n"
+             "            products[3 * i + 2][c] = c < 3 ? ks[c] * light_colours[i][2][c] : 0.0f;  /* Ks·Is */\n"
+             "        }\n"
+             "    glUniform4fv(glGetUniformLocation(p, \"uLightProducts\"), 3 * LIGHTS, products[0]);\n";
+    s += "    glUniform3f(glGetUniformLocation(p, \"uBase\"), ke[0] + ka[0] * ambient[0], ke[1] + ka[1] * ambient[1], ke[2] + ka[2] * ambient[2]);  /* Ke + Ka·A */\n"
+         "}\n\n";
     if (withShadows) {
         s += comment(tr("Draws every shadow map layer once (the scene does not move), then gives back the frame buffer."));
         s += fmt::format(R"(static void draw_shadow_maps(void) {{
@@ -1144,7 +1299,7 @@ static void set3(GLuint program, const char *name, float x, float y, float z) {
     s += comment(cameraComment(scene, scene.image.width, scene.image.height) + "\n" +
                      tr("The shaders take their product, projection × view."),
                  4);
-    s += "    static const GLfloat view_projection[16] = " + matrixLiteral(viewProj) + ";\n";
+    s += "    static const GLfloat view_projection[16] = " + matrixLiteral(viewProj, 4) + ";\n";
     s += clearColour(scene, srgb);
     s += "    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);\n";
     for (std::size_t i = 0; i < scene.objects.size(); ++i) {
@@ -1172,29 +1327,13 @@ static void set3(GLuint program, const char *name, float x, float y, float z) {
                          tr("the inverse transpose of the model matrix: normals stay perpendicular"));
         s += fmt::format("        set3(p, \"uEye\", {});\n", cf3(scene.camera.eye));
         s += fmt::format("        set3(p, \"uBackward\", {});  /* {} */\n", cf3(backward), tr("V of an infinite viewer"));
-        s += fmt::format("        set3(p, \"uAmbient\", {});  /* {} */\n", cf3(Vec3(scene.ambient.r, scene.ambient.g, scene.ambient.b)),
+        s += fmt::format("        set3(p, \"uAmbient\", {});\n", cf3(Vec3(scene.ambient.r, scene.ambient.g, scene.ambient.b)));
+        s += fmt::format("        {{\n            const GLfloat ka[3] = {{{}}}, kd[3] = {{{}}}, ks[3] = {{{}}}, ke[3] = {{{}}};\n",
+                         cf3(Vec3(m.ka.r, m.ka.g, m.ka.b)), cf3(Vec3(m.kd.r, m.kd.g, m.kd.b)), cf3(Vec3(m.ks.r, m.ks.g, m.ks.b)),
+                         cf3(Vec3(m.ke.r, m.ke.g, m.ke.b)));
+        s += fmt::format("            const GLfloat ambient[3] = {{{}}};  /* {} */\n", cf3(Vec3(scene.ambient.r, scene.ambient.g, scene.ambient.b)),
                          tr("A, the global ambient light"));
-        s += fmt::format("        set3(p, \"uMaterial.ka\", {});\n", cf3(Vec3(m.ka.r, m.ka.g, m.ka.b)));
-        s += fmt::format("        set3(p, \"uMaterial.kd\", {});\n", cf3(Vec3(m.kd.r, m.kd.g, m.kd.b)));
-        s += fmt::format("        set3(p, \"uMaterial.ks\", {});\n", cf3(Vec3(m.ks.r, m.ks.g, m.ks.b)));
-        s += fmt::format("        set3(p, \"uMaterial.ke\", {});\n", cf3(Vec3(m.ke.r, m.ke.g, m.ke.b)));
-        s += fmt::format("        glUniform1f(glGetUniformLocation(p, \"uMaterial.shininess\"), {});  /* n */\n", cf(m.shininess));
-        s += fmt::format("        glUniform1f(glGetUniformLocation(p, \"uMaterial.roughness\"), {});\n", cf(m.roughness));
-        // Ka·Ia, Kd·Id, Ks·Is of each light, and Ke + Ka·A: formed here, as the gl backend forms them.
-        std::vector<float> products;
-        for (const PunctualLight& l : lights)
-            for (const Rgb v : {m.ka * l.color.ia, m.kd * l.color.id, m.ks * l.color.is}) products.insert(products.end(), {v.r, v.g, v.b, 0.0f});
-        if (!products.empty()) {
-            s += comment(tr("Ka·Ia, Kd·Id and Ks·Is of each light for this material, formed once here."), 8);
-            s += fmt::format("        {{\n            static const GLfloat products[{}] = {{\n", products.size());
-            for (std::size_t k = 0; k < products.size(); k += 4)
-                s += fmt::format("                {}, {}, {}, 0.0f,\n", cf(products[k]), cf(products[k + 1]), cf(products[k + 2]));
-            s += "            };\n";
-            s += fmt::format("            glUniform4fv(glGetUniformLocation(p, \"uLightProducts\"), {}, products);\n        }}\n",
-                             products.size() / 4);
-        }
-        const Rgb base = m.ke + m.ka * scene.ambient;
-        s += fmt::format("        set3(p, \"uBase\", {});  /* {} */\n", cf3(Vec3(base.r, base.g, base.b)), tr("Ke + Ka·A"));
+        s += fmt::format("            set_material(p, ka, kd, ks, ke, ambient, {}, {});\n        }}\n", cf(m.shininess), cf(m.roughness));
         if (mirrors(model)) s += "        glFrontFace(GL_CW);\n";
         s += fmt::format("        glBindVertexArray(objects[{}].vao);\n", i);
         s += fmt::format("        if (objects[{0}].indexed) glDrawElements(GL_TRIANGLES, objects[{0}].count, GL_UNSIGNED_INT, NULL);\n"

@@ -174,8 +174,14 @@ ProgramText programText(const ProgramChoice& c) {
     if (c.textured) defines += "#define SL_TEXTURE\n";
     // eq. 10.7 for this object: the model and the light types are constants, so the
     // compiler keeps only the branches they take.
-    const std::string model = fmt::format("{}, {}, {}", static_cast<int>(c.reflection.model), static_cast<int>(c.reflection.microfacet.distribution),
-                                          static_cast<int>(c.reflection.microfacet.geometry));
+    // By their names in reflection.glsl (kModelPhong, kDistributionBeckmann, …): what a reader of
+    // the exported program sees.
+    static const char* const kModels[] = {"kModelLambert", "kModelPhong", "kModelBlinnPhong", "kModelCookTorrance", "kModelOrenNayar"};
+    static const char* const kDistributions[] = {"kDistributionBeckmann", "kDistributionGGX"};
+    static const char* const kGeometries[] = {"kGeometryCookTorrance", "kGeometrySmith"};
+    const std::string model = fmt::format("{}, {}, {}", kModels[static_cast<int>(c.reflection.model)],
+                                          kDistributions[static_cast<int>(c.reflection.microfacet.distribution)],
+                                          kGeometries[static_cast<int>(c.reflection.microfacet.geometry)]);
     std::string shade = c.block ? fmt::format("uniform vec4 uLightProducts[{}];\nuniform vec3 uBase;\n",
                                             3 * std::max<std::size_t>(c.lightTypes.size(), 1))
                               : std::string();
@@ -186,9 +192,11 @@ ProgramText programText(const ProgramChoice& c) {
     shade += c.textured ? "vec3 shadeWith(vec3 P, vec3 N, vec3 V, Material m) {\n"
                       : "vec3 shadeAll(vec3 P, vec3 N, vec3 V) {\n    Material m = uMaterial;\n";
     // Ke + Ka·A: per object in the specialized programs (the same float operations).
+    shade += "    // eq. 10.7 for this object: Ke + Ka·A, then each light's terms (its type and the reflection model\n"
+             "    // are constants; hasAmbient false: the light's Ia is 0)\n";
     shade += c.block ? "    vec3 I = uBase;\n" : "    vec3 I = m.ke + m.ka * uAmbient;\n";
     std::string diffuse = "vec3 shadeDiffuse(vec3 P, vec3 N, vec3 V) {\n    Material m = uMaterial;\n    vec3 I = vec3(0.0);\n";
-    const int modelIndex = static_cast<int>(c.reflection.model);
+    const char* const modelIndex = kModels[static_cast<int>(c.reflection.model)];
     if (c.block) {
         for (std::size_t i = 0; i < c.lightTypes.size(); ++i) {
             const char t = static_cast<char>(std::toupper(static_cast<unsigned char>(c.lightTypes[i])));
