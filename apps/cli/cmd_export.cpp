@@ -26,7 +26,7 @@ namespace shadelab::cli {
 namespace {
 
 struct ExportArgs {
-    std::string out, figure;
+    std::string out, figure, scenes;
     int panel = 1;
     bool fixed = false, glsl = false, headless = false;
 };
@@ -34,8 +34,9 @@ struct ExportArgs {
 // The figure's panel as the gallery renders it, with the command-line options applied over it.
 Scene figureScene(const SceneOptions& o, const ExportArgs& a, std::string& source) {
 #ifdef SHADELAB_WITH_GALLERY
-    const std::string dir = std::filesystem::exists("scenes/gallery/figures.json") ? "scenes/gallery"
-                                                                                  : detail::findDataDir("scenes/gallery");
+    const std::string dir = !a.scenes.empty()                                       ? a.scenes
+                            : std::filesystem::exists("scenes/gallery/figures.json") ? "scenes/gallery"
+                                                                                     : detail::findDataDir("scenes/gallery");
     if (dir.empty()) throw InputError(tr("no scenes/gallery here or in the installed data (share/shadelab)"));
     std::vector<SceneOverride> overrides;
     for (const auto& s : o.sets) overrides.push_back(parseOverride(s));
@@ -87,6 +88,7 @@ Command addExport(CLI::App& app) {
     fixed->excludes(glsl);
     cmd->add_flag("--headless", a->headless, tr("The program's default: no window, a PNG through EGL (-DHEADLESS=0 gives the window)"));
     cmd->add_option("--figure", a->figure, tr("A figure of the chapter's gallery instead of a scene file (10-34)"));
+    cmd->add_option("--scenes", a->scenes, tr("With --figure: the gallery's folder (default: scenes/gallery, the chapter's)"));
     cmd->add_option("--panel", a->panel, tr("With --figure: which panel, from 1 (default 1)"))->check(rangeCheck(1, 64));
     cmd->add_option("--supersample", opts->supersample, tr("K × K samples per pixel, box-filtered (overrides render.supersample)"))
         ->check(rangeCheck(1, kMaxSupersample));
@@ -123,6 +125,7 @@ Command addExport(CLI::App& app) {
                 std::string command = "shadelab export";
                 if (a->figure.empty()) command += " " + detail::shellQuote(opts->scene);
                 else command += " --figure " + detail::shellQuote(a->figure) + fmt::format(" --panel {}", a->panel);
+                if (!a->scenes.empty()) command += " --scenes " + detail::shellQuote(a->scenes);
                 if (a->glsl) command += " --glsl";
                 if (a->headless) command += " --headless";
                 for (const auto& s : opts->sets) command += " --set " + detail::shellQuote(s);

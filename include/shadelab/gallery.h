@@ -84,8 +84,8 @@ struct FigurePanel {
 };
 
 /// The panels of figure `number` of the gallery in `sceneDir`, each as FigurePanel says. Throws
-/// InputError for a number the gallery does not have, and for a figure that is a diagram or a
-/// plot (it has no scene: "figure 10-1 is a diagram drawn by the gallery; it has no scene"). `extra`:
+/// InputError for a number the gallery does not have, and for a figure that is a drawing (a
+/// diagram or plots; "figure 10-1 is a drawing of the gallery: it has no scene"). `extra`:
 /// overrides applied after each panel's own (--set on the command line).
 std::vector<FigurePanel> figurePanels(const std::string& sceneDir, const std::string& number,
                                       const std::vector<SceneOverride>& extra = {});

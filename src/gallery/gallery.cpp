@@ -16,6 +16,7 @@
 
 #include <shadelab/backend.h>
 #include <shadelab/error.h>
+#include <shadelab/export.h>
 #include <shadelab/png.h>
 #include <shadelab/scene_check.h>
 #include <shadelab/scene_json.h>
@@ -571,6 +572,45 @@ public:
         return record;
     }
 
+    // The OpenGL program behind the figure, in the calling thread's language (its comments): its
+    // first panel a GL program can draw, fixed-function where GL 1.x can, else GLSL, as
+    // code/<stem>.c (code/<stem>.ko.c in Korean). Null where no panel can be drawn by GL (a
+    // path-traced or normals panel alone, a texture) or nothing is written.
+    json writeProgram(const FigureSpec& f, const Rendered& r, const std::string& stem, GalleryResult& result) const {
+        if (o_.images) return nullptr;
+        for (std::size_t i = 0; i < f.panels.size() && i < r.scenes.size(); ++i) {
+            const PanelSpec& p = f.panels[i];
+            if (p.pathtrace || p.normals) continue;
+            const Scene& scene = r.scenes[i];
+            ExportKind kind = ExportKind::Fixed;
+            if (!exportProblem(scene, kind).empty()) kind = ExportKind::Glsl;
+            if (!exportProblem(scene, kind).empty()) continue;
+            // The panel as `shadelab export --figure N --panel K` names it: K counts the panels of its number.
+            const std::string number = p.figure.empty() ? f.numbers.front() : p.figure;
+            const bool tagged = std::any_of(f.panels.begin(), f.panels.end(), [&](const PanelSpec& q) { return q.figure == number; });
+            int k = 0;
+            for (std::size_t j = 0; j <= i; ++j)
+                if (!tagged || f.panels[j].figure == number || f.panels[j].figure.empty()) ++k;
+            const bool korean = i18n::language() == Language::Korean;
+            const std::string file = stem + (korean ? ".ko.c" : ".c");
+            ExportOptions eo;
+            eo.kind = kind;
+            eo.fileName = file;
+            eo.source = trf("figure {}, panel {} (\"{}\"): {}", number, k, inLanguage(p.label, p.labelKo, i18n::language()),
+                            sceneFile(f, p).lexically_normal().string());
+            eo.command = fmt::format("shadelab export --figure {} --panel {}{}{} --language {} -o {}", quoteArg(number), k,
+                                     kind == ExportKind::Glsl ? " --glsl" : "", o_.commandArgs.find("--scenes") != std::string::npos
+                                                                                    ? " --scenes " + quoteArg(o_.sceneDir) : "",
+                                     i18n::languageCode(i18n::language()), file);
+            fs::create_directories(fs::path(o_.outDir) / "code");
+            writeFileAtomic((fs::path(o_.outDir) / "code" / file).string(), exportProgram(scene, eo));
+            result.files.push_back("code/" + file);
+            return {{"file", "code/" + file}, {"panel", i}, {"label", inLanguage(p.label, p.labelKo, i18n::language())},
+                    {"kind", kind == ExportKind::Glsl ? "glsl" : "gl-fixed"}};
+        }
+        return nullptr;
+    }
+
     // A text no installed font can draw fails its figure, naming the text and the image.
     [[noreturn]] static void missingGlyphs(const FigureSpec& f, const MissingGlyphs& e) {
         throw IoError(trf("figure {0} ({1} image): no installed font has {2} of the characters of \"{3}\"; the Korean images need a "
@@ -654,6 +694,8 @@ public:
                 } catch (const MissingGlyphs& e) {
                     missingGlyphs(f, e);
                 }
+                if (json program = writeProgram(f, rendered, stem, result); !program.is_null())
+                    images[i18n::languageCode(languages_[k])]["program"] = program;
             }
             // The English images where they are drawn (else the one language's) stand for the
             // figure as before: "file", "data" (with what the plots measured), "singles".
@@ -790,7 +832,7 @@ std::vector<FigurePanel> figurePanels(const std::string& sceneDir, const std::st
         for (const FigureNumber& n : numbers) known += (known.empty() ? "" : ", ") + n.number;
         throw InputError(trf("figure {}: the gallery has no such figure (it has {})", number, known));
     }
-    if (it->panels.empty()) throw InputError(trf("figure {} is a diagram drawn by the gallery: it has no scene", number));
+    if (it->panels.empty()) throw InputError(trf("figure {} is a drawing of the gallery: it has no scene", number));
     std::vector<FigurePanel> out;
     for (const PanelSpec* p : it->panels) {
         FigurePanel fp;

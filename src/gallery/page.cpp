@@ -316,6 +316,13 @@ std::string pageHtml(const json& figures, const std::vector<Section>& sections, 
             h << "<figure><img src=\"" << esc(s(img, "file")) << "\" alt=\"" << esc(altText(f, language)) << "\" width=\"" << img["width"]
               << "\" height=\"" << img["height"] << "\"></figure>\n";
             h << "<p class=\"drawn\">" << esc(drawnBy(img["panels"])) << "</p>\n";
+            if (img.contains("program")) {
+                const json& pr = img["program"];
+                h << "<p class=\"program\"><a href=\"" << esc(s(pr, "file")) << "\">"
+                  << esc(s(pr, "kind") == "glsl" ? trf("The OpenGL program of panel \"{}\" (C, GLSL shaders)", s(pr, "label"))
+                                                 : trf("The OpenGL program of panel \"{}\" (C, fixed-function GL)", s(pr, "label")))
+                  << "</a></p>\n";
+            }
             if (const std::string look = inLanguage(f, "explain", "explain_ko", language); !look.empty())
                 h << "<div class=\"look\"><h4>" << esc(tr("What to look for")) << "</h4><p>" << esc(look) << "</p></div>\n";
             if (!img["singles"].empty()) {

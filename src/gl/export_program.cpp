@@ -464,7 +464,7 @@ std::string mat3Literal(const Mat3& m) {
 // What the object is, for the comment above its drawing: "objects.0: a sphere, material gold".
 std::string objectTitle(const Object& o, std::size_t i) {
     std::string s = fmt::format("objects.{}", o.source == i ? i : o.source);
-    if (!o.shape.empty()) s += trf(": {}", o.shape);
+    if (!o.shape.empty()) s += ": " + o.shape;
     if (!o.materialName.empty()) s += trf(", material \"{}\"", o.materialName);
     return s;
 }
@@ -826,7 +826,7 @@ std::string lightCalls(const Scene& scene) {
         if (l.sample >= 0) what += trf(", sample {} of the area light lights.{}", l.sample, l.source);
         else what += fmt::format(" (lights.{})", l.source);
         s += '\n';
-        s += comment(trf("{}: {}.", id, what), 4);
+        s += comment(fmt::format("{}: {}.", id, what), 4);
         s += fmt::format("    glEnable({});\n", id);
         s += "    {\n";
         s += fmt::format("        const GLfloat ia[4] = {}, id[4] = {}, is[4] = {};\n", cf4(l.color.ia), cf4(l.color.id), cf4(l.color.is));
@@ -849,7 +849,10 @@ std::string lightCalls(const Scene& scene) {
             s += fmt::format("            glLightfv({}, GL_POSITION, position);\n        }}\n", id);
             std::string att = trf("f_att = 1 / (a + b·D + c·D²) (eq. 10.6): a = {}, b = {}, c = {}.", l.attenuation.a, l.attenuation.b,
                                   l.attenuation.c);
-            if (l.attenuation.b == 0.0f && l.attenuation.c == 0.0f) att += ' ' + tr("(b = c = 0: no fall-off with the distance D)");
+            if (l.attenuation.b == 0.0f && l.attenuation.c == 0.0f) {
+                att += ' ';
+                att += tr("(b = c = 0: no fall-off with the distance D)");
+            }
             s += comment(att, 8);
             s += fmt::format("        glLightf({}, GL_CONSTANT_ATTENUATION, {});   /* a */\n", id, cf(l.attenuation.a));
             s += fmt::format("        glLightf({}, GL_LINEAR_ATTENUATION, {});     /* b */\n", id, cf(l.attenuation.b));

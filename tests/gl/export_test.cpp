@@ -213,9 +213,9 @@ TEST(Export, DiagramsAndPathTracedPanelsAreRefusedByName) {
     const std::string dir = SHADELAB_SOURCE_DIR "/scenes/gallery";
     try {
         figurePanels(dir, "10-1");
-        FAIL() << "figure 10-1 is a diagram";
+        FAIL() << "figure 10-1 is a drawing";
     } catch (const InputError& e) {
-        EXPECT_NE(std::string(e.what()).find("figure 10-1 is a diagram"), std::string::npos) << e.what();
+        EXPECT_NE(std::string(e.what()).find("figure 10-1 is a drawing"), std::string::npos) << e.what();
     }
     const std::vector<FigurePanel> ps = figurePanels(dir, "10-5");
     ASSERT_EQ(ps.size(), 3u);
