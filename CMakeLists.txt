@@ -384,7 +384,7 @@ if(SHADELAB_TOOLS)
     # Man pages from each tool's --help (help2man; scripts/install-deps.sh installs it).
     find_program(HELP2MAN help2man)
     if(HELP2MAN AND NOT SHADELAB_SANITIZE AND NOT SHADELAB_FUZZ)  # instrumented tools: no pages
-        set(subcommands render probe check bench info)
+        set(subcommands render probe check export bench info)
         if(TARGET shadelab_gallery)
             list(APPEND subcommands gallery)
         endif()

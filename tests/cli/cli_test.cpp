@@ -918,3 +918,58 @@ TEST_F(Cli, TheProbeOfASupersampledPixel) {
     EXPECT_THAT(t.out, HasSubstr("supersampled: the pixel is the mean of 9 samples (3 × 3, render.supersample 3)"));
 }
 
+
+// `shadelab export`: what fixed-function GL lacks is refused as `--backend gl-fixed` refuses it
+// (exit 2, nothing written) with the way out (--glsl) named; a figure without a scene, or a
+// panel no GL program draws, by its name; a good scene's program is written whole.
+TEST_F(Cli, ExportRefusesByNameAndWritesNothing) {
+    if (!SHADELAB_TESTS_WITH_GL) GTEST_SKIP() << "built without the GL backends";
+    const std::string scene = write("s.json", kGood);  // Phong shading and the Phong model: the scene format's defaults
+    const std::string out = path("demo.c");
+    RunResult r = run("export " + scene + " -o " + out);
+    EXPECT_EQ(r.code, 2) << r.out;
+    EXPECT_THAT(r.out, HasSubstr("--backend gl-fixed: fixed-function GL has no Phong shading"));
+    EXPECT_THAT(r.out, HasSubstr("`shadelab export --glsl` exports it"));
+    EXPECT_FALSE(fs::exists(out));
+    r = run("export --figure 10-1 -o " + out, "");
+    EXPECT_EQ(r.code, 2) << r.out;
+    EXPECT_THAT(r.out, HasSubstr("figure 10-1 is a drawing"));
+    r = run("export --figure 10-5 --panel 3 --glsl -o " + out);
+    EXPECT_EQ(r.code, 2) << r.out;
+    EXPECT_THAT(r.out, HasSubstr("is path traced"));
+    r = run("export --figure 10-5 --panel 9 --glsl -o " + out);
+    EXPECT_EQ(r.code, 2) << r.out;
+    EXPECT_THAT(r.out, HasSubstr("figure 10-5 has 3 panels"));
+    r = run("export " + scene + " --figure 10-34 -o " + out);
+    EXPECT_EQ(r.code, 2) << r.out;
+    EXPECT_EQ(regularFiles(), 1);  // the scene alone
+
+    r = run("export " + scene + " --glsl -o " + out);
+    ASSERT_EQ(r.code, 0) << r.out;
+    const std::string c = slurp(out);
+    EXPECT_THAT(c, HasSubstr("Made by: shadelab export " + scene + " --glsl -o demo.c"));
+    EXPECT_THAT(c, HasSubstr("cc demo.c $(pkg-config --cflags --libs glfw3 gl) -lm -o demo"));
+    EXPECT_EQ(c.substr(c.size() - 3), "};\n");  // whole, to the last mesh's last line
+    r = run("export " + scene + " --shading gouraud --reflection blinn-phong -o - --language ko");
+    ASSERT_EQ(r.code, 0) << r.out;
+    EXPECT_THAT(r.out, HasSubstr("glShadeModel(GL_SMOOTH);  /* 구로 셰이딩"));
+    EXPECT_THAT(r.out, HasSubstr("(b = c = 0: 광원과의 거리 D에 따라 약해지지 않음)"));
+}
+
+// docs/export.md and docs/ko/export.md show examples/export/spotlight.json's program as `export`
+// writes it today (scripts/export-listings.py writes them again).
+TEST_F(Cli, ExportDocsShowTheProgramAsWritten) {
+    if (!SHADELAB_TESTS_WITH_GL) GTEST_SKIP() << "built without the GL backends";
+    for (const auto& [page, language] : {std::pair{"docs/export.md", ""}, std::pair{"docs/ko/export.md", " --language ko"}}) {
+        const std::string out = path("spotlight.c");
+        const RunResult r = shadelab::test::runCommand(std::string("cd ") + SHADELAB_SOURCE_DIR + " && " + SHADELAB_BINARY +
+                                                       " export examples/export/spotlight.json" + language + " -o " + out);
+        ASSERT_EQ(r.code, 0) << r.out;
+        const std::string c = slurp(out);
+        const std::size_t end = c.find("\n#if HEADLESS\n", c.find("static void draw_scene"));
+        ASSERT_NE(end, std::string::npos);
+        const std::string doc = slurp(std::string(SHADELAB_SOURCE_DIR) + "/" + page);
+        EXPECT_NE(doc.find("```c\n" + c.substr(0, end + 1) + "```"), std::string::npos)
+            << page << " does not show the program export writes now: run scripts/export-listings.py";
+    }
+}

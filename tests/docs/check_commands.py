@@ -11,7 +11,7 @@ after a few seconds (a bad option or file would have ended them with status 2), 
 --script, end with 0. The set-up
 commands (`make run`, `make test`, `make web-serve`) are CI's own job and are not run here; in a
 build without GL (WITH_GL 0) neither are the ones that need it (the viewer, --backend gl or
-gl-fixed), nor the viewer's where the build has none.
+gl-fixed, `export` and the programs it writes), nor the viewer's where the build has none.
 """
 import os
 import re
@@ -56,7 +56,8 @@ def main():
                 skipped += 1
                 continue
             viewer = cmd.startswith("build/shadelab-view")
-            needs_gl = viewer or re.search(r"--backend gl(-fixed)?\b", cmd) is not None
+            # The GL backends, and `export`: its programs are built (cc) and run (./NAME) with GL too.
+            needs_gl = viewer or re.search(r"--backend gl(-fixed)?\b|^build/shadelab export |^cc |^\./", cmd) is not None
             if (needs_gl and not with_gl) or (viewer and not has_viewer):
                 skipped += 1
                 print(f"[not in this build] {rel}: {cmd}")
