@@ -381,6 +381,7 @@ if(SHADELAB_TOOLS)
     # A gallery of one's own, worked: `shadelab gallery --scenes <datadir>/shadelab/examples/slides`.
     install(DIRECTORY examples/slides DESTINATION ${CMAKE_INSTALL_DATADIR}/shadelab/examples)
     install(DIRECTORY examples/tour DESTINATION ${CMAKE_INSTALL_DATADIR}/shadelab/examples)  # a tour of one's own (docs/tour.md)
+    install(DIRECTORY examples/export DESTINATION ${CMAKE_INSTALL_DATADIR}/shadelab/examples)  # the scene docs/export.md exports
     # Man pages from each tool's --help (help2man; scripts/install-deps.sh installs it).
     find_program(HELP2MAN help2man)
     if(HELP2MAN AND NOT SHADELAB_SANITIZE AND NOT SHADELAB_FUZZ)  # instrumented tools: no pages

@@ -261,6 +261,17 @@ private:
     void codeUpdate(bool now);
     void codeSave();
     std::size_t codePane() const;
+
+public:
+    /// The GL code window's program for the view as it is (the page's test reads it): the whole
+    /// C source, or what the kind cannot draw.
+    std::string glCode(bool glsl) {
+        code_.glsl = glsl;
+        codeUpdate(true);
+        return code_.text.empty() ? code_.problem : code_.text;
+    }
+
+private:
     std::string codeFileName() const;
     // The font atlas, and a note over the view where Korean cannot be drawn.
     FontAtlas fonts_;

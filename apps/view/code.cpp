@@ -156,9 +156,13 @@ void App::codeWindow() {
     }
     ImGui::SameLine();
     if (ImGui::SmallButton(L("Save").c_str())) codeSave();
+    if (!code_.problem.empty()) {  // what this kind cannot draw, in gl-fixed's words, wrapped to the window
+        ImGui::TextWrapped("%s", code_.problem.c_str());
+        ImGui::End();
+        return;
+    }
     ImGui::BeginChild("##program", ImVec2(0, 0), false, ImGuiWindowFlags_HorizontalScrollbar);
-    const std::string& text = code_.problem.empty() ? code_.shown : code_.problem;
-    ImGui::TextUnformatted(text.data(), text.data() + text.size());
+    ImGui::TextUnformatted(code_.shown.data(), code_.shown.data() + code_.shown.size());
     ImGui::EndChild();
     ImGui::End();
 }

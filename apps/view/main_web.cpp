@@ -104,6 +104,13 @@ EMSCRIPTEN_KEEPALIVE const char* shadelab_tour_state() {
     return reply.c_str();
 }
 
+/// The GL code window's program for the view as shown (GLSL: 1, fixed-function: 0 — which WebGL
+/// has not, but the program is C for desktop GL either way), or what it cannot draw.
+EMSCRIPTEN_KEEPALIVE const char* shadelab_gl_code(int glsl) {
+    reply = app ? app->glCode(glsl != 0) : "";
+    return reply.c_str();
+}
+
 /// The canvas follows the browser's window: w × h pixels for the panel and the view together.
 EMSCRIPTEN_KEEPALIVE void shadelab_resize(int w, int h) {
     if (app) app->resize(w, h);

@@ -6,7 +6,7 @@
 // Every number is the one the gl-fixed (or gl) backend hands GL, printed so that it reads back as
 // the same float: the exported program draws the backend's image, byte for byte on the same GL.
 #include <algorithm>
-#include <charconv>
+#include <charconv>  // from_chars of the defines
 #include <cmath>
 #include <cstdint>
 #include <limits>
@@ -38,9 +38,7 @@ namespace {
 // an 'f' (and a ".0" where it would otherwise be an integer).
 std::string cf(float v) {
     if (v == 0.0f) v = 0.0f;  // no "-0.0f" in a teaching text (GL treats both alike)
-    char buf[32];
-    const auto r = std::to_chars(buf, buf + sizeof buf, v);
-    std::string s(buf, r.ptr);
+    std::string s = fmt::format("{}", v);  // fmt's shortest round trip (Dragonbox)
     if (s.find_first_of(".e") == std::string::npos) s += ".0";
     return s + "f";
 }

@@ -3,7 +3,7 @@
 // the renderer, open the page in Korean, drop a scene file on it. Writes what it saw into OUTDIR
 // for tests/web/web_test.cpp to check against the CPU renderer and `shadelab probe --json`:
 //   console.json            every console message and page error
-//   default.png, scene.json the view at first, and the scene it shows (the view's size)
+//   default.png, scene.json the view at first, and the scene it shows (the view's size); code.c its GL code (GLSL)
 //   slider.png, slider.json the view after the shininess slider was dragged, and its scene
 //   probe.json, click.json  the probe panel's data for the pixel clicked, which pixel, and
 //   probe-scene.json        the scene then
@@ -96,6 +96,7 @@ const sleep = ms => new Promise(r => setTimeout(r, ms));
     const box0 = await canvasBox();
     write('view.json', { x: box0.x + s.view.x, y: box0.y + s.view.y, w: s.view.w, h: s.view.h });
     write('scene.json', await page.evaluate(() => window.shadelab.scene()));
+    write('code.c', await page.evaluate(() => window.shadelab.glCode(true)));  // the GL code window's program of that view
 
     // The shininess slider (scrolled into view on the panel with the wheel), dragged to the left.
     const b = await canvasBox();

@@ -214,6 +214,21 @@ TEST_F(Web, TheCanvasIsTheCpuRenderersImage) {
     expectParity(shadelab::test::loadPng(out / "default.png"), cpuImage("scene.json"), "default scene, gl on WebGL 2");
 }
 
+// The GL code window's program in the page, for the view it shows: compiled here as strictly as it
+// promises and run headless, it draws the page's scene as the native gl backend does.
+TEST_F(Web, TheGlCodeOfThePageBuildsAndDrawsItsView) {
+    ASSERT_TRUE(fs::exists(out / "code.c")) << driverLog;
+    const fs::path exe = out / "code", png = out / "code.png", native = out / "code-native.png";
+    auto r = shadelab::test::runCommand("cc -std=c99 -pedantic -Wall -Wextra -Werror -DHEADLESS=1 " + (out / "code.c").string() +
+                                        " $(pkg-config --cflags --libs egl gl) -lm -o " + exe.string());
+    ASSERT_EQ(r.code, 0) << r.out;
+    r = shadelab::test::runCommand(exe.string() + " " + png.string());
+    ASSERT_EQ(r.code, 0) << r.out;
+    r = cli("render " + (out / "scene.json").string() + " --backend gl -o " + native.string());
+    ASSERT_EQ(r.code, 0) << r.out;
+    expectParity(shadelab::test::loadPng(png), shadelab::test::loadPng(native), "the page's GL code, built and run here, against gl");
+}
+
 // Dragging the shininess slider changes the scene and the image, and the new image is again
 // the CPU renderer's.
 TEST_F(Web, ASliderChangesTheImage) {
