@@ -23,6 +23,7 @@
 #include <imgui.h>
 
 #include <shadelab/backend.h>
+#include <shadelab/export.h>
 #include <shadelab/probe.h>
 #include <shadelab/scene_document.h>
 #include <shadelab/tour.h>
@@ -253,13 +254,16 @@ private:
     // "GL code" (code.cpp): the view's program as `shadelab export` writes it.
     struct CodeView {
         bool open = false, glsl = false;
-        std::string key, text, shown, problem;  // what it was made from; the program; what the window shows; why not
+        std::string key, shown, problem;  // what it was made from; the program without its meshes' numbers; why not
         Clock::time_point made{};
     } code_;
     void panelCode();
     void codeWindow();
     void codeUpdate(bool now);
     void codeSave();
+    void codeCopy();
+    std::string codeWhole();
+    ExportOptions codeOptions(bool meshes) const;
     std::size_t codePane() const;
 
 public:
@@ -267,8 +271,8 @@ public:
     /// C source, or what the kind cannot draw.
     std::string glCode(bool glsl) {
         code_.glsl = glsl;
-        codeUpdate(true);
-        return code_.text.empty() ? code_.problem : code_.text;
+        const std::string text = codeWhole();
+        return text.empty() ? code_.problem : text;
     }
 
 private:

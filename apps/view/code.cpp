@@ -38,8 +38,22 @@ std::string App::codeFileName() const {
     return name;
 }
 
-// The program made again when what it is made from changed: the pane's scene (its version and
-// size), the kind, the language of its comments. At most four times a second while it changes.
+// What the program is made from: the pane's scene as the window's kind and language see it.
+ExportOptions App::codeOptions(bool meshes) const {
+    const Pane& p = panes_[codePane()];
+    ExportOptions o;
+    o.kind = code_.glsl ? ExportKind::Glsl : ExportKind::Fixed;
+    o.fileName = codeFileName();
+    o.source = trf("the view of {} in shadelab-view, {}×{}", fs::path(doc_.name()).filename().string(), p.scene.image.width,
+                   p.scene.image.height);
+    o.meshes = meshes;
+    return o;
+}
+
+// The window's text made again when what it is made from changed: the pane's scene (its version
+// and size), the kind, the language of its comments; at most four times a second while it
+// changes. Without the meshes' numbers (a million triangles are a hundred megabytes of text):
+// Copy and Save make the whole program (codeWhole).
 void App::codeUpdate(bool now) {
     if (panes_.size() == 0) return;
     const Pane& p = panes_[codePane()];
@@ -50,33 +64,37 @@ void App::codeUpdate(bool now) {
     if (!now && t - code_.made < std::chrono::milliseconds(250)) return;
     code_.made = t;
     code_.key = key;
-    code_.text.clear();
     code_.shown.clear();
     code_.problem = exportProblem(p.scene, code_.glsl ? ExportKind::Glsl : ExportKind::Fixed);
     if (!code_.problem.empty()) return;
-    ExportOptions o;
-    o.kind = code_.glsl ? ExportKind::Glsl : ExportKind::Fixed;
-    o.fileName = codeFileName();
-    o.source = trf("the view of {} in shadelab-view, {}×{}", fs::path(doc_.name()).filename().string(), p.scene.image.width,
-                   p.scene.image.height);
     try {
-        code_.text = exportProgram(p.scene, o);
+        code_.shown = exportProgram(p.scene, codeOptions(false));
     } catch (const std::exception& e) {
         code_.problem = e.what();
+    }
+}
+
+// The whole program, meshes included, for the view as it is now (empty where it cannot be made:
+// code_.problem says why).
+std::string App::codeWhole() {
+    codeUpdate(true);
+    if (!code_.problem.empty() || panes_.size() == 0) return {};
+    try {
+        return exportProgram(panes_[codePane()].scene, codeOptions(true));
+    } catch (const std::exception& e) {
+        code_.problem = e.what();
+        return {};
+    }
+}
+
+void App::codeCopy() {
+    const std::string text = codeWhole();
+    if (text.empty()) {
+        status_ = code_.problem;
         return;
     }
-    // On screen, the program up to its meshes' numbers (they follow, in the copy and the file).
-    std::size_t meshes = code_.text.find("\nconst float mesh0_positions[");
-    for (int back = 0; back < 2 && meshes != std::string::npos && meshes > 0; ++back) meshes = code_.text.rfind("\n/* ", meshes - 1);
-    const std::size_t lines = static_cast<std::size_t>(std::count(code_.text.begin(), code_.text.end(), '\n'));
-    code_.shown = meshes == std::string::npos ? code_.text : code_.text.substr(0, meshes + 1);
-    const std::size_t shownLines = static_cast<std::size_t>(std::count(code_.shown.begin(), code_.shown.end(), '\n'));
-    if (shownLines < lines)
-        {
-            code_.shown += '\n';
-            code_.shown += trf("/* … and {} lines of the meshes' numbers: in the copy and the saved file */", lines - shownLines);
-            code_.shown += '\n';
-        }
+    ImGui::SetClipboardText(text.c_str());
+    status_ = trf("copied the program ({} KB)", (text.size() + 512) / 1024);
 }
 
 void App::panelCode() {
@@ -92,13 +110,7 @@ void App::panelCode() {
     noteItem("code-show");
     codeUpdate(false);
     ImGui::SameLine();
-    if (ImGui::Button(L("Copy").c_str())) {
-        codeUpdate(true);
-        if (!code_.text.empty()) {
-            ImGui::SetClipboardText(code_.text.c_str());
-            status_ = trf("copied the program ({} KB)", (code_.text.size() + 512) / 1024);
-        }
-    }
+    if (ImGui::Button(L("Copy").c_str())) codeCopy();
     tooltip("The whole program, meshes included, to the clipboard");
     ImGui::SameLine();
     if (ImGui::Button(L("Save").c_str())) codeSave();
@@ -112,8 +124,8 @@ void App::panelCode() {
 }
 
 void App::codeSave() {
-    codeUpdate(true);
-    if (code_.text.empty()) {
+    const std::string text = codeWhole();
+    if (text.empty()) {
         status_ = code_.problem;
         return;
     }
@@ -122,12 +134,12 @@ void App::codeSave() {
     // The page: the browser downloads it.
     const std::string script = "(function(t,n){var a=document.createElement('a');a.href=URL.createObjectURL(new Blob([t],"
                                "{type:'text/x-csrc'}));a.download=n;document.body.appendChild(a);a.click();a.remove();})(" +
-                               Json(code_.text).dump() + "," + Json(name).dump() + ")";
+                               Json(text).dump() + "," + Json(name).dump() + ")";
     emscripten_run_script(script.c_str());
     status_ = trf("saved {}", name);
 #else
     try {
-        writeFileAtomic(name, code_.text);
+        writeFileAtomic(name, text);
         status_ = trf("saved {}", name);
     } catch (const std::exception& e) {
         status_ = e.what();
@@ -150,10 +162,7 @@ void App::codeWindow() {
         ImGui::End();
         return;
     }
-    if (ImGui::SmallButton(L("Copy").c_str()) && !code_.text.empty()) {
-        ImGui::SetClipboardText(code_.text.c_str());
-        status_ = trf("copied the program ({} KB)", (code_.text.size() + 512) / 1024);
-    }
+    if (ImGui::SmallButton(L("Copy").c_str())) codeCopy();
     ImGui::SameLine();
     if (ImGui::SmallButton(L("Save").c_str())) codeSave();
     if (!code_.problem.empty()) {  // what this kind cannot draw, in gl-fixed's words, wrapped to the window

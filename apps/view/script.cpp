@@ -253,9 +253,9 @@ bool App::scriptStep() {
             } else if (rest == "off") {
                 code_.open = false;
             } else if (rest.rfind("save ", 0) == 0) {
-                codeUpdate(true);
-                if (code_.text.empty()) bad(code_.problem);
-                writeFileAtomic(rest.substr(5), code_.text);
+                const std::string text = codeWhole();
+                if (text.empty()) bad(code_.problem);
+                writeFileAtomic(rest.substr(5), text);
             } else {
                 bad(trf("expected fixed, glsl, off or save PATH, got '{}'", rest));
             }

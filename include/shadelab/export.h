@@ -32,6 +32,9 @@ struct ExportOptions {
     std::string fileName = "demo.c";
     /// Where the scene came from ("scenes/shading.json"; a figure's panel), for the first line.
     std::string source;
+    /// false: the program without its meshes' numbers, a comment in their place (what the viewer's
+    /// window shows, made again as the scene changes; its Copy and Save make the whole program).
+    bool meshes = true;
 };
 
 /// Why the scene cannot be exported as `kind`, said as `--backend gl-fixed` says it (and that

@@ -784,6 +784,16 @@ std::string meshDefinitions(const Scene& scene, const MeshTable& t) {
     return s;
 }
 
+// In place of the meshes' numbers (ExportOptions::meshes false): what they are.
+std::string meshesLeftOut(const MeshTable& t) {
+    std::size_t vertices = 0, triangles = 0;
+    for (const MeshArrays& m : t.meshes) {
+        vertices += m.vertices();
+        triangles += m.indices.empty() ? m.vertices() / 3 : m.indices.size() / 3;
+    }
+    return comment(trf("… and the meshes' numbers ({} vertices, {} triangles): in the whole program (Copy, Save)", vertices, triangles));
+}
+
 std::string sizeConstants(const Scene& scene) {
     return fmt::format("enum {{ WIDTH = {}, HEIGHT = {}, SUPERSAMPLE = {} }};\n\n", scene.image.width, scene.image.height,
                        scene.render.supersample);
@@ -966,7 +976,7 @@ std::string fixedProgram(const Scene& scene, const ExportOptions& o) {
     s += "}\n\n";
     s += mainFunction(scene, o, false);
     s += '\n';
-    s += meshDefinitions(scene, meshes);
+    s += o.meshes ? meshDefinitions(scene, meshes) : meshesLeftOut(meshes);
     return s;
 }
 
@@ -1345,7 +1355,7 @@ static void set3(GLuint program, const char *name, float x, float y, float z) {
     s += "    glBindVertexArray(0);\n}\n\n";
     s += mainFunction(scene, o, true);
     s += '\n';
-    s += meshDefinitions(scene, meshes);
+    s += o.meshes ? meshDefinitions(scene, meshes) : meshesLeftOut(meshes);
     return s;
 }
 
