@@ -215,7 +215,8 @@ TEST_F(Web, TheCanvasIsTheCpuRenderersImage) {
 }
 
 // The GL code window's program in the page, for the view it shows: compiled here as strictly as it
-// promises and run headless, it draws the page's scene as the native gl backend does.
+// promises and run headless, it draws the page's scene as the native gl backend does (in a build
+// without the GL backends, within the parity bound of the CPU renderer's image).
 TEST_F(Web, TheGlCodeOfThePageBuildsAndDrawsItsView) {
     ASSERT_TRUE(fs::exists(out / "code.c")) << driverLog;
     const fs::path exe = out / "code", png = out / "code.png", native = out / "code-native.png";
@@ -224,7 +225,8 @@ TEST_F(Web, TheGlCodeOfThePageBuildsAndDrawsItsView) {
     ASSERT_EQ(r.code, 0) << r.out;
     r = shadelab::test::runCommand(exe.string() + " " + png.string());
     ASSERT_EQ(r.code, 0) << r.out;
-    r = cli("render " + (out / "scene.json").string() + " --backend gl -o " + native.string());
+    r = cli("render " + (out / "scene.json").string() + (SHADELAB_TESTS_WITH_GL ? " --backend gl" : " --backend cpu") + " -o " +
+            native.string());
     ASSERT_EQ(r.code, 0) << r.out;
     expectParity(shadelab::test::loadPng(png), shadelab::test::loadPng(native), "the page's GL code, built and run here, against gl");
 }
