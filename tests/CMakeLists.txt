@@ -159,7 +159,8 @@ if(TARGET shadelab)
     target_link_libraries(web_tests PRIVATE GTest::gtest nlohmann_json::nlohmann_json PkgConfig::STB shadelab::warnings)
     target_include_directories(web_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/support)
     target_compile_definitions(web_tests PRIVATE SHADELAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}" SHADELAB_BINARY="$<TARGET_FILE:shadelab>"
-                                                 SHADELAB_WEB_SITE="${SHADELAB_WEB_SITE}" SHADELAB_NODE_MODULES="${SHADELAB_NODE_MODULES}")
+                                                 SHADELAB_WEB_SITE="${SHADELAB_WEB_SITE}" SHADELAB_NODE_MODULES="${SHADELAB_NODE_MODULES}"
+                                                 SHADELAB_TESTS_WITH_GL=$<BOOL:${SHADELAB_WITH_GL}>)
     add_dependencies(web_tests shadelab)
     if(TARGET shadelab-view)  # the tour's steps in the page against the native viewer's
         target_compile_definitions(web_tests PRIVATE SHADELAB_VIEW_BINARY="$<TARGET_FILE:shadelab-view>")
