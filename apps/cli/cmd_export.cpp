@@ -92,11 +92,10 @@ Command addExport(CLI::App& app) {
     cmd->add_option("--panel", a->panel, tr("With --figure: which panel, from 1 (default 1)"))->check(rangeCheck(1, 64));
     cmd->add_option("--supersample", opts->supersample, tr("K × K samples per pixel, box-filtered (overrides render.supersample)"))
         ->check(rangeCheck(1, kMaxSupersample));
-    return {cmd, [cmd, opts, a] {
+    return {cmd, [opts, a] {
                 if (a->figure.empty() == opts->scene.empty())
                     throw InputError(a->figure.empty() ? tr("export: give a scene file, or --figure NUMBER")
                                                        : tr("export: give a scene file or --figure, not both"));
-                if (!a->figure.empty() && cmd->count("--panel") == 0) a->panel = 1;
                 std::string source;
                 Scene scene;
                 if (a->figure.empty()) {
@@ -104,17 +103,7 @@ Command addExport(CLI::App& app) {
                     source = opts->scene;
                 } else {
                     scene = figureScene(*opts, *a, source);
-                    if (opts->width) scene.image.width = opts->width;
-                    if (opts->height) scene.image.height = opts->height;
-                    if (opts->supersample) scene.render.supersample = opts->supersample;
-                    if (!opts->shading.empty()) {
-                        scene.render.shading = *fromName<ShadingMode>(opts->shading);
-                        for (auto& obj : scene.objects) obj.shading.reset();
-                    }
-                    if (!opts->reflection.empty()) {
-                        scene.render.reflection = *fromName<ReflectionModel>(opts->reflection);
-                        for (auto& obj : scene.objects) obj.reflection.reset();
-                    }
+                    applySceneOptions(*opts, scene);
                 }
                 ExportOptions eo;
                 eo.kind = a->glsl ? ExportKind::Glsl : ExportKind::Fixed;

@@ -49,6 +49,10 @@ std::string oneLine(std::string_view message);
 /// and prints the warnings pass's findings on stderr (unless --no-warnings; with
 /// --warnings-as-errors, any finding is an InputError).
 Scene loadScene(const SceneOptions& o);
+/// loadScene's part after reading: --width/--height (the camera framed again where it fits),
+/// --supersample, --shading, --reflection, and the size limits; for a scene read otherwise (a
+/// gallery figure's panel).
+void applySceneOptions(const SceneOptions& o, Scene& scene);
 /// Sets the process's language from --language (en, ko) anywhere in argv, else from the
 /// environment (i18n::languageFromEnvironment), before any option is made; returns it.
 Language chooseLanguage(int argc, char** argv);

@@ -114,6 +114,17 @@ Scene loadScene(const SceneOptions& o) {
     for (const auto& s : o.sets) overrides.push_back(parseOverride(s));
     Scene scene = loadSceneFile(o.scene, overrides);
     for (const auto& note : scene.notes) fmt::print(stderr, "shadelab: {}\n", trf("note: {}", oneLine(note)));
+    applySceneOptions(o, scene);
+    if (!o.noWarnings) {
+        const std::size_t n = printWarnings(o, scene);
+        if (n && o.warningsAsErrors)
+            throw InputError(trnf("{}: {} warning above, and --warnings-as-errors", "{}: {} warnings above, and --warnings-as-errors", n,
+                                  o.scene, n));
+    }
+    return scene;
+}
+
+void applySceneOptions(const SceneOptions& o, Scene& scene) {
     if (o.width) scene.image.width = o.width;
     if (o.height) scene.image.height = o.height;
     if (scene.cameraFit && (o.width || o.height)) frameObjects(scene);  // framed for the new aspect
@@ -129,13 +140,6 @@ Scene loadScene(const SceneOptions& o) {
         scene.render.reflection = *fromName<ReflectionModel>(o.reflection);
         for (auto& obj : scene.objects) obj.reflection.reset();
     }
-    if (!o.noWarnings) {
-        const std::size_t n = printWarnings(o, scene);
-        if (n && o.warningsAsErrors)
-            throw InputError(trnf("{}: {} warning above, and --warnings-as-errors", "{}: {} warnings above, and --warnings-as-errors", n,
-                                  o.scene, n));
-    }
-    return scene;
 }
 
 std::unique_ptr<Renderer> makeBackend(const SceneOptions& o, const Scene& scene, Output output) {

@@ -35,12 +35,9 @@ namespace {
 
 enum Attribute : GLuint { kPosition = 0, kNormal = 1, kFlatP = 2, kFlatN = 3, kUv = 4 };
 
-// How an object's vertices are laid out on the GPU.
-enum class Layout {
-    Indexed,       // Gouraud and Phong: shared vertices, a fan from each face's first corner
-    ProvokingFan,  // flat, GL's rule: shared vertices, a fan round each face's last corner
-    Expanded,      // flat at the centroid: three vertices per triangle with the face's point and normal
-};
+using gl::Layout;
+using gl::layoutFor;
+using gl::textured;
 
 struct GpuObject {
     // What it was built from (compared each frame; rebuilt on any change).
@@ -270,9 +267,6 @@ public:
     std::uint64_t shadowMapRenders() const { return shadowMaps_ ? shadowMaps_->renders() : 0; }
 
 private:
-    static bool textured(const Object& obj) {
-        return obj.texture && !obj.texture->levels.empty() && obj.mesh.uvs.size() == obj.mesh.positions.size();
-    }
 
     // Textures that no object of this frame's scene draws with: deleted, and the renderer's hold
     // on them let go (a viewer opens scene after scene; each would otherwise stay on the GPU).
@@ -316,12 +310,6 @@ private:
         return g.id;
     }
 
-    static Layout layoutFor(const Scene& scene, const Object& obj) {
-        const ShadingMode shading = obj.shading.value_or(scene.render.shading);
-        return shading != ShadingMode::Flat ? Layout::Indexed
-               : scene.render.flatSource == FlatSource::Provoking ? Layout::ProvokingFan
-                                                                   : Layout::Expanded;
-    }
 
     // The shadow maps of the lights that cast shadows, over every object (their bounding sphere
     // from the objects' boxes in world space).
@@ -415,17 +403,8 @@ private:
                 glEnableVertexAttribArray(kUv);
                 glVertexAttribPointer(kUv, 2, GL_FLOAT, GL_FALSE, stride, reinterpret_cast<const void*>(24));
             }
-            std::vector<std::uint32_t> idx;
-            idx.reserve(3 * g.triangles);
-            for (std::size_t f = 0; f < mesh.faceCount(); ++f) {
-                const std::uint32_t b = mesh.faceStart[f], e = mesh.faceStart[f + 1];
-                for (std::uint32_t k = b + 1; k + 1 < e; ++k) {
-                    if (layout == Layout::Indexed)  // a fan from the first corner, as the CPU renderer
-                        idx.insert(idx.end(), {mesh.corners[b], mesh.corners[k], mesh.corners[k + 1]});
-                    else  // a fan round the last corner, so that it is every triangle's provoking vertex
-                        idx.insert(idx.end(), {mesh.corners[k - 1], mesh.corners[k], mesh.corners[e - 1]});
-                }
-            }
+            // a fan from the first corner, as the CPU renderer, or round the last for GL's flat rule
+            const std::vector<std::uint32_t> idx = gl::triangleIndices(mesh, layout == Layout::ProvokingFan);
             glGenBuffers(1, &g.ebo);
             glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, g.ebo);
             glBufferData(GL_ELEMENT_ARRAY_BUFFER, static_cast<GLsizeiptr>(idx.size() * sizeof(std::uint32_t)), idx.data(),

@@ -16,6 +16,7 @@
 #include <shadelab/i18n.h>
 
 #include "gl/context.h"
+#include "gl/program.h"
 
 namespace shadelab {
 
@@ -210,15 +211,7 @@ private:
         v.reserve(6 * mesh.positions.size());
         for (std::size_t i = 0; i < mesh.positions.size(); ++i)
             v.insert(v.end(), {mesh.positions[i].x, mesh.positions[i].y, mesh.positions[i].z, normals[i].x, normals[i].y, normals[i].z});
-        std::vector<std::uint32_t> idx;
-        idx.reserve(3 * mesh.triangleCount());
-        for (std::size_t f = 0; f < mesh.faceCount(); ++f) {
-            const std::uint32_t b = mesh.faceStart[f], e = mesh.faceStart[f + 1], n = e - b;
-            for (std::uint32_t k = 1; k + 1 < n; ++k) {
-                if (flat) idx.insert(idx.end(), {mesh.corners[b + k - 1], mesh.corners[b + k], mesh.corners[e - 1]});
-                else idx.insert(idx.end(), {mesh.corners[b], mesh.corners[b + k], mesh.corners[b + k + 1]});
-            }
-        }
+        const std::vector<std::uint32_t> idx = gl::triangleIndices(mesh, flat);
         if (!g.vbo) glGenBuffers(1, &g.vbo);
         if (!g.ebo) glGenBuffers(1, &g.ebo);
         glBindBuffer(GL_ARRAY_BUFFER, g.vbo);

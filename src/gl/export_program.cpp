@@ -376,14 +376,9 @@ std::map<std::string, long> definesOf(const std::string& defines) {
 
 // ---- The scene's parts as the backends hand them to GL --------------------------------------
 
-enum class Layout { Indexed, ProvokingFan, Expanded };
-
-Layout layoutFor(const Scene& scene, const Object& o) {
-    const ShadingMode s = o.shading.value_or(scene.render.shading);
-    return s != ShadingMode::Flat ? Layout::Indexed
-           : scene.render.flatSource == FlatSource::Provoking ? Layout::ProvokingFan
-                                                               : Layout::Expanded;
-}
+using gl::Layout;
+using gl::layoutFor;
+using gl::textured;
 
 // One array of numbers the program holds: its C name and its elements as text.
 struct MeshArrays {
@@ -414,15 +409,7 @@ MeshArrays meshArrays(const Mesh& mesh, const std::vector<Vec3>& normals, Layout
     }
     a.positions = mesh.positions;
     a.normals = normals;
-    for (std::size_t f = 0; f < mesh.faceCount(); ++f) {
-        const std::uint32_t b = mesh.faceStart[f], e = mesh.faceStart[f + 1];
-        for (std::uint32_t k = b + 1; k + 1 < e; ++k) {
-            if (layout == Layout::Indexed)
-                a.indices.insert(a.indices.end(), {mesh.corners[b], mesh.corners[k], mesh.corners[k + 1]});
-            else  // a fan round the face's last corner: every triangle's provoking (last) vertex
-                a.indices.insert(a.indices.end(), {mesh.corners[k - 1], mesh.corners[k], mesh.corners[e - 1]});
-        }
-    }
+    a.indices = gl::triangleIndices(mesh, layout == Layout::ProvokingFan);
     return a;
 }
 
@@ -460,8 +447,8 @@ std::string mat3Literal(const Mat3& m) {
 }
 
 // What the object is, for the comment above its drawing: "objects.0: a sphere, material gold".
-std::string objectTitle(const Object& o, std::size_t i) {
-    std::string s = fmt::format("objects.{}", o.source == i ? i : o.source);
+std::string objectTitle(const Object& o) {
+    std::string s = fmt::format("objects.{}", o.source);
     if (!o.shape.empty()) s += ": " + o.shape;
     if (!o.materialName.empty()) s += trf(", material \"{}\"", o.materialName);
     return s;
@@ -482,10 +469,6 @@ std::string transformWords(const Transform& t) {
     if (t.scale != Vec3(1.0f)) s += fmt::format("glScalef({}, {}, {}); ", t.scale.x, t.scale.y, t.scale.z);
     if (!s.empty() && s.back() == ' ') s.pop_back();
     return s;
-}
-
-bool textured(const Object& o) {
-    return o.texture && !o.texture->levels.empty() && o.mesh.uvs.size() == o.mesh.positions.size();
 }
 
 std::string glslProblem(const Scene& scene) {
@@ -578,7 +561,7 @@ static int write_png(const char *path, const unsigned char *rgb, int w, int h) {
 )";
 
 // What both programs say first: where they came from, and how to build and run them.
-std::string header(const Scene& scene, const ExportOptions& o, const std::string& what) {
+std::string header(const ExportOptions& o, const std::string& what) {
     const std::string& file = o.fileName;
     std::string text = fmt::format("{} — {}\n", file, what);
     if (!o.source.empty()) text += trf("The scene: {}.\n", o.source);
@@ -592,7 +575,6 @@ std::string header(const Scene& scene, const ExportOptions& o, const std::string
     text += o.headless ? headlessText : windowedText;
     text += '\n';
     text += o.headless ? windowedText : headlessText;
-    (void)scene;
     return comment(text);
 }
 
@@ -613,12 +595,11 @@ std::string mainFunction(const Scene& scene, const ExportOptions& o, bool core) 
     const bool srgb = scene.render.encoding == Encoding::Srgb;
     std::string s;
     s += "#if HEADLESS\n";
-    {
-        s += comment(trf("Each pixel is the mean of its SUPERSAMPLE × SUPERSAMPLE samples, as shadelab filters them\n"
-                         "(render.supersample: {0} here; the image is drawn {0} times as wide and high).",
-                         k));
-        if (srgb)
-            s += R"(static unsigned long linear_of[256], threshold_of[256]; /* 2^24 x the sRGB decoding of b, of b - 1/2 */
+    s += comment(trf("Each pixel is the mean of its SUPERSAMPLE × SUPERSAMPLE samples, as shadelab filters them\n"
+                     "(render.supersample: {0} here; the image is drawn {0} times as wide and high).",
+                     k));
+    if (srgb)
+        s += R"(static unsigned long linear_of[256], threshold_of[256]; /* 2^24 x the sRGB decoding of b, of b - 1/2 */
 
 static double decode_srgb(double c) { return c <= 0.04045 ? c / 12.92 : pow((c + 0.055) / 1.055, 2.4); }
 
@@ -637,8 +618,8 @@ static unsigned char mean_of(const unsigned char *s, int stride_x, int stride_y)
     return (unsigned char)b;
 }
 )";
-        else
-            s += R"(static unsigned char mean_of(const unsigned char *s, int stride_x, int stride_y) {
+    else
+        s += R"(static unsigned char mean_of(const unsigned char *s, int stride_x, int stride_y) {
     unsigned long sum = 0, n = SUPERSAMPLE * SUPERSAMPLE;
     int i, j;
     for (j = 0; j < SUPERSAMPLE; ++j)
@@ -646,8 +627,7 @@ static unsigned char mean_of(const unsigned char *s, int stride_x, int stride_y)
     return (unsigned char)((sum + n / 2) / n);
 }
 )";
-        s += "\n";
-    }
+    s += "\n";
     s += kPngWriter;
     s += "\nint main(int argc, char **argv) {\n";
     s += "    const char *out = argc > 1 ? argv[1] : \"" + stemOf(o.fileName) + ".png\";\n";
@@ -694,9 +674,8 @@ static unsigned char mean_of(const unsigned char *s, int stride_x, int stride_y)
     s += comment(tr("GL's rows go up from the bottom, a PNG's down from the top."), 4);
     s += "    glPixelStorei(GL_PACK_ALIGNMENT, 1);\n    glReadPixels(0, 0, w, h, GL_RGBA, GL_UNSIGNED_BYTE, rgba);\n";
     s += "    for (y = 0; y < HEIGHT; ++y)\n        for (x = 0; x < WIDTH; ++x)\n            for (c = 0; c < 3; ++c) {\n";
-    (void)k;
     s += "                const unsigned char *s = rgba + 4 * ((size_t)(h - 1 - SUPERSAMPLE * y) * w + (size_t)SUPERSAMPLE * x) + c;\n"
-             "                rgb[3 * ((size_t)y * WIDTH + x) + c] = mean_of(s, 4, -4 * w);\n";
+         "                rgb[3 * ((size_t)y * WIDTH + x) + c] = mean_of(s, 4, -4 * w);\n";
     s += "            }\n";
     s += "    if (!write_png(out, rgb, WIDTH, HEIGHT)) {\n        fprintf(stderr, \"cannot write %s\\n\", out);\n        return 1;\n    }\n";
     s += "    printf(\"%s: %dx%d\\n\", out, WIDTH, HEIGHT);\n";
@@ -768,7 +747,7 @@ std::string meshDefinitions(const Scene& scene, const MeshTable& t) {
         for (std::size_t i = 0; i < t.ofObject.size(); ++i)
             if (t.ofObject[i] == m) {
                 if (!users.empty()) users += ", ";
-                users += objectTitle(scene.objects[i], i);
+                users += objectTitle(scene.objects[i]);
             }
         s += '\n';
         s += comment(trf("{}: {} vertices, {} triangles ({})", a.name, a.vertices(),
@@ -888,7 +867,7 @@ std::string fixedProgram(const Scene& scene, const ExportOptions& o) {
     const Scene samples = scene.render.supersample > 1 ? samplesScene(scene) : scene;
     const int W = samples.image.width, H = samples.image.height;
     const MeshTable meshes = meshTable(scene);
-    std::string s = header(scene, o, tr("the scene drawn with OpenGL's fixed-function pipeline (glLight, glMaterial, glShadeModel)"));
+    std::string s = header(o, tr("the scene drawn with OpenGL's fixed-function pipeline (glLight, glMaterial, glShadeModel)"));
     s += comment(tr("How to read it: setup() gives GL the lighting model once; draw_scene() loads the camera, places the\n"
                     "lights, and draws each object with its material and shading model. GL then lights every vertex\n"
                     "with its form of eq. 10.7, I = Ke + Ka·A + Σ f_att·f_spot·(Ka·Ia + Kd·Id·max(N·L, 0) + Ks·Is·max(N·H, 0)^n):\n"
@@ -939,7 +918,7 @@ std::string fixedProgram(const Scene& scene, const ExportOptions& o) {
         const bool lambert = obj.reflection.value_or(scene.render.reflection) == ReflectionModel::Lambert;
         const bool flat = obj.shading.value_or(scene.render.shading) == ShadingMode::Flat;
         s += '\n';
-        s += comment(objectTitle(obj, i), 4) + "    {\n";
+        s += comment(objectTitle(obj), 4) + "    {\n";
         if (i == 0)
             s += comment(tr("Fig 10-38: the material's Ka, Kd and Ks (each R, G, B) meet the light's Ia, Id and Is colour by\n"
                             "colour — Ka_R·Ia_R, Kd_G·Id_G, … — not as a matrix product."),
@@ -1047,7 +1026,7 @@ std::string glslProgram(const Scene& scene, const ExportOptions& o) {
         if (it == choices.end()) choices.push_back(c);
     }
 
-    std::string s = header(scene, o, tr("the scene drawn with OpenGL 3.3 and shadelab's GLSL shaders"));
+    std::string s = header(o, tr("the scene drawn with OpenGL 3.3 and shadelab's GLSL shaders"));
     s += comment(tr("How to read it: the shaders below are shadelab's own, specialized for this scene (the #if branches\n"
                     "it does not take are left out; its lights' types and its reflection model are constants in\n"
                     "shadeAll). The C part gives them the camera, the lights (a uniform block, 6 vec4 a light) and each\n"
@@ -1319,7 +1298,7 @@ static void set3(GLuint program, const char *name, float x, float y, float z) {
         const Mat4 model = modelMatrix(obj.transform);
         const Mat3 normalMatrix = glm::inverseTranspose(Mat3(model));
         s += '\n';
-        s += comment(objectTitle(obj, i), 4) + "    {\n";
+        s += comment(objectTitle(obj), 4) + "    {\n";
         s += fmt::format("        const GLuint p = objects[{}].program;\n", i);
         s += "        static const GLfloat normal_matrix[9] = " + mat3Literal(normalMatrix) + ";\n";
         s += "        glUseProgram(p);\n";

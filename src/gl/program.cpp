@@ -233,6 +233,30 @@ std::string stageSource(const std::string& body, const ProgramText& text, const 
            kGlsl_lighting_glsl + kGlsl_reflection_glsl + text.afterLibrary + body;
 }
 
+Layout layoutFor(const Scene& scene, const Object& obj) {
+    const ShadingMode shading = obj.shading.value_or(scene.render.shading);
+    return shading != ShadingMode::Flat ? Layout::Indexed
+           : scene.render.flatSource == FlatSource::Provoking ? Layout::ProvokingFan
+                                                               : Layout::Expanded;
+}
+
+bool textured(const Object& obj) {
+    return obj.texture && !obj.texture->levels.empty() && obj.mesh.uvs.size() == obj.mesh.positions.size();
+}
+
+std::vector<std::uint32_t> triangleIndices(const Mesh& mesh, bool provokingFan) {
+    std::vector<std::uint32_t> idx;
+    idx.reserve(3 * mesh.triangleCount());
+    for (std::size_t f = 0; f < mesh.faceCount(); ++f) {
+        const std::uint32_t b = mesh.faceStart[f], e = mesh.faceStart[f + 1];
+        for (std::uint32_t k = b + 1; k + 1 < e; ++k) {
+            if (provokingFan) idx.insert(idx.end(), {mesh.corners[k - 1], mesh.corners[k], mesh.corners[e - 1]});
+            else idx.insert(idx.end(), {mesh.corners[b], mesh.corners[k], mesh.corners[k + 1]});
+        }
+    }
+    return idx;
+}
+
 void packLight(const PunctualLight& l, std::vector<float>& out, int shadowLayer) {
     float t[4 * kLightTexels] = {};  // a component no row fills stays 0
     for (const LightSlot& s : kLightPacking) s.pack(l, shadowLayer, t + 4 * s.texel + s.component);

@@ -5,6 +5,7 @@
 #include <vector>
 
 #include <shadelab/light.h>
+#include <shadelab/scene.h>
 #include <shadelab/shade.h>
 
 #include "gl/context.h"
@@ -30,6 +31,22 @@ std::string shaderLibrary();
 GLuint buildProgram(const std::string& vertex, const std::string& fragment,
                     const std::vector<std::pair<GLuint, const char*>>& attributes, const std::string& defines = "",
                     const std::string& afterLibrary = "");
+
+/// How an object's vertices reach GL (the gl backend, and `export --glsl`).
+enum class Layout {
+    Indexed,       ///< Gouraud and Phong: shared vertices, a fan from each face's first corner
+    ProvokingFan,  ///< flat, GL's rule: shared vertices, a fan round each face's last corner
+    Expanded,      ///< flat at the centroid: three vertices per triangle with the face's point and normal
+};
+Layout layoutFor(const Scene& scene, const Object& obj);
+
+/// Whether the object is drawn with its texture (one with levels, and a (s, t) per vertex).
+bool textured(const Object& obj);
+
+/// Each face as a fan of triangles, three vertex indices each: from the face's first corner, or
+/// (provokingFan) round its last, so that the last corner is every triangle's provoking vertex,
+/// whose colour GL_FLAT and flat outputs take. What the GL backends and the exported programs draw.
+std::vector<std::uint32_t> triangleIndices(const Mesh& mesh, bool provokingFan);
 
 /// The most lights a program takes from the uniform block (6 vec4 each within GL 3.3's
 /// guaranteed 16 KiB); more go through the buffer texture in a loop.

@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -147,36 +148,29 @@ const Case kGlslCases[] = {
       "objects": [{"shape": "sphere", "material": "ruby"}, {"shape": "plane", "size": 6, "material": "white_plastic", "transform": {"translate": [0, -1, 0]}}]})"},
 };
 
-TEST(Export, FixedFunctionProgramsDrawWhatGlFixedDraws) {
-    GL_OR_SKIP();
-    for (const Case& c : kFixedCases) {
+// Each case exported as `kind`, built, run and compared; the differences printed for the note.
+void expectCasesDrawn(std::span<const Case> cases, ExportKind kind) {
+    const std::string prefix = kind == ExportKind::Fixed ? "fixed-" : "glsl-";
+    for (const Case& c : cases) {
         SCOPED_TRACE(c.name);
         const Scene scene = sceneFrom(std::string("{") + kBase + c.json);
-        const Outcome r = exportAndCompare(scene, ExportKind::Fixed, std::string("fixed-") + c.name);
+        const Outcome r = exportAndCompare(scene, kind, prefix + c.name);
         ASSERT_TRUE(r.ok) << r.log;
         EXPECT_LE(r.maxDiff, 1) << r.differing << " pixels differ";
-        std::printf("export --gl-fixed %-28s max difference %d/255, %d pixels differ\n", c.name, r.maxDiff, r.differing);
+        std::printf("export --%-8s %-28s max difference %d/255, %d pixels differ\n", kind == ExportKind::Fixed ? "gl-fixed" : "glsl",
+                    c.name, r.maxDiff, r.differing);
     }
+}
+
+TEST(Export, FixedFunctionProgramsDrawWhatGlFixedDraws) {
+    GL_OR_SKIP();
+    expectCasesDrawn(kFixedCases, ExportKind::Fixed);
 }
 
 TEST(Export, GlslProgramsDrawWhatGlDraws) {
     GL_OR_SKIP();
-    for (const Case& c : kFixedCases) {  // the same scenes through the shaders
-        SCOPED_TRACE(c.name);
-        const Scene scene = sceneFrom(std::string("{") + kBase + c.json);
-        const Outcome r = exportAndCompare(scene, ExportKind::Glsl, std::string("glsl-") + c.name);
-        ASSERT_TRUE(r.ok) << r.log;
-        EXPECT_LE(r.maxDiff, 1) << r.differing << " pixels differ";
-        std::printf("export --glsl     %-28s max difference %d/255, %d pixels differ\n", c.name, r.maxDiff, r.differing);
-    }
-    for (const Case& c : kGlslCases) {
-        SCOPED_TRACE(c.name);
-        const Scene scene = sceneFrom(std::string("{") + kBase + c.json);
-        const Outcome r = exportAndCompare(scene, ExportKind::Glsl, std::string("glsl-") + c.name);
-        ASSERT_TRUE(r.ok) << r.log;
-        EXPECT_LE(r.maxDiff, 1) << r.differing << " pixels differ";
-        std::printf("export --glsl     %-28s max difference %d/255, %d pixels differ\n", c.name, r.maxDiff, r.differing);
-    }
+    expectCasesDrawn(kFixedCases, ExportKind::Glsl);  // the same scenes through the shaders
+    expectCasesDrawn(kGlslCases, ExportKind::Glsl);
 }
 
 // Every panel of every figure of the chapter's gallery that has a scene: exported (fixed-function
