@@ -573,12 +573,21 @@ public:
     }
 
     // The OpenGL program behind the figure, in the calling thread's language (its comments): its
-    // first panel a GL program can draw, fixed-function where GL 1.x can, else GLSL, as
+    // first lit panel a GL program can draw, fixed-function where GL 1.x can, else GLSL, as
     // code/<stem>.c (code/<stem>.ko.c in Korean). Null where no panel can be drawn by GL (a
     // path-traced or normals panel alone, a texture) or nothing is written.
     json writeProgram(const FigureSpec& f, const Rendered& r, const std::string& stem, GalleryResult& result) const {
         if (o_.images) return nullptr;
-        for (std::size_t i = 0; i < f.panels.size() && i < r.scenes.size(); ++i) {
+        // The first panel with a light (a figure may open on its dark "lights off" panel), else the first.
+        std::vector<std::size_t> order(std::min(f.panels.size(), r.scenes.size()));
+        for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
+        auto lit = [&](std::size_t i) {
+            for (const PunctualLight& l : expandLights(r.scenes[i].lights))
+                if (l.color.ia != Rgb(0.0f) || l.color.id != Rgb(0.0f) || l.color.is != Rgb(0.0f)) return true;
+            return false;
+        };
+        std::stable_partition(order.begin(), order.end(), lit);
+        for (const std::size_t i : order) {
             const PanelSpec& p = f.panels[i];
             if (p.pathtrace || p.normals) continue;
             const Scene& scene = r.scenes[i];
@@ -596,12 +605,14 @@ public:
             ExportOptions eo;
             eo.kind = kind;
             eo.fileName = file;
+            // Said as `export --figure` says it, and its command at the size the page drew the panel.
             eo.source = trf("figure {}, panel {} (\"{}\"): {}", number, k, inLanguage(p.label, p.labelKo, i18n::language()),
                             sceneFile(f, p).lexically_normal().string());
-            eo.command = fmt::format("shadelab export --figure {} --panel {}{}{} --language {} -o {}", quoteArg(number), k,
-                                     kind == ExportKind::Glsl ? " --glsl" : "", o_.commandArgs.find("--scenes") != std::string::npos
-                                                                                    ? " --scenes " + quoteArg(o_.sceneDir) : "",
-                                     i18n::languageCode(i18n::language()), file);
+            for (const std::string& set : p.sets) eo.source += " --set " + quoteArg(set);
+            eo.command = fmt::format("shadelab export --figure {} --panel {}{}{} --width {} --height {} --language {} -o {}", quoteArg(number),
+                                     k, kind == ExportKind::Glsl ? " --glsl" : "",
+                                     o_.commandArgs.find("--scenes") != std::string::npos ? " --scenes " + quoteArg(o_.sceneDir) : "",
+                                     scene.image.width, scene.image.height, i18n::languageCode(i18n::language()), file);
             fs::create_directories(fs::path(o_.outDir) / "code");
             writeFileAtomic((fs::path(o_.outDir) / "code" / file).string(), exportProgram(scene, eo));
             result.files.push_back("code/" + file);

@@ -1281,3 +1281,36 @@ TEST(GalleryTour, ATourPrintsAPageALanguageAndAPictureAStep) {
     EXPECT_GT(differ, 1000);
     fs::remove_all(dir);
 }
+
+// Each figure's GL program (code/<stem>.c, linked from the page) is what the command written at its
+// top writes, byte for byte; a figure that opens on its dark panel links the first lit one's.
+TEST_F(Gallery, EachFiguresProgramIsWhatItsCommandWrites) {
+    if (!SHADELAB_TESTS_WITH_GL) GTEST_SKIP() << "built without the GL backends: no programs";
+    const fs::path tmp = fs::temp_directory_path() / ("shadelab_gallery_code_" + std::to_string(::getpid()));
+    fs::create_directories(tmp);
+    for (const char* number : {"10-2", "10-34", "10-37"}) {
+        SCOPED_TRACE(number);
+        const json& program = figure(number)["images"]["en"]["program"];
+        ASSERT_TRUE(program.is_object());
+        const fs::path file = dir_ / program["file"].get<std::string>();
+        std::ifstream in(file);
+        std::stringstream ss;
+        ss << in.rdbuf();
+        const std::string text = ss.str();
+        const std::string tag = " * Made by: shadelab ";
+        const std::size_t at = text.find(tag);
+        ASSERT_NE(at, std::string::npos) << file;
+        std::string args = text.substr(at + tag.size(), text.find('\n', at) - at - tag.size());
+        args = args.substr(0, args.rfind(" -o "));
+        const fs::path again = tmp / file.filename();
+        const auto r = shadelab::test::runCommand(std::string("cd ") + SHADELAB_SOURCE_DIR + " && " + SHADELAB_BINARY + " " + args +
+                                                  " --no-warnings -o " + again.string());
+        ASSERT_EQ(r.code, 0) << args << ": " << r.out;
+        std::ifstream in2(again);
+        std::stringstream ss2;
+        ss2 << in2.rdbuf();
+        EXPECT_TRUE(ss2.str() == text) << args << " writes another program than " << file;
+    }
+    EXPECT_EQ(figure("10-2")["images"]["en"]["program"]["label"], "(b) light: the light on");
+    fs::remove_all(tmp);
+}
