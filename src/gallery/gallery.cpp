@@ -605,13 +605,13 @@ public:
             ExportOptions eo;
             eo.kind = kind;
             eo.fileName = file;
-            // Said as `export --figure` says it, and its command at the size the page drew the panel.
+            // Said as `export --figure` says it (its options in its order), at the size the page drew the panel.
             eo.source = trf("figure {}, panel {} (\"{}\"): {}", number, k, inLanguage(p.label, p.labelKo, i18n::language()),
                             sceneFile(f, p).lexically_normal().string());
             for (const std::string& set : p.sets) eo.source += " --set " + quoteArg(set);
             eo.command = fmt::format("shadelab export --figure {} --panel {}{}{} --width {} --height {} --language {} -o {}", quoteArg(number),
-                                     k, kind == ExportKind::Glsl ? " --glsl" : "",
-                                     o_.commandArgs.find("--scenes") != std::string::npos ? " --scenes " + quoteArg(o_.sceneDir) : "",
+                                     k, o_.commandArgs.find("--scenes") != std::string::npos ? " --scenes " + quoteArg(o_.sceneDir) : "",
+                                     kind == ExportKind::Glsl ? " --glsl" : "",
                                      scene.image.width, scene.image.height, i18n::languageCode(i18n::language()), file);
             fs::create_directories(fs::path(o_.outDir) / "code");
             writeFileAtomic((fs::path(o_.outDir) / "code" / file).string(), exportProgram(scene, eo));
