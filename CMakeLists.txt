@@ -174,6 +174,7 @@ add_library(shadelab_io STATIC
     src/io/obj.cpp
     src/io/model.cpp
     src/io/gltf.cpp
+    src/io/gltf_validate.cpp
     src/io/ply.cpp
     src/io/stl.cpp
     src/io/texture_io.cpp

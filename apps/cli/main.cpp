@@ -92,6 +92,7 @@ std::size_t printWarnings(const SceneOptions& o, const Scene& scene) {
     for (const SceneWarning& w : warnings) {
         std::string path;
         const std::string where = locateInSceneFile(o.scene, overrides, w.paths, &path);
+        if (w.kind == SceneWarning::Kind::ModelFile && isModelFile(o.scene)) path.clear();  // the model file is the scene
         fmt::print(stderr, "shadelab: {}\n", trf("{}: warning: {}{}", where, path.empty() ? "" : path + ": ", oneLine(w.message)));
     }
     return warnings.size();

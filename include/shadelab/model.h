@@ -48,7 +48,12 @@ struct Model {
     std::vector<ModelPart> parts;
     std::vector<ModelCamera> cameras;  ///< glTF: the perspective cameras of the default scene, in node order
     std::vector<Light> lights;         ///< glTF: KHR_lights_punctual lights of the default scene
-    std::vector<std::string> notes;    ///< what was approximated or left out (printed on stderr by the CLI)
+    std::vector<std::string> notes;    ///< valid content not drawn, or approximated (printed on stderr by the CLI)
+    /// Where the file breaks its format's rules and was repaired or partly left out (a factor
+    /// outside its range, a triangle list whose count is not a multiple of 3): each names the
+    /// place (a glTF JSON pointer, an OBJ line) and what is used instead. checkScene reports
+    /// them as warnings.
+    std::vector<std::string> warnings;
     std::string textureFile;           ///< PLY: the image its "comment TextureFile" line names (loadPly reads it)
 };
 

@@ -22,13 +22,16 @@ using ObjPart = ModelPart;
 
 /// Loads an OBJ file. Throws InputError (with `what` naming the file) when it cannot be read
 /// or parsed, or holds no faces.
-std::vector<ObjPart> loadObj(const std::string& path, std::vector<std::string>* notes = nullptr);
+std::vector<ObjPart> loadObj(const std::string& path, std::vector<std::string>* notes = nullptr,
+                             std::vector<std::string>* warnings = nullptr);
 
 /// An OBJ from bytes in memory (`name` for messages); `mtllib` files are read from `mtlDir`
 /// (none when it is empty). The fuzzers' entry point.
-/// `notes` receives what was left out (a texture that cannot be read, one without `vt`).
+/// `notes` receives what is not drawn (a texture that cannot be read or has no `vt`, lines and
+/// points, statements tinyobjloader does not read, what it says itself); `warnings` what breaks
+/// the format and was repaired or left out (faces of fewer than 3 vertices, normals of length 0).
 std::vector<ObjPart> parseObj(const std::string& bytes, const std::string& name, const std::string& mtlDir,
-                              std::vector<std::string>* notes = nullptr);
+                              std::vector<std::string>* notes = nullptr, std::vector<std::string>* warnings = nullptr);
 
 
 }  // namespace shadelab

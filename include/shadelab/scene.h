@@ -83,6 +83,12 @@ struct Object {
     std::size_t source = 0;  ///< the index of the scene file's `objects` entry it came from (an OBJ gives one per part)
 };
 
+/// A model file's breach of its format's rules, repaired or partly left out.
+struct ModelWarning {
+    std::string path;     ///< the scene key naming the file: "objects.2.file"
+    std::string message;  ///< the place in the model file (a glTF JSON pointer) and what is used instead
+};
+
 struct Scene {
     ImageSettings image;
     Camera camera;
@@ -93,6 +99,9 @@ struct Scene {
     /// What reading the scene approximated or left out (a model's unsupported parts, the
     /// default camera and light a bare model file is given): the CLI prints them on stderr.
     std::vector<std::string> notes;
+    /// Where a model file an object reads breaks its format's rules (Model::warnings): checkScene
+    /// reports them first.
+    std::vector<ModelWarning> modelWarnings;
     bool cameraFit = false;  ///< the camera frames the objects (`"fit": true`; frameObjects)
 };
 

@@ -22,6 +22,7 @@ struct SceneWarning {
         TooCoarseGouraud,  ///< a Gouraud object's vertices all outside a spot's cone that falls on it
         ShininessZero,     ///< shininess 0 with Ks ≠ 0
         Saturates,         ///< most of an object's visible surface passes 1
+        ModelFile,         ///< a model file breaks its format's rules (Scene::modelWarnings)
     };
     Kind kind = Kind::NarrowCutoff;
     /// Key paths of the scene file the warning is about, best first ("materials.shiny.shininess",

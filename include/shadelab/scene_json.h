@@ -40,7 +40,10 @@ class ShapeCache {
 public:
     /// The parts stored under `key` (marked used), or nullptr.
     const std::vector<ObjPart>* find(const std::string& key);
-    const std::vector<ObjPart>& insert(const std::string& key, std::vector<ObjPart> parts);
+    /// `warnings`: the file's Model::warnings, given again by warnings() on every later read.
+    const std::vector<ObjPart>& insert(const std::string& key, std::vector<ObjPart> parts, std::vector<std::string> warnings = {});
+    /// The warnings stored with the parts under `key` (none when there is no such entry).
+    std::vector<std::string> warnings(const std::string& key) const;
     /// Starts a read: entries the previous read did not use are dropped.
     void beginRead();
     std::size_t hits = 0, misses = 0;  ///< since construction
@@ -49,6 +52,7 @@ public:
 private:
     struct Entry {
         std::vector<ObjPart> parts;
+        std::vector<std::string> warnings;
         bool used = false;
     };
     std::map<std::string, Entry> entries_;

@@ -25,6 +25,8 @@
 
 #include <shadelab/i18n_format.h>
 
+#include "io/gltf_validate.h"
+
 namespace shadelab {
 
 namespace {
@@ -200,7 +202,7 @@ double num(const tg::Value& v, const char* key, double def) {
 Rgb rgbOf(const std::vector<double>& c, Rgb def) {
     if (c.size() < 3) return def;
     Rgb r;
-    for (int i = 0; i < 3; ++i) r[i] = std::isfinite(c[i]) ? static_cast<float>(std::clamp(c[i], 0.0, 1e9)) : def[i];
+    for (int i = 0; i < 3; ++i) r[i] = std::isfinite(c[i]) ? static_cast<float>(std::clamp(c[i], 0.0, 1.0)) : def[i];  // glTF's range
     return r;
 }
 
@@ -273,6 +275,8 @@ Model loadGltf(const std::string& path) {
 }
 
 Model parseGltf(const std::string& bytes, const std::string& path, const std::string& base) {
+    if (bytes.size() > 0xFFFFFFFFu) throw InputError(trf("mesh file '{}' is too large for glTF", path));
+    detail::GltfFindings findings = detail::validateGltf(bytes, path);
     tg::TinyGLTF loader;
     static int allow = 1;
     loader.SetFsCallbacks(tg::FsCallbacks{exists, expand, readWhole, noWrite, base.empty() ? nullptr : &allow});
@@ -280,7 +284,6 @@ Model parseGltf(const std::string& bytes, const std::string& path, const std::st
     loader.SetImageLoader(keepImage, &g);
     std::string err, warn;
     const bool binary = bytes.size() >= 4 && std::memcmp(bytes.data(), "glTF", 4) == 0;
-    if (bytes.size() > 0xFFFFFFFFu) throw InputError(trf("mesh file '{}' is too large for glTF", path));
     const bool ok = binary ? loader.LoadBinaryFromMemory(&g, &err, &warn, reinterpret_cast<const unsigned char*>(bytes.data()),
                                                          static_cast<unsigned int>(bytes.size()), base)
                            : loader.LoadASCIIFromString(&g, &err, &warn, bytes.data(), static_cast<unsigned int>(bytes.size()), base);
@@ -297,19 +300,13 @@ Model parseGltf(const std::string& bytes, const std::string& path, const std::st
     const Reader r(g, path);
     Model model;
     model.format = "gltf";
+    model.warnings = std::move(findings.warnings);
+    model.notes = std::move(findings.notes);
     // Base-colour textures, decoded once per (texture) the first time a material uses one; one
     // that cannot be decoded leaves the base colour factor, with a note.
     std::map<int, std::shared_ptr<const Texture>> textures;
-    auto baseColorTexture = [&](const tg::Material& gm, const std::string& where) -> std::shared_ptr<const Texture> {
-        const tg::TextureInfo& info = gm.pbrMetallicRoughness.baseColorTexture;
+    auto textureOf = [&](const tg::TextureInfo& info, const std::string& where) -> std::shared_ptr<const Texture> {
         if (info.index < 0) return nullptr;
-        if (info.texCoord != 0) {
-            model.notes.push_back(trf("{}: baseColorTexture uses TEXCOORD_{}; only TEXCOORD_0 is read, texture not used", where,
-                                              info.texCoord));
-            return nullptr;
-        }
-        if (info.extensions.count("KHR_texture_transform"))
-            model.notes.push_back(trf("{}: KHR_texture_transform is not applied", where));
         auto [it, fresh] = textures.try_emplace(info.index);
         if (!fresh) return it->second;
         if (static_cast<std::size_t>(info.index) >= g.textures.size()) r.fail(trf("{}: texture {} does not exist", where, info.index));
@@ -335,9 +332,21 @@ Model parseGltf(const std::string& bytes, const std::string& path, const std::st
             }
             it->second = std::move(t);
         } catch (const InputError& e) {
-            model.notes.push_back(trf("{}: baseColorTexture not used: {}", where, e.what()));
+            model.notes.push_back(trf("{}: texture not used: {}", where, e.what()));
         }
         return it->second;
+    };
+    auto baseColorTexture = [&](const tg::Material& gm, const std::string& where) -> std::shared_ptr<const Texture> {
+        const tg::TextureInfo& info = gm.pbrMetallicRoughness.baseColorTexture;
+        if (info.index < 0) return nullptr;
+        if (info.texCoord != 0) {
+            model.notes.push_back(trf("{}: baseColorTexture uses TEXCOORD_{}; only TEXCOORD_0 is read, texture not used", where,
+                                              info.texCoord));
+            return nullptr;
+        }
+        if (info.extensions.count("KHR_texture_transform"))
+            model.notes.push_back(trf("{}: KHR_texture_transform is not applied", where));
+        return textureOf(info, where + "/pbrMetallicRoughness/baseColorTexture");
     };
     bool skippedModes = false, skippedRange = false;
     std::set<int> doubleSided;  // the materials that say doubleSided, by index
@@ -443,7 +452,7 @@ Model parseGltf(const std::string& bytes, const std::string& path, const std::st
         const bool mirrored = mirrors(world);
         for (std::size_t pi = 0; pi < gm.primitives.size(); ++pi) {
             const tg::Primitive& prim = gm.primitives[pi];
-            const std::string where = fmt::format("meshes[{}].primitives[{}]", node.mesh, pi);
+            const std::string where = fmt::format("meshes/{}/primitives/{}", node.mesh, pi);
             if (prim.mode != TINYGLTF_MODE_TRIANGLES && prim.mode != TINYGLTF_MODE_TRIANGLE_STRIP &&
                 prim.mode != TINYGLTF_MODE_TRIANGLE_FAN && prim.mode != -1) {
                 skippedModes = true;
@@ -451,24 +460,24 @@ Model parseGltf(const std::string& bytes, const std::string& path, const std::st
                 continue;
             }
             const auto pos = prim.attributes.find("POSITION");
-            if (pos == prim.attributes.end()) r.fail(trf("{}: no POSITION attribute", where));
-            const std::vector<Vec3> P = r.vec3(pos->second, where + ".attributes.POSITION");
+            if (pos == prim.attributes.end()) continue;  // the validator's warning says so
+            const std::vector<Vec3> P = r.vec3(pos->second, where + "/attributes/POSITION");
             std::vector<Vec3> N;
             if (const auto nit = prim.attributes.find("NORMAL"); nit != prim.attributes.end()) {
-                N = r.vec3(nit->second, where + ".attributes.NORMAL");
+                N = r.vec3(nit->second, where + "/attributes/NORMAL");
                 if (N.size() != P.size()) r.fail(trf("{}: {} normals for {} positions", where, N.size(), P.size()));
             }
             std::vector<Vec2> UV;
             if (const auto tit = prim.attributes.find("TEXCOORD_0"); tit != prim.attributes.end()) {
-                UV = r.uv(tit->second, where + ".attributes.TEXCOORD_0");
+                UV = r.uv(tit->second, where + "/attributes/TEXCOORD_0");
                 if (UV.size() != P.size()) r.fail(trf("{}: {} texture coordinates for {} positions", where, UV.size(), P.size()));
             }
             std::vector<std::uint32_t> idx;
             if (prim.indices >= 0) {
-                idx = r.indices(prim.indices, where + ".indices");
+                idx = r.indices(prim.indices, where + "/indices");
                 for (std::size_t i = 0; i < idx.size(); ++i)
                     if (idx[i] >= P.size())
-                        r.fail(trf("{}.indices: element {} is {}, but there are {} vertices", where, i, idx[i], P.size()));
+                        r.fail(trf("{}/indices: element {} is {}, but there are {} vertices", where, i, idx[i], P.size()));
             } else {
                 idx.resize(P.size());
                 for (std::size_t i = 0; i < idx.size(); ++i) idx[i] = static_cast<std::uint32_t>(i);
@@ -477,12 +486,20 @@ Model parseGltf(const std::string& bytes, const std::string& path, const std::st
             Mesh& mesh = part.mesh;
             mesh.positions.reserve(P.size());
             for (const Vec3& q : P) mesh.positions.push_back(Vec3(world * Vec4(q, 1.0f)));
-            if (!N.empty())
-                for (const Vec3& n : N) {
-                    const Vec3 w = normalMatrix * n;
-                    const float len = glm::length(w);
-                    mesh.normals.push_back(len > 0.0f && std::isfinite(len) ? w / len : Vec3(0.0f, 1.0f, 0.0f));
-                }
+            // A normal of length 0 points nowhere: eq. 10.9 gives the primitive's normals instead.
+            std::size_t zeroNormals = 0;
+            for (const Vec3& n : N) {
+                const Vec3 w = normalMatrix * n;
+                const float len = glm::length(w);
+                if (!(len > 0.0f && std::isfinite(len))) ++zeroNormals;
+                mesh.normals.push_back(len > 0.0f && std::isfinite(len) ? w / len : Vec3(0.0f, 1.0f, 0.0f));
+            }
+            if (zeroNormals) {
+                mesh.normals.clear();
+                model.notes.push_back(trnf("{}/attributes/NORMAL: {} normal of length 0: eq. 10.9 gives the normals in place of the file's",
+                                           "{}/attributes/NORMAL: {} normals of length 0: eq. 10.9 gives the normals in place of the file's",
+                                           zeroNormals, where, zeroNormals));
+            }
             mesh.uvs = std::move(UV);
             auto tri = [&](std::uint32_t a, std::uint32_t b, std::uint32_t c) {
                 if (a == b || b == c || a == c) return;  // degenerate (strips use them as joints)
@@ -507,7 +524,12 @@ Model parseGltf(const std::string& bytes, const std::string& path, const std::st
                 part.material = materialOf(gmat);
                 part.materialName = gmat.name.empty() ? trf("material {}", prim.material) : gmat.name;
                 if (gmat.doubleSided) doubleSided.insert(prim.material);
-                if (!mesh.uvs.empty()) part.texture = baseColorTexture(gmat, fmt::format("materials[{}]", prim.material));
+                // An emissive texture is not drawn; its mean colour (the 1 × 1 level) scales the
+                // emissive factor, so that a label that glows in places does not glow all over.
+                if (gmat.emissiveTexture.index >= 0 && std::max({part.material->ke.r, part.material->ke.g, part.material->ke.b}) > 0.0f)
+                    if (const auto t = textureOf(gmat.emissiveTexture, fmt::format("materials/{}/emissiveTexture", prim.material)))
+                        part.material->ke *= t->levels.back().texel(0, 0);
+                if (!mesh.uvs.empty()) part.texture = baseColorTexture(gmat, fmt::format("materials/{}", prim.material));
                 else if (gmat.pbrMetallicRoughness.baseColorTexture.index >= 0)
                     model.notes.push_back(trf("{}: baseColorTexture not used: the primitive has no TEXCOORD_0", where));
             } else {
@@ -521,13 +543,16 @@ Model parseGltf(const std::string& bytes, const std::string& path, const std::st
     if (skippedRange) model.notes.push_back(tr("light range is not used: the chapter's f_att has no cut-off (docs/models.md)"));
     if (!doubleSided.empty()) {
         std::string which;
-        for (const int m : doubleSided) which += fmt::format("{}materials[{}]", which.empty() ? "" : ", ", m);
+        for (const int m : doubleSided) which += fmt::format("{}materials/{}", which.empty() ? "" : ", ", m);
         model.notes.push_back(trnf("{} is double-sided: culling and two-sided lighting are the scene's, not a material's; "
                                    "render.cull_backfaces false and render.two_sided true show both sides (docs/models.md)",
                                    "{} are double-sided: culling and two-sided lighting are the scene's, not a material's; "
                                    "render.cull_backfaces false and render.two_sided true show both sides (docs/models.md)",
                                    doubleSided.size(), which));
     }
+    if (model.parts.empty() && roots.empty())
+        throw InputError(g.scenes.empty() ? trf("glTF file '{}' has no triangles in its scene: it has no nodes", path)
+                                          : trf("glTF file '{}' has no triangles in its scene: scenes/{} lists no nodes", path, sceneIndex));
     if (model.parts.empty())
         throw InputError(skippedModes ? trf("glTF file '{}' has no triangles in its scene (only points or lines, which have no "
                                             "surface to shade)", path)

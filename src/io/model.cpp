@@ -64,7 +64,7 @@ Model loadModel(const std::string& path) {
     if (e == ".obj") {
         Model m;
         m.format = "obj";
-        m.parts = loadObj(path, &m.notes);
+        m.parts = loadObj(path, &m.notes, &m.warnings);
         return m;
     }
     throw InputError(trf("mesh file '{}': unknown model format '{}'; expected one of {}", path, e, modelExtensions()));

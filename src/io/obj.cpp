@@ -1,12 +1,14 @@
 #include <shadelab/obj.h>
 
 #include <algorithm>
+#include <cctype>
 #include <cerrno>
 #include <cmath>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <set>
 #include <sstream>
 #include <string_view>
 #include <unordered_map>
@@ -64,17 +66,21 @@ private:
 
 }  // namespace
 
-std::vector<ObjPart> loadObj(const std::string& path, std::vector<std::string>* notes) {
+std::vector<ObjPart> loadObj(const std::string& path, std::vector<std::string>* notes, std::vector<std::string>* warnings) {
     const std::string bytes = readModelBytes(path);
     const std::filesystem::path p(path);
-    return parseObj(bytes, path, p.has_parent_path() ? p.parent_path().string() : ".", notes);
+    return parseObj(bytes, path, p.has_parent_path() ? p.parent_path().string() : ".", notes, warnings);
 }
 
 std::vector<ObjPart> parseObj(const std::string& bytes, const std::string& path, const std::string& mtlDir,
-                              std::vector<std::string>* notes) {
+                              std::vector<std::string>* notes, std::vector<std::string>* warnings) {
+    std::vector<std::string> noteStore, warningStore;
+    if (!notes) notes = &noteStore;
+    if (!warnings) warnings = &warningStore;
     tinyobj::attrib_t attribStore;
     std::vector<tinyobj::shape_t> shapesStore;
     std::vector<tinyobj::material_t> materialsStore;
+    std::size_t shortFaces = 0, firstShortFace = 0;  // faces of fewer than 3 corners, counted below
     {
         std::string warn, err;
         // Skin weights (`vw` lines) are not read: each goes as an empty comment, so that the lines
@@ -93,6 +99,18 @@ std::vector<ObjPart> parseObj(const std::string& bytes, const std::string& path,
         // Polygons kept (not triangulated): a face is a polygon as the source gave it.
         if (!tinyobj::LoadObj(&attribStore, &shapesStore, &materialsStore, &warn, &err, &in, &mtl, false, false))
             throw InputError(trf("cannot parse mesh file '{}': {}", path, err));
+        // What tinyobjloader says it passed over (a material file or a material it cannot find),
+        // in its words, each once.
+        std::set<std::string> said;
+        std::istringstream lines(warn + "\n" + err);
+        for (std::string line; std::getline(lines, line);) {
+            while (!line.empty() && (line.back() == '\r' || line.back() == ' ')) line.pop_back();
+            // A face of fewer than 3 corners is said as a warning, with its line (below); a line
+            // of no word (tinyobjloader's "." after it) says nothing.
+            if (line == "Degenerated face found" || std::none_of(line.begin(), line.end(), [](char c) { return std::isalpha(static_cast<unsigned char>(c)); }))
+                continue;
+            if (!line.empty() && said.size() < 8 && said.insert(line).second) notes->push_back(trf("tinyobjloader says: {}", line));
+        }
     }
     const tinyobj::attrib_t& attrib = attribStore;
     const auto& materials = materialsStore;
@@ -103,12 +121,32 @@ std::vector<ObjPart> parseObj(const std::string& bytes, const std::string& path,
     {
         std::istringstream in(bytes);
         std::string line;
+        // The statements read (tinyobjloader passes over the rest: free-form curves and
+        // surfaces, display attributes), and the first line of each other one, for the notes.
+        static const std::set<std::string_view> statements = {"v", "vn", "vt", "vp", "vw", "f", "l", "p", "g", "o", "s", "usemtl", "mtllib"};
+        std::map<std::string, std::pair<std::size_t, std::size_t>> unread;  // statement → (first line, count)
+        std::size_t weights = 0;
         for (std::size_t number = 1; std::getline(in, line); ++number) {
-            const std::size_t start = line.find_first_not_of(" \t");
-            if (start == std::string::npos) continue;
+            const std::size_t start = line.find_first_not_of(" \t\r");
+            if (start == std::string::npos || line[start] == '#') continue;
             const std::string_view rest = std::string_view(line).substr(start);
-            const std::size_t keyEnd = rest.find_first_of(" \t");
+            const std::size_t keyEnd = rest.find_first_of(" \t\r");
             const std::string_view key = rest.substr(0, keyEnd);
+            if (key == "vw") ++weights;
+            if (key == "f") {  // tinyobjloader drops a face of fewer than 3 corners ("Degenerated face found")
+                int n = 0;
+                bool inWord = false;
+                for (std::size_t i = keyEnd == std::string_view::npos ? rest.size() : keyEnd; i < rest.size() && n < 3 && rest[i] != '#'; ++i) {
+                    const bool space = rest[i] == ' ' || rest[i] == '\t' || rest[i] == '\r';
+                    n += !space && !inWord;
+                    inWord = !space;
+                }
+                if (n < 3 && shortFaces++ == 0) firstShortFace = number;
+            }
+            else if (!statements.count(key) && unread.size() < 64) {
+                auto [it, fresh] = unread.try_emplace(std::string(key.substr(0, 40)), number, 0);
+                ++it->second.second;
+            }
             if (key != "v" && key != "vn" && key != "vt") continue;
             std::istringstream words{std::string(keyEnd == std::string_view::npos ? std::string_view() : rest.substr(keyEnd))};
             for (std::string w; words >> w;) {
@@ -121,6 +159,11 @@ std::vector<ObjPart> parseObj(const std::string& bytes, const std::string& path,
                                                  number, key, w));
             }
         }
+        for (const auto& [key, at] : unread)
+            notes->push_back(trnf("line {}: '{}' is not read (a statement tinyobjloader passes over; {} line)",
+                                  "line {}: '{}' is not read (a statement tinyobjloader passes over; {} lines)", at.second, at.first, key,
+                                  at.second));
+        if (weights) notes->push_back(trnf("{} 'vw' line (skin weights) is not read", "{} 'vw' lines (skin weights) are not read", weights, weights));
     }
     const std::size_t vertexCount = attrib.vertices.size() / 3, normalCount = attrib.normals.size() / 3;
     const std::size_t uvCount = attrib.texcoords.size() / 2;
@@ -160,6 +203,17 @@ std::vector<ObjPart> parseObj(const std::string& bytes, const std::string& path,
         }
     }
     if (cornerCount == 0) throw InputError(trf("mesh file '{}' has no faces", path));
+    std::size_t lineElements = 0, cornersWithNormals = 0;
+    for (const auto& shape : shapesStore) {
+        lineElements += shape.lines.num_line_vertices.size() + shape.points.indices.size();
+        for (const auto& idx : shape.mesh.indices) cornersWithNormals += idx.normal_index >= 0;
+    }
+    if (lineElements)
+        notes->push_back(trnf("{} 'l' or 'p' element (lines, points) has no surface; left out",
+                              "{} 'l' and 'p' elements (lines, points) have no surface; left out", lineElements, lineElements));
+    if (!allNormals && cornersWithNormals > 0)
+        notes->push_back(trf("{} of {} corners have a normal ('vn'): with not every one, the file's normals are not used and "
+                             "eq. 10.9 gives them", cornersWithNormals, cornerCount));
 
     // Diffuse textures, each file read once (several materials may name the same one). One that
     // cannot be read leaves the material's Kd, with a note.
@@ -201,6 +255,7 @@ std::vector<ObjPart> parseObj(const std::string& bytes, const std::string& path,
         std::unordered_map<int, std::uint32_t> groupOf;             // v → smoothing group
     };
     std::map<int, std::size_t> partOf;  // material id → builder, in order of first use
+    std::size_t zeroNormals = 0;
     std::vector<Builder> builders;
 
     for (const auto& shape : shapesStore) {
@@ -208,7 +263,7 @@ std::vector<ObjPart> parseObj(const std::string& bytes, const std::string& path,
         for (std::size_t f = 0; f < shape.mesh.num_face_vertices.size(); ++f) {
             const std::size_t n = shape.mesh.num_face_vertices[f];
             const int mat = f < shape.mesh.material_ids.size() ? shape.mesh.material_ids[f] : -1;
-            if (n < 3) {  // points and lines carry no surface
+            if (n < 3) {  // points and lines carry no surface (tinyobjloader has dropped them already)
                 offset += n;
                 continue;
             }
@@ -236,6 +291,7 @@ std::vector<ObjPart> parseObj(const std::string& bytes, const std::string& path,
                         const float* q = &attrib.normals[3 * static_cast<std::size_t>(vn)];
                         const Vec3 N(q[0], q[1], q[2]);
                         const float len = glm::length(N);
+                        if (!(len > 0.0f)) ++zeroNormals;
                         b.part.mesh.normals.push_back(len > 0.0f ? N / len : Vec3(0.0f, 1.0f, 0.0f));
                     }
                     if (vt >= 0) {
@@ -252,6 +308,17 @@ std::vector<ObjPart> parseObj(const std::string& bytes, const std::string& path,
         }
     }
     if (builders.empty()) throw InputError(trf("mesh file '{}' has no polygons (only points or lines)", path));
+    if (shortFaces)
+        warnings->push_back(trnf("line {}: a face of fewer than 3 vertices has no surface and is left out ({} such face)",
+                                 "line {}: a face of fewer than 3 vertices has no surface and is left out ({} such faces)", shortFaces,
+                                 firstShortFace, shortFaces));
+    // A normal of length 0 points nowhere: the file's normals are not used, eq. 10.9 gives them.
+    if (zeroNormals) {
+        for (auto& b : builders) b.part.mesh.normals.clear();
+        notes->push_back(trnf("{} vertex normal ('vn') of length 0: eq. 10.9 gives the normals in place of the file's",
+                              "{} vertex normals ('vn') of length 0: eq. 10.9 gives the normals in place of the file's", zeroNormals,
+                              zeroNormals));
+    }
     std::vector<ObjPart> parts;
     for (auto& b : builders) parts.push_back(std::move(b.part));
     return parts;

@@ -232,7 +232,7 @@ Model parsePly(const std::string& bytes, const std::string& name) {
     bool haveVertices = false;
     Body body(all, pos, line + 1, format, name);
     std::vector<std::uint32_t> corners;
-    std::size_t triangles = 0;
+    std::size_t triangles = 0, shortFaces = 0, zeroNormals = 0;
     for (const Element& e : elements) {
         // Each element takes at least one byte (ASCII: a digit) or its fixed size (binary).
         std::size_t least = 0;
@@ -261,6 +261,16 @@ Model parsePly(const std::string& bytes, const std::string& name) {
                 if (kt >= 0) st[kt] = static_cast<int>(i);
             }
             const bool uvs = st[0] >= 0 && st[1] >= 0;
+            // What the vertices carry that is not read (colours, confidence, …): said, by name.
+            std::string unread;
+            for (std::size_t i = 0; i < e.properties.size(); ++i) {
+                const int at = static_cast<int>(i);
+                const bool read = at == xyz[0] || at == xyz[1] || at == xyz[2] ||
+                                  (nxyz[0] >= 0 && nxyz[1] >= 0 && nxyz[2] >= 0 && (at == nxyz[0] || at == nxyz[1] || at == nxyz[2])) ||
+                                  (uvs && (at == st[0] || at == st[1]));
+                if (!read) unread += (unread.empty() ? "" : ", ") + e.properties[i].name;
+            }
+            if (!unread.empty()) model.notes.push_back(trf("vertex properties not read: {}", unread));
             if (xyz[0] < 0 || xyz[1] < 0 || xyz[2] < 0) body.fail(tr("element vertex needs properties x, y and z"));
             const bool normals = nxyz[0] >= 0 && nxyz[1] >= 0 && nxyz[2] >= 0;
             const std::size_t reserve = static_cast<std::size_t>(std::min<std::uint64_t>(e.count, 1u << 22));
@@ -290,6 +300,7 @@ Model parsePly(const std::string& bytes, const std::string& name) {
                     const Vec3 N(values[static_cast<std::size_t>(nxyz[0])], values[static_cast<std::size_t>(nxyz[1])],
                                  values[static_cast<std::size_t>(nxyz[2])]);
                     const float len = glm::length(N);
+                    if (!(len > 0.0f && std::isfinite(len))) ++zeroNormals;
                     mesh.normals.push_back(len > 0.0f && std::isfinite(len) ? N / len : Vec3(0.0f, 1.0f, 0.0f));
                 }
                 if (uvs) mesh.uvs.emplace_back(values[static_cast<std::size_t>(st[0])], values[static_cast<std::size_t>(st[1])]);
@@ -323,6 +334,7 @@ Model parsePly(const std::string& bytes, const std::string& name) {
                                                   f, idx, vertexCount));
                         corners.push_back(static_cast<std::uint32_t>(idx));
                     }
+                    if (mine && corners.size() < 3) ++shortFaces;
                     if (mine && corners.size() >= 3) {
                         triangles += corners.size() - 2;
                         if (triangles > kMaxModelTriangles)
@@ -332,6 +344,7 @@ Model parsePly(const std::string& bytes, const std::string& name) {
                 }
             }
         } else if (!e.properties.empty()) {  // an element of no properties holds no bytes, whatever its count
+            if (e.count > 0) model.notes.push_back(trnf("element {} ({} entry) is not read", "element {} ({} entries) is not read", e.count, e.name, e.count));
             for (std::uint64_t k = 0; k < e.count; ++k)
                 for (const Property& p : e.properties) {
                     if (!p.list) {
@@ -346,6 +359,16 @@ Model parsePly(const std::string& bytes, const std::string& name) {
     }
     if (mesh.faceCount() == 0)
         throw InputError(trf("mesh file '{}' has no faces (a point cloud? shadelab draws surfaces)", name));
+    if (shortFaces)
+        model.warnings.push_back(trnf("{} face of fewer than 3 vertices has no surface and is left out",
+                                      "{} faces of fewer than 3 vertices have no surface and are left out", shortFaces, shortFaces));
+    // A normal of length 0 points nowhere: the file's normals are not used, eq. 10.9 gives them.
+    if (zeroNormals) {
+        part.mesh.normals.clear();
+        model.notes.push_back(trnf("{} vertex normal (nx, ny, nz) of length 0: eq. 10.9 gives the normals in place of the file's",
+                                   "{} vertex normals (nx, ny, nz) of length 0: eq. 10.9 gives the normals in place of the file's",
+                                   zeroNormals, zeroNormals));
+    }
     model.parts.push_back(std::move(part));
     return model;
 }

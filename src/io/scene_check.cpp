@@ -193,6 +193,7 @@ std::vector<SceneWarning> checkScene(const Scene& scene) {
     auto warn = [&](Kind kind, std::vector<std::string> paths, std::string message) {
         out.push_back({kind, std::move(paths), std::move(message)});
     };
+    for (const ModelWarning& m : scene.modelWarnings) warn(Kind::ModelFile, {m.path}, m.message);
 
     // A spot cutoff below 2°: most likely radians.
     for (std::size_t i = 0; i < scene.lights.size(); ++i) {

@@ -447,7 +447,8 @@ std::string fileCacheKey(const std::string& kind, const std::string& resolved) {
 }
 
 void readObject(ObjectReader r, std::size_t source, const MaterialTable& table, const std::string& baseDir,
-                const RenderSettings& render, ShapeCache* cache, std::vector<Object>& out, std::vector<std::string>& notes) {
+                const RenderSettings& render, ShapeCache* cache, std::vector<Object>& out, std::vector<std::string>& notes,
+                std::vector<ModelWarning>& warnings) {
     Object o;
     o.source = source;
     if (!r.has("shape")) r.ctx().fail(r.path(), tr("an object needs \"shape\""));
@@ -531,19 +532,23 @@ void readObject(ObjectReader r, std::size_t source, const MaterialTable& table, 
         const std::filesystem::path fp(file);
         const std::string resolved = fp.is_absolute() ? file : (std::filesystem::path(baseDir) / fp).string();
         std::vector<ObjPart> parts;
+        std::vector<std::string> fileWarnings;
         const std::string meshKey = fileCacheKey("mesh", resolved);  // the file's parts: its name and time alone
         if (const auto* cached = cache ? cache->find(meshKey) : nullptr) {
             parts = *cached;
+            fileWarnings = cache->warnings(meshKey);
         } else {
             try {
                 Model model = loadModel(resolved);
                 parts = std::move(model.parts);
+                fileWarnings = std::move(model.warnings);
                 for (const auto& n : model.notes) notes.push_back(fmt::format("{}: {}", file, n));
             } catch (const InputError& e) {
                 r.ctx().fail(r.child("file"), e.what());
             }
-            if (cache) cache->insert(meshKey, parts);
+            if (cache) cache->insert(meshKey, parts, fileWarnings);
         }
+        for (std::string& w : fileWarnings) warnings.push_back({r.child("file"), std::move(w)});
         r.finish();
         for (auto& part : parts) {
             Object po = o;
@@ -649,11 +654,17 @@ const std::vector<ObjPart>* ShapeCache::find(const std::string& key) {
     return &it->second.parts;
 }
 
-const std::vector<ObjPart>& ShapeCache::insert(const std::string& key, std::vector<ObjPart> parts) {
+const std::vector<ObjPart>& ShapeCache::insert(const std::string& key, std::vector<ObjPart> parts, std::vector<std::string> warnings) {
     Entry& e = entries_[key];
     e.parts = std::move(parts);
+    e.warnings = std::move(warnings);
     e.used = true;
     return e.parts;
+}
+
+std::vector<std::string> ShapeCache::warnings(const std::string& key) const {
+    const auto it = entries_.find(key);
+    return it == entries_.end() ? std::vector<std::string>() : it->second.warnings;
 }
 
 void ShapeCache::beginRead() {
@@ -731,7 +742,7 @@ Scene parseScene(const std::string& text, const std::string& fileName, const std
         if (!v->is_array()) ctx.fail("objects", trf("expected an array of objects, got {}", describeJson(*v)));
         for (std::size_t i = 0; i < v->size(); ++i)
             readObject(ObjectReader(ctx, (*v)[i], joinPath("objects", std::to_string(i))), i, table, baseDir, scene.render,
-                       cache, scene.objects, scene.notes);
+                       cache, scene.objects, scene.notes, scene.modelWarnings);
     }
     root.finish();
     std::size_t triangles = 0;
@@ -794,6 +805,47 @@ nlohmann::ordered_json lightJson(const Light& light) {
     return j;
 }
 
+// The key light of a model that brings none: white, at the intensity that keeps each part's
+// lit colour below 1 where N·L and the specular term reach 1 — Ke + Ka·A + I·(Kd + Ks) ≤ 0.95
+// on every channel, A the global ambient — so that the default view shows the materials, not
+// the clipping the warnings pass exists to catch (a base-colour texture only scales Kd down).
+// A part that glows by itself (Ke + Ka·A above 0.75) is left out: no light keeps it below 1.
+float keyLightIntensity(const Model& model, Rgb ambient) {
+    float intensity = 1.0f;
+    for (const ModelPart& part : model.parts) {
+        const Material m = part.material.value_or(defaultMaterial());
+        for (int c = 0; c < 3; ++c) {
+            const float base = m.ke[c] + m.ka[c] * ambient[c], gain = m.kd[c] + m.ks[c];
+            if (base <= 0.75f && gain > 0.0f) intensity = std::min(intensity, (0.95f - base) / gain);
+        }
+    }
+    return std::max(intensity, 0.2f);
+}
+
+// The way the key light travels: into the scene from over the viewer's right shoulder, unless
+// no face of the model faces that light (a lone polygon wound the other way), then mirrored
+// across the plane of the faces' mean normal, so that it lights the side they face.
+Vec3 keyLightDirection(const Model& model) {
+    const Vec3 travel = glm::normalize(Vec3(-0.4f, -0.5f, -1.0f));
+    Vec3 mean(0.0f);
+    for (const ModelPart& part : model.parts) {
+        const Mesh& m = part.mesh;
+        for (std::size_t f = 0; f < m.faceCount(); ++f) {
+            Vec3 area(0.0f);  // Newell's
+            for (std::uint32_t c = m.faceStart[f]; c < m.faceStart[f + 1]; ++c) {
+                const std::uint32_t next = c + 1 < m.faceStart[f + 1] ? c + 1 : m.faceStart[f];
+                area += glm::cross(m.positions[m.corners[c]], m.positions[m.corners[next]]);
+            }
+            if (glm::dot(area, -travel) > 0.0f) return travel;
+            mean += area;
+        }
+    }
+    const float len = glm::length(mean);
+    if (!(len > 0.0f)) return travel;
+    const Vec3 n = mean / len;
+    return glm::normalize(travel - 2.0f * glm::dot(travel, n) * n);
+}
+
 }  // namespace
 
 ModelScene modelScene(const std::string& path, ShapeCache* cache) {
@@ -829,11 +881,23 @@ ModelScene modelScene(const std::string& path, ShapeCache* cache) {
     nlohmann::ordered_json lights = nlohmann::ordered_json::array();
     for (const Light& l : model.lights) lights.push_back(lightJson(l));
     if (lights.empty()) {
-        // A key light over the viewer's right shoulder, travelling into the scene.
-        lights.push_back({{"type", "directional"}, {"direction", {-0.4, -0.5, -1.0}}, {"ia", {0.0, 0.0, 0.0}},
-                          {"id", {1.0, 1.0, 1.0}}, {"is", {1.0, 1.0, 1.0}}});
-        out.notes.push_back(trf("{}: no lights in the file: a white directional light from over the viewer's right shoulder",
-                                        name));
+        // A key light over the viewer's right shoulder, travelling into the scene, as bright as
+        // the materials take.
+        const double i = std::round(100.0 * keyLightIntensity(model, Scene{}.ambient)) / 100.0;
+        const Vec3 d = keyLightDirection(model);
+        const bool mirrored = d != glm::normalize(Vec3(-0.4f, -0.5f, -1.0f));
+        const auto rounded = [](float v) { return std::round(1000.0 * v) / 1000.0; };
+        const nlohmann::ordered_json direction = mirrored ? nlohmann::ordered_json{rounded(d.x), rounded(d.y), rounded(d.z)}
+                                                          : nlohmann::ordered_json{-0.4, -0.5, -1.0};
+        lights.push_back({{"type", "directional"}, {"direction", direction}, {"ia", {0.0, 0.0, 0.0}},
+                          {"id", {i, i, i}}, {"is", {i, i, i}}});
+        if (mirrored)
+            out.notes.push_back(trf("{}: no lights in the file: a white directional light of intensity {} (Id = Is) on the side its faces "
+                                    "face, travelling along {}", name, i, direction.dump()));
+        else
+            out.notes.push_back(i == 1.0 ? trf("{}: no lights in the file: a white directional light from over the viewer's right shoulder", name)
+                                     : trf("{}: no lights in the file: a white directional light from over the viewer's right shoulder, "
+                                           "of intensity {} (Id = Is), the most its materials take without passing 1", name, i));
     } else {
         out.notes.push_back(trnf("{}: its {} light (KHR_lights_punctual; docs/models.md gives the mapping)",
                                  "{}: its {} lights (KHR_lights_punctual; docs/models.md gives the mapping)", lights.size(), name,
@@ -853,7 +917,8 @@ ModelScene modelScene(const std::string& path, ShapeCache* cache) {
     if (cache) {
         cache->beginRead();
         const std::string baseDir = p.has_parent_path() ? p.parent_path().string() : ".";
-        cache->insert(fileCacheKey("mesh", (std::filesystem::path(baseDir) / name).string()), std::move(model.parts));
+        cache->insert(fileCacheKey("mesh", (std::filesystem::path(baseDir) / name).string()), std::move(model.parts),
+                      std::move(model.warnings));
     }
     out.text = doc.dump(2);
     return out;

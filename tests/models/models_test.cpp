@@ -3,12 +3,15 @@
 // and fills a fair part of the frame; the broken files among them are refused with a message.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstdlib>
 #include <filesystem>
 
 #include <shadelab/error.h>
 #include <shadelab/png.h>
 #include <shadelab/render.h>
+#include <shadelab/model.h>
+#include <shadelab/scene_check.h>
 #include <shadelab/scene_json.h>
 
 using namespace shadelab;
@@ -100,8 +103,9 @@ TEST(BrokenModels, AreRefusedWithAMessage) {
         {"RecursiveNodes/RecursiveNodes.gltf", "appears twice"},
         {"BoxWithInfinites-glTF-Binary/BoxWithInfinites.glb", "not a finite number"},
         {"MissingBin/BoxTextured.gltf", "not found"},
-        {"TestNoRootNode/NoScene.gltf", "no triangles"},
-        {"draco/2CylinderEngine.gltf", "cannot read glTF file"},
+        {"TestNoRootNode/NoScene.gltf", "scene: expected an index of scenes (the file has none), got 0"},
+        {"TestNoRootNode/SceneWithoutNodes.gltf", "scenes/0 lists no nodes"},
+        {"draco/2CylinderEngine.gltf", "extensionsRequired/0: the file requires extension KHR_draco_mesh_compression"},
         {"glTF-Asset-Generator/Mesh_PrimitiveMode/Mesh_PrimitiveMode_00.gltf", "only points or lines"},
     };
     for (const auto& [file, expected] : cases) {
@@ -140,7 +144,7 @@ TEST(TexturedModels, TexturesAreReadAndShow) {
             for (int x = 0; x < img.width; ++x) {
                 const std::uint8_t* p = img.pixel(x, y);
                 blue += p[2] > p[0] + 40 && p[2] > p[1] + 20;
-                green += p[1] > p[0] + 20 && p[1] > p[2] + 20;
+                green += p[1] * 25 > p[0] * 27 && p[1] * 25 > p[2] * 27;  // the hills, (143, 161, 130): G over 1.08 × R and B
             }
         EXPECT_GT(blue, 1500) << file;
         EXPECT_GT(green, 1500) << file;
@@ -153,4 +157,70 @@ TEST(TexturedModels, TexturesAreReadAndShow) {
         EXPECT_EQ(textured, static_cast<int>(s.objects.size()));  // every material has its map_Kd (written with '\')
         for (const std::string& n : s.notes) EXPECT_EQ(n.find("not used"), std::string::npos) << n;
     }
+}
+
+// assimp's malformed glTF set: each breach is refused with its JSON pointer, or the file is
+// drawn with a warning that names the pointer and what was left out.
+TEST(MalformedGltf, EachIsRefusedOrWarnedWithItsPointer) {
+    if (!haveCache()) GTEST_SKIP() << "no model cache: run scripts/fetch-test-models.sh";
+    const fs::path g = cache() / "usr/share/assimp/models/glTF2";
+    const std::pair<const char*, const char*> refused[] = {
+        {"wrongTypes/badArray.gltf", "badArray.gltf:44:27: meshes/0/primitives: expected an array, got an object"},
+        {"wrongTypes/badExtension.gltf",
+         "materials/0/pbrMetallicRoughness/baseColorTexture/extensions/KHR_texture_transform: expected an object, got the string"},
+        {"wrongTypes/badNumber.gltf", R"(materials/0/normalTexture/scale: expected a number, got the string "not a number")"},
+        {"wrongTypes/badObject.gltf", "materials/0/pbrMetallicRoughness: expected an object, got an array of 1"},
+        {"wrongTypes/badString.gltf", "scenes/0/name: expected a string, got 42"},
+        {"wrongTypes/badUint.gltf", "materials/0/pbrMetallicRoughness/baseColorTexture/index: expected an index of textures (0 to 0), got -1"},
+        {"SchemaFailures/sceneWrongType.gltf", R"(scene: expected an index of scenes (0 to 0), got the string "hello")"},
+    };
+    for (const auto& [file, expected] : refused) {
+        if (!fs::exists(g / file)) {
+            ADD_FAILURE() << file << " is not in the model cache";
+            continue;
+        }
+        try {
+            loadSceneFile((g / file).string());
+            ADD_FAILURE() << file << ": read without an error";
+        } catch (const InputError& e) {
+            EXPECT_NE(std::string(e.what()).find(expected), std::string::npos) << file << ": " << e.what();
+        }
+    }
+    // Two primitives of 35 vertices as triangles, and views past the buffer no drawn primitive reads.
+    const Scene s = loadSceneFile((g / "IncorrectVertexArrays/Cube.gltf").string());
+    std::string said;
+    for (const SceneWarning& w : checkScene(s))
+        if (w.kind == SceneWarning::Kind::ModelFile) said += w.message + "\n";
+    EXPECT_NE(said.find("meshes/1/primitives/0: 35 vertices for mode 4 (TRIANGLES), not a multiple of 3: the last 2 are left out"),
+              std::string::npos) << said;
+    EXPECT_NE(said.find("meshes/5/primitives/0: 35 vertices"), std::string::npos) << said;
+    EXPECT_NE(said.find("bufferViews/2: bytes 504 to 936 are past the 514 bytes of buffers/0"), std::string::npos) << said;
+}
+
+// Every model file of the cache and of the project opened as a scene of its own: the light it
+// is given (when it brings none) leaves the warnings pass nothing to say about the light —
+// no material clips over most of its surface, the light reaches the model. What the warnings
+// pass may still say is about the file itself: its breaches (ModelFile) and an MTL's Ns 0 with
+// Ks (regr01.obj), which draws as the file says.
+TEST(ModelScenes, TheirDefaultLightTripsNoWarning) {
+    if (!haveCache()) GTEST_SKIP() << "no model cache: run scripts/fetch-test-models.sh";
+    std::vector<fs::path> files;
+    for (const fs::path& root : {cache(), fs::path(SHADELAB_SOURCE_DIR) / "scenes/models"})
+        for (const auto& e : fs::recursive_directory_iterator(root))
+            if (e.is_regular_file() && isModelFile(e.path().string())) files.push_back(e.path());
+    std::sort(files.begin(), files.end());
+    int read = 0;
+    for (const fs::path& f : files) {
+        Scene s;
+        try {
+            s = loadSceneFile(f.string());
+        } catch (const InputError&) {
+            continue;  // the broken files: refused (above)
+        }
+        ++read;
+        for (const SceneWarning& w : checkScene(s))
+            EXPECT_TRUE(w.kind == SceneWarning::Kind::ModelFile || w.kind == SceneWarning::Kind::ShininessZero)
+                << f.lexically_relative(cache()).string() << ": " << w.message;
+    }
+    EXPECT_GE(read, 50);  // 56 read when this was written
 }

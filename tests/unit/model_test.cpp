@@ -71,6 +71,25 @@ TEST(Ply, AsciiQuadStaysOneFace) {
     EXPECT_TRUE(mesh.normals.empty());  // none in the file: eq. 10.9
 }
 
+// What a PLY brings that is not read is said: vertex colours, other elements, a face of two
+// corners (a warning: it is left out), a normal of length 0 (eq. 10.9 gives them instead).
+TEST(Ply, WhatIsLeftOutIsSaid) {
+    const Model m = parsePly("ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\nproperty float z\n"
+                             "property float nx\nproperty float ny\nproperty float nz\nproperty uchar red\n"
+                             "element face 2\nproperty list uchar int vertex_indices\nelement edge 1\nproperty int vertex1\n"
+                             "end_header\n0 0 0 0 0 1 9\n1 0 0 0 0 0 9\n0 1 0 0 0 1 9\n3 0 1 2\n2 0 1\n0\n",
+                             "left.ply");
+    ASSERT_EQ(m.parts.size(), 1u);
+    EXPECT_TRUE(m.parts[0].mesh.normals.empty());
+    ASSERT_EQ(m.warnings.size(), 1u);
+    EXPECT_EQ(m.warnings[0], "1 face of fewer than 3 vertices has no surface and is left out");
+    std::string said;
+    for (const auto& n : m.notes) said += n + "\n";
+    for (const char* expected : {"vertex properties not read: red", "element edge (1 entry) is not read",
+                                 "1 vertex normal (nx, ny, nz) of length 0: eq. 10.9 gives the normals in place of the file's"})
+        EXPECT_NE(said.find(expected), std::string::npos) << expected << " in:\n" << said;
+}
+
 TEST(Ply, BinaryBothEndiansEqualAscii) {
     for (const bool big : {false, true}) {
         std::string b = std::string("ply\nformat ") + (big ? "binary_big_endian" : "binary_little_endian") +
@@ -281,7 +300,7 @@ TEST(Gltf, ADoubleSidedMaterialIsNoted) {
     json.replace(json.find(name), name.size(), name + ", \"doubleSided\": true");
     const Model m = loadGltf(writeTemp("two.gltf", json));
     ASSERT_EQ(m.notes.size(), 1u);
-    EXPECT_THAT(m.notes[0], HasSubstr("materials[0] is double-sided"));
+    EXPECT_THAT(m.notes[0], HasSubstr("materials/0 is double-sided"));
     EXPECT_THAT(m.notes[0], HasSubstr("render.two_sided"));
 }
 
@@ -300,13 +319,141 @@ TEST(Gltf, HostileInputIsRefused) {
                 }),
                 HasSubstr("indices: element 2 is 9, but there are 3 vertices"));
     EXPECT_THAT(messageOf([] { loadGltf(writeTemp("acc.gltf", gltfJson("tri.bin", R"("count": 30, "byteOffset": 0)"))); }),
-                HasSubstr("reaches past the end of its bufferView"));
+                HasSubstr("accessors/1: 30 elements of 2 bytes, 2 apart from byte 0, end at byte 60: past the 8 bytes of bufferViews/1"));
     EXPECT_THAT(messageOf([] { loadGltf(writeTemp("cyc.gltf", gltfJson("tri.bin", R"("count": 3, "byteOffset": 0)", "[0]"))); }),
                 HasSubstr("appears twice"));
     std::filesystem::remove(dir() / "zero.bin");
     std::filesystem::create_symlink("/dev/zero", dir() / "zero.bin");
     EXPECT_THAT(messageOf([] { loadGltf(writeTemp("dev.gltf", gltfJson("zero.bin"))); }), HasSubstr("not a regular file"));
-    EXPECT_THAT(messageOf([] { loadGltf(writeTemp("junk.gltf", "{\"asset\": ")); }), HasSubstr("cannot read glTF file"));
+    EXPECT_THAT(messageOf([] { loadGltf(writeTemp("junk.gltf", "{\"asset\": ")); }), HasSubstr("junk.gltf:1:11: invalid JSON"));
+}
+
+// glTF's rules, one class at a time (docs/models.md's table), each on the test triangle with
+// one thing changed: a breach of the structure is refused with its JSON pointer (and its line
+// and column in a .gltf), a value that can be repaired is a warning that says what is used, and
+// valid content shadelab does not draw is a note.
+TEST(GltfValidation, EachClassIsRefusedWarnedOrNotedByItsPointer) {
+    writeTemp("tri.bin", triangleBuffer());
+    enum class Is { Refused, Warned, Noted };
+    struct Case {
+        const char* what;  // the text of gltfJson to change
+        const char* into;
+        Is is;
+        const char* message;
+    };
+    const Case cases[] = {
+        // The wrong JSON type.
+        {R"("metallicFactor": 0.5)", R"("metallicFactor": "0.5")", Is::Refused,
+         R"(materials/0/pbrMetallicRoughness/metallicFactor: expected a number, got the string "0.5")"},
+        {R"("pbrMetallicRoughness": {)", R"("normalTexture": {"index": 0, "scale": "x"}, "pbrMetallicRoughness": {)", Is::Refused,
+         R"(materials/0/normalTexture/scale: expected a number, got the string "x")"},
+        {R"("primitives": [{"attributes": {"POSITION": 0}, "indices": 1, "material": 0}])",
+         R"("primitives": {"attributes": {"POSITION": 0}, "indices": 1, "material": 0})", Is::Refused,
+         "meshes/0/primitives: expected an array, got an object"},
+        {R"("name": "half metal")", R"("name": 7)", Is::Refused, "materials/0/name: expected a string, got 7"},
+        {R"("extensions": {"KHR_lights_punctual": {"light": 0}})", R"("extensions": {"KHR_lights_punctual": 0})", Is::Refused,
+         "nodes/2/extensions/KHR_lights_punctual: expected an object, got 0"},
+        // A required property missing.
+        {R"({"bufferView": 0, "componentType": 5126,)", R"({"bufferView": 0,)", Is::Refused,
+         "accessors/0: the required property 'componentType' is missing"},
+        {R"("asset": {"version": "2.0"},)", "", Is::Refused, "the required property 'asset' is missing"},
+        // An index out of range, a negative one, an enum not in the list.
+        {R"("indices": 1, "material": 0)", R"("indices": 1, "material": 3)", Is::Refused,
+         "meshes/0/primitives/0/material: expected an index of materials (0 to 0), got 3"},
+        {R"("children": [1])", R"("children": [-1])", Is::Refused, "nodes/0/children/0: expected an index of nodes (0 to 3), got -1"},
+        {R"("indices": 1, "material": 0)", R"("indices": 1, "material": 0, "mode": 9)", Is::Refused,
+         "meshes/0/primitives/0/mode: expected one of 0, 1, 2, 3, 4, 5, 6, got 9"},
+        {R"({"type": "spot",)", R"({"type": "area",)", Is::Refused,
+         R"(extensions/KHR_lights_punctual/lights/0/type: expected one of directional, point, spot, got the string "area")"},
+        // Bytes outside their container: an accessor past its view (refused), a view past its
+        // buffer (a warning, then refused by the primitive that reads it).
+        {R"("count": 3, "type": "VEC3")", R"("count": 4, "type": "VEC3")", Is::Refused,
+         "accessors/0: 4 elements of 12 bytes, 12 apart from byte 0, end at byte 48: past the 36 bytes of bufferViews/0"},
+        {R"("byteOffset": 36, "byteLength": 8})", R"("byteOffset": 36, "byteLength": 12})", Is::Refused,
+         "bufferView 1 reaches past the end of its buffer"},
+        {R"("componentType": 5126, "count": 3)", R"("componentType": 5126, "normalized": true, "count": 3)", Is::Refused,
+         "accessors/0/normalized: componentType 5126 cannot be normalized"},
+        // Counts that do not fit the mode: the vertices left over are left out (the padding
+        // after the 3 indices is a fourth, 0).
+        {R"("count": 3, "byteOffset": 0)", R"("count": 4, "byteOffset": 0)", Is::Warned,
+         "meshes/0/primitives/0: 4 vertices for mode 4 (TRIANGLES), not a multiple of 3: the last 1 is left out"},
+        // Values outside their range, a rotation that is no unit quaternion, matrix and TRS.
+        {R"("metallicFactor": 0.5)", R"("metallicFactor": 1.5)", Is::Warned,
+         "materials/0/pbrMetallicRoughness/metallicFactor: 1.5 is outside [0, 1]: 1 is used"},
+        {R"("emissiveFactor": [0.1, 0, 0])", R"("emissiveFactor": [2, 0, 0])", Is::Warned, "materials/0/emissiveFactor/0: 2 is outside [0, 1]: 1 is used"},
+        {R"({"translation": [0, 0, -0.5], "mesh": 0})", R"({"translation": [0, 0, -0.5], "rotation": [0, 0, 0, 2], "mesh": 0})", Is::Warned,
+         "nodes/1/rotation: not a unit quaternion (its length is 2): it is normalised"},
+        {R"({"translation": [0, 0, -0.5], "mesh": 0})",
+         R"({"translation": [0, 0, -0.5], "matrix": [1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, -0.5, 1], "mesh": 0})", Is::Warned,
+         "nodes/1/translation: the node has a matrix too, which is used"},
+        {R"("yfov": 0.5)", R"("yfov": -0.5)", Is::Warned, "cameras/0/perspective/yfov: -0.5 is not an angle in (0, π): 45° is used"},
+        // Valid glTF that is not drawn.
+        {R"("pbrMetallicRoughness": {)", R"("normalTexture": {"index": 0}, "pbrMetallicRoughness": {)", Is::Refused,
+         "materials/0/normalTexture/index: expected an index of textures (the file has none), got 0"},
+        {R"("scene": 0,)", R"("scene": 0, "animations": [{"channels": [], "samplers": []}],)", Is::Noted,
+         "animations: not played: the model is drawn as its nodes stand"},
+        {R"("scene": 0,)", R"("scene": 0, "colour": 1,)", Is::Noted, "colour: not a property of glTF 2.0; not read"},
+        {R"("name": "half metal")", R"("name": "half metal", "alphaMode": "BLEND")", Is::Noted,
+         "materials/0/alphaMode: alpha is not drawn: the surface is opaque"},
+    };
+    for (const Case& c : cases) {
+        std::string json = gltfJson("tri.bin");
+        const std::size_t at = json.find(c.what);
+        ASSERT_NE(at, std::string::npos) << c.what;
+        json.replace(at, std::strlen(c.what), c.into);
+        const std::string file = writeTemp("case.gltf", json);
+        if (c.is == Is::Refused) {
+            EXPECT_THAT(messageOf([&] { loadGltf(file); }), HasSubstr(c.message)) << c.into;
+            continue;
+        }
+        const Model m = loadGltf(file);
+        const std::vector<std::string>& said = c.is == Is::Warned ? m.warnings : m.notes;
+        std::string all;
+        for (const std::string& s : said) all += s + "\n";
+        EXPECT_THAT(all, HasSubstr(c.message)) << c.into;
+        if (c.is == Is::Noted) {
+            EXPECT_TRUE(m.warnings.empty()) << c.into;
+        }
+    }
+
+    // Where: the line and column of the value in a .gltf; the pointer alone in a .glb.
+    std::string json = gltfJson("tri.bin");
+    json.replace(json.find(R"("metallicFactor": 0.5)"), 21, R"("metallicFactor": "0.5")");
+    EXPECT_THAT(messageOf([&] { loadGltf(writeTemp("line.gltf", json)); }), HasSubstr("line.gltf:14:121: materials/0/"));
+    std::string glbJson = gltfJson("");
+    glbJson.replace(glbJson.find(R"("metallicFactor": 0.5)"), 21, R"("metallicFactor": "0.5")");
+    EXPECT_THAT(messageOf([&] { loadGltf(writeTemp("bad.glb", glb(glbJson, triangleBuffer()))); }),
+                HasSubstr("bad.glb: materials/0/pbrMetallicRoughness/metallicFactor: expected a number"));
+
+    // A repaired value is what the warning says: metallic 1.5 is used as 1, so Ks is the base colour.
+    std::string metal = gltfJson("tri.bin");
+    metal.replace(metal.find(R"("metallicFactor": 0.5)"), 21, R"("metallicFactor": 1.5)");
+    const Model m = loadGltf(writeTemp("metal.gltf", metal));
+    ASSERT_EQ(m.parts.size(), 1u);
+    EXPECT_EQ(m.parts[0].material->ks, Rgb(0.5f, 0.25f, 1.0f));
+    EXPECT_EQ(m.parts[0].material->kd, Rgb(0.0f));
+}
+
+// A model file's warnings reach the scene: checkScene names them at the object that reads the
+// file, and again when the scene is read a second time from the same cache.
+TEST(GltfValidation, AModelsWarningsAreTheScenes) {
+    writeTemp("tri.bin", triangleBuffer());
+    std::string json = gltfJson("tri.bin");
+    json.replace(json.find(R"("metallicFactor": 0.5)"), 21, R"("metallicFactor": 1.5)");
+    writeTemp("warn.gltf", json);
+    const std::string scene = writeTemp("uses.json", R"({"objects": [{"shape": "sphere"}, {"shape": "mesh", "file": "warn.gltf"}]})");
+    const Scene s = loadSceneFile(scene);
+    ASSERT_EQ(s.modelWarnings.size(), 1u);
+    EXPECT_EQ(s.modelWarnings[0].path, "objects.1.file");
+    EXPECT_THAT(s.modelWarnings[0].message, HasSubstr("metallicFactor: 1.5 is outside [0, 1]"));
+    ShapeCache cache;
+    for (int read = 0; read < 2; ++read) {
+        std::ifstream in(scene);
+        const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+        const Scene t = parseScene(text, scene, dir().string(), {}, &cache);
+        EXPECT_EQ(t.modelWarnings.size(), 1u) << "read " << read;  // the second from the cache
+    }
+    EXPECT_GT(cache.hits, 0u);
 }
 
 TEST(ModelScene, AModelFileRendersAsAScene) {

@@ -109,3 +109,35 @@ TEST(Obj, SkinWeightsAreNotRead) {
         EXPECT_NE(std::string(e.what()).find("line 3"), std::string::npos) << e.what();  // its own line still
     }
 }
+
+// Nothing left out without a word: a face of two corners is a warning; lines, a statement
+// tinyobjloader passes over, a material file it cannot find, skin weights, normals on some
+// corners only and a normal of length 0 are notes, each saying what is used instead.
+TEST(Obj, WhatIsLeftOutIsSaid) {
+    const std::string obj = writeTemp("left.obj",
+                                      "mtllib none.mtl\nv 0 0 0\nv 1 0 0\nv 0 1 0\nv 1 1 0\nvn 0 0 1\nvn 0 0 0\nvw 0 1 1\n"
+                                      "curv 0 1 1 2\nl 1 2\nf 1 2\nf 1//1 2//1 3//2\nf 2 4 3\n");
+    std::vector<std::string> notes, warnings;
+    const auto parts = parseObj([&] {
+        std::ifstream in(obj);
+        return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    }(), obj, std::filesystem::path(obj).parent_path().string(), &notes, &warnings);
+    ASSERT_EQ(parts.size(), 1u);
+    EXPECT_EQ(parts[0].mesh.triangleCount(), 2u);
+    std::string said;
+    for (const auto& n : notes) said += n + "\n";
+    ASSERT_EQ(warnings.size(), 1u) << said;
+    EXPECT_EQ(warnings[0], "line 11: a face of fewer than 3 vertices has no surface and is left out (1 such face)");
+    for (const char* expected : {"line 9: 'curv' is not read", "1 'vw' line (skin weights) is not read",
+                                 "1 'l' or 'p' element (lines, points) has no surface; left out",
+                                 "3 of 6 corners have a normal ('vn'): with not every one, the file's normals are not used", "none.mtl"})
+        EXPECT_NE(said.find(expected), std::string::npos) << expected << " in:\n" << said;
+    // Every corner with a normal, one of them of length 0: eq. 10.9 gives them all.
+    const std::string zero = writeTemp("zero.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nvn 0 0 1\nvn 0 0 0\nf 1//1 2//1 3//2\n");
+    std::vector<std::string> zeroNotes;
+    const auto z = loadObj(zero, &zeroNotes);
+    ASSERT_EQ(z.size(), 1u);
+    EXPECT_TRUE(z[0].mesh.normals.empty());
+    ASSERT_EQ(zeroNotes.size(), 1u);
+    EXPECT_EQ(zeroNotes[0], "1 vertex normal ('vn') of length 0: eq. 10.9 gives the normals in place of the file's");
+}
