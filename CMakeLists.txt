@@ -161,7 +161,9 @@ if(SHADELAB_SANITIZE OR SHADELAB_FUZZ)
     set_property(SOURCE src/render/kernels_simd.cpp APPEND PROPERTY COMPILE_OPTIONS -g0)
 endif()
 if(SHADELAB_FUZZ)
-    set_property(SOURCE src/render/kernels_simd.cpp APPEND PROPERTY COMPILE_OPTIONS -fno-sanitize=all)
+    # Not ASan or UBSan (their instrumentation of the kernels takes too long to compile), but
+    # libFuzzer's coverage: it guides the grammar target into the SIMD paths.
+    set_property(SOURCE src/render/kernels_simd.cpp APPEND PROPERTY COMPILE_OPTIONS -fno-sanitize=address,undefined)
 endif()
 
 # shadelab::io — scene JSON (line:column errors), models (OBJ/MTL, glTF, PLY, STL), PNG.

@@ -3,7 +3,7 @@ BUILD     ?= build
 JOBS      ?= $(shell nproc 2>/dev/null || echo 2)
 STAMP     := $(BUILD)/.deps-installed
 
-.PHONY: all deps build po glossary models test test-core test-asan fuzz run view bench deb test-deb test-options web web-serve test-web clean
+.PHONY: all deps build po glossary models test test-core test-asan fuzz fuzz-build fuzz-long run view bench deb test-deb test-options web web-serve test-web clean
 
 all: build
 
@@ -67,12 +67,21 @@ bench: build
 # libFuzzer on every loader (clang, ASan + UBSan; docs/fuzzing.md): FUZZ_SECONDS each.
 FUZZ_BUILD   ?= build-fuzz
 FUZZ_SECONDS ?= 60
-fuzz: deps
+fuzz-build: deps
 	scripts/install-deps.sh fuzz
 	cmake -S . -B $(FUZZ_BUILD) -DCMAKE_CXX_COMPILER=clang++ -DSHADELAB_FUZZ=ON -DCMAKE_BUILD_TYPE=RelWithDebInfo \
 	    -DSHADELAB_BUILD_TESTS=OFF -DSHADELAB_WITH_GL=OFF -DSHADELAB_BUILD_VIEWER=OFF > /dev/null
 	cmake --build $(FUZZ_BUILD) -j $(JOBS) --target fuzz-all
+fuzz: fuzz-build
 	scripts/fuzz.sh $(FUZZ_BUILD) $(FUZZ_SECONDS)
+
+# The long campaign (not in CI; docs/fuzzing.md records its figures): every target for
+# FUZZ_LONG_SECONDS each from the corpora kept in $(FUZZ_BUILD), FUZZ_PARALLEL at a time (one
+# per core). 8 targets × 10 min on 2 cores: 40 minutes.
+FUZZ_LONG_SECONDS ?= 600
+FUZZ_PARALLEL ?= $(JOBS)
+fuzz-long: fuzz-build
+	FUZZ_PARALLEL=$(FUZZ_PARALLEL) scripts/fuzz.sh $(FUZZ_BUILD) $(FUZZ_LONG_SECONDS)
 
 # The Debian package of the install: build/shadelab_VERSION_amd64.deb (docs/building.md).
 deb: build

@@ -104,7 +104,7 @@ target_include_directories(shadelab_page SYSTEM PRIVATE ${imgui})
 target_link_libraries(shadelab_page PRIVATE shadelab::io shadelab::backends fmt::fmt)
 add_dependencies(shadelab_page shadelab_page_data)
 target_link_options(shadelab_page PRIVATE -sUSE_WEBGL2=1 -sMIN_WEBGL_VERSION=2 -sMAX_WEBGL_VERSION=2 -sUSE_GLFW=3
-                    -sALLOW_MEMORY_GROWTH=1 -sEXPORTED_RUNTIME_METHODS=UTF8ToString,FS,ccall
+                    -sALLOW_MEMORY_GROWTH=1 -sMAXIMUM_MEMORY=2GB -sEXPORTED_RUNTIME_METHODS=UTF8ToString,FS,ccall
                     ${preload})
 set_target_properties(shadelab_page PROPERTIES OUTPUT_NAME shadelab SUFFIX .js RUNTIME_OUTPUT_DIRECTORY ${site}
                                                LINK_DEPENDS "${page_data}")

@@ -2,9 +2,10 @@
 # two ways: with SHADELAB_FUZZ (clang), as a libFuzzer executable fuzz_NAME; in every build with
 # tests, as fuzz_NAME_replay, which CTest runs on the target's seeds and on every input that
 # once crashed it (fuzz/regressions/NAME/): the regression tests.
-set(fuzz_names scene render obj gltf ply stl texture)
+set(fuzz_names scene render grammar obj gltf ply stl texture)
 set(fuzz_src_scene fuzz_scene.cpp)
 set(fuzz_src_render fuzz_render.cpp)
+set(fuzz_src_grammar fuzz_grammar.cpp)
 foreach(f obj gltf ply stl texture)
     set(fuzz_src_${f} fuzz_models.cpp)
 endforeach()
@@ -16,6 +17,7 @@ set(fuzz_format_texture 4)
 # Seeds: the repository's own files of each kind, and small ones under seeds/.
 set(fuzz_seeds_scene ${PROJECT_SOURCE_DIR}/scenes)
 set(fuzz_seeds_render ${PROJECT_SOURCE_DIR}/scenes)
+set(fuzz_seeds_grammar ${CMAKE_CURRENT_SOURCE_DIR}/seeds/grammar)
 set(fuzz_seeds_obj ${PROJECT_SOURCE_DIR}/scenes/models ${PROJECT_SOURCE_DIR}/scenes/gallery/models)
 set(fuzz_seeds_gltf ${CMAKE_CURRENT_SOURCE_DIR}/seeds/gltf)
 set(fuzz_seeds_ply ${CMAKE_CURRENT_SOURCE_DIR}/seeds/ply)
@@ -25,6 +27,9 @@ set(fuzz_seeds_texture ${CMAKE_CURRENT_SOURCE_DIR}/seeds/texture ${PROJECT_SOURC
 function(shadelab_fuzz_executable target name)
     add_executable(${target} ${ARGN} ${fuzz_src_${name}})
     target_link_libraries(${target} PRIVATE shadelab::io shadelab::warnings)
+    if(name STREQUAL "grammar")  # its scenes name the repository's models and textures
+        target_compile_definitions(${target} PRIVATE SHADELAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+    endif()
     if(DEFINED fuzz_format_${name})
         target_compile_definitions(${target} PRIVATE SHADELAB_FUZZ_FORMAT=${fuzz_format_${name}})
     endif()

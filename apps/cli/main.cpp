@@ -128,7 +128,10 @@ Scene loadScene(const SceneOptions& o) {
 void applySceneOptions(const SceneOptions& o, Scene& scene) {
     if (o.width) scene.image.width = o.width;
     if (o.height) scene.image.height = o.height;
-    if (scene.cameraFit && (o.width || o.height)) frameObjects(scene);  // framed for the new aspect
+    if (scene.cameraFit && (o.width || o.height)) {  // framed for the new aspect
+        frameObjects(scene);
+        checkFramedCamera(scene, [&](const std::string& m) { throw InputError(fmt::format("{}: camera.fit: {}", o.scene, m)); });
+    }
     if (static_cast<long long>(scene.image.width) * scene.image.height > kMaxImagePixels)
         throw InputError(trf("{}×{} is more than the limit of {} pixels", scene.image.width, scene.image.height, kMaxImagePixels));
     if (o.supersample) scene.render.supersample = o.supersample;

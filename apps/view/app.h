@@ -94,6 +94,14 @@ public:
         settle_ = 4;
         openScene(path);
     }
+    /// A file dropped on the page and refused by its size (`bytes` over `limit`) before it was
+    /// read: the status line says so; the scene shown stays.
+    void refuseFromPage(const std::string& name, double bytes, double limit) {
+        settle_ = 4;
+        status_ = trf("{}: {:.0f} MB is more than the {:.0f} MB a file dropped on the page may be (it runs in at most 2 GB of "
+                      "WebAssembly memory): open it with shadelab-view or shadelab instead",
+                      name, bytes / 1048576.0, limit / 1048576.0);
+    }
     int settle_ = 4;  // frames still to draw after the last input before sleeping until the next
     /// Opens a tour (docs/tour.md) at step `at` (0-based), or where the student left it.
     /// Throws InputError for a tour that does not read.

@@ -28,8 +28,8 @@ namespace i18n = shadelab::i18n;
 // catalogue, translated by shadelab_tr() when the page fills them in.
 [[maybe_unused]] const char* const kPageTexts[] = {
     N_("shadelab — lighting and shading, live"),
-    N_("The chapter's lighting and shading, live: drag to orbit, click a pixel to ask why it has its colour, drop a scene file (.json) "
-       "on the picture."),
+    N_("The chapter's lighting and shading, live: drag to orbit, click a pixel to ask why it has its colour, drop a scene or model file "
+       "on the picture (up to 100 MB)."),
 };
 
 std::unique_ptr<App> app;
@@ -129,6 +129,16 @@ EMSCRIPTEN_KEEPALIVE const char* shadelab_language() { return i18n::languageCode
 
 /// Opens a scene file from the page's file system (for a page's own script: a file dropped on the
 /// canvas arrives through GLFW's drop callback instead).
+/// The largest file the page reads when it is dropped (the page's own text says 100 MB): the
+/// WebAssembly memory is 2 GB at most (-sMAXIMUM_MEMORY), and a model takes several times its
+/// file's size once read.
+EMSCRIPTEN_KEEPALIVE double shadelab_file_limit() { return 100.0 * 1024 * 1024; }
+
+/// A dropped file the page refused by its size, before reading it: the status line says why.
+EMSCRIPTEN_KEEPALIVE void shadelab_refuse_file(const char* name, double bytes) {
+    if (app) app->refuseFromPage(name ? name : "", bytes, shadelab_file_limit());
+}
+
 EMSCRIPTEN_KEEPALIVE void shadelab_open(const char* path) {
     if (app) app->openFromPage(path);
 }

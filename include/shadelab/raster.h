@@ -50,6 +50,11 @@ inline unsigned outcode(const Vec4& c, float guard) {
 /// Clips a triangle against the six planes of `outcode`. Returns the number of polygon
 /// vertices written (0, or 3 to 9).
 int clipTriangle(const std::array<Vec4, 3>& v, float guard, std::array<ClipVertex, kMaxClipVertices>& out);
+/// The same, the planes tested and the crossing points computed in double from `exact` (the
+/// vertices' clip coordinates computed in double); the vertices that stay are written as `v`
+/// gives them.
+int clipTriangle(const std::array<Vec4, 3>& v, const std::array<glm::dvec4, 3>& exact, float guard,
+                 std::array<ClipVertex, kMaxClipVertices>& out);
 
 /// A vertex in window space: snapped position in 1/256 px, depth in [0, 1], 1/w_clip.
 struct ProjectedVertex {

@@ -7,6 +7,7 @@
 
 #include <map>
 #include <span>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -72,6 +73,10 @@ struct ModelScene {
     std::vector<std::string> notes;
 };
 ModelScene modelScene(const std::string& path, ShapeCache* cache = nullptr);
+
+/// After frameObjects: calls `fail` with a message when the framing camera stands (or its far
+/// plane reaches) past ±kMaxSceneMagnitude — a narrow fov_y on a thin image.
+void checkFramedCamera(const Scene& scene, const std::function<void(const std::string&)>& fail);
 
 /// Reads a scene file (mesh paths relative to the file's folder), or a model file as a scene
 /// (modelScene).

@@ -9,6 +9,7 @@
 #include <unordered_set>
 #include <fstream>
 #include <functional>
+#include <limits>
 #include <set>
 #include <sstream>
 #include <stdexcept>
@@ -38,6 +39,13 @@ namespace {
 
 // Limits that keep a scene renderable in memory; documented in docs/scene-format.md.
 constexpr int kMaxAreaSamples = 64;        // per side
+// The shortest vector read as a direction (a light's, the camera's up and view, an area light's
+// edges and their cross product, a quaternion): its squares stay far above float's smallest.
+constexpr double kMinDirectionLength = 1e-12;
+constexpr double kMinFovY = 1e-3;  // degrees
+constexpr double kMinNear = 1e-9;
+constexpr double kMinScale = 1e-9;
+constexpr float kMinAttenuation = 1e-9f;  // a coefficient of f_att: 1/coefficient stays within float  // |a transform's scale factor|: its inverse stays within the ±1e9 of the numbers
 
 using Context = detail::LocatedJson;  // where errors point: the file's places, or the --set that gave a value
 using detail::describeJson;
@@ -102,6 +110,10 @@ public:
         if (!v) return def;
         const Vec3 r = checkVec3(*v, child(key), -HUGE_VAL, HUGE_VAL, N_("3 numbers"));
         if (nonZero && r == Vec3(0.0f)) ctx_.fail(child(key), tr("expected a non-zero vector, got [0, 0, 0]"));
+        // A direction floats can normalise: x² must not underflow (1e-30 passes "non-zero" but
+        // its length in floats is 0, and its direction NaN).
+        if (nonZero && glm::length(glm::dvec3(r)) < kMinDirectionLength)
+            ctx_.fail(child(key), trf("expected a vector at least {:g} long (a direction), got {}", kMinDirectionLength, v->dump()));
         return r;
     }
 
@@ -194,14 +206,17 @@ Camera readCamera(ObjectReader r, bool& fit) {
     c.eye = r.vec3("eye", c.eye);
     c.target = r.vec3("target", c.target);
     c.up = r.vec3("up", c.up, true);
-    c.fovY = static_cast<float>(r.number("fov_y", c.fovY, 0.0, 180.0, true));
-    if (c.fovY >= 180.0f) r.ctx().fail(r.child("fov_y"), tr("expected a number in (0, 180), got 180"));
-    c.nearPlane = static_cast<float>(r.number("near", c.nearPlane, 0.0, HUGE_VAL, true));
+    // At least 0.001°: a narrower view would have to stand farther than the scene's limits.
+    c.fovY = static_cast<float>(r.number("fov_y", c.fovY, kMinFovY, 180.0));
+    if (c.fovY >= 180.0f) r.ctx().fail(r.child("fov_y"), trf("expected a number in [{:g}, 180), got 180", kMinFovY));
+    c.nearPlane = static_cast<float>(r.number("near", c.nearPlane, kMinNear, HUGE_VAL));  // 1/w stays finite in float
     c.farPlane = static_cast<float>(r.number("far", c.farPlane, 0.0, HUGE_VAL, true));
     if (c.farPlane <= c.nearPlane)
         r.ctx().fail(r.child("far"), trf("expected a number > near ({}), got {}", c.nearPlane, c.farPlane));
     const Vec3 forward = c.target - c.eye;
     if (forward == Vec3(0.0f)) r.ctx().fail(r.child("target"), tr("expected a target different from eye"));
+    if (glm::length(glm::dvec3(forward)) < kMinDirectionLength)
+        r.ctx().fail(r.child("target"), trf("expected a target at least {:g} from eye (the view direction is target − eye)", kMinDirectionLength));
     if (glm::length(glm::cross(glm::normalize(forward), glm::normalize(c.up))) < 1e-6f)
         r.ctx().fail(r.child("up"), tr("expected an up vector not parallel to the view direction (target − eye)"));
     r.finish();
@@ -304,6 +319,12 @@ Attenuation readAttenuation(ObjectReader& r) {
     if (!v) return a;
     const Vec3 k = r.checkVec3(*v, r.child("attenuation"), 0.0, HUGE_VAL, N_("3 non-negative numbers [a, b, c]"));
     if (k == Vec3(0.0f)) r.ctx().fail(r.child("attenuation"), tr("expected [a, b, c] with at least one positive, got [0, 0, 0]"));
+    // f_att = 1/(a + b·d + c·d²): coefficients of 1e-45 make it 1e45, past float (the path
+    // tracer's radiance then infinite). Each is 0 or at least kMinAttenuation.
+    for (int i = 0; i < 3; ++i)
+        if (k[i] > 0.0f && k[i] < kMinAttenuation)
+            r.ctx().fail(joinPath(r.child("attenuation"), std::to_string(i)),
+                         trf("expected 0 or a coefficient of at least {:g}, got {:g}", kMinAttenuation, (*v)[static_cast<std::size_t>(i)].get<double>()));
     return {k.x, k.y, k.z};
 }
 
@@ -365,6 +386,11 @@ Light readLight(ObjectReader r) {
         l.position = r.vec3("position", l.position);
         l.edgeU = r.vec3("edge_u", l.edgeU, true);
         l.edgeV = r.vec3("edge_v", l.edgeV, true);
+        // The light's normal is edge_u × edge_v: the edges must span an area floats can normalise.
+        if (glm::length(glm::cross(glm::normalize(l.edgeU), glm::normalize(l.edgeV))) < 1e-6f)
+            r.ctx().fail(r.child("edge_v"), tr("expected an edge not parallel to edge_u (the light would have no area)"));
+        if (glm::length(glm::cross(glm::dvec3(l.edgeU), glm::dvec3(l.edgeV))) < kMinDirectionLength)
+            r.ctx().fail(r.child("edge_v"), trf("expected edges spanning an area of at least {:g} (|edge_u × edge_v|)", kMinDirectionLength));
         if (const json* v = r.find("samples")) {
             const std::string p = r.child("samples");
             const std::string what = trf("[nu, nv], two integers in [1, {}]", kMaxAreaSamples);
@@ -398,6 +424,13 @@ Transform readTransform(ObjectReader r) {
         if (M[0][3] != 0.0f || M[1][3] != 0.0f || M[2][3] != 0.0f || M[3][3] != 1.0f)
             r.ctx().fail(p, tr("expected an affine matrix: its last row (elements 3, 7, 11, 15) must be 0, 0, 0, 1"));
         if (glm::determinant(glm::mat3(M)) == 0.0f) r.ctx().fail(p, tr("expected an invertible matrix (its 3×3 part is singular)"));
+        // Its inverse (the normal matrix) within the limits too: no scale below kMinScale.
+        const glm::dmat3 inverse = glm::inverse(glm::dmat3(glm::mat3(M)));
+        for (int c = 0; c < 3; ++c)
+            for (int k = 0; k < 3; ++k)
+                if (!(std::abs(inverse[c][k]) <= 1.0 / kMinScale))
+                    r.ctx().fail(p, trf("expected a matrix whose inverse stays within ±{:g} (it scales by less than {:g})", 1.0 / kMinScale,
+                                        kMinScale));
         t.matrix = M;
         r.finish();
         return t;
@@ -411,13 +444,21 @@ Transform readTransform(ObjectReader r) {
         for (int i = 0; i < 4; ++i)
             v[i] = static_cast<float>(r.checkNumber((*q)[static_cast<std::size_t>(i)], joinPath(p, std::to_string(i)), -HUGE_VAL, HUGE_VAL));
         if (v == Vec4(0.0f)) r.ctx().fail(p, tr("expected a non-zero quaternion, got [0, 0, 0, 0]"));
+        if (glm::length(glm::dvec4(v)) < kMinDirectionLength)
+            r.ctx().fail(p, trf("expected a quaternion at least {:g} long (it is normalised), got {}", kMinDirectionLength, q->dump()));
         t.quaternion = v;
     }
     t.translate = r.vec3("translate", t.translate);
     t.rotate = r.vec3("rotate", t.rotate);
     t.scale = r.vec3("scale", t.scale);
-    for (int i = 0; i < 3; ++i)
+    // A factor of 1e-45 is not zero, but the normal matrix (the inverse) is then infinite: the
+    // factors' sizes are bounded below as the numbers are above.
+    for (int i = 0; i < 3; ++i) {
         if (t.scale[i] == 0.0f) r.ctx().fail(joinPath(r.child("scale"), std::to_string(i)), tr("expected a non-zero scale factor, got 0"));
+        if (std::abs(t.scale[i]) < kMinScale)
+            r.ctx().fail(joinPath(r.child("scale"), std::to_string(i)),
+                         trf("expected a scale factor of at least {:g} in size, got {:g}", kMinScale, t.scale[i]));
+    }
     r.finish();
     return t;
 }
@@ -749,8 +790,27 @@ Scene parseScene(const std::string& text, const std::string& fileName, const std
     for (const Object& o : scene.objects) triangles += o.mesh.triangleCount();
     if (triangles > kMaxSceneTriangles)
         ctx.fail("objects", trf("the objects are {} triangles; the limit for a scene is {}", triangles, kMaxSceneTriangles));
+    // Every position the renderers compute stays within the limit of a scene's numbers: an
+    // object whose transform takes it past ±1e9 is refused, and so is a framing camera that
+    // would have to stand farther (a narrow field of view on a thin image).
+    for (std::size_t i = 0; i < scene.objects.size(); ++i) {
+        const Object& o = scene.objects[i];
+        const Mat4 m = modelMatrix(o.transform);
+        float reach = 0.0f;
+        for (const Vec3& p : o.mesh.positions) {
+            const Vec3 w = Vec3(m * Vec4(p, 1.0f));
+            reach = std::max({reach, std::abs(w.x), std::abs(w.y), std::abs(w.z)});
+        }
+        if (!(reach <= kMaxSceneMagnitude))
+            ctx.fail(joinPath("objects", std::to_string(o.source)),
+                     trf("this object reaches {:g} from the origin, past the ±{:g} a scene's positions may take (its size and transform)",
+                         reach, kMaxSceneMagnitude));
+    }
     scene.cameraFit = fit;
-    if (fit) frameObjects(scene);
+    if (fit) {
+        frameObjects(scene);
+        checkFramedCamera(scene, [&](const std::string& message) { ctx.fail("camera.fit", message); });
+    }
     return scene;
 }
 
@@ -847,6 +907,23 @@ Vec3 keyLightDirection(const Model& model) {
 }
 
 }  // namespace
+
+void checkFramedCamera(const Scene& scene, const std::function<void(const std::string&)>& fail) {
+    const Camera& c = scene.camera;
+    // Objects small for their distance from the origin: floats place the eye in steps too coarse
+    // to tell it from the target (3.5e8 is a multiple of 32 in float), and the view has no direction.
+    const float from = std::max({std::abs(c.target.x), std::abs(c.target.y), std::abs(c.target.z)});
+    const float apart = glm::length(c.target - c.eye);
+    if (!(apart > 1e-4f * from))
+        fail(trf("the objects are {:g} from the origin, and too small for floats to frame there (the eye would stand {:g} from "
+                 "the target, which floats place in steps of {:g}): move them nearer the origin",
+                 from, apart, from * std::numeric_limits<float>::epsilon()));
+    const float reach = std::max({std::abs(c.eye.x), std::abs(c.eye.y), std::abs(c.eye.z), c.farPlane});
+    if (!(reach <= kMaxSceneMagnitude))
+        fail(trf("to frame the objects in a {}×{} image at fov_y {:g}°, the eye would stand {:g} away, past the ±{:g} a scene's "
+                 "positions may take: widen fov_y or the image",
+                 scene.image.width, scene.image.height, c.fovY, reach, kMaxSceneMagnitude));
+}
 
 ModelScene modelScene(const std::string& path, ShapeCache* cache) {
     const std::filesystem::path p(path);

@@ -12,7 +12,7 @@ float guardBand(int width, int height) {
 namespace {
 
 // Signed distance of p to each plane of `outcode`; ≥ 0 is inside.
-float planeDistance(int plane, const Vec4& p, float guard) {
+double planeDistance(int plane, const glm::dvec4& p, double guard) {
     switch (plane) {
         case 0: return p.z + p.w;              // near
         case 1: return p.w - p.z;              // far
@@ -28,36 +28,53 @@ constexpr int kPlanes = 6;
 }  // namespace
 
 int clipTriangle(const std::array<Vec4, 3>& v, float guard, std::array<ClipVertex, kMaxClipVertices>& out) {
-    auto dist = [guard](int plane, const Vec4& p) { return planeDistance(plane, p, guard); };
+    return clipTriangle(v, {glm::dvec4(v[0]), glm::dvec4(v[1]), glm::dvec4(v[2])}, guard, out);
+}
+
+int clipTriangle(const std::array<Vec4, 3>& v, const std::array<glm::dvec4, 3>& exact, float guard,
+                 std::array<ClipVertex, kMaxClipVertices>& out) {
     // Fast path: every vertex inside every plane.
     unsigned outside = 0;  // the planes of outcode
     for (int k = 0; k < 3; ++k)
         for (int p = 0; p < kPlanes; ++p)
-            if (dist(p, v[k]) < 0.0f) outside |= 1u << p;
+            if (planeDistance(p, exact[k], guard) < 0.0) outside |= 1u << p;
     out[0] = {v[0], {1, 0, 0}};
     out[1] = {v[1], {0, 1, 0}};
     out[2] = {v[2], {0, 0, 1}};
     if (outside == 0) return 3;
 
-    std::array<ClipVertex, kMaxClipVertices> tmp;
+    // In double: a triangle 10⁹ across clipped to a near plane 0.1 away needs the digits float
+    // lacks (its crossing points would land off the plane, w ≤ 0 among them). The corners that
+    // stay keep their float coordinates, the vertex stage's, so that edges shared with
+    // triangles drawn unclipped stay watertight.
+    struct Corner {
+        glm::dvec4 clip;
+        glm::dvec3 bary;
+        int original;  // the input vertex it is, or −1 for a crossing point
+    };
+    std::array<Corner, kMaxClipVertices> poly, tmp;
+    for (int k = 0; k < 3; ++k) poly[k] = {exact[k], glm::dvec3(out[k].bary), k};
     int n = 3;
     for (int p = 0; p < kPlanes; ++p) {
         if (!(outside & (1u << p))) continue;
         int m = 0;
         for (int i = 0; i < n; ++i) {
-            const ClipVertex& a = out[i];
-            const ClipVertex& b = out[(i + 1) % n];
-            const float da = dist(p, a.clip), db = dist(p, b.clip);
-            if (da >= 0.0f) tmp[m++] = a;
-            if ((da >= 0.0f) != (db >= 0.0f)) {
-                const float t = da / (da - db);  // the crossing point along a→b
-                tmp[m++] = {a.clip + t * (b.clip - a.clip), a.bary + t * (b.bary - a.bary)};
+            const Corner& a = poly[i];
+            const Corner& b = poly[(i + 1) % n];
+            const double da = planeDistance(p, a.clip, guard), db = planeDistance(p, b.clip, guard);
+            if (da >= 0.0) tmp[m++] = a;
+            if ((da >= 0.0) != (db >= 0.0)) {
+                const double t = da / (da - db);  // the crossing point along a→b
+                tmp[m++] = {a.clip + t * (b.clip - a.clip), a.bary + t * (b.bary - a.bary), -1};
             }
         }
         n = m;
-        for (int i = 0; i < n; ++i) out[i] = tmp[i];
+        for (int i = 0; i < n; ++i) poly[i] = tmp[i];
         if (n < 3) return 0;
     }
+    for (int i = 0; i < n; ++i)
+        out[i] = poly[i].original >= 0 ? ClipVertex{v[static_cast<std::size_t>(poly[i].original)], glm::vec3(poly[i].bary)}
+                                       : ClipVertex{Vec4(poly[i].clip), Vec3(poly[i].bary)};
     return n;
 }
 

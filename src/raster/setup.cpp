@@ -16,6 +16,13 @@ bool setupTriangle(const ProjectedVertex (&pv)[3], const Vec3 (&bary)[3], int wi
 
 bool setupTriangle(const std::array<ClipVertex, 3>& v, int width, int height, Cull cull, ScreenTriangle& out,
                    Planes planes) {
+    // A clipped vertex lies in front of the near plane and inside the guard band; one that does
+    // not (rounding at the edge of float's range) is not snapped: its triangle is not drawn.
+    const float guard = guardBand(width, height);
+    for (const ClipVertex& c : v)
+        if (!(c.clip.w > 0.0f) || !(std::abs(c.clip.x) <= 1.001f * guard * c.clip.w) || !(std::abs(c.clip.y) <= 1.001f * guard * c.clip.w) ||
+            !std::isfinite(c.clip.z))
+            return false;
     const ProjectedVertex pv[3] = {projectVertex(v[0].clip, width, height), projectVertex(v[1].clip, width, height),
                                    projectVertex(v[2].clip, width, height)};
     const Vec3 bary[3] = {v[0].bary, v[1].bary, v[2].bary};

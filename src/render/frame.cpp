@@ -431,8 +431,12 @@ void setupChunk(FrameData& f, TriangleChunk& ch, FrameData::Candidates& cand, co
             // Near, far or outside the guard band: clip in homogeneous space, fan the polygon.
             const std::array<Vec4, 3> clip{clipOf(f.viewProj, f.P[v[0]]), clipOf(f.viewProj, f.P[v[1]]),
                                            clipOf(f.viewProj, f.P[v[2]])};
+            const glm::dmat4 viewProj(f.viewProj);
+            const std::array<glm::dvec4, 3> exact{viewProj * glm::dvec4(glm::dvec3(f.P[v[0]]), 1.0),
+                                                  viewProj * glm::dvec4(glm::dvec3(f.P[v[1]]), 1.0),
+                                                  viewProj * glm::dvec4(glm::dvec3(f.P[v[2]]), 1.0)};
             std::array<raster::ClipVertex, raster::kMaxClipVertices> poly;
-            const int np = raster::clipTriangle(clip, f.guard, poly);
+            const int np = raster::clipTriangle(clip, exact, f.guard, poly);
             for (int j = 1; j + 1 < np; ++j) {
                 raster::ScreenTriangle& t = ch.tris.next();
                 if (raster::setupTriangle({poly[0], poly[j], poly[j + 1]}, f.width, f.height, f.cull, t, planes)) emit(t);

@@ -61,7 +61,15 @@ private:
 
 float powerHeuristic(float a, float b) {
     const float a2 = a * a, b2 = b * b;
-    return a2 + b2 > 0.0f ? a2 / (a2 + b2) : 0.0f;
+    if (std::isfinite(a2 + b2)) return a2 + b2 > 0.0f ? a2 / (a2 + b2) : 0.0f;
+    // Squares past float's range (a light 10⁹ away seen at a grazing angle: a pdf of 10²⁰): the
+    // same weight from the ratio of the two.
+    if (a >= b) {
+        const float r = b / a;
+        return 1.0f / (1.0f + r * r);
+    }
+    const float r = a / b;
+    return r * r / (1.0f + r * r);
 }
 
 float maxComponent(Rgb c) { return std::max(c.r, std::max(c.g, c.b)); }

@@ -115,6 +115,30 @@ TEST(Render, FlatGouraudPhongAgreeOnAPlaneUnderADirectionalLight) {
     }
 }
 
+// A plane 10⁹ across (the largest size a scene may give) seen from 2 above at a slant, its two
+// triangles reaching far behind the eye: clipped to the near plane 0.1 away, it fills the
+// image as the 10-unit plane does, with the same constant Lambert colour (0.04 + 0.32 → 92, as
+// above), on the fast path and on the reference. In float the crossing points were off by
+// tens of units and the plane vanished.
+TEST(Render, APlaneAsLargeAsTheLimitsAllowIsClippedExactly) {
+    for (const char* simd : {"auto", "off"}) {
+        Scene s = topDown(64);
+        s.camera.eye = {0.0f, 2.0f, 3.0f};
+        s.camera.up = {0.0f, 1.0f, 0.0f};
+        s.camera.farPlane = 1e9f;
+        s.render.reflection = ReflectionModel::Lambert;
+        DirectionalLight d;
+        d.direction = {std::sin(glm::radians(60.0f)), -0.5f, 0.0f};
+        d.color.id = Rgb(0.8f);
+        s.lights = {d};
+        s.objects = {object(makePlane(1e9f, 1))};
+        RenderOptions o;
+        o.simd = simd;
+        const Image img = renderCpu(s, o);
+        for (std::size_t i = 0; i < img.rgb.size(); ++i) ASSERT_EQ(img.rgb[i], 92) << simd << " byte " << i;
+    }
+}
+
 TEST(Render, InfiniteViewerMakesBlinnConstantOnAPlane) {
     // With V fixed (infinite viewer) and a directional light, N, L, V and H are the same at
     // every point of a plane, so Blinn–Phong is constant; with a local viewer it is not.

@@ -12,6 +12,8 @@
 //                           the view path-traced (key 4) at 2 samples per pixel, its scene, and
 //                           the viewer's state then (its samples)
 //   ko.png, dropped.json    the page in Korean; the scene after a file was dropped on it
+//   hostile.json            three hostile files dropped then (200 MB, nested 100,000 deep, a malformed
+//                           glTF): the status line after each, whether the scene stayed, whether it drew
 //   en.png, view.json       the whole page at first, and where the view is on it
 //   page-en.json, page-ko.json, page-ko-l.json
 //                           the page's own words (title, header, html lang): at first, in
@@ -183,6 +185,36 @@ const sleep = ms => new Promise(r => setTimeout(r, ms));
     await click(b.x + d.x + d.w / 2, b.y + d.y + d.h / 2);
     s = await settle();
     write('dropped.json', await page.evaluate(() => window.shadelab.scene()));
+
+    // Hostile files dropped on the page (made in the page: a 200 MB model, a scene nested 100,000
+    // deep, a glTF whose value has the wrong type): each refused with its message in the status
+    // line, the scene shown (the one dropped above) unchanged, the page still drawing.
+    const shown = await page.evaluate(() => window.shadelab.scene());
+    const hostile = [];
+    for (const [name, expect] of [['huge.obj', 'more than the 100 MB'], ['deep.json', 'nested deeper than'],
+                                  ['bad.gltf', 'materials/0/normalTexture/scale: expected a number']]) {
+      await page.evaluate((name) => {
+        const content = name === 'huge.obj' ? new Uint8Array(200 * 1024 * 1024)
+                      : name === 'deep.json' ? '['.repeat(100000) + ']'.repeat(100000)
+                      : '{"asset": {"version": "2.0"}, "materials": [{"normalTexture": {"index": 0, "scale": "not a number"}}]}';
+        const dt = new DataTransfer();
+        dt.items.add(new File([content], name));
+        const canvas = document.getElementById('canvas');
+        for (const type of ['dragenter', 'dragover', 'drop'])
+          canvas.dispatchEvent(new DragEvent(type, { dataTransfer: dt, bubbles: true, cancelable: true }));
+      }, name);
+      let said = '';
+      try {
+        await page.waitForFunction(e => window.shadelab.state().status.includes(e), expect, { timeout: 30000 });
+      } catch (e) { said = 'timed out: ' + e.message; }
+      const f0 = await frames();
+      await page.mouse.move(b.x + 200, b.y + 200);  // the page still answers: an input draws frames
+      await page.mouse.move(b.x + 220, b.y + 210);
+      await sleep(300);
+      hostile.push({ name, expect, status: (await state()).status, said,
+                     sameScene: (await page.evaluate(() => window.shadelab.scene())) === shown, drew: (await frames()) > f0 });
+    }
+    write('hostile.json', hostile);
 
     // A figure number no gallery figure has: the page opens with its default scene, and its
     // status line says why.

@@ -305,6 +305,23 @@ TEST_F(Web, ADroppedSceneFileOpens) {
     EXPECT_EQ(dropped.at("lights"), file.at("lights"));
 }
 
+// Hostile files dropped on the page: a 200 MB model refused by its size before it is read, a
+// scene nested 100,000 deep and a malformed glTF refused with their located messages; each
+// time the scene shown stays and the page goes on drawing.
+TEST_F(Web, HostileDroppedFilesAreRefusedAndThePageGoesOn) {
+    ASSERT_TRUE(fs::exists(out / "hostile.json")) << driverLog;
+    const nlohmann::json h = readJson(out / "hostile.json");
+    ASSERT_EQ(h.size(), 3u) << h.dump(2);
+    for (const auto& e : h) {
+        const std::string status = e.at("status").get<std::string>();
+        EXPECT_NE(status.find(e.at("expect").get<std::string>()), std::string::npos) << e.dump(2);
+        EXPECT_TRUE(e.at("sameScene").get<bool>()) << e.dump(2);
+        EXPECT_TRUE(e.at("drew").get<bool>()) << e.dump(2);
+    }
+    EXPECT_NE(h[0].at("status").get<std::string>().find("huge.obj: 200 MB"), std::string::npos) << h[0].dump(2);
+    EXPECT_NE(h[2].at("status").get<std::string>().find("bad.gltf:1:"), std::string::npos) << h[2].dump(2);  // located
+}
+
 // ?figure= with a number no gallery figure has: the page still opens, and says why.
 TEST_F(Web, AnUnknownFigureIsNamedAndThePageOpens) {
     ASSERT_TRUE(fs::exists(out / "bad-figure.json")) << driverLog;
