@@ -256,8 +256,30 @@ TEST(SceneJson, LimitsAreEnforced) {
                 HasSubstr("objects.0.radius: expected a number within ±1e+09"));
     EXPECT_THAT(errorOf(R"({"objects": [{"shape": "sphere", "transform": {"translate": [1e39, 0, 0]}}]})"),
                 HasSubstr("objects.0.transform.translate.0: expected a number within ±1e+09"));
-    EXPECT_THAT(errorOf(R"({"camera": {"near": 1e-300}})"), HasSubstr("camera.near: expected a number of at least 1e-30"));
+    EXPECT_THAT(errorOf(R"({"camera": {"near": 1e-300}})"), HasSubstr("camera.near: expected a number ≥ 1e-09"));
     EXPECT_THAT(errorOf(R"({"camera": {"fov_y": 1e-300}})"), HasSubstr("camera.fov_y"));
+    // What is computed from the numbers stays inside the limits too (fuzz/regressions/grammar/):
+    // a direction floats can normalise (1e-30² is 0 in float), edges that span an area, a scale
+    // whose inverse is finite, f_att within float, objects and a framing camera within ±1e9.
+    EXPECT_THAT(errorOf(R"({"lights": [{"type": "directional", "direction": [1e-30, 0, 0]}]})"),
+                HasSubstr("lights.0.direction: expected a vector at least 1e-12 long (a direction), got [1e-30,0,0]"));
+    EXPECT_THAT(errorOf(R"({"camera": {"eye": [1e-30, 0, 0], "target": [0, 0, 0]}})"),
+                HasSubstr("camera.target: expected a target at least 1e-12 from eye"));
+    EXPECT_THAT(errorOf(R"({"lights": [{"type": "area", "edge_u": [1, 0, 0], "edge_v": [2, 0, 0]}]})"),
+                HasSubstr("lights.0.edge_v: expected an edge not parallel to edge_u"));
+    EXPECT_THAT(errorOf(R"({"objects": [{"shape": "cube", "transform": {"scale": [1, 1e-45, 1]}}]})"),
+                HasSubstr("objects.0.transform.scale.1: expected a scale factor of at least 1e-09 in size"));
+    EXPECT_THAT(errorOf(R"({"objects": [{"shape": "cube", "transform": {"matrix": [1e-10, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1]}}]})"),
+                HasSubstr("objects.0.transform.matrix: expected a matrix whose inverse stays within ±1e+09"));
+    EXPECT_THAT(errorOf(R"({"lights": [{"type": "point", "attenuation": [1e-45, 0, 1]}]})"),
+                HasSubstr("lights.0.attenuation.0: expected 0 or a coefficient of at least 1e-09, got 1e-45"));
+    EXPECT_THAT(errorOf(R"({"objects": [{"shape": "sphere", "radius": 1e9, "transform": {"scale": [2, 2, 2]}}]})"),
+                HasSubstr("objects.0: this object reaches 2e+09 from the origin"));
+    EXPECT_THAT(errorOf(R"({"camera": {"fov_y": 0.001, "fit": true}, "image": {"width": 1, "height": 16000},
+                            "objects": [{"shape": "sphere", "radius": 1e8}]})"),
+                HasSubstr("camera.fit: to frame the objects in a 1×16000 image at fov_y 0.001°"));
+    EXPECT_THAT(errorOf(R"({"camera": {"fit": true}, "objects": [{"shape": "sphere", "radius": 0.5, "transform": {"translate": [3.5e8, 0, 0]}}]})"),
+                HasSubstr("camera.fit: the objects are 3.5e+08 from the origin, and too small for floats to frame there"));
     std::string many = R"({"lights": [)";
     for (int i = 0; i < 250; ++i) many += std::string(i ? "," : "") + R"({"type": "area", "samples": [64, 64]})";
     many += "]}";
