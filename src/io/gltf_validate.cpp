@@ -184,9 +184,9 @@ private:
                                                  : trnf("{}: {} (and {} more place like it)", "{}: {} (and {} more places like it)",
                                                         count - 1, first, what, count - 1));
         }
-        if (!unknown_.empty())
+        if (unknownCount_ > 0)
             findings_.notes.push_back(trnf("{}: not a property of glTF 2.0; not read", "{} (and {} more): not properties of glTF 2.0; not read",
-                                           unknown_.size(), unknown_.front(), unknown_.size() - 1));
+                                           unknownCount_, firstUnknown_, unknownCount_ - 1));
         return std::move(findings_);
     }
 
@@ -292,7 +292,7 @@ private:
             bool ok = false;
             for (const char* k : keys) ok = ok || key == k;
             for (const char* k : more) ok = ok || key == k;
-            if (!ok) unknown_.push_back((at / key).text());
+            if (!ok && unknownCount_++ == 0) firstUnknown_ = (at / key).text();
         }
     }
     template <class F>
@@ -673,7 +673,8 @@ private:
     GltfFindings findings_;
     std::map<std::string, std::pair<std::string, std::size_t>> notes_;  // what → (first place, how many)
     std::vector<std::string> noteOrder_;
-    std::vector<std::string> unknown_;
+    std::string firstUnknown_;  // the first property glTF does not define, and how many there are
+    std::size_t unknownCount_ = 0;
 };
 
 }  // namespace
