@@ -121,5 +121,7 @@ struct Bounds {
     bool empty() const { return !(lo.x <= hi.x); }
 };
 Bounds worldBounds(const std::vector<Object>& objects);
+/// The box around one object's vertices in world space.
+Bounds objectBounds(const Object& object);
 
 }  // namespace shadelab

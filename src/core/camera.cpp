@@ -33,15 +33,23 @@ Mat4 modelMatrix(const Transform& t) {
     return glm::scale(m, t.scale);
 }
 
+Bounds objectBounds(const Object& o) {
+    Bounds b;
+    const Mat4 m = modelMatrix(o.transform);
+    for (const Vec3& p : o.mesh.positions) {
+        const Vec3 w = Vec3(m * Vec4(p, 1.0f));
+        b.lo = glm::min(b.lo, w);
+        b.hi = glm::max(b.hi, w);
+    }
+    return b;
+}
+
 Bounds worldBounds(const std::vector<Object>& objects) {
     Bounds b;
     for (const Object& o : objects) {
-        const Mat4 m = modelMatrix(o.transform);
-        for (const Vec3& p : o.mesh.positions) {
-            const Vec3 w = Vec3(m * Vec4(p, 1.0f));
-            b.lo = glm::min(b.lo, w);
-            b.hi = glm::max(b.hi, w);
-        }
+        const Bounds ob = objectBounds(o);
+        b.lo = glm::min(b.lo, ob.lo);
+        b.hi = glm::max(b.hi, ob.hi);
     }
     return b;
 }

@@ -795,12 +795,9 @@ Scene parseScene(const std::string& text, const std::string& fileName, const std
     // would have to stand farther (a narrow field of view on a thin image).
     for (std::size_t i = 0; i < scene.objects.size(); ++i) {
         const Object& o = scene.objects[i];
-        const Mat4 m = modelMatrix(o.transform);
-        float reach = 0.0f;
-        for (const Vec3& p : o.mesh.positions) {
-            const Vec3 w = Vec3(m * Vec4(p, 1.0f));
-            reach = std::max({reach, std::abs(w.x), std::abs(w.y), std::abs(w.z)});
-        }
+        const Bounds b = objectBounds(o);
+        const Vec3 far = glm::max(glm::abs(b.lo), glm::abs(b.hi));
+        const float reach = b.empty() ? 0.0f : std::max({far.x, far.y, far.z});
         if (!(reach <= kMaxSceneMagnitude))
             ctx.fail(joinPath("objects", std::to_string(o.source)),
                      trf("this object reaches {:g} from the origin, past the ±{:g} a scene's positions may take (its size and transform)",

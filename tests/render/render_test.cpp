@@ -97,19 +97,25 @@ TEST(Render, AttenuatedCentrePixel) {
     }
 }
 
+// A Lambert plane of `size` seen from 5 above, under a directional light at 60° to its normal.
+static Scene lambertPlane(float size, int subdivisions) {
+    Scene s = topDown(64);
+    s.render.reflection = ReflectionModel::Lambert;
+    DirectionalLight d;
+    d.direction = {std::sin(glm::radians(60.0f)), -0.5f, 0.0f};
+    d.color.id = Rgb(0.8f);
+    s.lights = {d};
+    s.objects = {object(makePlane(size, subdivisions))};
+    return s;
+}
+
 TEST(Render, FlatGouraudPhongAgreeOnAPlaneUnderADirectionalLight) {
     // Lambert under a directional light on one planar face: the colour is the same constant
     // everywhere in all three modes. 0.2·0.2 + 0.8·0.8·(N·L) with N·L = cos 60° = 0.5:
     // 0.04 + 0.32 = 0.36 → round(91.8) = 92.
     for (const auto& [mode, modeName] : names<ShadingMode>()) {
-        Scene s = topDown(64);
+        Scene s = lambertPlane(10.0f, 3);
         s.render.shading = mode;
-        s.render.reflection = ReflectionModel::Lambert;
-        DirectionalLight d;
-        d.direction = {std::sin(glm::radians(60.0f)), -0.5f, 0.0f};
-        d.color.id = Rgb(0.8f);
-        s.lights = {d};
-        s.objects = {object(makePlane(10.0f, 3))};
         const Image img = renderCpu(s, {});
         for (std::size_t i = 0; i < img.rgb.size(); ++i) ASSERT_EQ(img.rgb[i], 92) << toString(mode) << " byte " << i;
     }
@@ -122,16 +128,10 @@ TEST(Render, FlatGouraudPhongAgreeOnAPlaneUnderADirectionalLight) {
 // tens of units and the plane vanished.
 TEST(Render, APlaneAsLargeAsTheLimitsAllowIsClippedExactly) {
     for (const char* simd : {"auto", "off"}) {
-        Scene s = topDown(64);
+        Scene s = lambertPlane(1e9f, 1);
         s.camera.eye = {0.0f, 2.0f, 3.0f};
         s.camera.up = {0.0f, 1.0f, 0.0f};
         s.camera.farPlane = 1e9f;
-        s.render.reflection = ReflectionModel::Lambert;
-        DirectionalLight d;
-        d.direction = {std::sin(glm::radians(60.0f)), -0.5f, 0.0f};
-        d.color.id = Rgb(0.8f);
-        s.lights = {d};
-        s.objects = {object(makePlane(1e9f, 1))};
         RenderOptions o;
         o.simd = simd;
         const Image img = renderCpu(s, o);
