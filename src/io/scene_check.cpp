@@ -30,8 +30,24 @@ constexpr float kNarrowCutoffDegrees = 2.0f;     // below this a cutoff was most
 constexpr std::size_t kMaxSamples = 1u << 16;    // per object (more: every k-th vertex and face)
 constexpr std::size_t kSaturationSamples = 4096; // per object, for the shaded sum
 constexpr double kSaturatedShare = 0.5;          // "most of the object"
+// A triangle that crosses the near plane is clipped there; past this many times the near
+// distance, float's 24 bits misplace the crossing points (GL clips in float) and the positions
+// interpolated across it (docs/warnings.md has the measurements).
+constexpr double kFloatReach = 1e6;
 
 float maxChannel(Rgb c) { return std::max({c.r, c.g, c.b}); }
+
+// x to two figures, a large or small one as m·10ⁿ ("7.1·10⁷"), as a reader writes it.
+std::string figure(double x) {
+    if (x == 0.0 || (std::abs(x) >= 1e-3 && std::abs(x) < 1e4)) return fmt::format("{:.2g}", x);
+    int e = static_cast<int>(std::floor(std::log10(std::abs(x))));
+    double m = x / std::pow(10.0, e);
+    if (std::abs(std::stod(fmt::format("{:.1f}", m))) >= 10.0) m /= 10.0, ++e;  // 9.96 rounds to 10
+    static constexpr const char* kSuperscript[] = {"⁰", "¹", "²", "³", "⁴", "⁵", "⁶", "⁷", "⁸", "⁹"};
+    std::string power = e < 0 ? "⁻" : "";
+    for (const char c : std::to_string(std::abs(e))) power += kSuperscript[c - '0'];
+    return fmt::format("{:.1f}·10{}", m, power);
+}
 
 std::string vec(Vec3 v) { return fmt::format("({:.3g}, {:.3g}, {:.3g})", v.x, v.y, v.z); }
 
@@ -183,6 +199,33 @@ std::vector<std::string> materialPaths(const Object& o, const char* key) {
     return {fmt::format("materials.{}.{}", o.materialName, key), fmt::format("materials.{}", o.materialName), obj};
 }
 
+// The farthest reach from the eye of the object's triangles that cross the near plane (0 when
+// none does), in double: the triangles the renderers clip there.
+double nearCrossingReach(const Object& o, const Camera& c) {
+    const glm::dmat4 M(modelMatrix(o.transform));
+    const glm::dvec3 eye(c.eye), forward = glm::normalize(glm::dvec3(c.target) - eye);
+    const double near = c.nearPlane;
+    std::vector<double> depth(o.mesh.positions.size()), dist(o.mesh.positions.size());
+    for (std::size_t i = 0; i < o.mesh.positions.size(); ++i) {
+        const glm::dvec3 d = glm::dvec3(M * glm::dvec4(glm::dvec3(o.mesh.positions[i]), 1.0)) - eye;
+        depth[i] = glm::dot(d, forward);
+        dist[i] = glm::length(d);
+    }
+    double reach = 0.0;
+    for (std::size_t f = 0; f < o.mesh.faceCount(); ++f) {
+        bool before = false, beyond = false;
+        double far = 0.0;
+        for (std::uint32_t k = o.mesh.faceStart[f]; k < o.mesh.faceStart[f + 1]; ++k) {
+            const std::uint32_t v = o.mesh.corners[k];
+            before |= depth[v] < near;
+            beyond |= depth[v] > near;
+            far = std::max(far, dist[v]);
+        }
+        if (before && beyond) reach = std::max(reach, far);
+    }
+    return reach;
+}
+
 std::string lightName(std::size_t i, const Light& l) { return trf("light {} ({})", i, displayName(kindOf(l))); }
 
 }  // namespace
@@ -287,6 +330,19 @@ std::vector<SceneWarning> checkScene(const Scene& scene) {
             warn(Kind::ObjectUnlit, {at}, trf("no light reaches this {}: only its emission Ke and the ambient terms light it (in the local "
                                               "model, shadows aside)",
                                               shapeDisplayName(first.shape)));
+
+        // So large, seen from so close, that float cannot draw it where it is.
+        for (std::size_t oi : members) {
+            const double reach = nearCrossingReach(scene.objects[oi], scene.camera);
+            const double near = scene.camera.nearPlane;
+            if (reach <= kFloatReach * near) continue;
+            warn(Kind::BeyondFloat, {at, "camera.near"},
+                 trf("this {} crosses the near plane and reaches {} from the eye, {} times the near distance {}: past 10⁶ "
+                     "times, float arithmetic misplaces its edges where it is clipped (the gl backends) and the points it lights "
+                     "(by about {}); make it smaller or \"near\" larger",
+                     shapeDisplayName(first.shape), figure(reach), figure(reach / near), figure(near), figure(reach * 0x1p-24)));
+            break;
+        }
 
         for (std::size_t oi : members) {
             const Object& o = scene.objects[oi];

@@ -169,6 +169,36 @@ TEST(SceneCheck, ShininessZeroWithSpecularIsNamed) {
     EXPECT_TRUE(check(lambert).empty()) << all(check(lambert));
 }
 
+// A plane 10⁸ across seen from 2 above it: its triangles cross the near plane (0.1) and reach
+// √((5·10⁷)² + 2² + (5·10⁷ + 3)²) ≈ 7.07·10⁷ from the eye (0, 2, 3), 7.07·10⁸ times the near
+// distance — past 10⁶, where GL's float clipping and the interpolated positions were measured
+// to go wrong (docs/warnings.md).
+std::string planeOfSize(const std::string& size, const std::string& near = "0.1", const std::string& extra = "") {
+    return R"({"camera": {"eye": [0, 2, 3], "target": [0, 0, 0], "near": )" + near +
+           R"(, "far": 1000000000}, "lights": [{"type": "directional", "direction": [0, -1, -0.2]}],
+        "objects": [{"shape": "plane", "size": )" + size + R"(, "material": "white_plastic"}, {"shape": "sphere", "radius": 0.5,
+        "transform": {"translate": [0, 0.5, 0]}})" + extra + "]}";
+}
+
+TEST(SceneCheck, GeometryTooLargeForFloatIsNamed) {
+    const auto ws = check(planeOfSize("1e8"));
+    ASSERT_EQ(count(ws, "objects.0", "10⁶"), 1) << all(ws);
+    EXPECT_EQ(ws.size(), 1u) << all(ws);
+    EXPECT_EQ(ws[0].kind, SceneWarning::Kind::BeyondFloat);
+    EXPECT_EQ(ws[0].paths, (std::vector<std::string>{"objects.0", "camera.near"}));
+    EXPECT_NE(ws[0].message.find("reaches 7.1·10⁷ from the eye, 7.1·10⁸ times the near distance 0.1"), std::string::npos)
+        << ws[0].message;
+    // 10⁵ across: 7.07·10⁴ away, 7.07·10⁵ times near: silent. 10⁸ with near 100: 7.07·10⁵ times.
+    EXPECT_TRUE(check(planeOfSize("1e5")).empty()) << all(check(planeOfSize("1e5")));
+    EXPECT_TRUE(check(planeOfSize("1e8", "100")).empty()) << all(check(planeOfSize("1e8", "100")));
+    // Far and large but wholly beyond the near plane (a sphere of radius 10³, 10⁴ away, near
+    // 0.001: 1.1·10⁷ times near): no triangle of it is clipped there, so silent; the plane, 10³
+    // across, reaches √(500² + 2² + 503²) ≈ 709, 7.09·10⁵ times near.
+    const std::string backdrop =
+        R"(, {"shape": "sphere", "radius": 1000, "material": "white_plastic", "transform": {"translate": [0, 0, -10000]}})";
+    EXPECT_TRUE(check(planeOfSize("1e3", "0.001", backdrop)).empty()) << all(check(planeOfSize("1e3", "0.001", backdrop)));
+}
+
 TEST(SceneCheck, WarningsAreLocatedInTheFile) {
     // locateInSceneFile points at the value the warning names, or at an override.
     const std::string file = std::string(SHADELAB_SOURCE_DIR) + "/examples/slides/spot.json";
@@ -210,6 +240,7 @@ TEST(SceneCheck, EveryWarningInKorean) {
             "lights": [{"type": "point", "position": [0, 0, 5]}], "objects": [{"shape": "sphere", "material": "hot"}]})",
         R"({"materials": {"m": {"kd": [0.5, 0.5, 0.5], "ks": [0.5, 0.5, 0.5], "shininess": 0}},
             "lights": [{"type": "point", "position": [2, 2, 5]}], "objects": [{"shape": "sphere", "material": "m"}]})",
+        planeOfSize("1e8"),
     };
     // The chapter's symbols: Ka·A, Ks·Is, N·L, (R·V)^0, f_att, f_spot.
     const std::set<std::string> symbols{"Ke", "Ka", "Kd", "Ks", "Ia", "Id", "Is", "A", "N", "L", "V", "R", "H", "D", "n", "f_att", "f_spot"};
@@ -242,7 +273,7 @@ TEST(SceneCheck, EveryWarningInKorean) {
     }
     std::string said;
     for (const auto& x : sentences) said += x + "\n";
-    EXPECT_EQ(sentences.size(), 12u) << "a scene above stopped warning as it did:\n" << said;
+    EXPECT_EQ(sentences.size(), 13u) << "a scene above stopped warning as it did:\n" << said;
     const std::vector<std::string> missing = i18n::untranslated();
     EXPECT_EQ(missing.size(), missingBefore) << "a warning asked for a msgid po/ko.po lacks: " << missing.back();
 }
