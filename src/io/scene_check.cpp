@@ -30,19 +30,20 @@ constexpr float kNarrowCutoffDegrees = 2.0f;     // below this a cutoff was most
 constexpr std::size_t kMaxSamples = 1u << 16;    // per object (more: every k-th vertex and face)
 constexpr std::size_t kSaturationSamples = 4096; // per object, for the shaded sum
 constexpr double kSaturatedShare = 0.5;          // "most of the object"
-// A triangle that crosses the near plane is clipped there; past this many times the near
-// distance, float's 24 bits misplace the crossing points (GL clips in float) and the positions
-// interpolated across it (docs/warnings.md has the measurements).
+// A triangle whose corners reach past this many times the depth of its nearest point in view
+// (the near distance where it crosses the near plane): float's 24 bits misplace where GL clips
+// it (in float) and the positions interpolated across it (docs/warnings.md, the measurements).
 constexpr double kFloatReach = 1e6;
 
 float maxChannel(Rgb c) { return std::max({c.r, c.g, c.b}); }
 
-// x to two figures, a large or small one as m·10ⁿ ("7.1·10⁷"), as a reader writes it.
+// x to two figures as a reader writes it: 0.25, 710, and past 10⁴ or below 10⁻³ m·10ⁿ ("7.1·10⁷").
 std::string figure(double x) {
-    if (x == 0.0 || (std::abs(x) >= 1e-3 && std::abs(x) < 1e4)) return fmt::format("{:.2g}", x);
+    if (x == 0.0 || (std::abs(x) >= 1e-3 && std::abs(x) < 99.5)) return fmt::format("{:.2g}", x);
     int e = static_cast<int>(std::floor(std::log10(std::abs(x))));
     double m = x / std::pow(10.0, e);
-    if (std::abs(std::stod(fmt::format("{:.1f}", m))) >= 10.0) m /= 10.0, ++e;  // 9.96 rounds to 10
+    if (std::round(std::abs(m) * 10.0) >= 100.0) m /= 10.0, ++e;  // 9.96 rounds to 10
+    if (e >= 2 && e < 4) return fmt::format("{:.0f}", std::round(m * 10.0) * std::pow(10.0, e - 1));  // 709 → "710"
     static constexpr const char* kSuperscript[] = {"⁰", "¹", "²", "³", "⁴", "⁵", "⁶", "⁷", "⁸", "⁹"};
     std::string power = e < 0 ? "⁻" : "";
     for (const char c : std::to_string(std::abs(e))) power += kSuperscript[c - '0'];
@@ -199,31 +200,43 @@ std::vector<std::string> materialPaths(const Object& o, const char* key) {
     return {fmt::format("materials.{}.{}", o.materialName, key), fmt::format("materials.{}", o.materialName), obj};
 }
 
-// The farthest reach from the eye of the object's triangles that cross the near plane (0 when
-// none does), in double: the triangles the renderers clip there.
-double nearCrossingReach(const Object& o, const Camera& c) {
+// The triangle of an object that asks most of float: the largest ratio of its farthest corner's
+// distance from the eye to the depth of its nearest point in view (the near distance when it
+// crosses the near plane, else its nearest corner's depth), over the triangles drawn (each
+// face's fan from its first corner), in double. Triangles wholly before the near plane are
+// not drawn and do not count.
+struct FloatReach {
+    double ratio = 0.0, reach = 0.0, nearest = 0.0;
+    bool crossesNear = false;
+};
+
+FloatReach floatReach(const Object& o, const Camera& c) {
     const glm::dmat4 M(modelMatrix(o.transform));
     const glm::dvec3 eye(c.eye), forward = glm::normalize(glm::dvec3(c.target) - eye);
     const double near = c.nearPlane;
     std::vector<double> depth(o.mesh.positions.size()), dist(o.mesh.positions.size());
     for (std::size_t i = 0; i < o.mesh.positions.size(); ++i) {
         const glm::dvec3 d = glm::dvec3(M * glm::dvec4(glm::dvec3(o.mesh.positions[i]), 1.0)) - eye;
-        depth[i] = glm::dot(d, forward);
+        depth[i] = glm::dot(d, forward);  // −z in eye space: the w the projection divides by
         dist[i] = glm::length(d);
     }
-    double reach = 0.0;
+    FloatReach worst;
     for (std::size_t f = 0; f < o.mesh.faceCount(); ++f) {
-        bool before = false, beyond = false;
-        double far = 0.0;
-        for (std::uint32_t k = o.mesh.faceStart[f]; k < o.mesh.faceStart[f + 1]; ++k) {
-            const std::uint32_t v = o.mesh.corners[k];
-            before |= depth[v] < near;
-            beyond |= depth[v] > near;
-            far = std::max(far, dist[v]);
+        const std::uint32_t first = o.mesh.faceStart[f], end = o.mesh.faceStart[f + 1];
+        for (std::uint32_t k = first + 1; k + 1 < end; ++k) {
+            const std::uint32_t v[3] = {o.mesh.corners[first], o.mesh.corners[k], o.mesh.corners[k + 1]};
+            const double lo = std::min({depth[v[0]], depth[v[1]], depth[v[2]]});
+            const double hi = std::max({depth[v[0]], depth[v[1]], depth[v[2]]});
+            if (hi <= near) continue;
+            FloatReach t;
+            t.crossesNear = lo < near;
+            t.nearest = t.crossesNear ? near : lo;
+            t.reach = std::max({dist[v[0]], dist[v[1]], dist[v[2]]});
+            t.ratio = t.reach / t.nearest;
+            if (t.ratio > worst.ratio) worst = t;
         }
-        if (before && beyond) reach = std::max(reach, far);
     }
-    return reach;
+    return worst;
 }
 
 std::string lightName(std::size_t i, const Light& l) { return trf("light {} ({})", i, displayName(kindOf(l))); }
@@ -331,17 +344,27 @@ std::vector<SceneWarning> checkScene(const Scene& scene) {
                                               "model, shadows aside)",
                                               shapeDisplayName(first.shape)));
 
-        // So large, seen from so close, that float cannot draw it where it is.
+        // So large, seen from so close, that float cannot draw it where it is (said once for the
+        // entry, of its member that asks most).
+        FloatReach worst;
         for (std::size_t oi : members) {
-            const double reach = nearCrossingReach(scene.objects[oi], scene.camera);
-            const double near = scene.camera.nearPlane;
-            if (reach <= kFloatReach * near) continue;
-            warn(Kind::BeyondFloat, {at, "camera.near"},
-                 trf("this {} crosses the near plane and reaches {} from the eye, {} times the near distance {}: past 10⁶ "
-                     "times, float arithmetic misplaces its edges where it is clipped (the gl backends) and the points it lights "
-                     "(by about {}); make it smaller or \"near\" larger",
-                     shapeDisplayName(first.shape), figure(reach), figure(reach / near), figure(near), figure(reach * 0x1p-24)));
-            break;
+            const FloatReach r = floatReach(scene.objects[oi], scene.camera);
+            if (r.ratio > worst.ratio) worst = r;
+        }
+        if (worst.ratio > kFloatReach) {
+            const std::string error = figure(worst.reach * 0x1p-24);
+            if (worst.crossesNear)
+                warn(Kind::BeyondFloat, {at, "camera.near"},
+                     trf("a triangle of this {} crosses the near plane and reaches {} from the eye, {} times the near distance {}: "
+                         "past 10⁶ times, float arithmetic misplaces its edges where it is clipped (the gl backends) and the "
+                         "points at which it is lit (by about {}); make it smaller or \"near\" larger",
+                         shapeDisplayName(first.shape), figure(worst.reach), figure(worst.ratio), figure(worst.nearest), error));
+            else
+                warn(Kind::BeyondFloat, {at, "camera.eye"},
+                     trf("a triangle of this {} reaches {} from the eye, {} times the depth {} of its nearest corner: past 10⁶ "
+                         "times, float arithmetic misplaces its edges where it is clipped (the gl backends) and the points at "
+                         "which it is lit (by about {}); make it smaller or see it from further away",
+                         shapeDisplayName(first.shape), figure(worst.reach), figure(worst.ratio), figure(worst.nearest), error));
         }
 
         for (std::size_t oi : members) {

@@ -173,8 +173,9 @@ TEST(SceneCheck, ShininessZeroWithSpecularIsNamed) {
 // √((5·10⁷)² + 2² + (5·10⁷ + 3)²) ≈ 7.07·10⁷ from the eye (0, 2, 3), 7.07·10⁸ times the near
 // distance — past 10⁶, where GL's float clipping and the interpolated positions were measured
 // to go wrong (docs/warnings.md).
-std::string planeOfSize(const std::string& size, const std::string& near = "0.1", const std::string& extra = "") {
-    return R"({"camera": {"eye": [0, 2, 3], "target": [0, 0, 0], "near": )" + near +
+std::string planeOfSize(const std::string& size, const std::string& near = "0.1", const std::string& extra = "",
+                        const std::string& view = R"("eye": [0, 2, 3], "target": [0, 0, 0])") {
+    return R"({"camera": {)" + view + R"(, "near": )" + near +
            R"(, "far": 1000000000}, "lights": [{"type": "directional", "direction": [0, -1, -0.2]}],
         "objects": [{"shape": "plane", "size": )" + size + R"(, "material": "white_plastic"}, {"shape": "sphere", "radius": 0.5,
         "transform": {"translate": [0, 0.5, 0]}})" + extra + "]}";
@@ -186,9 +187,14 @@ TEST(SceneCheck, GeometryTooLargeForFloatIsNamed) {
     EXPECT_EQ(ws.size(), 1u) << all(ws);
     EXPECT_EQ(ws[0].kind, SceneWarning::Kind::BeyondFloat);
     EXPECT_EQ(ws[0].paths, (std::vector<std::string>{"objects.0", "camera.near"}));
-    EXPECT_NE(ws[0].message.find("reaches 7.1·10⁷ from the eye, 7.1·10⁸ times the near distance 0.1"), std::string::npos)
+    EXPECT_NE(ws[0].message.find("crosses the near plane and reaches 7.1·10⁷ from the eye, 7.1·10⁸ times the near distance 0.1"),
+              std::string::npos)
         << ws[0].message;
-    // 10⁵ across: 7.07·10⁴ away, 7.07·10⁵ times near: silent. 10⁸ with near 100: 7.07·10⁵ times.
+    // The bound: 3·10⁵ across reaches √((1.5·10⁵)² + 2² + (1.5·10⁵ + 3)²) ≈ 2.12·10⁵, 2.1·10⁶
+    // times near (warned: llvmpipe still drew this one right, docs/warnings.md); 10⁵ across:
+    // 7.07·10⁴ away, 7.07·10⁵ times near: silent. 10⁸ with near 100: 7.07·10⁵ times, silent.
+    EXPECT_EQ(count(check(planeOfSize("3e5")), "objects.0", "2.1·10⁶ times the near distance 0.1"), 1)
+        << all(check(planeOfSize("3e5")));
     EXPECT_TRUE(check(planeOfSize("1e5")).empty()) << all(check(planeOfSize("1e5")));
     EXPECT_TRUE(check(planeOfSize("1e8", "100")).empty()) << all(check(planeOfSize("1e8", "100")));
     // Far and large but wholly beyond the near plane (a sphere of radius 10³, 10⁴ away, near
@@ -197,6 +203,15 @@ TEST(SceneCheck, GeometryTooLargeForFloatIsNamed) {
     const std::string backdrop =
         R"(, {"shape": "sphere", "radius": 1000, "material": "white_plastic", "transform": {"translate": [0, 0, -10000]}})";
     EXPECT_TRUE(check(planeOfSize("1e3", "0.001", backdrop)).empty()) << all(check(planeOfSize("1e3", "0.001", backdrop)));
+    // Seen from straight above, 2 away, the plane crosses no near plane, but every point of it
+    // in view is found from corners √2·5·10⁷ ≈ 7.07·10⁷ away: 3.5·10⁷ times the depth 2.
+    const std::string above = R"("eye": [0, 2, 0], "target": [0, 0, 0], "up": [0, 0, -1])";
+    const auto wa = check(planeOfSize("1e8", "0.1", "", above));
+    ASSERT_EQ(wa.size(), 1u) << all(wa);
+    EXPECT_EQ(wa[0].paths, (std::vector<std::string>{"objects.0", "camera.eye"}));
+    EXPECT_NE(wa[0].message.find("reaches 7.1·10⁷ from the eye, 3.5·10⁷ times the depth 2 of its nearest corner"), std::string::npos)
+        << wa[0].message;
+    EXPECT_TRUE(check(planeOfSize("1e5", "0.1", "", above)).empty()) << all(check(planeOfSize("1e5", "0.1", "", above)));
 }
 
 TEST(SceneCheck, WarningsAreLocatedInTheFile) {
@@ -241,6 +256,7 @@ TEST(SceneCheck, EveryWarningInKorean) {
         R"({"materials": {"m": {"kd": [0.5, 0.5, 0.5], "ks": [0.5, 0.5, 0.5], "shininess": 0}},
             "lights": [{"type": "point", "position": [2, 2, 5]}], "objects": [{"shape": "sphere", "material": "m"}]})",
         planeOfSize("1e8"),
+        planeOfSize("1e8", "0.1", "", R"("eye": [0, 2, 0], "target": [0, 0, 0], "up": [0, 0, -1])"),
     };
     // The chapter's symbols: Ka·A, Ks·Is, N·L, (R·V)^0, f_att, f_spot.
     const std::set<std::string> symbols{"Ke", "Ka", "Kd", "Ks", "Ia", "Id", "Is", "A", "N", "L", "V", "R", "H", "D", "n", "f_att", "f_spot"};
@@ -273,7 +289,7 @@ TEST(SceneCheck, EveryWarningInKorean) {
     }
     std::string said;
     for (const auto& x : sentences) said += x + "\n";
-    EXPECT_EQ(sentences.size(), 13u) << "a scene above stopped warning as it did:\n" << said;
+    EXPECT_EQ(sentences.size(), 14u) << "a scene above stopped warning as it did:\n" << said;
     const std::vector<std::string> missing = i18n::untranslated();
     EXPECT_EQ(missing.size(), missingBefore) << "a warning asked for a msgid po/ko.po lacks: " << missing.back();
 }
