@@ -81,12 +81,18 @@ std::vector<ObjPart> parseObj(const std::string& bytes, const std::string& path,
     std::vector<tinyobj::shape_t> shapesStore;
     std::vector<tinyobj::material_t> materialsStore;
     std::size_t shortFaces = 0, firstShortFace = 0;  // faces of fewer than 3 corners, counted below
+    // The file's lines as tinyobjloader reads them: a "\r" alone ends a line too (classic Mac OS).
+    std::string lines = bytes;
+    for (std::size_t i = 0; i < lines.size(); ++i)
+        if (lines[i] == '\r' && (i + 1 == lines.size() || lines[i + 1] != '\n')) lines[i] = '\n';
     {
         std::string warn, err;
         // Skin weights (`vw` lines) are not read: each goes as an empty comment, so that the lines
         // keep their numbers. tinyobjloader casts a weight's joint to int unchecked (undefined
-        // behaviour for 1e13, which the fuzzer found: fuzz/regressions/obj/).
-        std::string kept = bytes;
+        // behaviour for 1e13, which the fuzzer found: fuzz/regressions/obj/). Lines end where
+        // tinyobjloader ends them: at "\n", "\r\n" or a "\r" alone (a second finding: a `vw`
+        // after a lone "\r").
+        std::string kept = lines;
         for (std::size_t at = 0; at < kept.size();) {
             std::size_t start = kept.find_first_not_of(" \t", at);
             const std::size_t end = std::min(kept.find('\n', at), kept.size());
@@ -119,7 +125,7 @@ std::vector<ObjPart> parseObj(const std::string& bytes, const std::string& path,
     // not a number ("nan") as 0 and one too large for a float as infinity, so the vertex lines are
     // read once more here, with their line numbers.
     {
-        std::istringstream in(bytes);
+        std::istringstream in(lines);
         std::string line;
         // The statements read (tinyobjloader passes over the rest: free-form curves and
         // surfaces, display attributes), and the first line of each other one, for the notes.

@@ -108,6 +108,16 @@ TEST(Obj, SkinWeightsAreNotRead) {
     } catch (const InputError& e) {
         EXPECT_NE(std::string(e.what()).find("line 3"), std::string::npos) << e.what();  // its own line still
     }
+    // A "\r" alone ends a line for tinyobjloader (classic Mac OS), so it does here: the `vw` after
+    // one is left out, and said, and the face of two corners is found on its line, the 6th.
+    std::vector<std::string> notes, warnings;
+    const auto mac = parseObj("v 0 0 0\rv 1 0 0\r\nv 0 1 0\r  vw 0 1e13 1.0\rf 1 2 3\rf 1 2\r", "mac.obj", ".", &notes, &warnings);
+    ASSERT_EQ(mac.size(), 1u);
+    EXPECT_EQ(mac[0].mesh.triangleCount(), 1u);
+    ASSERT_EQ(warnings.size(), 1u);
+    EXPECT_EQ(warnings[0], "line 6: a face of fewer than 3 vertices has no surface and is left out (1 such face)");
+    ASSERT_EQ(notes.size(), 1u);
+    EXPECT_EQ(notes[0], "1 'vw' line (skin weights) is not read");
 }
 
 // Nothing left out without a word: a face of two corners is a warning; lines, a statement
