@@ -23,7 +23,7 @@ struct SceneWarning {
         ShininessZero,     ///< shininess 0 with Ks ≠ 0
         Saturates,         ///< most of an object's visible surface passes 1
         ModelFile,         ///< a model file breaks its format's rules (Scene::modelWarnings)
-        BeyondFloat,       ///< a triangle crosses the near plane and reaches past 10⁶ times its distance
+        BeyondFloat,       ///< a triangle reaches past 10⁶ times the depth of its nearest point in view
     };
     Kind kind = Kind::NarrowCutoff;
     /// Key paths of the scene file the warning is about, best first ("materials.shiny.shininess",
