@@ -55,14 +55,18 @@ view: build
 	$(BUILD)/shadelab-view $(SCENE)
 
 # Every bench scene on cpu and gl, side by side with Mesa's llvmpipe (glbench) and the shading
-# floor (shadebench), built from ../shared/tools/glbench into build/anchors when it is there.
+# floor (shadebench), built from ../shared/tools/glbench into build/anchors when it is there;
+# the path tracer against Blender Cycles (../shared/tools/cycles-anchor) where blender is
+# installed (scripts/install-deps.sh bench).
 # Five rounds (each figure the best round's median): a shared host has slow spells.
 ANCHORS ?= ../shared/tools/glbench
+CYCLES_ANCHOR ?= ../shared/tools/cycles-anchor
 ROUNDS ?= 5
 bench: build
 	@if [ -x $(ANCHORS)/build.sh ]; then $(ANCHORS)/build.sh $(BUILD)/anchors > /dev/null; \
 	else echo "bench: $(ANCHORS) not found: timing shadelab alone"; fi
-	$(BUILD)/shadelab bench --suite bench/suite.json --anchors $(BUILD)/anchors --rounds $(ROUNDS)
+	$(BUILD)/shadelab bench --suite bench/suite.json --anchors $(BUILD)/anchors --rounds $(ROUNDS) \
+	    $(if $(wildcard $(CYCLES_ANCHOR)/cornell.py),--cycles $(CYCLES_ANCHOR))
 
 # libFuzzer on every loader (clang, ASan + UBSan; docs/fuzzing.md): FUZZ_SECONDS each.
 FUZZ_BUILD   ?= build-fuzz

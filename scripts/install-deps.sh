@@ -8,6 +8,7 @@
 #                                       (Debian's source package, into .cache/imgui: a deb-src entry
 #                                       is added to APT's sources if none is there) and
 #                                       playwright-core from npm (into .cache/node)
+#        scripts/install-deps.sh bench  also Blender (make bench's Cycles anchor for the path tracer)
 set -euo pipefail
 
 packages=(
@@ -42,6 +43,9 @@ packages=(
 if [[ ${1:-} == fuzz ]]; then
     packages+=(clang libclang-rt-dev)  # make fuzz: clang's libFuzzer, ASan and UBSan runtimes
 fi
+if [[ ${1:-} == bench ]]; then
+    packages+=(blender python3-numpy)  # make bench: Cycles on the Cornell box (../shared/tools/cycles-anchor)
+fi
 if [[ ${1:-} == web ]]; then
     packages+=(
         emscripten                     # C++ to WebAssembly (3.1.6), with WebGL 2 and GLFW in JavaScript
@@ -68,6 +72,9 @@ else
     $sudo apt-get install -y -qq --no-install-recommends "${missing[@]}"
 fi
 
+if [[ ${1:-} == bench ]]; then
+    packages+=(blender python3-numpy)  # make bench: Cycles on the Cornell box (../shared/tools/cycles-anchor)
+fi
 if [[ ${1:-} == web ]]; then
     cache="$(cd "$(dirname "$0")/.." && pwd)/.cache"
     # Dear ImGui's sources (libimgui-dev has its headers only): the same version, from Debian.

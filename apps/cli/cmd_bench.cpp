@@ -1,6 +1,7 @@
 // shadelab bench: times one scene, or a suite of scenes side by side with the performance
 // anchors (Mesa's llvmpipe through glbench, the shading floor shadebench).
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <cmath>
 #include <cstring>
@@ -8,9 +9,11 @@
 #include <fstream>
 #include <memory>
 #include <optional>
+#include <string_view>
 #include <thread>
 #include <vector>
 
+#include <fcntl.h>
 #include <spawn.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -156,12 +159,13 @@ Json timingJson(const Timing& t, const Scene& s) {
 // Runs a program with extra environment variables; its standard output, or nothing if it could
 // not be run or failed.
 std::optional<std::string> runProgram(const std::string& path, const std::vector<std::string>& args,
-                                      const std::vector<std::string>& env) {
+                                      const std::vector<std::string>& env, bool quiet = false) {
     int pipeFd[2];
     if (pipe(pipeFd) != 0) return std::nullopt;
     posix_spawn_file_actions_t actions;
     posix_spawn_file_actions_init(&actions);
     posix_spawn_file_actions_adddup2(&actions, pipeFd[1], STDOUT_FILENO);
+    if (quiet) posix_spawn_file_actions_addopen(&actions, STDERR_FILENO, "/dev/null", O_WRONLY, 0);  // a chatty anchor
     posix_spawn_file_actions_addclose(&actions, pipeFd[0]);
     std::vector<std::string> argStore{path};
     argStore.insert(argStore.end(), args.begin(), args.end());
@@ -202,8 +206,70 @@ std::optional<double> field(const std::string& line, const std::string& key) {
     return std::strtod(line.c_str() + p + key.size() + 1, nullptr);
 }
 
+// The program `name` on PATH, or "" where there is none.
+std::string onPath(const std::string& name) {
+    const char* path = std::getenv("PATH");
+    if (!path) return "";
+    std::string_view rest(path);
+    while (!rest.empty()) {
+        const auto colon = rest.find(':');
+        const std::string_view entry = rest.substr(0, colon);
+        rest = colon == std::string_view::npos ? std::string_view() : rest.substr(colon + 1);
+        const fs::path candidate = fs::path(entry.empty() ? "." : std::string(entry)) / name;
+        if (access(candidate.c_str(), X_OK) == 0) return candidate.string();
+    }
+    return "";
+}
+
+// The mean per channel of an H × W × 3 little-endian float32 .npy array (numpy's format: a magic
+// string, a version, the header's length and a Python dict with descr, fortran_order and shape),
+// as ../shared/tools/cycles-anchor/exr2npy.py writes Cycles' image; none if the file is not one.
+std::optional<std::array<double, 3>> npyMeanRgb(const std::string& file) {
+    std::ifstream in(file, std::ios::binary);
+    char magic[8] = {};
+    if (!in.read(magic, 8) || std::memcmp(magic, "\x93NUMPY", 6) != 0) return std::nullopt;
+    std::uint32_t headerLength = 0;
+    if (magic[6] == 1) {
+        unsigned char b[2];
+        if (!in.read(reinterpret_cast<char*>(b), 2)) return std::nullopt;
+        headerLength = b[0] | b[1] << 8;
+    } else {
+        unsigned char b[4];
+        if (!in.read(reinterpret_cast<char*>(b), 4)) return std::nullopt;
+        headerLength = b[0] | b[1] << 8 | b[2] << 16 | static_cast<std::uint32_t>(b[3]) << 24;
+    }
+    std::string header(headerLength, '\0');
+    if (!in.read(header.data(), headerLength)) return std::nullopt;
+    if (header.find("'<f4'") == std::string::npos || header.find("'fortran_order': False") == std::string::npos)
+        return std::nullopt;
+    const auto open = header.find('(', header.find("'shape'"));
+    if (open == std::string::npos) return std::nullopt;
+    std::size_t count = 1, dims = 0, last = 0;
+    for (const char* p = header.c_str() + open + 1; *p && *p != ')';) {
+        char* end = nullptr;
+        const unsigned long v = std::strtoul(p, &end, 10);
+        if (end == p) break;
+        count *= v;
+        last = v;
+        ++dims;
+        p = end;
+        while (*p == ',' || *p == ' ') ++p;
+    }
+    if (dims != 3 || last != 3 || count == 0) return std::nullopt;
+    std::vector<float> v(count);
+    if (!in.read(reinterpret_cast<char*>(v.data()), static_cast<std::streamsize>(count * sizeof(float)))) return std::nullopt;
+    std::array<double, 3> sum{0.0, 0.0, 0.0};
+    for (std::size_t i = 0; i < count; ++i) sum[i % 3] += v[i];
+    for (double& c : sum) c /= static_cast<double>(count / 3);
+    return sum;
+}
+
+// The suite's goals for the cpu renderer: against llvmpipe tuned and out of the box (at least),
+// against the shading floor on the full-frame plane (at most).
+constexpr double kGoalTuned = 5.0, kGoalDefault = 15.0, kGoalShade = 1.5;
+
 struct SuiteOptions {
-    std::string suite, anchors, simd = "auto";
+    std::string suite, anchors, cycles, simd = "auto";
     int frames = 50, threads = 0, rounds = 3;
     bool json = false, noGl = false;
 };
@@ -388,7 +454,7 @@ int runSuite(const SuiteOptions& o) {
             xTuned = *glbTuned / cpu.median;
             row["llvmpipe_tuned_ms"] = *glbTuned;
             row["cpu_speedup_tuned"] = round3(*xTuned);
-            if (*xTuned < 3.0) failures.push_back(trf("{}: {:.2f}× llvmpipe tuned (goal ≥ 3×)", name, *xTuned));
+            if (*xTuned < kGoalTuned) failures.push_back(trf("{}: {:.2f}× llvmpipe tuned (goal ≥ {:.0f}×)", name, *xTuned, kGoalTuned));
             if (glMs) {
                 glRatio = *glMs / *glbTuned;
                 row["gl_over_glbench"] = round3(*glRatio);
@@ -399,27 +465,27 @@ int runSuite(const SuiteOptions& o) {
             xDefault = *glbDefault / cpu.median;
             row["llvmpipe_default_ms"] = *glbDefault;
             row["cpu_speedup_default"] = round3(*xDefault);
-            if (*xDefault < 10.0) failures.push_back(trf("{}: {:.2f}× llvmpipe out of the box (goal ≥ 10×)", name, *xDefault));
+            if (*xDefault < kGoalDefault) failures.push_back(trf("{}: {:.2f}× llvmpipe out of the box (goal ≥ {:.0f}×)", name, *xDefault, kGoalDefault));
         }
         if (shade) {
             shadeRatio = cpu.median / *shade;
             row["shadebench_ms"] = *shade;
             row["cpu_over_shadebench"] = round3(*shadeRatio);
-            if (*shadeRatio > 2.0) failures.push_back(trf("{}: {:.2f}× shadebench (goal ≤ 2×)", name, *shadeRatio));
+            if (*shadeRatio > kGoalShade) failures.push_back(trf("{}: {:.2f}× shadebench (goal ≤ {:.1f}×)", name, *shadeRatio, kGoalShade));
         }
         report["runs"].push_back(row);
         if (!o.json) {
             const double mpix = static_cast<double>(scene.image.width) * scene.image.height / (cpu.median * 1e3);
             fmt::print("{:<22} {:>9} {:>8.2f} {:>7.0f} {:>7.2f} {:>7} | {:>10} {:>8} | {:>11} {:>8} | {:>7} {:>8}\n", name,
                        cpu.stats.triangles, cpu.median, mpix, cpu.first, cell(oneThread), cell(glbTuned),
-                       cell(xTuned) + verdict(xTuned, 3.0, true), cell(glbDefault), cell(xDefault) + verdict(xDefault, 10.0, true),
+                       cell(xTuned) + verdict(xTuned, kGoalTuned, true), cell(glbDefault), cell(xDefault) + verdict(xDefault, kGoalDefault, true),
                        cell(glMs), cell(glRatio) + verdict(glRatio, 1.25, false));
             if (speedup)
                 fmt::print("{:<22} {}\n", "", trf("{} threads {:.2f}× 1 thread{} (independent work, in the best {}-thread round: {:.2f}×)",
                                                   threads, *speedup, verdict(speedup, 1.8, true), threads, speedupHost));
             if (shade)
                 fmt::print("{:<22} {}\n", "", trf("shadebench {:.2f} ms: cpu {:.2f}× the shading floor{}", *shade, *shadeRatio,
-                                                  verdict(shadeRatio, 2.0, false)));
+                                                  verdict(shadeRatio, kGoalShade, false)));
             if (coldMs && warmMs) {
                 const std::optional<double> coldRatio = *coldMs / *warmMs;
                 fmt::print("{:<22} {}\n", "", trf("cold `shadelab render`: {:.0f} ms, {:.2f}× a warm frame and its PNG ({:.0f} ms){}", *coldMs,
@@ -473,6 +539,92 @@ int runSuite(const SuiteOptions& o) {
                            fmt::format("{:.1f}", passes) + (goal ? verdict(passes, *goal, true) : std::string()));
         }
     }
+    // Blender Cycles on the same Cornell box (../shared/tools/cycles-anchor: the scene built from
+    // the project's OBJ, Lambert walls, the one-sided emitter, box filter, no denoising), at the
+    // same samples, depth, size and threads: its render time against the path tracer's, in
+    // alternating rounds, and the mean radiance of the two images per channel.
+    if (suite.contains("cycles") && suite["cycles"].is_object() && !o.cycles.empty()) {
+        const Json& cy = suite["cycles"];
+        const std::string blender = onPath("blender");
+        const fs::path script = fs::path(o.cycles) / "cornell.py", toNpy = fs::path(o.cycles) / "exr2npy.py";
+        if (blender.empty() || !fs::exists(script) || !fs::exists(toNpy)) {
+            if (!o.json)
+                fmt::print("{}\n", blender.empty() ? tr("cycles: no blender on PATH (scripts/install-deps.sh bench installs it): not compared")
+                                                   : trf("cycles: {} lacks cornell.py or exr2npy.py: not compared", o.cycles));
+        } else {
+            const std::string file = cy.value("scene", "");
+            Scene scene = loadSceneFile((dir / file).string(), {});
+            const std::string obj = (dir / cy.value("obj", "")).string();
+            PathTraceSettings ps;
+            ps.samples = cy.value("samples", 64);
+            ps.maxDepth = cy.value("max_depth", 8);
+            ps.threads = threads;
+            const double goal = cy.value("goal_speedup", 3.0);
+            const int rounds = std::min(o.rounds, cy.value("rounds", 3));
+            const fs::path tmp = fs::temp_directory_path() / fmt::format("shadelab-bench-cycles-{}", getpid());
+            fs::create_directories(tmp);
+            const std::string exr = (tmp / "cycles.exr").string(), npy = (tmp / "cycles.npy").string();
+            std::optional<double> ours, cycles;
+            PathTraceStats stats;
+            LinearImage image;
+            for (int round = 0; round < rounds; ++round) {
+                PathTraceStats st;
+                image = pathTrace(scene, ps, &st);  // the same image every round (seed, samples, depth)
+                if (!ours || st.traceMs < *ours) stats = st;
+                best(ours, st.traceMs);
+                const auto out = runProgram(blender, {"-b", "--factory-startup", "-P", script.string(), "--", obj, exr,
+                                                      std::to_string(ps.samples), std::to_string(threads), std::to_string(ps.maxDepth)},
+                                            {}, true);
+                if (out) best(cycles, field(*out, "cycles_ms"));
+            }
+            std::optional<std::array<double, 3>> cyclesMean;
+            if (cycles && runProgram(blender, {"-b", "--factory-startup", "-P", toNpy.string(), "--", exr, npy}, {}, true))
+                cyclesMean = npyMeanRgb(npy);
+            std::error_code ec;
+            fs::remove_all(tmp, ec);
+            std::array<double, 3> mean{0.0, 0.0, 0.0};
+            for (std::size_t i = 0; i < image.rgb.size(); ++i) mean[i % 3] += image.rgb[i];
+            for (double& c : mean) c /= static_cast<double>(image.rgb.size() / 3);
+            const double mrays = static_cast<double>(stats.rays()) / (*ours * 1e3);
+            Json row = {{"scene", fs::path(file).stem().string()}, {"width", scene.image.width}, {"height", scene.image.height},
+                        {"samples", ps.samples}, {"max_depth", ps.maxDepth}, {"shadelab_ms", round3(*ours)},
+                        {"mrays_per_s", round3(mrays)}, {"rays", stats.rays()}};
+            if (!cycles) {
+                failures.push_back(tr("cycles: blender ran, but printed no cycles_ms"));
+            } else {
+                const double speedup = *cycles / *ours;
+                row["cycles_ms"] = round3(*cycles);
+                row["speedup"] = round3(speedup);
+                if (speedup < goal)
+                    failures.push_back(trf("{}: the path tracer {:.2f}× Cycles at {} spp (goal ≥ {:.0f}×)", row["scene"].get<std::string>(),
+                                           speedup, ps.samples, goal));
+                std::array<double, 3> ratio{0.0, 0.0, 0.0};
+                if (cyclesMean) {
+                    for (int c = 0; c < 3; ++c) ratio[c] = mean[c] / (*cyclesMean)[c];
+                    row["radiance_ratio_rgb"] = {round3(ratio[0] * 1000.0) / 1000.0, round3(ratio[1] * 1000.0) / 1000.0,
+                                                 round3(ratio[2] * 1000.0) / 1000.0};
+                    for (int c = 0; c < 3; ++c)
+                        if (!(std::abs(ratio[c] - 1.0) <= 0.005)) {
+                            failures.push_back(trf("{}: mean radiance {:.4f}× Cycles' in channel {} (goal within 0.5 %)",
+                                                   row["scene"].get<std::string>(), ratio[c], "RGB"[c]));
+                            break;
+                        }
+                } else {
+                    failures.push_back(tr("cycles: its image could not be read back (exr2npy.py)"));
+                }
+                if (!o.json) {
+                    fmt::print("{}\n", trf("Blender Cycles (CPU, {} threads) on the same Cornell box, {}×{}, {} spp, max depth {}, best of {} rounds:",
+                                           threads, scene.image.width, scene.image.height, ps.samples, ps.maxDepth, rounds));
+                    fmt::print("  {}\n", trf("shadelab {:.0f} ms ({:.1f} Mrays/s), Cycles {:.0f} ms: {:.2f}× Cycles{}", *ours, mrays, *cycles,
+                                             speedup, verdict(speedup, goal, true)));
+                    if (cyclesMean)
+                        fmt::print("  {}\n", trf("mean radiance shadelab/Cycles: R {:.4f}, G {:.4f}, B {:.4f} (goal within 0.5 %)", ratio[0],
+                                                 ratio[1], ratio[2]));
+                }
+            }
+            report["cycles"] = row;
+        }
+    }
     report["unmet"] = failures;
     if (o.json) {
         fmt::print("{}\n", report.dump());
@@ -500,8 +652,10 @@ Command addBench(CLI::App& app) {
         "Each figure is the best of --rounds rounds' median frame; 1 vs N threads alternate runs of 6 frames\n"
         "(the first of each untimed), and the scaling is the best 1-thread median over the best N-thread one;\n"
         "the first frame after prepare() is compared with its own round's median.\n"
-        "The goals (cpu ≥ 3× llvmpipe tuned and ≥ 10× out of the box, the plane within 2× of shadebench, gl\n"
+        "The goals (cpu ≥ 5× llvmpipe tuned and ≥ 15× out of the box, the plane within 1.5× of shadebench, gl\n"
         "within 1.25× of glbench, 2 threads ≥ 1.8× 1, first ≤ 1.5× steady) are checked and listed at the end.\n"
+        "With --cycles DIR and blender installed, the path tracer against Blender Cycles on the Cornell box (the\n"
+        "same samples, depth and threads; goal ≥ 3×, the mean radiance within 0.5 % per channel).\n"
         "--json prints the same as one JSON object. A frame is a whole render: vertex stage, setup, tiles, and\n"
         "the RGB image in memory (gl: the framebuffer, finished, not read back)."));
     auto opts = std::make_shared<SceneOptions>();
@@ -515,6 +669,8 @@ Command addBench(CLI::App& app) {
     cmd->add_flag("--json", *asJson, tr("Print the result as one JSON object"));
     cmd->add_option("--suite", suite->suite, tr("A bench suite (bench/suite.json): time all its scenes side by side"));
     cmd->add_option("--anchors", suite->anchors, tr("Folder with glbench and shadebench (../shared/tools/glbench/build.sh DIR)"));
+    cmd->add_option("--cycles", suite->cycles,
+                    tr("Suite: the Cycles anchor's folder (../shared/tools/cycles-anchor): Blender Cycles on the Cornell box, where blender is installed"));
     cmd->add_flag("--no-gl", suite->noGl, tr("Suite: leave out the gl backend"));
     cmd->add_option("--rounds", suite->rounds, tr("Suite: rounds per scene (each figure is the best round's median)"))
         ->check(rangeCheck(1, 100));

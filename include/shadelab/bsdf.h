@@ -26,6 +26,9 @@ struct BsdfSample {
     Vec3 wi{0.0f};
     Rgb f{0.0f};       ///< the BRDF at (ωo, ωi)
     float pdf = 0.0f;  ///< of choosing ωi, per unit solid angle (both lobes' strategies mixed)
+    /// f·(N·ωi)/pdf, what a path's throughput is multiplied by: Kd itself for Lambert, whose
+    /// cosine-weighted sampling cancels the rest exactly.
+    Rgb weight{0.0f};
 };
 
 class Bsdf {
@@ -46,7 +49,7 @@ public:
     /// Whether it reflects nothing (Kd and Ks both black).
     bool black() const { return diffuseWeight_ + specularWeight_ <= 0.0f; }
     /// The chance that sample() picks the specular lobe.
-    float specularChance() const { return specularWeight_ / (diffuseWeight_ + specularWeight_); }
+    float specularChance() const { return specularChance_; }
 
 private:
     Rgb diffuse(Vec3 N, Vec3 wo, Vec3 wi) const;
@@ -58,10 +61,15 @@ private:
     Rgb kd_{0.0f}, ks_{0.0f};
     float n_ = 0.0f, alpha_ = 1.0f, sigma_ = 0.0f, blinnNorm_ = 1.0f;
     float diffuseWeight_ = 0.0f, specularWeight_ = 0.0f;
+    float specularChance_ = 0.0f;  // specularWeight_ / (diffuseWeight_ + specularWeight_)
 };
 
 /// A unit vector distributed as cos θ about N (pdf cos θ / π), from two uniforms in [0, 1).
 Vec3 sampleCosineHemisphere(Vec3 N, float u1, float u2);
+
+/// sin and cos of the angle 2π·u (u in turns), to float's precision (a quarter-turn reduction and
+/// short Taylor series: no libm call).
+void sinCosTurn(float u, float& s, float& c);
 
 /// An orthonormal basis (t, b, N) around the unit vector N (Duff et al. 2017's branchless form;
 /// the gl shadow maps' axes too, mirrored by lighting.glsl's shadowBasis).

@@ -93,6 +93,17 @@ public:
 
     /// The nearest hit of the ray from `origin` along the unit `direction` within (tnear, tfar).
     std::optional<RayHit> intersect(Vec3 origin, Vec3 direction, float tnear, float tfar) const;
+    /// One ray of intersectEach: from `origin` along the unit `direction`, within (tnear, tfar).
+    struct Ray {
+        Vec3 origin{0.0f}, direction{0.0f};
+        float tnear = 0.0f, tfar = 0.0f;
+    };
+    /// Many rays at once (the path tracer's, a batch of paths' next rays): found[i] and hits[i]
+    /// are what intersect(rays[i]…) gives, for each i < n. With `packets` (where this build has
+    /// them) the rays are traced 16 at a time (Embree's rtcIntersect16; the same watertight test
+    /// per lane as one ray's), in the order given; `coherent` says that neighbouring rays are
+    /// alike (camera rays).
+    void intersectEach(const Ray* rays, std::size_t n, RayHit* hits, bool* found, bool packets, bool coherent) const;
     /// Whether anything lies on the ray from `origin` along the unit `direction` within
     /// (tnear, tfar).
     bool occludedRay(Vec3 origin, Vec3 direction, float tnear, float tfar) const;
@@ -107,8 +118,9 @@ private:
     bool segment(Vec3 from, Vec3 light, bool directional, Vec3& dir, float& tfar) const;
     // What the object a segment starts on decides without a ray: 1 blocked, 0 clear, −1 the ray decides.
     int decidedByOwn(std::uint32_t object, std::uint32_t face, Vec3 dir, const Vec3* light) const;
-    // Answers n questions, the rays left after the shapes' shortcuts 16 at a time; ask(i, q) fills
-    // question i (q.object = no object: a point on no face) and says whether it is asked.
+    // Answers n questions, the rays left after the shapes' shortcuts 16 at a time; ask(i, scratch)
+    // gives question i (q.object = no object: a point on no face), made in `scratch` or kept
+    // elsewhere, or null where it is not asked.
     template <class Ask> void answerInPackets(std::size_t n, Ask ask, bool* blocked) const;
     struct Impl;
     std::unique_ptr<Impl> impl_;

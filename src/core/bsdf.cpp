@@ -8,6 +8,8 @@ namespace shadelab {
 
 namespace {
 
+constexpr float kInvPi = 1.0f / kPi;
+
 float mean(Rgb c) { return (c.r + c.g + c.b) * (1.0f / 3.0f); }
 
 Vec3 reflect(Vec3 w, Vec3 N) { return 2.0f * glm::dot(N, w) * N - w; }  // w mirrored about N
@@ -47,13 +49,32 @@ void orthonormalBasis(Vec3 N, Vec3& t, Vec3& b) {
     b = Vec3(c, sign + N.y * N.y * a, -N.y);
 }
 
+void sinCosTurn(float u, float& s, float& c) {
+    // u = q/4 + f with q the nearest quarter turn and f ∈ [−1/8, 1/8]; a = 2πf ∈ [−π/4, π/4], where
+    // the Taylor series to a⁹ (sin) and a⁸ (cos) are within 3·10⁻⁹ and 2.5·10⁻⁸: below float's step.
+    const float q = std::nearbyint(4.0f * u);
+    const float a = (u - 0.25f * q) * (2.0f * kPi), a2 = a * a;
+    const float sa = a * (1.0f + a2 * (-1.0f / 6 + a2 * (1.0f / 120 + a2 * (-1.0f / 5040 + a2 * (1.0f / 362880)))));
+    const float ca = 1.0f + a2 * (-0.5f + a2 * (1.0f / 24 + a2 * (-1.0f / 720 + a2 * (1.0f / 40320))));
+    switch (static_cast<int>(q) & 3) {  // turned by q quarter turns
+        case 0: s = sa; c = ca; break;
+        case 1: s = ca; c = -sa; break;
+        case 2: s = -sa; c = -ca; break;
+        default: s = -ca; c = sa; break;
+    }
+}
+
 Vec3 sampleCosineHemisphere(Vec3 N, float u1, float u2) {
     // Malley's method: a uniform point on the unit disk, lifted to the hemisphere.
-    const float r = std::sqrt(u1), phi = 2.0f * kPi * u2;
+    const float r = std::sqrt(u1);
+    float sinPhi = 0.0f, cosPhi = 1.0f;
+    sinCosTurn(u2, sinPhi, cosPhi);  // φ = 2π·u2
     Vec3 t, b;
     orthonormalBasis(N, t, b);
-    const float x = r * std::cos(phi), y = r * std::sin(phi);
-    return glm::normalize(t * x + b * y + N * std::sqrt(glm::max(0.0f, 1.0f - u1)));
+    const float x = r * cosPhi, y = r * sinPhi;
+    // Unit without normalizing: t, b, N are orthonormal and x² + y² + z² = u1 + (1 − u1), to a
+    // few units in the last place.
+    return t * x + b * y + N * std::sqrt(glm::max(0.0f, 1.0f - u1));
 }
 
 Bsdf::Bsdf(const Material& m, const Reflection& r)
@@ -79,10 +100,11 @@ Bsdf::Bsdf(const Material& m, const Reflection& r)
             specularWeight_ = glm::max(mean(ks_), 0.0f);
             break;
     }
+    specularChance_ = black() ? 0.0f : specularWeight_ / (diffuseWeight_ + specularWeight_);
 }
 
 Rgb Bsdf::diffuse(Vec3 N, Vec3 wo, Vec3 wi) const {
-    const Rgb lambert = kd_ * (1.0f / kPi);
+    const Rgb lambert = kd_ * kInvPi;
     if (model_ == ReflectionModel::OrenNayar) return lambert * orenNayarFactor(N, wi, wo, sigma_);
     return lambert;
 }
@@ -142,14 +164,16 @@ float Bsdf::specularPdf(Vec3 N, Vec3 wo, Vec3 wi) const {
 
 Rgb Bsdf::eval(Vec3 N, Vec3 wo, Vec3 wi) const {
     if (glm::dot(N, wi) <= 0.0f || glm::dot(N, wo) <= 0.0f) return Rgb(0.0f);
+    if (model_ == ReflectionModel::Lambert) return kd_ * kInvPi;  // + a black specular lobe: the same bits
     return diffuse(N, wo, wi) + specular(N, wo, wi);
 }
 
 float Bsdf::pdf(Vec3 N, Vec3 wo, Vec3 wi) const {
     const float NoL = glm::dot(N, wi);
     if (NoL <= 0.0f || glm::dot(N, wo) <= 0.0f || black()) return 0.0f;
-    const float ps = specularChance();
-    return (1.0f - ps) * (NoL / kPi) + (ps > 0.0f ? ps * specularPdf(N, wo, wi) : 0.0f);
+    const float ps = specularChance_;
+    if (!(ps > 0.0f)) return NoL * kInvPi;  // (1 − 0)·(N·ωi/π): the same bits
+    return (1.0f - ps) * (NoL * kInvPi) + ps * specularPdf(N, wo, wi);
 }
 
 std::optional<BsdfSample> Bsdf::sample(Vec3 N, Vec3 wo, float u1, float u2, float uLobe) const {
@@ -187,12 +211,21 @@ std::optional<BsdfSample> Bsdf::sample(Vec3 N, Vec3 wo, float u1, float u2, floa
             }
         }
     }
-    if (glm::dot(N, wi) <= 0.0f) return std::nullopt;
+    const float NoL = glm::dot(N, wi);
+    if (NoL <= 0.0f) return std::nullopt;
     BsdfSample s;
     s.wi = wi;
+    if (model_ == ReflectionModel::Lambert) {  // eval and pdf for a diffuse lobe alone, as they compute them
+        s.f = kd_ * kInvPi;
+        s.pdf = NoL * kInvPi;
+        if (!(s.pdf > 0.0f)) return std::nullopt;
+        s.weight = kd_;  // (Kd/π)·(N·ωi)/((N·ωi)/π)
+        return s;
+    }
     s.f = eval(N, wo, wi);
     s.pdf = pdf(N, wo, wi);
     if (!(s.pdf > 0.0f)) return std::nullopt;
+    s.weight = s.f * (NoL / s.pdf);
     return s;
 }
 

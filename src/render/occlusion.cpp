@@ -1,5 +1,6 @@
 #include <shadelab/occlusion.h>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <vector>
@@ -254,10 +255,12 @@ template <class Ask> void OcclusionScene::answerInPackets(std::size_t n, Ask ask
         count = 0;
     };
 #endif
-    ShadowQuery q;
+    ShadowQuery scratch;
     for (std::size_t i = 0; i < n; ++i) {
         blocked[i] = false;
-        if (!ask(i, q)) continue;
+        const ShadowQuery* asked = ask(i, scratch);
+        if (!asked) continue;
+        const ShadowQuery& q = *asked;
         // The segment occludedFrom and the others ask about.
         Vec3 dir;
         float tfar = 0.0f;
@@ -299,21 +302,19 @@ void OcclusionScene::occludedMany(std::uint32_t object, const std::uint32_t* fac
                                   std::size_t n, Vec3 light, bool directional, bool* blocked) const {
     // Without faces the points lie on no object's face: no object's shape decides for them.
     const auto noObject = static_cast<std::uint32_t>(impl_->objects.size());
-    answerInPackets(n, [&](std::size_t i, ShadowQuery& q) {
+    answerInPackets(n, [&](std::size_t i, ShadowQuery& q) -> const ShadowQuery* {
+        if (!ask[i]) return nullptr;
         q.from = from[i];
         q.light = light;
         q.directional = directional;
         q.object = faces ? object : noObject;
         q.face = faces ? faces[i] : 0;
-        return ask[i];
+        return &q;
     }, blocked);
 }
 
 void OcclusionScene::occludedEach(const ShadowQuery* queries, std::size_t n, bool* blocked) const {
-    answerInPackets(n, [&](std::size_t i, ShadowQuery& q) {
-        q = queries[i];
-        return true;
-    }, blocked);
+    answerInPackets(n, [&](std::size_t i, ShadowQuery&) { return &queries[i]; }, blocked);
 }
 
 std::uint32_t OcclusionScene::faceOfTriangle(std::uint32_t object, std::uint32_t triangle) const {
@@ -385,6 +386,54 @@ std::optional<Occluder> OcclusionScene::firstOccluderTowards(Vec3 from, Vec3 dir
 
 std::optional<RayHit> OcclusionScene::intersect(Vec3 origin, Vec3 direction, float tnear, float tfar) const {
     return intersectIn(impl_->accel(), origin, direction, tnear, tfar);
+}
+
+void OcclusionScene::intersectEach(const Ray* rays, std::size_t n, RayHit* hits, bool* found, bool packets,
+                                   bool coherent) const {
+#if SHADELAB_WITH_EMBREE
+    if (packets && impl_->packets) {
+        alignas(64) RTCRayHit16 packet;
+        alignas(64) int valid[16];
+        RTCIntersectContext ctx;
+        rtcInitIntersectContext(&ctx);
+        ctx.flags = coherent ? RTC_INTERSECT_CONTEXT_FLAG_COHERENT : RTC_INTERSECT_CONTEXT_FLAG_INCOHERENT;
+        for (std::size_t i0 = 0; i0 < n; i0 += 16) {
+            const int count = static_cast<int>(std::min<std::size_t>(16, n - i0));
+            for (int k = 0; k < 16; ++k) {
+                const Ray& r = rays[i0 + static_cast<std::size_t>(k < count ? k : 0)];
+                valid[k] = k < count ? -1 : 0;
+                packet.ray.org_x[k] = r.origin.x;
+                packet.ray.org_y[k] = r.origin.y;
+                packet.ray.org_z[k] = r.origin.z;
+                packet.ray.dir_x[k] = r.direction.x;
+                packet.ray.dir_y[k] = r.direction.y;
+                packet.ray.dir_z[k] = r.direction.z;
+                packet.ray.tnear[k] = r.tnear;
+                packet.ray.tfar[k] = r.tfar;
+                packet.ray.time[k] = 0.0f;
+                packet.ray.mask[k] = 0xFFFFFFFFu;
+                packet.ray.id[k] = 0;
+                packet.ray.flags[k] = 0;
+                packet.hit.geomID[k] = RTC_INVALID_GEOMETRY_ID;
+                packet.hit.instID[0][k] = RTC_INVALID_GEOMETRY_ID;
+            }
+            rtcIntersect16(valid, impl_->scene, &ctx, &packet);
+            for (int k = 0; k < count; ++k) {
+                const std::size_t i = i0 + static_cast<std::size_t>(k);
+                found[i] = packet.hit.geomID[k] != RTC_INVALID_GEOMETRY_ID;
+                if (found[i]) hits[i] = RayHit{packet.hit.geomID[k], packet.hit.primID[k], packet.ray.tfar[k], packet.hit.u[k], packet.hit.v[k]};
+            }
+        }
+        return;
+    }
+#endif
+    (void)packets;
+    (void)coherent;
+    for (std::size_t i = 0; i < n; ++i) {
+        const std::optional<RayHit> h = intersectIn(impl_->accel(), rays[i].origin, rays[i].direction, rays[i].tnear, rays[i].tfar);
+        found[i] = h.has_value();
+        if (h) hits[i] = *h;
+    }
 }
 
 bool OcclusionScene::occludedRay(Vec3 origin, Vec3 direction, float tnear, float tfar) const {

@@ -38,6 +38,7 @@ std::uint64_t mix64(std::uint64_t x) {
 // PCG32 (O'Neill 2014): the random numbers of one path, seeded from (seed, pixel, sample).
 class Rng {
 public:
+    Rng() = default;
     Rng(std::uint64_t seed, std::uint64_t pixel, std::uint64_t sample) {
         state_ = 0;
         inc_ = (mix64(seed ^ mix64(pixel)) << 1) | 1u;
@@ -56,7 +57,7 @@ public:
     float uniform() { return static_cast<float>(next() >> 8) * 0x1p-24f; }
 
 private:
-    std::uint64_t state_, inc_;
+    std::uint64_t state_ = 0, inc_ = 1;
 };
 
 float powerHeuristic(float a, float b) {
@@ -72,15 +73,29 @@ float powerHeuristic(float a, float b) {
     return r * r / (1.0f + r * r);
 }
 
+// w/p for a point sampled on an area light with density p = D/G per unit solid angle (D the
+// squared distance, G the area times the cosine at the light), w its power-heuristic weight against
+// the BSDF's density pB: (D/G)/((D/G)² + pB²) = D·G/(D² + (pB·G)²), in one division; where that
+// leaves float's range, as the two are defined.
+float weightOverPdf(float D, float G, float pB) {
+    const float pg = pB * G, den = D * D + pg * pg, num = D * G;
+    if (std::isfinite(den) && std::isfinite(num) && den > 0.0f) return num / den;
+    const float p = D / G;
+    return powerHeuristic(p, pB) / p;
+}
+
 float maxComponent(Rgb c) { return std::max(c.r, std::max(c.g, c.b)); }
 
 struct Surface {
     std::vector<Vec3> P, N;            // world space
     std::vector<std::uint32_t> tri;    // 3 vertex indices per triangle, as OcclusionScene numbers them
+    std::vector<Vec3> Ng;              // each triangle's unit geometric normal (0: degenerate), outward
+    std::vector<std::uint8_t> uniform; // 1 where a triangle's three vertex normals are one: N needs no interpolating
     bool smooth = true;
     float outward = 1.0f;  // −1 when the model matrix mirrors: the corners' winding is turned round
     Bsdf bsdf;
     Rgb ke{0.0f};
+    bool emits = false;  // Ke is not black
     // A diffuse texture: Kd × the texel at the hit (level 0, bilinear: a path has no pixel
     // footprint to choose a level by), the BSDF made again for that Kd.
     const Texture* texture = nullptr;
@@ -114,79 +129,101 @@ struct Counters {
     char pad[64 - 3 * sizeof(std::uint64_t)];  // one cache line per worker
 };
 
-// A batch of paths traced together: each path's terms in the order its estimator adds them —
-// certain ones (what a surface or a light seen emits, the background) and a light's share at a
-// vertex, which counts where its shadow ray is clear — and the batch's shadow rays, asked all at
-// once (16 to a packet) when its paths are done. Summed term by term in that order, a path's
-// estimate is the one a tracer asking each ray at once would sum, bit for bit.
-struct Batch {
+// One path of a batch, between its rays: where its next ray goes, what it carries, its random
+// numbers, and which vertex the ray will find (1: the camera ray's).
+struct PathState {
+    Vec3 o{0.0f}, d{0.0f};
+    float tnear = 0.0f, tfar = 0.0f;
+    Rgb beta{1.0f};
+    float prevPdf = 0.0f;  // the BRDF sample's density that chose d (0 for the camera ray)
+    Rng rng;
+    int depth = 1;
+};
+
+// A path's surface point in the round that found it: where, its normals (the interpolated N
+// and the geometric Ng, both on the side the path came from), the direction back along the
+// path, its BSDF, and the object and face its shadow rays start from.
+struct Vertex {
+    Vec3 P{0.0f}, N{0.0f}, Ng{0.0f}, wo{0.0f};
+    const Bsdf* bsdf = nullptr;
+    std::uint32_t path = 0, object = 0, face = 0;
+};
+
+// A batch of paths traced together, a ray of each at a time: all their camera rays, then the
+// second rays of those still going, and so on, each round's rays traced 16 to a packet. Each
+// path's terms are kept in the order its estimator adds them — certain ones (what a surface or a
+// light seen emits, the background) and a light's share at a vertex, which counts where its
+// shadow ray is clear — and the batch's shadow rays are asked all at once (16 to a packet) when
+// its paths are done. Summed term by term in that order, a path's estimate is the one a tracer
+// following one path and one ray at a time would sum, bit for bit.
+struct alignas(128) Batch {  // one per worker, on lines of its own (its vectors grow by the term)
     struct Term {
         Rgb value;
-        std::int32_t query;  // −1: certain
+        std::int32_t query;   // −1: certain
+        std::uint32_t path;
     };
+    std::vector<PathState> paths;
     std::vector<Term> terms;
-    std::vector<std::size_t> pathEnd;      // path p's terms: [pathEnd[p − 1], pathEnd[p])
-    std::vector<ShadowQuery> queries;
-    std::vector<std::uint16_t> depthOf;    // each query's path vertex, to put alike rays together
-    std::vector<std::uint32_t> order, count;
-    std::vector<ShadowQuery> sorted;
-    std::unique_ptr<bool[]> blocked, blockedSorted;
+    std::vector<ShadowQuery> queries;      // round by round: alike rays together
+    std::vector<std::uint32_t> active;     // the paths still going
+    std::vector<std::uint32_t> octant, sortedActive;
+    std::vector<OcclusionScene::Ray> rays;
+    std::vector<RayHit> hits;
+    std::vector<Vertex> vertices;          // this round's
+    std::vector<Bsdf> textured;            // the vertices' BSDFs where a texture makes them
+    std::unique_ptr<bool[]> blocked, found;
     std::size_t capacity = 0;
 
     void clear() {
+        paths.clear();
         terms.clear();
-        pathEnd.clear();
         queries.clear();
-        depthOf.clear();
     }
-    void add(Rgb value) { terms.push_back({value, -1}); }
-    void addIfClear(Rgb value, const ShadowQuery& q, int depth) {
-        terms.push_back({value, static_cast<std::int32_t>(queries.size())});
-        queries.push_back(q);
-        depthOf.push_back(static_cast<std::uint16_t>(std::min(depth, 0xFFFF)));
+    std::size_t size() const { return paths.size(); }
+    void add(std::uint32_t path, Rgb value) { addTerm(path, value, -1); }
+    void addTerm(std::uint32_t path, Rgb value, std::int32_t query) {
+        Term& t = terms.emplace_back();
+        t.value = value;
+        t.query = query;
+        t.path = path;
     }
-    void endPath() { pathEnd.push_back(terms.size()); }
-    std::size_t paths() const { return pathEnd.size(); }
+    // (The query written field by field where it is kept: a whole one built first and copied
+    // made the copy wait on a store still in flight.)
+    void addIfClear(std::uint32_t path, Rgb value, Vec3 from, Vec3 light, std::uint32_t object, std::uint32_t face,
+                    bool directional) {
+        addTerm(path, value, static_cast<std::int32_t>(queries.size()));
+        ShadowQuery& q = queries.emplace_back();
+        q.from = from;
+        q.light = light;
+        q.object = object;
+        q.face = face;
+        q.directional = directional;
+    }
 
-    // Answers the queries: the first vertices' rays of all paths first, then the second's…
-    // (neighbouring pixels' rays from their first hits are alike: a packet's lanes), or one at a
-    // time without packets.
+    // Answers the queries, in the order they were asked: the first vertices' rays of all paths,
+    // then the second's… (neighbouring pixels' rays from their first hits are alike: a packet's
+    // lanes), or one at a time without packets.
     void answer(const OcclusionScene& occ, bool packets) {
         const std::size_t n = queries.size();
         if (n > capacity) {
             capacity = std::max(n, 2 * capacity);
             blocked = std::make_unique<bool[]>(capacity);
-            blockedSorted = std::make_unique<bool[]>(capacity);
         }
-        if (!packets) {
-            for (std::size_t i = 0; i < n; ++i) {
-                const ShadowQuery& q = queries[i];
-                blocked[i] = q.directional ? occ.occludedTowardsFrom(q.object, q.face, q.from, q.light)
-                                           : occ.occludedFrom(q.object, q.face, q.from, q.light);
-            }
+        if (packets) {
+            occ.occludedEach(queries.data(), n, blocked.get());
             return;
         }
-        std::uint16_t deepest = 0;
-        for (const std::uint16_t d : depthOf) deepest = std::max(deepest, d);
-        count.assign(static_cast<std::size_t>(deepest) + 2, 0);
-        for (const std::uint16_t d : depthOf) ++count[d + 1u];
-        for (std::size_t d = 1; d < count.size(); ++d) count[d] += count[d - 1];
-        order.resize(n);
-        sorted.resize(n);
         for (std::size_t i = 0; i < n; ++i) {
-            const std::uint32_t at = count[depthOf[i]]++;
-            order[at] = static_cast<std::uint32_t>(i);
-            sorted[at] = queries[i];
+            const ShadowQuery& q = queries[i];
+            blocked[i] = q.directional ? occ.occludedTowardsFrom(q.object, q.face, q.from, q.light)
+                                       : occ.occludedFrom(q.object, q.face, q.from, q.light);
         }
-        occ.occludedEach(sorted.data(), n, blockedSorted.get());
-        for (std::size_t k = 0; k < n; ++k) blocked[order[k]] = blockedSorted[k];
     }
-    // Path p's estimate, its terms summed in order (those of blocked rays left out).
-    Rgb estimate(std::size_t p) const {
-        Rgb L(0.0f);
-        for (std::size_t t = p == 0 ? 0 : pathEnd[p - 1]; t < pathEnd[p]; ++t)
-            if (terms[t].query < 0 || !blocked[static_cast<std::size_t>(terms[t].query)]) L += terms[t].value;
-        return L;
+    // Every path's estimate, its terms summed in order (those of blocked rays left out).
+    void estimates(Rgb* L) const {
+        for (std::size_t p = 0; p < paths.size(); ++p) L[p] = Rgb(0.0f);
+        for (const Term& t : terms)
+            if (t.query < 0 || !blocked[static_cast<std::size_t>(t.query)]) L[t.path] += t.value;
     }
 };
 
@@ -216,10 +253,20 @@ public:
                 }
             }
             sf.outward = mirrors(M) ? -1.0f : 1.0f;
+            sf.Ng.reserve(sf.tri.size() / 3);
+            for (std::size_t t = 0; t < sf.tri.size(); t += 3) {
+                const Vec3 p0 = sf.P[sf.tri[t]], p1 = sf.P[sf.tri[t + 1]], p2 = sf.P[sf.tri[t + 2]];
+                const Vec3 n = sf.outward * glm::cross(p1 - p0, p2 - p0);
+                const float len = glm::length(n);
+                sf.Ng.push_back(len > 0.0f ? n / len : Vec3(0.0f));
+                const Vec3 n0 = sf.N[sf.tri[t]];
+                sf.uniform.push_back(n0 == sf.N[sf.tri[t + 1]] && n0 == sf.N[sf.tri[t + 2]] && n0 != Vec3(0.0f));
+            }
             sf.smooth = obj.shading.value_or(scene.render.shading) != ShadingMode::Flat;
             sf.bsdf = Bsdf(obj.material, Reflection(obj.reflection.value_or(scene.render.reflection),
                                                    obj.microfacet.value_or(scene.render.microfacet)));
             sf.ke = obj.material.ke;
+            sf.emits = sf.ke.r != 0.0f || sf.ke.g != 0.0f || sf.ke.b != 0.0f;
             if (obj.texture && !obj.texture->levels.empty() && obj.mesh.uvs.size() == m.positions.size()) {
                 sf.texture = obj.texture.get();
                 sf.uv = obj.mesh.uvs;
@@ -250,126 +297,190 @@ public:
         bias_ = occlusion_.bias();
     }
 
-    // The radiance arriving at the camera along the ray (o, d) within (tnear, tfar): the terms
-    // of its estimate, as one path of the batch (Batch::estimate sums them once its shadow rays
-    // are answered).
-    void radiance(Vec3 o, Vec3 d, float tnear, float tfar, Rng& rng, Counters& c, Batch& batch) const {
-        Rgb beta(1.0f);
-        float prevPdf = 0.0f;  // the BRDF sample's density that chose d (0 for the camera ray)
-        for (int depth = 1;; ++depth) {
-            const bool camera = depth == 1;
-            const std::optional<RayHit> hit = occlusion_.intersect(o, d, tnear, tfar);
-            if (camera) ++c.camera;
-            else ++c.bounce;
-            float tHit = hit ? hit->t : tfar;
-            const Emitter* lightHit = nullptr;
-            for (const Emitter& e : emitters_) {
-                if (camera && !e.visible) continue;
-                if (const auto t = e.intersect(o, d, tnear, tHit)) {
-                    tHit = *t;
-                    lightHit = &e;
-                }
-            }
-            if (lightHit) {
-                if (camera) {
-                    batch.add(beta * lightHit->Le);
-                } else {  // weighted against sampling the light at the previous vertex
-                    const float cosL = -glm::dot(d, lightHit->n);
-                    const float lightPdf = tHit * tHit / (lightHit->area * cosL);
-                    batch.add(beta * lightHit->Le * powerHeuristic(prevPdf, lightPdf));
-                }
-                break;
-            }
-            if (!hit) {
-                if (camera) batch.add(scene_.image.background);
-                break;
-            }
-
-            const Surface& s = surfaces_[hit->object];
-            const std::uint32_t* t3 = &s.tri[3 * static_cast<std::size_t>(hit->triangle)];
-            const float w0 = 1.0f - hit->u - hit->v;
-            const Vec3 P = w0 * s.P[t3[0]] + hit->u * s.P[t3[1]] + hit->v * s.P[t3[2]];
-            Vec3 Ng = s.outward * glm::cross(s.P[t3[1]] - s.P[t3[0]], s.P[t3[2]] - s.P[t3[0]]);
-            const float ngLen = glm::length(Ng);
-            if (!(ngLen > 0.0f)) break;
-            Ng /= ngLen;
-            Vec3 N = Ng;
-            if (s.smooth) {
-                const Vec3 n = w0 * s.N[t3[0]] + hit->u * s.N[t3[1]] + hit->v * s.N[t3[2]];
-                const float len = glm::length(n);
-                if (len > 0.0f) N = n / len;
-            }
-            const Vec3 wo = -d;
-            if (glm::dot(Ng, wo) < 0.0f) {  // both sides reflect: the normals on the viewer's side
-                Ng = -Ng;
-                N = -N;
-            }
-            if (glm::dot(N, wo) <= 0.0f) N = Ng;  // an interpolated normal facing away at a silhouette
-            std::optional<Bsdf> textured;
-            if (s.texture) {
-                const Vec2 st = w0 * s.uv[t3[0]] + hit->u * s.uv[t3[1]] + hit->v * s.uv[t3[2]];
-                Material m = s.material;
-                m.kd = m.kd * sampleTexture(*s.texture, st.x, st.y, 0.0f);
-                textured.emplace(m, s.reflection);
-            }
-            const Bsdf& bsdf = textured ? *textured : s.bsdf;
-            batch.add(beta * s.ke);
-            if (depth > settings_.maxDepth) break;
-            // Shadow rays ask as the local model's do, from the face the point lies on.
-            const std::uint32_t face = occlusion_.faceOfTriangle(hit->object, hit->triangle);
-
-            // Next-event estimation: every delta light, then a point on every area light.
-            for (const PunctualLight& light : deltas_) {
-                const Incidence inc = incidence(light, P);
-                const float NoL = glm::dot(N, inc.L);
-                const float k = inc.fAtt * inc.fSpot;
-                // As the local model asks (N·L > 0, then the shadow ray): where the face itself turns
-                // away from the light, the ray finds the object in the way.
-                if (NoL <= 0.0f || !(k > 0.0f)) continue;
-                const Rgb f = bsdf.eval(N, wo, inc.L);
-                if (maxComponent(f) <= 0.0f) continue;
-                ++c.shadow;
-                const bool directional = light.type == PunctualLight::Type::Directional;
-                batch.addIfClear(beta * f * light.color.id * (kPi * k * NoL),
-                                 ShadowQuery{P, directional ? inc.L : light.position, hit->object, face, directional}, depth);
-            }
-            for (const Emitter& e : emitters_) {
-                const Vec3 y = e.corner + rng.uniform() * e.u + rng.uniform() * e.v;
-                const Vec3 w = y - P;
-                const float dist2 = glm::dot(w, w);
-                if (!(dist2 > 0.0f)) continue;
-                const Vec3 wi = w / std::sqrt(dist2);
-                const float cosL = -glm::dot(wi, e.n), NoL = glm::dot(N, wi);
-                if (cosL <= 0.0f || NoL <= 0.0f || glm::dot(Ng, wi) <= 0.0f) continue;
-                const Rgb f = bsdf.eval(N, wo, wi);
-                if (maxComponent(f) <= 0.0f) continue;
-                const float lightPdf = dist2 / (e.area * cosL);
-                ++c.shadow;
-                batch.addIfClear(beta * f * e.Le * (NoL * powerHeuristic(lightPdf, bsdf.pdf(N, wo, wi)) / lightPdf),
-                                 ShadowQuery{P, y, hit->object, face, false}, depth);
-            }
-
-            // The next direction, by the BRDF.
-            const float u1 = rng.uniform(), u2 = rng.uniform(), uLobe = rng.uniform();
-            const std::optional<BsdfSample> bs = bsdf.sample(N, wo, u1, u2, uLobe);
-            if (!bs || glm::dot(Ng, bs->wi) <= 0.0f) break;
-            beta *= bs->f * (glm::dot(N, bs->wi) / bs->pdf);
-            prevPdf = bs->pdf;
-            if (depth >= settings_.rouletteDepth) {
-                const float q = maxComponent(beta);
-                if (q < 1.0f) {
-                    const float survive = std::max(q, 0.05f);
-                    if (rng.uniform() >= survive) break;
-                    beta /= survive;
-                }
-            }
-            if (!(maxComponent(beta) > 0.0f)) break;
-            o = P;
-            d = bs->wi;
-            tnear = bias_;
-            tfar = kInf;
+    // The batch's paths, ray by ray: the radiance each gathers, as its terms (Batch::estimates
+    // sums them once the shadow rays are answered). Each round traces the rays of the paths still
+    // going, then takes their vertices through three loops — the surface met, the lights sampled
+    // from it, the next direction — each over all of them: each loop's iterations are independent,
+    // so the processor overlaps their long chains of divisions and square roots.
+    void trace(Batch& batch, Counters& c) const {
+        const std::size_t n = batch.size();
+        batch.active.resize(n);
+        for (std::size_t i = 0; i < n; ++i) batch.active[i] = static_cast<std::uint32_t>(i);
+        if (n > batch.rays.size()) {
+            batch.rays.resize(n);
+            batch.hits.resize(n);
+            batch.found = std::make_unique<bool[]>(n);
+            batch.vertices.resize(n);
+            batch.textured.resize(n);
         }
-        batch.endPath();
+        for (bool first = true; !batch.active.empty(); first = false) {
+            const std::size_t m = batch.active.size();
+            if (!first) {  // bounce rays grouped by the octant of their direction: a packet's lanes take alike paths through the BVH
+                std::uint32_t count[9] = {};
+                batch.octant.resize(m);
+                for (std::size_t j = 0; j < m; ++j) {
+                    const Vec3 d = batch.paths[batch.active[j]].d;
+                    const std::uint32_t o = (d.x < 0.0f) | (d.y < 0.0f) << 1 | (d.z < 0.0f) << 2;
+                    batch.octant[j] = o;
+                    ++count[o + 1];
+                }
+                for (int o = 1; o < 9; ++o) count[o] += count[o - 1];
+                batch.sortedActive.resize(m);
+                for (std::size_t j = 0; j < m; ++j) batch.sortedActive[count[batch.octant[j]]++] = batch.active[j];
+                batch.active.swap(batch.sortedActive);
+            }
+            for (std::size_t j = 0; j < m; ++j) {
+                const PathState& st = batch.paths[batch.active[j]];
+                OcclusionScene::Ray& r = batch.rays[j];
+                r.origin = st.o;
+                r.direction = st.d;
+                r.tnear = st.tnear;
+                r.tfar = st.tfar;
+            }
+            occlusion_.intersectEach(batch.rays.data(), m, batch.hits.data(), batch.found.get(), settings_.packets, first);
+            if (first) c.camera += m;
+            else c.bounce += m;
+            std::size_t kept = 0;
+            for (std::size_t j = 0; j < m; ++j) {
+                Vertex v;
+                v.path = batch.active[j];
+                PathState& st = batch.paths[v.path];
+                if (!surface(st, batch.found[j] ? &batch.hits[j] : nullptr, v, batch.textured[j], batch)) continue;
+                sampleLights(v, st, c, batch);
+                if (scatter(v, st)) batch.active[kept++] = v.path;
+            }
+            batch.active.resize(kept);
+        }
+    }
+
+    // What the path's ray met (`hit`, or nothing): what it sees emitting, and the surface point as
+    // `v` (its BSDF in `textured` where a texture makes one); false where the path ends there.
+    bool surface(PathState& st, const RayHit* hit, Vertex& v, Bsdf& textured, Batch& batch) const {
+        const std::uint32_t path = v.path;
+        const bool camera = st.depth == 1;
+        const Vec3 o = st.o, d = st.d;
+        float tHit = hit ? hit->t : st.tfar;
+        const Emitter* lightHit = nullptr;
+        for (const Emitter& e : emitters_) {
+            if (camera && !e.visible) continue;
+            if (const auto t = e.intersect(o, d, st.tnear, tHit)) {
+                tHit = *t;
+                lightHit = &e;
+            }
+        }
+        if (lightHit) {
+            if (camera) {
+                batch.add(path, st.beta * lightHit->Le);
+            } else {  // weighted against sampling the light at the previous vertex
+                const float cosL = -glm::dot(d, lightHit->n);
+                const float lightPdf = tHit * tHit / (lightHit->area * cosL);
+                batch.add(path, st.beta * lightHit->Le * powerHeuristic(st.prevPdf, lightPdf));
+            }
+            return false;
+        }
+        if (!hit) {
+            if (camera) batch.add(path, scene_.image.background);
+            return false;
+        }
+
+        const Surface& s = surfaces_[hit->object];
+        const std::uint32_t* t3 = &s.tri[3 * static_cast<std::size_t>(hit->triangle)];
+        const float w0 = 1.0f - hit->u - hit->v;
+        v.P = w0 * s.P[t3[0]] + hit->u * s.P[t3[1]] + hit->v * s.P[t3[2]];
+        Vec3 Ng = s.Ng[hit->triangle];
+        if (Ng == Vec3(0.0f)) return false;  // degenerate
+        Vec3 N = Ng;
+        if (s.smooth && s.uniform[hit->triangle]) {
+            N = s.N[t3[0]];  // a flat part of the mesh (a box's side): the normal every corner has
+        } else if (s.smooth) {
+            const Vec3 n = w0 * s.N[t3[0]] + hit->u * s.N[t3[1]] + hit->v * s.N[t3[2]];
+            const float len = glm::length(n);
+            if (len > 0.0f) N = n * (1.0f / len);
+        }
+        v.wo = -d;
+        if (glm::dot(Ng, v.wo) < 0.0f) {  // both sides reflect: the normals on the viewer's side
+            Ng = -Ng;
+            N = -N;
+        }
+        if (glm::dot(N, v.wo) <= 0.0f) N = Ng;  // an interpolated normal facing away at a silhouette
+        v.N = N;
+        v.Ng = Ng;
+        v.bsdf = &s.bsdf;
+        if (s.texture) {
+            const Vec2 uv = w0 * s.uv[t3[0]] + hit->u * s.uv[t3[1]] + hit->v * s.uv[t3[2]];
+            Material m = s.material;
+            m.kd = m.kd * sampleTexture(*s.texture, uv.x, uv.y, 0.0f);
+            textured = Bsdf(m, s.reflection);
+            v.bsdf = &textured;
+        }
+        if (s.emits) batch.add(path, st.beta * s.ke);
+        if (st.depth > settings_.maxDepth) return false;
+        v.object = hit->object;
+        // Shadow rays ask as the local model's do, from the face the point lies on.
+        v.face = occlusion_.faceOfTriangle(hit->object, hit->triangle);
+        return true;
+    }
+
+    // Next-event estimation at the vertex: every delta light, then a point on every area light.
+    void sampleLights(const Vertex& v, PathState& st, Counters& c, Batch& batch) const {
+        const Vec3 P = v.P, N = v.N, Ng = v.Ng, wo = v.wo;
+        const Bsdf& bsdf = *v.bsdf;
+        const Rgb beta = st.beta;
+        for (const PunctualLight& light : deltas_) {
+            const Incidence inc = incidence(light, P);
+            const float NoL = glm::dot(N, inc.L);
+            const float k = inc.fAtt * inc.fSpot;
+            // As the local model asks (N·L > 0, then the shadow ray): where the face itself turns
+            // away from the light, the ray finds the object in the way.
+            if (NoL <= 0.0f || !(k > 0.0f)) continue;
+            const Rgb f = bsdf.eval(N, wo, inc.L);
+            if (maxComponent(f) <= 0.0f) continue;
+            ++c.shadow;
+            const bool directional = light.type == PunctualLight::Type::Directional;
+            batch.addIfClear(v.path, beta * f * light.color.id * (kPi * k * NoL),
+                             P, directional ? inc.L : light.position, v.object, v.face, directional);
+        }
+        for (const Emitter& e : emitters_) {
+            const Vec3 y = e.corner + st.rng.uniform() * e.u + st.rng.uniform() * e.v;
+            const Vec3 w = y - P;
+            const float dist2 = glm::dot(w, w);
+            if (!(dist2 > 0.0f)) continue;
+            const Vec3 wi = w * (1.0f / std::sqrt(dist2));
+            const float cosL = -glm::dot(wi, e.n), NoL = glm::dot(N, wi);
+            if (cosL <= 0.0f || NoL <= 0.0f || glm::dot(Ng, wi) <= 0.0f) continue;
+            const Rgb f = bsdf.eval(N, wo, wi);
+            if (maxComponent(f) <= 0.0f) continue;
+            ++c.shadow;
+            batch.addIfClear(v.path, beta * f * e.Le * (NoL * weightOverPdf(dist2, e.area * cosL, bsdf.pdf(N, wo, wi))),
+                             P, y, v.object, v.face, false);
+        }
+    }
+
+    // The next direction from the vertex, by the BSDF, and Russian roulette; false where the path
+    // ends.
+    bool scatter(const Vertex& v, PathState& st) const {
+        const Vec3 N = v.N;
+        const float u1 = st.rng.uniform(), u2 = st.rng.uniform(), uLobe = st.rng.uniform();
+        const std::optional<BsdfSample> bs = v.bsdf->sample(N, v.wo, u1, u2, uLobe);
+        if (!bs || glm::dot(v.Ng, bs->wi) <= 0.0f) return false;
+        Rgb& beta = st.beta;
+        beta *= bs->weight;
+        st.prevPdf = bs->pdf;
+        if (st.depth >= settings_.rouletteDepth) {
+            const float q = maxComponent(beta);
+            if (q < 1.0f) {
+                const float survive = std::max(q, 0.05f);
+                if (st.rng.uniform() >= survive) return false;
+                beta *= 1.0f / survive;
+            }
+        }
+        if (!(maxComponent(beta) > 0.0f)) return false;
+        st.o = v.P;
+        st.d = bs->wi;
+        st.tnear = bias_;
+        st.tfar = kInf;
+        ++st.depth;
+        return true;
     }
 
     const OcclusionScene& occlusion() const { return occlusion_; }
@@ -423,9 +534,10 @@ struct PathTracer::Impl {
     int tilesX = 0, tilesY = 0;
     detail::WorkerPool pool;
     std::vector<Counters> counters;
-    static constexpr std::size_t kBatch = 64;  // paths traced before their shadow rays are asked
-    std::vector<Batch> batches;                // one per worker
-    std::vector<double*> pixelOf;              // each worker's batch: the pixel sum each path adds to
+    static constexpr std::size_t kBatch = 256;  // paths traced together (their shadow rays asked at the end)
+    std::vector<Batch> batches;                 // one per worker
+    std::vector<double*> pixelOf;               // each worker's batch: the pixel sum each path adds to
+    std::vector<Rgb> estimate;                  // and each path's estimate
     std::vector<double> sum;
     int done = 0;
     std::size_t nextTile = 0;  // advance(): the tiles of sample `done` traced so far
@@ -453,6 +565,8 @@ struct PathTracer::Impl {
         counters.resize(static_cast<std::size_t>(pool.threads()));
         batches.resize(static_cast<std::size_t>(pool.threads()));
         pixelOf.resize(static_cast<std::size_t>(pool.threads()) * kBatch);
+        estimate.resize(static_cast<std::size_t>(pool.threads()) * kBatch);
+        for (Batch& b : batches) b.paths.reserve(kBatch);
         sum.assign(static_cast<std::size_t>(W) * H * 3, 0.0);
     }
 
@@ -478,15 +592,17 @@ struct PathTracer::Impl {
             const int tx = static_cast<int>(tile % static_cast<std::size_t>(tilesX)) * kTile;
             const int ty = static_cast<int>(tile / static_cast<std::size_t>(tilesX)) * kTile;
             // The tile's paths in batches, each pixel's in sample order; a batch's estimates are
-            // added once its shadow rays are answered, in the order its paths were traced.
+            // added once its shadow rays are answered, in the order its paths were started.
             double** acc = &pixelOf[static_cast<std::size_t>(slot) * kBatch];
+            Rgb* L = &estimate[static_cast<std::size_t>(slot) * kBatch];
             const auto finish = [&] {
+                tracer->trace(batch, c);
                 batch.answer(tracer->occlusion(), settings.packets);
-                for (std::size_t p = 0; p < batch.paths(); ++p) {
-                    const Rgb L = batch.estimate(p);
-                    acc[p][0] += L.r;
-                    acc[p][1] += L.g;
-                    acc[p][2] += L.b;
+                batch.estimates(L);
+                for (std::size_t p = 0; p < batch.size(); ++p) {
+                    acc[p][0] += L[p].r;
+                    acc[p][1] += L[p].g;
+                    acc[p][2] += L[p].b;
                 }
                 batch.clear();
             };
@@ -499,19 +615,24 @@ struct PathTracer::Impl {
                             for (int i = 0; i < k; ++i) {
                                 const int px = k * x + i, py = k * y + j;
                                 const std::size_t pixel = static_cast<std::size_t>(py) * SW + px;
-                                Rng rng(settings.seed, pixel, static_cast<std::uint64_t>(s));
-                                const float jx = settings.jitter ? rng.uniform() : 0.5f;
-                                const float jy = settings.jitter ? rng.uniform() : 0.5f;
+                                PathState& st = batch.paths.emplace_back();
+                                st.rng = Rng(settings.seed, pixel, static_cast<std::uint64_t>(s));
+                                const float jx = settings.jitter ? st.rng.uniform() : 0.5f;
+                                const float jy = settings.jitter ? st.rng.uniform() : 0.5f;
                                 const float sx = (2.0f * (static_cast<float>(px) + jx) / static_cast<float>(SW) - 1.0f) * tanHalf * aspect;
                                 const float sy = (1.0f - 2.0f * (static_cast<float>(py) + jy) / static_cast<float>(SH)) * tanHalf;
                                 const Vec3 d = glm::normalize(forward + sx * right + sy * up);
                                 const float cosF = glm::dot(d, forward);  // the near and far planes, as the rasterizer clips
-                                acc[batch.paths()] = pixelSum;
-                                tracer->radiance(cam.eye, d, cam.nearPlane / cosF, cam.farPlane / cosF, rng, c, batch);
-                                if (batch.paths() == kBatch) finish();
+                                st.o = cam.eye;
+                                st.d = d;
+                                const float invCos = 1.0f / cosF;
+                                st.tnear = cam.nearPlane * invCos;
+                                st.tfar = cam.farPlane * invCos;
+                                acc[batch.size() - 1] = pixelSum;
+                                if (batch.size() == kBatch) finish();
                             }
                 }
-            if (batch.paths() > 0) finish();
+            if (batch.size() > 0) finish();
         });
         traceMs += std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
         return !stopped.load();

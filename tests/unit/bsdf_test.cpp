@@ -115,7 +115,8 @@ TEST(Bsdf, FurnaceSampledAlbedoEqualsEvaluated) {
     }
 }
 
-// sample() reports the density pdf() gives at the direction it chose, and the value eval() gives.
+// sample() reports the density pdf() gives at the direction it chose, the value eval() gives, and
+// the throughput weight f·(N·ωi)/pdf (for Lambert Kd itself: (Kd/π)·cos θ / (cos θ/π)).
 TEST(Bsdf, SampleReportsPdfAndValue) {
     for (const Case& c : cases()) {
         const Bsdf b = makeBsdf(c);
@@ -128,6 +129,10 @@ TEST(Bsdf, SampleReportsPdfAndValue) {
             SCOPED_TRACE(c.name);
             EXPECT_NEAR(s->pdf, b.pdf(kN, wo, s->wi), 1e-4f * s->pdf);
             EXPECT_EQ(s->f, b.eval(kN, wo, s->wi));
+            const Rgb w = s->f * (glm::dot(kN, s->wi) / s->pdf);
+            EXPECT_NEAR(s->weight.r, w.r, 1e-5f * std::max(1.0f, w.r));
+            EXPECT_NEAR(s->weight.g, w.g, 1e-5f * std::max(1.0f, w.g));
+            EXPECT_NEAR(s->weight.b, w.b, 1e-5f * std::max(1.0f, w.b));
         }
     }
 }
