@@ -37,8 +37,9 @@ struct PathTraceSettings {
     std::uint64_t seed = 1;  ///< the same seed gives the same image
     int threads = 0;         ///< 0: one per hardware thread
     bool jitter = true;      ///< each sample at a random point of its pixel (false: the pixel centre)
-    /// Shadow rays asked 16 at a time (Embree's packets, where this build has them) or one at a
-    /// time: the same answers, so the same image either way.
+    /// Rays traced 16 at a time (Embree's packets, where this build has them: a batch's camera
+    /// rays, then its bounce rays round by round, and its shadow rays) or one at a time: the same
+    /// answers, so the same image either way.
     bool packets = true;
     /// Called on the calling thread after each pass over the image with the samples per pixel
     /// done so far, the total, and the seconds spent.

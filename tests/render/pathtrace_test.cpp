@@ -292,6 +292,32 @@ TEST(PathTrace, ErrorFallsAsOneOverRootN) {
     EXPECT_NEAR(slope, -0.5, 0.1);
 }
 
+// The Cornell box's mean radiance per channel — the image's mean, which with a box filter is the
+// radiance integrated over the image plane, the same at any resolution — against a render of its
+// own with 268 million paths (128 × 128, 16,384 spp, seed 7):
+//   R 0.195788, G 0.127233, B 0.036394,
+// which Blender Cycles (../shared/tools/cycles-anchor; 512 × 512, 256 spp) matches to 1.0006,
+// 1.0010 and 1.0014. Whatever makes the tracer faster must leave its answer there: 8.4 million
+// paths (64 × 64, 2,048 spp; the mean's standard error about 0.1 %) within 0.5 % per channel.
+// Regenerate the reference with (about a minute on 2 cores)
+//   shadelab render scenes/cornell-box.json -o ref.png --set image.width=128 --set image.height=128 --backend pathtrace --samples 16384 --seed 7 --pfm ref.pfm
+TEST(PathTrace, CornellBoxMeanRadianceIsThatOfAHighSampleRender) {
+    Scene s = loadSceneFile(std::string(SHADELAB_SOURCE_DIR) + "/scenes/cornell-box.json");
+    s.image.width = s.image.height = 64;
+    PathTraceSettings ps;
+    ps.samples = 2048;
+    const LinearImage img = pathTrace(s, ps);
+    const double reference[3] = {0.195788, 0.127233, 0.036394};
+    double mean[3] = {0.0, 0.0, 0.0};
+    for (std::size_t i = 0; i < img.rgb.size(); ++i) mean[i % 3] += img.rgb[i];
+    for (int c = 0; c < 3; ++c) {
+        mean[c] /= static_cast<double>(img.rgb.size() / 3);
+        std::cout << "cornell box mean, channel " << "RGB"[c] << ": " << mean[c] << " against " << reference[c] << " ("
+                  << mean[c] / reference[c] << ")\n";
+        EXPECT_NEAR(mean[c] / reference[c], 1.0, 0.005) << "RGB"[c];
+    }
+}
+
 // The same seed gives the same image for any thread count; another seed, another image.
 TEST(PathTrace, DeterministicForAnyThreadCount) {
     Scene s = loadSceneFile(std::string(SHADELAB_SOURCE_DIR) + "/scenes/cornell-box.json");
