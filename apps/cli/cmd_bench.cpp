@@ -493,12 +493,12 @@ int runSuite(const SuiteOptions& o) {
             }
         }
     }
-    // The path tracer: its shadow rays in packets against one at a time (the same image), in
+    // The path tracer: its rays in packets against one at a time (the same image), in
     // alternating rounds; a pass is a sample per pixel of the whole image, as in the viewer.
     if (suite.contains("pathtrace") && suite["pathtrace"].is_array()) {
         if (!o.json)
             fmt::print("{}\n{:<22} {:>9} {:>12} {:>12} {:>9} {:>12}\n",
-                       tr("path tracer (--backend pathtrace; a pass: a sample per pixel), shadow rays 16 to a packet (where Embree has packets) against one at a time:"),
+                       tr("path tracer (--backend pathtrace; a pass: a sample per pixel), its rays 16 to a packet (where Embree has packets) against one at a time:"),
                        trc("bench column", "scene"), trc("bench column", "size"), trc("bench column", "packets ms"),
                        trc("bench column", "single ms"), trc("bench column", "×"), trc("bench column", "passes/s"));
         report["pathtrace"] = Json::array();
