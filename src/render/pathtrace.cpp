@@ -169,8 +169,7 @@ struct alignas(128) Batch {  // one per worker, on lines of its own (its vectors
     std::vector<std::uint32_t> octant, sortedActive;
     std::vector<OcclusionScene::Ray> rays;
     std::vector<RayHit> hits;
-    std::vector<Vertex> vertices;          // this round's
-    std::vector<Bsdf> textured;            // the vertices' BSDFs where a texture makes them
+    std::vector<Bsdf> textured;            // this round's vertices' BSDFs where a texture makes them
     std::unique_ptr<bool[]> blocked, found;
     std::size_t capacity = 0;
 
@@ -299,9 +298,9 @@ public:
 
     // The batch's paths, ray by ray: the radiance each gathers, as its terms (Batch::estimates
     // sums them once the shadow rays are answered). Each round traces the rays of the paths still
-    // going, then takes their vertices through three loops — the surface met, the lights sampled
-    // from it, the next direction — each over all of them: each loop's iterations are independent,
-    // so the processor overlaps their long chains of divisions and square roots.
+    // going, 16 to a packet, then takes each path's vertex — the surface met, the lights sampled
+    // from it, the next direction — as one path alone would. (Three loops over all the round's
+    // vertices, one per step, were 3 % slower: docs/pathtrace.md.)
     void trace(Batch& batch, Counters& c) const {
         const std::size_t n = batch.size();
         batch.active.resize(n);
@@ -310,7 +309,6 @@ public:
             batch.rays.resize(n);
             batch.hits.resize(n);
             batch.found = std::make_unique<bool[]>(n);
-            batch.vertices.resize(n);
             batch.textured.resize(n);
         }
         for (bool first = true; !batch.active.empty(); first = false) {
