@@ -72,9 +72,6 @@ else
     $sudo apt-get install -y -qq --no-install-recommends "${missing[@]}"
 fi
 
-if [[ ${1:-} == bench ]]; then
-    packages+=(blender python3-numpy)  # make bench: Cycles on the Cornell box (../shared/tools/cycles-anchor)
-fi
 if [[ ${1:-} == web ]]; then
     cache="$(cd "$(dirname "$0")/.." && pwd)/.cache"
     # Dear ImGui's sources (libimgui-dev has its headers only): the same version, from Debian.

@@ -4,6 +4,7 @@
 #include <array>
 #include <chrono>
 #include <cmath>
+#include <cstdlib>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -229,6 +230,7 @@ std::optional<std::array<double, 3>> npyMeanRgb(const std::string& file) {
     char magic[8] = {};
     if (!in.read(magic, 8) || std::memcmp(magic, "\x93NUMPY", 6) != 0) return std::nullopt;
     std::uint32_t headerLength = 0;
+    if (magic[6] < 1 || magic[6] > 3) return std::nullopt;  // the format's versions 1.0, 2.0, 3.0
     if (magic[6] == 1) {
         unsigned char b[2];
         if (!in.read(reinterpret_cast<char*>(b), 2)) return std::nullopt;
@@ -238,6 +240,7 @@ std::optional<std::array<double, 3>> npyMeanRgb(const std::string& file) {
         if (!in.read(reinterpret_cast<char*>(b), 4)) return std::nullopt;
         headerLength = b[0] | b[1] << 8 | b[2] << 16 | static_cast<std::uint32_t>(b[3]) << 24;
     }
+    if (headerLength > (1u << 20)) return std::nullopt;
     std::string header(headerLength, '\0');
     if (!in.read(header.data(), headerLength)) return std::nullopt;
     if (header.find("'<f4'") == std::string::npos || header.find("'fortran_order': False") == std::string::npos)
@@ -249,6 +252,7 @@ std::optional<std::array<double, 3>> npyMeanRgb(const std::string& file) {
         char* end = nullptr;
         const unsigned long v = std::strtoul(p, &end, 10);
         if (end == p) break;
+        if (v == 0 || v > (1ul << 27) || count > (std::size_t{1} << 27) / v) return std::nullopt;  // 2²⁷ floats at most
         count *= v;
         last = v;
         ++dims;
@@ -554,16 +558,31 @@ int runSuite(const SuiteOptions& o) {
         } else {
             const std::string file = cy.value("scene", "");
             Scene scene = loadSceneFile((dir / file).string(), {});
+            // cornell.py renders 512 × 512, one sample per pixel position (a box filter over it).
+            scene.image.width = scene.image.height = 512;
+            scene.render.supersample = 1;
             const std::string obj = (dir / cy.value("obj", "")).string();
             PathTraceSettings ps;
-            ps.samples = cy.value("samples", 64);
-            ps.maxDepth = cy.value("max_depth", 8);
+            ps.samples = std::max(1, cy.value("samples", 64));
+            ps.maxDepth = std::max(1, cy.value("max_depth", 8));
             ps.threads = threads;
+            // Cycles counts bounces after the first surface: 0 is direct light alone, which is the
+            // path tracer's max depth 1.
+            const int cyclesBounces = ps.maxDepth - 1;
             const double goal = cy.value("goal_speedup", 3.0);
-            const int rounds = std::min(o.rounds, cy.value("rounds", 3));
-            const fs::path tmp = fs::temp_directory_path() / fmt::format("shadelab-bench-cycles-{}", getpid());
-            fs::create_directories(tmp);
+            const int rounds = std::max(1, std::min(o.rounds, cy.value("rounds", 3)));
+            std::string tmpName = (fs::temp_directory_path() / "shadelab-bench-cycles-XXXXXX").string();
+            if (!mkdtemp(tmpName.data())) throw IoError(trf("{}: cannot make a temporary folder", tmpName));
+            const fs::path tmp = tmpName;
+            struct RemoveOnExit {
+                fs::path path;
+                ~RemoveOnExit() {
+                    std::error_code ec;
+                    fs::remove_all(path, ec);
+                }
+            } removeTmp{tmp};
             const std::string exr = (tmp / "cycles.exr").string(), npy = (tmp / "cycles.npy").string();
+            bool blenderFailed = false;
             std::optional<double> ours, cycles;
             PathTraceStats stats;
             LinearImage image;
@@ -572,25 +591,32 @@ int runSuite(const SuiteOptions& o) {
                 image = pathTrace(scene, ps, &st);  // the same image every round (seed, samples, depth)
                 if (!ours || st.traceMs < *ours) stats = st;
                 best(ours, st.traceMs);
-                const auto out = runProgram(blender, {"-b", "--factory-startup", "-P", script.string(), "--", obj, exr,
-                                                      std::to_string(ps.samples), std::to_string(threads), std::to_string(ps.maxDepth)},
+                const auto out = runProgram(blender, {"-b", "--factory-startup", "--python-exit-code", "1", "-P", script.string(), "--",
+                                                      obj, exr, std::to_string(ps.samples), std::to_string(threads),
+                                                      std::to_string(cyclesBounces)},
                                             {}, true);
                 if (out) best(cycles, field(*out, "cycles_ms"));
+                else blenderFailed = true;
             }
             std::optional<std::array<double, 3>> cyclesMean;
-            if (cycles && runProgram(blender, {"-b", "--factory-startup", "-P", toNpy.string(), "--", exr, npy}, {}, true))
+            if (cycles && runProgram(blender, {"-b", "--factory-startup", "--python-exit-code", "1", "-P", toNpy.string(), "--", exr, npy},
+                                     {}, true))
                 cyclesMean = npyMeanRgb(npy);
-            std::error_code ec;
-            fs::remove_all(tmp, ec);
             std::array<double, 3> mean{0.0, 0.0, 0.0};
             for (std::size_t i = 0; i < image.rgb.size(); ++i) mean[i % 3] += image.rgb[i];
             for (double& c : mean) c /= static_cast<double>(image.rgb.size() / 3);
             const double mrays = static_cast<double>(stats.rays()) / (*ours * 1e3);
             Json row = {{"scene", fs::path(file).stem().string()}, {"width", scene.image.width}, {"height", scene.image.height},
-                        {"samples", ps.samples}, {"max_depth", ps.maxDepth}, {"shadelab_ms", round3(*ours)},
+                        {"samples", ps.samples}, {"max_depth", ps.maxDepth}, {"cycles_max_bounces", cyclesBounces},
+                        {"shadelab_ms", round3(*ours)},
                         {"mrays_per_s", round3(mrays)}, {"rays", stats.rays()}};
             if (!cycles) {
-                failures.push_back(tr("cycles: blender ran, but printed no cycles_ms"));
+                const std::string why =
+                    blenderFailed ? trf("cycles: blender failed (run by hand: {} -b --factory-startup -P {} -- {} out.exr {} {} {})", blender,
+                                        script.string(), obj, ps.samples, threads, cyclesBounces)
+                                  : tr("cycles: blender ran, but printed no cycles_ms");
+                failures.push_back(why);
+                if (!o.json) fmt::print("{}\n", why);
             } else {
                 const double speedup = *cycles / *ours;
                 row["cycles_ms"] = round3(*cycles);
@@ -613,8 +639,9 @@ int runSuite(const SuiteOptions& o) {
                     failures.push_back(tr("cycles: its image could not be read back (exr2npy.py)"));
                 }
                 if (!o.json) {
-                    fmt::print("{}\n", trf("Blender Cycles (CPU, {} threads) on the same Cornell box, {}×{}, {} spp, max depth {}, best of {} rounds:",
-                                           threads, scene.image.width, scene.image.height, ps.samples, ps.maxDepth, rounds));
+                    fmt::print("{}\n", trf("Blender Cycles (CPU, {} threads) on the same Cornell box, {}×{}, {} spp, max depth {} ({} bounces in "
+                                           "Cycles' count), best of {} rounds:",
+                                           threads, scene.image.width, scene.image.height, ps.samples, ps.maxDepth, cyclesBounces, rounds));
                     fmt::print("  {}\n", trf("shadelab {:.0f} ms ({:.1f} Mrays/s), Cycles {:.0f} ms: {:.2f}× Cycles{}", *ours, mrays, *cycles,
                                              speedup, verdict(speedup, goal, true)));
                     if (cyclesMean)

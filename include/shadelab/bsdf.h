@@ -64,7 +64,8 @@ private:
     float specularChance_ = 0.0f;  // specularWeight_ / (diffuseWeight_ + specularWeight_)
 };
 
-/// A unit vector distributed as cos θ about N (pdf cos θ / π), from two uniforms in [0, 1).
+/// A unit vector (to a few units in the last place: it is not renormalized) distributed as cos θ
+/// about N (pdf cos θ / π), from two uniforms in [0, 1).
 Vec3 sampleCosineHemisphere(Vec3 N, float u1, float u2);
 
 /// sin and cos of the angle 2π·u (u in turns), to float's precision (a quarter-turn reduction and

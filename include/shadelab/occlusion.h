@@ -100,10 +100,9 @@ public:
     };
     /// Many rays at once (the path tracer's, a batch of paths' next rays): found[i] and hits[i]
     /// are what intersect(rays[i]…) gives, for each i < n. With `packets` (where this build has
-    /// them) the rays are traced 16 at a time (Embree's rtcIntersect16; the same watertight test
-    /// per lane as one ray's), in the order given; `coherent` says that neighbouring rays are
-    /// alike (camera rays).
-    void intersectEach(const Ray* rays, std::size_t n, RayHit* hits, bool* found, bool packets, bool coherent) const;
+    /// them) the rays are traced 16 at a time (Embree's rtcIntersect16, incoherent traversal: each
+    /// lane answered as one ray alone, whatever the other lanes), in the order given.
+    void intersectEach(const Ray* rays, std::size_t n, RayHit* hits, bool* found, bool packets) const;
     /// Whether anything lies on the ray from `origin` along the unit `direction` within
     /// (tnear, tfar).
     bool occludedRay(Vec3 origin, Vec3 direction, float tnear, float tfar) const;

@@ -388,15 +388,18 @@ std::optional<RayHit> OcclusionScene::intersect(Vec3 origin, Vec3 direction, flo
     return intersectIn(impl_->accel(), origin, direction, tnear, tfar);
 }
 
-void OcclusionScene::intersectEach(const Ray* rays, std::size_t n, RayHit* hits, bool* found, bool packets,
-                                   bool coherent) const {
+void OcclusionScene::intersectEach(const Ray* rays, std::size_t n, RayHit* hits, bool* found, bool packets) const {
 #if SHADELAB_WITH_EMBREE
     if (packets && impl_->packets) {
         alignas(64) RTCRayHit16 packet;
         alignas(64) int valid[16];
         RTCIntersectContext ctx;
         rtcInitIntersectContext(&ctx);
-        ctx.flags = coherent ? RTC_INTERSECT_CONTEXT_FLAG_COHERENT : RTC_INTERSECT_CONTEXT_FLAG_INCOHERENT;
+        // Always the incoherent traversal: with RTC_INTERSECT_CONTEXT_FLAG_COHERENT a ray that lands
+        // on an edge two triangles share can come back with the other triangle than rtcIntersect1
+        // gives, depending on the packet's other rays (about 2 in 1,000 of rays aimed at edges), so
+        // the image would depend on how rays are batched. 7 % slower on the Cornell box.
+        ctx.flags = RTC_INTERSECT_CONTEXT_FLAG_INCOHERENT;
         for (std::size_t i0 = 0; i0 < n; i0 += 16) {
             const int count = static_cast<int>(std::min<std::size_t>(16, n - i0));
             for (int k = 0; k < 16; ++k) {
@@ -428,7 +431,6 @@ void OcclusionScene::intersectEach(const Ray* rays, std::size_t n, RayHit* hits,
     }
 #endif
     (void)packets;
-    (void)coherent;
     for (std::size_t i = 0; i < n; ++i) {
         const std::optional<RayHit> h = intersectIn(impl_->accel(), rays[i].origin, rays[i].direction, rays[i].tnear, rays[i].tfar);
         found[i] = h.has_value();

@@ -335,7 +335,7 @@ public:
                 r.tnear = st.tnear;
                 r.tfar = st.tfar;
             }
-            occlusion_.intersectEach(batch.rays.data(), m, batch.hits.data(), batch.found.get(), settings_.packets, first);
+            occlusion_.intersectEach(batch.rays.data(), m, batch.hits.data(), batch.found.get(), settings_.packets);
             if (first) c.camera += m;
             else c.bounce += m;
             std::size_t kept = 0;

@@ -177,9 +177,9 @@ TEST_F(Cli, BenchPrintsOneMachineReadableLine) {
 }
 
 // The suite's Cycles anchor, end to end, with a stand-in for Blender on PATH: cornell.py "renders"
-// in 50 ms; exr2npy.py writes a 2 × 2 image of one colour. The scene is background only, so the
-// path tracer's image is that colour exactly: the same colour is the same mean radiance, another
-// blue is named, and 50 ms is more than 3× what 768 camera rays take.
+// in 5 s; exr2npy.py writes a 2 × 2 image of one colour. The scene is background only, so the
+// path tracer's image (at cornell.py's 512 × 512) is that colour exactly: the same colour is the
+// same mean radiance, another blue is named, and 5 s is more than 3× what 262,144 camera rays take.
 TEST_F(Cli, BenchComparesThePathTracerWithCyclesThroughItsScripts) {
     write("s.json", R"({"image": {"width": 32, "height": 24, "background": [0.5, 0.25, 0.125]}, "objects": []})");
     write("suite.json", R"({"runs": [], "cycles": {"scene": "s.json", "obj": "box.obj", "samples": 1, "max_depth": 1, "rounds": 1}})");
@@ -195,16 +195,17 @@ TEST_F(Cli, BenchComparesThePathTracerWithCyclesThroughItsScripts) {
                         "rgb = [0.5, 0.25, float(sys.argv[2])] * 4\n"
                         "open(sys.argv[1], 'wb').write(b'\\x93NUMPY\\x01\\x00' + struct.pack('<H', len(h)) + h.encode() + struct.pack('<12f', *rgb))\n");
     for (const auto& [blue, expectMet] : {std::pair{"0.125", true}, std::pair{"0.2", false}}) {
-        // blender -b --factory-startup -P SCRIPT -- ARGS…: $4 the script; for exr2npy.py $7 the .npy.
-        write("bin/blender", std::string("#!/bin/sh\ncase \"$4\" in\n") +
-                                 "  *cornell.py) echo cycles_ms=50.0 ;;\n"
-                                 "  *exr2npy.py) python3 " + path("bin/npy.py") + " \"$7\" " + blue + " ;;\n"
+        // blender -b --factory-startup --python-exit-code 1 -P SCRIPT -- ARGS…: $6 the script; for
+        // exr2npy.py $9 the .npy.
+        write("bin/blender", std::string("#!/bin/sh\ncase \"$6\" in\n") +
+                                 "  *cornell.py) echo cycles_ms=5000.0 ;;\n"
+                                 "  *exr2npy.py) python3 " + path("bin/npy.py") + " \"$9\" " + blue + " ;;\n"
                                  "esac\n");
         fs::permissions(dir_ / "bin/blender", fs::perms::owner_all);
         const RunResult r = run("bench --suite " + path("suite.json") + " --no-gl --rounds 1 --threads 1 --cycles " + path("anchor"),
                                 "PATH=" + path("bin") + ":$PATH ");
         EXPECT_EQ(r.code, 0) << r.out;
-        EXPECT_THAT(r.out, HasSubstr("Cycles 50 ms")) << r.out;
+        EXPECT_THAT(r.out, HasSubstr("Cycles 5000 ms")) << r.out;
         EXPECT_THAT(r.out, HasSubstr("× Cycles ✓")) << r.out;
         if (expectMet) {
             EXPECT_THAT(r.out, HasSubstr("mean radiance shadelab/Cycles: R 1.0000, G 1.0000, B 1.0000")) << r.out;

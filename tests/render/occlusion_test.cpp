@@ -1,6 +1,9 @@
 // OcclusionScene: exact visibility against the scene's triangles (Embree 3). The answers are
 // checked against the analytic solid they tessellate.
+#include <algorithm>
 #include <cmath>
+#include <memory>
+#include <optional>
 #include <iterator>
 #include <vector>
 
@@ -206,4 +209,59 @@ TEST(Occlusion, PacketsAnswerAsOneRayAtATime) {
         }
     EXPECT_GT(asked, 50000);
     EXPECT_GT(blockedCount, 5000);
+}
+
+// intersectEach, the path tracer's batch of rays 16 to a packet, answers each ray as intersect()
+// answers it alone, bit for bit, whatever the ray's packet-mates: rays aimed at the sphere's
+// corners and edge midpoints (where two triangles meet and the test decides between them) and
+// between, from three eyes, in batches of 0, 1, 17, 23 and all of them, forwards and backwards.
+TEST(Occlusion, ManyRaysAtOnceAreEachOneAlone) {
+    const Scene scene = sphereOverPlane();
+    const OcclusionScene occ(scene);
+    std::vector<OcclusionScene::Ray> rays;
+    const Vec3 eyes[3] = {{0.3f, 6.0f, 5.0f}, {-4.0f, 2.5f, 0.2f}, {3.0f, 0.5f, -3.0f}};
+    for (const Object& o : scene.objects) {
+        const Mat4 M = modelMatrix(o.transform);
+        const Mesh& m = o.mesh;
+        for (std::size_t f = 0; f < m.faceCount(); ++f) {
+            const std::uint32_t b = m.faceStart[f], e = m.faceStart[f + 1];
+            for (std::uint32_t c = b; c < e; ++c) {
+                const Vec3 p = Vec3(M * Vec4(m.positions[m.corners[c]], 1.0f));
+                const Vec3 q = Vec3(M * Vec4(m.positions[m.corners[c + 1 < e ? c + 1 : b]], 1.0f));
+                for (const Vec3 target : {p, 0.5f * (p + q), 0.25f * p + 0.75f * q}) {
+                    const Vec3 eye = eyes[(f + c) % 3];
+                    rays.push_back({eye, glm::normalize(target - eye), 0.0f, 100.0f});
+                }
+            }
+        }
+    }
+    ASSERT_GT(rays.size(), 10000u);
+    std::size_t hitCount = 0;
+    for (const bool backwards : {false, true}) {
+        std::vector<OcclusionScene::Ray> order = rays;
+        if (backwards) std::reverse(order.begin(), order.end());
+        for (const std::size_t batch : {std::size_t{0}, std::size_t{1}, std::size_t{17}, std::size_t{23}, order.size()}) {
+            const std::size_t n = std::min(batch, order.size());
+            for (std::size_t first = 0; first < order.size(); first += std::max<std::size_t>(n, 1)) {
+                const std::size_t count = std::min(n, order.size() - first);
+                std::vector<RayHit> hits(count);
+                std::unique_ptr<bool[]> found(new bool[count + 1]);
+                occ.intersectEach(order.data() + first, count, hits.data(), found.get(), true);
+                for (std::size_t i = 0; i < count; ++i) {
+                    const OcclusionScene::Ray& r = order[first + i];
+                    const std::optional<RayHit> one = occ.intersect(r.origin, r.direction, r.tnear, r.tfar);
+                    ASSERT_EQ(found[i], one.has_value()) << "batch " << n << ", ray " << first + i;
+                    if (!one) continue;
+                    ++hitCount;
+                    EXPECT_EQ(hits[i].object, one->object);
+                    EXPECT_EQ(hits[i].triangle, one->triangle) << "batch " << n << ", ray " << first + i;
+                    EXPECT_EQ(hits[i].t, one->t);
+                    EXPECT_EQ(hits[i].u, one->u);
+                    EXPECT_EQ(hits[i].v, one->v);
+                }
+                if (n == 0) break;
+            }
+        }
+    }
+    EXPECT_GT(hitCount, rays.size());  // most rays hit (each is asked eight times with a batch)
 }

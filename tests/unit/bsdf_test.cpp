@@ -3,6 +3,10 @@
 // sample() reports the density pdf() gives, reciprocity, and the normalizations by hand.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
+#include <iostream>
+
 #include <cmath>
 #include <cstdio>
 #include <random>
@@ -135,6 +139,26 @@ TEST(Bsdf, SampleReportsPdfAndValue) {
             EXPECT_NEAR(s->weight.b, w.b, 1e-5f * std::max(1.0f, w.b));
         }
     }
+}
+
+// sinCosTurn(u) is sin and cos of 2πu to float's precision: against libm in double at 4,097
+// points of [0, 1) (every quarter-turn boundary among them, where the reduction switches), within
+// 3·10⁻⁷ (a couple of float steps at 1), and exactly 0 and 1 at u = 0.
+TEST(Bsdf, SinCosOfATurn) {
+    double worst = 0.0;
+    for (int i = 0; i <= 4096; ++i) {
+        const float u = std::min(static_cast<float>(i) / 4096.0f, 0.99999994f);
+        float s = 0.0f, c = 0.0f;
+        sinCosTurn(u, s, c);
+        const double a = 2.0 * M_PI * static_cast<double>(u);
+        worst = std::max({worst, std::abs(s - std::sin(a)), std::abs(c - std::cos(a))});
+    }
+    std::cout << "sinCosTurn: worst error " << worst << "\n";
+    EXPECT_LT(worst, 3e-7);
+    float s = 1.0f, c = 0.0f;
+    sinCosTurn(0.0f, s, c);
+    EXPECT_EQ(s, 0.0f);
+    EXPECT_EQ(c, 1.0f);
 }
 
 // Reciprocity: f(ωo, ωi) = f(ωi, ωo) for every model.
