@@ -582,6 +582,15 @@ int runSuite(const SuiteOptions& o) {
                 }
             } removeTmp{tmp};
             const std::string exr = (tmp / "cycles.exr").string(), npy = (tmp / "cycles.npy").string();
+            // blender -b --factory-startup --python-exit-code 1 -P SCRIPT -- ARGS…: a script's error
+            // is blender's exit status; its chatter is not shown.
+            const auto blenderArgs = [](const fs::path& py, std::vector<std::string> args) {
+                std::vector<std::string> all{"-b", "--factory-startup", "--python-exit-code", "1", "-P", py.string(), "--"};
+                all.insert(all.end(), args.begin(), args.end());
+                return all;
+            };
+            const std::vector<std::string> renderArgs = blenderArgs(
+                script, {obj, exr, std::to_string(ps.samples), std::to_string(threads), std::to_string(cyclesBounces)});
             bool blenderFailed = false;
             std::optional<double> ours, cycles;
             PathTraceStats stats;
@@ -591,16 +600,12 @@ int runSuite(const SuiteOptions& o) {
                 image = pathTrace(scene, ps, &st);  // the same image every round (seed, samples, depth)
                 if (!ours || st.traceMs < *ours) stats = st;
                 best(ours, st.traceMs);
-                const auto out = runProgram(blender, {"-b", "--factory-startup", "--python-exit-code", "1", "-P", script.string(), "--",
-                                                      obj, exr, std::to_string(ps.samples), std::to_string(threads),
-                                                      std::to_string(cyclesBounces)},
-                                            {}, true);
+                const auto out = runProgram(blender, renderArgs, {}, true);
                 if (out) best(cycles, field(*out, "cycles_ms"));
                 else blenderFailed = true;
             }
             std::optional<std::array<double, 3>> cyclesMean;
-            if (cycles && runProgram(blender, {"-b", "--factory-startup", "--python-exit-code", "1", "-P", toNpy.string(), "--", exr, npy},
-                                     {}, true))
+            if (cycles && runProgram(blender, blenderArgs(toNpy, {exr, npy}), {}, true))
                 cyclesMean = npyMeanRgb(npy);
             std::array<double, 3> mean{0.0, 0.0, 0.0};
             for (std::size_t i = 0; i < image.rgb.size(); ++i) mean[i % 3] += image.rgb[i];
@@ -611,10 +616,10 @@ int runSuite(const SuiteOptions& o) {
                         {"shadelab_ms", round3(*ours)},
                         {"mrays_per_s", round3(mrays)}, {"rays", stats.rays()}};
             if (!cycles) {
-                const std::string why =
-                    blenderFailed ? trf("cycles: blender failed (run by hand: {} -b --factory-startup -P {} -- {} out.exr {} {} {})", blender,
-                                        script.string(), obj, ps.samples, threads, cyclesBounces)
-                                  : tr("cycles: blender ran, but printed no cycles_ms");
+                std::string command = blender;
+                for (const std::string& a : renderArgs) command += " " + a;
+                const std::string why = blenderFailed ? trf("cycles: blender failed (run by hand: {})", command)
+                                                      : tr("cycles: blender ran, but printed no cycles_ms");
                 failures.push_back(why);
                 if (!o.json) fmt::print("{}\n", why);
             } else {
@@ -627,8 +632,8 @@ int runSuite(const SuiteOptions& o) {
                 std::array<double, 3> ratio{0.0, 0.0, 0.0};
                 if (cyclesMean) {
                     for (int c = 0; c < 3; ++c) ratio[c] = mean[c] / (*cyclesMean)[c];
-                    row["radiance_ratio_rgb"] = {round3(ratio[0] * 1000.0) / 1000.0, round3(ratio[1] * 1000.0) / 1000.0,
-                                                 round3(ratio[2] * 1000.0) / 1000.0};
+                    const auto round6 = [](double v) { return std::round(v * 1e6) / 1e6; };
+                    row["radiance_ratio_rgb"] = {round6(ratio[0]), round6(ratio[1]), round6(ratio[2])};
                     for (int c = 0; c < 3; ++c)
                         if (!(std::abs(ratio[c] - 1.0) <= 0.005)) {
                             failures.push_back(trf("{}: mean radiance {:.4f}× Cycles' in channel {} (goal within 0.5 %)",

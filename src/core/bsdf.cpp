@@ -215,17 +215,11 @@ std::optional<BsdfSample> Bsdf::sample(Vec3 N, Vec3 wo, float u1, float u2, floa
     if (NoL <= 0.0f) return std::nullopt;
     BsdfSample s;
     s.wi = wi;
-    if (model_ == ReflectionModel::Lambert) {  // eval and pdf for a diffuse lobe alone, as they compute them
-        s.f = kd_ * kInvPi;
-        s.pdf = NoL * kInvPi;
-        if (!(s.pdf > 0.0f)) return std::nullopt;
-        s.weight = kd_;  // (Kd/π)·(N·ωi)/((N·ωi)/π)
-        return s;
-    }
     s.f = eval(N, wo, wi);
     s.pdf = pdf(N, wo, wi);
     if (!(s.pdf > 0.0f)) return std::nullopt;
-    s.weight = s.f * (NoL / s.pdf);
+    // Lambert: (Kd/π)·(N·ωi)/((N·ωi)/π) = Kd exactly.
+    s.weight = model_ == ReflectionModel::Lambert ? kd_ : s.f * (NoL / s.pdf);
     return s;
 }
 

@@ -71,6 +71,22 @@ RTCRay segmentRay(Vec3 from, Vec3 dir, float tnear, float tfar) {
     return r;
 }
 
+// Lane k of a packet of 16: the ray from `from` along `dir` within (tnear, tfar).
+void setLane(RTCRay16& p, int k, Vec3 from, Vec3 dir, float tnear, float tfar) {
+    p.org_x[k] = from.x;
+    p.org_y[k] = from.y;
+    p.org_z[k] = from.z;
+    p.dir_x[k] = dir.x;
+    p.dir_y[k] = dir.y;
+    p.dir_z[k] = dir.z;
+    p.tnear[k] = tnear;
+    p.tfar[k] = tfar;
+    p.time[k] = 0.0f;
+    p.mask[k] = 0xFFFFFFFFu;
+    p.id[k] = 0;
+    p.flags[k] = 0;
+}
+
 bool occludedIn(RTCScene scene, Vec3 from, Vec3 dir, float tnear, float tfar) {
     RTCIntersectContext ctx;
     rtcInitIntersectContext(&ctx);
@@ -276,18 +292,7 @@ template <class Ask> void OcclusionScene::answerInPackets(std::size_t n, Ask ask
         }
 #if SHADELAB_WITH_EMBREE
         const int k = count++;
-        packet.org_x[k] = q.from.x;
-        packet.org_y[k] = q.from.y;
-        packet.org_z[k] = q.from.z;
-        packet.dir_x[k] = dir.x;
-        packet.dir_y[k] = dir.y;
-        packet.dir_z[k] = dir.z;
-        packet.tnear[k] = bias_;
-        packet.tfar[k] = tfar;
-        packet.time[k] = 0.0f;
-        packet.mask[k] = 0xFFFFFFFFu;
-        packet.id[k] = 0;
-        packet.flags[k] = 0;
+        setLane(packet, k, q.from, dir, bias_, tfar);
         valid[k] = -1;
         lane[k] = i;
         if (count == 16) flush();
@@ -396,27 +401,17 @@ void OcclusionScene::intersectEach(const Ray* rays, std::size_t n, RayHit* hits,
         RTCIntersectContext ctx;
         rtcInitIntersectContext(&ctx);
         // Always the incoherent traversal: with RTC_INTERSECT_CONTEXT_FLAG_COHERENT a ray that lands
-        // on an edge two triangles share can come back with the other triangle than rtcIntersect1
-        // gives, depending on the packet's other rays (about 2 in 1,000 of rays aimed at edges), so
-        // the image would depend on how rays are batched. 7 % slower on the Cornell box.
+        // on an edge two triangles share can come back with the other triangle, or another t, than
+        // rtcIntersect1 gives, depending on the packet's other rays (thousands of
+        // Occlusion.ManyRaysAtOnceAreEachOneAlone's edge rays), so the image would depend on how
+        // rays are batched. Camera rays pay 8 % of the Cornell box's time for it.
         ctx.flags = RTC_INTERSECT_CONTEXT_FLAG_INCOHERENT;
         for (std::size_t i0 = 0; i0 < n; i0 += 16) {
             const int count = static_cast<int>(std::min<std::size_t>(16, n - i0));
             for (int k = 0; k < 16; ++k) {
                 const Ray& r = rays[i0 + static_cast<std::size_t>(k < count ? k : 0)];
                 valid[k] = k < count ? -1 : 0;
-                packet.ray.org_x[k] = r.origin.x;
-                packet.ray.org_y[k] = r.origin.y;
-                packet.ray.org_z[k] = r.origin.z;
-                packet.ray.dir_x[k] = r.direction.x;
-                packet.ray.dir_y[k] = r.direction.y;
-                packet.ray.dir_z[k] = r.direction.z;
-                packet.ray.tnear[k] = r.tnear;
-                packet.ray.tfar[k] = r.tfar;
-                packet.ray.time[k] = 0.0f;
-                packet.ray.mask[k] = 0xFFFFFFFFu;
-                packet.ray.id[k] = 0;
-                packet.ray.flags[k] = 0;
+                setLane(packet.ray, k, r.origin, r.direction, r.tnear, r.tfar);
                 packet.hit.geomID[k] = RTC_INVALID_GEOMETRY_ID;
                 packet.hit.instID[0][k] = RTC_INVALID_GEOMETRY_ID;
             }

@@ -169,7 +169,8 @@ struct alignas(128) Batch {  // one per worker, on lines of its own (its vectors
     std::vector<std::uint32_t> octant, sortedActive;
     std::vector<OcclusionScene::Ray> rays;
     std::vector<RayHit> hits;
-    std::vector<Bsdf> textured;            // this round's vertices' BSDFs where a texture makes them
+    Bsdf textured;                         // the vertex in hand's BSDF, where a texture makes it
+    std::vector<Rgb> estimate;             // each path's, once the shadow rays are answered
     std::unique_ptr<bool[]> blocked, found;
     std::size_t capacity = 0;
 
@@ -219,10 +220,11 @@ struct alignas(128) Batch {  // one per worker, on lines of its own (its vectors
         }
     }
     // Every path's estimate, its terms summed in order (those of blocked rays left out).
-    void estimates(Rgb* L) const {
-        for (std::size_t p = 0; p < paths.size(); ++p) L[p] = Rgb(0.0f);
+    const std::vector<Rgb>& estimates() {
+        estimate.assign(paths.size(), Rgb(0.0f));
         for (const Term& t : terms)
-            if (t.query < 0 || !blocked[static_cast<std::size_t>(t.query)]) L[t.path] += t.value;
+            if (t.query < 0 || !blocked[static_cast<std::size_t>(t.query)]) estimate[t.path] += t.value;
+        return estimate;
     }
 };
 
@@ -309,7 +311,6 @@ public:
             batch.rays.resize(n);
             batch.hits.resize(n);
             batch.found = std::make_unique<bool[]>(n);
-            batch.textured.resize(n);
         }
         for (bool first = true; !batch.active.empty(); first = false) {
             const std::size_t m = batch.active.size();
@@ -343,7 +344,7 @@ public:
                 Vertex v;
                 v.path = batch.active[j];
                 PathState& st = batch.paths[v.path];
-                if (!surface(st, batch.found[j] ? &batch.hits[j] : nullptr, v, batch.textured[j], batch)) continue;
+                if (!surface(st, batch.found[j] ? &batch.hits[j] : nullptr, v, batch)) continue;
                 sampleLights(v, st, c, batch);
                 if (scatter(v, st)) batch.active[kept++] = v.path;
             }
@@ -352,8 +353,8 @@ public:
     }
 
     // What the path's ray met (`hit`, or nothing): what it sees emitting, and the surface point as
-    // `v` (its BSDF in `textured` where a texture makes one); false where the path ends there.
-    bool surface(PathState& st, const RayHit* hit, Vertex& v, Bsdf& textured, Batch& batch) const {
+    // `v` (its BSDF in batch.textured where a texture makes one); false where the path ends there.
+    bool surface(PathState& st, const RayHit* hit, Vertex& v, Batch& batch) const {
         const std::uint32_t path = v.path;
         const bool camera = st.depth == 1;
         const Vec3 o = st.o, d = st.d;
@@ -408,8 +409,8 @@ public:
             const Vec2 uv = w0 * s.uv[t3[0]] + hit->u * s.uv[t3[1]] + hit->v * s.uv[t3[2]];
             Material m = s.material;
             m.kd = m.kd * sampleTexture(*s.texture, uv.x, uv.y, 0.0f);
-            textured = Bsdf(m, s.reflection);
-            v.bsdf = &textured;
+            batch.textured = Bsdf(m, s.reflection);
+            v.bsdf = &batch.textured;
         }
         if (s.emits) batch.add(path, st.beta * s.ke);
         if (st.depth > settings_.maxDepth) return false;
@@ -535,7 +536,6 @@ struct PathTracer::Impl {
     static constexpr std::size_t kBatch = 256;  // paths traced together (their shadow rays asked at the end)
     std::vector<Batch> batches;                 // one per worker
     std::vector<double*> pixelOf;               // each worker's batch: the pixel sum each path adds to
-    std::vector<Rgb> estimate;                  // and each path's estimate
     std::vector<double> sum;
     int done = 0;
     std::size_t nextTile = 0;  // advance(): the tiles of sample `done` traced so far
@@ -563,8 +563,10 @@ struct PathTracer::Impl {
         counters.resize(static_cast<std::size_t>(pool.threads()));
         batches.resize(static_cast<std::size_t>(pool.threads()));
         pixelOf.resize(static_cast<std::size_t>(pool.threads()) * kBatch);
-        estimate.resize(static_cast<std::size_t>(pool.threads()) * kBatch);
-        for (Batch& b : batches) b.paths.reserve(kBatch);
+        for (Batch& b : batches) {
+            b.paths.reserve(kBatch);
+            b.estimate.reserve(kBatch);
+        }
         sum.assign(static_cast<std::size_t>(W) * H * 3, 0.0);
     }
 
@@ -592,11 +594,10 @@ struct PathTracer::Impl {
             // The tile's paths in batches, each pixel's in sample order; a batch's estimates are
             // added once its shadow rays are answered, in the order its paths were started.
             double** acc = &pixelOf[static_cast<std::size_t>(slot) * kBatch];
-            Rgb* L = &estimate[static_cast<std::size_t>(slot) * kBatch];
             const auto finish = [&] {
                 tracer->trace(batch, c);
                 batch.answer(tracer->occlusion(), settings.packets);
-                batch.estimates(L);
+                const std::vector<Rgb>& L = batch.estimates();
                 for (std::size_t p = 0; p < batch.size(); ++p) {
                     acc[p][0] += L[p].r;
                     acc[p][1] += L[p].g;
