@@ -276,11 +276,21 @@ void reserveFrame(FrameData& f, int slots, Reserve triangles) {
     f.faceN.resize(flat ? nf : 0);
     const std::size_t tiles = static_cast<std::size_t>(f.tilesX) * f.tilesY;
     std::size_t largest = 0;
-    for (const TriangleChunk& ch : f.chunks) largest = std::max<std::size_t>(largest, ch.triangleEstimate);
+    std::size_t largestFaces = 0;
+    for (const TriangleChunk& ch : f.chunks) {
+        largest = std::max<std::size_t>(largest, ch.triangleEstimate);
+        largestFaces = std::max<std::size_t>(largestFaces, ch.faceEnd - ch.faceBegin);
+    }
     for (FrameData::Candidates& c : f.candidates) {
         for (PodBuffer<std::uint32_t>* b : {&c.v0, &c.v1, &c.v2, &c.face}) b->reserve(largest + 64);
         c.keep.resize(kTriageBatch);
         c.set.resize(kTriageBatch);
+        if (flat) {
+            c.litFace.resize(largestFaces);
+            c.litP.resize(largestFaces);
+            c.litN.resize(largestFaces);
+            c.litColor.resize(largestFaces);
+        }
     }
     for (TriangleChunk& ch : f.chunks) {
         // Everything: every triangle may survive (no culling, nothing clipped); clipping adds a
@@ -310,29 +320,43 @@ void transformVertices(FrameData& f, const ObjectFrame& o, std::uint32_t b, std:
     }
 }
 
-// Flat shading: the point and normal each face of the chunk is lit at, and its colours.
-void lightFaces(FrameData& f, const ObjectFrame& o, const TriangleChunk& ch, const KernelTable& k) {
+// Flat shading: the point and normal each face of the chunk is lit at, and its colours — only
+// for the faces with a triangle left after setup (the others are never read: on the 1M sphere
+// four faces in five are culled or cover no pixel centre). A face's colour depends on its own
+// point and normal alone, so which faces are lit changes no pixel.
+void lightFaces(FrameData& f, const ObjectFrame& o, FrameData::Candidates& scratch,
+                const KernelTable& k) {
     const Mesh& m = *o.mesh;
-    for (std::uint32_t lf = ch.faceBegin; lf < ch.faceEnd; ++lf) {
-        const std::uint32_t g = o.firstFace + lf;
+    const std::uint32_t* faces = scratch.litFace.data();  // listed by setupChunk
+    const std::size_t n = scratch.litCount;
+    Vec3* P = scratch.litP.data();
+    Vec3* N = scratch.litN.data();
+    for (std::size_t i = 0; i < n; ++i) {
+        const std::uint32_t g = faces[i], lf = g - o.firstFace;
         const std::uint32_t b = m.faceStart[lf], e = m.faceStart[lf + 1];
         if (f.flatSource == FlatSource::Provoking) {  // GL's rule: the face's last vertex
             const std::uint32_t last = o.firstVertex + m.corners[e - 1];
-            f.faceP[g] = f.P[last];
-            f.faceN[g] = f.N[last];
+            P[i] = f.P[last];
+            N[i] = f.N[last];
         } else {  // the chapter's: the centroid and the face normal
             Vec3 s(0.0f);
-            for (std::uint32_t i = b; i < e; ++i) s += f.P[o.firstVertex + m.corners[i]];
-            f.faceP[g] = s / static_cast<float>(e - b);
-            f.faceN[g] = faceNormalOf(o, lf);
+            for (std::uint32_t c = b; c < e; ++c) s += f.P[o.firstVertex + m.corners[c]];
+            P[i] = s / static_cast<float>(e - b);
+            N[i] = faceNormalOf(o, lf);
         }
+        f.faceP[g] = P[i];
+        f.faceN[g] = N[i];
     }
-    if (f.output != Output::Color) return;
-    const std::uint32_t g = o.firstFace + ch.faceBegin, n = ch.faceEnd - ch.faceBegin;
+    if (f.output != Output::Color || n == 0) return;
+    Rgb* lit = scratch.litColor.data();
     const Terms terms = o.texture ? Terms::NoDiffuse : Terms::All;
     for (int side = 0; side < (f.twoSided ? 2 : 1); ++side) {
-        k.shadePoints(f, o, &f.faceP[g], &f.faceN[g], side == 1, n, terms, &f.faceColor[side][g]);
-        if (o.texture) k.shadePoints(f, o, &f.faceP[g], &f.faceN[g], side == 1, n, Terms::Diffuse, &f.faceDiffuse[side][g]);
+        k.shadePoints(f, o, P, N, side == 1, n, terms, lit);
+        for (std::size_t i = 0; i < n; ++i) f.faceColor[side][faces[i]] = lit[i];
+        if (o.texture) {
+            k.shadePoints(f, o, P, N, side == 1, n, Terms::Diffuse, lit);
+            for (std::size_t i = 0; i < n; ++i) f.faceDiffuse[side][faces[i]] = lit[i];
+        }
     }
 }
 
@@ -371,13 +395,33 @@ void setupChunk(FrameData& f, TriangleChunk& ch, FrameData::Candidates& cand, co
     for (PodBuffer<std::uint32_t>* b : {&cand.v0, &cand.v1, &cand.v2, &cand.face}) b->resize(estimate);
     const std::uint32_t second = o.mirrored ? 1 : 0, third = o.mirrored ? 0 : 1;
     std::size_t n = 0;
-    for (std::uint32_t lf = ch.faceBegin; lf < ch.faceEnd; ++lf) {
-        const std::uint32_t b = m.faceStart[lf], e = m.faceStart[lf + 1];
-        for (std::uint32_t c = b + 1; c + 1 < e; ++c, ++n) {
-            cand.v0[n] = o.firstVertex + m.corners[b];
-            cand.v1[n] = o.firstVertex + m.corners[c + second];
-            cand.v2[n] = o.firstVertex + m.corners[c + third];
-            cand.face[n] = o.firstFace + lf;
+    const std::uint32_t* corners = m.corners.data();
+    const std::uint32_t firstCorner = m.faceStart[ch.faceBegin], faceCount = ch.faceEnd - ch.faceBegin;
+    if (m.faceStart[ch.faceEnd] - firstCorner == 3 * faceCount) {
+        // Every face has at least three corners, so these have exactly three: one candidate
+        // each, in a loop without branches.
+        const std::uint32_t* c = corners + firstCorner;
+        std::uint32_t* v0 = cand.v0.data();
+        std::uint32_t* v1 = cand.v1.data();
+        std::uint32_t* v2 = cand.v2.data();
+        std::uint32_t* face = cand.face.data();
+        const std::uint32_t base = o.firstVertex, face0 = o.firstFace + ch.faceBegin;
+        for (std::uint32_t i = 0; i < faceCount; ++i) {
+            v0[i] = base + c[3 * i];
+            v1[i] = base + c[3 * i + 1 + second];
+            v2[i] = base + c[3 * i + 1 + third];
+            face[i] = face0 + i;
+        }
+        n = faceCount;
+    } else {
+        for (std::uint32_t lf = ch.faceBegin; lf < ch.faceEnd; ++lf) {
+            const std::uint32_t b = m.faceStart[lf], e = m.faceStart[lf + 1];
+            for (std::uint32_t c = b + 1; c + 1 < e; ++c, ++n) {
+                cand.v0[n] = o.firstVertex + corners[b];
+                cand.v1[n] = o.firstVertex + corners[c + second];
+                cand.v2[n] = o.firstVertex + corners[c + third];
+                cand.face[n] = o.firstFace + lf;
+            }
         }
     }
 
@@ -386,6 +430,11 @@ void setupChunk(FrameData& f, TriangleChunk& ch, FrameData::Candidates& cand, co
     std::uint32_t* start = ch.binStart.data();
     std::fill(start, start + tiles + 1, 0u);
     ch.tileRange.clear();
+
+    // Flat shading: the faces with a triangle left, each once, in order, for lightFaces.
+    const bool flat = o.shading == ShadingMode::Flat;
+    std::uint32_t* litFace = cand.litFace.data();
+    std::size_t litCount = 0;
 
     // In batches, so that the records the triage sets up are still in L1 when they are copied.
     for (std::size_t batch = 0; batch < n; batch += kTriageBatch) {
@@ -400,6 +449,7 @@ void setupChunk(FrameData& f, TriangleChunk& ch, FrameData::Candidates& cand, co
                 t.vertex[2] = v[2];
                 t.face = cand.face[i];
                 t.object = ch.object;
+                if (flat && (litCount == 0 || litFace[litCount - 1] != t.face)) litFace[litCount++] = t.face;
                 // Its tiles, counted now while the record is in cache (bounds are ≥ 0: shifts divide).
                 const std::uint32_t tx0 = static_cast<std::uint32_t>(t.minX) >> 6, tx1 = static_cast<std::uint32_t>(t.maxX) >> 6;
                 const std::uint32_t ty0 = static_cast<std::uint32_t>(t.minY) >> 6, ty1 = static_cast<std::uint32_t>(t.maxY) >> 6;
@@ -444,6 +494,8 @@ void setupChunk(FrameData& f, TriangleChunk& ch, FrameData::Candidates& cand, co
         }
     }
 
+    cand.litCount = litCount;
+
     // Binning: a counting sort of (tile, triangle) pairs, stable, so each tile's list is in
     // submission order (the counts were taken as the triangles were set up).
     for (std::size_t i = 0; i < tiles; ++i) start[i + 1] += start[i];
@@ -480,8 +532,9 @@ void runGeometry(FrameData& f, const KernelTable& k, WorkerPool& pool, RenderSta
     pool.forEach(f.chunks.size(), [&](std::size_t i, int slot) {
         TriangleChunk& ch = f.chunks[i];
         const ObjectFrame& o = f.objects[ch.object];
-        if (o.shading == ShadingMode::Flat) lightFaces(f, o, ch, k);
-        setupChunk(f, ch, f.candidates[static_cast<std::size_t>(slot)], k);
+        FrameData::Candidates& scratch = f.candidates[static_cast<std::size_t>(slot)];
+        setupChunk(f, ch, scratch, k);
+        if (o.shading == ShadingMode::Flat) lightFaces(f, o, scratch, k);
     });
     if (stats) {
         stats->vertexMs = std::chrono::duration<double, std::milli>(t1 - t0).count();

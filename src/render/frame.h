@@ -233,11 +233,15 @@ struct FrameData {
 
     std::vector<TriangleChunk> chunks;         ///< in submission order
 
-    /// Per worker slot: a chunk's triangles as vertex triples before setup, and the triage's
-    /// output for one batch of them (kTriageBatch).
+    /// Per worker slot: a chunk's triangles as vertex triples before setup, the triage's
+    /// output for one batch of them (kTriageBatch), and the lighting of its flat faces.
     struct alignas(128) Candidates {
         PodBuffer<std::uint32_t> v0, v1, v2, face, keep;
         PodBuffer<raster::ScreenTriangle> set;  ///< the triage's finished records (see kSetUp)
+        PodBuffer<std::uint32_t> litFace;        ///< flat shading: the faces a chunk lights (litCount),
+        PodBuffer<Vec3> litP, litN;              ///< the points and normals they are lit at,
+        PodBuffer<Rgb> litColor;                 ///< and their colours, before they are put in place
+        std::size_t litCount = 0;
     };
     std::vector<Candidates> candidates;
     struct VertexRange {
