@@ -6,6 +6,7 @@
 #include "raster/setup_impl.h"
 #include "util/i18n_text.h"
 
+#include <atomic>
 #include <chrono>
 #include <cstdio>
 #include <cstring>
@@ -272,6 +273,7 @@ void reserveFrame(FrameData& f, int slots, Reserve triangles) {
         f.vertexDiffuse[side].resize(gouraudTextured ? nv : 0);
         f.faceDiffuse[side].resize(flatTextured ? nf : 0);
     }
+    f.vertexUsed.resize(gouraud ? nv : 0);  // zero when new; lightVertices leaves it zero
     f.faceP.resize(flat ? nf : 0);
     f.faceN.resize(flat ? nf : 0);
     const std::size_t tiles = static_cast<std::size_t>(f.tilesX) * f.tilesY;
@@ -285,11 +287,12 @@ void reserveFrame(FrameData& f, int slots, Reserve triangles) {
         for (PodBuffer<std::uint32_t>* b : {&c.v0, &c.v1, &c.v2, &c.face}) b->reserve(largest + 64);
         c.keep.resize(kTriageBatch);
         c.set.resize(kTriageBatch);
-        if (flat) {
-            c.litFace.resize(largestFaces);
-            c.litP.resize(largestFaces);
-            c.litN.resize(largestFaces);
-            c.litColor.resize(largestFaces);
+        if (flat || gouraud) {  // a chunk's faces (lightFaces) or vertices (lightVertices)
+            const std::size_t lit = std::max<std::size_t>(largestFaces, gouraud ? kVertexChunk : 0);
+            c.litFace.resize(lit);
+            c.litP.resize(lit);
+            c.litN.resize(lit);
+            c.litColor.resize(lit);
         }
     }
     for (TriangleChunk& ch : f.chunks) {
@@ -306,16 +309,56 @@ void reserveFrame(FrameData& f, int slots, Reserve triangles) {
 
 namespace {
 
-// The vertex stage for vertices [b, e) of object o, then their Gouraud colours.
-void transformVertices(FrameData& f, const ObjectFrame& o, std::uint32_t b, std::uint32_t e, const KernelTable& k) {
-    k.transformVertices(f, o, b, e);
-    if (o.shading == ShadingMode::Gouraud && f.output == Output::Color) {
-        const std::uint32_t g = o.firstVertex + b;
-        // A textured surface: the diffuse terms apart, for the texel to scale per pixel.
-        const Terms terms = o.texture ? Terms::NoDiffuse : Terms::All;
+// Gouraud shading: the colours of the vertices [b, e) of object o that a triangle left after
+// setup uses (FrameData::vertexUsed, set by setupChunk; cleared here for the next frame). The
+// others are never read: on the 1M sphere most vertices are on back faces or on triangles that
+// cover no pixel centre. A vertex's colour depends on its own point and normal alone, so which
+// vertices are lit changes no pixel.
+void lightVertices(FrameData& f, const ObjectFrame& o, std::uint32_t b, std::uint32_t e, FrameData::Candidates& scratch,
+                   const KernelTable& k) {
+    const std::uint32_t g0 = o.firstVertex + b, count = e - b;
+    std::uint8_t* used = f.vertexUsed.data() + g0;
+    std::uint32_t* list = scratch.litFace.data();
+    std::size_t n = 0;
+    std::uint32_t at = 0;
+    for (; at + 8 <= count; at += 8) {  // eight flags at a time: most words are all 0 or all 1
+        std::uint64_t word;
+        std::memcpy(&word, used + at, 8);
+        if (word == 0) continue;
+        for (std::uint32_t j = at; j < at + 8; ++j) {
+            list[n] = g0 + j;
+            n += used[j];
+        }
+        std::memset(used + at, 0, 8);
+    }
+    for (; at < count; ++at) {
+        list[n] = g0 + at;
+        n += used[at];
+        used[at] = 0;
+    }
+    if (n == 0) return;
+    // A textured surface: the diffuse terms apart, for the texel to scale per pixel.
+    const Terms terms = o.texture ? Terms::NoDiffuse : Terms::All;
+    if (n == count) {  // all of them: in place
         for (int side = 0; side < (f.twoSided ? 2 : 1); ++side) {
-            k.shadePoints(f, o, &f.P[g], &f.N[g], side == 1, e - b, terms, &f.vertexColor[side][g]);
-            if (o.texture) k.shadePoints(f, o, &f.P[g], &f.N[g], side == 1, e - b, Terms::Diffuse, &f.vertexDiffuse[side][g]);
+            k.shadePoints(f, o, &f.P[g0], &f.N[g0], side == 1, n, terms, &f.vertexColor[side][g0]);
+            if (o.texture) k.shadePoints(f, o, &f.P[g0], &f.N[g0], side == 1, n, Terms::Diffuse, &f.vertexDiffuse[side][g0]);
+        }
+        return;
+    }
+    Vec3* P = scratch.litP.data();
+    Vec3* N = scratch.litN.data();
+    Rgb* lit = scratch.litColor.data();
+    for (std::size_t i = 0; i < n; ++i) {
+        P[i] = f.P[list[i]];
+        N[i] = f.N[list[i]];
+    }
+    for (int side = 0; side < (f.twoSided ? 2 : 1); ++side) {
+        k.shadePoints(f, o, P, N, side == 1, n, terms, lit);
+        for (std::size_t i = 0; i < n; ++i) f.vertexColor[side][list[i]] = lit[i];
+        if (o.texture) {
+            k.shadePoints(f, o, P, N, side == 1, n, Terms::Diffuse, lit);
+            for (std::size_t i = 0; i < n; ++i) f.vertexDiffuse[side][list[i]] = lit[i];
         }
     }
 }
@@ -433,6 +476,7 @@ void setupChunk(FrameData& f, TriangleChunk& ch, FrameData::Candidates& cand, co
 
     // Flat shading: the faces with a triangle left, each once, in order, for lightFaces.
     const bool flat = o.shading == ShadingMode::Flat;
+    const bool gouraud = o.shading == ShadingMode::Gouraud && f.output == Output::Color;  // the vertices it uses, for lightVertices
     std::uint32_t* litFace = cand.litFace.data();
     std::size_t litCount = 0;
 
@@ -450,6 +494,8 @@ void setupChunk(FrameData& f, TriangleChunk& ch, FrameData::Candidates& cand, co
                 t.face = cand.face[i];
                 t.object = ch.object;
                 if (flat && (litCount == 0 || litFace[litCount - 1] != t.face)) litFace[litCount++] = t.face;
+                if (gouraud)  // (another chunk may mark a shared vertex at the same time)
+                    for (const std::uint32_t vi : v) std::atomic_ref<std::uint8_t>(f.vertexUsed[vi]).store(1, std::memory_order_relaxed);
                 // Its tiles, counted now while the record is in cache (bounds are ≥ 0: shifts divide).
                 const std::uint32_t tx0 = static_cast<std::uint32_t>(t.minX) >> 6, tx1 = static_cast<std::uint32_t>(t.maxX) >> 6;
                 const std::uint32_t ty0 = static_cast<std::uint32_t>(t.minY) >> 6, ty1 = static_cast<std::uint32_t>(t.maxY) >> 6;
@@ -525,7 +571,7 @@ void runGeometry(FrameData& f, const KernelTable& k, WorkerPool& pool, RenderSta
             ranges.push_back({oi, b, std::min(f.objects[oi].vertexCount, b + kVertexChunk)});
     pool.forEach(ranges.size(), [&](std::size_t i) {
         const FrameData::VertexRange& r = ranges[i];
-        transformVertices(f, f.objects[r.object], r.begin, r.end, k);
+        k.transformVertices(f, f.objects[r.object], r.begin, r.end);
     });
     auto t1 = Clock::now();
     // Triangle stage: each chunk's flat colours, then its triangles.
@@ -536,9 +582,20 @@ void runGeometry(FrameData& f, const KernelTable& k, WorkerPool& pool, RenderSta
         setupChunk(f, ch, scratch, k);
         if (o.shading == ShadingMode::Flat) lightFaces(f, o, scratch, k);
     });
+    auto t2 = Clock::now();
+    // Gouraud colours, of the vertices the triangles left use.
+    bool gouraud = false;
+    for (const ObjectFrame& o : f.objects) gouraud |= o.shading == ShadingMode::Gouraud;
+    if (gouraud && f.output == Output::Color)
+        pool.forEach(ranges.size(), [&](std::size_t i, int slot) {
+            const FrameData::VertexRange& r = ranges[i];
+            const ObjectFrame& o = f.objects[r.object];
+            if (o.shading == ShadingMode::Gouraud)
+                lightVertices(f, o, r.begin, r.end, f.candidates[static_cast<std::size_t>(slot)], k);
+        });
     if (stats) {
-        stats->vertexMs = std::chrono::duration<double, std::milli>(t1 - t0).count();
-        stats->triangleMs = std::chrono::duration<double, std::milli>(Clock::now() - t1).count();
+        stats->vertexMs = std::chrono::duration<double, std::milli>((t1 - t0) + (Clock::now() - t2)).count();
+        stats->triangleMs = std::chrono::duration<double, std::milli>(t2 - t1).count();
     }
 }
 

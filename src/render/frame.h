@@ -226,6 +226,7 @@ struct FrameData {
     PodBuffer<std::uint8_t> outcode;           ///< raster::outcode, or kInvalidVertex
     PodBuffer<Rgb> vertexColor[2];             ///< Gouraud: clamped lit colour, [0] front, [1] back (textured: Terms::NoDiffuse)
     PodBuffer<Rgb> vertexDiffuse[2];           ///< textured Gouraud: the clamped diffuse terms (Terms::Diffuse)
+    PodBuffer<std::uint8_t> vertexUsed;        ///< Gouraud: 1 where a triangle left after setup uses the vertex
     // Per face (flat objects only).
     PodBuffer<Vec3> faceP, faceN;              ///< the point and unit normal a face is lit at
     PodBuffer<Rgb> faceColor[2];               ///< flat: clamped lit colour, [0] front, [1] back (textured: Terms::NoDiffuse)
@@ -238,7 +239,7 @@ struct FrameData {
     struct alignas(128) Candidates {
         PodBuffer<std::uint32_t> v0, v1, v2, face, keep;
         PodBuffer<raster::ScreenTriangle> set;  ///< the triage's finished records (see kSetUp)
-        PodBuffer<std::uint32_t> litFace;        ///< flat shading: the faces a chunk lights (litCount),
+        PodBuffer<std::uint32_t> litFace;        ///< flat shading: the faces a chunk lights (litCount); Gouraud: its vertices,
         PodBuffer<Vec3> litP, litN;              ///< the points and normals they are lit at,
         PodBuffer<Rgb> litColor;                 ///< and their colours, before they are put in place
         std::size_t litCount = 0;
