@@ -309,13 +309,23 @@ void reserveFrame(FrameData& f, int slots, Reserve triangles) {
 
 namespace {
 
-// Gouraud shading: the colours of the vertices [b, e) of object o that a triangle left after
-// setup uses (FrameData::vertexUsed, set by setupChunk; cleared here for the next frame). The
-// others are never read: on the 1M sphere most vertices are on back faces or on triangles that
-// cover no pixel centre. A vertex's colour depends on its own point and normal alone, so which
-// vertices are lit changes no pixel.
-void lightVertices(FrameData& f, const ObjectFrame& o, std::uint32_t b, std::uint32_t e, FrameData::Candidates& scratch,
-                   const KernelTable& k) {
+// Gouraud shading: the colours of the vertices [b, e) of object o.
+void lightVertices(FrameData& f, const ObjectFrame& o, std::uint32_t b, std::uint32_t e, const KernelTable& k) {
+    const std::uint32_t g0 = o.firstVertex + b, n = e - b;
+    // A textured surface: the diffuse terms apart, for the texel to scale per pixel.
+    const Terms terms = o.texture ? Terms::NoDiffuse : Terms::All;
+    for (int side = 0; side < (f.twoSided ? 2 : 1); ++side) {
+        k.shadePoints(f, o, &f.P[g0], &f.N[g0], side == 1, n, terms, &f.vertexColor[side][g0]);
+        if (o.texture) k.shadePoints(f, o, &f.P[g0], &f.N[g0], side == 1, n, Terms::Diffuse, &f.vertexDiffuse[side][g0]);
+    }
+}
+
+// The same for only those a triangle left after setup uses (FrameData::vertexUsed, set by
+// setupChunk; cleared here for the next frame). The others are never read: on the 1M sphere
+// seven vertices in ten are on back faces or on triangles that cover no pixel centre. A vertex's
+// colour depends on its own point and normal alone, so which vertices are lit changes no pixel.
+void lightUsedVertices(FrameData& f, const ObjectFrame& o, std::uint32_t b, std::uint32_t e, FrameData::Candidates& scratch,
+                       const KernelTable& k) {
     const std::uint32_t g0 = o.firstVertex + b, count = e - b;
     std::uint8_t* used = f.vertexUsed.data() + g0;
     std::uint32_t* list = scratch.litFace.data();
@@ -337,15 +347,8 @@ void lightVertices(FrameData& f, const ObjectFrame& o, std::uint32_t b, std::uin
         used[at] = 0;
     }
     if (n == 0) return;
-    // A textured surface: the diffuse terms apart, for the texel to scale per pixel.
+    if (n == count) return lightVertices(f, o, b, e, k);  // all of them: in place
     const Terms terms = o.texture ? Terms::NoDiffuse : Terms::All;
-    if (n == count) {  // all of them: in place
-        for (int side = 0; side < (f.twoSided ? 2 : 1); ++side) {
-            k.shadePoints(f, o, &f.P[g0], &f.N[g0], side == 1, n, terms, &f.vertexColor[side][g0]);
-            if (o.texture) k.shadePoints(f, o, &f.P[g0], &f.N[g0], side == 1, n, Terms::Diffuse, &f.vertexDiffuse[side][g0]);
-        }
-        return;
-    }
     Vec3* P = scratch.litP.data();
     Vec3* N = scratch.litN.data();
     Rgb* lit = scratch.litColor.data();
@@ -476,7 +479,7 @@ void setupChunk(FrameData& f, TriangleChunk& ch, FrameData::Candidates& cand, co
 
     // Flat shading: the faces with a triangle left, each once, in order, for lightFaces.
     const bool flat = o.shading == ShadingMode::Flat;
-    const bool gouraud = o.shading == ShadingMode::Gouraud && f.output == Output::Color;  // the vertices it uses, for lightVertices
+    const bool gouraud = o.shading == ShadingMode::Gouraud && f.lightUsedVertices;  // the vertices it uses, for lightUsedVertices
     std::uint32_t* litFace = cand.litFace.data();
     std::size_t litCount = 0;
 
@@ -569,9 +572,17 @@ void runGeometry(FrameData& f, const KernelTable& k, WorkerPool& pool, RenderSta
     for (std::uint32_t oi = 0; oi < f.objects.size(); ++oi)
         for (std::uint32_t b = 0; b < f.objects[oi].vertexCount; b += kVertexChunk)
             ranges.push_back({oi, b, std::min(f.objects[oi].vertexCount, b + kVertexChunk)});
+    // Gouraud colours: after setup, for the vertices its triangles use, where lighting a vertex
+    // costs more than marking it — with more than one light or with shadows. (With one light and
+    // no shadows, marking cost the 80k sphere 1 % more than it saved.)
+    bool gouraud = false;
+    for (const ObjectFrame& o : f.objects) gouraud |= o.shading == ShadingMode::Gouraud;
+    f.lightUsedVertices = gouraud && f.output == Output::Color && (f.lights.size() > 1 || f.visibilityKey != 0);
     pool.forEach(ranges.size(), [&](std::size_t i) {
         const FrameData::VertexRange& r = ranges[i];
-        k.transformVertices(f, f.objects[r.object], r.begin, r.end);
+        const ObjectFrame& o = f.objects[r.object];
+        k.transformVertices(f, o, r.begin, r.end);
+        if (!f.lightUsedVertices && o.shading == ShadingMode::Gouraud && f.output == Output::Color) lightVertices(f, o, r.begin, r.end, k);
     });
     auto t1 = Clock::now();
     // Triangle stage: each chunk's flat colours, then its triangles.
@@ -583,15 +594,12 @@ void runGeometry(FrameData& f, const KernelTable& k, WorkerPool& pool, RenderSta
         if (o.shading == ShadingMode::Flat) lightFaces(f, o, scratch, k);
     });
     auto t2 = Clock::now();
-    // Gouraud colours, of the vertices the triangles left use.
-    bool gouraud = false;
-    for (const ObjectFrame& o : f.objects) gouraud |= o.shading == ShadingMode::Gouraud;
-    if (gouraud && f.output == Output::Color)
+    if (f.lightUsedVertices)
         pool.forEach(ranges.size(), [&](std::size_t i, int slot) {
             const FrameData::VertexRange& r = ranges[i];
             const ObjectFrame& o = f.objects[r.object];
             if (o.shading == ShadingMode::Gouraud)
-                lightVertices(f, o, r.begin, r.end, f.candidates[static_cast<std::size_t>(slot)], k);
+                lightUsedVertices(f, o, r.begin, r.end, f.candidates[static_cast<std::size_t>(slot)], k);
         });
     if (stats) {
         stats->vertexMs = std::chrono::duration<double, std::milli>((t1 - t0) + (Clock::now() - t2)).count();

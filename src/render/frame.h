@@ -226,7 +226,8 @@ struct FrameData {
     PodBuffer<std::uint8_t> outcode;           ///< raster::outcode, or kInvalidVertex
     PodBuffer<Rgb> vertexColor[2];             ///< Gouraud: clamped lit colour, [0] front, [1] back (textured: Terms::NoDiffuse)
     PodBuffer<Rgb> vertexDiffuse[2];           ///< textured Gouraud: the clamped diffuse terms (Terms::Diffuse)
-    PodBuffer<std::uint8_t> vertexUsed;        ///< Gouraud: 1 where a triangle left after setup uses the vertex
+    PodBuffer<std::uint8_t> vertexUsed;        ///< Gouraud: 1 where a triangle left after setup uses the vertex (lightUsedVertices)
+    bool lightUsedVertices = false;            ///< this frame lights Gouraud vertices after setup, only those used
     // Per face (flat objects only).
     PodBuffer<Vec3> faceP, faceN;              ///< the point and unit normal a face is lit at
     PodBuffer<Rgb> faceColor[2];               ///< flat: clamped lit colour, [0] front, [1] back (textured: Terms::NoDiffuse)

@@ -107,6 +107,16 @@ TEST(Probe, EqualsTheRenderedPixelForEveryModeAndModel) {
                             EXPECT_EQ(r.texture.has_value(), variant == 2);
                             EXPECT_EQ(r.evaluations.size(), mode == ShadingMode::Gouraud ? 3u : 1u);
                             EXPECT_EQ(r.evaluations[0].lights.size(), 3u + 4u);  // the area light as 2 × 2 samples
+                            if (mode == ShadingMode::Gouraud && variant < 2) {
+                                // The pixel's colour from the vertices the probe lit itself: Σ bᵢ·clamp(Iᵢ)
+                                // (the renderer lights only the vertices its triangles use, after setup;
+                                // one it skipped would show here as a colour of 0).
+                                auto clamp01 = [](Rgb c) { return glm::clamp(c, Rgb(0.0f), Rgb(1.0f)); };
+                                const Rgb expected = r.weights[0] * clamp01(r.evaluations[0].sum) +
+                                                     r.weights[1] * clamp01(r.evaluations[1].sum) +
+                                                     r.weights[2] * clamp01(r.evaluations[2].sum);
+                                for (int c = 0; c < 3; ++c) EXPECT_NEAR(r.color[c], expected[c], 2e-6f) << x << "," << y;
+                            }
                         }
                         ++probed;
                     }

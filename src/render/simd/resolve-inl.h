@@ -229,7 +229,7 @@ void ResolveTile(const FrameData& f, const TileTask& tile, TileScratch& s, Image
     const std::size_t rowBytes = static_cast<std::size_t>(3 * tileWidth);
     const VF bg[3] = {hn::Set(d, f.background.r), hn::Set(d, f.background.g), hn::Set(d, f.background.b)};
     alignas(64) std::uint8_t blocks[kTileBlocks][64];  // a row of blocks, each as 4 rows of 4 RGB pixels kRowPitch apart
-    alignas(64) std::uint8_t stage[4][3 * kTile];     // the same as 4 image rows
+    alignas(64) std::uint8_t stage[4][3 * kTile + 64];  // the same as 4 image rows (and room for a row's last 16-byte copy)
     for (int by = 0; by < blocksY; ++by) {
         const int yAbs = tile.y0 + 4 * by;
         const int rows = std::min(4, tile.y1 - yAbs + 1);
@@ -251,11 +251,14 @@ void ResolveTile(const FrameData& f, const TileTask& tile, TileScratch& s, Image
                 StoreBlockRows(d, r, g, b, blocks[bx] + kRowPitch * kN / 4 * sv);
             }
         }
-        // Rows from the blocks (read well after they were written: no store-forwarding stall).
+        // Rows from the blocks (read well after they were written: no store-forwarding stall),
+        // 16 bytes a copy, each overwriting the last one's 4 bytes past its pixels.
+        static_assert(kRowPitch == 12 || kRowPitch >= 16);
+        constexpr std::size_t kCopy = kRowPitch >= 16 ? 16 : 12;
         for (int bx = 0; bx < blocksX; ++bx) {
             const bool lit = (rowBits >> bx) & 1;
             for (int j = 0; j < 4; ++j)
-                std::memcpy(stage[j] + 12 * bx, lit ? blocks[bx] + kRowPitch * j : f.backgroundRow.data(), 12);
+                std::memcpy(stage[j] + 12 * bx, lit ? blocks[bx] + kRowPitch * j : f.backgroundRow.data(), kCopy);
         }
         for (int j = 0; j < rows; ++j) WriteRow(img.pixel(tile.x0, yAbs + j), stage[j], rowBytes);
         if (ids) {

@@ -86,10 +86,30 @@ HWY_INLINE Pk<K> Max(const Pk<K>& a, const Pk<K>& b) {
     for (int k = 0; k < K; ++k) r.v[k] = hn::Max(a.v[k], b.v[k]);
     return r;
 }
+// Pow of each vector, the K binary powerings interleaved step by step (the same operations as
+// K calls of Pow, so the same bits): one after another, each a chain of dependent products, they
+// left the multipliers idle.
 template <int K>
 HWY_INLINE Pk<K> Pow(const Pk<K>& x, float n) {
+    const DF d;
     Pk<K> r;
-    for (int k = 0; k < K; ++k) r.v[k] = Pow(DF(), x.v[k], n);
+    if (n == static_cast<float>(static_cast<int>(n)) && n > 0.0f && n <= 1024.0f) {
+        Pk<K> base;
+        for (int k = 0; k < K; ++k) base.v[k] = hn::IfThenZeroElse(x.v[k] <= hn::Zero(d), x.v[k]);
+        unsigned e = static_cast<unsigned>(n);
+        bool first = true;
+        for (;;) {
+            if (e & 1u) {
+                for (int k = 0; k < K; ++k) r.v[k] = first ? base.v[k] : r.v[k] * base.v[k];
+                first = false;
+            }
+            e >>= 1;
+            if (!e) break;
+            for (int k = 0; k < K; ++k) base.v[k] = base.v[k] * base.v[k];
+        }
+        return r;
+    }
+    for (int k = 0; k < K; ++k) r.v[k] = Pow(d, x.v[k], n);
     return r;
 }
 template <int K>
