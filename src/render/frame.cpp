@@ -442,16 +442,24 @@ void setupChunk(FrameData& f, TriangleChunk& ch, FrameData::Candidates& cand, co
     const std::uint32_t second = o.mirrored ? 1 : 0, third = o.mirrored ? 0 : 1;
     std::size_t n = 0;
     const std::uint32_t* corners = m.corners.data();
-    const std::uint32_t firstCorner = m.faceStart[ch.faceBegin], faceCount = ch.faceEnd - ch.faceBegin;
-    if (m.faceStart[ch.faceEnd] - firstCorner == 3 * faceCount) {
-        // Every face has at least three corners, so these have exactly three: one candidate
-        // each, in a loop without branches.
+    const std::uint32_t* faceStart = m.faceStart.data();
+    const std::uint32_t firstCorner = faceStart[ch.faceBegin], faceCount = ch.faceEnd - ch.faceBegin;
+    // Every face has at least three corners: a chunk with three per face on average has three
+    // each. Quads (a sphere's, a grid's) are checked face by face, without a branch.
+    const bool triangles = faceStart[ch.faceEnd] - firstCorner == 3 * faceCount;
+    bool quads = !triangles && faceStart[ch.faceEnd] - firstCorner == 4 * faceCount;
+    if (quads) {
+        std::uint32_t other = 0;
+        for (std::uint32_t lf = ch.faceBegin; lf < ch.faceEnd; ++lf) other |= (faceStart[lf + 1] - faceStart[lf]) ^ 4u;
+        quads = other == 0;
+    }
+    std::uint32_t* v0 = cand.v0.data();
+    std::uint32_t* v1 = cand.v1.data();
+    std::uint32_t* v2 = cand.v2.data();
+    std::uint32_t* face = cand.face.data();
+    const std::uint32_t base = o.firstVertex, face0 = o.firstFace + ch.faceBegin;
+    if (triangles) {  // one candidate a face, in a loop without branches
         const std::uint32_t* c = corners + firstCorner;
-        std::uint32_t* v0 = cand.v0.data();
-        std::uint32_t* v1 = cand.v1.data();
-        std::uint32_t* v2 = cand.v2.data();
-        std::uint32_t* face = cand.face.data();
-        const std::uint32_t base = o.firstVertex, face0 = o.firstFace + ch.faceBegin;
         for (std::uint32_t i = 0; i < faceCount; ++i) {
             v0[i] = base + c[3 * i];
             v1[i] = base + c[3 * i + 1 + second];
@@ -459,14 +467,26 @@ void setupChunk(FrameData& f, TriangleChunk& ch, FrameData::Candidates& cand, co
             face[i] = face0 + i;
         }
         n = faceCount;
+    } else if (quads) {  // two: corners 0, 1, 2 and 0, 2, 3 (the fan's)
+        const std::uint32_t* c = corners + firstCorner;
+        for (std::uint32_t i = 0; i < faceCount; ++i) {
+            const std::uint32_t* q = c + 4 * i;
+            v0[2 * i] = v0[2 * i + 1] = base + q[0];
+            v1[2 * i] = base + q[1 + second];
+            v2[2 * i] = base + q[1 + third];
+            v1[2 * i + 1] = base + q[2 + second];
+            v2[2 * i + 1] = base + q[2 + third];
+            face[2 * i] = face[2 * i + 1] = face0 + i;
+        }
+        n = 2 * static_cast<std::size_t>(faceCount);
     } else {
         for (std::uint32_t lf = ch.faceBegin; lf < ch.faceEnd; ++lf) {
-            const std::uint32_t b = m.faceStart[lf], e = m.faceStart[lf + 1];
+            const std::uint32_t b = faceStart[lf], e = faceStart[lf + 1];
             for (std::uint32_t c = b + 1; c + 1 < e; ++c, ++n) {
-                cand.v0[n] = o.firstVertex + corners[b];
-                cand.v1[n] = o.firstVertex + corners[c + second];
-                cand.v2[n] = o.firstVertex + corners[c + third];
-                cand.face[n] = o.firstFace + lf;
+                v0[n] = base + corners[b];
+                v1[n] = base + corners[c + second];
+                v2[n] = base + corners[c + third];
+                face[n] = o.firstFace + lf;
             }
         }
     }
