@@ -4,6 +4,8 @@
 #include <cstring>
 #include <thread>
 
+#include <hwy/cache_control.h>
+
 
 #include <shadelab/error.h>
 #include <shadelab/supersample.h>
@@ -117,7 +119,7 @@ struct CpuRenderer::Impl {
                 std::atomic<std::uint64_t>& asked;
                 ~Done() {
                     tileVisibility = nullptr;
-                    asked.fetch_add(log.asked, std::memory_order_relaxed);
+                    if (log.asked) asked.fetch_add(log.asked, std::memory_order_relaxed);  // (a locked add per tile costs)
                 }
             } done{log, asked};
             TileScratch& s = *scratch[static_cast<std::size_t>(slot)];
@@ -136,7 +138,7 @@ struct CpuRenderer::Impl {
             if (s.list.empty()) s.reset();  // background only
             else kernels->rasterTile(f, task, s);
             kernels->resolveTile(f, task, s, img, ids);
-        });
+        }, [](int) { hwy::FlushStream(); });  // the resolve pass's streaming stores, ordered before the frame is done
         if (skipped.load()) {
             if (logs) {  // replayed logs are untouched; recorded ones are not whole
                 for (std::size_t li = 0; li < nl; ++li)

@@ -37,6 +37,10 @@ namespace shadelab::detail {
 /// --threads N really runs N, even on fewer cores.
 void allowParallelism(int threads);
 
+struct NoLast {
+    void operator()(int) const {}
+};
+
 class WorkerPool {
 public:
     explicit WorkerPool(int threads)
@@ -53,9 +57,10 @@ public:
     }
 
     /// f(i) for i in [0, n) (n < 2³²), on up to threads() workers; f(i, slot) when f takes two
-    /// arguments.
-    template <class F>
-    void forEach(std::size_t n, F&& f) {
+    /// arguments. `last(slot)` runs on each worker that ran any index, after its last one (the
+    /// tile stage orders its streaming stores there, once per worker instead of once per tile).
+    template <class F, class G = NoLast>
+    void forEach(std::size_t n, F&& f, G&& last = {}) {
         if (n == 0) return;
         auto call = [&](std::size_t i, int slot) {
             if constexpr (std::is_invocable_v<F&, std::size_t, int>) f(i, slot);
@@ -65,6 +70,7 @@ public:
             arena_.execute([&] {
                 const int s = slot();
                 for (std::size_t i = 0; i < n; ++i) call(i, s);
+                last(s);
             });
             return;
         }
@@ -81,9 +87,15 @@ public:
                 [&](const tbb::blocked_range<int>&) {
                     const int s = slot();  // in [0, threads): the range it owns
                     const std::size_t own = static_cast<std::size_t>(s);
-                    for (std::size_t i; ranges_[own].takeFront(i);) call(i, s);
+                    bool ran = false;
+                    // A slot's own indices four to a claim: a claim is a locked instruction, which
+                    // waits for the tile stage's streaming stores to drain (one per tile cost the
+                    // 80k sphere 3 % of its frame on 2 threads).
+                    for (std::size_t i, c; (c = ranges_[own].takeFront(i, 4)) > 0; ran = true)
+                        for (std::size_t j = 0; j < c; ++j) call(i + j, s);
                     for (std::size_t k = 1; k < ranges; ++k)
-                        for (std::size_t i; ranges_[(own + k) % ranges].takeBack(i);) call(i, s);
+                        for (std::size_t i; ranges_[(own + k) % ranges].takeBack(i); ran = true) call(i, s);
+                    if (ran) last(s);
                 },
                 tbb::simple_partitioner());
         });
@@ -111,16 +123,27 @@ private:
         void reset(std::size_t front, std::size_t back) {
             word.store(std::uint64_t{front} | std::uint64_t{back} << 32, std::memory_order_relaxed);
         }
-        bool takeFront(std::size_t& i) { return take(i, false); }
-        bool takeBack(std::size_t& i) { return take(i, true); }
-        bool take(std::size_t& i, bool back) {
+        // Up to `most` indices from the front, as one claim: i, i + 1, … (the count is returned).
+        std::size_t takeFront(std::size_t& i, std::uint64_t most) {
+            std::uint64_t w = word.load(std::memory_order_relaxed);
+            for (;;) {
+                const std::uint64_t front = w & 0xFFFFFFFFu, end = w >> 32;
+                if (front >= end) return 0;
+                const std::uint64_t count = std::min(end - front, most);
+                if (word.compare_exchange_weak(w, w + count, std::memory_order_relaxed)) {
+                    i = static_cast<std::size_t>(front);
+                    return static_cast<std::size_t>(count);
+                }
+            }
+        }
+        // One index from the back (a slot whose own range is empty helps another).
+        bool takeBack(std::size_t& i) {
             std::uint64_t w = word.load(std::memory_order_relaxed);
             for (;;) {
                 const std::uint64_t front = w & 0xFFFFFFFFu, end = w >> 32;
                 if (front >= end) return false;
-                const std::uint64_t next = back ? w - (std::uint64_t{1} << 32) : w + 1;
-                if (word.compare_exchange_weak(w, next, std::memory_order_relaxed)) {
-                    i = static_cast<std::size_t>(back ? end - 1 : front);
+                if (word.compare_exchange_weak(w, w - (std::uint64_t{1} << 32), std::memory_order_relaxed)) {
+                    i = static_cast<std::size_t>(end - 1);
                     return true;
                 }
             }
@@ -136,17 +159,22 @@ private:
 
 inline void allowParallelism(int) {}
 
+struct NoLast {
+    void operator()(int) const {}
+};
+
 class WorkerPool {
 public:
     explicit WorkerPool(int) {}
     int threads() const { return 1; }
     static int slot() { return 0; }
-    template <class F>
-    void forEach(std::size_t n, F&& f) {
+    template <class F, class G = NoLast>
+    void forEach(std::size_t n, F&& f, G&& last = {}) {
         for (std::size_t i = 0; i < n; ++i) {
             if constexpr (std::is_invocable_v<F&, std::size_t, int>) f(i, 0);
             else f(i);
         }
+        if (n > 0) last(0);
     }
     void wake(std::chrono::microseconds = {}) {}
 };

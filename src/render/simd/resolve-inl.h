@@ -282,7 +282,8 @@ void ResolveTile(const FrameData& f, const TileTask& tile, TileScratch& s, Image
             }
         }
     }
-    hwy::FlushStream();  // order the streaming stores before the tile is reported done
+    // The streaming stores are ordered (hwy::FlushStream) once per worker, after its last tile
+    // (CpuRenderer's tile stage): a fence after every tile waited for each tile's rows to drain.
 }
 
 }  // namespace
