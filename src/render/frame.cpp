@@ -496,6 +496,7 @@ void setupChunk(FrameData& f, TriangleChunk& ch, FrameData::Candidates& cand, co
     std::uint32_t* start = ch.binStart.data();
     std::fill(start, start + tiles + 1, 0u);
     ch.tileRange.clear();
+    std::uint32_t tileLo = static_cast<std::uint32_t>(tiles), tileHi = 0;  // the tiles its triangles touch, in row-major order
 
     // Flat shading: the faces with a triangle left, each once, in order, for lightFaces.
     const bool flat = o.shading == ShadingMode::Flat;
@@ -525,6 +526,8 @@ void setupChunk(FrameData& f, TriangleChunk& ch, FrameData::Candidates& cand, co
                 ch.tileRange.push_back(tx0 | tx1 << 8 | ty0 << 16 | ty1 << 24);
                 for (std::uint32_t ty = ty0; ty <= ty1; ++ty)
                     for (std::uint32_t tx = tx0; tx <= tx1; ++tx) ++start[ty * tilesX + tx + 1];
+                tileLo = std::min(tileLo, ty0 * tilesX + tx0);
+                tileHi = std::max(tileHi, ty1 * tilesX + tx1);
                 ch.tris.commit();
                 // The line a record a few places on will take: asked for, for writing, now. The
                 // tile pass of the last frame read these lines on whichever core drew each tile;
@@ -566,11 +569,19 @@ void setupChunk(FrameData& f, TriangleChunk& ch, FrameData::Candidates& cand, co
     cand.litCount = litCount;
 
     // Binning: a counting sort of (tile, triangle) pairs, stable, so each tile's list is in
-    // submission order (the counts were taken as the triangles were set up).
-    for (std::size_t i = 0; i < tiles; ++i) start[i + 1] += start[i];
-    ch.binEntries.resize(start[tiles]);
+    // submission order (the counts were taken as the triangles were set up). Only the range of
+    // tiles the chunk touches is summed, and read by the tile stage (a 1M-triangle mesh has 490
+    // chunks, each a band of a few tile rows).
+    ch.tileLo = tileLo;
+    ch.tileHi = tileHi;
+    if (tileLo > tileHi) {
+        ch.binEntries.clear();
+        return;
+    }
+    for (std::size_t i = tileLo; i <= tileHi; ++i) start[i + 1] += start[i];
+    ch.binEntries.resize(start[tileHi + 1]);
     std::uint32_t* cursor = ch.binCursor.data();
-    std::copy(start, start + tiles, cursor);
+    std::copy(start + tileLo, start + tileHi + 1, cursor + tileLo);
     std::uint32_t* entries = ch.binEntries.data();
     for (std::uint32_t i = 0; i < ch.tileRange.size(); ++i) {
         const std::uint32_t r = ch.tileRange[i];

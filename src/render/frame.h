@@ -64,7 +64,8 @@ struct alignas(128) TriangleChunk {
     std::uint32_t object = 0, faceBegin = 0, faceEnd = 0;  ///< object-local faces
     std::uint32_t triangleEstimate = 0;                    ///< Σ (corners − 2) over the range
     PodBuffer<raster::ScreenTriangle> tris;
-    PodBuffer<std::uint32_t> binStart;    ///< tiles + 1: tile t's entries are binEntries[binStart[t] .. binStart[t+1])
+    std::uint32_t tileLo = 1, tileHi = 0;  ///< the tiles (row-major) its triangles touch are in [tileLo, tileHi]; none if tileLo > tileHi
+    PodBuffer<std::uint32_t> binStart;    ///< tiles + 1: tile t's entries are binEntries[binStart[t] .. binStart[t+1]), for t in [tileLo, tileHi]
     PodBuffer<std::uint32_t> binEntries;  ///< indices into tris, in submission order
     PodBuffer<std::uint32_t> binCursor;   ///< scratch of the binning
     PodBuffer<std::uint32_t> tileRange;   ///< per triangle: its tiles, x0 | x1 << 8 | y0 << 16 | y1 << 24

@@ -129,6 +129,7 @@ struct CpuRenderer::Impl {
             s.list.clear();
             s.soleObject = TileScratch::kMixed;  // stays kMixed once a second object is seen
             for (const TriangleChunk& ch : f.chunks) {
+                if (tile < ch.tileLo || tile > ch.tileHi) continue;
                 const std::uint32_t b = ch.binStart[tile], e = ch.binStart[tile + 1];
                 if (b == e) continue;
                 if (s.list.empty()) s.soleObject = ch.object;
