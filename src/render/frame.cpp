@@ -497,6 +497,7 @@ void setupChunk(FrameData& f, TriangleChunk& ch, FrameData::Candidates& cand, co
     std::fill(start, start + tiles + 1, 0u);
     ch.tileRange.clear();
     std::uint32_t tileLo = static_cast<std::uint32_t>(tiles), tileHi = 0;  // the tiles its triangles touch, in row-major order
+    std::uint32_t runTile = 0, runCount = 0;  // the last one-tile triangles' tile and their count, not yet in `start`
 
     // Flat shading: the faces with a triangle left, each once, in order, for lightFaces.
     const bool flat = o.shading == ShadingMode::Flat;
@@ -524,8 +525,19 @@ void setupChunk(FrameData& f, TriangleChunk& ch, FrameData::Candidates& cand, co
                 const std::uint32_t tx0 = static_cast<std::uint32_t>(t.minX) >> 6, tx1 = static_cast<std::uint32_t>(t.maxX) >> 6;
                 const std::uint32_t ty0 = static_cast<std::uint32_t>(t.minY) >> 6, ty1 = static_cast<std::uint32_t>(t.maxY) >> 6;
                 ch.tileRange.push_back(tx0 | tx1 << 8 | ty0 << 16 | ty1 << 24);
-                for (std::uint32_t ty = ty0; ty <= ty1; ++ty)
-                    for (std::uint32_t tx = tx0; tx <= tx1; ++tx) ++start[ty * tilesX + tx + 1];
+                if (tx0 == tx1 && ty0 == ty1 && ty0 * tilesX + tx0 == runTile) {
+                    ++runCount;  // most triangles lie in one tile, the one before's: counted in a register
+                } else {
+                    start[runTile + 1] += runCount;
+                    runCount = 0;
+                    if (tx0 == tx1 && ty0 == ty1) {
+                        runTile = ty0 * tilesX + tx0;
+                        runCount = 1;
+                    } else {
+                        for (std::uint32_t ty = ty0; ty <= ty1; ++ty)
+                            for (std::uint32_t tx = tx0; tx <= tx1; ++tx) ++start[ty * tilesX + tx + 1];
+                    }
+                }
                 tileLo = std::min(tileLo, ty0 * tilesX + tx0);
                 tileHi = std::max(tileHi, ty1 * tilesX + tx1);
                 ch.tris.commit();
@@ -567,6 +579,7 @@ void setupChunk(FrameData& f, TriangleChunk& ch, FrameData::Candidates& cand, co
     }
 
     cand.litCount = litCount;
+    start[runTile + 1] += runCount;
 
     // Binning: a counting sort of (tile, triangle) pairs, stable, so each tile's list is in
     // submission order (the counts were taken as the triangles were set up). Only the range of
@@ -583,11 +596,25 @@ void setupChunk(FrameData& f, TriangleChunk& ch, FrameData::Candidates& cand, co
     std::uint32_t* cursor = ch.binCursor.data();
     std::copy(start + tileLo, start + tileHi + 1, cursor + tileLo);
     std::uint32_t* entries = ch.binEntries.data();
+    const std::uint32_t* range = ch.tileRange.data();
+    std::uint32_t curTile = tileLo, cur = cursor[tileLo];  // the cursor of the tile written last, in a register
     for (std::uint32_t i = 0; i < ch.tileRange.size(); ++i) {
-        const std::uint32_t r = ch.tileRange[i];
+        const std::uint32_t r = range[i];
         const std::uint32_t tx0 = r & 0xFF, tx1 = (r >> 8) & 0xFF, ty0 = (r >> 16) & 0xFF, ty1 = r >> 24;
+        if (tx0 == tx1 && ty0 == ty1) {
+            const std::uint32_t t = ty0 * tilesX + tx0;
+            if (t != curTile) {
+                cursor[curTile] = cur;
+                curTile = t;
+                cur = cursor[t];
+            }
+            entries[cur++] = i;
+            continue;
+        }
+        cursor[curTile] = cur;
         for (std::uint32_t ty = ty0; ty <= ty1; ++ty)
             for (std::uint32_t tx = tx0; tx <= tx1; ++tx) entries[cursor[ty * tilesX + tx]++] = i;
+        cur = cursor[curTile];
     }
 }
 
