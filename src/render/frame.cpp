@@ -6,7 +6,6 @@
 #include "raster/setup_impl.h"
 #include "util/i18n_text.h"
 
-#include <atomic>
 #include <chrono>
 #include <cstdio>
 #include <cstring>
@@ -519,8 +518,8 @@ void setupChunk(FrameData& f, TriangleChunk& ch, FrameData::Candidates& cand, co
                 t.face = cand.face[i];
                 t.object = ch.object;
                 if (flat && (litCount == 0 || litFace[litCount - 1] != t.face)) litFace[litCount++] = t.face;
-                if (gouraud)  // (another chunk may mark a shared vertex at the same time)
-                    for (const std::uint32_t vi : v) std::atomic_ref<std::uint8_t>(f.vertexUsed[vi]).store(1, std::memory_order_relaxed);
+                if (gouraud)  // (another chunk may mark a shared vertex at the same time: an atomic store, relaxed)
+                    for (const std::uint32_t vi : v) __atomic_store_n(&f.vertexUsed[vi], std::uint8_t{1}, __ATOMIC_RELAXED);
                 // Its tiles, counted now while the record is in cache (bounds are ≥ 0: shifts divide).
                 const std::uint32_t tx0 = static_cast<std::uint32_t>(t.minX) >> 6, tx1 = static_cast<std::uint32_t>(t.maxX) >> 6;
                 const std::uint32_t ty0 = static_cast<std::uint32_t>(t.minY) >> 6, ty1 = static_cast<std::uint32_t>(t.maxY) >> 6;

@@ -4,7 +4,9 @@
 #include <cstring>
 #include <thread>
 
+#if SHADELAB_WITH_HIGHWAY
 #include <hwy/cache_control.h>
+#endif
 
 
 #include <shadelab/error.h>
@@ -139,7 +141,11 @@ struct CpuRenderer::Impl {
             if (s.list.empty()) s.reset();  // background only
             else kernels->rasterTile(f, task, s);
             kernels->resolveTile(f, task, s, img, ids);
-        }, [](int) { hwy::FlushStream(); });  // the resolve pass's streaming stores, ordered before the frame is done
+        }, [](int) {
+#if SHADELAB_WITH_HIGHWAY
+            hwy::FlushStream();  // the fast path's streaming stores (resolveTile), ordered before the frame is done
+#endif
+        });
         if (skipped.load()) {
             if (logs) {  // replayed logs are untouched; recorded ones are not whole
                 for (std::size_t li = 0; li < nl; ++li)
