@@ -272,7 +272,7 @@ void reserveFrame(FrameData& f, int slots, Reserve triangles) {
         f.vertexDiffuse[side].resize(gouraudTextured ? nv : 0);
         f.faceDiffuse[side].resize(flatTextured ? nf : 0);
     }
-    f.vertexUsed.resize(gouraud ? nv : 0);  // zero when new; lightVertices leaves it zero
+    f.vertexUsed.resize(gouraud ? nv : 0);  // zero when new; lightUsedVertices leaves it zero
     f.faceP.resize(flat ? nf : 0);
     f.faceN.resize(flat ? nf : 0);
     const std::size_t tiles = static_cast<std::size_t>(f.tilesX) * f.tilesY;
@@ -498,7 +498,8 @@ void setupChunk(FrameData& f, TriangleChunk& ch, FrameData::Candidates& cand, co
     std::uint32_t tileLo = static_cast<std::uint32_t>(tiles), tileHi = 0;  // the tiles its triangles touch, in row-major order
     std::uint32_t runTile = 0, runCount = 0;  // the last one-tile triangles' tile and their count, not yet in `start`
 
-    // Flat shading: the faces with a triangle left, each once, in order, for lightFaces.
+    // Flat shading: the faces with a triangle left, each once, in order, for lightFaces; Gouraud
+    // (where lit after setup): the vertices they use, marked.
     const bool flat = o.shading == ShadingMode::Flat;
     const bool gouraud = o.shading == ShadingMode::Gouraud && f.lightUsedVertices;  // the vertices it uses, for lightUsedVertices
     std::uint32_t* litFace = cand.litFace.data();
