@@ -308,6 +308,22 @@ void reserveFrame(FrameData& f, int slots, Reserve triangles) {
 
 namespace {
 
+// Lights n points of object o gathered at P and N (lit: n colours of scratch) and puts each
+// colour at at[i] of colour[side] — and, textured, the diffuse terms apart at at[i] of
+// diffuse[side] — front, and back when two-sided.
+void lightGathered(FrameData& f, const ObjectFrame& o, const Vec3* P, const Vec3* N, const std::uint32_t* at, std::size_t n,
+                   Rgb* lit, PodBuffer<Rgb> (&colour)[2], PodBuffer<Rgb> (&diffuse)[2], const KernelTable& k) {
+    const Terms terms = o.texture ? Terms::NoDiffuse : Terms::All;
+    for (int side = 0; side < (f.twoSided ? 2 : 1); ++side) {
+        k.shadePoints(f, o, P, N, side == 1, n, terms, lit);
+        for (std::size_t i = 0; i < n; ++i) colour[side][at[i]] = lit[i];
+        if (o.texture) {
+            k.shadePoints(f, o, P, N, side == 1, n, Terms::Diffuse, lit);
+            for (std::size_t i = 0; i < n; ++i) diffuse[side][at[i]] = lit[i];
+        }
+    }
+}
+
 // Gouraud shading: the colours of the vertices [b, e) of object o.
 void lightVertices(FrameData& f, const ObjectFrame& o, std::uint32_t b, std::uint32_t e, const KernelTable& k) {
     const std::uint32_t g0 = o.firstVertex + b, n = e - b;
@@ -347,22 +363,13 @@ void lightUsedVertices(FrameData& f, const ObjectFrame& o, std::uint32_t b, std:
     }
     if (n == 0) return;
     if (n == count) return lightVertices(f, o, b, e, k);  // all of them: in place
-    const Terms terms = o.texture ? Terms::NoDiffuse : Terms::All;
     Vec3* P = scratch.litP.data();
     Vec3* N = scratch.litN.data();
-    Rgb* lit = scratch.litColor.data();
     for (std::size_t i = 0; i < n; ++i) {
         P[i] = f.P[list[i]];
         N[i] = f.N[list[i]];
     }
-    for (int side = 0; side < (f.twoSided ? 2 : 1); ++side) {
-        k.shadePoints(f, o, P, N, side == 1, n, terms, lit);
-        for (std::size_t i = 0; i < n; ++i) f.vertexColor[side][list[i]] = lit[i];
-        if (o.texture) {
-            k.shadePoints(f, o, P, N, side == 1, n, Terms::Diffuse, lit);
-            for (std::size_t i = 0; i < n; ++i) f.vertexDiffuse[side][list[i]] = lit[i];
-        }
-    }
+    lightGathered(f, o, P, N, list, n, scratch.litColor.data(), f.vertexColor, f.vertexDiffuse, k);
 }
 
 // Flat shading: the point and normal each face of the chunk is lit at, and its colours — only
@@ -393,16 +400,7 @@ void lightFaces(FrameData& f, const ObjectFrame& o, FrameData::Candidates& scrat
         f.faceN[g] = N[i];
     }
     if (f.output != Output::Color || n == 0) return;
-    Rgb* lit = scratch.litColor.data();
-    const Terms terms = o.texture ? Terms::NoDiffuse : Terms::All;
-    for (int side = 0; side < (f.twoSided ? 2 : 1); ++side) {
-        k.shadePoints(f, o, P, N, side == 1, n, terms, lit);
-        for (std::size_t i = 0; i < n; ++i) f.faceColor[side][faces[i]] = lit[i];
-        if (o.texture) {
-            k.shadePoints(f, o, P, N, side == 1, n, Terms::Diffuse, lit);
-            for (std::size_t i = 0; i < n; ++i) f.faceDiffuse[side][faces[i]] = lit[i];
-        }
-    }
+    lightGathered(f, o, P, N, faces, n, scratch.litColor.data(), f.faceColor, f.faceDiffuse, k);
 }
 
 // Triangle records ahead of the one being written that the setup asks for, for writing (on the
