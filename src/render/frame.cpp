@@ -499,7 +499,7 @@ void setupChunk(FrameData& f, TriangleChunk& ch, FrameData::Candidates& cand, co
     // Flat shading: the faces with a triangle left, each once, in order, for lightFaces; Gouraud
     // (where lit after setup): the vertices they use, marked.
     const bool flat = o.shading == ShadingMode::Flat;
-    const bool gouraud = o.shading == ShadingMode::Gouraud && f.lightUsedVertices;  // the vertices it uses, for lightUsedVertices
+    const bool gouraud = o.shading == ShadingMode::Gouraud && f.gouraudAfterSetup;  // the vertices it uses, for lightUsedVertices
     std::uint32_t* litFace = cand.litFace.data();
     std::size_t litCount = 0;
 
@@ -633,12 +633,12 @@ void runGeometry(FrameData& f, const KernelTable& k, WorkerPool& pool, RenderSta
     // no shadows, marking cost the 80k sphere 1 % more than it saved.)
     bool gouraud = false;
     for (const ObjectFrame& o : f.objects) gouraud |= o.shading == ShadingMode::Gouraud;
-    f.lightUsedVertices = gouraud && f.output == Output::Color && (f.lights.size() > 1 || f.visibilityKey != 0);
+    f.gouraudAfterSetup = gouraud && f.output == Output::Color && (f.lights.size() > 1 || f.visibilityKey != 0);
     pool.forEach(ranges.size(), [&](std::size_t i) {
         const FrameData::VertexRange& r = ranges[i];
         const ObjectFrame& o = f.objects[r.object];
         k.transformVertices(f, o, r.begin, r.end);
-        if (!f.lightUsedVertices && o.shading == ShadingMode::Gouraud && f.output == Output::Color) lightVertices(f, o, r.begin, r.end, k);
+        if (!f.gouraudAfterSetup && o.shading == ShadingMode::Gouraud && f.output == Output::Color) lightVertices(f, o, r.begin, r.end, k);
     });
     auto t1 = Clock::now();
     // Triangle stage: each chunk's flat colours, then its triangles.
@@ -650,7 +650,7 @@ void runGeometry(FrameData& f, const KernelTable& k, WorkerPool& pool, RenderSta
         if (o.shading == ShadingMode::Flat) lightFaces(f, o, scratch, k);
     });
     auto t2 = Clock::now();
-    if (f.lightUsedVertices)
+    if (f.gouraudAfterSetup)
         pool.forEach(ranges.size(), [&](std::size_t i, int slot) {
             const FrameData::VertexRange& r = ranges[i];
             const ObjectFrame& o = f.objects[r.object];

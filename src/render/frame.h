@@ -228,7 +228,7 @@ struct FrameData {
     PodBuffer<Rgb> vertexColor[2];             ///< Gouraud: clamped lit colour, [0] front, [1] back (textured: Terms::NoDiffuse)
     PodBuffer<Rgb> vertexDiffuse[2];           ///< textured Gouraud: the clamped diffuse terms (Terms::Diffuse)
     PodBuffer<std::uint8_t> vertexUsed;        ///< Gouraud: 1 where a triangle left after setup uses the vertex (lightUsedVertices)
-    bool lightUsedVertices = false;            ///< this frame lights Gouraud vertices after setup, only those used
+    bool gouraudAfterSetup = false;            ///< this frame lights Gouraud vertices after setup, only those used (lightUsedVertices)
     // Per face (flat objects only).
     PodBuffer<Vec3> faceP, faceN;              ///< the point and unit normal a face is lit at
     PodBuffer<Rgb> faceColor[2];               ///< flat: clamped lit colour, [0] front, [1] back (textured: Terms::NoDiffuse)
@@ -375,7 +375,8 @@ struct KernelTable {
                         std::size_t n, Terms terms, Rgb* out);
     /// Raster pass: coverage, depth test and the attributes of the nearest triangle per pixel.
     void (*rasterTile)(const FrameData& f, const TileTask& t, TileScratch& s);
-    /// Resolve pass: each pixel's colour into the image (and the id buffers).
+    /// Resolve pass: each pixel's colour into the image (and the id buffers). The image rows may be
+    /// written with streaming stores: the caller orders them (hwy::FlushStream) before the frame is done.
     void (*resolveTile)(const FrameData& f, const TileTask& t, TileScratch& s, Image& img, IdBuffers* ids);
     /// The probe: what the raster pass stores for triangle t at pixel (x, y) (kAttributes).
     void (*interpolate)(const FrameData& f, const raster::ScreenTriangle& t, int x, int y, float attr[kAttributes]);

@@ -31,15 +31,16 @@
 
 namespace shadelab::detail {
 
+/// forEach's default `last`: nothing.
+struct NoLast {
+    void operator()(int) const {}
+};
+
 #if SHADELAB_WITH_TBB
 
 /// Lets TBB run at least `threads` threads in all (it allows one per core by default), so that
 /// --threads N really runs N, even on fewer cores.
 void allowParallelism(int threads);
-
-struct NoLast {
-    void operator()(int) const {}
-};
 
 class WorkerPool {
 public:
@@ -158,10 +159,6 @@ private:
 #else  // one thread: the loops run in order on the caller
 
 inline void allowParallelism(int) {}
-
-struct NoLast {
-    void operator()(int) const {}
-};
 
 class WorkerPool {
 public:
